@@ -7,8 +7,8 @@ import { mkdtemp, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
-import { buildSite, serveStatic } from '../tests/e2e/global-setup';
-import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness';
+import { buildSite, serveStatic } from '../tests/e2e/global-setup.ts';
+import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness.ts';
 
 interface FrameStats { frames: number; solverMsP95: number; fps: number }
 type Ik = { ready: Promise<void>; endEffector(): number[]; setGoal(p: number[]): void; frameStats(): FrameStats; chain: { n: number } };

@@ -18,8 +18,8 @@ import { fileURLToPath } from 'node:url';
 import { PerformanceObserver } from 'node:perf_hooks';
 import {
   IKSolver, SVDWorkspace, createChain, forwardKinematics, jacobian, mulberry32, presets, randomPose, svdInto,
-} from '../src/solver/index';
-import { forwardPositionThree } from './peers/fkThree';
+} from '../src/solver/index.ts';
+import { forwardPositionThree } from './peers/fkThree.ts';
 
 const quick = process.argv.includes('--quick');
 /** IK timing: per goal, the fastest of this many timed passes (filters out the machine's noise). */
@@ -167,9 +167,9 @@ async function ikPeer(which: 'ccik' | 'ccd'): Promise<IKFigures> {
   // imported here, in the peer's own process: importing a peer can slow the code around it
   // (measured: importing gl-matrix, a dependency of closed-chain-ik, slowed our solve by 20%)
   const run = which === 'ccik'
-    ? (await import('./peers/closedChainIK')).solveWithClosedChainIK
+    ? (await import('./peers/closedChainIK.ts')).solveWithClosedChainIK
     : (spec0: typeof spec, h: number[], g: typeof goals) => ccdModule.solveWithCCD(spec0, h, g, 200);
-  const ccdModule = which === 'ccd' ? await import('./peers/ccdThree') : (null as never);
+  const ccdModule = which === 'ccd' ? await import('./peers/ccdThree.ts') : (null as never);
   const runs = Array.from({ length: TIMED_PASSES }, () => run(spec, home, goals));
   const micros = Array.from(runs[0].micros);
   for (const r of runs.slice(1)) r.micros.forEach((t, i) => { micros[i] = Math.min(micros[i], t); });
@@ -226,7 +226,7 @@ const sectionArg = process.argv.indexOf('--section');
 if (sectionArg >= 0) {
   const name = process.argv[sectionArg + 1];
   if (name === 'alloc') await allocationBench();
-  else if (name === 'browser') await (await import('./browser')).browserBench();
+  else if (name === 'browser') await (await import('./browser.ts')).browserBench();
   else {
     const figures = name === 'svd-ours' ? await svdTimes('ours') : name === 'svd-ml' ? await svdTimes('ml')
       : name === 'ik-ours' ? ikOurs() : await ikPeer(name === 'ik-ccik' ? 'ccik' : 'ccd');

@@ -34,4 +34,4 @@ function showNoWebGL(detail?: string): void {
 }
 
 if (!webglAvailable()) showNoWebGL();
-else import('./playgroundApp').catch((e: unknown) => showNoWebGL(`(${e instanceof Error ? e.message : String(e)})`));
+else import('./playgroundApp.ts').catch((e: unknown) => showNoWebGL(`(${e instanceof Error ? e.message : String(e)})`));

@@ -8,18 +8,18 @@ import GUI from 'lil-gui';
 import { AxesHelper, Matrix4, type Object3D, Vector3 } from 'three';
 import type { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import {
-  type Chain, ChainSpecError, IKSolver, type IKMethod, IK_METHODS, type IterationRecord, PRESET_NAMES, type PresetName,
+  type Chain, ChainSpecError, inPlane, IKSolver, type IKMethod, IK_METHODS, type IterationRecord, PRESET_NAMES, type PresetName,
   type Vec3, computeFrames, createChain, forwardKinematics, parseChainJSON, presets, replayGoalPath, replayToCSV,
   replayToJSON, toChainSpec,
-} from '../solver/index';
-import { Stage } from '../scene/stage';
-import { ArmView } from '../scene/armView';
-import { GoalDrag } from '../scene/goalDrag';
-import { DARK_THEME, PROJECTOR_THEME } from '../scene/palette';
-import { DiagnosticsPanel, fmt } from '../ui/diagnostics';
-import { FilterPlot } from '../ui/filterPlot';
-import type { StripChart } from '../ui/stripChart';
-import { type Mode, MODES, type PlaygroundState, parseState, serializeState } from '../ui/urlState';
+} from '../solver/index.ts';
+import { Stage } from '../scene/stage.ts';
+import { ArmView } from '../scene/armView.ts';
+import { GoalDrag } from '../scene/goalDrag.ts';
+import { DARK_THEME, PROJECTOR_THEME } from '../scene/palette.ts';
+import { DiagnosticsPanel, fmt } from '../ui/diagnostics.ts';
+import { FilterPlot } from '../ui/filterPlot.ts';
+import type { StripChart } from '../ui/stripChart.ts';
+import { type Mode, MODES, type PlaygroundState, parseState, serializeState } from '../ui/urlState.ts';
 
 /** Solver time allowed per animation frame in live mode (ms), and a cap on iterations. */
 const FRAME_BUDGET_MS = 4;
@@ -101,7 +101,7 @@ let errorChart: StripChart | null = null, stepChart: StripChart | null = null;
 
 /** The strip-chart module (uPlot) loads after the first frame: a first view does not need it. */
 let StripChartClass: typeof StripChart | null = null;
-const chartsLoaded = import('../ui/stripChart').then((m) => { StripChartClass = m.StripChart; makeCharts(); });
+const chartsLoaded = import('../ui/stripChart.ts').then((m) => { StripChartClass = m.StripChart; makeCharts(); });
 
 /** (Re)create the strip charts: one solver's series, or both solvers' in compare mode. */
 function makeCharts(): void {
@@ -214,14 +214,6 @@ function build(name: PresetName | 'custom', theta: number[] | null, goal: [numbe
   guiState.maxStep = 1;
   state.maxStep = null;
   dirty = true;
-}
-
-/** A planar chain's goal is kept in the chain's plane (projected onto it); others pass through. */
-function inPlane(chain: Chain, g: [number, number, number]): [number, number, number] {
-  const pl = chain.planar;
-  if (!pl) return g;
-  const d = (g[0] - pl.origin[0]) * pl.normal[0] + (g[1] - pl.origin[1]) * pl.normal[1] + (g[2] - pl.origin[2]) * pl.normal[2];
-  return [g[0] - d * pl.normal[0], g[1] - d * pl.normal[1], g[2] - d * pl.normal[2]];
 }
 
 function setGoal(p: [number, number, number]): void {

@@ -8,9 +8,9 @@ import {
   ArrowHelper, BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedMesh, Line, LineBasicMaterial,
   Matrix4, Mesh, MeshStandardMaterial, Quaternion, SphereGeometry, Vector3,
 } from 'three';
-import type { Chain } from '../solver/chain';
-import type { IterationRecord } from '../solver/ik';
-import type { Theme } from './palette';
+import type { Chain } from '../solver/chain.ts';
+import type { IterationRecord } from '../solver/ik.ts';
+import type { Theme } from './palette.ts';
 
 const _a = /*@__PURE__*/ new Vector3();
 const _b = /*@__PURE__*/ new Vector3();

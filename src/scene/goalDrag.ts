@@ -4,8 +4,8 @@
  * through it facing the camera. Orbit controls are off while the goal is dragged.
  */
 import { Plane, Raycaster, Vector2, Vector3, type Mesh } from 'three';
-import type { Stage } from './stage';
-import type { PlanarInfo } from '../solver/chain';
+import type { Stage } from './stage.ts';
+import type { PlanarInfo } from '../solver/chain.ts';
 
 const _ray = /*@__PURE__*/ new Raycaster();
 const _ndc = /*@__PURE__*/ new Vector2();

@@ -5,7 +5,7 @@ import {
   AmbientLight, Color, DirectionalLight, GridHelper, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import type { Theme } from './palette';
+import type { Theme } from './palette.ts';
 
 export class WebGLUnavailableError extends Error {
   constructor(cause?: unknown) {

@@ -5,8 +5,8 @@
  * the field path (e.g. `joints[3].axis must be a non-zero, finite 3-vector`). Nothing in a spec
  * is ever evaluated: it is plain data, safe to take from a URL or a file.
  */
-import type { ChainSpec, JointSpec, JointType, Pose, Vec3 } from './types';
-import { arenaViews, mat4FromPose, mat4Identity, mat4MultiplyAffine } from './linalg';
+import type { ChainSpec, JointSpec, JointType, Pose, Vec3 } from './types.ts';
+import { arenaViews, mat4FromPose, mat4Identity, mat4MultiplyAffine } from './linalg.ts';
 
 /** Joint counts above this are refused (a URL or file could otherwise ask for any size). */
 export const MAX_JOINTS = 512;
@@ -381,4 +381,16 @@ function detectPlanar(chain: Chain): PlanarInfo | null {
 
 function cross3(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
   return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+}
+
+/**
+ * A planar chain's goal kept in the chain's plane (the orthogonal projection onto it); the goal of
+ * a spatial chain passes through. Returns a new 3-vector.
+ */
+export function inPlane(chain: Chain, g: ArrayLike<number>): Vec3 {
+  const pl = chain.planar;
+  if (!pl) return [g[0], g[1], g[2]];
+  // distance from the plane along its normal
+  const d = (g[0] - pl.origin[0]) * pl.normal[0] + (g[1] - pl.origin[1]) * pl.normal[1] + (g[2] - pl.origin[2]) * pl.normal[2];
+  return [g[0] - d * pl.normal[0], g[1] - d * pl.normal[1], g[2] - d * pl.normal[2]];
 }

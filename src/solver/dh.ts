@@ -13,8 +13,8 @@
  * along local z), and a fixed part after it; the part after joint j is merged with the part
  * before joint j+1 into that joint's `origin`, and the last one into the tool.
  */
-import type { ChainSpec, JointSpec, Pose } from './types';
-import { mat4FromPose, mat4Identity, mat4MultiplyAffine, rpyFromMat4 } from './linalg';
+import type { ChainSpec, JointSpec, Pose } from './types.ts';
+import { mat4FromPose, mat4Identity, mat4MultiplyAffine, rpyFromMat4 } from './linalg.ts';
 
 export function fromPlanarLengths(lengths: readonly number[], options: { name?: string; base?: Pose } = {}): ChainSpec {
   if (!Array.isArray(lengths) || lengths.length === 0) {

@@ -17,13 +17,13 @@
  * IKSolver.step() is the stepping form the scene calls once per animation frame; after the
  * first step for a goal it allocates nothing. solveIK() runs it to the end.
  */
-import type { Quat, Vec3 } from './types';
-import type { Chain } from './chain';
-import { computeFrames, jacobianFromFrames } from './kinematics';
-import { SVDWorkspace, svdInto } from './svd';
-import { DEFAULT_RCOND, SDLS_GAMMA_MAX, applyGains, sdlsStep, transposeGains } from './inverse';
-import { arenaViews, fillWith, quatFromMat4, rotationVectorBetween } from './linalg';
-import { mulberry32, randomPose } from './random';
+import type { Quat, Vec3 } from './types.ts';
+import type { Chain } from './chain.ts';
+import { computeFrames, jacobianFromFrames } from './kinematics.ts';
+import { SVDWorkspace, svdInto } from './svd.ts';
+import { DEFAULT_RCOND, SDLS_GAMMA_MAX, applyGains, sdlsStep, transposeGains } from './inverse.ts';
+import { arenaViews, fillWith, quatFromMat4, rotationVectorBetween } from './linalg.ts';
+import { mulberry32, randomPose } from './random.ts';
 
 export type IKMethod = 'dls' | 'pinv' | 'sdls' | 'transpose';
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';

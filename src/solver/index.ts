@@ -1,28 +1,28 @@
 /**
  * The solver's public API: pure numerics, no DOM, no three.js. Runs in Node, a page or a worker.
  */
-export type { Vec3, Quat, Pose, JointType, JointSpec, ChainSpec } from './types';
+export type { Vec3, Quat, Pose, JointType, JointSpec, ChainSpec } from './types.ts';
 export {
-  Chain, ChainSpecError, createChain, parseChainJSON, normalizeChainSpec, toChainSpec, MAX_JOINTS,
+  Chain, ChainSpecError, createChain, inPlane, parseChainJSON, normalizeChainSpec, toChainSpec, MAX_JOINTS,
   type NormalizedChainSpec, type NormalizedJoint, type PlanarInfo,
-} from './chain';
-export { fromPlanarLengths, fromDH, type DHRow } from './dh';
-export { presets, PRESET_NAMES, PUMA560_DH, type Preset, type PresetName } from './presets';
-export { forwardKinematics, jacobian, computeFrames, jacobianFromFrames, type ForwardKinematicsResult } from './kinematics';
+} from './chain.ts';
+export { fromPlanarLengths, fromDH, type DHRow } from './dh.ts';
+export { presets, PRESET_NAMES, PUMA560_DH, type Preset, type PresetName } from './presets.ts';
+export { forwardKinematics, jacobian, computeFrames, jacobianFromFrames, type ForwardKinematicsResult } from './kinematics.ts';
 export {
   svd, svdInto, SVDWorkspace, MAX_SWEEPS, rotationTolerance, PRECONDITION_RATIO, DEFAULT_RANK_RCOND,
   type SVDOptions, type SVDResult,
-} from './svd';
+} from './svd.ts';
 export {
   pseudoInverse, dampedLeastSquares, applyGains, pinvGains, dlsGains, transposeGains, sdlsStep,
   variableDamping, conditionNumber, manipulability, DEFAULT_RCOND, SDLS_GAMMA_MAX,
   type DampedSolution, type Factors,
-} from './inverse';
+} from './inverse.ts';
 export {
   IKSolver, solveIK, resolveOptions, cloneRecord, IK_METHODS, UNREACHABLE_MIN_ITERATIONS, UNREACHABLE_COSINE,
   STALL_WINDOW, STALL_RELATIVE,
   type IKGoal, type IKMethod, type IKOptions, type IKResult, type IKStatus, type IterationRecord, type ResolvedIKOptions,
-} from './ik';
-export { approxEqual, relativeError, EPS } from './linalg';
-export { mulberry32, randomPose } from './random';
-export { replayGoalPath, replayToCSV, replayToJSON, type ReplayMethod, type ReplayRow } from './replay';
+} from './ik.ts';
+export { approxEqual, relativeError, EPS } from './linalg.ts';
+export { mulberry32, randomPose } from './random.ts';
+export { replayGoalPath, replayToCSV, replayToJSON, type ReplayMethod, type ReplayRow } from './replay.ts';

@@ -11,9 +11,9 @@
  * the Jacobian is 6×n row-major with rows v_x v_y v_z ω_x ω_y ω_z, in world coordinates, at
  * the end effector.
  */
-import type { Quat, Vec3 } from './types';
-import { type Chain, JOINT_PRISMATIC } from './chain';
-import { mat4Copy, mat4MultiplyAffine, quatFromMat4 } from './linalg';
+import type { Quat, Vec3 } from './types.ts';
+import { type Chain, JOINT_PRISMATIC } from './chain.ts';
+import { mat4Copy, mat4MultiplyAffine, quatFromMat4 } from './linalg.ts';
 
 /**
  * Fill `frames` (16·(n+1) numbers) with T_1 … T_n (the world frame of each joint, after its

@@ -2,8 +2,8 @@
  * Preset chains. Each preset gives a spec, a bent "home" pose to start from, and one line
  * saying what it is for. Lengths are in metres.
  */
-import type { ChainSpec } from './types';
-import { fromDH, fromPlanarLengths } from './dh';
+import type { ChainSpec } from './types.ts';
+import { fromDH, fromPlanarLengths } from './dh.ts';
 
 export interface Preset {
   spec: ChainSpec;

@@ -4,9 +4,9 @@
  * line up row by row (the lecture's tracking of a moving goal, one small step per sample).
  * Also the export of those records as CSV and JSON.
  */
-import type { Chain } from './chain';
-import { IKSolver, type IKOptions, type IterationRecord, cloneRecord } from './ik';
-import type { Vec3 } from './types';
+import type { Chain } from './chain.ts';
+import { IKSolver, type IKOptions, type IterationRecord, cloneRecord } from './ik.ts';
+import type { Vec3 } from './types.ts';
 
 export interface ReplayMethod {
   /** A label for the exported rows, e.g. "dls λ=0.1". */

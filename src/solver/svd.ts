@@ -50,7 +50,7 @@
  *
  * Storage: all matrices are row-major Float64Array. U is m×k, V is n×k, S has k entries.
  */
-import { EPS, arenaViews } from './linalg';
+import { EPS, arenaViews } from './linalg.ts';
 
 /** Sweep cap; LAPACK dgesvj uses 30. Jacobi converges quadratically, so 5–10 is typical. */
 export const MAX_SWEEPS = 40;

@@ -4,7 +4,7 @@
  * IterationRecord as it is: it computes no mathematics of its own. All text goes in through
  * textContent.
  */
-import type { IterationRecord } from '../solver/ik';
+import type { IterationRecord } from '../solver/ik.ts';
 
 /** κ bands: well conditioned, ill conditioned, (near-)singular. */
 export const KAPPA_WARN = 1e2;

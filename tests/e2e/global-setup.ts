@@ -15,7 +15,7 @@ import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve, sep } from 'node:path';
 import type { AddressInfo } from 'node:net';
 import type { TestProject } from 'vitest/node';
-import { REPO_ROOT, findChromium, isCI, noBrowserMessage } from './harness';
+import { REPO_ROOT, findChromium, isCI, noBrowserMessage } from './harness.ts';
 
 export const SUBPATH = '/nested/sub/path/';
 

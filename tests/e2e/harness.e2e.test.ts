@@ -4,7 +4,7 @@
  */
 import { deflateSync } from 'node:zlib';
 import { describe, expect, inject, it } from 'vitest';
-import { canvasPixelStats, decodePNG, pixelStats, relativeLuminance, withPage } from './harness';
+import { canvasPixelStats, decodePNG, pixelStats, relativeLuminance, withPage } from './harness.ts';
 
 const baseURL = inject('e2eBaseURL');
 

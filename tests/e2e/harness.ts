@@ -13,9 +13,9 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium, type BrowserContext, type ConsoleMessage, type Page } from 'playwright-core';
 import { expect } from 'vitest';
-import { decodePNG, pixelStats, type PixelStats, type RGBAImage } from './png';
+import { decodePNG, pixelStats, type PixelStats, type RGBAImage } from './png.ts';
 
-export { decodePNG, pixelStats, relativeLuminance, type PixelStats, type RGBAImage } from './png';
+export { decodePNG, pixelStats, relativeLuminance, type PixelStats, type RGBAImage } from './png.ts';
 
 declare module 'vitest' {
   export interface ProvidedContext {

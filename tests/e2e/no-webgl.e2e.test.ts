@@ -7,7 +7,7 @@ import { mkdtemp, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, VIEWPORT, collectErrors, expectNoConsoleErrors, findChromium, screenshot } from './harness';
+import { CHROMIUM_ARGS, VIEWPORT, collectErrors, expectNoConsoleErrors, findChromium, screenshot } from './harness.ts';
 
 const baseURL = inject('e2eBaseURL');
 

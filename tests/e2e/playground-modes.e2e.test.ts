@@ -3,8 +3,8 @@
  * custom chain JSON (a bad spec names the field and keeps the chain), and a lost WebGL context.
  */
 import { describe, expect, inject, it } from 'vitest';
-import { screenshot, withPage, nextFrames } from './harness';
-import { waitForIk, type IkWindow, type Vec3 } from './ik-contract';
+import { screenshot, withPage, nextFrames } from './harness.ts';
+import { waitForIk, type IkWindow, type Vec3 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 const url = (q = '') => (q ? `${baseURL}?${q}` : baseURL);

@@ -8,12 +8,12 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { createChain, forwardKinematics, presets, type PresetName } from '../../src/solver/index';
-import { canvasImage, nextFrames, pixelStats, relativeLuminance, screenshot, withPage } from './harness';
+import { createChain, forwardKinematics, presets, type PresetName } from '../../src/solver/index.ts';
+import { canvasImage, nextFrames, pixelStats, relativeLuminance, screenshot, withPage } from './harness.ts';
 import {
   PRESETS, dist, ikState, toScreen, waitForArmOnGoal, waitForIk, waitForSettled,
   type IkWindow, type Vec3,
-} from './ik-contract';
+} from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 

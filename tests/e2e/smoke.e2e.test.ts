@@ -4,8 +4,8 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { screenshot, withPage } from './harness';
-import type { IkWindow } from './ik-contract';
+import { screenshot, withPage } from './harness.ts';
+import type { IkWindow } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 const subpathURL = inject('e2eSubpathURL');

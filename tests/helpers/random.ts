@@ -1,5 +1,5 @@
 /** Seeded randomness for tests and benchmarks (the solver's own mulberry32). */
-import { mulberry32, randomPose } from '../../src/solver/random';
+import { mulberry32, randomPose } from '../../src/solver/random.ts';
 
 export { mulberry32 };
 

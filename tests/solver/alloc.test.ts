@@ -4,8 +4,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { PerformanceObserver } from 'node:perf_hooks';
-import { IKSolver, createChain, forwardKinematics, presets } from '../../src/solver/index';
-import { mulberry32, randomTheta } from '../helpers/random';
+import { IKSolver, createChain, forwardKinematics, presets } from '../../src/solver/index.ts';
+import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 const settle = () => new Promise((resolve) => setTimeout(resolve, 50));
 

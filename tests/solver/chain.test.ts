@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import {
   Chain, ChainSpecError, MAX_JOINTS, createChain, parseChainJSON, toChainSpec,
-} from '../../src/solver/chain';
-import { fromPlanarLengths } from '../../src/solver/dh';
-import { forwardKinematics } from '../../src/solver/kinematics';
-import { PRESET_NAMES, presets } from '../../src/solver/presets';
-import type { ChainSpec, Vec3 } from '../../src/solver/types';
-import { mulberry32, randomTheta } from '../helpers/random';
+} from '../../src/solver/chain.ts';
+import { fromPlanarLengths } from '../../src/solver/dh.ts';
+import { forwardKinematics } from '../../src/solver/kinematics.ts';
+import { PRESET_NAMES, presets } from '../../src/solver/presets.ts';
+import type { ChainSpec, Vec3 } from '../../src/solver/types.ts';
+import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 /** Build, expecting a ChainSpecError; returns it. */
 function specError(spec: unknown): ChainSpecError {

@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix } from 'ml-matrix';
-import { createChain } from '../../src/solver/chain';
-import { type DHRow, fromDH, fromPlanarLengths } from '../../src/solver/dh';
-import { forwardKinematics } from '../../src/solver/kinematics';
-import { PUMA560_DH, presets } from '../../src/solver/presets';
-import type { Pose } from '../../src/solver/types';
-import { mulberry32 } from '../helpers/random';
-import { maxAbsDiff } from '../helpers/matrix';
+import { createChain } from '../../src/solver/chain.ts';
+import { type DHRow, fromDH, fromPlanarLengths } from '../../src/solver/dh.ts';
+import { forwardKinematics } from '../../src/solver/kinematics.ts';
+import { PUMA560_DH, presets } from '../../src/solver/presets.ts';
+import type { Pose } from '../../src/solver/types.ts';
+import { mulberry32 } from '../helpers/random.ts';
+import { maxAbsDiff } from '../helpers/matrix.ts';
 
 const pi = Math.PI;
 

@@ -3,8 +3,8 @@ import fc from 'fast-check';
 import {
   type Chain, type IKMethod, IKSolver, IK_METHODS, createChain, forwardKinematics, fromPlanarLengths, presets,
   solveIK, jacobian,
-} from '../../src/solver/index';
-import { mulberry32, randomTheta } from '../helpers/random';
+} from '../../src/solver/index.ts';
+import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 type PresetFn = () => ReturnType<typeof presets.arm7>;
 const PRESETS: [string, PresetFn][] = [

@@ -3,9 +3,9 @@ import { Matrix, inverse, pseudoInverse as mlPseudoInverse } from 'ml-matrix';
 import {
   SDLS_GAMMA_MAX, applyGains, conditionNumber, dampedLeastSquares, manipulability,
   pseudoInverse, sdlsStep, svd, transposeGains, variableDamping,
-} from '../../src/solver/index';
-import { mulberry32, randomMatrix } from '../helpers/random';
-import { maxAbsDiff, toMatrix } from '../helpers/matrix';
+} from '../../src/solver/index.ts';
+import { mulberry32, randomMatrix } from '../helpers/random.ts';
+import { maxAbsDiff, toMatrix } from '../helpers/matrix.ts';
 
 describe('pseudoinverse J⁺ = V Σ⁺ Uᵀ', () => {
   it('equals the lecture’s Jᵀ(JJᵀ)⁻¹ for a fat matrix of full row rank (seed 21)', () => {

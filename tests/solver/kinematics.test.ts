@@ -1,12 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { Matrix } from 'ml-matrix';
-import { type Chain, createChain } from '../../src/solver/chain';
-import { forwardKinematics, jacobian } from '../../src/solver/kinematics';
-import { presets } from '../../src/solver/presets';
-import type { ChainSpec, JointSpec, Pose, Vec3 } from '../../src/solver/types';
-import { mulberry32, randomTheta } from '../helpers/random';
-import { maxAbsDiff } from '../helpers/matrix';
+import { type Chain, createChain } from '../../src/solver/chain.ts';
+import { forwardKinematics, jacobian } from '../../src/solver/kinematics.ts';
+import { presets } from '../../src/solver/presets.ts';
+import type { ChainSpec, JointSpec, Pose, Vec3 } from '../../src/solver/types.ts';
+import { mulberry32, randomTheta } from '../helpers/random.ts';
+import { maxAbsDiff } from '../helpers/matrix.ts';
 
 // ---------------------------------------------------------------------------------------------
 // Independent forward kinematics: ml-matrix 4×4 products from the normalized spec,

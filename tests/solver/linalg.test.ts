@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix } from 'ml-matrix';
-import { approxEqual, mat4FromPose, quatFromMat4, rotationVectorBetween, rpyFromMat4 } from '../../src/solver/linalg';
-import { mulberry32 } from '../helpers/random';
-import { maxAbsDiff } from '../helpers/matrix';
+import { approxEqual, mat4FromPose, quatFromMat4, rotationVectorBetween, rpyFromMat4 } from '../../src/solver/linalg.ts';
+import { mulberry32 } from '../helpers/random.ts';
+import { maxAbsDiff } from '../helpers/matrix.ts';
 
 // ---------------------------------------------------------------------------------------------
 // Independent references, built with ml-matrix (3×3 rotations, row-major, textbook formulas)

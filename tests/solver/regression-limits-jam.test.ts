@@ -5,8 +5,8 @@
  * Goals: forward kinematics of random poses, mulberry32 seed 12345 (the benchmark's goals).
  */
 import { describe, expect, it } from 'vitest';
-import { createChain, forwardKinematics, presets, solveIK } from '../../src/solver/index';
-import { mulberry32, randomTheta } from '../helpers/random';
+import { createChain, forwardKinematics, presets, solveIK } from '../../src/solver/index.ts';
+import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 describe('regression: arm7 goals that used to jam against the joint limits (seed 12345)', () => {
   it('the formerly stalled goals 0, 4, 5, 6, 16, 20, 24, 25 converge', () => {

@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { svd } from '../../src/solver/svd';
+import { svd } from '../../src/solver/svd.ts';
 
 const cases: { seed: number; m: number; n: number; A: number[][]; singularValues30: string[] }[] =
   JSON.parse(readFileSync(new URL('../../../shared/data/graded-svd.json', import.meta.url), 'utf8')).cases;

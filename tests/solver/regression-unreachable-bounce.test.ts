@@ -4,7 +4,7 @@
  * `stalled` instead of `unreachable`. Monotone step acceptance fixed it: the error never rises.
  */
 import { describe, expect, it } from 'vitest';
-import { createChain, presets, solveIK } from '../../src/solver/index';
+import { createChain, presets, solveIK } from '../../src/solver/index.ts';
 
 describe('regression: an out-of-reach goal no longer bounces across the singularity', () => {
   it('planar2, goal (2.1, 1.4): the error falls monotonically and the solve ends unreachable', () => {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createChain, presets, replayGoalPath, replayToCSV, replayToJSON, solveIK, type Vec3 } from '../../src/solver/index';
+import { createChain, presets, replayGoalPath, replayToCSV, replayToJSON, solveIK, type Vec3 } from '../../src/solver/index.ts';
 
 describe('replaying a goal path through a singularity, per method', () => {
   // planar2 (reach 1.7): the goal slides out along +x past the reach and back, in 60 samples, so

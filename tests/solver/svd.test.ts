@@ -2,9 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { Matrix, SVD } from 'ml-matrix';
-import { MAX_SWEEPS, SVDWorkspace, rotationTolerance, roundRobinPairs, svd, svdInto } from '../../src/solver/svd';
-import { mulberry32, randomMatrix } from '../helpers/random';
-import { frobenius, maxAbsDiff, orthonormalityError, toMatrix } from '../helpers/matrix';
+import { MAX_SWEEPS, SVDWorkspace, rotationTolerance, roundRobinPairs, svd, svdInto } from '../../src/solver/svd.ts';
+import { mulberry32, randomMatrix } from '../helpers/random.ts';
+import { frobenius, maxAbsDiff, orthonormalityError, toMatrix } from '../helpers/matrix.ts';
 
 interface GradedCase { seed: number; m: number; n: number; A: number[][]; singularValues30: string[] }
 // Exact singular values of the stored doubles (50-digit arithmetic): ../shared/data/README.md
