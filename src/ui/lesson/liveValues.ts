@@ -1,0 +1,179 @@
+/**
+ * The numbers a live formula can show: `\live{name}` in a lesson's formula is replaced by the
+ * value of `name` in the linked figure's state, at build time (so the page is true before any
+ * script runs) and again whenever the figure changes. Every value is read from the solver's
+ * record, frames and Jacobian; nothing here does mathematics of its own beyond indexing, the
+ * local transform ʲ⁻¹M_j = T_{j−1}⁻¹ T_j and a central finite difference for the `fd` check.
+ * Pure TypeScript (runs at build time in Node).
+ */
+import type { Chain } from '../../solver/chain.ts';
+import type { IterationRecord } from '../../solver/ik.ts';
+import { computeFrames, jacobianFromFrames } from '../../solver/kinematics.ts';
+
+export interface FigureState {
+  readonly chain: Chain;
+  /** Θ, length n. */
+  readonly theta: Float64Array;
+  /** G (world), or null when the figure has no goal. */
+  readonly goal: Float64Array | null;
+  /** The solver's record at Θ for G (for a figure without a goal, evaluated with G = E). */
+  readonly record: IterationRecord;
+  /** T_1 … T_n and the end-effector frame, column-major 4×4 each. */
+  readonly frames: Float64Array;
+  /** The full 6×n geometric Jacobian (rows v_x v_y v_z ω_x ω_y ω_z) in world coordinates. */
+  readonly J6: Float64Array;
+  readonly lambda: number;
+}
+
+/** The names a formula may use (documented in lessons/README.md). */
+export const LIVE_PATTERNS: readonly { re: RegExp; doc: string }[] = [
+  { re: /^theta(\d+)$/, doc: 'θ_j in rad' },
+  { re: /^deg(\d+)$/, doc: 'θ_j in degrees' },
+  { re: /^(x|y|z)$/, doc: 'the end effector E (world)' },
+  { re: /^g(x|y|z)$/, doc: 'the goal G (world)' },
+  { re: /^err$/, doc: '‖G − E‖' },
+  { re: /^dx(\d)$/, doc: 'component i of the step dX (task coordinates, after the max-step clamp)' },
+  { re: /^track$/, doc: 'tracking error ‖J dΘ − dX‖ of the next step' },
+  { re: /^dtheta$/, doc: '‖dΘ‖ of the next step' },
+  { re: /^dtheta(\d+)$/, doc: 'dΘ_j of the next step' },
+  { re: /^sigma(\d)$/, doc: 'σ_i of the task Jacobian, descending' },
+  { re: /^sigmamin$/, doc: 'σ_min' },
+  { re: /^kappa$/, doc: 'κ = σ_max/σ_min' },
+  { re: /^manip$/, doc: 'manipulability Π σ_i' },
+  { re: /^lambda$/, doc: 'λ' },
+  { re: /^phi(\d)$/, doc: 'gain φ_i of direction i (1/σ_i for pinv, σ_i/(σ_i²+λ²) for DLS)' },
+  { re: /^J(\d)_(\d+)$/, doc: 'entry (r, c) of the task Jacobian' },
+  { re: /^fd(\d)_(\d+)$/, doc: 'entry (r, c) of the central finite-difference Jacobian of the task' },
+  { re: /^fderr$/, doc: 'max |J − J_fd| over all entries' },
+  { re: /^T(\d+)_([1-4])([1-4])$/, doc: 'entry (r, c) of T_j, the world frame of joint j' },
+  { re: /^M(\d+)_([1-4])([1-4])$/, doc: 'entry (r, c) of ʲ⁻¹M_j = T_{j−1}⁻¹T_j (T_0 = I)' },
+  { re: /^(u|v)(\d+)_(x|y|z)$/, doc: 'u_j = T_j z_j and v_j = u_j × (P_n − P_j), world' },
+  { re: /^p(\d+)_(x|y|z)$/, doc: 'P_j, the origin of joint j (world)' },
+];
+
+const XYZ = { x: 0, y: 1, z: 2 } as const;
+const FD_H = 1e-6;
+
+/** The entry (r, c), 1-based, of a column-major 4×4 stored at offset o. */
+function m4(frames: Float64Array, o: number, r: number, c: number): number {
+  return frames[o + 4 * (c - 1) + (r - 1)];
+}
+
+/** (T_{j−1}⁻¹ T_j)_{rc} for rigid transforms; T_0 = I. */
+function localEntry(frames: Float64Array, j: number, r: number, c: number): number {
+  const b = 16 * (j - 1);
+  if (j === 1) return m4(frames, b, r, c);
+  const a = 16 * (j - 2);
+  // T⁻¹ = [Rᵀ, −Rᵀt]: row r of T_{j−1}⁻¹ times column c of T_j
+  if (r === 4) return c === 4 ? 1 : 0;
+  let s = 0;
+  for (let k = 1; k <= 3; k++) s += m4(frames, a, k, r) * m4(frames, b, k, c);
+  if (c === 4) for (let k = 1; k <= 3; k++) s -= m4(frames, a, k, r) * m4(frames, a, k, 4);
+  return s;
+}
+
+/** Task coordinates of a world point (in-plane for a planar chain, as the solver uses). */
+function taskPoint(chain: Chain, frames: Float64Array, out: number[]): number[] {
+  const e = 16 * chain.n;
+  const p = [frames[e + 12], frames[e + 13], frames[e + 14]];
+  const pl = chain.planar;
+  if (pl) {
+    const d = [p[0] - pl.origin[0], p[1] - pl.origin[1], p[2] - pl.origin[2]];
+    out[0] = d[0] * pl.e1[0] + d[1] * pl.e1[1] + d[2] * pl.e1[2];
+    out[1] = d[0] * pl.e2[0] + d[1] * pl.e2[1] + d[2] * pl.e2[2];
+    out.length = 2;
+  } else { out[0] = p[0]; out[1] = p[1]; out[2] = p[2]; out.length = 3; }
+  return out;
+}
+
+/** Central-difference Jacobian of the task position, m×n row-major (m = 2 planar, else 3). */
+export function finiteDifferenceJacobian(chain: Chain, theta: ArrayLike<number>): { m: number; J: Float64Array } {
+  const n = chain.n, m = chain.planar ? 2 : 3;
+  const J = new Float64Array(m * n), th = Float64Array.from(theta), f = new Float64Array(16 * (n + 1));
+  const a: number[] = [], b: number[] = [];
+  for (let j = 0; j < n; j++) {
+    const t = th[j];
+    th[j] = t + FD_H; taskPoint(chain, computeFrames(chain, th, f), a);
+    th[j] = t - FD_H; taskPoint(chain, computeFrames(chain, th, f), b);
+    th[j] = t;
+    for (let r = 0; r < m; r++) J[r * n + j] = (a[r] - b[r]) / (2 * FD_H);
+  }
+  return { m, J };
+}
+
+/** The full geometric Jacobian for a state (helper for building states). */
+export function fullJacobian(chain: Chain, frames: Float64Array, out = new Float64Array(6 * chain.n)): Float64Array {
+  return jacobianFromFrames(chain, frames, out);
+}
+
+/**
+ * The value of a live name in a state, or undefined when the name is not known for this chain
+ * (a joint index beyond n, a σ index beyond k, …).
+ */
+export function liveValue(name: string, s: FigureState): number | undefined {
+  const { chain, record: rec, frames } = s;
+  const n = chain.n, k = rec.sigma.length, m = rec.m;
+  let g: RegExpExecArray | null;
+  const joint = (t: string) => { const j = Number(t); return j >= 1 && j <= n ? j : 0; };
+  if ((g = /^theta(\d+)$/.exec(name))) { const j = joint(g[1]); return j ? s.theta[j - 1] : undefined; }
+  if ((g = /^deg(\d+)$/.exec(name))) { const j = joint(g[1]); return j ? (s.theta[j - 1] * 180) / Math.PI : undefined; }
+  if ((g = /^(x|y|z)$/.exec(name))) return frames[16 * n + 12 + XYZ[g[1] as 'x']];
+  if ((g = /^g(x|y|z)$/.exec(name))) return s.goal ? s.goal[XYZ[g[1] as 'x']] : undefined;
+  if (name === 'err') return rec.positionError;
+  if ((g = /^dx(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= m ? rec.dX[i - 1] : undefined; }
+  if (name === 'track') return rec.trackingError;
+  if (name === 'dtheta') return rec.dThetaNorm;
+  if ((g = /^dtheta(\d+)$/.exec(name))) { const j = joint(g[1]); return j ? rec.dTheta[j - 1] : undefined; }
+  if ((g = /^sigma(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= k ? rec.sigma[i - 1] : undefined; }
+  if (name === 'sigmamin') return k ? rec.sigma[k - 1] : undefined;
+  if (name === 'kappa') return rec.kappa;
+  if (name === 'manip') return rec.manipulability;
+  if (name === 'lambda') return s.lambda;
+  if ((g = /^phi(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= k ? rec.filterFactors[i - 1] : undefined; }
+  if ((g = /^J(\d)_(\d+)$/.exec(name))) {
+    const r = Number(g[1]), c = joint(g[2]);
+    return r >= 1 && r <= m && c ? rec.J[(r - 1) * n + (c - 1)] : undefined;
+  }
+  if ((g = /^fd(\d)_(\d+)$/.exec(name))) {
+    const r = Number(g[1]), c = joint(g[2]);
+    const fd = finiteDifferenceJacobian(chain, s.theta);
+    return r >= 1 && r <= fd.m && c ? fd.J[(r - 1) * n + (c - 1)] : undefined;
+  }
+  if (name === 'fderr') {
+    const fd = finiteDifferenceJacobian(chain, s.theta);
+    if (fd.m !== m) return undefined;
+    let e = 0;
+    for (let i = 0; i < m * n; i++) e = Math.max(e, Math.abs(fd.J[i] - rec.J[i]));
+    return e;
+  }
+  if ((g = /^T(\d+)_([1-4])([1-4])$/.exec(name))) { const j = joint(g[1]); return j ? m4(frames, 16 * (j - 1), Number(g[2]), Number(g[3])) : undefined; }
+  if ((g = /^M(\d+)_([1-4])([1-4])$/.exec(name))) { const j = joint(g[1]); return j ? localEntry(frames, j, Number(g[2]), Number(g[3])) : undefined; }
+  if ((g = /^(u|v)(\d+)_(x|y|z)$/.exec(name))) {
+    const j = joint(g[2]);
+    if (!j) return undefined;
+    const row = (g[1] === 'v' ? 0 : 3) + XYZ[g[3] as 'x'];
+    return s.J6[row * n + (j - 1)];
+  }
+  if ((g = /^p(\d+)_(x|y|z)$/.exec(name))) { const j = joint(g[1]); return j ? frames[16 * (j - 1) + 12 + XYZ[g[2] as 'x']] : undefined; }
+  return undefined;
+}
+
+const SUPERSCRIPT: Record<string, string> = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+
+/**
+ * A value as a formula shows it: `digits` decimals, or d.dd·10ⁿ outside [10⁻³, 10⁴), ∞ for
+ * Infinity, and no "−0.000".
+ */
+export function formatLive(v: number, digits = 3): string {
+  if (Number.isNaN(v)) return '—';
+  if (v === Infinity) return '∞';
+  if (v === -Infinity) return '−∞';
+  const a = Math.abs(v);
+  if (a !== 0 && (a >= 1e4 || a < 10 ** -digits)) {
+    const [mant, exp] = v.toExponential(Math.max(1, digits - 1)).split('e');
+    const e = String(Number(exp)).replace(/./g, (c) => SUPERSCRIPT[c] ?? c);
+    return `${mant.replace('-', '−')}·10${e}`;
+  }
+  const t = v.toFixed(digits);
+  return Number(t) === 0 ? (0).toFixed(digits) : t.replace('-', '−');
+}

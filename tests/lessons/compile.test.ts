@@ -1,0 +1,127 @@
+/**
+ * The lesson compiler: good lessons become pages; every kind of broken lesson stops the build
+ * with file:line and a message that names the problem (the developers' guide: broken lesson
+ * markup gets a clear error, and never a broken page).
+ */
+import { mkdtempSync, readFileSync, writeFileSync, mkdirSync, copyFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { LessonError, compileLesson } from '../../build/lessons/compile.ts';
+import { buildLessonPages, lessonFiles } from '../../build/lessons/site.ts';
+
+const FRONT = '---\ntitle: T\norder: 1\nslides: 12-16\n---\n';
+const FIG = '::: figure id=arm preset=planar2 theta=0.5,1 goal=1.2,0.6\nCaption.\n:::\n';
+
+function errorOf(src: string): LessonError {
+  try {
+    compileLesson('lessons/x.md', src);
+  } catch (e) {
+    if (e instanceof LessonError) return e;
+    throw e;
+  }
+  throw new Error('expected a LessonError');
+}
+
+describe('compileLesson: good input', () => {
+  it('typesets mathematics at build time, with MathML, and anchors every section', () => {
+    const l = compileLesson('lessons/x.md', `${FRONT}## The arm\n\nInline $x = l_1\\cos\\theta_1$.\n\n$$\n\\htmlClass{ik-u}{u_j} = T_j z_j\n$$\n`);
+    expect(l.body).toContain('<h2 id="the-arm">');
+    expect(l.body).toContain('href="#the-arm"');
+    expect(l.body).toContain('<math');
+    expect(l.body).toContain('class="enclosing ik-u"');
+    expect(l.body).not.toContain('katex-error');
+    expect(l.body).not.toContain('$');
+    expect(l.sections).toEqual([{ id: 'the-arm', text: 'The arm' }]);
+  });
+
+  it('writes the first value of a live formula from the solver (FK of planar2 at Θ = (0.5, 1))', () => {
+    const l = compileLesson('lessons/x.md', `${FRONT}${FIG}::: formula figure=arm\n$$x = \\live{x}, y = \\live[2]{y}$$\n:::\n`);
+    // the lecture's formula: x = l₁cos θ₁ + l₂cos(θ₁+θ₂), l₁ = 1, l₂ = 0.7
+    const x = Math.cos(0.5) + 0.7 * Math.cos(1.5), y = Math.sin(0.5) + 0.7 * Math.sin(1.5);
+    expect(l.body).toContain(`data-live="x"`);
+    expect(l.body).toContain(`>${x.toFixed(3)}<`);
+    expect(l.body).toContain(`>${y.toFixed(2)}<`);
+  });
+
+  it('escapes option values into data attributes and renders raw HTML in Markdown as text', () => {
+    const l = compileLesson('lessons/x.md', `${FRONT}<script>alert(1)</script>\n\n[x](javascript:alert(1))\n\n::: exercise id=e kind=numeric answer=1/2 unit="m"\nWhat?\n:::\n`);
+    expect(l.body).not.toContain('<script>');
+    expect(l.body).toContain('&lt;script&gt;');
+    expect(l.body).not.toContain('href="javascript:');
+    expect(l.body).toContain('data-opt-answer="0.5"');
+  });
+});
+
+describe('compileLesson: every broken lesson names file:line and the problem', () => {
+  const cases: [string, string, number, RegExp][] = [
+    ['no front matter', '## Hi\n', 1, /starts with front matter/],
+    ['unclosed front matter', '---\ntitle: T\n', 1, /not closed/],
+    ['unknown front matter key', '---\ntitle: T\norder: 1\nslides: 1\ncolour: red\n---\n', 5, /unknown front matter key colour/],
+    ['missing order', '---\ntitle: T\nslides: 1\n---\n', 1, /needs order/],
+    ['bad slides', '---\ntitle: T\norder: 1\nslides: intro\n---\n', 1, /slides/],
+    ['unknown directive', `${FRONT}\n::: video src=x\n:::\n`, 7, /unknown directive ::: video/],
+    ['unclosed directive', `${FRONT}${FIG.replace(/:::\n$/, '')}`, 6, /not closed/],
+    ['nested directive', `${FRONT}::: exercise id=a kind=choice\n::: figure id=b preset=planar2\n:::\n`, 7, /starts inside/],
+    ['stray closing', `${FRONT}text\n:::\n`, 7, /closing :::/],
+    ['bad option syntax', `${FRONT}::: figure id=a preset=planar2 theta="0.5\n:::\n`, 6, /cannot read the options/],
+    ['unknown preset', `${FRONT}::: figure id=a preset=planar9\n:::\n`, 6, /preset="planar9"/],
+    ['unknown option', `${FRONT}::: figure id=a preset=planar2 colour=red\n:::\n`, 6, /unknown option colour/],
+    ['theta of the wrong length', `${FRONT}::: figure id=a preset=planar2 theta=1,2,3\n:::\n`, 6, /theta needs 2 numbers/],
+    ['non-finite number', `${FRONT}::: figure id=a preset=planar2 lambda=NaN\n:::\n`, 6, /lambda="NaN": must be a finite number/],
+    ['a height out of range', `${FRONT}::: figure id=a preset=planar2 height=5\n:::\n`, 6, /at least 160/],
+    ['duplicate id', `${FRONT}${FIG}${FIG}`, 9, /used twice/],
+    ['formula without its figure', `${FRONT}::: formula figure=nope\n$$x$$\n:::\n`, 6, /no ::: figure id=nope/],
+    ['unknown live name', `${FRONT}${FIG}::: formula figure=arm\n$$\\live{theta3}$$\n:::\n`, 10, /\\live\{theta3\}: no such number/],
+    ['live outside a formula', `${FRONT}$$\\live{x}$$\n`, 6, /only inside a ::: formula/],
+    ['KaTeX error in a paragraph', `${FRONT}\n\nSome $\\frac{1}{$ text.\n`, 8, /KaTeX/],
+    ['KaTeX error in a display', `${FRONT}$$\n\\begin{bmatrix} 1 \n$$\n`, 6, /KaTeX/],
+    ['unknown colour class', `${FRONT}$\\htmlClass{red}{x}$\n`, 6, /unknown colour class red/],
+    ['unclosed display', `${FRONT}$$\nx\n`, 6, /\$\$ is not closed/],
+    ['numeric exercise without answer', `${FRONT}::: exercise id=a kind=numeric\nQ?\n:::\n`, 6, /needs answer/],
+    ['choice without a right option', `${FRONT}::: exercise id=a kind=choice\nQ?\n- [ ] a\n- [ ] b\n:::\n`, 8, /mark at least one right option/],
+    ['exercise without question', `${FRONT}::: exercise id=a kind=choice\n- [x] a\n- [ ] b\n:::\n`, 6, /no question/],
+    ['task without its check value', `${FRONT}${FIG}::: exercise id=a kind=task figure=arm check=kappa-above\nQ\n:::\n`, 9, /needs value/],
+    ['lambda-path without a path', `${FRONT}${FIG}::: exercise id=a kind=task figure=arm check=lambda-path maxdtheta=0.2 maxtrack=0.01\nQ\n:::\n`, 9, /needs a figure with a path/],
+    ['atlas on a spatial arm', `${FRONT}::: figure id=a preset=lamp\n:::\n::: plot kind=atlas figure=a\n:::\n`, 8, /needs a planar2 figure/],
+  ];
+  it.each(cases)('%s', (_name, src, line, re) => {
+    const e = errorOf(src);
+    expect(e.file).toBe('lessons/x.md');
+    expect(e.line).toBe(line);
+    expect(e.message).toMatch(re);
+    expect(e.message.startsWith(`lessons/x.md:${line}: `)).toBe(true);
+  });
+});
+
+describe('the site', () => {
+  it('a ninth lesson written from lessons/README.md alone builds, and joins the index and the prev/next links', () => {
+    const readme = readFileSync('lessons/README.md', 'utf8');
+    // the README's own examples: its front matter, and every ::: block in a code fence
+    const blocks = [...readme.matchAll(/```\n([\s\S]*?)```/g)].map((m) => m[1]);
+    const front = blocks.find((b) => b.startsWith('---'))!.replace(/order: \d+/, 'order: 9');
+    const directives = blocks.filter((b) => b.startsWith(':::')).join('\n');
+    // the examples refer to figures named arm, sing; give them one each
+    const source = `${front}\n## From the guide\n\n::: figure id=sing preset=planar2 path=1.5,0.3;1.69,0;1.5,-0.3\nA path.\n:::\n\n${directives}`;
+    const dir = mkdtempSync(join(tmpdir(), 'lessons-'));
+    mkdirSync(join(dir, 'lessons'));
+    for (const f of lessonFiles('lessons')) copyFileSync(join('lessons', f), join(dir, 'lessons', f));
+    writeFileSync(join(dir, 'lessons', '09-from-the-guide.md'), source);
+    const pages = buildLessonPages(dir);
+    expect(pages.has('lessons/09-from-the-guide.html')).toBe(true);
+    expect(pages.get('lessons/index.html')).toContain('href="./09-from-the-guide.html"');
+    const page = pages.get('lessons/09-from-the-guide.html')!;
+    for (const d of ['ik-figure', 'ik-formula', 'ik-plot', 'ik-exercise']) expect(page).toContain(d);
+    expect(page).not.toContain('katex-error');
+    const orders = [...pages.keys()].filter((k) => k !== 'lessons/index.html');
+    expect(orders.length).toBe(lessonFiles('lessons').length + 1);
+  });
+
+  it('two lessons with the same order stop the build', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'lessons-'));
+    mkdirSync(join(dir, 'lessons'));
+    writeFileSync(join(dir, 'lessons', 'a.md'), `${FRONT}Text.\n`);
+    writeFileSync(join(dir, 'lessons', 'b.md'), `${FRONT}Text.\n`);
+    expect(() => buildLessonPages(dir)).toThrow(/lessons\/b\.md:1: order: 1 is also the order of lessons\/a\.md/);
+  });
+});
