@@ -50,3 +50,39 @@ export const PROJECTOR_THEME: Theme = {
   highlight: OKABE_ITO.purple,
   thickness: 1.8,
 };
+
+/** The lesson pages: a light page, so the figures use a light stage. */
+export const LESSON_THEME: Theme = {
+  ...PROJECTOR_THEME,
+  background: 0xf7f7f4,
+  grid: 0xc9c9c4,
+  // a neutral arm, so that the coloured overlays (u_j, v_j, the ellipse, dX) stand out
+  link: 0x6b7078,
+  thickness: 2,
+};
+
+/**
+ * Colours the lessons share between the scene, the formulas (\htmlClass{ik-…}) and the plots,
+ * so that u_j in an equation has the colour of the u_j arrows.
+ */
+export const LESSON_COLORS = {
+  u: OKABE_ITO.blue,
+  v: OKABE_ITO.purple,
+  goal: LESSON_THEME.goal,
+  effector: LESSON_THEME.effector,
+  link: LESSON_THEME.link,
+  joint: LESSON_THEME.joint,
+  ellipsoid: LESSON_THEME.ellipsoid,
+  dx: LESSON_THEME.highlight,
+  dtheta: OKABE_ITO.vermillion,
+  pinv: OKABE_ITO.orange,
+  dls: OKABE_ITO.blue,
+  /** Local frame axes x, y, z. */
+  axisX: OKABE_ITO.vermillion,
+  axisY: OKABE_ITO.green,
+  axisZ: OKABE_ITO.blue,
+} as const;
+
+export function cssColor(c: number): string {
+  return `#${c.toString(16).padStart(6, '0')}`;
+}

@@ -69,10 +69,13 @@ export class Stage {
     this.resize();
   }
 
-  /** Look at `target` from `direction` at a distance that shows a chain of reach `scale`. */
-  frame(target: Vector3, direction: Vector3, scale: number): void {
+  /**
+   * Look at `target` from `direction` at a distance that shows a chain of reach `scale`
+   * (`distance` × scale away: 2.8 leaves room around the whole reach).
+   */
+  frame(target: Vector3, direction: Vector3, scale: number, distance = 2.8): void {
     this.controls.target.copy(target);
-    this.camera.position.copy(direction).normalize().multiplyScalar(2.8 * scale).add(target);
+    this.camera.position.copy(direction).normalize().multiplyScalar(distance * scale).add(target);
     this.camera.near = scale / 100;
     this.camera.far = scale * 100;
     this.camera.updateProjectionMatrix();

@@ -26,3 +26,4 @@ export {
 export { approxEqual, relativeError, EPS } from './linalg.ts';
 export { mulberry32, randomPose } from './random.ts';
 export { replayGoalPath, replayToCSV, replayToJSON, type ReplayMethod, type ReplayRow } from './replay.ts';
+export { twoLinkIK, twoLinkAnnulus, type TwoLinkIKResult, type TwoLinkSolution } from './analytic.ts';

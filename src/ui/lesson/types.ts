@@ -33,6 +33,8 @@ export interface FigureHandle {
   setGoal(goal: ArrayLike<number>): void;
   /** λ now (the figure's λ slider may change it). */
   lambda(): number;
+  /** The method now (the figure's method menu may change it). */
+  method(): IKMethod;
 }
 
 /** Colours for 2D plots, as CSS colours, from the same palette as the scene. */

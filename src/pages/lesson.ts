@@ -1,0 +1,152 @@
+/**
+ * The script of every lesson page and of the lesson index. The build wrote the text, the
+ * typeset mathematics and the placeholders; this brings the figures, live formulas, plots and
+ * exercises to life, and keeps the progress. `window.lesson` exposes the page's state for
+ * scripting from DevTools and for the end-to-end tests.
+ */
+import 'katex/dist/katex.min.css';
+import './lesson.css';
+import { LESSON_COLORS, cssColor } from '../scene/palette.ts';
+import { FigureOptionError, readFigureOptions } from '../ui/lesson/figureModel.ts';
+import { type ExerciseController, setupExercise } from '../ui/lesson/exercises.ts';
+import { bindFormula } from '../ui/lesson/liveFormula.ts';
+import { lessonProgress, resetProgress } from '../ui/lesson/progress.ts';
+import type { PlotKind } from '../ui/lesson/schema.ts';
+import type { PlotColors } from '../ui/lesson/types.ts';
+import { LessonFigure } from './lessonFigure.ts';
+
+type PlotKindName = PlotKind;
+
+const params = new URLSearchParams(location.search);
+const teacher = params.has('teacher');
+const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
+const root = document.documentElement;
+for (const [k, v] of Object.entries(LESSON_COLORS)) root.style.setProperty(`--ik-${k}`, cssColor(v));
+if (teacher) {
+  document.body.classList.add('teacher');
+  for (const b of document.querySelectorAll<HTMLElement>('.teacher-badge')) b.hidden = false;
+  // keep ?teacher on the links between lessons
+  for (const a of document.querySelectorAll<HTMLAnchorElement>('a[href$=".html"]')) {
+    if (!a.getAttribute('href')!.startsWith('../')) a.href = `${a.getAttribute('href')}?teacher`;
+  }
+}
+
+const plotColors: PlotColors = {
+  background: '#fbfbf8', text: '#1d1f23', axis: '#5b6068', grid: '#dcdcd6',
+  pinv: cssColor(LESSON_COLORS.pinv), dls: cssColor(LESSON_COLORS.dls), goal: cssColor(LESSON_COLORS.goal),
+  effector: cssColor(LESSON_COLORS.effector), link: cssColor(LESSON_COLORS.link), u: cssColor(LESSON_COLORS.u),
+  v: cssColor(LESSON_COLORS.v), ellipsoid: cssColor(LESSON_COLORS.ellipsoid),
+};
+
+function optionsOf(e: Element): Map<string, string> {
+  const m = new Map<string, string>();
+  for (const a of e.getAttributeNames()) if (a.startsWith('data-opt-')) m.set(a.slice(9), e.getAttribute(a)!);
+  return m;
+}
+
+function showError(where: Element, text: string): void {
+  const p = document.createElement('p');
+  p.className = 'figure-error';
+  p.textContent = text;
+  where.replaceChildren(p);
+}
+
+const lessonSlug = document.querySelector<HTMLElement>('main[data-lesson]')?.dataset.lesson ?? null;
+const figures = new Map<string, LessonFigure>();
+const exercises: ExerciseController[] = [];
+const plots: { kind: string; dispose(): void }[] = [];
+
+// ---------------------------------------------------------------- figures
+for (const f of document.querySelectorAll<HTMLElement>('figure.ik-figure')) {
+  try {
+    const fig = new LessonFigure(f, readFigureOptions(optionsOf(f)), reducedMotion);
+    figures.set(fig.id, fig);
+  } catch (e) {
+    // the build checks the same options, so this is a page edited by hand
+    showError(f.querySelector('.figure-stage') ?? f, `This figure's options are broken: ${(e instanceof FigureOptionError ? e.message : String(e))}`);
+  }
+}
+const observer = new IntersectionObserver((entries) => {
+  for (const en of entries) {
+    const fig = figures.get((en.target as HTMLElement).dataset.figure!);
+    if (!fig) continue;
+    if (en.isIntersecting) fig.start(); else fig.stop();
+  }
+}, { rootMargin: '120px 0px' });
+for (const f of document.querySelectorAll<HTMLElement>('figure.ik-figure')) observer.observe(f);
+
+// ---------------------------------------------------------------- live formulas
+for (const f of document.querySelectorAll<HTMLElement>('.ik-formula[data-figure-ref]')) {
+  const fig = figures.get(f.dataset.figureRef!);
+  if (fig) bindFormula(f, fig);
+}
+
+// ---------------------------------------------------------------- exercises and progress
+function updateProgress(): void {
+  const text = document.querySelector<HTMLElement>('.lesson-progress .progress-text');
+  if (lessonSlug && text) {
+    const done = exercises.filter((x) => x.state() === 'correct').length;
+    text.textContent = `${done} of ${exercises.length} exercises done in this lesson.`;
+  }
+  for (const card of document.querySelectorAll<HTMLElement>('.lesson-card')) {
+    const p = lessonProgress(card.dataset.lesson!);
+    const done = Object.values(p).filter((x) => x.done).length;
+    const span = card.querySelector<HTMLElement>('.lesson-done');
+    if (span) span.textContent = `${done} of ${card.dataset.exercises} done`;
+  }
+}
+if (lessonSlug) {
+  for (const s of document.querySelectorAll<HTMLElement>('section.ik-exercise')) {
+    const c = setupExercise(s, { lesson: lessonSlug, teacher, figure: (id) => figures.get(id) ?? null, onChange: updateProgress });
+    exercises.push(c);
+    const fig = s.dataset.optFigure ? figures.get(s.dataset.optFigure) : undefined;
+    if (c.kind === 'task' && fig) {
+      let queued = 0;
+      fig.subscribe(() => { if (!queued) queued = requestAnimationFrame(() => { queued = 0; c.update(); }); });
+      c.update();
+    }
+  }
+}
+for (const b of document.querySelectorAll<HTMLButtonElement>('.progress-reset')) {
+  b.addEventListener('click', () => {
+    if (b.dataset.all) resetProgress(); else if (lessonSlug) resetProgress(lessonSlug);
+    for (const x of exercises) x.reset();
+    updateProgress();
+  });
+}
+updateProgress();
+
+// ---------------------------------------------------------------- plots (their code is loaded when a page has plots)
+const plotEls = [...document.querySelectorAll<HTMLElement>('figure.ik-plot')];
+const plotsReady = plotEls.length === 0 ? Promise.resolve() : import('../ui/lesson/plots/index').then(({ PLOTS }) => {
+  for (const p of plotEls) {
+    const kind = p.dataset.plot as PlotKindName;
+    const area = p.querySelector<HTMLElement>('.plot-area')!;
+    const options = optionsOf(p);
+    const figId = options.get('figure');
+    const factory = PLOTS[kind];
+    if (!factory) { showError(area, `Unknown plot kind ${kind}.`); continue; }
+    plots.push({ kind, ...factory({ el: area, options, figure: figId ? figures.get(figId) ?? null : null, colors: plotColors, reducedMotion }) });
+  }
+});
+
+// ---------------------------------------------------------------- the console and test API
+const api = {
+  teacher,
+  reducedMotion,
+  /** Resolves when the plots are drawn for the first time. */
+  ready: plotsReady.then(() => true),
+  figures: Object.fromEntries([...figures].map(([id, f]) => [id, {
+    state: () => f.state(),
+    setGoal: (g: number[]) => f.setGoal(g),
+    setTheta: (t: number[]) => f.setTheta(t),
+    setLambda: (l: number) => f.setLambda(l),
+    step: () => f.stepOnce(),
+    run: (a: 'solve' | 'play' | 'step') => f.run(a),
+    status: () => f.status(),
+    framesDrawn: () => f.framesDrawn,
+  }])),
+  exercises: () => exercises.map((x) => ({ id: x.id, kind: x.kind, state: x.state() })),
+  plots: () => plots.map((p) => p.kind),
+};
+(window as unknown as { lesson: typeof api }).lesson = api;

@@ -1,0 +1,388 @@
+/**
+ * One interactive figure of a lesson: the three.js scene (only while it is on screen), the
+ * controls under it (joint sliders, λ, method, Step, Play, Reset) and the solver loop. Its
+ * state lives in a FigureModel, so formulas, plots and exercises work whether or not the scene
+ * exists (off screen, or without WebGL).
+ */
+import { Vector3 } from 'three';
+import { Stage, WebGLUnavailableError } from '../scene/stage.ts';
+import { ArmView } from '../scene/armView.ts';
+import { GoalDrag } from '../scene/goalDrag.ts';
+import { ColumnArrows, FrameAxes } from '../scene/overlays.ts';
+import { LESSON_THEME } from '../scene/palette.ts';
+import { IK_METHODS, type IKMethod } from '../solver/ik.ts';
+import { computeFrames } from '../solver/kinematics.ts';
+import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
+import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
+import { formatLive } from '../ui/lesson/liveValues.ts';
+
+/** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
+const ELLIPSOID_SCALE = 0.15;
+/** Solver time per animation frame in live mode. */
+const FRAME_BUDGET_MS = 4;
+/** The λ slider: position 0 is λ = 0, then λ from 10^LAMBDA_LOG_MIN to 10^LAMBDA_LOG_MAX. */
+const LAMBDA_LOG_MIN = -3, LAMBDA_LOG_MAX = 0, LAMBDA_STEPS = 300;
+/**
+ * WebGL contexts kept alive at once: a figure that leaves the view pauses and keeps its scene
+ * (so the page still shows it), and the least recently seen paused one is freed beyond this.
+ */
+const MAX_LIVE_SCENES = 4;
+const liveScenes: LessonFigure[] = [];
+/** A solve animated by Run stops after this many iterations. */
+const RUN_MAX_ITERATIONS = 200;
+
+const METHOD_NAMES: Record<IKMethod, string> = {
+  dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped', transpose: 'Jacobian transpose',
+};
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (cls) e.className = cls;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+export function lambdaFromSlider(t: number): number {
+  return t <= 0 ? 0 : 10 ** (LAMBDA_LOG_MIN + ((LAMBDA_LOG_MAX - LAMBDA_LOG_MIN) * (t - 1)) / (LAMBDA_STEPS - 1));
+}
+
+export function sliderFromLambda(l: number): number {
+  if (!(l > 0)) return 0;
+  const t = 1 + ((Math.log10(l) - LAMBDA_LOG_MIN) / (LAMBDA_LOG_MAX - LAMBDA_LOG_MIN)) * (LAMBDA_STEPS - 1);
+  return Math.max(1, Math.min(LAMBDA_STEPS, Math.round(t)));
+}
+
+interface Scene {
+  stage: Stage;
+  view: ArmView;
+  ghost: ArmView | null;
+  drag: GoalDrag | null;
+  frames: FrameAxes | null;
+  columns: ColumnArrows | null;
+  onKey: (e: KeyboardEvent) => void;
+}
+
+export class LessonFigure implements ExerciseFigure {
+  readonly model: FigureModel;
+  /** The ghost arm's solver state (compare=…), driven toward the same goal. */
+  readonly ghost: FigureModel | null;
+  private scene: Scene | null = null;
+  private raf = 0;
+  private inLoop = false;
+  private dirty = true;
+  private running = false;
+  private playing: { samples: number[][]; i: number; done: () => void } | null = null;
+  private solving: { left: number; done: () => void } | null = null;
+  private readonly stageEl: HTMLElement;
+  private readonly controlsEl: HTMLElement;
+  private readonly sliders: { input: HTMLInputElement; out: HTMLOutputElement }[] = [];
+  private lambdaInput: HTMLInputElement | null = null;
+  private lambdaOut: HTMLOutputElement | null = null;
+  private statusEl: HTMLElement;
+  private readonly ghostFrames: Float64Array;
+  /** Frames drawn (for tests and the stats line). */
+  framesDrawn = 0;
+
+  constructor(readonly element: HTMLElement, readonly options: FigureOptions, private readonly reducedMotion: boolean) {
+    this.model = new FigureModel(options);
+    this.ghost = options.compare ? new FigureModel({ ...options, method: options.compare }) : null;
+    this.ghostFrames = new Float64Array(16 * (options.chain.n + 1));
+    this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
+    this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
+    this.statusEl = el('p', 'figure-status');
+    this.statusEl.setAttribute('aria-live', 'polite');
+    this.buildControls();
+    this.model.subscribe(() => { this.syncControls(); this.wake(); });
+  }
+
+  // ------------------------------------------------------------ FigureHandle (for widgets)
+  get id() { return this.model.id; }
+  get chain() { return this.model.chain; }
+  get config() { return this.model.config; }
+  state() { return this.model.state(); }
+  subscribe(cb: () => void) { return this.model.subscribe(cb); }
+  setTheta(theta: ArrayLike<number>) { this.model.setTheta(theta); this.ghost?.setTheta(theta); }
+  setGoal(goal: ArrayLike<number>) { this.model.setGoal(goal); this.ghost?.setGoal(goal); this.wake(); }
+  lambda() { return this.model.lambda(); }
+  method() { return this.model.method(); }
+  status() { return this.model.status; }
+
+  setLambda(l: number): void {
+    this.model.setLambda(l);
+    if (this.ghost && this.ghost.method() === 'dls') this.ghost.setLambda(l);
+    this.wake();
+  }
+
+  /** Predict exercises: do `action` and resolve when it is over. */
+  run(action: 'solve' | 'play' | 'step'): Promise<void> {
+    this.playing = null; this.solving = null;
+    if (action === 'step') { this.stepOnce(); return Promise.resolve(); }
+    if (action === 'solve') {
+      return new Promise((done) => {
+        if (this.reducedMotion || !this.running) {
+          for (let i = 0; i < RUN_MAX_ITERATIONS && this.model.status === 'running'; i++) { this.model.step(1); this.ghost?.step(1); }
+          done();
+        } else { this.solving = { left: RUN_MAX_ITERATIONS, done }; this.wake(); }
+      });
+    }
+    return this.play();
+  }
+
+  /** Move the goal along the path, one iteration per sample (as the path plots replay it). */
+  play(): Promise<void> {
+    const samples = pathSamples(this.config, this.chain);
+    if (!samples.length) return Promise.resolve();
+    this.model.reset(); this.ghost?.reset();
+    this.scene?.view.clearTrail();
+    // start on the path: solve to its first point
+    this.setGoal(samples[0]);
+    for (let i = 0; i < RUN_MAX_ITERATIONS && this.model.status === 'running'; i++) this.model.step(1);
+    if (this.ghost) for (let i = 0; i < RUN_MAX_ITERATIONS && this.ghost.status === 'running'; i++) this.ghost.step(1);
+    return new Promise((done) => {
+      if (this.reducedMotion || !this.running) {
+        for (let i = 1; i < samples.length; i++) this.advancePlay(samples[i]);
+        done();
+        return;
+      }
+      this.playing = { samples, i: 1, done };
+      this.wake();
+    });
+  }
+
+  private advancePlay(g: number[]): void {
+    this.model.setGoal(g); this.model.step(1);
+    if (this.ghost) { this.ghost.setGoal(g); this.ghost.step(1); }
+    this.scene?.view.pushTrail();
+  }
+
+  stepOnce(): void {
+    this.model.step(1);
+    this.ghost?.step(1);
+    this.wake();
+  }
+
+  reset(): void {
+    this.playing = null; this.solving = null;
+    this.model.reset(); this.ghost?.reset();
+    if (this.lambdaInput) this.lambdaInput.value = String(sliderFromLambda(this.model.lambda()));
+    this.scene?.view.clearTrail();
+    this.wake();
+  }
+
+  // ------------------------------------------------------------ controls
+  private buildControls(): void {
+    const c = this.options.controls, chain = this.chain, box = this.controlsEl;
+    if (c.has('sliders') || this.options.solve === 'off') {
+      const group = el('div', 'figure-sliders');
+      for (let j = 0; j < chain.n; j++) {
+        const lo = Number.isFinite(chain.lower[j]) ? chain.lower[j] : -Math.PI;
+        const hi = Number.isFinite(chain.upper[j]) ? chain.upper[j] : Math.PI;
+        const label = el('label', 'slider');
+        const name = el('span', 'slider-name', `θ${String(j + 1).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)])}`);
+        const input = el('input', '');
+        input.type = 'range'; input.min = String(lo); input.max = String(hi); input.step = '0.001';
+        input.value = String(this.model.state().theta[j]);
+        input.setAttribute('aria-label', `θ${j + 1}, joint ${chain.jointNames[j]}, in radians`);
+        const out = el('output', 'slider-value');
+        input.addEventListener('input', () => {
+          const th = Float64Array.from(this.model.state().theta);
+          th[j] = Number(input.value);
+          this.setTheta(th);
+        });
+        label.append(name, input, out);
+        group.append(label);
+        this.sliders.push({ input, out });
+      }
+      box.append(group);
+    }
+    const row = el('div', 'figure-buttons');
+    if (c.has('lambda')) {
+      const label = el('label', 'slider lambda-slider');
+      const input = el('input', '');
+      input.type = 'range'; input.min = '0'; input.max = String(LAMBDA_STEPS); input.step = '1';
+      input.value = String(sliderFromLambda(this.model.lambda()));
+      input.setAttribute('aria-label', 'Damping λ (log scale; the far left is λ = 0)');
+      const out = el('output', 'slider-value');
+      input.addEventListener('input', () => this.setLambda(lambdaFromSlider(Number(input.value))));
+      label.append(el('span', 'slider-name', 'λ'), input, out);
+      box.append(label);
+      this.lambdaInput = input; this.lambdaOut = out;
+    }
+    if (c.has('method')) {
+      const label = el('label', 'method-select', 'Method ');
+      const sel = el('select', '');
+      for (const m of IK_METHODS) { const o = el('option', '', METHOD_NAMES[m]); o.value = m; sel.append(o); }
+      sel.value = this.model.method();
+      sel.addEventListener('change', () => { this.model.setMethod(sel.value as IKMethod); this.wake(); });
+      label.append(sel);
+      row.append(label);
+    }
+    const btn = (text: string, f: () => void, cls: string) => {
+      const b = el('button', cls, text); b.type = 'button'; b.addEventListener('click', f); row.append(b); return b;
+    };
+    if (c.has('step') || this.options.solve === 'step') btn('Step', () => this.stepOnce(), 'figure-step');
+    if (c.has('play') && this.config.path) btn('Play the path', () => void this.play(), 'figure-play');
+    btn('Reset', () => this.reset(), 'figure-reset');
+    row.append(this.statusEl);
+    box.append(row);
+    this.syncControls();
+  }
+
+  private syncControls(): void {
+    const s = this.model.state();
+    this.sliders.forEach(({ input, out }, j) => {
+      if (document.activeElement !== input) input.value = String(s.theta[j]);
+      out.textContent = `${formatLive(s.theta[j], 2)} rad`;
+    });
+    if (this.lambdaOut) this.lambdaOut.textContent = formatLive(this.model.lambda(), 3);
+    const r = s.record, st = this.model.status;
+    const words = st === 'running' ? (this.options.solve === 'off' || !s.goal ? '' : r.positionError < 1e-6 ? 'at the goal' : 'iterating') : st;
+    this.statusEl.textContent = `${words ? `${words} · ` : ''}κ = ${formatLive(r.kappa, 1)}${s.goal ? ` · ‖G − E‖ = ${formatLive(r.positionError, 3)}` : ''}`;
+  }
+
+  // ------------------------------------------------------------ the scene
+  /** Start drawing (the figure scrolled into view). */
+  start(): void {
+    if (this.running) return;
+    this.running = true;
+    if (!this.scene) this.scene = this.createScene();
+    // most recently started last; free the oldest paused scenes beyond the cap
+    const k = liveScenes.indexOf(this);
+    if (k >= 0) liveScenes.splice(k, 1);
+    if (this.scene) liveScenes.push(this);
+    for (let i = 0; liveScenes.length > MAX_LIVE_SCENES && i < liveScenes.length;) {
+      const f = liveScenes[i];
+      if (f.running) { i++; continue; }
+      liveScenes.splice(i, 1);
+      f.disposeScene();
+    }
+    this.wake();
+  }
+
+  /** Stop drawing (the figure left the view); the scene stays until MAX_LIVE_SCENES frees it. */
+  stop(): void {
+    this.running = false;
+    cancelAnimationFrame(this.raf);
+    this.raf = 0;
+    // an animation in progress finishes at once
+    if (this.playing) { const p = this.playing; this.playing = null; for (; p.i < p.samples.length; p.i++) this.advancePlay(p.samples[p.i]); p.done(); }
+    if (this.solving) { const s = this.solving; this.solving = null; for (let i = 0; i < s.left && this.model.status === 'running'; i++) this.model.step(1); s.done(); }
+  }
+
+  private wake(): void {
+    this.dirty = true;
+    if (this.running && !this.raf && !this.inLoop) this.raf = requestAnimationFrame(this.loop);
+  }
+
+  private createScene(): Scene | null {
+    const chain = this.chain, s = chain.scale, o = this.options;
+    this.stageEl.replaceChildren();
+    let stage: Stage;
+    try {
+      stage = new Stage(this.stageEl, LESSON_THEME, s, { onContextRestored: () => { this.dirty = true; } });
+    } catch (e) {
+      const msg = e instanceof WebGLUnavailableError ? e.message : `The figure could not start: ${(e as Error).message}`;
+      this.stageEl.replaceChildren(el('p', 'figure-error', `${msg} The numbers and sliders below still work.`));
+      return null;
+    }
+    stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`);
+    const view = new ArmView(chain, LESSON_THEME);
+    stage.scene.add(view.group);
+    const ghost = this.ghost ? new ArmView(chain, LESSON_THEME, true) : null;
+    if (ghost) stage.scene.add(ghost.group);
+    const frames = o.overlays.has('frames') ? new FrameAxes(chain, 0.12 * s) : null;
+    if (frames) stage.scene.add(frames.object);
+    const columns = o.overlays.has('columns') ? new ColumnArrows(chain, s) : null;
+    if (columns) stage.scene.add(columns.object);
+    const drag = o.drag && this.model.state().goal ? new GoalDrag({
+      stage, goal: view.goal, planar: chain.planar, scale: s,
+      onMove: (p) => this.setGoal([p.x, p.y, p.z]),
+    }) : null;
+    const onKey = (e: KeyboardEvent) => { if (drag?.key(e)) e.preventDefault(); };
+    stage.renderer.domElement.addEventListener('keydown', onKey);
+    const pl = chain.planar;
+    // a planar arm face on (tilted a little, so the hinge axes read as axes), a spatial one from the front-right
+    const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
+    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.3, 0)) : new Vector3(1.2, -1.6, 0.9);
+    stage.frame(center, dir, s, pl ? 2.7 : 2.4);
+    // no scroll hijacking: the mouse wheel scrolls the page, not the camera; a planar arm is
+    // seen face on and needs no orbit at all
+    stage.controls.enableZoom = false;
+    if (pl) stage.controls.enableRotate = stage.controls.enablePan = false;
+    stage.controls.addEventListener("change", () => this.wake());
+    return { stage, view, ghost, drag, frames, columns, onKey };
+  }
+
+  private disposeScene(): void {
+    const sc = this.scene;
+    if (!sc) return;
+    this.scene = null;
+    sc.stage.renderer.domElement.removeEventListener('keydown', sc.onKey);
+    sc.drag?.dispose();
+    sc.frames?.dispose();
+    sc.columns?.dispose();
+    sc.ghost?.dispose();
+    sc.view.dispose();
+    sc.stage.dispose();
+    this.stageEl.replaceChildren(el('p', 'figure-placeholder', 'The interactive figure starts when it scrolls into view.'));
+  }
+
+  private readonly loop = () => {
+    this.raf = 0;
+    if (!this.running) return;
+    this.inLoop = true;
+    let busy = false;
+    const t0 = performance.now();
+    if (this.playing) {
+      const p = this.playing;
+      this.advancePlay(p.samples[p.i++]);
+      if (p.i >= p.samples.length) { this.playing = null; p.done(); }
+      busy = true;
+    } else if (this.solving) {
+      const s = this.solving;
+      this.model.step(1); this.ghost?.step(1);
+      if (--s.left <= 0 || this.model.status !== 'running') { this.solving = null; s.done(); }
+      busy = true;
+    } else if (this.options.solve === 'live' && this.model.state().goal) {
+      while (this.model.status === 'running' && performance.now() - t0 < FRAME_BUDGET_MS) { this.model.step(1); busy = true; }
+      if (this.ghost) while (this.ghost.status === 'running' && performance.now() - t0 < 2 * FRAME_BUDGET_MS) { this.ghost.step(1); busy = true; }
+    }
+    if (this.dirty) this.draw();
+    this.inLoop = false;
+    // keep the loop only while something moves; input wakes it up again
+    if (busy || this.playing || this.solving || this.dirty) this.raf = requestAnimationFrame(this.loop);
+  };
+
+  private draw(): void {
+    this.dirty = false;
+    const sc = this.scene;
+    if (!sc) return;
+    const s = this.model.state(), o = this.options, rec = s.record;
+    sc.view.update(s.frames);
+    if (s.goal) sc.view.setGoal(s.goal);
+    sc.view.goal.visible = !!s.goal && (o.solve !== 'off' || o.overlays.has('goal'));
+    sc.view.ellipsoid.visible = o.overlays.has('ellipsoid');
+    if (o.overlays.has('ellipsoid')) sc.view.updateEllipsoid(rec, ELLIPSOID_SCALE);
+    sc.view.showSingularDirections(o.overlays.has('singular') ? rec : null, ELLIPSOID_SCALE);
+    sc.view.trail.visible = o.overlays.has('trail');
+    if (o.overlays.has('trail')) sc.view.pushTrail();
+    const showStep = o.solve === 'step' || o.overlays.has('dx');
+    sc.view.showStep(showStep ? this.model.lastStep : null);
+    sc.view.showJointSteps(o.solve === 'step' ? this.model.lastStep : null, s.frames);
+    sc.frames?.update(s.frames);
+    sc.columns?.update(s.frames, s.J6);
+    if (sc.ghost && this.ghost) {
+      computeFrames(this.chain, this.ghost.solver.theta, this.ghostFrames);
+      sc.ghost.update(this.ghostFrames);
+    }
+    sc.stage.render();
+    this.framesDrawn++;
+  }
+
+  dispose(): void {
+    this.stop();
+    const k = liveScenes.indexOf(this);
+    if (k >= 0) liveScenes.splice(k, 1);
+    this.disposeScene();
+  }
+}

@@ -1,0 +1,67 @@
+/**
+ * Scene tasks, checked on a figure's state by the solver (see TASK_CHECKS in schema.ts).
+ * Each check returns whether it holds, and a sentence with the numbers, for the student.
+ */
+import { solveIK } from '../../solver/ik.ts';
+import { type ReplayMethod, type ReplayRow, replayGoalPath } from '../../solver/replay.ts';
+import { pathSamples } from './figureModel.ts';
+import { formatLive } from './liveValues.ts';
+import { parseNumberOption, type TaskCheck } from './schema.ts';
+import type { FigureHandle } from './types.ts';
+
+export interface CheckResult { met: boolean; detail: string }
+
+/**
+ * Replay a figure's goal path for some methods, as every path plot and check does: first solve
+ * from Θ₀ to the first waypoint (DLS, default options), then one iteration per path sample
+ * (see pathSamples) for each method, all from that same pose. The replay is the lecture's plain
+ * iteration: no trust region on ‖dΘ‖ and no step rejection, so that the pseudoinverse's joint
+ * speeds near a singularity are what they are.
+ */
+export function replayFigurePath(fig: FigureHandle, methods: readonly ReplayMethod[]): ReplayRow[] {
+  const samples = pathSamples(fig.config, fig.chain);
+  if (samples.length === 0) return [];
+  const start = solveIK(fig.chain, fig.config.theta0, { position: samples[0] }, { method: 'dls' }).theta;
+  const base = { maxJointStep: Infinity, monotone: false, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
+  return replayGoalPath(fig.chain, start, samples, methods.map((m) => ({ label: m.label, options: { ...base, ...m.options } })));
+}
+
+/** Peak ‖dΘ‖ and ‖J dΘ − dX‖ along a figure's path with DLS at λ (no variable damping). */
+export function pathPeaks(fig: FigureHandle, lambda: number): { dtheta: number; track: number } {
+  const rows = replayFigurePath(fig, [{ label: 'dls', options: { method: 'dls', lambda, variableDamping: false } }]);
+  let dtheta = 0, track = 0;
+  for (const r of rows) { dtheta = Math.max(dtheta, r.record.dThetaNorm); track = Math.max(track, r.record.trackingError); }
+  return { dtheta, track };
+}
+
+const peakCache = new WeakMap<FigureHandle, Map<number, { dtheta: number; track: number }>>();
+
+export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fig: FigureHandle, status: string): CheckResult {
+  const rec = fig.state().record;
+  const value = parseNumberOption(opts.get('value') ?? 'NaN');
+  const f = (v: number) => formatLive(v, 3);
+  switch (check) {
+    case 'kappa-above':
+      return { met: rec.kappa > value, detail: `κ is now ${f(rec.kappa)}; the task asks for κ > ${f(value)}.` };
+    case 'sigma-min-below': {
+      const s = rec.sigma[rec.sigma.length - 1];
+      return { met: s < value, detail: `σ_min is now ${f(s)}; the task asks for σ_min < ${f(value)}.` };
+    }
+    case 'error-below':
+      return { met: rec.positionError < value, detail: `‖G − E‖ is now ${f(rec.positionError)}; the task asks for less than ${f(value)}.` };
+    case 'unreachable':
+      return { met: status === 'unreachable', detail: status === 'unreachable' ? 'The solver reports: unreachable.' : `The solver reports: ${status === 'running' ? 'still iterating' : status}.` };
+    case 'lambda-path': {
+      const lambda = fig.lambda();
+      let cache = peakCache.get(fig);
+      if (!cache) peakCache.set(fig, (cache = new Map()));
+      let p = cache.get(lambda);
+      if (!p) { p = pathPeaks(fig, lambda); cache.set(lambda, p); }
+      const maxd = parseNumberOption(opts.get('maxdtheta')!), maxt = parseNumberOption(opts.get('maxtrack')!);
+      return {
+        met: p.dtheta < maxd && p.track < maxt,
+        detail: `With λ = ${f(lambda)} along the path: peak ‖dΘ‖ = ${f(p.dtheta)} (needs < ${f(maxd)}), largest ‖J dΘ − dX‖ = ${f(p.track)} (needs < ${f(maxt)}).`,
+      };
+    }
+  }
+}

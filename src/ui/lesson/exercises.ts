@@ -1,0 +1,208 @@
+/**
+ * Exercises on a lesson page: the markup comes from the build (build/lessons/compile.ts); this
+ * adds the buttons, marks answers, shows hints and feedback, saves progress and, in the teacher
+ * view, shows the answers. Text is set with textContent or moved from the build's own markup;
+ * nothing a student types is inserted as HTML.
+ */
+import { isCorrect, parseAnswer, defaultTolerance } from './answer.ts';
+import { runCheck } from './checks.ts';
+import { formatLive } from './liveValues.ts';
+import { lessonProgress, saveExercise } from './progress.ts';
+import { parseNumberOption, type TaskCheck } from './schema.ts';
+import type { FigureHandle } from './types.ts';
+
+export type ExerciseState = 'new' | 'wrong' | 'correct';
+
+/** What an exercise needs from its figure (predict and task). */
+export interface ExerciseFigure extends FigureHandle {
+  /** Solver status of the figure's current goal ('running' while it iterates). */
+  status(): string;
+  /** Do what a predict exercise's Run does; resolves when it has finished. */
+  run(action: 'solve' | 'play' | 'step'): Promise<void>;
+}
+
+export interface ExerciseController {
+  readonly id: string;
+  readonly kind: string;
+  state(): ExerciseState;
+  /** Re-check a task (called when its figure changes). */
+  update(): void;
+  reset(): void;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  e.className = cls;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+function button(text: string, cls: string): HTMLButtonElement {
+  const b = el('button', cls, text);
+  b.type = 'button';
+  return b;
+}
+
+export interface ExerciseOptions {
+  lesson: string;
+  teacher: boolean;
+  figure(id: string): ExerciseFigure | null;
+  onChange(): void;
+}
+
+export function setupExercise(section: HTMLElement, o: ExerciseOptions): ExerciseController {
+  const id = section.dataset.exercise!, kind = section.dataset.kind!;
+  const opt = (k: string) => section.getAttribute(`data-opt-${k}`);
+  const form = section.querySelector<HTMLFormElement>('.ex-form')!;
+  const buttons = section.querySelector<HTMLElement>('.ex-buttons')!;
+  const feedback = section.querySelector<HTMLElement>('.ex-feedback')!;
+  const badge = section.querySelector<HTMLElement>('.ex-state')!;
+  const input = section.querySelector<HTMLInputElement>('.ex-numeric input');
+  const choices = [...section.querySelectorAll<HTMLInputElement>('.ex-choice input')];
+  const hints = [...section.querySelectorAll<HTMLElement>('.ex-hint')];
+  const wrongs = [...section.querySelectorAll<HTMLElement>('.ex-wrong')];
+  const rights = [...section.querySelectorAll<HTMLElement>('.ex-right')];
+  const solutions = [...section.querySelectorAll<HTMLElement>('.ex-solution')];
+  const figId = opt('figure');
+  const fig = figId ? o.figure(figId) : null;
+  const units = (opt('unit') ?? '').split(',').map((u) => u.trim()).filter(Boolean);
+  const answer = opt('answer') !== null ? Number(opt('answer')) : NaN;
+  const tol = opt('tol') !== null ? parseNumberOption(opt('tol')!) : defaultTolerance(answer);
+  let state: ExerciseState = 'new';
+  let predicted = false;
+
+  const setState = (s: ExerciseState, save = true) => {
+    state = s;
+    section.dataset.state = s;
+    badge.textContent = s === 'correct' ? '✓ done' : s === 'wrong' ? 'not yet' : '';
+    if (save) saveExercise(o.lesson, id, { done: s === 'correct', ...(input ? { answer: input.value.slice(0, 200) } : {}) });
+    o.onChange();
+  };
+
+  /** Feedback: a sentence of ours, then the author's explanations (moved, not copied as HTML). */
+  const say = (kindOf: 'right' | 'wrong' | 'info', text: string, extra: HTMLElement[] = []) => {
+    feedback.replaceChildren();
+    feedback.dataset.verdict = kindOf;
+    feedback.append(el('p', 'ex-verdict', text));
+    for (const x of extra) { const c = x.cloneNode(true) as HTMLElement; c.hidden = false; feedback.append(c); }
+  };
+
+  // hints, one at a time
+  if (hints.length) {
+    const hb = button('Hint', 'ex-hint-button');
+    let shown = 0;
+    hb.addEventListener('click', () => {
+      if (shown < hints.length) hints[shown++].hidden = false;
+      hb.textContent = shown < hints.length ? 'Another hint' : 'No more hints';
+      hb.disabled = shown >= hints.length;
+      // hints sit after the feedback in the markup: move them into view, under the form
+      for (const h of hints) if (!h.hidden) feedback.after(h);
+    });
+    buttons.append(hb);
+  }
+
+  const markChoices = (): boolean => {
+    const picked = choices.filter((c) => c.checked);
+    if (!picked.length) { say('info', 'Pick an option first.'); return false; }
+    const right = choices.every((c) => c.checked === (c.dataset.correct === 'true'));
+    const fb = picked.map((c) => c.closest('label')?.querySelector<HTMLElement>('.ex-choice-feedback')).filter((x): x is HTMLElement => !!x);
+    if (right) { say('right', 'Right.', [...fb, ...rights]); setState('correct'); }
+    else { say('wrong', picked.length > 1 || choices.filter((c) => c.dataset.correct === 'true').length > 1 ? 'Not quite: check every option you picked (and the ones you did not).' : 'Not this one.', [...fb, ...wrongs]); setState('wrong'); }
+    return true;
+  };
+
+  const markNumber = (): boolean => {
+    const r = parseAnswer(input!.value, units);
+    if (!r.ok) { say('info', r.message); input!.setAttribute('aria-invalid', 'true'); return false; }
+    input!.removeAttribute('aria-invalid');
+    if (isCorrect(r.value, answer, tol)) { say('right', `Right: ${formatLive(r.value, 4)}${units[0] ? ` ${units[0]}` : ''}.`, rights); setState('correct'); }
+    else { say('wrong', `${formatLive(r.value, 4)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`, wrongs); setState('wrong'); }
+    return true;
+  };
+
+  const mark = () => (input ? markNumber() : markChoices());
+
+  if (kind === 'numeric' || kind === 'choice') {
+    const cb = button('Check', 'ex-check');
+    cb.addEventListener('click', mark);
+    buttons.prepend(cb);
+    form.addEventListener('submit', (e) => { e.preventDefault(); mark(); });
+  }
+
+  if (kind === 'predict') {
+    const lock = button('Lock in my prediction', 'ex-lock');
+    const run = button('Run', 'ex-run');
+    run.disabled = true;
+    lock.addEventListener('click', () => {
+      const ok = input ? parseAnswer(input.value, units).ok : choices.some((c) => c.checked);
+      if (!ok) { say('info', input ? parseAnswer(input.value, units).ok ? '' : 'Type your prediction first.' : 'Pick your prediction first.'); return; }
+      predicted = true;
+      for (const c of choices) c.disabled = true;
+      if (input) input.readOnly = true;
+      lock.disabled = true;
+      run.disabled = false;
+      say('info', 'Prediction locked. Now press Run and watch the figure.');
+      run.focus();
+    });
+    run.addEventListener('click', async () => {
+      if (!predicted || !fig) return;
+      run.disabled = true;
+      say('info', 'Running…');
+      await fig.run(opt('run') as 'solve' | 'play' | 'step');
+      mark();
+      run.disabled = false;
+    });
+    form.addEventListener('submit', (e) => e.preventDefault());
+    buttons.prepend(lock, run);
+  }
+
+  const check = opt('check') as TaskCheck | null;
+  const taskStatus = kind === 'task' ? el('p', 'ex-task-status') : null;
+  if (taskStatus) {
+    form.prepend(taskStatus);
+    form.addEventListener('submit', (e) => e.preventDefault());
+  }
+  const update = () => {
+    if (kind !== 'task' || !fig || !check) return;
+    const opts = new Map<string, string>();
+    for (const a of section.getAttributeNames()) if (a.startsWith('data-opt-')) opts.set(a.slice(9), section.getAttribute(a)!);
+    const r = runCheck(check, opts, fig, fig.status());
+    taskStatus!.textContent = r.detail;
+    if (r.met && state !== 'correct') { say('right', 'Done: the solver confirms it.', rights); setState('correct'); }
+  };
+
+  // teacher view: the answers, in words
+  if (o.teacher) {
+    const box = el('div', 'ex-answer');
+    const label = el('strong', '', 'Answer: ');
+    box.append(label);
+    if (!Number.isNaN(answer)) box.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`);
+    if (choices.length) box.append(choices.filter((c) => c.dataset.correct === 'true').map((c) => c.closest('label')?.querySelector('span')?.textContent ?? '').join('; '));
+    if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}. `);
+    for (const s of solutions) { s.hidden = false; box.append(s); }
+    for (const c of choices) if (c.dataset.correct === 'true') c.closest('label')?.classList.add('is-answer');
+    section.append(box);
+  }
+
+  // saved progress
+  const saved = lessonProgress(o.lesson)[id];
+  if (saved) {
+    if (input && saved.answer) input.value = saved.answer;
+    if (saved.done) setState('correct', false);
+  }
+  return {
+    id, kind,
+    state: () => state,
+    update,
+    reset: () => {
+      state = 'new';
+      predicted = false;
+      section.dataset.state = 'new';
+      badge.textContent = '';
+      feedback.replaceChildren();
+      if (input) { input.value = ''; input.readOnly = false; }
+      for (const c of choices) { c.checked = false; c.disabled = false; }
+      for (const b of buttons.querySelectorAll('button')) b.disabled = b.classList.contains('ex-run');
+    },
+  };
+}

@@ -1,0 +1,482 @@
+/**
+ * What every lesson plot shares: its root element, a devicePixelRatio-aware canvas that follows
+ * its container's width (ResizeObserver), redraws throttled to one per animation frame, axes,
+ * legends, polylines, pointer dragging, and the message shown when a plot cannot draw. Text is
+ * set with textContent only; colours come from the PlotContext.
+ */
+import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from '../types.ts';
+import type { PlotKind } from '../schema.ts';
+import { isPlanarTwoLink } from './data.ts';
+import type { Scale } from './scales.ts';
+
+export const FONT = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
+export const SMALL_FONT = '11px system-ui, -apple-system, "Segoe UI", sans-serif';
+/** Largest devicePixelRatio used for the backing store. */
+export const MAX_DPR = 2;
+
+/** The plot's own element inside ctx.el (removed again by dispose). */
+export function plotRoot(ctx: PlotContext, kind: PlotKind): HTMLDivElement {
+  const root = document.createElement('div');
+  root.className = `plot-widget plot-widget-${kind}`;
+  ctx.el.append(root);
+  return root;
+}
+
+/** A line of text under (or instead of) a plot. */
+export function textLine(parent: HTMLElement, className: string, text = ''): HTMLParagraphElement {
+  const p = document.createElement('p');
+  p.className = className;
+  p.textContent = text;
+  parent.append(p);
+  return p;
+}
+
+/** A plot that cannot draw (no figure, wrong chain, no canvas): it says why, in words. */
+export function messagePlot(ctx: PlotContext, kind: PlotKind, text: string): LessonPlot {
+  const root = plotRoot(ctx, kind);
+  const p = textLine(root, 'ik-plot-message', text);
+  p.setAttribute('role', 'note');
+  return { dispose: () => root.remove() };
+}
+
+/**
+ * The figure a plot reads, checked against what the plot needs; or the reason it cannot be
+ * used (a sentence for the reader and the lesson author).
+ */
+export function checkFigure(
+  ctx: PlotContext, kind: PlotKind, need: { planar2?: boolean; path?: boolean } = {},
+): { figure: FigureHandle } | { reason: string } {
+  const f = ctx.figure;
+  if (!f) return { reason: `This ${kind} plot needs a figure (figure=…).` };
+  if (need.planar2 && !isPlanarTwoLink(f.chain)) {
+    return { reason: `This ${kind} plot needs a planar arm with two revolute joints (preset=planar2); figure “${f.id}” has ${f.chain.n} joints${f.chain.planar ? '' : ' and is not planar'}.` };
+  }
+  if (need.path && !(f.config.path && f.config.path.length >= 2)) {
+    return { reason: `This ${kind} plot needs a figure with a goal path (path=…); figure “${f.id}” has none.` };
+  }
+  return { figure: f };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scheduling
+// ---------------------------------------------------------------------------------------------
+
+const raf = (cb: () => void): number =>
+  typeof requestAnimationFrame === 'function' ? requestAnimationFrame(cb) : (setTimeout(cb, 16) as unknown as number);
+const cancelRaf = (id: number): void => {
+  if (typeof cancelAnimationFrame === 'function') cancelAnimationFrame(id);
+  else clearTimeout(id);
+};
+
+export interface FrameLoop {
+  /** Draw at the next animation frame (once, however often it is called before then). */
+  request(): void;
+  dispose(): void;
+}
+
+/** Throttle `draw` to one call per animation frame. Errors are reported, not thrown into the page. */
+export function frameLoop(draw: () => void): FrameLoop {
+  let id: number | null = null, disposed = false;
+  return {
+    request() {
+      if (disposed || id !== null) return;
+      id = raf(() => {
+        id = null;
+        if (disposed) return;
+        try { draw(); } catch (err) { console.error(err); }
+      });
+    },
+    dispose() {
+      disposed = true;
+      if (id !== null) cancelRaf(id);
+      id = null;
+    },
+  };
+}
+
+/** performance.now(), or Date.now() where there is none. */
+export const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+// ---------------------------------------------------------------------------------------------
+// Canvas
+// ---------------------------------------------------------------------------------------------
+
+export interface PlotCanvas {
+  readonly canvas: HTMLCanvasElement;
+  /** CSS pixels, as of the last begin(). */
+  readonly width: number;
+  readonly height: number;
+  /** Size the backing store for the container's width and devicePixelRatio, clear to the background; returns the 2D context in CSS pixels. */
+  begin(): CanvasRenderingContext2D;
+  /** The aria-label (what the plot shows, with its key numbers, in words). */
+  setLabel(text: string): void;
+  dispose(): void;
+}
+
+export interface PlotCanvasOptions {
+  /** The CSS height for a CSS width. */
+  height: (width: number) => number;
+  label: string;
+  colors: PlotColors;
+  /** Called when the container's width changes (redraw). */
+  onResize: () => void;
+  /** tabindex=0, for plots driven by the keyboard. */
+  focusable?: boolean;
+}
+
+/** A canvas in `parent`, role="img", or null when the browser gives no 2D context. */
+export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanvas | null {
+  const canvas = document.createElement('canvas');
+  canvas.className = 'ik-plot-canvas';
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', o.label);
+  canvas.style.display = 'block';
+  canvas.style.width = '100%';
+  canvas.style.maxWidth = '100%';
+  if (o.focusable) canvas.tabIndex = 0;
+  const g = canvas.getContext('2d');
+  if (!g) return null;
+  parent.append(canvas);
+  let width = 0, height = 0, lastLabel = o.label;
+  const measure = () => Math.max(160, Math.round(parent.clientWidth || canvas.clientWidth || 480));
+  let observed = measure();
+  const ro = typeof ResizeObserver === 'function'
+    ? new ResizeObserver(() => {
+      const w = measure();
+      if (w !== observed) { observed = w; o.onResize(); }
+    })
+    : null;
+  ro?.observe(parent);
+  const onWindowResize = () => o.onResize();
+  if (!ro && typeof window !== 'undefined') window.addEventListener('resize', onWindowResize);
+  return {
+    canvas,
+    get width() { return width; },
+    get height() { return height; },
+    begin() {
+      const w = measure(), h = Math.max(80, Math.round(o.height(w)));
+      const dpr = Math.min(Math.max(typeof window !== 'undefined' ? window.devicePixelRatio || 1 : 1, 1), MAX_DPR);
+      const bw = Math.round(w * dpr), bh = Math.round(h * dpr);
+      if (canvas.width !== bw || canvas.height !== bh) { canvas.width = bw; canvas.height = bh; }
+      if (canvas.style.height !== `${h}px`) canvas.style.height = `${h}px`;
+      width = w; height = h;
+      g.setTransform(bw / w, 0, 0, bh / h, 0, 0);
+      g.globalAlpha = 1;
+      g.setLineDash([]);
+      g.fillStyle = o.colors.background;
+      g.fillRect(0, 0, w, h);
+      g.font = FONT;
+      g.textBaseline = 'alphabetic';
+      g.textAlign = 'left';
+      return g;
+    },
+    setLabel(text) {
+      if (text !== lastLabel) { canvas.setAttribute('aria-label', text); lastLabel = text; }
+    },
+    dispose() {
+      ro?.disconnect();
+      if (!ro && typeof window !== 'undefined') window.removeEventListener('resize', onWindowResize);
+      canvas.remove();
+    },
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Drawing
+// ---------------------------------------------------------------------------------------------
+
+/** The plot area in CSS pixels. */
+export interface Box { left: number; top: number; right: number; bottom: number }
+
+export interface AxisSpec {
+  scale: Scale;
+  ticks: readonly number[];
+  format: (v: number) => string;
+  /** The axis title, with its unit. */
+  label: string;
+  color?: string;
+  /** Grid lines at the ticks (default true). */
+  grid?: boolean;
+}
+
+/** Grid, axis lines, tick labels and axis titles (x below, y on the left, y2 on the right). */
+export function drawAxes(g: CanvasRenderingContext2D, box: Box, colors: PlotColors, x: AxisSpec, y: AxisSpec, y2?: AxisSpec): void {
+  g.save();
+  g.lineWidth = 1;
+  g.strokeStyle = colors.grid;
+  g.beginPath();
+  if (x.grid !== false) for (const t of x.ticks) { const p = Math.round(x.scale(t)) + 0.5; g.moveTo(p, box.top); g.lineTo(p, box.bottom); }
+  if (y.grid !== false) for (const t of y.ticks) { const p = Math.round(y.scale(t)) + 0.5; g.moveTo(box.left, p); g.lineTo(box.right, p); }
+  g.stroke();
+  g.strokeStyle = colors.axis;
+  g.beginPath();
+  g.moveTo(box.left + 0.5, box.top); g.lineTo(box.left + 0.5, box.bottom + 0.5); g.lineTo(box.right, box.bottom + 0.5);
+  if (y2) { g.moveTo(box.right - 0.5, box.top); g.lineTo(box.right - 0.5, box.bottom); }
+  g.stroke();
+  g.font = SMALL_FONT;
+  g.fillStyle = colors.text;
+  g.textAlign = 'center';
+  g.textBaseline = 'top';
+  for (const t of x.ticks) g.fillText(x.format(t), x.scale(t), box.bottom + 4);
+  g.textAlign = 'right';
+  g.textBaseline = 'middle';
+  g.fillStyle = y.color ?? colors.text;
+  for (const t of y.ticks) g.fillText(y.format(t), box.left - 5, y.scale(t));
+  if (y2) {
+    g.textAlign = 'left';
+    g.fillStyle = y2.color ?? colors.text;
+    for (const t of y2.ticks) g.fillText(y2.format(t), box.right + 5, y2.scale(t));
+  }
+  g.font = FONT;
+  g.fillStyle = colors.text;
+  g.textAlign = 'center';
+  g.textBaseline = 'bottom';
+  g.fillText(x.label, (box.left + box.right) / 2, box.bottom + 36);
+  const vertical = (text: string, px: number, color: string, angle: number) => {
+    g.save();
+    g.translate(px, (box.top + box.bottom) / 2);
+    g.rotate(angle);
+    g.fillStyle = color;
+    g.textBaseline = 'middle';
+    g.textAlign = 'center';
+    g.fillText(text, 0, 0);
+    g.restore();
+  };
+  vertical(y.label, 12, y.color ?? colors.text, -Math.PI / 2);
+  if (y2) vertical(y2.label, box.right + 50, y2.color ?? colors.text, Math.PI / 2);
+  g.restore();
+}
+
+/** A polyline through (xs[i], ys[i]); breaks the line where `keep` is false or a value is not finite. */
+export function drawSeries(
+  g: CanvasRenderingContext2D, xs: ArrayLike<number>, ys: ArrayLike<number>, x: Scale, y: Scale,
+  style: { color: string; width?: number; dash?: number[]; keep?: (xv: number, yv: number) => boolean },
+): void {
+  g.save();
+  g.strokeStyle = style.color;
+  g.lineWidth = style.width ?? 2;
+  g.setLineDash(style.dash ?? []);
+  g.lineJoin = 'round';
+  g.beginPath();
+  let pen = false;
+  for (let i = 0; i < xs.length; i++) {
+    const xv = xs[i], yv = ys[i];
+    const ok = Number.isFinite(xv) && !Number.isNaN(yv) && (style.keep ? style.keep(xv, yv) : true);
+    if (!ok) { pen = false; continue; }
+    const px = x(xv), py = y(yv);
+    if (pen) g.lineTo(px, py); else g.moveTo(px, py);
+    pen = true;
+  }
+  g.stroke();
+  g.restore();
+}
+
+export function dot(g: CanvasRenderingContext2D, px: number, py: number, r: number, fill: string, stroke?: string): void {
+  g.beginPath();
+  g.arc(px, py, r, 0, 2 * Math.PI);
+  g.fillStyle = fill;
+  g.fill();
+  if (stroke) { g.strokeStyle = stroke; g.lineWidth = 1.5; g.stroke(); }
+}
+
+export interface LegendItem { label: string; color: string; dash?: number[]; marker?: boolean }
+
+/** A legend, one row per item, from (x, y) (top left), on a background box. */
+export function drawLegend(g: CanvasRenderingContext2D, items: readonly LegendItem[], x: number, y: number, colors: PlotColors, alignRight = false): void {
+  g.save();
+  g.font = SMALL_FONT;
+  const w = Math.max(...items.map((it) => g.measureText(it.label).width)) + 34, h = items.length * 16 + 6;
+  const x0 = alignRight ? x - w : x;
+  g.globalAlpha = 0.85;
+  g.fillStyle = colors.background;
+  g.fillRect(x0, y, w, h);
+  g.globalAlpha = 1;
+  g.textBaseline = 'middle';
+  items.forEach((it, i) => {
+    const cy = y + 11 + i * 16;
+    if (it.marker) dot(g, x0 + 15, cy, 3.5, it.color);
+    else {
+      g.strokeStyle = it.color;
+      g.lineWidth = 2;
+      g.setLineDash(it.dash ?? []);
+      g.beginPath(); g.moveTo(x0 + 6, cy); g.lineTo(x0 + 24, cy); g.stroke();
+      g.setLineDash([]);
+    }
+    g.fillStyle = colors.text;
+    g.fillText(it.label, x0 + 30, cy);
+  });
+  g.restore();
+}
+
+/** Centred text on the canvas (e.g. "move the goal"). */
+export function centredText(g: CanvasRenderingContext2D, lines: readonly string[], cx: number, cy: number, color: string): void {
+  g.save();
+  g.font = FONT;
+  g.fillStyle = color;
+  g.textAlign = 'center';
+  g.textBaseline = 'middle';
+  lines.forEach((l, i) => g.fillText(l, cx, cy + (i - (lines.length - 1) / 2) * 18));
+  g.restore();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Input
+// ---------------------------------------------------------------------------------------------
+
+/**
+ * Pointer dragging on a canvas (mouse, touch, pen): `onPoint` gets CSS-pixel coordinates
+ * relative to the canvas on press and on every move while pressed. Sets touch-action: none.
+ * Returns a function that removes the listeners.
+ */
+export function pointerDrag(canvas: HTMLCanvasElement, onPoint: (x: number, y: number) => void, onEnd?: () => void): () => void {
+  canvas.style.touchAction = 'none';
+  let active: number | null = null;
+  const at = (e: PointerEvent) => {
+    const r = canvas.getBoundingClientRect();
+    onPoint(e.clientX - r.left, e.clientY - r.top);
+  };
+  const down = (e: PointerEvent) => {
+    if (e.button !== 0 && e.pointerType === 'mouse') return;
+    active = e.pointerId;
+    try { canvas.setPointerCapture(e.pointerId); } catch { /* not capturable: moves still arrive while over the canvas */ }
+    e.preventDefault();
+    at(e);
+  };
+  const move = (e: PointerEvent) => { if (active === e.pointerId) { e.preventDefault(); at(e); } };
+  const up = (e: PointerEvent) => {
+    if (active !== e.pointerId) return;
+    active = null;
+    try { canvas.releasePointerCapture(e.pointerId); } catch { /* already released */ }
+    onEnd?.();
+  };
+  canvas.addEventListener('pointerdown', down);
+  canvas.addEventListener('pointermove', move);
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', up);
+  return () => {
+    canvas.removeEventListener('pointerdown', down);
+    canvas.removeEventListener('pointermove', move);
+    canvas.removeEventListener('pointerup', up);
+    canvas.removeEventListener('pointercancel', up);
+  };
+}
+
+/** Arrow keys as (dx, dy) steps, with Shift for the big step; null for other keys. y is up. */
+export function arrowStep(e: KeyboardEvent, small: number, big: number): [number, number] | null {
+  const s = e.shiftKey ? big : small;
+  switch (e.key) {
+    case 'ArrowLeft': return [-s, 0];
+    case 'ArrowRight': return [s, 0];
+    case 'ArrowUp': return [0, s];
+    case 'ArrowDown': return [0, -s];
+    default: return null;
+  }
+}
+
+/** The pose a path replay starts from: the figure's start pose Θ₀ (Θ now if that is not usable). */
+export function figureStartTheta(figure: FigureHandle): Float64Array {
+  const t0 = figure.config.theta0;
+  if (t0 && t0.length === figure.chain.n && Array.from(t0).every(Number.isFinite)) return Float64Array.from(t0);
+  return Float64Array.from(figure.state().theta);
+}
+
+/** The figure's IK method now (FigureModel.method() when there is one, else its configured method). */
+export function figureMethod(figure: FigureHandle): FigureHandle['config']['method'] {
+  const m = (figure as { method?: unknown }).method;
+  if (typeof m === 'function') {
+    const v = (m as () => unknown).call(figure);
+    if (v === 'dls' || v === 'pinv' || v === 'sdls' || v === 'transpose') return v;
+  }
+  return figure.config.method;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Incremental work
+// ---------------------------------------------------------------------------------------------
+
+/** Time per animation frame the background work may take (ms). */
+export const FRAME_BUDGET_MS = 12;
+
+export interface WorkQueue {
+  push(job: () => void): void;
+  /** Jobs not yet run. */
+  readonly pending: number;
+  dispose(): void;
+}
+
+/**
+ * Jobs run across animation frames, as many per frame as fit in FRAME_BUDGET_MS (at least
+ * one), so that a long computation never freezes the page; `onProgress` after each frame's work.
+ */
+export function workQueue(onProgress: () => void): WorkQueue {
+  const jobs: (() => void)[] = [];
+  let id: number | null = null, disposed = false;
+  const run = () => {
+    id = null;
+    if (disposed) return;
+    const t0 = now();
+    do {
+      const job = jobs.shift();
+      if (!job) break;
+      try { job(); } catch (err) { console.error(err); }
+    } while (jobs.length && now() - t0 < FRAME_BUDGET_MS);
+    onProgress();
+    if (jobs.length) id = raf(run);
+  };
+  return {
+    push(job) {
+      if (disposed) return;
+      jobs.push(job);
+      if (id === null) id = raf(run);
+    },
+    get pending() { return jobs.length; },
+    dispose() {
+      disposed = true;
+      jobs.length = 0;
+      if (id !== null) cancelRaf(id);
+      id = null;
+    },
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Labels that avoid one another
+// ---------------------------------------------------------------------------------------------
+
+interface Rect { x: number; y: number; w: number; h: number }
+const overlaps = (a: Rect, b: Rect) => a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+
+/**
+ * Places point labels beside their points (right, left, above or below), taking the first place
+ * that stays inside the box and clear of the labels and points placed so far.
+ */
+export class LabelPlacer {
+  private readonly taken: Rect[] = [];
+  constructor(private readonly g: CanvasRenderingContext2D, private readonly box: Box) {}
+
+  /** Keep labels off a point marker of radius r. */
+  point(px: number, py: number, r = 5): void {
+    this.taken.push({ x: px - r, y: py - r, w: 2 * r, h: 2 * r });
+  }
+
+  label(text: string, px: number, py: number, color: string, gap = 7): void {
+    const g = this.g, w = g.measureText(text).width, h = 13;
+    const candidates: Rect[] = [
+      { x: px + gap, y: py - h - 2, w, h }, { x: px + gap, y: py + 2, w, h },
+      { x: px - gap - w, y: py - h - 2, w, h }, { x: px - gap - w, y: py + 2, w, h },
+      { x: px - w / 2, y: py - gap - h - 4, w, h }, { x: px - w / 2, y: py + gap + 4, w, h },
+      { x: px + gap, y: py - h / 2, w, h }, { x: px - gap - w, y: py - h / 2, w, h },
+    ];
+    const b = this.box;
+    const inside = (r: Rect) => r.x >= b.left - 2 && r.x + r.w <= b.right + 2 && r.y >= b.top - 2 && r.y + r.h <= b.bottom + 2;
+    const pick = candidates.find((r) => inside(r) && !this.taken.some((t) => overlaps(r, t)))
+      ?? candidates.find((r) => inside(r)) ?? candidates[0];
+    this.taken.push(pick);
+    g.save();
+    g.fillStyle = color;
+    g.textAlign = 'left';
+    g.textBaseline = 'top';
+    g.fillText(text, pick.x, pick.y + 1);
+    g.restore();
+  }
+}

@@ -1,0 +1,418 @@
+/**
+ * The numbers behind the lesson plots, as pure functions (no DOM): the κ atlas of a two-joint
+ * arm, σ against θ₂, the filter-factor curves, the error of one step against its size, the
+ * Jacobi sweeps of J, the λ trade-off and the ‖dΘ‖ series along a goal path, and the accuracy
+ * table of a graded SVD. Every number comes from the solver (src/solver): frames and the
+ * geometric Jacobian from kinematics.ts, σ from svd.ts, κ and the gains from inverse.ts, steps
+ * from IKSolver and replayGoalPath. The only arithmetic here is indexing, the projection of
+ * points and Jacobian rows on a planar chain's plane (as IKSolver does), norms and maxima.
+ */
+import { JOINT_REVOLUTE, type Chain } from '../../../solver/chain.ts';
+import { IKSolver, solveIK, type IKMethod, type IKOptions } from '../../../solver/ik.ts';
+import { conditionNumber, dlsGains, pinvGains } from '../../../solver/inverse.ts';
+import { computeFrames, jacobianFromFrames } from '../../../solver/kinematics.ts';
+import { replayGoalPath } from '../../../solver/replay.ts';
+import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../../../solver/svd.ts';
+import type { Vec3 } from '../../../solver/types.ts';
+import { pathSamples } from '../figureModel.ts';
+import { parseNumberOption } from '../schema.ts';
+
+// ---------------------------------------------------------------------------------------------
+// Task coordinates (as IKSolver uses them): in-plane for a planar chain, world x, y, z otherwise
+// ---------------------------------------------------------------------------------------------
+
+/** Task rows m: 2 for a planar chain, 3 otherwise (position only). */
+export function taskRows(chain: Chain): number {
+  return chain.planar ? 2 : 3;
+}
+
+/** Task coordinates of a world point p. */
+export function taskCoordinates(chain: Chain, p: ArrayLike<number>, out = new Float64Array(taskRows(chain))): Float64Array {
+  const pl = chain.planar;
+  if (pl) {
+    const d0 = p[0] - pl.origin[0], d1 = p[1] - pl.origin[1], d2 = p[2] - pl.origin[2];
+    out[0] = d0 * pl.e1[0] + d1 * pl.e1[1] + d2 * pl.e1[2];
+    out[1] = d0 * pl.e2[0] + d1 * pl.e2[1] + d2 * pl.e2[2];
+  } else { out[0] = p[0]; out[1] = p[1]; out[2] = p[2]; }
+  return out;
+}
+
+/** Reusable buffers for taskJacobianAt. */
+export class TaskWorkspace {
+  readonly m: number;
+  readonly frames: Float64Array;
+  readonly J6: Float64Array;
+  /** The task Jacobian, m×n row-major. */
+  readonly J: Float64Array;
+  readonly svd = new SVDWorkspace();
+  constructor(readonly chain: Chain) {
+    this.m = taskRows(chain);
+    this.frames = new Float64Array(16 * (chain.n + 1));
+    this.J6 = new Float64Array(6 * chain.n);
+    this.J = new Float64Array(this.m * chain.n);
+  }
+}
+
+/**
+ * The task Jacobian at Θ (the rows IKSolver uses: v projected on the plane for a planar chain,
+ * v_x v_y v_z otherwise) and its SVD, into the workspace. Returns the SVD workspace.
+ */
+export function taskJacobianAt(ws: TaskWorkspace, theta: ArrayLike<number>): SVDWorkspace {
+  const { chain, m, J, J6, frames } = ws, n = chain.n;
+  computeFrames(chain, theta, frames);
+  jacobianFromFrames(chain, frames, J6);
+  const pl = chain.planar;
+  for (let j = 0; j < n; j++) {
+    const vx = J6[j], vy = J6[n + j], vz = J6[2 * n + j];
+    if (pl) {
+      J[j] = vx * pl.e1[0] + vy * pl.e1[1] + vz * pl.e1[2];
+      J[n + j] = vx * pl.e2[0] + vy * pl.e2[1] + vz * pl.e2[2];
+    } else { J[j] = vx; J[n + j] = vy; J[2 * n + j] = vz; }
+  }
+  return svdInto(ws.svd, J, m, n);
+}
+
+/** Whether a chain is a planar arm of two revolute joints (what atlas and sigma-theta need). */
+export function isPlanarTwoLink(chain: Chain): boolean {
+  return chain.n === 2 && !!chain.planar && chain.types[0] === JOINT_REVOLUTE && chain.types[1] === JOINT_REVOLUTE;
+}
+
+/** θ wrapped into [−π, π). */
+export function wrapAngle(a: number): number {
+  if (!Number.isFinite(a)) return 0;
+  if (a >= -Math.PI && a < Math.PI) return a;
+  return a - 2 * Math.PI * Math.floor((a + Math.PI) / (2 * Math.PI));
+}
+
+// ---------------------------------------------------------------------------------------------
+// atlas: log₁₀ κ over the θ₁–θ₂ plane
+// ---------------------------------------------------------------------------------------------
+
+export interface AtlasGrid {
+  readonly size: number;
+  /** Cell centres, the same for θ₁ and θ₂: −π + (i + ½)·2π/size. */
+  readonly theta: Float64Array;
+  /** log₁₀ κ of cell (i, j) at index j·size + i (θ₁ = theta[i], θ₂ = theta[j]); +∞ where σ_min = 0. */
+  readonly logKappa: Float64Array;
+  /** Smallest and largest finite log₁₀ κ. */
+  readonly min: number;
+  readonly max: number;
+  /** Cells with κ = ∞. */
+  readonly infinite: number;
+}
+
+/** κ of the task Jacobian on a size×size grid of (θ₁, θ₂) ∈ [−π, π)², by the solver's SVD. */
+export function atlasGrid(chain: Chain, size = 160): AtlasGrid {
+  if (chain.n !== 2) throw new RangeError(`atlasGrid: the chain needs 2 joints (it has ${chain.n})`);
+  if (!Number.isInteger(size) || size < 2 || size > 2048) throw new RangeError(`atlasGrid: size must be an integer from 2 to 2048 (got ${size})`);
+  const theta = Float64Array.from({ length: size }, (_, i) => -Math.PI + ((i + 0.5) * 2 * Math.PI) / size);
+  const logKappa = new Float64Array(size * size);
+  const ws = new TaskWorkspace(chain), th = new Float64Array(2);
+  let min = Infinity, max = -Infinity, infinite = 0;
+  for (let j = 0; j < size; j++) {
+    th[1] = theta[j];
+    for (let i = 0; i < size; i++) {
+      th[0] = theta[i];
+      const f = taskJacobianAt(ws, th);
+      const lk = Math.log10(conditionNumber(f.S, f.k));
+      logKappa[j * size + i] = lk;
+      if (lk === Infinity) infinite++;
+      else { if (lk < min) min = lk; if (lk > max) max = lk; }
+    }
+  }
+  return { size, theta, logKappa, min, max, infinite };
+}
+
+// ---------------------------------------------------------------------------------------------
+// sigma-theta: σ₁, σ₂, κ against θ₂ at a fixed θ₁
+// ---------------------------------------------------------------------------------------------
+
+export interface SigmaThetaCurve {
+  /** θ₂ from −π to π inclusive, evenly spaced (0 and ±π included when count is odd). */
+  readonly theta2: Float64Array;
+  readonly sigma1: Float64Array;
+  readonly sigma2: Float64Array;
+  /** ∞ where σ₂ = 0. */
+  readonly kappa: Float64Array;
+}
+
+export function sigmaThetaCurve(chain: Chain, theta1: number, count = 401): SigmaThetaCurve {
+  if (chain.n !== 2) throw new RangeError(`sigmaThetaCurve: the chain needs 2 joints (it has ${chain.n})`);
+  if (!Number.isInteger(count) || count < 2) throw new RangeError(`sigmaThetaCurve: count must be an integer ≥ 2 (got ${count})`);
+  const theta2 = Float64Array.from({ length: count }, (_, i) => (i === count - 1 ? Math.PI : -Math.PI + (i * 2 * Math.PI) / (count - 1)));
+  const sigma1 = new Float64Array(count), sigma2 = new Float64Array(count), kappa = new Float64Array(count);
+  const ws = new TaskWorkspace(chain), th = new Float64Array([Number.isFinite(theta1) ? theta1 : 0, 0]);
+  for (let i = 0; i < count; i++) {
+    th[1] = theta2[i];
+    const f = taskJacobianAt(ws, th);
+    sigma1[i] = f.S[0];
+    sigma2[i] = f.k > 1 ? f.S[1] : 0;
+    kappa[i] = conditionNumber(f.S, f.k);
+  }
+  return { theta2, sigma1, sigma2, kappa };
+}
+
+// ---------------------------------------------------------------------------------------------
+// filter-factor: the pseudoinverse's 1/σ and DLS's σ/(σ²+λ²)
+// ---------------------------------------------------------------------------------------------
+
+/** φ at each σ, from the solver's pinvGains and dlsGains (one σ at a time, so no cut-off acts). */
+export function filterFactorCurve(lambda: number, sigmas: ArrayLike<number>): { pinv: Float64Array; dls: Float64Array } {
+  const n = sigmas.length, pinv = new Float64Array(n), dls = new Float64Array(n);
+  const s = new Float64Array(1), g = new Float64Array(1);
+  for (let i = 0; i < n; i++) {
+    s[0] = sigmas[i];
+    pinv[i] = pinvGains(g, s, 1)[0];
+    dls[i] = dlsGains(g, s, 1, lambda)[0];
+  }
+  return { pinv, dls };
+}
+
+// ---------------------------------------------------------------------------------------------
+// step-error: one step of size α·(G − E)
+// ---------------------------------------------------------------------------------------------
+
+export interface StepErrorOptions {
+  method: IKMethod;
+  lambda: number;
+  variable: boolean;
+}
+
+export interface StepErrorCurve {
+  readonly alpha: Float64Array;
+  /** ‖f(Θ + dΘ) − (E + dX)‖: the true forward kinematics against the linear prediction. */
+  readonly linearization: Float64Array;
+  /** ‖J dΘ − dX‖ (the record's trackingError). */
+  readonly tracking: Float64Array;
+  /** ‖G − f(Θ + dΘ)‖: how far from G the step leaves E. */
+  readonly remaining: Float64Array;
+  /** ‖G − E‖ in task coordinates. */
+  readonly distance: number;
+}
+
+/** α = 1/count … 1. */
+export function stepAlphas(count = 48): Float64Array {
+  return Float64Array.from({ length: count }, (_, i) => (i + 1) / count);
+}
+
+/**
+ * For each α: dX = α(G − E) (task coordinates), dΘ from the method (a fresh IKSolver with
+ * maxStep = α‖G − E‖, no joint-step limit, no step rejection), then the errors above. Null when
+ * ‖G − E‖ ≤ minDistance (default 10⁻¹² × the chain's scale): there is no step to take.
+ */
+export function stepErrorCurve(
+  chain: Chain, theta: ArrayLike<number>, goal: ArrayLike<number>, o: StepErrorOptions, alphas: ArrayLike<number> = stepAlphas(),
+  minDistance = 1e-12 * chain.scale,
+): StepErrorCurve | null {
+  const n = chain.n, m = taskRows(chain);
+  const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
+  const E = taskCoordinates(chain, frames.subarray(16 * n + 12, 16 * n + 15));
+  const G = taskCoordinates(chain, goal);
+  let d2 = 0;
+  for (let r = 0; r < m; r++) d2 += (G[r] - E[r]) ** 2;
+  const distance = Math.sqrt(d2);
+  if (!(distance > minDistance)) return null;
+  const count = alphas.length;
+  const linearization = new Float64Array(count), tracking = new Float64Array(count), remaining = new Float64Array(count);
+  const solver = new IKSolver(chain, theta, {
+    method: o.method, lambda: o.lambda, variableDamping: o.variable, maxStep: distance,
+    maxJointStep: Infinity, monotone: false, restarts: 0,
+  });
+  solver.setGoal({ position: [goal[0], goal[1], goal[2]] });
+  const P = new Float64Array(m);
+  for (let a = 0; a < count; a++) {
+    const alpha = alphas[a];
+    solver.setOptions({ maxStep: alpha * distance });
+    solver.setTheta(theta);
+    const rec = solver.step();
+    computeFrames(chain, rec.theta, frames);
+    taskCoordinates(chain, frames.subarray(16 * n + 12, 16 * n + 15), P);
+    let lin = 0, rem = 0;
+    for (let r = 0; r < m; r++) {
+      lin += (P[r] - (E[r] + rec.dX[r])) ** 2;
+      rem += (G[r] - P[r]) ** 2;
+    }
+    linearization[a] = Math.sqrt(lin);
+    tracking[a] = rec.trackingError;
+    remaining[a] = Math.sqrt(rem);
+  }
+  return { alpha: Float64Array.from(alphas), linearization, tracking, remaining, distance };
+}
+
+// ---------------------------------------------------------------------------------------------
+// sweeps: the one-sided Jacobi SVD of J, sweep by sweep
+// ---------------------------------------------------------------------------------------------
+
+export interface SweepData {
+  /** Largest column cosine seen in each sweep. */
+  readonly offness: Float64Array;
+  /** The stopping tolerance √ℓ·ε (ℓ = the length of the rows Jacobi rotates). */
+  readonly tolerance: number;
+  readonly sweeps: number;
+  readonly converged: boolean;
+  readonly preconditioned: boolean;
+  readonly sigma: Float64Array;
+  readonly m: number;
+  readonly n: number;
+}
+
+export function sweepData(J: ArrayLike<number>, m: number, n: number): SweepData {
+  const r = svd(J, m, n);
+  const rowLength = r.preconditioned ? r.k : Math.max(m, n);
+  return {
+    offness: Float64Array.from(r.offness), tolerance: rotationTolerance(rowLength), sweeps: r.sweeps,
+    converged: r.converged, preconditioned: r.preconditioned, sigma: Float64Array.from(r.S), m, n,
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Goal paths: lambda-tradeoff and path-compare
+// ---------------------------------------------------------------------------------------------
+
+export const DEFAULT_LAMBDAS: readonly number[] = [0, 0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1];
+
+/** λ values from a `lambdas=` option: finite and ≥ 0, sorted, without repeats; the default when none. */
+export function parseLambdas(option: string | undefined): number[] {
+  if (option === undefined) return [...DEFAULT_LAMBDAS];
+  const vs = option.split(',').map(parseNumberOption).filter((v) => Number.isFinite(v) && v >= 0);
+  const out = [...new Set(vs)].sort((a, b) => a - b);
+  return out.length ? out : [...DEFAULT_LAMBDAS];
+}
+
+export interface PathSetup {
+  /** The goal samples (pathSamples: a sample every PATH_SPACING × the chain's scale, waypoints included). */
+  readonly samples: Vec3[];
+  /** Θ at the first sample: solveIK (DLS, default options) from the figure's start pose. */
+  readonly start: Float64Array;
+}
+
+/**
+ * What every replay of a figure's path starts from, as the lesson's `play` control and the
+ * `lambda-path` check do it (checks.ts, replayFigurePath): the samples of figureModel's
+ * pathSamples, and the pose that reaches the first one, solved from theta0, so that the replay
+ * measures the path and not the approach to it. Deterministic.
+ */
+export function pathSetup(chain: Chain, theta0: ArrayLike<number>, path: readonly (readonly number[])[]): PathSetup {
+  const samples = pathSamples({ path }, chain);
+  if (samples.length === 0) throw new RangeError('pathSetup: the path is empty');
+  const start = solveIK(chain, theta0, { position: samples[0] }, { method: 'dls' }).theta;
+  return { samples, start: Float64Array.from(start) };
+}
+
+/** The lecture's DLS for a replay: fixed λ, no joint-step limit, no step rejection. */
+export function dlsReplayOptions(lambda: number, maxStep?: number): IKOptions {
+  return { method: 'dls', lambda, variableDamping: false, maxJointStep: Infinity, monotone: false, ...(maxStep !== undefined ? { maxStep } : {}) };
+}
+
+export function pinvReplayOptions(maxStep?: number): IKOptions {
+  return { method: 'pinv', maxJointStep: Infinity, ...(maxStep !== undefined ? { maxStep } : {}) };
+}
+
+export interface ReplayStats {
+  /** ‖dΘ‖ of every iteration, in order. */
+  readonly dTheta: Float64Array;
+  /** ‖J dΘ − dX‖ of every iteration. */
+  readonly tracking: Float64Array;
+  readonly peakDTheta: number;
+  readonly maxTracking: number;
+}
+
+/** Replay the samples with one iteration per sample (replayGoalPath) and collect ‖dΘ‖ and ‖J dΘ − dX‖. */
+export function replayStats(chain: Chain, setup: PathSetup, options: IKOptions, stepsPerGoal = 1): ReplayStats {
+  const rows = replayGoalPath(chain, setup.start, setup.samples, [{ label: options.method ?? 'dls', options }], stepsPerGoal);
+  const dTheta = new Float64Array(rows.length), tracking = new Float64Array(rows.length);
+  let peakDTheta = 0, maxTracking = 0;
+  rows.forEach((row, i) => {
+    dTheta[i] = row.record.dThetaNorm;
+    tracking[i] = row.record.trackingError;
+    if (dTheta[i] > peakDTheta) peakDTheta = dTheta[i];
+    if (tracking[i] > maxTracking) maxTracking = tracking[i];
+  });
+  return { dTheta, tracking, peakDTheta, maxTracking };
+}
+
+export interface TradeoffPoint {
+  readonly lambda: number;
+  /** Peak ‖dΘ‖ along the path (rad). */
+  readonly peakDTheta: number;
+  /** Largest ‖J dΘ − dX‖ along the path (task units). */
+  readonly maxTracking: number;
+}
+
+export function tradeoffPoint(chain: Chain, setup: PathSetup, lambda: number, maxStep?: number): TradeoffPoint {
+  const s = replayStats(chain, setup, dlsReplayOptions(lambda, maxStep));
+  return { lambda, peakDTheta: s.peakDTheta, maxTracking: s.maxTracking };
+}
+
+// ---------------------------------------------------------------------------------------------
+// svd-accuracy: relative errors against exact decimal σ
+// ---------------------------------------------------------------------------------------------
+
+/** A decimal string as D·10^E (D ≥ 0 an integer) with its sign. */
+function parseDecimal(s: string): { neg: boolean; D: bigint; E: number } {
+  const m = /^\s*([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?\s*$/.exec(s);
+  if (!m || (m[2] === '' && (m[3] ?? '') === '')) throw new RangeError(`not a decimal number: "${s}"`);
+  const frac = m[3] ?? '';
+  return { neg: m[1] === '-', D: BigInt((m[2] + frac).replace(/^0+(?=\d)/, '') || '0'), E: Number(m[4] ?? 0) - frac.length };
+}
+
+/** A finite double as M·2^P exactly (M ≥ 0 an integer). */
+function decomposeDouble(x: number): { neg: boolean; M: bigint; P: number } {
+  const dv = new DataView(new ArrayBuffer(8));
+  dv.setFloat64(0, x);
+  const hi = dv.getUint32(0), lo = dv.getUint32(4);
+  const neg = hi >>> 31 === 1, e = (hi >>> 20) & 0x7ff;
+  const f = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
+  return e === 0 ? { neg, M: f, P: -1074 } : { neg, M: f | (1n << 52n), P: e - 1075 };
+}
+
+function ratioToNumber(a: bigint, b: bigint): number {
+  if (a === 0n) return 0;
+  const shift = 20 - (a.toString().length - b.toString().length);
+  const q = shift >= 0 ? (a * 10n ** BigInt(shift)) / b : a / (b * 10n ** BigInt(-shift));
+  return Number(q) / 10 ** shift;
+}
+
+/**
+ * |x − s|/|s| for a double x and an exact decimal s, computed exactly (in BigInt) and rounded
+ * once: 0 only when x equals s, so a result within half an ulp of s still shows its error.
+ */
+export function relativeErrorToDecimal(x: number, exact: string): number {
+  if (!Number.isFinite(x)) return Infinity;
+  const s = parseDecimal(exact);
+  if (s.D === 0n) return x === 0 ? 0 : Infinity;
+  const d = decomposeDouble(x);
+  // x = ±M·2^P, s = ±D·10^E; bring both to the common denominator 2^max(0,−P)·10^max(0,−E)
+  const X = d.M * 2n ** BigInt(Math.max(d.P, 0)) * 10n ** BigInt(Math.max(0, -s.E));
+  const S = s.D * 10n ** BigInt(Math.max(s.E, 0)) * 2n ** BigInt(Math.max(0, -d.P));
+  const xs = d.neg && d.M !== 0n ? -X : X, ss = s.neg ? -S : S;
+  const diff = xs - ss;
+  return ratioToNumber(diff < 0n ? -diff : diff, S);
+}
+
+export interface AccuracyRow {
+  /** 1-based. */
+  readonly i: number;
+  /** The exact σ_i as given (a decimal string). */
+  readonly exact: string;
+  readonly ours: number;
+  readonly oursError: number;
+  readonly other: number | null;
+  readonly otherError: number | null;
+}
+
+/**
+ * Our svd()'s σ_i beside the exact ones, and optionally another SVD's σ_i (sorted descending
+ * here), each with its relative error.
+ */
+export function svdAccuracyRows(
+  A: readonly (readonly number[])[], exact: readonly string[], other: ArrayLike<number> | null,
+): AccuracyRow[] {
+  const m = A.length, n = A[0]?.length ?? 0;
+  const S = svd(A.flat(), m, n).S;
+  const o = other ? Array.from(other).sort((a, b) => b - a) : null;
+  return exact.map((e, i) => ({
+    i: i + 1, exact: e, ours: S[i], oursError: relativeErrorToDecimal(S[i], e),
+    other: o ? (o[i] ?? null) : null, otherError: o && o[i] !== undefined ? relativeErrorToDecimal(Math.abs(o[i]), e) : null,
+  }));
+}

@@ -1,0 +1,125 @@
+/**
+ * Axis scales, ticks and number formats for the lesson plots. Pure TypeScript (no DOM), so
+ * the tests can check them; a scale never returns NaN (non-finite and, on a log scale,
+ * non-positive values are clamped to the edge of the domain).
+ */
+
+export interface Scale {
+  (v: number): number;
+  readonly domain: readonly [number, number];
+  readonly range: readonly [number, number];
+  readonly log: boolean;
+  /** The domain value at pixel p. */
+  invert(p: number): number;
+}
+
+export function linearScale(d0: number, d1: number, r0: number, r1: number): Scale {
+  const span = d1 - d0 || 1;
+  const f = ((v: number) => {
+    if (!Number.isFinite(v)) v = v > 0 ? Math.max(d0, d1) : Math.min(d0, d1);
+    return r0 + ((v - d0) / span) * (r1 - r0);
+  }) as Scale;
+  return Object.assign(f, {
+    domain: [d0, d1] as const, range: [r0, r1] as const, log: false,
+    invert: (p: number) => d0 + ((p - r0) / (r1 - r0 || 1)) * span,
+  });
+}
+
+/** A log₁₀ scale; v ≤ 0 (and NaN) map to d0, +∞ to d1. */
+export function logScale(d0: number, d1: number, r0: number, r1: number): Scale {
+  if (!(d0 > 0) || !(d1 > 0)) throw new RangeError(`logScale: the domain must be positive (got ${d0}, ${d1})`);
+  const l0 = Math.log10(d0), l1 = Math.log10(d1), span = l1 - l0 || 1;
+  const f = ((v: number) => {
+    const l = v > 0 ? (v === Infinity ? l1 : Math.log10(v)) : l0;
+    return r0 + ((l - l0) / span) * (r1 - r0);
+  }) as Scale;
+  return Object.assign(f, {
+    domain: [d0, d1] as const, range: [r0, r1] as const, log: true,
+    invert: (p: number) => 10 ** (l0 + ((p - r0) / (r1 - r0 || 1)) * span),
+  });
+}
+
+/** About `count` round ticks (steps 1, 2, 5 × 10ⁿ) inside [d0, d1]. */
+export function linearTicks(d0: number, d1: number, count = 5): number[] {
+  const lo = Math.min(d0, d1), hi = Math.max(d0, d1);
+  if (!(hi > lo) || !Number.isFinite(lo) || !Number.isFinite(hi)) return Number.isFinite(lo) ? [lo] : [];
+  const raw = (hi - lo) / Math.max(1, count);
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? 10 * p;
+  const out: number[] = [];
+  for (let t = Math.ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) out.push(Math.abs(t) < step * 1e-9 ? 0 : t);
+  return out;
+}
+
+/** Decades 10ⁿ inside [d0, d1], thinned to at most `max` ticks. */
+export function logTicks(d0: number, d1: number, max = 7): number[] {
+  const lo = Math.ceil(Math.log10(Math.min(d0, d1)) - 1e-9), hi = Math.floor(Math.log10(Math.max(d0, d1)) + 1e-9);
+  if (!Number.isFinite(lo) || !Number.isFinite(hi) || hi < lo) return [];
+  const every = Math.max(1, Math.ceil((hi - lo + 1) / max));
+  const out: number[] = [];
+  for (let e = lo; e <= hi; e++) if ((e - lo) % every === 0) out.push(10 ** e);
+  return out;
+}
+
+/**
+ * A log domain [10^a, 10^b] of whole decades that holds every positive finite value of `vs`
+ * (at least `minDecades` wide), or `fallback` when there is none. Zeros and ∞ do not count.
+ */
+export function logDomain(vs: Iterable<number>, fallback: [number, number], minDecades = 1): [number, number] {
+  let lo = Infinity, hi = -Infinity;
+  for (const v of vs) if (v > 0 && v < Infinity) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  if (!(lo <= hi)) return fallback;
+  let a = Math.floor(Math.log10(lo) + 1e-12), b = Math.ceil(Math.log10(hi) - 1e-12);
+  if (b - a < minDecades) { const extra = minDecades - (b - a); a -= Math.floor(extra / 2); b += Math.ceil(extra / 2); }
+  return [10 ** a, 10 ** b];
+}
+
+const SUP: Record<string, string> = { '-': '⁻', '+': '', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+export const superscript = (n: number): string => String(n).replace(/./g, (c) => SUP[c] ?? c);
+
+/** A decade tick: 1, 10, 0.1, else 10ⁿ. */
+export function formatDecade(v: number): string {
+  const e = Math.round(Math.log10(v));
+  if (e === 0) return '1';
+  if (e === 1) return '10';
+  if (e === -1) return '0.1';
+  return `10${superscript(e)}`;
+}
+
+/**
+ * A linear tick, without float noise (0.30000000000000004 → 0.3) and without −0; below 10⁻³
+ * and from 10⁵ on in scientific notation (2 × 10⁻⁵).
+ */
+export function formatTick(v: number): string {
+  if (!Number.isFinite(v)) return Number.isNaN(v) ? '—' : v > 0 ? '∞' : '−∞';
+  const r = Number(v.toPrecision(6));
+  if (r === 0) return '0';
+  if (Math.abs(r) < 1e-3 || Math.abs(r) >= 1e5) return formatSci(r, 3).replace(/\.?0+ ×/, ' ×');
+  return String(r).replace('-', '−');
+}
+
+/**
+ * Scientific notation m.mm × 10ⁿ with `digits` significant digits; "0" for 0, "∞" for ∞ and
+ * "—" for NaN (never the text "NaN").
+ */
+export function formatSci(v: number, digits = 2): string {
+  if (Number.isNaN(v)) return '—';
+  if (v === Infinity) return '∞';
+  if (v === -Infinity) return '−∞';
+  if (v === 0) return '0';
+  const [mant, exp] = v.toExponential(Math.max(0, digits - 1)).split('e');
+  const e = Number(exp);
+  const m = mant.replace('-', '−');
+  return e === 0 ? m : `${m} × 10${superscript(e)}`;
+}
+
+/** θ written with π where it is a simple multiple: −π, −π/2, 0, π/2, π. */
+export function formatAngleTick(v: number): string {
+  const q = v / (Math.PI / 2);
+  if (Math.abs(q - Math.round(q)) < 1e-9) {
+    const k = Math.round(q);
+    const map: Record<number, string> = { [-2]: '−π', [-1]: '−π/2', 0: '0', 1: 'π/2', 2: 'π' };
+    if (k in map) return map[k];
+  }
+  return formatTick(v);
+}

@@ -1,0 +1,234 @@
+/**
+ * Every lesson, in Chromium, from the built site: no console errors and no KaTeX error markup;
+ * every figure and plot draws non-blank pixels; every exercise marks a right answer right and a
+ * wrong one wrong (the answers are read from the page, as the teacher view shows them); every
+ * scene task is detected when it is met, and not before; progress survives a reload and resets.
+ * A full-page screenshot of each lesson goes to screenshots/lesson-<name>.png.
+ */
+import { describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { compileLessons } from '../../build/lessons/site.ts';
+import { REPO_ROOT, canvasImage, nextFrames, pixelStats, screenshot, withPage } from './harness.ts';
+
+const baseURL = inject('e2eBaseURL');
+const lessons = compileLessons(`${REPO_ROOT}/lessons`, REPO_ROOT);
+
+interface FigureApi {
+  state(): { theta: Float64Array; frames: Float64Array; record: { kappa: number; positionError: number }; goal: Float64Array | null };
+  setGoal(g: number[]): void;
+  setTheta(t: number[]): void;
+  setLambda(l: number): void;
+  run(a: string): Promise<void>;
+  status(): string;
+  framesDrawn(): number;
+}
+interface LessonWindow {
+  lesson: {
+    ready: Promise<boolean>;
+    figures: Record<string, FigureApi>;
+    exercises(): { id: string; kind: string; state: string }[];
+    plots(): string[];
+  };
+}
+
+async function openLesson(page: Page, slug: string): Promise<void> {
+  await page.waitForFunction(() => !!(window as unknown as LessonWindow).lesson, null, { timeout: 30_000 });
+  await page.evaluate(() => (window as unknown as LessonWindow).lesson.ready);
+  void slug;
+}
+
+const exState = (page: Page, id: string) => page.locator(`#ex-${id}`).getAttribute('data-state');
+
+/** Answer a numeric or choice exercise through the page, rightly or wrongly. */
+async function answer(page: Page, id: string, right: boolean): Promise<void> {
+  const ex = page.locator(`#ex-${id}`);
+  const kind = await ex.getAttribute('data-kind');
+  const input = ex.locator('.ex-numeric input');
+  if (await input.count()) {
+    const a = Number(await ex.getAttribute('data-opt-answer'));
+    const tol = Number((await ex.getAttribute('data-opt-tol')) ?? Math.max(1e-9, 0.005 * Math.abs(a)));
+    await input.fill(right ? String(a) : String(a + 100 * tol + 1));
+  } else {
+    const choices = ex.locator('.ex-choice input');
+    const n = await choices.count();
+    let picked = false;
+    for (let i = 0; i < n; i++) {
+      const c = choices.nth(i);
+      const correct = (await c.getAttribute('data-correct')) === 'true';
+      const type = await c.getAttribute('type');
+      if (right ? correct : !correct && !picked) { await c.check(); picked = type === 'radio' || !right; }
+      else if (type === 'checkbox') await c.uncheck();
+    }
+  }
+  if (kind === 'predict') {
+    await ex.locator('.ex-lock').click();
+    await ex.locator('.ex-run').click();
+    await page.waitForFunction((i) => {
+      const s = document.querySelector(`#ex-${i}`)?.getAttribute('data-state');
+      return s === 'correct' || s === 'wrong';
+    }, id, { timeout: 30_000 });
+  } else {
+    await ex.locator('.ex-check').click();
+  }
+}
+
+async function resetLesson(page: Page): Promise<void> {
+  await page.locator('.progress-reset').click();
+}
+
+/** Drive a figure so that a task's check holds; returns a description of what was done. */
+async function meetTask(page: Page, id: string): Promise<string> {
+  const ex = page.locator(`#ex-${id}`);
+  const fig = (await ex.getAttribute('data-opt-figure'))!;
+  const check = (await ex.getAttribute('data-opt-check'))!;
+  const done = () => exState(page, id).then((s) => s === 'correct');
+  const call = (code: string) => page.evaluate(({ fig: f, code: c }) => {
+    const F = (window as unknown as LessonWindow).lesson.figures[f];
+    return new Function('F', `return (async () => { ${c} })()`)(F);
+  }, { fig, code });
+  switch (check) {
+    case 'kappa-above':
+    case 'sigma-min-below':
+      // every hinge at 0 straightens a chain built the lecture's way: a singular pose
+      await call('F.setTheta(Array.from(F.state().theta, () => 0));');
+      break;
+    case 'error-below':
+      await call('const s = F.state(), n = s.theta.length, f = s.frames; F.setTheta(Array.from(s.theta)); if (s.goal) { await F.run("solve"); }');
+      break;
+    case 'unreachable':
+      await call('const s = F.state(), n = s.theta.length; const e = [s.frames[16*n+12], s.frames[16*n+13], s.frames[16*n+14]]; const r = Math.hypot(...e) || 1; F.setGoal(e.map((v) => v / r * 10)); await F.run("solve");');
+      break;
+    case 'lambda-path':
+      for (const l of [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 1]) {
+        await call(`F.setLambda(${l});`);
+        await nextFrames(page, 2);
+        if (await done()) return `λ = ${l}`;
+      }
+      break;
+    default:
+      throw new Error(`the test does not know how to meet check=${check}`);
+  }
+  await page.waitForFunction((i) => document.querySelector(`#ex-${i}`)?.getAttribute('data-state') === 'correct', id, { timeout: 20_000 });
+  return check;
+}
+
+describe.skipIf(!baseURL)('lessons', () => {
+  it('there are eight lessons, in lecture order, each with a figure and two exercises', () => {
+    expect(lessons.map((l) => l.meta.order)).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
+    for (const l of lessons) {
+      expect(l.figures.length, l.slug).toBeGreaterThanOrEqual(1);
+      expect(l.exercises.length, l.slug).toBeGreaterThanOrEqual(2);
+      expect(l.body, l.slug).toContain('ik-formula');
+    }
+  });
+
+  it('the index lists every lesson, links the playground, and the playground links the index', async () => {
+    await withPage(`${baseURL}lessons/index.html`, async ({ page }) => {
+      await openLesson(page, 'index');
+      const hrefs = await page.locator('.lesson-card a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
+      expect(hrefs).toEqual(lessons.map((l) => `./${l.slug}.html`));
+      await screenshot(page, 'lessons-index');
+      await page.locator('.site-header a', { hasText: 'Playground' }).click();
+      await page.waitForURL(/\/index\.html$/);
+      await page.locator('a.lessons-link').click();
+      await page.waitForURL(/lessons\/index\.html$/);
+    });
+  });
+
+  for (const l of lessons) {
+    it(`lesson ${l.meta.order} (${l.slug}): renders, draws, and marks every exercise`, async () => {
+      await withPage(`${baseURL}lessons/${l.slug}.html`, async ({ page }) => {
+        await openLesson(page, l.slug);
+        expect(await page.locator('.katex-error').count()).toBe(0);
+        expect(await page.locator('.katex').count()).toBeGreaterThan(0);
+        // figures: each draws when scrolled into view
+        for (const id of l.figures) {
+          const fig = page.locator(`#figure-${id}`);
+          await fig.scrollIntoViewIfNeeded();
+          await page.waitForFunction((f) => (window as unknown as LessonWindow).lesson.figures[f].framesDrawn() > 0, id, { timeout: 30_000 });
+          await nextFrames(page, 2);
+          const stats = pixelStats(await canvasImage(page, `#figure-${id} canvas`, `lesson-${l.slug}-figure-${id}`));
+          expect(stats.fraction, `figure ${id} draws the arm`).toBeGreaterThan(0.002);
+        }
+        // plots: canvases with ink, or tables with numbers
+        for (const plot of await page.locator('figure.ik-plot').all()) {
+          await plot.scrollIntoViewIfNeeded();
+          await nextFrames(page, 3);
+          const canvases = plot.locator('canvas');
+          if (await canvases.count()) {
+            const png = await canvases.first().screenshot();
+            const { decodePNG } = await import('./png.ts');
+            expect(pixelStats(decodePNG(png)).fraction, `plot ${await plot.getAttribute('data-plot')}`).toBeGreaterThan(0.005);
+          } else {
+            expect(await plot.locator('td').count(), `plot ${await plot.getAttribute('data-plot')} has a table`).toBeGreaterThan(3);
+          }
+        }
+        // live formulas show finite numbers
+        const live = await page.locator('.ik-formula [data-live]').allTextContents();
+        expect(live.length).toBeGreaterThan(0);
+        for (const t of live) expect(t).not.toMatch(/NaN|undefined|—/);
+
+        // exercises: first every wrong answer is marked wrong (with feedback), then, after a reset,
+        // every right answer right, and every task done once the figure meets it
+        const all = await page.evaluate(() => (window as unknown as LessonWindow).lesson.exercises());
+        for (const ex of all) {
+          if (ex.kind === 'task') continue;
+          const hasWrong = (await page.locator(`#ex-${ex.id} .ex-choice input[data-correct=false]`).count()) > 0
+            || (await page.locator(`#ex-${ex.id} .ex-numeric input`).count()) > 0;
+          if (!hasWrong) continue;
+          await page.locator(`#ex-${ex.id}`).scrollIntoViewIfNeeded();
+          await answer(page, ex.id, false);
+          expect(await exState(page, ex.id), `${ex.id}: a wrong answer is marked wrong`).toBe('wrong');
+          expect(await page.locator(`#ex-${ex.id} .ex-feedback`).textContent()).not.toBe('');
+        }
+        await resetLesson(page);
+        for (const ex of all) {
+          await page.locator(`#ex-${ex.id}`).scrollIntoViewIfNeeded();
+          if (ex.kind === 'task') {
+            expect(await exState(page, ex.id), `task ${ex.id} is not done before it is met`).not.toBe('correct');
+            await meetTask(page, ex.id);
+            expect(await exState(page, ex.id)).toBe('correct');
+            continue;
+          }
+          await answer(page, ex.id, true);
+          expect(await exState(page, ex.id), `${ex.id}: the right answer is marked right`).toBe('correct');
+        }
+        const progress = await page.locator('.progress-text').textContent();
+        expect(progress).toBe(`${l.exercises.length} of ${l.exercises.length} exercises done in this lesson.`);
+        await page.evaluate(() => window.scrollTo(0, 0));
+        await page.screenshot({ path: `${REPO_ROOT}/screenshots/lesson-${l.slug}.png`, fullPage: true, timeout: 60_000 });
+        // progress is saved, and can be reset
+        await page.reload({ waitUntil: 'load' });
+        await openLesson(page, l.slug);
+        expect(await page.locator('.progress-text').textContent()).toBe(`${l.exercises.length} of ${l.exercises.length} exercises done in this lesson.`);
+        await resetLesson(page);
+        expect(await page.locator('.progress-text').textContent()).toBe(`0 of ${l.exercises.length} exercises done in this lesson.`);
+      });
+    });
+  }
+
+  it('the teacher view shows an answer for every exercise', async () => {
+    const l = lessons[2] ?? lessons[0];
+    await withPage(`${baseURL}lessons/${l.slug}.html?teacher`, async ({ page }) => {
+      await openLesson(page, l.slug);
+      expect(await page.locator('.teacher-badge').isVisible()).toBe(true);
+      expect(await page.locator('.ex-answer').count()).toBe(l.exercises.length);
+      for (const t of await page.locator('.ex-answer').allTextContents()) expect(t.length).toBeGreaterThan(10);
+      await screenshot(page, `lesson-${l.slug}-teacher`);
+    });
+  });
+
+  it('on a phone, a lesson fits the width and its figure still draws', async () => {
+    const l = lessons[3] ?? lessons[0];
+    await withPage(`${baseURL}lessons/${l.slug}.html`, async ({ page }) => {
+      await page.setViewportSize({ width: 390, height: 800 });
+      await openLesson(page, l.slug);
+      const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      expect(overflow).toBeLessThanOrEqual(1);
+      const id = l.figures[0];
+      await page.locator(`#figure-${id}`).scrollIntoViewIfNeeded();
+      await page.waitForFunction((f) => (window as unknown as LessonWindow).lesson.figures[f].framesDrawn() > 0, id, { timeout: 30_000 });
+      await screenshot(page, `lesson-${l.slug}-phone`);
+    });
+  });
+});
