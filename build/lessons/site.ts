@@ -42,6 +42,7 @@ function head(title: string, description: string): string {
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <meta name="color-scheme" content="light">
+<link rel="icon" href="data:,">
 <title>${esc(title)}</title>
 <meta name="description" content="${esc(description)}">
 <script type="module" src="${ENTRY}"></script>
