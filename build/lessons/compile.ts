@@ -99,7 +99,7 @@ function renderTex(tex: string, display: boolean, file: string, line: number, al
       displayMode: display, throwOnError: true, output: 'htmlAndMathml',
       trust: (ctx) => KATEX_TRUSTED.has(ctx.command),
       // live numbers are typeset as text (−, ·, ⁻¹ …); the author's own TeX stays strict
-      strict: (code: string) => (code === 'htmlExtension' || (allowData && (code === 'unknownSymbol' || code === 'unicodeTextInMathMode')) ? 'ignore' : 'error'),
+      strict: (code: string) => (code === 'htmlExtension' || (allowData && (code === 'unknownSymbol' || code === 'unicodeTextInMathMode' || code === 'symbolNotInFont')) ? 'ignore' : 'error'),
     });
   } catch (e) {
     throw new LessonError(file, line, `KaTeX: ${(e as Error).message}`);

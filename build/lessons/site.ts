@@ -68,7 +68,7 @@ export function lessonPage(l: CompiledLesson, prev: CompiledLesson | null, next:
 ${siteHeader(l.slug)}
 <main id="main" class="lesson" data-lesson="${esc(l.slug)}">
 <header class="lesson-head">
-<p class="lesson-kicker">Lesson ${l.meta.order} · Lecture 18, slides ${esc(l.meta.slides)}</p>
+<p class="lesson-kicker">Lesson ${l.meta.order} · Lecture 18, ${/^\d+$/.test(l.meta.slides) ? 'slide' : 'slides'} ${esc(l.meta.slides)}</p>
 <h1>${esc(l.meta.title)}</h1>
 ${l.meta.summary ? `<p class="lesson-summary">${esc(l.meta.summary)}</p>` : ''}
 ${toc}

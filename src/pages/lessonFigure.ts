@@ -15,6 +15,8 @@ import { computeFrames } from '../solver/kinematics.ts';
 import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
 import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
 import { formatLive } from '../ui/lesson/liveValues.ts';
+import { DEFAULT_STATE, serializeState } from '../ui/urlState.ts';
+import type { PresetName } from '../solver/presets.ts';
 
 /** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
 const ELLIPSOID_SCALE = 0.15;
@@ -79,6 +81,7 @@ export class LessonFigure implements ExerciseFigure {
   private lambdaInput: HTMLInputElement | null = null;
   private lambdaOut: HTMLOutputElement | null = null;
   private statusEl: HTMLElement;
+  private readonly openLink = el('a', '');
   private readonly ghostFrames: Float64Array;
   /** Frames drawn (for tests and the stats line). */
   framesDrawn = 0;
@@ -223,7 +226,10 @@ export class LessonFigure implements ExerciseFigure {
     if (c.has('step') || this.options.solve === 'step') btn('Step', () => this.stepOnce(), 'figure-step');
     if (c.has('play') && this.config.path) btn('Play the path', () => void this.play(), 'figure-play');
     btn('Reset', () => this.reset(), 'figure-reset');
-    row.append(this.statusEl);
+    this.openLink.className = 'figure-open';
+    this.openLink.textContent = 'Open in the playground';
+    this.openLink.title = 'The same chain, pose, goal and method in the playground';
+    row.append(this.openLink, this.statusEl);
     box.append(row);
     this.syncControls();
   }
@@ -235,9 +241,25 @@ export class LessonFigure implements ExerciseFigure {
       out.textContent = `${formatLive(s.theta[j], 2)} rad`;
     });
     if (this.lambdaOut) this.lambdaOut.textContent = formatLive(this.model.lambda(), 3);
+    this.openLink.href = `../index.html?${this.playgroundQuery()}`;
     const r = s.record, st = this.model.status;
     const words = st === 'running' ? (this.options.solve === 'off' || !s.goal ? '' : r.positionError < 1e-6 ? 'at the goal' : 'iterating') : st;
     this.statusEl.textContent = `${words ? `${words} · ` : ''}κ = ${formatLive(r.kappa, 1)}${s.goal ? ` · ‖G − E‖ = ${formatLive(r.positionError, 3)}` : ''}`;
+  }
+
+  /** The figure's situation as playground URL state (see src/ui/urlState.ts). */
+  private playgroundQuery(): string {
+    const s = this.model.state(), snake = /^snake-(\d+)$/.exec(this.options.preset);
+    return serializeState({
+      ...DEFAULT_STATE,
+      preset: (snake ? 'snake' : this.options.preset) as PresetName,
+      links: snake ? Number(snake[1]) : DEFAULT_STATE.links,
+      theta: Array.from(s.theta),
+      goal: s.goal ? [s.goal[0], s.goal[1], s.goal[2]] : null,
+      method: this.model.method(),
+      lambda: this.model.method() === 'dls' ? this.model.lambda() : null,
+      compare: this.options.compare === 'pinv',
+    });
   }
 
   // ------------------------------------------------------------ the scene

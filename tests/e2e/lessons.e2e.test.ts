@@ -9,6 +9,7 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { compileLessons } from '../../build/lessons/site.ts';
 import { REPO_ROOT, canvasImage, nextFrames, pixelStats, screenshot, withPage } from './harness.ts';
+import { waitForIk } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 const lessons = compileLessons(`${REPO_ROOT}/lessons`, REPO_ROOT);
@@ -206,6 +207,28 @@ describe.skipIf(!baseURL)('lessons', () => {
       });
     });
   }
+
+  it('"Open in the playground" carries a figure\'s chain, pose and goal to the playground', async () => {
+    const l = lessons.find((x) => x.figures.length > 0)!;
+    const id = l.figures[0];
+    await withPage(`${baseURL}lessons/${l.slug}.html`, async ({ page }) => {
+      await openLesson(page, l.slug);
+      const theta = [0.3, -0.8];
+      const n = await page.evaluate((f) => (window as unknown as LessonWindow).lesson.figures[f].state().theta.length, id);
+      const t = Array.from({ length: n }, (_, j) => theta[j % 2]);
+      await page.evaluate(({ f, t: th }) => (window as unknown as LessonWindow).lesson.figures[f].setTheta(th), { f: id, t });
+      const preset = await page.locator(`#figure-${id}`).getAttribute('data-opt-preset');
+      const link = page.locator(`#figure-${id} a.figure-open`);
+      await link.click();
+      await waitForIk(page);
+      const got = await page.evaluate(() => (window as unknown as { ik: { theta(): number[] } }).ik.theta());
+      // the playground starts from θ and then iterates toward the goal: compare the URL it was given
+      expect(new URL(page.url()).searchParams.get('theta')!.split(',').map(Number)).toEqual(t);
+      expect(got.length).toBe(n);
+      expect(await page.evaluate(() => (window as unknown as { ik: { preset: string } }).ik.preset)).toBe(preset);
+      expect(await page.locator('#notice').isVisible(), 'the playground took the state without a fallback notice').toBe(false);
+    });
+  });
 
   it('the teacher view shows an answer for every exercise', async () => {
     const l = lessons[2] ?? lessons[0];

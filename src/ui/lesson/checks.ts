@@ -40,15 +40,17 @@ export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fi
   const rec = fig.state().record;
   const value = parseNumberOption(opts.get('value') ?? 'NaN');
   const f = (v: number) => formatLive(v, 3);
+  // thresholds as the author wrote them: 1000, not 1000.000
+  const t = (v: number) => (Number.isInteger(v) && Math.abs(v) < 1e6 ? String(v) : formatLive(v, 3));
   switch (check) {
     case 'kappa-above':
-      return { met: rec.kappa > value, detail: `κ is now ${f(rec.kappa)}; the task asks for κ > ${f(value)}.` };
+      return { met: rec.kappa > value, detail: `κ is now ${f(rec.kappa)}; the task asks for κ > ${t(value)}.` };
     case 'sigma-min-below': {
       const s = rec.sigma[rec.sigma.length - 1];
-      return { met: s < value, detail: `σ_min is now ${f(s)}; the task asks for σ_min < ${f(value)}.` };
+      return { met: s < value, detail: `σ_min is now ${f(s)}; the task asks for σ_min < ${t(value)}.` };
     }
     case 'error-below':
-      return { met: rec.positionError < value, detail: `‖G − E‖ is now ${f(rec.positionError)}; the task asks for less than ${f(value)}.` };
+      return { met: rec.positionError < value, detail: `‖G − E‖ is now ${f(rec.positionError)}; the task asks for less than ${t(value)}.` };
     case 'unreachable':
       return { met: status === 'unreachable', detail: status === 'unreachable' ? 'The solver reports: unreachable.' : `The solver reports: ${status === 'running' ? 'still iterating' : status}.` };
     case 'lambda-path': {

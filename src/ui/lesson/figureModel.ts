@@ -103,6 +103,8 @@ export class FigureModel implements FigureHandle {
   readonly chain: Chain;
   readonly config: FigureOptions;
   readonly solver: IKSolver;
+  /** A second solver that takes the next step from the current Θ, so that dX, dΘ, ‖J dΘ − dX‖ and φ_i are shown. */
+  private readonly preview: IKSolver;
   private readonly frames: Float64Array;
   private readonly J6: Float64Array;
   private goalPos: Float64Array | null;
@@ -126,6 +128,7 @@ export class FigureModel implements FigureHandle {
     this.J6 = new Float64Array(6 * this.chain.n);
     this.goalPos = config.goal0 ? Float64Array.from(config.goal0) : null;
     this.solver = new IKSolver(this.chain, config.theta0, this.solverOptions());
+    this.preview = new IKSolver(this.chain, config.theta0, this.solverOptions());
     this.refresh();
   }
 
@@ -143,9 +146,19 @@ export class FigureModel implements FigureHandle {
     // a figure without a goal is evaluated with G = E: no step, zero error
     this.syncGoal(this.goalPos ?? this.frames.subarray(16 * n + 12, 16 * n + 15));
     jacobianFromFrames(this.chain, this.frames, this.J6);
+    // the record at Θ: E, the errors, J, σ, κ (from the pose) and the step the solver would take
+    // next (dX, dΘ, the tracking error, the gains), from a copy of the solver
+    const p = this.preview;
+    p.options = s.options;
+    p.setTheta(s.theta);
+    const sg = this.solverGoal!;
+    p.setGoal({ position: [sg[0], sg[1], sg[2]] });
+    const next = cloneRecord(p.step());
+    next.theta = Float64Array.from(s.theta);
+    next.status = s.currentStatus;
     this.current = {
       chain: this.chain, theta: Float64Array.from(s.theta), goal: this.goalPos ? Float64Array.from(this.goalPos) : null,
-      record: cloneRecord(s.evaluate()), frames: Float64Array.from(this.frames), J6: Float64Array.from(this.J6), lambda: this.lambdaNow,
+      record: next, frames: Float64Array.from(this.frames), J6: Float64Array.from(this.J6), lambda: this.lambdaNow,
     };
     for (const cb of this.listeners) cb();
   }

@@ -40,7 +40,8 @@ export const LIVE_PATTERNS: readonly { re: RegExp; doc: string }[] = [
   { re: /^sigmamin$/, doc: 'σ_min' },
   { re: /^kappa$/, doc: 'κ = σ_max/σ_min' },
   { re: /^manip$/, doc: 'manipulability Π σ_i' },
-  { re: /^lambda$/, doc: 'λ' },
+  { re: /^lambda$/, doc: 'λ (as set)' },
+  { re: /^lambdaused$/, doc: 'λ the next step uses (the trust region raises it when ‖dΘ‖ would exceed its limit)' },
   { re: /^phi(\d)$/, doc: 'gain φ_i of direction i (1/σ_i for pinv, σ_i/(σ_i²+λ²) for DLS)' },
   { re: /^J(\d)_(\d+)$/, doc: 'entry (r, c) of the task Jacobian' },
   { re: /^fd(\d)_(\d+)$/, doc: 'entry (r, c) of the central finite-difference Jacobian of the task' },
@@ -129,6 +130,7 @@ export function liveValue(name: string, s: FigureState): number | undefined {
   if (name === 'kappa') return rec.kappa;
   if (name === 'manip') return rec.manipulability;
   if (name === 'lambda') return s.lambda;
+  if (name === 'lambdaused') return rec.lambda;
   if ((g = /^phi(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= k ? rec.filterFactors[i - 1] : undefined; }
   if ((g = /^J(\d)_(\d+)$/.exec(name))) {
     const r = Number(g[1]), c = joint(g[2]);
