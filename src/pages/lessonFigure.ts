@@ -4,22 +4,14 @@
  * state lives in a FigureModel, so formulas, plots and exercises work whether or not the scene
  * exists (off screen, or without WebGL).
  */
-import { Vector3 } from 'three';
-import { Stage, WebGLUnavailableError } from '../scene/stage.ts';
-import { ArmView } from '../scene/armView.ts';
-import { GoalDrag } from '../scene/goalDrag.ts';
-import { ColumnArrows, FrameAxes } from '../scene/overlays.ts';
-import { LESSON_THEME } from '../scene/palette.ts';
+import type { LessonScene } from './lessonScene.ts';
 import { IK_METHODS, type IKMethod } from '../solver/ik.ts';
-import { computeFrames } from '../solver/kinematics.ts';
 import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
 import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
 import { formatLive } from '../ui/lesson/liveValues.ts';
 import { DEFAULT_STATE, serializeState } from '../ui/urlState.ts';
 import type { PresetName } from '../solver/presets.ts';
 
-/** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
-const ELLIPSOID_SCALE = 0.15;
 /** Solver time per animation frame in live mode. */
 const FRAME_BUDGET_MS = 4;
 /** The λ slider: position 0 is λ = 0, then λ from 10^LAMBDA_LOG_MIN to 10^LAMBDA_LOG_MAX. */
@@ -30,6 +22,8 @@ const LAMBDA_LOG_MIN = -3, LAMBDA_LOG_MAX = 0, LAMBDA_STEPS = 300;
  */
 const MAX_LIVE_SCENES = 4;
 const liveScenes: LessonFigure[] = [];
+/** The three.js part, loaded once for all figures of a page. */
+let sceneModule: Promise<typeof import('./lessonScene.ts')> | undefined;
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
@@ -54,21 +48,13 @@ export function sliderFromLambda(l: number): number {
   return Math.max(1, Math.min(LAMBDA_STEPS, Math.round(t)));
 }
 
-interface Scene {
-  stage: Stage;
-  view: ArmView;
-  ghost: ArmView | null;
-  drag: GoalDrag | null;
-  frames: FrameAxes | null;
-  columns: ColumnArrows | null;
-  onKey: (e: KeyboardEvent) => void;
-}
 
 export class LessonFigure implements ExerciseFigure {
   readonly model: FigureModel;
   /** The ghost arm's solver state (compare=…), driven toward the same goal. */
   readonly ghost: FigureModel | null;
-  private scene: Scene | null = null;
+  private scene: LessonScene | null = null;
+  private sceneLoading = false;
   private raf = 0;
   private inLoop = false;
   private dirty = true;
@@ -82,14 +68,12 @@ export class LessonFigure implements ExerciseFigure {
   private lambdaOut: HTMLOutputElement | null = null;
   private statusEl: HTMLElement;
   private readonly openLink = el('a', '');
-  private readonly ghostFrames: Float64Array;
   /** Frames drawn (for tests and the stats line). */
   framesDrawn = 0;
 
   constructor(readonly element: HTMLElement, readonly options: FigureOptions, private readonly reducedMotion: boolean) {
     this.model = new FigureModel(options);
     this.ghost = options.compare ? new FigureModel({ ...options, method: options.compare }) : null;
-    this.ghostFrames = new Float64Array(16 * (options.chain.n + 1));
     this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
     this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
     this.statusEl = el('p', 'figure-status');
@@ -136,7 +120,7 @@ export class LessonFigure implements ExerciseFigure {
     const samples = pathSamples(this.config, this.chain);
     if (!samples.length) return Promise.resolve();
     this.model.reset(); this.ghost?.reset();
-    this.scene?.view.clearTrail();
+    this.scene?.clearTrail();
     // start on the path: solve to its first point
     this.setGoal(samples[0]);
     for (let i = 0; i < RUN_MAX_ITERATIONS && this.model.status === 'running'; i++) this.model.step(1);
@@ -155,7 +139,7 @@ export class LessonFigure implements ExerciseFigure {
   private advancePlay(g: number[]): void {
     this.model.setGoal(g); this.model.step(1);
     if (this.ghost) { this.ghost.setGoal(g); this.ghost.step(1); }
-    this.scene?.view.pushTrail();
+    this.scene?.pushTrail();
   }
 
   stepOnce(): void {
@@ -168,7 +152,7 @@ export class LessonFigure implements ExerciseFigure {
     this.playing = null; this.solving = null;
     this.model.reset(); this.ghost?.reset();
     if (this.lambdaInput) this.lambdaInput.value = String(sliderFromLambda(this.model.lambda()));
-    this.scene?.view.clearTrail();
+    this.scene?.clearTrail();
     this.wake();
   }
 
@@ -267,17 +251,8 @@ export class LessonFigure implements ExerciseFigure {
   start(): void {
     if (this.running) return;
     this.running = true;
-    if (!this.scene) this.scene = this.createScene();
-    // most recently started last; free the oldest paused scenes beyond the cap
-    const k = liveScenes.indexOf(this);
-    if (k >= 0) liveScenes.splice(k, 1);
-    if (this.scene) liveScenes.push(this);
-    for (let i = 0; liveScenes.length > MAX_LIVE_SCENES && i < liveScenes.length;) {
-      const f = liveScenes[i];
-      if (f.running) { i++; continue; }
-      liveScenes.splice(i, 1);
-      f.disposeScene();
-    }
+    if (!this.scene) void this.createScene();
+    else this.track();
     this.wake();
   }
 
@@ -291,61 +266,50 @@ export class LessonFigure implements ExerciseFigure {
     if (this.solving) { const s = this.solving; this.solving = null; for (let i = 0; i < s.left && this.model.status === 'running'; i++) this.model.step(1); s.done(); }
   }
 
-  private wake(): void {
+  wake(): void {
     this.dirty = true;
     if (this.running && !this.raf && !this.inLoop) this.raf = requestAnimationFrame(this.loop);
   }
 
-  private createScene(): Scene | null {
-    const chain = this.chain, s = chain.scale, o = this.options;
-    this.stageEl.replaceChildren();
-    let stage: Stage;
+  /** Load three.js (once per page) and build the scene; a figure without WebGL says so. */
+  private async createScene(): Promise<void> {
+    if (this.sceneLoading) return;
+    this.sceneLoading = true;
     try {
-      stage = new Stage(this.stageEl, LESSON_THEME, s, { onContextRestored: () => { this.dirty = true; } });
-    } catch (e) {
-      const msg = e instanceof WebGLUnavailableError ? e.message : `The figure could not start: ${(e as Error).message}`;
-      this.stageEl.replaceChildren(el('p', 'figure-error', `${msg} The numbers and sliders below still work.`));
-      return null;
+      const { LessonScene, WebGLUnavailableError } = await (sceneModule ??= import('./lessonScene.ts'));
+      if (!this.running) return;
+      try {
+        this.scene = new LessonScene(this.stageEl, this);
+      } catch (e) {
+        const msg = e instanceof WebGLUnavailableError ? e.message : `The figure could not start: ${(e as Error).message}`;
+        this.stageEl.replaceChildren(el('p', 'figure-error', `${msg} The numbers and sliders below still work.`));
+        return;
+      }
+      this.track();
+      this.wake();
+    } finally {
+      this.sceneLoading = false;
     }
-    stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`);
-    const view = new ArmView(chain, LESSON_THEME);
-    stage.scene.add(view.group);
-    const ghost = this.ghost ? new ArmView(chain, LESSON_THEME, true) : null;
-    if (ghost) stage.scene.add(ghost.group);
-    const frames = o.overlays.has('frames') ? new FrameAxes(chain, 0.12 * s) : null;
-    if (frames) stage.scene.add(frames.object);
-    const columns = o.overlays.has('columns') ? new ColumnArrows(chain, s) : null;
-    if (columns) stage.scene.add(columns.object);
-    const drag = o.drag && this.model.state().goal ? new GoalDrag({
-      stage, goal: view.goal, planar: chain.planar, scale: s,
-      onMove: (p) => this.setGoal([p.x, p.y, p.z]),
-    }) : null;
-    const onKey = (e: KeyboardEvent) => { if (drag?.key(e)) e.preventDefault(); };
-    stage.renderer.domElement.addEventListener('keydown', onKey);
-    const pl = chain.planar;
-    // a planar arm face on (tilted a little, so the hinge axes read as axes), a spatial one from the front-right
-    const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
-    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.3, 0)) : new Vector3(1.2, -1.6, 0.9);
-    stage.frame(center, dir, s, pl ? 2.7 : 2.4);
-    // no scroll hijacking: the mouse wheel scrolls the page, not the camera; a planar arm is
-    // seen face on and needs no orbit at all
-    stage.controls.enableZoom = false;
-    if (pl) stage.controls.enableRotate = stage.controls.enablePan = false;
-    stage.controls.addEventListener("change", () => this.wake());
-    return { stage, view, ghost, drag, frames, columns, onKey };
+  }
+
+  /** Keep at most MAX_LIVE_SCENES scenes: free the least recently started paused ones. */
+  private track(): void {
+    const k = liveScenes.indexOf(this);
+    if (k >= 0) liveScenes.splice(k, 1);
+    liveScenes.push(this);
+    for (let i = 0; liveScenes.length > MAX_LIVE_SCENES && i < liveScenes.length;) {
+      const f = liveScenes[i];
+      if (f.running) { i++; continue; }
+      liveScenes.splice(i, 1);
+      f.disposeScene();
+    }
   }
 
   private disposeScene(): void {
     const sc = this.scene;
     if (!sc) return;
     this.scene = null;
-    sc.stage.renderer.domElement.removeEventListener('keydown', sc.onKey);
-    sc.drag?.dispose();
-    sc.frames?.dispose();
-    sc.columns?.dispose();
-    sc.ghost?.dispose();
-    sc.view.dispose();
-    sc.stage.dispose();
+    sc.dispose();
     this.stageEl.replaceChildren(el('p', 'figure-placeholder', 'The interactive figure starts when it scrolls into view.'));
   }
 
@@ -377,27 +341,8 @@ export class LessonFigure implements ExerciseFigure {
 
   private draw(): void {
     this.dirty = false;
-    const sc = this.scene;
-    if (!sc) return;
-    const s = this.model.state(), o = this.options, rec = s.record;
-    sc.view.update(s.frames);
-    if (s.goal) sc.view.setGoal(s.goal);
-    sc.view.goal.visible = !!s.goal && (o.solve !== 'off' || o.overlays.has('goal'));
-    sc.view.ellipsoid.visible = o.overlays.has('ellipsoid');
-    if (o.overlays.has('ellipsoid')) sc.view.updateEllipsoid(rec, ELLIPSOID_SCALE);
-    sc.view.showSingularDirections(o.overlays.has('singular') ? rec : null, ELLIPSOID_SCALE);
-    sc.view.trail.visible = o.overlays.has('trail');
-    if (o.overlays.has('trail')) sc.view.pushTrail();
-    const showStep = o.solve === 'step' || o.overlays.has('dx');
-    sc.view.showStep(showStep ? this.model.lastStep : null);
-    sc.view.showJointSteps(o.solve === 'step' ? this.model.lastStep : null, s.frames);
-    sc.frames?.update(s.frames);
-    sc.columns?.update(s.frames, s.J6);
-    if (sc.ghost && this.ghost) {
-      computeFrames(this.chain, this.ghost.solver.theta, this.ghostFrames);
-      sc.ghost.update(this.ghostFrames);
-    }
-    sc.stage.render();
+    if (!this.scene) return;
+    this.scene.draw();
     this.framesDrawn++;
   }
 

@@ -1,0 +1,108 @@
+/**
+ * The three.js part of a lesson figure, loaded when the first figure of a page scrolls into
+ * view (the text, formulas and exercises do not wait for three.js): the stage, the arm, its
+ * ghost, the overlays and goal dragging. It draws a FigureModel's state; it holds no state of
+ * its own beyond the trail.
+ */
+import { Vector3 } from 'three';
+import { Stage, WebGLUnavailableError } from '../scene/stage.ts';
+import { ArmView } from '../scene/armView.ts';
+import { GoalDrag } from '../scene/goalDrag.ts';
+import { ColumnArrows, FrameAxes } from '../scene/overlays.ts';
+import { LESSON_THEME } from '../scene/palette.ts';
+import { computeFrames } from '../solver/kinematics.ts';
+import type { FigureModel, FigureOptions } from '../ui/lesson/figureModel.ts';
+
+/** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
+const ELLIPSOID_SCALE = 0.15;
+
+export interface SceneHost {
+  readonly options: FigureOptions;
+  readonly model: FigureModel;
+  readonly ghost: FigureModel | null;
+  setGoal(goal: number[]): void;
+  /** Something changed on screen (camera, context): draw again. */
+  wake(): void;
+}
+
+export class LessonScene {
+  private readonly stage: Stage;
+  private readonly view: ArmView;
+  private readonly ghostView: ArmView | null;
+  private readonly drag: GoalDrag | null;
+  private readonly frames: FrameAxes | null;
+  private readonly columns: ColumnArrows | null;
+  private readonly ghostFrames: Float64Array;
+  private readonly onKey: (e: KeyboardEvent) => void;
+
+  /** Throws WebGLUnavailableError when the browser has no WebGL. */
+  constructor(private readonly container: HTMLElement, private readonly host: SceneHost) {
+    const o = host.options, chain = o.chain, s = chain.scale;
+    container.replaceChildren();
+    this.stage = new Stage(container, LESSON_THEME, s, { onContextRestored: () => host.wake() });
+    const stage = this.stage;
+    stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`);
+    this.view = new ArmView(chain, LESSON_THEME);
+    stage.scene.add(this.view.group);
+    this.ghostView = host.ghost ? new ArmView(chain, LESSON_THEME, true) : null;
+    if (this.ghostView) stage.scene.add(this.ghostView.group);
+    this.ghostFrames = new Float64Array(16 * (chain.n + 1));
+    this.frames = o.overlays.has('frames') ? new FrameAxes(chain, 0.12 * s) : null;
+    if (this.frames) stage.scene.add(this.frames.object);
+    this.columns = o.overlays.has('columns') ? new ColumnArrows(chain, s) : null;
+    if (this.columns) stage.scene.add(this.columns.object);
+    this.drag = o.drag && host.model.state().goal ? new GoalDrag({
+      stage, goal: this.view.goal, planar: chain.planar, scale: s,
+      onMove: (p) => host.setGoal([p.x, p.y, p.z]),
+    }) : null;
+    this.onKey = (e: KeyboardEvent) => { if (this.drag?.key(e)) e.preventDefault(); };
+    stage.renderer.domElement.addEventListener('keydown', this.onKey);
+    const pl = chain.planar;
+    // a planar arm face on (tilted a little, so the hinge axes read as axes), a spatial one from the front-right
+    const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
+    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.3, 0)) : new Vector3(1.2, -1.6, 0.9);
+    stage.frame(center, dir, s, pl ? 2.7 : 2.4);
+    // no scroll hijacking: the mouse wheel scrolls the page, not the camera; a planar arm is
+    // seen face on and needs no orbit at all
+    stage.controls.enableZoom = false;
+    if (pl) stage.controls.enableRotate = stage.controls.enablePan = false;
+    stage.controls.addEventListener('change', () => host.wake());
+  }
+
+  pushTrail(): void { this.view.pushTrail(); }
+  clearTrail(): void { this.view.clearTrail(); }
+
+  draw(): void {
+    const o = this.host.options, model = this.host.model, s = model.state(), rec = s.record, view = this.view;
+    view.update(s.frames);
+    if (s.goal) view.setGoal(s.goal);
+    view.goal.visible = !!s.goal && (o.solve !== 'off' || o.overlays.has('goal'));
+    view.ellipsoid.visible = o.overlays.has('ellipsoid');
+    if (o.overlays.has('ellipsoid')) view.updateEllipsoid(rec, ELLIPSOID_SCALE);
+    view.showSingularDirections(o.overlays.has('singular') ? rec : null, ELLIPSOID_SCALE);
+    view.trail.visible = o.overlays.has('trail');
+    if (o.overlays.has('trail')) view.pushTrail();
+    view.showStep(o.solve === 'step' || o.overlays.has('dx') ? model.lastStep : null);
+    view.showJointSteps(o.solve === 'step' ? model.lastStep : null, s.frames);
+    this.frames?.update(s.frames);
+    this.columns?.update(s.frames, s.J6);
+    const ghost = this.host.ghost;
+    if (this.ghostView && ghost) {
+      computeFrames(o.chain, ghost.solver.theta, this.ghostFrames);
+      this.ghostView.update(this.ghostFrames);
+    }
+    this.stage.render();
+  }
+
+  dispose(): void {
+    this.stage.renderer.domElement.removeEventListener('keydown', this.onKey);
+    this.drag?.dispose();
+    this.frames?.dispose();
+    this.columns?.dispose();
+    this.ghostView?.dispose();
+    this.view.dispose();
+    this.stage.dispose();
+  }
+}
+
+export { WebGLUnavailableError };
