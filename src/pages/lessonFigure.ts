@@ -5,6 +5,7 @@
  * exists (off screen, or without WebGL).
  */
 import type { LessonScene } from './lessonScene.ts';
+import { NO_WEBGL_MESSAGE, webglAvailable } from '../scene/webgl.ts';
 import { IK_METHODS, type IKMethod } from '../solver/ik.ts';
 import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
 import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
@@ -274,6 +275,10 @@ export class LessonFigure implements ExerciseFigure {
   /** Load three.js (once per page) and build the scene; a figure without WebGL says so. */
   private async createScene(): Promise<void> {
     if (this.sceneLoading) return;
+    if (!webglAvailable()) {
+      this.stageEl.replaceChildren(el('p', 'figure-error', `${NO_WEBGL_MESSAGE} The numbers, sliders and exercises below still work.`));
+      return;
+    }
     this.sceneLoading = true;
     try {
       const { LessonScene, WebGLUnavailableError } = await (sceneModule ??= import('./lessonScene.ts'));

@@ -3,15 +3,7 @@
  * none; otherwise load the app (three.js and all), which starts as it is imported.
  */
 import './playground.css';
-
-function webglAvailable(): boolean {
-  try {
-    const c = document.createElement('canvas');
-    return !!(c.getContext('webgl2') ?? c.getContext('webgl'));
-  } catch {
-    return false;
-  }
-}
+import { webglAvailable } from '../scene/webgl.ts';
 
 function showNoWebGL(detail?: string): void {
   const stage = document.getElementById('stage');

@@ -35,4 +35,34 @@ describe.skipIf(!baseURL)('no WebGL', () => {
       await rm(dir, { recursive: true, force: true });
     }
   });
+
+  it('a lesson says so in each figure, and its sliders, formulas and exercises still work', async () => {
+    const dir = await mkdtemp(join(tmpdir(), 'ik-e2e-nowebgl-'));
+    const context = await chromium.launchPersistentContext(dir, {
+      executablePath: findChromium()!, headless: true, viewport: VIEWPORT,
+      args: [...CHROMIUM_ARGS.filter((a) => !a.includes('swiftshader')), '--disable-webgl', '--disable-3d-apis'],
+    });
+    try {
+      const page = await context.newPage();
+      const errors = collectErrors(page);
+      await page.goto(`${baseURL}lessons/02-forward-kinematics.html`);
+      const fig = page.locator('figure.ik-figure').first();
+      await fig.scrollIntoViewIfNeeded();
+      await expect.poll(() => fig.locator('.figure-error').isVisible(), { timeout: 15_000 }).toBe(true);
+      expect(await fig.locator('.figure-error').textContent()).toContain('needs WebGL');
+      expect(await fig.locator('canvas').count()).toBe(0);
+      // a slider still moves the live numbers
+      const x = page.locator('.ik-formula [data-live="x"]').first();
+      const before = await x.textContent();
+      const slider = fig.locator('.figure-sliders input[type=range]').first();
+      await slider.focus();
+      for (let i = 0; i < 20; i++) await page.keyboard.press('ArrowRight');
+      await expect.poll(() => x.textContent(), { timeout: 5_000 }).not.toBe(before);
+      await screenshot(page, 'lesson-no-webgl');
+      expectNoConsoleErrors(errors, 'the lesson without WebGL');
+    } finally {
+      await context.close();
+      await rm(dir, { recursive: true, force: true });
+    }
+  });
 });
