@@ -154,7 +154,8 @@ const ghostLabel = () => (state.method === 'pinv' ? 'DLS' : 'pinv');
 
 function disposeWorld(): void {
   if (!world) return;
-  if (guiState.orientation) { rotateGizmo?.controls.detach(); if (rotateGizmo) rotateGizmo.helper.visible = false; goalAxes.visible = effectorAxes.visible = false; guiState.orientation = false; }
+  if (guiState.orientation) { goalAxes.visible = effectorAxes.visible = false; guiState.orientation = false; }
+  if (goalGizmo) { goalGizmo.controls.detach(); goalGizmo.helper.visible = false; }
   world.drag.dispose();
   world.view.dispose();
   world.ghost?.view.dispose();
@@ -191,8 +192,9 @@ function build(name: PresetName | 'custom', theta: number[] | null, goal: [numbe
   const drag = new GoalDrag({
     stage, goal: view.goal, planar: chain.planar, scale: s,
     onMove: (pt) => setGoal([pt.x, pt.y, pt.z]),
-    // with an orientation goal, a press on the goal turns it (the gizmo); arrows still move it
-    blocked: () => guiState.orientation,
+    // a press on the gizmo (spatial chains) is the gizmo's; a press on the sphere itself drags
+    // it in the camera plane; with an orientation goal the sphere turns; arrows still move it
+    blocked: () => guiState.orientation || (goalGizmo !== null && goalGizmo.controls.axis !== null && goalGizmo.controls.object === world.view.goal),
   });
   let ghost: Ghost | null = null;
   if (state.compare) {
@@ -208,6 +210,7 @@ function build(name: PresetName | 'custom', theta: number[] | null, goal: [numbe
   const dir = chain.planar ? new Vector3(chain.planar.normal[0], chain.planar.normal[1], chain.planar.normal[2]).add(new Vector3(0, -0.15, 0)) : new Vector3(1.2, -1.6, 0.9);
   stage.frame(center, dir, s);
   world.record = solver.evaluate();
+  if (!chain.planar) void attachGizmo('translate');
   stepsThisSession = 0;
   errorChart?.clear();
   stepChart?.clear();
@@ -231,7 +234,34 @@ function setGoal(p: [number, number, number]): void {
 // Orientation goals (spatial chains): the goal's frame, turned with three.js TransformControls
 // in rotate mode (loaded when first needed); the angular rows of J then join the task.
 // ------------------------------------------------------------------------------------------
-let rotateGizmo: { controls: TransformControls; helper: Object3D } | null = null;
+let goalGizmo: { controls: TransformControls; helper: Object3D } | null = null;
+
+/**
+ * The goal's gizmo (spatial chains): TransformControls in translate mode moves the goal along
+ * an axis or in an axis plane; in rotate mode (orientation goals) it turns the goal's frame.
+ * Loaded when first needed.
+ */
+async function attachGizmo(mode: 'translate' | 'rotate'): Promise<void> {
+  if (!goalGizmo) {
+    const { TransformControls } = await import('three/examples/jsm/controls/TransformControls.js');
+    const controls = new TransformControls(stage.camera, stage.renderer.domElement);
+    controls.setSpace('world');
+    controls.addEventListener('dragging-changed', (e) => { stage.controls.enabled = !(e as unknown as { value: boolean }).value; });
+    controls.addEventListener('objectChange', () => {
+      const p = world.view.goal.position;
+      // translate: the gizmo moved the goal; rotate: it turned it, and the position stays
+      setGoal(controls.mode === 'translate' ? [p.x, p.y, p.z] : world.solver.goal.position);
+    });
+    const helper = controls.getHelper();
+    stage.scene.add(helper);
+    goalGizmo = { controls, helper };
+  }
+  if (world.chain.planar) return;
+  goalGizmo.controls.setMode(mode);
+  goalGizmo.controls.size = mode === 'rotate' ? 0.7 : 0.6;
+  goalGizmo.controls.attach(world.view.goal);
+  goalGizmo.helper.visible = true;
+}
 const goalAxes = new AxesHelper(1);
 const effectorAxes = new AxesHelper(1);
 goalAxes.visible = effectorAxes.visible = false;
@@ -259,23 +289,9 @@ async function setOrientationGoal(on: boolean): Promise<void> {
     // start from the end effector's orientation, so that nothing jumps
     const f = computeFrames(world.chain, world.solver.theta, new Float64Array(16 * (world.chain.n + 1)));
     world.view.goal.quaternion.setFromRotationMatrix(new Matrix4().fromArray(f, 16 * world.chain.n));
-    if (!rotateGizmo) {
-      const { TransformControls } = await import('three/examples/jsm/controls/TransformControls.js');
-      const controls = new TransformControls(stage.camera, stage.renderer.domElement);
-      controls.setMode('rotate');
-      controls.setSpace('world');
-      controls.addEventListener('dragging-changed', (e) => { stage.controls.enabled = !(e as unknown as { value: boolean }).value; });
-      controls.addEventListener('objectChange', () => setGoal(world.solver.goal.position));
-      const helper = controls.getHelper();
-      stage.scene.add(helper);
-      rotateGizmo = { controls, helper };
-    }
-    rotateGizmo.controls.size = 0.7;
-    rotateGizmo.controls.attach(world.view.goal);
-    rotateGizmo.helper.visible = true;
-  } else if (rotateGizmo) {
-    rotateGizmo.controls.detach();
-    rotateGizmo.helper.visible = false;
+    await attachGizmo('rotate');
+  } else if (!world.chain.planar) {
+    await attachGizmo('translate');
   }
   goalAxes.visible = effectorAxes.visible = on;
   if (on) {
@@ -674,6 +690,12 @@ const api = {
     return { status: r.status, iterations: r.iterations, positionError: r.positionError };
   },
   toScreen: (p: [number, number, number]) => stage.toScreen(new Vector3(p[0], p[1], p[2])),
+  /** The goal's gizmo (spatial chains): its mode, the handle under the pointer, and whether it is attached. */
+  gizmo: () => ({
+    mode: goalGizmo?.controls.mode ?? null,
+    axis: goalGizmo?.controls.axis ?? null,
+    attached: !!goalGizmo && goalGizmo.controls.object === world.view.goal,
+  }),
   stateURL,
   frameStats: () => ({ frames, solverMsP95: p95(frameMs), fps: fpsWindow.length }),
   /** three.js's counts of live GPU resources (for leak checks). */

@@ -4,7 +4,7 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import { screenshot, withPage, nextFrames } from './harness.ts';
-import { waitForIk, type IkWindow, type Vec3 } from './ik-contract.ts';
+import { ikState, toScreen, waitForIk, type IkWindow, type Vec3 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 const url = (q = '') => (q ? `${baseURL}?${q}` : baseURL);
@@ -192,6 +192,34 @@ describe.skipIf(!baseURL)('links and paths', () => {
       // 60 samples, one iteration each, for both arms: the goal moves out past the reach (1.7)
       await page.waitForFunction(() => Math.hypot(...(window as unknown as W).ik.goal().position) > 1.7, undefined, { timeout: 30_000, polling: 'raf' });
       await screenshot(page, 'playground-demo-path');
+    });
+  });
+
+  it('arm7: the translate gizmo moves the goal along the axis that is dragged', async () => {
+    await withPage(`${baseURL}?preset=arm7&mode=pause`, async ({ page }) => {
+      await waitForIk(page);
+      const gizmo = () => page.evaluate(() => (window as unknown as { ik: { gizmo(): { mode: string | null; axis: string | null; attached: boolean } } }).ik.gizmo());
+      await expect.poll(async () => (await gizmo()).attached, { timeout: 10_000 }).toBe(true);
+      expect((await gizmo()).mode).toBe('translate');
+      const g0 = (await ikState(page)).goal;
+      // walk from the goal along the screen image of +x until the pointer is over the X handle
+      const c = await toScreen(page, g0);
+      const tip = await toScreen(page, [g0[0] + 0.3, g0[1], g0[2]]);
+      const len = Math.hypot(tip.x - c.x, tip.y - c.y), ux = (tip.x - c.x) / len, uy = (tip.y - c.y) / len;
+      let at: { x: number; y: number } | null = null;
+      for (let d = 6; d < 160 && !at; d += 3) {
+        await page.mouse.move(c.x + ux * d, c.y + uy * d);
+        if ((await gizmo()).axis === 'X') at = { x: c.x + ux * d, y: c.y + uy * d };
+      }
+      expect(at, 'the X handle of the gizmo is under the pointer somewhere along +x').not.toBeNull();
+      await page.mouse.down();
+      for (let k = 1; k <= 8; k++) await page.mouse.move(at!.x + ux * 5 * k, at!.y + uy * 5 * k);
+      await page.mouse.up();
+      const g1 = (await ikState(page)).goal;
+      expect(g1[0] - g0[0], 'the goal moved along +x').toBeGreaterThan(0.02);
+      expect(Math.abs(g1[1] - g0[1])).toBeLessThan(1e-9);
+      expect(Math.abs(g1[2] - g0[2])).toBeLessThan(1e-9);
+      await screenshot(page, 'playground-arm7-translate-gizmo');
     });
   });
 });
