@@ -419,7 +419,8 @@ function replayAll(format: 'csv' | 'json'): void {
 // Controls (lil-gui): preset, method, λ on a log slider that includes 0, mode
 // ------------------------------------------------------------------------------------------
 const guiState = {
-  preset: state.preset as PresetName,
+  /** The chain menu: a preset, or 'custom' while a chain from JSON is loaded. */
+  preset: state.preset as PresetName | 'custom',
   method: state.method as IKMethod,
   /** slider position t ∈ [0, 1]: λ = 0 at t = 0, else 10^(4t − 4) · scale */
   lambdaSlider: 0.67,
@@ -434,7 +435,16 @@ const guiState = {
   stepsPerFrame: MAX_STEPS_PER_FRAME,
 };
 const gui = new GUI({ container: $('controls'), title: 'Controls' });
-gui.add(guiState, 'preset', PRESET_NAMES).name('chain').onChange((v: PresetName) => { build(v, null, null); });
+let lastCustom: Chain | null = null;
+const chainMenu = gui.add(guiState, 'preset', [...PRESET_NAMES, 'custom']).name('chain').onChange((v: PresetName | 'custom') => {
+  if (v !== 'custom') { build(v, null, null); return; }
+  if (lastCustom) { build('custom', null, null, lastCustom); return; }
+  // nothing to show yet: stay on the chain we have and say where custom chains come from
+  guiState.preset = world.name;
+  chainMenu.updateDisplay();
+  customBox.open = true;
+  notify(['A custom chain comes from JSON: paste a ChainSpec under “Custom chain (JSON)” below and press Load.']);
+});
 gui.add(guiState, 'method', IK_METHODS).name('method').onChange((v: IKMethod) => {
   state.method = v;
   world.solver.setOptions({ method: v });
@@ -729,7 +739,10 @@ function loadChain(text: string): void {
     throw new ChainSpecError('joints', 'give the chain some length: every link offset (origin.xyz) and the tool are zero, so there is nothing to draw or to move');
   }
   state.chain = text;
+  lastCustom = chain;
   build('custom', null, null, chain);
+  guiState.preset = 'custom';
+  chainMenu.updateDisplay();
 }
 
 const customBox = document.createElement('details');
@@ -772,6 +785,7 @@ if (state.chain !== null) {
 }
 const urlMaxStep = state.maxStep;
 build(initialChain ? 'custom' : state.preset, state.theta, state.goal, initialChain);
+if (initialChain) { lastCustom = initialChain; guiState.preset = 'custom'; chainMenu.updateDisplay(); }
 setMode(mode);
 {
   // the slider shows the λ in use: the fixed one, or λ_max of variable damping

@@ -93,6 +93,9 @@ describe.skipIf(!baseURL)('playground modes', () => {
       await page.goto(state.link);
       await waitForIk(page);
       expect(await page.evaluate(() => ({ preset: (window as unknown as W).ik.preset, name: (window as unknown as W).ik.chain.name }))).toEqual({ preset: 'custom', name: 'my arm' });
+      // the chain menu says "custom", not the preset it came from
+      const menu = page.locator('.lil-controller', { has: page.locator('.lil-name', { hasText: /^chain$/ }) }).locator('select');
+      expect(await menu.evaluate((sel) => (sel as HTMLSelectElement).value)).toBe('custom');
       await screenshot(page, 'playground-custom-chain');
     });
   });
