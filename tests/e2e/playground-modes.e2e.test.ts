@@ -48,9 +48,16 @@ describe.skipIf(!baseURL)('playground modes', () => {
     });
   });
 
-  it('switching presets 100 times leaves the GPU resources at their baseline (everything is disposed)', async () => {
+  it('switching presets 100 times leaves the GPU resources and the JS heap at their baseline (everything is disposed)', async () => {
     await withPage(url('preset=planar2'), async ({ page }) => {
       await waitForIk(page);
+      const cdp = await page.context().newCDPSession(page);
+      /** JS heap in use after a full garbage collection (Chrome DevTools Protocol). */
+      const heap = async () => {
+        await cdp.send('HeapProfiler.collectGarbage');
+        await cdp.send('HeapProfiler.collectGarbage');
+        return (await cdp.send('Runtime.getHeapUsage')).usedSize;
+      };
       const names = ['planar2', 'planar3', 'lamp', 'arm7', 'puma6', 'snake'];
       // one round first, so that every shader program exists (programs are cached by design)
       for (const n of names) {
@@ -60,14 +67,28 @@ describe.skipIf(!baseURL)('playground modes', () => {
       await page.evaluate(() => (window as unknown as W).ik.setPreset('planar2'));
       await nextFrames(page, 2);
       const base = await page.evaluate(() => (window as unknown as W).ik.rendererInfo());
-      for (let i = 0; i < 100; i++) {
-        await page.evaluate((p) => (window as unknown as W).ik.setPreset(p), names[i % names.length]);
-        if (i % 10 === 0) await nextFrames(page, 1);
-      }
-      await page.evaluate(() => (window as unknown as W).ik.setPreset('planar2'));
-      await nextFrames(page, 3);
+      // 100 switches, in one call: every page.evaluate leaves a script behind in the page's heap
+      // (DevTools keeps them), so a call per switch would measure the test, not the page
+      const switch100 = () => page.evaluate(async (ns) => {
+        for (let i = 0; i < 100; i++) {
+          (window as unknown as W).ik.setPreset(ns[i % ns.length]);
+          if (i % 10 === 0) await new Promise((r) => requestAnimationFrame(r));
+        }
+        (window as unknown as W).ik.setPreset('planar2');
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      }, names);
+      // V8 and three.js warm up over the first switches (compiled code, caches), so the heap's
+      // baseline is taken after 100 of them; a leak then shows as growth over 100 more
+      await switch100();
+      const heap0 = await heap();
+      await switch100();
+      const heap1 = await heap();
+      await nextFrames(page, 2);
       const after = await page.evaluate(() => (window as unknown as W).ik.rendererInfo());
       expect(after).toEqual(base);
+      console.log(`[e2e] JS heap after GC: ${(heap0 / 1e6).toFixed(2)} MB after 100 preset switches, ${(heap1 / 1e6).toFixed(2)} MB after 100 more`);
+      // one leaked world per switch (the snake's arm view alone is tens of kB) would add megabytes
+      expect(heap1 - heap0, 'the JS heap grows by less than 512 kB over 100 more switches').toBeLessThan(512 * 1024);
     });
   });
 
