@@ -1,11 +1,12 @@
 import { defineConfig } from 'vitest/config';
 import { lessonsPlugin } from './build/lessons/plugin.ts';
+import { bundleReport } from './build/bundleReport.ts';
 
 // Relative base: the built site works from any static host, any sub-path, or a file share.
 export default defineConfig({
   base: './',
   // lessons/*.md → lessons/<name>.html, and the lesson index (see lessons/README.md)
-  plugins: [lessonsPlugin()],
+  plugins: [lessonsPlugin(), bundleReport()],
   build: {
     target: 'es2022',
     sourcemap: false,

@@ -17,7 +17,7 @@ import {
   parseAttributes, parseNumberOption, validateOptions,
 } from '../../src/ui/lesson/schema.ts';
 import { FigureModel, FigureOptionError, readFigureOptions } from '../../src/ui/lesson/figureModel.ts';
-import { formatLive, liveValue } from '../../src/ui/lesson/liveValues.ts';
+import { formatLiveName, liveValue } from '../../src/ui/lesson/liveValues.ts';
 
 export class LessonError extends Error {
   constructor(readonly file: string, readonly line: number, readonly reason: string) {
@@ -307,7 +307,7 @@ function expandLive(ctx: Ctx, tex: string, model: FigureModel, line: number): st
   const one = (name: string, digits: number) => {
     const v = liveValue(name, s);
     if (v === undefined) throw new LessonError(ctx.file, line, `\\live{${name}}: no such number for the figure ${model.id} (preset ${model.config.preset}, ${n} joints, ${m} task rows); lessons/README.md lists the names`);
-    return `\\htmlData{live=${name},digits=${digits}}{\\text{${formatLive(v, digits)}}}`;
+    return `\\htmlData{live=${name},digits=${digits}}{\\text{${formatLiveName(name, v, digits)}}}`;
   };
   tex = tex.replace(/\\livematrix\s*(?:\[(\d)\])?\s*\{([A-Za-z]+\d*)\}/g, (_all, dg: string | undefined, which: string) => {
     const digits = dg ? Number(dg) : 3;

@@ -19,6 +19,8 @@ type PlotKindName = PlotKind;
 
 const params = new URLSearchParams(location.search);
 const teacher = params.has('teacher');
+// ?projector: larger type and figures, for a room (the page is light already)
+if (params.has('projector')) document.body.classList.add('projector');
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
 const root = document.documentElement;
 for (const [k, v] of Object.entries(LESSON_COLORS)) root.style.setProperty(`--ik-${k}`, cssColor(v));
@@ -27,7 +29,7 @@ if (teacher) {
   for (const b of document.querySelectorAll<HTMLElement>('.teacher-badge')) b.hidden = false;
   // keep ?teacher on the links between lessons
   for (const a of document.querySelectorAll<HTMLAnchorElement>('a[href$=".html"]')) {
-    if (!a.getAttribute('href')!.startsWith('../')) a.href = `${a.getAttribute('href')}?teacher`;
+    if (!a.getAttribute('href')!.startsWith('../')) a.href = `${a.getAttribute('href')}?teacher${params.has('projector') ? '&projector' : ''}`;
   }
 }
 
@@ -108,7 +110,18 @@ if (lessonSlug) {
   }
 }
 for (const b of document.querySelectorAll<HTMLButtonElement>('.progress-reset')) {
+  // two presses, so that one stray click does not wipe a student's work
+  const label = b.textContent ?? '';
+  let armed = 0;
   b.addEventListener('click', () => {
+    if (!armed) {
+      b.textContent = 'Press again to reset (your answers will be cleared)';
+      armed = window.setTimeout(() => { armed = 0; b.textContent = label; }, 5000);
+      return;
+    }
+    clearTimeout(armed);
+    armed = 0;
+    b.textContent = label;
     if (b.dataset.all) resetProgress(); else if (lessonSlug) resetProgress(lessonSlug);
     for (const x of exercises) x.reset();
     updateProgress();

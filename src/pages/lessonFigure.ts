@@ -8,8 +8,9 @@ import type { LessonScene } from './lessonScene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../scene/webgl.ts';
 import { IK_METHODS, type IKMethod } from '../solver/ik.ts';
 import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
+import { pathStart } from '../ui/lesson/checks.ts';
 import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
-import { formatLive } from '../ui/lesson/liveValues.ts';
+import { formatLive, formatLiveName } from '../ui/lesson/liveValues.ts';
 import { DEFAULT_STATE, serializeState } from '../ui/urlState.ts';
 import type { PresetName } from '../solver/presets.ts';
 
@@ -25,6 +26,10 @@ const MAX_LIVE_SCENES = 4;
 const liveScenes: LessonFigure[] = [];
 /** The three.js part, loaded once for all figures of a page. */
 let sceneModule: Promise<typeof import('./lessonScene.ts')> | undefined;
+/** Joint sliders move in steps of this many degrees. */
+const SLIDER_STEP_DEG = 0.1;
+/** Path samples played per second. */
+const PLAY_RATE = 12;
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
@@ -60,7 +65,7 @@ export class LessonFigure implements ExerciseFigure {
   private inLoop = false;
   private dirty = true;
   private running = false;
-  private playing: { samples: number[][]; i: number; done: () => void } | null = null;
+  private playing: { samples: number[][]; i: number; last: number; done: () => void } | null = null;
   private solving: { left: number; done: () => void } | null = null;
   private readonly stageEl: HTMLElement;
   private readonly controlsEl: HTMLElement;
@@ -116,23 +121,32 @@ export class LessonFigure implements ExerciseFigure {
     return this.play();
   }
 
-  /** Move the goal along the path, one iteration per sample (as the path plots replay it). */
+  /**
+   * Move the goal along the path, one iteration per sample, with the lecture's plain iteration
+   * from the same start as the path plots and checks: what plays is what they replay.
+   */
   play(): Promise<void> {
     const samples = pathSamples(this.config, this.chain);
     if (!samples.length) return Promise.resolve();
+    this.playing = null; this.solving = null;
     this.model.reset(); this.ghost?.reset();
+    const start = pathStart(this);
+    for (const m of [this.model, this.ghost]) {
+      if (!m) continue;
+      m.setTheta(start);
+      m.setGoal(samples[0]);
+      m.setPlain(true);
+    }
     this.scene?.clearTrail();
-    // start on the path: solve to its first point
-    this.setGoal(samples[0]);
-    for (let i = 0; i < RUN_MAX_ITERATIONS && this.model.status === 'running'; i++) this.model.step(1);
-    if (this.ghost) for (let i = 0; i < RUN_MAX_ITERATIONS && this.ghost.status === 'running'; i++) this.ghost.step(1);
+    const finish = () => { this.model.setPlain(false); this.ghost?.setPlain(false); };
     return new Promise((done) => {
       if (this.reducedMotion || !this.running) {
-        for (let i = 1; i < samples.length; i++) this.advancePlay(samples[i]);
+        for (const g of samples) this.advancePlay(g);
+        finish();
         done();
         return;
       }
-      this.playing = { samples, i: 1, done };
+      this.playing = { samples, i: 0, last: 0, done: () => { finish(); done(); } };
       this.wake();
     });
   }
@@ -163,18 +177,20 @@ export class LessonFigure implements ExerciseFigure {
     if (c.has('sliders') || this.options.solve === 'off') {
       const group = el('div', 'figure-sliders');
       for (let j = 0; j < chain.n; j++) {
-        const lo = Number.isFinite(chain.lower[j]) ? chain.lower[j] : -Math.PI;
-        const hi = Number.isFinite(chain.upper[j]) ? chain.upper[j] : Math.PI;
+        // in degrees, on a 0.1° grid, so that 0, ±90° and ±180° can be set exactly
+        const toDeg = 180 / Math.PI;
+        const lo = Number.isFinite(chain.lower[j]) ? Math.ceil(chain.lower[j] * toDeg * 10) / 10 : -180;
+        const hi = Number.isFinite(chain.upper[j]) ? Math.floor(chain.upper[j] * toDeg * 10) / 10 : 180;
         const label = el('label', 'slider');
         const name = el('span', 'slider-name', `θ${String(j + 1).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)])}`);
         const input = el('input', '');
-        input.type = 'range'; input.min = String(lo); input.max = String(hi); input.step = '0.001';
-        input.value = String(this.model.state().theta[j]);
-        input.setAttribute('aria-label', `θ${j + 1}, joint ${chain.jointNames[j]}, in radians`);
+        input.type = 'range'; input.min = String(lo); input.max = String(hi); input.step = String(SLIDER_STEP_DEG);
+        input.value = String(this.model.state().theta[j] * toDeg);
+        input.setAttribute('aria-label', `θ${j + 1}, joint ${chain.jointNames[j]}, in degrees`);
         const out = el('output', 'slider-value');
         input.addEventListener('input', () => {
           const th = Float64Array.from(this.model.state().theta);
-          th[j] = Number(input.value);
+          th[j] = Number(input.value) / toDeg;
           this.setTheta(th);
         });
         label.append(name, input, out);
@@ -222,13 +238,14 @@ export class LessonFigure implements ExerciseFigure {
   private syncControls(): void {
     const s = this.model.state();
     this.sliders.forEach(({ input, out }, j) => {
-      if (document.activeElement !== input) input.value = String(s.theta[j]);
-      out.textContent = `${formatLive(s.theta[j], 2)} rad`;
+      const deg = (s.theta[j] * 180) / Math.PI;
+      if (document.activeElement !== input) input.value = String(deg);
+      out.textContent = `${formatLiveName('deg', deg, 1)}° · ${formatLiveName('theta', s.theta[j], 2)} rad`;
     });
     if (this.lambdaOut) this.lambdaOut.textContent = formatLive(this.model.lambda(), 3);
     this.openLink.href = `../index.html?${this.playgroundQuery()}`;
     const r = s.record, st = this.model.status;
-    const words = st === 'running' ? (this.options.solve === 'off' || !s.goal ? '' : r.positionError < 1e-6 ? 'at the goal' : 'iterating') : st;
+    const words = st === 'running' ? (this.options.solve === 'off' || !s.goal ? '' : r.positionError < this.model.solver.options.tolerance ? 'at the goal' : this.options.solve === 'step' ? 'press Step' : 'iterating') : st;
     this.statusEl.textContent = `${words ? `${words} · ` : ''}κ = ${formatLive(r.kappa, 1)}${s.goal ? ` · ‖G − E‖ = ${formatLive(r.positionError, 3)}` : ''}`;
   }
 
@@ -325,9 +342,13 @@ export class LessonFigure implements ExerciseFigure {
     let busy = false;
     const t0 = performance.now();
     if (this.playing) {
+      // PLAY_RATE samples a second, so that a spike lasts long enough to be seen
       const p = this.playing;
-      this.advancePlay(p.samples[p.i++]);
-      if (p.i >= p.samples.length) { this.playing = null; p.done(); }
+      if (t0 - p.last >= 1000 / PLAY_RATE) {
+        p.last = t0;
+        this.advancePlay(p.samples[p.i++]);
+        if (p.i >= p.samples.length) { this.playing = null; p.done(); }
+      }
       busy = true;
     } else if (this.solving) {
       const s = this.solving;

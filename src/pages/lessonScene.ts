@@ -13,8 +13,13 @@ import { LESSON_THEME } from '../scene/palette.ts';
 import { computeFrames } from '../solver/kinematics.ts';
 import type { FigureModel, FigureOptions } from '../ui/lesson/figureModel.ts';
 
-/** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
-const ELLIPSOID_SCALE = 0.15;
+/**
+ * The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian): larger than the
+ * playground's 0.15, so that the ellipse and its collapse read at a glance in a lesson.
+ */
+const ELLIPSOID_SCALE = 0.3;
+/** Length of the local frames' axes, × the chain's reach. */
+const FRAME_AXIS_LENGTH = 0.2;
 
 export interface SceneHost {
   readonly options: FigureOptions;
@@ -43,11 +48,12 @@ export class LessonScene {
     const stage = this.stage;
     stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`);
     this.view = new ArmView(chain, LESSON_THEME);
+    (this.view.ellipsoid.material as { opacity: number }).opacity = 0.42;
     stage.scene.add(this.view.group);
     this.ghostView = host.ghost ? new ArmView(chain, LESSON_THEME, true) : null;
     if (this.ghostView) stage.scene.add(this.ghostView.group);
     this.ghostFrames = new Float64Array(16 * (chain.n + 1));
-    this.frames = o.overlays.has('frames') ? new FrameAxes(chain, 0.12 * s) : null;
+    this.frames = o.overlays.has('frames') ? new FrameAxes(chain, FRAME_AXIS_LENGTH * s) : null;
     if (this.frames) stage.scene.add(this.frames.object);
     this.columns = o.overlays.has('columns') ? new ColumnArrows(chain, s) : null;
     if (this.columns) stage.scene.add(this.columns.object);
@@ -57,6 +63,15 @@ export class LessonScene {
     }) : null;
     this.onKey = (e: KeyboardEvent) => { if (this.drag?.key(e)) e.preventDefault(); };
     stage.renderer.domElement.addEventListener('keydown', this.onKey);
+    // touch: the canvas takes every gesture (touch-action: none, for dragging the goal), so a
+    // finger that does not grab the goal of a planar figure (which has no orbit) scrolls the page
+    if (chain.planar) {
+      const canvas = stage.renderer.domElement;
+      canvas.addEventListener('pointerdown', this.onTouchDown);
+      canvas.addEventListener('pointermove', this.onTouchMove);
+      canvas.addEventListener('pointerup', this.onTouchUp);
+      canvas.addEventListener('pointercancel', this.onTouchUp);
+    }
     const pl = chain.planar;
     // a planar arm face on (tilted a little, so the hinge axes read as axes), a spatial one from the front-right
     const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
@@ -69,7 +84,26 @@ export class LessonScene {
     stage.controls.addEventListener('change', () => host.wake());
   }
 
-  pushTrail(): void { this.view.pushTrail(); }
+  /** Add E of the model's current pose to the trail (also between draws, when a path runs at once). */
+  private scrolling: { id: number; y: number } | null = null;
+  private readonly onTouchDown = (e: PointerEvent) => {
+    if (e.pointerType !== 'touch' || this.drag?.active) return;
+    this.scrolling = { id: e.pointerId, y: e.clientY };
+  };
+  private readonly onTouchMove = (e: PointerEvent) => {
+    const sc = this.scrolling;
+    if (!sc || e.pointerId !== sc.id) return;
+    window.scrollBy(0, sc.y - e.clientY);
+    sc.y = e.clientY;
+  };
+  private readonly onTouchUp = (e: PointerEvent) => {
+    if (this.scrolling?.id === e.pointerId) this.scrolling = null;
+  };
+
+  pushTrail(): void {
+    this.view.update(this.host.model.state().frames);
+    this.view.pushTrail();
+  }
   clearTrail(): void { this.view.clearTrail(); }
 
   draw(): void {
@@ -82,8 +116,9 @@ export class LessonScene {
     view.showSingularDirections(o.overlays.has('singular') ? rec : null, ELLIPSOID_SCALE);
     view.trail.visible = o.overlays.has('trail');
     if (o.overlays.has('trail')) view.pushTrail();
-    view.showStep(o.solve === 'step' || o.overlays.has('dx') ? model.lastStep : null);
-    view.showJointSteps(o.solve === 'step' ? model.lastStep : null, s.frames);
+    // the next step, as the formulas show it: dX from E toward G, and the dΘ_j it asks of the joints
+    view.showStep(o.solve === 'step' || o.overlays.has('dx') ? rec : null);
+    view.showJointSteps(o.solve === 'step' ? rec : null, s.frames);
     this.frames?.update(s.frames);
     this.columns?.update(s.frames, s.J6);
     const ghost = this.host.ghost;
@@ -95,7 +130,12 @@ export class LessonScene {
   }
 
   dispose(): void {
-    this.stage.renderer.domElement.removeEventListener('keydown', this.onKey);
+    const canvas = this.stage.renderer.domElement;
+    canvas.removeEventListener('keydown', this.onKey);
+    canvas.removeEventListener('pointerdown', this.onTouchDown);
+    canvas.removeEventListener('pointermove', this.onTouchMove);
+    canvas.removeEventListener('pointerup', this.onTouchUp);
+    canvas.removeEventListener('pointercancel', this.onTouchUp);
     this.drag?.dispose();
     this.frames?.dispose();
     this.columns?.dispose();

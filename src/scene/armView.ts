@@ -76,7 +76,7 @@ export class ArmView {
       this.materials.push(m);
       return m;
     };
-    const linkMat = mat(ghost ? theme.highlight : theme.link);
+    const linkMat = mat(ghost ? theme.ghost ?? theme.highlight : theme.link);
     // instance colours multiply the material's: a white material, coloured per joint
     const jointMat = mat(0xffffff);
     this.jointColor = new Color(theme.joint);
@@ -96,7 +96,7 @@ export class ArmView {
     this.ellipsoid = new Mesh(this.unitSphere, mat(theme.ellipsoid, { transparent: true, opacity: 0.28 }));
     this.ellipsoid.name = 'manipulability ellipsoid';
     this.group.add(this.effector, this.goal, this.ellipsoid);
-    this.dxArrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, theme.highlight, 0.2 * s * 0.15, 0.1 * s * 0.15);
+    this.dxArrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, theme.step ?? theme.highlight, 0.2 * s * 0.15, 0.1 * s * 0.15);
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
     this.trailPositions = new Float32Array(3 * TRAIL_LENGTH);
@@ -109,7 +109,7 @@ export class ArmView {
     for (let j = 0; j < chain.n; j++) {
       const g = new BufferGeometry();
       g.setAttribute('position', new BufferAttribute(new Float32Array(3 * (ARC_SEGMENTS + 1)), 3));
-      const arc = new Line(g, new LineBasicMaterial({ color: theme.highlight }));
+      const arc = new Line(g, new LineBasicMaterial({ color: theme.step ?? theme.highlight }));
       arc.visible = false;
       arc.frustumCulled = false;
       this.arcs.push(arc);

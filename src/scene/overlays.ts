@@ -25,7 +25,9 @@ export class FrameAxes {
     const g = new BufferGeometry();
     g.setAttribute('position', new BufferAttribute(this.positions, 3));
     g.setAttribute('color', new BufferAttribute(colors, 3));
-    this.object = new LineSegments(g, new LineBasicMaterial({ vertexColors: true }));
+    // drawn over the arm: the axes start inside the joints, and would be hidden there
+    this.object = new LineSegments(g, new LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true }));
+    this.object.renderOrder = 2;
     this.object.name = 'local frames';
     this.object.frustumCulled = false;
   }

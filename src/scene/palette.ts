@@ -23,6 +23,10 @@ export interface Theme {
   goal: number;
   ellipsoid: number;
   highlight: number;
+  /** The compare (ghost) arm; the highlight colour when not given. */
+  ghost?: number;
+  /** The step dX and the dΘ arcs; the highlight colour when not given. */
+  step?: number;
   /** Line and tube thickness factor. */
   thickness: number;
 }
@@ -58,6 +62,9 @@ export const LESSON_THEME: Theme = {
   grid: 0xc9c9c4,
   // a neutral arm, so that the coloured overlays (u_j, v_j, the ellipse, dX) stand out
   link: 0x6b7078,
+  // dX = G − E in the goal's colour; the pseudoinverse's ghost in the plots' pinv colour
+  step: OKABE_ITO.vermillion,
+  ghost: OKABE_ITO.orange,
   thickness: 2,
 };
 
@@ -73,7 +80,7 @@ export const LESSON_COLORS = {
   link: LESSON_THEME.link,
   joint: LESSON_THEME.joint,
   ellipsoid: LESSON_THEME.ellipsoid,
-  dx: LESSON_THEME.highlight,
+  dx: OKABE_ITO.vermillion,
   dtheta: OKABE_ITO.vermillion,
   pinv: OKABE_ITO.orange,
   dls: OKABE_ITO.blue,

@@ -151,6 +151,11 @@ export class SVDWorkspace implements SVDResult {
   cyclic = new Int32Array(0);
   /** Long-side vectors of the preconditioned path (k×L). */
   house2 = new Float64Array(0);
+  /** jacobiSweeps6: c, s, t, γ and whether to rotate, per pair of a round, and the rows' norms. */
+  round6 = new Float64Array(0);
+  /** jacobiSweeps6: the row at each ring position, and the rows by decreasing norm. */
+  ring6 = new Int32Array(6);
+  rank6 = new Int32Array(6);
   private shapeM = -1;
   private shapeN = -1;
   private warmValid = false;
@@ -165,8 +170,8 @@ export class SVDWorkspace implements SVDResult {
     if (m === this.shapeM && n === this.shapeN) return this;
     const k = Math.min(m, n), L = Math.max(m, n);
     // every Float64 buffer in one arena (see arenaViews)
-    [this.U, this.S, this.V, this.w, this.q, this.qPrev, this.house, this.houseBeta, this.colKey, this.d, this.long, this.house2] =
-      arenaViews([m * k, k, n * k, k * L, k * k, k * k, k * L, k, L, k, k * L, k * L]);
+    [this.U, this.S, this.V, this.w, this.q, this.qPrev, this.house, this.houseBeta, this.colKey, this.d, this.long, this.house2, this.round6] =
+      arenaViews([m * k, k, n * k, k * L, k * k, k * k, k * L, k, L, k, k * L, k * L, k === 6 ? 22 : 0]);
     this.piv = new Int32Array(k);
     this.colPerm = new Int32Array(L);
     this.order = new Int32Array(k);
@@ -324,6 +329,7 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   }
 
   if (k === 3) jacobiSweeps3(ws, w, qt, d, ell);
+  else if (k === 6) jacobiSweeps6(ws, w, qt, ell);
   else jacobiSweeps(ws, w, qt, d, k, ell);
 
   // Now rows = Q · B with orthogonal rows b_i:  σ_i = ‖b_i‖, computed exactly from the final rows.
@@ -632,6 +638,169 @@ function jacobiSweeps3(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: F
   }
   qt[0] = q00; qt[1] = q01; qt[2] = q02; qt[3] = q10; qt[4] = q11; qt[5] = q12; qt[6] = q20; qt[7] = q21; qt[8] = q22;
   d[0] = d0; d[1] = d1; d[2] = d2;
+  ws.sweeps = sweeps;
+  ws.rotations = rotations;
+  ws.converged = converged;
+}
+
+/**
+ * Where de Rijk's sort puts the rows for jacobiSweeps6: the row of rank i (i-th largest norm)
+ * goes to ring position RING_POSITION_OF_RANK[i]. Placement only changes which pairs share a
+ * round; identity placement pairs ranks (0,5), (1,4), (2,3) first. See jacobiSweeps6.
+ */
+/**
+ * Indices masked to 30 bits: offset + column then provably fits an int32, so the optimizer
+ * drops its overflow checks from the inner loops (no workspace comes near 2³⁰ entries).
+ */
+const INDEX_MASK = 0x3fffffff;
+
+export const RING_POSITION_OF_RANK: readonly number[] = [0, 1, 2, 3, 4, 5];
+
+/**
+ * jacobiSweeps for k = 6 (a full 6×n Jacobian, and every 6×n or n×6 matrix after the
+ * preconditioning step): round-robin rounds (Brent & Luk's ring), the same rotations, stopping
+ * rule and diagnostics, arranged so that a round is one pass over the rows.
+ *
+ * The rows stay where they are in w and qt; a ring of six positions names them. A round rotates
+ * the rows at ring positions (0,5), (1,4), (2,3); then the ring turns (position 0 stays, 1 ← 5,
+ * j ← j−1), and after five rounds every pair has met once and the ring is back where it
+ * started. One pass per round reads each column of the six rows once, applies the three
+ * rotations in registers, writes the column back and accumulates the three Gram entries γ of
+ * the next round (the rotated values at positions (0,4), (5,3), (1,2)), instead of a dot product
+ * and two row updates per pair. A round that rotates nothing only accumulates those γ, and
+ * leaves Qᵀ alone. A pair that is not rotated gets c = 1, s = 0, which leaves it exactly
+ * unchanged. de Rijk's sort at the start of a sweep places the rows on the ring by decreasing
+ * cached norm (RING_POSITION_OF_RANK); the last round's γ serve the next sweep's first round
+ * when the placement did not change.
+ */
+function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellIn: number): void {
+  const ell = ellIn & INDEX_MASK;
+  const tol2 = ell * EPS * EPS;
+  const off = ws.offnessBuffer, par = ws.round6, ring = ws.ring6, rank = ws.rank6;
+  // par: c, s, t of pair e at 3e..3e+2; γ at 9 + e; whether to rotate at 12 + e;
+  // the cached squared norm of row r at 16 + r.
+  for (let r = 0; r < 6; r++) {
+    let a = 0;
+    const o = r * ell;
+    for (let c = 0; c < ell; c++) a += w[o + c] * w[o + c];
+    par[16 + r] = a;
+    ring[r] = -1;
+  }
+  let g0 = 0, g1 = 0, g2 = 0;
+  let sweeps = 0, rotations = 0, converged = false;
+  for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
+    // de Rijk's pivoting: rank the rows by decreasing norm (selection sort), place them.
+    for (let i = 0; i < 6; i++) rank[i] = i;
+    for (let i = 0; i < 5; i++) {
+      let b = i;
+      for (let j = i + 1; j < 6; j++) if (par[16 + rank[j]] > par[16 + rank[b]]) b = j;
+      const t = rank[i]; rank[i] = rank[b]; rank[b] = t;
+    }
+    let moved = false;
+    for (let i = 0; i < 6; i++) {
+      const pos = RING_POSITION_OF_RANK[i];
+      if (ring[pos] !== rank[i]) { ring[pos] = rank[i]; moved = true; }
+    }
+    let o0 = (ring[0] * ell) & INDEX_MASK, o1 = (ring[1] * ell) & INDEX_MASK, o2 = (ring[2] * ell) & INDEX_MASK;
+    let o3 = (ring[3] * ell) & INDEX_MASK, o4 = (ring[4] * ell) & INDEX_MASK, o5 = (ring[5] * ell) & INDEX_MASK;
+    if (moved) {
+      g0 = 0; g1 = 0; g2 = 0;
+      for (let c = 0; c < ell; c++) {
+        g0 += w[o0 + c] * w[o5 + c];
+        g1 += w[o1 + c] * w[o4 + c];
+        g2 += w[o2 + c] * w[o3 + c];
+      }
+    }
+    let maxCos2 = 0, rotated = 0;
+    for (let round = 0; round < 5; round++) {
+      // 1. The three rotations of the round, from α, β (cached norms) and γ, as in jacobiSweeps.
+      par[9] = g0; par[10] = g1; par[11] = g2;
+      let any = 0;
+      for (let e = 0; e < 3; e++) {
+        const alpha = par[16 + ring[e]], beta = par[16 + ring[5 - e]], gamma = par[9 + e];
+        par[3 * e] = 1; par[3 * e + 1] = 0; par[3 * e + 2] = 0; par[12 + e] = 0;
+        if (alpha === 0 || beta === 0) continue;
+        const ab = alpha * beta;
+        const cos2 = ab > 1e-280 ? (gamma * gamma) / ab : (gamma / Math.sqrt(alpha)) * (gamma / Math.sqrt(beta));
+        if (cos2 > maxCos2) maxCos2 = cos2;
+        if (cos2 <= tol2) continue;
+        const D = beta - alpha;
+        const r2 = D * D + 4 * gamma * gamma;
+        let t: number;
+        if (r2 > 1e-290) t = (2 * gamma) / (D >= 0 ? D + Math.sqrt(r2) : D - Math.sqrt(r2));
+        else {
+          const zeta = D / (2 * gamma), az = Math.abs(zeta);
+          t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+        }
+        const cs = 1 / Math.sqrt(1 + t * t);
+        par[3 * e] = cs; par[3 * e + 1] = cs * t; par[3 * e + 2] = t; par[12 + e] = 1;
+        any = 1;
+      }
+      // 2. One pass over the columns: rotate, write back, and accumulate the next round's γ.
+      let h0 = 0, h1 = 0, h2 = 0;
+      if (any === 0) {
+        for (let c = 0; c < ell; c++) {
+          const x1 = w[o1 + c], x5 = w[o5 + c];
+          h0 += w[o0 + c] * w[o4 + c];
+          h1 += x5 * w[o3 + c];
+          h2 += x1 * w[o2 + c];
+        }
+      } else {
+        const c0 = par[0], s0 = par[1], c1 = par[3], s1 = par[4], c2 = par[6], s2 = par[7];
+        for (let c = 0; c < ell; c++) {
+          const x0 = w[o0 + c], x1 = w[o1 + c], x2 = w[o2 + c], x3 = w[o3 + c], x4 = w[o4 + c], x5 = w[o5 + c];
+          const y0 = c0 * x0 - s0 * x5, y5 = s0 * x0 + c0 * x5;
+          const y1 = c1 * x1 - s1 * x4, y4 = s1 * x1 + c1 * x4;
+          const y2 = c2 * x2 - s2 * x3, y3 = s2 * x2 + c2 * x3;
+          w[o0 + c] = y0; w[o1 + c] = y1; w[o2 + c] = y2; w[o3 + c] = y3; w[o4 + c] = y4; w[o5 + c] = y5;
+          h0 += y0 * y4;
+          h1 += y5 * y3;
+          h2 += y1 * y2;
+        }
+        const q0 = (ring[0] * 6) & 63, q1 = (ring[1] * 6) & 63, q2 = (ring[2] * 6) & 63, q3 = (ring[3] * 6) & 63, q4 = (ring[4] * 6) & 63, q5 = (ring[5] * 6) & 63;
+        for (let c = 0; c < 6; c++) {
+          const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
+          qt[q0 + c] = c0 * x0 - s0 * x5; qt[q5 + c] = s0 * x0 + c0 * x5;
+          qt[q1 + c] = c1 * x1 - s1 * x4; qt[q4 + c] = s1 * x1 + c1 * x4;
+          qt[q2 + c] = c2 * x2 - s2 * x3; qt[q3 + c] = s2 * x2 + c2 * x3;
+        }
+        // 3. α ← α − tγ, β ← β + tγ, recomputed where the update cancels.
+        for (let e = 0; e < 3; e++) {
+          if (par[12 + e] === 0) continue;
+          rotated++;
+          const t = par[3 * e + 2], gamma = par[9 + e];
+          const ra = ring[e], rb = ring[5 - e];
+          const alpha = par[16 + ra], beta = par[16 + rb];
+          let na = alpha - t * gamma, nb = beta + t * gamma;
+          if (!(na > alpha * NORM_RECOMPUTE_RATIO)) {
+            na = 0;
+            const o = ra * ell;
+            for (let c = 0; c < ell; c++) na += w[o + c] * w[o + c];
+          }
+          if (!(nb > beta * NORM_RECOMPUTE_RATIO)) {
+            nb = 0;
+            const o = rb * ell;
+            for (let c = 0; c < ell; c++) nb += w[o + c] * w[o + c];
+          }
+          par[16 + ra] = na;
+          par[16 + rb] = nb;
+        }
+      }
+      g0 = h0; g1 = h1; g2 = h2;
+      // 4. Turn the ring: position 1 ← 5, j ← j − 1 (j = 2..5).
+      const r5 = ring[5];
+      ring[5] = ring[4]; ring[4] = ring[3]; ring[3] = ring[2]; ring[2] = ring[1]; ring[1] = r5;
+      const t5 = o5;
+      o5 = o4; o4 = o3; o3 = o2; o2 = o1; o1 = t5;
+    }
+    off[sweep] = Math.sqrt(maxCos2);
+    sweeps = sweep + 1;
+    rotations += rotated;
+    if (rotated === 0) {
+      converged = true;
+      break;
+    }
+  }
   ws.sweeps = sweeps;
   ws.rotations = rotations;
   ws.converged = converged;

@@ -73,8 +73,12 @@ async function answer(page: Page, id: string, right: boolean): Promise<void> {
   }
 }
 
+/** Reset the lesson's answers: the button asks for a second press. */
 async function resetLesson(page: Page): Promise<void> {
-  await page.locator('.progress-reset').click();
+  const b = page.locator('.progress-reset');
+  await b.click();
+  expect(await b.textContent()).toContain('Press again');
+  await b.click();
 }
 
 /** Drive a figure so that a task's check holds; returns a description of what was done. */

@@ -11,6 +11,15 @@ import type { FigureHandle } from './types.ts';
 
 export interface CheckResult { met: boolean; detail: string }
 
+/** The lecture's plain iteration: no trust region on ‖dΘ‖, no step rejection. */
+export const PLAIN_ITERATION = { maxJointStep: Infinity, monotone: false } as const;
+
+/** Where every replay of a figure's path starts: Θ₀ solved to the first waypoint (DLS, defaults). */
+export function pathStart(fig: FigureHandle): Float64Array {
+  const samples = pathSamples(fig.config, fig.chain);
+  return solveIK(fig.chain, fig.config.theta0, { position: samples[0] }, { method: 'dls' }).theta;
+}
+
 /**
  * Replay a figure's goal path for some methods, as every path plot and check does: first solve
  * from Θ₀ to the first waypoint (DLS, default options), then one iteration per path sample
@@ -21,8 +30,8 @@ export interface CheckResult { met: boolean; detail: string }
 export function replayFigurePath(fig: FigureHandle, methods: readonly ReplayMethod[]): ReplayRow[] {
   const samples = pathSamples(fig.config, fig.chain);
   if (samples.length === 0) return [];
-  const start = solveIK(fig.chain, fig.config.theta0, { position: samples[0] }, { method: 'dls' }).theta;
-  const base = { maxJointStep: Infinity, monotone: false, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
+  const start = pathStart(fig);
+  const base = { ...PLAIN_ITERATION, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
   return replayGoalPath(fig.chain, start, samples, methods.map((m) => ({ label: m.label, options: { ...base, ...m.options } })));
 }
 
@@ -39,7 +48,8 @@ const peakCache = new WeakMap<FigureHandle, Map<number, { dtheta: number; track:
 export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fig: FigureHandle, status: string): CheckResult {
   const rec = fig.state().record;
   const value = parseNumberOption(opts.get('value') ?? 'NaN');
-  const f = (v: number) => formatLive(v, 3);
+  // three significant digits, so that 0.00998 does not read as 0.010 beside "needs < 0.010"
+  const f = (v: number) => (Number.isFinite(v) && v !== 0 && Math.abs(v) < 1e4 && Math.abs(v) >= 1e-3 ? String(Number(v.toPrecision(3))) : formatLive(v, 3));
   // thresholds as the author wrote them: 1000, not 1000.000
   const t = (v: number) => (Number.isInteger(v) && Math.abs(v) < 1e6 ? String(v) : formatLive(v, 3));
   switch (check) {

@@ -105,9 +105,23 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const picked = choices.filter((c) => c.checked);
     if (!picked.length) { say('info', 'Pick an option first.'); return false; }
     const right = choices.every((c) => c.checked === (c.dataset.correct === 'true'));
-    const fb = picked.map((c) => c.closest('label')?.querySelector<HTMLElement>('.ex-choice-feedback')).filter((x): x is HTMLElement => !!x);
-    if (right) { say('right', 'Right.', [...fb, ...rights]); setState('correct'); }
-    else { say('wrong', picked.length > 1 || choices.filter((c) => c.dataset.correct === 'true').length > 1 ? 'Not quite: check every option you picked (and the ones you did not).' : 'Not this one.', [...fb, ...wrongs]); setState('wrong'); }
+    const multi = choices.filter((c) => c.dataset.correct === 'true').length > 1 || choices.some((c) => c.type === 'checkbox');
+    // each option picked, marked right or wrong, with the author's word on it
+    const list = el('ul', 'ex-picked');
+    for (const c of picked) {
+      const label = c.closest('label');
+      const ok = c.dataset.correct === 'true';
+      const li = el('li', ok ? 'is-right' : 'is-wrong', `${ok ? '✓' : '✗'} ${label?.querySelector('span')?.textContent ?? ''}`);
+      const fb = label?.querySelector<HTMLElement>('.ex-choice-feedback');
+      if (fb) { const f = fb.cloneNode(true) as HTMLElement; f.hidden = false; li.append(' — ', f); }
+      list.append(li);
+    }
+    if (right) { say('right', 'Right.', [list, ...rights]); setState('correct'); }
+    else {
+      const missed = multi && picked.every((c) => c.dataset.correct === 'true') ? ' Every option you picked is right, but one more is right too.' : '';
+      say('wrong', `${multi ? 'Not quite.' : 'Not this one.'}${missed}`, [list, ...wrongs]);
+      setState('wrong');
+    }
     return true;
   };
 

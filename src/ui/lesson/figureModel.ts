@@ -132,11 +132,27 @@ export class FigureModel implements FigureHandle {
     this.refresh();
   }
 
+  /**
+   * The solver's options: its defaults (with their safeguards: a limit on ‖dΘ‖ per step and step
+   * rejection, so that a dragged goal out of reach is settled and reported) or, with `plain`,
+   * the lecture's plain iteration (while a path plays, as the path plots and checks replay it).
+   */
   private solverOptions() {
     return {
       method: this.methodNow, lambda: this.lambdaNow, variableDamping: this.config.variable,
       ...(this.config.maxStep !== undefined ? { maxStep: this.config.maxStep } : {}),
+      ...(this.plain ? { maxJointStep: Infinity, monotone: false } : {}),
     };
+  }
+
+  private plain = false;
+
+  /** Switch between the solver's defaults and the lecture's plain iteration (see solverOptions). */
+  setPlain(on: boolean): void {
+    if (on === this.plain) return;
+    this.plain = on;
+    this.solver.setOptions(this.solverOptions());
+    this.refreshKeepingStatus();
   }
 
   /** Re-evaluate after a change, and tell the listeners. */
@@ -250,6 +266,7 @@ export class FigureModel implements FigureHandle {
 
   /** Back to the start pose and goal. */
   reset(): void {
+    this.plain = false;
     this.goalPos = this.config.goal0 ? Float64Array.from(this.config.goal0) : null;
     this.lambdaNow = this.config.lambda;
     this.methodNow = this.config.method;

@@ -3,7 +3,7 @@
  * Only the text of each number changes (the KaTeX markup around it stays), at most once per
  * animation frame. The MathML copy for screen readers is kept in step by position.
  */
-import { formatLive, liveValue } from './liveValues.ts';
+import { formatLiveName, liveValue } from './liveValues.ts';
 import type { FigureHandle } from './types.ts';
 
 interface Slot { name: string; digits: number; text: Text; mathml: Element | null; last: string }
@@ -31,7 +31,7 @@ export function bindFormula(container: HTMLElement, fig: FigureHandle): () => vo
     const st = fig.state();
     for (const s of slots) {
       const v = liveValue(s.name, st);
-      const t = v === undefined ? '—' : formatLive(v, s.digits);
+      const t = v === undefined ? '—' : formatLiveName(s.name, v, s.digits);
       if (t === s.last) continue;
       s.last = t;
       s.text.data = t;

@@ -179,3 +179,17 @@ export function formatLive(v: number, digits = 3): string {
   const t = v.toFixed(digits);
   return Number(t) === 0 ? (0).toFixed(digits) : t.replace('-', '−');
 }
+
+/**
+ * Quantities whose small values matter (σ, κ, errors, gains, λ) keep their digits as d.dd·10ⁿ;
+ * positions, angles and matrix entries are shown with fixed decimals, so that a joint at 0 reads
+ * 0.000 and not 4.1·10⁻⁴ from a slider's last step.
+ */
+const SCIENTIFIC = /^(sigma\d|sigmamin|kappa|manip|err|track|dtheta|fderr|phi\d|lambda|lambdaused)$/;
+
+/** The text of live number `name` (see formatLive). */
+export function formatLiveName(name: string, v: number, digits = 3): string {
+  if (SCIENTIFIC.test(name) || !Number.isFinite(v) || Math.abs(v) >= 1e4) return formatLive(v, digits);
+  const t = v.toFixed(digits);
+  return Number(t) === 0 ? (0).toFixed(digits) : t.replace('-', '−');
+}
