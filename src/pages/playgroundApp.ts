@@ -192,9 +192,10 @@ function build(name: PresetName | 'custom', theta: number[] | null, goal: [numbe
   const drag = new GoalDrag({
     stage, goal: view.goal, planar: chain.planar, scale: s,
     onMove: (pt) => setGoal([pt.x, pt.y, pt.z]),
-    // a press on the gizmo (spatial chains) is the gizmo's; a press on the sphere itself drags
-    // it in the camera plane; with an orientation goal the sphere turns; arrows still move it
-    blocked: () => guiState.orientation || (goalGizmo !== null && goalGizmo.controls.axis !== null && goalGizmo.controls.object === world.view.goal),
+    // a press on a handle of the gizmo (spatial chains: move along an axis or in a plane, or
+    // turn, with an orientation goal) is the gizmo's; a press on the sphere elsewhere drags it in
+    // the camera plane; arrows and Page Up/Down move it too
+    blocked: () => goalGizmo !== null && goalGizmo.controls.axis !== null && goalGizmo.controls.object === world.view.goal,
   });
   let ghost: Ghost | null = null;
   if (state.compare) {

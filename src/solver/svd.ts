@@ -644,17 +644,20 @@ function jacobiSweeps3(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: F
 }
 
 /**
- * Where de Rijk's sort puts the rows for jacobiSweeps6: the row of rank i (i-th largest norm)
- * goes to ring position RING_POSITION_OF_RANK[i]. Placement only changes which pairs share a
- * round; identity placement pairs ranks (0,5), (1,4), (2,3) first. See jacobiSweeps6.
+ * Where de Rijk's sort puts the rows for jacobiSweeps6: the row of rank i (the i-th largest
+ * norm) goes to ring position RING_POSITION_OF_RANK[i], so the first round pairs ranks (0,3),
+ * (1,2), (4,5). The placement only decides which pairs share a round; this one was chosen by
+ * simulating the sweeps of all 720 placements on 6×7 arm7 Jacobians and uniform 6×7, 6×20 and
+ * 6×100 matrices (seed 99, not the benchmark's seed): 6% fewer rotations than the identity
+ * placement overall, 9% fewer on the Jacobians, with the same number of sweeps or fewer.
  */
+export const RING_POSITION_OF_RANK: readonly number[] = [0, 1, 4, 5, 2, 3];
+
 /**
  * Indices masked to 30 bits: offset + column then provably fits an int32, so the optimizer
- * drops its overflow checks from the inner loops (no workspace comes near 2³⁰ entries).
+ * drops the overflow checks from the inner loops (no workspace comes near 2³⁰ entries).
  */
 const INDEX_MASK = 0x3fffffff;
-
-export const RING_POSITION_OF_RANK: readonly number[] = [0, 1, 2, 3, 4, 5];
 
 /**
  * jacobiSweeps for k = 6 (a full 6×n Jacobian, and every 6×n or n×6 matrix after the
@@ -667,11 +670,13 @@ export const RING_POSITION_OF_RANK: readonly number[] = [0, 1, 2, 3, 4, 5];
  * started. One pass per round reads each column of the six rows once, applies the three
  * rotations in registers, writes the column back and accumulates the three Gram entries γ of
  * the next round (the rotated values at positions (0,4), (5,3), (1,2)), instead of a dot product
- * and two row updates per pair. A round that rotates nothing only accumulates those γ, and
- * leaves Qᵀ alone. A pair that is not rotated gets c = 1, s = 0, which leaves it exactly
- * unchanged. de Rijk's sort at the start of a sweep places the rows on the ring by decreasing
- * cached norm (RING_POSITION_OF_RANK); the last round's γ serve the next sweep's first round
- * when the placement did not change.
+ * and two row updates per pair. A round that rotates nothing only accumulates those γ. A pair
+ * that is not rotated gets c = 1, s = 0, which leaves it exactly unchanged.
+ * The rotations of Qᵀ lag one round behind: round r's are applied after round r+1's angles are
+ * computed, so that the processor overlaps them with that chain of square roots and divisions.
+ * de Rijk's sort at the start of a sweep places the rows on the ring by decreasing cached norm
+ * (RING_POSITION_OF_RANK); the last round's γ serve the next sweep's first round when the
+ * placement did not change.
  */
 function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellIn: number): void {
   const ell = ellIn & INDEX_MASK;
@@ -687,6 +692,9 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
     ring[r] = -1;
   }
   let g0 = 0, g1 = 0, g2 = 0;
+  // the previous round's rotations, still to be applied to Qᵀ (rows at q0..q5 of qt)
+  let qPending = false, qc0 = 1, qs0 = 0, qc1 = 1, qs1 = 0, qc2 = 1, qs2 = 0;
+  let q0 = 0, q1 = 0, q2 = 0, q3 = 0, q4 = 0, q5 = 0;
   let sweeps = 0, rotations = 0, converged = false;
   for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
     // de Rijk's pivoting: rank the rows by decreasing norm (selection sort), place them.
@@ -715,7 +723,7 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
     for (let round = 0; round < 5; round++) {
       // 1. The three rotations of the round, from α, β (cached norms) and γ, as in jacobiSweeps.
       par[9] = g0; par[10] = g1; par[11] = g2;
-      let any = 0;
+      let any = false;
       for (let e = 0; e < 3; e++) {
         const alpha = par[16 + ring[e]], beta = par[16 + ring[5 - e]], gamma = par[9 + e];
         par[3 * e] = 1; par[3 * e + 1] = 0; par[3 * e + 2] = 0; par[12 + e] = 0;
@@ -734,16 +742,25 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
         }
         const cs = 1 / Math.sqrt(1 + t * t);
         par[3 * e] = cs; par[3 * e + 1] = cs * t; par[3 * e + 2] = t; par[12 + e] = 1;
-        any = 1;
+        any = true;
       }
-      // 2. One pass over the columns: rotate, write back, and accumulate the next round's γ.
+      // 2. The previous round's rotations of Qᵀ.
+      if (qPending) {
+        for (let c = 0; c < 6; c++) {
+          const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
+          qt[q0 + c] = qc0 * x0 - qs0 * x5; qt[q5 + c] = qs0 * x0 + qc0 * x5;
+          qt[q1 + c] = qc1 * x1 - qs1 * x4; qt[q4 + c] = qs1 * x1 + qc1 * x4;
+          qt[q2 + c] = qc2 * x2 - qs2 * x3; qt[q3 + c] = qs2 * x2 + qc2 * x3;
+        }
+        qPending = false;
+      }
+      // 3. One pass over the columns of W: rotate, write back, accumulate the next round's γ.
       let h0 = 0, h1 = 0, h2 = 0;
-      if (any === 0) {
+      if (!any) {
         for (let c = 0; c < ell; c++) {
-          const x1 = w[o1 + c], x5 = w[o5 + c];
           h0 += w[o0 + c] * w[o4 + c];
-          h1 += x5 * w[o3 + c];
-          h2 += x1 * w[o2 + c];
+          h1 += w[o5 + c] * w[o3 + c];
+          h2 += w[o1 + c] * w[o2 + c];
         }
       } else {
         const c0 = par[0], s0 = par[1], c1 = par[3], s1 = par[4], c2 = par[6], s2 = par[7];
@@ -757,14 +774,7 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
           h1 += y5 * y3;
           h2 += y1 * y2;
         }
-        const q0 = (ring[0] * 6) & 63, q1 = (ring[1] * 6) & 63, q2 = (ring[2] * 6) & 63, q3 = (ring[3] * 6) & 63, q4 = (ring[4] * 6) & 63, q5 = (ring[5] * 6) & 63;
-        for (let c = 0; c < 6; c++) {
-          const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
-          qt[q0 + c] = c0 * x0 - s0 * x5; qt[q5 + c] = s0 * x0 + c0 * x5;
-          qt[q1 + c] = c1 * x1 - s1 * x4; qt[q4 + c] = s1 * x1 + c1 * x4;
-          qt[q2 + c] = c2 * x2 - s2 * x3; qt[q3 + c] = s2 * x2 + c2 * x3;
-        }
-        // 3. α ← α − tγ, β ← β + tγ, recomputed where the update cancels.
+        // α ← α − tγ, β ← β + tγ, recomputed where the update cancels.
         for (let e = 0; e < 3; e++) {
           if (par[12 + e] === 0) continue;
           rotated++;
@@ -785,6 +795,10 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
           par[16 + ra] = na;
           par[16 + rb] = nb;
         }
+        qPending = true;
+        qc0 = c0; qs0 = s0; qc1 = c1; qs1 = s1; qc2 = c2; qs2 = s2;
+        q0 = (ring[0] * 6) & 63; q1 = (ring[1] * 6) & 63; q2 = (ring[2] * 6) & 63;
+        q3 = (ring[3] * 6) & 63; q4 = (ring[4] * 6) & 63; q5 = (ring[5] * 6) & 63;
       }
       g0 = h0; g1 = h1; g2 = h2;
       // 4. Turn the ring: position 1 ← 5, j ← j − 1 (j = 2..5).
@@ -799,6 +813,14 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
     if (rotated === 0) {
       converged = true;
       break;
+    }
+  }
+  if (qPending) {
+    for (let c = 0; c < 6; c++) {
+      const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
+      qt[q0 + c] = qc0 * x0 - qs0 * x5; qt[q5 + c] = qs0 * x0 + qc0 * x5;
+      qt[q1 + c] = qc1 * x1 - qs1 * x4; qt[q4 + c] = qs1 * x1 + qc1 * x4;
+      qt[q2 + c] = qc2 * x2 - qs2 * x3; qt[q3 + c] = qs2 * x2 + qc2 * x3;
     }
   }
   ws.sweeps = sweeps;
