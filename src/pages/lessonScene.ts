@@ -75,8 +75,8 @@ export class LessonScene {
     const pl = chain.planar;
     // a planar arm face on (tilted a little, so the hinge axes read as axes), a spatial one from the front-right
     const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
-    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.3, 0)) : new Vector3(1.2, -1.6, 0.9);
-    stage.frame(center, dir, s, pl ? 2.7 : 2.4);
+    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.2, 0)) : new Vector3(1.2, -1.6, 0.9);
+    stage.frame(center, dir, s, pl ? 2.5 : 2.3);
     // no scroll hijacking: the mouse wheel scrolls the page, not the camera; a planar arm is
     // seen face on and needs no orbit at all
     stage.controls.enableZoom = false;

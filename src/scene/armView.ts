@@ -5,12 +5,13 @@
  * singularity). It reads frames and records only; it computes no mathematics of its own.
  */
 import {
-  ArrowHelper, BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedMesh, Line, LineBasicMaterial,
+  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedMesh, Line, LineBasicMaterial,
   Matrix4, Mesh, MeshStandardMaterial, Quaternion, SphereGeometry, Vector3,
 } from 'three';
 import type { Chain } from '../solver/chain.ts';
 import type { IterationRecord } from '../solver/ik.ts';
 import type { Theme } from './palette.ts';
+import { FatArrow } from './fatArrow.ts';
 
 const _a = /*@__PURE__*/ new Vector3();
 const _b = /*@__PURE__*/ new Vector3();
@@ -48,11 +49,11 @@ export class ArmView {
   private readonly jointRadius: number;
   private highlighted = -1;
   /** The iteration's dX as an arrow at E (shown in step mode). */
-  readonly dxArrow: ArrowHelper;
+  readonly dxArrow: FatArrow;
   /** Per-joint arcs of the iteration's dΘ_j about u_j (step mode). */
   private readonly arcs: Line[] = [];
   /** Arrows σ_i u_i at E: the singular directions of the linear rows. */
-  private readonly singularArrows: ArrowHelper[] = [];
+  private readonly singularArrows: FatArrow[] = [];
   /** The end effector's recent path. */
   readonly trail: Line;
   private readonly trailPositions: Float32Array;
@@ -96,7 +97,7 @@ export class ArmView {
     this.ellipsoid = new Mesh(this.unitSphere, mat(theme.ellipsoid, { transparent: true, opacity: 0.28 }));
     this.ellipsoid.name = 'manipulability ellipsoid';
     this.group.add(this.effector, this.goal, this.ellipsoid);
-    this.dxArrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, theme.step ?? theme.highlight, 0.2 * s * 0.15, 0.1 * s * 0.15);
+    this.dxArrow = new FatArrow(theme.step ?? theme.highlight, 0.45 * this.r);
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
     this.trailPositions = new Float32Array(3 * TRAIL_LENGTH);
@@ -116,7 +117,7 @@ export class ArmView {
       this.group.add(arc);
     }
     for (let i = 0; i < 3; i++) {
-      const a = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, [theme.ellipsoid, theme.link, theme.joint][i], 0.02 * s, 0.012 * s);
+      const a = new FatArrow([theme.ellipsoid, theme.link, theme.joint][i], 0.35 * this.r);
       a.visible = false;
       this.singularArrows.push(a);
       this.group.add(a);

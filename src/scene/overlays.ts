@@ -4,65 +4,69 @@
  * velocity E gets from a unit speed of joint j). They read the frames and the solver's 6×n
  * Jacobian; they compute nothing of their own.
  */
-import { ArrowHelper, BufferAttribute, BufferGeometry, Group, LineBasicMaterial, LineSegments, Vector3 } from 'three';
+import { Color, CylinderGeometry, Group, InstancedMesh, Matrix4, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
+import { FatArrow } from './fatArrow.ts';
 import type { Chain } from '../solver/chain.ts';
 import { LESSON_COLORS } from './palette.ts';
 
 const _o = /*@__PURE__*/ new Vector3();
 const _d = /*@__PURE__*/ new Vector3();
+const _s = /*@__PURE__*/ new Vector3();
+const _up = /*@__PURE__*/ new Vector3(0, 1, 0);
+const _q = /*@__PURE__*/ new Quaternion();
+const _m = /*@__PURE__*/ new Matrix4();
 
-/** The x, y, z axes of T_1 … T_n as line segments, coloured x, y, z. */
+/**
+ * The x, y, z axes of T_1 … T_n as thin rods coloured x, y, z (one instanced mesh), drawn over
+ * the arm: an axis starts inside its joint, and the x axis lies along the link.
+ */
 export class FrameAxes {
-  readonly object: LineSegments;
-  private readonly positions: Float32Array;
+  readonly object: InstancedMesh;
+  private readonly geometry = new CylinderGeometry(1, 1, 1, 8).translate(0, 0.5, 0);
 
-  constructor(private readonly chain: Chain, private readonly length: number) {
+  constructor(private readonly chain: Chain, private readonly length: number, private readonly radius = 0.05 * length) {
     const n = chain.n;
-    this.positions = new Float32Array(n * 6 * 3);
-    const colors = new Float32Array(n * 6 * 3);
-    const rgb = [LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ].map((c) => [(c >> 16 & 255) / 255, (c >> 8 & 255) / 255, (c & 255) / 255]);
-    for (let j = 0; j < n; j++) for (let a = 0; a < 3; a++) for (let e = 0; e < 2; e++) colors.set(rgb[a], ((j * 3 + a) * 2 + e) * 3);
-    const g = new BufferGeometry();
-    g.setAttribute('position', new BufferAttribute(this.positions, 3));
-    g.setAttribute('color', new BufferAttribute(colors, 3));
-    // drawn over the arm: the axes start inside the joints, and would be hidden there
-    this.object = new LineSegments(g, new LineBasicMaterial({ vertexColors: true, depthTest: false, transparent: true }));
+    this.object = new InstancedMesh(this.geometry, new MeshBasicMaterial({ depthTest: false, transparent: true }), 3 * n);
+    const colors = [LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ].map((c) => new Color(c));
+    for (let j = 0; j < n; j++) for (let a = 0; a < 3; a++) this.object.setColorAt(3 * j + a, colors[a]);
     this.object.renderOrder = 2;
-    this.object.name = 'local frames';
     this.object.frustumCulled = false;
+    this.object.name = 'local frames';
   }
 
   update(frames: Float64Array): void {
-    const p = this.positions, L = this.length;
+    const L = this.length, r = this.radius;
     for (let j = 0; j < this.chain.n; j++) {
       const o = 16 * j;
+      _o.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       for (let a = 0; a < 3; a++) {
-        const k = ((j * 3 + a) * 2) * 3;
-        p[k] = frames[o + 12]; p[k + 1] = frames[o + 13]; p[k + 2] = frames[o + 14];
         // column a of T_j is the direction of its local axis a
-        p[k + 3] = frames[o + 12] + L * frames[o + 4 * a]; p[k + 4] = frames[o + 13] + L * frames[o + 4 * a + 1]; p[k + 5] = frames[o + 14] + L * frames[o + 4 * a + 2];
+        _d.set(frames[o + 4 * a], frames[o + 4 * a + 1], frames[o + 4 * a + 2]).normalize();
+        _q.setFromUnitVectors(_up, _d);
+        this.object.setMatrixAt(3 * j + a, _m.compose(_o, _q, _s.set(r, L, r)));
       }
     }
-    (this.object.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
+    this.object.instanceMatrix.needsUpdate = true;
   }
 
   dispose(): void {
     this.object.removeFromParent();
-    this.object.geometry.dispose();
-    (this.object.material as LineBasicMaterial).dispose();
+    this.geometry.dispose();
+    (this.object.material as MeshBasicMaterial).dispose();
+    this.object.dispose();
   }
 }
 
 /** u_j at P_j and v_j at E, from the 6×n Jacobian (rows v_x v_y v_z ω_x ω_y ω_z). */
 export class ColumnArrows {
   readonly object = new Group();
-  private readonly u: ArrowHelper[] = [];
-  private readonly v: ArrowHelper[] = [];
+  private readonly u: FatArrow[] = [];
+  private readonly v: FatArrow[] = [];
 
   constructor(private readonly chain: Chain, private readonly scale: number) {
     for (let j = 0; j < chain.n; j++) {
-      const u = new ArrowHelper(new Vector3(0, 0, 1), new Vector3(), 1, LESSON_COLORS.u);
-      const v = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, LESSON_COLORS.v);
+      const u = new FatArrow(LESSON_COLORS.u, 0.011 * scale);
+      const v = new FatArrow(LESSON_COLORS.v, 0.011 * scale);
       u.name = `u${j + 1}`; v.name = `v${j + 1}`;
       this.u.push(u); this.v.push(v);
       this.object.add(u, v);
@@ -83,7 +87,7 @@ export class ColumnArrows {
     }
   }
 
-  private place(a: ArrowHelper, at: Vector3, dir: Vector3, len: number): void {
+  private place(a: FatArrow, at: Vector3, dir: Vector3, len: number): void {
     const l = dir.length();
     if (!(l > 1e-9) || !(len > 1e-6)) { a.visible = false; return; }
     a.visible = true;

@@ -732,15 +732,20 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
         const cos2 = ab > 1e-280 ? (gamma * gamma) / ab : (gamma / Math.sqrt(alpha)) * (gamma / Math.sqrt(beta));
         if (cos2 > maxCos2) maxCos2 = cos2;
         if (cos2 <= tol2) continue;
+        // t as in jacobiSweeps, and c = 1/√(1+t²) = √((|D| + ρ)/(2ρ)), ρ = √(D² + 4γ²): the
+        // same c, with one dependent division fewer (t and c are computed side by side).
         const D = beta - alpha;
         const r2 = D * D + 4 * gamma * gamma;
-        let t: number;
-        if (r2 > 1e-290) t = (2 * gamma) / (D >= 0 ? D + Math.sqrt(r2) : D - Math.sqrt(r2));
-        else {
+        let t: number, cs: number;
+        if (r2 > 1e-290) {
+          const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+          t = (D >= 0 ? 2 * gamma : -2 * gamma) / u;
+          cs = Math.sqrt(u / (2 * rho));
+        } else {
           const zeta = D / (2 * gamma), az = Math.abs(zeta);
           t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+          cs = 1 / Math.sqrt(1 + t * t);
         }
-        const cs = 1 / Math.sqrt(1 + t * t);
         par[3 * e] = cs; par[3 * e + 1] = cs * t; par[3 * e + 2] = t; par[12 + e] = 1;
         any = true;
       }

@@ -16,6 +16,8 @@ import {
 import type { FigureConfig, FigureHandle } from './types.ts';
 
 export type SolveMode = 'live' | 'step' | 'off';
+/** A figure's height in CSS pixels when the lesson does not say. */
+export const DEFAULT_FIGURE_HEIGHT = 420;
 export type FigureControl = (typeof FIGURE_CONTROLS)[number];
 export type FigureOverlay = (typeof FIGURE_OVERLAYS)[number];
 
@@ -90,7 +92,7 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     maxStep: maxStepOpt !== undefined ? parseNumberOption(maxStepOpt) : undefined,
     path,
     compare: (opts.get('compare') ?? null) as IKMethod | null,
-    height: opts.has('height') ? parseNumberOption(opts.get('height')!) : 360,
+    height: opts.has('height') ? parseNumberOption(opts.get('height')!) : DEFAULT_FIGURE_HEIGHT,
   };
 }
 

@@ -79,7 +79,7 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     maxstep: { type: { type: 'number', min: 1e-4, max: 100 }, doc: 'largest ‖dX‖ per iteration' },
     path: { type: { type: 'path' }, doc: 'goal waypoints x,y[,z];x,y[,z];… for play and path plots' },
     compare: { type: { type: 'enum', values: IK_METHODS }, doc: 'a ghost arm driven by this method toward the same goal' },
-    height: { type: { type: 'number', min: 160, max: 900, integer: true }, doc: 'height in CSS pixels (default 360)' },
+    height: { type: { type: 'number', min: 160, max: 900, integer: true }, doc: 'height in CSS pixels (default 420)' },
   },
   plot: {
     kind: { type: { type: 'enum', values: PLOT_KINDS }, required: true, doc: 'which plot' },
