@@ -95,6 +95,18 @@ describe('compileLesson: every broken lesson names file:line and the problem', (
 });
 
 describe('the site', () => {
+  it('every lesson in lessons/ builds, with no KaTeX error markup, and the index links each one', () => {
+    const pages = buildLessonPages('.');
+    const files = lessonFiles('lessons');
+    expect(files.length).toBeGreaterThanOrEqual(8);
+    for (const f of files) {
+      const page = pages.get(`lessons/${f.replace(/\.md$/, '')}.html`);
+      expect(page, f).toBeDefined();
+      expect(page, f).not.toContain('katex-error');
+      expect(pages.get('lessons/index.html')).toContain(`href="./${f.replace(/\.md$/, '')}.html"`);
+    }
+  });
+
   it('a ninth lesson written from lessons/README.md alone builds, and joins the index and the prev/next links', () => {
     const readme = readFileSync('lessons/README.md', 'utf8');
     // the README's own examples: its front matter, and every ::: block in a code fence
