@@ -50,10 +50,10 @@ export interface IKOptions {
   orientationTolerance?: number;
   /** Default 100. */
   maxIterations?: number;
-  /** Largest ‖dX‖ per iteration (task units). Default 0.3 × the chain's scale. Infinity: no clamp. */
+  /** Largest ‖dX‖ per iteration (task units). Default 1 × the chain's scale. Infinity: no clamp. */
   maxStep?: number;
   /**
-   * Largest ‖dΘ‖ per iteration (a trust region in joint space), default 0.5. DLS meets it by
+   * Largest ‖dΘ‖ per iteration (a trust region in joint space), default 1 (rad). DLS meets it by
    * raising λ just enough (so the step bends toward the well-conditioned directions); the other
    * methods scale dΘ down as a whole. Infinity: no limit (to watch the pseudoinverse blow up).
    */

@@ -27,7 +27,7 @@ export function svdAccuracyPlot(ctx: PlotContext): LessonPlot {
   const table = document.createElement('table');
   table.className = 'ik-plot-table';
   const caption = document.createElement('caption');
-  caption.textContent = `A ${c.m}×${c.n} graded matrix (case ${c.index}, seed ${c.seed} of the shared test set): σ from ${formatSci(Number(exact[0]), 2)} down to ${formatSci(Number(exact[exact.length - 1]), 2)}.`;
+  caption.textContent = `A ${c.m}×${c.n} graded test matrix whose exact singular values are known: σ from ${formatSci(Number(exact[0]), 2)} down to ${formatSci(Number(exact[exact.length - 1]), 2)}.`;
   table.append(caption);
   const thead = document.createElement('thead');
   const hr = document.createElement('tr');
