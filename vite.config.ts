@@ -5,6 +5,8 @@ import { bundleReport } from './build/bundleReport.ts';
 // Relative base: the built site works from any static host, any sub-path, or a file share.
 export default defineConfig({
   base: './',
+  // a multi-page site: an unknown address is a 404, not the playground
+  appType: 'mpa',
   // lessons/*.md → lessons/<name>.html, and the lesson index (see lessons/README.md)
   plugins: [lessonsPlugin(), bundleReport()],
   build: {

@@ -6,7 +6,7 @@
  */
 import { resolve } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
-import { LESSONS_DIR, buildLessonPages } from './site.ts';
+import { LESSONS_DIR, buildLessonPages, compileLessons, lessonsMenu } from './site.ts';
 
 export function lessonsPlugin(): Plugin {
   let root = process.cwd();
@@ -21,6 +21,14 @@ export function lessonsPlugin(): Plugin {
       const input: Record<string, string> = { main: abs('index.html') };
       for (const p of pages.keys()) input[p.replace(/\.html$/, '').replace(/[/]/g, '-')] = abs(p);
       return { build: { rollupOptions: { input } } };
+    },
+    // the playground's header lists every lesson (index.html has a placeholder for it)
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html, ctx) {
+        if (!ctx.filename.endsWith(`${root}/index.html`) && ctx.path !== '/index.html' && ctx.path !== '/') return html;
+        return html.replace('<!-- lessons-menu -->', lessonsMenu(compileLessons(abs(LESSONS_DIR), root)));
+      },
     },
     resolveId(id) {
       for (const p of pages.keys()) if (id === abs(p)) return id;

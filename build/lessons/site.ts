@@ -125,3 +125,9 @@ export function buildLessonPages(root: string): Map<string, string> {
   lessons.forEach((l, i) => pages.set(`${LESSONS_DIR}/${l.slug}.html`, lessonPage(l, lessons[i - 1] ?? null, lessons[i + 1] ?? null)));
   return pages;
 }
+
+/** The playground's list of lessons: a disclosure menu in its header. */
+export function lessonsMenu(lessons: CompiledLesson[]): string {
+  const items = lessons.map((l) => `<li><a href="lessons/${esc(l.slug)}.html">${l.meta.order}. ${esc(l.meta.title)}</a></li>`).join('');
+  return `<details class="lessons-menu"><summary>Lessons</summary><ol>${items}<li class="all"><a href="lessons/index.html">All lessons and your progress</a></li></ol></details>`;
+}
