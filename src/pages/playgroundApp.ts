@@ -15,6 +15,7 @@ import {
 import { Stage } from '../scene/stage.ts';
 import { ArmView } from '../scene/armView.ts';
 import { GoalDrag } from '../scene/goalDrag.ts';
+import { FrameAxes } from '../scene/overlays.ts';
 import { DARK_THEME, PROJECTOR_THEME } from '../scene/palette.ts';
 import { DiagnosticsPanel, fmt } from '../ui/diagnostics.ts';
 import { FilterPlot } from '../ui/filterPlot.ts';
@@ -75,6 +76,8 @@ interface World {
   view: ArmView;
   drag: GoalDrag;
   frames: Float64Array;
+  /** Each joint's local frame T_j as x, y, z rods (the "local frames" toggle). */
+  axes: FrameAxes;
   record: IterationRecord | null;
   ghost: Ghost | null;
 }
@@ -158,6 +161,7 @@ function disposeWorld(): void {
   if (goalGizmo) { goalGizmo.controls.detach(); goalGizmo.helper.visible = false; }
   world.drag.dispose();
   world.view.dispose();
+  world.axes.dispose();
   world.ghost?.view.dispose();
 }
 
@@ -172,7 +176,7 @@ function build(name: PresetName | 'custom', theta: number[] | null, goal: [numbe
     if (theta.length === chain.n) start = Float64Array.from(chain.clampToLimits(Float64Array.from(theta)));
     else notices.push(`Ignored the URL parameter “theta”: it has ${theta.length} values and ${name} has ${chain.n} joints. Using the start pose.`);
   }
-  const solver = new IKSolver(chain, start, solverOptions());
+  const solver = new IKSolver(chain, start, { ...solverOptions(), tolerance: 10 ** guiState.toleranceExp * Math.min(1, chain.scale) });
   let g = goal;
   if (!g) {
     // a reachable goal a little way from the start pose
@@ -199,13 +203,16 @@ function build(name: PresetName | 'custom', theta: number[] | null, goal: [numbe
   });
   let ghost: Ghost | null = null;
   if (state.compare) {
-    const gs = new IKSolver(chain, start, ghostOptions(chain));
+    const gs = new IKSolver(chain, start, { ...ghostOptions(chain), tolerance: 10 ** guiState.toleranceExp * Math.min(1, chain.scale) });
     gs.setGoal({ position: g });
     const gv = new ArmView(chain, theme, true);
     stage.scene.add(gv.group);
     ghost = { solver: gs, view: gv, frames: new Float64Array(16 * (chain.n + 1)), record: gs.evaluate() };
   }
-  world = { name, chain, home, start, solver, view, drag, frames, record: null, ghost };
+  const axes = new FrameAxes(chain, 0.15 * s);
+  axes.object.visible = guiState.frames;
+  stage.scene.add(axes.object);
+  world = { name, chain, home, start, solver, view, drag, frames, axes, record: null, ghost };
   if (name !== 'custom') { state.preset = name; state.chain = null; }
   const center = new Vector3(0, 0, chain.planar ? 0 : 0.35 * s);
   const dir = chain.planar ? new Vector3(chain.planar.normal[0], chain.planar.normal[1], chain.planar.normal[2]).add(new Vector3(0, -0.15, 0)) : new Vector3(1.2, -1.6, 0.9);
@@ -429,6 +436,9 @@ const guiState = {
   mode: state.mode as Mode,
   ellipsoid: true,
   trail: true,
+  frames: false,
+  /** log₁₀ of the tolerance on ‖G − E‖, in units of min(1, reach) */
+  toleranceExp: -7,
   singular: false,
   orientation: false,
   compare: state.compare,
@@ -477,7 +487,15 @@ gui.add(guiState, 'maxStep', 0.02, 1, 0.01).name('max ‖dX‖ / reach').onChang
   world.solver.setOptions({ maxStep: v * world.chain.scale });
   world.ghost?.solver.setOptions({ maxStep: v * world.chain.scale });
 });
+gui.add(guiState, 'toleranceExp', -10, -2, 1).name('tolerance 10^').onChange(() => {
+  const tolerance = 10 ** guiState.toleranceExp * Math.min(1, world.chain.scale);
+  world.solver.setOptions({ tolerance });
+  world.ghost?.solver.setOptions({ tolerance });
+  world.record = world.solver.evaluate();
+  dirty = true;
+});
 gui.add(guiState, 'stepsPerFrame', 1, MAX_STEPS_PER_FRAME, 1).name('iterations per frame');
+gui.add(guiState, 'frames').name('local frames Tⱼ').onChange((v: boolean) => { world.axes.object.visible = v; dirty = true; });
 const pathFolder = gui.addFolder('Goal path').close();
 const pathActions = {
   record: () => {
@@ -591,6 +609,7 @@ function frame(now: number): void {
   if (dirty) {
     computeFrames(world.chain, world.solver.theta, world.frames);
     world.view.update(world.frames);
+    if (guiState.frames) world.axes.update(world.frames);
     if (guiState.trail) world.view.pushTrail();
     if (effectorAxes.visible) {
       const a = 0.12 * world.chain.scale;

@@ -3,7 +3,7 @@
  * custom chain JSON (a bad spec names the field and keeps the chain), and a lost WebGL context.
  */
 import { describe, expect, inject, it } from 'vitest';
-import { screenshot, withPage, nextFrames } from './harness.ts';
+import { canvasImage, screenshot, withPage, nextFrames } from './harness.ts';
 import { ikState, toScreen, waitForIk, type IkWindow, type Vec3 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -244,6 +244,24 @@ describe.skipIf(!baseURL)('links and paths', () => {
       expect(Math.abs(g1[1] - g0[1])).toBeLessThan(1e-9);
       expect(Math.abs(g1[2] - g0[2])).toBeLessThan(1e-9);
       await screenshot(page, 'playground-arm7-translate-gizmo');
+    });
+  });
+
+  it('the local frames toggle draws each joint\'s x, y, z axes', async () => {
+    await withPage(`${baseURL}?preset=planar3&mode=pause`, async ({ page }) => {
+      await waitForIk(page);
+      await nextFrames(page, 3);
+      const before = await canvasImage(page, '#stage canvas');
+      const toggle = page.locator('.lil-controller', { has: page.locator('.lil-name', { hasText: /^local frames/ }) }).locator('input');
+      await toggle.check();
+      await nextFrames(page, 3);
+      const after = await canvasImage(page, '#stage canvas', 'playground-local-frames');
+      let changed = 0;
+      for (let i = 0; i < after.data.length; i += 4) {
+        if (Math.abs(after.data[i] - before.data[i]) + Math.abs(after.data[i + 1] - before.data[i + 1]) + Math.abs(after.data[i + 2] - before.data[i + 2]) > 60) changed++;
+      }
+      // three joints × three rods: a few hundred pixels at least
+      expect(changed).toBeGreaterThan(200);
     });
   });
 });
