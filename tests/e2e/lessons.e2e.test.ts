@@ -238,6 +238,62 @@ describe.skipIf(!baseURL)('lessons', () => {
     });
   });
 
+  it('keyboard only: Tab reaches a figure, arrows move its goal, and a joint slider moves its joint', async () => {
+    await withPage(`${baseURL}lessons/02-forward-kinematics.html`, async ({ page }) => {
+      await openLesson(page, '02-forward-kinematics');
+      const fig = Object.keys(await page.evaluate(() => (window as unknown as LessonWindow).lesson.figures))[0];
+      // Tab until a joint slider of the figure has the focus
+      let onSlider = false;
+      for (let i = 0; i < 80 && !onSlider; i++) {
+        await page.keyboard.press('Tab');
+        onSlider = await page.evaluate(() => !!document.activeElement?.closest('.figure-sliders'));
+      }
+      expect(onSlider, 'Tab reaches a joint slider').toBe(true);
+      // the first press lands the slider on its 0.1° grid (the start pose need not be on it)
+      await page.keyboard.press('ArrowRight');
+      const t0 = await page.evaluate((f) => Array.from((window as unknown as LessonWindow).lesson.figures[f].state().theta), fig);
+      for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
+      const t1 = await page.evaluate((f) => Array.from((window as unknown as LessonWindow).lesson.figures[f].state().theta), fig);
+      // ten steps of 0.1° on the first joint, exactly
+      expect(t1[0] - t0[0]).toBeCloseTo((10 * 0.1 * Math.PI) / 180, 9);
+      expect(t1[1]).toBe(t0[1]);
+    });
+    await withPage(`${baseURL}lessons/03-two-link-arm.html`, async ({ page }) => {
+      await openLesson(page, '03-two-link-arm');
+      await page.locator('#figure-arm').scrollIntoViewIfNeeded();
+      await page.waitForFunction(() => (window as unknown as LessonWindow).lesson.figures.arm.framesDrawn() > 0, null, { timeout: 30_000 });
+      let onCanvas = false;
+      for (let i = 0; i < 80 && !onCanvas; i++) {
+        await page.keyboard.press('Tab');
+        onCanvas = await page.evaluate(() => document.activeElement?.tagName === 'CANVAS' && !!document.activeElement.closest('#figure-arm'));
+      }
+      expect(onCanvas, 'Tab reaches the figure').toBe(true);
+      const g0 = await page.evaluate(() => Array.from((window as unknown as LessonWindow).lesson.figures.arm.state().goal!));
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowLeft');
+      const g1 = await page.evaluate(() => Array.from((window as unknown as LessonWindow).lesson.figures.arm.state().goal!));
+      expect(g1[0]).toBeLessThan(g0[0] - 0.01);
+      await screenshot(page, 'lesson-keyboard-focus');
+    });
+  });
+
+  it('with reduced motion, Play and the sweeps show their end at once', async () => {
+    await withPage(`${baseURL}lessons/08-damped-least-squares.html`, async ({ page }) => {
+      await page.emulateMedia({ reducedMotion: 'reduce' });
+      await page.reload({ waitUntil: 'load' });
+      await openLesson(page, '08-damped-least-squares');
+      expect(await page.evaluate(() => (window as unknown as { lesson: { reducedMotion: boolean } }).lesson.reducedMotion)).toBe(true);
+      // the whole path is played before the promise resolves, without waiting for frames
+      const frames = await page.evaluate(async () => {
+        const F = (window as unknown as LessonWindow).lesson.figures.side;
+        const before = F.framesDrawn();
+        await F.run('play');
+        return F.framesDrawn() - before;
+      });
+      expect(frames).toBeLessThanOrEqual(1);
+    });
+  });
+
   it('the teacher view shows an answer for every exercise', async () => {
     const l = lessons[2] ?? lessons[0];
     await withPage(`${baseURL}lessons/${l.slug}.html?teacher`, async ({ page }) => {
