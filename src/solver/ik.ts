@@ -412,7 +412,9 @@ export class IKSolver {
 
   private makeRecord(m: number): IterationRecord {
     const n = this.chain.n, k = Math.min(m, n);
-    const [position, dX, dTheta, J, sigma, U, V, filterFactors] = arenaViews([3, m, n, m * n, k, m * k, n * k, k]);
+    const [position, dX, dTheta, Jt, sigma, U, V, filterFactors] = arenaViews([3, m, n, m * n, k, m * k, n * k, k]);
+    // a spatial chain's task rows are the first m rows of the geometric Jacobian: a view, no copy
+    const J = this.chain.planar ? Jt : this.J6.subarray(0, m * n);
     return {
       iteration: 0, status: 'running', theta: this.theta, position,
       positionError: 0, orientationError: 0, m, dX, clamped: false,
@@ -478,10 +480,8 @@ export class IKSolver {
           J[r * n + j] = s;
         }
       }
-    } else {
-      // spatial: the task rows are rows 0..m−1 of the geometric Jacobian
-      for (let i = 0; i < m * n; i++) J[i] = J6[i];
     }
+    // (spatial: J is a view of rows 0..m−1 of J6, see makeRecord)
     // Warm start (Maciejewski–Klein) only after a small step: after a large one the previous
     // factor is no better a start than I, and applying it costs about one sweep.
     const ws = svdInto(this.ws, J, m, n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
@@ -665,13 +665,16 @@ export class IKSolver {
           }
         }
         const l2 = mu;
-        for (let i = 0; i < k; i++) gains[i] = l2 > 0 ? S[i] / (S[i] * S[i] + l2) : S[i] > cut && S[i] > 0 ? 1 / S[i] : 0;
-        for (let j = 0; j < n; j++) dTheta[j] = 0;
-        const V = f.V;
         for (let i = 0; i < k; i++) {
-          const g = gains[i] * coeff[i];
-          if (g === 0) continue;
-          for (let j = 0; j < n; j++) dTheta[j] += g * V[j * k + i];
+          gains[i] = l2 > 0 ? S[i] / (S[i] * S[i] + l2) : S[i] > cut && S[i] > 0 ? 1 / S[i] : 0;
+          coeff[i] *= gains[i]; // now φ_i c_i
+        }
+        // dΘ = Σ_i φ_i c_i v_i, row by row of V
+        const V = f.V;
+        for (let j = 0; j < n; j++) {
+          let s = 0;
+          for (let i = 0; i < k; i++) s += coeff[i] * V[j * k + i];
+          dTheta[j] = s;
         }
         this.record.lambda = Math.sqrt(l2);
         // Newton stops within TRUST_TOLERANCE of the cap; the final scale makes it exact.

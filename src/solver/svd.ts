@@ -14,15 +14,22 @@
  *   The squared norms α, β are computed once, then cached and updated with the last two formulas
  *   (as in LAPACK dgesvj); one is recomputed exactly whenever an update shrinks it by more than
  *   NORM_RECOMPUTE_RATIO (where the update would cancel). σ_i are computed exactly at the end.
+ *   The kernels for k = 3 and k = 6 (jacobiSweeps3, jacobiSweeps6: the IK Jacobian's position
+ *   rows, and a full 6×n Jacobian) compute the same t and c with a shorter chain of dependent
+ *   operations, c = √((|D| + ρ)/(2ρ)) with D = β − α, ρ = √(D² + 4γ²), and apply the rotation as
+ *   w_p ← c·(w_p − t·w_q), w_q ← c·(t·w_p + w_q).
  *
  * Preconditioning (Drmač & Veselić 2008, as in LAPACK dgejsv): when L ≥ PRECONDITION_RATIO · k,
  *   W is first reduced by Householder reflectors with pivoting, W = Π · Lo · Qh (Lo k×k lower
  *   triangular, Qh k×L with orthonormal rows; Π picks at each step the remaining vector of
  *   largest norm). Jacobi then runs on the k×k matrix Lo, whose rows are far shorter than W's,
- *   and the long-side vectors are mapped back with Qhᵀ.
+ *   and the long-side vectors are mapped back with Qhᵀ. Not by default when k = 6
+ *   (PRECONDITION_K6): there the sweeps of jacobiSweeps6 on the full rows cost less than the
+ *   LQ step and the map back, at every row length measured.
  *
  * Stopping rule
- *   A sweep visits every pair p < q in cyclic row order. A pair is rotated only when
+ *   A sweep visits every pair p < q once: in cyclic row order for k ≤ 3, in round-robin rounds
+ *   for k ≥ 4 (see jacobiSweeps, jacobiSweeps6). A pair is rotated only when
  *       |w_pᵀ w_q| / (‖w_p‖ ‖w_q‖) > ROTATION_TOLERANCE(ℓ) = √ℓ · ε        (ℓ = row length)
  *   and the iteration stops after the first sweep that rotates no pair, or after MAX_SWEEPS sweeps
  *   (then `converged` is false). The largest column cosine seen in each sweep is returned as
@@ -62,13 +69,22 @@ export function rotationTolerance(rowLength: number): number {
 export const NORM_RECOMPUTE_RATIO = 0.01;
 /** Precondition with a pivoted LQ step when max(m, n) ≥ this times min(m, n). */
 export const PRECONDITION_RATIO = 2.5;
+/**
+ * Whether 'auto' preconditions when k = min(m, n) = 6 (and L ≥ PRECONDITION_RATIO·k): no. With
+ * jacobiSweeps6, measured on this project's 2-core machine, µs per SVD with the LQ step and
+ * without: snake Jacobians 6×15 5.8 / 3.6, 6×30 10.1 / 5.9, 6×100 25.4 / 15.0, 6×500 114.9 /
+ * 67.5; uniform 6×100 25.4 / 17.2, 6×1000 212.6 / 151.3. (The LQ step saves at most half a
+ * sweep.) 'always' still preconditions; every case of the graded set keeps 1e-13 relative
+ * either way.
+ */
+export const PRECONDITION_K6 = false;
 /** Default relative rank cut-off for `rank`: σ_i counts when σ_i > rcond · σ_max. */
 export const DEFAULT_RANK_RCOND = 1e-12;
 
 export interface SVDOptions {
   /** Start from the previous short-side factor kept in the workspace (same m, n). */
   warmStart?: boolean;
-  /** 'auto' (default) preconditions when max(m,n) ≥ PRECONDITION_RATIO·min(m,n). */
+  /** 'auto' (default) preconditions when max(m,n) ≥ PRECONDITION_RATIO·min(m,n), except for min(m,n) = 6 (PRECONDITION_K6). */
   precondition?: 'auto' | 'always' | 'never';
   /** Relative cut-off for the reported `rank`. */
   rcond?: number;
@@ -123,7 +139,7 @@ export class SVDWorkspace implements SVDResult {
   w = new Float64Array(0);
   /** k×k accumulated rotations (row-major). */
   q = new Float64Array(0);
-  /** The previous short-side factor, for warm starts (k×k row-major). */
+  /** The previous short-side factor, for warm starts (k×k row-major; swapped with q). */
   qPrev = new Float64Array(0);
   /** Householder vectors, k×L. */
   house = new Float64Array(0);
@@ -151,7 +167,7 @@ export class SVDWorkspace implements SVDResult {
   cyclic = new Int32Array(0);
   /** Long-side vectors of the preconditioned path (k×L). */
   house2 = new Float64Array(0);
-  /** jacobiSweeps6: c, s, t, γ and whether to rotate, per pair of a round, and the rows' norms. */
+  /** jacobiSweeps6: the rows' cached squared norms between sweeps. */
   round6 = new Float64Array(0);
   /** jacobiSweeps6: the row at each ring position, and the rows by decreasing norm. */
   ring6 = new Int32Array(6);
@@ -171,7 +187,7 @@ export class SVDWorkspace implements SVDResult {
     const k = Math.min(m, n), L = Math.max(m, n);
     // every Float64 buffer in one arena (see arenaViews)
     [this.U, this.S, this.V, this.w, this.q, this.qPrev, this.house, this.houseBeta, this.colKey, this.d, this.long, this.house2, this.round6] =
-      arenaViews([m * k, k, n * k, k * L, k * k, k * k, k * L, k, L, k, k * L, k * L, k === 6 ? 22 : 0]);
+      arenaViews([m * k, k, n * k, k * L, k * k, k * k, k * L, k, L, k, k * L, k * L, k === 6 ? 6 : 0]);
     this.piv = new Int32Array(k);
     this.colPerm = new Int32Array(L);
     this.order = new Int32Array(k);
@@ -277,10 +293,10 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
       const av = Math.abs(v);
       if (!(av <= Number.MAX_VALUE)) throwNonFinite(v, r, c, n);
       if (av > amax) amax = av;
+      if (wide) w[ro + c] = v;
+      else w[c * m + r] = v;
     }
   }
-  if (wide) for (let i = 0; i < m * n; i++) w[i] = a[i];
-  else for (let r = 0; r < m; r++) for (let c = 0; c < n; c++) w[c * m + r] = a[r * n + c];
   if (amax === 0) {
     zeroResult(ws, m, n, k);
     return ws;
@@ -297,7 +313,7 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   }
 
   const pre = options?.precondition ?? 'auto';
-  const precondition = k > 1 && (pre === 'always' || (pre === 'auto' && L >= PRECONDITION_RATIO * k));
+  const precondition = k > 1 && (pre === 'always' || (pre === 'auto' && (k !== 6 || PRECONDITION_K6) && L >= PRECONDITION_RATIO * k));
   ws.preconditioned = precondition;
   // Rows to orthogonalize: W itself (length L), or, after W = Π·Lo·Qh, the rows of Loᵀ
   // (length k): Jacobi runs on Loᵀ because the pivoted LQ leaves Lo's columns nearly
@@ -313,16 +329,27 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   if (warm) {
     const qp = ws.qPrev;
     for (let i = 0; i < k * k; i++) qt[i] = qp[i];
-    // W ← Q_prevᵀ W   (uses `long` as scratch)
-    const tmp = ws.long;
-    for (let i = 0; i < k; i++) {
+    // W ← Q_prevᵀ W   (k = 3: in place, column by column; otherwise with `long` as scratch)
+    if (k === 3) {
+      const a0 = qt[0], a1 = qt[1], a2 = qt[2], b0 = qt[3], b1 = qt[4], b2 = qt[5], c0 = qt[6], c1 = qt[7], c2 = qt[8];
+      const o1 = ell, o2 = 2 * ell;
       for (let c = 0; c < ell; c++) {
-        let s = 0;
-        for (let r = 0; r < k; r++) s += qt[i * k + r] * w[r * ell + c];
-        tmp[i * ell + c] = s;
+        const x0 = w[c], x1 = w[o1 + c], x2 = w[o2 + c];
+        w[c] = a0 * x0 + a1 * x1 + a2 * x2;
+        w[o1 + c] = b0 * x0 + b1 * x1 + b2 * x2;
+        w[o2 + c] = c0 * x0 + c1 * x1 + c2 * x2;
       }
+    } else {
+      const tmp = ws.long;
+      for (let i = 0; i < k; i++) {
+        for (let c = 0; c < ell; c++) {
+          let s = 0;
+          for (let r = 0; r < k; r++) s += qt[i * k + r] * w[r * ell + c];
+          tmp[i * ell + c] = s;
+        }
+      }
+      for (let i = 0; i < k * ell; i++) w[i] = tmp[i];
     }
-    for (let i = 0; i < k * ell; i++) w[i] = tmp[i];
   } else {
     for (let i = 0; i < k * k; i++) qt[i] = 0;
     for (let i = 0; i < k; i++) qt[i * k + i] = 1;
@@ -378,8 +405,28 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
 
   if (!precondition) {
     // W = Q·B:  short side = columns of Q, long side = n_i.
-    for (let r = 0; r < k; r++) for (let i = 0; i < k; i++) shortOut[r * k + i] = qt[order[i] * k + r];
-    if (full) {
+    for (let i = 0; i < k; i++) {
+      const so = order[i] * k;
+      for (let r = 0; r < k; r++) shortOut[r * k + i] = qt[so + r];
+    }
+    if (full && k === 3) {
+      const s0 = order[0] * L, s1 = order[1] * L, s2 = order[2] * L;
+      const i0 = 1 / d[order[0]], i1 = 1 / d[order[1]], i2 = 1 / d[order[2]];
+      for (let c = 0; c < L; c++) {
+        longOut[3 * c] = w[s0 + c] * i0;
+        longOut[3 * c + 1] = w[s1 + c] * i1;
+        longOut[3 * c + 2] = w[s2 + c] * i2;
+      }
+    } else if (full && k === 6) {
+      const s0 = order[0] * L, s1 = order[1] * L, s2 = order[2] * L, s3 = order[3] * L, s4 = order[4] * L, s5 = order[5] * L;
+      const i0 = 1 / d[order[0]], i1 = 1 / d[order[1]], i2 = 1 / d[order[2]];
+      const i3 = 1 / d[order[3]], i4 = 1 / d[order[4]], i5 = 1 / d[order[5]];
+      for (let c = 0; c < L; c++) {
+        const o = 6 * c;
+        longOut[o] = w[s0 + c] * i0; longOut[o + 1] = w[s1 + c] * i1; longOut[o + 2] = w[s2 + c] * i2;
+        longOut[o + 3] = w[s3 + c] * i3; longOut[o + 4] = w[s4 + c] * i4; longOut[o + 5] = w[s5 + c] * i5;
+      }
+    } else if (full) {
       for (let i = 0; i < k; i++) {
         const so = order[i] * L, inv = 1 / d[order[i]];
         for (let c = 0; c < L; c++) longOut[c * k + i] = w[so + c] * inv;
@@ -387,9 +434,9 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
     } else {
       for (let c = 0; c < L; c++) for (let i = 0; i < k; i++) longOut[c * k + i] = rows[i * L + c];
     }
-    // Keep Qᵀ for a warm start.
-    const qp = ws.qPrev;
-    for (let i = 0; i < k * k; i++) qp[i] = qt[i];
+    // Keep Qᵀ for a warm start: qt becomes qPrev, and the old qPrev the next call's qt.
+    ws.q = ws.qPrev;
+    ws.qPrev = qt;
     ws.hasWarm = true;
   } else {
     // Loᵀ = Q·B  ⇒  Lo = Bᵀ·Qᵀ = Σ_i σ_i n_i q_iᵀ, and W = Π·Lo·Qh:
@@ -539,95 +586,221 @@ function jacobiSweeps(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: Fl
 }
 
 /**
- * jacobiSweeps for k = 3 (the position rows of an IK Jacobian): the same cyclic sweeps, pairs
- * (0,1), (0,2), (1,2) after de Rijk's sort, with the norms and Qᵀ held in locals. Same
- * rotations, same stopping rule, same diagnostics.
+ * Indices masked to 30 bits: offset + column then provably fits an int32, so the optimizer
+ * drops the overflow checks from the inner loops (no workspace comes near 2³⁰ entries).
  */
-function jacobiSweeps3(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: Float64Array, ell: number): void {
+const INDEX_MASK = 0x3fffffff;
+
+/**
+ * jacobiSweeps for k = 3 (the position rows of an IK Jacobian): the same cyclic sweeps, pairs
+ * (0,1), (0,2), (1,2) after de Rijk's sort, same rotations, same stopping rule, same
+ * diagnostics. The rows stay in place in w; the sort permutes the locals that name them (the
+ * row of rank i, its cached norm, its row of Qᵀ, all in locals). Each rotation's pass over the
+ * two rows also reads the third and accumulates the Gram entry γ the next pair needs: (0,1)
+ * gives γ₀₂, (0,2) gives γ₁₂, (1,2) gives the next sweep's γ₀₁ (used when the sort keeps the
+ * order), so a pair costs one pass instead of a dot product and a pass. The rotation is
+ * applied as c·(x − t·y), c·(t·x + y), with c = √((|D| + ρ)/(2ρ)) as in jacobiSweeps6: the pass
+ * can start once t is known, while c is still being computed.
+ */
+function jacobiSweeps3(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: Float64Array, ellIn: number): void {
+  const ell = ellIn & INDEX_MASK;
   const tol2 = ell * EPS * EPS;
   const off = ws.offnessBuffer;
-  let q00 = qt[0], q01 = qt[1], q02 = qt[2], q10 = qt[3], q11 = qt[4], q12 = qt[5], q20 = qt[6], q21 = qt[7], q22 = qt[8];
-  let d0 = 0, d1 = 0, d2 = 0;
-  const o1 = ell, o2 = 2 * ell;
-  for (let c = 0; c < ell; c++) {
-    const a = w[c], b = w[o1 + c], e = w[o2 + c];
-    d0 += a * a; d1 += b * b; d2 += e * e;
+  // rank i: physical row p_i of w, its cached squared norm n_i, its row (qa_i, qb_i, qc_i) of Qᵀ
+  let p0 = 0, p1 = 1, p2 = 2;
+  let qa0 = qt[0], qb0 = qt[1], qc0 = qt[2], qa1 = qt[3], qb1 = qt[4], qc1 = qt[5], qa2 = qt[6], qb2 = qt[7], qc2 = qt[8];
+  let n0 = 0, n1 = 0, n2 = 0;
+  {
+    const o1 = ell, o2 = (2 * ell) & INDEX_MASK;
+    for (let j = 0; j < ell; j++) {
+      const a = w[j], b = w[o1 + j], e = w[o2 + j];
+      n0 += a * a; n1 += b * b; n2 += e * e;
+    }
   }
+  // γ₀₁ of the current ranking, valid when haveGamma
+  let g01 = 0, haveGamma = false;
+  let c = 1, t = 0, f = false;
   let sweeps = 0, rotations = 0, converged = false;
   for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
-    // de Rijk's sort of the three rows by decreasing norm (swapping rows of W and of Qᵀ)
+    // de Rijk's sort of the three rows by decreasing norm (swapping what names them)
     for (let pass = 0; pass < 2; pass++) {
-      if (d1 > d0) {
-        for (let c = 0; c < ell; c++) { const x = w[c]; w[c] = w[o1 + c]; w[o1 + c] = x; }
-        let t = d0; d0 = d1; d1 = t;
-        t = q00; q00 = q10; q10 = t; t = q01; q01 = q11; q11 = t; t = q02; q02 = q12; q12 = t;
+      if (n1 > n0) {
+        let i = p0; p0 = p1; p1 = i;
+        let x = n0; n0 = n1; n1 = x;
+        x = qa0; qa0 = qa1; qa1 = x; x = qb0; qb0 = qb1; qb1 = x; x = qc0; qc0 = qc1; qc1 = x;
+        haveGamma = false;
       }
-      if (d2 > d1) {
-        for (let c = 0; c < ell; c++) { const x = w[o1 + c]; w[o1 + c] = w[o2 + c]; w[o2 + c] = x; }
-        let t = d1; d1 = d2; d2 = t;
-        t = q10; q10 = q20; q20 = t; t = q11; q11 = q21; q21 = t; t = q12; q12 = q22; q22 = t;
+      if (n2 > n1) {
+        let i = p1; p1 = p2; p2 = i;
+        let x = n1; n1 = n2; n2 = x;
+        x = qa1; qa1 = qa2; qa2 = x; x = qb1; qb1 = qb2; qb2 = x; x = qc1; qc1 = qc2; qc2 = x;
+        haveGamma = false;
       }
+    }
+    const o0 = (p0 * ell) & INDEX_MASK, o1 = (p1 * ell) & INDEX_MASK, o2 = (p2 * ell) & INDEX_MASK;
+    if (!haveGamma) {
+      g01 = 0;
+      for (let j = 0; j < ell; j++) g01 += w[o0 + j] * w[o1 + j];
     }
     let maxCos2 = 0, rotated = 0;
-    for (let pair = 0; pair < 3; pair++) {
-      const p = pair === 2 ? 1 : 0, q = pair === 0 ? 1 : 2;
-      const alpha = p === 0 ? d0 : d1, beta = q === 1 ? d1 : d2;
-      if (alpha === 0 || beta === 0) continue;
-      const op = p * ell, oq = q * ell;
-      let g0 = 0, g1 = 0, c = 0;
-      for (; c + 1 < ell; c += 2) {
-        g0 += w[op + c] * w[oq + c];
-        g1 += w[op + c + 1] * w[oq + c + 1];
-      }
-      if (c < ell) g0 += w[op + c] * w[oq + c];
-      const gamma = g0 + g1;
-      const ab = alpha * beta;
-      const cos2 = ab > 1e-280 ? (gamma * gamma) / ab : (gamma / Math.sqrt(alpha)) * (gamma / Math.sqrt(beta));
+    // pair (0,1), rotated when its cosine exceeds tol (t and c as in the header above); its pass
+    // accumulates γ₀₂
+    c = 1; t = 0; f = false;
+    if (n0 !== 0 && n1 !== 0) {
+      const ab = n0 * n1;
+      const cos2 = ab > 1e-280 ? (g01 * g01) / ab : (g01 / Math.sqrt(n0)) * (g01 / Math.sqrt(n1));
       if (cos2 > maxCos2) maxCos2 = cos2;
-      if (cos2 <= tol2) continue;
-      // t = 2γ / (D + sign(D)·√(D² + 4γ²)), as in jacobiSweeps
-      const D = beta - alpha;
-      const r2 = D * D + 4 * gamma * gamma;
-      let t: number;
-      if (r2 > 1e-290) t = (2 * gamma) / (D >= 0 ? D + Math.sqrt(r2) : D - Math.sqrt(r2));
-      else {
-        const zeta = D / (2 * gamma), az = Math.abs(zeta);
-        t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+      if (cos2 > tol2) {
+        const D = n1 - n0;
+        const r2 = D * D + 4 * g01 * g01;
+        if (r2 > 1e-290) {
+          const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+          t = (D >= 0 ? 2 * g01 : -2 * g01) / u;
+          c = Math.sqrt(u / (2 * rho));
+        } else {
+          const zeta = D / (2 * g01), az = Math.abs(zeta);
+          t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+          c = 1 / Math.sqrt(1 + t * t);
+        }
+        f = true;
       }
-      const cs = 1 / Math.sqrt(1 + t * t), sn = cs * t;
-      for (c = 0; c < ell; c++) {
-        const x = w[op + c], y = w[oq + c];
-        w[op + c] = cs * x - sn * y;
-        w[oq + c] = sn * x + cs * y;
+    }
+    let g02 = 0;
+    if (f) {
+      for (let j = 0; j < ell; j++) {
+        const x0 = w[o0 + j], x1 = w[o1 + j], y0 = c * (x0 - t * x1);
+        w[o0 + j] = y0; w[o1 + j] = c * (t * x0 + x1);
+        g02 += y0 * w[o2 + j];
       }
-      // the same rotation on rows p, q of Qᵀ
-      if (pair === 0) {
-        let x = q00, y = q10; q00 = cs * x - sn * y; q10 = sn * x + cs * y;
-        x = q01; y = q11; q01 = cs * x - sn * y; q11 = sn * x + cs * y;
-        x = q02; y = q12; q02 = cs * x - sn * y; q12 = sn * x + cs * y;
-      } else if (pair === 1) {
-        let x = q00, y = q20; q00 = cs * x - sn * y; q20 = sn * x + cs * y;
-        x = q01; y = q21; q01 = cs * x - sn * y; q21 = sn * x + cs * y;
-        x = q02; y = q22; q02 = cs * x - sn * y; q22 = sn * x + cs * y;
-      } else {
-        let x = q10, y = q20; q10 = cs * x - sn * y; q20 = sn * x + cs * y;
-        x = q11; y = q21; q11 = cs * x - sn * y; q21 = sn * x + cs * y;
-        x = q12; y = q22; q12 = cs * x - sn * y; q22 = sn * x + cs * y;
+      // the same rotation on the two rows of Qᵀ
+      {
+        let x = qa0, y = qa1; qa0 = c * (x - t * y); qa1 = c * (t * x + y);
+        x = qb0; y = qb1; qb0 = c * (x - t * y); qb1 = c * (t * x + y);
+        x = qc0; y = qc1; qc0 = c * (x - t * y); qc1 = c * (t * x + y);
       }
       // α ← α − tγ, β ← β + tγ, recomputed where the update cancels
-      let na = alpha - t * gamma, nb = beta + t * gamma;
-      if (!(na > alpha * NORM_RECOMPUTE_RATIO)) {
-        na = 0;
-        for (c = 0; c < ell; c++) na += w[op + c] * w[op + c];
+      {
+        const alpha = n0, beta = n1;
+        n0 = alpha - t * g01;
+        n1 = beta + t * g01;
+        if (!(n0 > alpha * NORM_RECOMPUTE_RATIO)) {
+          let x = 0;
+          for (let j = 0; j < ell; j++) x += w[o0 + j] * w[o0 + j];
+          n0 = x;
+        }
+        if (!(n1 > beta * NORM_RECOMPUTE_RATIO)) {
+          let x = 0;
+          for (let j = 0; j < ell; j++) x += w[o1 + j] * w[o1 + j];
+          n1 = x;
+        }
+        rotated++;
       }
-      if (!(nb > beta * NORM_RECOMPUTE_RATIO)) {
-        nb = 0;
-        for (c = 0; c < ell; c++) nb += w[oq + c] * w[oq + c];
+    } else for (let j = 0; j < ell; j++) g02 += w[o0 + j] * w[o2 + j];
+    // pair (0,2); its pass accumulates γ₁₂
+    c = 1; t = 0; f = false;
+    if (n0 !== 0 && n2 !== 0) {
+      const ab = n0 * n2;
+      const cos2 = ab > 1e-280 ? (g02 * g02) / ab : (g02 / Math.sqrt(n0)) * (g02 / Math.sqrt(n2));
+      if (cos2 > maxCos2) maxCos2 = cos2;
+      if (cos2 > tol2) {
+        const D = n2 - n0;
+        const r2 = D * D + 4 * g02 * g02;
+        if (r2 > 1e-290) {
+          const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+          t = (D >= 0 ? 2 * g02 : -2 * g02) / u;
+          c = Math.sqrt(u / (2 * rho));
+        } else {
+          const zeta = D / (2 * g02), az = Math.abs(zeta);
+          t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+          c = 1 / Math.sqrt(1 + t * t);
+        }
+        f = true;
       }
-      if (p === 0) d0 = na; else d1 = na;
-      if (q === 1) d1 = nb; else d2 = nb;
-      rotated++;
     }
+    let g12 = 0;
+    if (f) {
+      for (let j = 0; j < ell; j++) {
+        const x0 = w[o0 + j], x2 = w[o2 + j], y2 = c * (t * x0 + x2);
+        w[o0 + j] = c * (x0 - t * x2); w[o2 + j] = y2;
+        g12 += w[o1 + j] * y2;
+      }
+      // the same rotation on the two rows of Qᵀ
+      {
+        let x = qa0, y = qa2; qa0 = c * (x - t * y); qa2 = c * (t * x + y);
+        x = qb0; y = qb2; qb0 = c * (x - t * y); qb2 = c * (t * x + y);
+        x = qc0; y = qc2; qc0 = c * (x - t * y); qc2 = c * (t * x + y);
+      }
+      // α ← α − tγ, β ← β + tγ, recomputed where the update cancels
+      {
+        const alpha = n0, beta = n2;
+        n0 = alpha - t * g02;
+        n2 = beta + t * g02;
+        if (!(n0 > alpha * NORM_RECOMPUTE_RATIO)) {
+          let x = 0;
+          for (let j = 0; j < ell; j++) x += w[o0 + j] * w[o0 + j];
+          n0 = x;
+        }
+        if (!(n2 > beta * NORM_RECOMPUTE_RATIO)) {
+          let x = 0;
+          for (let j = 0; j < ell; j++) x += w[o2 + j] * w[o2 + j];
+          n2 = x;
+        }
+        rotated++;
+      }
+    } else for (let j = 0; j < ell; j++) g12 += w[o1 + j] * w[o2 + j];
+    // pair (1,2); its pass accumulates the next sweep's γ₀₁
+    c = 1; t = 0; f = false;
+    if (n1 !== 0 && n2 !== 0) {
+      const ab = n1 * n2;
+      const cos2 = ab > 1e-280 ? (g12 * g12) / ab : (g12 / Math.sqrt(n1)) * (g12 / Math.sqrt(n2));
+      if (cos2 > maxCos2) maxCos2 = cos2;
+      if (cos2 > tol2) {
+        const D = n2 - n1;
+        const r2 = D * D + 4 * g12 * g12;
+        if (r2 > 1e-290) {
+          const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+          t = (D >= 0 ? 2 * g12 : -2 * g12) / u;
+          c = Math.sqrt(u / (2 * rho));
+        } else {
+          const zeta = D / (2 * g12), az = Math.abs(zeta);
+          t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+          c = 1 / Math.sqrt(1 + t * t);
+        }
+        f = true;
+      }
+    }
+    g01 = 0;
+    if (f) {
+      for (let j = 0; j < ell; j++) {
+        const x1 = w[o1 + j], x2 = w[o2 + j], y1 = c * (x1 - t * x2);
+        w[o1 + j] = y1; w[o2 + j] = c * (t * x1 + x2);
+        g01 += w[o0 + j] * y1;
+      }
+      // the same rotation on the two rows of Qᵀ
+      {
+        let x = qa1, y = qa2; qa1 = c * (x - t * y); qa2 = c * (t * x + y);
+        x = qb1; y = qb2; qb1 = c * (x - t * y); qb2 = c * (t * x + y);
+        x = qc1; y = qc2; qc1 = c * (x - t * y); qc2 = c * (t * x + y);
+      }
+      // α ← α − tγ, β ← β + tγ, recomputed where the update cancels
+      {
+        const alpha = n1, beta = n2;
+        n1 = alpha - t * g12;
+        n2 = beta + t * g12;
+        if (!(n1 > alpha * NORM_RECOMPUTE_RATIO)) {
+          let x = 0;
+          for (let j = 0; j < ell; j++) x += w[o1 + j] * w[o1 + j];
+          n1 = x;
+        }
+        if (!(n2 > beta * NORM_RECOMPUTE_RATIO)) {
+          let x = 0;
+          for (let j = 0; j < ell; j++) x += w[o2 + j] * w[o2 + j];
+          n2 = x;
+        }
+        rotated++;
+      }
+    } else for (let j = 0; j < ell; j++) g01 += w[o0 + j] * w[o1 + j];
+    haveGamma = true;
     off[sweep] = Math.sqrt(maxCos2);
     sweeps = sweep + 1;
     rotations += rotated;
@@ -636,8 +809,12 @@ function jacobiSweeps3(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: F
       break;
     }
   }
-  qt[0] = q00; qt[1] = q01; qt[2] = q02; qt[3] = q10; qt[4] = q11; qt[5] = q12; qt[6] = q20; qt[7] = q21; qt[8] = q22;
-  d[0] = d0; d[1] = d1; d[2] = d2;
+  // Qᵀ and the norms back by physical row
+  const a0 = 3 * p0, a1 = 3 * p1, a2 = 3 * p2;
+  qt[a0] = qa0; qt[a0 + 1] = qb0; qt[a0 + 2] = qc0;
+  qt[a1] = qa1; qt[a1 + 1] = qb1; qt[a1 + 2] = qc1;
+  qt[a2] = qa2; qt[a2 + 1] = qb2; qt[a2 + 2] = qc2;
+  d[p0] = n0; d[p1] = n1; d[p2] = n2;
   ws.sweeps = sweeps;
   ws.rotations = rotations;
   ws.converged = converged;
@@ -645,24 +822,23 @@ function jacobiSweeps3(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, d: F
 
 /**
  * Where de Rijk's sort puts the rows for jacobiSweeps6: the row of rank i (the i-th largest
- * norm) goes to ring position RING_POSITION_OF_RANK[i], so the first round pairs ranks (0,3),
- * (1,2), (4,5). The placement only decides which pairs share a round; this one was chosen by
- * simulating the sweeps of all 720 placements on 6×7 arm7 Jacobians and uniform 6×7, 6×20 and
- * 6×100 matrices (seed 99, not the benchmark's seed): 6% fewer rotations than the identity
- * placement overall, 9% fewer on the Jacobians, with the same number of sweeps or fewer.
+ * norm) goes to ring position RING_POSITION_OF_RANK[i], so the first round pairs ranks (0,2),
+ * (1,3), (4,5). The placement only decides which pairs share a round. This one was chosen by
+ * simulating the sweeps of all 720 placements (arm7 and snake Jacobians and uniform random
+ * matrices, seed 99, not the benchmark's), then the accuracy of the best few on graded
+ * matrices. Measured on 100 matrices of each kind with seed 99: on the 6×7, 6×20 and 6×100
+ * Jacobians 8–12% fewer rotations and half a sweep fewer than the identity placement (6×7:
+ * 57.5 rotations, 5.26 sweeps against 62.7, 5.73), on uniform random matrices 3–6% fewer
+ * rotations; on 320 graded 6×7, 6×12 and 6×20 matrices (A = P₁D₁BD₂P₂, 6–14 decades) the
+ * relative error of σ was as small as the identity placement's or smaller (mean 4.2ε against
+ * 7.0ε on 6×7), while some placements that were as fast doubled it.
  */
-export const RING_POSITION_OF_RANK: readonly number[] = [0, 1, 4, 5, 2, 3];
+export const RING_POSITION_OF_RANK: readonly number[] = [2, 5, 3, 0, 1, 4];
 
 /**
- * Indices masked to 30 bits: offset + column then provably fits an int32, so the optimizer
- * drops the overflow checks from the inner loops (no workspace comes near 2³⁰ entries).
- */
-const INDEX_MASK = 0x3fffffff;
-
-/**
- * jacobiSweeps for k = 6 (a full 6×n Jacobian, and every 6×n or n×6 matrix after the
- * preconditioning step): round-robin rounds (Brent & Luk's ring), the same rotations, stopping
- * rule and diagnostics, arranged so that a round is one pass over the rows.
+ * jacobiSweeps for k = 6 (a full 6×n Jacobian; every 6×n or n×6 matrix, on its full rows or, with
+ * precondition 'always', on Loᵀ): round-robin rounds (Brent & Luk's ring), the same rotations,
+ * stopping rule and diagnostics, arranged so that a round is one pass over the rows.
  *
  * The rows stay where they are in w and qt; a ring of six positions names them. A round rotates
  * the rows at ring positions (0,5), (1,4), (2,3); then the ring turns (position 0 stays, 1 ← 5,
@@ -671,47 +847,60 @@ const INDEX_MASK = 0x3fffffff;
  * rotations in registers, writes the column back and accumulates the three Gram entries γ of
  * the next round (the rotated values at positions (0,4), (5,3), (1,2)), instead of a dot product
  * and two row updates per pair. A round that rotates nothing only accumulates those γ. A pair
- * that is not rotated gets c = 1, s = 0, which leaves it exactly unchanged.
+ * that is not rotated gets c = 1, t = 0, which leaves it exactly unchanged. The row of each
+ * ring position and its cached norm are held in locals (turning the ring renames them).
  * The rotations of Qᵀ lag one round behind: round r's are applied after round r+1's angles are
  * computed, so that the processor overlaps them with that chain of square roots and divisions.
  * de Rijk's sort at the start of a sweep places the rows on the ring by decreasing cached norm
  * (RING_POSITION_OF_RANK); the last round's γ serve the next sweep's first round when the
  * placement did not change.
+ * The rotation is jacobiSweeps' t, with c = 1/√(1+t²) computed as √((|D| + ρ)/(2ρ)),
+ * ρ = √(D² + 4γ²) (the same c; t and c are then computed side by side, one dependent division
+ * fewer), applied as c·(x − t·y), c·(t·x + y): the pass can start once t is known.
  */
 function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellIn: number): void {
   const ell = ellIn & INDEX_MASK;
   const tol2 = ell * EPS * EPS;
-  const off = ws.offnessBuffer, par = ws.round6, ring = ws.ring6, rank = ws.rank6;
-  // par: c, s, t of pair e at 3e..3e+2; γ at 9 + e; whether to rotate at 12 + e;
-  // the cached squared norm of row r at 16 + r.
+  const off = ws.offnessBuffer, nrm = ws.round6, ring = ws.ring6, rank = ws.rank6;
+  // nrm[r]: the cached squared norm of row r, between sweeps
   for (let r = 0; r < 6; r++) {
     let a = 0;
     const o = r * ell;
     for (let c = 0; c < ell; c++) a += w[o + c] * w[o + c];
-    par[16 + r] = a;
+    nrm[r] = a;
     ring[r] = -1;
+    rank[r] = r;
   }
+  // ring position i: row r_i, its offset o_i in w, its cached squared norm n_i
+  let r0 = 0, r1 = 0, r2 = 0, r3 = 0, r4 = 0, r5 = 0;
+  let n0 = 0, n1 = 0, n2 = 0, n3 = 0, n4 = 0, n5 = 0;
+  // γ of the pairs (0,5), (1,4), (2,3)
   let g0 = 0, g1 = 0, g2 = 0;
-  // the previous round's rotations, still to be applied to Qᵀ (rows at q0..q5 of qt)
-  let qPending = false, qc0 = 1, qs0 = 0, qc1 = 1, qs1 = 0, qc2 = 1, qs2 = 0;
+  // the previous round's rotations (c, t of each pair), still to be applied to Qᵀ (rows at
+  // offsets q0..q5 of qt)
+  let qPending = false, pc0 = 1, pt0 = 0, pc1 = 1, pt1 = 0, pc2 = 1, pt2 = 0;
   let q0 = 0, q1 = 0, q2 = 0, q3 = 0, q4 = 0, q5 = 0;
   let sweeps = 0, rotations = 0, converged = false;
   for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
-    // de Rijk's pivoting: rank the rows by decreasing norm (selection sort), place them.
-    for (let i = 0; i < 6; i++) rank[i] = i;
-    for (let i = 0; i < 5; i++) {
-      let b = i;
-      for (let j = i + 1; j < 6; j++) if (par[16 + rank[j]] > par[16 + rank[b]]) b = j;
-      const t = rank[i]; rank[i] = rank[b]; rank[b] = t;
+    if (sweep > 0) { nrm[r0] = n0; nrm[r1] = n1; nrm[r2] = n2; nrm[r3] = n3; nrm[r4] = n4; nrm[r5] = n5; }
+    // de Rijk's pivoting: rank the rows by decreasing norm, place them. (Insertion sort from the
+    // previous sweep's ranking, which is usually still in order.)
+    for (let i = 1; i < 6; i++) {
+      const ri = rank[i], ni = nrm[ri];
+      let j = i - 1;
+      while (j >= 0 && nrm[rank[j]] < ni) { rank[j + 1] = rank[j]; j--; }
+      rank[j + 1] = ri;
     }
     let moved = false;
     for (let i = 0; i < 6; i++) {
       const pos = RING_POSITION_OF_RANK[i];
       if (ring[pos] !== rank[i]) { ring[pos] = rank[i]; moved = true; }
     }
-    let o0 = (ring[0] * ell) & INDEX_MASK, o1 = (ring[1] * ell) & INDEX_MASK, o2 = (ring[2] * ell) & INDEX_MASK;
-    let o3 = (ring[3] * ell) & INDEX_MASK, o4 = (ring[4] * ell) & INDEX_MASK, o5 = (ring[5] * ell) & INDEX_MASK;
+    r0 = ring[0]; r1 = ring[1]; r2 = ring[2]; r3 = ring[3]; r4 = ring[4]; r5 = ring[5];
+    n0 = nrm[r0]; n1 = nrm[r1]; n2 = nrm[r2]; n3 = nrm[r3]; n4 = nrm[r4]; n5 = nrm[r5];
     if (moved) {
+      const o0 = (r0 * ell) & INDEX_MASK, o1 = (r1 * ell) & INDEX_MASK, o2 = (r2 * ell) & INDEX_MASK;
+      const o3 = (r3 * ell) & INDEX_MASK, o4 = (r4 * ell) & INDEX_MASK, o5 = (r5 * ell) & INDEX_MASK;
       g0 = 0; g1 = 0; g2 = 0;
       for (let c = 0; c < ell; c++) {
         g0 += w[o0 + c] * w[o5 + c];
@@ -721,96 +910,156 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
     }
     let maxCos2 = 0, rotated = 0;
     for (let round = 0; round < 5; round++) {
-      // 1. The three rotations of the round, from α, β (cached norms) and γ, as in jacobiSweeps.
-      par[9] = g0; par[10] = g1; par[11] = g2;
-      let any = false;
-      for (let e = 0; e < 3; e++) {
-        const alpha = par[16 + ring[e]], beta = par[16 + ring[5 - e]], gamma = par[9 + e];
-        par[3 * e] = 1; par[3 * e + 1] = 0; par[3 * e + 2] = 0; par[12 + e] = 0;
-        if (alpha === 0 || beta === 0) continue;
-        const ab = alpha * beta;
-        const cos2 = ab > 1e-280 ? (gamma * gamma) / ab : (gamma / Math.sqrt(alpha)) * (gamma / Math.sqrt(beta));
+      // 1. The three rotations of the round, from α, β (cached norms) and γ.
+      let c0 = 1, t0 = 0, f0 = false;
+      if (n0 !== 0 && n5 !== 0) {
+        const ab = n0 * n5;
+        const cos2 = ab > 1e-280 ? (g0 * g0) / ab : (g0 / Math.sqrt(n0)) * (g0 / Math.sqrt(n5));
         if (cos2 > maxCos2) maxCos2 = cos2;
-        if (cos2 <= tol2) continue;
-        // t as in jacobiSweeps, and c = 1/√(1+t²) = √((|D| + ρ)/(2ρ)), ρ = √(D² + 4γ²): the
-        // same c, with one dependent division fewer (t and c are computed side by side).
-        const D = beta - alpha;
-        const r2 = D * D + 4 * gamma * gamma;
-        let t: number, cs: number;
-        if (r2 > 1e-290) {
-          const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
-          t = (D >= 0 ? 2 * gamma : -2 * gamma) / u;
-          cs = Math.sqrt(u / (2 * rho));
-        } else {
-          const zeta = D / (2 * gamma), az = Math.abs(zeta);
-          t = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
-          cs = 1 / Math.sqrt(1 + t * t);
+        if (cos2 > tol2) {
+          const D = n5 - n0;
+          const r2 = D * D + 4 * g0 * g0;
+          if (r2 > 1e-290) {
+            const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+            t0 = (D >= 0 ? 2 * g0 : -2 * g0) / u;
+            c0 = Math.sqrt(u / (2 * rho));
+          } else {
+            const zeta = D / (2 * g0), az = Math.abs(zeta);
+            t0 = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+            c0 = 1 / Math.sqrt(1 + t0 * t0);
+          }
+          f0 = true;
         }
-        par[3 * e] = cs; par[3 * e + 1] = cs * t; par[3 * e + 2] = t; par[12 + e] = 1;
-        any = true;
+      }
+      let c1 = 1, t1 = 0, f1 = false;
+      if (n1 !== 0 && n4 !== 0) {
+        const ab = n1 * n4;
+        const cos2 = ab > 1e-280 ? (g1 * g1) / ab : (g1 / Math.sqrt(n1)) * (g1 / Math.sqrt(n4));
+        if (cos2 > maxCos2) maxCos2 = cos2;
+        if (cos2 > tol2) {
+          const D = n4 - n1;
+          const r2 = D * D + 4 * g1 * g1;
+          if (r2 > 1e-290) {
+            const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+            t1 = (D >= 0 ? 2 * g1 : -2 * g1) / u;
+            c1 = Math.sqrt(u / (2 * rho));
+          } else {
+            const zeta = D / (2 * g1), az = Math.abs(zeta);
+            t1 = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+            c1 = 1 / Math.sqrt(1 + t1 * t1);
+          }
+          f1 = true;
+        }
+      }
+      let c2 = 1, t2 = 0, f2 = false;
+      if (n2 !== 0 && n3 !== 0) {
+        const ab = n2 * n3;
+        const cos2 = ab > 1e-280 ? (g2 * g2) / ab : (g2 / Math.sqrt(n2)) * (g2 / Math.sqrt(n3));
+        if (cos2 > maxCos2) maxCos2 = cos2;
+        if (cos2 > tol2) {
+          const D = n3 - n2;
+          const r2 = D * D + 4 * g2 * g2;
+          if (r2 > 1e-290) {
+            const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+            t2 = (D >= 0 ? 2 * g2 : -2 * g2) / u;
+            c2 = Math.sqrt(u / (2 * rho));
+          } else {
+            const zeta = D / (2 * g2), az = Math.abs(zeta);
+            t2 = (zeta >= 0 ? 1 : -1) / (az > 1e150 ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
+            c2 = 1 / Math.sqrt(1 + t2 * t2);
+          }
+          f2 = true;
+        }
       }
       // 2. The previous round's rotations of Qᵀ.
       if (qPending) {
         for (let c = 0; c < 6; c++) {
           const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
-          qt[q0 + c] = qc0 * x0 - qs0 * x5; qt[q5 + c] = qs0 * x0 + qc0 * x5;
-          qt[q1 + c] = qc1 * x1 - qs1 * x4; qt[q4 + c] = qs1 * x1 + qc1 * x4;
-          qt[q2 + c] = qc2 * x2 - qs2 * x3; qt[q3 + c] = qs2 * x2 + qc2 * x3;
+          qt[q0 + c] = pc0 * (x0 - pt0 * x5); qt[q5 + c] = pc0 * (pt0 * x0 + x5);
+          qt[q1 + c] = pc1 * (x1 - pt1 * x4); qt[q4 + c] = pc1 * (pt1 * x1 + x4);
+          qt[q2 + c] = pc2 * (x2 - pt2 * x3); qt[q3 + c] = pc2 * (pt2 * x2 + x3);
         }
         qPending = false;
       }
       // 3. One pass over the columns of W: rotate, write back, accumulate the next round's γ.
+      const o0 = (r0 * ell) & INDEX_MASK, o1 = (r1 * ell) & INDEX_MASK, o2 = (r2 * ell) & INDEX_MASK;
+      const o3 = (r3 * ell) & INDEX_MASK, o4 = (r4 * ell) & INDEX_MASK, o5 = (r5 * ell) & INDEX_MASK;
       let h0 = 0, h1 = 0, h2 = 0;
-      if (!any) {
+      if (!(f0 || f1 || f2)) {
         for (let c = 0; c < ell; c++) {
           h0 += w[o0 + c] * w[o4 + c];
           h1 += w[o5 + c] * w[o3 + c];
           h2 += w[o1 + c] * w[o2 + c];
         }
       } else {
-        const c0 = par[0], s0 = par[1], c1 = par[3], s1 = par[4], c2 = par[6], s2 = par[7];
         for (let c = 0; c < ell; c++) {
           const x0 = w[o0 + c], x1 = w[o1 + c], x2 = w[o2 + c], x3 = w[o3 + c], x4 = w[o4 + c], x5 = w[o5 + c];
-          const y0 = c0 * x0 - s0 * x5, y5 = s0 * x0 + c0 * x5;
-          const y1 = c1 * x1 - s1 * x4, y4 = s1 * x1 + c1 * x4;
-          const y2 = c2 * x2 - s2 * x3, y3 = s2 * x2 + c2 * x3;
+          const y0 = c0 * (x0 - t0 * x5), y5 = c0 * (t0 * x0 + x5);
+          const y1 = c1 * (x1 - t1 * x4), y4 = c1 * (t1 * x1 + x4);
+          const y2 = c2 * (x2 - t2 * x3), y3 = c2 * (t2 * x2 + x3);
           w[o0 + c] = y0; w[o1 + c] = y1; w[o2 + c] = y2; w[o3 + c] = y3; w[o4 + c] = y4; w[o5 + c] = y5;
           h0 += y0 * y4;
           h1 += y5 * y3;
           h2 += y1 * y2;
         }
         // α ← α − tγ, β ← β + tγ, recomputed where the update cancels.
-        for (let e = 0; e < 3; e++) {
-          if (par[12 + e] === 0) continue;
+        if (f0) {
+          const alpha = n0, beta = n5;
+          n0 = alpha - t0 * g0;
+          n5 = beta + t0 * g0;
+          if (!(n0 > alpha * NORM_RECOMPUTE_RATIO)) {
+            let x = 0;
+            for (let c = 0; c < ell; c++) x += w[o0 + c] * w[o0 + c];
+            n0 = x;
+          }
+          if (!(n5 > beta * NORM_RECOMPUTE_RATIO)) {
+            let x = 0;
+            for (let c = 0; c < ell; c++) x += w[o5 + c] * w[o5 + c];
+            n5 = x;
+          }
           rotated++;
-          const t = par[3 * e + 2], gamma = par[9 + e];
-          const ra = ring[e], rb = ring[5 - e];
-          const alpha = par[16 + ra], beta = par[16 + rb];
-          let na = alpha - t * gamma, nb = beta + t * gamma;
-          if (!(na > alpha * NORM_RECOMPUTE_RATIO)) {
-            na = 0;
-            const o = ra * ell;
-            for (let c = 0; c < ell; c++) na += w[o + c] * w[o + c];
+        }
+        if (f1) {
+          const alpha = n1, beta = n4;
+          n1 = alpha - t1 * g1;
+          n4 = beta + t1 * g1;
+          if (!(n1 > alpha * NORM_RECOMPUTE_RATIO)) {
+            let x = 0;
+            for (let c = 0; c < ell; c++) x += w[o1 + c] * w[o1 + c];
+            n1 = x;
           }
-          if (!(nb > beta * NORM_RECOMPUTE_RATIO)) {
-            nb = 0;
-            const o = rb * ell;
-            for (let c = 0; c < ell; c++) nb += w[o + c] * w[o + c];
+          if (!(n4 > beta * NORM_RECOMPUTE_RATIO)) {
+            let x = 0;
+            for (let c = 0; c < ell; c++) x += w[o4 + c] * w[o4 + c];
+            n4 = x;
           }
-          par[16 + ra] = na;
-          par[16 + rb] = nb;
+          rotated++;
+        }
+        if (f2) {
+          const alpha = n2, beta = n3;
+          n2 = alpha - t2 * g2;
+          n3 = beta + t2 * g2;
+          if (!(n2 > alpha * NORM_RECOMPUTE_RATIO)) {
+            let x = 0;
+            for (let c = 0; c < ell; c++) x += w[o2 + c] * w[o2 + c];
+            n2 = x;
+          }
+          if (!(n3 > beta * NORM_RECOMPUTE_RATIO)) {
+            let x = 0;
+            for (let c = 0; c < ell; c++) x += w[o3 + c] * w[o3 + c];
+            n3 = x;
+          }
+          rotated++;
         }
         qPending = true;
-        qc0 = c0; qs0 = s0; qc1 = c1; qs1 = s1; qc2 = c2; qs2 = s2;
-        q0 = (ring[0] * 6) & 63; q1 = (ring[1] * 6) & 63; q2 = (ring[2] * 6) & 63;
-        q3 = (ring[3] * 6) & 63; q4 = (ring[4] * 6) & 63; q5 = (ring[5] * 6) & 63;
+        pc0 = c0; pt0 = t0; pc1 = c1; pt1 = t1; pc2 = c2; pt2 = t2;
+        q0 = (r0 * 6) & 63; q1 = (r1 * 6) & 63; q2 = (r2 * 6) & 63; q3 = (r3 * 6) & 63; q4 = (r4 * 6) & 63; q5 = (r5 * 6) & 63;
       }
       g0 = h0; g1 = h1; g2 = h2;
       // 4. Turn the ring: position 1 ← 5, j ← j − 1 (j = 2..5).
-      const r5 = ring[5];
-      ring[5] = ring[4]; ring[4] = ring[3]; ring[3] = ring[2]; ring[2] = ring[1]; ring[1] = r5;
-      const t5 = o5;
-      o5 = o4; o4 = o3; o3 = o2; o2 = o1; o1 = t5;
+      const rt = r5, nt = n5;
+      r5 = r4; r4 = r3; r3 = r2; r2 = r1; r1 = rt;
+      n5 = n4; n4 = n3; n3 = n2; n2 = n1; n1 = nt;
     }
     off[sweep] = Math.sqrt(maxCos2);
     sweeps = sweep + 1;
@@ -823,9 +1072,9 @@ function jacobiSweeps6(ws: SVDWorkspace, w: Float64Array, qt: Float64Array, ellI
   if (qPending) {
     for (let c = 0; c < 6; c++) {
       const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
-      qt[q0 + c] = qc0 * x0 - qs0 * x5; qt[q5 + c] = qs0 * x0 + qc0 * x5;
-      qt[q1 + c] = qc1 * x1 - qs1 * x4; qt[q4 + c] = qs1 * x1 + qc1 * x4;
-      qt[q2 + c] = qc2 * x2 - qs2 * x3; qt[q3 + c] = qs2 * x2 + qc2 * x3;
+      qt[q0 + c] = pc0 * (x0 - pt0 * x5); qt[q5 + c] = pc0 * (pt0 * x0 + x5);
+      qt[q1 + c] = pc1 * (x1 - pt1 * x4); qt[q4 + c] = pc1 * (pt1 * x1 + x4);
+      qt[q2 + c] = pc2 * (x2 - pt2 * x3); qt[q3 + c] = pc2 * (pt2 * x2 + x3);
     }
   }
   ws.sweeps = sweeps;
