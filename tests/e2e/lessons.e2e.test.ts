@@ -201,6 +201,14 @@ describe.skipIf(!baseURL)('lessons', () => {
           }
           await answer(page, ex.id, true);
           expect(await exState(page, ex.id), `${ex.id}: the right answer is marked right`).toBe('correct');
+          // the feedback repeats the picked options as markup, never as the text of their TeX
+          const raw = await page.locator(`#ex-${ex.id} .ex-feedback`).evaluate((f) => {
+            const walk = document.createTreeWalker(f, NodeFilter.SHOW_TEXT);
+            const out: string[] = [];
+            for (let n = walk.nextNode(); n; n = walk.nextNode()) if (!n.parentElement?.closest('.katex-mathml')) out.push(n.textContent ?? '');
+            return out.join('');
+          });
+          expect(raw, `${ex.id}: feedback text`).not.toMatch(/\\[a-zA-Z]+/);
         }
         const progress = await page.locator('.progress-text').textContent();
         expect(progress).toBe(`${l.exercises.length} of ${l.exercises.length} exercises done in this lesson.`);

@@ -111,7 +111,10 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     for (const c of picked) {
       const label = c.closest('label');
       const ok = c.dataset.correct === 'true';
-      const li = el('li', ok ? 'is-right' : 'is-wrong', `${ok ? '✓' : '✗'} ${label?.querySelector('span')?.textContent ?? ''}`);
+      // the option's own markup (it may hold typeset mathematics: its text would repeat the TeX)
+      const li = el('li', ok ? 'is-right' : 'is-wrong', `${ok ? '✓' : '✗'} `);
+      const text = label?.querySelector('span');
+      if (text) li.append(text.cloneNode(true));
       const fb = label?.querySelector<HTMLElement>('.ex-choice-feedback');
       if (fb) { const f = fb.cloneNode(true) as HTMLElement; f.hidden = false; li.append(' — ', f); }
       list.append(li);
@@ -191,7 +194,11 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const label = el('strong', '', 'Answer: ');
     box.append(label);
     if (!Number.isNaN(answer)) box.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`);
-    if (choices.length) box.append(choices.filter((c) => c.dataset.correct === 'true').map((c) => c.closest('label')?.querySelector('span')?.textContent ?? '').join('; '));
+    choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
+      const text = c.closest('label')?.querySelector('span');
+      if (i > 0) box.append('; ');
+      if (text) box.append(text.cloneNode(true));
+    });
     if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}. `);
     for (const s of solutions) { s.hidden = false; box.append(s); }
     for (const c of choices) if (c.dataset.correct === 'true') c.closest('label')?.classList.add('is-answer');
