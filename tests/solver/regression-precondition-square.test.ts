@@ -4,14 +4,13 @@
  * columns were not sorted by norm before the reduction. With the column sort they keep ~1e-15.
  */
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
+import { loadGraded } from '../helpers/graded.ts';
 import { svd } from '../../src/solver/svd.ts';
 
-const cases: { seed: number; m: number; n: number; A: number[][]; singularValues30: string[] }[] =
-  JSON.parse(readFileSync(new URL('../../../shared/data/graded-svd.json', import.meta.url), 'utf8')).cases;
+const cases = loadGraded();
 
 describe('regression: preconditioned square graded matrices keep high relative accuracy', () => {
-  it('every square case of ../shared/data/graded-svd.json with precondition=always, to 1e-13', () => {
+  it('every square case of the graded set (tests/data/graded-svd.json) with precondition=always, to 1e-13', () => {
     const square = cases.filter((c) => c.m === c.n);
     expect(square.length).toBeGreaterThan(4);
     for (const c of square) {

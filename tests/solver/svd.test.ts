@@ -1,14 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { Matrix, SVD } from 'ml-matrix';
 import { MAX_SWEEPS, SVDWorkspace, rotationTolerance, roundRobinPairs, svd, svdInto } from '../../src/solver/svd.ts';
 import { mulberry32, randomMatrix } from '../helpers/random.ts';
 import { frobenius, maxAbsDiff, orthonormalityError, toMatrix } from '../helpers/matrix.ts';
+import { loadGraded } from '../helpers/graded.ts';
 
-interface GradedCase { seed: number; m: number; n: number; A: number[][]; singularValues30: string[] }
-// Exact singular values of the stored doubles (50-digit arithmetic): ../shared/data/README.md
-const graded: GradedCase[] = JSON.parse(readFileSync(new URL('../../../shared/data/graded-svd.json', import.meta.url), 'utf8')).cases;
+// Exact singular values of the stored doubles (50-digit arithmetic): tests/data/README.md
+const graded = loadGraded();
 
 const PRECONDITION = ['never', 'always', 'auto'] as const;
 

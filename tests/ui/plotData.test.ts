@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { readFileSync } from 'node:fs';
+import { loadGraded } from '../helpers/graded.ts';
 import { Matrix, SVD } from 'ml-matrix';
 import { createChain } from '../../src/solver/chain.ts';
 import { presets } from '../../src/solver/presets.ts';
@@ -231,9 +231,8 @@ describe('goal paths', () => {
 });
 
 describe('svd-accuracy: the graded matrix', () => {
-  it('GRADED_CASE is case 22 of ../shared/data/graded-svd.json, bit for bit', () => {
-    const data = JSON.parse(readFileSync(new URL('../../../shared/data/graded-svd.json', import.meta.url), 'utf8'));
-    const c = data.cases[GRADED_CASE.index];
+  it('GRADED_CASE is case 22 of the graded set (tests/data, a copy of ../shared/data), bit for bit', () => {
+    const c = loadGraded()[GRADED_CASE.index];
     expect(c.seed).toBe(GRADED_CASE.seed);
     expect(c.A).toEqual(GRADED_CASE.A);
     expect(c.singularValues30).toEqual(GRADED_CASE.singularValues30);

@@ -1,0 +1,21 @@
+/**
+ * The graded SVD test set (tests/data/graded-svd.json, a copy of ../shared/data/graded-svd.json):
+ * row-major matrices with exact singular values (50-digit arithmetic, see tests/data/README.md).
+ */
+import { readFileSync } from 'node:fs';
+
+export interface GradedCase {
+  seed: number;
+  m: number;
+  n: number;
+  A: number[][];
+  singularValues: number[];
+  singularValues30: string[];
+}
+
+export const GRADED_PATH = new URL('../data/graded-svd.json', import.meta.url);
+export const SHARED_GRADED_PATH = new URL('../../../shared/data/graded-svd.json', import.meta.url);
+
+export function loadGraded(): GradedCase[] {
+  return JSON.parse(readFileSync(GRADED_PATH, 'utf8')).cases;
+}
