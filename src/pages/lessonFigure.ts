@@ -13,9 +13,11 @@ import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
 import { formatLive, formatLiveName } from '../ui/lesson/liveValues.ts';
 import { DEFAULT_STATE, serializeState } from '../ui/urlState.ts';
 import type { PresetName } from '../solver/presets.ts';
+import { el } from '../ui/dom.ts';
 
-/** Solver time per animation frame in live mode. */
+/** Solver time per animation frame in live mode (each arm), and its cap in iterations. */
 const FRAME_BUDGET_MS = 4;
+const LIVE_MAX_STEPS = 60;
 /** The λ slider: position 0 is λ = 0, then λ from 10^LAMBDA_LOG_MIN to 10^LAMBDA_LOG_MAX. */
 const LAMBDA_LOG_MIN = -3, LAMBDA_LOG_MAX = 0, LAMBDA_STEPS = 300;
 /**
@@ -37,12 +39,6 @@ const METHOD_NAMES: Record<IKMethod, string> = {
   dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped', transpose: 'Jacobian transpose',
 };
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 export function lambdaFromSlider(t: number): number {
   return t <= 0 ? 0 : 10 ** (LAMBDA_LOG_MIN + ((LAMBDA_LOG_MAX - LAMBDA_LOG_MIN) * (t - 1)) / (LAMBDA_STEPS - 1));
@@ -113,7 +109,8 @@ export class LessonFigure implements ExerciseFigure {
     if (action === 'solve') {
       return new Promise((done) => {
         if (this.reducedMotion || !this.running) {
-          for (let i = 0; i < RUN_MAX_ITERATIONS && this.model.status === 'running'; i++) { this.model.step(1); this.ghost?.step(1); }
+          if (this.model.status === 'running') this.model.step(RUN_MAX_ITERATIONS);
+          if (this.ghost?.status === 'running') this.ghost.step(RUN_MAX_ITERATIONS);
           done();
         } else { this.solving = { left: RUN_MAX_ITERATIONS, done }; this.wake(); }
       });
@@ -130,7 +127,7 @@ export class LessonFigure implements ExerciseFigure {
     if (!samples.length) return Promise.resolve();
     this.playing = null; this.solving = null;
     this.model.reset(); this.ghost?.reset();
-    const start = pathStart(this);
+    const start = pathStart(this, samples);
     for (const m of [this.model, this.ghost]) {
       if (!m) continue;
       m.setTheta(start);
@@ -281,7 +278,7 @@ export class LessonFigure implements ExerciseFigure {
     this.raf = 0;
     // an animation in progress finishes at once
     if (this.playing) { const p = this.playing; this.playing = null; for (; p.i < p.samples.length; p.i++) this.advancePlay(p.samples[p.i]); p.done(); }
-    if (this.solving) { const s = this.solving; this.solving = null; for (let i = 0; i < s.left && this.model.status === 'running'; i++) this.model.step(1); s.done(); }
+    if (this.solving) { const s = this.solving; this.solving = null; if (this.model.status === 'running') this.model.step(s.left); s.done(); }
   }
 
   wake(): void {
@@ -356,8 +353,8 @@ export class LessonFigure implements ExerciseFigure {
       if (--s.left <= 0 || this.model.status !== 'running') { this.solving = null; s.done(); }
       busy = true;
     } else if (this.options.solve === 'live' && this.model.state().goal) {
-      while (this.model.status === 'running' && performance.now() - t0 < FRAME_BUDGET_MS) { this.model.step(1); busy = true; }
-      if (this.ghost) while (this.ghost.status === 'running' && performance.now() - t0 < 2 * FRAME_BUDGET_MS) { this.ghost.step(1); busy = true; }
+      if (this.model.status === 'running') { this.model.step(LIVE_MAX_STEPS, FRAME_BUDGET_MS); busy = true; }
+      if (this.ghost?.status === 'running') { this.ghost.step(LIVE_MAX_STEPS, FRAME_BUDGET_MS); busy = true; }
     }
     if (this.dirty) this.draw();
     this.inLoop = false;

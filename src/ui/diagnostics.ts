@@ -5,6 +5,7 @@
  * textContent.
  */
 import type { IterationRecord } from '../solver/ik.ts';
+import { el } from './dom.ts';
 
 /** κ bands: well conditioned, ill conditioned, (near-)singular. */
 export const KAPPA_WARN = 1e2;
@@ -26,12 +27,6 @@ export function fmt(x: number, digits = 4): string {
   return s.replace(/-/g, '−');
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 const STATUS_TEXT: Record<string, string> = {
   running: 'iterating',

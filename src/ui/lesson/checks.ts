@@ -15,8 +15,7 @@ export interface CheckResult { met: boolean; detail: string }
 export const PLAIN_ITERATION = { maxJointStep: Infinity, monotone: false } as const;
 
 /** Where every replay of a figure's path starts: Θ₀ solved to the first waypoint (DLS, defaults). */
-export function pathStart(fig: FigureHandle): Float64Array {
-  const samples = pathSamples(fig.config, fig.chain);
+export function pathStart(fig: FigureHandle, samples = pathSamples(fig.config, fig.chain)): Float64Array {
   return solveIK(fig.chain, fig.config.theta0, { position: samples[0] }, { method: 'dls' }).theta;
 }
 
@@ -30,7 +29,7 @@ export function pathStart(fig: FigureHandle): Float64Array {
 export function replayFigurePath(fig: FigureHandle, methods: readonly ReplayMethod[]): ReplayRow[] {
   const samples = pathSamples(fig.config, fig.chain);
   if (samples.length === 0) return [];
-  const start = pathStart(fig);
+  const start = pathStart(fig, samples);
   const base = { ...PLAIN_ITERATION, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
   return replayGoalPath(fig.chain, start, samples, methods.map((m) => ({ label: m.label, options: { ...base, ...m.options } })));
 }

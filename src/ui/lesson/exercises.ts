@@ -10,6 +10,7 @@ import { formatLive } from './liveValues.ts';
 import { lessonProgress, saveExercise } from './progress.ts';
 import { parseNumberOption, type TaskCheck } from './schema.ts';
 import type { FigureHandle } from './types.ts';
+import { el } from '../dom.ts';
 
 export type ExerciseState = 'new' | 'wrong' | 'correct';
 
@@ -30,12 +31,6 @@ export interface ExerciseController {
   reset(): void;
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
 
 function button(text: string, cls: string): HTMLButtonElement {
   const b = el('button', cls, text);

@@ -242,17 +242,18 @@ export class FigureModel implements FigureHandle {
   }
 
   /**
-   * Take up to `count` iterations toward G (stops early when the solve ends). Returns the
-   * record of the last one taken, or null when there was nothing to do.
+   * Take up to `count` iterations toward G, within `budgetMs` if given (stops early when the
+   * solve ends). Returns the record of the last one taken, or null when there was nothing to do.
    */
-  step(count = 1): IterationRecord | null {
+  step(count = 1, budgetMs = Infinity): IterationRecord | null {
     if (!this.goalPos) return null;
-    const s = this.solver;
+    const s = this.solver, t0 = budgetMs < Infinity ? performance.now() : 0;
     let rec: IterationRecord | null = null;
     this.syncGoal(this.goalPos);
+    // the iterations run on the solver alone; the state (and its preview step) is built once
     for (let i = 0; i < count; i++) {
       rec = s.step();
-      if (rec.status !== 'running') break;
+      if (rec.status !== 'running' || (budgetMs < Infinity && performance.now() - t0 >= budgetMs)) break;
     }
     this.status = rec ? rec.status : this.status;
     if (rec) this.lastStep = cloneRecord(rec);

@@ -102,6 +102,14 @@ export function finiteDifferenceJacobian(chain: Chain, theta: ArrayLike<number>)
   return { m, J };
 }
 
+/** One finite-difference Jacobian per state: a \livematrix{fd} asks for every entry of it. */
+const fdCache = new WeakMap<FigureState, { m: number; J: Float64Array }>();
+function fdOf(s: FigureState): { m: number; J: Float64Array } {
+  let fd = fdCache.get(s);
+  if (!fd) fdCache.set(s, (fd = finiteDifferenceJacobian(s.chain, s.theta)));
+  return fd;
+}
+
 /** The full geometric Jacobian for a state (helper for building states). */
 export function fullJacobian(chain: Chain, frames: Float64Array, out = new Float64Array(6 * chain.n)): Float64Array {
   return jacobianFromFrames(chain, frames, out);
@@ -138,11 +146,11 @@ export function liveValue(name: string, s: FigureState): number | undefined {
   }
   if ((g = /^fd(\d)_(\d+)$/.exec(name))) {
     const r = Number(g[1]), c = joint(g[2]);
-    const fd = finiteDifferenceJacobian(chain, s.theta);
+    const fd = fdOf(s);
     return r >= 1 && r <= fd.m && c ? fd.J[(r - 1) * n + (c - 1)] : undefined;
   }
   if (name === 'fderr') {
-    const fd = finiteDifferenceJacobian(chain, s.theta);
+    const fd = fdOf(s);
     if (fd.m !== m) return undefined;
     let e = 0;
     for (let i = 0; i < m * n; i++) e = Math.max(e, Math.abs(fd.J[i] - rec.J[i]));
