@@ -6,7 +6,7 @@
  */
 import type { LessonScene } from './lessonScene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../scene/webgl.ts';
-import { IK_METHODS, type IKMethod } from '../solver/ik.ts';
+import { IK_METHODS, type IKMethod } from '../solver/ik/index.ts';
 import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
 import { pathStart } from '../ui/lesson/checks.ts';
 import type { ExerciseFigure } from '../ui/lesson/exercises.ts';

@@ -9,7 +9,7 @@ import {
   Matrix4, Mesh, MeshStandardMaterial, Quaternion, SphereGeometry, Vector3,
 } from 'three';
 import type { Chain } from '../solver/chain.ts';
-import type { IterationRecord } from '../solver/ik.ts';
+import type { IterationRecord } from '../solver/ik/index.ts';
 import type { Theme } from './palette.ts';
 import { FatArrow } from './fatArrow.ts';
 

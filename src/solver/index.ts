@@ -20,10 +20,16 @@ export {
 } from './inverse.ts';
 export {
   IKSolver, solveIK, resolveOptions, cloneRecord, IK_METHODS, UNREACHABLE_MIN_ITERATIONS, UNREACHABLE_COSINE,
-  STALL_WINDOW, STALL_RELATIVE,
+  STALL_WINDOW, STALL_RELATIVE, SAFEGUARDS, SAFEGUARD_INFO, LECTURE_ITERATION, ROBUST_DEFAULTS, DEFAULT_RESTARTS,
+  DEFAULT_MAX_JOINT_STEP, safeguardOptions, safeguardsOf, defaultLambda, defaultTolerance,
   type IKGoal, type IKMethod, type IKOptions, type IKResult, type IKStatus, type IterationRecord, type ResolvedIKOptions,
-} from './ik.ts';
+  type Safeguard, type SafeguardInfo, type StallCause,
+} from './ik/index.ts';
+export {
+  taskRows, taskSelection, taskJacobian, taskPoint, reachBounds, outOfReach, distanceFromAnchor,
+  type OutOfReach, type ReachBounds,
+} from './task.ts';
 export { approxEqual, relativeError, EPS } from './linalg.ts';
-export { mulberry32, randomPose } from './random.ts';
+export { mulberry32, mulberry32Next, randomPose, randomPoseFromState } from './random.ts';
 export { replayGoalPath, replayToCSV, replayToJSON, type ReplayMethod, type ReplayRow } from './replay.ts';
 export { twoLinkIK, twoLinkAnnulus, type TwoLinkIKResult, type TwoLinkSolution } from './analytic.ts';

@@ -137,11 +137,16 @@ export function sdlsStep(
   return out;
 }
 
+/**
+ * +∞ read from a typed array: a literal `Infinity` in one arm of a conditional makes the
+ * optimizer box the other arm's double once this is inlined, an allocation per call.
+ */
+const POS_INF = /*@__PURE__*/ Float64Array.of(Infinity);
+
 /** Condition number κ = σ_max/σ_min: Infinity when σ_min = 0 (also for J = 0), never NaN. */
 export function conditionNumber(S: ArrayLike<number>, k = S.length): number {
   const smax = S[0], smin = S[k - 1];
-  if (!(smin > 0)) return Infinity;
-  return smax / smin;
+  return smin > 0 ? smax / smin : POS_INF[0];
 }
 
 /** Manipulability √det(JJᵀ) = Π σ_i (Yoshikawa 1985), for a wide or square J. */

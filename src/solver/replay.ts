@@ -5,7 +5,7 @@
  * Also the export of those records as CSV and JSON.
  */
 import type { Chain } from './chain.ts';
-import { IKSolver, type IKOptions, type IterationRecord, cloneRecord } from './ik.ts';
+import { IKSolver, type IKOptions, type IterationRecord, cloneRecord } from './ik/index.ts';
 import type { Vec3 } from './types.ts';
 
 export interface ReplayMethod {

@@ -4,7 +4,7 @@
  * IterationRecord as it is: it computes no mathematics of its own. All text goes in through
  * textContent.
  */
-import type { IterationRecord } from '../solver/ik.ts';
+import type { IterationRecord } from '../solver/ik/index.ts';
 import { el } from './dom.ts';
 
 /** κ bands: well conditioned, ill conditioned, (near-)singular. */

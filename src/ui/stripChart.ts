@@ -5,7 +5,7 @@
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { IterationRecord } from '../solver/ik.ts';
+import type { IterationRecord } from '../solver/ik/index.ts';
 
 /** Iterations kept on screen. */
 export const STRIP_LENGTH = 240;

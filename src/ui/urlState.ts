@@ -4,7 +4,7 @@
  * Nothing read from a URL is ever evaluated or inserted as HTML; values are numbers or one of a
  * fixed set of names.
  */
-import { IK_METHODS, type IKMethod } from '../solver/ik.ts';
+import { IK_METHODS, type IKMethod } from '../solver/ik/index.ts';
 import { PRESET_NAMES, type PresetName } from '../solver/presets.ts';
 
 export type Mode = 'live' | 'step' | 'pause';

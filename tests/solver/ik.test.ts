@@ -104,6 +104,7 @@ describe('the lecture’s termination tests', () => {
     const chain = createChain(spec);
     const res = solveIK(chain, [0, 0.7], { position: [-1, 0.2, 0] });
     expect(res.status).toBe('stalled');
+    expect(res.stallCause).toBe('joint-limit');
     expect(withinLimits(chain, res.theta)).toBe(true);
   });
 
@@ -129,7 +130,7 @@ describe('IKSolver.step records exactly what it did', () => {
   it('dX, dΘ, the tracking error and the filter factors are consistent (arm7, seed 103)', () => {
     const chain = createChain(presets.arm7().spec);
     const rand = mulberry32(103);
-    const solver = new IKSolver(chain, presets.arm7().home, { variableDamping: false, lambda: 0.05 });
+    const solver = new IKSolver(chain, presets.arm7().home, { variableDamping: false, errorScaledDamping: false, lambda: 0.05 });
     for (let g = 0; g < 10; g++) {
       solver.setTheta(presets.arm7().home);
       solver.setGoal({ position: forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position });

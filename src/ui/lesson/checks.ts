@@ -2,7 +2,7 @@
  * Scene tasks, checked on a figure's state by the solver (see TASK_CHECKS in schema.ts).
  * Each check returns whether it holds, and a sentence with the numbers, for the student.
  */
-import { solveIK } from '../../solver/ik.ts';
+import { LECTURE_ITERATION, solveIK } from '../../solver/ik/index.ts';
 import { type ReplayMethod, type ReplayRow, replayGoalPath } from '../../solver/replay.ts';
 import { pathSamples } from './figureModel.ts';
 import { formatLive } from './liveValues.ts';
@@ -11,8 +11,6 @@ import type { FigureHandle } from './types.ts';
 
 export interface CheckResult { met: boolean; detail: string }
 
-/** The lecture's plain iteration: no trust region on ‖dΘ‖, no step rejection. */
-export const PLAIN_ITERATION = { maxJointStep: Infinity, monotone: false } as const;
 
 /** Where every replay of a figure's path starts: Θ₀ solved to the first waypoint (DLS, defaults). */
 export function pathStart(fig: FigureHandle, samples = pathSamples(fig.config, fig.chain)): Float64Array {
@@ -30,7 +28,7 @@ export function replayFigurePath(fig: FigureHandle, methods: readonly ReplayMeth
   const samples = pathSamples(fig.config, fig.chain);
   if (samples.length === 0) return [];
   const start = pathStart(fig, samples);
-  const base = { ...PLAIN_ITERATION, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
+  const base = { ...LECTURE_ITERATION, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
   return replayGoalPath(fig.chain, start, samples, methods.map((m) => ({ label: m.label, options: { ...base, ...m.options } })));
 }
 

@@ -5,7 +5,7 @@
  * without, the WebGL scene). Pure TypeScript.
  */
 import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
-import { IKSolver, type IKMethod, type IKStatus, type IterationRecord, cloneRecord } from '../../solver/ik.ts';
+import { IKSolver, type IKMethod, type IKStatus, type IterationRecord, cloneRecord } from '../../solver/ik/index.ts';
 import { computeFrames, jacobianFromFrames } from '../../solver/kinematics.ts';
 import { presets } from '../../solver/presets.ts';
 import type { Vec3 } from '../../solver/types.ts';

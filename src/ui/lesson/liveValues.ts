@@ -7,7 +7,7 @@
  * Pure TypeScript (runs at build time in Node).
  */
 import type { Chain } from '../../solver/chain.ts';
-import type { IterationRecord } from '../../solver/ik.ts';
+import type { IterationRecord } from '../../solver/ik/index.ts';
 import { computeFrames, jacobianFromFrames } from '../../solver/kinematics.ts';
 
 export interface FigureState {

@@ -9,7 +9,7 @@
  *   Caption, in Markdown.
  *   :::
  */
-import { IK_METHODS } from '../../solver/ik.ts';
+import { IK_METHODS } from '../../solver/ik/index.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
 export type DirectiveName = (typeof DIRECTIVE_NAMES)[number];

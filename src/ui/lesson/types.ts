@@ -4,7 +4,7 @@
  * controls) lives in src/pages/lessonFigure.ts; widgets never touch the scene.
  */
 import type { Chain } from '../../solver/chain.ts';
-import type { IKMethod } from '../../solver/ik.ts';
+import type { IKMethod } from '../../solver/ik/index.ts';
 import type { FigureState } from './liveValues.ts';
 
 export type { FigureState } from './liveValues.ts';

@@ -8,7 +8,7 @@
  * points and Jacobian rows on a planar chain's plane (as IKSolver does), norms and maxima.
  */
 import { JOINT_REVOLUTE, type Chain } from '../../../solver/chain.ts';
-import { IKSolver, solveIK, type IKMethod, type IKOptions } from '../../../solver/ik.ts';
+import { IKSolver, LECTURE_ITERATION, solveIK, type IKMethod, type IKOptions } from '../../../solver/ik/index.ts';
 import { conditionNumber, dlsGains, pinvGains } from '../../../solver/inverse.ts';
 import { computeFrames, jacobianFromFrames } from '../../../solver/kinematics.ts';
 import { replayGoalPath } from '../../../solver/replay.ts';
@@ -301,11 +301,11 @@ export function pathSetup(chain: Chain, theta0: ArrayLike<number>, path: readonl
 
 /** The lecture's DLS for a replay: fixed λ, no joint-step limit, no step rejection. */
 export function dlsReplayOptions(lambda: number, maxStep?: number): IKOptions {
-  return { method: 'dls', lambda, variableDamping: false, maxJointStep: Infinity, monotone: false, ...(maxStep !== undefined ? { maxStep } : {}) };
+  return { ...LECTURE_ITERATION, method: 'dls', lambda, ...(maxStep !== undefined ? { maxStep } : {}) };
 }
 
 export function pinvReplayOptions(maxStep?: number): IKOptions {
-  return { method: 'pinv', maxJointStep: Infinity, ...(maxStep !== undefined ? { maxStep } : {}) };
+  return { ...LECTURE_ITERATION, method: 'pinv', ...(maxStep !== undefined ? { maxStep } : {}) };
 }
 
 export interface ReplayStats {

@@ -6,28 +6,42 @@
  *      linearization dX = J(Θ) dΘ only holds locally and the tracking error ‖J(Θ)dΘ − dX‖ grows
  *      with the step;
  *   3. compute J(Θ) and its SVD, invert (pinv, DLS, SDLS or the transpose), Θ ← Θ + dΘ;
- *   4. stop when ‖G − E‖ < tolerance; after a few iterations, check whether the arm is fully
- *      extended, parallel to G − E, with the goal still out of reach (`unreachable`); flag
- *      near-singular iterations by κ = σ_max/σ_min.
+ *   4. stop when ‖G − E‖ < tolerance, or at the iteration cap; flag near-singular iterations by
+ *      κ = σ_max/σ_min.
  *
- * Task space: a spatial chain uses the rows v_x v_y v_z (and ω_x ω_y ω_z with an orientation
- * goal). A planar chain uses only its plane, so that its Jacobian is 2×n (3×n with orientation:
- * the rotation about the plane's normal) and κ measures the arm, not the missing third axis.
+ * The statuses say what was tested, and never more:
+ *   converged    ‖G − E‖ < tolerance (and the rotation error below its tolerance);
+ *   unreachable  the goal is provably out of reach (task.ts: ‖G − P₁‖ beyond the chain's greatest
+ *                reach, inside its least, or off a planar chain's plane) and the arm has stopped
+ *                approaching it: it is fully extended toward G (the lecture's test), or
+ *                STALL_WINDOW iterations have not lowered the error, or the cap is reached;
+ *   stalled      STALL_WINDOW iterations have not lowered the error (or no step could) short of
+ *                a goal that is not provably out of reach; `stallCause` names why: a joint held
+ *                at its limit, a singularity (κ above nearSingularKappa), or a local minimum;
+ *   max-iterations  the cap was reached first.
+ *
+ * Which rows of J the solve uses is task.ts's rule. The safeguards beyond the lecture's iteration
+ * (options.ts: trust region, step rejection, restarts, variable and error-scaled damping) are
+ * options; LECTURE_ITERATION turns them all off.
  *
  * IKSolver.step() is the stepping form the scene calls once per animation frame; after the
  * first step for a goal it allocates nothing. solveIK() runs it to the end.
  */
-import type { Quat, Vec3 } from './types.ts';
-import type { Chain } from './chain.ts';
-import { computeFrames, jacobianFromFrames } from './kinematics.ts';
-import { SVDWorkspace, svdInto } from './svd.ts';
-import { DEFAULT_RCOND, SDLS_GAMMA_MAX, applyGains, sdlsStep, transposeGains } from './inverse.ts';
-import { arenaViews, fillWith, quatFromMat4, rotationVectorBetween } from './linalg.ts';
-import { mulberry32, randomPose } from './random.ts';
+import type { Quat, Vec3 } from '../types.ts';
+import type { Chain } from '../chain.ts';
+import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
+import { SVDWorkspace, svdInto } from '../svd.ts';
+import {
+  SDLS_GAMMA_MAX, applyGains, conditionNumber, dlsGains, manipulability, pinvGains, sdlsStep, transposeGains, variableDamping,
+} from '../inverse.ts';
+import { arenaViews, fillWith, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
+import { randomPoseFromState } from '../random.ts';
+import { type OutOfReach, outOfReach, taskRows, taskSelection } from '../task.ts';
+import { type IKMethod, type IKOptions, type ResolvedIKOptions, resolveOptions } from './options.ts';
 
-export type IKMethod = 'dls' | 'pinv' | 'sdls' | 'transpose';
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
-export const IK_METHODS: readonly IKMethod[] = ['dls', 'pinv', 'sdls', 'transpose'];
+/** Why a solve stalled: a joint held at its limit, a singularity, or a local minimum of ‖G − E‖. */
+export type StallCause = 'joint-limit' | 'singularity' | 'local-minimum';
 
 export interface IKGoal {
   position: Vec3 | ArrayLike<number>;
@@ -35,66 +49,14 @@ export interface IKGoal {
   orientation?: Quat | ArrayLike<number>;
 }
 
-export interface IKOptions {
-  /** Default 'dls'. */
-  method?: IKMethod;
-  /** λ for DLS; with variableDamping, the largest λ (λ_max). Default 0.05 × the chain's scale. */
-  lambda?: number;
-  /** Raise λ from 0 to λ_max as σ_min falls below `singularRegion` (default true). */
-  variableDamping?: boolean;
-  /** Width ε of the singular region for variable damping. Default 0.1 × the chain's scale. */
-  singularRegion?: number;
-  /** Stop when ‖G − E‖ < tolerance. Default 1e-7 × min(1, the chain’s scale). */
-  tolerance?: number;
-  /** And, with an orientation goal, when the rotation error (rad) < this. Default 1e-8. */
-  orientationTolerance?: number;
-  /** Default 100. */
-  maxIterations?: number;
-  /** Largest ‖dX‖ per iteration (task units). Default 1 × the chain's scale. Infinity: no clamp. */
-  maxStep?: number;
-  /**
-   * Largest ‖dΘ‖ per iteration (a trust region in joint space), default 1 (rad). DLS meets it by
-   * raising λ just enough (so the step bends toward the well-conditioned directions); the other
-   * methods scale dΘ down as a whole. Infinity: no limit (to watch the pseudoinverse blow up).
-   */
-  maxJointStep?: number;
-  /**
-   * DLS only, default true: accept a step only if it lowers the error; otherwise shrink the
-   * trust region (maxJointStep) by 4 and solve again with the same J (a Levenberg–Marquardt
-   * safeguard). This is what lets an arm settle, fully extended, on a goal out of reach
-   * instead of bouncing across the singularity.
-   */
-  monotone?: boolean;
-  /**
-   * DLS with variable damping only, default true: scale λ² by min(1, ‖dX‖/maxStep), so that the
-   * damping fades as the goal is approached (Fan & Yuan 2005: Levenberg–Marquardt with
-   * μ ∝ ‖e‖ keeps fast convergence even at goals on the singular boundary of the workspace).
-   */
-  errorScaledDamping?: boolean;
-  /**
-   * solve()/solveIK() only, default 8: when a solve ends `stalled` (a local minimum, often held
-   * by joint limits), start again from a pseudo-random pose within the limits, up to this many
-   * times; the best attempt is returned. Deterministic: the poses come from a fixed seed.
-   */
-  restarts?: number;
-  /** Keep a copy of every IterationRecord in the result. */
-  trace?: boolean;
-  /** Pseudoinverse cut-off, relative: σ_i ≤ rcond·σ_max counts as 0. Default 1e-10. */
-  rcond?: number;
-  /** Flag an iteration as near-singular when κ exceeds this. Default 1e3. */
-  nearSingularKappa?: number;
-}
-
-export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace'>> & { trace: boolean };
-
-/** Iterations before the "fully extended, goal out of reach" test may fire. */
+/** Iterations before the "fully extended toward G" test may end a solve as unreachable. */
 export const UNREACHABLE_MIN_ITERATIONS = 3;
 /**
  * The arm counts as fully extended toward G when moving any joint changes ‖G − E‖ only to
  * second order: ‖J_vᵀ ê‖ ≤ UNREACHABLE_COSINE · ‖J_v‖_F, with ê = (G − E)/‖G − E‖.
  */
 export const UNREACHABLE_COSINE = 1e-3;
-/** `stalled` when the error has not fallen by a factor (1 − STALL_RELATIVE) for STALL_WINDOW iterations. */
+/** No progress: the error has not fallen by a factor (1 − STALL_RELATIVE) for STALL_WINDOW iterations. */
 export const STALL_WINDOW = 25;
 export const STALL_RELATIVE = 1e-4;
 const WARM = Object.freeze({ warmStart: true });
@@ -119,10 +81,16 @@ const MAX_LIMIT_PASSES = 8;
 
 /** One iteration, as the scene and the widgets read it. See IKSolver.step for the timing. */
 export interface IterationRecord {
-  /** Index of this iteration, 0 for the first evaluation of a goal. */
+  /** Index of this iteration within the current attempt, 0 for the first evaluation of a goal. */
   iteration: number;
   /** 'running' until the iteration ends the solve. */
   status: IKStatus | 'running';
+  /** With status 'stalled': why (see StallCause); else null. */
+  stallCause: StallCause | null;
+  /** Restarts made for this goal so far (the restarts safeguard). */
+  restarts: number;
+  /** Whether this iteration began a new attempt from a restart pose instead of taking a step. */
+  restarted: boolean;
   /** Θ after this iteration's update (equal to the pose evaluated when no step was taken). */
   theta: Float64Array;
   /** End-effector position E at the start of the iteration. */
@@ -175,6 +143,8 @@ export interface IterationRecord {
 export interface IKResult {
   theta: Float64Array;
   status: IKStatus;
+  /** With status 'stalled': why. */
+  stallCause: StallCause | null;
   /** Updates applied to Θ, over all attempts. */
   iterations: number;
   /** Restarts made after a stall (0 when the first attempt ended the solve). */
@@ -192,56 +162,6 @@ function checkVector(v: unknown, len: number, what: string): ArrayLike<number> {
     if (typeof a[i] !== 'number' || !Number.isFinite(a[i])) throw new RangeError(`${what}[${i}] is ${String(a[i])}; it must be a finite number`);
   }
   return a;
-}
-
-/** Fill in and check the options against the chain's scale. Throws a RangeError naming the option. */
-export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptions {
-  const s = chain.scale;
-  const r: ResolvedIKOptions = {
-    method: o.method ?? 'dls',
-    lambda: o.lambda ?? 0.05 * s,
-    variableDamping: o.variableDamping ?? true,
-    singularRegion: o.singularRegion ?? 0.1 * s,
-    tolerance: o.tolerance ?? 1e-7 * Math.min(1, s),
-    orientationTolerance: o.orientationTolerance ?? 1e-8,
-    maxIterations: o.maxIterations ?? 100,
-    maxStep: o.maxStep ?? 1 * s,
-    maxJointStep: o.maxJointStep ?? 1,
-    monotone: o.monotone ?? true,
-    restarts: o.restarts ?? 8,
-    errorScaledDamping: o.errorScaledDamping ?? true,
-    trace: o.trace ?? false,
-    rcond: o.rcond ?? DEFAULT_RCOND,
-    nearSingularKappa: o.nearSingularKappa ?? 1e3,
-  };
-  if (!IK_METHODS.includes(r.method)) throw new RangeError(`options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`);
-  const nonNeg = (name: keyof IKOptions, v: number, allowInf = false) => {
-    if (typeof v !== 'number' || Number.isNaN(v) || v < 0 || (!allowInf && !Number.isFinite(v))) {
-      throw new RangeError(`options.${name} must be a ${allowInf ? '' : 'finite '}number ≥ 0 (got ${String(v)})`);
-    }
-  };
-  const pos = (name: keyof IKOptions, v: number, allowInf = false) => {
-    nonNeg(name, v, allowInf);
-    if (v === 0) throw new RangeError(`options.${name} must be > 0 (got 0)`);
-  };
-  nonNeg('lambda', r.lambda);
-  pos('singularRegion', r.singularRegion);
-  pos('tolerance', r.tolerance);
-  pos('orientationTolerance', r.orientationTolerance);
-  pos('maxStep', r.maxStep, true);
-  pos('maxJointStep', r.maxJointStep, true);
-  nonNeg('rcond', r.rcond);
-  pos('nearSingularKappa', r.nearSingularKappa, true);
-  if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
-    throw new RangeError(`options.restarts must be an integer from 0 to 1000 (got ${String(r.restarts)})`);
-  }
-  if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
-    throw new RangeError(`options.maxIterations must be an integer from 1 to 10⁷ (got ${String(r.maxIterations)})`);
-  }
-  for (const key of ['variableDamping', 'monotone', 'errorScaledDamping'] as const) {
-    if (typeof r[key] !== 'boolean') throw new RangeError(`options.${key} must be true or false`);
-  }
-  return r;
 }
 
 /** A deep copy of a record (for traces and for keeping one past the next step). */
@@ -269,7 +189,7 @@ export class IKSolver {
   private hasOrientation = false;
   private hasGoal = false;
   private m = 0;
-  /** Task-row selection, m×6 row-major: J_task = S·J6, dX_task = S·dX6. */
+  /** Task-row selection, m×6 row-major (task.ts): J_task = S·J6, dX_task = S·dX6. */
   private readonly sel: Float64Array;
   private frames: Float64Array;
   private readonly J6: Float64Array;
@@ -307,8 +227,22 @@ export class IKSolver {
   private readonly quatE: Float64Array;
   private iteration = 0;
   private status: IKStatus | 'running' = 'running';
+  private stallCause: StallCause | null = null;
+  /** Whether the goal is provably out of reach (task.ts), found when a termination test first asks. */
+  private goalReach: OutOfReach | null = null;
   private bestError = Infinity;
   private bestIteration = 0;
+  /** The largest κ met since the error last improved (a stall near a singularity shows it). */
+  private windowMaxKappa = 0;
+  /** Restarts: made so far for this goal, the generator's state, and the best attempt's end. */
+  private restartsDone = 0;
+  private totalIterations = 0;
+  private readonly rng = new Uint32Array(1);
+  private readonly bestTheta: Float64Array;
+  private bestAttemptError = Infinity;
+  private bestAttemptPos = 0;
+  private bestAttemptOri = 0;
+  private bestAttemptCause: StallCause | null = null;
 
   constructor(chain: Chain, theta0?: ArrayLike<number>, options?: IKOptions) {
     this.chain = chain;
@@ -317,11 +251,11 @@ export class IKSolver {
     // all Float64 scratch in one arena (see arenaViews)
     [this.theta, this.frames, this.framesNext, this.trial, this.J6, this.Jl, this.dXl, this.colNorms, this.lockedStep,
       this.goalPos, this.goalQuat, this.sel, this.dX6, this.gains, this.coeff, this.gainsScratch, this.rotScratch,
-      this.normalM, this.normalY, this.scalars, this.quatE] =
-      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 3, 4]);
+      this.normalM, this.normalY, this.scalars, this.quatE, this.bestTheta] =
+      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 3, 4, n]);
     if (theta0 !== undefined) this.setTheta(theta0);
     this.locked = new Uint8Array(n);
-    this.record = this.makeRecord(chain.planar ? 2 : 3);
+    this.record = this.makeRecord(taskRows(chain));
   }
 
   /** Set Θ (checked: length n, finite). Resets the iteration count. */
@@ -351,7 +285,7 @@ export class IKSolver {
       const len = Math.hypot(q[0], q[1], q[2], q[3]);
       for (let i = 0; i < 4; i++) this.goalQuat[i] = q[i] / len;
     }
-    const m = this.taskRows();
+    const m = taskRows(this.chain, this.hasOrientation);
     if (!this.hasGoal || m !== this.m || hadOrientation !== this.hasOrientation) this.configureTask();
     this.hasGoal = true;
     this.restart();
@@ -365,6 +299,45 @@ export class IKSolver {
     return this;
   }
 
+  /**
+   * Take over another solver's Θ, goal, options and the history its termination tests read
+   * (iteration count, best error, restarts), so that this solver's next step() is the step the
+   * other's next step() would take (to roundoff: this one starts its SVD cold). Both must be
+   * of the same chain. For previews: step a mirror, and the original is left alone.
+   */
+  mirror(src: IKSolver): this {
+    if (src.chain !== this.chain) throw new RangeError('IKSolver.mirror: the solvers must share one chain');
+    this.options = src.options;
+    this.theta.set(src.theta);
+    this.framesValid = false;
+    this.lastStep = Infinity;
+    if (src.hasGoal) {
+      this.goalPos.set(src.goalPos);
+      this.goalQuat.set(src.goalQuat);
+      const had = this.hasOrientation;
+      this.hasOrientation = src.hasOrientation;
+      if (!this.hasGoal || this.m !== src.m || had !== src.hasOrientation) this.configureTask();
+      this.hasGoal = true;
+    }
+    this.noDescent = src.noDescent;
+    this.iteration = src.iteration;
+    this.status = src.status;
+    this.stallCause = src.stallCause;
+    this.goalReach = src.goalReach;
+    this.bestError = src.bestError;
+    this.bestIteration = src.bestIteration;
+    this.windowMaxKappa = src.windowMaxKappa;
+    this.restartsDone = src.restartsDone;
+    this.totalIterations = src.totalIterations;
+    this.rng[0] = src.rng[0];
+    this.bestTheta.set(src.bestTheta);
+    this.bestAttemptError = src.bestAttemptError;
+    this.bestAttemptPos = src.bestAttemptPos;
+    this.bestAttemptOri = src.bestAttemptOri;
+    this.bestAttemptCause = src.bestAttemptCause;
+    return this;
+  }
+
   get goal(): { position: Vec3; orientation?: Quat } {
     const g: { position: Vec3; orientation?: Quat } = { position: [this.goalPos[0], this.goalPos[1], this.goalPos[2]] };
     if (this.hasOrientation) g.orientation = [this.goalQuat[0], this.goalQuat[1], this.goalQuat[2], this.goalQuat[3]];
@@ -375,38 +348,41 @@ export class IKSolver {
     return this.status;
   }
 
+  /** Iterations of the current attempt. */
   get iterations(): number {
     return this.iteration;
   }
 
-  private restart(): void {
-    this.noDescent = false;
-    this.iteration = 0;
-    this.status = 'running';
-    this.bestError = Infinity;
-    this.bestIteration = 0;
+  /** Updates of Θ for the current goal, over every attempt. */
+  get totalUpdates(): number {
+    return this.totalIterations;
   }
 
-  private taskRows(): number {
-    return (this.chain.planar ? 2 : 3) + (this.hasOrientation ? (this.chain.planar ? 1 : 3) : 0);
+  /** A new goal, Θ or options: a new solve, with its restarts and their generator reset. */
+  private restart(): void {
+    this.beginAttempt();
+    this.status = 'running';
+    this.stallCause = null;
+    this.restartsDone = 0;
+    this.totalIterations = 0;
+    this.rng[0] = RESTART_SEED;
+    this.bestAttemptError = Infinity;
+    this.bestAttemptCause = null;
+    this.goalReach = null;
+  }
+
+  /** The bookkeeping of one attempt (a solve from one start pose). */
+  private beginAttempt(): void {
+    this.noDescent = false;
+    this.iteration = 0;
+    this.bestError = Infinity;
+    this.bestIteration = 0;
+    this.windowMaxKappa = 0;
   }
 
   private configureTask(): void {
-    const m = (this.m = this.taskRows());
-    const S = this.sel;
-    S.fill(0);
-    const pl = this.chain.planar;
-    let r = 0;
-    if (pl) {
-      // v rows projected on the plane basis e1, e2; the ω row on the normal.
-      for (let c = 0; c < 3; c++) { S[r * 6 + c] = pl.e1[c]; S[(r + 1) * 6 + c] = pl.e2[c]; }
-      r = 2;
-      if (this.hasOrientation) { for (let c = 0; c < 3; c++) S[r * 6 + 3 + c] = pl.normal[c]; r++; }
-    } else {
-      for (let c = 0; c < 3; c++) S[(r + c) * 6 + c] = 1;
-      r = 3;
-      if (this.hasOrientation) { for (let c = 0; c < 3; c++) S[(r + c) * 6 + 3 + c] = 1; r += 3; }
-    }
+    const m = (this.m = taskRows(this.chain, this.hasOrientation));
+    taskSelection(this.chain, this.hasOrientation, this.sel);
     this.record = this.makeRecord(m);
   }
 
@@ -416,13 +392,21 @@ export class IKSolver {
     // a spatial chain's task rows are the first m rows of the geometric Jacobian: a view, no copy
     const J = this.chain.planar ? Jt : this.J6.subarray(0, m * n);
     return {
-      iteration: 0, status: 'running', theta: this.theta, position,
-      positionError: 0, orientationError: 0, m, dX, clamped: false,
+      iteration: 0, status: 'running', stallCause: null, restarts: 0, restarted: false,
+      theta: this.theta, position, positionError: 0, orientationError: 0, m, dX, clamped: false,
       dTheta, dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, J,
       sigma, U, V,
       kappa: Infinity, manipulability: 0, lambda: 0, filterFactors,
       nearSingular: false, lockedJoints: 0, svdSweeps: 0, rejectedSteps: 0,
     };
+  }
+
+  /** The record's step fields for an iteration that takes no step. */
+  private noStep(rec: IterationRecord): IterationRecord {
+    this.lastStep = 0;
+    fillWith(rec.dX, 0); fillWith(rec.dTheta, 0); rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false;
+    rec.lambda = 0; fillWith(rec.filterFactors, 0);
+    return rec;
   }
 
   /**
@@ -460,6 +444,9 @@ export class IKSolver {
     rec.orientationError = oriErr;
     rec.lockedJoints = 0;
     rec.rejectedSteps = 0;
+    rec.restarts = this.restartsDone;
+    rec.restarted = false;
+    rec.stallCause = this.stallCause;
 
     // Inside solve() without a trace, a converged pose needs no Jacobian: stop here.
     if (this.lean && this.status === 'running' && posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) {
@@ -469,7 +456,7 @@ export class IKSolver {
       return rec;
     }
 
-    // J(Θ): the 6×n geometric Jacobian, then the task rows.
+    // J(Θ): the 6×n geometric Jacobian, then the task rows S·J (task.ts).
     const J6 = jacobianFromFrames(chain, frames, this.J6);
     const J = rec.J, S = this.sel;
     if (this.chain.planar) {
@@ -489,13 +476,10 @@ export class IKSolver {
     // The record shows the workspace's factors themselves (no copy; the limit loop has its own).
     if (rec.sigma !== ws.S) { rec.sigma = ws.S; rec.U = ws.U; rec.V = ws.V; }
     rec.svdSweeps = ws.sweeps;
-    // κ = σ_max/σ_min (∞ when σ_min = 0) and √det(JJᵀ) = Π σ_i, inlined: helpers that return a
-    // double would allocate a heap number per call.
+    // κ = σ_max/σ_min (∞ when σ_min = 0) and √det(JJᵀ) = Π σ_i
     const Sv = ws.S;
-    rec.kappa = Sv[k - 1] > 0 ? Sv[0] / Sv[k - 1] : POS_INF[0];
-    let w = 1;
-    for (let i = 0; i < k; i++) w *= Sv[i];
-    rec.manipulability = w;
+    rec.kappa = conditionNumber(Sv, k);
+    rec.manipulability = manipulability(Sv, k);
     rec.nearSingular = rec.kappa > o.nearSingularKappa;
 
     if (this.dryRun) {
@@ -511,21 +495,44 @@ export class IKSolver {
     if (status === 'running') {
       const total = Math.sqrt(posErr * posErr + (oriErr * chain.scale) ** 2);
       if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) status = 'converged';
-      else if (this.iteration >= UNREACHABLE_MIN_ITERATIONS && posErr >= o.tolerance && this.extendedTowardGoal(J6, frames)) status = 'unreachable';
       else {
-        if (total < this.bestError * (1 - STALL_RELATIVE)) { this.bestError = total; this.bestIteration = this.iteration; }
-        if (this.noDescent || this.iteration - this.bestIteration >= STALL_WINDOW) status = 'stalled';
-        else if (this.iteration >= o.maxIterations) status = 'max-iterations';
+        if (total < this.bestError * (1 - STALL_RELATIVE)) { this.bestError = total; this.bestIteration = this.iteration; this.windowMaxKappa = 0; }
+        if (rec.kappa > this.windowMaxKappa) this.windowMaxKappa = rec.kappa;
+        const noProgress = this.noDescent || this.iteration - this.bestIteration >= STALL_WINDOW;
+        const capped = this.iteration >= o.maxIterations;
+        // The arm has stopped approaching G: no progress, the cap, or (the lecture's test) it is
+        // fully extended toward G. Unreachable if G is provably out of reach, else stalled.
+        const extended = !noProgress && !capped && this.iteration >= UNREACHABLE_MIN_ITERATIONS && this.extendedTowardGoal(J6, frames);
+        if ((noProgress || capped || extended) && this.outOfReachNow() !== 'no') {
+          status = 'unreachable';
+        } else if (noProgress) {
+          const cause = this.causeOfStall(J6, frames);
+          if (this.restartsDone < o.restarts) {
+            // the restarts safeguard: a new attempt from a pseudo-random pose within the limits
+            this.keepBestAttempt(total, posErr, oriErr, cause);
+            this.restartsDone++;
+            randomPoseFromState(this.theta, this.rng, chain.lower, chain.upper);
+            this.framesValid = false;
+            this.beginAttempt();
+            this.lastStep = Infinity;
+            rec.restarts = this.restartsDone;
+            rec.restarted = true;
+            rec.status = 'running';
+            return this.noStep(rec);
+          }
+          status = 'stalled';
+          this.stallCause = cause;
+          this.returnToBestAttempt(total);
+        } else if (capped) {
+          status = 'max-iterations';
+          this.returnToBestAttempt(total);
+        }
       }
     }
     rec.status = status;
+    rec.stallCause = status === 'stalled' ? this.stallCause : null;
     this.status = status;
-    if (status !== 'running') {
-      this.lastStep = 0;
-      fillWith(rec.dX, 0); fillWith(rec.dTheta, 0); rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false;
-      rec.lambda = 0; fillWith(rec.filterFactors, 0);
-      return rec;
-    }
+    if (status !== 'running') return this.noStep(rec);
 
     // dX in task space, clamped to maxStep along the same direction.
     const dX = rec.dX;
@@ -541,18 +548,12 @@ export class IKSolver {
     rec.clamped = dxn > o.maxStep;
     if (rec.clamped) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
 
-    // λ: fixed, or variable (Chiaverini / Maciejewski–Klein) from σ_min:
+    // λ for DLS: fixed, or (variable damping) from σ_min:
     //   λ² = (1 − (σ_min/ε)²) λ_max²  if σ_min < ε, else 0
-    // (Every arm is an arithmetic double: a bare field load in one arm would make the optimizer
-    // box the others, one allocation per step.)
     let lambda = 0;
-    if (o.method === 'dls') {
-      const r = Sv[k - 1] / o.singularRegion;
-      if (!o.variableDamping) lambda = o.lambda * 1;
-      else if (r < 1) lambda = o.lambda * Math.sqrt(1 - r * r);
-    }
-    // Damping fades with the error (errorScaledDamping): λ² ← λ² · min(1, ‖dX‖/maxStep).
-    if (o.method === 'dls' && o.variableDamping && o.errorScaledDamping && dxn < o.maxStep) lambda *= Math.sqrt(dxn / o.maxStep);
+    if (o.method === 'dls') lambda = o.variableDamping ? variableDamping(Sv[k - 1], o.lambda, o.singularRegion) : o.lambda * 1;
+    // Error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep).
+    if (o.method === 'dls' && o.errorScaledDamping && dxn < o.maxStep) lambda *= Math.sqrt(dxn / o.maxStep);
     this.lambdaBase = lambda;
     this.cap = o.maxJointStep;
 
@@ -605,7 +606,50 @@ export class IKSolver {
     }
     rec.trackingError = Math.sqrt(te);
     this.iteration++;
+    this.totalIterations++;
     return rec;
+  }
+
+  /**
+   * Why the iteration makes no progress at this pose: a joint at its limit that the descent
+   * direction J_vᵀ(G − E) would push further out; else a singularity, when κ here or since the
+   * error last improved exceeds nearSingularKappa; else a local minimum.
+   */
+  private causeOfStall(J6: Float64Array, frames: Float64Array): StallCause {
+    const chain = this.chain, n = chain.n, eo = 16 * n, th = this.theta;
+    if (chain.hasLimits) {
+      const ex = this.goalPos[0] - frames[eo + 12], ey = this.goalPos[1] - frames[eo + 13], ez = this.goalPos[2] - frames[eo + 14];
+      for (let j = 0; j < n; j++) {
+        const g = J6[j] * ex + J6[n + j] * ey + J6[2 * n + j] * ez;
+        if ((th[j] <= chain.lower[j] && g < 0) || (th[j] >= chain.upper[j] && g > 0)) return 'joint-limit';
+      }
+    }
+    if (this.windowMaxKappa > this.options.nearSingularKappa || this.record.kappa > this.options.nearSingularKappa) return 'singularity';
+    return 'local-minimum';
+  }
+
+  /** Whether the goal is provably out of reach (computed once per goal, when first asked). */
+  private outOfReachNow(): OutOfReach {
+    return (this.goalReach ??= outOfReach(this.chain, this.goalPos, this.options.tolerance));
+  }
+
+  /** Restarts: remember this attempt's end if it is the best so far. */
+  private keepBestAttempt(total: number, posErr: number, oriErr: number, cause: StallCause): void {
+    if (!(total < this.bestAttemptError)) return;
+    this.bestAttemptError = total;
+    this.bestAttemptPos = posErr;
+    this.bestAttemptOri = oriErr;
+    this.bestAttemptCause = cause;
+    this.bestTheta.set(this.theta);
+  }
+
+  /** At the end of the restarts: go back to the best attempt's pose if it beat this one. */
+  private returnToBestAttempt(total: number): void {
+    if (!(this.bestAttemptError < total)) return;
+    this.theta.set(this.bestTheta);
+    this.framesValid = false;
+    this.status = 'stalled';
+    this.stallCause = this.bestAttemptCause;
   }
 
   /**
@@ -617,14 +661,12 @@ export class IKSolver {
     const o = this.options, k = f.k, n = this.chain.n, m = f.m, S = f.S, U = f.U;
     const gains = this.gains, coeff = this.coeff;
     const cap = this.cap;
-    // (Gains are written out here rather than through pinvGains/dlsGains: passing a double to a
-    // call that is not inlined allocates, and step() must not allocate.)
     const cut = o.rcond * S[0];
     let requested = 0;
     switch (o.method) {
       case 'pinv':
         // dΘ = J⁺ dX = Σ σ_i⁻¹ v_i u_iᵀ dX, with σ_i ≤ rcond·σ_max counted as 0
-        for (let i = 0; i < k; i++) gains[i] = S[i] > cut && S[i] > 0 ? 1 / S[i] : 0;
+        pinvGains(gains, S, k, o.rcond);
         applyGains(dTheta, f, dX, gains, coeff);
         this.scaleToCap(dTheta, gains, k);
         requested = this.scalars[SC_NORM];
@@ -665,10 +707,9 @@ export class IKSolver {
           }
         }
         const l2 = mu;
-        for (let i = 0; i < k; i++) {
-          gains[i] = l2 > 0 ? S[i] / (S[i] * S[i] + l2) : S[i] > cut && S[i] > 0 ? 1 / S[i] : 0;
-          coeff[i] *= gains[i]; // now φ_i c_i
-        }
+        // φ_i = σ_i/(σ_i² + λ²), the pseudoinverse's gains at λ = 0
+        dlsGains(gains, S, k, Math.sqrt(l2), o.rcond);
+        for (let i = 0; i < k; i++) coeff[i] *= gains[i]; // now φ_i c_i
         // dΘ = Σ_i φ_i c_i v_i, row by row of V
         const V = f.V;
         for (let j = 0; j < n; j++) {
@@ -883,41 +924,29 @@ export class IKSolver {
     }
   }
 
-  /** Run step() until the solve ends; after a stall, restart (options.restarts) and keep the best. */
+  /** Run step() until the solve ends (restarts included, with the restarts option). */
   solve(trace = this.options.trace): IKResult {
     const records: IterationRecord[] | undefined = trace ? [] : undefined;
-    const scale = this.chain.scale;
-    let best: IKResult | null = null;
-    let iterations = 0, restarts = 0;
-    let rand: (() => number) | null = null;
     this.lean = !trace;
+    let rec: IterationRecord;
     try {
-      for (;;) {
-        let rec = this.step();
+      do {
+        rec = this.step();
         if (records) records.push(cloneRecord(rec));
-        while (rec.status === 'running') {
-          rec = this.step();
-          if (records) records.push(cloneRecord(rec));
-        }
-        iterations += this.iteration;
-        const err = Math.hypot(rec.positionError, rec.orientationError * scale);
-        if (!best || err < Math.hypot(best.positionError, best.orientationError * scale)) {
-          best = { theta: this.theta.slice(), status: rec.status, iterations: 0, restarts: 0, positionError: rec.positionError, orientationError: rec.orientationError };
-        }
-        if (rec.status !== 'stalled' || restarts >= this.options.restarts) break;
-        restarts++;
-        rand ??= mulberry32(RESTART_SEED);
-        this.setTheta(randomPose(new Float64Array(this.chain.n), rand, this.chain.lower, this.chain.upper));
-      }
+      } while (rec.status === 'running');
     } finally {
       this.lean = false;
     }
-    const result = best as IKResult;
-    result.iterations = iterations;
-    result.restarts = restarts;
+    // the status of the best attempt (returnToBestAttempt may have moved Θ back to it)
+    const status = this.status as IKStatus;
+    const back = rec.positionError !== undefined && this.restartsDone > 0 && this.bestAttemptError < Math.hypot(rec.positionError, rec.orientationError * this.chain.scale);
+    const result: IKResult = {
+      theta: this.theta.slice(), status, stallCause: status === 'stalled' ? this.stallCause : null,
+      iterations: this.totalIterations, restarts: this.restartsDone,
+      positionError: back ? this.bestAttemptPos : rec.positionError,
+      orientationError: back ? this.bestAttemptOri : rec.orientationError,
+    };
     if (records) result.trace = records;
-    // leave the solver at the returned pose
-    if (restarts > 0) { this.theta.set(result.theta); this.framesValid = false; }
     return result;
   }
 }
@@ -931,3 +960,5 @@ export function solveIK(chain: Chain, theta0: ArrayLike<number>, goal: IKGoal, o
   solver.setGoal(goal);
   return solver.solve();
 }
+
+export type { IKMethod, IKOptions, ResolvedIKOptions };

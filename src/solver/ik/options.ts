@@ -1,0 +1,212 @@
+/**
+ * The options of the IK iteration, and the two option sets that matter for teaching:
+ *
+ * - LECTURE_ITERATION, the lecture's iteration and nothing else: dX = G − E, taken in smaller
+ *   steps along G − E when it is long (maxStep), dΘ from the chosen inverse, Θ ← Θ + dΘ. Near a
+ *   singularity the pseudoinverse then moves the joints by the full ‖J⁺dX‖.
+ * - The safeguards beyond it, each a named toggle (SAFEGUARDS): a joint-space trust region,
+ *   step rejection, restarts, variable damping and error-scaled damping. The library's
+ *   solveIK() and IKSolver turn them all on by default (ROBUST_DEFAULTS); the pages turn them
+ *   off and say which the user turned back on.
+ */
+import type { Chain } from '../chain.ts';
+import { DEFAULT_RCOND } from '../inverse.ts';
+
+export type IKMethod = 'dls' | 'pinv' | 'sdls' | 'transpose';
+export const IK_METHODS: readonly IKMethod[] = ['dls', 'pinv', 'sdls', 'transpose'];
+
+export interface IKOptions {
+  /** Default 'dls'. */
+  method?: IKMethod;
+  /** λ for DLS; with variableDamping, the largest λ (λ_max). Default 0.05 × the chain's scale. */
+  lambda?: number;
+  /** Safeguard: raise λ from 0 to λ_max as σ_min falls below `singularRegion` (default true). */
+  variableDamping?: boolean;
+  /** Width ε of the singular region for variable damping. Default 0.1 × the chain's scale. */
+  singularRegion?: number;
+  /** Stop when ‖G − E‖ < tolerance. Default 1e-7 × min(1, the chain’s scale). */
+  tolerance?: number;
+  /** And, with an orientation goal, when the rotation error (rad) < this. Default 1e-8. */
+  orientationTolerance?: number;
+  /** Default 100. */
+  maxIterations?: number;
+  /** Largest ‖dX‖ per iteration (task units): the lecture's smaller steps along G − E. Default 1 × the chain's scale. Infinity: no clamp. */
+  maxStep?: number;
+  /**
+   * Safeguard: the largest ‖dΘ‖ per iteration (a trust region in joint space), default 1 (rad).
+   * DLS meets it by raising λ just enough (so the step bends toward the well-conditioned
+   * directions); the other methods scale dΘ down as a whole. Infinity: no limit, as in the
+   * lecture, so that the pseudoinverse's blow-up near a singularity shows.
+   */
+  maxJointStep?: number;
+  /**
+   * Safeguard, DLS only, default true: accept a step only if it lowers the error; otherwise
+   * shrink the trust region by 4 and solve again with the same J (a Levenberg–Marquardt
+   * safeguard), at most 8 times, then stay.
+   */
+  monotone?: boolean;
+  /**
+   * Safeguard, DLS only, default true: scale λ² by min(1, ‖dX‖/maxStep), so that the damping
+   * fades as the goal is approached (Fan & Yuan 2005: Levenberg–Marquardt with μ ∝ ‖e‖ keeps
+   * fast convergence even at goals on the singular boundary of the workspace).
+   */
+  errorScaledDamping?: boolean;
+  /**
+   * Safeguard, default 8: when the iteration stalls short of a goal that is not provably out of
+   * reach, start again from a pseudo-random pose within the limits, up to this many times per
+   * goal; the best attempt is kept. Deterministic: the poses come from a fixed seed.
+   */
+  restarts?: number;
+  /** Keep a copy of every IterationRecord in solve()'s result. */
+  trace?: boolean;
+  /** Pseudoinverse cut-off, relative: σ_i ≤ rcond·σ_max counts as 0. Default 1e-10. */
+  rcond?: number;
+  /** Flag an iteration as near-singular when κ exceeds this. Default 1e3. */
+  nearSingularKappa?: number;
+}
+
+export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace'>> & { trace: boolean };
+
+/** The restarts the restart safeguard allows per goal. */
+export const DEFAULT_RESTARTS = 8;
+/** The trust region of the trust-region safeguard, ‖dΘ‖ ≤ this (rad). */
+export const DEFAULT_MAX_JOINT_STEP = 1;
+
+/** The safeguards beyond the lecture's iteration, by name. */
+export const SAFEGUARDS = ['trust-region', 'step-rejection', 'restarts', 'variable-damping', 'error-scaled-damping'] as const;
+export type Safeguard = (typeof SAFEGUARDS)[number];
+
+export interface SafeguardInfo {
+  /** A short name for a toggle. */
+  readonly label: string;
+  /** What it does, in one sentence, with its numbers. */
+  readonly doc: string;
+  /** The methods it acts on. */
+  readonly methods: readonly IKMethod[];
+  /** The options it sets when on, and when off. */
+  readonly on: IKOptions;
+  readonly off: IKOptions;
+}
+
+export const SAFEGUARD_INFO: Readonly<Record<Safeguard, SafeguardInfo>> = Object.freeze({
+  'trust-region': {
+    label: 'joint-step limit',
+    doc: `no iteration moves the joints by more than ‖dΘ‖ = ${DEFAULT_MAX_JOINT_STEP} rad (DLS raises λ to meet it; the other methods shorten dΘ)`,
+    methods: IK_METHODS,
+    on: { maxJointStep: DEFAULT_MAX_JOINT_STEP },
+    off: { maxJointStep: Infinity },
+  },
+  'step-rejection': {
+    label: 'step rejection',
+    doc: 'a DLS step that would raise the error is refused and solved again with a 4× smaller joint-step limit, at most 8 times',
+    methods: ['dls'],
+    on: { monotone: true },
+    off: { monotone: false },
+  },
+  restarts: {
+    label: 'restarts',
+    doc: `after a stall short of a goal that is not provably out of reach, start again from a pseudo-random pose, up to ${DEFAULT_RESTARTS} times, and keep the best`,
+    methods: IK_METHODS,
+    on: { restarts: DEFAULT_RESTARTS },
+    off: { restarts: 0 },
+  },
+  'variable-damping': {
+    label: 'variable damping',
+    doc: 'λ² = (1 − (σ_min/ε)²)·λ_max² inside the singular region σ_min < ε, and 0 outside it (Chiaverini; Maciejewski and Klein)',
+    methods: ['dls'],
+    on: { variableDamping: true },
+    off: { variableDamping: false },
+  },
+  'error-scaled-damping': {
+    label: 'error-scaled damping',
+    doc: 'λ² is scaled by min(1, ‖dX‖/maxStep), so that the damping fades as E nears G (Fan and Yuan)',
+    methods: ['dls'],
+    on: { errorScaledDamping: true },
+    off: { errorScaledDamping: false },
+  },
+});
+
+/** The options of a set of safeguards: the ones named on, every other one off. */
+export function safeguardOptions(on: Iterable<Safeguard>): IKOptions {
+  const set = new Set(on);
+  const out: IKOptions = {};
+  for (const s of SAFEGUARDS) Object.assign(out, set.has(s) ? SAFEGUARD_INFO[s].on : SAFEGUARD_INFO[s].off);
+  return out;
+}
+
+/** The lecture's iteration: every safeguard off. */
+export const LECTURE_ITERATION: Readonly<IKOptions> = Object.freeze(safeguardOptions([]));
+
+/** The library's robust defaults: every safeguard on. */
+export const ROBUST_DEFAULTS: Readonly<IKOptions> = Object.freeze(safeguardOptions(SAFEGUARDS));
+
+/** The safeguards resolved options have on (those that act on their method). */
+export function safeguardsOf(o: ResolvedIKOptions): Safeguard[] {
+  const on: Safeguard[] = [];
+  if (Number.isFinite(o.maxJointStep)) on.push('trust-region');
+  if (o.method === 'dls' && o.monotone) on.push('step-rejection');
+  if (o.restarts > 0) on.push('restarts');
+  if (o.method === 'dls' && o.variableDamping) on.push('variable-damping');
+  if (o.method === 'dls' && o.errorScaledDamping) on.push('error-scaled-damping');
+  return on;
+}
+
+/** Fill in and check the options against the chain's scale. Throws a RangeError naming the option. */
+export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptions {
+  const s = chain.scale;
+  const r: ResolvedIKOptions = {
+    method: o.method ?? 'dls',
+    lambda: o.lambda ?? defaultLambda(chain),
+    variableDamping: o.variableDamping ?? true,
+    singularRegion: o.singularRegion ?? 0.1 * s,
+    tolerance: o.tolerance ?? defaultTolerance(chain),
+    orientationTolerance: o.orientationTolerance ?? 1e-8,
+    maxIterations: o.maxIterations ?? 100,
+    maxStep: o.maxStep ?? 1 * s,
+    maxJointStep: o.maxJointStep ?? DEFAULT_MAX_JOINT_STEP,
+    monotone: o.monotone ?? true,
+    restarts: o.restarts ?? DEFAULT_RESTARTS,
+    errorScaledDamping: o.errorScaledDamping ?? true,
+    trace: o.trace ?? false,
+    rcond: o.rcond ?? DEFAULT_RCOND,
+    nearSingularKappa: o.nearSingularKappa ?? 1e3,
+  };
+  if (!IK_METHODS.includes(r.method)) throw new RangeError(`options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`);
+  const nonNeg = (name: keyof IKOptions, v: number, allowInf = false) => {
+    if (typeof v !== 'number' || Number.isNaN(v) || v < 0 || (!allowInf && !Number.isFinite(v))) {
+      throw new RangeError(`options.${name} must be a ${allowInf ? '' : 'finite '}number ≥ 0 (got ${String(v)})`);
+    }
+  };
+  const pos = (name: keyof IKOptions, v: number, allowInf = false) => {
+    nonNeg(name, v, allowInf);
+    if (v === 0) throw new RangeError(`options.${name} must be > 0 (got 0)`);
+  };
+  nonNeg('lambda', r.lambda);
+  pos('singularRegion', r.singularRegion);
+  pos('tolerance', r.tolerance);
+  pos('orientationTolerance', r.orientationTolerance);
+  pos('maxStep', r.maxStep, true);
+  pos('maxJointStep', r.maxJointStep, true);
+  nonNeg('rcond', r.rcond);
+  pos('nearSingularKappa', r.nearSingularKappa, true);
+  if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
+    throw new RangeError(`options.restarts must be an integer from 0 to 1000 (got ${String(r.restarts)})`);
+  }
+  if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
+    throw new RangeError(`options.maxIterations must be an integer from 1 to 10⁷ (got ${String(r.maxIterations)})`);
+  }
+  for (const key of ['variableDamping', 'monotone', 'errorScaledDamping'] as const) {
+    if (typeof r[key] !== 'boolean') throw new RangeError(`options.${key} must be true or false`);
+  }
+  return r;
+}
+
+/** The default λ (or λ_max): 0.05 × the chain's scale. */
+export function defaultLambda(chain: Chain): number {
+  return 0.05 * chain.scale;
+}
+
+/** The default tolerance on ‖G − E‖: 1e-7 × min(1, the chain's scale). */
+export function defaultTolerance(chain: Chain): number {
+  return 1e-7 * Math.min(1, chain.scale);
+}
