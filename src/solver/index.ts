@@ -7,7 +7,10 @@ export {
   type NormalizedChainSpec, type NormalizedJoint, type PlanarInfo,
 } from './chain.ts';
 export { fromPlanarLengths, fromDH, type DHRow } from './dh.ts';
-export { presets, PRESET_NAMES, PUMA560_DH, type Preset, type PresetName } from './presets.ts';
+export {
+  presets, PRESET_NAMES, FIXED_PRESETS, PUMA560_DH, SNAKE_MIN_LINKS, SNAKE_MAX_LINKS, SNAKE_DEFAULT_LINKS, PRESET_KEY_HELP,
+  parsePresetKey, presetByKey, type Preset, type PresetName, type PresetKey,
+} from './presets.ts';
 export { forwardKinematics, jacobian, computeFrames, jacobianFromFrames, type ForwardKinematicsResult } from './kinematics.ts';
 export {
   svd, svdInto, SVDWorkspace, MAX_SWEEPS, rotationTolerance, PRECONDITION_RATIO, DEFAULT_RANK_RCOND,
@@ -21,9 +24,9 @@ export {
 export {
   IKSolver, solveIK, resolveOptions, cloneRecord, IK_METHODS, UNREACHABLE_MIN_ITERATIONS, UNREACHABLE_COSINE,
   STALL_WINDOW, STALL_RELATIVE, SAFEGUARDS, SAFEGUARD_INFO, LECTURE_ITERATION, ROBUST_DEFAULTS, DEFAULT_RESTARTS,
-  DEFAULT_MAX_JOINT_STEP, safeguardOptions, safeguardsOf, defaultLambda, defaultTolerance,
+  DEFAULT_MAX_JOINT_STEP, DEFAULT_NEAR_SINGULAR_KAPPA, safeguardOptions, safeguardsOf, defaultLambda, defaultTolerance,
   type IKGoal, type IKMethod, type IKOptions, type IKResult, type IKStatus, type IterationRecord, type ResolvedIKOptions,
-  type Safeguard, type SafeguardInfo, type StallCause,
+  type Safeguard, type SafeguardInfo, type StallCause, type StopTest,
 } from './ik/index.ts';
 export {
   taskRows, taskSelection, taskJacobian, taskPoint, reachBounds, outOfReach, distanceFromAnchor,

@@ -99,15 +99,23 @@ function puma6(): Preset {
   };
 }
 
+/** The snake's links: from SNAKE_MIN_LINKS to SNAKE_MAX_LINKS, SNAKE_DEFAULT_LINKS when not said. */
+export const SNAKE_MIN_LINKS = 2;
+export const SNAKE_MAX_LINKS = 100;
+export const SNAKE_DEFAULT_LINKS = 20;
+
 /**
  * A spatial snake of n links of length 2/n, hinges alternating between yaw (z) and pitch (y).
+ * Its key (and chain name) is `snake-n`.
  */
-function snake(n = 20): Preset {
-  if (!Number.isInteger(n) || n < 2 || n > 500) throw new RangeError(`snake(n): n must be an integer from 2 to 500 (got ${n})`);
+function snake(n = SNAKE_DEFAULT_LINKS): Preset {
+  if (!Number.isInteger(n) || n < SNAKE_MIN_LINKS || n > SNAKE_MAX_LINKS) {
+    throw new RangeError(`snake(n): n must be a whole number of links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS} (got ${n})`);
+  }
   const l = 2 / n;
   return {
     spec: {
-      name: `snake${n}`,
+      name: `snake-${n}`,
       joints: Array.from({ length: n }, (_, j) => ({
         name: `s${j + 1}`,
         axis: (j % 2 === 0 ? [0, 0, 1] : [0, 1, 0]) as [number, number, number],
@@ -123,3 +131,32 @@ function snake(n = 20): Preset {
 export const presets = { planar2, planar3, lamp, arm7, puma6, snake };
 export type PresetName = keyof typeof presets;
 export const PRESET_NAMES = Object.keys(presets) as PresetName[];
+
+/**
+ * A preset by key, the one naming the pages, the URL and the lessons use: a preset's name, or
+ * `snake-N` for a snake of N links (N from SNAKE_MIN_LINKS to SNAKE_MAX_LINKS; `snake` alone is
+ * the default snake).
+ */
+export type PresetKey = Exclude<PresetName, 'snake'> | `snake-${number}`;
+export const FIXED_PRESETS = PRESET_NAMES.filter((p) => p !== 'snake') as Exclude<PresetName, 'snake'>[];
+const SNAKE_KEY = /^snake(?:-(\d{1,3}))?$/;
+
+/** The key of a preset text, or null: planar2 … puma6, snake, snake-N (N in range). */
+export function parsePresetKey(text: string): PresetKey | null {
+  if ((FIXED_PRESETS as string[]).includes(text)) return text as PresetKey;
+  const m = SNAKE_KEY.exec(text);
+  if (!m) return null;
+  const n = m[1] === undefined ? SNAKE_DEFAULT_LINKS : Number(m[1]);
+  return n >= SNAKE_MIN_LINKS && n <= SNAKE_MAX_LINKS ? `snake-${n}` : null;
+}
+
+/** What a preset key may be, for messages. */
+export const PRESET_KEY_HELP = `one of ${FIXED_PRESETS.join(', ')}, or snake-N with N from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS}`;
+
+/** The preset of a key (see parsePresetKey); throws a RangeError saying what keys there are. */
+export function presetByKey(key: string): Preset {
+  const k = parsePresetKey(key);
+  if (!k) throw new RangeError(`unknown preset "${key}": ${PRESET_KEY_HELP}`);
+  if (k.startsWith('snake-')) return snake(Number(k.slice(6)));
+  return presets[k as Exclude<PresetName, 'snake'>]();
+}

@@ -67,6 +67,8 @@ export interface IKOptions {
 
 export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace'>> & { trace: boolean };
 
+/** κ above which an iteration counts as near-singular (and a stall as caused by a singularity). */
+export const DEFAULT_NEAR_SINGULAR_KAPPA = 1e3;
 /** The restarts the restart safeguard allows per goal. */
 export const DEFAULT_RESTARTS = 8;
 /** The trust region of the trust-region safeguard, ‖dΘ‖ ≤ this (rad). */
@@ -169,7 +171,7 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
     errorScaledDamping: o.errorScaledDamping ?? true,
     trace: o.trace ?? false,
     rcond: o.rcond ?? DEFAULT_RCOND,
-    nearSingularKappa: o.nearSingularKappa ?? 1e3,
+    nearSingularKappa: o.nearSingularKappa ?? DEFAULT_NEAR_SINGULAR_KAPPA,
   };
   if (!IK_METHODS.includes(r.method)) throw new RangeError(`options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`);
   const nonNeg = (name: keyof IKOptions, v: number, allowInf = false) => {

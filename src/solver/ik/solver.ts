@@ -42,6 +42,11 @@ import { type IKMethod, type IKOptions, type ResolvedIKOptions, resolveOptions }
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
 /** Why a solve stalled: a joint held at its limit, a singularity, or a local minimum of ‖G − E‖. */
 export type StallCause = 'joint-limit' | 'singularity' | 'local-minimum';
+/**
+ * The test that ended a solve: ‖G − E‖ below the tolerance; the arm fully extended toward G;
+ * STALL_WINDOW iterations without progress; no step accepted (step rejection gave up); the cap.
+ */
+export type StopTest = 'tolerance' | 'extended' | 'no-progress' | 'no-descent' | 'iteration-cap';
 
 export interface IKGoal {
   position: Vec3 | ArrayLike<number>;
@@ -87,6 +92,10 @@ export interface IterationRecord {
   status: IKStatus | 'running';
   /** With status 'stalled': why (see StallCause); else null. */
   stallCause: StallCause | null;
+  /** With stallCause 'joint-limit': the joint held (0-based); else −1. */
+  limitJoint: number;
+  /** Once the solve has ended: the test that ended it; else null. */
+  stopTest: StopTest | null;
   /** Restarts made for this goal so far (the restarts safeguard). */
   restarts: number;
   /** Whether this iteration began a new attempt from a restart pose instead of taking a step. */
@@ -228,6 +237,8 @@ export class IKSolver {
   private iteration = 0;
   private status: IKStatus | 'running' = 'running';
   private stallCause: StallCause | null = null;
+  private limitJoint = -1;
+  private stopTest: StopTest | null = null;
   /** Whether the goal is provably out of reach (task.ts), found when a termination test first asks. */
   private goalReach: OutOfReach | null = null;
   private bestError = Infinity;
@@ -243,6 +254,9 @@ export class IKSolver {
   private bestAttemptPos = 0;
   private bestAttemptOri = 0;
   private bestAttemptCause: StallCause | null = null;
+  private bestAttemptJoint = -1;
+  /** The joint causeOfStall found at its limit, or −1. */
+  private causeJoint = -1;
 
   constructor(chain: Chain, theta0?: ArrayLike<number>, options?: IKOptions) {
     this.chain = chain;
@@ -323,6 +337,9 @@ export class IKSolver {
     this.iteration = src.iteration;
     this.status = src.status;
     this.stallCause = src.stallCause;
+    this.limitJoint = src.limitJoint;
+    this.stopTest = src.stopTest;
+    this.bestAttemptJoint = src.bestAttemptJoint;
     this.goalReach = src.goalReach;
     this.bestError = src.bestError;
     this.bestIteration = src.bestIteration;
@@ -363,6 +380,8 @@ export class IKSolver {
     this.beginAttempt();
     this.status = 'running';
     this.stallCause = null;
+    this.limitJoint = -1;
+    this.stopTest = null;
     this.restartsDone = 0;
     this.totalIterations = 0;
     this.rng[0] = RESTART_SEED;
@@ -392,7 +411,7 @@ export class IKSolver {
     // a spatial chain's task rows are the first m rows of the geometric Jacobian: a view, no copy
     const J = this.chain.planar ? Jt : this.J6.subarray(0, m * n);
     return {
-      iteration: 0, status: 'running', stallCause: null, restarts: 0, restarted: false,
+      iteration: 0, status: 'running', stallCause: null, limitJoint: -1, stopTest: null, restarts: 0, restarted: false,
       theta: this.theta, position, positionError: 0, orientationError: 0, m, dX, clamped: false,
       dTheta, dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, J,
       sigma, U, V,
@@ -447,10 +466,13 @@ export class IKSolver {
     rec.restarts = this.restartsDone;
     rec.restarted = false;
     rec.stallCause = this.stallCause;
+    rec.limitJoint = this.limitJoint;
+    rec.stopTest = this.stopTest;
 
     // Inside solve() without a trace, a converged pose needs no Jacobian: stop here.
     if (this.lean && this.status === 'running' && posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) {
       this.status = rec.status = 'converged';
+      this.stopTest = rec.stopTest = 'tolerance';
       this.lastStep = 0;
       rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false;
       return rec;
@@ -494,8 +516,7 @@ export class IKSolver {
     let status: IKStatus | 'running' = this.status;
     if (status === 'running') {
       const total = Math.sqrt(posErr * posErr + (oriErr * chain.scale) ** 2);
-      if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) status = 'converged';
-      else {
+      if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) { status = 'converged'; this.stopTest = 'tolerance'; } else {
         if (total < this.bestError * (1 - STALL_RELATIVE)) { this.bestError = total; this.bestIteration = this.iteration; this.windowMaxKappa = 0; }
         if (rec.kappa > this.windowMaxKappa) this.windowMaxKappa = rec.kappa;
         const noProgress = this.noDescent || this.iteration - this.bestIteration >= STALL_WINDOW;
@@ -503,8 +524,10 @@ export class IKSolver {
         // The arm has stopped approaching G: no progress, the cap, or (the lecture's test) it is
         // fully extended toward G. Unreachable if G is provably out of reach, else stalled.
         const extended = !noProgress && !capped && this.iteration >= UNREACHABLE_MIN_ITERATIONS && this.extendedTowardGoal(J6, frames);
+        const test: StopTest = this.noDescent ? 'no-descent' : noProgress ? 'no-progress' : capped ? 'iteration-cap' : 'extended';
         if ((noProgress || capped || extended) && this.outOfReachNow() !== 'no') {
           status = 'unreachable';
+          this.stopTest = test;
         } else if (noProgress) {
           const cause = this.causeOfStall(J6, frames);
           if (this.restartsDone < o.restarts) {
@@ -522,15 +545,20 @@ export class IKSolver {
           }
           status = 'stalled';
           this.stallCause = cause;
-          this.returnToBestAttempt(total);
+          this.limitJoint = this.causeJoint;
+          this.stopTest = test;
+          if (this.returnToBestAttempt(total)) status = 'stalled';
         } else if (capped) {
           status = 'max-iterations';
-          this.returnToBestAttempt(total);
+          this.stopTest = test;
+          if (this.returnToBestAttempt(total)) status = 'stalled';
         }
       }
     }
     rec.status = status;
     rec.stallCause = status === 'stalled' ? this.stallCause : null;
+    rec.limitJoint = status === 'stalled' ? this.limitJoint : -1;
+    rec.stopTest = status === 'running' ? null : this.stopTest;
     this.status = status;
     if (status !== 'running') return this.noStep(rec);
 
@@ -617,11 +645,12 @@ export class IKSolver {
    */
   private causeOfStall(J6: Float64Array, frames: Float64Array): StallCause {
     const chain = this.chain, n = chain.n, eo = 16 * n, th = this.theta;
+    this.causeJoint = -1;
     if (chain.hasLimits) {
       const ex = this.goalPos[0] - frames[eo + 12], ey = this.goalPos[1] - frames[eo + 13], ez = this.goalPos[2] - frames[eo + 14];
       for (let j = 0; j < n; j++) {
         const g = J6[j] * ex + J6[n + j] * ey + J6[2 * n + j] * ez;
-        if ((th[j] <= chain.lower[j] && g < 0) || (th[j] >= chain.upper[j] && g > 0)) return 'joint-limit';
+        if ((th[j] <= chain.lower[j] && g < 0) || (th[j] >= chain.upper[j] && g > 0)) { this.causeJoint = j; return 'joint-limit'; }
       }
     }
     if (this.windowMaxKappa > this.options.nearSingularKappa || this.record.kappa > this.options.nearSingularKappa) return 'singularity';
@@ -640,16 +669,22 @@ export class IKSolver {
     this.bestAttemptPos = posErr;
     this.bestAttemptOri = oriErr;
     this.bestAttemptCause = cause;
+    this.bestAttemptJoint = this.causeJoint;
     this.bestTheta.set(this.theta);
   }
 
-  /** At the end of the restarts: go back to the best attempt's pose if it beat this one. */
-  private returnToBestAttempt(total: number): void {
-    if (!(this.bestAttemptError < total)) return;
+  /**
+   * At the end of the restarts: go back to the best attempt's pose if it beat this one (the solve
+   * then ends 'stalled', as that attempt did). Returns whether it did.
+   */
+  private returnToBestAttempt(total: number): boolean {
+    if (!(this.bestAttemptError < total)) return false;
     this.theta.set(this.bestTheta);
     this.framesValid = false;
-    this.status = 'stalled';
     this.stallCause = this.bestAttemptCause;
+    this.limitJoint = this.bestAttemptJoint;
+    this.stopTest = 'no-progress';
+    return true;
   }
 
   /**

@@ -1,0 +1,514 @@
+/**
+ * The IK model of every page: one for the playground, one per lesson figure, and the build's
+ * first numbers of the lessons. Pure TypeScript (no DOM, no three.js).
+ *
+ * It holds the chain, Θ, the goal, the method and its options (λ, the largest ‖dX‖, the
+ * tolerance, the safeguards), the mode and the compare arm, and it runs the solver. Data flows
+ * one way:
+ *
+ *   input (drag, key, slider, URL, console) → a setter → step() in the frame loop
+ *     → one immutable IKState per change → subscribers (scene, widgets, URL, window.ik)
+ *
+ * Nothing on screen is computed anywhere else: the state carries the solver's record at the
+ * current Θ (E, the errors, J, σ, κ), the step the next iteration would take (the record's dX,
+ * dΘ, φᵢ, λ and tracking error), the last step actually taken, and the compare arm's state.
+ *
+ * The default iteration is the lecture's (LECTURE_ITERATION): with damping off, dΘ = J⁺dX and
+ * nothing else, so the blow-up near a singularity shows. The safeguards are named toggles.
+ */
+import { type Chain, inPlane } from '../solver/chain.ts';
+import {
+  IKSolver, type IKMethod, type IKOptions, type IKStatus, type IterationRecord, type Safeguard, type StallCause, type StopTest,
+  SAFEGUARD_INFO, cloneRecord, safeguardOptions,
+} from '../solver/ik/index.ts';
+import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
+import { type OutOfReach, outOfReach } from '../solver/task.ts';
+import type { Quat, Vec3 } from '../solver/types.ts';
+import {
+  type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, type Mode, PAGE_MAX_ITERATIONS, SettingError, checkCompare, checkMethod, checkMode,
+  checkNumber, checkSafeguards, defaultLambda, defaultTolerance, ghostMethod,
+} from './options.ts';
+
+/** The step an iteration actually took (a copy: it stays as it was until the next step). */
+export interface StepTaken {
+  readonly iteration: number;
+  readonly dX: Float64Array;
+  readonly dTheta: Float64Array;
+  readonly dThetaNorm: number;
+  /** ‖dΘ‖ the method asked for before the trust region (the joint speed that blows up). */
+  readonly dThetaRequestedNorm: number;
+  readonly trackingError: number;
+  /** λ the step used (0 for pinv and transpose). */
+  readonly lambda: number;
+  readonly clamped: boolean;
+  readonly rejectedSteps: number;
+  readonly lockedJoints: number;
+}
+
+/** One arm's solver state: Θ, its frames and record, how its solve stands, its last step. */
+export interface ArmState {
+  readonly method: IKMethod;
+  /** λ set for this arm (λ_max with variable damping); 0 for methods without λ. */
+  readonly lambda: number;
+  readonly theta: Float64Array;
+  /** T_1 … T_n and the end frame, column-major 4×4 each (computeFrames). */
+  readonly frames: Float64Array;
+  /** The 6×n geometric Jacobian at Θ. */
+  readonly J6: Float64Array;
+  /**
+   * The solver's record at Θ: E, ‖G − E‖, J, σ, U, V, κ at this pose, the status its next
+   * iteration reports, and the step it would take (dX, dΘ, φᵢ, λ used, tracking error; zero
+   * when the solve has ended). With no goal, evaluated with G = E.
+   */
+  readonly record: IterationRecord;
+  readonly status: IKStatus | 'running';
+  readonly stallCause: StallCause | null;
+  /** The joint held at its limit (stallCause 'joint-limit'), 0-based, else −1. */
+  readonly limitJoint: number;
+  readonly stopTest: StopTest | null;
+  /** Updates of Θ for this goal, over every attempt, and the restarts made. */
+  readonly iterations: number;
+  readonly restarts: number;
+  readonly lastStep: StepTaken | null;
+}
+
+export interface IKState extends ArmState {
+  /** Increases with every published state. */
+  readonly version: number;
+  readonly chain: Chain;
+  /** The chain's key: a preset key (planar2, snake-20, …) or 'custom'. */
+  readonly chainKey: string;
+  /** The start pose: reset() returns to it. */
+  readonly start: Float64Array;
+  /** G (world), or null for a figure without a goal. */
+  readonly goal: Float64Array | null;
+  /** The goal's orientation [x, y, z, w] (spatial chains), or null. */
+  readonly orientation: Quat | null;
+  /** The largest ‖dX‖ per iteration (task units), and the tolerance on ‖G − E‖. */
+  readonly maxStep: number;
+  readonly tolerance: number;
+  /** The safeguards set on (whether or not they act on this method; see SAFEGUARD_INFO). */
+  readonly safeguards: readonly Safeguard[];
+  /** Whether the goal is provably out of reach (task.ts), and why. */
+  readonly outOfReach: OutOfReach;
+  readonly mode: Mode;
+  readonly compare: CompareSetting;
+  /** The compare arm (toward the same goal, from the same start), or null. */
+  readonly ghost: ArmState | null;
+}
+
+export interface IKModelInit {
+  chain: Chain;
+  chainKey: string;
+  /** The start pose (default: 0.3 rad at every joint, clamped into the limits). */
+  theta?: ArrayLike<number>;
+  goal?: ArrayLike<number> | null;
+  orientation?: ArrayLike<number> | null;
+  method?: IKMethod;
+  lambda?: number;
+  maxStep?: number;
+  tolerance?: number;
+  safeguards?: readonly Safeguard[];
+  compare?: CompareSetting;
+  mode?: Mode;
+  maxIterations?: number;
+}
+
+type Listener = (state: IKState) => void;
+type IterationListener = (main: IterationRecord, ghost: IterationRecord | null) => void;
+
+/** One arm: the solver that moves, its mirror for previews, and its last step. */
+class Arm {
+  readonly solver: IKSolver;
+  private readonly probe: IKSolver;
+  private readonly frames: Float64Array;
+  private readonly J6: Float64Array;
+  /** The last step taken, kept in buffers of its own (no allocation per iteration). */
+  private readonly last: { iteration: number; dX: Float64Array; dTheta: Float64Array; dThetaNorm: number; dThetaRequestedNorm: number; trackingError: number; lambda: number; clamped: boolean; rejectedSteps: number; lockedJoints: number; m: number };
+  private hasLast = false;
+
+  constructor(readonly chain: Chain, theta: ArrayLike<number>, options: IKOptions) {
+    this.solver = new IKSolver(chain, theta, options);
+    this.probe = new IKSolver(chain, theta, options);
+    this.frames = new Float64Array(16 * (chain.n + 1));
+    this.J6 = new Float64Array(6 * chain.n);
+    this.last = { iteration: 0, dX: new Float64Array(6), dTheta: new Float64Array(chain.n), dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, lambda: 0, clamped: false, rejectedSteps: 0, lockedJoints: 0, m: 0 };
+  }
+
+  get method(): IKMethod { return this.solver.options.method; }
+  get running(): boolean { return this.solver.currentStatus === 'running'; }
+
+  forgetStep(): void { this.hasLast = false; }
+
+  /** One iteration; keeps the step if one was taken. */
+  step(): IterationRecord {
+    const r = this.solver.step();
+    if (r.status === 'running' && !r.restarted) {
+      const l = this.last;
+      l.iteration = r.iteration; l.m = r.m;
+      l.dX.fill(0); l.dX.set(r.dX); l.dTheta.set(r.dTheta);
+      l.dThetaNorm = r.dThetaNorm; l.dThetaRequestedNorm = r.dThetaRequestedNorm; l.trackingError = r.trackingError;
+      l.lambda = r.lambda; l.clamped = r.clamped; l.rejectedSteps = r.rejectedSteps; l.lockedJoints = r.lockedJoints;
+      this.hasLast = true;
+    } else if (r.restarted) this.hasLast = false;
+    return r;
+  }
+
+  /** The arm's state now: the mirror takes the next step, so the record is at Θ with that step. */
+  state(): ArmState {
+    const s = this.solver;
+    const rec = cloneRecord(this.probe.mirror(s).step());
+    rec.theta = s.theta.slice();
+    computeFrames(this.chain, s.theta, this.frames);
+    jacobianFromFrames(this.chain, this.frames, this.J6);
+    const l = this.last;
+    return Object.freeze({
+      method: s.options.method,
+      lambda: s.options.method === 'dls' ? s.options.lambda : 0,
+      theta: s.theta.slice(),
+      frames: this.frames.slice(),
+      J6: this.J6.slice(),
+      record: rec,
+      status: rec.status,
+      stallCause: rec.stallCause,
+      limitJoint: rec.limitJoint,
+      stopTest: rec.stopTest,
+      iterations: s.totalUpdates,
+      restarts: rec.restarts,
+      lastStep: this.hasLast ? Object.freeze({
+        iteration: l.iteration, dX: l.dX.slice(0, l.m), dTheta: l.dTheta.slice(), dThetaNorm: l.dThetaNorm,
+        dThetaRequestedNorm: l.dThetaRequestedNorm, trackingError: l.trackingError, lambda: l.lambda, clamped: l.clamped,
+        rejectedSteps: l.rejectedSteps, lockedJoints: l.lockedJoints,
+      }) : null,
+    });
+  }
+}
+
+function checkVec(v: unknown, len: number, field: string): number[] {
+  if (v == null || typeof v !== 'object' || typeof (v as ArrayLike<unknown>).length !== 'number') throw new SettingError(field, `expected ${len} numbers`);
+  const a = v as ArrayLike<unknown>;
+  if (a.length !== len) throw new SettingError(field, `expected ${len} numbers (got ${a.length})`);
+  const out: number[] = [];
+  for (let i = 0; i < len; i++) {
+    const x = a[i];
+    if (typeof x !== 'number' || !Number.isFinite(x)) throw new SettingError(`${field}[${i}]`, `expected a finite number (got ${String(x)})`);
+    out.push(x);
+  }
+  return out;
+}
+
+/** Goals and poses farther out than this (× the chain's scale, or in rad) are refused. */
+const MAX_COORDINATE_FACTOR = 1e3;
+
+export class IKModel {
+  private chainNow: Chain;
+  private key: string;
+  private startPose: Float64Array;
+  private goalPos: Vec3 | null;
+  private goalQuat: Quat | null;
+  private methodNow: IKMethod;
+  private lambdaNow: number;
+  private maxStepNow: number;
+  private toleranceNow: number;
+  private safeguardsNow: Safeguard[];
+  private compareNow: CompareSetting;
+  private modeNow: Mode;
+  private readonly maxIterations: number;
+  private main!: Arm;
+  private ghost: Arm | null = null;
+  private current!: IKState;
+  private version = 0;
+  private readonly listeners = new Set<Listener>();
+  private readonly iterationListeners = new Set<IterationListener>();
+
+  constructor(init: IKModelInit) {
+    this.maxIterations = init.maxIterations ?? PAGE_MAX_ITERATIONS;
+    this.chainNow = init.chain;
+    this.key = init.chainKey;
+    this.methodNow = checkMethod(init.method ?? 'dls');
+    this.lambdaNow = this.checkLambda(init.lambda ?? defaultLambda(init.chain));
+    this.maxStepNow = this.checkMaxStep(init.maxStep ?? init.chain.scale);
+    this.toleranceNow = this.checkTolerance(init.tolerance ?? defaultTolerance(init.chain));
+    this.safeguardsNow = checkSafeguards([...(init.safeguards ?? [])]);
+    this.compareNow = checkCompare(init.compare ?? 'off');
+    this.modeNow = checkMode(init.mode ?? 'live');
+    this.startPose = this.checkTheta(init.theta ?? new Array(init.chain.n).fill(0.3), 'theta', true);
+    this.goalPos = init.goal == null ? null : this.checkGoal(init.goal);
+    this.goalQuat = init.orientation == null ? null : this.checkOrientation(init.orientation);
+    this.rebuild(this.startPose);
+  }
+
+  // ------------------------------------------------------------------ reading
+
+  /** The current state (immutable; a new object after every change). */
+  state(): IKState {
+    return this.current;
+  }
+
+  /** Called with every new state; returns an unsubscribe function. */
+  subscribe(cb: Listener): () => void {
+    this.listeners.add(cb);
+    return () => this.listeners.delete(cb);
+  }
+
+  /** Called after every iteration step() takes, with the solvers' records (valid during the call only). */
+  subscribeIterations(cb: IterationListener): () => void {
+    this.iterationListeners.add(cb);
+    return () => this.iterationListeners.delete(cb);
+  }
+
+  get chain(): Chain { return this.chainNow; }
+  get mode(): Mode { return this.modeNow; }
+
+  /** Whether the frame loop should call step(): live mode, a goal, and an arm still iterating. */
+  wantsStep(): boolean {
+    return this.modeNow === 'live' && this.goalPos !== null && (this.main.running || (this.ghost?.running ?? false));
+  }
+
+  // ------------------------------------------------------------------ setters (each checks, then publishes; on error nothing changes)
+
+  /** A new chain, from `theta` (default 0.3 rad per joint) toward `goal` (default: none). */
+  setChain(chain: Chain, chainKey: string, theta?: ArrayLike<number>, goal?: ArrayLike<number> | null): void {
+    const prev = this.chainNow;
+    this.chainNow = chain;
+    try {
+      const start = this.checkTheta(theta ?? new Array(chain.n).fill(0.3), 'theta', true);
+      const g = goal == null ? null : this.checkGoal(goal);
+      this.key = chainKey;
+      this.startPose = start;
+      this.goalPos = g;
+      if (chain.planar) this.goalQuat = null;
+      this.lambdaNow = defaultLambda(chain);
+      this.maxStepNow = chain.scale;
+      this.toleranceNow = defaultTolerance(chain);
+    } catch (e) {
+      this.chainNow = prev;
+      throw e;
+    }
+    this.rebuild(this.startPose);
+  }
+
+  setTheta(theta: ArrayLike<number>): void {
+    const t = this.checkTheta(theta, 'theta', false);
+    this.main.solver.setTheta(t);
+    this.ghost?.solver.setTheta(t);
+    this.main.forgetStep(); this.ghost?.forgetStep();
+    this.publish();
+  }
+
+  /** The pose reset() returns to (checked and clamped into the limits). */
+  setStart(theta: ArrayLike<number>): void {
+    this.startPose = this.checkTheta(theta, 'theta', true);
+    this.publish();
+  }
+
+  /** G (world); a planar chain's goal is kept in its plane. */
+  setGoal(goal: ArrayLike<number>): void {
+    this.goalPos = this.checkGoal(goal);
+    this.applyGoal();
+    this.publish();
+  }
+
+  /** The goal's orientation [x, y, z, w] (spatial chains), or null for a position goal. */
+  setOrientation(q: ArrayLike<number> | null): void {
+    if (q !== null && this.chainNow.planar) throw new SettingError('orientation', 'a planar chain’s orientation is its angle in the plane; orientation goals are for spatial chains');
+    this.goalQuat = q === null ? null : this.checkOrientation(q);
+    this.applyGoal();
+    this.publish();
+  }
+
+  setMethod(method: IKMethod): void {
+    this.methodNow = checkMethod(method);
+    this.reconfigure();
+  }
+
+  /** λ (λ_max with variable damping), absolute. */
+  setLambda(lambda: number): void {
+    this.lambdaNow = this.checkLambda(lambda);
+    this.reconfigure();
+  }
+
+  /** The largest ‖dX‖ per iteration, in task units. */
+  setMaxStep(maxStep: number): void {
+    this.maxStepNow = this.checkMaxStep(maxStep);
+    this.reconfigure();
+  }
+
+  setTolerance(tolerance: number): void {
+    this.toleranceNow = this.checkTolerance(tolerance);
+    this.reconfigure();
+  }
+
+  setSafeguards(list: readonly Safeguard[]): void {
+    this.safeguardsNow = checkSafeguards([...list]);
+    this.reconfigure();
+  }
+
+  setSafeguard(name: Safeguard, on: boolean): void {
+    const set = new Set(this.safeguardsNow);
+    if (on) set.add(name); else set.delete(name);
+    this.setSafeguards([...set]);
+  }
+
+  setCompare(compare: CompareSetting): void {
+    const c = checkCompare(compare);
+    if (c === this.compareNow) return;
+    this.compareNow = c;
+    this.ensureGhost();
+    this.publish();
+  }
+
+  setMode(mode: Mode): void {
+    this.modeNow = checkMode(mode);
+    this.publish();
+  }
+
+  /** Both arms back to the start pose (the goal stays). */
+  reset(): void {
+    this.main.solver.setTheta(this.startPose);
+    this.ghost?.solver.setTheta(this.startPose);
+    this.main.forgetStep(); this.ghost?.forgetStep();
+    this.publish();
+  }
+
+  /**
+   * Up to `count` iterations of each arm that still iterates (within `budgetMs` when given);
+   * publishes once. Returns the iterations taken by the main arm.
+   */
+  step(count = 1, budgetMs = Infinity, now: () => number = defaultNow): number {
+    if (!this.goalPos) return 0;
+    const t0 = budgetMs < Infinity ? now() : 0;
+    let taken = 0, any = false;
+    for (let i = 0; i < count; i++) {
+      const mainRunning = this.main.running, ghostRunning = this.ghost?.running ?? false;
+      if (i > 0 && !mainRunning && !ghostRunning) break;
+      const a = mainRunning || i === 0 ? this.main.step() : null;
+      const b = this.ghost && (ghostRunning || i === 0) ? this.ghost.step() : null;
+      if (a && a.status === 'running') taken++;
+      any = true;
+      if (this.iterationListeners.size && (a?.status === 'running' || b?.status === 'running')) {
+        for (const cb of this.iterationListeners) cb(a ?? this.main.solver.record, b);
+      }
+      if (budgetMs < Infinity && now() - t0 >= budgetMs) break;
+    }
+    if (any) this.publish();
+    return taken;
+  }
+
+  // ------------------------------------------------------------------ internals
+
+  private checkTheta(theta: ArrayLike<number>, field: string, clamp: boolean): Float64Array {
+    const n = this.chainNow.n;
+    const t = Float64Array.from(checkVec(theta, n, field));
+    for (let j = 0; j < n; j++) if (Math.abs(t[j]) > MAX_COORDINATE_FACTOR) throw new SettingError(`${field}[${j}]`, `expected a joint value within ±${MAX_COORDINATE_FACTOR} (got ${t[j]})`);
+    return clamp ? this.chainNow.clampToLimits(t) : t;
+  }
+
+  private checkGoal(goal: ArrayLike<number>): Vec3 {
+    const planar = this.chainNow.planar;
+    const len = goal != null && typeof goal === 'object' && (goal as ArrayLike<number>).length === 2 && planar ? 2 : 3;
+    const v = checkVec(goal, len, 'goal');
+    const lim = MAX_COORDINATE_FACTOR * Math.max(1, this.chainNow.scale);
+    v.forEach((x, i) => { if (Math.abs(x) > lim) throw new SettingError(`goal[${i}]`, `expected a coordinate within ±${lim} (got ${x})`); });
+    // a planar chain's goal in its plane (x, y given: in world z = 0, then projected)
+    return inPlane(this.chainNow, len === 2 ? [v[0], v[1], 0] : v);
+  }
+
+  private checkOrientation(q: ArrayLike<number>): Quat {
+    const v = checkVec(q, 4, 'orientation');
+    const len = Math.hypot(v[0], v[1], v[2], v[3]);
+    if (!(len > 1e-9)) throw new SettingError('orientation', 'expected a non-zero quaternion x, y, z, w');
+    return [v[0] / len, v[1] / len, v[2] / len, v[3] / len];
+  }
+
+  private checkLambda(l: number): number {
+    return checkNumber(l, 'lambda', 0, LAMBDA_MAX_FACTOR * this.chainNow.scale);
+  }
+
+  private checkMaxStep(s: number): number {
+    return checkNumber(s, 'maxStep', MAX_STEP_RANGE[0] * this.chainNow.scale, MAX_STEP_RANGE[1] * this.chainNow.scale * 1.000001);
+  }
+
+  private checkTolerance(t: number): number {
+    return checkNumber(t, 'tolerance', 1e-14 * Math.max(1, this.chainNow.scale), 0.1 * this.chainNow.scale);
+  }
+
+  /** The solver options of an arm running `method`. */
+  private optionsFor(method: IKMethod): IKOptions {
+    return {
+      ...safeguardOptions(this.safeguardsNow),
+      method, lambda: this.lambdaNow, maxStep: this.maxStepNow, tolerance: this.toleranceNow, maxIterations: this.maxIterations,
+    };
+  }
+
+  private rebuild(theta: Float64Array): void {
+    this.main = new Arm(this.chainNow, theta, this.optionsFor(this.methodNow));
+    this.ghost = null;
+    this.ensureGhost(theta);
+    this.applyGoal();
+    this.publish();
+  }
+
+  /** The compare arm as the setting says: made, reconfigured, or removed. */
+  private ensureGhost(theta: ArrayLike<number> = this.main.solver.theta): void {
+    const gm = ghostMethod(this.compareNow, this.methodNow);
+    if (gm === null) { this.ghost = null; return; }
+    if (this.ghost) { this.ghost.solver.setOptions(this.optionsFor(gm)); return; }
+    this.ghost = new Arm(this.chainNow, theta, this.optionsFor(gm));
+    if (this.goalPos) this.ghost.solver.setGoal(this.goalObject());
+  }
+
+  private goalObject(): { position: Vec3; orientation?: Quat } {
+    return this.goalQuat ? { position: this.goalPos!, orientation: this.goalQuat } : { position: this.goalPos! };
+  }
+
+  private applyGoal(): void {
+    if (!this.goalPos) return;
+    const g = this.goalObject();
+    this.main.solver.setGoal(g);
+    this.ghost?.solver.setGoal(g);
+  }
+
+  /** New options for both arms (a new solve), then publish. */
+  private reconfigure(): void {
+    this.main.solver.setOptions(this.optionsFor(this.methodNow));
+    this.ensureGhost();
+    this.publish();
+  }
+
+  private publish(): void {
+    // a figure without a goal is evaluated with G = E: no step, zero error
+    if (!this.goalPos) {
+      const f = computeFrames(this.chainNow, this.main.solver.theta, new Float64Array(16 * (this.chainNow.n + 1)));
+      const e = 16 * this.chainNow.n;
+      this.main.solver.setGoal({ position: [f[e + 12], f[e + 13], f[e + 14]] });
+      this.ghost?.solver.setGoal({ position: [f[e + 12], f[e + 13], f[e + 14]] });
+    }
+    const arm = this.main.state();
+    const ghost = this.ghost ? this.ghost.state() : null;
+    this.current = Object.freeze({
+      ...arm,
+      version: ++this.version,
+      chain: this.chainNow,
+      chainKey: this.key,
+      start: this.startPose.slice(),
+      goal: this.goalPos ? Float64Array.from(this.goalPos) : null,
+      orientation: this.goalQuat ? [...this.goalQuat] as Quat : null,
+      maxStep: this.maxStepNow,
+      tolerance: this.toleranceNow,
+      safeguards: Object.freeze([...this.safeguardsNow]),
+      outOfReach: this.goalPos ? outOfReach(this.chainNow, this.goalPos, this.toleranceNow) : 'no',
+      mode: this.modeNow,
+      compare: this.compareNow,
+      ghost,
+    });
+    for (const cb of this.listeners) cb(this.current);
+  }
+}
+
+const defaultNow = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+/** The safeguards of a state that act on its method, with their one-line descriptions. */
+export function activeSafeguards(state: Pick<IKState, 'safeguards' | 'method'>): Safeguard[] {
+  return state.safeguards.filter((s) => SAFEGUARD_INFO[s].methods.includes(state.method));
+}

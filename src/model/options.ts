@@ -1,0 +1,107 @@
+/**
+ * The option table of the pages: every setting of the IK model with its default, its range and
+ * what it means, in one place. The model's setters, the URL state, the playground's panel and
+ * the lesson figures read it; none has a copy of a rule. Pure TypeScript.
+ */
+import type { Chain } from '../solver/chain.ts';
+import { IK_METHODS, type IKMethod, SAFEGUARDS, type Safeguard, defaultLambda, defaultTolerance } from '../solver/ik/index.ts';
+
+export type Mode = 'live' | 'step' | 'pause';
+export const MODES: readonly Mode[] = ['live', 'step', 'pause'];
+
+/**
+ * The compare arm: off, a given method, or 'auto': the pseudoinverse, or DLS when the main arm
+ * already uses the pseudoinverse (so that the two arms always differ).
+ */
+export type CompareSetting = 'off' | 'auto' | IKMethod;
+export const COMPARE_SETTINGS: readonly CompareSetting[] = ['off', 'auto', ...IK_METHODS];
+
+/** The method the compare arm runs for a setting and the main arm's method, or null when off. */
+export function ghostMethod(compare: CompareSetting, method: IKMethod): IKMethod | null {
+  if (compare === 'off') return null;
+  if (compare === 'auto') return method === 'pinv' ? 'dls' : 'pinv';
+  return compare;
+}
+
+export const METHOD_NAMES: Readonly<Record<IKMethod, string>> = Object.freeze({
+  dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped least squares', transpose: 'Jacobian transpose',
+});
+export const METHOD_SHORT: Readonly<Record<IKMethod, string>> = Object.freeze({ dls: 'DLS', pinv: 'pinv', sdls: 'SDLS', transpose: 'Jᵀ' });
+
+/** Iterations a page allows per goal before it says 'max-iterations'. */
+export const PAGE_MAX_ITERATIONS = 10_000;
+
+/** λ (or λ_max with variable damping), absolute: 0 … LAMBDA_MAX_FACTOR × the chain's scale. */
+export const LAMBDA_MAX_FACTOR = 10;
+/** The λ slider: position 0 is λ = 0, positions 1 … LAMBDA_SLIDER_STEPS are 10^LAMBDA_DECADES[0 … 1] × the chain's scale. */
+export const LAMBDA_SLIDER_STEPS = 400;
+export const LAMBDA_DECADES: readonly [number, number] = [-4, 0];
+
+export function lambdaFromSlider(position: number, chain: Chain): number {
+  if (!(position >= 1)) return 0;
+  const t = (Math.min(position, LAMBDA_SLIDER_STEPS) - 1) / (LAMBDA_SLIDER_STEPS - 1);
+  return chain.scale * 10 ** (LAMBDA_DECADES[0] + t * (LAMBDA_DECADES[1] - LAMBDA_DECADES[0]));
+}
+
+/** The slider position nearest to λ (0 for λ = 0; clamped to the slider's ends). */
+export function sliderFromLambda(lambda: number, chain: Chain): number {
+  if (!(lambda > 0)) return 0;
+  const t = (Math.log10(lambda / chain.scale) - LAMBDA_DECADES[0]) / (LAMBDA_DECADES[1] - LAMBDA_DECADES[0]);
+  return Math.max(1, Math.min(LAMBDA_SLIDER_STEPS, Math.round(1 + t * (LAMBDA_SLIDER_STEPS - 1))));
+}
+
+/** The largest ‖dX‖ per iteration as a fraction of the chain's reach: MAX_STEP_RANGE, default 1. */
+export const MAX_STEP_RANGE: readonly [number, number] = [0.001, 1];
+/** The tolerance on ‖G − E‖ as 10^k × min(1, the chain's scale): k in TOLERANCE_EXPONENTS, default −7. */
+export const TOLERANCE_EXPONENTS: readonly [number, number] = [-12, -2];
+export const DEFAULT_TOLERANCE_EXPONENT = -7;
+
+export function toleranceFor(chain: Chain, exponent: number): number {
+  return 10 ** exponent * Math.min(1, chain.scale);
+}
+
+export { defaultLambda, defaultTolerance, IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard };
+
+/** An error in a setting; `field` names it (as the URL and the console API spell it). */
+export class SettingError extends RangeError {
+  constructor(readonly field: string, message: string) {
+    super(`${field}: ${message}`);
+    this.name = 'SettingError';
+  }
+}
+
+export function checkMethod(m: unknown, field = 'method'): IKMethod {
+  if (!(IK_METHODS as readonly unknown[]).includes(m)) throw new SettingError(field, `expected one of ${IK_METHODS.join(', ')} (got ${shown(m)})`);
+  return m as IKMethod;
+}
+
+export function checkMode(m: unknown, field = 'mode'): Mode {
+  if (!(MODES as readonly unknown[]).includes(m)) throw new SettingError(field, `expected one of ${MODES.join(', ')} (got ${shown(m)})`);
+  return m as Mode;
+}
+
+export function checkCompare(c: unknown, field = 'compare'): CompareSetting {
+  if (!(COMPARE_SETTINGS as readonly unknown[]).includes(c)) throw new SettingError(field, `expected one of ${COMPARE_SETTINGS.join(', ')} (got ${shown(c)})`);
+  return c as CompareSetting;
+}
+
+export function checkSafeguards(list: unknown, field = 'safeguards'): Safeguard[] {
+  if (!Array.isArray(list)) throw new SettingError(field, `expected a list of ${SAFEGUARDS.join(', ')}`);
+  for (const s of list) if (!(SAFEGUARDS as readonly unknown[]).includes(s)) throw new SettingError(field, `${shown(s)} is not one of ${SAFEGUARDS.join(', ')}`);
+  return SAFEGUARDS.filter((s) => list.includes(s));
+}
+
+/** A finite number in [lo, hi], or a SettingError naming the field. */
+export function checkNumber(v: unknown, field: string, lo: number, hi: number): number {
+  if (typeof v !== 'number' || !Number.isFinite(v)) throw new SettingError(field, `expected a finite number (got ${shown(v)})`);
+  if (v < lo || v > hi) throw new SettingError(field, `expected a number from ${lo} to ${hi} (got ${v})`);
+  return v;
+}
+
+/** A value in a message: short, printable, never markup. */
+export function shown(v: unknown): string {
+  let s: string;
+  try { s = typeof v === 'string' ? JSON.stringify(v) : typeof v === 'number' || typeof v === 'boolean' || v == null ? String(v) : JSON.stringify(v) ?? String(v); } catch { s = Object.prototype.toString.call(v); }
+  s = s.replace(/[^\x20-\x7e]/g, '?');
+  return s.length > 40 ? `${s.slice(0, 40)}…` : s;
+}

@@ -1,0 +1,64 @@
+/**
+ * What a status means, in words that describe the test the solver actually ran, with the
+ * numbers it ran it on. Every page shows these sentences and no others. Pure TypeScript.
+ */
+import { DEFAULT_NEAR_SINGULAR_KAPPA, STALL_RELATIVE, STALL_WINDOW, UNREACHABLE_COSINE } from '../solver/ik/index.ts';
+import { distanceFromAnchor, reachBounds } from '../solver/task.ts';
+import { formatNumber, subscript } from './format.ts';
+import type { ArmState, IKState } from './ikModel.ts';
+
+export interface StatusText {
+  /** running, converged, unreachable, stalled, max-iterations. */
+  readonly code: ArmState['status'];
+  /** A few words: "converged", "unreachable", "stalled at a singularity", … */
+  readonly short: string;
+  /** One sentence: the test and its numbers. */
+  readonly sentence: string;
+}
+
+const f = (x: number) => formatNumber(x, { digits: 3 });
+
+/** The status of an arm (the main one, or the ghost with the main state as context). */
+export function describeStatus(arm: ArmState, context: Pick<IKState, 'chain' | 'goal' | 'tolerance' | 'outOfReach'>): StatusText {
+  const rec = arm.record, err = rec.positionError, chain = context.chain;
+  const iters = `${arm.iterations} iteration${arm.iterations === 1 ? '' : 's'}${arm.restarts ? `, ${arm.restarts} restart${arm.restarts === 1 ? '' : 's'}` : ''}`;
+  switch (arm.status) {
+    case 'running':
+      if (!context.goal) return { code: 'running', short: '', sentence: '' };
+      return { code: 'running', short: 'iterating', sentence: `iterating: ‖G − E‖ = ${f(err)}, above the tolerance ${f(context.tolerance)} (${iters} so far)` };
+    case 'converged':
+      return { code: 'converged', short: 'converged', sentence: `converged: ‖G − E‖ = ${f(err)} is below the tolerance ${f(context.tolerance)} (${iters})` };
+    case 'max-iterations':
+      return { code: 'max-iterations', short: 'stopped at the iteration cap', sentence: `stopped at the iteration cap after ${iters}: ‖G − E‖ = ${f(err)} is still above the tolerance ${f(context.tolerance)}` };
+    case 'unreachable': {
+      const b = reachBounds(chain), d = context.goal ? distanceFromAnchor(chain, context.goal) : NaN;
+      const why = context.outOfReach === 'inside-reach'
+        ? `‖G − P₁‖ = ${f(d)} is less than the chain’s least reach ${f(b.inner)}`
+        : context.outOfReach === 'off-plane'
+          ? 'G is off the plane the chain moves in'
+          : `‖G − P₁‖ = ${f(d)} is more than the chain’s greatest reach ${f(b.outer)}`;
+      const stopped = arm.stopTest === 'extended'
+        ? `the arm is fully extended toward G (every joint moves E across G − E: ‖Jᵀê‖ ≤ ${formatNumber(UNREACHABLE_COSINE)}·‖J‖)`
+        : arm.stopTest === 'iteration-cap'
+          ? 'the iteration cap was reached'
+          : arm.stopTest === 'no-descent'
+            ? 'no step could lower ‖G − E‖'
+            : `${STALL_WINDOW} iterations did not lower ‖G − E‖`;
+      return { code: 'unreachable', short: 'unreachable', sentence: `unreachable: ${why}, and ${stopped}; the closest ‖G − E‖ here is ${f(err)}` };
+    }
+    case 'stalled': {
+      const test = arm.stopTest === 'no-descent'
+        ? 'no step lowered ‖G − E‖ (step rejection gave up)'
+        : `${STALL_WINDOW} iterations did not lower ‖G − E‖ by ${formatNumber(STALL_RELATIVE * 100)} %`;
+      if (arm.stallCause === 'joint-limit') {
+        const j = arm.limitJoint;
+        const name = j >= 0 ? `θ${subscript(j + 1)} (${chain.jointNames[j]})` : 'a joint';
+        return { code: 'stalled', short: 'stalled at a joint limit', sentence: `stalled at a joint limit: ${test}; ${name} is at its limit and the error would have it go further (‖G − E‖ = ${f(err)})` };
+      }
+      if (arm.stallCause === 'singularity') {
+        return { code: 'stalled', short: 'stalled at a singularity', sentence: `stalled at a singularity: ${test}, and κ exceeded ${f(DEFAULT_NEAR_SINGULAR_KAPPA)} meanwhile (κ = ${f(rec.kappa)} now): J has no useful direction toward G (‖G − E‖ = ${f(err)})` };
+      }
+      return { code: 'stalled', short: 'stalled in a local minimum', sentence: `stalled in a local minimum: ${test}, with no joint held at a limit and J well conditioned (κ = ${f(rec.kappa)}; ‖G − E‖ = ${f(err)})` };
+    }
+  }
+}
