@@ -8,16 +8,16 @@
  *
  * Every error is a LessonError with file:line, and compiling stops at the first error in a
  * file: a broken lesson never becomes a page. Nothing a lesson says is run; option values are
- * checked against src/ui/lesson/schema.ts and written into data attributes, escaped.
+ * checked against src/model/lesson/schema.ts and written into data attributes, escaped.
  */
 import katex from 'katex';
 import markdownit, { type MarkdownIt, type StateBlock, type StateInline, type Token } from 'markdown-it';
 import {
   COLOR_CLASSES, DIRECTIVE_NAMES, type DirectiveName, PLOTS_NEEDING_PATH, PLOTS_NEEDING_PLANAR2, type PlotKind,
   parseAttributes, parseNumberOption, validateOptions,
-} from '../../src/ui/lesson/schema.ts';
-import { FigureModel, FigureOptionError, readFigureOptions } from '../../src/ui/lesson/figureModel.ts';
-import { formatLiveName, liveValue } from '../../src/ui/lesson/liveValues.ts';
+} from '../../src/model/lesson/schema.ts';
+import { FigureModel, FigureOptionError, readFigureOptions } from '../../src/model/lesson/figureModel.ts';
+import { formatLiveName, liveValue } from '../../src/model/lesson/liveValues.ts';
 
 export class LessonError extends Error {
   constructor(readonly file: string, readonly line: number, readonly reason: string) {

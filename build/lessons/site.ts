@@ -9,7 +9,7 @@ import { type CompiledLesson, LessonError, compileLesson } from './compile.ts';
 
 export const LESSONS_DIR = 'lessons';
 /** The one script of every lesson page and the index (Vite bundles it). */
-const ENTRY = '/src/pages/lesson.ts';
+const ENTRY = '/src/pages/lesson/main.ts';
 
 function esc(s: string): string {
   return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');

@@ -10,7 +10,7 @@ import {
 } from 'three';
 import type { Chain } from '../solver/chain.ts';
 import type { IterationRecord } from '../solver/ik/index.ts';
-import type { Theme } from './palette.ts';
+import type { Theme } from '../theme/palette.ts';
 import { FatArrow } from './fatArrow.ts';
 
 const _a = /*@__PURE__*/ new Vector3();

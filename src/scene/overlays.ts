@@ -7,7 +7,7 @@
 import { Color, CylinderGeometry, Group, InstancedMesh, Matrix4, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
 import { FatArrow } from './fatArrow.ts';
 import type { Chain } from '../solver/chain.ts';
-import { LESSON_COLORS } from './palette.ts';
+import { LESSON_COLORS } from '../theme/palette.ts';
 
 const _o = /*@__PURE__*/ new Vector3();
 const _d = /*@__PURE__*/ new Vector3();

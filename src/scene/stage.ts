@@ -5,7 +5,7 @@ import {
   AmbientLight, Color, DirectionalLight, GridHelper, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import type { Theme } from './palette.ts';
+import type { Theme } from '../theme/palette.ts';
 
 export class WebGLUnavailableError extends Error {
   constructor(cause?: unknown) {

@@ -3,7 +3,7 @@
  * units) and a few more a student writes, within the exercise's tolerance; and what is refused.
  */
 import { describe, expect, it } from 'vitest';
-import { defaultTolerance, isCorrect, parseAnswer } from '../../src/ui/lesson/answer.ts';
+import { defaultTolerance, isCorrect, parseAnswer } from '../../src/model/lesson/answer.ts';
 
 const value = (s: string, units: string[] = []) => {
   const r = parseAnswer(s, units);

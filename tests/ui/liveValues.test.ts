@@ -4,8 +4,8 @@
  * u_j = T_j z_j = z; v_j = u_j × (P_n − P_j); and the finite-difference Jacobian.
  */
 import { describe, expect, it } from 'vitest';
-import { FigureModel, pathSamples, readFigureOptions } from '../../src/ui/lesson/figureModel.ts';
-import { formatLive, liveValue } from '../../src/ui/lesson/liveValues.ts';
+import { FigureModel, pathSamples, readFigureOptions } from '../../src/model/lesson/figureModel.ts';
+import { formatLive, liveValue } from '../../src/model/lesson/liveValues.ts';
 
 const t1 = 0.4, t2 = 1.1;
 const model = new FigureModel(readFigureOptions(new Map([['id', 'a'], ['preset', 'planar2'], ['theta', `${t1},${t2}`], ['goal', '1.2,0.6']])));

@@ -8,14 +8,14 @@ import {
   DEFAULT_LAMBDAS, TaskWorkspace, atlasGrid, filterFactorCurve, isPlanarTwoLink, parseLambdas, pathSetup,
   pinvReplayOptions, relativeErrorToDecimal, replayStats, sigmaThetaCurve, stepAlphas, stepErrorCurve,
   svdAccuracyRows, sweepData, taskJacobianAt, tradeoffPoint, wrapAngle,
-} from '../../src/ui/lesson/plots/data.ts';
-import { GRADED_CASE } from '../../src/ui/lesson/plots/gradedCase.ts';
-import { pathPeaks } from '../../src/ui/lesson/checks.ts';
-import { FigureModel, PATH_SPACING, readFigureOptions } from '../../src/ui/lesson/figureModel.ts';
-import { parseAttributes } from '../../src/ui/lesson/schema.ts';
+} from '../../src/plots/data.ts';
+import { GRADED_CASE } from '../../src/plots/gradedCase.ts';
+import { pathPeaks } from '../../src/model/lesson/checks.ts';
+import { FigureModel, PATH_SPACING, readFigureOptions } from '../../src/model/lesson/figureModel.ts';
+import { parseAttributes } from '../../src/model/lesson/schema.ts';
 import {
   formatAngleTick, formatDecade, formatSci, formatTick, linearScale, linearTicks, logDomain, logScale, logTicks,
-} from '../../src/ui/lesson/plots/scales.ts';
+} from '../../src/plots/scales.ts';
 
 // The lecture's arm (presets.planar2): l1 = 1, l2 = 0.7.
 const L1 = 1, L2 = 0.7;

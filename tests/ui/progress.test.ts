@@ -3,7 +3,7 @@
  * trusted (only booleans and short strings under well-formed keys are read back).
  */
 import { beforeEach, describe, expect, it } from 'vitest';
-import { PROGRESS_KEY, lessonProgress, resetProgress, saveExercise } from '../../src/ui/lesson/progress.ts';
+import { PROGRESS_KEY, lessonProgress, resetProgress, saveExercise } from '../../src/widgets/lesson/progress.ts';
 
 class MemoryStorage {
   data = new Map<string, string>();

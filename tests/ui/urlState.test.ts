@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { DEFAULT_STATE, parseState, serializeState, type PlaygroundState } from '../../src/ui/urlState.ts';
+import { DEFAULT_STATE, parseState, serializeState, type PlaygroundState } from '../../src/model/urlState.ts';
 
 describe('URL state', () => {
   it('round-trips a full state exactly (θ and goal as shortest round-trip decimals)', () => {

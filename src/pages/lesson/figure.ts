@@ -4,16 +4,16 @@
  * state lives in a FigureModel, so formulas, plots and exercises work whether or not the scene
  * exists (off screen, or without WebGL).
  */
-import type { LessonScene } from './lessonScene.ts';
-import { NO_WEBGL_MESSAGE, webglAvailable } from '../scene/webgl.ts';
-import { IK_METHODS, type IKMethod } from '../solver/ik/index.ts';
-import { FigureModel, type FigureOptions, pathSamples } from '../ui/lesson/figureModel.ts';
-import { pathStart } from '../ui/lesson/checks.ts';
-import type { ExerciseFigure } from '../ui/lesson/exercises.ts';
-import { formatLive, formatLiveName } from '../ui/lesson/liveValues.ts';
-import { DEFAULT_STATE, serializeState } from '../ui/urlState.ts';
-import type { PresetName } from '../solver/presets.ts';
-import { el } from '../ui/dom.ts';
+import type { LessonScene } from './scene.ts';
+import { NO_WEBGL_MESSAGE, webglAvailable } from '../../scene/webgl.ts';
+import { IK_METHODS, type IKMethod } from '../../solver/ik/index.ts';
+import { FigureModel, type FigureOptions, pathSamples } from '../../model/lesson/figureModel.ts';
+import { pathStart } from '../../model/lesson/checks.ts';
+import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
+import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
+import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
+import type { PresetName } from '../../solver/presets.ts';
+import { el } from '../../widgets/dom.ts';
 
 /** Solver time per animation frame in live mode (each arm), and its cap in iterations. */
 const FRAME_BUDGET_MS = 4;
@@ -27,7 +27,7 @@ const LAMBDA_LOG_MIN = -3, LAMBDA_LOG_MAX = 0, LAMBDA_STEPS = 300;
 const MAX_LIVE_SCENES = 4;
 const liveScenes: LessonFigure[] = [];
 /** The three.js part, loaded once for all figures of a page. */
-let sceneModule: Promise<typeof import('./lessonScene.ts')> | undefined;
+let sceneModule: Promise<typeof import('./scene.ts')> | undefined;
 /** Joint sliders move in steps of this many degrees. */
 const SLIDER_STEP_DEG = 0.1;
 /** Path samples played per second. */
@@ -295,7 +295,7 @@ export class LessonFigure implements ExerciseFigure {
     }
     this.sceneLoading = true;
     try {
-      const { LessonScene, WebGLUnavailableError } = await (sceneModule ??= import('./lessonScene.ts'));
+      const { LessonScene, WebGLUnavailableError } = await (sceneModule ??= import('./scene.ts'));
       if (!this.running) return;
       try {
         this.scene = new LessonScene(this.stageEl, this);

@@ -4,8 +4,8 @@
  * one iteration per goal sample, no joint-step limit). The DLS replay is cached per λ and
  * recomputed when λ changes; the replays run across animation frames within a time budget.
  */
-import { formatLive } from '../liveValues.ts';
-import type { LessonPlot, PlotContext } from '../types.ts';
+import { formatLive } from '../model/lesson/liveValues.ts';
+import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
 import {
   type Box, checkFigure, dot, drawAxes, drawLegend, drawSeries, figureStartTheta, frameLoop, messagePlot, plotCanvas, plotRoot,
   textLine, workQueue,

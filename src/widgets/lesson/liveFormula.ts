@@ -3,7 +3,7 @@
  * Only the text of each number changes (the KaTeX markup around it stays), at most once per
  * animation frame. The MathML copy for screen readers is kept in step by position.
  */
-import { formatLiveName, liveValue } from './liveValues.ts';
+import { formatLiveName, liveValue } from '../../model/lesson/liveValues.ts';
 import type { FigureHandle } from './types.ts';
 
 interface Slot { name: string; digits: number; text: Text; mathml: Element | null; last: string }

@@ -5,12 +5,12 @@
  * elbow down) drawn through the solver's forward kinematics, and their θ₁, θ₂; outside the
  * annulus, "no solution" and why. No figure.
  */
-import { twoLinkAnnulus, twoLinkIK, type TwoLinkSolution } from '../../../solver/analytic.ts';
-import { createChain } from '../../../solver/chain.ts';
-import { computeFrames } from '../../../solver/kinematics.ts';
-import { presets } from '../../../solver/presets.ts';
-import { formatLive } from '../liveValues.ts';
-import type { LessonPlot, PlotContext } from '../types.ts';
+import { twoLinkAnnulus, twoLinkIK, type TwoLinkSolution } from '../solver/analytic.ts';
+import { createChain } from '../solver/chain.ts';
+import { computeFrames } from '../solver/kinematics.ts';
+import { presets } from '../solver/presets.ts';
+import { formatLive } from '../model/lesson/liveValues.ts';
+import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
 import { arrowStep, dot, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine, SMALL_FONT } from './common.ts';
 
 /** The lecture's link lengths, as in presets.planar2. */

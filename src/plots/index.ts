@@ -5,8 +5,8 @@
  * unsubscribes from the figure. A factory never throws into the page: a plot that cannot draw
  * (no figure, the wrong chain, an error) shows a sentence saying why.
  */
-import type { PlotKind } from '../schema.ts';
-import type { LessonPlot, PlotContext, PlotFactory } from '../types.ts';
+import type { PlotKind } from '../model/lesson/schema.ts';
+import type { LessonPlot, PlotContext, PlotFactory } from '../widgets/lesson/types.ts';
 import { atlasPlot } from './atlas.ts';
 import { messagePlot } from './common.ts';
 import { filterFactorPlot } from './filterFactor.ts';

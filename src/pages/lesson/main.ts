@@ -6,14 +6,14 @@
  */
 import 'katex/dist/katex.min.css';
 import './lesson.css';
-import { LESSON_COLORS, cssColor } from '../scene/palette.ts';
-import { FigureOptionError, readFigureOptions } from '../ui/lesson/figureModel.ts';
-import { type ExerciseController, setupExercise } from '../ui/lesson/exercises.ts';
-import { bindFormula } from '../ui/lesson/liveFormula.ts';
-import { lessonProgress, resetProgress } from '../ui/lesson/progress.ts';
-import type { PlotKind } from '../ui/lesson/schema.ts';
-import type { PlotColors } from '../ui/lesson/types.ts';
-import { LessonFigure } from './lessonFigure.ts';
+import { LESSON_COLORS, cssColor } from '../../theme/palette.ts';
+import { FigureOptionError, readFigureOptions } from '../../model/lesson/figureModel.ts';
+import { type ExerciseController, setupExercise } from '../../widgets/lesson/exercises.ts';
+import { bindFormula } from '../../widgets/lesson/liveFormula.ts';
+import { lessonProgress, resetProgress } from '../../widgets/lesson/progress.ts';
+import type { PlotKind } from '../../model/lesson/schema.ts';
+import type { PlotColors } from '../../widgets/lesson/types.ts';
+import { LessonFigure } from './figure.ts';
 
 type PlotKindName = PlotKind;
 
@@ -131,7 +131,7 @@ updateProgress();
 
 // ---------------------------------------------------------------- plots (their code is loaded when a page has plots)
 const plotEls = [...document.querySelectorAll<HTMLElement>('figure.ik-plot')];
-const plotsReady = plotEls.length === 0 ? Promise.resolve() : import('../ui/lesson/plots/index').then(({ PLOTS }) => {
+const plotsReady = plotEls.length === 0 ? Promise.resolve() : import('../../plots/index').then(({ PLOTS }) => {
   for (const p of plotEls) {
     const kind = p.dataset.plot as PlotKindName;
     const area = p.querySelector<HTMLElement>('.plot-area')!;

@@ -5,9 +5,9 @@
  */
 import type { Chain } from '../../solver/chain.ts';
 import type { IKMethod } from '../../solver/ik/index.ts';
-import type { FigureState } from './liveValues.ts';
+import type { FigureState } from '../../model/lesson/liveValues.ts';
 
-export type { FigureState } from './liveValues.ts';
+export type { FigureState } from '../../model/lesson/liveValues.ts';
 
 export interface FigureConfig {
   readonly method: IKMethod;

@@ -3,7 +3,7 @@
  * none; otherwise load the app (three.js and all), which starts as it is imported.
  */
 import './playground.css';
-import { webglAvailable } from '../scene/webgl.ts';
+import { webglAvailable } from '../../scene/webgl.ts';
 
 function showNoWebGL(detail?: string): void {
   const stage = document.getElementById('stage');
@@ -26,4 +26,4 @@ function showNoWebGL(detail?: string): void {
 }
 
 if (!webglAvailable()) showNoWebGL();
-else import('./playgroundApp.ts').catch((e: unknown) => showNoWebGL(`(${e instanceof Error ? e.message : String(e)})`));
+else import('./app.ts').catch((e: unknown) => showNoWebGL(`(${e instanceof Error ? e.message : String(e)})`));

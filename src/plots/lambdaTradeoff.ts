@@ -6,8 +6,8 @@
  * cached per λ; the replays run across animation frames within a time budget, so a long chain
  * never freezes the page.
  */
-import { formatLive } from '../liveValues.ts';
-import type { LessonPlot, PlotContext } from '../types.ts';
+import { formatLive } from '../model/lesson/liveValues.ts';
+import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
 import {
   type Box, LabelPlacer, SMALL_FONT, checkFigure, dot, drawAxes, figureStartTheta, frameLoop, messagePlot, plotCanvas, plotRoot, textLine, workQueue,
 } from './common.ts';

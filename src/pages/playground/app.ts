@@ -11,16 +11,16 @@ import {
   type Chain, ChainSpecError, inPlane, IKSolver, type IKMethod, IK_METHODS, type IterationRecord, PRESET_NAMES, type PresetName,
   type Vec3, computeFrames, createChain, forwardKinematics, parseChainJSON, presets, replayGoalPath, replayToCSV,
   replayToJSON, toChainSpec,
-} from '../solver/index.ts';
-import { Stage } from '../scene/stage.ts';
-import { ArmView } from '../scene/armView.ts';
-import { GoalDrag } from '../scene/goalDrag.ts';
-import { FrameAxes } from '../scene/overlays.ts';
-import { DARK_THEME, PROJECTOR_THEME } from '../scene/palette.ts';
-import { DiagnosticsPanel, fmt } from '../ui/diagnostics.ts';
-import { FilterPlot } from '../ui/filterPlot.ts';
-import type { StripChart } from '../ui/stripChart.ts';
-import { type Mode, MODES, type PlaygroundState, parseState, serializeState } from '../ui/urlState.ts';
+} from '../../solver/index.ts';
+import { Stage } from '../../scene/stage.ts';
+import { ArmView } from '../../scene/armView.ts';
+import { GoalDrag } from '../../scene/goalDrag.ts';
+import { FrameAxes } from '../../scene/overlays.ts';
+import { DARK_THEME, PROJECTOR_THEME } from '../../theme/palette.ts';
+import { DiagnosticsPanel, fmt } from '../../widgets/diagnostics.ts';
+import { FilterPlot } from '../../widgets/filterPlot.ts';
+import type { StripChart } from '../../widgets/stripChart.ts';
+import { type Mode, MODES, type PlaygroundState, parseState, serializeState } from '../../model/urlState.ts';
 
 /** Solver time allowed per animation frame in live mode (ms), and a cap on iterations. */
 const FRAME_BUDGET_MS = 4;
@@ -104,7 +104,7 @@ let errorChart: StripChart | null = null, stepChart: StripChart | null = null;
 
 /** The strip-chart module (uPlot) loads after the first frame: a first view does not need it. */
 let StripChartClass: typeof StripChart | null = null;
-const chartsLoaded = import('../ui/stripChart.ts').then((m) => { StripChartClass = m.StripChart; makeCharts(); });
+const chartsLoaded = import('../../widgets/stripChart.ts').then((m) => { StripChartClass = m.StripChart; makeCharts(); });
 
 /** (Re)create the strip charts: one solver's series, or both solvers' in compare mode. */
 function makeCharts(): void {

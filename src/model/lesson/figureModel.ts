@@ -13,7 +13,7 @@ import type { FigureState } from './liveValues.ts';
 import {
   FIGURE_CONTROLS, FIGURE_OVERLAYS, SNAKE_PATTERN, parseNumberOption, parsePath, validateOptions,
 } from './schema.ts';
-import type { FigureConfig, FigureHandle } from './types.ts';
+import type { FigureConfig, FigureHandle } from '../../widgets/lesson/types.ts';
 
 export type SolveMode = 'live' | 'step' | 'off';
 /** A figure's height in CSS pixels when the lesson does not say. */

@@ -5,8 +5,8 @@
  * and colours; that class is left as it is.) The gains come from the solver's pinvGains and
  * dlsGains.
  */
-import { formatLive } from '../liveValues.ts';
-import type { LessonPlot, PlotContext } from '../types.ts';
+import { formatLive } from '../model/lesson/liveValues.ts';
+import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
 import {
   type Box, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot,
 } from './common.ts';

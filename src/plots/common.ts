@@ -4,8 +4,8 @@
  * legends, polylines, pointer dragging, and the message shown when a plot cannot draw. Text is
  * set with textContent only; colours come from the PlotContext.
  */
-import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from '../types.ts';
-import type { PlotKind } from '../schema.ts';
+import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from '../widgets/lesson/types.ts';
+import type { PlotKind } from '../model/lesson/schema.ts';
 import { isPlanarTwoLink } from './data.ts';
 import type { Scale } from './scales.ts';
 

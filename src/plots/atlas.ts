@@ -9,9 +9,9 @@
  * deficiency and in grey scale): the one colour source besides ctx.colors, because it encodes
  * data, not a part of the scene. κ ≥ 10³, and κ = ∞, take its last colour.
  */
-import type { Chain } from '../../../solver/chain.ts';
-import { formatLive } from '../liveValues.ts';
-import type { LessonPlot, PlotContext } from '../types.ts';
+import type { Chain } from '../solver/chain.ts';
+import { formatLive } from '../model/lesson/liveValues.ts';
+import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
 import { type Box, arrowStep, checkFigure, drawAxes, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine } from './common.ts';
 import { type AtlasGrid, atlasGrid, wrapAngle } from './data.ts';
 import { formatAngleTick, linearScale } from './scales.ts';

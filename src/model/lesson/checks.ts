@@ -7,7 +7,7 @@ import { type ReplayMethod, type ReplayRow, replayGoalPath } from '../../solver/
 import { pathSamples } from './figureModel.ts';
 import { formatLive } from './liveValues.ts';
 import { parseNumberOption, type TaskCheck } from './schema.ts';
-import type { FigureHandle } from './types.ts';
+import type { FigureHandle } from '../../widgets/lesson/types.ts';
 
 export interface CheckResult { met: boolean; detail: string }
 

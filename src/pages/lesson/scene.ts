@@ -5,13 +5,13 @@
  * its own beyond the trail.
  */
 import { Vector3 } from 'three';
-import { Stage, WebGLUnavailableError } from '../scene/stage.ts';
-import { ArmView } from '../scene/armView.ts';
-import { GoalDrag } from '../scene/goalDrag.ts';
-import { ColumnArrows, FrameAxes } from '../scene/overlays.ts';
-import { LESSON_THEME } from '../scene/palette.ts';
-import { computeFrames } from '../solver/kinematics.ts';
-import type { FigureModel, FigureOptions } from '../ui/lesson/figureModel.ts';
+import { Stage, WebGLUnavailableError } from '../../scene/stage.ts';
+import { ArmView } from '../../scene/armView.ts';
+import { GoalDrag } from '../../scene/goalDrag.ts';
+import { ColumnArrows, FrameAxes } from '../../scene/overlays.ts';
+import { LESSON_THEME } from '../../theme/palette.ts';
+import { computeFrames } from '../../solver/kinematics.ts';
+import type { FigureModel, FigureOptions } from '../../model/lesson/figureModel.ts';
 
 /**
  * The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian): larger than the

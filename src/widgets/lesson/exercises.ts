@@ -4,11 +4,11 @@
  * view, shows the answers. Text is set with textContent or moved from the build's own markup;
  * nothing a student types is inserted as HTML.
  */
-import { isCorrect, parseAnswer, defaultTolerance } from './answer.ts';
-import { runCheck } from './checks.ts';
-import { formatLive } from './liveValues.ts';
+import { isCorrect, parseAnswer, defaultTolerance } from '../../model/lesson/answer.ts';
+import { runCheck } from '../../model/lesson/checks.ts';
+import { formatLive } from '../../model/lesson/liveValues.ts';
 import { lessonProgress, saveExercise } from './progress.ts';
-import { parseNumberOption, type TaskCheck } from './schema.ts';
+import { parseNumberOption, type TaskCheck } from '../../model/lesson/schema.ts';
 import type { FigureHandle } from './types.ts';
 import { el } from '../dom.ts';
 

@@ -7,15 +7,15 @@
  * from IKSolver and replayGoalPath. The only arithmetic here is indexing, the projection of
  * points and Jacobian rows on a planar chain's plane (as IKSolver does), norms and maxima.
  */
-import { JOINT_REVOLUTE, type Chain } from '../../../solver/chain.ts';
-import { IKSolver, LECTURE_ITERATION, solveIK, type IKMethod, type IKOptions } from '../../../solver/ik/index.ts';
-import { conditionNumber, dlsGains, pinvGains } from '../../../solver/inverse.ts';
-import { computeFrames, jacobianFromFrames } from '../../../solver/kinematics.ts';
-import { replayGoalPath } from '../../../solver/replay.ts';
-import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../../../solver/svd.ts';
-import type { Vec3 } from '../../../solver/types.ts';
-import { pathSamples } from '../figureModel.ts';
-import { parseNumberOption } from '../schema.ts';
+import { JOINT_REVOLUTE, type Chain } from '../solver/chain.ts';
+import { IKSolver, LECTURE_ITERATION, solveIK, type IKMethod, type IKOptions } from '../solver/ik/index.ts';
+import { conditionNumber, dlsGains, pinvGains } from '../solver/inverse.ts';
+import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
+import { replayGoalPath } from '../solver/replay.ts';
+import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd.ts';
+import type { Vec3 } from '../solver/types.ts';
+import { pathSamples } from '../model/lesson/figureModel.ts';
+import { parseNumberOption } from '../model/lesson/schema.ts';
 
 // ---------------------------------------------------------------------------------------------
 // Task coordinates (as IKSolver uses them): in-plane for a planar chain, world x, y, z otherwise

@@ -4,8 +4,8 @@
  * SVD, 401 samples, recomputed when θ₁ changes), with the pose's θ₂ as a cursor. Clicking or
  * dragging sets θ₂; with focus, ←/→ move it by 0.05 rad (Shift: 0.2 rad).
  */
-import { formatLive } from '../liveValues.ts';
-import type { LessonPlot, PlotContext } from '../types.ts';
+import { formatLive } from '../model/lesson/liveValues.ts';
+import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
 import {
   type Box, arrowStep, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine,
 } from './common.ts';
