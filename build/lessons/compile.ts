@@ -16,7 +16,7 @@ import {
   COLOR_CLASSES, DIRECTIVE_NAMES, type DirectiveName, PLOTS_NEEDING_PATH, PLOTS_NEEDING_PLANAR2, type PlotKind,
   parseAttributes, parseNumberOption, validateOptions,
 } from '../../src/model/lesson/schema.ts';
-import { FigureModel, FigureOptionError, readFigureOptions } from '../../src/model/lesson/figureModel.ts';
+import { Figure, FigureOptionError, figureSettingsText, readFigureOptions } from '../../src/model/lesson/figure.ts';
 import { formatLiveName, liveValue } from '../../src/model/lesson/liveValues.ts';
 
 export class LessonError extends Error {
@@ -257,7 +257,7 @@ interface Ctx {
   file: string;
   md: MarkdownIt;
   env: Env;
-  figures: Map<string, FigureModel>;
+  figures: Map<string, Figure>;
   ids: Set<string>;
   exercises: string[];
 }
@@ -272,7 +272,7 @@ function uniqueId(ctx: Ctx, id: string, line: number): void {
   ctx.ids.add(id);
 }
 
-function figureRef(ctx: Ctx, d: Directive): FigureModel | null {
+function figureRef(ctx: Ctx, d: Directive): Figure | null {
   const ref = d.opts.get('figure');
   if (ref === undefined) return null;
   const f = ctx.figures.get(ref);
@@ -281,9 +281,9 @@ function figureRef(ctx: Ctx, d: Directive): FigureModel | null {
 }
 
 function renderFigure(ctx: Ctx, d: Directive): string {
-  let model: FigureModel;
+  let model: Figure;
   try {
-    model = new FigureModel(readFigureOptions(d.opts));
+    model = new Figure(readFigureOptions(d.opts));
   } catch (e) {
     if (e instanceof FigureOptionError || e instanceof RangeError) throw new LessonError(ctx.file, d.line, (e as Error).message);
     throw e;
@@ -297,12 +297,13 @@ function renderFigure(ctx: Ctx, d: Directive): string {
   return `<figure class="ik-figure" id="figure-${escapeHtml(id)}" data-figure="${escapeHtml(id)}"${dataAttrs(d.opts)} style="--figure-height:${cfg.height}px">
 <div class="figure-stage"><p class="figure-placeholder">The interactive figure starts when it scrolls into view.</p></div>
 <div class="figure-controls"></div>
+<p class="figure-settings">${escapeHtml(figureSettingsText(model.state(), cfg))}</p>
 <figcaption>${caption}</figcaption>
 </figure>\n`;
 }
 
 /** `\live{name}`, `\live[d]{name}` and `\livematrix{T2}` → \htmlData with the first value. */
-function expandLive(ctx: Ctx, tex: string, model: FigureModel, line: number): string {
+function expandLive(ctx: Ctx, tex: string, model: Figure, line: number): string {
   const s = model.state(), n = model.chain.n, m = s.record.m;
   const one = (name: string, digits: number) => {
     const v = liveValue(name, s);

@@ -2,15 +2,17 @@
  * Numbers as every page writes them: the one formatter. Pure TypeScript.
  *
  *   formatNumber(x, { digits, style })
- *     style 'significant' (default): `digits` significant digits, 0.0012 … 9999;
- *     style 'fixed': `digits` decimals, so that a joint at 0 reads 0.000;
- *   both switch to m.mm·10ⁿ outside [10⁻³, 10⁴) (fixed: below 10⁻ᵈⁱᵍⁱᵗˢ), write − for the
- *   minus sign, ∞ for Infinity, "—" for NaN (never the text NaN) and never "−0".
+ *     style 'significant' (default): `digits` significant digits, m.mm·10ⁿ outside [10⁻³, 10⁴);
+ *     style 'fixed': `digits` decimals, m.mm·10ⁿ outside [10⁻ᵈⁱᵍⁱᵗˢ, 10⁴), for quantities whose
+ *       small values matter (σ, κ, errors, gains, λ);
+ *     style 'decimals': `digits` decimals, m.mm·10ⁿ only from 10⁴ on, for positions, angles and
+ *       matrix entries, so that a joint at 0 reads 0.000 and not 4.1·10⁻⁴ from a slider's step;
+ *   all write − for the minus sign, ∞ for Infinity, "—" for NaN (never the text NaN), no "−0".
  *
  * The axis ticks of the plots (formatDecade, formatTick) and the live formulas use it too.
  */
 
-export type NumberStyle = 'significant' | 'fixed';
+export type NumberStyle = 'significant' | 'fixed' | 'decimals';
 
 export interface FormatOptions {
   /** Significant digits (style 'significant', default 4) or decimals (style 'fixed', default 3). */
@@ -39,19 +41,19 @@ function scientific(x: number, sig: number, times: string): string {
 /** The one number formatter (see the module's comment). */
 export function formatNumber(x: number, o: FormatOptions = {}): string {
   const style = o.style ?? 'significant';
-  const digits = Math.max(1, Math.min(17, Math.round(o.digits ?? (style === 'fixed' ? 3 : 4))));
+  const digits = Math.max(0, Math.min(17, Math.round(o.digits ?? (style === 'significant' ? 4 : 3))));
   const times = o.times ?? '·';
   if (Number.isNaN(x)) return '—';
   if (x === Infinity) return '∞';
   if (x === -Infinity) return '−∞';
-  if (x === 0) return style === 'fixed' ? (0).toFixed(digits) : '0';
+  if (x === 0) return style === 'significant' ? '0' : (0).toFixed(digits);
   const a = Math.abs(x);
-  if (style === 'fixed') {
-    if (a >= 1e4 || a < 10 ** -digits) return scientific(x, Math.max(2, digits), times);
+  if (style !== 'significant') {
+    if (a >= 1e4 || (style === 'fixed' && a < 10 ** -digits)) return scientific(x, Math.max(2, digits), times);
     const t = x.toFixed(digits);
     return Number(t) === 0 ? (0).toFixed(digits) : minus(t);
   }
-  if (a < 1e-3 || a >= 1e4) return scientific(x, digits, times);
+  if (a < 1e-3 || a >= 1e4) return scientific(x, Math.max(1, digits), times);
   const t = x.toPrecision(digits);
   return Number(t) === 0 ? '0' : minus(t);
 }

@@ -435,10 +435,9 @@ export class IKModel {
 
   /** The solver options of an arm running `method`. */
   private optionsFor(method: IKMethod): IKOptions {
-    return {
-      ...safeguardOptions(this.safeguardsNow),
-      method, lambda: this.lambdaNow, maxStep: this.maxStepNow, tolerance: this.toleranceNow, maxIterations: this.maxIterations,
-    };
+    return solverOptions({
+      method, lambda: this.lambdaNow, maxStep: this.maxStepNow, tolerance: this.toleranceNow, safeguards: this.safeguardsNow, maxIterations: this.maxIterations,
+    });
   }
 
   private rebuild(theta: Float64Array): void {
@@ -504,6 +503,31 @@ export class IKModel {
     });
     for (const cb of this.listeners) cb(this.current);
   }
+}
+
+/** What a page sets of the solver. */
+export interface SolverSettings {
+  method: IKMethod;
+  lambda?: number;
+  maxStep?: number;
+  tolerance?: number;
+  safeguards: readonly Safeguard[];
+  maxIterations?: number;
+}
+
+/**
+ * The solver options of the pages' settings: the lecture's iteration plus the safeguards set on.
+ * The model's arms and every replay of a path use it, so that what plays is what is replayed.
+ */
+export function solverOptions(s: SolverSettings): IKOptions {
+  return {
+    ...safeguardOptions(s.safeguards),
+    method: s.method,
+    ...(s.lambda !== undefined ? { lambda: s.lambda } : {}),
+    ...(s.maxStep !== undefined ? { maxStep: s.maxStep } : {}),
+    ...(s.tolerance !== undefined ? { tolerance: s.tolerance } : {}),
+    maxIterations: s.maxIterations ?? PAGE_MAX_ITERATIONS,
+  };
 }
 
 const defaultNow = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());

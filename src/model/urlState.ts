@@ -4,38 +4,40 @@
  * Nothing read from a URL is ever evaluated or inserted as HTML; values are numbers or one of a
  * fixed set of names.
  */
-import { IK_METHODS, type IKMethod } from '../solver/ik/index.ts';
-import { PRESET_NAMES, type PresetName } from '../solver/presets.ts';
+import { IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
+import { PRESET_KEY_HELP, SNAKE_MAX_LINKS, SNAKE_MIN_LINKS, parsePresetKey } from '../solver/presets.ts';
+import { COMPARE_SETTINGS, type CompareSetting, MAX_STEP_RANGE, MODES, type Mode } from './options.ts';
 
-export type Mode = 'live' | 'step' | 'pause';
-export const MODES: readonly Mode[] = ['live', 'step', 'pause'];
+export type { Mode };
+export { MODES };
 
 export interface PlaygroundState {
-  preset: PresetName;
+  /** A preset key: planar2 … puma6, or snake-N. */
+  preset: string;
   /** Joint values; null = the preset's home pose. */
   theta: number[] | null;
   /** Goal position; null = the end effector of the start pose. */
   goal: [number, number, number] | null;
   method: IKMethod;
-  /** λ; null = the solver's default for the chain. */
+  /** λ; null = the default for the chain. */
   lambda: number | null;
   mode: Mode;
   projector: boolean;
-  /** Compare mode: a second, ghost arm driven by the pseudoinverse. */
-  compare: boolean;
+  /** The compare arm: off, auto (pinv, or DLS beside pinv), or a method. */
+  compare: CompareSetting;
   /** A custom chain as ChainSpec JSON text (validated by the page, never evaluated); null = preset. */
   chain: string | null;
-  /** Links of the snake preset. */
-  links: number;
   /** An orientation goal [x, y, z, w] (spatial chains); null = position only. */
   orient: [number, number, number, number] | null;
-  /** Largest ‖dX‖ per iteration as a fraction of the reach; null = the default. */
+  /** Largest ‖dX‖ per iteration as a fraction of the reach; null = the default (1). */
   maxStep: number | null;
+  /** The safeguards on; none is the lecture's iteration. */
+  safeguards: Safeguard[];
 }
 
 export const DEFAULT_STATE: Readonly<PlaygroundState> = Object.freeze({
   preset: 'planar3', theta: null, goal: null, method: 'dls', lambda: null, mode: 'live', projector: false,
-  compare: false, chain: null, links: 20, orient: null, maxStep: null,
+  compare: 'off', chain: null, orient: null, maxStep: null, safeguards: [],
 });
 
 /** Longest URL parameter value read; anything longer is refused as a whole. */
@@ -79,8 +81,17 @@ export function parseState(search: string): ParsedState {
 
   const preset = params.get('preset');
   if (preset !== null) {
-    if ((PRESET_NAMES as readonly string[]).includes(preset)) state.preset = preset as PresetName;
-    else bad('preset', preset, `expected one of ${PRESET_NAMES.join(', ')}`);
+    const key = parsePresetKey(preset);
+    if (key) state.preset = key;
+    else bad('preset', preset, `expected ${PRESET_KEY_HELP}`);
+  }
+  // links=N (older links: preset=snake&links=N) picks the snake's length
+  const links = params.get('links');
+  if (links !== null) {
+    const v = numbers(links, 1);
+    if (v && Number.isInteger(v[0]) && v[0] >= SNAKE_MIN_LINKS && v[0] <= SNAKE_MAX_LINKS) {
+      if (state.preset.startsWith('snake-')) state.preset = `snake-${v[0]}`;
+    } else bad('links', links, `expected a whole number of snake links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS}`);
   }
   const method = params.get('method');
   if (method !== null) {
@@ -111,12 +122,18 @@ export function parseState(search: string): ParsedState {
     else bad('theta', theta, 'expected comma-separated joint values');
   }
   state.projector = params.has('projector') && params.get('projector') !== '0';
-  state.compare = params.has('compare') && params.get('compare') !== '0';
-  const links = params.get('links');
-  if (links !== null) {
-    const v = numbers(links, 1);
-    if (v && Number.isInteger(v[0]) && v[0] >= 2 && v[0] <= 200) state.links = v[0];
-    else bad('links', links, 'expected a whole number of snake links from 2 to 200');
+  const compare = params.get('compare');
+  if (compare !== null) {
+    // compare, compare=1: auto; compare=0: off; or a setting by name
+    const c = compare === '' || compare === '1' ? 'auto' : compare === '0' ? 'off' : compare;
+    if ((COMPARE_SETTINGS as readonly string[]).includes(c)) state.compare = c as CompareSetting;
+    else bad('compare', compare, `expected 1, 0 or one of ${COMPARE_SETTINGS.join(', ')}`);
+  }
+  const safeguards = params.get('safeguards');
+  if (safeguards !== null) {
+    const items = safeguards === '' ? [] : safeguards.split(',');
+    if (items.length <= SAFEGUARDS.length && items.every((x) => (SAFEGUARDS as readonly string[]).includes(x))) state.safeguards = SAFEGUARDS.filter((x) => items.includes(x));
+    else bad('safeguards', safeguards, `expected a comma-separated list of ${SAFEGUARDS.join(', ')}`);
   }
   const orient = params.get('orient');
   if (orient !== null) {
@@ -127,8 +144,8 @@ export function parseState(search: string): ParsedState {
   const maxStep = params.get('maxstep');
   if (maxStep !== null) {
     const v = numbers(maxStep, 1);
-    if (v && v[0] > 0 && v[0] <= 1) state.maxStep = v[0];
-    else bad('maxstep', maxStep, 'expected a fraction of the reach in (0, 1]');
+    if (v && v[0] >= MAX_STEP_RANGE[0] && v[0] <= MAX_STEP_RANGE[1]) state.maxStep = v[0];
+    else bad('maxstep', maxStep, `expected a fraction of the reach from ${MAX_STEP_RANGE[0]} to ${MAX_STEP_RANGE[1]}`);
   }
   const chain = params.get('chain');
   if (chain !== null) {
@@ -152,9 +169,9 @@ export function serializeState(s: PlaygroundState): string {
   if (s.lambda !== null) p.set('lambda', num(s.lambda));
   if (s.mode !== DEFAULT_STATE.mode) p.set('mode', s.mode);
   if (s.projector) p.set('projector', '1');
-  if (s.compare) p.set('compare', '1');
+  if (s.compare !== 'off') p.set('compare', s.compare === 'auto' ? '1' : s.compare);
+  if (s.safeguards.length) p.set('safeguards', s.safeguards.join(','));
   if (s.chain !== null) p.set('chain', s.chain);
-  if (s.links !== DEFAULT_STATE.links) p.set('links', String(s.links));
   if (s.orient) p.set('orient', s.orient.map(num).join(','));
   if (s.maxStep !== null) p.set('maxstep', num(s.maxStep));
   return p.toString().replace(/%2C/g, ',');

@@ -11,7 +11,7 @@
  */
 import type { Chain } from '../solver/chain.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import { type Box, arrowStep, checkFigure, drawAxes, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine } from './common.ts';
 import { type AtlasGrid, atlasGrid, wrapAngle } from './data.ts';
 import { formatAngleTick, linearScale } from './scales.ts';

@@ -4,7 +4,7 @@
  * legends, polylines, pointer dragging, and the message shown when a plot cannot draw. Text is
  * set with textContent only; colours come from the PlotContext.
  */
-import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from '../widgets/lesson/types.ts';
+import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from './types.ts';
 import type { PlotKind } from '../model/lesson/schema.ts';
 import { isPlanarTwoLink } from './data.ts';
 import type { Scale } from './scales.ts';
@@ -371,23 +371,6 @@ export function arrowStep(e: KeyboardEvent, small: number, big: number): [number
     case 'ArrowDown': return [0, -s];
     default: return null;
   }
-}
-
-/** The pose a path replay starts from: the figure's start pose Θ₀ (Θ now if that is not usable). */
-export function figureStartTheta(figure: FigureHandle): Float64Array {
-  const t0 = figure.config.theta0;
-  if (t0 && t0.length === figure.chain.n && Array.from(t0).every(Number.isFinite)) return Float64Array.from(t0);
-  return Float64Array.from(figure.state().theta);
-}
-
-/** The figure's IK method now (FigureModel.method() when there is one, else its configured method). */
-export function figureMethod(figure: FigureHandle): FigureHandle['config']['method'] {
-  const m = (figure as { method?: unknown }).method;
-  if (typeof m === 'function') {
-    const v = (m as () => unknown).call(figure);
-    if (v === 'dls' || v === 'pinv' || v === 'sdls' || v === 'transpose') return v;
-  }
-  return figure.config.method;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,41 +1,19 @@
 /**
- * The numbers behind the lesson plots, as pure functions (no DOM): the κ atlas of a two-joint
- * arm, σ against θ₂, the filter-factor curves, the error of one step against its size, the
- * Jacobi sweeps of J, the λ trade-off and the ‖dΘ‖ series along a goal path, and the accuracy
- * table of a graded SVD. Every number comes from the solver (src/solver): frames and the
- * geometric Jacobian from kinematics.ts, σ from svd.ts, κ and the gains from inverse.ts, steps
- * from IKSolver and replayGoalPath. The only arithmetic here is indexing, the projection of
- * points and Jacobian rows on a planar chain's plane (as IKSolver does), norms and maxima.
+ * The numbers behind the plots, as pure functions (no DOM): the κ atlas of a two-joint arm, σ
+ * against θ₂, the filter-factor curves, the error of one step against its size, the Jacobi
+ * sweeps of J, and the accuracy table of a graded SVD (the path replays are src/model/goalPath.ts).
+ * Every number comes from the solver (src/solver): frames and the geometric Jacobian from
+ * kinematics.ts, the task rows from task.ts, σ from svd.ts, κ and the gains from inverse.ts,
+ * steps from IKSolver. The only arithmetic here is indexing, norms and maxima.
  */
 import { JOINT_REVOLUTE, type Chain } from '../solver/chain.ts';
-import { IKSolver, LECTURE_ITERATION, solveIK, type IKMethod, type IKOptions } from '../solver/ik/index.ts';
+import { IKSolver, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import { conditionNumber, dlsGains, pinvGains } from '../solver/inverse.ts';
 import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
-import { replayGoalPath } from '../solver/replay.ts';
 import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd.ts';
-import type { Vec3 } from '../solver/types.ts';
-import { pathSamples } from '../model/lesson/figureModel.ts';
+import { taskJacobian, taskPoint, taskRows } from '../solver/task.ts';
+import { solverOptions } from '../model/ikModel.ts';
 import { parseNumberOption } from '../model/lesson/schema.ts';
-
-// ---------------------------------------------------------------------------------------------
-// Task coordinates (as IKSolver uses them): in-plane for a planar chain, world x, y, z otherwise
-// ---------------------------------------------------------------------------------------------
-
-/** Task rows m: 2 for a planar chain, 3 otherwise (position only). */
-export function taskRows(chain: Chain): number {
-  return chain.planar ? 2 : 3;
-}
-
-/** Task coordinates of a world point p. */
-export function taskCoordinates(chain: Chain, p: ArrayLike<number>, out = new Float64Array(taskRows(chain))): Float64Array {
-  const pl = chain.planar;
-  if (pl) {
-    const d0 = p[0] - pl.origin[0], d1 = p[1] - pl.origin[1], d2 = p[2] - pl.origin[2];
-    out[0] = d0 * pl.e1[0] + d1 * pl.e1[1] + d2 * pl.e1[2];
-    out[1] = d0 * pl.e2[0] + d1 * pl.e2[1] + d2 * pl.e2[2];
-  } else { out[0] = p[0]; out[1] = p[1]; out[2] = p[2]; }
-  return out;
-}
 
 /** Reusable buffers for taskJacobianAt. */
 export class TaskWorkspace {
@@ -58,18 +36,10 @@ export class TaskWorkspace {
  * v_x v_y v_z otherwise) and its SVD, into the workspace. Returns the SVD workspace.
  */
 export function taskJacobianAt(ws: TaskWorkspace, theta: ArrayLike<number>): SVDWorkspace {
-  const { chain, m, J, J6, frames } = ws, n = chain.n;
+  const { chain, m, J, J6, frames } = ws;
   computeFrames(chain, theta, frames);
-  jacobianFromFrames(chain, frames, J6);
-  const pl = chain.planar;
-  for (let j = 0; j < n; j++) {
-    const vx = J6[j], vy = J6[n + j], vz = J6[2 * n + j];
-    if (pl) {
-      J[j] = vx * pl.e1[0] + vy * pl.e1[1] + vz * pl.e1[2];
-      J[n + j] = vx * pl.e2[0] + vy * pl.e2[1] + vz * pl.e2[2];
-    } else { J[j] = vx; J[n + j] = vy; J[2 * n + j] = vz; }
-  }
-  return svdInto(ws.svd, J, m, n);
+  taskJacobian(chain, jacobianFromFrames(chain, frames, J6), m, J);
+  return svdInto(ws.svd, J, m, chain.n);
 }
 
 /** Whether a chain is a planar arm of two revolute joints (what atlas and sigma-theta need). */
@@ -175,7 +145,8 @@ export function filterFactorCurve(lambda: number, sigmas: ArrayLike<number>): { 
 export interface StepErrorOptions {
   method: IKMethod;
   lambda: number;
-  variable: boolean;
+  /** The figure's safeguards, except that no step is rejected or limited here (see stepErrorCurve). */
+  safeguards: readonly Safeguard[];
 }
 
 export interface StepErrorCurve {
@@ -206,18 +177,17 @@ export function stepErrorCurve(
 ): StepErrorCurve | null {
   const n = chain.n, m = taskRows(chain);
   const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
-  const E = taskCoordinates(chain, frames.subarray(16 * n + 12, 16 * n + 15));
-  const G = taskCoordinates(chain, goal);
+  const E = taskPoint(chain, frames, new Float64Array(m), 16 * n + 12);
+  const G = taskPoint(chain, goal, new Float64Array(m));
   let d2 = 0;
   for (let r = 0; r < m; r++) d2 += (G[r] - E[r]) ** 2;
   const distance = Math.sqrt(d2);
   if (!(distance > minDistance)) return null;
   const count = alphas.length;
   const linearization = new Float64Array(count), tracking = new Float64Array(count), remaining = new Float64Array(count);
-  const solver = new IKSolver(chain, theta, {
-    method: o.method, lambda: o.lambda, variableDamping: o.variable, maxStep: distance,
-    maxJointStep: Infinity, monotone: false, restarts: 0,
-  });
+  // the step as the method takes it, but whole: no joint-step limit, no rejection, no restart
+  const safeguards = o.safeguards.filter((s) => s === 'variable-damping' || s === 'error-scaled-damping');
+  const solver = new IKSolver(chain, theta, { ...solverOptions({ method: o.method, lambda: o.lambda, maxStep: distance, safeguards }), restarts: 0 });
   solver.setGoal({ position: [goal[0], goal[1], goal[2]] });
   const P = new Float64Array(m);
   for (let a = 0; a < count; a++) {
@@ -226,7 +196,7 @@ export function stepErrorCurve(
     solver.setTheta(theta);
     const rec = solver.step();
     computeFrames(chain, rec.theta, frames);
-    taskCoordinates(chain, frames.subarray(16 * n + 12, 16 * n + 15), P);
+    taskPoint(chain, frames, P, 16 * n + 12);
     let lin = 0, rem = 0;
     for (let r = 0; r < m; r++) {
       lin += (P[r] - (E[r] + rec.dX[r])) ** 2;
@@ -277,71 +247,6 @@ export function parseLambdas(option: string | undefined): number[] {
   const vs = option.split(',').map(parseNumberOption).filter((v) => Number.isFinite(v) && v >= 0);
   const out = [...new Set(vs)].sort((a, b) => a - b);
   return out.length ? out : [...DEFAULT_LAMBDAS];
-}
-
-export interface PathSetup {
-  /** The goal samples (pathSamples: a sample every PATH_SPACING × the chain's scale, waypoints included). */
-  readonly samples: Vec3[];
-  /** Θ at the first sample: solveIK (DLS, default options) from the figure's start pose. */
-  readonly start: Float64Array;
-}
-
-/**
- * What every replay of a figure's path starts from, as the lesson's `play` control and the
- * `lambda-path` check do it (checks.ts, replayFigurePath): the samples of figureModel's
- * pathSamples, and the pose that reaches the first one, solved from theta0, so that the replay
- * measures the path and not the approach to it. Deterministic.
- */
-export function pathSetup(chain: Chain, theta0: ArrayLike<number>, path: readonly (readonly number[])[]): PathSetup {
-  const samples = pathSamples({ path }, chain);
-  if (samples.length === 0) throw new RangeError('pathSetup: the path is empty');
-  const start = solveIK(chain, theta0, { position: samples[0] }, { method: 'dls' }).theta;
-  return { samples, start: Float64Array.from(start) };
-}
-
-/** The lecture's DLS for a replay: fixed λ, no joint-step limit, no step rejection. */
-export function dlsReplayOptions(lambda: number, maxStep?: number): IKOptions {
-  return { ...LECTURE_ITERATION, method: 'dls', lambda, ...(maxStep !== undefined ? { maxStep } : {}) };
-}
-
-export function pinvReplayOptions(maxStep?: number): IKOptions {
-  return { ...LECTURE_ITERATION, method: 'pinv', ...(maxStep !== undefined ? { maxStep } : {}) };
-}
-
-export interface ReplayStats {
-  /** ‖dΘ‖ of every iteration, in order. */
-  readonly dTheta: Float64Array;
-  /** ‖J dΘ − dX‖ of every iteration. */
-  readonly tracking: Float64Array;
-  readonly peakDTheta: number;
-  readonly maxTracking: number;
-}
-
-/** Replay the samples with one iteration per sample (replayGoalPath) and collect ‖dΘ‖ and ‖J dΘ − dX‖. */
-export function replayStats(chain: Chain, setup: PathSetup, options: IKOptions, stepsPerGoal = 1): ReplayStats {
-  const rows = replayGoalPath(chain, setup.start, setup.samples, [{ label: options.method ?? 'dls', options }], stepsPerGoal);
-  const dTheta = new Float64Array(rows.length), tracking = new Float64Array(rows.length);
-  let peakDTheta = 0, maxTracking = 0;
-  rows.forEach((row, i) => {
-    dTheta[i] = row.record.dThetaNorm;
-    tracking[i] = row.record.trackingError;
-    if (dTheta[i] > peakDTheta) peakDTheta = dTheta[i];
-    if (tracking[i] > maxTracking) maxTracking = tracking[i];
-  });
-  return { dTheta, tracking, peakDTheta, maxTracking };
-}
-
-export interface TradeoffPoint {
-  readonly lambda: number;
-  /** Peak ‖dΘ‖ along the path (rad). */
-  readonly peakDTheta: number;
-  /** Largest ‖J dΘ − dX‖ along the path (task units). */
-  readonly maxTracking: number;
-}
-
-export function tradeoffPoint(chain: Chain, setup: PathSetup, lambda: number, maxStep?: number): TradeoffPoint {
-  const s = replayStats(chain, setup, dlsReplayOptions(lambda, maxStep));
-  return { lambda, peakDTheta: s.peakDTheta, maxTracking: s.maxTracking };
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -6,7 +6,7 @@
  * (no figure, the wrong chain, an error) shows a sentence saying why.
  */
 import type { PlotKind } from '../model/lesson/schema.ts';
-import type { LessonPlot, PlotContext, PlotFactory } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext, PlotFactory } from './types.ts';
 import { atlasPlot } from './atlas.ts';
 import { messagePlot } from './common.ts';
 import { filterFactorPlot } from './filterFactor.ts';

@@ -7,11 +7,14 @@
  * never freezes the page.
  */
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, LabelPlacer, SMALL_FONT, checkFigure, dot, drawAxes, figureStartTheta, frameLoop, messagePlot, plotCanvas, plotRoot, textLine, workQueue,
+  type Box, LabelPlacer, SMALL_FONT, checkFigure, dot, drawAxes, frameLoop, messagePlot, plotCanvas, plotRoot, textLine, workQueue,
 } from './common.ts';
-import { type PathSetup, type TradeoffPoint, parseLambdas, pathSetup, tradeoffPoint } from './data.ts';
+import { type TradeoffPoint, tradeoffPoint } from '../model/goalPath.ts';
+import { figurePathSetup } from '../model/lesson/checks.ts';
+import { describeSettings } from '../model/describe.ts';
+import { parseLambdas } from './data.ts';
 import { formatDecade, formatSci, formatTick, logDomain, logScale, logTicks } from './scales.ts';
 
 /** λ values beyond the option's list (from the figure's slider) kept in the cache. */
@@ -25,8 +28,7 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
   if ('reason' in chk) return messagePlot(ctx, kind, chk.reason);
   const figure = chk.figure;
   const chain = figure.chain;
-  const path = figure.config.path!;
-  const maxStep = figure.config.maxStep;
+  const config = figure.config;
   const lambdas = parseLambdas(ctx.options.get('lambdas'));
   const root = plotRoot(ctx, kind);
   const C = ctx.colors;
@@ -39,9 +41,8 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
   const canvas = pc;
   const note = textLine(root, 'ik-plot-readout');
 
-  const theta0 = figureStartTheta(figure);
-  let setup: PathSetup | null = null;
-  const getSetup = () => (setup ??= pathSetup(chain, theta0, path));
+  const getSetup = () => figurePathSetup(config);
+  let ready = false;
   const cache = new Map<number, TradeoffPoint>();
   const queued = new Set<number>();
   const extras: number[] = [];
@@ -51,7 +52,8 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
     queued.add(lambda);
     work.push(() => {
       queued.delete(lambda);
-      cache.set(lambda, tradeoffPoint(chain, getSetup(), lambda, maxStep));
+      cache.set(lambda, tradeoffPoint(chain, getSetup(), config, lambda));
+      ready = true;
       if (!lambdas.includes(lambda)) {
         extras.push(lambda);
         while (extras.length > EXTRA_CACHE) cache.delete(extras.shift()!);
@@ -104,9 +106,9 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
     const waiting = queued.size > 0;
     g.fillStyle = C.text; g.textAlign = 'right'; g.textBaseline = 'top';
     if (waiting) g.fillText(`replaying the path… ${pts.length} of ${lambdas.length}`, box.right - 4, box.top + 2);
-    const n = setup ? setup.samples.length : 0;
+    const n = ready ? getSetup().samples.length : 0;
     note.textContent = n
-      ? `Each point: the path replayed from the same start with DLS at a fixed λ, one iteration per goal sample (${n} samples), no joint-step limit.`
+      ? `Each point: the path replayed from the same start with DLS at that λ, one iteration per goal sample (${n} samples); ${describeSettings({ safeguards: config.safeguards })}.`
       : 'Replaying the path…';
     const say = (p: TradeoffPoint) => `λ = ${formatTick(p.lambda)}: peak ‖dΘ‖ ${formatLive(p.peakDTheta, 3)} rad, largest tracking error ${formatLive(p.maxTracking, 3)} m`;
     canvas.setLabel(`Damping trade-off along the path of figure ${figure.id}, log–log: peak ‖dΘ‖ against the largest tracking error, one point per λ. ` +

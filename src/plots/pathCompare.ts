@@ -5,12 +5,14 @@
  * recomputed when λ changes; the replays run across animation frames within a time budget.
  */
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, checkFigure, dot, drawAxes, drawLegend, drawSeries, figureStartTheta, frameLoop, messagePlot, plotCanvas, plotRoot,
+  type Box, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot,
   textLine, workQueue,
 } from './common.ts';
-import { type PathSetup, type ReplayStats, dlsReplayOptions, pathSetup, pinvReplayOptions, replayStats } from './data.ts';
+import { type ReplayStats, replayMethod, replayStats } from '../model/goalPath.ts';
+import { figurePathSetup } from '../model/lesson/checks.ts';
+import { describeSettings } from '../model/describe.ts';
 import { formatDecade, formatTick, linearScale, linearTicks, logDomain, logScale, logTicks } from './scales.ts';
 
 const CACHE = 16;
@@ -27,8 +29,7 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
   if ('reason' in chk) return messagePlot(ctx, kind, chk.reason);
   const figure = chk.figure;
   const chain = figure.chain;
-  const path = figure.config.path!;
-  const maxStep = figure.config.maxStep;
+  const config = figure.config;
   const root = plotRoot(ctx, kind);
   const C = ctx.colors;
   const loop = frameLoop(draw);
@@ -40,20 +41,19 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
   const canvas = pc;
   const note = textLine(root, 'ik-plot-readout');
 
-  const theta0 = figureStartTheta(figure);
-  let setup: PathSetup | null = null;
-  const getSetup = () => (setup ??= pathSetup(chain, theta0, path));
+  const getSetup = () => figurePathSetup(config);
+  let ready = false;
   let pinv: ReplayStats | null = null;
   const dls = new Map<number, ReplayStats>();
   const queued = new Set<number>();
   const work = workQueue(() => loop.request());
-  work.push(() => { pinv = replayStats(chain, getSetup(), pinvReplayOptions(maxStep)); });
+  work.push(() => { pinv = replayStats(chain, getSetup(), replayMethod(config, 'pinv')); ready = true; });
   const ensure = (lambda: number) => {
     if (dls.has(lambda) || queued.has(lambda)) return;
     queued.add(lambda);
     work.push(() => {
       queued.delete(lambda);
-      dls.set(lambda, replayStats(chain, getSetup(), dlsReplayOptions(lambda, maxStep)));
+      dls.set(lambda, replayStats(chain, getSetup(), replayMethod(config, 'dls', lambda)));
       while (dls.size > CACHE) dls.delete(dls.keys().next().value as number);
     });
   };
@@ -88,9 +88,9 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
       { label: p ? `pseudoinverse (peak ${formatLive(p.peakDTheta, 3)} rad)` : 'pseudoinverse (replaying…)', color: C.pinv, dash: [6, 4] },
       { label: d ? `DLS, λ = ${formatTick(current)} (peak ${formatLive(d.peakDTheta, 3)} rad)` : `DLS, λ = ${formatTick(current)} (replaying…)`, color: C.dls },
     ], box.right - 4, box.top + 4, C, true);
-    const n = setup ? setup.samples.length : 0;
+    const n = ready ? getSetup().samples.length : 0;
     note.textContent = n
-      ? `The path replayed from the same start, one iteration per goal sample (${n} samples), no joint-step limit; DLS with a fixed λ.`
+      ? `The path replayed from the same start, one iteration per goal sample (${n} samples); ${describeSettings({ safeguards: config.safeguards })}.`
       : 'Replaying the path…';
     const say = (name: string, s: ReplayStats | null) => (s
       ? `${name}: peak ‖dΘ‖ ${formatLive(s.peakDTheta, 3)} rad at iteration ${peakIndex(s.dTheta)}, largest tracking error ${formatLive(s.maxTracking, 3)} m`

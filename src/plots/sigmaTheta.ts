@@ -5,7 +5,7 @@
  * dragging sets θ₂; with focus, ←/→ move it by 0.05 rad (Shift: 0.2 rad).
  */
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import {
   type Box, arrowStep, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine,
 } from './common.ts';

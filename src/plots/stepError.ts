@@ -7,9 +7,9 @@
  */
 import { resolveOptions } from '../solver/ik/index.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, centredText, checkFigure, drawAxes, drawLegend, drawSeries, figureMethod, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
+  type Box, centredText, checkFigure, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
 } from './common.ts';
 import { type StepErrorCurve, stepAlphas, stepErrorCurve } from './data.ts';
 import { formatTick, linearScale, linearTicks } from './scales.ts';
@@ -34,17 +34,16 @@ export function stepErrorPlot(ctx: PlotContext): LessonPlot {
   const readout = textLine(root, 'ik-plot-readout');
   // fewer samples for long chains (each is one solver step)
   const alphas = stepAlphas(chain.n > 20 ? 24 : 48);
-  const tolerance = resolveOptions(chain).tolerance;
 
   function draw(): void {
     const g = canvas.begin();
     const W = canvas.width, H = canvas.height;
     const box: Box = { left: 64, top: 10, right: W - 14, bottom: H - 44 };
     const s = figure.state();
-    const method = figureMethod(figure), lambda = figure.lambda();
+    const method = figure.method(), lambda = figure.lambda();
     // within the solver's tolerance E is at G: the solver would take no step
     const curve: StepErrorCurve | null = s.goal
-      ? stepErrorCurve(chain, s.theta, s.goal, { method, lambda, variable: figure.config.variable }, alphas, tolerance)
+      ? stepErrorCurve(chain, s.theta, s.goal, { method, lambda, safeguards: s.safeguards }, alphas, s.tolerance)
       : null;
     const x = linearScale(0, 1, box.left, box.right);
     let ymax = 0;

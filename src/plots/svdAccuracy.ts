@@ -4,7 +4,7 @@
  * relative error of each. An HTML table (text only, built with textContent). ml-matrix is
  * loaded on demand.
  */
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import { plotRoot, textLine } from './common.ts';
 import { type AccuracyRow, svdAccuracyRows } from './data.ts';
 import { GRADED_CASE } from './gradedCase.ts';

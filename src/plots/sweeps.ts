@@ -5,7 +5,7 @@
  * again), or all at once with reduced motion. Below: the sweep count and the σ_i.
  */
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import {
   type Box, LabelPlacer, SMALL_FONT, centredText, checkFigure, dot, drawAxes, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
 } from './common.ts';

@@ -10,7 +10,7 @@ import { createChain } from '../solver/chain.ts';
 import { computeFrames } from '../solver/kinematics.ts';
 import { presets } from '../solver/presets.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
-import type { LessonPlot, PlotContext } from '../widgets/lesson/types.ts';
+import type { LessonPlot, PlotContext } from './types.ts';
 import { arrowStep, dot, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine, SMALL_FONT } from './common.ts';
 
 /** The lecture's link lengths, as in presets.planar2. */

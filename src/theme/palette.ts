@@ -93,3 +93,53 @@ export const LESSON_COLORS = {
 export function cssColor(c: number): string {
   return `#${c.toString(16).padStart(6, '0')}`;
 }
+
+/** Colours for 2D plots, as CSS colours, from the same palette as the scene. */
+export interface PlotColors {
+  background: string;
+  text: string;
+  axis: string;
+  grid: string;
+  pinv: string;
+  dls: string;
+  goal: string;
+  effector: string;
+  link: string;
+  u: string;
+  v: string;
+  ellipsoid: string;
+}
+
+/** The lessons' plots: a light page. */
+export const LESSON_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
+  background: '#fbfbf8', text: '#1d1f23', axis: '#5b6068', grid: '#dcdcd6',
+  pinv: cssColor(LESSON_COLORS.pinv), dls: cssColor(LESSON_COLORS.dls), goal: cssColor(LESSON_COLORS.goal),
+  effector: cssColor(LESSON_COLORS.effector), link: cssColor(LESSON_COLORS.link), u: cssColor(LESSON_COLORS.u),
+  v: cssColor(LESSON_COLORS.v), ellipsoid: cssColor(LESSON_COLORS.ellipsoid),
+});
+
+/** The playground's plots on its dark panel. */
+export const DARK_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
+  background: '#1b1f26', text: '#e9edf2', axis: '#a4adba', grid: '#3a404a',
+  pinv: cssColor(OKABE_ITO.orange), dls: cssColor(OKABE_ITO.skyBlue), goal: cssColor(DARK_THEME.goal),
+  effector: cssColor(DARK_THEME.effector), link: cssColor(DARK_THEME.link), u: cssColor(OKABE_ITO.skyBlue),
+  v: cssColor(OKABE_ITO.purple), ellipsoid: cssColor(DARK_THEME.ellipsoid),
+});
+
+/** The playground in projector mode: light, high contrast. */
+export const PROJECTOR_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
+  background: '#ffffff', text: '#000000', axis: '#333333', grid: '#d0d0d0',
+  pinv: cssColor(OKABE_ITO.vermillion), dls: cssColor(OKABE_ITO.blue), goal: cssColor(PROJECTOR_THEME.goal),
+  effector: cssColor(PROJECTOR_THEME.effector), link: cssColor(PROJECTOR_THEME.link), u: cssColor(OKABE_ITO.blue),
+  v: cssColor(OKABE_ITO.purple), ellipsoid: cssColor(PROJECTOR_THEME.ellipsoid),
+});
+
+/** The strip charts' series: ‖G − E‖, ‖J dΘ − dX‖, ‖dΘ‖, for the main arm and the compare arm. */
+export const SERIES_COLORS = Object.freeze({
+  error: cssColor(OKABE_ITO.skyBlue),
+  tracking: cssColor(OKABE_ITO.green),
+  step: cssColor(OKABE_ITO.skyBlue),
+  ghostError: cssColor(OKABE_ITO.purple),
+  ghostTracking: cssColor(OKABE_ITO.orange),
+  ghostStep: cssColor(OKABE_ITO.purple),
+});

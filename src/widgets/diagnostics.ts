@@ -1,10 +1,14 @@
 /**
- * The live diagnostics panel: status, κ with warning bands, singular values as bars on a log
- * scale, the errors of the iteration, and J as a table of numbers. It shows the solver's
- * IterationRecord as it is: it computes no mathematics of its own. All text goes in through
- * textContent.
+ * The live diagnostics panel: the status (the test the solver ran, in words), κ with warning
+ * bands, the singular values as bars on a log scale, the last step taken (and, in step mode,
+ * the next one), the compare arm, the safeguards that run, and J as a table of numbers. It
+ * shows the model's state as it is: it computes no mathematics of its own. All text goes in
+ * through textContent. `displayed` keeps what was last rendered, for the page's display().
  */
-import type { IterationRecord } from '../solver/ik/index.ts';
+import type { IKState } from '../model/ikModel.ts';
+import { describeSafeguards, describeStatus, lambdaShown } from '../model/describe.ts';
+import { formatNumber, subscript } from '../model/format.ts';
+import { METHOD_NAMES } from '../model/options.ts';
 import { el } from './dom.ts';
 
 /** κ bands: well conditioned, ill conditioned, (near-)singular. */
@@ -16,25 +20,26 @@ export function kappaBand(kappa: number): 'ok' | 'warn' | 'singular' {
   return kappa < KAPPA_WARN ? 'ok' : 'warn';
 }
 
-/** Numbers for people: 4 significant digits, exponent form outside [1e-3, 1e4), ∞ for Infinity. */
-export function fmt(x: number, digits = 4): string {
-  if (x === Infinity) return '∞';
-  if (x === -Infinity) return '−∞';
-  if (Number.isNaN(x)) return 'NaN';
-  if (x === 0) return '0';
-  const a = Math.abs(x);
-  const s = a >= 1e-3 && a < 1e4 ? x.toPrecision(digits) : x.toExponential(digits - 1).replace('e+', 'e');
-  return s.replace(/-/g, '−');
+const f = (x: number, digits = 4) => formatNumber(x, { digits });
+
+/** What the panel last showed, as numbers and codes (read back by ik.display()). */
+export interface PanelDisplay {
+  version: number;
+  status: string;
+  statusText: string;
+  kappa: number;
+  sigma: number[];
+  lambdaUsed: number;
+  method: string;
+  ghostMethod: string | null;
+  safeguards: string;
 }
 
-
-const STATUS_TEXT: Record<string, string> = {
-  running: 'iterating',
-  converged: 'converged: ‖G − E‖ below the tolerance',
-  unreachable: 'unreachable: the arm is fully extended toward G',
-  stalled: 'stalled: no step lowers the error (a local minimum or a joint limit)',
-  'max-iterations': 'stopped at the iteration cap',
-};
+/** Task row names in the lecture's notation: V_nx … Ω_nz, or the plane's axes for a planar chain. */
+export function rowNames(s: IKState): string[] {
+  if (s.chain.planar) return ['V_e₁', 'V_e₂', 'Ω_n'].slice(0, s.record.m);
+  return ['V_x', 'V_y', 'V_z', 'Ω_x', 'Ω_y', 'Ω_z'].slice(0, s.record.m);
+}
 
 export class DiagnosticsPanel {
   readonly root: HTMLElement;
@@ -44,10 +49,14 @@ export class DiagnosticsPanel {
   private readonly readouts = el('dl', 'readouts');
   private readonly table = el('table', 'jacobian');
   private readonly values = new Map<string, HTMLElement>();
+  private readonly nextBox = el('div', 'next-step');
+  private readonly nextValues = new Map<string, HTMLElement>();
   private readonly ghostLine = el('p', 'ghost-line');
+  private readonly settingsLine = el('p', 'settings-line');
   private barEls: HTMLElement[] = [];
   private cells: HTMLTableCellElement[] = [];
   private shape = '';
+  displayed: PanelDisplay | null = null;
 
   constructor(parent: HTMLElement, private readonly onHoverColumn: (j: number) => void) {
     this.root = el('section', 'diagnostics');
@@ -56,21 +65,29 @@ export class DiagnosticsPanel {
     this.kappa.id = 'kappa';
     this.bars.id = 'sigma';
     this.table.id = 'jacobian';
+    this.settingsLine.id = 'settings-line';
     const kappaRow = el('p', 'kappa-row');
-    kappaRow.append(el('span', 'label', 'κ = σ_max/σ_min '), this.kappa);
-    this.root.append(this.status, kappaRow, el('h3', undefined, 'Singular values σ_i (log scale)'), this.bars);
-    for (const [key, label] of [
-      ['err', '‖G − E‖'], ['track', 'tracking error ‖J dΘ − dX‖'], ['dtheta', '‖dΘ‖'], ['lambda', 'λ'], ['iter', 'iteration'],
-    ] as const) {
-      const v = el('dd');
-      v.dataset.key = key;
-      this.values.set(key, v);
-      this.readouts.append(el('dt', undefined, label), v);
-    }
+    kappaRow.append(el('span', 'label', 'κ = σmax/σmin '), this.kappa);
+    this.root.append(this.status, this.settingsLine, kappaRow, el('h3', undefined, 'Singular values σᵢ (log scale)'), this.bars);
+    const list = (box: HTMLElement, map: Map<string, HTMLElement>, rows: readonly (readonly [string, string])[]) => {
+      for (const [key, label] of rows) {
+        const v = el('dd');
+        v.dataset.key = key;
+        map.set(key, v);
+        box.append(el('dt', undefined, label), v);
+      }
+    };
+    list(this.readouts, this.values, [
+      ['err', '‖G − E‖'], ['iter', 'iterations'], ['track', 'last step: ‖J dΘ − dX‖'], ['dtheta', 'last step: ‖dΘ‖'], ['lambda', 'last step: λ used'],
+    ]);
+    const nextList = el('dl', 'readouts');
+    list(nextList, this.nextValues, [['dtheta', 'next step (n): ‖dΘ‖'], ['track', 'next step: ‖J dΘ − dX‖'], ['lambda', 'next step: λ']]);
+    this.nextBox.append(nextList);
+    this.nextBox.hidden = true;
     const scroller = el('div', 'table-scroll');
     scroller.append(this.table);
     this.ghostLine.hidden = true;
-    this.root.append(el('h3', undefined, 'This iteration'), this.readouts, this.ghostLine, el('h3', undefined, 'The Jacobian J(Θ)'), scroller);
+    this.root.append(el('h3', undefined, 'The iteration'), this.readouts, this.nextBox, this.ghostLine, el('h3', undefined, 'The Jacobian J(Θ)'), scroller);
     this.table.addEventListener('pointerover', (e) => {
       const c = (e.target as HTMLElement).closest('[data-col]') as HTMLElement | null;
       this.onHoverColumn(c ? Number(c.dataset.col) : -1);
@@ -79,34 +96,47 @@ export class DiagnosticsPanel {
     parent.append(this.root);
   }
 
-  /**
-   * @param lastStep the λ, ‖dΘ‖ and tracking error of the last step actually taken, shown (marked
-   *   as such) once the solve has stopped, since the stopping record takes no step
-   * @param ghost compare mode: the pseudoinverse arm's record, summarized in one line
-   */
-  update(rec: IterationRecord, jointNames: readonly string[], rowNames: readonly string[],
-    lastStep: { lambda: number; dThetaNorm: number; trackingError: number } | null = null,
-    ghost: IterationRecord | null = null, lambdaMax = 0): void {
-    this.status.textContent = (STATUS_TEXT[rec.status] ?? rec.status) + (rec.nearSingular ? ' · near-singular (κ large)' : '');
-    this.status.dataset.status = rec.status;
-    this.kappa.textContent = fmt(rec.kappa);
+  update(s: IKState): void {
+    const rec = s.record;
+    const st = describeStatus(s, s);
+    this.status.textContent = (st.sentence || 'no goal') + (rec.nearSingular && s.status === 'running' ? ' · near-singular (κ large)' : '');
+    this.status.dataset.status = s.status;
+    const settings = `${METHOD_NAMES[s.method]}${s.method === 'dls' ? ` · λ${s.safeguards.includes('variable-damping') ? 'max' : ''} = ${f(s.lambda, 3)}` : ''} · ${describeSafeguards(s.safeguards, s.method)}`;
+    this.settingsLine.textContent = settings;
+    this.kappa.textContent = f(rec.kappa);
     this.kappa.dataset.band = kappaBand(rec.kappa);
     this.root.dataset.nearSingular = String(rec.nearSingular);
     this.updateBars(rec.sigma);
-    this.values.get('err')!.textContent = fmt(rec.positionError);
-    const stopped = rec.status !== 'running' && lastStep !== null;
-    const src = stopped ? lastStep : rec;
-    const mark = stopped ? ' (last step)' : '';
-    this.values.get('track')!.textContent = fmt(src.trackingError) + mark;
-    this.values.get('dtheta')!.textContent = fmt(src.dThetaNorm) + mark;
-    // λ above λ_max: the trust region ‖dΘ‖ ≤ maxJointStep raised it
-    this.values.get('lambda')!.textContent = fmt(src.lambda) + (lambdaMax > 0 && src.lambda > lambdaMax * (1 + 1e-9) ? ' (step limit)' : '') + mark;
-    this.ghostLine.hidden = ghost === null;
-    if (ghost) {
-      this.ghostLine.textContent = `pseudoinverse arm: ${STATUS_TEXT[ghost.status]?.split(':')[0] ?? ghost.status} · ‖G − E‖ ${fmt(ghost.positionError)} · ‖dΘ‖ asked ${fmt(ghost.dThetaRequestedNorm)}`;
+    this.values.get('err')!.textContent = f(rec.positionError);
+    this.values.get('iter')!.textContent = String(s.iterations) + (s.restarts ? ` (${s.restarts} restart${s.restarts === 1 ? '' : 's'})` : '');
+    const last = s.lastStep;
+    const shown = lambdaShown(s);
+    this.values.get('track')!.textContent = last ? f(last.trackingError) : '— (no step yet)';
+    this.values.get('dtheta')!.textContent = last
+      ? f(last.dThetaNorm) + (last.dThetaRequestedNorm > last.dThetaNorm * (1 + 1e-9) ? ` (asked ${f(last.dThetaRequestedNorm)}; cut by the joint-step limit)` : '')
+      : '—';
+    this.values.get('lambda')!.textContent = last ? f(last.lambda) + (shown.reason ? ` (${shown.reason})` : '') : '—';
+    // step mode: the step the next press of n takes, from the pose shown
+    const pending = s.mode === 'step' && s.status === 'running';
+    this.nextBox.hidden = !pending;
+    if (pending) {
+      this.nextValues.get('dtheta')!.textContent = f(rec.dThetaNorm) + (rec.dThetaRequestedNorm > rec.dThetaNorm * (1 + 1e-9) ? ` (asked ${f(rec.dThetaRequestedNorm)})` : '');
+      this.nextValues.get('track')!.textContent = f(rec.trackingError);
+      this.nextValues.get('lambda')!.textContent = f(rec.lambda);
     }
-    this.values.get('iter')!.textContent = String(rec.iteration);
-    this.updateTable(rec, jointNames, rowNames);
+    const g = s.ghost;
+    this.ghostLine.hidden = g === null;
+    if (g) {
+      const gs = describeStatus(g, s);
+      const gl = g.lastStep;
+      this.ghostLine.textContent = `translucent arm, ${METHOD_NAMES[g.method]}${g.method === 'dls' ? ` (λ = ${f(g.lambda, 3)})` : ''}: ${gs.short || 'no goal'} · ‖G − E‖ ${f(g.record.positionError)} · last ‖dΘ‖ ${gl ? f(gl.dThetaRequestedNorm) : '—'}`;
+      this.ghostLine.dataset.method = g.method;
+    }
+    this.updateTable(s);
+    this.displayed = {
+      version: s.version, status: s.status, statusText: this.status.textContent, kappa: rec.kappa, sigma: Array.from(rec.sigma),
+      lambdaUsed: shown.value, method: s.method, ghostMethod: g ? g.method : null, safeguards: settings,
+    };
   }
 
   private updateBars(sigma: Float64Array): void {
@@ -116,7 +146,7 @@ export class DiagnosticsPanel {
         const row = el('div', 'bar-row');
         const bar = el('div', 'bar');
         const label = el('span', 'bar-label');
-        row.append(el('span', 'bar-name', `σ${i + 1}`), bar, label);
+        row.append(el('span', 'bar-name', `σ${subscript(i + 1)}`), bar, label);
         this.bars.append(row);
         return row;
       });
@@ -127,12 +157,12 @@ export class DiagnosticsPanel {
       const row = this.barEls[i];
       const t = s > 0 ? (Math.log10(s) - lo) / (hi - lo) : 0;
       (row.children[1] as HTMLElement).style.width = `${Math.max(0, Math.min(1, t)) * 100}%`;
-      row.children[2].textContent = fmt(s);
+      row.children[2].textContent = f(s);
     });
   }
 
-  private updateTable(rec: IterationRecord, jointNames: readonly string[], rowNames: readonly string[]): void {
-    const m = rec.m, n = jointNames.length;
+  private updateTable(s: IKState): void {
+    const rec = s.record, m = rec.m, jointNames = s.chain.jointNames, n = jointNames.length, rows = rowNames(s);
     const shape = `${m}x${n}`;
     if (shape !== this.shape) {
       this.shape = shape;
@@ -141,7 +171,7 @@ export class DiagnosticsPanel {
       head.append(el('th'));
       jointNames.forEach((name, j) => {
         // θ_j as the header (the lecture's notation), the joint's name on hover
-        const th = el('th', undefined, `θ${j + 1}`);
+        const th = el('th', undefined, `θ${subscript(j + 1)}`);
         th.title = name;
         th.dataset.col = String(j);
         th.scope = 'col';
@@ -152,7 +182,7 @@ export class DiagnosticsPanel {
       this.cells = [];
       for (let r = 0; r < m; r++) {
         const tr = el('tr');
-        const th = el('th', undefined, rowNames[r] ?? `row ${r + 1}`);
+        const th = el('th', undefined, rows[r] ?? `row ${r + 1}`);
         th.scope = 'row';
         tr.append(th);
         for (let j = 0; j < n; j++) {
@@ -167,6 +197,6 @@ export class DiagnosticsPanel {
     // entries at roundoff level (below 1e-12 of the largest) read as 0
     let big = 0;
     for (let i = 0; i < m * n; i++) big = Math.max(big, Math.abs(rec.J[i]));
-    for (let i = 0; i < m * n; i++) this.cells[i].textContent = fmt(Math.abs(rec.J[i]) < 1e-12 * big ? 0 : rec.J[i], 3);
+    for (let i = 0; i < m * n; i++) this.cells[i].textContent = formatNumber(Math.abs(rec.J[i]) < 1e-12 * big ? 0 : rec.J[i], { digits: 3 });
   }
 }

@@ -5,7 +5,6 @@
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { IterationRecord } from '../solver/ik/index.ts';
 
 /** Iterations kept on screen. */
 export const STRIP_LENGTH = 240;
@@ -52,6 +51,11 @@ export class StripChart {
     this.ro.observe(box);
   }
 
+  /** The series' labels, as the legend shows them. */
+  labels(): string[] {
+    return this.series.map((x) => x.label);
+  }
+
   /** Append one sample: one value per series (NaN leaves a gap). */
   push(values: readonly number[]): void {
     this.data[0].push(this.count++);
@@ -73,9 +77,4 @@ export class StripChart {
     this.ro.disconnect();
     this.plot.destroy();
   }
-}
-
-/** The three series of one solver's record. */
-export function recordValues(r: IterationRecord): [number, number, number] {
-  return [r.positionError, r.trackingError, r.dThetaNorm];
 }

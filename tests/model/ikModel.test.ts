@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { IKModel, type IKState } from '../../src/model/ikModel.ts';
-import { describeStatus } from '../../src/model/status.ts';
+import { describeStatus } from '../../src/model/describe.ts';
 import { conditionNumber, createChain, defaultLambda, jacobian, presetByKey, svd, taskJacobian, taskRows } from '../../src/solver/index.ts';
 
 function model(key: string, o: Partial<ConstructorParameters<typeof IKModel>[0]> = {}): IKModel {

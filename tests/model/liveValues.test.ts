@@ -4,11 +4,11 @@
  * u_j = T_j z_j = z; v_j = u_j × (P_n − P_j); and the finite-difference Jacobian.
  */
 import { describe, expect, it } from 'vitest';
-import { FigureModel, pathSamples, readFigureOptions } from '../../src/model/lesson/figureModel.ts';
+import { Figure, pathSamples, readFigureOptions } from '../../src/model/lesson/figure.ts';
 import { formatLive, liveValue } from '../../src/model/lesson/liveValues.ts';
 
 const t1 = 0.4, t2 = 1.1;
-const model = new FigureModel(readFigureOptions(new Map([['id', 'a'], ['preset', 'planar2'], ['theta', `${t1},${t2}`], ['goal', '1.2,0.6']])));
+const model = new Figure(readFigureOptions(new Map([['id', 'a'], ['preset', 'planar2'], ['theta', `${t1},${t2}`], ['goal', '1.2,0.6']])));
 const v = (name: string) => liveValue(name, model.state())!;
 
 describe('liveValue on planar2', () => {
@@ -63,7 +63,7 @@ describe('formatLive', () => {
 
 describe('pathSamples', () => {
   it('keeps the waypoints and spaces the samples by at most 2% of the reach', () => {
-    const m = new FigureModel(readFigureOptions(new Map([['id', 'p'], ['preset', 'planar2'], ['path', '1,0;1,1;0,1']])));
+    const m = new Figure(readFigureOptions(new Map([['id', 'p'], ['preset', 'planar2'], ['path', '1,0;1,1;0,1']])));
     const s = pathSamples(m.config, m.chain);
     expect(s[0]).toEqual([1, 0, 0]);
     expect(s[s.length - 1]).toEqual([0, 1, 0]);
@@ -72,18 +72,24 @@ describe('pathSamples', () => {
   });
 });
 
-describe('FigureModel', () => {
+describe('Figure', () => {
   it('an unreachable goal ends the live solve with status unreachable, and the numbers stay finite', () => {
-    const m = new FigureModel(readFigureOptions(new Map([['id', 'u'], ['preset', 'planar2'], ['goal', '2.5,0']])));
-    for (let i = 0; i < 100 && m.status === 'running'; i++) m.step(1);
-    expect(m.status).toBe('unreachable');
+    // the lecture's iteration: the arm reaches for G and stops approaching it
+    const m = new Figure(readFigureOptions(new Map([['id', 'u'], ['preset', 'planar2'], ['goal', '2.5,0']])));
+    for (let i = 0; i < 500 && m.status() === 'running'; i++) m.step(1);
+    expect(m.status()).toBe('unreachable');
     expect(Number.isFinite(m.state().record.positionError)).toBe(true);
-    expect(m.state().record.positionError).toBeCloseTo(2.5 - 1.7, 4);
+    expect(m.state().record.positionError).toBeGreaterThanOrEqual(2.5 - 1.7 - 1e-12);
+    // with step rejection the error only falls, and the arm settles straight, pointing at G
+    const r = new Figure(readFigureOptions(new Map([['id', 'u'], ['preset', 'planar2'], ['goal', '2.5,0'], ['safeguards', 'step-rejection,trust-region']])));
+    for (let i = 0; i < 500 && r.status() === 'running'; i++) r.step(1);
+    expect(r.status()).toBe('unreachable');
+    expect(r.state().record.positionError).toBeCloseTo(2.5 - 1.7, 4);
   });
 
   it('refuses a non-finite goal and keeps the previous one', () => {
-    const m = new FigureModel(readFigureOptions(new Map([['id', 'g'], ['preset', 'planar2'], ['goal', '1.2,0.6']])));
-    expect(() => m.setGoal([NaN, 0])).toThrow(/finite/);
+    const m = new Figure(readFigureOptions(new Map([['id', 'g'], ['preset', 'planar2'], ['goal', '1.2,0.6']])));
+    expect(() => m.setGoal([NaN, 0])).toThrow(/goal\[0\]: expected a finite number/);
     expect(Array.from(m.state().goal!)).toEqual([1.2, 0.6, 0]);
   });
 });

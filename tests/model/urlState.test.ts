@@ -6,8 +6,8 @@ describe('URL state', () => {
   it('round-trips a full state exactly (θ and goal as shortest round-trip decimals)', () => {
     const s: PlaygroundState = {
       preset: 'arm7', theta: [0.1, -2.5, 1 / 3, 0, 1e-17, Math.PI, -0], goal: [0.3, 0.2, 0.6], method: 'pinv',
-      lambda: 0.05, mode: 'step', projector: true, compare: true, chain: '{"joints":[{"axis":[0,0,1]}]}', links: 100,
-      orient: [0, 0, 0.6, 0.8], maxStep: 0.25,
+      lambda: 0.05, mode: 'step', projector: true, compare: 'auto', chain: '{"joints":[{"axis":[0,0,1]}]}',
+      orient: [0, 0, 0.6, 0.8], maxStep: 0.25, safeguards: ['trust-region', 'variable-damping'],
     };
     const back = parseState(`?${serializeState(s)}`);
     expect(back.notices).toEqual([]);
@@ -38,10 +38,12 @@ describe('URL state', () => {
     ['lambda', '1e400'],
     ['method', 'evil'],
     ['mode', 'javascript:alert(1)'],
-    ['links', '1000'],
-    ['links', '2.5'],
     ['orient', '0,0,0,0'],
     ['maxstep', '0'],
+    ['maxstep', '1e-320'],
+    ['compare', 'newton'],
+    ['safeguards', 'seatbelt'],
+    ['safeguards', 'trust-region,<img>'],
   ];
   for (const [name, value] of hostile) {
     it(`a bad “${name}” (${JSON.stringify(value)}) falls back to the default with a notice naming it`, () => {
@@ -52,6 +54,31 @@ describe('URL state', () => {
       expect(state[key]).toEqual(DEFAULT_STATE[key]);
     });
   }
+
+  it('preset keys: snake-N in range; the older preset=snake&links=N still opens that snake; a bad links is named', () => {
+    expect(parseState('?preset=snake-40').state.preset).toBe('snake-40');
+    expect(parseState('?preset=snake&links=12').state.preset).toBe('snake-12');
+    expect(parseState('?preset=snake').state.preset).toBe('snake-20');
+    for (const bad of ['snake-1', 'snake-101', 'snake-x']) {
+      const r = parseState(`?preset=${bad}`);
+      expect(r.state.preset).toBe(DEFAULT_STATE.preset);
+      expect(r.notices[0]).toContain('“preset”');
+    }
+    for (const bad of ['1000', '2.5']) {
+      const r = parseState(`?preset=snake&links=${bad}`);
+      expect(r.state.preset).toBe('snake-20');
+      expect(r.notices[0]).toContain('“links”');
+    }
+  });
+
+  it('compare: 1 is auto, 0 is off, or a method; safeguards: a list of names', () => {
+    expect(parseState('?compare=1').state.compare).toBe('auto');
+    expect(parseState('?compare').state.compare).toBe('auto');
+    expect(parseState('?compare=0').state.compare).toBe('off');
+    expect(parseState('?compare=sdls').state.compare).toBe('sdls');
+    expect(parseState('?safeguards=variable-damping,trust-region').state.safeguards).toEqual(['trust-region', 'variable-damping']);
+    expect(parseState('?safeguards=').state.safeguards).toEqual([]);
+  });
 
   it('a very long parameter is refused whole, and notices quote values only as short printable text', () => {
     const { notices } = parseState(`?theta=${'1,'.repeat(5000)}1&preset=${encodeURIComponent('\u0000<b>' + 'x'.repeat(100))}`);

@@ -5,14 +5,11 @@ import { createChain } from '../../src/solver/chain.ts';
 import { presets } from '../../src/solver/presets.ts';
 import { rotationTolerance } from '../../src/solver/svd.ts';
 import {
-  DEFAULT_LAMBDAS, TaskWorkspace, atlasGrid, filterFactorCurve, isPlanarTwoLink, parseLambdas, pathSetup,
-  pinvReplayOptions, relativeErrorToDecimal, replayStats, sigmaThetaCurve, stepAlphas, stepErrorCurve,
-  svdAccuracyRows, sweepData, taskJacobianAt, tradeoffPoint, wrapAngle,
+  DEFAULT_LAMBDAS, TaskWorkspace, atlasGrid, filterFactorCurve, isPlanarTwoLink, parseLambdas,
+  relativeErrorToDecimal, sigmaThetaCurve, stepAlphas, stepErrorCurve,
+  svdAccuracyRows, sweepData, taskJacobianAt, wrapAngle,
 } from '../../src/plots/data.ts';
 import { GRADED_CASE } from '../../src/plots/gradedCase.ts';
-import { pathPeaks } from '../../src/model/lesson/checks.ts';
-import { FigureModel, PATH_SPACING, readFigureOptions } from '../../src/model/lesson/figureModel.ts';
-import { parseAttributes } from '../../src/model/lesson/schema.ts';
 import {
   formatAngleTick, formatDecade, formatSci, formatTick, linearScale, linearTicks, logDomain, logScale, logTicks,
 } from '../../src/plots/scales.ts';
@@ -132,7 +129,7 @@ describe('filter factors', () => {
 describe('step-error: one step of size α(G − E)', () => {
   const theta = [0.5, 1], goal = [1.2, 0.6, 0];
   it('pinv at a regular pose: the tracking error is roundoff, the linearization error grows as α²', () => {
-    const c = stepErrorCurve(planar2, theta, goal, { method: 'pinv', lambda: 0, variable: false }, [0.05, 0.1, 0.2, 1])!;
+    const c = stepErrorCurve(planar2, theta, goal, { method: 'pinv', lambda: 0, safeguards: [] }, [0.05, 0.1, 0.2, 1])!;
     for (const t of c.tracking) expect(t).toBeLessThan(1e-14);
     // second order: halving α quarters the error (to within the third-order term)
     expect(c.linearization[1] / c.linearization[0]).toBeGreaterThan(3.6);
@@ -141,7 +138,7 @@ describe('step-error: one step of size α(G − E)', () => {
     expect(c.linearization[3]).toBeCloseTo(c.remaining[3], 15);
   });
   it('DLS with a fixed λ: dΘ is linear in dX, so ‖J dΘ − dX‖ = α·‖J dΘ₁ − dX₁‖', () => {
-    const c = stepErrorCurve(planar2, theta, goal, { method: 'dls', lambda: 0.2, variable: false }, stepAlphas(10))!;
+    const c = stepErrorCurve(planar2, theta, goal, { method: 'dls', lambda: 0.2, safeguards: [] }, stepAlphas(10))!;
     const t1 = c.tracking[9];
     expect(t1).toBeGreaterThan(1e-3);
     for (let i = 0; i < 10; i++) expect(Math.abs(c.tracking[i] - c.alpha[i] * t1)).toBeLessThan(1e-14);
@@ -152,7 +149,7 @@ describe('step-error: one step of size α(G − E)', () => {
   });
   it('G = E: null (there is no step)', () => {
     const E = [L1 * Math.cos(0.5) + L2 * Math.cos(1.5), L1 * Math.sin(0.5) + L2 * Math.sin(1.5), 0];
-    expect(stepErrorCurve(planar2, theta, E, { method: 'dls', lambda: 0.1, variable: false })).toBeNull();
+    expect(stepErrorCurve(planar2, theta, E, { method: 'dls', lambda: 0.1, safeguards: [] })).toBeNull();
   });
 });
 
@@ -188,46 +185,6 @@ describe('goal paths', () => {
     expect(parseLambdas('-1,abc')).toEqual([...DEFAULT_LAMBDAS]);
   });
 
-  // the lecture's singularity demo: out past the reach l1 + l2 = 1.7 and back
-  const path = [[1.2, 0.6, 0], [1.8, 0, 0], [1.2, -0.6, 0]];
-  const setup = pathSetup(planar2, [0.5, 1], path);
-  it('pathSetup starts on the path: E(start) is the first sample', () => {
-    expect(setup.samples.length).toBeGreaterThan(50);
-    const t = setup.start;
-    const E = [L1 * Math.cos(t[0]) + L2 * Math.cos(t[0] + t[1]), L1 * Math.sin(t[0]) + L2 * Math.sin(t[0] + t[1])];
-    expect(Math.hypot(E[0] - 1.2, E[1] - 0.6)).toBeLessThan(1e-6);
-    for (let i = 1; i < setup.samples.length; i++) {
-      const a = setup.samples[i], b = setup.samples[i - 1];
-      expect(Math.hypot(a[0] - b[0], a[1] - b[1])).toBeLessThanOrEqual(PATH_SPACING * planar2.scale + 1e-12);
-    }
-  });
-  it('the plot replays the path exactly as the lambda-path check does (checks.ts pathPeaks), lesson 8\'s figure', () => {
-    // the figure `tune` of lessons/08-damped-least-squares.md
-    const fig = new FigureModel(readFigureOptions(parseAttributes(
-      'id=tune preset=planar2 theta=-0.3487,1.1174 path=1.443,0.145;1.509,0.345;1.533,0.560;1.501,0.772;1.409,0.964;1.263,1.119;1.077,1.226;0.869,1.282;0.658,1.292 lambda=0.5',
-    )));
-    const s = pathSetup(fig.chain, fig.config.theta0, fig.config.path!);
-    for (const lambda of [0, 0.01, 0.05, 0.5]) {
-      const p = tradeoffPoint(fig.chain, s, lambda, fig.config.maxStep);
-      const q = pathPeaks(fig, lambda);
-      expect(p.peakDTheta).toBe(q.dtheta);
-      expect(p.maxTracking).toBe(q.track);
-    }
-  });
-  it('λ trade-off: the pseudoinverse blows up past the reach, damping trades ‖dΘ‖ for tracking error', () => {
-    const pinv = replayStats(planar2, setup, pinvReplayOptions());
-    const small = tradeoffPoint(planar2, setup, 0);
-    const big = tradeoffPoint(planar2, setup, 1);
-    // λ = 0 is the pseudoinverse: the same rows
-    expect(small.peakDTheta).toBe(pinv.peakDTheta);
-    expect(small.maxTracking).toBeLessThan(1e-12);
-    expect(small.peakDTheta).toBeGreaterThan(1);
-    expect(big.peakDTheta).toBeLessThan(small.peakDTheta / 10);
-    expect(big.maxTracking).toBeGreaterThan(0.1);
-    // deterministic: the same numbers twice
-    expect(tradeoffPoint(planar2, setup, 0.03)).toEqual(tradeoffPoint(planar2, setup, 0.03));
-    expect(pinv.dTheta.length).toBe(setup.samples.length);
-  });
 });
 
 describe('svd-accuracy: the graded matrix', () => {

@@ -2,53 +2,45 @@
  * Scene tasks, checked on a figure's state by the solver (see TASK_CHECKS in schema.ts).
  * Each check returns whether it holds, and a sentence with the numbers, for the student.
  */
-import { LECTURE_ITERATION, solveIK } from '../../solver/ik/index.ts';
-import { type ReplayMethod, type ReplayRow, replayGoalPath } from '../../solver/replay.ts';
-import { pathSamples } from './figureModel.ts';
-import { formatLive } from './liveValues.ts';
+import { type PathSetup, pathSetup, tradeoffPoint } from '../goalPath.ts';
+import type { FigureOptions } from './figure.ts';
+import { formatNumber, formatTick } from '../format.ts';
 import { parseNumberOption, type TaskCheck } from './schema.ts';
-import type { FigureHandle } from '../../widgets/lesson/types.ts';
+import type { IKState } from '../ikModel.ts';
+
+/** What a check reads of a figure. */
+export interface CheckedFigure {
+  readonly config: FigureOptions;
+  state(): IKState;
+  lambda(): number;
+}
 
 export interface CheckResult { met: boolean; detail: string }
 
+const setupCache = new WeakMap<FigureOptions, PathSetup>();
 
-/** Where every replay of a figure's path starts: Θ₀ solved to the first waypoint (DLS, defaults). */
-export function pathStart(fig: FigureHandle, samples = pathSamples(fig.config, fig.chain)): Float64Array {
-  return solveIK(fig.chain, fig.config.theta0, { position: samples[0] }, { method: 'dls' }).theta;
+/** Where every replay of a figure's path starts (pathSetup), once per figure. */
+export function figurePathSetup(config: FigureOptions): PathSetup {
+  let s = setupCache.get(config);
+  if (!s) setupCache.set(config, (s = pathSetup(config.chain, config.theta0, config.path ?? [])));
+  return s;
 }
 
-/**
- * Replay a figure's goal path for some methods, as every path plot and check does: first solve
- * from Θ₀ to the first waypoint (DLS, default options), then one iteration per path sample
- * (see pathSamples) for each method, all from that same pose. The replay is the lecture's plain
- * iteration: no trust region on ‖dΘ‖ and no step rejection, so that the pseudoinverse's joint
- * speeds near a singularity are what they are.
- */
-export function replayFigurePath(fig: FigureHandle, methods: readonly ReplayMethod[]): ReplayRow[] {
-  const samples = pathSamples(fig.config, fig.chain);
-  if (samples.length === 0) return [];
-  const start = pathStart(fig, samples);
-  const base = { ...LECTURE_ITERATION, ...(fig.config.maxStep !== undefined ? { maxStep: fig.config.maxStep } : {}) };
-  return replayGoalPath(fig.chain, start, samples, methods.map((m) => ({ label: m.label, options: { ...base, ...m.options } })));
+/** Peak ‖dΘ‖ and ‖J dΘ − dX‖ along a figure's path with DLS at λ, under the figure's safeguards. */
+export function pathPeaks(config: FigureOptions, lambda: number): { dtheta: number; track: number } {
+  const p = tradeoffPoint(config.chain, figurePathSetup(config), config, lambda);
+  return { dtheta: p.peakDTheta, track: p.maxTracking };
 }
 
-/** Peak ‖dΘ‖ and ‖J dΘ − dX‖ along a figure's path with DLS at λ (no variable damping). */
-export function pathPeaks(fig: FigureHandle, lambda: number): { dtheta: number; track: number } {
-  const rows = replayFigurePath(fig, [{ label: 'dls', options: { method: 'dls', lambda, variableDamping: false } }]);
-  let dtheta = 0, track = 0;
-  for (const r of rows) { dtheta = Math.max(dtheta, r.record.dThetaNorm); track = Math.max(track, r.record.trackingError); }
-  return { dtheta, track };
-}
+const peakCache = new WeakMap<FigureOptions, Map<number, { dtheta: number; track: number }>>();
 
-const peakCache = new WeakMap<FigureHandle, Map<number, { dtheta: number; track: number }>>();
-
-export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fig: FigureHandle, status: string): CheckResult {
+export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fig: CheckedFigure, status: string): CheckResult {
   const rec = fig.state().record;
   const value = parseNumberOption(opts.get('value') ?? 'NaN');
   // three significant digits, so that 0.00998 does not read as 0.010 beside "needs < 0.010"
-  const f = (v: number) => (Number.isFinite(v) && v !== 0 && Math.abs(v) < 1e4 && Math.abs(v) >= 1e-3 ? String(Number(v.toPrecision(3))) : formatLive(v, 3));
+  const f = (v: number) => formatNumber(v, { digits: 3 });
   // thresholds as the author wrote them: 1000, not 1000.000
-  const t = (v: number) => (Number.isInteger(v) && Math.abs(v) < 1e6 ? String(v) : formatLive(v, 3));
+  const t = (v: number) => formatTick(v);
   switch (check) {
     case 'kappa-above':
       return { met: rec.kappa > value, detail: `κ is now ${f(rec.kappa)}; the task asks for κ > ${t(value)}.` };
@@ -62,10 +54,10 @@ export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fi
       return { met: status === 'unreachable', detail: status === 'unreachable' ? 'The solver reports: unreachable.' : `The solver reports: ${status === 'running' ? 'still iterating' : status}.` };
     case 'lambda-path': {
       const lambda = fig.lambda();
-      let cache = peakCache.get(fig);
-      if (!cache) peakCache.set(fig, (cache = new Map()));
+      let cache = peakCache.get(fig.config);
+      if (!cache) peakCache.set(fig.config, (cache = new Map()));
       let p = cache.get(lambda);
-      if (!p) { p = pathPeaks(fig, lambda); cache.set(lambda, p); }
+      if (!p) { p = pathPeaks(fig.config, lambda); cache.set(lambda, p); }
       const maxd = parseNumberOption(opts.get('maxdtheta')!), maxt = parseNumberOption(opts.get('maxtrack')!);
       return {
         met: p.dtheta < maxd && p.track < maxt,

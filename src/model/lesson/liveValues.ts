@@ -6,22 +6,26 @@
  * local transform ʲ⁻¹M_j = T_{j−1}⁻¹ T_j and a central finite difference for the `fd` check.
  * Pure TypeScript (runs at build time in Node).
  */
-import type { Chain } from '../../solver/chain.ts';
 import type { IterationRecord } from '../../solver/ik/index.ts';
 import { computeFrames, jacobianFromFrames } from '../../solver/kinematics.ts';
+import { taskPoint } from '../../solver/task.ts';
+import type { Chain } from '../../solver/chain.ts';
+import { formatNumber } from '../format.ts';
 
+/** What a live number reads: the IK model's state (IKState has all of it). */
 export interface FigureState {
   readonly chain: Chain;
   /** Θ, length n. */
   readonly theta: Float64Array;
   /** G (world), or null when the figure has no goal. */
   readonly goal: Float64Array | null;
-  /** The solver's record at Θ for G (for a figure without a goal, evaluated with G = E). */
+  /** The solver's record at Θ for G, with the next step (for a figure without a goal, G = E). */
   readonly record: IterationRecord;
   /** T_1 … T_n and the end-effector frame, column-major 4×4 each. */
   readonly frames: Float64Array;
   /** The full 6×n geometric Jacobian (rows v_x v_y v_z ω_x ω_y ω_z) in world coordinates. */
   readonly J6: Float64Array;
+  /** λ as set (the slider's). */
   readonly lambda: number;
 }
 
@@ -73,29 +77,15 @@ function localEntry(frames: Float64Array, j: number, r: number, c: number): numb
   return s;
 }
 
-/** Task coordinates of a world point (in-plane for a planar chain, as the solver uses). */
-function taskPoint(chain: Chain, frames: Float64Array, out: number[]): number[] {
-  const e = 16 * chain.n;
-  const p = [frames[e + 12], frames[e + 13], frames[e + 14]];
-  const pl = chain.planar;
-  if (pl) {
-    const d = [p[0] - pl.origin[0], p[1] - pl.origin[1], p[2] - pl.origin[2]];
-    out[0] = d[0] * pl.e1[0] + d[1] * pl.e1[1] + d[2] * pl.e1[2];
-    out[1] = d[0] * pl.e2[0] + d[1] * pl.e2[1] + d[2] * pl.e2[2];
-    out.length = 2;
-  } else { out[0] = p[0]; out[1] = p[1]; out[2] = p[2]; out.length = 3; }
-  return out;
-}
-
 /** Central-difference Jacobian of the task position, m×n row-major (m = 2 planar, else 3). */
 export function finiteDifferenceJacobian(chain: Chain, theta: ArrayLike<number>): { m: number; J: Float64Array } {
   const n = chain.n, m = chain.planar ? 2 : 3;
   const J = new Float64Array(m * n), th = Float64Array.from(theta), f = new Float64Array(16 * (n + 1));
-  const a: number[] = [], b: number[] = [];
+  const a = new Float64Array(3), b = new Float64Array(3), e = 16 * n + 12;
   for (let j = 0; j < n; j++) {
     const t = th[j];
-    th[j] = t + FD_H; taskPoint(chain, computeFrames(chain, th, f), a);
-    th[j] = t - FD_H; taskPoint(chain, computeFrames(chain, th, f), b);
+    th[j] = t + FD_H; taskPoint(chain, computeFrames(chain, th, f), a, e);
+    th[j] = t - FD_H; taskPoint(chain, computeFrames(chain, th, f), b, e);
     th[j] = t;
     for (let r = 0; r < m; r++) J[r * n + j] = (a[r] - b[r]) / (2 * FD_H);
   }
@@ -168,24 +158,9 @@ export function liveValue(name: string, s: FigureState): number | undefined {
   return undefined;
 }
 
-const SUPERSCRIPT: Record<string, string> = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
-
-/**
- * A value as a formula shows it: `digits` decimals, or d.dd·10ⁿ outside [10⁻³, 10⁴), ∞ for
- * Infinity, and no "−0.000".
- */
+/** A value as a formula shows it: `digits` decimals, d.dd·10ⁿ outside [10⁻ᵈⁱᵍⁱᵗˢ, 10⁴). */
 export function formatLive(v: number, digits = 3): string {
-  if (Number.isNaN(v)) return '—';
-  if (v === Infinity) return '∞';
-  if (v === -Infinity) return '−∞';
-  const a = Math.abs(v);
-  if (a !== 0 && (a >= 1e4 || a < 10 ** -digits)) {
-    const [mant, exp] = v.toExponential(Math.max(1, digits - 1)).split('e');
-    const e = String(Number(exp)).replace(/./g, (c) => SUPERSCRIPT[c] ?? c);
-    return `${mant.replace('-', '−')}·10${e}`;
-  }
-  const t = v.toFixed(digits);
-  return Number(t) === 0 ? (0).toFixed(digits) : t.replace('-', '−');
+  return formatNumber(v, { digits, style: 'fixed' });
 }
 
 /**
@@ -195,9 +170,7 @@ export function formatLive(v: number, digits = 3): string {
  */
 const SCIENTIFIC = /^(sigma\d|sigmamin|kappa|manip|err|track|dtheta|fderr|phi\d|lambda|lambdaused)$/;
 
-/** The text of live number `name` (see formatLive). */
+/** The text of live number `name`. */
 export function formatLiveName(name: string, v: number, digits = 3): string {
-  if (SCIENTIFIC.test(name) || !Number.isFinite(v) || Math.abs(v) >= 1e4) return formatLive(v, digits);
-  const t = v.toFixed(digits);
-  return Number(t) === 0 ? (0).toFixed(digits) : t.replace('-', '−');
+  return formatNumber(v, { digits, style: SCIENTIFIC.test(name) ? 'fixed' : 'decimals' });
 }

@@ -9,14 +9,12 @@
  *   Caption, in Markdown.
  *   :::
  */
-import { IK_METHODS } from '../../solver/ik/index.ts';
+import { IK_METHODS, SAFEGUARDS } from '../../solver/ik/index.ts';
+import { PRESET_KEY_HELP, parsePresetKey } from '../../solver/presets.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
 export type DirectiveName = (typeof DIRECTIVE_NAMES)[number];
 
-export const PRESET_OPTIONS = ['planar2', 'planar3', 'lamp', 'arm7', 'puma6'] as const;
-/** `snake-N`, N from 2 to 100, is also a preset. */
-export const SNAKE_PATTERN = /^snake-(\d{1,3})$/;
 export const SOLVE_MODES = ['live', 'step', 'off'] as const;
 export const FIGURE_CONTROLS = ['sliders', 'lambda', 'method', 'step', 'play', 'reset'] as const;
 export const FIGURE_OVERLAYS = ['frames', 'columns', 'ellipsoid', 'singular', 'trail', 'dx', 'goal'] as const;
@@ -33,7 +31,7 @@ export const PLOTS_NEEDING_PATH: readonly PlotKind[] = ['lambda-tradeoff', 'path
 export const EXERCISE_KINDS = ['numeric', 'choice', 'predict', 'task'] as const;
 export type ExerciseKind = (typeof EXERCISE_KINDS)[number];
 /**
- * Scene tasks, checked by the solver on the figure's state (see src/ui/lesson/checks.ts):
+ * Scene tasks, checked by the solver on the figure's state (see src/model/lesson/checks.ts):
  * - kappa-above value=V: κ of the figure's Jacobian exceeds V
  * - sigma-min-below value=V: σ_min below V
  * - error-below value=V: ‖G − E‖ below V (the goal is reached)
@@ -66,7 +64,7 @@ export interface OptionSpec { type: OptionType; required?: boolean; doc: string 
 export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
   figure: {
     id: { type: { type: 'id' }, required: true, doc: 'name other directives use in figure=' },
-    preset: { type: { type: 'preset' }, required: true, doc: 'planar2, planar3, lamp, arm7, puma6 or snake-N' },
+    preset: { type: { type: 'preset' }, required: true, doc: PRESET_KEY_HELP },
     theta: { type: { type: 'numbers', min: -100, max: 100 }, doc: 'start pose Θ (rad), one number per joint; default the preset home' },
     goal: { type: { type: 'numbers', min: -100, max: 100 }, doc: 'goal G, x,y or x,y,z (world); default: none for solve=off, else E of the start pose' },
     solve: { type: { type: 'enum', values: SOLVE_MODES }, doc: 'live: iterate toward G every frame; step: one iteration per Step; off: Θ from the sliders only' },
@@ -75,7 +73,7 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     overlays: { type: { type: 'list', values: FIGURE_OVERLAYS }, doc: 'what the scene draws besides the arm' },
     method: { type: { type: 'enum', values: IK_METHODS }, doc: 'dls (default), pinv, sdls, transpose' },
     lambda: { type: { type: 'number', min: 0, max: 10 }, doc: 'damping λ for dls' },
-    variable: { type: { type: 'bool' }, doc: 'variable damping (default false in lessons: λ as given)' },
+    safeguards: { type: { type: 'list', values: SAFEGUARDS }, doc: 'safeguards beyond the lecture’s iteration (default: none)' },
     maxstep: { type: { type: 'number', min: 1e-4, max: 100 }, doc: 'largest ‖dX‖ per iteration' },
     path: { type: { type: 'path' }, doc: 'goal waypoints x,y[,z];x,y[,z];… for play and path plots' },
     compare: { type: { type: 'enum', values: IK_METHODS }, doc: 'a ghost arm driven by this method toward the same goal' },
@@ -150,9 +148,7 @@ export function parsePath(s: string): number[][] {
 }
 
 export function isPresetOption(s: string): boolean {
-  if ((PRESET_OPTIONS as readonly string[]).includes(s)) return true;
-  const m = SNAKE_PATTERN.exec(s);
-  return !!m && Number(m[1]) >= 2 && Number(m[1]) <= 100;
+  return parsePresetKey(s) !== null;
 }
 
 /**
@@ -172,7 +168,7 @@ export function validateOptions(name: DirectiveName, opts: Map<string, string>):
         if (!/^[a-z][a-z0-9-]{0,39}$/.test(raw)) bad('must be a name of lower-case letters, digits and -');
         break;
       case 'preset':
-        if (!isPresetOption(raw)) bad(`must be one of ${PRESET_OPTIONS.join(', ')} or snake-N (N from 2 to 100)`);
+        if (!isPresetOption(raw)) bad(`must be ${PRESET_KEY_HELP}`);
         break;
       case 'enum':
         if (!t.values.includes(raw)) bad(`must be one of ${t.values.join(', ')}`);

@@ -1,25 +1,27 @@
 /**
  * One interactive figure of a lesson: the three.js scene (only while it is on screen), the
- * controls under it (joint sliders, λ, method, Step, Play, Reset) and the solver loop. Its
- * state lives in a FigureModel, so formulas, plots and exercises work whether or not the scene
- * exists (off screen, or without WebGL).
+ * controls under it (joint sliders, λ, method, Step, Play, Reset), the line that says which
+ * method and safeguards run, and the solver loop. Its state lives in an IKModel (through
+ * Figure), so formulas, plots and exercises work whether or not the scene exists (off screen,
+ * or without WebGL).
  */
 import type { LessonScene } from './scene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../../scene/webgl.ts';
 import { IK_METHODS, type IKMethod } from '../../solver/ik/index.ts';
-import { FigureModel, type FigureOptions, pathSamples } from '../../model/lesson/figureModel.ts';
-import { pathStart } from '../../model/lesson/checks.ts';
-import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
+import type { IKModel, IKState } from '../../model/ikModel.ts';
+import { describeStatus } from '../../model/describe.ts';
+import { subscript } from '../../model/format.ts';
+import { figurePathSetup } from '../../model/lesson/checks.ts';
+import { Figure, type FigureOptions, figureSettingsText, pathSamples } from '../../model/lesson/figure.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
+import { LAMBDA_SLIDER_STEPS, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
-import type { PresetName } from '../../solver/presets.ts';
+import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { el } from '../../widgets/dom.ts';
 
 /** Solver time per animation frame in live mode (each arm), and its cap in iterations. */
 const FRAME_BUDGET_MS = 4;
 const LIVE_MAX_STEPS = 60;
-/** The λ slider: position 0 is λ = 0, then λ from 10^LAMBDA_LOG_MIN to 10^LAMBDA_LOG_MAX. */
-const LAMBDA_LOG_MIN = -3, LAMBDA_LOG_MAX = 0, LAMBDA_STEPS = 300;
 /**
  * WebGL contexts kept alive at once: a figure that leaves the view pauses and keeps its scene
  * (so the page still shows it), and the least recently seen paused one is freed beyond this.
@@ -35,26 +37,9 @@ const PLAY_RATE = 12;
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
-const METHOD_NAMES: Record<IKMethod, string> = {
-  dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped', transpose: 'Jacobian transpose',
-};
-
-
-export function lambdaFromSlider(t: number): number {
-  return t <= 0 ? 0 : 10 ** (LAMBDA_LOG_MIN + ((LAMBDA_LOG_MAX - LAMBDA_LOG_MIN) * (t - 1)) / (LAMBDA_STEPS - 1));
-}
-
-export function sliderFromLambda(l: number): number {
-  if (!(l > 0)) return 0;
-  const t = 1 + ((Math.log10(l) - LAMBDA_LOG_MIN) / (LAMBDA_LOG_MAX - LAMBDA_LOG_MIN)) * (LAMBDA_STEPS - 1);
-  return Math.max(1, Math.min(LAMBDA_STEPS, Math.round(t)));
-}
-
-
 export class LessonFigure implements ExerciseFigure {
-  readonly model: FigureModel;
-  /** The ghost arm's solver state (compare=…), driven toward the same goal. */
-  readonly ghost: FigureModel | null;
+  /** The figure's state: its options and its IK model (the compare arm, if any, is in the model). */
+  readonly figure: Figure;
   private scene: LessonScene | null = null;
   private sceneLoading = false;
   private raf = 0;
@@ -68,39 +53,38 @@ export class LessonFigure implements ExerciseFigure {
   private readonly sliders: { input: HTMLInputElement; out: HTMLOutputElement }[] = [];
   private lambdaInput: HTMLInputElement | null = null;
   private lambdaOut: HTMLOutputElement | null = null;
+  private methodSelect: HTMLSelectElement | null = null;
   private statusEl: HTMLElement;
+  private readonly settingsEl: HTMLElement;
   private readonly openLink = el('a', '');
   /** Frames drawn (for tests and the stats line). */
   framesDrawn = 0;
 
   constructor(readonly element: HTMLElement, readonly options: FigureOptions, private readonly reducedMotion: boolean) {
-    this.model = new FigureModel(options);
-    this.ghost = options.compare ? new FigureModel({ ...options, method: options.compare }) : null;
+    this.figure = new Figure(options);
     this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
     this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
     this.statusEl = el('p', 'figure-status');
     this.statusEl.setAttribute('aria-live', 'polite');
+    // which method and which safeguards run, from the options themselves (it cannot drift)
+    this.settingsEl = element.querySelector<HTMLElement>('.figure-settings') ?? el('p', 'figure-settings');
     this.buildControls();
     this.model.subscribe(() => { this.syncControls(); this.wake(); });
   }
 
   // ------------------------------------------------------------ FigureHandle (for widgets)
-  get id() { return this.model.id; }
-  get chain() { return this.model.chain; }
-  get config() { return this.model.config; }
-  state() { return this.model.state(); }
-  subscribe(cb: () => void) { return this.model.subscribe(cb); }
-  setTheta(theta: ArrayLike<number>) { this.model.setTheta(theta); this.ghost?.setTheta(theta); }
-  setGoal(goal: ArrayLike<number>) { this.model.setGoal(goal); this.ghost?.setGoal(goal); this.wake(); }
-  lambda() { return this.model.lambda(); }
-  method() { return this.model.method(); }
-  status() { return this.model.status; }
-
-  setLambda(l: number): void {
-    this.model.setLambda(l);
-    if (this.ghost && this.ghost.method() === 'dls') this.ghost.setLambda(l);
-    this.wake();
-  }
+  get id() { return this.figure.id; }
+  get chain() { return this.figure.chain; }
+  get config() { return this.figure.config; }
+  get model(): IKModel { return this.figure.model; }
+  state(): IKState { return this.figure.state(); }
+  subscribe(cb: () => void) { return this.figure.subscribe(cb); }
+  setTheta(theta: ArrayLike<number>) { this.figure.setTheta(theta); }
+  setGoal(goal: ArrayLike<number>) { this.figure.setGoal(goal); }
+  lambda() { return this.figure.lambda(); }
+  method() { return this.figure.method(); }
+  status() { return this.figure.status(); }
+  setLambda(l: number): void { this.figure.setLambda(l); }
 
   /** Predict exercises: do `action` and resolve when it is over. */
   run(action: 'solve' | 'play' | 'step'): Promise<void> {
@@ -109,8 +93,7 @@ export class LessonFigure implements ExerciseFigure {
     if (action === 'solve') {
       return new Promise((done) => {
         if (this.reducedMotion || !this.running) {
-          if (this.model.status === 'running') this.model.step(RUN_MAX_ITERATIONS);
-          if (this.ghost?.status === 'running') this.ghost.step(RUN_MAX_ITERATIONS);
+          this.figure.step(RUN_MAX_ITERATIONS);
           done();
         } else { this.solving = { left: RUN_MAX_ITERATIONS, done }; this.wake(); }
       });
@@ -119,51 +102,42 @@ export class LessonFigure implements ExerciseFigure {
   }
 
   /**
-   * Move the goal along the path, one iteration per sample, with the lecture's plain iteration
-   * from the same start as the path plots and checks: what plays is what they replay.
+   * Move the goal along the path, one iteration per sample, from the start every replay of the
+   * path uses (the path plots and checks replay the same): what plays is what they replay.
    */
   play(): Promise<void> {
     const samples = pathSamples(this.config, this.chain);
     if (!samples.length) return Promise.resolve();
     this.playing = null; this.solving = null;
-    this.model.reset(); this.ghost?.reset();
-    const start = pathStart(this, samples);
-    for (const m of [this.model, this.ghost]) {
-      if (!m) continue;
-      m.setTheta(start);
-      m.setGoal(samples[0]);
-      m.setPlain(true);
-    }
+    this.figure.reset();
+    this.model.setTheta(figurePathSetup(this.config).start);
+    this.model.setGoal(samples[0]);
     this.scene?.clearTrail();
-    const finish = () => { this.model.setPlain(false); this.ghost?.setPlain(false); };
     return new Promise((done) => {
       if (this.reducedMotion || !this.running) {
         for (const g of samples) this.advancePlay(g);
-        finish();
         done();
         return;
       }
-      this.playing = { samples, i: 0, last: 0, done: () => { finish(); done(); } };
+      this.playing = { samples, i: 0, last: 0, done };
       this.wake();
     });
   }
 
   private advancePlay(g: number[]): void {
-    this.model.setGoal(g); this.model.step(1);
-    if (this.ghost) { this.ghost.setGoal(g); this.ghost.step(1); }
+    this.model.setGoal(g);
+    this.model.step(1);
     this.scene?.pushTrail();
   }
 
   stepOnce(): void {
     this.model.step(1);
-    this.ghost?.step(1);
     this.wake();
   }
 
   reset(): void {
     this.playing = null; this.solving = null;
-    this.model.reset(); this.ghost?.reset();
-    if (this.lambdaInput) this.lambdaInput.value = String(sliderFromLambda(this.model.lambda()));
+    this.figure.reset();
     this.scene?.clearTrail();
     this.wake();
   }
@@ -179,14 +153,14 @@ export class LessonFigure implements ExerciseFigure {
         const lo = Number.isFinite(chain.lower[j]) ? Math.ceil(chain.lower[j] * toDeg * 10) / 10 : -180;
         const hi = Number.isFinite(chain.upper[j]) ? Math.floor(chain.upper[j] * toDeg * 10) / 10 : 180;
         const label = el('label', 'slider');
-        const name = el('span', 'slider-name', `θ${String(j + 1).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)])}`);
+        const name = el('span', 'slider-name', `θ${subscript(j + 1)}`);
         const input = el('input', '');
         input.type = 'range'; input.min = String(lo); input.max = String(hi); input.step = String(SLIDER_STEP_DEG);
-        input.value = String(this.model.state().theta[j] * toDeg);
+        input.value = String(this.state().theta[j] * toDeg);
         input.setAttribute('aria-label', `θ${j + 1}, joint ${chain.jointNames[j]}, in degrees`);
         const out = el('output', 'slider-value');
         input.addEventListener('input', () => {
-          const th = Float64Array.from(this.model.state().theta);
+          const th = Float64Array.from(this.state().theta);
           th[j] = Number(input.value) / toDeg;
           this.setTheta(th);
         });
@@ -200,11 +174,11 @@ export class LessonFigure implements ExerciseFigure {
     if (c.has('lambda')) {
       const label = el('label', 'slider lambda-slider');
       const input = el('input', '');
-      input.type = 'range'; input.min = '0'; input.max = String(LAMBDA_STEPS); input.step = '1';
-      input.value = String(sliderFromLambda(this.model.lambda()));
+      input.type = 'range'; input.min = '0'; input.max = String(LAMBDA_SLIDER_STEPS); input.step = '1';
+      input.value = String(sliderFromLambda(this.lambda(), chain));
       input.setAttribute('aria-label', 'Damping λ (log scale; the far left is λ = 0)');
       const out = el('output', 'slider-value');
-      input.addEventListener('input', () => this.setLambda(lambdaFromSlider(Number(input.value))));
+      input.addEventListener('input', () => this.setLambda(lambdaFromSlider(Number(input.value), chain)));
       label.append(el('span', 'slider-name', 'λ'), input, out);
       box.append(label);
       this.lambdaInput = input; this.lambdaOut = out;
@@ -213,10 +187,11 @@ export class LessonFigure implements ExerciseFigure {
       const label = el('label', 'method-select', 'Method ');
       const sel = el('select', '');
       for (const m of IK_METHODS) { const o = el('option', '', METHOD_NAMES[m]); o.value = m; sel.append(o); }
-      sel.value = this.model.method();
-      sel.addEventListener('change', () => { this.model.setMethod(sel.value as IKMethod); this.wake(); });
+      sel.value = this.method();
+      sel.addEventListener('change', () => { this.figure.setMethod(sel.value as IKMethod); this.wake(); });
       label.append(sel);
       row.append(label);
+      this.methodSelect = sel;
     }
     const btn = (text: string, f: () => void, cls: string) => {
       const b = el('button', cls, text); b.type = 'button'; b.addEventListener('click', f); row.append(b); return b;
@@ -226,38 +201,48 @@ export class LessonFigure implements ExerciseFigure {
     btn('Reset', () => this.reset(), 'figure-reset');
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
-    this.openLink.title = 'The same chain, pose, goal and method in the playground';
+    this.openLink.title = 'The same chain, pose, goal, method and safeguards in the playground';
     row.append(this.openLink, this.statusEl);
     box.append(row);
+    if (!this.settingsEl.isConnected) box.append(this.settingsEl);
     this.syncControls();
   }
 
   private syncControls(): void {
-    const s = this.model.state();
+    const s = this.state();
     this.sliders.forEach(({ input, out }, j) => {
       const deg = (s.theta[j] * 180) / Math.PI;
       if (document.activeElement !== input) input.value = String(deg);
       out.textContent = `${formatLiveName('deg', deg, 1)}° · ${formatLiveName('theta', s.theta[j], 2)} rad`;
     });
-    if (this.lambdaOut) this.lambdaOut.textContent = formatLive(this.model.lambda(), 3);
+    if (this.lambdaOut) this.lambdaOut.textContent = formatLive(s.lambda, 3);
+    if (this.lambdaInput && document.activeElement !== this.lambdaInput) this.lambdaInput.value = String(sliderFromLambda(s.lambda, this.chain));
+    if (this.methodSelect && this.methodSelect.value !== s.method) this.methodSelect.value = s.method;
+    this.settingsEl.textContent = figureSettingsText(s, this.options);
     this.openLink.href = `../index.html?${this.playgroundQuery()}`;
-    const r = s.record, st = this.model.status;
-    const words = st === 'running' ? (this.options.solve === 'off' || !s.goal ? '' : r.positionError < this.model.solver.options.tolerance ? 'at the goal' : this.options.solve === 'step' ? 'press Step' : 'iterating') : st;
+    const r = s.record;
+    let words = '';
+    if (s.goal && this.options.solve !== 'off') {
+      words = s.status !== 'running' ? describeStatus(s, s).short
+        : r.positionError < s.tolerance ? 'at the goal' : this.options.solve === 'step' ? 'press Step' : 'iterating';
+    }
     this.statusEl.textContent = `${words ? `${words} · ` : ''}κ = ${formatLive(r.kappa, 1)}${s.goal ? ` · ‖G − E‖ = ${formatLive(r.positionError, 3)}` : ''}`;
+    this.statusEl.title = s.status !== 'running' ? describeStatus(s, s).sentence : '';
   }
 
-  /** The figure's situation as playground URL state (see src/ui/urlState.ts). */
+  /** The figure's situation as playground URL state (see src/model/urlState.ts). */
   private playgroundQuery(): string {
-    const s = this.model.state(), snake = /^snake-(\d+)$/.exec(this.options.preset);
+    const s = this.state();
     return serializeState({
       ...DEFAULT_STATE,
-      preset: (snake ? 'snake' : this.options.preset) as PresetName,
-      links: snake ? Number(snake[1]) : DEFAULT_STATE.links,
+      preset: this.options.preset,
       theta: Array.from(s.theta),
       goal: s.goal ? [s.goal[0], s.goal[1], s.goal[2]] : null,
-      method: this.model.method(),
-      lambda: this.model.method() === 'dls' ? this.model.lambda() : null,
-      compare: this.options.compare === 'pinv',
+      method: s.method,
+      lambda: s.method === 'dls' ? s.lambda : null,
+      maxStep: this.options.maxStep !== undefined ? this.options.maxStep / this.chain.scale : null,
+      safeguards: [...s.safeguards],
+      compare: this.options.compare ? this.options.compare : 'off',
     });
   }
 
@@ -278,7 +263,7 @@ export class LessonFigure implements ExerciseFigure {
     this.raf = 0;
     // an animation in progress finishes at once
     if (this.playing) { const p = this.playing; this.playing = null; for (; p.i < p.samples.length; p.i++) this.advancePlay(p.samples[p.i]); p.done(); }
-    if (this.solving) { const s = this.solving; this.solving = null; if (this.model.status === 'running') this.model.step(s.left); s.done(); }
+    if (this.solving) { const s = this.solving; this.solving = null; this.model.step(s.left); s.done(); }
   }
 
   wake(): void {
@@ -349,12 +334,12 @@ export class LessonFigure implements ExerciseFigure {
       busy = true;
     } else if (this.solving) {
       const s = this.solving;
-      this.model.step(1); this.ghost?.step(1);
-      if (--s.left <= 0 || this.model.status !== 'running') { this.solving = null; s.done(); }
+      this.model.step(1);
+      if (--s.left <= 0 || this.state().status !== 'running') { this.solving = null; s.done(); }
       busy = true;
-    } else if (this.options.solve === 'live' && this.model.state().goal) {
-      if (this.model.status === 'running') { this.model.step(LIVE_MAX_STEPS, FRAME_BUDGET_MS); busy = true; }
-      if (this.ghost?.status === 'running') { this.ghost.step(LIVE_MAX_STEPS, FRAME_BUDGET_MS); busy = true; }
+    } else if (this.model.wantsStep()) {
+      this.model.step(LIVE_MAX_STEPS, FRAME_BUDGET_MS);
+      busy = true;
     }
     if (this.dirty) this.draw();
     this.inLoop = false;
@@ -376,3 +361,4 @@ export class LessonFigure implements ExerciseFigure {
     this.disposeScene();
   }
 }
+

@@ -6,13 +6,12 @@
  */
 import 'katex/dist/katex.min.css';
 import './lesson.css';
-import { LESSON_COLORS, cssColor } from '../../theme/palette.ts';
-import { FigureOptionError, readFigureOptions } from '../../model/lesson/figureModel.ts';
+import { LESSON_COLORS, LESSON_PLOT_COLORS, cssColor } from '../../theme/palette.ts';
+import { FigureOptionError, readFigureOptions } from '../../model/lesson/figure.ts';
 import { type ExerciseController, setupExercise } from '../../widgets/lesson/exercises.ts';
 import { bindFormula } from '../../widgets/lesson/liveFormula.ts';
 import { lessonProgress, resetProgress } from '../../widgets/lesson/progress.ts';
 import type { PlotKind } from '../../model/lesson/schema.ts';
-import type { PlotColors } from '../../widgets/lesson/types.ts';
 import { LessonFigure } from './figure.ts';
 
 type PlotKindName = PlotKind;
@@ -33,12 +32,7 @@ if (teacher) {
   }
 }
 
-const plotColors: PlotColors = {
-  background: '#fbfbf8', text: '#1d1f23', axis: '#5b6068', grid: '#dcdcd6',
-  pinv: cssColor(LESSON_COLORS.pinv), dls: cssColor(LESSON_COLORS.dls), goal: cssColor(LESSON_COLORS.goal),
-  effector: cssColor(LESSON_COLORS.effector), link: cssColor(LESSON_COLORS.link), u: cssColor(LESSON_COLORS.u),
-  v: cssColor(LESSON_COLORS.v), ellipsoid: cssColor(LESSON_COLORS.ellipsoid),
-};
+const plotColors = LESSON_PLOT_COLORS;
 
 function optionsOf(e: Element): Map<string, string> {
   const m = new Map<string, string>();

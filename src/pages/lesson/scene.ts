@@ -1,8 +1,8 @@
 /**
  * The three.js part of a lesson figure, loaded when the first figure of a page scrolls into
  * view (the text, formulas and exercises do not wait for three.js): the stage, the arm, its
- * ghost, the overlays and goal dragging. It draws a FigureModel's state; it holds no state of
- * its own beyond the trail.
+ * ghost, the overlays and goal dragging. It draws the figure's IK state (the ghost is the
+ * state's compare arm); it holds no state of its own beyond the trail.
  */
 import { Vector3 } from 'three';
 import { Stage, WebGLUnavailableError } from '../../scene/stage.ts';
@@ -10,8 +10,8 @@ import { ArmView } from '../../scene/armView.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { ColumnArrows, FrameAxes } from '../../scene/overlays.ts';
 import { LESSON_THEME } from '../../theme/palette.ts';
-import { computeFrames } from '../../solver/kinematics.ts';
-import type { FigureModel, FigureOptions } from '../../model/lesson/figureModel.ts';
+import type { IKModel } from '../../model/ikModel.ts';
+import type { FigureOptions } from '../../model/lesson/figure.ts';
 
 /**
  * The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian): larger than the
@@ -23,8 +23,7 @@ const FRAME_AXIS_LENGTH = 0.2;
 
 export interface SceneHost {
   readonly options: FigureOptions;
-  readonly model: FigureModel;
-  readonly ghost: FigureModel | null;
+  readonly model: IKModel;
   setGoal(goal: number[]): void;
   /** Something changed on screen (camera, context): draw again. */
   wake(): void;
@@ -37,7 +36,6 @@ export class LessonScene {
   private readonly drag: GoalDrag | null;
   private readonly frames: FrameAxes | null;
   private readonly columns: ColumnArrows | null;
-  private readonly ghostFrames: Float64Array;
   private readonly onKey: (e: KeyboardEvent) => void;
 
   /** Throws WebGLUnavailableError when the browser has no WebGL. */
@@ -50,9 +48,8 @@ export class LessonScene {
     this.view = new ArmView(chain, LESSON_THEME);
     (this.view.ellipsoid.material as { opacity: number }).opacity = 0.42;
     stage.scene.add(this.view.group);
-    this.ghostView = host.ghost ? new ArmView(chain, LESSON_THEME, true) : null;
+    this.ghostView = o.compare ? new ArmView(chain, LESSON_THEME, true) : null;
     if (this.ghostView) stage.scene.add(this.ghostView.group);
-    this.ghostFrames = new Float64Array(16 * (chain.n + 1));
     this.frames = o.overlays.has('frames') ? new FrameAxes(chain, FRAME_AXIS_LENGTH * s) : null;
     if (this.frames) stage.scene.add(this.frames.object);
     this.columns = o.overlays.has('columns') ? new ColumnArrows(chain, s) : null;
@@ -121,11 +118,7 @@ export class LessonScene {
     view.showJointSteps(o.solve === 'step' ? rec : null, s.frames);
     this.frames?.update(s.frames);
     this.columns?.update(s.frames, s.J6);
-    const ghost = this.host.ghost;
-    if (this.ghostView && ghost) {
-      computeFrames(o.chain, ghost.solver.theta, this.ghostFrames);
-      this.ghostView.update(this.ghostFrames);
-    }
+    if (this.ghostView && s.ghost) this.ghostView.update(s.ghost.frames);
     this.stage.render();
   }
 

@@ -9,7 +9,7 @@ import { runCheck } from '../../model/lesson/checks.ts';
 import { formatLive } from '../../model/lesson/liveValues.ts';
 import { lessonProgress, saveExercise } from './progress.ts';
 import { parseNumberOption, type TaskCheck } from '../../model/lesson/schema.ts';
-import type { FigureHandle } from './types.ts';
+import type { FigureHandle } from '../../model/lesson/figure.ts';
 import { el } from '../dom.ts';
 
 export type ExerciseState = 'new' | 'wrong' | 'correct';

@@ -4,7 +4,7 @@
  * animation frame. The MathML copy for screen readers is kept in step by position.
  */
 import { formatLiveName, liveValue } from '../../model/lesson/liveValues.ts';
-import type { FigureHandle } from './types.ts';
+import type { FigureHandle } from '../../model/lesson/figure.ts';
 
 interface Slot { name: string; digits: number; text: Text; mathml: Element | null; last: string }
 

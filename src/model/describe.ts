@@ -1,10 +1,14 @@
 /**
- * What a status means, in words that describe the test the solver actually ran, with the
- * numbers it ran it on. Every page shows these sentences and no others. Pure TypeScript.
+ * The words the pages use for the solver's state: what a status means, stating the test the
+ * solver actually ran with the numbers it ran it on, and which method and safeguards run.
+ * Every page shows these sentences and no others. Pure TypeScript.
  */
-import { DEFAULT_NEAR_SINGULAR_KAPPA, STALL_RELATIVE, STALL_WINDOW, UNREACHABLE_COSINE } from '../solver/ik/index.ts';
+import {
+  DEFAULT_NEAR_SINGULAR_KAPPA, type IKMethod, SAFEGUARD_INFO, STALL_RELATIVE, STALL_WINDOW, UNREACHABLE_COSINE, type Safeguard,
+} from '../solver/ik/index.ts';
+import { METHOD_NAMES } from './options.ts';
 import { distanceFromAnchor, reachBounds } from '../solver/task.ts';
-import { formatNumber, subscript } from './format.ts';
+import { formatNumber, formatTick, subscript } from './format.ts';
 import type { ArmState, IKState } from './ikModel.ts';
 
 export interface StatusText {
@@ -61,4 +65,43 @@ export function describeStatus(arm: ArmState, context: Pick<IKState, 'chain' | '
       return { code: 'stalled', short: 'stalled in a local minimum', sentence: `stalled in a local minimum: ${test}, with no joint held at a limit and J well conditioned (κ = ${f(rec.kappa)}; ‖G − E‖ = ${f(err)})` };
     }
   }
+}
+
+/** The safeguards of a list that act on a method (all of them when no method is given). */
+export function safeguardsActing(safeguards: readonly Safeguard[], method?: IKMethod): Safeguard[] {
+  return safeguards.filter((s) => method === undefined || SAFEGUARD_INFO[s].methods.includes(method));
+}
+
+/**
+ * Which iteration runs: "the lecture’s iteration (no safeguards)", or "safeguards on: …" with
+ * the names of those that act on the method.
+ */
+export function describeSafeguards(safeguards: readonly Safeguard[], method?: IKMethod): string {
+  const on = safeguardsActing(safeguards, method);
+  if (on.length === 0) return 'the lecture’s iteration (no safeguards)';
+  return `safeguards on: ${on.map((s) => SAFEGUARD_INFO[s].label).join(', ')}`;
+}
+
+/** The method (with its λ), then describeSafeguards: the caption line of a figure, a panel's summary. */
+export function describeSettings(o: { method?: IKMethod; lambda?: number; safeguards: readonly Safeguard[] }): string {
+  const method = o.method === undefined ? '' : `${METHOD_NAMES[o.method]}${o.method === 'dls' && o.lambda !== undefined ? ` (λ = ${formatTick(o.lambda)}${o.safeguards.includes('variable-damping') ? ' at most' : ''})` : ''}; `;
+  return `${method}${describeSafeguards(o.safeguards, o.method)}`;
+}
+
+/**
+ * The λ a panel shows as "used": the last step's; before any step, the next step's; with no
+ * step at all, the λ set. `reason` says why it differs from the λ set, from the safeguards.
+ */
+export function lambdaShown(s: Pick<IKState, 'method' | 'lambda' | 'safeguards' | 'lastStep' | 'record' | 'status'>): { value: number; of: 'last step' | 'next step' | 'set'; reason: string } {
+  const of = s.lastStep ? 'last step' : s.status === 'running' ? 'next step' : 'set';
+  const value = s.lastStep ? s.lastStep.lambda : s.status === 'running' ? s.record.lambda : s.method === 'dls' ? s.lambda : 0;
+  let reason = '';
+  if (s.method === 'dls' && of !== 'set') {
+    if (value > s.lambda * (1 + 1e-9)) reason = 'raised by the joint-step limit';
+    else if (value < s.lambda * (1 - 1e-9)) {
+      const v = s.safeguards.includes('variable-damping'), e = s.safeguards.includes('error-scaled-damping');
+      reason = v && e ? 'variable and error-scaled damping' : v ? 'variable damping' : e ? 'error-scaled damping' : '';
+    }
+  } else if (of === 'set' && s.method === 'dls') reason = 'as set; no step taken';
+  return { value, of, reason };
 }

@@ -1,0 +1,179 @@
+/**
+ * A lesson figure without its pixels: its options (read from the figure directive, with the same
+ * checks the build makes) and its IK model. The build uses it for the first numbers of a live
+ * formula and for the numbers quoted in the prose; the page for everything the widgets read, so
+ * that formulas, plots and exercises work before, and without, the WebGL scene. Pure TypeScript.
+ */
+import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
+import { type IKMethod, type Safeguard } from '../../solver/ik/index.ts';
+import { computeFrames } from '../../solver/kinematics.ts';
+import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
+import type { Vec3 } from '../../solver/types.ts';
+import { describeSettings } from '../describe.ts';
+import { formatNumber } from '../format.ts';
+import { IKModel, type IKState } from '../ikModel.ts';
+import type { CompareSetting, Mode } from '../options.ts';
+import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parseNumberOption, parsePath, validateOptions } from './schema.ts';
+
+export type SolveMode = 'live' | 'step' | 'off';
+/** A figure's height in CSS pixels when the lesson does not say. */
+export const DEFAULT_FIGURE_HEIGHT = 420;
+export type FigureControl = (typeof FIGURE_CONTROLS)[number];
+export type FigureOverlay = (typeof FIGURE_OVERLAYS)[number];
+
+export interface FigureOptions {
+  readonly id: string;
+  /** The preset key (planar2, snake-20, …). */
+  readonly preset: string;
+  readonly chain: Chain;
+  /** The start pose Θ₀ (paths are replayed from the pose that reaches their first waypoint, solved from it). */
+  readonly theta0: Float64Array;
+  /** The start goal (world), or null for a figure without one. */
+  readonly goal0: Vec3 | null;
+  readonly solve: SolveMode;
+  readonly drag: boolean;
+  readonly controls: ReadonlySet<FigureControl>;
+  readonly overlays: ReadonlySet<FigureOverlay>;
+  readonly method: IKMethod;
+  readonly lambda: number;
+  /** Largest ‖dX‖ per iteration (task units), or undefined for the default (the reach). */
+  readonly maxStep: number | undefined;
+  /** The safeguards on (none: the lecture's iteration). */
+  readonly safeguards: readonly Safeguard[];
+  /** Goal waypoints (world, 3 numbers each), or null. */
+  readonly path: readonly (readonly number[])[] | null;
+  /** A ghost arm driven by this method toward the same goal, or null. */
+  readonly compare: IKMethod | null;
+  readonly height: number;
+}
+
+/** An error in a figure's options; `message` names the option. */
+export class FigureOptionError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'FigureOptionError';
+  }
+}
+
+/** World point from an option's x,y or x,y,z (the planar arms lie in z = 0). */
+function point(chain: Chain, v: number[], what: string): Vec3 {
+  if (v.length === 2 && chain.planar) return inPlane(chain, [v[0], v[1], 0]);
+  if (v.length === 3) return inPlane(chain, v);
+  throw new FigureOptionError(`${what} must have ${chain.planar ? '2 or 3' : '3'} numbers (got ${v.length})`);
+}
+
+/** Read and check a figure's options (the same checks the build makes). */
+export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOptions {
+  const errs = validateOptions('figure', new Map(opts));
+  if (errs.length) throw new FigureOptionError(errs.join('; '));
+  const preset = parsePresetKey(opts.get('preset')!)!;
+  const p = presetByKey(preset);
+  const chain = createChain(p.spec);
+  const nums = (k: string) => opts.get(k)!.split(',').map(parseNumberOption);
+  const theta0 = Float64Array.from(opts.has('theta') ? nums('theta') : p.home);
+  if (theta0.length !== chain.n) throw new FigureOptionError(`figure option theta: ${preset} has ${chain.n} joints, so theta needs ${chain.n} numbers (got ${theta0.length})`);
+  const solve = (opts.get('solve') ?? 'live') as SolveMode;
+  let goal0: Vec3 | null = opts.has('goal') ? point(chain, nums('goal'), 'figure option goal') : null;
+  const path = opts.has('path') ? parsePath(opts.get('path')!).map((q, i) => point(chain, q, `figure option path, waypoint ${i + 1},`)) : null;
+  if (!goal0 && path) goal0 = path[0];
+  if (!goal0 && solve !== 'off') {
+    const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
+    goal0 = [f[16 * chain.n + 12], f[16 * chain.n + 13], f[16 * chain.n + 14]];
+  }
+  const list = <T extends string>(k: string) => new Set((opts.get(k) ?? '').split(',').map((x) => x.trim()).filter(Boolean) as T[]);
+  const maxStepOpt = opts.get('maxstep');
+  return {
+    id: opts.get('id')!,
+    preset,
+    chain,
+    theta0,
+    goal0,
+    solve,
+    drag: opts.has('drag') ? opts.get('drag') === 'true' : solve !== 'off',
+    controls: list<FigureControl>('controls'),
+    overlays: list<FigureOverlay>('overlays'),
+    method: (opts.get('method') ?? 'dls') as IKMethod,
+    lambda: opts.has('lambda') ? parseNumberOption(opts.get('lambda')!) : 0.05 * chain.scale,
+    maxStep: maxStepOpt !== undefined ? parseNumberOption(maxStepOpt) : undefined,
+    safeguards: [...list<Safeguard>('safeguards')],
+    path,
+    compare: (opts.get('compare') ?? null) as IKMethod | null,
+    height: opts.has('height') ? parseNumberOption(opts.get('height')!) : DEFAULT_FIGURE_HEIGHT,
+  };
+}
+
+const MODE_OF: Record<SolveMode, Mode> = { live: 'live', step: 'step', off: 'pause' };
+
+/** The IK model of a figure, at its start: Θ₀, G₀, its method, λ, largest step and safeguards. */
+export function figureModel(o: FigureOptions): IKModel {
+  return new IKModel({
+    chain: o.chain, chainKey: o.preset, theta: o.theta0, goal: o.goal0, method: o.method, lambda: o.lambda,
+    ...(o.maxStep !== undefined ? { maxStep: o.maxStep } : {}),
+    safeguards: o.safeguards, compare: (o.compare ?? 'off') as CompareSetting, mode: MODE_OF[o.solve],
+  });
+}
+
+/** A figure as the widgets see it: the Figure below, or the page's LessonFigure around one. */
+export interface FigureHandle {
+  readonly id: string;
+  readonly chain: Chain;
+  readonly config: FigureOptions;
+  readonly model: IKModel;
+  /** The current state (always valid; computed without WebGL). */
+  state(): IKState;
+  /** Called after every change; returns an unsubscribe function. */
+  subscribe(cb: () => void): () => void;
+  setTheta(theta: ArrayLike<number>): void;
+  setGoal(goal: ArrayLike<number>): void;
+  /** λ now (the figure's λ slider may change it). */
+  lambda(): number;
+  /** The method now (the figure's method menu may change it). */
+  method(): IKMethod;
+}
+
+/**
+ * A figure's state and its setters, for the widgets (formulas, plots, exercises) and the build.
+ * The page's LessonFigure adds the controls and the scene.
+ */
+export class Figure implements FigureHandle {
+  readonly id: string;
+  readonly chain: Chain;
+  readonly model: IKModel;
+
+  constructor(readonly config: FigureOptions) {
+    this.id = config.id;
+    this.chain = config.chain;
+    this.model = figureModel(config);
+  }
+
+  state(): IKState { return this.model.state(); }
+  subscribe(cb: () => void): () => void { return this.model.subscribe(cb); }
+  setTheta(theta: ArrayLike<number>): void { this.model.setTheta(theta); }
+  setGoal(goal: ArrayLike<number>): void { this.model.setGoal(goal); }
+  setLambda(lambda: number): void { this.model.setLambda(lambda); }
+  setMethod(method: IKMethod): void { this.model.setMethod(method); }
+  lambda(): number { return this.model.state().lambda; }
+  method(): IKMethod { return this.model.state().method; }
+  status(): string { return this.model.state().status; }
+  /** Up to `count` iterations (within budgetMs); the number taken. */
+  step(count = 1, budgetMs = Infinity): number { return this.model.step(count, budgetMs); }
+
+  /** Back to the start: Θ₀, G₀, the figure's method and λ. */
+  reset(): void {
+    const c = this.config, m = this.model;
+    m.setMethod(c.method);
+    m.setLambda(c.lambda);
+    if (c.goal0) m.setGoal(c.goal0);
+    m.reset();
+  }
+}
+
+/** The line under a figure: its method, λ and safeguards, and the compare arm's method. */
+export function figureSettingsText(s: IKState, o: FigureOptions): string {
+  const main = describeSettings({ method: s.method, lambda: s.lambda, safeguards: s.safeguards });
+  const ghost = s.ghost ? ` The translucent arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.` : '';
+  const step = o.maxStep !== undefined ? ` Steps of at most ‖dX‖ = ${formatNumber(o.maxStep, { digits: 3 })}.` : '';
+  return `Runs ${main}.${step}${ghost}`;
+}
+
+export { PATH_SPACING, pathSamples } from '../goalPath.ts';

@@ -1,0 +1,125 @@
+/**
+ * The playground's panel (lil-gui): chain, method, λ, mode, the Safeguards group, display
+ * toggles, compare, orientation goal, the largest step, the tolerance and the iterations per
+ * frame. Every control calls a model setter (or a page action); `sync` reads the model's state
+ * back into every control in one place, so nothing the panel shows can go stale.
+ */
+import GUI, { type Controller } from 'lil-gui';
+import type { IKModel, IKState } from '../../model/ikModel.ts';
+import { formatNumber } from '../../model/format.ts';
+import {
+  IK_METHODS, LAMBDA_SLIDER_STEPS, MAX_STEP_RANGE, METHOD_NAMES, MODES, type Mode, SAFEGUARDS, type Safeguard, TOLERANCE_EXPONENTS,
+  lambdaFromSlider, sliderFromLambda, toleranceFor,
+} from '../../model/options.ts';
+import { SAFEGUARD_INFO } from '../../solver/ik/index.ts';
+import { FIXED_PRESETS, SNAKE_DEFAULT_LINKS } from '../../solver/presets.ts';
+import type { DisplayToggles } from './view.ts';
+
+/** What the panel asks of the page beyond the model. */
+export interface PanelActions {
+  /** Switch to a preset key, or 'custom' (the last chain loaded from JSON). */
+  setChain(key: string): void;
+  setOrientationGoal(on: boolean): void;
+  /** Something the scene shows changed (a display toggle). */
+  redraw(): void;
+  clearTrail(): void;
+}
+
+/** Page settings the panel owns (not the solver's): display toggles and iterations per frame. */
+export interface PageSettings extends DisplayToggles {
+  stepsPerFrame: number;
+  toleranceExp: number;
+}
+
+export const MAX_STEPS_PER_FRAME = 60;
+
+export class Controls {
+  readonly gui: GUI;
+  private readonly values = {
+    chain: 'planar3', method: 'dls' as string, lambda: 0, mode: 'live' as Mode, compare: false, orientation: false,
+    maxStep: 1, toleranceExp: -7, stepsPerFrame: MAX_STEPS_PER_FRAME,
+    ellipsoid: true, singular: false, trail: true, frames: false,
+    safeguards: Object.fromEntries(SAFEGUARDS.map((s) => [s, false])) as Record<Safeguard, boolean>,
+  };
+  private chainCtl: Controller;
+  private readonly lambdaCtl: Controller;
+  private readonly safeguardCtls = new Map<Safeguard, Controller>();
+  readonly safeguardsFolder: GUI;
+  readonly pathFolder: GUI;
+  private chainKeys: string[];
+  /** What the panel last showed (for display()). */
+  readonly displayed = { lambdaMax: NaN, method: '', safeguards: [] as Safeguard[] };
+
+  constructor(container: HTMLElement, private readonly model: IKModel, readonly page: PageSettings, private readonly actions: PanelActions) {
+    const v = this.values;
+    Object.assign(v, { stepsPerFrame: page.stepsPerFrame, toleranceExp: page.toleranceExp, ellipsoid: page.ellipsoid, singular: page.singular, trail: page.trail, frames: page.frames });
+    this.gui = new GUI({ container, title: 'Controls' });
+    const gui = this.gui;
+    this.chainKeys = [...FIXED_PRESETS, `snake-${SNAKE_DEFAULT_LINKS}`, 'custom'];
+    this.chainCtl = gui.add(v, 'chain', this.chainKeys).name('chain').onChange((k: string) => actions.setChain(k));
+    gui.add(v, 'method', Object.fromEntries(IK_METHODS.map((m) => [METHOD_NAMES[m], m]))).name('method (d: DLS ↔ pinv)').onChange((m: string) => this.apply(() => model.setMethod(m as never)));
+    this.lambdaCtl = gui.add(v, 'lambda', 0, LAMBDA_SLIDER_STEPS, 1).name('λ').onChange((t: number) => this.apply(() => model.setLambda(lambdaFromSlider(t, model.chain))));
+    this.lambdaCtl.domElement.classList.add('log-slider');
+    gui.add(v, 'mode', MODES).name('mode').onChange((m: Mode) => this.apply(() => model.setMode(m)));
+    this.safeguardsFolder = gui.addFolder('Safeguards (off: the lecture’s iteration)');
+    for (const s of SAFEGUARDS) {
+      const info = SAFEGUARD_INFO[s];
+      const c = this.safeguardsFolder.add(v.safeguards, s).name(info.label).onChange((on: boolean) => this.apply(() => model.setSafeguard(s, on)));
+      c.domElement.title = `${info.doc}${info.methods.length < IK_METHODS.length ? ` (${info.methods.join(', ')} only)` : ''}`;
+      c.domElement.dataset.safeguard = s;
+      this.safeguardCtls.set(s, c);
+    }
+    gui.add(v, 'compare').name('compare a second method (c)').onChange((on: boolean) => this.apply(() => model.setCompare(on ? 'auto' : 'off')));
+    gui.add(v, 'orientation').name('orientation goal (o)').onChange((on: boolean) => actions.setOrientationGoal(on));
+    gui.add(v, 'maxStep', MAX_STEP_RANGE[0], MAX_STEP_RANGE[1], 0.001).name('max ‖dX‖ / reach').onChange((f: number) => this.apply(() => model.setMaxStep(f * model.chain.scale)));
+    gui.add(v, 'toleranceExp', TOLERANCE_EXPONENTS[0], TOLERANCE_EXPONENTS[1], 1).name('tolerance 10^').onChange((e: number) => {
+      page.toleranceExp = e;
+      this.apply(() => model.setTolerance(toleranceFor(model.chain, e)));
+    });
+    gui.add(v, 'stepsPerFrame', 1, MAX_STEPS_PER_FRAME, 1).name('iterations per frame').onChange((k: number) => { page.stepsPerFrame = k; });
+    const display = gui.addFolder('Display').close();
+    display.add(v, 'ellipsoid').name('manipulability ellipsoid').onChange((on: boolean) => { page.ellipsoid = on; actions.redraw(); });
+    display.add(v, 'singular').name('singular directions σᵢuᵢ').onChange((on: boolean) => { page.singular = on; actions.redraw(); });
+    display.add(v, 'trail').name('end-effector trail').onChange((on: boolean) => { page.trail = on; if (!on) actions.clearTrail(); actions.redraw(); });
+    display.add(v, 'frames').name('local frames Tⱼ').onChange((on: boolean) => { page.frames = on; actions.redraw(); });
+    this.pathFolder = gui.addFolder('Goal path').close();
+  }
+
+  /** Call a model setter; a refused value is put back by sync (the model's state is the truth). */
+  private apply(f: () => void): void {
+    try { f(); } finally { this.sync(this.model.state()); }
+  }
+
+  /** Read the state into every control (the one subscriber of the panel). */
+  sync(s: IKState): void {
+    const v = this.values;
+    if (!this.chainKeys.includes(s.chainKey) && s.chainKey !== 'custom') {
+      // another snake length (from a link): offer it in the menu
+      this.chainKeys = [...FIXED_PRESETS, s.chainKey, 'custom'];
+      this.chainCtl = this.chainCtl.options(this.chainKeys).name('chain').onChange((k: string) => this.actions.setChain(k));
+    }
+    v.chain = s.chainKey;
+    v.method = s.method;
+    v.lambda = sliderFromLambda(s.lambda, s.chain);
+    v.mode = s.mode;
+    v.compare = s.compare !== 'off';
+    v.orientation = s.orientation !== null;
+    v.maxStep = Math.min(MAX_STEP_RANGE[1], s.maxStep / s.chain.scale);
+    for (const g of SAFEGUARDS) v.safeguards[g] = s.safeguards.includes(g);
+    const variable = s.method === 'dls' && s.safeguards.includes('variable-damping');
+    this.lambdaCtl.name(s.method === 'dls' ? `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}` : `λ = ${formatNumber(s.lambda, { digits: 3 })} (for DLS)`);
+    this.displayed.lambdaMax = s.lambda;
+    this.displayed.method = v.method;
+    this.displayed.safeguards = SAFEGUARDS.filter((g) => v.safeguards[g]);
+    for (const [g, c] of this.safeguardCtls) {
+      // a safeguard that does not act on this method is shown, but greyed
+      c.domElement.style.opacity = SAFEGUARD_INFO[g].methods.includes(s.method) ? '' : '0.5';
+    }
+    this.gui.controllersRecursive().forEach((c) => c.updateDisplay());
+  }
+
+  /** The λ label shown (for display()). */
+  lambdaLabel(): string {
+    return this.lambdaCtl.$name.textContent ?? '';
+  }
+}
