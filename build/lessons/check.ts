@@ -13,7 +13,7 @@ let failed = 0;
 for (const f of lessonFiles(dir)) {
   try {
     const l = compileLesson(`${LESSONS_DIR}/${f}`, readFileSync(join(dir, f), 'utf8'));
-    console.log(`ok  ${LESSONS_DIR}/${f}: lesson ${l.meta.order}, ${l.figures.length} figures, ${l.exercises.length} exercises, ${l.sections.length} sections`);
+    console.log(`ok  ${LESSONS_DIR}/${f}: lesson ${l.meta.order}, ${l.figures.length} figures, ${l.exercises.length} exercises, ${l.sections.length} sections, ${l.claims} quoted numbers checked`);
   } catch (e) {
     failed++;
     console.log(`ERR ${(e as Error).message}`);

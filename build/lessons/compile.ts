@@ -18,6 +18,7 @@ import {
 } from '../../src/model/lesson/schema.ts';
 import { Figure, FigureOptionError, figureSettingsText, readFigureOptions } from '../../src/model/lesson/figure.ts';
 import { formatLiveName, liveValue } from '../../src/model/lesson/liveValues.ts';
+import { ClaimError, checkClaim } from '../../src/model/lesson/claims.ts';
 
 export class LessonError extends Error {
   constructor(readonly file: string, readonly line: number, readonly reason: string) {
@@ -44,6 +45,8 @@ export interface CompiledLesson {
   sections: { id: string; text: string }[];
   figures: string[];
   exercises: string[];
+  /** Numbers quoted in the prose and checked against the solver ({{…}}). */
+  claims: number;
 }
 
 const FRONT_KEYS = ['title', 'order', 'slides', 'summary'] as const;
@@ -106,7 +109,31 @@ function renderTex(tex: string, display: boolean, file: string, line: number, al
   }
 }
 
-interface Env { [key: string | symbol]: unknown; file: string; lineOffset: number; slugs: Set<string>; sections: { id: string; text: string }[] }
+interface Env {
+  [key: string | symbol]: unknown;
+  file: string;
+  lineOffset: number;
+  slugs: Set<string>;
+  sections: { id: string; text: string }[];
+  /** The figures defined so far (quoted numbers are measured on them). */
+  figures: Map<string, Figure>;
+  /** Quoted numbers checked in this lesson. */
+  claims: number;
+}
+
+/** `{{number metric figure=… options}}`: a number the solver must agree with (claims.ts). */
+function claimInline(state: StateInline, silent: boolean): boolean {
+  const src = state.src, start = state.pos;
+  if (src[start] !== '{' || src[start + 1] !== '{') return false;
+  const end = src.indexOf('}}', start + 2);
+  if (end < 0 || end >= state.posMax) return false;
+  if (!silent) {
+    const t = state.push('claim', 'span', 0);
+    t.content = src.slice(start + 2, end);
+  }
+  state.pos = end + 2;
+  return true;
+}
 
 /** `$…$` inline; `\$` is a dollar sign. */
 function mathInline(state: StateInline, silent: boolean): boolean {
@@ -162,6 +189,7 @@ function slugify(text: string, used: Set<string>): string {
 function createMarkdown(): MarkdownIt {
   const md = markdownit({ html: false, linkify: false, typographer: true });
   md.inline.ruler.after('escape', 'math_inline', mathInline);
+  md.inline.ruler.before('math_inline', 'claim', claimInline);
   md.block.ruler.before('fence', 'math_block', mathBlock, { alt: ['paragraph', 'reference', 'blockquote', 'list'] });
   // the line of every inline token, for KaTeX errors inside a paragraph
   md.core.ruler.push('math_lines', (state) => {
@@ -170,6 +198,17 @@ function createMarkdown(): MarkdownIt {
   md.renderer.rules.math_inline = (tokens, i, _o, e) => {
     const env = e as unknown as Env;
     return renderTex(tokens[i].content, false, env.file, env.lineOffset + Number(tokens[i].meta?.line ?? 0) + 1);
+  };
+  md.renderer.rules.claim = (tokens, i, _o, e) => {
+    const env = e as unknown as Env, line = env.lineOffset + Number(tokens[i].meta?.line ?? 0) + 1;
+    try {
+      const text = checkClaim(tokens[i].content, (id) => env.figures.get(id)?.config ?? null);
+      env.claims++;
+      return escapeHtml(text);
+    } catch (err) {
+      if (err instanceof ClaimError) throw new LessonError(env.file, line, `{{${tokens[i].content}}}: ${err.message}`);
+      throw err;
+    }
   };
   md.renderer.rules.math_block = (tokens, i, _o, e) => {
     const env = e as unknown as Env;
@@ -411,8 +450,9 @@ export function compileLesson(file: string, source: string): CompiledLesson {
   if (source.includes('\r')) source = source.replace(/\r\n?/g, '\n');
   const lines = source.split('\n');
   const { meta, bodyStart } = parseFrontMatter(lines, file);
-  const env: Env = { file, lineOffset: 0, slugs: new Set(), sections: [] };
-  const ctx: Ctx = { file, md: createMarkdown(), env, figures: new Map(), ids: new Set(), exercises: [] };
+  const figures = new Map<string, Figure>();
+  const env: Env = { file, lineOffset: 0, slugs: new Set(), sections: [], figures, claims: 0 };
+  const ctx: Ctx = { file, md: createMarkdown(), env, figures, ids: new Set(), exercises: [] };
   const html: string[] = [];
   for (const seg of splitDirectives(lines, bodyStart, file)) {
     if (seg.kind === 'md') { html.push(renderMarkdown(ctx, seg.text, seg.line)); continue; }
@@ -423,5 +463,5 @@ export function compileLesson(file: string, source: string): CompiledLesson {
   }
   const slug = (file.split('/').pop() ?? file).replace(/\.md$/, '');
   if (!/^[a-z0-9][a-z0-9-]*$/.test(slug)) throw new LessonError(file, 1, `a lesson's file name is lower-case letters, digits and - (got ${slug}.md)`);
-  return { slug, file, meta, body: html.join(''), sections: env.sections, figures: [...ctx.figures.keys()], exercises: ctx.exercises };
+  return { slug, file, meta, body: html.join(''), sections: env.sections, figures: [...ctx.figures.keys()], exercises: ctx.exercises, claims: env.claims };
 }

@@ -252,6 +252,8 @@ describe.skipIf(!baseURL)('links and paths', () => {
       await waitForIk(page);
       await nextFrames(page, 3);
       const before = await canvasImage(page, '#stage canvas');
+      // the toggles are in the Display folder, closed at first
+      await page.locator('.lil-gui .lil-title', { hasText: /^Display$/ }).click();
       const toggle = page.locator('.lil-controller', { has: page.locator('.lil-name', { hasText: /^local frames/ }) }).locator('input');
       await toggle.check();
       await nextFrames(page, 3);
