@@ -73,6 +73,8 @@ export interface ArmState {
 }
 
 export interface IKState extends ArmState {
+  /** λ as set (λ_max with variable damping), whatever the method: the slider's value. */
+  readonly lambda: number;
   /** Increases with every published state. */
   readonly version: number;
   readonly chain: Chain;
@@ -487,6 +489,8 @@ export class IKModel {
     const ghost = this.ghost ? this.ghost.state() : null;
     this.current = Object.freeze({
       ...arm,
+      // λ as set (the slider's), whatever the main arm's method
+      lambda: this.lambdaNow,
       version: ++this.version,
       chain: this.chainNow,
       chainKey: this.key,

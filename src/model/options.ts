@@ -50,8 +50,16 @@ export function sliderFromLambda(lambda: number, chain: Chain): number {
   return Math.max(1, Math.min(LAMBDA_SLIDER_STEPS, Math.round(1 + t * (LAMBDA_SLIDER_STEPS - 1))));
 }
 
-/** The largest ‖dX‖ per iteration as a fraction of the chain's reach: MAX_STEP_RANGE, default 1. */
+/** The largest ‖dX‖ per iteration as a fraction of the chain's reach: MAX_STEP_RANGE (the solver's default is 1). */
 export const MAX_STEP_RANGE: readonly [number, number] = [0.001, 1];
+/**
+ * The playground's largest ‖dX‖ at first, × the reach: the lecture's "smaller steps in the G − E
+ * direction". Small enough that DLS at its default λ = 0.05 × reach stays on the straight pose
+ * when the goal is dragged far out (each DLS step is then at most ‖dX‖/(2λ) = 0.2 rad), while the
+ * pseudoinverse's steps near the singularity, ‖dX‖/σ_min, still reach radians. A lesson figure
+ * takes the solver's default, the whole of G − E, unless it sets maxstep.
+ */
+export const PLAYGROUND_MAX_STEP = 0.02;
 /** The tolerance on ‖G − E‖ as 10^k × min(1, the chain's scale): k in TOLERANCE_EXPONENTS, default −7. */
 export const TOLERANCE_EXPONENTS: readonly [number, number] = [-12, -2];
 export const DEFAULT_TOLERANCE_EXPONENT = -7;

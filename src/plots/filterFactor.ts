@@ -89,6 +89,7 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     shownNow.lambda = lambda;
     shownNow.method = s.method;
     root.dataset.lambda = String(lambda);
+    root.dataset.version = String(s.version);
     const parts = sigma.map((sv, i) => {
       const p = sv > 0 ? 1 / sv : Infinity;
       return `σ${i + 1} = ${formatNumber(sv, { digits: 3 })} m/rad, pseudoinverse gain ${formatNumber(p, { digits: 3 })}${damped ? `, DLS gain ${formatNumber(gains.dls[i], { digits: 3 })}` : ''}`;

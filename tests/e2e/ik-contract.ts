@@ -10,6 +10,7 @@ export type Status = 'running' | 'converged' | 'unreachable' | 'stalled' | 'max-
 export type Mode = 'live' | 'step' | 'pause';
 
 export interface Diagnostics {
+  /** Iterations of the solve for the current goal. */
   iteration: number;
   status: Status;
   positionError: number;
@@ -21,7 +22,47 @@ export interface Diagnostics {
   nearSingular: boolean;
 }
 
+/** ik.state(): the model's state (see src/pages/playground/consoleApi.ts). */
+export interface ContractState {
+  version: number;
+  preset: string;
+  theta: number[];
+  goal: Vec3 | null;
+  method: string;
+  lambdaMax: number;
+  tolerance: number;
+  safeguards: string[];
+  mode: Mode;
+  compare: string;
+  ghostMethod: string | null;
+  record: { status: Status; kappa: number; sigma: number[]; lambda: number; positionError: number; trackingError: number; dThetaNorm: number };
+}
+
+/** ik.display(): what the widgets last rendered. */
+export interface ContractDisplay {
+  version: number;
+  status: Status;
+  statusText: string;
+  kappa: number;
+  sigma: number[];
+  lambdaMax: number;
+  lambdaUsed: number;
+  lambdaLabel: string;
+  method: string;
+  ghostMethod: string | null;
+  safeguards: string;
+  filterLambda: number;
+  filterVersion: number;
+  chartLabels: string[];
+}
+
 export interface IkApi {
+  state(): ContractState;
+  display(): ContractDisplay;
+  setMethod(m: string): void;
+  setLambda(l: number): void;
+  setSafeguards(list: string[]): void;
+  setCompare(on: boolean | string): void;
   ready: Promise<unknown>;
   preset: string;
   chain: { name: string; n: number; planar: unknown };
@@ -42,7 +83,7 @@ export interface IkApi {
 
 export type IkWindow = Window & { ik: IkApi; __xss?: unknown };
 
-export const PRESETS = ['planar2', 'planar3', 'lamp', 'arm7', 'puma6', 'snake'] as const;
+export const PRESETS = ['planar2', 'planar3', 'lamp', 'arm7', 'puma6', 'snake-20'] as const;
 
 /**
  * Wait until the page exposes window.ik and ik.ready has resolved (first frame drawn). Fails fast

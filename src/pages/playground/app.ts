@@ -14,7 +14,7 @@ import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
 import type { Vec3 } from '../../solver/types.ts';
 import { IKModel, type IKState } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
-import { DEFAULT_TOLERANCE_EXPONENT, METHOD_SHORT, toleranceFor } from '../../model/options.ts';
+import { DEFAULT_TOLERANCE_EXPONENT, METHOD_SHORT, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
 import { type PlaygroundState, parseState, serializeState } from '../../model/urlState.ts';
 import { DARK_PLOT_COLORS, DARK_THEME, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME, SERIES_COLORS } from '../../theme/palette.ts';
 import { DiagnosticsPanel } from '../../widgets/diagnostics.ts';
@@ -63,11 +63,14 @@ if (url.theta) {
 }
 if (url.goal) goal0 = inPlane(chain0, url.goal);
 
-const page: PageSettings = { ellipsoid: true, singular: false, trail: true, frames: false, stepsPerFrame: MAX_STEPS_PER_FRAME, toleranceExp: DEFAULT_TOLERANCE_EXPONENT };
+const page: PageSettings = {
+  ellipsoid: true, singular: false, trail: true, frames: false, stepsPerFrame: MAX_STEPS_PER_FRAME, toleranceExp: DEFAULT_TOLERANCE_EXPONENT,
+  maxStep: url.maxStep ?? PLAYGROUND_MAX_STEP,
+};
 const model = new IKModel({
   chain: chain0, chainKey: key, theta: start0, goal: goal0, method: url.method,
   ...(url.lambda !== null ? { lambda: Math.min(url.lambda, 10 * chain0.scale) } : {}),
-  ...(url.maxStep !== null ? { maxStep: url.maxStep * chain0.scale } : {}),
+  maxStep: page.maxStep * chain0.scale,
   orientation: url.orient && !chain0.planar ? url.orient : null,
   safeguards: url.safeguards, compare: url.compare, mode: url.mode,
 });
@@ -151,7 +154,6 @@ function setChain(k: string): void {
   if (!pk) throw new RangeError(`setPreset: unknown preset "${k}"`);
   const p = presetByKey(pk), chain = createChain(p.spec), sg = startAndGoal(chain, p.home);
   model.setChain(chain, pk, sg.start, sg.goal);
-  model.setTolerance(toleranceFor(chain, page.toleranceExp));
   afterChainSwitch();
 }
 
@@ -159,11 +161,13 @@ function loadChain(chain: Chain): void {
   custom = chain;
   const sg = startAndGoal(chain, new Array(chain.n).fill(0.3));
   model.setChain(chain, 'custom', sg.start, sg.goal);
-  model.setTolerance(toleranceFor(chain, page.toleranceExp));
   afterChainSwitch();
 }
 
+/** The page's settings that scale with the chain (the largest step, the tolerance), for the new chain. */
 function afterChainSwitch(): void {
+  model.setMaxStep(page.maxStep * model.chain.scale);
+  model.setTolerance(toleranceFor(model.chain, page.toleranceExp));
   charts.clear();
   goalPaths.stop();
 }
@@ -232,7 +236,7 @@ function stateURL(): string {
     chain: s.chainKey === 'custom' ? JSON.stringify(JSON.parse(chainJSON(s.chain))) : null,
     theta: Array.from(s.theta), goal: s.goal ? [s.goal[0], s.goal[1], s.goal[2]] : null, method: s.method,
     lambda: s.lambda, mode: s.mode, projector: url.projector, compare: s.compare, orient: s.orientation,
-    maxStep: Math.abs(s.maxStep - s.chain.scale) < 1e-12 * s.chain.scale ? null : s.maxStep / s.chain.scale,
+    maxStep: Math.abs(s.maxStep / s.chain.scale - PLAYGROUND_MAX_STEP) < 1e-12 ? null : s.maxStep / s.chain.scale,
     safeguards: [...s.safeguards],
   };
   return `${location.origin}${location.pathname}?${serializeState(out)}`;
@@ -267,6 +271,7 @@ installConsoleApi({
     lambdaMax: controls.displayed.lambdaMax,
     lambdaLabel: controls.lambdaLabel(),
     filterLambda: Number(filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.lambda ?? NaN),
+    filterVersion: Number(filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.version ?? NaN),
     chartLabels: [...charts.labels],
   }),
 });

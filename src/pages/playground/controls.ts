@@ -29,9 +29,21 @@ export interface PanelActions {
 export interface PageSettings extends DisplayToggles {
   stepsPerFrame: number;
   toleranceExp: number;
+  /** The largest ‖dX‖ as a fraction of the reach (kept across chain switches). */
+  maxStep: number;
 }
 
 export const MAX_STEPS_PER_FRAME = 60;
+
+/** The max-step slider: positions 0 … MAX_STEP_POSITIONS on a log scale over MAX_STEP_RANGE. */
+const MAX_STEP_POSITIONS = 300;
+const L0 = Math.log10(MAX_STEP_RANGE[0]), L1 = Math.log10(MAX_STEP_RANGE[1]);
+function maxStepFromPosition(t: number): number {
+  return Math.min(MAX_STEP_RANGE[1], 10 ** (L0 + ((L1 - L0) * t) / MAX_STEP_POSITIONS));
+}
+function positionFromMaxStep(f: number): number {
+  return Math.max(0, Math.min(MAX_STEP_POSITIONS, Math.round(((Math.log10(f) - L0) / (L1 - L0)) * MAX_STEP_POSITIONS)));
+}
 
 export class Controls {
   readonly gui: GUI;
@@ -43,6 +55,7 @@ export class Controls {
   };
   private chainCtl: Controller;
   private readonly lambdaCtl: Controller;
+  private readonly maxStepCtl: Controller;
   private readonly safeguardCtls = new Map<Safeguard, Controller>();
   readonly safeguardsFolder: GUI;
   readonly pathFolder: GUI;
@@ -71,7 +84,12 @@ export class Controls {
     }
     gui.add(v, 'compare').name('compare a second method (c)').onChange((on: boolean) => this.apply(() => model.setCompare(on ? 'auto' : 'off')));
     gui.add(v, 'orientation').name('orientation goal (o)').onChange((on: boolean) => actions.setOrientationGoal(on));
-    gui.add(v, 'maxStep', MAX_STEP_RANGE[0], MAX_STEP_RANGE[1], 0.001).name('max ‖dX‖ / reach').onChange((f: number) => this.apply(() => model.setMaxStep(f * model.chain.scale)));
+    // on a log scale from MAX_STEP_RANGE[0] to [1] of the reach
+    this.maxStepCtl = gui.add(v, 'maxStep', 0, MAX_STEP_POSITIONS, 1).onChange((t: number) => {
+      page.maxStep = maxStepFromPosition(t);
+      this.apply(() => model.setMaxStep(page.maxStep * model.chain.scale));
+    });
+    this.maxStepCtl.domElement.classList.add('log-slider');
     gui.add(v, 'toleranceExp', TOLERANCE_EXPONENTS[0], TOLERANCE_EXPONENTS[1], 1).name('tolerance 10^').onChange((e: number) => {
       page.toleranceExp = e;
       this.apply(() => model.setTolerance(toleranceFor(model.chain, e)));
@@ -104,7 +122,9 @@ export class Controls {
     v.mode = s.mode;
     v.compare = s.compare !== 'off';
     v.orientation = s.orientation !== null;
-    v.maxStep = Math.min(MAX_STEP_RANGE[1], s.maxStep / s.chain.scale);
+    const frac = s.maxStep / s.chain.scale;
+    v.maxStep = positionFromMaxStep(frac);
+    this.maxStepCtl.name(`max ‖dX‖ = ${formatNumber(frac, { digits: 2 })} × reach`);
     for (const g of SAFEGUARDS) v.safeguards[g] = s.safeguards.includes(g);
     const variable = s.method === 'dls' && s.safeguards.includes('variable-damping');
     this.lambdaCtl.name(s.method === 'dls' ? `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}` : `λ = ${formatNumber(s.lambda, { digits: 3 })} (for DLS)`);
