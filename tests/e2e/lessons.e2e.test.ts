@@ -224,7 +224,7 @@ describe.skipIf(!baseURL)('lessons', () => {
     });
   }
 
-  it('"Open in the playground" carries a figure\'s chain, pose and goal to the playground', async () => {
+  it('"Open in the playground" carries a figure\'s chain, pose, goal, method, λ and safeguards to the playground', async () => {
     const l = lessons.find((x) => x.figures.length > 0)!;
     const id = l.figures[0];
     await withPage(`${baseURL}lessons/${l.slug}.html`, async ({ page }) => {
@@ -234,6 +234,7 @@ describe.skipIf(!baseURL)('lessons', () => {
       const t = Array.from({ length: n }, (_, j) => theta[j % 2]);
       await page.evaluate(({ f, t: th }) => (window as unknown as LessonWindow).lesson.figures[f].setTheta(th), { f: id, t });
       const preset = await page.locator(`#figure-${id}`).getAttribute('data-opt-preset');
+      const fig = await page.evaluate((f) => { const st = (window as unknown as LessonWindow).lesson.figures[f].state() as unknown as { method: string; lambda: number; safeguards: string[] }; return { method: st.method, lambda: st.lambda, safeguards: [...st.safeguards] }; }, id);
       const link = page.locator(`#figure-${id} a.figure-open`);
       await link.click();
       await waitForIk(page);
@@ -242,6 +243,8 @@ describe.skipIf(!baseURL)('lessons', () => {
       expect(new URL(page.url()).searchParams.get('theta')!.split(',').map(Number)).toEqual(t);
       expect(got.length).toBe(n);
       expect(await page.evaluate(() => (window as unknown as { ik: { preset: string } }).ik.preset)).toBe(preset);
+      const pg = await page.evaluate(() => (window as unknown as { ik: { state(): { method: string; lambdaMax: number; safeguards: string[] } } }).ik.state());
+      expect({ method: pg.method, lambda: pg.lambdaMax, safeguards: pg.safeguards }).toEqual(fig);
       expect(await page.locator('#notice').isVisible(), 'the playground took the state without a fallback notice').toBe(false);
     });
   });

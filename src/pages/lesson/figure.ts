@@ -240,7 +240,8 @@ export class LessonFigure implements ExerciseFigure {
       goal: s.goal ? [s.goal[0], s.goal[1], s.goal[2]] : null,
       method: s.method,
       lambda: s.method === 'dls' ? s.lambda : null,
-      maxStep: this.options.maxStep !== undefined ? this.options.maxStep / this.chain.scale : null,
+      // the figure's largest step as a fraction of the reach (without maxstep: the whole of G − E)
+      maxStep: Math.min(1, s.maxStep / this.chain.scale),
       safeguards: [...s.safeguards],
       compare: this.options.compare ? this.options.compare : 'off',
     });
