@@ -28,6 +28,10 @@ export const METHOD_NAMES: Readonly<Record<IKMethod, string>> = Object.freeze({
 });
 export const METHOD_SHORT: Readonly<Record<IKMethod, string>> = Object.freeze({ dls: 'DLS', pinv: 'pinv', sdls: 'SDLS', transpose: 'Jᵀ' });
 
+/** Solver time a page allows per animation frame in live mode (ms), and at most this many iterations. */
+export const FRAME_BUDGET_MS = 4;
+export const MAX_STEPS_PER_FRAME = 60;
+
 /** Iterations a page allows per goal before it says 'max-iterations'. */
 export const PAGE_MAX_ITERATIONS = 10_000;
 

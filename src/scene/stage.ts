@@ -6,6 +6,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Theme } from '../theme/palette.ts';
+import type { Chain } from '../solver/chain.ts';
 
 export class WebGLUnavailableError extends Error {
   constructor(cause?: unknown) {
@@ -80,6 +81,18 @@ export class Stage {
     this.camera.far = scale * 100;
     this.camera.updateProjectionMatrix();
     this.controls.update();
+  }
+
+  /**
+   * Frame a chain: a planar one face on (tilted a little, so that its hinge axes read as axes),
+   * a spatial one from the front right, looking a third of the way up its reach; `distance` as
+   * in frame().
+   */
+  frameChain(chain: Chain, distance = 2.8): void {
+    const s = chain.scale, pl = chain.planar;
+    const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
+    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.18, 0)) : new Vector3(1.2, -1.6, 0.9);
+    this.frame(center, dir, s, distance);
   }
 
   setTheme(theme: Theme): void {

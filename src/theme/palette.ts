@@ -143,3 +143,9 @@ export const SERIES_COLORS = Object.freeze({
   ghostTracking: cssColor(OKABE_ITO.orange),
   ghostStep: cssColor(OKABE_ITO.purple),
 });
+
+/** The playground's CSS colours (custom properties of its stylesheet), from the same palette. */
+export const PANEL_CSS_COLORS = Object.freeze({
+  dark: { ok: cssColor(OKABE_ITO.green), warn: cssColor(OKABE_ITO.orange), bad: cssColor(OKABE_ITO.vermillion), accent: cssColor(OKABE_ITO.skyBlue), bar: cssColor(OKABE_ITO.skyBlue), focus: cssColor(OKABE_ITO.yellow) },
+  projector: { ok: cssColor(OKABE_ITO.green), warn: cssColor(OKABE_ITO.orange), bad: cssColor(OKABE_ITO.vermillion), accent: cssColor(OKABE_ITO.blue), bar: cssColor(OKABE_ITO.blue), focus: cssColor(OKABE_ITO.vermillion) },
+});

@@ -26,7 +26,10 @@
  *   path-peak-dtheta, path-peak-index, path-median-dtheta, path-max-track, path-samples,
  *   path-max-miss (where=all|reachable|unreachable)   one replay of the figure's path (method=,
  *                                                   lambda=), as its path plots replay it;
- *   sweeps, sweep-offness (sweep=K)                 the one-sided Jacobi SVD of the task J.
+ *   sweeps, sweep-offness (sweep=K)                 the one-sided Jacobi SVD of the task J;
+ *   step-miss (alpha=A)                             the step-error plot at α = A (default 1): one
+ *                                                   step dX = α(G − E) from the pose reached, and its
+ *                                                   linearization error ‖f(Θ + dΘ) − (E + dX)‖.
  */
 import { formatNumber } from '../format.ts';
 import { replayMethod, replayPath } from '../goalPath.ts';
@@ -35,6 +38,7 @@ import { type IKMethod, IK_METHODS, SAFEGUARDS, type Safeguard } from '../../sol
 import { computeFrames } from '../../solver/kinematics.ts';
 import { svd } from '../../solver/svd.ts';
 import { outOfReach } from '../../solver/task.ts';
+import { stepErrorCurve } from '../../plots/data.ts';
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
@@ -49,9 +53,9 @@ export class ClaimError extends Error {
 
 export const CLAIM_METRICS = [
   'presses', 'iterations', 'path-peak-dtheta', 'path-peak-index', 'path-median-dtheta', 'path-max-track', 'path-samples',
-  'path-max-miss', 'sweeps', 'sweep-offness',
+  'path-max-miss', 'sweeps', 'sweep-offness', 'step-miss',
 ] as const;
-const CLAIM_OPTIONS = ['figure', 'theta', 'goal', 'lambda', 'method', 'maxstep', 'safeguards', 'steps', 'run', 'tol', 'scale', 'until', 'where', 'sweep'] as const;
+const CLAIM_OPTIONS = ['figure', 'theta', 'goal', 'lambda', 'method', 'maxstep', 'safeguards', 'steps', 'run', 'tol', 'scale', 'until', 'where', 'sweep', 'alpha'] as const;
 const MAX_PRESSES = 1000;
 
 export interface Claim {
@@ -199,6 +203,14 @@ export function evaluateClaim(c: Claim, config: FigureOptions): { value: number;
       what.push(`(${where} samples)`);
     }
     what.push(`along the path, ${method ?? config.method}${(method ?? config.method) === 'dls' ? ` at λ = ${lambda ?? config.lambda}` : ''}`);
+  } else if (c.metric === 'step-miss') {
+    // as the step-error plot draws it (src/plots/stepError.ts), at one α
+    const alpha = numbers(o.get('alpha') ?? '1', 'alpha')[0];
+    if (!(alpha > 0 && alpha <= 1)) throw new ClaimError(`alpha=${o.get('alpha')}: a number in (0, 1]`);
+    const curve = s.goal ? stepErrorCurve(config.chain, s.theta, s.goal, { method: s.method, lambda: s.lambda, safeguards: s.safeguards }, [alpha], s.tolerance) : null;
+    if (!curve) throw new ClaimError(`step-miss: figure ${config.id} has no step to take here (E is at G, or there is no goal)`);
+    value = curve.linearization[0];
+    what.push(`one step of α = ${alpha}`);
   } else if (c.metric === 'sweeps' || c.metric === 'sweep-offness') {
     const r = svd(s.record.J, s.record.m, config.chain.n);
     if (c.metric === 'sweeps') value = r.sweeps;

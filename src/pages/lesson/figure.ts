@@ -14,14 +14,11 @@ import { subscript } from '../../model/format.ts';
 import { figurePathSetup } from '../../model/lesson/checks.ts';
 import { Figure, type FigureOptions, figureSettingsText, pathSamples } from '../../model/lesson/figure.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
-import { LAMBDA_SLIDER_STEPS, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
+import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { el } from '../../widgets/dom.ts';
 
-/** Solver time per animation frame in live mode (each arm), and its cap in iterations. */
-const FRAME_BUDGET_MS = 4;
-const LIVE_MAX_STEPS = 60;
 /**
  * WebGL contexts kept alive at once: a figure that leaves the view pauses and keeps its scene
  * (so the page still shows it), and the least recently seen paused one is freed beyond this.
@@ -339,7 +336,7 @@ export class LessonFigure implements ExerciseFigure {
       if (--s.left <= 0 || this.state().status !== 'running') { this.solving = null; s.done(); }
       busy = true;
     } else if (this.model.wantsStep()) {
-      this.model.step(LIVE_MAX_STEPS, FRAME_BUDGET_MS);
+      this.model.step(MAX_STEPS_PER_FRAME, FRAME_BUDGET_MS);
       busy = true;
     }
     if (this.dirty) this.draw();

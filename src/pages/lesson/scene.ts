@@ -4,7 +4,6 @@
  * ghost, the overlays and goal dragging. It draws the figure's IK state (the ghost is the
  * state's compare arm); it holds no state of its own beyond the trail.
  */
-import { Vector3 } from 'three';
 import { Stage, WebGLUnavailableError } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
@@ -70,10 +69,7 @@ export class LessonScene {
       canvas.addEventListener('pointercancel', this.onTouchUp);
     }
     const pl = chain.planar;
-    // a planar arm face on (tilted a little, so the hinge axes read as axes), a spatial one from the front-right
-    const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
-    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.2, 0)) : new Vector3(1.2, -1.6, 0.9);
-    stage.frame(center, dir, s, pl ? 2.5 : 2.3);
+    stage.frameChain(chain, pl ? 2.5 : 2.3);
     // no scroll hijacking: the mouse wheel scrolls the page, not the camera; a planar arm is
     // seen face on and needs no orbit at all
     stage.controls.enableZoom = false;

@@ -14,22 +14,20 @@ import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
 import type { Vec3 } from '../../solver/types.ts';
 import { IKModel, type IKState } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
-import { DEFAULT_TOLERANCE_EXPONENT, METHOD_SHORT, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
+import { DEFAULT_TOLERANCE_EXPONENT, FRAME_BUDGET_MS, MAX_STEPS_PER_FRAME, METHOD_SHORT, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
 import { type PlaygroundState, parseState, serializeState } from '../../model/urlState.ts';
-import { DARK_PLOT_COLORS, DARK_THEME, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME, SERIES_COLORS } from '../../theme/palette.ts';
+import { DARK_PLOT_COLORS, DARK_THEME, PANEL_CSS_COLORS, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME, SERIES_COLORS } from '../../theme/palette.ts';
 import { DiagnosticsPanel } from '../../widgets/diagnostics.ts';
 import { Notice } from '../../widgets/notice.ts';
 import type { StripChart } from '../../widgets/stripChart.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
-import { Controls, MAX_STEPS_PER_FRAME, type PageSettings } from './controls.ts';
+import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
 import { PlaygroundView } from './view.ts';
 
-/** Solver time allowed per animation frame in live mode (ms). */
-const FRAME_BUDGET_MS = 4;
 /** Panel, plot and chart refreshes per second (text and 2D drawing cost as much as the scene). */
 const PANEL_HZ = 15;
 
@@ -39,6 +37,7 @@ const parsed = parseState(location.search);
 const url: PlaygroundState = parsed.state;
 const notices = [...parsed.notices];
 if (url.projector) { document.documentElement.classList.add('projector'); document.body.classList.add('projector'); }
+for (const [k, v] of Object.entries(url.projector ? PANEL_CSS_COLORS.projector : PANEL_CSS_COLORS.dark)) document.documentElement.style.setProperty(`--${k}`, v);
 
 // ------------------------------------------------------------------ the chain, its start and goal
 /** The start pose and a reachable goal a little way from it (the offset shrinks with n, so a long snake bends). */

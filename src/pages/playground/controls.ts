@@ -8,7 +8,7 @@ import GUI, { type Controller } from 'lil-gui';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import {
-  IK_METHODS, LAMBDA_SLIDER_STEPS, MAX_STEP_RANGE, METHOD_NAMES, MODES, type Mode, SAFEGUARDS, type Safeguard, TOLERANCE_EXPONENTS,
+  IK_METHODS, LAMBDA_SLIDER_STEPS, MAX_STEP_RANGE, MAX_STEPS_PER_FRAME, METHOD_NAMES, MODES, type Mode, SAFEGUARDS, type Safeguard, TOLERANCE_EXPONENTS,
   lambdaFromSlider, sliderFromLambda, toleranceFor,
 } from '../../model/options.ts';
 import { SAFEGUARD_INFO } from '../../solver/ik/index.ts';
@@ -33,7 +33,6 @@ export interface PageSettings extends DisplayToggles {
   maxStep: number;
 }
 
-export const MAX_STEPS_PER_FRAME = 60;
 
 /** The max-step slider: positions 0 … MAX_STEP_POSITIONS on a log scale over MAX_STEP_RANGE. */
 const MAX_STEP_POSITIONS = 300;

@@ -118,10 +118,8 @@ export class PlaygroundView {
       // a press on a handle of the gizmo is the gizmo's; a press on the sphere elsewhere drags it
       blocked: () => this.gizmo !== null && this.gizmo.controls.axis !== null && this.gizmo.controls.object === this.arm?.goal,
     });
-    const center = new Vector3(0, 0, chain.planar ? 0 : 0.35 * sc);
     const pl = chain.planar;
-    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.15, 0)) : new Vector3(1.2, -1.6, 0.9);
-    this.stage.frame(center, dir, sc);
+    this.stage.frameChain(chain);
     this.ghost = null;
     if (!pl) void this.attachGizmo(s.orientation ? 'rotate' : 'translate');
     else if (this.gizmo) { this.gizmo.controls.detach(); this.gizmo.helper.visible = false; }

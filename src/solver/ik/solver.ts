@@ -68,11 +68,6 @@ const WARM = Object.freeze({ warmStart: true });
 const COLD = Object.freeze({ warmStart: false });
 /** Warm-start the SVD when the previous ‖dΘ‖ was below this (rad or length). */
 const WARM_START_MAX_STEP = 0.05;
-/**
- * +∞ read from a typed array: a literal `Infinity` in one arm of a conditional makes the
- * optimizer box the other arm's double, which allocates once per step.
- */
-const POS_INF = /*@__PURE__*/ Float64Array.of(Infinity);
 /** With `monotone`: steps rejected at most per iteration (the trust region shrinks 4× each time). */
 const MAX_REJECTED_STEPS = 8;
 const SC_REQUESTED = 0, SC_NORM = 1, SC_ERROR = 2;
