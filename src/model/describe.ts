@@ -42,7 +42,7 @@ export function describeStatus(arm: ArmState, context: Pick<IKState, 'chain' | '
           ? 'G is off the plane the chain moves in'
           : `‖G − P₁‖ = ${f(d)} is more than the chain’s greatest reach ${f(b.outer)}`;
       const stopped = arm.stopTest === 'extended'
-        ? `the arm is fully extended toward G (every joint moves E across G − E: ‖Jᵀê‖ ≤ ${formatNumber(UNREACHABLE_COSINE)}·‖J‖)`
+        ? `the arm is fully extended toward G (every joint moves E across G − E: ‖Jᵀê‖ ≤ ${formatTick(UNREACHABLE_COSINE)}·‖J‖)`
         : arm.stopTest === 'iteration-cap'
           ? 'the iteration cap was reached'
           : arm.stopTest === 'no-descent'
@@ -53,14 +53,15 @@ export function describeStatus(arm: ArmState, context: Pick<IKState, 'chain' | '
     case 'stalled': {
       const test = arm.stopTest === 'no-descent'
         ? 'no step lowered ‖G − E‖ (step rejection gave up)'
-        : `${STALL_WINDOW} iterations did not lower ‖G − E‖ by ${formatNumber(STALL_RELATIVE * 100)} %`;
+        : `${STALL_WINDOW} iterations did not lower ‖G − E‖ by ${formatTick(STALL_RELATIVE * 100)} %`;
       if (arm.stallCause === 'joint-limit') {
         const j = arm.limitJoint;
-        const name = j >= 0 ? `θ${subscript(j + 1)} (${chain.jointNames[j]})` : 'a joint';
+        const named = j >= 0 && chain.jointNames[j] !== `θ${j + 1}` ? ` (${chain.jointNames[j]})` : '';
+        const name = j >= 0 ? `θ${subscript(j + 1)}${named}` : 'a joint';
         return { code: 'stalled', short: 'stalled at a joint limit', sentence: `stalled at a joint limit: ${test}; ${name} is at its limit and the error would have it go further (‖G − E‖ = ${f(err)})` };
       }
       if (arm.stallCause === 'singularity') {
-        return { code: 'stalled', short: 'stalled at a singularity', sentence: `stalled at a singularity: ${test}, and κ exceeded ${f(DEFAULT_NEAR_SINGULAR_KAPPA)} meanwhile (κ = ${f(rec.kappa)} now): J has no useful direction toward G (‖G − E‖ = ${f(err)})` };
+        return { code: 'stalled', short: 'stalled at a singularity', sentence: `stalled at a singularity: ${test}, and κ exceeded ${formatTick(DEFAULT_NEAR_SINGULAR_KAPPA)} meanwhile (κ = ${f(rec.kappa)} now): J has no useful direction toward G (‖G − E‖ = ${f(err)})` };
       }
       return { code: 'stalled', short: 'stalled in a local minimum', sentence: `stalled in a local minimum: ${test}, with no joint held at a limit and J well conditioned (κ = ${f(rec.kappa)}; ‖G − E‖ = ${f(err)})` };
     }

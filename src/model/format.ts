@@ -7,12 +7,13 @@
  *       small values matter (σ, κ, errors, gains, λ);
  *     style 'decimals': `digits` decimals, m.mm·10ⁿ only from 10⁴ on, for positions, angles and
  *       matrix entries, so that a joint at 0 reads 0.000 and not 4.1·10⁻⁴ from a slider's step;
+ *     style 'scientific': always m.mm·10ⁿ with `digits` significant digits (an axis's labels);
  *   all write − for the minus sign, ∞ for Infinity, "—" for NaN (never the text NaN), no "−0".
  *
  * The axis ticks of the plots (formatDecade, formatTick) and the live formulas use it too.
  */
 
-export type NumberStyle = 'significant' | 'fixed' | 'decimals';
+export type NumberStyle = 'significant' | 'fixed' | 'decimals' | 'scientific';
 
 export interface FormatOptions {
   /** Significant digits (style 'significant', default 4) or decimals (style 'fixed', default 3). */
@@ -46,15 +47,18 @@ export function formatNumber(x: number, o: FormatOptions = {}): string {
   if (Number.isNaN(x)) return '—';
   if (x === Infinity) return '∞';
   if (x === -Infinity) return '−∞';
-  if (x === 0) return style === 'significant' ? '0' : (0).toFixed(digits);
+  if (x === 0) return style === 'significant' || style === 'scientific' ? '0' : (0).toFixed(digits);
   const a = Math.abs(x);
+  if (style === 'scientific') return scientific(x, Math.max(1, digits), times);
   if (style !== 'significant') {
     if (a >= 1e4 || (style === 'fixed' && a < 10 ** -digits)) return scientific(x, Math.max(2, digits), times);
     const t = x.toFixed(digits);
     return Number(t) === 0 ? (0).toFixed(digits) : minus(t);
   }
   if (a < 1e-3 || a >= 1e4) return scientific(x, Math.max(1, digits), times);
-  const t = x.toPrecision(digits);
+  let t = x.toPrecision(Math.max(1, digits));
+  // 1000 to 3 digits is "1.00e+3" in JavaScript: written out, it is 1000
+  if (/e/.test(t)) t = String(Number(t));
   return Number(t) === 0 ? '0' : minus(t);
 }
 

@@ -3,6 +3,7 @@
  * the tests can check them; a scale never returns NaN (non-finite and, on a log scale,
  * non-positive values are clamped to the edge of the domain).
  */
+import { formatNumber, formatTick } from '../model/format.ts';
 
 export interface Scale {
   (v: number): number;
@@ -74,43 +75,15 @@ export function logDomain(vs: Iterable<number>, fallback: [number, number], minD
   return [10 ** a, 10 ** b];
 }
 
-const SUP: Record<string, string> = { '-': '⁻', '+': '', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
-export const superscript = (n: number): string => String(n).replace(/./g, (c) => SUP[c] ?? c);
-
-/** A decade tick: 1, 10, 0.1, else 10ⁿ. */
-export function formatDecade(v: number): string {
-  const e = Math.round(Math.log10(v));
-  if (e === 0) return '1';
-  if (e === 1) return '10';
-  if (e === -1) return '0.1';
-  return `10${superscript(e)}`;
-}
-
 /**
- * A linear tick, without float noise (0.30000000000000004 → 0.3) and without −0; below 10⁻³
- * and from 10⁵ on in scientific notation (2 × 10⁻⁵).
+ * The axes' numbers come from the one formatter (src/model/format.ts): decades as 10ⁿ, linear
+ * ticks as short as they read back, and scientific labels m.mm × 10ⁿ.
  */
-export function formatTick(v: number): string {
-  if (!Number.isFinite(v)) return Number.isNaN(v) ? '—' : v > 0 ? '∞' : '−∞';
-  const r = Number(v.toPrecision(6));
-  if (r === 0) return '0';
-  if (Math.abs(r) < 1e-3 || Math.abs(r) >= 1e5) return formatSci(r, 3).replace(/\.?0+ ×/, ' ×');
-  return String(r).replace('-', '−');
-}
+export { formatDecade, formatTick, superscript } from '../model/format.ts';
 
-/**
- * Scientific notation m.mm × 10ⁿ with `digits` significant digits; "0" for 0, "∞" for ∞ and
- * "—" for NaN (never the text "NaN").
- */
+/** Scientific notation m.mm × 10ⁿ with `digits` significant digits ("0", "∞", "—" for NaN). */
 export function formatSci(v: number, digits = 2): string {
-  if (Number.isNaN(v)) return '—';
-  if (v === Infinity) return '∞';
-  if (v === -Infinity) return '−∞';
-  if (v === 0) return '0';
-  const [mant, exp] = v.toExponential(Math.max(0, digits - 1)).split('e');
-  const e = Number(exp);
-  const m = mant.replace('-', '−');
-  return e === 0 ? m : `${m} × 10${superscript(e)}`;
+  return formatNumber(v, { digits, style: 'scientific', times: ' × ' });
 }
 
 /** θ written with π where it is a simple multiple: −π, −π/2, 0, π/2, π. */
