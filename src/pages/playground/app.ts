@@ -12,14 +12,14 @@ import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
 import { forwardKinematics } from '../../solver/kinematics.ts';
 import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
 import type { Vec3 } from '../../solver/types.ts';
-import { IKModel, type IKState } from '../../model/ikModel.ts';
+import { IKModel } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
-import { DEFAULT_TOLERANCE_EXPONENT, FRAME_BUDGET_MS, MAX_STEPS_PER_FRAME, METHOD_SHORT, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
+import { DEFAULT_TOLERANCE_EXPONENT, FRAME_BUDGET_MS, MAX_STEPS_PER_FRAME, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
 import { type PlaygroundState, parseState, serializeState } from '../../model/urlState.ts';
-import { DARK_PLOT_COLORS, DARK_THEME, PANEL_CSS_COLORS, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME, SERIES_COLORS } from '../../theme/palette.ts';
+import { DARK_PLOT_COLORS, DARK_THEME, PANEL_CSS_COLORS, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME } from '../../theme/palette.ts';
 import { DiagnosticsPanel } from '../../widgets/diagnostics.ts';
 import { Notice } from '../../widgets/notice.ts';
-import type { StripChart } from '../../widgets/stripChart.ts';
+import { IterationCharts } from '../../widgets/iterationCharts.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
 import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
@@ -90,55 +90,16 @@ plots.append(plotTitle);
 $('below').append(plots);
 const filterArea = document.createElement('div');
 plots.append(filterArea);
-const filterPlot = filterFactorPlot({
+filterFactorPlot({
   el: filterArea, options: new Map([['height', '150']]), figure: null, source: model,
   colors: url.projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
-void filterPlot;
 const chartsBox = document.createElement('section');
 chartsBox.className = 'charts';
 $('below').append(chartsBox);
 
-/** The strip charts (uPlot, loaded after the first frame): their series follow the arms' methods. */
-const charts = {
-  Strip: null as typeof StripChart | null,
-  error: null as StripChart | null,
-  step: null as StripChart | null,
-  key: '',
-  labels: [] as string[],
-  values: [] as number[],
-  /** (Re)build the charts when the chain or an arm's method changes: old samples would be mislabelled. */
-  sync(s: IKState): void {
-    const g = s.ghost?.method ?? null;
-    const k = `${s.chain.name}|${s.method}|${g}`;
-    if (!this.Strip || k === this.key) return;
-    this.key = k;
-    this.error?.dispose(); this.step?.dispose();
-    chartsBox.replaceChildren();
-    const a = METHOD_SHORT[s.method], b = g ? METHOD_SHORT[g] : '';
-    const dash = [6, 4];
-    this.error = new this.Strip(chartsBox, 'errors per iteration', [
-      { label: `‖G − E‖ ${a}`, color: SERIES_COLORS.error }, { label: `‖J dΘ − dX‖ ${a}`, color: SERIES_COLORS.tracking },
-      ...(g ? [{ label: `‖G − E‖ ${b}`, color: SERIES_COLORS.ghostError, dash }, { label: `‖J dΘ − dX‖ ${b}`, color: SERIES_COLORS.ghostTracking, dash }] : []),
-    ]);
-    this.step = new this.Strip(chartsBox, 'joint step ‖dΘ‖ asked for', [
-      { label: `‖dΘ‖ ${a}`, color: SERIES_COLORS.step }, ...(g ? [{ label: `‖dΘ‖ ${b}`, color: SERIES_COLORS.ghostStep, dash }] : []),
-    ]);
-    this.labels = [...this.error.labels(), ...this.step.labels()];
-  },
-  clear(): void { this.error?.clear(); this.step?.clear(); },
-};
-const chartsLoaded = import('../../widgets/stripChart.ts').then((mod) => { charts.Strip = mod.StripChart; charts.sync(model.state()); });
-const errorValues: number[] = [], stepValues: number[] = [];
-model.subscribeIterations((a, b) => {
-  // (two reused arrays: this runs up to 60 times a frame)
-  errorValues.length = stepValues.length = 0;
-  errorValues.push(a.positionError, a.trackingError);
-  stepValues.push(a.dThetaRequestedNorm);
-  if (b) { errorValues.push(b.positionError, b.trackingError); stepValues.push(b.dThetaRequestedNorm); }
-  charts.error?.push(errorValues);
-  charts.step?.push(stepValues);
-});
+const charts = new IterationCharts(chartsBox, () => model.state());
+model.subscribeIterations((a, b) => charts.push(a, b));
 
 // ------------------------------------------------------------------ chains and the panel
 function setChain(k: string): void {
@@ -284,7 +245,7 @@ function frame(now: number): void {
   while (fpsWindow.length > 0 && now - fpsWindow[0] > 1000) fpsWindow.shift();
   const t0 = performance.now();
   if (goalPaths.isPlaying && model.mode === 'live') goalPaths.advance();
-  else if (model.wantsStep() && (charts.Strip !== null || frames > 60)) model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
+  else if (model.wantsStep() && (charts.ready || frames > 60)) model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
   const worked = performance.now() - t0;
   if (worked > 0.01) { frameMs.push(worked); if (frameMs.length > 240) frameMs.shift(); }
   const s = model.state();
@@ -292,8 +253,7 @@ function frame(now: number): void {
   if (s.version !== panelVersion && now - lastPanel >= 1000 / PANEL_HZ) {
     panel.update(s);
     charts.sync(s);
-    charts.error?.redraw();
-    charts.step?.redraw();
+    charts.redraw();
     panelVersion = s.version;
     lastPanel = now;
   }
@@ -301,7 +261,7 @@ function frame(now: number): void {
   if (frames % 15 === 0) {
     $('stats').textContent = `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations`;
   }
-  if (frames === 2) chartsLoaded.then(resolveReady, resolveReady);
+  if (frames === 2) charts.loaded.then(resolveReady, resolveReady);
 }
 
 controls.sync(model.state());

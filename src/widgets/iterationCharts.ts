@@ -1,0 +1,65 @@
+/**
+ * The playground's strip charts of every iteration: ‖G − E‖ and ‖J dΘ − dX‖, and ‖dΘ‖ as the
+ * method asked for it, for the main arm and the compare arm. The series are named by the arms'
+ * methods, from the state; when the chain or a method changes the charts start again, so that
+ * no sample is shown under another method's name. uPlot is loaded when the charts first draw.
+ */
+import type { IterationRecord } from '../solver/ik/index.ts';
+import type { IKState } from '../model/ikModel.ts';
+import { METHOD_SHORT } from '../model/options.ts';
+import { SERIES_COLORS } from '../theme/palette.ts';
+import type { StripChart } from './stripChart.ts';
+
+export class IterationCharts {
+  private Strip: typeof StripChart | null = null;
+  private error: StripChart | null = null;
+  private step: StripChart | null = null;
+  private key = '';
+  /** The legends shown (for display()). */
+  labels: string[] = [];
+  /** (two reused arrays: push runs up to 60 times a frame) */
+  private readonly errorValues: number[] = [];
+  private readonly stepValues: number[] = [];
+  /** Resolves when uPlot is loaded. */
+  readonly loaded: Promise<void>;
+
+  constructor(private readonly box: HTMLElement, initial: () => IKState) {
+    this.loaded = import('./stripChart.ts').then((mod) => { this.Strip = mod.StripChart; this.sync(initial()); });
+  }
+
+  get ready(): boolean { return this.Strip !== null; }
+
+  /** (Re)build the charts when the chain or an arm's method changes. */
+  sync(s: IKState): void {
+    const g = s.ghost?.method ?? null;
+    const k = `${s.chain.name}|${s.method}|${g}`;
+    if (!this.Strip || k === this.key) return;
+    this.key = k;
+    this.error?.dispose(); this.step?.dispose();
+    this.box.replaceChildren();
+    const a = METHOD_SHORT[s.method], b = g ? METHOD_SHORT[g] : '';
+    const dash = [6, 4];
+    this.error = new this.Strip(this.box, 'errors per iteration', [
+      { label: `‖G − E‖ ${a}`, color: SERIES_COLORS.error }, { label: `‖J dΘ − dX‖ ${a}`, color: SERIES_COLORS.tracking },
+      ...(g ? [{ label: `‖G − E‖ ${b}`, color: SERIES_COLORS.ghostError, dash }, { label: `‖J dΘ − dX‖ ${b}`, color: SERIES_COLORS.ghostTracking, dash }] : []),
+    ]);
+    this.step = new this.Strip(this.box, 'joint step ‖dΘ‖ asked for', [
+      { label: `‖dΘ‖ ${a}`, color: SERIES_COLORS.step }, ...(g ? [{ label: `‖dΘ‖ ${b}`, color: SERIES_COLORS.ghostStep, dash }] : []),
+    ]);
+    this.labels = [...this.error.labels(), ...this.step.labels()];
+  }
+
+  /** One iteration of the arms (the model's iteration listener). */
+  push(a: IterationRecord, b: IterationRecord | null): void {
+    const e = this.errorValues, d = this.stepValues;
+    e.length = d.length = 0;
+    e.push(a.positionError, a.trackingError);
+    d.push(a.dThetaRequestedNorm);
+    if (b) { e.push(b.positionError, b.trackingError); d.push(b.dThetaRequestedNorm); }
+    this.error?.push(e);
+    this.step?.push(d);
+  }
+
+  redraw(): void { this.error?.redraw(); this.step?.redraw(); }
+  clear(): void { this.error?.clear(); this.step?.clear(); }
+}
