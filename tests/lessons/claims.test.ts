@@ -49,6 +49,13 @@ describe('quoted numbers', () => {
     expect(l.body).toContain('after 5 presses');
   });
 
+  it('step-miss is the step-error plot at one α: the linearization error of one step, quadratic in it', () => {
+    // with the pseudoinverse E + dX = G at α = 1, so the full step misses by the error left after it
+    const l = compile('{{0.217 step-miss figure=arm}}, {{0.217 err figure=arm steps=1}} and {{0.0547 step-miss figure=arm alpha=0.5}}');
+    expect(l.body).toContain('0.217, 0.217 and 0.0547');
+    expect(l.claims).toBe(3);
+  });
+
   it.each([
     ['{{x figure=arm}}', /is not a number/],
     ['{{1 frobnicate figure=arm}}', /unknown metric frobnicate/],
@@ -58,6 +65,8 @@ describe('quoted numbers', () => {
     ['{{1 err figure=arm steps=1.5}}', /steps=1\.5/],
     ['{{1 path-peak-dtheta figure=arm}}', /needs a figure with a path/],
     ['{{1 err figure=arm method=newton}}', /method=newton/],
+    ['{{1 step-miss figure=arm alpha=2}}', /alpha=2: a number in \(0, 1\]/],
+    ['{{1 step-miss figure=arm run=solve}}', /no step to take/],
   ])('%s is refused with a message naming the problem', (text, re) => {
     expect(errorOf(text).message).toMatch(re);
   });
