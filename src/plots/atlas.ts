@@ -13,7 +13,7 @@ import type { Chain } from '../solver/chain.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import { type Box, arrowStep, checkFigure, drawAxes, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine } from './common.ts';
-import { type AtlasGrid, atlasGrid, wrapAngle } from './data.ts';
+import { type AtlasGrid, atlasGrid, wrapAngle } from '../model/plotData.ts';
 import { formatAngleTick, linearScale } from './scales.ts';
 
 /** Cells per axis: odd, so that a row of cell centres lies on θ₂ = 0 (the straight arm, κ = ∞). */

@@ -6,7 +6,7 @@
  */
 import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from './types.ts';
 import type { PlotKind } from '../model/lesson/schema.ts';
-import { isPlanarTwoLink } from './data.ts';
+import { isPlanarTwoLink } from '../model/plotData.ts';
 import type { Scale } from './scales.ts';
 
 export const FONT = '12px system-ui, -apple-system, "Segoe UI", sans-serif';

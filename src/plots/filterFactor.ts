@@ -9,7 +9,7 @@ import { lambdaShown } from '../model/describe.ts';
 import { formatNumber, formatTick } from '../model/format.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import { type Box, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot } from './common.ts';
-import { filterFactorCurve } from './data.ts';
+import { filterFactorCurve } from '../model/plotData.ts';
 import { formatDecade, logScale, logTicks } from './scales.ts';
 
 const SIGMA_DOMAIN: [number, number] = [1e-4, 10];

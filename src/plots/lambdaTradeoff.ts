@@ -14,7 +14,7 @@ import {
 import { type TradeoffPoint, tradeoffPoint } from '../model/goalPath.ts';
 import { figurePathSetup } from '../model/lesson/checks.ts';
 import { describeSettings } from '../model/describe.ts';
-import { parseLambdas } from './data.ts';
+import { parseLambdas } from '../model/plotData.ts';
 import { formatDecade, formatSci, formatTick, logDomain, logScale, logTicks } from './scales.ts';
 
 /** λ values beyond the option's list (from the figure's slider) kept in the cache. */

@@ -9,7 +9,7 @@ import type { LessonPlot, PlotContext } from './types.ts';
 import {
   type Box, arrowStep, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine,
 } from './common.ts';
-import { type SigmaThetaCurve, sigmaThetaCurve, wrapAngle } from './data.ts';
+import { type SigmaThetaCurve, sigmaThetaCurve, wrapAngle } from '../model/plotData.ts';
 import { formatAngleTick, formatDecade, linearScale, logScale, logTicks } from './scales.ts';
 
 const SAMPLES = 401;

@@ -11,7 +11,7 @@ import type { LessonPlot, PlotContext } from './types.ts';
 import {
   type Box, centredText, checkFigure, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
 } from './common.ts';
-import { type StepErrorCurve, stepAlphas, stepErrorCurve } from './data.ts';
+import { type StepErrorCurve, stepAlphas, stepErrorCurve } from '../model/plotData.ts';
 import { formatTick, linearScale, linearTicks } from './scales.ts';
 
 const METHOD_NAMES = { dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped least squares', transpose: 'Jacobian transpose' } as const;

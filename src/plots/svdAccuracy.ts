@@ -6,7 +6,7 @@
  */
 import type { LessonPlot, PlotContext } from './types.ts';
 import { plotRoot, textLine } from './common.ts';
-import { type AccuracyRow, svdAccuracyRows } from './data.ts';
+import { type AccuracyRow, svdAccuracyRows } from '../model/plotData.ts';
 import { GRADED_CASE } from './gradedCase.ts';
 import { formatSci } from './scales.ts';
 

@@ -9,7 +9,7 @@ import type { LessonPlot, PlotContext } from './types.ts';
 import {
   type Box, LabelPlacer, SMALL_FONT, centredText, checkFigure, dot, drawAxes, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
 } from './common.ts';
-import { type SweepData, sweepData } from './data.ts';
+import { type SweepData, sweepData } from '../model/plotData.ts';
 import { formatDecade, formatSci, formatTick, linearScale, logScale, logTicks } from './scales.ts';
 
 export const SWEEP_INTERVAL_MS = 600;

@@ -258,9 +258,11 @@ export class Chain {
   /** Clamp θ into the joint limits, in place. */
   clampToLimits(theta: Float64Array): Float64Array {
     if (!this.hasLimits) return theta;
+    // every load on every pass (no rarely taken branch: see IKSolver.step)
+    const lower = this.lower, upper = this.upper;
     for (let j = 0; j < this.n; j++) {
-      if (theta[j] < this.lower[j]) theta[j] = this.lower[j];
-      else if (theta[j] > this.upper[j]) theta[j] = this.upper[j];
+      const t = theta[j], lo = lower[j], hi = upper[j];
+      theta[j] = t < lo ? lo : t > hi ? hi : t;
     }
     return theta;
   }

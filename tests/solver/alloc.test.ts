@@ -1,61 +1,38 @@
 /**
  * IKSolver.step() allocates nothing after warm-up: zero garbage-collection events over 2·10⁵
- * steps, counted with a perf_hooks 'gc' observer (a count, not a timing).
+ * steps of arm7 on a moving goal, counted with a perf_hooks 'gc' observer (a count, not a timing).
  *
- * V8 sometimes deoptimizes step() late in the warm-up (a branch taken once per run, such as the
- * frames of a new Θ, was compiled without type feedback) and runs it unoptimized, allocating,
- * until it is compiled again; a measured pass that overlaps that shows scavenges that are V8's,
- * not the solver's. So the pass is measured up to three times and the fewest events count: an
- * allocation in step() itself shows in every pass (2·10⁵ steps × 20 bytes fill the 4 MB young
- * generation once).
+ * Each configuration runs in a process of its own (tests/helpers/allocProbe.ts), so that nothing
+ * but the solver and its driver runs in the heap: a test runner's own work would fill the young
+ * generation too. Three measured passes follow the warm-up; an allocation in step() shows in every
+ * one of them (2·10⁵ steps × 20 bytes fill the 4 MB young generation once), and one pass with no
+ * event proves there is none. The options run as a matrix: the library's robust defaults, and the
+ * lecture's iteration (every safeguard off) that the pages run.
  */
+import { spawnSync } from 'node:child_process';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { PerformanceObserver } from 'node:perf_hooks';
-import { IKSolver, createChain, forwardKinematics, presets } from '../../src/solver/index.ts';
-import { mulberry32, randomTheta } from '../helpers/random.ts';
+import { LECTURE_ITERATION } from '../../src/solver/index.ts';
 
-const settle = () => new Promise((resolve) => setTimeout(resolve, 50));
-
-async function gcEventsDuring(run: () => void): Promise<number> {
-  let events = 0;
-  const obs = new PerformanceObserver((list) => { events += list.getEntries().length; });
-  await settle();
-  obs.observe({ entryTypes: ['gc'] });
-  run();
-  await settle(); // observer callbacks are delivered asynchronously
-  obs.disconnect();
-  return events;
-}
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
+// JSON has no Infinity: the lecture's unlimited joint step goes over as 1e300
+const lecture = { ...LECTURE_ITERATION, maxJointStep: 1e300 };
+const MATRIX: [string, object][] = [
+  ['dls (defaults)', {}],
+  ['pinv (defaults)', { method: 'pinv' }],
+  ['dls, fixed λ', { variableDamping: false, lambda: 0.05 }],
+  ['dls, the lecture’s iteration', lecture],
+  ['pinv, the lecture’s iteration', { ...lecture, method: 'pinv' }],
+];
 
 describe('allocation: IKSolver.step() after warm-up', () => {
-  for (const [name, options] of [['dls (defaults)', {}], ['pinv', { method: 'pinv' as const }], ['dls, fixed λ', { variableDamping: false, lambda: 0.05 }]] as const) {
-    it(`arm7, ${name}: 0 GC events over 2·10⁵ steps on a moving goal (seed 7)`, async () => {
-      const chain = createChain(presets.arm7().spec);
-      const rand = mulberry32(7);
-      // a goal path: 50 reachable goals visited in turn, the goal nudged every step as in a drag
-      const goals = Array.from({ length: 50 }, () => forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position);
-      const solver = new IKSolver(chain, presets.arm7().home, options);
-      const goal = { position: new Float64Array(3) };
-      // The same 10⁵ steps from the same start each time, so that the measured pass takes only
-      // branches the warm-up passes took (a branch met for the first time makes the optimizer
-      // recompile, and the code runs unoptimized, allocating, meanwhile).
-      const home = presets.arm7().home;
-      const run = (steps: number) => {
-        solver.setTheta(home);
-        for (let i = 0; i < steps; i++) {
-          const g = goals[Math.floor(i / 40) % goals.length];
-          const wobble = 0.01 * Math.sin(i * 0.3);
-          goal.position[0] = g[0] + wobble; goal.position[1] = g[1]; goal.position[2] = g[2] - wobble;
-          solver.setGoal(goal);
-          solver.step();
-        }
-      };
-      run(100_000); // warm-up: every path of step() reaches the optimizing compiler
-      run(100_000);
-      const passes: number[] = [];
-      do passes.push(await gcEventsDuring(() => run(200_000))); while (passes.length < 3 && passes[passes.length - 1] > 0);
-      console.log(`${name}: GC events per measured pass: ${passes.join(', ')}`);
-      expect(Math.min(...passes)).toBe(0);
-    }, 60_000);
-  }
+  it.each(MATRIX)('arm7, %s: 0 GC events over 2·10⁵ steps on a moving goal (seed 7)', (name, options) => {
+    const r = spawnSync(process.execPath, ['--import', 'tsx', join(ROOT, 'tests/helpers/allocProbe.ts'), JSON.stringify(options)], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
+    expect(r.status, r.stderr).toBe(0);
+    const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: number[] };
+    console.log(`${name}: GC events per measured pass: ${passes.join(', ')}`);
+    expect(passes).toHaveLength(3);
+    expect(Math.min(...passes)).toBe(0);
+  }, 130_000);
 });

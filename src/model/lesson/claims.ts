@@ -38,7 +38,7 @@ import { type IKMethod, IK_METHODS, SAFEGUARDS, type Safeguard } from '../../sol
 import { computeFrames } from '../../solver/kinematics.ts';
 import { svd } from '../../solver/svd.ts';
 import { outOfReach } from '../../solver/task.ts';
-import { stepErrorCurve } from '../../plots/data.ts';
+import { stepErrorCurve } from '../plotData.ts';
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';

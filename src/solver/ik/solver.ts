@@ -271,7 +271,11 @@ export class IKSolver {
   setTheta(theta: ArrayLike<number>): this {
     this.chain.checkTheta(theta);
     this.theta.set(theta);
-    this.framesValid = false;
+    // the frames of the new Θ now, not in step(): a branch of step() taken once per new Θ would
+    // be compiled without type feedback, and the deoptimization it then causes can leave step()
+    // unoptimized (and allocating) for good
+    computeFrames(this.chain, this.theta, this.frames);
+    this.framesValid = true;
     this.lastStep = Infinity;
     this.restart();
     return this;
@@ -434,9 +438,13 @@ export class IKSolver {
     if (!this.hasGoal) throw new Error('IKSolver.step: set a goal first (setGoal)');
     const chain = this.chain, n = chain.n, m = this.m, o = this.options;
     const rec = this.record;
-    // The frames at Θ: computed now, or kept from the previous step's acceptance test.
-    const frames = this.framesValid ? this.frames : computeFrames(chain, this.theta, this.frames);
+    // The frames at Θ: computed now, or kept from setTheta or the previous step's acceptance test.
+    // (Written so that every property load runs on every step: a load on a branch that runs
+    // only now and then is compiled without type feedback, and its deoptimization can leave
+    // step() unoptimized, and allocating, for good.)
+    if (!this.framesValid) computeFrames(chain, this.theta, this.frames);
     this.framesValid = true;
+    const frames = this.frames;
     const eo = 16 * n;
     const E0 = frames[eo + 12], E1 = frames[eo + 13], E2 = frames[eo + 14];
     rec.position[0] = E0; rec.position[1] = E1; rec.position[2] = E2;

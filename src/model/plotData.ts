@@ -12,8 +12,8 @@ import { conditionNumber, dlsGains, pinvGains } from '../solver/inverse.ts';
 import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
 import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd.ts';
 import { taskJacobian, taskPoint, taskRows } from '../solver/task.ts';
-import { solverOptions } from '../model/ikModel.ts';
-import { parseNumberOption } from '../model/lesson/schema.ts';
+import { solverOptions } from './ikModel.ts';
+import { parseNumberOption } from './lesson/schema.ts';
 
 /** Reusable buffers for taskJacobianAt. */
 export class TaskWorkspace {

@@ -8,7 +8,7 @@ import {
   DEFAULT_LAMBDAS, TaskWorkspace, atlasGrid, filterFactorCurve, isPlanarTwoLink, parseLambdas,
   relativeErrorToDecimal, sigmaThetaCurve, stepAlphas, stepErrorCurve,
   svdAccuracyRows, sweepData, taskJacobianAt, wrapAngle,
-} from '../../src/plots/data.ts';
+} from '../../src/model/plotData.ts';
 import { GRADED_CASE } from '../../src/plots/gradedCase.ts';
 import {
   formatAngleTick, formatDecade, formatSci, formatTick, linearScale, linearTicks, logDomain, logScale, logTicks,
