@@ -176,7 +176,8 @@ export class LessonFigure implements ExerciseFigure {
       input.setAttribute('aria-label', 'Damping λ (log scale; the far left is λ = 0)');
       const out = el('output', 'slider-value');
       input.addEventListener('input', () => this.setLambda(lambdaFromSlider(Number(input.value), chain)));
-      label.append(el('span', 'slider-name', 'λ'), input, out);
+      // with variable damping the slider sets λ_max
+      label.append(el('span', 'slider-name', this.options.safeguards.includes('variable-damping') ? 'λmax' : 'λ'), input, out);
       box.append(label);
       this.lambdaInput = input; this.lambdaOut = out;
     }
