@@ -140,9 +140,12 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
   let width = 0, height = 0, lastLabel = o.label;
   const measure = () => Math.max(160, Math.round(parent.clientWidth || canvas.clientWidth || 480));
   let observed = measure();
+  // the width from the ResizeObserver's entries: reading clientWidth at every draw would force a
+  // layout each frame
   const ro = typeof ResizeObserver === 'function'
-    ? new ResizeObserver(() => {
-      const w = measure();
+    ? new ResizeObserver((entries) => {
+      const cw = entries[entries.length - 1]?.contentRect.width;
+      const w = cw ? Math.max(160, Math.round(cw)) : measure();
       if (w !== observed) { observed = w; o.onResize(); }
     })
     : null;
@@ -154,7 +157,7 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
     get width() { return width; },
     get height() { return height; },
     begin() {
-      const w = measure(), h = Math.max(80, Math.round(o.height(w)));
+      const w = ro ? observed : measure(), h = Math.max(80, Math.round(o.height(w)));
       const dpr = Math.min(Math.max(typeof window !== 'undefined' ? window.devicePixelRatio || 1 : 1, 1), MAX_DPR);
       const bw = Math.round(w * dpr), bh = Math.round(h * dpr);
       if (canvas.width !== bw || canvas.height !== bh) { canvas.width = bw; canvas.height = bh; }

@@ -8,7 +8,7 @@
 import { lambdaShown } from '../model/describe.ts';
 import { formatNumber, formatTick } from '../model/format.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { type Box, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot } from './common.ts';
+import { type Box, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, now, plotCanvas, plotRoot } from './common.ts';
 import { filterFactorCurve } from '../model/plotData.ts';
 import { formatDecade, logScale, logTicks } from './scales.ts';
 
@@ -23,6 +23,9 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
   const root = plotRoot(ctx, kind);
   const C = ctx.colors;
   const loop = frameLoop(draw);
+  // hz=…: at most this many redraws a second (the playground redraws its panel at 15 Hz)
+  const minInterval = 1000 / Number(ctx.options.get('hz') ?? Infinity);
+  let lastDraw = -Infinity, pending = 0;
   const fixedHeight = Number(ctx.options.get('height') ?? NaN);
   const pc = plotCanvas(root, {
     height: (w) => (fixedHeight > 0 ? fixedHeight : Math.min(300, Math.max(200, w * 0.5))), colors: C, onResize: () => loop.request(),
@@ -98,11 +101,17 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
       `${damped && lambda > 0 ? `, which peaks at 1/(2λ) = ${formatNumber(1 / (2 * lambda), { digits: 3 })} where σ = λ` : ''}. ${parts.join('; ')}.`);
   }
 
-  const unsubscribe = source.subscribe(() => loop.request());
+  const request = () => {
+    if (!(minInterval > 0)) { loop.request(); return; }
+    const wait = lastDraw + minInterval - now();
+    if (wait <= 0) { lastDraw = now(); loop.request(); } else if (!pending) pending = window.setTimeout(() => { pending = 0; lastDraw = now(); loop.request(); }, wait);
+  };
+  const unsubscribe = source.subscribe(request);
   loop.request();
   return {
     dispose() {
       unsubscribe();
+      if (pending) clearTimeout(pending);
       loop.dispose();
       canvas.dispose();
       root.remove();

@@ -91,7 +91,7 @@ $('below').append(plots);
 const filterArea = document.createElement('div');
 plots.append(filterArea);
 filterFactorPlot({
-  el: filterArea, options: new Map([['height', '150']]), figure: null, source: model,
+  el: filterArea, options: new Map([['height', '150'], ['hz', String(PANEL_HZ)]]), figure: null, source: model,
   colors: url.projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 const chartsBox = document.createElement('section');
@@ -237,7 +237,7 @@ installConsoleApi({
 });
 
 // ------------------------------------------------------------------ the frame loop
-model.subscribe((s) => { controls.sync(s); goalPaths.recordGoal(s.goal ?? [0, 0, 0]); $('btn-play').textContent = s.mode === 'live' ? 'Pause' : 'Play'; });
+model.subscribe((s) => { goalPaths.recordGoal(s.goal ?? [0, 0, 0]); });
 
 function frame(now: number): void {
   requestAnimationFrame(frame);
@@ -252,6 +252,8 @@ function frame(now: number): void {
   view.draw(s);
   if (s.version !== panelVersion && now - lastPanel >= 1000 / PANEL_HZ) {
     panel.update(s);
+    controls.sync(s);
+    $('btn-play').textContent = s.mode === 'live' ? 'Pause' : 'Play';
     charts.sync(s);
     charts.redraw();
     panelVersion = s.version;
