@@ -12,7 +12,7 @@
 import type { Chain } from '../solver/chain.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { type Box, arrowStep, checkFigure, drawAxes, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine } from './common.ts';
+import { type Box, arrowStep, checkFigure, drawAxes, messagePlot, plotShell, pointerDrag, textLine } from './common.ts';
 import { type AtlasGrid, atlasGrid, wrapAngle } from '../model/plotData.ts';
 import { formatAngleTick, linearScale } from './scales.ts';
 
@@ -70,15 +70,13 @@ export function atlasPlot(ctx: PlotContext): LessonPlot {
   const chk = checkFigure(ctx, kind, { planar2: true });
   if ('reason' in chk) return messagePlot(ctx, kind, chk.reason);
   const figure = chk.figure;
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(440, Math.max(260, w * 0.62)), colors: C, onResize: () => loop.request(), focusable: true,
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(440, Math.max(260, w * 0.62)), focusable: true,
     label: 'Condition number atlas of the two-link arm over θ1 and θ2.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the atlas (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the atlas (no 2D canvas).');
+  const { root, canvas } = shell;
   const readout = textLine(root, 'ik-plot-readout');
   readout.setAttribute('aria-live', 'polite');
   let box: Box = { left: 0, top: 0, right: 1, bottom: 1 };
@@ -166,16 +164,5 @@ export function atlasPlot(ctx: PlotContext): LessonPlot {
     try { figure.setTheta([w(wrapAngle(th[0]) + d[0]), w(wrapAngle(th[1]) + d[1])]); } catch (err) { console.error(err); }
   };
   canvas.canvas.addEventListener('keydown', onKey);
-  const unsubscribe = figure.subscribe(() => loop.request());
-  loop.request();
-  return {
-    dispose() {
-      unsubscribe();
-      stopDrag();
-      canvas.canvas.removeEventListener('keydown', onKey);
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  return shell.finish({ source: figure, cleanup: [() => stopDrag(), () => canvas.canvas.removeEventListener('keydown', onKey)] });
 }

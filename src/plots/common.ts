@@ -4,7 +4,7 @@
  * legends, polylines, pointer dragging, and the message shown when a plot cannot draw. Text is
  * set with textContent only; colours come from the PlotContext.
  */
-import type { FigureHandle, LessonPlot, PlotColors, PlotContext } from './types.ts';
+import type { FigureHandle, LessonPlot, PlotColors, PlotContext, StateSource } from './types.ts';
 import type { PlotKind } from '../model/lesson/schema.ts';
 import { isPlanarTwoLink } from '../model/plotData.ts';
 import type { Scale } from './scales.ts';
@@ -181,6 +181,58 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
       if (!ro && typeof window !== 'undefined') window.removeEventListener('resize', onWindowResize);
       canvas.remove();
     },
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// The skeleton every canvas plot shares
+// ---------------------------------------------------------------------------------------------
+
+export interface PlotShell {
+  readonly root: HTMLDivElement;
+  readonly canvas: PlotCanvas;
+  /** Redraws, at most one per animation frame. */
+  readonly loop: FrameLoop;
+  /**
+   * The plot: `onChange` runs on every change of `source` (by default, a redraw); at dispose,
+   * `cleanup` runs, then the loop, the canvas and the root go.
+   */
+  finish(o: { source?: StateSource | null; onChange?: () => void; cleanup?: readonly (() => void)[] }): LessonPlot;
+}
+
+/**
+ * A plot's root, a canvas that follows the column's width, and a redraw loop around `draw`; or
+ * null when the browser gives no 2D context (the caller then says so with messagePlot).
+ */
+export function plotShell(ctx: PlotContext, kind: PlotKind, o: Omit<PlotCanvasOptions, 'onResize' | 'colors'>, draw: () => void): PlotShell | null {
+  const root = plotRoot(ctx, kind);
+  const loop = frameLoop(draw);
+  const canvas = plotCanvas(root, { ...o, colors: ctx.colors, onResize: () => loop.request() });
+  if (!canvas) { root.remove(); loop.dispose(); return null; }
+  return {
+    root, canvas, loop,
+    finish({ source, onChange, cleanup = [] }) {
+      const unsubscribe = source ? source.subscribe(onChange ?? (() => loop.request())) : () => {};
+      loop.request();
+      return {
+        dispose() {
+          unsubscribe();
+          for (const f of cleanup) f();
+          loop.dispose();
+          canvas.dispose();
+          root.remove();
+        },
+      };
+    },
+  };
+}
+
+/** A figure's λ as it changes (finite and ≥ 0): `f` runs with each new value. */
+export function onLambdaChange(figure: FigureHandle, initial: number, f: (lambda: number) => void): () => void {
+  let current = initial;
+  return () => {
+    const l = figure.lambda();
+    if (l !== current && Number.isFinite(l) && l >= 0) { current = l; f(l); }
   };
 }
 

@@ -8,7 +8,7 @@
 import { lambdaShown } from '../model/describe.ts';
 import { formatNumber, formatTick } from '../model/format.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { type Box, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, now, plotCanvas, plotRoot } from './common.ts';
+import { type Box, dot, drawAxes, drawLegend, drawSeries, messagePlot, now, plotShell } from './common.ts';
 import { filterFactorCurve } from '../model/plotData.ts';
 import { formatDecade, logScale, logTicks } from './scales.ts';
 
@@ -20,21 +20,17 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
   const kind = 'filter-factor';
   const source = ctx.source ?? ctx.figure;
   if (!source) return messagePlot(ctx, kind, `This ${kind} plot needs a figure (figure=…).`);
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
+  const fixedHeight = Number(ctx.options.get('height') ?? NaN);
+  const shell = plotShell(ctx, kind, {
+    height: (w) => (fixedHeight > 0 ? fixedHeight : Math.min(300, Math.max(200, w * 0.5))),
+    label: 'Filter factors of the pseudoinverse and of damped least squares.',
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the filter-factor plot (no 2D canvas).');
+  const { root, canvas, loop } = shell;
   // hz=…: at most this many redraws a second (the playground redraws its panel at 15 Hz)
   const minInterval = 1000 / Number(ctx.options.get('hz') ?? Infinity);
   let lastDraw = -Infinity, pending = 0;
-  const fixedHeight = Number(ctx.options.get('height') ?? NaN);
-  const pc = plotCanvas(root, {
-    height: (w) => (fixedHeight > 0 ? fixedHeight : Math.min(300, Math.max(200, w * 0.5))), colors: C, onResize: () => loop.request(),
-    label: 'Filter factors of the pseudoinverse and of damped least squares.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the filter-factor plot (no 2D canvas).'); }
-  const canvas = pc;
-  /** What the plot last drew (for the playground's display()). */
-  const shownNow = { lambda: 0, method: '' };
 
   // the σ grid of the curves (log-spaced over the domain)
   const l0 = Math.log10(SIGMA_DOMAIN[0]), l1 = Math.log10(SIGMA_DOMAIN[1]);
@@ -89,8 +85,7 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
       { label: dlsLabel, color: C.dls },
       { label: 'the arm’s σᵢ', color: C.text, marker: true },
     ], box.right - 4, box.top + 4, C, true);
-    shownNow.lambda = lambda;
-    shownNow.method = s.method;
+    // what it drew, for the playground's display()
     root.dataset.lambda = String(lambda);
     root.dataset.version = String(s.version);
     const parts = sigma.map((sv, i) => {
@@ -106,15 +101,5 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     const wait = lastDraw + minInterval - now();
     if (wait <= 0) { lastDraw = now(); loop.request(); } else if (!pending) pending = window.setTimeout(() => { pending = 0; lastDraw = now(); loop.request(); }, wait);
   };
-  const unsubscribe = source.subscribe(request);
-  loop.request();
-  return {
-    dispose() {
-      unsubscribe();
-      if (pending) clearTimeout(pending);
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  return shell.finish({ source, onChange: request, cleanup: [() => { if (pending) clearTimeout(pending); }] });
 }

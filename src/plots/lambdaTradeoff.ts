@@ -9,7 +9,7 @@
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, LabelPlacer, SMALL_FONT, checkFigure, dot, drawAxes, frameLoop, messagePlot, plotCanvas, plotRoot, textLine, workQueue,
+  type Box, onLambdaChange, LabelPlacer, SMALL_FONT, checkFigure, dot, drawAxes, messagePlot, plotShell, textLine, workQueue,
 } from './common.ts';
 import { type TradeoffPoint, tradeoffPoint } from '../model/goalPath.ts';
 import { figurePathSetup } from '../model/lesson/checks.ts';
@@ -30,15 +30,13 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
   const chain = figure.chain;
   const config = figure.config;
   const lambdas = parseLambdas(ctx.options.get('lambdas'));
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(340, Math.max(230, w * 0.55)), colors: C, onResize: () => loop.request(),
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(340, Math.max(230, w * 0.55)),
     label: 'The trade-off of the damping λ along the figure’s path.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the λ trade-off plot (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the λ trade-off plot (no 2D canvas).');
+  const { root, canvas, loop } = shell;
   const note = textLine(root, 'ik-plot-readout');
 
   const getSetup = () => figurePathSetup(config);
@@ -115,22 +113,6 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
       `${pts.map(say).join('; ')}.${cur ? ` The figure's λ: ${say(cur)}.` : ''}${waiting ? ' Still computing.' : ''}`);
   }
 
-  const unsubscribe = figure.subscribe(() => {
-    const l = figure.lambda();
-    if (l !== current && Number.isFinite(l) && l >= 0) {
-      current = l;
-      ensure(l);
-      loop.request();
-    }
-  });
-  loop.request();
-  return {
-    dispose() {
-      unsubscribe();
-      work.dispose();
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  const follow = onLambdaChange(figure, current, (l) => { current = l; ensure(l); loop.request(); });
+  return shell.finish({ source: figure, onChange: follow, cleanup: [() => work.dispose()] });
 }

@@ -7,7 +7,7 @@
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot,
+  type Box, onLambdaChange, checkFigure, dot, drawAxes, drawLegend, drawSeries, messagePlot, plotShell,
   textLine, workQueue,
 } from './common.ts';
 import { type ReplayStats, replayMethod, replayStats } from '../model/goalPath.ts';
@@ -30,15 +30,13 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
   const figure = chk.figure;
   const chain = figure.chain;
   const config = figure.config;
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(320, Math.max(220, w * 0.5)), colors: C, onResize: () => loop.request(),
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(320, Math.max(220, w * 0.5)),
     label: '‖dΘ‖ per iteration along the path, pseudoinverse and damped least squares.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the path comparison (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the path comparison (no 2D canvas).');
+  const { root, canvas, loop } = shell;
   const note = textLine(root, 'ik-plot-readout');
 
   const getSetup = () => figurePathSetup(config);
@@ -98,22 +96,6 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
     canvas.setLabel(`‖dΘ‖ per iteration along the path of figure ${figure.id}, log scale. ${say('Pseudoinverse', p)}; ${say(`DLS with λ = ${formatTick(current)}`, d)}.`);
   }
 
-  const unsubscribe = figure.subscribe(() => {
-    const l = figure.lambda();
-    if (l !== current && Number.isFinite(l) && l >= 0) {
-      current = l;
-      ensure(l);
-      loop.request();
-    }
-  });
-  loop.request();
-  return {
-    dispose() {
-      unsubscribe();
-      work.dispose();
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  const follow = onLambdaChange(figure, current, (l) => { current = l; ensure(l); loop.request(); });
+  return shell.finish({ source: figure, onChange: follow, cleanup: [() => work.dispose()] });
 }

@@ -7,7 +7,7 @@
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, arrowStep, checkFigure, dot, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine,
+  type Box, arrowStep, checkFigure, dot, drawAxes, drawLegend, drawSeries, messagePlot, plotShell, pointerDrag, textLine,
 } from './common.ts';
 import { type SigmaThetaCurve, sigmaThetaCurve, wrapAngle } from '../model/plotData.ts';
 import { formatAngleTick, formatDecade, linearScale, logScale, logTicks } from './scales.ts';
@@ -22,15 +22,13 @@ export function sigmaThetaPlot(ctx: PlotContext): LessonPlot {
   if ('reason' in chk) return messagePlot(ctx, kind, chk.reason);
   const figure = chk.figure;
   const chain = figure.chain;
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(320, Math.max(220, w * 0.5)), colors: C, onResize: () => loop.request(), focusable: true,
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(320, Math.max(220, w * 0.5)), focusable: true,
     label: 'Singular values and condition number against θ2.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the σ–θ₂ plot (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the σ–θ₂ plot (no 2D canvas).');
+  const { root, canvas } = shell;
   const readout = textLine(root, 'ik-plot-readout');
   readout.setAttribute('aria-live', 'polite');
   let curve: SigmaThetaCurve | null = null, curveTheta1 = NaN;
@@ -101,16 +99,5 @@ export function sigmaThetaPlot(ctx: PlotContext): LessonPlot {
     setTheta2(v > Math.PI ? v - 2 * Math.PI : v < -Math.PI ? v + 2 * Math.PI : v);
   };
   canvas.canvas.addEventListener('keydown', onKey);
-  const unsubscribe = figure.subscribe(() => loop.request());
-  loop.request();
-  return {
-    dispose() {
-      unsubscribe();
-      stopDrag();
-      canvas.canvas.removeEventListener('keydown', onKey);
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  return shell.finish({ source: figure, cleanup: [() => stopDrag(), () => canvas.canvas.removeEventListener('keydown', onKey)] });
 }

@@ -9,7 +9,7 @@ import { resolveOptions } from '../solver/ik/index.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, centredText, checkFigure, drawAxes, drawLegend, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
+  type Box, centredText, checkFigure, drawAxes, drawLegend, drawSeries, messagePlot, plotShell, textLine,
 } from './common.ts';
 import { type StepErrorCurve, stepAlphas, stepErrorCurve } from '../model/plotData.ts';
 import { formatTick, linearScale, linearTicks } from './scales.ts';
@@ -22,15 +22,13 @@ export function stepErrorPlot(ctx: PlotContext): LessonPlot {
   if ('reason' in chk) return messagePlot(ctx, kind, chk.reason);
   const figure = chk.figure;
   const chain = figure.chain;
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(300, Math.max(210, w * 0.5)), colors: C, onResize: () => loop.request(),
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(300, Math.max(210, w * 0.5)),
     label: 'The error of one IK step against its size α.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the step-error plot (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the step-error plot (no 2D canvas).');
+  const { root, canvas } = shell;
   const readout = textLine(root, 'ik-plot-readout');
   // fewer samples for long chains (each is one solver step)
   const alphas = stepAlphas(chain.n > 20 ? 24 : 48);
@@ -89,14 +87,5 @@ export function stepErrorPlot(ctx: PlotContext): LessonPlot {
       `at α = ${formatLive(xs[half], 2)}, ${formatLive(curve.linearization[half], 3)} m and ${formatLive(curve.tracking[half], 3)} m.`);
   }
 
-  const unsubscribe = figure.subscribe(() => loop.request());
-  loop.request();
-  return {
-    dispose() {
-      unsubscribe();
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  return shell.finish({ source: figure });
 }

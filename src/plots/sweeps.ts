@@ -7,7 +7,7 @@
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, LabelPlacer, SMALL_FONT, centredText, checkFigure, dot, drawAxes, drawSeries, frameLoop, messagePlot, plotCanvas, plotRoot, textLine,
+  type Box, LabelPlacer, SMALL_FONT, centredText, checkFigure, dot, drawAxes, drawSeries, messagePlot, plotShell, textLine,
 } from './common.ts';
 import { type SweepData, sweepData } from '../model/plotData.ts';
 import { formatDecade, formatSci, formatTick, linearScale, logScale, logTicks } from './scales.ts';
@@ -19,15 +19,13 @@ export function sweepsPlot(ctx: PlotContext): LessonPlot {
   const chk = checkFigure(ctx, kind);
   if ('reason' in chk) return messagePlot(ctx, kind, chk.reason);
   const figure = chk.figure;
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(280, Math.max(200, w * 0.45)), colors: C, onResize: () => loop.request(),
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(280, Math.max(200, w * 0.45)),
     label: 'The sweeps of the one-sided Jacobi SVD of the figure’s Jacobian.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the sweeps plot (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the sweeps plot (no 2D canvas).');
+  const { root, canvas, loop } = shell;
   const bar = document.createElement('div');
   bar.className = 'ik-plot-bar';
   root.append(bar);
@@ -126,16 +124,6 @@ export function sweepsPlot(ctx: PlotContext): LessonPlot {
       `${d.sweeps} sweeps, ${d.converged ? 'converged' : 'not converged'}. Singular values ${sig} m/rad.`);
   }
 
-  const unsubscribe = figure.subscribe(() => loop.request());
   start();
-  return {
-    dispose() {
-      unsubscribe();
-      if (timer !== null) clearTimeout(timer);
-      timer = null;
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  return shell.finish({ source: figure, cleanup: [() => { if (timer !== null) clearTimeout(timer); timer = null; }] });
 }

@@ -11,7 +11,7 @@ import { computeFrames } from '../solver/kinematics.ts';
 import { presets } from '../solver/presets.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { arrowStep, dot, frameLoop, messagePlot, plotCanvas, plotRoot, pointerDrag, textLine, SMALL_FONT } from './common.ts';
+import { arrowStep, dot, messagePlot, plotShell, pointerDrag, textLine, SMALL_FONT } from './common.ts';
 
 /** The lecture's link lengths, as in presets.planar2. */
 export const L1 = 1, L2 = 0.7;
@@ -25,15 +25,13 @@ const describe = (s: TwoLinkSolution) => `θ₁ = ${formatLive(s.theta1, 3)} rad
 
 export function twoLinkPlot(ctx: PlotContext): LessonPlot {
   const kind = 'two-link';
-  const root = plotRoot(ctx, kind);
   const C = ctx.colors;
-  const loop = frameLoop(draw);
-  const pc = plotCanvas(root, {
-    height: (w) => Math.min(460, Math.max(260, w * 0.7)), colors: C, onResize: () => loop.request(), focusable: true,
+  const shell = plotShell(ctx, kind, {
+    height: (w) => Math.min(460, Math.max(260, w * 0.7)), focusable: true,
     label: 'The two-link arm with its two analytic solutions.',
-  });
-  if (!pc) { root.remove(); loop.dispose(); return messagePlot(ctx, kind, 'This browser cannot draw the two-link plot (no 2D canvas).'); }
-  const canvas = pc;
+  }, draw);
+  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the two-link plot (no 2D canvas).');
+  const { root, canvas, loop } = shell;
   const lines = [textLine(root, 'ik-plot-readout'), textLine(root, 'ik-plot-readout'), textLine(root, 'ik-plot-readout')];
   lines[0].setAttribute('aria-live', 'polite');
 
@@ -172,14 +170,5 @@ export function twoLinkPlot(ctx: PlotContext): LessonPlot {
     setGoal(q(goal[0] + d[0]), q(goal[1] + d[1]));
   };
   canvas.canvas.addEventListener('keydown', onKey);
-  loop.request();
-  return {
-    dispose() {
-      stopDrag();
-      canvas.canvas.removeEventListener('keydown', onKey);
-      loop.dispose();
-      canvas.dispose();
-      root.remove();
-    },
-  };
+  return shell.finish({ cleanup: [() => stopDrag(), () => canvas.canvas.removeEventListener('keydown', onKey)] });
 }
