@@ -149,8 +149,6 @@ export class SVDWorkspace implements SVDResult {
   /** Column order of the preconditioning step (by decreasing ∞-norm), and its sort keys. */
   colPerm = new Int32Array(0);
   colKey = new Float64Array(0);
-  /** Whether the last preconditioning step sorted the columns (P ≠ I). */
-  columnsSorted = false;
   /** Cached squared norms. */
   d = new Float64Array(0);
   order = new Int32Array(0);
@@ -1105,13 +1103,6 @@ function dotInto(a: Float64Array, ao: number, b: Float64Array, bo: number, len: 
   _dot[0] = s0 + s1 + (s2 + s3);
 }
 
-/**
- * The column sort P of lqPivoted is needed for relative accuracy only when max(m,n) is below
- * this times min(m,n): on the shared graded set, square and near-square cases lose up to 1e-10
- * relative without it, while every case with max ≥ 2·min keeps ~1e-15 either way.
- */
-export const SORT_COLUMNS_BELOW_RATIO = 2;
-
 /** Reorder the columns of w (k×L) by decreasing ∞-norm; perm[c] = the original column. */
 function sortColumns(w: Float64Array, k: number, L: number, perm: Int32Array, key: Float64Array, tmp: Float64Array): void {
   for (let i = 0; i < k; i++) {
@@ -1148,7 +1139,9 @@ function sortColumns(w: Float64Array, k: number, L: number, perm: Int32Array, ke
  * norm: with both, the LQ step is backward stable row- and column-wise, which is what keeps the
  * relative accuracy of the following Jacobi sweeps on graded matrices (Drmač & Veselić's dgejsv
  * sorts the rows of the tall matrix for the same reason; without P, square graded matrices lose
- * up to 1e-10 relative on the shared test set, with it they keep ~1e-15).
+ * up to 1e-10 relative on the shared graded set and wide ones (4×12, 6×24) up to 1e-2; with it
+ * both keep ~1e-14. The sort is applied at every shape: an earlier version skipped it when
+ * max(m,n) ≥ 2·min(m,n), which the wide set showed to be wrong).
  * On return ws.w holds Loᵀ as a k×k row-major matrix, ws.house/houseBeta the reflectors
  * (H_j = I − β_j h_j h_jᵀ acting on entries j..L−1), ws.piv[i] the row of W that became row i
  * of Lo, and ws.colPerm[c] the column of W that became column c.
@@ -1156,12 +1149,10 @@ function sortColumns(w: Float64Array, k: number, L: number, perm: Int32Array, ke
 function lqPivoted(ws: SVDWorkspace, k: number, L: number): void {
   const w = ws.w, h = ws.house, beta = ws.houseBeta, piv = ws.piv, d = ws.d;
   // P: columns by decreasing ∞-norm. The keys move with the indices, so that the sort compares
-  // keys directly (Shell sort with Ciura's gaps; allocation-free). Only near-square matrices
-  // need it (see SORT_COLUMNS_BELOW_RATIO); elsewhere P = I.
+  // keys directly (Shell sort with Ciura's gaps; allocation-free).
   const perm = ws.colPerm, key = ws.colKey, tmp = ws.long;
   for (let c = 0; c < L; c++) { key[c] = 0; perm[c] = c; }
-  ws.columnsSorted = L < SORT_COLUMNS_BELOW_RATIO * k;
-  if (ws.columnsSorted) sortColumns(w, k, L, perm, key, tmp);
+  sortColumns(w, k, L, perm, key, tmp);
   for (let i = 0; i < k; i++) piv[i] = i;
   for (let j = 0; j < k; j++) {
     // Pivot: the remaining row with the largest norm over columns j..L−1 (recomputed at each
@@ -1228,7 +1219,6 @@ function applyQhTranspose(ws: SVDWorkspace, long: Float64Array, k: number, L: nu
     }
   }
   // Undo the column sort: entry c of a sorted vector belongs at column perm[c].
-  if (!ws.columnsSorted) return;
   for (let i = 0; i < k; i++) {
     const o = i * L;
     for (let c = 0; c < L; c++) key[perm[c]] = long[o + c];
