@@ -3,14 +3,14 @@
  * against θ₂, the filter-factor curves, the error of one step against its size, the Jacobi
  * sweeps of J, and the accuracy table of a graded SVD (the path replays are src/model/goalPath.ts).
  * Every number comes from the solver (src/solver): frames and the geometric Jacobian from
- * kinematics.ts, the task rows from task.ts, σ from svd.ts, κ and the gains from inverse.ts,
+ * kinematics.ts, the task rows from task.ts, σ from svd/, κ and the gains from inverse.ts,
  * steps from IKSolver. The only arithmetic here is indexing, norms and maxima.
  */
 import { JOINT_REVOLUTE, type Chain } from '../solver/chain.ts';
 import { IKSolver, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import { conditionNumber, dlsGains, pinvGains } from '../solver/inverse.ts';
 import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
-import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd.ts';
+import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd/index.ts';
 import { taskJacobian, taskPoint, taskRows } from '../solver/task.ts';
 import { solverOptions } from './ikModel.ts';
 import { parseNumberOption } from './lesson/schema.ts';
@@ -226,8 +226,13 @@ export interface SweepData {
   readonly n: number;
 }
 
+/**
+ * The sweeps of the reference kernel (src/solver/svd/reference.ts, the plain sweep as the lesson
+ * describes it: de Rijk's sort, then the pairs in row order), not of a faster kernel for k = 3 or
+ * k = 6, whose pairs go in another order.
+ */
 export function sweepData(J: ArrayLike<number>, m: number, n: number): SweepData {
-  const r = svd(J, m, n);
+  const r = svd(J, m, n, { kernel: 'reference' });
   const rowLength = r.preconditioned ? r.k : Math.max(m, n);
   return {
     offness: Float64Array.from(r.offness), tolerance: rotationTolerance(rowLength), sweeps: r.sweeps,

@@ -1,5 +1,5 @@
 /**
- * sweeps: the one-sided Jacobi SVD (the solver's svd()) of the figure's task Jacobian, sweep by
+ * sweeps: the one-sided Jacobi SVD (the solver's svd(), its reference kernel) of the figure's task Jacobian, sweep by
  * sweep: the largest column cosine |w_pᵀw_q|/(‖w_p‖‖w_q‖) seen in each sweep, on a log axis,
  * with the stopping tolerance √ℓ·ε. The points appear one per sweep every 600 ms (Replay runs it
  * again), or all at once with reduced motion. Below: the sweep count and the σ_i.
@@ -22,7 +22,7 @@ export function sweepsPlot(ctx: PlotContext): LessonPlot {
   const C = ctx.colors;
   const shell = plotShell(ctx, kind, {
     height: (w) => Math.min(280, Math.max(200, w * 0.45)),
-    label: 'The sweeps of the one-sided Jacobi SVD of the figure’s Jacobian.',
+    label: 'The sweeps of the one-sided Jacobi SVD (the plain reference sweep) of the figure’s Jacobian.',
   }, draw);
   if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the sweeps plot (no 2D canvas).');
   const { root, canvas, loop } = shell;

@@ -10,6 +10,7 @@ import {
 } from 'three';
 import type { Chain } from '../solver/chain.ts';
 import type { IterationRecord } from '../solver/ik/index.ts';
+import { DEFAULT_RANK_RCOND } from '../solver/svd/index.ts';
 import type { Theme } from '../theme/palette.ts';
 import { FatArrow } from './fatArrow.ts';
 
@@ -207,12 +208,17 @@ export class ArmView {
     }
   }
 
-  /** σ_i u_i (linear rows, position-only task) as arrows at E, scaled like the ellipsoid. */
+  /**
+   * σ_i u_i (linear rows, position-only task) as arrows at E, scaled like the ellipsoid. A σ_i at or
+   * below the SVD's rank cut-off (DEFAULT_RANK_RCOND·σ_max) gets no arrow: its u_i is one of many
+   * directions of a null space (or rounding error), not a direction of the arm.
+   */
   showSingularDirections(rec: IterationRecord | null, scale: number): void {
     const pl = this.chain.planar, linearRows = pl ? 2 : 3;
     for (let i = 0; i < this.singularArrows.length; i++) {
       const a = this.singularArrows[i];
       if (!rec || rec.m !== linearRows || i >= rec.sigma.length) { a.visible = false; continue; }
+      if (!(rec.sigma[i] > DEFAULT_RANK_RCOND * rec.sigma[0])) { a.visible = false; continue; }
       const k = rec.sigma.length, U = rec.U;
       if (pl) {
         const u1 = U[i], u2 = U[k + i];

@@ -15,7 +15,7 @@ export { forwardKinematics, jacobian, computeFrames, jacobianFromFrames, type Fo
 export {
   svd, svdInto, SVDWorkspace, MAX_SWEEPS, rotationTolerance, PRECONDITION_RATIO, DEFAULT_RANK_RCOND,
   type SVDOptions, type SVDResult,
-} from './svd.ts';
+} from './svd/index.ts';
 export {
   pseudoInverse, dampedLeastSquares, applyGains, pinvGains, dlsGains, transposeGains, sdlsStep,
   variableDamping, conditionNumber, manipulability, DEFAULT_RCOND, SDLS_GAMMA_MAX,

@@ -9,8 +9,8 @@
  *   transpose       φ_i = α σ_i, with α = ⟨dX, JJᵀdX⟩ / ‖JJᵀdX‖²        (dΘ = α Jᵀ dX)
  *   selectively damped LS (Buss & Kim 2005): each component clamped separately.
  */
-import type { SVDResult } from './svd.ts';
-import { svd } from './svd.ts';
+import type { SVDResult } from './svd/index.ts';
+import { svd } from './svd/index.ts';
 
 /**
  * Default relative cut-off of the pseudoinverse: σ_i ≤ rcond·σ_max counts as zero. Well above

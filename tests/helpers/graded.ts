@@ -27,3 +27,10 @@ export const SHARED_GRADED_WIDE_PATH = new URL('../../../shared/data/graded-svd-
 export function loadGradedWide(): GradedCase[] {
   return JSON.parse(readFileSync(GRADED_WIDE_PATH, 'utf8')).cases;
 }
+
+/** This project's own graded set (tests/data/generate/graded.py, 250-digit truth): every SVD path's shapes. */
+export const GRADED_OWN_PATH = new URL('../data/graded-svd-own.json', import.meta.url);
+
+export function loadGradedOwn(): GradedCase[] {
+  return JSON.parse(readFileSync(GRADED_OWN_PATH, 'utf8')).cases;
+}

@@ -3,7 +3,7 @@ import { loadGraded } from '../helpers/graded.ts';
 import { Matrix, SVD } from 'ml-matrix';
 import { createChain } from '../../src/solver/chain.ts';
 import { presets } from '../../src/solver/presets.ts';
-import { rotationTolerance } from '../../src/solver/svd.ts';
+import { rotationTolerance } from '../../src/solver/svd/index.ts';
 import {
   DEFAULT_LAMBDAS, TaskWorkspace, atlasGrid, filterFactorCurve, isPlanarTwoLink, parseLambdas,
   relativeErrorToDecimal, sigmaThetaCurve, stepAlphas, stepErrorCurve,

@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { loadGraded } from '../helpers/graded.ts';
-import { svd } from '../../src/solver/svd.ts';
+import { svd } from '../../src/solver/svd/index.ts';
 
 const cases = loadGraded();
 

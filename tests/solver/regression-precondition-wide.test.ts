@@ -6,16 +6,19 @@
  *
  * Goals (issue 9): worst relative σ error ≤ 3e-14 on the graded set and ≤ 5e-14 on the wide and tall
  * set, against the exact values stored with each set (50- and 200-digit arithmetic,
- * tests/data/README.md). Errors are measured against the 30-digit decimal truth, exactly.
+ * tests/data/README.md), and ≤ 5e-14 on this project's own set made the same way. Errors are measured against the 30-digit decimal truth, exactly.
  */
 import { describe, expect, it } from 'vitest';
-import { loadGraded, loadGradedWide, type GradedCase } from '../helpers/graded.ts';
-import { svd, type SVDOptions } from '../../src/solver/svd.ts';
+import { loadGraded, loadGradedOwn, loadGradedWide, type GradedCase } from '../helpers/graded.ts';
+import { svd, type SVDOptions } from '../../src/solver/svd/index.ts';
 import { relativeErrorToDecimal } from '../../src/model/plotData.ts';
 
 const SETS: [string, GradedCase[], number][] = [
   ['graded-svd.json', loadGraded(), 3e-14],
   ['graded-svd-wide.json', loadGradedWide(), 5e-14],
+  // this project's own set, made the same way (tests/data/generate/graded.py): 110 matrices of 22
+  // shapes, every SVD path, 2 to 40 decades a side; measured worst 3.4e-14 (7×6, 'always')
+  ['graded-svd-own.json', loadGradedOwn(), 5e-14],
 ];
 
 function worstError(cases: GradedCase[], options: SVDOptions, transpose: boolean): { worst: number; where: string } {
@@ -35,7 +38,7 @@ function worstError(cases: GradedCase[], options: SVDOptions, transpose: boolean
 
 describe('regression: the preconditioned path keeps high relative accuracy at every shape', () => {
   for (const [name, cases, goal] of SETS) {
-    for (const precondition of ['auto', 'always'] as const) {
+    for (const precondition of ['auto', 'always', 'never'] as const) {
       for (const transpose of [false, true]) {
         it(`${name} (${cases.length} cases${transpose ? ', transposed' : ''}), precondition=${precondition}: worst σ error ≤ ${goal}`, () => {
           const { worst, where } = worstError(cases, { precondition }, transpose);

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { Matrix, SVD } from 'ml-matrix';
-import { MAX_SWEEPS, SVDWorkspace, rotationTolerance, roundRobinPairs, svd, svdInto } from '../../src/solver/svd.ts';
+import { MAX_SWEEPS, SVDWorkspace, rotationTolerance, svd, svdInto } from '../../src/solver/svd/index.ts';
 import { mulberry32, randomMatrix } from '../helpers/random.ts';
 import { frobenius, maxAbsDiff, orthonormalityError, toMatrix } from '../helpers/matrix.ts';
 import { loadGraded } from '../helpers/graded.ts';
@@ -192,18 +192,6 @@ describe('svd: stopping rule and diagnostics', () => {
     expect(warmSweeps).toBeLessThan(cold);
     warmS.forEach((s, i) => expect(s).toBeCloseTo(ref.S[i], 13));
     checkFactorization(b, 6, 7, ws);
-  });
-
-  it('the round-robin pair schedule visits every pair once', () => {
-    for (const k of [2, 3, 6, 7]) {
-      const p = roundRobinPairs(k);
-      const seen = new Set<string>();
-      for (let i = 0; i < p.length; i += 2) {
-        expect(p[i]).toBeLessThan(p[i + 1]);
-        seen.add(`${p[i]},${p[i + 1]}`);
-      }
-      expect(seen.size).toBe((k * (k - 1)) / 2);
-    }
   });
 
   it('a workspace reused across shapes gives the same answers as fresh calls', () => {

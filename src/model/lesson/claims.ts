@@ -36,9 +36,8 @@ import { replayMethod, replayPath } from '../goalPath.ts';
 import type { ReplayMethod } from '../../solver/replay.ts';
 import { type IKMethod, IK_METHODS, SAFEGUARDS, type Safeguard } from '../../solver/ik/index.ts';
 import { computeFrames } from '../../solver/kinematics.ts';
-import { svd } from '../../solver/svd.ts';
 import { outOfReach } from '../../solver/task.ts';
-import { stepErrorCurve } from '../plotData.ts';
+import { stepErrorCurve, sweepData } from '../plotData.ts';
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
@@ -212,7 +211,7 @@ export function evaluateClaim(c: Claim, config: FigureOptions): { value: number;
     value = curve.linearization[0];
     what.push(`one step of α = ${alpha}`);
   } else if (c.metric === 'sweeps' || c.metric === 'sweep-offness') {
-    const r = svd(s.record.J, s.record.m, config.chain.n);
+    const r = sweepData(s.record.J, s.record.m, config.chain.n);
     if (c.metric === 'sweeps') value = r.sweeps;
     else {
       const k = numbers(o.get('sweep') ?? '1', 'sweep')[0];

@@ -30,7 +30,7 @@
 import type { Quat, Vec3 } from '../types.ts';
 import type { Chain } from '../chain.ts';
 import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
-import { SVDWorkspace, svdInto } from '../svd.ts';
+import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
   SDLS_GAMMA_MAX, applyGains, conditionNumber, dlsGains, manipulability, pinvGains, sdlsStep, transposeGains, variableDamping,
 } from '../inverse.ts';
