@@ -205,3 +205,34 @@ describe('svd: stopping rule and diagnostics', () => {
     }
   });
 });
+
+describe('svd(): the one-shot form', () => {
+  it('returns arrays of its own on every call, though the working storage is reused per shape (seed 21)', () => {
+    const rand = mulberry32(21);
+    const a = randomMatrix(rand, 6, 7), b = randomMatrix(rand, 6, 7);
+    const ra = svd(a, 6, 7);
+    const keep = { U: Float64Array.from(ra.U), S: Float64Array.from(ra.S), V: Float64Array.from(ra.V), off: Float64Array.from(ra.offness) };
+    const rb = svd(b, 6, 7);
+    expect(rb.S).not.toEqual(ra.S);
+    expect(ra.U).toEqual(keep.U);
+    expect(ra.S).toEqual(keep.S);
+    expect(ra.V).toEqual(keep.V);
+    expect(ra.offness).toEqual(keep.off);
+    // the same as a fresh workspace gives, and never a warm start from the previous call
+    const ws = new SVDWorkspace();
+    svdInto(ws, b, 6, 7);
+    expect(Array.from(rb.S)).toEqual(Array.from(ws.S));
+    const again = svd(b, 6, 7, { warmStart: true });
+    expect(Array.from(again.S)).toEqual(Array.from(ws.S));
+    expect(again.sweeps).toBe(ws.sweeps);
+  });
+
+  it('many results at once stay intact (results share blocks, never entries)', () => {
+    const rand = mulberry32(22);
+    const inputs = Array.from({ length: 3000 }, () => randomMatrix(rand, 3, 7));
+    const results = inputs.map((a) => svd(a, 3, 7));
+    results.forEach((r, i) => {
+      if (i % 97 === 0) expect(Array.from(r.S)).toEqual(Array.from(svdInto(new SVDWorkspace(), inputs[i], 3, 7).S));
+    });
+  });
+});

@@ -69,7 +69,10 @@ export const ROW_NORM2_MAX = 2 ** 128;
  * remainder is rounding error. Without this rule an exactly rank-deficient matrix whose rows lie in a
  * subspace of lower dimension (a planar chain's 6×3 Jacobian at θ = 0) loses a factor ε per sweep
  * but never reaches zero, and sweeps until the underflow threshold, some 20 sweeps.
- * Stored squared: ‖w_i‖² < COLLAPSE_NORM2_RATIO · max over time of ‖w_i‖².
+ * Stored squared: ‖w_i‖² < COLLAPSE_NORM2_RATIO · h_i, where h_i is the row's squared norm when the
+ * kernel started (the fast kernels) or the largest it has had (the reference, which raises h_i
+ * as the row grows). A row shrinks only when it is the smaller of a rotated pair, so the two marks
+ * differ only for a row that first grew and then collapsed; the lower mark only delays its zeroing.
  */
 export const COLLAPSE_NORM2_RATIO = 2 ** -320;
 /** log₂ of COLLAPSE_NORM2_RATIO. */

@@ -53,8 +53,7 @@
  *
  * Storage: all matrices are row-major Float64Array. U is m×k, V is n×k, S has k entries.
  */
-import { arenaViews } from '../linalg.ts';
-import { KERNELS } from './kernels/index.ts';
+import { KERNEL_BY_K } from './kernels/index.ts';
 import { PRECONDITION_POLICIES, applyQhTranspose, lqPivoted, type PreconditionPolicyName } from './precondition.ts';
 import { referenceSweeps } from './reference.ts';
 import { DEFAULT_RANK_RCOND, KERNEL_MIN_ROW_MAX_EXPONENT, exponentAt } from './constants.ts';
@@ -108,16 +107,26 @@ function loadRows(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: number):
     loadSquare(ws, a, n);
     return;
   }
-  for (let r = 0; r < m; r++) {
-    const ro = r * n;
-    for (let c = 0; c < n; c++) {
-      const v = a[ro + c];
-      const av = Math.abs(v);
-      if (!(av <= Number.MAX_VALUE)) throwNonFinite(v, r, c, n);
-      if (wide) {
+  if (wide) {
+    for (let r = 0; r < m; r++) {
+      const ro = r * n;
+      let big = 0;
+      for (let c = 0; c < n; c++) {
+        const v = a[ro + c];
+        const av = Math.abs(v);
+        if (!(av <= Number.MAX_VALUE)) throwNonFinite(v, r, c, n);
         w[ro + c] = v;
-        if (av > rowMax[r]) rowMax[r] = av;
-      } else {
+        if (av > big) big = av;
+      }
+      rowMax[r] = big;
+    }
+  } else {
+    for (let r = 0; r < m; r++) {
+      const ro = r * n;
+      for (let c = 0; c < n; c++) {
+        const v = a[ro + c];
+        const av = Math.abs(v);
+        if (!(av <= Number.MAX_VALUE)) throwNonFinite(v, r, c, n);
         w[c * m + r] = v;
         if (av > rowMax[c]) rowMax[c] = av;
       }
@@ -284,7 +293,7 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
 
   // The sweeps: the kernel registered for k if any (it hands over to the reference when a row
   // leaves its range), else the reference.
-  const registered = forceReference || !inRange ? undefined : KERNELS.get(k);
+  const registered = forceReference || !inRange ? undefined : KERNEL_BY_K[k];
   const rowExp = ws.rowExp, scaleExp = ws.scaleExp;
   let kernel: KernelName = 'reference';
   if (registered !== undefined) {
@@ -307,27 +316,35 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
     order[i] = i;
   }
   // Sort descending by σ (insertion sort: k is small, and the order is usually nearly sorted).
-  // S holds σ by physical row meanwhile.
-  for (let i = 0; i < k; i++) {
-    // ldexp(d_i, E) inline, in two factors (E may be far outside ±1023 for the reference's rows)
-    const E = rowExp[i] + scaleExp, h = E >> 1;
-    S[i] = E === 0 ? d[i] : d[i] * 2 ** h * 2 ** (E - h);
+  // With one common scale (every rowExp 0) σ_i ∝ ‖ŵ_i‖ and d sorts; otherwise σ_i by physical row
+  // goes to ws.long first.
+  let common = true;
+  for (let i = 0; i < k; i++) if (rowExp[i] !== 0) common = false;
+  const key = common ? d : ws.long;
+  if (!common) {
+    for (let i = 0; i < k; i++) {
+      // ldexp(d_i, E) inline, in two factors (E may be far outside ±1023 for the reference's rows)
+      const E = rowExp[i] + scaleExp, h = E >> 1;
+      key[i] = d[i] * 2 ** h * 2 ** (E - h);
+    }
   }
   for (let i = 1; i < k; i++) {
-    const oi = order[i], si = S[oi];
+    const oi = order[i], si = key[oi];
     let j = i - 1;
-    while (j >= 0 && S[order[j]] < si) {
+    while (j >= 0 && key[order[j]] < si) {
       order[j + 1] = order[j];
       j--;
     }
     order[j + 1] = oi;
   }
-  if (S[order[0]] === Infinity) {
+  if (common && scaleExp === 0) for (let i = 0; i < k; i++) S[i] = d[order[i]];
+  else if (common) {
+    const h = scaleExp >> 1, f1 = 2 ** h, f2 = 2 ** (scaleExp - h);
+    for (let i = 0; i < k; i++) S[i] = d[order[i]] * f1 * f2;
+  } else for (let i = 0; i < k; i++) S[i] = key[order[i]];
+  if (S[0] === Infinity) {
     throw new RangeError(`svd: σ_1 exceeds the largest double (${Number.MAX_VALUE}); the largest entry is ${amax}, scale the matrix down first`);
   }
-  const sigmaByRow = ws.long; // scratch for the permutation (k ≤ k×L)
-  for (let i = 0; i < k; i++) sigmaByRow[i] = S[i];
-  for (let i = 0; i < k; i++) S[i] = sigmaByRow[order[i]];
 
   const U = ws.U, V = ws.V;
   // the working rows are A's rows (short side U) or A's columns (short side V)
@@ -547,7 +564,32 @@ function oneShotWorkspace(m: number, n: number): SVDWorkspace {
 }
 
 /**
- * Thin SVD of a row-major m×n matrix. Returns fresh arrays (U, S, V and offness in one buffer);
+ * svd()'s results are views into blocks of RESULT_BLOCK_BYTES, handed out in turn (a bump
+ * allocator): a new ArrayBuffer per call costs more than a small SVD (its backing store lives
+ * outside the JS heap, measured 0.3–0.7 µs a call). Each result's arrays are its own; a result that
+ * is kept keeps its block alive. A result larger than a quarter block gets a buffer of its own.
+ */
+export const RESULT_BLOCK_BYTES = 1 << 16;
+const _results = { buffer: new ArrayBuffer(RESULT_BLOCK_BYTES), at: 0 };
+
+/** The byte offset in _results.buffer of `bytes` fresh bytes (a new block when this one is full). */
+function takeResultBytes(bytes: number): number {
+  if (bytes > RESULT_BLOCK_BYTES / 4) {
+    _results.buffer = new ArrayBuffer(bytes);
+    _results.at = bytes;
+    return 0;
+  }
+  if (_results.at + bytes > _results.buffer.byteLength) {
+    _results.buffer = new ArrayBuffer(RESULT_BLOCK_BYTES);
+    _results.at = 0;
+  }
+  const at = _results.at;
+  _results.at += bytes;
+  return at;
+}
+
+/**
+ * Thin SVD of a row-major m×n matrix. Returns fresh arrays (U, S, V and offness, see RESULT_BLOCK_BYTES);
  * the working storage is reused between calls of one shape. `warmStart` has no effect here: see
  * svdInto for the hot path and warm starts.
  */
@@ -555,11 +597,15 @@ export function svd(a: ArrayLike<number>, m: number, n: number, options?: SVDOpt
   checkShape(a, m, n);
   const ws = svdInto(oneShotWorkspace(m, n), a, m, n, options);
   const k = ws.k, sweeps = ws.sweeps;
-  const [U, S, V, offness] = arenaViews([m * k, k, n * k, sweeps]);
-  U.set(ws.U);
-  S.set(ws.S);
-  V.set(ws.V);
-  offness.set(ws.offnessBuffer.subarray(0, sweeps));
+  const nu = m * k, nv = n * k;
+  const at = takeResultBytes(8 * (nu + k + nv + sweeps)), buffer = _results.buffer;
+  const U = new Float64Array(buffer, at, nu), S = new Float64Array(buffer, at + 8 * nu, k);
+  const V = new Float64Array(buffer, at + 8 * (nu + k), nv), offness = new Float64Array(buffer, at + 8 * (nu + k + nv), sweeps);
+  const wU = ws.U, wS = ws.S, wV = ws.V, wo = ws.offnessBuffer;
+  for (let i = 0; i < nu; i++) U[i] = wU[i];
+  for (let i = 0; i < k; i++) S[i] = wS[i];
+  for (let i = 0; i < nv; i++) V[i] = wV[i];
+  for (let i = 0; i < sweeps; i++) offness[i] = wo[i];
   return {
     U, S, V, m, n, k,
     sweeps,

@@ -85,7 +85,7 @@ export class SVDWorkspace implements SVDResult {
   colMax = new Float64Array(0);
   /** Whether the working rows are A's rows (true) or A's columns; square inputs choose. */
   rowsAreRows = true;
-  /** The kernels' high-water marks: the largest squared norm each row has had (prescaled units). */
+  /** The kernels' high-water marks: each row's squared norm when the kernel started (prescaled units). */
   high = new Float64Array(0);
   /** The reference kernel's high-water marks, as log₂ of the largest squared norm (input units). */
   highLog = new Float64Array(0);

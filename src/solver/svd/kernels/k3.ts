@@ -123,7 +123,6 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
           else if (x < KERNEL_MIN_NORM2) low = true;
           n0 = x;
         }
-        if (n0 > high[p0]) high[p0] = n0;
         if (!(n1 > beta * NORM_RECOMPUTE_RATIO)) {
           let x = 0;
           for (let j = 0; j < ell; j++) x += w[o1 + j] * w[o1 + j];
@@ -132,7 +131,6 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
           else if (x < KERNEL_MIN_NORM2) low = true;
           n1 = x;
         }
-        if (n1 > high[p1]) high[p1] = n1;
         rotated++;
       }
     } else for (let j = 0; j < ell; j++) g02 += w[o0 + j] * w[o2 + j];
@@ -183,7 +181,6 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
           else if (x < KERNEL_MIN_NORM2) low = true;
           n0 = x;
         }
-        if (n0 > high[p0]) high[p0] = n0;
         if (!(n2 > beta * NORM_RECOMPUTE_RATIO)) {
           let x = 0;
           for (let j = 0; j < ell; j++) x += w[o2 + j] * w[o2 + j];
@@ -192,7 +189,6 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
           else if (x < KERNEL_MIN_NORM2) low = true;
           n2 = x;
         }
-        if (n2 > high[p2]) high[p2] = n2;
         rotated++;
       }
     } else for (let j = 0; j < ell; j++) g12 += w[o1 + j] * w[o2 + j];
@@ -243,7 +239,6 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
           else if (x < KERNEL_MIN_NORM2) low = true;
           n1 = x;
         }
-        if (n1 > high[p1]) high[p1] = n1;
         if (!(n2 > beta * NORM_RECOMPUTE_RATIO)) {
           let x = 0;
           for (let j = 0; j < ell; j++) x += w[o2 + j] * w[o2 + j];
@@ -252,7 +247,6 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
           else if (x < KERNEL_MIN_NORM2) low = true;
           n2 = x;
         }
-        if (n2 > high[p2]) high[p2] = n2;
         rotated++;
       }
     } else for (let j = 0; j < ell; j++) g01 += w[o0 + j] * w[o1 + j];

@@ -219,7 +219,6 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
             else if (x < KERNEL_MIN_NORM2) low = true;
             n0 = x;
           }
-          if (n0 > high[r0]) high[r0] = n0;
           if (!(n5 > beta * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o5 + c] * w[o5 + c];
@@ -228,7 +227,6 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
             else if (x < KERNEL_MIN_NORM2) low = true;
             n5 = x;
           }
-          if (n5 > high[r5]) high[r5] = n5;
           rotated++;
         }
         if (f1) {
@@ -243,7 +241,6 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
             else if (x < KERNEL_MIN_NORM2) low = true;
             n1 = x;
           }
-          if (n1 > high[r1]) high[r1] = n1;
           if (!(n4 > beta * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o4 + c] * w[o4 + c];
@@ -252,7 +249,6 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
             else if (x < KERNEL_MIN_NORM2) low = true;
             n4 = x;
           }
-          if (n4 > high[r4]) high[r4] = n4;
           rotated++;
         }
         if (f2) {
@@ -267,7 +263,6 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
             else if (x < KERNEL_MIN_NORM2) low = true;
             n2 = x;
           }
-          if (n2 > high[r2]) high[r2] = n2;
           if (!(n3 > beta * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o3 + c] * w[o3 + c];
@@ -276,7 +271,6 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
             else if (x < KERNEL_MIN_NORM2) low = true;
             n3 = x;
           }
-          if (n3 > high[r3]) high[r3] = n3;
           rotated++;
         }
         qPending = true;
