@@ -112,7 +112,8 @@ export function tradeoffPoint(chain: Chain, setup: PathSetup, settings: ReplaySe
  * reach (to 1.05 × reach) and back in, along the line from the base through E, in 60 samples.
  */
 export function singularityPath(chain: Chain, E: ArrayLike<number>): Vec3[] {
-  const reach = chain.scale;
+  // the greatest reach, limited prismatic travel included (unlimited travel has no reach to pass)
+  const reach = chain.finiteReach > 0 ? chain.finiteReach : chain.scale;
   const d = Math.hypot(E[0], E[1], E[2]) || 1;
   const u = [E[0] / d, E[1] / d, E[2] / d];
   return Array.from({ length: 60 }, (_, i) => {

@@ -22,7 +22,7 @@ import {
   SAFEGUARD_INFO, cloneRecord, safeguardOptions,
 } from '../solver/ik/index.ts';
 import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
-import { type OutOfReach, outOfReach } from '../solver/task.ts';
+import { type OutOfReach, goalLimit, outOfReach } from '../solver/task.ts';
 import type { Quat, Vec3 } from '../solver/types.ts';
 import {
   type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, type Mode, PAGE_MAX_ITERATIONS, SettingError, checkCompare, checkMethod, checkMode,
@@ -199,7 +199,7 @@ function checkVec(v: unknown, len: number, field: string): number[] {
   return out;
 }
 
-/** Goals and poses farther out than this (× the chain's scale, or in rad) are refused. */
+/** Goals farther out than this × the chain's reach (limited travel included; at least 1), and poses beyond this (rad), are refused. */
 const MAX_COORDINATE_FACTOR = 1e3;
 
 export class IKModel {
@@ -410,7 +410,8 @@ export class IKModel {
     const planar = this.chainNow.planar;
     const len = goal != null && typeof goal === 'object' && (goal as ArrayLike<number>).length === 2 && planar ? 2 : 3;
     const v = checkVec(goal, len, 'goal');
-    const lim = MAX_COORDINATE_FACTOR * Math.max(1, this.chainNow.scale);
+    // the page's own bound, within the solver's supported range of goals (task.ts goalLimit)
+    const lim = Math.min(MAX_COORDINATE_FACTOR * Math.max(1, this.chainNow.finiteReach), goalLimit(this.chainNow));
     v.forEach((x, i) => { if (Math.abs(x) > lim) throw new SettingError(`goal[${i}]`, `expected a coordinate within ±${lim} (got ${x})`); });
     // a planar chain's goal in its plane (x, y given: in world z = 0, then projected)
     return inPlane(this.chainNow, len === 2 ? [v[0], v[1], 0] : v);

@@ -10,6 +10,7 @@ import { JOINT_REVOLUTE, type Chain } from '../solver/chain.ts';
 import { IKSolver, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import { conditionNumber, dlsGains, pinvGains } from '../solver/inverse.ts';
 import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
+import { norm2 } from '../solver/linalg.ts';
 import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd/index.ts';
 import { taskJacobian, taskPoint, taskRows } from '../solver/task.ts';
 import { solverOptions } from './ikModel.ts';
@@ -179,9 +180,9 @@ export function stepErrorCurve(
   const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
   const E = taskPoint(chain, frames, new Float64Array(m), 16 * n + 12);
   const G = taskPoint(chain, goal, new Float64Array(m));
-  let d2 = 0;
-  for (let r = 0; r < m; r++) d2 += (G[r] - E[r]) ** 2;
-  const distance = Math.sqrt(d2);
+  const diff = new Float64Array(m);
+  for (let r = 0; r < m; r++) diff[r] = G[r] - E[r];
+  const distance = norm2(diff, 0, m);
   if (!(distance > minDistance)) return null;
   const count = alphas.length;
   const linearization = new Float64Array(count), tracking = new Float64Array(count), remaining = new Float64Array(count);
@@ -197,14 +198,11 @@ export function stepErrorCurve(
     const rec = solver.step();
     computeFrames(chain, rec.theta, frames);
     taskPoint(chain, frames, P, 16 * n + 12);
-    let lin = 0, rem = 0;
-    for (let r = 0; r < m; r++) {
-      lin += (P[r] - (E[r] + rec.dX[r])) ** 2;
-      rem += (G[r] - P[r]) ** 2;
-    }
-    linearization[a] = Math.sqrt(lin);
+    for (let r = 0; r < m; r++) diff[r] = P[r] - (E[r] + rec.dX[r]);
+    linearization[a] = norm2(diff, 0, m);
     tracking[a] = rec.trackingError;
-    remaining[a] = Math.sqrt(rem);
+    for (let r = 0; r < m; r++) diff[r] = G[r] - P[r];
+    remaining[a] = norm2(diff, 0, m);
   }
   return { alpha: Float64Array.from(alphas), linearization, tracking, remaining, distance };
 }

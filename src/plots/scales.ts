@@ -26,10 +26,16 @@ export function linearScale(d0: number, d1: number, r0: number, r1: number): Sca
   });
 }
 
-/** A log₁₀ scale; v ≤ 0 (and NaN) map to d0, +∞ to d1. */
+/**
+ * The decades a log axis can have: 10ⁿ is a positive finite double for n from
+ * ⌈log₁₀ 2⁻¹⁰⁷⁴⌉ = −323 to ⌊log₁₀ 1.8·10³⁰⁸⌋ = 308 (10³⁰⁹ is ∞ and 10⁻³²⁴ is 0).
+ */
+export const LOG_DECADES: readonly [number, number] = [-323, 308];
+
+/** A log₁₀ scale; v ≤ 0 (and NaN) map to d0, +∞ to d1. An infinite d1 is taken as the largest double. */
 export function logScale(d0: number, d1: number, r0: number, r1: number): Scale {
   if (!(d0 > 0) || !(d1 > 0)) throw new RangeError(`logScale: the domain must be positive (got ${d0}, ${d1})`);
-  const l0 = Math.log10(d0), l1 = Math.log10(d1), span = l1 - l0 || 1;
+  const l0 = Math.log10(Math.min(d0, Number.MAX_VALUE)), l1 = Math.log10(Math.min(d1, Number.MAX_VALUE)), span = l1 - l0 || 1;
   const f = ((v: number) => {
     const l = v > 0 ? (v === Infinity ? l1 : Math.log10(v)) : l0;
     return r0 + ((l - l0) / span) * (r1 - r0);
@@ -72,6 +78,8 @@ export function logDomain(vs: Iterable<number>, fallback: [number, number], minD
   if (!(lo <= hi)) return fallback;
   let a = Math.floor(Math.log10(lo) + 1e-12), b = Math.ceil(Math.log10(hi) - 1e-12);
   if (b - a < minDecades) { const extra = minDecades - (b - a); a -= Math.floor(extra / 2); b += Math.ceil(extra / 2); }
+  // whole decades that are finite and positive (a value of 1.5·10³⁰⁸ gave [·, 10³⁰⁹ = ∞])
+  a = Math.max(a, LOG_DECADES[0]); b = Math.min(b, LOG_DECADES[1]);
   return [10 ** a, 10 ** b];
 }
 

@@ -12,6 +12,38 @@ import { arenaViews, mat4FromPose, mat4Identity, mat4MultiplyAffine } from './li
 export const MAX_JOINTS = 512;
 const MAX_NAME_LENGTH = 200;
 
+// ---------------------------------------------------------------------------------------------
+// The supported range of lengths (README, "Supported range"). Inside it the IK iteration meets
+// its default tolerance 10⁻⁷·min(1, s) and every quantity stays finite; a spec outside it is
+// refused here, with the field named, and the chain on screen stays.
+// ---------------------------------------------------------------------------------------------
+
+/**
+ * The smallest supported length scale s (chainLengths: the sum of the fixed link lengths), and
+ * the bound of the largest: every length in a spec (each component of base.xyz, origin.xyz and
+ * tool.xyz, and a prismatic joint's limits) is within ±SUPPORTED_EXTENT, and the extent of the
+ * whole chain (how far from the world origin any of its points can be) at most
+ * SUPPORTED_EXTENT · min(1, s).
+ *
+ * Why 10⁷: E is computed to about an ulp of the extent X, ε·X with ε ≈ 2.2e-16 (the
+ * pseudoinverse's error floor, measured in tests/solver/regression-scale-range.test.ts, is
+ * 0.5–1.2 ε·X on snakes of 20 and 100 links and on arm7, from s = 10⁻⁶ to X = 10⁷), and the
+ * default tolerance on ‖G − E‖ is 10⁻⁷·min(1, s) (options.ts). X ≤ 10⁷·min(1, s) keeps that
+ * tolerance at 45 ε·X or more, well above the floor, so that a reachable goal is met and does
+ * not end 'stalled'; it admits the travel of ±10⁶ of the issue's probes.
+ * 10⁻⁶ keeps the scene legible (markers of 0.014·s, camera planes at s/100) and is the
+ * playground's own floor. Lengths then span 13 decades: from a micrometre to 10⁴ km when the
+ * unit is the metre.
+ */
+export const MIN_SCALE = 1e-6;
+export const SUPPORTED_EXTENT = 1e7;
+/**
+ * The scale of a chain with no fixed lengths (every origin.xyz after the first joint and the tool
+ * zero, so only prismatic joints can move E): 1, the length of its Jacobian's columns, its unit
+ * axes. (It was the floor 10⁻⁹: maxStep 10⁻⁹ per iteration.)
+ */
+export const UNIT_SCALE = 1;
+
 export class ChainSpecError extends Error {
   /** The field path, e.g. `joints[3].axis`. */
   readonly path: string;
@@ -64,14 +96,26 @@ function optionalName(v: unknown, path: string): string | undefined {
   return v;
 }
 
+/** A short number for messages: 4 significant digits. */
+function short(x: number): string {
+  const v = Number(x.toPrecision(4)), a = Math.abs(v);
+  return a !== 0 && (a >= 1e5 || a < 1e-3) ? v.toExponential().replace('e+', 'e') : String(v);
+}
+
+/** A length of the spec: finite, and within ±SUPPORTED_EXTENT (the range's absolute bound). */
+function checkLength(x: number, path: string): void {
+  if (!(Math.abs(x) <= SUPPORTED_EXTENT)) {
+    throw new ChainSpecError(path, `must be within ±${short(SUPPORTED_EXTENT)} length units, the supported range (got ${x})`);
+  }
+}
+
 function pose(v: unknown, path: string): Required<Pose> {
   if (v === undefined) return { xyz: [0, 0, 0], rpy: [0, 0, 0] };
   if (!isObject(v)) throw new ChainSpecError(path, 'must be an object { xyz?, rpy? }');
   checkKeys(v, ['xyz', 'rpy'], path);
-  return {
-    xyz: v.xyz === undefined ? [0, 0, 0] : finiteVec3(v.xyz, `${path}.xyz`),
-    rpy: v.rpy === undefined ? [0, 0, 0] : finiteVec3(v.rpy, `${path}.rpy`),
-  };
+  const xyz: Vec3 = v.xyz === undefined ? [0, 0, 0] : finiteVec3(v.xyz, `${path}.xyz`);
+  for (let c = 0; c < 3; c++) checkLength(xyz[c], `${path}.xyz[${c}]`);
+  return { xyz, rpy: v.rpy === undefined ? [0, 0, 0] : finiteVec3(v.rpy, `${path}.rpy`) };
 }
 
 /** A validated, normalized spec: every optional field filled in, axes of unit length. */
@@ -119,6 +163,8 @@ function joint(v: unknown, j: number, names: Set<string>): NormalizedJoint {
       throw new ChainSpecError(`${path}.limits`, 'must be [lo, hi], two finite numbers');
     }
     if (l[0] > l[1]) throw new ChainSpecError(`${path}.limits`, `must have lo ≤ hi (got [${l[0]}, ${l[1]}])`);
+    // a prismatic joint's limits are lengths (its travel); a revolute joint's are angles
+    if (type === 'prismatic') for (let c = 0; c < 2; c++) checkLength(l[c], `${path}.limits[${c}]`);
     limits = [l[0], l[1]];
   }
   return { name, type, axis, origin: pose(v.origin, `${path}.origin`), limits };
@@ -138,7 +184,71 @@ export function normalizeChainSpec(spec: unknown): NormalizedChainSpec {
   const joints: NormalizedJoint[] = [];
   // an index loop, not map(): map skips the holes of a sparse array
   for (let i = 0; i < spec.joints.length; i++) joints.push(joint(spec.joints[i], i, names));
-  return { name, base: pose(spec.base, 'base'), joints, tool: pose(spec.tool, 'tool') };
+  const out: NormalizedChainSpec = { name, base: pose(spec.base, 'base'), joints, tool: pose(spec.tool, 'tool') };
+  checkRange(out);
+  return out;
+}
+
+/** The lengths of a chain that its scale, reach and extent are made of (chainLengths). */
+export interface ChainLengths {
+  /** Σ_{j ≥ 1} ‖joints[j].origin.xyz‖ + ‖tool.xyz‖: the fixed distances between consecutive joints and the tool. */
+  readonly links: number;
+  /** The length scale s: `links`, or UNIT_SCALE when the chain has no fixed lengths. */
+  readonly scale: number;
+  /** Σ over prismatic joints with limits of max(|lo|, |hi|). */
+  readonly travel: number;
+  /** Whether a prismatic joint has no limits (then the reach is unbounded). */
+  readonly unlimited: boolean;
+  /** ‖base.xyz‖ + ‖joints[0].origin.xyz‖: a bound on ‖P₁‖, the first joint's distance from the world origin. */
+  readonly anchor: number;
+  /** anchor + links + travel: no point of the chain is farther than this from the world origin (with finite travel). */
+  readonly extent: number;
+}
+
+/** The chain's lengths (see ChainLengths); the one place the scale is derived. */
+export function chainLengths(spec: NormalizedChainSpec): ChainLengths {
+  let links = 0, travel = 0, unlimited = false;
+  spec.joints.forEach((j, i) => {
+    if (i > 0) links += Math.hypot(j.origin.xyz[0], j.origin.xyz[1], j.origin.xyz[2]);
+    if (j.type === 'prismatic') {
+      if (j.limits) travel += Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1]));
+      else unlimited = true;
+    }
+  });
+  const t = spec.tool.xyz;
+  links += Math.hypot(t[0], t[1], t[2]);
+  const b = spec.base.xyz, o = spec.joints[0].origin.xyz;
+  const anchor = Math.hypot(b[0], b[1], b[2]) + Math.hypot(o[0], o[1], o[2]);
+  return { links, scale: links > 0 ? links : UNIT_SCALE, travel, unlimited, anchor, extent: anchor + links + travel };
+}
+
+/**
+ * The largest supported coordinate of any point of the chain (and of a joint's travel):
+ * SUPPORTED_EXTENT · min(1, s).
+ */
+export function extentLimit(scale: number): number {
+  return SUPPORTED_EXTENT * Math.min(1, scale);
+}
+
+/** Refuse a spec outside the supported range (see SUPPORTED_EXTENT), naming the field. */
+function checkRange(spec: NormalizedChainSpec): void {
+  const L = chainLengths(spec);
+  if (L.links > 0 && !(L.links >= MIN_SCALE)) {
+    throw new ChainSpecError('', `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ‖tool.xyz‖ is ${short(L.links)}; ` +
+      `the supported range is s ≥ ${short(MIN_SCALE)} (or s = 0: no fixed lengths at all)`);
+  }
+  const limit = extentLimit(L.scale);
+  if (L.extent <= limit) return;
+  // name the largest part of the extent
+  const b = spec.base.xyz, o = spec.joints[0].origin.xyz;
+  const parts: [string, number][] = [['base.xyz', Math.hypot(b[0], b[1], b[2])], ['joints[0].origin.xyz', Math.hypot(o[0], o[1], o[2])]];
+  spec.joints.forEach((j, i) => { if (j.type === 'prismatic' && j.limits) parts.push([`joints[${i}].limits`, Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1]))]); });
+  let worst = parts[0];
+  for (const p of parts) if (p[1] > worst[1]) worst = p;
+  const what = worst[1] > L.links ? worst[0] : 'the link lengths (joints[j].origin.xyz, tool.xyz)';
+  throw new ChainSpecError('', `${what} put the chain out of the supported range: its extent ‖base.xyz‖ + ‖joints[0].origin.xyz‖ + s + ` +
+    `the prismatic travel is ${short(L.extent)}, and a chain of scale s = ${short(L.scale)} may extend at most ` +
+    `${short(SUPPORTED_EXTENT)}·min(1, s) = ${short(limit)} from the world origin`);
 }
 
 /** Convert back to a plain ChainSpec (for export, URLs and copies). */
@@ -202,8 +312,20 @@ export class Chain {
    * the tool offset, plus the prismatic travel. Infinity if a prismatic joint has no limits.
    */
   readonly reach: number;
-  /** A finite length scale for defaults: the reach without unlimited prismatic travel, ≥ 1e-9. */
+  /**
+   * The length scale s of the defaults (λ = 0.05·s, maxStep = s, tolerance 10⁻⁷·min(1, s)), from
+   * the chain's geometry: the sum of its fixed link lengths (ChainLengths.links), or 1 when it
+   * has none. Not from the prismatic travel: a joint's travel says how far it may move, not how
+   * long the arm is, and λ ∝ travel damped a ±10⁶ slide to a crawl (a prismatic column of J has
+   * σ ~ 1 whatever its travel).
+   */
   readonly scale: number;
+  /** The sum of the fixed link lengths (0 when there are none): see ChainLengths.links. */
+  readonly linkLength: number;
+  /** How far E can get from P_1 counting only limited travel: the link lengths plus the finite prismatic travel (the reach, when it is finite). */
+  readonly finiteReach: number;
+  /** No point of the chain is farther than this from the world origin (with finite travel): ChainLengths.extent. */
+  readonly extent: number;
   /** Set when the chain moves in one plane (see PlanarInfo), else null. */
   readonly planar: PlanarInfo | null;
 
@@ -218,7 +340,6 @@ export class Chain {
     this.axisKind = new Int8Array(n);
     this.pureTranslation = new Uint8Array(n);
     let hasLimits = false;
-    let reach = 0, finiteReach = 0;
     spec.joints.forEach((j, i) => {
       this.types[i] = j.type === 'prismatic' ? JOINT_PRISMATIC : JOINT_REVOLUTE;
       this.axes.set(j.axis, 3 * i);
@@ -231,23 +352,15 @@ export class Chain {
       this.lower[i] = j.limits ? j.limits[0] : -Infinity;
       this.upper[i] = j.limits ? j.limits[1] : Infinity;
       if (j.limits) hasLimits = true;
-      if (i > 0) {
-        const len = Math.hypot(xyz[0], xyz[1], xyz[2]);
-        reach += len;
-        finiteReach += len;
-      }
-      if (j.type === 'prismatic') {
-        const travel = j.limits ? Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1])) : Infinity;
-        reach += travel;
-        if (Number.isFinite(travel)) finiteReach += travel;
-      }
     });
     const t = spec.tool.xyz;
-    reach += Math.hypot(t[0], t[1], t[2]);
-    finiteReach += Math.hypot(t[0], t[1], t[2]);
+    const L = chainLengths(spec);
     this.hasLimits = hasLimits;
-    this.reach = reach;
-    this.scale = Math.max(finiteReach, 1e-9);
+    this.reach = L.unlimited ? Infinity : L.links + L.travel;
+    this.scale = L.scale;
+    this.linkLength = L.links;
+    this.finiteReach = L.links + L.travel;
+    this.extent = L.extent;
     const b = spec.base;
     mat4FromPose(this.base, 0, b.xyz[0], b.xyz[1], b.xyz[2], b.rpy[0], b.rpy[1], b.rpy[2]);
     mat4FromPose(this.tool, 0, t[0], t[1], t[2], spec.tool.rpy[0], spec.tool.rpy[1], spec.tool.rpy[2]);
@@ -278,6 +391,10 @@ export class Chain {
     for (let j = 0; j < this.n; j++) {
       if (typeof theta[j] !== 'number' || !Number.isFinite(theta[j])) {
         throw new RangeError(`${what}[${j}] (joint "${this.jointNames[j]}") is ${String(theta[j])}; joint values must be finite numbers`);
+      }
+      if (this.types[j] === JOINT_PRISMATIC && !(Math.abs(theta[j]) <= extentLimit(this.scale))) {
+        throw new RangeError(`${what}[${j}] (joint "${this.jointNames[j]}") is ${theta[j]}; a prismatic joint's value must lie within ` +
+          `±${short(extentLimit(this.scale))} (${short(SUPPORTED_EXTENT)}·min(1, s), the supported range)`);
       }
     }
   }

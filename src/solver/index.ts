@@ -4,7 +4,8 @@
 export type { Vec3, Quat, Pose, JointType, JointSpec, ChainSpec } from './types.ts';
 export {
   Chain, ChainSpecError, createChain, inPlane, parseChainJSON, normalizeChainSpec, toChainSpec, MAX_JOINTS,
-  type NormalizedChainSpec, type NormalizedJoint, type PlanarInfo,
+  MIN_SCALE, SUPPORTED_EXTENT, UNIT_SCALE, chainLengths, extentLimit,
+  type ChainLengths, type NormalizedChainSpec, type NormalizedJoint, type PlanarInfo,
 } from './chain.ts';
 export { fromPlanarLengths, fromDH, type DHRow } from './dh.ts';
 export {
@@ -23,16 +24,18 @@ export {
 } from './inverse.ts';
 export {
   IKSolver, solveIK, resolveOptions, cloneRecord, IK_METHODS, UNREACHABLE_MIN_ITERATIONS, UNREACHABLE_COSINE,
-  STALL_WINDOW, STALL_RELATIVE, SAFEGUARDS, SAFEGUARD_INFO, LECTURE_ITERATION, ROBUST_DEFAULTS, DEFAULT_RESTARTS,
+  STALL_WINDOW, STALL_RELATIVE, STALL_STEP_FRACTION, STALL_ROUNDING_ULPS, SAFEGUARDS, SAFEGUARD_INFO, LECTURE_ITERATION,
+  ROBUST_DEFAULTS, DEFAULT_RESTARTS,
   DEFAULT_MAX_JOINT_STEP, DEFAULT_NEAR_SINGULAR_KAPPA, safeguardOptions, safeguardsOf, defaultLambda, defaultTolerance,
   type IKGoal, type IKMethod, type IKOptions, type IKResult, type IKStatus, type IterationRecord, type ResolvedIKOptions,
   type Safeguard, type SafeguardInfo, type StallCause, type StopTest,
 } from './ik/index.ts';
 export {
   taskRows, taskSelection, taskJacobian, taskPoint, reachBounds, outOfReach, distanceFromAnchor,
+  MAX_GOAL_COORDINATE, goalLimit, checkGoalPosition,
   type OutOfReach, type ReachBounds,
 } from './task.ts';
-export { approxEqual, relativeError, EPS } from './linalg.ts';
+export { approxEqual, relativeError, EPS, norm2, hypot3 } from './linalg.ts';
 export { mulberry32, mulberry32Next, randomPose, randomPoseFromState } from './random.ts';
 export { replayGoalPath, replayToCSV, replayToJSON, type ReplayMethod, type ReplayRow } from './replay.ts';
 export { twoLinkIK, twoLinkAnnulus, type TwoLinkIKResult, type TwoLinkSolution } from './analytic.ts';

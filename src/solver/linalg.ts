@@ -36,20 +36,102 @@ export function dot(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: 
   return s;
 }
 
-/** Euclidean norm of `len` entries from offset o, scaled to avoid overflow and underflow. */
-export function norm2(a: ArrayLike<number>, o: number, len: number): number {
-  let scale = 0;
-  for (let i = 0; i < len; i++) {
-    const v = Math.abs(a[o + i]);
-    if (v > scale) scale = v;
-  }
-  if (scale === 0 || !Number.isFinite(scale)) return scale;
+// ---------------------------------------------------------------------------------------------
+// Euclidean norms without overflow or underflow
+// ---------------------------------------------------------------------------------------------
+//
+// ‖x‖ = √(Σ x_i²) formed naively overflows once an entry passes √(2¹⁰²⁴) ≈ 1.3e154 (‖G − E‖ of a
+// goal 10¹⁵⁵ away came out ∞) and loses every digit once the entries fall below 2⁻⁵³⁷ ≈ 1e-162.
+// Blue's algorithm (ACM TOMS 4, 1978), as LAPACK's dnrm2 (3.10) has it, sums the squares of the
+// entries in three accumulators by their size, each scaled by a power of two (exact) so that no
+// square over- or underflows, and combines them at the end: one pass, no division.
+// The thresholds come from the binary64 format (Fortran's conventions, as LAPACK's
+// la_constants: minexponent = −1021, maxexponent = 1024, digits = 53).
+
+/** Entries below this are summed scaled up: 2^⌈(minexponent − 1)/2⌉ = 2⁻⁵¹¹. */
+export const NORM_SMALL = 2 ** -511;
+/** Entries above this are summed scaled down: 2^⌊(maxexponent − digits + 1)/2⌋ = 2⁴⁸⁶. */
+export const NORM_BIG = 2 ** 486;
+/** The scale of the small entries: 2^−⌊(minexponent − digits)/2⌋ = 2⁵³⁷. */
+export const NORM_SCALE_SMALL = 2 ** 537;
+/** The scale of the big entries: 2^−⌈(maxexponent + digits − 1)/2⌉ = 2⁻⁵³⁸. */
+export const NORM_SCALE_BIG = 2 ** -538;
+/** (a module constant: read as a constant by the optimizer, no property load) */
+const MAX_DOUBLE = Number.MAX_VALUE;
+
+/**
+ * The smallest normal double, 2⁻¹⁰²². A plain sum of squares at or above it (and finite) is as
+ * good as a scaled one: a square that underflowed to a subnormal or to 0 is off by at most
+ * 2⁻¹⁰⁷⁵ = 2⁻⁵³·2⁻¹⁰²², half an ulp of the sum.
+ */
+const MIN_NORMAL = 2 ** -1022;
+
+/**
+ * ‖x‖₂ of `len` entries of `a` from offset o with stride `stride`, into out[at], exact to a few
+ * ulps for every finite input; ∞ if an entry is ±∞, NaN if one is NaN. The plain √(Σ x_i²)
+ * when its sum of squares can have neither over- nor underflowed (the usual case), else Blue's
+ * scaled sums (see above).
+ *
+ * It writes its result instead of returning it, and it takes no double argument: IKSolver.step()
+ * calls it about ten times a step, and a double passed to or returned from a call that is not
+ * inlined is boxed, one allocation each. (It is also longer than TurboFan's per-function
+ * inlining limit, 460 bytecodes, so it is called rather than inlined, and the small helpers of
+ * step() that do pass doubles keep the inlining budget: tests/solver/alloc.test.ts holds it.)
+ */
+export function norm2Into(out: Float64Array, at: number, a: ArrayLike<number>, o: number, len: number, stride = 1): void {
   let s = 0;
-  for (let i = 0; i < len; i++) {
-    const v = a[o + i] / scale;
-    s += v * v;
+  for (let i = 0, p = o; i < len; i++, p += stride) { const x = a[p]; s += x * x; }
+  if (s >= MIN_NORMAL && s <= MAX_DOUBLE) { out[at] = Math.sqrt(s); return; }
+  // zero, tiny, huge, ∞ or NaN: Blue's three sums
+  let small = 0, mid = 0, big = 0;
+  let noBig = true;
+  for (let i = 0, p = o; i < len; i++, p += stride) {
+    const x = a[p];
+    const ax = x < 0 ? -x : x;
+    if (ax > NORM_BIG) {
+      const y = ax * NORM_SCALE_BIG;
+      big += y * y;
+      noBig = false;
+    } else if (ax < NORM_SMALL) {
+      // (the small sum is not needed once there is a big one)
+      if (noBig) { const y = ax * NORM_SCALE_SMALL; small += y * y; }
+    } else mid += ax * ax; // (NaN lands here and makes the result NaN)
   }
-  return scale * Math.sqrt(s);
+  let scale = 1, sumsq = mid;
+  if (big > 0) {
+    // big and mid: mid in the big scale (the small ones are below its rounding)
+    if (mid > 0 || mid > MAX_DOUBLE || mid !== mid) big += mid * NORM_SCALE_BIG * NORM_SCALE_BIG;
+    scale = 1 / NORM_SCALE_BIG;
+    sumsq = big;
+  } else if (small > 0) {
+    if (mid > 0 || mid > MAX_DOUBLE || mid !== mid) {
+      // mid and small: √(mid) and √(small) unscaled, then ymax·√(1 + (ymin/ymax)²)
+      const m = Math.sqrt(mid), q = Math.sqrt(small) / NORM_SCALE_SMALL;
+      const ymin = q > m ? m : q, ymax = q > m ? q : m;
+      const r = ymin / ymax;
+      sumsq = ymax * ymax * (1 + r * r);
+    } else {
+      scale = 1 / NORM_SCALE_SMALL;
+      sumsq = small;
+    }
+  }
+  out[at] = scale * Math.sqrt(sumsq);
+}
+
+/** (norm2's and hypot3's result slot: they return through norm2Into) */
+const NORM_OUT = /*@__PURE__*/ new Float64Array(4);
+
+/** Euclidean norm of `len` entries from offset o (stride `stride`), without overflow or underflow (norm2Into). */
+export function norm2(a: ArrayLike<number>, o: number, len: number, stride = 1): number {
+  norm2Into(NORM_OUT, 0, a, o, len, stride);
+  return NORM_OUT[0];
+}
+
+/** √(x² + y² + z²) without overflow or underflow (norm2Into); for set-up code, not per step. */
+export function hypot3(x: number, y: number, z: number): number {
+  NORM_OUT[1] = x; NORM_OUT[2] = y; NORM_OUT[3] = z;
+  norm2Into(NORM_OUT, 0, NORM_OUT, 1, 3);
+  return NORM_OUT[0];
 }
 
 /** Index of the first non-finite entry of the first `len` entries, or −1. */

@@ -16,7 +16,8 @@
  * ‖G − P₁‖ > R or ‖G − P₁‖ < r is provably out of reach; so is a goal off a planar chain's plane.
  * This is the lecture's "fully extended … and the goal is still out of reach", made a proof.
  */
-import { type Chain, JOINT_PRISMATIC } from './chain.ts';
+import { type Chain, JOINT_PRISMATIC, SUPPORTED_EXTENT, extentLimit } from './chain.ts';
+import { hypot3 } from './linalg.ts';
 
 /** Task rows m: 2 or 3 for a planar chain, 3 or 6 for a spatial one. */
 export function taskRows(chain: Chain, orientation = false): number {
@@ -126,8 +127,7 @@ export function outOfReach(chain: Chain, goal: ArrayLike<number>, slack: number)
     if (Math.abs(off) > slack) return 'off-plane';
   }
   const b = reachBounds(chain), a = b.anchor;
-  const dx = goal[0] - a[0], dy = goal[1] - a[1], dz = goal[2] - a[2];
-  const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+  const d = hypot3(goal[0] - a[0], goal[1] - a[1], goal[2] - a[2]);
   if (d > b.outer + slack) return 'beyond-reach';
   if (d < b.inner - slack) return 'inside-reach';
   return 'no';
@@ -136,5 +136,37 @@ export function outOfReach(chain: Chain, goal: ArrayLike<number>, slack: number)
 /** ‖G − P₁‖, the distance the reach bounds are compared with. */
 export function distanceFromAnchor(chain: Chain, goal: ArrayLike<number>): number {
   const a = reachBounds(chain).anchor;
-  return Math.hypot(goal[0] - a[0], goal[1] - a[1], goal[2] - a[2]);
+  return hypot3(goal[0] - a[0], goal[1] - a[1], goal[2] - a[2]);
+}
+
+/**
+ * The supported range of goals (README, "Supported range"): every coordinate within ±10¹⁵⁰.
+ * 10¹⁵⁰ is the largest round decade whose squares, three summed, are still finite doubles
+ * (√(1.8·10³⁰⁸/3) ≈ 7.7·10¹⁵³), so that no sum of squares formed anywhere from a goal (here, in
+ * three.js, in a plot) can overflow; the solver's own norms are scaled (linalg.norm2Into) and
+ * would hold further. Every goal beyond the chain's reach, however far inside this bound, ends
+ * 'unreachable' (tests/solver/regression-scale-far-goals.test.ts).
+ */
+export const MAX_GOAL_COORDINATE = 1e150;
+
+/**
+ * The largest |G_i| a goal of this chain may have: MAX_GOAL_COORDINATE; with a prismatic joint
+ * without limits, the chain's supported extent SUPPORTED_EXTENT · min(1, s) (chain.ts). Such a
+ * chain can reach any distance, and beyond its supported extent the rounding of E comes within
+ * a factor 45 of the default tolerance and then passes it: a far goal that the chain could reach
+ * would end 'stalled' without being stuck.
+ */
+export function goalLimit(chain: Chain): number {
+  return chain.reach === Infinity ? extentLimit(chain.scale) : MAX_GOAL_COORDINATE;
+}
+
+/** Throws a RangeError naming the coordinate unless every |G_i| ≤ goalLimit(chain). */
+export function checkGoalPosition(chain: Chain, goal: ArrayLike<number>, what = 'goal.position'): void {
+  const lim = goalLimit(chain);
+  for (let i = 0; i < 3; i++) {
+    if (!(Math.abs(goal[i]) <= lim)) {
+      throw new RangeError(`${what}[${i}] is ${goal[i]}; goals are supported within ±${lim.toExponential().replace('e+', 'e')}` +
+        (chain.reach === Infinity ? ` for a chain with unlimited prismatic travel (${SUPPORTED_EXTENT.toExponential().replace('e+', 'e')}·min(1, s), its supported extent)` : ''));
+    }
+  }
 }

@@ -9,13 +9,29 @@ import 'uplot/dist/uPlot.min.css';
 /** Iterations kept on screen. */
 export const STRIP_LENGTH = 240;
 /** Values below this are drawn at it (a log axis has no 0). */
-const FLOOR = 1e-16;
+export const STRIP_FLOOR = 1e-16;
+/**
+ * Values above this are drawn at it. uPlot rounds a log axis out to whole decades, and
+ * 10^⌈log₁₀ v⌉ is ∞ for v beyond 10³⁰⁸: the axis became [10⁻¹⁶, ∞] and the chart went blank
+ * (as it did for ‖G − E‖ = ∞). Within the supported range (goals within ±10¹⁵⁰) no error or
+ * step the solver reports comes near 10³⁰⁰, so nothing real is drawn at the ceiling.
+ */
+export const STRIP_CEILING = 1e300;
+
+/**
+ * The value a sample is drawn at: a gap (null) for NaN and ±∞, which a log axis cannot hold;
+ * else v within [STRIP_FLOOR, STRIP_CEILING]. The axis then always has finite, positive ends.
+ */
+export function stripValue(v: number): number | null {
+  if (!(v > -Infinity && v < Infinity)) return null;
+  return v < STRIP_FLOOR ? STRIP_FLOOR : v > STRIP_CEILING ? STRIP_CEILING : v;
+}
 
 export interface SeriesSpec { label: string; color: string; dash?: number[] }
 
 export class StripChart {
   private readonly plot: uPlot;
-  private readonly data: number[][];
+  private readonly data: (number | null)[][];
   private count = 0;
   private readonly ro: ResizeObserver;
 
@@ -38,7 +54,7 @@ export class StripChart {
           // grid lines at every fourth decade only (a log axis otherwise draws every minor tick)
           splits: (_u, _i, min, max) => {
             const out: number[] = [];
-            const lo = Math.floor(Math.log10(Math.max(min, FLOOR))), hi = Math.ceil(Math.log10(Math.max(max, FLOOR)));
+            const lo = Math.floor(Math.log10(Math.max(min, STRIP_FLOOR))), hi = Math.ceil(Math.log10(Math.max(max, STRIP_FLOOR)));
             const stride = Math.max(1, Math.ceil((hi - lo) / 4));
             for (let e = hi; e >= lo; e -= stride) out.unshift(10 ** e);
             return out;
@@ -56,10 +72,10 @@ export class StripChart {
     return this.series.map((x) => x.label);
   }
 
-  /** Append one sample: one value per series (NaN leaves a gap). */
+  /** Append one sample: one value per series (NaN and ±∞ leave a gap; see stripValue). */
   push(values: readonly number[]): void {
     this.data[0].push(this.count++);
-    values.forEach((v, i) => this.data[i + 1].push(Number.isNaN(v) ? NaN : Math.max(v, FLOOR)));
+    values.forEach((v, i) => this.data[i + 1].push(stripValue(v)));
     if (this.data[0].length > STRIP_LENGTH) for (const col of this.data) col.shift();
   }
 

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { Matrix } from 'ml-matrix';
-import { type Chain, createChain } from '../../src/solver/chain.ts';
+import { type Chain, ChainSpecError, createChain } from '../../src/solver/chain.ts';
 import { forwardKinematics, jacobian } from '../../src/solver/kinematics.ts';
 import { presets } from '../../src/solver/presets.ts';
 import type { ChainSpec, JointSpec, Pose, Vec3 } from '../../src/solver/types.ts';
@@ -236,7 +236,12 @@ describe('jacobian vs central finite differences, h = 1e-6', () => {
     const chainSpec = fc.record({ base: pose, joints: fc.array(joint, { minLength: 1, maxLength: 8 }), tool: pose });
     fc.assert(
       fc.property(chainSpec, fc.array(num(-Math.PI, Math.PI), { minLength: 8, maxLength: 8 }), (spec, q) => {
-        const chain = createChain(spec);
+        // a spec outside the supported range (chain.ts: fixed lengths summing to 0 < s < 10⁻⁶, as
+        // fast-check's exponent-spread doubles make half the time) is refused at load; fc.pre
+        // draws another, so that the 200 runs are 200 chains within the range
+        let chain: Chain | null = null;
+        try { chain = createChain(spec); } catch (e) { if (!(e instanceof ChainSpecError)) throw e; }
+        fc.pre(chain !== null);
         const { linear, angular } = finiteDifferenceError(chain, q.slice(0, chain.n));
         return linear < 1e-8 && angular < 1e-8;
       }),

@@ -9,9 +9,19 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  IK_METHODS, LECTURE_ITERATION, createChain, distanceFromAnchor, forwardKinematics, reachBounds, solveIK,
-  type ChainSpec, type JointSpec, type Vec3,
+  ChainSpecError, IK_METHODS, LECTURE_ITERATION, createChain, distanceFromAnchor, forwardKinematics, reachBounds, solveIK,
+  type Chain, type ChainSpec, type JointSpec, type Vec3,
 } from '../../src/solver/index.ts';
+
+/** The chain, or null for a spec outside the supported range (chain.ts: fixed lengths summing to 0 < s < 10⁻⁶). */
+function supportedChain(spec: ChainSpec): Chain | null {
+  try {
+    return createChain(spec);
+  } catch (e) {
+    if (e instanceof ChainSpecError) return null;
+    throw e;
+  }
+}
 
 const num = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: true });
 const vec = (lo: number, hi: number) => fc.tuple(num(lo, hi), num(lo, hi), num(lo, hi)) as fc.Arbitrary<Vec3>;
@@ -35,8 +45,8 @@ describe('statuses over random 5-joint chains', () => {
     const seed = 5151;
     console.log(`fast-check seed ${seed}`);
     fc.assert(fc.property(chainSpec, unit, unit, fc.integer({ min: 0, max: METHOD_AND_OPTIONS.length - 1 }), (spec, a, b, which) => {
-      const chain = createChain(spec);
-      if (!(chain.scale > 0.05)) return true;
+      const chain = supportedChain(spec);
+      if (!chain || !(chain.linkLength > 0.05)) return true;
       const pick = (t: number[]) => t.map((x, j) => {
         const lo = Number.isFinite(chain.lower[j]) ? chain.lower[j] : -Math.PI, hi = Number.isFinite(chain.upper[j]) ? chain.upper[j] : Math.PI;
         return lo + x * (hi - lo);
@@ -54,8 +64,8 @@ describe('statuses over random 5-joint chains', () => {
     const seed = 5152;
     console.log(`fast-check seed ${seed}`);
     fc.assert(fc.property(chainSpec, vec(-1, 1).filter((u) => Math.hypot(...u) > 0.1), num(1.01, 3), fc.integer({ min: 0, max: METHOD_AND_OPTIONS.length - 1 }), (spec, u, f, which) => {
-      const chain = createChain(spec);
-      if (!(chain.scale > 0.05)) return true;
+      const chain = supportedChain(spec);
+      if (!chain || !(chain.linkLength > 0.05)) return true;
       const b = reachBounds(chain), l = Math.hypot(...u), d = f * b.outer;
       const goal = [b.anchor[0] + (u[0] / l) * d, b.anchor[1] + (u[1] / l) * d, b.anchor[2] + (u[2] / l) * d];
       expect(distanceFromAnchor(chain, goal)).toBeGreaterThan(b.outer);

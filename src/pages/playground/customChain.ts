@@ -3,15 +3,16 @@
  * A bad spec is refused with a message naming the field, and the chain on screen stays.
  * Nothing in the text is ever run: it is parsed as JSON and validated field by field.
  */
-import { type Chain, ChainSpecError, parseChainJSON, toChainSpec } from '../../solver/chain.ts';
+import { type Chain, ChainSpecError, JOINT_PRISMATIC, parseChainJSON, toChainSpec } from '../../solver/chain.ts';
 import { el } from '../../widgets/dom.ts';
 
 /** Parse and check a custom chain; throws a ChainSpecError naming the field. */
 export function parseCustomChain(text: string): Chain {
   if (typeof text !== 'string') throw new ChainSpecError('', 'the chain must be JSON text');
   const chain = parseChainJSON(text);
-  if (!(chain.scale > 1e-6)) {
-    throw new ChainSpecError('joints', 'give the chain some length: every link offset (origin.xyz) and the tool are zero, so there is nothing to draw or to move');
+  // (a length scale below 10⁻⁶ is refused by parseChainJSON itself: chain.ts, the supported range)
+  if (chain.linkLength === 0 && !chain.types.includes(JOINT_PRISMATIC)) {
+    throw new ChainSpecError('joints', 'give the chain some length: every link offset (origin.xyz) and the tool are zero and no joint is prismatic, so the end effector cannot move');
   }
   return chain;
 }

@@ -7,5 +7,6 @@ export {
 } from './options.ts';
 export {
   IKSolver, solveIK, cloneRecord, UNREACHABLE_MIN_ITERATIONS, UNREACHABLE_COSINE, STALL_WINDOW, STALL_RELATIVE,
+  STALL_STEP_FRACTION, STALL_ROUNDING_ULPS,
   type IKGoal, type IKResult, type IKStatus, type IterationRecord, type StallCause, type StopTest,
 } from './solver.ts';

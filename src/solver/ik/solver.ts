@@ -34,9 +34,9 @@ import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
   SDLS_GAMMA_MAX, applyGains, conditionNumber, dlsGains, manipulability, pinvGains, sdlsStep, transposeGains, variableDamping,
 } from '../inverse.ts';
-import { arenaViews, fillWith, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
+import { EPS, arenaViews, fillWith, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
 import { randomPoseFromState } from '../random.ts';
-import { type OutOfReach, outOfReach, taskRows, taskSelection } from '../task.ts';
+import { type OutOfReach, checkGoalPosition, outOfReach, taskRows, taskSelection } from '../task.ts';
 import { type IKMethod, type IKOptions, type ResolvedIKOptions, resolveOptions } from './options.ts';
 
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
@@ -61,16 +61,32 @@ export const UNREACHABLE_MIN_ITERATIONS = 3;
  * second order: ‖J_vᵀ ê‖ ≤ UNREACHABLE_COSINE · ‖J_v‖_F, with ê = (G − E)/‖G − E‖.
  */
 export const UNREACHABLE_COSINE = 1e-3;
-/** No progress: the error has not fallen by a factor (1 − STALL_RELATIVE) for STALL_WINDOW iterations. */
+/**
+ * No progress: for STALL_WINDOW iterations the error has fallen neither by a factor
+ * (1 − STALL_RELATIVE) nor by STALL_STEP_FRACTION · maxStep.
+ */
 export const STALL_WINDOW = 25;
 export const STALL_RELATIVE = 1e-4;
+/**
+ * Far from G a step moves E by at most maxStep, so ‖G − E‖ falls by at most
+ * STALL_WINDOW · maxStep in a window: beyond STALL_WINDOW · maxStep / STALL_RELATIVE (2.5·10⁵
+ * maxSteps) the relative test alone called a steady approach a stall (a goal 10⁶ along a
+ * prismatic joint's travel ended 'stalled', cause 'local-minimum'). So a fall of
+ * STALL_STEP_FRACTION · maxStep counts as progress too, as long as it is STALL_ROUNDING_ULPS
+ * ulps of the error or more: farther out (a goal 10²⁰ away, where an ulp of ‖G − E‖ is 1.6·10⁴)
+ * a fall of that size can be rounding alone. Nearer than 100 maxSteps the relative test is the
+ * weaker one, so nothing changes there.
+ */
+export const STALL_STEP_FRACTION = 1e-2;
+export const STALL_ROUNDING_ULPS = 1024;
 const WARM = Object.freeze({ warmStart: true });
 const COLD = Object.freeze({ warmStart: false });
 /** Warm-start the SVD when the previous ‖dΘ‖ was below this (rad or length). */
 const WARM_START_MAX_STEP = 0.05;
 /** With `monotone`: steps rejected at most per iteration (the trust region shrinks 4× each time). */
 const MAX_REJECTED_STEPS = 8;
-const SC_REQUESTED = 0, SC_NORM = 1, SC_ERROR = 2;
+/** Slots of `scalars`: the ‖dΘ‖ asked for, ‖dΘ‖ before the cap, the error at trial frames, a norm just formed, and a pair to take the norm of. */
+const SC_REQUESTED = 0, SC_NORM = 1, SC_ERROR = 2, SC_TMP = 3, SC_PAIR = 4;
 /** Seed of the restart poses (fixed, so that a solve is reproducible). */
 const RESTART_SEED = 0x1c5;
 /** Newton iterations for the trust-region λ, and the relative slack on ‖dΘ‖² it stops at. */
@@ -228,6 +244,10 @@ export class IKSolver {
   private readonly normalY: Float64Array;
   /** Doubles handed back by per-step helpers (see errorAt). */
   private readonly scalars: Float64Array;
+  /** Scratch of the norms: the residual J dΘ − dX (m), the DLS components t_i (k), a 3-vector. */
+  private readonly resid: Float64Array;
+  private readonly tScratch: Float64Array;
+  private readonly vec3: Float64Array;
   private readonly quatE: Float64Array;
   private iteration = 0;
   private status: IKStatus | 'running' = 'running';
@@ -260,8 +280,8 @@ export class IKSolver {
     // all Float64 scratch in one arena (see arenaViews)
     [this.theta, this.frames, this.framesNext, this.trial, this.J6, this.Jl, this.dXl, this.colNorms, this.lockedStep,
       this.goalPos, this.goalQuat, this.sel, this.dX6, this.gains, this.coeff, this.gainsScratch, this.rotScratch,
-      this.normalM, this.normalY, this.scalars, this.quatE, this.bestTheta] =
-      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 3, 4, n]);
+      this.normalM, this.normalY, this.scalars, this.quatE, this.bestTheta, this.resid, this.tScratch, this.vec3] =
+      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 6, 4, n, 6, 6, 3]);
     if (theta0 !== undefined) this.setTheta(theta0);
     this.locked = new Uint8Array(n);
     this.record = this.makeRecord(taskRows(chain));
@@ -285,17 +305,19 @@ export class IKSolver {
   setGoal(goal: IKGoal): this {
     if (goal == null || typeof goal !== 'object') throw new RangeError('goal must be an object { position, orientation? }');
     const p = checkVector(goal.position, 3, 'goal.position');
+    checkGoalPosition(this.chain, p, 'goal.position');
     let q: ArrayLike<number> | null = null;
     if (goal.orientation !== undefined && goal.orientation !== null) {
       q = checkVector(goal.orientation, 4, 'goal.orientation');
-      const len = Math.hypot(q[0], q[1], q[2], q[3]);
-      if (!(len > 1e-12)) throw new RangeError('goal.orientation must be a non-zero quaternion [x, y, z, w]');
+      // ‖q‖, scaled, into scalars (Math.hypot of four boxed the result: an allocation per setGoal)
+      norm2Into(this.scalars, SC_TMP, q, 0, 4);
+      if (!(this.scalars[SC_TMP] > 1e-12)) throw new RangeError('goal.orientation must be a non-zero quaternion [x, y, z, w]');
     }
     this.goalPos[0] = p[0]; this.goalPos[1] = p[1]; this.goalPos[2] = p[2];
     const hadOrientation = this.hasOrientation;
     this.hasOrientation = q !== null;
     if (q) {
-      const len = Math.hypot(q[0], q[1], q[2], q[3]);
+      const len = this.scalars[SC_TMP];
       for (let i = 0; i < 4; i++) this.goalQuat[i] = q[i] / len;
     }
     const m = taskRows(this.chain, this.hasOrientation);
@@ -451,13 +473,22 @@ export class IKSolver {
     const dX6 = this.dX6;
     // dX_{1..3} = G − E
     dX6[0] = this.goalPos[0] - E0; dX6[1] = this.goalPos[1] - E1; dX6[2] = this.goalPos[2] - E2;
-    const posErr = Math.sqrt(dX6[0] * dX6[0] + dX6[1] * dX6[1] + dX6[2] * dX6[2]);
-    let oriErr = 0;
+    // ‖G − E‖, scaled (linalg.norm2Into: no overflow however far G is)
+    const sc = this.scalars;
+    norm2Into(sc, SC_TMP, dX6, 0, 3);
+    const posErr = sc[SC_TMP];
+    // `total`: the error the termination tests and step rejection compare,
+    // √(‖G − E‖² + (s·angle)²), which is ‖G − E‖ without an orientation goal
+    let oriErr = 0, total = posErr;
     if (this.hasOrientation) {
       // dX_{4..6} = rotation vector of q_G ⊗ q_E⁻¹ (world frame)
       quatFromMat4(this.quatE, frames, eo);
       rotationVectorBetween(dX6, 3, this.goalQuat, this.quatE);
-      oriErr = Math.sqrt(dX6[3] * dX6[3] + dX6[4] * dX6[4] + dX6[5] * dX6[5]);
+      norm2Into(sc, SC_TMP, dX6, 3, 3);
+      oriErr = sc[SC_TMP];
+      sc[SC_PAIR] = posErr; sc[SC_PAIR + 1] = oriErr * chain.scale;
+      norm2Into(sc, SC_TMP, sc, SC_PAIR, 2);
+      total = sc[SC_TMP];
     } else {
       dX6[3] = dX6[4] = dX6[5] = 0;
     }
@@ -518,9 +549,10 @@ export class IKSolver {
     // Termination tests, in the lecture's order.
     let status: IKStatus | 'running' = this.status;
     if (status === 'running') {
-      const total = Math.sqrt(posErr * posErr + (oriErr * chain.scale) ** 2);
       if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) { status = 'converged'; this.stopTest = 'tolerance'; } else {
-        if (total < this.bestError * (1 - STALL_RELATIVE)) { this.bestError = total; this.bestIteration = this.iteration; this.windowMaxKappa = 0; }
+        // progress: the error fell by a factor (1 − STALL_RELATIVE), or by STALL_STEP_FRACTION · maxStep
+        const best = this.bestError, fall = STALL_STEP_FRACTION * o.maxStep, rounding = STALL_ROUNDING_ULPS * EPS * best;
+        if (total < best * (1 - STALL_RELATIVE) || total <= best - (fall > rounding ? fall : rounding)) { this.bestError = total; this.bestIteration = this.iteration; this.windowMaxKappa = 0; }
         if (rec.kappa > this.windowMaxKappa) this.windowMaxKappa = rec.kappa;
         const noProgress = this.noDescent || this.iteration - this.bestIteration >= STALL_WINDOW;
         const capped = this.iteration >= o.maxIterations;
@@ -567,15 +599,15 @@ export class IKSolver {
 
     // dX in task space, clamped to maxStep along the same direction.
     const dX = rec.dX;
-    let dxn = 0;
     for (let r = 0; r < m; r++) {
       let s = 0;
       if (chain.planar) for (let c = 0; c < 6; c++) s += S[r * 6 + c] * dX6[c];
       else s = dX6[r]; // spatial: the task rows are the first m of v_x v_y v_z ω_x ω_y ω_z
       dX[r] = s;
-      dxn += s * s;
     }
-    dxn = Math.sqrt(dxn);
+    // ‖dX‖ (a spatial chain's position task has dX = G − E: ‖G − E‖ is already formed)
+    if (chain.planar || this.hasOrientation) norm2Into(sc, SC_TMP, dX, 0, m); else sc[SC_TMP] = posErr;
+    const dxn = sc[SC_TMP];
     rec.clamped = dxn > o.maxStep;
     if (rec.clamped) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
 
@@ -591,7 +623,6 @@ export class IKSolver {
     // Solve; with `monotone` (DLS), retry with a 4× smaller trust region while the error rises.
     const dTheta = rec.dTheta, trial = this.trial, next = this.framesNext;
     const monotone = o.monotone && o.method === 'dls';
-    const total = Math.sqrt(posErr * posErr + (oriErr * chain.scale) ** 2);
     for (let attempt = 0; ; attempt++) {
       this.solveTask(ws, J, dX, dTheta, rec.filterFactors);
       if (attempt === 0) rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED];
@@ -611,31 +642,28 @@ export class IKSolver {
         break;
       }
       rec.rejectedSteps++;
-      let s2 = 0;
-      for (let j = 0; j < n; j++) s2 += dTheta[j] * dTheta[j];
-      this.cap = Math.sqrt(s2) / 4;
+      norm2Into(sc, SC_TMP, dTheta, 0, n);
+      this.cap = sc[SC_TMP] / 4;
     }
 
     // Θ ← Θ + dΘ (clamped into the limits); tracking error ‖J dΘ − dX‖ with the full J.
-    let dtn = 0;
-    for (let j = 0; j < n; j++) {
-      this.theta[j] = trial[j];
-      dtn += dTheta[j] * dTheta[j];
-    }
+    for (let j = 0; j < n; j++) this.theta[j] = trial[j];
     if (monotone) {
       // keep the frames at the new Θ for the next step
       this.framesNext = this.frames;
       this.frames = next;
     } else this.framesValid = false;
-    rec.dThetaNorm = Math.sqrt(dtn);
+    norm2Into(sc, SC_TMP, dTheta, 0, n);
+    rec.dThetaNorm = sc[SC_TMP];
     this.lastStep = rec.dThetaNorm;
-    let te = 0;
+    const resid = this.resid;
     for (let r = 0; r < m; r++) {
       let s = -dX[r];
       for (let j = 0; j < n; j++) s += J[r * n + j] * dTheta[j];
-      te += s * s;
+      resid[r] = s;
     }
-    rec.trackingError = Math.sqrt(te);
+    norm2Into(sc, SC_TMP, resid, 0, m);
+    rec.trackingError = sc[SC_TMP];
     this.iteration++;
     this.totalIterations++;
     return rec;
@@ -718,27 +746,28 @@ export class IKSolver {
           coeff[i] = c;
         }
         let mu = this.lambdaBase * this.lambdaBase; // λ²
-        // ‖dΘ(μ)‖² = Σ (σ_i c_i/(σ_i² + μ))², with the pseudoinverse's cut-off at μ = 0
-        let n2 = 0;
-        for (let i = 0; i < k; i++) {
-          if (mu === 0 && !(S[i] > cut)) continue;
-          const t = (S[i] * coeff[i]) / (S[i] * S[i] + mu);
-          n2 += t * t;
-        }
-        requested = Math.sqrt(n2);
+        // ‖dΘ(μ)‖ = ‖t‖ with t_i = σ_i c_i/(σ_i² + μ), the pseudoinverse's cut-off at μ = 0 (scaled norm)
+        const t = this.tScratch;
+        for (let i = 0; i < k; i++) t[i] = mu === 0 && !(S[i] > cut) ? 0 : (S[i] * coeff[i]) / (S[i] * S[i] + mu);
+        norm2Into(this.scalars, SC_TMP, t, 0, k);
+        requested = this.scalars[SC_TMP];
         if (requested > cap) {
           // Trust region: the smallest λ ≥ λ_base with ‖dΘ(λ)‖ = cap. ‖dΘ‖² is convex and
           // decreasing in μ = λ², so Newton's method from the left converges monotonically.
-          const cap2 = cap * cap;
+          // It runs on c_i / p and cap / p, p the power of two nearest ‖dΘ(λ_base)‖: no square
+          // overflows however long the step asked for, and (p exact) the iterates are those of
+          // the unscaled equation, bit for bit.
+          const p = 2 ** Math.round(Math.log2(requested));
+          const capP = cap / p, cap2 = capP * capP;
           for (let it = 0; it < TRUST_NEWTON_ITERATIONS; it++) {
             let g = 0, dg = 0;
             for (let i = 0; i < k; i++) {
               const s2 = S[i] * S[i];
               if (mu === 0 && !(S[i] > cut)) continue;
-              const den = s2 + mu;
-              const t = (s2 * coeff[i] * coeff[i]) / (den * den);
-              g += t;
-              dg -= (2 * t) / den;
+              const den = s2 + mu, c = coeff[i] / p;
+              const ti = (s2 * c * c) / (den * den);
+              g += ti;
+              dg -= (2 * ti) / den;
             }
             if (g <= cap2 * (1 + TRUST_TOLERANCE) || dg === 0) break;
             mu += (g - cap2) / -dg;
@@ -770,11 +799,8 @@ export class IKSolver {
         break;
       case 'sdls': {
         const cn = this.colNorms;
-        for (let j = 0; j < n; j++) {
-          let s = 0;
-          for (let r = 0; r < m; r++) s += J[r * n + j] * J[r * n + j];
-          cn[j] = Math.sqrt(s);
-        }
+        // ρ_j = ‖column j of J‖ (scaled norm, stride n)
+        for (let j = 0; j < n; j++) { norm2Into(this.scalars, SC_TMP, J, j, m, n); cn[j] = this.scalars[SC_TMP]; }
         sdlsStep(dTheta, gains, f, dX, cn, coeff, SDLS_GAMMA_MAX, o.rcond);
         this.scaleToCap(dTheta, gains, k);
         requested = this.scalars[SC_NORM];
@@ -792,25 +818,25 @@ export class IKSolver {
    * returned from a call that is not inlined is boxed, one allocation per call.)
    */
   private errorAt(frames: Float64Array): void {
-    const eo = 16 * this.chain.n, g = this.goalPos;
-    const dx = g[0] - frames[eo + 12], dy = g[1] - frames[eo + 13], dz = g[2] - frames[eo + 14];
-    let e2 = dx * dx + dy * dy + dz * dz;
+    const eo = 16 * this.chain.n, g = this.goalPos, sc = this.scalars, d = this.vec3;
+    d[0] = g[0] - frames[eo + 12]; d[1] = g[1] - frames[eo + 13]; d[2] = g[2] - frames[eo + 14];
+    norm2Into(sc, SC_ERROR, d, 0, 3);
     if (this.hasOrientation) {
+      // formed as step() forms its `total`, so that a zero step compares equal
       const rv = this.rotScratch;
       quatFromMat4(this.quatE, frames, eo);
       rotationVectorBetween(rv, 0, this.goalQuat, this.quatE);
-      const s = this.chain.scale;
-      e2 += (rv[0] * rv[0] + rv[1] * rv[1] + rv[2] * rv[2]) * s * s;
+      norm2Into(sc, SC_PAIR + 1, rv, 0, 3);
+      sc[SC_PAIR] = sc[SC_ERROR]; sc[SC_PAIR + 1] *= this.chain.scale;
+      norm2Into(sc, SC_ERROR, sc, SC_PAIR, 2);
     }
-    this.scalars[SC_ERROR] = Math.sqrt(e2);
   }
 
   /** Scale dΘ (and the gains) so that ‖dΘ‖ ≤ cap, keeping its direction; ‖dΘ‖ before into scalars[SC_NORM]. */
   private scaleToCap(dTheta: Float64Array, gains: Float64Array, k: number): void {
     const n = this.chain.n, cap = this.cap;
-    let s = 0;
-    for (let j = 0; j < n; j++) s += dTheta[j] * dTheta[j];
-    const norm = Math.sqrt(s);
+    norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
+    const norm = this.scalars[SC_TMP];
     if (norm > cap) {
       const f = cap / norm;
       for (let j = 0; j < n; j++) dTheta[j] *= f;
@@ -907,14 +933,13 @@ export class IKSolver {
       for (let q = r + 1; q < m; q++) s -= M[q * m + r] * y[q];
       y[r] = s / M[r * m + r];
     }
-    let s2 = 0;
     for (let j = 0; j < n; j++) {
       let s = 0;
       for (let r = 0; r < m; r++) s += Jl[r * n + j] * y[r];
       dTheta[j] = s;
-      s2 += s * s;
     }
-    const norm = Math.sqrt(s2);
+    norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
+    const norm = this.scalars[SC_TMP];
     if (norm > this.cap) {
       const f = this.cap / norm;
       for (let j = 0; j < n; j++) dTheta[j] *= f;
@@ -944,8 +969,13 @@ export class IKSolver {
     const p1x = frames[12], p1y = frames[13], p1z = frames[14];
     const ax = frames[eo + 12] - p1x, ay = frames[eo + 13] - p1y, az = frames[eo + 14] - p1z;
     if (!(ax * ex + ay * ey + az * ez > 0)) return false;
-    const gx = this.goalPos[0] - p1x, gy = this.goalPos[1] - p1y, gz = this.goalPos[2] - p1z;
-    return gx * gx + gy * gy + gz * gz > ax * ax + ay * ay + az * az;
+    // ‖G − P₁‖ > ‖E − P₁‖, as scaled norms
+    const v = this.vec3, sc = this.scalars;
+    v[0] = ax; v[1] = ay; v[2] = az;
+    norm2Into(sc, SC_PAIR, v, 0, 3);
+    v[0] = this.goalPos[0] - p1x; v[1] = this.goalPos[1] - p1y; v[2] = this.goalPos[2] - p1z;
+    norm2Into(sc, SC_PAIR + 1, v, 0, 3);
+    return sc[SC_PAIR + 1] > sc[SC_PAIR];
   }
 
   /**
