@@ -49,9 +49,11 @@ export function pinvGains(out: Float64Array, S: ArrayLike<number>, k: number, rc
 
 /** φ_i of damped least squares: σ_i/(σ_i² + λ²), with the pseudoinverse's cut-off when λ = 0. */
 export function dlsGains(out: Float64Array, S: ArrayLike<number>, k: number, lambda: number, rcond = DEFAULT_RCOND): Float64Array {
-  if (lambda === 0) return pinvGains(out, S, k, rcond);
-  const l2 = lambda * lambda;
-  for (let i = 0; i < k; i++) out[i] = S[i] / (S[i] * S[i] + l2);
+  // φ_i = σ_i/(σ_i² + λ²); at λ = 0 the pseudoinverse's 1/σ_i with its cut-off (written out here,
+  // not by calling pinvGains: IKSolver.step() inlines this function, and a call that is not
+  // inlined would box the double rcond, one allocation per undamped step)
+  const l2 = lambda * lambda, cut = rcond * S[0];
+  for (let i = 0; i < k; i++) out[i] = l2 === 0 ? (S[i] > cut && S[i] > 0 ? 1 / S[i] : 0) : S[i] / (S[i] * S[i] + l2);
   return out;
 }
 

@@ -1,13 +1,19 @@
 /**
- * IKSolver.step() allocates nothing after warm-up: zero garbage-collection events over 2·10⁵
- * steps of arm7 on a moving goal, counted with a perf_hooks 'gc' observer (a count, not a timing).
+ * IKSolver.setGoal() and step() allocate nothing after warm-up: over a pass of 2·10⁵ steps on a
+ * moving goal, V8's sampling heap profiler records no byte allocated in src/solver.
  *
  * Each configuration runs in a process of its own (tests/helpers/allocProbe.ts), so that nothing
- * but the solver and its driver runs in the heap: a test runner's own work would fill the young
- * generation too. Three measured passes follow the warm-up; an allocation in step() shows in every
- * one of them (2·10⁵ steps × 20 bytes fill the 4 MB young generation once), and one pass with no
- * event proves there is none. The options run as a matrix: the library's robust defaults, and the
- * lecture's iteration (every safeguard off) that the pages run.
+ * but the solver and its driver runs in the heap. The profiler samples at a fixed interval of
+ * 8 bytes (randomness suppressed), below the smallest heap object, so every allocation is
+ * recorded with its stack; the probe runs with `--single-threaded`, so functions are optimized
+ * after the same steps however loaded the machine is. The last of three measured passes must
+ * record nothing (a rarely taken path, such as the basis completion at a singular pose, may
+ * still run unoptimized, and allocate, in the first); the earlier passes are printed. This is a
+ * count, not a timing: it does not depend on the machine's speed. (It replaces a count of
+ * garbage collections, which missed allocations of under 20 bytes a step and was flaky under
+ * load.) The options run as a matrix: the library's robust defaults and the lecture's
+ * iteration (every safeguard off) that the pages run, on chains whose Jacobians take each of
+ * the SVD's kernels.
  */
 import { spawnSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
@@ -18,21 +24,35 @@ import { LECTURE_ITERATION } from '../../src/solver/index.ts';
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
 // JSON has no Infinity: the lecture's unlimited joint step goes over as 1e300
 const lecture = { ...LECTURE_ITERATION, maxJointStep: 1e300 };
-const MATRIX: [string, object][] = [
-  ['dls (defaults)', {}],
-  ['pinv (defaults)', { method: 'pinv' }],
-  ['dls, fixed λ', { variableDamping: false, lambda: 0.05 }],
-  ['dls, the lecture’s iteration', lecture],
-  ['pinv, the lecture’s iteration', { ...lecture, method: 'pinv' }],
+const MATRIX: [string, string, object][] = [
+  ['arm7', 'dls (defaults)', {}],
+  ['arm7', 'pinv (defaults)', { method: 'pinv' }],
+  ['arm7', 'dls, fixed λ', { variableDamping: false, lambda: 0.05 }],
+  ['arm7', 'dls, the lecture’s iteration', lecture],
+  ['arm7', 'pinv, the lecture’s iteration', { ...lecture, method: 'pinv' }],
+  // the SVD's other kernels: planar3's 2-row task Jacobian runs the reference kernel (k = 2),
+  // snake-20's 3×20 the k = 3 kernel on long rows, puma6 with orientation goals (its full 6×6
+  // Jacobian) the k = 6 kernel
+  ['planar3', 'dls (defaults)', {}],
+  ['planar3', 'pinv, the lecture’s iteration', { ...lecture, method: 'pinv' }],
+  ['snake-20', 'dls (defaults)', {}],
+  ['puma6 pose', 'dls (defaults)', {}],
+  ['puma6 pose', 'dls, the lecture’s iteration', lecture],
 ];
+const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness'];
 
-describe('allocation: IKSolver.step() after warm-up', () => {
-  it.each(MATRIX)('arm7, %s: 0 GC events over 2·10⁵ steps on a moving goal (seed 7)', (name, options) => {
-    const r = spawnSync(process.execPath, ['--import', 'tsx', join(ROOT, 'tests/helpers/allocProbe.ts'), JSON.stringify(options)], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
+interface Pass { gc: number; sites: Record<string, number> }
+
+describe('allocation: IKSolver.setGoal() and step() after warm-up', () => {
+  it.each(MATRIX)('%s, %s: no byte allocated in src/solver over 2·10⁵ steps on a moving goal (seed 7)', (preset, name, options) => {
+    const r = spawnSync(process.execPath, [...FLAGS, '--import', 'tsx', join(ROOT, 'tests/helpers/allocProbe.ts'), JSON.stringify(options), ...preset.split(' ')], { cwd: ROOT, encoding: 'utf8', timeout: 150_000 });
     expect(r.status, r.stderr).toBe(0);
-    const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: number[] };
-    console.log(`${name}: GC events per measured pass: ${passes.join(', ')}`);
+    const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: Pass[] };
+    const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
+    console.log(`${preset}, ${name}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`);
     expect(passes).toHaveLength(3);
-    expect(Math.min(...passes)).toBe(0);
-  }, 130_000);
+    // the sites, so that a failure names the function that allocates
+    expect(passes[2].sites).toEqual({});
+    expect(passes[2].gc).toBe(0);
+  }, 160_000);
 });

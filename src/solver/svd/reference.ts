@@ -48,8 +48,11 @@ export function referenceSweeps(ws: SVDWorkspace, k: number, ell: number): void 
   const highLog = ws.highLog, high = ws.high;
   for (let i = 0; i < k; i++) {
     rescaleRow(ws, i, ell);
-    const key = n[i] === 0 ? -Infinity : 2 * e[i] + Math.log2(n[i]); // log₂ ‖w_i‖²
-    highLog[i] = ws.handedOver && high[i] > 0 ? Math.max(key, Math.log2(high[i])) : key;
+    // log₂ ‖w_i‖² (−∞ for a zero row), and a kernel's mark (log₂ 0 = −∞ when it has none). Both
+    // are read on every call: a load on a branch that runs only after a hand-over compiles
+    // without type feedback, and deoptimizes this function when it comes.
+    const key = 2 * e[i] + Math.log2(n[i]), mark = Math.log2(high[i]);
+    highLog[i] = ws.handedOver && mark > key ? mark : key;
   }
   let sweep = ws.sweeps, rotations = ws.rotations, converged = false;
   for (; sweep < MAX_SWEEPS; sweep++) {
