@@ -423,7 +423,8 @@ export class IKSolver {
   private configureTask(): void {
     const m = (this.m = taskRows(this.chain, this.hasOrientation));
     taskSelection(this.chain, this.hasOrientation, this.sel);
-    this.record = this.makeRecord(m);
+    // a new record only for a new m (the constructor's is for the position rows, the usual goal)
+    if (this.record.m !== m) this.record = this.makeRecord(m);
   }
 
   private makeRecord(m: number): IterationRecord {

@@ -6,6 +6,14 @@
 import { arenaViews } from '../linalg.ts';
 import { MAX_SWEEPS } from './constants.ts';
 
+/**
+ * The buffers of a workspace that has not been reserved: shared, since nothing can be written to
+ * an empty array. (Each `new Float64Array(0)` creates an ArrayBuffer: twenty of them made
+ * `new SVDWorkspace()` cost 5 µs, more than a 3×7 SVD, and IKSolver builds two.)
+ */
+const EMPTY_F64 = /*@__PURE__*/ new Float64Array(0);
+const EMPTY_I32 = /*@__PURE__*/ new Int32Array(0);
+
 /** The sweep kernels: the reference (any k), and the specialisations registered by k. */
 export type KernelName = 'reference' | 'k3' | 'k6';
 
@@ -54,9 +62,9 @@ export interface SVDResult {
  * diagnostics hold the result (U, S, V are exactly sized views for the last shape).
  */
 export class SVDWorkspace implements SVDResult {
-  U = new Float64Array(0);
-  S = new Float64Array(0);
-  V = new Float64Array(0);
+  U = EMPTY_F64;
+  S = EMPTY_F64;
+  V = EMPTY_F64;
   m = 0;
   n = 0;
   k = 0;
@@ -67,55 +75,55 @@ export class SVDWorkspace implements SVDResult {
   kernel: KernelName = 'reference';
   handedOver = false;
   rank = 0;
-  /** Per-sweep offness; the first `sweeps` entries are valid (see `offness`). */
-  readonly offnessBuffer = new Float64Array(MAX_SWEEPS);
+  /** Per-sweep offness (MAX_SWEEPS entries once reserved); the first `sweeps` are valid (see `offness`). */
+  offnessBuffer = EMPTY_F64;
 
   // Working storage (all paths)
   /** k×L working rows (or k×k after preconditioning). */
-  w = new Float64Array(0);
+  w = EMPTY_F64;
   /** k×k accumulated rotations Qᵀ (row-major: row i is the i-th column of Q). */
-  q = new Float64Array(0);
+  q = EMPTY_F64;
   /** The previous short-side factor, for warm starts (k×k row-major; swapped with q). */
-  qPrev = new Float64Array(0);
+  qPrev = EMPTY_F64;
   /** Cached squared row norms; after the sweeps, the row norms. */
-  d = new Float64Array(0);
+  d = EMPTY_F64;
   /** The largest |entry| of each working row, found while copying the input. */
-  rowMax = new Float64Array(0);
+  rowMax = EMPTY_F64;
   /** For a square input, the largest |entry| of each column of A (to choose the orientation). */
-  colMax = new Float64Array(0);
+  colMax = EMPTY_F64;
   /** Whether the working rows are A's rows (true) or A's columns; square inputs choose. */
   rowsAreRows = true;
   /** The kernels' high-water marks: each row's squared norm when the kernel started (prescaled units). */
-  high = new Float64Array(0);
+  high = EMPTY_F64;
   /** The reference kernel's high-water marks, as log₂ of the largest squared norm (input units). */
-  highLog = new Float64Array(0);
+  highLog = EMPTY_F64;
   /** The reference kernel's row exponents: row i of w is 2^rowExp[i] · ŵ_i. */
-  rowExp = new Int32Array(0);
+  rowExp = EMPTY_I32;
   /** The exponent of the prescale: w = A · 2^(−scaleExp) (or Aᵀ). */
   scaleExp = 0;
   /** The rows by decreasing σ. */
-  order = new Int32Array(0);
+  order = EMPTY_I32;
   /** Normalized rows before they are copied out (k×L), and scratch. */
-  long = new Float64Array(0);
+  long = EMPTY_F64;
 
   // The preconditioner (allocated on first use for the shape)
   /** Householder vectors, k×L, and their β. */
-  house = new Float64Array(0);
-  houseBeta = new Float64Array(0);
+  house = EMPTY_F64;
+  houseBeta = EMPTY_F64;
   /** Row permutation of the preconditioning step. */
-  piv = new Int32Array(0);
+  piv = EMPTY_I32;
   /** Column order of the preconditioning step (by decreasing ∞-norm), and its sort keys. */
-  colPerm = new Int32Array(0);
-  colKey = new Float64Array(0);
+  colPerm = EMPTY_I32;
+  colKey = EMPTY_F64;
   /** Long-side vectors of the preconditioned path (k×L). */
-  house2 = new Float64Array(0);
+  house2 = EMPTY_F64;
 
   // The k = 6 kernel
   /** The rows' cached squared norms between sweeps. */
-  round6 = new Float64Array(0);
+  round6 = EMPTY_F64;
   /** The row at each ring position, and the rows by decreasing norm. */
-  ring6 = new Int32Array(0);
-  rank6 = new Int32Array(0);
+  ring6 = EMPTY_I32;
+  rank6 = EMPTY_I32;
 
   private shapeM = -1;
   private shapeN = -1;
@@ -132,15 +140,16 @@ export class SVDWorkspace implements SVDResult {
     if (m === this.shapeM && n === this.shapeN) return this;
     const k = Math.min(m, n), L = Math.max(m, n);
     // the Float64 buffers in one arena (see arenaViews)
-    [this.U, this.S, this.V, this.w, this.q, this.qPrev, this.d, this.rowMax, this.colMax, this.high, this.highLog, this.long] =
-      arenaViews([m * k, k, n * k, k * L, k * k, k * k, k, k, m === n ? k : 0, k, k, k * L]);
+    [this.U, this.S, this.V, this.w, this.q, this.qPrev, this.d, this.rowMax, this.colMax, this.high, this.highLog, this.long,
+      this.offnessBuffer] = arenaViews([m * k, k, n * k, k * L, k * k, k * k, k, k, m === n ? k : 0, k, k, k * L, MAX_SWEEPS]);
     const ints = new Int32Array(2 * k);
     this.rowExp = ints.subarray(0, k);
     this.order = ints.subarray(k, 2 * k);
-    if (k === 6) {
+    if (k === 6 && this.ring6.length !== 6) {
       this.round6 = new Float64Array(6);
-      this.ring6 = new Int32Array(6);
-      this.rank6 = new Int32Array(6);
+      const ring = new Int32Array(12);
+      this.ring6 = ring.subarray(0, 6);
+      this.rank6 = ring.subarray(6, 12);
     }
     this.shapeM = m;
     this.shapeN = n;
