@@ -10,14 +10,19 @@
  *      limits, mulberry32 seed 12345) from one bent start pose, against closed-chain-ik and
  *      three.js CCDIKSolver. Success within 1e-6, median and p90 µs per solve, where each
  *      goal's time is the fastest of TIMED_PASSES passes, for every solver alike.
- *   3. Allocation: garbage-collection events over 10⁵ IKSolver.step() calls after warm-up.
+ *   3. Side by side in one process (ml-matrix and closed-chain-ik loaded beside our code, as an
+ *      application would have them): svd() one-shot and svdInto reused against ml-matrix, and
+ *      solveIK() one-shot and a reused IKSolver against closed-chain-ik, with the goals of issue 9
+ *      (svd() ≥ 2×, svdInto ≥ 3×, solveIK() ≥ 10×, IKSolver ≥ 20× faster).
+ *   4. Allocation: bytes allocated in src/solver by setGoal() + step() after warm-up, counted by
+ *      V8's sampling heap profiler (the probe of tests/solver/alloc.test.ts).
  */
 import os from 'node:os';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { PerformanceObserver } from 'node:perf_hooks';
 import {
-  IKSolver, SVDWorkspace, createChain, forwardKinematics, jacobian, mulberry32, presets, randomPose, svdInto,
+  IKSolver, LECTURE_ITERATION, SVDWorkspace, createChain, forwardKinematics, jacobian, mulberry32, presets, randomPose, solveIK, svd,
+  svdInto,
 } from '../src/solver/index.ts';
 import { forwardPositionThree } from './peers/fkThree.ts';
 
@@ -190,34 +195,85 @@ function printIK(rows: IKFigures[]): void {
   console.log(`   ours: median ${median(o.iterations!)} iterations per solve (p90 ${quantile(o.iterations!, 0.9)}), ${o.restarts} restarts in all`);
 }
 
-async function allocationBench(): Promise<void> {
-  console.log('\n## Allocation: GC events over 10⁵ IKSolver.step() calls after warm-up (arm7, moving goal)');
-  const chain = createChain(presets.arm7().spec);
-  const rand = mulberry32(7);
-  const goals = Array.from({ length: 50 }, () => forwardKinematics(chain, randomPose(new Float64Array(chain.n), rand, chain.lower, chain.upper)).position);
-  const solver = new IKSolver(chain, presets.arm7().home);
-  const goal = { position: new Float64Array(3) };
-  const run = () => {
-    solver.setTheta(presets.arm7().home);
-    for (let i = 0; i < 100_000; i++) {
-      const g = goals[Math.floor(i / 40) % goals.length];
-      goal.position[0] = g[0]; goal.position[1] = g[1] + 0.01 * Math.sin(i * 0.3); goal.position[2] = g[2];
-      solver.setGoal(goal);
-      solver.step();
+/** µs per call of each of fs, the fastest of `rounds` rounds, the functions taking turns in each. */
+function interleaved(fs: ((i: number) => void)[], count: number, rounds: number, ms: number): number[] {
+  const best = fs.map(() => Infinity);
+  for (let r = 0; r < rounds; r++) fs.forEach((f, j) => { best[j] = Math.min(best[j], timePerCall(f, count, ms)); });
+  return best;
+}
+
+/** Per goal, the fastest of `passes` timed passes of solveOne(i) (µs), after `warm` untimed passes. */
+function perGoalTimes(count: number, solveOne: (i: number) => void, warm: number, passes: number): number[] {
+  for (let p = 0; p < warm; p++) for (let i = 0; i < count; i++) solveOne(i);
+  const best = new Array<number>(count).fill(Infinity);
+  for (let p = 0; p < passes; p++) {
+    for (let i = 0; i < count; i++) {
+      const t0 = performance.now();
+      solveOne(i);
+      best[i] = Math.min(best[i], (performance.now() - t0) * 1000);
     }
-  };
-  run();
-  run();
-  let events = 0;
-  const obs = new PerformanceObserver((list) => { events += list.getEntries().length; });
-  await new Promise((r) => setTimeout(r, 50));
-  obs.observe({ entryTypes: ['gc'] });
-  const t0 = performance.now();
-  run();
-  const t = performance.now() - t0;
-  await new Promise((r) => setTimeout(r, 50));
-  obs.disconnect();
-  console.log(`   GC events: ${events}   (${((t * 1000) / 100_000).toFixed(2)} µs per step)`);
+  }
+  return best;
+}
+
+async function sameProcessBench(): Promise<void> {
+  const ml = await import('ml-matrix');
+  const { solveWithClosedChainIK } = await import('./peers/closedChainIK.ts');
+  const rounds = quick ? 3 : 9, ms = quick ? 40 : 100;
+  console.log('\n## Side by side in one process (ml-matrix and closed-chain-ik loaded beside our code)');
+  console.log('   SVD, full thin U, S, V: svd() one-shot (fresh result arrays), svdInto (a reused workspace), ml-matrix new SVD();');
+  console.log(`   the three take turns, the fastest of ${rounds} rounds each. Goals: svd() ≥ 2×, svdInto ≥ 3× faster than ml-matrix`);
+  console.log(`   ${'matrices'.padEnd(30)} ${'svd() µs'.padStart(9)} ${'svdInto µs'.padStart(11)} ${'ml µs'.padStart(8)} ${'ml/svd()'.padStart(9)} ${'ml/svdInto'.padStart(11)}`);
+  for (const [name, m, n, mats] of svdCases()) {
+    const ws = new SVDWorkspace();
+    const mlMats = mats.map((a) => ml.Matrix.from1DArray(m, n, Array.from(a)));
+    const [one, into, theirs] = interleaved([
+      (i) => { svd(mats[i], m, n); },
+      (i) => { svdInto(ws, mats[i], m, n); },
+      (i) => { new ml.SVD(mlMats[i], { autoTranspose: true }); },
+    ], mats.length, rounds, ms);
+    console.log(`   ${name.padEnd(30)} ${fmt(one, 2).padStart(9)} ${fmt(into, 2).padStart(11)} ${fmt(theirs, 2)} ${`${(theirs / one).toFixed(2)}×`.padStart(9)} ${`${(theirs / into).toFixed(2)}×`.padStart(11)}`);
+  }
+  const { spec, home, chain, goals } = ikProblem();
+  const start = Float64Array.from(home);
+  const solver = new IKSolver(chain, home);
+  const goal = { position: new Float64Array(3) };
+  const passes = quick ? 1 : TIMED_PASSES;
+  const reused = perGoalTimes(goals.length, (i) => {
+    solver.setTheta(start);
+    goal.position.set(goals[i]);
+    solver.setGoal(goal);
+    solver.solve();
+  }, 5, passes);
+  const oneShot = perGoalTimes(goals.length, (i) => { solveIK(chain, start, { position: goals[i] }); }, 5, passes);
+  const runs = Array.from({ length: passes }, () => solveWithClosedChainIK(spec, home, goals));
+  const ccik = Array.from(runs[0].micros);
+  for (const r of runs.slice(1)) r.micros.forEach((t, i) => { ccik[i] = Math.min(ccik[i], t); });
+  const med = (xs: ArrayLike<number>) => quantile(xs, 0.5);
+  console.log(`\n   IK on arm7, the 300 goals of the IK section, from one start pose; per goal the fastest of ${passes} timed passes`);
+  console.log('   Goals: solveIK() ≥ 10×, a reused IKSolver ≥ 20× faster than closed-chain-ik (median µs per solve)');
+  console.log(`   ${'solver'.padEnd(44)} ${'median µs'.padStart(10)} ${'closed-chain-ik / it'.padStart(21)}`);
+  console.log(`   ${'solveIK(chain, Θ₀, goal), one-shot'.padEnd(44)} ${fmt(med(oneShot), 1).padStart(10)} ${`${(med(ccik) / med(oneShot)).toFixed(1)}×`.padStart(21)}`);
+  console.log(`   ${'IKSolver reused (setTheta, setGoal, solve)'.padEnd(44)} ${fmt(med(reused), 1).padStart(10)} ${`${(med(ccik) / med(reused)).toFixed(1)}×`.padStart(21)}`);
+  console.log(`   ${runs[0].name.slice(0, 44).padEnd(44)} ${fmt(med(ccik), 1).padStart(10)}`);
+}
+
+async function allocationBench(): Promise<void> {
+  console.log('\n## Allocation: bytes allocated in src/solver per pass of 2·10⁵ setGoal() + step() after warm-up');
+  console.log('   (tests/helpers/allocProbe.ts: V8\'s sampling heap profiler at a fixed 8-byte interval, --single-threaded; moving goal)');
+  const probe = fileURLToPath(new URL('../tests/helpers/allocProbe.ts', import.meta.url));
+  const cases: [string, string, object][] = [
+    ['arm7', 'DLS, the library defaults', {}],
+    ['arm7', 'DLS, the lecture\'s iteration', { ...LECTURE_ITERATION, maxJointStep: 1e300 }],
+    ['puma6 pose', 'DLS, defaults, orientation goals', {}],
+  ];
+  for (const [preset, name, options] of cases) {
+    const r = spawnSync(process.execPath, ['--single-threaded', '--sampling-heap-profiler-suppress-randomness', '--import', 'tsx', probe, JSON.stringify(options), ...preset.split(' ')], { encoding: 'utf8' });
+    if (r.status !== 0) { console.log(`   ${preset}, ${name}: the probe failed: ${r.stderr.slice(-400)}`); continue; }
+    const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: { gc: number; sites: Record<string, number> }[] };
+    const bytes = passes.map((p) => Object.values(p.sites).reduce((x, y) => x + y, 0));
+    console.log(`   ${`${preset}, ${name}`.padEnd(48)} bytes per measured pass: ${bytes.join(', ').padEnd(16)} GC events: ${passes.map((p) => p.gc).join(', ')}`);
+  }
 }
 
 // Each section runs in a fresh process, so that the JIT's work on one section's code paths
@@ -226,6 +282,7 @@ const sectionArg = process.argv.indexOf('--section');
 if (sectionArg >= 0) {
   const name = process.argv[sectionArg + 1];
   if (name === 'alloc') await allocationBench();
+  else if (name === 'same-process') await sameProcessBench();
   else if (name === 'browser') await (await import('./browser.ts')).browserBench();
   else {
     const figures = name === 'svd-ours' ? await svdTimes('ours') : name === 'svd-ml' ? await svdTimes('ml')
@@ -258,6 +315,7 @@ if (sectionArg >= 0) {
     return r;
   };
   printIK([ik('ik-ours'), ik('ik-ccik'), ik('ik-ccd')]);
+  section('same-process', false);
   section('alloc', false);
   section('browser', false);
 }
