@@ -12,6 +12,21 @@ export default defineConfig({
   build: {
     target: 'es2022',
     sourcemap: false,
+    rolldownOptions: {
+      output: {
+        // three.js in two chunks of its own, by its own files: the math and scene graph
+        // (three.core.js) and the WebGL renderer (three.module.js). With our scene code they were
+        // one 583 kB chunk; apart, each is under the 500 kB Vite warns about, and our code can
+        // change without invalidating the browser's copy of three. (The add-ons stay with the
+        // code that imports them: the gizmo is still loaded only when first needed.)
+        codeSplitting: {
+          groups: [
+            { name: 'three-core', test: /node_modules[\\/]three[\\/]build[\\/]three\.core/ },
+            { name: 'three-webgl', test: /node_modules[\\/]three[\\/]build[\\/]three\.module/ },
+          ],
+        },
+      },
+    },
   },
   test: {
     // `npm test` runs both projects; `vitest run --project unit` (or `tests/solver`) runs one.

@@ -10,6 +10,13 @@ import type { Plugin } from 'vite';
 
 type Chunk = { type: 'chunk'; fileName: string; code: string; isEntry: boolean; imports: string[]; dynamicImports: string[]; facadeModuleId: string | null };
 
+/**
+ * The largest chunk a build may have, minified (Vite's own warning threshold, 500 kB): a larger
+ * one fails the build, and so `npm test` (whose e2e setup builds). A projector's laptop parses
+ * every byte before the scene shows; split a chunk that grows past it (vite.config.ts).
+ */
+export const MAX_CHUNK_BYTES = 500_000;
+
 export function bundleReport(): Plugin {
   let root = process.cwd();
   return {
@@ -19,6 +26,11 @@ export function bundleReport(): Plugin {
     generateBundle(_options, bundle) {
       const chunks = new Map<string, Chunk>();
       for (const [name, c] of Object.entries(bundle)) if (c.type === 'chunk') chunks.set(name, c as unknown as Chunk);
+      const big = [...chunks.values()].filter((c) => c.code.length > MAX_CHUNK_BYTES);
+      if (big.length) {
+        this.error(`chunks over ${MAX_CHUNK_BYTES / 1000} kB minified: ${big.map((c) => `${c.fileName} (${(c.code.length / 1000).toFixed(1)} kB)`).join(', ')}; ` +
+          'split them with build.rolldownOptions.output.codeSplitting in vite.config.ts');
+      }
       const gz = new Map<string, number>();
       const size = (f: string) => {
         if (!gz.has(f)) gz.set(f, gzipSync(chunks.get(f)!.code, { level: 9 }).length);
