@@ -16,7 +16,7 @@
  * The default iteration is the lecture's (LECTURE_ITERATION): with damping off, dΘ = J⁺dX and
  * nothing else, so the blow-up near a singularity shows. The safeguards are named toggles.
  */
-import { type Chain, inPlane } from '../solver/chain.ts';
+import { Chain, inPlane } from '../solver/chain.ts';
 import {
   IKSolver, type IKMethod, type IKOptions, type IKStatus, type IterationRecord, type Safeguard, type StallCause, type StopTest,
   SAFEGUARD_INFO, cloneRecord, safeguardOptions,
@@ -25,8 +25,8 @@ import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
 import { type OutOfReach, goalLimit, outOfReach } from '../solver/task.ts';
 import type { Quat, Vec3 } from '../solver/types.ts';
 import {
-  type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, type Mode, PAGE_MAX_ITERATIONS, SettingError, checkCompare, checkMethod, checkMode,
-  checkNumber, checkSafeguards, defaultLambda, defaultTolerance, ghostMethod,
+  type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, type Mode, PAGE_MAX_ITERATIONS, SettingError, checkBoolean, checkCompare, checkMethod, checkMode,
+  checkNumber, checkSafeguards, checkVector, defaultLambda, defaultTolerance, ghostMethod, shown,
 } from './options.ts';
 
 /** The step an iteration actually took (a copy: it stays as it was until the next step). */
@@ -186,21 +186,14 @@ class Arm {
   }
 }
 
-function checkVec(v: unknown, len: number, field: string): number[] {
-  if (v == null || typeof v !== 'object' || typeof (v as ArrayLike<unknown>).length !== 'number') throw new SettingError(field, `expected ${len} numbers`);
-  const a = v as ArrayLike<unknown>;
-  if (a.length !== len) throw new SettingError(field, `expected ${len} numbers (got ${a.length})`);
-  const out: number[] = [];
-  for (let i = 0; i < len; i++) {
-    const x = a[i];
-    if (typeof x !== 'number' || !Number.isFinite(x)) throw new SettingError(`${field}[${i}]`, `expected a finite number (got ${String(x)})`);
-    out.push(x);
-  }
-  return out;
-}
-
 /** Goals farther out than this × the chain's reach (limited travel included; at least 1), and poses beyond this (rad), are refused. */
-const MAX_COORDINATE_FACTOR = 1e3;
+export const MAX_COORDINATE_FACTOR = 1e3;
+
+/** The largest |G_i| the model takes for a chain (checkGoal); the URL reader refuses a goal beyond it up front. */
+export function maxGoalCoordinate(chain: Chain): number {
+  // the page's own bound, within the solver's supported range of goals (task.ts goalLimit)
+  return Math.min(MAX_COORDINATE_FACTOR * Math.max(1, chain.finiteReach), goalLimit(chain));
+}
 
 export class IKModel {
   private chainNow: Chain;
@@ -225,8 +218,8 @@ export class IKModel {
 
   constructor(init: IKModelInit) {
     this.maxIterations = init.maxIterations ?? PAGE_MAX_ITERATIONS;
-    this.chainNow = init.chain;
-    this.key = init.chainKey;
+    this.chainNow = checkChain(init.chain);
+    this.key = checkChainKey(init.chainKey);
     this.methodNow = checkMethod(init.method ?? 'dls');
     this.lambdaNow = this.checkLambda(init.lambda ?? defaultLambda(init.chain));
     this.maxStepNow = this.checkMaxStep(init.maxStep ?? init.chain.scale);
@@ -249,12 +242,15 @@ export class IKModel {
 
   /** Called with every new state; returns an unsubscribe function. */
   subscribe(cb: Listener): () => void {
+    // checked here: a non-function would throw later, inside publish(), on every change
+    checkFunction(cb, 'listener');
     this.listeners.add(cb);
     return () => this.listeners.delete(cb);
   }
 
   /** Called after every iteration step() takes, with the solvers' records (valid during the call only). */
   subscribeIterations(cb: IterationListener): () => void {
+    checkFunction(cb, 'listener');
     this.iterationListeners.add(cb);
     return () => this.iterationListeners.delete(cb);
   }
@@ -271,6 +267,8 @@ export class IKModel {
 
   /** A new chain, from `theta` (default 0.3 rad per joint) toward `goal` (default: none). */
   setChain(chain: Chain, chainKey: string, theta?: ArrayLike<number>, goal?: ArrayLike<number> | null): void {
+    checkChain(chain);
+    checkChainKey(chainKey);
     const prev = this.chainNow;
     this.chainNow = chain;
     try {
@@ -342,11 +340,15 @@ export class IKModel {
   }
 
   setSafeguards(list: readonly Safeguard[]): void {
-    this.safeguardsNow = checkSafeguards([...list]);
+    // checked as given (checkSafeguards copies it): spreading first threw a TypeError on null
+    // and split a string into letters
+    this.safeguardsNow = checkSafeguards(list);
     this.reconfigure();
   }
 
   setSafeguard(name: Safeguard, on: boolean): void {
+    checkSafeguards([name], 'safeguard');
+    checkBoolean(on, 'on');
     const set = new Set(this.safeguardsNow);
     if (on) set.add(name); else set.delete(name);
     this.setSafeguards([...set]);
@@ -378,6 +380,10 @@ export class IKModel {
    * publishes once. Returns the iterations taken by the main arm.
    */
   step(count = 1, budgetMs = Infinity, now: () => number = defaultNow): number {
+    // checked, not coerced: NaN took no step and "5" took five, both silently
+    if (typeof count !== 'number' || !Number.isSafeInteger(count) || count < 0) throw new SettingError('count', `expected a whole number of iterations, 0 or more (got ${shown(count)})`);
+    if (typeof budgetMs !== 'number' || Number.isNaN(budgetMs) || budgetMs < 0) throw new SettingError('budgetMs', `expected a number of milliseconds, 0 or more, or Infinity (got ${shown(budgetMs)})`);
+    checkFunction(now, 'now');
     if (!this.goalPos) return 0;
     const t0 = budgetMs < Infinity ? now() : 0;
     let taken = 0, any = false;
@@ -401,24 +407,23 @@ export class IKModel {
 
   private checkTheta(theta: ArrayLike<number>, field: string, clamp: boolean): Float64Array {
     const n = this.chainNow.n;
-    const t = Float64Array.from(checkVec(theta, n, field));
+    const t = Float64Array.from(checkVector(theta, [n], field));
     for (let j = 0; j < n; j++) if (Math.abs(t[j]) > MAX_COORDINATE_FACTOR) throw new SettingError(`${field}[${j}]`, `expected a joint value within ±${MAX_COORDINATE_FACTOR} (got ${t[j]})`);
     return clamp ? this.chainNow.clampToLimits(t) : t;
   }
 
   private checkGoal(goal: ArrayLike<number>): Vec3 {
-    const planar = this.chainNow.planar;
-    const len = goal != null && typeof goal === 'object' && (goal as ArrayLike<number>).length === 2 && planar ? 2 : 3;
-    const v = checkVec(goal, len, 'goal');
-    // the page's own bound, within the solver's supported range of goals (task.ts goalLimit)
-    const lim = Math.min(MAX_COORDINATE_FACTOR * Math.max(1, this.chainNow.finiteReach), goalLimit(this.chainNow));
+    // x, y suffice for a planar chain (its plane is z = 0 in world, then projected); 3 otherwise
+    const v = checkVector(goal, this.chainNow.planar ? [2, 3] : [3], 'goal');
+    const len = v.length;
+    const lim = maxGoalCoordinate(this.chainNow);
     v.forEach((x, i) => { if (Math.abs(x) > lim) throw new SettingError(`goal[${i}]`, `expected a coordinate within ±${lim} (got ${x})`); });
     // a planar chain's goal in its plane (x, y given: in world z = 0, then projected)
     return inPlane(this.chainNow, len === 2 ? [v[0], v[1], 0] : v);
   }
 
   private checkOrientation(q: ArrayLike<number>): Quat {
-    const v = checkVec(q, 4, 'orientation');
+    const v = checkVector(q, [4], 'orientation');
     const len = Math.hypot(v[0], v[1], v[2], v[3]);
     if (!(len > 1e-9)) throw new SettingError('orientation', 'expected a non-zero quaternion x, y, z, w');
     return [v[0] / len, v[1] / len, v[2] / len, v[3] / len];
@@ -533,6 +538,21 @@ export function solverOptions(s: SolverSettings): IKOptions {
     ...(s.tolerance !== undefined ? { tolerance: s.tolerance } : {}),
     maxIterations: s.maxIterations ?? PAGE_MAX_ITERATIONS,
   };
+}
+
+function checkFunction(f: unknown, field: string): void {
+  if (typeof f !== 'function') throw new SettingError(field, `expected a function (got ${shown(f)})`);
+}
+
+/** A chain made by createChain (its frames, limits and scale are computed there, and trusted here). */
+function checkChain(chain: unknown): Chain {
+  if (!(chain instanceof Chain)) throw new SettingError('chain', `expected a Chain from createChain (got ${shown(chain)})`);
+  return chain;
+}
+
+function checkChainKey(key: unknown): string {
+  if (typeof key !== 'string' || key.length === 0 || key.length > 80) throw new SettingError('chainKey', `expected a preset key or 'custom' (got ${shown(key)})`);
+  return key;
 }
 
 const defaultNow = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());

@@ -5,6 +5,7 @@
  */
 import type { Chain } from '../solver/chain.ts';
 import { IK_METHODS, type IKMethod, SAFEGUARDS, type Safeguard, defaultLambda, defaultTolerance } from '../solver/ik/index.ts';
+import { PRESET_KEY_HELP, parsePresetKey } from '../solver/presets.ts';
 
 export type Mode = 'live' | 'step' | 'pause';
 export const MODES: readonly Mode[] = ['live', 'step', 'pause'];
@@ -76,11 +77,25 @@ export { defaultLambda, defaultTolerance, IK_METHODS, SAFEGUARDS, type IKMethod,
 
 /** An error in a setting; `field` names it (as the URL and the console API spell it). */
 export class SettingError extends RangeError {
-  constructor(readonly field: string, message: string) {
-    super(`${field}: ${message}`);
+  constructor(readonly field: string, message: string, options?: ErrorOptions) {
+    super(`${field}: ${message}`, options);
     this.name = 'SettingError';
   }
 }
+
+/**
+ * The smallest normal double, 2⁻¹⁰²². A subnormal value (0 < |x| < 2⁻¹⁰²²) is refused wherever a
+ * setting has a range: it is not a value anyone means (it has lost up to all of its 52 bits of
+ * precision), and it is how an overflowed or corrupted computation arrives, so it is named rather
+ * than quietly treated as the 0 it rounds to.
+ */
+export const MIN_NORMAL = 2 ** -1022;
+
+function subnormal(x: number): boolean {
+  return x !== 0 && Math.abs(x) < MIN_NORMAL;
+}
+
+const SUBNORMAL_HELP = `0 or a normal double, of magnitude at least 2^-1022 = ${MIN_NORMAL}`;
 
 export function checkMethod(m: unknown, field = 'method'): IKMethod {
   if (!(IK_METHODS as readonly unknown[]).includes(m)) throw new SettingError(field, `expected one of ${IK_METHODS.join(', ')} (got ${shown(m)})`);
@@ -98,15 +113,52 @@ export function checkCompare(c: unknown, field = 'compare'): CompareSetting {
 }
 
 export function checkSafeguards(list: unknown, field = 'safeguards'): Safeguard[] {
-  if (!Array.isArray(list)) throw new SettingError(field, `expected a list of ${SAFEGUARDS.join(', ')}`);
+  // an array only: a string would be read letter by letter, a Set or an object not at all
+  if (!Array.isArray(list)) throw new SettingError(field, `expected an array of names from ${SAFEGUARDS.join(', ')} (got ${shown(list)})`);
   for (const s of list) if (!(SAFEGUARDS as readonly unknown[]).includes(s)) throw new SettingError(field, `${shown(s)} is not one of ${SAFEGUARDS.join(', ')}`);
   return SAFEGUARDS.filter((s) => list.includes(s));
 }
 
-/** A finite number in [lo, hi], or a SettingError naming the field. */
+/** A chain to switch to: a preset key as parsePresetKey reads it (planar2, snake-20, …), or 'custom'. */
+export function checkPresetKey(v: unknown, field = 'preset'): string {
+  const key = typeof v === 'string' ? (v === 'custom' ? v : parsePresetKey(v)) : null;
+  if (key === null) throw new SettingError(field, `expected ${PRESET_KEY_HELP}, or 'custom' (got ${shown(v)})`);
+  return key;
+}
+
+/** A finite number in [lo, hi], not subnormal, or a SettingError naming the field. */
 export function checkNumber(v: unknown, field: string, lo: number, hi: number): number {
+  // typeof first: a string "0.1" or a Number object is refused, not coerced
   if (typeof v !== 'number' || !Number.isFinite(v)) throw new SettingError(field, `expected a finite number (got ${shown(v)})`);
   if (v < lo || v > hi) throw new SettingError(field, `expected a number from ${lo} to ${hi} (got ${v})`);
+  if (subnormal(v)) throw new SettingError(field, `expected ${SUBNORMAL_HELP} (got ${v}, a subnormal)`);
+  return v;
+}
+
+/**
+ * A vector of finite numbers: an Array or a typed array (not a string, whose characters would
+ * read as digits, nor an object with a length), of one of the given lengths, every entry a finite,
+ * non-subnormal number. Returns a copy; a SettingError names the field, or the entry (`goal[1]`).
+ */
+export function checkVector(v: unknown, lengths: readonly number[], field: string): number[] {
+  const expected = `${lengths.join(' or ')} numbers in an array or a typed array, each finite`;
+  const isArray = Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
+  if (!isArray) throw new SettingError(field, `expected ${expected} (got ${typeof v === 'string' ? `the string ${shown(v)}` : shown(v)})`);
+  const a = v as ArrayLike<unknown>;
+  if (!lengths.includes(a.length)) throw new SettingError(field, `expected ${expected} (got ${a.length} ${a.length === 1 ? 'entry' : 'entries'})`);
+  const out: number[] = [];
+  for (let i = 0; i < a.length; i++) {
+    const x = a[i];
+    if (typeof x !== 'number' || !Number.isFinite(x)) throw new SettingError(`${field}[${i}]`, `expected a finite number (got ${shown(x)})`);
+    if (subnormal(x)) throw new SettingError(`${field}[${i}]`, `expected ${SUBNORMAL_HELP} (got ${x}, a subnormal)`);
+    out.push(x);
+  }
+  return out;
+}
+
+/** true or false, nothing truthy: `'no'` and `0` are mistakes to name, not values to coerce. */
+export function checkBoolean(v: unknown, field: string): boolean {
+  if (typeof v !== 'boolean') throw new SettingError(field, `expected true or false (got ${shown(v)})`);
   return v;
 }
 

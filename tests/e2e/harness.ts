@@ -7,7 +7,7 @@
  * `preserveDrawingBuffer`.
  */
 import { existsSync, accessSync, constants as fsConstants } from 'node:fs';
-import { mkdir, mkdtemp, rm, writeFile } from 'node:fs/promises';
+import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -241,4 +241,20 @@ export async function nextFrames(page: Page, n = 2): Promise<void> {
       }),
     n,
   );
+}
+
+/**
+ * axe-core (node_modules/axe-core, injected as a script) on the page as it is now: its serious
+ * and critical violations, as "rule (impact): target" lines; [] when there is none.
+ */
+export async function axeSerious(page: Page): Promise<string[]> {
+  await page.addScriptTag({ content: await readFile(join(REPO_ROOT, 'node_modules/axe-core/axe.min.js'), 'utf8') });
+  return page.evaluate(async () => {
+    type AxeResult = { violations: { id: string; impact: string | null; nodes: { target: unknown[] }[] }[] };
+    const axe = (window as unknown as { axe: { run(ctx: Document, o: object): Promise<AxeResult> } }).axe;
+    const r = await axe.run(document, { resultTypes: ['violations'] });
+    return r.violations
+      .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+      .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${JSON.stringify(n.target)}`));
+  });
 }

@@ -10,7 +10,8 @@ import { LESSON_COLORS, LESSON_PLOT_COLORS, cssColor } from '../../theme/palette
 import { FigureOptionError, readFigureOptions } from '../../model/lesson/figure.ts';
 import { type ExerciseController, setupExercise } from '../../widgets/lesson/exercises.ts';
 import { bindFormula } from '../../widgets/lesson/liveFormula.ts';
-import { lessonProgress, resetProgress } from '../../widgets/lesson/progress.ts';
+import { PROGRESS_NOT_KEPT, lessonProgress, onProgressNotKept, resetProgress } from '../../widgets/lesson/progress.ts';
+import { Notice } from '../../widgets/notice.ts';
 import type { PlotKind } from '../../model/lesson/schema.ts';
 import { LessonFigure } from './figure.ts';
 
@@ -78,6 +79,17 @@ for (const f of document.querySelectorAll<HTMLElement>('.ik-formula[data-figure-
 }
 
 // ---------------------------------------------------------------- exercises and progress
+// Said once when the browser will not keep the progress (Notice sets it as text). The live region
+// is there from the start, hidden, so that a screen reader announces the message when it is filled
+// in; it is set up before the exercises, which read the saved progress as they start.
+const noticeBox = document.createElement('div');
+noticeBox.className = 'lesson-notice';
+noticeBox.setAttribute('role', 'status');
+noticeBox.hidden = true;
+(document.querySelector('main') ?? document.body).append(noticeBox);
+const notice = new Notice(noticeBox);
+onProgressNotKept((p) => notice.show([PROGRESS_NOT_KEPT[p]]));
+
 function updateProgress(): void {
   const text = document.querySelector<HTMLElement>('.lesson-progress .progress-text');
   if (lessonSlug && text) {

@@ -11,13 +11,23 @@
  *   ik.display()  what the widgets show now, read back from what each last rendered:
  *                 { version, status, statusText, kappa, sigma, lambdaMax, lambdaUsed, method,
  *                 ghostMethod, safeguards, filterLambda, chartLabels }.
+ *
+ * Every argument is checked before anything is done with it, by the model where the model owns
+ * the setting (so that a lesson figure gets the same checks) and here for what only this page has
+ * (the preset key, the replay format, the chain JSON text, the on/off switches). A bad one throws a
+ * RangeError (SettingError) whose message starts with the argument's name and says what is
+ * expected, and the state is as it was. A method given more arguments than it takes throws too:
+ * ik.step(10) or ik.setGoal(1, 2, 3) would otherwise do something other than what was meant.
  */
-import { IKSolver } from '../../solver/ik/index.ts';
+import { ChainSpecError } from '../../solver/chain.ts';
+import { IKSolver, type IKMethod, type Safeguard } from '../../solver/ik/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { lambdaShown } from '../../model/describe.ts';
-import { ghostMethod, type CompareSetting, type Mode, checkMode } from '../../model/options.ts';
+import {
+  COMPARE_SETTINGS, type CompareSetting, SettingError, checkBoolean, checkMode, checkPresetKey, checkVector, ghostMethod, shown,
+} from '../../model/options.ts';
 import type { Vec3 } from '../../solver/types.ts';
-import type { ReplayFormat } from './goalPath.ts';
+import { REPLAY_FORMATS, type ReplayFormat } from './goalPath.ts';
 
 /** What the API needs of the page. */
 export interface ApiHost {
@@ -63,6 +73,34 @@ export function contractState(s: IKState) {
   };
 }
 
+/**
+ * A console method that takes the named parameters and no more: extra arguments are refused by
+ * name (`ik.step: takes no arguments (got 1)`), then `fn` gets the ones given.
+ */
+function method<R>(name: string, params: readonly string[], fn: (...args: unknown[]) => R): (...args: unknown[]) => R {
+  return (...args: unknown[]): R => {
+    if (args.length > params.length) {
+      throw new SettingError(`ik.${name}`, params.length === 0
+        ? `takes no arguments (got ${args.length})`
+        : `takes ${params.length === 1 ? 'one argument' : `${params.length} arguments`}, ${params.join(', ')} (got ${args.length})`);
+    }
+    return fn(...args);
+  };
+}
+
+/** ik.setCompare's argument: true (the automatic pair), false (off), or a setting by name. */
+function compareSetting(on: unknown): CompareSetting {
+  if (on === true) return 'auto';
+  if (on === false) return 'off';
+  if (!(COMPARE_SETTINGS as readonly unknown[]).includes(on)) throw new SettingError('compare', `expected true, false or one of ${COMPARE_SETTINGS.join(', ')} (got ${shown(on)})`);
+  return on as CompareSetting;
+}
+
+function replayFormat(format: unknown): ReplayFormat {
+  if (!(REPLAY_FORMATS as readonly unknown[]).includes(format)) throw new SettingError('format', `expected one of ${REPLAY_FORMATS.map((f) => `'${f}'`).join(', ')} (got ${shown(format)})`);
+  return format as ReplayFormat;
+}
+
 export function installConsoleApi(h: ApiHost): void {
   const m = h.model;
   const diagnostics = () => {
@@ -84,30 +122,36 @@ export function installConsoleApi(h: ApiHost): void {
     get model() { return m; },
     /** A solver set up as the page's main arm (a copy: experiments with it leave the page alone). */
     get solver() { const s = m.state(); const c = new IKSolver(s.chain, s.theta); return s.goal ? c.setGoal(s.orientation ? { position: [s.goal[0], s.goal[1], s.goal[2]], orientation: s.orientation } : { position: [s.goal[0], s.goal[1], s.goal[2]] }) : c; },
-    state: () => contractState(m.state()),
-    display: () => h.display(),
-    theta: () => Array.from(m.state().theta),
-    goal: () => { const s = m.state(); return s.goal ? { position: [s.goal[0], s.goal[1], s.goal[2]] as Vec3, ...(s.orientation ? { orientation: s.orientation } : {}) } : null; },
-    endEffector: () => { const s = m.state(), e = 16 * s.chain.n; return [s.frames[e + 12], s.frames[e + 13], s.frames[e + 14]] as Vec3; },
-    diagnostics,
-    setGoal: (p: unknown) => m.setGoal(p as ArrayLike<number>),
-    setTheta: (t: unknown) => m.setTheta(t as ArrayLike<number>),
-    setPreset: (name: unknown) => h.setPreset(String(name)),
-    setMode: (mode: unknown) => m.setMode(checkMode(mode) as Mode),
-    setMethod: (method: unknown) => m.setMethod(method as never),
-    setLambda: (lambda: unknown) => m.setLambda(lambda as number),
-    setSafeguards: (list: unknown) => m.setSafeguards(list as never),
-    setCompare: (on: unknown) => m.setCompare((on === true ? 'auto' : on === false ? 'off' : on) as CompareSetting),
-    setOrientationGoal: (on: unknown) => h.setOrientationGoal(Boolean(on)),
-    step: () => { m.step(1); return diagnostics(); },
-    solve: () => {
+    state: method('state', [], () => contractState(m.state())),
+    display: method('display', [], () => h.display()),
+    theta: method('theta', [], () => Array.from(m.state().theta)),
+    goal: method('goal', [], () => { const s = m.state(); return s.goal ? { position: [s.goal[0], s.goal[1], s.goal[2]] as Vec3, ...(s.orientation ? { orientation: s.orientation } : {}) } : null; }),
+    endEffector: method('endEffector', [], () => { const s = m.state(), e = 16 * s.chain.n; return [s.frames[e + 12], s.frames[e + 13], s.frames[e + 14]] as Vec3; }),
+    diagnostics: method('diagnostics', [], diagnostics),
+    // the model checks these (type, length, finiteness, range, subnormals) and names the field
+    setGoal: method('setGoal', ['goal'], (p) => m.setGoal(p as ArrayLike<number>)),
+    setTheta: method('setTheta', ['theta'], (t) => m.setTheta(t as ArrayLike<number>)),
+    setMethod: method('setMethod', ['method'], (x) => m.setMethod(x as IKMethod)),
+    setLambda: method('setLambda', ['lambda'], (l) => m.setLambda(l as number)),
+    setSafeguards: method('setSafeguards', ['safeguards'], (list) => m.setSafeguards(list as Safeguard[])),
+    setMode: method('setMode', ['mode'], (mode) => m.setMode(checkMode(mode))),
+    setCompare: method('setCompare', ['compare'], (on) => m.setCompare(compareSetting(on))),
+    // the page's own: the key is checked here, since an unknown one would reach the page's chain menu
+    setPreset: method('setPreset', ['preset'], (name) => h.setPreset(checkPresetKey(name))),
+    setOrientationGoal: method('setOrientationGoal', ['orientationGoal'], (on) => {
+      // the page answers a planar chain with a notice; the console is told, and nothing changes
+      if (checkBoolean(on, 'orientationGoal') && m.chain.planar) throw new SettingError('orientationGoal', `orientation goals are for spatial chains, and ${m.chain.name} is planar (its orientation is its angle in the plane)`);
+      return h.setOrientationGoal(on as boolean);
+    }),
+    step: method('step', [], () => { m.step(1); return diagnostics(); }),
+    solve: method('solve', [], () => {
       // to the end of the solve: the iteration cap (PAGE_MAX_ITERATIONS) ends it at the latest
       for (let k = 0; k < 20 && m.state().status === 'running'; k++) m.step(1000);
       const s = m.state();
       return { status: s.status, iterations: s.iterations, positionError: s.record.positionError };
-    },
+    }),
     /** Compare mode: whether it is on, and the ghost arm's method, θ and last step. */
-    compareState: () => {
+    compareState: method('compareState', [], () => {
       const s = m.state(), g = s.ghost;
       return {
         on: g !== null, method: g ? g.method : ghostMethod(s.compare, s.method),
@@ -116,15 +160,24 @@ export function installConsoleApi(h: ApiHost): void {
         positionError: g ? g.record.positionError : null,
         status: g ? g.status : null,
       };
-    },
-    toScreen: (p: Vec3) => h.toScreen(p),
-    gizmo: () => h.gizmo(),
-    stateURL: () => h.stateURL(),
-    frameStats: () => h.frameStats(),
-    rendererInfo: () => h.rendererInfo(),
-    chainJSON: () => h.chainJSON(),
-    loadChainJSON: (text: unknown) => h.loadChainJSON(text as string),
-    replay: (format: unknown = 'json') => h.replay(format as ReplayFormat),
+    }),
+    toScreen: method('toScreen', ['point'], (p) => { const v = checkVector(p, [3], 'point'); return h.toScreen([v[0], v[1], v[2]]); }),
+    gizmo: method('gizmo', [], () => h.gizmo()),
+    stateURL: method('stateURL', [], () => h.stateURL()),
+    frameStats: method('frameStats', [], () => h.frameStats()),
+    rendererInfo: method('rendererInfo', [], () => h.rendererInfo()),
+    chainJSON: method('chainJSON', [], () => h.chainJSON()),
+    loadChainJSON: method('loadChainJSON', ['text'], (text) => {
+      if (typeof text !== 'string') throw new SettingError('text', `expected ChainSpec JSON as a string (got ${shown(text)}; pass JSON.stringify(spec) for an object)`);
+      try {
+        h.loadChainJSON(text);
+      } catch (e) {
+        // a RangeError like every other bad argument, still naming the spec's field (joints[1].axis)
+        if (e instanceof ChainSpecError) throw new SettingError('text', e.message, { cause: e });
+        throw e;
+      }
+    }),
+    replay: method('replay', ['format'], (format = 'json') => h.replay(replayFormat(format))),
   };
   (window as unknown as { ik: typeof api }).ik = api;
 }
