@@ -3,10 +3,16 @@
  * notice and falls back to its default), and serialize. Pure: no DOM, so it is unit-tested.
  * Nothing read from a URL is ever evaluated or inserted as HTML; values are numbers or one of a
  * fixed set of names.
+ *
+ * This is the plain form (?preset=…&theta=…). The compact form Copy link writes (z=, the plain
+ * form deflated) is decoded in link.ts and then read here, with the same checks; link.ts also
+ * checks what depends on the chain (the chain text itself, θ's length, the goal's and λ's bounds).
  */
 import { IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import { PRESET_KEY_HELP, SNAKE_MAX_LINKS, SNAKE_MIN_LINKS, parsePresetKey } from '../solver/presets.ts';
-import { COMPARE_SETTINGS, type CompareSetting, MAX_STEP_RANGE, MODES, type Mode } from './options.ts';
+import { MAX_JOINTS, SUPPORTED_EXTENT } from '../solver/chain.ts';
+import { COMPARE_SETTINGS, type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, MODES, type Mode } from './options.ts';
+import { MAX_COORDINATE_FACTOR } from './ikModel.ts';
 
 export type { Mode };
 export { MODES };
@@ -40,12 +46,51 @@ export const DEFAULT_STATE: Readonly<PlaygroundState> = Object.freeze({
   compare: 'off', chain: null, orient: null, maxStep: null, safeguards: [],
 });
 
-/** Longest URL parameter value read; anything longer is refused as a whole. */
-const MAX_VALUE_LENGTH = 4000;
-const MAX_THETA = 512;
+/**
+ * Longest value of a plain URL parameter read (the reader's limit); anything longer is refused as
+ * a whole. Also the limit of a compact link's z= value (link.ts), so that every link the page
+ * writes stays under about 4 KB: what chat tools, LMS fields and address bars carry intact.
+ */
+export const MAX_VALUE_LENGTH = 4000;
+const MAX_THETA = MAX_JOINTS;
 
-function numbers(text: string, max: number): number[] | null {
-  if (text.length > MAX_VALUE_LENGTH) return null;
+/** Every parameter the reader knows (link.ts refuses a compact link holding any other). */
+export const KNOWN_PARAMS: readonly string[] = [
+  'preset', 'links', 'method', 'mode', 'lambda', 'goal', 'theta', 'projector', 'compare', 'safeguards', 'orient', 'maxstep', 'chain',
+];
+
+/**
+ * The smallest positive normal double. A non-zero number below it is subnormal: it has lost
+ * precision, and as a length, a step or a damping it means nothing but "not quite zero" (a
+ * largest step of 1e-320 leaves the arm where it is forever). Such values are refused everywhere.
+ */
+export const MIN_NORMAL = 2.2250738585072014e-308;
+/**
+ * λ from a URL: 0, or LAMBDA_RANGE (absolute). The top is the largest λ the model takes for any
+ * supported chain (LAMBDA_MAX_FACTOR × the largest scale, SUPPORTED_EXTENT); link.ts then holds
+ * it to the chain's own top, 10 × its scale. The bottom is two decades below the λ slider's
+ * smallest non-zero value on the smallest supported chain (10⁻⁴ × 10⁻⁶): below it λ is zero in
+ * all but name.
+ */
+export const LAMBDA_RANGE: readonly [number, number] = [1e-12, LAMBDA_MAX_FACTOR * SUPPORTED_EXTENT];
+/**
+ * |goal_i| from a URL before the chain is known: the model's bound for the largest supported
+ * chain (10³ × its reach of at most SUPPORTED_EXTENT); link.ts then applies the chain's own.
+ */
+export const MAX_GOAL_COORDINATE = MAX_COORDINATE_FACTOR * SUPPORTED_EXTENT;
+/** |θ_j| from a URL: the model's own bound on a joint value (rad, or length units when prismatic). */
+export const MAX_JOINT_VALUE = MAX_COORDINATE_FACTOR;
+/** |q_i| of an orientation goal from a URL (the page normalizes it; Copy link writes unit quaternions). */
+export const MAX_QUATERNION_COMPONENT = 1e3;
+/** A bound in a message: 1000, 1e-12, 1e10. */
+export function bound(x: number): string {
+  return x !== 0 && (Math.abs(x) >= 1e5 || Math.abs(x) < 1e-3) ? x.toExponential().replace('e+', 'e') : String(x);
+}
+/** "0, or of magnitude from MIN_NORMAL to max", for messages. */
+const magnitudes = (max: number) => `each 0 or of magnitude from 2.2e-308 to ${bound(max)}`;
+
+function numbers(text: string, max: number, maxLength: number): number[] | null {
+  if (text.length > maxLength) return null;
   const parts = text.split(',');
   if (parts.length === 0 || parts.length > max) return null;
   const out: number[] = [];
@@ -55,6 +100,8 @@ function numbers(text: string, max: number): number[] | null {
     if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t)) return null;
     const v = Number(t);
     if (!Number.isFinite(v)) return null;
+    // subnormal: see MIN_NORMAL
+    if (v !== 0 && Math.abs(v) < MIN_NORMAL) return null;
     out.push(v);
   }
   return out;
@@ -72,12 +119,29 @@ export interface ParsedState {
   notices: string[];
 }
 
-export function parseState(search: string): ParsedState {
+export interface ParseOptions {
+  /**
+   * Longest value read (default MAX_VALUE_LENGTH). The parameters inflated from a compact link
+   * may be longer (a 60-joint chain is about 6,000 characters): there the limit is what z= may
+   * inflate to (link.ts, MAX_INFLATED_BYTES), which bounds the work the same way.
+   */
+  maxValueLength?: number;
+  /** Where a parameter came from, for the notices: '' (the URL itself) or ' in the compact link “z”'. */
+  where?: (name: string) => string;
+  /** What a bad value falls back to, for the notices (default 'the default'). */
+  fallback?: string;
+}
+
+export function parseState(search: string, opts: ParseOptions = {}): ParsedState {
   const params = new URLSearchParams(search);
+  const maxLength = opts.maxValueLength ?? MAX_VALUE_LENGTH;
+  const where = opts.where ?? (() => '');
+  const fallback = opts.fallback ?? 'the default';
+  const numbers_ = (text: string, max: number) => numbers(text, max, maxLength);
   const state: PlaygroundState = { ...DEFAULT_STATE };
   const notices: string[] = [];
   const bad = (name: string, value: string, expected: string) =>
-    notices.push(`Ignored the URL parameter “${name}” (${shown(value)}): ${expected}. Using the default.`);
+    notices.push(`Ignored the URL parameter “${name}”${where(name)} (${shown(value)}): ${expected}. Using ${fallback}.`);
 
   const preset = params.get('preset');
   if (preset !== null) {
@@ -88,7 +152,7 @@ export function parseState(search: string): ParsedState {
   // links=N (older links: preset=snake&links=N) picks the snake's length
   const links = params.get('links');
   if (links !== null) {
-    const v = numbers(links, 1);
+    const v = numbers_(links, 1);
     if (v && Number.isInteger(v[0]) && v[0] >= SNAKE_MIN_LINKS && v[0] <= SNAKE_MAX_LINKS) {
       if (state.preset.startsWith('snake-')) state.preset = `snake-${v[0]}`;
     } else bad('links', links, `expected a whole number of snake links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS}`);
@@ -105,21 +169,21 @@ export function parseState(search: string): ParsedState {
   }
   const lambda = params.get('lambda');
   if (lambda !== null) {
-    const v = numbers(lambda, 1);
-    if (v && v[0] >= 0 && v[0] <= 1e3) state.lambda = v[0];
-    else bad('lambda', lambda, 'expected a number from 0 to 1000');
+    const v = numbers_(lambda, 1);
+    if (v && (v[0] === 0 || (v[0] >= LAMBDA_RANGE[0] && v[0] <= LAMBDA_RANGE[1]))) state.lambda = v[0];
+    else bad('lambda', lambda, `expected 0 or a number from ${bound(LAMBDA_RANGE[0])} to ${bound(LAMBDA_RANGE[1])}`);
   }
   const goal = params.get('goal');
   if (goal !== null) {
-    const v = numbers(goal, 3);
-    if (v && v.length === 3 && v.every((x) => Math.abs(x) <= 1e4)) state.goal = [v[0], v[1], v[2]];
-    else bad('goal', goal, 'expected three numbers x,y,z');
+    const v = numbers_(goal, 3);
+    if (v && v.length === 3 && v.every((x) => Math.abs(x) <= MAX_GOAL_COORDINATE)) state.goal = [v[0], v[1], v[2]];
+    else bad('goal', goal, `expected three numbers x,y,z, ${magnitudes(MAX_GOAL_COORDINATE)}`);
   }
   const theta = params.get('theta');
   if (theta !== null) {
-    const v = numbers(theta, MAX_THETA);
-    if (v && v.every((x) => Math.abs(x) <= 1e4)) state.theta = v;
-    else bad('theta', theta, 'expected comma-separated joint values');
+    const v = numbers_(theta, MAX_THETA);
+    if (v && v.every((x) => Math.abs(x) <= MAX_JOINT_VALUE)) state.theta = v;
+    else bad('theta', theta, `expected at most ${MAX_THETA} comma-separated joint values, ${magnitudes(MAX_JOINT_VALUE)}`);
   }
   state.projector = params.has('projector') && params.get('projector') !== '0';
   const compare = params.get('compare');
@@ -137,20 +201,22 @@ export function parseState(search: string): ParsedState {
   }
   const orient = params.get('orient');
   if (orient !== null) {
-    const v = numbers(orient, 4);
-    if (v && v.length === 4 && Math.hypot(v[0], v[1], v[2], v[3]) > 1e-6) state.orient = [v[0], v[1], v[2], v[3]];
-    else bad('orient', orient, 'expected a non-zero quaternion x,y,z,w');
+    const v = numbers_(orient, 4);
+    if (v && v.length === 4 && v.every((x) => Math.abs(x) <= MAX_QUATERNION_COMPONENT) && Math.hypot(v[0], v[1], v[2], v[3]) > 1e-6) state.orient = [v[0], v[1], v[2], v[3]];
+    else bad('orient', orient, `expected a quaternion x,y,z,w of norm above 1e-6, ${magnitudes(MAX_QUATERNION_COMPONENT)}`);
   }
   const maxStep = params.get('maxstep');
   if (maxStep !== null) {
-    const v = numbers(maxStep, 1);
+    const v = numbers_(maxStep, 1);
     if (v && v[0] >= MAX_STEP_RANGE[0] && v[0] <= MAX_STEP_RANGE[1]) state.maxStep = v[0];
     else bad('maxstep', maxStep, `expected a fraction of the reach from ${MAX_STEP_RANGE[0]} to ${MAX_STEP_RANGE[1]}`);
   }
   const chain = params.get('chain');
   if (chain !== null) {
-    if (chain.length <= MAX_VALUE_LENGTH) state.chain = chain;
-    else bad('chain', chain, `expected chain JSON of at most ${MAX_VALUE_LENGTH} characters`);
+    // only the length here (the link's limit); the chain itself is checked by link.ts with
+    // parseCustomChain, the very function the JSON box uses
+    if (chain.length <= maxLength) state.chain = chain;
+    else bad('chain', chain, `expected chain JSON of at most ${maxLength} characters in a link (a longer chain fits in a compact link, z=)`);
   }
   return { state, notices };
 }

@@ -85,6 +85,11 @@ export class DiagnosticsPanel {
     this.nextBox.append(nextList);
     this.nextBox.hidden = true;
     const scroller = el('div', 'table-scroll');
+    // a long chain's J scrolls sideways: a focusable, named region, so that the keyboard scrolls
+    // it too (axe: scrollable-region-focusable)
+    scroller.tabIndex = 0;
+    scroller.setAttribute('role', 'region');
+    scroller.setAttribute('aria-label', 'The Jacobian J(Θ), one column per joint');
     scroller.append(this.table);
     this.ghostLine.hidden = true;
     this.root.append(el('h3', undefined, 'The iteration'), this.readouts, this.nextBox, this.ghostLine, el('h3', undefined, 'The Jacobian J(Θ)'), scroller);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { DEFAULT_STATE, parseState, serializeState, type PlaygroundState } from '../../src/model/urlState.ts';
+import { DEFAULT_STATE, MIN_NORMAL, parseState, serializeState, type PlaygroundState } from '../../src/model/urlState.ts';
 
 describe('URL state', () => {
   it('round-trips a full state exactly (θ and goal as shortest round-trip decimals)', () => {
@@ -14,11 +14,14 @@ describe('URL state', () => {
     expect(back.state).toEqual(s);
   });
 
-  it('property: any finite θ and goal round-trip bit for bit (fast-check, seed 77)', () => {
+  it('property: any finite θ and goal in range round-trip bit for bit (fast-check, seed 77)', () => {
     const seed = 77;
     console.log(`fast-check seed ${seed}`);
-    const v = fc.double({ min: -1e4, max: 1e4, noNaN: true });
-    fc.assert(fc.property(fc.array(v, { minLength: 1, maxLength: 30 }), fc.tuple(v, v, v), (theta, goal) => {
+    // subnormals are refused (regression-url-checks.test.ts); θ within the model's ±10³, goals ±10⁴
+    const normal = (x: number) => x === 0 || Math.abs(x) >= MIN_NORMAL;
+    const t = fc.double({ min: -1e3, max: 1e3, noNaN: true }).filter(normal);
+    const v = fc.double({ min: -1e4, max: 1e4, noNaN: true }).filter(normal);
+    fc.assert(fc.property(fc.array(t, { minLength: 1, maxLength: 30 }), fc.tuple(v, v, v), (theta, goal) => {
       const s = { ...DEFAULT_STATE, theta, goal };
       const back = parseState(`?${serializeState(s)}`).state;
       expect(back.theta).toEqual(theta);

@@ -15,7 +15,8 @@ import type { Vec3 } from '../../solver/types.ts';
 import { IKModel } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import { DEFAULT_TOLERANCE_EXPONENT, FRAME_BUDGET_MS, MAX_STEPS_PER_FRAME, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
-import { type PlaygroundState, parseState, serializeState } from '../../model/urlState.ts';
+import { type PlaygroundState, serializeState } from '../../model/urlState.ts';
+import { readLink } from '../../model/link.ts';
 import { DARK_PLOT_COLORS, DARK_THEME, PANEL_CSS_COLORS, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME } from '../../theme/palette.ts';
 import { DiagnosticsPanel } from '../../widgets/diagnostics.ts';
 import { Notice } from '../../widgets/notice.ts';
@@ -23,6 +24,7 @@ import { IterationCharts } from '../../widgets/iterationCharts.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
 import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
+import { bindCopyLink, pageURL } from './copyLink.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
@@ -33,7 +35,8 @@ const PANEL_HZ = 15;
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const notice = new Notice($('notice'));
-const parsed = parseState(location.search);
+// a compact link (z=) inflates asynchronously (DecompressionStream): the page starts once it is read
+const parsed = await readLink(location.search);
 const url: PlaygroundState = parsed.state;
 const notices = [...parsed.notices];
 if (url.projector) { document.documentElement.classList.add('projector'); document.body.classList.add('projector'); }
@@ -48,18 +51,13 @@ function startAndGoal(chain: Chain, home: ArrayLike<number>): { start: Float64Ar
   return { start, goal: inPlane(chain, forwardKinematics(chain, t).position) };
 }
 
-let custom: Chain | null = null;
-if (url.chain !== null) {
-  try { custom = parseCustomChain(url.chain); } catch (e) { notices.push(`Ignored the URL parameter “chain”: ${(e as Error).message}. Using the preset.`); }
-}
+// chain=, θ and the goal are checked against the chain by readLink (chain= with parseCustomChain, as the JSON box)
+let custom: Chain | null = parsed.custom;
 const key = custom ? 'custom' : url.preset;
 const chain0 = custom ?? createChain(presetByKey(key).spec);
 const home0 = custom ? new Array(chain0.n).fill(0.3) : presetByKey(key).home;
 let { start: start0, goal: goal0 } = startAndGoal(chain0, home0);
-if (url.theta) {
-  if (url.theta.length === chain0.n) start0 = chain0.clampToLimits(Float64Array.from(url.theta));
-  else notices.push(`Ignored the URL parameter “theta”: it has ${url.theta.length} values and ${chain0.name} has ${chain0.n} joints. Using the start pose.`);
-}
+if (url.theta) start0 = chain0.clampToLimits(Float64Array.from(url.theta));
 if (url.goal) goal0 = inPlane(chain0, url.goal);
 
 const page: PageSettings = {
@@ -163,15 +161,8 @@ function reset(): void {
 $('btn-step').addEventListener('click', () => { model.setMode('step'); model.step(1); });
 $('btn-play').addEventListener('click', () => model.setMode(model.mode === 'live' ? 'pause' : 'live'));
 $('btn-reset').addEventListener('click', reset);
-$('btn-link').addEventListener('click', async () => {
-  const link = stateURL();
-  try {
-    await navigator.clipboard.writeText(link);
-    notice.show(['Link copied: it reproduces this chain, pose, goal, method and safeguards.']);
-  } catch {
-    notice.show([`Copy this link: ${link}`]);
-  }
-});
+// the compact form (z=) of the state stateURL() writes plain
+bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
 bindKeys($('help'), $('btn-help'), $('help-close'), {
   canvas: view.canvas,
   step: () => { if (model.mode !== 'step') model.setMode('step'); model.step(1); },
@@ -189,7 +180,8 @@ bindKeys($('help'), $('btn-help'), $('help-close'), {
 });
 
 // ------------------------------------------------------------------ the state, out
-function stateURL(): string {
+/** The state a link reproduces. */
+function linkState(): PlaygroundState {
   const s = model.state();
   const out: PlaygroundState = {
     preset: s.chainKey === 'custom' ? url.preset : s.chainKey,
@@ -199,7 +191,12 @@ function stateURL(): string {
     maxStep: Math.abs(s.maxStep / s.chain.scale - PLAYGROUND_MAX_STEP) < 1e-12 ? null : s.maxStep / s.chain.scale,
     safeguards: [...s.safeguards],
   };
-  return `${location.origin}${location.pathname}?${serializeState(out)}`;
+  return out;
+}
+
+/** The plain link (ik.stateURL()); Copy link writes the same state compact. */
+function stateURL(): string {
+  return pageURL(serializeState(linkState()));
 }
 
 let resolveReady!: () => void;

@@ -131,8 +131,9 @@ export class Controls {
     this.displayed.method = v.method;
     this.displayed.safeguards = SAFEGUARDS.filter((g) => v.safeguards[g]);
     for (const [g, c] of this.safeguardCtls) {
-      // a safeguard that does not act on this method is shown, but greyed
-      c.domElement.style.opacity = SAFEGUARD_INFO[g].methods.includes(s.method) ? '' : '0.5';
+      // a safeguard that does not act on this method is shown, but greyed (0.6, not less: it is
+      // still a control, and its name keeps a contrast of 4.5:1 on the panel, WCAG AA)
+      c.domElement.style.opacity = SAFEGUARD_INFO[g].methods.includes(s.method) ? '' : '0.6';
     }
     this.gui.controllersRecursive().forEach((c) => c.updateDisplay());
   }

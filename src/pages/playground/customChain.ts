@@ -1,26 +1,15 @@
 /**
- * Custom chains: ChainSpec JSON pasted in a box (or from the URL's chain=, or ik.loadChainJSON).
+ * Custom chains: ChainSpec JSON pasted in a box (or from the URL's chain=, or ik.loadChainJSON),
+ * all checked by one function, parseCustomChain (src/model/customChain.ts).
  * A bad spec is refused with a message naming the field, and the chain on screen stays.
  * Nothing in the text is ever run: it is parsed as JSON and validated field by field.
  */
-import { type Chain, ChainSpecError, JOINT_PRISMATIC, parseChainJSON, toChainSpec } from '../../solver/chain.ts';
+import { type Chain, ChainSpecError } from '../../solver/chain.ts';
+import { chainJSON, parseCustomChain } from '../../model/customChain.ts';
 import { el } from '../../widgets/dom.ts';
 
-/** Parse and check a custom chain; throws a ChainSpecError naming the field. */
-export function parseCustomChain(text: string): Chain {
-  if (typeof text !== 'string') throw new ChainSpecError('', 'the chain must be JSON text');
-  const chain = parseChainJSON(text);
-  // (a length scale below 10⁻⁶ is refused by parseChainJSON itself: chain.ts, the supported range)
-  if (chain.linkLength === 0 && !chain.types.includes(JOINT_PRISMATIC)) {
-    throw new ChainSpecError('joints', 'give the chain some length: every link offset (origin.xyz) and the tool are zero and no joint is prismatic, so the end effector cannot move');
-  }
-  return chain;
-}
-
-/** The chain as ChainSpec JSON (pretty-printed). */
-export function chainJSON(chain: Chain): string {
-  return JSON.stringify(toChainSpec(chain.spec), null, 2);
-}
+// the checks live in src/model/customChain.ts: the URL reader applies the very same function
+export { MAX_CHAIN_TEXT, chainJSON, parseCustomChain } from '../../model/customChain.ts';
 
 export class CustomChainBox {
   readonly box = el('details', 'custom-chain');
