@@ -39,6 +39,8 @@ export class GoalDrag {
     this.canvas.addEventListener('pointercancel', this.up);
   }
 
+  private orbitWas = true;
+
   get active(): boolean {
     return this.dragging >= 0;
   }
@@ -70,6 +72,8 @@ export class GoalDrag {
     if (_ray.ray.distanceSqToPoint(c) > radius * radius) return;
     this.dragging = e.pointerId;
     this.canvas.setPointerCapture(e.pointerId);
+    // orbit is off while the goal moves, and afterwards as it was (the planar view has none)
+    this.orbitWas = this.o.stage.controls.enabled;
     this.o.stage.controls.enabled = false;
     this.o.onDragStart?.();
     e.preventDefault();
@@ -85,7 +89,7 @@ export class GoalDrag {
     if (e.pointerId !== this.dragging) return;
     this.dragging = -1;
     if (this.canvas.hasPointerCapture(e.pointerId)) this.canvas.releasePointerCapture(e.pointerId);
-    this.o.stage.controls.enabled = true;
+    this.o.stage.controls.enabled = this.orbitWas;
     this.o.onDragEnd?.();
   };
 

@@ -1,8 +1,11 @@
 /**
- * The three.js stage: renderer, camera, orbit controls, lights, resize and WebGL context loss.
+ * The three.js stage: renderer, cameras, orbit controls, lights, resize and WebGL context loss.
+ * Two cameras: a perspective one that orbits (spatial chains, and the 3-D view of a planar one),
+ * and an orthographic one square to a planar chain's plane (the planar view: true lengths, no
+ * orbit, so that the reach circle and the axes' ticks read as they would on the blackboard).
  */
 import {
-  AmbientLight, Color, DirectionalLight, GridHelper, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
+  AmbientLight, Color, DirectionalLight, GridHelper, OrthographicCamera, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Theme } from '../theme/palette.ts';
@@ -24,8 +27,14 @@ export interface StageEvents {
 export class Stage {
   readonly renderer: WebGLRenderer;
   readonly scene = new Scene();
-  readonly camera = new PerspectiveCamera(45, 1, 0.01, 1000);
+  readonly perspective = new PerspectiveCamera(45, 1, 0.01, 1000);
+  readonly orthographic = new OrthographicCamera(-1, 1, 1, -1, 0.01, 1000);
+  /** The camera in use: `perspective`, or `orthographic` in the planar view (planarView). */
+  camera: PerspectiveCamera | OrthographicCamera = this.perspective;
+  /** Orbits the perspective camera; off in the planar view. */
   readonly controls: OrbitControls;
+  /** The planar view's half height in world units (its width follows the aspect). */
+  private orthoHalfHeight = 1;
   private readonly grid: GridHelper;
   private readonly resizeObserver: ResizeObserver;
   private contextLost = false;
@@ -52,8 +61,8 @@ export class Stage {
     this.grid.rotation.x = Math.PI / 2; // the xy-plane: z is up, as in the lecture's frames
     this.scene.add(this.grid);
 
-    this.camera.up.set(0, 0, 1);
-    this.controls = new OrbitControls(this.camera, canvas);
+    this.perspective.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.perspective, canvas);
     this.controls.enableDamping = false;
 
     canvas.addEventListener('webglcontextlost', (e) => {
@@ -75,18 +84,51 @@ export class Stage {
    * (`distance` × scale away: 2.8 leaves room around the whole reach).
    */
   frame(target: Vector3, direction: Vector3, scale: number, distance = 2.8): void {
+    this.camera = this.perspective;
+    this.controls.enabled = true;
+    const cam = this.perspective;
     this.controls.target.copy(target);
-    this.camera.position.copy(direction).normalize().multiplyScalar(distance * scale).add(target);
-    this.camera.near = scale / 100;
-    this.camera.far = scale * 100;
-    this.camera.updateProjectionMatrix();
+    cam.position.copy(direction).normalize().multiplyScalar(distance * scale).add(target);
+    cam.near = scale / 100;
+    cam.far = scale * 100;
+    cam.updateProjectionMatrix();
     this.controls.update();
+  }
+
+  /**
+   * The planar view: the orthographic camera looks along −normal at `center`, with `up` up on
+   * the screen, and shows `halfHeight` world units above and below the centre (the width follows
+   * the canvas). Orbit is off; frame() or frameChain() with `planar = false` leaves the view.
+   */
+  planarView(center: Vector3, normal: Vector3, up: Vector3, halfHeight: number): void {
+    const cam = this.orthographic;
+    this.camera = cam;
+    this.controls.enabled = false;
+    this.orthoHalfHeight = halfHeight;
+    cam.up.copy(up);
+    cam.position.copy(normal).normalize().multiplyScalar(10 * halfHeight).add(center);
+    cam.near = halfHeight / 100;
+    cam.far = 100 * halfHeight;
+    cam.zoom = 1;
+    cam.lookAt(center);
+    this.updateOrthographic();
+  }
+
+  /** Whether the planar view is shown. */
+  get planar(): boolean {
+    return this.camera === this.orthographic;
+  }
+
+  private updateOrthographic(): void {
+    const cam = this.orthographic, h = this.orthoHalfHeight, w = h * this.perspective.aspect;
+    cam.left = -w; cam.right = w; cam.top = h; cam.bottom = -h;
+    cam.updateProjectionMatrix();
   }
 
   /**
    * Frame a chain: a planar one face on (tilted a little, so that its hinge axes read as axes),
    * a spatial one from the front right, looking a third of the way up its reach; `distance` as
-   * in frame().
+   * in frame(). (The playground's planar view is planarView.)
    */
   frameChain(chain: Chain, distance = 2.8): void {
     const s = chain.scale, pl = chain.planar;
@@ -99,13 +141,20 @@ export class Stage {
     (this.scene.background as Color).set(theme.background);
   }
 
+  /** The canvas size (CSS pixels) at the last resize: what the cameras' projections are for. */
+  width = 1;
+  height = 1;
+
   resize(): void {
     const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    this.width = w;
+    this.height = h;
     this.renderer.setSize(w, h, false);
     this.renderer.domElement.style.width = '100%';
     this.renderer.domElement.style.height = '100%';
-    this.camera.aspect = w / h;
-    this.camera.updateProjectionMatrix();
+    this.perspective.aspect = w / h;
+    this.perspective.updateProjectionMatrix();
+    this.updateOrthographic();
   }
 
   render(): void {

@@ -27,6 +27,10 @@ export interface Theme {
   ghost?: number;
   /** The step dX and the dΘ arcs; the highlight colour when not given. */
   step?: number;
+  /** The shaded reachable workspace of a planar chain; the link colour when not given. */
+  workspace?: number;
+  /** The planar view's axes and ticks; the grid colour when not given. */
+  axes?: number;
   /** Line and tube thickness factor. */
   thickness: number;
 }
@@ -40,6 +44,8 @@ export const DARK_THEME: Theme = {
   goal: OKABE_ITO.vermillion,
   ellipsoid: OKABE_ITO.green,
   highlight: OKABE_ITO.purple,
+  workspace: OKABE_ITO.skyBlue,
+  axes: 0x9aa3ad,
   thickness: 1,
 };
 
@@ -52,6 +58,8 @@ export const PROJECTOR_THEME: Theme = {
   goal: OKABE_ITO.vermillion,
   ellipsoid: OKABE_ITO.green,
   highlight: OKABE_ITO.purple,
+  workspace: OKABE_ITO.blue,
+  axes: 0x505050,
   thickness: 1.8,
 };
 

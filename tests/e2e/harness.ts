@@ -258,3 +258,22 @@ export async function axeSerious(page: Page): Promise<string[]> {
       .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${JSON.stringify(n.target)}`));
   });
 }
+
+/**
+ * Wait until the scene's canvas keeps its size and place for `frames` animation frames in a
+ * row: the panel and the plots below the scene settle the layout in the first frames after
+ * the page is ready, and a projection read before that belongs to the old size.
+ */
+export async function waitForStableCanvas(page: Page, selector = '#stage canvas', frames = 4, timeout = 15_000): Promise<void> {
+  await page.waitForFunction(({ sel, need }) => {
+    const w = window as unknown as { __stable?: { key: string; count: number } };
+    const c = document.querySelector(sel);
+    if (!c) return false;
+    const r = c.getBoundingClientRect();
+    const key = `${r.x},${r.y},${r.width},${r.height}`;
+    const s = w.__stable;
+    if (s && s.key === key) s.count++;
+    else w.__stable = { key, count: 0 };
+    return (w.__stable?.count ?? 0) >= need;
+  }, { sel: selector, need: frames }, { timeout, polling: 'raf' });
+}

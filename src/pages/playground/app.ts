@@ -60,10 +60,12 @@ let { start: start0, goal: goal0 } = startAndGoal(chain0, home0);
 if (url.theta) start0 = chain0.clampToLimits(Float64Array.from(url.theta));
 if (url.goal) goal0 = inPlane(chain0, url.goal);
 
-const page: PageSettings = {
-  ellipsoid: true, singular: false, trail: true, frames: false, stepsPerFrame: MAX_STEPS_PER_FRAME, toleranceExp: DEFAULT_TOLERANCE_EXPONENT,
-  maxStep: url.maxStep ?? PLAYGROUND_MAX_STEP,
-};
+/** The page's own settings as a fresh page has them (Reset all returns to these). */
+const PAGE_DEFAULTS: Readonly<PageSettings> = Object.freeze({
+  ellipsoid: true, singular: false, trail: true, frames: false, planarView: true, stepsPerFrame: MAX_STEPS_PER_FRAME, toleranceExp: DEFAULT_TOLERANCE_EXPONENT,
+  maxStep: PLAYGROUND_MAX_STEP,
+});
+const page: PageSettings = { ...PAGE_DEFAULTS, maxStep: url.maxStep ?? PLAYGROUND_MAX_STEP };
 const model = new IKModel({
   chain: chain0, chainKey: key, theta: start0, goal: goal0, method: url.method,
   ...(url.lambda !== null ? { lambda: Math.min(url.lambda, 10 * chain0.scale) } : {}),
@@ -157,10 +159,34 @@ function reset(): void {
   view.clearTrail();
 }
 
+/**
+ * Reset all, a clean start for the next class: the chain stays, and everything else is as a
+ * fresh page has it: the chain's start pose and goal, no trail, no charts, no goal path, DLS
+ * with its default λ, live mode, no safeguards, no compare arm, no orientation goal, the
+ * default largest step, tolerance and display toggles, and the default view.
+ */
+function resetAll(): void {
+  goalPaths.stop();
+  Object.assign(page, PAGE_DEFAULTS);
+  if (model.state().chainKey === 'custom' && custom) loadChain(custom);
+  else setChain(model.state().chainKey);
+  model.setOrientation(null);
+  model.setCompare('off');
+  model.setSafeguards([]);
+  model.setMethod('dls');
+  model.setMode('live');
+  view.clearTrail();
+  view.resetView();
+  controls.setPage(page);
+  notice.show(['Reset all: the start pose and goal, DLS, live, no safeguards, and the default view.']);
+}
+
 // ------------------------------------------------------------------ buttons and keys
 $('btn-step').addEventListener('click', () => { model.setMode('step'); model.step(1); });
 $('btn-play').addEventListener('click', () => model.setMode(model.mode === 'live' ? 'pause' : 'live'));
 $('btn-reset').addEventListener('click', reset);
+$('btn-reset-view').addEventListener('click', () => view.resetView());
+$('btn-reset-all').addEventListener('click', resetAll);
 // the compact form (z=) of the state stateURL() writes plain
 bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
 bindKeys($('help'), $('btn-help'), $('help-close'), {

@@ -49,7 +49,7 @@ export class Controls {
   private readonly values = {
     chain: 'planar3', method: 'dls' as string, lambda: 0, mode: 'live' as Mode, compare: false, orientation: false,
     maxStep: 1, toleranceExp: -7, stepsPerFrame: MAX_STEPS_PER_FRAME,
-    ellipsoid: true, singular: false, trail: true, frames: false,
+    ellipsoid: true, singular: false, trail: true, frames: false, planarView: true,
     safeguards: Object.fromEntries(SAFEGUARDS.map((s) => [s, false])) as Record<Safeguard, boolean>,
   };
   private chainCtl: Controller;
@@ -64,7 +64,7 @@ export class Controls {
 
   constructor(container: HTMLElement, private readonly model: IKModel, readonly page: PageSettings, private readonly actions: PanelActions) {
     const v = this.values;
-    Object.assign(v, { stepsPerFrame: page.stepsPerFrame, toleranceExp: page.toleranceExp, ellipsoid: page.ellipsoid, singular: page.singular, trail: page.trail, frames: page.frames });
+    Object.assign(v, { stepsPerFrame: page.stepsPerFrame, toleranceExp: page.toleranceExp, ellipsoid: page.ellipsoid, singular: page.singular, trail: page.trail, frames: page.frames, planarView: page.planarView });
     this.gui = new GUI({ container, title: 'Controls' });
     const gui = this.gui;
     this.chainKeys = [...FIXED_PRESETS, `snake-${SNAKE_DEFAULT_LINKS}`, 'custom'];
@@ -99,7 +99,15 @@ export class Controls {
     display.add(v, 'singular').name('singular directions σᵢuᵢ').onChange((on: boolean) => { page.singular = on; actions.redraw(); });
     display.add(v, 'trail').name('end-effector trail').onChange((on: boolean) => { page.trail = on; if (!on) actions.clearTrail(); actions.redraw(); });
     display.add(v, 'frames').name('local frames Tⱼ').onChange((on: boolean) => { page.frames = on; actions.redraw(); });
+    display.add(v, 'planarView').name('planar view (square to the plane; off: orbit in 3-D)').onChange((on: boolean) => { page.planarView = on; actions.redraw(); });
     this.pathFolder = gui.addFolder('Goal path').close();
+  }
+
+  /** Take the page's settings (display toggles, iterations per frame, tolerance) into the panel, after Reset all. */
+  setPage(page: PageSettings): void {
+    const v = this.values;
+    Object.assign(v, { stepsPerFrame: page.stepsPerFrame, toleranceExp: page.toleranceExp, ellipsoid: page.ellipsoid, singular: page.singular, trail: page.trail, frames: page.frames, planarView: page.planarView });
+    this.sync(this.model.state());
   }
 
   /** Call a model setter; a refused value is put back by sync (the model's state is the truth). */

@@ -4,6 +4,8 @@
  * model's state and turns pointer input into model setters; it keeps no state of the solve.
  */
 import { AxesHelper, Matrix4, type Object3D, Vector3 } from 'three';
+import { linearTicks } from '../../plots/scales.ts';
+import { formatTick } from '../../model/format.ts';
 import type { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { Chain } from '../../solver/chain.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
@@ -11,7 +13,9 @@ import { Stage } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { FrameAxes } from '../../scene/overlays.ts';
-import type { Theme } from '../../theme/palette.ts';
+import { type PlanarFrame, PlanarAxes, WorkspaceRegion, planarFrame } from '../../scene/planarView.ts';
+import { type Theme, cssColor } from '../../theme/palette.ts';
+import { Legend, type LegendEntry, type SceneLabel, SceneLabels } from '../../widgets/sceneOverlay.ts';
 
 /** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
 const ELLIPSOID_SCALE = 0.15;
@@ -22,7 +26,15 @@ export interface DisplayToggles {
   singular: boolean;
   trail: boolean;
   frames: boolean;
+  /**
+   * A planar chain in the planar view: an orthographic camera square to its plane, no orbit,
+   * axes with labelled ticks (off: the tilted 3-D view that orbits).
+   */
+  planarView: boolean;
 }
+
+/** About this many ticks across the planar view's height. */
+const PLANAR_TICKS = 6;
 
 export class PlaygroundView {
   readonly stage: Stage;
@@ -38,6 +50,14 @@ export class PlaygroundView {
   private readonly axesScale = new Vector3();
   private drawn = -1;
   private dirty = true;
+  /** The planar view's frame, workspace and axes (planar chains only). */
+  private planar: PlanarFrame | null = null;
+  private workspace: WorkspaceRegion | null = null;
+  private planeAxes: PlanarAxes | null = null;
+  private readonly labels: SceneLabels;
+  private readonly legend: Legend;
+  /** The canvas size and view the labels were laid out for. */
+  private laidOut = '';
 
   constructor(container: HTMLElement, private readonly theme: Theme, private readonly model: IKModel, private readonly toggles: DisplayToggles,
     events: { onContextLost: () => void; onContextRestored: () => void }) {
@@ -48,6 +68,29 @@ export class PlaygroundView {
     this.goalAxes.visible = this.effectorAxes.visible = false;
     this.effectorAxes.matrixAutoUpdate = false;
     this.stage.scene.add(this.effectorAxes);
+    this.labels = new SceneLabels(container);
+    this.legend = new Legend(container);
+  }
+
+  /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
+  get viewKind(): 'planar' | '3d' { return this.stage.planar ? 'planar' : '3d'; }
+
+  /** The planar view's tick labels shown now (for tests: text and CSS pixels in the scene's box). */
+  tickLabels(): { text: string; x: number; y: number }[] {
+    return this.lastLabels.map((l) => ({ text: l.text, x: l.x, y: l.y }));
+  }
+  private lastLabels: SceneLabel[] = [];
+
+  /** Frame the chain again as the view toggle says (the planar view, or the 3-D view): Reset view. */
+  resetView(): void {
+    if (!this.chain) return;
+    const f = this.planar;
+    if (f && this.toggles.planarView) {
+      this.stage.planarView(f.center, f.normal, f.up, f.halfHeight);
+    } else this.stage.frameChain(this.chain);
+    this.stage.container.dataset.view = this.viewKind;
+    this.laidOut = '';
+    this.dirty = true;
   }
 
   get canvas(): HTMLCanvasElement { return this.stage.renderer.domElement; }
@@ -84,6 +127,8 @@ export class PlaygroundView {
   draw(s: IKState): void {
     if (s.chain !== this.chain) this.build(s);
     const arm = this.arm!, t = this.toggles;
+    if (this.planar && t.planarView !== this.stage.planar) this.resetView();
+    this.layoutLabels();
     if (s.version !== this.drawn || this.dirty) {
       this.drawn = s.version;
       this.dirty = false;
@@ -101,8 +146,68 @@ export class PlaygroundView {
       arm.showJointSteps(s.mode === 'step' ? s.record : null, s.frames);
       this.syncGhost(s);
       this.syncOrientation(s);
+      this.legend.update(this.legendEntries(s));
     }
     this.stage.render();
+  }
+
+  /**
+   * The planar view's axes and labelled ticks, laid out again when the canvas size or the view
+   * changed: round values (1, 2, 5 × 10ⁿ) along both axes, a label under each tick of the
+   * horizontal axis and left of each tick of the vertical one, and the axes' names at the ends.
+   */
+  private layoutLabels(): void {
+    const f = this.planar, on = !!f && this.stage.planar;
+    // the size the stage's cameras were last set up for (its ResizeObserver): reading the
+    // canvas' own size here would force a layout every frame, and could run ahead of the camera
+    const st = this.stage, aspect = st.perspective.aspect;
+    const key = on ? `${st.width}×${st.height}` : 'off';
+    if (key === this.laidOut) return;
+    this.laidOut = key;
+    this.planeAxes?.dispose();
+    this.planeAxes = null;
+    this.labels.visible = on;
+    if (!on || !f) { this.lastLabels = []; this.labels.set([]); return; }
+    const halfW = f.halfHeight * aspect;
+    // the view's extent along each axis, in the axis' own coordinate from the plane's origin
+    const off = f.center.clone().sub(f.origin), cr = off.dot(f.right), cu = off.dot(f.up);
+    const count = Math.max(3, Math.round((PLANAR_TICKS * halfW) / f.halfHeight));
+    const inner = 0.92; // keep labels off the very edge
+    const tr = linearTicks(cr - inner * halfW, cr + inner * halfW, count);
+    const tu = linearTicks(cu - inner * f.halfHeight, cu + inner * f.halfHeight, PLANAR_TICKS);
+    this.planeAxes = new PlanarAxes(f, tr, tu, this.theme);
+    this.stage.scene.add(this.planeAxes.object);
+    const box = this.stage.container.getBoundingClientRect();
+    const at = (r: number, u: number) => {
+      const p = this.stage.toScreen(f.origin.clone().addScaledVector(f.right, r).addScaledVector(f.up, u));
+      return { x: p.x - box.left, y: p.y - box.top };
+    };
+    const labels: SceneLabel[] = [];
+    for (const t of tr) labels.push({ text: formatTick(t), ...at(t, 0), anchor: 'below' });
+    for (const t of tu) if (t !== 0) labels.push({ text: formatTick(t), ...at(0, t), anchor: 'left' });
+    labels.push({ text: f.names[0], ...at(cr + 0.97 * halfW, 0), anchor: 'above', cls: 'axis-name' });
+    labels.push({ text: f.names[1], ...at(0, cu + 0.95 * f.halfHeight), anchor: 'right', cls: 'axis-name' });
+    this.lastLabels = labels;
+    this.labels.set(labels);
+  }
+
+  /** What the scene draws now, for the legend. */
+  private legendEntries(s: IKState): LegendEntry[] {
+    const th = this.theme, t = this.toggles, css = cssColor;
+    const e: LegendEntry[] = [];
+    if (s.goal) e.push({ key: 'goal', label: 'goal G (drag it)', color: css(th.goal), glyph: 'dot' });
+    e.push({ key: 'effector', label: 'end effector E', color: css(th.effector), glyph: 'dot' });
+    e.push({ key: 'joints', label: 'joints (along their axes uⱼ)', color: css(th.joint), glyph: 'bar' });
+    e.push({ key: 'links', label: 'links', color: css(th.link), glyph: 'line' });
+    if (s.mode === 'step') e.push({ key: 'dx', label: 'the next step dX', color: css(th.step ?? th.highlight), glyph: 'arrow' });
+    if (t.ellipsoid) e.push({ key: 'ellipse', label: s.chain.planar ? 'manipulability ellipse' : 'manipulability ellipsoid', color: css(th.ellipsoid), glyph: 'ellipse' });
+    if (t.singular) e.push({ key: 'singular', label: 'singular directions σᵢuᵢ', color: css(th.highlight), glyph: 'arrow' });
+    if (t.trail) e.push({ key: 'trail', label: 'trail of E', color: css(th.effector), glyph: 'line' });
+    if (s.ghost) e.push({ key: 'compare', label: `compare arm (${s.ghost.method === 'pinv' ? 'pseudoinverse' : s.ghost.method.toUpperCase()})`, color: css(th.ghost ?? th.highlight), glyph: 'dashed' });
+    if (this.planar) {
+      e.push({ key: 'workspace', label: this.planar.inner > 0 ? 'reachable: r ≤ ‖E − P₁‖ ≤ R' : 'reachable: ‖E − P₁‖ ≤ R', color: css(th.workspace ?? th.link), glyph: 'area' });
+    }
+    return e;
   }
 
   private build(s: IKState): void {
@@ -119,7 +224,12 @@ export class PlaygroundView {
       blocked: () => this.gizmo !== null && this.gizmo.controls.axis !== null && this.gizmo.controls.object === this.arm?.goal,
     });
     const pl = chain.planar;
-    this.stage.frameChain(chain);
+    this.planar = planarFrame(chain);
+    if (this.planar) {
+      this.workspace = new WorkspaceRegion(this.planar, this.theme);
+      this.stage.scene.add(this.workspace.object);
+    }
+    this.resetView();
     this.ghost = null;
     if (!pl) void this.attachGizmo(s.orientation ? 'rotate' : 'translate');
     else if (this.gizmo) { this.gizmo.controls.detach(); this.gizmo.helper.visible = false; }
@@ -197,6 +307,12 @@ export class PlaygroundView {
     if (this.goalAxes.parent) this.goalAxes.parent.remove(this.goalAxes);
     this.goalAxes.visible = this.effectorAxes.visible = false;
     this.drag?.dispose();
+    this.workspace?.dispose();
+    this.planeAxes?.dispose();
+    this.workspace = null;
+    this.planeAxes = null;
+    this.planar = null;
+    this.laidOut = '';
     this.arm?.dispose();
     this.ghost?.dispose();
     this.axes?.dispose();
