@@ -1,6 +1,8 @@
 import { defineConfig } from 'vitest/config';
 import { lessonsPlugin } from './build/lessons/plugin.ts';
 import { bundleReport } from './build/bundleReport.ts';
+import { serviceWorker } from './build/serviceWorker.ts';
+import { fileProtocolNotice } from './build/fileProtocol.ts';
 
 // Relative base: the built site works from any static host, any sub-path, or a file share.
 export default defineConfig({
@@ -8,7 +10,7 @@ export default defineConfig({
   // a multi-page site: an unknown address is a 404, not the playground
   appType: 'mpa',
   // lessons/*.md → lessons/<name>.html, and the lesson index (see lessons/README.md)
-  plugins: [lessonsPlugin(), bundleReport()],
+  plugins: [lessonsPlugin(), bundleReport(), serviceWorker(), fileProtocolNotice()],
   build: {
     target: 'es2022',
     sourcemap: false,

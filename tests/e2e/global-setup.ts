@@ -124,6 +124,7 @@ export default async function setup(project: TestProject): Promise<(() => Promis
     console.warn(`\n${noBrowserMessage(false)}\n`);
     project.provide('e2eBaseURL', '');
     project.provide('e2eSubpathURL', '');
+    project.provide('e2eDistDir', '');
     return;
   }
 
@@ -132,6 +133,7 @@ export default async function setup(project: TestProject): Promise<(() => Promis
     const base = external.endsWith('/') ? external : `${external}/`;
     project.provide('e2eBaseURL', base);
     project.provide('e2eSubpathURL', base);
+    project.provide('e2eDistDir', '');
     return;
   }
 
@@ -146,6 +148,7 @@ export default async function setup(project: TestProject): Promise<(() => Promis
   const site = await serveStatic(outDir, ['/', SUBPATH]);
   project.provide('e2eBaseURL', `${site.origin}/`);
   project.provide('e2eSubpathURL', `${site.origin}${SUBPATH}`);
+  project.provide('e2eDistDir', outDir);
   console.log(`[e2e] built the site in ${Date.now() - t0} ms; serving ${outDir} at ${site.origin}/`);
 
   return async () => {

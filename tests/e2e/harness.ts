@@ -23,6 +23,8 @@ declare module 'vitest' {
     e2eBaseURL: string;
     /** the same site mounted under a sub-path (checks the relative `base`), ending in '/' */
     e2eSubpathURL: string;
+    /** the directory of the built site ('' with E2E_BASE_URL or without a browser) */
+    e2eDistDir: string;
   }
 }
 

@@ -221,7 +221,10 @@ describe.skipIf(!baseURL)('lessons', () => {
         await resetLesson(page);
         expect(await page.locator('.progress-text').textContent()).toBe(`0 of ${l.exercises.length} exercises done in this lesson.`);
       });
-    });
+      // a whole lesson in software WebGL: lesson 8 (four live figures, every exercise) took 27 s
+      // on an idle 2-core machine and over 60 s beside other work; the timeout is for a hang,
+      // not a speed test
+    }, 180_000);
   }
 
   it('"Open in the playground" carries a figure\'s chain, pose, goal, method, λ and safeguards to the playground', async () => {

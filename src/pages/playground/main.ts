@@ -4,6 +4,9 @@
  */
 import './playground.css';
 import { webglAvailable } from '../../scene/webgl.ts';
+import { registerServiceWorker } from '../serviceWorker.ts';
+
+registerServiceWorker();
 
 function showNoWebGL(detail?: string): void {
   const stage = document.getElementById('stage');

@@ -1,0 +1,15 @@
+/// <reference types="vite/client" />
+/**
+ * Register the site's service worker (build/serviceWorker.ts): after one visit the pages work
+ * offline. Only in a build, and only over http(s): the dev server has no sw.js, and a page opened
+ * from a file cannot have a worker (file://, see the page's own message). A refusal (private
+ * mode, a blocked origin) leaves the page working online, without a message in the console.
+ */
+export function registerServiceWorker(): void {
+  if (!import.meta.env.PROD || !('serviceWorker' in navigator) || !/^https?:$/.test(location.protocol)) return;
+  // the worker sits at the site's root; pages under lessons/ reach it one level up
+  const root = new URL(location.pathname.includes('/lessons/') ? '../sw.js' : './sw.js', location.href);
+  window.addEventListener('load', () => {
+    navigator.serviceWorker.register(root, { scope: new URL('./', root).href }).catch(() => { /* online only */ });
+  });
+}
