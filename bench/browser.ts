@@ -11,7 +11,7 @@ import { buildSite, serveStatic } from '../tests/e2e/global-setup.ts';
 import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness.ts';
 
 interface FrameStats { frames: number; solverMsP95: number; fps: number }
-type Ik = { ready: Promise<void>; endEffector(): number[]; setGoal(p: number[]): void; frameStats(): FrameStats; chain: { n: number } };
+type Ik = { ready: Promise<void>; endEffector(): number[]; setGoal(p: number[]): void; frameStats(): FrameStats; rendererInfo(): Record<string, number>; chain: { n: number } };
 
 export async function browserBench(): Promise<void> {
   const exe = findChromium();
@@ -40,9 +40,9 @@ export async function browserBench(): Promise<void> {
           await new Promise((res) => requestAnimationFrame(res));
         }
         const s = ik.frameStats();
-        return { p95: s.solverMsP95, fps: (s.frames - f0) / ((performance.now() - t0) / 1000), n: ik.chain.n };
+        return { p95: s.solverMsP95, fps: (s.frames - f0) / ((performance.now() - t0) / 1000), n: ik.chain.n, calls: ik.rendererInfo().calls };
       });
-      console.log(`   ${label.padEnd(12)} ${String(stats.n).padStart(4)} joints   solver per frame p95 ${stats.p95.toFixed(2).padStart(6)} ms   ${stats.fps.toFixed(1).padStart(5)} fps`);
+      console.log(`   ${label.padEnd(12)} ${String(stats.n).padStart(4)} joints   solver per frame p95 ${stats.p95.toFixed(2).padStart(6)} ms   ${stats.fps.toFixed(1).padStart(5)} fps   ${String(stats.calls).padStart(3)} draw calls per frame`);
       await page.close();
     }
   } finally {

@@ -321,8 +321,9 @@ export class PlaygroundView {
     this.axes = null;
   }
 
-  /** three.js's counts of live GPU resources (for leak checks). */
+  /** three.js's counts of live GPU resources (for leak checks), and the last frame's draw calls and triangles. */
   rendererInfo(): Record<string, number> {
-    return { ...this.stage.renderer.info.memory, programs: this.stage.renderer.info.programs?.length ?? 0 };
+    const info = this.stage.renderer.info;
+    return { ...info.memory, programs: info.programs?.length ?? 0, calls: info.render.calls, triangles: info.render.triangles };
   }
 }

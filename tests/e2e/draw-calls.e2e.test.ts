@@ -1,0 +1,28 @@
+/**
+ * Draw calls per frame do not grow with the number of joints (issue 10, item 10): joints and
+ * links are instanced meshes (src/scene/armView.ts), so snake(100) costs the GPU driver as many
+ * calls as snake(5). Read from three.js's renderer.info of the last frame (ik.rendererInfo()).
+ */
+import { describe, expect, inject, it } from 'vitest';
+import { nextFrames, withPage } from './harness.ts';
+import { waitForIk } from './ik-contract.ts';
+
+const baseURL = inject('e2eBaseURL');
+
+describe.skipIf(!baseURL)('draw calls', () => {
+  it('snake(5), snake(20) and snake(100) draw with the same number of calls per frame', async () => {
+    await withPage(`${baseURL}?preset=snake-5&mode=pause`, async ({ page }) => {
+      await waitForIk(page);
+      const calls: Record<string, number> = {};
+      for (const key of ['snake-5', 'snake-20', 'snake-100']) {
+        await page.evaluate((k) => (window as unknown as { ik: { setPreset(k: string): void } }).ik.setPreset(k), key);
+        await nextFrames(page, 3);
+        calls[key] = await page.evaluate(() => (window as unknown as { ik: { rendererInfo(): { calls: number } } }).ik.rendererInfo().calls);
+      }
+      console.log(`[e2e] draw calls per frame: ${JSON.stringify(calls)}`);
+      expect(calls['snake-5']).toBeGreaterThan(0);
+      expect(calls['snake-100']).toBe(calls['snake-5']);
+      expect(calls['snake-20']).toBe(calls['snake-5']);
+    });
+  });
+});
