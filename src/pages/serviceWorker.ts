@@ -5,10 +5,11 @@
  * from a file cannot have a worker (file://, see the page's own message). A refusal (private
  * mode, a blocked origin) leaves the page working online, without a message in the console.
  */
-export function registerServiceWorker(): void {
+export function registerServiceWorker(fromPage: './sw.js' | '../sw.js' = './sw.js'): void {
   if (!import.meta.env.PROD || !('serviceWorker' in navigator) || !/^https?:$/.test(location.protocol)) return;
-  // the worker sits at the site's root; pages under lessons/ reach it one level up
-  const root = new URL(location.pathname.includes('/lessons/') ? '../sw.js' : './sw.js', location.href);
+  // the worker sits at the site's root: `fromPage` is its address relative to the page
+  // (one level up from lessons/)
+  const root = new URL(fromPage, location.href);
   window.addEventListener('load', () => {
     navigator.serviceWorker.register(root, { scope: new URL('./', root).href }).catch(() => { /* online only */ });
   });

@@ -11,7 +11,7 @@ import { computeFrames } from '../solver/kinematics.ts';
 import { presets } from '../solver/presets.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { arrowStep, dot, messagePlot, plotShell, pointerDrag, textLine, SMALL_FONT } from './common.ts';
+import { arrowStep, dot, messagePlot, plotShell, pointerDrag, textLine, SMALL_FONT, LABEL_FONT } from './common.ts';
 
 /** The lecture's link lengths, as in presets.planar2. */
 export const L1 = 1, L2 = 0.7;
@@ -134,7 +134,7 @@ export function twoLinkPlot(ctx: PlotContext): LessonPlot {
     g.font = SMALL_FONT; g.textAlign = 'left'; g.textBaseline = 'bottom';
     haloText(g, 'G', px(gx) + 9, py(gy) - 6, C.goal);
     if (!sol) {
-      g.font = '13px system-ui, sans-serif'; g.fillStyle = C.text; g.textAlign = 'center'; g.textBaseline = 'top';
+      g.font = LABEL_FONT; g.fillStyle = C.text; g.textAlign = 'center'; g.textBaseline = 'top';
       g.fillText('no solution', W / 2, 6);
     }
 

@@ -14,13 +14,25 @@ import { PROGRESS_NOT_KEPT, lessonProgress, onProgressNotKept, resetProgress } f
 import { Notice } from '../../widgets/notice.ts';
 import type { PlotKind } from '../../model/lesson/schema.ts';
 import { LessonFigure } from './figure.ts';
+import { applyProjectorClass, initialProjector, projectorToggle } from '../../widgets/projectorToggle.ts';
+import { registerServiceWorker } from '../serviceWorker.ts';
+
+// the offline copy of the site (build/serviceWorker.ts), from a lesson as from the playground
+registerServiceWorker('../sw.js');
 
 type PlotKindName = PlotKind;
 
 const params = new URLSearchParams(location.search);
 const teacher = params.has('teacher');
-// ?projector: larger type and figures, for a room (the page is light already)
-if (params.has('projector')) document.body.classList.add('projector');
+// projector mode: larger type and figures, for a room (the page is light already): ?projector
+// (or ?projector=0) when the URL says, else this browser's choice; the header's toggle switches it
+// live (the plots redraw with their projector fonts) and remembers it
+const projector = initialProjector(location.search);
+applyProjectorClass(projector);
+document.querySelector('.site-header')?.append(projectorToggle({
+  on: projector,
+  onChange: (on) => { applyProjectorClass(on); redrawPlots(); },
+}));
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
 const root = document.documentElement;
 for (const [k, v] of Object.entries(LESSON_COLORS)) root.style.setProperty(`--ik-${k}`, cssColor(v));
@@ -29,7 +41,7 @@ if (teacher) {
   for (const b of document.querySelectorAll<HTMLElement>('.teacher-badge')) b.hidden = false;
   // keep ?teacher on the links between lessons
   for (const a of document.querySelectorAll<HTMLAnchorElement>('a[href$=".html"]')) {
-    if (!a.getAttribute('href')!.startsWith('../')) a.href = `${a.getAttribute('href')}?teacher${params.has('projector') ? '&projector' : ''}`;
+    if (!a.getAttribute('href')!.startsWith('../')) a.href = `${a.getAttribute('href')}?teacher${projector ? '&projector' : ''}`;
   }
 }
 
@@ -51,7 +63,7 @@ function showError(where: Element, text: string): void {
 const lessonSlug = document.querySelector<HTMLElement>('main[data-lesson]')?.dataset.lesson ?? null;
 const figures = new Map<string, LessonFigure>();
 const exercises: ExerciseController[] = [];
-const plots: { kind: string; dispose(): void }[] = [];
+const plots: { kind: string; handle: { dispose(): void }; make(): { dispose(): void } }[] = [];
 
 // ---------------------------------------------------------------- figures
 for (const f of document.querySelectorAll<HTMLElement>('figure.ik-figure')) {
@@ -145,9 +157,17 @@ const plotsReady = plotEls.length === 0 ? Promise.resolve() : import('../../plot
     const figId = options.get('figure');
     const factory = PLOTS[kind];
     if (!factory) { showError(area, `Unknown plot kind ${kind}.`); continue; }
-    plots.push({ kind, ...factory({ el: area, options, figure: figId ? figures.get(figId) ?? null : null, colors: plotColors, reducedMotion }) });
+    const make = () => factory({ el: area, options, figure: figId ? figures.get(figId) ?? null : null, colors: plotColors, reducedMotion });
+    plots.push({ kind, make, handle: make() });
   }
 });
+
+/** Draw the plots again, from scratch (their text is larger in projector mode). */
+function redrawPlots(): void {
+  void plotsReady.then(() => {
+    for (const p of plots) { p.handle.dispose(); p.handle = p.make(); }
+  });
+}
 
 // ---------------------------------------------------------------- the console and test API
 const api = {

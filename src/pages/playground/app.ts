@@ -28,6 +28,8 @@ import { bindCopyLink, pageURL } from './copyLink.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
+import { PresentMode } from './present.ts';
+import { applyProjectorClass, projectorFromQuery, projectorToggle, storedProjector } from '../../widgets/projectorToggle.ts';
 import { PlaygroundView } from './view.ts';
 
 /** Panel, plot and chart refreshes per second (text and 2D drawing cost as much as the scene). */
@@ -39,8 +41,12 @@ const notice = new Notice($('notice'));
 const parsed = await readLink(location.search);
 const url: PlaygroundState = parsed.state;
 const notices = [...parsed.notices];
-if (url.projector) { document.documentElement.classList.add('projector'); document.body.classList.add('projector'); }
-for (const [k, v] of Object.entries(url.projector ? PANEL_CSS_COLORS.projector : PANEL_CSS_COLORS.dark)) document.documentElement.style.setProperty(`--${k}`, v);
+// projector mode: the link's (?projector, ?projector=0, or inside z=) when it says, else this
+// browser's remembered choice. The three.js theme is chosen as the scene is built, so the header's
+// toggle reloads the page to apply a change (keeping the state: see switchProjector)
+const projector = url.projector || (projectorFromQuery(location.search) === null && storedProjector() === true);
+applyProjectorClass(projector);
+for (const [k, v] of Object.entries(projector ? PANEL_CSS_COLORS.projector : PANEL_CSS_COLORS.dark)) document.documentElement.style.setProperty(`--${k}`, v);
 
 // ------------------------------------------------------------------ the chain, its start and goal
 /** The start pose and a reachable goal a little way from it (the offset shrinks with n, so a long snake bends). */
@@ -75,7 +81,7 @@ const model = new IKModel({
 });
 
 // ------------------------------------------------------------------ the scene, the panel, the plots
-const view = new PlaygroundView($('stage'), url.projector ? PROJECTOR_THEME : DARK_THEME, model, page, {
+const view = new PlaygroundView($('stage'), projector ? PROJECTOR_THEME : DARK_THEME, model, page, {
   onContextLost: () => notice.show(['The graphics context was lost (sleep, or a display change). It comes back by itself; nothing of the state is lost.']),
   onContextRestored: () => notice.show(['The graphics context is back.']),
 });
@@ -92,7 +98,7 @@ const filterArea = document.createElement('div');
 plots.append(filterArea);
 filterFactorPlot({
   el: filterArea, options: new Map([['height', '150'], ['hz', String(PANEL_HZ)]]), figure: null, source: model,
-  colors: url.projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
+  colors: projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 const chartsBox = document.createElement('section');
 chartsBox.className = 'charts';
@@ -189,8 +195,11 @@ $('btn-reset-view').addEventListener('click', () => view.resetView());
 $('btn-reset-all').addEventListener('click', resetAll);
 // the compact form (z=) of the state stateURL() writes plain
 bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
+const present = new PresentMode($('btn-present'), $('stage'), () => view.invalidate());
+$('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: switchProjector }));
 bindKeys($('help'), $('btn-help'), $('help-close'), {
   canvas: view.canvas,
+  escape: () => { if (!present.active) return false; present.set(false); return true; },
   step: () => { if (model.mode !== 'step') model.setMode('step'); model.step(1); },
   togglePlay: () => model.setMode(model.mode === 'live' ? 'pause' : 'live'),
   stepMode: () => model.setMode('step'),
@@ -218,6 +227,16 @@ function linkState(): PlaygroundState {
     safeguards: [...s.safeguards],
   };
   return out;
+}
+
+/**
+ * The header's projector toggle: reload with the situation kept (the plain state link, as
+ * ik.stateURL()). The choice is remembered (the toggle stored it); the link carries it only when
+ * the browser would not keep it, so that the links the page hands out do not pick it up.
+ */
+function switchProjector(on: boolean, kept: boolean): void {
+  const q = serializeState({ ...linkState(), projector: !kept && on });
+  location.replace(pageURL(kept || on ? q : `${q}${q ? '&' : ''}projector=0`));
 }
 
 /** The plain link (ik.stateURL()); Copy link writes the same state compact. */
@@ -273,6 +292,7 @@ function frame(now: number): void {
   if (worked > 0.01) { frameMs.push(worked); if (frameMs.length > 240) frameMs.shift(); }
   const s = model.state();
   view.draw(s);
+  present.update(s);
   if (s.version !== panelVersion && now - lastPanel >= 1000 / PANEL_HZ) {
     panel.update(s);
     controls.sync(s);
@@ -291,4 +311,5 @@ function frame(now: number): void {
 
 controls.sync(model.state());
 notice.show(notices);
+if (new URLSearchParams(location.search).has('present')) present.set(true);
 requestAnimationFrame(frame);

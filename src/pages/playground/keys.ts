@@ -2,7 +2,7 @@
  * The playground's keys and its help dialog. Each key calls a page action; the names and
  * meanings are part of the page's contract (README): n one iteration, space play/pause, s step
  * mode, r reset, d damping on/off (DLS ↔ pseudoinverse), c compare, o orientation goal, ? help;
- * arrows and Page Up/Down move the goal when the canvas has the focus.
+ * arrows and Page Up/Down move the goal when the canvas has the focus; Esc leaves present mode.
  */
 export interface KeyActions {
   step(): void;
@@ -14,6 +14,8 @@ export interface KeyActions {
   toggleOrientation(): void;
   /** Arrows and Page Up/Down on the canvas; true when the key moved the goal. */
   moveGoal(e: KeyboardEvent): boolean;
+  /** Esc (the help dialog closed): true when it did something (left present mode). */
+  escape?(): boolean;
   /** Where the focus goes when the help dialog closes. */
   canvas: HTMLElement;
 }
@@ -32,6 +34,7 @@ export function bindKeys(help: HTMLElement, helpOpen: HTMLElement, helpClose: HT
       if (e.key === 'Tab') { helpClose.focus(); e.preventDefault(); } // the dialog is modal
       return;
     }
+    if (e.key === 'Escape' && a.escape?.()) { e.preventDefault(); return; }
     const target = e.target as HTMLElement;
     if (target.closest('input, select, textarea, .lil-gui')) return;
     if (e.key === ' ' && target.closest('button, a, summary')) return; // let Space press the focused control
