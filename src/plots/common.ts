@@ -9,8 +9,19 @@ import type { PlotKind } from '../model/lesson/schema.ts';
 import { isPlanarTwoLink } from '../model/plotData.ts';
 import type { Scale } from './scales.ts';
 
-export const FONT = '12px system-ui, -apple-system, "Segoe UI", sans-serif';
-export const SMALL_FONT = '11px system-ui, -apple-system, "Segoe UI", sans-serif';
+const FAMILY = 'system-ui, -apple-system, "Segoe UI", sans-serif';
+/** Chart text: 12 px, small 11 px; in projector mode (body.projector, a lecture hall) 17 and 16 px. Set by begin() (syncPlotFonts). */
+export let FONT = `12px ${FAMILY}`;
+export let SMALL_FONT = `11px ${FAMILY}`;
+/** A label font a little larger than FONT (13 px; 18 px in projector mode). */
+export let LABEL_FONT = `13px ${FAMILY}`;
+/** The fonts for the page's mode as of now (every draw begins with it). */
+export function syncPlotFonts(): void {
+  const big = typeof document !== 'undefined' && !!document.body?.classList.contains('projector');
+  FONT = `${big ? 17 : 12}px ${FAMILY}`;
+  SMALL_FONT = `${big ? 16 : 11}px ${FAMILY}`;
+  LABEL_FONT = `${big ? 18 : 13}px ${FAMILY}`;
+}
 /** Largest devicePixelRatio used for the backing store. */
 export const MAX_DPR = 2;
 
@@ -168,6 +179,7 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
       g.setLineDash([]);
       g.fillStyle = o.colors.background;
       g.fillRect(0, 0, w, h);
+      syncPlotFonts();
       g.font = FONT;
       g.textBaseline = 'alphabetic';
       g.textAlign = 'left';
@@ -361,6 +373,66 @@ export function drawLegend(g: CanvasRenderingContext2D, items: readonly LegendIt
     g.fillText(it.label, x0 + 30, cy);
   });
   g.restore();
+}
+
+/** Height of one row of a legend laid out in rows: the small font's size and 5 px (it follows projector fonts). */
+export function legendRowHeight(): number {
+  return (parseFloat(SMALL_FONT) || 11) + 5;
+}
+/** Space a legend item takes beyond its label's width: the swatch and the gap after it. */
+export const LEGEND_SWATCH = 28;
+const LEGEND_GAP = 14;
+
+/**
+ * Flow items of the given widths into rows at most `maxWidth` wide (an item wider than that gets
+ * a row of its own): each item's row and x offset within its row. Pure.
+ */
+export function flowRows(widths: readonly number[], maxWidth: number, gap = LEGEND_GAP): { row: number; x: number }[] {
+  const out: { row: number; x: number }[] = [];
+  let row = 0, x = 0;
+  for (const w of widths) {
+    if (x > 0 && x + w > maxWidth) { row++; x = 0; }
+    out.push({ row, x });
+    x += w + gap;
+  }
+  return out;
+}
+
+/** Rows a legend of `items` needs at `maxWidth` (SMALL_FONT): for reserving space above a plot. */
+export function legendRowCount(g: CanvasRenderingContext2D, items: readonly LegendItem[], maxWidth: number): number {
+  g.save();
+  g.font = SMALL_FONT;
+  const pos = flowRows(items.map((it) => g.measureText(it.label).width + LEGEND_SWATCH), maxWidth);
+  g.restore();
+  return pos.length ? pos[pos.length - 1].row + 1 : 0;
+}
+
+/**
+ * A legend in rows from (x, y), outside the plot area (the caller reserves legendRowCount rows),
+ * so that no curve runs through it. Returns the height it took.
+ */
+export function drawLegendRows(g: CanvasRenderingContext2D, items: readonly LegendItem[], x: number, y: number, maxWidth: number, colors: PlotColors): number {
+  g.save();
+  g.font = SMALL_FONT;
+  const widths = items.map((it) => g.measureText(it.label).width + LEGEND_SWATCH);
+  const pos = flowRows(widths, maxWidth), rowH = legendRowHeight();
+  g.textBaseline = 'middle';
+  g.textAlign = 'left';
+  items.forEach((it, i) => {
+    const x0 = x + pos[i].x, cy = y + rowH / 2 + pos[i].row * rowH;
+    if (it.marker) dot(g, x0 + 9, cy, 3.5, it.color);
+    else {
+      g.strokeStyle = it.color;
+      g.lineWidth = 2;
+      g.setLineDash(it.dash ?? []);
+      g.beginPath(); g.moveTo(x0, cy); g.lineTo(x0 + 18, cy); g.stroke();
+      g.setLineDash([]);
+    }
+    g.fillStyle = colors.text;
+    g.fillText(it.label, x0 + 23, cy);
+  });
+  g.restore();
+  return pos.length ? (pos[pos.length - 1].row + 1) * rowH : 0;
 }
 
 /** Centred text on the canvas (e.g. "move the goal"). */

@@ -8,7 +8,7 @@
 import { lambdaShown } from '../model/describe.ts';
 import { formatNumber, formatTick } from '../model/format.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { type Box, dot, drawAxes, drawLegend, drawSeries, messagePlot, now, plotShell } from './common.ts';
+import { type Box, type LegendItem, dot, drawAxes, drawLegendRows, drawSeries, legendRowCount, legendRowHeight, messagePlot, now, plotShell } from './common.ts';
 import { filterFactorCurve } from '../model/plotData.ts';
 import { formatDecade, logScale, logTicks } from './scales.ts';
 
@@ -40,14 +40,31 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     const g = canvas.begin();
     const W = canvas.width, H = canvas.height;
     const compact = H < 180;
-    const box: Box = { left: compact ? 46 : 58, top: 10, right: W - 12, bottom: H - (compact ? 34 : 44) };
-    const x = logScale(SIGMA_DOMAIN[0], SIGMA_DOMAIN[1], box.left, box.right);
-    const y = logScale(GAIN_DOMAIN[0], GAIN_DOMAIN[1], box.bottom, box.top);
     const s = source!.state();
     const damped = s.method === 'dls';
     const shown = lambdaShown(s);
     const lambda = damped ? shown.value : 0;
     const sigma = Array.from(s.record.sigma);
+    const lam = formatTick(lambda), set = formatTick(s.lambda);
+    const dlsLabel = !damped
+      ? (compact ? 'damping off' : 'damping off: the method is not DLS')
+      : lambda > 0
+        ? compact
+          ? `DLS, λ${shown.of === 'set' ? '' : ' used'} = ${lam}`
+          : `DLS σ/(σ² + λ²), λ ${shown.of === 'set' ? '' : 'used '}= ${lam}${shown.reason && shown.of !== 'set' ? ` (${shown.reason}; set ${set})` : ''}`
+        : 'DLS with λ = 0 is the pseudoinverse';
+    const legend: LegendItem[] = [
+      { label: compact ? 'pinv 1/σ' : 'pseudoinverse 1/σ', color: C.pinv, dash: [6, 4] },
+      { label: dlsLabel, color: C.dls },
+      { label: 'the arm’s σᵢ', color: C.text, marker: true },
+    ];
+    // the legend goes above the plot area, in as many rows as it needs: the curves (the dashed
+    // 1/σ runs through the top left) never cross it
+    const left = compact ? 46 : 58, right = W - 12;
+    const rows = legendRowCount(g, legend, right - left);
+    const box: Box = { left, top: 8 + rows * legendRowHeight() + 4, right, bottom: H - (compact ? 34 : 44) };
+    const x = logScale(SIGMA_DOMAIN[0], SIGMA_DOMAIN[1], box.left, box.right);
+    const y = logScale(GAIN_DOMAIN[0], GAIN_DOMAIN[1], box.bottom, box.top);
     drawAxes(g, box, C,
       { scale: x, ticks: logTicks(...SIGMA_DOMAIN), format: formatDecade, label: compact ? '' : 'singular value σ (m/rad)' },
       { scale: y, ticks: logTicks(...GAIN_DOMAIN, compact ? 4 : 7), format: formatDecade, label: compact ? '' : 'gain φ (rad/m)' });
@@ -74,17 +91,7 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
       if (damped) dot(g, px, clampY(gains.dls[i]), 4, C.dls, C.background);
     });
     g.restore();
-    const lam = formatTick(lambda), set = formatTick(s.lambda);
-    const dlsLabel = !damped
-      ? 'damping off: the method is not DLS'
-      : lambda > 0
-        ? `DLS σ/(σ² + λ²), λ ${shown.of === 'set' ? '' : 'used '}= ${lam}${shown.reason && shown.of !== 'set' ? ` (${shown.reason}; set ${set})` : ''}`
-        : 'DLS with λ = 0 is the pseudoinverse';
-    drawLegend(g, [
-      { label: 'pseudoinverse 1/σ', color: C.pinv, dash: [6, 4] },
-      { label: dlsLabel, color: C.dls },
-      { label: 'the arm’s σᵢ', color: C.text, marker: true },
-    ], box.right - 4, box.top + 4, C, true);
+    drawLegendRows(g, legend, box.left, 6, box.right - box.left, C);
     // what it drew, for the playground's display()
     root.dataset.lambda = String(lambda);
     root.dataset.version = String(s.version);

@@ -5,9 +5,13 @@
  * singularity). It reads frames and records only; it computes no mathematics of its own.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedMesh, Line, LineBasicMaterial,
-  Matrix4, Mesh, MeshStandardMaterial, Quaternion, SphereGeometry, Vector3,
+  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedInterleavedBuffer, InstancedMesh, InterleavedBufferAttribute,
+  Line, LineBasicMaterial, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion, SphereGeometry, TorusGeometry, Vector3,
+  type Camera,
 } from 'three';
+import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
+import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
+import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import type { Chain } from '../solver/chain.ts';
 import type { IterationRecord } from '../solver/ik/index.ts';
 import { DEFAULT_RANK_RCOND } from '../solver/svd/index.ts';
@@ -24,17 +28,63 @@ const UP = /*@__PURE__*/ new Vector3(0, 1, 0);
 const TRAIL_LENGTH = 400;
 /** Segments of a dΘ_j arc. */
 const ARC_SEGMENTS = 24;
+/** Dashes per link of the compare (ghost) arm. */
+export const GHOST_DASHES = 5;
+/** The drawn fraction of each dash period. */
+export const GHOST_DASH_DUTY = 0.6;
+/** Screen widths (CSS px, times the theme's thickness) of the fat lines: the trail and the ellipse's outline. */
+export const TRAIL_WIDTH_PX = 3;
+export const ELLIPSE_OUTLINE_PX = 2.5;
+/** Segments of each outline loop of the ellipsoid. */
+const LOOP_SEGMENTS = 64;
+
+/**
+ * Dash k of `count` along a link, as fractions of its length: its centre (dashCentre) and its
+ * length (dashLength). The dashes start and end (1 − duty)/2 of a period from the link's ends,
+ * so that the joints at both ends stay clear. Plain numbers: nothing is allocated per frame.
+ */
+export function dashCentre(k: number, count = GHOST_DASHES): number {
+  return (k + 0.5) / count;
+}
+export function dashLength(count = GHOST_DASHES, duty = GHOST_DASH_DUTY): number {
+  return duty / count;
+}
+
+/**
+ * A unit circle in a coordinate plane (`plane`: 0 = xy, 1 = yz, 2 = zx) as line segments:
+ * 6 numbers (start, end) per segment, for LineSegmentsGeometry.
+ */
+export function unitLoopSegments(plane: 0 | 1 | 2, segments = LOOP_SEGMENTS): Float32Array {
+  const out = new Float32Array(6 * segments);
+  const a = plane, b = (plane + 1) % 3;
+  for (let i = 0; i < segments; i++) {
+    const t0 = (2 * Math.PI * i) / segments, t1 = (2 * Math.PI * (i + 1)) / segments;
+    out[6 * i + a] = Math.cos(t0); out[6 * i + b] = Math.sin(t0);
+    out[6 * i + 3 + a] = Math.cos(t1); out[6 * i + 3 + b] = Math.sin(t1);
+  }
+  return out;
+}
 
 const _s = /*@__PURE__*/ new Vector3();
 const _c = /*@__PURE__*/ new Color();
 const _axes = /*@__PURE__*/ [new Vector3(), new Vector3(), new Vector3()];
 const _lens = /*@__PURE__*/ new Float64Array(3);
+const _q2 = /*@__PURE__*/ new Quaternion();
+const _q3 = /*@__PURE__*/ new Quaternion();
 
 export class ArmView {
   readonly group = new Group();
+  /**
+   * The goal marker: a core far lighter or darker than the joints (theme.goalCore), inside a
+   * ring in the goal's hue that always faces the camera. It differs from the joints by shape
+   * and lightness, not by hue alone. (The mesh is the core; the ring is its child.)
+   */
   readonly goal: Mesh;
+  private readonly goalRing: Mesh;
   readonly effector: Mesh;
   readonly ellipsoid: Mesh;
+  /** The ellipsoid's principal ellipses as fat lines (children of the ellipsoid): readable even when it is flat. */
+  private readonly ellipsoidOutlines: LineSegments2[] = [];
   /** Joints and links as one instanced mesh each: two draw calls for any n (snake(100)). */
   private readonly joints: InstancedMesh;
   private readonly links: InstancedMesh;
@@ -42,7 +92,12 @@ export class ArmView {
   private readonly highlightColor: Color;
   private readonly unitCylinder = new CylinderGeometry(1, 1, 1, 20);
   private readonly unitSphere = new SphereGeometry(1, 24, 16);
-  private readonly materials: MeshStandardMaterial[] = [];
+  private readonly goalCoreGeometry = new SphereGeometry(0.42, 24, 16);
+  private readonly goalRingGeometry = new TorusGeometry(0.88, 0.14, 10, 48);
+  private readonly materials: (MeshStandardMaterial | MeshBasicMaterial | LineMaterial)[] = [];
+  private readonly lineGeometries: LineSegmentsGeometry[] = [];
+  /** Instances per link: 1, or GHOST_DASHES for the compare arm's dashed links. */
+  private readonly dashes: number;
   private readonly r: number;
   /** A joint's drawn size: at most 0.7 of a link's mean length, so that long chains stay legible. */
   private readonly jointLength: number;
@@ -55,14 +110,18 @@ export class ArmView {
   private readonly arcs: Line[] = [];
   /** Arrows σ_i u_i at E: the singular directions of the linear rows. */
   private readonly singularArrows: FatArrow[] = [];
-  /** The end effector's recent path. */
-  readonly trail: Line;
+  /** The end effector's recent path, as a fat line (screen-space width). */
+  readonly trail: LineSegments2;
   private readonly trailPositions: Float32Array;
+  /** The trail's segments, 6 numbers each, written in place (no allocation per frame). */
+  private readonly trailSegments: Float32Array;
+  private readonly trailBuffer: InstancedInterleavedBuffer;
   private trailCount = 0;
 
   /**
-   * @param ghost draw a second, translucent arm (compare mode) in the highlight colour, without
-   *   a goal and an ellipsoid of its own
+   * @param ghost draw a second arm (compare mode), solid, in the ghost colour, with dashed links
+   *   wrapped around the main arm's (so both show where they coincide), without a goal, a trail
+   *   and an ellipsoid of its own
    */
   constructor(readonly chain: Chain, theme: Theme, ghost = false) {
     const s = chain.scale;
@@ -72,40 +131,75 @@ export class ArmView {
     this.jointLength = Math.max(2 * this.linkR, Math.min(7 * this.r, (0.7 * s) / chain.n));
     this.jointRadius = Math.max(1.4 * this.linkR, Math.min(2 * this.r, this.jointLength / 2));
     const mat = (color: number, opts: Partial<{ transparent: boolean; opacity: number }> = {}) => {
-      const m = new MeshStandardMaterial({
-        color, roughness: 0.55, metalness: 0.05, ...(ghost ? { transparent: true, opacity: 0.75, depthWrite: false } : {}), ...opts,
-      });
+      const m = new MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05, ...opts });
       this.materials.push(m);
       return m;
     };
-    const linkMat = mat(ghost ? theme.ghost ?? theme.highlight : theme.link);
+    const ghostColor = theme.ghost ?? theme.highlight;
+    const linkMat = mat(ghost ? ghostColor : theme.link);
     // instance colours multiply the material's: a white material, coloured per joint
     const jointMat = mat(0xffffff);
-    this.jointColor = new Color(theme.joint);
+    this.jointColor = new Color(ghost ? ghostColor : theme.joint);
     this.highlightColor = new Color(theme.highlight);
     this.joints = new InstancedMesh(this.unitCylinder, jointMat, chain.n);
     this.joints.name = 'joints';
     for (let j = 0; j < chain.n; j++) this.joints.setColorAt(j, this.jointColor);
-    this.links = new InstancedMesh(this.unitCylinder, linkMat, chain.n);
-    this.links.name = 'links';
+    // the ghost's links: GHOST_DASHES short tubes each, a little fatter than the main arm's
+    this.dashes = ghost ? GHOST_DASHES : 1;
+    if (ghost) this.linkR = 1.35 * Math.max(0.3 * this.r / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.n));
+    this.links = new InstancedMesh(this.unitCylinder, linkMat, chain.n * this.dashes);
+    this.links.name = ghost ? 'compare links (dashed)' : 'links';
     this.joints.frustumCulled = this.links.frustumCulled = false;
     this.group.add(this.joints, this.links);
     this.effector = new Mesh(this.unitSphere, mat(theme.effector));
     this.effector.scale.setScalar(this.r * 2.2);
-    this.goal = new Mesh(this.unitSphere, mat(theme.goal));
+    const flat = (color: number) => { const m = new MeshBasicMaterial({ color }); this.materials.push(m); return m; };
+    this.goal = new Mesh(this.goalCoreGeometry, flat(theme.goalCore));
     this.goal.scale.setScalar(this.r * 3.2);
     this.goal.name = 'goal';
+    this.goalRing = new Mesh(this.goalRingGeometry, flat(theme.goal));
+    this.goalRing.name = 'goal ring';
+    // face the camera: the ring's world rotation is the camera's, whatever the goal's own
+    // rotation (an orientation goal turns the goal mesh)
+    this.goalRing.onBeforeRender = (_r, _s, camera: Camera) => {
+      this.goal.getWorldQuaternion(_q2).invert();
+      camera.getWorldQuaternion(_q3);
+      this.goalRing.quaternion.multiplyQuaternions(_q2, _q3);
+      this.goalRing.updateMatrixWorld();
+    };
+    this.goal.add(this.goalRing);
     this.ellipsoid = new Mesh(this.unitSphere, mat(theme.ellipsoid, { transparent: true, opacity: 0.28 }));
     this.ellipsoid.name = 'manipulability ellipsoid';
+    const outlineMat = new LineMaterial({ color: theme.ellipsoid, linewidth: ELLIPSE_OUTLINE_PX * theme.thickness });
+    this.materials.push(outlineMat);
+    for (const plane of [0, 1, 2] as const) {
+      const g = new LineSegmentsGeometry();
+      g.setPositions(unitLoopSegments(plane));
+      this.lineGeometries.push(g);
+      const loop = new LineSegments2(g, outlineMat);
+      loop.name = 'ellipsoid outline';
+      loop.frustumCulled = false;
+      // a planar chain's ellipse is the loop in the plane (local x, y: u₁, u₂); the others are edge-on
+      loop.visible = plane === 0 || !chain.planar;
+      this.ellipsoidOutlines.push(loop);
+      this.ellipsoid.add(loop);
+    }
     this.group.add(this.effector, this.goal, this.ellipsoid);
     this.dxArrow = new FatArrow(theme.step ?? theme.highlight, 0.45 * this.r);
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
     this.trailPositions = new Float32Array(3 * TRAIL_LENGTH);
-    const tg = new BufferGeometry();
-    tg.setAttribute('position', new BufferAttribute(this.trailPositions, 3));
-    tg.setDrawRange(0, 0);
-    this.trail = new Line(tg, new LineBasicMaterial({ color: theme.effector, transparent: true, opacity: 0.7 }));
+    this.trailSegments = new Float32Array(6 * (TRAIL_LENGTH - 1));
+    const tg = new LineSegmentsGeometry();
+    this.trailBuffer = new InstancedInterleavedBuffer(this.trailSegments, 6, 1);
+    tg.setAttribute('instanceStart', new InterleavedBufferAttribute(this.trailBuffer, 3, 0));
+    tg.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.trailBuffer, 3, 3));
+    tg.instanceCount = 0;
+    this.lineGeometries.push(tg);
+    const trailMat = new LineMaterial({ color: theme.effector, linewidth: TRAIL_WIDTH_PX * theme.thickness, transparent: true, opacity: 0.85 });
+    this.materials.push(trailMat);
+    this.trail = new LineSegments2(tg, trailMat);
+    this.trail.name = 'trail';
     this.trail.frustumCulled = false;
     this.group.add(this.dxArrow, this.trail);
     for (let j = 0; j < chain.n; j++) {
@@ -148,8 +242,17 @@ export class ArmView {
       _d.subVectors(_b, _a);
       const len = _d.length();
       if (len > 1e-9) _q.setFromUnitVectors(UP, _d.multiplyScalar(1 / len));
-      _b.add(_a).multiplyScalar(0.5);
-      this.links.setMatrixAt(j, _m.compose(_b, _q, _s.set(this.linkR, len > 1e-9 ? len : 0, this.linkR)));
+      if (this.dashes === 1) {
+        _b.add(_a).multiplyScalar(0.5);
+        this.links.setMatrixAt(j, _m.compose(_b, _q, _s.set(this.linkR, len > 1e-9 ? len : 0, this.linkR)));
+      } else {
+        // _d is the unit direction (or stale when len ≈ 0: the dashes then have no length)
+        const dash = len > 1e-9 ? dashLength(this.dashes) * len : 0;
+        for (let k = 0; k < this.dashes; k++) {
+          _b.copy(_a).addScaledVector(_d, dashCentre(k, this.dashes) * len);
+          this.links.setMatrixAt(j * this.dashes + k, _m.compose(_b, _q, _s.set(this.linkR, dash, this.linkR)));
+        }
+      }
     }
     this.joints.instanceMatrix.needsUpdate = true;
     this.links.instanceMatrix.needsUpdate = true;
@@ -240,17 +343,28 @@ export class ArmView {
       const o = 3 * (this.trailCount - 1);
       if (Math.abs(t[o] - p.x) + Math.abs(t[o + 1] - p.y) + Math.abs(t[o + 2] - p.z) < 1e-4 * this.chain.scale) return;
     }
-    if (this.trailCount === TRAIL_LENGTH) { t.copyWithin(0, 3); this.trailCount--; }
+    const seg = this.trailSegments;
+    if (this.trailCount === TRAIL_LENGTH) { t.copyWithin(0, 3); seg.copyWithin(0, 6); this.trailCount--; }
     const o = 3 * this.trailCount++;
     t[o] = p.x; t[o + 1] = p.y; t[o + 2] = p.z;
-    const g = this.trail.geometry;
-    (g.getAttribute('position') as BufferAttribute).needsUpdate = true;
-    g.setDrawRange(0, this.trailCount);
+    // segment (previous point → this one), written in place
+    if (this.trailCount >= 2) {
+      const so = 6 * (this.trailCount - 2);
+      seg[so] = t[o - 3]; seg[so + 1] = t[o - 2]; seg[so + 2] = t[o - 1];
+      seg[so + 3] = p.x; seg[so + 4] = p.y; seg[so + 5] = p.z;
+    }
+    this.trailBuffer.needsUpdate = true;
+    this.trail.geometry.instanceCount = Math.max(0, this.trailCount - 1);
+  }
+
+  /** Points in the trail (for tests and display()). */
+  trailLength(): number {
+    return this.trailCount;
   }
 
   clearTrail(): void {
     this.trailCount = 0;
-    this.trail.geometry.setDrawRange(0, 0);
+    this.trail.geometry.instanceCount = 0;
   }
 
   setGoal(p: ArrayLike<number>): void {
@@ -308,12 +422,13 @@ export class ArmView {
     this.group.removeFromParent();
     this.unitCylinder.dispose();
     this.unitSphere.dispose();
+    this.goalCoreGeometry.dispose();
+    this.goalRingGeometry.dispose();
+    for (const g of this.lineGeometries) g.dispose();
     for (const m of this.materials) m.dispose();
     this.joints.dispose();
     this.links.dispose();
     this.dxArrow.dispose();
-    this.trail.geometry.dispose();
-    (this.trail.material as LineBasicMaterial).dispose();
     for (const a of this.arcs) { a.geometry.dispose(); (a.material as LineBasicMaterial).dispose(); }
     for (const a of this.singularArrows) a.dispose();
   }

@@ -21,10 +21,18 @@ export interface Theme {
   joint: number;
   effector: number;
   goal: number;
+  /**
+   * The goal marker's core, far lighter (dark stage) or darker (light stage) than the joints, so
+   * that the goal differs from them by shape and lightness as well as hue (under deuteranopia
+   * vermillion and orange become one olive). The goal's hue stays in its ring.
+   */
+  goalCore: number;
   ellipsoid: number;
   highlight: number;
-  /** The compare (ghost) arm; the highlight colour when not given. */
+  /** The compare (ghost) arm, drawn solid with dashed links; the highlight colour when not given. */
   ghost?: number;
+  /** Outlines drawn over light colours (the goal ring's edge, the ghost's joints). */
+  outline: number;
   /** The step dX and the dΘ arcs; the highlight colour when not given. */
   step?: number;
   /** The shaded reachable workspace of a planar chain; the link colour when not given. */
@@ -42,8 +50,11 @@ export const DARK_THEME: Theme = {
   joint: OKABE_ITO.orange,
   effector: OKABE_ITO.yellow,
   goal: OKABE_ITO.vermillion,
+  goalCore: 0xffffff,
   ellipsoid: OKABE_ITO.green,
   highlight: OKABE_ITO.purple,
+  ghost: OKABE_ITO.purple,
+  outline: 0x000000,
   workspace: OKABE_ITO.skyBlue,
   axes: 0x9aa3ad,
   thickness: 1,
@@ -56,8 +67,11 @@ export const PROJECTOR_THEME: Theme = {
   joint: OKABE_ITO.orange,
   effector: OKABE_ITO.black,
   goal: OKABE_ITO.vermillion,
+  goalCore: 0x000000,
   ellipsoid: OKABE_ITO.green,
   highlight: OKABE_ITO.purple,
+  ghost: OKABE_ITO.purple,
+  outline: 0x000000,
   workspace: OKABE_ITO.blue,
   axes: 0x505050,
   thickness: 1.8,
@@ -70,9 +84,11 @@ export const LESSON_THEME: Theme = {
   grid: 0xc9c9c4,
   // a neutral arm, so that the coloured overlays (u_j, v_j, the ellipse, dX) stand out
   link: 0x6b7078,
-  // dX = G − E in the goal's colour; the pseudoinverse's ghost in the plots' pinv colour
+  // dX = G − E in the goal's colour; the pseudoinverse's ghost in the plots' pinv colour (reddish
+  // purple: not the joints' orange, which it matched before, and apart from it under every
+  // common colour-vision deficiency)
   step: OKABE_ITO.vermillion,
-  ghost: OKABE_ITO.orange,
+  ghost: OKABE_ITO.purple,
   thickness: 2,
 };
 
@@ -90,7 +106,8 @@ export const LESSON_COLORS = {
   ellipsoid: LESSON_THEME.ellipsoid,
   dx: OKABE_ITO.vermillion,
   dtheta: OKABE_ITO.vermillion,
-  pinv: OKABE_ITO.orange,
+  /** The pseudoinverse: the compare arm's colour (LESSON_THEME.ghost), dashed in the plots as its links are. */
+  pinv: OKABE_ITO.purple,
   dls: OKABE_ITO.blue,
   /** Local frame axes x, y, z. */
   axisX: OKABE_ITO.vermillion,
@@ -129,7 +146,7 @@ export const LESSON_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
 /** The playground's plots on its dark panel. */
 export const DARK_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
   background: '#1b1f26', text: '#e9edf2', axis: '#a4adba', grid: '#3a404a',
-  pinv: cssColor(OKABE_ITO.orange), dls: cssColor(OKABE_ITO.skyBlue), goal: cssColor(DARK_THEME.goal),
+  pinv: cssColor(OKABE_ITO.purple), dls: cssColor(OKABE_ITO.skyBlue), goal: cssColor(DARK_THEME.goal),
   effector: cssColor(DARK_THEME.effector), link: cssColor(DARK_THEME.link), u: cssColor(OKABE_ITO.skyBlue),
   v: cssColor(OKABE_ITO.purple), ellipsoid: cssColor(DARK_THEME.ellipsoid),
 });
@@ -155,5 +172,7 @@ export const SERIES_COLORS = Object.freeze({
 /** The playground's CSS colours (custom properties of its stylesheet), from the same palette. */
 export const PANEL_CSS_COLORS = Object.freeze({
   dark: { ok: cssColor(OKABE_ITO.green), warn: cssColor(OKABE_ITO.orange), bad: cssColor(OKABE_ITO.vermillion), accent: cssColor(OKABE_ITO.skyBlue), bar: cssColor(OKABE_ITO.skyBlue), focus: cssColor(OKABE_ITO.yellow) },
-  projector: { ok: cssColor(OKABE_ITO.green), warn: cssColor(OKABE_ITO.orange), bad: cssColor(OKABE_ITO.vermillion), accent: cssColor(OKABE_ITO.blue), bar: cssColor(OKABE_ITO.blue), focus: cssColor(OKABE_ITO.vermillion) },
+  // status text on the light panel, darkened to ≥ 4.5:1 on #f3f3f3 (the Okabe–Ito hues are 2–3.5:1):
+  // green 5.5:1, amber 5.7:1, vermillion 5.7:1
+  projector: { ok: '#00704f', warn: '#8a5300', bad: '#a63f00', accent: cssColor(OKABE_ITO.blue), bar: cssColor(OKABE_ITO.blue), focus: cssColor(OKABE_ITO.vermillion) },
 });

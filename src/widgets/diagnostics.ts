@@ -10,6 +10,8 @@ import { describeSafeguards, describeStatus, lambdaShown } from '../model/descri
 import { formatNumber, subscript } from '../model/format.ts';
 import { METHOD_NAMES } from '../model/options.ts';
 import { el } from './dom.ts';
+import './diagnostics.css';
+import { StatusLive } from './statusLive.ts';
 
 /** κ bands: well conditioned, ill conditioned, (near-)singular. */
 export const KAPPA_WARN = 1e2;
@@ -21,6 +23,7 @@ export function kappaBand(kappa: number): 'ok' | 'warn' | 'singular' {
 }
 
 const f = (x: number, digits = 4) => formatNumber(x, { digits });
+
 
 /** What the panel last showed, as numbers and codes (read back by ik.display()). */
 export interface PanelDisplay {
@@ -44,6 +47,8 @@ export function rowNames(s: IKState): string[] {
 export class DiagnosticsPanel {
   readonly root: HTMLElement;
   private readonly status = el('p', 'status');
+  /** A polite live region (visually hidden) that announces each change of status once. */
+  private readonly live = new StatusLive();
   private readonly kappa = el('output', 'kappa');
   private readonly bars = el('div', 'sigma-bars');
   private readonly readouts = el('dl', 'readouts');
@@ -62,13 +67,14 @@ export class DiagnosticsPanel {
     this.root = el('section', 'diagnostics');
     this.root.setAttribute('aria-label', 'Diagnostics of the current iteration');
     this.status.id = 'status';
+    this.live.element.id = 'status-live';
     this.kappa.id = 'kappa';
     this.bars.id = 'sigma';
     this.table.id = 'jacobian';
     this.settingsLine.id = 'settings-line';
     const kappaRow = el('p', 'kappa-row');
     kappaRow.append(el('span', 'label', 'κ = σmax/σmin '), this.kappa);
-    this.root.append(this.status, this.settingsLine, kappaRow, el('h3', undefined, 'Singular values σᵢ (log scale)'), this.bars);
+    this.root.append(this.status, this.live.element, this.settingsLine, kappaRow, el('h3', undefined, 'Singular values σᵢ (log scale)'), this.bars);
     const list = (box: HTMLElement, map: Map<string, HTMLElement>, rows: readonly (readonly [string, string])[]) => {
       for (const [key, label] of rows) {
         const v = el('dd');
@@ -106,6 +112,7 @@ export class DiagnosticsPanel {
     const st = describeStatus(s, s);
     this.status.textContent = (st.sentence || 'no goal') + (rec.nearSingular && s.status === 'running' ? ' · near-singular (κ large)' : '');
     this.status.dataset.status = s.status;
+    this.live.update(st.code, st.short, st.sentence);
     const settings = `${METHOD_NAMES[s.method]}${s.method === 'dls' ? ` · λ${s.safeguards.includes('variable-damping') ? 'max' : ''} = ${f(s.lambda, 3)}` : ''} · ${describeSafeguards(s.safeguards, s.method)}`;
     this.settingsLine.textContent = settings;
     this.kappa.textContent = f(rec.kappa);
@@ -134,7 +141,7 @@ export class DiagnosticsPanel {
     if (g) {
       const gs = describeStatus(g, s);
       const gl = g.lastStep;
-      this.ghostLine.textContent = `translucent arm, ${METHOD_NAMES[g.method]}${g.method === 'dls' ? ` (λ = ${f(g.lambda, 3)})` : ''}: ${gs.short || 'no goal'} · ‖G − E‖ ${f(g.record.positionError)} · last ‖dΘ‖ ${gl ? f(gl.dThetaRequestedNorm) : '—'}`;
+      this.ghostLine.textContent = `dashed compare arm, ${METHOD_NAMES[g.method]}${g.method === 'dls' ? ` (λ = ${f(g.lambda, 3)})` : ''}: ${gs.short || 'no goal'} · ‖G − E‖ ${f(g.record.positionError)} · last ‖dΘ‖ ${gl ? f(gl.dThetaRequestedNorm) : '—'}`;
       this.ghostLine.dataset.method = g.method;
     }
     this.updateTable(s);

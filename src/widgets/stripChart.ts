@@ -5,6 +5,7 @@
  */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import './stripChart.css';
 
 /** Iterations kept on screen. */
 export const STRIP_LENGTH = 240;
@@ -27,6 +28,23 @@ export function stripValue(v: number): number | null {
   return v < STRIP_FLOOR ? STRIP_FLOOR : v > STRIP_CEILING ? STRIP_CEILING : v;
 }
 
+/**
+ * The y axis's gridlines: decades from ⌊log₁₀ min⌋ to ⌈log₁₀ max⌉, every `stride`-th one (at most
+ * about five lines), always including the top decade. Each one gets a label (logTickLabel).
+ */
+export function logSplits(min: number, max: number): number[] {
+  const out: number[] = [];
+  const lo = Math.floor(Math.log10(Math.max(min, STRIP_FLOOR))), hi = Math.ceil(Math.log10(Math.max(max, STRIP_FLOOR)));
+  const stride = Math.max(1, Math.ceil((hi - lo) / 4));
+  for (let e = hi; e >= lo; e -= stride) out.unshift(10 ** e);
+  return out;
+}
+
+/** A decade's label, "1e-7" (every gridline has one). */
+export function logTickLabel(v: number | null): string {
+  return v == null || !(v > 0) ? '' : `1e${Math.round(Math.log10(v))}`;
+}
+
 export interface SeriesSpec { label: string; color: string; dash?: number[] }
 
 export class StripChart {
@@ -37,9 +55,13 @@ export class StripChart {
 
   constructor(parent: HTMLElement, title: string, private readonly series: SeriesSpec[]) {
     const box = document.createElement('div');
-    box.className = 'strip';
+    // strip-chart: tick labels in the page's text colour (stripChart.css), not the muted grey
+    box.className = 'strip strip-chart';
     parent.append(box);
     this.data = [[], ...series.map(() => [])];
+    // the axes' text: 12 px; 16 px in projector mode (a lecture hall), with room for it
+    const big = document.body.classList.contains('projector');
+    const font = `${big ? 16 : 12}px system-ui, -apple-system, "Segoe UI", sans-serif`;
     this.plot = new uPlot({
       title,
       width: Math.max(160, box.clientWidth || 300),
@@ -48,18 +70,14 @@ export class StripChart {
       cursor: { show: false },
       scales: { x: { time: false }, y: { distr: 3 } },
       axes: [
-        { stroke: 'currentColor', grid: { stroke: '#8884', width: 1 }, ticks: { stroke: '#8884' },
+        { stroke: 'currentColor', font, ...(big ? { size: 40 } : {}), grid: { stroke: '#8886', width: 1 }, ticks: { stroke: '#8886' },
           incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000], values: (_u, vals) => vals.map((v) => (Number.isInteger(v) ? String(v) : '')) },
-        { stroke: 'currentColor', grid: { stroke: '#8884', width: 1 }, ticks: { stroke: '#8884' }, size: 56,
-          // grid lines at every fourth decade only (a log axis otherwise draws every minor tick)
-          splits: (_u, _i, min, max) => {
-            const out: number[] = [];
-            const lo = Math.floor(Math.log10(Math.max(min, STRIP_FLOOR))), hi = Math.ceil(Math.log10(Math.max(max, STRIP_FLOOR)));
-            const stride = Math.max(1, Math.ceil((hi - lo) / 4));
-            for (let e = hi; e >= lo; e -= stride) out.unshift(10 ** e);
-            return out;
-          },
-          values: (_u, vals) => vals.map((v) => (v == null ? '' : `1e${Math.round(Math.log10(v))}`)) },
+        { stroke: 'currentColor', grid: { stroke: '#8886', width: 1 }, ticks: { stroke: '#8886' }, font, size: big ? 64 : 56,
+          // a few decades as gridlines (a log axis otherwise draws every minor tick), each labelled:
+          // uPlot's own log filter would drop the labels of all but some of them
+          splits: (_u, _i, min, max) => logSplits(min, max),
+          filter: (_u, splits) => splits,
+          values: (_u, vals) => vals.map(logTickLabel) },
       ],
       series: [{ label: 'iteration' }, ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, ...(s.dash ? { dash: s.dash } : {}) }))],
     }, this.data as uPlot.AlignedData, box);
@@ -72,10 +90,12 @@ export class StripChart {
     return this.series.map((x) => x.label);
   }
 
-  /** Append one sample: one value per series (NaN and ±∞ leave a gap; see stripValue). */
+  /** Append one sample: one value per series (NaN and ±∞ leave a gap; see stripValue; extra values are dropped). */
   push(values: readonly number[]): void {
     this.data[0].push(this.count++);
-    values.forEach((v, i) => this.data[i + 1].push(stripValue(v)));
+    // one value per series: a sample pushed before the charts are rebuilt for a new compare arm
+    // (its extra values) is cut to the series there are, a missing value is a gap
+    for (let i = 0; i < this.series.length; i++) this.data[i + 1].push(i < values.length ? stripValue(values[i]) : null);
     if (this.data[0].length > STRIP_LENGTH) for (const col of this.data) col.shift();
   }
 

@@ -44,7 +44,8 @@ describe.skipIf(!baseURL)('the planar view', () => {
         const ik = (window as unknown as { ik: { toScreen(p: number[]): { x: number; y: number } } }).ik;
         return { o: ik.toScreen([0, 0, 0]), ex: ik.toScreen([1, 0, 0]), ey: ik.toScreen([0, 1, 0]) };
       });
-      expect(o.y - ey.y).toBeCloseTo(ex.x - o.x, 1);
+      // one scale on both axes, to the rounding of the canvas' size to whole pixels
+      expect(Math.abs((o.y - ey.y) / (ex.x - o.x) - 1)).toBeLessThan(2e-3);
       expect(ex.x - o.x).toBeGreaterThan(20);
       expect(Math.abs(ex.y - o.y)).toBeLessThan(0.5);
       expect(Math.abs(ey.x - o.x)).toBeLessThan(0.5);

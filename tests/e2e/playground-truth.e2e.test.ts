@@ -114,19 +114,19 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
     });
   });
 
-  it('compare follows the method: with pinv chosen the translucent arm runs DLS, and the panel names it', async () => {
+  it('compare follows the method: with pinv chosen the dashed compare arm runs DLS, and the panel names it', async () => {
     await withPage(`${baseURL}?preset=planar2&compare`, async ({ page }) => {
       await waitForIk(page);
       let { s, d } = await settled(page);
       expect(s.ghostMethod).toBe('pinv');
       expect(d.ghostMethod).toBe('pinv');
-      expect(await page.locator('.ghost-line').textContent()).toMatch(/^translucent arm, pseudoinverse/);
+      expect(await page.locator('.ghost-line').textContent()).toMatch(/^dashed compare arm, pseudoinverse/);
       await key(page, 'd');
       ({ s, d } = await settled(page));
       expect(s.method).toBe('pinv');
       expect(s.ghostMethod).toBe('dls');
       expect(d.ghostMethod).toBe('dls');
-      expect(await page.locator('.ghost-line').textContent()).toMatch(/^translucent arm, damped least squares/);
+      expect(await page.locator('.ghost-line').textContent()).toMatch(/^dashed compare arm, damped least squares/);
     });
   });
 

@@ -171,7 +171,7 @@ export class Figure implements FigureHandle {
 /** The line under a figure: its method, λ and safeguards, and the compare arm's method. */
 export function figureSettingsText(s: IKState, o: FigureOptions): string {
   const main = describeSettings({ method: s.method, lambda: s.lambda, safeguards: s.safeguards });
-  const ghost = s.ghost ? ` The translucent arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.` : '';
+  const ghost = s.ghost ? ` The dashed (compare) arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.` : '';
   const step = o.maxStep !== undefined ? ` Steps of at most ‖dX‖ = ${formatNumber(o.maxStep, { digits: 3 })}.` : '';
   return `Runs ${main}.${step}${ghost}`;
 }

@@ -18,6 +18,7 @@ import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { el } from '../../widgets/dom.ts';
+import { StatusLive } from '../../widgets/statusLive.ts';
 
 /**
  * WebGL contexts kept alive at once: a figure that leaves the view pauses and keeps its scene
@@ -52,6 +53,8 @@ export class LessonFigure implements ExerciseFigure {
   private lambdaOut: HTMLOutputElement | null = null;
   private methodSelect: HTMLSelectElement | null = null;
   private statusEl: HTMLElement;
+  /** Announces each change of status once (the status line itself changes every frame, so it is not live). */
+  private readonly statusLive = new StatusLive();
   private readonly settingsEl: HTMLElement;
   private readonly openLink = el('a', '');
   /** Frames drawn (for tests and the stats line). */
@@ -62,7 +65,6 @@ export class LessonFigure implements ExerciseFigure {
     this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
     this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
     this.statusEl = el('p', 'figure-status');
-    this.statusEl.setAttribute('aria-live', 'polite');
     // which method and which safeguards run, from the options themselves (it cannot drift)
     this.settingsEl = element.querySelector<HTMLElement>('.figure-settings') ?? el('p', 'figure-settings');
     this.buildControls();
@@ -200,7 +202,7 @@ export class LessonFigure implements ExerciseFigure {
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
     this.openLink.title = 'The same chain, pose, goal, method and safeguards in the playground';
-    row.append(this.openLink, this.statusEl);
+    row.append(this.openLink, this.statusEl, this.statusLive.element);
     box.append(row);
     if (!this.settingsEl.isConnected) box.append(this.settingsEl);
     this.syncControls();
@@ -225,7 +227,9 @@ export class LessonFigure implements ExerciseFigure {
         : r.positionError < s.tolerance ? 'at the goal' : this.options.solve === 'step' ? 'press Step' : 'iterating';
     }
     this.statusEl.textContent = `${words ? `${words} · ` : ''}κ = ${formatLive(r.kappa, 1)}${s.goal ? ` · ‖G − E‖ = ${formatLive(r.positionError, 3)}` : ''}`;
-    this.statusEl.title = s.status !== 'running' ? describeStatus(s, s).sentence : '';
+    const st = s.goal && this.options.solve !== 'off' ? describeStatus(s, s) : null;
+    this.statusEl.title = st && s.status !== 'running' ? st.sentence : '';
+    this.statusLive.update(st?.code ?? 'running', st?.short ?? '', st?.sentence ?? '');
   }
 
   /** The figure's situation as playground URL state (see src/model/urlState.ts). */

@@ -4,7 +4,7 @@
  * frame. Every control calls a model setter (or a page action); `sync` reads the model's state
  * back into every control in one place, so nothing the panel shows can go stale.
  */
-import GUI, { type Controller } from 'lil-gui';
+import GUI, { type Controller, type NumberController } from 'lil-gui';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import {
@@ -14,6 +14,7 @@ import {
 import { SAFEGUARD_INFO } from '../../solver/ik/index.ts';
 import { FIXED_PRESETS, SNAKE_DEFAULT_LINKS } from '../../solver/presets.ts';
 import type { DisplayToggles } from './view.ts';
+import { type AccessibleSlider, makeSliderAccessible } from '../../widgets/sliderKeys.ts';
 
 /** What the panel asks of the page beyond the model. */
 export interface PanelActions {
@@ -55,6 +56,9 @@ export class Controls {
   private chainCtl: Controller;
   private readonly lambdaCtl: Controller;
   private readonly maxStepCtl: Controller;
+  /** The log sliders as keyboard sliders (lil-gui's own input is hidden for them). */
+  private readonly lambdaSlider: AccessibleSlider;
+  private readonly maxStepSlider: AccessibleSlider;
   private readonly safeguardCtls = new Map<Safeguard, Controller>();
   readonly safeguardsFolder: GUI;
   readonly pathFolder: GUI;
@@ -72,6 +76,10 @@ export class Controls {
     gui.add(v, 'method', Object.fromEntries(IK_METHODS.map((m) => [METHOD_NAMES[m], m]))).name('method (d: DLS ↔ pinv)').onChange((m: string) => this.apply(() => model.setMethod(m as never)));
     this.lambdaCtl = gui.add(v, 'lambda', 0, LAMBDA_SLIDER_STEPS, 1).name('λ').onChange((t: number) => this.apply(() => model.setLambda(lambdaFromSlider(t, model.chain))));
     this.lambdaCtl.domElement.classList.add('log-slider');
+    // its text input is hidden (a log scale reads badly as slider positions): the slider itself
+    // takes the focus and the arrow keys, and says λ in words
+    this.lambdaSlider = makeSliderAccessible((this.lambdaCtl as NumberController).$slider, 'λ, the damping of damped least squares',
+      { min: 0, max: LAMBDA_SLIDER_STEPS, step: 1, page: 20 }, () => v.lambda, (t) => this.lambdaCtl.setValue(t));
     gui.add(v, 'mode', MODES).name('mode').onChange((m: Mode) => this.apply(() => model.setMode(m)));
     this.safeguardsFolder = gui.addFolder('Safeguards (off: the lecture’s iteration)');
     for (const s of SAFEGUARDS) {
@@ -89,6 +97,8 @@ export class Controls {
       this.apply(() => model.setMaxStep(page.maxStep * model.chain.scale));
     });
     this.maxStepCtl.domElement.classList.add('log-slider');
+    this.maxStepSlider = makeSliderAccessible((this.maxStepCtl as NumberController).$slider, 'largest step max ‖dX‖, as a fraction of the reach',
+      { min: 0, max: MAX_STEP_POSITIONS, step: 1, page: 15 }, () => v.maxStep, (t) => this.maxStepCtl.setValue(t));
     gui.add(v, 'toleranceExp', TOLERANCE_EXPONENTS[0], TOLERANCE_EXPONENTS[1], 1).name('tolerance 10^').onChange((e: number) => {
       page.toleranceExp = e;
       this.apply(() => model.setTolerance(toleranceFor(model.chain, e)));
@@ -132,9 +142,11 @@ export class Controls {
     const frac = s.maxStep / s.chain.scale;
     v.maxStep = positionFromMaxStep(frac);
     this.maxStepCtl.name(`max ‖dX‖ = ${formatNumber(frac, { digits: 2 })} × reach`);
+    this.maxStepSlider.update(v.maxStep, `${formatNumber(frac, { digits: 2 })} times the reach`);
     for (const g of SAFEGUARDS) v.safeguards[g] = s.safeguards.includes(g);
     const variable = s.method === 'dls' && s.safeguards.includes('variable-damping');
     this.lambdaCtl.name(s.method === 'dls' ? `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}` : `λ = ${formatNumber(s.lambda, { digits: 3 })} (for DLS)`);
+    this.lambdaSlider.update(v.lambda, `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}${s.method === 'dls' ? '' : ' (used by DLS; the method now is not DLS)'}`);
     this.displayed.lambdaMax = s.lambda;
     this.displayed.method = v.method;
     this.displayed.safeguards = SAFEGUARDS.filter((g) => v.safeguards[g]);

@@ -195,7 +195,7 @@ export class PlaygroundView {
   private legendEntries(s: IKState): LegendEntry[] {
     const th = this.theme, t = this.toggles, css = cssColor;
     const e: LegendEntry[] = [];
-    if (s.goal) e.push({ key: 'goal', label: 'goal G (drag it)', color: css(th.goal), glyph: 'dot' });
+    if (s.goal) e.push({ key: 'goal', label: 'goal G (drag it)', color: css(th.goal), glyph: 'ring' });
     e.push({ key: 'effector', label: 'end effector E', color: css(th.effector), glyph: 'dot' });
     e.push({ key: 'joints', label: 'joints (along their axes uⱼ)', color: css(th.joint), glyph: 'bar' });
     e.push({ key: 'links', label: 'links', color: css(th.link), glyph: 'line' });

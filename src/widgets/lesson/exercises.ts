@@ -45,6 +45,23 @@ export interface ExerciseOptions {
   onChange(): void;
 }
 
+/**
+ * A choice whose text is only a formula ("$\\Omega_{nz}$") has no accessible name by the ARIA
+ * rules axe follows (no name from the content of role="math"): name it with the formula's
+ * MathML text (KaTeX's, without the TeX annotation), e.g. "Ωnz".
+ */
+function nameMathOnlyChoice(input: HTMLInputElement): void {
+  const text = input.closest('label')?.querySelector(':scope > span:not(.ex-choice-feedback)');
+  if (!text || !text.querySelector('.katex')) return;
+  const clone = text.cloneNode(true) as HTMLElement;
+  clone.querySelectorAll('.katex').forEach((k) => k.remove());
+  if (clone.textContent!.trim()) return;
+  const spoken = [...text.querySelectorAll('.katex-mathml math')]
+    .map((m) => [...m.querySelectorAll('semantics > :not(annotation)')].map((e) => e.textContent ?? '').join(''))
+    .join(' ').trim();
+  if (spoken) input.setAttribute('aria-label', spoken);
+}
+
 export function setupExercise(section: HTMLElement, o: ExerciseOptions): ExerciseController {
   const id = section.dataset.exercise!, kind = section.dataset.kind!;
   const opt = (k: string) => section.getAttribute(`data-opt-${k}`);
@@ -54,6 +71,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   const badge = section.querySelector<HTMLElement>('.ex-state')!;
   const input = section.querySelector<HTMLInputElement>('.ex-numeric input');
   const choices = [...section.querySelectorAll<HTMLInputElement>('.ex-choice input')];
+  for (const c of choices) nameMathOnlyChoice(c);
   const hints = [...section.querySelectorAll<HTMLElement>('.ex-hint')];
   const wrongs = [...section.querySelectorAll<HTMLElement>('.ex-wrong')];
   const rights = [...section.querySelectorAll<HTMLElement>('.ex-right')];
