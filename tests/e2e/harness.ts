@@ -279,3 +279,16 @@ export async function waitForStableCanvas(page: Page, selector = '#stage canvas'
     return (w.__stable?.count ?? 0) >= need;
   }, { sel: selector, need: frames }, { timeout, polling: 'raf' });
 }
+
+/**
+ * A mouse drag across the scene's canvas from one point to another, each given as fractions of
+ * the canvas' width and height (0..1), in `steps` moves; then two frames so its effect is drawn.
+ */
+export async function dragOnCanvas(page: Page, from: [number, number], to: [number, number], steps = 8, selector = '#stage canvas'): Promise<void> {
+  const box = (await page.locator(selector).boundingBox())!;
+  await page.mouse.move(box.x + box.width * from[0], box.y + box.height * from[1]);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * to[0], box.y + box.height * to[1], { steps });
+  await page.mouse.up();
+  await nextFrames(page, 2);
+}

@@ -6,7 +6,7 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { axeSerious, canvasImage, nextFrames, screenshot, waitForStableCanvas, withPage, type RGBAImage } from './harness.ts';
+import { axeSerious, canvasImage, dragOnCanvas, nextFrames, screenshot, waitForStableCanvas, withPage, type RGBAImage } from './harness.ts';
 import { toScreen, waitForIk, type Vec3 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -82,12 +82,7 @@ describe.skipIf(!baseURL)('the planar view', () => {
       // no orbit: a drag on empty canvas leaves the view as it was
       await nextFrames(page, 2);
       const before = await toScreen(page, [1, 0, 0]);
-      const box = (await page.locator('#stage canvas').boundingBox())!;
-      await page.mouse.move(box.x + box.width * 0.85, box.y + box.height * 0.2);
-      await page.mouse.down();
-      await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.5, { steps: 8 });
-      await page.mouse.up();
-      await nextFrames(page, 2);
+      await dragOnCanvas(page, [0.85, 0.2], [0.6, 0.5]);
       const after = await toScreen(page, [1, 0, 0]);
       expect(after.x).toBeCloseTo(before.x, 3);
       expect(after.y).toBeCloseTo(before.y, 3);

@@ -5,7 +5,7 @@
  * compare arm, no orientation goal, the default view and display, no trail or charts).
  */
 import { describe, expect, inject, it } from 'vitest';
-import { axeSerious, nextFrames, screenshot, waitForStableCanvas, withPage } from './harness.ts';
+import { axeSerious, dragOnCanvas, nextFrames, screenshot, waitForStableCanvas, withPage } from './harness.ts';
 import { toScreen, waitForIk, type IkWindow, type Vec3 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -24,12 +24,7 @@ describe.skipIf(!baseURL)('Reset view and Reset all', () => {
       const home = await toScreen(page, p);
       const before = await page.evaluate(() => (window as unknown as W).ik.state());
       // orbit: a drag on empty canvas, far from the goal
-      const box = (await page.locator('#stage canvas').boundingBox())!;
-      await page.mouse.move(box.x + box.width * 0.1, box.y + box.height * 0.15);
-      await page.mouse.down();
-      await page.mouse.move(box.x + box.width * 0.4, box.y + box.height * 0.35, { steps: 10 });
-      await page.mouse.up();
-      await nextFrames(page, 2);
+      await dragOnCanvas(page, [0.1, 0.15], [0.4, 0.35], 10);
       const moved = await toScreen(page, p);
       expect(Math.hypot(moved.x - home.x, moved.y - home.y)).toBeGreaterThan(20);
       await page.locator('#btn-reset-view').click();
