@@ -48,7 +48,7 @@ export class SceneLabels {
 }
 
 /** The glyphs a legend entry can show (drawn in CSS in the entry's colour). */
-export type LegendGlyph = 'dot' | 'ring' | 'bar' | 'line' | 'dashed' | 'arrow' | 'ellipse' | 'area';
+export type LegendGlyph = 'dot' | 'ring' | 'block' | 'line' | 'dashed' | 'arrow' | 'ellipse' | 'area';
 
 export interface LegendEntry {
   /** A stable key (data-key, for tests). */

@@ -79,6 +79,17 @@ describe.skipIf(!baseURL)('the planar view', () => {
       const keys = await page.$$eval('#stage .scene-legend li', (els) => els.map((e) => (e as HTMLElement).dataset.key));
       expect(keys).toEqual(expect.arrayContaining(['goal', 'effector', 'joints', 'links', 'ellipse', 'trail', 'workspace']));
       expect(await page.locator('#stage .scene-legend li[data-key="workspace"]').textContent()).toContain('r ≤ ‖E − P₁‖ ≤ R');
+      // every entry shows its glyph, here and in present mode (whose rules hide the header, .bar)
+      const glyphSizes = () => page.$$eval('#stage .scene-legend .legend-glyph', (els) => els.map((e) => {
+        const r = e.getBoundingClientRect(), b = getComputedStyle(e, '::before');
+        return { w: r.width, h: r.height, before: b.content !== 'none' && b.display !== 'none' };
+      }));
+      for (const g of await glyphSizes()) expect(g.w > 0 && g.h > 0 && g.before, JSON.stringify(g)).toBe(true);
+      await page.locator('#btn-present').click();
+      await nextFrames(page, 2);
+      for (const g of await glyphSizes()) expect(g.w > 0 && g.h > 0 && g.before, `present mode: ${JSON.stringify(g)}`).toBe(true);
+      await page.keyboard.press('Escape');
+      await nextFrames(page, 2);
       // no orbit: a drag on empty canvas leaves the view as it was
       await nextFrames(page, 2);
       const before = await toScreen(page, [1, 0, 0]);

@@ -197,7 +197,7 @@ export class PlaygroundView {
     const e: LegendEntry[] = [];
     if (s.goal) e.push({ key: 'goal', label: 'goal G (drag it)', color: css(th.goal), glyph: 'ring' });
     e.push({ key: 'effector', label: 'end effector E', color: css(th.effector), glyph: 'dot' });
-    e.push({ key: 'joints', label: 'joints (along their axes uⱼ)', color: css(th.joint), glyph: 'bar' });
+    e.push({ key: 'joints', label: 'joints (along their axes uⱼ)', color: css(th.joint), glyph: 'block' });
     e.push({ key: 'links', label: 'links', color: css(th.link), glyph: 'line' });
     if (s.mode === 'step') e.push({ key: 'dx', label: 'the next step dX', color: css(th.step ?? th.highlight), glyph: 'arrow' });
     if (t.ellipsoid) e.push({ key: 'ellipse', label: s.chain.planar ? 'manipulability ellipse' : 'manipulability ellipsoid', color: css(th.ellipsoid), glyph: 'ellipse' });
