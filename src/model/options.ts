@@ -6,6 +6,7 @@
 import type { Chain } from '../solver/chain.ts';
 import { IK_METHODS, type IKMethod, SAFEGUARDS, type Safeguard, defaultLambda, defaultTolerance } from '../solver/ik/index.ts';
 import { PRESET_KEY_HELP, parsePresetKey } from '../solver/presets.ts';
+import { MIN_NORMAL, isSubnormal } from '../solver/linalg.ts';
 
 export type Mode = 'live' | 'step' | 'pause';
 export const MODES: readonly Mode[] = ['live', 'step', 'pause'];
@@ -89,11 +90,7 @@ export class SettingError extends RangeError {
  * precision), and it is how an overflowed or corrupted computation arrives, so it is named rather
  * than quietly treated as the 0 it rounds to.
  */
-export const MIN_NORMAL = 2 ** -1022;
-
-function subnormal(x: number): boolean {
-  return x !== 0 && Math.abs(x) < MIN_NORMAL;
-}
+export { MIN_NORMAL };
 
 const SUBNORMAL_HELP = `0 or a normal double, of magnitude at least 2^-1022 = ${MIN_NORMAL}`;
 
@@ -131,7 +128,7 @@ export function checkNumber(v: unknown, field: string, lo: number, hi: number): 
   // typeof first: a string "0.1" or a Number object is refused, not coerced
   if (typeof v !== 'number' || !Number.isFinite(v)) throw new SettingError(field, `expected a finite number (got ${shown(v)})`);
   if (v < lo || v > hi) throw new SettingError(field, `expected a number from ${lo} to ${hi} (got ${v})`);
-  if (subnormal(v)) throw new SettingError(field, `expected ${SUBNORMAL_HELP} (got ${v}, a subnormal)`);
+  if (isSubnormal(v)) throw new SettingError(field, `expected ${SUBNORMAL_HELP} (got ${v}, a subnormal)`);
   return v;
 }
 
@@ -150,7 +147,7 @@ export function checkVector(v: unknown, lengths: readonly number[], field: strin
   for (let i = 0; i < a.length; i++) {
     const x = a[i];
     if (typeof x !== 'number' || !Number.isFinite(x)) throw new SettingError(`${field}[${i}]`, `expected a finite number (got ${shown(x)})`);
-    if (subnormal(x)) throw new SettingError(`${field}[${i}]`, `expected ${SUBNORMAL_HELP} (got ${x}, a subnormal)`);
+    if (isSubnormal(x)) throw new SettingError(`${field}[${i}]`, `expected ${SUBNORMAL_HELP} (got ${x}, a subnormal)`);
     out.push(x);
   }
   return out;

@@ -10,7 +10,8 @@
  */
 import { IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import { PRESET_KEY_HELP, SNAKE_MAX_LINKS, SNAKE_MIN_LINKS, parsePresetKey } from '../solver/presets.ts';
-import { MAX_JOINTS, SUPPORTED_EXTENT } from '../solver/chain.ts';
+import { MAX_JOINTS, SUPPORTED_EXTENT, shortNumber } from '../solver/chain.ts';
+import { MIN_NORMAL, isSubnormal } from '../solver/linalg.ts';
 import { COMPARE_SETTINGS, type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, MODES, type Mode } from './options.ts';
 import { MAX_COORDINATE_FACTOR } from './ikModel.ts';
 
@@ -64,7 +65,7 @@ export const KNOWN_PARAMS: readonly string[] = [
  * precision, and as a length, a step or a damping it means nothing but "not quite zero" (a
  * largest step of 1e-320 leaves the arm where it is forever). Such values are refused everywhere.
  */
-export const MIN_NORMAL = 2.2250738585072014e-308;
+export { MIN_NORMAL };
 /**
  * λ from a URL: 0, or LAMBDA_RANGE (absolute). The top is the largest λ the model takes for any
  * supported chain (LAMBDA_MAX_FACTOR × the largest scale, SUPPORTED_EXTENT); link.ts then holds
@@ -84,7 +85,7 @@ export const MAX_JOINT_VALUE = MAX_COORDINATE_FACTOR;
 export const MAX_QUATERNION_COMPONENT = 1e3;
 /** A bound in a message: 1000, 1e-12, 1e10. */
 export function bound(x: number): string {
-  return x !== 0 && (Math.abs(x) >= 1e5 || Math.abs(x) < 1e-3) ? x.toExponential().replace('e+', 'e') : String(x);
+  return shortNumber(x);
 }
 /** "0, or of magnitude from MIN_NORMAL to max", for messages. */
 const magnitudes = (max: number) => `each 0 or of magnitude from 2.2e-308 to ${bound(max)}`;
@@ -101,7 +102,7 @@ function numbers(text: string, max: number, maxLength: number): number[] | null 
     const v = Number(t);
     if (!Number.isFinite(v)) return null;
     // subnormal: see MIN_NORMAL
-    if (v !== 0 && Math.abs(v) < MIN_NORMAL) return null;
+    if (isSubnormal(v)) return null;
     out.push(v);
   }
   return out;

@@ -96,8 +96,8 @@ function optionalName(v: unknown, path: string): string | undefined {
   return v;
 }
 
-/** A short number for messages: 4 significant digits. */
-function short(x: number): string {
+/** A short number for messages: 4 significant digits, exponent form beyond 10⁵ and below 10⁻³ (1e150, 0.5, 1e-12). */
+export function shortNumber(x: number): string {
   const v = Number(x.toPrecision(4)), a = Math.abs(v);
   return a !== 0 && (a >= 1e5 || a < 1e-3) ? v.toExponential().replace('e+', 'e') : String(v);
 }
@@ -105,7 +105,7 @@ function short(x: number): string {
 /** A length of the spec: finite, and within ±SUPPORTED_EXTENT (the range's absolute bound). */
 function checkLength(x: number, path: string): void {
   if (!(Math.abs(x) <= SUPPORTED_EXTENT)) {
-    throw new ChainSpecError(path, `must be within ±${short(SUPPORTED_EXTENT)} length units, the supported range (got ${x})`);
+    throw new ChainSpecError(path, `must be within ±${shortNumber(SUPPORTED_EXTENT)} length units, the supported range (got ${x})`);
   }
 }
 
@@ -234,8 +234,8 @@ export function extentLimit(scale: number): number {
 function checkRange(spec: NormalizedChainSpec): void {
   const L = chainLengths(spec);
   if (L.links > 0 && !(L.links >= MIN_SCALE)) {
-    throw new ChainSpecError('', `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ‖tool.xyz‖ is ${short(L.links)}; ` +
-      `the supported range is s ≥ ${short(MIN_SCALE)} (or s = 0: no fixed lengths at all)`);
+    throw new ChainSpecError('', `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ‖tool.xyz‖ is ${shortNumber(L.links)}; ` +
+      `the supported range is s ≥ ${shortNumber(MIN_SCALE)} (or s = 0: no fixed lengths at all)`);
   }
   const limit = extentLimit(L.scale);
   if (L.extent <= limit) return;
@@ -247,8 +247,8 @@ function checkRange(spec: NormalizedChainSpec): void {
   for (const p of parts) if (p[1] > worst[1]) worst = p;
   const what = worst[1] > L.links ? worst[0] : 'the link lengths (joints[j].origin.xyz, tool.xyz)';
   throw new ChainSpecError('', `${what} put the chain out of the supported range: its extent ‖base.xyz‖ + ‖joints[0].origin.xyz‖ + s + ` +
-    `the prismatic travel is ${short(L.extent)}, and a chain of scale s = ${short(L.scale)} may extend at most ` +
-    `${short(SUPPORTED_EXTENT)}·min(1, s) = ${short(limit)} from the world origin`);
+    `the prismatic travel is ${shortNumber(L.extent)}, and a chain of scale s = ${shortNumber(L.scale)} may extend at most ` +
+    `${shortNumber(SUPPORTED_EXTENT)}·min(1, s) = ${shortNumber(limit)} from the world origin`);
 }
 
 /** Convert back to a plain ChainSpec (for export, URLs and copies). */
@@ -394,7 +394,7 @@ export class Chain {
       }
       if (this.types[j] === JOINT_PRISMATIC && !(Math.abs(theta[j]) <= extentLimit(this.scale))) {
         throw new RangeError(`${what}[${j}] (joint "${this.jointNames[j]}") is ${theta[j]}; a prismatic joint's value must lie within ` +
-          `±${short(extentLimit(this.scale))} (${short(SUPPORTED_EXTENT)}·min(1, s), the supported range)`);
+          `±${shortNumber(extentLimit(this.scale))} (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), the supported range)`);
       }
     }
   }

@@ -60,11 +60,17 @@ export const NORM_SCALE_BIG = 2 ** -538;
 const MAX_DOUBLE = Number.MAX_VALUE;
 
 /**
- * The smallest normal double, 2⁻¹⁰²². A plain sum of squares at or above it (and finite) is as
- * good as a scaled one: a square that underflowed to a subnormal or to 0 is off by at most
+ * The smallest normal double, 2⁻¹⁰²², the one definition (the SVD's thresholds, the pages'
+ * refusal of subnormal input). In norm2Into: a plain sum of squares at or above it (and finite)
+ * is as good as a scaled one: a square that underflowed to a subnormal or to 0 is off by at most
  * 2⁻¹⁰⁷⁵ = 2⁻⁵³·2⁻¹⁰²², half an ulp of the sum.
  */
-const MIN_NORMAL = 2 ** -1022;
+export const MIN_NORMAL = 2 ** -1022;
+
+/** Whether x is subnormal: non-zero and of magnitude below MIN_NORMAL. */
+export function isSubnormal(x: number): boolean {
+  return x !== 0 && Math.abs(x) < MIN_NORMAL;
+}
 
 /**
  * ‖x‖₂ of `len` entries of `a` from offset o with stride `stride`, into out[at], exact to a few

@@ -16,7 +16,7 @@
  * ‖G − P₁‖ > R or ‖G − P₁‖ < r is provably out of reach; so is a goal off a planar chain's plane.
  * This is the lecture's "fully extended … and the goal is still out of reach", made a proof.
  */
-import { type Chain, JOINT_PRISMATIC, SUPPORTED_EXTENT, extentLimit } from './chain.ts';
+import { type Chain, JOINT_PRISMATIC, SUPPORTED_EXTENT, extentLimit, shortNumber } from './chain.ts';
 import { hypot3 } from './linalg.ts';
 
 /** Task rows m: 2 or 3 for a planar chain, 3 or 6 for a spatial one. */
@@ -165,8 +165,8 @@ export function checkGoalPosition(chain: Chain, goal: ArrayLike<number>, what = 
   const lim = goalLimit(chain);
   for (let i = 0; i < 3; i++) {
     if (!(Math.abs(goal[i]) <= lim)) {
-      throw new RangeError(`${what}[${i}] is ${goal[i]}; goals are supported within ±${lim.toExponential().replace('e+', 'e')}` +
-        (chain.reach === Infinity ? ` for a chain with unlimited prismatic travel (${SUPPORTED_EXTENT.toExponential().replace('e+', 'e')}·min(1, s), its supported extent)` : ''));
+      throw new RangeError(`${what}[${i}] is ${goal[i]}; goals are supported within ±${shortNumber(lim)}` +
+        (chain.reach === Infinity ? ` for a chain with unlimited prismatic travel (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), its supported extent)` : ''));
     }
   }
 }

@@ -58,6 +58,8 @@ export class PlaygroundView {
   private readonly legend: Legend;
   /** The canvas size and view the labels were laid out for. */
   private laidOut = '';
+  /** The switches the legend was last built for (legendEntries). */
+  private legendKey = '';
 
   constructor(container: HTMLElement, private readonly theme: Theme, private readonly model: IKModel, private readonly toggles: DisplayToggles,
     events: { onContextLost: () => void; onContextRestored: () => void }) {
@@ -146,7 +148,10 @@ export class PlaygroundView {
       arm.showJointSteps(s.mode === 'step' ? s.record : null, s.frames);
       this.syncGhost(s);
       this.syncOrientation(s);
-      this.legend.update(this.legendEntries(s));
+      // the entries depend on a few switches only: rebuilt when one of them changes, not per frame
+      const t2 = this.toggles;
+      const key = `${+!!s.goal}${+(s.mode === 'step')}${+t2.ellipsoid}${+t2.singular}${+t2.trail}${s.ghost?.method ?? '-'}${this.planar ? (this.planar.inner > 0 ? 2 : 1) : 0}${+!!s.chain.planar}`;
+      if (key !== this.legendKey) { this.legendKey = key; this.legend.update(this.legendEntries(s)); }
     }
     this.stage.render();
   }

@@ -4,7 +4,7 @@
  * the floating-point format (IEEE 754 binary64: ε = 2⁻⁵², smallest normal 2⁻¹⁰²², smallest
  * subnormal 2⁻¹⁰⁷⁴, largest finite (2 − ε)·2¹⁰²³).
  */
-import { EPS } from '../linalg.ts';
+import { EPS, MIN_NORMAL } from '../linalg.ts';
 
 /** Sweep cap; LAPACK dgesvj uses 30. Jacobi converges quadratically, so 5–10 is typical. */
 export const MAX_SWEEPS = 40;
@@ -20,8 +20,8 @@ export const NORM_RECOMPUTE_RATIO = 0.01;
 /** Default relative rank cut-off for `rank`: σ_i counts when σ_i > rcond · σ_max. */
 export const DEFAULT_RANK_RCOND = 1e-12;
 
-/** The smallest positive normal double, 2⁻¹⁰²². */
-export const MIN_NORMAL = 2 ** -1022;
+/** The smallest positive normal double, 2⁻¹⁰²² (linalg.ts). */
+export { MIN_NORMAL };
 /** The exponent of the smallest subnormal double: 2⁻¹⁰⁷⁴ = Number.MIN_VALUE. */
 export const MIN_SUBNORMAL_EXPONENT = -1074;
 
