@@ -40,8 +40,6 @@ export class SceneLabels {
     });
   }
 
-  get count(): number { return this.spans.filter((s) => !s.hidden).length; }
-
   set visible(on: boolean) { this.root.hidden = !on; }
 
   dispose(): void { this.root.remove(); }

@@ -77,11 +77,6 @@ export class PlaygroundView {
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
   get viewKind(): 'planar' | '3d' { return this.stage.planar ? 'planar' : '3d'; }
 
-  /** The planar view's tick labels shown now (for tests: text and CSS pixels in the scene's box). */
-  tickLabels(): { text: string; x: number; y: number }[] {
-    return this.lastLabels.map((l) => ({ text: l.text, x: l.x, y: l.y }));
-  }
-  private lastLabels: SceneLabel[] = [];
 
   /** Frame the chain again as the view toggle says (the planar view, or the 3-D view): Reset view. */
   resetView(): void {
@@ -172,7 +167,7 @@ export class PlaygroundView {
     this.planeAxes?.dispose();
     this.planeAxes = null;
     this.labels.visible = on;
-    if (!on || !f) { this.lastLabels = []; this.labels.set([]); return; }
+    if (!on || !f) { this.labels.set([]); return; }
     const halfW = f.halfHeight * aspect;
     // the view's extent along each axis, in the axis' own coordinate from the plane's origin
     const off = f.center.clone().sub(f.origin), cr = off.dot(f.right), cu = off.dot(f.up);
@@ -192,7 +187,6 @@ export class PlaygroundView {
     for (const t of tu) if (t !== 0) labels.push({ text: formatTick(t), ...at(0, t), anchor: 'left' });
     labels.push({ text: f.names[0], ...at(cr + 0.97 * halfW, 0), anchor: 'above', cls: 'axis-name' });
     labels.push({ text: f.names[1], ...at(0, cu + 0.95 * f.halfHeight), anchor: 'right', cls: 'axis-name' });
-    this.lastLabels = labels;
     this.labels.set(labels);
   }
 
