@@ -7,20 +7,11 @@
 import type { PlaygroundState } from '../../model/urlState.ts';
 import { stateDocument, writeLink } from '../../model/link.ts';
 import type { Notice } from '../../widgets/notice.ts';
+import { downloadText } from '../../widgets/dom.ts';
 
 /** The page's own address for a query (no origin or path from anything but location). */
 export function pageURL(query: string): string {
   return `${location.origin}${location.pathname}?${query}`;
-}
-
-/** Save `text` as a file (a Blob behind a temporary object URL). */
-function download(name: string, text: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  a.click();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
 /** The file name of a state download: the chain's name, reduced to safe characters. */
@@ -35,7 +26,7 @@ export function bindCopyLink(button: HTMLElement, notice: Notice, state: () => {
     const { state: s, chainName } = state();
     const w = await writeLink(s);
     if (!w.ok) {
-      notice.show([w.message], [{ label: 'Download the state as JSON', run: () => download(fileName(s, chainName), stateDocument(s)) }]);
+      notice.show([w.message], [{ label: 'Download the state as JSON', run: () => downloadText(fileName(s, chainName), stateDocument(s), 'application/json') }]);
       return;
     }
     const link = pageURL(w.query);

@@ -12,6 +12,7 @@ import { formatNumber } from '../../model/format.ts';
 import { IK_METHODS } from '../../solver/ik/index.ts';
 import { replayGoalPath, replayToCSV, replayToJSON } from '../../solver/replay.ts';
 import type { Vec3 } from '../../solver/types.ts';
+import { downloadText } from '../../widgets/dom.ts';
 
 export type ReplayFormat = 'csv' | 'json';
 export const REPLAY_FORMATS: readonly ReplayFormat[] = ['csv', 'json'];
@@ -101,12 +102,7 @@ export class GoalPaths {
   private download(format: ReplayFormat): void {
     const r = this.replay(format);
     const s = this.model.state();
-    const url = URL.createObjectURL(new Blob([r.text], { type: format === 'csv' ? 'text/csv' : 'application/json' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = `ik-${s.chain.name}-${r.samples}-samples.${format}`;
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
+    downloadText(`ik-${s.chain.name}-${r.samples}-samples.${format}`, r.text, format === 'csv' ? 'text/csv' : 'application/json');
     this.notify([`Replayed ${r.samples} goal samples with ${r.labels.join(', ')}: ${r.rows} iterations exported as ${format.toUpperCase()}.`]);
   }
 }
