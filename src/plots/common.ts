@@ -24,6 +24,19 @@ export function syncPlotFonts(): void {
 }
 /** Largest devicePixelRatio used for the backing store. */
 export const MAX_DPR = 2;
+/** While a plot is drawn for an image (plotAtScale), its backing store's pixels per CSS pixel; else 0. */
+let imageScale = 0;
+/** Each plot's canvas → its draw at a scale (plotShell registers it). */
+const atScale = new WeakMap<HTMLCanvasElement, (scale: number) => HTMLCanvasElement>();
+
+/**
+ * A copy of a plot drawn again at `scale` pixels per CSS pixel (Save image keeps the plots
+ * sharp this way), or null for a canvas that is not a plot's. The plot redraws at the screen's
+ * resolution at its next frame.
+ */
+export function plotAtScale(canvas: HTMLCanvasElement, scale: number): HTMLCanvasElement | null {
+  return atScale.get(canvas)?.(scale) ?? null;
+}
 
 /** The plot's own element inside ctx.el (removed again by dispose). */
 export function plotRoot(ctx: PlotContext, kind: PlotKind): HTMLDivElement {
@@ -169,7 +182,7 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
     get height() { return height; },
     begin() {
       const w = ro ? observed : measure(), h = Math.max(80, Math.round(o.height(w)));
-      const dpr = Math.min(Math.max(typeof window !== 'undefined' ? window.devicePixelRatio || 1 : 1, 1), MAX_DPR);
+      const dpr = imageScale || Math.min(Math.max(typeof window !== 'undefined' ? window.devicePixelRatio || 1 : 1, 1), MAX_DPR);
       const bw = Math.round(w * dpr), bh = Math.round(h * dpr);
       if (canvas.width !== bw || canvas.height !== bh) { canvas.width = bw; canvas.height = bh; }
       if (canvas.style.height !== `${h}px`) canvas.style.height = `${h}px`;
@@ -221,6 +234,19 @@ export function plotShell(ctx: PlotContext, kind: PlotKind, o: Omit<PlotCanvasOp
   const loop = frameLoop(draw);
   const canvas = plotCanvas(root, { ...o, colors: ctx.colors, onResize: () => loop.request() });
   if (!canvas) { root.remove(); loop.dispose(); return null; }
+  atScale.set(canvas.canvas, (scale) => {
+    imageScale = scale;
+    try {
+      draw();
+      const copy = document.createElement('canvas');
+      copy.width = canvas.canvas.width; copy.height = canvas.canvas.height;
+      copy.getContext('2d')?.drawImage(canvas.canvas, 0, 0);
+      return copy;
+    } finally {
+      imageScale = 0;
+      loop.request();
+    }
+  });
   return {
     root, canvas, loop,
     finish({ source, onChange, cleanup = [] }) {

@@ -162,6 +162,30 @@ export class Stage {
     this.renderer.render(this.scene, this.camera);
   }
 
+  /**
+   * The scene drawn once more at `scale` pixels per CSS pixel and copied to a 2D canvas (Save
+   * image); or null while the context is lost. The renderer is back at its own pixel ratio, and
+   * the screen redrawn, before this returns. The browser may give a smaller drawing buffer than
+   * asked for (its largest): the copy has the size it got.
+   */
+  renderAt(scale: number): HTMLCanvasElement | null {
+    if (this.contextLost) return null;
+    const r = this.renderer, own = r.getPixelRatio(), gl = r.getContext();
+    const out = document.createElement('canvas');
+    try {
+      r.setPixelRatio(scale);
+      r.render(this.scene, this.camera);
+      // copied in the same task as the render: the drawing buffer is not cleared before then
+      out.width = gl.drawingBufferWidth;
+      out.height = gl.drawingBufferHeight;
+      out.getContext('2d')?.drawImage(r.domElement, 0, 0);
+    } finally {
+      r.setPixelRatio(own);
+      r.render(this.scene, this.camera);
+    }
+    return out;
+  }
+
   /** Client (CSS pixel) coordinates of a world point. */
   toScreen(p: Vector3): { x: number; y: number } {
     const v = p.clone().project(this.camera);

@@ -44,6 +44,8 @@ function setup(key: string): void {
     frameStats: () => ({ frames: 0, solverMsP95: 0, fps: 0 }),
     rendererInfo: () => ({}),
     replay: (format) => { hostCalls.push(`replay ${format}`); return paths.replay(format).text; },
+    exportPNG: () => { hostCalls.push('exportPNG'); return 'data:image/png;base64,'; },
+    embedCode: async () => { hostCalls.push('embedCode'); return '<iframe></iframe>'; },
     display: () => ({}),
   };
   (globalThis as { window?: unknown }).window = {};
@@ -147,7 +149,7 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
   });
 
   it('methods that take no arguments refuse them, rather than ignore them', () => {
-    for (const name of ['step', 'solve', 'state', 'display', 'theta', 'goal', 'endEffector', 'diagnostics', 'compareState', 'gizmo', 'stateURL', 'frameStats', 'rendererInfo', 'chainJSON']) {
+    for (const name of ['step', 'solve', 'state', 'display', 'theta', 'goal', 'endEffector', 'diagnostics', 'compareState', 'gizmo', 'stateURL', 'frameStats', 'rendererInfo', 'chainJSON', 'exportPNG', 'embedCode']) {
       refused(name, [10], `ik.${name}`, new RegExp(`^ik\\.${name}: takes no arguments \\(got 1\\)$`));
     }
     const version = () => (ik.state() as { version: number }).version;

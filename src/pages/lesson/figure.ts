@@ -18,6 +18,8 @@ import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { el } from '../../widgets/dom.ts';
+import { copyText, embedCode, embedURL } from '../../widgets/embed.ts';
+import { downloadDataURL, exportScale, imageFileName, snapshot, toPNG } from '../../widgets/imageExport.ts';
 import { StatusLive } from '../../widgets/statusLive.ts';
 
 /**
@@ -57,6 +59,8 @@ export class LessonFigure implements ExerciseFigure {
   private readonly statusLive = new StatusLive();
   private readonly settingsEl: HTMLElement;
   private readonly openLink = el('a', '');
+  /** Copy embed code's box: the iframe HTML, readonly, and whether it was copied. */
+  private readonly embedBox = el('p', 'figure-embed-code');
   /** Frames drawn (for tests and the stats line). */
   framesDrawn = 0;
 
@@ -194,7 +198,10 @@ export class LessonFigure implements ExerciseFigure {
       this.methodSelect = sel;
     }
     const btn = (text: string, f: () => void, cls: string) => {
-      const b = el('button', cls, text); b.type = 'button'; b.addEventListener('click', f); row.append(b); return b;
+      const b = el('button', cls, text); b.type = 'button'; b.addEventListener('click', f); row.append(b);
+      // the figure's image leaves the buttons out
+      b.dataset.snapshot = 'skip';
+      return b;
     };
     if (c.has('step') || this.options.solve === 'step') btn('Step', () => this.stepOnce(), 'figure-step');
     if (c.has('play') && this.config.path) btn('Play the path', () => void this.play(), 'figure-play');
@@ -202,8 +209,13 @@ export class LessonFigure implements ExerciseFigure {
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
     this.openLink.title = 'The same chain, pose, goal, method and safeguards in the playground';
+    btn('Save image', () => this.saveImage(), 'figure-image').title = 'A PNG of this figure at twice the screen’s resolution, for slides';
+    btn('Copy embed code', () => void this.copyEmbed(), 'figure-embed').title = 'An iframe of this figure alone, for a slide deck or a web page';
+    this.openLink.dataset.snapshot = 'skip';
     row.append(this.openLink, this.statusEl, this.statusLive.element);
-    box.append(row);
+    this.embedBox.hidden = true;
+    this.embedBox.dataset.snapshot = 'skip';
+    box.append(row, this.embedBox);
     if (!this.settingsEl.isConnected) box.append(this.settingsEl);
     this.syncControls();
   }
@@ -230,6 +242,49 @@ export class LessonFigure implements ExerciseFigure {
     const st = s.goal && this.options.solve !== 'off' ? describeStatus(s, s) : null;
     this.statusEl.title = st && s.status !== 'running' ? st.sentence : '';
     this.statusLive.update(st?.code ?? 'running', st?.short ?? '', st?.sentence ?? '');
+  }
+
+  /**
+   * The figure as a PNG data URL: its scene (drawn again at the image's scale), its sliders,
+   * status, settings and caption as shown, at twice the device's pixels (src/widgets/imageExport.ts).
+   */
+  exportPNG(): string {
+    const r = this.element.getBoundingClientRect();
+    const scale = exportScale(r.width, r.height);
+    const scene = this.scene;
+    return toPNG(snapshot([{ element: this.element, x: 0, y: 0 }], {
+      width: r.width, height: r.height, scale,
+      background: getComputedStyle(document.body).backgroundColor,
+      source: (c, k) => (scene && c === scene.canvas ? scene.renderAt(k) : null),
+    }));
+  }
+
+  private saveImage(): void {
+    const lesson = document.querySelector('main')?.dataset.lesson ?? 'lesson';
+    downloadDataURL(imageFileName(`${lesson} ${this.id}`), this.exportPNG());
+  }
+
+  /** The iframe HTML of this figure alone (this page with ?embed=<id>). */
+  embedCode(): string {
+    const title = document.querySelector('h1')?.textContent?.trim() || document.title;
+    return embedCode(embedURL('embed', this.id), `${title}: figure ${this.id}`);
+  }
+
+  /** Copy embed code: to the clipboard, and shown under the buttons to select by hand. */
+  private async copyEmbed(): Promise<void> {
+    const code = this.embedCode();
+    const input = el('input', '');
+    input.readOnly = true;
+    input.value = code;
+    input.setAttribute('aria-label', 'Embed code of this figure (an iframe)');
+    const copied = await copyText(code);
+    const said = el('span', 'figure-embed-said', copied
+      ? 'Copied: paste it into a slide or web page as HTML.'
+      : 'Select and copy this code (the browser did not allow the clipboard):');
+    said.setAttribute('role', 'status');
+    this.embedBox.replaceChildren(said, input);
+    this.embedBox.hidden = false;
+    if (!copied) { input.focus(); input.select(); }
   }
 
   /** The figure's situation as playground URL state (see src/model/urlState.ts). */

@@ -24,6 +24,10 @@ type PlotKindName = PlotKind;
 
 const params = new URLSearchParams(location.search);
 const teacher = params.has('teacher');
+// ?embed=<figure-id>: that figure alone, filling the window (a slide's iframe); before anything
+// else reads the page, so that the rest of the lesson is never started
+const embedId = params.get('embed');
+if (embedId !== null) embedFigure(embedId);
 // projector mode: larger type and figures, for a room (the page is light already): ?projector
 // (or ?projector=0) when the URL says, else this browser's choice; the header's toggle switches it
 // live (the plots redraw with their projector fonts) and remembers it
@@ -51,6 +55,37 @@ function optionsOf(e: Element): Map<string, string> {
   const m = new Map<string, string>();
   for (const a of e.getAttributeNames()) if (a.startsWith('data-opt-')) m.set(a.slice(9), e.getAttribute(a)!);
   return m;
+}
+
+/**
+ * Leave the one figure (moved, not copied) in a page of its own, with a link to its lesson; or,
+ * for an id the lesson does not have, say so and list the ids it has.
+ */
+function embedFigure(id: string): void {
+  document.body.classList.add('embed');
+  const all = [...document.querySelectorAll<HTMLElement>('figure.ik-figure')];
+  const fig = all.find((f) => f.dataset.figure === id);
+  const title = document.querySelector('h1')?.textContent?.trim() || document.title;
+  const source = document.createElement('a');
+  source.href = `${location.origin}${location.pathname}${fig ? `#${fig.id}` : ''}`;
+  source.target = '_blank';
+  source.rel = 'noopener';
+  source.textContent = `${title} ↗`;
+  const foot = document.createElement('p');
+  foot.className = 'embed-source';
+  foot.append('From the lesson ', source);
+  const main = document.createElement('main');
+  main.className = 'embed-main';
+  if (fig) main.append(fig, foot);
+  else {
+    const p = document.createElement('p');
+    p.className = 'figure-error';
+    p.textContent = all.length
+      ? `This lesson has no figure “${id}”. Its figures are: ${all.map((f) => f.dataset.figure).join(', ')}.`
+      : `This page has no figures to embed (asked for “${id}”).`;
+    main.append(p, foot);
+  }
+  document.body.replaceChildren(main);
 }
 
 function showError(where: Element, text: string): void {
@@ -184,7 +219,11 @@ const api = {
     run: (a: 'solve' | 'play' | 'step') => f.run(a),
     status: () => f.status(),
     framesDrawn: () => f.framesDrawn,
+    exportPNG: () => f.exportPNG(),
+    embedCode: () => f.embedCode(),
   }])),
+  /** The figure shown alone (?embed=<id>), or null. */
+  embed: embedId,
   exercises: () => exercises.map((x) => ({ id: x.id, kind: x.kind, state: x.state() })),
   plots: () => plots.map((p) => p.kind),
 };

@@ -99,6 +99,12 @@ export class LessonScene {
   }
   clearTrail(): void { this.view.clearTrail(); }
 
+  /** The scene's canvas (Save image finds it among the figure's elements). */
+  get canvas(): HTMLCanvasElement { return this.stage.renderer.domElement; }
+
+  /** The scene as shown, drawn again at `scale` pixels per CSS pixel (Save image). */
+  renderAt(scale: number): HTMLCanvasElement | null { return this.stage.renderAt(scale); }
+
   draw(): void {
     const o = this.host.options, model = this.host.model, s = model.state(), rec = s.record, view = this.view;
     view.update(s.frames);

@@ -24,7 +24,9 @@ import { IterationCharts } from '../../widgets/iterationCharts.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
 import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
-import { bindCopyLink, pageURL } from './copyLink.ts';
+import { bindCopyLink, embedCodeOf, pageURL } from './copyLink.ts';
+import { playgroundImage } from './saveImage.ts';
+import { downloadDataURL, imageFileName, toPNG } from '../../widgets/imageExport.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
@@ -46,6 +48,9 @@ const notices = [...parsed.notices];
 // toggle reloads the page to apply a change (keeping the state: see switchProjector)
 const projector = url.projector || (projectorFromQuery(location.search) === null && storedProjector() === true);
 applyProjectorClass(projector);
+// ?embed: inside a slide's iframe, the scene alone (playground.css hides the header and panels)
+const embedded = new URLSearchParams(location.search).has('embed');
+document.body.classList.toggle('embed', embedded);
 for (const [k, v] of Object.entries(projector ? PANEL_CSS_COLORS.projector : PANEL_CSS_COLORS.dark)) document.documentElement.style.setProperty(`--${k}`, v);
 
 // ------------------------------------------------------------------ the chain, its start and goal
@@ -195,6 +200,26 @@ $('btn-reset-view').addEventListener('click', () => view.resetView());
 $('btn-reset-all').addEventListener('click', resetAll);
 // the compact form (z=) of the state stateURL() writes plain
 bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
+bindCopyLink($('btn-embed'), notice, () => ({ state: linkState(), chainName: model.chain.name }), 'embed');
+$('btn-image').addEventListener('click', () => {
+  try {
+    const { canvas, scale } = sceneImage();
+    downloadDataURL(imageFileName(`ik ${model.chain.name}`), toPNG(canvas));
+    notice.show([`Image saved: ${canvas.width} × ${canvas.height} pixels (${Math.round(scale * 100) / 100} per CSS pixel), the scene and its panels as shown.`]);
+  } catch (e) {
+    notice.show([`The image could not be made: ${(e as Error).message}`]);
+  }
+});
+// embedded in a slide (?embed): the scene alone, with a link to the full playground at its state
+if (embedded) {
+  const open = $<HTMLAnchorElement>('embed-open');
+  open.hidden = false;
+  open.href = pageURL('');
+  const follow = () => { open.href = stateURL(); };
+  open.addEventListener('pointerdown', follow);
+  open.addEventListener('focus', follow);
+  open.addEventListener('click', follow);
+}
 const present = new PresentMode($('btn-present'), $('stage'), () => view.invalidate());
 $('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: switchProjector }));
 bindKeys($('help'), $('btn-help'), $('help-close'), {
@@ -239,6 +264,13 @@ function switchProjector(on: boolean, kept: boolean): void {
   location.replace(pageURL(kept || on ? q : `${q}${q ? '&' : ''}projector=0`));
 }
 
+/** Save image's picture (see saveImage.ts). */
+function sceneImage(): ReturnType<typeof playgroundImage> {
+  return playgroundImage({
+    stage: $('stage'), below: $('below'), diagnostics: panel.root, sceneCanvas: view.canvas, renderScene: (k) => view.renderAt(k),
+  });
+}
+
 /** The plain link (ik.stateURL()); Copy link writes the same state compact. */
 function stateURL(): string {
   return pageURL(serializeState(linkState()));
@@ -268,6 +300,12 @@ installConsoleApi({
   frameStats: () => ({ frames, solverMsP95: p95(frameMs), fps: fpsWindow.length }),
   rendererInfo: () => view.rendererInfo(),
   replay: (format) => goalPaths.replay(format).text,
+  exportPNG: () => toPNG(sceneImage().canvas),
+  embedCode: async () => {
+    const e = await embedCodeOf(linkState(), model.chain.name);
+    if (!e.ok) throw new RangeError(e.message);
+    return e.code;
+  },
   display: () => ({
     ...panel.displayed,
     lambdaMax: controls.displayed.lambdaMax,
@@ -311,5 +349,6 @@ function frame(now: number): void {
 
 controls.sync(model.state());
 notice.show(notices);
-if (new URLSearchParams(location.search).has('present')) present.set(true);
+// embedded, the readouts of present mode (smaller) say what the scene does
+if (embedded || new URLSearchParams(location.search).has('present')) present.set(true);
 requestAnimationFrame(frame);

@@ -43,6 +43,10 @@ export interface ApiHost {
   frameStats(): { frames: number; solverMsP95: number; fps: number };
   rendererInfo(): Record<string, number>;
   replay(format: ReplayFormat): string;
+  /** Save image's PNG, as a data URL. */
+  exportPNG(): string;
+  /** The embed code Embed copies (the iframe's HTML). */
+  embedCode(): Promise<string>;
   /** What the widgets last rendered. */
   display(): Record<string, unknown>;
 }
@@ -178,6 +182,9 @@ export function installConsoleApi(h: ApiHost): void {
       }
     }),
     replay: method('replay', ['format'], (format = 'json') => h.replay(replayFormat(format))),
+    /** The PNG Save image writes (scene and panels, at twice the device's pixels), as a data URL. */
+    exportPNG: method('exportPNG', [], () => h.exportPNG()),
+    embedCode: method('embedCode', [], () => h.embedCode()),
   };
   (window as unknown as { ik: typeof api }).ik = api;
 }

@@ -2,12 +2,14 @@
  * "Copy link": the compact link of the page's state (src/model/link.ts writeLink) to the
  * clipboard. A state the reader would not take back whole, or too large for a link, is refused
  * here, at copy time, with the reason and a JSON download of the state instead; a link that
- * would open on the defaults is never handed out.
+ * would open on the defaults is never handed out. "Embed" copies the same link with `embed`
+ * (the playground without its chrome) inside an iframe's HTML, for a slide.
  */
 import type { PlaygroundState } from '../../model/urlState.ts';
 import { stateDocument, writeLink } from '../../model/link.ts';
 import type { Notice } from '../../widgets/notice.ts';
 import { downloadText } from '../../widgets/dom.ts';
+import { copyText, embedCode } from '../../widgets/embed.ts';
 
 /** The page's own address for a query (no origin or path from anything but location). */
 export function pageURL(query: string): string {
@@ -20,7 +22,16 @@ function fileName(state: PlaygroundState, chainName: string): string {
   return `ik-state-${base}.json`;
 }
 
-export function bindCopyLink(button: HTMLElement, notice: Notice, state: () => { state: PlaygroundState; chainName: string }): void {
+/** The iframe HTML for a link's query: the same state with `embed` (the playground without its chrome). */
+const embedFor = (query: string, chainName: string) => embedCode(pageURL(`${query}&embed`), `Inverse kinematics: ${chainName}`);
+
+/** The iframe HTML of the state, or why it cannot be linked (as Copy link would say). */
+export async function embedCodeOf(s: PlaygroundState, chainName: string): Promise<{ ok: true; code: string } | { ok: false; message: string }> {
+  const w = await writeLink(s);
+  return w.ok ? { ok: true, code: embedFor(w.query, chainName) } : w;
+}
+
+export function bindCopyLink(button: HTMLElement, notice: Notice, state: () => { state: PlaygroundState; chainName: string }, kind: 'link' | 'embed' = 'link'): void {
   button.addEventListener('click', async () => {
     // the state of the moment of the click (the arm may move on while the link is compressed)
     const { state: s, chainName } = state();
@@ -29,12 +40,16 @@ export function bindCopyLink(button: HTMLElement, notice: Notice, state: () => {
       notice.show([w.message], [{ label: 'Download the state as JSON', run: () => downloadText(fileName(s, chainName), stateDocument(s), 'application/json') }]);
       return;
     }
-    const link = pageURL(w.query);
-    try {
-      await navigator.clipboard.writeText(link);
-      notice.show([`Link copied (${link.length} characters): it reproduces this chain, pose, goal, method and safeguards.`]);
-    } catch {
-      notice.show([`Copy this link: ${link}`]);
+    if (kind === 'embed') {
+      const code = embedFor(w.query, chainName);
+      notice.show([await copyText(code)
+        ? `Embed code copied: paste it into a slide or web page (as HTML) to show this chain live, without the panels. ${code}`
+        : `Copy this embed code into a slide or web page (as HTML): ${code}`]);
+      return;
     }
+    const link = pageURL(w.query);
+    notice.show([await copyText(link)
+      ? `Link copied (${link.length} characters): it reproduces this chain, pose, goal, method and safeguards.`
+      : `Copy this link: ${link}`]);
   });
 }

@@ -320,6 +320,11 @@ export class PlaygroundView {
     this.axes = null;
   }
 
+  /** The scene as shown, drawn again at `scale` pixels per CSS pixel (Save image). */
+  renderAt(scale: number): HTMLCanvasElement | null {
+    return this.stage.renderAt(scale);
+  }
+
   /** three.js's counts of live GPU resources (for leak checks), and the last frame's draw calls and triangles. */
   rendererInfo(): Record<string, number> {
     const info = this.stage.renderer.info;
