@@ -4,6 +4,7 @@
  * and two declarations would clash. Callbacks run in the page cast `window` to IkWindow.
  */
 import type { Page } from 'playwright-core';
+import { expect } from 'vitest';
 
 export type Vec3 = [number, number, number];
 export type Status = 'running' | 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
@@ -184,4 +185,12 @@ export function dist(a: readonly number[], b: readonly number[]): number {
   let s = 0;
   for (let i = 0; i < Math.max(a.length, b.length); i++) s += ((a[i] ?? 0) - (b[i] ?? 0)) ** 2;
   return Math.sqrt(s);
+}
+
+/** Choose an item of the playground's Share menu (Copy link, Copy embed code, Save image): open it, then click. */
+export async function share(page: Page, item: 'btn-link' | 'btn-embed' | 'btn-image'): Promise<void> {
+  if (!(await page.locator('#share-menu').evaluate((d) => (d as HTMLDetailsElement).open))) await page.locator('#share-menu summary').click();
+  await page.locator(`#${item}`).click();
+  // a choice closes the menu
+  expect(await page.locator('#share-menu').evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
 }

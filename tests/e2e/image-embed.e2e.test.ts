@@ -16,7 +16,7 @@ import { readFile } from 'node:fs/promises';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Frame, Page } from 'playwright-core';
 import { axeSerious, canvasImage, decodePNG, nextFrames, pixelStats, screenshot, waitForStableCanvas, withPage, type RGBAImage } from './harness.ts';
-import { waitForIk, type IkWindow } from './ik-contract.ts';
+import { share, waitForIk, type IkWindow } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 /** The image's pixels per CSS pixel at device scale 1 (src/widgets/imageExport.ts exportScale). */
@@ -123,7 +123,7 @@ describe.skipIf(!baseURL)('images and embedding', () => {
         expect(Math.abs(img.height - h)).toBeLessThanOrEqual(2 * SCALE);
       };
       const screen = await canvasImage(page, '#stage', 'image-export-screen');
-      const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#btn-image').click()]);
+      const [download] = await Promise.all([page.waitForEvent('download'), share(page, 'btn-image')]);
       expect(download.suggestedFilename()).toMatch(/^ik-planar3-\d{8}-\d{6}\.png$/);
       const img = decodePNG(await readFile((await download.path())!));
       near(img, rects);
@@ -257,7 +257,7 @@ describe.skipIf(!baseURL)('images and embedding', () => {
     await withPage(`${baseURL}?preset=planar3`, async ({ page, session }) => {
       await session.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(baseURL).origin });
       await waitForIk(page);
-      await page.locator('#btn-embed').click();
+      await share(page, 'btn-embed');
       const said = await noticeText(page);
       expect(said).toMatch(/^Embed code copied: paste it into a slide or web page \(as HTML\)/);
       const code = await page.evaluate(() => navigator.clipboard.readText());

@@ -15,7 +15,7 @@ import { readFile } from 'node:fs/promises';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { axeSerious, screenshot, withPage } from './harness.ts';
-import { type IkWindow, type Vec3, waitForIk, waitForSettled } from './ik-contract.ts';
+import { type IkWindow, type Vec3, share, waitForIk, waitForSettled } from './ik-contract.ts';
 import { COMPACT_PARAM, MAX_INFLATED_BYTES, decodeCompact, deflateRaw, readLink, toBase64url, writeLink } from '../../src/model/link.ts';
 import { DEFAULT_STATE, MAX_VALUE_LENGTH, parseState } from '../../src/model/urlState.ts';
 import { mulberry32 } from '../../src/solver/random.ts';
@@ -88,7 +88,7 @@ describe.skipIf(!baseURL)('links', () => {
       // the plain link is the one that failed: its chain= alone is past the reader's limit
       expect(new URL(plain).searchParams.get('chain')!.length).toBeGreaterThan(MAX_VALUE_LENGTH);
 
-      await page.locator('#btn-link').click();
+      await share(page, 'btn-link');
       expect(await noticeText(page)).toMatch(/^Link copied \(\d+ characters\)/);
       const link = await page.evaluate(() => navigator.clipboard.readText());
       const u = new URL(link);
@@ -173,7 +173,7 @@ describe.skipIf(!baseURL)('links', () => {
       await page.evaluate((t) => (window as unknown as W).ik.loadChainJSON(t), chainText(200, 4, 17));
       const chain = await page.evaluate(() => (window as unknown as W).ik.chainJSON());
       const plain = await page.evaluate(() => (window as unknown as W).ik.stateURL());
-      await page.locator('#btn-link').click();
+      await share(page, 'btn-link');
       const text = await noticeText(page);
       expect(text).toMatch(/^This state is too large for a link: compressed it is \d+ characters/);
       expect(text).toContain(`a link is read up to ${MAX_VALUE_LENGTH} characters`);

@@ -134,7 +134,7 @@ async function headerFits(page: Page, header: string) {
   return page.evaluate((sel) => {
     const h = document.querySelector<HTMLElement>(sel)!;
     const hr = h.getBoundingClientRect();
-    const items = [...h.querySelectorAll<HTMLElement>('h1, a, button, summary, .teacher-badge')].filter((e) => e.getClientRects().length > 0 && !e.closest('ol'));
+    const items = [...h.querySelectorAll<HTMLElement>('h1, a, button, summary, .teacher-badge')].filter((e) => e.checkVisibility() && !e.closest('ol'));
     const rs = items.map((e) => ({ name: (e.textContent ?? '').trim().slice(0, 20), r: e.getBoundingClientRect() }));
     const buttons = rs.filter((x) => x.r.height > 0);
     return {

@@ -199,6 +199,11 @@ $('btn-reset').addEventListener('click', reset);
 $('btn-reset-view').addEventListener('click', () => view.resetView());
 $('btn-reset-all').addEventListener('click', resetAll);
 // the compact form (z=) of the state stateURL() writes plain
+// Share (a disclosure in the header): it closes after a choice, on Esc, and on a click elsewhere
+const share = $<HTMLDetailsElement>('share-menu');
+share.addEventListener('click', (e) => { if ((e.target as HTMLElement).closest('.share-items button')) share.open = false; });
+share.addEventListener('keydown', (e) => { if (e.key === 'Escape' && share.open) { share.open = false; share.querySelector('summary')!.focus(); e.stopPropagation(); } });
+document.addEventListener('pointerdown', (e) => { if (share.open && !share.contains(e.target as Node)) share.open = false; });
 bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
 bindCopyLink($('btn-embed'), notice, () => ({ state: linkState(), chainName: model.chain.name }), 'embed');
 $('btn-image').addEventListener('click', () => {
