@@ -26,6 +26,15 @@ const _m = /*@__PURE__*/ new Matrix4();
 const UP = /*@__PURE__*/ new Vector3(0, 1, 0);
 /** Points kept in the end effector's trail. */
 const TRAIL_LENGTH = 400;
+
+/**
+ * Radial segments of the joints' and links' cylinders: 20 for a short chain, fewer for a long
+ * one, whose links are a few pixels thick (snake(100): 10, so 2 × 100 × 40 triangles rather than
+ * 2 × 100 × 80; on a software renderer the instanced cylinders are most of the frame's cost).
+ */
+export function cylinderSegments(n: number): number {
+  return n <= 12 ? 20 : n <= 40 ? 14 : 10;
+}
 /** Segments of a dΘ_j arc. */
 const ARC_SEGMENTS = 24;
 /** Dashes per link of the compare (ghost) arm. */
@@ -90,7 +99,7 @@ export class ArmView {
   private readonly links: InstancedMesh;
   private readonly jointColor: Color;
   private readonly highlightColor: Color;
-  private readonly unitCylinder = new CylinderGeometry(1, 1, 1, 20);
+  private readonly unitCylinder: CylinderGeometry;
   private readonly unitSphere = new SphereGeometry(1, 24, 16);
   private readonly goalCoreGeometry = new SphereGeometry(0.42, 24, 16);
   private readonly goalRingGeometry = new TorusGeometry(0.88, 0.14, 10, 48);
@@ -125,6 +134,7 @@ export class ArmView {
    */
   constructor(readonly chain: Chain, theme: Theme, ghost = false) {
     const s = chain.scale;
+    this.unitCylinder = new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n));
     // r: the size of markers (goal, end effector, arcs); links get thinner for long chains
     this.r = 0.014 * s * theme.thickness * (ghost ? 0.9 : 1);
     this.linkR = Math.max(0.3 * this.r, Math.min(this.r, (0.25 * s) / chain.n));

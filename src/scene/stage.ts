@@ -10,6 +10,7 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Theme } from '../theme/palette.ts';
 import type { Chain } from '../solver/chain.ts';
+import { softwareWebGL } from './webgl.ts';
 
 export class WebGLUnavailableError extends Error {
   constructor(cause?: unknown) {
@@ -38,10 +39,12 @@ export class Stage {
   private readonly grid: GridHelper;
   private readonly resizeObserver: ResizeObserver;
   private contextLost = false;
+  /** Multisampled edges: off on a software renderer (webgl.ts softwareWebGL), where they cost too much. */
+  readonly antialias = !softwareWebGL();
 
   constructor(readonly container: HTMLElement, theme: Theme, scale: number, events: StageEvents = {}) {
     try {
-      this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: false });
+      this.renderer = new WebGLRenderer({ antialias: this.antialias, preserveDrawingBuffer: false });
     } catch (e) {
       throw new WebGLUnavailableError(e);
     }

@@ -26,3 +26,22 @@ describe.skipIf(!baseURL)('draw calls', () => {
     });
   });
 });
+
+describe.skipIf(!baseURL)('software WebGL', () => {
+  it('on SwiftShader (a software renderer) the stage turns multisampling off, and the footer says so', async () => {
+    await withPage(`${baseURL}?preset=planar3&mode=pause`, async ({ page }) => {
+      await waitForIk(page);
+      const renderer = await page.evaluate(() => {
+        const gl = document.createElement('canvas').getContext('webgl2')!;
+        const ext = gl.getExtension('WEBGL_debug_renderer_info');
+        return String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+      });
+      // the e2e browser runs SwiftShader (harness.ts CHROMIUM_ARGS): the policy's case
+      expect(renderer).toMatch(/swiftshader/i);
+      const info = await page.evaluate(() => (window as unknown as { ik: { rendererInfo(): { antialias: number } } }).ik.rendererInfo());
+      expect(info.antialias).toBe(0);
+      expect(await page.evaluate(() => (document.querySelector('#stage canvas') as HTMLCanvasElement).getContext('webgl2')!.getContextAttributes()!.antialias)).toBe(false);
+      await page.waitForFunction(() => document.getElementById('stats')!.textContent!.includes('software WebGL: antialiasing off'));
+    });
+  });
+});

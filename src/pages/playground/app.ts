@@ -347,7 +347,7 @@ function frame(now: number): void {
   }
   frames++;
   if (frames % 15 === 0) {
-    $('stats').textContent = `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations`;
+    $('stats').textContent = `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
   }
   if (frames === 2) charts.loaded.then(resolveReady, resolveReady);
 }

@@ -320,6 +320,9 @@ export class PlaygroundView {
     this.axes = null;
   }
 
+  /** Whether edges are multisampled (not on a software renderer: see scene/webgl.ts). */
+  get antialias(): boolean { return this.stage.antialias; }
+
   /** The scene as shown, drawn again at `scale` pixels per CSS pixel (Save image). */
   renderAt(scale: number): HTMLCanvasElement | null {
     return this.stage.renderAt(scale);
@@ -328,6 +331,6 @@ export class PlaygroundView {
   /** three.js's counts of live GPU resources (for leak checks), and the last frame's draw calls and triangles. */
   rendererInfo(): Record<string, number> {
     const info = this.stage.renderer.info;
-    return { ...info.memory, programs: info.programs?.length ?? 0, calls: info.render.calls, triangles: info.render.triangles };
+    return { ...info.memory, programs: info.programs?.length ?? 0, calls: info.render.calls, triangles: info.render.triangles, antialias: Number(this.stage.antialias) };
   }
 }
