@@ -29,11 +29,10 @@ const TRAIL_LENGTH = 400;
 
 /**
  * Radial segments of the joints' and links' cylinders: 20 for a short chain, fewer for a long
- * one, whose links are a few pixels thick (snake(100): 10, so 2 × 100 × 40 triangles rather than
- * 2 × 100 × 80; on a software renderer the instanced cylinders are most of the frame's cost).
+ * one, whose links and joints are a few pixels across (snake(100): 8).
  */
 export function cylinderSegments(n: number): number {
-  return n <= 12 ? 20 : n <= 40 ? 14 : 10;
+  return n <= 12 ? 20 : n <= 40 ? 12 : 8;
 }
 /** Segments of a dΘ_j arc. */
 const ARC_SEGMENTS = 24;
@@ -92,14 +91,16 @@ export class ArmView {
   private readonly goalRing: Mesh;
   readonly effector: Mesh;
   readonly ellipsoid: Mesh;
-  /** The ellipsoid's principal ellipses as fat lines (children of the ellipsoid): readable even when it is flat. */
-  private readonly ellipsoidOutlines: LineSegments2[] = [];
+  /** The ellipsoid's principal ellipses as one fat line (a child of the ellipsoid): readable even when it is flat. */
+  private readonly ellipsoidOutline: LineSegments2;
   /** Joints and links as one instanced mesh each: two draw calls for any n (snake(100)). */
   private readonly joints: InstancedMesh;
   private readonly links: InstancedMesh;
   private readonly jointColor: Color;
   private readonly highlightColor: Color;
   private readonly unitCylinder: CylinderGeometry;
+  /** The links' tube: without caps on the main arm (its ends are inside the joints and the end effector). */
+  private readonly linkCylinder: CylinderGeometry;
   private readonly unitSphere = new SphereGeometry(1, 24, 16);
   private readonly goalCoreGeometry = new SphereGeometry(0.42, 24, 16);
   private readonly goalRingGeometry = new TorusGeometry(0.88, 0.14, 10, 48);
@@ -135,6 +136,8 @@ export class ArmView {
   constructor(readonly chain: Chain, theme: Theme, ghost = false) {
     const s = chain.scale;
     this.unitCylinder = new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n));
+    // the compare arm's dashes are short tubes seen end on: they keep their caps
+    this.linkCylinder = ghost ? this.unitCylinder : new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n), 1, true);
     // r: the size of markers (goal, end effector, arcs); links get thinner for long chains
     this.r = 0.014 * s * theme.thickness * (ghost ? 0.9 : 1);
     this.linkR = Math.max(0.3 * this.r, Math.min(this.r, (0.25 * s) / chain.n));
@@ -157,7 +160,7 @@ export class ArmView {
     // the ghost's links: GHOST_DASHES short tubes each, a little fatter than the main arm's
     this.dashes = ghost ? GHOST_DASHES : 1;
     if (ghost) this.linkR = 1.35 * Math.max(0.3 * this.r / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.n));
-    this.links = new InstancedMesh(this.unitCylinder, linkMat, chain.n * this.dashes);
+    this.links = new InstancedMesh(this.linkCylinder, linkMat, chain.n * this.dashes);
     this.links.name = ghost ? 'compare links (dashed)' : 'links';
     this.joints.frustumCulled = this.links.frustumCulled = false;
     this.group.add(this.joints, this.links);
@@ -182,18 +185,18 @@ export class ArmView {
     this.ellipsoid.name = 'manipulability ellipsoid';
     const outlineMat = new LineMaterial({ color: theme.ellipsoid, linewidth: ELLIPSE_OUTLINE_PX * theme.thickness });
     this.materials.push(outlineMat);
-    for (const plane of [0, 1, 2] as const) {
-      const g = new LineSegmentsGeometry();
-      g.setPositions(unitLoopSegments(plane));
-      this.lineGeometries.push(g);
-      const loop = new LineSegments2(g, outlineMat);
-      loop.name = 'ellipsoid outline';
-      loop.frustumCulled = false;
-      // a planar chain's ellipse is the loop in the plane (local x, y: u₁, u₂); the others are edge-on
-      loop.visible = plane === 0 || !chain.planar;
-      this.ellipsoidOutlines.push(loop);
-      this.ellipsoid.add(loop);
-    }
+    // the principal ellipses as one fat line (one draw call): a planar chain's ellipse is the
+    // loop in the plane (local x, y: u₁, u₂; the others would be edge-on), a spatial chain's all three
+    const planes: readonly (0 | 1 | 2)[] = chain.planar ? [0] : [0, 1, 2];
+    const loops = new Float32Array(6 * LOOP_SEGMENTS * planes.length);
+    planes.forEach((plane, k) => loops.set(unitLoopSegments(plane), 6 * LOOP_SEGMENTS * k));
+    const outlineGeometry = new LineSegmentsGeometry();
+    outlineGeometry.setPositions(loops);
+    this.lineGeometries.push(outlineGeometry);
+    this.ellipsoidOutline = new LineSegments2(outlineGeometry, outlineMat);
+    this.ellipsoidOutline.name = 'ellipsoid outline';
+    this.ellipsoidOutline.frustumCulled = false;
+    this.ellipsoid.add(this.ellipsoidOutline);
     this.group.add(this.effector, this.goal, this.ellipsoid);
     this.dxArrow = new FatArrow(theme.step ?? theme.highlight, 0.45 * this.r);
     this.dxArrow.visible = false;
@@ -431,6 +434,7 @@ export class ArmView {
   dispose(): void {
     this.group.removeFromParent();
     this.unitCylinder.dispose();
+    if (this.linkCylinder !== this.unitCylinder) this.linkCylinder.dispose();
     this.unitSphere.dispose();
     this.goalCoreGeometry.dispose();
     this.goalRingGeometry.dispose();
