@@ -5,13 +5,14 @@
  * singularity). It reads frames and records only; it computes no mathematics of its own.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedInterleavedBuffer, InstancedMesh, InterleavedBufferAttribute,
+  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedMesh,
   Line, LineBasicMaterial, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion, SphereGeometry, TorusGeometry, Vector3,
   type Camera,
 } from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
-import { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import type { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
+import { FatSegmentsGeometry } from './fatSegments.ts';
 import type { Chain } from '../solver/chain.ts';
 import type { IterationRecord } from '../solver/ik/index.ts';
 import { DEFAULT_RANK_RCOND } from '../solver/svd/index.ts';
@@ -60,7 +61,7 @@ export function dashLength(count = GHOST_DASHES, duty = GHOST_DASH_DUTY): number
 
 /**
  * A unit circle in a coordinate plane (`plane`: 0 = xy, 1 = yz, 2 = zx) as line segments:
- * 6 numbers (start, end) per segment, for LineSegmentsGeometry.
+ * 6 numbers (start, end) per segment, for FatSegmentsGeometry.
  */
 export function unitLoopSegments(plane: 0 | 1 | 2, segments = LOOP_SEGMENTS): Float32Array {
   const out = new Float32Array(6 * segments);
@@ -105,7 +106,7 @@ export class ArmView {
   private readonly goalCoreGeometry = new SphereGeometry(0.42, 24, 16);
   private readonly goalRingGeometry = new TorusGeometry(0.88, 0.14, 10, 48);
   private readonly materials: (MeshStandardMaterial | MeshBasicMaterial | LineMaterial)[] = [];
-  private readonly lineGeometries: LineSegmentsGeometry[] = [];
+  private readonly lineGeometries: FatSegmentsGeometry[] = [];
   /** Instances per link: 1, or GHOST_DASHES for the compare arm's dashed links. */
   private readonly dashes: number;
   private readonly r: number;
@@ -123,9 +124,8 @@ export class ArmView {
   /** The end effector's recent path, as a fat line (screen-space width). */
   readonly trail: LineSegments2;
   private readonly trailPositions: Float32Array;
-  /** The trail's segments, 6 numbers each, written in place (no allocation per frame). */
-  private readonly trailSegments: Float32Array;
-  private readonly trailBuffer: InstancedInterleavedBuffer;
+  /** The trail's segments (previous point → next), written in place (no allocation per frame). */
+  private readonly trailGeometry: FatSegmentsGeometry;
   private trailCount = 0;
 
   /**
@@ -190,10 +190,12 @@ export class ArmView {
     const planes: readonly (0 | 1 | 2)[] = chain.planar ? [0] : [0, 1, 2];
     const loops = new Float32Array(6 * LOOP_SEGMENTS * planes.length);
     planes.forEach((plane, k) => loops.set(unitLoopSegments(plane), 6 * LOOP_SEGMENTS * k));
-    const outlineGeometry = new LineSegmentsGeometry();
-    outlineGeometry.setPositions(loops);
+    const outlineGeometry = new FatSegmentsGeometry(LOOP_SEGMENTS * planes.length);
+    outlineGeometry.setSegments(loops);
     this.lineGeometries.push(outlineGeometry);
-    this.ellipsoidOutline = new LineSegments2(outlineGeometry, outlineMat);
+    // (LineSegments2 for its resolution uniform and LineMaterial's shader; the geometry is our
+    // non-instanced one, which carries the attributes that shader reads: see fatSegments.ts)
+    this.ellipsoidOutline = new LineSegments2(outlineGeometry as unknown as LineSegmentsGeometry, outlineMat);
     this.ellipsoidOutline.name = 'ellipsoid outline';
     this.ellipsoidOutline.frustumCulled = false;
     this.ellipsoid.add(this.ellipsoidOutline);
@@ -202,16 +204,11 @@ export class ArmView {
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
     this.trailPositions = new Float32Array(3 * TRAIL_LENGTH);
-    this.trailSegments = new Float32Array(6 * (TRAIL_LENGTH - 1));
-    const tg = new LineSegmentsGeometry();
-    this.trailBuffer = new InstancedInterleavedBuffer(this.trailSegments, 6, 1);
-    tg.setAttribute('instanceStart', new InterleavedBufferAttribute(this.trailBuffer, 3, 0));
-    tg.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.trailBuffer, 3, 3));
-    tg.instanceCount = 0;
+    const tg = this.trailGeometry = new FatSegmentsGeometry(TRAIL_LENGTH - 1);
     this.lineGeometries.push(tg);
     const trailMat = new LineMaterial({ color: theme.effector, linewidth: TRAIL_WIDTH_PX * theme.thickness, transparent: true, opacity: 0.85 });
     this.materials.push(trailMat);
-    this.trail = new LineSegments2(tg, trailMat);
+    this.trail = new LineSegments2(tg as unknown as LineSegmentsGeometry, trailMat);
     this.trail.name = 'trail';
     this.trail.frustumCulled = false;
     this.group.add(this.dxArrow, this.trail);
@@ -356,18 +353,14 @@ export class ArmView {
       const o = 3 * (this.trailCount - 1);
       if (Math.abs(t[o] - p.x) + Math.abs(t[o + 1] - p.y) + Math.abs(t[o + 2] - p.z) < 1e-4 * this.chain.scale) return;
     }
-    const seg = this.trailSegments;
-    if (this.trailCount === TRAIL_LENGTH) { t.copyWithin(0, 3); seg.copyWithin(0, 6); this.trailCount--; }
+    const g = this.trailGeometry;
+    if (this.trailCount === TRAIL_LENGTH) { t.copyWithin(0, 3); g.shift(); this.trailCount--; }
     const o = 3 * this.trailCount++;
     t[o] = p.x; t[o + 1] = p.y; t[o + 2] = p.z;
     // segment (previous point → this one), written in place
-    if (this.trailCount >= 2) {
-      const so = 6 * (this.trailCount - 2);
-      seg[so] = t[o - 3]; seg[so + 1] = t[o - 2]; seg[so + 2] = t[o - 1];
-      seg[so + 3] = p.x; seg[so + 4] = p.y; seg[so + 5] = p.z;
-    }
-    this.trailBuffer.needsUpdate = true;
-    this.trail.geometry.instanceCount = Math.max(0, this.trailCount - 1);
+    if (this.trailCount >= 2) g.setSegment(this.trailCount - 2, t[o - 3], t[o - 2], t[o - 1], p.x, p.y, p.z);
+    g.setCount(this.trailCount - 1);
+    g.changed();
   }
 
   /** Points in the trail (for tests and display()). */
@@ -377,7 +370,7 @@ export class ArmView {
 
   clearTrail(): void {
     this.trailCount = 0;
-    this.trail.geometry.instanceCount = 0;
+    this.trailGeometry.setCount(0);
   }
 
   setGoal(p: ArrayLike<number>): void {
