@@ -5,7 +5,7 @@
  * singularity). It reads frames and records only; it computes no mathematics of its own.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group, InstancedMesh,
+  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group,
   Line, LineBasicMaterial, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion, SphereGeometry, TorusGeometry, Vector3,
   type Camera,
 } from 'three';
@@ -13,6 +13,7 @@ import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/examples/jsm/lines/LineSegments2.js';
 import type { LineSegmentsGeometry } from 'three/examples/jsm/lines/LineSegmentsGeometry.js';
 import { FatSegmentsGeometry } from './fatSegments.ts';
+import { MergedInstances } from './mergedInstances.ts';
 import type { Chain } from '../solver/chain.ts';
 import type { IterationRecord } from '../solver/ik/index.ts';
 import { DEFAULT_RANK_RCOND } from '../solver/svd/index.ts';
@@ -94,9 +95,9 @@ export class ArmView {
   readonly ellipsoid: Mesh;
   /** The ellipsoid's principal ellipses as one fat line (a child of the ellipsoid): readable even when it is flat. */
   private readonly ellipsoidOutline: LineSegments2;
-  /** Joints and links as one instanced mesh each: two draw calls for any n (snake(100)). */
-  private readonly joints: InstancedMesh;
-  private readonly links: InstancedMesh;
+  /** Joints and links as one merged mesh each (mergedInstances.ts): two draw calls for any n (snake(100)). */
+  private readonly joints: MergedInstances;
+  private readonly links: MergedInstances;
   private readonly jointColor: Color;
   private readonly highlightColor: Color;
   private readonly unitCylinder: CylinderGeometry;
@@ -150,17 +151,18 @@ export class ArmView {
     };
     const ghostColor = theme.ghost ?? theme.highlight;
     const linkMat = mat(ghost ? ghostColor : theme.link);
-    // instance colours multiply the material's: a white material, coloured per joint
+    // vertex colours multiply the material's: a white material, coloured per joint
     const jointMat = mat(0xffffff);
+    jointMat.vertexColors = true;
     this.jointColor = new Color(ghost ? ghostColor : theme.joint);
     this.highlightColor = new Color(theme.highlight);
-    this.joints = new InstancedMesh(this.unitCylinder, jointMat, chain.n);
+    this.joints = new MergedInstances(this.unitCylinder, jointMat, chain.n, true);
     this.joints.name = 'joints';
     for (let j = 0; j < chain.n; j++) this.joints.setColorAt(j, this.jointColor);
     // the ghost's links: GHOST_DASHES short tubes each, a little fatter than the main arm's
     this.dashes = ghost ? GHOST_DASHES : 1;
     if (ghost) this.linkR = 1.35 * Math.max(0.3 * this.r / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.n));
-    this.links = new InstancedMesh(this.linkCylinder, linkMat, chain.n * this.dashes);
+    this.links = new MergedInstances(this.linkCylinder, linkMat, chain.n * this.dashes);
     this.links.name = ghost ? 'compare links (dashed)' : 'links';
     this.joints.frustumCulled = this.links.frustumCulled = false;
     this.group.add(this.joints, this.links);
@@ -264,8 +266,8 @@ export class ArmView {
         }
       }
     }
-    this.joints.instanceMatrix.needsUpdate = true;
-    this.links.instanceMatrix.needsUpdate = true;
+    this.joints.changed();
+    this.links.changed();
     const e = 16 * n;
     this.effector.position.set(frames[e + 12], frames[e + 13], frames[e + 14]);
   }
@@ -421,7 +423,7 @@ export class ArmView {
     if (this.highlighted >= 0) this.joints.setColorAt(this.highlighted, this.jointColor);
     this.highlighted = j;
     if (j >= 0 && j < this.chain.n) this.joints.setColorAt(j, _c.copy(this.highlightColor));
-    if (this.joints.instanceColor) this.joints.instanceColor.needsUpdate = true;
+    this.joints.colorsChanged();
   }
 
   dispose(): void {
