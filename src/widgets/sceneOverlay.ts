@@ -57,7 +57,13 @@ export interface LegendEntry {
   glyph: LegendGlyph;
 }
 
-/** The legend: a <details> in a corner of the scene, open at first, listing what is drawn now. */
+/**
+ * Scenes at least this wide (CSS px) show the legend open at first; a narrower one (a 1024 px
+ * projector, a phone) starts with it closed, so that it does not cover the plane's axes.
+ */
+export const LEGEND_OPEN_MIN_WIDTH = 720;
+
+/** The legend: a <details> in a corner of the scene, listing what is drawn now; open at first on a wide scene. */
 export class Legend {
   readonly root: HTMLDetailsElement;
   private readonly list: HTMLUListElement;
@@ -65,7 +71,7 @@ export class Legend {
 
   constructor(parent: HTMLElement) {
     this.root = el('details', 'scene-legend');
-    this.root.open = true;
+    this.root.open = parent.clientWidth >= LEGEND_OPEN_MIN_WIDTH;
     this.root.appendChild(el('summary', undefined, 'Legend'));
     this.list = this.root.appendChild(el('ul'));
     this.list.setAttribute('aria-label', 'What the scene draws');

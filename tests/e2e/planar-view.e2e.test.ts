@@ -8,6 +8,7 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { axeSerious, canvasImage, dragOnCanvas, nextFrames, screenshot, waitForStableCanvas, withPage, type RGBAImage } from './harness.ts';
 import { toScreen, waitForIk, type Vec3 } from './ik-contract.ts';
+import { LEGEND_OPEN_MIN_WIDTH } from '../../src/widgets/sceneOverlay.ts';
 
 const baseURL = inject('e2eBaseURL');
 const url = (q = '') => (q ? `${baseURL}?${q}` : baseURL);
@@ -129,6 +130,27 @@ describe.skipIf(!baseURL)('the planar view', () => {
       await nextFrames(page, 3);
       expect(await page.locator('#stage').getAttribute('data-view')).toBe('planar');
       expect((await tickLabels(page)).length).toBeGreaterThan(0);
+    });
+  });
+
+  it('on a narrow scene (1024×768 in projector mode) the legend starts closed, off the axes, and opens on a click', async () => {
+    await withPage(url('preset=planar3&mode=pause&projector'), async ({ page }) => {
+      await page.setViewportSize({ width: 1024, height: 768 });
+      await page.reload({ waitUntil: 'load' });
+      await waitForIk(page);
+      await nextFrames(page, 3);
+      const width = await page.locator('#stage').evaluate((e) => e.clientWidth);
+      expect(width).toBeLessThan(LEGEND_OPEN_MIN_WIDTH);
+      const legend = page.locator('#stage .scene-legend');
+      expect(await legend.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+      // closed, it is its summary line only: below the x-axis and its tick labels
+      const box = (await legend.boundingBox())!;
+      const axis = await toScreen(page, [0, 0, 0]);
+      expect(box.y).toBeGreaterThan(axis.y + 30);
+      await screenshot(page, 'planar-view-legend-closed-1024');
+      await legend.locator('summary').click();
+      expect(await legend.evaluate((d) => (d as HTMLDetailsElement).open)).toBe(true);
+      expect(await legend.locator('li').count()).toBeGreaterThan(5);
     });
   });
 
