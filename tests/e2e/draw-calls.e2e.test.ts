@@ -1,7 +1,8 @@
 /**
  * Draw calls per frame do not grow with the number of joints (issue 10, item 10): joints and
- * links are instanced meshes (src/scene/armView.ts), so snake(100) costs the GPU driver as many
- * calls as snake(5). Read from three.js's renderer.info of the last frame (ik.rendererInfo()).
+ * links are one merged mesh each (src/scene/mergedInstances.ts), and the trail and the ellipse's
+ * outline one fat-line draw each (src/scene/fatSegments.ts), so snake(100) costs the GPU driver
+ * as many calls as snake(5). Read from three.js's renderer.info of the last frame (ik.rendererInfo()).
  */
 import { describe, expect, inject, it } from 'vitest';
 import { nextFrames, withPage } from './harness.ts';
