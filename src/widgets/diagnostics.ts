@@ -38,10 +38,16 @@ export interface PanelDisplay {
   safeguards: string;
 }
 
-/** Task row names in the lecture's notation: V_nx … Ω_nz, or the plane's axes for a planar chain. */
-export function rowNames(s: IKState): string[] {
-  if (s.chain.planar) return ['V_e₁', 'V_e₂', 'Ω_n'].slice(0, s.record.m);
-  return ['V_x', 'V_y', 'V_z', 'Ω_x', 'Ω_y', 'Ω_z'].slice(0, s.record.m);
+/**
+ * Task row names in the lecture's notation, as [symbol, subscript]: V_nx … Ω_nz (the end
+ * effector Pₙ's linear and angular velocity), or along the plane's axes e₁, e₂ and its normal
+ * for a planar chain. The table sets the subscript as a <sub>.
+ */
+export function rowNames(s: IKState): (readonly [string, string])[] {
+  const rows: (readonly [string, string])[] = s.chain.planar
+    ? [['V', 'n,e₁'], ['V', 'n,e₂'], ['Ω', 'n']]
+    : [['V', 'nx'], ['V', 'ny'], ['V', 'nz'], ['Ω', 'nx'], ['Ω', 'ny'], ['Ω', 'nz']];
+  return rows.slice(0, s.record.m);
 }
 
 export class DiagnosticsPanel {
@@ -194,7 +200,9 @@ export class DiagnosticsPanel {
       this.cells = [];
       for (let r = 0; r < m; r++) {
         const tr = el('tr');
-        const th = el('th', undefined, rows[r] ?? `row ${r + 1}`);
+        const th = el('th');
+        const name = rows[r];
+        if (name) th.append(name[0], el('sub', undefined, name[1])); else th.textContent = `row ${r + 1}`;
         th.scope = 'row';
         tr.append(th);
         for (let j = 0; j < n; j++) {

@@ -188,7 +188,27 @@ describe.skipIf(!baseURL)('lessons', () => {
           await page.locator(`#ex-${ex.id}`).scrollIntoViewIfNeeded();
           await answer(page, ex.id, false);
           expect(await exState(page, ex.id), `${ex.id}: a wrong answer is marked wrong`).toBe('wrong');
-          expect(await page.locator(`#ex-${ex.id} .ex-feedback`).textContent()).not.toBe('');
+          const said = (await page.locator(`#ex-${ex.id} .ex-feedback`).textContent()) ?? '';
+          expect(said).not.toBe('');
+          // a wrong answer's feedback leads, and never holds the answer (as written, or as the page formats it)
+          const a = await page.locator(`#ex-${ex.id}`).getAttribute('data-opt-answer');
+          if (a !== null) {
+            for (const form of new Set([a, String(Number(a))])) {
+              const token = new RegExp(`(^|[^0-9.])${form.replace('.', '\\.').replace('-', '[-−]')}(?![0-9]|\\.[0-9])`);
+              expect(said, `${ex.id}: the feedback on a wrong answer gives the answer ${form}`).not.toMatch(token);
+            }
+          }
+          // after a second wrong answer the student may ask for it: Show answer
+          if (ex.kind === 'numeric' || ex.kind === 'choice') {
+            await answer(page, ex.id, false);
+            const show = page.locator(`#ex-${ex.id} .ex-show-answer`);
+            expect(await show.isVisible(), `${ex.id}: Show answer after two wrong answers`).toBe(true);
+            await show.click();
+            const shown = (await page.locator(`#ex-${ex.id} .ex-feedback .ex-shown-answer`).textContent()) ?? '';
+            expect(shown.startsWith('The answer: '), `${ex.id}: ${shown}`).toBe(true);
+            if (a !== null) expect(Number(shown.replace(/^The answer: /, '').replace('−', '-').split(' ')[0].replace(/\.$/, ''))).toBeCloseTo(Number(a), 3);
+            expect(await exState(page, ex.id), `${ex.id}: showing the answer does not mark it done`).toBe('wrong');
+          }
         }
         await resetLesson(page);
         for (const ex of all) {

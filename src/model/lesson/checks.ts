@@ -46,7 +46,7 @@ export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fi
       return { met: rec.kappa > value, detail: `κ is now ${f(rec.kappa)}; the task asks for κ > ${t(value)}.` };
     case 'sigma-min-below': {
       const s = rec.sigma[rec.sigma.length - 1];
-      return { met: s < value, detail: `σ_min is now ${f(s)}; the task asks for σ_min < ${t(value)}.` };
+      return { met: s < value, detail: `σmin is now ${f(s)}; the task asks for σmin < ${t(value)}.` };
     }
     case 'error-below':
       return { met: rec.positionError < value, detail: `‖G − E‖ is now ${f(rec.positionError)}; the task asks for less than ${t(value)}.` };

@@ -62,6 +62,9 @@ function nameMathOnlyChoice(input: HTMLInputElement): void {
   if (spoken) input.setAttribute('aria-label', spoken);
 }
 
+/** Wrong answers before "Show answer" is offered. */
+export const SHOW_ANSWER_AFTER = 2;
+
 export function setupExercise(section: HTMLElement, o: ExerciseOptions): ExerciseController {
   const id = section.dataset.exercise!, kind = section.dataset.kind!;
   const opt = (k: string) => section.getAttribute(`data-opt-${k}`);
@@ -83,6 +86,10 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   const tol = opt('tol') !== null ? parseNumberOption(opt('tol')!) : defaultTolerance(answer);
   let state: ExerciseState = 'new';
   let predicted = false;
+  /** Wrong answers so far: "Show answer" appears after SHOW_ANSWER_AFTER of them. */
+  let tries = 0;
+  const showAnswer = button('Show answer', 'ex-show-answer');
+  showAnswer.hidden = true;
 
   const setState = (s: ExerciseState, save = true) => {
     state = s;
@@ -137,6 +144,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
       const missed = multi && picked.every((c) => c.dataset.correct === 'true') ? ' Every option you picked is right, but one more is right too.' : '';
       say('wrong', `${multi ? 'Not quite.' : 'Not this one.'}${missed}`, [list, ...wrongs]);
       setState('wrong');
+      wrongTry();
     }
     return true;
   };
@@ -146,9 +154,33 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     if (!r.ok) { say('info', r.message); input!.setAttribute('aria-invalid', 'true'); return false; }
     input!.removeAttribute('aria-invalid');
     if (isCorrect(r.value, answer, tol)) { say('right', `Right: ${formatLive(r.value, 4)}${units[0] ? ` ${units[0]}` : ''}.`, rights); setState('correct'); }
-    else { say('wrong', `${formatLive(r.value, 4)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`, wrongs); setState('wrong'); }
+    else {
+      say('wrong', `${formatLive(r.value, 4)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`, wrongs);
+      setState('wrong');
+      wrongTry();
+    }
     return true;
   };
+
+  /** A wrong answer's feedback leads (wrong:, hints) and never holds the answer; after a few tries the student may ask for it. */
+  function wrongTry(): void {
+    tries++;
+    if (tries >= SHOW_ANSWER_AFTER && showAnswer.hidden && (input || choices.length)) {
+      showAnswer.hidden = false;
+      buttons.append(showAnswer);
+    }
+  }
+  showAnswer.addEventListener('click', () => {
+    const said = el('p', 'ex-shown-answer');
+    said.append(el('strong', '', 'The answer: '));
+    if (input && !Number.isNaN(answer)) said.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''}.`);
+    choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
+      const text = c.closest('label')?.querySelector('span');
+      if (i > 0) said.append('; ');
+      if (text) said.append(text.cloneNode(true));
+    });
+    say('info', 'Here is the answer, with the working. Try the next one, or change your answer and check it again.', [said, ...solutions, ...rights]);
+  });
 
   const mark = () => (input ? markNumber() : markChoices());
 
@@ -231,6 +263,8 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     reset: () => {
       state = 'new';
       predicted = false;
+      tries = 0;
+      showAnswer.hidden = true;
       section.dataset.state = 'new';
       badge.textContent = '';
       feedback.replaceChildren();
