@@ -198,6 +198,16 @@ describe.skipIf(!baseURL)('lessons', () => {
               expect(said, `${ex.id}: the feedback on a wrong answer gives the answer ${form}`).not.toMatch(token);
             }
           }
+          // a wrong prediction does not lock the exercise: Predict again, from the figure's start
+          if (ex.kind === 'predict') {
+            const again = page.locator(`#ex-${ex.id} .ex-again`);
+            expect(await again.isVisible(), `${ex.id}: Predict again after a wrong prediction`).toBe(true);
+            await again.click();
+            expect(await page.locator(`#ex-${ex.id} .ex-lock`).isEnabled()).toBe(true);
+            expect(await page.locator(`#ex-${ex.id} .ex-run`).isDisabled()).toBe(true);
+            const inputs = page.locator(`#ex-${ex.id} .ex-choice input, #ex-${ex.id} .ex-numeric input`);
+            for (let i = 0; i < await inputs.count(); i++) expect(await inputs.nth(i).isEditable(), `${ex.id}: input ${i} editable again`).toBe(true);
+          }
           // after a second wrong answer the student may ask for it: Show answer
           if (ex.kind === 'numeric' || ex.kind === 'choice') {
             await answer(page, ex.id, false);

@@ -20,6 +20,10 @@ export interface ExerciseFigure extends FigureHandle {
   status(): string;
   /** Do what a predict exercise's Run does; resolves when it has finished. */
   run(action: 'solve' | 'play' | 'step'): Promise<void>;
+  /** Back to the figure's start (a prediction tried again runs from there). */
+  reset(): void;
+  /** The figure on the page (Run scrolls it into view). */
+  readonly element?: HTMLElement;
 }
 
 export interface ExerciseController {
@@ -206,16 +210,33 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
       say('info', 'Prediction locked. Now press Run and watch the figure.');
       run.focus();
     });
+    // a wrong prediction does not lock the exercise: predict again, and Run replays from the start
+    const again = button('Predict again', 'ex-again');
+    again.hidden = true;
+    again.addEventListener('click', () => {
+      predicted = false;
+      for (const c of choices) c.disabled = false;
+      if (input) input.readOnly = false;
+      lock.disabled = false;
+      run.disabled = true;
+      again.hidden = true;
+      fig?.reset();
+      say('info', 'The figure is back at its start. Change your prediction, lock it in, and run it again.');
+      (input ?? choices[0])?.focus();
+    });
     run.addEventListener('click', async () => {
       if (!predicted || !fig) return;
       run.disabled = true;
+      // keep the figure in view while it runs (without the smooth scroll under reduced motion)
+      fig.element?.scrollIntoView({ block: 'nearest', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
       say('info', 'Running…');
       await fig.run(opt('run') as 'solve' | 'play' | 'step');
       mark();
       run.disabled = false;
+      again.hidden = state === 'correct';
     });
     form.addEventListener('submit', (e) => e.preventDefault());
-    buttons.prepend(lock, run);
+    buttons.prepend(lock, run, again);
   }
 
   const check = opt('check') as TaskCheck | null;
@@ -263,14 +284,14 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     reset: () => {
       state = 'new';
       predicted = false;
-      tries = 0;
-      showAnswer.hidden = true;
       section.dataset.state = 'new';
       badge.textContent = '';
       feedback.replaceChildren();
       if (input) { input.value = ''; input.readOnly = false; }
       for (const c of choices) { c.checked = false; c.disabled = false; }
       for (const b of buttons.querySelectorAll('button')) b.disabled = b.classList.contains('ex-run');
+      for (const b of buttons.querySelectorAll<HTMLElement>('.ex-again, .ex-show-answer')) b.hidden = true;
+      tries = 0;
     },
   };
 }
