@@ -177,7 +177,8 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   showAnswer.addEventListener('click', () => {
     const said = el('p', 'ex-shown-answer');
     said.append(el('strong', '', 'The answer: '));
-    if (input && !Number.isNaN(answer)) said.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''}.`);
+    // the answer as the lesson writes it (2.414, 1/2), with its unit
+    if (input && !Number.isNaN(answer)) said.append(`${opt('answer')}${units[0] ? ` ${units[0]}` : ''}.`);
     choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
       const text = c.closest('label')?.querySelector('span');
       if (i > 0) said.append('; ');
