@@ -68,12 +68,11 @@ export class MergedInstances extends Mesh<BufferGeometry, Material> {
     }
   }
 
-  /** Colour copy `i` (with colors on). */
+  /** Colour copy `i` (with colors on); call colorsChanged() after the last, as InstancedMesh's instanceColor.needsUpdate. */
   setColorAt(i: number, c: Color): void {
     const C = this.colors;
     if (!C) return;
     for (let v = 0, o = 3 * this.per * i; v < this.per; v++, o += 3) { C[o] = c.r; C[o + 1] = c.g; C[o + 2] = c.b; }
-    this.colorsChanged();
   }
 
   /** Upload what setMatrixAt() wrote. */

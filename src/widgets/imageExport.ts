@@ -70,14 +70,6 @@ export function toPNG(canvas: HTMLCanvasElement): string {
   return canvas.toDataURL('image/png');
 }
 
-/** Save a data URL as a file named `name`. */
-export function downloadDataURL(name: string, url: string): void {
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  a.click();
-}
-
 /** A file name from words: lower case, safe characters, a date stamp, `.png`. */
 export function imageFileName(words: string): string {
   const base = words.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '').slice(0, 48) || 'ik';

@@ -17,9 +17,9 @@ import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
 import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
-import { el } from '../../widgets/dom.ts';
+import { downloadURL, el } from '../../widgets/dom.ts';
 import { copyText, embedCode, embedURL } from '../../widgets/embed.ts';
-import { downloadDataURL, exportScale, imageFileName, snapshot, toPNG } from '../../widgets/imageExport.ts';
+import { exportScale, imageFileName, snapshot, toPNG } from '../../widgets/imageExport.ts';
 import { StatusLive } from '../../widgets/statusLive.ts';
 
 /**
@@ -261,7 +261,7 @@ export class LessonFigure implements ExerciseFigure {
 
   private saveImage(): void {
     const lesson = document.querySelector('main')?.dataset.lesson ?? 'lesson';
-    downloadDataURL(imageFileName(`${lesson} ${this.id}`), this.exportPNG());
+    downloadURL(imageFileName(`${lesson} ${this.id}`), this.exportPNG());
   }
 
   /** The iframe HTML of this figure alone (this page with ?embed=<id>). */

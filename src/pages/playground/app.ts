@@ -26,7 +26,8 @@ import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
 import { bindCopyLink, embedCodeOf, pageURL } from './copyLink.ts';
 import { playgroundImage } from './saveImage.ts';
-import { downloadDataURL, imageFileName, toPNG } from '../../widgets/imageExport.ts';
+import { imageFileName, toPNG } from '../../widgets/imageExport.ts';
+import { downloadURL } from '../../widgets/dom.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
@@ -209,7 +210,7 @@ bindCopyLink($('btn-embed'), notice, () => ({ state: linkState(), chainName: mod
 $('btn-image').addEventListener('click', () => {
   try {
     const { canvas, scale } = sceneImage();
-    downloadDataURL(imageFileName(`ik ${model.chain.name}`), toPNG(canvas));
+    downloadURL(imageFileName(`ik ${model.chain.name}`), toPNG(canvas));
     notice.show([`Image saved: ${canvas.width} × ${canvas.height} pixels (${Math.round(scale * 100) / 100} per CSS pixel), the scene and its panels as shown.`]);
   } catch (e) {
     notice.show([`The image could not be made: ${(e as Error).message}`]);

@@ -77,7 +77,6 @@ export class PlaygroundView {
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
   get viewKind(): 'planar' | '3d' { return this.stage.planar ? 'planar' : '3d'; }
 
-
   /** Frame the chain again as the view toggle says (the planar view, or the 3-D view): Reset view. */
   resetView(): void {
     if (!this.chain) return;

@@ -166,6 +166,15 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     return true;
   };
 
+  /** The right options' own markup (it may hold typeset mathematics), joined by semicolons: for Show answer and the teacher view. */
+  function appendRightChoices(into: HTMLElement): void {
+    choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
+      const text = c.closest('label')?.querySelector('span');
+      if (i > 0) into.append('; ');
+      if (text) into.append(text.cloneNode(true));
+    });
+  }
+
   /** A wrong answer's feedback leads (wrong:, hints) and never holds the answer; after a few tries the student may ask for it. */
   function wrongTry(): void {
     tries++;
@@ -179,11 +188,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     said.append(el('strong', '', 'The answer: '));
     // the answer as the lesson writes it (2.414, 1/2), with its unit
     if (input && !Number.isNaN(answer)) said.append(`${opt('answer')}${units[0] ? ` ${units[0]}` : ''}.`);
-    choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
-      const text = c.closest('label')?.querySelector('span');
-      if (i > 0) said.append('; ');
-      if (text) said.append(text.cloneNode(true));
-    });
+    appendRightChoices(said);
     say('info', 'Here is the answer, with the working. Try the next one, or change your answer and check it again.', [said, ...solutions, ...rights]);
   });
 
@@ -261,11 +266,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const label = el('strong', '', 'Answer: ');
     box.append(label);
     if (!Number.isNaN(answer)) box.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`);
-    choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
-      const text = c.closest('label')?.querySelector('span');
-      if (i > 0) box.append('; ');
-      if (text) box.append(text.cloneNode(true));
-    });
+    appendRightChoices(box);
     if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}. `);
     for (const s of solutions) { s.hidden = false; box.append(s); }
     for (const c of choices) if (c.dataset.correct === 'true') c.closest('label')?.classList.add('is-answer');
