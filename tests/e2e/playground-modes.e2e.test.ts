@@ -85,7 +85,12 @@ describe.skipIf(!baseURL)('playground modes', () => {
       const heap1 = await heap();
       await nextFrames(page, 2);
       const after = await page.evaluate(() => (window as unknown as W).ik.rendererInfo());
-      expect(after).toEqual(base);
+      // the GPU resources (geometries, textures, shader programs) are back at their baseline; the
+      // last frame's draw calls and triangles are left out, since they follow the trail's length
+      // at that frame (one fat-line segment is 6 triangles), which depends on the frames' timing
+      const resources = ({ calls: _c, triangles: _t, ...r }: Record<string, number>) => r;
+      expect(resources(after)).toEqual(resources(base));
+      expect(Object.keys(resources(base))).toEqual(expect.arrayContaining(['geometries', 'textures', 'programs']));
       console.log(`[e2e] JS heap after GC: ${(heap0 / 1e6).toFixed(2)} MB after 100 preset switches, ${(heap1 / 1e6).toFixed(2)} MB after 100 more`);
       // one leaked world per switch (the snake's arm view alone is tens of kB) would add megabytes
       expect(heap1 - heap0, 'the JS heap grows by less than 512 kB over 100 more switches').toBeLessThan(512 * 1024);
