@@ -19,6 +19,7 @@ import {
 import { Figure, FigureOptionError, figureSettingsText, readFigureOptions } from '../../src/model/lesson/figure.ts';
 import { formatLiveName, liveValue } from '../../src/model/lesson/liveValues.ts';
 import { ClaimError, checkClaim } from '../../src/model/lesson/claims.ts';
+import { type AnswerKey, sealAnswerKey } from '../../src/model/lesson/answerKey.ts';
 
 export class LessonError extends Error {
   constructor(readonly file: string, readonly line: number, readonly reason: string) {
@@ -426,22 +427,31 @@ function renderExercise(ctx: Ctx, d: Directive): string {
   if (!question.join('').trim()) throw new LessonError(ctx.file, d.line, 'the exercise has no question: write it on the lines after ::: exercise');
   const inline = (s: string, ln: number) => { ctx.env.lineOffset = ln - 1; return ctx.md.renderInline(s, ctx.env); };
   const answer = d.opts.get('answer');
+  if (answer !== undefined) parseNumberOption(answer);
+  // the answer, the right options, their feedback and the right:/solution: lines are sealed
+  // into data-key (src/model/lesson/answerKey.ts), not written as plain markup
   const attrs = new Map(d.opts);
-  if (answer !== undefined) attrs.set('answer', String(parseNumberOption(answer)));
+  attrs.delete('answer');
+  const key: AnswerKey = {
+    ...(answer !== undefined ? { answer } : {}),
+    ...(hasChoices ? { correct: choices.flatMap((c, i) => (c.correct ? [i] : [])), feedback: choices.map((c) => (c.feedback ? inline(c.feedback, c.line) : '')) } : {}),
+    right: parts.right.map((t) => inline(t, d.line)),
+    solution: parts.solution.map((t) => inline(t, d.line)),
+  };
   const list = (cls: string, items: string[]) => items.map((t) => `<div class="${cls}" hidden>${inline(t, d.line)}</div>`).join('');
   const choiceHtml = hasChoices
-    ? `<fieldset class="ex-choices"><legend class="visually-hidden">Options</legend>${choices.map((c, i) => `<label class="ex-choice"><input type="${choices.filter((x) => x.correct).length > 1 ? 'checkbox' : 'radio'}" name="ex-${escapeHtml(id)}" value="${i}" data-correct="${c.correct}"> <span>${inline(c.text, c.line)}</span>${c.feedback ? `<span class="ex-choice-feedback" hidden>${inline(c.feedback, c.line)}</span>` : ''}</label>`).join('')}</fieldset>`
+    ? `<fieldset class="ex-choices"><legend class="visually-hidden">Options</legend>${choices.map((c, i) => `<label class="ex-choice"><input type="${choices.filter((x) => x.correct).length > 1 ? 'checkbox' : 'radio'}" name="ex-${escapeHtml(id)}" value="${i}"> <span>${inline(c.text, c.line)}</span></label>`).join('')}</fieldset>`
     : '';
   const numericHtml = (kind === 'numeric' || (kind === 'predict' && !hasChoices))
     ? `<label class="ex-numeric">Your answer <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" name="ex-${escapeHtml(id)}"></label>`
     : '';
   const number = ctx.exercises.length;
-  return `<section class="ik-exercise" id="ex-${escapeHtml(id)}" data-exercise="${escapeHtml(id)}" data-kind="${escapeHtml(kind)}"${dataAttrs(attrs)}>
+  return `<section class="ik-exercise" id="ex-${escapeHtml(id)}" data-exercise="${escapeHtml(id)}" data-kind="${escapeHtml(kind)}"${dataAttrs(attrs)} data-key="${sealAnswerKey(key, id)}">
 <h3 class="ex-title">Exercise ${number} <span class="ex-kind">${{ numeric: 'a number', choice: 'choose', predict: 'predict, then run', task: 'in the figure' }[kind]}</span> <span class="ex-state" aria-live="polite"></span> <a class="anchor" href="#ex-${escapeHtml(id)}" aria-label="Link to this exercise">#</a></h3>
 <div class="ex-question">${renderMarkdown(ctx, question.join('\n'), d.line + 1)}</div>
 <form class="ex-form" novalidate>${choiceHtml}${numericHtml}<div class="ex-buttons"></div></form>
 <div class="ex-feedback" role="status" aria-live="polite"></div>
-${list('ex-hint', parts.hint)}${list('ex-wrong', parts.wrong)}${list('ex-right', parts.right)}${list('ex-solution', parts.solution)}
+${list('ex-hint', parts.hint)}${list('ex-wrong', parts.wrong)}
 </section>\n`;
 }
 

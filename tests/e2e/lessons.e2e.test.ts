@@ -10,6 +10,8 @@ import type { Page } from 'playwright-core';
 import { compileLessons } from '../../build/lessons/site.ts';
 import { REPO_ROOT, canvasImage, nextFrames, pixelStats, screenshot, withPage } from './harness.ts';
 import { waitForIk } from './ik-contract.ts';
+import { type AnswerKey, unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
+import { parseNumberOption } from '../../src/model/lesson/schema.ts';
 
 const baseURL = inject('e2eBaseURL');
 const lessons = compileLessons(`${REPO_ROOT}/lessons`, REPO_ROOT);
@@ -38,6 +40,13 @@ async function openLesson(page: Page, slug: string): Promise<void> {
   void slug;
 }
 
+/** An exercise's answer key, unsealed from its data-key as the page does (the markup holds no plain answer). */
+async function keyOf(page: Page, id: string): Promise<AnswerKey> {
+  const sealed = await page.locator(`#ex-${id}`).getAttribute('data-key');
+  expect(sealed, `${id}: the exercise has a sealed answer key`).toBeTruthy();
+  return unsealAnswerKey(sealed!, id);
+}
+
 const exState = (page: Page, id: string) => page.locator(`#ex-${id}`).getAttribute('data-state');
 
 /** Answer a numeric or choice exercise through the page, rightly or wrongly. */
@@ -46,16 +55,17 @@ async function answer(page: Page, id: string, right: boolean): Promise<void> {
   const kind = await ex.getAttribute('data-kind');
   const input = ex.locator('.ex-numeric input');
   if (await input.count()) {
-    const a = Number(await ex.getAttribute('data-opt-answer'));
+    const a = parseNumberOption((await keyOf(page, id)).answer!);
     const tol = Number((await ex.getAttribute('data-opt-tol')) ?? Math.max(1e-9, 0.005 * Math.abs(a)));
     await input.fill(right ? String(a) : String(a + 100 * tol + 1));
   } else {
     const choices = ex.locator('.ex-choice input');
     const n = await choices.count();
+    const rightOnes = (await keyOf(page, id)).correct ?? [];
     let picked = false;
     for (let i = 0; i < n; i++) {
       const c = choices.nth(i);
-      const correct = (await c.getAttribute('data-correct')) === 'true';
+      const correct = rightOnes.includes(Number(await c.getAttribute('value')));
       const type = await c.getAttribute('type');
       if (right ? correct : !correct && !picked) { await c.check(); picked = type === 'radio' || !right; }
       else if (type === 'checkbox') await c.uncheck();
@@ -182,7 +192,8 @@ describe.skipIf(!baseURL)('lessons', () => {
         const all = await page.evaluate(() => (window as unknown as LessonWindow).lesson.exercises());
         for (const ex of all) {
           if (ex.kind === 'task') continue;
-          const hasWrong = (await page.locator(`#ex-${ex.id} .ex-choice input[data-correct=false]`).count()) > 0
+          const key = await keyOf(page, ex.id);
+          const hasWrong = (await page.locator(`#ex-${ex.id} .ex-choice input`).count()) > (key.correct?.length ?? 0)
             || (await page.locator(`#ex-${ex.id} .ex-numeric input`).count()) > 0;
           if (!hasWrong) continue;
           await page.locator(`#ex-${ex.id}`).scrollIntoViewIfNeeded();
@@ -191,9 +202,9 @@ describe.skipIf(!baseURL)('lessons', () => {
           const said = (await page.locator(`#ex-${ex.id} .ex-feedback`).textContent()) ?? '';
           expect(said).not.toBe('');
           // a wrong answer's feedback leads, and never holds the answer (as written, or as the page formats it)
-          const a = await page.locator(`#ex-${ex.id}`).getAttribute('data-opt-answer');
-          if (a !== null) {
-            for (const form of new Set([a, String(Number(a))])) {
+          const a = key.answer;
+          if (a !== undefined) {
+            for (const form of new Set([a, String(parseNumberOption(a))])) {
               const token = new RegExp(`(^|[^0-9.])${form.replace('.', '\\.').replace('-', '[-−]')}(?![0-9]|\\.[0-9])`);
               expect(said, `${ex.id}: the feedback on a wrong answer gives the answer ${form}`).not.toMatch(token);
             }
@@ -216,7 +227,7 @@ describe.skipIf(!baseURL)('lessons', () => {
             await show.click();
             const shown = (await page.locator(`#ex-${ex.id} .ex-feedback .ex-shown-answer`).textContent()) ?? '';
             expect(shown.startsWith('The answer: '), `${ex.id}: ${shown}`).toBe(true);
-            if (a !== null) expect(Number(shown.replace(/^The answer: /, '').replace('−', '-').split(' ')[0].replace(/\.$/, ''))).toBeCloseTo(Number(a), 3);
+            if (a !== undefined) expect(shown.replace(/^The answer: /, '').split(' ')[0].replace(/\.$/, ''), `${ex.id}: Show answer gives it as the lesson writes it`).toBe(a);
             expect(await exState(page, ex.id), `${ex.id}: showing the answer does not mark it done`).toBe('wrong');
           }
         }

@@ -11,6 +11,8 @@ import type { Page } from 'playwright-core';
 import { axeSerious, screenshot, withPage } from './harness.ts';
 import { waitForIk } from './ik-contract.ts';
 import { PROGRESS_NOT_KEPT } from '../../src/widgets/lesson/progress.ts';
+import { unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
+import { parseNumberOption } from '../../src/model/lesson/schema.ts';
 
 const baseURL = inject('e2eBaseURL');
 
@@ -147,7 +149,7 @@ const LESSON = 'lessons/01-keyframes.html';
 async function solve(page: Page, id: string): Promise<void> {
   const ex = page.locator(`#ex-${id}`);
   await ex.scrollIntoViewIfNeeded();
-  await ex.locator('.ex-numeric input').fill(String(await ex.getAttribute('data-opt-answer')));
+  await ex.locator('.ex-numeric input').fill(String(parseNumberOption(unsealAnswerKey((await ex.getAttribute('data-key'))!, id).answer!)));
   await ex.locator('.ex-check').click();
   await expect.poll(() => ex.getAttribute('data-state')).toBe('correct');
   expect(await ex.locator('.ex-state').textContent()).toBe('✓ done');
@@ -200,6 +202,25 @@ describe.skipIf(!baseURL)('bad input in the page: storage a lesson cannot use', 
       await lessonReady(page);
       expect(await page.locator('#ex-upright').getAttribute('data-state')).not.toBe('correct');
       expect(await page.locator('#ex-upright .ex-state').textContent()).toBe('');
+    });
+  });
+
+  it('a tampered answer key: that exercise says it cannot be marked, and the others still work', async () => {
+    await withPage('about:blank', async ({ page }) => {
+      // serve the lesson with exercise upright's sealed key cut short, as a hand edit would
+      await page.route(`${baseURL}${LESSON}`, async (route) => {
+        const res = await route.fetch();
+        const html = (await res.text()).replace(/(id="ex-upright"[^>]*data-key=")([^"]{8})[^"]*"/, '$1$2"');
+        await route.fulfill({ response: res, body: html });
+      });
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      await page.goto(`${baseURL}${LESSON}`, { waitUntil: 'load' });
+      await lessonReady(page);
+      expect(await page.locator('#ex-upright .ex-feedback').textContent()).toMatch(/This exercise cannot be marked: the answer key of exercise upright cannot be read: rebuild the lesson/);
+      expect(await page.locator('#ex-upright .ex-check').count()).toBe(0);
+      await solve(page, 'spin');
+      expect(errors).toEqual([]);
     });
   });
 

@@ -9,6 +9,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { LessonError, compileLesson } from '../../build/lessons/compile.ts';
 import { buildLessonPages, lessonFiles } from '../../build/lessons/site.ts';
+import { AnswerKeyError, unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
 
 const FRONT = '---\ntitle: T\norder: 1\nslides: 12-16\n---\n';
 const FIG = '::: figure id=arm preset=planar2 theta=0.5,1 goal=1.2,0.6\nCaption.\n:::\n';
@@ -49,7 +50,35 @@ describe('compileLesson: good input', () => {
     expect(l.body).not.toContain('<script>');
     expect(l.body).toContain('&lt;script&gt;');
     expect(l.body).not.toContain('href="javascript:');
-    expect(l.body).toContain('data-opt-answer="0.5"');
+    expect(l.body).not.toContain('data-opt-answer');
+    const sealed = /data-key="([^"]*)"/.exec(l.body)![1];
+    expect(unsealAnswerKey(sealed, 'e').answer).toBe('1/2');
+  });
+
+  it('seals the answer, the right options, their feedback and the right:/solution: lines out of the plain markup', () => {
+    const l = compileLesson('lessons/x.md', `${FRONT}::: exercise id=n kind=numeric answer=2.4142
+κ?
+right: Yes, 2.4142 it is.
+solution: Work gives 2.4142.
+wrong: Not that.
+:::
+
+`
+      + `::: exercise id=c kind=choice
+Which?
+- [ ] Apples -- never apples
+- [x] Oranges -- zesty reason
+:::
+`);
+    for (const secret of ['2.4142', 'zesty', 'never apples', 'data-correct', 'ex-solution', 'ex-right']) expect(l.body).not.toContain(secret);
+    expect(l.body).toContain('Not that.'); // wrong: lines lead, and stay readable
+    const keys = [...l.body.matchAll(/data-exercise="([^"]+)"[^>]*data-key="([^"]*)"/g)].map((m) => unsealAnswerKey(m[2], m[1]));
+    expect(keys[0]).toMatchObject({ answer: '2.4142', right: ['Yes, 2.4142 it is.'], solution: ['Work gives 2.4142.'] });
+    expect(keys[1]).toMatchObject({ correct: [1], right: [], solution: [] });
+    expect(keys[1].feedback).toEqual(['never apples', 'zesty reason']);
+    // sealed for its own id: another id's stream does not read it
+    expect(() => unsealAnswerKey(/data-key="([^"]*)"/.exec(l.body)![1], 'c')).toThrow(AnswerKeyError);
+    expect(() => unsealAnswerKey('not base64!', 'n')).toThrow(/answer key of exercise n cannot be read/);
   });
 });
 

@@ -9,6 +9,7 @@ import './lesson.css';
 import { LESSON_COLORS, LESSON_PLOT_COLORS, cssColor } from '../../theme/palette.ts';
 import { FigureOptionError, readFigureOptions } from '../../model/lesson/figure.ts';
 import { type ExerciseController, setupExercise } from '../../widgets/lesson/exercises.ts';
+import { AnswerKeyError } from '../../model/lesson/answerKey.ts';
 import { bindFormula } from '../../widgets/lesson/liveFormula.ts';
 import { PROGRESS_NOT_KEPT, lessonProgress, onProgressNotKept, resetProgress } from '../../widgets/lesson/progress.ts';
 import { Notice } from '../../widgets/notice.ts';
@@ -152,7 +153,14 @@ function updateProgress(): void {
 }
 if (lessonSlug) {
   for (const s of document.querySelectorAll<HTMLElement>('section.ik-exercise')) {
-    const c = setupExercise(s, { lesson: lessonSlug, teacher, figure: (id) => figures.get(id) ?? null, onChange: updateProgress });
+    let c: ExerciseController;
+    try {
+      c = setupExercise(s, { lesson: lessonSlug, teacher, figure: (id) => figures.get(id) ?? null, onChange: updateProgress });
+    } catch (e) {
+      // the build writes every key, so this is a page edited by hand: say so, and mark nothing
+      showError(s.querySelector('.ex-feedback') ?? s, `This exercise cannot be marked: ${e instanceof AnswerKeyError ? e.message : String(e)}`);
+      continue;
+    }
     exercises.push(c);
     const fig = s.dataset.optFigure ? figures.get(s.dataset.optFigure) : undefined;
     if (c.kind === 'task' && fig) {

@@ -2,7 +2,9 @@
  * Exercises on a lesson page: the markup comes from the build (build/lessons/compile.ts); this
  * adds the buttons, marks answers, shows hints and feedback, saves progress and, in the teacher
  * view, shows the answers. Text is set with textContent or moved from the build's own markup;
- * nothing a student types is inserted as HTML.
+ * nothing a student types is inserted as HTML. The answers, the options' feedback and the
+ * right:/solution: text come sealed in data-key (answerKey.ts): the build's own markup, unsealed
+ * here.
  */
 import { isCorrect, parseAnswer, defaultTolerance } from '../../model/lesson/answer.ts';
 import { runCheck } from '../../model/lesson/checks.ts';
@@ -11,6 +13,7 @@ import { lessonProgress, saveExercise } from './progress.ts';
 import { parseNumberOption, type TaskCheck } from '../../model/lesson/schema.ts';
 import type { FigureHandle } from '../../model/lesson/figure.ts';
 import { el } from '../dom.ts';
+import { type AnswerKey, AnswerKeyError, unsealAnswerKey } from '../../model/lesson/answerKey.ts';
 
 export type ExerciseState = 'new' | 'wrong' | 'correct';
 
@@ -35,6 +38,22 @@ export interface ExerciseController {
   reset(): void;
 }
 
+
+/** The exercise's sealed answer key; an exercise whose key cannot be read says so and marks nothing. */
+function readKey(section: HTMLElement, id: string): AnswerKey {
+  const sealed = section.dataset.key;
+  if (sealed === undefined) throw new AnswerKeyError(`exercise ${id} has no answer key (data-key): rebuild the lesson`);
+  return unsealAnswerKey(sealed, id);
+}
+
+/** An element holding markup the build wrote (sealed in data-key): never text from a student, a URL or a file. */
+function markup(cls: string, html: string, tag: 'div' | 'span' = 'div'): HTMLElement {
+  const t = document.createElement('template');
+  t.innerHTML = html;
+  const e = el(tag, cls);
+  e.append(t.content);
+  return e;
+}
 
 function button(text: string, cls: string): HTMLButtonElement {
   const b = el('button', cls, text);
@@ -81,12 +100,14 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   for (const c of choices) nameMathOnlyChoice(c);
   const hints = [...section.querySelectorAll<HTMLElement>('.ex-hint')];
   const wrongs = [...section.querySelectorAll<HTMLElement>('.ex-wrong')];
-  const rights = [...section.querySelectorAll<HTMLElement>('.ex-right')];
-  const solutions = [...section.querySelectorAll<HTMLElement>('.ex-solution')];
+  const key = readKey(section, id);
+  const rights = key.right.map((h) => markup('ex-right', h));
+  const solutions = key.solution.map((h) => markup('ex-solution', h));
+  const isRight = (c: HTMLInputElement) => key.correct?.includes(Number(c.value)) ?? false;
   const figId = opt('figure');
   const fig = figId ? o.figure(figId) : null;
   const units = (opt('unit') ?? '').split(',').map((u) => u.trim()).filter(Boolean);
-  const answer = opt('answer') !== null ? Number(opt('answer')) : NaN;
+  const answer = key.answer !== undefined ? parseNumberOption(key.answer) : NaN;
   const tol = opt('tol') !== null ? parseNumberOption(opt('tol')!) : defaultTolerance(answer);
   let state: ExerciseState = 'new';
   let predicted = false;
@@ -128,24 +149,24 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   const markChoices = (): boolean => {
     const picked = choices.filter((c) => c.checked);
     if (!picked.length) { say('info', 'Pick an option first.'); return false; }
-    const right = choices.every((c) => c.checked === (c.dataset.correct === 'true'));
-    const multi = choices.filter((c) => c.dataset.correct === 'true').length > 1 || choices.some((c) => c.type === 'checkbox');
+    const right = choices.every((c) => c.checked === isRight(c));
+    const multi = choices.filter(isRight).length > 1 || choices.some((c) => c.type === 'checkbox');
     // each option picked, marked right or wrong, with the author's word on it
     const list = el('ul', 'ex-picked');
     for (const c of picked) {
       const label = c.closest('label');
-      const ok = c.dataset.correct === 'true';
+      const ok = isRight(c);
       // the option's own markup (it may hold typeset mathematics: its text would repeat the TeX)
       const li = el('li', ok ? 'is-right' : 'is-wrong', `${ok ? '✓' : '✗'} `);
       const text = label?.querySelector('span');
       if (text) li.append(text.cloneNode(true));
-      const fb = label?.querySelector<HTMLElement>('.ex-choice-feedback');
-      if (fb) { const f = fb.cloneNode(true) as HTMLElement; f.hidden = false; li.append(' — ', f); }
+      const fb = key.feedback?.[Number(c.value)];
+      if (fb) li.append(' — ', markup('ex-choice-feedback', fb, 'span'));
       list.append(li);
     }
     if (right) { say('right', 'Right.', [list, ...rights]); setState('correct'); }
     else {
-      const missed = multi && picked.every((c) => c.dataset.correct === 'true') ? ' Every option you picked is right, but one more is right too.' : '';
+      const missed = multi && picked.every(isRight) ? ' Every option you picked is right, but one more is right too.' : '';
       say('wrong', `${multi ? 'Not quite.' : 'Not this one.'}${missed}`, [list, ...wrongs]);
       setState('wrong');
       wrongTry();
@@ -168,7 +189,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
 
   /** The right options' own markup (it may hold typeset mathematics), joined by semicolons: for Show answer and the teacher view. */
   function appendRightChoices(into: HTMLElement): void {
-    choices.filter((c) => c.dataset.correct === 'true').forEach((c, i) => {
+    choices.filter(isRight).forEach((c, i) => {
       const text = c.closest('label')?.querySelector('span');
       if (i > 0) into.append('; ');
       if (text) into.append(text.cloneNode(true));
@@ -187,7 +208,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const said = el('p', 'ex-shown-answer');
     said.append(el('strong', '', 'The answer: '));
     // the answer as the lesson writes it (2.414, 1/2), with its unit
-    if (input && !Number.isNaN(answer)) said.append(`${opt('answer')}${units[0] ? ` ${units[0]}` : ''}.`);
+    if (input && key.answer !== undefined) said.append(`${key.answer}${units[0] ? ` ${units[0]}` : ''}.`);
     appendRightChoices(said);
     say('info', 'Here is the answer, with the working. Try the next one, or change your answer and check it again.', [said, ...solutions, ...rights]);
   });
@@ -269,7 +290,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     appendRightChoices(box);
     if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}. `);
     for (const s of solutions) { s.hidden = false; box.append(s); }
-    for (const c of choices) if (c.dataset.correct === 'true') c.closest('label')?.classList.add('is-answer');
+    for (const c of choices) if (isRight(c)) c.closest('label')?.classList.add('is-answer');
     section.append(box);
   }
 
