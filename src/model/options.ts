@@ -27,8 +27,9 @@ export function ghostMethod(compare: CompareSetting, method: IKMethod): IKMethod
 
 export const METHOD_NAMES: Readonly<Record<IKMethod, string>> = Object.freeze({
   dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped least squares', transpose: 'Jacobian transpose',
+  ccd: 'cyclic coordinate descent (CCD)',
 });
-export const METHOD_SHORT: Readonly<Record<IKMethod, string>> = Object.freeze({ dls: 'DLS', pinv: 'pinv', sdls: 'SDLS', transpose: 'Jᵀ' });
+export const METHOD_SHORT: Readonly<Record<IKMethod, string>> = Object.freeze({ dls: 'DLS', pinv: 'pinv', sdls: 'SDLS', transpose: 'Jᵀ', ccd: 'CCD' });
 
 /** Solver time a page allows per animation frame in live mode (ms), and at most this many iterations. */
 export const FRAME_BUDGET_MS = 4;

@@ -13,8 +13,8 @@ import {
 } from './common.ts';
 import { type StepErrorCurve, stepAlphas, stepErrorCurve } from '../model/plotData.ts';
 import { formatTick, linearScale, linearTicks } from './scales.ts';
+import { METHOD_NAMES } from '../model/options.ts';
 
-const METHOD_NAMES = { dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped least squares', transpose: 'Jacobian transpose' } as const;
 
 export function stepErrorPlot(ctx: PlotContext): LessonPlot {
   const kind = 'step-error';

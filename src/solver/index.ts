@@ -27,7 +27,11 @@ export {
   STALL_WINDOW, STALL_RELATIVE, STALL_STEP_FRACTION, STALL_ROUNDING_ULPS, SAFEGUARDS, SAFEGUARD_INFO, LECTURE_ITERATION,
   ROBUST_DEFAULTS, DEFAULT_RESTARTS,
   DEFAULT_MAX_JOINT_STEP, DEFAULT_NEAR_SINGULAR_KAPPA, safeguardOptions, safeguardsOf, defaultLambda, defaultTolerance,
+  NULL_SPACE_OBJECTIVES, DEFAULT_NULL_SPACE_GAIN,
+  numericalRank, projectNullSpace, nullSpaceProjector, jointLimitGradient, jointLimitObjective, jointLimitStepScale, selfMotion,
+  SELF_MOTION_MAX_SUBSTEP, SELF_MOTION_CORRECTIONS, SELF_MOTION_DRIFT_TOLERANCE, SELF_MOTION_MIN_PROJECTION,
   type IKGoal, type IKMethod, type IKOptions, type IKResult, type IKStatus, type IterationRecord, type ResolvedIKOptions,
+  type NullSpaceObjective, type SelfMotionOptions, type SelfMotionResult,
   type Safeguard, type SafeguardInfo, type StallCause, type StopTest,
 } from './ik/index.ts';
 export {

@@ -61,7 +61,7 @@ describe('regression: settings given to the model (issue 10, item 11)', () => {
 
   it('names: method, mode, compare, preset keys', () => {
     const m = model();
-    refused(m, () => m.setMethod('newton' as never), 'method', /one of dls, pinv, sdls, transpose \(got "newton"\)/);
+    refused(m, () => m.setMethod('newton' as never), 'method', /one of dls, pinv, sdls, transpose, ccd \(got "newton"\)/);
     refused(m, () => m.setMode(null as never), 'mode', /one of live, step, pause \(got null\)/);
     refused(m, () => m.setCompare(true as never), 'compare', /one of off, auto/);
     expect(checkPresetKey('snake-20')).toBe('snake-20');

@@ -13,7 +13,7 @@
  * garbage collections, which missed allocations of under 20 bytes a step and was flaky under
  * load.) The options run as a matrix: the library's robust defaults and the lecture's
  * iteration (every safeguard off) that the pages run, on chains whose Jacobians take each of
- * the SVD's kernels.
+ * the SVD's kernels, and with the null-space task and the orientation weight on.
  */
 import { spawnSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
@@ -38,6 +38,12 @@ const MATRIX: [string, string, object][] = [
   ['snake-20', 'dls (defaults)', {}],
   ['puma6 pose', 'dls (defaults)', {}],
   ['puma6 pose', 'dls, the lecture’s iteration', lecture],
+  // the null-space task (dΘ = J⁺dX + (I − J⁺J) z) and the weighted angular rows
+  ['arm7', 'dls (defaults), nullSpace home', { nullSpace: 'home', nullSpaceTarget: [0, 0.6, 0, 1.2, 0, 0.8, 0] }],
+  ['arm7', 'pinv, the lecture’s iteration, nullSpace limits', { ...lecture, method: 'pinv', nullSpace: 'limits' }],
+  ['arm7 pose', 'dls (defaults), nullSpace limits, orientationWeight 0.3', { nullSpace: 'limits', orientationWeight: 0.3 }],
+  // cyclic coordinate descent, one sweep per step (ccd.ts)
+  ['arm7', 'ccd, the lecture’s iteration', { ...lecture, method: 'ccd' }],
 ];
 const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness'];
 

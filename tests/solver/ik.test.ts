@@ -192,7 +192,7 @@ describe('IKSolver.step records exactly what it did', () => {
         const chain = createChain(spec);
         for (let g = 0; g < 5; g++) {
           const goal = forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position;
-          const res = solveIK(chain, home, { position: goal }, { method, maxIterations: method === 'transpose' ? 5000 : 200, tolerance: 1e-6 });
+          const res = solveIK(chain, home, { position: goal }, { method, maxIterations: method === 'transpose' || method === 'ccd' ? 5000 : 200, tolerance: 1e-6 });
           expect(res.status, `${spec.name} ${method} goal ${g}`).toBe('converged');
         }
       }

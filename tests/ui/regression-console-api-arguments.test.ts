@@ -111,7 +111,7 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
     refused('setSafeguards', [null], 'safeguards', /an array of names/);
     refused('setSafeguards', ['trust-region'], 'safeguards', /an array of names/);
     refused('setSafeguards', [['trust-regoin']], 'safeguards', /"trust-regoin" is not one of/);
-    refused('setCompare', ['yes'], 'compare', /^compare: expected true, false or one of off, auto, dls, pinv, sdls, transpose \(got "yes"\)$/);
+    refused('setCompare', ['yes'], 'compare', /^compare: expected true, false or one of off, auto, dls, pinv, sdls, transpose, ccd \(got "yes"\)$/);
     refused('setCompare', [1], 'compare', /got 1/);
     refused('setCompare', [], 'compare', /got undefined/);
     ik.setCompare(true);

@@ -12,8 +12,23 @@
 import type { Chain } from '../chain.ts';
 import { DEFAULT_RCOND } from '../inverse.ts';
 
-export type IKMethod = 'dls' | 'pinv' | 'sdls' | 'transpose';
-export const IK_METHODS: readonly IKMethod[] = ['dls', 'pinv', 'sdls', 'transpose'];
+/**
+ * dls, pinv, sdls and transpose invert (or transpose) J; ccd takes one sweep of cyclic
+ * coordinate descent (ccd.ts) toward E + dX, with no Jacobian at all (the record still carries
+ * J and its SVD at the pose, for the pages). CCD works on the position: with an orientation goal
+ * it ignores the angular rows, and stalls short of the orientation.
+ */
+export type IKMethod = 'dls' | 'pinv' | 'sdls' | 'transpose' | 'ccd';
+export const IK_METHODS: readonly IKMethod[] = ['dls', 'pinv', 'sdls', 'transpose', 'ccd'];
+
+/**
+ * The secondary task in the null space of J (nullSpace.ts): none; toward a home posture; away
+ * from the joint limits.
+ */
+export type NullSpaceObjective = 'off' | 'home' | 'limits';
+export const NULL_SPACE_OBJECTIVES: readonly NullSpaceObjective[] = ['off', 'home', 'limits'];
+/** The gain k of the null-space objective (per iteration): z = k (θ_home − θ), or z = −k ρ ∇H. */
+export const DEFAULT_NULL_SPACE_GAIN = 0.5;
 
 export interface IKOptions {
   /** Default 'dls'. */
@@ -63,9 +78,50 @@ export interface IKOptions {
   rcond?: number;
   /** Flag an iteration as near-singular when κ exceeds this. Default 1e3. */
   nearSingularKappa?: number;
+  /**
+   * A secondary task for a redundant chain, in the null space of J (Liégeois 1977; Siciliano):
+   *     dΘ = dΘ_primary + (I − J⁺J) z,   I − J⁺J = I − Σ_{σ_i > rcond·σ_max} v_i v_iᵀ,
+   * added for every method before the trust region (maxJointStep) and the joint-limit clamping
+   * act, so that they hold for the sum. J is the (weighted, see orientationWeight) task J of
+   * the iteration, from its own SVD.
+   *   'off' (default)  z = 0: the lecture's iteration;
+   *   'home'           z = k (θ_home − θ), θ_home = nullSpaceTarget: the posture drifts toward home;
+   *   'limits'         z = −k ρ ∇H, H(θ) = ½ Σ_j ((θ_j − mid_j)/(max_j − min_j))² over the joints
+   *                    with both limits finite: away from the limits. ρ = min_j (max_j − min_j)²,
+   *                    1/(H's largest curvature), so that k is the same step for both objectives
+   *                    (nullSpace.ts jointLimitStepScale; ρ = 17.5 rad² for arm7).
+   * With a trust region (maxJointStep), the primary step keeps its priority: the null-space term
+   * is scaled down, alone, to the room ‖dΘ‖ ≤ maxJointStep leaves; without one it is added whole.
+   * A chain without redundancy at the pose (rank J = n) has no null space, and nothing changes.
+   * The iteration still stops once the goal is reached, so the secondary task acts only on the
+   * way there: a converged arm keeps its pose.
+   */
+  nullSpace?: NullSpaceObjective;
+  /**
+   * The gain k ≥ 0 of the null-space objective, per iteration (dimensionless: the fraction of the
+   * way to θ_home, or to mid-range for the narrowest joint, that one step asks for). Default 0.5
+   * (DEFAULT_NULL_SPACE_GAIN); above 1 the posture overshoots, and 2 or more diverges (linearly).
+   */
+  nullSpaceGain?: number;
+  /** θ_home of nullSpace 'home', length n (finite). Default all zeros. */
+  nullSpaceTarget?: ArrayLike<number>;
+  /**
+   * The weight w > 0 of the angular task rows (length per radian), with an orientation goal:
+   * the solve uses W J dΘ = W dX with W = diag(1, 1, 1, w, w, w) (planar: diag(1, 1, w)), the
+   * rows ω of J and the rotation part of dX multiplied by w. Default 1: unweighted. w changes the
+   * minimum-norm step and κ: the σ_i, U, V, κ, manipulability, filter factors, J, dX and tracking
+   * error of an IterationRecord (and the σ_min of variable damping, the maxStep clamp on ‖dX‖ and
+   * error-scaled damping) are those of the weighted task W J, W dX that the step used. The
+   * stopping tests stay unweighted: ‖G − E‖ < tolerance and the angle < orientationTolerance.
+   */
+  orientationWeight?: number;
 }
 
-export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace'>> & { trace: boolean };
+export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace' | 'nullSpaceTarget'>> & {
+  trace: boolean;
+  /** A copy, length n (zeros unless given). */
+  nullSpaceTarget: Float64Array;
+};
 
 /** κ above which an iteration counts as near-singular (and a stall as caused by a singularity). */
 export const DEFAULT_NEAR_SINGULAR_KAPPA = 1e3;
@@ -172,6 +228,10 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
     trace: o.trace ?? false,
     rcond: o.rcond ?? DEFAULT_RCOND,
     nearSingularKappa: o.nearSingularKappa ?? DEFAULT_NEAR_SINGULAR_KAPPA,
+    nullSpace: o.nullSpace ?? 'off',
+    nullSpaceGain: o.nullSpaceGain ?? DEFAULT_NULL_SPACE_GAIN,
+    nullSpaceTarget: resolveTarget(chain, o.nullSpaceTarget),
+    orientationWeight: o.orientationWeight ?? 1,
   };
   if (!IK_METHODS.includes(r.method)) throw new RangeError(`options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`);
   const nonNeg = (name: keyof IKOptions, v: number, allowInf = false) => {
@@ -191,6 +251,11 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
   pos('maxJointStep', r.maxJointStep, true);
   nonNeg('rcond', r.rcond);
   pos('nearSingularKappa', r.nearSingularKappa, true);
+  if (!NULL_SPACE_OBJECTIVES.includes(r.nullSpace)) {
+    throw new RangeError(`options.nullSpace must be one of ${NULL_SPACE_OBJECTIVES.join(', ')} (got ${JSON.stringify(r.nullSpace)})`);
+  }
+  nonNeg('nullSpaceGain', r.nullSpaceGain);
+  pos('orientationWeight', r.orientationWeight);
   if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
     throw new RangeError(`options.restarts must be an integer from 0 to 1000 (got ${String(r.restarts)})`);
   }
@@ -201,6 +266,23 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
     if (typeof r[key] !== 'boolean') throw new RangeError(`options.${key} must be true or false`);
   }
   return r;
+}
+
+/** options.nullSpaceTarget checked (length n, finite) and copied; zeros when not given. */
+function resolveTarget(chain: Chain, t: ArrayLike<number> | undefined): Float64Array {
+  const n = chain.n;
+  if (t === undefined) return new Float64Array(n);
+  if (t === null || typeof t !== 'object' || typeof t.length !== 'number') {
+    throw new RangeError(`options.nullSpaceTarget must be an array of ${n} joint values (got ${String(t)})`);
+  }
+  if (t.length !== n) throw new RangeError(`options.nullSpaceTarget has ${t.length} entries; the chain "${chain.name}" has ${n} joints`);
+  const out = new Float64Array(n);
+  for (let j = 0; j < n; j++) {
+    const v = t[j];
+    if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`options.nullSpaceTarget[${j}] is ${String(v)}; it must be a finite number`);
+    out[j] = v;
+  }
+  return out;
 }
 
 /** The default λ (or λ_max): 0.05 × the chain's scale. */

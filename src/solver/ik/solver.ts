@@ -6,6 +6,9 @@
  *      linearization dX = J(Θ) dΘ only holds locally and the tracking error ‖J(Θ)dΘ − dX‖ grows
  *      with the step;
  *   3. compute J(Θ) and its SVD, invert (pinv, DLS, SDLS or the transpose), Θ ← Θ + dΘ;
+ *      with options.nullSpace, plus a secondary task in the null space of J (nullSpace.ts),
+ *      dΘ = J⁺dX + (I − J⁺J) z, before the trust region and the joint limits act; with
+ *      options.orientationWeight, the angular rows of J and dX weighted by w;
  *   4. stop when ‖G − E‖ < tolerance, or at the iteration cap; flag near-singular iterations by
  *      κ = σ_max/σ_min.
  *
@@ -38,6 +41,8 @@ import { EPS, arenaViews, fillWith, norm2Into, quatFromMat4, rotationVectorBetwe
 import { randomPoseFromState } from '../random.ts';
 import { type OutOfReach, checkGoalPosition, outOfReach, taskRows, taskSelection } from '../task.ts';
 import { type IKMethod, type IKOptions, type ResolvedIKOptions, resolveOptions } from './options.ts';
+import { jointLimitGradient, jointLimitStepScale, projectNullSpace } from './nullSpace.ts';
+import { ccdSweep, ccdWorkspaceSize } from './ccd.ts';
 
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
 /** Why a solve stalled: a joint held at its limit, a singularity, or a local minimum of ‖G − E‖. */
@@ -85,8 +90,11 @@ const COLD = Object.freeze({ warmStart: false });
 const WARM_START_MAX_STEP = 0.05;
 /** With `monotone`: steps rejected at most per iteration (the trust region shrinks 4× each time). */
 const MAX_REJECTED_STEPS = 8;
-/** Slots of `scalars`: the ‖dΘ‖ asked for, ‖dΘ‖ before the cap, the error at trial frames, a norm just formed, and a pair to take the norm of. */
-const SC_REQUESTED = 0, SC_NORM = 1, SC_ERROR = 2, SC_TMP = 3, SC_PAIR = 4;
+/**
+ * Slots of `scalars`: the ‖dΘ‖ asked for, ‖dΘ‖ before the cap, the error at trial frames, a norm
+ * just formed, a pair to take the norm of (two slots), and ‖(I − J⁺J) z‖ of the last solve.
+ */
+const SC_REQUESTED = 0, SC_NORM = 1, SC_ERROR = 2, SC_TMP = 3, SC_PAIR = 4, SC_NULL = 6;
 /** Seed of the restart poses (fixed, so that a solve is reproducible). */
 const RESTART_SEED = 0x1c5;
 /** Newton iterations for the trust-region λ, and the relative slack on ‖dΘ‖² it stops at. */
@@ -130,12 +138,23 @@ export interface IterationRecord {
   dThetaNorm: number;
   /**
    * ‖dΘ‖ the method asked for before the maxJointStep limit: the joint speed that blows up
-   * near a singularity (equal to dThetaNorm when the limit did not act).
+   * near a singularity (equal to dThetaNorm when the limit did not act). With options.nullSpace,
+   * of the whole step asked for, the null-space term (I − J⁺J) z included.
    */
   dThetaRequestedNorm: number;
   /** Tracking error ‖J(Θ)dΘ − dX‖ of the linearization. */
   trackingError: number;
-  /** The task Jacobian J(Θ) at the start of the iteration, m×n row-major. */
+  /**
+   * ‖(I − J⁺J) z‖, the norm of the null-space term of options.nullSpace as formed from this
+   * iteration's J, before the trust region and the joint limits act on the step (0 when
+   * nullSpace is 'off', and when no step was taken).
+   */
+  nullSpaceStep: number;
+  /**
+   * The task Jacobian J(Θ) at the start of the iteration, m×n row-major. With an orientation
+   * goal and options.orientationWeight w ≠ 1, the weighted W J (angular rows × w), as are dX,
+   * σ, U, V, κ, the filter factors and the tracking error: the system the step solved.
+   */
   J: Float64Array;
   /** Singular values of J, descending, length k = min(m, n). */
   sigma: Float64Array;
@@ -249,6 +268,16 @@ export class IKSolver {
   private readonly tScratch: Float64Array;
   private readonly vec3: Float64Array;
   private readonly quatE: Float64Array;
+  /** The null-space task: z, its projection (I − J⁺J) z, and the step asked for with it. */
+  private readonly nsZ: Float64Array;
+  private readonly nsStep: Float64Array;
+  private readonly nsScratch: Float64Array;
+  /** method 'ccd': the sweep's Θ, its workspace, and its target E + dX (world). */
+  private readonly ccdTheta: Float64Array;
+  private readonly ccdWork: Float64Array;
+  private readonly ccdTarget: Float64Array;
+  /** ρ of nullSpace 'limits' (nullSpace.ts jointLimitStepScale): z = −k ρ ∇H. */
+  private readonly limitStepScale: number;
   private iteration = 0;
   private status: IKStatus | 'running' = 'running';
   private stallCause: StallCause | null = null;
@@ -280,8 +309,10 @@ export class IKSolver {
     // all Float64 scratch in one arena (see arenaViews)
     [this.theta, this.frames, this.framesNext, this.trial, this.J6, this.Jl, this.dXl, this.colNorms, this.lockedStep,
       this.goalPos, this.goalQuat, this.sel, this.dX6, this.gains, this.coeff, this.gainsScratch, this.rotScratch,
-      this.normalM, this.normalY, this.scalars, this.quatE, this.bestTheta, this.resid, this.tScratch, this.vec3] =
-      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 6, 4, n, 6, 6, 3]);
+      this.normalM, this.normalY, this.scalars, this.quatE, this.bestTheta, this.resid, this.tScratch, this.vec3,
+      this.nsZ, this.nsStep, this.nsScratch, this.ccdTheta, this.ccdWork, this.ccdTarget] =
+      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 8, 4, n, 6, 6, 3, n, n, n, n, ccdWorkspaceSize(n), 3]);
+    this.limitStepScale = jointLimitStepScale(chain);
     if (theta0 !== undefined) this.setTheta(theta0);
     this.locked = new Uint8Array(n);
     this.record = this.makeRecord(taskRows(chain));
@@ -435,7 +466,7 @@ export class IKSolver {
     return {
       iteration: 0, status: 'running', stallCause: null, limitJoint: -1, stopTest: null, restarts: 0, restarted: false,
       theta: this.theta, position, positionError: 0, orientationError: 0, m, dX, clamped: false,
-      dTheta, dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, J,
+      dTheta, dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, nullSpaceStep: 0, J,
       sigma, U, V,
       kappa: Infinity, manipulability: 0, lambda: 0, filterFactors,
       nearSingular: false, lockedJoints: 0, svdSweeps: 0, rejectedSteps: 0,
@@ -446,7 +477,7 @@ export class IKSolver {
   private noStep(rec: IterationRecord): IterationRecord {
     this.lastStep = 0;
     fillWith(rec.dX, 0); fillWith(rec.dTheta, 0); rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false;
-    rec.lambda = 0; fillWith(rec.filterFactors, 0);
+    rec.nullSpaceStep = 0; rec.lambda = 0; fillWith(rec.filterFactors, 0);
     return rec;
   }
 
@@ -509,12 +540,19 @@ export class IKSolver {
       this.status = rec.status = 'converged';
       this.stopTest = rec.stopTest = 'tolerance';
       this.lastStep = 0;
-      rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false;
+      rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false; rec.nullSpaceStep = 0;
       return rec;
     }
 
     // J(Θ): the 6×n geometric Jacobian, then the task rows S·J (task.ts).
     const J6 = jacobianFromFrames(chain, frames, this.J6);
+    // Row weighting (orientationWeight): W J dΘ = W dX with W = diag(1, 1, 1, w, w, w), so the
+    // angular rows ω of J6 (and below, the rotation part of dX) are multiplied by w; w = 1
+    // without an orientation goal (then the task has no angular rows), and × 1 is exact. The
+    // linear rows, which the termination tests read, are left alone.
+    let w = 1;
+    if (this.hasOrientation) w = o.orientationWeight;
+    for (let i = 3 * n; i < 6 * n; i++) J6[i] *= w;
     const J = rec.J, S = this.sel;
     if (this.chain.planar) {
       for (let r = 0; r < m; r++) {
@@ -544,6 +582,7 @@ export class IKSolver {
       rec.status = this.status;
       fillWith(rec.dX, 0); fillWith(rec.dTheta, 0);
       rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false; rec.lambda = 0;
+      rec.nullSpaceStep = 0;
       return rec;
     }
 
@@ -598,7 +637,8 @@ export class IKSolver {
     this.status = status;
     if (status !== 'running') return this.noStep(rec);
 
-    // dX in task space, clamped to maxStep along the same direction.
+    // dX in task space (W dX: the rotation part × w), clamped to maxStep along the same direction.
+    dX6[3] *= w; dX6[4] *= w; dX6[5] *= w;
     const dX = rec.dX;
     for (let r = 0; r < m; r++) {
       let s = 0;
@@ -624,10 +664,12 @@ export class IKSolver {
     // Solve; with `monotone` (DLS), retry with a 4× smaller trust region while the error rises.
     const dTheta = rec.dTheta, trial = this.trial, next = this.framesNext;
     const monotone = o.monotone && o.method === 'dls';
+    sc[SC_NULL] = 0; // (applyNullSpace writes it when nullSpace is on)
     for (let attempt = 0; ; attempt++) {
       this.solveTask(ws, J, dX, dTheta, rec.filterFactors);
-      if (attempt === 0) rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED];
-      if (chain.hasLimits) this.limitLoop(J, dX, dTheta, rec);
+      if (attempt === 0) { rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED]; rec.nullSpaceStep = this.scalars[SC_NULL]; }
+      // (a CCD sweep keeps every joint within its limits itself: no column to lock, no re-solve)
+      if (chain.hasLimits && o.method !== 'ccd') this.limitLoop(J, dX, dTheta, rec);
       for (let j = 0; j < n; j++) trial[j] = this.theta[j] + dTheta[j];
       chain.clampToLimits(trial);
       if (!monotone) break;
@@ -722,7 +764,8 @@ export class IKSolver {
   /**
    * dΘ from the SVD in `f`, by the chosen method, within the trust region ‖dΘ‖ ≤ cap; the
    * gains go into `gainsOut`, the λ used into the record, and the ‖dΘ‖ the method asked for
-   * before the trust region acted into scalars[SC_REQUESTED].
+   * before the trust region acted into scalars[SC_REQUESTED]. With options.nullSpace, the
+   * secondary task's term is added last (applyNullSpace).
    */
   private solveTask(f: SVDWorkspace, J: Float64Array, dX: Float64Array, dTheta: Float64Array, gainsOut: Float64Array): void {
     const o = this.options, k = f.k, n = this.chain.n, m = f.m, S = f.S, U = f.U;
@@ -798,6 +841,22 @@ export class IKSolver {
         requested = this.scalars[SC_NORM];
         this.record.lambda = 0;
         break;
+      case 'ccd': {
+        // one sweep of cyclic coordinate descent toward E + dX (ccd.ts): each joint in turn,
+        // from the last, turned to point E at the target; dΘ = Θ_sweep − Θ, no inverse of J.
+        // The target: E + s (G − E), s = ‖dX‖/‖G − E‖ over the position rows (the maxStep clamp)
+        const rec = this.record, pr = this.chain.planar ? 2 : 3, E = rec.position, G = this.goalPos, tgt = this.ccdTarget;
+        norm2Into(this.scalars, SC_TMP, dX, 0, pr);
+        const s = rec.positionError > 0 ? Math.min(1, this.scalars[SC_TMP] / rec.positionError) : 0;
+        for (let c = 0; c < 3; c++) tgt[c] = E[c] + s * (G[c] - E[c]);
+        ccdSweep(this.chain, this.theta, tgt, this.ccdTheta, this.ccdWork);
+        for (let j = 0; j < n; j++) dTheta[j] = this.ccdTheta[j] - this.theta[j];
+        for (let i = 0; i < k; i++) gains[i] = 0;
+        this.scaleToCap(dTheta, gains, k);
+        requested = this.scalars[SC_NORM];
+        this.record.lambda = 0;
+        break;
+      }
       case 'sdls': {
         const cn = this.colNorms;
         // ρ_j = ‖column j of J‖ (scaled norm, stride n)
@@ -811,6 +870,83 @@ export class IKSolver {
     }
     for (let i = 0; i < k; i++) gainsOut[i] = gains[i];
     this.scalars[SC_REQUESTED] = requested;
+    // dΘ = J⁺dX + (I − J⁺J) z: the secondary task, within the same trust region
+    if (o.nullSpace !== 'off') this.applyNullSpace(f, dTheta, gainsOut);
+  }
+
+  /**
+   * The secondary task of options.nullSpace, added to the primary step p in `dTheta`:
+   *     dΘ = J⁺dX + (I − J⁺J) z,
+   * with I − J⁺J = I − Σ_{σ_i > cut} v_i v_iᵀ from the SVD in `f` and the pseudoinverse's own
+   * cut-off, cut = rcond·σ_max (nullSpace.ts), and
+   *     'home'    z = k (θ_home − θ),
+   *     'limits'  z = −k ρ ∇H,  H = ½ Σ_j ((θ_j − mid_j)/(max_j − min_j))²,
+   *               ρ = min_j (max_j − min_j)² (jointLimitStepScale: the step relative to H's curvature).
+   * Within the trust region the primary step keeps its priority: dΘ = p + α (I − J⁺J) z with
+   * the largest α ≤ 1 that keeps ‖dΘ‖ ≤ cap, the root of α² q·q + 2α p·q + p·p = cap²
+   * (q = (I − J⁺J) z; p·p ≤ cap², so the larger root is ≥ 0); α = 1 without a trust region,
+   * the lecture's sum. The joint limits then act on the sum (limitLoop, clampToLimits).
+   * Writes ‖q‖ into scalars[SC_NULL] and the ‖dΘ‖ asked for, ‖p_asked + q‖, into
+   * scalars[SC_REQUESTED]; scales `gains` with dΘ if the final guard shortens it.
+   * (One method, longer than TurboFan's inlining limit, on purpose: inlined into solveTask, its
+   * parts took the inlining budget that pinvGains and dlsGains need, and the rcond they are
+   * passed was boxed, an allocation per step: tests/solver/alloc.test.ts.)
+   */
+  private applyNullSpace(f: SVDWorkspace, dTheta: Float64Array, gains: Float64Array): void {
+    const o = this.options, n = this.chain.n, th = this.theta, z = this.nsZ, q = this.nsStep, sc = this.scalars;
+    const S = f.S, V = f.V, k = f.k;
+    // z
+    const gain = o.nullSpaceGain;
+    if (o.nullSpace === 'home') {
+      const home = o.nullSpaceTarget;
+      for (let j = 0; j < n; j++) z[j] = gain * (home[j] - th[j]);
+    } else {
+      jointLimitGradient(z, this.chain, th);
+      const g = -gain * this.limitStepScale;
+      for (let j = 0; j < n; j++) z[j] *= g;
+    }
+    // q = (I − J⁺J) z, over the rank r: the σ_i > rcond·σ_max (and > 0), those J⁺ inverts
+    const cut = o.rcond * S[0];
+    let rank = 0;
+    while (rank < k && S[rank] > cut && S[rank] > 0) rank++;
+    projectNullSpace(q, V, n, k, rank, z);
+    norm2Into(sc, SC_NULL, q, 0, n);
+    // the step asked for, before the trust region: DLS's Σ t_i v_i at λ_base (tScratch), or the
+    // other methods' p scaled back up by ‖p_asked‖/‖p‖ (their trust region scales p as a whole)
+    const sum = this.nsScratch;
+    if (o.method === 'dls') {
+      const t = this.tScratch;
+      for (let j = 0; j < n; j++) {
+        let s = 0;
+        for (let i = 0; i < k; i++) s += t[i] * V[j * k + i];
+        sum[j] = s + q[j];
+      }
+    } else {
+      norm2Into(sc, SC_TMP, dTheta, 0, n);
+      const back = sc[SC_TMP] > 0 ? sc[SC_REQUESTED] / sc[SC_TMP] : 1;
+      for (let j = 0; j < n; j++) sum[j] = back * dTheta[j] + q[j];
+    }
+    norm2Into(sc, SC_REQUESTED, sum, 0, n);
+    // dΘ = p + α q, α the largest in [0, 1] with ‖dΘ‖ ≤ cap
+    const cap = this.cap;
+    let pp = 0, pq = 0, qq = 0;
+    for (let j = 0; j < n; j++) { pp += dTheta[j] * dTheta[j]; pq += dTheta[j] * q[j]; qq += q[j] * q[j]; }
+    let alpha = 1;
+    if (!(pp + 2 * pq + qq <= cap * cap)) {
+      const room = cap * cap - pp, disc = pq * pq + qq * room;
+      alpha = qq > 0 && room > 0 && disc > 0 ? (Math.sqrt(disc) - pq) / qq : 0;
+      if (alpha > 1) alpha = 1;
+      if (!(alpha > 0)) alpha = 0;
+    }
+    for (let j = 0; j < n; j++) dTheta[j] += alpha * q[j];
+    // the root is exact only to rounding: ‖dΘ‖ ≤ cap made exact, as scaleToCap does
+    norm2Into(sc, SC_TMP, dTheta, 0, n);
+    const norm = sc[SC_TMP];
+    if (norm > cap) {
+      const s = cap / norm;
+      for (let j = 0; j < n; j++) dTheta[j] *= s;
+      for (let i = 0; i < k; i++) gains[i] *= s;
+    }
   }
 
   /**
@@ -882,7 +1018,8 @@ export class IKSolver {
       // DLS with the λ of this iteration, on the free joints: dΘ' = J'ᵀ (J'J'ᵀ + λ²I)⁻¹ dX'
       // (Cholesky of an m×m matrix; no second SVD). Other methods, or a singular J'J'ᵀ with
       // λ = 0, solve again through the SVD of J'.
-      if (!(this.options.method === 'dls' && this.dampedNormalSolve(Jl, dXl, dTheta))) {
+      // (With a null-space task, through the SVD: the Cholesky solve has no null-space projector.)
+      if (!(this.options.method === 'dls' && this.options.nullSpace === 'off' && this.dampedNormalSolve(Jl, dXl, dTheta))) {
         // J with a few columns zeroed is close to J: start from J's own left factor
         const f = svdInto(this.wsLock.warmStartFrom(this.ws), Jl, m, n, WARM);
         this.solveTask(f, Jl, dXl, dTheta, this.gainsScratch);
