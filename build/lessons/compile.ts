@@ -332,7 +332,7 @@ function renderFigure(ctx: Ctx, d: Directive): string {
   uniqueId(ctx, id, d.line);
   ctx.figures.set(id, model);
   const cfg = model.config;
-  if (cfg.controls.has('play') && !cfg.path) throw new LessonError(ctx.file, d.line, 'controls=play needs a path=… to play');
+  if (cfg.controls.has('play') && !cfg.path && !cfg.keys) throw new LessonError(ctx.file, d.line, 'controls=play needs a path=… or keys=… to play');
   const caption = renderMarkdown(ctx, d.body.join('\n'), d.line + 1);
   return `<figure class="ik-figure" id="figure-${escapeHtml(id)}" data-figure="${escapeHtml(id)}"${dataAttrs(d.opts)} style="--figure-height:${cfg.height}px">
 <div class="figure-stage"><p class="figure-placeholder">The interactive figure starts when it scrolls into view.</p></div>
@@ -356,7 +356,8 @@ function expandLive(ctx: Ctx, tex: string, model: Figure, line: number): string 
     const tm = /^(T|M)(\d+)$/.exec(which);
     if (tm) rows = [1, 2, 3, 4].map((r) => [1, 2, 3, 4].map((c) => one(`${tm[1]}${tm[2]}_${r}${c}`, digits)));
     else if (which === 'J' || which === 'fd') rows = Array.from({ length: m }, (_, r) => Array.from({ length: n }, (_, c) => one(`${which}${r + 1}_${c + 1}`, digits)));
-    else throw new LessonError(ctx.file, line, `\\livematrix{${which}}: write T<j>, M<j>, J or fd`);
+    else if (which === 'P') rows = Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => one(`P${r + 1}_${c + 1}`, digits)));
+    else throw new LessonError(ctx.file, line, `\\livematrix{${which}}: write T<j>, M<j>, J, fd or P`);
     return `\\begin{bmatrix}${rows.map((r) => r.join(' & ')).join(' \\\\ ')}\\end{bmatrix}`;
   });
   return tex.replace(/\\live\s*(?:\[(\d)\])?\s*\{([A-Za-z0-9_]+)\}/g, (_all, dg: string | undefined, name: string) => one(name, dg ? Number(dg) : 3));
@@ -402,7 +403,7 @@ function renderExercise(ctx: Ctx, d: Directive): string {
   uniqueId(ctx, `ex-${id}`, d.line);
   ctx.exercises.push(id);
   const model = figureRef(ctx, d);
-  if (kind === 'predict' && d.opts.get('run') === 'play' && !model?.config.path) throw new LessonError(ctx.file, d.line, 'run=play needs a figure with a path=…');
+  if (kind === 'predict' && d.opts.get('run') === 'play' && !model?.config.path && !model?.config.keys) throw new LessonError(ctx.file, d.line, 'run=play needs a figure with a path=… or keys=…');
   if (d.opts.get('check') === 'lambda-path' && !model?.config.path) throw new LessonError(ctx.file, d.line, 'check=lambda-path needs a figure with a path=…');
   const question: string[] = [], parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] };
   const choices: { correct: boolean; text: string; feedback: string; line: number }[] = [];

@@ -9,7 +9,7 @@ import type { Chain } from '../solver/chain.ts';
 import { solveIK, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import { type ReplayMethod, type ReplayRow, replayGoalPath } from '../solver/replay.ts';
 import type { Vec3 } from '../solver/types.ts';
-import { solverOptions } from './ikModel.ts';
+import { type SolverExtras, solverOptions } from './ikModel.ts';
 
 /** Spacing of a path's samples, as a fraction of the chain's reach (one iteration per sample). */
 export const PATH_SPACING = 0.02;
@@ -58,11 +58,13 @@ export function pathSetup(chain: Chain, theta0: ArrayLike<number>, path: readonl
 export interface ReplaySettings {
   readonly maxStep?: number;
   readonly safeguards: readonly Safeguard[];
+  /** A lesson figure's null-space objective and row weight. */
+  readonly extras?: SolverExtras;
 }
 
 /** A replay method: `method` (with λ for DLS) under the page's settings. */
 export function replayMethod(settings: ReplaySettings, method: IKMethod, lambda?: number, label: string = method): ReplayMethod {
-  return { label, options: solverOptions({ method, lambda, maxStep: settings.maxStep, safeguards: settings.safeguards }) };
+  return { label, options: solverOptions({ method, lambda, maxStep: settings.maxStep, safeguards: settings.safeguards, extras: settings.extras }) };
 }
 
 /** Replay the samples from the setup's start, one iteration per sample, for each method. */

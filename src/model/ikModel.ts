@@ -91,6 +91,8 @@ export interface IKState extends ArmState {
   readonly tolerance: number;
   /** The safeguards set on (whether or not they act on this method; see SAFEGUARD_INFO). */
   readonly safeguards: readonly Safeguard[];
+  /** Solver options beyond the settings (a lesson figure's null-space objective, its row weight). */
+  readonly extras: SolverExtras;
   /** Whether the goal is provably out of reach (task.ts), and why. */
   readonly outOfReach: OutOfReach;
   readonly mode: Mode;
@@ -114,7 +116,16 @@ export interface IKModelInit {
   compare?: CompareSetting;
   mode?: Mode;
   maxIterations?: number;
+  /** Solver options beyond the pages' settings, fixed for the model's life (a lesson figure's null-space objective, its row weight). */
+  extras?: SolverExtras;
 }
+
+/**
+ * The solver options a lesson figure may add to the pages' settings: a secondary task in the
+ * null space (nullSpace, its gain and home pose) and the weight of the angular rows. The
+ * model's arms, its previews and every replay of its path use them.
+ */
+export type SolverExtras = Readonly<Pick<IKOptions, 'nullSpace' | 'nullSpaceGain' | 'nullSpaceTarget' | 'orientationWeight'>>;
 
 type Listener = (state: IKState) => void;
 type IterationListener = (main: IterationRecord, ghost: IterationRecord | null) => void;
@@ -209,6 +220,7 @@ export class IKModel {
   private compareNow: CompareSetting;
   private modeNow: Mode;
   private readonly maxIterations: number;
+  private readonly extras: SolverExtras;
   private main!: Arm;
   private ghost: Arm | null = null;
   private current!: IKState;
@@ -218,6 +230,7 @@ export class IKModel {
 
   constructor(init: IKModelInit) {
     this.maxIterations = init.maxIterations ?? PAGE_MAX_ITERATIONS;
+    this.extras = Object.freeze({ ...(init.extras ?? {}) });
     this.chainNow = checkChain(init.chain);
     this.key = checkChainKey(init.chainKey);
     this.methodNow = checkMethod(init.method ?? 'dls');
@@ -445,6 +458,7 @@ export class IKModel {
   private optionsFor(method: IKMethod): IKOptions {
     return solverOptions({
       method, lambda: this.lambdaNow, maxStep: this.maxStepNow, tolerance: this.toleranceNow, safeguards: this.safeguardsNow, maxIterations: this.maxIterations,
+      extras: this.extras,
     });
   }
 
@@ -506,6 +520,7 @@ export class IKModel {
       maxStep: this.maxStepNow,
       tolerance: this.toleranceNow,
       safeguards: Object.freeze([...this.safeguardsNow]),
+      extras: this.extras,
       outOfReach: this.goalPos ? outOfReach(this.chainNow, this.goalPos, this.toleranceNow) : 'no',
       mode: this.modeNow,
       compare: this.compareNow,
@@ -523,6 +538,7 @@ export interface SolverSettings {
   tolerance?: number;
   safeguards: readonly Safeguard[];
   maxIterations?: number;
+  extras?: SolverExtras;
 }
 
 /**
@@ -537,6 +553,7 @@ export function solverOptions(s: SolverSettings): IKOptions {
     ...(s.maxStep !== undefined ? { maxStep: s.maxStep } : {}),
     ...(s.tolerance !== undefined ? { tolerance: s.tolerance } : {}),
     maxIterations: s.maxIterations ?? PAGE_MAX_ITERATIONS,
+    ...(s.extras ?? {}),
   };
 }
 

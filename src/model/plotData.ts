@@ -14,6 +14,7 @@ import { norm2 } from '../solver/linalg.ts';
 import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd/index.ts';
 import { taskJacobian, taskPoint, taskRows } from '../solver/task.ts';
 import { solverOptions } from './ikModel.ts';
+import { ccdSolve } from '../solver/ik/ccd.ts';
 import { parseNumberOption } from './lesson/schema.ts';
 
 /** Reusable buffers for taskJacobianAt. */
@@ -323,4 +324,57 @@ export function svdAccuracyRows(
     i: i + 1, exact: e, ours: S[i], oursError: relativeErrorToDecimal(S[i], e),
     other: o ? (o[i] ?? null) : null, otherError: o && o[i] !== undefined ? relativeErrorToDecimal(Math.abs(o[i]), e) : null,
   }));
+}
+
+// ------------------------------------------------------------------ convergence
+
+/** The methods the convergence plot compares, each under the lecture's iteration. */
+export const CONVERGENCE_METHODS = ['pinv', 'dls', 'dls-error-scaled', 'transpose', 'ccd'] as const;
+export type ConvergenceMethod = (typeof CONVERGENCE_METHODS)[number];
+
+export interface ConvergenceCurve {
+  readonly method: ConvergenceMethod;
+  /** ‖G − E‖ before the first iteration (index 0) and after each one (CCD: each sweep). */
+  readonly errors: Float64Array;
+  /** Whether it reached ‖G − E‖ < the stopping floor within the iterations. */
+  readonly reached: boolean;
+}
+
+/** The convergence plot stops a curve below this × the chain's scale (machine precision, near enough). */
+export const CONVERGENCE_FLOOR = 1e-13;
+
+/**
+ * ‖G − E‖ per iteration from Θ₀ toward G for each method: the pseudoinverse, DLS at a fixed λ,
+ * DLS with error-scaled damping (λ² × min(1, ‖dX‖/maxStep)), the Jacobian transpose (Buss's
+ * α), and CCD (one sweep per iteration, ccd.ts). The lecture's iteration otherwise: no joint-step
+ * limit, no rejection, no restart; the largest ‖dX‖ is `maxStep` (default the chain's scale).
+ */
+export function convergenceCurves(
+  chain: Chain, theta0: ArrayLike<number>, goal: ArrayLike<number>, o: { lambda: number; maxStep?: number; iterations: number },
+  methods: readonly ConvergenceMethod[] = CONVERGENCE_METHODS,
+): ConvergenceCurve[] {
+  const floor = CONVERGENCE_FLOOR * chain.scale;
+  return methods.map((method) => {
+    const errors = new Float64Array(o.iterations + 1);
+    let count = 0;
+    if (method === 'ccd') {
+      const r = ccdSolve(chain, theta0, goal, { tolerance: floor, maxSweeps: o.iterations, trace: true });
+      errors[count++] = r.initialError;
+      for (const e of r.trace ?? []) errors[count++] = e;
+      return { method, errors: errors.slice(0, count), reached: r.error < floor };
+    }
+    const m: IKMethod = method === 'dls-error-scaled' ? 'dls' : method;
+    const safeguards: Safeguard[] = method === 'dls-error-scaled' ? ['error-scaled-damping'] : [];
+    const solver = new IKSolver(chain, theta0, {
+      ...solverOptions({ method: m, lambda: o.lambda, maxStep: o.maxStep, safeguards }), tolerance: floor, maxIterations: o.iterations, restarts: 0,
+    });
+    solver.setGoal({ position: [goal[0], goal[1], goal[2]] });
+    // a record's ‖G − E‖ is the one at the start of its iteration: record k holds the error after k iterations
+    for (let i = 0; i <= o.iterations; i++) {
+      const rec = solver.step();
+      errors[count++] = rec.positionError;
+      if (rec.status !== 'running') break;
+    }
+    return { method, errors: errors.slice(0, count), reached: errors[count - 1] < floor };
+  });
 }

@@ -8,6 +8,7 @@
 import type { PlotKind } from '../model/lesson/schema.ts';
 import type { LessonPlot, PlotContext, PlotFactory } from './types.ts';
 import { atlasPlot } from './atlas.ts';
+import { convergencePlot } from './convergence.ts';
 import { messagePlot } from './common.ts';
 import { filterFactorPlot } from './filterFactor.ts';
 import { lambdaTradeoffPlot } from './lambdaTradeoff.ts';
@@ -42,4 +43,5 @@ export const PLOTS: Record<PlotKind, PlotFactory> = {
   'path-compare': guarded('path-compare', pathComparePlot),
   'two-link': guarded('two-link', twoLinkPlot),
   'sigma-theta': guarded('sigma-theta', sigmaThetaPlot),
+  convergence: guarded('convergence', convergencePlot),
 };

@@ -5,7 +5,7 @@
  * singularity). It reads frames and records only; it computes no mathematics of its own.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, CylinderGeometry, Group,
+  BufferAttribute, BufferGeometry, Color, InstancedMesh, CylinderGeometry, Group,
   Line, LineBasicMaterial, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion, SphereGeometry, TorusGeometry, Vector3,
   type Camera,
 } from 'three';
@@ -19,6 +19,7 @@ import type { IterationRecord } from '../solver/ik/index.ts';
 import { DEFAULT_RANK_RCOND } from '../solver/svd/index.ts';
 import type { Theme } from '../theme/palette.ts';
 import { FatArrow } from './fatArrow.ts';
+import { LESSON_COLORS } from '../theme/palette.ts';
 
 const _a = /*@__PURE__*/ new Vector3();
 const _b = /*@__PURE__*/ new Vector3();
@@ -81,6 +82,12 @@ const _axes = /*@__PURE__*/ [new Vector3(), new Vector3(), new Vector3()];
 const _lens = /*@__PURE__*/ new Float64Array(3);
 const _q2 = /*@__PURE__*/ new Quaternion();
 const _q3 = /*@__PURE__*/ new Quaternion();
+/** The axes of an orientation goal's frame and of E's: length × the chain's scale, radius × that length. */
+const ORIENTATION_AXES = 0.2;
+const ORIENTATION_AXIS_RADIUS_GOAL = 0.05;
+const ORIENTATION_AXIS_RADIUS_EFFECTOR = 0.025;
+const _up = /*@__PURE__*/ new Vector3(0, 1, 0);
+const _m2 = /*@__PURE__*/ new Matrix4();
 
 export class ArmView {
   readonly group = new Group();
@@ -92,6 +99,12 @@ export class ArmView {
   readonly goal: Mesh;
   private readonly goalRing: Mesh;
   readonly effector: Mesh;
+  /**
+   * With an orientation goal: the goal's frame (thick) and E's frame (thin) as x, y, z axes in
+   * the axis colours, drawn over everything (the goal's marker would hide them): one draw call.
+   */
+  private readonly orientationAxes: InstancedMesh;
+  private readonly axisGeometry = new CylinderGeometry(1, 1, 1, 8).translate(0, 0.5, 0);
   readonly ellipsoid: Mesh;
   /** The ellipsoid's principal ellipses as one fat line (a child of the ellipsoid): readable even when it is flat. */
   private readonly ellipsoidOutline: LineSegments2;
@@ -183,6 +196,14 @@ export class ArmView {
       this.goalRing.updateMatrixWorld();
     };
     this.goal.add(this.goalRing);
+    this.orientationAxes = new InstancedMesh(this.axisGeometry, flat(0xffffff), 6);
+    (this.orientationAxes.material as MeshBasicMaterial).depthTest = false;
+    (this.orientationAxes.material as MeshBasicMaterial).transparent = true;
+    for (let i = 0; i < 6; i++) this.orientationAxes.setColorAt(i, _c.set([LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ][i % 3]));
+    this.orientationAxes.renderOrder = 3;
+    this.orientationAxes.frustumCulled = false;
+    this.orientationAxes.visible = false;
+    this.orientationAxes.name = 'orientation frames';
     this.ellipsoid = new Mesh(this.unitSphere, mat(theme.ellipsoid, { transparent: true, opacity: 0.28 }));
     this.ellipsoid.name = 'manipulability ellipsoid';
     const outlineMat = new LineMaterial({ color: theme.ellipsoid, linewidth: ELLIPSE_OUTLINE_PX * theme.thickness });
@@ -201,7 +222,7 @@ export class ArmView {
     this.ellipsoidOutline.name = 'ellipsoid outline';
     this.ellipsoidOutline.frustumCulled = false;
     this.ellipsoid.add(this.ellipsoidOutline);
-    this.group.add(this.effector, this.goal, this.ellipsoid);
+    this.group.add(this.effector, this.goal, this.ellipsoid, this.orientationAxes);
     this.dxArrow = new FatArrow(theme.step ?? theme.highlight, 0.45 * this.r);
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
@@ -380,6 +401,31 @@ export class ArmView {
   }
 
   /**
+   * An orientation goal q = [x, y, z, w] turns the goal and shows its frame beside E's frame (the
+   * last 4×4 of `frames`), both as x, y, z axes 0.12 × the chain's scale long; null hides both.
+   */
+  showOrientation(q: ArrayLike<number> | null, frames: Float64Array): void {
+    const on = q !== null;
+    this.orientationAxes.visible = on;
+    if (!on) { this.goal.quaternion.identity(); return; }
+    this.goal.quaternion.set(q[0], q[1], q[2], q[3]);
+    const L = ORIENTATION_AXES * this.chain.scale, o = 16 * this.chain.n;
+    // the goal's frame: the columns of R(q); E's frame: the columns of its 4×4
+    _m.makeRotationFromQuaternion(this.goal.quaternion);
+    for (let f = 0; f < 2; f++) {
+      const r = (f === 0 ? ORIENTATION_AXIS_RADIUS_GOAL : ORIENTATION_AXIS_RADIUS_EFFECTOR) * L;
+      if (f === 0) _a.copy(this.goal.position); else _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
+      for (let k = 0; k < 3; k++) {
+        if (f === 0) _d.set(_m.elements[4 * k], _m.elements[4 * k + 1], _m.elements[4 * k + 2]);
+        else _d.set(frames[o + 4 * k], frames[o + 4 * k + 1], frames[o + 4 * k + 2]).normalize();
+        _q.setFromUnitVectors(_up, _d);
+        this.orientationAxes.setMatrixAt(3 * f + k, _m2.compose(_a, _q, _s.set(r, L, r)));
+      }
+    }
+    this.orientationAxes.instanceMatrix.needsUpdate = true;
+  }
+
+  /**
    * The ellipsoid {J dΘ : ‖dΘ‖ ≤ 1} of the linear rows: axes σ_i u_i, drawn at E, scaled by
    * `scale` so that it fits the scene. For a planar chain u_i lie in the plane (basis e1, e2).
    */
@@ -428,6 +474,8 @@ export class ArmView {
 
   dispose(): void {
     this.group.removeFromParent();
+    this.axisGeometry.dispose();
+    this.orientationAxes.dispose();
     this.unitCylinder.dispose();
     if (this.linkCylinder !== this.unitCylinder) this.linkCylinder.dispose();
     this.unitSphere.dispose();

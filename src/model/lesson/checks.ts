@@ -32,6 +32,9 @@ export function pathPeaks(config: FigureOptions, lambda: number): { dtheta: numb
   return { dtheta: p.peakDTheta, track: p.maxTracking };
 }
 
+/** check=self-motion: how close to its start the hand must stay, × the chain's scale. */
+export const SELF_MOTION_HAND_TOLERANCE = 1e-3;
+
 const peakCache = new WeakMap<FigureOptions, Map<number, { dtheta: number; track: number }>>();
 
 export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fig: CheckedFigure, status: string): CheckResult {
@@ -52,6 +55,19 @@ export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fi
       return { met: rec.positionError < value, detail: `‖G − E‖ is now ${f(rec.positionError)}; the task asks for less than ${t(value)}.` };
     case 'unreachable':
       return { met: status === 'unreachable', detail: status === 'unreachable' ? 'The solver reports: unreachable.' : `The solver reports: ${status === 'running' ? 'still iterating' : status}.` };
+    case 'self-motion': {
+      // the pose moved by more than value from the start, with the hand still on the start goal
+      const st = fig.state(), n = st.chain.n, c = fig.config;
+      const moved = Math.hypot(...Array.from(st.theta, (x, j) => x - c.theta0[j]));
+      const g = c.goal0;
+      const e = st.frames;
+      const off = g ? Math.hypot(g[0] - e[16 * n + 12], g[1] - e[16 * n + 13], g[2] - e[16 * n + 14]) : Infinity;
+      const still = off < SELF_MOTION_HAND_TOLERANCE * st.chain.scale;
+      return {
+        met: moved > value && still,
+        detail: `The joints have moved ‖Θ − Θ₀‖ = ${f(moved)} rad from the start (the task asks for more than ${t(value)}), and the hand is ${f(off)} from where it started${still ? '' : ': it has to stay put'}.`,
+      };
+    }
     case 'lambda-path': {
       const lambda = fig.lambda();
       let cache = peakCache.get(fig.config);

@@ -34,10 +34,11 @@
 import { formatNumber } from '../format.ts';
 import { replayMethod, replayPath } from '../goalPath.ts';
 import type { ReplayMethod } from '../../solver/replay.ts';
-import { type IKMethod, IK_METHODS, SAFEGUARDS, type Safeguard } from '../../solver/ik/index.ts';
+import { type IKMethod, IK_METHODS, NULL_SPACE_OBJECTIVES, type NullSpaceObjective, SAFEGUARDS, type Safeguard } from '../../solver/ik/index.ts';
 import { computeFrames } from '../../solver/kinematics.ts';
 import { outOfReach } from '../../solver/task.ts';
 import { stepErrorCurve, sweepData } from '../plotData.ts';
+import { inbetweens } from '../keyframes.ts';
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
@@ -52,9 +53,9 @@ export class ClaimError extends Error {
 
 export const CLAIM_METRICS = [
   'presses', 'iterations', 'path-peak-dtheta', 'path-peak-index', 'path-median-dtheta', 'path-max-track', 'path-samples',
-  'path-max-miss', 'sweeps', 'sweep-offness', 'step-miss',
+  'path-max-miss', 'path-drift', 'keys-max-offline', 'sweeps', 'sweep-offness', 'step-miss',
 ] as const;
-const CLAIM_OPTIONS = ['figure', 'theta', 'goal', 'lambda', 'method', 'maxstep', 'safeguards', 'steps', 'run', 'tol', 'scale', 'until', 'where', 'sweep', 'alpha'] as const;
+const CLAIM_OPTIONS = ['figure', 'theta', 'goal', 'lambda', 'method', 'maxstep', 'safeguards', 'steps', 'run', 'tol', 'scale', 'until', 'where', 'sweep', 'alpha', 'weight', 'nullspace', 'laps'] as const;
 const MAX_PRESSES = 1000;
 
 export interface Claim {
@@ -117,14 +118,29 @@ function median(xs: number[]): number {
 /** The method of a path metric: method= (default the figure's), λ= (default the figure's). */
 function pathMethod(c: Claim, config: FigureOptions, o: { method?: IKMethod; lambda?: number; safeguards: readonly Safeguard[] }): ReplayMethod {
   const method = o.method ?? config.method;
-  return replayMethod({ maxStep: config.maxStep, safeguards: o.safeguards }, method, method === 'dls' ? (o.lambda ?? config.lambda) : undefined);
+  return replayMethod({ maxStep: config.maxStep, safeguards: o.safeguards, extras: config.extras }, method, method === 'dls' ? (o.lambda ?? config.lambda) : undefined);
 }
 
 /** The solver's value of a claim, on the figure `config`, and what was computed, in words. */
-export function evaluateClaim(c: Claim, config: FigureOptions): { value: number; what: string } {
+export function evaluateClaim(c: Claim, figureConfig: FigureOptions): { value: number; what: string } {
   const o = c.options;
+  const what: string[] = [`${c.metric} of figure ${figureConfig.id}`];
+  // weight= and nullspace= change the figure's extras (its solver options beyond the settings)
+  let config = figureConfig;
+  if (o.has('weight')) {
+    if (!config.orientation) throw new ClaimError(`weight=: figure ${config.id} has no orientation goal`);
+    const w = numbers(o.get('weight')!, 'weight')[0];
+    if (!(w > 0)) throw new ClaimError(`weight=${o.get('weight')}: a number > 0`);
+    config = { ...config, extras: { ...config.extras, orientationWeight: w } };
+    what.push(`w = ${w}`);
+  }
+  if (o.has('nullspace')) {
+    const ns = o.get('nullspace')!;
+    if (!(NULL_SPACE_OBJECTIVES as readonly string[]).includes(ns)) throw new ClaimError(`nullspace=${ns}: one of ${NULL_SPACE_OBJECTIVES.join(', ')}`);
+    config = { ...config, extras: ns === 'off' ? { ...config.extras, nullSpace: 'off' } : { nullSpaceTarget: Array.from(config.theta0), ...config.extras, nullSpace: ns as NullSpaceObjective } };
+    what.push(`null space ${ns}`);
+  }
   const fig = new Figure(config), m = fig.model;
-  const what: string[] = [`${c.metric} of figure ${config.id}`];
   const method = o.has('method') ? o.get('method')! : undefined;
   if (method !== undefined && !(IK_METHODS as readonly string[]).includes(method)) throw new ClaimError(`method=${method}: one of ${IK_METHODS.join(', ')}`);
   let safeguards: Safeguard[] = [...config.safeguards];
@@ -179,14 +195,23 @@ export function evaluateClaim(c: Claim, config: FigureOptions): { value: number;
   } else if (c.metric.startsWith('path-')) {
     if (!config.path) throw new ClaimError(`${c.metric} needs a figure with a path=… (${config.id} has none)`);
     const setup = figurePathSetup(config);
-    const rows = replayPath(config.chain, setup, [pathMethod(c, config, { method: method as IKMethod | undefined, lambda, safeguards })]);
+    // laps=N: the path walked N times over (a closed path, for path-drift)
+    const laps = o.has('laps') ? numbers(o.get('laps')!, 'laps')[0] : 1;
+    if (!Number.isInteger(laps) || laps < 1 || laps > 100) throw new ClaimError(`laps=${o.get('laps')}: a whole number from 1 to 100`);
+    const lapped = laps === 1 ? setup : { ...setup, samples: Array.from({ length: laps }, () => setup.samples).flat() };
+    if (laps > 1) what.push(`${laps} laps`);
+    const rows = replayPath(config.chain, lapped, [pathMethod(c, config, { method: method as IKMethod | undefined, lambda, safeguards })]);
     const d = rows.map((r) => r.record.dThetaNorm);
     if (c.metric === 'path-samples') value = setup.samples.length;
     else if (c.metric === 'path-peak-dtheta') value = Math.max(...d);
     else if (c.metric === 'path-peak-index') value = d.indexOf(Math.max(...d));
     else if (c.metric === 'path-median-dtheta') value = median(d);
     else if (c.metric === 'path-max-track') value = Math.max(...rows.map((r) => r.record.trackingError));
-    else {
+    else if (c.metric === 'path-drift') {
+      // ‖Θ_end − Θ_start‖: how far the pose is from where the path began, after walking it
+      const end = rows[rows.length - 1].record.theta;
+      value = Math.hypot(...Array.from(end, (t, j) => t - setup.start[j]));
+    } else {
       // path-max-miss: ‖sample − E‖ after each iteration's step
       const where = o.get('where') ?? 'all';
       if (!['all', 'reachable', 'unreachable'].includes(where)) throw new ClaimError(`where=${where}: all, reachable or unreachable`);
@@ -202,6 +227,20 @@ export function evaluateClaim(c: Claim, config: FigureOptions): { value: number;
       what.push(`(${where} samples)`);
     }
     what.push(`along the path, ${method ?? config.method}${(method ?? config.method) === 'dls' ? ` at λ = ${lambda ?? config.lambda}` : ''}`);
+  } else if (c.metric === 'keys-max-offline') {
+    // how far the tip strays from the straight line between the keys' tips, over the in-betweens
+    const k = config.keys;
+    if (!k) throw new ClaimError(`keys-max-offline needs a figure with keys=… (${config.id} has none)`);
+    const n = config.chain.n, f = new Float64Array(16 * (n + 1)), e = 16 * n + 12;
+    const tip = (th: ArrayLike<number>) => { computeFrames(config.chain, th, f); return [f[e], f[e + 1], f[e + 2]]; };
+    const frames = inbetweens(k.poses, k.interp, k.frames);
+    let worst = 0;
+    for (let seg = 0; seg + 1 < k.poses.length; seg++) {
+      const a = tip(k.poses[seg]), b = tip(k.poses[seg + 1]);
+      for (let i = seg * k.frames; i <= (seg + 1) * k.frames; i++) worst = Math.max(worst, distanceToSegment(tip(frames[i]), a, b));
+    }
+    value = worst;
+    what.push(`${k.interp} in-betweens`);
   } else if (c.metric === 'step-miss') {
     // as the step-error plot draws it (src/plots/stepError.ts), at one α
     const alpha = numbers(o.get('alpha') ?? '1', 'alpha')[0];
@@ -225,6 +264,14 @@ export function evaluateClaim(c: Claim, config: FigureOptions): { value: number;
   }
   const scale = o.has('scale') ? numbers(o.get('scale')!, 'scale')[0] : 1;
   return { value: value * scale, what: what.join(', ') };
+}
+
+/** The distance from p to the segment ab (3D). */
+function distanceToSegment(p: number[], a: number[], b: number[]): number {
+  const ab = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], ap = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+  const len2 = ab[0] ** 2 + ab[1] ** 2 + ab[2] ** 2;
+  const t = len2 > 0 ? Math.min(1, Math.max(0, (ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2)) : 0;
+  return Math.hypot(ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2]);
 }
 
 /** Whether the solver's value rounds to the written number (or is within tol=). */

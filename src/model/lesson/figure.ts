@@ -5,13 +5,15 @@
  * that formulas, plots and exercises work before, and without, the WebGL scene. Pure TypeScript.
  */
 import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
-import { type IKMethod, type Safeguard } from '../../solver/ik/index.ts';
+import { DEFAULT_NULL_SPACE_GAIN, type IKMethod, type NullSpaceObjective, type Safeguard } from '../../solver/ik/index.ts';
 import { computeFrames } from '../../solver/kinematics.ts';
+import { quatFromMat4 } from '../../solver/linalg.ts';
 import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
-import type { Vec3 } from '../../solver/types.ts';
+import type { Quat, Vec3 } from '../../solver/types.ts';
 import { describeSettings } from '../describe.ts';
 import { formatNumber } from '../format.ts';
-import { IKModel, type IKState } from '../ikModel.ts';
+import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';
+import type { Interpolation } from '../keyframes.ts';
 import type { CompareSetting, Mode } from '../options.ts';
 import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parseNumberOption, parsePath, validateOptions } from './schema.ts';
 
@@ -45,6 +47,12 @@ export interface FigureOptions {
   /** A ghost arm driven by this method toward the same goal, or null. */
   readonly compare: IKMethod | null;
   readonly height: number;
+  /** The goal's orientation [x, y, z, w] (spatial chains), or null for a position goal. */
+  readonly orientation: Quat | null;
+  /** The null-space task and the angular rows' weight: what `nullspace`, `nullgain`, `home` and `weight` set. */
+  readonly extras: SolverExtras;
+  /** Keyframe poses (the first is the start pose), their interpolation and the frames per segment, or null. */
+  readonly keys: { readonly poses: readonly (readonly number[])[]; readonly interp: Interpolation; readonly frames: number } | null;
 }
 
 /** An error in a figure's options; `message` names the option. */
@@ -80,6 +88,34 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
     goal0 = [f[16 * chain.n + 12], f[16 * chain.n + 13], f[16 * chain.n + 14]];
   }
+  let orientation: Quat | null = null;
+  const orient = opts.get('orient');
+  if (orient !== undefined) {
+    if (chain.planar) throw new FigureOptionError(`figure option orient: ${preset} is planar, and a planar chain's orientation is its angle in the plane; orientation goals are for spatial chains`);
+    if (orient === 'start') {
+      const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
+      orientation = quatFromMat4([0, 0, 0, 1], f, 16 * chain.n) as Quat;
+    } else {
+      const q = nums('orient'), len = Math.hypot(...q);
+      orientation = [q[0] / len, q[1] / len, q[2] / len, q[3] / len];
+    }
+  }
+  if (opts.has('weight') && !orientation) throw new FigureOptionError('figure option weight: it weighs the angular rows, so it needs an orientation goal (orient=…)');
+  const nullSpace = (opts.get('nullspace') ?? 'off') as NullSpaceObjective;
+  if ((opts.has('home') || opts.has('nullgain')) && nullSpace === 'off') throw new FigureOptionError(`figure option ${opts.has('home') ? 'home' : 'nullgain'}: it sets the null-space task, so it needs nullspace=home or nullspace=limits`);
+  const home = opts.has('home') ? Float64Array.from(nums('home')) : theta0;
+  if (home.length !== chain.n) throw new FigureOptionError(`figure option home: ${preset} has ${chain.n} joints, so home needs ${chain.n} numbers (got ${home.length})`);
+  const extras: SolverExtras = {
+    ...(nullSpace !== 'off' ? { nullSpace, nullSpaceTarget: Array.from(home), ...(opts.has('nullgain') ? { nullSpaceGain: parseNumberOption(opts.get('nullgain')!) } : {}) } : {}),
+    ...(opts.has('weight') ? { orientationWeight: parseNumberOption(opts.get('weight')!) } : {}),
+  };
+  let keys: FigureOptions['keys'] = null;
+  if (opts.has('keys')) {
+    if (opts.has('path')) throw new FigureOptionError('figure option keys: a figure plays either keys= (in-betweens of poses) or path= (a goal path), not both');
+    const poses = opts.get('keys')!.split(';').map((q) => q.split(',').map(parseNumberOption));
+    if (poses[0].length !== chain.n) throw new FigureOptionError(`figure option keys: ${preset} has ${chain.n} joints, so each key needs ${chain.n} numbers (got ${poses[0].length})`);
+    keys = { poses: [Array.from(theta0), ...poses], interp: (opts.get('interp') ?? 'linear') as Interpolation, frames: opts.has('frames') ? parseNumberOption(opts.get('frames')!) : DEFAULT_KEY_FRAMES };
+  } else if (opts.has('interp') || opts.has('frames')) throw new FigureOptionError(`figure option ${opts.has('interp') ? 'interp' : 'frames'}: it sets how keys= are in-betweened, so it needs keys=…`);
   const list = <T extends string>(k: string) => new Set((opts.get(k) ?? '').split(',').map((x) => x.trim()).filter(Boolean) as T[]);
   const maxStepOpt = opts.get('maxstep');
   return {
@@ -99,8 +135,15 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     path,
     compare: (opts.get('compare') ?? null) as IKMethod | null,
     height: opts.has('height') ? parseNumberOption(opts.get('height')!) : DEFAULT_FIGURE_HEIGHT,
+    orientation,
+    extras,
+    keys,
   };
 }
+
+/** In-betweens per key segment when a figure does not say: one second of film. */
+export const DEFAULT_KEY_FRAMES = 24;
+
 
 const MODE_OF: Record<SolveMode, Mode> = { live: 'live', step: 'step', off: 'pause' };
 
@@ -110,6 +153,7 @@ export function figureModel(o: FigureOptions): IKModel {
     chain: o.chain, chainKey: o.preset, theta: o.theta0, goal: o.goal0, method: o.method, lambda: o.lambda,
     ...(o.maxStep !== undefined ? { maxStep: o.maxStep } : {}),
     safeguards: o.safeguards, compare: (o.compare ?? 'off') as CompareSetting, mode: MODE_OF[o.solve],
+    orientation: o.orientation, extras: o.extras,
   });
 }
 
@@ -170,10 +214,22 @@ export class Figure implements FigureHandle {
 
 /** The line under a figure: its method, λ and safeguards, and the compare arm's method. */
 export function figureSettingsText(s: IKState, o: FigureOptions): string {
+  if (o.solve === 'off') {
+    const k = o.keys;
+    const keys = k ? ` Play shows the in-betweens of its ${k.poses.length} keys: ${k.frames} frames from each key to the next, by ${k.interp === 'linear' ? 'linear' : 'Catmull–Rom spline'} interpolation of the joint angles, at 24 frames a second.` : '';
+    return `No IK runs here: the pose is set by the joint angles.${keys}`;
+  }
   const main = describeSettings({ method: s.method, lambda: s.lambda, safeguards: s.safeguards });
   const ghost = s.ghost ? ` The dashed (compare) arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.` : '';
   const step = o.maxStep !== undefined ? ` Steps of at most ‖dX‖ = ${formatNumber(o.maxStep, { digits: 3 })}.` : '';
-  return `Runs ${main}.${step}${ghost}`;
+  const x = o.extras;
+  const gain = formatNumber(x.nullSpaceGain ?? DEFAULT_NULL_SPACE_GAIN, { digits: 3 });
+  const nullSpace = x.nullSpace === 'home' ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·k(Θ_home − Θ) with k = ${gain}.`
+    : x.nullSpace === 'limits' ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·(−kρ∇H) away from the joint limits, with k = ${gain}.` : '';
+  const orient = o.orientation ? ` The goal has an orientation (${x.orientationWeight !== undefined ? `angular rows weighted by w = ${formatNumber(x.orientationWeight, { digits: 3 })}` : 'rows unweighted'}).` : '';
+  // "Runs the pseudoinverse", "Runs damped least squares"
+  const article = s.method === 'pinv' || s.method === 'transpose' ? 'the ' : '';
+  return `Runs ${article}${main}.${step}${orient}${nullSpace}${ghost}`;
 }
 
 export { PATH_SPACING, pathSamples } from '../goalPath.ts';

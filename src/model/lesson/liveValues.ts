@@ -6,7 +6,7 @@
  * local transform ʲ⁻¹M_j = T_{j−1}⁻¹ T_j and a central finite difference for the `fd` check.
  * Pure TypeScript (runs at build time in Node).
  */
-import type { IterationRecord } from '../../solver/ik/index.ts';
+import { type IterationRecord, numericalRank } from '../../solver/ik/index.ts';
 import { computeFrames, jacobianFromFrames } from '../../solver/kinematics.ts';
 import { taskPoint } from '../../solver/task.ts';
 import type { Chain } from '../../solver/chain.ts';
@@ -54,6 +54,11 @@ export const LIVE_PATTERNS: readonly { re: RegExp; doc: string }[] = [
   { re: /^M(\d+)_([1-4])([1-4])$/, doc: 'entry (r, c) of ʲ⁻¹M_j = T_{j−1}⁻¹T_j (T_0 = I)' },
   { re: /^(u|v)(\d+)_(x|y|z)$/, doc: 'u_j = T_j z_j and v_j = u_j × (P_n − P_j), world' },
   { re: /^p(\d+)_(x|y|z)$/, doc: 'P_j, the origin of joint j (world)' },
+  { re: /^rot$/, doc: 'the orientation error: the angle (rad) of the rotation from E’s orientation to the goal’s (0 without an orientation goal)' },
+  { re: /^rank$/, doc: 'the numerical rank r of the task Jacobian: the σ_i above the pseudoinverse’s cut-off' },
+  { re: /^nulldim$/, doc: 'n − r, the dimension of the null space of J (joint motions that do not move the task)' },
+  { re: /^P(\d+)_(\d+)$/, doc: 'entry (r, c) of the null-space projector I − J⁺J = I − Σ_{i≤r} v_i v_iᵀ (n×n)' },
+  { re: /^nullstep$/, doc: '‖(I − J⁺J) z‖, the null-space part of the next step (0 without nullspace=)' },
 ];
 
 const XYZ = { x: 0, y: 1, z: 2 } as const;
@@ -155,6 +160,19 @@ export function liveValue(name: string, s: FigureState): number | undefined {
     return s.J6[row * n + (j - 1)];
   }
   if ((g = /^p(\d+)_(x|y|z)$/.exec(name))) { const j = joint(g[1]); return j ? frames[16 * (j - 1) + 12 + XYZ[g[2] as 'x']] : undefined; }
+  if (name === 'rot') return rec.orientationError;
+  if (name === 'rank') return numericalRank(rec.sigma, k);
+  if (name === 'nulldim') return n - numericalRank(rec.sigma, k);
+  if ((g = /^P(\d+)_(\d+)$/.exec(name))) {
+    const r = joint(g[1]), c = joint(g[2]);
+    if (!r || !c) return undefined;
+    // (I − J⁺J)_rc = δ_rc − Σ_{i≤rank} v_ri v_ci, V n×k row-major
+    const rank = numericalRank(rec.sigma, k);
+    let p = r === c ? 1 : 0;
+    for (let i = 0; i < rank; i++) p -= rec.V[(r - 1) * k + i] * rec.V[(c - 1) * k + i];
+    return p;
+  }
+  if (name === 'nullstep') return rec.nullSpaceStep;
   return undefined;
 }
 
@@ -168,7 +186,7 @@ export function formatLive(v: number, digits = 3): string {
  * positions, angles and matrix entries are shown with fixed decimals, so that a joint at 0 reads
  * 0.000 and not 4.1·10⁻⁴ from a slider's last step.
  */
-const SCIENTIFIC = /^(sigma\d|sigmamin|kappa|manip|err|track|dtheta|fderr|phi\d|lambda|lambdaused)$/;
+const SCIENTIFIC = /^(sigma\d|sigmamin|kappa|manip|err|track|dtheta|fderr|phi\d|lambda|lambdaused|rot|nullstep)$/;
 
 /** The text of live number `name`. */
 export function formatLiveName(name: string, v: number, digits = 3): string {

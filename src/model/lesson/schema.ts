@@ -9,21 +9,23 @@
  *   Caption, in Markdown.
  *   :::
  */
-import { IK_METHODS, SAFEGUARDS } from '../../solver/ik/index.ts';
+import { IK_METHODS, NULL_SPACE_OBJECTIVES, SAFEGUARDS } from '../../solver/ik/index.ts';
 import { PRESET_KEY_HELP, parsePresetKey } from '../../solver/presets.ts';
+import { INTERPOLATIONS } from '../keyframes.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
 export type DirectiveName = (typeof DIRECTIVE_NAMES)[number];
 
 export const SOLVE_MODES = ['live', 'step', 'off'] as const;
-export const FIGURE_CONTROLS = ['sliders', 'lambda', 'method', 'step', 'play', 'reset'] as const;
+export const FIGURE_CONTROLS = ['sliders', 'lambda', 'method', 'step', 'play', 'reset', 'selfmotion'] as const;
 export const FIGURE_OVERLAYS = ['frames', 'columns', 'ellipsoid', 'singular', 'trail', 'dx', 'goal'] as const;
 export const PLOT_KINDS = [
   'filter-factor', 'step-error', 'atlas', 'sweeps', 'svd-accuracy', 'lambda-tradeoff', 'path-compare', 'two-link', 'sigma-theta',
+  'convergence',
 ] as const;
 export type PlotKind = (typeof PLOT_KINDS)[number];
 /** Plots that read a figure's state (they need `figure=`). */
-export const PLOTS_NEEDING_FIGURE: readonly PlotKind[] = ['filter-factor', 'step-error', 'atlas', 'sweeps', 'lambda-tradeoff', 'path-compare', 'sigma-theta'];
+export const PLOTS_NEEDING_FIGURE: readonly PlotKind[] = ['filter-factor', 'step-error', 'atlas', 'sweeps', 'lambda-tradeoff', 'path-compare', 'sigma-theta', 'convergence'];
 /** Plots that need a planar two-joint figure. */
 export const PLOTS_NEEDING_PLANAR2: readonly PlotKind[] = ['atlas', 'sigma-theta'];
 /** Plots that need a figure with a `path`. */
@@ -38,8 +40,9 @@ export type ExerciseKind = (typeof EXERCISE_KINDS)[number];
  * - unreachable: the solver reports the goal out of reach
  * - lambda-path maxdtheta=A maxtrack=B: replaying the figure's path with DLS at the figure's λ,
  *   every ‖dΘ‖ stays below A and every ‖J dΘ − dX‖ below B
+ * - self-motion value=V: ‖Θ − Θ₀‖ > V while the hand stays at the figure's start goal
  */
-export const TASK_CHECKS = ['kappa-above', 'sigma-min-below', 'error-below', 'unreachable', 'lambda-path'] as const;
+export const TASK_CHECKS = ['kappa-above', 'sigma-min-below', 'error-below', 'unreachable', 'lambda-path', 'self-motion'] as const;
 export type TaskCheck = (typeof TASK_CHECKS)[number];
 /** What "Run" does in a predict exercise. */
 export const PREDICT_RUNS = ['solve', 'play', 'step'] as const;
@@ -57,6 +60,8 @@ export type OptionType =
   | { type: 'number'; min?: number; max?: number; integer?: boolean }
   | { type: 'numbers'; min?: number; max?: number }
   | { type: 'path' }
+  | { type: 'orientation' }
+  | { type: 'poses' }
   | { type: 'bool' };
 
 export interface OptionSpec { type: OptionType; required?: boolean; doc: string }
@@ -78,6 +83,14 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     path: { type: { type: 'path' }, doc: 'goal waypoints x,y[,z];x,y[,z];… for play and path plots' },
     compare: { type: { type: 'enum', values: IK_METHODS }, doc: 'a ghost arm driven by this method toward the same goal' },
     height: { type: { type: 'number', min: 160, max: 900, integer: true }, doc: 'height in CSS pixels (default 420)' },
+    orient: { type: { type: 'orientation' }, doc: 'an orientation goal (spatial chains): a quaternion x,y,z,w, or start (E’s orientation at the start pose)' },
+    weight: { type: { type: 'number', min: 1e-3, max: 1e3 }, doc: 'with orient: the weight w of the angular rows (length per radian), default 1' },
+    nullspace: { type: { type: 'enum', values: NULL_SPACE_OBJECTIVES }, doc: 'a secondary task in the null space of J: off (default), home (toward the home pose), limits (away from the joint limits)' },
+    nullgain: { type: { type: 'number', min: 0, max: 10 }, doc: 'the gain k of the null-space task per iteration (default 0.5)' },
+    home: { type: { type: 'numbers', min: -100, max: 100 }, doc: 'the home pose of nullspace=home, one number per joint (default: the start pose)' },
+    keys: { type: { type: 'poses' }, doc: 'the keyframe poses after the start pose (the first key), θ;θ;… in rad, one number per joint each: play shows the in-betweens' },
+    interp: { type: { type: 'enum', values: INTERPOLATIONS }, doc: 'how keys= are in-betweened: linear (default) or spline (Catmull–Rom) in the joint angles' },
+    frames: { type: { type: 'number', min: 2, max: 240, integer: true }, doc: 'in-betweens per key segment, played at 24 a second (default 24)' },
   },
   plot: {
     kind: { type: { type: 'enum', values: PLOT_KINDS }, required: true, doc: 'which plot' },
@@ -116,6 +129,7 @@ export const CHECK_REQUIRES: Record<TaskCheck, readonly string[]> = {
   'error-below': ['value'],
   unreachable: [],
   'lambda-path': ['maxdtheta', 'maxtrack'],
+  'self-motion': ['value'],
 };
 
 /** Parse `a=1 b="x y" c` into a map; throws with the offending text. */
@@ -194,6 +208,19 @@ export function validateOptions(name: DirectiveName, opts: Map<string, string>):
         const vs = raw.split(',').map(parseNumberOption);
         if (vs.some((v) => !Number.isFinite(v))) { bad('must be finite numbers separated by commas'); break; }
         if (vs.some((v) => (t.min !== undefined && v < t.min) || (t.max !== undefined && v > t.max))) bad(`numbers must lie in [${t.min}, ${t.max}]`);
+        break;
+      }
+      case 'orientation': {
+        if (raw === 'start') break;
+        const q = raw.split(',').map(parseNumberOption);
+        if (q.length !== 4 || q.some((v) => !Number.isFinite(v))) bad('must be start or a quaternion x,y,z,w of four finite numbers');
+        else if (!(Math.hypot(...q) > 1e-9)) bad('is a zero quaternion');
+        break;
+      }
+      case 'poses': {
+        const poses = raw.split(';').map((p) => p.split(',').map(parseNumberOption));
+        if (poses.some((p) => p.some((v) => !Number.isFinite(v) || Math.abs(v) > 100))) bad('each pose is finite joint values (rad) separated by commas');
+        else if (poses.some((p) => p.length !== poses[0].length)) bad('every pose needs the same number of joint values');
         break;
       }
       case 'path': {

@@ -7,12 +7,13 @@
  */
 import type { LessonScene } from './scene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../../scene/webgl.ts';
-import { IK_METHODS, type IKMethod } from '../../solver/ik/index.ts';
+import { IK_METHODS, type IKMethod, selfMotion } from '../../solver/ik/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';
 import { figurePathSetup } from '../../model/lesson/checks.ts';
 import { Figure, type FigureOptions, figureSettingsText, pathSamples } from '../../model/lesson/figure.ts';
+import { inbetweens } from '../../model/keyframes.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
 import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
@@ -34,6 +35,11 @@ let sceneModule: Promise<typeof import('./scene.ts')> | undefined;
 const SLIDER_STEP_DEG = 0.1;
 /** Path samples played per second. */
 const PLAY_RATE = 12;
+/** Keyframe in-betweens played per second: film's 24 frames. */
+const KEY_RATE = 24;
+/** The self-motion slider walks up to this joint-space arc length (rad) either way, in steps of SELF_MOTION_STEP. */
+const SELF_MOTION_RANGE = 3;
+const SELF_MOTION_STEP = 0.01;
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
@@ -46,7 +52,8 @@ export class LessonFigure implements ExerciseFigure {
   private inLoop = false;
   private dirty = true;
   private running = false;
-  private playing: { samples: number[][]; i: number; last: number; done: () => void } | null = null;
+  /** An animation under way: a goal path (one iteration per sample) or keyframes' in-betweens (one pose per frame). */
+  private playing: { samples: number[][]; i: number; last: number; rate: number; apply: (sample: number[]) => void; done: () => void } | null = null;
   private solving: { left: number; done: () => void } | null = null;
   private readonly stageEl: HTMLElement;
   private readonly controlsEl: HTMLElement;
@@ -54,6 +61,8 @@ export class LessonFigure implements ExerciseFigure {
   private lambdaInput: HTMLInputElement | null = null;
   private lambdaOut: HTMLOutputElement | null = null;
   private methodSelect: HTMLSelectElement | null = null;
+  /** The self-motion slider: its last value, its readout, and the null direction walked last. */
+  private selfMotion: { input: HTMLInputElement; out: HTMLOutputElement; last: number; direction: Float64Array | null } | null = null;
   private statusEl: HTMLElement;
   /** Announces each change of status once (the status line itself changes every frame, so it is not live). */
   private readonly statusLive = new StatusLive();
@@ -109,6 +118,7 @@ export class LessonFigure implements ExerciseFigure {
    * path uses (the path plots and checks replay the same): what plays is what they replay.
    */
   play(): Promise<void> {
+    if (this.config.keys) return this.playKeys();
     const samples = pathSamples(this.config, this.chain);
     if (!samples.length) return Promise.resolve();
     this.playing = null; this.solving = null;
@@ -116,21 +126,30 @@ export class LessonFigure implements ExerciseFigure {
     this.model.setTheta(figurePathSetup(this.config).start);
     this.model.setGoal(samples[0]);
     this.scene?.clearTrail();
+    return this.animate(samples, PLAY_RATE, (g) => { this.model.setGoal(g); this.model.step(1); this.scene?.pushTrail(); });
+  }
+
+  /** The keys' in-betweens (keyframes.ts), one pose per frame at KEY_RATE frames a second, from the first key. */
+  private playKeys(): Promise<void> {
+    const k = this.config.keys!;
+    const frames = inbetweens(k.poses, k.interp, k.frames);
+    this.playing = null; this.solving = null;
+    this.figure.reset();
+    this.scene?.clearTrail();
+    return this.animate(frames, KEY_RATE, (th) => { this.model.setTheta(th); this.scene?.pushTrail(); });
+  }
+
+  /** Apply each sample in turn, `rate` a second (all at once with reduced motion or off screen). */
+  private animate(samples: number[][], rate: number, apply: (sample: number[]) => void): Promise<void> {
     return new Promise((done) => {
       if (this.reducedMotion || !this.running) {
-        for (const g of samples) this.advancePlay(g);
+        for (const g of samples) apply(g);
         done();
         return;
       }
-      this.playing = { samples, i: 0, last: 0, done };
+      this.playing = { samples, i: 0, last: 0, rate, apply, done };
       this.wake();
     });
-  }
-
-  private advancePlay(g: number[]): void {
-    this.model.setGoal(g);
-    this.model.step(1);
-    this.scene?.pushTrail();
   }
 
   stepOnce(): void {
@@ -140,6 +159,7 @@ export class LessonFigure implements ExerciseFigure {
 
   reset(): void {
     this.playing = null; this.solving = null;
+    if (this.selfMotion) { this.selfMotion.input.value = '0'; this.selfMotion.last = 0; this.selfMotion.direction = null; }
     this.figure.reset();
     this.scene?.clearTrail();
     this.wake();
@@ -173,6 +193,7 @@ export class LessonFigure implements ExerciseFigure {
       }
       box.append(group);
     }
+    if (c.has('selfmotion')) box.append(this.buildSelfMotion());
     const row = el('div', 'figure-buttons');
     if (c.has('lambda')) {
       const label = el('label', 'slider lambda-slider');
@@ -205,6 +226,7 @@ export class LessonFigure implements ExerciseFigure {
     };
     if (c.has('step') || this.options.solve === 'step') btn('Step', () => this.stepOnce(), 'figure-step');
     if (c.has('play') && this.config.path) btn('Play the path', () => void this.play(), 'figure-play');
+    if (c.has('play') && this.config.keys) btn('Play the in-betweens', () => void this.play(), 'figure-play');
     btn('Reset', () => this.reset(), 'figure-reset');
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
@@ -220,8 +242,35 @@ export class LessonFigure implements ExerciseFigure {
     this.syncControls();
   }
 
+  /**
+   * The self-motion slider: it walks Θ along the null space of J (selfMotion in the solver),
+   * so the joints move and the hand stays where it is. Its value is the joint-space arc length
+   * walked from the start, in rad; it keeps the walk's direction from one move to the next.
+   */
+  private buildSelfMotion(): HTMLElement {
+    const label = el('label', 'slider selfmotion-slider');
+    const input = el('input', '');
+    input.type = 'range'; input.min = String(-SELF_MOTION_RANGE); input.max = String(SELF_MOTION_RANGE); input.step = String(SELF_MOTION_STEP); input.value = '0';
+    input.setAttribute('aria-label', 'Self-motion: move the joints along the null space of J while the hand stays put (joint-space arc length in radians)');
+    const out = el('output', 'slider-value');
+    const sm = { input, out, last: 0, direction: null as Float64Array | null };
+    input.addEventListener('input', () => {
+      const v = Number(input.value), ds = v - sm.last;
+      if (!(Math.abs(ds) > 0)) return;
+      const r = selfMotion(this.chain, this.state().theta, ds, { orientation: this.options.orientation !== null, ...(sm.direction ? { previous: sm.direction } : {}) });
+      sm.last = v;
+      sm.direction = r.direction;
+      this.setTheta(r.theta);
+      this.wake();
+    });
+    label.append(el('span', 'slider-name', 'self-motion'), input, out);
+    this.selfMotion = sm;
+    return label;
+  }
+
   private syncControls(): void {
     const s = this.state();
+    if (this.selfMotion) this.selfMotion.out.textContent = `${formatLiveName('theta', this.selfMotion.last, 2)} rad along the null space`;
     this.sliders.forEach(({ input, out }, j) => {
       const deg = (s.theta[j] * 180) / Math.PI;
       if (document.activeElement !== input) input.value = String(deg);
@@ -301,6 +350,7 @@ export class LessonFigure implements ExerciseFigure {
       maxStep: Math.min(1, s.maxStep / this.chain.scale),
       safeguards: [...s.safeguards],
       compare: this.options.compare ? this.options.compare : 'off',
+      orient: s.orientation,
     });
   }
 
@@ -320,7 +370,7 @@ export class LessonFigure implements ExerciseFigure {
     cancelAnimationFrame(this.raf);
     this.raf = 0;
     // an animation in progress finishes at once
-    if (this.playing) { const p = this.playing; this.playing = null; for (; p.i < p.samples.length; p.i++) this.advancePlay(p.samples[p.i]); p.done(); }
+    if (this.playing) { const p = this.playing; this.playing = null; for (; p.i < p.samples.length; p.i++) p.apply(p.samples[p.i]); p.done(); }
     if (this.solving) { const s = this.solving; this.solving = null; this.model.step(s.left); s.done(); }
   }
 
@@ -382,11 +432,11 @@ export class LessonFigure implements ExerciseFigure {
     let busy = false;
     const t0 = performance.now();
     if (this.playing) {
-      // PLAY_RATE samples a second, so that a spike lasts long enough to be seen
+      // PLAY_RATE samples a second, so that a spike lasts long enough to be seen (keys: KEY_RATE frames)
       const p = this.playing;
-      if (t0 - p.last >= 1000 / PLAY_RATE) {
+      if (t0 - p.last >= 1000 / p.rate) {
         p.last = t0;
-        this.advancePlay(p.samples[p.i++]);
+        p.apply(p.samples[p.i++]);
         if (p.i >= p.samples.length) { this.playing = null; p.done(); }
       }
       busy = true;

@@ -109,6 +109,7 @@ export class LessonScene {
     const o = this.host.options, model = this.host.model, s = model.state(), rec = s.record, view = this.view;
     view.update(s.frames);
     if (s.goal) view.setGoal(s.goal);
+    view.showOrientation(s.goal ? s.orientation : null, s.frames);
     view.goal.visible = !!s.goal && (o.solve !== 'off' || o.overlays.has('goal'));
     view.ellipsoid.visible = o.overlays.has('ellipsoid');
     if (o.overlays.has('ellipsoid')) view.updateEllipsoid(rec, ELLIPSOID_SCALE);

@@ -3,7 +3,7 @@
  * (TransformControls, spatial chains), the local frames and the orientation axes. It draws the
  * model's state and turns pointer input into model setters; it keeps no state of the solve.
  */
-import { AxesHelper, Matrix4, type Object3D, Vector3 } from 'three';
+import { Matrix4, type Object3D, Vector3 } from 'three';
 import { linearTicks } from '../../plots/scales.ts';
 import { formatTick } from '../../model/format.ts';
 import type { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
@@ -45,9 +45,8 @@ export class PlaygroundView {
   private axes: FrameAxes | null = null;
   private gizmo: { controls: TransformControls; helper: Object3D } | null = null;
   private gizmoLoading: Promise<void> | null = null;
-  private readonly goalAxes = new AxesHelper(1);
-  private readonly effectorAxes = new AxesHelper(1);
-  private readonly axesScale = new Vector3();
+  /** Whether the arm shows an orientation goal (the gizmo rotates it then). */
+  private orientationShown = false;
   private drawn = -1;
   private dirty = true;
   /** The planar view's frame, workspace and axes (planar chains only). */
@@ -67,9 +66,6 @@ export class PlaygroundView {
       onContextLost: events.onContextLost,
       onContextRestored: () => { this.dirty = true; events.onContextRestored(); },
     });
-    this.goalAxes.visible = this.effectorAxes.visible = false;
-    this.effectorAxes.matrixAutoUpdate = false;
-    this.stage.scene.add(this.effectorAxes);
     this.labels = new SceneLabels(container);
     this.legend = new Legend(container);
   }
@@ -248,21 +244,11 @@ export class PlaygroundView {
   /** Orientation goals: the goal's and the end effector's frames, and the gizmo in rotate mode. */
   private syncOrientation(s: IKState): void {
     const on = s.orientation !== null && !s.chain.planar, arm = this.arm!;
-    if (on !== this.goalAxes.visible) {
-      this.goalAxes.visible = this.effectorAxes.visible = on;
-      if (on) {
-        arm.goal.add(this.goalAxes);
-        this.goalAxes.scale.setScalar(0.12 * s.chain.scale / arm.goal.scale.x);
-      }
+    if (on !== this.orientationShown) {
+      this.orientationShown = on;
       if (!s.chain.planar) void this.attachGizmo(on ? 'rotate' : 'translate');
     }
-    if (on) {
-      const q = s.orientation!;
-      arm.goal.quaternion.set(q[0], q[1], q[2], q[3]);
-      const a = 0.12 * s.chain.scale;
-      this.effectorAxes.matrix.fromArray(s.frames, 16 * s.chain.n).scale(this.axesScale.set(a, a, a));
-      this.effectorAxes.matrixWorldNeedsUpdate = true;
-    }
+    arm.showOrientation(on ? s.orientation : null, s.frames);
   }
 
   /** The end effector's orientation as a quaternion (for turning an orientation goal on without a jump). */
@@ -302,8 +288,7 @@ export class PlaygroundView {
 
   private disposeArm(): void {
     if (this.gizmo) { this.gizmo.controls.detach(); this.gizmo.helper.visible = false; }
-    if (this.goalAxes.parent) this.goalAxes.parent.remove(this.goalAxes);
-    this.goalAxes.visible = this.effectorAxes.visible = false;
+    this.orientationShown = false;
     this.drag?.dispose();
     this.workspace?.dispose();
     this.planeAxes?.dispose();
