@@ -113,6 +113,14 @@ async function meetTask(page: Page, id: string): Promise<string> {
     case 'unreachable':
       await call('const s = F.state(), n = s.theta.length; const e = [s.frames[16*n+12], s.frames[16*n+13], s.frames[16*n+14]]; const r = Math.hypot(...e) || 1; F.setGoal(e.map((v) => v / r * 10)); await F.run("solve");');
       break;
+    case 'self-motion': {
+      // the figure's self-motion slider, moved as a student drags it: in steps of its grid
+      const value = Number(await ex.getAttribute('data-opt-value'));
+      const slider = page.locator(`#figure-${fig} .selfmotion-slider input`);
+      await slider.focus();
+      for (let i = 0; i < Math.ceil(value / 0.01) + 10 && !(await done()); i++) await page.keyboard.press('ArrowRight');
+      break;
+    }
     case 'lambda-path':
       for (const l of [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 1]) {
         await call(`F.setLambda(${l});`);
@@ -128,13 +136,21 @@ async function meetTask(page: Page, id: string): Promise<string> {
 }
 
 describe.skipIf(!baseURL)('lessons', () => {
-  it('there are eight lessons, in lecture order, each with a figure and two exercises', () => {
-    expect(lessons.map((l) => l.meta.order)).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
+  it('there are at least ten lessons, in lecture order (the lecture’s eight, then redundancy, orientation, …), each with a figure and two exercises', () => {
+    expect(lessons.length).toBeGreaterThanOrEqual(10);
+    expect(lessons.map((l) => l.meta.order)).toEqual(lessons.map((_, i) => i + 1));
+    expect(lessons.slice(8, 10).map((l) => l.slug)).toEqual(['09-redundancy', '10-orientation']);
     for (const l of lessons) {
       expect(l.figures.length, l.slug).toBeGreaterThanOrEqual(1);
       expect(l.exercises.length, l.slug).toBeGreaterThanOrEqual(2);
       expect(l.body, l.slug).toContain('ik-formula');
     }
+    // exercises that test understanding: a predict-then-run or a scene task in every lesson, and
+    // at least 35 % of all of them
+    const kinds = lessons.map((l) => [...l.body.matchAll(/class="ik-exercise"[^>]*data-kind="([a-z]+)"/g)].map((m) => m[1]));
+    lessons.forEach((l, i) => expect(kinds[i].some((k) => k === 'predict' || k === 'task'), `${l.slug} has a predict or task exercise`).toBe(true));
+    const all = kinds.flat(), active = all.filter((k) => k === 'predict' || k === 'task').length;
+    expect(active / all.length).toBeGreaterThanOrEqual(0.35);
   });
 
   it('the index lists every lesson, links the playground, and the playground links the index', async () => {

@@ -136,22 +136,22 @@ describe('the site', () => {
     }
   });
 
-  it('a ninth lesson written from lessons/README.md alone builds, and joins the index and the prev/next links', () => {
+  it('a new lesson written from lessons/README.md alone builds, and joins the index and the prev/next links', () => {
     const readme = readFileSync('lessons/README.md', 'utf8');
     // the README's own examples: its front matter, and every ::: block in a code fence
     const blocks = [...readme.matchAll(/```\n([\s\S]*?)```/g)].map((m) => m[1]);
-    const front = blocks.find((b) => b.startsWith('---'))!.replace(/order: \d+/, 'order: 9');
+    const front = blocks.find((b) => b.startsWith('---'))!.replace(/order: \d+/, `order: ${lessonFiles('lessons').length + 1}`);
     const directives = blocks.filter((b) => b.startsWith(':::')).join('\n');
     // the examples refer to figures named arm, sing; give them one each
     const source = `${front}\n## From the guide\n\n::: figure id=sing preset=planar2 path=1.5,0.3;1.69,0;1.5,-0.3\nA path.\n:::\n\n${directives}`;
     const dir = mkdtempSync(join(tmpdir(), 'lessons-'));
     mkdirSync(join(dir, 'lessons'));
     for (const f of lessonFiles('lessons')) copyFileSync(join('lessons', f), join(dir, 'lessons', f));
-    writeFileSync(join(dir, 'lessons', '09-from-the-guide.md'), source);
+    writeFileSync(join(dir, 'lessons', '99-from-the-guide.md'), source);
     const pages = buildLessonPages(dir);
-    expect(pages.has('lessons/09-from-the-guide.html')).toBe(true);
-    expect(pages.get('lessons/index.html')).toContain('href="./09-from-the-guide.html"');
-    const page = pages.get('lessons/09-from-the-guide.html')!;
+    expect(pages.has('lessons/99-from-the-guide.html')).toBe(true);
+    expect(pages.get('lessons/index.html')).toContain('href="./99-from-the-guide.html"');
+    const page = pages.get('lessons/99-from-the-guide.html')!;
     for (const d of ['ik-figure', 'ik-formula', 'ik-plot', 'ik-exercise']) expect(page).toContain(d);
     expect(page).not.toContain('katex-error');
     const orders = [...pages.keys()].filter((k) => k !== 'lessons/index.html');
