@@ -378,3 +378,53 @@ export function convergenceCurves(
     return { method, errors: errors.slice(0, count), reached: errors[count - 1] < floor };
   });
 }
+
+// ------------------------------------------------------------------ normal equations against the SVD
+
+export interface NormalEquationsPoint {
+  /** δ of J = [[1, 1], [1, 1 + δ]]: two nearly parallel columns. */
+  readonly delta: number;
+  /** κ(J) = σ₁/σ₂, from our SVD. */
+  readonly kappa: number;
+  /** ‖x − x*‖/‖x*‖ for x = J⁺b by the SVD, x = Σ v_i (u_iᵀ b)/σ_i. */
+  readonly svd: number;
+  /** The same for x = Jᵀ(JJᵀ)⁻¹b, the normal equations, solved by Cholesky. */
+  readonly normal: number;
+}
+
+/**
+ * J⁺b two ways for J = [[1, 1], [1, c]], c = 1 + δ rounded to a double, δ = 10^(−k/2) for
+ * k = 1 … 17 (κ(J) from about 6 to 10⁹), and b = (1, 0) and (0, 1) (the larger error of the
+ * two). The reference is exact to rounding: c − 1 is exact (Sterbenz), so x* = J⁻¹b =
+ * (c, −1)/(c − 1) and (−1, 1)/(c − 1) each take one correctly rounded division. κ(JJᵀ) = κ(J)²:
+ * the normal equations lose about twice as many digits as the SVD. A relative error is capped
+ * at 1 (no correct digit; a Cholesky that breaks down counts as 1).
+ */
+export function normalEquationsCurve(): NormalEquationsPoint[] {
+  const out: NormalEquationsPoint[] = [];
+  for (let k = 1; k <= 17; k++) {
+    const c = 1 + 10 ** (-k / 2), d = c - 1;
+    const J = [1, 1, 1, c];
+    const f = svd(J, 2, 2);
+    let eSvd = 0, eNormal = 0;
+    for (const [b, exact] of [[[1, 0], [c / d, -1 / d]], [[0, 1], [-1 / d, 1 / d]]] as const) {
+      const rel = (x: number[]) => Math.min(1, Math.hypot(x[0] - exact[0], x[1] - exact[1]) / Math.hypot(exact[0], exact[1])) || 0;
+      // the SVD: x = Σ_i v_i (u_iᵀ b)/σ_i
+      const xs = [0, 0];
+      for (let i = 0; i < 2; i++) {
+        const t = (f.U[i] * b[0] + f.U[2 + i] * b[1]) / f.S[i];
+        xs[0] += t * f.V[i]; xs[1] += t * f.V[2 + i];
+      }
+      // the normal equations: (JJᵀ) y = b by Cholesky, then x = Jᵀ y
+      const a11 = J[0] * J[0] + J[1] * J[1], a21 = J[0] * J[2] + J[1] * J[3], a22 = J[2] * J[2] + J[3] * J[3];
+      const l11 = Math.sqrt(a11), l21 = a21 / l11, l22 = Math.sqrt(a22 - l21 * l21);
+      const z0 = b[0] / l11, z1 = (b[1] - l21 * z0) / l22;
+      const y1 = z1 / l22, y0 = (z0 - l21 * y1) / l11;
+      const xn = [J[0] * y0 + J[2] * y1, J[1] * y0 + J[3] * y1];
+      eSvd = Math.max(eSvd, rel(xs));
+      eNormal = Math.max(eNormal, Number.isFinite(xn[0]) && Number.isFinite(xn[1]) ? rel(xn) : 1);
+    }
+    out.push({ delta: d, kappa: f.S[0] / f.S[1], svd: eSvd, normal: eNormal });
+  }
+  return out;
+}

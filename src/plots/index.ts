@@ -9,6 +9,7 @@ import type { PlotKind } from '../model/lesson/schema.ts';
 import type { LessonPlot, PlotContext, PlotFactory } from './types.ts';
 import { atlasPlot } from './atlas.ts';
 import { convergencePlot } from './convergence.ts';
+import { normalEquationsPlot } from './normalEquations.ts';
 import { messagePlot } from './common.ts';
 import { filterFactorPlot } from './filterFactor.ts';
 import { lambdaTradeoffPlot } from './lambdaTradeoff.ts';
@@ -44,4 +45,5 @@ export const PLOTS: Record<PlotKind, PlotFactory> = {
   'two-link': guarded('two-link', twoLinkPlot),
   'sigma-theta': guarded('sigma-theta', sigmaThetaPlot),
   convergence: guarded('convergence', convergencePlot),
+  'normal-equations': guarded('normal-equations', normalEquationsPlot),
 };

@@ -92,6 +92,13 @@ const recompute: Record<string, () => number> = {
   '04-jacobian/column': () => jac2([0, Math.PI / 2]).get(0, 0),
   // lesson 5: x = Aᵀ(AAᵀ)⁻¹B for A = [1 2], B = 5
   '05-inverting/minnorm': () => pseudoInverse(new Matrix([[1, 2]])).mmul(new Matrix([[5]])).get(1, 0),
+  // lesson 5: κ(JJᵀ) for a J with κ(J) = 10⁴ (ml-matrix SVD of JJᵀ, J = R·diag(1, 10⁻⁴), R a rotation)
+  '05-inverting/kappa-squared': () => {
+    const c = Math.cos(0.3), s = Math.sin(0.3);
+    const J = new Matrix([[c, -s], [s, c]]).mmul(new Matrix([[1, 0], [0, 1e-4]]));
+    const d = new SVD(J.mmul(J.transpose())).diagonal;
+    return d[0] / d[1];
+  },
   // lesson 6: one pseudoinverse step from (0.5, 1) toward G = (1.2, 0.6), half of G − E: ‖f(Θ + dΘ) − (E + dX)‖
   '06-iterating/half': () => {
     const t = [0.5, 1], E = fk2(t), dX = sub([1.2, 0.6], E).map((x) => 0.5 * x);
@@ -107,6 +114,14 @@ const recompute: Record<string, () => number> = {
   // lesson 7: κ = σ_max/σ_min of the right-angle J; σ₁σ₂ = |det J| at 30°; ‖dΘ‖ = 0.01/σ_min at θ₂ = 0.01
   '07-singularities/kappa90': () => { const s = new SVD(new Matrix([[-0.7, -0.7], [1, 0]])).diagonal; return s[0] / s[1]; },
   '07-singularities/manip': () => { const s = new SVD(jac2([0.3, Math.PI / 6])).diagonal; return s[0] * s[1]; },
+  // Eckart–Young: ΔJ = −σ_min u_min v_minᵀ makes J singular, and has 2-norm σ_min
+  '07-singularities/nearest': () => {
+    const J = new Matrix([[2, 0], [0, 0.01]]), f = new SVD(J);
+    const s = f.diagonal[1], u = f.leftSingularVectors.getColumnVector(1), v = f.rightSingularVectors.getColumnVector(1);
+    const singular = J.sub(u.mmul(v.transpose()).mul(s));
+    expect(Math.abs(singular.get(0, 0) * singular.get(1, 1) - singular.get(0, 1) * singular.get(1, 0))).toBeLessThan(1e-15);
+    return new SVD(u.mmul(v.transpose()).mul(s)).diagonal[0];
+  },
   '07-singularities/blowup': () => { const s = new SVD(jac2([0.5, 0.01])).diagonal; return 0.01 / s[1]; },
   // lesson 8: φ = σ/(σ² + λ²), and its maximum 1/(2λ) found numerically over σ
   '08-damped-least-squares/gain': () => 0.01 / (0.01 ** 2 + 0.1 ** 2),
@@ -123,6 +138,18 @@ const recompute: Record<string, () => number> = {
   },
   // lesson 9: dim null J = n − rank for arm7's three linear rows; (I − J⁺J)₁₁ for J = [1 1 1]
   '09-redundancy/arm7-null': () => { const d = nullity('arm7', 3, 9001); expect(new Set(d).size).toBe(1); return d[0]; },
+  // planar3 with joint 2 held: the two columns left, rank 2 at random poses, null space 2 − 2
+  '09-redundancy/held': () => {
+    const chain = createChain(presetByKey('planar3').spec), rand = mulberry32(9003);
+    const d = Array.from({ length: 5 }, () => {
+      const fd = finiteDifferenceJacobian(chain, randomTheta(rand, chain.lower, chain.upper));
+      const J = new Matrix([0, 1].map((r) => [fd[0][r], fd[2][r]]));
+      const s = new SVD(J).diagonal;
+      return 2 - s.filter((x) => x > 1e-8 * s[0]).length;
+    });
+    expect(new Set(d).size).toBe(1);
+    return d[0];
+  },
   '09-redundancy/projector': () => {
     const J = new Matrix([[1, 1, 1]]);
     return Matrix.eye(3).sub(pseudoInverse(J).mmul(J)).get(0, 0);

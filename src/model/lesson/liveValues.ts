@@ -59,6 +59,7 @@ export const LIVE_PATTERNS: readonly { re: RegExp; doc: string }[] = [
   { re: /^nulldim$/, doc: 'n − r, the dimension of the null space of J (joint motions that do not move the task)' },
   { re: /^P(\d+)_(\d+)$/, doc: 'entry (r, c) of the null-space projector I − J⁺J = I − Σ_{i≤r} v_i v_iᵀ (n×n)' },
   { re: /^nullstep$/, doc: '‖(I − J⁺J) z‖, the null-space part of the next step (0 without nullspace=)' },
+  { re: /^locked$/, doc: 'the joints the next step holds at a limit (their columns of J drop out of its solve)' },
 ];
 
 const XYZ = { x: 0, y: 1, z: 2 } as const;
@@ -173,6 +174,7 @@ export function liveValue(name: string, s: FigureState): number | undefined {
     return p;
   }
   if (name === 'nullstep') return rec.nullSpaceStep;
+  if (name === 'locked') return rec.lockedJoints;
   return undefined;
 }
 
