@@ -42,7 +42,11 @@ export class Stage {
   /** Multisampled edges: off on a software renderer (webgl.ts softwareWebGL), where they cost too much. */
   readonly antialias = !softwareWebGL();
 
-  constructor(readonly container: HTMLElement, theme: Theme, scale: number, events: StageEvents = {}) {
+  /**
+   * `gridExtent`: the floor grid's side, × `scale`, in cells of 0.2 × scale (a lesson's planar
+   * figure, face on across a wide canvas, needs more of it than the tilted view does).
+   */
+  constructor(readonly container: HTMLElement, theme: Theme, scale: number, events: StageEvents = {}, gridExtent = 4) {
     try {
       this.renderer = new WebGLRenderer({ antialias: this.antialias, preserveDrawingBuffer: false });
     } catch (e) {
@@ -60,7 +64,7 @@ export class Stage {
     const sun = new DirectionalLight(0xffffff, 1.6);
     sun.position.set(2, 3, 4);
     this.scene.add(sun);
-    this.grid = new GridHelper(4 * scale, 20, theme.grid, theme.grid);
+    this.grid = new GridHelper(gridExtent * scale, Math.round(5 * gridExtent), theme.grid, theme.grid);
     this.grid.rotation.x = Math.PI / 2; // the xy-plane: z is up, as in the lecture's frames
     this.scene.add(this.grid);
 
@@ -123,7 +127,10 @@ export class Stage {
   }
 
   private updateOrthographic(): void {
-    const cam = this.orthographic, h = this.orthoHalfHeight, w = h * this.perspective.aspect;
+    // the square ±halfHeight always fits: on a canvas taller than wide (a phone) the width is
+    // what bounds it
+    const aspect = this.perspective.aspect, fit = aspect < 1 ? this.orthoHalfHeight / aspect : this.orthoHalfHeight;
+    const cam = this.orthographic, h = fit, w = h * aspect;
     cam.left = -w; cam.right = w; cam.top = h; cam.bottom = -h;
     cam.updateProjectionMatrix();
   }

@@ -126,6 +126,24 @@ for (const f of document.querySelectorAll<HTMLElement>('.ik-formula[data-figure-
   if (fig) bindFormula(f, fig);
 }
 
+// A formula wider than the column scrolls sideways (on a phone, or a wide live matrix): then it
+// takes the keyboard focus, so that the arrow keys can scroll it too, and it says what it is.
+const scrollables = [...document.querySelectorAll<HTMLElement>('.ik-formula, .math-display')];
+const markScrollable = (e: HTMLElement) => {
+  const scrolls = e.scrollWidth > e.clientWidth + 1;
+  if (scrolls && !e.hasAttribute('tabindex')) {
+    e.tabIndex = 0;
+    e.setAttribute('role', 'region');
+    e.setAttribute('aria-label', 'Formula (scrolls sideways)');
+  } else if (!scrolls && e.getAttribute('aria-label') === 'Formula (scrolls sideways)') {
+    e.removeAttribute('tabindex'); e.removeAttribute('role'); e.removeAttribute('aria-label');
+  }
+};
+if (typeof ResizeObserver === 'function') {
+  const ro = new ResizeObserver((entries) => { for (const en of entries) markScrollable(en.target as HTMLElement); });
+  for (const e of scrollables) ro.observe(e);
+} else for (const e of scrollables) markScrollable(e);
+
 // ---------------------------------------------------------------- exercises and progress
 // Said once when the browser will not keep the progress (Notice sets it as text). The live region
 // is there from the start, hidden, so that a screen reader announces the message when it is filled

@@ -7,6 +7,7 @@
 import { Stage, WebGLUnavailableError } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
+import { planarFrame } from '../../scene/planarView.ts';
 import { ColumnArrows, FrameAxes } from '../../scene/overlays.ts';
 import { LESSON_THEME } from '../../theme/palette.ts';
 import type { IKModel } from '../../model/ikModel.ts';
@@ -17,6 +18,12 @@ import type { FigureOptions } from '../../model/lesson/figure.ts';
  * playground's 0.15, so that the ellipse and its collapse read at a glance in a lesson.
  */
 const ELLIPSOID_SCALE = 0.3;
+/** A planar figure's floor grid, × the chain's scale: wide enough for a 900×160 figure face on. */
+const PLANAR_GRID_EXTENT = 16;
+/** Whether a figure shows its planar chain face on (orthographic, square to the plane). */
+function faceOn(o: FigureOptions): boolean {
+  return o.chain.planar !== null && !o.overlays.has('frames') && !o.overlays.has('columns');
+}
 /** Length of the local frames' axes, × the chain's reach. */
 const FRAME_AXIS_LENGTH = 0.2;
 
@@ -41,7 +48,8 @@ export class LessonScene {
   constructor(private readonly container: HTMLElement, private readonly host: SceneHost) {
     const o = host.options, chain = o.chain, s = chain.scale;
     container.replaceChildren();
-    this.stage = new Stage(container, LESSON_THEME, s, { onContextRestored: () => host.wake() });
+    // face on, a planar figure shows the floor across its whole width: a wider grid (same cells)
+    this.stage = new Stage(container, LESSON_THEME, s, { onContextRestored: () => host.wake() }, faceOn(o) ? PLANAR_GRID_EXTENT : 4);
     const stage = this.stage;
     stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`);
     this.view = new ArmView(chain, LESSON_THEME);
@@ -69,7 +77,13 @@ export class LessonScene {
       canvas.addEventListener('pointercancel', this.onTouchUp);
     }
     const pl = chain.planar;
-    stage.frameChain(chain, pl ? 2.5 : 2.3);
+    // a planar arm face on, as the playground's planar view shows it: an orthographic camera
+    // square to its plane, the reachable disc filling the height; a spatial one from above and aside
+    // (a figure that draws the joints' frames or the columns u_j keeps the tilted view, where the
+    // hinge axes z_j, which point out of the plane, can be seen)
+    const pf = faceOn(o) ? planarFrame(chain) : null;
+    if (pf) stage.planarView(pf.center, pf.normal, pf.up, pf.halfHeight);
+    else stage.frameChain(chain, pl ? 2.5 : 2.3);
     // no scroll hijacking: the mouse wheel scrolls the page, not the camera; a planar arm is
     // seen face on and needs no orbit at all
     stage.controls.enableZoom = false;
