@@ -4,13 +4,36 @@
  * createChain(spec) checks every field and throws a ChainSpecError whose message starts with
  * the field path (e.g. `joints[3].axis must be a non-zero, finite 3-vector`). Nothing in a spec
  * is ever evaluated: it is plain data, safe to take from a URL or a file.
+ *
+ * Trees (types.ts): the normalizer resolves every joint's parent (absent: i − 1), expands a
+ * floating root into its six joints, and turns `tool` and `effectors` into one list of
+ * effectors, so that the Chain and the kinematics see only joints, parents and effectors. A
+ * serial chain normalizes as before, with parent(j) = j − 1 and the one effector `tool`.
  */
-import type { ChainSpec, JointSpec, JointType, Pose, Vec3 } from './types.ts';
+import type { ChainSpec, EffectorSpec, JointSpec, JointType, Pose, RootType, Vec3 } from './types.ts';
 import { arenaViews, mat4FromPose, mat4Identity, mat4MultiplyAffine } from './linalg.ts';
 
 /** Joint counts above this are refused (a URL or file could otherwise ask for any size). */
 export const MAX_JOINTS = 512;
+/** Effector counts above this are refused. */
+export const MAX_EFFECTORS = 128;
 const MAX_NAME_LENGTH = 200;
+
+/**
+ * The six joints that `root: 'floating'` puts before the listed ones:
+ *   Trans(θ₀ e_x) · Trans(θ₁ e_y) · Trans(θ₂ e_z) · Rz(θ₃) · Ry(θ₄) · Rx(θ₅)
+ * (URDF's RPY order: the root's orientation is RPY(roll θ₅, pitch θ₄, yaw θ₃)).
+ */
+export const FLOATING_ROOT: readonly { readonly name: string; readonly type: JointType; readonly axis: Vec3 }[] = Object.freeze([
+  { name: 'root x', type: 'prismatic' as JointType, axis: [1, 0, 0] as Vec3 },
+  { name: 'root y', type: 'prismatic' as JointType, axis: [0, 1, 0] as Vec3 },
+  { name: 'root z', type: 'prismatic' as JointType, axis: [0, 0, 1] as Vec3 },
+  { name: 'root yaw', type: 'revolute' as JointType, axis: [0, 0, 1] as Vec3 },
+  { name: 'root pitch', type: 'revolute' as JointType, axis: [0, 1, 0] as Vec3 },
+  { name: 'root roll', type: 'revolute' as JointType, axis: [1, 0, 0] as Vec3 },
+].map((j) => Object.freeze({ ...j, axis: Object.freeze(j.axis) as Vec3 })));
+/** The floating root's joint count. */
+export const FLOATING_ROOT_DOF = 6;
 
 // ---------------------------------------------------------------------------------------------
 // The supported range of lengths (README, "Supported range"). Inside it the IK iteration meets
@@ -58,14 +81,25 @@ function isObject(v: unknown): v is Record<string, unknown> {
   return typeof v === 'object' && v !== null && !Array.isArray(v);
 }
 
-function checkKeys(obj: Record<string, unknown>, allowed: readonly string[], path: string): void {
+/**
+ * Refuse a key outside `allowed` and `tree`. The message lists the tree fields (`tree`) only when
+ * the spec is a tree spec (`showTree`) or the unknown key looks like one of them, so that the
+ * messages for serial chains stay as they were.
+ */
+function checkKeys(obj: Record<string, unknown>, allowed: readonly string[], path: string, tree: readonly string[] = [], showTree = false): void {
   for (const key of Object.keys(obj)) {
-    if (!allowed.includes(key)) {
+    if (!allowed.includes(key) && !tree.includes(key)) {
       const where = path ? `${path}.${key}` : key;
-      throw new ChainSpecError(where, `is not a known field (known: ${allowed.join(', ')})`);
+      const known = tree.length > 0 && (showTree || TREE_LIKE.test(key)) ? [...allowed, ...tree] : allowed;
+      throw new ChainSpecError(where, `is not a known field (known: ${known.join(', ')})`);
     }
   }
 }
+/** A key that looks like a misspelt tree field (effectors, root, parent). */
+const TREE_LIKE = /ef+ec|parent|root|float|tree/i;
+const SPEC_KEYS = ['name', 'base', 'joints', 'tool'] as const, SPEC_TREE_KEYS = ['root', 'effectors'] as const;
+const JOINT_KEYS = ['name', 'type', 'axis', 'origin', 'limits'] as const, JOINT_TREE_KEYS = ['parent'] as const;
+const EFFECTOR_KEYS = ['name', 'parent', 'origin'] as const;
 
 /** Every entry 0..len−1 a finite number (holes in a sparse array count as missing). */
 function finiteArray(v: unknown, len: number): v is number[] {
@@ -125,20 +159,77 @@ export interface NormalizedJoint {
   axis: Vec3;
   origin: Required<Pose>;
   limits: [number, number] | null;
+  /** The parent joint's index in `joints` (the floating root's joints counted), or null: the base. */
+  parent: number | null;
+}
+/** An effector on joint `parent` (an index into `joints`, the floating root's joints counted). */
+export interface NormalizedEffector {
+  name: string;
+  parent: number;
+  origin: Required<Pose>;
 }
 export interface NormalizedChainSpec {
   name: string;
   base: Required<Pose>;
+  /** 'floating': `joints` starts with the six FLOATING_ROOT joints (expanded here). */
+  root: RootType;
   joints: NormalizedJoint[];
+  /** The origin of effector 0: the tool when the spec has one (for a serial chain, always). */
   tool: Required<Pose>;
+  /** Every effector: the tool first when the spec has one (named 'tool', on the last joint), then the spec's `effectors`. */
+  effectors: NormalizedEffector[];
 }
 
-function joint(v: unknown, j: number, names: Set<string>): NormalizedJoint {
+/** The raw parent of joints[i] with the default applied: i − 1 (null for joint 0) when absent; anything else as given. */
+function rawParent(joints: unknown[], i: number): unknown {
+  const v = joints[i];
+  const p = isObject(v) ? v.parent : undefined;
+  return p === undefined ? (i === 0 ? null : i - 1) : p;
+}
+
+/**
+ * joints[i].parent: null, or an earlier joint's index. A parent must come before its child, which
+ * also rules out cycles; when a later parent closes a cycle, the message shows it.
+ */
+function parentOf(joints: unknown[], i: number, path: string): number | null {
+  const p = rawParent(joints, i);
+  if (p === null) return null;
+  if (typeof p === 'number' && Number.isInteger(p) && p >= 0 && p < i) return p;
+  let got = describe(p);
+  if (typeof p === 'number' && Number.isInteger(p) && p >= i && p < joints.length) {
+    // follow the parents from p: back to i is a cycle
+    const loop = [i, p];
+    let k: unknown = p;
+    while (loop.length <= joints.length + 1) {
+      k = rawParent(joints, k as number);
+      if (!(typeof k === 'number' && Number.isInteger(k) && k >= 0 && k < joints.length)) break;
+      loop.push(k);
+      if (k === i || loop.indexOf(k) < loop.length - 1) break;
+    }
+    const cycle = loop[loop.length - 1] === i;
+    const shown = loop.length > 8 ? [...loop.slice(0, 4), '…', ...loop.slice(-2)] : loop;
+    got = p === i ? `${p}, the joint itself: a cycle`
+      : cycle ? `${p}, a later joint: ${shown.map((x) => (x === '…' ? x : `joints[${x}]`)).join(' → ')} is a cycle`
+        : `${p}, a later joint`;
+  } else if (typeof p === 'number' && Number.isInteger(p) && p >= joints.length) {
+    got = `${p}; there are ${joints.length} joints`;
+  }
+  if (i === 0) {
+    throw new ChainSpecError(`${path}.parent`, `must be null (or absent): joint 0 comes first, so it is a root; a parent must come before its child, which also rules out cycles (got ${got})`);
+  }
+  throw new ChainSpecError(`${path}.parent`, `must be an earlier joint's index, a whole number from 0 to ${i - 1}, or null for a root: ` +
+    `a parent must come before its child (parent < ${i}), which also rules out cycles (got ${got})`);
+}
+
+function joint(v: unknown, j: number, names: Set<string>, all: unknown[], offset: number, showTree: boolean): NormalizedJoint {
   const path = `joints[${j}]`;
   if (!isObject(v)) throw new ChainSpecError(path, 'must be an object { axis, type?, origin?, limits?, name? }');
-  checkKeys(v, ['name', 'type', 'axis', 'origin', 'limits'], path);
+  checkKeys(v, JOINT_KEYS, path, JOINT_TREE_KEYS, showTree);
   const given = optionalName(v.name, `${path}.name`);
   const name = given ?? `j${j + 1}`;
+  if (offset > 0 && FLOATING_ROOT.some((r) => r.name === name)) {
+    throw new ChainSpecError(given === undefined ? path : `${path}.name`, `"${name}" is the name of a joint of the floating root (root: 'floating'); names must be unique`);
+  }
   if (names.has(name)) {
     throw given === undefined
       ? new ChainSpecError(path, `has no name, and its default name "${name}" is used by an earlier joint; give this joint a name`)
@@ -167,31 +258,87 @@ function joint(v: unknown, j: number, names: Set<string>): NormalizedJoint {
     if (type === 'prismatic') for (let c = 0; c < 2; c++) checkLength(l[c], `${path}.limits[${c}]`);
     limits = [l[0], l[1]];
   }
-  return { name, type, axis, origin: pose(v.origin, `${path}.origin`), limits };
+  const origin = pose(v.origin, `${path}.origin`);
+  const parent = parentOf(all, j, path);
+  // a root hangs from the base, or from the floating root's last joint
+  return { name, type, axis, origin, limits, parent: parent === null ? (offset > 0 ? offset - 1 : null) : parent + offset };
+}
+
+function effector(v: unknown, k: number, names: Set<string>, nListed: number, offset: number, toolGiven: boolean): NormalizedEffector {
+  const path = `effectors[${k}]`;
+  if (!isObject(v)) throw new ChainSpecError(path, 'must be an object { name, parent, origin? }');
+  checkKeys(v, EFFECTOR_KEYS, path);
+  if (v.name === undefined) throw new ChainSpecError(`${path}.name`, `is required: a string of at most ${MAX_NAME_LENGTH} characters`);
+  const name = optionalName(v.name, `${path}.name`)!;
+  if (names.has(name)) {
+    throw new ChainSpecError(`${path}.name`, name === 'tool' && toolGiven
+      ? '"tool" is the name of the effector that the spec\'s tool puts on the last joint; names must be unique (rename this effector, or drop tool)'
+      : `"${name}" is used by an earlier effector; names must be unique`);
+  }
+  names.add(name);
+  const p = v.parent;
+  const range = `a whole number from 0 to ${nListed - 1}`;
+  if (p === undefined || p === null) throw new ChainSpecError(`${path}.parent`, `is required: the index of the joint the effector is on, ${range}`);
+  if (typeof p !== 'number' || !Number.isInteger(p) || p < 0 || p >= nListed) {
+    throw new ChainSpecError(`${path}.parent`, `must be the index of a joint, ${range} (got ${describe(p)})`);
+  }
+  return { name, parent: p + offset, origin: pose(v.origin, `${path}.origin`) };
 }
 
 /** Validate a spec (possibly from JSON) and fill in the defaults. Throws ChainSpecError. */
 export function normalizeChainSpec(spec: unknown): NormalizedChainSpec {
   if (!isObject(spec)) throw new ChainSpecError('', 'the chain spec must be an object { joints, base?, tool?, name? }');
-  checkKeys(spec, ['name', 'base', 'joints', 'tool'], '');
+  // a tree spec (one that uses a tree field) is told of the tree fields in unknown-field messages
+  const showTree = spec.root !== undefined || spec.effectors !== undefined ||
+    (Array.isArray(spec.joints) && spec.joints.some((j) => isObject(j) && j.parent !== undefined));
+  checkKeys(spec, SPEC_KEYS, '', SPEC_TREE_KEYS, showTree);
   const name = optionalName(spec.name, 'name') ?? 'chain';
+  const root = spec.root === undefined ? 'fixed' : spec.root;
+  if (root !== 'fixed' && root !== 'floating') throw new ChainSpecError('root', `must be 'fixed' or 'floating' (got ${describe(root)})`);
+  const offset = root === 'floating' ? FLOATING_ROOT_DOF : 0;
   if (!Array.isArray(spec.joints)) throw new ChainSpecError('joints', 'must be an array of joints');
   if (spec.joints.length === 0) throw new ChainSpecError('joints', 'must hold at least one joint');
-  if (spec.joints.length > MAX_JOINTS) {
-    throw new ChainSpecError('joints', `has ${spec.joints.length} entries; at most ${MAX_JOINTS} are supported`);
+  if (spec.joints.length > MAX_JOINTS - offset) {
+    throw new ChainSpecError('joints', offset === 0 ? `has ${spec.joints.length} entries; at most ${MAX_JOINTS} are supported`
+      : `has ${spec.joints.length} entries; with root 'floating' (${FLOATING_ROOT_DOF} joints of its own) at most ${MAX_JOINTS - offset} are supported`);
   }
   const names = new Set<string>();
-  const joints: NormalizedJoint[] = [];
+  const joints: NormalizedJoint[] = FLOATING_ROOT.slice(0, offset).map((r, i) => ({
+    name: r.name, type: r.type, axis: [...r.axis] as Vec3, origin: pose(undefined, ''), limits: null, parent: i === 0 ? null : i - 1,
+  }));
   // an index loop, not map(): map skips the holes of a sparse array
-  for (let i = 0; i < spec.joints.length; i++) joints.push(joint(spec.joints[i], i, names));
-  const out: NormalizedChainSpec = { name, base: pose(spec.base, 'base'), joints, tool: pose(spec.tool, 'tool') };
+  for (let i = 0; i < spec.joints.length; i++) joints.push(joint(spec.joints[i], i, names, spec.joints, offset, showTree));
+  const base = pose(spec.base, 'base');
+  const nListed = spec.joints.length;
+  const toolGiven = spec.tool !== undefined;
+  const effectors: NormalizedEffector[] = [];
+  const effectorNames = new Set<string>();
+  if (toolGiven || spec.effectors === undefined) {
+    effectors.push({ name: 'tool', parent: joints.length - 1, origin: pose(spec.tool, 'tool') });
+    effectorNames.add('tool');
+  }
+  if (spec.effectors !== undefined) {
+    const list = spec.effectors;
+    if (!Array.isArray(list)) throw new ChainSpecError('effectors', 'must be an array of effectors { name, parent, origin? }');
+    if (list.length === 0 && !toolGiven) {
+      throw new ChainSpecError('effectors', 'must hold at least one effector (or leave effectors out: then the chain has one, tool, on the last joint)');
+    }
+    if (list.length + effectors.length > MAX_EFFECTORS) {
+      throw new ChainSpecError('effectors', `has ${list.length} entries; at most ${MAX_EFFECTORS} effectors are supported${toolGiven ? ', the tool counted' : ''}`);
+    }
+    for (let k = 0; k < list.length; k++) effectors.push(effector(list[k], k, effectorNames, nListed, offset, toolGiven));
+  }
+  const out: NormalizedChainSpec = { name, base, root, joints, tool: effectors[0].origin, effectors };
   checkRange(out);
   return out;
 }
 
 /** The lengths of a chain that its scale, reach and extent are made of (chainLengths). */
 export interface ChainLengths {
-  /** Σ_{j ≥ 1} ‖joints[j].origin.xyz‖ + ‖tool.xyz‖: the fixed distances between consecutive joints and the tool. */
+  /**
+   * Σ_{j ≥ 1} ‖joints[j].origin.xyz‖ + ‖tool.xyz‖: the fixed distances between consecutive joints and the tool
+   * (for a tree: between each joint and its parent, and + Σ_e ‖effectors[e].origin.xyz‖ for every effector).
+   */
   readonly links: number;
   /** The length scale s: `links`, or UNIT_SCALE when the chain has no fixed lengths. */
   readonly scale: number;
@@ -215,8 +362,11 @@ export function chainLengths(spec: NormalizedChainSpec): ChainLengths {
       else unlimited = true;
     }
   });
-  const t = spec.tool.xyz;
-  links += Math.hypot(t[0], t[1], t[2]);
+  // the effectors' offsets (a serial chain's one effector is the tool)
+  for (const e of spec.effectors) {
+    const t = e.origin.xyz;
+    links += Math.hypot(t[0], t[1], t[2]);
+  }
   const b = spec.base.xyz, o = spec.joints[0].origin.xyz;
   const anchor = Math.hypot(b[0], b[1], b[2]) + Math.hypot(o[0], o[1], o[2]);
   return { links, scale: links > 0 ? links : UNIT_SCALE, travel, unlimited, anchor, extent: anchor + links + travel };
@@ -233,8 +383,12 @@ export function extentLimit(scale: number): number {
 /** Refuse a spec outside the supported range (see SUPPORTED_EXTENT), naming the field. */
 function checkRange(spec: NormalizedChainSpec): void {
   const L = chainLengths(spec);
+  // the words of the messages: a serial chain's offsets end with the tool, a tree's with its effectors
+  const listed = spec.effectors.length > 1 || spec.effectors[0].name !== 'tool' || spec.effectors[0].parent !== spec.joints.length - 1;
+  const ends = listed ? 'Σ‖effectors[e].origin.xyz‖' : '‖tool.xyz‖', endFields = listed ? 'effectors[e].origin.xyz' : 'tool.xyz';
+  const offset = spec.root === 'floating' ? FLOATING_ROOT_DOF : 0;
   if (L.links > 0 && !(L.links >= MIN_SCALE)) {
-    throw new ChainSpecError('', `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ‖tool.xyz‖ is ${shortNumber(L.links)}; ` +
+    throw new ChainSpecError('', `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ${ends} is ${shortNumber(L.links)}; ` +
       `the supported range is s ≥ ${shortNumber(MIN_SCALE)} (or s = 0: no fixed lengths at all)`);
   }
   const limit = extentLimit(L.scale);
@@ -242,29 +396,46 @@ function checkRange(spec: NormalizedChainSpec): void {
   // name the largest part of the extent
   const b = spec.base.xyz, o = spec.joints[0].origin.xyz;
   const parts: [string, number][] = [['base.xyz', Math.hypot(b[0], b[1], b[2])], ['joints[0].origin.xyz', Math.hypot(o[0], o[1], o[2])]];
-  spec.joints.forEach((j, i) => { if (j.type === 'prismatic' && j.limits) parts.push([`joints[${i}].limits`, Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1]))]); });
+  spec.joints.forEach((j, i) => { if (j.type === 'prismatic' && j.limits) parts.push([`joints[${i - offset}].limits`, Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1]))]); });
   let worst = parts[0];
   for (const p of parts) if (p[1] > worst[1]) worst = p;
-  const what = worst[1] > L.links ? worst[0] : 'the link lengths (joints[j].origin.xyz, tool.xyz)';
+  const what = worst[1] > L.links ? worst[0] : `the link lengths (joints[j].origin.xyz, ${endFields})`;
   throw new ChainSpecError('', `${what} put the chain out of the supported range: its extent ‖base.xyz‖ + ‖joints[0].origin.xyz‖ + s + ` +
     `the prismatic travel is ${shortNumber(L.extent)}, and a chain of scale s = ${shortNumber(L.scale)} may extend at most ` +
     `${shortNumber(SUPPORTED_EXTENT)}·min(1, s) = ${shortNumber(limit)} from the world origin`);
 }
 
-/** Convert back to a plain ChainSpec (for export, URLs and copies). */
+/**
+ * Convert back to a plain ChainSpec (for export, URLs and copies). A serial chain comes back in
+ * the serial format ({ name, base, joints, tool }, no parents); a tree with its `root`, the
+ * `parent` of each joint whose parent is not the default, `tool` when effector 0 is the tool, and
+ * the other effectors in `effectors`. createChain(toChainSpec(n)) builds the same chain.
+ */
 export function toChainSpec(n: NormalizedChainSpec): ChainSpec {
   const p = (x: Required<Pose>): Pose => ({ xyz: [...x.xyz], rpy: [...x.rpy] });
-  return {
-    name: n.name,
-    base: p(n.base),
-    joints: n.joints.map((j): JointSpec => ({
+  const offset = n.root === 'floating' ? FLOATING_ROOT_DOF : 0;
+  const joints = n.joints.slice(offset).map((j, i): JointSpec => {
+    // back to the listed joints' numbering; a root hangs from the base or the floating root
+    const parent = j.parent === null || j.parent < offset ? null : j.parent - offset;
+    return {
       name: j.name,
       type: j.type,
       axis: [...j.axis],
       origin: p(j.origin),
       ...(j.limits ? { limits: [j.limits[0], j.limits[1]] as [number, number] } : {}),
-    })),
-    tool: p(n.tool),
+      ...(parent !== (i === 0 ? null : i - 1) ? { parent } : {}),
+    };
+  });
+  const e0 = n.effectors[0];
+  const hasTool = e0.name === 'tool' && e0.parent === n.joints.length - 1;
+  const rest = n.effectors.slice(hasTool ? 1 : 0).map((e): EffectorSpec => ({ name: e.name, parent: e.parent - offset, origin: p(e.origin) }));
+  return {
+    name: n.name,
+    base: p(n.base),
+    ...(offset > 0 ? { root: n.root } : {}),
+    joints,
+    ...(hasTool ? { tool: p(e0.origin) } : {}),
+    ...(rest.length > 0 ? { effectors: rest } : {}),
   };
 }
 
@@ -281,6 +452,19 @@ export interface PlanarInfo {
 
 export const JOINT_REVOLUTE = 0;
 export const JOINT_PRISMATIC = 1;
+
+/** A chain's end effectors in flat form (see Chain.effectors). */
+export interface ChainEffectors {
+  /** Number of effectors, m (1 for a serial chain: the tool). */
+  readonly count: number;
+  readonly names: readonly string[];
+  /** The joint each effector is on. */
+  readonly parents: Int32Array;
+  /** Fixed transforms Trans(origin.xyz)·RPY(origin.rpy), 16 per effector, column-major. */
+  readonly origins: Float64Array;
+  /** m×n, row e: 1 where joint j moves effector e (j is the effector's joint or one of its ancestors), else 0. */
+  readonly ancestors: Uint8Array;
+}
 
 /**
  * A validated chain, in the flat form the kinematics use. Immutable after construction.
@@ -302,6 +486,7 @@ export class Chain {
   /** Fixed transforms Trans(origin.xyz)·RPY(origin.rpy), 16 per joint, column-major. */
   readonly fixed: Float64Array;
   readonly base: Float64Array;
+  /** The origin of effector 0, the tool's (a view of effectors.origins; for a serial chain all of it). */
   readonly tool: Float64Array;
   /** Lower and upper limits (−∞/+∞ where none). */
   readonly lower: Float64Array;
@@ -310,6 +495,8 @@ export class Chain {
   /**
    * An upper bound of ‖E − P_1‖ over all poses: the sum of the link offsets after joint 1 and
    * the tool offset, plus the prismatic travel. Infinity if a prismatic joint has no limits.
+   * For a tree, of every effector's ‖E_e − P_1‖ (every offset counted, and ‖joints[0].origin.xyz‖
+   * once more when several joints hang from the base).
    */
   readonly reach: number;
   /**
@@ -328,6 +515,19 @@ export class Chain {
   readonly extent: number;
   /** Set when the chain moves in one plane (see PlanarInfo), else null. */
   readonly planar: PlanarInfo | null;
+  /** The parent of each joint: parent(j) < j, or −1 for a root (on the base). A serial chain's is j − 1. */
+  readonly parents: Int32Array;
+  /** The end effectors: for a serial chain the one effector `tool` on the last joint. */
+  readonly effectors: ChainEffectors;
+  /**
+   * Whether the chain is not serial: some parent(j) ≠ j − 1, or more than one effector, or the
+   * effector not on the last joint. computeFrames keeps its serial fast path for a chain that is not.
+   */
+  readonly isTree: boolean;
+  /** 'floating' when the first six joints are the floating root (FLOATING_ROOT). */
+  readonly root: RootType;
+  /** Frames that computeFrames fills, n + m (joints, then effectors): n + 1 for a serial chain. */
+  readonly frameCount: number;
 
   constructor(spec: NormalizedChainSpec) {
     this.spec = spec;
@@ -335,8 +535,11 @@ export class Chain {
     const n = (this.n = spec.joints.length);
     this.jointNames = spec.joints.map((j) => j.name);
     this.types = new Uint8Array(n);
-    // the Float64 data in one arena (see arenaViews)
-    [this.axes, this.fixed, this.lower, this.upper, this.base, this.tool] = arenaViews([3 * n, 16 * n, n, n, 16, 16]);
+    const m = spec.effectors.length;
+    // the Float64 data in one arena (see arenaViews); the effectors' origins last (a serial chain's is the tool's)
+    const [axes, fixed, lower, upper, base, origins] = arenaViews([3 * n, 16 * n, n, n, 16, 16 * m]);
+    [this.axes, this.fixed, this.lower, this.upper, this.base] = [axes, fixed, lower, upper, base];
+    this.tool = m === 1 ? origins : origins.subarray(0, 16);
     this.axisKind = new Int8Array(n);
     this.pureTranslation = new Uint8Array(n);
     let hasLimits = false;
@@ -353,19 +556,58 @@ export class Chain {
       this.upper[i] = j.limits ? j.limits[1] : Infinity;
       if (j.limits) hasLimits = true;
     });
-    const t = spec.tool.xyz;
+    // parents and effectors: a tree's structure (a serial chain's parents are j − 1, its effector the tool)
+    this.parents = Int32Array.from(spec.joints, (j) => (j.parent === null ? -1 : j.parent));
+    let serial = m === 1 && spec.effectors[0].parent === n - 1;
+    for (let j = 0; j < n; j++) if (this.parents[j] !== j - 1) serial = false;
+    this.isTree = !serial;
+    this.root = spec.root;
+    this.frameCount = n + m;
+    const ancestors = new Uint8Array(m * n);
+    spec.effectors.forEach((e, k) => {
+      for (let j = e.parent; j >= 0; j = this.parents[j]) ancestors[k * n + j] = 1;
+      const { xyz, rpy } = e.origin;
+      mat4FromPose(origins, 16 * k, xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
+    });
+    this.effectors = Object.freeze({
+      count: m, names: Object.freeze(spec.effectors.map((e) => e.name)), parents: Int32Array.from(spec.effectors, (e) => e.parent), origins, ancestors,
+    });
     const L = chainLengths(spec);
+    // With several roots on the base (a forest), an effector under another root is up to
+    // ‖joints[0].origin.xyz‖ farther from P_1 than its path from that root (whose offset the links count).
+    let forest = false;
+    for (let j = 1; j < n; j++) if (this.parents[j] < 0) forest = true;
+    const o0 = spec.joints[0].origin.xyz, spread = forest ? Math.hypot(o0[0], o0[1], o0[2]) : 0;
     this.hasLimits = hasLimits;
-    this.reach = L.unlimited ? Infinity : L.links + L.travel;
+    this.reach = L.unlimited ? Infinity : L.links + L.travel + spread;
     this.scale = L.scale;
     this.linkLength = L.links;
-    this.finiteReach = L.links + L.travel;
+    this.finiteReach = L.links + L.travel + spread;
     this.extent = L.extent;
     const b = spec.base;
     mat4FromPose(this.base, 0, b.xyz[0], b.xyz[1], b.xyz[2], b.rpy[0], b.rpy[1], b.rpy[2]);
-    mat4FromPose(this.tool, 0, t[0], t[1], t[2], spec.tool.rpy[0], spec.tool.rpy[1], spec.tool.rpy[2]);
     this.planar = detectPlanar(this);
     Object.freeze(this);
+  }
+
+  /** Whether joint j is a proper ancestor of joint k (on k's path to the base; not k itself). Allocation-free. */
+  isAncestor(j: number, k: number): boolean {
+    const parents = this.parents;
+    if (!(k >= 0 && k < this.n)) return false;
+    // parents come first: walk up from k while the parent is after j
+    let p = parents[k];
+    while (p > j) p = parents[p];
+    return p === j && j >= 0;
+  }
+
+  /** Whether joint j moves effector e: e's joint is j or a descendant of j. Allocation-free. */
+  movesEffector(j: number, e: number): boolean {
+    return j >= 0 && j < this.n && e >= 0 && e < this.effectors.count && this.effectors.ancestors[e * this.n + j] === 1;
+  }
+
+  /** The index of the effector named `name`, or −1. */
+  effectorIndex(name: string): number {
+    return this.effectors.names.indexOf(name);
   }
 
   /** Clamp θ into the joint limits, in place. */
@@ -422,21 +664,29 @@ export function parseChainJSON(text: string): Chain {
 
 const PLANAR_TOL = 1e-9;
 
-/** Joint positions and axes in world at pose θ (a small, allocating helper for set-up only). */
-function worldPoints(chain: Chain, theta: ArrayLike<number>): { p: number[][]; u: number[][]; e: number[] } {
-  const cur = new Float64Array(16), tmp = new Float64Array(16), m = new Float64Array(16);
-  cur.set(chain.base);
+/**
+ * Joint positions and axes in world at pose θ, and every effector's position, following the
+ * parents (a small, allocating helper for set-up only).
+ */
+function worldPoints(chain: Chain, theta: ArrayLike<number>): { p: number[][]; u: number[][]; e: number[][] } {
+  const T = new Float64Array(16 * chain.n), tmp = new Float64Array(16), m = new Float64Array(16);
   const p: number[][] = [], u: number[][] = [];
   for (let j = 0; j < chain.n; j++) {
-    mat4MultiplyAffine(tmp, 0, cur, 0, chain.fixed, 16 * j);
+    const parent = chain.parents[j];
+    if (parent < 0) mat4MultiplyAffine(tmp, 0, chain.base, 0, chain.fixed, 16 * j);
+    else mat4MultiplyAffine(tmp, 0, T, 16 * parent, chain.fixed, 16 * j);
     const ax = chain.axes[3 * j], ay = chain.axes[3 * j + 1], az = chain.axes[3 * j + 2];
     p.push([tmp[12], tmp[13], tmp[14]]);
     u.push([tmp[0] * ax + tmp[4] * ay + tmp[8] * az, tmp[1] * ax + tmp[5] * ay + tmp[9] * az, tmp[2] * ax + tmp[6] * ay + tmp[10] * az]);
     motionMatrix(m, chain.types[j], ax, ay, az, theta[j]);
-    mat4MultiplyAffine(cur, 0, tmp, 0, m, 0);
+    mat4MultiplyAffine(T, 16 * j, tmp, 0, m, 0);
   }
-  mat4MultiplyAffine(tmp, 0, cur, 0, chain.tool, 0);
-  return { p, u, e: [tmp[12], tmp[13], tmp[14]] };
+  const e: number[][] = [];
+  for (let k = 0; k < chain.effectors.count; k++) {
+    mat4MultiplyAffine(tmp, 0, T, 16 * chain.effectors.parents[k], chain.effectors.origins, 16 * k);
+    e.push([tmp[12], tmp[13], tmp[14]]);
+  }
+  return { p, u, e };
 }
 
 /** Motion_j(θ): rotation by θ about unit axis a (Rodrigues), or translation θ·a. */
@@ -475,7 +725,7 @@ function detectPlanar(chain: Chain): PlanarInfo | null {
     const { u, p, e } = worldPoints(chain, theta);
     const o = p[0];
     const scale = Math.max(chain.scale, 1);
-    for (const q of [...p, e]) {
+    for (const q of [...p, ...e]) {
       const d = (q[0] - o[0]) * nrm[0] + (q[1] - o[1]) * nrm[1] + (q[2] - o[2]) * nrm[2];
       if (Math.abs(d) > PLANAR_TOL * scale) return null;
     }

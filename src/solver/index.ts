@@ -1,18 +1,25 @@
 /**
  * The solver's public API: pure numerics, no DOM, no three.js. Runs in Node, a page or a worker.
  */
-export type { Vec3, Quat, Pose, JointType, JointSpec, ChainSpec } from './types.ts';
+export type { Vec3, Quat, Pose, JointType, JointSpec, ChainSpec, EffectorSpec, RootType } from './types.ts';
 export {
   Chain, ChainSpecError, createChain, inPlane, parseChainJSON, normalizeChainSpec, toChainSpec, MAX_JOINTS,
-  MIN_SCALE, SUPPORTED_EXTENT, UNIT_SCALE, chainLengths, extentLimit,
-  type ChainLengths, type NormalizedChainSpec, type NormalizedJoint, type PlanarInfo,
+  MIN_SCALE, SUPPORTED_EXTENT, UNIT_SCALE, chainLengths, extentLimit, MAX_EFFECTORS, FLOATING_ROOT, FLOATING_ROOT_DOF,
+  type ChainLengths, type NormalizedChainSpec, type NormalizedJoint, type NormalizedEffector, type PlanarInfo, type ChainEffectors,
 } from './chain.ts';
 export { fromPlanarLengths, fromDH, type DHRow } from './dh.ts';
 export {
   presets, PRESET_NAMES, FIXED_PRESETS, PUMA560_DH, SNAKE_MIN_LINKS, SNAKE_MAX_LINKS, SNAKE_DEFAULT_LINKS, PRESET_KEY_HELP,
   parsePresetKey, presetByKey, type Preset, type PresetName, type PresetKey,
 } from './presets.ts';
-export { forwardKinematics, jacobian, computeFrames, jacobianFromFrames, type ForwardKinematicsResult } from './kinematics.ts';
+export {
+  forwardKinematics, jacobian, computeFrames, jacobianFromFrames,
+  type ForwardKinematicsResult, type EffectorPose, type JacobianOptions,
+} from './kinematics.ts';
+export {
+  computeTreeFrames, stackedJacobianFromFrames, effectorIndices, rowsPerEffector, TREE_PRESETS, TREE_PRESET_NAMES,
+  type JacobianRows, type TreePresetName,
+} from './tree.ts';
 export {
   svd, svdInto, SVDWorkspace, MAX_SWEEPS, rotationTolerance, PRECONDITION_RATIO, DEFAULT_RANK_RCOND,
   type SVDOptions, type SVDResult,

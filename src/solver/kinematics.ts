@@ -10,16 +10,26 @@
  * Storage: frames are column-major 4×4 (three.js `Matrix4.fromArray` order), 16 numbers each;
  * the Jacobian is 6×n row-major with rows v_x v_y v_z ω_x ω_y ω_z, in world coordinates, at
  * the end effector.
+ *
+ * Trees (several end effectors; tree.ts): T_j = T_parent(j) · ʲM, the product up the parents, and
+ * after T_1 … T_n the frames hold every effector's E_e = T_parent(e) · origin_e (n + m frames;
+ * a serial chain's n + 1). The Jacobian stacks the effectors' rows, effector by effector, with
+ * zero columns for the joints that do not move an effector. computeFrames and jacobianFromFrames
+ * send a tree (chain.isTree) to tree.ts and keep their serial code as it was.
  */
 import type { Quat, Vec3 } from './types.ts';
 import { type Chain, JOINT_PRISMATIC } from './chain.ts';
 import { mat4Copy, mat4MultiplyAffine, quatFromMat4 } from './linalg.ts';
+import { type JacobianRows, computeTreeFrames, effectorIndices, rowsPerEffector, stackedJacobianFromFrames } from './tree.ts';
 
 /**
  * Fill `frames` (16·(n+1) numbers) with T_1 … T_n (the world frame of each joint, after its
  * motion) and, last, the end-effector frame T_n · tool. Allocation-free. Returns `frames`.
+ * A tree (chain.isTree) needs 16·chain.frameCount = 16·(n + m) numbers: T_1 … T_n following the
+ * parents, then the m effector frames (computeTreeFrames).
  */
 export function computeFrames(chain: Chain, theta: ArrayLike<number>, frames: Float64Array): Float64Array {
+  if (chain.isTree) return computeTreeFrames(chain, theta, frames);
   const n = chain.n, fixed = chain.fixed, axes = chain.axes, types = chain.types, axisKind = chain.axisKind;
   const pureTranslation = chain.pureTranslation;
   let prev = chain.base, po = 0;
@@ -85,8 +95,10 @@ export function computeFrames(chain: Chain, theta: ArrayLike<number>, frames: Fl
  *   revolute j:  u_j = T_j z_j (the joint axis in world),  v_j = u_j × (P_n − P_j)
  *   prismatic j: v_j = u_j,  ω part 0
  * with P_j = T_j O_j the joint's origin and P_n the end effector's position.
+ * For a tree (chain.isTree): the 6m×n stacked Jacobian of every effector (stackedJacobianFromFrames, rows 'pose').
  */
 export function jacobianFromFrames(chain: Chain, frames: Float64Array, out: Float64Array): Float64Array {
+  if (chain.isTree) return stackedJacobianFromFrames(chain, frames, out, 'pose', null);
   const n = chain.n, axes = chain.axes, types = chain.types;
   const eo = 16 * n;
   const px = frames[eo + 12], py = frames[eo + 13], pz = frames[eo + 14];
@@ -112,34 +124,82 @@ export function jacobianFromFrames(chain: Chain, frames: Float64Array, out: Floa
   return out;
 }
 
-export interface ForwardKinematicsResult {
-  /** End-effector position P_n (world). */
+/** An end effector's pose, in world coordinates. */
+export interface EffectorPose {
+  name: string;
+  /** Its position E_e (world). */
   position: Vec3;
-  /** End-effector orientation, unit quaternion [x, y, z, w] with w ≥ 0. */
+  /** Its orientation, unit quaternion [x, y, z, w] with w ≥ 0. */
+  orientation: Quat;
+  /** Its frame E_e, column-major. */
+  frame: Float64Array;
+}
+
+export interface ForwardKinematicsResult {
+  /** End-effector position P_n (world); for a tree, effector 0's. */
+  position: Vec3;
+  /** End-effector orientation, unit quaternion [x, y, z, w] with w ≥ 0; for a tree, effector 0's. */
   orientation: Quat;
   /** T_j for every joint j = 1..n: world transforms, 16 numbers each, column-major. */
   frames: Float64Array[];
-  /** The end-effector frame T_n · tool, column-major. */
+  /** The end-effector frame T_n · tool, column-major (for a tree, effector 0's: effectors[0].frame, the same array). */
   endFrame: Float64Array;
+  /** Every effector, in the chain's order (a serial chain's one: `tool`, equal to position, orientation, endFrame). */
+  effectors: EffectorPose[];
 }
 
 /** Forward kinematics X = f(Θ): end-effector pose and every joint frame. Allocates the result. */
 export function forwardKinematics(chain: Chain, theta: ArrayLike<number>): ForwardKinematicsResult {
   chain.checkTheta(theta);
   const n = chain.n;
-  const all = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
+  const all = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
   const frames: Float64Array[] = [];
   for (let j = 0; j < n; j++) frames.push(mat4Copy(new Float64Array(16), 0, all, 16 * j));
-  const endFrame = mat4Copy(new Float64Array(16), 0, all, 16 * n);
-  const q = quatFromMat4([0, 0, 0, 1], endFrame) as Quat;
-  return { position: [endFrame[12], endFrame[13], endFrame[14]], orientation: q, frames, endFrame };
+  const effectors = chain.effectors.names.map((name, e): EffectorPose => {
+    const frame = mat4Copy(new Float64Array(16), 0, all, 16 * (n + e));
+    return { name, position: [frame[12], frame[13], frame[14]], orientation: quatFromMat4([0, 0, 0, 1], frame) as Quat, frame };
+  });
+  const end = effectors[0];
+  return { position: [...end.position], orientation: [...end.orientation], frames, endFrame: end.frame, effectors };
 }
 
-/** The 6×n geometric Jacobian J(Θ), row-major (rows v_x v_y v_z ω_x ω_y ω_z), into `out` if given. */
-export function jacobian(chain: Chain, theta: ArrayLike<number>, out?: Float64Array): Float64Array {
+/** Options of jacobian(): which effectors, which rows, and where to write. */
+export interface JacobianOptions {
+  /** 'all' (the default: every effector, in the chain's order) or effector names, in the order of the rows. */
+  effectors?: 'all' | readonly string[];
+  /** 'pose' (the default): 6 rows per effector, v then ω; 'position': 3 rows, v. */
+  rows?: JacobianRows;
+  /** Written in place when given (at least rows × n entries). */
+  out?: Float64Array;
+}
+
+/**
+ * The geometric Jacobian J(Θ), row-major. With no options (or only `out`, as the third argument
+ * or in the options): every effector's 6 rows v_x v_y v_z ω_x ω_y ω_z, stacked (6×n for a serial
+ * chain, as always). With options: the effectors named, in their order, 3 ('position') or 6
+ * ('pose') rows each; the columns of joints that do not move an effector are zero in its rows.
+ * Allocates its frames (and `out` when not given); the hot path is computeFrames with
+ * stackedJacobianFromFrames.
+ */
+export function jacobian(chain: Chain, theta: ArrayLike<number>, options?: Float64Array | JacobianOptions): Float64Array {
   chain.checkTheta(theta);
   const n = chain.n;
-  if (out && out.length < 6 * n) throw new RangeError(`jacobian: out has ${out.length} entries, 6×${n} = ${6 * n} are needed`);
-  const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
-  return jacobianFromFrames(chain, frames, out ?? new Float64Array(6 * n));
+  // the old third argument, an array to write into (any array, as before), or the options
+  const o: JacobianOptions = ArrayBuffer.isView(options) || Array.isArray(options) ? { out: options as Float64Array } : options ?? {};
+  if (typeof o !== 'object' || o === null) throw new RangeError('jacobian: the third argument must be a Float64Array (out) or options { effectors?, rows?, out? }');
+  const rows = o.rows ?? 'pose';
+  if (rows !== 'pose' && rows !== 'position') throw new RangeError(`jacobian: rows must be 'position' or 'pose' (got ${String(rows)})`);
+  const out = o.out;
+  if (out !== undefined && !(ArrayBuffer.isView(out) || Array.isArray(out))) throw new RangeError('jacobian: out must be a Float64Array');
+  const all = o.effectors === undefined || o.effectors === 'all';
+  if (!chain.isTree && all && rows === 'pose') {
+    // the serial chain's 6×n Jacobian, as it always was
+    if (out && out.length < 6 * n) throw new RangeError(`jacobian: out has ${out.length} entries, 6×${n} = ${6 * n} are needed`);
+    const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
+    return jacobianFromFrames(chain, frames, out ?? new Float64Array(6 * n));
+  }
+  const selection = all ? null : effectorIndices(chain, o.effectors as readonly string[]);
+  const size = rowsPerEffector(rows) * (selection ? selection.length : chain.effectors.count) * n;
+  const frames = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
+  return stackedJacobianFromFrames(chain, frames, out ?? new Float64Array(size), rows, selection);
 }
