@@ -24,6 +24,11 @@ export function parseCustomChain(text: string): Chain {
   if (chain.linkLength === 0 && !chain.types.includes(JOINT_PRISMATIC)) {
     throw new ChainSpecError('joints', 'give the chain some length: every link offset (origin.xyz) and the tool are zero and no joint is prismatic, so the end effector cannot move');
   }
+  // the pages drive one serial chain toward one goal; trees and several effectors come with issue 12
+  if (chain.isTree) {
+    const field = chain.effectors.count !== 1 ? 'effectors' : 'joints';
+    throw new ChainSpecError(field, `describe a tree (a parent other than the joint before, or ${chain.effectors.count} effectors); the playground takes serial chains with one end effector for now, so give every joint the one before it as parent and use tool`);
+  }
   return chain;
 }
 
