@@ -428,3 +428,38 @@ export function normalEquationsCurve(): NormalEquationsPoint[] {
   }
   return out;
 }
+
+// ------------------------------------------------------------------ Euler angles against slerp
+
+export interface TurnCurves {
+  readonly t: Float64Array;
+  /** Degrees turned from key A: for slerp along the shortest arc, and for the naive Euler in-between. */
+  readonly slerpAngle: Float64Array;
+  readonly eulerAngle: Float64Array;
+  /** Degrees the body's z-axis tips away from the world's vertical, for each. */
+  readonly slerpTilt: Float64Array;
+  readonly eulerTilt: Float64Array;
+}
+
+/**
+ * Key A = no rotation, key B = a half turn about z, written (roll, pitch, yaw) = (180°, 180°, 0°)
+ * (R = R_z(yaw) R_y(pitch) R_x(roll), and R_y(π) R_x(π) = R_z(π)). The naive in-between
+ * interpolates the three angles, R(t) = R_y(πt) R_x(πt); slerp turns about z, R(t) = R_z(πt).
+ * The angle of a rotation is acos((tr R − 1)/2); the tilt is acos(R₃₃), the angle between the
+ * body's z-axis R e_z and e_z.
+ */
+export function eulerSlerpCurves(count = 101): TurnCurves {
+  const t = new Float64Array(count), sa = new Float64Array(count), ea = new Float64Array(count), st = new Float64Array(count), et = new Float64Array(count);
+  const deg = 180 / Math.PI, clamp = (x: number) => Math.min(1, Math.max(-1, x));
+  for (let i = 0; i < count; i++) {
+    const u = i / (count - 1), a = Math.PI * u, c = Math.cos(a), s = Math.sin(a);
+    t[i] = u;
+    // R_y(a) R_x(a) = [[c, s·s, s·c], [0, c, −s], [−s, c·s, c·c]]: trace c + c + c², R₃₃ = c²
+    ea[i] = Math.acos(clamp((2 * c + c * c - 1) / 2)) * deg;
+    et[i] = Math.acos(clamp(c * c)) * deg;
+    // R_z(a): turned by a, and its z-axis never tips
+    sa[i] = a * deg;
+    st[i] = 0;
+  }
+  return { t, slerpAngle: sa, eulerAngle: ea, slerpTilt: st, eulerTilt: et };
+}

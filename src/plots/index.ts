@@ -10,6 +10,7 @@ import type { LessonPlot, PlotContext, PlotFactory } from './types.ts';
 import { atlasPlot } from './atlas.ts';
 import { convergencePlot } from './convergence.ts';
 import { normalEquationsPlot } from './normalEquations.ts';
+import { eulerSlerpPlot } from './eulerSlerp.ts';
 import { messagePlot } from './common.ts';
 import { filterFactorPlot } from './filterFactor.ts';
 import { lambdaTradeoffPlot } from './lambdaTradeoff.ts';
@@ -46,4 +47,5 @@ export const PLOTS: Record<PlotKind, PlotFactory> = {
   'sigma-theta': guarded('sigma-theta', sigmaThetaPlot),
   convergence: guarded('convergence', convergencePlot),
   'normal-equations': guarded('normal-equations', normalEquationsPlot),
+  'euler-slerp': guarded('euler-slerp', eulerSlerpPlot),
 };

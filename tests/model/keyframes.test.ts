@@ -40,3 +40,25 @@ describe('inbetweens', () => {
     expect(() => inbetweens([[0], [1]], 'linear', 0)).toThrow(/framesPerSegment/);
   });
 });
+
+describe('eulerSlerpCurves: the naive Euler in-between of a half turn about z, against slerp', () => {
+  it('matches rotation matrices built here (R_y(πt) R_x(πt) and R_z(πt)): angle from tr R, tilt from R₃₃', async () => {
+    const { eulerSlerpCurves } = await import('../../src/model/plotData.ts');
+    const { Rx, Ry, Rz } = await import('../helpers/referenceFK.ts');
+    const c = eulerSlerpCurves(11);
+    const deg = 180 / Math.PI;
+    for (let i = 0; i < 11; i++) {
+      const a = Math.PI * c.t[i];
+      const E = Ry(a).mmul(Rx(a)).subMatrix(0, 2, 0, 2), S = Rz(a).subMatrix(0, 2, 0, 2);
+      const angle = (R: typeof E) => Math.acos(Math.min(1, Math.max(-1, (R.trace() - 1) / 2))) * deg;
+      expect(c.eulerAngle[i]).toBeCloseTo(angle(E), 9);
+      expect(c.slerpAngle[i]).toBeCloseTo(angle(S), 6);
+      expect(c.eulerTilt[i]).toBeCloseTo(Math.acos(Math.min(1, E.get(2, 2))) * deg, 6);
+      expect(c.slerpTilt[i]).toBeCloseTo(Math.acos(Math.min(1, S.get(2, 2))) * deg, 6);
+    }
+    // halfway: 120° turned and 90° tipped (lesson 1's exercise), against slerp's upright 90°
+    expect(c.eulerAngle[5]).toBeCloseTo(120, 9);
+    expect(c.eulerTilt[5]).toBeCloseTo(90, 9);
+    expect(c.slerpAngle[5]).toBeCloseTo(90, 9);
+  });
+});

@@ -21,7 +21,7 @@ export const FIGURE_CONTROLS = ['sliders', 'lambda', 'method', 'step', 'play', '
 export const FIGURE_OVERLAYS = ['frames', 'columns', 'ellipsoid', 'singular', 'trail', 'dx', 'goal'] as const;
 export const PLOT_KINDS = [
   'filter-factor', 'step-error', 'atlas', 'sweeps', 'svd-accuracy', 'lambda-tradeoff', 'path-compare', 'two-link', 'sigma-theta',
-  'convergence', 'normal-equations',
+  'convergence', 'normal-equations', 'euler-slerp',
 ] as const;
 export type PlotKind = (typeof PLOT_KINDS)[number];
 /** Plots that read a figure's state (they need `figure=`). */
