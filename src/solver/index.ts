@@ -42,6 +42,10 @@ export {
   type Safeguard, type SafeguardInfo, type StallCause, type StopTest,
 } from './ik/index.ts';
 export {
+  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS,
+  type MultiGoal, type MultiIKOptions, type MultiMethod, type MultiRecord, type MultiStatus, type GoalStatus, type ResolvedMultiIKOptions,
+} from './ik/index.ts';
+export {
   taskRows, taskSelection, taskJacobian, taskPoint, reachBounds, outOfReach, distanceFromAnchor,
   MAX_GOAL_COORDINATE, goalLimit, checkGoalPosition,
   type OutOfReach, type ReachBounds,

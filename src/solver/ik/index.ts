@@ -15,3 +15,7 @@ export {
   SELF_MOTION_MAX_SUBSTEP, SELF_MOTION_CORRECTIONS, SELF_MOTION_DRIFT_TOLERANCE, SELF_MOTION_MIN_PROJECTION,
   type SelfMotionOptions, type SelfMotionResult,
 } from './nullSpace.ts';
+export {
+  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS,
+  type MultiGoal, type MultiIKOptions, type MultiMethod, type MultiRecord, type MultiStatus, type GoalStatus, type ResolvedMultiIKOptions,
+} from './multi.ts';

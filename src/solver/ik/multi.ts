@@ -1,0 +1,419 @@
+/**
+ * IK with several goals on a tree chain (issue 12, item 3): one goal per effector, solved together,
+ * as a solver of its own so that the serial IKSolver (solver.ts) is untouched.
+ *
+ * The iteration, for goals g = 1..K on effectors e_g with weights w_g (default 1):
+ *   1. per goal, dX_g = w_g (G_g − E_g)                     (3 rows)
+ *      and, with an orientation goal, w_g · rotvec(q_G ⊗ q_E⁻¹)  (3 more rows; linalg.rotationVectorBetween),
+ *      stacked goal by goal: dX = [dX_1; …; dX_K], m = Σ_g (3 or 6) ≤ 6K rows;
+ *   2. the stacked Jacobian likewise: J = [w_1 J_{e_1}; …; w_K J_{e_K}] (m × n; the v rows, and the ω
+ *      rows for an orientation goal; zero where a joint does not move the effector: tree.ts);
+ *   3. ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖ (the same direction, a smaller step);
+ *   4. J = U Σ Vᵀ (svdInto), dΘ = Σ_i φ_i v_i u_iᵀ dX with
+ *        dls:  φ_i = σ_i/(σ_i² + λ²)       (λ default 0.05·s, s = chain.scale; with errorScaledDamping,
+ *              the default, λ² · min(1, ‖dX‖/maxStep))
+ *        pinv: φ_i = 1/σ_i for σ_i > rcond·σ_max, else 0;
+ *   5. Θ ← clamp(Θ + dΘ) to the joint limits.
+ *
+ * Stopping rules, tested on the pose before each step (so a record's errors are those of its Θ_before):
+ *   converged       ∀g: ‖G_g − E_g‖ < tolerance (default 10⁻⁷·min(1, s))
+ *                   and, for a goal with an orientation, angle(q_G, q_E) < MULTI_ORIENTATION_TOLERANCE (10⁻⁸ rad);
+ *   stalled         the total error e = √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²) (unweighted) has not fallen
+ *                   below (1 − MULTI_STALL_RELATIVE) · (its best so far) for MULTI_STALL_WINDOW iterations
+ *                   in a row (10⁻³ and 60: e_{t} ≥ 0.999 · min_{t' < t} e_{t'} for 60 iterations);
+ *   max-iterations  the iteration cap (default MULTI_DEFAULT_MAX_ITERATIONS) was reached first.
+ * A goal is 'reached' when its own position (and orientation) error is under the tolerances.
+ *
+ * Pinned effectors are goals at their current pose: pinGoal(chain, θ, name).
+ *
+ * step() allocates nothing after warm-up (the first step after setGoals): Float64Array workspaces
+ * sized for the chain and for 6 × (number of effectors) rows, the SVD's workspace reused, the record
+ * reused in place (gl-matrix style: the caller copies what it keeps).
+ */
+import type { Quat } from '../types.ts';
+import type { Chain } from '../chain.ts';
+import { computeFrames } from '../kinematics.ts';
+import { stackedJacobianFromFrames } from '../tree.ts';
+import { SVDWorkspace, svdInto } from '../svd/index.ts';
+import { DEFAULT_RCOND, applyGains, conditionNumber, dlsGains, pinvGains } from '../inverse.ts';
+import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
+import { defaultLambda, defaultTolerance } from './options.ts';
+
+/** The tolerance on each goal's orientation error (rad), as the serial solver's. */
+export const MULTI_ORIENTATION_TOLERANCE = 1e-8;
+/**
+ * Iterations without progress after which a solve is 'stalled'. 60, not fewer: with 20 the
+ * humanoid's position goals converged 2 % less often (slow progress along a joint limit was
+ * called a stall); more changed nothing measured on the presets.
+ */
+export const MULTI_STALL_WINDOW = 60;
+/** Progress: the total error falls below (1 − MULTI_STALL_RELATIVE) × its best so far. */
+export const MULTI_STALL_RELATIVE = 1e-3;
+/** The default iteration cap. */
+export const MULTI_DEFAULT_MAX_ITERATIONS = 500;
+/** SVD warm start (Maciejewski–Klein) only after a joint step smaller than this (as solver.ts). */
+const WARM_START_MAX_STEP = 0.05;
+const WARM = Object.freeze({ warmStart: true });
+const COLD = Object.freeze({ warmStart: false });
+
+/** One goal: an effector's target position, and optionally orientation, with a weight on its rows. */
+export interface MultiGoal {
+  /** The effector's name (chain.effectors.names). */
+  effector: string;
+  /** The target position G (world). */
+  position: ArrayLike<number>;
+  /** The target orientation, unit quaternion [x, y, z, w] (normalized if it is not). */
+  orientation?: Quat | ArrayLike<number>;
+  /** The weight w > 0 on this goal's rows of J and dX (default 1). */
+  weight?: number;
+}
+
+export type MultiMethod = 'dls' | 'pinv';
+export type MultiStatus = 'running' | 'converged' | 'stalled' | 'max-iterations';
+export type GoalStatus = 'reached' | 'not reached';
+
+export interface MultiIKOptions {
+  /** 'dls' (default) or 'pinv'. */
+  method?: MultiMethod;
+  /** DLS damping λ (default 0.05·s). */
+  lambda?: number;
+  /** Largest ‖dX‖ per step (default s). */
+  maxStep?: number;
+  /** Position tolerance per goal (default 10⁻⁷·min(1, s)). */
+  tolerance?: number;
+  /** Orientation tolerance per goal, rad (default MULTI_ORIENTATION_TOLERANCE). */
+  orientationTolerance?: number;
+  /** Iteration cap (default MULTI_DEFAULT_MAX_ITERATIONS). */
+  maxIterations?: number;
+  /** The pseudoinverse's relative cut-off (default DEFAULT_RCOND). */
+  rcond?: number;
+  /**
+   * Error-scaled damping (default true), as the serial solver's safeguard: λ² ← λ² · min(1, ‖dX‖/maxStep),
+   * so that the damping fades as the goals are approached and the last steps are Gauss–Newton's
+   * (plain DLS converges only linearly there, by λ²/(σ_i² + λ²) per step). false: the lecture's fixed λ.
+   */
+  errorScaledDamping?: boolean;
+}
+
+export type ResolvedMultiIKOptions = Required<MultiIKOptions>;
+
+/** The record of one step; reused in place by the next (copy what you keep). */
+export interface MultiRecord {
+  /** Iterations taken before this record (0 for the first step). */
+  iteration: number;
+  status: MultiStatus;
+  /** ‖G_g − E_g‖ per goal, at the pose before the step. */
+  positionErrors: Float64Array;
+  /** angle(q_G, q_E) per goal (0 for a goal without an orientation). */
+  orientationErrors: Float64Array;
+  /** Per goal: 'reached' when under both tolerances. */
+  goalStatus: GoalStatus[];
+  /** The total error √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²). */
+  totalError: number;
+  /** σ of the stacked J, descending (k = min(m, n)); a view of the SVD workspace. */
+  sigma: Float64Array;
+  /** κ = σ_max/σ_min of the stacked J. */
+  kappa: number;
+  /** The λ used by the step (0 for pinv). */
+  lambda: number;
+  /** ‖dΘ‖ of the step taken (0 when none was). */
+  dThetaNorm: number;
+  /** Θ after the step (the solver's own array). */
+  theta: Float64Array;
+  /** Rows m of the stacked J. */
+  rows: number;
+}
+
+function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMultiIKOptions {
+  const r: ResolvedMultiIKOptions = {
+    method: o.method ?? 'dls',
+    lambda: o.lambda ?? defaultLambda(chain),
+    maxStep: o.maxStep ?? chain.scale,
+    tolerance: o.tolerance ?? defaultTolerance(chain),
+    orientationTolerance: o.orientationTolerance ?? MULTI_ORIENTATION_TOLERANCE,
+    maxIterations: o.maxIterations ?? MULTI_DEFAULT_MAX_ITERATIONS,
+    rcond: o.rcond ?? DEFAULT_RCOND,
+    errorScaledDamping: o.errorScaledDamping ?? true,
+  };
+  if (r.method !== 'dls' && r.method !== 'pinv') throw new RangeError(`options.method must be 'dls' or 'pinv' (got ${String(r.method)})`);
+  for (const key of ['lambda', 'rcond'] as const) {
+    if (!(typeof r[key] === 'number' && r[key] >= 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number ≥ 0 (got ${String(r[key])})`);
+  }
+  for (const key of ['maxStep', 'tolerance', 'orientationTolerance'] as const) {
+    if (!(typeof r[key] === 'number' && r[key] > 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number > 0 (got ${String(r[key])})`);
+  }
+  if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
+    throw new RangeError(`options.maxIterations must be a whole number from 1 to 10⁷ (got ${String(r.maxIterations)})`);
+  }
+  return r;
+}
+
+/**
+ * A goal at an effector's current pose at θ (its position and orientation): a pinned effector.
+ * Allocates (set-up, not a hot path).
+ */
+export function pinGoal(chain: Chain, theta: ArrayLike<number>, effector: string, weight = 1): MultiGoal {
+  chain.checkTheta(theta);
+  const e = chain.effectorIndex(effector);
+  if (e < 0) throw new RangeError(`pinGoal: the chain "${chain.name}" has no effector named ${JSON.stringify(String(effector))} (it has: ${chain.effectors.names.join(', ')})`);
+  const frames = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
+  const f = mat4Copy(new Float64Array(16), 0, frames, 16 * (chain.n + e));
+  const q = quatFromMat4([0, 0, 0, 1], f) as Quat;
+  return { effector, position: [f[12], f[13], f[14]], orientation: q, weight };
+}
+
+/** Several goals on a tree chain, solved together by DLS (or the pseudoinverse) on the stacked J. */
+export class MultiIKSolver {
+  readonly chain: Chain;
+  readonly options: ResolvedMultiIKOptions;
+  /** Θ, updated in place by step(). */
+  readonly theta: Float64Array;
+  /** The record of the last step (reused). */
+  readonly record: MultiRecord;
+
+  // goals (K ≤ m_max/6)
+  private K = 0;
+  private readonly goalEffector: Int32Array;
+  private readonly goalRows: Int32Array; // 3 or 6
+  private readonly goalWeight: Float64Array;
+  private readonly goalPos: Float64Array; // 3 per goal
+  private readonly goalQuat: Float64Array; // 4 per goal
+  private m = 0;
+  // workspaces
+  private readonly frames: Float64Array;
+  private readonly J6: Float64Array; // 6 rows per effector, n columns (pose rows of every selected effector)
+  private readonly Jbuf: Float64Array; // m_max × n, the weighted stacked J
+  private readonly dXbuf: Float64Array; // m_max
+  private readonly dTheta: Float64Array;
+  private readonly gains: Float64Array;
+  private readonly quatE: Float64Array;
+  private readonly quatG: Float64Array;
+  private readonly scalars: Float64Array;
+  private selection: Int32Array;
+  private readonly ws = new SVDWorkspace();
+  private iteration = 0;
+  private best = Infinity;
+  private sinceBest = 0;
+  private lastStep = Infinity;
+  private done = false;
+
+  constructor(chain: Chain, theta0: ArrayLike<number>, options?: MultiIKOptions) {
+    this.chain = chain;
+    this.options = resolveMultiOptions(chain, options);
+    chain.checkTheta(theta0, 'theta0');
+    const n = chain.n, M = chain.effectors.count, mMax = 6 * M;
+    [this.theta, this.frames, this.J6, this.Jbuf, this.dXbuf, this.dTheta, this.gains, this.goalWeight, this.goalPos, this.goalQuat,
+      this.quatE, this.quatG, this.scalars] = arenaViews([
+      n, 16 * chain.frameCount, mMax * n, mMax * n, mMax, n, Math.min(mMax, n), M, 3 * M, 4 * M, 4, 4, 4,
+    ]);
+    this.theta.set(theta0);
+    this.chain.clampToLimits(this.theta);
+    this.goalEffector = new Int32Array(M);
+    this.goalRows = new Int32Array(M);
+    this.selection = new Int32Array(0);
+    this.record = {
+      iteration: 0, status: 'running', positionErrors: new Float64Array(0), orientationErrors: new Float64Array(0), goalStatus: [],
+      totalError: Infinity, sigma: new Float64Array(0), kappa: Infinity, lambda: 0, dThetaNorm: 0, theta: this.theta, rows: 0,
+    };
+  }
+
+  /** The number of goals set. */
+  get goalCount(): number { return this.K; }
+
+  /** The stacked, weighted J of the last step (m × n row-major, a view of the workspace). */
+  get stackedJacobian(): Float64Array { return this.Jbuf.subarray(0, this.m * this.chain.n); }
+
+  /** The stacked, weighted, clamped dX of the last step (length m, a view of the workspace). */
+  get stackedError(): Float64Array { return this.dXbuf.subarray(0, this.m); }
+
+  /** The effector names of the goals, in the order of the rows. */
+  goalEffectors(): string[] {
+    return Array.from(this.goalEffector.subarray(0, this.K), (e) => this.chain.effectors.names[e]);
+  }
+
+  /**
+   * Set the goals (validated; throws a RangeError naming the field) and restart the termination
+   * tests. Allocates the record's per-goal arrays (set-up, not the hot path).
+   */
+  setGoals(goals: readonly MultiGoal[]): this {
+    const chain = this.chain, names = chain.effectors.names;
+    if (!Array.isArray(goals) || goals.length === 0) throw new RangeError(`goals must be a non-empty array of { effector, position, orientation?, weight? } (the chain "${chain.name}" has effectors: ${names.join(', ')})`);
+    if (goals.length > chain.effectors.count) throw new RangeError(`goals has ${goals.length} entries; the chain "${chain.name}" has ${chain.effectors.count} effectors (${names.join(', ')})`);
+    const seen = new Map<number, number>();
+    const K = goals.length;
+    const eff = new Int32Array(K), rows = new Int32Array(K), w = new Float64Array(K), pos = new Float64Array(3 * K), quat = new Float64Array(4 * K);
+    goals.forEach((g, i) => {
+      if (typeof g !== 'object' || g === null) throw new RangeError(`goals[${i}] must be an object { effector, position, orientation?, weight? }`);
+      const e = typeof g.effector === 'string' ? chain.effectorIndex(g.effector) : -1;
+      if (e < 0) throw new RangeError(`goals[${i}].effector: the chain "${chain.name}" has no effector named ${JSON.stringify(String(g.effector))} (it has: ${names.join(', ')})`);
+      if (seen.has(e)) throw new RangeError(`goals[${i}].effector: "${g.effector}" already has a goal (goals[${seen.get(e)}]); one goal per effector`);
+      seen.set(e, i);
+      eff[i] = e;
+      const p = g.position;
+      if (p == null || typeof p.length !== 'number' || p.length !== 3 || ![0, 1, 2].every((c) => typeof p[c] === 'number' && Number.isFinite(p[c]))) {
+        throw new RangeError(`goals[${i}].position must be three finite numbers [x, y, z] (got ${p == null ? String(p) : Array.from(p as ArrayLike<unknown>, String).join(', ')})`);
+      }
+      pos[3 * i] = p[0]; pos[3 * i + 1] = p[1]; pos[3 * i + 2] = p[2];
+      const q = g.orientation;
+      if (q !== undefined) {
+        if (q == null || typeof q.length !== 'number' || q.length !== 4 || ![0, 1, 2, 3].every((c) => typeof q[c] === 'number' && Number.isFinite(q[c]))) {
+          throw new RangeError(`goals[${i}].orientation must be a quaternion [x, y, z, w] of four finite numbers`);
+        }
+        const len = Math.hypot(q[0], q[1], q[2], q[3]);
+        if (!(len > 1e-12)) throw new RangeError(`goals[${i}].orientation must be a non-zero quaternion [x, y, z, w]`);
+        for (let c = 0; c < 4; c++) quat[4 * i + c] = q[c] / len;
+        rows[i] = 6;
+      } else {
+        quat[4 * i + 3] = 1;
+        rows[i] = 3;
+      }
+      const wi = g.weight ?? 1;
+      if (!(typeof wi === 'number' && Number.isFinite(wi) && wi > 0)) throw new RangeError(`goals[${i}].weight must be a finite number > 0 (got ${String(wi)})`);
+      w[i] = wi;
+    });
+    this.K = K;
+    this.goalEffector.set(eff); this.goalRows.set(rows); this.goalWeight.set(w); this.goalPos.set(pos); this.goalQuat.set(quat);
+    this.selection = eff.slice();
+    let m = 0;
+    for (let i = 0; i < K; i++) m += rows[i];
+    this.m = m;
+    const rec = this.record;
+    rec.positionErrors = new Float64Array(K);
+    rec.orientationErrors = new Float64Array(K);
+    rec.goalStatus = Array.from({ length: K }, (): GoalStatus => 'not reached');
+    rec.rows = m;
+    rec.status = 'running';
+    this.iteration = 0; this.best = Infinity; this.sinceBest = 0; this.done = false;
+    return this;
+  }
+
+  /**
+   * Move goal g's target position to (x, y, z) (a drag), keeping the goal set; restarts the
+   * termination tests. Allocation-free. Throws a RangeError naming goals[g].position when not finite.
+   */
+  setGoalPosition(g: number, x: number, y: number, z: number): this {
+    if (!(Number.isInteger(g) && g >= 0 && g < this.K)) throw new RangeError(`setGoalPosition: goal ${g} does not exist (there are ${this.K} goals)`);
+    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
+    const p = this.goalPos;
+    p[3 * g] = x; p[3 * g + 1] = y; p[3 * g + 2] = z;
+    this.iteration = 0; this.best = Infinity; this.sinceBest = 0; this.done = false;
+    this.record.status = 'running';
+    return this;
+  }
+
+  /** Θ ← θ (clamped to the limits); restarts the termination tests. */
+  setTheta(theta: ArrayLike<number>): this {
+    this.chain.checkTheta(theta);
+    this.theta.set(theta);
+    this.chain.clampToLimits(this.theta);
+    this.iteration = 0; this.best = Infinity; this.sinceBest = 0; this.done = false;
+    this.record.status = 'running';
+    return this;
+  }
+
+  /** One iteration (see the header). Returns the record (reused). Allocation-free after warm-up. */
+  step(): MultiRecord {
+    const K = this.K;
+    if (K === 0) throw new RangeError('MultiIKSolver.step: no goals; call setGoals first');
+    const rec = this.record;
+    if (this.done) { rec.dThetaNorm = 0; return rec; }
+    const chain = this.chain, o = this.options, n = chain.n, s = chain.scale;
+    const frames = computeFrames(chain, this.theta, this.frames);
+    const dX = this.dXbuf, sc = this.scalars, quatE = this.quatE;
+    // dX and the errors, goal by goal
+    let row = 0, total2 = 0, all = true;
+    for (let g = 0; g < K; g++) {
+      const eo = 16 * (n + this.goalEffector[g]), w = this.goalWeight[g];
+      // dX_g = G_g − E_g
+      dX[row] = this.goalPos[3 * g] - frames[eo + 12];
+      dX[row + 1] = this.goalPos[3 * g + 1] - frames[eo + 13];
+      dX[row + 2] = this.goalPos[3 * g + 2] - frames[eo + 14];
+      norm2Into(sc, 0, dX, row, 3);
+      const pe = sc[0];
+      let oe = 0;
+      if (this.goalRows[g] === 6) {
+        // dX_g,4..6 = rotation vector of q_G ⊗ q_E⁻¹ (world frame)
+        quatFromMat4(quatE, frames, eo);
+        const qG = this.quatG, gq = this.goalQuat;
+        qG[0] = gq[4 * g]; qG[1] = gq[4 * g + 1]; qG[2] = gq[4 * g + 2]; qG[3] = gq[4 * g + 3];
+        rotationVectorBetween(dX, row + 3, qG, quatE);
+        norm2Into(sc, 0, dX, row + 3, 3);
+        oe = sc[0];
+      }
+      rec.positionErrors[g] = pe;
+      rec.orientationErrors[g] = oe;
+      const reached = pe < o.tolerance && (this.goalRows[g] === 3 || oe < o.orientationTolerance);
+      rec.goalStatus[g] = reached ? 'reached' : 'not reached';
+      if (!reached) all = false;
+      total2 += pe * pe + s * s * oe * oe;
+      // W dX: the goal's rows × w_g
+      const r = this.goalRows[g];
+      for (let c = 0; c < r; c++) dX[row + c] *= w;
+      row += r;
+    }
+    const m = row;
+    const total = Math.sqrt(total2);
+    rec.iteration = this.iteration;
+    rec.totalError = total;
+    rec.rows = m;
+    // stopping rules on the pose before the step
+    if (all) return this.finish('converged');
+    if (total < (1 - MULTI_STALL_RELATIVE) * this.best) { this.best = total; this.sinceBest = 0; } else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
+    if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
+
+    // ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖
+    norm2Into(sc, 0, dX, 0, m);
+    const dxn = sc[0];
+    if (dxn > o.maxStep) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
+
+    // J: the pose rows of the goals' effectors, then each goal's 3 or 6 rows × w_g
+    const J6 = this.J6, J = this.Jbuf;
+    stackedJacobianFromFrames(chain, frames, J6, 'pose', this.selection);
+    row = 0;
+    for (let g = 0; g < K; g++) {
+      const r = this.goalRows[g], w = this.goalWeight[g], src = 6 * g * n, dst = row * n;
+      for (let i = 0; i < r * n; i++) J[dst + i] = w * J6[src + i];
+      row += r;
+    }
+    // J = U Σ Vᵀ (rows 0..m−1 of the workspace)
+    const ws = svdInto(this.ws, J, m, n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
+    const k = ws.k;
+    rec.sigma = ws.S;
+    rec.kappa = conditionNumber(ws.S, k);
+    // dΘ = Σ σ_i/(σ_i²+λ²) v_i u_iᵀ dX   (dls),   dΘ = Σ_{σ_i > rcond σ_max} 1/σ_i v_i u_iᵀ dX   (pinv)
+    const gains = this.gains;
+    if (o.method === 'pinv') { rec.lambda = 0; pinvGains(gains, ws.S, k, o.rcond); }
+    else {
+      // error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep)
+      const lambda = o.errorScaledDamping && dxn < o.maxStep ? o.lambda * Math.sqrt(dxn / o.maxStep) : o.lambda;
+      rec.lambda = lambda;
+      dlsGains(gains, ws.S, k, lambda, o.rcond);
+    }
+    const dTheta = applyGains(this.dTheta, ws, dX, gains);
+    // Θ ← clamp(Θ + dΘ)
+    const theta = this.theta;
+    for (let j = 0; j < n; j++) theta[j] += dTheta[j];
+    chain.clampToLimits(theta);
+    norm2Into(sc, 0, dTheta, 0, n);
+    rec.dThetaNorm = sc[0];
+    this.lastStep = sc[0];
+    this.iteration++;
+    rec.status = 'running';
+    return rec;
+  }
+
+  private finish(status: MultiStatus): MultiRecord {
+    const rec = this.record;
+    rec.status = status;
+    rec.dThetaNorm = 0;
+    this.done = true;
+    return rec;
+  }
+
+  /** Step until a status other than 'running'. Returns the last record. */
+  solve(): MultiRecord {
+    let rec = this.step();
+    while (rec.status === 'running') rec = this.step();
+    return rec;
+  }
+}
