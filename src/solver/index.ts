@@ -42,7 +42,7 @@ export {
   type Safeguard, type SafeguardInfo, type StallCause, type StopTest,
 } from './ik/index.ts';
 export {
-  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS,
+  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS, MULTI_DEFAULT_RESTARTS,
   type MultiGoal, type MultiIKOptions, type MultiMethod, type MultiRecord, type MultiStatus, type GoalStatus, type ResolvedMultiIKOptions,
 } from './ik/index.ts';
 export {

@@ -23,13 +23,13 @@ function reachableGoals(chain: Chain, rand: () => number, orientation: boolean):
   return forwardKinematics(chain, th).effectors.map((e) => ({ effector: e.name, position: e.position, ...(orientation ? { orientation: e.orientation } : {}) }));
 }
 
-function convergenceRate(chain: Chain, start: ArrayLike<number>, seed: number, trials: number, orientation: boolean) {
+function convergenceRate(chain: Chain, start: ArrayLike<number>, seed: number, trials: number, orientation: boolean, restarts = 0) {
   const rand = mulberry32(seed);
   let ok = 0;
   const statuses: Record<string, number> = {};
   for (let t = 0; t < trials; t++) {
     const goals = reachableGoals(chain, rand, orientation);
-    const r = new MultiIKSolver(chain, start).setGoals(goals).solve();
+    const r = new MultiIKSolver(chain, start, { restarts }).setGoals(goals).solve();
     statuses[r.status] = (statuses[r.status] ?? 0) + 1;
     let worst = 0;
     // a goal with an orientation counts when its angle is under 1e-6 rad too
@@ -65,7 +65,24 @@ const PRESET_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floor
   ['humanoid', 13, 0.8], // measured 83 %
 ];
 
-describe('MultiIKSolver: convergence on reachable goal sets', () => {
+// with the restarts safeguard (the default, MULTI_DEFAULT_RESTARTS = 8): the issue's goal is ≥ 95 %
+const RESTART_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floor: number][] = [
+  ['ytree', 11, 0.95],
+  ['doubley', 12, 0.95],
+  ['humanoid', 13, 0.95],
+];
+
+describe('MultiIKSolver: convergence on reachable goal sets, with the restarts safeguard', () => {
+  it.each(RESTART_CASES)('%s, position goals on every effector, from home, up to 8 restarts, mulberry32(%i): converged fraction ≥ %f', (name, seed, floor) => {
+    const p = TREE_PRESETS[name]();
+    const chain = createChain(p.spec);
+    const { rate, statuses } = convergenceRate(chain, p.home, seed, 100, false, 8);
+    console.log(`multi ${name} position seed ${seed}, restarts 8: ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
+    expect(rate).toBeGreaterThanOrEqual(floor);
+  }, 240_000);
+});
+
+describe('MultiIKSolver: convergence on reachable goal sets, one attempt (restarts: 0)', () => {
   it.each(PRESET_CASES)('%s, position goals on every effector, from home, mulberry32(%i): converged fraction ≥ %f', (name, seed, floor) => {
     const p = TREE_PRESETS[name]();
     const chain = createChain(p.spec);

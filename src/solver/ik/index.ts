@@ -16,6 +16,6 @@ export {
   type SelfMotionOptions, type SelfMotionResult,
 } from './nullSpace.ts';
 export {
-  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS,
+  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS, MULTI_DEFAULT_RESTARTS,
   type MultiGoal, type MultiIKOptions, type MultiMethod, type MultiRecord, type MultiStatus, type GoalStatus, type ResolvedMultiIKOptions,
 } from './multi.ts';

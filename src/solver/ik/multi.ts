@@ -38,6 +38,7 @@ import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import { DEFAULT_RCOND, applyGains, conditionNumber, dlsGains, pinvGains } from '../inverse.ts';
 import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
 import { defaultLambda, defaultTolerance } from './options.ts';
+import { randomPoseFromState } from '../random.ts';
 
 /** The tolerance on each goal's orientation error (rad), as the serial solver's. */
 export const MULTI_ORIENTATION_TOLERANCE = 1e-8;
@@ -93,7 +94,19 @@ export interface MultiIKOptions {
    * (plain DLS converges only linearly there, by λ²/(σ_i² + λ²) per step). false: the lecture's fixed λ.
    */
   errorScaledDamping?: boolean;
+  /**
+   * Safeguard, as the serial solver's: after an attempt that ends short of the goals (stalled or
+   * at the iteration cap), solve() starts again from a pseudo-random pose within the limits, up to
+   * this many times (default MULTI_DEFAULT_RESTARTS; 0: one attempt), and keeps the best.
+   * Deterministic: the poses come from a fixed seed, reset by setGoals. step() never restarts.
+   */
+  restarts?: number;
 }
+
+/** solve()'s restarts when the options do not say (the serial solver's DEFAULT_RESTARTS). */
+export const MULTI_DEFAULT_RESTARTS = 8;
+/** The seed of the restart poses. */
+const MULTI_RESTART_SEED = 0x5eed;
 
 export type ResolvedMultiIKOptions = Required<MultiIKOptions>;
 
@@ -122,6 +135,8 @@ export interface MultiRecord {
   theta: Float64Array;
   /** Rows m of the stacked J. */
   rows: number;
+  /** Restarts solve() made for these goals (the restarts safeguard); 0 from step(). */
+  restarts: number;
 }
 
 function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMultiIKOptions {
@@ -134,7 +149,11 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
     maxIterations: o.maxIterations ?? MULTI_DEFAULT_MAX_ITERATIONS,
     rcond: o.rcond ?? DEFAULT_RCOND,
     errorScaledDamping: o.errorScaledDamping ?? true,
+    restarts: o.restarts ?? MULTI_DEFAULT_RESTARTS,
   };
+  if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
+    throw new RangeError(`options.restarts must be a whole number from 0 to 1000 (got ${String(r.restarts)})`);
+  }
   if (r.method !== 'dls' && r.method !== 'pinv') throw new RangeError(`options.method must be 'dls' or 'pinv' (got ${String(r.method)})`);
   for (const key of ['lambda', 'rcond'] as const) {
     if (!(typeof r[key] === 'number' && r[key] >= 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number ≥ 0 (got ${String(r[key])})`);
@@ -196,6 +215,8 @@ export class MultiIKSolver {
   private sinceBest = 0;
   private lastStep = Infinity;
   private done = false;
+  /** The restart poses' generator (mulberry32's state), reset by setGoals. */
+  private readonly rng = Uint32Array.of(MULTI_RESTART_SEED);
 
   constructor(chain: Chain, theta0: ArrayLike<number>, options?: MultiIKOptions) {
     this.chain = chain;
@@ -214,6 +235,7 @@ export class MultiIKSolver {
     this.record = {
       iteration: 0, status: 'running', positionErrors: new Float64Array(0), orientationErrors: new Float64Array(0), goalStatus: [],
       totalError: Infinity, sigma: new Float64Array(0), kappa: Infinity, lambda: 0, dThetaNorm: 0, theta: this.theta, rows: 0,
+      restarts: 0,
     };
   }
 
@@ -236,6 +258,7 @@ export class MultiIKSolver {
    * tests. Allocates the record's per-goal arrays (set-up, not the hot path).
    */
   setGoals(goals: readonly MultiGoal[]): this {
+    this.rng[0] = MULTI_RESTART_SEED;
     const chain = this.chain, names = chain.effectors.names;
     if (!Array.isArray(goals) || goals.length === 0) throw new RangeError(`goals must be a non-empty array of { effector, position, orientation?, weight? } (the chain "${chain.name}" has effectors: ${names.join(', ')})`);
     if (goals.length > chain.effectors.count) throw new RangeError(`goals has ${goals.length} entries; the chain "${chain.name}" has ${chain.effectors.count} effectors (${names.join(', ')})`);
@@ -410,10 +433,28 @@ export class MultiIKSolver {
     return rec;
   }
 
-  /** Step until a status other than 'running'. Returns the last record. */
+  /**
+   * Step until a status other than 'running'; with the restarts safeguard, start again from a
+   * pseudo-random pose after an attempt short of the goals, and end with the best attempt (the
+   * lowest total error), solved once more from its end pose so that the record is its own.
+   */
   solve(): MultiRecord {
-    let rec = this.step();
-    while (rec.status === 'running') rec = this.step();
+    const attempt = () => { let r = this.step(); while (r.status === 'running') r = this.step(); return r; };
+    let rec = attempt();
+    let made = 0;
+    if (rec.status !== 'converged' && this.options.restarts > 0) {
+      const best = Float64Array.from(this.theta);
+      let bestError = rec.totalError;
+      const pose = new Float64Array(this.chain.n);
+      while (made < this.options.restarts && rec.status !== 'converged') {
+        made++;
+        this.setTheta(randomPoseFromState(pose, this.rng, this.chain.lower, this.chain.upper));
+        rec = attempt();
+        if (rec.totalError < bestError) { bestError = rec.totalError; best.set(this.theta); }
+      }
+      if (rec.status !== 'converged') { this.setTheta(best); rec = attempt(); }
+    }
+    rec.restarts = made;
     return rec;
   }
 }
