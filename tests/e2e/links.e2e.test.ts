@@ -115,6 +115,8 @@ describe.skipIf(!baseURL)('links', () => {
   it('?maxstep=1e-320 is refused with a notice naming it and its range; the default is used and the arm moves', async () => {
     await withPage(baseURL, async ({ page, open }) => {
       await waitForIk(page);
+      // the link holds the pose, which moves while the arm iterates: compare both pages settled
+      await waitForSettled(page);
       const defaults = await page.evaluate(() => (window as unknown as W).ik.stateURL());
       const bad = await open(`${baseURL}?maxstep=1e-320`);
       await waitForIk(bad);
@@ -122,10 +124,10 @@ describe.skipIf(!baseURL)('links', () => {
       expect(text).toContain('“maxstep”');
       expect(text).toContain('from 0.001 to 1');
       expect(text).toContain('Using the default');
-      // the link of the page holds no maxstep: the default is in use (and the defaults all through)
-      expect(await bad.evaluate(() => (window as unknown as W).ik.stateURL())).toBe(defaults);
       const s = await waitForSettled(bad);
       expect(s.diagnostics.status, 'the arm reached the default goal').toBe('converged');
+      // the link of the page holds no maxstep: the default is in use (and the defaults all through)
+      expect(await bad.evaluate(() => (window as unknown as W).ik.stateURL())).toBe(defaults);
       expect(await axeSerious(bad)).toEqual([]);
     });
   });
