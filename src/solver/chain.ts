@@ -622,8 +622,28 @@ export class Chain {
     return theta;
   }
 
-  /** Throws a RangeError naming the entry unless θ is a finite vector of length n. */
+  /**
+   * Throws a RangeError naming the entry unless θ is a finite vector of length n (prismatic
+   * values within the supported range). The test that passes is a plain loop that allocates
+   * nothing (a per-iteration caller, such as a CCD sweep, runs it every step); the messages are
+   * built only on a failure.
+   */
   checkTheta(theta: ArrayLike<number>, what = 'θ'): void {
+    if (theta != null && theta.length === this.n) {
+      const types = this.types, lim = extentLimit(this.scale);
+      let ok = true;
+      for (let j = 0; j < this.n; j++) {
+        const v = theta[j];
+        // finite: v − v is 0 for a finite number, NaN for ±∞ and NaN
+        if (typeof v !== 'number' || v - v !== 0 || (types[j] === JOINT_PRISMATIC && !(Math.abs(v) <= lim))) ok = false;
+      }
+      if (ok) return;
+    }
+    this.thetaError(theta, what);
+  }
+
+  /** The RangeError of checkTheta, naming the entry (θ failed the test). */
+  private thetaError(theta: ArrayLike<number>, what: string): void {
     if (theta == null || typeof theta.length !== 'number') {
       throw new RangeError(`${what} must be an array of ${this.n} joint values`);
     }

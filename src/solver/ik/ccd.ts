@@ -63,7 +63,7 @@
  * module scratch grows once), or nothing at all when given `work` (ccdWorkspaceSize(n)).
  */
 import type { Chain } from '../chain.ts';
-import { JOINT_PRISMATIC, extentLimit } from '../chain.ts';
+import { JOINT_PRISMATIC } from '../chain.ts';
 import { computeFrames } from '../kinematics.ts';
 import { checkGoalPosition } from '../task.ts';
 import { defaultTolerance } from './options.ts';
@@ -97,25 +97,6 @@ function checkGoal(chain: Chain, goal: ArrayLike<number>, what: string): void {
   checkGoalPosition(chain, goal, what);
 }
 
-/**
- * chain.checkTheta's test as a plain loop that allocates nothing; on a failure chain.checkTheta
- * throws its RangeError naming the entry. (Called on every sweep, chain.checkTheta itself
- * allocated about 16 bytes per joint per call in the allocation probe of
- * tests/solver/ccd.test.ts, though not when called alone in a loop; the cause is not pinned down.)
- */
-function checkTheta(chain: Chain, theta: ArrayLike<number>, what: string): void {
-  if (theta != null && theta.length === chain.n) {
-    const types = chain.types, lim = extentLimit(chain.scale);
-    let ok = true;
-    for (let j = 0; j < chain.n; j++) {
-      const v = theta[j];
-      // finite: v − v is 0 for a finite number, NaN for ±∞ and NaN
-      if (typeof v !== 'number' || v - v !== 0 || (types[j] === JOINT_PRISMATIC && !(Math.abs(v) <= lim))) ok = false;
-    }
-    if (ok) return;
-  }
-  chain.checkTheta(theta, what);
-}
 
 /**
  * One sweep over the joints n−1 … 0 from the θ in `out`, whose frames are in `frames`
@@ -205,7 +186,7 @@ function sweep(chain: Chain, out: Float64Array, goal: ArrayLike<number>, frames:
  * or `work` too short.
  */
 export function ccdSweep(chain: Chain, theta: ArrayLike<number>, goal: ArrayLike<number>, out: Float64Array, work?: Float64Array): Float64Array {
-  checkTheta(chain, theta, 'theta');
+  chain.checkTheta(theta, 'theta');
   checkGoal(chain, goal, 'goal');
   const n = chain.n, size = ccdWorkspaceSize(n);
   if (!(out instanceof Float64Array) || out.length < n) {
@@ -261,7 +242,7 @@ export interface CCDResult {
  * Allocates its result (for tests, lessons and plots; the stepping form is ccdSweep).
  */
 export function ccdSolve(chain: Chain, theta0: ArrayLike<number>, goal: ArrayLike<number>, options: CCDOptions = {}): CCDResult {
-  checkTheta(chain, theta0, 'theta0');
+  chain.checkTheta(theta0, 'theta0');
   checkGoal(chain, goal, 'goal');
   const tolerance = options.tolerance ?? defaultTolerance(chain);
   const maxSweeps = options.maxSweeps ?? CCD_DEFAULT_MAX_SWEEPS;
