@@ -18,7 +18,7 @@
  */
 import { type Chain, JOINT_PRISMATIC } from './chain.ts';
 import { mat4MultiplyAffine } from './linalg.ts';
-import type { Preset } from './presets.ts';
+import { type Preset, presets } from './presets.ts';
 import type { ChainSpec, JointSpec, Vec3 } from './types.ts';
 
 /** The rows of a stacked Jacobian: 'position' v (3 per effector), or 'pose' v then ω (6 per effector). */
@@ -253,8 +253,9 @@ function doubley(): Preset {
 /**
  * A small humanoid on a floating root (six free joints: the pelvis can move and turn anywhere):
  * a spine of three joints (lumbar, thorax, neck) to the head; two arms (shoulder ×3, elbow,
- * wrist) from the thorax; two legs (hip ×2, knee, ankle) from the pelvis. Effectors on the head,
- * the hands and the feet. 21 joints after the root's 6, with human-like limits. z is up, x forward.
+ * wrist ×2) from the thorax; two legs (hip ×3, knee, ankle ×2) from the pelvis. Effectors on the
+ * head, the hands and the feet. 27 joints after the root's 6, with human-like limits. z is up,
+ * x forward.
  */
 function humanoid(): Preset {
   const joints: JointSpec[] = [
@@ -272,35 +273,63 @@ function humanoid(): Preset {
       { name: `${side} shoulder roll`, axis: X, limits: [-20 * deg, 170 * deg].map((l) => l * sy).sort((a, b) => a - b) as [number, number] },
       { name: `${side} shoulder yaw`, axis: Z, limits: [-90 * deg, 90 * deg] },
       { name: `${side} elbow`, axis: Y, origin: { xyz: [0, 0, -0.3] }, limits: [-150 * deg, 0] },
-      { name: `${side} wrist`, axis: X, origin: { xyz: [0, 0, -0.25] }, limits: [-60 * deg, 60 * deg] },
+      { name: `${side} wrist pitch`, axis: Y, origin: { xyz: [0, 0, -0.25] }, limits: [-70 * deg, 70 * deg] },
+      { name: `${side} wrist roll`, axis: X, limits: [-60 * deg, 60 * deg] },
     );
-    effectors.push({ name: `${side} hand`, parent: at + 4, origin: { xyz: [0, 0, -0.08] } });
+    effectors.push({ name: `${side} hand`, parent: at + 5, origin: { xyz: [0, 0, -0.08] } });
   }
   for (const [side, sy] of [['left', 1], ['right', -1]] as const) {
     const at = joints.length;
     joints.push(
       { name: `${side} hip pitch`, parent: null, axis: Y, origin: { xyz: [0, 0.1 * sy, -0.05] }, limits: [-120 * deg, 30 * deg] },
       { name: `${side} hip roll`, axis: X, limits: [-30 * deg, 45 * deg].map((l) => l * sy).sort((a, b) => a - b) as [number, number] },
+      { name: `${side} hip yaw`, axis: Z, limits: [-40 * deg, 40 * deg] },
       { name: `${side} knee`, axis: Y, origin: { xyz: [0, 0, -0.42] }, limits: [0, 150 * deg] },
-      { name: `${side} ankle`, axis: Y, origin: { xyz: [0, 0, -0.4] }, limits: [-45 * deg, 30 * deg] },
+      { name: `${side} ankle pitch`, axis: Y, origin: { xyz: [0, 0, -0.4] }, limits: [-45 * deg, 30 * deg] },
+      { name: `${side} ankle roll`, axis: X, limits: [-25 * deg, 25 * deg] },
     );
-    effectors.push({ name: `${side} foot`, parent: at + 3, origin: { xyz: [0.06, 0, -0.07] } });
+    effectors.push({ name: `${side} foot`, parent: at + 5, origin: { xyz: [0.06, 0, -0.07] } });
   }
   return {
     spec: { name: 'humanoid', base: { xyz: [0, 0, 0.95] }, root: 'floating', joints, effectors },
     home: [
       0, 0, 0, 0.2, 0, 0, // the floating root: x, y, z, yaw, pitch, roll
       0.1, 0, 0, // lumbar, thorax, neck
-      -0.4, 0.3, 0, -0.8, 0, // left arm
-      -0.4, -0.3, 0, -0.8, 0, // right arm
-      -0.3, 0.05, 0.5, -0.2, // left leg
-      -0.3, -0.05, 0.5, -0.2, // right leg
+      -0.4, 0.3, 0, -0.8, 0, 0, // left arm: shoulder pitch, roll, yaw, elbow, wrist pitch, roll
+      -0.4, -0.3, 0, -0.8, 0, 0, // right arm
+      -0.3, 0.05, 0, 0.5, -0.2, 0, // left leg: hip pitch, roll, yaw, knee, ankle pitch, roll
+      -0.3, -0.05, 0, 0.5, -0.2, 0, // right leg
     ],
     description: 'A small humanoid on a floating root: spine to head, two arms, two legs; effectors on the head, hands and feet.',
   };
 }
 
+/**
+ * The lamp of presets.ts on a floating base (issue 12, item 4): the same turntable, hinges and
+ * shade, after six free joints, so that the whole lamp can move and turn, and hop like Luxo Jr.
+ * Two effectors: the shade (the lamp's tool) and the foot, the base plate's centre on the
+ * turntable's axis, so that the foot can be pinned while the shade is dragged.
+ */
+function luxo(): Preset {
+  const lamp = presets.lamp();
+  const [turntable, ...rest] = lamp.spec.joints;
+  return {
+    spec: {
+      name: 'luxo',
+      root: 'floating',
+      joints: [{ ...turntable, parent: null }, ...rest],
+      effectors: [
+        { name: 'shade', parent: 3, origin: lamp.spec.tool ?? {} },
+        // on the turntable's axis, down at the base plate: the turntable's turn does not move it
+        { name: 'foot', parent: 0, origin: { xyz: [0, 0, -0.05] } },
+      ],
+    },
+    home: [0, 0, 0, 0, 0, 0, ...lamp.home],
+    description: 'The desk lamp on a floating base, so that it can hop like Luxo Jr.: effectors on the shade and the foot.',
+  };
+}
+
 /** The tree presets, by name (not in presets.ts's `presets`: see above). */
-export const TREE_PRESETS = { ytree, doubley, humanoid };
+export const TREE_PRESETS = { ytree, doubley, humanoid, luxo };
 export type TreePresetName = keyof typeof TREE_PRESETS;
 export const TREE_PRESET_NAMES = Object.keys(TREE_PRESETS) as TreePresetName[];

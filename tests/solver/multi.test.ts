@@ -3,16 +3,18 @@
  *
  * Convergence is measured on goal sets made by forward kinematics of random poses (so every goal
  * set is reachable), each solved from one start pose (the preset's home, or zeros for a random
- * tree), and counted when every goal's ‖G − E‖ < 10⁻⁶. The floors are set just under the rates
- * measured with these seeds; the issue's aim is ≥ 95 %, which a local method from one start
- * does not reach on goals drawn over the whole joint space: the misses end 'stalled' at local
+ * tree), and counted when every goal's ‖G − E‖ < 10⁻⁶ (and each angle < 10⁻⁶ rad). With the
+ * restarts safeguard (solve()'s default: after an attempt short of the goals, up to 24 more from
+ * pseudo-random poses of a fixed seed) the issue's ≥ 95 % is asserted: position goals on the
+ * presets and on random trees, pose goals on the presets. One attempt alone (restarts: 0) is
+ * measured too, with floors just under the measured rates: the misses end 'stalled' at local
  * minima of Σ‖G − E‖² (total errors 0.01–0.5 of a metre), or against joint limits.
  */
 import { describe, expect, it } from 'vitest';
 import {
   type ChainSpec, type JointSpec, createChain, forwardKinematics, jacobian, TREE_PRESETS,
 } from '../../src/solver/index.ts';
-import { type MultiGoal, MultiIKSolver, pinGoal } from '../../src/solver/ik/multi.ts';
+import { MULTI_DEFAULT_RESTARTS, type MultiGoal, MultiIKSolver, pinGoal } from '../../src/solver/ik/multi.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 type Chain = ReturnType<typeof createChain>;
@@ -62,23 +64,50 @@ function randomTree(rand: () => number): ChainSpec {
 const PRESET_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floor: number][] = [
   ['ytree', 11, 0.6], // measured 63 %
   ['doubley', 12, 0.38], // measured 41 %
-  ['humanoid', 13, 0.8], // measured 83 %
+  ['humanoid', 13, 0.85], // measured 88 %
 ];
 
-// with the restarts safeguard (the default, MULTI_DEFAULT_RESTARTS = 8): the issue's goal is ≥ 95 %
+// with the restarts safeguard (the default, MULTI_DEFAULT_RESTARTS): the issue's goal is ≥ 95 %
 const RESTART_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floor: number][] = [
   ['ytree', 11, 0.95],
   ['doubley', 12, 0.95],
   ['humanoid', 13, 0.95],
 ];
 
+// measured with the default restarts (24): 100 %, 100 %, 96 % (50 trials each)
+const RESTART_POSE_FLOOR: Record<string, number> = { ytree: 0.95, doubley: 0.95, humanoid: 0.95 };
+
 describe('MultiIKSolver: convergence on reachable goal sets, with the restarts safeguard', () => {
-  it.each(RESTART_CASES)('%s, position goals on every effector, from home, up to 8 restarts, mulberry32(%i): converged fraction ≥ %f', (name, seed, floor) => {
+  it.each(RESTART_CASES)('%s, position goals on every effector, from home, the default restarts, mulberry32(%i): converged fraction ≥ %f', (name, seed, floor) => {
     const p = TREE_PRESETS[name]();
     const chain = createChain(p.spec);
-    const { rate, statuses } = convergenceRate(chain, p.home, seed, 100, false, 8);
-    console.log(`multi ${name} position seed ${seed}, restarts 8: ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
+    const { rate, statuses } = convergenceRate(chain, p.home, seed, 100, false, MULTI_DEFAULT_RESTARTS);
+    console.log(`multi ${name} position seed ${seed}, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
     expect(rate).toBeGreaterThanOrEqual(floor);
+  }, 240_000);
+});
+
+describe('MultiIKSolver: pose goals, with the restarts safeguard', () => {
+  it.each(RESTART_CASES)('%s, pose goals (position and orientation) on every effector, from home, the default restarts, mulberry32(%i + 100): converged fraction ≥ 0.95', (name, seed) => {
+    const p = TREE_PRESETS[name]();
+    const chain = createChain(p.spec);
+    const { rate, statuses } = convergenceRate(chain, p.home, seed + 100, 50, true, MULTI_DEFAULT_RESTARTS);
+    console.log(`multi ${name} pose seed ${seed + 100}, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
+    expect(rate).toBeGreaterThanOrEqual(RESTART_POSE_FLOOR[name]);
+  }, 240_000);
+});
+
+describe('MultiIKSolver: random trees, with the restarts safeguard', () => {
+  it('random trees, mulberry32(21): position goals from zeros, the default restarts: converged fraction ≥ 0.95', () => {
+    const rand = mulberry32(21);
+    let ok = 0, trials = 0;
+    for (let t = 0; t < 20; t++) {
+      const chain = createChain(randomTree(rand));
+      const r = convergenceRate(chain, new Array(chain.n).fill(0), 1000 + t, 10, false, MULTI_DEFAULT_RESTARTS);
+      ok += r.rate * 10; trials += 10;
+    }
+    console.log(`multi random trees seed 21, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * ok / trials).toFixed(0)} % converged to 1e-6 (${trials} goal sets on 20 trees)`);
+    expect(ok / trials).toBeGreaterThanOrEqual(0.95);
   }, 240_000);
 });
 
@@ -112,7 +141,7 @@ describe('MultiIKSolver: convergence on reachable goal sets, one attempt (restar
   }, 120_000);
 });
 
-// pose goals over-determine ytree (12 rows, 9 joints), doubley (24, 14) and humanoid (30, 27): measured 26 %, 32 %, 30 % (50 trials each)
+// pose goals over-determine ytree (12 rows, 9 joints) and doubley (24, 14); the humanoid has 30 rows and 33 joints: measured 26 %, 32 %, 28 % (50 trials each)
 const RANDOM_POSE_FLOOR: Record<string, number> = { ytree: 0.24, doubley: 0.3, humanoid: 0.28 };
 const RANDOM_TREE_FLOOR = 0.53; // measured 56 %
 

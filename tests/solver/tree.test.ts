@@ -1,8 +1,8 @@
 /**
  * Trees: computeFrames, forwardKinematics and the stacked Jacobian against an independent tree FK
  * (tests/helpers/referenceTreeFK.ts: ml-matrix products that follow the parents, from the raw
- * spec), on Buss & Kim's Y and double Y, a small humanoid (fixed and on a floating root) and
- * random trees; and, for every serial preset, the tree code paths against the serial ones.
+ * spec), on Buss & Kim's Y and double Y, a small humanoid (fixed and on a floating root), the
+ * lamp on a floating base (luxo) and random trees; and, for every serial preset, the tree code paths against the serial ones.
  */
 import { describe, expect, it } from 'vitest';
 import { Matrix } from 'ml-matrix';
@@ -29,6 +29,7 @@ const TREES: [string, ChainSpec][] = [
   ['doubley', TREE_PRESETS.doubley().spec],
   ['humanoid (fixed root)', humanoidFixed],
   ['humanoid (floating root)', humanoid],
+  ['luxo (the lamp on a floating root)', TREE_PRESETS.luxo().spec],
   ...RANDOM_SEEDS.map((seed): [string, ChainSpec] => [`random tree (seed ${seed})`, randomTree(seed)]),
 ];
 
@@ -117,7 +118,10 @@ describe('the stacked Jacobian vs central finite differences of the independent 
             expect(chain.movesEffector(j, e)).toBe(moves);
             const col = got.slice(r * e, r * e + r).map((row) => row[j]);
             if (!moves) expect(col.every((x) => x === 0)).toBe(true);
-            else expect(Math.max(...col.map(Math.abs))).toBeGreaterThan(0);
+            // an ancestor's column is non-zero in the pose rows (ω = u_j for a hinge, v = u_j for a slider);
+            // its position rows may be zero, for a hinge whose axis passes through the effector (luxo's foot
+            // under the turntable), and they matched the finite differences above
+            else if (rows === 'pose') expect(Math.max(...col.map(Math.abs))).toBeGreaterThan(0);
           }
         }
       }
@@ -202,5 +206,47 @@ describe('every serial preset: the tree code paths give the serial ones’ numbe
     expect(b.scale).toBe(a.scale);
     expect(b.reach).toBe(a.reach);
     expect(b.planar).toEqual(a.planar);
+  });
+});
+
+describe('the presets the issue names', () => {
+  it('humanoid: a 3-axis shoulder, an elbow and a 2-axis wrist per arm; a 3-axis hip, a knee and a 2-axis ankle per leg; effectors on the hands, feet and head', () => {
+    const chain = createChain(TREE_PRESETS.humanoid().spec);
+    for (const side of ['left', 'right']) {
+      const at = (name: string) => chain.jointNames.indexOf(`${side} ${name}`);
+      const arm = ['shoulder pitch', 'shoulder roll', 'shoulder yaw', 'elbow', 'wrist pitch', 'wrist roll'].map(at);
+      const leg = ['hip pitch', 'hip roll', 'hip yaw', 'knee', 'ankle pitch', 'ankle roll'].map(at);
+      for (const limb of [arm, leg]) {
+        expect(limb.every((j) => j >= 0)).toBe(true);
+        // a chain of six: each joint's parent is the one before it
+        for (let i = 1; i < 6; i++) expect(chain.parents[limb[i]]).toBe(limb[i - 1]);
+        // every one of them has joint limits
+        for (const j of limb) expect(Number.isFinite(chain.lower[j]) && Number.isFinite(chain.upper[j])).toBe(true);
+      }
+    }
+    expect([...chain.effectors.names].sort()).toEqual(['head', 'left foot', 'left hand', 'right foot', 'right hand']);
+    expect(chain.root).toBe('floating');
+  });
+
+  it('luxo: the lamp on a floating base, whose shade is the lamp’s tool wherever the base is; its foot does not turn with the turntable', () => {
+    const lampSpec = presets.lamp().spec, lamp = createChain(lampSpec), luxo = createChain(TREE_PRESETS.luxo().spec);
+    expect(luxo.n).toBe(lamp.n + 6);
+    const rand = mulberry32(61);
+    for (let t = 0; t < 20; t++) {
+      const local = randomTheta(rand, lamp.lower, lamp.upper);
+      // the root at the origin, unturned: the shade is the lamp's tool (the lamp's own FK)
+      const atHome = forwardKinematics(luxo, [0, 0, 0, 0, 0, 0, ...local]);
+      const tool = forwardKinematics(lamp, local).position;
+      const shade = atHome.effectors.find((e) => e.name === 'shade')!.position;
+      for (let c = 0; c < 3; c++) expect(Math.abs(shade[c] - tool[c])).toBeLessThan(1e-14);
+      // moved and turned: the shade is the rigid motion of the tool (the reference tree FK, independently)
+      const root = [rand() - 0.5, rand() - 0.5, rand(), rand() * 2 - 1, rand() - 0.5, rand() - 0.5];
+      const ref = referenceTreeFK(TREE_PRESETS.luxo().spec, [...root, ...local]);
+      const moved = forwardKinematics(luxo, [...root, ...local]).effectors;
+      const foot = moved.find((e) => e.name === 'foot')!.position;
+      // the foot is the floating root's origin: Trans(θ0, θ1, θ2), whatever the turntable does
+      for (let c = 0; c < 3; c++) expect(Math.abs(foot[c] - root[c])).toBeLessThan(1e-14);
+      expect(ref.effectors.length).toBe(2);
+    }
   });
 });

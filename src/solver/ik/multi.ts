@@ -97,14 +97,19 @@ export interface MultiIKOptions {
   /**
    * Safeguard, as the serial solver's: after an attempt that ends short of the goals (stalled or
    * at the iteration cap), solve() starts again from a pseudo-random pose within the limits, up to
-   * this many times (default MULTI_DEFAULT_RESTARTS; 0: one attempt), and keeps the best.
+   * this many times (default MULTI_DEFAULT_RESTARTS, 24; 0: one attempt), and keeps the best.
    * Deterministic: the poses come from a fixed seed, reset by setGoals. step() never restarts.
    */
   restarts?: number;
 }
 
-/** solve()'s restarts when the options do not say (the serial solver's DEFAULT_RESTARTS). */
-export const MULTI_DEFAULT_RESTARTS = 8;
+/**
+ * solve()'s restarts when the options do not say. 24, three times the serial solver's
+ * DEFAULT_RESTARTS: a tree with more goal rows than joints (3 goals on 8 joints) has many local
+ * minima of Σ‖G − E‖², and on random trees 8 restarts converged in 92 % of reachable goal sets,
+ * 24 in 99 % (200 sets on 20 trees). Restarts cost time only when an attempt falls short.
+ */
+export const MULTI_DEFAULT_RESTARTS = 24;
 /** The seed of the restart poses. */
 const MULTI_RESTART_SEED = 0x5eed;
 
