@@ -26,6 +26,23 @@
  *
  * Pinned effectors are goals at their current pose: pinGoal(chain, θ, name).
  *
+ * Priorities (optional; Nakamura 1987, Siciliano & Slotine 1991). A goal's `priority` (1, the
+ * default, is the highest; 2, 3, … lower) puts its rows into level l. With more than one level,
+ * step 4 is the recursive task-priority solve instead, level by level:
+ *   dΘ_0 = 0,  P_0 = I,
+ *   Ĵ_l = J_l P_{l−1},  dΘ_l = dΘ_{l−1} + Ĵ_l^† (dX_l − J_l dΘ_{l−1}),  P_l = P_{l−1} − Ĵ_l⁺ Ĵ_l,
+ * where Ĵ^† is DLS (or the pseudoinverse) of Ĵ through our SVD. P_l is kept as an orthonormal
+ * basis Q of the row spaces used so far (P = I − Q Qᵀ): Ĵ_l = J_l − (J_l Q) Qᵀ, and the right
+ * singular vectors of Ĵ_l with σ_i above the cut-off join Q. A lower level therefore moves the
+ * joints only in directions that leave every higher level's effectors still (to first order): a
+ * secondary goal is met as well as the null space of the primary allows. The cut-off of a level
+ * is max(rcond·σ_max(Ĵ_l), PRIORITY_NULL_CUTOFF·‖J_l‖_F): when the higher levels leave J_l no
+ * room, Ĵ_l is rounding noise, and the absolute part keeps noise from being inverted. With
+ * priorities, each lower level's part of dΘ is held to options.maxJointStep (default 0.1 rad), a
+ * joint the step would carry past a limit is held (its column dropped, the levels solved again),
+ * and solve() ranks its
+ * attempts level by level (the primary's error first).
+ *
  * step() allocates nothing after warm-up (the first step after setGoals): Float64Array workspaces
  * sized for the chain and for 6 × (number of effectors) rows, the SVD's workspace reused, the record
  * reused in place (gl-matrix style: the caller copies what it keeps).
@@ -52,6 +69,13 @@ export const MULTI_STALL_WINDOW = 60;
 export const MULTI_STALL_RELATIVE = 1e-3;
 /** The default iteration cap. */
 export const MULTI_DEFAULT_MAX_ITERATIONS = 500;
+/**
+ * The task-priority solve's absolute cut-off, relative to the level's ‖J_l‖_F: σ_i of Ĵ_l below
+ * PRIORITY_NULL_CUTOFF·‖J_l‖_F count as zero (the higher levels took that direction).
+ */
+export const PRIORITY_NULL_CUTOFF = 1e-9;
+/** The highest priority level a goal may have (1 is the highest priority). */
+export const MULTI_MAX_PRIORITY = 8;
 /** SVD warm start (Maciejewski–Klein) only after a joint step smaller than this (as solver.ts). */
 const WARM_START_MAX_STEP = 0.05;
 const WARM = Object.freeze({ warmStart: true });
@@ -67,6 +91,11 @@ export interface MultiGoal {
   orientation?: Quat | ArrayLike<number>;
   /** The weight w > 0 on this goal's rows of J and dX (default 1). */
   weight?: number;
+  /**
+   * The priority level: 1 (the default) is the highest, then 2, 3, … up to MULTI_MAX_PRIORITY.
+   * A lower level is solved in the null space of the higher ones (see the header).
+   */
+  priority?: number;
 }
 
 export type MultiMethod = 'dls' | 'pinv';
@@ -101,7 +130,18 @@ export interface MultiIKOptions {
    * Deterministic: the poses come from a fixed seed, reset by setGoals. step() never restarts.
    */
   restarts?: number;
+  /**
+   * With priorities only: the largest ‖dΘ_l − dΘ_{l−1}‖ of each level below the first, rad
+   * (default MULTI_PRIORITY_MAX_JOINT_STEP). A lower level's step is a null-space motion of the
+   * higher levels to first order only; a long one moves their effectors at second order (a pinned
+   * foot slid 0.96 m in the first step of a hand reaching 3 m with the step unheld). The part is
+   * scaled, keeping its direction; the first level's step is not held, so it corrects that drift.
+   */
+  maxJointStep?: number;
 }
+
+/** The default of options.maxJointStep, rad: the task-priority solve's step is held to it. */
+export const MULTI_PRIORITY_MAX_JOINT_STEP = 0.1;
 
 /**
  * solve()'s restarts when the options do not say. 24, three times the serial solver's
@@ -155,6 +195,7 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
     rcond: o.rcond ?? DEFAULT_RCOND,
     errorScaledDamping: o.errorScaledDamping ?? true,
     restarts: o.restarts ?? MULTI_DEFAULT_RESTARTS,
+    maxJointStep: o.maxJointStep ?? MULTI_PRIORITY_MAX_JOINT_STEP,
   };
   if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
     throw new RangeError(`options.restarts must be a whole number from 0 to 1000 (got ${String(r.restarts)})`);
@@ -163,7 +204,7 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
   for (const key of ['lambda', 'rcond'] as const) {
     if (!(typeof r[key] === 'number' && r[key] >= 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number ≥ 0 (got ${String(r[key])})`);
   }
-  for (const key of ['maxStep', 'tolerance', 'orientationTolerance'] as const) {
+  for (const key of ['maxStep', 'tolerance', 'orientationTolerance', 'maxJointStep'] as const) {
     if (!(typeof r[key] === 'number' && r[key] > 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number > 0 (got ${String(r[key])})`);
   }
   if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
@@ -202,6 +243,9 @@ export class MultiIKSolver {
   private readonly goalWeight: Float64Array;
   private readonly goalPos: Float64Array; // 3 per goal
   private readonly goalQuat: Float64Array; // 4 per goal
+  private readonly goalPriority: Int32Array;
+  /** The distinct priority levels in use, ascending (length 1: no task-priority solve). */
+  private levels: Int32Array = new Int32Array(0);
   private m = 0;
   // workspaces
   private readonly frames: Float64Array;
@@ -215,9 +259,29 @@ export class MultiIKSolver {
   private readonly scalars: Float64Array;
   private selection: Int32Array;
   private readonly ws = new SVDWorkspace();
+  // the task-priority solve's workspaces: a level's rows of J (and then Ĵ), its residual, its
+  // dΘ, the basis Q of the higher levels' row spaces (n × n, column c at Q[j·n + c]), its gains
+  private readonly Jl: Float64Array;
+  private readonly rl: Float64Array;
+  private readonly dl: Float64Array;
+  private readonly Q: Float64Array;
+  private readonly gainsL: Float64Array;
+  /** Joints held at a limit in this step's task-priority solve (1: held). */
+  private readonly locked: Uint8Array;
+  /**
+   * The levels' SVD workspaces, one per level (a workspace re-sized for every level would allocate
+   * at each call), made by setGoals; the stacked J's stays the record's σ.
+   */
+  private wsLevels: SVDWorkspace[] = [];
   private iteration = 0;
   private best = Infinity;
   private sinceBest = 0;
+  /** With priorities: each level's best error so far (progress on any level counts). */
+  private readonly bestLevel = new Float64Array(MULTI_MAX_PRIORITY).fill(Infinity);
+  private readonly levelError = new Float64Array(MULTI_MAX_PRIORITY);
+  /** With priorities: the lower levels' step cap now (halved after a step that made things worse). */
+  private stepCap = Infinity;
+  private lastTotal = Infinity;
   private lastStep = Infinity;
   private done = false;
   /** The restart poses' generator (mulberry32's state), reset by setGoals. */
@@ -236,6 +300,9 @@ export class MultiIKSolver {
     this.chain.clampToLimits(this.theta);
     this.goalEffector = new Int32Array(M);
     this.goalRows = new Int32Array(M);
+    this.goalPriority = new Int32Array(M);
+    this.locked = new Uint8Array(n);
+    [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([mMax * n, mMax, n, n * n, Math.min(mMax, n)]);
     this.selection = new Int32Array(0);
     this.record = {
       iteration: 0, status: 'running', positionErrors: new Float64Array(0), orientationErrors: new Float64Array(0), goalStatus: [],
@@ -269,7 +336,7 @@ export class MultiIKSolver {
     if (goals.length > chain.effectors.count) throw new RangeError(`goals has ${goals.length} entries; the chain "${chain.name}" has ${chain.effectors.count} effectors (${names.join(', ')})`);
     const seen = new Map<number, number>();
     const K = goals.length;
-    const eff = new Int32Array(K), rows = new Int32Array(K), w = new Float64Array(K), pos = new Float64Array(3 * K), quat = new Float64Array(4 * K);
+    const eff = new Int32Array(K), rows = new Int32Array(K), w = new Float64Array(K), pos = new Float64Array(3 * K), quat = new Float64Array(4 * K), prio = new Int32Array(K);
     goals.forEach((g, i) => {
       if (typeof g !== 'object' || g === null) throw new RangeError(`goals[${i}] must be an object { effector, position, orientation?, weight? }`);
       const e = typeof g.effector === 'string' ? chain.effectorIndex(g.effector) : -1;
@@ -298,20 +365,36 @@ export class MultiIKSolver {
       const wi = g.weight ?? 1;
       if (!(typeof wi === 'number' && Number.isFinite(wi) && wi > 0)) throw new RangeError(`goals[${i}].weight must be a finite number > 0 (got ${String(wi)})`);
       w[i] = wi;
+      const pr = g.priority ?? 1;
+      if (!(Number.isInteger(pr) && pr >= 1 && pr <= MULTI_MAX_PRIORITY)) throw new RangeError(`goals[${i}].priority must be a whole number from 1 (the highest) to ${MULTI_MAX_PRIORITY} (got ${String(pr)})`);
+      prio[i] = pr;
     });
     this.K = K;
-    this.goalEffector.set(eff); this.goalRows.set(rows); this.goalWeight.set(w); this.goalPos.set(pos); this.goalQuat.set(quat);
+    this.goalEffector.set(eff); this.goalRows.set(rows); this.goalWeight.set(w); this.goalPos.set(pos); this.goalQuat.set(quat); this.goalPriority.set(prio);
+    this.levels = Int32Array.from(new Set(prio)).sort();
+    while (this.wsLevels.length < this.levels.length) this.wsLevels.push(new SVDWorkspace());
     this.selection = eff.slice();
     let m = 0;
     for (let i = 0; i < K; i++) m += rows[i];
     this.m = m;
+    // size the SVD workspaces now (the stacked J's and every level's), the preconditioner's
+    // buffers too: they are otherwise made the first time a J is ill-conditioned enough, an
+    // allocation in some later step
+    this.ws.reserve(m, chain.n).reservePrecondition();
+    if (this.levels.length > 1) {
+      this.levels.forEach((level, li) => {
+        let ml = 0;
+        for (let g = 0; g < K; g++) if (prio[g] === level) ml += rows[g];
+        this.wsLevels[li].reserve(ml, chain.n).reservePrecondition();
+      });
+    }
     const rec = this.record;
     rec.positionErrors = new Float64Array(K);
     rec.orientationErrors = new Float64Array(K);
     rec.goalStatus = Array.from({ length: K }, (): GoalStatus => 'not reached');
     rec.rows = m;
     rec.status = 'running';
-    this.iteration = 0; this.best = Infinity; this.sinceBest = 0; this.done = false;
+    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
     return this;
   }
 
@@ -324,7 +407,7 @@ export class MultiIKSolver {
     if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
     const p = this.goalPos;
     p[3 * g] = x; p[3 * g + 1] = y; p[3 * g + 2] = z;
-    this.iteration = 0; this.best = Infinity; this.sinceBest = 0; this.done = false;
+    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
     this.record.status = 'running';
     return this;
   }
@@ -334,7 +417,7 @@ export class MultiIKSolver {
     this.chain.checkTheta(theta);
     this.theta.set(theta);
     this.chain.clampToLimits(this.theta);
-    this.iteration = 0; this.best = Infinity; this.sinceBest = 0; this.done = false;
+    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
     this.record.status = 'running';
     return this;
   }
@@ -386,7 +469,8 @@ export class MultiIKSolver {
     rec.rows = m;
     // stopping rules on the pose before the step
     if (all) return this.finish('converged');
-    if (total < (1 - MULTI_STALL_RELATIVE) * this.best) { this.best = total; this.sinceBest = 0; } else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
+    sc[1] = total;
+    if (this.progressed()) this.sinceBest = 0; else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
     if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
 
     // ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖
@@ -417,7 +501,14 @@ export class MultiIKSolver {
       rec.lambda = lambda;
       dlsGains(gains, ws.S, k, lambda, o.rcond);
     }
-    const dTheta = applyGains(this.dTheta, ws, dX, gains);
+    if (this.levels.length > 1) {
+      // the lower levels' cap: halved after a step that raised the total error, else grown back
+      // by half up to maxJointStep (an unreachable secondary otherwise circles its best pose at
+      // the cap: measured on ytree, the primary then drifts by 10⁻³ m a step)
+      this.stepCap = total > this.lastTotal ? Math.max(this.stepCap * 0.5, 1e-6 * o.maxJointStep) : Math.min(o.maxJointStep, this.stepCap * 1.5);
+      this.lastTotal = total;
+    }
+    const dTheta = this.levels.length > 1 ? this.prioritySolve() : applyGains(this.dTheta, ws, dX, gains);
     // Θ ← clamp(Θ + dΘ)
     const theta = this.theta;
     for (let j = 0; j < n; j++) theta[j] += dTheta[j];
@@ -428,6 +519,158 @@ export class MultiIKSolver {
     this.iteration++;
     rec.status = 'running';
     return rec;
+  }
+
+  /**
+   * The task-priority solve (see the header), level by level, into this.dTheta:
+   *   Ĵ_l = J_l − (J_l Q) Qᵀ,  dΘ ← dΘ + Ĵ_l^† (dX_l − J_l dΘ),  Q ← [Q, v_i of Ĵ_l above the cut-off].
+   * J and dX are this step's weighted, clamped stacked ones.
+   * Allocation-free. One SVD workspace of its own serves every level, so the record's σ stay the
+   * stacked J's.
+   */
+  private prioritySolve(): Float64Array {
+    const n = this.chain.n, theta = this.theta, lower = this.chain.lower, upper = this.chain.upper, locked = this.locked;
+    // A joint that the step would carry past a limit is held (its column dropped from every
+    // level's J) and the levels are solved again: clamping it afterwards would undo the null-space
+    // property and let a lower level move a higher level's effectors. At most n + 1 passes.
+    locked.fill(0);
+    for (let pass = 0; pass <= n; pass++) {
+      const dTheta = this.priorityPass();
+      let held = 0;
+      for (let j = 0; j < n; j++) {
+        const t = theta[j] + dTheta[j];
+        if (!locked[j] && (t > upper[j] || t < lower[j])) { locked[j] = 1; held++; }
+      }
+      if (held === 0) return dTheta;
+    }
+    return this.dTheta;
+  }
+
+  /** One pass of the task-priority solve, the columns of the `locked` joints dropped. */
+  private priorityPass(): Float64Array {
+    const n = this.chain.n, K = this.K, J = this.Jbuf, dX = this.dXbuf, Jl = this.Jl, rl = this.rl, Q = this.Q, o = this.options;
+    const dTheta = this.dTheta, dl = this.dl, gains = this.gainsL, levels = this.levels, locked = this.locked;
+    // λ: the options' (the record's λ is the stacked J's, error-scaled by the whole ‖dX‖)
+    const pinv = o.method === 'pinv', lambda2 = pinv ? 0 : o.lambda * o.lambda;
+    for (let j = 0; j < n; j++) dTheta[j] = 0;
+    let q = 0; // columns of Q
+    for (let li = 0; li < levels.length && q < n; li++) {
+      const level = levels[li];
+      // gather the level's rows of J into Jl, and rl = dX_l − J_l dΘ
+      let ml = 0, row = 0, fro2 = 0, dx2 = 0;
+      for (let g = 0; g < K; g++) {
+        const r = this.goalRows[g];
+        if (this.goalPriority[g] === level) {
+          for (let c = 0; c < r; c++) {
+            const src = (row + c) * n, dst = (ml + c) * n;
+            let jd = 0;
+            for (let j = 0; j < n; j++) { const a = locked[j] ? 0 : J[src + j]; Jl[dst + j] = a; jd += a * dTheta[j]; fro2 += a * a; }
+            rl[ml + c] = dX[row + c] - jd;
+            dx2 += dX[row + c] * dX[row + c];
+          }
+          ml += r;
+        }
+        row += r;
+      }
+      // Ĵ_l = J_l − (J_l Q) Qᵀ, row by row (modified Gram–Schmidt against Q's columns)
+      for (let i = 0; i < ml; i++) {
+        const a = i * n;
+        for (let c = 0; c < q; c++) {
+          let coef = 0;
+          for (let j = 0; j < n; j++) coef += Jl[a + j] * Q[j * n + c];
+          if (coef !== 0) for (let j = 0; j < n; j++) Jl[a + j] -= coef * Q[j * n + c];
+        }
+      }
+      const ws = svdInto(this.wsLevels[li], Jl, ml, n, COLD);
+      const k = ws.k;
+      // the level's cut-off: max(rcond·σ_max(Ĵ_l), PRIORITY_NULL_CUTOFF·‖J_l‖_F)
+      const cut = Math.max(o.rcond * ws.S[0], PRIORITY_NULL_CUTOFF * Math.sqrt(fro2));
+      // φ_i = σ_i/(σ_i² + λ_l²) (dls) or 1/σ_i (pinv), 0 at or below the cut-off; with error-scaled
+      // damping λ_l² = λ² · min(1, ‖dX_l‖/maxStep), the level's own error (so that a primary met
+      // is solved by Gauss–Newton's steps again, whatever the secondary's error)
+      const l2 = o.errorScaledDamping ? lambda2 * Math.min(1, Math.sqrt(dx2) / o.maxStep) : lambda2;
+      for (let i = 0; i < k; i++) {
+        const si = ws.S[i];
+        gains[i] = si > cut ? (pinv || l2 === 0 ? 1 / si : si / (si * si + l2)) : 0;
+      }
+      applyGains(dl, ws, rl, gains);
+      // below the first level: ‖dΘ_l − dΘ_{l−1}‖ > maxJointStep ⇒ that part × maxJointStep/‖·‖
+      let f = 1;
+      if (li > 0) {
+        norm2Into(this.scalars, 0, dl, 0, n);
+        const dn = this.scalars[0];
+        if (dn > this.stepCap) f = this.stepCap / dn;
+      }
+      for (let j = 0; j < n; j++) dTheta[j] += f * dl[j];
+      // Q ← [Q, v_i (σ_i > cut)], each re-orthogonalised against Q once more
+      const V = ws.V;
+      for (let i = 0; i < k && q < n; i++) {
+        if (!(ws.S[i] > cut)) break;
+        for (let j = 0; j < n; j++) Q[j * n + q] = V[j * k + i];
+        for (let c = 0; c < q; c++) {
+          let coef = 0;
+          for (let j = 0; j < n; j++) coef += Q[j * n + q] * Q[j * n + c];
+          for (let j = 0; j < n; j++) Q[j * n + q] -= coef * Q[j * n + c];
+        }
+        let len2 = 0;
+        for (let j = 0; j < n; j++) len2 += Q[j * n + q] * Q[j * n + q];
+        if (!(len2 > 0.5)) continue; // (not expected: v_i ⟂ Q already, as Ĵ_l's rows are)
+        const inv = 1 / Math.sqrt(len2);
+        for (let j = 0; j < n; j++) Q[j * n + q] *= inv;
+        q++;
+      }
+    }
+    return dTheta;
+  }
+
+  /**
+   * Progress: the total error fell below (1 − MULTI_STALL_RELATIVE) × its best so far; with
+   * priorities, any level's error did (so a primary still converging is not called stalled while
+   * an unreachable secondary stays where it is). Allocation-free.
+   */
+  private progressed(): boolean {
+    // the total error is in scalars[1] (a double argument would be boxed when the call is not inlined)
+    const total = this.scalars[1];
+    let better = false;
+    if (total < (1 - MULTI_STALL_RELATIVE) * this.best) { this.best = total; better = true; }
+    const L = this.levels.length;
+    if (L < 2) return better;
+    const e = this.levelError, s = this.chain.scale, rec = this.record;
+    for (let l = 0; l < L; l++) e[l] = 0;
+    for (let g = 0; g < this.K; g++) {
+      let l = 0;
+      while (this.levels[l] !== this.goalPriority[g]) l++;
+      e[l] += rec.positionErrors[g] * rec.positionErrors[g] + s * s * rec.orientationErrors[g] * rec.orientationErrors[g];
+    }
+    for (let l = 0; l < L; l++) {
+      if (e[l] < (1 - MULTI_STALL_RELATIVE) ** 2 * this.bestLevel[l]) { this.bestLevel[l] = e[l]; better = true; }
+    }
+    return better;
+  }
+
+  /** out[l] = √(Σ ‖G_g − E_g‖² + (s·angle_g)²) over the goals of level l (one level: the total error). */
+  private levelErrors(rec: MultiRecord, out: Float64Array): Float64Array {
+    const s = this.chain.scale;
+    out.fill(0);
+    for (let g = 0; g < this.K; g++) {
+      const l = this.levels.indexOf(this.goalPriority[g]);
+      out[l] += rec.positionErrors[g] ** 2 + (s * rec.orientationErrors[g]) ** 2;
+    }
+    for (let l = 0; l < out.length; l++) out[l] = Math.sqrt(out[l]);
+    return out;
+  }
+
+  /**
+   * Is rec's attempt better than the errors `best`? Level by level: the first level whose errors
+   * differ by more than the tolerance decides (a higher level's goals come first).
+   */
+  private betterThan(rec: MultiRecord, best: Float64Array): boolean {
+    const errors = this.levelErrors(rec, new Float64Array(best.length));
+    for (let l = 0; l < best.length; l++) {
+      if (errors[l] < best[l] - this.options.tolerance) return true;
+      if (errors[l] > best[l] + this.options.tolerance) return false;
+    }
+    return false;
   }
 
   private finish(status: MultiStatus): MultiRecord {
@@ -449,13 +692,13 @@ export class MultiIKSolver {
     let made = 0;
     if (rec.status !== 'converged' && this.options.restarts > 0) {
       const best = Float64Array.from(this.theta);
-      let bestError = rec.totalError;
+      const bestErrors = this.levelErrors(rec, new Float64Array(this.levels.length));
       const pose = new Float64Array(this.chain.n);
       while (made < this.options.restarts && rec.status !== 'converged') {
         made++;
         this.setTheta(randomPoseFromState(pose, this.rng, this.chain.lower, this.chain.upper));
         rec = attempt();
-        if (rec.totalError < bestError) { bestError = rec.totalError; best.set(this.theta); }
+        if (this.betterThan(rec, bestErrors)) { this.levelErrors(rec, bestErrors); best.set(this.theta); }
       }
       if (rec.status !== 'converged') { this.setTheta(best); rec = attempt(); }
     }
