@@ -18,7 +18,8 @@ export function lessonsPlugin(): Plugin {
     config(config) {
       root = resolve(config.root ?? process.cwd());
       load();
-      const input: Record<string, string> = { main: abs('index.html') };
+      // the playground and the character page, then the lessons
+      const input: Record<string, string> = { main: abs('index.html'), character: abs('character.html') };
       for (const p of pages.keys()) input[p.replace(/\.html$/, '').replace(/[/]/g, '-')] = abs(p);
       return { build: { rollupOptions: { input } } };
     },

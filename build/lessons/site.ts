@@ -129,5 +129,5 @@ export function buildLessonPages(root: string): Map<string, string> {
 /** The playground's list of lessons: a disclosure menu in its header. */
 export function lessonsMenu(lessons: CompiledLesson[]): string {
   const items = lessons.map((l) => `<li><a href="lessons/${esc(l.slug)}.html">${l.meta.order}. ${esc(l.meta.title)}</a></li>`).join('');
-  return `<details class="lessons-menu"><summary>Lessons</summary><ol>${items}<li class="all"><a href="lessons/index.html">All lessons and your progress</a></li></ol></details>`;
+  return `<details class="lessons-menu"><summary>Lessons</summary><ol>${items}<li class="all"><a href="lessons/index.html">All lessons and your progress</a></li><li class="all"><a href="character.html">Characters: pose a tree by several goals</a></li></ol></details>`;
 }

@@ -161,11 +161,11 @@ describe.skipIf(!baseURL)('lessons', () => {
       await screenshot(page, 'lessons-index');
       await page.locator('.site-header a', { hasText: 'Playground' }).click();
       await page.waitForURL(/\/index\.html$/);
-      // the playground's Lessons menu lists every lesson, in order, and the index
+      // the playground's Lessons menu lists every lesson, in order, the index, and the character page
       await page.locator('.lessons-menu summary').click();
       const menu = await page.locator('.lessons-menu li a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
-      expect(menu).toEqual([...lessons.map((l) => `lessons/${l.slug}.html`), 'lessons/index.html']);
-      await page.locator('.lessons-menu li.all a').click();
+      expect(menu).toEqual([...lessons.map((l) => `lessons/${l.slug}.html`), 'lessons/index.html', 'character.html']);
+      await page.locator('.lessons-menu li.all a').first().click();
       await page.waitForURL(/lessons\/index\.html$/);
     });
   });

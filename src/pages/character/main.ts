@@ -1,0 +1,230 @@
+/**
+ * The character page (issue 12, item 5): a tree chain with one colour-coded, draggable goal per
+ * effector, pins, and the stacked Jacobian's σ and κ. The page wires CharacterModel (the state)
+ * to TreeView (the scene) and the panel; it computes no mathematics of its own. `window.ik`
+ * exposes the state for DevTools and the end-to-end tests.
+ *
+ * ?preset=<ytree|doubley|humanoid|luxo> chooses the character (an unknown name: a notice, and
+ * the humanoid).
+ */
+import './character.css';
+import { Raycaster, Vector2, Vector3 } from 'three';
+import { CHARACTER_PRESETS, CharacterModel, type CharacterState } from '../../model/characterModel.ts';
+import { formatNumber } from '../../model/format.ts';
+import { Stage } from '../../scene/stage.ts';
+import { GoalDrag } from '../../scene/goalDrag.ts';
+import { TreeView, effectorColor, typicalLink } from '../../scene/treeView.ts';
+import { webglAvailable } from '../../scene/webgl.ts';
+import { DARK_THEME, cssColor } from '../../theme/palette.ts';
+import type { TreePresetName } from '../../solver/index.ts';
+
+const el = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const statusLine = el<HTMLParagraphElement>('status');
+const presetSelect = el<HTMLSelectElement>('preset');
+const tbody = el<HTMLTableElement>('effectors').tBodies[0];
+const sigmaList = el<HTMLOListElement>('sigma');
+const jinfo = el<HTMLParagraphElement>('jinfo');
+const pinsFirst = el<HTMLInputElement>('pins-first');
+const sceneBox = el<HTMLDivElement>('scene');
+
+const params = new URLSearchParams(location.search);
+const asked = params.get('preset');
+let notice = '';
+let initial: TreePresetName = 'humanoid';
+if (asked !== null) {
+  if ((CHARACTER_PRESETS as string[]).includes(asked)) initial = asked as TreePresetName;
+  else notice = `There is no character "${asked.slice(0, 40)}" (preset must be one of ${CHARACTER_PRESETS.join(', ')}): showing the humanoid. `;
+}
+
+const model = new CharacterModel(initial);
+for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initial, p === initial));
+
+let stage: Stage | null = null;
+let view: TreeView | null = null;
+let drags: GoalDrag[] = [];
+let dragging = -1;
+/** What the panel last rendered (ik.display(), so the tests can hold the screen against the state). */
+const shown = { status: '', kappa: '', sigma: [] as string[], effectors: [] as { name: string; error: string; status: string; pinned: boolean }[] };
+
+function buildScene(): void {
+  drags.forEach((d) => d.dispose());
+  drags = [];
+  view?.dispose();
+  stage?.dispose();
+  const s = model.state(), chain = s.chain;
+  stage = new Stage(sceneBox, DARK_THEME, chain.scale);
+  stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a tree of ${chain.n} joints with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`);
+  view = new TreeView(chain, DARK_THEME);
+  stage.scene.add(view.group);
+  frameCharacter(stage, s.frames, chain.frameCount);
+  const v = view, st = stage;
+  // a press goes to the goal nearest the pointer's ray (goals of a character can be close
+  // together): this listener runs before the goals' own, which it was registered before
+  st.renderer.domElement.addEventListener('pointerdown', onNearest);
+  const grab = 2 * typicalLink(chain);
+  drags = chain.effectors.names.map((name, e) => new GoalDrag({
+    stage: st, goal: v.goals[e], planar: null, scale: grab,
+    onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
+    onDragStart: () => { dragging = e; },
+    onDragEnd: () => { dragging = -1; },
+    // one goal at a time, the nearest
+    blocked: () => (dragging !== -1 && dragging !== e) || nearest !== e,
+  }));
+  st.renderer.domElement.addEventListener('keydown', onKey);
+  st.renderer.domElement.addEventListener('pointerdown', onPick);
+  st.renderer.domElement.addEventListener('pointerup', onPickUp);
+  buildTable();
+}
+
+/** The goal the keyboard moves (keys 1–9 choose it). */
+let keyGoal = 0;
+function onKey(ev: KeyboardEvent): void {
+  const names = model.effectorNames();
+  if (/^[1-9]$/.test(ev.key) && Number(ev.key) <= names.length) {
+    keyGoal = Number(ev.key) - 1;
+    statusLine.textContent = `${notice}Keys move the goal of ${names[keyGoal]}. ${shown.status}`;
+    ev.preventDefault();
+  } else if (ev.key === 'p' || ev.key === 'P') {
+    model.pin(names[keyGoal], !model.isPinned(names[keyGoal]));
+    ev.preventDefault();
+  } else if (drags[keyGoal]?.key(ev)) ev.preventDefault();
+}
+
+let nearest = -1;
+function onNearest(ev: PointerEvent): void {
+  nearest = -1;
+  if (!stage || !view) return;
+  const r = stage.renderer.domElement.getBoundingClientRect();
+  _ndc.set(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
+  _ray.setFromCamera(_ndc, stage.camera);
+  let best = Infinity;
+  view.goals.forEach((g, e) => { const d = _ray.ray.distanceSqToPoint(g.position); if (d < best) { best = d; nearest = e; } });
+}
+
+/** Look at the character's box (its frames' origins at the pose loaded) from the front right. */
+function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let f = 0; f < count; f++) for (let c = 0; c < 3; c++) { const v = frames[16 * f + 12 + c]; lo[c] = Math.min(lo[c], v); hi[c] = Math.max(hi[c], v); }
+  const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
+  st.frame(new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2), new Vector3(1.2, -1.6, 0.5), size, 2.2);
+}
+
+// clicking an effector (a press and release without a drag) pins or unpins it
+const _ray = new Raycaster(), _ndc = new Vector2();
+let pick: { e: number; x: number; y: number } | null = null;
+function effectorUnder(ev: PointerEvent): number {
+  if (!stage || !view) return -1;
+  const r = stage.renderer.domElement.getBoundingClientRect();
+  _ndc.set(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
+  _ray.setFromCamera(_ndc, stage.camera);
+  const hits = _ray.intersectObjects(view.effectorMeshes, false);
+  return hits.length ? view.effectorMeshes.indexOf(hits[0].object as never) : -1;
+}
+function onPick(ev: PointerEvent): void { const e = effectorUnder(ev); pick = e >= 0 ? { e, x: ev.clientX, y: ev.clientY } : null; }
+function onPickUp(ev: PointerEvent): void {
+  if (!pick || dragging !== -1) { pick = null; return; }
+  if (Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) < 5 && effectorUnder(ev) === pick.e) {
+    const name = model.effectorNames()[pick.e];
+    model.pin(name, !model.isPinned(name));
+  }
+  pick = null;
+}
+
+function buildTable(): void {
+  tbody.replaceChildren();
+  model.effectorNames().forEach((name, e) => {
+    const tr = tbody.insertRow();
+    const th = document.createElement('th');
+    th.scope = 'row';
+    const sw = document.createElement('span');
+    sw.className = 'swatch';
+    sw.style.background = cssColor(effectorColor(e));
+    th.append(sw, name);
+    tr.append(th);
+    tr.insertCell(); tr.insertCell();
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.setAttribute('aria-label', `Pin ${name}`);
+    box.addEventListener('change', () => model.pin(name, box.checked));
+    tr.insertCell().append(box);
+  });
+}
+
+function render(s: CharacterState): void {
+  if (!view || !stage) return;
+  // a new character: a scene of its own first (the old one has the old chain's joints)
+  if (view.chain !== s.chain) buildScene();
+  if (!view || !stage) return;
+  view.update(s.frames);
+  s.effectors.forEach((f, e) => { view!.setGoal(e, f.goal); view!.setPinned(e, f.pinned); });
+  const reached = s.effectors.filter((f) => f.status === 'reached').length;
+  const word = s.status === 'running' ? 'Solving' : s.status === 'converged' ? 'Every goal reached' : s.status === 'stalled' ? 'Stalled: no progress' : 'Stopped at the iteration cap';
+  shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(1e-7 * Math.min(1, s.chain.scale), { digits: 1 })} m)${s.pinsFirst ? '; pins first (task priority) is on' : ''}.`;
+  statusLine.textContent = notice + shown.status;
+  shown.effectors = s.effectors.map((f) => ({ name: f.name, error: formatNumber(f.error, { digits: 2 }), status: f.status, pinned: f.pinned }));
+  shown.effectors.forEach((f, e) => {
+    const row = tbody.rows[e];
+    row.cells[1].textContent = `${f.error} m`;
+    row.cells[2].textContent = f.pinned ? `${f.status} (pinned)` : f.status;
+    (row.cells[3].firstChild as HTMLInputElement).checked = f.pinned;
+  });
+  const k = s.sigma.length;
+  shown.kappa = formatNumber(s.kappa, { digits: 3 });
+  jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ = ${formatNumber(s.lambda, { digits: 3 })}.`;
+  shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
+  const max = k > 0 ? s.sigma[0] : 1;
+  sigmaList.replaceChildren(...Array.from(s.sigma, (x, i) => {
+    const li = document.createElement('li');
+    const name = document.createElement('span'); name.textContent = `σ${i + 1}`;
+    const track = document.createElement('span');
+    const fill = document.createElement('span'); fill.className = 'bar-fill'; fill.style.width = `${max > 0 ? (100 * x) / max : 0}%`; fill.style.display = 'block';
+    track.append(fill);
+    const val = document.createElement('span'); val.textContent = shown.sigma[i];
+    li.append(name, track, val);
+    return li;
+  }));
+  stage.render();
+}
+
+model.subscribe(render);
+presetSelect.addEventListener('change', () => { notice = ''; model.setPreset(presetSelect.value as TreePresetName); });
+el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset());
+pinsFirst.addEventListener('change', () => model.setPinsFirst(pinsFirst.checked));
+
+// the frame loop: a few iterations per frame while the solver runs, then idle
+function frame(): void {
+  for (let i = 0; i < 4 && model.running; i++) model.step();
+  requestAnimationFrame(frame);
+}
+
+declare global { interface Window { ik: unknown } }
+window.ik = {
+  /** The effectors: names, positions, goals, errors, statuses, pins. */
+  effectors: () => model.state().effectors.map((f) => ({ ...f })),
+  setGoal: (name: string, p: [number, number, number]) => model.setGoal(name, p),
+  pin: (name: string, on = true) => model.pin(name, on),
+  setPreset: (p: TreePresetName) => { model.setPreset(p); presetSelect.value = p; },
+  setPinsFirst: (on: boolean) => { pinsFirst.checked = !!on; model.setPinsFirst(on); },
+  /** Iterate until the solver stops (tests). */
+  settle: () => model.settle(),
+  state: () => { const s = model.state(); return { preset: s.preset, n: s.chain.n, rows: s.rows, sigma: Array.from(s.sigma), kappa: s.kappa, status: s.status, iteration: s.iteration, theta: Array.from(s.theta), rowBlocks: s.rowBlocks, J: Array.from(s.J) }; },
+  /** Where effector `name` (or its goal) is drawn, in the page's CSS pixels (tests click there). */
+  screenPosition: (name: string, what: 'effector' | 'goal' = 'effector') => {
+    if (!stage || !view) return null;
+    const e = model.effectorNames().indexOf(name);
+    if (e < 0) throw new RangeError(`no effector named ${JSON.stringify(String(name))}`);
+    const s = model.state().effectors[e], p = new Vector3(...(what === 'goal' ? s.goal : s.position)).project(stage.camera);
+    const r = stage.renderer.domElement.getBoundingClientRect();
+    return [r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height];
+  },
+  /** What the panel last rendered. */
+  display: () => JSON.parse(JSON.stringify(shown)),
+};
+
+if (!webglAvailable()) {
+  statusLine.textContent = 'This page needs WebGL, which this browser has turned off or does not have. Turn on hardware acceleration, or try another browser.';
+} else {
+  buildScene();
+  render(model.state());
+  requestAnimationFrame(frame);
+}
