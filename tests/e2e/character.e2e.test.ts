@@ -25,7 +25,7 @@ async function ready(page: Page) {
 }
 
 describe.skipIf(!baseURL)('character page', () => {
-  it('humanoid: goals for both hands and both feet are met to 1e-6 together, the panel shows each error, σ and κ of the 15 × 33 stacked J (the head's goal too)', async () => {
+  it('humanoid: goals for both hands and both feet are met to 1e-6 together, the panel shows each error, σ and κ of the 15 × 33 stacked J (the head’s goal too)', async () => {
     await withPage(`${baseURL}character.html?preset=humanoid`, async ({ page }) => {
       await ready(page);
       const start = await ik(page, (k) => k.effectors());
