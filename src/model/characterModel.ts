@@ -16,6 +16,28 @@ import {
   type Chain, createChain, computeFrames, forwardKinematics, TREE_PRESETS, type TreePresetName,
 } from '../solver/index.ts';
 import { type MultiGoal, type MultiRecord, MultiIKSolver, pinGoal } from '../solver/ik/multi.ts';
+import {
+  type Animation, type AnimationFps, type KeyInterpolation, type SampledAnimation, addKey, animationToCSV, animationToJSON,
+  createAnimation, deleteKey, frameOf, moveKey, parseAnimation, sampleAnimation, setFps, setInterp,
+} from './animation/animation.ts';
+import { decodeAnimation, encodeAnimation } from './animation/link.ts';
+
+/** The timeline's state: the keys, the playhead and the onion skins. */
+export interface TimelineState {
+  fps: AnimationFps;
+  /** The keys: time (s), frame, interpolation of the segment that starts at it. */
+  keys: { t: number; frame: number; interp: KeyInterpolation }[];
+  /** The playhead, a frame number (t = frame / fps). */
+  frame: number;
+  /** The frames the track shows: 0 … length − 1 (the last key plus a second, at least 2 s). */
+  length: number;
+  playing: boolean;
+  /** The key at the playhead, or −1. */
+  keyAtPlayhead: number;
+  /** Frames (16·frameCount numbers) of the keys before and after the playhead (onion skins), or null. */
+  onion: { before: Float64Array | null; after: Float64Array | null };
+  onionOn: boolean;
+}
 
 export const CHARACTER_PRESETS = Object.keys(TREE_PRESETS) as TreePresetName[];
 
@@ -49,6 +71,7 @@ export interface CharacterState {
   status: MultiRecord['status'];
   iteration: number;
   pinsFirst: boolean;
+  timeline: TimelineState;
 }
 
 export class CharacterModel {
@@ -61,6 +84,11 @@ export class CharacterModel {
   private frames!: Float64Array;
   private snapshot: CharacterState | null = null;
   private readonly listeners = new Set<(s: CharacterState) => void>();
+  private anim: Animation = createAnimation(24);
+  private sampledCache: SampledAnimation | null = null;
+  private playhead = 0;
+  private playing = false;
+  private onionOn = true;
 
   constructor(preset: TreePresetName = 'humanoid') { this.setPreset(preset); }
 
@@ -75,7 +103,140 @@ export class CharacterModel {
     const fk = forwardKinematics(this.chain, p.home);
     this.goals = fk.effectors.map((e) => ({ effector: e.name, position: [...e.position] }));
     this.pinned = this.goals.map(() => false);
+    this.anim = createAnimation(this.anim.fps);
+    this.sampledCache = null;
+    this.playhead = 0;
+    this.playing = false;
     this.apply();
+  }
+
+  // ---- the timeline (issue 12, item 6) --------------------------------------------------------
+
+  /** Set a key at the playhead (or at frame `frame`) with the pose shown. */
+  setKey(frame = this.playhead, interp?: KeyInterpolation): void {
+    this.anim = addKey(this.anim, frame / this.anim.fps, this.solver.theta, interp);
+    this.sampledCache = null;
+    this.publish();
+  }
+
+  /** Move key i to frame `frame`. Throws a RangeError (another key there, out of range). */
+  moveKey(i: number, frame: number): void {
+    this.anim = moveKey(this.anim, i, frame / this.anim.fps);
+    this.sampledCache = null;
+    this.publish();
+  }
+
+  deleteKey(i: number): void {
+    this.anim = deleteKey(this.anim, i);
+    this.sampledCache = null;
+    this.publish();
+  }
+
+  setInterp(i: number, interp: KeyInterpolation): void {
+    this.anim = setInterp(this.anim, i, interp);
+    this.sampledCache = null;
+    this.publish();
+  }
+
+  /** 24 or 30 fps: the keys keep their times (rounded to the new frames). */
+  setFps(fps: AnimationFps): void {
+    this.anim = setFps(this.anim, fps);
+    this.playhead = Math.round((this.playhead * fps) / (fps === 24 ? 30 : 24));
+    this.sampledCache = null;
+    this.publish();
+  }
+
+  setOnion(on: boolean): void { this.onionOn = !!on; this.publish(); }
+
+  /** Every frame of the animation (cached until the keys change). */
+  sampled(): SampledAnimation {
+    this.sampledCache ??= sampleAnimation(this.chain, this.anim);
+    return this.sampledCache;
+  }
+
+  /**
+   * The playhead to frame `frame`: with keys, the pose is the animation's there (before the first
+   * key the first key's, after the last the last's), and the goals move onto the effectors (the
+   * pins re-pinned at the new pose), so that the IK holds the pose until a goal is dragged.
+   */
+  seek(frame: number): void {
+    if (!Number.isFinite(frame)) throw new RangeError(`seek: the frame must be a finite number (got ${String(frame)})`);
+    this.playhead = Math.max(0, Math.round(frame));
+    if (this.anim.keys.length > 0) {
+      const sm = this.sampled(), k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
+      const f = Math.min(sm.times.length - 1, Math.max(0, this.playhead - k0));
+      this.solver.setTheta(sm.thetas.subarray(f * sm.n, f * sm.n + sm.n));
+      const fk = forwardKinematics(this.chain, this.solver.theta);
+      this.goals = fk.effectors.map((e, i) => (this.pinned[i] ? pinGoal(this.chain, this.solver.theta, e.name) : { effector: e.name, position: [...e.position] }));
+      this.apply();
+    } else this.publish();
+  }
+
+  /** Play (from the playhead; from the first key when at or past the last) or pause. */
+  setPlaying(on: boolean): void {
+    this.playing = !!on && this.anim.keys.length >= 2;
+    if (this.playing) {
+      const last = frameOf(this.anim.fps, this.anim.keys[this.anim.keys.length - 1].t);
+      if (this.playhead >= last) this.seek(frameOf(this.anim.fps, this.anim.keys[0].t));
+    }
+    this.publish();
+  }
+
+  /** Playback: advance to frame `frame` (the page's clock); stops at the last key. */
+  playTo(frame: number): void {
+    if (!this.playing) return;
+    const last = frameOf(this.anim.fps, this.anim.keys[this.anim.keys.length - 1].t);
+    if (frame >= last) { this.playing = false; this.seek(last); return; }
+    if (Math.round(frame) !== this.playhead) this.seek(frame);
+  }
+
+  get isPlaying(): boolean { return this.playing; }
+  get fps(): AnimationFps { return this.anim.fps; }
+  get frame(): number { return this.playhead; }
+
+  /** The animation as JSON (the file format of src/model/animation/animation.ts). */
+  animationJSON(): string { return animationToJSON(this.chain, this.anim); }
+
+  /** θ(t) of every frame as CSV. */
+  animationCSV(): string { return animationToCSV(this.chain, this.sampled()); }
+
+  /** The animation from JSON. Throws AnimationFormatError (naming the field); the old one stays. */
+  loadAnimation(text: string): void {
+    const anim = parseAnimation(this.chain, text);
+    this.anim = anim;
+    this.sampledCache = null;
+    this.playing = false;
+    if (anim.keys.length) this.seek(frameOf(anim.fps, anim.keys[0].t)); else this.publish();
+  }
+
+  /** The animation's link form, or null when it does not fit a link. */
+  animationLink(): string | null { return this.anim.keys.length ? encodeAnimation(this.chain, this.anim) : null; }
+
+  /** The animation from its link form. Throws a LinkError naming `anim`; the old one stays. */
+  loadAnimationLink(value: string): void {
+    const anim = decodeAnimation(this.chain, value);
+    this.anim = anim;
+    this.sampledCache = null;
+    this.playing = false;
+    if (anim.keys.length) this.seek(frameOf(anim.fps, anim.keys[0].t)); else this.publish();
+  }
+
+  private timelineState(): TimelineState {
+    const a = this.anim, fps = a.fps;
+    const keys = a.keys.map((k) => ({ t: k.t, frame: frameOf(fps, k.t), interp: k.interp }));
+    const last = keys.length ? keys[keys.length - 1].frame : 0;
+    const at = keys.findIndex((k) => k.frame === this.playhead);
+    const frames = (theta: readonly number[]) => computeFrames(this.chain, theta, new Float64Array(16 * this.chain.frameCount));
+    // the onion skins: the nearest keys before and after the playhead (not the key at it)
+    let before: Float64Array | null = null, after: Float64Array | null = null;
+    if (this.onionOn) {
+      for (let i = keys.length - 1; i >= 0; i--) if (keys[i].frame < this.playhead) { before = frames(a.keys[i].theta); break; }
+      for (let i = 0; i < keys.length; i++) if (keys[i].frame > this.playhead) { after = frames(a.keys[i].theta); break; }
+    }
+    return {
+      fps, keys, frame: this.playhead, length: Math.max(2 * fps, last + fps, this.playhead + 1), playing: this.playing,
+      keyAtPlayhead: at, onion: { before, after }, onionOn: this.onionOn,
+    };
   }
 
   /** The effector names, in order. */
@@ -168,7 +329,7 @@ export class CharacterModel {
       J: Float64Array.from(this.solver.stackedJacobian), rows: rec.rows,
       rowBlocks: goalNames.map((name, g) => ({ name, rows: this.goals[g].orientation ? 6 : 3 })),
       sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))), kappa: rec.kappa, lambda: rec.lambda,
-      status: rec.status, iteration: rec.iteration, pinsFirst: this.pinsFirst,
+      status: rec.status, iteration: rec.iteration, pinsFirst: this.pinsFirst, timeline: this.timelineState(),
     };
     for (const f of this.listeners) f(this.snapshot);
   }

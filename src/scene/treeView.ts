@@ -54,7 +54,11 @@ export class TreeView {
   /** Joints not drawn (the floating root's). */
   private readonly hidden: number;
 
-  constructor(readonly chain: Chain, theme: Theme) {
+  /**
+   * `ghost`: an onion skin, the tree alone (no goals), translucent in `ghost.color`: a key's pose
+   * next to the pose shown.
+   */
+  constructor(readonly chain: Chain, theme: Theme, ghost: { color: number; opacity: number } | null = null) {
     const n = chain.n, m = chain.effectors.count;
     // marker sizes from the typical link (a character's scale, the sum of its links, is several
     // times its height): the median length of the joints' and effectors' offsets
@@ -69,7 +73,11 @@ export class TreeView {
     const ring = new TorusGeometry(0.88, 0.14, 10, 40);
     const cube = new BoxGeometry(1.3, 1.3, 1.3);
     this.geometries.push(cyl, sphere, ring, cube);
-    const std = (color: number) => { const mat = new MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05 }); this.materials.push(mat); return mat; };
+    const std = (color: number) => {
+      const mat = new MeshStandardMaterial({ color: ghost ? ghost.color : color, roughness: 0.55, metalness: 0.05, ...(ghost ? { transparent: true, opacity: ghost.opacity, depthWrite: false } : {}) });
+      this.materials.push(mat);
+      return mat;
+    };
     const flat = (color: number) => { const mat = new MeshBasicMaterial({ color }); this.materials.push(mat); return mat; };
     const jointMat = std(0xffffff);
     jointMat.vertexColors = true;
@@ -86,6 +94,14 @@ export class TreeView {
     this.base.set(b[12], b[13], b[14]);
     for (let e = 0; e < m; e++) {
       const c = effectorColor(e);
+      if (ghost) {
+        // an onion skin's effectors: small spheres in the skin's colour, no goals
+        const eff = new Mesh(sphere, std(c));
+        eff.scale.setScalar(this.r);
+        this.effectorMeshes.push(eff);
+        this.group.add(eff);
+        continue;
+      }
       const eff = new Mesh(sphere, std(c));
       eff.scale.setScalar(1.5 * this.r);
       eff.name = `effector ${chain.effectors.names[e]}`;

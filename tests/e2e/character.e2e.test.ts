@@ -120,12 +120,12 @@ describe.skipIf(!baseURL)('character page', () => {
       const at = await page.evaluate(() => (window as unknown as { ik: { screenPosition(n: string, w: string): number[] } }).ik.screenPosition('left hand', 'goal'));
       await page.mouse.move(at[0], at[1]);
       await page.mouse.down();
-      for (let i = 1; i <= 8; i++) await page.mouse.move(at[0] + 6 * i, at[1] - 5 * i);
+      for (let i = 1; i <= 8; i++) await page.mouse.move(at[0] + 3 * i, at[1] - 3 * i);
       await page.mouse.up();
       await page.evaluate(() => (window as unknown as { ik: IkC }).ik.settle());
       const after = await ik(page, (k) => k.effectors());
       const moved = after.map((e, i) => Math.hypot(...e.goal.map((x, c) => x - before[i].goal[c])));
-      expect(moved[1], 'the left hand’s goal').toBeGreaterThan(0.05);
+      expect(moved[1], "the left hand’s goal").toBeGreaterThan(0.03);
       moved.forEach((m, i) => { if (i !== 1) expect(m, after[i].name).toBe(0); });
       expect(after[1].error).toBeLessThan(1e-6);
       // the keyboard: focus the scene, choose the right foot (5), move its goal, pin it

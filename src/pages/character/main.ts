@@ -5,7 +5,10 @@
  * exposes the state for DevTools and the end-to-end tests.
  *
  * ?preset=<ytree|doubley|humanoid|luxo> chooses the character (an unknown name: a notice, and
- * the humanoid).
+ * the humanoid); ?anim=… holds its keys (the compact form of src/model/animation/link.ts; a
+ * tampered one: a notice naming it, and no keys). The timeline under the scene sets, moves and
+ * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
+ * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
 import './character.css';
 import { Raycaster, Vector2, Vector3 } from 'three';
@@ -15,7 +18,9 @@ import { Stage } from '../../scene/stage.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { TreeView, effectorColor, typicalLink } from '../../scene/treeView.ts';
 import { webglAvailable } from '../../scene/webgl.ts';
-import { DARK_THEME, cssColor } from '../../theme/palette.ts';
+import { DARK_THEME, OKABE_ITO, cssColor } from '../../theme/palette.ts';
+import { Timeline } from '../../widgets/timeline.ts';
+import { ANIMATION_PARAM, MAX_ANIMATION_LINK_LENGTH } from '../../model/animation/link.ts';
 import type { TreePresetName } from '../../solver/index.ts';
 
 const el = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -37,10 +42,32 @@ if (asked !== null) {
 }
 
 const model = new CharacterModel(initial);
+const animParam = params.get(ANIMATION_PARAM);
+if (animParam !== null) {
+  try { model.loadAnimationLink(animParam); } catch (e) { notice += `The link's keys were not loaded (${e instanceof Error ? e.message : String(e)}): starting with none. `; }
+}
 for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initial, p === initial));
 
 let stage: Stage | null = null;
 let view: TreeView | null = null;
+/** The onion skins: the keys before (blue) and after (vermillion) the playhead. */
+let onionBefore: TreeView | null = null;
+let onionAfter: TreeView | null = null;
+const timeline = new Timeline({
+  setKey: () => model.setKey(),
+  deleteKey: (i) => model.deleteKey(i),
+  moveKey: (i, f) => model.moveKey(i, f),
+  seek: (f) => model.seek(f),
+  play: (on) => { model.setPlaying(on); clock = null; },
+  setFps: (f) => model.setFps(f),
+  setInterp: (i, k) => model.setInterp(i, k),
+  setOnion: (on) => model.setOnion(on),
+  error: (m) => say(m),
+});
+el<HTMLDivElement>('timeline').append(timeline.element);
+/** A message in the status line until the next change (errors that say what to do). */
+let message = '';
+function say(m: string): void { message = m; statusLine.textContent = `${notice}${m}`; }
 let drags: GoalDrag[] = [];
 let dragging = -1;
 /** What the panel last rendered (ik.display(), so the tests can hold the screen against the state). */
@@ -50,12 +77,17 @@ function buildScene(): void {
   drags.forEach((d) => d.dispose());
   drags = [];
   view?.dispose();
+  onionBefore?.dispose();
+  onionAfter?.dispose();
   stage?.dispose();
   const s = model.state(), chain = s.chain;
   stage = new Stage(sceneBox, DARK_THEME, chain.scale);
   stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a tree of ${chain.n} joints with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`);
   view = new TreeView(chain, DARK_THEME);
-  stage.scene.add(view.group);
+  onionBefore = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.skyBlue, opacity: 0.28 });
+  onionAfter = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.vermillion, opacity: 0.28 });
+  onionBefore.group.visible = onionAfter.group.visible = false;
+  stage.scene.add(onionBefore.group, onionAfter.group, view.group);
   frameCharacter(stage, s.frames, chain.frameCount);
   const v = view, st = stage;
   // a press goes to the goal nearest the pointer's ray (goals of a character can be close
@@ -106,7 +138,8 @@ function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   for (let f = 0; f < count; f++) for (let c = 0; c < 3; c++) { const v = frames[16 * f + 12 + c]; lo[c] = Math.min(lo[c], v); hi[c] = Math.max(hi[c], v); }
   const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
-  st.frame(new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2), new Vector3(1.2, -1.6, 0.5), size, 2.2);
+  // room around it: a character steps and hops out of its home box
+  st.frame(new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size), new Vector3(1.2, -1.6, 0.5), size, 3.2);
 }
 
 // clicking an effector (a press and release without a drag) pins or unpins it
@@ -160,7 +193,15 @@ function render(s: CharacterState): void {
   const reached = s.effectors.filter((f) => f.status === 'reached').length;
   const word = s.status === 'running' ? 'Solving' : s.status === 'converged' ? 'Every goal reached' : s.status === 'stalled' ? 'Stalled: no progress' : 'Stopped at the iteration cap';
   shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(1e-7 * Math.min(1, s.chain.scale), { digits: 1 })} m)${s.pinsFirst ? '; pins first (task priority) is on' : ''}.`;
-  statusLine.textContent = notice + shown.status;
+  statusLine.textContent = notice + (message ? `${message} ` : '') + shown.status;
+  message = '';
+  // the timeline and its onion skins
+  const tl = s.timeline;
+  timeline.render(tl);
+  onionBefore!.group.visible = !!tl.onion.before;
+  onionAfter!.group.visible = !!tl.onion.after;
+  if (tl.onion.before) onionBefore!.update(tl.onion.before);
+  if (tl.onion.after) onionAfter!.update(tl.onion.after);
   shown.effectors = s.effectors.map((f) => ({ name: f.name, error: formatNumber(f.error, { digits: 2 }), status: f.status, pinned: f.pinned }));
   shown.effectors.forEach((f, e) => {
     const row = tbody.rows[e];
@@ -192,10 +233,59 @@ el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset()
 pinsFirst.addEventListener('change', () => model.setPinsFirst(pinsFirst.checked));
 
 // the frame loop: a few iterations per frame while the solver runs, then idle
-function frame(): void {
-  for (let i = 0; i < 4 && model.running; i++) model.step();
+let clock: { t0: number; f0: number } | null = null;
+function frame(now: number): void {
+  if (model.isPlaying) {
+    // playback at the animation's frame rate, whatever the display's
+    clock ??= { t0: now, f0: model.frame };
+    model.playTo(clock.f0 + ((now - clock.t0) / 1000) * model.fps);
+  } else {
+    clock = null;
+    for (let i = 0; i < 4 && model.running; i++) model.step();
+  }
   requestAnimationFrame(frame);
 }
+
+// the files: downloads of what the model writes, and a JSON file read back
+function download(name: string, data: BlobPart, type: string): void {
+  const url = URL.createObjectURL(new Blob([data], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+async function exportGLB(): Promise<ArrayBuffer> {
+  const sm = model.sampled();
+  if (sm.times.length === 0) throw new RangeError('Set at least one key first: the .glb holds the keyed animation.');
+  const { exportAnimationGLB } = await import('../../scene/gltf/exportGLB.ts');
+  return exportAnimationGLB(model.state().chain, sm.times, sm.thetas, { name: `${model.state().preset} animation` });
+}
+const fail = (e: unknown) => say(e instanceof Error ? e.message : String(e));
+el<HTMLButtonElement>('btn-glb').addEventListener('click', () => { exportGLB().then((b) => download(`${model.state().preset}.glb`, b, 'model/gltf-binary'), fail); });
+el<HTMLButtonElement>('btn-csv').addEventListener('click', () => {
+  try { if (!model.state().timeline.keys.length) throw new RangeError('Set at least one key first: the CSV holds θ(t) of the keyed animation.'); download(`${model.state().preset}.csv`, model.animationCSV(), 'text/csv'); } catch (e) { fail(e); }
+});
+el<HTMLButtonElement>('btn-save').addEventListener('click', () => download(`${model.state().preset}-animation.json`, model.animationJSON(), 'application/json'));
+el<HTMLInputElement>('file-load').addEventListener('change', async (ev) => {
+  const input = ev.target as HTMLInputElement, file = input.files?.[0];
+  input.value = '';
+  if (!file) return;
+  try { model.loadAnimation(await file.text()); say(`Loaded ${file.name.slice(0, 60)}.`); } catch (e) { say(`${file.name.slice(0, 60)} was not loaded (the keys you had stay): ${e instanceof Error ? e.message : String(e)}`); }
+});
+function linkURL(): string | null {
+  const code = model.animationLink();
+  const u = new URL(location.href);
+  u.search = '';
+  u.searchParams.set('preset', model.state().preset);
+  if (code) u.searchParams.set(ANIMATION_PARAM, code);
+  return code === null && model.state().timeline.keys.length ? null : u.href;
+}
+el<HTMLButtonElement>('btn-link').addEventListener('click', () => {
+  const href = linkURL();
+  if (href === null) { say(`These keys do not fit in a link (over ${MAX_ANIMATION_LINK_LENGTH} characters): use Save JSON instead.`); return; }
+  navigator.clipboard?.writeText(href).then(() => say('Link copied.'), () => say(`Copy this link: ${href}`));
+});
 
 declare global { interface Window { ik: unknown } }
 window.ik = {
@@ -205,6 +295,24 @@ window.ik = {
   pin: (name: string, on = true) => model.pin(name, on),
   setPreset: (p: TreePresetName) => { model.setPreset(p); presetSelect.value = p; },
   setPinsFirst: (on: boolean) => { pinsFirst.checked = !!on; model.setPinsFirst(on); },
+  /** The keys: time (s), frame, in-between. */
+  keys: () => model.state().timeline.keys.map((k) => ({ ...k })),
+  /** A key at time t (s; default the playhead's) with the pose shown. */
+  addKey: (t?: number) => model.setKey(t === undefined ? model.frame : Math.round(t * model.fps)),
+  deleteKey: (i: number) => model.deleteKey(i),
+  moveKey: (i: number, t: number) => model.moveKey(i, Math.round(t * model.fps)),
+  setInterp: (i: number, interp: 'linear' | 'spline' | 'goals') => model.setInterp(i, interp),
+  /** The playhead to time t (s). */
+  seek: (t: number) => model.seek(Math.round(t * model.fps)),
+  play: (on = true) => { model.setPlaying(on); clock = null; },
+  timeline: () => { const t = model.state().timeline; return { fps: t.fps, frame: t.frame, length: t.length, playing: t.playing, keyAtPlayhead: t.keyAtPlayhead, onion: { before: !!t.onion.before, after: !!t.onion.after } }; },
+  /** Every frame: times and θ (frames × n). */
+  sampled: () => { const sm = model.sampled(); return { times: Array.from(sm.times), thetas: Array.from(sm.thetas), n: sm.n, ikError: Array.from(sm.ikError) }; },
+  exportGLTF: () => exportGLB(),
+  animationJSON: () => model.animationJSON(),
+  loadAnimation: (text: string) => model.loadAnimation(text),
+  csv: () => model.animationCSV(),
+  link: () => linkURL(),
   /** Iterate until the solver stops (tests). */
   settle: () => model.settle(),
   state: () => { const s = model.state(); return { preset: s.preset, n: s.chain.n, rows: s.rows, sigma: Array.from(s.sigma), kappa: s.kappa, status: s.status, iteration: s.iteration, theta: Array.from(s.theta), rowBlocks: s.rowBlocks, J: Array.from(s.J) }; },
