@@ -176,7 +176,8 @@ export function stackedJacobianFromFrames(
 // ---------------------------------------------------------------------------------------------
 // Tree presets. They are not in presets.ts's `presets` table on purpose: the playground's chain
 // menu, the URL's preset keys and the end-to-end tests enumerate that table (PRESET_NAMES,
-// FIXED_PRESETS), and the pages and the IK solver do not drive several effectors yet.
+// FIXED_PRESETS), and the playground's serial IKSolver drives one effector: the character page
+// (src/pages/character, with ik/multi.ts's MultiIKSolver) is where the tree presets are posed.
 // ---------------------------------------------------------------------------------------------
 
 const deg = Math.PI / 180;

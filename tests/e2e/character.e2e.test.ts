@@ -58,6 +58,15 @@ describe.skipIf(!baseURL)('character page', () => {
       expect(await page.textContent('#status')).toContain('5 of 5 goals reached');
       expect(await page.$$eval('#sigma li', (l) => l.length)).toBe(15);
       expect(await page.textContent('#jinfo')).toContain('J is 15 × 33');
+      // the J picture: its zeros are J's exact zeros, and each band's zero columns are the joints
+      // that are not the effector's ancestors (from the preset's structure: 6 root joints, then
+      // lumbar, thorax, neck, 6 per arm on the thorax, 6 per leg on the pelvis)
+      const dz = await ik(page, (k) => k.display()) as unknown as { zeros: number; pattern: string };
+      expect(dz.zeros).toBe(st.J.filter((x) => x === 0).length);
+      expect(dz.pattern).toContain('head, 3 rows, 24 of 33 columns zero');
+      expect(dz.pattern).toContain('left hand, 3 rows, 19 of 33 columns zero');
+      expect(dz.pattern).toContain('left foot, 3 rows, 21 of 33 columns zero');
+      expect(await page.getAttribute('.j-pattern', 'aria-label')).toBe(dz.pattern);
       expect(await axeSerious(page)).toEqual([]);
       await screenshot(page, 'character-humanoid-posed');
     });

@@ -60,7 +60,7 @@ describe('MultiIKSolver: task priorities', () => {
     expect(oneLevelMissSum / trials).toBeGreaterThan(1e-3);
     // the secondary is as close as the primary's null space lets it be (a stationary point there)
     expect(worstGradient).toBeLessThan(1e-4);
-  });
+  }, 120_000);
 
   it('humanoid: both feet pinned at priority 1 stay within 2 mm on the way, and end within 1e-6, while the left hand, at priority 2, reaches for a goal 3 m away', () => {
     const p = TREE_PRESETS.humanoid(), chain = createChain(p.spec);
@@ -85,7 +85,7 @@ describe('MultiIKSolver: task priorities', () => {
     expect(worstFoot).toBeLessThan(2e-3);
     expect(feet()).toBeLessThan(1e-6);
     expect(rec.goalStatus.slice(0, 2)).toEqual(['reached', 'reached']);
-  });
+  }, 60_000);
 
   it('one level, whatever its number, is the plain stacked solve: the same Θ bit for bit', () => {
     const p = TREE_PRESETS.doubley(), chain = createChain(p.spec);

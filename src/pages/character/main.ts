@@ -20,6 +20,7 @@ import { TreeView, effectorColor, typicalLink } from '../../scene/treeView.ts';
 import { webglAvailable } from '../../scene/webgl.ts';
 import { DARK_THEME, OKABE_ITO, cssColor } from '../../theme/palette.ts';
 import { Timeline } from '../../widgets/timeline.ts';
+import { JacobianPattern } from '../../widgets/jacobianPattern.ts';
 import { ANIMATION_PARAM, MAX_ANIMATION_LINK_LENGTH } from '../../model/animation/link.ts';
 import type { TreePresetName } from '../../solver/index.ts';
 
@@ -65,13 +66,15 @@ const timeline = new Timeline({
   error: (m) => say(m),
 });
 el<HTMLDivElement>('timeline').append(timeline.element);
+const pattern = new JacobianPattern();
+el<HTMLDivElement>('jpattern').append(pattern.element);
 /** A message in the status line until the next change (errors that say what to do). */
 let message = '';
 function say(m: string): void { message = m; statusLine.textContent = `${notice}${m}`; }
 let drags: GoalDrag[] = [];
 let dragging = -1;
 /** What the panel last rendered (ik.display(), so the tests can hold the screen against the state). */
-const shown = { status: '', kappa: '', sigma: [] as string[], effectors: [] as { name: string; error: string; status: string; pinned: boolean }[] };
+const shown = { status: '', kappa: '', sigma: [] as string[], effectors: [] as { name: string; error: string; status: string; pinned: boolean }[], pattern: '', zeros: 0 };
 
 function buildScene(): void {
   drags.forEach((d) => d.dispose());
@@ -139,7 +142,7 @@ function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
   for (let f = 0; f < count; f++) for (let c = 0; c < 3; c++) { const v = frames[16 * f + 12 + c]; lo[c] = Math.min(lo[c], v); hi[c] = Math.max(hi[c], v); }
   const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
   // room around it: a character steps and hops out of its home box
-  st.frame(new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size), new Vector3(1.2, -1.6, 0.5), size, 3.2);
+  st.frame(new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size), new Vector3(1.2, -1.6, 0.5), size, 2.7);
 }
 
 // clicking an effector (a press and release without a drag) pins or unpins it
@@ -213,6 +216,10 @@ function render(s: CharacterState): void {
   shown.kappa = formatNumber(s.kappa, { digits: 3 });
   jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ = ${formatNumber(s.lambda, { digits: 3 })}.`;
   shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
+  const names = model.effectorNames();
+  pattern.render({ J: s.J, rows: s.rows, n: s.chain.n, blocks: s.rowBlocks.map((b) => ({ ...b, color: cssColor(effectorColor(names.indexOf(b.name))) })) });
+  shown.pattern = pattern.summary;
+  shown.zeros = pattern.zeros;
   const max = k > 0 ? s.sigma[0] : 1;
   sigmaList.replaceChildren(...Array.from(s.sigma, (x, i) => {
     const li = document.createElement('li');

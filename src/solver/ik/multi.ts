@@ -332,13 +332,13 @@ export class MultiIKSolver {
   setGoals(goals: readonly MultiGoal[]): this {
     this.rng[0] = MULTI_RESTART_SEED;
     const chain = this.chain, names = chain.effectors.names;
-    if (!Array.isArray(goals) || goals.length === 0) throw new RangeError(`goals must be a non-empty array of { effector, position, orientation?, weight? } (the chain "${chain.name}" has effectors: ${names.join(', ')})`);
+    if (!Array.isArray(goals) || goals.length === 0) throw new RangeError(`goals must be a non-empty array of { effector, position, orientation?, weight?, priority? } (the chain "${chain.name}" has effectors: ${names.join(', ')})`);
     if (goals.length > chain.effectors.count) throw new RangeError(`goals has ${goals.length} entries; the chain "${chain.name}" has ${chain.effectors.count} effectors (${names.join(', ')})`);
     const seen = new Map<number, number>();
     const K = goals.length;
     const eff = new Int32Array(K), rows = new Int32Array(K), w = new Float64Array(K), pos = new Float64Array(3 * K), quat = new Float64Array(4 * K), prio = new Int32Array(K);
     goals.forEach((g, i) => {
-      if (typeof g !== 'object' || g === null) throw new RangeError(`goals[${i}] must be an object { effector, position, orientation?, weight? }`);
+      if (typeof g !== 'object' || g === null) throw new RangeError(`goals[${i}] must be an object { effector, position, orientation?, weight?, priority? }`);
       const e = typeof g.effector === 'string' ? chain.effectorIndex(g.effector) : -1;
       if (e < 0) throw new RangeError(`goals[${i}].effector: the chain "${chain.name}" has no effector named ${JSON.stringify(String(g.effector))} (it has: ${names.join(', ')})`);
       if (seen.has(e)) throw new RangeError(`goals[${i}].effector: "${g.effector}" already has a goal (goals[${seen.get(e)}]); one goal per effector`);
