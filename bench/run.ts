@@ -16,6 +16,11 @@
  *      (svd() ≥ 2×, svdInto ≥ 3×, solveIK() ≥ 10×, IKSolver ≥ 20× faster).
  *   4. Allocation: bytes allocated in src/solver by setGoal() + step() after warm-up, counted by
  *      V8's sampling heap profiler (the probe of tests/solver/alloc.test.ts).
+ *   5. MultiIKSolver.step() on the humanoid with 5 dragged goals (bench/multi.ts; issue 12, item 3:
+ *      median ≤ 50 µs), against the serial IKSolver's step() on snake(33) and arm7 and the textbook
+ *      step with ml-matrix (pseudoInverse(J)·dX on the same stacked J's), with our step in parts.
+ *
+ * `--only multi` runs section 5 alone (and `--quick` shortens every section).
  */
 import os from 'node:os';
 import { spawnSync } from 'node:child_process';
@@ -25,6 +30,7 @@ import {
   svdInto,
 } from '../src/solver/index.ts';
 import { forwardPositionThree } from './peers/fkThree.ts';
+import { type MultiFigures, type SerialFigures, multiML, multiOurs, printMulti, serialOurs } from './multi.ts';
 
 const quick = process.argv.includes('--quick');
 /** IK timing: per goal, the fastest of this many timed passes (filters out the machine's noise). */
@@ -284,6 +290,8 @@ if (sectionArg >= 0) {
   if (name === 'alloc') await allocationBench();
   else if (name === 'same-process') await sameProcessBench();
   else if (name === 'browser') await (await import('./browser.ts')).browserBench();
+  else if (name === 'multi') process.stdout.write(`${JSON.stringify({ ours: multiOurs(quick), serial: serialOurs(quick) })}\n`);
+  else if (name === 'multi-ml') process.stdout.write(`${JSON.stringify(await multiML(quick))}\n`);
   else {
     const figures = name === 'svd-ours' ? await svdTimes('ours') : name === 'svd-ml' ? await svdTimes('ml')
       : name === 'ik-ours' ? ikOurs() : await ikPeer(name === 'ik-ccik' ? 'ccik' : 'ccd');
@@ -305,6 +313,26 @@ if (sectionArg >= 0) {
     const runs: SVDFigures[] = Array.from({ length: quick ? 1 : PROCESSES }, () => section(name, true));
     return { micros: runs[0].micros.map((_, i) => Math.min(...runs.map((r) => r.micros[i]))), sweeps: runs[0].sweeps };
   };
+  // section 5: per step, the fastest over PROCESSES processes (the ml-matrix peer: the fastest process)
+  const multi = () => {
+    const runs: { ours: MultiFigures[]; serial: SerialFigures[] }[] = Array.from({ length: quick ? 1 : PROCESSES }, () => section('multi', true));
+    const r = runs[0];
+    for (const other of runs.slice(1)) {
+      other.ours.forEach((c, k) => c.micros.forEach((t, i) => { r.ours[k].micros[i] = Math.min(r.ours[k].micros[i], t); }));
+      other.serial.forEach((c, k) => c.micros.forEach((t, i) => { r.serial[k].micros[i] = Math.min(r.serial[k].micros[i], t); }));
+      // the breakdown: the fastest process's parts, part by part
+      const p = r.ours[0].parts!, o = other.ours[0].parts!;
+      p.frames = Math.min(p.frames, o.frames); p.jacobian = Math.min(p.jacobian, o.jacobian); p.svd = Math.min(p.svd, o.svd); p.gains = Math.min(p.gains, o.gains);
+    }
+    const mls: { svd: number; pinvStep: number }[] = Array.from({ length: quick ? 1 : PROCESSES }, () => section('multi-ml', true));
+    printMulti(r.ours, r.serial, { svd: Math.min(...mls.map((x) => x.svd)), pinvStep: Math.min(...mls.map((x) => x.pinvStep)) }, quick ? 1 : PROCESSES);
+  };
+  const only = process.argv.indexOf('--only');
+  if (only >= 0) {
+    if (process.argv[only + 1] !== 'multi') { console.error(`--only: the sections that run alone: multi (got ${process.argv[only + 1]})`); process.exit(2); }
+    multi();
+    process.exit(0);
+  }
   printSVD(svd('svd-ours'), svd('svd-ml'));
   // Each IK solver runs in PROCESSES fresh processes (a whole process sometimes runs 1.5× slower
   // on this machine, whatever it runs); per goal, the fastest time over all of them counts.
@@ -318,4 +346,5 @@ if (sectionArg >= 0) {
   section('same-process', false);
   section('alloc', false);
   section('browser', false);
+  multi();
 }

@@ -15,6 +15,18 @@
  *        pinv: φ_i = 1/σ_i for σ_i > rcond·σ_max, else 0;
  *   5. Θ ← clamp(Θ + dΘ) to the joint limits.
  *
+ * DLS's dΘ by the damped normal equations. With λ > 0, step 4's sum is also
+ *   dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX  (= (Jᵀ J + λ² I)⁻¹ Jᵀ dX, the n × n form, used when m > n),
+ * the lecture's form, and J Jᵀ + λ² I (m × m) is symmetric positive definite with every
+ * eigenvalue ≥ λ²: its Cholesky factorisation is stable while κ(J Jᵀ + λ² I) ≤ (σ_max² + λ²)/λ²
+ * stays moderate. So the step solves it by Cholesky (m³/6 + m²n/2 multiplications, against the
+ * SVD's sweeps) when λ² ≥ CHOLESKY_MIN_DAMPING · tr(J Jᵀ)/m, and by the SVD otherwise (the
+ * pseudoinverse always; DLS with λ faded by error-scaled damping near the goals). This is not the
+ * normal equations that lesson 5 warns of (JᵀJ x = Jᵀ dX, κ squared, undamped): the damping bounds
+ * the conditioning. The two agree to 10⁻¹² relative (tests/solver/multi-cholesky.test.ts). σ and κ
+ * in the record come from the SVD of the step's J, computed when first read (a getter), so that a
+ * page that reads them once a frame pays for one SVD a frame, not one a step.
+ *
  * Stopping rules, tested on the pose before each step (so a record's errors are those of its Θ_before):
  *   converged       ∀g: ‖G_g − E_g‖ < tolerance (default 10⁻⁷·min(1, s))
  *                   and, for a goal with an orientation, angle(q_G, q_E) < MULTI_ORIENTATION_TOLERANCE (10⁻⁸ rad);
@@ -76,6 +88,14 @@ export const MULTI_DEFAULT_MAX_ITERATIONS = 500;
 export const PRIORITY_NULL_CUTOFF = 1e-9;
 /** The highest priority level a goal may have (1 is the highest priority). */
 export const MULTI_MAX_PRIORITY = 8;
+/**
+ * DLS by Cholesky of J Jᵀ + λ² I only when λ² ≥ this × tr(J Jᵀ)/m: then κ(J Jᵀ + λ² I) ≤ about
+ * m/this = 10⁸·m, and the solve keeps at least 6 of the 16 digits of dΘ even at the bound (most
+ * steps are far from it: λ = 0.05·s gives κ of the order of 10³). Below it, the SVD.
+ */
+export const CHOLESKY_MIN_DAMPING = 1e-8;
+/** The record's σ before any step (no J yet). */
+const NO_SIGMA = new Float64Array(0);
 /** SVD warm start (Maciejewski–Klein) only after a joint step smaller than this (as solver.ts). */
 const WARM_START_MAX_STEP = 0.05;
 const WARM = Object.freeze({ warmStart: true });
@@ -227,6 +247,29 @@ export function pinGoal(chain: Chain, theta: ArrayLike<number>, effector: string
   return { effector, position: [f[12], f[13], f[14]], orientation: q, weight };
 }
 
+/**
+ * The solver's record: plain fields, and σ and κ as getters on the prototype that compute the
+ * SVD of the last step's J when first read (a class, so that the fields stay in the object's
+ * fast layout: accessors defined on an object literal turned it into a dictionary, and every
+ * double stored into it then allocated).
+ */
+class LazyRecord implements MultiRecord {
+  iteration = 0;
+  status: MultiStatus = 'running';
+  positionErrors = new Float64Array(0);
+  orientationErrors = new Float64Array(0);
+  goalStatus: GoalStatus[] = [];
+  totalError = Infinity;
+  lambda = 0;
+  dThetaNorm = 0;
+  theta: Float64Array;
+  rows = 0;
+  restarts = 0;
+  constructor(private readonly solver: MultiIKSolver) { this.theta = solver.theta; }
+  get sigma(): Float64Array { return this.solver.recordSigma(); }
+  get kappa(): number { return this.solver.recordKappa(); }
+}
+
 /** Several goals on a tree chain, solved together by DLS (or the pseudoinverse) on the stacked J. */
 export class MultiIKSolver {
   readonly chain: Chain;
@@ -266,6 +309,12 @@ export class MultiIKSolver {
   private readonly dl: Float64Array;
   private readonly Q: Float64Array;
   private readonly gainsL: Float64Array;
+  /** The damped normal equations' matrix (then its Cholesky factor L), min(m, n)² ≤ m_max², and y. */
+  private readonly Anorm: Float64Array;
+  private readonly ynorm: Float64Array;
+  /** Whether ws holds the SVD of the last step's J (else the record's σ are computed when read). */
+  private sigmaFresh = false;
+  private sigmaRows = 0;
   /** Joints held at a limit in this step's task-priority solve (1: held). */
   private readonly locked: Uint8Array;
   /**
@@ -302,13 +351,110 @@ export class MultiIKSolver {
     this.goalRows = new Int32Array(M);
     this.goalPriority = new Int32Array(M);
     this.locked = new Uint8Array(n);
+    [this.Anorm, this.ynorm] = arenaViews([mMax * mMax, mMax]);
     [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([mMax * n, mMax, n, n * n, Math.min(mMax, n)]);
     this.selection = new Int32Array(0);
-    this.record = {
-      iteration: 0, status: 'running', positionErrors: new Float64Array(0), orientationErrors: new Float64Array(0), goalStatus: [],
-      totalError: Infinity, sigma: new Float64Array(0), kappa: Infinity, lambda: 0, dThetaNorm: 0, theta: this.theta, rows: 0,
-      restarts: 0,
-    };
+    this.record = new LazyRecord(this);
+  }
+
+  /** @internal The record's σ of the last step's J (LazyRecord). */
+  recordSigma(): Float64Array { return this.sigmaRows === 0 ? NO_SIGMA : this.freshSigma().S; }
+  /** @internal The record's κ (LazyRecord). */
+  recordKappa(): number { if (this.sigmaRows === 0) return Infinity; this.freshSigma(); return this.scalars[3]; }
+
+  /**
+   * dΘ by the SVD of this step's J (m rows), into this.dTheta, λ in scalars[2]:
+   *   J = U Σ Vᵀ,  dΘ = Σ φ_i v_i u_iᵀ dX,  φ_i = σ_i/(σ_i² + λ²) (dls), 1/σ_i above rcond·σ_max (pinv).
+   * The gains and κ are written out here rather than by dlsGains/pinvGains/conditionNumber: a call
+   * that is not inlined boxes its double arguments and result (one allocation a step).
+   */
+  private svdStep(m: number): void {
+    const o = this.options, sc = this.scalars;
+    const ws = svdInto(this.ws, this.Jbuf, m, this.chain.n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
+    this.sigmaFresh = true;
+    const k = ws.k, S = ws.S, gains = this.gains;
+    // κ = σ_max/σ_min (a store in each branch: a ?: of a double and Infinity allocated a number a step)
+    if (k > 0 && S[k - 1] > 0) sc[3] = S[0] / S[k - 1];
+    else sc[3] = Infinity;
+    const l2 = sc[2] * sc[2], cut = o.rcond * S[0];
+    for (let i = 0; i < k; i++) {
+      const si = S[i];
+      gains[i] = o.method === 'pinv' || l2 === 0 ? (si > cut && si > 0 ? 1 / si : 0) : si / (si * si + l2);
+    }
+    applyGains(this.dTheta, ws, this.dXbuf, gains);
+  }
+
+  /** The SVD of the last step's stacked J (computed now if the step did not need it). */
+  private freshSigma(): SVDWorkspace {
+    if (!this.sigmaFresh) {
+      svdInto(this.ws, this.Jbuf, this.sigmaRows, this.chain.n, COLD);
+      this.sigmaFresh = true;
+      this.scalars[3] = this.ws.k > 0 ? conditionNumber(this.ws.S, this.ws.k) : Infinity;
+    }
+    return this.ws;
+  }
+
+  /**
+   * dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX = (Jᵀ J + λ² I)⁻¹ Jᵀ dX by Cholesky of the smaller of the two, into
+   * this.dTheta (J m × n, dX m: this step's; λ in scalars[2]). Returns false, having written
+   * nothing to dΘ, when λ² < CHOLESKY_MIN_DAMPING · tr/size or a pivot falls
+   * under λ²/2 (rounding: every pivot is ≥ λ² in exact arithmetic): the caller takes the SVD.
+   * Allocation-free.
+   */
+  private choleskySolve(m: number): boolean {
+    const n = this.chain.n, J = this.Jbuf, dX = this.dXbuf, A = this.Anorm, y = this.ynorm, dTheta = this.dTheta;
+    const lambda = this.scalars[2], l2 = lambda * lambda;
+    // the smaller system: wide or square J (m ≤ n), A = J Jᵀ + λ² I (m × m) and dΘ = Jᵀ A⁻¹ dX;
+    // tall J (m > n, pose goals on few joints), A = Jᵀ J + λ² I (n × n) and dΘ = A⁻¹ Jᵀ dX (the same
+    // dΘ; the m × m form would have m − n eigenvalues λ² and lose digits to cancellation in Jᵀ y)
+    const wide = m <= n, p = wide ? m : n;
+    let trace = 0;
+    for (let i = 0; i < p; i++) {
+      for (let k = 0; k <= i; k++) {
+        let sum = 0;
+        if (wide) { const ri = i * n, rk = k * n; for (let j = 0; j < n; j++) sum += J[ri + j] * J[rk + j]; }
+        else for (let r = 0; r < m; r++) sum += J[r * n + i] * J[r * n + k];
+        A[i * p + k] = sum;
+      }
+      trace += A[i * p + i];
+      A[i * p + i] += l2;
+    }
+    if (!(l2 >= CHOLESKY_MIN_DAMPING * (trace / p))) return false;
+    // A = L Lᵀ, L in the lower triangle
+    for (let j = 0; j < p; j++) {
+      let d = A[j * p + j];
+      for (let k = 0; k < j; k++) d -= A[j * p + k] * A[j * p + k];
+      if (!(d >= 0.5 * l2)) return false;
+      const ljj = Math.sqrt(d);
+      A[j * p + j] = ljj;
+      for (let i = j + 1; i < p; i++) {
+        let v = A[i * p + j];
+        for (let k = 0; k < j; k++) v -= A[i * p + k] * A[j * p + k];
+        A[i * p + j] = v / ljj;
+      }
+    }
+    // the right-hand side: dX (wide), or Jᵀ dX (tall), into y
+    if (wide) for (let i = 0; i < m; i++) y[i] = dX[i];
+    else for (let j = 0; j < n; j++) { let v = 0; for (let r = 0; r < m; r++) v += J[r * n + j] * dX[r]; y[j] = v; }
+    // L z = y, then Lᵀ y = z (in place)
+    for (let i = 0; i < p; i++) {
+      let v = y[i];
+      for (let k = 0; k < i; k++) v -= A[i * p + k] * y[k];
+      y[i] = v / A[i * p + i];
+    }
+    for (let i = p - 1; i >= 0; i--) {
+      let v = y[i];
+      for (let k = i + 1; k < p; k++) v -= A[k * p + i] * y[k];
+      y[i] = v / A[i * p + i];
+    }
+    if (!wide) { for (let j = 0; j < n; j++) dTheta[j] = y[j]; return true; }
+    // dΘ = Jᵀ y
+    for (let j = 0; j < n; j++) dTheta[j] = 0;
+    for (let i = 0; i < m; i++) {
+      const yi = y[i], ri = i * n;
+      if (yi !== 0) for (let j = 0; j < n; j++) dTheta[j] += yi * J[ri + j];
+    }
+    return true;
   }
 
   /** The number of goals set. */
@@ -394,6 +540,7 @@ export class MultiIKSolver {
     rec.goalStatus = Array.from({ length: K }, (): GoalStatus => 'not reached');
     rec.rows = m;
     rec.status = 'running';
+    this.sigmaRows = 0; this.sigmaFresh = false;
     this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
     return this;
   }
@@ -487,28 +634,27 @@ export class MultiIKSolver {
       for (let i = 0; i < r * n; i++) J[dst + i] = w * J6[src + i];
       row += r;
     }
-    // J = U Σ Vᵀ (rows 0..m−1 of the workspace)
-    const ws = svdInto(this.ws, J, m, n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
-    const k = ws.k;
-    rec.sigma = ws.S;
-    rec.kappa = conditionNumber(ws.S, k);
-    // dΘ = Σ σ_i/(σ_i²+λ²) v_i u_iᵀ dX   (dls),   dΘ = Σ_{σ_i > rcond σ_max} 1/σ_i v_i u_iᵀ dX   (pinv)
-    const gains = this.gains;
-    if (o.method === 'pinv') { rec.lambda = 0; pinvGains(gains, ws.S, k, o.rcond); }
-    else {
-      // error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep)
-      const lambda = o.errorScaledDamping && dxn < o.maxStep ? o.lambda * Math.sqrt(dxn / o.maxStep) : o.lambda;
-      rec.lambda = lambda;
-      dlsGains(gains, ws.S, k, lambda, o.rcond);
-    }
-    if (this.levels.length > 1) {
+    // the record's σ and κ are of this J (computed when read, unless the SVD below runs)
+    this.sigmaFresh = false;
+    this.sigmaRows = m;
+    // λ in scalars[2] (a double local that may also be the constant 0 is boxed by V8, and so is a
+    // double argument of a call that is not inlined); error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep)
+    if (o.method === 'pinv') sc[2] = 0;
+    else if (o.errorScaledDamping && dxn < o.maxStep) sc[2] = o.lambda * Math.sqrt(dxn / o.maxStep);
+    else sc[2] = o.lambda;
+    rec.lambda = sc[2];
+    const levels = this.levels.length > 1;
+    // one level, DLS: dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX by Cholesky when the damping allows (see the header)
+    const normal = !levels && sc[2] > 0 && this.choleskySolve(m);
+    if (!levels && !normal) this.svdStep(m);
+    if (levels) {
       // the lower levels' cap: halved after a step that raised the total error, else grown back
       // by half up to maxJointStep (an unreachable secondary otherwise circles its best pose at
       // the cap: measured on ytree, the primary then drifts by 10⁻³ m a step)
       this.stepCap = total > this.lastTotal ? Math.max(this.stepCap * 0.5, 1e-6 * o.maxJointStep) : Math.min(o.maxJointStep, this.stepCap * 1.5);
       this.lastTotal = total;
     }
-    const dTheta = this.levels.length > 1 ? this.prioritySolve() : applyGains(this.dTheta, ws, dX, gains);
+    const dTheta = levels ? this.prioritySolve() : this.dTheta;
     // Θ ← clamp(Θ + dΘ)
     const theta = this.theta;
     for (let j = 0; j < n; j++) theta[j] += dTheta[j];
