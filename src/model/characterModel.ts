@@ -9,6 +9,9 @@
  * are met in the null space of the pins (the task-priority solve); off, every goal's rows are in
  * one stacked J, the lecture's method extended.
  *
+ * The iteration is the lecture's DLS with a fixed λ (0.05 × the reach: treeReach) unless the
+ * safeguard error-scaled damping is turned on (setErrorScaledDamping).
+ *
  * The state is one snapshot per change (state()), which the page, its widgets and window.ik
  * read; nothing on screen is computed elsewhere.
  */
@@ -71,6 +74,9 @@ export interface CharacterState {
   status: MultiRecord['status'];
   iteration: number;
   pinsFirst: boolean;
+  /** λ as set (0.05 × treeReach), and whether error-scaled damping is on. */
+  lambdaSet: number;
+  errorScaledDamping: boolean;
   timeline: TimelineState;
 }
 
@@ -89,6 +95,26 @@ export class CharacterModel {
   private playhead = 0;
   private playing = false;
   private onionOn = true;
+  /** The safeguard error-scaled damping (off: the lecture's DLS with a fixed λ). */
+  private errorScaled = false;
+
+  /**
+   * λ = 0.05 × the character's reach, as the playground's 0.05 × a chain's reach: for a tree the
+   * longest path from the base to an effector (the solver's default uses chain.scale, which for a
+   * tree sums every branch: 4.75 m on the humanoid, whose longest path is about 1.3 m).
+   */
+  private solverOptions() { return { restarts: 0, errorScaledDamping: this.errorScaled, lambda: 0.05 * treeReach(this.chain) }; }
+
+  /**
+   * Error-scaled damping, a safeguard beyond the lecture's iteration (off by default):
+   * λ² × min(1, ‖dX‖/maxStep), so that the damping fades near the goals and the last steps
+   * converge fast. The pose and the goals stay.
+   */
+  setErrorScaledDamping(on: boolean): void {
+    this.errorScaled = !!on;
+    this.solver = new MultiIKSolver(this.chain, this.solver.theta, this.solverOptions());
+    this.apply();
+  }
 
   constructor(preset: TreePresetName = 'humanoid') { this.setPreset(preset); }
 
@@ -98,7 +124,7 @@ export class CharacterModel {
     const p = TREE_PRESETS[preset]();
     this.preset = preset;
     this.chain = createChain(p.spec);
-    this.solver = new MultiIKSolver(this.chain, p.home, { restarts: 0 });
+    this.solver = new MultiIKSolver(this.chain, p.home, this.solverOptions());
     this.frames = new Float64Array(16 * this.chain.frameCount);
     const fk = forwardKinematics(this.chain, p.home);
     this.goals = fk.effectors.map((e) => ({ effector: e.name, position: [...e.position] }));
@@ -330,6 +356,7 @@ export class CharacterModel {
       rowBlocks: goalNames.map((name, g) => ({ name, rows: this.goals[g].orientation ? 6 : 3 })),
       sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))), kappa: rec.kappa, lambda: rec.lambda,
       status: rec.status, iteration: rec.iteration, pinsFirst: this.pinsFirst, timeline: this.timelineState(),
+      lambdaSet: this.solver.options.lambda, errorScaledDamping: this.errorScaled,
     };
     for (const f of this.listeners) f(this.snapshot);
   }
@@ -342,4 +369,20 @@ export class CharacterModel {
     const dot = Math.abs(q[0] * fk[0] + q[1] * fk[1] + q[2] * fk[2] + q[3] * fk[3]);
     return 2 * Math.acos(Math.min(1, dot));
   }
+}
+
+/**
+ * The longest path from the base to an effector: Σ ‖offset‖ of the joints on it and of the
+ * effector's own offset (prismatic travel not counted), or chain.scale if that is 0.
+ */
+export function treeReach(chain: Chain): number {
+  const n = chain.n, along = new Float64Array(n);
+  const len = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
+  for (let j = 0; j < n; j++) along[j] = (chain.parents[j] >= 0 ? along[chain.parents[j]] : 0) + len(chain.fixed, 16 * j);
+  let best = 0;
+  for (let e = 0; e < chain.effectors.count; e++) {
+    const p = chain.effectors.parents[e];
+    best = Math.max(best, (p >= 0 ? along[p] : 0) + len(chain.effectors.origins, 16 * e));
+  }
+  return best > 0 ? best : chain.scale;
 }

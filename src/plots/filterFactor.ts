@@ -56,7 +56,8 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     const legend: LegendItem[] = [
       { label: compact ? 'pinv 1/σ' : 'pseudoinverse 1/σ', color: C.pinv, dash: [6, 4] },
       { label: dlsLabel, color: C.dls },
-      { label: 'the arm’s σᵢ', color: C.text, marker: true },
+      // points=…: what the σᵢ are of (default the arm's; the character page: the stacked J's)
+      { label: ctx.options.get('points') ?? 'the arm’s σᵢ', color: C.text, marker: true },
     ];
     // the legend goes above the plot area, in as many rows as it needs: the curves (the dashed
     // 1/σ runs through the top left) never cross it

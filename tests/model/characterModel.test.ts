@@ -4,13 +4,22 @@
  * from forward kinematics and the animation model.
  */
 import { describe, expect, it } from 'vitest';
-import { CharacterModel, CHARACTER_PRESETS } from '../../src/model/characterModel.ts';
+import { CharacterModel, CHARACTER_PRESETS, treeReach } from '../../src/model/characterModel.ts';
 import { forwardKinematics } from '../../src/solver/index.ts';
 import { sampleAnimation } from '../../src/model/animation/animation.ts';
 
 const dist = (a: ArrayLike<number>, b: ArrayLike<number>) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 
 describe('CharacterModel', () => {
+  it('λ is 0.05 × the reach, the longest base-to-effector path: on the humanoid the hand’s, from the preset’s offsets', () => {
+    const m = new CharacterModel('humanoid'), s = m.state();
+    // lumbar 0.1, thorax 0.25, shoulder (0, 0.2, 0.22), elbow 0.3, wrist 0.25, hand 0.08 (tree.ts)
+    const hand = 0.1 + 0.25 + Math.hypot(0.2, 0.22) + 0.3 + 0.25 + 0.08;
+    expect(treeReach(s.chain)).toBeCloseTo(hand, 12);
+    expect(s.lambdaSet).toBeCloseTo(0.05 * hand, 12);
+    expect(s.errorScaledDamping).toBe(false);
+  });
+
   it.each(CHARACTER_PRESETS)('%s: every effector starts with its goal on it, and the state’s frames are the FK of its θ', (preset) => {
     const m = new CharacterModel(preset), s = m.state();
     const fk = forwardKinematics(s.chain, s.theta).effectors;

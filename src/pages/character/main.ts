@@ -18,7 +18,9 @@ import { Stage } from '../../scene/stage.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { TreeView, effectorColor, typicalLink } from '../../scene/treeView.ts';
 import { webglAvailable } from '../../scene/webgl.ts';
-import { DARK_THEME, OKABE_ITO, cssColor } from '../../theme/palette.ts';
+import { DARK_PLOT_COLORS, DARK_THEME, OKABE_ITO, cssColor } from '../../theme/palette.ts';
+import { filterFactorPlot } from '../../plots/filterFactor.ts';
+import type { IKState } from '../../model/ikModel.ts';
 import { Timeline } from '../../widgets/timeline.ts';
 import { JacobianPattern } from '../../widgets/jacobianPattern.ts';
 import { ANIMATION_PARAM, MAX_ANIMATION_LINK_LENGTH } from '../../model/animation/link.ts';
@@ -66,6 +68,26 @@ const timeline = new Timeline({
   error: (m) => say(m),
 });
 el<HTMLDivElement>('timeline').append(timeline.element);
+// the filter-factor plot of both other pages, fed the stacked J's σ and λ: it reads the state's
+// method, λ (set and used), safeguards, σ and status, which this adapter gives it
+const filterListeners = new Set<() => void>();
+filterFactorPlot({
+  el: el<HTMLDivElement>('filter'), options: new Map([['height', '190'], ['hz', '15'], ['points', 'the stacked J’s σᵢ']]), figure: null,
+  source: {
+    state: () => {
+      const s = model.state();
+      return {
+        method: 'dls', lambda: s.lambdaSet, safeguards: s.errorScaledDamping ? ['error-scaled-damping'] : [], lastStep: null,
+        record: { sigma: s.sigma, lambda: s.lambda }, status: s.status,
+      } as unknown as IKState;
+    },
+    subscribe: (cb) => { filterListeners.add(cb); return () => filterListeners.delete(cb); },
+  },
+  colors: DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
+});
+model.subscribe(() => filterListeners.forEach((f) => f()));
+const errorScaled = el<HTMLInputElement>('error-scaled');
+errorScaled.addEventListener('change', () => model.setErrorScaledDamping(errorScaled.checked));
 const pattern = new JacobianPattern();
 el<HTMLDivElement>('jpattern').append(pattern.element);
 /** A message in the status line until the next change (errors that say what to do). */
@@ -195,7 +217,8 @@ function render(s: CharacterState): void {
   s.effectors.forEach((f, e) => { view!.setGoal(e, f.goal); view!.setPinned(e, f.pinned); });
   const reached = s.effectors.filter((f) => f.status === 'reached').length;
   const word = s.status === 'running' ? 'Solving' : s.status === 'converged' ? 'Every goal reached' : s.status === 'stalled' ? 'Stalled: no progress' : 'Stopped at the iteration cap';
-  shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(1e-7 * Math.min(1, s.chain.scale), { digits: 1 })} m)${s.pinsFirst ? '; pins first (task priority) is on' : ''}.`;
+  const on = [s.pinsFirst ? 'pins first (task priority)' : '', s.errorScaledDamping ? 'error-scaled damping' : ''].filter(Boolean);
+  shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(1e-7 * Math.min(1, s.chain.scale), { digits: 1 })} m). ${on.length ? `Safeguards on: ${on.join(', ')}.` : 'The lecture’s DLS, fixed λ, no safeguards.'}`;
   statusLine.textContent = notice + (message ? `${message} ` : '') + shown.status;
   message = '';
   // the timeline and its onion skins
@@ -214,7 +237,9 @@ function render(s: CharacterState): void {
   });
   const k = s.sigma.length;
   shown.kappa = formatNumber(s.kappa, { digits: 3 });
-  jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ = ${formatNumber(s.lambda, { digits: 3 })}.`;
+  // λ: the last step's (error-scaled, it is smaller than the λ set), or the λ set when no step ran
+  const lam = s.status === 'running' ? s.lambda : s.lambdaSet;
+  jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ ${s.status === 'running' && s.errorScaledDamping ? 'used' : 'set'} = ${formatNumber(lam, { digits: 3 })}.`;
   shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
   const names = model.effectorNames();
   pattern.render({ J: s.J, rows: s.rows, n: s.chain.n, blocks: s.rowBlocks.map((b) => ({ ...b, color: cssColor(effectorColor(names.indexOf(b.name))) })) });
@@ -302,6 +327,7 @@ window.ik = {
   pin: (name: string, on = true) => model.pin(name, on),
   setPreset: (p: TreePresetName) => { model.setPreset(p); presetSelect.value = p; },
   setPinsFirst: (on: boolean) => { pinsFirst.checked = !!on; model.setPinsFirst(on); },
+  setErrorScaledDamping: (on: boolean) => { errorScaled.checked = !!on; model.setErrorScaledDamping(on); },
   /** The keys: time (s), frame, in-between. */
   keys: () => model.state().timeline.keys.map((k) => ({ ...k })),
   /** A key at time t (s; default the playhead's) with the pose shown. */
