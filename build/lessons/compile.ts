@@ -332,7 +332,7 @@ function renderFigure(ctx: Ctx, d: Directive): string {
   uniqueId(ctx, id, d.line);
   ctx.figures.set(id, model);
   const cfg = model.config;
-  if (cfg.controls.has('play') && !cfg.path && !cfg.keys) throw new LessonError(ctx.file, d.line, 'controls=play needs a path=… or keys=… to play');
+  if (cfg.controls.has('play') && !cfg.path && !cfg.keys && !cfg.controls.has('setkey')) throw new LessonError(ctx.file, d.line, 'controls=play needs a path=…, keys=… or controls=setkey to play');
   const caption = renderMarkdown(ctx, d.body.join('\n'), d.line + 1);
   return `<figure class="ik-figure" id="figure-${escapeHtml(id)}" data-figure="${escapeHtml(id)}"${dataAttrs(d.opts)} style="--figure-height:${cfg.height}px">
 <div class="figure-stage"><p class="figure-placeholder">The interactive figure starts when it scrolls into view.</p></div>
@@ -405,6 +405,7 @@ function renderExercise(ctx: Ctx, d: Directive): string {
   const model = figureRef(ctx, d);
   if (kind === 'predict' && d.opts.get('run') === 'play' && !model?.config.path && !model?.config.keys) throw new LessonError(ctx.file, d.line, 'run=play needs a figure with a path=… or keys=…');
   if (d.opts.get('check') === 'lambda-path' && !model?.config.path) throw new LessonError(ctx.file, d.line, 'check=lambda-path needs a figure with a path=…');
+  if (d.opts.get('check') === 'keys-set' && !model?.config.controls.has('setkey')) throw new LessonError(ctx.file, d.line, 'check=keys-set counts the keys set with Set key, so it needs a figure with controls=setkey');
   const question: string[] = [], parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] };
   const choices: { correct: boolean; text: string; feedback: string; line: number }[] = [];
   d.body.forEach((line, k) => {

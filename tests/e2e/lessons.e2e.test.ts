@@ -21,6 +21,8 @@ interface FigureApi {
   setGoal(g: number[]): void;
   setTheta(t: number[]): void;
   setLambda(l: number): void;
+  keysSet(): number[][];
+  toScreen(p: number[]): { x: number; y: number } | null;
   run(a: string): Promise<void>;
   status(): string;
   framesDrawn(): number;
@@ -119,6 +121,40 @@ async function meetTask(page: Page, id: string): Promise<string> {
       const slider = page.locator(`#figure-${fig} .selfmotion-slider input`);
       await slider.focus();
       for (let i = 0; i < Math.ceil(value / 0.01) + 10 && !(await done()); i++) await page.keyboard.press('ArrowRight');
+      break;
+    }
+    case 'keys-set': {
+      // as a student does it: drag the goal with the mouse to a new place, let the IK pose the
+      // lamp, press Set key; again, until enough keys count
+      const value = Number(await ex.getAttribute('data-opt-value'));
+      const figure = page.locator(`#figure-${fig}`);
+      await figure.scrollIntoViewIfNeeded();
+      await page.waitForFunction((f) => (window as unknown as LessonWindow).lesson.figures[f].framesDrawn() > 0, fig, { timeout: 30_000 });
+      const api = <T>(code: string, arg?: unknown) => page.evaluate(({ f, c, a }) => new Function('F', 'a', c)((window as unknown as LessonWindow).lesson.figures[f], a), { f: fig, c: code, a: arg }) as Promise<T>;
+      // the shade's new places: up and back over the base, up in front, low in front (the lamp's x–z plane)
+      const targets = [[0.15, 0, 0.9], [0.62, 0, 0.62], [0.35, 0, 0.3], [0.45, 0, 0.85]];
+      for (let i = 0; i < targets.length && !(await done()); i++) {
+        const goal = await api<number[]>('return Array.from(F.state().goal)');
+        const from = (await api<{ x: number; y: number } | null>('return F.toScreen(a)', goal))!;
+        const to = (await api<{ x: number; y: number } | null>('return F.toScreen(a)', targets[i]))!;
+        expect(from, 'the figure has a scene to drag in').not.toBeNull();
+        await page.mouse.move(from.x, from.y);
+        await page.mouse.down();
+        await page.mouse.move(to.x, to.y, { steps: 12 });
+        await page.mouse.up();
+        const moved = await api<number[]>('return Array.from(F.state().goal)');
+        expect(Math.hypot(...moved.map((v, c) => v - goal[c])), `drag ${i + 1} moved the goal`).toBeGreaterThan(0.1);
+        // the IK poses the lamp (live), then Set key
+        await page.waitForFunction((f) => { const F = (window as unknown as LessonWindow).lesson.figures[f]; return F.status() !== 'running' || F.state().record.positionError < 1e-4; }, fig, { timeout: 20_000 });
+        await figure.locator('.figure-setkey').click();
+        expect(await figure.locator('.figure-keys').textContent()).toBe(`${i + 1} key${i ? 's' : ''} set`);
+      }
+      expect((await api<number[][]>('return F.keysSet()')).length).toBeGreaterThanOrEqual(value);
+      // and the keys play: the in-betweens end on the last key set
+      await api<void>('return F.run("play")');
+      const last = await api<number[][]>('return F.keysSet()');
+      const theta = await api<number[]>('return Array.from(F.state().theta)');
+      theta.forEach((t, j) => expect(t).toBeCloseTo(last[last.length - 1][j], 6));
       break;
     }
     case 'lambda-path':
@@ -283,6 +319,28 @@ describe.skipIf(!baseURL)('lessons', () => {
       // not a speed test
     }, 180_000);
   }
+
+  it('lesson 12: Play in-betweens the same keys three ways, and each trail is drawn to the last key', async () => {
+    await withPage(`${baseURL}lessons/12-posing-luxo.html`, async ({ page }) => {
+      await openLesson(page, '12-posing-luxo');
+      for (const id of ['lin', 'cr', 'ik', 'sway']) {
+        await page.locator(`#figure-${id}`).scrollIntoViewIfNeeded();
+        await page.waitForFunction((f) => (window as unknown as LessonWindow).lesson.figures[f].framesDrawn() > 0, id, { timeout: 30_000 });
+        await nextFrames(page, 2);
+        const before = pixelStats(await canvasImage(page, `#figure-${id} canvas`)).fraction;
+        await page.locator(`#figure-${id} .figure-play`).click();
+        // 24 frames a second: the in-betweens take one or two seconds
+        await page.waitForFunction((f) => {
+          const F = (window as unknown as LessonWindow).lesson.figures[f];
+          const t = F.state().theta, key = [[0, 0.5, 0.3, -0.3], [0, 0.5, 0, 0]][f === 'sway' ? 1 : 0];
+          return key.every((v, j) => Math.abs(t[j] - v) < 1e-9);
+        }, id, { timeout: 20_000 });
+        await nextFrames(page, 3);
+        const after = pixelStats(await canvasImage(page, `#figure-${id} canvas`, `lesson-12-posing-luxo-played-${id}`)).fraction;
+        expect(after, `figure ${id}: the trail adds ink`).toBeGreaterThan(before);
+      }
+    });
+  });
 
   it('"Open in the playground" carries a figure\'s chain, pose, goal, method, λ and safeguards to the playground', async () => {
     const l = lessons.find((x) => x.figures.length > 0)!;

@@ -136,6 +136,18 @@ const recompute: Record<string, () => number> = {
     const sigma = 0.3, lambda = 0.1, e = 1;
     return e - sigma * (sigma / (sigma ** 2 + lambda ** 2)) * e;
   },
+  // lesson 12: the stiff lamp swaying on its base hinge from θ₂ = −0.5 to 0.5: the shade at the
+  // middle frame (θ₂ = 0, the angles' midpoint) from the chord between its key positions, by the
+  // test's own FK; and the circle's sagitta r(1 − cos ½Δ) it must equal
+  '12-posing-luxo/sag': () => {
+    const chain = createChain(presetByKey('lamp').spec);
+    const tip = (t2: number) => position(referenceFK(chain, [0, t2, 0, 0]).end);
+    const a = tip(-0.5), b = tip(0.5), m = tip(0);
+    const ab = sub(b, a), am = sub(m, a), u = am.reduce((x, v, i) => x + v * ab[i], 0) / norm(ab) ** 2;
+    const d = norm(am.map((v, i) => v - u * ab[i]));
+    expect(d).toBeCloseTo(Math.hypot(0.9, 0.18) * (1 - Math.cos(0.5)), 12);
+    return d;
+  },
   // lesson 9: dim null J = n − rank for arm7's three linear rows; (I − J⁺J)₁₁ for J = [1 1 1]
   '09-redundancy/arm7-null': () => { const d = nullity('arm7', 3, 9001); expect(new Set(d).size).toBe(1); return d[0]; },
   // planar3 with joint 2 held: the two columns left, rank 2 at random poses, null space 2 − 2

@@ -7,12 +7,15 @@ import type { FigureOptions } from './figure.ts';
 import { formatNumber, formatTick } from '../format.ts';
 import { parseNumberOption, type TaskCheck } from './schema.ts';
 import type { IKState } from '../ikModel.ts';
+import { keysApart } from './keys.ts';
 
 /** What a check reads of a figure. */
 export interface CheckedFigure {
   readonly config: FigureOptions;
   state(): IKState;
   lambda(): number;
+  /** The keys set with Set key (controls=setkey), oldest first. */
+  keysSet?(): readonly (readonly number[])[];
 }
 
 export interface CheckResult { met: boolean; detail: string }
@@ -66,6 +69,16 @@ export function runCheck(check: TaskCheck, opts: ReadonlyMap<string, string>, fi
       return {
         met: moved > value && still,
         detail: `The joints have moved ‖Θ − Θ₀‖ = ${f(moved)} rad from the start (the task asks for more than ${t(value)}), and the hand is ${f(off)} from where it started${still ? '' : ': it has to stay put'}.`,
+      };
+    }
+    case 'keys-set': {
+      // at least `value` keys set whose tips are more than `apart` apart: posing, not pressing Set key N times
+      const keys = fig.keysSet?.() ?? [], apart = parseNumberOption(opts.get('apart') ?? 'NaN');
+      const counted = keysApart(fig.config.chain, keys, apart).length;
+      const unit = (k: number) => `${k} key${k === 1 ? '' : 's'}`;
+      return {
+        met: counted >= value,
+        detail: `${keys.length === 0 ? 'No keys set yet' : `You have set ${unit(keys.length)}, and ${counted === keys.length ? (counted === 1 ? 'it counts' : 'all count') : `${counted} count`}`} (a key counts when its tip is more than ${t(apart)} from every counted key's tip). The task asks for ${value} that count.`,
       };
     }
     case 'lambda-path': {

@@ -27,6 +27,12 @@
  *   path-max-miss (where=all|reachable|unreachable)   one replay of the figure's path (method=,
  *                                                   lambda=), as its path plots replay it;
  *   sweeps, sweep-offness (sweep=K)                 the one-sided Jacobi SVD of the task J;
+ *   keys-max-offline, keys-path-length,
+ *   keys-velocity-jump (interp=)                    the figure's keys, in-betweened by its interp (or
+ *                                                   interp=linear|spline|goals): the tip's largest distance
+ *                                                   from the straight line between its two keys' tips,
+ *                                                   the length of the tip's path, and the largest change
+ *                                                   of the joints' velocity from a frame to the next (rad/s);
  *   step-miss (alpha=A)                             the step-error plot at α = A (default 1): one
  *                                                   step dX = α(G − E) from the pose reached, and its
  *                                                   linearization error ‖f(Θ + dΘ) − (E + dX)‖.
@@ -38,7 +44,7 @@ import { type IKMethod, IK_METHODS, NULL_SPACE_OBJECTIVES, type NullSpaceObjecti
 import { computeFrames } from '../../solver/kinematics.ts';
 import { outOfReach } from '../../solver/task.ts';
 import { stepErrorCurve, sweepData } from '../plotData.ts';
-import { inbetweens } from '../keyframes.ts';
+import { FIGURE_INTERPOLATIONS, type FigureInterpolation, keyStats } from './keys.ts';
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
@@ -53,9 +59,9 @@ export class ClaimError extends Error {
 
 export const CLAIM_METRICS = [
   'presses', 'iterations', 'path-peak-dtheta', 'path-peak-index', 'path-median-dtheta', 'path-max-track', 'path-samples',
-  'path-max-miss', 'path-drift', 'keys-max-offline', 'sweeps', 'sweep-offness', 'step-miss',
+  'path-max-miss', 'path-drift', 'keys-max-offline', 'keys-path-length', 'keys-velocity-jump', 'sweeps', 'sweep-offness', 'step-miss',
 ] as const;
-const CLAIM_OPTIONS = ['figure', 'theta', 'goal', 'lambda', 'method', 'maxstep', 'safeguards', 'steps', 'run', 'tol', 'scale', 'until', 'where', 'sweep', 'alpha', 'weight', 'nullspace', 'laps'] as const;
+const CLAIM_OPTIONS = ['figure', 'theta', 'goal', 'lambda', 'method', 'maxstep', 'safeguards', 'steps', 'run', 'tol', 'scale', 'until', 'where', 'sweep', 'alpha', 'weight', 'nullspace', 'laps', 'interp'] as const;
 const MAX_PRESSES = 1000;
 
 export interface Claim {
@@ -227,20 +233,16 @@ export function evaluateClaim(c: Claim, figureConfig: FigureOptions): { value: n
       what.push(`(${where} samples)`);
     }
     what.push(`along the path, ${method ?? config.method}${(method ?? config.method) === 'dls' ? ` at λ = ${lambda ?? config.lambda}` : ''}`);
-  } else if (c.metric === 'keys-max-offline') {
-    // how far the tip strays from the straight line between the keys' tips, over the in-betweens
+  } else if (c.metric.startsWith('keys-')) {
+    // the tip over the in-betweens of the figure's keys (by its interp, or interp=): how far it
+    // strays from the straight line between the tips of the two keys it lies between, and how far it travels
     const k = config.keys;
-    if (!k) throw new ClaimError(`keys-max-offline needs a figure with keys=… (${config.id} has none)`);
-    const n = config.chain.n, f = new Float64Array(16 * (n + 1)), e = 16 * n + 12;
-    const tip = (th: ArrayLike<number>) => { computeFrames(config.chain, th, f); return [f[e], f[e + 1], f[e + 2]]; };
-    const frames = inbetweens(k.poses, k.interp, k.frames);
-    let worst = 0;
-    for (let seg = 0; seg + 1 < k.poses.length; seg++) {
-      const a = tip(k.poses[seg]), b = tip(k.poses[seg + 1]);
-      for (let i = seg * k.frames; i <= (seg + 1) * k.frames; i++) worst = Math.max(worst, distanceToSegment(tip(frames[i]), a, b));
-    }
-    value = worst;
-    what.push(`${k.interp} in-betweens`);
+    if (!k) throw new ClaimError(`${c.metric} needs a figure with keys=… (${config.id} has none)`);
+    const interp = (o.get('interp') ?? k.interp) as FigureInterpolation;
+    if (!(FIGURE_INTERPOLATIONS as readonly string[]).includes(interp)) throw new ClaimError(`interp=${interp}: one of ${FIGURE_INTERPOLATIONS.join(', ')}`);
+    const st = keyStats(config.chain, k.poses, interp, k.frames);
+    value = c.metric === 'keys-max-offline' ? st.maxOffline : c.metric === 'keys-path-length' ? st.pathLength : st.velocityJump;
+    what.push(`${interp} in-betweens`);
   } else if (c.metric === 'step-miss') {
     // as the step-error plot draws it (src/plots/stepError.ts), at one α
     const alpha = numbers(o.get('alpha') ?? '1', 'alpha')[0];
@@ -264,14 +266,6 @@ export function evaluateClaim(c: Claim, figureConfig: FigureOptions): { value: n
   }
   const scale = o.has('scale') ? numbers(o.get('scale')!, 'scale')[0] : 1;
   return { value: value * scale, what: what.join(', ') };
-}
-
-/** The distance from p to the segment ab (3D). */
-function distanceToSegment(p: number[], a: number[], b: number[]): number {
-  const ab = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], ap = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
-  const len2 = ab[0] ** 2 + ab[1] ** 2 + ab[2] ** 2;
-  const t = len2 > 0 ? Math.min(1, Math.max(0, (ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2)) : 0;
-  return Math.hypot(ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2]);
 }
 
 /** Whether the solver's value rounds to the written number (or is within tol=). */

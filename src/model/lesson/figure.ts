@@ -13,9 +13,9 @@ import type { Quat, Vec3 } from '../../solver/types.ts';
 import { describeSettings } from '../describe.ts';
 import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';
-import type { Interpolation } from '../keyframes.ts';
 import type { CompareSetting, Mode } from '../options.ts';
 import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parseNumberOption, parsePath, validateOptions } from './schema.ts';
+import { type FigureInterpolation, keysApart } from './keys.ts';
 
 export type SolveMode = 'live' | 'step' | 'off';
 /** A figure's height in CSS pixels when the lesson does not say. */
@@ -52,7 +52,10 @@ export interface FigureOptions {
   /** The null-space task and the angular rows' weight: what `nullspace`, `nullgain`, `home` and `weight` set. */
   readonly extras: SolverExtras;
   /** Keyframe poses (the first is the start pose), their interpolation and the frames per segment, or null. */
-  readonly keys: { readonly poses: readonly (readonly number[])[]; readonly interp: Interpolation; readonly frames: number } | null;
+  readonly keys: { readonly poses: readonly (readonly number[])[]; readonly interp: FigureInterpolation; readonly frames: number } | null;
+  /** How the keys (keys= and those set with Set key) are in-betweened, and the frames per segment. */
+  readonly interp: FigureInterpolation;
+  readonly frames: number;
 }
 
 /** An error in a figure's options; `message` names the option. */
@@ -109,14 +112,18 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     ...(nullSpace !== 'off' ? { nullSpace, nullSpaceTarget: Array.from(home), ...(opts.has('nullgain') ? { nullSpaceGain: parseNumberOption(opts.get('nullgain')!) } : {}) } : {}),
     ...(opts.has('weight') ? { orientationWeight: parseNumberOption(opts.get('weight')!) } : {}),
   };
+  const list = <T extends string>(k: string) => new Set((opts.get(k) ?? '').split(',').map((x) => x.trim()).filter(Boolean) as T[]);
+  const controls = list<FigureControl>('controls');
+  const interp = (opts.get('interp') ?? 'linear') as FigureInterpolation;
+  const frames = opts.has('frames') ? parseNumberOption(opts.get('frames')!) : DEFAULT_KEY_FRAMES;
   let keys: FigureOptions['keys'] = null;
+  if (controls.has('setkey') && opts.has('path')) throw new FigureOptionError('figure option controls=setkey: Set key records keyframes, and a figure plays either its keys or a path= (a goal path), not both');
   if (opts.has('keys')) {
     if (opts.has('path')) throw new FigureOptionError('figure option keys: a figure plays either keys= (in-betweens of poses) or path= (a goal path), not both');
     const poses = opts.get('keys')!.split(';').map((q) => q.split(',').map(parseNumberOption));
     if (poses[0].length !== chain.n) throw new FigureOptionError(`figure option keys: ${preset} has ${chain.n} joints, so each key needs ${chain.n} numbers (got ${poses[0].length})`);
-    keys = { poses: [Array.from(theta0), ...poses], interp: (opts.get('interp') ?? 'linear') as Interpolation, frames: opts.has('frames') ? parseNumberOption(opts.get('frames')!) : DEFAULT_KEY_FRAMES };
-  } else if (opts.has('interp') || opts.has('frames')) throw new FigureOptionError(`figure option ${opts.has('interp') ? 'interp' : 'frames'}: it sets how keys= are in-betweened, so it needs keys=…`);
-  const list = <T extends string>(k: string) => new Set((opts.get(k) ?? '').split(',').map((x) => x.trim()).filter(Boolean) as T[]);
+    keys = { poses: [Array.from(theta0), ...poses], interp, frames };
+  } else if ((opts.has('interp') || opts.has('frames') || controls.has('interp')) && !controls.has('setkey')) throw new FigureOptionError(`figure option ${opts.has('interp') ? 'interp' : opts.has('frames') ? 'frames' : 'controls=interp'}: it sets how keys are in-betweened, so it needs keys=… or controls=setkey`);
   const maxStepOpt = opts.get('maxstep');
   return {
     id: opts.get('id')!,
@@ -126,7 +133,7 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     goal0,
     solve,
     drag: opts.has('drag') ? opts.get('drag') === 'true' : solve !== 'off',
-    controls: list<FigureControl>('controls'),
+    controls,
     overlays: list<FigureOverlay>('overlays'),
     method: (opts.get('method') ?? 'dls') as IKMethod,
     lambda: opts.has('lambda') ? parseNumberOption(opts.get('lambda')!) : 0.05 * chain.scale,
@@ -138,6 +145,8 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     orientation,
     extras,
     keys,
+    interp,
+    frames,
   };
 }
 
@@ -173,6 +182,8 @@ export interface FigureHandle {
   lambda(): number;
   /** The method now (the figure's method menu may change it). */
   method(): IKMethod;
+  /** The keys set with Set key so far (controls=setkey), oldest first. */
+  keysSet?(): readonly (readonly number[])[];
 }
 
 /**
@@ -190,8 +201,33 @@ export class Figure implements FigureHandle {
     this.model = figureModel(config);
   }
 
+  /** The keys set with Set key (controls=setkey), oldest first. */
+  private readonly setKeys: number[][] = [];
+  private readonly keyListeners = new Set<() => void>();
+
   state(): IKState { return this.model.state(); }
-  subscribe(cb: () => void): () => void { return this.model.subscribe(cb); }
+  /** Called after every change of the model, and of the keys set. */
+  subscribe(cb: () => void): () => void {
+    const off = this.model.subscribe(cb);
+    this.keyListeners.add(cb);
+    return () => { off(); this.keyListeners.delete(cb); };
+  }
+  /** Set key: append the current Θ to the keys. */
+  setKey(): void {
+    this.setKeys.push(Array.from(this.model.state().theta));
+    for (const cb of [...this.keyListeners]) cb();
+  }
+  /** Forget the keys set (Reset). */
+  clearKeys(): void {
+    if (!this.setKeys.length) return;
+    this.setKeys.length = 0;
+    for (const cb of [...this.keyListeners]) cb();
+  }
+  keysSet(): readonly (readonly number[])[] { return this.setKeys; }
+  /** Every key the figure plays: its keys= (the start pose first), then the keys set, oldest first. */
+  allKeys(): readonly (readonly number[])[] { return [...(this.config.keys?.poses ?? []), ...this.setKeys]; }
+  /** check=keys-set: which of the keys set count, for tips more than `apart` apart (keys.ts keysApart). */
+  keysApart(apart: number): number[] { return keysApart(this.chain, this.setKeys, apart); }
   setTheta(theta: ArrayLike<number>): void { this.model.setTheta(theta); }
   setGoal(goal: ArrayLike<number>): void { this.model.setGoal(goal); }
   setLambda(lambda: number): void { this.model.setLambda(lambda); }
@@ -214,11 +250,12 @@ export class Figure implements FigureHandle {
 
 /** The line under a figure: its method, λ and safeguards, and the compare arm's method. */
 export function figureSettingsText(s: IKState, o: FigureOptions): string {
-  if (o.solve === 'off') {
-    const k = o.keys;
-    const keys = k ? ` Play shows the in-betweens of its ${k.poses.length} keys: ${k.frames} frames from each key to the next, by ${k.interp === 'linear' ? 'linear' : 'Catmull–Rom spline'} interpolation of the joint angles, at 24 frames a second.` : '';
-    return `No IK runs here: the pose is set by the joint angles.${keys}`;
-  }
+  const k = o.keys;
+  const by = o.interp === 'goals' ? 'moving the tip’s goal along the straight line between the keys’ tips, with IK (damped least squares) solving every frame'
+    : `${o.interp === 'linear' ? 'linear' : 'Catmull–Rom spline'} interpolation of the joint angles`;
+  const keys = k ? ` Play shows the in-betweens of its ${k.poses.length} keys: ${k.frames} frames from each key to the next, by ${by}, at 24 frames a second.`
+    : o.controls.has('setkey') ? ` Set key keeps the pose shown as a key; Play shows the in-betweens of the keys set: ${o.frames} frames from each key to the next, by ${by}, at 24 frames a second.` : '';
+  if (o.solve === 'off') return `${k && o.interp === 'goals' ? 'No goal to drag here: the keys are set by their joint angles.' : 'No IK runs here: the pose is set by the joint angles.'}${keys}`;
   const main = describeSettings({ method: s.method, lambda: s.lambda, safeguards: s.safeguards });
   const ghost = s.ghost ? ` The dashed (compare) arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.` : '';
   const step = o.maxStep !== undefined ? ` Steps of at most ‖dX‖ = ${formatNumber(o.maxStep, { digits: 3 })}.` : '';
@@ -229,7 +266,7 @@ export function figureSettingsText(s: IKState, o: FigureOptions): string {
   const orient = o.orientation ? ` The goal has an orientation (${x.orientationWeight !== undefined ? `angular rows weighted by w = ${formatNumber(x.orientationWeight, { digits: 3 })}` : 'rows unweighted'}).` : '';
   // "Runs the pseudoinverse", "Runs damped least squares"
   const article = s.method === 'pinv' || s.method === 'transpose' ? 'the ' : '';
-  return `Runs ${article}${main}.${step}${orient}${nullSpace}${ghost}`;
+  return `Runs ${article}${main}.${step}${orient}${nullSpace}${ghost}${keys}`;
 }
 
 export { PATH_SPACING, pathSamples } from '../goalPath.ts';

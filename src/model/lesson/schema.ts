@@ -11,13 +11,13 @@
  */
 import { IK_METHODS, NULL_SPACE_OBJECTIVES, SAFEGUARDS } from '../../solver/ik/index.ts';
 import { PRESET_KEY_HELP, parsePresetKey } from '../../solver/presets.ts';
-import { INTERPOLATIONS } from '../keyframes.ts';
+import { FIGURE_INTERPOLATIONS } from './keys.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
 export type DirectiveName = (typeof DIRECTIVE_NAMES)[number];
 
 export const SOLVE_MODES = ['live', 'step', 'off'] as const;
-export const FIGURE_CONTROLS = ['sliders', 'lambda', 'method', 'step', 'play', 'reset', 'selfmotion'] as const;
+export const FIGURE_CONTROLS = ['sliders', 'lambda', 'method', 'step', 'play', 'reset', 'selfmotion', 'setkey', 'interp'] as const;
 export const FIGURE_OVERLAYS = ['frames', 'columns', 'ellipsoid', 'singular', 'trail', 'dx', 'goal'] as const;
 export const PLOT_KINDS = [
   'filter-factor', 'step-error', 'atlas', 'sweeps', 'svd-accuracy', 'lambda-tradeoff', 'path-compare', 'two-link', 'sigma-theta',
@@ -41,8 +41,11 @@ export type ExerciseKind = (typeof EXERCISE_KINDS)[number];
  * - lambda-path maxdtheta=A maxtrack=B: replaying the figure's path with DLS at the figure's λ,
  *   every ‖dΘ‖ stays below A and every ‖J dΘ − dX‖ below B
  * - self-motion value=V: ‖Θ − Θ₀‖ > V while the hand stays at the figure's start goal
+ * - keys-set value=N apart=D: at least N of the keys set with Set key (controls=setkey) have
+ *   tips more than D apart (keys.ts keysApart: in the order set, each counted key's tip more
+ *   than D from every counted one's)
  */
-export const TASK_CHECKS = ['kappa-above', 'sigma-min-below', 'error-below', 'unreachable', 'lambda-path', 'self-motion'] as const;
+export const TASK_CHECKS = ['kappa-above', 'sigma-min-below', 'error-below', 'unreachable', 'lambda-path', 'self-motion', 'keys-set'] as const;
 export type TaskCheck = (typeof TASK_CHECKS)[number];
 /** What "Run" does in a predict exercise. */
 export const PREDICT_RUNS = ['solve', 'play', 'step'] as const;
@@ -89,7 +92,7 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     nullgain: { type: { type: 'number', min: 0, max: 10 }, doc: 'the gain k of the null-space task per iteration (default 0.5)' },
     home: { type: { type: 'numbers', min: -100, max: 100 }, doc: 'the home pose of nullspace=home, one number per joint (default: the start pose)' },
     keys: { type: { type: 'poses' }, doc: 'the keyframe poses after the start pose (the first key), θ;θ;… in rad, one number per joint each: play shows the in-betweens' },
-    interp: { type: { type: 'enum', values: INTERPOLATIONS }, doc: 'how keys= are in-betweened: linear (default) or spline (Catmull–Rom) in the joint angles' },
+    interp: { type: { type: 'enum', values: FIGURE_INTERPOLATIONS }, doc: 'how the keys are in-betweened: linear (default) or spline (Catmull–Rom) in the joint angles, or goals (the tip along straight lines, IK every frame)' },
     frames: { type: { type: 'number', min: 2, max: 240, integer: true }, doc: 'in-betweens per key segment, played at 24 a second (default 24)' },
   },
   plot: {
@@ -112,6 +115,7 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     value: { type: { type: 'number' }, doc: 'task: the threshold of the check' },
     maxdtheta: { type: { type: 'number', min: 0 }, doc: 'task lambda-path: bound on ‖dΘ‖ per iteration' },
     maxtrack: { type: { type: 'number', min: 0 }, doc: 'task lambda-path: bound on ‖J dΘ − dX‖' },
+    apart: { type: { type: 'number', min: 0 }, doc: 'task keys-set: how far apart (a length) the tips of the counted keys must be' },
     run: { type: { type: 'enum', values: PREDICT_RUNS }, doc: 'predict: what Run does to the figure' },
   },
 };
@@ -130,6 +134,7 @@ export const CHECK_REQUIRES: Record<TaskCheck, readonly string[]> = {
   unreachable: [],
   'lambda-path': ['maxdtheta', 'maxtrack'],
   'self-motion': ['value'],
+  'keys-set': ['value', 'apart'],
 };
 
 /** Parse `a=1 b="x y" c` into a map; throws with the offending text. */

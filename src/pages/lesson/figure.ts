@@ -13,7 +13,7 @@ import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';
 import { figurePathSetup } from '../../model/lesson/checks.ts';
 import { Figure, type FigureOptions, figureSettingsText, pathSamples } from '../../model/lesson/figure.ts';
-import { inbetweens } from '../../model/keyframes.ts';
+import { FIGURE_INTERPOLATIONS, type FigureInterpolation, keyInbetweens, tipOf } from '../../model/lesson/keys.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
 import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
@@ -40,6 +40,8 @@ const KEY_RATE = 24;
 /** The self-motion slider walks up to this joint-space arc length (rad) either way, in steps of SELF_MOTION_STEP. */
 const SELF_MOTION_RANGE = 3;
 const SELF_MOTION_STEP = 0.01;
+/** The In-betweens menu (controls=interp). */
+const INTERP_NAMES: Record<FigureInterpolation, string> = { linear: 'linear angles', spline: 'Catmull–Rom angles', goals: 'goals, IK every frame' };
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
@@ -61,6 +63,12 @@ export class LessonFigure implements ExerciseFigure {
   private lambdaInput: HTMLInputElement | null = null;
   private lambdaOut: HTMLOutputElement | null = null;
   private methodSelect: HTMLSelectElement | null = null;
+  /** controls=setkey: how many keys are set, and Play (off until there are two keys). */
+  private keysOut: HTMLOutputElement | null = null;
+  private playButton: HTMLButtonElement | null = null;
+  /** How Play in-betweens the keys: the figure's interp, or the In-betweens menu's choice (controls=interp). */
+  private interp: FigureInterpolation;
+  private interpSelect: HTMLSelectElement | null = null;
   /** The self-motion slider: its last value, its readout, and the null direction walked last. */
   private selfMotion: { input: HTMLInputElement; out: HTMLOutputElement; last: number; direction: Float64Array | null } | null = null;
   private statusEl: HTMLElement;
@@ -75,13 +83,15 @@ export class LessonFigure implements ExerciseFigure {
 
   constructor(readonly element: HTMLElement, readonly options: FigureOptions, private readonly reducedMotion: boolean) {
     this.figure = new Figure(options);
+    this.interp = options.interp;
     this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
     this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
     this.statusEl = el('p', 'figure-status');
     // which method and which safeguards run, from the options themselves (it cannot drift)
     this.settingsEl = element.querySelector<HTMLElement>('.figure-settings') ?? el('p', 'figure-settings');
     this.buildControls();
-    this.model.subscribe(() => { this.syncControls(); this.wake(); });
+    // the model's changes, and the keys set (Set key, Reset)
+    this.figure.subscribe(() => { this.syncControls(); this.wake(); });
   }
 
   // ------------------------------------------------------------ FigureHandle (for widgets)
@@ -97,6 +107,11 @@ export class LessonFigure implements ExerciseFigure {
   method() { return this.figure.method(); }
   status() { return this.figure.status(); }
   setLambda(l: number): void { this.figure.setLambda(l); }
+  /** Set key (controls=setkey): the pose shown becomes the next key. */
+  setKey(): void { this.figure.setKey(); }
+  keysSet(): readonly (readonly number[])[] { return this.figure.keysSet(); }
+  /** Client coordinates of a world point in the figure's scene, or null while it has none. */
+  toScreen(p: ArrayLike<number>): { x: number; y: number } | null { return this.scene?.toScreen(p) ?? null; }
 
   /** Predict exercises: do `action` and resolve when it is over. */
   run(action: 'solve' | 'play' | 'step'): Promise<void> {
@@ -118,7 +133,7 @@ export class LessonFigure implements ExerciseFigure {
    * path uses (the path plots and checks replay the same): what plays is what they replay.
    */
   play(): Promise<void> {
-    if (this.config.keys) return this.playKeys();
+    if (this.config.keys || this.config.controls.has('setkey')) return this.playKeys();
     const samples = pathSamples(this.config, this.chain);
     if (!samples.length) return Promise.resolve();
     this.playing = null; this.solving = null;
@@ -129,14 +144,24 @@ export class LessonFigure implements ExerciseFigure {
     return this.animate(samples, PLAY_RATE, (g) => { this.model.setGoal(g); this.model.step(1); this.scene?.pushTrail(); });
   }
 
-  /** The keys' in-betweens (keyframes.ts), one pose per frame at KEY_RATE frames a second, from the first key. */
+  /**
+   * The keys' in-betweens (keys.ts: by the figure's interp; keys= and the keys set with Set key),
+   * one pose per frame at KEY_RATE frames a second, from the first key. A figure that shows its
+   * goal keeps it on the tip, so that the IK has nothing to undo when the in-betweens end.
+   */
   private playKeys(): Promise<void> {
-    const k = this.config.keys!;
-    const frames = inbetweens(k.poses, k.interp, k.frames);
+    const keys = this.figure.allKeys();
     this.playing = null; this.solving = null;
+    if (keys.length < 2) return Promise.resolve();
+    const frames = keyInbetweens(this.chain, keys, this.interp, this.config.frames);
     this.figure.reset();
     this.scene?.clearTrail();
-    return this.animate(frames, KEY_RATE, (th) => { this.model.setTheta(th); this.scene?.pushTrail(); });
+    const goal = this.state().goal !== null;
+    return this.animate(frames, KEY_RATE, (th) => {
+      this.model.setTheta(th);
+      if (goal) this.model.setGoal(tipOf(this.chain, th));
+      this.scene?.pushTrail();
+    });
   }
 
   /** Apply each sample in turn, `rate` a second (all at once with reduced motion or off screen). */
@@ -160,7 +185,9 @@ export class LessonFigure implements ExerciseFigure {
   reset(): void {
     this.playing = null; this.solving = null;
     if (this.selfMotion) { this.selfMotion.input.value = '0'; this.selfMotion.last = 0; this.selfMotion.direction = null; }
+    this.interp = this.options.interp;
     this.figure.reset();
+    this.figure.clearKeys();
     this.scene?.clearTrail();
     this.wake();
   }
@@ -218,6 +245,16 @@ export class LessonFigure implements ExerciseFigure {
       row.append(label);
       this.methodSelect = sel;
     }
+    if (c.has('interp')) {
+      const label = el('label', 'method-select interp-select', 'In-betweens ');
+      const sel = el('select', '');
+      for (const m of FIGURE_INTERPOLATIONS) { const o = el('option', '', INTERP_NAMES[m]); o.value = m; sel.append(o); }
+      sel.value = this.interp;
+      sel.addEventListener('change', () => { this.interp = sel.value as FigureInterpolation; this.syncControls(); });
+      label.append(sel);
+      row.append(label);
+      this.interpSelect = sel;
+    }
     const btn = (text: string, f: () => void, cls: string) => {
       const b = el('button', cls, text); b.type = 'button'; b.addEventListener('click', f); row.append(b);
       // the figure's image leaves the buttons out
@@ -226,7 +263,13 @@ export class LessonFigure implements ExerciseFigure {
     };
     if (c.has('step') || this.options.solve === 'step') btn('Step', () => this.stepOnce(), 'figure-step');
     if (c.has('play') && this.config.path) btn('Play the path', () => void this.play(), 'figure-play');
-    if (c.has('play') && this.config.keys) btn('Play the in-betweens', () => void this.play(), 'figure-play');
+    if (c.has('setkey')) {
+      btn('Set key', () => { this.setKey(); this.wake(); }, 'figure-setkey').title = 'Keep the pose shown as the next keyframe';
+      this.keysOut = el('output', 'figure-keys');
+      this.keysOut.dataset.snapshot = 'skip';
+      row.append(this.keysOut);
+    }
+    if (c.has('play') && (this.config.keys || c.has('setkey'))) this.playButton = btn('Play the in-betweens', () => void this.play(), 'figure-play');
     btn('Reset', () => this.reset(), 'figure-reset');
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
@@ -279,7 +322,17 @@ export class LessonFigure implements ExerciseFigure {
     if (this.lambdaOut) this.lambdaOut.textContent = formatLive(s.lambda, 3);
     if (this.lambdaInput && document.activeElement !== this.lambdaInput) this.lambdaInput.value = String(sliderFromLambda(s.lambda, this.chain));
     if (this.methodSelect && this.methodSelect.value !== s.method) this.methodSelect.value = s.method;
-    this.settingsEl.textContent = figureSettingsText(s, this.options);
+    if (this.keysOut) {
+      const k = this.figure.keysSet().length;
+      this.keysOut.textContent = k === 0 ? 'no keys set' : `${k} key${k === 1 ? '' : 's'} set`;
+    }
+    if (this.playButton && this.options.controls.has('setkey')) {
+      const few = this.figure.allKeys().length < 2;
+      this.playButton.disabled = few;
+      this.playButton.title = few ? 'Set at least two keys first' : '';
+    }
+    this.settingsEl.textContent = figureSettingsText(s, this.interp === this.options.interp ? this.options : { ...this.options, interp: this.interp });
+    if (this.interpSelect && this.interpSelect.value !== this.interp) this.interpSelect.value = this.interp;
     this.openLink.href = `../index.html?${this.playgroundQuery()}`;
     const r = s.record;
     let words = '';

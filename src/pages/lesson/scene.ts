@@ -4,6 +4,7 @@
  * ghost, the overlays and goal dragging. It draws the figure's IK state (the ghost is the
  * state's compare arm); it holds no state of its own beyond the trail.
  */
+import { Vector3 } from 'three';
 import { Stage, WebGLUnavailableError } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
@@ -112,6 +113,9 @@ export class LessonScene {
     this.view.pushTrail();
   }
   clearTrail(): void { this.view.clearTrail(); }
+
+  /** Client (CSS pixel) coordinates of a world point, as the camera shows it (the tests drag the goal there). */
+  toScreen(p: ArrayLike<number>): { x: number; y: number } { return this.stage.toScreen(new Vector3(p[0], p[1], p[2])); }
 
   /** The scene's canvas (Save image finds it among the figure's elements). */
   get canvas(): HTMLCanvasElement { return this.stage.renderer.domElement; }

@@ -288,7 +288,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     box.append(label);
     if (!Number.isNaN(answer)) box.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`);
     appendRightChoices(box);
-    if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}. `);
+    if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}${opt('apart') ? ` keys, their tips more than ${opt('apart')} apart` : ''}. `);
     for (const s of solutions) { s.hidden = false; box.append(s); }
     for (const c of choices) if (isRight(c)) c.closest('label')?.classList.add('is-answer');
     section.append(box);
