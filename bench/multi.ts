@@ -22,6 +22,7 @@
  * the stacked J (stackedJacobianFromFrames, pose rows of the goals' effectors), the SVD (svdInto,
  * warm-started as the step does), and gains + dΘ (dlsGains, applyGains).
  */
+import { timePerCall } from './timing.ts';
 import {
   IKSolver, MultiIKSolver, SVDWorkspace, TREE_PRESETS, applyGains, computeFrames, createChain, dlsGains, effectorIndices,
   forwardKinematics, pinGoal, presets, stackedJacobianFromFrames, svdInto,
@@ -91,18 +92,6 @@ export interface MultiFigures {
   parts?: { frames: number; jacobian: number; svd: number; gains: number; sweeps: number };
 }
 
-/** µs per call of f over 0..count−1, repeated for at least ms milliseconds. */
-function timePerCall(f: (i: number) => void, count: number, ms: number): number {
-  let calls = 0;
-  const t0 = performance.now();
-  let t = t0;
-  while (t - t0 < ms) {
-    for (let i = 0; i < count; i++) f(i);
-    calls += count;
-    t = performance.now();
-  }
-  return ((t - t0) * 1000) / calls;
-}
 
 /** Per step of the drag, the fastest of TIMED_PASSES passes (µs), after WARM_PASSES untimed ones. */
 function timeDrag(reset: () => void, drag: (t: number) => void, step: () => void, steps: number): number[] {

@@ -22,6 +22,7 @@
  *
  * `--only multi` runs section 5 alone (and `--quick` shortens every section).
  */
+import { timePerCall } from './timing.ts';
 import os from 'node:os';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
@@ -48,18 +49,6 @@ function quantile(xs: ArrayLike<number>, q: number): number {
 }
 const fmt = (x: number, d = 1) => x.toFixed(d).padStart(8);
 
-/** µs per call of f over the inputs, repeated for at least `ms` milliseconds. */
-function timePerCall(f: (i: number) => void, count: number, ms: number): number {
-  let calls = 0;
-  const t0 = performance.now();
-  let t = t0;
-  while (t - t0 < ms) {
-    for (let i = 0; i < count; i++) f(i);
-    calls += count;
-    t = performance.now();
-  }
-  return ((t - t0) * 1000) / calls;
-}
 
 /** The SVD cases: the Jacobians the solver factors, and uniform random matrices (seed 2026). */
 function svdCases(): [string, number, number, Float64Array[]][] {

@@ -227,20 +227,16 @@ export class CharacterModel {
   animationCSV(): string { return animationToCSV(this.chain, this.sampled()); }
 
   /** The animation from JSON. Throws AnimationFormatError (naming the field); the old one stays. */
-  loadAnimation(text: string): void {
-    const anim = parseAnimation(this.chain, text);
-    this.anim = anim;
-    this.sampledCache = null;
-    this.playing = false;
-    if (anim.keys.length) this.seek(frameOf(anim.fps, anim.keys[0].t)); else this.publish();
-  }
+  loadAnimation(text: string): void { this.useAnimation(parseAnimation(this.chain, text)); }
 
   /** The animation's link form, or null when it does not fit a link. */
   animationLink(): string | null { return this.anim.keys.length ? encodeAnimation(this.chain, this.anim) : null; }
 
   /** The animation from its link form. Throws a LinkError naming `anim`; the old one stays. */
-  loadAnimationLink(value: string): void {
-    const anim = decodeAnimation(this.chain, value);
+  loadAnimationLink(value: string): void { this.useAnimation(decodeAnimation(this.chain, value)); }
+
+  /** A loaded animation replaces the keys; the playhead goes to its first key. */
+  private useAnimation(anim: Animation): void {
     this.anim = anim;
     this.sampledCache = null;
     this.playing = false;
