@@ -77,6 +77,9 @@ export interface CharacterState {
   /** λ as set (0.05 × treeReach), and whether error-scaled damping is on. */
   lambdaSet: number;
   errorScaledDamping: boolean;
+  /** A goal is reached when ‖G − E‖ < tolerance (m) and, pinned, its angle < orientationTolerance (rad). */
+  tolerance: number;
+  orientationTolerance: number;
   timeline: TimelineState;
 }
 
@@ -95,6 +98,8 @@ export class CharacterModel {
   private playhead = 0;
   private playing = false;
   private onionOn = true;
+  /** Whether the pose shown is the animation's at the playhead (a seek), not one posed since. */
+  private fromAnimation = false;
   /** The safeguard error-scaled damping (off: the lecture's DLS with a fixed λ). */
   private errorScaled = false;
 
@@ -146,30 +151,29 @@ export class CharacterModel {
   }
 
   /** Move key i to frame `frame`. Throws a RangeError (another key there, out of range). */
-  moveKey(i: number, frame: number): void {
-    this.anim = moveKey(this.anim, i, frame / this.anim.fps);
-    this.sampledCache = null;
-    this.publish();
-  }
+  moveKey(i: number, frame: number): void { this.edited(moveKey(this.anim, i, frame / this.anim.fps)); }
 
-  deleteKey(i: number): void {
-    this.anim = deleteKey(this.anim, i);
-    this.sampledCache = null;
-    this.publish();
-  }
+  deleteKey(i: number): void { this.edited(deleteKey(this.anim, i)); }
 
-  setInterp(i: number, interp: KeyInterpolation): void {
-    this.anim = setInterp(this.anim, i, interp);
-    this.sampledCache = null;
-    this.publish();
-  }
+  setInterp(i: number, interp: KeyInterpolation): void { this.edited(setInterp(this.anim, i, interp)); }
 
-  /** 24 or 30 fps: the keys keep their times (rounded to the new frames). */
+  /** 24 or 30 fps: the keys keep their times (rounded to the new frames), and so does the playhead. */
   setFps(fps: AnimationFps): void {
-    this.anim = setFps(this.anim, fps);
-    this.playhead = Math.round((this.playhead * fps) / (fps === 24 ? 30 : 24));
+    const old = this.anim.fps;
+    const anim = setFps(this.anim, fps);
+    this.playhead = Math.round((this.playhead * fps) / old);
+    this.edited(anim);
+  }
+
+  /**
+   * The keys changed: the in-betweens are sampled again, playback stops with fewer than two keys,
+   * and a pose that was the animation's at the playhead is the new animation's there.
+   */
+  private edited(anim: Animation): void {
+    this.anim = anim;
     this.sampledCache = null;
-    this.publish();
+    if (anim.keys.length < 2) this.playing = false;
+    if (this.fromAnimation && anim.keys.length > 0) this.seek(this.playhead); else this.publish();
   }
 
   setOnion(on: boolean): void { this.onionOn = !!on; this.publish(); }
@@ -195,6 +199,7 @@ export class CharacterModel {
       const fk = forwardKinematics(this.chain, this.solver.theta);
       this.goals = fk.effectors.map((e, i) => (this.pinned[i] ? pinGoal(this.chain, this.solver.theta, e.name) : { effector: e.name, position: [...e.position] }));
       this.apply();
+      this.fromAnimation = true;
     } else this.publish();
   }
 
@@ -210,7 +215,7 @@ export class CharacterModel {
 
   /** Playback: advance to frame `frame` (the page's clock); stops at the last key. */
   playTo(frame: number): void {
-    if (!this.playing) return;
+    if (!this.playing || this.anim.keys.length < 2) { this.playing = false; return; }
     const last = frameOf(this.anim.fps, this.anim.keys[this.anim.keys.length - 1].t);
     if (frame >= last) { this.playing = false; this.seek(last); return; }
     if (Math.round(frame) !== this.playhead) this.seek(frame);
@@ -273,6 +278,7 @@ export class CharacterModel {
   /** Move effector `name`'s goal to p (a drag). A pinned goal is unpinned first. */
   setGoal(name: string, p: ArrayLike<number>): void {
     const e = this.index(name);
+    this.fromAnimation = false;
     if (!(p && p.length === 3 && [0, 1, 2].every((c) => typeof p[c] === 'number' && Number.isFinite(p[c])))) {
       throw new RangeError(`setGoal: the goal of "${name}" must be three finite numbers [x, y, z]`);
     }
@@ -286,6 +292,7 @@ export class CharacterModel {
   /** Pin (the goal at the effector's current pose) or unpin (a free position goal where it is). */
   pin(name: string, on: boolean): void {
     const e = this.index(name);
+    this.fromAnimation = false;
     this.pinned[e] = !!on;
     this.goals[e] = on ? pinGoal(this.chain, this.solver.theta, name) : { effector: name, position: Array.from(this.goals[e].position) };
     this.apply();
@@ -310,10 +317,20 @@ export class CharacterModel {
   }
 
   /** One iteration; returns whether the pose moved. */
-  step(): boolean {
-    const rec = this.solver.step();
-    const moved = rec.dThetaNorm > 0;
-    if (moved || this.snapshot?.status !== rec.status) this.publish();
+  step(): boolean { return this.stepFrame(1); }
+
+  /**
+   * Up to `count` iterations (while the solver runs), then one snapshot: a page steps several
+   * times a frame and draws once. Returns whether the pose moved.
+   */
+  stepFrame(count: number): boolean {
+    let moved = false, status = this.solver.record.status;
+    for (let i = 0; i < count && this.solver.record.status === 'running'; i++) {
+      const rec = this.solver.step();
+      if (rec.dThetaNorm > 0) moved = true;
+      status = rec.status;
+    }
+    if (moved || this.snapshot?.status !== status) { this.fromAnimation = false; this.publish(); }
     return moved;
   }
 
@@ -330,19 +347,18 @@ export class CharacterModel {
   state(): CharacterState { return this.snapshot!; }
 
   private publish(): void {
-    const chain = this.chain, n = chain.n, rec = this.solver.record;
+    const chain = this.chain, n = chain.n;
+    // the errors, statuses, J and σ of the pose shown (a step's record holds the pose before it)
+    const rec = this.solver.evaluate();
     computeFrames(chain, this.solver.theta, this.frames);
+    // goals are set in effector order: goal g is effector g
     const effectors: EffectorState[] = chain.effectors.names.map((name, e) => {
       const o = 16 * (n + e);
       const position: [number, number, number] = [this.frames[o + 12], this.frames[o + 13], this.frames[o + 14]];
       const goal = this.goals[e].position as number[];
-      const error = Math.hypot(goal[0] - position[0], goal[1] - position[1], goal[2] - position[2]);
-      // the record's errors are those of the pose before the last step; these are of the pose shown
-      const angle = this.pinned[e] ? this.angleTo(e) : 0;
-      const tol = this.solver.options.tolerance;
       return {
-        name, position, goal: [goal[0], goal[1], goal[2]], pinned: this.pinned[e], error, angle,
-        status: error < tol && angle < this.solver.options.orientationTolerance ? 'reached' : 'not reached',
+        name, position, goal: [goal[0], goal[1], goal[2]], pinned: this.pinned[e],
+        error: rec.positionErrors[e], angle: rec.orientationErrors[e], status: rec.goalStatus[e],
       };
     });
     const goalNames = this.solver.goalEffectors();
@@ -353,18 +369,11 @@ export class CharacterModel {
       sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))), kappa: rec.kappa, lambda: rec.lambda,
       status: rec.status, iteration: rec.iteration, pinsFirst: this.pinsFirst, timeline: this.timelineState(),
       lambdaSet: this.solver.options.lambda, errorScaledDamping: this.errorScaled,
+      tolerance: this.solver.options.tolerance, orientationTolerance: this.solver.options.orientationTolerance,
     };
     for (const f of this.listeners) f(this.snapshot);
   }
 
-  /** The angle between a pinned goal's orientation and the effector's, at the pose shown (rad). */
-  private angleTo(e: number): number {
-    const q = this.goals[e].orientation;
-    if (!q) return 0;
-    const fk = forwardKinematics(this.chain, this.solver.theta).effectors[e].orientation;
-    const dot = Math.abs(q[0] * fk[0] + q[1] * fk[1] + q[2] * fk[2] + q[3] * fk[3]);
-    return 2 * Math.acos(Math.min(1, dot));
-  }
 }
 
 /**

@@ -42,8 +42,9 @@ export {
   type Safeguard, type SafeguardInfo, type StallCause, type StopTest,
 } from './ik/index.ts';
 export {
-  MultiIKSolver, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS, MULTI_DEFAULT_RESTARTS,
-  type MultiGoal, type MultiIKOptions, type MultiMethod, type MultiRecord, type MultiStatus, type GoalStatus, type ResolvedMultiIKOptions,
+  MultiIKSolver, solveMultiIK, pinGoal, MULTI_ORIENTATION_TOLERANCE, MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE, MULTI_DEFAULT_MAX_ITERATIONS, MULTI_DEFAULT_RESTARTS,
+  MULTI_MAX_PRIORITY, MULTI_PRIORITY_MAX_JOINT_STEP, PRIORITY_NULL_CUTOFF, CHOLESKY_MIN_DAMPING,
+  type MultiGoal, type MultiIKOptions, type MultiMethod, type MultiRecord, type MultiResult, type MultiStatus, type GoalStatus, type ResolvedMultiIKOptions,
 } from './ik/index.ts';
 export {
   taskRows, taskSelection, taskJacobian, taskPoint, reachBounds, outOfReach, distanceFromAnchor,

@@ -65,8 +65,8 @@ export class Timeline {
     onionLabel.append(this.onion, ' Onion skins');
     const interpLabel = document.createElement('label');
     interpLabel.append('From this key: ', this.interp);
+    // (not a live region: during playback it changes every frame; the playhead's aria-valuetext says it)
     this.readout.className = 'timeline-readout';
-    this.readout.setAttribute('aria-live', 'polite');
     bar.append(this.setKeyBtn, this.deleteBtn, this.playBtn, this.fps, interpLabel, onionLabel, this.readout);
     const track = document.createElement('div');
     track.className = 'timeline-track';
@@ -79,7 +79,10 @@ export class Timeline {
     el.append(bar, track);
 
     this.setKeyBtn.addEventListener('click', () => this.cb.setKey());
-    this.deleteBtn.addEventListener('click', () => { const s = this.state; if (s && s.keyAtPlayhead >= 0) this.cb.deleteKey(s.keyAtPlayhead); });
+    this.deleteBtn.addEventListener('click', () => {
+      const s = this.state;
+      if (s && s.keyAtPlayhead >= 0) { this.cb.deleteKey(s.keyAtPlayhead); this.range.focus(); }
+    });
     this.playBtn.addEventListener('click', () => this.cb.play(!this.state?.playing));
     this.fps.addEventListener('change', () => this.cb.setFps(Number(this.fps.value) as AnimationFps));
     this.interp.addEventListener('change', () => { const i = this.selectedKey(); if (i >= 0) this.cb.setInterp(i, this.interp.value as KeyInterpolation); });
@@ -118,18 +121,24 @@ export class Timeline {
     const sig = s.keys.map((k) => `${k.frame}:${k.interp}`).join(',') + `/${s.length}/${s.keyAtPlayhead}`;
     if (this.markers.dataset.sig === sig) return;
     this.markers.dataset.sig = sig;
+    // the keyboard stays on the key it was on (a rebuild would drop the focus to the page)
+    const focused = this.markers.contains(document.activeElement) ? Number((document.activeElement as HTMLElement).dataset.key) : -1;
+    const focusFrame = focused >= 0 && this.focusFrame !== null ? this.focusFrame : null;
     this.markers.replaceChildren(...s.keys.map((k, i) => {
       const b = document.createElement('button');
       b.type = 'button';
+      b.dataset.key = String(i);
       b.className = `timeline-key${i === s.keyAtPlayhead ? ' current' : ''}`;
+      b.addEventListener('focus', () => { this.focusFrame = k.frame; });
       b.style.left = `${(100 * k.frame) / Math.max(1, s.length - 1)}%`;
       b.setAttribute('aria-label', `Key ${i + 1} at frame ${k.frame} (${k.t.toFixed(2)} s), ${INTERP_LABELS[k.interp]} to the next; Alt+arrows move it, Delete deletes it`);
       b.addEventListener('click', () => { if (!this.drag?.moved) this.cb.seek(k.frame); });
       b.addEventListener('keydown', (e) => {
-        if (e.key === 'Delete' || e.key === 'Backspace') { e.preventDefault(); this.cb.deleteKey(i); }
+        if (e.key === 'Delete' || e.key === 'Backspace') { e.preventDefault(); this.focusFrame = null; this.cb.deleteKey(i); this.range.focus(); }
         else if (e.altKey && (e.key === 'ArrowLeft' || e.key === 'ArrowRight')) {
           e.preventDefault();
-          this.tryMove(i, k.frame + (e.key === 'ArrowLeft' ? -1 : 1));
+          this.focusFrame = k.frame + (e.key === 'ArrowLeft' ? -1 : 1);
+          this.tryMove(i, this.focusFrame);
         }
       });
       b.addEventListener('pointerdown', (e) => { this.drag = { i, id: e.pointerId, moved: false }; b.setPointerCapture(e.pointerId); });
@@ -148,7 +157,14 @@ export class Timeline {
       });
       return b;
     }));
+    if (focusFrame !== null) {
+      const at = s.keys.findIndex((k) => k.frame === focusFrame);
+      (this.markers.children[at >= 0 ? at : Math.min(focused, s.keys.length - 1)] as HTMLElement | undefined)?.focus();
+    }
   }
+
+  /** The frame of the key whose marker has the keyboard (kept across rebuilds). */
+  private focusFrame: number | null = null;
 
   private tryMove(i: number, frame: number): void {
     try { this.cb.moveKey(i, Math.max(0, frame)); } catch (e) {

@@ -12,7 +12,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  type ChainSpec, type JointSpec, createChain, forwardKinematics, jacobian, TREE_PRESETS,
+  type ChainSpec, type JointSpec, createChain, forwardKinematics, jacobian, presets, solveIK, TREE_PRESETS,
 } from '../../src/solver/index.ts';
 import { MULTI_DEFAULT_RESTARTS, type MultiGoal, MultiIKSolver, pinGoal } from '../../src/solver/ik/multi.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
@@ -243,4 +243,22 @@ describe('MultiIKSolver: the stacked J it solves', () => {
     for (let i = 0; i < 6 * n; i++) expect(J[i]).toBe(2 * hand[i]);
     for (let i = 0; i < 3 * n; i++) expect(J[6 * n + i]).toBe(head[i]);
   });
+});
+
+describe('solveIK with an array of goals', () => {
+  it('humanoid: solveIK(chain, θ0, goals) solves the goals together (MultiIKSolver), per goal errors and statuses, Θ a copy; one goal object is still the serial solve', () => {
+    const p = TREE_PRESETS.humanoid(), chain = createChain(p.spec);
+    const target = randomTheta(mulberry32(91), chain.lower, chain.upper);
+    const goals = forwardKinematics(chain, target).effectors.map((e) => ({ effector: e.name, position: e.position }));
+    const r = solveIK(chain, p.home, goals);
+    expect(r.status).toBe('converged');
+    expect(r.goalStatus).toEqual(goals.map(() => 'reached'));
+    const fk = forwardKinematics(chain, r.theta).effectors;
+    fk.forEach((e, g) => expect(Math.hypot(...e.position.map((x, c) => x - (goals[g].position as number[])[c]))).toBeLessThan(1e-6));
+    expect(Math.max(...r.positionErrors)).toBeLessThan(1e-6);
+    // the serial form is unchanged: a goal object, an IKResult
+    const arm = createChain(presets.arm7().spec);
+    const one = solveIK(arm, presets.arm7().home, { position: forwardKinematics(arm, presets.arm7().home).position });
+    expect(one.status).toBe('converged');
+  }, 60_000);
 });

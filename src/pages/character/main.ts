@@ -60,9 +60,10 @@ const timeline = new Timeline({
   setKey: () => model.setKey(),
   deleteKey: (i) => model.deleteKey(i),
   moveKey: (i, f) => model.moveKey(i, f),
-  seek: (f) => model.seek(f),
+  // the playback clock restarts from the new frame after a seek or a new frame rate
+  seek: (f) => { model.seek(f); clock = null; },
   play: (on) => { model.setPlaying(on); clock = null; },
-  setFps: (f) => model.setFps(f),
+  setFps: (f) => { model.setFps(f); clock = null; },
   setInterp: (i, k) => model.setInterp(i, k),
   setOnion: (on) => model.setOnion(on),
   error: (m) => say(m),
@@ -114,6 +115,8 @@ function buildScene(): void {
   onionBefore.group.visible = onionAfter.group.visible = false;
   stage.scene.add(onionBefore.group, onionAfter.group, view.group);
   frameCharacter(stage, s.frames, chain.frameCount);
+  // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
+  keyGoal = 0; nearest = -1; dragging = -1; pick = null; dragged = false;
   const v = view, st = stage;
   // a press goes to the goal nearest the pointer's ray (goals of a character can be close
   // together): this listener runs before the goals' own, which it was registered before
@@ -122,7 +125,7 @@ function buildScene(): void {
   drags = chain.effectors.names.map((name, e) => new GoalDrag({
     stage: st, goal: v.goals[e], planar: null, scale: grab,
     onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
-    onDragStart: () => { dragging = e; },
+    onDragStart: () => { dragging = e; dragged = true; },
     onDragEnd: () => { dragging = -1; },
     // one goal at a time, the nearest
     blocked: () => (dragging !== -1 && dragging !== e) || nearest !== e,
@@ -178,9 +181,11 @@ function effectorUnder(ev: PointerEvent): number {
   const hits = _ray.intersectObjects(view.effectorMeshes, false);
   return hits.length ? view.effectorMeshes.indexOf(hits[0].object as never) : -1;
 }
+/** Whether the press being made grabbed a goal (its release then pins nothing). */
+let dragged = false;
 function onPick(ev: PointerEvent): void { const e = effectorUnder(ev); pick = e >= 0 ? { e, x: ev.clientX, y: ev.clientY } : null; }
 function onPickUp(ev: PointerEvent): void {
-  if (!pick || dragging !== -1) { pick = null; return; }
+  if (!pick || dragged) { pick = null; dragged = false; return; }
   if (Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) < 5 && effectorUnder(ev) === pick.e) {
     const name = model.effectorNames()[pick.e];
     model.pin(name, !model.isPinned(name));
@@ -218,8 +223,11 @@ function render(s: CharacterState): void {
   const reached = s.effectors.filter((f) => f.status === 'reached').length;
   const word = s.status === 'running' ? 'Solving' : s.status === 'converged' ? 'Every goal reached' : s.status === 'stalled' ? 'Stalled: no progress' : 'Stopped at the iteration cap';
   const on = [s.pinsFirst ? 'pins first (task priority)' : '', s.errorScaledDamping ? 'error-scaled damping' : ''].filter(Boolean);
-  shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(1e-7 * Math.min(1, s.chain.scale), { digits: 1 })} m). ${on.length ? `Safeguards on: ${on.join(', ')}.` : 'The lecture’s DLS, fixed λ, no safeguards.'}`;
-  statusLine.textContent = notice + (message ? `${message} ` : '') + shown.status;
+  const pinnedAny = s.effectors.some((f) => f.pinned);
+  shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(s.tolerance, { digits: 1 })} m${pinnedAny ? `, a pinned one within ${formatNumber(s.orientationTolerance, { digits: 1 })} rad too` : ''}). ${on.length ? `Safeguards on: ${on.join(', ')}.` : 'The lecture’s DLS, fixed λ, no safeguards.'}`;
+  // (the live region is written only when its text changes)
+  const line = notice + (message ? `${message} ` : '') + shown.status;
+  if (statusLine.textContent !== line) statusLine.textContent = line;
   message = '';
   // the timeline and its onion skins
   const tl = s.timeline;
@@ -238,8 +246,10 @@ function render(s: CharacterState): void {
   const k = s.sigma.length;
   shown.kappa = formatNumber(s.kappa, { digits: 3 });
   // λ: the last step's (error-scaled, it is smaller than the λ set), or the λ set when no step ran
-  const lam = s.status === 'running' ? s.lambda : s.lambdaSet;
-  jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ ${s.status === 'running' && s.errorScaledDamping ? 'used' : 'set'} = ${formatNumber(lam, { digits: 3 })}.`;
+  // (with Pins first each level fades its own λ: the λ set is shown)
+  const used = s.status === 'running' && s.errorScaledDamping && !s.pinsFirst;
+  const lam = used ? s.lambda : s.lambdaSet;
+  jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ ${used ? 'used' : 'set'} = ${formatNumber(lam, { digits: 3 })}.`;
   shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
   const names = model.effectorNames();
   pattern.render({ J: s.J, rows: s.rows, n: s.chain.n, blocks: s.rowBlocks.map((b) => ({ ...b, color: cssColor(effectorColor(names.indexOf(b.name))) })) });
@@ -267,15 +277,17 @@ pinsFirst.addEventListener('change', () => model.setPinsFirst(pinsFirst.checked)
 // the frame loop: a few iterations per frame while the solver runs, then idle
 let clock: { t0: number; f0: number } | null = null;
 function frame(now: number): void {
+  // the next frame first: an error below must not stop the loop
+  requestAnimationFrame(frame);
   if (model.isPlaying) {
     // playback at the animation's frame rate, whatever the display's
     clock ??= { t0: now, f0: model.frame };
     model.playTo(clock.f0 + ((now - clock.t0) / 1000) * model.fps);
   } else {
     clock = null;
-    for (let i = 0; i < 4 && model.running; i++) model.step();
+    // up to 4 iterations a frame, one snapshot (and one SVD for σ) a frame
+    if (model.running) model.stepFrame(4);
   }
-  requestAnimationFrame(frame);
 }
 
 // the files: downloads of what the model writes, and a JSON file read back
@@ -316,7 +328,8 @@ function linkURL(): string | null {
 el<HTMLButtonElement>('btn-link').addEventListener('click', () => {
   const href = linkURL();
   if (href === null) { say(`These keys do not fit in a link (over ${MAX_ANIMATION_LINK_LENGTH} characters): use Save JSON instead.`); return; }
-  navigator.clipboard?.writeText(href).then(() => say('Link copied.'), () => say(`Copy this link: ${href}`));
+  if (!navigator.clipboard) { say(`Copy this link: ${href}`); return; }
+  navigator.clipboard.writeText(href).then(() => say('Link copied.'), () => say(`Copy this link: ${href}`));
 });
 
 declare global { interface Window { ik: unknown } }

@@ -23,9 +23,11 @@
  * SVD's sweeps) when λ² ≥ CHOLESKY_MIN_DAMPING · tr(J Jᵀ)/m, and by the SVD otherwise (the
  * pseudoinverse always; DLS with λ faded by error-scaled damping near the goals). This is not the
  * normal equations that lesson 5 warns of (JᵀJ x = Jᵀ dX, κ squared, undamped): the damping bounds
- * the conditioning. The two agree to 10⁻¹² relative (tests/solver/multi-cholesky.test.ts). σ and κ
- * in the record come from the SVD of the step's J, computed when first read (a getter), so that a
- * page that reads them once a frame pays for one SVD a frame, not one a step.
+ * the conditioning. The two agree within a small multiple of ε·κ of the system solved, and 10⁻¹⁰
+ * relative at least (tests/solver/multi-cholesky.test.ts). σ and κ in the record come from the
+ * SVD of the J of the record's pose, computed when first read (a getter), so that a page that
+ * reads them once a frame pays for one SVD a frame, not one a step; evaluate() brings the record
+ * (errors, statuses, J) to the pose as it is, without a step.
  *
  * Stopping rules, tested on the pose before each step (so a record's errors are those of its Θ_before):
  *   converged       ∀g: ‖G_g − E_g‖ < tolerance (default 10⁻⁷·min(1, s))
@@ -89,8 +91,9 @@ export const PRIORITY_NULL_CUTOFF = 1e-9;
 /** The highest priority level a goal may have (1 is the highest priority). */
 export const MULTI_MAX_PRIORITY = 8;
 /**
- * DLS by Cholesky of J Jᵀ + λ² I only when λ² ≥ this × tr(J Jᵀ)/m: then κ(J Jᵀ + λ² I) ≤ about
- * m/this = 10⁸·m, and the solve keeps at least 6 of the 16 digits of dΘ even at the bound (most
+ * DLS by Cholesky of the smaller system A (J Jᵀ + λ² I, or Jᵀ J + λ² I; p = min(m, n) rows) only
+ * when λ² ≥ this × tr(A − λ² I)/p: then κ(A) ≤ about p/this = 10⁸·p, and the solve keeps at least
+ * 6 of the 16 digits of dΘ even at the bound (most
  * steps are far from it: λ = 0.05·s gives κ of the order of 10³). Below it, the SVD.
  */
 export const CHOLESKY_MIN_DAMPING = 1e-8;
@@ -463,7 +466,7 @@ export class MultiIKSolver {
   /** The stacked, weighted J of the last step (m × n row-major, a view of the workspace). */
   get stackedJacobian(): Float64Array { return this.Jbuf.subarray(0, this.m * this.chain.n); }
 
-  /** The stacked, weighted, clamped dX of the last step (length m, a view of the workspace). */
+  /** The stacked, weighted dX of the last step or evaluate() (clamped to maxStep when a step was taken; length m, a view of the workspace). */
   get stackedError(): Float64Array { return this.dXbuf.subarray(0, this.m); }
 
   /** The effector names of the goals, in the order of the rows. */
@@ -541,6 +544,8 @@ export class MultiIKSolver {
     rec.rows = m;
     rec.status = 'running';
     this.sigmaRows = 0; this.sigmaFresh = false;
+    rec.lambda = this.options.method === 'pinv' ? 0 : this.options.lambda;
+    rec.restarts = 0;
     this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
     return this;
   }
@@ -559,22 +564,25 @@ export class MultiIKSolver {
     return this;
   }
 
-  /** Θ ← θ (clamped to the limits); restarts the termination tests. */
+  /** Θ ← θ (clamped to the limits); restarts the termination tests. σ and κ are empty until the next step or evaluate(). */
   setTheta(theta: ArrayLike<number>): this {
     this.chain.checkTheta(theta);
     this.theta.set(theta);
+    this.sigmaRows = 0; this.sigmaFresh = false;
     this.chain.clampToLimits(this.theta);
     this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
     this.record.status = 'running';
     return this;
   }
 
-  /** One iteration (see the header). Returns the record (reused). Allocation-free after warm-up. */
-  step(): MultiRecord {
-    const K = this.K;
-    if (K === 0) throw new RangeError('MultiIKSolver.step: no goals; call setGoals first');
-    const rec = this.record;
-    if (this.done) { rec.dThetaNorm = 0; return rec; }
+  /**
+   * The errors, statuses, dX (weighted, not yet clamped) and the stacked J of the current pose,
+   * into the record and the workspaces; the record's σ and κ become this J's (computed when
+   * read). The total error goes to scalars[1]. Returns whether every goal is reached.
+   * Allocation-free.
+   */
+  private evaluatePose(): boolean {
+    const rec = this.record, K = this.K;
     const chain = this.chain, o = this.options, n = chain.n, s = chain.scale;
     const frames = computeFrames(chain, this.theta, this.frames);
     const dX = this.dXbuf, sc = this.scalars, quatE = this.quatE;
@@ -611,20 +619,9 @@ export class MultiIKSolver {
     }
     const m = row;
     const total = Math.sqrt(total2);
-    rec.iteration = this.iteration;
+    sc[1] = total;
     rec.totalError = total;
     rec.rows = m;
-    // stopping rules on the pose before the step
-    if (all) return this.finish('converged');
-    sc[1] = total;
-    if (this.progressed()) this.sinceBest = 0; else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
-    if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
-
-    // ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖
-    norm2Into(sc, 0, dX, 0, m);
-    const dxn = sc[0];
-    if (dxn > o.maxStep) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
-
     // J: the pose rows of the goals' effectors, then each goal's 3 or 6 rows × w_g
     const J6 = this.J6, J = this.Jbuf;
     stackedJacobianFromFrames(chain, frames, J6, 'pose', this.selection);
@@ -637,6 +634,42 @@ export class MultiIKSolver {
     // the record's σ and κ are of this J (computed when read, unless the SVD below runs)
     this.sigmaFresh = false;
     this.sigmaRows = m;
+    return all;
+  }
+
+  /**
+   * The errors, statuses and stacked J (and, when read, σ and κ) of the pose as it is now,
+   * without a step and without touching the stopping rules: what a page shows for the pose it
+   * draws (step()'s record holds the pose before its step). Returns the record.
+   */
+  evaluate(): MultiRecord {
+    if (this.K === 0) throw new RangeError('MultiIKSolver.evaluate: no goals; call setGoals first');
+    this.evaluatePose();
+    return this.record;
+  }
+
+  /** One iteration (see the header). Returns the record (reused). Allocation-free after warm-up. */
+  step(): MultiRecord {
+    const K = this.K;
+    if (K === 0) throw new RangeError('MultiIKSolver.step: no goals; call setGoals first');
+    const rec = this.record;
+    if (this.done) { rec.dThetaNorm = 0; return rec; }
+    const o = this.options, n = this.chain.n, sc = this.scalars, dX = this.dXbuf, chain = this.chain;
+    // the errors, dX and J of the pose before the step
+    const all = this.evaluatePose();
+    const m = this.m, total = sc[1];
+    rec.iteration = this.iteration;
+    // stopping rules on the pose before the step
+    if (all) return this.finish('converged');
+    sc[1] = total;
+    if (this.progressed()) this.sinceBest = 0; else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
+    if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
+
+    // ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖
+    norm2Into(sc, 0, dX, 0, m);
+    const dxn = sc[0];
+    if (dxn > o.maxStep) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
+
     // λ in scalars[2] (a double local that may also be the constant 0 is boxed by V8, and so is a
     // double argument of a call that is not inlined); error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep)
     if (o.method === 'pinv') sc[2] = 0;
@@ -851,4 +884,34 @@ export class MultiIKSolver {
     rec.restarts = made;
     return rec;
   }
+}
+
+/** solveIK's answer for several goals: the final record, copied (the solver's own arrays are reused). */
+export interface MultiResult {
+  status: MultiStatus;
+  /** Θ at the end. */
+  theta: Float64Array;
+  /** Per goal, in the order given: ‖G − E‖, the orientation angle, and 'reached' or not. */
+  positionErrors: Float64Array;
+  orientationErrors: Float64Array;
+  goalStatus: GoalStatus[];
+  totalError: number;
+  iterations: number;
+  restarts: number;
+  /** σ and κ of the last step's stacked J. */
+  sigma: Float64Array;
+  kappa: number;
+}
+
+/**
+ * Several goals at once, from θ0 (MultiIKSolver.setGoals, then solve(): with the restarts
+ * safeguard unless options.restarts is 0). Throws a RangeError naming the field for bad input.
+ */
+export function solveMultiIK(chain: Chain, theta0: ArrayLike<number>, goals: readonly MultiGoal[], options?: MultiIKOptions): MultiResult {
+  const r = new MultiIKSolver(chain, theta0, options).setGoals(goals).solve();
+  return {
+    status: r.status, theta: Float64Array.from(r.theta), positionErrors: Float64Array.from(r.positionErrors),
+    orientationErrors: Float64Array.from(r.orientationErrors), goalStatus: [...r.goalStatus], totalError: r.totalError,
+    iterations: r.iteration, restarts: r.restarts, sigma: Float64Array.from(r.sigma), kappa: r.kappa,
+  };
 }

@@ -30,6 +30,7 @@
  * IKSolver.step() is the stepping form the scene calls once per animation frame; after the
  * first step for a goal it allocates nothing. solveIK() runs it to the end.
  */
+import { type MultiGoal, type MultiIKOptions, type MultiResult, solveMultiIK } from './multi.ts';
 import type { Quat, Vec3 } from '../types.ts';
 import type { Chain } from '../chain.ts';
 import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
@@ -1160,10 +1161,18 @@ export class IKSolver {
 /**
  * Solve IK from θ0 for a position (and optional orientation) goal. Checks every input before
  * the first iteration (θ0 of length n and finite, a finite goal, valid options).
+ *
+ * With an array of goals { effector, position, orientation?, weight?, priority? } instead (a
+ * tree's effectors, by name), the several goals are solved together: multi.ts's MultiIKSolver,
+ * whose options are MultiIKOptions, and the result is per goal as well (MultiResult).
  */
-export function solveIK(chain: Chain, theta0: ArrayLike<number>, goal: IKGoal, options?: IKOptions): IKResult {
-  const solver = new IKSolver(chain, theta0, options);
-  solver.setGoal(goal);
+// (the serial form last: ReturnType<typeof solveIK> is IKResult)
+export function solveIK(chain: Chain, theta0: ArrayLike<number>, goals: readonly MultiGoal[], options?: MultiIKOptions): MultiResult;
+export function solveIK(chain: Chain, theta0: ArrayLike<number>, goal: IKGoal, options?: IKOptions): IKResult;
+export function solveIK(chain: Chain, theta0: ArrayLike<number>, goal: IKGoal | readonly MultiGoal[], options?: IKOptions | MultiIKOptions): IKResult | MultiResult {
+  if (Array.isArray(goal)) return solveMultiIK(chain, theta0, goal as readonly MultiGoal[], options as MultiIKOptions);
+  const solver = new IKSolver(chain, theta0, options as IKOptions);
+  solver.setGoal(goal as IKGoal);
   return solver.solve();
 }
 
