@@ -24,10 +24,10 @@ export function parseCustomChain(text: string): Chain {
   if (chain.linkLength === 0 && !chain.types.includes(JOINT_PRISMATIC)) {
     throw new ChainSpecError('joints', 'give the chain some length: every link offset (origin.xyz) and the tool are zero and no joint is prismatic, so the end effector cannot move');
   }
-  // the pages drive one serial chain toward one goal; trees and several effectors come with issue 12
+  // the playground drives one serial chain toward one goal; trees are posed on the character page
   if (chain.isTree) {
     const field = chain.effectors.count !== 1 ? 'effectors' : 'joints';
-    throw new ChainSpecError(field, `describe a tree (a parent other than the joint before, or ${chain.effectors.count} effectors); the playground takes serial chains with one end effector for now, so give every joint the one before it as parent and use tool`);
+    throw new ChainSpecError(field, `describe a tree (a parent other than the joint before, or ${chain.effectors.count} effectors); the playground takes serial chains with one end effector, so give every joint the one before it as parent and use tool (trees are posed on the character page, character.html, which has the tree presets ytree, doubley, humanoid and luxo; it does not load custom trees yet)`);
   }
   return chain;
 }
