@@ -145,7 +145,9 @@ export class CharacterModel {
 
   /** Set a key at the playhead (or at frame `frame`) with the pose shown. */
   setKey(frame = this.playhead, interp?: KeyInterpolation): void {
-    this.anim = addKey(this.anim, frame / this.anim.fps, this.solver.theta, interp);
+    const anim = addKey(this.anim, frame / this.anim.fps, this.solver.theta, interp);
+    checkGoalFrames(anim);
+    this.anim = anim;
     this.sampledCache = null;
     this.publish();
   }
@@ -170,6 +172,7 @@ export class CharacterModel {
    * and a pose that was the animation's at the playhead is the new animation's there.
    */
   private edited(anim: Animation): void {
+    checkGoalFrames(anim);
     this.anim = anim;
     this.sampledCache = null;
     if (anim.keys.length < 2) this.playing = false;
@@ -242,6 +245,7 @@ export class CharacterModel {
 
   /** A loaded animation replaces the keys; the playhead goes to its first key. */
   private useAnimation(anim: Animation): void {
+    checkGoalFrames(anim);
     this.anim = anim;
     this.sampledCache = null;
     this.playing = false;
@@ -390,4 +394,25 @@ export function treeReach(chain: Chain): number {
     best = Math.max(best, (p >= 0 ? along[p] : 0) + len(chain.effectors.origins, 16 * e));
   }
   return best > 0 ? best : chain.scale;
+}
+
+/**
+ * The most frames that 'goals' segments may hold in all: each is an IK solve, about 0.2 ms on the
+ * humanoid and on luxo (measured), sampled at once when the animation is first shown, so 1800
+ * (a minute at 30 fps) keep that under half a second; 600 s of them would freeze the page for
+ * seconds.
+ */
+export const MAX_GOAL_FRAMES = 1800;
+
+/** Throws a RangeError naming keys[i].interp when the 'goals' segments hold more than MAX_GOAL_FRAMES frames. */
+function checkGoalFrames(anim: Animation): void {
+  let frames = 0;
+  for (let i = 0; i + 1 < anim.keys.length; i++) {
+    const k = anim.keys[i];
+    if (k.interp !== 'goals') continue;
+    frames += frameOf(anim.fps, anim.keys[i + 1].t) - frameOf(anim.fps, k.t);
+    if (frames > MAX_GOAL_FRAMES) {
+      throw new RangeError(`keys[${i}].interp: in-betweens by goals solve the IK every frame, and these would be ${frames} frames, more than ${MAX_GOAL_FRAMES} (${MAX_GOAL_FRAMES / anim.fps} s at ${anim.fps} fps): use linear or spline angles for the long segments`);
+    }
+  }
 }

@@ -4,7 +4,7 @@
  * from forward kinematics and the animation model.
  */
 import { describe, expect, it } from 'vitest';
-import { CharacterModel, CHARACTER_PRESETS, treeReach } from '../../src/model/characterModel.ts';
+import { CharacterModel, CHARACTER_PRESETS, MAX_GOAL_FRAMES, treeReach } from '../../src/model/characterModel.ts';
 import { forwardKinematics } from '../../src/solver/index.ts';
 import { sampleAnimation } from '../../src/model/animation/animation.ts';
 
@@ -95,5 +95,21 @@ describe('CharacterModel', () => {
     expect(m.state().timeline.keys.length).toBe(2);
     // CSV: a header and one row per frame
     expect(m.animationCSV().trim().split('\n')).toHaveLength(1 + 13);
+  });
+
+  it(`'goals' in-betweens are held to ${MAX_GOAL_FRAMES} frames in all (an IK solve each): more is refused naming keys[i].interp, and the keys stay`, () => {
+    const m = new CharacterModel('luxo');
+    m.setKey(0);
+    m.seek(MAX_GOAL_FRAMES + 24); // 76 s at 24 fps
+    m.setKey();
+    expect(() => m.setInterp(0, 'goals')).toThrow(/keys\[0\]\.interp: in-betweens by goals .* 1824 frames, more than 1800/);
+    expect(m.state().timeline.keys.map((k) => k.interp)).toEqual(['linear', 'linear']);
+    // a segment within the budget is fine
+    m.moveKey(1, 240);
+    m.setInterp(0, 'goals');
+    expect(m.state().timeline.keys[0].interp).toBe('goals');
+    // and moving its end key past the budget is refused the same way
+    expect(() => m.moveKey(1, MAX_GOAL_FRAMES + 1)).toThrow(/keys\[0\]\.interp/);
+    expect(m.state().timeline.keys[1].frame).toBe(240);
   });
 });

@@ -57,14 +57,14 @@ let view: TreeView | null = null;
 let onionBefore: TreeView | null = null;
 let onionAfter: TreeView | null = null;
 const timeline = new Timeline({
-  setKey: () => model.setKey(),
-  deleteKey: (i) => model.deleteKey(i),
+  setKey: () => { try { model.setKey(); } catch (e) { fail(e); } },
+  deleteKey: (i) => { try { model.deleteKey(i); } catch (e) { fail(e); } },
   moveKey: (i, f) => model.moveKey(i, f),
   // the playback clock restarts from the new frame after a seek or a new frame rate
   seek: (f) => { model.seek(f); clock = null; },
   play: (on) => { model.setPlaying(on); clock = null; },
-  setFps: (f) => { model.setFps(f); clock = null; },
-  setInterp: (i, k) => model.setInterp(i, k),
+  setFps: (f) => { try { model.setFps(f); } catch (e) { fail(e); timeline.render(model.state().timeline); } clock = null; },
+  setInterp: (i, k) => { try { model.setInterp(i, k); } catch (e) { fail(e); timeline.render(model.state().timeline); } },
   setOnion: (on) => model.setOnion(on),
   error: (m) => say(m),
 });

@@ -318,8 +318,9 @@ export class MultiIKSolver {
   /** Whether ws holds the SVD of the last step's J (else the record's σ are computed when read). */
   private sigmaFresh = false;
   private sigmaRows = 0;
-  /** Joints held at a limit in this step's task-priority solve (1: held). */
+  /** Joints held at a limit in this step's task-priority solve (1: held), and their steps to it. */
   private readonly locked: Uint8Array;
+  private readonly lockStep: Float64Array;
   /**
    * The levels' SVD workspaces, one per level (a workspace re-sized for every level would allocate
    * at each call), made by setGoals; the stacked J's stays the record's σ.
@@ -354,6 +355,7 @@ export class MultiIKSolver {
     this.goalRows = new Int32Array(M);
     this.goalPriority = new Int32Array(M);
     this.locked = new Uint8Array(n);
+    this.lockStep = new Float64Array(n);
     [this.Anorm, this.ynorm] = arenaViews([mMax * mMax, mMax]);
     [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([mMax * n, mMax, n, n * n, Math.min(mMax, n)]);
     this.selection = new Int32Array(0);
@@ -709,29 +711,32 @@ export class MultiIKSolver {
    */
   private prioritySolve(): Float64Array {
     const n = this.chain.n, theta = this.theta, lower = this.chain.lower, upper = this.chain.upper, locked = this.locked;
-    // A joint that the step would carry past a limit is held (its column dropped from every
-    // level's J) and the levels are solved again: clamping it afterwards would undo the null-space
-    // property and let a lower level move a higher level's effectors. At most n + 1 passes.
+    // A joint that the step would carry past a limit goes to the limit and is held there: its step
+    // is limit − θ_j, its column is dropped from every level's Ĵ, its motion is taken out of every
+    // level's residual, and the levels are solved again (clamping it afterwards would undo the
+    // null-space property and let a lower level move a higher level's effectors). At most n + 1 passes.
+    const lockStep = this.lockStep;
     locked.fill(0);
     for (let pass = 0; pass <= n; pass++) {
       const dTheta = this.priorityPass();
       let held = 0;
       for (let j = 0; j < n; j++) {
         const t = theta[j] + dTheta[j];
-        if (!locked[j] && (t > upper[j] || t < lower[j])) { locked[j] = 1; held++; }
+        if (!locked[j] && (t > upper[j] || t < lower[j])) { locked[j] = 1; lockStep[j] = (t > upper[j] ? upper[j] : lower[j]) - theta[j]; held++; }
       }
       if (held === 0) return dTheta;
     }
     return this.dTheta;
   }
 
-  /** One pass of the task-priority solve, the columns of the `locked` joints dropped. */
+  /** One pass of the task-priority solve: the `locked` joints step to their limits (lockStep), their columns dropped. */
   private priorityPass(): Float64Array {
     const n = this.chain.n, K = this.K, J = this.Jbuf, dX = this.dXbuf, Jl = this.Jl, rl = this.rl, Q = this.Q, o = this.options;
     const dTheta = this.dTheta, dl = this.dl, gains = this.gainsL, levels = this.levels, locked = this.locked;
     // λ: the options' (the record's λ is the stacked J's, error-scaled by the whole ‖dX‖)
-    const pinv = o.method === 'pinv', lambda2 = pinv ? 0 : o.lambda * o.lambda;
-    for (let j = 0; j < n; j++) dTheta[j] = 0;
+    const pinv = o.method === 'pinv', lambda2 = pinv ? 0 : o.lambda * o.lambda, lockStep = this.lockStep;
+    // dΘ_0: the held joints' steps to their limits, 0 for the others
+    for (let j = 0; j < n; j++) dTheta[j] = locked[j] ? lockStep[j] : 0;
     let q = 0; // columns of Q
     for (let li = 0; li < levels.length && q < n; li++) {
       const level = levels[li];
@@ -743,7 +748,8 @@ export class MultiIKSolver {
           for (let c = 0; c < r; c++) {
             const src = (row + c) * n, dst = (ml + c) * n;
             let jd = 0;
-            for (let j = 0; j < n; j++) { const a = locked[j] ? 0 : J[src + j]; Jl[dst + j] = a; jd += a * dTheta[j]; fro2 += a * a; }
+            // rl = dX_l − J_l dΘ with every column (a held joint's step too); Ĵ's rows without the held columns
+            for (let j = 0; j < n; j++) { const a = J[src + j]; jd += a * dTheta[j]; if (locked[j]) Jl[dst + j] = 0; else { Jl[dst + j] = a; fro2 += a * a; } }
             rl[ml + c] = dX[row + c] - jd;
             dx2 += dX[row + c] * dX[row + c];
           }
