@@ -90,7 +90,6 @@ export class CharacterModel {
   private goals: MultiGoal[] = [];
   private pinned: boolean[] = [];
   private pinsFirst = false;
-  private frames!: Float64Array;
   private snapshot: CharacterState | null = null;
   private readonly listeners = new Set<(s: CharacterState) => void>();
   private anim: Animation = createAnimation(24);
@@ -130,7 +129,6 @@ export class CharacterModel {
     this.preset = preset;
     this.chain = createChain(p.spec);
     this.solver = new MultiIKSolver(this.chain, p.home, this.solverOptions());
-    this.frames = new Float64Array(16 * this.chain.frameCount);
     const fk = forwardKinematics(this.chain, p.home);
     this.goals = fk.effectors.map((e) => ({ effector: e.name, position: [...e.position] }));
     this.pinned = this.goals.map(() => false);
@@ -257,18 +255,30 @@ export class CharacterModel {
     const keys = a.keys.map((k) => ({ t: k.t, frame: frameOf(fps, k.t), interp: k.interp }));
     const last = keys.length ? keys[keys.length - 1].frame : 0;
     const at = keys.findIndex((k) => k.frame === this.playhead);
-    const frames = (theta: readonly number[]) => computeFrames(this.chain, theta, new Float64Array(16 * this.chain.frameCount));
-    // the onion skins: the nearest keys before and after the playhead (not the key at it)
-    let before: Float64Array | null = null, after: Float64Array | null = null;
-    if (this.onionOn) {
-      for (let i = keys.length - 1; i >= 0; i--) if (keys[i].frame < this.playhead) { before = frames(a.keys[i].theta); break; }
-      for (let i = 0; i < keys.length; i++) if (keys[i].frame > this.playhead) { after = frames(a.keys[i].theta); break; }
-    }
     return {
       fps, keys, frame: this.playhead, length: Math.max(2 * fps, last + fps, this.playhead + 1), playing: this.playing,
-      keyAtPlayhead: at, onion: { before, after }, onionOn: this.onionOn,
+      keyAtPlayhead: at, onion: this.onionSkins(), onionOn: this.onionOn,
     };
   }
+
+  /**
+   * The onion skins: the frames of the nearest keys before and after the playhead (not the key at
+   * it), kept until the keys, the playhead or the toggle change (the same arrays meanwhile).
+   */
+  private onionSkins(): TimelineState['onion'] {
+    const c = this.onionCache;
+    if (c.anim === this.anim && c.frame === this.playhead && c.on === this.onionOn) return c.skins;
+    const a = this.anim, keys = a.keys, f = (k: number) => frameOf(a.fps, keys[k].t);
+    const frames = (theta: readonly number[]) => computeFrames(this.chain, theta, new Float64Array(16 * this.chain.frameCount));
+    let before: Float64Array | null = null, after: Float64Array | null = null;
+    if (this.onionOn) {
+      for (let i = keys.length - 1; i >= 0; i--) if (f(i) < this.playhead) { before = frames(keys[i].theta); break; }
+      for (let i = 0; i < keys.length; i++) if (f(i) > this.playhead) { after = frames(keys[i].theta); break; }
+    }
+    this.onionCache = { anim: a, frame: this.playhead, on: this.onionOn, skins: { before, after } };
+    return this.onionCache.skins;
+  }
+  private onionCache: { anim: Animation | null; frame: number; on: boolean; skins: TimelineState['onion'] } = { anim: null, frame: -1, on: false, skins: { before: null, after: null } };
 
   /** The effector names, in order. */
   effectorNames(): readonly string[] { return this.chain.effectors.names; }
@@ -288,8 +298,8 @@ export class CharacterModel {
     }
     if (this.pinned[e]) { this.pinned[e] = false; this.goals[e] = { effector: name, position: [p[0], p[1], p[2]] }; this.apply(); return; }
     this.goals[e].position = [p[0], p[1], p[2]];
-    const g = this.goalIndex(e);
-    this.solver.setGoalPosition(g, p[0], p[1], p[2]);
+    // (the goals are set in effector order: goal e is effector e's)
+    this.solver.setGoalPosition(e, p[0], p[1], p[2]);
     this.publish();
   }
 
@@ -310,8 +320,6 @@ export class CharacterModel {
   /** Back to the preset's home pose, goals on the effectors, nothing pinned. */
   reset(): void { this.setPreset(this.preset); }
 
-  /** The goal's index in the solver (the goals are set in effector order). */
-  private goalIndex(e: number): number { return e; }
 
   private apply(): void {
     const goals = this.goals.map((g, e) => ({ ...g, ...(this.pinsFirst ? { priority: this.pinned[e] ? 1 : 2 } : {}) }));
@@ -353,12 +361,11 @@ export class CharacterModel {
   private publish(): void {
     const chain = this.chain, n = chain.n;
     // the errors, statuses, J and σ of the pose shown (a step's record holds the pose before it)
-    const rec = this.solver.evaluate();
-    computeFrames(chain, this.solver.theta, this.frames);
+    const rec = this.solver.evaluate(), frames = this.solver.poseFrames;
     // goals are set in effector order: goal g is effector g
     const effectors: EffectorState[] = chain.effectors.names.map((name, e) => {
       const o = 16 * (n + e);
-      const position: [number, number, number] = [this.frames[o + 12], this.frames[o + 13], this.frames[o + 14]];
+      const position: [number, number, number] = [frames[o + 12], frames[o + 13], frames[o + 14]];
       const goal = this.goals[e].position as number[];
       return {
         name, position, goal: [goal[0], goal[1], goal[2]], pinned: this.pinned[e],
@@ -367,7 +374,7 @@ export class CharacterModel {
     });
     const goalNames = this.solver.goalEffectors();
     this.snapshot = {
-      preset: this.preset, chain, theta: Float64Array.from(this.solver.theta), frames: Float64Array.from(this.frames), effectors,
+      preset: this.preset, chain, theta: Float64Array.from(this.solver.theta), frames: Float64Array.from(frames), effectors,
       J: Float64Array.from(this.solver.stackedJacobian), rows: rec.rows,
       rowBlocks: goalNames.map((name, g) => ({ name, rows: this.goals[g].orientation ? 6 : 3 })),
       sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))), kappa: rec.kappa, lambda: rec.lambda,

@@ -89,6 +89,16 @@ const ORIENTATION_AXIS_RADIUS_EFFECTOR = 0.025;
 const _up = /*@__PURE__*/ new Vector3(0, 1, 0);
 const _m2 = /*@__PURE__*/ new Matrix4();
 
+/** out = u_j = R_j z_j, joint j's axis in the world (frames: column-major 4×4 per joint; axes: 3 per joint). Returns out. */
+export function jointAxis(out: Vector3, frames: ArrayLike<number>, axes: ArrayLike<number>, j: number): Vector3 {
+  const o = 16 * j, ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
+  return out.set(
+    frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az,
+    frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az,
+    frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az,
+  );
+}
+
 export class ArmView {
   readonly group = new Group();
   /**
@@ -259,13 +269,7 @@ export class ArmView {
     for (let j = 0; j < n; j++) {
       const o = 16 * j;
       _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
-      // u_j = T_j z_j
-      const ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
-      _d.set(
-        frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az,
-        frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az,
-        frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az,
-      );
+      jointAxis(_d, frames, axes, j);
       const big = j === this.highlighted ? 1.35 : 1;
       _q.setFromUnitVectors(UP, _d);
       this.joints.setMatrixAt(j, _m.compose(_a, _q, _s.set(this.jointRadius * big, this.jointLength * big, this.jointRadius * big)));
@@ -321,8 +325,8 @@ export class ArmView {
       const arc = this.arcs[j];
       const dq = rec ? rec.dTheta[j] : 0;
       if (!rec || this.chain.types[j] !== 0 || Math.abs(dq) < 1e-6) { arc.visible = false; continue; }
-      const o = 16 * j, ax = this.chain.axes[3 * j], ay = this.chain.axes[3 * j + 1], az = this.chain.axes[3 * j + 2];
-      const u = _a.set(frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az, frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az, frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az);
+      const o = 16 * j;
+      const u = jointAxis(_a, frames, this.chain.axes, j);
       // start direction: toward the next joint, made perpendicular to u
       const next = 16 * (j + 1);
       const start = _b.set(frames[next + 12] - frames[o + 12], frames[next + 13] - frames[o + 13], frames[next + 14] - frames[o + 14]);

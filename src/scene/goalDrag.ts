@@ -3,12 +3,11 @@
  * A planar chain's goal is dragged in the chain's plane; a spatial chain's goal in the plane
  * through it facing the camera. Orbit controls are off while the goal is dragged.
  */
-import { Plane, Raycaster, Vector2, Vector3, type Mesh } from 'three';
+import { Plane, Raycaster, Vector3, type Mesh } from 'three';
 import type { Stage } from './stage.ts';
 import type { PlanarInfo } from '../solver/chain.ts';
 
 const _ray = /*@__PURE__*/ new Raycaster();
-const _ndc = /*@__PURE__*/ new Vector2();
 const _hit = /*@__PURE__*/ new Vector3();
 const _n = /*@__PURE__*/ new Vector3();
 const _plane = /*@__PURE__*/ new Plane();
@@ -45,11 +44,7 @@ export class GoalDrag {
     return this.dragging >= 0;
   }
 
-  private rayAt(e: PointerEvent): void {
-    const r = this.canvas.getBoundingClientRect();
-    _ndc.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
-    _ray.setFromCamera(_ndc, this.o.stage.camera);
-  }
+  private rayAt(e: PointerEvent): void { this.o.stage.rayAt(_ray, e.clientX, e.clientY); }
 
   /** The drag plane: the chain's plane, or the plane through the goal facing the camera. */
   private dragPlane(): Plane {

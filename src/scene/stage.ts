@@ -5,12 +5,15 @@
  * orbit, so that the reach circle and the axes' ticks read as they would on the blackboard).
  */
 import {
-  AmbientLight, Color, DirectionalLight, GridHelper, OrthographicCamera, PerspectiveCamera, Scene, Vector3, WebGLRenderer,
+  AmbientLight, Color, DirectionalLight, GridHelper, OrthographicCamera, PerspectiveCamera, Scene, Vector2, Vector3, WebGLRenderer,
+  type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Theme } from '../theme/palette.ts';
 import type { Chain } from '../solver/chain.ts';
 import { softwareWebGL } from './webgl.ts';
+
+const _ndc = /*@__PURE__*/ new Vector2();
 
 export class WebGLUnavailableError extends Error {
   constructor(cause?: unknown) {
@@ -194,6 +197,14 @@ export class Stage {
       r.render(this.scene, this.camera);
     }
     return out;
+  }
+
+  /** The ray through client (CSS pixel) coordinates, from the camera in use: toScreen's inverse. Writes `ray`, returns it. */
+  rayAt(ray: Raycaster, clientX: number, clientY: number): Raycaster {
+    const r = this.renderer.domElement.getBoundingClientRect();
+    _ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    ray.setFromCamera(_ndc, this.camera);
+    return ray;
   }
 
   /** Client (CSS pixel) coordinates of a world point. */

@@ -15,6 +15,7 @@ import {
 import type { Chain } from '../solver/chain.ts';
 import { OKABE_ITO, type Theme } from '../theme/palette.ts';
 import { MergedInstances } from './mergedInstances.ts';
+import { jointAxis } from './armView.ts';
 
 /** The effectors' colours, in effector order (cycled): distinct hues, safe for colour-vision deficiencies. */
 export const EFFECTOR_COLORS: readonly number[] = [
@@ -141,13 +142,7 @@ export class TreeView {
       const o = 16 * j;
       _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       // u_j = T_j z_j
-      const ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
-      _d.set(
-        frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az,
-        frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az,
-        frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az,
-      );
-      _q.setFromUnitVectors(UP, _d.normalize());
+      _q.setFromUnitVectors(UP, jointAxis(_d, frames, axes, j).normalize());
       const size = j < this.hidden ? 0 : 1;
       this.joints.setMatrixAt(j, _m.compose(_a, _q, _s.set(this.jointRadius * size, this.jointLength * size, this.jointRadius * size)));
       // the link from the parent's origin (or the base's) to P_j

@@ -11,7 +11,7 @@
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
 import './character.css';
-import { Raycaster, Vector2, Vector3 } from 'three';
+import { Raycaster, Vector3 } from 'three';
 import { CHARACTER_PRESETS, CharacterModel, type CharacterState } from '../../model/characterModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import { Stage } from '../../scene/stage.ts';
@@ -56,6 +56,8 @@ let view: TreeView | null = null;
 /** The onion skins: the keys before (blue) and after (vermillion) the playhead. */
 let onionBefore: TreeView | null = null;
 let onionAfter: TreeView | null = null;
+/** The onion frames the ghosts last drew (a new scene draws them again). */
+let drawnOnion: { before: Float64Array | null; after: Float64Array | null } = { before: null, after: null };
 const timeline = new Timeline({
   setKey: () => { try { model.setKey(); } catch (e) { fail(e); } },
   deleteKey: (i) => { try { model.deleteKey(i); } catch (e) { fail(e); } },
@@ -113,6 +115,7 @@ function buildScene(): void {
   onionBefore = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.skyBlue, opacity: 0.28 });
   onionAfter = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.vermillion, opacity: 0.28 });
   onionBefore.group.visible = onionAfter.group.visible = false;
+  drawnOnion = { before: null, after: null };
   stage.scene.add(onionBefore.group, onionAfter.group, view.group);
   frameCharacter(stage, s.frames, chain.frameCount);
   // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
@@ -154,9 +157,7 @@ let nearest = -1;
 function onNearest(ev: PointerEvent): void {
   nearest = -1;
   if (!stage || !view) return;
-  const r = stage.renderer.domElement.getBoundingClientRect();
-  _ndc.set(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
-  _ray.setFromCamera(_ndc, stage.camera);
+  stage.rayAt(_ray, ev.clientX, ev.clientY);
   let best = Infinity;
   view.goals.forEach((g, e) => { const d = _ray.ray.distanceSqToPoint(g.position); if (d < best) { best = d; nearest = e; } });
 }
@@ -171,13 +172,11 @@ function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
 }
 
 // clicking an effector (a press and release without a drag) pins or unpins it
-const _ray = new Raycaster(), _ndc = new Vector2();
+const _ray = new Raycaster();
 let pick: { e: number; x: number; y: number } | null = null;
 function effectorUnder(ev: PointerEvent): number {
   if (!stage || !view) return -1;
-  const r = stage.renderer.domElement.getBoundingClientRect();
-  _ndc.set(((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
-  _ray.setFromCamera(_ndc, stage.camera);
+  stage.rayAt(_ray, ev.clientX, ev.clientY);
   const hits = _ray.intersectObjects(view.effectorMeshes, false);
   return hits.length ? view.effectorMeshes.indexOf(hits[0].object as never) : -1;
 }
@@ -232,10 +231,12 @@ function render(s: CharacterState): void {
   // the timeline and its onion skins
   const tl = s.timeline;
   timeline.render(tl);
+  // (the model keeps the same arrays until the skins change: draw them again only then)
   onionBefore!.group.visible = !!tl.onion.before;
   onionAfter!.group.visible = !!tl.onion.after;
-  if (tl.onion.before) onionBefore!.update(tl.onion.before);
-  if (tl.onion.after) onionAfter!.update(tl.onion.after);
+  if (tl.onion.before && tl.onion.before !== drawnOnion.before) onionBefore!.update(tl.onion.before);
+  if (tl.onion.after && tl.onion.after !== drawnOnion.after) onionAfter!.update(tl.onion.after);
+  drawnOnion = tl.onion;
   shown.effectors = s.effectors.map((f) => ({ name: f.name, error: formatNumber(f.error, { digits: 2 }), status: f.status, pinned: f.pinned }));
   shown.effectors.forEach((f, e) => {
     const row = tbody.rows[e];
@@ -367,9 +368,8 @@ window.ik = {
     if (!stage || !view) return null;
     const e = model.effectorNames().indexOf(name);
     if (e < 0) throw new RangeError(`no effector named ${JSON.stringify(String(name))}`);
-    const s = model.state().effectors[e], p = new Vector3(...(what === 'goal' ? s.goal : s.position)).project(stage.camera);
-    const r = stage.renderer.domElement.getBoundingClientRect();
-    return [r.left + ((p.x + 1) / 2) * r.width, r.top + ((1 - p.y) / 2) * r.height];
+    const s = model.state().effectors[e], p = stage.toScreen(new Vector3(...(what === 'goal' ? s.goal : s.position)));
+    return [p.x, p.y];
   },
   /** What the panel last rendered. */
   display: () => JSON.parse(JSON.stringify(shown)),

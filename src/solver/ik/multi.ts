@@ -53,9 +53,9 @@
  * is max(rcond·σ_max(Ĵ_l), PRIORITY_NULL_CUTOFF·‖J_l‖_F): when the higher levels leave J_l no
  * room, Ĵ_l is rounding noise, and the absolute part keeps noise from being inverted. With
  * priorities, each lower level's part of dΘ is held to options.maxJointStep (default 0.1 rad), a
- * joint the step would carry past a limit is held (its column dropped, the levels solved again),
- * and solve() ranks its
- * attempts level by level (the primary's error first).
+ * joint the step would carry past a limit steps to the limit and is held there (its column
+ * dropped, its motion out of every level's residual, the levels solved again), and solve() ranks
+ * its attempts level by level (the primary's error first).
  *
  * step() allocates nothing after warm-up (the first step after setGoals): Float64Array workspaces
  * sized for the chain and for 6 × (number of effectors) rows, the SVD's workspace reused, the record
@@ -66,7 +66,7 @@ import type { Chain } from '../chain.ts';
 import { computeFrames } from '../kinematics.ts';
 import { stackedJacobianFromFrames } from '../tree.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
-import { DEFAULT_RCOND, applyGains, conditionNumber, dlsGains, pinvGains } from '../inverse.ts';
+import { DEFAULT_RCOND, applyGains, conditionNumber } from '../inverse.ts';
 import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
 import { defaultLambda, defaultTolerance } from './options.ts';
 import { randomPoseFromState } from '../random.ts';
@@ -93,8 +93,8 @@ export const MULTI_MAX_PRIORITY = 8;
 /**
  * DLS by Cholesky of the smaller system A (J Jᵀ + λ² I, or Jᵀ J + λ² I; p = min(m, n) rows) only
  * when λ² ≥ this × tr(A − λ² I)/p: then κ(A) ≤ about p/this = 10⁸·p, and the solve keeps at least
- * 6 of the 16 digits of dΘ even at the bound (most
- * steps are far from it: λ = 0.05·s gives κ of the order of 10³). Below it, the SVD.
+ * 6 of the 16 digits of dΘ even at the bound (most steps are far from it: λ = 0.05·s gives κ of
+ * the order of 10³). Below it, the SVD.
  */
 export const CHOLESKY_MIN_DAMPING = 1e-8;
 /** The record's σ before any step (no J yet). */
@@ -183,7 +183,7 @@ export interface MultiRecord {
   /** Iterations taken before this record (0 for the first step). */
   iteration: number;
   status: MultiStatus;
-  /** ‖G_g − E_g‖ per goal, at the pose before the step. */
+  /** ‖G_g − E_g‖ per goal, at the pose before the step (after evaluate(): the pose as it is). */
   positionErrors: Float64Array;
   /** angle(q_G, q_E) per goal (0 for a goal without an orientation). */
   orientationErrors: Float64Array;
@@ -289,7 +289,8 @@ export class MultiIKSolver {
   private readonly goalWeight: Float64Array;
   private readonly goalPos: Float64Array; // 3 per goal
   private readonly goalQuat: Float64Array; // 4 per goal
-  private readonly goalPriority: Int32Array;
+  /** Each goal's level: its index in `levels`. */
+  private readonly goalLevel: Int32Array;
   /** The distinct priority levels in use, ascending (length 1: no task-priority solve). */
   private levels: Int32Array = new Int32Array(0);
   private m = 0;
@@ -353,7 +354,7 @@ export class MultiIKSolver {
     this.chain.clampToLimits(this.theta);
     this.goalEffector = new Int32Array(M);
     this.goalRows = new Int32Array(M);
-    this.goalPriority = new Int32Array(M);
+    this.goalLevel = new Int32Array(M);
     this.locked = new Uint8Array(n);
     this.lockStep = new Float64Array(n);
     [this.Anorm, this.ynorm] = arenaViews([mMax * mMax, mMax]);
@@ -465,6 +466,9 @@ export class MultiIKSolver {
   /** The number of goals set. */
   get goalCount(): number { return this.K; }
 
+  /** The frames T_1 … T_n, E_1 … E_m of the pose last evaluated (by step() or evaluate()): a view of the workspace. */
+  get poseFrames(): Float64Array { return this.frames; }
+
   /** The stacked, weighted J of the last step (m × n row-major, a view of the workspace). */
   get stackedJacobian(): Float64Array { return this.Jbuf.subarray(0, this.m * this.chain.n); }
 
@@ -521,8 +525,9 @@ export class MultiIKSolver {
       prio[i] = pr;
     });
     this.K = K;
-    this.goalEffector.set(eff); this.goalRows.set(rows); this.goalWeight.set(w); this.goalPos.set(pos); this.goalQuat.set(quat); this.goalPriority.set(prio);
+    this.goalEffector.set(eff); this.goalRows.set(rows); this.goalWeight.set(w); this.goalPos.set(pos); this.goalQuat.set(quat);
     this.levels = Int32Array.from(new Set(prio)).sort();
+    for (let g = 0; g < K; g++) this.goalLevel[g] = this.levels.indexOf(prio[g]);
     while (this.wsLevels.length < this.levels.length) this.wsLevels.push(new SVDWorkspace());
     this.selection = eff.slice();
     let m = 0;
@@ -548,7 +553,7 @@ export class MultiIKSolver {
     this.sigmaRows = 0; this.sigmaFresh = false;
     rec.lambda = this.options.method === 'pinv' ? 0 : this.options.lambda;
     rec.restarts = 0;
-    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
+    this.restartTermination();
     return this;
   }
 
@@ -561,9 +566,15 @@ export class MultiIKSolver {
     if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
     const p = this.goalPos;
     p[3 * g] = x; p[3 * g + 1] = y; p[3 * g + 2] = z;
-    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
-    this.record.status = 'running';
+    this.restartTermination();
     return this;
+  }
+
+  /** The termination tests from the start (after new goals, a goal moved, or a new Θ): status 'running'. */
+  private restartTermination(): void {
+    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false;
+    this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
+    this.record.status = 'running';
   }
 
   /** Θ ← θ (clamped to the limits); restarts the termination tests. σ and κ are empty until the next step or evaluate(). */
@@ -572,8 +583,7 @@ export class MultiIKSolver {
     this.theta.set(theta);
     this.sigmaRows = 0; this.sigmaFresh = false;
     this.chain.clampToLimits(this.theta);
-    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false; this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
-    this.record.status = 'running';
+    this.restartTermination();
     return this;
   }
 
@@ -663,7 +673,6 @@ export class MultiIKSolver {
     rec.iteration = this.iteration;
     // stopping rules on the pose before the step
     if (all) return this.finish('converged');
-    sc[1] = total;
     if (this.progressed()) this.sinceBest = 0; else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
     if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
 
@@ -739,12 +748,11 @@ export class MultiIKSolver {
     for (let j = 0; j < n; j++) dTheta[j] = locked[j] ? lockStep[j] : 0;
     let q = 0; // columns of Q
     for (let li = 0; li < levels.length && q < n; li++) {
-      const level = levels[li];
       // gather the level's rows of J into Jl, and rl = dX_l − J_l dΘ
       let ml = 0, row = 0, fro2 = 0, dx2 = 0;
       for (let g = 0; g < K; g++) {
         const r = this.goalRows[g];
-        if (this.goalPriority[g] === level) {
+        if (this.goalLevel[g] === li) {
           for (let c = 0; c < r; c++) {
             const src = (row + c) * n, dst = (ml + c) * n;
             let jd = 0;
@@ -820,37 +828,37 @@ export class MultiIKSolver {
     if (total < (1 - MULTI_STALL_RELATIVE) * this.best) { this.best = total; better = true; }
     const L = this.levels.length;
     if (L < 2) return better;
-    const e = this.levelError, s = this.chain.scale, rec = this.record;
-    for (let l = 0; l < L; l++) e[l] = 0;
-    for (let g = 0; g < this.K; g++) {
-      let l = 0;
-      while (this.levels[l] !== this.goalPriority[g]) l++;
-      e[l] += rec.positionErrors[g] * rec.positionErrors[g] + s * s * rec.orientationErrors[g] * rec.orientationErrors[g];
-    }
+    const e = this.levelSquares(this.levelError);
     for (let l = 0; l < L; l++) {
       if (e[l] < (1 - MULTI_STALL_RELATIVE) ** 2 * this.bestLevel[l]) { this.bestLevel[l] = e[l]; better = true; }
     }
     return better;
   }
 
-  /** out[l] = √(Σ ‖G_g − E_g‖² + (s·angle_g)²) over the goals of level l (one level: the total error). */
-  private levelErrors(rec: MultiRecord, out: Float64Array): Float64Array {
-    const s = this.chain.scale;
-    out.fill(0);
+  /** out[l] = Σ ‖G_g − E_g‖² + (s·angle_g)² over the record's goals of level l. Allocation-free. */
+  private levelSquares(out: Float64Array): Float64Array {
+    const s = this.chain.scale, rec = this.record;
+    for (let l = 0; l < this.levels.length; l++) out[l] = 0;
     for (let g = 0; g < this.K; g++) {
-      const l = this.levels.indexOf(this.goalPriority[g]);
-      out[l] += rec.positionErrors[g] ** 2 + (s * rec.orientationErrors[g]) ** 2;
+      const pe = rec.positionErrors[g], oe = rec.orientationErrors[g];
+      out[this.goalLevel[g]] += pe * pe + s * s * oe * oe;
     }
-    for (let l = 0; l < out.length; l++) out[l] = Math.sqrt(out[l]);
+    return out;
+  }
+
+  /** out[l] = √(levelSquares) (one level: the total error). */
+  private levelErrors(out: Float64Array): Float64Array {
+    this.levelSquares(out);
+    for (let l = 0; l < this.levels.length; l++) out[l] = Math.sqrt(out[l]);
     return out;
   }
 
   /**
-   * Is rec's attempt better than the errors `best`? Level by level: the first level whose errors
+   * Is the record's attempt better than the errors `best`? Level by level: the first level whose errors
    * differ by more than the tolerance decides (a higher level's goals come first).
    */
-  private betterThan(rec: MultiRecord, best: Float64Array): boolean {
-    const errors = this.levelErrors(rec, new Float64Array(best.length));
+  private betterThan(best: Float64Array): boolean {
+    const errors = this.levelErrors(new Float64Array(best.length));
     for (let l = 0; l < best.length; l++) {
       if (errors[l] < best[l] - this.options.tolerance) return true;
       if (errors[l] > best[l] + this.options.tolerance) return false;
@@ -877,13 +885,13 @@ export class MultiIKSolver {
     let made = 0;
     if (rec.status !== 'converged' && this.options.restarts > 0) {
       const best = Float64Array.from(this.theta);
-      const bestErrors = this.levelErrors(rec, new Float64Array(this.levels.length));
+      const bestErrors = this.levelErrors(new Float64Array(this.levels.length));
       const pose = new Float64Array(this.chain.n);
       while (made < this.options.restarts && rec.status !== 'converged') {
         made++;
         this.setTheta(randomPoseFromState(pose, this.rng, this.chain.lower, this.chain.upper));
         rec = attempt();
-        if (this.betterThan(rec, bestErrors)) { this.levelErrors(rec, bestErrors); best.set(this.theta); }
+        if (this.betterThan(bestErrors)) { this.levelErrors(bestErrors); best.set(this.theta); }
       }
       if (rec.status !== 'converged') { this.setTheta(best); rec = attempt(); }
     }
