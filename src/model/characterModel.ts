@@ -21,7 +21,7 @@ import {
 import { type MultiGoal, type MultiRecord, MultiIKSolver, pinGoal } from '../solver/ik/multi.ts';
 import {
   type Animation, type AnimationFps, type KeyInterpolation, type SampledAnimation, addKey, animationToCSV, animationToJSON,
-  createAnimation, deleteKey, frameOf, moveKey, parseAnimation, sampleAnimation, setFps, setInterp,
+  createAnimation, deleteKey, frameOf, keyIndexAt, moveKey, parseAnimation, sampleAnimation, setFps, setInterp,
 } from './animation/animation.ts';
 import { decodeAnimation, encodeAnimation } from './animation/link.ts';
 
@@ -254,7 +254,7 @@ export class CharacterModel {
     const a = this.anim, fps = a.fps;
     const keys = a.keys.map((k) => ({ t: k.t, frame: frameOf(fps, k.t), interp: k.interp }));
     const last = keys.length ? keys[keys.length - 1].frame : 0;
-    const at = keys.findIndex((k) => k.frame === this.playhead);
+    const at = keyIndexAt(a, this.playhead / fps);
     return {
       fps, keys, frame: this.playhead, length: Math.max(2 * fps, last + fps, this.playhead + 1), playing: this.playing,
       keyAtPlayhead: at, onion: this.onionSkins(), onionOn: this.onionOn,

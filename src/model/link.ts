@@ -62,11 +62,11 @@ export function toBase64url(bytes: Uint8Array): string {
   return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
-/** Throws a LinkError naming z unless `text` is base64url without padding. */
-export function fromBase64url(text: string): Uint8Array {
+/** Throws a LinkError naming `param` (default z) unless `text` is base64url without padding. */
+export function fromBase64url(text: string, param: string = COMPACT_PARAM): Uint8Array {
   // a length of 4k + 1 is no whole number of bytes
   if (!BASE64URL.test(text) || text.length % 4 === 1) {
-    throw new LinkError(COMPACT_PARAM, 'it is not base64url text (letters, digits, - and _)');
+    throw new LinkError(param, 'it is not base64url text (letters, digits, - and _)');
   }
   const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4));
   const out = new Uint8Array(bin.length);

@@ -116,7 +116,7 @@ function finiteVec3(v: unknown, path: string, nonZero = false): Vec3 {
 }
 
 /** A short, safe description of a bad value for an error message (never evaluates it). */
-function describe(v: unknown): string {
+export function describeValue(v: unknown): string {
   if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v);
   if (v === null || typeof v !== 'object') return String(typeof v === 'bigint' ? `${v}n` : v);
   return Array.isArray(v) ? 'an array' : 'an object';
@@ -195,7 +195,7 @@ function parentOf(joints: unknown[], i: number, path: string): number | null {
   const p = rawParent(joints, i);
   if (p === null) return null;
   if (typeof p === 'number' && Number.isInteger(p) && p >= 0 && p < i) return p;
-  let got = describe(p);
+  let got = describeValue(p);
   if (typeof p === 'number' && Number.isInteger(p) && p >= i && p < joints.length) {
     // follow the parents from p: back to i is a cycle
     const loop = [i, p];
@@ -238,7 +238,7 @@ function joint(v: unknown, j: number, names: Set<string>, all: unknown[], offset
   names.add(name);
   const type = v.type === undefined ? 'revolute' : v.type;
   if (type !== 'revolute' && type !== 'prismatic') {
-    throw new ChainSpecError(`${path}.type`, `must be 'revolute' or 'prismatic' (got ${describe(type)})`);
+    throw new ChainSpecError(`${path}.type`, `must be 'revolute' or 'prismatic' (got ${describeValue(type)})`);
   }
   if (v.axis === undefined) throw new ChainSpecError(`${path}.axis`, 'is required: a non-zero, finite 3-vector');
   const a = finiteVec3(v.axis, `${path}.axis`, true);
@@ -280,7 +280,7 @@ function effector(v: unknown, k: number, names: Set<string>, nListed: number, of
   const range = `a whole number from 0 to ${nListed - 1}`;
   if (p === undefined || p === null) throw new ChainSpecError(`${path}.parent`, `is required: the index of the joint the effector is on, ${range}`);
   if (typeof p !== 'number' || !Number.isInteger(p) || p < 0 || p >= nListed) {
-    throw new ChainSpecError(`${path}.parent`, `must be the index of a joint, ${range} (got ${describe(p)})`);
+    throw new ChainSpecError(`${path}.parent`, `must be the index of a joint, ${range} (got ${describeValue(p)})`);
   }
   return { name, parent: p + offset, origin: pose(v.origin, `${path}.origin`) };
 }
@@ -294,7 +294,7 @@ export function normalizeChainSpec(spec: unknown): NormalizedChainSpec {
   checkKeys(spec, SPEC_KEYS, '', SPEC_TREE_KEYS, showTree);
   const name = optionalName(spec.name, 'name') ?? 'chain';
   const root = spec.root === undefined ? 'fixed' : spec.root;
-  if (root !== 'fixed' && root !== 'floating') throw new ChainSpecError('root', `must be 'fixed' or 'floating' (got ${describe(root)})`);
+  if (root !== 'fixed' && root !== 'floating') throw new ChainSpecError('root', `must be 'fixed' or 'floating' (got ${describeValue(root)})`);
   const offset = root === 'floating' ? FLOATING_ROOT_DOF : 0;
   if (!Array.isArray(spec.joints)) throw new ChainSpecError('joints', 'must be an array of joints');
   if (spec.joints.length === 0) throw new ChainSpecError('joints', 'must hold at least one joint');

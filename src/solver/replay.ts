@@ -43,10 +43,11 @@ export function replayGoalPath(
 const COLUMNS = ['method', 'sample', 'iteration', 'status', 'goal_x', 'goal_y', 'goal_z', 'position_error', 'tracking_error',
   'dtheta_norm', 'dtheta_requested_norm', 'kappa', 'sigma_min', 'sigma_max', 'lambda', 'clamped'] as const;
 
-function csvCell(v: string | number | boolean): string {
+/** A CSV cell (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a line break. */
+export function csvCell(v: string | number | boolean): string {
   if (typeof v === 'number') return Number.isFinite(v) ? String(v) : v > 0 ? 'Infinity' : v < 0 ? '-Infinity' : 'NaN';
   const s = String(v);
-  return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
+  return /[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
 
 /** One line per iteration; θ as theta_1..theta_n columns. */

@@ -62,7 +62,8 @@
  * Exports: animationToCSV (one row per frame), animationToJSON / parseAnimation (a versioned JSON
  * form, validated field by field; the rules are above parseAnimation). The URL form is link.ts.
  */
-import { type Chain, shortNumber } from '../../solver/chain.ts';
+import { type Chain, describeValue, shortNumber } from '../../solver/chain.ts';
+import { csvCell } from '../../solver/replay.ts';
 import { computeFrames } from '../../solver/kinematics.ts';
 import { MultiIKSolver, type MultiIKOptions } from '../../solver/ik/multi.ts';
 import { catmullRom, lerp } from '../keyframes.ts';
@@ -101,13 +102,6 @@ export const DEFAULT_INTERP: KeyInterpolation = 'linear';
 type Fail = (path: string, message: string) => never;
 const rangeFail: Fail = (path, message) => { throw new RangeError(`${path} ${message}`); };
 
-/** A short, safe description of a bad value for an error message (never evaluates it). */
-export function describeValue(v: unknown): string {
-  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v);
-  if (typeof v === 'bigint') return `${v}n`;
-  if (v === null || typeof v !== 'object') return String(v);
-  return Array.isArray(v) ? 'an array' : 'an object';
-}
 
 function isFps(v: unknown): v is AnimationFps {
   return v === 24 || v === 30;
@@ -508,8 +502,10 @@ export function sampleAnimation(chain: Chain, anim: Animation, options: SampleOp
         const rec = ik.solve();
         let worst = 0;
         for (let k = 0; k < m; k++) if (rec.positionErrors[k] > worst) worst = rec.positionErrors[k];
-        // the record's errors are those of the pose before its last step: after 'converged' that is rec.theta
-        ikError[f] = rec.status === 'converged' ? worst : effectorError(chain, ik.theta, frames, ea, eb, u);
+        // the record's errors are those of the pose before its last step: after 'converged' that is
+        // the pose kept; else the errors of the pose kept (evaluate())
+        if (rec.status !== 'converged') { const r = ik.evaluate(); worst = 0; for (let k = 0; k < m; k++) if (r.positionErrors[k] > worst) worst = r.positionErrors[k]; }
+        ikError[f] = worst;
         for (let j = 0; j < n; j++) thetas[o + j] = ik.theta[j];
       }
     }
@@ -517,24 +513,9 @@ export function sampleAnimation(chain: Chain, anim: Animation, options: SampleOp
   return { n, times, thetas, keyFrames, ikError };
 }
 
-/** max_e ‖G_e(u) − E_e(θ)‖ (allocation-free). */
-function effectorError(chain: Chain, theta: Float64Array, frames: Float64Array, ea: Float64Array, eb: Float64Array, u: number): number {
-  computeFrames(chain, theta, frames);
-  let worst = 0;
-  for (let k = 0; k < chain.effectors.count; k++) {
-    const o = 16 * (chain.n + k) + 12;
-    const d = Math.hypot(frames[o] - lerp(ea[3 * k], eb[3 * k], u), frames[o + 1] - lerp(ea[3 * k + 1], eb[3 * k + 1], u), frames[o + 2] - lerp(ea[3 * k + 2], eb[3 * k + 2], u));
-    if (d > worst) worst = d;
-  }
-  return worst;
-}
 
 // ------------------------------------------------------------------ CSV
 
-/** A CSV cell (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a line break. */
-export function csvCell(s: string): string {
-  return /[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
-}
 
 /**
  * The frames as CSV: the header `t,<joint names>` (names quoted by RFC 4180 when needed), then one

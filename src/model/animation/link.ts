@@ -29,7 +29,7 @@
  * animation does not fit (or holds a value too large to quantise, |θ/quantum| > 2⁵⁰).
  */
 import { type Chain, JOINT_PRISMATIC } from '../../solver/chain.ts';
-import { LinkError } from '../link.ts';
+import { LinkError, fromBase64url, toBase64url } from '../link.ts';
 import { MAX_VALUE_LENGTH } from '../urlState.ts';
 import { type Animation, type AnimationFps, KEY_INTERPOLATIONS, MAX_ANIMATION_TIME, MAX_KEYS, createAnimation, fitToChain } from './animation.ts';
 
@@ -89,34 +89,6 @@ export function chainFingerprint(chain: Chain): number {
   return fnv1a(new TextEncoder().encode([chain.name, ...chain.jointNames].join('\0'))) & 0xffff;
 }
 
-// ------------------------------------------------------------------ base64url
-
-const B64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
-
-function toBase64url(bytes: readonly number[]): string {
-  let out = '';
-  for (let i = 0; i < bytes.length; i += 3) {
-    const b0 = bytes[i], b1 = bytes[i + 1] ?? 0, b2 = bytes[i + 2] ?? 0, left = bytes.length - i;
-    out += B64[b0 >> 2] + B64[((b0 & 3) << 4) | (b1 >> 4)];
-    if (left > 1) out += B64[((b1 & 15) << 2) | (b2 >> 6)];
-    if (left > 2) out += B64[b2 & 63];
-  }
-  return out;
-}
-
-function fromBase64url(text: string): Uint8Array {
-  if (!/^[A-Za-z0-9_-]*$/.test(text) || text.length % 4 === 1) {
-    throw new LinkError(ANIMATION_PARAM, 'it is not base64url text (letters, digits, - and _)');
-  }
-  const out = new Uint8Array(Math.floor((text.length * 3) / 4));
-  let acc = 0, bits = 0, at = 0;
-  for (let i = 0; i < text.length; i++) {
-    acc = (acc << 6) | B64.indexOf(text[i]);
-    bits += 6;
-    if (bits >= 8) { bits -= 8; out[at++] = (acc >> bits) & 0xff; }
-  }
-  return out;
-}
 
 // ------------------------------------------------------------------ encode
 
@@ -163,7 +135,7 @@ export function encodeAnimation(chain: Chain, anim: Animation): string | null {
   }
   const sum = fnv1a(Uint8Array.from(bytes)) & 0xffff;
   bytes.push(sum >> 8, sum & 0xff);
-  const text = toBase64url(bytes);
+  const text = toBase64url(Uint8Array.from(bytes));
   return text.length > MAX_ANIMATION_LINK_LENGTH ? null : text;
 }
 
@@ -204,7 +176,7 @@ export function decodeAnimation(chain: Chain, value: string): Animation {
   if (typeof value !== 'string') fail('it is not text');
   if (value.length > MAX_ANIMATION_LINK_LENGTH) fail(`it has ${value.length} characters; at most ${MAX_ANIMATION_LINK_LENGTH} are read`);
   if (value.length === 0) fail('it is empty');
-  const bytes = fromBase64url(value);
+  const bytes = fromBase64url(value, ANIMATION_PARAM);
   if (bytes.length < 5) fail('it is too short to be an animation: the link is cut off or damaged');
   if (bytes[0] !== ANIMATION_LINK_VERSION) {
     fail(bytes[0] > ANIMATION_LINK_VERSION

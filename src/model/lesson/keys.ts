@@ -13,12 +13,11 @@
  */
 import type { Chain } from '../../solver/chain.ts';
 import { computeFrames } from '../../solver/kinematics.ts';
-import { createAnimation, sampleAnimation } from '../animation/animation.ts';
+import { type KeyInterpolation, createAnimation, sampleAnimation } from '../animation/animation.ts';
 import { inbetweens } from '../keyframes.ts';
 
-/** The in-betweens a lesson figure offers (`interp=`). */
-export const FIGURE_INTERPOLATIONS = ['linear', 'spline', 'goals'] as const;
-export type FigureInterpolation = (typeof FIGURE_INTERPOLATIONS)[number];
+/** The in-betweens a lesson figure offers (`interp=`): the animation model's. */
+export { KEY_INTERPOLATIONS as FIGURE_INTERPOLATIONS, type KeyInterpolation as FigureInterpolation } from '../animation/animation.ts';
 
 /** The animation's frame rate, at which a lesson figure plays in-betweens: film's 24. */
 export const KEY_FPS = 24;
@@ -27,7 +26,7 @@ export const KEY_FPS = 24;
  * Every frame from the first key to the last, `frames` per segment, the first key included:
  * 1 + frames·(keys − 1) poses.
  */
-export function keyInbetweens(chain: Chain, keys: readonly (readonly number[])[], interp: FigureInterpolation, frames: number): number[][] {
+export function keyInbetweens(chain: Chain, keys: readonly (readonly number[])[], interp: KeyInterpolation, frames: number): number[][] {
   if (interp !== 'goals') return inbetweens(keys, interp, frames);
   if (keys.length < 2) throw new RangeError(`keyInbetweens: needs at least two keys (got ${keys.length})`);
   // key i at frame i·frames of a 24 fps animation, every segment by goals
@@ -70,7 +69,7 @@ export function distanceToSegment(p: readonly number[], a: readonly number[], b:
  * velocity from one frame to the next, ‖Θ_{f+1} − 2Θ_f + Θ_{f−1}‖ · KEY_FPS (rad/s): a kink in the
  * motion at a key, or a quick swing between keys.
  */
-export function keyStats(chain: Chain, keys: readonly (readonly number[])[], interp: FigureInterpolation, frames: number): { maxOffline: number; pathLength: number; velocityJump: number } {
+export function keyStats(chain: Chain, keys: readonly (readonly number[])[], interp: KeyInterpolation, frames: number): { maxOffline: number; pathLength: number; velocityJump: number } {
   const poses = keyInbetweens(chain, keys, interp, frames), all = poses.map((th) => tipOf(chain, th));
   let maxOffline = 0, pathLength = 0, velocityJump = 0;
   for (let seg = 0; seg + 1 < keys.length; seg++) {

@@ -13,7 +13,7 @@ import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';
 import { figurePathSetup } from '../../model/lesson/checks.ts';
 import { Figure, type FigureOptions, figureSettingsText, pathSamples } from '../../model/lesson/figure.ts';
-import { FIGURE_INTERPOLATIONS, type FigureInterpolation, keyInbetweens, tipOf } from '../../model/lesson/keys.ts';
+import { FIGURE_INTERPOLATIONS, type FigureInterpolation, KEY_FPS, keyInbetweens } from '../../model/lesson/keys.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
 import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
@@ -36,7 +36,6 @@ const SLIDER_STEP_DEG = 0.1;
 /** Path samples played per second. */
 const PLAY_RATE = 12;
 /** Keyframe in-betweens played per second: film's 24 frames. */
-const KEY_RATE = 24;
 /** The self-motion slider walks up to this joint-space arc length (rad) either way, in steps of SELF_MOTION_STEP. */
 const SELF_MOTION_RANGE = 3;
 const SELF_MOTION_STEP = 0.01;
@@ -146,7 +145,7 @@ export class LessonFigure implements ExerciseFigure {
 
   /**
    * The keys' in-betweens (keys.ts: by the figure's interp; keys= and the keys set with Set key),
-   * one pose per frame at KEY_RATE frames a second, from the first key. A figure that shows its
+   * one pose per frame at KEY_FPS frames a second, from the first key. A figure that shows its
    * goal keeps it on the tip, so that the IK has nothing to undo when the in-betweens end.
    */
   private playKeys(): Promise<void> {
@@ -157,9 +156,10 @@ export class LessonFigure implements ExerciseFigure {
     this.figure.reset();
     this.scene?.clearTrail();
     const goal = this.state().goal !== null;
-    return this.animate(frames, KEY_RATE, (th) => {
+    return this.animate(frames, KEY_FPS, (th) => {
       this.model.setTheta(th);
-      if (goal) this.model.setGoal(tipOf(this.chain, th));
+      // the tip of the pose just set (the state's frames: E is frame n), no FK of our own per frame
+      if (goal) { const f = this.state().frames, o = 16 * this.chain.n + 12; this.model.setGoal([f[o], f[o + 1], f[o + 2]]); }
       this.scene?.pushTrail();
     });
   }
@@ -485,7 +485,7 @@ export class LessonFigure implements ExerciseFigure {
     let busy = false;
     const t0 = performance.now();
     if (this.playing) {
-      // PLAY_RATE samples a second, so that a spike lasts long enough to be seen (keys: KEY_RATE frames)
+      // PLAY_RATE samples a second, so that a spike lasts long enough to be seen (keys: KEY_FPS frames)
       const p = this.playing;
       if (t0 - p.last >= 1000 / p.rate) {
         p.last = t0;
