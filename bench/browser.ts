@@ -12,25 +12,50 @@ import { chromium } from 'playwright-core';
 import { buildSite, serveStatic } from '../tests/e2e/global-setup.ts';
 import { CHROMIUM_ARGS, findChromium } from '../tests/e2e/harness.ts';
 
-interface FrameStats { frames: number; solverMsP95: number; fps: number }
-type Ik = { ready: Promise<void>; endEffector(): number[]; setGoal(p: number[]): void; frameStats(): FrameStats; rendererInfo(): Record<string, number>; chain: { n: number } };
+interface FrameStats {
+  frames: number;
+  solverMsP95: number;
+  fps: number;
+}
+type Ik = {
+  ready: Promise<void>;
+  endEffector(): number[];
+  setGoal(p: number[]): void;
+  frameStats(): FrameStats;
+  rendererInfo(): Record<string, number>;
+  chain: { n: number };
+};
 
 export async function browserBench(): Promise<void> {
   const exe = findChromium();
-  console.log('\n## The playground in headless Chromium (software WebGL), goal dragged along a circle for 4 s');
-  if (!exe) { console.log('   (skipped: no Chromium found)'); return; }
+  console.log(
+    '\n## The playground in headless Chromium (software WebGL), goal dragged along a circle for 4 s',
+  );
+  if (!exe) {
+    console.log('   (skipped: no Chromium found)');
+    return;
+  }
   const out = await mkdtemp(join(tmpdir(), 'ik-bench-site-'));
   await buildSite(out);
   const site = await serveStatic(out);
   const browser = await chromium.launch({ executablePath: exe, args: CHROMIUM_ARGS });
   try {
-    for (const [label, query, msaa] of [['arm7', 'preset=arm7', false], ['arm7', 'preset=arm7', true], ['snake(100)', 'preset=snake&links=100', false], ['snake(100)', 'preset=snake&links=100', true]] as const) {
+    for (const [label, query, msaa] of [
+      ['arm7', 'preset=arm7', false],
+      ['arm7', 'preset=arm7', true],
+      ['snake(100)', 'preset=snake&links=100', false],
+      ['snake(100)', 'preset=snake&links=100', true],
+    ] as const) {
       const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
       // multisampling forced on: every WebGL context the page asks for gets antialias: true
       if (msaa) {
         await page.addInitScript(() => {
           const get = HTMLCanvasElement.prototype.getContext;
-          (HTMLCanvasElement.prototype as unknown as { getContext: (t: string, a?: object) => unknown }).getContext = function (this: HTMLCanvasElement, t: string, a?: object) {
+          (
+            HTMLCanvasElement.prototype as unknown as {
+              getContext: (t: string, a?: object) => unknown;
+            }
+          ).getContext = function (this: HTMLCanvasElement, t: string, a?: object) {
             return get.call(this, t as '2d', t.startsWith('webgl') ? { ...a, antialias: true } : a);
           };
         });
@@ -52,9 +77,17 @@ export async function browserBench(): Promise<void> {
         }
         const s = ik.frameStats();
         const info = ik.rendererInfo();
-        return { p95: s.solverMsP95, fps: (s.frames - f0) / ((performance.now() - t0) / 1000), n: ik.chain.n, calls: info.calls, triangles: info.triangles };
+        return {
+          p95: s.solverMsP95,
+          fps: (s.frames - f0) / ((performance.now() - t0) / 1000),
+          n: ik.chain.n,
+          calls: info.calls,
+          triangles: info.triangles,
+        };
       });
-      console.log(`   ${label.padEnd(12)} ${String(stats.n).padStart(4)} joints   ${msaa ? '4× MSAA forced' : 'as the page draws'}   solver per frame p95 ${stats.p95.toFixed(2).padStart(6)} ms   ${stats.fps.toFixed(1).padStart(5)} fps   ${String(stats.calls).padStart(3)} draw calls, ${stats.triangles} triangles per frame`);
+      console.log(
+        `   ${label.padEnd(12)} ${String(stats.n).padStart(4)} joints   ${msaa ? '4× MSAA forced' : 'as the page draws'}   solver per frame p95 ${stats.p95.toFixed(2).padStart(6)} ms   ${stats.fps.toFixed(1).padStart(5)} fps   ${String(stats.calls).padStart(3)} draw calls, ${stats.triangles} triangles per frame`,
+      );
       await page.close();
     }
   } finally {

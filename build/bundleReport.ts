@@ -8,7 +8,15 @@ import { gzipSync } from 'node:zlib';
 import { relative } from 'node:path';
 import type { Plugin } from 'vite';
 
-type Chunk = { type: 'chunk'; fileName: string; code: string; isEntry: boolean; imports: string[]; dynamicImports: string[]; facadeModuleId: string | null };
+type Chunk = {
+  type: 'chunk';
+  fileName: string;
+  code: string;
+  isEntry: boolean;
+  imports: string[];
+  dynamicImports: string[];
+  facadeModuleId: string | null;
+};
 
 /**
  * The largest chunk a build may have, minified (Vite's own warning threshold, 500 kB): a larger
@@ -22,14 +30,19 @@ export function bundleReport(): Plugin {
   return {
     name: 'ik-bundle-report',
     apply: 'build',
-    configResolved(config) { root = config.root; },
+    configResolved(config) {
+      root = config.root;
+    },
     generateBundle(_options, bundle) {
       const chunks = new Map<string, Chunk>();
-      for (const [name, c] of Object.entries(bundle)) if (c.type === 'chunk') chunks.set(name, c as unknown as Chunk);
+      for (const [name, c] of Object.entries(bundle))
+        if (c.type === 'chunk') chunks.set(name, c as unknown as Chunk);
       const big = [...chunks.values()].filter((c) => c.code.length > MAX_CHUNK_BYTES);
       if (big.length) {
-        this.error(`chunks over ${MAX_CHUNK_BYTES / 1000} kB minified: ${big.map((c) => `${c.fileName} (${(c.code.length / 1000).toFixed(1)} kB)`).join(', ')}; ` +
-          'split them with build.rolldownOptions.output.codeSplitting in vite.config.ts');
+        this.error(
+          `chunks over ${MAX_CHUNK_BYTES / 1000} kB minified: ${big.map((c) => `${c.fileName} (${(c.code.length / 1000).toFixed(1)} kB)`).join(', ')}; ` +
+            'split them with build.rolldownOptions.output.codeSplitting in vite.config.ts',
+        );
       }
       const gz = new Map<string, number>();
       const size = (f: string) => {
@@ -37,7 +50,8 @@ export function bundleReport(): Plugin {
         return gz.get(f)!;
       };
       const closure = (roots: string[], follow: (c: Chunk) => string[]) => {
-        const seen = new Set<string>(), stack = [...roots];
+        const seen = new Set<string>(),
+          stack = [...roots];
         while (stack.length) {
           const f = stack.pop()!;
           if (seen.has(f) || !chunks.has(f)) continue;
@@ -50,7 +64,8 @@ export function bundleReport(): Plugin {
       // adds (for the playground the app itself is a dynamic import, made at start once WebGL is
       // found; for a lesson, three.js comes with the first figure in view); lesson pages share
       // their scripts and are reported once
-      const kb = (files: Iterable<string>) => ([...files].reduce((t, f) => t + size(f), 0) / 1024).toFixed(1);
+      const kb = (files: Iterable<string>) =>
+        ([...files].reduce((t, f) => t + size(f), 0) / 1024).toFixed(1);
       const groups = new Map<string, string[]>();
       for (const c of chunks.values()) {
         if (!c.isEntry || !c.facadeModuleId) continue;
@@ -64,14 +79,19 @@ export function bundleReport(): Plugin {
           const add = [...closure([d], (x) => x.imports)].filter((f) => !seen.has(f));
           add.forEach((f) => seen.add(f));
           parts.push(`+ ${d.replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '')} ${kb(add)} KB`);
-          for (const f of add) for (const x of chunks.get(f)!.dynamicImports) if (!dyn.includes(x)) dyn.push(x);
+          for (const f of add)
+            for (const x of chunks.get(f)!.dynamicImports) if (!dyn.includes(x)) dyn.push(x);
         }
         const line = parts.join(', ');
         const page = relative(root, c.facadeModuleId);
         groups.set(line, [...(groups.get(line) ?? []), page]);
       }
-      const lines = [...groups].map(([line, pages]) => `  ${(pages.length > 1 ? `${pages.sort()[0]} and ${pages.length - 1} more` : pages[0]).padEnd(34)} ${line}`);
-      if (lines.length) console.log(`\nJavaScript per page, gzipped (gzip -9):\n${lines.sort().join('\n')}\n`);
+      const lines = [...groups].map(
+        ([line, pages]) =>
+          `  ${(pages.length > 1 ? `${pages.sort()[0]} and ${pages.length - 1} more` : pages[0]).padEnd(34)} ${line}`,
+      );
+      if (lines.length)
+        console.log(`\nJavaScript per page, gzipped (gzip -9):\n${lines.sort().join('\n')}\n`);
     },
   };
 }

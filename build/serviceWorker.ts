@@ -56,8 +56,14 @@ export function serviceWorker(): Plugin {
     // after Vite's own plugins, so that the HTML pages are in the bundle
     enforce: 'post',
     generateBundle(_options, bundle) {
-      const files = Object.keys(bundle).filter((f) => f !== SERVICE_WORKER_FILE && !f.endsWith('.map'));
-      this.emitFile({ type: 'asset', fileName: SERVICE_WORKER_FILE, source: serviceWorkerSource(files) });
+      const files = Object.keys(bundle).filter(
+        (f) => f !== SERVICE_WORKER_FILE && !f.endsWith('.map'),
+      );
+      this.emitFile({
+        type: 'asset',
+        fileName: SERVICE_WORKER_FILE,
+        source: serviceWorkerSource(files),
+      });
     },
   };
 }

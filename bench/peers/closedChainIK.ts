@@ -217,7 +217,7 @@ function fround32Inward(x: number, dir: 1 | -1): number {
   if (f === 0) {
     buf[0] = dir > 0 ? 1.401298464324817e-45 : -1.401298464324817e-45;
   } else {
-    bits[0] += (f > 0) === dir > 0 ? 1 : -1;
+    bits[0] += f > 0 === dir > 0 ? 1 : -1;
   }
   return buf[0];
 }
@@ -364,7 +364,19 @@ export function buildClosedChainIK(
     return [scratch[0], scratch[1], scratch[2]];
   };
 
-  return { spec, root, tip, goal, solver, bindings, plan, setTheta, getTheta, setGoal, effectorPosition };
+  return {
+    spec,
+    root,
+    tip,
+    goal,
+    solver,
+    bindings,
+    plan,
+    setTheta,
+    getTheta,
+    setGoal,
+    effectorPosition,
+  };
 }
 
 /**
@@ -422,7 +434,9 @@ export function solveWithClosedChainIK(
   const libErr = distance3(model.effectorPosition(), fk0);
   const scale = 1 + Math.hypot(fk0[0], fk0[1], fk0[2]);
   if (!(planErr <= 1e-12 * scale) || !(libErr <= 1e-5 * scale)) {
-    throw new Error(`closed-chain-ik adapter: mirror mismatch at start (plan ${planErr}, library ${libErr})`);
+    throw new Error(
+      `closed-chain-ik adapter: mirror mismatch at start (plan ${planErr}, library ${libErr})`,
+    );
   }
 
   const names = cc.SOLVE_STATUS_NAMES;
@@ -455,7 +469,7 @@ export function solveWithClosedChainIK(
       if (calls > 1 && sameAs(model.getTheta(after), before)) break;
     }
     const t1 = performance.now();
-    const label = st.map((s) => (s === SOLVE_ERROR ? 'ERROR' : names[s] ?? String(s))).join('+');
+    const label = st.map((s) => (s === SOLVE_ERROR ? 'ERROR' : (names[s] ?? String(s)))).join('+');
     return { us: (t1 - t0) * 1000, status: calls > 1 ? `${label}@${calls}` : label };
   };
 

@@ -15,7 +15,10 @@ export function posePosition(pose: Pose | undefined, out: Vector3 = new Vector3(
  * Rotation part of a pose. URDF rpy means R = Rz(yaw)·Ry(pitch)·Rx(roll); three's Euler
  * order 'ZYX' builds exactly that product (matrix = Rz·Ry·Rx).
  */
-export function poseQuaternion(pose: Pose | undefined, out: Quaternion = new Quaternion()): Quaternion {
+export function poseQuaternion(
+  pose: Pose | undefined,
+  out: Quaternion = new Quaternion(),
+): Quaternion {
   const rpy = pose?.rpy;
   if (!rpy) return out.identity();
   return out.setFromEuler(new Euler(rpy[0], rpy[1], rpy[2], 'ZYX'));
@@ -76,7 +79,12 @@ export function checkTheta(spec: ChainSpec, theta: ArrayLike<number>, what = 'th
 export function cubeRotations(): Quaternion[] {
   const out: Quaternion[] = [];
   const perms: Array<[0 | 1 | 2, 0 | 1 | 2, 0 | 1 | 2]> = [
-    [0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0],
+    [0, 1, 2],
+    [0, 2, 1],
+    [1, 0, 2],
+    [1, 2, 0],
+    [2, 0, 1],
+    [2, 1, 0],
   ];
   const basis = new Matrix4();
   for (const p of perms) {

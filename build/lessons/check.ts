@@ -13,13 +13,20 @@ let failed = 0;
 for (const f of lessonFiles(dir)) {
   try {
     const l = compileLesson(`${LESSONS_DIR}/${f}`, readFileSync(join(dir, f), 'utf8'));
-    console.log(`ok  ${LESSONS_DIR}/${f}: lesson ${l.meta.order}, ${l.figures.length} figures, ${l.exercises.length} exercises, ${l.sections.length} sections, ${l.claims} quoted numbers checked`);
+    console.log(
+      `ok  ${LESSONS_DIR}/${f}: lesson ${l.meta.order}, ${l.figures.length} figures, ${l.exercises.length} exercises, ${l.sections.length} sections, ${l.claims} quoted numbers checked`,
+    );
   } catch (e) {
     failed++;
     console.log(`ERR ${(e as Error).message}`);
   }
 }
 if (!failed) {
-  try { compileLessons(dir, root); } catch (e) { failed++; console.log(`ERR ${(e as Error).message}`); }
+  try {
+    compileLessons(dir, root);
+  } catch (e) {
+    failed++;
+    console.log(`ERR ${(e as Error).message}`);
+  }
 }
 process.exit(failed ? 1 : 0);

@@ -11,18 +11,39 @@
  * checked against src/model/lesson/schema.ts and written into data attributes, escaped.
  */
 import katex from 'katex';
-import markdownit, { type MarkdownIt, type StateBlock, type StateInline, type Token } from 'markdown-it';
+import markdownit, {
+  type MarkdownIt,
+  type StateBlock,
+  type StateInline,
+  type Token,
+} from 'markdown-it';
 import {
-  COLOR_CLASSES, DIRECTIVE_NAMES, type DirectiveName, PLOTS_NEEDING_PATH, PLOTS_NEEDING_PLANAR2, type PlotKind,
-  parseAttributes, parseNumberOption, validateOptions,
+  COLOR_CLASSES,
+  DIRECTIVE_NAMES,
+  type DirectiveName,
+  PLOTS_NEEDING_PATH,
+  PLOTS_NEEDING_PLANAR2,
+  type PlotKind,
+  parseAttributes,
+  parseNumberOption,
+  validateOptions,
 } from '../../src/model/lesson/schema.ts';
-import { Figure, FigureOptionError, figureSettingsText, readFigureOptions } from '../../src/model/lesson/figure.ts';
+import {
+  Figure,
+  FigureOptionError,
+  figureSettingsText,
+  readFigureOptions,
+} from '../../src/model/lesson/figure.ts';
 import { formatLiveName, liveValue } from '../../src/model/lesson/liveValues.ts';
 import { ClaimError, checkClaim } from '../../src/model/lesson/claims.ts';
 import { type AnswerKey, sealAnswerKey } from '../../src/model/lesson/answerKey.ts';
 
 export class LessonError extends Error {
-  constructor(readonly file: string, readonly line: number, readonly reason: string) {
+  constructor(
+    readonly file: string,
+    readonly line: number,
+    readonly reason: string,
+  ) {
     super(`${file}:${line}: ${reason}`);
     this.name = 'LessonError';
   }
@@ -53,31 +74,66 @@ export interface CompiledLesson {
 const FRONT_KEYS = ['title', 'order', 'slides', 'summary'] as const;
 
 function escapeHtml(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;').replace(/'/g, '&#39;');
+  return s
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;')
+    .replace(/'/g, '&#39;');
 }
 
 /** Front matter: `key: value` lines between two `---` lines at the top. */
 function parseFrontMatter(lines: string[], file: string): { meta: LessonMeta; bodyStart: number } {
-  if (lines[0]?.trim() !== '---') throw new LessonError(file, 1, 'a lesson starts with front matter: a line ---, then title:, order:, slides:, then ---');
+  if (lines[0]?.trim() !== '---')
+    throw new LessonError(
+      file,
+      1,
+      'a lesson starts with front matter: a line ---, then title:, order:, slides:, then ---',
+    );
   const seen = new Map<string, string>();
   let i = 1;
   for (; i < lines.length && lines[i].trim() !== '---'; i++) {
     const line = lines[i];
     if (!line.trim() || line.trim().startsWith('#')) continue;
     const m = /^([A-Za-z][\w-]*)\s*:\s*(.*)$/.exec(line);
-    if (!m) throw new LessonError(file, i + 1, `front matter lines are "key: value" (got "${line.trim()}")`);
+    if (!m)
+      throw new LessonError(
+        file,
+        i + 1,
+        `front matter lines are "key: value" (got "${line.trim()}")`,
+      );
     const key = m[1];
-    if (!(FRONT_KEYS as readonly string[]).includes(key)) throw new LessonError(file, i + 1, `unknown front matter key ${key} (known: ${FRONT_KEYS.join(', ')})`);
+    if (!(FRONT_KEYS as readonly string[]).includes(key))
+      throw new LessonError(
+        file,
+        i + 1,
+        `unknown front matter key ${key} (known: ${FRONT_KEYS.join(', ')})`,
+      );
     if (seen.has(key)) throw new LessonError(file, i + 1, `front matter key ${key} is given twice`);
     seen.set(key, m[2].trim().replace(/^"(.*)"$/, '$1'));
   }
-  if (i >= lines.length) throw new LessonError(file, 1, 'the front matter is not closed: add a line --- after it');
-  for (const k of ['title', 'order', 'slides'] as const) if (!seen.get(k)) throw new LessonError(file, 1, `the front matter needs ${k}:`);
+  if (i >= lines.length)
+    throw new LessonError(file, 1, 'the front matter is not closed: add a line --- after it');
+  for (const k of ['title', 'order', 'slides'] as const)
+    if (!seen.get(k)) throw new LessonError(file, 1, `the front matter needs ${k}:`);
   const order = Number(seen.get('order'));
-  if (!Number.isFinite(order)) throw new LessonError(file, 1, `front matter order: must be a number (got "${seen.get('order')}")`);
+  if (!Number.isFinite(order))
+    throw new LessonError(
+      file,
+      1,
+      `front matter order: must be a number (got "${seen.get('order')}")`,
+    );
   const slides = seen.get('slides')!;
-  if (!/^\d+(\s*-\s*\d+)?(\s*,\s*\d+(\s*-\s*\d+)?)*$/.test(slides)) throw new LessonError(file, 1, `front matter slides: write slide numbers and ranges like 12-16 or 26-31, 16 (got "${slides}")`);
-  return { meta: { title: seen.get('title')!, order, slides, summary: seen.get('summary') ?? '' }, bodyStart: i + 1 };
+  if (!/^\d+(\s*-\s*\d+)?(\s*,\s*\d+(\s*-\s*\d+)?)*$/.test(slides))
+    throw new LessonError(
+      file,
+      1,
+      `front matter slides: write slide numbers and ranges like 12-16 or 26-31, 16 (got "${slides}")`,
+    );
+  return {
+    meta: { title: seen.get('title')!, order, slides, summary: seen.get('summary') ?? '' },
+    bodyStart: i + 1,
+  };
 }
 
 // ---------------------------------------------------------------- mathematics
@@ -87,23 +143,41 @@ const KATEX_TRUSTED = new Set(['\\htmlClass', '\\htmlData']);
 function checkColorClasses(tex: string): string | null {
   for (const m of tex.matchAll(/\\htmlClass\s*\{([^}]*)\}/g)) {
     for (const c of m[1].split(/\s+/).filter(Boolean)) {
-      if (!(COLOR_CLASSES as readonly string[]).includes(c)) return `unknown colour class ${c} in \\htmlClass (known: ${COLOR_CLASSES.join(', ')})`;
+      if (!(COLOR_CLASSES as readonly string[]).includes(c))
+        return `unknown colour class ${c} in \\htmlClass (known: ${COLOR_CLASSES.join(', ')})`;
     }
   }
-  if (/\\htmlData/.test(tex)) return '\\htmlData is reserved for live numbers: write \\live{name} inside a ::: formula';
+  if (/\\htmlData/.test(tex))
+    return '\\htmlData is reserved for live numbers: write \\live{name} inside a ::: formula';
   return null;
 }
 
-function renderTex(tex: string, display: boolean, file: string, line: number, allowData = false): string {
+function renderTex(
+  tex: string,
+  display: boolean,
+  file: string,
+  line: number,
+  allowData = false,
+): string {
   const bad = allowData ? null : checkColorClasses(tex);
   if (bad) throw new LessonError(file, line, bad);
-  if (!allowData && /\\live(matrix)?\b/.test(tex)) throw new LessonError(file, line, '\\live{…} works only inside a ::: formula figure=… block');
+  if (!allowData && /\\live(matrix)?\b/.test(tex))
+    throw new LessonError(file, line, '\\live{…} works only inside a ::: formula figure=… block');
   try {
     return katex.renderToString(tex, {
-      displayMode: display, throwOnError: true, output: 'htmlAndMathml',
+      displayMode: display,
+      throwOnError: true,
+      output: 'htmlAndMathml',
       trust: (ctx) => KATEX_TRUSTED.has(ctx.command),
       // live numbers are typeset as text (−, ·, ⁻¹ …); the author's own TeX stays strict
-      strict: (code: string) => (code === 'htmlExtension' || (allowData && (code === 'unknownSymbol' || code === 'unicodeTextInMathMode' || code === 'symbolNotInFont')) ? 'ignore' : 'error'),
+      strict: (code: string) =>
+        code === 'htmlExtension' ||
+        (allowData &&
+          (code === 'unknownSymbol' ||
+            code === 'unicodeTextInMathMode' ||
+            code === 'symbolNotInFont'))
+          ? 'ignore'
+          : 'error',
     });
   } catch (e) {
     throw new LessonError(file, line, `KaTeX: ${(e as Error).message}`);
@@ -124,7 +198,8 @@ interface Env {
 
 /** `{{number metric figure=… options}}`: a number the solver must agree with (claims.ts). */
 function claimInline(state: StateInline, silent: boolean): boolean {
-  const src = state.src, start = state.pos;
+  const src = state.src,
+    start = state.pos;
   if (src[start] !== '{' || src[start + 1] !== '{') return false;
   const end = src.indexOf('}}', start + 2);
   if (end < 0 || end >= state.posMax) return false;
@@ -138,7 +213,8 @@ function claimInline(state: StateInline, silent: boolean): boolean {
 
 /** `$…$` inline; `\$` is a dollar sign. */
 function mathInline(state: StateInline, silent: boolean): boolean {
-  const src = state.src, start = state.pos;
+  const src = state.src,
+    start = state.pos;
   if (src[start] !== '$' || src[start + 1] === '$') return false;
   let end = start + 1;
   while (end < state.posMax && src[end] !== '$') end += src[end] === '\\' ? 2 : 1;
@@ -152,23 +228,39 @@ function mathInline(state: StateInline, silent: boolean): boolean {
 }
 
 /** `$$ … $$` on lines of their own (or on one line). */
-function mathBlock(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {
-  const lineText = (l: number) => state.src.slice(state.bMarks[l] + state.tShift[l], state.eMarks[l]);
+function mathBlock(
+  state: StateBlock,
+  startLine: number,
+  endLine: number,
+  silent: boolean,
+): boolean {
+  const lineText = (l: number) =>
+    state.src.slice(state.bMarks[l] + state.tShift[l], state.eMarks[l]);
   const first = lineText(startLine);
   if (!first.startsWith('$$')) return false;
   if (silent) return true;
-  let content = '', last = startLine;
+  let content = '',
+    last = startLine;
   const rest = first.slice(2);
-  if (rest.trimEnd().endsWith('$$') && rest.trim().length >= 2) content = rest.trimEnd().slice(0, -2);
+  if (rest.trimEnd().endsWith('$$') && rest.trim().length >= 2)
+    content = rest.trimEnd().slice(0, -2);
   else {
     const parts = [rest];
     let l = startLine + 1;
     for (; l < endLine; l++) {
       const t = lineText(l);
-      if (t.trimEnd().endsWith('$$')) { parts.push(t.trimEnd().slice(0, -2)); break; }
+      if (t.trimEnd().endsWith('$$')) {
+        parts.push(t.trimEnd().slice(0, -2));
+        break;
+      }
       parts.push(t);
     }
-    if (l >= endLine) throw new LessonError((state.env as unknown as Env).file, (state.env as unknown as Env).lineOffset + startLine + 1, '$$ is not closed: end the display formula with $$');
+    if (l >= endLine)
+      throw new LessonError(
+        (state.env as unknown as Env).file,
+        (state.env as unknown as Env).lineOffset + startLine + 1,
+        '$$ is not closed: end the display formula with $$',
+      );
     content = parts.join('\n');
     last = l;
   }
@@ -180,8 +272,16 @@ function mathBlock(state: StateBlock, startLine: number, endLine: number, silent
 }
 
 function slugify(text: string, used: Set<string>): string {
-  const base = text.toLowerCase().normalize('NFKD').replace(/[^\w\s-]/g, '').trim().replace(/\s+/g, '-').slice(0, 60) || 'section';
-  let s = base, k = 2;
+  const base =
+    text
+      .toLowerCase()
+      .normalize('NFKD')
+      .replace(/[^\w\s-]/g, '')
+      .trim()
+      .replace(/\s+/g, '-')
+      .slice(0, 60) || 'section';
+  let s = base,
+    k = 2;
   while (used.has(s)) s = `${base}-${k++}`;
   used.add(s);
   return s;
@@ -191,23 +291,33 @@ function createMarkdown(): MarkdownIt {
   const md = markdownit({ html: false, linkify: false, typographer: true });
   md.inline.ruler.after('escape', 'math_inline', mathInline);
   md.inline.ruler.before('math_inline', 'claim', claimInline);
-  md.block.ruler.before('fence', 'math_block', mathBlock, { alt: ['paragraph', 'reference', 'blockquote', 'list'] });
+  md.block.ruler.before('fence', 'math_block', mathBlock, {
+    alt: ['paragraph', 'reference', 'blockquote', 'list'],
+  });
   // the line of every inline token, for KaTeX errors inside a paragraph
   md.core.ruler.push('math_lines', (state) => {
-    for (const t of state.tokens) if (t.children && t.map) for (const c of t.children) c.meta = { line: t.map[0] };
+    for (const t of state.tokens)
+      if (t.children && t.map) for (const c of t.children) c.meta = { line: t.map[0] };
   });
   md.renderer.rules.math_inline = (tokens, i, _o, e) => {
     const env = e as unknown as Env;
-    return renderTex(tokens[i].content, false, env.file, env.lineOffset + Number(tokens[i].meta?.line ?? 0) + 1);
+    return renderTex(
+      tokens[i].content,
+      false,
+      env.file,
+      env.lineOffset + Number(tokens[i].meta?.line ?? 0) + 1,
+    );
   };
   md.renderer.rules.claim = (tokens, i, _o, e) => {
-    const env = e as unknown as Env, line = env.lineOffset + Number(tokens[i].meta?.line ?? 0) + 1;
+    const env = e as unknown as Env,
+      line = env.lineOffset + Number(tokens[i].meta?.line ?? 0) + 1;
     try {
       const text = checkClaim(tokens[i].content, (id) => env.figures.get(id)?.config ?? null);
       env.claims++;
       return escapeHtml(text);
     } catch (err) {
-      if (err instanceof ClaimError) throw new LessonError(env.file, line, `{{${tokens[i].content}}}: ${err.message}`);
+      if (err instanceof ClaimError)
+        throw new LessonError(env.file, line, `{{${tokens[i].content}}}: ${err.message}`);
       throw err;
     }
   };
@@ -219,7 +329,11 @@ function createMarkdown(): MarkdownIt {
   md.renderer.rules.heading_open = (tokens: Token[], i, _o, e) => {
     const env = e as unknown as Env;
     const inline = tokens[i + 1];
-    const text = (inline.children ?? []).filter((c) => c.type === 'text' || c.type === 'code_inline').map((c) => c.content).join('') || inline.content;
+    const text =
+      (inline.children ?? [])
+        .filter((c) => c.type === 'text' || c.type === 'code_inline')
+        .map((c) => c.content)
+        .join('') || inline.content;
     const id = slugify(text, env.slugs);
     if (tokens[i].tag === 'h2') env.sections.push({ id, text });
     tokens[i].attrSet('id', id);
@@ -227,7 +341,10 @@ function createMarkdown(): MarkdownIt {
     return `<${tokens[i].tag} id="${escapeHtml(id)}">`;
   };
   md.renderer.rules.heading_close = (tokens, i) => {
-    const open = tokens.slice(0, i).reverse().find((t) => t.type === 'heading_open')!;
+    const open = tokens
+      .slice(0, i)
+      .reverse()
+      .find((t) => t.type === 'heading_open')!;
     const id = (open.meta as { id: string }).id;
     return ` <a class="anchor" href="#${escapeHtml(id)}" aria-label="Link to this section">#</a></${tokens[i].tag}>\n`;
   };
@@ -252,19 +369,31 @@ type Segment = { kind: 'md'; text: string; line: number } | { kind: 'directive';
 /** Split the body into Markdown and directive blocks (``` fences are left alone). */
 function splitDirectives(lines: string[], start: number, file: string): Segment[] {
   const segs: Segment[] = [];
-  let buf: string[] = [], bufLine = start + 1, fence: string | null = null;
+  let buf: string[] = [],
+    bufLine = start + 1,
+    fence: string | null = null;
   let open: Directive | null = null;
   for (let i = start; i < lines.length; i++) {
-    const line = lines[i], ln = i + 1;
+    const line = lines[i],
+      ln = i + 1;
     const f = /^\s*(```+|~~~+)/.exec(line);
     if (f && !open) {
       if (fence === null) fence = f[1];
       else if (line.trim().startsWith(fence)) fence = null;
     }
-    if (fence !== null && !f) { buf.push(line); continue; }
-    if (fence !== null || (f && !open)) { buf.push(line); continue; }
+    if (fence !== null && !f) {
+      buf.push(line);
+      continue;
+    }
+    if (fence !== null || (f && !open)) {
+      buf.push(line);
+      continue;
+    }
     const m = /^:::\s*(.*)$/.exec(line.trimEnd());
-    if (!m) { (open ? open.body : buf).push(line); continue; }
+    if (!m) {
+      (open ? open.body : buf).push(line);
+      continue;
+    }
     const rest = m[1].trim();
     if (rest === '') {
       if (!open) throw new LessonError(file, ln, 'a closing ::: without an opening ::: name line');
@@ -273,18 +402,38 @@ function splitDirectives(lines: string[], start: number, file: string): Segment[
       bufLine = ln + 1;
       continue;
     }
-    if (open) throw new LessonError(file, ln, `a ::: ${rest.split(/\s/)[0]} starts inside the ::: ${open.name} from line ${open.line}: close that one with ::: first`);
+    if (open)
+      throw new LessonError(
+        file,
+        ln,
+        `a ::: ${rest.split(/\s/)[0]} starts inside the ::: ${open.name} from line ${open.line}: close that one with ::: first`,
+      );
     const nm = /^([A-Za-z][\w-]*)(.*)$/.exec(rest);
-    if (!nm) throw new LessonError(file, ln, `a directive line is ::: name options (got "::: ${rest}")`);
+    if (!nm)
+      throw new LessonError(file, ln, `a directive line is ::: name options (got "::: ${rest}")`);
     const name = nm[1];
-    if (!(DIRECTIVE_NAMES as readonly string[]).includes(name)) throw new LessonError(file, ln, `unknown directive ::: ${name} (known: ${DIRECTIVE_NAMES.join(', ')})`);
+    if (!(DIRECTIVE_NAMES as readonly string[]).includes(name))
+      throw new LessonError(
+        file,
+        ln,
+        `unknown directive ::: ${name} (known: ${DIRECTIVE_NAMES.join(', ')})`,
+      );
     let opts: Map<string, string>;
-    try { opts = parseAttributes(nm[2]); } catch (e) { throw new LessonError(file, ln, (e as Error).message); }
+    try {
+      opts = parseAttributes(nm[2]);
+    } catch (e) {
+      throw new LessonError(file, ln, (e as Error).message);
+    }
     if (buf.length) segs.push({ kind: 'md', text: buf.join('\n'), line: bufLine });
     buf = [];
     open = { name: name as DirectiveName, opts, body: [], line: ln };
   }
-  if (open) throw new LessonError(file, open.line, `the ::: ${open.name} is not closed: add a line ::: after its body`);
+  if (open)
+    throw new LessonError(
+      file,
+      open.line,
+      `the ::: ${open.name} is not closed: add a line ::: after its body`,
+    );
   if (buf.length) segs.push({ kind: 'md', text: buf.join('\n'), line: bufLine });
   return segs;
 }
@@ -308,7 +457,8 @@ function renderMarkdown(ctx: Ctx, text: string, line: number): string {
 }
 
 function uniqueId(ctx: Ctx, id: string, line: number): void {
-  if (ctx.ids.has(id)) throw new LessonError(ctx.file, line, `the id ${id} is used twice in this lesson`);
+  if (ctx.ids.has(id))
+    throw new LessonError(ctx.file, line, `the id ${id} is used twice in this lesson`);
   ctx.ids.add(id);
 }
 
@@ -316,7 +466,12 @@ function figureRef(ctx: Ctx, d: Directive): Figure | null {
   const ref = d.opts.get('figure');
   if (ref === undefined) return null;
   const f = ctx.figures.get(ref);
-  if (!f) throw new LessonError(ctx.file, d.line, `figure=${ref}: there is no ::: figure id=${ref} before this line`);
+  if (!f)
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      `figure=${ref}: there is no ::: figure id=${ref} before this line`,
+    );
   return f;
 }
 
@@ -325,14 +480,20 @@ function renderFigure(ctx: Ctx, d: Directive): string {
   try {
     model = new Figure(readFigureOptions(d.opts));
   } catch (e) {
-    if (e instanceof FigureOptionError || e instanceof RangeError) throw new LessonError(ctx.file, d.line, (e as Error).message);
+    if (e instanceof FigureOptionError || e instanceof RangeError)
+      throw new LessonError(ctx.file, d.line, (e as Error).message);
     throw e;
   }
   const id = model.id;
   uniqueId(ctx, id, d.line);
   ctx.figures.set(id, model);
   const cfg = model.config;
-  if (cfg.controls.has('play') && !cfg.path && !cfg.keys && !cfg.controls.has('setkey')) throw new LessonError(ctx.file, d.line, 'controls=play needs a path=…, keys=… or controls=setkey to play');
+  if (cfg.controls.has('play') && !cfg.path && !cfg.keys && !cfg.controls.has('setkey'))
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      'controls=play needs a path=…, keys=… or controls=setkey to play',
+    );
   const caption = renderMarkdown(ctx, d.body.join('\n'), d.line + 1);
   return `<figure class="ik-figure" id="figure-${escapeHtml(id)}" data-figure="${escapeHtml(id)}"${dataAttrs(d.opts)} style="--figure-height:${cfg.height}px">
 <div class="figure-stage"><p class="figure-placeholder">The interactive figure starts when it scrolls into view.</p></div>
@@ -344,23 +505,50 @@ function renderFigure(ctx: Ctx, d: Directive): string {
 
 /** `\live{name}`, `\live[d]{name}` and `\livematrix{T2}` → \htmlData with the first value. */
 function expandLive(ctx: Ctx, tex: string, model: Figure, line: number): string {
-  const s = model.state(), n = model.chain.n, m = s.record.m;
+  const s = model.state(),
+    n = model.chain.n,
+    m = s.record.m;
   const one = (name: string, digits: number) => {
     const v = liveValue(name, s);
-    if (v === undefined) throw new LessonError(ctx.file, line, `\\live{${name}}: no such number for the figure ${model.id} (preset ${model.config.preset}, ${n} joints, ${m} task rows); lessons/README.md lists the names`);
+    if (v === undefined)
+      throw new LessonError(
+        ctx.file,
+        line,
+        `\\live{${name}}: no such number for the figure ${model.id} (preset ${model.config.preset}, ${n} joints, ${m} task rows); lessons/README.md lists the names`,
+      );
     return `\\htmlData{live=${name},digits=${digits}}{\\text{${formatLiveName(name, v, digits)}}}`;
   };
-  tex = tex.replace(/\\livematrix\s*(?:\[(\d)\])?\s*\{([A-Za-z]+\d*)\}/g, (_all, dg: string | undefined, which: string) => {
-    const digits = dg ? Number(dg) : 3;
-    let rows: string[][];
-    const tm = /^(T|M)(\d+)$/.exec(which);
-    if (tm) rows = [1, 2, 3, 4].map((r) => [1, 2, 3, 4].map((c) => one(`${tm[1]}${tm[2]}_${r}${c}`, digits)));
-    else if (which === 'J' || which === 'fd') rows = Array.from({ length: m }, (_, r) => Array.from({ length: n }, (_, c) => one(`${which}${r + 1}_${c + 1}`, digits)));
-    else if (which === 'P') rows = Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => one(`P${r + 1}_${c + 1}`, digits)));
-    else throw new LessonError(ctx.file, line, `\\livematrix{${which}}: write T<j>, M<j>, J, fd or P`);
-    return `\\begin{bmatrix}${rows.map((r) => r.join(' & ')).join(' \\\\ ')}\\end{bmatrix}`;
-  });
-  return tex.replace(/\\live\s*(?:\[(\d)\])?\s*\{([A-Za-z0-9_]+)\}/g, (_all, dg: string | undefined, name: string) => one(name, dg ? Number(dg) : 3));
+  tex = tex.replace(
+    /\\livematrix\s*(?:\[(\d)\])?\s*\{([A-Za-z]+\d*)\}/g,
+    (_all, dg: string | undefined, which: string) => {
+      const digits = dg ? Number(dg) : 3;
+      let rows: string[][];
+      const tm = /^(T|M)(\d+)$/.exec(which);
+      if (tm)
+        rows = [1, 2, 3, 4].map((r) =>
+          [1, 2, 3, 4].map((c) => one(`${tm[1]}${tm[2]}_${r}${c}`, digits)),
+        );
+      else if (which === 'J' || which === 'fd')
+        rows = Array.from({ length: m }, (_, r) =>
+          Array.from({ length: n }, (_, c) => one(`${which}${r + 1}_${c + 1}`, digits)),
+        );
+      else if (which === 'P')
+        rows = Array.from({ length: n }, (_, r) =>
+          Array.from({ length: n }, (_, c) => one(`P${r + 1}_${c + 1}`, digits)),
+        );
+      else
+        throw new LessonError(
+          ctx.file,
+          line,
+          `\\livematrix{${which}}: write T<j>, M<j>, J, fd or P`,
+        );
+      return `\\begin{bmatrix}${rows.map((r) => r.join(' & ')).join(' \\\\ ')}\\end{bmatrix}`;
+    },
+  );
+  return tex.replace(
+    /\\live\s*(?:\[(\d)\])?\s*\{([A-Za-z0-9_]+)\}/g,
+    (_all, dg: string | undefined, name: string) => one(name, dg ? Number(dg) : 3),
+  );
 }
 
 function renderFormula(ctx: Ctx, d: Directive): string {
@@ -368,14 +556,24 @@ function renderFormula(ctx: Ctx, d: Directive): string {
   const text = d.body.join('\n').trim();
   const blocks = text.split(/\$\$/).map((x) => x.trim());
   // the body is one or more $$…$$ blocks and nothing else
-  if (blocks.length < 3 || blocks.length % 2 === 0 || blocks.some((b, i) => i % 2 === 0 && b !== '')) {
-    throw new LessonError(ctx.file, d.line + 1, 'a ::: formula holds display mathematics only: $$ … $$ (one or more)');
+  if (
+    blocks.length < 3 ||
+    blocks.length % 2 === 0 ||
+    blocks.some((b, i) => i % 2 === 0 && b !== '')
+  ) {
+    throw new LessonError(
+      ctx.file,
+      d.line + 1,
+      'a ::: formula holds display mathematics only: $$ … $$ (one or more)',
+    );
   }
   const out: string[] = [];
   for (let i = 1; i < blocks.length; i += 2) {
     const bad = checkColorClasses(blocks[i]);
     if (bad) throw new LessonError(ctx.file, d.line + 1, bad);
-    out.push(renderTex(expandLive(ctx, blocks[i], model, d.line + 1), true, ctx.file, d.line + 1, true));
+    out.push(
+      renderTex(expandLive(ctx, blocks[i], model, d.line + 1), true, ctx.file, d.line + 1, true),
+    );
   }
   return `<div class="ik-formula math-display" data-figure-ref="${escapeHtml(model.id)}" aria-live="off">${out.join('\n')}</div>\n`;
 }
@@ -383,10 +581,19 @@ function renderFormula(ctx: Ctx, d: Directive): string {
 function renderPlot(ctx: Ctx, d: Directive): string {
   const kind = d.opts.get('kind') as PlotKind;
   const model = figureRef(ctx, d);
-  if (model && PLOTS_NEEDING_PLANAR2.includes(kind) && (model.config.preset !== 'planar2')) {
-    throw new LessonError(ctx.file, d.line, `a ${kind} plot needs a planar2 figure (${model.id} is ${model.config.preset})`);
+  if (model && PLOTS_NEEDING_PLANAR2.includes(kind) && model.config.preset !== 'planar2') {
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      `a ${kind} plot needs a planar2 figure (${model.id} is ${model.config.preset})`,
+    );
   }
-  if (model && PLOTS_NEEDING_PATH.includes(kind) && !model.config.path) throw new LessonError(ctx.file, d.line, `a ${kind} plot needs a figure with a path=… (${model.id} has none)`);
+  if (model && PLOTS_NEEDING_PATH.includes(kind) && !model.config.path)
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      `a ${kind} plot needs a figure with a path=… (${model.id} has none)`,
+    );
   const id = d.opts.get('id');
   if (id) uniqueId(ctx, id, d.line);
   const caption = renderMarkdown(ctx, d.body.join('\n'), d.line + 1);
@@ -399,35 +606,77 @@ function renderPlot(ctx: Ctx, d: Directive): string {
 const EX_LINE = /^(hint|wrong|right|solution):\s*(.*)$/;
 
 function renderExercise(ctx: Ctx, d: Directive): string {
-  const id = d.opts.get('id')!, kind = d.opts.get('kind')!;
+  const id = d.opts.get('id')!,
+    kind = d.opts.get('kind')!;
   uniqueId(ctx, `ex-${id}`, d.line);
   ctx.exercises.push(id);
   const model = figureRef(ctx, d);
-  if (kind === 'predict' && d.opts.get('run') === 'play' && !model?.config.path && !model?.config.keys) throw new LessonError(ctx.file, d.line, 'run=play needs a figure with a path=… or keys=…');
-  if (d.opts.get('check') === 'lambda-path' && !model?.config.path) throw new LessonError(ctx.file, d.line, 'check=lambda-path needs a figure with a path=…');
-  if (d.opts.get('check') === 'keys-set' && !model?.config.controls.has('setkey')) throw new LessonError(ctx.file, d.line, 'check=keys-set counts the keys set with Set key, so it needs a figure with controls=setkey');
-  const question: string[] = [], parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] };
+  if (
+    kind === 'predict' &&
+    d.opts.get('run') === 'play' &&
+    !model?.config.path &&
+    !model?.config.keys
+  )
+    throw new LessonError(ctx.file, d.line, 'run=play needs a figure with a path=… or keys=…');
+  if (d.opts.get('check') === 'lambda-path' && !model?.config.path)
+    throw new LessonError(ctx.file, d.line, 'check=lambda-path needs a figure with a path=…');
+  if (d.opts.get('check') === 'keys-set' && !model?.config.controls.has('setkey'))
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      'check=keys-set counts the keys set with Set key, so it needs a figure with controls=setkey',
+    );
+  const question: string[] = [],
+    parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] };
   const choices: { correct: boolean; text: string; feedback: string; line: number }[] = [];
   d.body.forEach((line, k) => {
     const ln = d.line + 1 + k;
     const p = EX_LINE.exec(line.trim());
-    if (p) { parts[p[1]].push(p[2]); return; }
+    if (p) {
+      parts[p[1]].push(p[2]);
+      return;
+    }
     const c = /^\s*[-*]\s+\[( |x|X)\]\s+(.*)$/.exec(line);
     if (c) {
       const [text, feedback = ''] = c[2].split(/\s+--\s+/, 2);
       choices.push({ correct: c[1] !== ' ', text, feedback, line: ln });
       return;
     }
-    if (/^\s*[-*]\s+\[/.test(line)) throw new LessonError(ctx.file, ln, 'a choice is "- [ ] text" or "- [x] text" (x marks a right one)');
+    if (/^\s*[-*]\s+\[/.test(line))
+      throw new LessonError(
+        ctx.file,
+        ln,
+        'a choice is "- [ ] text" or "- [x] text" (x marks a right one)',
+      );
     question.push(line);
   });
   const hasChoices = choices.length > 0;
-  if (kind === 'choice' && choices.length < 2) throw new LessonError(ctx.file, d.line, 'a choice exercise needs at least two "- [ ] …" options');
-  if (hasChoices && !choices.some((c) => c.correct)) throw new LessonError(ctx.file, choices[0].line, 'mark at least one right option with [x]');
-  if (kind === 'predict' && !hasChoices && !d.opts.has('answer')) throw new LessonError(ctx.file, d.line, 'a predict exercise needs "- [ ]" options or answer=…');
-  if ((kind === 'numeric' || kind === 'task') && hasChoices) throw new LessonError(ctx.file, choices[0].line, `a ${kind} exercise has no "- [ ]" options (use kind=choice or kind=predict)`);
-  if (!question.join('').trim()) throw new LessonError(ctx.file, d.line, 'the exercise has no question: write it on the lines after ::: exercise');
-  const inline = (s: string, ln: number) => { ctx.env.lineOffset = ln - 1; return ctx.md.renderInline(s, ctx.env); };
+  if (kind === 'choice' && choices.length < 2)
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      'a choice exercise needs at least two "- [ ] …" options',
+    );
+  if (hasChoices && !choices.some((c) => c.correct))
+    throw new LessonError(ctx.file, choices[0].line, 'mark at least one right option with [x]');
+  if (kind === 'predict' && !hasChoices && !d.opts.has('answer'))
+    throw new LessonError(ctx.file, d.line, 'a predict exercise needs "- [ ]" options or answer=…');
+  if ((kind === 'numeric' || kind === 'task') && hasChoices)
+    throw new LessonError(
+      ctx.file,
+      choices[0].line,
+      `a ${kind} exercise has no "- [ ]" options (use kind=choice or kind=predict)`,
+    );
+  if (!question.join('').trim())
+    throw new LessonError(
+      ctx.file,
+      d.line,
+      'the exercise has no question: write it on the lines after ::: exercise',
+    );
+  const inline = (s: string, ln: number) => {
+    ctx.env.lineOffset = ln - 1;
+    return ctx.md.renderInline(s, ctx.env);
+  };
   const answer = d.opts.get('answer');
   if (answer !== undefined) parseNumberOption(answer);
   // the answer, the right options, their feedback and the right:/solution: lines are sealed
@@ -436,17 +685,24 @@ function renderExercise(ctx: Ctx, d: Directive): string {
   attrs.delete('answer');
   const key: AnswerKey = {
     ...(answer !== undefined ? { answer } : {}),
-    ...(hasChoices ? { correct: choices.flatMap((c, i) => (c.correct ? [i] : [])), feedback: choices.map((c) => (c.feedback ? inline(c.feedback, c.line) : '')) } : {}),
+    ...(hasChoices
+      ? {
+          correct: choices.flatMap((c, i) => (c.correct ? [i] : [])),
+          feedback: choices.map((c) => (c.feedback ? inline(c.feedback, c.line) : '')),
+        }
+      : {}),
     right: parts.right.map((t) => inline(t, d.line)),
     solution: parts.solution.map((t) => inline(t, d.line)),
   };
-  const list = (cls: string, items: string[]) => items.map((t) => `<div class="${cls}" hidden>${inline(t, d.line)}</div>`).join('');
+  const list = (cls: string, items: string[]) =>
+    items.map((t) => `<div class="${cls}" hidden>${inline(t, d.line)}</div>`).join('');
   const choiceHtml = hasChoices
     ? `<fieldset class="ex-choices"><legend class="visually-hidden">Options</legend>${choices.map((c, i) => `<label class="ex-choice"><input type="${choices.filter((x) => x.correct).length > 1 ? 'checkbox' : 'radio'}" name="ex-${escapeHtml(id)}" value="${i}"> <span>${inline(c.text, c.line)}</span></label>`).join('')}</fieldset>`
     : '';
-  const numericHtml = (kind === 'numeric' || (kind === 'predict' && !hasChoices))
-    ? `<label class="ex-numeric">Your answer <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" name="ex-${escapeHtml(id)}"></label>`
-    : '';
+  const numericHtml =
+    kind === 'numeric' || (kind === 'predict' && !hasChoices)
+      ? `<label class="ex-numeric">Your answer <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" name="ex-${escapeHtml(id)}"></label>`
+      : '';
   const number = ctx.exercises.length;
   return `<section class="ik-exercise" id="ex-${escapeHtml(id)}" data-exercise="${escapeHtml(id)}" data-kind="${escapeHtml(kind)}"${dataAttrs(attrs)} data-key="${sealAnswerKey(key, id)}">
 <h3 class="ex-title">Exercise ${number} <span class="ex-kind">${{ numeric: 'a number', choice: 'choose', predict: 'predict, then run', task: 'in the figure' }[kind]}</span> <span class="ex-state" aria-live="polite"></span> <a class="anchor" href="#ex-${escapeHtml(id)}" aria-label="Link to this exercise">#</a></h3>
@@ -467,13 +723,34 @@ export function compileLesson(file: string, source: string): CompiledLesson {
   const ctx: Ctx = { file, md: createMarkdown(), env, figures, ids: new Set(), exercises: [] };
   const html: string[] = [];
   for (const seg of splitDirectives(lines, bodyStart, file)) {
-    if (seg.kind === 'md') { html.push(renderMarkdown(ctx, seg.text, seg.line)); continue; }
+    if (seg.kind === 'md') {
+      html.push(renderMarkdown(ctx, seg.text, seg.line));
+      continue;
+    }
     const d = seg.d;
     const errs = validateOptions(d.name, d.opts);
     if (errs.length) throw new LessonError(file, d.line, errs[0]);
-    html.push({ figure: renderFigure, plot: renderPlot, formula: renderFormula, exercise: renderExercise }[d.name](ctx, d));
+    html.push(
+      { figure: renderFigure, plot: renderPlot, formula: renderFormula, exercise: renderExercise }[
+        d.name
+      ](ctx, d),
+    );
   }
   const slug = (file.split('/').pop() ?? file).replace(/\.md$/, '');
-  if (!/^[a-z0-9][a-z0-9-]*$/.test(slug)) throw new LessonError(file, 1, `a lesson's file name is lower-case letters, digits and - (got ${slug}.md)`);
-  return { slug, file, meta, body: html.join(''), sections: env.sections, figures: [...ctx.figures.keys()], exercises: ctx.exercises, claims: env.claims };
+  if (!/^[a-z0-9][a-z0-9-]*$/.test(slug))
+    throw new LessonError(
+      file,
+      1,
+      `a lesson's file name is lower-case letters, digits and - (got ${slug}.md)`,
+    );
+  return {
+    slug,
+    file,
+    meta,
+    body: html.join(''),
+    sections: env.sections,
+    figures: [...ctx.figures.keys()],
+    exercises: ctx.exercises,
+    claims: env.claims,
+  };
 }

@@ -12,14 +12,20 @@ export function lessonsPlugin(): Plugin {
   let root = process.cwd();
   let pages = new Map<string, string>();
   const abs = (p: string) => resolve(root, p);
-  const load = () => { pages = buildLessonPages(root); return pages; };
+  const load = () => {
+    pages = buildLessonPages(root);
+    return pages;
+  };
   return {
     name: 'ik-lessons',
     config(config) {
       root = resolve(config.root ?? process.cwd());
       load();
       // the playground and the character page, then the lessons
-      const input: Record<string, string> = { main: abs('index.html'), character: abs('character.html') };
+      const input: Record<string, string> = {
+        main: abs('index.html'),
+        character: abs('character.html'),
+      };
       for (const p of pages.keys()) input[p.replace(/\.html$/, '').replace(/[/]/g, '-')] = abs(p);
       return { build: { rollupOptions: { input } } };
     },
@@ -27,8 +33,16 @@ export function lessonsPlugin(): Plugin {
     transformIndexHtml: {
       order: 'pre',
       handler(html, ctx) {
-        if (!ctx.filename.endsWith(`${root}/index.html`) && ctx.path !== '/index.html' && ctx.path !== '/') return html;
-        return html.replace('<!-- lessons-menu -->', lessonsMenu(compileLessons(abs(LESSONS_DIR), root)));
+        if (
+          !ctx.filename.endsWith(`${root}/index.html`) &&
+          ctx.path !== '/index.html' &&
+          ctx.path !== '/'
+        )
+          return html;
+        return html.replace(
+          '<!-- lessons-menu -->',
+          lessonsMenu(compileLessons(abs(LESSONS_DIR), root)),
+        );
       },
     },
     resolveId(id) {
@@ -42,7 +56,8 @@ export function lessonsPlugin(): Plugin {
     configureServer(server: ViteDevServer) {
       server.watcher.add(abs(LESSONS_DIR));
       server.watcher.on('change', (f) => {
-        if (f.startsWith(abs(LESSONS_DIR)) && f.endsWith('.md')) server.ws.send({ type: 'full-reload' });
+        if (f.startsWith(abs(LESSONS_DIR)) && f.endsWith('.md'))
+          server.ws.send({ type: 'full-reload' });
       });
       server.middlewares.use(async (req, res, next) => {
         const url = (req.url ?? '').split('?')[0];
@@ -55,7 +70,9 @@ export function lessonsPlugin(): Plugin {
         } catch (e) {
           res.statusCode = 500;
           res.setHeader('Content-Type', 'text/plain; charset=utf-8');
-          res.end(`The lesson could not be built:\n\n${(e as Error).message}\n\nFix the lesson and save: this page reloads.`);
+          res.end(
+            `The lesson could not be built:\n\n${(e as Error).message}\n\nFix the lesson and save: this page reloads.`,
+          );
           return;
         }
         if (html === undefined) return next();

@@ -12,12 +12,18 @@ export const LESSONS_DIR = 'lessons';
 const ENTRY = '/src/pages/lesson/main.ts';
 
 function esc(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+  return s
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;');
 }
 
 /** The lesson files of a directory, e.g. ['01-keyframes.md', …]. */
 export function lessonFiles(dir: string): string[] {
-  return readdirSync(dir).filter((f) => f.endsWith('.md') && f.toLowerCase() !== 'readme.md').sort();
+  return readdirSync(dir)
+    .filter((f) => f.endsWith('.md') && f.toLowerCase() !== 'readme.md')
+    .sort();
 }
 
 /** Compile every lesson of `dir`; `root` makes the file names in messages relative. */
@@ -29,7 +35,12 @@ export function compileLessons(dir: string, root: string): CompiledLesson[] {
   const byOrder = new Map<number, CompiledLesson>();
   for (const l of lessons) {
     const other = byOrder.get(l.meta.order);
-    if (other) throw new LessonError(l.file, 1, `order: ${l.meta.order} is also the order of ${other.file}; give each lesson its own`);
+    if (other)
+      throw new LessonError(
+        l.file,
+        1,
+        `order: ${l.meta.order} is also the order of ${other.file}; give each lesson its own`,
+      );
     byOrder.set(l.meta.order, l);
   }
   return lessons.sort((a, b) => a.meta.order - b.meta.order);
@@ -57,12 +68,18 @@ function siteHeader(current: string): string {
 </header>`;
 }
 
-export function lessonPage(l: CompiledLesson, prev: CompiledLesson | null, next: CompiledLesson | null): string {
+export function lessonPage(
+  l: CompiledLesson,
+  prev: CompiledLesson | null,
+  next: CompiledLesson | null,
+): string {
   const toc = l.sections.length
     ? `<nav class="toc" aria-label="Sections of this lesson"><ol>${l.sections.map((s) => `<li><a href="#${esc(s.id)}">${esc(s.text)}</a></li>`).join('')}</ol></nav>`
     : '';
   const link = (x: CompiledLesson | null, rel: 'prev' | 'next') =>
-    x ? `<a rel="${rel}" href="./${esc(x.slug)}.html"><span>${rel === 'prev' ? '← Previous' : 'Next →'}</span> ${esc(x.meta.title)}</a>` : '<span></span>';
+    x
+      ? `<a rel="${rel}" href="./${esc(x.slug)}.html"><span>${rel === 'prev' ? '← Previous' : 'Next →'}</span> ${esc(x.meta.title)}</a>`
+      : '<span></span>';
   return `${head(`${l.meta.title} · IK lesson ${l.meta.order}`, l.meta.summary || l.meta.title)}
 <body class="lesson-page">
 ${siteHeader(l.slug)}
@@ -89,11 +106,17 @@ ${l.body}
 }
 
 export function indexPage(lessons: CompiledLesson[]): string {
-  const items = lessons.map((l) => `<li class="lesson-card" data-lesson="${esc(l.slug)}" data-exercises="${l.exercises.length}">
+  const items = lessons
+    .map(
+      (
+        l,
+      ) => `<li class="lesson-card" data-lesson="${esc(l.slug)}" data-exercises="${l.exercises.length}">
 <a href="./${esc(l.slug)}.html"><span class="lesson-number">${l.meta.order}</span> <span class="lesson-title">${esc(l.meta.title)}</span></a>
 <p>${esc(l.meta.summary)}</p>
 <p class="lesson-meta">Slides ${esc(l.meta.slides)} · ${l.figures.length} figure${l.figures.length === 1 ? '' : 's'} · ${l.exercises.length} exercises · <span class="lesson-done" aria-live="polite"></span></p>
-</li>`).join('\n');
+</li>`,
+    )
+    .join('\n');
   return `${head('Inverse kinematics: the lessons', 'Lessons that follow CS 775 Lecture 18, from forward kinematics to damped least squares.')}
 <body class="lesson-page lesson-index">
 ${siteHeader('index')}
@@ -122,12 +145,22 @@ export function buildLessonPages(root: string): Map<string, string> {
   const lessons = compileLessons(join(root, LESSONS_DIR), root);
   const pages = new Map<string, string>();
   pages.set(`${LESSONS_DIR}/index.html`, indexPage(lessons));
-  lessons.forEach((l, i) => pages.set(`${LESSONS_DIR}/${l.slug}.html`, lessonPage(l, lessons[i - 1] ?? null, lessons[i + 1] ?? null)));
+  lessons.forEach((l, i) =>
+    pages.set(
+      `${LESSONS_DIR}/${l.slug}.html`,
+      lessonPage(l, lessons[i - 1] ?? null, lessons[i + 1] ?? null),
+    ),
+  );
   return pages;
 }
 
 /** The playground's list of lessons: a disclosure menu in its header. */
 export function lessonsMenu(lessons: CompiledLesson[]): string {
-  const items = lessons.map((l) => `<li><a href="lessons/${esc(l.slug)}.html">${l.meta.order}. ${esc(l.meta.title)}</a></li>`).join('');
+  const items = lessons
+    .map(
+      (l) =>
+        `<li><a href="lessons/${esc(l.slug)}.html">${l.meta.order}. ${esc(l.meta.title)}</a></li>`,
+    )
+    .join('');
   return `<details class="lessons-menu"><summary>Lessons</summary><ol>${items}<li class="all"><a href="lessons/index.html">All lessons and your progress</a></li><li class="all"><a href="character.html">Characters: pose a tree by several goals</a></li></ol></details>`;
 }

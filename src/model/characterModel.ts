@@ -16,12 +16,31 @@
  * read; nothing on screen is computed elsewhere.
  */
 import {
-  type Chain, createChain, computeFrames, forwardKinematics, TREE_PRESETS, type TreePresetName,
+  type Chain,
+  createChain,
+  computeFrames,
+  forwardKinematics,
+  TREE_PRESETS,
+  type TreePresetName,
 } from '../solver/index.ts';
 import { type MultiGoal, type MultiRecord, MultiIKSolver, pinGoal } from '../solver/ik/multi.ts';
 import {
-  type Animation, type AnimationFps, type KeyInterpolation, type SampledAnimation, addKey, animationToCSV, animationToJSON,
-  createAnimation, deleteKey, frameOf, keyIndexAt, moveKey, parseAnimation, sampleAnimation, setFps, setInterp,
+  type Animation,
+  type AnimationFps,
+  type KeyInterpolation,
+  type SampledAnimation,
+  addKey,
+  animationToCSV,
+  animationToJSON,
+  createAnimation,
+  deleteKey,
+  frameOf,
+  keyIndexAt,
+  moveKey,
+  parseAnimation,
+  sampleAnimation,
+  setFps,
+  setInterp,
 } from './animation/animation.ts';
 import { decodeAnimation, encodeAnimation } from './animation/link.ts';
 
@@ -107,7 +126,13 @@ export class CharacterModel {
    * longest path from the base to an effector (the solver's default uses chain.scale, which for a
    * tree sums every branch: 4.75 m on the humanoid, whose longest path is about 1.3 m).
    */
-  private solverOptions() { return { restarts: 0, errorScaledDamping: this.errorScaled, lambda: 0.05 * treeReach(this.chain) }; }
+  private solverOptions() {
+    return {
+      restarts: 0,
+      errorScaledDamping: this.errorScaled,
+      lambda: 0.05 * treeReach(this.chain),
+    };
+  }
 
   /**
    * Error-scaled damping, a safeguard beyond the lecture's iteration (off by default):
@@ -120,11 +145,16 @@ export class CharacterModel {
     this.apply();
   }
 
-  constructor(preset: TreePresetName = 'humanoid') { this.setPreset(preset); }
+  constructor(preset: TreePresetName = 'humanoid') {
+    this.setPreset(preset);
+  }
 
   /** Load a tree preset at its home pose, every goal on its effector, nothing pinned. */
   setPreset(preset: TreePresetName): void {
-    if (!CHARACTER_PRESETS.includes(preset)) throw new RangeError(`preset must be one of ${CHARACTER_PRESETS.join(', ')} (got ${JSON.stringify(String(preset))})`);
+    if (!CHARACTER_PRESETS.includes(preset))
+      throw new RangeError(
+        `preset must be one of ${CHARACTER_PRESETS.join(', ')} (got ${JSON.stringify(String(preset))})`,
+      );
     const p = TREE_PRESETS[preset]();
     this.preset = preset;
     this.chain = createChain(p.spec);
@@ -151,11 +181,17 @@ export class CharacterModel {
   }
 
   /** Move key i to frame `frame`. Throws a RangeError (another key there, out of range). */
-  moveKey(i: number, frame: number): void { this.edited(moveKey(this.anim, i, frame / this.anim.fps)); }
+  moveKey(i: number, frame: number): void {
+    this.edited(moveKey(this.anim, i, frame / this.anim.fps));
+  }
 
-  deleteKey(i: number): void { this.edited(deleteKey(this.anim, i)); }
+  deleteKey(i: number): void {
+    this.edited(deleteKey(this.anim, i));
+  }
 
-  setInterp(i: number, interp: KeyInterpolation): void { this.edited(setInterp(this.anim, i, interp)); }
+  setInterp(i: number, interp: KeyInterpolation): void {
+    this.edited(setInterp(this.anim, i, interp));
+  }
 
   /** 24 or 30 fps: the keys keep their times (rounded to the new frames), and so does the playhead. */
   setFps(fps: AnimationFps): void {
@@ -174,10 +210,14 @@ export class CharacterModel {
     this.anim = anim;
     this.sampledCache = null;
     if (anim.keys.length < 2) this.playing = false;
-    if (this.fromAnimation && anim.keys.length > 0) this.seek(this.playhead); else this.publish();
+    if (this.fromAnimation && anim.keys.length > 0) this.seek(this.playhead);
+    else this.publish();
   }
 
-  setOnion(on: boolean): void { this.onionOn = !!on; this.publish(); }
+  setOnion(on: boolean): void {
+    this.onionOn = !!on;
+    this.publish();
+  }
 
   /** Every frame of the animation (cached until the keys change). */
   sampled(): SampledAnimation {
@@ -191,14 +231,20 @@ export class CharacterModel {
    * pins re-pinned at the new pose), so that the IK holds the pose until a goal is dragged.
    */
   seek(frame: number): void {
-    if (!Number.isFinite(frame)) throw new RangeError(`seek: the frame must be a finite number (got ${String(frame)})`);
+    if (!Number.isFinite(frame))
+      throw new RangeError(`seek: the frame must be a finite number (got ${String(frame)})`);
     this.playhead = Math.max(0, Math.round(frame));
     if (this.anim.keys.length > 0) {
-      const sm = this.sampled(), k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
+      const sm = this.sampled(),
+        k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
       const f = Math.min(sm.times.length - 1, Math.max(0, this.playhead - k0));
       this.solver.setTheta(sm.thetas.subarray(f * sm.n, f * sm.n + sm.n));
       const fk = forwardKinematics(this.chain, this.solver.theta);
-      this.goals = fk.effectors.map((e, i) => (this.pinned[i] ? pinGoal(this.chain, this.solver.theta, e.name) : { effector: e.name, position: [...e.position] }));
+      this.goals = fk.effectors.map((e, i) =>
+        this.pinned[i]
+          ? pinGoal(this.chain, this.solver.theta, e.name)
+          : { effector: e.name, position: [...e.position] },
+      );
       this.apply();
       this.fromAnimation = true;
     } else this.publish();
@@ -216,30 +262,53 @@ export class CharacterModel {
 
   /** Playback: advance to frame `frame` (the page's clock); stops at the last key. */
   playTo(frame: number): void {
-    if (!this.playing || this.anim.keys.length < 2) { this.playing = false; return; }
+    if (!this.playing || this.anim.keys.length < 2) {
+      this.playing = false;
+      return;
+    }
     const last = frameOf(this.anim.fps, this.anim.keys[this.anim.keys.length - 1].t);
-    if (frame >= last) { this.playing = false; this.seek(last); return; }
+    if (frame >= last) {
+      this.playing = false;
+      this.seek(last);
+      return;
+    }
     if (Math.round(frame) !== this.playhead) this.seek(frame);
   }
 
-  get isPlaying(): boolean { return this.playing; }
-  get fps(): AnimationFps { return this.anim.fps; }
-  get frame(): number { return this.playhead; }
+  get isPlaying(): boolean {
+    return this.playing;
+  }
+  get fps(): AnimationFps {
+    return this.anim.fps;
+  }
+  get frame(): number {
+    return this.playhead;
+  }
 
   /** The animation as JSON (the file format of src/model/animation/animation.ts). */
-  animationJSON(): string { return animationToJSON(this.chain, this.anim); }
+  animationJSON(): string {
+    return animationToJSON(this.chain, this.anim);
+  }
 
   /** θ(t) of every frame as CSV. */
-  animationCSV(): string { return animationToCSV(this.chain, this.sampled()); }
+  animationCSV(): string {
+    return animationToCSV(this.chain, this.sampled());
+  }
 
   /** The animation from JSON. Throws AnimationFormatError (naming the field); the old one stays. */
-  loadAnimation(text: string): void { this.useAnimation(parseAnimation(this.chain, text)); }
+  loadAnimation(text: string): void {
+    this.useAnimation(parseAnimation(this.chain, text));
+  }
 
   /** The animation's link form, or null when it does not fit a link. */
-  animationLink(): string | null { return this.anim.keys.length ? encodeAnimation(this.chain, this.anim) : null; }
+  animationLink(): string | null {
+    return this.anim.keys.length ? encodeAnimation(this.chain, this.anim) : null;
+  }
 
   /** The animation from its link form. Throws a LinkError naming `anim`; the old one stays. */
-  loadAnimationLink(value: string): void { this.useAnimation(decodeAnimation(this.chain, value)); }
+  loadAnimationLink(value: string): void {
+    this.useAnimation(decodeAnimation(this.chain, value));
+  }
 
   /** A loaded animation replaces the keys; the playhead goes to its first key. */
   private useAnimation(anim: Animation): void {
@@ -247,17 +316,25 @@ export class CharacterModel {
     this.anim = anim;
     this.sampledCache = null;
     this.playing = false;
-    if (anim.keys.length) this.seek(frameOf(anim.fps, anim.keys[0].t)); else this.publish();
+    if (anim.keys.length) this.seek(frameOf(anim.fps, anim.keys[0].t));
+    else this.publish();
   }
 
   private timelineState(): TimelineState {
-    const a = this.anim, fps = a.fps;
+    const a = this.anim,
+      fps = a.fps;
     const keys = a.keys.map((k) => ({ t: k.t, frame: frameOf(fps, k.t), interp: k.interp }));
     const last = keys.length ? keys[keys.length - 1].frame : 0;
     const at = keyIndexAt(a, this.playhead / fps);
     return {
-      fps, keys, frame: this.playhead, length: Math.max(2 * fps, last + fps, this.playhead + 1), playing: this.playing,
-      keyAtPlayhead: at, onion: this.onionSkins(), onionOn: this.onionOn,
+      fps,
+      keys,
+      frame: this.playhead,
+      length: Math.max(2 * fps, last + fps, this.playhead + 1),
+      playing: this.playing,
+      keyAtPlayhead: at,
+      onion: this.onionSkins(),
+      onionOn: this.onionOn,
     };
   }
 
@@ -268,24 +345,46 @@ export class CharacterModel {
   private onionSkins(): TimelineState['onion'] {
     const c = this.onionCache;
     if (c.anim === this.anim && c.frame === this.playhead && c.on === this.onionOn) return c.skins;
-    const a = this.anim, keys = a.keys, f = (k: number) => frameOf(a.fps, keys[k].t);
-    const frames = (theta: readonly number[]) => computeFrames(this.chain, theta, new Float64Array(16 * this.chain.frameCount));
-    let before: Float64Array | null = null, after: Float64Array | null = null;
+    const a = this.anim,
+      keys = a.keys,
+      f = (k: number) => frameOf(a.fps, keys[k].t);
+    const frames = (theta: readonly number[]) =>
+      computeFrames(this.chain, theta, new Float64Array(16 * this.chain.frameCount));
+    let before: Float64Array | null = null,
+      after: Float64Array | null = null;
     if (this.onionOn) {
-      for (let i = keys.length - 1; i >= 0; i--) if (f(i) < this.playhead) { before = frames(keys[i].theta); break; }
-      for (let i = 0; i < keys.length; i++) if (f(i) > this.playhead) { after = frames(keys[i].theta); break; }
+      for (let i = keys.length - 1; i >= 0; i--)
+        if (f(i) < this.playhead) {
+          before = frames(keys[i].theta);
+          break;
+        }
+      for (let i = 0; i < keys.length; i++)
+        if (f(i) > this.playhead) {
+          after = frames(keys[i].theta);
+          break;
+        }
     }
     this.onionCache = { anim: a, frame: this.playhead, on: this.onionOn, skins: { before, after } };
     return this.onionCache.skins;
   }
-  private onionCache: { anim: Animation | null; frame: number; on: boolean; skins: TimelineState['onion'] } = { anim: null, frame: -1, on: false, skins: { before: null, after: null } };
+  private onionCache: {
+    anim: Animation | null;
+    frame: number;
+    on: boolean;
+    skins: TimelineState['onion'];
+  } = { anim: null, frame: -1, on: false, skins: { before: null, after: null } };
 
   /** The effector names, in order. */
-  effectorNames(): readonly string[] { return this.chain.effectors.names; }
+  effectorNames(): readonly string[] {
+    return this.chain.effectors.names;
+  }
 
   private index(name: string): number {
     const e = this.chain.effectorIndex(name);
-    if (e < 0) throw new RangeError(`no effector named ${JSON.stringify(String(name))} (this chain has: ${this.chain.effectors.names.join(', ')})`);
+    if (e < 0)
+      throw new RangeError(
+        `no effector named ${JSON.stringify(String(name))} (this chain has: ${this.chain.effectors.names.join(', ')})`,
+      );
     return e;
   }
 
@@ -293,10 +392,19 @@ export class CharacterModel {
   setGoal(name: string, p: ArrayLike<number>): void {
     const e = this.index(name);
     this.fromAnimation = false;
-    if (!(p && p.length === 3 && [0, 1, 2].every((c) => typeof p[c] === 'number' && Number.isFinite(p[c])))) {
+    if (!(
+      p &&
+      p.length === 3 &&
+      [0, 1, 2].every((c) => typeof p[c] === 'number' && Number.isFinite(p[c]))
+    )) {
       throw new RangeError(`setGoal: the goal of "${name}" must be three finite numbers [x, y, z]`);
     }
-    if (this.pinned[e]) { this.pinned[e] = false; this.goals[e] = { effector: name, position: [p[0], p[1], p[2]] }; this.apply(); return; }
+    if (this.pinned[e]) {
+      this.pinned[e] = false;
+      this.goals[e] = { effector: name, position: [p[0], p[1], p[2]] };
+      this.apply();
+      return;
+    }
     this.goals[e].position = [p[0], p[1], p[2]];
     // (the goals are set in effector order: goal e is effector e's)
     this.solver.setGoalPosition(e, p[0], p[1], p[2]);
@@ -308,83 +416,128 @@ export class CharacterModel {
     const e = this.index(name);
     this.fromAnimation = false;
     this.pinned[e] = !!on;
-    this.goals[e] = on ? pinGoal(this.chain, this.solver.theta, name) : { effector: name, position: Array.from(this.goals[e].position) };
+    this.goals[e] = on
+      ? pinGoal(this.chain, this.solver.theta, name)
+      : { effector: name, position: Array.from(this.goals[e].position) };
     this.apply();
   }
 
-  isPinned(name: string): boolean { return this.pinned[this.index(name)]; }
+  isPinned(name: string): boolean {
+    return this.pinned[this.index(name)];
+  }
 
   /** Pins first: the task-priority solve, pinned goals at priority 1 (a named safeguard). */
-  setPinsFirst(on: boolean): void { this.pinsFirst = !!on; this.apply(); }
+  setPinsFirst(on: boolean): void {
+    this.pinsFirst = !!on;
+    this.apply();
+  }
 
   /** Back to the preset's home pose, goals on the effectors, nothing pinned. */
-  reset(): void { this.setPreset(this.preset); }
-
+  reset(): void {
+    this.setPreset(this.preset);
+  }
 
   private apply(): void {
-    const goals = this.goals.map((g, e) => ({ ...g, ...(this.pinsFirst ? { priority: this.pinned[e] ? 1 : 2 } : {}) }));
+    const goals = this.goals.map((g, e) => ({
+      ...g,
+      ...(this.pinsFirst ? { priority: this.pinned[e] ? 1 : 2 } : {}),
+    }));
     this.solver.setGoals(goals);
     this.solver.setTheta(this.solver.theta);
     this.publish();
   }
 
   /** One iteration; returns whether the pose moved. */
-  step(): boolean { return this.stepFrame(1); }
+  step(): boolean {
+    return this.stepFrame(1);
+  }
 
   /**
    * Up to `count` iterations (while the solver runs), then one snapshot: a page steps several
    * times a frame and draws once. Returns whether the pose moved.
    */
   stepFrame(count: number): boolean {
-    let moved = false, status = this.solver.record.status;
+    let moved = false,
+      status = this.solver.record.status;
     for (let i = 0; i < count && this.solver.record.status === 'running'; i++) {
       const rec = this.solver.step();
       if (rec.dThetaNorm > 0) moved = true;
       status = rec.status;
     }
-    if (moved || this.snapshot?.status !== status) { this.fromAnimation = false; this.publish(); }
+    if (moved || this.snapshot?.status !== status) {
+      this.fromAnimation = false;
+      this.publish();
+    }
     return moved;
   }
 
   /** Iterate until the solver stops (at most `max` steps). */
   settle(max = 2000): void {
-    for (let i = 0; i < max; i++) { const r = this.solver.step(); if (r.status !== 'running') break; }
+    for (let i = 0; i < max; i++) {
+      const r = this.solver.step();
+      if (r.status !== 'running') break;
+    }
     this.publish();
   }
 
-  get running(): boolean { return this.solver.record.status === 'running'; }
+  get running(): boolean {
+    return this.solver.record.status === 'running';
+  }
 
-  subscribe(f: (s: CharacterState) => void): () => void { this.listeners.add(f); return () => this.listeners.delete(f); }
+  subscribe(f: (s: CharacterState) => void): () => void {
+    this.listeners.add(f);
+    return () => this.listeners.delete(f);
+  }
 
-  state(): CharacterState { return this.snapshot!; }
+  state(): CharacterState {
+    return this.snapshot!;
+  }
 
   private publish(): void {
-    const chain = this.chain, n = chain.n;
+    const chain = this.chain,
+      n = chain.n;
     // the errors, statuses, J and σ of the pose shown (a step's record holds the pose before it)
-    const rec = this.solver.evaluate(), frames = this.solver.poseFrames;
+    const rec = this.solver.evaluate(),
+      frames = this.solver.poseFrames;
     // goals are set in effector order: goal g is effector g
     const effectors: EffectorState[] = chain.effectors.names.map((name, e) => {
       const o = 16 * (n + e);
       const position: [number, number, number] = [frames[o + 12], frames[o + 13], frames[o + 14]];
       const goal = this.goals[e].position as number[];
       return {
-        name, position, goal: [goal[0], goal[1], goal[2]], pinned: this.pinned[e],
-        error: rec.positionErrors[e], angle: rec.orientationErrors[e], status: rec.goalStatus[e],
+        name,
+        position,
+        goal: [goal[0], goal[1], goal[2]],
+        pinned: this.pinned[e],
+        error: rec.positionErrors[e],
+        angle: rec.orientationErrors[e],
+        status: rec.goalStatus[e],
       };
     });
     const goalNames = this.solver.goalEffectors();
     this.snapshot = {
-      preset: this.preset, chain, theta: Float64Array.from(this.solver.theta), frames: Float64Array.from(frames), effectors,
-      J: Float64Array.from(this.solver.stackedJacobian), rows: rec.rows,
+      preset: this.preset,
+      chain,
+      theta: Float64Array.from(this.solver.theta),
+      frames: Float64Array.from(frames),
+      effectors,
+      J: Float64Array.from(this.solver.stackedJacobian),
+      rows: rec.rows,
       rowBlocks: goalNames.map((name, g) => ({ name, rows: this.goals[g].orientation ? 6 : 3 })),
-      sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))), kappa: rec.kappa, lambda: rec.lambda,
-      status: rec.status, iteration: rec.iteration, pinsFirst: this.pinsFirst, timeline: this.timelineState(),
-      lambdaSet: this.solver.options.lambda, errorScaledDamping: this.errorScaled,
-      tolerance: this.solver.options.tolerance, orientationTolerance: this.solver.options.orientationTolerance,
+      sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))),
+      kappa: rec.kappa,
+      lambda: rec.lambda,
+      status: rec.status,
+      iteration: rec.iteration,
+      pinsFirst: this.pinsFirst,
+      timeline: this.timelineState(),
+      lambdaSet: this.solver.options.lambda,
+      errorScaledDamping: this.errorScaled,
+      tolerance: this.solver.options.tolerance,
+      orientationTolerance: this.solver.options.orientationTolerance,
     };
     for (const f of this.listeners) f(this.snapshot);
   }
-
 }
 
 /**
@@ -392,9 +545,11 @@ export class CharacterModel {
  * effector's own offset (prismatic travel not counted), or chain.scale if that is 0.
  */
 export function treeReach(chain: Chain): number {
-  const n = chain.n, along = new Float64Array(n);
+  const n = chain.n,
+    along = new Float64Array(n);
   const len = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
-  for (let j = 0; j < n; j++) along[j] = (chain.parents[j] >= 0 ? along[chain.parents[j]] : 0) + len(chain.fixed, 16 * j);
+  for (let j = 0; j < n; j++)
+    along[j] = (chain.parents[j] >= 0 ? along[chain.parents[j]] : 0) + len(chain.fixed, 16 * j);
   let best = 0;
   for (let e = 0; e < chain.effectors.count; e++) {
     const p = chain.effectors.parents[e];
@@ -419,7 +574,9 @@ function checkGoalFrames(anim: Animation): void {
     if (k.interp !== 'goals') continue;
     frames += frameOf(anim.fps, anim.keys[i + 1].t) - frameOf(anim.fps, k.t);
     if (frames > MAX_GOAL_FRAMES) {
-      throw new RangeError(`keys[${i}].interp: in-betweens by goals solve the IK every frame, and these would be ${frames} frames, more than ${MAX_GOAL_FRAMES} (${MAX_GOAL_FRAMES / anim.fps} s at ${anim.fps} fps): use linear or spline angles for the long segments`);
+      throw new RangeError(
+        `keys[${i}].interp: in-betweens by goals solve the IK every frame, and these would be ${frames} frames, more than ${MAX_GOAL_FRAMES} (${MAX_GOAL_FRAMES / anim.fps} s at ${anim.fps} fps): use linear or spline angles for the long segments`,
+      );
     }
   }
 }

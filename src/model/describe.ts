@@ -4,7 +4,13 @@
  * Every page shows these sentences and no others. Pure TypeScript.
  */
 import {
-  DEFAULT_NEAR_SINGULAR_KAPPA, type IKMethod, SAFEGUARD_INFO, STALL_RELATIVE, STALL_WINDOW, UNREACHABLE_COSINE, type Safeguard,
+  DEFAULT_NEAR_SINGULAR_KAPPA,
+  type IKMethod,
+  SAFEGUARD_INFO,
+  STALL_RELATIVE,
+  STALL_WINDOW,
+  UNREACHABLE_COSINE,
+  type Safeguard,
 } from '../solver/ik/index.ts';
 import { METHOD_NAMES } from './options.ts';
 import { distanceFromAnchor, reachBounds } from '../solver/task.ts';
@@ -23,54 +29,94 @@ export interface StatusText {
 const f = (x: number) => formatNumber(x, { digits: 3 });
 
 /** The status of an arm (the main one, or the ghost with the main state as context). */
-export function describeStatus(arm: ArmState, context: Pick<IKState, 'chain' | 'goal' | 'tolerance' | 'outOfReach'>): StatusText {
-  const rec = arm.record, err = rec.positionError, chain = context.chain;
+export function describeStatus(
+  arm: ArmState,
+  context: Pick<IKState, 'chain' | 'goal' | 'tolerance' | 'outOfReach'>,
+): StatusText {
+  const rec = arm.record,
+    err = rec.positionError,
+    chain = context.chain;
   const iters = `${arm.iterations} iteration${arm.iterations === 1 ? '' : 's'}${arm.restarts ? `, ${arm.restarts} restart${arm.restarts === 1 ? '' : 's'}` : ''}`;
   switch (arm.status) {
     case 'running':
       if (!context.goal) return { code: 'running', short: '', sentence: '' };
-      return { code: 'running', short: 'iterating', sentence: `iterating: ‖G − E‖ = ${f(err)}, above the tolerance ${f(context.tolerance)} (${iters} so far)` };
+      return {
+        code: 'running',
+        short: 'iterating',
+        sentence: `iterating: ‖G − E‖ = ${f(err)}, above the tolerance ${f(context.tolerance)} (${iters} so far)`,
+      };
     case 'converged':
-      return { code: 'converged', short: 'converged', sentence: `converged: ‖G − E‖ = ${f(err)} is below the tolerance ${f(context.tolerance)} (${iters})` };
+      return {
+        code: 'converged',
+        short: 'converged',
+        sentence: `converged: ‖G − E‖ = ${f(err)} is below the tolerance ${f(context.tolerance)} (${iters})`,
+      };
     case 'max-iterations':
-      return { code: 'max-iterations', short: 'stopped at the iteration cap', sentence: `stopped at the iteration cap after ${iters}: ‖G − E‖ = ${f(err)} is still above the tolerance ${f(context.tolerance)}` };
+      return {
+        code: 'max-iterations',
+        short: 'stopped at the iteration cap',
+        sentence: `stopped at the iteration cap after ${iters}: ‖G − E‖ = ${f(err)} is still above the tolerance ${f(context.tolerance)}`,
+      };
     case 'unreachable': {
-      const b = reachBounds(chain), d = context.goal ? distanceFromAnchor(chain, context.goal) : NaN;
-      const why = context.outOfReach === 'inside-reach'
-        ? `‖G − P₁‖ = ${f(d)} is less than the chain’s least reach ${f(b.inner)}`
-        : context.outOfReach === 'off-plane'
-          ? 'G is off the plane the chain moves in'
-          : `‖G − P₁‖ = ${f(d)} is more than the chain’s greatest reach ${f(b.outer)}`;
-      const stopped = arm.stopTest === 'extended'
-        ? `the arm is fully extended toward G (every joint moves E across G − E: ‖Jᵀê‖ ≤ ${formatTick(UNREACHABLE_COSINE)}·‖J‖)`
-        : arm.stopTest === 'iteration-cap'
-          ? 'the iteration cap was reached'
-          : arm.stopTest === 'no-descent'
-            ? 'no step could lower ‖G − E‖'
-            : `${STALL_WINDOW} iterations did not lower ‖G − E‖`;
-      return { code: 'unreachable', short: 'unreachable', sentence: `unreachable: ${why}, and ${stopped}; the closest ‖G − E‖ here is ${f(err)}` };
+      const b = reachBounds(chain),
+        d = context.goal ? distanceFromAnchor(chain, context.goal) : NaN;
+      const why =
+        context.outOfReach === 'inside-reach'
+          ? `‖G − P₁‖ = ${f(d)} is less than the chain’s least reach ${f(b.inner)}`
+          : context.outOfReach === 'off-plane'
+            ? 'G is off the plane the chain moves in'
+            : `‖G − P₁‖ = ${f(d)} is more than the chain’s greatest reach ${f(b.outer)}`;
+      const stopped =
+        arm.stopTest === 'extended'
+          ? `the arm is fully extended toward G (every joint moves E across G − E: ‖Jᵀê‖ ≤ ${formatTick(UNREACHABLE_COSINE)}·‖J‖)`
+          : arm.stopTest === 'iteration-cap'
+            ? 'the iteration cap was reached'
+            : arm.stopTest === 'no-descent'
+              ? 'no step could lower ‖G − E‖'
+              : `${STALL_WINDOW} iterations did not lower ‖G − E‖`;
+      return {
+        code: 'unreachable',
+        short: 'unreachable',
+        sentence: `unreachable: ${why}, and ${stopped}; the closest ‖G − E‖ here is ${f(err)}`,
+      };
     }
     case 'stalled': {
-      const test = arm.stopTest === 'no-descent'
-        ? 'no step lowered ‖G − E‖ (step rejection gave up)'
-        : `${STALL_WINDOW} iterations did not lower ‖G − E‖ by ${formatTick(STALL_RELATIVE * 100)} %`;
+      const test =
+        arm.stopTest === 'no-descent'
+          ? 'no step lowered ‖G − E‖ (step rejection gave up)'
+          : `${STALL_WINDOW} iterations did not lower ‖G − E‖ by ${formatTick(STALL_RELATIVE * 100)} %`;
       if (arm.stallCause === 'joint-limit') {
         const j = arm.limitJoint;
-        const named = j >= 0 && chain.jointNames[j] !== `θ${j + 1}` ? ` (${chain.jointNames[j]})` : '';
+        const named =
+          j >= 0 && chain.jointNames[j] !== `θ${j + 1}` ? ` (${chain.jointNames[j]})` : '';
         const name = j >= 0 ? `θ${subscript(j + 1)}${named}` : 'a joint';
-        return { code: 'stalled', short: 'stalled at a joint limit', sentence: `stalled at a joint limit: ${test}; ${name} is at its limit and the error would have it go further (‖G − E‖ = ${f(err)})` };
+        return {
+          code: 'stalled',
+          short: 'stalled at a joint limit',
+          sentence: `stalled at a joint limit: ${test}; ${name} is at its limit and the error would have it go further (‖G − E‖ = ${f(err)})`,
+        };
       }
       if (arm.stallCause === 'singularity') {
-        return { code: 'stalled', short: 'stalled at a singularity', sentence: `stalled at a singularity: ${test}, and κ exceeded ${formatTick(DEFAULT_NEAR_SINGULAR_KAPPA)} meanwhile (κ = ${f(rec.kappa)} now): J has no useful direction toward G (‖G − E‖ = ${f(err)})` };
+        return {
+          code: 'stalled',
+          short: 'stalled at a singularity',
+          sentence: `stalled at a singularity: ${test}, and κ exceeded ${formatTick(DEFAULT_NEAR_SINGULAR_KAPPA)} meanwhile (κ = ${f(rec.kappa)} now): J has no useful direction toward G (‖G − E‖ = ${f(err)})`,
+        };
       }
-      return { code: 'stalled', short: 'stalled in a local minimum', sentence: `stalled in a local minimum: ${test}, with no joint held at a limit and J well conditioned (κ = ${f(rec.kappa)}; ‖G − E‖ = ${f(err)})` };
+      return {
+        code: 'stalled',
+        short: 'stalled in a local minimum',
+        sentence: `stalled in a local minimum: ${test}, with no joint held at a limit and J well conditioned (κ = ${f(rec.kappa)}; ‖G − E‖ = ${f(err)})`,
+      };
     }
   }
 }
 
 /** The safeguards of a list that act on a method (all of them when no method is given). */
 export function safeguardsActing(safeguards: readonly Safeguard[], method?: IKMethod): Safeguard[] {
-  return safeguards.filter((s) => method === undefined || SAFEGUARD_INFO[s].methods.includes(method));
+  return safeguards.filter(
+    (s) => method === undefined || SAFEGUARD_INFO[s].methods.includes(method),
+  );
 }
 
 /**
@@ -84,8 +130,15 @@ export function describeSafeguards(safeguards: readonly Safeguard[], method?: IK
 }
 
 /** The method (with its λ), then describeSafeguards: the caption line of a figure, a panel's summary. */
-export function describeSettings(o: { method?: IKMethod; lambda?: number; safeguards: readonly Safeguard[] }): string {
-  const method = o.method === undefined ? '' : `${METHOD_NAMES[o.method]}${o.method === 'dls' && o.lambda !== undefined ? ` (λ = ${formatTick(o.lambda)}${o.safeguards.includes('variable-damping') ? ' at most' : ''})` : ''}; `;
+export function describeSettings(o: {
+  method?: IKMethod;
+  lambda?: number;
+  safeguards: readonly Safeguard[];
+}): string {
+  const method =
+    o.method === undefined
+      ? ''
+      : `${METHOD_NAMES[o.method]}${o.method === 'dls' && o.lambda !== undefined ? ` (λ = ${formatTick(o.lambda)}${o.safeguards.includes('variable-damping') ? ' at most' : ''})` : ''}; `;
   return `${method}${describeSafeguards(o.safeguards, o.method)}`;
 }
 
@@ -93,15 +146,31 @@ export function describeSettings(o: { method?: IKMethod; lambda?: number; safegu
  * The λ a panel shows as "used": the last step's; before any step, the next step's; with no
  * step at all, the λ set. `reason` says why it differs from the λ set, from the safeguards.
  */
-export function lambdaShown(s: Pick<IKState, 'method' | 'lambda' | 'safeguards' | 'lastStep' | 'record' | 'status'>): { value: number; of: 'last step' | 'next step' | 'set'; reason: string } {
+export function lambdaShown(
+  s: Pick<IKState, 'method' | 'lambda' | 'safeguards' | 'lastStep' | 'record' | 'status'>,
+): { value: number; of: 'last step' | 'next step' | 'set'; reason: string } {
   const of = s.lastStep ? 'last step' : s.status === 'running' ? 'next step' : 'set';
-  const value = s.lastStep ? s.lastStep.lambda : s.status === 'running' ? s.record.lambda : s.method === 'dls' ? s.lambda : 0;
+  const value = s.lastStep
+    ? s.lastStep.lambda
+    : s.status === 'running'
+      ? s.record.lambda
+      : s.method === 'dls'
+        ? s.lambda
+        : 0;
   let reason = '';
   if (s.method === 'dls' && of !== 'set') {
     if (value > s.lambda * (1 + 1e-9)) reason = 'raised by the joint-step limit';
     else if (value < s.lambda * (1 - 1e-9)) {
-      const v = s.safeguards.includes('variable-damping'), e = s.safeguards.includes('error-scaled-damping');
-      reason = v && e ? 'variable and error-scaled damping' : v ? 'variable damping' : e ? 'error-scaled damping' : '';
+      const v = s.safeguards.includes('variable-damping'),
+        e = s.safeguards.includes('error-scaled-damping');
+      reason =
+        v && e
+          ? 'variable and error-scaled damping'
+          : v
+            ? 'variable damping'
+            : e
+              ? 'error-scaled damping'
+              : '';
     }
   } else if (of === 'set' && s.method === 'dls') reason = 'as set; no step taken';
   return { value, of, reason };

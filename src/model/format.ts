@@ -23,7 +23,20 @@ export interface FormatOptions {
   times?: string;
 }
 
-const SUPERSCRIPT: Record<string, string> = { '-': '⁻', '+': '', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+const SUPERSCRIPT: Record<string, string> = {
+  '-': '⁻',
+  '+': '',
+  0: '⁰',
+  1: '¹',
+  2: '²',
+  3: '³',
+  4: '⁴',
+  5: '⁵',
+  6: '⁶',
+  7: '⁷',
+  8: '⁸',
+  9: '⁹',
+};
 
 /** An integer as superscript digits: −7 → ⁻⁷. */
 export function superscript(n: number): string {
@@ -42,7 +55,10 @@ function scientific(x: number, sig: number, times: string): string {
 /** The one number formatter (see the module's comment). */
 export function formatNumber(x: number, o: FormatOptions = {}): string {
   const style = o.style ?? 'significant';
-  const digits = Math.max(0, Math.min(17, Math.round(o.digits ?? (style === 'significant' ? 4 : 3))));
+  const digits = Math.max(
+    0,
+    Math.min(17, Math.round(o.digits ?? (style === 'significant' ? 4 : 3))),
+  );
   const times = o.times ?? '·';
   if (Number.isNaN(x)) return '—';
   if (x === Infinity) return '∞';
@@ -51,7 +67,8 @@ export function formatNumber(x: number, o: FormatOptions = {}): string {
   const a = Math.abs(x);
   if (style === 'scientific') return scientific(x, Math.max(1, digits), times);
   if (style !== 'significant') {
-    if (a >= 1e4 || (style === 'fixed' && a < 10 ** -digits)) return scientific(x, Math.max(2, digits), times);
+    if (a >= 1e4 || (style === 'fixed' && a < 10 ** -digits))
+      return scientific(x, Math.max(2, digits), times);
     const t = x.toFixed(digits);
     return Number(t) === 0 ? (0).toFixed(digits) : minus(t);
   }
@@ -67,7 +84,8 @@ export function formatTick(v: number): string {
   if (!Number.isFinite(v)) return formatNumber(v);
   const r = Number(v.toPrecision(6));
   if (r === 0) return '0';
-  if (Math.abs(r) < 1e-3 || Math.abs(r) >= 1e5) return formatNumber(r, { digits: 3, times: ' × ' }).replace(/\.?0+ ×/, ' ×');
+  if (Math.abs(r) < 1e-3 || Math.abs(r) >= 1e5)
+    return formatNumber(r, { digits: 3, times: ' × ' }).replace(/\.?0+ ×/, ' ×');
   return minus(String(r));
 }
 

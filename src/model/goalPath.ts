@@ -18,13 +18,17 @@ export const PATH_SPACING = 0.02;
  * A path as the samples it is played and replayed at: the waypoints joined by straight
  * segments, a sample every PATH_SPACING × reach, the waypoints included.
  */
-export function pathSamples(config: { path: readonly (readonly number[])[] | null }, chain: Chain): Vec3[] {
+export function pathSamples(
+  config: { path: readonly (readonly number[])[] | null },
+  chain: Chain,
+): Vec3[] {
   const path = config.path;
   if (!path || path.length === 0) return [];
   const h = PATH_SPACING * chain.scale;
   const out: Vec3[] = [[path[0][0], path[0][1], path[0][2]]];
   for (let i = 1; i < path.length; i++) {
-    const a = path[i - 1], b = path[i];
+    const a = path[i - 1],
+      b = path[i];
     const len = Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
     const steps = Math.max(1, Math.ceil(len / h));
     for (let s = 1; s <= steps; s++) {
@@ -47,7 +51,11 @@ export interface PathSetup {
  * solved from `theta0`, so that a replay measures the path and not the approach to it.
  * Deterministic (the solve's restarts come from a fixed seed).
  */
-export function pathSetup(chain: Chain, theta0: ArrayLike<number>, path: readonly (readonly number[])[]): PathSetup {
+export function pathSetup(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  path: readonly (readonly number[])[],
+): PathSetup {
   const samples = pathSamples({ path }, chain);
   if (samples.length === 0) throw new RangeError('pathSetup: the path is empty');
   const start = solveIK(chain, theta0, { position: samples[0] }, { method: 'dls' }).theta;
@@ -63,12 +71,31 @@ export interface ReplaySettings {
 }
 
 /** A replay method: `method` (with λ for DLS) under the page's settings. */
-export function replayMethod(settings: ReplaySettings, method: IKMethod, lambda?: number, label: string = method): ReplayMethod {
-  return { label, options: solverOptions({ method, lambda, maxStep: settings.maxStep, safeguards: settings.safeguards, extras: settings.extras }) };
+export function replayMethod(
+  settings: ReplaySettings,
+  method: IKMethod,
+  lambda?: number,
+  label: string = method,
+): ReplayMethod {
+  return {
+    label,
+    options: solverOptions({
+      method,
+      lambda,
+      maxStep: settings.maxStep,
+      safeguards: settings.safeguards,
+      extras: settings.extras,
+    }),
+  };
 }
 
 /** Replay the samples from the setup's start, one iteration per sample, for each method. */
-export function replayPath(chain: Chain, setup: PathSetup, methods: readonly ReplayMethod[], stepsPerGoal = 1): ReplayRow[] {
+export function replayPath(
+  chain: Chain,
+  setup: PathSetup,
+  methods: readonly ReplayMethod[],
+  stepsPerGoal = 1,
+): ReplayRow[] {
   return replayGoalPath(chain, setup.start, setup.samples, methods, stepsPerGoal);
 }
 
@@ -84,8 +111,10 @@ export interface ReplayStats {
 /** One method's replay of the path, as ‖dΘ‖ and ‖J dΘ − dX‖ per iteration. */
 export function replayStats(chain: Chain, setup: PathSetup, method: ReplayMethod): ReplayStats {
   const rows = replayPath(chain, setup, [method]);
-  const dTheta = new Float64Array(rows.length), tracking = new Float64Array(rows.length);
-  let peakDTheta = 0, maxTracking = 0;
+  const dTheta = new Float64Array(rows.length),
+    tracking = new Float64Array(rows.length);
+  let peakDTheta = 0,
+    maxTracking = 0;
   rows.forEach((row, i) => {
     dTheta[i] = row.record.dThetaNorm;
     tracking[i] = row.record.trackingError;
@@ -104,7 +133,12 @@ export interface TradeoffPoint {
 }
 
 /** DLS at λ along the path: its peak ‖dΘ‖ and largest tracking error. */
-export function tradeoffPoint(chain: Chain, setup: PathSetup, settings: ReplaySettings, lambda: number): TradeoffPoint {
+export function tradeoffPoint(
+  chain: Chain,
+  setup: PathSetup,
+  settings: ReplaySettings,
+  lambda: number,
+): TradeoffPoint {
   const s = replayStats(chain, setup, replayMethod(settings, 'dls', lambda));
   return { lambda, peakDTheta: s.peakDTheta, maxTracking: s.maxTracking };
 }

@@ -18,15 +18,39 @@
  */
 import { Chain, inPlane } from '../solver/chain.ts';
 import {
-  IKSolver, type IKMethod, type IKOptions, type IKStatus, type IterationRecord, type Safeguard, type StallCause, type StopTest,
-  SAFEGUARD_INFO, cloneRecord, safeguardOptions,
+  IKSolver,
+  type IKMethod,
+  type IKOptions,
+  type IKStatus,
+  type IterationRecord,
+  type Safeguard,
+  type StallCause,
+  type StopTest,
+  SAFEGUARD_INFO,
+  cloneRecord,
+  safeguardOptions,
 } from '../solver/ik/index.ts';
 import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
 import { type OutOfReach, goalLimit, outOfReach } from '../solver/task.ts';
 import type { Quat, Vec3 } from '../solver/types.ts';
 import {
-  type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, type Mode, PAGE_MAX_ITERATIONS, SettingError, checkBoolean, checkCompare, checkMethod, checkMode,
-  checkNumber, checkSafeguards, checkVector, defaultLambda, defaultTolerance, ghostMethod, shown,
+  type CompareSetting,
+  LAMBDA_MAX_FACTOR,
+  MAX_STEP_RANGE,
+  type Mode,
+  PAGE_MAX_ITERATIONS,
+  SettingError,
+  checkBoolean,
+  checkCompare,
+  checkMethod,
+  checkMode,
+  checkNumber,
+  checkSafeguards,
+  checkVector,
+  defaultLambda,
+  defaultTolerance,
+  ghostMethod,
+  shown,
 } from './options.ts';
 
 /** The step an iteration actually took (a copy: it stays as it was until the next step). */
@@ -125,7 +149,9 @@ export interface IKModelInit {
  * null space (nullSpace, its gain and home pose) and the weight of the angular rows. The
  * model's arms, its previews and every replay of its path use them.
  */
-export type SolverExtras = Readonly<Pick<IKOptions, 'nullSpace' | 'nullSpaceGain' | 'nullSpaceTarget' | 'orientationWeight'>>;
+export type SolverExtras = Readonly<
+  Pick<IKOptions, 'nullSpace' | 'nullSpaceGain' | 'nullSpaceTarget' | 'orientationWeight'>
+>;
 
 type Listener = (state: IKState) => void;
 type IterationListener = (main: IterationRecord, ghost: IterationRecord | null) => void;
@@ -137,31 +163,73 @@ class Arm {
   private readonly frames: Float64Array;
   private readonly J6: Float64Array;
   /** The last step taken, kept in buffers of its own (no allocation per iteration). */
-  private readonly last: { iteration: number; dX: Float64Array; dTheta: Float64Array; dThetaNorm: number; dThetaRequestedNorm: number; trackingError: number; lambda: number; clamped: boolean; rejectedSteps: number; lockedJoints: number; m: number };
+  private readonly last: {
+    iteration: number;
+    dX: Float64Array;
+    dTheta: Float64Array;
+    dThetaNorm: number;
+    dThetaRequestedNorm: number;
+    trackingError: number;
+    lambda: number;
+    clamped: boolean;
+    rejectedSteps: number;
+    lockedJoints: number;
+    m: number;
+  };
   private hasLast = false;
 
-  constructor(readonly chain: Chain, theta: ArrayLike<number>, options: IKOptions) {
+  constructor(
+    readonly chain: Chain,
+    theta: ArrayLike<number>,
+    options: IKOptions,
+  ) {
     this.solver = new IKSolver(chain, theta, options);
     this.probe = new IKSolver(chain, theta, options);
     this.frames = new Float64Array(16 * (chain.n + 1));
     this.J6 = new Float64Array(6 * chain.n);
-    this.last = { iteration: 0, dX: new Float64Array(6), dTheta: new Float64Array(chain.n), dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, lambda: 0, clamped: false, rejectedSteps: 0, lockedJoints: 0, m: 0 };
+    this.last = {
+      iteration: 0,
+      dX: new Float64Array(6),
+      dTheta: new Float64Array(chain.n),
+      dThetaNorm: 0,
+      dThetaRequestedNorm: 0,
+      trackingError: 0,
+      lambda: 0,
+      clamped: false,
+      rejectedSteps: 0,
+      lockedJoints: 0,
+      m: 0,
+    };
   }
 
-  get method(): IKMethod { return this.solver.options.method; }
-  get running(): boolean { return this.solver.currentStatus === 'running'; }
+  get method(): IKMethod {
+    return this.solver.options.method;
+  }
+  get running(): boolean {
+    return this.solver.currentStatus === 'running';
+  }
 
-  forgetStep(): void { this.hasLast = false; }
+  forgetStep(): void {
+    this.hasLast = false;
+  }
 
   /** One iteration; keeps the step if one was taken. */
   step(): IterationRecord {
     const r = this.solver.step();
     if (r.status === 'running' && !r.restarted) {
       const l = this.last;
-      l.iteration = r.iteration; l.m = r.m;
-      l.dX.fill(0); l.dX.set(r.dX); l.dTheta.set(r.dTheta);
-      l.dThetaNorm = r.dThetaNorm; l.dThetaRequestedNorm = r.dThetaRequestedNorm; l.trackingError = r.trackingError;
-      l.lambda = r.lambda; l.clamped = r.clamped; l.rejectedSteps = r.rejectedSteps; l.lockedJoints = r.lockedJoints;
+      l.iteration = r.iteration;
+      l.m = r.m;
+      l.dX.fill(0);
+      l.dX.set(r.dX);
+      l.dTheta.set(r.dTheta);
+      l.dThetaNorm = r.dThetaNorm;
+      l.dThetaRequestedNorm = r.dThetaRequestedNorm;
+      l.trackingError = r.trackingError;
+      l.lambda = r.lambda;
+      l.clamped = r.clamped;
+      l.rejectedSteps = r.rejectedSteps;
+      l.lockedJoints = r.lockedJoints;
       this.hasLast = true;
     } else if (r.restarted) this.hasLast = false;
     return r;
@@ -188,11 +256,20 @@ class Arm {
       stopTest: rec.stopTest,
       iterations: s.totalUpdates,
       restarts: rec.restarts,
-      lastStep: this.hasLast ? Object.freeze({
-        iteration: l.iteration, dX: l.dX.slice(0, l.m), dTheta: l.dTheta.slice(), dThetaNorm: l.dThetaNorm,
-        dThetaRequestedNorm: l.dThetaRequestedNorm, trackingError: l.trackingError, lambda: l.lambda, clamped: l.clamped,
-        rejectedSteps: l.rejectedSteps, lockedJoints: l.lockedJoints,
-      }) : null,
+      lastStep: this.hasLast
+        ? Object.freeze({
+            iteration: l.iteration,
+            dX: l.dX.slice(0, l.m),
+            dTheta: l.dTheta.slice(),
+            dThetaNorm: l.dThetaNorm,
+            dThetaRequestedNorm: l.dThetaRequestedNorm,
+            trackingError: l.trackingError,
+            lambda: l.lambda,
+            clamped: l.clamped,
+            rejectedSteps: l.rejectedSteps,
+            lockedJoints: l.lockedJoints,
+          })
+        : null,
     });
   }
 }
@@ -240,7 +317,11 @@ export class IKModel {
     this.safeguardsNow = checkSafeguards([...(init.safeguards ?? [])]);
     this.compareNow = checkCompare(init.compare ?? 'off');
     this.modeNow = checkMode(init.mode ?? 'live');
-    this.startPose = this.checkTheta(init.theta ?? new Array(init.chain.n).fill(0.3), 'theta', true);
+    this.startPose = this.checkTheta(
+      init.theta ?? new Array(init.chain.n).fill(0.3),
+      'theta',
+      true,
+    );
     this.goalPos = init.goal == null ? null : this.checkGoal(init.goal);
     this.goalQuat = init.orientation == null ? null : this.checkOrientation(init.orientation);
     this.rebuild(this.startPose);
@@ -268,18 +349,31 @@ export class IKModel {
     return () => this.iterationListeners.delete(cb);
   }
 
-  get chain(): Chain { return this.chainNow; }
-  get mode(): Mode { return this.modeNow; }
+  get chain(): Chain {
+    return this.chainNow;
+  }
+  get mode(): Mode {
+    return this.modeNow;
+  }
 
   /** Whether the frame loop should call step(): live mode, a goal, and an arm still iterating. */
   wantsStep(): boolean {
-    return this.modeNow === 'live' && this.goalPos !== null && (this.main.running || (this.ghost?.running ?? false));
+    return (
+      this.modeNow === 'live' &&
+      this.goalPos !== null &&
+      (this.main.running || (this.ghost?.running ?? false))
+    );
   }
 
   // ------------------------------------------------------------------ setters (each checks, then publishes; on error nothing changes)
 
   /** A new chain, from `theta` (default 0.3 rad per joint) toward `goal` (default: none). */
-  setChain(chain: Chain, chainKey: string, theta?: ArrayLike<number>, goal?: ArrayLike<number> | null): void {
+  setChain(
+    chain: Chain,
+    chainKey: string,
+    theta?: ArrayLike<number>,
+    goal?: ArrayLike<number> | null,
+  ): void {
     checkChain(chain);
     checkChainKey(chainKey);
     const prev = this.chainNow;
@@ -305,7 +399,8 @@ export class IKModel {
     const t = this.checkTheta(theta, 'theta', false);
     this.main.solver.setTheta(t);
     this.ghost?.solver.setTheta(t);
-    this.main.forgetStep(); this.ghost?.forgetStep();
+    this.main.forgetStep();
+    this.ghost?.forgetStep();
     this.publish();
   }
 
@@ -324,7 +419,11 @@ export class IKModel {
 
   /** The goal's orientation [x, y, z, w] (spatial chains), or null for a position goal. */
   setOrientation(q: ArrayLike<number> | null): void {
-    if (q !== null && this.chainNow.planar) throw new SettingError('orientation', 'a planar chain’s orientation is its angle in the plane; orientation goals are for spatial chains');
+    if (q !== null && this.chainNow.planar)
+      throw new SettingError(
+        'orientation',
+        'a planar chain’s orientation is its angle in the plane; orientation goals are for spatial chains',
+      );
     this.goalQuat = q === null ? null : this.checkOrientation(q);
     this.applyGoal();
     this.publish();
@@ -363,7 +462,8 @@ export class IKModel {
     checkSafeguards([name], 'safeguard');
     checkBoolean(on, 'on');
     const set = new Set(this.safeguardsNow);
-    if (on) set.add(name); else set.delete(name);
+    if (on) set.add(name);
+    else set.delete(name);
     this.setSafeguards([...set]);
   }
 
@@ -384,7 +484,8 @@ export class IKModel {
   reset(): void {
     this.main.solver.setTheta(this.startPose);
     this.ghost?.solver.setTheta(this.startPose);
-    this.main.forgetStep(); this.ghost?.forgetStep();
+    this.main.forgetStep();
+    this.ghost?.forgetStep();
     this.publish();
   }
 
@@ -394,14 +495,24 @@ export class IKModel {
    */
   step(count = 1, budgetMs = Infinity, now: () => number = defaultNow): number {
     // checked, not coerced: NaN took no step and "5" took five, both silently
-    if (typeof count !== 'number' || !Number.isSafeInteger(count) || count < 0) throw new SettingError('count', `expected a whole number of iterations, 0 or more (got ${shown(count)})`);
-    if (typeof budgetMs !== 'number' || Number.isNaN(budgetMs) || budgetMs < 0) throw new SettingError('budgetMs', `expected a number of milliseconds, 0 or more, or Infinity (got ${shown(budgetMs)})`);
+    if (typeof count !== 'number' || !Number.isSafeInteger(count) || count < 0)
+      throw new SettingError(
+        'count',
+        `expected a whole number of iterations, 0 or more (got ${shown(count)})`,
+      );
+    if (typeof budgetMs !== 'number' || Number.isNaN(budgetMs) || budgetMs < 0)
+      throw new SettingError(
+        'budgetMs',
+        `expected a number of milliseconds, 0 or more, or Infinity (got ${shown(budgetMs)})`,
+      );
     checkFunction(now, 'now');
     if (!this.goalPos) return 0;
     const t0 = budgetMs < Infinity ? now() : 0;
-    let taken = 0, any = false;
+    let taken = 0,
+      any = false;
     for (let i = 0; i < count; i++) {
-      const mainRunning = this.main.running, ghostRunning = this.ghost?.running ?? false;
+      const mainRunning = this.main.running,
+        ghostRunning = this.ghost?.running ?? false;
       if (i > 0 && !mainRunning && !ghostRunning) break;
       const a = mainRunning || i === 0 ? this.main.step() : null;
       const b = this.ghost && (ghostRunning || i === 0) ? this.ghost.step() : null;
@@ -421,7 +532,12 @@ export class IKModel {
   private checkTheta(theta: ArrayLike<number>, field: string, clamp: boolean): Float64Array {
     const n = this.chainNow.n;
     const t = Float64Array.from(checkVector(theta, [n], field));
-    for (let j = 0; j < n; j++) if (Math.abs(t[j]) > MAX_COORDINATE_FACTOR) throw new SettingError(`${field}[${j}]`, `expected a joint value within ±${MAX_COORDINATE_FACTOR} (got ${t[j]})`);
+    for (let j = 0; j < n; j++)
+      if (Math.abs(t[j]) > MAX_COORDINATE_FACTOR)
+        throw new SettingError(
+          `${field}[${j}]`,
+          `expected a joint value within ±${MAX_COORDINATE_FACTOR} (got ${t[j]})`,
+        );
     return clamp ? this.chainNow.clampToLimits(t) : t;
   }
 
@@ -430,7 +546,10 @@ export class IKModel {
     const v = checkVector(goal, this.chainNow.planar ? [2, 3] : [3], 'goal');
     const len = v.length;
     const lim = maxGoalCoordinate(this.chainNow);
-    v.forEach((x, i) => { if (Math.abs(x) > lim) throw new SettingError(`goal[${i}]`, `expected a coordinate within ±${lim} (got ${x})`); });
+    v.forEach((x, i) => {
+      if (Math.abs(x) > lim)
+        throw new SettingError(`goal[${i}]`, `expected a coordinate within ±${lim} (got ${x})`);
+    });
     // a planar chain's goal in its plane (x, y given: in world z = 0, then projected)
     return inPlane(this.chainNow, len === 2 ? [v[0], v[1], 0] : v);
   }
@@ -438,7 +557,8 @@ export class IKModel {
   private checkOrientation(q: ArrayLike<number>): Quat {
     const v = checkVector(q, [4], 'orientation');
     const len = Math.hypot(v[0], v[1], v[2], v[3]);
-    if (!(len > 1e-9)) throw new SettingError('orientation', 'expected a non-zero quaternion x, y, z, w');
+    if (!(len > 1e-9))
+      throw new SettingError('orientation', 'expected a non-zero quaternion x, y, z, w');
     return [v[0] / len, v[1] / len, v[2] / len, v[3] / len];
   }
 
@@ -447,17 +567,32 @@ export class IKModel {
   }
 
   private checkMaxStep(s: number): number {
-    return checkNumber(s, 'maxStep', MAX_STEP_RANGE[0] * this.chainNow.scale, MAX_STEP_RANGE[1] * this.chainNow.scale * 1.000001);
+    return checkNumber(
+      s,
+      'maxStep',
+      MAX_STEP_RANGE[0] * this.chainNow.scale,
+      MAX_STEP_RANGE[1] * this.chainNow.scale * 1.000001,
+    );
   }
 
   private checkTolerance(t: number): number {
-    return checkNumber(t, 'tolerance', 1e-14 * Math.max(1, this.chainNow.scale), 0.1 * this.chainNow.scale);
+    return checkNumber(
+      t,
+      'tolerance',
+      1e-14 * Math.max(1, this.chainNow.scale),
+      0.1 * this.chainNow.scale,
+    );
   }
 
   /** The solver options of an arm running `method`. */
   private optionsFor(method: IKMethod): IKOptions {
     return solverOptions({
-      method, lambda: this.lambdaNow, maxStep: this.maxStepNow, tolerance: this.toleranceNow, safeguards: this.safeguardsNow, maxIterations: this.maxIterations,
+      method,
+      lambda: this.lambdaNow,
+      maxStep: this.maxStepNow,
+      tolerance: this.toleranceNow,
+      safeguards: this.safeguardsNow,
+      maxIterations: this.maxIterations,
       extras: this.extras,
     });
   }
@@ -473,14 +608,22 @@ export class IKModel {
   /** The compare arm as the setting says: made, reconfigured, or removed. */
   private ensureGhost(theta: ArrayLike<number> = this.main.solver.theta): void {
     const gm = ghostMethod(this.compareNow, this.methodNow);
-    if (gm === null) { this.ghost = null; return; }
-    if (this.ghost) { this.ghost.solver.setOptions(this.optionsFor(gm)); return; }
+    if (gm === null) {
+      this.ghost = null;
+      return;
+    }
+    if (this.ghost) {
+      this.ghost.solver.setOptions(this.optionsFor(gm));
+      return;
+    }
     this.ghost = new Arm(this.chainNow, theta, this.optionsFor(gm));
     if (this.goalPos) this.ghost.solver.setGoal(this.goalObject());
   }
 
   private goalObject(): { position: Vec3; orientation?: Quat } {
-    return this.goalQuat ? { position: this.goalPos!, orientation: this.goalQuat } : { position: this.goalPos! };
+    return this.goalQuat
+      ? { position: this.goalPos!, orientation: this.goalQuat }
+      : { position: this.goalPos! };
   }
 
   private applyGoal(): void {
@@ -500,7 +643,11 @@ export class IKModel {
   private publish(): void {
     // a figure without a goal is evaluated with G = E: no step, zero error
     if (!this.goalPos) {
-      const f = computeFrames(this.chainNow, this.main.solver.theta, new Float64Array(16 * (this.chainNow.n + 1)));
+      const f = computeFrames(
+        this.chainNow,
+        this.main.solver.theta,
+        new Float64Array(16 * (this.chainNow.n + 1)),
+      );
       const e = 16 * this.chainNow.n;
       this.main.solver.setGoal({ position: [f[e + 12], f[e + 13], f[e + 14]] });
       this.ghost?.solver.setGoal({ position: [f[e + 12], f[e + 13], f[e + 14]] });
@@ -516,7 +663,7 @@ export class IKModel {
       chainKey: this.key,
       start: this.startPose.slice(),
       goal: this.goalPos ? Float64Array.from(this.goalPos) : null,
-      orientation: this.goalQuat ? [...this.goalQuat] as Quat : null,
+      orientation: this.goalQuat ? ([...this.goalQuat] as Quat) : null,
       maxStep: this.maxStepNow,
       tolerance: this.toleranceNow,
       safeguards: Object.freeze([...this.safeguardsNow]),
@@ -558,21 +705,25 @@ export function solverOptions(s: SolverSettings): IKOptions {
 }
 
 function checkFunction(f: unknown, field: string): void {
-  if (typeof f !== 'function') throw new SettingError(field, `expected a function (got ${shown(f)})`);
+  if (typeof f !== 'function')
+    throw new SettingError(field, `expected a function (got ${shown(f)})`);
 }
 
 /** A chain made by createChain (its frames, limits and scale are computed there, and trusted here). */
 function checkChain(chain: unknown): Chain {
-  if (!(chain instanceof Chain)) throw new SettingError('chain', `expected a Chain from createChain (got ${shown(chain)})`);
+  if (!(chain instanceof Chain))
+    throw new SettingError('chain', `expected a Chain from createChain (got ${shown(chain)})`);
   return chain;
 }
 
 function checkChainKey(key: unknown): string {
-  if (typeof key !== 'string' || key.length === 0 || key.length > 80) throw new SettingError('chainKey', `expected a preset key or 'custom' (got ${shown(key)})`);
+  if (typeof key !== 'string' || key.length === 0 || key.length > 80)
+    throw new SettingError('chainKey', `expected a preset key or 'custom' (got ${shown(key)})`);
   return key;
 }
 
-const defaultNow = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+const defaultNow = (): number =>
+  typeof performance !== 'undefined' ? performance.now() : Date.now();
 
 /** The safeguards of a state that act on its method, with their one-line descriptions. */
 export function activeSafeguards(state: Pick<IKState, 'safeguards' | 'method'>): Safeguard[] {

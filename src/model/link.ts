@@ -29,7 +29,16 @@ import { presetByKey } from '../solver/presets.ts';
 import { parseCustomChain } from './customChain.ts';
 import { maxGoalCoordinate } from './ikModel.ts';
 import { LAMBDA_MAX_FACTOR } from './options.ts';
-import { KNOWN_PARAMS, LAMBDA_RANGE, MAX_VALUE_LENGTH, type ParsedState, type PlaygroundState, bound, parseState, serializeState } from './urlState.ts';
+import {
+  KNOWN_PARAMS,
+  LAMBDA_RANGE,
+  MAX_VALUE_LENGTH,
+  type ParsedState,
+  type PlaygroundState,
+  bound,
+  parseState,
+  serializeState,
+} from './urlState.ts';
 
 /** The compact link's parameter. */
 export const COMPACT_PARAM = 'z';
@@ -45,7 +54,10 @@ const IN_COMPACT = ` in the compact link “${COMPACT_PARAM}”`;
 
 /** A compact link that cannot be decoded; `param` is the URL parameter to name. */
 export class LinkError extends Error {
-  constructor(readonly param: string, message: string) {
+  constructor(
+    readonly param: string,
+    message: string,
+  ) {
     super(message);
     this.name = 'LinkError';
   }
@@ -58,7 +70,8 @@ const BASE64URL = /^[A-Za-z0-9_-]*$/;
 export function toBase64url(bytes: Uint8Array): string {
   let bin = '';
   // in slices: String.fromCharCode(...all) would overflow the argument limit on large inputs
-  for (let i = 0; i < bytes.length; i += 0x2000) bin += String.fromCharCode(...bytes.subarray(i, i + 0x2000));
+  for (let i = 0; i < bytes.length; i += 0x2000)
+    bin += String.fromCharCode(...bytes.subarray(i, i + 0x2000));
   return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
@@ -68,7 +81,9 @@ export function fromBase64url(text: string, param: string = COMPACT_PARAM): Uint
   if (!BASE64URL.test(text) || text.length % 4 === 1) {
     throw new LinkError(param, 'it is not base64url text (letters, digits, - and _)');
   }
-  const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4));
+  const bin = atob(
+    text.replace(/-/g, '+').replace(/_/g, '/') + '='.repeat((4 - (text.length % 4)) % 4),
+  );
   const out = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
   return out;
@@ -85,25 +100,38 @@ async function readAll(stream: ReadableStream<Uint8Array>, maxBytes: number): Pr
     try {
       r = await reader.read();
     } catch (e) {
-      throw new LinkError(COMPACT_PARAM, `it is not deflate data (${e instanceof Error ? e.message : String(e)})`);
+      throw new LinkError(
+        COMPACT_PARAM,
+        `it is not deflate data (${e instanceof Error ? e.message : String(e)})`,
+      );
     }
     if (r.done) break;
     total += r.value.byteLength;
     if (total > maxBytes) {
       // stop inflating: the rest is never produced (and the writer's side errors, caught below)
       reader.cancel().catch(() => {});
-      throw new LinkError(COMPACT_PARAM, `it inflates to more than ${maxBytes} bytes, the most a link may hold`);
+      throw new LinkError(
+        COMPACT_PARAM,
+        `it inflates to more than ${maxBytes} bytes, the most a link may hold`,
+      );
     }
     parts.push(r.value);
   }
   const out = new Uint8Array(total);
   let at = 0;
-  for (const p of parts) { out.set(p, at); at += p.byteLength; }
+  for (const p of parts) {
+    out.set(p, at);
+    at += p.byteLength;
+  }
   return out;
 }
 
 /** Run `bytes` through a (De)CompressionStream, reading at most maxBytes of output. */
-async function transform(stream: CompressionStream | DecompressionStream, bytes: Uint8Array, maxBytes: number): Promise<Uint8Array> {
+async function transform(
+  stream: CompressionStream | DecompressionStream,
+  bytes: Uint8Array,
+  maxBytes: number,
+): Promise<Uint8Array> {
   const writer = stream.writable.getWriter();
   // a bad input errors the readable side, which readAll reports; the writer's promises reject
   // too and are only caught here (an unhandled rejection is a console error on the page)
@@ -117,7 +145,10 @@ export async function deflateRaw(bytes: Uint8Array): Promise<Uint8Array> {
 }
 
 /** Inflate raw deflate data; a LinkError naming z when it is not deflate or passes maxBytes. */
-export async function inflateRaw(bytes: Uint8Array, maxBytes = MAX_INFLATED_BYTES): Promise<Uint8Array> {
+export async function inflateRaw(
+  bytes: Uint8Array,
+  maxBytes = MAX_INFLATED_BYTES,
+): Promise<Uint8Array> {
   return transform(new DecompressionStream('deflate-raw'), bytes, maxBytes);
 }
 
@@ -132,7 +163,10 @@ export async function encodeCompact(plainQuery: string): Promise<string> {
 export async function decodeCompact(value: string): Promise<string> {
   // the length first: nothing longer than the reader's limit is even decoded
   if (value.length > MAX_VALUE_LENGTH) {
-    throw new LinkError(COMPACT_PARAM, `it has ${value.length} characters; at most ${MAX_VALUE_LENGTH} are read`);
+    throw new LinkError(
+      COMPACT_PARAM,
+      `it has ${value.length} characters; at most ${MAX_VALUE_LENGTH} are read`,
+    );
   }
   if (value.length === 0) throw new LinkError(COMPACT_PARAM, 'it is empty');
   const bytes = await inflateRaw(fromBase64url(value));
@@ -153,9 +187,13 @@ async function compactParams(value: string): Promise<URLSearchParams> {
   const seen = new Set<string>();
   for (const k of inner.keys()) {
     if (!KNOWN_PARAMS.includes(k)) {
-      throw new LinkError(COMPACT_PARAM, `it holds a parameter the page does not know (${JSON.stringify(k.replace(/[^\x20-\x7e]/g, '?').slice(0, 40))}): the link is damaged`);
+      throw new LinkError(
+        COMPACT_PARAM,
+        `it holds a parameter the page does not know (${JSON.stringify(k.replace(/[^\x20-\x7e]/g, '?').slice(0, 40))}): the link is damaged`,
+      );
     }
-    if (seen.has(k)) throw new LinkError(COMPACT_PARAM, `it holds “${k}” twice: the link is damaged`);
+    if (seen.has(k))
+      throw new LinkError(COMPACT_PARAM, `it holds “${k}” twice: the link is damaged`);
     seen.add(k);
   }
   return inner;
@@ -179,7 +217,10 @@ export interface ReadLink extends ParsedState {
  * the chain's scale, as the model takes it). A value that fails is dropped with a notice naming
  * its parameter, as parseState does.
  */
-export function resolveForChain(parsed: ParsedState, where: (name: string) => string = () => ''): ReadLink {
+export function resolveForChain(
+  parsed: ParsedState,
+  where: (name: string) => string = () => '',
+): ReadLink {
   const state: PlaygroundState = { ...parsed.state };
   const notices = [...parsed.notices];
   let custom: Chain | null = null;
@@ -187,36 +228,47 @@ export function resolveForChain(parsed: ParsedState, where: (name: string) => st
     try {
       custom = parseCustomChain(state.chain);
     } catch (e) {
-      notices.push(`Ignored the URL parameter “chain”${where('chain')}: ${(e as Error).message}. Using the preset.`);
+      notices.push(
+        `Ignored the URL parameter “chain”${where('chain')}: ${(e as Error).message}. Using the preset.`,
+      );
       state.chain = null;
     }
   }
   const chain = custom ?? createChain(presetByKey(state.preset).spec);
   if (state.theta) {
     if (state.theta.length !== chain.n) {
-      notices.push(`Ignored the URL parameter “theta”${where('theta')}: it has ${state.theta.length} values and ${chain.name} has ${chain.n} joints. Using the start pose.`);
+      notices.push(
+        `Ignored the URL parameter “theta”${where('theta')}: it has ${state.theta.length} values and ${chain.name} has ${chain.n} joints. Using the start pose.`,
+      );
       state.theta = null;
     } else {
       try {
         // as the model takes it: clamped into the joint limits, then checked (a prismatic joint's supported travel)
         chain.checkTheta(chain.clampToLimits(Float64Array.from(state.theta)), 'theta');
       } catch (e) {
-        notices.push(`Ignored the URL parameter “theta”${where('theta')}: ${(e as Error).message}. Using the start pose.`);
+        notices.push(
+          `Ignored the URL parameter “theta”${where('theta')}: ${(e as Error).message}. Using the start pose.`,
+        );
         state.theta = null;
       }
     }
   }
   if (state.goal) {
     const lim = maxGoalCoordinate(chain);
-    const g = state.goal, p = inPlane(chain, g);
+    const g = state.goal,
+      p = inPlane(chain, g);
     if (![g[0], g[1], g[2], p[0], p[1], p[2]].every((x) => Math.abs(x) <= lim)) {
-      notices.push(`Ignored the URL parameter “goal”${where('goal')} (${g.join(',')}): expected coordinates within ±${bound(lim)} for ${chain.name}. Using the default goal.`);
+      notices.push(
+        `Ignored the URL parameter “goal”${where('goal')} (${g.join(',')}): expected coordinates within ±${bound(lim)} for ${chain.name}. Using the default goal.`,
+      );
       state.goal = null;
     }
   }
   if (state.lambda !== null && state.lambda > LAMBDA_MAX_FACTOR * chain.scale) {
-    notices.push(`Ignored the URL parameter “lambda”${where('lambda')} (${state.lambda}): expected 0 or a number from ${bound(LAMBDA_RANGE[0])} to ` +
-      `${bound(LAMBDA_MAX_FACTOR * chain.scale)} (${LAMBDA_MAX_FACTOR} × the scale of ${chain.name}). Using the default.`);
+    notices.push(
+      `Ignored the URL parameter “lambda”${where('lambda')} (${state.lambda}): expected 0 or a number from ${bound(LAMBDA_RANGE[0])} to ` +
+        `${bound(LAMBDA_MAX_FACTOR * chain.scale)} (${LAMBDA_MAX_FACTOR} × the scale of ${chain.name}). Using the default.`,
+    );
     state.lambda = null;
   }
   return { state, notices, chain, custom, compact: false };
@@ -235,7 +287,10 @@ export async function readLink(search: string): Promise<ReadLink> {
   for (const [k, v] of outer) {
     if (k === COMPACT_PARAM || rest.has(k)) continue;
     // a plain parameter beside z= keeps the plain reader's limit
-    if (v.length > MAX_VALUE_LENGTH) notices.push(`Ignored the URL parameter “${k}”: it has ${v.length} characters; at most ${MAX_VALUE_LENGTH} are read. Using the default.`);
+    if (v.length > MAX_VALUE_LENGTH)
+      notices.push(
+        `Ignored the URL parameter “${k}”: it has ${v.length} characters; at most ${MAX_VALUE_LENGTH} are read. Using the default.`,
+      );
     else rest.set(k, v);
   }
   let inner: URLSearchParams;
@@ -243,24 +298,38 @@ export async function readLink(search: string): Promise<ReadLink> {
     inner = await compactParams(z);
   } catch (e) {
     const param = e instanceof LinkError ? e.param : COMPACT_PARAM;
-    notices.push(`Ignored the URL parameter “${param}” (the compact link): ${(e as Error).message}. Using the defaults.`);
+    notices.push(
+      `Ignored the URL parameter “${param}” (the compact link): ${(e as Error).message}. Using the defaults.`,
+    );
     const r = resolveForChain(parseState(rest.toString()));
     return { ...r, notices: [...notices, ...r.notices] };
   }
   for (const [k, v] of rest) {
     // a bad override is named and leaves the link's own value
-    const alone = parseState(new URLSearchParams([[k, v]]).toString(), { fallback: 'the value in the compact link' });
-    if (alone.notices.length > 0) { notices.push(...alone.notices); rest.delete(k); } else inner.set(k, v);
+    const alone = parseState(new URLSearchParams([[k, v]]).toString(), {
+      fallback: 'the value in the compact link',
+    });
+    if (alone.notices.length > 0) {
+      notices.push(...alone.notices);
+      rest.delete(k);
+    } else inner.set(k, v);
   }
   const where = (name: string) => (rest.has(name) ? '' : IN_COMPACT);
-  const r = resolveForChain(parseState(inner.toString(), { maxValueLength: MAX_INFLATED_BYTES, where }), where);
+  const r = resolveForChain(
+    parseState(inner.toString(), { maxValueLength: MAX_INFLATED_BYTES, where }),
+    where,
+  );
   return { ...r, notices: [...notices, ...r.notices], compact: true };
 }
 
 // ------------------------------------------------------------------ writing a link
 
 export type WrittenLink =
-  | { ok: true; /** the query to put after '?': z=… */ query: string; /** the same state, plain */ plain: string }
+  | {
+      ok: true;
+      /** the query to put after '?': z=… */ query: string;
+      /** the same state, plain */ plain: string;
+    }
   | { ok: false; reason: 'too-large' | 'unreadable'; message: string; plain: string };
 
 /**
@@ -272,14 +341,22 @@ export async function writeLink(state: PlaygroundState): Promise<WrittenLink> {
   const plain = serializeState(state);
   const back = resolveForChain(parseState(plain, { maxValueLength: MAX_INFLATED_BYTES }));
   if (back.notices.length > 0 || serializeState(back.state) !== plain) {
-    return { ok: false, reason: 'unreadable', plain, message: `This state cannot be written as a link, because the page would not read it back: ${back.notices.join(' ')} Download it as JSON instead.` };
+    return {
+      ok: false,
+      reason: 'unreadable',
+      plain,
+      message: `This state cannot be written as a link, because the page would not read it back: ${back.notices.join(' ')} Download it as JSON instead.`,
+    };
   }
   const bytes = new TextEncoder().encode(plain).byteLength;
   const z = await encodeCompact(plain);
   if (z.length > MAX_VALUE_LENGTH || bytes > MAX_INFLATED_BYTES) {
     return {
-      ok: false, reason: 'too-large', plain,
-      message: `This state is too large for a link: compressed it is ${z.length} characters (${bytes} bytes plain), and a link is read up to ` +
+      ok: false,
+      reason: 'too-large',
+      plain,
+      message:
+        `This state is too large for a link: compressed it is ${z.length} characters (${bytes} bytes plain), and a link is read up to ` +
         `${MAX_VALUE_LENGTH} characters (${MAX_INFLATED_BYTES} bytes plain). Download it as JSON instead.`,
     };
   }
@@ -289,13 +366,18 @@ export async function writeLink(state: PlaygroundState): Promise<WrittenLink> {
 /** What "Download the state as JSON" saves: the state field by field, the chain as a ChainSpec, and the plain query. */
 export function stateDocument(state: PlaygroundState): string {
   const { chain, ...rest } = state;
-  return JSON.stringify({
-    format: 'ik-playground-state',
-    version: 1,
-    about: 'The playground\u2019s state (too large for a link). The chain loads with ik.loadChainJSON(JSON.stringify(doc.chain)) or under ' +
-      '\u201cCustom chain (JSON)\u201d; "query" holds every parameter as a plain link would.',
-    state: rest,
-    chain: chain === null ? null : JSON.parse(chain) as unknown,
-    query: serializeState(state),
-  }, null, 2);
+  return JSON.stringify(
+    {
+      format: 'ik-playground-state',
+      version: 1,
+      about:
+        'The playground\u2019s state (too large for a link). The chain loads with ik.loadChainJSON(JSON.stringify(doc.chain)) or under ' +
+        '\u201cCustom chain (JSON)\u201d; "query" holds every parameter as a plain link would.',
+      state: rest,
+      chain: chain === null ? null : (JSON.parse(chain) as unknown),
+      query: serializeState(state),
+    },
+    null,
+    2,
+  );
 }

@@ -4,7 +4,14 @@
  * the lesson figures read it; none has a copy of a rule. Pure TypeScript.
  */
 import type { Chain } from '../solver/chain.ts';
-import { IK_METHODS, type IKMethod, SAFEGUARDS, type Safeguard, defaultLambda, defaultTolerance } from '../solver/ik/index.ts';
+import {
+  IK_METHODS,
+  type IKMethod,
+  SAFEGUARDS,
+  type Safeguard,
+  defaultLambda,
+  defaultTolerance,
+} from '../solver/ik/index.ts';
 import { PRESET_KEY_HELP, parsePresetKey } from '../solver/presets.ts';
 import { MIN_NORMAL, isSubnormal } from '../solver/linalg.ts';
 
@@ -26,10 +33,19 @@ export function ghostMethod(compare: CompareSetting, method: IKMethod): IKMethod
 }
 
 export const METHOD_NAMES: Readonly<Record<IKMethod, string>> = Object.freeze({
-  dls: 'damped least squares', pinv: 'pseudoinverse', sdls: 'selectively damped least squares', transpose: 'Jacobian transpose',
+  dls: 'damped least squares',
+  pinv: 'pseudoinverse',
+  sdls: 'selectively damped least squares',
+  transpose: 'Jacobian transpose',
   ccd: 'cyclic coordinate descent (CCD)',
 });
-export const METHOD_SHORT: Readonly<Record<IKMethod, string>> = Object.freeze({ dls: 'DLS', pinv: 'pinv', sdls: 'SDLS', transpose: 'Jᵀ', ccd: 'CCD' });
+export const METHOD_SHORT: Readonly<Record<IKMethod, string>> = Object.freeze({
+  dls: 'DLS',
+  pinv: 'pinv',
+  sdls: 'SDLS',
+  transpose: 'Jᵀ',
+  ccd: 'CCD',
+});
 
 /** Solver time a page allows per animation frame in live mode (ms), and at most this many iterations. */
 export const FRAME_BUDGET_MS = 4;
@@ -53,7 +69,9 @@ export function lambdaFromSlider(position: number, chain: Chain): number {
 /** The slider position nearest to λ (0 for λ = 0; clamped to the slider's ends). */
 export function sliderFromLambda(lambda: number, chain: Chain): number {
   if (!(lambda > 0)) return 0;
-  const t = (Math.log10(lambda / chain.scale) - LAMBDA_DECADES[0]) / (LAMBDA_DECADES[1] - LAMBDA_DECADES[0]);
+  const t =
+    (Math.log10(lambda / chain.scale) - LAMBDA_DECADES[0]) /
+    (LAMBDA_DECADES[1] - LAMBDA_DECADES[0]);
   return Math.max(1, Math.min(LAMBDA_SLIDER_STEPS, Math.round(1 + t * (LAMBDA_SLIDER_STEPS - 1))));
 }
 
@@ -79,7 +97,11 @@ export { defaultLambda, defaultTolerance, IK_METHODS, SAFEGUARDS, type IKMethod,
 
 /** An error in a setting; `field` names it (as the URL and the console API spell it). */
 export class SettingError extends RangeError {
-  constructor(readonly field: string, message: string, options?: ErrorOptions) {
+  constructor(
+    readonly field: string,
+    message: string,
+    options?: ErrorOptions,
+  ) {
     super(`${field}: ${message}`, options);
     this.name = 'SettingError';
   }
@@ -96,40 +118,56 @@ export { MIN_NORMAL };
 const SUBNORMAL_HELP = `0 or a normal double, of magnitude at least 2^-1022 = ${MIN_NORMAL}`;
 
 export function checkMethod(m: unknown, field = 'method'): IKMethod {
-  if (!(IK_METHODS as readonly unknown[]).includes(m)) throw new SettingError(field, `expected one of ${IK_METHODS.join(', ')} (got ${shown(m)})`);
+  if (!(IK_METHODS as readonly unknown[]).includes(m))
+    throw new SettingError(field, `expected one of ${IK_METHODS.join(', ')} (got ${shown(m)})`);
   return m as IKMethod;
 }
 
 export function checkMode(m: unknown, field = 'mode'): Mode {
-  if (!(MODES as readonly unknown[]).includes(m)) throw new SettingError(field, `expected one of ${MODES.join(', ')} (got ${shown(m)})`);
+  if (!(MODES as readonly unknown[]).includes(m))
+    throw new SettingError(field, `expected one of ${MODES.join(', ')} (got ${shown(m)})`);
   return m as Mode;
 }
 
 export function checkCompare(c: unknown, field = 'compare'): CompareSetting {
-  if (!(COMPARE_SETTINGS as readonly unknown[]).includes(c)) throw new SettingError(field, `expected one of ${COMPARE_SETTINGS.join(', ')} (got ${shown(c)})`);
+  if (!(COMPARE_SETTINGS as readonly unknown[]).includes(c))
+    throw new SettingError(
+      field,
+      `expected one of ${COMPARE_SETTINGS.join(', ')} (got ${shown(c)})`,
+    );
   return c as CompareSetting;
 }
 
 export function checkSafeguards(list: unknown, field = 'safeguards'): Safeguard[] {
   // an array only: a string would be read letter by letter, a Set or an object not at all
-  if (!Array.isArray(list)) throw new SettingError(field, `expected an array of names from ${SAFEGUARDS.join(', ')} (got ${shown(list)})`);
-  for (const s of list) if (!(SAFEGUARDS as readonly unknown[]).includes(s)) throw new SettingError(field, `${shown(s)} is not one of ${SAFEGUARDS.join(', ')}`);
+  if (!Array.isArray(list))
+    throw new SettingError(
+      field,
+      `expected an array of names from ${SAFEGUARDS.join(', ')} (got ${shown(list)})`,
+    );
+  for (const s of list)
+    if (!(SAFEGUARDS as readonly unknown[]).includes(s))
+      throw new SettingError(field, `${shown(s)} is not one of ${SAFEGUARDS.join(', ')}`);
   return SAFEGUARDS.filter((s) => list.includes(s));
 }
 
 /** A chain to switch to: a preset key as parsePresetKey reads it (planar2, snake-20, …), or 'custom'. */
 export function checkPresetKey(v: unknown, field = 'preset'): string {
   const key = typeof v === 'string' ? (v === 'custom' ? v : parsePresetKey(v)) : null;
-  if (key === null) throw new SettingError(field, `expected ${PRESET_KEY_HELP}, or 'custom' (got ${shown(v)})`);
+  if (key === null)
+    throw new SettingError(field, `expected ${PRESET_KEY_HELP}, or 'custom' (got ${shown(v)})`);
   return key;
 }
 
 /** A finite number in [lo, hi], not subnormal, or a SettingError naming the field. */
 export function checkNumber(v: unknown, field: string, lo: number, hi: number): number {
   // typeof first: a string "0.1" or a Number object is refused, not coerced
-  if (typeof v !== 'number' || !Number.isFinite(v)) throw new SettingError(field, `expected a finite number (got ${shown(v)})`);
-  if (v < lo || v > hi) throw new SettingError(field, `expected a number from ${lo} to ${hi} (got ${v})`);
-  if (isSubnormal(v)) throw new SettingError(field, `expected ${SUBNORMAL_HELP} (got ${v}, a subnormal)`);
+  if (typeof v !== 'number' || !Number.isFinite(v))
+    throw new SettingError(field, `expected a finite number (got ${shown(v)})`);
+  if (v < lo || v > hi)
+    throw new SettingError(field, `expected a number from ${lo} to ${hi} (got ${v})`);
+  if (isSubnormal(v))
+    throw new SettingError(field, `expected ${SUBNORMAL_HELP} (got ${v}, a subnormal)`);
   return v;
 }
 
@@ -141,14 +179,27 @@ export function checkNumber(v: unknown, field: string, lo: number, hi: number): 
 export function checkVector(v: unknown, lengths: readonly number[], field: string): number[] {
   const expected = `${lengths.join(' or ')} numbers in an array or a typed array, each finite`;
   const isArray = Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
-  if (!isArray) throw new SettingError(field, `expected ${expected} (got ${typeof v === 'string' ? `the string ${shown(v)}` : shown(v)})`);
+  if (!isArray)
+    throw new SettingError(
+      field,
+      `expected ${expected} (got ${typeof v === 'string' ? `the string ${shown(v)}` : shown(v)})`,
+    );
   const a = v as ArrayLike<unknown>;
-  if (!lengths.includes(a.length)) throw new SettingError(field, `expected ${expected} (got ${a.length} ${a.length === 1 ? 'entry' : 'entries'})`);
+  if (!lengths.includes(a.length))
+    throw new SettingError(
+      field,
+      `expected ${expected} (got ${a.length} ${a.length === 1 ? 'entry' : 'entries'})`,
+    );
   const out: number[] = [];
   for (let i = 0; i < a.length; i++) {
     const x = a[i];
-    if (typeof x !== 'number' || !Number.isFinite(x)) throw new SettingError(`${field}[${i}]`, `expected a finite number (got ${shown(x)})`);
-    if (isSubnormal(x)) throw new SettingError(`${field}[${i}]`, `expected ${SUBNORMAL_HELP} (got ${x}, a subnormal)`);
+    if (typeof x !== 'number' || !Number.isFinite(x))
+      throw new SettingError(`${field}[${i}]`, `expected a finite number (got ${shown(x)})`);
+    if (isSubnormal(x))
+      throw new SettingError(
+        `${field}[${i}]`,
+        `expected ${SUBNORMAL_HELP} (got ${x}, a subnormal)`,
+      );
     out.push(x);
   }
   return out;
@@ -156,14 +207,24 @@ export function checkVector(v: unknown, lengths: readonly number[], field: strin
 
 /** true or false, nothing truthy: `'no'` and `0` are mistakes to name, not values to coerce. */
 export function checkBoolean(v: unknown, field: string): boolean {
-  if (typeof v !== 'boolean') throw new SettingError(field, `expected true or false (got ${shown(v)})`);
+  if (typeof v !== 'boolean')
+    throw new SettingError(field, `expected true or false (got ${shown(v)})`);
   return v;
 }
 
 /** A value in a message: short, printable, never markup. */
 export function shown(v: unknown): string {
   let s: string;
-  try { s = typeof v === 'string' ? JSON.stringify(v) : typeof v === 'number' || typeof v === 'boolean' || v == null ? String(v) : JSON.stringify(v) ?? String(v); } catch { s = Object.prototype.toString.call(v); }
+  try {
+    s =
+      typeof v === 'string'
+        ? JSON.stringify(v)
+        : typeof v === 'number' || typeof v === 'boolean' || v == null
+          ? String(v)
+          : (JSON.stringify(v) ?? String(v));
+  } catch {
+    s = Object.prototype.toString.call(v);
+  }
   s = s.replace(/[^\x20-\x7e]/g, '?');
   return s.length > 40 ? `${s.slice(0, 40)}…` : s;
 }

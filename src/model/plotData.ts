@@ -46,7 +46,12 @@ export function taskJacobianAt(ws: TaskWorkspace, theta: ArrayLike<number>): SVD
 
 /** Whether a chain is a planar arm of two revolute joints (what atlas and sigma-theta need). */
 export function isPlanarTwoLink(chain: Chain): boolean {
-  return chain.n === 2 && !!chain.planar && chain.types[0] === JOINT_REVOLUTE && chain.types[1] === JOINT_REVOLUTE;
+  return (
+    chain.n === 2 &&
+    !!chain.planar &&
+    chain.types[0] === JOINT_REVOLUTE &&
+    chain.types[1] === JOINT_REVOLUTE
+  );
 }
 
 /** θ wrapped into [−π, π). */
@@ -75,12 +80,20 @@ export interface AtlasGrid {
 
 /** κ of the task Jacobian on a size×size grid of (θ₁, θ₂) ∈ [−π, π)², by the solver's SVD. */
 export function atlasGrid(chain: Chain, size = 160): AtlasGrid {
-  if (chain.n !== 2) throw new RangeError(`atlasGrid: the chain needs 2 joints (it has ${chain.n})`);
-  if (!Number.isInteger(size) || size < 2 || size > 2048) throw new RangeError(`atlasGrid: size must be an integer from 2 to 2048 (got ${size})`);
-  const theta = Float64Array.from({ length: size }, (_, i) => -Math.PI + ((i + 0.5) * 2 * Math.PI) / size);
+  if (chain.n !== 2)
+    throw new RangeError(`atlasGrid: the chain needs 2 joints (it has ${chain.n})`);
+  if (!Number.isInteger(size) || size < 2 || size > 2048)
+    throw new RangeError(`atlasGrid: size must be an integer from 2 to 2048 (got ${size})`);
+  const theta = Float64Array.from(
+    { length: size },
+    (_, i) => -Math.PI + ((i + 0.5) * 2 * Math.PI) / size,
+  );
   const logKappa = new Float64Array(size * size);
-  const ws = new TaskWorkspace(chain), th = new Float64Array(2);
-  let min = Infinity, max = -Infinity, infinite = 0;
+  const ws = new TaskWorkspace(chain),
+    th = new Float64Array(2);
+  let min = Infinity,
+    max = -Infinity,
+    infinite = 0;
   for (let j = 0; j < size; j++) {
     th[1] = theta[j];
     for (let i = 0; i < size; i++) {
@@ -89,7 +102,10 @@ export function atlasGrid(chain: Chain, size = 160): AtlasGrid {
       const lk = Math.log10(conditionNumber(f.S, f.k));
       logKappa[j * size + i] = lk;
       if (lk === Infinity) infinite++;
-      else { if (lk < min) min = lk; if (lk > max) max = lk; }
+      else {
+        if (lk < min) min = lk;
+        if (lk > max) max = lk;
+      }
     }
   }
   return { size, theta, logKappa, min, max, infinite };
@@ -109,11 +125,18 @@ export interface SigmaThetaCurve {
 }
 
 export function sigmaThetaCurve(chain: Chain, theta1: number, count = 401): SigmaThetaCurve {
-  if (chain.n !== 2) throw new RangeError(`sigmaThetaCurve: the chain needs 2 joints (it has ${chain.n})`);
-  if (!Number.isInteger(count) || count < 2) throw new RangeError(`sigmaThetaCurve: count must be an integer ≥ 2 (got ${count})`);
-  const theta2 = Float64Array.from({ length: count }, (_, i) => (i === count - 1 ? Math.PI : -Math.PI + (i * 2 * Math.PI) / (count - 1)));
-  const sigma1 = new Float64Array(count), sigma2 = new Float64Array(count), kappa = new Float64Array(count);
-  const ws = new TaskWorkspace(chain), th = new Float64Array([Number.isFinite(theta1) ? theta1 : 0, 0]);
+  if (chain.n !== 2)
+    throw new RangeError(`sigmaThetaCurve: the chain needs 2 joints (it has ${chain.n})`);
+  if (!Number.isInteger(count) || count < 2)
+    throw new RangeError(`sigmaThetaCurve: count must be an integer ≥ 2 (got ${count})`);
+  const theta2 = Float64Array.from({ length: count }, (_, i) =>
+    i === count - 1 ? Math.PI : -Math.PI + (i * 2 * Math.PI) / (count - 1),
+  );
+  const sigma1 = new Float64Array(count),
+    sigma2 = new Float64Array(count),
+    kappa = new Float64Array(count);
+  const ws = new TaskWorkspace(chain),
+    th = new Float64Array([Number.isFinite(theta1) ? theta1 : 0, 0]);
   for (let i = 0; i < count; i++) {
     th[1] = theta2[i];
     const f = taskJacobianAt(ws, th);
@@ -129,9 +152,15 @@ export function sigmaThetaCurve(chain: Chain, theta1: number, count = 401): Sigm
 // ---------------------------------------------------------------------------------------------
 
 /** φ at each σ, from the solver's pinvGains and dlsGains (one σ at a time, so no cut-off acts). */
-export function filterFactorCurve(lambda: number, sigmas: ArrayLike<number>): { pinv: Float64Array; dls: Float64Array } {
-  const n = sigmas.length, pinv = new Float64Array(n), dls = new Float64Array(n);
-  const s = new Float64Array(1), g = new Float64Array(1);
+export function filterFactorCurve(
+  lambda: number,
+  sigmas: ArrayLike<number>,
+): { pinv: Float64Array; dls: Float64Array } {
+  const n = sigmas.length,
+    pinv = new Float64Array(n),
+    dls = new Float64Array(n);
+  const s = new Float64Array(1),
+    g = new Float64Array(1);
   for (let i = 0; i < n; i++) {
     s[0] = sigmas[i];
     pinv[i] = pinvGains(g, s, 1)[0];
@@ -174,10 +203,15 @@ export function stepAlphas(count = 48): Float64Array {
  * ‖G − E‖ ≤ minDistance (default 10⁻¹² × the chain's scale): there is no step to take.
  */
 export function stepErrorCurve(
-  chain: Chain, theta: ArrayLike<number>, goal: ArrayLike<number>, o: StepErrorOptions, alphas: ArrayLike<number> = stepAlphas(),
+  chain: Chain,
+  theta: ArrayLike<number>,
+  goal: ArrayLike<number>,
+  o: StepErrorOptions,
+  alphas: ArrayLike<number> = stepAlphas(),
   minDistance = 1e-12 * chain.scale,
 ): StepErrorCurve | null {
-  const n = chain.n, m = taskRows(chain);
+  const n = chain.n,
+    m = taskRows(chain);
   const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
   const E = taskPoint(chain, frames, new Float64Array(m), 16 * n + 12);
   const G = taskPoint(chain, goal, new Float64Array(m));
@@ -186,10 +220,17 @@ export function stepErrorCurve(
   const distance = norm2(diff, 0, m);
   if (!(distance > minDistance)) return null;
   const count = alphas.length;
-  const linearization = new Float64Array(count), tracking = new Float64Array(count), remaining = new Float64Array(count);
+  const linearization = new Float64Array(count),
+    tracking = new Float64Array(count),
+    remaining = new Float64Array(count);
   // the step as the method takes it, but whole: no joint-step limit, no rejection, no restart
-  const safeguards = o.safeguards.filter((s) => s === 'variable-damping' || s === 'error-scaled-damping');
-  const solver = new IKSolver(chain, theta, { ...solverOptions({ method: o.method, lambda: o.lambda, maxStep: distance, safeguards }), restarts: 0 });
+  const safeguards = o.safeguards.filter(
+    (s) => s === 'variable-damping' || s === 'error-scaled-damping',
+  );
+  const solver = new IKSolver(chain, theta, {
+    ...solverOptions({ method: o.method, lambda: o.lambda, maxStep: distance, safeguards }),
+    restarts: 0,
+  });
   solver.setGoal({ position: [goal[0], goal[1], goal[2]] });
   const P = new Float64Array(m);
   for (let a = 0; a < count; a++) {
@@ -234,8 +275,14 @@ export function sweepData(J: ArrayLike<number>, m: number, n: number): SweepData
   const r = svd(J, m, n, { kernel: 'reference' });
   const rowLength = r.preconditioned ? r.k : Math.max(m, n);
   return {
-    offness: Float64Array.from(r.offness), tolerance: rotationTolerance(rowLength), sweeps: r.sweeps,
-    converged: r.converged, preconditioned: r.preconditioned, sigma: Float64Array.from(r.S), m, n,
+    offness: Float64Array.from(r.offness),
+    tolerance: rotationTolerance(rowLength),
+    sweeps: r.sweeps,
+    converged: r.converged,
+    preconditioned: r.preconditioned,
+    sigma: Float64Array.from(r.S),
+    m,
+    n,
   };
 }
 
@@ -248,7 +295,10 @@ export const DEFAULT_LAMBDAS: readonly number[] = [0, 0.001, 0.003, 0.01, 0.03, 
 /** λ values from a `lambdas=` option: finite and ≥ 0, sorted, without repeats; the default when none. */
 export function parseLambdas(option: string | undefined): number[] {
   if (option === undefined) return [...DEFAULT_LAMBDAS];
-  const vs = option.split(',').map(parseNumberOption).filter((v) => Number.isFinite(v) && v >= 0);
+  const vs = option
+    .split(',')
+    .map(parseNumberOption)
+    .filter((v) => Number.isFinite(v) && v >= 0);
   const out = [...new Set(vs)].sort((a, b) => a - b);
   return out.length ? out : [...DEFAULT_LAMBDAS];
 }
@@ -260,17 +310,24 @@ export function parseLambdas(option: string | undefined): number[] {
 /** A decimal string as D·10^E (D ≥ 0 an integer) with its sign. */
 function parseDecimal(s: string): { neg: boolean; D: bigint; E: number } {
   const m = /^\s*([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?\s*$/.exec(s);
-  if (!m || (m[2] === '' && (m[3] ?? '') === '')) throw new RangeError(`not a decimal number: "${s}"`);
+  if (!m || (m[2] === '' && (m[3] ?? '') === ''))
+    throw new RangeError(`not a decimal number: "${s}"`);
   const frac = m[3] ?? '';
-  return { neg: m[1] === '-', D: BigInt((m[2] + frac).replace(/^0+(?=\d)/, '') || '0'), E: Number(m[4] ?? 0) - frac.length };
+  return {
+    neg: m[1] === '-',
+    D: BigInt((m[2] + frac).replace(/^0+(?=\d)/, '') || '0'),
+    E: Number(m[4] ?? 0) - frac.length,
+  };
 }
 
 /** A finite double as M·2^P exactly (M ≥ 0 an integer). */
 function decomposeDouble(x: number): { neg: boolean; M: bigint; P: number } {
   const dv = new DataView(new ArrayBuffer(8));
   dv.setFloat64(0, x);
-  const hi = dv.getUint32(0), lo = dv.getUint32(4);
-  const neg = hi >>> 31 === 1, e = (hi >>> 20) & 0x7ff;
+  const hi = dv.getUint32(0),
+    lo = dv.getUint32(4);
+  const neg = hi >>> 31 === 1,
+    e = (hi >>> 20) & 0x7ff;
   const f = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
   return e === 0 ? { neg, M: f, P: -1074 } : { neg, M: f | (1n << 52n), P: e - 1075 };
 }
@@ -294,7 +351,8 @@ export function relativeErrorToDecimal(x: number, exact: string): number {
   // x = ±M·2^P, s = ±D·10^E; bring both to the common denominator 2^max(0,−P)·10^max(0,−E)
   const X = d.M * 2n ** BigInt(Math.max(d.P, 0)) * 10n ** BigInt(Math.max(0, -s.E));
   const S = s.D * 10n ** BigInt(Math.max(s.E, 0)) * 2n ** BigInt(Math.max(0, -d.P));
-  const xs = d.neg && d.M !== 0n ? -X : X, ss = s.neg ? -S : S;
+  const xs = d.neg && d.M !== 0n ? -X : X,
+    ss = s.neg ? -S : S;
   const diff = xs - ss;
   return ratioToNumber(diff < 0n ? -diff : diff, S);
 }
@@ -315,14 +373,21 @@ export interface AccuracyRow {
  * here), each with its relative error.
  */
 export function svdAccuracyRows(
-  A: readonly (readonly number[])[], exact: readonly string[], other: ArrayLike<number> | null,
+  A: readonly (readonly number[])[],
+  exact: readonly string[],
+  other: ArrayLike<number> | null,
 ): AccuracyRow[] {
-  const m = A.length, n = A[0]?.length ?? 0;
+  const m = A.length,
+    n = A[0]?.length ?? 0;
   const S = svd(A.flat(), m, n).S;
   const o = other ? Array.from(other).sort((a, b) => b - a) : null;
   return exact.map((e, i) => ({
-    i: i + 1, exact: e, ours: S[i], oursError: relativeErrorToDecimal(S[i], e),
-    other: o ? (o[i] ?? null) : null, otherError: o && o[i] !== undefined ? relativeErrorToDecimal(Math.abs(o[i]), e) : null,
+    i: i + 1,
+    exact: e,
+    ours: S[i],
+    oursError: relativeErrorToDecimal(S[i], e),
+    other: o ? (o[i] ?? null) : null,
+    otherError: o && o[i] !== undefined ? relativeErrorToDecimal(Math.abs(o[i]), e) : null,
   }));
 }
 
@@ -350,7 +415,10 @@ export const CONVERGENCE_FLOOR = 1e-13;
  * limit, no rejection, no restart; the largest ‖dX‖ is `maxStep` (default the chain's scale).
  */
 export function convergenceCurves(
-  chain: Chain, theta0: ArrayLike<number>, goal: ArrayLike<number>, o: { lambda: number; maxStep?: number; iterations: number },
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goal: ArrayLike<number>,
+  o: { lambda: number; maxStep?: number; iterations: number },
   methods: readonly ConvergenceMethod[] = CONVERGENCE_METHODS,
 ): ConvergenceCurve[] {
   const floor = CONVERGENCE_FLOOR * chain.scale;
@@ -358,7 +426,11 @@ export function convergenceCurves(
     const errors = new Float64Array(o.iterations + 1);
     let count = 0;
     if (method === 'ccd') {
-      const r = ccdSolve(chain, theta0, goal, { tolerance: floor, maxSweeps: o.iterations, trace: true });
+      const r = ccdSolve(chain, theta0, goal, {
+        tolerance: floor,
+        maxSweeps: o.iterations,
+        trace: true,
+      });
       errors[count++] = r.initialError;
       for (const e of r.trace ?? []) errors[count++] = e;
       return { method, errors: errors.slice(0, count), reached: r.error < floor };
@@ -366,7 +438,10 @@ export function convergenceCurves(
     const m: IKMethod = method === 'dls-error-scaled' ? 'dls' : method;
     const safeguards: Safeguard[] = method === 'dls-error-scaled' ? ['error-scaled-damping'] : [];
     const solver = new IKSolver(chain, theta0, {
-      ...solverOptions({ method: m, lambda: o.lambda, maxStep: o.maxStep, safeguards }), tolerance: floor, maxIterations: o.iterations, restarts: 0,
+      ...solverOptions({ method: m, lambda: o.lambda, maxStep: o.maxStep, safeguards }),
+      tolerance: floor,
+      maxIterations: o.iterations,
+      restarts: 0,
     });
     solver.setGoal({ position: [goal[0], goal[1], goal[2]] });
     // a record's ‖G − E‖ is the one at the start of its iteration: record k holds the error after k iterations
@@ -403,23 +478,45 @@ export interface NormalEquationsPoint {
 export function normalEquationsCurve(): NormalEquationsPoint[] {
   const out: NormalEquationsPoint[] = [];
   for (let k = 1; k <= 17; k++) {
-    const c = 1 + 10 ** (-k / 2), d = c - 1;
+    const c = 1 + 10 ** (-k / 2),
+      d = c - 1;
     const J = [1, 1, 1, c];
     const f = svd(J, 2, 2);
-    let eSvd = 0, eNormal = 0;
-    for (const [b, exact] of [[[1, 0], [c / d, -1 / d]], [[0, 1], [-1 / d, 1 / d]]] as const) {
-      const rel = (x: number[]) => Math.min(1, Math.hypot(x[0] - exact[0], x[1] - exact[1]) / Math.hypot(exact[0], exact[1])) || 0;
+    let eSvd = 0,
+      eNormal = 0;
+    for (const [b, exact] of [
+      [
+        [1, 0],
+        [c / d, -1 / d],
+      ],
+      [
+        [0, 1],
+        [-1 / d, 1 / d],
+      ],
+    ] as const) {
+      const rel = (x: number[]) =>
+        Math.min(
+          1,
+          Math.hypot(x[0] - exact[0], x[1] - exact[1]) / Math.hypot(exact[0], exact[1]),
+        ) || 0;
       // the SVD: x = Σ_i v_i (u_iᵀ b)/σ_i
       const xs = [0, 0];
       for (let i = 0; i < 2; i++) {
         const t = (f.U[i] * b[0] + f.U[2 + i] * b[1]) / f.S[i];
-        xs[0] += t * f.V[i]; xs[1] += t * f.V[2 + i];
+        xs[0] += t * f.V[i];
+        xs[1] += t * f.V[2 + i];
       }
       // the normal equations: (JJᵀ) y = b by Cholesky, then x = Jᵀ y
-      const a11 = J[0] * J[0] + J[1] * J[1], a21 = J[0] * J[2] + J[1] * J[3], a22 = J[2] * J[2] + J[3] * J[3];
-      const l11 = Math.sqrt(a11), l21 = a21 / l11, l22 = Math.sqrt(a22 - l21 * l21);
-      const z0 = b[0] / l11, z1 = (b[1] - l21 * z0) / l22;
-      const y1 = z1 / l22, y0 = (z0 - l21 * y1) / l11;
+      const a11 = J[0] * J[0] + J[1] * J[1],
+        a21 = J[0] * J[2] + J[1] * J[3],
+        a22 = J[2] * J[2] + J[3] * J[3];
+      const l11 = Math.sqrt(a11),
+        l21 = a21 / l11,
+        l22 = Math.sqrt(a22 - l21 * l21);
+      const z0 = b[0] / l11,
+        z1 = (b[1] - l21 * z0) / l22;
+      const y1 = z1 / l22,
+        y0 = (z0 - l21 * y1) / l11;
       const xn = [J[0] * y0 + J[2] * y1, J[1] * y0 + J[3] * y1];
       eSvd = Math.max(eSvd, rel(xs));
       eNormal = Math.max(eNormal, Number.isFinite(xn[0]) && Number.isFinite(xn[1]) ? rel(xn) : 1);
@@ -449,10 +546,18 @@ export interface TurnCurves {
  * body's z-axis R e_z and e_z.
  */
 export function eulerSlerpCurves(count = 101): TurnCurves {
-  const t = new Float64Array(count), sa = new Float64Array(count), ea = new Float64Array(count), st = new Float64Array(count), et = new Float64Array(count);
-  const deg = 180 / Math.PI, clamp = (x: number) => Math.min(1, Math.max(-1, x));
+  const t = new Float64Array(count),
+    sa = new Float64Array(count),
+    ea = new Float64Array(count),
+    st = new Float64Array(count),
+    et = new Float64Array(count);
+  const deg = 180 / Math.PI,
+    clamp = (x: number) => Math.min(1, Math.max(-1, x));
   for (let i = 0; i < count; i++) {
-    const u = i / (count - 1), a = Math.PI * u, c = Math.cos(a), s = Math.sin(a);
+    const u = i / (count - 1),
+      a = Math.PI * u,
+      c = Math.cos(a),
+      s = Math.sin(a);
     t[i] = u;
     // R_y(a) R_x(a) = [[c, s·s, s·c], [0, c, −s], [−s, c·s, c·c]]: trace c + c + c², R₃₃ = c²
     ea[i] = Math.acos(clamp((2 * c + c * c - 1) / 2)) * deg;

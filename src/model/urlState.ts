@@ -9,10 +9,22 @@
  * checks what depends on the chain (the chain text itself, θ's length, the goal's and λ's bounds).
  */
 import { IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
-import { PRESET_KEY_HELP, SNAKE_MAX_LINKS, SNAKE_MIN_LINKS, parsePresetKey } from '../solver/presets.ts';
+import {
+  PRESET_KEY_HELP,
+  SNAKE_MAX_LINKS,
+  SNAKE_MIN_LINKS,
+  parsePresetKey,
+} from '../solver/presets.ts';
 import { MAX_JOINTS, SUPPORTED_EXTENT, shortNumber } from '../solver/chain.ts';
 import { MIN_NORMAL, isSubnormal } from '../solver/linalg.ts';
-import { COMPARE_SETTINGS, type CompareSetting, LAMBDA_MAX_FACTOR, MAX_STEP_RANGE, MODES, type Mode } from './options.ts';
+import {
+  COMPARE_SETTINGS,
+  type CompareSetting,
+  LAMBDA_MAX_FACTOR,
+  MAX_STEP_RANGE,
+  MODES,
+  type Mode,
+} from './options.ts';
 import { MAX_COORDINATE_FACTOR } from './ikModel.ts';
 
 export type { Mode };
@@ -43,8 +55,18 @@ export interface PlaygroundState {
 }
 
 export const DEFAULT_STATE: Readonly<PlaygroundState> = Object.freeze({
-  preset: 'planar3', theta: null, goal: null, method: 'dls', lambda: null, mode: 'live', projector: false,
-  compare: 'off', chain: null, orient: null, maxStep: null, safeguards: [],
+  preset: 'planar3',
+  theta: null,
+  goal: null,
+  method: 'dls',
+  lambda: null,
+  mode: 'live',
+  projector: false,
+  compare: 'off',
+  chain: null,
+  orient: null,
+  maxStep: null,
+  safeguards: [],
 });
 
 /**
@@ -57,7 +79,19 @@ const MAX_THETA = MAX_JOINTS;
 
 /** Every parameter the reader knows (link.ts refuses a compact link holding any other). */
 export const KNOWN_PARAMS: readonly string[] = [
-  'preset', 'links', 'method', 'mode', 'lambda', 'goal', 'theta', 'projector', 'compare', 'safeguards', 'orient', 'maxstep', 'chain',
+  'preset',
+  'links',
+  'method',
+  'mode',
+  'lambda',
+  'goal',
+  'theta',
+  'projector',
+  'compare',
+  'safeguards',
+  'orient',
+  'maxstep',
+  'chain',
 ];
 
 /**
@@ -73,7 +107,10 @@ export { MIN_NORMAL };
  * smallest non-zero value on the smallest supported chain (10⁻⁴ × 10⁻⁶): below it λ is zero in
  * all but name.
  */
-export const LAMBDA_RANGE: readonly [number, number] = [1e-12, LAMBDA_MAX_FACTOR * SUPPORTED_EXTENT];
+export const LAMBDA_RANGE: readonly [number, number] = [
+  1e-12,
+  LAMBDA_MAX_FACTOR * SUPPORTED_EXTENT,
+];
 /**
  * |goal_i| from a URL before the chain is known: the model's bound for the largest supported
  * chain (10³ × its reach of at most SUPPORTED_EXTENT); link.ts then applies the chain's own.
@@ -142,7 +179,9 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
   const state: PlaygroundState = { ...DEFAULT_STATE };
   const notices: string[] = [];
   const bad = (name: string, value: string, expected: string) =>
-    notices.push(`Ignored the URL parameter “${name}”${where(name)} (${shown(value)}): ${expected}. Using ${fallback}.`);
+    notices.push(
+      `Ignored the URL parameter “${name}”${where(name)} (${shown(value)}): ${expected}. Using ${fallback}.`,
+    );
 
   const preset = params.get('preset');
   if (preset !== null) {
@@ -156,7 +195,12 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
     const v = numbers_(links, 1);
     if (v && Number.isInteger(v[0]) && v[0] >= SNAKE_MIN_LINKS && v[0] <= SNAKE_MAX_LINKS) {
       if (state.preset.startsWith('snake-')) state.preset = `snake-${v[0]}`;
-    } else bad('links', links, `expected a whole number of snake links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS}`);
+    } else
+      bad(
+        'links',
+        links,
+        `expected a whole number of snake links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS}`,
+      );
   }
   const method = params.get('method');
   if (method !== null) {
@@ -171,20 +215,32 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
   const lambda = params.get('lambda');
   if (lambda !== null) {
     const v = numbers_(lambda, 1);
-    if (v && (v[0] === 0 || (v[0] >= LAMBDA_RANGE[0] && v[0] <= LAMBDA_RANGE[1]))) state.lambda = v[0];
-    else bad('lambda', lambda, `expected 0 or a number from ${bound(LAMBDA_RANGE[0])} to ${bound(LAMBDA_RANGE[1])}`);
+    if (v && (v[0] === 0 || (v[0] >= LAMBDA_RANGE[0] && v[0] <= LAMBDA_RANGE[1])))
+      state.lambda = v[0];
+    else
+      bad(
+        'lambda',
+        lambda,
+        `expected 0 or a number from ${bound(LAMBDA_RANGE[0])} to ${bound(LAMBDA_RANGE[1])}`,
+      );
   }
   const goal = params.get('goal');
   if (goal !== null) {
     const v = numbers_(goal, 3);
-    if (v && v.length === 3 && v.every((x) => Math.abs(x) <= MAX_GOAL_COORDINATE)) state.goal = [v[0], v[1], v[2]];
+    if (v && v.length === 3 && v.every((x) => Math.abs(x) <= MAX_GOAL_COORDINATE))
+      state.goal = [v[0], v[1], v[2]];
     else bad('goal', goal, `expected three numbers x,y,z, ${magnitudes(MAX_GOAL_COORDINATE)}`);
   }
   const theta = params.get('theta');
   if (theta !== null) {
     const v = numbers_(theta, MAX_THETA);
     if (v && v.every((x) => Math.abs(x) <= MAX_JOINT_VALUE)) state.theta = v;
-    else bad('theta', theta, `expected at most ${MAX_THETA} comma-separated joint values, ${magnitudes(MAX_JOINT_VALUE)}`);
+    else
+      bad(
+        'theta',
+        theta,
+        `expected at most ${MAX_THETA} comma-separated joint values, ${magnitudes(MAX_JOINT_VALUE)}`,
+      );
   }
   state.projector = params.has('projector') && params.get('projector') !== '0';
   const compare = params.get('compare');
@@ -197,27 +253,53 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
   const safeguards = params.get('safeguards');
   if (safeguards !== null) {
     const items = safeguards === '' ? [] : safeguards.split(',');
-    if (items.length <= SAFEGUARDS.length && items.every((x) => (SAFEGUARDS as readonly string[]).includes(x))) state.safeguards = SAFEGUARDS.filter((x) => items.includes(x));
-    else bad('safeguards', safeguards, `expected a comma-separated list of ${SAFEGUARDS.join(', ')}`);
+    if (
+      items.length <= SAFEGUARDS.length &&
+      items.every((x) => (SAFEGUARDS as readonly string[]).includes(x))
+    )
+      state.safeguards = SAFEGUARDS.filter((x) => items.includes(x));
+    else
+      bad('safeguards', safeguards, `expected a comma-separated list of ${SAFEGUARDS.join(', ')}`);
   }
   const orient = params.get('orient');
   if (orient !== null) {
     const v = numbers_(orient, 4);
-    if (v && v.length === 4 && v.every((x) => Math.abs(x) <= MAX_QUATERNION_COMPONENT) && Math.hypot(v[0], v[1], v[2], v[3]) > 1e-6) state.orient = [v[0], v[1], v[2], v[3]];
-    else bad('orient', orient, `expected a quaternion x,y,z,w of norm above 1e-6, ${magnitudes(MAX_QUATERNION_COMPONENT)}`);
+    if (
+      v &&
+      v.length === 4 &&
+      v.every((x) => Math.abs(x) <= MAX_QUATERNION_COMPONENT) &&
+      Math.hypot(v[0], v[1], v[2], v[3]) > 1e-6
+    )
+      state.orient = [v[0], v[1], v[2], v[3]];
+    else
+      bad(
+        'orient',
+        orient,
+        `expected a quaternion x,y,z,w of norm above 1e-6, ${magnitudes(MAX_QUATERNION_COMPONENT)}`,
+      );
   }
   const maxStep = params.get('maxstep');
   if (maxStep !== null) {
     const v = numbers_(maxStep, 1);
     if (v && v[0] >= MAX_STEP_RANGE[0] && v[0] <= MAX_STEP_RANGE[1]) state.maxStep = v[0];
-    else bad('maxstep', maxStep, `expected a fraction of the reach from ${MAX_STEP_RANGE[0]} to ${MAX_STEP_RANGE[1]}`);
+    else
+      bad(
+        'maxstep',
+        maxStep,
+        `expected a fraction of the reach from ${MAX_STEP_RANGE[0]} to ${MAX_STEP_RANGE[1]}`,
+      );
   }
   const chain = params.get('chain');
   if (chain !== null) {
     // only the length here (the link's limit); the chain itself is checked by link.ts with
     // parseCustomChain, the very function the JSON box uses
     if (chain.length <= maxLength) state.chain = chain;
-    else bad('chain', chain, `expected chain JSON of at most ${maxLength} characters in a link (a longer chain fits in a compact link, z=)`);
+    else
+      bad(
+        'chain',
+        chain,
+        `expected chain JSON of at most ${maxLength} characters in a link (a longer chain fits in a compact link, z=)`,
+      );
   }
   return { state, notices };
 }

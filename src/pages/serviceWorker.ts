@@ -6,11 +6,18 @@
  * mode, a blocked origin) leaves the page working online, without a message in the console.
  */
 export function registerServiceWorker(fromPage: './sw.js' | '../sw.js' = './sw.js'): void {
-  if (!import.meta.env.PROD || !('serviceWorker' in navigator) || !/^https?:$/.test(location.protocol)) return;
+  if (
+    !import.meta.env.PROD ||
+    !('serviceWorker' in navigator) ||
+    !/^https?:$/.test(location.protocol)
+  )
+    return;
   // the worker sits at the site's root: `fromPage` is its address relative to the page
   // (one level up from lessons/)
   const root = new URL(fromPage, location.href);
   window.addEventListener('load', () => {
-    navigator.serviceWorker.register(root, { scope: new URL('./', root).href }).catch(() => { /* online only */ });
+    navigator.serviceWorker.register(root, { scope: new URL('./', root).href }).catch(() => {
+      /* online only */
+    });
   });
 }

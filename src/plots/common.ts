@@ -68,15 +68,21 @@ export function messagePlot(ctx: PlotContext, kind: PlotKind, text: string): Les
  * used (a sentence for the reader and the lesson author).
  */
 export function checkFigure(
-  ctx: PlotContext, kind: PlotKind, need: { planar2?: boolean; path?: boolean } = {},
+  ctx: PlotContext,
+  kind: PlotKind,
+  need: { planar2?: boolean; path?: boolean } = {},
 ): { figure: FigureHandle } | { reason: string } {
   const f = ctx.figure;
   if (!f) return { reason: `This ${kind} plot needs a figure (figure=…).` };
   if (need.planar2 && !isPlanarTwoLink(f.chain)) {
-    return { reason: `This ${kind} plot needs a planar arm with two revolute joints (preset=planar2); figure “${f.id}” has ${f.chain.n} joints${f.chain.planar ? '' : ' and is not planar'}.` };
+    return {
+      reason: `This ${kind} plot needs a planar arm with two revolute joints (preset=planar2); figure “${f.id}” has ${f.chain.n} joints${f.chain.planar ? '' : ' and is not planar'}.`,
+    };
   }
   if (need.path && !(f.config.path && f.config.path.length >= 2)) {
-    return { reason: `This ${kind} plot needs a figure with a goal path (path=…); figure “${f.id}” has none.` };
+    return {
+      reason: `This ${kind} plot needs a figure with a goal path (path=…); figure “${f.id}” has none.`,
+    };
   }
   return { figure: f };
 }
@@ -86,7 +92,9 @@ export function checkFigure(
 // ---------------------------------------------------------------------------------------------
 
 const raf = (cb: () => void): number =>
-  typeof requestAnimationFrame === 'function' ? requestAnimationFrame(cb) : (setTimeout(cb, 16) as unknown as number);
+  typeof requestAnimationFrame === 'function'
+    ? requestAnimationFrame(cb)
+    : (setTimeout(cb, 16) as unknown as number);
 const cancelRaf = (id: number): void => {
   if (typeof cancelAnimationFrame === 'function') cancelAnimationFrame(id);
   else clearTimeout(id);
@@ -100,14 +108,19 @@ export interface FrameLoop {
 
 /** Throttle `draw` to one call per animation frame. Errors are reported, not thrown into the page. */
 export function frameLoop(draw: () => void): FrameLoop {
-  let id: number | null = null, disposed = false;
+  let id: number | null = null,
+    disposed = false;
   return {
     request() {
       if (disposed || id !== null) return;
       id = raf(() => {
         id = null;
         if (disposed) return;
-        try { draw(); } catch (err) { console.error(err); }
+        try {
+          draw();
+        } catch (err) {
+          console.error(err);
+        }
       });
     },
     dispose() {
@@ -119,7 +132,8 @@ export function frameLoop(draw: () => void): FrameLoop {
 }
 
 /** performance.now(), or Date.now() where there is none. */
-export const now = (): number => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+export const now = (): number =>
+  typeof performance !== 'undefined' ? performance.now() : Date.now();
 
 // ---------------------------------------------------------------------------------------------
 // Canvas
@@ -161,32 +175,53 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
   const g = canvas.getContext('2d');
   if (!g) return null;
   parent.append(canvas);
-  let width = 0, height = 0, lastLabel = o.label;
+  let width = 0,
+    height = 0,
+    lastLabel = o.label;
   const measure = () => Math.max(160, Math.round(parent.clientWidth || canvas.clientWidth || 480));
   let observed = measure();
   // the width from the ResizeObserver's entries: reading clientWidth at every draw would force a
   // layout each frame
-  const ro = typeof ResizeObserver === 'function'
-    ? new ResizeObserver((entries) => {
-      const cw = entries[entries.length - 1]?.contentRect.width;
-      const w = cw ? Math.max(160, Math.round(cw)) : measure();
-      if (w !== observed) { observed = w; o.onResize(); }
-    })
-    : null;
+  const ro =
+    typeof ResizeObserver === 'function'
+      ? new ResizeObserver((entries) => {
+          const cw = entries[entries.length - 1]?.contentRect.width;
+          const w = cw ? Math.max(160, Math.round(cw)) : measure();
+          if (w !== observed) {
+            observed = w;
+            o.onResize();
+          }
+        })
+      : null;
   ro?.observe(parent);
   const onWindowResize = () => o.onResize();
   if (!ro && typeof window !== 'undefined') window.addEventListener('resize', onWindowResize);
   return {
     canvas,
-    get width() { return width; },
-    get height() { return height; },
+    get width() {
+      return width;
+    },
+    get height() {
+      return height;
+    },
     begin() {
-      const w = ro ? observed : measure(), h = Math.max(80, Math.round(o.height(w)));
-      const dpr = imageScale || Math.min(Math.max(typeof window !== 'undefined' ? window.devicePixelRatio || 1 : 1, 1), MAX_DPR);
-      const bw = Math.round(w * dpr), bh = Math.round(h * dpr);
-      if (canvas.width !== bw || canvas.height !== bh) { canvas.width = bw; canvas.height = bh; }
+      const w = ro ? observed : measure(),
+        h = Math.max(80, Math.round(o.height(w)));
+      const dpr =
+        imageScale ||
+        Math.min(
+          Math.max(typeof window !== 'undefined' ? window.devicePixelRatio || 1 : 1, 1),
+          MAX_DPR,
+        );
+      const bw = Math.round(w * dpr),
+        bh = Math.round(h * dpr);
+      if (canvas.width !== bw || canvas.height !== bh) {
+        canvas.width = bw;
+        canvas.height = bh;
+      }
       if (canvas.style.height !== `${h}px`) canvas.style.height = `${h}px`;
-      width = w; height = h;
+      width = w;
+      height = h;
       g.setTransform(bw / w, 0, 0, bh / h, 0, 0);
       g.globalAlpha = 1;
       g.setLineDash([]);
@@ -199,11 +234,15 @@ export function plotCanvas(parent: HTMLElement, o: PlotCanvasOptions): PlotCanva
       return g;
     },
     setLabel(text) {
-      if (text !== lastLabel) { canvas.setAttribute('aria-label', text); lastLabel = text; }
+      if (text !== lastLabel) {
+        canvas.setAttribute('aria-label', text);
+        lastLabel = text;
+      }
     },
     dispose() {
       ro?.disconnect();
-      if (!ro && typeof window !== 'undefined') window.removeEventListener('resize', onWindowResize);
+      if (!ro && typeof window !== 'undefined')
+        window.removeEventListener('resize', onWindowResize);
       canvas.remove();
     },
   };
@@ -222,24 +261,38 @@ export interface PlotShell {
    * The plot: `onChange` runs on every change of `source` (by default, a redraw); at dispose,
    * `cleanup` runs, then the loop, the canvas and the root go.
    */
-  finish(o: { source?: StateSource | null; onChange?: () => void; cleanup?: readonly (() => void)[] }): LessonPlot;
+  finish(o: {
+    source?: StateSource | null;
+    onChange?: () => void;
+    cleanup?: readonly (() => void)[];
+  }): LessonPlot;
 }
 
 /**
  * A plot's root, a canvas that follows the column's width, and a redraw loop around `draw`; or
  * null when the browser gives no 2D context (the caller then says so with messagePlot).
  */
-export function plotShell(ctx: PlotContext, kind: PlotKind, o: Omit<PlotCanvasOptions, 'onResize' | 'colors'>, draw: () => void): PlotShell | null {
+export function plotShell(
+  ctx: PlotContext,
+  kind: PlotKind,
+  o: Omit<PlotCanvasOptions, 'onResize' | 'colors'>,
+  draw: () => void,
+): PlotShell | null {
   const root = plotRoot(ctx, kind);
   const loop = frameLoop(draw);
   const canvas = plotCanvas(root, { ...o, colors: ctx.colors, onResize: () => loop.request() });
-  if (!canvas) { root.remove(); loop.dispose(); return null; }
+  if (!canvas) {
+    root.remove();
+    loop.dispose();
+    return null;
+  }
   atScale.set(canvas.canvas, (scale) => {
     imageScale = scale;
     try {
       draw();
       const copy = document.createElement('canvas');
-      copy.width = canvas.canvas.width; copy.height = canvas.canvas.height;
+      copy.width = canvas.canvas.width;
+      copy.height = canvas.canvas.height;
       copy.getContext('2d')?.drawImage(canvas.canvas, 0, 0);
       return copy;
     } finally {
@@ -248,7 +301,9 @@ export function plotShell(ctx: PlotContext, kind: PlotKind, o: Omit<PlotCanvasOp
     }
   });
   return {
-    root, canvas, loop,
+    root,
+    canvas,
+    loop,
     finish({ source, onChange, cleanup = [] }) {
       const unsubscribe = source ? source.subscribe(onChange ?? (() => loop.request())) : () => {};
       loop.request();
@@ -266,11 +321,18 @@ export function plotShell(ctx: PlotContext, kind: PlotKind, o: Omit<PlotCanvasOp
 }
 
 /** A figure's λ as it changes (finite and ≥ 0): `f` runs with each new value. */
-export function onLambdaChange(figure: FigureHandle, initial: number, f: (lambda: number) => void): () => void {
+export function onLambdaChange(
+  figure: FigureHandle,
+  initial: number,
+  f: (lambda: number) => void,
+): () => void {
   let current = initial;
   return () => {
     const l = figure.lambda();
-    if (l !== current && Number.isFinite(l) && l >= 0) { current = l; f(l); }
+    if (l !== current && Number.isFinite(l) && l >= 0) {
+      current = l;
+      f(l);
+    }
   };
 }
 
@@ -279,7 +341,12 @@ export function onLambdaChange(figure: FigureHandle, initial: number, f: (lambda
 // ---------------------------------------------------------------------------------------------
 
 /** The plot area in CSS pixels. */
-export interface Box { left: number; top: number; right: number; bottom: number }
+export interface Box {
+  left: number;
+  top: number;
+  right: number;
+  bottom: number;
+}
 
 export interface AxisSpec {
   scale: Scale;
@@ -293,18 +360,40 @@ export interface AxisSpec {
 }
 
 /** Grid, axis lines, tick labels and axis titles (x below, y on the left, y2 on the right). */
-export function drawAxes(g: CanvasRenderingContext2D, box: Box, colors: PlotColors, x: AxisSpec, y: AxisSpec, y2?: AxisSpec): void {
+export function drawAxes(
+  g: CanvasRenderingContext2D,
+  box: Box,
+  colors: PlotColors,
+  x: AxisSpec,
+  y: AxisSpec,
+  y2?: AxisSpec,
+): void {
   g.save();
   g.lineWidth = 1;
   g.strokeStyle = colors.grid;
   g.beginPath();
-  if (x.grid !== false) for (const t of x.ticks) { const p = Math.round(x.scale(t)) + 0.5; g.moveTo(p, box.top); g.lineTo(p, box.bottom); }
-  if (y.grid !== false) for (const t of y.ticks) { const p = Math.round(y.scale(t)) + 0.5; g.moveTo(box.left, p); g.lineTo(box.right, p); }
+  if (x.grid !== false)
+    for (const t of x.ticks) {
+      const p = Math.round(x.scale(t)) + 0.5;
+      g.moveTo(p, box.top);
+      g.lineTo(p, box.bottom);
+    }
+  if (y.grid !== false)
+    for (const t of y.ticks) {
+      const p = Math.round(y.scale(t)) + 0.5;
+      g.moveTo(box.left, p);
+      g.lineTo(box.right, p);
+    }
   g.stroke();
   g.strokeStyle = colors.axis;
   g.beginPath();
-  g.moveTo(box.left + 0.5, box.top); g.lineTo(box.left + 0.5, box.bottom + 0.5); g.lineTo(box.right, box.bottom + 0.5);
-  if (y2) { g.moveTo(box.right - 0.5, box.top); g.lineTo(box.right - 0.5, box.bottom); }
+  g.moveTo(box.left + 0.5, box.top);
+  g.lineTo(box.left + 0.5, box.bottom + 0.5);
+  g.lineTo(box.right, box.bottom + 0.5);
+  if (y2) {
+    g.moveTo(box.right - 0.5, box.top);
+    g.lineTo(box.right - 0.5, box.bottom);
+  }
   g.stroke();
   g.font = SMALL_FONT;
   g.fillStyle = colors.text;
@@ -342,8 +431,17 @@ export function drawAxes(g: CanvasRenderingContext2D, box: Box, colors: PlotColo
 
 /** A polyline through (xs[i], ys[i]); breaks the line where `keep` is false or a value is not finite. */
 export function drawSeries(
-  g: CanvasRenderingContext2D, xs: ArrayLike<number>, ys: ArrayLike<number>, x: Scale, y: Scale,
-  style: { color: string; width?: number; dash?: number[]; keep?: (xv: number, yv: number) => boolean },
+  g: CanvasRenderingContext2D,
+  xs: ArrayLike<number>,
+  ys: ArrayLike<number>,
+  x: Scale,
+  y: Scale,
+  style: {
+    color: string;
+    width?: number;
+    dash?: number[];
+    keep?: (xv: number, yv: number) => boolean;
+  },
 ): void {
   g.save();
   g.strokeStyle = style.color;
@@ -353,32 +451,62 @@ export function drawSeries(
   g.beginPath();
   let pen = false;
   for (let i = 0; i < xs.length; i++) {
-    const xv = xs[i], yv = ys[i];
+    const xv = xs[i],
+      yv = ys[i];
     const ok = Number.isFinite(xv) && !Number.isNaN(yv) && (style.keep ? style.keep(xv, yv) : true);
-    if (!ok) { pen = false; continue; }
-    const px = x(xv), py = y(yv);
-    if (pen) g.lineTo(px, py); else g.moveTo(px, py);
+    if (!ok) {
+      pen = false;
+      continue;
+    }
+    const px = x(xv),
+      py = y(yv);
+    if (pen) g.lineTo(px, py);
+    else g.moveTo(px, py);
     pen = true;
   }
   g.stroke();
   g.restore();
 }
 
-export function dot(g: CanvasRenderingContext2D, px: number, py: number, r: number, fill: string, stroke?: string): void {
+export function dot(
+  g: CanvasRenderingContext2D,
+  px: number,
+  py: number,
+  r: number,
+  fill: string,
+  stroke?: string,
+): void {
   g.beginPath();
   g.arc(px, py, r, 0, 2 * Math.PI);
   g.fillStyle = fill;
   g.fill();
-  if (stroke) { g.strokeStyle = stroke; g.lineWidth = 1.5; g.stroke(); }
+  if (stroke) {
+    g.strokeStyle = stroke;
+    g.lineWidth = 1.5;
+    g.stroke();
+  }
 }
 
-export interface LegendItem { label: string; color: string; dash?: number[]; marker?: boolean }
+export interface LegendItem {
+  label: string;
+  color: string;
+  dash?: number[];
+  marker?: boolean;
+}
 
 /** A legend, one row per item, from (x, y) (top left), on a background box. */
-export function drawLegend(g: CanvasRenderingContext2D, items: readonly LegendItem[], x: number, y: number, colors: PlotColors, alignRight = false): void {
+export function drawLegend(
+  g: CanvasRenderingContext2D,
+  items: readonly LegendItem[],
+  x: number,
+  y: number,
+  colors: PlotColors,
+  alignRight = false,
+): void {
   g.save();
   g.font = SMALL_FONT;
-  const w = Math.max(...items.map((it) => g.measureText(it.label).width)) + 34, h = items.length * 16 + 6;
+  const w = Math.max(...items.map((it) => g.measureText(it.label).width)) + 34,
+    h = items.length * 16 + 6;
   const x0 = alignRight ? x - w : x;
   g.globalAlpha = 0.85;
   g.fillStyle = colors.background;
@@ -392,7 +520,10 @@ export function drawLegend(g: CanvasRenderingContext2D, items: readonly LegendIt
       g.strokeStyle = it.color;
       g.lineWidth = 2;
       g.setLineDash(it.dash ?? []);
-      g.beginPath(); g.moveTo(x0 + 6, cy); g.lineTo(x0 + 24, cy); g.stroke();
+      g.beginPath();
+      g.moveTo(x0 + 6, cy);
+      g.lineTo(x0 + 24, cy);
+      g.stroke();
       g.setLineDash([]);
     }
     g.fillStyle = colors.text;
@@ -413,11 +544,19 @@ const LEGEND_GAP = 14;
  * Flow items of the given widths into rows at most `maxWidth` wide (an item wider than that gets
  * a row of its own): each item's row and x offset within its row. Pure.
  */
-export function flowRows(widths: readonly number[], maxWidth: number, gap = LEGEND_GAP): { row: number; x: number }[] {
+export function flowRows(
+  widths: readonly number[],
+  maxWidth: number,
+  gap = LEGEND_GAP,
+): { row: number; x: number }[] {
   const out: { row: number; x: number }[] = [];
-  let row = 0, x = 0;
+  let row = 0,
+    x = 0;
   for (const w of widths) {
-    if (x > 0 && x + w > maxWidth) { row++; x = 0; }
+    if (x > 0 && x + w > maxWidth) {
+      row++;
+      x = 0;
+    }
     out.push({ row, x });
     x += w + gap;
   }
@@ -425,10 +564,17 @@ export function flowRows(widths: readonly number[], maxWidth: number, gap = LEGE
 }
 
 /** Rows a legend of `items` needs at `maxWidth` (SMALL_FONT): for reserving space above a plot. */
-export function legendRowCount(g: CanvasRenderingContext2D, items: readonly LegendItem[], maxWidth: number): number {
+export function legendRowCount(
+  g: CanvasRenderingContext2D,
+  items: readonly LegendItem[],
+  maxWidth: number,
+): number {
   g.save();
   g.font = SMALL_FONT;
-  const pos = flowRows(items.map((it) => g.measureText(it.label).width + LEGEND_SWATCH), maxWidth);
+  const pos = flowRows(
+    items.map((it) => g.measureText(it.label).width + LEGEND_SWATCH),
+    maxWidth,
+  );
   g.restore();
   return pos.length ? pos[pos.length - 1].row + 1 : 0;
 }
@@ -437,21 +583,33 @@ export function legendRowCount(g: CanvasRenderingContext2D, items: readonly Lege
  * A legend in rows from (x, y), outside the plot area (the caller reserves legendRowCount rows),
  * so that no curve runs through it. Returns the height it took.
  */
-export function drawLegendRows(g: CanvasRenderingContext2D, items: readonly LegendItem[], x: number, y: number, maxWidth: number, colors: PlotColors): number {
+export function drawLegendRows(
+  g: CanvasRenderingContext2D,
+  items: readonly LegendItem[],
+  x: number,
+  y: number,
+  maxWidth: number,
+  colors: PlotColors,
+): number {
   g.save();
   g.font = SMALL_FONT;
   const widths = items.map((it) => g.measureText(it.label).width + LEGEND_SWATCH);
-  const pos = flowRows(widths, maxWidth), rowH = legendRowHeight();
+  const pos = flowRows(widths, maxWidth),
+    rowH = legendRowHeight();
   g.textBaseline = 'middle';
   g.textAlign = 'left';
   items.forEach((it, i) => {
-    const x0 = x + pos[i].x, cy = y + rowH / 2 + pos[i].row * rowH;
+    const x0 = x + pos[i].x,
+      cy = y + rowH / 2 + pos[i].row * rowH;
     if (it.marker) dot(g, x0 + 9, cy, 3.5, it.color);
     else {
       g.strokeStyle = it.color;
       g.lineWidth = 2;
       g.setLineDash(it.dash ?? []);
-      g.beginPath(); g.moveTo(x0, cy); g.lineTo(x0 + 18, cy); g.stroke();
+      g.beginPath();
+      g.moveTo(x0, cy);
+      g.lineTo(x0 + 18, cy);
+      g.stroke();
       g.setLineDash([]);
     }
     g.fillStyle = colors.text;
@@ -462,7 +620,13 @@ export function drawLegendRows(g: CanvasRenderingContext2D, items: readonly Lege
 }
 
 /** Centred text on the canvas (e.g. "move the goal"). */
-export function centredText(g: CanvasRenderingContext2D, lines: readonly string[], cx: number, cy: number, color: string): void {
+export function centredText(
+  g: CanvasRenderingContext2D,
+  lines: readonly string[],
+  cx: number,
+  cy: number,
+  color: string,
+): void {
   g.save();
   g.font = FONT;
   g.fillStyle = color;
@@ -481,7 +645,11 @@ export function centredText(g: CanvasRenderingContext2D, lines: readonly string[
  * relative to the canvas on press and on every move while pressed. Sets touch-action: none.
  * Returns a function that removes the listeners.
  */
-export function pointerDrag(canvas: HTMLCanvasElement, onPoint: (x: number, y: number) => void, onEnd?: () => void): () => void {
+export function pointerDrag(
+  canvas: HTMLCanvasElement,
+  onPoint: (x: number, y: number) => void,
+  onEnd?: () => void,
+): () => void {
   canvas.style.touchAction = 'none';
   let active: number | null = null;
   const at = (e: PointerEvent) => {
@@ -491,15 +659,28 @@ export function pointerDrag(canvas: HTMLCanvasElement, onPoint: (x: number, y: n
   const down = (e: PointerEvent) => {
     if (e.button !== 0 && e.pointerType === 'mouse') return;
     active = e.pointerId;
-    try { canvas.setPointerCapture(e.pointerId); } catch { /* not capturable: moves still arrive while over the canvas */ }
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* not capturable: moves still arrive while over the canvas */
+    }
     e.preventDefault();
     at(e);
   };
-  const move = (e: PointerEvent) => { if (active === e.pointerId) { e.preventDefault(); at(e); } };
+  const move = (e: PointerEvent) => {
+    if (active === e.pointerId) {
+      e.preventDefault();
+      at(e);
+    }
+  };
   const up = (e: PointerEvent) => {
     if (active !== e.pointerId) return;
     active = null;
-    try { canvas.releasePointerCapture(e.pointerId); } catch { /* already released */ }
+    try {
+      canvas.releasePointerCapture(e.pointerId);
+    } catch {
+      /* already released */
+    }
     onEnd?.();
   };
   canvas.addEventListener('pointerdown', down);
@@ -518,11 +699,16 @@ export function pointerDrag(canvas: HTMLCanvasElement, onPoint: (x: number, y: n
 export function arrowStep(e: KeyboardEvent, small: number, big: number): [number, number] | null {
   const s = e.shiftKey ? big : small;
   switch (e.key) {
-    case 'ArrowLeft': return [-s, 0];
-    case 'ArrowRight': return [s, 0];
-    case 'ArrowUp': return [0, s];
-    case 'ArrowDown': return [0, -s];
-    default: return null;
+    case 'ArrowLeft':
+      return [-s, 0];
+    case 'ArrowRight':
+      return [s, 0];
+    case 'ArrowUp':
+      return [0, s];
+    case 'ArrowDown':
+      return [0, -s];
+    default:
+      return null;
   }
 }
 
@@ -546,7 +732,8 @@ export interface WorkQueue {
  */
 export function workQueue(onProgress: () => void): WorkQueue {
   const jobs: (() => void)[] = [];
-  let id: number | null = null, disposed = false;
+  let id: number | null = null,
+    disposed = false;
   const run = () => {
     id = null;
     if (disposed) return;
@@ -554,7 +741,11 @@ export function workQueue(onProgress: () => void): WorkQueue {
     do {
       const job = jobs.shift();
       if (!job) break;
-      try { job(); } catch (err) { console.error(err); }
+      try {
+        job();
+      } catch (err) {
+        console.error(err);
+      }
     } while (jobs.length && now() - t0 < FRAME_BUDGET_MS);
     onProgress();
     if (jobs.length) id = raf(run);
@@ -565,7 +756,9 @@ export function workQueue(onProgress: () => void): WorkQueue {
       jobs.push(job);
       if (id === null) id = raf(run);
     },
-    get pending() { return jobs.length; },
+    get pending() {
+      return jobs.length;
+    },
     dispose() {
       disposed = true;
       jobs.length = 0;
@@ -579,8 +772,14 @@ export function workQueue(onProgress: () => void): WorkQueue {
 // Labels that avoid one another
 // ---------------------------------------------------------------------------------------------
 
-interface Rect { x: number; y: number; w: number; h: number }
-const overlaps = (a: Rect, b: Rect) => a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+interface Rect {
+  x: number;
+  y: number;
+  w: number;
+  h: number;
+}
+const overlaps = (a: Rect, b: Rect) =>
+  a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
 
 /**
  * Places point labels beside their points (right, left, above or below), taking the first place
@@ -588,7 +787,10 @@ const overlaps = (a: Rect, b: Rect) => a.x < b.x + b.w && b.x < a.x + a.w && a.y
  */
 export class LabelPlacer {
   private readonly taken: Rect[] = [];
-  constructor(private readonly g: CanvasRenderingContext2D, private readonly box: Box) {}
+  constructor(
+    private readonly g: CanvasRenderingContext2D,
+    private readonly box: Box,
+  ) {}
 
   /** Keep labels off a point marker of radius r. */
   point(px: number, py: number, r = 5): void {
@@ -596,17 +798,29 @@ export class LabelPlacer {
   }
 
   label(text: string, px: number, py: number, color: string, gap = 7): void {
-    const g = this.g, w = g.measureText(text).width, h = 13;
+    const g = this.g,
+      w = g.measureText(text).width,
+      h = 13;
     const candidates: Rect[] = [
-      { x: px + gap, y: py - h - 2, w, h }, { x: px + gap, y: py + 2, w, h },
-      { x: px - gap - w, y: py - h - 2, w, h }, { x: px - gap - w, y: py + 2, w, h },
-      { x: px - w / 2, y: py - gap - h - 4, w, h }, { x: px - w / 2, y: py + gap + 4, w, h },
-      { x: px + gap, y: py - h / 2, w, h }, { x: px - gap - w, y: py - h / 2, w, h },
+      { x: px + gap, y: py - h - 2, w, h },
+      { x: px + gap, y: py + 2, w, h },
+      { x: px - gap - w, y: py - h - 2, w, h },
+      { x: px - gap - w, y: py + 2, w, h },
+      { x: px - w / 2, y: py - gap - h - 4, w, h },
+      { x: px - w / 2, y: py + gap + 4, w, h },
+      { x: px + gap, y: py - h / 2, w, h },
+      { x: px - gap - w, y: py - h / 2, w, h },
     ];
     const b = this.box;
-    const inside = (r: Rect) => r.x >= b.left - 2 && r.x + r.w <= b.right + 2 && r.y >= b.top - 2 && r.y + r.h <= b.bottom + 2;
-    const pick = candidates.find((r) => inside(r) && !this.taken.some((t) => overlaps(r, t)))
-      ?? candidates.find((r) => inside(r)) ?? candidates[0];
+    const inside = (r: Rect) =>
+      r.x >= b.left - 2 &&
+      r.x + r.w <= b.right + 2 &&
+      r.y >= b.top - 2 &&
+      r.y + r.h <= b.bottom + 2;
+    const pick =
+      candidates.find((r) => inside(r) && !this.taken.some((t) => overlaps(r, t))) ??
+      candidates.find((r) => inside(r)) ??
+      candidates[0];
     this.taken.push(pick);
     g.save();
     g.fillStyle = color;

@@ -8,7 +8,19 @@
 import { lambdaShown } from '../model/describe.ts';
 import { formatNumber, formatTick } from '../model/format.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
-import { type Box, type LegendItem, dot, drawAxes, drawLegendRows, drawSeries, legendRowCount, legendRowHeight, messagePlot, now, plotShell } from './common.ts';
+import {
+  type Box,
+  type LegendItem,
+  dot,
+  drawAxes,
+  drawLegendRows,
+  drawSeries,
+  legendRowCount,
+  legendRowHeight,
+  messagePlot,
+  now,
+  plotShell,
+} from './common.ts';
 import { filterFactorCurve } from '../model/plotData.ts';
 import { formatDecade, logScale, logTicks } from './scales.ts';
 
@@ -22,32 +34,51 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
   if (!source) return messagePlot(ctx, kind, `This ${kind} plot needs a figure (figure=…).`);
   const C = ctx.colors;
   const fixedHeight = Number(ctx.options.get('height') ?? NaN);
-  const shell = plotShell(ctx, kind, {
-    height: (w) => (fixedHeight > 0 ? fixedHeight : Math.min(300, Math.max(200, w * 0.5))),
-    label: 'Filter factors of the pseudoinverse and of damped least squares.',
-  }, draw);
-  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the filter-factor plot (no 2D canvas).');
+  const shell = plotShell(
+    ctx,
+    kind,
+    {
+      height: (w) => (fixedHeight > 0 ? fixedHeight : Math.min(300, Math.max(200, w * 0.5))),
+      label: 'Filter factors of the pseudoinverse and of damped least squares.',
+    },
+    draw,
+  );
+  if (!shell)
+    return messagePlot(
+      ctx,
+      kind,
+      'This browser cannot draw the filter-factor plot (no 2D canvas).',
+    );
   const { root, canvas, loop } = shell;
   // hz=…: at most this many redraws a second (the playground redraws its panel at 15 Hz)
   const minInterval = 1000 / Number(ctx.options.get('hz') ?? Infinity);
-  let lastDraw = -Infinity, pending = 0;
+  let lastDraw = -Infinity,
+    pending = 0;
 
   // the σ grid of the curves (log-spaced over the domain)
-  const l0 = Math.log10(SIGMA_DOMAIN[0]), l1 = Math.log10(SIGMA_DOMAIN[1]);
-  const grid = Float64Array.from({ length: SAMPLES }, (_, i) => 10 ** (l0 + (i / (SAMPLES - 1)) * (l1 - l0)));
+  const l0 = Math.log10(SIGMA_DOMAIN[0]),
+    l1 = Math.log10(SIGMA_DOMAIN[1]);
+  const grid = Float64Array.from(
+    { length: SAMPLES },
+    (_, i) => 10 ** (l0 + (i / (SAMPLES - 1)) * (l1 - l0)),
+  );
 
   function draw(): void {
     const g = canvas.begin();
-    const W = canvas.width, H = canvas.height;
+    const W = canvas.width,
+      H = canvas.height;
     const compact = H < 180;
     const s = source!.state();
     const damped = s.method === 'dls';
     const shown = lambdaShown(s);
     const lambda = damped ? shown.value : 0;
     const sigma = Array.from(s.record.sigma);
-    const lam = formatTick(lambda), set = formatTick(s.lambda);
+    const lam = formatTick(lambda),
+      set = formatTick(s.lambda);
     const dlsLabel = !damped
-      ? (compact ? 'damping off' : 'damping off: the method is not DLS')
+      ? compact
+        ? 'damping off'
+        : 'damping off: the method is not DLS'
       : lambda > 0
         ? compact
           ? `DLS, λ${shown.of === 'set' ? '' : ' used'} = ${lam}`
@@ -61,25 +92,56 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     ];
     // the legend goes above the plot area, in as many rows as it needs: the curves (the dashed
     // 1/σ runs through the top left) never cross it
-    const left = compact ? 46 : 58, right = W - 12;
+    const left = compact ? 46 : 58,
+      right = W - 12;
     const rows = legendRowCount(g, legend, right - left);
-    const box: Box = { left, top: 8 + rows * legendRowHeight() + 4, right, bottom: H - (compact ? 34 : 44) };
+    const box: Box = {
+      left,
+      top: 8 + rows * legendRowHeight() + 4,
+      right,
+      bottom: H - (compact ? 34 : 44),
+    };
     const x = logScale(SIGMA_DOMAIN[0], SIGMA_DOMAIN[1], box.left, box.right);
     const y = logScale(GAIN_DOMAIN[0], GAIN_DOMAIN[1], box.bottom, box.top);
-    drawAxes(g, box, C,
-      { scale: x, ticks: logTicks(...SIGMA_DOMAIN), format: formatDecade, label: compact ? '' : 'singular value σ (m/rad)' },
-      { scale: y, ticks: logTicks(...GAIN_DOMAIN, compact ? 4 : 7), format: formatDecade, label: compact ? '' : 'gain φ (rad/m)' });
+    drawAxes(
+      g,
+      box,
+      C,
+      {
+        scale: x,
+        ticks: logTicks(...SIGMA_DOMAIN),
+        format: formatDecade,
+        label: compact ? '' : 'singular value σ (m/rad)',
+      },
+      {
+        scale: y,
+        ticks: logTicks(...GAIN_DOMAIN, compact ? 4 : 7),
+        format: formatDecade,
+        label: compact ? '' : 'gain φ (rad/m)',
+      },
+    );
     const curve = filterFactorCurve(lambda, grid);
-    const inside = (_: number, v: number) => v >= GAIN_DOMAIN[0] * 0.999 && v <= GAIN_DOMAIN[1] * 1.001;
+    const inside = (_: number, v: number) =>
+      v >= GAIN_DOMAIN[0] * 0.999 && v <= GAIN_DOMAIN[1] * 1.001;
     g.save();
-    g.beginPath(); g.rect(box.left, box.top, box.right - box.left, box.bottom - box.top); g.clip();
+    g.beginPath();
+    g.rect(box.left, box.top, box.right - box.left, box.bottom - box.top);
+    g.clip();
     drawSeries(g, grid, curve.pinv, x, y, { color: C.pinv, dash: [6, 4], keep: inside });
     if (damped) drawSeries(g, grid, curve.dls, x, y, { color: C.dls, keep: inside });
     if (damped && lambda > 0 && lambda >= SIGMA_DOMAIN[0] && lambda <= SIGMA_DOMAIN[1]) {
       // σ = λ, where DLS has its peak gain 1/(2λ)
-      g.strokeStyle = C.axis; g.setLineDash([2, 3]); g.lineWidth = 1;
-      g.beginPath(); g.moveTo(x(lambda), box.top); g.lineTo(x(lambda), box.bottom); g.stroke(); g.setLineDash([]);
-      g.fillStyle = C.text; g.textAlign = 'left'; g.textBaseline = 'bottom';
+      g.strokeStyle = C.axis;
+      g.setLineDash([2, 3]);
+      g.lineWidth = 1;
+      g.beginPath();
+      g.moveTo(x(lambda), box.top);
+      g.lineTo(x(lambda), box.bottom);
+      g.stroke();
+      g.setLineDash([]);
+      g.fillStyle = C.text;
+      g.textAlign = 'left';
+      g.textBaseline = 'bottom';
       g.fillText('σ = λ', x(lambda) + 4, box.bottom - 4);
     }
     // the state's σᵢ on the curves (clamped into the plot; σ = 0 sits at the left edge)
@@ -100,14 +162,35 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
       const p = sv > 0 ? 1 / sv : Infinity;
       return `σ${i + 1} = ${formatNumber(sv, { digits: 3 })} m/rad, pseudoinverse gain ${formatNumber(p, { digits: 3 })}${damped ? `, DLS gain ${formatNumber(gains.dls[i], { digits: 3 })}` : ''}`;
     });
-    canvas.setLabel(`Filter factors, log–log: the pseudoinverse gain 1/σ${damped ? ` and the damped gain σ/(σ² + λ²) with λ = ${lam}` : ''}` +
-      `${damped && lambda > 0 ? `, which peaks at 1/(2λ) = ${formatNumber(1 / (2 * lambda), { digits: 3 })} where σ = λ` : ''}. ${parts.join('; ')}.`);
+    canvas.setLabel(
+      `Filter factors, log–log: the pseudoinverse gain 1/σ${damped ? ` and the damped gain σ/(σ² + λ²) with λ = ${lam}` : ''}` +
+        `${damped && lambda > 0 ? `, which peaks at 1/(2λ) = ${formatNumber(1 / (2 * lambda), { digits: 3 })} where σ = λ` : ''}. ${parts.join('; ')}.`,
+    );
   }
 
   const request = () => {
-    if (!(minInterval > 0)) { loop.request(); return; }
+    if (!(minInterval > 0)) {
+      loop.request();
+      return;
+    }
     const wait = lastDraw + minInterval - now();
-    if (wait <= 0) { lastDraw = now(); loop.request(); } else if (!pending) pending = window.setTimeout(() => { pending = 0; lastDraw = now(); loop.request(); }, wait);
+    if (wait <= 0) {
+      lastDraw = now();
+      loop.request();
+    } else if (!pending)
+      pending = window.setTimeout(() => {
+        pending = 0;
+        lastDraw = now();
+        loop.request();
+      }, wait);
   };
-  return shell.finish({ source, onChange: request, cleanup: [() => { if (pending) clearTimeout(pending); }] });
+  return shell.finish({
+    source,
+    onChange: request,
+    cleanup: [
+      () => {
+        if (pending) clearTimeout(pending);
+      },
+    ],
+  });
 }

@@ -30,7 +30,11 @@ function guarded(kind: PlotKind, factory: PlotFactory): PlotFactory {
     } catch (err) {
       console.error(err);
       for (const node of Array.from(ctx.el.childNodes)) if (!before.has(node)) node.remove();
-      return messagePlot(ctx, kind, `This ${kind} plot could not be drawn: ${err instanceof Error ? err.message : String(err)}`);
+      return messagePlot(
+        ctx,
+        kind,
+        `This ${kind} plot could not be drawn: ${err instanceof Error ? err.message : String(err)}`,
+      );
     }
   };
 }

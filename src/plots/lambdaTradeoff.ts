@@ -9,7 +9,17 @@
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, onLambdaChange, LabelPlacer, SMALL_FONT, checkFigure, dot, drawAxes, messagePlot, plotShell, textLine, workQueue,
+  type Box,
+  onLambdaChange,
+  LabelPlacer,
+  SMALL_FONT,
+  checkFigure,
+  dot,
+  drawAxes,
+  messagePlot,
+  plotShell,
+  textLine,
+  workQueue,
 } from './common.ts';
 import { type TradeoffPoint, tradeoffPoint } from '../model/goalPath.ts';
 import { figurePathSetup } from '../model/lesson/checks.ts';
@@ -31,11 +41,17 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
   const config = figure.config;
   const lambdas = parseLambdas(ctx.options.get('lambdas'));
   const C = ctx.colors;
-  const shell = plotShell(ctx, kind, {
-    height: (w) => Math.min(340, Math.max(230, w * 0.55)),
-    label: 'The trade-off of the damping λ along the figure’s path.',
-  }, draw);
-  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the λ trade-off plot (no 2D canvas).');
+  const shell = plotShell(
+    ctx,
+    kind,
+    {
+      height: (w) => Math.min(340, Math.max(230, w * 0.55)),
+      label: 'The trade-off of the damping λ along the figure’s path.',
+    },
+    draw,
+  );
+  if (!shell)
+    return messagePlot(ctx, kind, 'This browser cannot draw the λ trade-off plot (no 2D canvas).');
   const { root, canvas, loop } = shell;
   const note = textLine(root, 'ik-plot-readout');
 
@@ -64,25 +80,45 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
 
   function draw(): void {
     const g = canvas.begin();
-    const W = canvas.width, H = canvas.height;
+    const W = canvas.width,
+      H = canvas.height;
     const box: Box = { left: 64, top: 12, right: W - 16, bottom: H - 44 };
     const pts = lambdas.map((l) => cache.get(l)).filter((p): p is TradeoffPoint => !!p);
     const cur = cache.get(current) ?? null;
     const all = cur ? [...pts, cur] : pts;
     // at most SPAN_DECADES below the largest tracking error: λ = 0 tracks to roundoff (10⁻¹⁵),
     // which would squeeze every other point into the right edge; such points sit on the left edge
-    const [xa, x1] = logDomain(all.map((p) => p.maxTracking), [1e-6, 1], 2);
+    const [xa, x1] = logDomain(
+      all.map((p) => p.maxTracking),
+      [1e-6, 1],
+      2,
+    );
     const x0 = Math.max(xa, x1 / 10 ** SPAN_DECADES);
-    const [y0, y1] = logDomain(all.map((p) => p.peakDTheta), [1e-2, 10], 1);
-    const x = logScale(x0, x1, box.left, box.right), y = logScale(y0, y1, box.bottom, box.top);
-    drawAxes(g, box, C,
-      { scale: x, ticks: logTicks(x0, x1, 7), format: formatDecade, label: 'largest tracking error ‖J dΘ − dX‖ along the path (m)' },
-      { scale: y, ticks: logTicks(y0, y1, 6), format: formatDecade, label: 'peak ‖dΘ‖ (rad)' });
+    const [y0, y1] = logDomain(
+      all.map((p) => p.peakDTheta),
+      [1e-2, 10],
+      1,
+    );
+    const x = logScale(x0, x1, box.left, box.right),
+      y = logScale(y0, y1, box.bottom, box.top);
+    drawAxes(
+      g,
+      box,
+      C,
+      {
+        scale: x,
+        ticks: logTicks(x0, x1, 7),
+        format: formatDecade,
+        label: 'largest tracking error ‖J dΘ − dX‖ along the path (m)',
+      },
+      { scale: y, ticks: logTicks(y0, y1, 6), format: formatDecade, label: 'peak ‖dΘ‖ (rad)' },
+    );
     // a tracking error of exactly 0 (or below the axis) sits on the left edge
     const cx = (p: TradeoffPoint) => x(Math.min(Math.max(p.maxTracking, x0), x1));
     const cy = (p: TradeoffPoint) => y(Math.min(Math.max(p.peakDTheta, y0), y1));
     g.save();
-    g.strokeStyle = C.dls; g.lineWidth = 1;
+    g.strokeStyle = C.dls;
+    g.lineWidth = 1;
     g.beginPath();
     pts.forEach((p, i) => (i ? g.lineTo(cx(p), cy(p)) : g.moveTo(cx(p), cy(p))));
     g.stroke();
@@ -91,8 +127,11 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
     for (const p of all) labels.point(cx(p), cy(p), p === cur ? 9 : 5);
     g.font = SMALL_FONT;
     if (cur) {
-      g.strokeStyle = C.text; g.lineWidth = 2;
-      g.beginPath(); g.arc(cx(cur), cy(cur), 8, 0, 2 * Math.PI); g.stroke();
+      g.strokeStyle = C.text;
+      g.lineWidth = 2;
+      g.beginPath();
+      g.arc(cx(cur), cy(cur), 8, 0, 2 * Math.PI);
+      g.stroke();
       dot(g, cx(cur), cy(cur), 5, C.dls);
       labels.label(`the figure’s λ = ${formatTick(cur.lambda)}`, cx(cur), cy(cur), C.text, 11);
     }
@@ -102,17 +141,31 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
       labels.label(`λ = ${formatTick(p.lambda)}${below}`, cx(p), cy(p), C.text);
     }
     const waiting = queued.size > 0;
-    g.fillStyle = C.text; g.textAlign = 'right'; g.textBaseline = 'top';
-    if (waiting) g.fillText(`replaying the path… ${pts.length} of ${lambdas.length}`, box.right - 4, box.top + 2);
+    g.fillStyle = C.text;
+    g.textAlign = 'right';
+    g.textBaseline = 'top';
+    if (waiting)
+      g.fillText(
+        `replaying the path… ${pts.length} of ${lambdas.length}`,
+        box.right - 4,
+        box.top + 2,
+      );
     const n = ready ? getSetup().samples.length : 0;
     note.textContent = n
       ? `Each point: the path replayed from the same start with DLS at that λ, one iteration per goal sample (${n} samples); ${describeSettings({ safeguards: config.safeguards })}.`
       : 'Replaying the path…';
-    const say = (p: TradeoffPoint) => `λ = ${formatTick(p.lambda)}: peak ‖dΘ‖ ${formatLive(p.peakDTheta, 3)} rad, largest tracking error ${formatLive(p.maxTracking, 3)} m`;
-    canvas.setLabel(`Damping trade-off along the path of figure ${figure.id}, log–log: peak ‖dΘ‖ against the largest tracking error, one point per λ. ` +
-      `${pts.map(say).join('; ')}.${cur ? ` The figure's λ: ${say(cur)}.` : ''}${waiting ? ' Still computing.' : ''}`);
+    const say = (p: TradeoffPoint) =>
+      `λ = ${formatTick(p.lambda)}: peak ‖dΘ‖ ${formatLive(p.peakDTheta, 3)} rad, largest tracking error ${formatLive(p.maxTracking, 3)} m`;
+    canvas.setLabel(
+      `Damping trade-off along the path of figure ${figure.id}, log–log: peak ‖dΘ‖ against the largest tracking error, one point per λ. ` +
+        `${pts.map(say).join('; ')}.${cur ? ` The figure's λ: ${say(cur)}.` : ''}${waiting ? ' Still computing.' : ''}`,
+    );
   }
 
-  const follow = onLambdaChange(figure, current, (l) => { current = l; ensure(l); loop.request(); });
+  const follow = onLambdaChange(figure, current, (l) => {
+    current = l;
+    ensure(l);
+    loop.request();
+  });
   return shell.finish({ source: figure, onChange: follow, cleanup: [() => work.dispose()] });
 }

@@ -7,13 +7,30 @@
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {
-  type Box, onLambdaChange, checkFigure, dot, drawAxes, drawLegend, drawSeries, messagePlot, plotShell,
-  textLine, workQueue,
+  type Box,
+  onLambdaChange,
+  checkFigure,
+  dot,
+  drawAxes,
+  drawLegend,
+  drawSeries,
+  messagePlot,
+  plotShell,
+  textLine,
+  workQueue,
 } from './common.ts';
 import { type ReplayStats, replayMethod, replayStats } from '../model/goalPath.ts';
 import { figurePathSetup } from '../model/lesson/checks.ts';
 import { describeSettings } from '../model/describe.ts';
-import { formatDecade, formatTick, linearScale, linearTicks, logDomain, logScale, logTicks } from './scales.ts';
+import {
+  formatDecade,
+  formatTick,
+  linearScale,
+  linearTicks,
+  logDomain,
+  logScale,
+  logTicks,
+} from './scales.ts';
 
 const CACHE = 16;
 
@@ -31,11 +48,17 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
   const chain = figure.chain;
   const config = figure.config;
   const C = ctx.colors;
-  const shell = plotShell(ctx, kind, {
-    height: (w) => Math.min(320, Math.max(220, w * 0.5)),
-    label: '‖dΘ‖ per iteration along the path, pseudoinverse and damped least squares.',
-  }, draw);
-  if (!shell) return messagePlot(ctx, kind, 'This browser cannot draw the path comparison (no 2D canvas).');
+  const shell = plotShell(
+    ctx,
+    kind,
+    {
+      height: (w) => Math.min(320, Math.max(220, w * 0.5)),
+      label: '‖dΘ‖ per iteration along the path, pseudoinverse and damped least squares.',
+    },
+    draw,
+  );
+  if (!shell)
+    return messagePlot(ctx, kind, 'This browser cannot draw the path comparison (no 2D canvas).');
   const { root, canvas, loop } = shell;
   const note = textLine(root, 'ik-plot-readout');
 
@@ -45,7 +68,10 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
   const dls = new Map<number, ReplayStats>();
   const queued = new Set<number>();
   const work = workQueue(() => loop.request());
-  work.push(() => { pinv = replayStats(chain, getSetup(), replayMethod(config, 'pinv')); ready = true; });
+  work.push(() => {
+    pinv = replayStats(chain, getSetup(), replayMethod(config, 'pinv'));
+    ready = true;
+  });
   const ensure = (lambda: number) => {
     if (dls.has(lambda) || queued.has(lambda)) return;
     queued.add(lambda);
@@ -60,7 +86,8 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
 
   function draw(): void {
     const g = canvas.begin();
-    const W = canvas.width, H = canvas.height;
+    const W = canvas.width,
+      H = canvas.height;
     const box: Box = { left: 64, top: 12, right: W - 14, bottom: H - 44 };
     const d = dls.get(current) ?? null;
     const p = pinv as ReplayStats | null;
@@ -69,33 +96,75 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
     const values = [...(p ? p.dTheta : []), ...(d ? d.dTheta : [])];
     const [y0, y1] = logDomain(values, [1e-3, 1], 2);
     const y = logScale(y0, y1, box.bottom, box.top);
-    drawAxes(g, box, C,
-      { scale: x, ticks: linearTicks(0, N - 1, 6), format: formatTick, label: 'iteration along the path (one per goal sample)' },
-      { scale: y, ticks: logTicks(y0, y1, 6), format: formatDecade, label: '‖dΘ‖ (rad)' });
+    drawAxes(
+      g,
+      box,
+      C,
+      {
+        scale: x,
+        ticks: linearTicks(0, N - 1, 6),
+        format: formatTick,
+        label: 'iteration along the path (one per goal sample)',
+      },
+      { scale: y, ticks: logTicks(y0, y1, 6), format: formatDecade, label: '‖dΘ‖ (rad)' },
+    );
     const idx = (n: number) => Array.from({ length: n }, (_, i) => i);
     // a step of exactly 0 (the goal was already reached) breaks the line
     const positive = (_: number, v: number) => v > 0;
-    if (p) drawSeries(g, idx(p.dTheta.length), p.dTheta, x, y, { color: C.pinv, dash: [6, 4], keep: positive });
+    if (p)
+      drawSeries(g, idx(p.dTheta.length), p.dTheta, x, y, {
+        color: C.pinv,
+        dash: [6, 4],
+        keep: positive,
+      });
     if (d) drawSeries(g, idx(d.dTheta.length), d.dTheta, x, y, { color: C.dls, keep: positive });
-    for (const [s, color] of [[p, C.pinv], [d, C.dls]] as const) {
+    for (const [s, color] of [
+      [p, C.pinv],
+      [d, C.dls],
+    ] as const) {
       if (!s || !(s.peakDTheta > 0)) continue;
       const i = peakIndex(s.dTheta);
       dot(g, x(i), y(s.peakDTheta), 4, color, C.background);
     }
-    drawLegend(g, [
-      { label: p ? `pseudoinverse (peak ${formatLive(p.peakDTheta, 3)} rad)` : 'pseudoinverse (replaying…)', color: C.pinv, dash: [6, 4] },
-      { label: d ? `DLS, λ = ${formatTick(current)} (peak ${formatLive(d.peakDTheta, 3)} rad)` : `DLS, λ = ${formatTick(current)} (replaying…)`, color: C.dls },
-    ], box.right - 4, box.top + 4, C, true);
+    drawLegend(
+      g,
+      [
+        {
+          label: p
+            ? `pseudoinverse (peak ${formatLive(p.peakDTheta, 3)} rad)`
+            : 'pseudoinverse (replaying…)',
+          color: C.pinv,
+          dash: [6, 4],
+        },
+        {
+          label: d
+            ? `DLS, λ = ${formatTick(current)} (peak ${formatLive(d.peakDTheta, 3)} rad)`
+            : `DLS, λ = ${formatTick(current)} (replaying…)`,
+          color: C.dls,
+        },
+      ],
+      box.right - 4,
+      box.top + 4,
+      C,
+      true,
+    );
     const n = ready ? getSetup().samples.length : 0;
     note.textContent = n
       ? `The path replayed from the same start, one iteration per goal sample (${n} samples); ${describeSettings({ safeguards: config.safeguards })}.`
       : 'Replaying the path…';
-    const say = (name: string, s: ReplayStats | null) => (s
-      ? `${name}: peak ‖dΘ‖ ${formatLive(s.peakDTheta, 3)} rad at iteration ${peakIndex(s.dTheta)}, largest tracking error ${formatLive(s.maxTracking, 3)} m`
-      : `${name}: still computing`);
-    canvas.setLabel(`‖dΘ‖ per iteration along the path of figure ${figure.id}, log scale. ${say('Pseudoinverse', p)}; ${say(`DLS with λ = ${formatTick(current)}`, d)}.`);
+    const say = (name: string, s: ReplayStats | null) =>
+      s
+        ? `${name}: peak ‖dΘ‖ ${formatLive(s.peakDTheta, 3)} rad at iteration ${peakIndex(s.dTheta)}, largest tracking error ${formatLive(s.maxTracking, 3)} m`
+        : `${name}: still computing`;
+    canvas.setLabel(
+      `‖dΘ‖ per iteration along the path of figure ${figure.id}, log scale. ${say('Pseudoinverse', p)}; ${say(`DLS with λ = ${formatTick(current)}`, d)}.`,
+    );
   }
 
-  const follow = onLambdaChange(figure, current, (l) => { current = l; ensure(l); loop.request(); });
+  const follow = onLambdaChange(figure, current, (l) => {
+    current = l;
+    ensure(l);
+    loop.request();
+  });
   return shell.finish({ source: figure, onChange: follow, cleanup: [() => work.dispose()] });
 }

@@ -10,7 +10,14 @@ import { type AccuracyRow, svdAccuracyRows } from '../model/plotData.ts';
 import { GRADED_CASE } from './gradedCase.ts';
 import { formatSci } from './scales.ts';
 
-const HEAD = ['i', 'exact σᵢ (50-digit arithmetic)', 'our Jacobi svd() σᵢ', 'relative error', 'ml-matrix SVD σᵢ', 'relative error'];
+const HEAD = [
+  'i',
+  'exact σᵢ (50-digit arithmetic)',
+  'our Jacobi svd() σᵢ',
+  'relative error',
+  'ml-matrix SVD σᵢ',
+  'relative error',
+];
 
 function cell(tr: HTMLTableRowElement, text: string, header = false): HTMLTableCellElement {
   const c = document.createElement(header ? 'th' : 'td');
@@ -55,22 +62,34 @@ export function svdAccuracyPlot(ctx: PlotContext): LessonPlot {
   };
   const ours = svdAccuracyRows(c.A, exact, null);
   render(ours, '…');
-  const worst = (rows: AccuracyRow[], f: (r: AccuracyRow) => number | null) => Math.max(...rows.map((r) => f(r) ?? 0));
+  const worst = (rows: AccuracyRow[], f: (r: AccuracyRow) => number | null) =>
+    Math.max(...rows.map((r) => f(r) ?? 0));
 
-  import('ml-matrix').then(({ Matrix, SVD }) => {
-    if (disposed) return;
-    const ml = new SVD(new Matrix(c.A.map((row) => [...row])), { autoTranspose: true }).diagonal;
-    const rows = svdAccuracyRows(c.A, exact, ml);
-    render(rows, '—');
-    const bad = rows.reduce((b, r) => ((r.otherError ?? 0) > (b.otherError ?? 0) ? r : b), rows[0]);
-    note.textContent = `Worst relative error: our Jacobi SVD ${formatSci(worst(rows, (r) => r.oursError), 2)}, ` +
-      `ml-matrix ${formatSci(bad.otherError ?? 0, 2)} (on σ${bad.i}).`;
-  }).catch((err: unknown) => {
-    if (disposed) return;
-    console.error(err);
-    render(ours, 'not loaded');
-    note.textContent = `ml-matrix could not be loaded, so only our SVD is shown (worst relative error ${formatSci(worst(ours, (r) => r.oursError), 2)}).`;
-  });
+  import('ml-matrix')
+    .then(({ Matrix, SVD }) => {
+      if (disposed) return;
+      const ml = new SVD(new Matrix(c.A.map((row) => [...row])), { autoTranspose: true }).diagonal;
+      const rows = svdAccuracyRows(c.A, exact, ml);
+      render(rows, '—');
+      const bad = rows.reduce(
+        (b, r) => ((r.otherError ?? 0) > (b.otherError ?? 0) ? r : b),
+        rows[0],
+      );
+      note.textContent =
+        `Worst relative error: our Jacobi SVD ${formatSci(
+          worst(rows, (r) => r.oursError),
+          2,
+        )}, ` + `ml-matrix ${formatSci(bad.otherError ?? 0, 2)} (on σ${bad.i}).`;
+    })
+    .catch((err: unknown) => {
+      if (disposed) return;
+      console.error(err);
+      render(ours, 'not loaded');
+      note.textContent = `ml-matrix could not be loaded, so only our SVD is shown (worst relative error ${formatSci(
+        worst(ours, (r) => r.oursError),
+        2,
+      )}).`;
+    });
 
   return {
     dispose() {

@@ -5,8 +5,22 @@
  * singularity). It reads frames and records only; it computes no mathematics of its own.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, InstancedMesh, CylinderGeometry, Group,
-  Line, LineBasicMaterial, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion, SphereGeometry, TorusGeometry, Vector3,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  InstancedMesh,
+  CylinderGeometry,
+  Group,
+  Line,
+  LineBasicMaterial,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  Quaternion,
+  SphereGeometry,
+  TorusGeometry,
+  Vector3,
   type Camera,
 } from 'three';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
@@ -67,11 +81,15 @@ export function dashLength(count = GHOST_DASHES, duty = GHOST_DASH_DUTY): number
  */
 export function unitLoopSegments(plane: 0 | 1 | 2, segments = LOOP_SEGMENTS): Float32Array {
   const out = new Float32Array(6 * segments);
-  const a = plane, b = (plane + 1) % 3;
+  const a = plane,
+    b = (plane + 1) % 3;
   for (let i = 0; i < segments; i++) {
-    const t0 = (2 * Math.PI * i) / segments, t1 = (2 * Math.PI * (i + 1)) / segments;
-    out[6 * i + a] = Math.cos(t0); out[6 * i + b] = Math.sin(t0);
-    out[6 * i + 3 + a] = Math.cos(t1); out[6 * i + 3 + b] = Math.sin(t1);
+    const t0 = (2 * Math.PI * i) / segments,
+      t1 = (2 * Math.PI * (i + 1)) / segments;
+    out[6 * i + a] = Math.cos(t0);
+    out[6 * i + b] = Math.sin(t0);
+    out[6 * i + 3 + a] = Math.cos(t1);
+    out[6 * i + 3 + b] = Math.sin(t1);
   }
   return out;
 }
@@ -90,8 +108,16 @@ const _up = /*@__PURE__*/ new Vector3(0, 1, 0);
 const _m2 = /*@__PURE__*/ new Matrix4();
 
 /** out = u_j = R_j z_j, joint j's axis in the world (frames: column-major 4×4 per joint; axes: 3 per joint). Returns out. */
-export function jointAxis(out: Vector3, frames: ArrayLike<number>, axes: ArrayLike<number>, j: number): Vector3 {
-  const o = 16 * j, ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
+export function jointAxis(
+  out: Vector3,
+  frames: ArrayLike<number>,
+  axes: ArrayLike<number>,
+  j: number,
+): Vector3 {
+  const o = 16 * j,
+    ax = axes[3 * j],
+    ay = axes[3 * j + 1],
+    az = axes[3 * j + 2];
   return out.set(
     frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az,
     frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az,
@@ -157,11 +183,17 @@ export class ArmView {
    *   wrapped around the main arm's (so both show where they coincide), without a goal, a trail
    *   and an ellipsoid of its own
    */
-  constructor(readonly chain: Chain, theme: Theme, ghost = false) {
+  constructor(
+    readonly chain: Chain,
+    theme: Theme,
+    ghost = false,
+  ) {
     const s = chain.scale;
     this.unitCylinder = new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n));
     // the compare arm's dashes are short tubes seen end on: they keep their caps
-    this.linkCylinder = ghost ? this.unitCylinder : new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n), 1, true);
+    this.linkCylinder = ghost
+      ? this.unitCylinder
+      : new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n), 1, true);
     // r: the size of markers (goal, end effector, arcs); links get thinner for long chains
     this.r = 0.014 * s * theme.thickness * (ghost ? 0.9 : 1);
     this.linkR = Math.max(0.3 * this.r, Math.min(this.r, (0.25 * s) / chain.n));
@@ -184,14 +216,20 @@ export class ArmView {
     for (let j = 0; j < chain.n; j++) this.joints.setColorAt(j, this.jointColor);
     // the ghost's links: GHOST_DASHES short tubes each, a little fatter than the main arm's
     this.dashes = ghost ? GHOST_DASHES : 1;
-    if (ghost) this.linkR = 1.35 * Math.max(0.3 * this.r / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.n));
+    if (ghost)
+      this.linkR =
+        1.35 * Math.max((0.3 * this.r) / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.n));
     this.links = new MergedInstances(this.linkCylinder, linkMat, chain.n * this.dashes);
     this.links.name = ghost ? 'compare links (dashed)' : 'links';
     this.joints.frustumCulled = this.links.frustumCulled = false;
     this.group.add(this.joints, this.links);
     this.effector = new Mesh(this.unitSphere, mat(theme.effector));
     this.effector.scale.setScalar(this.r * 2.2);
-    const flat = (color: number) => { const m = new MeshBasicMaterial({ color }); this.materials.push(m); return m; };
+    const flat = (color: number) => {
+      const m = new MeshBasicMaterial({ color });
+      this.materials.push(m);
+      return m;
+    };
     this.goal = new Mesh(this.goalCoreGeometry, flat(theme.goalCore));
     this.goal.scale.setScalar(this.r * 3.2);
     this.goal.name = 'goal';
@@ -209,14 +247,24 @@ export class ArmView {
     this.orientationAxes = new InstancedMesh(this.axisGeometry, flat(0xffffff), 6);
     (this.orientationAxes.material as MeshBasicMaterial).depthTest = false;
     (this.orientationAxes.material as MeshBasicMaterial).transparent = true;
-    for (let i = 0; i < 6; i++) this.orientationAxes.setColorAt(i, _c.set([LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ][i % 3]));
+    for (let i = 0; i < 6; i++)
+      this.orientationAxes.setColorAt(
+        i,
+        _c.set([LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ][i % 3]),
+      );
     this.orientationAxes.renderOrder = 3;
     this.orientationAxes.frustumCulled = false;
     this.orientationAxes.visible = false;
     this.orientationAxes.name = 'orientation frames';
-    this.ellipsoid = new Mesh(this.unitSphere, mat(theme.ellipsoid, { transparent: true, opacity: 0.28 }));
+    this.ellipsoid = new Mesh(
+      this.unitSphere,
+      mat(theme.ellipsoid, { transparent: true, opacity: 0.28 }),
+    );
     this.ellipsoid.name = 'manipulability ellipsoid';
-    const outlineMat = new LineMaterial({ color: theme.ellipsoid, linewidth: ELLIPSE_OUTLINE_PX * theme.thickness });
+    const outlineMat = new LineMaterial({
+      color: theme.ellipsoid,
+      linewidth: ELLIPSE_OUTLINE_PX * theme.thickness,
+    });
     this.materials.push(outlineMat);
     // the principal ellipses as one fat line (one draw call): a planar chain's ellipse is the
     // loop in the plane (local x, y: u₁, u₂; the others would be edge-on), a spatial chain's all three
@@ -228,7 +276,10 @@ export class ArmView {
     this.lineGeometries.push(outlineGeometry);
     // (LineSegments2 for its resolution uniform and LineMaterial's shader; the geometry is our
     // non-instanced one, which carries the attributes that shader reads: see fatSegments.ts)
-    this.ellipsoidOutline = new LineSegments2(outlineGeometry as unknown as LineSegmentsGeometry, outlineMat);
+    this.ellipsoidOutline = new LineSegments2(
+      outlineGeometry as unknown as LineSegmentsGeometry,
+      outlineMat,
+    );
     this.ellipsoidOutline.name = 'ellipsoid outline';
     this.ellipsoidOutline.frustumCulled = false;
     this.ellipsoid.add(this.ellipsoidOutline);
@@ -237,9 +288,14 @@ export class ArmView {
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
     this.trailPositions = new Float32Array(3 * TRAIL_LENGTH);
-    const tg = this.trailGeometry = new FatSegmentsGeometry(TRAIL_LENGTH - 1);
+    const tg = (this.trailGeometry = new FatSegmentsGeometry(TRAIL_LENGTH - 1));
     this.lineGeometries.push(tg);
-    const trailMat = new LineMaterial({ color: theme.effector, linewidth: TRAIL_WIDTH_PX * theme.thickness, transparent: true, opacity: 0.85 });
+    const trailMat = new LineMaterial({
+      color: theme.effector,
+      linewidth: TRAIL_WIDTH_PX * theme.thickness,
+      transparent: true,
+      opacity: 0.85,
+    });
     this.materials.push(trailMat);
     this.trail = new LineSegments2(tg as unknown as LineSegmentsGeometry, trailMat);
     this.trail.name = 'trail';
@@ -265,14 +321,22 @@ export class ArmView {
 
   /** Pose the meshes from frames (16·(n+1) numbers: T_1 … T_n and the end frame). */
   update(frames: Float64Array): void {
-    const n = this.chain.n, axes = this.chain.axes;
+    const n = this.chain.n,
+      axes = this.chain.axes;
     for (let j = 0; j < n; j++) {
       const o = 16 * j;
       _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       jointAxis(_d, frames, axes, j);
       const big = j === this.highlighted ? 1.35 : 1;
       _q.setFromUnitVectors(UP, _d);
-      this.joints.setMatrixAt(j, _m.compose(_a, _q, _s.set(this.jointRadius * big, this.jointLength * big, this.jointRadius * big)));
+      this.joints.setMatrixAt(
+        j,
+        _m.compose(
+          _a,
+          _q,
+          _s.set(this.jointRadius * big, this.jointLength * big, this.jointRadius * big),
+        ),
+      );
       // the link from P_j to P_{j+1} (or to E): a unit cylinder stretched between them
       const next = 16 * (j + 1);
       _b.set(frames[next + 12], frames[next + 13], frames[next + 14]);
@@ -281,13 +345,19 @@ export class ArmView {
       if (len > 1e-9) _q.setFromUnitVectors(UP, _d.multiplyScalar(1 / len));
       if (this.dashes === 1) {
         _b.add(_a).multiplyScalar(0.5);
-        this.links.setMatrixAt(j, _m.compose(_b, _q, _s.set(this.linkR, len > 1e-9 ? len : 0, this.linkR)));
+        this.links.setMatrixAt(
+          j,
+          _m.compose(_b, _q, _s.set(this.linkR, len > 1e-9 ? len : 0, this.linkR)),
+        );
       } else {
         // _d is the unit direction (or stale when len ≈ 0: the dashes then have no length)
         const dash = len > 1e-9 ? dashLength(this.dashes) * len : 0;
         for (let k = 0; k < this.dashes; k++) {
           _b.copy(_a).addScaledVector(_d, dashCentre(k, this.dashes) * len);
-          this.links.setMatrixAt(j * this.dashes + k, _m.compose(_b, _q, _s.set(this.linkR, dash, this.linkR)));
+          this.links.setMatrixAt(
+            j * this.dashes + k,
+            _m.compose(_b, _q, _s.set(this.linkR, dash, this.linkR)),
+          );
         }
       }
     }
@@ -299,14 +369,21 @@ export class ArmView {
 
   /** Show the task-space step dX of a record as an arrow at E (its linear part, in world). */
   showStep(rec: IterationRecord | null): void {
-    if (!rec || rec.dThetaNorm === 0 && rec.status !== 'running') { this.dxArrow.visible = false; return; }
+    if (!rec || (rec.dThetaNorm === 0 && rec.status !== 'running')) {
+      this.dxArrow.visible = false;
+      return;
+    }
     const pl = this.chain.planar;
     if (pl) {
-      const a = rec.dX[0], b = rec.dX[1];
+      const a = rec.dX[0],
+        b = rec.dX[1];
       _d.set(a * pl.e1[0] + b * pl.e2[0], a * pl.e1[1] + b * pl.e2[1], a * pl.e1[2] + b * pl.e2[2]);
     } else _d.set(rec.dX[0], rec.dX[1], rec.dX[2]);
     const len = _d.length();
-    if (!(len > 1e-9)) { this.dxArrow.visible = false; return; }
+    if (!(len > 1e-9)) {
+      this.dxArrow.visible = false;
+      return;
+    }
     // drawn at E as it is now (after the step), so that it stays on the arm
     this.dxArrow.position.copy(this.effector.position);
     this.dxArrow.setDirection(_d.multiplyScalar(1 / len));
@@ -324,24 +401,33 @@ export class ArmView {
     for (let j = 0; j < n; j++) {
       const arc = this.arcs[j];
       const dq = rec ? rec.dTheta[j] : 0;
-      if (!rec || this.chain.types[j] !== 0 || Math.abs(dq) < 1e-6) { arc.visible = false; continue; }
+      if (!rec || this.chain.types[j] !== 0 || Math.abs(dq) < 1e-6) {
+        arc.visible = false;
+        continue;
+      }
       const o = 16 * j;
       const u = jointAxis(_a, frames, this.chain.axes, j);
       // start direction: toward the next joint, made perpendicular to u
       const next = 16 * (j + 1);
-      const start = _b.set(frames[next + 12] - frames[o + 12], frames[next + 13] - frames[o + 13], frames[next + 14] - frames[o + 14]);
+      const start = _b.set(
+        frames[next + 12] - frames[o + 12],
+        frames[next + 13] - frames[o + 13],
+        frames[next + 14] - frames[o + 14],
+      );
       start.addScaledVector(u, -start.dot(u));
       if (start.lengthSq() < 1e-12) start.set(1, 0, 0).addScaledVector(u, -u.x);
       if (start.lengthSq() < 1e-12) start.set(0, 1, 0).addScaledVector(u, -u.y);
       start.normalize();
       const radius = this.r * 6;
       const sweep = Math.max(-2 * Math.PI, Math.min(2 * Math.PI, dq));
-      const pos = (arc.geometry.getAttribute('position') as BufferAttribute);
+      const pos = arc.geometry.getAttribute('position') as BufferAttribute;
       const arr = pos.array as Float32Array;
       for (let k = 0; k <= ARC_SEGMENTS; k++) {
         _q.setFromAxisAngle(u, (sweep * k) / ARC_SEGMENTS);
         _d.copy(start).applyQuaternion(_q).multiplyScalar(radius);
-        arr[3 * k] = frames[o + 12] + _d.x; arr[3 * k + 1] = frames[o + 13] + _d.y; arr[3 * k + 2] = frames[o + 14] + _d.z;
+        arr[3 * k] = frames[o + 12] + _d.x;
+        arr[3 * k + 1] = frames[o + 13] + _d.y;
+        arr[3 * k + 2] = frames[o + 14] + _d.z;
       }
       pos.needsUpdate = true;
       arc.visible = true;
@@ -354,15 +440,28 @@ export class ArmView {
    * directions of a null space (or rounding error), not a direction of the arm.
    */
   showSingularDirections(rec: IterationRecord | null, scale: number): void {
-    const pl = this.chain.planar, linearRows = pl ? 2 : 3;
+    const pl = this.chain.planar,
+      linearRows = pl ? 2 : 3;
     for (let i = 0; i < this.singularArrows.length; i++) {
       const a = this.singularArrows[i];
-      if (!rec || rec.m !== linearRows || i >= rec.sigma.length) { a.visible = false; continue; }
-      if (!(rec.sigma[i] > DEFAULT_RANK_RCOND * rec.sigma[0])) { a.visible = false; continue; }
-      const k = rec.sigma.length, U = rec.U;
+      if (!rec || rec.m !== linearRows || i >= rec.sigma.length) {
+        a.visible = false;
+        continue;
+      }
+      if (!(rec.sigma[i] > DEFAULT_RANK_RCOND * rec.sigma[0])) {
+        a.visible = false;
+        continue;
+      }
+      const k = rec.sigma.length,
+        U = rec.U;
       if (pl) {
-        const u1 = U[i], u2 = U[k + i];
-        _d.set(u1 * pl.e1[0] + u2 * pl.e2[0], u1 * pl.e1[1] + u2 * pl.e2[1], u1 * pl.e1[2] + u2 * pl.e2[2]);
+        const u1 = U[i],
+          u2 = U[k + i];
+        _d.set(
+          u1 * pl.e1[0] + u2 * pl.e2[0],
+          u1 * pl.e1[1] + u2 * pl.e2[1],
+          u1 * pl.e1[2] + u2 * pl.e2[2],
+        );
       } else _d.set(U[i], U[k + i], U[2 * k + i]);
       const len = Math.max(rec.sigma[i] * scale, 1e-6);
       a.position.copy(this.effector.position);
@@ -375,17 +474,29 @@ export class ArmView {
 
   /** Add the current end-effector position to the trail. */
   pushTrail(): void {
-    const p = this.effector.position, t = this.trailPositions;
+    const p = this.effector.position,
+      t = this.trailPositions;
     if (this.trailCount > 0) {
       const o = 3 * (this.trailCount - 1);
-      if (Math.abs(t[o] - p.x) + Math.abs(t[o + 1] - p.y) + Math.abs(t[o + 2] - p.z) < 1e-4 * this.chain.scale) return;
+      if (
+        Math.abs(t[o] - p.x) + Math.abs(t[o + 1] - p.y) + Math.abs(t[o + 2] - p.z) <
+        1e-4 * this.chain.scale
+      )
+        return;
     }
     const g = this.trailGeometry;
-    if (this.trailCount === TRAIL_LENGTH) { t.copyWithin(0, 3); g.shift(); this.trailCount--; }
+    if (this.trailCount === TRAIL_LENGTH) {
+      t.copyWithin(0, 3);
+      g.shift();
+      this.trailCount--;
+    }
     const o = 3 * this.trailCount++;
-    t[o] = p.x; t[o + 1] = p.y; t[o + 2] = p.z;
+    t[o] = p.x;
+    t[o + 1] = p.y;
+    t[o + 2] = p.z;
     // segment (previous point → this one), written in place
-    if (this.trailCount >= 2) g.setSegment(this.trailCount - 2, t[o - 3], t[o - 2], t[o - 1], p.x, p.y, p.z);
+    if (this.trailCount >= 2)
+      g.setSegment(this.trailCount - 2, t[o - 3], t[o - 2], t[o - 1], p.x, p.y, p.z);
     g.setCount(this.trailCount - 1);
     g.changed();
   }
@@ -411,14 +522,19 @@ export class ArmView {
   showOrientation(q: ArrayLike<number> | null, frames: Float64Array): void {
     const on = q !== null;
     this.orientationAxes.visible = on;
-    if (!on) { this.goal.quaternion.identity(); return; }
+    if (!on) {
+      this.goal.quaternion.identity();
+      return;
+    }
     this.goal.quaternion.set(q[0], q[1], q[2], q[3]);
-    const L = ORIENTATION_AXES * this.chain.scale, o = 16 * this.chain.n;
+    const L = ORIENTATION_AXES * this.chain.scale,
+      o = 16 * this.chain.n;
     // the goal's frame: the columns of R(q); E's frame: the columns of its 4×4
     _m.makeRotationFromQuaternion(this.goal.quaternion);
     for (let f = 0; f < 2; f++) {
       const r = (f === 0 ? ORIENTATION_AXIS_RADIUS_GOAL : ORIENTATION_AXIS_RADIUS_EFFECTOR) * L;
-      if (f === 0) _a.copy(this.goal.position); else _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
+      if (f === 0) _a.copy(this.goal.position);
+      else _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       for (let k = 0; k < 3; k++) {
         if (f === 0) _d.set(_m.elements[4 * k], _m.elements[4 * k + 1], _m.elements[4 * k + 2]);
         else _d.set(frames[o + 4 * k], frames[o + 4 * k + 1], frames[o + 4 * k + 2]).normalize();
@@ -435,17 +551,26 @@ export class ArmView {
    */
   updateEllipsoid(rec: IterationRecord, scale: number): void {
     const pl = this.chain.planar;
-    const k = rec.sigma.length, U = rec.U;
+    const k = rec.sigma.length,
+      U = rec.U;
     const linearRows = pl ? 2 : 3;
     // (with an orientation goal J also has angular rows, and u_i mix both: no ellipsoid then)
-    if (rec.m !== linearRows) { this.ellipsoid.visible = false; return; }
+    if (rec.m !== linearRows) {
+      this.ellipsoid.visible = false;
+      return;
+    }
     // axes in world (the scratch _axes), lengths in _lens; no allocation per frame
     let count = 0;
     // singular directions among the linear rows: for the position-only task every u_i is one
     for (let i = 0; i < Math.min(k, linearRows); i++) {
       if (pl) {
-        const u1 = U[0 * k + i], u2 = U[1 * k + i];
-        _axes[count].set(u1 * pl.e1[0] + u2 * pl.e2[0], u1 * pl.e1[1] + u2 * pl.e2[1], u1 * pl.e1[2] + u2 * pl.e2[2]);
+        const u1 = U[0 * k + i],
+          u2 = U[1 * k + i];
+        _axes[count].set(
+          u1 * pl.e1[0] + u2 * pl.e2[0],
+          u1 * pl.e1[1] + u2 * pl.e2[1],
+          u1 * pl.e1[2] + u2 * pl.e2[2],
+        );
       } else _axes[count].set(U[0 * k + i], U[1 * k + i], U[2 * k + i]);
       _lens[count++] = rec.sigma[i] * scale;
     }
@@ -454,8 +579,16 @@ export class ArmView {
       _lens[count++] = this.r * 0.5;
     }
     // fewer directions than 3 (a chain with fewer joints than task rows): complete the basis
-    if (count === 1) { _axes[1].set(0, 0, 1).cross(_axes[0]); if (_axes[1].lengthSq() < 1e-12) _axes[1].set(1, 0, 0).cross(_axes[0]); _axes[1].normalize(); _lens[count++] = this.r * 0.5; }
-    if (count === 2) { _axes[2].crossVectors(_axes[0], _axes[1]).normalize(); _lens[count++] = this.r * 0.5; }
+    if (count === 1) {
+      _axes[1].set(0, 0, 1).cross(_axes[0]);
+      if (_axes[1].lengthSq() < 1e-12) _axes[1].set(1, 0, 0).cross(_axes[0]);
+      _axes[1].normalize();
+      _lens[count++] = this.r * 0.5;
+    }
+    if (count === 2) {
+      _axes[2].crossVectors(_axes[0], _axes[1]).normalize();
+      _lens[count++] = this.r * 0.5;
+    }
     // right-handed basis for a rotation matrix
     if (_d.crossVectors(_axes[0], _axes[1]).dot(_axes[2]) < 0) _axes[2].negate();
     _m.makeBasis(_axes[0], _axes[1], _axes[2]);
@@ -463,7 +596,11 @@ export class ArmView {
     this.ellipsoid.quaternion.copy(_q);
     const lens = _lens;
     const floor = this.r * 0.3; // a collapsed axis stays visible as a thin disc
-    this.ellipsoid.scale.set(Math.max(lens[0], floor), Math.max(lens[1], floor), Math.max(lens[2], floor));
+    this.ellipsoid.scale.set(
+      Math.max(lens[0], floor),
+      Math.max(lens[1], floor),
+      Math.max(lens[2], floor),
+    );
     this.ellipsoid.position.copy(this.effector.position);
     this.ellipsoid.visible = true;
   }
@@ -490,7 +627,10 @@ export class ArmView {
     this.joints.dispose();
     this.links.dispose();
     this.dxArrow.dispose();
-    for (const a of this.arcs) { a.geometry.dispose(); (a.material as LineBasicMaterial).dispose(); }
+    for (const a of this.arcs) {
+      a.geometry.dispose();
+      (a.material as LineBasicMaterial).dispose();
+    }
     for (const a of this.singularArrows) a.dispose();
   }
 }

@@ -4,7 +4,15 @@
  * position at the tail, setDirection(unit), setLength(length, headLength, headWidth).
  * The geometries are shared by every arrow; each arrow has its own material.
  */
-import { ConeGeometry, CylinderGeometry, Group, Mesh, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
+import {
+  ConeGeometry,
+  CylinderGeometry,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  Quaternion,
+  Vector3,
+} from 'three';
 
 const _up = /*@__PURE__*/ new Vector3(0, 1, 0);
 const _q = /*@__PURE__*/ new Quaternion();
@@ -18,7 +26,10 @@ export class FatArrow extends Group {
   private readonly material: MeshBasicMaterial;
 
   /** @param radius shaft radius (world units) */
-  constructor(color: number, private readonly radius: number) {
+  constructor(
+    color: number,
+    private readonly radius: number,
+  ) {
     super();
     this.material = new MeshBasicMaterial({ color });
     this.shaft = new Mesh(SHAFT, this.material);
@@ -36,7 +47,11 @@ export class FatArrow extends Group {
   setLength(length: number, headLength = 0.2 * length, headWidth = 0.2 * headLength): this {
     const h = Math.min(headLength, length);
     this.shaft.scale.set(this.radius, Math.max(length - h, 1e-9), this.radius);
-    this.head.scale.set(Math.max(headWidth / 2, 1.6 * this.radius), h, Math.max(headWidth / 2, 1.6 * this.radius));
+    this.head.scale.set(
+      Math.max(headWidth / 2, 1.6 * this.radius),
+      h,
+      Math.max(headWidth / 2, 1.6 * this.radius),
+    );
     this.head.position.y = length - h;
     return this;
   }

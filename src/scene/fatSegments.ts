@@ -15,7 +15,8 @@ const CORNERS = [-1, 2, 0, 1, 2, 0, -1, 1, 0, 1, 1, 0, -1, 0, 0, 1, 0, 0, -1, -1
 const UVS = [-1, 2, 1, 2, -1, 1, 1, 1, -1, -1, 1, -1, -1, -2, 1, -2];
 const INDEX = [0, 2, 1, 2, 3, 1, 2, 4, 3, 4, 5, 3, 4, 6, 5, 6, 7, 5];
 /** Vertices and indices per segment. */
-const V = 8, I = INDEX.length;
+const V = 8,
+  I = INDEX.length;
 
 export class FatSegmentsGeometry extends BufferGeometry {
   private readonly starts: Float32Array;
@@ -27,7 +28,8 @@ export class FatSegmentsGeometry extends BufferGeometry {
   /** Room for `capacity` segments; none is drawn until setCount(). */
   constructor(readonly capacity: number) {
     super();
-    const positions = new Float32Array(3 * V * capacity), uvs = new Float32Array(2 * V * capacity);
+    const positions = new Float32Array(3 * V * capacity),
+      uvs = new Float32Array(2 * V * capacity);
     const index = new (capacity * V > 65535 ? Uint32Array : Uint16Array)(I * capacity);
     for (let s = 0; s < capacity; s++) {
       positions.set(CORNERS, 3 * V * s);
@@ -47,14 +49,29 @@ export class FatSegmentsGeometry extends BufferGeometry {
   }
 
   /** Segments drawn. */
-  get count(): number { return this.drawn; }
+  get count(): number {
+    return this.drawn;
+  }
 
   /** Segment `i` from a to b (call changed() after the last). */
-  setSegment(i: number, ax: number, ay: number, az: number, bx: number, by: number, bz: number): void {
-    const s = this.starts, e = this.ends;
+  setSegment(
+    i: number,
+    ax: number,
+    ay: number,
+    az: number,
+    bx: number,
+    by: number,
+    bz: number,
+  ): void {
+    const s = this.starts,
+      e = this.ends;
     for (let v = 0, o = 3 * V * i; v < V; v++, o += 3) {
-      s[o] = ax; s[o + 1] = ay; s[o + 2] = az;
-      e[o] = bx; e[o + 1] = by; e[o + 2] = bz;
+      s[o] = ax;
+      s[o + 1] = ay;
+      s[o + 2] = az;
+      e[o] = bx;
+      e[o + 1] = by;
+      e[o + 2] = bz;
     }
   }
 
@@ -63,7 +80,15 @@ export class FatSegmentsGeometry extends BufferGeometry {
     const n = Math.min(this.capacity, Math.floor(pairs.length / 6));
     for (let i = 0; i < n; i++) {
       const o = 6 * i;
-      this.setSegment(i, pairs[o], pairs[o + 1], pairs[o + 2], pairs[o + 3], pairs[o + 4], pairs[o + 5]);
+      this.setSegment(
+        i,
+        pairs[o],
+        pairs[o + 1],
+        pairs[o + 2],
+        pairs[o + 3],
+        pairs[o + 4],
+        pairs[o + 5],
+      );
     }
     this.setCount(n);
     this.changed();

@@ -44,14 +44,19 @@ export class GoalDrag {
     return this.dragging >= 0;
   }
 
-  private rayAt(e: PointerEvent): void { this.o.stage.rayAt(_ray, e.clientX, e.clientY); }
+  private rayAt(e: PointerEvent): void {
+    this.o.stage.rayAt(_ray, e.clientX, e.clientY);
+  }
 
   /** The drag plane: the chain's plane, or the plane through the goal facing the camera. */
   private dragPlane(): Plane {
     const pl = this.o.planar;
     if (pl) {
       _n.set(pl.normal[0], pl.normal[1], pl.normal[2]);
-      return _plane.setFromNormalAndCoplanarPoint(_n, _hit.set(pl.origin[0], pl.origin[1], pl.origin[2]));
+      return _plane.setFromNormalAndCoplanarPoint(
+        _n,
+        _hit.set(pl.origin[0], pl.origin[1], pl.origin[2]),
+      );
     }
     this.o.stage.camera.getWorldDirection(_n);
     return _plane.setFromNormalAndCoplanarPoint(_n, this.o.goal.position);
@@ -96,7 +101,9 @@ export class GoalDrag {
   key(e: KeyboardEvent): boolean {
     const step = (e.shiftKey ? 0.1 : 0.02) * this.o.scale;
     const cam = this.o.stage.camera;
-    const right = new Vector3(), up = new Vector3(), fwd = new Vector3();
+    const right = new Vector3(),
+      up = new Vector3(),
+      fwd = new Vector3();
     cam.getWorldDirection(fwd);
     right.crossVectors(fwd, cam.up).normalize();
     up.crossVectors(right, fwd).normalize();
@@ -110,13 +117,28 @@ export class GoalDrag {
     }
     const d = new Vector3();
     switch (e.key) {
-      case 'ArrowLeft': d.copy(right).multiplyScalar(-step); break;
-      case 'ArrowRight': d.copy(right).multiplyScalar(step); break;
-      case 'ArrowUp': d.copy(up).multiplyScalar(step); break;
-      case 'ArrowDown': d.copy(up).multiplyScalar(-step); break;
-      case 'PageUp': if (pl) return false; d.copy(fwd).multiplyScalar(-step); break;
-      case 'PageDown': if (pl) return false; d.copy(fwd).multiplyScalar(step); break;
-      default: return false;
+      case 'ArrowLeft':
+        d.copy(right).multiplyScalar(-step);
+        break;
+      case 'ArrowRight':
+        d.copy(right).multiplyScalar(step);
+        break;
+      case 'ArrowUp':
+        d.copy(up).multiplyScalar(step);
+        break;
+      case 'ArrowDown':
+        d.copy(up).multiplyScalar(-step);
+        break;
+      case 'PageUp':
+        if (pl) return false;
+        d.copy(fwd).multiplyScalar(-step);
+        break;
+      case 'PageDown':
+        if (pl) return false;
+        d.copy(fwd).multiplyScalar(step);
+        break;
+      default:
+        return false;
     }
     this.o.onMove(d.add(this.o.goal.position));
     return true;

@@ -4,7 +4,16 @@
  * velocity E gets from a unit speed of joint j). They read the frames and the solver's 6×n
  * Jacobian; they compute nothing of their own.
  */
-import { Color, CylinderGeometry, Group, InstancedMesh, Matrix4, MeshBasicMaterial, Quaternion, Vector3 } from 'three';
+import {
+  Color,
+  CylinderGeometry,
+  Group,
+  InstancedMesh,
+  Matrix4,
+  MeshBasicMaterial,
+  Quaternion,
+  Vector3,
+} from 'three';
 import { FatArrow } from './fatArrow.ts';
 import type { Chain } from '../solver/chain.ts';
 import { LESSON_COLORS } from '../theme/palette.ts';
@@ -24,18 +33,30 @@ export class FrameAxes {
   readonly object: InstancedMesh;
   private readonly geometry = new CylinderGeometry(1, 1, 1, 8).translate(0, 0.5, 0);
 
-  constructor(private readonly chain: Chain, private readonly length: number, private readonly radius = 0.05 * length) {
+  constructor(
+    private readonly chain: Chain,
+    private readonly length: number,
+    private readonly radius = 0.05 * length,
+  ) {
     const n = chain.n;
-    this.object = new InstancedMesh(this.geometry, new MeshBasicMaterial({ depthTest: false, transparent: true }), 3 * n);
-    const colors = [LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ].map((c) => new Color(c));
-    for (let j = 0; j < n; j++) for (let a = 0; a < 3; a++) this.object.setColorAt(3 * j + a, colors[a]);
+    this.object = new InstancedMesh(
+      this.geometry,
+      new MeshBasicMaterial({ depthTest: false, transparent: true }),
+      3 * n,
+    );
+    const colors = [LESSON_COLORS.axisX, LESSON_COLORS.axisY, LESSON_COLORS.axisZ].map(
+      (c) => new Color(c),
+    );
+    for (let j = 0; j < n; j++)
+      for (let a = 0; a < 3; a++) this.object.setColorAt(3 * j + a, colors[a]);
     this.object.renderOrder = 2;
     this.object.frustumCulled = false;
     this.object.name = 'local frames';
   }
 
   update(frames: Float64Array): void {
-    const L = this.length, r = this.radius;
+    const L = this.length,
+      r = this.radius;
     for (let j = 0; j < this.chain.n; j++) {
       const o = 16 * j;
       _o.set(frames[o + 12], frames[o + 13], frames[o + 14]);
@@ -63,19 +84,26 @@ export class ColumnArrows {
   private readonly u: FatArrow[] = [];
   private readonly v: FatArrow[] = [];
 
-  constructor(private readonly chain: Chain, private readonly scale: number) {
+  constructor(
+    private readonly chain: Chain,
+    private readonly scale: number,
+  ) {
     for (let j = 0; j < chain.n; j++) {
       const u = new FatArrow(LESSON_COLORS.u, 0.011 * scale);
       const v = new FatArrow(LESSON_COLORS.v, 0.011 * scale);
-      u.name = `u${j + 1}`; v.name = `v${j + 1}`;
-      this.u.push(u); this.v.push(v);
+      u.name = `u${j + 1}`;
+      v.name = `v${j + 1}`;
+      this.u.push(u);
+      this.v.push(v);
       this.object.add(u, v);
     }
     this.object.name = 'Jacobian columns';
   }
 
   update(frames: Float64Array, J6: Float64Array): void {
-    const n = this.chain.n, s = this.scale, e = 16 * n;
+    const n = this.chain.n,
+      s = this.scale,
+      e = 16 * n;
     for (let j = 0; j < n; j++) {
       const o = 16 * j;
       // u_j = T_j z_j, drawn at P_j with a fixed length (it is a unit vector)
@@ -83,13 +111,21 @@ export class ColumnArrows {
       this.place(this.u[j], _o.set(frames[o + 12], frames[o + 13], frames[o + 14]), _d, 0.18 * s);
       // v_j = u_j × (P_n − P_j), drawn at E with its true length (× 0.5 to fit)
       _d.set(J6[j], J6[n + j], J6[2 * n + j]);
-      this.place(this.v[j], _o.set(frames[e + 12], frames[e + 13], frames[e + 14]), _d, 0.5 * _d.length());
+      this.place(
+        this.v[j],
+        _o.set(frames[e + 12], frames[e + 13], frames[e + 14]),
+        _d,
+        0.5 * _d.length(),
+      );
     }
   }
 
   private place(a: FatArrow, at: Vector3, dir: Vector3, len: number): void {
     const l = dir.length();
-    if (!(l > 1e-9) || !(len > 1e-6)) { a.visible = false; return; }
+    if (!(l > 1e-9) || !(len > 1e-6)) {
+      a.visible = false;
+      return;
+    }
     a.visible = true;
     a.position.copy(at);
     a.setDirection(dir.multiplyScalar(1 / l));

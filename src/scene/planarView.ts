@@ -5,8 +5,19 @@
  * come from the page (round numbers are a presentation matter); the labels are the page's DOM.
  */
 import {
-  BufferGeometry, CircleGeometry, DoubleSide, Float32BufferAttribute, Group, LineBasicMaterial, LineLoop, LineSegments,
-  Mesh, MeshBasicMaterial, Quaternion, RingGeometry, Vector3,
+  BufferGeometry,
+  CircleGeometry,
+  DoubleSide,
+  Float32BufferAttribute,
+  Group,
+  LineBasicMaterial,
+  LineLoop,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  Quaternion,
+  RingGeometry,
+  Vector3,
 } from 'three';
 import type { Chain } from '../solver/chain.ts';
 import { reachBounds } from '../solver/task.ts';
@@ -42,8 +53,10 @@ export interface PlanarFrame {
 
 /** The name of a unit vector that is a world axis, else `fallback`. */
 function axisName(v: Vector3, fallback: string): string {
-  const names = ['x', 'y', 'z'], c = [v.x, v.y, v.z];
-  for (let i = 0; i < 3; i++) if (Math.abs(Math.abs(c[i]) - 1) < 1e-9) return c[i] > 0 ? names[i] : `−${names[i]}`;
+  const names = ['x', 'y', 'z'],
+    c = [v.x, v.y, v.z];
+  for (let i = 0; i < 3; i++)
+    if (Math.abs(Math.abs(c[i]) - 1) < 1e-9) return c[i] > 0 ? names[i] : `−${names[i]}`;
   return fallback;
 }
 
@@ -52,15 +65,24 @@ export function planarFrame(chain: Chain): PlanarFrame | null {
   const pl = chain.planar;
   if (!pl) return null;
   const b = reachBounds(chain);
-  const normal = new Vector3(...pl.normal), right = new Vector3(...pl.e1), up = new Vector3(...pl.e2);
+  const normal = new Vector3(...pl.normal),
+    right = new Vector3(...pl.e1),
+    up = new Vector3(...pl.e2);
   const origin = new Vector3(...pl.origin);
   // P₁ projected into the plane (it lies in it for a planar chain; rounding aside)
   const a = new Vector3(...b.anchor);
   const center = a.clone().addScaledVector(normal, -a.clone().sub(origin).dot(normal));
   const outer = Number.isFinite(b.outer) ? b.outer : 1.2 * chain.scale;
   return {
-    center, normal, right, up, origin, names: [axisName(right, 'e₁'), axisName(up, 'e₂')],
-    halfHeight: VIEW_MARGIN * Math.max(outer, 1e-9), inner: b.inner, outer,
+    center,
+    normal,
+    right,
+    up,
+    origin,
+    names: [axisName(right, 'e₁'), axisName(up, 'e₂')],
+    halfHeight: VIEW_MARGIN * Math.max(outer, 1e-9),
+    inner: b.inner,
+    outer,
   };
 }
 
@@ -71,8 +93,17 @@ export class WorkspaceRegion {
 
   constructor(f: PlanarFrame, theme: Theme) {
     const color = theme.workspace ?? theme.link;
-    const fill = f.inner > 0 ? new RingGeometry(f.inner, f.outer, CIRCLE_SEGMENTS, 1) : new CircleGeometry(f.outer, CIRCLE_SEGMENTS);
-    const fillMat = new MeshBasicMaterial({ color, transparent: true, opacity: WORKSPACE_OPACITY, depthWrite: false, side: DoubleSide });
+    const fill =
+      f.inner > 0
+        ? new RingGeometry(f.inner, f.outer, CIRCLE_SEGMENTS, 1)
+        : new CircleGeometry(f.outer, CIRCLE_SEGMENTS);
+    const fillMat = new MeshBasicMaterial({
+      color,
+      transparent: true,
+      opacity: WORKSPACE_OPACITY,
+      depthWrite: false,
+      side: DoubleSide,
+    });
     const disc = new Mesh(fill, fillMat);
     disc.renderOrder = -1;
     this.object.add(disc);
@@ -106,13 +137,21 @@ export class WorkspaceRegion {
 export class PlanarAxes {
   readonly object: LineSegments;
 
-  constructor(f: PlanarFrame, ticksRight: readonly number[], ticksUp: readonly number[], theme: Theme) {
+  constructor(
+    f: PlanarFrame,
+    ticksRight: readonly number[],
+    ticksUp: readonly number[],
+    theme: Theme,
+  ) {
     const pts: number[] = [];
     const push = (v: Vector3) => pts.push(v.x, v.y, v.z);
     const w = 2 * f.halfHeight * 4; // longer than any view is wide
     const tick = 0.012 * f.halfHeight;
     const p = new Vector3();
-    for (const [axis, other, ticks] of [[f.right, f.up, ticksRight], [f.up, f.right, ticksUp]] as const) {
+    for (const [axis, other, ticks] of [
+      [f.right, f.up, ticksRight],
+      [f.up, f.right, ticksUp],
+    ] as const) {
       push(p.copy(f.origin).addScaledVector(axis, -w));
       push(p.copy(f.origin).addScaledVector(axis, w));
       for (const t of ticks) {

@@ -5,7 +5,16 @@
  * orbit, so that the reach circle and the axes' ticks read as they would on the blackboard).
  */
 import {
-  AmbientLight, Color, DirectionalLight, GridHelper, OrthographicCamera, PerspectiveCamera, Scene, Vector2, Vector3, WebGLRenderer,
+  AmbientLight,
+  Color,
+  DirectionalLight,
+  GridHelper,
+  OrthographicCamera,
+  PerspectiveCamera,
+  Scene,
+  Vector2,
+  Vector3,
+  WebGLRenderer,
   type Raycaster,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -17,7 +26,9 @@ const _ndc = /*@__PURE__*/ new Vector2();
 
 export class WebGLUnavailableError extends Error {
   constructor(cause?: unknown) {
-    super('This page needs WebGL, and the browser could not create a WebGL context. Try another browser, or enable hardware acceleration in its settings.');
+    super(
+      'This page needs WebGL, and the browser could not create a WebGL context. Try another browser, or enable hardware acceleration in its settings.',
+    );
     this.name = 'WebGLUnavailableError';
     if (cause !== undefined) (this as { cause?: unknown }).cause = cause;
   }
@@ -49,16 +60,28 @@ export class Stage {
    * `gridExtent`: the floor grid's side, × `scale`, in cells of 0.2 × scale (a lesson's planar
    * figure, face on across a wide canvas, needs more of it than the tilted view does).
    */
-  constructor(readonly container: HTMLElement, theme: Theme, scale: number, events: StageEvents = {}, gridExtent = 4) {
+  constructor(
+    readonly container: HTMLElement,
+    theme: Theme,
+    scale: number,
+    events: StageEvents = {},
+    gridExtent = 4,
+  ) {
     try {
-      this.renderer = new WebGLRenderer({ antialias: this.antialias, preserveDrawingBuffer: false });
+      this.renderer = new WebGLRenderer({
+        antialias: this.antialias,
+        preserveDrawingBuffer: false,
+      });
     } catch (e) {
       throw new WebGLUnavailableError(e);
     }
     const canvas = this.renderer.domElement;
     canvas.tabIndex = 0;
     canvas.setAttribute('role', 'application');
-    canvas.setAttribute('aria-label', 'The kinematic chain and its goal. Arrow keys and Page Up/Down move the goal; press ? for all keys.');
+    canvas.setAttribute(
+      'aria-label',
+      'The kinematic chain and its goal. Arrow keys and Page Up/Down move the goal; press ? for all keys.',
+    );
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     container.appendChild(canvas);
 
@@ -67,7 +90,12 @@ export class Stage {
     const sun = new DirectionalLight(0xffffff, 1.6);
     sun.position.set(2, 3, 4);
     this.scene.add(sun);
-    this.grid = new GridHelper(gridExtent * scale, Math.round(5 * gridExtent), theme.grid, theme.grid);
+    this.grid = new GridHelper(
+      gridExtent * scale,
+      Math.round(5 * gridExtent),
+      theme.grid,
+      theme.grid,
+    );
     this.grid.rotation.x = Math.PI / 2; // the xy-plane: z is up, as in the lecture's frames
     this.scene.add(this.grid);
 
@@ -98,7 +126,11 @@ export class Stage {
     this.controls.enabled = true;
     const cam = this.perspective;
     this.controls.target.copy(target);
-    cam.position.copy(direction).normalize().multiplyScalar(distance * scale).add(target);
+    cam.position
+      .copy(direction)
+      .normalize()
+      .multiplyScalar(distance * scale)
+      .add(target);
     cam.near = scale / 100;
     cam.far = scale * 100;
     cam.updateProjectionMatrix();
@@ -116,7 +148,11 @@ export class Stage {
     this.controls.enabled = false;
     this.orthoHalfHeight = halfHeight;
     cam.up.copy(up);
-    cam.position.copy(normal).normalize().multiplyScalar(10 * halfHeight).add(center);
+    cam.position
+      .copy(normal)
+      .normalize()
+      .multiplyScalar(10 * halfHeight)
+      .add(center);
     cam.near = halfHeight / 100;
     cam.far = 100 * halfHeight;
     cam.zoom = 1;
@@ -132,9 +168,15 @@ export class Stage {
   private updateOrthographic(): void {
     // the square ±halfHeight always fits: on a canvas taller than wide (a phone) the width is
     // what bounds it
-    const aspect = this.perspective.aspect, fit = aspect < 1 ? this.orthoHalfHeight / aspect : this.orthoHalfHeight;
-    const cam = this.orthographic, h = fit, w = h * aspect;
-    cam.left = -w; cam.right = w; cam.top = h; cam.bottom = -h;
+    const aspect = this.perspective.aspect,
+      fit = aspect < 1 ? this.orthoHalfHeight / aspect : this.orthoHalfHeight;
+    const cam = this.orthographic,
+      h = fit,
+      w = h * aspect;
+    cam.left = -w;
+    cam.right = w;
+    cam.top = h;
+    cam.bottom = -h;
     cam.updateProjectionMatrix();
   }
 
@@ -144,9 +186,12 @@ export class Stage {
    * in frame(). (The playground's planar view is planarView.)
    */
   frameChain(chain: Chain, distance = 2.8): void {
-    const s = chain.scale, pl = chain.planar;
+    const s = chain.scale,
+      pl = chain.planar;
     const center = new Vector3(0, 0, pl ? 0 : 0.35 * s);
-    const dir = pl ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.18, 0)) : new Vector3(1.2, -1.6, 0.9);
+    const dir = pl
+      ? new Vector3(pl.normal[0], pl.normal[1], pl.normal[2]).add(new Vector3(0, -0.18, 0))
+      : new Vector3(1.2, -1.6, 0.9);
     this.frame(center, dir, s, distance);
   }
 
@@ -159,7 +204,8 @@ export class Stage {
   height = 1;
 
   resize(): void {
-    const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
+    const w = Math.max(1, this.container.clientWidth),
+      h = Math.max(1, this.container.clientHeight);
     this.width = w;
     this.height = h;
     this.renderer.setSize(w, h, false);
@@ -183,7 +229,9 @@ export class Stage {
    */
   renderAt(scale: number): HTMLCanvasElement | null {
     if (this.contextLost) return null;
-    const r = this.renderer, own = r.getPixelRatio(), gl = r.getContext();
+    const r = this.renderer,
+      own = r.getPixelRatio(),
+      gl = r.getContext();
     const out = document.createElement('canvas');
     try {
       r.setPixelRatio(scale);

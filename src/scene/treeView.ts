@@ -9,8 +9,20 @@
  * nothing: module-level scratch objects.
  */
 import {
-  Color, CylinderGeometry, BoxGeometry, Group, Matrix4, Mesh, MeshBasicMaterial, MeshStandardMaterial, Quaternion,
-  SphereGeometry, TorusGeometry, Vector3, type Camera, type Material,
+  Color,
+  CylinderGeometry,
+  BoxGeometry,
+  Group,
+  Matrix4,
+  Mesh,
+  MeshBasicMaterial,
+  MeshStandardMaterial,
+  Quaternion,
+  SphereGeometry,
+  TorusGeometry,
+  Vector3,
+  type Camera,
+  type Material,
 } from 'three';
 import type { Chain } from '../solver/chain.ts';
 import { OKABE_ITO, type Theme } from '../theme/palette.ts';
@@ -19,7 +31,13 @@ import { jointAxis } from './armView.ts';
 
 /** The effectors' colours, in effector order (cycled): distinct hues, safe for colour-vision deficiencies. */
 export const EFFECTOR_COLORS: readonly number[] = [
-  OKABE_ITO.orange, OKABE_ITO.skyBlue, OKABE_ITO.green, OKABE_ITO.vermillion, OKABE_ITO.purple, OKABE_ITO.yellow, OKABE_ITO.blue,
+  OKABE_ITO.orange,
+  OKABE_ITO.skyBlue,
+  OKABE_ITO.green,
+  OKABE_ITO.vermillion,
+  OKABE_ITO.purple,
+  OKABE_ITO.yellow,
+  OKABE_ITO.blue,
 ];
 export const effectorColor = (e: number): number => EFFECTOR_COLORS[e % EFFECTOR_COLORS.length];
 
@@ -59,8 +77,13 @@ export class TreeView {
    * `ghost`: an onion skin, the tree alone (no goals), translucent in `ghost.color`: a key's pose
    * next to the pose shown.
    */
-  constructor(readonly chain: Chain, theme: Theme, ghost: { color: number; opacity: number } | null = null) {
-    const n = chain.n, m = chain.effectors.count;
+  constructor(
+    readonly chain: Chain,
+    theme: Theme,
+    ghost: { color: number; opacity: number } | null = null,
+  ) {
+    const n = chain.n,
+      m = chain.effectors.count;
     // marker sizes from the typical link (a character's scale, the sum of its links, is several
     // times its height): the median length of the joints' and effectors' offsets
     this.r = 0.06 * typicalLink(chain) * theme.thickness;
@@ -75,11 +98,20 @@ export class TreeView {
     const cube = new BoxGeometry(1.3, 1.3, 1.3);
     this.geometries.push(cyl, sphere, ring, cube);
     const std = (color: number) => {
-      const mat = new MeshStandardMaterial({ color: ghost ? ghost.color : color, roughness: 0.55, metalness: 0.05, ...(ghost ? { transparent: true, opacity: ghost.opacity, depthWrite: false } : {}) });
+      const mat = new MeshStandardMaterial({
+        color: ghost ? ghost.color : color,
+        roughness: 0.55,
+        metalness: 0.05,
+        ...(ghost ? { transparent: true, opacity: ghost.opacity, depthWrite: false } : {}),
+      });
       this.materials.push(mat);
       return mat;
     };
-    const flat = (color: number) => { const mat = new MeshBasicMaterial({ color }); this.materials.push(mat); return mat; };
+    const flat = (color: number) => {
+      const mat = new MeshBasicMaterial({ color });
+      this.materials.push(mat);
+      return mat;
+    };
     const jointMat = std(0xffffff);
     jointMat.vertexColors = true;
     this.joints = new MergedInstances(cyl, jointMat, Math.max(1, n), true);
@@ -137,25 +169,38 @@ export class TreeView {
 
   /** Pose the meshes from frames (16·(n + m) numbers: T_1 … T_n, then E_1 … E_m). */
   update(frames: Float64Array): void {
-    const chain = this.chain, n = chain.n, axes = chain.axes, parents = chain.parents;
+    const chain = this.chain,
+      n = chain.n,
+      axes = chain.axes,
+      parents = chain.parents;
     for (let j = 0; j < n; j++) {
       const o = 16 * j;
       _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       // u_j = T_j z_j
       _q.setFromUnitVectors(UP, jointAxis(_d, frames, axes, j).normalize());
       const size = j < this.hidden ? 0 : 1;
-      this.joints.setMatrixAt(j, _m.compose(_a, _q, _s.set(this.jointRadius * size, this.jointLength * size, this.jointRadius * size)));
+      this.joints.setMatrixAt(
+        j,
+        _m.compose(
+          _a,
+          _q,
+          _s.set(this.jointRadius * size, this.jointLength * size, this.jointRadius * size),
+        ),
+      );
       // the link from the parent's origin (or the base's) to P_j
       const p = parents[j];
-      if (p >= 0) _b.set(frames[16 * p + 12], frames[16 * p + 13], frames[16 * p + 14]); else _b.copy(this.base);
+      if (p >= 0) _b.set(frames[16 * p + 12], frames[16 * p + 13], frames[16 * p + 14]);
+      else _b.copy(this.base);
       this.setLink(j, _b, _a);
     }
     const effParents = chain.effectors.parents;
     for (let e = 0; e < chain.effectors.count; e++) {
-      const o = 16 * (n + e), p = effParents[e];
+      const o = 16 * (n + e),
+        p = effParents[e];
       _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       this.effectorMeshes[e].position.copy(_a);
-      if (p >= 0) _b.set(frames[16 * p + 12], frames[16 * p + 13], frames[16 * p + 14]); else _b.copy(this.base);
+      if (p >= 0) _b.set(frames[16 * p + 12], frames[16 * p + 13], frames[16 * p + 14]);
+      else _b.copy(this.base);
       this.setLink(n + e, _b, _a);
     }
     this.joints.changed();
@@ -166,12 +211,18 @@ export class TreeView {
   private setLink(i: number, a: Vector3, b: Vector3): void {
     _d.subVectors(b, a);
     const len = _d.length();
-    if (len > 1e-9) _q.setFromUnitVectors(UP, _d.multiplyScalar(1 / len)); else _q.identity();
+    if (len > 1e-9) _q.setFromUnitVectors(UP, _d.multiplyScalar(1 / len));
+    else _q.identity();
     _d.addVectors(a, b).multiplyScalar(0.5);
-    this.links.setMatrixAt(i, _m.compose(_d, _q, _s.set(this.linkR, len > 1e-9 ? len : 0, this.linkR)));
+    this.links.setMatrixAt(
+      i,
+      _m.compose(_d, _q, _s.set(this.linkR, len > 1e-9 ? len : 0, this.linkR)),
+    );
   }
 
-  setGoal(e: number, p: ArrayLike<number>): void { this.goals[e].position.set(p[0], p[1], p[2]); }
+  setGoal(e: number, p: ArrayLike<number>): void {
+    this.goals[e].position.set(p[0], p[1], p[2]);
+  }
 
   /** A pinned goal is drawn as a cube; a free one as a core in a ring. */
   setPinned(e: number, pinned: boolean): void {
@@ -190,7 +241,10 @@ export class TreeView {
 /** The median length of the joints' and effectors' fixed offsets (non-zero ones), or chain.scale/10. */
 export function typicalLink(chain: Chain): number {
   const lengths: number[] = [];
-  const add = (f: Float64Array, o: number) => { const l = Math.hypot(f[o + 12], f[o + 13], f[o + 14]); if (l > 1e-9) lengths.push(l); };
+  const add = (f: Float64Array, o: number) => {
+    const l = Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
+    if (l > 1e-9) lengths.push(l);
+  };
   for (let j = 0; j < chain.n; j++) add(chain.fixed, 16 * j);
   for (let e = 0; e < chain.effectors.count; e++) add(chain.effectors.origins, 16 * e);
   if (lengths.length === 0) return chain.scale / 10;

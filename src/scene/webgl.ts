@@ -38,4 +38,5 @@ export function softwareWebGL(): boolean {
   return software;
 }
 
-export const NO_WEBGL_MESSAGE = 'This figure needs WebGL, and the browser could not create a WebGL context. Try another browser, or turn on hardware acceleration in its settings, then reload.';
+export const NO_WEBGL_MESSAGE =
+  'This figure needs WebGL, and the browser could not create a WebGL context. Try another browser, or turn on hardware acceleration in its settings, then reload.';

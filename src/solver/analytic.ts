@@ -46,8 +46,10 @@ export function twoLinkAnnulus(l1: number, l2: number): { inner: number; outer: 
 }
 
 function checkLengths(l1: number, l2: number): void {
-  if (!(Number.isFinite(l1) && l1 > 0)) throw new RangeError(`twoLinkIK: l1 must be a finite length > 0 (got ${String(l1)})`);
-  if (!(Number.isFinite(l2) && l2 > 0)) throw new RangeError(`twoLinkIK: l2 must be a finite length > 0 (got ${String(l2)})`);
+  if (!(Number.isFinite(l1) && l1 > 0))
+    throw new RangeError(`twoLinkIK: l1 must be a finite length > 0 (got ${String(l1)})`);
+  if (!(Number.isFinite(l2) && l2 > 0))
+    throw new RangeError(`twoLinkIK: l2 must be a finite length > 0 (got ${String(l2)})`);
 }
 
 /** Wrap an angle into (−π, π]. */
@@ -65,9 +67,11 @@ function wrap(a: number): number {
  */
 export function twoLinkIK(l1: number, l2: number, x: number, y: number): TwoLinkIKResult | null {
   checkLengths(l1, l2);
-  if (!Number.isFinite(x) || !Number.isFinite(y)) throw new RangeError(`twoLinkIK: the goal must be finite (got ${String(x)}, ${String(y)})`);
+  if (!Number.isFinite(x) || !Number.isFinite(y))
+    throw new RangeError(`twoLinkIK: the goal must be finite (got ${String(x)}, ${String(y)})`);
   const r = Math.hypot(x, y);
-  const outer = l1 + l2, inner = Math.abs(l1 - l2);
+  const outer = l1 + l2,
+    inner = Math.abs(l1 - l2);
   if (r > outer || r < inner) return null;
   // tan(θ₂/2) = √((outer − r)(outer + r)) / √((r − inner)(r + inner)), both factors ≥ 0 here
   const num = Math.sqrt((outer - r) * (outer + r));
@@ -79,7 +83,9 @@ export function twoLinkIK(l1: number, l2: number, x: number, y: number): TwoLink
   const solve = (theta2: number): TwoLinkSolution => {
     // angle of the end effector as seen from the first link: atan2(l₂ sin θ₂, l₁ + l₂ cos θ₂);
     // at r = 0 (l₁ = l₂, θ₂ = π) any θ₁ works and 0 is returned
-    const theta1 = theta1Free ? 0 : wrap(phi - Math.atan2(l2 * Math.sin(theta2), l1 + l2 * Math.cos(theta2)));
+    const theta1 = theta1Free
+      ? 0
+      : wrap(phi - Math.atan2(l2 * Math.sin(theta2), l1 + l2 * Math.cos(theta2)));
     return { theta1: theta1 === 0 ? 0 : theta1, theta2 };
   };
   // on a boundary the two coincide: return the same numbers twice (θ₂ = 0 or π, not ±)

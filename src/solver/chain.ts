@@ -10,7 +10,15 @@
  * effectors, so that the Chain and the kinematics see only joints, parents and effectors. A
  * serial chain normalizes as before, with parent(j) = j − 1 and the one effector `tool`.
  */
-import type { ChainSpec, EffectorSpec, JointSpec, JointType, Pose, RootType, Vec3 } from './types.ts';
+import type {
+  ChainSpec,
+  EffectorSpec,
+  JointSpec,
+  JointType,
+  Pose,
+  RootType,
+  Vec3,
+} from './types.ts';
 import { arenaViews, mat4FromPose, mat4Identity, mat4MultiplyAffine } from './linalg.ts';
 
 /** Joint counts above this are refused (a URL or file could otherwise ask for any size). */
@@ -24,14 +32,20 @@ const MAX_NAME_LENGTH = 200;
  *   Trans(θ₀ e_x) · Trans(θ₁ e_y) · Trans(θ₂ e_z) · Rz(θ₃) · Ry(θ₄) · Rx(θ₅)
  * (URDF's RPY order: the root's orientation is RPY(roll θ₅, pitch θ₄, yaw θ₃)).
  */
-export const FLOATING_ROOT: readonly { readonly name: string; readonly type: JointType; readonly axis: Vec3 }[] = Object.freeze([
-  { name: 'root x', type: 'prismatic' as JointType, axis: [1, 0, 0] as Vec3 },
-  { name: 'root y', type: 'prismatic' as JointType, axis: [0, 1, 0] as Vec3 },
-  { name: 'root z', type: 'prismatic' as JointType, axis: [0, 0, 1] as Vec3 },
-  { name: 'root yaw', type: 'revolute' as JointType, axis: [0, 0, 1] as Vec3 },
-  { name: 'root pitch', type: 'revolute' as JointType, axis: [0, 1, 0] as Vec3 },
-  { name: 'root roll', type: 'revolute' as JointType, axis: [1, 0, 0] as Vec3 },
-].map((j) => Object.freeze({ ...j, axis: Object.freeze(j.axis) as Vec3 })));
+export const FLOATING_ROOT: readonly {
+  readonly name: string;
+  readonly type: JointType;
+  readonly axis: Vec3;
+}[] = Object.freeze(
+  [
+    { name: 'root x', type: 'prismatic' as JointType, axis: [1, 0, 0] as Vec3 },
+    { name: 'root y', type: 'prismatic' as JointType, axis: [0, 1, 0] as Vec3 },
+    { name: 'root z', type: 'prismatic' as JointType, axis: [0, 0, 1] as Vec3 },
+    { name: 'root yaw', type: 'revolute' as JointType, axis: [0, 0, 1] as Vec3 },
+    { name: 'root pitch', type: 'revolute' as JointType, axis: [0, 1, 0] as Vec3 },
+    { name: 'root roll', type: 'revolute' as JointType, axis: [1, 0, 0] as Vec3 },
+  ].map((j) => Object.freeze({ ...j, axis: Object.freeze(j.axis) as Vec3 })),
+);
 /** The floating root's joint count. */
 export const FLOATING_ROOT_DOF = 6;
 
@@ -86,25 +100,35 @@ function isObject(v: unknown): v is Record<string, unknown> {
  * the spec is a tree spec (`showTree`) or the unknown key looks like one of them, so that the
  * messages for serial chains stay as they were.
  */
-function checkKeys(obj: Record<string, unknown>, allowed: readonly string[], path: string, tree: readonly string[] = [], showTree = false): void {
+function checkKeys(
+  obj: Record<string, unknown>,
+  allowed: readonly string[],
+  path: string,
+  tree: readonly string[] = [],
+  showTree = false,
+): void {
   for (const key of Object.keys(obj)) {
     if (!allowed.includes(key) && !tree.includes(key)) {
       const where = path ? `${path}.${key}` : key;
-      const known = tree.length > 0 && (showTree || TREE_LIKE.test(key)) ? [...allowed, ...tree] : allowed;
+      const known =
+        tree.length > 0 && (showTree || TREE_LIKE.test(key)) ? [...allowed, ...tree] : allowed;
       throw new ChainSpecError(where, `is not a known field (known: ${known.join(', ')})`);
     }
   }
 }
 /** A key that looks like a misspelt tree field (effectors, root, parent). */
 const TREE_LIKE = /ef+ec|parent|root|float|tree/i;
-const SPEC_KEYS = ['name', 'base', 'joints', 'tool'] as const, SPEC_TREE_KEYS = ['root', 'effectors'] as const;
-const JOINT_KEYS = ['name', 'type', 'axis', 'origin', 'limits'] as const, JOINT_TREE_KEYS = ['parent'] as const;
+const SPEC_KEYS = ['name', 'base', 'joints', 'tool'] as const,
+  SPEC_TREE_KEYS = ['root', 'effectors'] as const;
+const JOINT_KEYS = ['name', 'type', 'axis', 'origin', 'limits'] as const,
+  JOINT_TREE_KEYS = ['parent'] as const;
 const EFFECTOR_KEYS = ['name', 'parent', 'origin'] as const;
 
 /** Every entry 0..len−1 a finite number (holes in a sparse array count as missing). */
 function finiteArray(v: unknown, len: number): v is number[] {
   if (!Array.isArray(v) || v.length !== len) return false;
-  for (let i = 0; i < len; i++) if (typeof v[i] !== 'number' || !Number.isFinite(v[i])) return false;
+  for (let i = 0; i < len; i++)
+    if (typeof v[i] !== 'number' || !Number.isFinite(v[i])) return false;
   return true;
 }
 
@@ -132,14 +156,18 @@ function optionalName(v: unknown, path: string): string | undefined {
 
 /** A short number for messages: 4 significant digits, exponent form beyond 10⁵ and below 10⁻³ (1e150, 0.5, 1e-12). */
 export function shortNumber(x: number): string {
-  const v = Number(x.toPrecision(4)), a = Math.abs(v);
+  const v = Number(x.toPrecision(4)),
+    a = Math.abs(v);
   return a !== 0 && (a >= 1e5 || a < 1e-3) ? v.toExponential().replace('e+', 'e') : String(v);
 }
 
 /** A length of the spec: finite, and within ±SUPPORTED_EXTENT (the range's absolute bound). */
 function checkLength(x: number, path: string): void {
   if (!(Math.abs(x) <= SUPPORTED_EXTENT)) {
-    throw new ChainSpecError(path, `must be within ±${shortNumber(SUPPORTED_EXTENT)} length units, the supported range (got ${x})`);
+    throw new ChainSpecError(
+      path,
+      `must be within ±${shortNumber(SUPPORTED_EXTENT)} length units, the supported range (got ${x})`,
+    );
   }
 }
 
@@ -208,43 +236,75 @@ function parentOf(joints: unknown[], i: number, path: string): number | null {
     }
     const cycle = loop[loop.length - 1] === i;
     const shown = loop.length > 8 ? [...loop.slice(0, 4), '…', ...loop.slice(-2)] : loop;
-    got = p === i ? `${p}, the joint itself: a cycle`
-      : cycle ? `${p}, a later joint: ${shown.map((x) => (x === '…' ? x : `joints[${x}]`)).join(' → ')} is a cycle`
-        : `${p}, a later joint`;
+    got =
+      p === i
+        ? `${p}, the joint itself: a cycle`
+        : cycle
+          ? `${p}, a later joint: ${shown.map((x) => (x === '…' ? x : `joints[${x}]`)).join(' → ')} is a cycle`
+          : `${p}, a later joint`;
   } else if (typeof p === 'number' && Number.isInteger(p) && p >= joints.length) {
     got = `${p}; there are ${joints.length} joints`;
   }
   if (i === 0) {
-    throw new ChainSpecError(`${path}.parent`, `must be null (or absent): joint 0 comes first, so it is a root; a parent must come before its child, which also rules out cycles (got ${got})`);
+    throw new ChainSpecError(
+      `${path}.parent`,
+      `must be null (or absent): joint 0 comes first, so it is a root; a parent must come before its child, which also rules out cycles (got ${got})`,
+    );
   }
-  throw new ChainSpecError(`${path}.parent`, `must be an earlier joint's index, a whole number from 0 to ${i - 1}, or null for a root: ` +
-    `a parent must come before its child (parent < ${i}), which also rules out cycles (got ${got})`);
+  throw new ChainSpecError(
+    `${path}.parent`,
+    `must be an earlier joint's index, a whole number from 0 to ${i - 1}, or null for a root: ` +
+      `a parent must come before its child (parent < ${i}), which also rules out cycles (got ${got})`,
+  );
 }
 
-function joint(v: unknown, j: number, names: Set<string>, all: unknown[], offset: number, showTree: boolean): NormalizedJoint {
+function joint(
+  v: unknown,
+  j: number,
+  names: Set<string>,
+  all: unknown[],
+  offset: number,
+  showTree: boolean,
+): NormalizedJoint {
   const path = `joints[${j}]`;
-  if (!isObject(v)) throw new ChainSpecError(path, 'must be an object { axis, type?, origin?, limits?, name? }');
+  if (!isObject(v))
+    throw new ChainSpecError(path, 'must be an object { axis, type?, origin?, limits?, name? }');
   checkKeys(v, JOINT_KEYS, path, JOINT_TREE_KEYS, showTree);
   const given = optionalName(v.name, `${path}.name`);
   const name = given ?? `j${j + 1}`;
   if (offset > 0 && FLOATING_ROOT.some((r) => r.name === name)) {
-    throw new ChainSpecError(given === undefined ? path : `${path}.name`, `"${name}" is the name of a joint of the floating root (root: 'floating'); names must be unique`);
+    throw new ChainSpecError(
+      given === undefined ? path : `${path}.name`,
+      `"${name}" is the name of a joint of the floating root (root: 'floating'); names must be unique`,
+    );
   }
   if (names.has(name)) {
     throw given === undefined
-      ? new ChainSpecError(path, `has no name, and its default name "${name}" is used by an earlier joint; give this joint a name`)
-      : new ChainSpecError(`${path}.name`, `"${name}" is used by an earlier joint; names must be unique`);
+      ? new ChainSpecError(
+          path,
+          `has no name, and its default name "${name}" is used by an earlier joint; give this joint a name`,
+        )
+      : new ChainSpecError(
+          `${path}.name`,
+          `"${name}" is used by an earlier joint; names must be unique`,
+        );
   }
   names.add(name);
   const type = v.type === undefined ? 'revolute' : v.type;
   if (type !== 'revolute' && type !== 'prismatic') {
-    throw new ChainSpecError(`${path}.type`, `must be 'revolute' or 'prismatic' (got ${describeValue(type)})`);
+    throw new ChainSpecError(
+      `${path}.type`,
+      `must be 'revolute' or 'prismatic' (got ${describeValue(type)})`,
+    );
   }
-  if (v.axis === undefined) throw new ChainSpecError(`${path}.axis`, 'is required: a non-zero, finite 3-vector');
+  if (v.axis === undefined)
+    throw new ChainSpecError(`${path}.axis`, 'is required: a non-zero, finite 3-vector');
   const a = finiteVec3(v.axis, `${path}.axis`, true);
   // |a| with the largest component factored out, so that huge finite axes do not overflow
   const big = Math.max(Math.abs(a[0]), Math.abs(a[1]), Math.abs(a[2]));
-  const b0 = a[0] / big, b1 = a[1] / big, b2 = a[2] / big;
+  const b0 = a[0] / big,
+    b1 = a[1] / big,
+    b2 = a[2] / big;
   const len = Math.sqrt(b0 * b0 + b1 * b1 + b2 * b2);
   const axis: Vec3 = [b0 / len, b1 / len, b2 / len];
   let limits: [number, number] | null = null;
@@ -253,7 +313,8 @@ function joint(v: unknown, j: number, names: Set<string>, all: unknown[], offset
     if (!finiteArray(l, 2)) {
       throw new ChainSpecError(`${path}.limits`, 'must be [lo, hi], two finite numbers');
     }
-    if (l[0] > l[1]) throw new ChainSpecError(`${path}.limits`, `must have lo ≤ hi (got [${l[0]}, ${l[1]}])`);
+    if (l[0] > l[1])
+      throw new ChainSpecError(`${path}.limits`, `must have lo ≤ hi (got [${l[0]}, ${l[1]}])`);
     // a prismatic joint's limits are lengths (its travel); a revolute joint's are angles
     if (type === 'prismatic') for (let c = 0; c < 2; c++) checkLength(l[c], `${path}.limits[${c}]`);
     limits = [l[0], l[1]];
@@ -261,53 +322,98 @@ function joint(v: unknown, j: number, names: Set<string>, all: unknown[], offset
   const origin = pose(v.origin, `${path}.origin`);
   const parent = parentOf(all, j, path);
   // a root hangs from the base, or from the floating root's last joint
-  return { name, type, axis, origin, limits, parent: parent === null ? (offset > 0 ? offset - 1 : null) : parent + offset };
+  return {
+    name,
+    type,
+    axis,
+    origin,
+    limits,
+    parent: parent === null ? (offset > 0 ? offset - 1 : null) : parent + offset,
+  };
 }
 
-function effector(v: unknown, k: number, names: Set<string>, nListed: number, offset: number, toolGiven: boolean): NormalizedEffector {
+function effector(
+  v: unknown,
+  k: number,
+  names: Set<string>,
+  nListed: number,
+  offset: number,
+  toolGiven: boolean,
+): NormalizedEffector {
   const path = `effectors[${k}]`;
   if (!isObject(v)) throw new ChainSpecError(path, 'must be an object { name, parent, origin? }');
   checkKeys(v, EFFECTOR_KEYS, path);
-  if (v.name === undefined) throw new ChainSpecError(`${path}.name`, `is required: a string of at most ${MAX_NAME_LENGTH} characters`);
+  if (v.name === undefined)
+    throw new ChainSpecError(
+      `${path}.name`,
+      `is required: a string of at most ${MAX_NAME_LENGTH} characters`,
+    );
   const name = optionalName(v.name, `${path}.name`)!;
   if (names.has(name)) {
-    throw new ChainSpecError(`${path}.name`, name === 'tool' && toolGiven
-      ? '"tool" is the name of the effector that the spec\'s tool puts on the last joint; names must be unique (rename this effector, or drop tool)'
-      : `"${name}" is used by an earlier effector; names must be unique`);
+    throw new ChainSpecError(
+      `${path}.name`,
+      name === 'tool' && toolGiven
+        ? '"tool" is the name of the effector that the spec\'s tool puts on the last joint; names must be unique (rename this effector, or drop tool)'
+        : `"${name}" is used by an earlier effector; names must be unique`,
+    );
   }
   names.add(name);
   const p = v.parent;
   const range = `a whole number from 0 to ${nListed - 1}`;
-  if (p === undefined || p === null) throw new ChainSpecError(`${path}.parent`, `is required: the index of the joint the effector is on, ${range}`);
+  if (p === undefined || p === null)
+    throw new ChainSpecError(
+      `${path}.parent`,
+      `is required: the index of the joint the effector is on, ${range}`,
+    );
   if (typeof p !== 'number' || !Number.isInteger(p) || p < 0 || p >= nListed) {
-    throw new ChainSpecError(`${path}.parent`, `must be the index of a joint, ${range} (got ${describeValue(p)})`);
+    throw new ChainSpecError(
+      `${path}.parent`,
+      `must be the index of a joint, ${range} (got ${describeValue(p)})`,
+    );
   }
   return { name, parent: p + offset, origin: pose(v.origin, `${path}.origin`) };
 }
 
 /** Validate a spec (possibly from JSON) and fill in the defaults. Throws ChainSpecError. */
 export function normalizeChainSpec(spec: unknown): NormalizedChainSpec {
-  if (!isObject(spec)) throw new ChainSpecError('', 'the chain spec must be an object { joints, base?, tool?, name? }');
+  if (!isObject(spec))
+    throw new ChainSpecError(
+      '',
+      'the chain spec must be an object { joints, base?, tool?, name? }',
+    );
   // a tree spec (one that uses a tree field) is told of the tree fields in unknown-field messages
-  const showTree = spec.root !== undefined || spec.effectors !== undefined ||
+  const showTree =
+    spec.root !== undefined ||
+    spec.effectors !== undefined ||
     (Array.isArray(spec.joints) && spec.joints.some((j) => isObject(j) && j.parent !== undefined));
   checkKeys(spec, SPEC_KEYS, '', SPEC_TREE_KEYS, showTree);
   const name = optionalName(spec.name, 'name') ?? 'chain';
   const root = spec.root === undefined ? 'fixed' : spec.root;
-  if (root !== 'fixed' && root !== 'floating') throw new ChainSpecError('root', `must be 'fixed' or 'floating' (got ${describeValue(root)})`);
+  if (root !== 'fixed' && root !== 'floating')
+    throw new ChainSpecError('root', `must be 'fixed' or 'floating' (got ${describeValue(root)})`);
   const offset = root === 'floating' ? FLOATING_ROOT_DOF : 0;
   if (!Array.isArray(spec.joints)) throw new ChainSpecError('joints', 'must be an array of joints');
   if (spec.joints.length === 0) throw new ChainSpecError('joints', 'must hold at least one joint');
   if (spec.joints.length > MAX_JOINTS - offset) {
-    throw new ChainSpecError('joints', offset === 0 ? `has ${spec.joints.length} entries; at most ${MAX_JOINTS} are supported`
-      : `has ${spec.joints.length} entries; with root 'floating' (${FLOATING_ROOT_DOF} joints of its own) at most ${MAX_JOINTS - offset} are supported`);
+    throw new ChainSpecError(
+      'joints',
+      offset === 0
+        ? `has ${spec.joints.length} entries; at most ${MAX_JOINTS} are supported`
+        : `has ${spec.joints.length} entries; with root 'floating' (${FLOATING_ROOT_DOF} joints of its own) at most ${MAX_JOINTS - offset} are supported`,
+    );
   }
   const names = new Set<string>();
   const joints: NormalizedJoint[] = FLOATING_ROOT.slice(0, offset).map((r, i) => ({
-    name: r.name, type: r.type, axis: [...r.axis] as Vec3, origin: pose(undefined, ''), limits: null, parent: i === 0 ? null : i - 1,
+    name: r.name,
+    type: r.type,
+    axis: [...r.axis] as Vec3,
+    origin: pose(undefined, ''),
+    limits: null,
+    parent: i === 0 ? null : i - 1,
   }));
   // an index loop, not map(): map skips the holes of a sparse array
-  for (let i = 0; i < spec.joints.length; i++) joints.push(joint(spec.joints[i], i, names, spec.joints, offset, showTree));
+  for (let i = 0; i < spec.joints.length; i++)
+    joints.push(joint(spec.joints[i], i, names, spec.joints, offset, showTree));
   const base = pose(spec.base, 'base');
   const nListed = spec.joints.length;
   const toolGiven = spec.tool !== undefined;
@@ -319,16 +425,34 @@ export function normalizeChainSpec(spec: unknown): NormalizedChainSpec {
   }
   if (spec.effectors !== undefined) {
     const list = spec.effectors;
-    if (!Array.isArray(list)) throw new ChainSpecError('effectors', 'must be an array of effectors { name, parent, origin? }');
+    if (!Array.isArray(list))
+      throw new ChainSpecError(
+        'effectors',
+        'must be an array of effectors { name, parent, origin? }',
+      );
     if (list.length === 0 && !toolGiven) {
-      throw new ChainSpecError('effectors', 'must hold at least one effector (or leave effectors out: then the chain has one, tool, on the last joint)');
+      throw new ChainSpecError(
+        'effectors',
+        'must hold at least one effector (or leave effectors out: then the chain has one, tool, on the last joint)',
+      );
     }
     if (list.length + effectors.length > MAX_EFFECTORS) {
-      throw new ChainSpecError('effectors', `has ${list.length} entries; at most ${MAX_EFFECTORS} effectors are supported${toolGiven ? ', the tool counted' : ''}`);
+      throw new ChainSpecError(
+        'effectors',
+        `has ${list.length} entries; at most ${MAX_EFFECTORS} effectors are supported${toolGiven ? ', the tool counted' : ''}`,
+      );
     }
-    for (let k = 0; k < list.length; k++) effectors.push(effector(list[k], k, effectorNames, nListed, offset, toolGiven));
+    for (let k = 0; k < list.length; k++)
+      effectors.push(effector(list[k], k, effectorNames, nListed, offset, toolGiven));
   }
-  const out: NormalizedChainSpec = { name, base, root, joints, tool: effectors[0].origin, effectors };
+  const out: NormalizedChainSpec = {
+    name,
+    base,
+    root,
+    joints,
+    tool: effectors[0].origin,
+    effectors,
+  };
   checkRange(out);
   return out;
 }
@@ -354,7 +478,9 @@ export interface ChainLengths {
 
 /** The chain's lengths (see ChainLengths); the one place the scale is derived. */
 export function chainLengths(spec: NormalizedChainSpec): ChainLengths {
-  let links = 0, travel = 0, unlimited = false;
+  let links = 0,
+    travel = 0,
+    unlimited = false;
   spec.joints.forEach((j, i) => {
     if (i > 0) links += Math.hypot(j.origin.xyz[0], j.origin.xyz[1], j.origin.xyz[2]);
     if (j.type === 'prismatic') {
@@ -367,9 +493,17 @@ export function chainLengths(spec: NormalizedChainSpec): ChainLengths {
     const t = e.origin.xyz;
     links += Math.hypot(t[0], t[1], t[2]);
   }
-  const b = spec.base.xyz, o = spec.joints[0].origin.xyz;
+  const b = spec.base.xyz,
+    o = spec.joints[0].origin.xyz;
   const anchor = Math.hypot(b[0], b[1], b[2]) + Math.hypot(o[0], o[1], o[2]);
-  return { links, scale: links > 0 ? links : UNIT_SCALE, travel, unlimited, anchor, extent: anchor + links + travel };
+  return {
+    links,
+    scale: links > 0 ? links : UNIT_SCALE,
+    travel,
+    unlimited,
+    anchor,
+    extent: anchor + links + travel,
+  };
 }
 
 /**
@@ -384,25 +518,46 @@ export function extentLimit(scale: number): number {
 function checkRange(spec: NormalizedChainSpec): void {
   const L = chainLengths(spec);
   // the words of the messages: a serial chain's offsets end with the tool, a tree's with its effectors
-  const listed = spec.effectors.length > 1 || spec.effectors[0].name !== 'tool' || spec.effectors[0].parent !== spec.joints.length - 1;
-  const ends = listed ? 'Σ‖effectors[e].origin.xyz‖' : '‖tool.xyz‖', endFields = listed ? 'effectors[e].origin.xyz' : 'tool.xyz';
+  const listed =
+    spec.effectors.length > 1 ||
+    spec.effectors[0].name !== 'tool' ||
+    spec.effectors[0].parent !== spec.joints.length - 1;
+  const ends = listed ? 'Σ‖effectors[e].origin.xyz‖' : '‖tool.xyz‖',
+    endFields = listed ? 'effectors[e].origin.xyz' : 'tool.xyz';
   const offset = spec.root === 'floating' ? FLOATING_ROOT_DOF : 0;
   if (L.links > 0 && !(L.links >= MIN_SCALE)) {
-    throw new ChainSpecError('', `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ${ends} is ${shortNumber(L.links)}; ` +
-      `the supported range is s ≥ ${shortNumber(MIN_SCALE)} (or s = 0: no fixed lengths at all)`);
+    throw new ChainSpecError(
+      '',
+      `the chain's length scale s = Σ‖joints[j].origin.xyz‖ (j ≥ 1) + ${ends} is ${shortNumber(L.links)}; ` +
+        `the supported range is s ≥ ${shortNumber(MIN_SCALE)} (or s = 0: no fixed lengths at all)`,
+    );
   }
   const limit = extentLimit(L.scale);
   if (L.extent <= limit) return;
   // name the largest part of the extent
-  const b = spec.base.xyz, o = spec.joints[0].origin.xyz;
-  const parts: [string, number][] = [['base.xyz', Math.hypot(b[0], b[1], b[2])], ['joints[0].origin.xyz', Math.hypot(o[0], o[1], o[2])]];
-  spec.joints.forEach((j, i) => { if (j.type === 'prismatic' && j.limits) parts.push([`joints[${i - offset}].limits`, Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1]))]); });
+  const b = spec.base.xyz,
+    o = spec.joints[0].origin.xyz;
+  const parts: [string, number][] = [
+    ['base.xyz', Math.hypot(b[0], b[1], b[2])],
+    ['joints[0].origin.xyz', Math.hypot(o[0], o[1], o[2])],
+  ];
+  spec.joints.forEach((j, i) => {
+    if (j.type === 'prismatic' && j.limits)
+      parts.push([
+        `joints[${i - offset}].limits`,
+        Math.max(Math.abs(j.limits[0]), Math.abs(j.limits[1])),
+      ]);
+  });
   let worst = parts[0];
   for (const p of parts) if (p[1] > worst[1]) worst = p;
-  const what = worst[1] > L.links ? worst[0] : `the link lengths (joints[j].origin.xyz, ${endFields})`;
-  throw new ChainSpecError('', `${what} put the chain out of the supported range: its extent ‖base.xyz‖ + ‖joints[0].origin.xyz‖ + s + ` +
-    `the prismatic travel is ${shortNumber(L.extent)}, and a chain of scale s = ${shortNumber(L.scale)} may extend at most ` +
-    `${shortNumber(SUPPORTED_EXTENT)}·min(1, s) = ${shortNumber(limit)} from the world origin`);
+  const what =
+    worst[1] > L.links ? worst[0] : `the link lengths (joints[j].origin.xyz, ${endFields})`;
+  throw new ChainSpecError(
+    '',
+    `${what} put the chain out of the supported range: its extent ‖base.xyz‖ + ‖joints[0].origin.xyz‖ + s + ` +
+      `the prismatic travel is ${shortNumber(L.extent)}, and a chain of scale s = ${shortNumber(L.scale)} may extend at most ` +
+      `${shortNumber(SUPPORTED_EXTENT)}·min(1, s) = ${shortNumber(limit)} from the world origin`,
+  );
 }
 
 /**
@@ -428,7 +583,9 @@ export function toChainSpec(n: NormalizedChainSpec): ChainSpec {
   });
   const e0 = n.effectors[0];
   const hasTool = e0.name === 'tool' && e0.parent === n.joints.length - 1;
-  const rest = n.effectors.slice(hasTool ? 1 : 0).map((e): EffectorSpec => ({ name: e.name, parent: e.parent - offset, origin: p(e.origin) }));
+  const rest = n.effectors
+    .slice(hasTool ? 1 : 0)
+    .map((e): EffectorSpec => ({ name: e.name, parent: e.parent - offset, origin: p(e.origin) }));
   return {
     name: n.name,
     base: p(n.base),
@@ -537,7 +694,14 @@ export class Chain {
     this.types = new Uint8Array(n);
     const m = spec.effectors.length;
     // the Float64 data in one arena (see arenaViews); the effectors' origins last (a serial chain's is the tool's)
-    const [axes, fixed, lower, upper, base, origins] = arenaViews([3 * n, 16 * n, n, n, 16, 16 * m]);
+    const [axes, fixed, lower, upper, base, origins] = arenaViews([
+      3 * n,
+      16 * n,
+      n,
+      n,
+      16,
+      16 * m,
+    ]);
     [this.axes, this.fixed, this.lower, this.upper, this.base] = [axes, fixed, lower, upper, base];
     this.tool = m === 1 ? origins : origins.subarray(0, 16);
     this.axisKind = new Int8Array(n);
@@ -570,14 +734,19 @@ export class Chain {
       mat4FromPose(origins, 16 * k, xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
     });
     this.effectors = Object.freeze({
-      count: m, names: Object.freeze(spec.effectors.map((e) => e.name)), parents: Int32Array.from(spec.effectors, (e) => e.parent), origins, ancestors,
+      count: m,
+      names: Object.freeze(spec.effectors.map((e) => e.name)),
+      parents: Int32Array.from(spec.effectors, (e) => e.parent),
+      origins,
+      ancestors,
     });
     const L = chainLengths(spec);
     // With several roots on the base (a forest), an effector under another root is up to
     // ‖joints[0].origin.xyz‖ farther from P_1 than its path from that root (whose offset the links count).
     let forest = false;
     for (let j = 1; j < n; j++) if (this.parents[j] < 0) forest = true;
-    const o0 = spec.joints[0].origin.xyz, spread = forest ? Math.hypot(o0[0], o0[1], o0[2]) : 0;
+    const o0 = spec.joints[0].origin.xyz,
+      spread = forest ? Math.hypot(o0[0], o0[1], o0[2]) : 0;
     this.hasLimits = hasLimits;
     this.reach = L.unlimited ? Infinity : L.links + L.travel + spread;
     this.scale = L.scale;
@@ -602,7 +771,13 @@ export class Chain {
 
   /** Whether joint j moves effector e: e's joint is j or a descendant of j. Allocation-free. */
   movesEffector(j: number, e: number): boolean {
-    return j >= 0 && j < this.n && e >= 0 && e < this.effectors.count && this.effectors.ancestors[e * this.n + j] === 1;
+    return (
+      j >= 0 &&
+      j < this.n &&
+      e >= 0 &&
+      e < this.effectors.count &&
+      this.effectors.ancestors[e * this.n + j] === 1
+    );
   }
 
   /** The index of the effector named `name`, or −1. */
@@ -614,9 +789,12 @@ export class Chain {
   clampToLimits(theta: Float64Array): Float64Array {
     if (!this.hasLimits) return theta;
     // every load on every pass (no rarely taken branch: see IKSolver.step)
-    const lower = this.lower, upper = this.upper;
+    const lower = this.lower,
+      upper = this.upper;
     for (let j = 0; j < this.n; j++) {
-      const t = theta[j], lo = lower[j], hi = upper[j];
+      const t = theta[j],
+        lo = lower[j],
+        hi = upper[j];
       theta[j] = t < lo ? lo : t > hi ? hi : t;
     }
     return theta;
@@ -630,12 +808,18 @@ export class Chain {
    */
   checkTheta(theta: ArrayLike<number>, what = 'θ'): void {
     if (theta != null && theta.length === this.n) {
-      const types = this.types, lim = extentLimit(this.scale);
+      const types = this.types,
+        lim = extentLimit(this.scale);
       let ok = true;
       for (let j = 0; j < this.n; j++) {
         const v = theta[j];
         // finite: v − v is 0 for a finite number, NaN for ±∞ and NaN
-        if (typeof v !== 'number' || v - v !== 0 || (types[j] === JOINT_PRISMATIC && !(Math.abs(v) <= lim))) ok = false;
+        if (
+          typeof v !== 'number' ||
+          v - v !== 0 ||
+          (types[j] === JOINT_PRISMATIC && !(Math.abs(v) <= lim))
+        )
+          ok = false;
       }
       if (ok) return;
     }
@@ -648,15 +832,21 @@ export class Chain {
       throw new RangeError(`${what} must be an array of ${this.n} joint values`);
     }
     if (theta.length !== this.n) {
-      throw new RangeError(`${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} joints`);
+      throw new RangeError(
+        `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} joints`,
+      );
     }
     for (let j = 0; j < this.n; j++) {
       if (typeof theta[j] !== 'number' || !Number.isFinite(theta[j])) {
-        throw new RangeError(`${what}[${j}] (joint "${this.jointNames[j]}") is ${String(theta[j])}; joint values must be finite numbers`);
+        throw new RangeError(
+          `${what}[${j}] (joint "${this.jointNames[j]}") is ${String(theta[j])}; joint values must be finite numbers`,
+        );
       }
       if (this.types[j] === JOINT_PRISMATIC && !(Math.abs(theta[j]) <= extentLimit(this.scale))) {
-        throw new RangeError(`${what}[${j}] (joint "${this.jointNames[j]}") is ${theta[j]}; a prismatic joint's value must lie within ` +
-          `±${shortNumber(extentLimit(this.scale))} (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), the supported range)`);
+        throw new RangeError(
+          `${what}[${j}] (joint "${this.jointNames[j]}") is ${theta[j]}; a prismatic joint's value must lie within ` +
+            `±${shortNumber(extentLimit(this.scale))} (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), the supported range)`,
+        );
       }
     }
   }
@@ -688,16 +878,28 @@ const PLANAR_TOL = 1e-9;
  * Joint positions and axes in world at pose θ, and every effector's position, following the
  * parents (a small, allocating helper for set-up only).
  */
-function worldPoints(chain: Chain, theta: ArrayLike<number>): { p: number[][]; u: number[][]; e: number[][] } {
-  const T = new Float64Array(16 * chain.n), tmp = new Float64Array(16), m = new Float64Array(16);
-  const p: number[][] = [], u: number[][] = [];
+function worldPoints(
+  chain: Chain,
+  theta: ArrayLike<number>,
+): { p: number[][]; u: number[][]; e: number[][] } {
+  const T = new Float64Array(16 * chain.n),
+    tmp = new Float64Array(16),
+    m = new Float64Array(16);
+  const p: number[][] = [],
+    u: number[][] = [];
   for (let j = 0; j < chain.n; j++) {
     const parent = chain.parents[j];
     if (parent < 0) mat4MultiplyAffine(tmp, 0, chain.base, 0, chain.fixed, 16 * j);
     else mat4MultiplyAffine(tmp, 0, T, 16 * parent, chain.fixed, 16 * j);
-    const ax = chain.axes[3 * j], ay = chain.axes[3 * j + 1], az = chain.axes[3 * j + 2];
+    const ax = chain.axes[3 * j],
+      ay = chain.axes[3 * j + 1],
+      az = chain.axes[3 * j + 2];
     p.push([tmp[12], tmp[13], tmp[14]]);
-    u.push([tmp[0] * ax + tmp[4] * ay + tmp[8] * az, tmp[1] * ax + tmp[5] * ay + tmp[9] * az, tmp[2] * ax + tmp[6] * ay + tmp[10] * az]);
+    u.push([
+      tmp[0] * ax + tmp[4] * ay + tmp[8] * az,
+      tmp[1] * ax + tmp[5] * ay + tmp[9] * az,
+      tmp[2] * ax + tmp[6] * ay + tmp[10] * az,
+    ]);
     motionMatrix(m, chain.types[j], ax, ay, az, theta[j]);
     mat4MultiplyAffine(T, 16 * j, tmp, 0, m, 0);
   }
@@ -710,24 +912,45 @@ function worldPoints(chain: Chain, theta: ArrayLike<number>): { p: number[][]; u
 }
 
 /** Motion_j(θ): rotation by θ about unit axis a (Rodrigues), or translation θ·a. */
-export function motionMatrix(out: Float64Array, type: number, ax: number, ay: number, az: number, theta: number): Float64Array {
+export function motionMatrix(
+  out: Float64Array,
+  type: number,
+  ax: number,
+  ay: number,
+  az: number,
+  theta: number,
+): Float64Array {
   mat4Identity(out);
   if (type === JOINT_PRISMATIC) {
-    out[12] = theta * ax; out[13] = theta * ay; out[14] = theta * az;
+    out[12] = theta * ax;
+    out[13] = theta * ay;
+    out[14] = theta * az;
     return out;
   }
   // R = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ
-  const c = Math.cos(theta), s = Math.sin(theta), t = 1 - c;
-  out[0] = c + t * ax * ax; out[4] = t * ax * ay - s * az; out[8] = t * ax * az + s * ay;
-  out[1] = t * ax * ay + s * az; out[5] = c + t * ay * ay; out[9] = t * ay * az - s * ax;
-  out[2] = t * ax * az - s * ay; out[6] = t * ay * az + s * ax; out[10] = c + t * az * az;
+  const c = Math.cos(theta),
+    s = Math.sin(theta),
+    t = 1 - c;
+  out[0] = c + t * ax * ax;
+  out[4] = t * ax * ay - s * az;
+  out[8] = t * ax * az + s * ay;
+  out[1] = t * ax * ay + s * az;
+  out[5] = c + t * ay * ay;
+  out[9] = t * ay * az - s * ax;
+  out[2] = t * ax * az - s * ay;
+  out[6] = t * ay * az + s * ax;
+  out[10] = c + t * az * az;
   return out;
 }
 
 function detectPlanar(chain: Chain): PlanarInfo | null {
   const n = chain.n;
   // Test at the zero pose and at two fixed, generic poses (a planar chain stays planar at all).
-  const poses = [new Array(n).fill(0), Array.from({ length: n }, (_, j) => 0.3 + 0.7 * j), Array.from({ length: n }, (_, j) => -1.1 + 0.45 * j)];
+  const poses = [
+    new Array(n).fill(0),
+    Array.from({ length: n }, (_, j) => 0.3 + 0.7 * j),
+    Array.from({ length: n }, (_, j) => -1.1 + 0.45 * j),
+  ];
   let normal: number[] | null = null;
   for (const theta of poses) {
     const { u } = worldPoints(chain, theta);
@@ -780,6 +1003,9 @@ export function inPlane(chain: Chain, g: ArrayLike<number>): Vec3 {
   const pl = chain.planar;
   if (!pl) return [g[0], g[1], g[2]];
   // distance from the plane along its normal
-  const d = (g[0] - pl.origin[0]) * pl.normal[0] + (g[1] - pl.origin[1]) * pl.normal[1] + (g[2] - pl.origin[2]) * pl.normal[2];
+  const d =
+    (g[0] - pl.origin[0]) * pl.normal[0] +
+    (g[1] - pl.origin[1]) * pl.normal[1] +
+    (g[2] - pl.origin[2]) * pl.normal[2];
   return [g[0] - d * pl.normal[0], g[1] - d * pl.normal[1], g[2] - d * pl.normal[2]];
 }

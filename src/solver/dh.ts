@@ -16,13 +16,18 @@
 import type { ChainSpec, JointSpec, Pose } from './types.ts';
 import { mat4FromPose, mat4Identity, mat4MultiplyAffine, rpyFromMat4 } from './linalg.ts';
 
-export function fromPlanarLengths(lengths: readonly number[], options: { name?: string; base?: Pose } = {}): ChainSpec {
+export function fromPlanarLengths(
+  lengths: readonly number[],
+  options: { name?: string; base?: Pose } = {},
+): ChainSpec {
   if (!Array.isArray(lengths) || lengths.length === 0) {
     throw new RangeError('fromPlanarLengths: lengths must be a non-empty array of link lengths');
   }
   lengths.forEach((l, i) => {
     if (typeof l !== 'number' || !Number.isFinite(l) || l < 0) {
-      throw new RangeError(`fromPlanarLengths: lengths[${i}] must be a finite length ≥ 0 (got ${String(l)})`);
+      throw new RangeError(
+        `fromPlanarLengths: lengths[${i}] must be a finite length ≥ 0 (got ${String(l)})`,
+      );
     }
   });
   const joints: JointSpec[] = lengths.map((_, j) => ({
@@ -51,9 +56,15 @@ export interface DHRow {
 }
 
 // Elementary transforms, column-major.
-function rz(out: Float64Array, t: number): Float64Array { return mat4FromPose(out, 0, 0, 0, 0, 0, 0, t); }
-function rx(out: Float64Array, t: number): Float64Array { return mat4FromPose(out, 0, 0, 0, 0, t, 0, 0); }
-function trans(out: Float64Array, x: number, y: number, z: number): Float64Array { return mat4FromPose(out, 0, x, y, z, 0, 0, 0); }
+function rz(out: Float64Array, t: number): Float64Array {
+  return mat4FromPose(out, 0, 0, 0, 0, 0, 0, t);
+}
+function rx(out: Float64Array, t: number): Float64Array {
+  return mat4FromPose(out, 0, 0, 0, 0, t, 0, 0);
+}
+function trans(out: Float64Array, x: number, y: number, z: number): Float64Array {
+  return mat4FromPose(out, 0, x, y, z, 0, 0, 0);
+}
 
 function product(...ms: Float64Array[]): Float64Array {
   const acc = mat4Identity(new Float64Array(16));
@@ -71,7 +82,8 @@ function poseOf(m: Float64Array): Required<Pose> {
 }
 
 function poseMatrix(p: Pose | undefined): Float64Array {
-  const xyz = p?.xyz ?? [0, 0, 0], rpy = p?.rpy ?? [0, 0, 0];
+  const xyz = p?.xyz ?? [0, 0, 0],
+    rpy = p?.rpy ?? [0, 0, 0];
   return mat4FromPose(new Float64Array(16), 0, xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
 }
 
@@ -81,13 +93,18 @@ export function fromDH(
   options: { base?: Pose; tool?: Pose; name?: string } = {},
 ): ChainSpec {
   if (convention !== 'standard' && convention !== 'modified') {
-    throw new RangeError(`fromDH: convention must be 'standard' or 'modified' (got ${String(convention)})`);
+    throw new RangeError(
+      `fromDH: convention must be 'standard' or 'modified' (got ${String(convention)})`,
+    );
   }
-  if (!Array.isArray(rows) || rows.length === 0) throw new RangeError('fromDH: rows must be a non-empty array');
+  if (!Array.isArray(rows) || rows.length === 0)
+    throw new RangeError('fromDH: rows must be a non-empty array');
   rows.forEach((r, i) => {
     for (const key of ['a', 'alpha', 'd', 'theta'] as const) {
       if (typeof r?.[key] !== 'number' || !Number.isFinite(r[key])) {
-        throw new RangeError(`fromDH: rows[${i}].${key} must be a finite number (got ${String(r?.[key])})`);
+        throw new RangeError(
+          `fromDH: rows[${i}].${key} must be a finite number (got ${String(r?.[key])})`,
+        );
       }
     }
     if (r.type !== undefined && r.type !== 'revolute' && r.type !== 'prismatic') {
@@ -104,7 +121,9 @@ export function fromDH(
       // Rz(θ) Tz(d) Tx(a) Rx(α): revolute  = [Rz(theta)] · Rz(q) · [Tz(d) Tx(a) Rx(α)]
       //                          prismatic = [Rz(theta) Tz(d)] · Tz(q) · [Tx(a) Rx(α)]
       before = prismatic ? product(rz(m1(), r.theta), trans(m1(), 0, 0, r.d)) : rz(m1(), r.theta);
-      next = prismatic ? product(trans(m1(), r.a, 0, 0), rx(m1(), r.alpha)) : product(trans(m1(), r.a, 0, r.d), rx(m1(), r.alpha));
+      next = prismatic
+        ? product(trans(m1(), r.a, 0, 0), rx(m1(), r.alpha))
+        : product(trans(m1(), r.a, 0, r.d), rx(m1(), r.alpha));
     } else {
       // Rx(α) Tx(a) Rz(θ) Tz(d): revolute  = [Rx(α) Tx(a) Rz(theta)] · Rz(q) · [Tz(d)]
       //                          prismatic = [Rx(α) Tx(a) Rz(theta) Tz(d)] · Tz(q)

@@ -26,7 +26,13 @@ export type Factors = Pick<SVDResult, 'U' | 'S' | 'V' | 'm' | 'n' | 'k'>;
  * dΘ = Σ_i φ_i v_i (u_iᵀ dX) into `out` (length n). `coeff` (length k) receives u_iᵀ dX.
  * Allocation-free.
  */
-export function applyGains(out: Float64Array, f: Factors, dX: ArrayLike<number>, gains: ArrayLike<number>, coeff?: Float64Array): Float64Array {
+export function applyGains(
+  out: Float64Array,
+  f: Factors,
+  dX: ArrayLike<number>,
+  gains: ArrayLike<number>,
+  coeff?: Float64Array,
+): Float64Array {
   const { U, V, m, n, k } = f;
   for (let j = 0; j < n; j++) out[j] = 0;
   for (let i = 0; i < k; i++) {
@@ -41,19 +47,32 @@ export function applyGains(out: Float64Array, f: Factors, dX: ArrayLike<number>,
 }
 
 /** φ_i of the pseudoinverse: 1/σ_i above the relative cut-off rcond·σ_max, else 0. */
-export function pinvGains(out: Float64Array, S: ArrayLike<number>, k: number, rcond = DEFAULT_RCOND): Float64Array {
+export function pinvGains(
+  out: Float64Array,
+  S: ArrayLike<number>,
+  k: number,
+  rcond = DEFAULT_RCOND,
+): Float64Array {
   const cut = rcond * S[0];
   for (let i = 0; i < k; i++) out[i] = S[i] > cut && S[i] > 0 ? 1 / S[i] : 0;
   return out;
 }
 
 /** φ_i of damped least squares: σ_i/(σ_i² + λ²), with the pseudoinverse's cut-off when λ = 0. */
-export function dlsGains(out: Float64Array, S: ArrayLike<number>, k: number, lambda: number, rcond = DEFAULT_RCOND): Float64Array {
+export function dlsGains(
+  out: Float64Array,
+  S: ArrayLike<number>,
+  k: number,
+  lambda: number,
+  rcond = DEFAULT_RCOND,
+): Float64Array {
   // φ_i = σ_i/(σ_i² + λ²); at λ = 0 the pseudoinverse's 1/σ_i with its cut-off (written out here,
   // not by calling pinvGains: IKSolver.step() inlines this function, and a call that is not
   // inlined would box the double rcond, one allocation per undamped step)
-  const l2 = lambda * lambda, cut = rcond * S[0];
-  for (let i = 0; i < k; i++) out[i] = l2 === 0 ? (S[i] > cut && S[i] > 0 ? 1 / S[i] : 0) : S[i] / (S[i] * S[i] + l2);
+  const l2 = lambda * lambda,
+    cut = rcond * S[0];
+  for (let i = 0; i < k; i++)
+    out[i] = l2 === 0 ? (S[i] > cut && S[i] > 0 ? 1 / S[i] : 0) : S[i] / (S[i] * S[i] + l2);
   return out;
 }
 
@@ -73,10 +92,16 @@ export function variableDamping(sigmaMin: number, lambdaMax: number, epsilon: nu
  * The Jacobian-transpose step dΘ = α Jᵀ dX with α = ⟨dX, JJᵀdX⟩/‖JJᵀdX‖² (the α that
  * minimizes ‖dX − α JJᵀ dX‖), written as gains φ_i = α σ_i. `coeff` receives u_iᵀ dX.
  */
-export function transposeGains(out: Float64Array, f: Factors, dX: ArrayLike<number>, coeff: Float64Array): Float64Array {
+export function transposeGains(
+  out: Float64Array,
+  f: Factors,
+  dX: ArrayLike<number>,
+  coeff: Float64Array,
+): Float64Array {
   const { U, S, m, k } = f;
   // In the SVD basis, with c_i = u_iᵀ dX:  ⟨dX, JJᵀdX⟩ = Σ σ_i² c_i²,  ‖JJᵀdX‖² = Σ σ_i⁴ c_i².
-  let num = 0, den = 0;
+  let num = 0,
+    den = 0;
   for (let i = 0; i < k; i++) {
     let c = 0;
     for (let r = 0; r < m; r++) c += U[r * k + i] * dX[r];
@@ -103,8 +128,14 @@ export const SDLS_GAMMA_MAX = Math.PI / 4;
  * `colNorms` (length n) are the ρ_j; `coeff` receives α_i. Allocation-free.
  */
 export function sdlsStep(
-  out: Float64Array, gains: Float64Array, f: Factors, dX: ArrayLike<number>,
-  colNorms: ArrayLike<number>, coeff: Float64Array, gammaMax = SDLS_GAMMA_MAX, rcond = DEFAULT_RCOND,
+  out: Float64Array,
+  gains: Float64Array,
+  f: Factors,
+  dX: ArrayLike<number>,
+  colNorms: ArrayLike<number>,
+  coeff: Float64Array,
+  gammaMax = SDLS_GAMMA_MAX,
+  rcond = DEFAULT_RCOND,
 ): Float64Array {
   const { U, S, V, m, n, k } = f;
   for (let j = 0; j < n; j++) out[j] = 0;
@@ -114,12 +145,16 @@ export function sdlsStep(
     for (let r = 0; r < m; r++) a += U[r * k + i] * dX[r];
     coeff[i] = a;
     const s = S[i];
-    if (!(s > cut) || s === 0) { gains[i] = 0; continue; }
-    let M = 0, maxAbs = 0;
+    if (!(s > cut) || s === 0) {
+      gains[i] = 0;
+      continue;
+    }
+    let M = 0,
+      maxAbs = 0;
     for (let j = 0; j < n; j++) {
       const v = V[j * k + i];
       M += Math.abs(v) * colNorms[j];
-      const w = Math.abs(v * a / s);
+      const w = Math.abs((v * a) / s);
       if (w > maxAbs) maxAbs = w;
     }
     M /= s;
@@ -147,7 +182,8 @@ const POS_INF = /*@__PURE__*/ Float64Array.of(Infinity);
 
 /** Condition number κ = σ_max/σ_min: Infinity when σ_min = 0 (also for J = 0), never NaN. */
 export function conditionNumber(S: ArrayLike<number>, k = S.length): number {
-  const smax = S[0], smin = S[k - 1];
+  const smax = S[0],
+    smin = S[k - 1];
   return smin > 0 ? smax / smin : POS_INF[0];
 }
 
@@ -163,8 +199,14 @@ export function manipulability(S: ArrayLike<number>, k = S.length): number {
 // ---------------------------------------------------------------------------------------------
 
 /** J⁺ = V Σ⁺ Uᵀ (n×m row-major), with the relative cut-off rcond·σ_max. */
-export function pseudoInverse(J: ArrayLike<number>, m: number, n: number, rcond = DEFAULT_RCOND): Float64Array {
-  if (!(rcond >= 0) || !Number.isFinite(rcond)) throw new RangeError(`pseudoInverse: rcond must be a finite number ≥ 0 (got ${rcond})`);
+export function pseudoInverse(
+  J: ArrayLike<number>,
+  m: number,
+  n: number,
+  rcond = DEFAULT_RCOND,
+): Float64Array {
+  if (!(rcond >= 0) || !Number.isFinite(rcond))
+    throw new RangeError(`pseudoInverse: rcond must be a finite number ≥ 0 (got ${rcond})`);
   const f = svd(J, m, n);
   const g = pinvGains(new Float64Array(f.k), f.S, f.k, rcond);
   const out = new Float64Array(n * m);
@@ -186,11 +228,25 @@ export interface DampedSolution {
 }
 
 /** dΘ = Σ σ_i/(σ_i²+λ²) v_i u_iᵀ dX = Jᵀ(JJᵀ + λ²I)⁻¹ dX, from the SVD. */
-export function dampedLeastSquares(J: ArrayLike<number>, m: number, n: number, dX: ArrayLike<number>, lambda: number): DampedSolution {
-  if (!(lambda >= 0) || !Number.isFinite(lambda)) throw new RangeError(`dampedLeastSquares: λ must be a finite number ≥ 0 (got ${lambda})`);
-  if (dX.length !== m) throw new RangeError(`dampedLeastSquares: dX has ${dX.length} entries, J has ${m} rows`);
-  for (let r = 0; r < m; r++) if (!Number.isFinite(dX[r])) throw new RangeError(`dampedLeastSquares: dX[${r}] is ${dX[r]}; it must be finite`);
+export function dampedLeastSquares(
+  J: ArrayLike<number>,
+  m: number,
+  n: number,
+  dX: ArrayLike<number>,
+  lambda: number,
+): DampedSolution {
+  if (!(lambda >= 0) || !Number.isFinite(lambda))
+    throw new RangeError(`dampedLeastSquares: λ must be a finite number ≥ 0 (got ${lambda})`);
+  if (dX.length !== m)
+    throw new RangeError(`dampedLeastSquares: dX has ${dX.length} entries, J has ${m} rows`);
+  for (let r = 0; r < m; r++)
+    if (!Number.isFinite(dX[r]))
+      throw new RangeError(`dampedLeastSquares: dX[${r}] is ${dX[r]}; it must be finite`);
   const f = svd(J, m, n);
   const gains = dlsGains(new Float64Array(f.k), f.S, f.k, lambda);
-  return { dTheta: applyGains(new Float64Array(n), f, dX, gains), filterFactors: gains, sigma: Float64Array.from(f.S) };
+  return {
+    dTheta: applyGains(new Float64Array(n), f, dX, gains),
+    filterFactors: gains,
+    sigma: Float64Array.from(f.S),
+  };
 }

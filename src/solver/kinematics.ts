@@ -20,7 +20,13 @@
 import type { Quat, Vec3 } from './types.ts';
 import { type Chain, JOINT_PRISMATIC } from './chain.ts';
 import { mat4Copy, mat4MultiplyAffine, quatFromMat4 } from './linalg.ts';
-import { type JacobianRows, computeTreeFrames, effectorIndices, rowsPerEffector, stackedJacobianFromFrames } from './tree.ts';
+import {
+  type JacobianRows,
+  computeTreeFrames,
+  effectorIndices,
+  rowsPerEffector,
+  stackedJacobianFromFrames,
+} from './tree.ts';
 
 /**
  * Fill `frames` (16·(n+1) numbers) with T_1 … T_n (the world frame of each joint, after its
@@ -28,28 +34,43 @@ import { type JacobianRows, computeTreeFrames, effectorIndices, rowsPerEffector,
  * A tree (chain.isTree) needs 16·chain.frameCount = 16·(n + m) numbers: T_1 … T_n following the
  * parents, then the m effector frames (computeTreeFrames).
  */
-export function computeFrames(chain: Chain, theta: ArrayLike<number>, frames: Float64Array): Float64Array {
+export function computeFrames(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  frames: Float64Array,
+): Float64Array {
   if (chain.isTree) return computeTreeFrames(chain, theta, frames);
-  const n = chain.n, fixed = chain.fixed, axes = chain.axes, types = chain.types, axisKind = chain.axisKind;
+  const n = chain.n,
+    fixed = chain.fixed,
+    axes = chain.axes,
+    types = chain.types,
+    axisKind = chain.axisKind;
   const pureTranslation = chain.pureTranslation;
-  let prev = chain.base, po = 0;
+  let prev = chain.base,
+    po = 0;
   for (let j = 0; j < n; j++) {
     const o = 16 * j;
     // A = T_{j−1} · Trans(origin)·RPY(origin)
     if (pureTranslation[j] === 1) {
       // RPY = I: A keeps T_{j−1}'s rotation R, and its origin moves to t + R·xyz
-      const x = fixed[o + 12], y = fixed[o + 13], z = fixed[o + 14];
+      const x = fixed[o + 12],
+        y = fixed[o + 13],
+        z = fixed[o + 14];
       for (let c = 0; c < 12; c++) frames[o + c] = prev[po + c];
       frames[o + 12] = prev[po] * x + prev[po + 4] * y + prev[po + 8] * z + prev[po + 12];
       frames[o + 13] = prev[po + 1] * x + prev[po + 5] * y + prev[po + 9] * z + prev[po + 13];
       frames[o + 14] = prev[po + 2] * x + prev[po + 6] * y + prev[po + 10] * z + prev[po + 14];
       frames[o + 15] = 1;
     } else mat4MultiplyAffine(frames, o, prev, po, fixed, o);
-    const ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
+    const ax = axes[3 * j],
+      ay = axes[3 * j + 1],
+      az = axes[3 * j + 2];
     const q = theta[j];
     if (types[j] === JOINT_PRISMATIC) {
       // T_j = A · Trans(θ_j a): the translation moves by A_R (θ_j a)
-      const tx = q * ax, ty = q * ay, tz = q * az;
+      const tx = q * ax,
+        ty = q * ay,
+        tz = q * az;
       frames[o + 12] += frames[o] * tx + frames[o + 4] * ty + frames[o + 8] * tz;
       frames[o + 13] += frames[o + 1] * tx + frames[o + 5] * ty + frames[o + 9] * tz;
       frames[o + 14] += frames[o + 2] * tx + frames[o + 6] * ty + frames[o + 10] * tz;
@@ -57,22 +78,46 @@ export function computeFrames(chain: Chain, theta: ArrayLike<number>, frames: Fl
       // a = ±e_x, ±e_y or ±e_z: Rot only mixes the two columns of A orthogonal to the axis,
       //   col_u ← c·col_u + s·col_v,  col_v ← −s·col_u + c·col_v  (u, v the cyclic successors)
       const kind = axisKind[j];
-      const c = Math.cos(q), s = kind > 0 ? Math.sin(q) : -Math.sin(q);
+      const c = Math.cos(q),
+        s = kind > 0 ? Math.sin(q) : -Math.sin(q);
       const axis = (kind > 0 ? kind : -kind) - 1; // 0, 1, 2
-      const u = o + 4 * ((axis + 1) % 3), v = o + 4 * ((axis + 2) % 3);
-      const u0 = frames[u], u1 = frames[u + 1], u2 = frames[u + 2];
-      const v0 = frames[v], v1 = frames[v + 1], v2 = frames[v + 2];
-      frames[u] = c * u0 + s * v0; frames[u + 1] = c * u1 + s * v1; frames[u + 2] = c * u2 + s * v2;
-      frames[v] = c * v0 - s * u0; frames[v + 1] = c * v1 - s * u1; frames[v + 2] = c * v2 - s * u2;
+      const u = o + 4 * ((axis + 1) % 3),
+        v = o + 4 * ((axis + 2) % 3);
+      const u0 = frames[u],
+        u1 = frames[u + 1],
+        u2 = frames[u + 2];
+      const v0 = frames[v],
+        v1 = frames[v + 1],
+        v2 = frames[v + 2];
+      frames[u] = c * u0 + s * v0;
+      frames[u + 1] = c * u1 + s * v1;
+      frames[u + 2] = c * u2 + s * v2;
+      frames[v] = c * v0 - s * u0;
+      frames[v + 1] = c * v1 - s * u1;
+      frames[v + 2] = c * v2 - s * u2;
     } else {
       // T_j = A · Rot(a, θ_j), Rot = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ (Rodrigues)
-      const c = Math.cos(q), s = Math.sin(q), t = 1 - c;
-      const r00 = c + t * ax * ax, r01 = t * ax * ay - s * az, r02 = t * ax * az + s * ay;
-      const r10 = t * ax * ay + s * az, r11 = c + t * ay * ay, r12 = t * ay * az - s * ax;
-      const r20 = t * ax * az - s * ay, r21 = t * ay * az + s * ax, r22 = c + t * az * az;
-      const a00 = frames[o], a10 = frames[o + 1], a20 = frames[o + 2];
-      const a01 = frames[o + 4], a11 = frames[o + 5], a21 = frames[o + 6];
-      const a02 = frames[o + 8], a12 = frames[o + 9], a22 = frames[o + 10];
+      const c = Math.cos(q),
+        s = Math.sin(q),
+        t = 1 - c;
+      const r00 = c + t * ax * ax,
+        r01 = t * ax * ay - s * az,
+        r02 = t * ax * az + s * ay;
+      const r10 = t * ax * ay + s * az,
+        r11 = c + t * ay * ay,
+        r12 = t * ay * az - s * ax;
+      const r20 = t * ax * az - s * ay,
+        r21 = t * ay * az + s * ax,
+        r22 = c + t * az * az;
+      const a00 = frames[o],
+        a10 = frames[o + 1],
+        a20 = frames[o + 2];
+      const a01 = frames[o + 4],
+        a11 = frames[o + 5],
+        a21 = frames[o + 6];
+      const a02 = frames[o + 8],
+        a12 = frames[o + 9],
+        a22 = frames[o + 10];
       frames[o] = a00 * r00 + a01 * r10 + a02 * r20;
       frames[o + 1] = a10 * r00 + a11 * r10 + a12 * r20;
       frames[o + 2] = a20 * r00 + a21 * r10 + a22 * r20;
@@ -97,28 +142,46 @@ export function computeFrames(chain: Chain, theta: ArrayLike<number>, frames: Fl
  * with P_j = T_j O_j the joint's origin and P_n the end effector's position.
  * For a tree (chain.isTree): the 6m×n stacked Jacobian of every effector (stackedJacobianFromFrames, rows 'pose').
  */
-export function jacobianFromFrames(chain: Chain, frames: Float64Array, out: Float64Array): Float64Array {
+export function jacobianFromFrames(
+  chain: Chain,
+  frames: Float64Array,
+  out: Float64Array,
+): Float64Array {
   if (chain.isTree) return stackedJacobianFromFrames(chain, frames, out, 'pose', null);
-  const n = chain.n, axes = chain.axes, types = chain.types;
+  const n = chain.n,
+    axes = chain.axes,
+    types = chain.types;
   const eo = 16 * n;
-  const px = frames[eo + 12], py = frames[eo + 13], pz = frames[eo + 14];
+  const px = frames[eo + 12],
+    py = frames[eo + 13],
+    pz = frames[eo + 14];
   for (let j = 0; j < n; j++) {
     const o = 16 * j;
-    const ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
+    const ax = axes[3 * j],
+      ay = axes[3 * j + 1],
+      az = axes[3 * j + 2];
     // u_j = T_j z_j  (rotation part of T_j times the local axis)
     const ux = frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az;
     const uy = frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az;
     const uz = frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az;
     if (types[j] === JOINT_PRISMATIC) {
-      out[j] = ux; out[n + j] = uy; out[2 * n + j] = uz;
-      out[3 * n + j] = 0; out[4 * n + j] = 0; out[5 * n + j] = 0;
+      out[j] = ux;
+      out[n + j] = uy;
+      out[2 * n + j] = uz;
+      out[3 * n + j] = 0;
+      out[4 * n + j] = 0;
+      out[5 * n + j] = 0;
     } else {
       // v_j = u_j × (P_n − P_j)
-      const dx = px - frames[o + 12], dy = py - frames[o + 13], dz = pz - frames[o + 14];
+      const dx = px - frames[o + 12],
+        dy = py - frames[o + 13],
+        dz = pz - frames[o + 14];
       out[j] = uy * dz - uz * dy;
       out[n + j] = uz * dx - ux * dz;
       out[2 * n + j] = ux * dy - uy * dx;
-      out[3 * n + j] = ux; out[4 * n + j] = uy; out[5 * n + j] = uz;
+      out[3 * n + j] = ux;
+      out[4 * n + j] = uy;
+      out[5 * n + j] = uz;
     }
   }
   return out;
@@ -157,10 +220,21 @@ export function forwardKinematics(chain: Chain, theta: ArrayLike<number>): Forwa
   for (let j = 0; j < n; j++) frames.push(mat4Copy(new Float64Array(16), 0, all, 16 * j));
   const effectors = chain.effectors.names.map((name, e): EffectorPose => {
     const frame = mat4Copy(new Float64Array(16), 0, all, 16 * (n + e));
-    return { name, position: [frame[12], frame[13], frame[14]], orientation: quatFromMat4([0, 0, 0, 1], frame) as Quat, frame };
+    return {
+      name,
+      position: [frame[12], frame[13], frame[14]],
+      orientation: quatFromMat4([0, 0, 0, 1], frame) as Quat,
+      frame,
+    };
   });
   const end = effectors[0];
-  return { position: [...end.position], orientation: [...end.orientation], frames, endFrame: end.frame, effectors };
+  return {
+    position: [...end.position],
+    orientation: [...end.orientation],
+    frames,
+    endFrame: end.frame,
+    effectors,
+  };
 }
 
 /** Options of jacobian(): which effectors, which rows, and where to write. */
@@ -181,20 +255,33 @@ export interface JacobianOptions {
  * Allocates its frames (and `out` when not given); the hot path is computeFrames with
  * stackedJacobianFromFrames.
  */
-export function jacobian(chain: Chain, theta: ArrayLike<number>, options?: Float64Array | JacobianOptions): Float64Array {
+export function jacobian(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  options?: Float64Array | JacobianOptions,
+): Float64Array {
   chain.checkTheta(theta);
   const n = chain.n;
   // the old third argument, an array to write into (any array, as before), or the options
-  const o: JacobianOptions = ArrayBuffer.isView(options) || Array.isArray(options) ? { out: options as Float64Array } : options ?? {};
-  if (typeof o !== 'object' || o === null) throw new RangeError('jacobian: the third argument must be a Float64Array (out) or options { effectors?, rows?, out? }');
+  const o: JacobianOptions =
+    ArrayBuffer.isView(options) || Array.isArray(options)
+      ? { out: options as Float64Array }
+      : (options ?? {});
+  if (typeof o !== 'object' || o === null)
+    throw new RangeError(
+      'jacobian: the third argument must be a Float64Array (out) or options { effectors?, rows?, out? }',
+    );
   const rows = o.rows ?? 'pose';
-  if (rows !== 'pose' && rows !== 'position') throw new RangeError(`jacobian: rows must be 'position' or 'pose' (got ${String(rows)})`);
+  if (rows !== 'pose' && rows !== 'position')
+    throw new RangeError(`jacobian: rows must be 'position' or 'pose' (got ${String(rows)})`);
   const out = o.out;
-  if (out !== undefined && !(ArrayBuffer.isView(out) || Array.isArray(out))) throw new RangeError('jacobian: out must be a Float64Array');
+  if (out !== undefined && !(ArrayBuffer.isView(out) || Array.isArray(out)))
+    throw new RangeError('jacobian: out must be a Float64Array');
   const all = o.effectors === undefined || o.effectors === 'all';
   if (!chain.isTree && all && rows === 'pose') {
     // the serial chain's 6×n Jacobian, as it always was
-    if (out && out.length < 6 * n) throw new RangeError(`jacobian: out has ${out.length} entries, 6×${n} = ${6 * n} are needed`);
+    if (out && out.length < 6 * n)
+      throw new RangeError(`jacobian: out has ${out.length} entries, 6×${n} = ${6 * n} are needed`);
     const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
     return jacobianFromFrames(chain, frames, out ?? new Float64Array(6 * n));
   }

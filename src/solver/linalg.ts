@@ -30,7 +30,13 @@ export function relativeError(a: number, b: number): number {
 }
 
 /** Dot product of `len` entries of a (from offset ao) and b (from offset bo), both with stride 1. */
-export function dot(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, len: number): number {
+export function dot(
+  a: ArrayLike<number>,
+  ao: number,
+  b: ArrayLike<number>,
+  bo: number,
+  len: number,
+): number {
   let s = 0;
   for (let i = 0; i < len; i++) s += a[ao + i] * b[bo + i];
   return s;
@@ -84,12 +90,27 @@ export function isSubnormal(x: number): boolean {
  * inlining limit, 460 bytecodes, so it is called rather than inlined, and the small helpers of
  * step() that do pass doubles keep the inlining budget: tests/solver/alloc.test.ts holds it.)
  */
-export function norm2Into(out: Float64Array, at: number, a: ArrayLike<number>, o: number, len: number, stride = 1): void {
+export function norm2Into(
+  out: Float64Array,
+  at: number,
+  a: ArrayLike<number>,
+  o: number,
+  len: number,
+  stride = 1,
+): void {
   let s = 0;
-  for (let i = 0, p = o; i < len; i++, p += stride) { const x = a[p]; s += x * x; }
-  if (s >= MIN_NORMAL && s <= MAX_DOUBLE) { out[at] = Math.sqrt(s); return; }
+  for (let i = 0, p = o; i < len; i++, p += stride) {
+    const x = a[p];
+    s += x * x;
+  }
+  if (s >= MIN_NORMAL && s <= MAX_DOUBLE) {
+    out[at] = Math.sqrt(s);
+    return;
+  }
   // zero, tiny, huge, ∞ or NaN: Blue's three sums
-  let small = 0, mid = 0, big = 0;
+  let small = 0,
+    mid = 0,
+    big = 0;
   let noBig = true;
   for (let i = 0, p = o; i < len; i++, p += stride) {
     const x = a[p];
@@ -100,10 +121,14 @@ export function norm2Into(out: Float64Array, at: number, a: ArrayLike<number>, o
       noBig = false;
     } else if (ax < NORM_SMALL) {
       // (the small sum is not needed once there is a big one)
-      if (noBig) { const y = ax * NORM_SCALE_SMALL; small += y * y; }
+      if (noBig) {
+        const y = ax * NORM_SCALE_SMALL;
+        small += y * y;
+      }
     } else mid += ax * ax; // (NaN lands here and makes the result NaN)
   }
-  let scale = 1, sumsq = mid;
+  let scale = 1,
+    sumsq = mid;
   if (big > 0) {
     // big and mid: mid in the big scale (the small ones are below its rounding)
     if (mid > 0 || mid > MAX_DOUBLE || mid !== mid) big += mid * NORM_SCALE_BIG * NORM_SCALE_BIG;
@@ -112,8 +137,10 @@ export function norm2Into(out: Float64Array, at: number, a: ArrayLike<number>, o
   } else if (small > 0) {
     if (mid > 0 || mid > MAX_DOUBLE || mid !== mid) {
       // mid and small: √(mid) and √(small) unscaled, then ymax·√(1 + (ymin/ymax)²)
-      const m = Math.sqrt(mid), q = Math.sqrt(small) / NORM_SCALE_SMALL;
-      const ymin = q > m ? m : q, ymax = q > m ? q : m;
+      const m = Math.sqrt(mid),
+        q = Math.sqrt(small) / NORM_SCALE_SMALL;
+      const ymin = q > m ? m : q,
+        ymax = q > m ? q : m;
       const r = ymin / ymax;
       sumsq = ymax * ymax * (1 + r * r);
     } else {
@@ -135,7 +162,9 @@ export function norm2(a: ArrayLike<number>, o: number, len: number, stride = 1):
 
 /** √(x² + y² + z²) without overflow or underflow (norm2Into); for set-up code, not per step. */
 export function hypot3(x: number, y: number, z: number): number {
-  NORM_OUT[1] = x; NORM_OUT[2] = y; NORM_OUT[3] = z;
+  NORM_OUT[1] = x;
+  NORM_OUT[2] = y;
+  NORM_OUT[3] = z;
   norm2Into(NORM_OUT, 0, NORM_OUT, 1, 3);
   return NORM_OUT[0];
 }
@@ -166,16 +195,29 @@ export function mat4Copy(out: Float64Array, oo: number, a: Float64Array, ao: num
  * `out` may alias neither a nor b at the same offset.
  */
 export function mat4MultiplyAffine(
-  out: Float64Array, oo: number,
-  a: Float64Array, ao: number,
-  b: Float64Array, bo: number,
+  out: Float64Array,
+  oo: number,
+  a: Float64Array,
+  ao: number,
+  b: Float64Array,
+  bo: number,
 ): Float64Array {
-  const a00 = a[ao], a10 = a[ao + 1], a20 = a[ao + 2];
-  const a01 = a[ao + 4], a11 = a[ao + 5], a21 = a[ao + 6];
-  const a02 = a[ao + 8], a12 = a[ao + 9], a22 = a[ao + 10];
-  const a03 = a[ao + 12], a13 = a[ao + 13], a23 = a[ao + 14];
+  const a00 = a[ao],
+    a10 = a[ao + 1],
+    a20 = a[ao + 2];
+  const a01 = a[ao + 4],
+    a11 = a[ao + 5],
+    a21 = a[ao + 6];
+  const a02 = a[ao + 8],
+    a12 = a[ao + 9],
+    a22 = a[ao + 10];
+  const a03 = a[ao + 12],
+    a13 = a[ao + 13],
+    a23 = a[ao + 14];
   for (let c = 0; c < 4; c++) {
-    const b0 = b[bo + 4 * c], b1 = b[bo + 4 * c + 1], b2 = b[bo + 4 * c + 2];
+    const b0 = b[bo + 4 * c],
+      b1 = b[bo + 4 * c + 1],
+      b2 = b[bo + 4 * c + 2];
     const w = c === 3 ? 1 : 0;
     out[oo + 4 * c] = a00 * b0 + a01 * b1 + a02 * b2 + a03 * w;
     out[oo + 4 * c + 1] = a10 * b0 + a11 * b1 + a12 * b2 + a13 * w;
@@ -189,19 +231,38 @@ export function mat4MultiplyAffine(
  * The URDF pose Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll), written into `out` at offset o.
  */
 export function mat4FromPose(
-  out: Float64Array, o: number,
-  x: number, y: number, z: number,
-  roll: number, pitch: number, yaw: number,
+  out: Float64Array,
+  o: number,
+  x: number,
+  y: number,
+  z: number,
+  roll: number,
+  pitch: number,
+  yaw: number,
 ): Float64Array {
-  const cr = Math.cos(roll), sr = Math.sin(roll);
-  const cp = Math.cos(pitch), sp = Math.sin(pitch);
-  const cy = Math.cos(yaw), sy = Math.sin(yaw);
+  const cr = Math.cos(roll),
+    sr = Math.sin(roll);
+  const cp = Math.cos(pitch),
+    sp = Math.sin(pitch);
+  const cy = Math.cos(yaw),
+    sy = Math.sin(yaw);
   // R = Rz(yaw)·Ry(pitch)·Rx(roll)
-  out[o] = cy * cp; out[o + 4] = cy * sp * sr - sy * cr; out[o + 8] = cy * sp * cr + sy * sr;
-  out[o + 1] = sy * cp; out[o + 5] = sy * sp * sr + cy * cr; out[o + 9] = sy * sp * cr - cy * sr;
-  out[o + 2] = -sp; out[o + 6] = cp * sr; out[o + 10] = cp * cr;
-  out[o + 3] = 0; out[o + 7] = 0; out[o + 11] = 0;
-  out[o + 12] = x; out[o + 13] = y; out[o + 14] = z; out[o + 15] = 1;
+  out[o] = cy * cp;
+  out[o + 4] = cy * sp * sr - sy * cr;
+  out[o + 8] = cy * sp * cr + sy * sr;
+  out[o + 1] = sy * cp;
+  out[o + 5] = sy * sp * sr + cy * cr;
+  out[o + 9] = sy * sp * cr - cy * sr;
+  out[o + 2] = -sp;
+  out[o + 6] = cp * sr;
+  out[o + 10] = cp * cr;
+  out[o + 3] = 0;
+  out[o + 7] = 0;
+  out[o + 11] = 0;
+  out[o + 12] = x;
+  out[o + 13] = y;
+  out[o + 14] = z;
+  out[o + 15] = 1;
   return out;
 }
 
@@ -212,13 +273,18 @@ export function mat4FromPose(
  * only roll ∓ yaw is defined and yaw comes out 0).
  */
 export function rpyFromMat4(out: number[] | Float64Array, m: Float64Array, o = 0): typeof out {
-  const r00 = m[o], r10 = m[o + 1], r20 = m[o + 2];
-  const r01 = m[o + 4], r11 = m[o + 5];
-  const r02 = m[o + 8], r12 = m[o + 9];
+  const r00 = m[o],
+    r10 = m[o + 1],
+    r20 = m[o + 2];
+  const r01 = m[o + 4],
+    r11 = m[o + 5];
+  const r02 = m[o + 8],
+    r12 = m[o + 9];
   const cp = Math.hypot(r00, r10);
   // At exact lock the first column is (0, 0, ∓1) and atan2(0, 0) = 0 picks yaw = 0.
   const yaw = cp > 0 ? Math.atan2(r10, r00) : 0;
-  const cy = Math.cos(yaw), sy = Math.sin(yaw);
+  const cy = Math.cos(yaw),
+    sy = Math.sin(yaw);
   // Rz(−yaw)·R = Ry(pitch)·Rx(roll): its (0,0) entry is cos p, (2,0) is −sin p,
   // and its (1,1), (1,2) entries are cos r, −sin r.
   out[0] = Math.atan2(sy * r02 - cy * r12, cy * r11 - sy * r01);
@@ -233,26 +299,47 @@ export function rpyFromMat4(out: number[] | Float64Array, m: Float64Array, o = 0
  * The sign is chosen with w ≥ 0.
  */
 export function quatFromMat4(out: number[] | Float64Array, m: Float64Array, o = 0): typeof out {
-  const m00 = m[o], m10 = m[o + 1], m20 = m[o + 2];
-  const m01 = m[o + 4], m11 = m[o + 5], m21 = m[o + 6];
-  const m02 = m[o + 8], m12 = m[o + 9], m22 = m[o + 10];
+  const m00 = m[o],
+    m10 = m[o + 1],
+    m20 = m[o + 2];
+  const m01 = m[o + 4],
+    m11 = m[o + 5],
+    m21 = m[o + 6];
+  const m02 = m[o + 8],
+    m12 = m[o + 9],
+    m22 = m[o + 10];
   const tr = m00 + m11 + m22;
   let x: number, y: number, z: number, w: number;
   if (tr > 0) {
     const s = 0.5 / Math.sqrt(tr + 1);
-    w = 0.25 / s; x = (m21 - m12) * s; y = (m02 - m20) * s; z = (m10 - m01) * s;
+    w = 0.25 / s;
+    x = (m21 - m12) * s;
+    y = (m02 - m20) * s;
+    z = (m10 - m01) * s;
   } else if (m00 > m11 && m00 > m22) {
     const s = 2 * Math.sqrt(1 + m00 - m11 - m22);
-    w = (m21 - m12) / s; x = 0.25 * s; y = (m01 + m10) / s; z = (m02 + m20) / s;
+    w = (m21 - m12) / s;
+    x = 0.25 * s;
+    y = (m01 + m10) / s;
+    z = (m02 + m20) / s;
   } else if (m11 > m22) {
     const s = 2 * Math.sqrt(1 + m11 - m00 - m22);
-    w = (m02 - m20) / s; x = (m01 + m10) / s; y = 0.25 * s; z = (m12 + m21) / s;
+    w = (m02 - m20) / s;
+    x = (m01 + m10) / s;
+    y = 0.25 * s;
+    z = (m12 + m21) / s;
   } else {
     const s = 2 * Math.sqrt(1 + m22 - m00 - m11);
-    w = (m10 - m01) / s; x = (m02 + m20) / s; y = (m12 + m21) / s; z = 0.25 * s;
+    w = (m10 - m01) / s;
+    x = (m02 + m20) / s;
+    y = (m12 + m21) / s;
+    z = 0.25 * s;
   }
   const inv = (w < 0 ? -1 : 1) / Math.sqrt(x * x + y * y + z * z + w * w);
-  out[0] = x * inv; out[1] = y * inv; out[2] = z * inv; out[3] = w * inv;
+  out[0] = x * inv;
+  out[1] = y * inv;
+  out[2] = z * inv;
+  out[3] = w * inv;
   return out;
 }
 
@@ -262,21 +349,36 @@ export function quatFromMat4(out: number[] | Float64Array, m: Float64Array, o = 
  * [x, y, z, w]; q and −q are the same rotation, and the shorter way round is taken.
  */
 export function rotationVectorBetween(
-  out: Float64Array, oo: number,
-  a: ArrayLike<number>, b: ArrayLike<number>,
+  out: Float64Array,
+  oo: number,
+  a: ArrayLike<number>,
+  b: ArrayLike<number>,
 ): Float64Array {
-  const ax = a[0], ay = a[1], az = a[2], aw = a[3];
+  const ax = a[0],
+    ay = a[1],
+    az = a[2],
+    aw = a[3];
   // q_b⁻¹ = conj(q_b) for unit quaternions
-  const bx = -b[0], by = -b[1], bz = -b[2], bw = b[3];
+  const bx = -b[0],
+    by = -b[1],
+    bz = -b[2],
+    bw = b[3];
   let x = aw * bx + ax * bw + ay * bz - az * by;
   let y = aw * by - ax * bz + ay * bw + az * bx;
   let z = aw * bz + ax * by - ay * bx + az * bw;
   let w = aw * bw - ax * bx - ay * by - az * bz;
-  if (w < 0) { x = -x; y = -y; z = -z; w = -w; }
+  if (w < 0) {
+    x = -x;
+    y = -y;
+    z = -z;
+    w = -w;
+  }
   const s = Math.sqrt(x * x + y * y + z * z);
   // angle = 2·atan2(|xyz|, w); the vector is xyz/|xyz| · angle, and → 2·xyz as s → 0.
   const k = s < 1e-300 ? 2 : (2 * Math.atan2(s, w)) / s;
-  out[oo] = x * k; out[oo + 1] = y * k; out[oo + 2] = z * k;
+  out[oo] = x * k;
+  out[oo + 1] = y * k;
+  out[oo + 2] = z * k;
   return out;
 }
 
@@ -284,7 +386,11 @@ export function rotationVectorBetween(
  * out.fill(value) as a plain loop: the TypedArray builtins can allocate when called from
  * optimized code, and the per-iteration paths must not.
  */
-export function fillWith(out: Float64Array | Uint8Array, value: number, len = out.length): typeof out {
+export function fillWith(
+  out: Float64Array | Uint8Array,
+  value: number,
+  len = out.length,
+): typeof out {
   for (let i = 0; i < len; i++) out[i] = value;
   return out;
 }

@@ -19,7 +19,8 @@ function planar2(): Preset {
   return {
     spec: fromPlanarLengths([1, 0.7], { name: 'planar2' }),
     home: [0.5, 1.0],
-    description: 'The lecture’s two-link planar arm (l₁ = 1, l₂ = 0.7): one redundancy-free, analytic case.',
+    description:
+      'The lecture’s two-link planar arm (l₁ = 1, l₂ = 0.7): one redundancy-free, analytic case.',
   };
 }
 
@@ -27,7 +28,8 @@ function planar3(): Preset {
   return {
     spec: fromPlanarLengths([1, 0.8, 0.5], { name: 'planar3' }),
     home: [0.4, 0.8, 0.6],
-    description: 'A three-link planar arm: a fat 2×3 Jacobian, so the minimum-norm solution matters.',
+    description:
+      'A three-link planar arm: a fat 2×3 Jacobian, so the minimum-norm solution matters.',
   };
 }
 
@@ -40,15 +42,36 @@ function lamp(): Preset {
     spec: {
       name: 'lamp',
       joints: [
-        { name: 'turntable', axis: [0, 0, 1], origin: { xyz: [0, 0, 0.05] }, limits: [-180 * deg, 180 * deg] },
-        { name: 'base hinge', axis: [0, 1, 0], origin: { xyz: [0, 0, 0.06] }, limits: [-80 * deg, 80 * deg] },
-        { name: 'elbow', axis: [0, 1, 0], origin: { xyz: [0, 0, 0.45] }, limits: [-10 * deg, 160 * deg] },
-        { name: 'head', axis: [0, 1, 0], origin: { xyz: [0, 0, 0.45] }, limits: [-90 * deg, 90 * deg] },
+        {
+          name: 'turntable',
+          axis: [0, 0, 1],
+          origin: { xyz: [0, 0, 0.05] },
+          limits: [-180 * deg, 180 * deg],
+        },
+        {
+          name: 'base hinge',
+          axis: [0, 1, 0],
+          origin: { xyz: [0, 0, 0.06] },
+          limits: [-80 * deg, 80 * deg],
+        },
+        {
+          name: 'elbow',
+          axis: [0, 1, 0],
+          origin: { xyz: [0, 0, 0.45] },
+          limits: [-10 * deg, 160 * deg],
+        },
+        {
+          name: 'head',
+          axis: [0, 1, 0],
+          origin: { xyz: [0, 0, 0.45] },
+          limits: [-90 * deg, 90 * deg],
+        },
       ],
       tool: { xyz: [0.18, 0, 0] },
     },
     home: [0, 0.35, 1.6, -0.4],
-    description: 'A desk lamp (turntable, base, elbow, head), posed by its joint angles as in Luxo Jr.',
+    description:
+      'A desk lamp (turntable, base, elbow, head), posed by its joint angles as in Luxo Jr.',
   };
 }
 
@@ -58,13 +81,48 @@ function arm7(): Preset {
     spec: {
       name: 'arm7',
       joints: [
-        { name: 'shoulder yaw', axis: [0, 0, 1], origin: { xyz: [0, 0, 0.17] }, limits: [-170 * deg, 170 * deg] },
-        { name: 'shoulder pitch', axis: [0, 1, 0], origin: { xyz: [0, 0, 0.17] }, limits: [-120 * deg, 120 * deg] },
-        { name: 'upper-arm roll', axis: [0, 0, 1], origin: { xyz: [0, 0, 0.2] }, limits: [-170 * deg, 170 * deg] },
-        { name: 'elbow', axis: [0, -1, 0], origin: { xyz: [0, 0, 0.2] }, limits: [-120 * deg, 120 * deg] },
-        { name: 'forearm roll', axis: [0, 0, 1], origin: { xyz: [0, 0, 0.2] }, limits: [-170 * deg, 170 * deg] },
-        { name: 'wrist pitch', axis: [0, 1, 0], origin: { xyz: [0, 0, 0.2] }, limits: [-120 * deg, 120 * deg] },
-        { name: 'flange roll', axis: [0, 0, 1], origin: { xyz: [0, 0, 0] }, limits: [-175 * deg, 175 * deg] },
+        {
+          name: 'shoulder yaw',
+          axis: [0, 0, 1],
+          origin: { xyz: [0, 0, 0.17] },
+          limits: [-170 * deg, 170 * deg],
+        },
+        {
+          name: 'shoulder pitch',
+          axis: [0, 1, 0],
+          origin: { xyz: [0, 0, 0.17] },
+          limits: [-120 * deg, 120 * deg],
+        },
+        {
+          name: 'upper-arm roll',
+          axis: [0, 0, 1],
+          origin: { xyz: [0, 0, 0.2] },
+          limits: [-170 * deg, 170 * deg],
+        },
+        {
+          name: 'elbow',
+          axis: [0, -1, 0],
+          origin: { xyz: [0, 0, 0.2] },
+          limits: [-120 * deg, 120 * deg],
+        },
+        {
+          name: 'forearm roll',
+          axis: [0, 0, 1],
+          origin: { xyz: [0, 0, 0.2] },
+          limits: [-170 * deg, 170 * deg],
+        },
+        {
+          name: 'wrist pitch',
+          axis: [0, 1, 0],
+          origin: { xyz: [0, 0, 0.2] },
+          limits: [-120 * deg, 120 * deg],
+        },
+        {
+          name: 'flange roll',
+          axis: [0, 0, 1],
+          origin: { xyz: [0, 0, 0] },
+          limits: [-175 * deg, 175 * deg],
+        },
       ],
       tool: { xyz: [0, 0, 0.126] },
     },
@@ -86,8 +144,12 @@ export const PUMA560_DH = [
   { a: 0, alpha: 0, d: 0, theta: 0 },
 ] as const;
 const PUMA560_LIMITS: [number, number][] = [
-  [-160 * deg, 160 * deg], [-45 * deg, 225 * deg], [-225 * deg, 45 * deg],
-  [-110 * deg, 170 * deg], [-100 * deg, 100 * deg], [-266 * deg, 266 * deg],
+  [-160 * deg, 160 * deg],
+  [-45 * deg, 225 * deg],
+  [-225 * deg, 45 * deg],
+  [-110 * deg, 170 * deg],
+  [-100 * deg, 100 * deg],
+  [-266 * deg, 266 * deg],
 ];
 
 function puma6(): Preset {
@@ -95,7 +157,8 @@ function puma6(): Preset {
   return {
     spec: fromDH(rows, 'standard', { name: 'puma6' }),
     home: [0, 45 * deg, -135 * deg, 0, 45 * deg, 0],
-    description: 'The Puma 560, a 6-DOF industrial arm, from its standard Denavit–Hartenberg table.',
+    description:
+      'The Puma 560, a 6-DOF industrial arm, from its standard Denavit–Hartenberg table.',
   };
 }
 
@@ -110,7 +173,9 @@ export const SNAKE_DEFAULT_LINKS = 20;
  */
 function snake(n = SNAKE_DEFAULT_LINKS): Preset {
   if (!Number.isInteger(n) || n < SNAKE_MIN_LINKS || n > SNAKE_MAX_LINKS) {
-    throw new RangeError(`snake(n): n must be a whole number of links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS} (got ${n})`);
+    throw new RangeError(
+      `snake(n): n must be a whole number of links from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS} (got ${n})`,
+    );
   }
   const l = 2 / n;
   return {
@@ -123,7 +188,10 @@ function snake(n = SNAKE_DEFAULT_LINKS): Preset {
       })),
       tool: { xyz: [l, 0, 0] },
     },
-    home: Array.from({ length: n }, (_, j) => (j % 2 === 0 ? 0.9 : 0.5) * (4 / n) * Math.cos(j * 0.3)),
+    home: Array.from(
+      { length: n },
+      (_, j) => (j % 2 === 0 ? 0.9 : 0.5) * (4 / n) * Math.cos(j * 0.3),
+    ),
     description: `A ${n}-link spatial snake (hinges alternate yaw and pitch): a very fat Jacobian.`,
   };
 }
@@ -138,7 +206,10 @@ export const PRESET_NAMES = Object.keys(presets) as PresetName[];
  * the default snake).
  */
 export type PresetKey = Exclude<PresetName, 'snake'> | `snake-${number}`;
-export const FIXED_PRESETS = PRESET_NAMES.filter((p) => p !== 'snake') as Exclude<PresetName, 'snake'>[];
+export const FIXED_PRESETS = PRESET_NAMES.filter((p) => p !== 'snake') as Exclude<
+  PresetName,
+  'snake'
+>[];
 const SNAKE_KEY = /^snake(?:-(\d{1,3}))?$/;
 
 /** The key of a preset text, or null: planar2 … puma6, snake, snake-N (N in range). */

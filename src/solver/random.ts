@@ -18,7 +18,12 @@ export function mulberry32(seed: number): () => number {
 }
 
 /** Uniform joint values within limits (or [−π, π) where a joint has none), into `out`. */
-export function randomPose(out: Float64Array | number[], rand: () => number, lower: ArrayLike<number>, upper: ArrayLike<number>): typeof out {
+export function randomPose(
+  out: Float64Array | number[],
+  rand: () => number,
+  lower: ArrayLike<number>,
+  upper: ArrayLike<number>,
+): typeof out {
   for (let j = 0; j < lower.length; j++) {
     const lo = Number.isFinite(lower[j]) ? lower[j] : -Math.PI;
     const hi = Number.isFinite(upper[j]) ? upper[j] : Math.PI;
@@ -28,7 +33,12 @@ export function randomPose(out: Float64Array | number[], rand: () => number, low
 }
 
 /** randomPose, drawing from a mulberry32 state (see mulberry32Next): allocation-free. */
-export function randomPoseFromState(out: Float64Array, state: Uint32Array, lower: ArrayLike<number>, upper: ArrayLike<number>): Float64Array {
+export function randomPoseFromState(
+  out: Float64Array,
+  state: Uint32Array,
+  lower: ArrayLike<number>,
+  upper: ArrayLike<number>,
+): Float64Array {
   for (let j = 0; j < lower.length; j++) {
     const lo = Number.isFinite(lower[j]) ? lower[j] : -Math.PI;
     const hi = Number.isFinite(upper[j]) ? upper[j] : Math.PI;

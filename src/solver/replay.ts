@@ -22,10 +22,16 @@ export interface ReplayRow {
 }
 
 export function replayGoalPath(
-  chain: Chain, start: ArrayLike<number>, path: readonly Vec3[], methods: readonly ReplayMethod[], stepsPerGoal = 1,
+  chain: Chain,
+  start: ArrayLike<number>,
+  path: readonly Vec3[],
+  methods: readonly ReplayMethod[],
+  stepsPerGoal = 1,
 ): ReplayRow[] {
   if (!Number.isInteger(stepsPerGoal) || stepsPerGoal < 1 || stepsPerGoal > 1000) {
-    throw new RangeError(`replayGoalPath: stepsPerGoal must be an integer from 1 to 1000 (got ${stepsPerGoal})`);
+    throw new RangeError(
+      `replayGoalPath: stepsPerGoal must be an integer from 1 to 1000 (got ${stepsPerGoal})`,
+    );
   }
   const rows: ReplayRow[] = [];
   for (const m of methods) {
@@ -33,19 +39,41 @@ export function replayGoalPath(
     path.forEach((goal, sample) => {
       solver.setGoal({ position: goal });
       for (let s = 0; s < stepsPerGoal; s++) {
-        rows.push({ label: m.label, sample, goal: [goal[0], goal[1], goal[2]], record: cloneRecord(solver.step()) });
+        rows.push({
+          label: m.label,
+          sample,
+          goal: [goal[0], goal[1], goal[2]],
+          record: cloneRecord(solver.step()),
+        });
       }
     });
   }
   return rows;
 }
 
-const COLUMNS = ['method', 'sample', 'iteration', 'status', 'goal_x', 'goal_y', 'goal_z', 'position_error', 'tracking_error',
-  'dtheta_norm', 'dtheta_requested_norm', 'kappa', 'sigma_min', 'sigma_max', 'lambda', 'clamped'] as const;
+const COLUMNS = [
+  'method',
+  'sample',
+  'iteration',
+  'status',
+  'goal_x',
+  'goal_y',
+  'goal_z',
+  'position_error',
+  'tracking_error',
+  'dtheta_norm',
+  'dtheta_requested_norm',
+  'kappa',
+  'sigma_min',
+  'sigma_max',
+  'lambda',
+  'clamped',
+] as const;
 
 /** A CSV cell (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a line break. */
 export function csvCell(v: string | number | boolean): string {
-  if (typeof v === 'number') return Number.isFinite(v) ? String(v) : v > 0 ? 'Infinity' : v < 0 ? '-Infinity' : 'NaN';
+  if (typeof v === 'number')
+    return Number.isFinite(v) ? String(v) : v > 0 ? 'Infinity' : v < 0 ? '-Infinity' : 'NaN';
   const s = String(v);
   return /[",\r\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
 }
@@ -56,19 +84,50 @@ export function replayToCSV(rows: readonly ReplayRow[], n: number): string {
   const lines = [head.join(',')];
   for (const { label, sample, goal, record: r } of rows) {
     const k = r.sigma.length;
-    lines.push([
-      label, sample, r.iteration, r.status, goal[0], goal[1], goal[2], r.positionError, r.trackingError, r.dThetaNorm,
-      r.dThetaRequestedNorm, r.kappa, r.sigma[k - 1], r.sigma[0], r.lambda, r.clamped, ...Array.from(r.theta),
-    ].map(csvCell).join(','));
+    lines.push(
+      [
+        label,
+        sample,
+        r.iteration,
+        r.status,
+        goal[0],
+        goal[1],
+        goal[2],
+        r.positionError,
+        r.trackingError,
+        r.dThetaNorm,
+        r.dThetaRequestedNorm,
+        r.kappa,
+        r.sigma[k - 1],
+        r.sigma[0],
+        r.lambda,
+        r.clamped,
+        ...Array.from(r.theta),
+      ]
+        .map(csvCell)
+        .join(','),
+    );
   }
   return `${lines.join('\n')}\n`;
 }
 
 export function replayToJSON(rows: readonly ReplayRow[]): string {
-  return JSON.stringify(rows.map(({ label, sample, goal, record: r }) => ({
-    method: label, sample, goal, iteration: r.iteration, status: r.status, theta: Array.from(r.theta),
-    positionError: r.positionError, trackingError: r.trackingError, dThetaNorm: r.dThetaNorm,
-    dThetaRequestedNorm: r.dThetaRequestedNorm, kappa: Number.isFinite(r.kappa) ? r.kappa : null,
-    sigma: Array.from(r.sigma), lambda: r.lambda, clamped: r.clamped,
-  })));
+  return JSON.stringify(
+    rows.map(({ label, sample, goal, record: r }) => ({
+      method: label,
+      sample,
+      goal,
+      iteration: r.iteration,
+      status: r.status,
+      theta: Array.from(r.theta),
+      positionError: r.positionError,
+      trackingError: r.trackingError,
+      dThetaNorm: r.dThetaNorm,
+      dThetaRequestedNorm: r.dThetaRequestedNorm,
+      kappa: Number.isFinite(r.kappa) ? r.kappa : null,
+      sigma: Array.from(r.sigma),
+      lambda: r.lambda,
+      clamped: r.clamped,
+    })),
+  );
 }

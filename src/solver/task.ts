@@ -16,7 +16,13 @@
  * ‖G − P₁‖ > R or ‖G − P₁‖ < r is provably out of reach; so is a goal off a planar chain's plane.
  * This is the lecture's "fully extended … and the goal is still out of reach", made a proof.
  */
-import { type Chain, JOINT_PRISMATIC, SUPPORTED_EXTENT, extentLimit, shortNumber } from './chain.ts';
+import {
+  type Chain,
+  JOINT_PRISMATIC,
+  SUPPORTED_EXTENT,
+  extentLimit,
+  shortNumber,
+} from './chain.ts';
 import { hypot3 } from './linalg.ts';
 
 /** Task rows m: 2 or 3 for a planar chain, 3 or 6 for a spatial one. */
@@ -32,7 +38,10 @@ export function taskSelection(chain: Chain, orientation: boolean, out: Float64Ar
   out.fill(0);
   const pl = chain.planar;
   if (pl) {
-    for (let c = 0; c < 3; c++) { out[c] = pl.e1[c]; out[6 + c] = pl.e2[c]; }
+    for (let c = 0; c < 3; c++) {
+      out[c] = pl.e1[c];
+      out[6 + c] = pl.e2[c];
+    }
     if (orientation) for (let c = 0; c < 3; c++) out[12 + 3 + c] = pl.normal[c];
   } else {
     const m = orientation ? 6 : 3;
@@ -45,30 +54,49 @@ export function taskSelection(chain: Chain, orientation: boolean, out: Float64Ar
  * The task Jacobian J_task = S·J₆ (m×n row-major) into `out`. A spatial chain's task rows are
  * the first m rows of J₆, copied; IKSolver reads those rows in place instead.
  */
-export function taskJacobian(chain: Chain, J6: ArrayLike<number>, m: number, out: Float64Array): Float64Array {
-  const n = chain.n, pl = chain.planar;
+export function taskJacobian(
+  chain: Chain,
+  J6: ArrayLike<number>,
+  m: number,
+  out: Float64Array,
+): Float64Array {
+  const n = chain.n,
+    pl = chain.planar;
   if (!pl) {
     for (let i = 0; i < m * n; i++) out[i] = J6[i];
     return out;
   }
   for (let j = 0; j < n; j++) {
-    const vx = J6[j], vy = J6[n + j], vz = J6[2 * n + j];
+    const vx = J6[j],
+      vy = J6[n + j],
+      vz = J6[2 * n + j];
     out[j] = vx * pl.e1[0] + vy * pl.e1[1] + vz * pl.e1[2];
     out[n + j] = vx * pl.e2[0] + vy * pl.e2[1] + vz * pl.e2[2];
-    if (m > 2) out[2 * n + j] = J6[3 * n + j] * pl.normal[0] + J6[4 * n + j] * pl.normal[1] + J6[5 * n + j] * pl.normal[2];
+    if (m > 2)
+      out[2 * n + j] =
+        J6[3 * n + j] * pl.normal[0] + J6[4 * n + j] * pl.normal[1] + J6[5 * n + j] * pl.normal[2];
   }
   return out;
 }
 
 /** Task coordinates of a world point: (p − o)·e₁, (p − o)·e₂ in the plane, else x, y, z. */
-export function taskPoint(chain: Chain, p: ArrayLike<number>, out: Float64Array | number[], offset = 0): typeof out {
+export function taskPoint(
+  chain: Chain,
+  p: ArrayLike<number>,
+  out: Float64Array | number[],
+  offset = 0,
+): typeof out {
   const pl = chain.planar;
   if (pl) {
-    const d0 = p[offset] - pl.origin[0], d1 = p[offset + 1] - pl.origin[1], d2 = p[offset + 2] - pl.origin[2];
+    const d0 = p[offset] - pl.origin[0],
+      d1 = p[offset + 1] - pl.origin[1],
+      d2 = p[offset + 2] - pl.origin[2];
     out[0] = d0 * pl.e1[0] + d1 * pl.e1[1] + d2 * pl.e1[2];
     out[1] = d0 * pl.e2[0] + d1 * pl.e2[1] + d2 * pl.e2[2];
   } else {
-    out[0] = p[offset]; out[1] = p[offset + 1]; out[2] = p[offset + 2];
+    out[0] = p[offset];
+    out[1] = p[offset + 1];
+    out[2] = p[offset + 2];
   }
   return out;
 }
@@ -91,7 +119,8 @@ const boundsCache = new WeakMap<Chain, ReachBounds>();
 export function reachBounds(chain: Chain): ReachBounds {
   let b = boundsCache.get(chain);
   if (b) return b;
-  const spec = chain.spec, base = chain.base;
+  const spec = chain.spec,
+    base = chain.base;
   // P₁ = M₀ · origin₁ (a revolute joint turns about its own origin; a prismatic one moves the
   // frames after it, which the reach counts as travel)
   const o = spec.joints[0].origin.xyz;
@@ -108,7 +137,8 @@ export function reachBounds(chain: Chain): ReachBounds {
     // triangle inequality ‖E − P₁‖ ≥ d_max − Σ_{i≠max} d_i
     const d = spec.joints.slice(1).map((jt) => Math.hypot(...jt.origin.xyz));
     d.push(Math.hypot(...spec.tool.xyz));
-    const sum = d.reduce((a, x) => a + x, 0), max = Math.max(...d);
+    const sum = d.reduce((a, x) => a + x, 0),
+      max = Math.max(...d);
     inner = Math.max(0, 2 * max - sum);
   }
   b = Object.freeze({ anchor: Object.freeze(anchor), outer: chain.reach, inner });
@@ -123,10 +153,14 @@ export function reachBounds(chain: Chain): ReachBounds {
 export function outOfReach(chain: Chain, goal: ArrayLike<number>, slack: number): OutOfReach {
   const pl = chain.planar;
   if (pl) {
-    const off = (goal[0] - pl.origin[0]) * pl.normal[0] + (goal[1] - pl.origin[1]) * pl.normal[1] + (goal[2] - pl.origin[2]) * pl.normal[2];
+    const off =
+      (goal[0] - pl.origin[0]) * pl.normal[0] +
+      (goal[1] - pl.origin[1]) * pl.normal[1] +
+      (goal[2] - pl.origin[2]) * pl.normal[2];
     if (Math.abs(off) > slack) return 'off-plane';
   }
-  const b = reachBounds(chain), a = b.anchor;
+  const b = reachBounds(chain),
+    a = b.anchor;
   const d = hypot3(goal[0] - a[0], goal[1] - a[1], goal[2] - a[2]);
   if (d > b.outer + slack) return 'beyond-reach';
   if (d < b.inner - slack) return 'inside-reach';
@@ -161,12 +195,20 @@ export function goalLimit(chain: Chain): number {
 }
 
 /** Throws a RangeError naming the coordinate unless every |G_i| ≤ goalLimit(chain). */
-export function checkGoalPosition(chain: Chain, goal: ArrayLike<number>, what = 'goal.position'): void {
+export function checkGoalPosition(
+  chain: Chain,
+  goal: ArrayLike<number>,
+  what = 'goal.position',
+): void {
   const lim = goalLimit(chain);
   for (let i = 0; i < 3; i++) {
     if (!(Math.abs(goal[i]) <= lim)) {
-      throw new RangeError(`${what}[${i}] is ${goal[i]}; goals are supported within ±${shortNumber(lim)}` +
-        (chain.reach === Infinity ? ` for a chain with unlimited prismatic travel (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), its supported extent)` : ''));
+      throw new RangeError(
+        `${what}[${i}] is ${goal[i]}; goals are supported within ±${shortNumber(lim)}` +
+          (chain.reach === Infinity
+            ? ` for a chain with unlimited prismatic travel (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), its supported extent)`
+            : ''),
+      );
     }
   }
 }

@@ -29,34 +29,55 @@ export type JacobianRows = 'position' | 'pose';
  * effector frames E_1 … E_m, following the parents. Allocation-free. Returns `frames`.
  *   T_j = T_parent(j) · Trans(origin_j)·RPY(origin_j) · Motion_j(θ_j),  E_e = T_parent(e) · origin_e
  */
-export function computeTreeFrames(chain: Chain, theta: ArrayLike<number>, frames: Float64Array): Float64Array {
-  const n = chain.n, parents = chain.parents, eff = chain.effectors, m = eff.count;
+export function computeTreeFrames(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  frames: Float64Array,
+): Float64Array {
+  const n = chain.n,
+    parents = chain.parents,
+    eff = chain.effectors,
+    m = eff.count;
   if (frames.length < 16 * (n + m)) {
-    throw new RangeError(`computeFrames: frames has ${frames.length} entries; the chain "${chain.name}" needs 16·(n + m) = 16·(${n} + ${m}) = ${16 * (n + m)} (its ${n} joints and ${m} effectors)`);
+    throw new RangeError(
+      `computeFrames: frames has ${frames.length} entries; the chain "${chain.name}" needs 16·(n + m) = 16·(${n} + ${m}) = ${16 * (n + m)} (its ${n} joints and ${m} effectors)`,
+    );
   }
-  const fixed = chain.fixed, axes = chain.axes, types = chain.types, axisKind = chain.axisKind, pureTranslation = chain.pureTranslation;
+  const fixed = chain.fixed,
+    axes = chain.axes,
+    types = chain.types,
+    axisKind = chain.axisKind,
+    pureTranslation = chain.pureTranslation;
   const base = chain.base;
   // the loop of computeFrames (kinematics.ts), the same operations in the same order, with the
   // parent's frame as T_prev (one function, no calls: a joint value passed to a call that is not
   // inlined would be boxed, an allocation per joint)
   for (let j = 0; j < n; j++) {
     const p = parents[j];
-    const prev = p < 0 ? base : frames, po = p < 0 ? 0 : 16 * p;
-    const o = 16 * j, q = theta[j];
+    const prev = p < 0 ? base : frames,
+      po = p < 0 ? 0 : 16 * p;
+    const o = 16 * j,
+      q = theta[j];
     // A = T_parent(j) · Trans(origin)·RPY(origin)
     if (pureTranslation[j] === 1) {
       // RPY = I: A keeps T_parent's rotation R, and its origin moves to t + R·xyz
-      const x = fixed[o + 12], y = fixed[o + 13], z = fixed[o + 14];
+      const x = fixed[o + 12],
+        y = fixed[o + 13],
+        z = fixed[o + 14];
       for (let c = 0; c < 12; c++) frames[o + c] = prev[po + c];
       frames[o + 12] = prev[po] * x + prev[po + 4] * y + prev[po + 8] * z + prev[po + 12];
       frames[o + 13] = prev[po + 1] * x + prev[po + 5] * y + prev[po + 9] * z + prev[po + 13];
       frames[o + 14] = prev[po + 2] * x + prev[po + 6] * y + prev[po + 10] * z + prev[po + 14];
       frames[o + 15] = 1;
     } else mat4MultiplyAffine(frames, o, prev, po, fixed, o);
-    const ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
+    const ax = axes[3 * j],
+      ay = axes[3 * j + 1],
+      az = axes[3 * j + 2];
     if (types[j] === JOINT_PRISMATIC) {
       // T_j = A · Trans(θ_j a): the translation moves by A_R (θ_j a)
-      const tx = q * ax, ty = q * ay, tz = q * az;
+      const tx = q * ax,
+        ty = q * ay,
+        tz = q * az;
       frames[o + 12] += frames[o] * tx + frames[o + 4] * ty + frames[o + 8] * tz;
       frames[o + 13] += frames[o + 1] * tx + frames[o + 5] * ty + frames[o + 9] * tz;
       frames[o + 14] += frames[o + 2] * tx + frames[o + 6] * ty + frames[o + 10] * tz;
@@ -64,22 +85,46 @@ export function computeTreeFrames(chain: Chain, theta: ArrayLike<number>, frames
       // a = ±e_x, ±e_y or ±e_z: Rot only mixes the two columns of A orthogonal to the axis,
       //   col_u ← c·col_u + s·col_v,  col_v ← −s·col_u + c·col_v  (u, v the cyclic successors)
       const kind = axisKind[j];
-      const c = Math.cos(q), s = kind > 0 ? Math.sin(q) : -Math.sin(q);
+      const c = Math.cos(q),
+        s = kind > 0 ? Math.sin(q) : -Math.sin(q);
       const axis = (kind > 0 ? kind : -kind) - 1; // 0, 1, 2
-      const u = o + 4 * ((axis + 1) % 3), v = o + 4 * ((axis + 2) % 3);
-      const u0 = frames[u], u1 = frames[u + 1], u2 = frames[u + 2];
-      const v0 = frames[v], v1 = frames[v + 1], v2 = frames[v + 2];
-      frames[u] = c * u0 + s * v0; frames[u + 1] = c * u1 + s * v1; frames[u + 2] = c * u2 + s * v2;
-      frames[v] = c * v0 - s * u0; frames[v + 1] = c * v1 - s * u1; frames[v + 2] = c * v2 - s * u2;
+      const u = o + 4 * ((axis + 1) % 3),
+        v = o + 4 * ((axis + 2) % 3);
+      const u0 = frames[u],
+        u1 = frames[u + 1],
+        u2 = frames[u + 2];
+      const v0 = frames[v],
+        v1 = frames[v + 1],
+        v2 = frames[v + 2];
+      frames[u] = c * u0 + s * v0;
+      frames[u + 1] = c * u1 + s * v1;
+      frames[u + 2] = c * u2 + s * v2;
+      frames[v] = c * v0 - s * u0;
+      frames[v + 1] = c * v1 - s * u1;
+      frames[v + 2] = c * v2 - s * u2;
     } else {
       // T_j = A · Rot(a, θ_j), Rot = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ (Rodrigues)
-      const c = Math.cos(q), s = Math.sin(q), t = 1 - c;
-      const r00 = c + t * ax * ax, r01 = t * ax * ay - s * az, r02 = t * ax * az + s * ay;
-      const r10 = t * ax * ay + s * az, r11 = c + t * ay * ay, r12 = t * ay * az - s * ax;
-      const r20 = t * ax * az - s * ay, r21 = t * ay * az + s * ax, r22 = c + t * az * az;
-      const a00 = frames[o], a10 = frames[o + 1], a20 = frames[o + 2];
-      const a01 = frames[o + 4], a11 = frames[o + 5], a21 = frames[o + 6];
-      const a02 = frames[o + 8], a12 = frames[o + 9], a22 = frames[o + 10];
+      const c = Math.cos(q),
+        s = Math.sin(q),
+        t = 1 - c;
+      const r00 = c + t * ax * ax,
+        r01 = t * ax * ay - s * az,
+        r02 = t * ax * az + s * ay;
+      const r10 = t * ax * ay + s * az,
+        r11 = c + t * ay * ay,
+        r12 = t * ay * az - s * ax;
+      const r20 = t * ax * az - s * ay,
+        r21 = t * ay * az + s * ax,
+        r22 = c + t * az * az;
+      const a00 = frames[o],
+        a10 = frames[o + 1],
+        a20 = frames[o + 2];
+      const a01 = frames[o + 4],
+        a11 = frames[o + 5],
+        a21 = frames[o + 6];
+      const a02 = frames[o + 8],
+        a12 = frames[o + 9],
+        a22 = frames[o + 10];
       frames[o] = a00 * r00 + a01 * r10 + a02 * r20;
       frames[o + 1] = a10 * r00 + a11 * r10 + a12 * r20;
       frames[o + 2] = a20 * r00 + a21 * r10 + a22 * r20;
@@ -91,8 +136,10 @@ export function computeTreeFrames(chain: Chain, theta: ArrayLike<number>, frames
       frames[o + 10] = a20 * r02 + a21 * r12 + a22 * r22;
     }
   }
-  const eParents = eff.parents, origins = eff.origins;
-  for (let e = 0; e < m; e++) mat4MultiplyAffine(frames, 16 * (n + e), frames, 16 * eParents[e], origins, 16 * e);
+  const eParents = eff.parents,
+    origins = eff.origins;
+  for (let e = 0; e < m; e++)
+    mat4MultiplyAffine(frames, 16 * (n + e), frames, 16 * eParents[e], origins, 16 * e);
   return frames;
 }
 
@@ -106,16 +153,29 @@ export function rowsPerEffector(rows: JacobianRows): 3 | 6 {
  * into chain.effectors. Throws a RangeError naming an unknown or repeated name. Allocates (set-up,
  * not a hot path): keep the result and pass it to stackedJacobianFromFrames.
  */
-export function effectorIndices(chain: Chain, effectors: 'all' | readonly string[] = 'all'): Int32Array {
+export function effectorIndices(
+  chain: Chain,
+  effectors: 'all' | readonly string[] = 'all',
+): Int32Array {
   const eff = chain.effectors;
   if (effectors === 'all') return Int32Array.from({ length: eff.count }, (_, e) => e);
-  if (!Array.isArray(effectors)) throw new RangeError(`effectors must be 'all' or an array of effector names (the chain "${chain.name}" has: ${eff.names.join(', ')})`);
-  if (effectors.length === 0) throw new RangeError(`effectors must name at least one effector (the chain "${chain.name}" has: ${eff.names.join(', ')})`);
+  if (!Array.isArray(effectors))
+    throw new RangeError(
+      `effectors must be 'all' or an array of effector names (the chain "${chain.name}" has: ${eff.names.join(', ')})`,
+    );
+  if (effectors.length === 0)
+    throw new RangeError(
+      `effectors must name at least one effector (the chain "${chain.name}" has: ${eff.names.join(', ')})`,
+    );
   const out = new Int32Array(effectors.length);
   effectors.forEach((name, s) => {
     const e = typeof name === 'string' ? chain.effectorIndex(name) : -1;
-    if (e < 0) throw new RangeError(`effectors[${s}]: the chain "${chain.name}" has no effector named ${JSON.stringify(String(name))} (it has: ${eff.names.join(', ')})`);
-    if (effectors.indexOf(name) !== s) throw new RangeError(`effectors[${s}]: "${name}" is listed twice`);
+    if (e < 0)
+      throw new RangeError(
+        `effectors[${s}]: the chain "${chain.name}" has no effector named ${JSON.stringify(String(name))} (it has: ${eff.names.join(', ')})`,
+      );
+    if (effectors.indexOf(name) !== s)
+      throw new RangeError(`effectors[${s}]: "${name}" is listed twice`);
     out[s] = e;
   });
   return out;
@@ -131,42 +191,80 @@ export function effectorIndices(chain: Chain, effectors: 'all' | readonly string
  *   v_j = ω_j = 0 for every other joint (a joint on another branch does not move e).
  */
 export function stackedJacobianFromFrames(
-  chain: Chain, frames: Float64Array, out: Float64Array, rows: JacobianRows = 'pose', selection: Int32Array | null = null,
+  chain: Chain,
+  frames: Float64Array,
+  out: Float64Array,
+  rows: JacobianRows = 'pose',
+  selection: Int32Array | null = null,
 ): Float64Array {
-  const n = chain.n, axes = chain.axes, types = chain.types, eff = chain.effectors, moves = eff.ancestors;
+  const n = chain.n,
+    axes = chain.axes,
+    types = chain.types,
+    eff = chain.effectors,
+    moves = eff.ancestors;
   const r = rows === 'position' ? 3 : 6;
   const k = selection === null ? eff.count : selection.length;
   if (out.length < r * k * n) {
-    throw new RangeError(`jacobian: out has ${out.length} entries, ${r * k}×${n} = ${r * k * n} are needed (${k} effector${k === 1 ? '' : 's'}, ${r} rows each)`);
+    throw new RangeError(
+      `jacobian: out has ${out.length} entries, ${r * k}×${n} = ${r * k * n} are needed (${k} effector${k === 1 ? '' : 's'}, ${r} rows each)`,
+    );
   }
   for (let s = 0; s < k; s++) {
     const e = selection === null ? s : selection[s];
-    const eo = 16 * (n + e), mo = n * e;
-    const px = frames[eo + 12], py = frames[eo + 13], pz = frames[eo + 14];
+    const eo = 16 * (n + e),
+      mo = n * e;
+    const px = frames[eo + 12],
+      py = frames[eo + 13],
+      pz = frames[eo + 14];
     // rows of effector s: v_x v_y v_z (ω_x ω_y ω_z)
-    const vx = r * s * n, vy = vx + n, vz = vy + n, wx = vz + n, wy = wx + n, wz = wy + n;
+    const vx = r * s * n,
+      vy = vx + n,
+      vz = vy + n,
+      wx = vz + n,
+      wy = wx + n,
+      wz = wy + n;
     for (let j = 0; j < n; j++) {
       if (moves[mo + j] === 0) {
-        out[vx + j] = 0; out[vy + j] = 0; out[vz + j] = 0;
-        if (r === 6) { out[wx + j] = 0; out[wy + j] = 0; out[wz + j] = 0; }
+        out[vx + j] = 0;
+        out[vy + j] = 0;
+        out[vz + j] = 0;
+        if (r === 6) {
+          out[wx + j] = 0;
+          out[wy + j] = 0;
+          out[wz + j] = 0;
+        }
         continue;
       }
       const o = 16 * j;
-      const ax = axes[3 * j], ay = axes[3 * j + 1], az = axes[3 * j + 2];
+      const ax = axes[3 * j],
+        ay = axes[3 * j + 1],
+        az = axes[3 * j + 2];
       // u_j = R_j z_j  (rotation part of T_j times the local axis)
       const ux = frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az;
       const uy = frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az;
       const uz = frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az;
       if (types[j] === JOINT_PRISMATIC) {
-        out[vx + j] = ux; out[vy + j] = uy; out[vz + j] = uz;
-        if (r === 6) { out[wx + j] = 0; out[wy + j] = 0; out[wz + j] = 0; }
+        out[vx + j] = ux;
+        out[vy + j] = uy;
+        out[vz + j] = uz;
+        if (r === 6) {
+          out[wx + j] = 0;
+          out[wy + j] = 0;
+          out[wz + j] = 0;
+        }
       } else {
         // v_j = u_j × (P_e − P_j)
-        const dx = px - frames[o + 12], dy = py - frames[o + 13], dz = pz - frames[o + 14];
+        const dx = px - frames[o + 12],
+          dy = py - frames[o + 13],
+          dz = pz - frames[o + 14];
         out[vx + j] = uy * dz - uz * dy;
         out[vy + j] = uz * dx - ux * dz;
         out[vz + j] = ux * dy - uy * dx;
-        if (r === 6) { out[wx + j] = ux; out[wy + j] = uy; out[wz + j] = uz; }
+        if (r === 6) {
+          out[wx + j] = ux;
+          out[wy + j] = uy;
+          out[wz + j] = uz;
+        }
       }
     }
   }
@@ -181,7 +279,9 @@ export function stackedJacobianFromFrames(
 // ---------------------------------------------------------------------------------------------
 
 const deg = Math.PI / 180;
-const X: Vec3 = [1, 0, 0], Y: Vec3 = [0, 1, 0], Z: Vec3 = [0, 0, 1];
+const X: Vec3 = [1, 0, 0],
+  Y: Vec3 = [0, 1, 0],
+  Z: Vec3 = [0, 0, 1];
 
 /**
  * After Buss & Kim's "Y" test tree (Selectively damped least squares for inverse kinematics,
@@ -196,7 +296,11 @@ function ytree(): Preset {
     return [
       { name: `${side} fork`, parent: at, axis: X, origin: { xyz: [0, 0.25 * sy, 0.2] } },
       { name: `${side} middle`, axis: Z, origin: { xyz: [0, 0.2 * sy, 0.35] } },
-      { name: `${side} top`, axis: [skew[0], skew[1] * sy, skew[2]], origin: { xyz: [0, 0.1 * sy, 0.35] } },
+      {
+        name: `${side} top`,
+        axis: [skew[0], skew[1] * sy, skew[2]],
+        origin: { xyz: [0, 0.1 * sy, 0.35] },
+      },
     ];
   };
   const spec: ChainSpec = {
@@ -216,7 +320,8 @@ function ytree(): Preset {
   return {
     spec,
     home: [0.2, 0.15, -0.1, 0.5, 0.3, 0.4, -0.5, -0.3, 0.2],
-    description: 'A Y-shaped tree after Buss & Kim: a trunk of 3 joints splitting into two branches of 3, an effector at each tip.',
+    description:
+      'A Y-shaped tree after Buss & Kim: a trunk of 3 joints splitting into two branches of 3, an effector at each tip.',
   };
 }
 
@@ -230,24 +335,45 @@ function doubley(): Preset {
     { name: 'trunk top', axis: X, origin: { xyz: [0, 0, 0.5] } },
   ];
   const effectors: { name: string; parent: number; origin: { xyz: Vec3 } }[] = [];
-  for (const [side, sy] of [['left', 1], ['right', -1]] as const) {
+  for (const [side, sy] of [
+    ['left', 1],
+    ['right', -1],
+  ] as const) {
     const fork = joints.length;
     joints.push(
-      { name: `${side} fork`, parent: 1, axis: Y, origin: { xyz: [0, 0.2 * sy, 0.3], rpy: [-0.5 * sy, 0, 0] } },
+      {
+        name: `${side} fork`,
+        parent: 1,
+        axis: Y,
+        origin: { xyz: [0, 0.2 * sy, 0.3], rpy: [-0.5 * sy, 0, 0] },
+      },
       { name: `${side} branch`, axis: X, origin: { xyz: [0, 0, 0.35] } },
     );
-    for (const [twig, tx] of [['front', 1], ['back', -1]] as const) {
+    for (const [twig, tx] of [
+      ['front', 1],
+      ['back', -1],
+    ] as const) {
       joints.push(
-        { name: `${side} ${twig} fork`, parent: fork + 1, axis: Y, origin: { xyz: [0.15 * tx, 0, 0.25], rpy: [0, 0.5 * tx, 0] } },
+        {
+          name: `${side} ${twig} fork`,
+          parent: fork + 1,
+          axis: Y,
+          origin: { xyz: [0.15 * tx, 0, 0.25], rpy: [0, 0.5 * tx, 0] },
+        },
         { name: `${side} ${twig} twig`, axis: [1, 0, 1], origin: { xyz: [0, 0, 0.25] } },
       );
-      effectors.push({ name: `${side} ${twig} tip`, parent: joints.length - 1, origin: { xyz: [0, 0, 0.2] } });
+      effectors.push({
+        name: `${side} ${twig} tip`,
+        parent: joints.length - 1,
+        origin: { xyz: [0, 0, 0.2] },
+      });
     }
   }
   return {
     spec: { name: 'doubley', joints, effectors },
     home: [0.1, 0.2, 0.3, -0.2, 0.4, 0.3, -0.4, 0.2, -0.3, 0.2, 0.3, -0.3, 0.4, 0.2],
-    description: 'A double Y after Buss & Kim: a trunk, two branches, four twigs, an effector at each twig (14 joints, 4 effectors).',
+    description:
+      'A double Y after Buss & Kim: a trunk, two branches, four twigs, an effector at each twig (14 joints, 4 effectors).',
   };
 }
 
@@ -267,26 +393,62 @@ function humanoid(): Preset {
   const effectors: { name: string; parent: number; origin: { xyz: Vec3 } }[] = [
     { name: 'head', parent: 2, origin: { xyz: [0, 0, 0.2] } },
   ];
-  for (const [side, sy] of [['left', 1], ['right', -1]] as const) {
+  for (const [side, sy] of [
+    ['left', 1],
+    ['right', -1],
+  ] as const) {
     const at = joints.length;
     joints.push(
-      { name: `${side} shoulder pitch`, parent: 1, axis: Y, origin: { xyz: [0, 0.2 * sy, 0.22] }, limits: [-180 * deg, 60 * deg] },
-      { name: `${side} shoulder roll`, axis: X, limits: [-20 * deg, 170 * deg].map((l) => l * sy).sort((a, b) => a - b) as [number, number] },
+      {
+        name: `${side} shoulder pitch`,
+        parent: 1,
+        axis: Y,
+        origin: { xyz: [0, 0.2 * sy, 0.22] },
+        limits: [-180 * deg, 60 * deg],
+      },
+      {
+        name: `${side} shoulder roll`,
+        axis: X,
+        limits: [-20 * deg, 170 * deg].map((l) => l * sy).sort((a, b) => a - b) as [number, number],
+      },
       { name: `${side} shoulder yaw`, axis: Z, limits: [-90 * deg, 90 * deg] },
       { name: `${side} elbow`, axis: Y, origin: { xyz: [0, 0, -0.3] }, limits: [-150 * deg, 0] },
-      { name: `${side} wrist pitch`, axis: Y, origin: { xyz: [0, 0, -0.25] }, limits: [-70 * deg, 70 * deg] },
+      {
+        name: `${side} wrist pitch`,
+        axis: Y,
+        origin: { xyz: [0, 0, -0.25] },
+        limits: [-70 * deg, 70 * deg],
+      },
       { name: `${side} wrist roll`, axis: X, limits: [-60 * deg, 60 * deg] },
     );
     effectors.push({ name: `${side} hand`, parent: at + 5, origin: { xyz: [0, 0, -0.08] } });
   }
-  for (const [side, sy] of [['left', 1], ['right', -1]] as const) {
+  for (const [side, sy] of [
+    ['left', 1],
+    ['right', -1],
+  ] as const) {
     const at = joints.length;
     joints.push(
-      { name: `${side} hip pitch`, parent: null, axis: Y, origin: { xyz: [0, 0.1 * sy, -0.05] }, limits: [-120 * deg, 30 * deg] },
-      { name: `${side} hip roll`, axis: X, limits: [-30 * deg, 45 * deg].map((l) => l * sy).sort((a, b) => a - b) as [number, number] },
+      {
+        name: `${side} hip pitch`,
+        parent: null,
+        axis: Y,
+        origin: { xyz: [0, 0.1 * sy, -0.05] },
+        limits: [-120 * deg, 30 * deg],
+      },
+      {
+        name: `${side} hip roll`,
+        axis: X,
+        limits: [-30 * deg, 45 * deg].map((l) => l * sy).sort((a, b) => a - b) as [number, number],
+      },
       { name: `${side} hip yaw`, axis: Z, limits: [-40 * deg, 40 * deg] },
       { name: `${side} knee`, axis: Y, origin: { xyz: [0, 0, -0.42] }, limits: [0, 150 * deg] },
-      { name: `${side} ankle pitch`, axis: Y, origin: { xyz: [0, 0, -0.4] }, limits: [-45 * deg, 30 * deg] },
+      {
+        name: `${side} ankle pitch`,
+        axis: Y,
+        origin: { xyz: [0, 0, -0.4] },
+        limits: [-45 * deg, 30 * deg],
+      },
       { name: `${side} ankle roll`, axis: X, limits: [-25 * deg, 25 * deg] },
     );
     effectors.push({ name: `${side} foot`, parent: at + 5, origin: { xyz: [0.06, 0, -0.07] } });
@@ -294,14 +456,42 @@ function humanoid(): Preset {
   return {
     spec: { name: 'humanoid', base: { xyz: [0, 0, 0.95] }, root: 'floating', joints, effectors },
     home: [
-      0, 0, 0, 0.2, 0, 0, // the floating root: x, y, z, yaw, pitch, roll
-      0.1, 0, 0, // lumbar, thorax, neck
-      -0.4, 0.3, 0, -0.8, 0, 0, // left arm: shoulder pitch, roll, yaw, elbow, wrist pitch, roll
-      -0.4, -0.3, 0, -0.8, 0, 0, // right arm
-      -0.3, 0.05, 0, 0.5, -0.2, 0, // left leg: hip pitch, roll, yaw, knee, ankle pitch, roll
-      -0.3, -0.05, 0, 0.5, -0.2, 0, // right leg
+      0,
+      0,
+      0,
+      0.2,
+      0,
+      0, // the floating root: x, y, z, yaw, pitch, roll
+      0.1,
+      0,
+      0, // lumbar, thorax, neck
+      -0.4,
+      0.3,
+      0,
+      -0.8,
+      0,
+      0, // left arm: shoulder pitch, roll, yaw, elbow, wrist pitch, roll
+      -0.4,
+      -0.3,
+      0,
+      -0.8,
+      0,
+      0, // right arm
+      -0.3,
+      0.05,
+      0,
+      0.5,
+      -0.2,
+      0, // left leg: hip pitch, roll, yaw, knee, ankle pitch, roll
+      -0.3,
+      -0.05,
+      0,
+      0.5,
+      -0.2,
+      0, // right leg
     ],
-    description: 'A small humanoid on a floating root: spine to head, two arms, two legs; effectors on the head, hands and feet.',
+    description:
+      'A small humanoid on a floating root: spine to head, two arms, two legs; effectors on the head, hands and feet.',
   };
 }
 
@@ -326,7 +516,8 @@ function luxo(): Preset {
       ],
     },
     home: [0, 0, 0, 0, 0, 0, ...lamp.home],
-    description: 'The desk lamp on a floating base, so that it can hop like Luxo Jr.: effectors on the shade and the foot.',
+    description:
+      'The desk lamp on a floating base, so that it can hop like Luxo Jr.: effectors on the shade and the foot.',
   };
 }
 

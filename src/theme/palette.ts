@@ -137,26 +137,50 @@ export interface PlotColors {
 
 /** The lessons' plots: a light page. */
 export const LESSON_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
-  background: '#fbfbf8', text: '#1d1f23', axis: '#5b6068', grid: '#dcdcd6',
-  pinv: cssColor(LESSON_COLORS.pinv), dls: cssColor(LESSON_COLORS.dls), goal: cssColor(LESSON_COLORS.goal),
-  effector: cssColor(LESSON_COLORS.effector), link: cssColor(LESSON_COLORS.link), u: cssColor(LESSON_COLORS.u),
-  v: cssColor(LESSON_COLORS.v), ellipsoid: cssColor(LESSON_COLORS.ellipsoid),
+  background: '#fbfbf8',
+  text: '#1d1f23',
+  axis: '#5b6068',
+  grid: '#dcdcd6',
+  pinv: cssColor(LESSON_COLORS.pinv),
+  dls: cssColor(LESSON_COLORS.dls),
+  goal: cssColor(LESSON_COLORS.goal),
+  effector: cssColor(LESSON_COLORS.effector),
+  link: cssColor(LESSON_COLORS.link),
+  u: cssColor(LESSON_COLORS.u),
+  v: cssColor(LESSON_COLORS.v),
+  ellipsoid: cssColor(LESSON_COLORS.ellipsoid),
 });
 
 /** The playground's plots on its dark panel. */
 export const DARK_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
-  background: '#1b1f26', text: '#e9edf2', axis: '#a4adba', grid: '#3a404a',
-  pinv: cssColor(OKABE_ITO.purple), dls: cssColor(OKABE_ITO.skyBlue), goal: cssColor(DARK_THEME.goal),
-  effector: cssColor(DARK_THEME.effector), link: cssColor(DARK_THEME.link), u: cssColor(OKABE_ITO.skyBlue),
-  v: cssColor(OKABE_ITO.purple), ellipsoid: cssColor(DARK_THEME.ellipsoid),
+  background: '#1b1f26',
+  text: '#e9edf2',
+  axis: '#a4adba',
+  grid: '#3a404a',
+  pinv: cssColor(OKABE_ITO.purple),
+  dls: cssColor(OKABE_ITO.skyBlue),
+  goal: cssColor(DARK_THEME.goal),
+  effector: cssColor(DARK_THEME.effector),
+  link: cssColor(DARK_THEME.link),
+  u: cssColor(OKABE_ITO.skyBlue),
+  v: cssColor(OKABE_ITO.purple),
+  ellipsoid: cssColor(DARK_THEME.ellipsoid),
 });
 
 /** The playground in projector mode: light, high contrast. */
 export const PROJECTOR_PLOT_COLORS: Readonly<PlotColors> = Object.freeze({
-  background: '#ffffff', text: '#000000', axis: '#333333', grid: '#d0d0d0',
-  pinv: cssColor(OKABE_ITO.vermillion), dls: cssColor(OKABE_ITO.blue), goal: cssColor(PROJECTOR_THEME.goal),
-  effector: cssColor(PROJECTOR_THEME.effector), link: cssColor(PROJECTOR_THEME.link), u: cssColor(OKABE_ITO.blue),
-  v: cssColor(OKABE_ITO.purple), ellipsoid: cssColor(PROJECTOR_THEME.ellipsoid),
+  background: '#ffffff',
+  text: '#000000',
+  axis: '#333333',
+  grid: '#d0d0d0',
+  pinv: cssColor(OKABE_ITO.vermillion),
+  dls: cssColor(OKABE_ITO.blue),
+  goal: cssColor(PROJECTOR_THEME.goal),
+  effector: cssColor(PROJECTOR_THEME.effector),
+  link: cssColor(PROJECTOR_THEME.link),
+  u: cssColor(OKABE_ITO.blue),
+  v: cssColor(OKABE_ITO.purple),
+  ellipsoid: cssColor(PROJECTOR_THEME.ellipsoid),
 });
 
 /** The strip charts' series: ‖G − E‖, ‖J dΘ − dX‖, ‖dΘ‖, for the main arm and the compare arm. */
@@ -171,8 +195,22 @@ export const SERIES_COLORS = Object.freeze({
 
 /** The playground's CSS colours (custom properties of its stylesheet), from the same palette. */
 export const PANEL_CSS_COLORS = Object.freeze({
-  dark: { ok: cssColor(OKABE_ITO.green), warn: cssColor(OKABE_ITO.orange), bad: cssColor(OKABE_ITO.vermillion), accent: cssColor(OKABE_ITO.skyBlue), bar: cssColor(OKABE_ITO.skyBlue), focus: cssColor(OKABE_ITO.yellow) },
+  dark: {
+    ok: cssColor(OKABE_ITO.green),
+    warn: cssColor(OKABE_ITO.orange),
+    bad: cssColor(OKABE_ITO.vermillion),
+    accent: cssColor(OKABE_ITO.skyBlue),
+    bar: cssColor(OKABE_ITO.skyBlue),
+    focus: cssColor(OKABE_ITO.yellow),
+  },
   // status text on the light panel, darkened to ≥ 4.5:1 on #f3f3f3 (the Okabe–Ito hues are 2–3.5:1):
   // green 5.5:1, amber 5.7:1, vermillion 5.7:1
-  projector: { ok: '#00704f', warn: '#8a5300', bad: '#a63f00', accent: cssColor(OKABE_ITO.blue), bar: cssColor(OKABE_ITO.blue), focus: cssColor(OKABE_ITO.vermillion) },
+  projector: {
+    ok: '#00704f',
+    warn: '#8a5300',
+    bad: '#a63f00',
+    accent: cssColor(OKABE_ITO.blue),
+    bar: cssColor(OKABE_ITO.blue),
+    focus: cssColor(OKABE_ITO.vermillion),
+  },
 });

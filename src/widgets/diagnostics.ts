@@ -24,7 +24,6 @@ export function kappaBand(kappa: number): 'ok' | 'warn' | 'singular' {
 
 const f = (x: number, digits = 4) => formatNumber(x, { digits });
 
-
 /** What the panel last showed, as numbers and codes (read back by ik.display()). */
 export interface PanelDisplay {
   version: number;
@@ -45,8 +44,19 @@ export interface PanelDisplay {
  */
 export function rowNames(s: IKState): (readonly [string, string])[] {
   const rows: (readonly [string, string])[] = s.chain.planar
-    ? [['V', 'n,e₁'], ['V', 'n,e₂'], ['Ω', 'n']]
-    : [['V', 'nx'], ['V', 'ny'], ['V', 'nz'], ['Ω', 'nx'], ['Ω', 'ny'], ['Ω', 'nz']];
+    ? [
+        ['V', 'n,e₁'],
+        ['V', 'n,e₂'],
+        ['Ω', 'n'],
+      ]
+    : [
+        ['V', 'nx'],
+        ['V', 'ny'],
+        ['V', 'nz'],
+        ['Ω', 'nx'],
+        ['Ω', 'ny'],
+        ['Ω', 'nz'],
+      ];
   return rows.slice(0, s.record.m);
 }
 
@@ -69,7 +79,10 @@ export class DiagnosticsPanel {
   private shape = '';
   displayed: PanelDisplay | null = null;
 
-  constructor(parent: HTMLElement, private readonly onHoverColumn: (j: number) => void) {
+  constructor(
+    parent: HTMLElement,
+    private readonly onHoverColumn: (j: number) => void,
+  ) {
     this.root = el('section', 'diagnostics');
     this.root.setAttribute('aria-label', 'Diagnostics of the current iteration');
     this.status.id = 'status';
@@ -80,8 +93,19 @@ export class DiagnosticsPanel {
     this.settingsLine.id = 'settings-line';
     const kappaRow = el('p', 'kappa-row');
     kappaRow.append(el('span', 'label', 'κ = σmax/σmin '), this.kappa);
-    this.root.append(this.status, this.live.element, this.settingsLine, kappaRow, el('h3', undefined, 'Singular values σᵢ (log scale)'), this.bars);
-    const list = (box: HTMLElement, map: Map<string, HTMLElement>, rows: readonly (readonly [string, string])[]) => {
+    this.root.append(
+      this.status,
+      this.live.element,
+      this.settingsLine,
+      kappaRow,
+      el('h3', undefined, 'Singular values σᵢ (log scale)'),
+      this.bars,
+    );
+    const list = (
+      box: HTMLElement,
+      map: Map<string, HTMLElement>,
+      rows: readonly (readonly [string, string])[],
+    ) => {
       for (const [key, label] of rows) {
         const v = el('dd');
         v.dataset.key = key;
@@ -90,10 +114,18 @@ export class DiagnosticsPanel {
       }
     };
     list(this.readouts, this.values, [
-      ['err', '‖G − E‖'], ['iter', 'iterations'], ['track', 'last step: ‖J dΘ − dX‖'], ['dtheta', 'last step: ‖dΘ‖'], ['lambda', 'last step: λ used'],
+      ['err', '‖G − E‖'],
+      ['iter', 'iterations'],
+      ['track', 'last step: ‖J dΘ − dX‖'],
+      ['dtheta', 'last step: ‖dΘ‖'],
+      ['lambda', 'last step: λ used'],
     ]);
     const nextList = el('dl', 'readouts');
-    list(nextList, this.nextValues, [['dtheta', 'next step (n): ‖dΘ‖'], ['track', 'next step: ‖J dΘ − dX‖'], ['lambda', 'next step: λ']]);
+    list(nextList, this.nextValues, [
+      ['dtheta', 'next step (n): ‖dΘ‖'],
+      ['track', 'next step: ‖J dΘ − dX‖'],
+      ['lambda', 'next step: λ'],
+    ]);
     this.nextBox.append(nextList);
     this.nextBox.hidden = true;
     const scroller = el('div', 'table-scroll');
@@ -104,7 +136,14 @@ export class DiagnosticsPanel {
     scroller.setAttribute('aria-label', 'The Jacobian J(Θ), one column per joint');
     scroller.append(this.table);
     this.ghostLine.hidden = true;
-    this.root.append(el('h3', undefined, 'The iteration'), this.readouts, this.nextBox, this.ghostLine, el('h3', undefined, 'The Jacobian J(Θ)'), scroller);
+    this.root.append(
+      el('h3', undefined, 'The iteration'),
+      this.readouts,
+      this.nextBox,
+      this.ghostLine,
+      el('h3', undefined, 'The Jacobian J(Θ)'),
+      scroller,
+    );
     this.table.addEventListener('pointerover', (e) => {
       const c = (e.target as HTMLElement).closest('[data-col]') as HTMLElement | null;
       this.onHoverColumn(c ? Number(c.dataset.col) : -1);
@@ -116,7 +155,9 @@ export class DiagnosticsPanel {
   update(s: IKState): void {
     const rec = s.record;
     const st = describeStatus(s, s);
-    this.status.textContent = (st.sentence || 'no goal') + (rec.nearSingular && s.status === 'running' ? ' · near-singular (κ large)' : '');
+    this.status.textContent =
+      (st.sentence || 'no goal') +
+      (rec.nearSingular && s.status === 'running' ? ' · near-singular (κ large)' : '');
     this.status.dataset.status = s.status;
     this.live.update(st.code, st.short, st.sentence);
     const settings = `${METHOD_NAMES[s.method]}${s.method === 'dls' ? ` · λ${s.safeguards.includes('variable-damping') ? 'max' : ''} = ${f(s.lambda, 3)}` : ''} · ${describeSafeguards(s.safeguards, s.method)}`;
@@ -126,19 +167,30 @@ export class DiagnosticsPanel {
     this.root.dataset.nearSingular = String(rec.nearSingular);
     this.updateBars(rec.sigma);
     this.values.get('err')!.textContent = f(rec.positionError);
-    this.values.get('iter')!.textContent = String(s.iterations) + (s.restarts ? ` (${s.restarts} restart${s.restarts === 1 ? '' : 's'})` : '');
+    this.values.get('iter')!.textContent =
+      String(s.iterations) +
+      (s.restarts ? ` (${s.restarts} restart${s.restarts === 1 ? '' : 's'})` : '');
     const last = s.lastStep;
     const shown = lambdaShown(s);
     this.values.get('track')!.textContent = last ? f(last.trackingError) : '— (no step yet)';
     this.values.get('dtheta')!.textContent = last
-      ? f(last.dThetaNorm) + (last.dThetaRequestedNorm > last.dThetaNorm * (1 + 1e-9) ? ` (asked ${f(last.dThetaRequestedNorm)}; cut by the joint-step limit)` : '')
+      ? f(last.dThetaNorm) +
+        (last.dThetaRequestedNorm > last.dThetaNorm * (1 + 1e-9)
+          ? ` (asked ${f(last.dThetaRequestedNorm)}; cut by the joint-step limit)`
+          : '')
       : '—';
-    this.values.get('lambda')!.textContent = last ? f(last.lambda) + (shown.reason ? ` (${shown.reason})` : '') : '—';
+    this.values.get('lambda')!.textContent = last
+      ? f(last.lambda) + (shown.reason ? ` (${shown.reason})` : '')
+      : '—';
     // step mode: the step the next press of n takes, from the pose shown
     const pending = s.mode === 'step' && s.status === 'running';
     this.nextBox.hidden = !pending;
     if (pending) {
-      this.nextValues.get('dtheta')!.textContent = f(rec.dThetaNorm) + (rec.dThetaRequestedNorm > rec.dThetaNorm * (1 + 1e-9) ? ` (asked ${f(rec.dThetaRequestedNorm)})` : '');
+      this.nextValues.get('dtheta')!.textContent =
+        f(rec.dThetaNorm) +
+        (rec.dThetaRequestedNorm > rec.dThetaNorm * (1 + 1e-9)
+          ? ` (asked ${f(rec.dThetaRequestedNorm)})`
+          : '');
       this.nextValues.get('track')!.textContent = f(rec.trackingError);
       this.nextValues.get('lambda')!.textContent = f(rec.lambda);
     }
@@ -152,8 +204,15 @@ export class DiagnosticsPanel {
     }
     this.updateTable(s);
     this.displayed = {
-      version: s.version, status: s.status, statusText: this.status.textContent, kappa: rec.kappa, sigma: Array.from(rec.sigma),
-      lambdaUsed: shown.value, method: s.method, ghostMethod: g ? g.method : null, safeguards: settings,
+      version: s.version,
+      status: s.status,
+      statusText: this.status.textContent,
+      kappa: rec.kappa,
+      sigma: Array.from(rec.sigma),
+      lambdaUsed: shown.value,
+      method: s.method,
+      ghostMethod: g ? g.method : null,
+      safeguards: settings,
     };
   }
 
@@ -170,7 +229,8 @@ export class DiagnosticsPanel {
       });
     }
     // log scale from 1e-6 to 10 (σ of the presets are O(1) and below)
-    const lo = -6, hi = 1;
+    const lo = -6,
+      hi = 1;
     sigma.forEach((s, i) => {
       const row = this.barEls[i];
       const t = s > 0 ? (Math.log10(s) - lo) / (hi - lo) : 0;
@@ -180,7 +240,11 @@ export class DiagnosticsPanel {
   }
 
   private updateTable(s: IKState): void {
-    const rec = s.record, m = rec.m, jointNames = s.chain.jointNames, n = jointNames.length, rows = rowNames(s);
+    const rec = s.record,
+      m = rec.m,
+      jointNames = s.chain.jointNames,
+      n = jointNames.length,
+      rows = rowNames(s);
     const shape = `${m}x${n}`;
     if (shape !== this.shape) {
       this.shape = shape;
@@ -202,7 +266,8 @@ export class DiagnosticsPanel {
         const tr = el('tr');
         const th = el('th');
         const name = rows[r];
-        if (name) th.append(name[0], el('sub', undefined, name[1])); else th.textContent = `row ${r + 1}`;
+        if (name) th.append(name[0], el('sub', undefined, name[1]));
+        else th.textContent = `row ${r + 1}`;
         th.scope = 'row';
         tr.append(th);
         for (let j = 0; j < n; j++) {
@@ -217,6 +282,9 @@ export class DiagnosticsPanel {
     // entries at roundoff level (below 1e-12 of the largest) read as 0
     let big = 0;
     for (let i = 0; i < m * n; i++) big = Math.max(big, Math.abs(rec.J[i]));
-    for (let i = 0; i < m * n; i++) this.cells[i].textContent = formatNumber(Math.abs(rec.J[i]) < 1e-12 * big ? 0 : rec.J[i], { digits: 3 });
+    for (let i = 0; i < m * n; i++)
+      this.cells[i].textContent = formatNumber(Math.abs(rec.J[i]) < 1e-12 * big ? 0 : rec.J[i], {
+        digits: 3,
+      });
   }
 }

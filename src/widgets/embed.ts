@@ -9,13 +9,19 @@
 export const EMBED_WIDTH = 960;
 export const EMBED_HEIGHT = 540;
 
-const escapeAttr = (s: string) => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+const escapeAttr = (s: string) =>
+  s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
 /**
  * An iframe for `src`: `title` names it for screen readers, it may go full screen, and it loads
  * when scrolled to. (clipboard-write lets Copy link work inside it.)
  */
-export function embedCode(src: string, title: string, width = EMBED_WIDTH, height = EMBED_HEIGHT): string {
+export function embedCode(
+  src: string,
+  title: string,
+  width = EMBED_WIDTH,
+  height = EMBED_HEIGHT,
+): string {
   return `<iframe src="${escapeAttr(src)}" title="${escapeAttr(title)}" width="${width}" height="${height}" style="border:0;max-width:100%" allow="fullscreen; clipboard-write" loading="lazy"></iframe>`;
 }
 

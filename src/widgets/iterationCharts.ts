@@ -23,11 +23,19 @@ export class IterationCharts {
   /** Resolves when uPlot is loaded. */
   readonly loaded: Promise<void>;
 
-  constructor(private readonly box: HTMLElement, initial: () => IKState) {
-    this.loaded = import('./stripChart.ts').then((mod) => { this.Strip = mod.StripChart; this.sync(initial()); });
+  constructor(
+    private readonly box: HTMLElement,
+    initial: () => IKState,
+  ) {
+    this.loaded = import('./stripChart.ts').then((mod) => {
+      this.Strip = mod.StripChart;
+      this.sync(initial());
+    });
   }
 
-  get ready(): boolean { return this.Strip !== null; }
+  get ready(): boolean {
+    return this.Strip !== null;
+  }
 
   /** (Re)build the charts when the chain or an arm's method changes. */
   sync(s: IKState): void {
@@ -35,31 +43,50 @@ export class IterationCharts {
     const k = `${s.chain.name}|${s.method}|${g}`;
     if (!this.Strip || k === this.key) return;
     this.key = k;
-    this.error?.dispose(); this.step?.dispose();
+    this.error?.dispose();
+    this.step?.dispose();
     this.box.replaceChildren();
-    const a = METHOD_SHORT[s.method], b = g ? METHOD_SHORT[g] : '';
+    const a = METHOD_SHORT[s.method],
+      b = g ? METHOD_SHORT[g] : '';
     const dash = [6, 4];
     this.error = new this.Strip(this.box, 'errors per iteration', [
-      { label: `‖G − E‖ ${a}`, color: SERIES_COLORS.error }, { label: `‖J dΘ − dX‖ ${a}`, color: SERIES_COLORS.tracking },
-      ...(g ? [{ label: `‖G − E‖ ${b}`, color: SERIES_COLORS.ghostError, dash }, { label: `‖J dΘ − dX‖ ${b}`, color: SERIES_COLORS.ghostTracking, dash }] : []),
+      { label: `‖G − E‖ ${a}`, color: SERIES_COLORS.error },
+      { label: `‖J dΘ − dX‖ ${a}`, color: SERIES_COLORS.tracking },
+      ...(g
+        ? [
+            { label: `‖G − E‖ ${b}`, color: SERIES_COLORS.ghostError, dash },
+            { label: `‖J dΘ − dX‖ ${b}`, color: SERIES_COLORS.ghostTracking, dash },
+          ]
+        : []),
     ]);
     this.step = new this.Strip(this.box, 'joint step ‖dΘ‖ asked for', [
-      { label: `‖dΘ‖ ${a}`, color: SERIES_COLORS.step }, ...(g ? [{ label: `‖dΘ‖ ${b}`, color: SERIES_COLORS.ghostStep, dash }] : []),
+      { label: `‖dΘ‖ ${a}`, color: SERIES_COLORS.step },
+      ...(g ? [{ label: `‖dΘ‖ ${b}`, color: SERIES_COLORS.ghostStep, dash }] : []),
     ]);
     this.labels = [...this.error.labels(), ...this.step.labels()];
   }
 
   /** One iteration of the arms (the model's iteration listener). */
   push(a: IterationRecord, b: IterationRecord | null): void {
-    const e = this.errorValues, d = this.stepValues;
+    const e = this.errorValues,
+      d = this.stepValues;
     e.length = d.length = 0;
     e.push(a.positionError, a.trackingError);
     d.push(a.dThetaRequestedNorm);
-    if (b) { e.push(b.positionError, b.trackingError); d.push(b.dThetaRequestedNorm); }
+    if (b) {
+      e.push(b.positionError, b.trackingError);
+      d.push(b.dThetaRequestedNorm);
+    }
     this.error?.push(e);
     this.step?.push(d);
   }
 
-  redraw(): void { this.error?.redraw(); this.step?.redraw(); }
-  clear(): void { this.error?.clear(); this.step?.clear(); }
+  redraw(): void {
+    this.error?.redraw();
+    this.step?.redraw();
+  }
+  clear(): void {
+    this.error?.clear();
+    this.step?.clear();
+  }
 }

@@ -30,8 +30,11 @@ export class JacobianPattern {
 
   render(p: PatternInput): void {
     const { J, rows: m, n } = p;
-    const band = 6, cell = Math.max(4, Math.min(10, Math.floor(340 / Math.max(1, n)))), gap = 1;
-    const w = band + 2 + n * cell, h = m * cell + Math.max(0, p.blocks.length - 1) * 2;
+    const band = 6,
+      cell = Math.max(4, Math.min(10, Math.floor(340 / Math.max(1, n)))),
+      gap = 1;
+    const w = band + 2 + n * cell,
+      h = m * cell + Math.max(0, p.blocks.length - 1) * 2;
     const dpr = Math.min(2, window.devicePixelRatio || 1);
     const c = this.element;
     c.width = Math.round(w * dpr);

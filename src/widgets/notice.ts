@@ -17,7 +17,9 @@ export class Notice {
     close.className = 'notice-close';
     close.textContent = '×';
     close.setAttribute('aria-label', 'Dismiss');
-    close.addEventListener('click', () => { root.hidden = true; });
+    close.addEventListener('click', () => {
+      root.hidden = true;
+    });
     this.actions.className = 'notice-actions';
     this.actions.hidden = true;
     root.append(this.text, this.actions, close);
@@ -28,13 +30,15 @@ export class Notice {
     if (messages.length === 0) return;
     this.last = [...messages];
     this.text.textContent = messages.join('\n');
-    this.actions.replaceChildren(...actions.map((a) => {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.textContent = a.label;
-      b.addEventListener('click', a.run);
-      return b;
-    }));
+    this.actions.replaceChildren(
+      ...actions.map((a) => {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.textContent = a.label;
+        b.addEventListener('click', a.run);
+        return b;
+      }),
+    );
     this.actions.hidden = actions.length === 0;
     this.root.hidden = false;
   }

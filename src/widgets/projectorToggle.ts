@@ -74,8 +74,11 @@ export function projectorToggle(o: ProjectorToggleOptions): HTMLButtonElement {
   b.className = 'projector-toggle';
   b.id = 'btn-projector';
   b.textContent = 'Projector';
-  b.title = 'Projector mode: a light page, high contrast and large type, for a lecture hall. Remembered in this browser'
-    + (o.reloads ? '; the page reloads to apply it, keeping the arm, the goal and the settings.' : '.');
+  b.title =
+    'Projector mode: a light page, high contrast and large type, for a lecture hall. Remembered in this browser' +
+    (o.reloads
+      ? '; the page reloads to apply it, keeping the arm, the goal and the settings.'
+      : '.');
   let on = o.on;
   b.setAttribute('aria-pressed', String(on));
   b.addEventListener('click', () => {

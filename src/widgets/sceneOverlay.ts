@@ -28,7 +28,8 @@ export class SceneLabels {
   }
 
   set(labels: readonly SceneLabel[]): void {
-    while (this.spans.length < labels.length) this.spans.push(this.root.appendChild(el('span', 'scene-label')));
+    while (this.spans.length < labels.length)
+      this.spans.push(this.root.appendChild(el('span', 'scene-label')));
     this.spans.forEach((s, i) => {
       const l = labels[i];
       s.hidden = !l;
@@ -40,13 +41,18 @@ export class SceneLabels {
     });
   }
 
-  set visible(on: boolean) { this.root.hidden = !on; }
+  set visible(on: boolean) {
+    this.root.hidden = !on;
+  }
 
-  dispose(): void { this.root.remove(); }
+  dispose(): void {
+    this.root.remove();
+  }
 }
 
 /** The glyphs a legend entry can show (drawn in CSS in the entry's colour). */
-export type LegendGlyph = 'dot' | 'ring' | 'block' | 'line' | 'dashed' | 'arrow' | 'ellipse' | 'area';
+export type LegendGlyph =
+  'dot' | 'ring' | 'block' | 'line' | 'dashed' | 'arrow' | 'ellipse' | 'area';
 
 export interface LegendEntry {
   /** A stable key (data-key, for tests). */
@@ -83,16 +89,20 @@ export class Legend {
     const sig = entries.map((e) => `${e.key}|${e.label}|${e.color}|${e.glyph}`).join(';');
     if (sig === this.shown) return;
     this.shown = sig;
-    this.list.replaceChildren(...entries.map((e) => {
-      const li = el('li');
-      li.dataset.key = e.key;
-      const g = li.appendChild(el('span', `legend-glyph ${e.glyph}`));
-      g.style.setProperty('--c', e.color);
-      g.setAttribute('aria-hidden', 'true');
-      li.appendChild(el('span', undefined, e.label));
-      return li;
-    }));
+    this.list.replaceChildren(
+      ...entries.map((e) => {
+        const li = el('li');
+        li.dataset.key = e.key;
+        const g = li.appendChild(el('span', `legend-glyph ${e.glyph}`));
+        g.style.setProperty('--c', e.color);
+        g.setAttribute('aria-hidden', 'true');
+        li.appendChild(el('span', undefined, e.label));
+        return li;
+      }),
+    );
   }
 
-  dispose(): void { this.root.remove(); }
+  dispose(): void {
+    this.root.remove();
+  }
 }

@@ -22,13 +22,28 @@ export function sliderKeyValue(key: string, value: number, r: SliderRange): numb
   const page = r.page ?? Math.max(r.step, Math.round((r.max - r.min) / 10 / r.step) * r.step);
   let v: number;
   switch (key) {
-    case 'ArrowRight': case 'ArrowUp': v = value + r.step; break;
-    case 'ArrowLeft': case 'ArrowDown': v = value - r.step; break;
-    case 'PageUp': v = value + page; break;
-    case 'PageDown': v = value - page; break;
-    case 'Home': v = r.min; break;
-    case 'End': v = r.max; break;
-    default: return null;
+    case 'ArrowRight':
+    case 'ArrowUp':
+      v = value + r.step;
+      break;
+    case 'ArrowLeft':
+    case 'ArrowDown':
+      v = value - r.step;
+      break;
+    case 'PageUp':
+      v = value + page;
+      break;
+    case 'PageDown':
+      v = value - page;
+      break;
+    case 'Home':
+      v = r.min;
+      break;
+    case 'End':
+      v = r.max;
+      break;
+    default:
+      return null;
   }
   v = r.min + Math.round((v - r.min) / r.step) * r.step;
   return Math.min(r.max, Math.max(r.min, v));
@@ -44,7 +59,13 @@ export interface AccessibleSlider {
  * Page and Home/End keys move: `set` gets the new position (the caller applies it, and calls
  * update with what the model then holds).
  */
-export function makeSliderAccessible(el: HTMLElement, name: string, r: SliderRange, get: () => number, set: (v: number) => void): AccessibleSlider {
+export function makeSliderAccessible(
+  el: HTMLElement,
+  name: string,
+  r: SliderRange,
+  get: () => number,
+  set: (v: number) => void,
+): AccessibleSlider {
   el.tabIndex = 0;
   el.setAttribute('role', 'slider');
   el.setAttribute('aria-label', name);
@@ -58,12 +79,19 @@ export function makeSliderAccessible(el: HTMLElement, name: string, r: SliderRan
     e.stopPropagation();
     if (v !== get()) set(v);
   });
-  let lastNow = '', lastText = '';
+  let lastNow = '',
+    lastText = '';
   return {
     update(value, text) {
       const now = String(value);
-      if (now !== lastNow) { el.setAttribute('aria-valuenow', now); lastNow = now; }
-      if (text !== lastText) { el.setAttribute('aria-valuetext', text); lastText = text; }
+      if (now !== lastNow) {
+        el.setAttribute('aria-valuenow', now);
+        lastNow = now;
+      }
+      if (text !== lastText) {
+        el.setAttribute('aria-valuetext', text);
+        lastText = text;
+      }
     },
   };
 }

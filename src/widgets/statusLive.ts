@@ -12,7 +12,11 @@ import { el } from './dom.ts';
  * unreachable, stalled, the iteration cap), '' while it iterates. `key` changes only when the
  * status does (its code and its few words, not its numbers).
  */
-export function statusAnnouncement(code: string, short: string, sentence: string): { key: string; text: string } {
+export function statusAnnouncement(
+  code: string,
+  short: string,
+  sentence: string,
+): { key: string; text: string } {
   if (code === 'running' || !short) return { key: '', text: '' };
   return { key: `${code}|${short}`, text: sentence };
 }

@@ -34,7 +34,8 @@ export function stripValue(v: number): number | null {
  */
 export function logSplits(min: number, max: number): number[] {
   const out: number[] = [];
-  const lo = Math.floor(Math.log10(Math.max(min, STRIP_FLOOR))), hi = Math.ceil(Math.log10(Math.max(max, STRIP_FLOOR)));
+  const lo = Math.floor(Math.log10(Math.max(min, STRIP_FLOOR))),
+    hi = Math.ceil(Math.log10(Math.max(max, STRIP_FLOOR)));
   const stride = Math.max(1, Math.ceil((hi - lo) / 4));
   for (let e = hi; e >= lo; e -= stride) out.unshift(10 ** e);
   return out;
@@ -45,7 +46,11 @@ export function logTickLabel(v: number | null): string {
   return v == null || !(v > 0) ? '' : `1e${Math.round(Math.log10(v))}`;
 }
 
-export interface SeriesSpec { label: string; color: string; dash?: number[] }
+export interface SeriesSpec {
+  label: string;
+  color: string;
+  dash?: number[];
+}
 
 export class StripChart {
   private readonly plot: uPlot;
@@ -53,7 +58,11 @@ export class StripChart {
   private count = 0;
   private readonly ro: ResizeObserver;
 
-  constructor(parent: HTMLElement, title: string, private readonly series: SeriesSpec[]) {
+  constructor(
+    parent: HTMLElement,
+    title: string,
+    private readonly series: SeriesSpec[],
+  ) {
     const box = document.createElement('div');
     // strip-chart: tick labels in the page's text colour (stripChart.css), not the muted grey
     box.className = 'strip strip-chart';
@@ -62,26 +71,53 @@ export class StripChart {
     // the axes' text: 12 px; 16 px in projector mode (a lecture hall), with room for it
     const big = document.body.classList.contains('projector');
     const font = `${big ? 16 : 12}px system-ui, -apple-system, "Segoe UI", sans-serif`;
-    this.plot = new uPlot({
-      title,
-      width: Math.max(160, box.clientWidth || 300),
-      height: 140,
-      legend: { show: true, live: false },
-      cursor: { show: false },
-      scales: { x: { time: false }, y: { distr: 3 } },
-      axes: [
-        { stroke: 'currentColor', font, ...(big ? { size: 40 } : {}), grid: { stroke: '#8886', width: 1 }, ticks: { stroke: '#8886' },
-          incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000], values: (_u, vals) => vals.map((v) => (Number.isInteger(v) ? String(v) : '')) },
-        { stroke: 'currentColor', grid: { stroke: '#8886', width: 1 }, ticks: { stroke: '#8886' }, font, size: big ? 64 : 56,
-          // a few decades as gridlines (a log axis otherwise draws every minor tick), each labelled:
-          // uPlot's own log filter would drop the labels of all but some of them
-          splits: (_u, _i, min, max) => logSplits(min, max),
-          filter: (_u, splits) => splits,
-          values: (_u, vals) => vals.map(logTickLabel) },
-      ],
-      series: [{ label: 'iteration' }, ...series.map((s) => ({ label: s.label, stroke: s.color, width: 2, ...(s.dash ? { dash: s.dash } : {}) }))],
-    }, this.data as uPlot.AlignedData, box);
-    this.ro = new ResizeObserver(() => this.plot.setSize({ width: Math.max(160, box.clientWidth), height: 140 }));
+    this.plot = new uPlot(
+      {
+        title,
+        width: Math.max(160, box.clientWidth || 300),
+        height: 140,
+        legend: { show: true, live: false },
+        cursor: { show: false },
+        scales: { x: { time: false }, y: { distr: 3 } },
+        axes: [
+          {
+            stroke: 'currentColor',
+            font,
+            ...(big ? { size: 40 } : {}),
+            grid: { stroke: '#8886', width: 1 },
+            ticks: { stroke: '#8886' },
+            incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000],
+            values: (_u, vals) => vals.map((v) => (Number.isInteger(v) ? String(v) : '')),
+          },
+          {
+            stroke: 'currentColor',
+            grid: { stroke: '#8886', width: 1 },
+            ticks: { stroke: '#8886' },
+            font,
+            size: big ? 64 : 56,
+            // a few decades as gridlines (a log axis otherwise draws every minor tick), each labelled:
+            // uPlot's own log filter would drop the labels of all but some of them
+            splits: (_u, _i, min, max) => logSplits(min, max),
+            filter: (_u, splits) => splits,
+            values: (_u, vals) => vals.map(logTickLabel),
+          },
+        ],
+        series: [
+          { label: 'iteration' },
+          ...series.map((s) => ({
+            label: s.label,
+            stroke: s.color,
+            width: 2,
+            ...(s.dash ? { dash: s.dash } : {}),
+          })),
+        ],
+      },
+      this.data as uPlot.AlignedData,
+      box,
+    );
+    this.ro = new ResizeObserver(() =>
+      this.plot.setSize({ width: Math.max(160, box.clientWidth), height: 140 }),
+    );
     this.ro.observe(box);
   }
 
@@ -95,7 +131,8 @@ export class StripChart {
     this.data[0].push(this.count++);
     // one value per series: a sample pushed before the charts are rebuilt for a new compare arm
     // (its extra values) is cut to the series there are, a missing value is a gap
-    for (let i = 0; i < this.series.length; i++) this.data[i + 1].push(i < values.length ? stripValue(values[i]) : null);
+    for (let i = 0; i < this.series.length; i++)
+      this.data[i + 1].push(i < values.length ? stripValue(values[i]) : null);
     if (this.data[0].length > STRIP_LENGTH) for (const col of this.data) col.shift();
   }
 

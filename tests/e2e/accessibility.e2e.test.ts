@@ -7,18 +7,30 @@
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { compileLessons } from '../../build/lessons/site.ts';
-import { REPO_ROOT, axeSerious, nextFrames, screenshot, waitForStableCanvas, withPage } from './harness.ts';
+import {
+  REPO_ROOT,
+  axeSerious,
+  nextFrames,
+  screenshot,
+  waitForStableCanvas,
+  withPage,
+} from './harness.ts';
 import { waitForIk, type IkWindow } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 const lessons = compileLessons(`${REPO_ROOT}/lessons`, REPO_ROOT);
 
 async function openLesson(page: Page): Promise<void> {
-  await page.waitForFunction(() => !!(window as unknown as { lesson?: unknown }).lesson, null, { timeout: 30_000 });
-  await page.evaluate(() => (window as unknown as { lesson: { ready: Promise<unknown> } }).lesson.ready);
+  await page.waitForFunction(() => !!(window as unknown as { lesson?: unknown }).lesson, null, {
+    timeout: 30_000,
+  });
+  await page.evaluate(
+    () => (window as unknown as { lesson: { ready: Promise<unknown> } }).lesson.ready,
+  );
 }
 
-const lambdaMax = (page: Page) => page.evaluate(() => (window as unknown as IkWindow).ik.state().lambdaMax);
+const lambdaMax = (page: Page) =>
+  page.evaluate(() => (window as unknown as IkWindow).ik.state().lambdaMax);
 
 /** Press Tab until the focused element matches `test` (evaluated in the page); the presses it took. */
 async function tabTo(page: Page, selector: string, maxPresses = 120): Promise<number> {
@@ -77,7 +89,9 @@ describe.skipIf(!baseURL)('accessibility', () => {
       expect(Number(await el.getAttribute('aria-valuenow'))).toBe(nowBefore + 1);
       const text = await el.getAttribute('aria-valuetext');
       expect(text).toMatch(/^λ = /);
-      expect(await page.locator('#settings-line').textContent()).toContain(text!.replace(/^λ = /, ''));
+      expect(await page.locator('#settings-line').textContent()).toContain(
+        text!.replace(/^λ = /, ''),
+      );
       for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowLeft');
       await nextFrames(page, 2);
       expect(await lambdaMax(page), 'ArrowLeft lowers λ').toBeLessThan(before);
@@ -88,9 +102,15 @@ describe.skipIf(!baseURL)('accessibility', () => {
       await page.keyboard.press('Home');
       await nextFrames(page, 2);
       expect(await lambdaMax(page)).toBe(0);
-      expect(await page.evaluate(() => document.activeElement?.matches('[role="slider"][aria-label^="λ"]'))).toBe(true);
+      expect(
+        await page.evaluate(() =>
+          document.activeElement?.matches('[role="slider"][aria-label^="λ"]'),
+        ),
+      ).toBe(true);
       await screenshot(page, 'accessibility-lambda-focused');
-      console.log(`[a11y] λ slider reached after ${presses} Tab presses; λ ${before} → ${up} with ArrowRight`);
+      console.log(
+        `[a11y] λ slider reached after ${presses} Tab presses; λ ${before} → ${up} with ArrowRight`,
+      );
     });
   });
 
@@ -101,7 +121,9 @@ describe.skipIf(!baseURL)('accessibility', () => {
         const out: string[] = [];
         for (const c of document.querySelectorAll('#controls .lil-controller')) {
           if ((c as HTMLElement).offsetParent === null) continue;
-          const focusable = c.querySelector('input:not([type=hidden]), select, button, [tabindex="0"]');
+          const focusable = c.querySelector(
+            'input:not([type=hidden]), select, button, [tabindex="0"]',
+          );
           const visible = focusable && (focusable as HTMLElement).offsetParent !== null;
           if (!visible) out.push(c.querySelector('.lil-name, .name')?.textContent ?? c.className);
         }
@@ -119,7 +141,11 @@ describe.skipIf(!baseURL)('accessibility', () => {
       const writes = async () => Number((await live.getAttribute('data-writes')) ?? 0);
       // a reachable goal, solved
       await page.evaluate(() => (window as unknown as IkWindow).ik.setGoal([1.2, 0.9, 0]));
-      await page.waitForFunction(() => (window as unknown as IkWindow).ik.diagnostics().status === 'converged', null, { timeout: 30_000, polling: 'raf' });
+      await page.waitForFunction(
+        () => (window as unknown as IkWindow).ik.diagnostics().status === 'converged',
+        null,
+        { timeout: 30_000, polling: 'raf' },
+      );
       await nextFrames(page, 3);
       expect(await live.textContent()).toMatch(/^converged: /);
       const w1 = await writes();
@@ -127,7 +153,11 @@ describe.skipIf(!baseURL)('accessibility', () => {
       expect(await writes(), 'no writes while the status stays the same').toBe(w1);
       // an unreachable goal
       await page.evaluate(() => (window as unknown as IkWindow).ik.setGoal([4, 3, 0]));
-      await page.waitForFunction(() => (window as unknown as IkWindow).ik.diagnostics().status === 'unreachable', null, { timeout: 30_000, polling: 'raf' });
+      await page.waitForFunction(
+        () => (window as unknown as IkWindow).ik.diagnostics().status === 'unreachable',
+        null,
+        { timeout: 30_000, polling: 'raf' },
+      );
       await nextFrames(page, 3);
       const text = await live.textContent();
       expect(text).toMatch(/^unreachable: /);
@@ -152,11 +182,17 @@ describe.skipIf(!baseURL)('accessibility', () => {
       const live = fig.locator('.status-live');
       expect(await live.getAttribute('aria-live')).toBe('polite');
       await page.evaluate(async () => {
-        const f = (window as unknown as { lesson: { figures: Record<string, F> } }).lesson.figures.arm;
+        const f = (window as unknown as { lesson: { figures: Record<string, F> } }).lesson.figures
+          .arm;
         f.setGoal([1.1, 0.8, 0]);
         await f.run('solve');
       });
-      await page.waitForFunction(() => document.querySelector('#figure-arm .status-live')?.textContent?.startsWith('converged'), null, { timeout: 20_000, polling: 'raf' });
+      await page.waitForFunction(
+        () =>
+          document.querySelector('#figure-arm .status-live')?.textContent?.startsWith('converged'),
+        null,
+        { timeout: 20_000, polling: 'raf' },
+      );
       const w = await live.getAttribute('data-writes');
       await nextFrames(page, 20);
       expect(await live.getAttribute('data-writes')).toBe(w);

@@ -9,8 +9,21 @@ import fc from 'fast-check';
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { withPage } from './harness.ts';
-import { type ContractDisplay, type ContractState, type IkWindow, waitForIk } from './ik-contract.ts';
-import { conditionNumber, createChain, jacobian, presetByKey, svd, taskJacobian, taskRows } from '../../src/solver/index.ts';
+import {
+  type ContractDisplay,
+  type ContractState,
+  type IkWindow,
+  waitForIk,
+} from './ik-contract.ts';
+import {
+  conditionNumber,
+  createChain,
+  jacobian,
+  presetByKey,
+  svd,
+  taskJacobian,
+  taskRows,
+} from '../../src/solver/index.ts';
 
 const baseURL = inject('e2eBaseURL');
 const SEED = 8088;
@@ -27,49 +40,98 @@ type Action =
 
 const action: fc.Arbitrary<Action> = fc.oneof(
   fc.record({ kind: fc.constant('chain' as const), key: fc.constantFrom(...CHAINS) }),
-  fc.record({ kind: fc.constant('key' as const), key: fc.constantFrom('d' as const, 'n' as const, 'c' as const, ' ' as const) }),
-  fc.record({ kind: fc.constant('mode' as const), mode: fc.constantFrom('live' as const, 'step' as const, 'pause' as const) }),
-  fc.record({ kind: fc.constant('goal' as const), u: fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true })), r: fc.double({ min: 0.1, max: 1.6, noNaN: true }) }),
-  fc.record({ kind: fc.constant('safeguards' as const), on: fc.subarray(['trust-region', 'step-rejection', 'restarts', 'variable-damping', 'error-scaled-damping']) }),
-  fc.record({ kind: fc.constant('lambda' as const), f: fc.double({ min: 0, max: 0.5, noNaN: true }) }),
+  fc.record({
+    kind: fc.constant('key' as const),
+    key: fc.constantFrom('d' as const, 'n' as const, 'c' as const, ' ' as const),
+  }),
+  fc.record({
+    kind: fc.constant('mode' as const),
+    mode: fc.constantFrom('live' as const, 'step' as const, 'pause' as const),
+  }),
+  fc.record({
+    kind: fc.constant('goal' as const),
+    u: fc.tuple(
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+      fc.double({ min: -1, max: 1, noNaN: true }),
+    ),
+    r: fc.double({ min: 0.1, max: 1.6, noNaN: true }),
+  }),
+  fc.record({
+    kind: fc.constant('safeguards' as const),
+    on: fc.subarray([
+      'trust-region',
+      'step-rejection',
+      'restarts',
+      'variable-damping',
+      'error-scaled-damping',
+    ]),
+  }),
+  fc.record({
+    kind: fc.constant('lambda' as const),
+    f: fc.double({ min: 0, max: 0.5, noNaN: true }),
+  }),
 );
 
 async function act(page: Page, a: Action): Promise<void> {
   switch (a.kind) {
-    case 'chain': await page.evaluate((k) => (window as unknown as IkWindow).ik.setPreset(k), a.key); break;
+    case 'chain':
+      await page.evaluate((k) => (window as unknown as IkWindow).ik.setPreset(k), a.key);
+      break;
     case 'key':
       // the page's keys, with the focus on nothing in particular (not in a control)
       await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
       await page.keyboard.press(a.key === ' ' ? 'Space' : a.key);
       break;
-    case 'mode': await page.evaluate((m) => (window as unknown as IkWindow).ik.setMode(m), a.mode); break;
+    case 'mode':
+      await page.evaluate((m) => (window as unknown as IkWindow).ik.setMode(m), a.mode);
+      break;
     case 'goal': {
       // a goal r × the reach from the base, in any direction (a planar chain keeps it in its plane)
       const preset = await page.evaluate(() => (window as unknown as IkWindow).ik.state().preset);
       const reach = createChain(presetByKey(preset).spec).scale;
       const l = Math.hypot(a.u[0], a.u[1], a.u[2]) || 1;
-      const g = [(a.u[0] / l) * a.r * reach, (a.u[1] / l) * a.r * reach, Math.abs(a.u[2] / l) * a.r * reach];
-      await page.evaluate((p) => (window as unknown as IkWindow).ik.setGoal(p as [number, number, number]), g);
+      const g = [
+        (a.u[0] / l) * a.r * reach,
+        (a.u[1] / l) * a.r * reach,
+        Math.abs(a.u[2] / l) * a.r * reach,
+      ];
+      await page.evaluate(
+        (p) => (window as unknown as IkWindow).ik.setGoal(p as [number, number, number]),
+        g,
+      );
       break;
     }
-    case 'safeguards': await page.evaluate((on) => (window as unknown as IkWindow).ik.setSafeguards(on), a.on); break;
-    case 'lambda': await page.evaluate((f) => (window as unknown as IkWindow).ik.setLambda(f), a.f); break;
+    case 'safeguards':
+      await page.evaluate((on) => (window as unknown as IkWindow).ik.setSafeguards(on), a.on);
+      break;
+    case 'lambda':
+      await page.evaluate((f) => (window as unknown as IkWindow).ik.setLambda(f), a.f);
+      break;
   }
 }
 
 /** The state and the display once the widgets have drawn the latest state. */
 async function settled(page: Page): Promise<{ s: ContractState; d: ContractDisplay }> {
-  const h = await page.waitForFunction(() => {
-    const ik = (window as unknown as IkWindow).ik;
-    const s = ik.state(), d = ik.display();
-    return d.version === s.version && d.filterVersion === s.version ? JSON.stringify({ s, d }) : false;
-  }, undefined, { timeout: 20_000, polling: 'raf' });
-  return JSON.parse(await h.jsonValue() as string);
+  const h = await page.waitForFunction(
+    () => {
+      const ik = (window as unknown as IkWindow).ik;
+      const s = ik.state(),
+        d = ik.display();
+      return d.version === s.version && d.filterVersion === s.version
+        ? JSON.stringify({ s, d })
+        : false;
+    },
+    undefined,
+    { timeout: 20_000, polling: 'raf' },
+  );
+  return JSON.parse((await h.jsonValue()) as string);
 }
 
 /** κ of the task Jacobian at Θ, from scratch (position goals only in this test). */
 function kappaOf(preset: string, theta: number[]): number {
-  const chain = createChain(presetByKey(preset).spec), m = taskRows(chain);
+  const chain = createChain(presetByKey(preset).spec),
+    m = taskRows(chain);
   const J = taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n));
   const f = svd(J, m, chain.n);
   return conditionNumber(f.S, f.k);
@@ -80,7 +142,18 @@ const num = (x: number | null) => (x === null ? Infinity : x);
 
 function check(s: ContractState, d: ContractDisplay, where: string): void {
   expect(d.status, where).toBe(s.record.status);
-  expect(d.statusText.startsWith({ running: 'iterating', converged: 'converged', unreachable: 'unreachable', stalled: 'stalled', 'max-iterations': 'stopped' }[s.record.status]), `${where}: "${d.statusText}"`).toBe(true);
+  expect(
+    d.statusText.startsWith(
+      {
+        running: 'iterating',
+        converged: 'converged',
+        unreachable: 'unreachable',
+        stalled: 'stalled',
+        'max-iterations': 'stopped',
+      }[s.record.status],
+    ),
+    `${where}: "${d.statusText}"`,
+  ).toBe(true);
   expect(num(d.kappa), where).toBe(num(s.record.kappa));
   expect(d.sigma, where).toEqual(s.record.sigma);
   expect(d.lambdaMax, where).toBe(s.lambdaMax);
@@ -91,7 +164,8 @@ function check(s: ContractState, d: ContractDisplay, where: string): void {
   expect(d.chartLabels, where).toContain(`‖dΘ‖ ${SHORT[s.method]}`);
   if (s.ghostMethod) expect(d.chartLabels, where).toContain(`‖dΘ‖ ${SHORT[s.ghostMethod]}`);
   // κ from Θ, recomputed here
-  const k = kappaOf(s.preset, s.theta), kd = num(d.kappa);
+  const k = kappaOf(s.preset, s.theta),
+    kd = num(d.kappa);
   if (k > 1e12 || kd > 1e12) expect(Math.min(k, kd), where).toBeGreaterThan(1e10);
   else expect(Math.abs(kd - k) / k, `${where}: κ shown ${kd}, κ(Θ) ${k}`).toBeLessThan(1e-9);
 }
@@ -101,17 +175,29 @@ describe.skipIf(!baseURL)('the display contract', () => {
     console.log(`fast-check seed ${SEED}`);
     await withPage(`${baseURL}?preset=planar2`, async ({ page }) => {
       await waitForIk(page);
-      await page.waitForFunction(() => (window as unknown as IkWindow).ik.display().chartLabels.length > 0, undefined, { timeout: 20_000 });
+      await page.waitForFunction(
+        () => (window as unknown as IkWindow).ik.display().chartLabels.length > 0,
+        undefined,
+        { timeout: 20_000 },
+      );
       let run = 0;
-      await fc.assert(fc.asyncProperty(fc.array(action, { minLength: 4, maxLength: 9 }), async (actions) => {
-        run++;
-        await page.evaluate(() => { const ik = (window as unknown as IkWindow).ik; ik.setPreset('planar2'); ik.setMode('live'); ik.setSafeguards([]); });
-        for (const [i, a] of actions.entries()) {
-          await act(page, a);
-          const { s, d } = await settled(page);
-          check(s, d, `run ${run}, action ${i + 1} of ${JSON.stringify(actions)}`);
-        }
-      }), { seed: SEED, numRuns: 12, endOnFailure: true });
+      await fc.assert(
+        fc.asyncProperty(fc.array(action, { minLength: 4, maxLength: 9 }), async (actions) => {
+          run++;
+          await page.evaluate(() => {
+            const ik = (window as unknown as IkWindow).ik;
+            ik.setPreset('planar2');
+            ik.setMode('live');
+            ik.setSafeguards([]);
+          });
+          for (const [i, a] of actions.entries()) {
+            await act(page, a);
+            const { s, d } = await settled(page);
+            check(s, d, `run ${run}, action ${i + 1} of ${JSON.stringify(actions)}`);
+          }
+        }),
+        { seed: SEED, numRuns: 12, endOnFailure: true },
+      );
     });
   }, 240_000);
 });

@@ -16,9 +16,16 @@ describe.skipIf(!baseURL)('draw calls', () => {
       await waitForIk(page);
       const calls: Record<string, number> = {};
       for (const key of ['snake-5', 'snake-20', 'snake-100']) {
-        await page.evaluate((k) => (window as unknown as { ik: { setPreset(k: string): void } }).ik.setPreset(k), key);
+        await page.evaluate(
+          (k) => (window as unknown as { ik: { setPreset(k: string): void } }).ik.setPreset(k),
+          key,
+        );
         await nextFrames(page, 3);
-        calls[key] = await page.evaluate(() => (window as unknown as { ik: { rendererInfo(): { calls: number } } }).ik.rendererInfo().calls);
+        calls[key] = await page.evaluate(
+          () =>
+            (window as unknown as { ik: { rendererInfo(): { calls: number } } }).ik.rendererInfo()
+              .calls,
+        );
       }
       console.log(`[e2e] draw calls per frame: ${JSON.stringify(calls)}`);
       expect(calls['snake-5']).toBeGreaterThan(0);
@@ -39,10 +46,21 @@ describe.skipIf(!baseURL)('software WebGL', () => {
       });
       // the e2e browser runs SwiftShader (harness.ts CHROMIUM_ARGS): the policy's case
       expect(renderer).toMatch(/swiftshader/i);
-      const info = await page.evaluate(() => (window as unknown as { ik: { rendererInfo(): { antialias: number } } }).ik.rendererInfo());
+      const info = await page.evaluate(() =>
+        (window as unknown as { ik: { rendererInfo(): { antialias: number } } }).ik.rendererInfo(),
+      );
       expect(info.antialias).toBe(0);
-      expect(await page.evaluate(() => (document.querySelector('#stage canvas') as HTMLCanvasElement).getContext('webgl2')!.getContextAttributes()!.antialias)).toBe(false);
-      await page.waitForFunction(() => document.getElementById('stats')!.textContent!.includes('software WebGL: antialiasing off'));
+      expect(
+        await page.evaluate(
+          () =>
+            (document.querySelector('#stage canvas') as HTMLCanvasElement)
+              .getContext('webgl2')!
+              .getContextAttributes()!.antialias,
+        ),
+      ).toBe(false);
+      await page.waitForFunction(() =>
+        document.getElementById('stats')!.textContent!.includes('software WebGL: antialiasing off'),
+      );
     });
   });
 });

@@ -44,11 +44,17 @@ const MIME: Record<string, string> = {
 };
 
 /** A minimal static file server: GET/HEAD only, no directory listings, no path escapes. */
-export async function serveStatic(dir: string, mounts: string[] = ['/']): Promise<{ origin: string; server: Server; close(): Promise<void> }> {
+export async function serveStatic(
+  dir: string,
+  mounts: string[] = ['/'],
+): Promise<{ origin: string; server: Server; close(): Promise<void> }> {
   const root = resolve(dir);
   const server = createServer(async (req, res) => {
     const send = (code: number, text: string) => {
-      res.writeHead(code, { 'content-type': 'text/plain; charset=utf-8', 'cache-control': 'no-store' });
+      res.writeHead(code, {
+        'content-type': 'text/plain; charset=utf-8',
+        'cache-control': 'no-store',
+      });
       res.end(req.method === 'HEAD' ? undefined : text);
     };
     try {
@@ -149,7 +155,9 @@ export default async function setup(project: TestProject): Promise<(() => Promis
   project.provide('e2eBaseURL', `${site.origin}/`);
   project.provide('e2eSubpathURL', `${site.origin}${SUBPATH}`);
   project.provide('e2eDistDir', outDir);
-  console.log(`[e2e] built the site in ${Date.now() - t0} ms; serving ${outDir} at ${site.origin}/`);
+  console.log(
+    `[e2e] built the site in ${Date.now() - t0} ms; serving ${outDir} at ${site.origin}/`,
+  );
 
   return async () => {
     await site.close();

@@ -13,7 +13,12 @@ function page(html: string): string {
 }
 
 /** A hand-made PNG (colour type 2 or 6) with every filter type, to check the decoder. */
-function makePNG(width: number, height: number, channels: 3 | 4, px: (x: number, y: number) => number[]): Uint8Array {
+function makePNG(
+  width: number,
+  height: number,
+  channels: 3 | 4,
+  px: (x: number, y: number) => number[],
+): Uint8Array {
   const stride = width * channels;
   const raw: number[] = [];
   const rows: number[][] = [];
@@ -37,7 +42,9 @@ function makePNG(width: number, height: number, channels: 3 | 4, px: (x: number,
       else if (filter === 3) pred = (a + b) >> 1;
       else if (filter === 4) {
         const p = a + b - c;
-        const pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        const pa = Math.abs(p - a),
+          pb = Math.abs(p - b),
+          pc = Math.abs(p - c);
         pred = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
       }
       raw.push((row[x] - pred) & 0xff);
@@ -67,7 +74,12 @@ function makePNG(width: number, height: number, channels: 3 | 4, px: (x: number,
 
 describe('PNG decoder and pixel statistics (no browser)', () => {
   it('decodes RGB and RGBA with all five filter types', () => {
-    const px = (x: number, y: number) => [(x * 37 + y * 11) & 255, (x * y * 7) & 255, (255 - x * 13) & 255, (x + y * 3) & 255];
+    const px = (x: number, y: number) => [
+      (x * 37 + y * 11) & 255,
+      (x * y * 7) & 255,
+      (255 - x * 13) & 255,
+      (x + y * 3) & 255,
+    ];
     for (const ch of [3, 4] as const) {
       const img = decodePNG(makePNG(9, 10, ch, px));
       expect([img.width, img.height]).toEqual([9, 10]);
@@ -75,14 +87,21 @@ describe('PNG decoder and pixel statistics (no browser)', () => {
         for (let x = 0; x < 9; x++) {
           const o = (y * 9 + x) * 4;
           const want = px(x, y);
-          expect(Array.from(img.data.subarray(o, o + 4))).toEqual([want[0], want[1], want[2], ch === 4 ? want[3] : 255]);
+          expect(Array.from(img.data.subarray(o, o + 4))).toEqual([
+            want[0],
+            want[1],
+            want[2],
+            ch === 4 ? want[3] : 255,
+          ]);
         }
       }
     }
   });
 
   it('counts pixels that differ from the dominant colour', () => {
-    const img = decodePNG(makePNG(10, 10, 3, (x, y) => (x < 3 && y < 2 ? [200, 10, 10] : [20, 22, 30])));
+    const img = decodePNG(
+      makePNG(10, 10, 3, (x, y) => (x < 3 && y < 2 ? [200, 10, 10] : [20, 22, 30])),
+    );
     const s = pixelStats(img);
     expect(s.background).toEqual([20, 22, 30]);
     expect(s.differing).toBe(6);
@@ -98,21 +117,32 @@ describe('PNG decoder and pixel statistics (no browser)', () => {
 
 describe.skipIf(!baseURL)('browser harness', () => {
   it('fails a page that calls console.error', async () => {
-    const run = withPage(page('<script>console.error("boom from the page")</script>'), async () => {}, {
-      failureScreenshot: false,
-    });
+    const run = withPage(
+      page('<script>console.error("boom from the page")</script>'),
+      async () => {},
+      {
+        failureScreenshot: false,
+      },
+    );
     await expect(run).rejects.toThrow(/console\.error: boom from the page/);
   });
 
   it('fails a page with an uncaught exception (pageerror)', async () => {
-    const run = withPage(page('<script>setTimeout(() => { throw new Error("late failure") }, 0)</script>'), async ({ page: p }) => {
-      await p.waitForTimeout(100);
-    }, { failureScreenshot: false });
+    const run = withPage(
+      page('<script>setTimeout(() => { throw new Error("late failure") }, 0)</script>'),
+      async ({ page: p }) => {
+        await p.waitForTimeout(100);
+      },
+      { failureScreenshot: false },
+    );
     await expect(run).rejects.toThrow(/pageerror: .*late failure/);
   });
 
   it('passes a page with only warnings and logs', async () => {
-    await withPage(page('<script>console.warn("just a warning"); console.log("hello")</script>'), async () => {});
+    await withPage(
+      page('<script>console.warn("just a warning"); console.log("hello")</script>'),
+      async () => {},
+    );
   });
 
   it('reads WebGL pixels from an element screenshot without preserveDrawingBuffer', async () => {

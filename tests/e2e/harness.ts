@@ -15,7 +15,13 @@ import { chromium, type BrowserContext, type ConsoleMessage, type Page } from 'p
 import { expect } from 'vitest';
 import { decodePNG, pixelStats, type PixelStats, type RGBAImage } from './png.ts';
 
-export { decodePNG, pixelStats, relativeLuminance, type PixelStats, type RGBAImage } from './png.ts';
+export {
+  decodePNG,
+  pixelStats,
+  relativeLuminance,
+  type PixelStats,
+  type RGBAImage,
+} from './png.ts';
 
 declare module 'vitest' {
   export interface ProvidedContext {
@@ -85,7 +91,10 @@ export interface BrowserSession {
 /** A browser with a fresh temporary profile, removed again by close(). */
 export async function launchBrowser(): Promise<BrowserSession> {
   const executablePath = findChromium();
-  if (!executablePath) throw new Error(`launchBrowser: no Chromium at ${process.env.CHROMIUM_PATH || DEFAULT_CHROMIUM}`);
+  if (!executablePath)
+    throw new Error(
+      `launchBrowser: no Chromium at ${process.env.CHROMIUM_PATH || DEFAULT_CHROMIUM}`,
+    );
   const userDataDir = await mkdtemp(join(tmpdir(), 'ik-e2e-profile-'));
   let context: BrowserContext;
   try {
@@ -161,7 +170,13 @@ export interface WithPageOptions {
 }
 
 function slug(s: string): string {
-  return s.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '').slice(0, 80) || 'page';
+  return (
+    s
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-|-$/g, '')
+      .slice(0, 80) || 'page'
+  );
 }
 
 /**
@@ -218,7 +233,11 @@ export async function screenshot(page: Page, name: string): Promise<string> {
  * The canvas as the user sees it: an element screenshot (what the compositor shows, so no
  * preserveDrawingBuffer is needed), decoded to RGBA. Also saved as screenshots/<name>.png if named.
  */
-export async function canvasImage(page: Page, selector = 'canvas', name?: string): Promise<RGBAImage> {
+export async function canvasImage(
+  page: Page,
+  selector = 'canvas',
+  name?: string,
+): Promise<RGBAImage> {
   const png = await page.locator(selector).first().screenshot({ timeout: 30_000 });
   if (name) {
     await mkdir(SCREENSHOT_DIR, { recursive: true });
@@ -228,7 +247,11 @@ export async function canvasImage(page: Page, selector = 'canvas', name?: string
 }
 
 /** Pixel statistics of the canvas: how many pixels differ from its dominant (background) colour. */
-export async function canvasPixelStats(page: Page, selector = 'canvas', tolerance = 12): Promise<PixelStats> {
+export async function canvasPixelStats(
+  page: Page,
+  selector = 'canvas',
+  tolerance = 12,
+): Promise<PixelStats> {
   return pixelStats(await canvasImage(page, selector), undefined, tolerance);
 }
 
@@ -250,10 +273,16 @@ export async function nextFrames(page: Page, n = 2): Promise<void> {
  * and critical violations, as "rule (impact): target" lines; [] when there is none.
  */
 export async function axeSerious(page: Page): Promise<string[]> {
-  await page.addScriptTag({ content: await readFile(join(REPO_ROOT, 'node_modules/axe-core/axe.min.js'), 'utf8') });
+  await page.addScriptTag({
+    content: await readFile(join(REPO_ROOT, 'node_modules/axe-core/axe.min.js'), 'utf8'),
+  });
   return page.evaluate(async () => {
-    type AxeResult = { violations: { id: string; impact: string | null; nodes: { target: unknown[] }[] }[] };
-    const axe = (window as unknown as { axe: { run(ctx: Document, o: object): Promise<AxeResult> } }).axe;
+    type AxeResult = {
+      violations: { id: string; impact: string | null; nodes: { target: unknown[] }[] }[];
+    };
+    const axe = (
+      window as unknown as { axe: { run(ctx: Document, o: object): Promise<AxeResult> } }
+    ).axe;
     const r = await axe.run(document, { resultTypes: ['violations'] });
     return r.violations
       .filter((v) => v.impact === 'serious' || v.impact === 'critical')
@@ -266,25 +295,40 @@ export async function axeSerious(page: Page): Promise<string[]> {
  * row: the panel and the plots below the scene settle the layout in the first frames after
  * the page is ready, and a projection read before that belongs to the old size.
  */
-export async function waitForStableCanvas(page: Page, selector = '#stage canvas', frames = 4, timeout = 15_000): Promise<void> {
-  await page.waitForFunction(({ sel, need }) => {
-    const w = window as unknown as { __stable?: { key: string; count: number } };
-    const c = document.querySelector(sel);
-    if (!c) return false;
-    const r = c.getBoundingClientRect();
-    const key = `${r.x},${r.y},${r.width},${r.height}`;
-    const s = w.__stable;
-    if (s && s.key === key) s.count++;
-    else w.__stable = { key, count: 0 };
-    return (w.__stable?.count ?? 0) >= need;
-  }, { sel: selector, need: frames }, { timeout, polling: 'raf' });
+export async function waitForStableCanvas(
+  page: Page,
+  selector = '#stage canvas',
+  frames = 4,
+  timeout = 15_000,
+): Promise<void> {
+  await page.waitForFunction(
+    ({ sel, need }) => {
+      const w = window as unknown as { __stable?: { key: string; count: number } };
+      const c = document.querySelector(sel);
+      if (!c) return false;
+      const r = c.getBoundingClientRect();
+      const key = `${r.x},${r.y},${r.width},${r.height}`;
+      const s = w.__stable;
+      if (s && s.key === key) s.count++;
+      else w.__stable = { key, count: 0 };
+      return (w.__stable?.count ?? 0) >= need;
+    },
+    { sel: selector, need: frames },
+    { timeout, polling: 'raf' },
+  );
 }
 
 /**
  * A mouse drag across the scene's canvas from one point to another, each given as fractions of
  * the canvas' width and height (0..1), in `steps` moves; then two frames so its effect is drawn.
  */
-export async function dragOnCanvas(page: Page, from: [number, number], to: [number, number], steps = 8, selector = '#stage canvas'): Promise<void> {
+export async function dragOnCanvas(
+  page: Page,
+  from: [number, number],
+  to: [number, number],
+  steps = 8,
+  selector = '#stage canvas',
+): Promise<void> {
   const box = (await page.locator(selector).boundingBox())!;
   await page.mouse.move(box.x + box.width * from[0], box.y + box.height * from[1]);
   await page.mouse.down();

@@ -36,7 +36,15 @@ export interface ContractState {
   mode: Mode;
   compare: string;
   ghostMethod: string | null;
-  record: { status: Status; kappa: number; sigma: number[]; lambda: number; positionError: number; trackingError: number; dThetaNorm: number };
+  record: {
+    status: Status;
+    kappa: number;
+    sigma: number[];
+    lambda: number;
+    positionError: number;
+    trackingError: number;
+    dThetaNorm: number;
+  };
 }
 
 /** ik.display(): what the widgets last rendered. */
@@ -92,11 +100,17 @@ export const PRESETS = ['planar2', 'planar3', 'lamp', 'arm7', 'puma6', 'snake-20
  */
 export async function waitForIk(page: Page, timeout = 45_000): Promise<void> {
   try {
-    await page.waitForFunction(() => typeof (window as unknown as IkWindow).ik === 'object', undefined, {
-      timeout: 10_000,
-    });
+    await page.waitForFunction(
+      () => typeof (window as unknown as IkWindow).ik === 'object',
+      undefined,
+      {
+        timeout: 10_000,
+      },
+    );
   } catch {
-    throw new Error(`window.ik is not defined on ${page.url()} (10 s after load): the page does not expose the test contract`);
+    throw new Error(
+      `window.ik is not defined on ${page.url()} (10 s after load): the page does not expose the test contract`,
+    );
   }
   const ok = await page.evaluate(
     (ms) =>
@@ -147,14 +161,21 @@ export function toScreen(page: Page, p: Vec3): Promise<{ x: number; y: number }>
  * and ‖goal − endEffector‖ < tol (both, so stale diagnostics of an older goal do not count).
  * On timeout the error message carries the last state.
  */
-export async function waitForArmOnGoal(page: Page, tol: number, timeout = 30_000): Promise<IkState> {
+export async function waitForArmOnGoal(
+  page: Page,
+  tol: number,
+  timeout = 30_000,
+): Promise<IkState> {
   try {
     await page.waitForFunction(
       (t) => {
         const ik = (window as unknown as IkWindow).ik;
         const g = ik.goal().position;
         const e = ik.endEffector();
-        return ik.diagnostics().positionError < t && Math.hypot(g[0] - e[0], g[1] - e[1], g[2] - e[2]) < t;
+        return (
+          ik.diagnostics().positionError < t &&
+          Math.hypot(g[0] - e[0], g[1] - e[1], g[2] - e[2]) < t
+        );
       },
       tol,
       { timeout, polling: 'raf' },
@@ -188,9 +209,15 @@ export function dist(a: readonly number[], b: readonly number[]): number {
 }
 
 /** Choose an item of the playground's Share menu (Copy link, Copy embed code, Save image): open it, then click. */
-export async function share(page: Page, item: 'btn-link' | 'btn-embed' | 'btn-image'): Promise<void> {
-  if (!(await page.locator('#share-menu').evaluate((d) => (d as HTMLDetailsElement).open))) await page.locator('#share-menu summary').click();
+export async function share(
+  page: Page,
+  item: 'btn-link' | 'btn-embed' | 'btn-image',
+): Promise<void> {
+  if (!(await page.locator('#share-menu').evaluate((d) => (d as HTMLDetailsElement).open)))
+    await page.locator('#share-menu summary').click();
   await page.locator(`#${item}`).click();
   // a choice closes the menu
-  expect(await page.locator('#share-menu').evaluate((d) => (d as HTMLDetailsElement).open)).toBe(false);
+  expect(await page.locator('#share-menu').evaluate((d) => (d as HTMLDetailsElement).open)).toBe(
+    false,
+  );
 }

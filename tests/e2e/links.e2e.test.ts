@@ -16,7 +16,15 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { axeSerious, screenshot, withPage } from './harness.ts';
 import { type IkWindow, type Vec3, share, waitForIk, waitForSettled } from './ik-contract.ts';
-import { COMPACT_PARAM, MAX_INFLATED_BYTES, decodeCompact, deflateRaw, readLink, toBase64url, writeLink } from '../../src/model/link.ts';
+import {
+  COMPACT_PARAM,
+  MAX_INFLATED_BYTES,
+  decodeCompact,
+  deflateRaw,
+  readLink,
+  toBase64url,
+  writeLink,
+} from '../../src/model/link.ts';
 import { DEFAULT_STATE, MAX_VALUE_LENGTH, parseState } from '../../src/model/urlState.ts';
 import { mulberry32 } from '../../src/solver/random.ts';
 
@@ -32,11 +40,18 @@ type W = IkWindow & { ik: IkWindow['ik'] & More };
 function chainText(n: number, seed: number, digits: number): string {
   const rand = mulberry32(seed);
   const r = (s: number) => Number((s * rand()).toFixed(digits));
-  const axes = [[0, 0, 1], [0, 1, 0], [1, 0, 0]];
+  const axes = [
+    [0, 0, 1],
+    [0, 1, 0],
+    [1, 0, 0],
+  ];
   return JSON.stringify({
     name: `links test, ${n} joints`,
     joints: Array.from({ length: n }, (_, j) => ({
-      name: `j${j + 1}`, axis: axes[j % 3], origin: { xyz: j === 0 ? [0, 0, 0] : [r(0.08), r(0.02), r(0.02)] }, limits: [-2.5, 2.5],
+      name: `j${j + 1}`,
+      axis: axes[j % 3],
+      origin: { xyz: j === 0 ? [0, 0, 0] : [r(0.08), r(0.02), r(0.02)] },
+      limits: [-2.5, 2.5],
     })),
     tool: { xyz: [0.05, 0, 0] },
   });
@@ -44,7 +59,10 @@ function chainText(n: number, seed: number, digits: number): string {
 
 /** ik.state() without its version (a count of changes, which differs from page to page). */
 async function stateOf(page: Page): Promise<Record<string, unknown>> {
-  const s = await page.evaluate(() => (window as unknown as W).ik.state()) as unknown as Record<string, unknown>;
+  const s = (await page.evaluate(() => (window as unknown as W).ik.state())) as unknown as Record<
+    string,
+    unknown
+  >;
   const { version: _, ...rest } = s;
   return rest;
 }
@@ -58,30 +76,45 @@ async function noticeText(page: Page): Promise<string> {
 describe.skipIf(!baseURL)('links', () => {
   it('Copy link of a 60-joint custom chain: the compact link reopens exactly that state and chain', async () => {
     await withPage(`${baseURL}?mode=step`, async ({ page, session, open }) => {
-      await session.context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(baseURL).origin });
+      await session.context.grantPermissions(['clipboard-read', 'clipboard-write'], {
+        origin: new URL(baseURL).origin,
+      });
       await waitForIk(page);
       const text = chainText(60, 10, 3);
       const rand = mulberry32(3);
       const theta = Array.from({ length: 60 }, () => 4 * rand() - 2);
-      await page.evaluate(({ t, th }) => {
-        const ik = (window as unknown as W).ik;
-        ik.loadChainJSON(t);
-        ik.setMode('step');
-        ik.setMethod('sdls');
-        ik.setLambda(0.0123456789);
-        ik.setSafeguards(['trust-region', 'step-rejection']);
-        ik.setTheta(th);
-      }, { t: text, th: theta });
+      await page.evaluate(
+        ({ t, th }) => {
+          const ik = (window as unknown as W).ik;
+          ik.loadChainJSON(t);
+          ik.setMode('step');
+          ik.setMethod('sdls');
+          ik.setLambda(0.0123456789);
+          ik.setSafeguards(['trust-region', 'step-rejection']);
+          ik.setTheta(th);
+        },
+        { t: text, th: theta },
+      );
       // a goal a little way from E, at full precision
       const goal = await page.evaluate(() => {
         const ik = (window as unknown as W).ik;
         const e = ik.endEffector();
-        const g: [number, number, number] = [e[0] + Math.PI / 70, e[1] - 1 / 30, e[2] + Math.E / 100];
+        const g: [number, number, number] = [
+          e[0] + Math.PI / 70,
+          e[1] - 1 / 30,
+          e[2] + Math.E / 100,
+        ];
         ik.setGoal(g);
         return g;
       });
       const before = await stateOf(page);
-      expect(before).toMatchObject({ preset: 'custom', method: 'sdls', lambdaMax: 0.0123456789, mode: 'step', safeguards: ['trust-region', 'step-rejection'] });
+      expect(before).toMatchObject({
+        preset: 'custom',
+        method: 'sdls',
+        lambdaMax: 0.0123456789,
+        mode: 'step',
+        safeguards: ['trust-region', 'step-rejection'],
+      });
       expect(before.goal).toEqual(goal);
       const chainBefore = await page.evaluate(() => (window as unknown as W).ik.chainJSON());
       const plain = await page.evaluate(() => (window as unknown as W).ik.stateURL());
@@ -103,7 +136,9 @@ describe.skipIf(!baseURL)('links', () => {
 
       const page2 = await open(link);
       await waitForIk(page2);
-      expect(await page2.locator('#notice').isVisible(), 'no notice: nothing was refused').toBe(false);
+      expect(await page2.locator('#notice').isVisible(), 'no notice: nothing was refused').toBe(
+        false,
+      );
       expect(await stateOf(page2)).toEqual(before);
       expect(await page2.evaluate(() => (window as unknown as W).ik.chainJSON())).toBe(chainBefore);
       expect(await page2.evaluate(() => (window as unknown as W).ik.stateURL())).toBe(plain);
@@ -133,7 +168,14 @@ describe.skipIf(!baseURL)('links', () => {
   });
 
   it('a tampered compact link is refused with a notice naming “z”, on the defaults; HTML inside z stays text', async () => {
-    const w = await writeLink({ ...DEFAULT_STATE, preset: 'arm7', method: 'pinv', mode: 'pause', theta: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7], goal: [0.3, 0.2, 0.5] });
+    const w = await writeLink({
+      ...DEFAULT_STATE,
+      preset: 'arm7',
+      method: 'pinv',
+      mode: 'pause',
+      theta: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7],
+      goal: [0.3, 0.2, 0.5],
+    });
     if (!w.ok) throw new Error(w.message);
     const z = w.query.slice(COMPACT_PARAM.length + 1);
     // one character changed in the middle (checked here to be refused as a whole, as the page must)
@@ -142,7 +184,11 @@ describe.skipIf(!baseURL)('links', () => {
     const expected = await readLink(`?z=${tampered}`);
     expect(expected.notices).toHaveLength(1);
     expect(expected.notices[0]).toContain('“z”');
-    const html = toBase64url(await deflateRaw(new TextEncoder().encode('preset=<img src=x onerror="window.__xss=1">&method=pinv')));
+    const html = toBase64url(
+      await deflateRaw(
+        new TextEncoder().encode('preset=<img src=x onerror="window.__xss=1">&method=pinv'),
+      ),
+    );
 
     await withPage(baseURL, async ({ page, open }) => {
       await waitForIk(page);
@@ -150,10 +196,15 @@ describe.skipIf(!baseURL)('links', () => {
       const bad = await open(`${baseURL}?z=${tampered}`);
       await waitForIk(bad);
       const text = await noticeText(bad);
-      expect(text).toMatch(/^Ignored the URL parameter “z” \(the compact link\): .+ Using the defaults\./);
+      expect(text).toMatch(
+        /^Ignored the URL parameter “z” \(the compact link\): .+ Using the defaults\./,
+      );
       const s = await stateOf(bad);
       expect({ preset: s.preset, method: s.method, mode: s.mode, lambdaMax: s.lambdaMax }).toEqual({
-        preset: defaults.preset, method: defaults.method, mode: defaults.mode, lambdaMax: defaults.lambdaMax,
+        preset: defaults.preset,
+        method: defaults.method,
+        mode: defaults.mode,
+        lambdaMax: defaults.lambdaMax,
       });
       expect(await axeSerious(bad)).toEqual([]);
 
@@ -161,7 +212,8 @@ describe.skipIf(!baseURL)('links', () => {
       await waitForIk(xss);
       expect(await noticeText(xss)).toContain('“preset” in the compact link “z”');
       const r = await xss.evaluate(() => ({
-        xss: typeof (window as unknown as IkWindow).__xss, method: (window as unknown as W).ik.state().method,
+        xss: typeof (window as unknown as IkWindow).__xss,
+        method: (window as unknown as W).ik.state().method,
         imgs: Array.from(document.images, (i) => i.getAttribute('src')),
       }));
       expect(r).toEqual({ xss: 'undefined', method: 'pinv', imgs: [] });
@@ -172,7 +224,10 @@ describe.skipIf(!baseURL)('links', () => {
     await withPage(`${baseURL}?mode=pause`, async ({ page }) => {
       await waitForIk(page);
       // 17-digit origins compress poorly: 200 joints are about 12,000 characters compact
-      await page.evaluate((t) => (window as unknown as W).ik.loadChainJSON(t), chainText(200, 4, 17));
+      await page.evaluate(
+        (t) => (window as unknown as W).ik.loadChainJSON(t),
+        chainText(200, 4, 17),
+      );
       const chain = await page.evaluate(() => (window as unknown as W).ik.chainJSON());
       const plain = await page.evaluate(() => (window as unknown as W).ik.stateURL());
       await share(page, 'btn-link');
@@ -187,14 +242,23 @@ describe.skipIf(!baseURL)('links', () => {
 
       const [download] = await Promise.all([page.waitForEvent('download'), button.click()]);
       expect(download.suggestedFilename()).toMatch(/^ik-state-links-test-200-joints\.json$/);
-      const doc = JSON.parse(await readFile(await download.path(), 'utf8')) as { format: string; chain: unknown; query: string; state: Record<string, unknown> };
+      const doc = JSON.parse(await readFile(await download.path(), 'utf8')) as {
+        format: string;
+        chain: unknown;
+        query: string;
+        state: Record<string, unknown>;
+      };
       expect(doc.format).toBe('ik-playground-state');
       expect(doc.chain).toEqual(JSON.parse(chain));
       expect(doc.query).toBe(new URL(plain).search.slice(1));
       const back = parseState(doc.query, { maxValueLength: MAX_INFLATED_BYTES });
       expect(back.notices).toEqual([]);
       expect(back.state.theta).toHaveLength(200);
-      expect(doc.state).toMatchObject({ theta: back.state.theta, goal: back.state.goal as Vec3, mode: 'pause' });
+      expect(doc.state).toMatchObject({
+        theta: back.state.theta,
+        goal: back.state.goal as Vec3,
+        mode: 'pause',
+      });
     });
   });
 });

@@ -7,7 +7,14 @@ import { mkdtemp, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium, type Page } from 'playwright-core';
-import { CHROMIUM_ARGS, VIEWPORT, collectErrors, expectNoConsoleErrors, findChromium, screenshot } from './harness.ts';
+import {
+  CHROMIUM_ARGS,
+  VIEWPORT,
+  collectErrors,
+  expectNoConsoleErrors,
+  findChromium,
+  screenshot,
+} from './harness.ts';
 
 const baseURL = inject('e2eBaseURL');
 
@@ -15,8 +22,14 @@ const baseURL = inject('e2eBaseURL');
 async function withoutWebGL(fn: (page: Page, errors: string[]) => Promise<void>): Promise<void> {
   const dir = await mkdtemp(join(tmpdir(), 'ik-e2e-nowebgl-'));
   const context = await chromium.launchPersistentContext(dir, {
-    executablePath: findChromium()!, headless: true, viewport: VIEWPORT,
-    args: [...CHROMIUM_ARGS.filter((a) => !a.includes('swiftshader')), '--disable-webgl', '--disable-3d-apis'],
+    executablePath: findChromium()!,
+    headless: true,
+    viewport: VIEWPORT,
+    args: [
+      ...CHROMIUM_ARGS.filter((a) => !a.includes('swiftshader')),
+      '--disable-webgl',
+      '--disable-3d-apis',
+    ],
   });
   try {
     const page = await context.newPage();
@@ -47,7 +60,9 @@ describe.skipIf(!baseURL)('no WebGL', () => {
       await page.goto(`${baseURL}lessons/02-forward-kinematics.html`);
       const fig = page.locator('figure.ik-figure').first();
       await fig.scrollIntoViewIfNeeded();
-      await expect.poll(() => fig.locator('.figure-error').isVisible(), { timeout: 15_000 }).toBe(true);
+      await expect
+        .poll(() => fig.locator('.figure-error').isVisible(), { timeout: 15_000 })
+        .toBe(true);
       expect(await fig.locator('.figure-error').textContent()).toContain('needs WebGL');
       expect(await fig.locator('canvas').count()).toBe(0);
       // a slider still moves the live numbers

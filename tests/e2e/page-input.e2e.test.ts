@@ -36,7 +36,11 @@ function tryCalls(page: Page, calls: string[]): Promise<Refusal[]> {
         // the calls are this file's own literals: new Function only builds them in the page
         new Function('ik', `return ik.${call};`)(ik);
       } catch (e) {
-        thrown = { name: (e as Error).name, range: e instanceof RangeError, message: String((e as Error).message) };
+        thrown = {
+          name: (e as Error).name,
+          range: e instanceof RangeError,
+          message: String((e as Error).message),
+        };
       }
       return { call, thrown, before, after: JSON.stringify(ik.state()) };
     });
@@ -44,13 +48,25 @@ function tryCalls(page: Page, calls: string[]): Promise<Refusal[]> {
 }
 
 /** Each call throws a RangeError whose message starts with `field:` and matches `says`, and nothing changes. */
-async function expectRefused(page: Page, cases: [call: string, field: string, says: RegExp][]): Promise<void> {
-  const results = await tryCalls(page, cases.map((c) => c[0]));
+async function expectRefused(
+  page: Page,
+  cases: [call: string, field: string, says: RegExp][],
+): Promise<void> {
+  const results = await tryCalls(
+    page,
+    cases.map((c) => c[0]),
+  );
   results.forEach((r, i) => {
     const [, field, says] = cases[i];
     expect(r.thrown, `ik.${r.call} throws`).not.toBeNull();
-    expect(r.thrown!.range, `ik.${r.call} throws a RangeError (threw ${r.thrown!.name}: ${r.thrown!.message})`).toBe(true);
-    expect(r.thrown!.message.startsWith(`${field}: `), `ik.${r.call}: "${r.thrown!.message}" names ${field}`).toBe(true);
+    expect(
+      r.thrown!.range,
+      `ik.${r.call} throws a RangeError (threw ${r.thrown!.name}: ${r.thrown!.message})`,
+    ).toBe(true);
+    expect(
+      r.thrown!.message.startsWith(`${field}: `),
+      `ik.${r.call}: "${r.thrown!.message}" names ${field}`,
+    ).toBe(true);
     expect(r.thrown!.message, `ik.${r.call} says what is expected`).toMatch(says);
     expect(r.after, `ik.${r.call} changes nothing`).toBe(r.before);
   });
@@ -61,10 +77,16 @@ describe.skipIf(!baseURL)('bad input in the page: the console API', () => {
     await withPage(`${baseURL}?preset=planar2`, async ({ page }) => {
       await waitForIk(page);
       // paused, so that no frame steps the arm between the reads (each case runs in one task anyway)
-      await page.evaluate(() => (window as unknown as { ik: { setMode(m: string): void } }).ik.setMode('pause'));
+      await page.evaluate(() =>
+        (window as unknown as { ik: { setMode(m: string): void } }).ik.setMode('pause'),
+      );
       await expectRefused(page, [
         // the issue's three: null, a string of digits, an unknown replay format
-        ['setGoal(null)', 'goal', /expected 2 or 3 numbers in an array or a typed array.*\(got null\)/],
+        [
+          'setGoal(null)',
+          'goal',
+          /expected 2 or 3 numbers in an array or a typed array.*\(got null\)/,
+        ],
         ['setGoal("123")', 'goal', /expected 2 or 3 numbers.*the string "123"/],
         ["replay('xml')", 'format', /'csv'.*'json'.*"xml"/],
         // goals: wrong lengths, not an array, NaN, ±∞, subnormal, absurd
@@ -117,17 +139,28 @@ describe.skipIf(!baseURL)('bad input in the page: the console API', () => {
       ]);
       // good input still works: x, y for a planar chain, and a typed array
       const ok = await page.evaluate(() => {
-        const ik = (window as unknown as { ik: { setGoal(g: unknown): void; state(): { goal: number[] } } }).ik;
+        const ik = (
+          window as unknown as { ik: { setGoal(g: unknown): void; state(): { goal: number[] } } }
+        ).ik;
         ik.setGoal([0.5, 0.6]);
         const a = ik.state().goal;
         ik.setGoal(new Float64Array([0.4, 0.7, 0]));
         return [a, ik.state().goal];
       });
-      [[0.5, 0.6, 0], [0.4, 0.7, 0]].forEach((g, i) => g.forEach((x, k) => expect(ok[i][k]).toBeCloseTo(x, 12)));
+      [
+        [0.5, 0.6, 0],
+        [0.4, 0.7, 0],
+      ].forEach((g, i) => g.forEach((x, k) => expect(ok[i][k]).toBeCloseTo(x, 12)));
 
       // a spatial chain: two numbers are not a goal there, and orientation goals take a boolean
-      await page.evaluate(() => (window as unknown as { ik: { setPreset(k: string): void; setMode(m: string): void } }).ik.setPreset('arm7'));
-      await page.evaluate(() => (window as unknown as { ik: { setMode(m: string): void } }).ik.setMode('pause'));
+      await page.evaluate(() =>
+        (
+          window as unknown as { ik: { setPreset(k: string): void; setMode(m: string): void } }
+        ).ik.setPreset('arm7'),
+      );
+      await page.evaluate(() =>
+        (window as unknown as { ik: { setMode(m: string): void } }).ik.setMode('pause'),
+      );
       await expectRefused(page, [
         ['setGoal([0.5, 0.5])', 'goal', /expected 3 numbers.*got 2 entries/],
         ['setGoal(new Int8Array(4))', 'goal', /expected 3 numbers/],
@@ -149,15 +182,23 @@ const LESSON = 'lessons/01-keyframes.html';
 async function solve(page: Page, id: string): Promise<void> {
   const ex = page.locator(`#ex-${id}`);
   await ex.scrollIntoViewIfNeeded();
-  await ex.locator('.ex-numeric input').fill(String(parseNumberOption(unsealAnswerKey((await ex.getAttribute('data-key'))!, id).answer!)));
+  await ex
+    .locator('.ex-numeric input')
+    .fill(
+      String(parseNumberOption(unsealAnswerKey((await ex.getAttribute('data-key'))!, id).answer!)),
+    );
   await ex.locator('.ex-check').click();
   await expect.poll(() => ex.getAttribute('data-state')).toBe('correct');
   expect(await ex.locator('.ex-state').textContent()).toBe('✓ done');
 }
 
 async function lessonReady(page: Page): Promise<void> {
-  await page.waitForFunction(() => !!(window as unknown as { lesson?: unknown }).lesson, null, { timeout: 30_000 });
-  await page.evaluate(() => (window as unknown as { lesson: { ready: Promise<unknown> } }).lesson.ready);
+  await page.waitForFunction(() => !!(window as unknown as { lesson?: unknown }).lesson, null, {
+    timeout: 30_000,
+  });
+  await page.evaluate(
+    () => (window as unknown as { lesson: { ready: Promise<unknown> } }).lesson.ready,
+  );
 }
 
 describe.skipIf(!baseURL)('bad input in the page: storage a lesson cannot use', () => {
@@ -166,14 +207,25 @@ describe.skipIf(!baseURL)('bad input in the page: storage a lesson cannot use', 
       await page.addInitScript(BLOCK_STORAGE);
       await page.goto(`${baseURL}${LESSON}`, { waitUntil: 'load' });
       await lessonReady(page);
-      expect(await page.evaluate(() => { try { void window.localStorage; return 'reachable'; } catch (e) { return (e as Error).name; } })).toBe('SecurityError');
+      expect(
+        await page.evaluate(() => {
+          try {
+            void window.localStorage;
+            return 'reachable';
+          } catch (e) {
+            return (e as Error).name;
+          }
+        }),
+      ).toBe('SecurityError');
       await solve(page, 'upright');
       const notice = page.locator('.lesson-notice');
       await expect.poll(() => notice.isVisible()).toBe(true);
       expect(await notice.locator('span').textContent()).toBe(PROGRESS_NOT_KEPT.blocked);
       expect(await notice.getAttribute('role')).toBe('status');
       // the page's progress line still counts it
-      expect(await page.locator('.lesson-progress .progress-text').textContent()).toMatch(/^1 of \d+ exercises done/);
+      expect(await page.locator('.lesson-progress .progress-text').textContent()).toMatch(
+        /^1 of \d+ exercises done/,
+      );
       await screenshot(page, 'lesson-storage-blocked');
       expect(await axeSerious(page)).toEqual([]);
     });
@@ -196,7 +248,9 @@ describe.skipIf(!baseURL)('bad input in the page: storage a lesson cannot use', 
       await solve(page, 'spin');
       expect(await notice.isVisible()).toBe(false);
       expect(await page.locator('.lesson-notice').count()).toBe(1);
-      expect(await page.locator('.lesson-progress .progress-text').textContent()).toMatch(/^2 of \d+ exercises done/);
+      expect(await page.locator('.lesson-progress .progress-text').textContent()).toMatch(
+        /^2 of \d+ exercises done/,
+      );
       // what the notice said: after a reload the answers are gone
       await page.reload({ waitUntil: 'load' });
       await lessonReady(page);
@@ -210,14 +264,19 @@ describe.skipIf(!baseURL)('bad input in the page: storage a lesson cannot use', 
       // serve the lesson with exercise upright's sealed key cut short, as a hand edit would
       await page.route(`${baseURL}${LESSON}`, async (route) => {
         const res = await route.fetch();
-        const html = (await res.text()).replace(/(id="ex-upright"[^>]*data-key=")([^"]{8})[^"]*"/, '$1$2"');
+        const html = (await res.text()).replace(
+          /(id="ex-upright"[^>]*data-key=")([^"]{8})[^"]*"/,
+          '$1$2"',
+        );
         await route.fulfill({ response: res, body: html });
       });
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
       await page.goto(`${baseURL}${LESSON}`, { waitUntil: 'load' });
       await lessonReady(page);
-      expect(await page.locator('#ex-upright .ex-feedback').textContent()).toMatch(/This exercise cannot be marked: the answer key of exercise upright cannot be read: rebuild the lesson/);
+      expect(await page.locator('#ex-upright .ex-feedback').textContent()).toMatch(
+        /This exercise cannot be marked: the answer key of exercise upright cannot be read: rebuild the lesson/,
+      );
       expect(await page.locator('#ex-upright .ex-check').count()).toBe(0);
       await solve(page, 'spin');
       expect(errors).toEqual([]);

@@ -7,24 +7,49 @@
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { nextFrames, withPage } from './harness.ts';
-import { type ContractDisplay, type ContractState, type IkWindow, waitForIk } from './ik-contract.ts';
-import { conditionNumber, createChain, defaultLambda, jacobian, presetByKey, svd, taskJacobian, taskRows } from '../../src/solver/index.ts';
+import {
+  type ContractDisplay,
+  type ContractState,
+  type IkWindow,
+  waitForIk,
+} from './ik-contract.ts';
+import {
+  conditionNumber,
+  createChain,
+  defaultLambda,
+  jacobian,
+  presetByKey,
+  svd,
+  taskJacobian,
+  taskRows,
+} from '../../src/solver/index.ts';
 
 const baseURL = inject('e2eBaseURL');
 type W = IkWindow;
 
 async function settled(page: Page): Promise<{ s: ContractState; d: ContractDisplay }> {
-  const h = await page.waitForFunction(() => {
-    const ik = (window as unknown as W).ik;
-    const s = ik.state(), d = ik.display();
-    return d.version === s.version && d.filterVersion === s.version && d.chartLabels.length > 0 ? JSON.stringify({ s, d }) : false;
-  }, undefined, { timeout: 20_000, polling: 'raf' });
-  return JSON.parse(await h.jsonValue() as string);
+  const h = await page.waitForFunction(
+    () => {
+      const ik = (window as unknown as W).ik;
+      const s = ik.state(),
+        d = ik.display();
+      return d.version === s.version && d.filterVersion === s.version && d.chartLabels.length > 0
+        ? JSON.stringify({ s, d })
+        : false;
+    },
+    undefined,
+    { timeout: 20_000, polling: 'raf' },
+  );
+  return JSON.parse((await h.jsonValue()) as string);
 }
 
 /** Settled, and the solve over (live mode). */
 async function solved(page: Page): Promise<{ s: ContractState; d: ContractDisplay }> {
-  await page.waitForFunction(() => (window as unknown as W).ik.state().record.status !== 'running', undefined, { timeout: 20_000, polling: 'raf' });
+  await page.waitForFunction(
+    () => (window as unknown as W).ik.state().record.status !== 'running',
+    undefined,
+    { timeout: 20_000, polling: 'raf' },
+  );
   return settled(page);
 }
 
@@ -34,8 +59,13 @@ const key = async (page: Page, k: string) => {
 };
 
 function kappaAt(preset: string, theta: number[]): number {
-  const chain = createChain(presetByKey(preset).spec), m = taskRows(chain);
-  const f = svd(taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n)), m, chain.n);
+  const chain = createChain(presetByKey(preset).spec),
+    m = taskRows(chain);
+  const f = svd(
+    taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n)),
+    m,
+    chain.n,
+  );
   return conditionNumber(f.S, f.k);
 }
 
@@ -81,16 +111,19 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
   });
 
   it('step mode: when the goal moves 1.36 away from a converged solve, the panel no longer says converged', async () => {
-    await withPage(`${baseURL}?preset=planar2&mode=step&maxstep=1&goal=1.2,0.6,0`, async ({ page }) => {
-      await waitForIk(page);
-      for (let i = 0; i < 12; i++) await key(page, 'n');
-      expect((await settled(page)).d.status).toBe('converged');
-      await page.evaluate(() => (window as unknown as W).ik.setGoal([0.2, 1.5, 0]));
-      const { s, d } = await settled(page);
-      expect(s.record.positionError).toBeGreaterThan(1.3);
-      expect(d.status).toBe('running');
-      expect(d.statusText).toMatch(/^iterating: ‖G − E‖ = 1\.\d\d/);
-    });
+    await withPage(
+      `${baseURL}?preset=planar2&mode=step&maxstep=1&goal=1.2,0.6,0`,
+      async ({ page }) => {
+        await waitForIk(page);
+        for (let i = 0; i < 12; i++) await key(page, 'n');
+        expect((await settled(page)).d.status).toBe('converged');
+        await page.evaluate(() => (window as unknown as W).ik.setGoal([0.2, 1.5, 0]));
+        const { s, d } = await settled(page);
+        expect(s.record.positionError).toBeGreaterThan(1.3);
+        expect(d.status).toBe('running');
+        expect(d.statusText).toMatch(/^iterating: ‖G − E‖ = 1\.\d\d/);
+      },
+    );
   });
 
   it('after each n, κ and σ describe the pose shown, and the dX arrow points from E toward G', async () => {
@@ -102,13 +135,32 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
         expect(Math.abs(d.kappa - kappaAt('planar3', s.theta)) / d.kappa).toBeLessThan(1e-9);
         // the pending step's dX (drawn as the arrow) is along G − E at the pose shown
         const r = await page.evaluate(() => {
-          const st = (window as unknown as { ik: { model: { state(): { record: { dX: Float64Array }; goal: Float64Array; frames: Float64Array; chain: { n: number } } } } }).ik.model.state();
+          const st = (
+            window as unknown as {
+              ik: {
+                model: {
+                  state(): {
+                    record: { dX: Float64Array };
+                    goal: Float64Array;
+                    frames: Float64Array;
+                    chain: { n: number };
+                  };
+                };
+              };
+            }
+          ).ik.model.state();
           const e = 16 * st.chain.n;
-          return { dx: Array.from(st.record.dX), g: Array.from(st.goal), e: [st.frames[e + 12], st.frames[e + 13]] };
+          return {
+            dx: Array.from(st.record.dX),
+            g: Array.from(st.goal),
+            e: [st.frames[e + 12], st.frames[e + 13]],
+          };
         });
-        const gx = r.g[0] - r.e[0], gy = r.g[1] - r.e[1];
+        const gx = r.g[0] - r.e[0],
+          gy = r.g[1] - r.e[1];
         if (Math.hypot(gx, gy) < 1e-9) break;
-        const cos = (r.dx[0] * gx + r.dx[1] * gy) / (Math.hypot(r.dx[0], r.dx[1]) * Math.hypot(gx, gy));
+        const cos =
+          (r.dx[0] * gx + r.dx[1] * gy) / (Math.hypot(r.dx[0], r.dx[1]) * Math.hypot(gx, gy));
         expect(cos).toBeGreaterThan(1 - 1e-12);
       }
     });
@@ -120,13 +172,17 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
       let { s, d } = await settled(page);
       expect(s.ghostMethod).toBe('pinv');
       expect(d.ghostMethod).toBe('pinv');
-      expect(await page.locator('.ghost-line').textContent()).toMatch(/^dashed compare arm, pseudoinverse/);
+      expect(await page.locator('.ghost-line').textContent()).toMatch(
+        /^dashed compare arm, pseudoinverse/,
+      );
       await key(page, 'd');
       ({ s, d } = await settled(page));
       expect(s.method).toBe('pinv');
       expect(s.ghostMethod).toBe('dls');
       expect(d.ghostMethod).toBe('dls');
-      expect(await page.locator('.ghost-line').textContent()).toMatch(/^dashed compare arm, damped least squares/);
+      expect(await page.locator('.ghost-line').textContent()).toMatch(
+        /^dashed compare arm, damped least squares/,
+      );
     });
   });
 
@@ -137,7 +193,14 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
       expect(d.filterLambda).toBe(s.record.lambda);
       expect(d.filterLambda).toBe(d.lambdaMax);
       // with the joint-step limit on and a far goal, the step's λ is raised, and the plot says so
-      await page.evaluate(() => { const ik = (window as unknown as W).ik; ik.setSafeguards(['trust-region']); ik.setMode('step'); ik.setGoal([1.69, 0.05, 0]); ik.setTheta([0, 2.8]); ik.step(); });
+      await page.evaluate(() => {
+        const ik = (window as unknown as W).ik;
+        ik.setSafeguards(['trust-region']);
+        ik.setMode('step');
+        ik.setGoal([1.69, 0.05, 0]);
+        ik.setTheta([0, 2.8]);
+        ik.step();
+      });
       const after = await settled(page);
       expect(after.d.filterLambda).toBe(after.s.record.lambda);
       expect(after.d.lambdaUsed).toBe(after.s.record.lambda);
@@ -158,16 +221,21 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
   });
 
   it('a reachable goal at a folded singularity is stalled, not unreachable; a goal out of reach is unreachable', async () => {
-    await withPage(`${baseURL}?preset=planar2&method=pinv&theta=0,3.141592653589793&goal=1,0,0`, async ({ page }) => {
-      await waitForIk(page);
-      let { s, d } = await solved(page);
-      expect(s.record.status).toBe('stalled');
-      expect(d.statusText).toMatch(/^stalled at a singularity/);
-      await page.evaluate(() => (window as unknown as W).ik.setGoal([2.2, 0.4, 0]));
-      ({ s, d } = await solved(page));
-      expect(s.record.status).toBe('unreachable');
-      expect(d.statusText).toMatch(/^unreachable: ‖G − P₁‖ = 2\.24 is more than the chain’s greatest reach 1\.70/);
-      await nextFrames(page, 2);
-    });
+    await withPage(
+      `${baseURL}?preset=planar2&method=pinv&theta=0,3.141592653589793&goal=1,0,0`,
+      async ({ page }) => {
+        await waitForIk(page);
+        let { s, d } = await solved(page);
+        expect(s.record.status).toBe('stalled');
+        expect(d.statusText).toMatch(/^stalled at a singularity/);
+        await page.evaluate(() => (window as unknown as W).ik.setGoal([2.2, 0.4, 0]));
+        ({ s, d } = await solved(page));
+        expect(s.record.status).toBe('unreachable');
+        expect(d.statusText).toMatch(
+          /^unreachable: ‖G − P₁‖ = 2\.24 is more than the chain’s greatest reach 1\.70/,
+        );
+        await nextFrames(page, 2);
+      },
+    );
   });
 });

@@ -8,11 +8,30 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { createChain, forwardKinematics, presets, type PresetName } from '../../src/solver/index.ts';
-import { canvasImage, nextFrames, pixelStats, relativeLuminance, screenshot, withPage } from './harness.ts';
 import {
-  PRESETS, dist, ikState, toScreen, waitForArmOnGoal, waitForIk, waitForSettled,
-  type IkWindow, type Vec3,
+  createChain,
+  forwardKinematics,
+  presets,
+  type PresetName,
+} from '../../src/solver/index.ts';
+import {
+  canvasImage,
+  nextFrames,
+  pixelStats,
+  relativeLuminance,
+  screenshot,
+  withPage,
+} from './harness.ts';
+import {
+  PRESETS,
+  dist,
+  ikState,
+  toScreen,
+  waitForArmOnGoal,
+  waitForIk,
+  waitForSettled,
+  type IkWindow,
+  type Vec3,
 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -66,8 +85,17 @@ describe.skipIf(!baseURL)('playground page', () => {
       expect(s.goal.every(Number.isFinite)).toBe(true);
       expect(['live', 'step', 'pause']).toContain(s.mode);
       const d = s.diagnostics;
-      expect(['running', 'converged', 'unreachable', 'stalled', 'max-iterations']).toContain(d.status);
-      for (const k of ['iteration', 'positionError', 'trackingError', 'dThetaNorm', 'kappa', 'lambda'] as const) {
+      expect(['running', 'converged', 'unreachable', 'stalled', 'max-iterations']).toContain(
+        d.status,
+      );
+      for (const k of [
+        'iteration',
+        'positionError',
+        'trackingError',
+        'dThetaNorm',
+        'kappa',
+        'lambda',
+      ] as const) {
         expect(typeof d[k], `diagnostics().${k}`).toBe('number');
       }
       expect(Array.isArray(d.sigma)).toBe(true);
@@ -78,9 +106,13 @@ describe.skipIf(!baseURL)('playground page', () => {
       await screenshot(page, 'playground-default');
       const img = await canvasImage(page, '#stage canvas', 'playground-default-canvas');
       const stats = pixelStats(img);
-      console.log(`[e2e] default canvas ${img.width}×${img.height}: ${(100 * stats.fraction).toFixed(1)}% of pixels differ from the background rgb(${stats.background.join(',')})`);
+      console.log(
+        `[e2e] default canvas ${img.width}×${img.height}: ${(100 * stats.fraction).toFixed(1)}% of pixels differ from the background rgb(${stats.background.join(',')})`,
+      );
       expect(img.width * img.height).toBeGreaterThan(100_000);
-      expect(stats.fraction, 'fraction of canvas pixels that are not background').toBeGreaterThan(0.01);
+      expect(stats.fraction, 'fraction of canvas pixels that are not background').toBeGreaterThan(
+        0.01,
+      );
     });
   });
 
@@ -102,7 +134,9 @@ describe.skipIf(!baseURL)('playground page', () => {
       expect(Math.hypot(to.x - from.x, to.y - from.y), 'drag length in px').toBeGreaterThan(30);
       await page.mouse.move(from.x, from.y);
       await page.mouse.down();
-      await page.mouse.move(from.x + (to.x - from.x) * 0.1, from.y + (to.y - from.y) * 0.1, { steps: 3 });
+      await page.mouse.move(from.x + (to.x - from.x) * 0.1, from.y + (to.y - from.y) * 0.1, {
+        steps: 3,
+      });
       await page.mouse.move(to.x, to.y, { steps: 12 });
       await nextFrames(page, 2);
       await page.mouse.up();
@@ -123,7 +157,10 @@ describe.skipIf(!baseURL)('playground page', () => {
       const s = await ikState(page);
       expect(s.mode).toBe('step');
       // give the solver work: a goal away from the arm (the end effector of another pose)
-      const away = fk(s.preset, s.theta.map((t, i) => t + (i % 2 ? -0.3 : 0.4)));
+      const away = fk(
+        s.preset,
+        s.theta.map((t, i) => t + (i % 2 ? -0.3 : 0.4)),
+      );
       await page.evaluate((g) => (window as unknown as IkWindow).ik.setGoal(g), away);
       const sGoal = await ikState(page);
 
@@ -150,9 +187,11 @@ describe.skipIf(!baseURL)('playground page', () => {
         theta = sk.theta;
         await page.waitForTimeout(300); // the test is that nothing happens meanwhile
         const later = await ikState(page);
-        expect(later.diagnostics.iteration, 'no iteration without a key press').toBe(s0.diagnostics.iteration + k);
+        expect(later.diagnostics.iteration, 'no iteration without a key press').toBe(
+          s0.diagnostics.iteration + k,
+        );
         expect(later.theta, 'θ unchanged between presses').toEqual(theta);
-        expect(dist(later.goal, away), "goal unchanged").toBeLessThan(1e-12);
+        expect(dist(later.goal, away), 'goal unchanged').toBeLessThan(1e-12);
       }
       await screenshot(page, 'playground-step');
     });
@@ -163,7 +202,10 @@ describe.skipIf(!baseURL)('playground page', () => {
       await waitForIk(page);
       const s = await ikState(page);
       expect(s.mode).toBe('pause');
-      const goal = fk('arm7', s.theta.map((t, i) => t + 0.2 * Math.sin(i + 1)));
+      const goal = fk(
+        'arm7',
+        s.theta.map((t, i) => t + 0.2 * Math.sin(i + 1)),
+      );
       const r = await page.evaluate((g) => {
         const ik = (window as unknown as IkWindow).ik;
         ik.setGoal(g);
@@ -188,7 +230,10 @@ describe.skipIf(!baseURL)('playground page', () => {
       await page.evaluate((p) => (window as unknown as IkWindow).ik.setPreset(p), preset);
       await nextFrames(page, 2);
       const n = (await ikState(page)).chain.n;
-      const theta = Array.from({ length: n }, (_, i) => (i % 2 ? -1 : 1) * (0.1 + 0.0123456789012345 * (i + 1)));
+      const theta = Array.from(
+        { length: n },
+        (_, i) => (i % 2 ? -1 : 1) * (0.1 + 0.0123456789012345 * (i + 1)),
+      );
       const goal: Vec3 = [0.31415926535897931, -0.27182818284590452, 0.57721566490153286];
       await page.evaluate(
         ({ th, g }) => {
@@ -204,11 +249,19 @@ describe.skipIf(!baseURL)('playground page', () => {
       expect(s1.preset).toBe(preset);
       expect(s1.mode).toBe('pause');
       // soft: report it, but go on to test the round trip with the θ the page holds
-      expect.soft(dist(s1.theta, theta), `paused: θ is what setTheta set (set ${theta}, got ${s1.theta})`).toBeLessThan(1e-12);
+      expect
+        .soft(
+          dist(s1.theta, theta),
+          `paused: θ is what setTheta set (set ${theta}, got ${s1.theta})`,
+        )
+        .toBeLessThan(1e-12);
       expect(dist(s1.goal, goal)).toBeLessThan(1e-12);
 
       const link = await page.evaluate(() => (window as unknown as IkWindow).ik.stateURL());
-      expect(link.startsWith(new URL(baseURL).origin), `stateURL ${link} is a full URL of this site`).toBe(true);
+      expect(
+        link.startsWith(new URL(baseURL).origin),
+        `stateURL ${link} is a full URL of this site`,
+      ).toBe(true);
 
       const page2 = await open(link);
       await waitForIk(page2);
@@ -240,59 +293,82 @@ describe.skipIf(!baseURL)('playground page', () => {
     ],
     [
       'prototype names, wrong arity, infinities',
-      { preset: 'constructor', method: '__proto__', mode: 'toString', goal: '1,2', theta: '1e999,0', lambda: 'Infinity' },
+      {
+        preset: 'constructor',
+        method: '__proto__',
+        mode: 'toString',
+        goal: '1,2',
+        theta: '1e999,0',
+        lambda: 'Infinity',
+      },
     ],
   ];
 
-  it.each(hostile)('e. malformed and script-bearing URL (%s): defaults, a notice, nothing executed', async (_, params) => {
-    const query = new URLSearchParams(params).toString();
-    await withPage(url(), async ({ page, open }) => {
-      await waitForIk(page);
-      const defaults = await ikState(page);
-      const defaultLink = new URL(await page.evaluate(() => (window as unknown as IkWindow).ik.stateURL()));
+  it.each(hostile)(
+    'e. malformed and script-bearing URL (%s): defaults, a notice, nothing executed',
+    async (_, params) => {
+      const query = new URLSearchParams(params).toString();
+      await withPage(url(), async ({ page, open }) => {
+        await waitForIk(page);
+        const defaults = await ikState(page);
+        const defaultLink = new URL(
+          await page.evaluate(() => (window as unknown as IkWindow).ik.stateURL()),
+        );
 
-      const bad = await open(url(query));
-      await waitForIk(bad);
-      const s = await ikState(bad);
-      expect(s.preset, 'default preset').toBe(defaults.preset);
-      expect(s.mode, 'default mode').toBe(defaults.mode);
-      expect(s.theta.length).toBe(defaults.theta.length);
-      expect(s.theta.every(Number.isFinite)).toBe(true);
-      expect(dist(s.goal, defaults.goal), 'default goal').toBeLessThan(1e-9);
-      const badLink = new URL(await bad.evaluate(() => (window as unknown as IkWindow).ik.stateURL()));
-      for (const k of ['method', 'lambda']) {
-        expect(badLink.searchParams.get(k), `default ${k} in stateURL()`).toBe(defaultLink.searchParams.get(k));
-      }
-
-      const notice = bad.locator('#notice');
-      await notice.waitFor({ state: 'visible', timeout: 10_000 });
-      expect(await notice.getAttribute('aria-live')).toMatch(/polite|assertive/);
-      const text = (await notice.innerText()).toLowerCase();
-      for (const name of Object.keys(params)) expect(text, `#notice names “${name}”`).toContain(name);
-
-      await nextFrames(bad, 3);
-      const dom = await bad.evaluate(() => {
-        const w = window as unknown as IkWindow;
-        const handlers: string[] = [];
-        for (const el of Array.from(document.querySelectorAll('*'))) {
-          for (const a of Array.from(el.attributes)) if (/^on/i.test(a.name)) handlers.push(`${el.tagName} ${a.name}`);
+        const bad = await open(url(query));
+        await waitForIk(bad);
+        const s = await ikState(bad);
+        expect(s.preset, 'default preset').toBe(defaults.preset);
+        expect(s.mode, 'default mode').toBe(defaults.mode);
+        expect(s.theta.length).toBe(defaults.theta.length);
+        expect(s.theta.every(Number.isFinite)).toBe(true);
+        expect(dist(s.goal, defaults.goal), 'default goal').toBeLessThan(1e-9);
+        const badLink = new URL(
+          await bad.evaluate(() => (window as unknown as IkWindow).ik.stateURL()),
+        );
+        for (const k of ['method', 'lambda']) {
+          expect(badLink.searchParams.get(k), `default ${k} in stateURL()`).toBe(
+            defaultLink.searchParams.get(k),
+          );
         }
-        return {
-          xss: typeof w.__xss,
-          scriptsWithPayload: Array.from(document.scripts).filter((sc) => sc.textContent?.includes('__xss')).length,
-          handlers,
-          imgs: Array.from(document.images, (i) => i.getAttribute('src')),
-          html: document.documentElement.outerHTML,
-        };
+
+        const notice = bad.locator('#notice');
+        await notice.waitFor({ state: 'visible', timeout: 10_000 });
+        expect(await notice.getAttribute('aria-live')).toMatch(/polite|assertive/);
+        const text = (await notice.innerText()).toLowerCase();
+        for (const name of Object.keys(params))
+          expect(text, `#notice names “${name}”`).toContain(name);
+
+        await nextFrames(bad, 3);
+        const dom = await bad.evaluate(() => {
+          const w = window as unknown as IkWindow;
+          const handlers: string[] = [];
+          for (const el of Array.from(document.querySelectorAll('*'))) {
+            for (const a of Array.from(el.attributes))
+              if (/^on/i.test(a.name)) handlers.push(`${el.tagName} ${a.name}`);
+          }
+          return {
+            xss: typeof w.__xss,
+            scriptsWithPayload: Array.from(document.scripts).filter((sc) =>
+              sc.textContent?.includes('__xss'),
+            ).length,
+            handlers,
+            imgs: Array.from(document.images, (i) => i.getAttribute('src')),
+            html: document.documentElement.outerHTML,
+          };
+        });
+        expect(dom.xss, 'window.__xss').toBe('undefined');
+        expect(dom.scriptsWithPayload, '<script> from the URL in the DOM').toBe(0);
+        expect(dom.handlers, 'inline event handler attributes').toEqual([]);
+        expect(dom.imgs).not.toContain('x');
+        expect(dom.html).not.toContain('<script>window.__xss');
+        await screenshot(
+          bad,
+          `playground-hostile-url-${hostile.findIndex(([, p]) => p === params) + 1}`,
+        );
       });
-      expect(dom.xss, 'window.__xss').toBe('undefined');
-      expect(dom.scriptsWithPayload, '<script> from the URL in the DOM').toBe(0);
-      expect(dom.handlers, 'inline event handler attributes').toEqual([]);
-      expect(dom.imgs).not.toContain('x');
-      expect(dom.html).not.toContain('<script>window.__xss');
-      await screenshot(bad, `playground-hostile-url-${hostile.findIndex(([, p]) => p === params) + 1}`);
-    });
-  });
+    },
+  );
 
   it('f. keyboard only: Tab reaches the canvas, a focus ring shows, arrows move the goal', async () => {
     await withPage(url(), async ({ page }) => {
@@ -303,14 +379,24 @@ describe.skipIf(!baseURL)('playground page', () => {
         const chain: { tag: string; outline: string; width: string; shadow: string }[] = [];
         for (let el: HTMLElement | null = c; el; el = el.parentElement) {
           const cs = getComputedStyle(el);
-          chain.push({ tag: el.tagName + (el.id ? `#${el.id}` : ''), outline: cs.outlineStyle, width: cs.outlineWidth, shadow: cs.boxShadow });
+          chain.push({
+            tag: el.tagName + (el.id ? `#${el.id}` : ''),
+            outline: cs.outlineStyle,
+            width: cs.outlineWidth,
+            shadow: cs.boxShadow,
+          });
           if (el.id === 'stage') break;
         }
         return { focusVisible: c.matches(':focus-visible'), chain };
       });
       expect(ring.focusVisible, 'canvas matches :focus-visible after Tab').toBe(true);
-      const visible = ring.chain.some((r) => (r.outline !== 'none' && parseFloat(r.width) > 0) || r.shadow !== 'none');
-      expect(visible, `a visible focus ring on the canvas or #stage: ${JSON.stringify(ring.chain)}`).toBe(true);
+      const visible = ring.chain.some(
+        (r) => (r.outline !== 'none' && parseFloat(r.width) > 0) || r.shadow !== 'none',
+      );
+      expect(
+        visible,
+        `a visible focus ring on the canvas or #stage: ${JSON.stringify(ring.chain)}`,
+      ).toBe(true);
       console.log(`[e2e] canvas reached with ${presses} Tab presses`);
       await screenshot(page, 'playground-keyboard-focus');
 
@@ -335,7 +421,10 @@ describe.skipIf(!baseURL)('playground page', () => {
       const s2 = await ikState(page);
       const p2 = await toScreen(page, s2.goal);
       expect(p1.y - p2.y, 'ArrowUp moves the goal up on screen (px)').toBeGreaterThan(2);
-      expect(await page.evaluate(() => document.activeElement?.tagName), 'focus stays on the canvas').toBe('CANVAS');
+      expect(
+        await page.evaluate(() => document.activeElement?.tagName),
+        'focus stays on the canvas',
+      ).toBe('CANVAS');
       await screenshot(page, 'playground-keyboard');
     });
   });
@@ -357,7 +446,11 @@ describe.skipIf(!baseURL)('playground page', () => {
       const up = await delta('ArrowUp');
       const start = (await ikState(page)).goal;
       const depth = await delta('PageUp');
-      for (const [name, d] of [['ArrowRight', right], ['ArrowUp', up], ['PageUp', depth]] as const) {
+      for (const [name, d] of [
+        ['ArrowRight', right],
+        ['ArrowUp', up],
+        ['PageUp', depth],
+      ] as const) {
         expect(Math.hypot(...d), `${name} moves the goal`).toBeGreaterThan(0);
       }
       expect(Math.abs(cos(right, up)), 'right ⟂ up').toBeLessThan(0.2);
@@ -376,16 +469,24 @@ describe.skipIf(!baseURL)('playground page', () => {
         const parse = (c: string) => (c.match(/[\d.]+/g) ?? []).map(Number);
         for (const el of [document.body, document.documentElement]) {
           const v = parse(getComputedStyle(el).backgroundColor);
-          if (v.length >= 3 && (v.length === 3 || v[3] > 0)) return { from: el.tagName, rgb: v.slice(0, 3) };
+          if (v.length >= 3 && (v.length === 3 || v[3] > 0))
+            return { from: el.tagName, rgb: v.slice(0, 3) };
         }
         return { from: 'canvas default', rgb: [255, 255, 255] };
       });
       const lum = relativeLuminance(bg.rgb[0], bg.rgb[1], bg.rgb[2]);
-      const stats = pixelStats(await canvasImage(page, '#stage canvas', 'playground-projector-canvas'));
+      const stats = pixelStats(
+        await canvasImage(page, '#stage canvas', 'playground-projector-canvas'),
+      );
       const [r, g, b] = stats.background;
-      console.log(`[e2e] projector: ${bg.from} background rgb(${bg.rgb.join(',')}) luminance ${lum.toFixed(3)}; 3D view background rgb(${r},${g},${b}) luminance ${relativeLuminance(r, g, b).toFixed(3)}`);
+      console.log(
+        `[e2e] projector: ${bg.from} background rgb(${bg.rgb.join(',')}) luminance ${lum.toFixed(3)}; 3D view background rgb(${r},${g},${b}) luminance ${relativeLuminance(r, g, b).toFixed(3)}`,
+      );
       await screenshot(page, 'playground-projector');
-      expect(lum, `WCAG relative luminance of the page background rgb(${bg.rgb.join(',')})`).toBeGreaterThan(0.8);
+      expect(
+        lum,
+        `WCAG relative luminance of the page background rgb(${bg.rgb.join(',')})`,
+      ).toBeGreaterThan(0.8);
     });
   });
 

@@ -37,7 +37,8 @@ export function decodePNG(buf: Uint8Array): RGBAImage {
       colourType = body[9];
       const interlace = body[12];
       if (bitDepth !== 8) throw new Error(`decodePNG: bit depth ${bitDepth} unsupported (8 only)`);
-      if (!(colourType in CHANNELS)) throw new Error(`decodePNG: colour type ${colourType} unsupported`);
+      if (!(colourType in CHANNELS))
+        throw new Error(`decodePNG: colour type ${colourType} unsupported`);
       if (interlace !== 0) throw new Error('decodePNG: interlaced PNG unsupported');
     } else if (type === 'IDAT') {
       idat.push(body);
@@ -65,10 +66,18 @@ export function decodePNG(buf: Uint8Array): RGBAImage {
       const c = prev && x >= channels ? prev[x - channels] : 0;
       let v: number;
       switch (filter) {
-        case 0: v = src[x]; break;
-        case 1: v = src[x] + a; break;
-        case 2: v = src[x] + b; break;
-        case 3: v = src[x] + ((a + b) >> 1); break;
+        case 0:
+          v = src[x];
+          break;
+        case 1:
+          v = src[x] + a;
+          break;
+        case 2:
+          v = src[x] + b;
+          break;
+        case 3:
+          v = src[x] + ((a + b) >> 1);
+          break;
         case 4: {
           const p = a + b - c;
           const pa = Math.abs(p - a);
@@ -77,7 +86,8 @@ export function decodePNG(buf: Uint8Array): RGBAImage {
           v = src[x] + (pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
           break;
         }
-        default: throw new Error(`decodePNG: bad filter type ${filter} in row ${y}`);
+        default:
+          throw new Error(`decodePNG: bad filter type ${filter} in row ${y}`);
       }
       row[x] = v & 0xff;
     }
@@ -87,10 +97,25 @@ export function decodePNG(buf: Uint8Array): RGBAImage {
   for (let i = 0, j = 0; i < width * height; i++, j += channels) {
     const o = i * 4;
     switch (colourType) {
-      case 0: data[o] = data[o + 1] = data[o + 2] = pixels[j]; data[o + 3] = 255; break;
-      case 4: data[o] = data[o + 1] = data[o + 2] = pixels[j]; data[o + 3] = pixels[j + 1]; break;
-      case 2: data[o] = pixels[j]; data[o + 1] = pixels[j + 1]; data[o + 2] = pixels[j + 2]; data[o + 3] = 255; break;
-      default: data[o] = pixels[j]; data[o + 1] = pixels[j + 1]; data[o + 2] = pixels[j + 2]; data[o + 3] = pixels[j + 3];
+      case 0:
+        data[o] = data[o + 1] = data[o + 2] = pixels[j];
+        data[o + 3] = 255;
+        break;
+      case 4:
+        data[o] = data[o + 1] = data[o + 2] = pixels[j];
+        data[o + 3] = pixels[j + 1];
+        break;
+      case 2:
+        data[o] = pixels[j];
+        data[o + 1] = pixels[j + 1];
+        data[o + 2] = pixels[j + 2];
+        data[o + 3] = 255;
+        break;
+      default:
+        data[o] = pixels[j];
+        data[o + 1] = pixels[j + 1];
+        data[o + 2] = pixels[j + 2];
+        data[o + 3] = pixels[j + 3];
     }
   }
   return { width, height, data };
@@ -109,7 +134,11 @@ export interface PixelStats {
  * Count the pixels that differ from the background. The background is the image's most frequent
  * colour unless given; `tolerance` (per channel, 0–255) absorbs dithering and antialiasing.
  */
-export function pixelStats(img: RGBAImage, background?: [number, number, number], tolerance = 12): PixelStats {
+export function pixelStats(
+  img: RGBAImage,
+  background?: [number, number, number],
+  tolerance = 12,
+): PixelStats {
   const n = img.width * img.height;
   let bg = background;
   if (!bg) {
@@ -121,7 +150,10 @@ export function pixelStats(img: RGBAImage, background?: [number, number, number]
       const key = (img.data[o] << 16) | (img.data[o + 1] << 8) | img.data[o + 2];
       const c = (counts.get(key) ?? 0) + 1;
       counts.set(key, c);
-      if (c > best) { best = c; bestKey = key; }
+      if (c > best) {
+        best = c;
+        bestKey = key;
+      }
     }
     bg = [(bestKey >> 16) & 0xff, (bestKey >> 8) & 0xff, bestKey & 0xff];
   }
@@ -132,7 +164,8 @@ export function pixelStats(img: RGBAImage, background?: [number, number, number]
       Math.abs(img.data[o] - bg[0]) > tolerance ||
       Math.abs(img.data[o + 1] - bg[1]) > tolerance ||
       Math.abs(img.data[o + 2] - bg[2]) > tolerance
-    ) differing++;
+    )
+      differing++;
   }
   return { background: bg, differing, total: n, fraction: n ? differing / n : 0 };
 }

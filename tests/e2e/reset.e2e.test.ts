@@ -5,7 +5,14 @@
  * compare arm, no orientation goal, the default view and display, no trail or charts).
  */
 import { describe, expect, inject, it } from 'vitest';
-import { axeSerious, dragOnCanvas, nextFrames, screenshot, waitForStableCanvas, withPage } from './harness.ts';
+import {
+  axeSerious,
+  dragOnCanvas,
+  nextFrames,
+  screenshot,
+  waitForStableCanvas,
+  withPage,
+} from './harness.ts';
 import { toScreen, waitForIk, type IkWindow, type Vec3 } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -43,34 +50,44 @@ describe.skipIf(!baseURL)('Reset view and Reset all', () => {
       await waitForIk(page);
       fresh = await page.evaluate(() => (window as unknown as W).ik.state());
     });
-    await withPage(url('preset=planar3&method=pinv&safeguards=restarts,step-rejection&mode=step&compare'), async ({ page }) => {
-      await waitForIk(page);
-      await page.evaluate(() => {
-        const ik = (window as unknown as W).ik;
-        ik.setGoal([0.4, 1.6, 0]);
-        for (let i = 0; i < 5; i++) ik.step();
-      });
-      // the planar view toggled off, so that Reset all must bring it back
-      await page.locator('.lil-gui button.lil-title', { hasText: 'Display' }).click();
-      await page.locator('.lil-controller', { has: page.locator('.lil-name', { hasText: /^planar view/ }) }).locator('input').uncheck();
-      await nextFrames(page, 2);
-      expect(await page.locator('#stage').getAttribute('data-view')).toBe('3d');
-      await page.locator('#btn-reset-all').click();
-      await nextFrames(page, 3);
-      const s = await page.evaluate(() => (window as unknown as W).ik.state());
-      expect(s.preset).toBe('planar3');
-      expect(s.method).toBe('dls');
-      expect(s.mode).toBe('live');
-      expect(s.safeguards).toEqual([]);
-      expect(s.ghostMethod).toBeNull();
-      expect(await page.evaluate(() => (window as unknown as W).ik.compareState().on)).toBe(false);
-      expect(s.lambdaMax).toBe(fresh.lambdaMax);
-      expect(s.tolerance).toBe(fresh.tolerance);
-      expect(s.goal).toEqual(fresh.goal);
-      expect(await page.locator('#stage').getAttribute('data-view')).toBe('planar');
-      expect(await page.locator('#notice').textContent()).toContain('Reset all');
-      await screenshot(page, 'reset-all-planar3');
-      expect(await axeSerious(page)).toEqual([]);
-    });
+    await withPage(
+      url('preset=planar3&method=pinv&safeguards=restarts,step-rejection&mode=step&compare'),
+      async ({ page }) => {
+        await waitForIk(page);
+        await page.evaluate(() => {
+          const ik = (window as unknown as W).ik;
+          ik.setGoal([0.4, 1.6, 0]);
+          for (let i = 0; i < 5; i++) ik.step();
+        });
+        // the planar view toggled off, so that Reset all must bring it back
+        await page.locator('.lil-gui button.lil-title', { hasText: 'Display' }).click();
+        await page
+          .locator('.lil-controller', {
+            has: page.locator('.lil-name', { hasText: /^planar view/ }),
+          })
+          .locator('input')
+          .uncheck();
+        await nextFrames(page, 2);
+        expect(await page.locator('#stage').getAttribute('data-view')).toBe('3d');
+        await page.locator('#btn-reset-all').click();
+        await nextFrames(page, 3);
+        const s = await page.evaluate(() => (window as unknown as W).ik.state());
+        expect(s.preset).toBe('planar3');
+        expect(s.method).toBe('dls');
+        expect(s.mode).toBe('live');
+        expect(s.safeguards).toEqual([]);
+        expect(s.ghostMethod).toBeNull();
+        expect(await page.evaluate(() => (window as unknown as W).ik.compareState().on)).toBe(
+          false,
+        );
+        expect(s.lambdaMax).toBe(fresh.lambdaMax);
+        expect(s.tolerance).toBe(fresh.tolerance);
+        expect(s.goal).toEqual(fresh.goal);
+        expect(await page.locator('#stage').getAttribute('data-view')).toBe('planar');
+        expect(await page.locator('#notice').textContent()).toContain('Reset all');
+        await screenshot(page, 'reset-all-planar3');
+        expect(await axeSerious(page)).toEqual([]);
+      },
+    );
   });
 });

@@ -49,8 +49,11 @@ describe.skipIf(!baseURL)('home page smoke', () => {
       expect(res?.status()).toBe(200);
       await settle(page);
       expect(failed).toEqual([]);
-      const scripts = await page.evaluate(() => Array.from(document.scripts, (s) => s.src).filter(Boolean));
-      for (const src of scripts) expect(src.startsWith(subpathURL), `script ${src} outside ${subpathURL}`).toBe(true);
+      const scripts = await page.evaluate(() =>
+        Array.from(document.scripts, (s) => s.src).filter(Boolean),
+      );
+      for (const src of scripts)
+        expect(src.startsWith(subpathURL), `script ${src} outside ${subpathURL}`).toBe(true);
     });
   });
 });

@@ -17,7 +17,15 @@
  */
 import { Session } from 'node:inspector/promises';
 import { PerformanceObserver } from 'node:perf_hooks';
-import { IKSolver, type IterationRecord, SVDWorkspace, createChain, forwardKinematics, presetByKey, svdInto } from '../../src/solver/index.ts';
+import {
+  IKSolver,
+  type IterationRecord,
+  SVDWorkspace,
+  createChain,
+  forwardKinematics,
+  presetByKey,
+  svdInto,
+} from '../../src/solver/index.ts';
 import { mulberry32, randomTheta } from './random.ts';
 
 /** The sampling heap profiler's interval (bytes), at or below the smallest heap object (a HeapNumber, 16 bytes): every allocation is recorded. */
@@ -29,7 +37,9 @@ const presetKey = process.argv[3] ?? 'arm7';
 const preset = presetByKey(presetKey);
 const chain = createChain(preset.spec);
 const rand = mulberry32(7);
-const fks = Array.from({ length: 50 }, () => forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)));
+const fks = Array.from({ length: 50 }, () =>
+  forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)),
+);
 const goals = fks.map((f) => f.position);
 // 'pose' as the third argument: each goal also has the orientation of its pose, so the task
 // Jacobian has six rows (the k = 6 kernel); the orientation of the current goal, set per step
@@ -40,20 +50,31 @@ fks.forEach((f, i) => quats.set(f.orientation, 4 * i));
 const CYCLE = 50 * 40;
 const seq = new Float64Array(3 * CYCLE);
 for (let i = 0; i < CYCLE; i++) {
-  const g = goals[Math.floor(i / 40)], w = 0.01 * Math.sin(i * 0.3);
-  seq[3 * i] = g[0] + w; seq[3 * i + 1] = g[1]; seq[3 * i + 2] = g[2] - w;
+  const g = goals[Math.floor(i / 40)],
+    w = 0.01 * Math.sin(i * 0.3);
+  seq[3 * i] = g[0] + w;
+  seq[3 * i + 1] = g[1];
+  seq[3 * i + 2] = g[2] - w;
 }
 const solver = new IKSolver(chain, preset.home, options);
-const goal: { position: Float64Array; orientation?: Float64Array } = { position: new Float64Array(3) };
+const goal: { position: Float64Array; orientation?: Float64Array } = {
+  position: new Float64Array(3),
+};
 if (withOrientation) goal.orientation = new Float64Array(4);
 const home = preset.home;
 function run(steps: number, after?: (rec: IterationRecord) => void): void {
-  const p = goal.position, q = goal.orientation;
+  const p = goal.position,
+    q = goal.orientation;
   for (let i = 0, k = 0; i < steps; i++, k = k + 3 === 3 * CYCLE ? 0 : k + 3) {
-    p[0] = seq[k]; p[1] = seq[k + 1]; p[2] = seq[k + 2];
+    p[0] = seq[k];
+    p[1] = seq[k + 1];
+    p[2] = seq[k + 2];
     if (q) {
       const o = 4 * Math.floor(k / 120); // 40 steps of 3 entries per goal
-      q[0] = quats[o]; q[1] = quats[o + 1]; q[2] = quats[o + 2]; q[3] = quats[o + 3];
+      q[0] = quats[o];
+      q[1] = quats[o + 1];
+      q[2] = quats[o + 2];
+      q[3] = quats[o + 3];
     }
     solver.setGoal(goal);
     const rec = solver.step();
@@ -63,17 +84,29 @@ function run(steps: number, after?: (rec: IterationRecord) => void): void {
 const settle = () => new Promise((resolve) => setTimeout(resolve, 50));
 const session = new Session();
 session.connect();
-interface ProfileNode { callFrame: { functionName: string; url: string; lineNumber: number }; selfSize: number; children: ProfileNode[] }
+interface ProfileNode {
+  callFrame: { functionName: string; url: string; lineNumber: number };
+  selfSize: number;
+  children: ProfileNode[];
+}
 /** One measured pass: GC events (perf_hooks) and, from V8's sampling heap profiler, the bytes sampled per allocating frame. */
 async function measure(f: () => void): Promise<{ gc: number; sites: Record<string, number> }> {
   let gc = 0;
-  const obs = new PerformanceObserver((list) => { gc += list.getEntries().length; });
+  const obs = new PerformanceObserver((list) => {
+    gc += list.getEntries().length;
+  });
   await settle();
-  await session.post('HeapProfiler.startSampling', { samplingInterval: SAMPLING_INTERVAL, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
+  await session.post('HeapProfiler.startSampling', {
+    samplingInterval: SAMPLING_INTERVAL,
+    includeObjectsCollectedByMajorGC: true,
+    includeObjectsCollectedByMinorGC: true,
+  });
   obs.observe({ entryTypes: ['gc'] });
   f();
   obs.disconnect();
-  const { profile } = await session.post('HeapProfiler.stopSampling') as unknown as { profile: { head: ProfileNode } };
+  const { profile } = (await session.post('HeapProfiler.stopSampling')) as unknown as {
+    profile: { head: ProfileNode };
+  };
   await settle();
   const sites: Record<string, number> = {};
   const walk = (node: ProfileNode, inSolver: boolean): void => {
@@ -88,17 +121,26 @@ async function measure(f: () => void): Promise<{ gc: number; sites: Record<strin
   return { gc, sites };
 }
 // warm-up: every path of step() reaches the optimizing compiler, the same steps as measured
-for (let i = 0; i < 2; i++) { solver.setTheta(home); run(200_000); }
+for (let i = 0; i < 2; i++) {
+  solver.setTheta(home);
+  run(200_000);
+}
 // The SVD's reference kernel runs in step() only when a specialised kernel hands over (a row
 // collapses at a singular pose: a few dozen times a pass), too rarely for the drag alone to get
 // it optimized. So a third warm-up pass also factors every step's Jacobian with the reference
 // kernel, the same matrices the drag meets, those that are handed over included.
 {
-  const ws = new SVDWorkspace(), reference = { kernel: 'reference' } as const;
+  const ws = new SVDWorkspace(),
+    reference = { kernel: 'reference' } as const;
   solver.setTheta(home);
-  run(200_000, (rec) => { svdInto(ws, rec.J, rec.m, chain.n, reference); });
+  run(200_000, (rec) => {
+    svdInto(ws, rec.J, rec.m, chain.n, reference);
+  });
 }
 const passes: { gc: number; sites: Record<string, number> }[] = [];
-for (let i = 0; i < 3; i++) { solver.setTheta(home); passes.push(await measure(() => run(200_000))); }
+for (let i = 0; i < 3; i++) {
+  solver.setTheta(home);
+  passes.push(await measure(() => run(200_000)));
+}
 session.disconnect();
 console.log(JSON.stringify({ passes }));

@@ -21,22 +21,32 @@ class NodeFileReader {
   }
 
   readAsDataURL(blob: Blob): void {
-    this.read(blob.arrayBuffer().then((b) => `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`));
+    this.read(
+      blob
+        .arrayBuffer()
+        .then(
+          (b) =>
+            `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`,
+        ),
+    );
   }
 
   private read(p: Promise<ArrayBuffer | string>): void {
     this.readyState = 1;
-    p.then((r) => {
-      this.result = r;
-      this.readyState = 2;
-      this.onload?.call(this, { target: this });
-      this.onloadend?.call(this, { target: this });
-    }, (e: unknown) => {
-      this.error = e;
-      this.readyState = 2;
-      this.onerror?.call(this, { target: this });
-      this.onloadend?.call(this, { target: this });
-    });
+    p.then(
+      (r) => {
+        this.result = r;
+        this.readyState = 2;
+        this.onload?.call(this, { target: this });
+        this.onloadend?.call(this, { target: this });
+      },
+      (e: unknown) => {
+        this.error = e;
+        this.readyState = 2;
+        this.onerror?.call(this, { target: this });
+        this.onloadend?.call(this, { target: this });
+      },
+    );
   }
 }
 
@@ -56,20 +66,46 @@ export function parseGLB(glb: ArrayBuffer): Promise<GLTF> {
 /** The glTF JSON of the fields the tests read. */
 export interface GLTFJson {
   asset: { version: string };
-  nodes: { name?: string; children?: number[]; translation?: number[]; rotation?: number[]; scale?: number[]; matrix?: number[]; mesh?: number; skin?: number }[];
+  nodes: {
+    name?: string;
+    children?: number[];
+    translation?: number[];
+    rotation?: number[];
+    scale?: number[];
+    matrix?: number[];
+    mesh?: number;
+    skin?: number;
+  }[];
   skins?: { joints: number[]; inverseBindMatrices?: number }[];
-  accessors: { count: number; type: string; componentType: number; min?: number[]; max?: number[] }[];
-  animations?: { name?: string; channels: { sampler: number; target: { node: number; path: string } }[]; samplers: { input: number; output: number; interpolation?: string }[] }[];
-  meshes?: { primitives: { attributes: Record<string, number>; indices?: number; material?: number }[] }[];
+  accessors: {
+    count: number;
+    type: string;
+    componentType: number;
+    min?: number[];
+    max?: number[];
+  }[];
+  animations?: {
+    name?: string;
+    channels: { sampler: number; target: { node: number; path: string } }[];
+    samplers: { input: number; output: number; interpolation?: string }[];
+  }[];
+  meshes?: {
+    primitives: { attributes: Record<string, number>; indices?: number; material?: number }[];
+  }[];
   [key: string]: unknown;
 }
 
 /** The JSON chunk of a .glb, read by hand from the GLB header (magic 'glTF', version 2, chunk 0 'JSON'). */
 export function glbJSON(glb: ArrayBuffer): GLTFJson {
   const view = new DataView(glb);
-  if (view.getUint32(0, true) !== 0x46546c67) throw new Error('not a .glb: the magic is not "glTF"');
-  if (view.getUint32(4, true) !== 2) throw new Error(`not glTF 2: version ${view.getUint32(4, true)}`);
-  if (view.getUint32(8, true) !== glb.byteLength) throw new Error(`the header's length ${view.getUint32(8, true)} is not the file's ${glb.byteLength}`);
+  if (view.getUint32(0, true) !== 0x46546c67)
+    throw new Error('not a .glb: the magic is not "glTF"');
+  if (view.getUint32(4, true) !== 2)
+    throw new Error(`not glTF 2: version ${view.getUint32(4, true)}`);
+  if (view.getUint32(8, true) !== glb.byteLength)
+    throw new Error(
+      `the header's length ${view.getUint32(8, true)} is not the file's ${glb.byteLength}`,
+    );
   const length = view.getUint32(12, true);
   if (view.getUint32(16, true) !== 0x4e4f534a) throw new Error('chunk 0 is not JSON');
   return JSON.parse(new TextDecoder().decode(new Uint8Array(glb, 20, length))) as GLTFJson;

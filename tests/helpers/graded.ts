@@ -22,7 +22,10 @@ export function loadGraded(): GradedCase[] {
 
 /** The wide and tall graded set (the shapes where the SVD preconditions; 200-digit truth). */
 export const GRADED_WIDE_PATH = new URL('../data/graded-svd-wide.json', import.meta.url);
-export const SHARED_GRADED_WIDE_PATH = new URL('../../../shared/data/graded-svd-wide.json', import.meta.url);
+export const SHARED_GRADED_WIDE_PATH = new URL(
+  '../../../shared/data/graded-svd-wide.json',
+  import.meta.url,
+);
 
 export function loadGradedWide(): GradedCase[] {
   return JSON.parse(readFileSync(GRADED_WIDE_PATH, 'utf8')).cases;

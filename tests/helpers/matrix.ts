@@ -8,7 +8,8 @@ export function toMatrix(a: ArrayLike<number>, m: number, n: number): Matrix {
 /** max |a_ij − b_ij| */
 export function maxAbsDiff(a: Matrix, b: Matrix): number {
   let d = 0;
-  for (let i = 0; i < a.rows; i++) for (let j = 0; j < a.columns; j++) d = Math.max(d, Math.abs(a.get(i, j) - b.get(i, j)));
+  for (let i = 0; i < a.rows; i++)
+    for (let j = 0; j < a.columns; j++) d = Math.max(d, Math.abs(a.get(i, j) - b.get(i, j)));
   return d;
 }
 

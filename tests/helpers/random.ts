@@ -9,6 +9,10 @@ export function randomMatrix(rand: () => number, m: number, n: number): Float64A
 }
 
 /** Uniform joint values within limits (or [−π, π) where a joint has none). */
-export function randomTheta(rand: () => number, lower: ArrayLike<number>, upper: ArrayLike<number>): number[] {
+export function randomTheta(
+  rand: () => number,
+  lower: ArrayLike<number>,
+  upper: ArrayLike<number>,
+): number[] {
   return randomPose(new Array<number>(lower.length), rand, lower, upper) as number[];
 }

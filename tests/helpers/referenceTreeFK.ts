@@ -16,8 +16,14 @@ import { Rx, Ry, Rz, Trans, position, rotAbout, rotation, rotationVector } from 
 
 const full = (p?: Pose): Required<Pose> => ({ xyz: p?.xyz ?? [0, 0, 0], rpy: p?.rpy ?? [0, 0, 0] });
 /** URDF: Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll). */
-const poseMatrix = (p?: Pose) => { const q = full(p); return Trans(q.xyz).mmul(Rz(q.rpy[2])).mmul(Ry(q.rpy[1])).mmul(Rx(q.rpy[0])); };
-const unit = (a: number[]) => { const l = Math.hypot(a[0], a[1], a[2]); return a.map((x) => x / l); };
+const poseMatrix = (p?: Pose) => {
+  const q = full(p);
+  return Trans(q.xyz).mmul(Rz(q.rpy[2])).mmul(Ry(q.rpy[1])).mmul(Rx(q.rpy[0]));
+};
+const unit = (a: number[]) => {
+  const l = Math.hypot(a[0], a[1], a[2]);
+  return a.map((x) => x / l);
+};
 
 export interface RefTreeFK {
   /** Every joint's frame, the floating root's six first when there is one. */
@@ -29,8 +35,13 @@ export interface RefTreeFK {
 /** The effectors of a spec, in order: [name, joint index among the listed joints, origin]. */
 export function referenceEffectors(spec: ChainSpec): [string, number, Pose | undefined][] {
   const last = spec.joints.length - 1;
-  const listed = (spec.effectors ?? []).map((e): [string, number, Pose | undefined] => [e.name, e.parent, e.origin]);
-  if (spec.tool !== undefined || spec.effectors === undefined) return [['tool', last, spec.tool], ...listed];
+  const listed = (spec.effectors ?? []).map((e): [string, number, Pose | undefined] => [
+    e.name,
+    e.parent,
+    e.origin,
+  ]);
+  if (spec.tool !== undefined || spec.effectors === undefined)
+    return [['tool', last, spec.tool], ...listed];
   return listed;
 }
 
@@ -57,7 +68,8 @@ export function referenceTreeFK(spec: ChainSpec, theta: ArrayLike<number>): RefT
   const own: Matrix[] = [];
   spec.joints.forEach((j, i) => {
     const parent = j.parent === undefined ? (i === 0 ? null : i - 1) : j.parent;
-    if (parent !== null && !(parent >= 0 && parent < i)) throw new Error(`referenceTreeFK: joints[${i}].parent ${parent} is not an earlier joint`);
+    if (parent !== null && !(parent >= 0 && parent < i))
+      throw new Error(`referenceTreeFK: joints[${i}].parent ${parent} is not an earlier joint`);
     const P = parent === null ? rootFrame : own[parent];
     const u = unit(j.axis);
     const q = theta[off + i];
@@ -66,12 +78,16 @@ export function referenceTreeFK(spec: ChainSpec, theta: ArrayLike<number>): RefT
     own.push(T);
     frames.push(T);
   });
-  const effectors = referenceEffectors(spec).map(([name, parent, origin]) => ({ name, frame: own[parent].mmul(poseMatrix(origin)) }));
+  const effectors = referenceEffectors(spec).map(([name, parent, origin]) => ({
+    name,
+    frame: own[parent].mmul(poseMatrix(origin)),
+  }));
   return { frames, effectors };
 }
 
 /** The number of joint values of a raw spec (the floating root's six included). */
-export const referenceDof = (spec: ChainSpec) => spec.joints.length + (spec.root === 'floating' ? 6 : 0);
+export const referenceDof = (spec: ChainSpec) =>
+  spec.joints.length + (spec.root === 'floating' ? 6 : 0);
 
 /**
  * The stacked Jacobian by central finite differences of referenceTreeFK, h = 1e-6, as rows
@@ -79,19 +95,26 @@ export const referenceDof = (spec: ChainSpec) => spec.joints.length + (spec.root
  *   v_j ≈ (P_e(θ + h e_j) − P_e(θ − h e_j)) / 2h,  ω_j ≈ rotvec(R_e(θ + h e_j) · R_e(θ − h e_j)ᵀ) / 2h.
  */
 export function treeFiniteDifferenceJacobian(
-  spec: ChainSpec, theta: number[], rows: 'position' | 'pose' = 'pose', names?: string[], h = 1e-6,
+  spec: ChainSpec,
+  theta: number[],
+  rows: 'position' | 'pose' = 'pose',
+  names?: string[],
+  h = 1e-6,
 ): number[][] {
   const all = referenceEffectors(spec).map((e) => e[0]);
   const which = (names ?? all).map((nm) => all.indexOf(nm));
   const r = rows === 'position' ? 3 : 6;
   const J = Array.from({ length: r * which.length }, () => new Array<number>(theta.length).fill(0));
   theta.forEach((_, j) => {
-    const plus = [...theta], minus = [...theta];
+    const plus = [...theta],
+      minus = [...theta];
     plus[j] += h;
     minus[j] -= h;
-    const Ep = referenceTreeFK(spec, plus).effectors, Em = referenceTreeFK(spec, minus).effectors;
+    const Ep = referenceTreeFK(spec, plus).effectors,
+      Em = referenceTreeFK(spec, minus).effectors;
     which.forEach((e, s) => {
-      const pp = position(Ep[e].frame), pm = position(Em[e].frame);
+      const pp = position(Ep[e].frame),
+        pm = position(Em[e].frame);
       for (let c = 0; c < 3; c++) J[r * s + c][j] = (pp[c] - pm[c]) / (2 * h);
       if (r === 6) {
         const w = rotationVector(rotation(Ep[e].frame).mmul(rotation(Em[e].frame).transpose()));
@@ -123,9 +146,24 @@ export function randomTree(seed: number): ChainSpec {
   const joints: JointSpec[] = [];
   for (let i = 0; i < n; i++) {
     const kind = rand();
-    const axis: Vec3 = kind < 0.3 ? ([[1, 0, 0], [0, -1, 0], [0, 0, 1]] as Vec3[])[Math.floor(rand() * 3)] : [r(-1, 1), r(-1, 1), r(-1, 1)];
+    const axis: Vec3 =
+      kind < 0.3
+        ? (
+            [
+              [1, 0, 0],
+              [0, -1, 0],
+              [0, 0, 1],
+            ] as Vec3[]
+          )[Math.floor(rand() * 3)]
+        : [r(-1, 1), r(-1, 1), r(-1, 1)];
     const prismatic = rand() < 0.25;
-    const j: JointSpec = { axis, origin: { xyz: [r(-0.5, 0.5), r(-0.5, 0.5), r(0, 0.6)], ...(rand() < 0.6 ? { rpy: [r(-2, 2), r(-2, 2), r(-2, 2)] as Vec3 } : {}) } };
+    const j: JointSpec = {
+      axis,
+      origin: {
+        xyz: [r(-0.5, 0.5), r(-0.5, 0.5), r(0, 0.6)],
+        ...(rand() < 0.6 ? { rpy: [r(-2, 2), r(-2, 2), r(-2, 2)] as Vec3 } : {}),
+      },
+    };
     if (prismatic) Object.assign(j, { type: 'prismatic', limits: [r(-0.5, 0), r(0, 0.5)] });
     // a random earlier parent; now and then none (a root), now and then the default (absent: i − 1)
     const u = rand();
@@ -135,11 +173,20 @@ export function randomTree(seed: number): ChainSpec {
   }
   const m = 1 + Math.floor(rand() * 4);
   const effectors: EffectorSpec[] = Array.from({ length: m }, (_, k) => ({
-    name: `e${k}`, parent: Math.floor(rand() * n), origin: { xyz: [r(-0.3, 0.3), r(-0.3, 0.3), r(0, 0.3)], rpy: [r(-1, 1), r(-1, 1), r(-1, 1)] as Vec3 },
+    name: `e${k}`,
+    parent: Math.floor(rand() * n),
+    origin: {
+      xyz: [r(-0.3, 0.3), r(-0.3, 0.3), r(0, 0.3)],
+      rpy: [r(-1, 1), r(-1, 1), r(-1, 1)] as Vec3,
+    },
   }));
-  const spec: ChainSpec = { name: `random tree ${seed}`, base: { xyz: [r(-1, 1), r(-1, 1), r(-1, 1)], rpy: [r(-1, 1), r(-1, 1), r(-1, 1)] }, joints, effectors };
+  const spec: ChainSpec = {
+    name: `random tree ${seed}`,
+    base: { xyz: [r(-1, 1), r(-1, 1), r(-1, 1)], rpy: [r(-1, 1), r(-1, 1), r(-1, 1)] },
+    joints,
+    effectors,
+  };
   if (rand() < 0.3) spec.tool = { xyz: [r(-0.2, 0.2), 0, r(0, 0.2)] };
   if (rand() < 0.3) spec.root = 'floating';
   return spec;
 }
-

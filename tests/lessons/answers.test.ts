@@ -17,7 +17,15 @@ import { unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
 import { parseNumberOption } from '../../src/model/lesson/schema.ts';
 import { createChain } from '../../src/solver/chain.ts';
 import { presetByKey } from '../../src/solver/presets.ts';
-import { Rx, Ry, Rz, finiteDifferenceJacobian, position, referenceFK, rotationVector } from '../helpers/referenceFK.ts';
+import {
+  Rx,
+  Ry,
+  Rz,
+  finiteDifferenceJacobian,
+  position,
+  referenceFK,
+  rotationVector,
+} from '../helpers/referenceFK.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
@@ -32,35 +40,50 @@ function numericAnswers(): Map<string, { answer: number; tol: number | null }> {
       const key = unsealAnswerKey(/data-key="([^"]*)"/.exec(attrs)![1], m[1]);
       if (key.answer === undefined) continue;
       const tol = /data-opt-tol="([^"]*)"/.exec(attrs);
-      out.set(`${l.slug}/${m[1]}`, { answer: parseNumberOption(key.answer), tol: tol ? parseNumberOption(tol[1]) : null });
+      out.set(`${l.slug}/${m[1]}`, {
+        answer: parseNumberOption(key.answer),
+        tol: tol ? parseNumberOption(tol[1]) : null,
+      });
     }
   }
   return out;
 }
 
 // ------------------------------------------------------------------ the lecture's two-link arm
-const L1 = 1, L2 = 0.7;
+const L1 = 1,
+  L2 = 0.7;
 /** E = (l₁cos θ₁ + l₂cos(θ₁+θ₂), l₁sin θ₁ + l₂sin(θ₁+θ₂)) (slide 14). */
-const fk2 = (t: number[]) => [L1 * Math.cos(t[0]) + L2 * Math.cos(t[0] + t[1]), L1 * Math.sin(t[0]) + L2 * Math.sin(t[0] + t[1])];
+const fk2 = (t: number[]) => [
+  L1 * Math.cos(t[0]) + L2 * Math.cos(t[0] + t[1]),
+  L1 * Math.sin(t[0]) + L2 * Math.sin(t[0] + t[1]),
+];
 /** Its Jacobian, ∂E/∂θ, in closed form. */
-const jac2 = (t: number[]) => new Matrix([
-  [-L1 * Math.sin(t[0]) - L2 * Math.sin(t[0] + t[1]), -L2 * Math.sin(t[0] + t[1])],
-  [L1 * Math.cos(t[0]) + L2 * Math.cos(t[0] + t[1]), L2 * Math.cos(t[0] + t[1])],
-]);
+const jac2 = (t: number[]) =>
+  new Matrix([
+    [-L1 * Math.sin(t[0]) - L2 * Math.sin(t[0] + t[1]), -L2 * Math.sin(t[0] + t[1])],
+    [L1 * Math.cos(t[0]) + L2 * Math.cos(t[0] + t[1]), L2 * Math.cos(t[0] + t[1])],
+  ]);
 const sub = (a: number[], b: number[]) => a.map((x, i) => x - b[i]);
 const norm = (a: number[]) => Math.hypot(...a);
 /** The inverse of a 2×2 by its adjugate. */
 const inv2 = (J: Matrix) => {
-  const [a, b, c, d] = [J.get(0, 0), J.get(0, 1), J.get(1, 0), J.get(1, 1)], det = a * d - b * c;
-  return new Matrix([[d / det, -b / det], [-c / det, a / det]]);
+  const [a, b, c, d] = [J.get(0, 0), J.get(0, 1), J.get(1, 0), J.get(1, 1)],
+    det = a * d - b * c;
+  return new Matrix([
+    [d / det, -b / det],
+    [-c / det, a / det],
+  ]);
 };
 const times = (M: Matrix, v: number[]) => M.mmul(Matrix.columnVector(v)).getColumn(0);
 /** DLS: dΘ = Jᵀ(JJᵀ + λ²I)⁻¹ dX (slide 44). */
-const dls2 = (J: Matrix, dX: number[], lambda: number) => times(J.transpose().mmul(inv2(J.mmul(J.transpose()).add(Matrix.eye(2).mul(lambda ** 2)))), dX);
+const dls2 = (J: Matrix, dX: number[], lambda: number) =>
+  times(J.transpose().mmul(inv2(J.mmul(J.transpose()).add(Matrix.eye(2).mul(lambda ** 2)))), dX);
 
 /** Full row rank of the finite-difference Jacobian's first `rows` rows at random poses (ml-matrix SVD). */
 function nullity(preset: string, rows: number, seed: number): number[] {
-  const p = presetByKey(preset), chain = createChain(p.spec), rand = mulberry32(seed);
+  const p = presetByKey(preset),
+    chain = createChain(p.spec),
+    rand = mulberry32(seed);
   return Array.from({ length: 5 }, () => {
     const theta = randomTheta(rand, chain.lower, chain.upper);
     const fd = finiteDifferenceJacobian(chain, theta); // columns [v; ω]
@@ -73,10 +96,13 @@ function nullity(preset: string, rows: number, seed: number): number[] {
 
 const recompute: Record<string, () => number> = {
   // lesson 1: the lamp, by the test's own FK of its spec
-  '01-keyframes/upright': () => position(referenceFK(createChain(presetByKey('lamp').spec), [0, 0, 0, 0]).end)[2],
+  '01-keyframes/upright': () =>
+    position(referenceFK(createChain(presetByKey('lamp').spec), [0, 0, 0, 0]).end)[2],
   // lesson 1: the angle of the naive Euler halfway R_y(90°)R_x(90°), from tr R = 1 + 2 cos α
   '01-keyframes/euler-half': () => {
-    const R = Ry(Math.PI / 2).mmul(Rx(Math.PI / 2)).subMatrix(0, 2, 0, 2);
+    const R = Ry(Math.PI / 2)
+      .mmul(Rx(Math.PI / 2))
+      .subMatrix(0, 2, 0, 2);
     return (Math.acos((R.trace() - 1) / 2) * 180) / Math.PI;
   },
   '01-keyframes/spin': () => {
@@ -91,38 +117,86 @@ const recompute: Record<string, () => number> = {
   // lesson 4: v₁ = z × (P_n − P₁) at Θ = (0, π/2): x component −y_E
   '04-jacobian/column': () => jac2([0, Math.PI / 2]).get(0, 0),
   // lesson 5: x = Aᵀ(AAᵀ)⁻¹B for A = [1 2], B = 5
-  '05-inverting/minnorm': () => pseudoInverse(new Matrix([[1, 2]])).mmul(new Matrix([[5]])).get(1, 0),
+  '05-inverting/minnorm': () =>
+    pseudoInverse(new Matrix([[1, 2]]))
+      .mmul(new Matrix([[5]]))
+      .get(1, 0),
   // lesson 5: κ(JJᵀ) for a J with κ(J) = 10⁴ (ml-matrix SVD of JJᵀ, J = R·diag(1, 10⁻⁴), R a rotation)
   '05-inverting/kappa-squared': () => {
-    const c = Math.cos(0.3), s = Math.sin(0.3);
-    const J = new Matrix([[c, -s], [s, c]]).mmul(new Matrix([[1, 0], [0, 1e-4]]));
+    const c = Math.cos(0.3),
+      s = Math.sin(0.3);
+    const J = new Matrix([
+      [c, -s],
+      [s, c],
+    ]).mmul(
+      new Matrix([
+        [1, 0],
+        [0, 1e-4],
+      ]),
+    );
     const d = new SVD(J.mmul(J.transpose())).diagonal;
     return d[0] / d[1];
   },
   // lesson 6: one pseudoinverse step from (0.5, 1) toward G = (1.2, 0.6), half of G − E: ‖f(Θ + dΘ) − (E + dX)‖
   '06-iterating/half': () => {
-    const t = [0.5, 1], E = fk2(t), dX = sub([1.2, 0.6], E).map((x) => 0.5 * x);
-    const t2 = sub(t, times(inv2(jac2(t)), dX).map((x) => -x));
-    return norm(sub(fk2(t2), E.map((e, i) => e + dX[i])));
+    const t = [0.5, 1],
+      E = fk2(t),
+      dX = sub([1.2, 0.6], E).map((x) => 0.5 * x);
+    const t2 = sub(
+      t,
+      times(inv2(jac2(t)), dX).map((x) => -x),
+    );
+    return norm(
+      sub(
+        fk2(t2),
+        E.map((e, i) => e + dX[i]),
+      ),
+    );
   },
   // lesson 6: the same step limited to ‖dX‖ = 0.15 along G − E; ‖G − E‖ after it
   '06-iterating/clamped': () => {
-    const t = [0.5, 1], G = [1.2, 0.6], E = fk2(t), d = sub(G, E), dX = d.map((x) => (0.15 * x) / norm(d));
+    const t = [0.5, 1],
+      G = [1.2, 0.6],
+      E = fk2(t),
+      d = sub(G, E),
+      dX = d.map((x) => (0.15 * x) / norm(d));
     const t2 = t.map((x, i) => x + times(inv2(jac2(t)), dX)[i]);
     return norm(sub(G, fk2(t2)));
   },
   // lesson 7: κ = σ_max/σ_min of the right-angle J; σ₁σ₂ = |det J| at 30°; ‖dΘ‖ = 0.01/σ_min at θ₂ = 0.01
-  '07-singularities/kappa90': () => { const s = new SVD(new Matrix([[-0.7, -0.7], [1, 0]])).diagonal; return s[0] / s[1]; },
-  '07-singularities/manip': () => { const s = new SVD(jac2([0.3, Math.PI / 6])).diagonal; return s[0] * s[1]; },
+  '07-singularities/kappa90': () => {
+    const s = new SVD(
+      new Matrix([
+        [-0.7, -0.7],
+        [1, 0],
+      ]),
+    ).diagonal;
+    return s[0] / s[1];
+  },
+  '07-singularities/manip': () => {
+    const s = new SVD(jac2([0.3, Math.PI / 6])).diagonal;
+    return s[0] * s[1];
+  },
   // Eckart–Young: ΔJ = −σ_min u_min v_minᵀ makes J singular, and has 2-norm σ_min
   '07-singularities/nearest': () => {
-    const J = new Matrix([[2, 0], [0, 0.01]]), f = new SVD(J);
-    const s = f.diagonal[1], u = f.leftSingularVectors.getColumnVector(1), v = f.rightSingularVectors.getColumnVector(1);
+    const J = new Matrix([
+        [2, 0],
+        [0, 0.01],
+      ]),
+      f = new SVD(J);
+    const s = f.diagonal[1],
+      u = f.leftSingularVectors.getColumnVector(1),
+      v = f.rightSingularVectors.getColumnVector(1);
     const singular = J.sub(u.mmul(v.transpose()).mul(s));
-    expect(Math.abs(singular.get(0, 0) * singular.get(1, 1) - singular.get(0, 1) * singular.get(1, 0))).toBeLessThan(1e-15);
+    expect(
+      Math.abs(singular.get(0, 0) * singular.get(1, 1) - singular.get(0, 1) * singular.get(1, 0)),
+    ).toBeLessThan(1e-15);
     return new SVD(u.mmul(v.transpose()).mul(s)).diagonal[0];
   },
-  '07-singularities/blowup': () => { const s = new SVD(jac2([0.5, 0.01])).diagonal; return 0.01 / s[1]; },
+  '07-singularities/blowup': () => {
+    const s = new SVD(jac2([0.5, 0.01])).diagonal;
+    return 0.01 / s[1];
+  },
   // lesson 8: φ = σ/(σ² + λ²), and its maximum 1/(2λ) found numerically over σ
   '08-damped-least-squares/gain': () => 0.01 / (0.01 ** 2 + 0.1 ** 2),
   '08-damped-least-squares/maxgain': () => {
@@ -133,7 +207,9 @@ const recompute: Record<string, () => number> = {
   // lesson 11: fixed-λ DLS near the goal shrinks direction i by λ²/(σ_i² + λ²) per iteration;
   // measured here on a 1×1 J = [σ] from first principles: e ← e − J φ e with φ = σ/(σ² + λ²)
   '11-other-methods/dls-rate': () => {
-    const sigma = 0.3, lambda = 0.1, e = 1;
+    const sigma = 0.3,
+      lambda = 0.1,
+      e = 1;
     return e - sigma * (sigma / (sigma ** 2 + lambda ** 2)) * e;
   },
   // lesson 12: the stiff lamp swaying on its base hinge from θ₂ = −0.5 to 0.5: the shade at the
@@ -142,17 +218,26 @@ const recompute: Record<string, () => number> = {
   '12-posing-luxo/sag': () => {
     const chain = createChain(presetByKey('lamp').spec);
     const tip = (t2: number) => position(referenceFK(chain, [0, t2, 0, 0]).end);
-    const a = tip(-0.5), b = tip(0.5), m = tip(0);
-    const ab = sub(b, a), am = sub(m, a), u = am.reduce((x, v, i) => x + v * ab[i], 0) / norm(ab) ** 2;
+    const a = tip(-0.5),
+      b = tip(0.5),
+      m = tip(0);
+    const ab = sub(b, a),
+      am = sub(m, a),
+      u = am.reduce((x, v, i) => x + v * ab[i], 0) / norm(ab) ** 2;
     const d = norm(am.map((v, i) => v - u * ab[i]));
     expect(d).toBeCloseTo(Math.hypot(0.9, 0.18) * (1 - Math.cos(0.5)), 12);
     return d;
   },
   // lesson 9: dim null J = n − rank for arm7's three linear rows; (I − J⁺J)₁₁ for J = [1 1 1]
-  '09-redundancy/arm7-null': () => { const d = nullity('arm7', 3, 9001); expect(new Set(d).size).toBe(1); return d[0]; },
+  '09-redundancy/arm7-null': () => {
+    const d = nullity('arm7', 3, 9001);
+    expect(new Set(d).size).toBe(1);
+    return d[0];
+  },
   // planar3 with joint 2 held: the two columns left, rank 2 at random poses, null space 2 − 2
   '09-redundancy/held': () => {
-    const chain = createChain(presetByKey('planar3').spec), rand = mulberry32(9003);
+    const chain = createChain(presetByKey('planar3').spec),
+      rand = mulberry32(9003);
     const d = Array.from({ length: 5 }, () => {
       const fd = finiteDifferenceJacobian(chain, randomTheta(rand, chain.lower, chain.upper));
       const J = new Matrix([0, 1].map((r) => [fd[0][r], fd[2][r]]));
@@ -168,7 +253,11 @@ const recompute: Record<string, () => number> = {
   },
   // lesson 10: the rotation vector of a quarter turn about z (from its matrix); puma6's six rows
   '10-orientation/rotvec': () => norm(rotationVector(Rz(Math.PI / 2).subMatrix(0, 2, 0, 2))),
-  '10-orientation/puma-null': () => { const d = nullity('puma6', 6, 9002); expect(new Set(d).size).toBe(1); return d[0]; },
+  '10-orientation/puma-null': () => {
+    const d = nullity('puma6', 6, 9002);
+    expect(new Set(d).size).toBe(1);
+    return d[0];
+  },
 };
 
 describe('every numeric answer, recomputed from first principles', () => {
@@ -186,28 +275,40 @@ describe('every numeric answer, recomputed from first principles', () => {
       expect(Number.isFinite(v)).toBe(true);
       // the page's default tolerance is 0.5% of the answer (answer.ts); tol=0 is exact (a count)
       const tol = a!.tol ?? Math.max(1e-9, 0.005 * Math.abs(a!.answer));
-      expect(Math.abs(v - a!.answer), `${where}: recomputed ${v}, the lesson says ${a!.answer}`).toBeLessThanOrEqual(tol + 1e-12);
+      expect(
+        Math.abs(v - a!.answer),
+        `${where}: recomputed ${v}, the lesson says ${a!.answer}`,
+      ).toBeLessThanOrEqual(tol + 1e-12);
     });
   }
 });
 
 describe('lesson 8 probe-land: λ = 0.2 lands closer to G than λ = 0.085, with the larger linear residual', () => {
   it('one DLS step from (0.4, 0.25) toward G = (1.2, 1.0), in closed form', () => {
-    const t = [0.4, 0.25], G = [1.2, 1.0], E = fk2(t), dX = sub(G, E), J = jac2(t);
+    const t = [0.4, 0.25],
+      G = [1.2, 1.0],
+      E = fk2(t),
+      dX = sub(G, E),
+      J = jac2(t);
     // the figure's largest step is the reach, 1.7, longer than ‖G − E‖: dX is all of G − E
     expect(norm(dX)).toBeLessThan(1.7);
     const land = (lambda: number) => {
       const dT = dls2(J, dX, lambda);
-      return { miss: norm(sub(G, fk2(t.map((x, i) => x + dT[i])))), track: norm(sub(times(J, dT), dX)), dtheta: norm(dT) };
+      return {
+        miss: norm(sub(G, fk2(t.map((x, i) => x + dT[i])))),
+        track: norm(sub(times(J, dT), dX)),
+        dtheta: norm(dT),
+      };
     };
-    const a = land(0.085), b = land(0.2);
+    const a = land(0.085),
+      b = land(0.2);
     expect(b.track).toBeGreaterThan(a.track);
     expect(b.miss).toBeLessThan(a.miss);
     // the numbers the exercise quotes
     expect(a.miss).toBeCloseTo(0.115, 3);
     expect(b.miss).toBeCloseTo(0.075, 3);
     expect(a.track).toBeCloseTo(0.066, 3);
-    expect(b.track).toBeCloseTo(0.120, 3);
+    expect(b.track).toBeCloseTo(0.12, 3);
     expect(a.dtheta).toBeCloseTo(0.877, 3);
     expect(b.dtheta).toBeCloseTo(0.329, 3);
   });

@@ -11,17 +11,25 @@ import { lessonFiles } from '../../build/lessons/site.ts';
 import { parseClaim } from '../../src/model/lesson/claims.ts';
 
 const FRONT = '---\ntitle: T\norder: 1\nslides: 12-16\n---\n';
-const FIG = '::: figure id=arm preset=planar2 theta=0.5,1 goal=1.2,0.6 solve=step method=pinv\nCaption.\n:::\n';
+const FIG =
+  '::: figure id=arm preset=planar2 theta=0.5,1 goal=1.2,0.6 solve=step method=pinv\nCaption.\n:::\n';
 const compile = (text: string) => compileLesson('lessons/x.md', `${FRONT}${FIG}\n${text}\n`);
 function errorOf(text: string): LessonError {
-  try { compile(text); } catch (e) { if (e instanceof LessonError) return e; throw e; }
+  try {
+    compile(text);
+  } catch (e) {
+    if (e instanceof LessonError) return e;
+    throw e;
+  }
   throw new Error('expected a LessonError');
 }
 
 describe('quoted numbers', () => {
   it('a true number is printed as written, and counted', () => {
     const x = Math.cos(0.5) + 0.7 * Math.cos(1.5);
-    const l = compile(`E is at x = {{${x.toFixed(3)} x figure=arm}}, and σ₁σ₂ = {{0.589 manip figure=arm}}.`);
+    const l = compile(
+      `E is at x = {{${x.toFixed(3)} x figure=arm}}, and σ₁σ₂ = {{0.589 manip figure=arm}}.`,
+    );
     expect(0.7 * Math.sin(1)).toBeCloseTo(0.589, 3);
     expect(l.body).toContain(`E is at x = ${x.toFixed(3)}, and σ₁σ₂ = 0.589.`);
     expect(l.claims).toBe(2);
@@ -30,7 +38,9 @@ describe('quoted numbers', () => {
   it('a wrong number stops the build with file:line and the solver’s value', () => {
     const e = errorOf('Pressing Step leaves {{0.300 err figure=arm steps=1}} to go.');
     expect(e.line).toBe(10);
-    expect(e.message).toMatch(/^lessons\/x\.md:10: .*the lesson says 0\.300, but the solver gives 0\.2168/);
+    expect(e.message).toMatch(
+      /^lessons\/x\.md:10: .*the lesson says 0\.300, but the solver gives 0\.2168/,
+    );
   });
 
   it('the precision is the written one: 0.22 holds where 0.220 does not; tol= widens it', () => {
@@ -40,7 +50,9 @@ describe('quoted numbers', () => {
   });
 
   it('scientific notation reads as ·10ⁿ; a minus sign as −; theta in degrees', () => {
-    const l = compile('{{1.2e-7 err figure=arm steps=4}} and {{-1.178 J1_1 figure=arm}} and {{0.35 manip figure=arm theta=0,30deg}}');
+    const l = compile(
+      '{{1.2e-7 err figure=arm steps=4}} and {{-1.178 J1_1 figure=arm}} and {{0.35 manip figure=arm theta=0,30deg}}',
+    );
     expect(l.body).toContain('1.2·10⁻⁷ and −1.178 and 0.35');
   });
 
@@ -51,7 +63,9 @@ describe('quoted numbers', () => {
 
   it('step-miss is the step-error plot at one α: the linearization error of one step, quadratic in it', () => {
     // with the pseudoinverse E + dX = G at α = 1, so the full step misses by the error left after it
-    const l = compile('{{0.217 step-miss figure=arm}}, {{0.217 err figure=arm steps=1}} and {{0.0547 step-miss figure=arm alpha=0.5}}');
+    const l = compile(
+      '{{0.217 step-miss figure=arm}}, {{0.217 err figure=arm steps=1}} and {{0.0547 step-miss figure=arm alpha=0.5}}',
+    );
     expect(l.body).toContain('0.217, 0.217 and 0.0547');
     expect(l.claims).toBe(3);
   });
@@ -80,8 +94,14 @@ describe('quoted numbers', () => {
 
   it('every lesson builds with its quoted numbers true, and the lessons that quote the solver check what they quote', () => {
     const dir = join(import.meta.dirname, '../../lessons');
-    const counts = Object.fromEntries(lessonFiles(dir).map((f) => [f, compileLesson(`lessons/${f}`, readFileSync(join(dir, f), 'utf8')).claims]));
+    const counts = Object.fromEntries(
+      lessonFiles(dir).map((f) => [
+        f,
+        compileLesson(`lessons/${f}`, readFileSync(join(dir, f), 'utf8')).claims,
+      ]),
+    );
     // lessons 3–8 quote what the solver does (steps, σ, κ, paths, sweeps): each such number is a claim
-    for (const f of Object.keys(counts).filter((x) => /^0[3-8]-/.test(x))) expect(counts[f], f).toBeGreaterThan(0);
+    for (const f of Object.keys(counts).filter((x) => /^0[3-8]-/.test(x)))
+      expect(counts[f], f).toBeGreaterThan(0);
   });
 });

@@ -13,14 +13,29 @@ const value = (s: string, units: string[] = []) => {
 
 describe('parseAnswer', () => {
   it.each([
-    ['0.5', 0.5], ['.5', 0.5], ['1/2', 0.5], ['5e-1', 0.5], ['5E-1', 0.5], ['50%', 0.5], [' 0.50 ', 0.5],
-    ['0,5', 0.5], ['5×10^-1', 0.5], ['5*10^(-1)', 0.5], ['-0.25', -0.25], ['−0.25', -0.25], ['+2', 2],
-    ['π/2', Math.PI / 2], ['pi/2', Math.PI / 2], ['2π/3', (2 * Math.PI) / 3], ['-π', -Math.PI], ['1.7e+0', 1.7],
+    ['0.5', 0.5],
+    ['.5', 0.5],
+    ['1/2', 0.5],
+    ['5e-1', 0.5],
+    ['5E-1', 0.5],
+    ['50%', 0.5],
+    [' 0.50 ', 0.5],
+    ['0,5', 0.5],
+    ['5×10^-1', 0.5],
+    ['5*10^(-1)', 0.5],
+    ['-0.25', -0.25],
+    ['−0.25', -0.25],
+    ['+2', 2],
+    ['π/2', Math.PI / 2],
+    ['pi/2', Math.PI / 2],
+    ['2π/3', (2 * Math.PI) / 3],
+    ['-π', -Math.PI],
+    ['1.7e+0', 1.7],
   ])('%s = %d', (s, v) => {
     expect(value(s)).toBeCloseTo(v, 14);
   });
 
-  it('accepts the exercise\'s units after the number, and only those', () => {
+  it("accepts the exercise's units after the number, and only those", () => {
     expect(value('1.7 m', ['m'])).toBe(1.7);
     expect(value('1.7m', ['m'])).toBe(1.7);
     expect(value('1.7 metres', ['m', 'metres'])).toBe(1.7);
@@ -28,11 +43,14 @@ describe('parseAnswer', () => {
     expect(parseAnswer('1.7 kg', ['m']).ok).toBe(false);
   });
 
-  it.each(['', 'abc', '1/', '2+2', 'alert(1)', '1e400', '0/0', 'Infinity', '1'.repeat(70)])('refuses %j with a message', (s) => {
-    const r = parseAnswer(s, ['m']);
-    expect(r.ok).toBe(false);
-    if (!r.ok) expect(r.message.length).toBeGreaterThan(5);
-  });
+  it.each(['', 'abc', '1/', '2+2', 'alert(1)', '1e400', '0/0', 'Infinity', '1'.repeat(70)])(
+    'refuses %j with a message',
+    (s) => {
+      const r = parseAnswer(s, ['m']);
+      expect(r.ok).toBe(false);
+      if (!r.ok) expect(r.message.length).toBeGreaterThan(5);
+    },
+  );
 });
 
 describe('isCorrect', () => {

@@ -6,7 +6,16 @@
 import { describe, expect, it } from 'vitest';
 import { IKModel, type IKState } from '../../src/model/ikModel.ts';
 import { describeStatus } from '../../src/model/describe.ts';
-import { conditionNumber, createChain, defaultLambda, jacobian, presetByKey, svd, taskJacobian, taskRows } from '../../src/solver/index.ts';
+import {
+  conditionNumber,
+  createChain,
+  defaultLambda,
+  jacobian,
+  presetByKey,
+  svd,
+  taskJacobian,
+  taskRows,
+} from '../../src/solver/index.ts';
 
 function model(key: string, o: Partial<ConstructorParameters<typeof IKModel>[0]> = {}): IKModel {
   const p = presetByKey(key);
@@ -35,7 +44,13 @@ describe('IKModel', () => {
     dls.step(1);
     expect(dls.state().lastStep!.dThetaNorm).toBeLessThan(a.dThetaNorm / 50);
     // with the joint-step limit on, the same pinv step is cut to 1 rad
-    const held = model('planar2', { method: 'pinv', theta: [0.3, 0.02], goal, mode: 'step', safeguards: ['trust-region'] });
+    const held = model('planar2', {
+      method: 'pinv',
+      theta: [0.3, 0.02],
+      goal,
+      mode: 'step',
+      safeguards: ['trust-region'],
+    });
     held.step(1);
     expect(held.state().lastStep!.dThetaNorm).toBeCloseTo(1, 12);
     expect(held.state().lastStep!.dThetaRequestedNorm).toBeCloseTo(a.dThetaNorm, 10);
@@ -119,6 +134,8 @@ describe('IKModel', () => {
     const s = m.state();
     expect(s.status).toBe('unreachable');
     expect(s.outOfReach).toBe('beyond-reach');
-    expect(describeStatus(s, s).sentence).toMatch(/‖G − P₁‖ = 2\.52 is more than the chain’s greatest reach 1\.70/);
+    expect(describeStatus(s, s).sentence).toMatch(
+      /‖G − P₁‖ = 2\.52 is more than the chain’s greatest reach 1\.70/,
+    );
   });
 });

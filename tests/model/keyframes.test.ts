@@ -5,7 +5,12 @@
 import { describe, expect, it } from 'vitest';
 import { inbetweens } from '../../src/model/keyframes.ts';
 
-const keys = [[0, 1], [1, -1], [3, 0], [2, 2]];
+const keys = [
+  [0, 1],
+  [1, -1],
+  [3, 0],
+  [2, 2],
+];
 
 describe('inbetweens', () => {
   it('linear: 1 + F·(keys − 1) frames, every key hit, straight in between', () => {
@@ -18,18 +23,28 @@ describe('inbetweens', () => {
   });
 
   it('spline: passes through every key, and its velocity at an inner key is (P₊ − P₋)/2 per segment', () => {
-    const F = 1000, f = inbetweens(keys, 'spline', F);
-    for (let s = 0; s < keys.length; s++) for (let j = 0; j < 2; j++) expect(f[F * s][j]).toBeCloseTo(keys[s][j], 12);
+    const F = 1000,
+      f = inbetweens(keys, 'spline', F);
+    for (let s = 0; s < keys.length; s++)
+      for (let j = 0; j < 2; j++) expect(f[F * s][j]).toBeCloseTo(keys[s][j], 12);
     // at key 1, the one-sided differences on both sides agree (C¹) and equal (k2 − k0)/2 per unit t
     for (let j = 0; j < 2; j++) {
-      const before = (f[F][j] - f[F - 1][j]) * F, after = (f[F + 1][j] - f[F][j]) * F;
+      const before = (f[F][j] - f[F - 1][j]) * F,
+        after = (f[F + 1][j] - f[F][j]) * F;
       expect(before).toBeCloseTo((keys[2][j] - keys[0][j]) / 2, 2);
       expect(after).toBeCloseTo((keys[2][j] - keys[0][j]) / 2, 2);
     }
   });
 
   it('two keys: the spline stays on the straight line in joint space (the end keys repeat), with its own timing', () => {
-    const f = inbetweens([[0, 0], [2, 4]], 'spline', 10);
+    const f = inbetweens(
+      [
+        [0, 0],
+        [2, 4],
+      ],
+      'spline',
+      10,
+    );
     for (const p of f) expect(p[1]).toBeCloseTo(2 * p[0], 12);
     expect(f[5][0]).toBeCloseTo(1, 12);
   });
@@ -49,8 +64,10 @@ describe('eulerSlerpCurves: the naive Euler in-between of a half turn about z, a
     const deg = 180 / Math.PI;
     for (let i = 0; i < 11; i++) {
       const a = Math.PI * c.t[i];
-      const E = Ry(a).mmul(Rx(a)).subMatrix(0, 2, 0, 2), S = Rz(a).subMatrix(0, 2, 0, 2);
-      const angle = (R: typeof E) => Math.acos(Math.min(1, Math.max(-1, (R.trace() - 1) / 2))) * deg;
+      const E = Ry(a).mmul(Rx(a)).subMatrix(0, 2, 0, 2),
+        S = Rz(a).subMatrix(0, 2, 0, 2);
+      const angle = (R: typeof E) =>
+        Math.acos(Math.min(1, Math.max(-1, (R.trace() - 1) / 2))) * deg;
       expect(c.eulerAngle[i]).toBeCloseTo(angle(E), 9);
       expect(c.slerpAngle[i]).toBeCloseTo(angle(S), 6);
       expect(c.eulerTilt[i]).toBeCloseTo(Math.acos(Math.min(1, E.get(2, 2))) * deg, 6);

@@ -7,12 +7,22 @@ import { describe, expect, it } from 'vitest';
 import { Figure, pathSamples, readFigureOptions } from '../../src/model/lesson/figure.ts';
 import { formatLive, liveValue } from '../../src/model/lesson/liveValues.ts';
 
-const t1 = 0.4, t2 = 1.1;
-const model = new Figure(readFigureOptions(new Map([['id', 'a'], ['preset', 'planar2'], ['theta', `${t1},${t2}`], ['goal', '1.2,0.6']])));
+const t1 = 0.4,
+  t2 = 1.1;
+const model = new Figure(
+  readFigureOptions(
+    new Map([
+      ['id', 'a'],
+      ['preset', 'planar2'],
+      ['theta', `${t1},${t2}`],
+      ['goal', '1.2,0.6'],
+    ]),
+  ),
+);
 const v = (name: string) => liveValue(name, model.state())!;
 
 describe('liveValue on planar2', () => {
-  it('E, the lecture\'s x and y', () => {
+  it("E, the lecture's x and y", () => {
     expect(v('x')).toBeCloseTo(Math.cos(t1) + 0.7 * Math.cos(t1 + t2), 14);
     expect(v('y')).toBeCloseTo(Math.sin(t1) + 0.7 * Math.sin(t1 + t2), 14);
     expect(v('err')).toBeCloseTo(Math.hypot(1.2 - v('x'), 0.6 - v('y')), 14);
@@ -48,14 +58,22 @@ describe('liveValue on planar2', () => {
   });
 
   it('names beyond the chain are undefined (the build rejects them)', () => {
-    for (const n of ['theta3', 'sigma3', 'J3_1', 'T3_11', 'gz0', 'nope']) expect(liveValue(n, model.state())).toBeUndefined();
+    for (const n of ['theta3', 'sigma3', 'J3_1', 'T3_11', 'gz0', 'nope'])
+      expect(liveValue(n, model.state())).toBeUndefined();
   });
 });
 
 describe('formatLive', () => {
   it.each([
-    [0.5, 3, '0.500'], [-0.5, 3, '−0.500'], [-1e-9, 3, '−1.00·10⁻⁹'], [0, 3, '0.000'], [-0.0001, 1, '−1.0·10⁻⁴'],
-    [12345, 1, '1.2·10⁴'], [Infinity, 3, '∞'], [NaN, 3, '—'], [-0.0004, 3, '−4.00·10⁻⁴'],
+    [0.5, 3, '0.500'],
+    [-0.5, 3, '−0.500'],
+    [-1e-9, 3, '−1.00·10⁻⁹'],
+    [0, 3, '0.000'],
+    [-0.0001, 1, '−1.0·10⁻⁴'],
+    [12345, 1, '1.2·10⁴'],
+    [Infinity, 3, '∞'],
+    [NaN, 3, '—'],
+    [-0.0004, 3, '−4.00·10⁻⁴'],
   ])('%d with %d digits is %s', (x, d, s) => {
     expect(formatLive(x, d)).toBe(s);
   });
@@ -63,32 +81,68 @@ describe('formatLive', () => {
 
 describe('pathSamples', () => {
   it('keeps the waypoints and spaces the samples by at most 2% of the reach', () => {
-    const m = new Figure(readFigureOptions(new Map([['id', 'p'], ['preset', 'planar2'], ['path', '1,0;1,1;0,1']])));
+    const m = new Figure(
+      readFigureOptions(
+        new Map([
+          ['id', 'p'],
+          ['preset', 'planar2'],
+          ['path', '1,0;1,1;0,1'],
+        ]),
+      ),
+    );
     const s = pathSamples(m.config, m.chain);
     expect(s[0]).toEqual([1, 0, 0]);
     expect(s[s.length - 1]).toEqual([0, 1, 0]);
     expect(s).toContainEqual([1, 1, 0]);
-    for (let i = 1; i < s.length; i++) expect(Math.hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1])).toBeLessThanOrEqual(0.02 * 1.7 + 1e-12);
+    for (let i = 1; i < s.length; i++)
+      expect(Math.hypot(s[i][0] - s[i - 1][0], s[i][1] - s[i - 1][1])).toBeLessThanOrEqual(
+        0.02 * 1.7 + 1e-12,
+      );
   });
 });
 
 describe('Figure', () => {
   it('an unreachable goal ends the live solve with status unreachable, and the numbers stay finite', () => {
     // the lecture's iteration: the arm reaches for G and stops approaching it
-    const m = new Figure(readFigureOptions(new Map([['id', 'u'], ['preset', 'planar2'], ['goal', '2.5,0']])));
+    const m = new Figure(
+      readFigureOptions(
+        new Map([
+          ['id', 'u'],
+          ['preset', 'planar2'],
+          ['goal', '2.5,0'],
+        ]),
+      ),
+    );
     for (let i = 0; i < 500 && m.status() === 'running'; i++) m.step(1);
     expect(m.status()).toBe('unreachable');
     expect(Number.isFinite(m.state().record.positionError)).toBe(true);
     expect(m.state().record.positionError).toBeGreaterThanOrEqual(2.5 - 1.7 - 1e-12);
     // with step rejection the error only falls, and the arm settles straight, pointing at G
-    const r = new Figure(readFigureOptions(new Map([['id', 'u'], ['preset', 'planar2'], ['goal', '2.5,0'], ['safeguards', 'step-rejection,trust-region']])));
+    const r = new Figure(
+      readFigureOptions(
+        new Map([
+          ['id', 'u'],
+          ['preset', 'planar2'],
+          ['goal', '2.5,0'],
+          ['safeguards', 'step-rejection,trust-region'],
+        ]),
+      ),
+    );
     for (let i = 0; i < 500 && r.status() === 'running'; i++) r.step(1);
     expect(r.status()).toBe('unreachable');
     expect(r.state().record.positionError).toBeCloseTo(2.5 - 1.7, 4);
   });
 
   it('refuses a non-finite goal and keeps the previous one', () => {
-    const m = new Figure(readFigureOptions(new Map([['id', 'g'], ['preset', 'planar2'], ['goal', '1.2,0.6']])));
+    const m = new Figure(
+      readFigureOptions(
+        new Map([
+          ['id', 'g'],
+          ['preset', 'planar2'],
+          ['goal', '1.2,0.6'],
+        ]),
+      ),
+    );
     expect(() => m.setGoal([NaN, 0])).toThrow(/goal\[0\]: expected a finite number/);
     expect(Array.from(m.state().goal!)).toEqual([1.2, 0.6, 0]);
   });

@@ -5,17 +5,37 @@ import { createChain } from '../../src/solver/chain.ts';
 import { presets } from '../../src/solver/presets.ts';
 import { rotationTolerance } from '../../src/solver/svd/index.ts';
 import {
-  DEFAULT_LAMBDAS, TaskWorkspace, atlasGrid, filterFactorCurve, isPlanarTwoLink, parseLambdas,
-  relativeErrorToDecimal, sigmaThetaCurve, stepAlphas, stepErrorCurve,
-  svdAccuracyRows, sweepData, taskJacobianAt, wrapAngle,
+  DEFAULT_LAMBDAS,
+  TaskWorkspace,
+  atlasGrid,
+  filterFactorCurve,
+  isPlanarTwoLink,
+  parseLambdas,
+  relativeErrorToDecimal,
+  sigmaThetaCurve,
+  stepAlphas,
+  stepErrorCurve,
+  svdAccuracyRows,
+  sweepData,
+  taskJacobianAt,
+  wrapAngle,
 } from '../../src/model/plotData.ts';
 import { GRADED_CASE } from '../../src/plots/gradedCase.ts';
 import {
-  formatAngleTick, formatDecade, formatSci, formatTick, linearScale, linearTicks, logDomain, logScale, logTicks,
+  formatAngleTick,
+  formatDecade,
+  formatSci,
+  formatTick,
+  linearScale,
+  linearTicks,
+  logDomain,
+  logScale,
+  logTicks,
 } from '../../src/plots/scales.ts';
 
 // The lecture's arm (presets.planar2): l1 = 1, l2 = 0.7.
-const L1 = 1, L2 = 0.7;
+const L1 = 1,
+  L2 = 0.7;
 const planar2 = createChain(presets.planar2().spec);
 
 /**
@@ -36,7 +56,11 @@ describe('the task Jacobian the plots use', () => {
     expect(isPlanarTwoLink(planar2)).toBe(true);
     expect(isPlanarTwoLink(createChain(presets.planar3().spec))).toBe(false);
     const ws = new TaskWorkspace(planar2);
-    for (const [t1, t2] of [[0.5, 1], [-2, 2.5], [3, -0.3]]) {
+    for (const [t1, t2] of [
+      [0.5, 1],
+      [-2, 2.5],
+      [3, -0.3],
+    ]) {
       const f = taskJacobianAt(ws, [t1, t2]);
       const [s1, s2] = analyticSigma(t2);
       expect(f.m).toBe(2);
@@ -50,7 +74,7 @@ describe('the task Jacobian the plots use', () => {
 
   it('wrapAngle maps into [−π, π) and never returns NaN', () => {
     expect(wrapAngle(Math.PI)).toBeCloseTo(-Math.PI, 15);
-    expect(wrapAngle(3 * Math.PI / 2)).toBeCloseTo(-Math.PI / 2, 14);
+    expect(wrapAngle((3 * Math.PI) / 2)).toBeCloseTo(-Math.PI / 2, 14);
     expect(wrapAngle(0.3)).toBe(0.3);
     expect(wrapAngle(NaN)).toBe(0);
   });
@@ -64,14 +88,18 @@ describe('atlas: log₁₀ κ over the θ1–θ2 plane', () => {
     for (let j = 0; j < 40; j++) {
       const [s1, s2] = analyticSigma(g.theta[j]);
       const want = Math.log10(s1 / s2);
-      for (let i = 0; i < 40; i++) expect(Math.abs(g.logKappa[j * 40 + i] - want)).toBeLessThan(1e-11);
+      for (let i = 0; i < 40; i++)
+        expect(Math.abs(g.logKappa[j * 40 + i] - want)).toBeLessThan(1e-11);
     }
   });
   it('κ ≥ 1 everywhere; on the 160×160 grid its minimum is within 2% of the analytic minimum over θ2 (κ has a corner near its minimum)', () => {
     const fine = atlasGrid(planar2, 160);
     expect(fine.min).toBeGreaterThanOrEqual(0);
     let best = Infinity;
-    for (let t = -Math.PI; t < Math.PI; t += 1e-4) { const [a, b] = analyticSigma(t); best = Math.min(best, a / b); }
+    for (let t = -Math.PI; t < Math.PI; t += 1e-4) {
+      const [a, b] = analyticSigma(t);
+      best = Math.min(best, a / b);
+    }
     // l1 = 1, l2 = 0.7 is never isotropic (σ1 = σ2 needs sin θ2 − cos θ2 = 1.98/1.4 > √2): κ_min ≈ 1.014
     expect(best).toBeGreaterThan(1);
     expect(10 ** fine.min).toBeGreaterThanOrEqual(best * (1 - 1e-9));
@@ -105,7 +133,8 @@ describe('sigma-theta: σ1, σ2 and κ against θ2', () => {
     expect(c.sigma2[200]).toBeLessThan(1e-15);
     expect(c.kappa[200]).toBeGreaterThan(1e15);
     expect(c.kappa[0]).toBeGreaterThan(1e14);
-    for (const arr of [c.sigma1, c.sigma2, c.kappa]) for (const v of arr) expect(Number.isNaN(v)).toBe(false);
+    for (const arr of [c.sigma1, c.sigma2, c.kappa])
+      for (const v of arr) expect(Number.isNaN(v)).toBe(false);
     // σ_max at θ2 = 0 is l1 + l2 along the arm (golden: ‖E − P1‖² + ‖E − P2‖² = 1.7² + 0.7²)
     expect(c.sigma1[200]).toBeCloseTo(Math.hypot(L1 + L2, L2), 14);
   });
@@ -127,9 +156,16 @@ describe('filter factors', () => {
 });
 
 describe('step-error: one step of size α(G − E)', () => {
-  const theta = [0.5, 1], goal = [1.2, 0.6, 0];
+  const theta = [0.5, 1],
+    goal = [1.2, 0.6, 0];
   it('pinv at a regular pose: the tracking error is roundoff, the linearization error grows as α²', () => {
-    const c = stepErrorCurve(planar2, theta, goal, { method: 'pinv', lambda: 0, safeguards: [] }, [0.05, 0.1, 0.2, 1])!;
+    const c = stepErrorCurve(
+      planar2,
+      theta,
+      goal,
+      { method: 'pinv', lambda: 0, safeguards: [] },
+      [0.05, 0.1, 0.2, 1],
+    )!;
     for (const t of c.tracking) expect(t).toBeLessThan(1e-14);
     // second order: halving α quarters the error (to within the third-order term)
     expect(c.linearization[1] / c.linearization[0]).toBeGreaterThan(3.6);
@@ -138,10 +174,17 @@ describe('step-error: one step of size α(G − E)', () => {
     expect(c.linearization[3]).toBeCloseTo(c.remaining[3], 15);
   });
   it('DLS with a fixed λ: dΘ is linear in dX, so ‖J dΘ − dX‖ = α·‖J dΘ₁ − dX₁‖', () => {
-    const c = stepErrorCurve(planar2, theta, goal, { method: 'dls', lambda: 0.2, safeguards: [] }, stepAlphas(10))!;
+    const c = stepErrorCurve(
+      planar2,
+      theta,
+      goal,
+      { method: 'dls', lambda: 0.2, safeguards: [] },
+      stepAlphas(10),
+    )!;
     const t1 = c.tracking[9];
     expect(t1).toBeGreaterThan(1e-3);
-    for (let i = 0; i < 10; i++) expect(Math.abs(c.tracking[i] - c.alpha[i] * t1)).toBeLessThan(1e-14);
+    for (let i = 0; i < 10; i++)
+      expect(Math.abs(c.tracking[i] - c.alpha[i] * t1)).toBeLessThan(1e-14);
     expect(c.alpha[9]).toBe(1);
     // the distance is ‖G − E‖ in the plane (E from forward kinematics at Θ)
     const E = [L1 * Math.cos(0.5) + L2 * Math.cos(1.5), L1 * Math.sin(0.5) + L2 * Math.sin(1.5)];
@@ -149,7 +192,9 @@ describe('step-error: one step of size α(G − E)', () => {
   });
   it('G = E: null (there is no step)', () => {
     const E = [L1 * Math.cos(0.5) + L2 * Math.cos(1.5), L1 * Math.sin(0.5) + L2 * Math.sin(1.5), 0];
-    expect(stepErrorCurve(planar2, theta, E, { method: 'dls', lambda: 0.1, safeguards: [] })).toBeNull();
+    expect(
+      stepErrorCurve(planar2, theta, E, { method: 'dls', lambda: 0.1, safeguards: [] }),
+    ).toBeNull();
   });
 });
 
@@ -168,7 +213,7 @@ describe('sweeps: the Jacobi SVD of J sweep by sweep', () => {
     expect(d.sigma[0]).toBeCloseTo(s1, 14);
     expect(d.sigma[1]).toBeCloseTo(s2, 14);
   });
-  it('a wide J is preconditioned and the tolerance uses the rotated rows\' length k', () => {
+  it("a wide J is preconditioned and the tolerance uses the rotated rows' length k", () => {
     const snake = createChain(presets.snake(10).spec);
     const ws = new TaskWorkspace(snake);
     taskJacobianAt(ws, presets.snake(10).home);
@@ -184,7 +229,6 @@ describe('goal paths', () => {
     expect(parseLambdas(undefined)).toEqual([...DEFAULT_LAMBDAS]);
     expect(parseLambdas('-1,abc')).toEqual([...DEFAULT_LAMBDAS]);
   });
-
 });
 
 describe('svd-accuracy: the graded matrix', () => {
@@ -197,14 +241,17 @@ describe('svd-accuracy: the graded matrix', () => {
   it('relativeErrorToDecimal is exact: 0.1 as a double is 0.1000000000000000055511151231257827…', () => {
     // golden: the binary expansion of the double nearest 0.1 is 0.1000000000000000055511151231257827021181583404541015625
     expect(relativeErrorToDecimal(0.1, '0.1')).toBeCloseTo(5.551115123125783e-17, 30);
-    expect(relativeErrorToDecimal(0.1, '0.1000000000000000055511151231257827021181583404541015625')).toBe(0);
+    expect(
+      relativeErrorToDecimal(0.1, '0.1000000000000000055511151231257827021181583404541015625'),
+    ).toBe(0);
     expect(relativeErrorToDecimal(1, '1.5')).toBeCloseTo(1 / 3, 15);
     expect(relativeErrorToDecimal(2e-21, '1e-21')).toBeCloseTo(1, 12);
     expect(relativeErrorToDecimal(-1, '1')).toBe(2);
     expect(relativeErrorToDecimal(5e-324, '5e-324')).toBeGreaterThan(0); // 4.94…e-324 ≠ 5e-324
   });
   it('our Jacobi SVD is a few ε relative on every σ; ml-matrix loses digits on the small ones (../shared/data/README.md)', () => {
-    const ml = new SVD(new Matrix(GRADED_CASE.A.map((r) => [...r])), { autoTranspose: true }).diagonal;
+    const ml = new SVD(new Matrix(GRADED_CASE.A.map((r) => [...r])), { autoTranspose: true })
+      .diagonal;
     const rows = svdAccuracyRows(GRADED_CASE.A, GRADED_CASE.singularValues30, ml);
     expect(rows.length).toBe(4);
     for (const r of rows) expect(r.oursError).toBeLessThan(1e-15);

@@ -10,12 +10,14 @@ import { CharacterModel } from '../../src/model/characterModel.ts';
 import { jacobian } from '../../src/solver/index.ts';
 
 function expectJOfPose(m: CharacterModel): void {
-  const s = m.state(), n = s.chain.n;
+  const s = m.state(),
+    n = s.chain.n;
   const J = jacobian(s.chain, s.theta, { effectors: s.rowBlocks.map((b) => b.name), rows: 'pose' });
   // the state's J: each goal's 3 (position) or 6 (pinned: pose) rows of the pose rows, weight 1
   let row = 0;
   s.rowBlocks.forEach((b, g) => {
-    for (let r = 0; r < b.rows; r++) for (let j = 0; j < n; j++) expect(s.J[(row + r) * n + j]).toBe(J[(6 * g + r) * n + j]);
+    for (let r = 0; r < b.rows; r++)
+      for (let j = 0; j < n; j++) expect(s.J[(row + r) * n + j]).toBe(J[(6 * g + r) * n + j]);
     row += b.rows;
   });
   const rows = Array.from({ length: s.rows }, (_, i) => Array.from(s.J.subarray(i * n, i * n + n)));

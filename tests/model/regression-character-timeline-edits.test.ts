@@ -39,7 +39,8 @@ describe('regression: timeline edits', () => {
     const keys = JSON.parse(m.animationJSON()).keys;
     const ref = sampleAnimation(s.chain, { fps: 24, keys });
     // frame 6 is now the moved key itself
-    for (let j = 0; j < s.chain.n; j++) expect(s.theta[j]).toBeCloseTo(ref.thetas[6 * ref.n + j], 12);
+    for (let j = 0; j < s.chain.n; j++)
+      expect(s.theta[j]).toBeCloseTo(ref.thetas[6 * ref.n + j], 12);
     expect(s.timeline.keyAtPlayhead).toBe(1);
   });
 

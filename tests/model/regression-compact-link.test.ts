@@ -16,24 +16,54 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  COMPACT_PARAM, MAX_INFLATED_BYTES, decodeCompact, deflateRaw, encodeCompact, fromBase64url, inflateRaw, readLink, stateDocument,
-  toBase64url, writeLink,
+  COMPACT_PARAM,
+  MAX_INFLATED_BYTES,
+  decodeCompact,
+  deflateRaw,
+  encodeCompact,
+  fromBase64url,
+  inflateRaw,
+  readLink,
+  stateDocument,
+  toBase64url,
+  writeLink,
 } from '../../src/model/link.ts';
-import { DEFAULT_STATE, MAX_VALUE_LENGTH, type PlaygroundState, parseState, serializeState } from '../../src/model/urlState.ts';
+import {
+  DEFAULT_STATE,
+  MAX_VALUE_LENGTH,
+  type PlaygroundState,
+  parseState,
+  serializeState,
+} from '../../src/model/urlState.ts';
 import { chainJSON } from '../../src/model/customChain.ts';
-import { createChain, forwardKinematics, toChainSpec, type ChainSpec } from '../../src/solver/index.ts';
+import {
+  createChain,
+  forwardKinematics,
+  toChainSpec,
+  type ChainSpec,
+} from '../../src/solver/index.ts';
 import { mulberry32 } from '../../src/solver/random.ts';
 
 /** A chain of n joints, axes cycling z, y, x, with origins of 3 decimals (a hand-written spec's precision). */
 function longChain(n: number, seed = 10, digits = 3): ChainSpec {
   const rand = mulberry32(seed);
   const r = (s: number) => Number((s * rand()).toFixed(digits));
-  const axes: [number, number, number][] = [[0, 0, 1], [0, 1, 0], [1, 0, 0]];
+  const axes: [number, number, number][] = [
+    [0, 0, 1],
+    [0, 1, 0],
+    [1, 0, 0],
+  ];
   return {
     name: `a ${n}-joint arm`,
     joints: Array.from({ length: n }, (_, j) => ({
-      name: `j${j + 1}`, axis: axes[j % 3],
-      origin: { xyz: j === 0 ? [0, 0, 0] as [number, number, number] : [r(0.08), r(0.02), r(0.02)] as [number, number, number] },
+      name: `j${j + 1}`,
+      axis: axes[j % 3],
+      origin: {
+        xyz:
+          j === 0
+            ? ([0, 0, 0] as [number, number, number])
+            : ([r(0.08), r(0.02), r(0.02)] as [number, number, number]),
+      },
       limits: [-2.5, 2.5] as [number, number],
     })),
     tool: { xyz: [0.05, 0, 0] },
@@ -49,8 +79,14 @@ function stateFor(spec: ChainSpec): PlaygroundState {
   return {
     ...DEFAULT_STATE,
     chain: JSON.stringify(JSON.parse(chainJSON(chain))),
-    theta, goal: [e[0] + 0.1 * Math.PI / 7, e[1] - 1 / 3 * 0.1, e[2] + Math.E / 100],
-    method: 'sdls', lambda: 0.0123456789, mode: 'step', compare: 'pinv', orient: [0, 0, 0.6, 0.8], maxStep: 0.25,
+    theta,
+    goal: [e[0] + (0.1 * Math.PI) / 7, e[1] - (1 / 3) * 0.1, e[2] + Math.E / 100],
+    method: 'sdls',
+    lambda: 0.0123456789,
+    mode: 'step',
+    compare: 'pinv',
+    orient: [0, 0, 0.6, 0.8],
+    maxStep: 0.25,
     safeguards: ['trust-region', 'step-rejection'],
   };
 }
@@ -87,17 +123,23 @@ describe('regression: compact links (issue 10, item 9)', () => {
   });
 
   it('property: any text survives encodeCompact → decodeCompact (fast-check, seed 9)', async () => {
-    await fc.assert(fc.asyncProperty(fc.string({ unit: 'grapheme', maxLength: 300 }), async (text) => {
-      expect(await decodeCompact(await encodeCompact(text))).toBe(text);
-    }), { seed: 9, numRuns: 100 });
+    await fc.assert(
+      fc.asyncProperty(fc.string({ unit: 'grapheme', maxLength: 300 }), async (text) => {
+        expect(await decodeCompact(await encodeCompact(text))).toBe(text);
+      }),
+      { seed: 9, numRuns: 100 },
+    );
   });
 
   it('base64url: bytes round-trip without padding; other characters and impossible lengths are refused naming z', () => {
-    fc.assert(fc.property(fc.uint8Array({ maxLength: 200 }), (bytes) => {
-      const t = toBase64url(bytes);
-      expect(t).toMatch(/^[A-Za-z0-9_-]*$/);
-      expect(Array.from(fromBase64url(t))).toEqual(Array.from(bytes));
-    }), { seed: 5, numRuns: 200 });
+    fc.assert(
+      fc.property(fc.uint8Array({ maxLength: 200 }), (bytes) => {
+        const t = toBase64url(bytes);
+        expect(t).toMatch(/^[A-Za-z0-9_-]*$/);
+        expect(Array.from(fromBase64url(t))).toEqual(Array.from(bytes));
+      }),
+      { seed: 5, numRuns: 200 },
+    );
     for (const bad of ['ab+c', 'ab/c', 'abc=', 'a b', 'abcde', '<script>']) {
       expect(() => fromBase64url(bad), bad).toThrow(/base64url/);
     }
@@ -107,7 +149,9 @@ describe('regression: compact links (issue 10, item 9)', () => {
     const huge = new TextEncoder().encode(`preset=${'a'.repeat(3_000_000)}`);
     const z = toBase64url(await deflateRaw(huge));
     expect(z.length).toBeLessThanOrEqual(MAX_VALUE_LENGTH);
-    await expect(inflateRaw(fromBase64url(z))).rejects.toThrow(`more than ${MAX_INFLATED_BYTES} bytes`);
+    await expect(inflateRaw(fromBase64url(z))).rejects.toThrow(
+      `more than ${MAX_INFLATED_BYTES} bytes`,
+    );
     const r = await readLink(`?z=${z}`);
     expect(r.notices).toHaveLength(1);
     expect(r.notices[0]).toContain('“z”');
@@ -140,7 +184,9 @@ describe('regression: compact links (issue 10, item 9)', () => {
     for (const [what, value] of cases) {
       const r = await readLink(`?z=${value}`);
       expect(r.notices.length, what).toBe(1);
-      expect(r.notices[0], what).toMatch(/^Ignored the URL parameter “z” \(the compact link\): .+\. Using the defaults\.$/);
+      expect(r.notices[0], what).toMatch(
+        /^Ignored the URL parameter “z” \(the compact link\): .+\. Using the defaults\.$/,
+      );
       expect(r.state, what).toEqual(DEFAULT_STATE);
     }
   });
@@ -149,14 +195,17 @@ describe('regression: compact links (issue 10, item 9)', () => {
     const good = (await writeLink(stateFor(longChain(12)))) as { ok: true; query: string };
     const z = good.query.slice(2);
     const alphabet = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
-    await fc.assert(fc.asyncProperty(fc.nat(z.length - 1), fc.nat(63), async (at, c) => {
-      const t = z.slice(0, at) + alphabet[c] + z.slice(at + 1);
-      const r = await readLink(`?z=${t}`);
-      for (const n of r.notices) expect(n).toMatch(/^Ignored the URL parameter “[a-z]+”/);
-      // whatever survived is a state the plain reader takes as it is
-      const again = parseState(serializeState(r.state), { maxValueLength: MAX_INFLATED_BYTES });
-      expect(again.notices).toEqual([]);
-    }), { seed: 21, numRuns: 150 });
+    await fc.assert(
+      fc.asyncProperty(fc.nat(z.length - 1), fc.nat(63), async (at, c) => {
+        const t = z.slice(0, at) + alphabet[c] + z.slice(at + 1);
+        const r = await readLink(`?z=${t}`);
+        for (const n of r.notices) expect(n).toMatch(/^Ignored the URL parameter “[a-z]+”/);
+        // whatever survived is a state the plain reader takes as it is
+        const again = parseState(serializeState(r.state), { maxValueLength: MAX_INFLATED_BYTES });
+        expect(again.notices).toEqual([]);
+      }),
+      { seed: 21, numRuns: 150 },
+    );
   });
 
   it('inside z= each field is checked as in a plain link, named, and falls back alone', async () => {
@@ -172,7 +221,10 @@ describe('regression: compact links (issue 10, item 9)', () => {
   });
 
   it('plain parameters beside z= override it (say &projector added for a lecture room), at the plain reader’s limit', async () => {
-    const w = (await writeLink({ ...DEFAULT_STATE, preset: 'arm7', method: 'pinv' })) as { ok: true; query: string };
+    const w = (await writeLink({ ...DEFAULT_STATE, preset: 'arm7', method: 'pinv' })) as {
+      ok: true;
+      query: string;
+    };
     const r = await readLink(`?${w.query}&projector&method=dls`);
     expect(r.notices).toEqual([]);
     expect(r.state).toMatchObject({ preset: 'arm7', method: 'dls', projector: true });
@@ -180,16 +232,42 @@ describe('regression: compact links (issue 10, item 9)', () => {
     expect(long.notices).toHaveLength(1);
     expect(long.notices[0]).toMatch(/^Ignored the URL parameter “goal”: it has 4001 characters/);
     const bad = await readLink(`?${w.query}&method=evil`);
-    expect(bad.notices[0]).toMatch(/^Ignored the URL parameter “method” \("evil"\): .*Using the value in the compact link\.$/);
+    expect(bad.notices[0]).toMatch(
+      /^Ignored the URL parameter “method” \("evil"\): .*Using the value in the compact link\.$/,
+    );
     expect(bad.state.method).toBe('pinv');
   });
 
   it('every plain form still opens as before', async () => {
-    const small = JSON.stringify({ name: 'my arm', joints: [{ axis: [0, 0, 1] }, { axis: [0, 1, 0], origin: { xyz: [0, 0, 0.5] } }], tool: { xyz: [0.4, 0, 0] } });
+    const small = JSON.stringify({
+      name: 'my arm',
+      joints: [{ axis: [0, 0, 1] }, { axis: [0, 1, 0], origin: { xyz: [0, 0, 0.5] } }],
+      tool: { xyz: [0.4, 0, 0] },
+    });
     const links: [string, Partial<PlaygroundState>][] = [
-      ['?preset=planar2&theta=0.1,0.2&goal=1,0.5,0&method=pinv&lambda=0.1&mode=step', { preset: 'planar2', theta: [0.1, 0.2], goal: [1, 0.5, 0], method: 'pinv', lambda: 0.1, mode: 'step' }],
+      [
+        '?preset=planar2&theta=0.1,0.2&goal=1,0.5,0&method=pinv&lambda=0.1&mode=step',
+        {
+          preset: 'planar2',
+          theta: [0.1, 0.2],
+          goal: [1, 0.5, 0],
+          method: 'pinv',
+          lambda: 0.1,
+          mode: 'step',
+        },
+      ],
       ['?preset=snake&links=12', { preset: 'snake-12' }],
-      ['?preset=arm7&compare&safeguards=restarts,trust-region&orient=0,0,0,1&maxstep=0.5&projector', { preset: 'arm7', compare: 'auto', safeguards: ['trust-region', 'restarts'], orient: [0, 0, 0, 1], maxStep: 0.5, projector: true }],
+      [
+        '?preset=arm7&compare&safeguards=restarts,trust-region&orient=0,0,0,1&maxstep=0.5&projector',
+        {
+          preset: 'arm7',
+          compare: 'auto',
+          safeguards: ['trust-region', 'restarts'],
+          orient: [0, 0, 0, 1],
+          maxStep: 0.5,
+          projector: true,
+        },
+      ],
       [`?chain=${encodeURIComponent(small)}&theta=0.1,0.2`, { chain: small, theta: [0.1, 0.2] }],
     ];
     for (const [search, want] of links) {
@@ -208,15 +286,30 @@ describe('regression: compact links (issue 10, item 9)', () => {
     expect(w.ok).toBe(false);
     if (w.ok) return;
     expect(w.reason).toBe('too-large');
-    expect(w.message).toMatch(/^This state is too large for a link: compressed it is \d+ characters/);
+    expect(w.message).toMatch(
+      /^This state is too large for a link: compressed it is \d+ characters/,
+    );
     expect(w.message).toContain(`read up to ${MAX_VALUE_LENGTH} characters`);
     expect(w.message).toContain('Download it as JSON');
-    const doc = JSON.parse(stateDocument(s)) as { format: string; version: number; state: Record<string, unknown>; chain: ChainSpec; query: string };
+    const doc = JSON.parse(stateDocument(s)) as {
+      format: string;
+      version: number;
+      state: Record<string, unknown>;
+      chain: ChainSpec;
+      query: string;
+    };
     expect(doc.format).toBe('ik-playground-state');
     expect(doc.version).toBe(1);
     expect(createChain(doc.chain).n).toBe(200);
     expect(JSON.stringify(doc.chain)).toBe(s.chain);
-    expect(doc.state).toMatchObject({ theta: s.theta, goal: s.goal, method: 'sdls', lambda: s.lambda, mode: 'step', safeguards: s.safeguards });
+    expect(doc.state).toMatchObject({
+      theta: s.theta,
+      goal: s.goal,
+      method: 'sdls',
+      lambda: s.lambda,
+      mode: 'step',
+      safeguards: s.safeguards,
+    });
     const back = parseState(doc.query, { maxValueLength: MAX_INFLATED_BYTES });
     expect(back.notices).toEqual([]);
     expect(back.state).toEqual(s);
@@ -229,6 +322,8 @@ describe('regression: compact links (issue 10, item 9)', () => {
     if (w.ok) return;
     expect(w.reason).toBe('unreadable');
     expect(w.message).toContain('“lambda”');
-    expect(w.message).toMatch(/^This state cannot be written as a link, because the page would not read it back: Ignored the URL parameter “lambda” .*from 1e-12 to 1e8\. Using the default\. Download it as JSON instead\.$/);
+    expect(w.message).toMatch(
+      /^This state cannot be written as a link, because the page would not read it back: Ignored the URL parameter “lambda” .*from 1e-12 to 1e8\. Using the default\. Download it as JSON instead\.$/,
+    );
   });
 });

@@ -12,15 +12,30 @@
  */
 import { describe, expect, it } from 'vitest';
 import { IKModel } from '../../src/model/ikModel.ts';
-import { MIN_NORMAL, SettingError, checkBoolean, checkNumber, checkPresetKey } from '../../src/model/options.ts';
+import {
+  MIN_NORMAL,
+  SettingError,
+  checkBoolean,
+  checkNumber,
+  checkPresetKey,
+} from '../../src/model/options.ts';
 import { createChain, presets } from '../../src/solver/index.ts';
 
-const model = () => new IKModel({ chain: createChain(presets.planar2().spec), chainKey: 'planar2', goal: [0.5, 0.5, 0] });
+const model = () =>
+  new IKModel({
+    chain: createChain(presets.planar2().spec),
+    chainKey: 'planar2',
+    goal: [0.5, 0.5, 0],
+  });
 
 function refused(m: IKModel, f: () => unknown, field: string, says: RegExp): void {
   const before = m.state();
   let err: unknown = null;
-  try { f(); } catch (e) { err = e; }
+  try {
+    f();
+  } catch (e) {
+    err = e;
+  }
   expect(err, `throws for ${field}`).toBeInstanceOf(SettingError);
   expect(err).toBeInstanceOf(RangeError);
   expect((err as Error).message.startsWith(`${field}: `), (err as Error).message).toBe(true);
@@ -31,22 +46,57 @@ function refused(m: IKModel, f: () => unknown, field: string, says: RegExp): voi
 describe('regression: settings given to the model (issue 10, item 11)', () => {
   it('safeguards: an array of names; null and a string are refused by name (null threw a TypeError)', () => {
     const m = model();
-    refused(m, () => m.setSafeguards(null as never), 'safeguards', /expected an array of names from trust-region, .* \(got null\)/);
-    refused(m, () => m.setSafeguards('trust-region' as never), 'safeguards', /expected an array .* \(got "trust-region"\)/);
-    refused(m, () => m.setSafeguards(new Set(['restarts']) as never), 'safeguards', /expected an array/);
-    refused(m, () => m.setSafeguards(['trust-regoin' as never]), 'safeguards', /"trust-regoin" is not one of/);
+    refused(
+      m,
+      () => m.setSafeguards(null as never),
+      'safeguards',
+      /expected an array of names from trust-region, .* \(got null\)/,
+    );
+    refused(
+      m,
+      () => m.setSafeguards('trust-region' as never),
+      'safeguards',
+      /expected an array .* \(got "trust-region"\)/,
+    );
+    refused(
+      m,
+      () => m.setSafeguards(new Set(['restarts']) as never),
+      'safeguards',
+      /expected an array/,
+    );
+    refused(
+      m,
+      () => m.setSafeguards(['trust-regoin' as never]),
+      'safeguards',
+      /"trust-regoin" is not one of/,
+    );
     refused(m, () => m.setSafeguard('nope' as never, true), 'safeguard', /"nope" is not one of/);
-    refused(m, () => m.setSafeguard('restarts', 'no' as never), 'on', /expected true or false \(got "no"\)/);
+    refused(
+      m,
+      () => m.setSafeguard('restarts', 'no' as never),
+      'on',
+      /expected true or false \(got "no"\)/,
+    );
     m.setSafeguards(['restarts', 'trust-region']);
     expect(m.state().safeguards).toEqual(['trust-region', 'restarts']);
   });
 
   it('numbers with a range: strings, NaN, ±∞, subnormals and absurd values are refused by name', () => {
     const m = model();
-    refused(m, () => m.setLambda('0.1' as never), 'lambda', /expected a finite number \(got "0.1"\)/);
+    refused(
+      m,
+      () => m.setLambda('0.1' as never),
+      'lambda',
+      /expected a finite number \(got "0.1"\)/,
+    );
     refused(m, () => m.setLambda(NaN), 'lambda', /got NaN/);
     refused(m, () => m.setLambda(Infinity), 'lambda', /got Infinity/);
-    refused(m, () => m.setLambda(1e-320), 'lambda', /expected 0 or a normal double, of magnitude at least 2\^-1022 = 2.2250738585072014e-308 \(got 1e-320, a subnormal\)/);
+    refused(
+      m,
+      () => m.setLambda(1e-320),
+      'lambda',
+      /expected 0 or a normal double, of magnitude at least 2\^-1022 = 2.2250738585072014e-308 \(got 1e-320, a subnormal\)/,
+    );
     refused(m, () => m.setLambda(1e300), 'lambda', /expected a number from 0 to/);
     refused(m, () => m.setLambda(-1e-320), 'lambda', /from 0 to/);
     refused(m, () => m.setMaxStep(1e-320), 'maxStep', /from/);
@@ -61,12 +111,19 @@ describe('regression: settings given to the model (issue 10, item 11)', () => {
 
   it('names: method, mode, compare, preset keys', () => {
     const m = model();
-    refused(m, () => m.setMethod('newton' as never), 'method', /one of dls, pinv, sdls, transpose, ccd \(got "newton"\)/);
+    refused(
+      m,
+      () => m.setMethod('newton' as never),
+      'method',
+      /one of dls, pinv, sdls, transpose, ccd \(got "newton"\)/,
+    );
     refused(m, () => m.setMode(null as never), 'mode', /one of live, step, pause \(got null\)/);
     refused(m, () => m.setCompare(true as never), 'compare', /one of off, auto/);
     expect(checkPresetKey('snake-20')).toBe('snake-20');
     expect(checkPresetKey('custom')).toBe('custom');
-    expect(() => checkPresetKey('snake-500')).toThrow(/^preset: expected one of planar2, .*snake-N with N from 2 to 100, or 'custom' \(got "snake-500"\)$/);
+    expect(() => checkPresetKey('snake-500')).toThrow(
+      /^preset: expected one of planar2, .*snake-N with N from 2 to 100, or 'custom' \(got "snake-500"\)$/,
+    );
     expect(() => checkPresetKey(null)).toThrow(/^preset: .*\(got null\)$/);
     expect(() => checkBoolean(1, 'on')).toThrow(/^on: expected true or false \(got 1\)$/);
   });
@@ -91,9 +148,24 @@ describe('regression: settings given to the model (issue 10, item 11)', () => {
     refused(m, () => m.subscribe(5 as never), 'listener', /expected a function \(got 5\)/);
     refused(m, () => m.subscribeIterations(null as never), 'listener', /expected a function/);
     m.setLambda(0.1);
-    refused(m, () => m.setChain(null as never, 'planar2'), 'chain', /expected a Chain from createChain \(got null\)/);
-    refused(m, () => m.setChain(presets.planar3().spec as never, 'planar3'), 'chain', /expected a Chain/);
-    refused(m, () => m.setChain(createChain(presets.planar3().spec), 7 as never), 'chainKey', /got 7/);
+    refused(
+      m,
+      () => m.setChain(null as never, 'planar2'),
+      'chain',
+      /expected a Chain from createChain \(got null\)/,
+    );
+    refused(
+      m,
+      () => m.setChain(presets.planar3().spec as never, 'planar3'),
+      'chain',
+      /expected a Chain/,
+    );
+    refused(
+      m,
+      () => m.setChain(createChain(presets.planar3().spec), 7 as never),
+      'chainKey',
+      /got 7/,
+    );
     expect(m.chain.n).toBe(2);
     expect(() => new IKModel({ chain: {} as never, chainKey: 'x' })).toThrow(/^chain: /);
   });

@@ -12,14 +12,24 @@ import { IKModel } from '../../src/model/ikModel.ts';
 import { MIN_NORMAL, SettingError, checkVector } from '../../src/model/options.ts';
 import { createChain, presets } from '../../src/solver/index.ts';
 
-const planar = () => new IKModel({ chain: createChain(presets.planar2().spec), chainKey: 'planar2', goal: [0.5, 0.5, 0] });
-const spatial = () => new IKModel({ chain: createChain(presets.arm7().spec), chainKey: 'arm7', goal: [0.3, 0.2, 0.6] });
+const planar = () =>
+  new IKModel({
+    chain: createChain(presets.planar2().spec),
+    chainKey: 'planar2',
+    goal: [0.5, 0.5, 0],
+  });
+const spatial = () =>
+  new IKModel({ chain: createChain(presets.arm7().spec), chainKey: 'arm7', goal: [0.3, 0.2, 0.6] });
 
 /** `f` throws a SettingError for `field` whose message matches `says`, and the model's state is untouched. */
 function refused(m: IKModel, f: () => void, field: string, says: RegExp): void {
   const before = m.state();
   let err: unknown = null;
-  try { f(); } catch (e) { err = e; }
+  try {
+    f();
+  } catch (e) {
+    err = e;
+  }
   expect(err, `throws for ${field}`).toBeInstanceOf(SettingError);
   expect(err).toBeInstanceOf(RangeError);
   expect((err as SettingError).field).toBe(field);
@@ -31,14 +41,29 @@ function refused(m: IKModel, f: () => void, field: string, says: RegExp): void {
 describe('regression: vectors given to the model (issue 10, item 11)', () => {
   it('a goal is an Array or a typed array: null, strings, numbers and array-likes are refused by name', () => {
     const m = planar();
-    refused(m, () => m.setGoal(null as never), 'goal', /expected 2 or 3 numbers in an array or a typed array, each finite \(got null\)/);
+    refused(
+      m,
+      () => m.setGoal(null as never),
+      'goal',
+      /expected 2 or 3 numbers in an array or a typed array, each finite \(got null\)/,
+    );
     refused(m, () => m.setGoal(undefined as never), 'goal', /got undefined/);
     refused(m, () => m.setGoal('123' as never), 'goal', /got the string "123"/);
     refused(m, () => m.setGoal('12' as never), 'goal', /got the string "12"/);
     refused(m, () => m.setGoal(7 as never), 'goal', /got 7/);
     // was accepted: an object with a length moved the goal to (1, 2, 0)
-    refused(m, () => m.setGoal({ 0: 1, 1: 2, 2: 3, length: 3 } as never), 'goal', /in an array or a typed array/);
-    refused(m, () => m.setGoal(new DataView(new ArrayBuffer(24)) as never), 'goal', /in an array or a typed array/);
+    refused(
+      m,
+      () => m.setGoal({ 0: 1, 1: 2, 2: 3, length: 3 } as never),
+      'goal',
+      /in an array or a typed array/,
+    );
+    refused(
+      m,
+      () => m.setGoal(new DataView(new ArrayBuffer(24)) as never),
+      'goal',
+      /in an array or a typed array/,
+    );
   });
 
   it('lengths: 2 or 3 for a planar chain, 3 for a spatial one, with the count given', () => {
@@ -60,7 +85,12 @@ describe('regression: vectors given to the model (issue 10, item 11)', () => {
     // eslint-disable-next-line no-sparse-arrays
     refused(m, () => m.setGoal([0.5, , 0] as never), 'goal[1]', /got undefined/);
     refused(m, () => m.setGoal(new BigInt64Array(2) as never), 'goal[0]', /finite number/);
-    refused(m, () => m.setGoal([1e-320, 0.5, 0]), 'goal[0]', /0 or a normal double.*\(got 1e-320, a subnormal\)/);
+    refused(
+      m,
+      () => m.setGoal([1e-320, 0.5, 0]),
+      'goal[0]',
+      /0 or a normal double.*\(got 1e-320, a subnormal\)/,
+    );
     refused(m, () => m.setGoal([0.5, -5e-324]), 'goal[1]', /subnormal/);
     refused(m, () => m.setTheta([0, 1e-310]), 'theta[1]', /subnormal/);
     refused(m, () => m.setTheta('00' as never), 'theta', /the string "00"/);

@@ -16,14 +16,28 @@
 import { describe, expect, it } from 'vitest';
 import { IKModel } from '../../src/model/ikModel.ts';
 import { SettingError } from '../../src/model/options.ts';
-import { ChainSpecError, createChain, defaultTolerance, forwardKinematics, parseChainJSON, presets, type ChainSpec, type Vec3 } from '../../src/solver/index.ts';
+import {
+  ChainSpecError,
+  createChain,
+  defaultTolerance,
+  forwardKinematics,
+  parseChainJSON,
+  presets,
+  type ChainSpec,
+  type Vec3,
+} from '../../src/solver/index.ts';
 import { parseCustomChain } from '../../src/pages/playground/customChain.ts';
 
 const z: [number, number, number] = [0, 0, 1];
 const slide = (limits: [number, number] | null): ChainSpec => ({
   joints: [
     { axis: z },
-    { type: 'prismatic', axis: [1, 0, 0], origin: { xyz: [1, 0, 0] }, ...(limits ? { limits } : {}) },
+    {
+      type: 'prismatic',
+      axis: [1, 0, 0],
+      origin: { xyz: [1, 0, 0] },
+      ...(limits ? { limits } : {}),
+    },
     { axis: z, origin: { xyz: [0.5, 0, 0] } },
   ],
   tool: { xyz: [0.5, 0, 0] },
@@ -34,7 +48,13 @@ describe('regression: the page model at large and small scales (issue 9, item 6)
     const chain = createChain(slide([-1e6, 1e6]));
     const home = [0.3, 0, 0.2];
     const E = forwardKinematics(chain, home).position;
-    const m = new IKModel({ chain, chainKey: 'custom', theta: home, goal: [E[0] + 0.3, E[1] + 0.4, E[2]], method: 'dls' });
+    const m = new IKModel({
+      chain,
+      chainKey: 'custom',
+      theta: home,
+      goal: [E[0] + 0.3, E[1] + 0.4, E[2]],
+      method: 'dls',
+    });
     expect(m.state().lambda).toBe(0.1);
     expect(m.state().maxStep).toBe(2);
     expect(m.state().tolerance).toBe(1e-7);
@@ -51,7 +71,8 @@ describe('regression: the page model at large and small scales (issue 9, item 6)
     // bound would be 10³ × 9000, the solver's 10⁷ × 0.002 = 2·10⁴
     const chain = createChain({
       joints: [
-        { type: 'prismatic', axis: [1, 0, 0], limits: [-9000, 9000] }, { type: 'prismatic', axis: [0, 1, 0] },
+        { type: 'prismatic', axis: [1, 0, 0], limits: [-9000, 9000] },
+        { type: 'prismatic', axis: [0, 1, 0] },
         { axis: z, origin: { xyz: [0.001, 0, 0] } },
       ],
       tool: { xyz: [0.001, 0, 0] },
@@ -62,40 +83,77 @@ describe('regression: the page model at large and small scales (issue 9, item 6)
     expect(() => m.setGoal([5, 1.9e4, 0])).not.toThrow();
     const after = m.state();
     expect(() => m.setGoal([5, 2.1e4, 0])).toThrow(SettingError);
-    expect(() => m.setGoal([5, 2.1e4, 0])).toThrow(/^goal\[1\]: expected a coordinate within ±20000 \(got 21000\)$/);
+    expect(() => m.setGoal([5, 2.1e4, 0])).toThrow(
+      /^goal\[1\]: expected a coordinate within ±20000 \(got 21000\)$/,
+    );
     expect(m.state()).toBe(after);
     expect(after).not.toBe(before);
   });
 
   it('the page loads a gantry without a tool (scale 1), and still refuses a chain whose end effector cannot move', () => {
-    const gantry = parseCustomChain(JSON.stringify({ joints: [{ type: 'prismatic', axis: [1, 0, 0] }, { type: 'prismatic', axis: [0, 1, 0] }, { type: 'prismatic', axis: [0, 0, 1] }] }));
+    const gantry = parseCustomChain(
+      JSON.stringify({
+        joints: [
+          { type: 'prismatic', axis: [1, 0, 0] },
+          { type: 'prismatic', axis: [0, 1, 0] },
+          { type: 'prismatic', axis: [0, 0, 1] },
+        ],
+      }),
+    );
     expect(gantry.scale).toBe(1);
-    const m = new IKModel({ chain: gantry, chainKey: 'custom', goal: [0.2, -0.3, 0.4], method: 'pinv' });
+    const m = new IKModel({
+      chain: gantry,
+      chainKey: 'custom',
+      goal: [0.2, -0.3, 0.4],
+      method: 'pinv',
+    });
     for (let i = 0; i < 20 && m.wantsStep(); i++) m.step(1);
     expect(m.state().status).toBe('converged');
-    expect(() => parseCustomChain(JSON.stringify({ joints: [{ axis: [0, 0, 1] }, { axis: [0, 1, 0] }] }))).toThrow(/^joints give the chain some length/);
+    expect(() =>
+      parseCustomChain(JSON.stringify({ joints: [{ axis: [0, 0, 1] }, { axis: [0, 1, 0] }] })),
+    ).toThrow(/^joints give the chain some length/);
   });
 
   it('a refused chain leaves the model’s chain as it was; so does a refused goal', () => {
     const p = presets.planar2();
-    const m = new IKModel({ chain: createChain(p.spec), chainKey: 'planar2', theta: p.home, goal: [1, 1, 0] });
+    const m = new IKModel({
+      chain: createChain(p.spec),
+      chainKey: 'planar2',
+      theta: p.home,
+      goal: [1, 1, 0],
+    });
     const before = m.state();
-    expect(() => m.setChain(parseChainJSON(JSON.stringify({ joints: [{ axis: z }], tool: { xyz: [1e200, 0, 0] } })), 'custom')).toThrow(ChainSpecError);
+    expect(() =>
+      m.setChain(
+        parseChainJSON(JSON.stringify({ joints: [{ axis: z }], tool: { xyz: [1e200, 0, 0] } })),
+        'custom',
+      ),
+    ).toThrow(ChainSpecError);
     expect(m.state()).toBe(before);
     // the page's own bound (10³ × the reach 1.7) is inside the solver's (10¹⁵⁰)
-    expect(() => m.setGoal([1e155, 0, 0])).toThrow(/^goal\[0\]: expected a coordinate within ±1700/);
+    expect(() => m.setGoal([1e155, 0, 0])).toThrow(
+      /^goal\[0\]: expected a coordinate within ±1700/,
+    );
     expect(m.state()).toBe(before);
   });
 
   it('the model loads the corners of the range with its defaults (λ, maxStep and tolerance all accepted)', () => {
     // arm7 scaled to s = 10⁻⁶ (at the origin, and 9.9 out), and a chain of s = 9.9·10⁶
-    const a = presets.arm7().spec, f = 1e-6 / 1.096;
+    const a = presets.arm7().spec,
+      f = 1e-6 / 1.096;
     const small = (X: number): ChainSpec => ({
-      ...a, base: { xyz: [X, 0, 0] },
-      joints: a.joints.map((j) => ({ ...j, origin: { xyz: j.origin!.xyz!.map((v) => v * f) as Vec3 } })),
+      ...a,
+      base: { xyz: [X, 0, 0] },
+      joints: a.joints.map((j) => ({
+        ...j,
+        origin: { xyz: j.origin!.xyz!.map((v) => v * f) as Vec3 },
+      })),
       tool: { xyz: a.tool!.xyz!.map((v) => v * f) as Vec3 },
     });
-    const big: ChainSpec = { joints: [{ axis: z }, { axis: [0, 1, 0], origin: { xyz: [0, 0, 4.95e6] } }], tool: { xyz: [4.95e6, 0, 0] } };
+    const big: ChainSpec = {
+      joints: [{ axis: z }, { axis: [0, 1, 0], origin: { xyz: [0, 0, 4.95e6] } }],
+      tool: { xyz: [4.95e6, 0, 0] },
+    };
     for (const spec of [small(0), small(9.9), big]) {
       const chain = createChain(spec);
       const m = new IKModel({ chain, chainKey: 'custom' });

@@ -1,13 +1,28 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { DEFAULT_STATE, MIN_NORMAL, parseState, serializeState, type PlaygroundState } from '../../src/model/urlState.ts';
+import {
+  DEFAULT_STATE,
+  MIN_NORMAL,
+  parseState,
+  serializeState,
+  type PlaygroundState,
+} from '../../src/model/urlState.ts';
 
 describe('URL state', () => {
   it('round-trips a full state exactly (θ and goal as shortest round-trip decimals)', () => {
     const s: PlaygroundState = {
-      preset: 'arm7', theta: [0.1, -2.5, 1 / 3, 0, 1e-17, Math.PI, -0], goal: [0.3, 0.2, 0.6], method: 'pinv',
-      lambda: 0.05, mode: 'step', projector: true, compare: 'auto', chain: '{"joints":[{"axis":[0,0,1]}]}',
-      orient: [0, 0, 0.6, 0.8], maxStep: 0.25, safeguards: ['trust-region', 'variable-damping'],
+      preset: 'arm7',
+      theta: [0.1, -2.5, 1 / 3, 0, 1e-17, Math.PI, -0],
+      goal: [0.3, 0.2, 0.6],
+      method: 'pinv',
+      lambda: 0.05,
+      mode: 'step',
+      projector: true,
+      compare: 'auto',
+      chain: '{"joints":[{"axis":[0,0,1]}]}',
+      orient: [0, 0, 0.6, 0.8],
+      maxStep: 0.25,
+      safeguards: ['trust-region', 'variable-damping'],
     };
     const back = parseState(`?${serializeState(s)}`);
     expect(back.notices).toEqual([]);
@@ -21,12 +36,19 @@ describe('URL state', () => {
     const normal = (x: number) => x === 0 || Math.abs(x) >= MIN_NORMAL;
     const t = fc.double({ min: -1e3, max: 1e3, noNaN: true }).filter(normal);
     const v = fc.double({ min: -1e4, max: 1e4, noNaN: true }).filter(normal);
-    fc.assert(fc.property(fc.array(t, { minLength: 1, maxLength: 30 }), fc.tuple(v, v, v), (theta, goal) => {
-      const s = { ...DEFAULT_STATE, theta, goal };
-      const back = parseState(`?${serializeState(s)}`).state;
-      expect(back.theta).toEqual(theta);
-      expect(back.goal).toEqual(goal);
-    }), { seed, numRuns: 200 });
+    fc.assert(
+      fc.property(
+        fc.array(t, { minLength: 1, maxLength: 30 }),
+        fc.tuple(v, v, v),
+        (theta, goal) => {
+          const s = { ...DEFAULT_STATE, theta, goal };
+          const back = parseState(`?${serializeState(s)}`).state;
+          expect(back.theta).toEqual(theta);
+          expect(back.goal).toEqual(goal);
+        },
+      ),
+      { seed, numRuns: 200 },
+    );
   });
 
   const hostile: [string, string][] = [
@@ -79,12 +101,17 @@ describe('URL state', () => {
     expect(parseState('?compare').state.compare).toBe('auto');
     expect(parseState('?compare=0').state.compare).toBe('off');
     expect(parseState('?compare=sdls').state.compare).toBe('sdls');
-    expect(parseState('?safeguards=variable-damping,trust-region').state.safeguards).toEqual(['trust-region', 'variable-damping']);
+    expect(parseState('?safeguards=variable-damping,trust-region').state.safeguards).toEqual([
+      'trust-region',
+      'variable-damping',
+    ]);
     expect(parseState('?safeguards=').state.safeguards).toEqual([]);
   });
 
   it('a very long parameter is refused whole, and notices quote values only as short printable text', () => {
-    const { notices } = parseState(`?theta=${'1,'.repeat(5000)}1&preset=${encodeURIComponent('\u0000<b>' + 'x'.repeat(100))}`);
+    const { notices } = parseState(
+      `?theta=${'1,'.repeat(5000)}1&preset=${encodeURIComponent('\u0000<b>' + 'x'.repeat(100))}`,
+    );
     expect(notices).toHaveLength(2);
     for (const n of notices) expect(n.length).toBeLessThan(200);
     expect(notices.join('')).not.toContain('\u0000');

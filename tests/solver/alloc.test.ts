@@ -39,26 +39,58 @@ const MATRIX: [string, string, object][] = [
   ['puma6 pose', 'dls (defaults)', {}],
   ['puma6 pose', 'dls, the lecture’s iteration', lecture],
   // the null-space task (dΘ = J⁺dX + (I − J⁺J) z) and the weighted angular rows
-  ['arm7', 'dls (defaults), nullSpace home', { nullSpace: 'home', nullSpaceTarget: [0, 0.6, 0, 1.2, 0, 0.8, 0] }],
-  ['arm7', 'pinv, the lecture’s iteration, nullSpace limits', { ...lecture, method: 'pinv', nullSpace: 'limits' }],
-  ['arm7 pose', 'dls (defaults), nullSpace limits, orientationWeight 0.3', { nullSpace: 'limits', orientationWeight: 0.3 }],
+  [
+    'arm7',
+    'dls (defaults), nullSpace home',
+    { nullSpace: 'home', nullSpaceTarget: [0, 0.6, 0, 1.2, 0, 0.8, 0] },
+  ],
+  [
+    'arm7',
+    'pinv, the lecture’s iteration, nullSpace limits',
+    { ...lecture, method: 'pinv', nullSpace: 'limits' },
+  ],
+  [
+    'arm7 pose',
+    'dls (defaults), nullSpace limits, orientationWeight 0.3',
+    { nullSpace: 'limits', orientationWeight: 0.3 },
+  ],
   // cyclic coordinate descent, one sweep per step (ccd.ts)
   ['arm7', 'ccd, the lecture’s iteration', { ...lecture, method: 'ccd' }],
 ];
 const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness'];
 
-interface Pass { gc: number; sites: Record<string, number> }
+interface Pass {
+  gc: number;
+  sites: Record<string, number>;
+}
 
 describe('allocation: IKSolver.setGoal() and step() after warm-up', () => {
-  it.each(MATRIX)('%s, %s: no byte allocated in src/solver over 2·10⁵ steps on a moving goal (seed 7)', (preset, name, options) => {
-    const r = spawnSync(process.execPath, [...FLAGS, '--import', 'tsx', join(ROOT, 'tests/helpers/allocProbe.ts'), JSON.stringify(options), ...preset.split(' ')], { cwd: ROOT, encoding: 'utf8', timeout: 150_000 });
-    expect(r.status, r.stderr).toBe(0);
-    const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: Pass[] };
-    const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
-    console.log(`${preset}, ${name}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`);
-    expect(passes).toHaveLength(3);
-    // the sites, so that a failure names the function that allocates
-    expect(passes[2].sites).toEqual({});
-    expect(passes[2].gc).toBe(0);
-  }, 160_000);
+  it.each(MATRIX)(
+    '%s, %s: no byte allocated in src/solver over 2·10⁵ steps on a moving goal (seed 7)',
+    (preset, name, options) => {
+      const r = spawnSync(
+        process.execPath,
+        [
+          ...FLAGS,
+          '--import',
+          'tsx',
+          join(ROOT, 'tests/helpers/allocProbe.ts'),
+          JSON.stringify(options),
+          ...preset.split(' '),
+        ],
+        { cwd: ROOT, encoding: 'utf8', timeout: 150_000 },
+      );
+      expect(r.status, r.stderr).toBe(0);
+      const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: Pass[] };
+      const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
+      console.log(
+        `${preset}, ${name}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`,
+      );
+      expect(passes).toHaveLength(3);
+      // the sites, so that a failure names the function that allocates
+      expect(passes[2].sites).toEqual({});
+      expect(passes[2].gc).toBe(0);
+    },
+    160_000,
+  );
 });

@@ -12,12 +12,23 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import {
-  type Chain, type ChainSpec, computeFrames, createChain, forwardKinematics, fromPlanarLengths, presetByKey,
+  type Chain,
+  type ChainSpec,
+  computeFrames,
+  createChain,
+  forwardKinematics,
+  fromPlanarLengths,
+  presetByKey,
 } from '../../src/solver/index.ts';
 import { mulberry32, randomPose } from '../../src/solver/random.ts';
 import { JOINT_PRISMATIC } from '../../src/solver/chain.ts';
 import { goalLimit } from '../../src/solver/task.ts';
-import { CCD_DEGENERATE_RELATIVE, ccdSolve, ccdSweep, ccdWorkspaceSize } from '../../src/solver/ik/ccd.ts';
+import {
+  CCD_DEGENERATE_RELATIVE,
+  ccdSolve,
+  ccdSweep,
+  ccdWorkspaceSize,
+} from '../../src/solver/ik/ccd.ts';
 import { buildCCD } from '../../bench/peers/ccdThree.ts';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
@@ -43,7 +54,12 @@ function slider(): ChainSpec {
       { name: 'rail', type: 'prismatic', axis: [1, 0, 0], limits: [-0.5, 0.5] },
       { name: 'yaw', axis: [0, 0, 1], origin: { xyz: [0, 0, 0.2] } },
       { name: 'boom', type: 'prismatic', axis: [1, 0, 0], origin: { xyz: [0.3, 0, 0] } },
-      { name: 'pitch', axis: [0, 1, 0], origin: { xyz: [0.4, 0, 0], rpy: [0.3, 0, 0.2] }, limits: [-1, 1.5] },
+      {
+        name: 'pitch',
+        axis: [0, 1, 0],
+        origin: { xyz: [0.4, 0, 0], rpy: [0.3, 0, 0.2] },
+        limits: [-1, 1.5],
+      },
     ],
     tool: { xyz: [0.25, 0, 0.05] },
   };
@@ -59,12 +75,17 @@ function specOf(key: string): ChainSpec {
 function randomFeasible(chain: Chain, rand: () => number): number[] {
   const th = randomPose(new Array<number>(chain.n), rand, chain.lower, chain.upper) as number[];
   for (let j = 0; j < chain.n; j++) {
-    if (chain.types[j] === JOINT_PRISMATIC && !Number.isFinite(chain.lower[j])) th[j] = (rand() - 0.5);
+    if (chain.types[j] === JOINT_PRISMATIC && !Number.isFinite(chain.lower[j]))
+      th[j] = rand() - 0.5;
   }
   return th;
 }
 
-function endPoint(chain: Chain, theta: ArrayLike<number>, frames = new Float64Array(ccdWorkspaceSize(chain.n))): [number, number, number] {
+function endPoint(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  frames = new Float64Array(ccdWorkspaceSize(chain.n)),
+): [number, number, number] {
   computeFrames(chain, theta, frames);
   const o = 16 * chain.n;
   return [frames[o + 12], frames[o + 13], frames[o + 14]];
@@ -76,7 +97,11 @@ function distance(chain: Chain, theta: ArrayLike<number>, g: ArrayLike<number>):
 }
 
 /** Cases of (start, goal): random feasible starts, reachable goals. */
-function cases(chain: Chain, seed: number, count: number): { start: number[]; goal: [number, number, number] }[] {
+function cases(
+  chain: Chain,
+  seed: number,
+  count: number,
+): { start: number[]; goal: [number, number, number] }[] {
   const rand = mulberry32(seed);
   return Array.from({ length: count }, () => {
     const start = randomFeasible(chain, rand);
@@ -118,7 +143,9 @@ describe('ccdSweep: ‖G − E‖ never increases', () => {
         }
         expect(feasible(chain, theta)).toBe(true);
       }
-      console.log(`${key}: largest rise of ‖G − E‖ over a sweep: ${worstRise.toExponential(2)} (slack ${slack.toExponential(2)})`);
+      console.log(
+        `${key}: largest rise of ‖G − E‖ over a sweep: ${worstRise.toExponential(2)} (slack ${slack.toExponential(2)})`,
+      );
     },
   );
 
@@ -163,18 +190,26 @@ describe('ccdSweep: each visit is the exact minimizer over its joint alone', () 
   it('a limited hinge goes to the end nearer the optimum around the circle, not to the plain clamp of θ + Δ', () => {
     // one hinge about z, limits [−1, 1], θ = 0.9, the goal at angle 3.9 (≡ −2.383): θ + Δ = 3.9,
     // whose clamp 1 is 2.9 rad from it; −1 is 2π − 4.9 = 1.38 rad from it, and nearer the goal
-    const chain = createChain({ joints: [{ axis: [0, 0, 1], limits: [-1, 1] }], tool: { xyz: [1, 0, 0] } });
+    const chain = createChain({
+      joints: [{ axis: [0, 0, 1], limits: [-1, 1] }],
+      tool: { xyz: [1, 0, 0] },
+    });
     const goal = [Math.cos(3.9), Math.sin(3.9), 0];
     const out = ccdSweep(chain, [0.9], goal, new Float64Array(1));
     expect(out[0]).toBe(-1);
     expect(distance(chain, [-1], goal)).toBeLessThan(distance(chain, [1], goal));
     // a full-turn range [−π, π]: θ + Δ past π is wrapped back into it, at the goal
-    const turntable = createChain({ joints: [{ axis: [0, 0, 1], limits: [-Math.PI, Math.PI] }], tool: { xyz: [1, 0, 0] } });
+    const turntable = createChain({
+      joints: [{ axis: [0, 0, 1], limits: [-Math.PI, Math.PI] }],
+      tool: { xyz: [1, 0, 0] },
+    });
     const t = ccdSweep(turntable, [3], [Math.cos(3.5), Math.sin(3.5), 0], new Float64Array(1));
     expect(t[0]).toBeCloseTo(3.5 - TWO_PI, 14);
     // no limits: θ + Δ as is, continuous (not wrapped)
     const free = createChain({ joints: [{ axis: [0, 0, 1] }], tool: { xyz: [1, 0, 0] } });
-    expect(ccdSweep(free, [3], [Math.cos(3.5), Math.sin(3.5), 0], new Float64Array(1))[0]).toBeCloseTo(3.5, 14);
+    expect(
+      ccdSweep(free, [3], [Math.cos(3.5), Math.sin(3.5), 0], new Float64Array(1))[0],
+    ).toBeCloseTo(3.5, 14);
   });
 
   it('a planar chain with the goal off its plane goes to the goal’s projection', () => {
@@ -193,7 +228,9 @@ describe('ccdSweep: each visit is the exact minimizer over its joint alone', () 
 // ---------------------------------------------------------------------------------------------
 
 describe('ccdSolve: convergence to 10⁻⁶ on reachable goals from the preset’s home pose', () => {
-  const SEED = 12345, GOALS = 200, MAX_SWEEPS = 2000;
+  const SEED = 12345,
+    GOALS = 200,
+    MAX_SWEEPS = 2000;
   // measured with this seed (see the log): planar2 195/200, planar3 200, arm7 200, lamp 141 (of
   // which 33 stuck at a fixed point);
   // the floors sit just under them (the figures are deterministic)
@@ -201,10 +238,12 @@ describe('ccdSolve: convergence to 10⁻⁶ on reachable goals from the preset�
   it.each(Object.keys(FLOOR))(
     `%s: converged fraction of ${GOALS} goals within ${MAX_SWEEPS} sweeps (mulberry32 seed ${SEED}); every miss explained`,
     (key) => {
-      const preset = presetByKey(key), chain = createChain(preset.spec);
+      const preset = presetByKey(key),
+        chain = createChain(preset.spec);
       const rand = mulberry32(SEED);
       const sweeps: number[] = [];
-      const misses: { goalTheta: number[]; theta: Float64Array; error: number; stuck: boolean }[] = [];
+      const misses: { goalTheta: number[]; theta: Float64Array; error: number; stuck: boolean }[] =
+        [];
       for (let i = 0; i < GOALS; i++) {
         const goalTheta = randomFeasible(chain, rand);
         const goal = forwardKinematics(chain, goalTheta).position;
@@ -214,10 +253,13 @@ describe('ccdSolve: convergence to 10⁻⁶ on reachable goals from the preset�
         else misses.push({ goalTheta, theta: r.theta, error: r.error, stuck: r.stuck });
       }
       sweeps.sort((a, b) => a - b);
-      const q = (f: number): number => sweeps[Math.min(sweeps.length - 1, Math.floor(f * sweeps.length))];
-      console.log(`${key}: ${sweeps.length}/${GOALS} converged to 1e-6 within ${MAX_SWEEPS} sweeps; sweeps median ${q(0.5)}, ` +
-        `90th percentile ${q(0.9)}, max ${sweeps[sweeps.length - 1]}; misses: ${misses.length} ` +
-        `(stuck at a fixed point: ${misses.filter((m) => m.stuck).length}; errors ${misses.map((m) => m.error.toExponential(1)).join(' ')})`);
+      const q = (f: number): number =>
+        sweeps[Math.min(sweeps.length - 1, Math.floor(f * sweeps.length))];
+      console.log(
+        `${key}: ${sweeps.length}/${GOALS} converged to 1e-6 within ${MAX_SWEEPS} sweeps; sweeps median ${q(0.5)}, ` +
+          `90th percentile ${q(0.9)}, max ${sweeps[sweeps.length - 1]}; misses: ${misses.length} ` +
+          `(stuck at a fixed point: ${misses.filter((m) => m.stuck).length}; errors ${misses.map((m) => m.error.toExponential(1)).join(' ')})`,
+      );
       expect(sweeps.length / GOALS).toBeGreaterThanOrEqual(FLOOR[key]);
       for (const m of misses) {
         if (key === 'planar2') {
@@ -233,7 +275,11 @@ describe('ccdSolve: convergence to 10⁻⁶ on reachable goals from the preset�
           expect(key).toBe('lamp');
           let atLimit = false;
           for (let j = 0; j < chain.n; j++) {
-            if (Math.abs(m.theta[j] - chain.lower[j]) < 1e-6 || Math.abs(m.theta[j] - chain.upper[j]) < 1e-6) atLimit = true;
+            if (
+              Math.abs(m.theta[j] - chain.lower[j]) < 1e-6 ||
+              Math.abs(m.theta[j] - chain.upper[j]) < 1e-6
+            )
+              atLimit = true;
           }
           expect(atLimit).toBe(true);
         }
@@ -264,25 +310,44 @@ describe('ccdSolve: convergence to 10⁻⁶ on reachable goals from the preset�
  * angle α, and turns a joint that cannot move E (the axis through E, ℓ·n = 0: w = cos(θ/2)·
  * cos(α/2) ≠ cos(θ/2)), or whose origin is E (e = 0: α = π/2, n = 0).
  */
-function threeRuleSweep(chain: Chain, theta: ArrayLike<number>, g: ArrayLike<number>): Float64Array {
-  const n = chain.n, th = Float64Array.from(theta), f = new Float64Array(ccdWorkspaceSize(n)), a = chain.axes;
+function threeRuleSweep(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  g: ArrayLike<number>,
+): Float64Array {
+  const n = chain.n,
+    th = Float64Array.from(theta),
+    f = new Float64Array(ccdWorkspaceSize(n)),
+    a = chain.axes;
   for (let j = n - 1; j >= 0; j--) {
     computeFrames(chain, th, f);
-    const o = 16 * j, eo = 16 * n;
-    const u = [0, 1, 2].map((r) => f[o + r] * a[3 * j] + f[o + 4 + r] * a[3 * j + 1] + f[o + 8 + r] * a[3 * j + 2]);
+    const o = 16 * j,
+      eo = 16 * n;
+    const u = [0, 1, 2].map(
+      (r) => f[o + r] * a[3 * j] + f[o + 4 + r] * a[3 * j + 1] + f[o + 8 + r] * a[3 * j + 2],
+    );
     const e = [0, 1, 2].map((r) => f[eo + 12 + r] - f[o + 12 + r]);
     const t = [0, 1, 2].map((r) => g[r] - f[o + 12 + r]);
-    const ne = Math.hypot(e[0], e[1], e[2]) || 1, nt = Math.hypot(t[0], t[1], t[2]) || 1;
-    for (let r = 0; r < 3; r++) { e[r] /= ne; t[r] /= nt; }
+    const ne = Math.hypot(e[0], e[1], e[2]) || 1,
+      nt = Math.hypot(t[0], t[1], t[2]) || 1;
+    for (let r = 0; r < 3; r++) {
+      e[r] /= ne;
+      t[r] /= nt;
+    }
     const alpha = Math.acos(Math.min(1, Math.max(-1, e[0] * t[0] + e[1] * t[1] + e[2] * t[2])));
     if (alpha < 1e-5) continue;
     const nv = [e[1] * t[2] - e[2] * t[1], e[2] * t[0] - e[0] * t[2], e[0] * t[1] - e[1] * t[0]];
-    const ln = (u[0] * nv[0] + u[1] * nv[1] + u[2] * nv[2]) / (Math.hypot(nv[0], nv[1], nv[2]) || 1);
+    const ln =
+      (u[0] * nv[0] + u[1] * nv[1] + u[2] * nv[2]) / (Math.hypot(nv[0], nv[1], nv[2]) || 1);
     const h = th[j] / 2;
-    const w = Math.min(1, Math.cos(h) * Math.cos(alpha / 2) - Math.sin(h) * Math.sin(alpha / 2) * ln);
+    const w = Math.min(
+      1,
+      Math.cos(h) * Math.cos(alpha / 2) - Math.sin(h) * Math.sin(alpha / 2) * ln,
+    );
     const along = Math.cos(h) * Math.sin(alpha / 2) * ln + Math.cos(alpha / 2) * Math.sin(h);
     let phi = 2 * Math.atan2((along < 0 ? -1 : 1) * Math.sqrt(1 - w * w), w);
-    const lo = chain.lower[j], hi = chain.upper[j];
+    const lo = chain.lower[j],
+      hi = chain.upper[j];
     if (hi - lo < TWO_PI) {
       const c = 0.5 * (lo + hi);
       phi = Math.min(hi, Math.max(lo, c + wrap(phi - c)));
@@ -293,7 +358,8 @@ function threeRuleSweep(chain: Chain, theta: ArrayLike<number>, g: ArrayLike<num
 }
 
 describe('ccdSweep against three.js CCDIKSolver (bench/peers/ccdThree.ts, one iteration)', () => {
-  const SEED = 99, CASES = 200;
+  const SEED = 99,
+    CASES = 200;
   /** Angles compared modulo 2π: three's bones hold quaternions, and the adapter reads them back in (−π, π] (or into the limits). */
   const angleGap = (x: ArrayLike<number>, y: ArrayLike<number>): number => {
     let worst = 0;
@@ -304,10 +370,12 @@ describe('ccdSweep against three.js CCDIKSolver (bench/peers/ccdThree.ts, one it
   it.each(['planar2', 'planar3', 'planar3-limits'])(
     `%s: the same θ after one sweep to 1e-9 on ${CASES} random starts and reachable goals (mulberry32 seed ${SEED})`,
     (key) => {
-      const spec = specOf(key), chain = createChain(spec);
+      const spec = specOf(key),
+        chain = createChain(spec);
       const model = buildCCD(spec, 1);
       expect(model.fixedBones).toBe(0);
-      let worst = 0, excluded = 0;
+      let worst = 0,
+        excluded = 0;
       for (const { start, goal } of cases(chain, SEED, CASES)) {
         const ours = ccdSweep(chain, start, goal, new Float64Array(chain.n));
         model.setTheta(start);
@@ -317,10 +385,15 @@ describe('ccdSweep against three.js CCDIKSolver (bench/peers/ccdThree.ts, one it
         // three skips a link whose turn would be under 1e-5 rad ("to prevent vibration"); ours
         // does not. Such a case (a turn under 1e-5 in our sweep) is not compared; none occur here.
         const tiny = Array.from(ours).some((t, j) => Math.abs(wrap(t - start[j])) < 1e-5);
-        if (tiny) { excluded++; continue; }
+        if (tiny) {
+          excluded++;
+          continue;
+        }
         worst = Math.max(worst, angleGap(ours, theirs));
       }
-      console.log(`${key}: largest |Δθ| between ccdSweep and CCDIKSolver after one sweep: ${worst.toExponential(2)} (${excluded} cases not compared)`);
+      console.log(
+        `${key}: largest |Δθ| between ccdSweep and CCDIKSolver after one sweep: ${worst.toExponential(2)} (${excluded} cases not compared)`,
+      );
       expect(excluded).toBeLessThanOrEqual(2);
       // acos of a dot product of unit vectors (three) against atan2 (ours): acos loses digits at
       // small angles, ~ε/α; the measured gap is ~1e-12
@@ -331,9 +404,14 @@ describe('ccdSweep against three.js CCDIKSolver (bench/peers/ccdThree.ts, one it
   it.each(['lamp', 'arm7', 'puma6'])(
     `%s (spatial): three differs from ccdSweep, and matches the model of its own rule to 1e-9 (${CASES} cases, seed ${SEED})`,
     (key) => {
-      const spec = specOf(key), chain = createChain(spec);
+      const spec = specOf(key),
+        chain = createChain(spec);
       const model = buildCCD(spec, 1);
-      let worstModel = 0, worstOurs = 0, oursError = 0, threeError = 0, threeRises = 0;
+      let worstModel = 0,
+        worstOurs = 0,
+        oursError = 0,
+        threeError = 0,
+        threeRises = 0;
       for (const { start, goal } of cases(chain, SEED, CASES)) {
         const ours = ccdSweep(chain, start, goal, new Float64Array(chain.n));
         model.setTheta(start);
@@ -342,13 +420,16 @@ describe('ccdSweep against three.js CCDIKSolver (bench/peers/ccdThree.ts, one it
         const theirs = model.getTheta();
         worstModel = Math.max(worstModel, angleGap(threeRuleSweep(chain, start, goal), theirs));
         worstOurs = Math.max(worstOurs, angleGap(ours, theirs));
-        const e0 = distance(chain, start, goal), e3 = distance(chain, theirs, goal);
+        const e0 = distance(chain, start, goal),
+          e3 = distance(chain, theirs, goal);
         oursError += distance(chain, ours, goal) / CASES;
         threeError += e3 / CASES;
         if (e3 > e0 + 1e-12) threeRises++;
       }
-      console.log(`${key}: |Δθ| three vs the model of its rule ≤ ${worstModel.toExponential(2)}; three vs ccdSweep up to ${worstOurs.toFixed(3)} rad; ` +
-        `mean ‖G − E‖ after one sweep: ccdSweep ${oursError.toFixed(4)}, three ${threeError.toFixed(4)}; three raised the error in ${threeRises}/${CASES} sweeps`);
+      console.log(
+        `${key}: |Δθ| three vs the model of its rule ≤ ${worstModel.toExponential(2)}; three vs ccdSweep up to ${worstOurs.toFixed(3)} rad; ` +
+          `mean ‖G − E‖ after one sweep: ccdSweep ${oursError.toFixed(4)}, three ${threeError.toFixed(4)}; three raised the error in ${threeRises}/${CASES} sweeps`,
+      );
       expect(worstModel).toBeLessThan(1e-9);
       expect(worstOurs).toBeGreaterThan(0.1);
     },
@@ -421,14 +502,28 @@ console.log(JSON.stringify({ passes }));
 
 describe('allocation: ccdSweep after warm-up', () => {
   const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness'];
-  it.each([['arm7', 'work'], ['arm7', 'scratch'], ['planar3', 'scratch'], ['lamp', 'work'], ['puma6', 'scratch']])(
+  it.each([
+    ['arm7', 'work'],
+    ['arm7', 'scratch'],
+    ['planar3', 'scratch'],
+    ['lamp', 'work'],
+    ['puma6', 'scratch'],
+  ])(
     '%s, %s: no byte allocated in src/solver over 2·10⁵ sweeps on a moving goal (seed 7)',
     (key, mode) => {
-      const r = spawnSync(process.execPath, [...FLAGS, '--import', 'tsx', '--input-type=module', '-e', PROBE, key, mode], { cwd: ROOT, encoding: 'utf8', timeout: 150_000 });
+      const r = spawnSync(
+        process.execPath,
+        [...FLAGS, '--import', 'tsx', '--input-type=module', '-e', PROBE, key, mode],
+        { cwd: ROOT, encoding: 'utf8', timeout: 150_000 },
+      );
       expect(r.status, r.stderr).toBe(0);
-      const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: { gc: number; sites: Record<string, number> }[] };
+      const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as {
+        passes: { gc: number; sites: Record<string, number> }[];
+      };
       const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
-      console.log(`${key}, ${mode}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`);
+      console.log(
+        `${key}, ${mode}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`,
+      );
       expect(passes).toHaveLength(3);
       expect(passes[2].sites).toEqual({});
       expect(passes[2].gc).toBe(0);
@@ -455,16 +550,25 @@ describe('ccdSweep and ccdSolve: arguments', () => {
     expect(() => ccdSweep(chain, home, [Infinity, 0, 0], out)).toThrow(/^goal\[0\] is Infinity/);
     expect(() => ccdSweep(chain, home, [1e200, 0, 0], out)).toThrow(/^goal\[0\]/);
     expect(() => ccdSweep(chain, home, [0, 0], out)).toThrow(/^goal must be a 3-vector/);
-    expect(() => ccdSweep(chain, home, null as unknown as number[], out)).toThrow(/^goal must be a 3-vector/);
+    expect(() => ccdSweep(chain, home, null as unknown as number[], out)).toThrow(
+      /^goal must be a 3-vector/,
+    );
     expect(() => ccdSweep(chain, home, goal, new Float64Array(6))).toThrow(/^out must be/);
-    expect(() => ccdSweep(chain, home, goal, [0, 0, 0, 0, 0, 0, 0] as unknown as Float64Array)).toThrow(/^out must be/);
-    expect(() => ccdSweep(chain, home, goal, out, new Float64Array(ccdWorkspaceSize(7) - 1))).toThrow(/^work must be/);
+    expect(() =>
+      ccdSweep(chain, home, goal, [0, 0, 0, 0, 0, 0, 0] as unknown as Float64Array),
+    ).toThrow(/^out must be/);
+    expect(() =>
+      ccdSweep(chain, home, goal, out, new Float64Array(ccdWorkspaceSize(7) - 1)),
+    ).toThrow(/^work must be/);
     expect(() => ccdSolve(chain, [1, 2, 3], goal)).toThrow(/^theta0 has 3 entries/);
     expect(() => ccdSolve(chain, home, [0, 0, -Infinity])).toThrow(/^goal\[2\]/);
     expect(() => ccdSolve(chain, home, goal, { tolerance: NaN })).toThrow(/^options\.tolerance/);
     expect(() => ccdSolve(chain, home, goal, { tolerance: -1 })).toThrow(/^options\.tolerance/);
     expect(() => ccdSolve(chain, home, goal, { maxSweeps: 1.5 })).toThrow(/^options\.maxSweeps/);
-    for (const f of [() => ccdSweep(chain, [0], goal, out), () => ccdSolve(chain, home, [NaN, 0, 0])]) {
+    for (const f of [
+      () => ccdSweep(chain, [0], goal, out),
+      () => ccdSolve(chain, home, [NaN, 0, 0]),
+    ]) {
       expect(f).toThrow(RangeError);
     }
   });
@@ -474,7 +578,13 @@ describe('ccdSweep and ccdSolve: arguments', () => {
       const given = Float64Array.from(start);
       const a = ccdSweep(chain, given, g, new Float64Array(7));
       expect(Array.from(given)).toEqual(start);
-      const b = ccdSweep(chain, start, g, new Float64Array(7), new Float64Array(ccdWorkspaceSize(7) + 5));
+      const b = ccdSweep(
+        chain,
+        start,
+        g,
+        new Float64Array(7),
+        new Float64Array(ccdWorkspaceSize(7) + 5),
+      );
       const c = Float64Array.from(start);
       expect(ccdSweep(chain, c, g, c)).toBe(c);
       expect(Array.from(b)).toEqual(Array.from(a));
@@ -486,12 +596,22 @@ describe('ccdSweep and ccdSolve: arguments', () => {
     const keys = ['planar2', 'planar3', 'arm7', 'lamp', 'puma6', 'slider', 'planar3-limits'];
     for (const key of keys) {
       const c = createChain(specOf(key));
-      const start = key === 'slider' || key === 'planar3-limits' ? new Array(c.n).fill(0.1) : presetByKey(key).home;
+      const start =
+        key === 'slider' || key === 'planar3-limits'
+          ? new Array(c.n).fill(0.1)
+          : presetByKey(key).home;
       const frames = new Float64Array(ccdWorkspaceSize(c.n));
       computeFrames(c, start, frames);
       const far = goalLimit(c);
-      const goals: number[][] = [[0, 0, 0], [0, 0, 5], [far, -far, far], [1e-300, 0, 0], endPoint(c, start)];
-      for (let j = 0; j < c.n; j++) goals.push([frames[16 * j + 12], frames[16 * j + 13], frames[16 * j + 14]]);
+      const goals: number[][] = [
+        [0, 0, 0],
+        [0, 0, 5],
+        [far, -far, far],
+        [1e-300, 0, 0],
+        endPoint(c, start),
+      ];
+      for (let j = 0; j < c.n; j++)
+        goals.push([frames[16 * j + 12], frames[16 * j + 13], frames[16 * j + 14]]);
       for (const g of goals) {
         const out = ccdSweep(c, start, g, new Float64Array(c.n));
         for (const t of out) expect(Number.isFinite(t)).toBe(true);

@@ -13,32 +13,68 @@ const pi = Math.PI;
 // ---------------------------------------------------------------------------------------------
 // Textbook homogeneous transforms, ml-matrix, 4×4 row-major
 // ---------------------------------------------------------------------------------------------
-const Rx = (t: number) => new Matrix([[1, 0, 0, 0], [0, Math.cos(t), -Math.sin(t), 0], [0, Math.sin(t), Math.cos(t), 0], [0, 0, 0, 1]]);
-const Ry = (t: number) => new Matrix([[Math.cos(t), 0, Math.sin(t), 0], [0, 1, 0, 0], [-Math.sin(t), 0, Math.cos(t), 0], [0, 0, 0, 1]]);
-const Rz = (t: number) => new Matrix([[Math.cos(t), -Math.sin(t), 0, 0], [Math.sin(t), Math.cos(t), 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
-const T = (x: number, y: number, z: number) => new Matrix([[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, z], [0, 0, 0, 1]]);
+const Rx = (t: number) =>
+  new Matrix([
+    [1, 0, 0, 0],
+    [0, Math.cos(t), -Math.sin(t), 0],
+    [0, Math.sin(t), Math.cos(t), 0],
+    [0, 0, 0, 1],
+  ]);
+const Ry = (t: number) =>
+  new Matrix([
+    [Math.cos(t), 0, Math.sin(t), 0],
+    [0, 1, 0, 0],
+    [-Math.sin(t), 0, Math.cos(t), 0],
+    [0, 0, 0, 1],
+  ]);
+const Rz = (t: number) =>
+  new Matrix([
+    [Math.cos(t), -Math.sin(t), 0, 0],
+    [Math.sin(t), Math.cos(t), 0, 0],
+    [0, 0, 1, 0],
+    [0, 0, 0, 1],
+  ]);
+const T = (x: number, y: number, z: number) =>
+  new Matrix([
+    [1, 0, 0, x],
+    [0, 1, 0, y],
+    [0, 0, 1, z],
+    [0, 0, 0, 1],
+  ]);
 const Tx = (a: number) => T(a, 0, 0);
 const Tz = (d: number) => T(0, 0, d);
 const prod = (...ms: Matrix[]) => ms.reduce((acc, m) => acc.mmul(m), Matrix.eye(4, 4));
 /** URDF pose: Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll). */
 const poseMatrix = (p: Pose = {}) => {
-  const [x, y, z] = p.xyz ?? [0, 0, 0], [r, pt, yw] = p.rpy ?? [0, 0, 0];
+  const [x, y, z] = p.xyz ?? [0, 0, 0],
+    [r, pt, yw] = p.rpy ?? [0, 0, 0];
   return prod(T(x, y, z), Rz(yw), Ry(pt), Rx(r));
 };
 
 /** The solver's column-major 4×4 as an ml-matrix. */
-const fromColumnMajor = (m: ArrayLike<number>) => new Matrix([0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => m[4 * c + r])));
+const fromColumnMajor = (m: ArrayLike<number>) =>
+  new Matrix([0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => m[4 * c + r])));
 
 /** FK of the chain built by fromDH, as an ml-matrix. */
-function fkOf(rows: readonly DHRow[], convention: 'standard' | 'modified', q: number[], options: { base?: Pose; tool?: Pose } = {}): Matrix {
-  return fromColumnMajor(forwardKinematics(createChain(fromDH(rows, convention, options)), q).endFrame);
+function fkOf(
+  rows: readonly DHRow[],
+  convention: 'standard' | 'modified',
+  q: number[],
+  options: { base?: Pose; tool?: Pose } = {},
+): Matrix {
+  return fromColumnMajor(
+    forwardKinematics(createChain(fromDH(rows, convention, options)), q).endFrame,
+  );
 }
 
 /** Entries of the top 3×4 of M within tol of the published matrix. */
 function expectPublished(M: Matrix, published: number[][], tol: number) {
   for (let r = 0; r < 3; r++) {
     for (let c = 0; c < 4; c++) {
-      expect(Math.abs(M.get(r, c) - published[r][c]), `entry (${r}, ${c}): ${M.get(r, c)} vs ${published[r][c]}`).toBeLessThanOrEqual(tol);
+      expect(
+        Math.abs(M.get(r, c) - published[r][c]),
+        `entry (${r}, ${c}): ${M.get(r, c)} vs ${published[r][c]}`,
+      ).toBeLessThanOrEqual(tol);
     }
   }
 }
@@ -55,18 +91,32 @@ const PUMA_MATLAB = {
   d: [0, 0, 0.15005, 0.4318, 0, 0],
   alpha: [pi / 2, 0, -pi / 2, pi / 2, -pi / 2, 0],
 };
-const pumaRows = (d1 = 0): DHRow[] => PUMA_MATLAB.a.map((a, i) => ({ a, d: i === 0 ? d1 : PUMA_MATLAB.d[i], alpha: PUMA_MATLAB.alpha[i], theta: 0 }));
+const pumaRows = (d1 = 0): DHRow[] =>
+  PUMA_MATLAB.a.map((a, i) => ({
+    a,
+    d: i === 0 ? d1 : PUMA_MATLAB.d[i],
+    alpha: PUMA_MATLAB.alpha[i],
+    theta: 0,
+  }));
 const qz6 = [0, 0, 0, 0, 0, 0];
 const qn = [0, pi / 4, pi, 0, pi / 4, 0];
 
 // Robotics Toolbox for MATLAB wiki, "Arm robot examples": p560.fkine(qz), printed to 4 digits.
 // The entries are exact sums of the table: x = a2 + a3 = 0.4521, y = −d3 = −0.15005, z = d4 = 0.4318.
-const PUMA_FKINE_QZ = [[1, 0, 0, 0.4521], [0, 1, 0, -0.15005], [0, 0, 1, 0.4318]];
+const PUMA_FKINE_QZ = [
+  [1, 0, 0, 0.4521],
+  [0, 1, 0, -0.15005],
+  [0, 0, 1, 0.4318],
+];
 
 // petercorke/RVC3-python README ("Simple scripting": T = puma.fkine(puma.qn)), the Python
 // model models.DH.Puma560 with the pedestal in d1 = 0.67183, printed to 4 significant digits.
 // (Later versions of Puma560.py round the pedestal to 0.672, which gives z = 0.6577, not 0.6575.)
-const PUMA_PY_FKINE_QN = [[0, 0, 1, 0.5963], [0, 1, 0, -0.1501], [-1, 0, 0, 0.6575]];
+const PUMA_PY_FKINE_QN = [
+  [0, 0, 1, 0.5963],
+  [0, 1, 0, -0.1501],
+  [-1, 0, 0, 0.6575],
+];
 
 describe('fromDH, standard convention: Puma 560 against published values', () => {
   it('PUMA560_DH (presets.ts) is the mdl_puma560.m table', () => {
@@ -102,7 +152,8 @@ const PANDA = {
   d: [0.333, 0, 0.316, 0, 0.384, 0, 0],
   alpha: [0, -pi / 2, pi / 2, pi / 2, -pi / 2, pi / 2, pi / 2],
 };
-const pandaRows = (d7 = 0): DHRow[] => PANDA.a.map((a, i) => ({ a, d: i === 6 ? d7 : PANDA.d[i], alpha: PANDA.alpha[i], theta: 0 }));
+const pandaRows = (d7 = 0): DHRow[] =>
+  PANDA.a.map((a, i) => ({ a, d: i === 6 ? d7 : PANDA.d[i], alpha: PANDA.alpha[i], theta: 0 }));
 const FLANGE: Pose = { xyz: [0, 0, 0.107] };
 // robotics-toolbox-python models/DH/Panda.py: tool = transl(0, 0, 0.103) @ trotz(−π/4), after the
 // flange. In our Pose format (a single Trans · RPY), flange then tool is Trans(0, 0, 0.21) · Rz(−π/4).
@@ -112,12 +163,24 @@ const q17 = [1, 2, 3, 4, 5, 6, 7];
 
 // robotics-toolbox-python tests/test_DHRobot.py::test_fkine_all, t7 (the flange frame, no tool),
 // q = [1, 2, 3, 4, 5, 6, 7], asserted there to 4 decimals.
-const PANDA_FLANGE_Q17 = [[-0.5236, 0.6902, 0.4994, 0.08575], [0.8287, 0.5487, 0.1106, 0.3132], [-0.1977, 0.4718, -0.8593, 0.5321]];
+const PANDA_FLANGE_Q17 = [
+  [-0.5236, 0.6902, 0.4994, 0.08575],
+  [0.8287, 0.5487, 0.1106, 0.3132],
+  [-0.1977, 0.4718, -0.8593, 0.5321],
+];
 // robotics-toolbox-python tests/test_DHRobot.py::test_fkine_panda, with the toolbox's tool, same q, 4 decimals.
-const PANDA_TOOL_Q17 = [[-0.8583, 0.1178, 0.4994, 0.1372], [0.1980, 0.9739, 0.1106, 0.3246], [-0.4734, 0.1938, -0.8593, 0.4436]];
+const PANDA_TOOL_Q17 = [
+  [-0.8583, 0.1178, 0.4994, 0.1372],
+  [0.198, 0.9739, 0.1106, 0.3246],
+  [-0.4734, 0.1938, -0.8593, 0.4436],
+];
 // robotics-toolbox-python README (DH Panda, fkine(qz) with the tool), 6 significant digits; the
 // same matrix is printed to 4 digits in petercorke/RVC3-python README (models.ETS.Panda, qz).
-const PANDA_TOOL_QZ = [[0.707107, 0.707107, 0, 0.088], [0.707107, -0.707107, 0, 0], [0, 0, -1, 0.823]];
+const PANDA_TOOL_QZ = [
+  [0.707107, 0.707107, 0, 0.088],
+  [0.707107, -0.707107, 0, 0],
+  [0, 0, -1, 0.823],
+];
 
 describe('fromDH, modified convention: Franka Panda against published values', () => {
   it('flange frame at q = [1..7] (Franka table, flange as the tool) = test_fkine_all to 4 decimals', () => {
@@ -129,13 +192,29 @@ describe('fromDH, modified convention: Franka Panda against published values', (
   });
 
   it('with the toolbox tool transl(0,0,0.103)·trotz(−π/4) after the flange, q = [1..7] = test_fkine_panda to 4 decimals', () => {
-    expectPublished(fkOf(pandaRows(), 'modified', q17, { tool: FLANGE_AND_TOOL }), PANDA_TOOL_Q17, 5e-5);
-    expectPublished(fkOf(pandaRows(0.107), 'modified', q17, { tool: RTB_TOOL }), PANDA_TOOL_Q17, 5e-5);
+    expectPublished(
+      fkOf(pandaRows(), 'modified', q17, { tool: FLANGE_AND_TOOL }),
+      PANDA_TOOL_Q17,
+      5e-5,
+    );
+    expectPublished(
+      fkOf(pandaRows(0.107), 'modified', q17, { tool: RTB_TOOL }),
+      PANDA_TOOL_Q17,
+      5e-5,
+    );
   });
 
   it('fkine(qz) with the toolbox tool = the README value to 6 significant digits', () => {
-    expectPublished(fkOf(pandaRows(), 'modified', new Array(7).fill(0), { tool: FLANGE_AND_TOOL }), PANDA_TOOL_QZ, 5e-7);
-    expectPublished(fkOf(pandaRows(0.107), 'modified', new Array(7).fill(0), { tool: RTB_TOOL }), PANDA_TOOL_QZ, 5e-7);
+    expectPublished(
+      fkOf(pandaRows(), 'modified', new Array(7).fill(0), { tool: FLANGE_AND_TOOL }),
+      PANDA_TOOL_QZ,
+      5e-7,
+    );
+    expectPublished(
+      fkOf(pandaRows(0.107), 'modified', new Array(7).fill(0), { tool: RTB_TOOL }),
+      PANDA_TOOL_QZ,
+      5e-7,
+    );
   });
 });
 
@@ -144,12 +223,20 @@ describe('fromDH, modified convention: Franka Panda against published values', (
 // ---------------------------------------------------------------------------------------------
 
 /** Standard: Rz(θ) Tz(d) Tx(a) Rx(α); modified: Rx(α) Tx(a) Rz(θ) Tz(d); q adds to θ (revolute) or d (prismatic). */
-function textbookFK(rows: DHRow[], convention: 'standard' | 'modified', q: number[], base: Pose, tool: Pose): Matrix {
+function textbookFK(
+  rows: DHRow[],
+  convention: 'standard' | 'modified',
+  q: number[],
+  base: Pose,
+  tool: Pose,
+): Matrix {
   const links = rows.map((r, i) => {
     const prismatic = r.type === 'prismatic';
     const theta = prismatic ? r.theta : r.theta + q[i];
     const d = prismatic ? r.d + q[i] : r.d;
-    return convention === 'standard' ? prod(Rz(theta), Tz(d), Tx(r.a), Rx(r.alpha)) : prod(Rx(r.alpha), Tx(r.a), Rz(theta), Tz(d));
+    return convention === 'standard'
+      ? prod(Rz(theta), Tz(d), Tx(r.a), Rx(r.alpha))
+      : prod(Rx(r.alpha), Tx(r.a), Rz(theta), Tz(d));
   });
   return prod(poseMatrix(base), ...links, poseMatrix(tool));
 }
@@ -162,7 +249,10 @@ describe('fromDH: random tables equal the product of the textbook DH matrices (t
     return rand() < 0.5 ? special[Math.floor(rand() * special.length)] : (rand() * 2 - 1) * pi;
   }
   function randomPose(rand: () => number): Pose {
-    return { xyz: [rand() - 0.5, rand() - 0.5, rand() - 0.5], rpy: [randomAngle(rand), (rand() * 2 - 1) * 1.5, randomAngle(rand)] };
+    return {
+      xyz: [rand() - 0.5, rand() - 0.5, rand() - 0.5],
+      rpy: [randomAngle(rand), (rand() * 2 - 1) * 1.5, randomAngle(rand)],
+    };
   }
 
   for (const convention of ['standard', 'modified'] as const) {
@@ -173,18 +263,26 @@ describe('fromDH: random tables equal the product of the textbook DH matrices (t
         for (let t = 0; t < 40; t++) {
           const n = 1 + Math.floor(rand() * 8);
           const rows: DHRow[] = Array.from({ length: n }, () => ({
-            a: rand() * 2 - 1, d: rand() * 2 - 1, alpha: randomAngle(rand), theta: randomAngle(rand),
+            a: rand() * 2 - 1,
+            d: rand() * 2 - 1,
+            alpha: randomAngle(rand),
+            theta: randomAngle(rand),
             type: rand() < 0.3 ? 'prismatic' : 'revolute',
           }));
           prismatic += rows.filter((r) => r.type === 'prismatic').length;
-          const base = randomPose(rand), tool = randomPose(rand);
+          const base = randomPose(rand),
+            tool = randomPose(rand);
           const spec = fromDH(rows, convention, { base, tool });
           expect(spec.joints.map((j) => j.type)).toEqual(rows.map((r) => r.type));
           const chain = createChain(spec);
           for (let k = 0; k < 3; k++) {
-            const q = rows.map((r) => (r.type === 'prismatic' ? rand() * 2 - 1 : (rand() * 2 - 1) * pi));
+            const q = rows.map((r) =>
+              r.type === 'prismatic' ? rand() * 2 - 1 : (rand() * 2 - 1) * pi,
+            );
             const got = fromColumnMajor(forwardKinematics(chain, q).endFrame);
-            expect(maxAbsDiff(got, textbookFK(rows, convention, q, base, tool))).toBeLessThan(1e-12);
+            expect(maxAbsDiff(got, textbookFK(rows, convention, q, base, tool))).toBeLessThan(
+              1e-12,
+            );
           }
         }
         expect(prismatic).toBeGreaterThan(10); // the mix really has prismatic rows
@@ -193,23 +291,39 @@ describe('fromDH: random tables equal the product of the textbook DH matrices (t
   }
 
   it('names, types and limits carry over to the joints', () => {
-    const spec = fromDH([
-      { a: 0, alpha: 0, d: 0, theta: 0, name: 'base', limits: [-1, 1] },
-      { a: 1, alpha: 0, d: 0, theta: 0, type: 'prismatic', limits: [0, 0.5] },
-    ], 'standard');
-    expect(spec.joints.map((j) => [j.name, j.type, j.limits])).toEqual([['base', 'revolute', [-1, 1]], ['q2', 'prismatic', [0, 0.5]]]);
+    const spec = fromDH(
+      [
+        { a: 0, alpha: 0, d: 0, theta: 0, name: 'base', limits: [-1, 1] },
+        { a: 1, alpha: 0, d: 0, theta: 0, type: 'prismatic', limits: [0, 0.5] },
+      ],
+      'standard',
+    );
+    expect(spec.joints.map((j) => [j.name, j.type, j.limits])).toEqual([
+      ['base', 'revolute', [-1, 1]],
+      ['q2', 'prismatic', [0, 0.5]],
+    ]);
     expect(spec.joints.every((j) => j.axis.join() === '0,0,1')).toBe(true);
   });
 
   it('bad tables throw a RangeError naming the row and field', () => {
     const good = { a: 0, alpha: 0, d: 0, theta: 0 };
     expect(() => fromDH([good, { ...good, alpha: NaN }], 'standard')).toThrow(RangeError);
-    expect(() => fromDH([good, { ...good, alpha: NaN }], 'standard')).toThrow(/rows\[1\]\.alpha must be a finite number/);
-    expect(() => fromDH([good, good, { ...good, d: Infinity }], 'modified')).toThrow(/rows\[2\]\.d /);
-    expect(() => fromDH([{ a: 0, alpha: 0, d: 0 } as DHRow], 'standard')).toThrow(/rows\[0\]\.theta /);
-    expect(() => fromDH([{ ...good, type: 'slider' as 'prismatic' }], 'standard')).toThrow(/rows\[0\]\.type/);
+    expect(() => fromDH([good, { ...good, alpha: NaN }], 'standard')).toThrow(
+      /rows\[1\]\.alpha must be a finite number/,
+    );
+    expect(() => fromDH([good, good, { ...good, d: Infinity }], 'modified')).toThrow(
+      /rows\[2\]\.d /,
+    );
+    expect(() => fromDH([{ a: 0, alpha: 0, d: 0 } as DHRow], 'standard')).toThrow(
+      /rows\[0\]\.theta /,
+    );
+    expect(() => fromDH([{ ...good, type: 'slider' as 'prismatic' }], 'standard')).toThrow(
+      /rows\[0\]\.type/,
+    );
     expect(() => fromDH([], 'standard')).toThrow(/non-empty/);
-    expect(() => fromDH([good], 'craig' as 'modified')).toThrow(/convention must be 'standard' or 'modified'/);
+    expect(() => fromDH([good], 'craig' as 'modified')).toThrow(
+      /convention must be 'standard' or 'modified'/,
+    );
   });
 });
 
@@ -219,11 +333,13 @@ describe('fromDH: random tables equal the product of the textbook DH matrices (t
 
 describe('fromPlanarLengths', () => {
   it('two links: FK is the lecture’s x = l1 cos θ1 + l2 cos(θ1+θ2), y = l1 sin θ1 + l2 sin(θ1+θ2) (seed 21)', () => {
-    const l1 = 1, l2 = 0.7;
+    const l1 = 1,
+      l2 = 0.7;
     const chain = createChain(fromPlanarLengths([l1, l2]));
     const rand = mulberry32(21);
     for (let t = 0; t < 200; t++) {
-      const t1 = (rand() * 2 - 1) * pi, t2 = (rand() * 2 - 1) * pi;
+      const t1 = (rand() * 2 - 1) * pi,
+        t2 = (rand() * 2 - 1) * pi;
       const fk = forwardKinematics(chain, [t1, t2]);
       expect(fk.position[0]).toBeCloseTo(l1 * Math.cos(t1) + l2 * Math.cos(t1 + t2), 14);
       expect(fk.position[1]).toBeCloseTo(l1 * Math.sin(t1) + l2 * Math.sin(t1 + t2), 14);
@@ -237,13 +353,24 @@ describe('fromPlanarLengths', () => {
       const chain = createChain(fromPlanarLengths(lengths));
       for (let t = 0; t < 100; t++) {
         const theta = lengths.map(() => (rand() * 2 - 1) * pi);
-        let x = 0, y = 0, phi = 0;
-        lengths.forEach((l, i) => { phi += theta[i]; x += l * Math.cos(phi); y += l * Math.sin(phi); });
+        let x = 0,
+          y = 0,
+          phi = 0;
+        lengths.forEach((l, i) => {
+          phi += theta[i];
+          x += l * Math.cos(phi);
+          y += l * Math.sin(phi);
+        });
         const fk = forwardKinematics(chain, theta);
         expect(fk.position[0]).toBeCloseTo(x, 14);
         expect(fk.position[1]).toBeCloseTo(y, 14);
         const E = fk.endFrame; // column-major: x-axis of the end frame is (E[0], E[1], E[2])
-        expect(maxAbsDiff(new Matrix([[E[0], E[1], E[2]]]), new Matrix([[Math.cos(phi), Math.sin(phi), 0]]))).toBeLessThan(1e-14);
+        expect(
+          maxAbsDiff(
+            new Matrix([[E[0], E[1], E[2]]]),
+            new Matrix([[Math.cos(phi), Math.sin(phi), 0]]),
+          ),
+        ).toBeLessThan(1e-14);
       }
     }
   });
@@ -252,13 +379,18 @@ describe('fromPlanarLengths', () => {
     const spec = fromPlanarLengths([1, 2], { name: 'arm', base: { xyz: [0, 0, 1] } });
     expect(spec.name).toBe('arm');
     expect(spec.joints.map((j) => j.name)).toEqual(['θ1', 'θ2']);
-    expect(spec.joints.map((j) => j.axis)).toEqual([[0, 0, 1], [0, 0, 1]]);
+    expect(spec.joints.map((j) => j.axis)).toEqual([
+      [0, 0, 1],
+      [0, 0, 1],
+    ]);
     expect(forwardKinematics(createChain(spec), [0, 0]).position).toEqual([3, 0, 1]);
   });
 
   it('bad lengths throw a RangeError naming the index', () => {
     expect(() => fromPlanarLengths([1, NaN])).toThrow(RangeError);
-    expect(() => fromPlanarLengths([1, NaN])).toThrow(/lengths\[1\] must be a finite length ≥ 0 \(got NaN\)/);
+    expect(() => fromPlanarLengths([1, NaN])).toThrow(
+      /lengths\[1\] must be a finite length ≥ 0 \(got NaN\)/,
+    );
     expect(() => fromPlanarLengths([-0.5])).toThrow(/lengths\[0\] .*got -0\.5/);
     expect(() => fromPlanarLengths([1, 2, Infinity])).toThrow(/lengths\[2\] /);
     expect(() => fromPlanarLengths([1, '2' as unknown as number])).toThrow(/lengths\[1\] /);

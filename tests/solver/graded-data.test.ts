@@ -1,7 +1,14 @@
 /** The committed copy of the graded set is the shared file, byte for byte, wherever that file is present. */
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { GRADED_PATH, GRADED_WIDE_PATH, SHARED_GRADED_PATH, SHARED_GRADED_WIDE_PATH, loadGraded, loadGradedWide } from '../helpers/graded.ts';
+import {
+  GRADED_PATH,
+  GRADED_WIDE_PATH,
+  SHARED_GRADED_PATH,
+  SHARED_GRADED_WIDE_PATH,
+  loadGraded,
+  loadGradedWide,
+} from '../helpers/graded.ts';
 
 describe('tests/data/graded-svd.json', () => {
   it('holds the 32 cases with exact singular values', () => {
@@ -9,9 +16,12 @@ describe('tests/data/graded-svd.json', () => {
     expect(cases.length).toBe(32);
     for (const c of cases) expect(c.singularValues30.length).toBe(Math.min(c.m, c.n));
   });
-  it.skipIf(!existsSync(SHARED_GRADED_PATH))('is the same as ../shared/data/graded-svd.json', () => {
-    expect(readFileSync(GRADED_PATH)).toEqual(readFileSync(SHARED_GRADED_PATH));
-  });
+  it.skipIf(!existsSync(SHARED_GRADED_PATH))(
+    'is the same as ../shared/data/graded-svd.json',
+    () => {
+      expect(readFileSync(GRADED_PATH)).toEqual(readFileSync(SHARED_GRADED_PATH));
+    },
+  );
 });
 
 describe('tests/data/graded-svd-wide.json', () => {
@@ -20,7 +30,10 @@ describe('tests/data/graded-svd-wide.json', () => {
     expect(cases.length).toBe(168);
     for (const c of cases) expect(c.singularValues30.length).toBe(Math.min(c.m, c.n));
   });
-  it.skipIf(!existsSync(SHARED_GRADED_WIDE_PATH))('is the same as ../shared/data/graded-svd-wide.json', () => {
-    expect(readFileSync(GRADED_WIDE_PATH)).toEqual(readFileSync(SHARED_GRADED_WIDE_PATH));
-  });
+  it.skipIf(!existsSync(SHARED_GRADED_WIDE_PATH))(
+    'is the same as ../shared/data/graded-svd-wide.json',
+    () => {
+      expect(readFileSync(GRADED_WIDE_PATH)).toEqual(readFileSync(SHARED_GRADED_WIDE_PATH));
+    },
+  );
 });

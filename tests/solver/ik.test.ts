@@ -1,19 +1,32 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  type Chain, type IKMethod, IKSolver, IK_METHODS, createChain, forwardKinematics, fromPlanarLengths, presets,
-  solveIK, jacobian,
+  type Chain,
+  type IKMethod,
+  IKSolver,
+  IK_METHODS,
+  createChain,
+  forwardKinematics,
+  fromPlanarLengths,
+  presets,
+  solveIK,
+  jacobian,
 } from '../../src/solver/index.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 type PresetFn = () => ReturnType<typeof presets.arm7>;
 const PRESETS: [string, PresetFn][] = [
-  ['planar2', presets.planar2], ['planar3', presets.planar3], ['lamp', presets.lamp],
-  ['arm7', presets.arm7], ['puma6', presets.puma6], ['snake10', () => presets.snake(10)],
+  ['planar2', presets.planar2],
+  ['planar3', presets.planar3],
+  ['lamp', presets.lamp],
+  ['arm7', presets.arm7],
+  ['puma6', presets.puma6],
+  ['snake10', () => presets.snake(10)],
 ];
 
 function withinLimits(chain: Chain, theta: ArrayLike<number>): boolean {
-  for (let j = 0; j < chain.n; j++) if (theta[j] < chain.lower[j] - 1e-12 || theta[j] > chain.upper[j] + 1e-12) return false;
+  for (let j = 0; j < chain.n; j++)
+    if (theta[j] < chain.lower[j] - 1e-12 || theta[j] > chain.upper[j] + 1e-12) return false;
   return true;
 }
 
@@ -45,7 +58,12 @@ describe('solveIK with default options: reachable goals converge to 1e-7', () =>
       let converged = 0;
       for (let g = 0; g < 20; g++) {
         const fk = forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper));
-        const res = solveIK(chain, home, { position: fk.position, orientation: fk.orientation }, { maxIterations: 300 });
+        const res = solveIK(
+          chain,
+          home,
+          { position: fk.position, orientation: fk.orientation },
+          { maxIterations: 300 },
+        );
         if (res.status === 'converged') {
           converged++;
           expect(res.positionError).toBeLessThan(1e-7);
@@ -92,7 +110,8 @@ describe('the lecture’s termination tests', () => {
     // from the shoulder (joint 2; joint 1 turns about the vertical below it), E points at G
     const f = forwardKinematics(chain, res.theta);
     const P2 = [f.frames[1][12], f.frames[1][13], f.frames[1][14]];
-    const a = f.position.map((x, i) => x - P2[i]), b = goal.map((x, i) => x - P2[i]);
+    const a = f.position.map((x, i) => x - P2[i]),
+      b = goal.map((x, i) => x - P2[i]);
     const cos = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(...a) * Math.hypot(...b));
     expect(cos).toBeGreaterThan(0.999);
   });
@@ -130,14 +149,21 @@ describe('IKSolver.step records exactly what it did', () => {
   it('dX, dΘ, the tracking error and the filter factors are consistent (arm7, seed 103)', () => {
     const chain = createChain(presets.arm7().spec);
     const rand = mulberry32(103);
-    const solver = new IKSolver(chain, presets.arm7().home, { variableDamping: false, errorScaledDamping: false, lambda: 0.05 });
+    const solver = new IKSolver(chain, presets.arm7().home, {
+      variableDamping: false,
+      errorScaledDamping: false,
+      lambda: 0.05,
+    });
     for (let g = 0; g < 10; g++) {
       solver.setTheta(presets.arm7().home);
-      solver.setGoal({ position: forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position });
+      solver.setGoal({
+        position: forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position,
+      });
       const before = Float64Array.from(solver.theta);
       const J6 = jacobian(chain, before);
       const rec = solver.step();
-      const n = chain.n, m = rec.m;
+      const n = chain.n,
+        m = rec.m;
       expect(m).toBe(3);
       // J is the linear part of the geometric Jacobian at the pose the iteration started from
       for (let i = 0; i < m * n; i++) expect(rec.J[i]).toBeCloseTo(J6[i], 14);
@@ -165,7 +191,10 @@ describe('IKSolver.step records exactly what it did', () => {
       expect(rec.kappa).toBeCloseTo(rec.sigma[0] / rec.sigma[rec.sigma.length - 1], 10);
       // Θ moved by dΘ (within the limits)
       for (let j = 0; j < n; j++) {
-        const expected = Math.min(Math.max(before[j] + rec.dTheta[j], chain.lower[j]), chain.upper[j]);
+        const expected = Math.min(
+          Math.max(before[j] + rec.dTheta[j], chain.lower[j]),
+          chain.upper[j],
+        );
         expect(rec.theta[j]).toBeCloseTo(expected, 14);
       }
     }
@@ -191,8 +220,20 @@ describe('IKSolver.step records exactly what it did', () => {
         const { spec, home } = make();
         const chain = createChain(spec);
         for (let g = 0; g < 5; g++) {
-          const goal = forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position;
-          const res = solveIK(chain, home, { position: goal }, { method, maxIterations: method === 'transpose' || method === 'ccd' ? 5000 : 200, tolerance: 1e-6 });
+          const goal = forwardKinematics(
+            chain,
+            randomTheta(rand, chain.lower, chain.upper),
+          ).position;
+          const res = solveIK(
+            chain,
+            home,
+            { position: goal },
+            {
+              method,
+              maxIterations: method === 'transpose' || method === 'ccd' ? 5000 : 200,
+              tolerance: 1e-6,
+            },
+          );
           expect(res.status, `${spec.name} ${method} goal ${g}`).toBe('converged');
         }
       }
@@ -205,16 +246,52 @@ describe('bad input throws before any iteration; the result never holds NaN', ()
   const home = presets.arm7().home;
   const goal = { position: [0.3, 0.2, 0.6] as [number, number, number] };
   const cases: [string, () => unknown, RegExp][] = [
-    ['θ of the wrong length', () => solveIK(chain, [0, 0, 0], goal), /θ has 3 entries; the chain "arm7" has 7 joints/],
-    ['NaN in θ', () => solveIK(chain, [0, 0, NaN, 0, 0, 0, 0], goal), /θ\[2\] \(joint "upper-arm roll"\) is NaN/],
-    ['Infinity in the goal', () => solveIK(chain, home, { position: [0, Infinity, 0] }), /goal\.position\[1\] is Infinity/],
-    ['a goal without position', () => solveIK(chain, home, {} as never), /goal\.position must be an array of 3 numbers/],
-    ['a zero quaternion', () => solveIK(chain, home, { position: [0, 0, 1], orientation: [0, 0, 0, 0] }), /goal\.orientation must be a non-zero quaternion/],
-    ['λ < 0', () => solveIK(chain, home, goal, { lambda: -0.1 }), /options\.lambda must be a finite number ≥ 0/],
+    [
+      'θ of the wrong length',
+      () => solveIK(chain, [0, 0, 0], goal),
+      /θ has 3 entries; the chain "arm7" has 7 joints/,
+    ],
+    [
+      'NaN in θ',
+      () => solveIK(chain, [0, 0, NaN, 0, 0, 0, 0], goal),
+      /θ\[2\] \(joint "upper-arm roll"\) is NaN/,
+    ],
+    [
+      'Infinity in the goal',
+      () => solveIK(chain, home, { position: [0, Infinity, 0] }),
+      /goal\.position\[1\] is Infinity/,
+    ],
+    [
+      'a goal without position',
+      () => solveIK(chain, home, {} as never),
+      /goal\.position must be an array of 3 numbers/,
+    ],
+    [
+      'a zero quaternion',
+      () => solveIK(chain, home, { position: [0, 0, 1], orientation: [0, 0, 0, 0] }),
+      /goal\.orientation must be a non-zero quaternion/,
+    ],
+    [
+      'λ < 0',
+      () => solveIK(chain, home, goal, { lambda: -0.1 }),
+      /options\.lambda must be a finite number ≥ 0/,
+    ],
     ['λ = NaN', () => solveIK(chain, home, goal, { lambda: NaN }), /options\.lambda/],
-    ['an unknown method', () => solveIK(chain, home, goal, { method: 'newton' as IKMethod }), /options\.method must be one of dls, pinv, sdls, transpose/],
-    ['maxIterations 0', () => solveIK(chain, home, goal, { maxIterations: 0 }), /options\.maxIterations/],
-    ['tolerance 0', () => solveIK(chain, home, goal, { tolerance: 0 }), /options\.tolerance must be > 0/],
+    [
+      'an unknown method',
+      () => solveIK(chain, home, goal, { method: 'newton' as IKMethod }),
+      /options\.method must be one of dls, pinv, sdls, transpose/,
+    ],
+    [
+      'maxIterations 0',
+      () => solveIK(chain, home, goal, { maxIterations: 0 }),
+      /options\.maxIterations/,
+    ],
+    [
+      'tolerance 0',
+      () => solveIK(chain, home, goal, { tolerance: 0 }),
+      /options\.tolerance must be > 0/,
+    ],
   ];
   for (const [what, f, message] of cases) {
     it(`${what}: RangeError naming the field`, () => {
@@ -236,9 +313,15 @@ describe('bad input throws before any iteration; the result never holds NaN', ()
     const c2 = createChain(presets.planar2().spec);
     for (const method of ['pinv', 'dls'] as const) {
       // θ = 0: the arm lies straight along x; the goal straight out along it and beyond.
-      const res = solveIK(c2, [0, 0], { position: [3, 0, 0] }, { method, lambda: 0, variableDamping: false, trace: true });
+      const res = solveIK(
+        c2,
+        [0, 0],
+        { position: [3, 0, 0] },
+        { method, lambda: 0, variableDamping: false, trace: true },
+      );
       for (const r of res.trace!) {
-        for (const x of [...r.theta, ...r.dTheta, ...r.sigma, r.trackingError, r.positionError]) expect(Number.isNaN(x)).toBe(false);
+        for (const x of [...r.theta, ...r.dTheta, ...r.sigma, r.trackingError, r.positionError])
+          expect(Number.isNaN(x)).toBe(false);
         for (const x of r.theta) expect(Number.isFinite(x)).toBe(true);
       }
     }
@@ -251,10 +334,18 @@ describe('bad input throws before any iteration; the result never holds NaN', ()
     const finite = fc.double({ min: -1e6, max: 1e6, noNaN: true });
     fc.assert(
       fc.property(
-        fc.constantFrom(...IK_METHODS), fc.tuple(finite, finite, finite), fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 3, maxLength: 3 }),
-        fc.double({ min: 0, max: 1, noNaN: true }), fc.boolean(),
+        fc.constantFrom(...IK_METHODS),
+        fc.tuple(finite, finite, finite),
+        fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 3, maxLength: 3 }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.boolean(),
         (method, position, theta0, lambda, variableDamping) => {
-          const res = solveIK(c3, theta0, { position }, { method, lambda, variableDamping, maxIterations: 30 });
+          const res = solveIK(
+            c3,
+            theta0,
+            { position },
+            { method, lambda, variableDamping, maxIterations: 30 },
+          );
           for (const x of res.theta) expect(Number.isFinite(x)).toBe(true);
           expect(Number.isNaN(res.positionError)).toBe(false);
         },
@@ -274,7 +365,12 @@ describe('IKSolver.evaluate', () => {
     expect(Array.from(solver.theta)).toEqual(before);
     expect(solver.iterations).toBe(0);
     expect(rec.dThetaNorm).toBe(0);
-    expect(rec.positionError).toBeCloseTo(Math.hypot(...forwardKinematics(chain, before).position.map((x, i) => x - [0.3, 0.2, 0.6][i])), 14);
+    expect(rec.positionError).toBeCloseTo(
+      Math.hypot(
+        ...forwardKinematics(chain, before).position.map((x, i) => x - [0.3, 0.2, 0.6][i]),
+      ),
+      14,
+    );
     // J and σ are the current pose's
     expect(rec.sigma[0]).toBeGreaterThan(0);
     const next = solver.step();

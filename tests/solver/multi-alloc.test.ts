@@ -68,7 +68,13 @@ session.disconnect();
 console.log(JSON.stringify({ passes, sink: Number.isFinite(sink) }));
 `;
 
-const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness', '--import', 'tsx', '--input-type=module'];
+const FLAGS = [
+  '--single-threaded',
+  '--sampling-heap-profiler-suppress-randomness',
+  '--import',
+  'tsx',
+  '--input-type=module',
+];
 const MATRIX: [string, string, string, string][] = [
   ['ytree', 'dls', 'position', 'one level'],
   ['doubley', 'pinv', 'position', 'one level'],
@@ -80,19 +86,32 @@ const MATRIX: [string, string, string, string][] = [
 ];
 
 describe('allocation: MultiIKSolver.step() after warm-up', () => {
-  it.each(MATRIX)('%s, %s, %s goals, %s: step() allocates no byte in src/solver over 2·10⁴ steps', (key, method, orientation, priorities) => {
-    const r = spawnSync(process.execPath, [...FLAGS, '-e', PROBE, key, method, orientation, priorities], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
-    expect(r.status, r.stderr).toBe(0);
-    const { passes, sink } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: { gc: number; sites: Record<string, number> }[]; sink: boolean };
-    const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
-    console.log(`multi ${key}, ${method}, ${orientation}, ${priorities}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}; sites: ${JSON.stringify(passes.map((p) => p.sites))}`);
-    expect(sink).toBe(true);
-    expect(passes).toHaveLength(3);
-    // no allocation per step (one would be 2·10⁴ allocations, ≥ 16 bytes each, in a pass), but V8
-    // re-optimises the solver's longer code now and then, which leaves a kilobyte or so in some
-    // passes (measured over seven passes of the humanoid: 1856, 0, 0, 1216, 0 bytes; the task-priority
-    // solve 1056, 0, 1344, 0): under 0.1 byte a step, and no collection
-    expect(bytes[2]).toBeLessThanOrEqual(2048);
-    expect(passes[2].gc).toBe(0);
-  }, 130_000);
+  it.each(MATRIX)(
+    '%s, %s, %s goals, %s: step() allocates no byte in src/solver over 2·10⁴ steps',
+    (key, method, orientation, priorities) => {
+      const r = spawnSync(
+        process.execPath,
+        [...FLAGS, '-e', PROBE, key, method, orientation, priorities],
+        { cwd: ROOT, encoding: 'utf8', timeout: 120_000 },
+      );
+      expect(r.status, r.stderr).toBe(0);
+      const { passes, sink } = JSON.parse(r.stdout.trim().split('\n').pop()!) as {
+        passes: { gc: number; sites: Record<string, number> }[];
+        sink: boolean;
+      };
+      const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
+      console.log(
+        `multi ${key}, ${method}, ${orientation}, ${priorities}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}; sites: ${JSON.stringify(passes.map((p) => p.sites))}`,
+      );
+      expect(sink).toBe(true);
+      expect(passes).toHaveLength(3);
+      // no allocation per step (one would be 2·10⁴ allocations, ≥ 16 bytes each, in a pass), but V8
+      // re-optimises the solver's longer code now and then, which leaves a kilobyte or so in some
+      // passes (measured over seven passes of the humanoid: 1856, 0, 0, 1216, 0 bytes; the task-priority
+      // solve 1056, 0, 1344, 0): under 0.1 byte a step, and no collection
+      expect(bytes[2]).toBeLessThanOrEqual(2048);
+      expect(passes[2].gc).toBe(0);
+    },
+    130_000,
+  );
 });

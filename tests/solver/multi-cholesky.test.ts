@@ -13,73 +13,123 @@ import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 /** dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX from ml-matrix's SVD J = U Σ Vᵀ (m × n, either shape). */
 function svdFormula(J: Matrix, dX: number[], lambda: number): number[] {
-  const svd = new SVD(J, { autoTranspose: true }), U = svd.leftSingularVectors, V = svd.rightSingularVectors;
+  const svd = new SVD(J, { autoTranspose: true }),
+    U = svd.leftSingularVectors,
+    V = svd.rightSingularVectors;
   const out = new Array(J.columns).fill(0);
   svd.diagonal.forEach((sg, i) => {
-    const c = dX.reduce((a, x, r) => a + U.get(r, i) * x, 0) * sg / (sg * sg + lambda * lambda);
+    const c = (dX.reduce((a, x, r) => a + U.get(r, i) * x, 0) * sg) / (sg * sg + lambda * lambda);
     for (let j = 0; j < J.columns; j++) out[j] += c * V.get(j, i);
   });
   return out;
 }
 
 const CASES: ['ytree' | 'doubley' | 'humanoid', boolean, number][] = [];
-for (const p of ['ytree', 'doubley', 'humanoid'] as const) for (const pose of [false, true]) for (const lambda of [0.3, 0.05, 1e-3]) CASES.push([p, pose, lambda]);
+for (const p of ['ytree', 'doubley', 'humanoid'] as const)
+  for (const pose of [false, true])
+    for (const lambda of [0.3, 0.05, 1e-3]) CASES.push([p, pose, lambda]);
 
 describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () => {
-  it.each(CASES)('%s, pose goals %s, λ = %f: 30 steps, dΘ within 64·ε·κ of the system solved (at least 1e-10) relative, σ to 1e-12', (name, pose, lambda) => {
-    const p = TREE_PRESETS[name](), chain = createChain(p.spec), n = chain.n;
-    const rand = mulberry32(81);
-    const goals = forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).effectors
-      .map((e) => ({ effector: e.name, position: e.position, ...(pose ? { orientation: e.orientation } : {}) }));
-    // the lecture's fixed λ, no limits' clamping in the way: check the step before Θ moves
-    const s = new MultiIKSolver(chain, p.home, { lambda, errorScaledDamping: false, restarts: 0 }).setGoals(goals);
-    let worst = 0, worstSigma = 0, bound = 0, compared = 0;
-    for (let t = 0; t < 30; t++) {
-      const before = Float64Array.from(s.theta);
-      const rec = s.step();
-      if (rec.status !== 'running') break;
-      const m = rec.rows;
-      const J = new Matrix(Array.from({ length: m }, (_, i) => Array.from(s.stackedJacobian.subarray(i * n, i * n + n))));
-      const dX = Array.from(s.stackedError);
-      // the reference: the lecture's formula through ml-matrix's SVD of Jᵀ (n × m, so U ↔ V),
-      // dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX, stable at any λ
-      const ref = svdFormula(J, dX, lambda);
-      const svd = new SVD(J, { autoTranspose: true });
-      // Cholesky's accuracy: a small multiple of ε·κ of the system solved (the smaller of J Jᵀ + λ² I
-      // and Jᵀ J + λ² I), κ = (σ_1² + λ²)/(σ_min(m,n)² + λ²); at least 10⁻¹⁰, the two sides' rounding
-      const sg = svd.diagonal, l2 = lambda * lambda;
-      const kA = (sg[0] ** 2 + l2) / (sg[Math.min(m, n) - 1] ** 2 + l2);
-      bound = Math.max(bound, 1e-10, 64 * Number.EPSILON * kA);
-      // the step taken (before the limits' clamp): Θ_after − Θ_before where no joint hit a limit
-      // (a joint the clamp stopped at a limit is left out; the others took dΘ_j unchanged)
-      const got = Array.from(s.theta, (x, j) => x - before[j]);
-      const free = got.map((_, j) => s.theta[j] !== chain.lower[j] && s.theta[j] !== chain.upper[j]);
-      const scale = Math.max(...ref.map(Math.abs));
-      ref.forEach((r, j) => { if (free[j]) { worst = Math.max(worst, Math.abs(r - got[j]) / scale); compared++; } });
-      // σ and κ, read now (the SVD of this J, computed on reading)
-      const sv = svd.diagonal;
-      const sigma = Array.from(rec.sigma);
-      sv.forEach((x, i) => { worstSigma = Math.max(worstSigma, Math.abs(x - sigma[i]) / sv[0]); });
-      // κ where J has full rank numerically (at a rank deficiency σ_min is rounding noise on both sides)
-      if (sv[sv.length - 1] > 1e-8 * sv[0]) expect(Math.abs(rec.kappa / (sv[0] / sv[sv.length - 1]) - 1)).toBeLessThan(1e-9);
-    }
-    console.log(`cholesky ${name} pose=${pose} λ=${lambda}: worst relative dΘ difference ${worst.toExponential(2)} (bound ${bound.toExponential(2)}), σ ${worstSigma.toExponential(2)}`);
-    // enough joints compared (the humanoid's limits stop some of them)
-    expect(compared).toBeGreaterThan(10 * n);
-    expect(worst).toBeLessThan(bound);
-    expect(worstSigma).toBeLessThan(1e-12);
-  });
+  it.each(CASES)(
+    '%s, pose goals %s, λ = %f: 30 steps, dΘ within 64·ε·κ of the system solved (at least 1e-10) relative, σ to 1e-12',
+    (name, pose, lambda) => {
+      const p = TREE_PRESETS[name](),
+        chain = createChain(p.spec),
+        n = chain.n;
+      const rand = mulberry32(81);
+      const goals = forwardKinematics(
+        chain,
+        randomTheta(rand, chain.lower, chain.upper),
+      ).effectors.map((e) => ({
+        effector: e.name,
+        position: e.position,
+        ...(pose ? { orientation: e.orientation } : {}),
+      }));
+      // the lecture's fixed λ, no limits' clamping in the way: check the step before Θ moves
+      const s = new MultiIKSolver(chain, p.home, {
+        lambda,
+        errorScaledDamping: false,
+        restarts: 0,
+      }).setGoals(goals);
+      let worst = 0,
+        worstSigma = 0,
+        bound = 0,
+        compared = 0;
+      for (let t = 0; t < 30; t++) {
+        const before = Float64Array.from(s.theta);
+        const rec = s.step();
+        if (rec.status !== 'running') break;
+        const m = rec.rows;
+        const J = new Matrix(
+          Array.from({ length: m }, (_, i) =>
+            Array.from(s.stackedJacobian.subarray(i * n, i * n + n)),
+          ),
+        );
+        const dX = Array.from(s.stackedError);
+        // the reference: the lecture's formula through ml-matrix's SVD of Jᵀ (n × m, so U ↔ V),
+        // dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX, stable at any λ
+        const ref = svdFormula(J, dX, lambda);
+        const svd = new SVD(J, { autoTranspose: true });
+        // Cholesky's accuracy: a small multiple of ε·κ of the system solved (the smaller of J Jᵀ + λ² I
+        // and Jᵀ J + λ² I), κ = (σ_1² + λ²)/(σ_min(m,n)² + λ²); at least 10⁻¹⁰, the two sides' rounding
+        const sg = svd.diagonal,
+          l2 = lambda * lambda;
+        const kA = (sg[0] ** 2 + l2) / (sg[Math.min(m, n) - 1] ** 2 + l2);
+        bound = Math.max(bound, 1e-10, 64 * Number.EPSILON * kA);
+        // the step taken (before the limits' clamp): Θ_after − Θ_before where no joint hit a limit
+        // (a joint the clamp stopped at a limit is left out; the others took dΘ_j unchanged)
+        const got = Array.from(s.theta, (x, j) => x - before[j]);
+        const free = got.map(
+          (_, j) => s.theta[j] !== chain.lower[j] && s.theta[j] !== chain.upper[j],
+        );
+        const scale = Math.max(...ref.map(Math.abs));
+        ref.forEach((r, j) => {
+          if (free[j]) {
+            worst = Math.max(worst, Math.abs(r - got[j]) / scale);
+            compared++;
+          }
+        });
+        // σ and κ, read now (the SVD of this J, computed on reading)
+        const sv = svd.diagonal;
+        const sigma = Array.from(rec.sigma);
+        sv.forEach((x, i) => {
+          worstSigma = Math.max(worstSigma, Math.abs(x - sigma[i]) / sv[0]);
+        });
+        // κ where J has full rank numerically (at a rank deficiency σ_min is rounding noise on both sides)
+        if (sv[sv.length - 1] > 1e-8 * sv[0])
+          expect(Math.abs(rec.kappa / (sv[0] / sv[sv.length - 1]) - 1)).toBeLessThan(1e-9);
+      }
+      console.log(
+        `cholesky ${name} pose=${pose} λ=${lambda}: worst relative dΘ difference ${worst.toExponential(2)} (bound ${bound.toExponential(2)}), σ ${worstSigma.toExponential(2)}`,
+      );
+      // enough joints compared (the humanoid's limits stop some of them)
+      expect(compared).toBeGreaterThan(10 * n);
+      expect(worst).toBeLessThan(bound);
+      expect(worstSigma).toBeLessThan(1e-12);
+    },
+  );
 
   it('below the damping bound (λ² < CHOLESKY_MIN_DAMPING · tr(JJᵀ)/m) the step is the SVD’s, and still the formula', () => {
-    const p = TREE_PRESETS.ytree(), chain = createChain(p.spec), n = chain.n;
-    const goals = forwardKinematics(chain, randomTheta(mulberry32(82), chain.lower, chain.upper)).effectors.map((e) => ({ effector: e.name, position: e.position }));
+    const p = TREE_PRESETS.ytree(),
+      chain = createChain(p.spec),
+      n = chain.n;
+    const goals = forwardKinematics(
+      chain,
+      randomTheta(mulberry32(82), chain.lower, chain.upper),
+    ).effectors.map((e) => ({ effector: e.name, position: e.position }));
     const lambda = 1e-7; // λ² = 1e-14, far under 1e-8 × tr/m (of the order of 0.1 here)
     expect(lambda * lambda).toBeLessThan(CHOLESKY_MIN_DAMPING * 1e-2);
-    const s = new MultiIKSolver(chain, p.home, { lambda, errorScaledDamping: false, restarts: 0 }).setGoals(goals);
+    const s = new MultiIKSolver(chain, p.home, {
+      lambda,
+      errorScaledDamping: false,
+      restarts: 0,
+    }).setGoals(goals);
     const before = Float64Array.from(s.theta);
     const rec = s.step();
     const m = rec.rows;
-    const J = new Matrix(Array.from({ length: m }, (_, i) => Array.from(s.stackedJacobian.subarray(i * n, i * n + n))));
+    const J = new Matrix(
+      Array.from({ length: m }, (_, i) => Array.from(s.stackedJacobian.subarray(i * n, i * n + n))),
+    );
     const ref = svdFormula(J, Array.from(s.stackedError), lambda);
     const got = Array.from(s.theta, (x, j) => x - before[j]);
     const scale = Math.max(...ref.map(Math.abs));

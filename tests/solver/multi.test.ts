@@ -12,9 +12,21 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  type ChainSpec, type JointSpec, createChain, forwardKinematics, jacobian, presets, solveIK, TREE_PRESETS,
+  type ChainSpec,
+  type JointSpec,
+  createChain,
+  forwardKinematics,
+  jacobian,
+  presets,
+  solveIK,
+  TREE_PRESETS,
 } from '../../src/solver/index.ts';
-import { MULTI_DEFAULT_RESTARTS, type MultiGoal, MultiIKSolver, pinGoal } from '../../src/solver/ik/multi.ts';
+import {
+  MULTI_DEFAULT_RESTARTS,
+  type MultiGoal,
+  MultiIKSolver,
+  pinGoal,
+} from '../../src/solver/ik/multi.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 type Chain = ReturnType<typeof createChain>;
@@ -22,10 +34,21 @@ type Chain = ReturnType<typeof createChain>;
 /** Goals at the effectors' poses at a random θ (within limits). */
 function reachableGoals(chain: Chain, rand: () => number, orientation: boolean): MultiGoal[] {
   const th = randomTheta(rand, chain.lower, chain.upper);
-  return forwardKinematics(chain, th).effectors.map((e) => ({ effector: e.name, position: e.position, ...(orientation ? { orientation: e.orientation } : {}) }));
+  return forwardKinematics(chain, th).effectors.map((e) => ({
+    effector: e.name,
+    position: e.position,
+    ...(orientation ? { orientation: e.orientation } : {}),
+  }));
 }
 
-function convergenceRate(chain: Chain, start: ArrayLike<number>, seed: number, trials: number, orientation: boolean, restarts = 0) {
+function convergenceRate(
+  chain: Chain,
+  start: ArrayLike<number>,
+  seed: number,
+  trials: number,
+  orientation: boolean,
+  restarts = 0,
+) {
   const rand = mulberry32(seed);
   let ok = 0;
   const statuses: Record<string, number> = {};
@@ -35,7 +58,8 @@ function convergenceRate(chain: Chain, start: ArrayLike<number>, seed: number, t
     statuses[r.status] = (statuses[r.status] ?? 0) + 1;
     let worst = 0;
     // a goal with an orientation counts when its angle is under 1e-6 rad too
-    for (let g = 0; g < goals.length; g++) worst = Math.max(worst, r.positionErrors[g], r.orientationErrors[g]);
+    for (let g = 0; g < goals.length; g++)
+      worst = Math.max(worst, r.positionErrors[g], r.orientationErrors[g]);
     if (worst < 1e-6) ok++;
   }
   return { rate: ok / trials, statuses };
@@ -49,14 +73,21 @@ function randomTree(rand: () => number): ChainSpec {
     const axis = [rand() * 2 - 1, rand() * 2 - 1, rand() * 2 - 1] as [number, number, number];
     if (Math.hypot(...axis) < 0.1) axis[2] = 1;
     joints.push({
-      name: `j${j}`, axis, parent: j === 0 ? null : Math.floor(rand() * j),
+      name: `j${j}`,
+      axis,
+      parent: j === 0 ? null : Math.floor(rand() * j),
       origin: { xyz: [0.3 * (rand() - 0.5), 0.3 * (rand() - 0.5), 0.1 + 0.3 * rand()] },
     });
   }
   const isParent = new Set(joints.map((j) => j.parent));
   const leaves = joints.map((_, j) => j).filter((j) => !isParent.has(j));
-  const effectors = leaves.slice(0, 4).map((j, e) => ({ name: `e${e}`, parent: j, origin: { xyz: [0, 0, 0.2] as [number, number, number] } }));
-  if (effectors.length < 2) effectors.push({ name: 'mid', parent: Math.floor(n / 2) - 1, origin: { xyz: [0.1, 0, 0] } });
+  const effectors = leaves.slice(0, 4).map((j, e) => ({
+    name: `e${e}`,
+    parent: j,
+    origin: { xyz: [0, 0, 0.2] as [number, number, number] },
+  }));
+  if (effectors.length < 2)
+    effectors.push({ name: 'mid', parent: Math.floor(n / 2) - 1, origin: { xyz: [0.1, 0, 0] } });
   return { name: 'random tree', joints, effectors };
 }
 
@@ -78,65 +109,118 @@ const RESTART_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floo
 const RESTART_POSE_FLOOR: Record<string, number> = { ytree: 0.95, doubley: 0.95, humanoid: 0.95 };
 
 describe('MultiIKSolver: convergence on reachable goal sets, with the restarts safeguard', () => {
-  it.each(RESTART_CASES)('%s, position goals on every effector, from home, the default restarts, mulberry32(%i): converged fraction ≥ %f', (name, seed, floor) => {
-    const p = TREE_PRESETS[name]();
-    const chain = createChain(p.spec);
-    const { rate, statuses } = convergenceRate(chain, p.home, seed, 100, false, MULTI_DEFAULT_RESTARTS);
-    console.log(`multi ${name} position seed ${seed}, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
-    expect(rate).toBeGreaterThanOrEqual(floor);
-  }, 240_000);
+  it.each(RESTART_CASES)(
+    '%s, position goals on every effector, from home, the default restarts, mulberry32(%i): converged fraction ≥ %f',
+    (name, seed, floor) => {
+      const p = TREE_PRESETS[name]();
+      const chain = createChain(p.spec);
+      const { rate, statuses } = convergenceRate(
+        chain,
+        p.home,
+        seed,
+        100,
+        false,
+        MULTI_DEFAULT_RESTARTS,
+      );
+      console.log(
+        `multi ${name} position seed ${seed}, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`,
+      );
+      expect(rate).toBeGreaterThanOrEqual(floor);
+    },
+    240_000,
+  );
 });
 
 describe('MultiIKSolver: pose goals, with the restarts safeguard', () => {
-  it.each(RESTART_CASES)('%s, pose goals (position and orientation) on every effector, from home, the default restarts, mulberry32(%i + 100): converged fraction ≥ 0.95', (name, seed) => {
-    const p = TREE_PRESETS[name]();
-    const chain = createChain(p.spec);
-    const { rate, statuses } = convergenceRate(chain, p.home, seed + 100, 50, true, MULTI_DEFAULT_RESTARTS);
-    console.log(`multi ${name} pose seed ${seed + 100}, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
-    expect(rate).toBeGreaterThanOrEqual(RESTART_POSE_FLOOR[name]);
-  }, 240_000);
+  it.each(RESTART_CASES)(
+    '%s, pose goals (position and orientation) on every effector, from home, the default restarts, mulberry32(%i + 100): converged fraction ≥ 0.95',
+    (name, seed) => {
+      const p = TREE_PRESETS[name]();
+      const chain = createChain(p.spec);
+      const { rate, statuses } = convergenceRate(
+        chain,
+        p.home,
+        seed + 100,
+        50,
+        true,
+        MULTI_DEFAULT_RESTARTS,
+      );
+      console.log(
+        `multi ${name} pose seed ${seed + 100}, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`,
+      );
+      expect(rate).toBeGreaterThanOrEqual(RESTART_POSE_FLOOR[name]);
+    },
+    240_000,
+  );
 });
 
 describe('MultiIKSolver: random trees, with the restarts safeguard', () => {
   it('random trees, mulberry32(21): position goals from zeros, the default restarts: converged fraction ≥ 0.95', () => {
     const rand = mulberry32(21);
-    let ok = 0, trials = 0;
+    let ok = 0,
+      trials = 0;
     for (let t = 0; t < 20; t++) {
       const chain = createChain(randomTree(rand));
-      const r = convergenceRate(chain, new Array(chain.n).fill(0), 1000 + t, 10, false, MULTI_DEFAULT_RESTARTS);
-      ok += r.rate * 10; trials += 10;
+      const r = convergenceRate(
+        chain,
+        new Array(chain.n).fill(0),
+        1000 + t,
+        10,
+        false,
+        MULTI_DEFAULT_RESTARTS,
+      );
+      ok += r.rate * 10;
+      trials += 10;
     }
-    console.log(`multi random trees seed 21, default restarts (${MULTI_DEFAULT_RESTARTS}): ${(100 * ok / trials).toFixed(0)} % converged to 1e-6 (${trials} goal sets on 20 trees)`);
+    console.log(
+      `multi random trees seed 21, default restarts (${MULTI_DEFAULT_RESTARTS}): ${((100 * ok) / trials).toFixed(0)} % converged to 1e-6 (${trials} goal sets on 20 trees)`,
+    );
     expect(ok / trials).toBeGreaterThanOrEqual(0.95);
   }, 240_000);
 });
 
 describe('MultiIKSolver: convergence on reachable goal sets, one attempt (restarts: 0)', () => {
-  it.each(PRESET_CASES)('%s, position goals on every effector, from home, mulberry32(%i): converged fraction ≥ %f', (name, seed, floor) => {
-    const p = TREE_PRESETS[name]();
-    const chain = createChain(p.spec);
-    const { rate, statuses } = convergenceRate(chain, p.home, seed, 100, false);
-    console.log(`multi ${name} position seed ${seed}: ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
-    expect(rate).toBeGreaterThanOrEqual(floor);
-  }, 120_000);
+  it.each(PRESET_CASES)(
+    '%s, position goals on every effector, from home, mulberry32(%i): converged fraction ≥ %f',
+    (name, seed, floor) => {
+      const p = TREE_PRESETS[name]();
+      const chain = createChain(p.spec);
+      const { rate, statuses } = convergenceRate(chain, p.home, seed, 100, false);
+      console.log(
+        `multi ${name} position seed ${seed}: ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`,
+      );
+      expect(rate).toBeGreaterThanOrEqual(floor);
+    },
+    120_000,
+  );
 
-  it.each(PRESET_CASES)('%s, pose goals (position and orientation) on every effector, from home, mulberry32(%i + 100): measured', (name, seed) => {
-    const p = TREE_PRESETS[name]();
-    const chain = createChain(p.spec);
-    const { rate, statuses } = convergenceRate(chain, p.home, seed + 100, 50, true);
-    console.log(`multi ${name} pose seed ${seed + 100}: ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`);
-    expect(rate).toBeGreaterThanOrEqual(RANDOM_POSE_FLOOR[name]);
-  }, 120_000);
+  it.each(PRESET_CASES)(
+    '%s, pose goals (position and orientation) on every effector, from home, mulberry32(%i + 100): measured',
+    (name, seed) => {
+      const p = TREE_PRESETS[name]();
+      const chain = createChain(p.spec);
+      const { rate, statuses } = convergenceRate(chain, p.home, seed + 100, 50, true);
+      console.log(
+        `multi ${name} pose seed ${seed + 100}: ${(100 * rate).toFixed(0)} % converged to 1e-6 (${JSON.stringify(statuses)})`,
+      );
+      expect(rate).toBeGreaterThanOrEqual(RANDOM_POSE_FLOOR[name]);
+    },
+    120_000,
+  );
 
   it('random trees, mulberry32(21): position goals from zeros', () => {
     const rand = mulberry32(21);
-    let ok = 0, trials = 0;
+    let ok = 0,
+      trials = 0;
     for (let t = 0; t < 20; t++) {
       const chain = createChain(randomTree(rand));
       const r = convergenceRate(chain, new Array(chain.n).fill(0), 1000 + t, 10, false);
-      ok += r.rate * 10; trials += 10;
+      ok += r.rate * 10;
+      trials += 10;
     }
-    console.log(`multi random trees seed 21: ${(100 * ok / trials).toFixed(0)} % converged to 1e-6 (${trials} goal sets on 20 trees)`);
+    console.log(
+      `multi random trees seed 21: ${((100 * ok) / trials).toFixed(0)} % converged to 1e-6 (${trials} goal sets on 20 trees)`,
+    );
     expect(ok / trials).toBeGreaterThanOrEqual(RANDOM_TREE_FLOOR);
   }, 120_000);
 });
@@ -157,19 +241,35 @@ describe('MultiIKSolver: pinned effectors', () => {
     let reached = 0;
     for (let i = 1; i <= 20; i++) {
       const t = i / 20;
-      const hand = [hand0[0] + 0.15 * Math.sin(Math.PI * t), hand0[1] + 0.1 * t, hand0[2] + 0.2 * t];
+      const hand = [
+        hand0[0] + 0.15 * Math.sin(Math.PI * t),
+        hand0[1] + 0.1 * t,
+        hand0[2] + 0.2 * t,
+      ];
       solver.setGoals([...feet, { effector: 'left hand', position: hand }]);
       const r = solver.solve();
       const now = forwardKinematics(chain, solver.theta).effectors;
       for (const foot of feet) {
         const e = now.find((x) => x.name === foot.effector)!;
-        const d = Math.hypot(e.position[0] - foot.position[0], e.position[1] - foot.position[1], e.position[2] - foot.position[2]);
+        const d = Math.hypot(
+          e.position[0] - foot.position[0],
+          e.position[1] - foot.position[1],
+          e.position[2] - foot.position[2],
+        );
         expect(d, `${foot.effector} at step ${i}`).toBeLessThan(1e-6);
-        const q = foot.orientation!, dq = Math.abs(q[0] * e.orientation[0] + q[1] * e.orientation[1] + q[2] * e.orientation[2] + q[3] * e.orientation[3]);
+        const q = foot.orientation!,
+          dq = Math.abs(
+            q[0] * e.orientation[0] +
+              q[1] * e.orientation[1] +
+              q[2] * e.orientation[2] +
+              q[3] * e.orientation[3],
+          );
         expect(1 - dq, `${foot.effector}'s orientation at step ${i}`).toBeLessThan(1e-12);
       }
       if (r.status === 'converged') reached++;
-      expect(r.goalStatus).toEqual(r.status === 'converged' ? ['reached', 'reached', 'reached'] : expect.any(Array));
+      expect(r.goalStatus).toEqual(
+        r.status === 'converged' ? ['reached', 'reached', 'reached'] : expect.any(Array),
+      );
     }
     expect(reached).toBe(20);
   });
@@ -181,22 +281,46 @@ describe('MultiIKSolver: goals are validated', () => {
   const solver = new MultiIKSolver(chain, p.home);
   const names = chain.effectors.names;
   it('an unknown effector: a RangeError naming goals[i].effector and listing the names', () => {
-    expect(() => solver.setGoals([{ effector: names[0], position: [0, 0, 1] }, { effector: 'nose', position: [0, 0, 1] }]))
-      .toThrow(RangeError);
-    expect(() => solver.setGoals([{ effector: names[0], position: [0, 0, 1] }, { effector: 'nose', position: [0, 0, 1] }]))
-      .toThrow(new RegExp(`goals\\[1\\]\\.effector.*"nose".*${names.join(', ')}`));
+    expect(() =>
+      solver.setGoals([
+        { effector: names[0], position: [0, 0, 1] },
+        { effector: 'nose', position: [0, 0, 1] },
+      ]),
+    ).toThrow(RangeError);
+    expect(() =>
+      solver.setGoals([
+        { effector: names[0], position: [0, 0, 1] },
+        { effector: 'nose', position: [0, 0, 1] },
+      ]),
+    ).toThrow(new RegExp(`goals\\[1\\]\\.effector.*"nose".*${names.join(', ')}`));
   });
   it('a non-finite position: a RangeError naming goals[i].position', () => {
-    expect(() => solver.setGoals([{ effector: names[0], position: [0, NaN, 1] }])).toThrow(/^goals\[0\]\.position/);
+    expect(() => solver.setGoals([{ effector: names[0], position: [0, NaN, 1] }])).toThrow(
+      /^goals\[0\]\.position/,
+    );
     expect(() => solver.setGoals([{ effector: names[0], position: [0, 1] }])).toThrow(RangeError);
-    expect(() => solver.setGoals([{ effector: names[1], position: [0, 0, 1] }, { effector: names[0], position: [Infinity, 0, 1] }])).toThrow(/goals\[1\]\.position/);
+    expect(() =>
+      solver.setGoals([
+        { effector: names[1], position: [0, 0, 1] },
+        { effector: names[0], position: [Infinity, 0, 1] },
+      ]),
+    ).toThrow(/goals\[1\]\.position/);
   });
   it('a duplicate effector: a RangeError', () => {
-    expect(() => solver.setGoals([{ effector: names[0], position: [0, 0, 1] }, { effector: names[0], position: [0, 0, 2] }])).toThrow(/goals\[1\]\.effector.*already has a goal/);
+    expect(() =>
+      solver.setGoals([
+        { effector: names[0], position: [0, 0, 1] },
+        { effector: names[0], position: [0, 0, 2] },
+      ]),
+    ).toThrow(/goals\[1\]\.effector.*already has a goal/);
   });
   it('a bad weight or orientation: a RangeError naming the field', () => {
-    expect(() => solver.setGoals([{ effector: names[0], position: [0, 0, 1], weight: -1 }])).toThrow(/goals\[0\]\.weight/);
-    expect(() => solver.setGoals([{ effector: names[0], position: [0, 0, 1], orientation: [0, 0, 0, 0] }])).toThrow(/goals\[0\]\.orientation/);
+    expect(() =>
+      solver.setGoals([{ effector: names[0], position: [0, 0, 1], weight: -1 }]),
+    ).toThrow(/goals\[0\]\.weight/);
+    expect(() =>
+      solver.setGoals([{ effector: names[0], position: [0, 0, 1], orientation: [0, 0, 0, 0] }]),
+    ).toThrow(/goals\[0\]\.orientation/);
   });
 });
 
@@ -211,7 +335,10 @@ describe('MultiIKSolver: the stacked J it solves', () => {
       for (const rows of ['position', 'pose'] as const) {
         const weights = names.map(() => 0.5 + rand());
         const goals: MultiGoal[] = names.map((effector, g) => ({
-          effector, position: [rand(), rand(), rand()], weight: weights[g], ...(rows === 'pose' ? { orientation: [0, 0, 0, 1] } : {}),
+          effector,
+          position: [rand(), rand(), rand()],
+          weight: weights[g],
+          ...(rows === 'pose' ? { orientation: [0, 0, 0, 1] } : {}),
         }));
         const solver = new MultiIKSolver(chain, p.home).setGoals(goals);
         const before = Float64Array.from(solver.theta);
@@ -247,18 +374,28 @@ describe('MultiIKSolver: the stacked J it solves', () => {
 
 describe('solveIK with an array of goals', () => {
   it('humanoid: solveIK(chain, θ0, goals) solves the goals together (MultiIKSolver), per goal errors and statuses, Θ a copy; one goal object is still the serial solve', () => {
-    const p = TREE_PRESETS.humanoid(), chain = createChain(p.spec);
+    const p = TREE_PRESETS.humanoid(),
+      chain = createChain(p.spec);
     const target = randomTheta(mulberry32(91), chain.lower, chain.upper);
-    const goals = forwardKinematics(chain, target).effectors.map((e) => ({ effector: e.name, position: e.position }));
+    const goals = forwardKinematics(chain, target).effectors.map((e) => ({
+      effector: e.name,
+      position: e.position,
+    }));
     const r = solveIK(chain, p.home, goals);
     expect(r.status).toBe('converged');
     expect(r.goalStatus).toEqual(goals.map(() => 'reached'));
     const fk = forwardKinematics(chain, r.theta).effectors;
-    fk.forEach((e, g) => expect(Math.hypot(...e.position.map((x, c) => x - (goals[g].position as number[])[c]))).toBeLessThan(1e-6));
+    fk.forEach((e, g) =>
+      expect(
+        Math.hypot(...e.position.map((x, c) => x - (goals[g].position as number[])[c])),
+      ).toBeLessThan(1e-6),
+    );
     expect(Math.max(...r.positionErrors)).toBeLessThan(1e-6);
     // the serial form is unchanged: a goal object, an IKResult
     const arm = createChain(presets.arm7().spec);
-    const one = solveIK(arm, presets.arm7().home, { position: forwardKinematics(arm, presets.arm7().home).position });
+    const one = solveIK(arm, presets.arm7().home, {
+      position: forwardKinematics(arm, presets.arm7().home).position,
+    });
     expect(one.status).toBe('converged');
   }, 60_000);
 });

@@ -5,7 +5,15 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  IKSolver, LECTURE_ITERATION, ROBUST_DEFAULTS, SAFEGUARDS, createChain, presets, resolveOptions, safeguardOptions, safeguardsOf,
+  IKSolver,
+  LECTURE_ITERATION,
+  ROBUST_DEFAULTS,
+  SAFEGUARDS,
+  createChain,
+  presets,
+  resolveOptions,
+  safeguardOptions,
+  safeguardsOf,
 } from '../../src/solver/index.ts';
 
 describe('safeguards', () => {
@@ -28,7 +36,10 @@ describe('safeguards', () => {
   });
 
   it('DLS-only safeguards do not count for the pseudoinverse', () => {
-    expect(safeguardsOf(resolveOptions(chain, { ...ROBUST_DEFAULTS, method: 'pinv' }))).toEqual(['trust-region', 'restarts']);
+    expect(safeguardsOf(resolveOptions(chain, { ...ROBUST_DEFAULTS, method: 'pinv' }))).toEqual([
+      'trust-region',
+      'restarts',
+    ]);
   });
 });
 
@@ -46,6 +57,8 @@ describe('IKSolver.mirror', () => {
     expect(next.iteration).toBe(peek.iteration);
     expect(next.status).toBe(peek.status);
     for (let j = 0; j < chain.n; j++) expect(next.dTheta[j]).toBeCloseTo(peek.dTheta[j], 12);
-    expect(() => new IKSolver(createChain(presets.planar2().spec)).mirror(a)).toThrow(/share one chain/);
+    expect(() => new IKSolver(createChain(presets.planar2().spec)).mirror(a)).toThrow(
+      /share one chain/,
+    );
   });
 });

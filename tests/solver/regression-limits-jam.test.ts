@@ -12,7 +12,10 @@ describe('regression: arm7 goals that used to jam against the joint limits (seed
   it('the formerly stalled goals 0, 4, 5, 6, 16, 20, 24, 25 converge', () => {
     const chain = createChain(presets.arm7().spec);
     const rand = mulberry32(12345);
-    const goals = Array.from({ length: 26 }, () => forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position);
+    const goals = Array.from(
+      { length: 26 },
+      () => forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position,
+    );
     for (const i of [0, 4, 5, 6, 16, 20, 24, 25]) {
       const res = solveIK(chain, presets.arm7().home, { position: goals[i] }, { restarts: 0 });
       expect(res.status, `goal ${i}`).toBe('converged');

@@ -10,18 +10,38 @@
 import { describe, expect, it } from 'vitest';
 import { IKSolver, SVDWorkspace, createChain, presets, svdInto } from '../../src/solver/index.ts';
 
-const F64_FIELDS = ['U', 'S', 'V', 'w', 'q', 'qPrev', 'd', 'rowMax', 'colMax', 'high', 'highLog', 'long', 'offnessBuffer'] as const;
+const F64_FIELDS = [
+  'U',
+  'S',
+  'V',
+  'w',
+  'q',
+  'qPrev',
+  'd',
+  'rowMax',
+  'colMax',
+  'high',
+  'highLog',
+  'long',
+  'offnessBuffer',
+] as const;
 
 describe('one-shot buffers', () => {
   it('an unreserved SVDWorkspace allocates no buffer of its own (all share one empty array)', () => {
-    const a = new SVDWorkspace(), b = new SVDWorkspace();
+    const a = new SVDWorkspace(),
+      b = new SVDWorkspace();
     const buffers = new Set(F64_FIELDS.map((f) => a[f].buffer));
     expect(buffers.size).toBe(1);
     expect(a.U.buffer).toBe(b.U.buffer);
     expect(a.U.length).toBe(0);
   });
 
-  it.each([[3, 7], [6, 7], [7, 6], [6, 20]])('a workspace reserved for %i×%i keeps its Float64 buffers in one arena', (m, n) => {
+  it.each([
+    [3, 7],
+    [6, 7],
+    [7, 6],
+    [6, 20],
+  ])('a workspace reserved for %i×%i keeps its Float64 buffers in one arena', (m, n) => {
     const ws = new SVDWorkspace();
     const a = Float64Array.from({ length: m * n }, (_, i) => Math.sin(1 + i * 0.7));
     svdInto(ws, a, m, n);
@@ -32,11 +52,12 @@ describe('one-shot buffers', () => {
     // and the result is still the factorization (σ of the arena's S, reconstructing A)
     const k = Math.min(m, n);
     let err = 0;
-    for (let r = 0; r < m; r++) for (let c = 0; c < n; c++) {
-      let s = 0;
-      for (let i = 0; i < k; i++) s += ws.U[r * k + i] * ws.S[i] * ws.V[c * k + i];
-      err = Math.max(err, Math.abs(s - a[r * n + c]));
-    }
+    for (let r = 0; r < m; r++)
+      for (let c = 0; c < n; c++) {
+        let s = 0;
+        for (let i = 0; i < k; i++) s += ws.U[r * k + i] * ws.S[i] * ws.V[c * k + i];
+        err = Math.max(err, Math.abs(s - a[r * n + c]));
+      }
     expect(err).toBeLessThan(1e-13 * ws.S[0]);
   });
 

@@ -16,7 +16,9 @@ describe('regression: preconditioned square graded matrices keep high relative a
     for (const c of square) {
       const r = svd(new Float64Array(c.A.flat()), c.m, c.n, { precondition: 'always' });
       expect(r.preconditioned).toBe(c.m > 1);
-      c.singularValues30.forEach((t, i) => expect(Math.abs(r.S[i] - Number(t)) / Number(t)).toBeLessThan(1e-13));
+      c.singularValues30.forEach((t, i) =>
+        expect(Math.abs(r.S[i] - Number(t)) / Number(t)).toBeLessThan(1e-13),
+      );
     }
   });
 });

@@ -21,16 +21,25 @@ const SETS: [string, GradedCase[], number][] = [
   ['graded-svd-own.json', loadGradedOwn(), 5e-14],
 ];
 
-function worstError(cases: GradedCase[], options: SVDOptions, transpose: boolean): { worst: number; where: string } {
-  let worst = 0, where = '';
+function worstError(
+  cases: GradedCase[],
+  options: SVDOptions,
+  transpose: boolean,
+): { worst: number; where: string } {
+  let worst = 0,
+    where = '';
   for (const c of cases) {
     const [m, n] = transpose ? [c.n, c.m] : [c.m, c.n];
     const a = new Float64Array(m * n);
-    for (let i = 0; i < c.m; i++) for (let j = 0; j < c.n; j++) a[transpose ? j * c.m + i : i * c.n + j] = c.A[i][j];
+    for (let i = 0; i < c.m; i++)
+      for (let j = 0; j < c.n; j++) a[transpose ? j * c.m + i : i * c.n + j] = c.A[i][j];
     const r = svd(a, m, n, options);
     c.singularValues30.forEach((text, i) => {
       const e = relativeErrorToDecimal(r.S[i], text);
-      if (e > worst) { worst = e; where = `seed ${c.seed} ${m}×${n} σ_${i + 1}`; }
+      if (e > worst) {
+        worst = e;
+        where = `seed ${c.seed} ${m}×${n} σ_${i + 1}`;
+      }
     });
   }
   return { worst, where };
@@ -49,7 +58,9 @@ describe('regression: the preconditioned path keeps high relative accuracy at ev
   }
 
   it('the wide set does run the preconditioner under the default policy', () => {
-    const ran = loadGradedWide().filter((c) => svd(new Float64Array(c.A.flat()), c.m, c.n).preconditioned);
+    const ran = loadGradedWide().filter(
+      (c) => svd(new Float64Array(c.A.flat()), c.m, c.n).preconditioned,
+    );
     expect(ran.length).toBeGreaterThan(100);
   });
 });

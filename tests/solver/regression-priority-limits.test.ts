@@ -10,9 +10,12 @@ import { MultiIKSolver, pinGoal } from '../../src/solver/ik/multi.ts';
 
 describe('regression: the task-priority solve takes a joint to its limit', () => {
   it('humanoid: feet pinned at priority 1, the left hand at priority 2 reaching 3 m: the elbow ends straight, at its limit 0 exactly; the feet within 1e-6', () => {
-    const p = TREE_PRESETS.humanoid(), chain = createChain(p.spec);
+    const p = TREE_PRESETS.humanoid(),
+      chain = createChain(p.spec);
     const pins = ['left foot', 'right foot'].map((f) => pinGoal(chain, p.home, f));
-    const hand = forwardKinematics(chain, p.home).effectors.find((e) => e.name === 'left hand')!.position;
+    const hand = forwardKinematics(chain, p.home).effectors.find(
+      (e) => e.name === 'left hand',
+    )!.position;
     const s = new MultiIKSolver(chain, p.home).setGoals([
       ...pins.map((g) => ({ ...g, priority: 1 })),
       { effector: 'left hand', position: [hand[0] + 3, hand[1] + 0.5, hand[2]], priority: 2 },

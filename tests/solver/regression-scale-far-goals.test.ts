@@ -17,7 +17,13 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  IKSolver, IK_METHODS, LECTURE_ITERATION, PRESET_NAMES, createChain, presets, solveIK,
+  IKSolver,
+  IK_METHODS,
+  LECTURE_ITERATION,
+  PRESET_NAMES,
+  createChain,
+  presets,
+  solveIK,
 } from '../../src/solver/index.ts';
 import { MAX_GOAL_COORDINATE } from '../../src/solver/task.ts';
 
@@ -45,7 +51,9 @@ describe('regression: far goals (issue 9, item 6)', () => {
   }
 
   it('arm7 at 10¹⁵⁰: the record’s ‖G − E‖ is 10¹⁵⁰ to an ulp or so (it was ∞ from 10¹⁵⁵ on)', () => {
-    const solver = new IKSolver(createChain(presets.arm7().spec), presets.arm7().home).setGoal({ position: [0.6e150, 0.8e150, 0] });
+    const solver = new IKSolver(createChain(presets.arm7().spec), presets.arm7().home).setGoal({
+      position: [0.6e150, 0.8e150, 0],
+    });
     const rec = solver.step();
     expect(rec.positionError / 1e150).toBeCloseTo(1, 14);
     expect(Number.isFinite(rec.trackingError)).toBe(true);
@@ -55,10 +63,17 @@ describe('regression: far goals (issue 9, item 6)', () => {
   it('the unclamped pseudoinverse near a singularity asks for ‖dΘ‖ = 4.39·10¹⁵⁸ at 10¹⁵⁰, not ∞ (10⁵⁰ × its value at 10¹⁰⁰)', () => {
     const chain = createChain(presets.arm7().spec);
     const asked = (d: number) => {
-      const s = new IKSolver(chain, [0, 0.3, 0, 2e-9, 0, 0, 0], { method: 'pinv', maxStep: Infinity, maxJointStep: Infinity, monotone: false, restarts: 0 });
+      const s = new IKSolver(chain, [0, 0.3, 0, 2e-9, 0, 0, 0], {
+        method: 'pinv',
+        maxStep: Infinity,
+        maxJointStep: Infinity,
+        monotone: false,
+        restarts: 0,
+      });
       return s.setGoal({ position: [0.6 * d, 0.8 * d, 0] }).step().dThetaRequestedNorm;
     };
-    const a100 = asked(1e100), a150 = asked(1e150);
+    const a100 = asked(1e100),
+      a150 = asked(1e150);
     // 4.394415835737954·10¹⁰⁸ on the parent commit too (the same step, measured there): the squares still fit
     expect(a100 / 4.394415835737954e108).toBeCloseTo(1, 12);
     expect(Number.isFinite(a150)).toBe(true);
@@ -67,13 +82,23 @@ describe('regression: far goals (issue 9, item 6)', () => {
 
   it(`goals beyond ±${MAX_GOAL_COORDINATE} are refused, naming the coordinate; the solver keeps its goal`, () => {
     expect(MAX_GOAL_COORDINATE).toBe(1e150);
-    const solver = new IKSolver(createChain(presets.arm7().spec), presets.arm7().home).setGoal({ position: [0.3, 0.2, 0.5] });
-    for (const [g, i] of [[[1e155, 0, 0], 0], [[0, -2e150, 0], 1], [[0, 0, 1.7976931348623157e308], 2]] as const) {
+    const solver = new IKSolver(createChain(presets.arm7().spec), presets.arm7().home).setGoal({
+      position: [0.3, 0.2, 0.5],
+    });
+    for (const [g, i] of [
+      [[1e155, 0, 0], 0],
+      [[0, -2e150, 0], 1],
+      [[0, 0, 1.7976931348623157e308], 2],
+    ] as const) {
       expect(() => solver.setGoal({ position: g })).toThrow(RangeError);
-      expect(() => solver.setGoal({ position: g })).toThrow(new RegExp(`^goal\\.position\\[${i}\\] is .*; goals are supported within ±1e150$`));
+      expect(() => solver.setGoal({ position: g })).toThrow(
+        new RegExp(`^goal\\.position\\[${i}\\] is .*; goals are supported within ±1e150$`),
+      );
     }
     expect(solver.goal.position).toEqual([0.3, 0.2, 0.5]);
     // at the bound itself: accepted, and unreachable
-    expect(solveIK(solver.chain, presets.arm7().home, { position: [1e150, -1e150, 1e150] }).status).toBe('unreachable');
+    expect(
+      solveIK(solver.chain, presets.arm7().home, { position: [1e150, -1e150, 1e150] }).status,
+    ).toBe('unreachable');
   });
 });

@@ -7,14 +7,25 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  NORM_BIG, NORM_SCALE_BIG, NORM_SCALE_SMALL, NORM_SMALL, hypot3, norm2, norm2Into,
+  NORM_BIG,
+  NORM_SCALE_BIG,
+  NORM_SCALE_SMALL,
+  NORM_SMALL,
+  hypot3,
+  norm2,
+  norm2Into,
 } from '../../src/solver/linalg.ts';
 
 const naive = (v: number[]) => Math.sqrt(v.reduce((s, x) => s + x * x, 0));
 
 describe('regression: scaled norms (issue 9, item 6)', () => {
   it('the thresholds are LAPACK’s for binary64: 2⁻⁵¹¹, 2⁴⁸⁶, 2⁵³⁷, 2⁻⁵³⁸', () => {
-    expect([NORM_SMALL, NORM_BIG, NORM_SCALE_SMALL, NORM_SCALE_BIG]).toEqual([2 ** -511, 2 ** 486, 2 ** 537, 2 ** -538]);
+    expect([NORM_SMALL, NORM_BIG, NORM_SCALE_SMALL, NORM_SCALE_BIG]).toEqual([
+      2 ** -511,
+      2 ** 486,
+      2 ** 537,
+      2 ** -538,
+    ]);
   });
 
   it('3-4-5 at every power of two from 2⁻¹⁰⁷⁰ to 2¹⁰²⁰: exactly 5·2ᵉ (the naive form is ∞ or 0 at the ends)', () => {
@@ -40,7 +51,13 @@ describe('regression: scaled norms (issue 9, item 6)', () => {
   });
 
   it('agrees with the naive form, bit for bit, where the squares neither over- nor underflow', () => {
-    for (const v of [[1, 2, 3], [0.3, -0.4, 1e-3], [1e100, 2e100, -3e100], [1e-100, 0, 7e-101], [0.1, 0.2, 0.3]]) {
+    for (const v of [
+      [1, 2, 3],
+      [0.3, -0.4, 1e-3],
+      [1e100, 2e100, -3e100],
+      [1e-100, 0, 7e-101],
+      [0.1, 0.2, 0.3],
+    ]) {
       expect(hypot3(v[0], v[1], v[2])).toBe(naive(v));
     }
   });

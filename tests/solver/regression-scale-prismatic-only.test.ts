@@ -8,10 +8,22 @@
  * the defaults (E lands on G exactly), in 6 with the lecture's DLS.
  */
 import { describe, expect, it } from 'vitest';
-import { LECTURE_ITERATION, createChain, defaultTolerance, resolveOptions, solveIK } from '../../src/solver/index.ts';
+import {
+  LECTURE_ITERATION,
+  createChain,
+  defaultTolerance,
+  resolveOptions,
+  solveIK,
+} from '../../src/solver/index.ts';
 import { UNIT_SCALE } from '../../src/solver/chain.ts';
 
-const gantry = createChain({ joints: [{ type: 'prismatic', axis: [1, 0, 0] }, { type: 'prismatic', axis: [0, 1, 0] }, { type: 'prismatic', axis: [0, 0, 1] }] });
+const gantry = createChain({
+  joints: [
+    { type: 'prismatic', axis: [1, 0, 0] },
+    { type: 'prismatic', axis: [0, 1, 0] },
+    { type: 'prismatic', axis: [0, 0, 1] },
+  ],
+});
 
 describe('regression: a prismatic-only chain with no tool has a usable scale (issue 9, item 6)', () => {
   it('scale 1, not 10⁻⁹: maxStep 1, tolerance 10⁻⁷', () => {
@@ -34,7 +46,12 @@ describe('regression: a prismatic-only chain with no tool has a usable scale (is
   });
 
   it('the pseudoinverse with no clamp lands on a goal 10⁶ away in one step (J is constant and orthonormal)', () => {
-    const res = solveIK(gantry, [0, 0, 0], { position: [1e6, -2e6, 3e6] }, { ...LECTURE_ITERATION, method: 'pinv', maxStep: Infinity });
+    const res = solveIK(
+      gantry,
+      [0, 0, 0],
+      { position: [1e6, -2e6, 3e6] },
+      { ...LECTURE_ITERATION, method: 'pinv', maxStep: Infinity },
+    );
     expect(res.status).toBe('converged');
     expect(res.iterations).toBe(1);
     expect(res.positionError).toBe(0);

@@ -17,7 +17,14 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  IK_METHODS, LECTURE_ITERATION, createChain, defaultLambda, defaultTolerance, forwardKinematics, resolveOptions, solveIK,
+  IK_METHODS,
+  LECTURE_ITERATION,
+  createChain,
+  defaultLambda,
+  defaultTolerance,
+  forwardKinematics,
+  resolveOptions,
+  solveIK,
   type ChainSpec,
 } from '../../src/solver/index.ts';
 
@@ -26,7 +33,12 @@ function slideArm(L: number | null): ChainSpec {
   return {
     joints: [
       { axis: z },
-      { type: 'prismatic', axis: [1, 0, 0], origin: { xyz: [1, 0, 0] }, ...(L === null ? {} : { limits: [-L, L] as [number, number] }) },
+      {
+        type: 'prismatic',
+        axis: [1, 0, 0],
+        origin: { xyz: [1, 0, 0] },
+        ...(L === null ? {} : { limits: [-L, L] as [number, number] }),
+      },
       { axis: z, origin: { xyz: [0.5, 0, 0] } },
     ],
     tool: { xyz: [0.5, 0, 0] },
@@ -45,7 +57,11 @@ describe('regression: prismatic travel does not set the scale (issue 9, item 6)'
       expect(resolveOptions(chain).maxStep).toBe(2);
       const E = forwardKinematics(chain, HOME).position;
       const goal = { position: [E[0] + 0.3, E[1] + 0.4, E[2]] };
-      for (const options of [{}, { ...LECTURE_ITERATION, method: 'dls' as const }, { ...LECTURE_ITERATION, method: 'pinv' as const }]) {
+      for (const options of [
+        {},
+        { ...LECTURE_ITERATION, method: 'dls' as const },
+        { ...LECTURE_ITERATION, method: 'pinv' as const },
+      ]) {
         const res = solveIK(chain, HOME, goal, options);
         expect(res.status).toBe('converged');
         expect(res.iterations).toBe(4);
@@ -74,7 +90,12 @@ describe('regression: prismatic travel does not set the scale (issue 9, item 6)'
 
   it('given the iterations, the lecture’s pinv reaches a goal 10⁶ along the travel, in steps of maxStep = s', () => {
     const chain = createChain(slideArm(9.9e6));
-    const res = solveIK(chain, HOME, { position: [0.6e6, 0.8e6, 0] }, { ...LECTURE_ITERATION, method: 'pinv', maxIterations: 600_000 });
+    const res = solveIK(
+      chain,
+      HOME,
+      { position: [0.6e6, 0.8e6, 0] },
+      { ...LECTURE_ITERATION, method: 'pinv', maxIterations: 600_000 },
+    );
     expect(res.status).toBe('converged');
     // 10⁶ / maxStep = 5·10⁵ clamped steps, and a few to finish
     expect(res.iterations).toBeGreaterThan(499_000);

@@ -13,7 +13,9 @@ import { svd, type SVDOptions } from '../../src/solver/svd/index.ts';
 import { relativeErrorToDecimal } from '../../src/model/plotData.ts';
 import type { GradedCase } from '../helpers/graded.ts';
 
-const RANGE: (GradedCase & { note: string })[] = JSON.parse(readFileSync(new URL('../data/range-svd.json', import.meta.url), 'utf8')).cases;
+const RANGE: (GradedCase & { note: string })[] = JSON.parse(
+  readFileSync(new URL('../data/range-svd.json', import.meta.url), 'utf8'),
+).cases;
 
 function transposeOf(c: GradedCase): Float64Array {
   const at = new Float64Array(c.m * c.n);
@@ -37,7 +39,10 @@ describe('regression: singular values across the whole double range', () => {
           const r = svd(transpose ? transposeOf(c) : c.A.flat(), m, n, options);
           for (const sigma of r.S) expect(Number.isFinite(sigma) && sigma > 0, c.note).toBe(true);
           c.singularValues30.forEach((exact, i) => {
-            expect(relativeErrorToDecimal(r.S[i], exact), `seed ${c.seed} (${c.note}) σ_${i + 1} = ${r.S[i]}, exact ${exact}`).toBeLessThanOrEqual(1e-13);
+            expect(
+              relativeErrorToDecimal(r.S[i], exact),
+              `seed ${c.seed} (${c.note}) σ_${i + 1} = ${r.S[i]}, exact ${exact}`,
+            ).toBeLessThanOrEqual(1e-13);
           });
         }
       });
@@ -63,7 +68,9 @@ describe('regression: singular values across the whole double range', () => {
   });
 
   it('unknown options are refused by name', () => {
-    expect(() => svd([1, 2, 3, 4], 2, 2, { precondition: 'sometimes' as never })).toThrow(/options\.precondition/);
+    expect(() => svd([1, 2, 3, 4], 2, 2, { precondition: 'sometimes' as never })).toThrow(
+      /options\.precondition/,
+    );
     expect(() => svd([1, 2, 3, 4], 2, 2, { kernel: 'fast' as never })).toThrow(/options\.kernel/);
   });
 });

@@ -13,14 +13,24 @@ import { svd } from '../../src/solver/svd/index.ts';
 import { createChain, jacobian, presets } from '../../src/solver/index.ts';
 import { frobenius, orthonormalityError, toMatrix } from '../helpers/matrix.ts';
 
-function checkFactors(a: ArrayLike<number>, m: number, n: number, label: string, maxSweeps: number): ReturnType<typeof svd> {
+function checkFactors(
+  a: ArrayLike<number>,
+  m: number,
+  n: number,
+  label: string,
+  maxSweeps: number,
+): ReturnType<typeof svd> {
   const r = svd(a, m, n);
   const k = r.k;
-  const U = toMatrix(r.U, m, k), V = toMatrix(r.V, n, k), A = toMatrix(a, m, n);
+  const U = toMatrix(r.U, m, k),
+    V = toMatrix(r.V, n, k),
+    A = toMatrix(a, m, n);
   expect(orthonormalityError(U), `${label}: UᵀU − I`).toBeLessThanOrEqual(1e-12);
   expect(orthonormalityError(V), `${label}: VᵀV − I`).toBeLessThanOrEqual(1e-12);
   const rec = U.mmul(Matrix.diag(Array.from(r.S))).mmul(V.transpose());
-  expect(frobenius(Matrix.sub(rec, A)), `${label}: ‖A − UΣVᵀ‖`).toBeLessThanOrEqual(1e-13 * Math.max(frobenius(A), Number.MIN_VALUE));
+  expect(frobenius(Matrix.sub(rec, A)), `${label}: ‖A − UΣVᵀ‖`).toBeLessThanOrEqual(
+    1e-13 * Math.max(frobenius(A), Number.MIN_VALUE),
+  );
   expect(r.sweeps, `${label}: sweeps`).toBeLessThanOrEqual(maxSweeps);
   expect(r.converged).toBe(true);
   return r;
@@ -29,7 +39,15 @@ function checkFactors(a: ArrayLike<number>, m: number, n: number, label: string,
 const ones = (m: number, n: number) => new Float64Array(m * n).fill(1);
 
 describe('regression: orthonormal U and V when σ = 0', () => {
-  for (const [m, n] of [[3, 4], [4, 3], [6, 7], [5, 5], [3, 9], [9, 3], [2, 2]] as const) {
+  for (const [m, n] of [
+    [3, 4],
+    [4, 3],
+    [6, 7],
+    [5, 5],
+    [3, 9],
+    [9, 3],
+    [2, 2],
+  ] as const) {
     it(`ones(${m}×${n}): rank 1, orthonormal factors`, () => {
       const r = checkFactors(ones(m, n), m, n, `ones(${m}×${n})`, 6);
       expect(r.rank).toBe(1);
@@ -55,7 +73,10 @@ describe('regression: orthonormal U and V when σ = 0', () => {
       const chain = createChain(presets.snake(links).spec);
       const J = jacobian(chain, new Float64Array(chain.n));
       checkFactors(J, 6, chain.n, `snake(${links})`, 6);
-      const Jt = Float64Array.from({ length: J.length }, (_, i) => J[(i % 6) * chain.n + Math.floor(i / 6)]);
+      const Jt = Float64Array.from(
+        { length: J.length },
+        (_, i) => J[(i % 6) * chain.n + Math.floor(i / 6)],
+      );
       checkFactors(Jt, chain.n, 6, `snake(${links})ᵀ`, 6);
     }
   });
@@ -65,7 +86,9 @@ describe('regression: orthonormal U and V when σ = 0', () => {
     console.log(`fast-check seed ${seed}`);
     fc.assert(
       fc.property(
-        fc.integer({ min: 1, max: 6 }), fc.integer({ min: 1, max: 12 }), fc.integer({ min: 1, max: 3 }),
+        fc.integer({ min: 1, max: 6 }),
+        fc.integer({ min: 1, max: 12 }),
+        fc.integer({ min: 1, max: 3 }),
         fc.array(fc.integer({ min: -3, max: 3 }), { minLength: 72, maxLength: 72 }),
         fc.array(fc.integer({ min: -2, max: 2 }), { minLength: 36, maxLength: 36 }),
         fc.boolean(),
@@ -80,7 +103,14 @@ describe('regression: orthonormal U and V when σ = 0', () => {
             }
           }
           if (!transpose) checkFactors(a, m, n, `${m}×${n} rank ≤ ${rank}`, 12);
-          else checkFactors(Float64Array.from({ length: m * n }, (_, t) => a[(t % m) * n + Math.floor(t / m)]), n, m, `${n}×${m} rank ≤ ${rank}`, 12);
+          else
+            checkFactors(
+              Float64Array.from({ length: m * n }, (_, t) => a[(t % m) * n + Math.floor(t / m)]),
+              n,
+              m,
+              `${n}×${m} rank ≤ ${rank}`,
+              12,
+            );
         },
       ),
       { seed, numRuns: 300 },

@@ -9,7 +9,12 @@ import { createChain, presets, solveIK } from '../../src/solver/index.ts';
 describe('regression: an out-of-reach goal no longer bounces across the singularity', () => {
   it('planar2, goal (2.1, 1.4): the error falls monotonically and the solve ends unreachable', () => {
     const chain = createChain(presets.planar2().spec);
-    const res = solveIK(chain, presets.planar2().home, { position: [2.1, 1.4, 0] }, { trace: true });
+    const res = solveIK(
+      chain,
+      presets.planar2().home,
+      { position: [2.1, 1.4, 0] },
+      { trace: true },
+    );
     expect(res.status).toBe('unreachable');
     const errors = res.trace!.map((r) => r.positionError);
     for (let i = 1; i < errors.length; i++) expect(errors[i]).toBeLessThanOrEqual(errors[i - 1]);

@@ -7,7 +7,15 @@
  * 'stalled', caused by the singularity.
  */
 import { describe, expect, it } from 'vitest';
-import { IKSolver, LECTURE_ITERATION, createChain, outOfReach, presets, solveIK, twoLinkIK } from '../../src/solver/index.ts';
+import {
+  IKSolver,
+  LECTURE_ITERATION,
+  createChain,
+  outOfReach,
+  presets,
+  solveIK,
+  twoLinkIK,
+} from '../../src/solver/index.ts';
 
 describe('regression: the folded two-link arm is stalled at a singularity, not unreachable', () => {
   const chain = createChain(presets.planar2().spec);
@@ -18,11 +26,18 @@ describe('regression: the folded two-link arm is stalled at a singularity, not u
   });
 
   it('pinv, the lecture’s iteration: stalled (singularity) after the stall window, never unreachable', () => {
-    const solver = new IKSolver(chain, [0, Math.PI], { ...LECTURE_ITERATION, method: 'pinv', maxIterations: 1000 });
+    const solver = new IKSolver(chain, [0, Math.PI], {
+      ...LECTURE_ITERATION,
+      method: 'pinv',
+      maxIterations: 1000,
+    });
     solver.setGoal(goal);
     const statuses = new Set<string>();
     let rec;
-    do { rec = solver.step(); statuses.add(rec.status); } while (rec.status === 'running');
+    do {
+      rec = solver.step();
+      statuses.add(rec.status);
+    } while (rec.status === 'running');
     expect(statuses.has('unreachable')).toBe(false);
     expect(rec.status).toBe('stalled');
     expect(rec.stallCause).toBe('singularity');

@@ -5,7 +5,14 @@
  * the reach), and this goal gets none.
  */
 import { describe, expect, it } from 'vitest';
-import { LECTURE_ITERATION, createChain, distanceFromAnchor, presets, reachBounds, solveIK } from '../../src/solver/index.ts';
+import {
+  LECTURE_ITERATION,
+  createChain,
+  distanceFromAnchor,
+  presets,
+  reachBounds,
+  solveIK,
+} from '../../src/solver/index.ts';
 
 describe('regression: a reachable lamp goal is never called unreachable', () => {
   const chain = createChain(presets.lamp().spec);
@@ -17,7 +24,9 @@ describe('regression: a reachable lamp goal is never called unreachable', () => 
   });
 
   for (const [name, options] of [
-    ['the defaults', {}], ['the lecture’s DLS', { ...LECTURE_ITERATION }], ['the lecture’s pinv', { ...LECTURE_ITERATION, method: 'pinv' as const }],
+    ['the defaults', {}],
+    ['the lecture’s DLS', { ...LECTURE_ITERATION }],
+    ['the lecture’s pinv', { ...LECTURE_ITERATION, method: 'pinv' as const }],
   ] as const) {
     it(`${name}: from the home pose it converges, and from θ = 0 too`, () => {
       for (const start of [presets.lamp().home, [0, 0, 0, 0]]) {

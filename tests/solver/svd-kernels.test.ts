@@ -34,11 +34,16 @@ function relativeGap(S: Float64Array, i: number): number {
 
 /** κ of the short-side vectors of A (rows when m ≤ n, else columns), each scaled to unit length (ml-matrix). */
 function scaledCondition(a: ArrayLike<number>, m: number, n: number): number {
-  const wide = m <= n, k = Math.min(m, n), L = Math.max(m, n);
+  const wide = m <= n,
+    k = Math.min(m, n),
+    L = Math.max(m, n);
   const B = new Matrix(k, L);
   for (let i = 0; i < k; i++) {
     let s = 0;
-    for (let j = 0; j < L; j++) { const v = wide ? a[i * n + j] : a[j * n + i]; s += v * v; }
+    for (let j = 0; j < L; j++) {
+      const v = wide ? a[i * n + j] : a[j * n + i];
+      s += v * v;
+    }
     for (let j = 0; j < L; j++) B.set(i, j, (wide ? a[i * n + j] : a[j * n + i]) / Math.sqrt(s));
   }
   const d = new SVD(B, { autoTranspose: true }).diagonal;
@@ -48,7 +53,13 @@ function scaledCondition(a: ArrayLike<number>, m: number, n: number): number {
 /** Sweep differences kernel − reference, collected by compare() for the tests that count them. */
 let sweepDiffs: number[] = [];
 
-function compare(a: ArrayLike<number>, m: number, n: number, options: SVDOptions, label: string): { kernel: SVDResult; ref: SVDResult } {
+function compare(
+  a: ArrayLike<number>,
+  m: number,
+  n: number,
+  options: SVDOptions,
+  label: string,
+): { kernel: SVDResult; ref: SVDResult } {
   const kernel = svd(a, m, n, options);
   const ref = svd(a, m, n, { ...options, kernel: 'reference' });
   expect(ref.kernel).toBe('reference');
@@ -56,7 +67,10 @@ function compare(a: ArrayLike<number>, m: number, n: number, options: SVDOptions
   const kappa = scaledCondition(a, m, n);
   for (let i = 0; i < k; i++) {
     const scale = Math.max(ref.S[i], kernel.S[i]);
-    expect(Math.abs(kernel.S[i] - ref.S[i]), `${label} σ_${i + 1} (κ(B) = ${kappa.toPrecision(3)})`).toBeLessThanOrEqual(SIGMA_ULPS * EPS * scale * kappa);
+    expect(
+      Math.abs(kernel.S[i] - ref.S[i]),
+      `${label} σ_${i + 1} (κ(B) = ${kappa.toPrecision(3)})`,
+    ).toBeLessThanOrEqual(SIGMA_ULPS * EPS * scale * kappa);
   }
   for (let i = 0; i < k; i++) {
     const gap = relativeGap(ref.S, i);
@@ -66,8 +80,16 @@ function compare(a: ArrayLike<number>, m: number, n: number, options: SVDOptions
     let dot = 0;
     for (let r = 0; r < m; r++) dot += kernel.U[r * k + i] * ref.U[r * k + i];
     const sign = dot < 0 ? -1 : 1;
-    for (let r = 0; r < m; r++) expect(Math.abs(kernel.U[r * k + i] - sign * ref.U[r * k + i]), `${label} u_${i + 1}`).toBeLessThanOrEqual(bound);
-    for (let r = 0; r < n; r++) expect(Math.abs(kernel.V[r * k + i] - sign * ref.V[r * k + i]), `${label} v_${i + 1}`).toBeLessThanOrEqual(bound);
+    for (let r = 0; r < m; r++)
+      expect(
+        Math.abs(kernel.U[r * k + i] - sign * ref.U[r * k + i]),
+        `${label} u_${i + 1}`,
+      ).toBeLessThanOrEqual(bound);
+    for (let r = 0; r < n; r++)
+      expect(
+        Math.abs(kernel.V[r * k + i] - sign * ref.V[r * k + i]),
+        `${label} v_${i + 1}`,
+      ).toBeLessThanOrEqual(bound);
   }
   sweepDiffs.push(kernel.sweeps - ref.sweeps);
   expect(kernel.converged).toBe(true);
@@ -87,15 +109,34 @@ function expectSweepsAgree(kernelName: string): void {
   if (kernelName === 'k3') {
     expect(beyondOne).toBe(0);
     const differ = d.filter((x) => x !== 0).length;
-    expect(differ, `the k = 3 kernel's sweeps differ from the reference's in ${differ} of ${d.length}`).toBeLessThanOrEqual(allowed);
+    expect(
+      differ,
+      `the k = 3 kernel's sweeps differ from the reference's in ${differ} of ${d.length}`,
+    ).toBeLessThanOrEqual(allowed);
   }
-  expect(beyondOne, `more than one sweep apart in ${beyondOne} of ${d.length}`).toBeLessThanOrEqual(allowed);
+  expect(beyondOne, `more than one sweep apart in ${beyondOne} of ${d.length}`).toBeLessThanOrEqual(
+    allowed,
+  );
   expect(Math.max(...d.map(Math.abs))).toBeLessThanOrEqual(2);
 }
 
 const SHAPES: Record<string, [number, number][]> = {
-  k3: [[3, 3], [3, 7], [7, 3], [3, 20], [20, 3], [3, 100]],
-  k6: [[6, 6], [6, 7], [7, 6], [6, 20], [20, 6], [6, 100]],
+  k3: [
+    [3, 3],
+    [3, 7],
+    [7, 3],
+    [3, 20],
+    [20, 3],
+    [3, 100],
+  ],
+  k6: [
+    [6, 6],
+    [6, 7],
+    [7, 6],
+    [6, 20],
+    [20, 6],
+    [6, 100],
+  ],
 };
 
 describe('svd kernels agree with the reference kernel', () => {
@@ -104,7 +145,9 @@ describe('svd kernels agree with the reference kernel', () => {
     expect(svd(randomMatrix(mulberry32(1), 3, 7), 3, 7).kernel).toBe('k3');
     expect(svd(randomMatrix(mulberry32(1), 6, 7), 6, 7).kernel).toBe('k6');
     expect(svd(randomMatrix(mulberry32(1), 4, 7), 4, 7).kernel).toBe('reference');
-    expect(svd(randomMatrix(mulberry32(1), 6, 7), 6, 7, { kernel: 'reference' }).kernel).toBe('reference');
+    expect(svd(randomMatrix(mulberry32(1), 6, 7), 6, 7, { kernel: 'reference' }).kernel).toBe(
+      'reference',
+    );
   });
 
   for (const [name, shapes] of Object.entries(SHAPES)) {
@@ -124,14 +167,23 @@ describe('svd kernels agree with the reference kernel', () => {
     }
   }
 
-  for (const [preset, rows] of [['arm7', 3], ['arm7', 6], ['puma6', 6], ['snake', 6], ['snake', 3]] as const) {
+  for (const [preset, rows] of [
+    ['arm7', 3],
+    ['arm7', 6],
+    ['puma6', 6],
+    ['snake', 6],
+    ['snake', 3],
+  ] as const) {
     const seed = 11;
     it(`${preset} Jacobians, ${rows} rows, at 1000 random poses (seed ${seed})`, () => {
       const p = presets[preset]();
       const chain = createChain(p.spec);
       const rand = mulberry32(seed);
       for (let t = 0; t < 1000; t++) {
-        const J = jacobian(chain, randomTheta(rand, chain.lower, chain.upper)).subarray(0, rows * chain.n);
+        const J = jacobian(chain, randomTheta(rand, chain.lower, chain.upper)).subarray(
+          0,
+          rows * chain.n,
+        );
         compare(J, rows, chain.n, {}, `pose ${t}`);
       }
       expectSweepsAgree(rows === 3 ? 'k3' : 'k6');

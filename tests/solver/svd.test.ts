@@ -1,7 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { Matrix, SVD } from 'ml-matrix';
-import { MAX_SWEEPS, SVDWorkspace, rotationTolerance, svd, svdInto } from '../../src/solver/svd/index.ts';
+import {
+  MAX_SWEEPS,
+  SVDWorkspace,
+  rotationTolerance,
+  svd,
+  svdInto,
+} from '../../src/solver/svd/index.ts';
 import { mulberry32, randomMatrix } from '../helpers/random.ts';
 import { frobenius, maxAbsDiff, orthonormalityError, toMatrix } from '../helpers/matrix.ts';
 import { loadGraded } from '../helpers/graded.ts';
@@ -12,7 +18,12 @@ const graded = loadGraded();
 const PRECONDITION = ['never', 'always', 'auto'] as const;
 
 /** Reconstruction, orthonormality and ordering checks shared by every case. */
-function checkFactorization(a: ArrayLike<number>, m: number, n: number, r: { U: Float64Array; S: Float64Array; V: Float64Array; k: number }) {
+function checkFactorization(
+  a: ArrayLike<number>,
+  m: number,
+  n: number,
+  r: { U: Float64Array; S: Float64Array; V: Float64Array; k: number },
+) {
   const k = Math.min(m, n);
   expect(r.k).toBe(k);
   expect(r.U.length).toBe(m * k);
@@ -20,7 +31,9 @@ function checkFactorization(a: ArrayLike<number>, m: number, n: number, r: { U: 
   for (const x of [...r.U, ...r.S, ...r.V]) expect(Number.isFinite(x)).toBe(true);
   for (let i = 1; i < k; i++) expect(r.S[i]).toBeLessThanOrEqual(r.S[i - 1]);
   for (const s of r.S) expect(s).toBeGreaterThanOrEqual(0);
-  const U = toMatrix(r.U, m, k), V = toMatrix(r.V, n, k), A = toMatrix(a, m, n);
+  const U = toMatrix(r.U, m, k),
+    V = toMatrix(r.V, n, k),
+    A = toMatrix(a, m, n);
   const rec = U.mmul(Matrix.diag(Array.from(r.S))).mmul(V.transpose());
   const scale = Math.max(frobenius(A), Number.MIN_VALUE);
   expect(frobenius(Matrix.sub(rec, A)) / scale).toBeLessThan(1e-14 * Math.max(m, n));
@@ -75,7 +88,20 @@ describe('svd: high relative accuracy on the shared graded set (../shared/data/g
 });
 
 describe('svd: factorization of random matrices, against ml-matrix', () => {
-  const shapes: [number, number][] = [[1, 1], [1, 7], [7, 1], [2, 2], [3, 7], [7, 3], [6, 6], [6, 7], [6, 20], [20, 6], [6, 100], [5, 13]];
+  const shapes: [number, number][] = [
+    [1, 1],
+    [1, 7],
+    [7, 1],
+    [2, 2],
+    [3, 7],
+    [7, 3],
+    [6, 6],
+    [6, 7],
+    [6, 20],
+    [20, 6],
+    [6, 100],
+    [5, 13],
+  ];
   for (const pre of PRECONDITION) {
     for (const [m, n] of shapes) {
       it(`${m}×${n}, precondition=${pre}, seed 1`, () => {
@@ -96,7 +122,10 @@ describe('svd: factorization of random matrices, against ml-matrix', () => {
     console.log(`fast-check seed ${seed}`);
     fc.assert(
       fc.property(
-        fc.integer({ min: 1, max: 8 }), fc.integer({ min: 1, max: 24 }), fc.boolean(), fc.integer({ min: 0, max: 2 ** 31 - 1 }),
+        fc.integer({ min: 1, max: 8 }),
+        fc.integer({ min: 1, max: 24 }),
+        fc.boolean(),
+        fc.integer({ min: 0, max: 2 ** 31 - 1 }),
         fc.integer({ min: -30, max: 30 }),
         (m, n, transpose, s, exp) => {
           const [rows, cols] = transpose ? [n, m] : [m, n];
@@ -111,7 +140,12 @@ describe('svd: factorization of random matrices, against ml-matrix', () => {
 
 describe('svd: rank-deficient, zero and extreme inputs', () => {
   it('zero matrix: σ = 0, finite orthonormal factors', () => {
-    for (const [m, n] of [[3, 7], [7, 3], [4, 4], [1, 5]] as const) {
+    for (const [m, n] of [
+      [3, 7],
+      [7, 3],
+      [4, 4],
+      [1, 5],
+    ] as const) {
       const r = svd(new Float64Array(m * n), m, n);
       expect(Array.from(r.S)).toEqual(new Array(Math.min(m, n)).fill(0));
       expect(r.rank).toBe(0);
@@ -121,7 +155,8 @@ describe('svd: rank-deficient, zero and extreme inputs', () => {
 
   it('rank-deficient (rank 2 of 6×7, rank 1 of 3×3): zero σ exactly where expected, orthonormal completion', () => {
     const rand = mulberry32(7);
-    const B = toMatrix(randomMatrix(rand, 6, 2), 6, 2), C = toMatrix(randomMatrix(rand, 2, 7), 2, 7);
+    const B = toMatrix(randomMatrix(rand, 6, 2), 6, 2),
+      C = toMatrix(randomMatrix(rand, 2, 7), 2, 7);
     const a = Float64Array.from(B.mmul(C).to1DArray());
     const r = svd(a, 6, 7);
     expect(r.rank).toBe(2);
@@ -136,8 +171,15 @@ describe('svd: rank-deficient, zero and extreme inputs', () => {
 
   it('a singular planar 2-link Jacobian (arm straight, θ₂ = 0) has σ_min = 0 and κ = ∞ downstream', () => {
     // J = [[−l1 s1 − l2 s12, −l2 s12], [l1 c1 + l2 c12, l2 c12]] at θ = (0.3, 0): columns parallel
-    const l1 = 1, l2 = 0.7, t = 0.3;
-    const J = new Float64Array([-(l1 + l2) * Math.sin(t), -l2 * Math.sin(t), (l1 + l2) * Math.cos(t), l2 * Math.cos(t)]);
+    const l1 = 1,
+      l2 = 0.7,
+      t = 0.3;
+    const J = new Float64Array([
+      -(l1 + l2) * Math.sin(t),
+      -l2 * Math.sin(t),
+      (l1 + l2) * Math.cos(t),
+      l2 * Math.cos(t),
+    ]);
     const r = svd(J, 2, 2);
     expect(r.S[1]).toBeLessThan(1e-15);
     expect(r.S[0]).toBeCloseTo(Math.hypot(l1 + l2, l2), 14);
@@ -197,7 +239,13 @@ describe('svd: stopping rule and diagnostics', () => {
   it('a workspace reused across shapes gives the same answers as fresh calls', () => {
     const ws = new SVDWorkspace();
     const rand = mulberry32(9);
-    for (const [m, n] of [[3, 7], [6, 7], [3, 7], [7, 3], [6, 100]] as const) {
+    for (const [m, n] of [
+      [3, 7],
+      [6, 7],
+      [3, 7],
+      [7, 3],
+      [6, 100],
+    ] as const) {
       const a = randomMatrix(rand, m, n);
       svdInto(ws, a, m, n);
       const ref = svd(a, m, n);
@@ -209,9 +257,15 @@ describe('svd: stopping rule and diagnostics', () => {
 describe('svd(): the one-shot form', () => {
   it('returns arrays of its own on every call, though the working storage is reused per shape (seed 21)', () => {
     const rand = mulberry32(21);
-    const a = randomMatrix(rand, 6, 7), b = randomMatrix(rand, 6, 7);
+    const a = randomMatrix(rand, 6, 7),
+      b = randomMatrix(rand, 6, 7);
     const ra = svd(a, 6, 7);
-    const keep = { U: Float64Array.from(ra.U), S: Float64Array.from(ra.S), V: Float64Array.from(ra.V), off: Float64Array.from(ra.offness) };
+    const keep = {
+      U: Float64Array.from(ra.U),
+      S: Float64Array.from(ra.S),
+      V: Float64Array.from(ra.V),
+      off: Float64Array.from(ra.offness),
+    };
     const rb = svd(b, 6, 7);
     expect(rb.S).not.toEqual(ra.S);
     expect(ra.U).toEqual(keep.U);
@@ -232,7 +286,8 @@ describe('svd(): the one-shot form', () => {
     const inputs = Array.from({ length: 3000 }, () => randomMatrix(rand, 3, 7));
     const results = inputs.map((a) => svd(a, 3, 7));
     results.forEach((r, i) => {
-      if (i % 97 === 0) expect(Array.from(r.S)).toEqual(Array.from(svdInto(new SVDWorkspace(), inputs[i], 3, 7).S));
+      if (i % 97 === 0)
+        expect(Array.from(r.S)).toEqual(Array.from(svdInto(new SVDWorkspace(), inputs[i], 3, 7).S));
     });
   });
 });

@@ -5,7 +5,16 @@
  */
 import { describe, expect, it } from 'vitest';
 import {
-  IKSolver, createChain, forwardKinematics, jacobian, outOfReach, presets, reachBounds, taskJacobian, taskPoint, taskRows,
+  IKSolver,
+  createChain,
+  forwardKinematics,
+  jacobian,
+  outOfReach,
+  presets,
+  reachBounds,
+  taskJacobian,
+  taskPoint,
+  taskRows,
 } from '../../src/solver/index.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
@@ -14,14 +23,25 @@ describe('task space', () => {
   const arm7 = createChain(presets.arm7().spec);
 
   it('rows: planar 2 (3 with orientation), spatial 3 (6)', () => {
-    expect([taskRows(planar2), taskRows(planar2, true), taskRows(arm7), taskRows(arm7, true)]).toEqual([2, 3, 3, 6]);
+    expect([
+      taskRows(planar2),
+      taskRows(planar2, true),
+      taskRows(arm7),
+      taskRows(arm7, true),
+    ]).toEqual([2, 3, 3, 6]);
   });
 
   it('taskJacobian is the Jacobian IKSolver uses (planar3 with an orientation goal, arm7)', () => {
-    for (const [chain, orientation] of [[createChain(presets.planar3().spec), true], [arm7, false]] as const) {
+    for (const [chain, orientation] of [
+      [createChain(presets.planar3().spec), true],
+      [arm7, false],
+    ] as const) {
       const theta = Float64Array.from({ length: chain.n }, (_, j) => 0.3 + 0.2 * j);
       const solver = new IKSolver(chain, theta);
-      solver.setGoal({ position: [0.5, 0.5, 0.3], ...(orientation ? { orientation: [0, 0, 0, 1] } : {}) });
+      solver.setGoal({
+        position: [0.5, 0.5, 0.3],
+        ...(orientation ? { orientation: [0, 0, 0, 1] } : {}),
+      });
       const rec = solver.evaluate();
       const m = taskRows(chain, orientation);
       expect(rec.m).toBe(m);
@@ -47,23 +67,39 @@ describe('task space', () => {
     expect(outOfReach(planar2, [1, 0, 0.01], 1e-7)).toBe('off-plane');
   });
 
-  it.each(['planar2', 'planar3', 'lamp', 'arm7', 'puma6'] as const)('%s: r ≤ ‖E − P₁‖ ≤ R at 500 random poses (seed 61), and no reached point is out of reach', (name) => {
-    const chain = createChain(presets[name]().spec);
-    const b = reachBounds(chain), rand = mulberry32(61);
-    for (let t = 0; t < 500; t++) {
-      const E = forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position;
-      const d = Math.hypot(E[0] - b.anchor[0], E[1] - b.anchor[1], E[2] - b.anchor[2]);
-      expect(d).toBeLessThanOrEqual(b.outer + 1e-12);
-      expect(d).toBeGreaterThanOrEqual(b.inner - 1e-12);
-      expect(outOfReach(chain, E, 1e-9)).toBe('no');
-    }
-  });
+  it.each(['planar2', 'planar3', 'lamp', 'arm7', 'puma6'] as const)(
+    '%s: r ≤ ‖E − P₁‖ ≤ R at 500 random poses (seed 61), and no reached point is out of reach',
+    (name) => {
+      const chain = createChain(presets[name]().spec);
+      const b = reachBounds(chain),
+        rand = mulberry32(61);
+      for (let t = 0; t < 500; t++) {
+        const E = forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position;
+        const d = Math.hypot(E[0] - b.anchor[0], E[1] - b.anchor[1], E[2] - b.anchor[2]);
+        expect(d).toBeLessThanOrEqual(b.outer + 1e-12);
+        expect(d).toBeGreaterThanOrEqual(b.inner - 1e-12);
+        expect(outOfReach(chain, E, 1e-9)).toBe('no');
+      }
+    },
+  );
 
   it('a prismatic joint without limits has no outer bound; one with limits adds its travel', () => {
-    const free = createChain({ joints: [{ type: 'prismatic', axis: [1, 0, 0] }, { axis: [0, 0, 1], origin: { xyz: [0.5, 0, 0] } }], tool: { xyz: [0.2, 0, 0] } });
+    const free = createChain({
+      joints: [
+        { type: 'prismatic', axis: [1, 0, 0] },
+        { axis: [0, 0, 1], origin: { xyz: [0.5, 0, 0] } },
+      ],
+      tool: { xyz: [0.2, 0, 0] },
+    });
     expect(reachBounds(free).outer).toBe(Infinity);
     expect(outOfReach(free, [1e6, 0, 0], 1e-7)).toBe('no');
-    const held = createChain({ joints: [{ type: 'prismatic', axis: [1, 0, 0], limits: [-0.3, 0.4] }, { axis: [0, 0, 1], origin: { xyz: [0.5, 0, 0] } }], tool: { xyz: [0.2, 0, 0] } });
+    const held = createChain({
+      joints: [
+        { type: 'prismatic', axis: [1, 0, 0], limits: [-0.3, 0.4] },
+        { axis: [0, 0, 1], origin: { xyz: [0.5, 0, 0] } },
+      ],
+      tool: { xyz: [0.2, 0, 0] },
+    });
     expect(reachBounds(held).outer).toBeCloseTo(1.1, 14);
     expect(reachBounds(held).inner).toBe(0);
   });

@@ -68,7 +68,13 @@ session.disconnect();
 console.log(JSON.stringify({ passes, sink: Number.isFinite(sink) }));
 `;
 
-const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness', '--import', 'tsx', '--input-type=module'];
+const FLAGS = [
+  '--single-threaded',
+  '--sampling-heap-profiler-suppress-randomness',
+  '--import',
+  'tsx',
+  '--input-type=module',
+];
 const MATRIX: [string, string, string][] = [
   ['ytree', 'pose', 'all'],
   ['ytree', 'position', 'reversed'],
@@ -78,15 +84,28 @@ const MATRIX: [string, string, string][] = [
 ];
 
 describe('allocation: the tree paths after warm-up', () => {
-  it.each(MATRIX)('%s, %s rows, %s effectors: computeFrames and stackedJacobianFromFrames allocate no byte in src/solver over 10⁵ evaluations', (key, rows, which) => {
-    const r = spawnSync(process.execPath, [...FLAGS, '-e', PROBE, key, rows, which], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
-    expect(r.status, r.stderr).toBe(0);
-    const { passes, sink } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: { gc: number; sites: Record<string, number> }[]; sink: boolean };
-    const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
-    console.log(`${key}, ${rows}, ${which}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`);
-    expect(sink).toBe(true);
-    expect(passes).toHaveLength(3);
-    expect(passes[2].sites).toEqual({});
-    expect(passes[2].gc).toBe(0);
-  }, 130_000);
+  it.each(MATRIX)(
+    '%s, %s rows, %s effectors: computeFrames and stackedJacobianFromFrames allocate no byte in src/solver over 10⁵ evaluations',
+    (key, rows, which) => {
+      const r = spawnSync(process.execPath, [...FLAGS, '-e', PROBE, key, rows, which], {
+        cwd: ROOT,
+        encoding: 'utf8',
+        timeout: 120_000,
+      });
+      expect(r.status, r.stderr).toBe(0);
+      const { passes, sink } = JSON.parse(r.stdout.trim().split('\n').pop()!) as {
+        passes: { gc: number; sites: Record<string, number> }[];
+        sink: boolean;
+      };
+      const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
+      console.log(
+        `${key}, ${rows}, ${which}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`,
+      );
+      expect(sink).toBe(true);
+      expect(passes).toHaveLength(3);
+      expect(passes[2].sites).toEqual({});
+      expect(passes[2].gc).toBe(0);
+    },
+    130_000,
+  );
 });

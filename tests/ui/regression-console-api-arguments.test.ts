@@ -27,25 +27,56 @@ let hostCalls: string[];
 
 function setup(key: string): void {
   const chain = createChain(presetByKey(key).spec);
-  model = new IKModel({ chain, chainKey: key, goal: key === 'planar2' ? [0.5, 0.5, 0] : [0.3, 0.2, 0.6], mode: 'pause' });
+  model = new IKModel({
+    chain,
+    chainKey: key,
+    goal: key === 'planar2' ? [0.5, 0.5, 0] : [0.3, 0.2, 0.6],
+    mode: 'pause',
+  });
   hostCalls = [];
-  const paths = new GoalPaths(model, () => {}, () => {});
+  const paths = new GoalPaths(
+    model,
+    () => {},
+    () => {},
+  );
   const host: ApiHost = {
     model,
     ready: Promise.resolve(),
     // as the page does (app.ts setChain, loadChain), without the scene
-    setPreset: (k) => { hostCalls.push(`setPreset ${k}`); const c = createChain(presetByKey(k).spec); model.setChain(c, k, presetByKey(k).home); },
-    loadChainJSON: (text) => { hostCalls.push('loadChainJSON'); model.setChain(parseCustomChain(text), 'custom'); },
+    setPreset: (k) => {
+      hostCalls.push(`setPreset ${k}`);
+      const c = createChain(presetByKey(k).spec);
+      model.setChain(c, k, presetByKey(k).home);
+    },
+    loadChainJSON: (text) => {
+      hostCalls.push('loadChainJSON');
+      model.setChain(parseCustomChain(text), 'custom');
+    },
     chainJSON: () => '{}',
-    setOrientationGoal: (on) => { hostCalls.push(`setOrientationGoal ${on}`); model.setOrientation(on ? [0, 0, 0, 1] : null); },
+    setOrientationGoal: (on) => {
+      hostCalls.push(`setOrientationGoal ${on}`);
+      model.setOrientation(on ? [0, 0, 0, 1] : null);
+    },
     stateURL: () => 'http://localhost/?preset=x',
-    toScreen: (p: Vec3) => { hostCalls.push('toScreen'); return { x: p[0], y: p[1] }; },
+    toScreen: (p: Vec3) => {
+      hostCalls.push('toScreen');
+      return { x: p[0], y: p[1] };
+    },
     gizmo: () => ({ mode: null, axis: null, attached: false }),
     frameStats: () => ({ frames: 0, solverMsP95: 0, fps: 0 }),
     rendererInfo: () => ({}),
-    replay: (format) => { hostCalls.push(`replay ${format}`); return paths.replay(format).text; },
-    exportPNG: () => { hostCalls.push('exportPNG'); return 'data:image/png;base64,'; },
-    embedCode: async () => { hostCalls.push('embedCode'); return '<iframe></iframe>'; },
+    replay: (format) => {
+      hostCalls.push(`replay ${format}`);
+      return paths.replay(format).text;
+    },
+    exportPNG: () => {
+      hostCalls.push('exportPNG');
+      return 'data:image/png;base64,';
+    },
+    embedCode: async () => {
+      hostCalls.push('embedCode');
+      return '<iframe></iframe>';
+    },
     display: () => ({}),
   };
   (globalThis as { window?: unknown }).window = {};
@@ -55,12 +86,21 @@ function setup(key: string): void {
 
 /** ik[name](...args) throws a RangeError starting `field: ` and matching `says`; nothing changed. */
 function refused(name: string, args: unknown[], field: string, says: RegExp): void {
-  const before = JSON.stringify(ik.state()), state = model.state(), calls = hostCalls.length;
+  const before = JSON.stringify(ik.state()),
+    state = model.state(),
+    calls = hostCalls.length;
   let err: unknown = null;
-  try { ik[name](...args); } catch (e) { err = e; }
+  try {
+    ik[name](...args);
+  } catch (e) {
+    err = e;
+  }
   const what = `ik.${name}(${args.map((a) => String(a)).join(', ')})`;
   expect(err, `${what} throws`).toBeInstanceOf(RangeError);
-  expect((err as Error).message.startsWith(`${field}: `), `${what}: "${(err as Error).message}" names ${field}`).toBe(true);
+  expect(
+    (err as Error).message.startsWith(`${field}: `),
+    `${what}: "${(err as Error).message}" names ${field}`,
+  ).toBe(true);
   expect((err as Error).message, what).toMatch(says);
   expect(JSON.stringify(ik.state()), `${what} leaves ik.state()`).toBe(before);
   expect(model.state(), `${what} publishes nothing`).toBe(state);
@@ -71,7 +111,12 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
   beforeEach(() => setup('planar2'));
 
   it('the reported three: setGoal(null), setGoal("123"), replay("xml")', () => {
-    refused('setGoal', [null], 'goal', /expected 2 or 3 numbers in an array or a typed array, each finite \(got null\)/);
+    refused(
+      'setGoal',
+      [null],
+      'goal',
+      /expected 2 or 3 numbers in an array or a typed array, each finite \(got null\)/,
+    );
     refused('setGoal', ['123'], 'goal', /\(got the string "123"\)/);
     refused('replay', ['xml'], 'format', /^format: expected one of 'csv', 'json' \(got "xml"\)$/);
     // and the good ones
@@ -87,7 +132,12 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
     refused('setGoal', [[NaN, 0, 0]], 'goal[0]', /finite number \(got NaN\)/);
     refused('setGoal', [[1e-320, 0.5]], 'goal[0]', /subnormal/);
     refused('setGoal', [[1e300, 0, 0]], 'goal[0]', /within ±/);
-    refused('setGoal', [0.5, 0.5, 0], 'ik.setGoal', /^ik.setGoal: takes one argument, goal \(got 3\)$/);
+    refused(
+      'setGoal',
+      [0.5, 0.5, 0],
+      'ik.setGoal',
+      /^ik.setGoal: takes one argument, goal \(got 3\)$/,
+    );
     refused('setTheta', [null], 'theta', /expected 2 numbers/);
     refused('setTheta', ['00'], 'theta', /the string "00"/);
     refused('setTheta', [[0]], 'theta', /got 1 entry/);
@@ -111,7 +161,12 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
     refused('setSafeguards', [null], 'safeguards', /an array of names/);
     refused('setSafeguards', ['trust-region'], 'safeguards', /an array of names/);
     refused('setSafeguards', [['trust-regoin']], 'safeguards', /"trust-regoin" is not one of/);
-    refused('setCompare', ['yes'], 'compare', /^compare: expected true, false or one of off, auto, dls, pinv, sdls, transpose, ccd \(got "yes"\)$/);
+    refused(
+      'setCompare',
+      ['yes'],
+      'compare',
+      /^compare: expected true, false or one of off, auto, dls, pinv, sdls, transpose, ccd \(got "yes"\)$/,
+    );
     refused('setCompare', [1], 'compare', /got 1/);
     refused('setCompare', [], 'compare', /got undefined/);
     ik.setCompare(true);
@@ -122,20 +177,39 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
     expect(ik.state()).toMatchObject({ compare: 'off', ghostMethod: null });
   });
 
-  it('the page\'s own: setPreset, setOrientationGoal, loadChainJSON, replay', () => {
+  it("the page's own: setPreset, setOrientationGoal, loadChainJSON, replay", () => {
     const keys = PRESET_KEY_HELP.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-    refused('setPreset', [null], 'preset', new RegExp(`^preset: expected ${keys}, or 'custom' \\(got null\\)$`));
+    refused(
+      'setPreset',
+      [null],
+      'preset',
+      new RegExp(`^preset: expected ${keys}, or 'custom' \\(got null\\)$`),
+    );
     refused('setPreset', ['snake-500'], 'preset', /got "snake-500"/);
     refused('setPreset', [7], 'preset', /got 7/);
-    refused('setOrientationGoal', ['no'], 'orientationGoal', /^orientationGoal: expected true or false \(got "no"\)$/);
+    refused(
+      'setOrientationGoal',
+      ['no'],
+      'orientationGoal',
+      /^orientationGoal: expected true or false \(got "no"\)$/,
+    );
     refused('setOrientationGoal', [1], 'orientationGoal', /got 1/);
     refused('setOrientationGoal', [true], 'orientationGoal', /spatial chains, and .* is planar/);
-    refused('loadChainJSON', [{ joints: [] }], 'text', /^text: expected ChainSpec JSON as a string \(got \{"joints":\[\]\}; pass JSON.stringify\(spec\) for an object\)$/);
+    refused(
+      'loadChainJSON',
+      [{ joints: [] }],
+      'text',
+      /^text: expected ChainSpec JSON as a string \(got \{"joints":\[\]\}; pass JSON.stringify\(spec\) for an object\)$/,
+    );
     refused('loadChainJSON', [undefined], 'text', /got undefined/);
     // not reached for a non-string; a bad spec reaches the parser, and comes back a RangeError naming the field
     const before = model.state();
     let err: unknown = null;
-    try { ik.loadChainJSON('{"joints": "x"}'); } catch (e) { err = e; }
+    try {
+      ik.loadChainJSON('{"joints": "x"}');
+    } catch (e) {
+      err = e;
+    }
     expect(err).toBeInstanceOf(RangeError);
     expect((err as Error).message).toMatch(/^text: joints must be an array/);
     expect((err as Error).cause).toBeDefined();
@@ -149,8 +223,30 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
   });
 
   it('methods that take no arguments refuse them, rather than ignore them', () => {
-    for (const name of ['step', 'solve', 'state', 'display', 'theta', 'goal', 'endEffector', 'diagnostics', 'compareState', 'gizmo', 'stateURL', 'frameStats', 'rendererInfo', 'chainJSON', 'exportPNG', 'embedCode']) {
-      refused(name, [10], `ik.${name}`, new RegExp(`^ik\\.${name}: takes no arguments \\(got 1\\)$`));
+    for (const name of [
+      'step',
+      'solve',
+      'state',
+      'display',
+      'theta',
+      'goal',
+      'endEffector',
+      'diagnostics',
+      'compareState',
+      'gizmo',
+      'stateURL',
+      'frameStats',
+      'rendererInfo',
+      'chainJSON',
+      'exportPNG',
+      'embedCode',
+    ]) {
+      refused(
+        name,
+        [10],
+        `ik.${name}`,
+        new RegExp(`^ik\\.${name}: takes no arguments \\(got 1\\)$`),
+      );
     }
     const version = () => (ik.state() as { version: number }).version;
     const n = version();

@@ -9,8 +9,20 @@ import { sliderKeyValue } from '../../src/widgets/sliderKeys.ts';
 import { statusAnnouncement } from '../../src/widgets/statusLive.ts';
 import { logSplits, logTickLabel } from '../../src/widgets/stripChart.ts';
 import { flowRows } from '../../src/plots/common.ts';
-import { GHOST_DASHES, GHOST_DASH_DUTY, dashCentre, dashLength, unitLoopSegments } from '../../src/scene/armView.ts';
-import { DARK_THEME, LESSON_COLORS, LESSON_THEME, OKABE_ITO, PROJECTOR_THEME } from '../../src/theme/palette.ts';
+import {
+  GHOST_DASHES,
+  GHOST_DASH_DUTY,
+  dashCentre,
+  dashLength,
+  unitLoopSegments,
+} from '../../src/scene/armView.ts';
+import {
+  DARK_THEME,
+  LESSON_COLORS,
+  LESSON_THEME,
+  OKABE_ITO,
+  PROJECTOR_THEME,
+} from '../../src/theme/palette.ts';
 
 describe('keyboard slider keys (sliderKeyValue)', () => {
   const r = { min: 0, max: 400, step: 1, page: 20 };
@@ -36,15 +48,23 @@ describe('keyboard slider keys (sliderKeyValue)', () => {
 
 describe('the status live region (statusAnnouncement)', () => {
   it('says the sentence of a status at rest, nothing while iterating', () => {
-    expect(statusAnnouncement('converged', 'converged', 'converged: ‖G − E‖ = 1e-9 …')).toEqual({ key: 'converged|converged', text: 'converged: ‖G − E‖ = 1e-9 …' });
-    expect(statusAnnouncement('running', 'iterating', 'iterating: …')).toEqual({ key: '', text: '' });
+    expect(statusAnnouncement('converged', 'converged', 'converged: ‖G − E‖ = 1e-9 …')).toEqual({
+      key: 'converged|converged',
+      text: 'converged: ‖G − E‖ = 1e-9 …',
+    });
+    expect(statusAnnouncement('running', 'iterating', 'iterating: …')).toEqual({
+      key: '',
+      text: '',
+    });
     expect(statusAnnouncement('running', '', '')).toEqual({ key: '', text: '' });
   });
   it('changes its key with the status, not with the numbers of the sentence', () => {
     const a = statusAnnouncement('unreachable', 'unreachable', 'unreachable: … closest 0.51');
     const b = statusAnnouncement('unreachable', 'unreachable', 'unreachable: … closest 0.50');
     expect(a.key).toBe(b.key);
-    expect(statusAnnouncement('stalled', 'stalled at a singularity', 's').key).not.toBe(statusAnnouncement('stalled', 'stalled at a joint limit', 's').key);
+    expect(statusAnnouncement('stalled', 'stalled at a singularity', 's').key).not.toBe(
+      statusAnnouncement('stalled', 'stalled at a joint limit', 's').key,
+    );
   });
 });
 
@@ -62,9 +82,20 @@ describe('strip chart gridlines: every one labelled', () => {
 
 describe('legend rows above a plot (flowRows)', () => {
   it('fills a row, then wraps; an item wider than the row gets its own', () => {
-    expect(flowRows([50, 50, 50], 200, 10)).toEqual([{ row: 0, x: 0 }, { row: 0, x: 60 }, { row: 0, x: 120 }]);
-    expect(flowRows([100, 100, 100], 200, 10)).toEqual([{ row: 0, x: 0 }, { row: 1, x: 0 }, { row: 2, x: 0 }]);
-    expect(flowRows([300, 20], 200, 10)).toEqual([{ row: 0, x: 0 }, { row: 1, x: 0 }]);
+    expect(flowRows([50, 50, 50], 200, 10)).toEqual([
+      { row: 0, x: 0 },
+      { row: 0, x: 60 },
+      { row: 0, x: 120 },
+    ]);
+    expect(flowRows([100, 100, 100], 200, 10)).toEqual([
+      { row: 0, x: 0 },
+      { row: 1, x: 0 },
+      { row: 2, x: 0 },
+    ]);
+    expect(flowRows([300, 20], 200, 10)).toEqual([
+      { row: 0, x: 0 },
+      { row: 1, x: 0 },
+    ]);
     expect(flowRows([], 200)).toEqual([]);
   });
 });
@@ -90,7 +121,8 @@ describe('the compare arm’s dashes and the ellipse’s outline', () => {
         expect(seg[i + off]).toBe(0);
       }
       // each segment starts where the last one ended, and the last ends at the first's start
-      for (let s = 1; s < 32; s++) for (let c = 0; c < 3; c++) expect(seg[6 * s + c]).toBe(seg[6 * (s - 1) + 3 + c]);
+      for (let s = 1; s < 32; s++)
+        for (let c = 0; c < 3; c++) expect(seg[6 * s + c]).toBe(seg[6 * (s - 1) + 3 + c]);
       for (let c = 0; c < 3; c++) expect(seg[6 * 31 + 3 + c]).toBeCloseTo(seg[c], 6);
     }
   });
@@ -98,10 +130,14 @@ describe('the compare arm’s dashes and the ellipse’s outline', () => {
 
 describe('palette: the goal apart from the joints by lightness, the compare arm by colour', () => {
   const lum = (c: number) => {
-    const lin = (v: number) => { const s = v / 255; return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4; };
+    const lin = (v: number) => {
+      const s = v / 255;
+      return s <= 0.04045 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+    };
     return 0.2126 * lin((c >> 16) & 255) + 0.7152 * lin((c >> 8) & 255) + 0.0722 * lin(c & 255);
   };
-  const contrast = (a: number, b: number) => (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
+  const contrast = (a: number, b: number) =>
+    (Math.max(lum(a), lum(b)) + 0.05) / (Math.min(lum(a), lum(b)) + 0.05);
   it('the goal’s core is at the far end of lightness from the joints in every theme', () => {
     // as flat colours; lit and shaded, the joints are darker still (tests/e2e/colour measures the
     // rendered pixels: 3.5:1 on the dark stage under deuteranopia)

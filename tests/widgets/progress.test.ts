@@ -3,13 +3,24 @@
  * trusted (only booleans and short strings under well-formed keys are read back).
  */
 import { beforeEach, describe, expect, it } from 'vitest';
-import { PROGRESS_KEY, lessonProgress, resetProgress, saveExercise } from '../../src/widgets/lesson/progress.ts';
+import {
+  PROGRESS_KEY,
+  lessonProgress,
+  resetProgress,
+  saveExercise,
+} from '../../src/widgets/lesson/progress.ts';
 
 class MemoryStorage {
   data = new Map<string, string>();
-  getItem(k: string) { return this.data.get(k) ?? null; }
-  setItem(k: string, v: string) { this.data.set(k, String(v)); }
-  removeItem(k: string) { this.data.delete(k); }
+  getItem(k: string) {
+    return this.data.get(k) ?? null;
+  }
+  setItem(k: string, v: string) {
+    this.data.set(k, String(v));
+  }
+  removeItem(k: string) {
+    this.data.delete(k);
+  }
 }
 let store: MemoryStorage;
 beforeEach(() => {
@@ -40,10 +51,17 @@ describe('progress', () => {
   });
 
   it('drops malformed keys and values from a tampered store', () => {
-    store.setItem(PROGRESS_KEY, JSON.stringify({
-      good: { a: { done: true, answer: 'x'.repeat(500) }, b: { done: 'yes' }, 'bad key!': { done: true } },
-      '<script>': { a: { done: true } },
-    }));
+    store.setItem(
+      PROGRESS_KEY,
+      JSON.stringify({
+        good: {
+          a: { done: true, answer: 'x'.repeat(500) },
+          b: { done: 'yes' },
+          'bad key!': { done: true },
+        },
+        '<script>': { a: { done: true } },
+      }),
+    );
     const p = lessonProgress('good');
     expect(p.a.done).toBe(true);
     expect(p.a.answer!.length).toBe(200);

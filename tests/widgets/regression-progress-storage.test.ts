@@ -7,16 +7,30 @@
  */
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import {
-  PROGRESS_KEY, PROGRESS_NOT_KEPT, type StorageProblem, lessonProgress, onProgressNotKept, progressStorage, resetProgress,
-  resetProgressStorageForTests, saveExercise,
+  PROGRESS_KEY,
+  PROGRESS_NOT_KEPT,
+  type StorageProblem,
+  lessonProgress,
+  onProgressNotKept,
+  progressStorage,
+  resetProgress,
+  resetProgressStorageForTests,
+  saveExercise,
 } from '../../src/widgets/lesson/progress.ts';
 
 class MemoryStorage {
   data = new Map<string, string>();
   writes = 0;
-  getItem(k: string) { return this.data.get(k) ?? null; }
-  setItem(k: string, v: string) { this.writes++; this.data.set(k, String(v)); }
-  removeItem(k: string) { this.data.delete(k); }
+  getItem(k: string) {
+    return this.data.get(k) ?? null;
+  }
+  setItem(k: string, v: string) {
+    this.writes++;
+    this.data.set(k, String(v));
+  }
+  removeItem(k: string) {
+    this.data.delete(k);
+  }
 }
 
 /** A DOMException-like error, as a browser throws it (Node has DOMException too). */
@@ -26,8 +40,19 @@ const g = globalThis as { localStorage?: unknown };
 let heard: StorageProblem[];
 
 function setStorage(s: unknown, getterThrows = false): void {
-  if (getterThrows) Object.defineProperty(globalThis, 'localStorage', { configurable: true, get() { throw domError('SecurityError', 18); } });
-  else Object.defineProperty(globalThis, 'localStorage', { configurable: true, writable: true, value: s });
+  if (getterThrows)
+    Object.defineProperty(globalThis, 'localStorage', {
+      configurable: true,
+      get() {
+        throw domError('SecurityError', 18);
+      },
+    });
+  else
+    Object.defineProperty(globalThis, 'localStorage', {
+      configurable: true,
+      writable: true,
+      value: s,
+    });
 }
 
 beforeEach(() => {
@@ -35,14 +60,19 @@ beforeEach(() => {
   heard = [];
   onProgressNotKept((p) => heard.push(p));
 });
-afterEach(() => { setStorage(undefined); delete g.localStorage; });
+afterEach(() => {
+  setStorage(undefined);
+  delete g.localStorage;
+});
 
 describe('regression: progress when storage cannot keep it (issue 10, item 11)', () => {
   it('storage that works: nothing is said, and progress is stored', () => {
     const s = new MemoryStorage();
     setStorage(s);
     saveExercise('01-keyframes', 'upright', { done: true, answer: '1.01' });
-    expect(JSON.parse(s.data.get(PROGRESS_KEY)!)).toEqual({ '01-keyframes': { upright: { done: true, answer: '1.01' } } });
+    expect(JSON.parse(s.data.get(PROGRESS_KEY)!)).toEqual({
+      '01-keyframes': { upright: { done: true, answer: '1.01' } },
+    });
     expect(heard).toEqual([]);
     expect(progressStorage()).toBe('ok');
   });
@@ -53,7 +83,10 @@ describe('regression: progress when storage cannot keep it (issue 10, item 11)',
     expect(heard).toEqual(['blocked']);
     saveExercise('01-keyframes', 'upright', { done: true });
     saveExercise('01-keyframes', 'spin', { done: true });
-    expect(lessonProgress('01-keyframes')).toEqual({ upright: { done: true }, spin: { done: true } });
+    expect(lessonProgress('01-keyframes')).toEqual({
+      upright: { done: true },
+      spin: { done: true },
+    });
     resetProgress('01-keyframes');
     expect(lessonProgress('01-keyframes')).toEqual({});
     expect(heard, 'once').toEqual(['blocked']);
@@ -62,7 +95,9 @@ describe('regression: progress when storage cannot keep it (issue 10, item 11)',
 
   it('getItem throws: "blocked"', () => {
     const s = new MemoryStorage();
-    s.getItem = () => { throw domError('SecurityError', 18); };
+    s.getItem = () => {
+      throw domError('SecurityError', 18);
+    };
     setStorage(s);
     saveExercise('a', 'x', { done: true });
     expect(heard).toEqual(['blocked']);
@@ -73,24 +108,31 @@ describe('regression: progress when storage cannot keep it (issue 10, item 11)',
   it.each([
     ['QuotaExceededError (Chromium, Safari)', domError('QuotaExceededError', 22)],
     ['NS_ERROR_DOM_QUOTA_REACHED (older Firefox)', domError('NS_ERROR_DOM_QUOTA_REACHED', 1014)],
-  ])('setItem throws %s: "full" at the first save, once; what was stored before still reads', (_n, error) => {
-    const s = new MemoryStorage();
-    s.data.set(PROGRESS_KEY, JSON.stringify({ 'lesson-b': { q: { done: true } } }));
-    s.setItem = () => { throw error; };
-    setStorage(s);
-    expect(lessonProgress('lesson-b')).toEqual({ q: { done: true } });
-    expect(heard).toEqual([]);
-    saveExercise('lesson-a', 'x', { done: true });
-    expect(heard).toEqual(['full']);
-    saveExercise('lesson-a', 'y', { done: false });
-    expect(heard, 'once').toEqual(['full']);
-    expect(lessonProgress('lesson-a')).toEqual({ x: { done: true }, y: { done: false } });
-    expect(lessonProgress('lesson-b')).toEqual({ q: { done: true } });
-  });
+  ])(
+    'setItem throws %s: "full" at the first save, once; what was stored before still reads',
+    (_n, error) => {
+      const s = new MemoryStorage();
+      s.data.set(PROGRESS_KEY, JSON.stringify({ 'lesson-b': { q: { done: true } } }));
+      s.setItem = () => {
+        throw error;
+      };
+      setStorage(s);
+      expect(lessonProgress('lesson-b')).toEqual({ q: { done: true } });
+      expect(heard).toEqual([]);
+      saveExercise('lesson-a', 'x', { done: true });
+      expect(heard).toEqual(['full']);
+      saveExercise('lesson-a', 'y', { done: false });
+      expect(heard, 'once').toEqual(['full']);
+      expect(lessonProgress('lesson-a')).toEqual({ x: { done: true }, y: { done: false } });
+      expect(lessonProgress('lesson-b')).toEqual({ q: { done: true } });
+    },
+  );
 
   it('setItem throws something else: "blocked"', () => {
     const s = new MemoryStorage();
-    s.setItem = () => { throw domError('SecurityError', 18); };
+    s.setItem = () => {
+      throw domError('SecurityError', 18);
+    };
     setStorage(s);
     saveExercise('a', 'x', { done: true });
     expect(heard).toEqual(['blocked']);
@@ -110,7 +152,9 @@ describe('regression: progress when storage cannot keep it (issue 10, item 11)',
     setStorage(s);
     expect(lessonProgress('a')).toEqual({});
     expect(heard).toEqual([]);
-    s.setItem = () => { throw domError('QuotaExceededError', 22); };
+    s.setItem = () => {
+      throw domError('QuotaExceededError', 22);
+    };
     saveExercise('a', 'x', { done: true });
     const late: StorageProblem[] = [];
     onProgressNotKept((p) => late.push(p));

@@ -9,14 +9,24 @@
  */
 import { Sphere, type Object3D } from 'three';
 import { describe, expect, it } from 'vitest';
-import { ChainSpecError, computeFrames, createChain, type ChainSpec } from '../../src/solver/index.ts';
+import {
+  ChainSpecError,
+  computeFrames,
+  createChain,
+  type ChainSpec,
+} from '../../src/solver/index.ts';
 import { ArmView } from '../../src/scene/armView.ts';
 import { DARK_THEME } from '../../src/theme/palette.ts';
 
-const z: [number, number, number] = [0, 0, 1], y: [number, number, number] = [0, 1, 0];
+const z: [number, number, number] = [0, 0, 1],
+  y: [number, number, number] = [0, 1, 0];
 const arm = (L: number, base = 0): ChainSpec => ({
   base: { xyz: [base, 0, 0] },
-  joints: [{ axis: z }, { axis: y, origin: { xyz: [0, 0, L] } }, { axis: y, origin: { xyz: [0, 0, L] } }],
+  joints: [
+    { axis: z },
+    { axis: y, origin: { xyz: [0, 0, L] } },
+    { axis: y, origin: { xyz: [0, 0, L] } },
+  ],
   tool: { xyz: [L, 0, 0] },
 });
 
@@ -34,10 +44,19 @@ function spheres(spec: ChainSpec): { name: string; center: number[]; radius: num
   view.group.updateMatrixWorld(true);
   const out: { name: string; center: number[]; radius: number }[] = [];
   view.group.traverse((o: Object3D) => {
-    const any = o as Object3D & { isInstancedMesh?: boolean; computeBoundingSphere?: () => void; boundingSphere?: Sphere; geometry?: { computeBoundingSphere(): void; boundingSphere: Sphere | null } };
+    const any = o as Object3D & {
+      isInstancedMesh?: boolean;
+      computeBoundingSphere?: () => void;
+      boundingSphere?: Sphere;
+      geometry?: { computeBoundingSphere(): void; boundingSphere: Sphere | null };
+    };
     if (any.isInstancedMesh && any.computeBoundingSphere) {
       any.computeBoundingSphere();
-      out.push({ name: o.name, center: any.boundingSphere!.center.toArray(), radius: any.boundingSphere!.radius });
+      out.push({
+        name: o.name,
+        center: any.boundingSphere!.center.toArray(),
+        radius: any.boundingSphere!.radius,
+      });
     } else if (any.geometry) {
       any.geometry.computeBoundingSphere();
       const s = new Sphere().copy(any.geometry.boundingSphere!).applyMatrix4(o.matrixWorld);
@@ -64,7 +83,9 @@ describe('regression: the scene’s bounding spheres (issue 9, item 6)', () => {
       expect(all.length).toBeGreaterThan(10);
       for (const s of all) {
         expect(s.center.every(Number.isFinite), `${s.name} centre ${s.center}`).toBe(true);
-        expect(Number.isFinite(s.radius) && s.radius >= 0, `${s.name} radius ${s.radius}`).toBe(true);
+        expect(Number.isFinite(s.radius) && s.radius >= 0, `${s.name} radius ${s.radius}`).toBe(
+          true,
+        );
       }
     });
   }

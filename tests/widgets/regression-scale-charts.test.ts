@@ -37,7 +37,14 @@ describe('regression: charts of huge values (issue 9, item 6)', () => {
   });
 
   it('any samples at all give uPlot a finite, positive log axis', () => {
-    const samples = [[1e-3, Infinity], [1e-3, 1.7e308], [0, 1e155], [NaN, 1e-300, 5e-324], [1e150, 4.4e158, 1e-7], [Number.MAX_VALUE, Number.MIN_VALUE]];
+    const samples = [
+      [1e-3, Infinity],
+      [1e-3, 1.7e308],
+      [0, 1e155],
+      [NaN, 1e-300, 5e-324],
+      [1e150, 4.4e158, 1e-7],
+      [Number.MAX_VALUE, Number.MIN_VALUE],
+    ];
     for (const raw of samples) {
       const [lo, hi] = uplotLogRange(raw.map(stripValue));
       expect(lo, raw.join(', ')).toBeGreaterThan(0);
@@ -48,12 +55,18 @@ describe('regression: charts of huge values (issue 9, item 6)', () => {
 
   it('the lesson plots’ log domains stay finite and positive, and a log scale never returns NaN', () => {
     expect(LOG_DECADES).toEqual([-323, 308]);
-    for (const vs of [[1e-3, 1.5e308], [5e-324, 1], [Number.MAX_VALUE], [Number.MIN_VALUE, Number.MAX_VALUE]]) {
+    for (const vs of [
+      [1e-3, 1.5e308],
+      [5e-324, 1],
+      [Number.MAX_VALUE],
+      [Number.MIN_VALUE, Number.MAX_VALUE],
+    ]) {
       const [d0, d1] = logDomain(vs, [1e-3, 1], 2);
       expect(d0, vs.join(', ')).toBeGreaterThan(0);
       expect(Number.isFinite(d1), vs.join(', ')).toBe(true);
       const y = logScale(d0, d1, 100, 0);
-      for (const v of [...vs, 0, Infinity, NaN]) expect(Number.isNaN(y(v)), `${v} on [${d0}, ${d1}]`).toBe(false);
+      for (const v of [...vs, 0, Infinity, NaN])
+        expect(Number.isNaN(y(v)), `${v} on [${d0}, ${d1}]`).toBe(false);
     }
     // a domain given to ∞ is read as the largest double
     const y = logScale(1e-3, Infinity, 100, 0);

@@ -100,8 +100,9 @@ export const FRAME_GRID_TOLERANCE = 1e-6;
 export const DEFAULT_INTERP: KeyInterpolation = 'linear';
 
 type Fail = (path: string, message: string) => never;
-const rangeFail: Fail = (path, message) => { throw new RangeError(`${path} ${message}`); };
-
+const rangeFail: Fail = (path, message) => {
+  throw new RangeError(`${path} ${message}`);
+};
 
 function isFps(v: unknown): v is AnimationFps {
   return v === 24 || v === 30;
@@ -117,28 +118,46 @@ export function frameOf(fps: AnimationFps, t: number): number {
 }
 
 /** Check a time (finite, ≥ 0, ≤ MAX_ANIMATION_TIME) and return its frame (the nearest; `strict`: it must be on the grid). */
-function checkTime(t: unknown, fps: AnimationFps, path: string, fail: Fail, strict: boolean): number {
-  if (typeof t !== 'number' || !Number.isFinite(t)) fail(path, `must be a finite number of seconds (got ${describeValue(t)})`);
+function checkTime(
+  t: unknown,
+  fps: AnimationFps,
+  path: string,
+  fail: Fail,
+  strict: boolean,
+): number {
+  if (typeof t !== 'number' || !Number.isFinite(t))
+    fail(path, `must be a finite number of seconds (got ${describeValue(t)})`);
   const s = t as number;
   if (!(s >= 0)) fail(path, `must be ≥ 0 (got ${s})`);
   if (!(s <= MAX_ANIMATION_TIME)) fail(path, `must be at most ${MAX_ANIMATION_TIME} s (got ${s})`);
   const k = frameOf(fps, s);
   if (strict && Math.abs(s * fps - k) > FRAME_GRID_TOLERANCE) {
-    fail(path, `must be a whole frame at ${fps} fps, k/${fps} s (got ${s} s, frame ${shortNumber(s * fps)})`);
+    fail(
+      path,
+      `must be a whole frame at ${fps} fps, k/${fps} s (got ${s} s, frame ${shortNumber(s * fps)})`,
+    );
   }
   return k;
 }
 
 /** Check θ: an array of finite numbers, of length `n` when n ≥ 0. Returns a copy. */
-function checkThetaValues(theta: unknown, n: number, path: string, fail: Fail, what = 'the other keys have'): number[] {
-  if (!Array.isArray(theta) && !ArrayBuffer.isView(theta)) fail(path, `must be an array of joint values (got ${describeValue(theta)})`);
+function checkThetaValues(
+  theta: unknown,
+  n: number,
+  path: string,
+  fail: Fail,
+  what = 'the other keys have',
+): number[] {
+  if (!Array.isArray(theta) && !ArrayBuffer.isView(theta))
+    fail(path, `must be an array of joint values (got ${describeValue(theta)})`);
   const a = theta as ArrayLike<unknown>;
   if (n >= 0 && a.length !== n) fail(path, `has ${a.length} values; ${what} ${n}`);
   if (a.length === 0) fail(path, 'must have at least one joint value');
   const out = new Array<number>(a.length);
   for (let j = 0; j < a.length; j++) {
     const v = a[j];
-    if (typeof v !== 'number' || !Number.isFinite(v)) fail(`${path}[${j}]`, `must be a finite number (got ${describeValue(v)})`);
+    if (typeof v !== 'number' || !Number.isFinite(v))
+      fail(`${path}[${j}]`, `must be a finite number (got ${describeValue(v)})`);
     out[j] = v as number;
   }
   return out;
@@ -161,32 +180,57 @@ function jointCount(anim: Animation): number {
  * A new animation, checked (the rules of the header; a RangeError naming the field). The keys'
  * times are rounded to whole frames and must then be strictly increasing.
  */
-export function createAnimation(fps: AnimationFps = 24, keys: readonly { t: number; theta: ArrayLike<number>; interp?: KeyInterpolation }[] = []): Animation {
+export function createAnimation(
+  fps: AnimationFps = 24,
+  keys: readonly { t: number; theta: ArrayLike<number>; interp?: KeyInterpolation }[] = [],
+): Animation {
   return buildAnimation(fps, keys, rangeFail, false);
 }
 
-function buildAnimation(fps: unknown, keys: unknown, fail: Fail, strict: boolean, n = -1): Animation {
+function buildAnimation(
+  fps: unknown,
+  keys: unknown,
+  fail: Fail,
+  strict: boolean,
+  n = -1,
+): Animation {
   if (!isFps(fps)) fail('fps', `must be 24 or 30 (got ${describeValue(fps)})`);
   const f = fps as AnimationFps;
-  if (!Array.isArray(keys)) fail('keys', `must be an array of keys { t, theta, interp } (got ${describeValue(keys)})`);
+  if (!Array.isArray(keys))
+    fail('keys', `must be an array of keys { t, theta, interp } (got ${describeValue(keys)})`);
   const list = keys as unknown[];
-  if (list.length > MAX_KEYS) fail('keys', `has ${list.length} keys; at most ${MAX_KEYS} are allowed`);
+  if (list.length > MAX_KEYS)
+    fail('keys', `has ${list.length} keys; at most ${MAX_KEYS} are allowed`);
   const out: Key[] = [];
   let prev = -1;
   list.forEach((raw, i) => {
     const path = `keys[${i}]`;
-    if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) fail(path, `must be an object { t, theta, interp } (got ${describeValue(raw)})`);
+    if (typeof raw !== 'object' || raw === null || Array.isArray(raw))
+      fail(path, `must be an object { t, theta, interp } (got ${describeValue(raw)})`);
     const k = raw as { t?: unknown; theta?: unknown; interp?: unknown };
     const frame = checkTime(k.t, f, `${path}.t`, fail, strict);
     if (frame <= prev) {
-      fail(`${path}.t`, frame === prev
-        ? `is frame ${frame} at ${f} fps, the frame of keys[${i - 1}]; keys must be at distinct frames`
-        : `must be later than keys[${i - 1}].t (${out[i - 1].t} s): keys are sorted by time (got ${String(k.t)} s)`);
+      fail(
+        `${path}.t`,
+        frame === prev
+          ? `is frame ${frame} at ${f} fps, the frame of keys[${i - 1}]; keys must be at distinct frames`
+          : `must be later than keys[${i - 1}].t (${out[i - 1].t} s): keys are sorted by time (got ${String(k.t)} s)`,
+      );
     }
     prev = frame;
-    const theta = checkThetaValues(k.theta, i === 0 ? n : out[0].theta.length, `${path}.theta`, fail, i === 0 ? 'the chain has' : 'keys[0] has');
+    const theta = checkThetaValues(
+      k.theta,
+      i === 0 ? n : out[0].theta.length,
+      `${path}.theta`,
+      fail,
+      i === 0 ? 'the chain has' : 'keys[0] has',
+    );
     const interp = k.interp === undefined ? DEFAULT_INTERP : k.interp;
-    if (!isInterp(interp)) fail(`${path}.interp`, `must be one of ${KEY_INTERPOLATIONS.map((s) => `'${s}'`).join(', ')} (got ${describeValue(interp)})`);
+    if (!isInterp(interp))
+      fail(
+        `${path}.interp`,
+        `must be one of ${KEY_INTERPOLATIONS.map((s) => `'${s}'`).join(', ')} (got ${describeValue(interp)})`,
+      );
     out.push(freezeKey(frame / f, theta, interp as KeyInterpolation));
   });
   return freezeAnimation(f, out);
@@ -194,9 +238,11 @@ function buildAnimation(fps: unknown, keys: unknown, fail: Fail, strict: boolean
 
 function checkIndex(anim: Animation, index: number, what: string): void {
   if (!(Number.isInteger(index) && index >= 0 && index < anim.keys.length)) {
-    throw new RangeError(anim.keys.length === 0
-      ? `${what}: index ${index}: the animation has no keys`
-      : `${what}: index must be a whole number from 0 to ${anim.keys.length - 1} (got ${describeValue(index)})`);
+    throw new RangeError(
+      anim.keys.length === 0
+        ? `${what}: index ${index}: the animation has no keys`
+        : `${what}: index must be a whole number from 0 to ${anim.keys.length - 1} (got ${describeValue(index)})`,
+    );
   }
 }
 
@@ -212,19 +258,30 @@ export function keyIndexAt(anim: Animation, t: number): number {
  * key's, else the previous key's (a key added inside a spline stays spline), else DEFAULT_INTERP.
  * Throws a RangeError naming `t`, `theta[j]` or `interp`.
  */
-export function addKey(anim: Animation, t: number, theta: ArrayLike<number>, interp?: KeyInterpolation): Animation {
+export function addKey(
+  anim: Animation,
+  t: number,
+  theta: ArrayLike<number>,
+  interp?: KeyInterpolation,
+): Animation {
   const frame = checkTime(t, anim.fps, 't', rangeFail, false);
   const values = checkThetaValues(theta, jointCount(anim), 'theta', rangeFail);
-  if (interp !== undefined && !isInterp(interp)) rangeFail('interp', `must be one of ${KEY_INTERPOLATIONS.map((s) => `'${s}'`).join(', ')} (got ${describeValue(interp)})`);
+  if (interp !== undefined && !isInterp(interp))
+    rangeFail(
+      'interp',
+      `must be one of ${KEY_INTERPOLATIONS.map((s) => `'${s}'`).join(', ')} (got ${describeValue(interp)})`,
+    );
   const keys = [...anim.keys];
   const at = keys.findIndex((k) => frameOf(anim.fps, k.t) >= frame);
   const replace = at >= 0 && frameOf(anim.fps, keys[at].t) === frame;
   const before = at < 0 ? keys.length - 1 : at - 1;
-  const chosen = interp ?? (replace ? keys[at].interp : before >= 0 ? keys[before].interp : DEFAULT_INTERP);
+  const chosen =
+    interp ?? (replace ? keys[at].interp : before >= 0 ? keys[before].interp : DEFAULT_INTERP);
   const key = freezeKey(frame / anim.fps, values, chosen);
   if (replace) keys[at] = key;
   else keys.splice(at < 0 ? keys.length : at, 0, key);
-  if (keys.length > MAX_KEYS) rangeFail('keys', `would have ${keys.length} keys; at most ${MAX_KEYS} are allowed`);
+  if (keys.length > MAX_KEYS)
+    rangeFail('keys', `would have ${keys.length} keys; at most ${MAX_KEYS} are allowed`);
   return freezeAnimation(anim.fps, keys);
 }
 
@@ -238,7 +295,11 @@ export function moveKey(anim: Animation, index: number, t: number): Animation {
   const path = `keys[${index}].t`;
   const frame = checkTime(t, anim.fps, path, rangeFail, false);
   const other = anim.keys.findIndex((k, i) => i !== index && frameOf(anim.fps, k.t) === frame);
-  if (other >= 0) rangeFail(path, `cannot move to ${t} s: that is frame ${frame} at ${anim.fps} fps, where keys[${other}] is (delete it first)`);
+  if (other >= 0)
+    rangeFail(
+      path,
+      `cannot move to ${t} s: that is frame ${frame} at ${anim.fps} fps, where keys[${other}] is (delete it first)`,
+    );
   const old = anim.keys[index];
   const keys = anim.keys.filter((_, i) => i !== index);
   keys.push(freezeKey(frame / anim.fps, [...old.theta], old.interp));
@@ -249,13 +310,20 @@ export function moveKey(anim: Animation, index: number, t: number): Animation {
 /** The animation without key `index`. */
 export function deleteKey(anim: Animation, index: number): Animation {
   checkIndex(anim, index, 'deleteKey');
-  return freezeAnimation(anim.fps, anim.keys.filter((_, i) => i !== index));
+  return freezeAnimation(
+    anim.fps,
+    anim.keys.filter((_, i) => i !== index),
+  );
 }
 
 /** Key `index` with another interp. Throws a RangeError naming keys[index].interp. */
 export function setInterp(anim: Animation, index: number, interp: KeyInterpolation): Animation {
   checkIndex(anim, index, 'setInterp');
-  if (!isInterp(interp)) rangeFail(`keys[${index}].interp`, `must be one of ${KEY_INTERPOLATIONS.map((s) => `'${s}'`).join(', ')} (got ${describeValue(interp)})`);
+  if (!isInterp(interp))
+    rangeFail(
+      `keys[${index}].interp`,
+      `must be one of ${KEY_INTERPOLATIONS.map((s) => `'${s}'`).join(', ')} (got ${describeValue(interp)})`,
+    );
   const keys = [...anim.keys];
   keys[index] = freezeKey(keys[index].t, [...keys[index].theta], interp);
   return freezeAnimation(anim.fps, keys);
@@ -263,7 +331,10 @@ export function setInterp(anim: Animation, index: number, interp: KeyInterpolati
 
 /** The same keys at another frame rate (times rounded to its frames; a RangeError if two keys then share one). */
 export function setFps(anim: Animation, fps: AnimationFps): Animation {
-  return createAnimation(fps, anim.keys.map((k) => ({ t: k.t, theta: k.theta, interp: k.interp })));
+  return createAnimation(
+    fps,
+    anim.keys.map((k) => ({ t: k.t, theta: k.theta, interp: k.interp })),
+  );
 }
 
 /** The time from the first key to the last, in seconds (0 with fewer than two keys). */
@@ -282,7 +353,9 @@ export function frameCount(anim: Animation): number {
 export function frameTime(anim: Animation, f: number): number {
   const F = frameCount(anim);
   if (!(Number.isInteger(f) && f >= 0 && f < F)) {
-    throw new RangeError(`frameTime: f must be a whole number from 0 to ${F - 1} (got ${describeValue(f)})`);
+    throw new RangeError(
+      `frameTime: f must be a whole number from 0 to ${F - 1} (got ${describeValue(f)})`,
+    );
   }
   return (frameOf(anim.fps, anim.keys[0].t) + f) / anim.fps;
 }
@@ -298,7 +371,9 @@ export function checkAnimation(chain: Chain, anim: Animation): void {
     for (let j = 0; j < chain.n; j++) {
       const v = k.theta[j];
       if (v < chain.lower[j] || v > chain.upper[j]) {
-        throw new RangeError(`keys[${i}].theta[${j}] (joint "${chain.jointNames[j]}") is ${v}, outside its limits [${chain.lower[j]}, ${chain.upper[j]}]`);
+        throw new RangeError(
+          `keys[${i}].theta[${j}] (joint "${chain.jointNames[j]}") is ${v}, outside its limits [${chain.lower[j]}, ${chain.upper[j]}]`,
+        );
       }
     }
   });
@@ -307,10 +382,19 @@ export function checkAnimation(chain: Chain, anim: Animation): void {
 // ------------------------------------------------------------------ quaternions of the root
 
 /** q = q_z(ψ) ⊗ q_y(ϑ) ⊗ q_x(φ) into out[o..o+3] ([x, y, z, w]). */
-export function quatFromYawPitchRoll(out: Float64Array | number[], yaw: number, pitch: number, roll: number, o = 0): typeof out {
-  const cy = Math.cos(yaw / 2), sy = Math.sin(yaw / 2);
-  const cp = Math.cos(pitch / 2), sp = Math.sin(pitch / 2);
-  const cr = Math.cos(roll / 2), sr = Math.sin(roll / 2);
+export function quatFromYawPitchRoll(
+  out: Float64Array | number[],
+  yaw: number,
+  pitch: number,
+  roll: number,
+  o = 0,
+): typeof out {
+  const cy = Math.cos(yaw / 2),
+    sy = Math.sin(yaw / 2);
+  const cp = Math.cos(pitch / 2),
+    sp = Math.sin(pitch / 2);
+  const cr = Math.cos(roll / 2),
+    sr = Math.sin(roll / 2);
   out[o] = sr * cp * cy - cr * sp * sy;
   out[o + 1] = cr * sp * cy + sr * cp * sy;
   out[o + 2] = cr * cp * sy - sr * sp * cy;
@@ -322,22 +406,36 @@ export function quatFromYawPitchRoll(out: Float64Array | number[], yaw: number, 
  * slerp(a, b; u) along the shortest arc into out (a, b unit quaternions [x, y, z, w]; b taken as
  * −b when a · b < 0): [sin((1 − u)Ω) a + sin(uΩ) b] / sin Ω, the normalised lerp when sin²Ω ≤ ε.
  */
-export function slerpQuat(out: Float64Array | number[], a: ArrayLike<number>, b: ArrayLike<number>, u: number): typeof out {
+export function slerpQuat(
+  out: Float64Array | number[],
+  a: ArrayLike<number>,
+  b: ArrayLike<number>,
+  u: number,
+): typeof out {
   let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
   const sign = d < 0 ? -1 : 1;
   d *= sign;
   const sin2 = 1 - d * d;
   let wa: number, wb: number;
   if (sin2 <= Number.EPSILON) {
-    wa = 1 - u; wb = u;
+    wa = 1 - u;
+    wb = u;
   } else {
-    const s = Math.sqrt(sin2), omega = Math.atan2(s, d);
-    wa = Math.sin((1 - u) * omega) / s; wb = Math.sin(u * omega) / s;
+    const s = Math.sqrt(sin2),
+      omega = Math.atan2(s, d);
+    wa = Math.sin((1 - u) * omega) / s;
+    wb = Math.sin(u * omega) / s;
   }
   wb *= sign;
-  const x = wa * a[0] + wb * b[0], y = wa * a[1] + wb * b[1], z = wa * a[2] + wb * b[2], w = wa * a[3] + wb * b[3];
+  const x = wa * a[0] + wb * b[0],
+    y = wa * a[1] + wb * b[1],
+    z = wa * a[2] + wb * b[2],
+    w = wa * a[3] + wb * b[3];
   const len = Math.hypot(x, y, z, w);
-  out[0] = x / len; out[1] = y / len; out[2] = z / len; out[3] = w / len;
+  out[0] = x / len;
+  out[1] = y / len;
+  out[2] = z / len;
+  out[3] = w / len;
   return out;
 }
 
@@ -354,35 +452,64 @@ const GIMBAL_COS = 1e-12;
  * Yaw, pitch, roll (R = Rz(ψ) Ry(ϑ) Rx(φ)) of unit quaternion q, the branch nearest ref (see the
  * header), into out[o..o+2]. ref may alias out.
  */
-export function yawPitchRollNearest(out: Float64Array | number[], q: ArrayLike<number>, ref: ArrayLike<number>, o = 0, ro = 0): typeof out {
-  const x = q[0], y = q[1], z = q[2], w = q[3];
-  const r00 = 1 - 2 * (y * y + z * z), r01 = 2 * (x * y - w * z), r02 = 2 * (x * z + w * y);
-  const r10 = 2 * (x * y + w * z), r11 = 1 - 2 * (x * x + z * z), r12 = 2 * (y * z - w * x);
+export function yawPitchRollNearest(
+  out: Float64Array | number[],
+  q: ArrayLike<number>,
+  ref: ArrayLike<number>,
+  o = 0,
+  ro = 0,
+): typeof out {
+  const x = q[0],
+    y = q[1],
+    z = q[2],
+    w = q[3];
+  const r00 = 1 - 2 * (y * y + z * z),
+    r01 = 2 * (x * y - w * z),
+    r02 = 2 * (x * z + w * y);
+  const r10 = 2 * (x * y + w * z),
+    r11 = 1 - 2 * (x * x + z * z),
+    r12 = 2 * (y * z - w * x);
   const r20 = 2 * (x * z - w * y);
-  const ry = ref[ro], rp = ref[ro + 1], rr = ref[ro + 2];
+  const ry = ref[ro],
+    rp = ref[ro + 1],
+    rr = ref[ro + 2];
   if (Math.hypot(r00, r10) < GIMBAL_COS) {
     // gimbal lock, ϑ = ±π/2: R fixes only φ − ψ (ϑ = π/2: R₀₁ = sin(φ − ψ), R₀₂ = cos(φ − ψ)) or
     // φ + ψ (ϑ = −π/2: R₀₁ = −sin(φ + ψ), R₀₂ = −cos(φ + ψ)); its value nearest the reference's,
     // the change split evenly between ψ and φ (the nearest such pair)
-    const up = -r20 > 0, pitch = nearestTurn(up ? Math.PI / 2 : -Math.PI / 2, rp);
+    const up = -r20 > 0,
+      pitch = nearestTurn(up ? Math.PI / 2 : -Math.PI / 2, rp);
     const refC = up ? rr - ry : rr + ry;
     const delta = nearestTurn(up ? Math.atan2(r01, r02) : Math.atan2(-r01, -r02), refC) - refC;
-    out[o] = up ? ry - delta / 2 : ry + delta / 2; out[o + 1] = pitch; out[o + 2] = rr + delta / 2;
+    out[o] = up ? ry - delta / 2 : ry + delta / 2;
+    out[o + 1] = pitch;
+    out[o + 2] = rr + delta / 2;
     return out;
   }
   const psi0 = Math.atan2(r10, r00);
-  let best = Infinity, by = 0, bp = 0, br = 0;
+  let best = Infinity,
+    by = 0,
+    bp = 0,
+    br = 0;
   for (let family = 0; family < 2; family++) {
     // ψ, then ϑ and φ from Rz(ψ)ᵀ R = Ry(ϑ) Rx(φ) (the second family: ψ + π)
     const psi = family === 0 ? psi0 : psi0 + Math.PI;
-    const c = Math.cos(psi), s = Math.sin(psi);
+    const c = Math.cos(psi),
+      s = Math.sin(psi);
     const yaw = nearestTurn(psi, ry);
     const pitch = nearestTurn(Math.atan2(-r20, c * r00 + s * r10), rp);
     const roll = nearestTurn(Math.atan2(s * r02 - c * r12, c * r11 - s * r01), rr);
     const d = (yaw - ry) ** 2 + (pitch - rp) ** 2 + (roll - rr) ** 2;
-    if (d < best) { best = d; by = yaw; bp = pitch; br = roll; }
+    if (d < best) {
+      best = d;
+      by = yaw;
+      bp = pitch;
+      br = roll;
+    }
   }
-  out[o] = by; out[o + 1] = bp; out[o + 2] = br;
+  out[o] = by;
+  out[o + 1] = bp;
+  out[o + 2] = br;
   return out;
 }
 
@@ -431,47 +558,84 @@ export interface SampleOptions {
  * when a key does not fit the chain. Allocates the result and, per segment, small workspaces;
  * the loop over frames allocates nothing but the IK's own per-solve bookkeeping.
  */
-export function sampleAnimation(chain: Chain, anim: Animation, options: SampleOptions = {}): SampledAnimation {
+export function sampleAnimation(
+  chain: Chain,
+  anim: Animation,
+  options: SampleOptions = {},
+): SampledAnimation {
   checkAnimation(chain, anim);
-  const n = chain.n, keys = anim.keys, K = keys.length, fps = anim.fps;
+  const n = chain.n,
+    keys = anim.keys,
+    K = keys.length,
+    fps = anim.fps;
   const F = frameCount(anim);
-  const times = new Float64Array(F), thetas = new Float64Array(F * n), ikError = new Float64Array(F), keyFrames = new Int32Array(K);
+  const times = new Float64Array(F),
+    thetas = new Float64Array(F * n),
+    ikError = new Float64Array(F),
+    keyFrames = new Int32Array(K);
   if (K === 0) return { n, times, thetas, keyFrames, ikError };
   const k0 = frameOf(fps, keys[0].t);
   for (let f = 0; f < F; f++) times[f] = (k0 + f) / fps;
   for (let i = 0; i < K; i++) {
     keyFrames[i] = frameOf(fps, keys[i].t) - k0;
-    const th = keys[i].theta, o = keyFrames[i] * n;
+    const th = keys[i].theta,
+      o = keyFrames[i] * n;
     for (let j = 0; j < n; j++) thetas[o + j] = th[j];
   }
   const goalsStart = options.goalsStart ?? DEFAULT_GOALS_START;
-  if (goalsStart !== 'inbetween' && goalsStart !== 'previous') throw new RangeError(`options.goalsStart must be 'inbetween' or 'previous' (got ${describeValue(goalsStart)})`);
+  if (goalsStart !== 'inbetween' && goalsStart !== 'previous')
+    throw new RangeError(
+      `options.goalsStart must be 'inbetween' or 'previous' (got ${describeValue(goalsStart)})`,
+    );
   const floating = chain.root === 'floating';
-  const lower = chain.lower, upper = chain.upper;
+  const lower = chain.lower,
+    upper = chain.upper;
   // workspaces, reused by every frame
-  const qa = new Float64Array(4), qb = new Float64Array(4), q = new Float64Array(4), rootRef = new Float64Array(3);
+  const qa = new Float64Array(4),
+    qb = new Float64Array(4),
+    q = new Float64Array(4),
+    rootRef = new Float64Array(3);
   const start = new Float64Array(n);
   const m = chain.effectors.count;
-  const frames = new Float64Array(16 * chain.frameCount), ea = new Float64Array(3 * m), eb = new Float64Array(3 * m);
+  const frames = new Float64Array(16 * chain.frameCount),
+    ea = new Float64Array(3 * m),
+    eb = new Float64Array(3 * m);
   let solver: MultiIKSolver | null = null;
   for (let s = 0; s + 1 < K; s++) {
-    const a = keys[s], b = keys[s + 1], p0 = keys[Math.max(0, s - 1)].theta, p3 = keys[Math.min(K - 1, s + 2)].theta;
-    const fa = keyFrames[s], fb = keyFrames[s + 1], span = fb - fa, mode = a.interp;
+    const a = keys[s],
+      b = keys[s + 1],
+      p0 = keys[Math.max(0, s - 1)].theta,
+      p3 = keys[Math.min(K - 1, s + 2)].theta;
+    const fa = keyFrames[s],
+      fb = keyFrames[s + 1],
+      span = fb - fa,
+      mode = a.interp;
     if (floating) {
       quatFromYawPitchRoll(qa, a.theta[ROOT_YAW], a.theta[ROOT_YAW + 1], a.theta[ROOT_YAW + 2]);
       quatFromYawPitchRoll(qb, b.theta[ROOT_YAW], b.theta[ROOT_YAW + 1], b.theta[ROOT_YAW + 2]);
     }
     if (mode === 'goals' && span > 1) {
       // G_e(u) = (1 − u) E_e(θ_a) + u E_e(θ_b): the effectors' positions at the two keys
-      for (const [theta, e] of [[a.theta, ea], [b.theta, eb]] as const) {
+      for (const [theta, e] of [
+        [a.theta, ea],
+        [b.theta, eb],
+      ] as const) {
         computeFrames(chain, theta, frames);
-        for (let k = 0; k < m; k++) for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (n + k) + 12 + c];
+        for (let k = 0; k < m; k++)
+          for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (n + k) + 12 + c];
       }
       solver ??= new MultiIKSolver(chain, a.theta, { ...options.ik, restarts: 0 });
-      solver.setGoals(chain.effectors.names.map((effector, k) => ({ effector, position: [ea[3 * k], ea[3 * k + 1], ea[3 * k + 2]] })));
+      solver.setGoals(
+        chain.effectors.names.map((effector, k) => ({
+          effector,
+          position: [ea[3 * k], ea[3 * k + 1], ea[3 * k + 2]],
+        })),
+      );
     }
     for (let f = fa + 1; f < fb; f++) {
-      const u = (f - fa) / span, o = f * n, prev = o - n;
+      const u = (f - fa) / span,
+        o = f * n,
+        prev = o - n;
       if (mode === 'linear') {
         for (let j = 0; j < n; j++) thetas[o + j] = lerp(a.theta[j], b.theta[j], u);
       } else if (mode === 'spline') {
@@ -495,16 +659,26 @@ export function sampleAnimation(chain: Chain, anim: Animation, options: SampleOp
       if (mode === 'goals') {
         const ik = solver!;
         for (let k = 0; k < m; k++) {
-          ik.setGoalPosition(k, lerp(ea[3 * k], eb[3 * k], u), lerp(ea[3 * k + 1], eb[3 * k + 1], u), lerp(ea[3 * k + 2], eb[3 * k + 2], u));
+          ik.setGoalPosition(
+            k,
+            lerp(ea[3 * k], eb[3 * k], u),
+            lerp(ea[3 * k + 1], eb[3 * k + 1], u),
+            lerp(ea[3 * k + 2], eb[3 * k + 2], u),
+          );
         }
         for (let j = 0; j < n; j++) start[j] = thetas[o + j];
         ik.setTheta(start);
         const rec = ik.solve();
         let worst = 0;
-        for (let k = 0; k < m; k++) if (rec.positionErrors[k] > worst) worst = rec.positionErrors[k];
+        for (let k = 0; k < m; k++)
+          if (rec.positionErrors[k] > worst) worst = rec.positionErrors[k];
         // the record's errors are those of the pose before its last step: after 'converged' that is
         // the pose kept; else the errors of the pose kept (evaluate())
-        if (rec.status !== 'converged') { const r = ik.evaluate(); worst = 0; for (let k = 0; k < m; k++) if (r.positionErrors[k] > worst) worst = r.positionErrors[k]; }
+        if (rec.status !== 'converged') {
+          const r = ik.evaluate();
+          worst = 0;
+          for (let k = 0; k < m; k++) if (r.positionErrors[k] > worst) worst = r.positionErrors[k];
+        }
         ikError[f] = worst;
         for (let j = 0; j < n; j++) thetas[o + j] = ik.theta[j];
       }
@@ -513,9 +687,7 @@ export function sampleAnimation(chain: Chain, anim: Animation, options: SampleOp
   return { n, times, thetas, keyFrames, ikError };
 }
 
-
 // ------------------------------------------------------------------ CSV
-
 
 /**
  * The frames as CSV: the header `t,<joint names>` (names quoted by RFC 4180 when needed), then one
@@ -524,7 +696,10 @@ export function sampleAnimation(chain: Chain, anim: Animation, options: SampleOp
  */
 export function animationToCSV(chain: Chain, sampled: SampledAnimation): string {
   const n = chain.n;
-  if (sampled.n !== n) throw new RangeError(`animationToCSV: the frames have ${sampled.n} joints; the chain "${chain.name}" has ${n}`);
+  if (sampled.n !== n)
+    throw new RangeError(
+      `animationToCSV: the frames have ${sampled.n} joints; the chain "${chain.name}" has ${n}`,
+    );
   const lines = [['t', ...chain.jointNames].map(csvCell).join(',')];
   const row = new Array<string>(n + 1);
   for (let f = 0; f < sampled.times.length; f++) {
@@ -553,7 +728,9 @@ export class AnimationFormatError extends Error {
     this.path = path;
   }
 }
-const formatFail: Fail = (path, message) => { throw new AnimationFormatError(path, message); };
+const formatFail: Fail = (path, message) => {
+  throw new AnimationFormatError(path, message);
+};
 
 /**
  * The versioned JSON form:
@@ -564,16 +741,25 @@ const formatFail: Fail = (path, message) => { throw new AnimationFormatError(pat
 export function animationToJSON(chain: Chain, anim: Animation): string {
   checkAnimation(chain, anim);
   const head = [
-    `  "format": ${JSON.stringify(ANIMATION_FORMAT)}`, `  "version": ${ANIMATION_VERSION}`, `  "chain": ${JSON.stringify(chain.name)}`,
-    `  "fps": ${anim.fps}`, `  "joints": ${JSON.stringify(chain.jointNames)}`,
+    `  "format": ${JSON.stringify(ANIMATION_FORMAT)}`,
+    `  "version": ${ANIMATION_VERSION}`,
+    `  "chain": ${JSON.stringify(chain.name)}`,
+    `  "fps": ${anim.fps}`,
+    `  "joints": ${JSON.stringify(chain.jointNames)}`,
   ];
-  const keys = anim.keys.map((k) => `    ${JSON.stringify({ t: k.t, interp: k.interp, theta: k.theta })}`);
+  const keys = anim.keys.map(
+    (k) => `    ${JSON.stringify({ t: k.t, interp: k.interp, theta: k.theta })}`,
+  );
   return `{\n${head.join(',\n')},\n  "keys": [${keys.length ? `\n${keys.join(',\n')}\n  ` : ''}]\n}\n`;
 }
 
 function checkKnown(obj: Record<string, unknown>, known: readonly string[], path: string): void {
   for (const key of Object.keys(obj)) {
-    if (!known.includes(key)) formatFail(path ? `${path}.${key}` : key, `is not a known field (known: ${known.join(', ')})`);
+    if (!known.includes(key))
+      formatFail(
+        path ? `${path}.${key}` : key,
+        `is not a known field (known: ${known.join(', ')})`,
+      );
   }
 }
 
@@ -583,15 +769,22 @@ function checkKnown(obj: Record<string, unknown>, known: readonly string[], path
  */
 export function fitToChain(chain: Chain, anim: Animation, fail: Fail = rangeFail): Animation {
   const keys = anim.keys.map((k, i) => {
-    if (k.theta.length !== chain.n) fail(`keys[${i}].theta`, `has ${k.theta.length} values; the chain "${chain.name}" has ${chain.n} joints`);
+    if (k.theta.length !== chain.n)
+      fail(
+        `keys[${i}].theta`,
+        `has ${k.theta.length} values; the chain "${chain.name}" has ${chain.n} joints`,
+      );
     try {
       chain.checkTheta(k.theta, `keys[${i}].theta`);
     } catch (e) {
       // its message starts with the field, keys[i].theta[j]
-      const msg = (e as Error).message, at = msg.indexOf(' ');
+      const msg = (e as Error).message,
+        at = msg.indexOf(' ');
       fail(msg.slice(0, at), msg.slice(at + 1));
     }
-    const theta = k.theta.map((v, j) => (v < chain.lower[j] ? chain.lower[j] : v > chain.upper[j] ? chain.upper[j] : v));
+    const theta = k.theta.map((v, j) =>
+      v < chain.lower[j] ? chain.lower[j] : v > chain.upper[j] ? chain.upper[j] : v,
+    );
     return freezeKey(k.t, theta, k.interp);
   });
   return freezeAnimation(anim.fps, keys);
@@ -616,35 +809,68 @@ export function fitToChain(chain: Chain, anim: Animation, fail: Fail = rangeFail
 export function parseAnimation(chain: Chain, input: string | unknown): Animation {
   let doc: unknown = input;
   if (typeof input === 'string') {
-    if (input.length > MAX_ANIMATION_JSON_LENGTH) formatFail('', `the animation has ${input.length} characters; at most ${MAX_ANIMATION_JSON_LENGTH} are read`);
+    if (input.length > MAX_ANIMATION_JSON_LENGTH)
+      formatFail(
+        '',
+        `the animation has ${input.length} characters; at most ${MAX_ANIMATION_JSON_LENGTH} are read`,
+      );
     try {
       doc = JSON.parse(input);
     } catch (e) {
       formatFail('', `the animation is not valid JSON (${(e as Error).message})`);
     }
   }
-  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) formatFail('', `the animation must be a JSON object { format, version, chain, fps, keys } (got ${describeValue(doc)})`);
+  if (typeof doc !== 'object' || doc === null || Array.isArray(doc))
+    formatFail(
+      '',
+      `the animation must be a JSON object { format, version, chain, fps, keys } (got ${describeValue(doc)})`,
+    );
   const d = doc as Record<string, unknown>;
   checkKnown(d, DOC_KEYS, '');
-  if (d.format !== ANIMATION_FORMAT) formatFail('format', `must be ${JSON.stringify(ANIMATION_FORMAT)} (got ${describeValue(d.format)})`);
+  if (d.format !== ANIMATION_FORMAT)
+    formatFail(
+      'format',
+      `must be ${JSON.stringify(ANIMATION_FORMAT)} (got ${describeValue(d.format)})`,
+    );
   if (d.version !== ANIMATION_VERSION) {
-    formatFail('version', typeof d.version === 'number' && Number.isInteger(d.version) && d.version > ANIMATION_VERSION
-      ? `is ${d.version}, newer than this reader (version ${ANIMATION_VERSION})`
-      : `must be ${ANIMATION_VERSION} (got ${describeValue(d.version)})`);
+    formatFail(
+      'version',
+      typeof d.version === 'number' && Number.isInteger(d.version) && d.version > ANIMATION_VERSION
+        ? `is ${d.version}, newer than this reader (version ${ANIMATION_VERSION})`
+        : `must be ${ANIMATION_VERSION} (got ${describeValue(d.version)})`,
+    );
   }
-  if (d.chain !== chain.name) formatFail('chain', `must be ${JSON.stringify(chain.name)}, the chain it is loaded on (got ${describeValue(d.chain)})`);
-  if (d.about !== undefined && typeof d.about !== 'string') formatFail('about', `must be a string (got ${describeValue(d.about)})`);
+  if (d.chain !== chain.name)
+    formatFail(
+      'chain',
+      `must be ${JSON.stringify(chain.name)}, the chain it is loaded on (got ${describeValue(d.chain)})`,
+    );
+  if (d.about !== undefined && typeof d.about !== 'string')
+    formatFail('about', `must be a string (got ${describeValue(d.about)})`);
   if (d.joints !== undefined) {
-    if (!Array.isArray(d.joints)) formatFail('joints', `must be an array of the chain's ${chain.n} joint names (got ${describeValue(d.joints)})`);
+    if (!Array.isArray(d.joints))
+      formatFail(
+        'joints',
+        `must be an array of the chain's ${chain.n} joint names (got ${describeValue(d.joints)})`,
+      );
     const names = d.joints as unknown[];
-    if (names.length !== chain.n) formatFail('joints', `has ${names.length} names; the chain "${chain.name}" has ${chain.n} joints`);
+    if (names.length !== chain.n)
+      formatFail(
+        'joints',
+        `has ${names.length} names; the chain "${chain.name}" has ${chain.n} joints`,
+      );
     names.forEach((name, j) => {
-      if (name !== chain.jointNames[j]) formatFail(`joints[${j}]`, `must be ${JSON.stringify(chain.jointNames[j])} (got ${describeValue(name)})`);
+      if (name !== chain.jointNames[j])
+        formatFail(
+          `joints[${j}]`,
+          `must be ${JSON.stringify(chain.jointNames[j])} (got ${describeValue(name)})`,
+        );
     });
   }
   if (Array.isArray(d.keys)) {
     d.keys.forEach((k, i) => {
-      if (typeof k === 'object' && k !== null && !Array.isArray(k)) checkKnown(k as Record<string, unknown>, KEY_KEYS, `keys[${i}]`);
+      if (typeof k === 'object' && k !== null && !Array.isArray(k))
+        checkKnown(k as Record<string, unknown>, KEY_KEYS, `keys[${i}]`);
     });
   }
   const anim = buildAnimation(d.fps, d.keys, formatFail, true, chain.n);

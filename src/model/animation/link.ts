@@ -31,7 +31,15 @@
 import { type Chain, JOINT_PRISMATIC } from '../../solver/chain.ts';
 import { LinkError, fromBase64url, toBase64url } from '../link.ts';
 import { MAX_VALUE_LENGTH } from '../urlState.ts';
-import { type Animation, type AnimationFps, KEY_INTERPOLATIONS, MAX_ANIMATION_TIME, MAX_KEYS, createAnimation, fitToChain } from './animation.ts';
+import {
+  type Animation,
+  type AnimationFps,
+  KEY_INTERPOLATIONS,
+  MAX_ANIMATION_TIME,
+  MAX_KEYS,
+  createAnimation,
+  fitToChain,
+} from './animation.ts';
 
 /** The URL parameter of an animation. */
 export const ANIMATION_PARAM = 'anim';
@@ -80,7 +88,10 @@ function dequantise(q: number, p: number): number {
 /** FNV-1a (32 bits) of bytes. */
 function fnv1a(bytes: Uint8Array, end = bytes.length): number {
   let h = 0x811c9dc5;
-  for (let i = 0; i < end; i++) { h ^= bytes[i]; h = Math.imul(h, 0x01000193) >>> 0; }
+  for (let i = 0; i < end; i++) {
+    h ^= bytes[i];
+    h = Math.imul(h, 0x01000193) >>> 0;
+  }
   return h;
 }
 
@@ -89,11 +100,13 @@ export function chainFingerprint(chain: Chain): number {
   return fnv1a(new TextEncoder().encode([chain.name, ...chain.jointNames].join('\0'))) & 0xffff;
 }
 
-
 // ------------------------------------------------------------------ encode
 
 function writeUV(out: number[], v: number): void {
-  while (v >= 128) { out.push((v % 128) + 128); v = Math.floor(v / 128); }
+  while (v >= 128) {
+    out.push((v % 128) + 128);
+    v = Math.floor(v / 128);
+  }
   out.push(v);
 }
 
@@ -109,10 +122,17 @@ function writeZV(out: number[], v: number): void {
  */
 export function encodeAnimation(chain: Chain, anim: Animation): string | null {
   const fitted = fitToChain(chain, anim);
-  fitted.keys.forEach((k, i) => k.theta.forEach((v, j) => {
-    if (v !== anim.keys[i].theta[j]) throw new RangeError(`keys[${i}].theta[${j}] (joint "${chain.jointNames[j]}") is ${anim.keys[i].theta[j]}, outside its limits [${chain.lower[j]}, ${chain.upper[j]}]`);
-  }));
-  const n = chain.n, quantum = quanta(chain), fp = chainFingerprint(chain);
+  fitted.keys.forEach((k, i) =>
+    k.theta.forEach((v, j) => {
+      if (v !== anim.keys[i].theta[j])
+        throw new RangeError(
+          `keys[${i}].theta[${j}] (joint "${chain.jointNames[j]}") is ${anim.keys[i].theta[j]}, outside its limits [${chain.lower[j]}, ${chain.upper[j]}]`,
+        );
+    }),
+  );
+  const n = chain.n,
+    quantum = quanta(chain),
+    fp = chainFingerprint(chain);
   const bytes: number[] = [ANIMATION_LINK_VERSION, fp >> 8, fp & 0xff];
   writeUV(bytes, anim.fps);
   writeUV(bytes, n);
@@ -143,16 +163,28 @@ export function encodeAnimation(chain: Chain, anim: Animation): string | null {
 
 class Reader {
   at = 0;
-  constructor(readonly bytes: Uint8Array, readonly end: number) {}
+  constructor(
+    readonly bytes: Uint8Array,
+    readonly end: number,
+  ) {}
   byte(what: string): number {
-    if (this.at >= this.end) throw new LinkError(ANIMATION_PARAM, `it ends early, in ${what}: the link is cut off or damaged`);
+    if (this.at >= this.end)
+      throw new LinkError(
+        ANIMATION_PARAM,
+        `it ends early, in ${what}: the link is cut off or damaged`,
+      );
     return this.bytes[this.at++];
   }
   uv(what: string): number {
-    let v = 0, scale = 1;
+    let v = 0,
+      scale = 1;
     for (let i = 0; ; i++) {
       // 8 bytes hold 56 bits, more than any value written (≤ 2⁵¹)
-      if (i === 8) throw new LinkError(ANIMATION_PARAM, `it holds a number too long in ${what}: the link is damaged`);
+      if (i === 8)
+        throw new LinkError(
+          ANIMATION_PARAM,
+          `it holds a number too long in ${what}: the link is damaged`,
+        );
       const b = this.byte(what);
       v += (b & 127) * scale;
       if (b < 128) return v;
@@ -172,20 +204,28 @@ class Reader {
  * bytes), or a field out of range (keys[i].t, keys[i].interp, keys[i].theta[j]).
  */
 export function decodeAnimation(chain: Chain, value: string): Animation {
-  const fail = (message: string): never => { throw new LinkError(ANIMATION_PARAM, message); };
+  const fail = (message: string): never => {
+    throw new LinkError(ANIMATION_PARAM, message);
+  };
   if (typeof value !== 'string') fail('it is not text');
-  if (value.length > MAX_ANIMATION_LINK_LENGTH) fail(`it has ${value.length} characters; at most ${MAX_ANIMATION_LINK_LENGTH} are read`);
+  if (value.length > MAX_ANIMATION_LINK_LENGTH)
+    fail(`it has ${value.length} characters; at most ${MAX_ANIMATION_LINK_LENGTH} are read`);
   if (value.length === 0) fail('it is empty');
   const bytes = fromBase64url(value, ANIMATION_PARAM);
   if (bytes.length < 5) fail('it is too short to be an animation: the link is cut off or damaged');
   if (bytes[0] !== ANIMATION_LINK_VERSION) {
-    fail(bytes[0] > ANIMATION_LINK_VERSION
-      ? `it is version ${bytes[0]}, newer than this page (version ${ANIMATION_LINK_VERSION})`
-      : `it is not an animation link (version byte ${bytes[0]}): the link is damaged`);
+    fail(
+      bytes[0] > ANIMATION_LINK_VERSION
+        ? `it is version ${bytes[0]}, newer than this page (version ${ANIMATION_LINK_VERSION})`
+        : `it is not an animation link (version byte ${bytes[0]}): the link is damaged`,
+    );
   }
-  const end = bytes.length - 2, sum = fnv1a(bytes, end) & 0xffff;
-  if (sum !== ((bytes[end] << 8) | bytes[end + 1])) fail('its checksum does not match: the link is damaged (or cut off)');
-  if (((bytes[1] << 8) | bytes[2]) !== chainFingerprint(chain)) fail(`it was written for another chain than "${chain.name}" (its joints differ)`);
+  const end = bytes.length - 2,
+    sum = fnv1a(bytes, end) & 0xffff;
+  if (sum !== ((bytes[end] << 8) | bytes[end + 1]))
+    fail('its checksum does not match: the link is damaged (or cut off)');
+  if (((bytes[1] << 8) | bytes[2]) !== chainFingerprint(chain))
+    fail(`it was written for another chain than "${chain.name}" (its joints differ)`);
   const r = new Reader(bytes, end);
   r.at = 3;
   const fps = r.uv('fps');
@@ -194,20 +234,27 @@ export function decodeAnimation(chain: Chain, value: string): Animation {
   if (n !== chain.n) fail(`it is for a chain of ${n} joints; "${chain.name}" has ${chain.n}`);
   const K = r.uv('the key count');
   if (K > MAX_KEYS) fail(`keys: it has ${K} keys; at most ${MAX_KEYS} are allowed`);
-  const quantum = quanta(chain), q = new Float64Array(n);
+  const quantum = quanta(chain),
+    q = new Float64Array(n);
   const keys: { t: number; theta: number[]; interp: (typeof KEY_INTERPOLATIONS)[number] }[] = [];
   let frame = 0;
   for (let i = 0; i < K; i++) {
     const step = r.uv(`keys[${i}].t`);
-    if (i > 0 && step === 0) fail(`keys[${i}].t is the frame of keys[${i - 1}]; keys must be at distinct frames`);
+    if (i > 0 && step === 0)
+      fail(`keys[${i}].t is the frame of keys[${i - 1}]; keys must be at distinct frames`);
     frame += step;
-    if (frame / fps > MAX_ANIMATION_TIME) fail(`keys[${i}].t must be at most ${MAX_ANIMATION_TIME} s (got frame ${frame} at ${fps} fps)`);
+    if (frame / fps > MAX_ANIMATION_TIME)
+      fail(
+        `keys[${i}].t must be at most ${MAX_ANIMATION_TIME} s (got frame ${frame} at ${fps} fps)`,
+      );
     const code = r.byte(`keys[${i}].interp`);
-    if (code >= KEY_INTERPOLATIONS.length) fail(`keys[${i}].interp must be 0 (linear), 1 (spline) or 2 (goals) (got ${code})`);
+    if (code >= KEY_INTERPOLATIONS.length)
+      fail(`keys[${i}].interp must be 0 (linear), 1 (spline) or 2 (goals) (got ${code})`);
     const theta = new Array<number>(n);
     for (let j = 0; j < n; j++) {
       q[j] += r.zv(`keys[${i}].theta[${j}]`);
-      if (!(Math.abs(q[j]) <= MAX_Q)) fail(`keys[${i}].theta[${j}] is out of range: the link is damaged`);
+      if (!(Math.abs(q[j]) <= MAX_Q))
+        fail(`keys[${i}].theta[${j}] is out of range: the link is damaged`);
       theta[j] = dequantise(q[j], quantum[j]);
     }
     keys.push({ t: frame / fps, theta, interp: KEY_INTERPOLATIONS[code] });

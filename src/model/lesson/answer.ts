@@ -8,14 +8,23 @@ export type ParsedAnswer = { ok: true; value: number } | { ok: false; message: s
 const NUM = String.raw`(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?`;
 const FORMS: readonly [RegExp, (m: RegExpExecArray) => number][] = [
   // a/b, with an optional π: 1/2, 2π/3, π/2, -3/4
-  [new RegExp(String.raw`^([-+]?)(${NUM})?\s*(π|pi)?\s*(?:/\s*(${NUM}))?$`, 'i'), (m) => {
-    if (m[2] === undefined && m[3] === undefined) return NaN;
-    const a = (m[2] === undefined ? 1 : Number(m[2])) * (m[3] ? Math.PI : 1);
-    const b = m[4] === undefined ? 1 : Number(m[4]);
-    return (m[1] === '-' ? -1 : 1) * (a / b);
-  }],
+  [
+    new RegExp(String.raw`^([-+]?)(${NUM})?\s*(π|pi)?\s*(?:/\s*(${NUM}))?$`, 'i'),
+    (m) => {
+      if (m[2] === undefined && m[3] === undefined) return NaN;
+      const a = (m[2] === undefined ? 1 : Number(m[2])) * (m[3] ? Math.PI : 1);
+      const b = m[4] === undefined ? 1 : Number(m[4]);
+      return (m[1] === '-' ? -1 : 1) * (a / b);
+    },
+  ],
   // 5×10^-1, 5*10^(-1), 5 x 10^-1
-  [new RegExp(String.raw`^([-+]?${NUM})\s*(?:[x×*·]|\\times)\s*10\s*\^\s*\(?\s*([-+]?\d+)\s*\)?$`, 'i'), (m) => Number(m[1]) * 10 ** Number(m[2])],
+  [
+    new RegExp(
+      String.raw`^([-+]?${NUM})\s*(?:[x×*·]|\\times)\s*10\s*\^\s*\(?\s*([-+]?\d+)\s*\)?$`,
+      'i',
+    ),
+    (m) => Number(m[1]) * 10 ** Number(m[2]),
+  ],
   // 50 %
   [new RegExp(String.raw`^([-+]?${NUM})\s*%$`, 'i'), (m) => Number(m[1]) / 100],
 ];
@@ -26,8 +35,12 @@ export function parseAnswer(input: string, units: readonly string[] = []): Parse
   if (s.length > 60) return { ok: false, message: 'That is too long for a number.' };
   // a unit at the end, if the exercise allows it (longest first, so "rad/s" wins over "s")
   for (const u of [...units].sort((a, b) => b.length - a.length)) {
-    const low = s.toLowerCase(), ul = u.toLowerCase();
-    if (low.endsWith(ul) && low.length > ul.length) { s = s.slice(0, s.length - u.length).trim(); break; }
+    const low = s.toLowerCase(),
+      ul = u.toLowerCase();
+    if (low.endsWith(ul) && low.length > ul.length) {
+      s = s.slice(0, s.length - u.length).trim();
+      break;
+    }
   }
   // a decimal comma, when it is the only separator
   if (/^[-+]?\d+,\d+$/.test(s)) s = s.replace(',', '.');
@@ -39,7 +52,9 @@ export function parseAnswer(input: string, units: readonly string[] = []): Parse
       return { ok: false, message: 'That number is not finite.' };
     }
   }
-  const unitHint = units.length ? `, with or without ${units.map((u) => `“${u}”`).join(' or ')}` : '';
+  const unitHint = units.length
+    ? `, with or without ${units.map((u) => `“${u}”`).join(' or ')}`
+    : '';
   return { ok: false, message: `Write a number, for example 0.5, 1/2, 5e-1 or π/2${unitHint}.` };
 }
 

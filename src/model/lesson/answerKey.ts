@@ -63,21 +63,32 @@ export class AnswerKeyError extends Error {
   }
 }
 
-const isStrings = (v: unknown): v is string[] => Array.isArray(v) && v.every((x) => typeof x === 'string');
+const isStrings = (v: unknown): v is string[] =>
+  Array.isArray(v) && v.every((x) => typeof x === 'string');
 
 /** Unseal a key sealed for `salt`; an AnswerKeyError when it is not one. */
 export function unsealAnswerKey(sealed: string, salt: string): AnswerKey {
   let v: unknown;
   try {
-    v = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(xorStream(fromBase64(sealed), salt)));
+    v = JSON.parse(
+      new TextDecoder('utf-8', { fatal: true }).decode(xorStream(fromBase64(sealed), salt)),
+    );
   } catch {
-    throw new AnswerKeyError(`the answer key of exercise ${salt} cannot be read: rebuild the lesson`);
+    throw new AnswerKeyError(
+      `the answer key of exercise ${salt} cannot be read: rebuild the lesson`,
+    );
   }
   const k = v as Record<string, unknown>;
-  const ok = k !== null && typeof k === 'object' && isStrings(k.right) && isStrings(k.solution)
-    && (k.answer === undefined || typeof k.answer === 'string')
-    && (k.correct === undefined || (Array.isArray(k.correct) && k.correct.every((i) => Number.isInteger(i) && i >= 0)))
-    && (k.feedback === undefined || isStrings(k.feedback));
-  if (!ok) throw new AnswerKeyError(`the answer key of exercise ${salt} is malformed: rebuild the lesson`);
+  const ok =
+    k !== null &&
+    typeof k === 'object' &&
+    isStrings(k.right) &&
+    isStrings(k.solution) &&
+    (k.answer === undefined || typeof k.answer === 'string') &&
+    (k.correct === undefined ||
+      (Array.isArray(k.correct) && k.correct.every((i) => Number.isInteger(i) && i >= 0))) &&
+    (k.feedback === undefined || isStrings(k.feedback));
+  if (!ok)
+    throw new AnswerKeyError(`the answer key of exercise ${salt} is malformed: rebuild the lesson`);
   return k as unknown as AnswerKey;
 }

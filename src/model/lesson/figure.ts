@@ -5,7 +5,12 @@
  * that formulas, plots and exercises work before, and without, the WebGL scene. Pure TypeScript.
  */
 import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
-import { DEFAULT_NULL_SPACE_GAIN, type IKMethod, type NullSpaceObjective, type Safeguard } from '../../solver/ik/index.ts';
+import {
+  DEFAULT_NULL_SPACE_GAIN,
+  type IKMethod,
+  type NullSpaceObjective,
+  type Safeguard,
+} from '../../solver/ik/index.ts';
 import { computeFrames } from '../../solver/kinematics.ts';
 import { quatFromMat4 } from '../../solver/linalg.ts';
 import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
@@ -14,7 +19,13 @@ import { describeSettings } from '../describe.ts';
 import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';
 import type { CompareSetting, Mode } from '../options.ts';
-import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parseNumberOption, parsePath, validateOptions } from './schema.ts';
+import {
+  FIGURE_CONTROLS,
+  FIGURE_OVERLAYS,
+  parseNumberOption,
+  parsePath,
+  validateOptions,
+} from './schema.ts';
 import { type FigureInterpolation, keysApart } from './keys.ts';
 
 export type SolveMode = 'live' | 'step' | 'off';
@@ -52,7 +63,11 @@ export interface FigureOptions {
   /** The null-space task and the angular rows' weight: what `nullspace`, `nullgain`, `home` and `weight` set. */
   readonly extras: SolverExtras;
   /** Keyframe poses (the first is the start pose), their interpolation and the frames per segment, or null. */
-  readonly keys: { readonly poses: readonly (readonly number[])[]; readonly interp: FigureInterpolation; readonly frames: number } | null;
+  readonly keys: {
+    readonly poses: readonly (readonly number[])[];
+    readonly interp: FigureInterpolation;
+    readonly frames: number;
+  } | null;
   /** How the keys (keys= and those set with Set key) are in-betweened, and the frames per segment. */
   readonly interp: FigureInterpolation;
   readonly frames: number;
@@ -70,7 +85,9 @@ export class FigureOptionError extends Error {
 function point(chain: Chain, v: number[], what: string): Vec3 {
   if (v.length === 2 && chain.planar) return inPlane(chain, [v[0], v[1], 0]);
   if (v.length === 3) return inPlane(chain, v);
-  throw new FigureOptionError(`${what} must have ${chain.planar ? '2 or 3' : '3'} numbers (got ${v.length})`);
+  throw new FigureOptionError(
+    `${what} must have ${chain.planar ? '2 or 3' : '3'} numbers (got ${v.length})`,
+  );
 }
 
 /** Read and check a figure's options (the same checks the build makes). */
@@ -82,10 +99,19 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
   const chain = createChain(p.spec);
   const nums = (k: string) => opts.get(k)!.split(',').map(parseNumberOption);
   const theta0 = Float64Array.from(opts.has('theta') ? nums('theta') : p.home);
-  if (theta0.length !== chain.n) throw new FigureOptionError(`figure option theta: ${preset} has ${chain.n} joints, so theta needs ${chain.n} numbers (got ${theta0.length})`);
+  if (theta0.length !== chain.n)
+    throw new FigureOptionError(
+      `figure option theta: ${preset} has ${chain.n} joints, so theta needs ${chain.n} numbers (got ${theta0.length})`,
+    );
   const solve = (opts.get('solve') ?? 'live') as SolveMode;
-  let goal0: Vec3 | null = opts.has('goal') ? point(chain, nums('goal'), 'figure option goal') : null;
-  const path = opts.has('path') ? parsePath(opts.get('path')!).map((q, i) => point(chain, q, `figure option path, waypoint ${i + 1},`)) : null;
+  let goal0: Vec3 | null = opts.has('goal')
+    ? point(chain, nums('goal'), 'figure option goal')
+    : null;
+  const path = opts.has('path')
+    ? parsePath(opts.get('path')!).map((q, i) =>
+        point(chain, q, `figure option path, waypoint ${i + 1},`),
+      )
+    : null;
   if (!goal0 && path) goal0 = path[0];
   if (!goal0 && solve !== 'off') {
     const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
@@ -94,36 +120,81 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
   let orientation: Quat | null = null;
   const orient = opts.get('orient');
   if (orient !== undefined) {
-    if (chain.planar) throw new FigureOptionError(`figure option orient: ${preset} is planar, and a planar chain's orientation is its angle in the plane; orientation goals are for spatial chains`);
+    if (chain.planar)
+      throw new FigureOptionError(
+        `figure option orient: ${preset} is planar, and a planar chain's orientation is its angle in the plane; orientation goals are for spatial chains`,
+      );
     if (orient === 'start') {
       const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
       orientation = quatFromMat4([0, 0, 0, 1], f, 16 * chain.n) as Quat;
     } else {
-      const q = nums('orient'), len = Math.hypot(...q);
+      const q = nums('orient'),
+        len = Math.hypot(...q);
       orientation = [q[0] / len, q[1] / len, q[2] / len, q[3] / len];
     }
   }
-  if (opts.has('weight') && !orientation) throw new FigureOptionError('figure option weight: it weighs the angular rows, so it needs an orientation goal (orient=…)');
+  if (opts.has('weight') && !orientation)
+    throw new FigureOptionError(
+      'figure option weight: it weighs the angular rows, so it needs an orientation goal (orient=…)',
+    );
   const nullSpace = (opts.get('nullspace') ?? 'off') as NullSpaceObjective;
-  if ((opts.has('home') || opts.has('nullgain')) && nullSpace === 'off') throw new FigureOptionError(`figure option ${opts.has('home') ? 'home' : 'nullgain'}: it sets the null-space task, so it needs nullspace=home or nullspace=limits`);
+  if ((opts.has('home') || opts.has('nullgain')) && nullSpace === 'off')
+    throw new FigureOptionError(
+      `figure option ${opts.has('home') ? 'home' : 'nullgain'}: it sets the null-space task, so it needs nullspace=home or nullspace=limits`,
+    );
   const home = opts.has('home') ? Float64Array.from(nums('home')) : theta0;
-  if (home.length !== chain.n) throw new FigureOptionError(`figure option home: ${preset} has ${chain.n} joints, so home needs ${chain.n} numbers (got ${home.length})`);
+  if (home.length !== chain.n)
+    throw new FigureOptionError(
+      `figure option home: ${preset} has ${chain.n} joints, so home needs ${chain.n} numbers (got ${home.length})`,
+    );
   const extras: SolverExtras = {
-    ...(nullSpace !== 'off' ? { nullSpace, nullSpaceTarget: Array.from(home), ...(opts.has('nullgain') ? { nullSpaceGain: parseNumberOption(opts.get('nullgain')!) } : {}) } : {}),
+    ...(nullSpace !== 'off'
+      ? {
+          nullSpace,
+          nullSpaceTarget: Array.from(home),
+          ...(opts.has('nullgain')
+            ? { nullSpaceGain: parseNumberOption(opts.get('nullgain')!) }
+            : {}),
+        }
+      : {}),
     ...(opts.has('weight') ? { orientationWeight: parseNumberOption(opts.get('weight')!) } : {}),
   };
-  const list = <T extends string>(k: string) => new Set((opts.get(k) ?? '').split(',').map((x) => x.trim()).filter(Boolean) as T[]);
+  const list = <T extends string>(k: string) =>
+    new Set(
+      (opts.get(k) ?? '')
+        .split(',')
+        .map((x) => x.trim())
+        .filter(Boolean) as T[],
+    );
   const controls = list<FigureControl>('controls');
   const interp = (opts.get('interp') ?? 'linear') as FigureInterpolation;
   const frames = opts.has('frames') ? parseNumberOption(opts.get('frames')!) : DEFAULT_KEY_FRAMES;
   let keys: FigureOptions['keys'] = null;
-  if (controls.has('setkey') && opts.has('path')) throw new FigureOptionError('figure option controls=setkey: Set key records keyframes, and a figure plays either its keys or a path= (a goal path), not both');
+  if (controls.has('setkey') && opts.has('path'))
+    throw new FigureOptionError(
+      'figure option controls=setkey: Set key records keyframes, and a figure plays either its keys or a path= (a goal path), not both',
+    );
   if (opts.has('keys')) {
-    if (opts.has('path')) throw new FigureOptionError('figure option keys: a figure plays either keys= (in-betweens of poses) or path= (a goal path), not both');
-    const poses = opts.get('keys')!.split(';').map((q) => q.split(',').map(parseNumberOption));
-    if (poses[0].length !== chain.n) throw new FigureOptionError(`figure option keys: ${preset} has ${chain.n} joints, so each key needs ${chain.n} numbers (got ${poses[0].length})`);
+    if (opts.has('path'))
+      throw new FigureOptionError(
+        'figure option keys: a figure plays either keys= (in-betweens of poses) or path= (a goal path), not both',
+      );
+    const poses = opts
+      .get('keys')!
+      .split(';')
+      .map((q) => q.split(',').map(parseNumberOption));
+    if (poses[0].length !== chain.n)
+      throw new FigureOptionError(
+        `figure option keys: ${preset} has ${chain.n} joints, so each key needs ${chain.n} numbers (got ${poses[0].length})`,
+      );
     keys = { poses: [Array.from(theta0), ...poses], interp, frames };
-  } else if ((opts.has('interp') || opts.has('frames') || controls.has('interp')) && !controls.has('setkey')) throw new FigureOptionError(`figure option ${opts.has('interp') ? 'interp' : opts.has('frames') ? 'frames' : 'controls=interp'}: it sets how keys are in-betweened, so it needs keys=… or controls=setkey`);
+  } else if (
+    (opts.has('interp') || opts.has('frames') || controls.has('interp')) &&
+    !controls.has('setkey')
+  )
+    throw new FigureOptionError(
+      `figure option ${opts.has('interp') ? 'interp' : opts.has('frames') ? 'frames' : 'controls=interp'}: it sets how keys are in-betweened, so it needs keys=… or controls=setkey`,
+    );
   const maxStepOpt = opts.get('maxstep');
   return {
     id: opts.get('id')!,
@@ -153,16 +224,23 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
 /** In-betweens per key segment when a figure does not say: one second of film. */
 export const DEFAULT_KEY_FRAMES = 24;
 
-
 const MODE_OF: Record<SolveMode, Mode> = { live: 'live', step: 'step', off: 'pause' };
 
 /** The IK model of a figure, at its start: Θ₀, G₀, its method, λ, largest step and safeguards. */
 export function figureModel(o: FigureOptions): IKModel {
   return new IKModel({
-    chain: o.chain, chainKey: o.preset, theta: o.theta0, goal: o.goal0, method: o.method, lambda: o.lambda,
+    chain: o.chain,
+    chainKey: o.preset,
+    theta: o.theta0,
+    goal: o.goal0,
+    method: o.method,
+    lambda: o.lambda,
     ...(o.maxStep !== undefined ? { maxStep: o.maxStep } : {}),
-    safeguards: o.safeguards, compare: (o.compare ?? 'off') as CompareSetting, mode: MODE_OF[o.solve],
-    orientation: o.orientation, extras: o.extras,
+    safeguards: o.safeguards,
+    compare: (o.compare ?? 'off') as CompareSetting,
+    mode: MODE_OF[o.solve],
+    orientation: o.orientation,
+    extras: o.extras,
   });
 }
 
@@ -205,12 +283,17 @@ export class Figure implements FigureHandle {
   private readonly setKeys: number[][] = [];
   private readonly keyListeners = new Set<() => void>();
 
-  state(): IKState { return this.model.state(); }
+  state(): IKState {
+    return this.model.state();
+  }
   /** Called after every change of the model, and of the keys set. */
   subscribe(cb: () => void): () => void {
     const off = this.model.subscribe(cb);
     this.keyListeners.add(cb);
-    return () => { off(); this.keyListeners.delete(cb); };
+    return () => {
+      off();
+      this.keyListeners.delete(cb);
+    };
   }
   /** Set key: append the current Θ to the keys. */
   setKey(): void {
@@ -223,24 +306,47 @@ export class Figure implements FigureHandle {
     this.setKeys.length = 0;
     for (const cb of [...this.keyListeners]) cb();
   }
-  keysSet(): readonly (readonly number[])[] { return this.setKeys; }
+  keysSet(): readonly (readonly number[])[] {
+    return this.setKeys;
+  }
   /** Every key the figure plays: its keys= (the start pose first), then the keys set, oldest first. */
-  allKeys(): readonly (readonly number[])[] { return [...(this.config.keys?.poses ?? []), ...this.setKeys]; }
+  allKeys(): readonly (readonly number[])[] {
+    return [...(this.config.keys?.poses ?? []), ...this.setKeys];
+  }
   /** check=keys-set: which of the keys set count, for tips more than `apart` apart (keys.ts keysApart). */
-  keysApart(apart: number): number[] { return keysApart(this.chain, this.setKeys, apart); }
-  setTheta(theta: ArrayLike<number>): void { this.model.setTheta(theta); }
-  setGoal(goal: ArrayLike<number>): void { this.model.setGoal(goal); }
-  setLambda(lambda: number): void { this.model.setLambda(lambda); }
-  setMethod(method: IKMethod): void { this.model.setMethod(method); }
-  lambda(): number { return this.model.state().lambda; }
-  method(): IKMethod { return this.model.state().method; }
-  status(): string { return this.model.state().status; }
+  keysApart(apart: number): number[] {
+    return keysApart(this.chain, this.setKeys, apart);
+  }
+  setTheta(theta: ArrayLike<number>): void {
+    this.model.setTheta(theta);
+  }
+  setGoal(goal: ArrayLike<number>): void {
+    this.model.setGoal(goal);
+  }
+  setLambda(lambda: number): void {
+    this.model.setLambda(lambda);
+  }
+  setMethod(method: IKMethod): void {
+    this.model.setMethod(method);
+  }
+  lambda(): number {
+    return this.model.state().lambda;
+  }
+  method(): IKMethod {
+    return this.model.state().method;
+  }
+  status(): string {
+    return this.model.state().status;
+  }
   /** Up to `count` iterations (within budgetMs); the number taken. */
-  step(count = 1, budgetMs = Infinity): number { return this.model.step(count, budgetMs); }
+  step(count = 1, budgetMs = Infinity): number {
+    return this.model.step(count, budgetMs);
+  }
 
   /** Back to the start: Θ₀, G₀, the figure's method and λ. */
   reset(): void {
-    const c = this.config, m = this.model;
+    const c = this.config,
+      m = this.model;
     m.setMethod(c.method);
     m.setLambda(c.lambda);
     if (c.goal0) m.setGoal(c.goal0);
@@ -251,19 +357,36 @@ export class Figure implements FigureHandle {
 /** The line under a figure: its method, λ and safeguards, and the compare arm's method. */
 export function figureSettingsText(s: IKState, o: FigureOptions): string {
   const k = o.keys;
-  const by = o.interp === 'goals' ? 'moving the tip’s goal along the straight line between the keys’ tips, with IK (damped least squares) solving every frame'
-    : `${o.interp === 'linear' ? 'linear' : 'Catmull–Rom spline'} interpolation of the joint angles`;
-  const keys = k ? ` Play shows the in-betweens of its ${k.poses.length} keys: ${k.frames} frames from each key to the next, by ${by}, at 24 frames a second.`
-    : o.controls.has('setkey') ? ` Set key keeps the pose shown as a key; Play shows the in-betweens of the keys set: ${o.frames} frames from each key to the next, by ${by}, at 24 frames a second.` : '';
-  if (o.solve === 'off') return `${k && o.interp === 'goals' ? 'No goal to drag here: the keys are set by their joint angles.' : 'No IK runs here: the pose is set by the joint angles.'}${keys}`;
+  const by =
+    o.interp === 'goals'
+      ? 'moving the tip’s goal along the straight line between the keys’ tips, with IK (damped least squares) solving every frame'
+      : `${o.interp === 'linear' ? 'linear' : 'Catmull–Rom spline'} interpolation of the joint angles`;
+  const keys = k
+    ? ` Play shows the in-betweens of its ${k.poses.length} keys: ${k.frames} frames from each key to the next, by ${by}, at 24 frames a second.`
+    : o.controls.has('setkey')
+      ? ` Set key keeps the pose shown as a key; Play shows the in-betweens of the keys set: ${o.frames} frames from each key to the next, by ${by}, at 24 frames a second.`
+      : '';
+  if (o.solve === 'off')
+    return `${k && o.interp === 'goals' ? 'No goal to drag here: the keys are set by their joint angles.' : 'No IK runs here: the pose is set by the joint angles.'}${keys}`;
   const main = describeSettings({ method: s.method, lambda: s.lambda, safeguards: s.safeguards });
-  const ghost = s.ghost ? ` The dashed (compare) arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.` : '';
-  const step = o.maxStep !== undefined ? ` Steps of at most ‖dX‖ = ${formatNumber(o.maxStep, { digits: 3 })}.` : '';
+  const ghost = s.ghost
+    ? ` The dashed (compare) arm: ${describeSettings({ method: s.ghost.method, lambda: s.ghost.method === 'dls' ? s.ghost.lambda : undefined, safeguards: [] }).split(';')[0]}, the same iteration.`
+    : '';
+  const step =
+    o.maxStep !== undefined
+      ? ` Steps of at most ‖dX‖ = ${formatNumber(o.maxStep, { digits: 3 })}.`
+      : '';
   const x = o.extras;
   const gain = formatNumber(x.nullSpaceGain ?? DEFAULT_NULL_SPACE_GAIN, { digits: 3 });
-  const nullSpace = x.nullSpace === 'home' ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·k(Θ_home − Θ) with k = ${gain}.`
-    : x.nullSpace === 'limits' ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·(−kρ∇H) away from the joint limits, with k = ${gain}.` : '';
-  const orient = o.orientation ? ` The goal has an orientation (${x.orientationWeight !== undefined ? `angular rows weighted by w = ${formatNumber(x.orientationWeight, { digits: 3 })}` : 'rows unweighted'}).` : '';
+  const nullSpace =
+    x.nullSpace === 'home'
+      ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·k(Θ_home − Θ) with k = ${gain}.`
+      : x.nullSpace === 'limits'
+        ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·(−kρ∇H) away from the joint limits, with k = ${gain}.`
+        : '';
+  const orient = o.orientation
+    ? ` The goal has an orientation (${x.orientationWeight !== undefined ? `angular rows weighted by w = ${formatNumber(x.orientationWeight, { digits: 3 })}` : 'rows unweighted'}).`
+    : '';
   // "Runs the pseudoinverse", "Runs damped least squares"
   const article = s.method === 'pinv' || s.method === 'transpose' ? 'the ' : '';
   return `Runs ${article}${main}.${step}${orient}${nullSpace}${ghost}${keys}`;

@@ -36,7 +36,10 @@ export const LIVE_PATTERNS: readonly { re: RegExp; doc: string }[] = [
   { re: /^(x|y|z)$/, doc: 'the end effector E (world)' },
   { re: /^g(x|y|z)$/, doc: 'the goal G (world)' },
   { re: /^err$/, doc: '‖G − E‖' },
-  { re: /^dx(\d)$/, doc: 'component i of the step dX (task coordinates, after the max-step clamp)' },
+  {
+    re: /^dx(\d)$/,
+    doc: 'component i of the step dX (task coordinates, after the max-step clamp)',
+  },
   { re: /^track$/, doc: 'tracking error ‖J dΘ − dX‖ of the next step' },
   { re: /^dtheta$/, doc: '‖dΘ‖ of the next step' },
   { re: /^dtheta(\d+)$/, doc: 'dΘ_j of the next step' },
@@ -45,21 +48,45 @@ export const LIVE_PATTERNS: readonly { re: RegExp; doc: string }[] = [
   { re: /^kappa$/, doc: 'κ = σ_max/σ_min' },
   { re: /^manip$/, doc: 'manipulability Π σ_i' },
   { re: /^lambda$/, doc: 'λ (as set)' },
-  { re: /^lambdaused$/, doc: 'λ the next step uses (the trust region raises it when ‖dΘ‖ would exceed its limit)' },
+  {
+    re: /^lambdaused$/,
+    doc: 'λ the next step uses (the trust region raises it when ‖dΘ‖ would exceed its limit)',
+  },
   { re: /^phi(\d)$/, doc: 'gain φ_i of direction i (1/σ_i for pinv, σ_i/(σ_i²+λ²) for DLS)' },
   { re: /^J(\d)_(\d+)$/, doc: 'entry (r, c) of the task Jacobian' },
-  { re: /^fd(\d)_(\d+)$/, doc: 'entry (r, c) of the central finite-difference Jacobian of the task' },
+  {
+    re: /^fd(\d)_(\d+)$/,
+    doc: 'entry (r, c) of the central finite-difference Jacobian of the task',
+  },
   { re: /^fderr$/, doc: 'max |J − J_fd| over all entries' },
   { re: /^T(\d+)_([1-4])([1-4])$/, doc: 'entry (r, c) of T_j, the world frame of joint j' },
   { re: /^M(\d+)_([1-4])([1-4])$/, doc: 'entry (r, c) of ʲ⁻¹M_j = T_{j−1}⁻¹T_j (T_0 = I)' },
   { re: /^(u|v)(\d+)_(x|y|z)$/, doc: 'u_j = T_j z_j and v_j = u_j × (P_n − P_j), world' },
   { re: /^p(\d+)_(x|y|z)$/, doc: 'P_j, the origin of joint j (world)' },
-  { re: /^rot$/, doc: 'the orientation error: the angle (rad) of the rotation from E’s orientation to the goal’s (0 without an orientation goal)' },
-  { re: /^rank$/, doc: 'the numerical rank r of the task Jacobian: the σ_i above the pseudoinverse’s cut-off' },
-  { re: /^nulldim$/, doc: 'n − r, the dimension of the null space of J (joint motions that do not move the task)' },
-  { re: /^P(\d+)_(\d+)$/, doc: 'entry (r, c) of the null-space projector I − J⁺J = I − Σ_{i≤r} v_i v_iᵀ (n×n)' },
-  { re: /^nullstep$/, doc: '‖(I − J⁺J) z‖, the null-space part of the next step (0 without nullspace=)' },
-  { re: /^locked$/, doc: 'the joints the next step holds at a limit (their columns of J drop out of its solve)' },
+  {
+    re: /^rot$/,
+    doc: 'the orientation error: the angle (rad) of the rotation from E’s orientation to the goal’s (0 without an orientation goal)',
+  },
+  {
+    re: /^rank$/,
+    doc: 'the numerical rank r of the task Jacobian: the σ_i above the pseudoinverse’s cut-off',
+  },
+  {
+    re: /^nulldim$/,
+    doc: 'n − r, the dimension of the null space of J (joint motions that do not move the task)',
+  },
+  {
+    re: /^P(\d+)_(\d+)$/,
+    doc: 'entry (r, c) of the null-space projector I − J⁺J = I − Σ_{i≤r} v_i v_iᵀ (n×n)',
+  },
+  {
+    re: /^nullstep$/,
+    doc: '‖(I − J⁺J) z‖, the null-space part of the next step (0 without nullspace=)',
+  },
+  {
+    re: /^locked$/,
+    doc: 'the joints the next step holds at a limit (their columns of J drop out of its solve)',
+  },
 ];
 
 const XYZ = { x: 0, y: 1, z: 2 } as const;
@@ -84,14 +111,24 @@ function localEntry(frames: Float64Array, j: number, r: number, c: number): numb
 }
 
 /** Central-difference Jacobian of the task position, m×n row-major (m = 2 planar, else 3). */
-export function finiteDifferenceJacobian(chain: Chain, theta: ArrayLike<number>): { m: number; J: Float64Array } {
-  const n = chain.n, m = chain.planar ? 2 : 3;
-  const J = new Float64Array(m * n), th = Float64Array.from(theta), f = new Float64Array(16 * (n + 1));
-  const a = new Float64Array(3), b = new Float64Array(3), e = 16 * n + 12;
+export function finiteDifferenceJacobian(
+  chain: Chain,
+  theta: ArrayLike<number>,
+): { m: number; J: Float64Array } {
+  const n = chain.n,
+    m = chain.planar ? 2 : 3;
+  const J = new Float64Array(m * n),
+    th = Float64Array.from(theta),
+    f = new Float64Array(16 * (n + 1));
+  const a = new Float64Array(3),
+    b = new Float64Array(3),
+    e = 16 * n + 12;
   for (let j = 0; j < n; j++) {
     const t = th[j];
-    th[j] = t + FD_H; taskPoint(chain, computeFrames(chain, th, f), a, e);
-    th[j] = t - FD_H; taskPoint(chain, computeFrames(chain, th, f), b, e);
+    th[j] = t + FD_H;
+    taskPoint(chain, computeFrames(chain, th, f), a, e);
+    th[j] = t - FD_H;
+    taskPoint(chain, computeFrames(chain, th, f), b, e);
     th[j] = t;
     for (let r = 0; r < m; r++) J[r * n + j] = (a[r] - b[r]) / (2 * FD_H);
   }
@@ -107,7 +144,11 @@ function fdOf(s: FigureState): { m: number; J: Float64Array } {
 }
 
 /** The full geometric Jacobian for a state (helper for building states). */
-export function fullJacobian(chain: Chain, frames: Float64Array, out = new Float64Array(6 * chain.n)): Float64Array {
+export function fullJacobian(
+  chain: Chain,
+  frames: Float64Array,
+  out = new Float64Array(6 * chain.n),
+): Float64Array {
   return jacobianFromFrames(chain, frames, out);
 }
 
@@ -117,31 +158,56 @@ export function fullJacobian(chain: Chain, frames: Float64Array, out = new Float
  */
 export function liveValue(name: string, s: FigureState): number | undefined {
   const { chain, record: rec, frames } = s;
-  const n = chain.n, k = rec.sigma.length, m = rec.m;
+  const n = chain.n,
+    k = rec.sigma.length,
+    m = rec.m;
   let g: RegExpExecArray | null;
-  const joint = (t: string) => { const j = Number(t); return j >= 1 && j <= n ? j : 0; };
-  if ((g = /^theta(\d+)$/.exec(name))) { const j = joint(g[1]); return j ? s.theta[j - 1] : undefined; }
-  if ((g = /^deg(\d+)$/.exec(name))) { const j = joint(g[1]); return j ? (s.theta[j - 1] * 180) / Math.PI : undefined; }
+  const joint = (t: string) => {
+    const j = Number(t);
+    return j >= 1 && j <= n ? j : 0;
+  };
+  if ((g = /^theta(\d+)$/.exec(name))) {
+    const j = joint(g[1]);
+    return j ? s.theta[j - 1] : undefined;
+  }
+  if ((g = /^deg(\d+)$/.exec(name))) {
+    const j = joint(g[1]);
+    return j ? (s.theta[j - 1] * 180) / Math.PI : undefined;
+  }
   if ((g = /^(x|y|z)$/.exec(name))) return frames[16 * n + 12 + XYZ[g[1] as 'x']];
   if ((g = /^g(x|y|z)$/.exec(name))) return s.goal ? s.goal[XYZ[g[1] as 'x']] : undefined;
   if (name === 'err') return rec.positionError;
-  if ((g = /^dx(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= m ? rec.dX[i - 1] : undefined; }
+  if ((g = /^dx(\d)$/.exec(name))) {
+    const i = Number(g[1]);
+    return i >= 1 && i <= m ? rec.dX[i - 1] : undefined;
+  }
   if (name === 'track') return rec.trackingError;
   if (name === 'dtheta') return rec.dThetaNorm;
-  if ((g = /^dtheta(\d+)$/.exec(name))) { const j = joint(g[1]); return j ? rec.dTheta[j - 1] : undefined; }
-  if ((g = /^sigma(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= k ? rec.sigma[i - 1] : undefined; }
+  if ((g = /^dtheta(\d+)$/.exec(name))) {
+    const j = joint(g[1]);
+    return j ? rec.dTheta[j - 1] : undefined;
+  }
+  if ((g = /^sigma(\d)$/.exec(name))) {
+    const i = Number(g[1]);
+    return i >= 1 && i <= k ? rec.sigma[i - 1] : undefined;
+  }
   if (name === 'sigmamin') return k ? rec.sigma[k - 1] : undefined;
   if (name === 'kappa') return rec.kappa;
   if (name === 'manip') return rec.manipulability;
   if (name === 'lambda') return s.lambda;
   if (name === 'lambdaused') return rec.lambda;
-  if ((g = /^phi(\d)$/.exec(name))) { const i = Number(g[1]); return i >= 1 && i <= k ? rec.filterFactors[i - 1] : undefined; }
+  if ((g = /^phi(\d)$/.exec(name))) {
+    const i = Number(g[1]);
+    return i >= 1 && i <= k ? rec.filterFactors[i - 1] : undefined;
+  }
   if ((g = /^J(\d)_(\d+)$/.exec(name))) {
-    const r = Number(g[1]), c = joint(g[2]);
+    const r = Number(g[1]),
+      c = joint(g[2]);
     return r >= 1 && r <= m && c ? rec.J[(r - 1) * n + (c - 1)] : undefined;
   }
   if ((g = /^fd(\d)_(\d+)$/.exec(name))) {
-    const r = Number(g[1]), c = joint(g[2]);
+    const r = Number(g[1]),
+      c = joint(g[2]);
     const fd = fdOf(s);
     return r >= 1 && r <= fd.m && c ? fd.J[(r - 1) * n + (c - 1)] : undefined;
   }
@@ -152,20 +218,30 @@ export function liveValue(name: string, s: FigureState): number | undefined {
     for (let i = 0; i < m * n; i++) e = Math.max(e, Math.abs(fd.J[i] - rec.J[i]));
     return e;
   }
-  if ((g = /^T(\d+)_([1-4])([1-4])$/.exec(name))) { const j = joint(g[1]); return j ? m4(frames, 16 * (j - 1), Number(g[2]), Number(g[3])) : undefined; }
-  if ((g = /^M(\d+)_([1-4])([1-4])$/.exec(name))) { const j = joint(g[1]); return j ? localEntry(frames, j, Number(g[2]), Number(g[3])) : undefined; }
+  if ((g = /^T(\d+)_([1-4])([1-4])$/.exec(name))) {
+    const j = joint(g[1]);
+    return j ? m4(frames, 16 * (j - 1), Number(g[2]), Number(g[3])) : undefined;
+  }
+  if ((g = /^M(\d+)_([1-4])([1-4])$/.exec(name))) {
+    const j = joint(g[1]);
+    return j ? localEntry(frames, j, Number(g[2]), Number(g[3])) : undefined;
+  }
   if ((g = /^(u|v)(\d+)_(x|y|z)$/.exec(name))) {
     const j = joint(g[2]);
     if (!j) return undefined;
     const row = (g[1] === 'v' ? 0 : 3) + XYZ[g[3] as 'x'];
     return s.J6[row * n + (j - 1)];
   }
-  if ((g = /^p(\d+)_(x|y|z)$/.exec(name))) { const j = joint(g[1]); return j ? frames[16 * (j - 1) + 12 + XYZ[g[2] as 'x']] : undefined; }
+  if ((g = /^p(\d+)_(x|y|z)$/.exec(name))) {
+    const j = joint(g[1]);
+    return j ? frames[16 * (j - 1) + 12 + XYZ[g[2] as 'x']] : undefined;
+  }
   if (name === 'rot') return rec.orientationError;
   if (name === 'rank') return numericalRank(rec.sigma, k);
   if (name === 'nulldim') return n - numericalRank(rec.sigma, k);
   if ((g = /^P(\d+)_(\d+)$/.exec(name))) {
-    const r = joint(g[1]), c = joint(g[2]);
+    const r = joint(g[1]),
+      c = joint(g[2]);
     if (!r || !c) return undefined;
     // (I − J⁺J)_rc = δ_rc − Σ_{i≤rank} v_ri v_ci, V n×k row-major
     const rank = numericalRank(rec.sigma, k);
@@ -188,7 +264,8 @@ export function formatLive(v: number, digits = 3): string {
  * positions, angles and matrix entries are shown with fixed decimals, so that a joint at 0 reads
  * 0.000 and not 4.1·10⁻⁴ from a slider's last step.
  */
-const SCIENTIFIC = /^(sigma\d|sigmamin|kappa|manip|err|track|dtheta|fderr|phi\d|lambda|lambdaused|rot|nullstep)$/;
+const SCIENTIFIC =
+  /^(sigma\d|sigmamin|kappa|manip|err|track|dtheta|fderr|phi\d|lambda|lambdaused|rot|nullstep)$/;
 
 /** The text of live number `name`. */
 export function formatLiveName(name: string, v: number, digits = 3): string {

@@ -12,7 +12,11 @@
  */
 import './character.css';
 import { Raycaster, Vector3 } from 'three';
-import { CHARACTER_PRESETS, CharacterModel, type CharacterState } from '../../model/characterModel.ts';
+import {
+  CHARACTER_PRESETS,
+  CharacterModel,
+  type CharacterState,
+} from '../../model/characterModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import { Stage } from '../../scene/stage.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
@@ -41,13 +45,18 @@ let notice = '';
 let initial: TreePresetName = 'humanoid';
 if (asked !== null) {
   if ((CHARACTER_PRESETS as string[]).includes(asked)) initial = asked as TreePresetName;
-  else notice = `There is no character "${asked.slice(0, 40)}" (preset must be one of ${CHARACTER_PRESETS.join(', ')}): showing the humanoid. `;
+  else
+    notice = `There is no character "${asked.slice(0, 40)}" (preset must be one of ${CHARACTER_PRESETS.join(', ')}): showing the humanoid. `;
 }
 
 const model = new CharacterModel(initial);
 const animParam = params.get(ANIMATION_PARAM);
 if (animParam !== null) {
-  try { model.loadAnimationLink(animParam); } catch (e) { notice += `The link's keys were not loaded (${e instanceof Error ? e.message : String(e)}): starting with none. `; }
+  try {
+    model.loadAnimationLink(animParam);
+  } catch (e) {
+    notice += `The link's keys were not loaded (${e instanceof Error ? e.message : String(e)}): starting with none. `;
+  }
 }
 for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initial, p === initial));
 
@@ -57,16 +66,52 @@ let view: TreeView | null = null;
 let onionBefore: TreeView | null = null;
 let onionAfter: TreeView | null = null;
 /** The onion frames the ghosts last drew (a new scene draws them again). */
-let drawnOnion: { before: Float64Array | null; after: Float64Array | null } = { before: null, after: null };
+let drawnOnion: { before: Float64Array | null; after: Float64Array | null } = {
+  before: null,
+  after: null,
+};
 const timeline = new Timeline({
-  setKey: () => { try { model.setKey(); } catch (e) { fail(e); } },
-  deleteKey: (i) => { try { model.deleteKey(i); } catch (e) { fail(e); } },
+  setKey: () => {
+    try {
+      model.setKey();
+    } catch (e) {
+      fail(e);
+    }
+  },
+  deleteKey: (i) => {
+    try {
+      model.deleteKey(i);
+    } catch (e) {
+      fail(e);
+    }
+  },
   moveKey: (i, f) => model.moveKey(i, f),
   // the playback clock restarts from the new frame after a seek or a new frame rate
-  seek: (f) => { model.seek(f); clock = null; },
-  play: (on) => { model.setPlaying(on); clock = null; },
-  setFps: (f) => { try { model.setFps(f); } catch (e) { fail(e); timeline.render(model.state().timeline); } clock = null; },
-  setInterp: (i, k) => { try { model.setInterp(i, k); } catch (e) { fail(e); timeline.render(model.state().timeline); } },
+  seek: (f) => {
+    model.seek(f);
+    clock = null;
+  },
+  play: (on) => {
+    model.setPlaying(on);
+    clock = null;
+  },
+  setFps: (f) => {
+    try {
+      model.setFps(f);
+    } catch (e) {
+      fail(e);
+      timeline.render(model.state().timeline);
+    }
+    clock = null;
+  },
+  setInterp: (i, k) => {
+    try {
+      model.setInterp(i, k);
+    } catch (e) {
+      fail(e);
+      timeline.render(model.state().timeline);
+    }
+  },
   setOnion: (on) => model.setOnion(on),
   error: (m) => say(m),
 });
@@ -75,18 +120,32 @@ el<HTMLDivElement>('timeline').append(timeline.element);
 // method, λ (set and used), safeguards, σ and status, which this adapter gives it
 const filterListeners = new Set<() => void>();
 filterFactorPlot({
-  el: el<HTMLDivElement>('filter'), options: new Map([['height', '190'], ['hz', '15'], ['points', 'the stacked J’s σᵢ']]), figure: null,
+  el: el<HTMLDivElement>('filter'),
+  options: new Map([
+    ['height', '190'],
+    ['hz', '15'],
+    ['points', 'the stacked J’s σᵢ'],
+  ]),
+  figure: null,
   source: {
     state: () => {
       const s = model.state();
       return {
-        method: 'dls', lambda: s.lambdaSet, safeguards: s.errorScaledDamping ? ['error-scaled-damping'] : [], lastStep: null,
-        record: { sigma: s.sigma, lambda: s.lambda }, status: s.status,
+        method: 'dls',
+        lambda: s.lambdaSet,
+        safeguards: s.errorScaledDamping ? ['error-scaled-damping'] : [],
+        lastStep: null,
+        record: { sigma: s.sigma, lambda: s.lambda },
+        status: s.status,
       } as unknown as IKState;
     },
-    subscribe: (cb) => { filterListeners.add(cb); return () => filterListeners.delete(cb); },
+    subscribe: (cb) => {
+      filterListeners.add(cb);
+      return () => filterListeners.delete(cb);
+    },
   },
-  colors: DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
+  colors: DARK_PLOT_COLORS,
+  reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 model.subscribe(() => filterListeners.forEach((f) => f()));
 const errorScaled = el<HTMLInputElement>('error-scaled');
@@ -95,11 +154,21 @@ const pattern = new JacobianPattern();
 el<HTMLDivElement>('jpattern').append(pattern.element);
 /** A message in the status line until the next change (errors that say what to do). */
 let message = '';
-function say(m: string): void { message = m; statusLine.textContent = `${notice}${m}`; }
+function say(m: string): void {
+  message = m;
+  statusLine.textContent = `${notice}${m}`;
+}
 let drags: GoalDrag[] = [];
 let dragging = -1;
 /** What the panel last rendered (ik.display(), so the tests can hold the screen against the state). */
-const shown = { status: '', kappa: '', sigma: [] as string[], effectors: [] as { name: string; error: string; status: string; pinned: boolean }[], pattern: '', zeros: 0 };
+const shown = {
+  status: '',
+  kappa: '',
+  sigma: [] as string[],
+  effectors: [] as { name: string; error: string; status: string; pinned: boolean }[],
+  pattern: '',
+  zeros: 0,
+};
 
 function buildScene(): void {
   drags.forEach((d) => d.dispose());
@@ -108,9 +177,13 @@ function buildScene(): void {
   onionBefore?.dispose();
   onionAfter?.dispose();
   stage?.dispose();
-  const s = model.state(), chain = s.chain;
+  const s = model.state(),
+    chain = s.chain;
   stage = new Stage(sceneBox, DARK_THEME, chain.scale);
-  stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a tree of ${chain.n} joints with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`);
+  stage.renderer.domElement.setAttribute(
+    'aria-label',
+    `${chain.name}: a tree of ${chain.n} joints with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`,
+  );
   view = new TreeView(chain, DARK_THEME);
   onionBefore = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.skyBlue, opacity: 0.28 });
   onionAfter = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.vermillion, opacity: 0.28 });
@@ -119,20 +192,36 @@ function buildScene(): void {
   stage.scene.add(onionBefore.group, onionAfter.group, view.group);
   frameCharacter(stage, s.frames, chain.frameCount);
   // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
-  keyGoal = 0; nearest = -1; dragging = -1; pick = null; dragged = false;
-  const v = view, st = stage;
+  keyGoal = 0;
+  nearest = -1;
+  dragging = -1;
+  pick = null;
+  dragged = false;
+  const v = view,
+    st = stage;
   // a press goes to the goal nearest the pointer's ray (goals of a character can be close
   // together): this listener runs before the goals' own, which it was registered before
   st.renderer.domElement.addEventListener('pointerdown', onNearest);
   const grab = 2 * typicalLink(chain);
-  drags = chain.effectors.names.map((name, e) => new GoalDrag({
-    stage: st, goal: v.goals[e], planar: null, scale: grab,
-    onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
-    onDragStart: () => { dragging = e; dragged = true; },
-    onDragEnd: () => { dragging = -1; },
-    // one goal at a time, the nearest
-    blocked: () => (dragging !== -1 && dragging !== e) || nearest !== e,
-  }));
+  drags = chain.effectors.names.map(
+    (name, e) =>
+      new GoalDrag({
+        stage: st,
+        goal: v.goals[e],
+        planar: null,
+        scale: grab,
+        onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
+        onDragStart: () => {
+          dragging = e;
+          dragged = true;
+        },
+        onDragEnd: () => {
+          dragging = -1;
+        },
+        // one goal at a time, the nearest
+        blocked: () => (dragging !== -1 && dragging !== e) || nearest !== e,
+      }),
+  );
   st.renderer.domElement.addEventListener('keydown', onKey);
   st.renderer.domElement.addEventListener('pointerdown', onPick);
   st.renderer.domElement.addEventListener('pointerup', onPickUp);
@@ -159,16 +248,33 @@ function onNearest(ev: PointerEvent): void {
   if (!stage || !view) return;
   stage.rayAt(_ray, ev.clientX, ev.clientY);
   let best = Infinity;
-  view.goals.forEach((g, e) => { const d = _ray.ray.distanceSqToPoint(g.position); if (d < best) { best = d; nearest = e; } });
+  view.goals.forEach((g, e) => {
+    const d = _ray.ray.distanceSqToPoint(g.position);
+    if (d < best) {
+      best = d;
+      nearest = e;
+    }
+  });
 }
 
 /** Look at the character's box (its frames' origins at the pose loaded) from the front right. */
 function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let f = 0; f < count; f++) for (let c = 0; c < 3; c++) { const v = frames[16 * f + 12 + c]; lo[c] = Math.min(lo[c], v); hi[c] = Math.max(hi[c], v); }
+  const lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
+  for (let f = 0; f < count; f++)
+    for (let c = 0; c < 3; c++) {
+      const v = frames[16 * f + 12 + c];
+      lo[c] = Math.min(lo[c], v);
+      hi[c] = Math.max(hi[c], v);
+    }
   const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
   // room around it: a character steps and hops out of its home box
-  st.frame(new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size), new Vector3(1.2, -1.6, 0.5), size, 2.7);
+  st.frame(
+    new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size),
+    new Vector3(1.2, -1.6, 0.5),
+    size,
+    2.7,
+  );
 }
 
 // clicking an effector (a press and release without a drag) pins or unpins it
@@ -182,9 +288,16 @@ function effectorUnder(ev: PointerEvent): number {
 }
 /** Whether the press being made grabbed a goal (its release then pins nothing). */
 let dragged = false;
-function onPick(ev: PointerEvent): void { const e = effectorUnder(ev); pick = e >= 0 ? { e, x: ev.clientX, y: ev.clientY } : null; }
+function onPick(ev: PointerEvent): void {
+  const e = effectorUnder(ev);
+  pick = e >= 0 ? { e, x: ev.clientX, y: ev.clientY } : null;
+}
 function onPickUp(ev: PointerEvent): void {
-  if (!pick || dragged) { pick = null; dragged = false; return; }
+  if (!pick || dragged) {
+    pick = null;
+    dragged = false;
+    return;
+  }
   if (Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) < 5 && effectorUnder(ev) === pick.e) {
     const name = model.effectorNames()[pick.e];
     model.pin(name, !model.isPinned(name));
@@ -203,7 +316,8 @@ function buildTable(): void {
     sw.style.background = cssColor(effectorColor(e));
     th.append(sw, name);
     tr.append(th);
-    tr.insertCell(); tr.insertCell();
+    tr.insertCell();
+    tr.insertCell();
     const box = document.createElement('input');
     box.type = 'checkbox';
     box.setAttribute('aria-label', `Pin ${name}`);
@@ -218,10 +332,23 @@ function render(s: CharacterState): void {
   if (view.chain !== s.chain) buildScene();
   if (!view || !stage) return;
   view.update(s.frames);
-  s.effectors.forEach((f, e) => { view!.setGoal(e, f.goal); view!.setPinned(e, f.pinned); });
+  s.effectors.forEach((f, e) => {
+    view!.setGoal(e, f.goal);
+    view!.setPinned(e, f.pinned);
+  });
   const reached = s.effectors.filter((f) => f.status === 'reached').length;
-  const word = s.status === 'running' ? 'Solving' : s.status === 'converged' ? 'Every goal reached' : s.status === 'stalled' ? 'Stalled: no progress' : 'Stopped at the iteration cap';
-  const on = [s.pinsFirst ? 'pins first (task priority)' : '', s.errorScaledDamping ? 'error-scaled damping' : ''].filter(Boolean);
+  const word =
+    s.status === 'running'
+      ? 'Solving'
+      : s.status === 'converged'
+        ? 'Every goal reached'
+        : s.status === 'stalled'
+          ? 'Stalled: no progress'
+          : 'Stopped at the iteration cap';
+  const on = [
+    s.pinsFirst ? 'pins first (task priority)' : '',
+    s.errorScaledDamping ? 'error-scaled damping' : '',
+  ].filter(Boolean);
   const pinnedAny = s.effectors.some((f) => f.pinned);
   shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(s.tolerance, { digits: 1 })} m${pinnedAny ? `, a pinned one within ${formatNumber(s.orientationTolerance, { digits: 1 })} rad too` : ''}). ${on.length ? `Safeguards on: ${on.join(', ')}.` : 'The lecture’s DLS, fixed λ, no safeguards.'}`;
   // (the live region is written only when its text changes)
@@ -234,10 +361,16 @@ function render(s: CharacterState): void {
   // (the model keeps the same arrays until the skins change: draw them again only then)
   onionBefore!.group.visible = !!tl.onion.before;
   onionAfter!.group.visible = !!tl.onion.after;
-  if (tl.onion.before && tl.onion.before !== drawnOnion.before) onionBefore!.update(tl.onion.before);
+  if (tl.onion.before && tl.onion.before !== drawnOnion.before)
+    onionBefore!.update(tl.onion.before);
   if (tl.onion.after && tl.onion.after !== drawnOnion.after) onionAfter!.update(tl.onion.after);
   drawnOnion = tl.onion;
-  shown.effectors = s.effectors.map((f) => ({ name: f.name, error: formatNumber(f.error, { digits: 2 }), status: f.status, pinned: f.pinned }));
+  shown.effectors = s.effectors.map((f) => ({
+    name: f.name,
+    error: formatNumber(f.error, { digits: 2 }),
+    status: f.status,
+    pinned: f.pinned,
+  }));
   shown.effectors.forEach((f, e) => {
     const row = tbody.rows[e];
     row.cells[1].textContent = `${f.error} m`;
@@ -253,25 +386,43 @@ function render(s: CharacterState): void {
   jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ ${used ? 'used' : 'set'} = ${formatNumber(lam, { digits: 3 })}.`;
   shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
   const names = model.effectorNames();
-  pattern.render({ J: s.J, rows: s.rows, n: s.chain.n, blocks: s.rowBlocks.map((b) => ({ ...b, color: cssColor(effectorColor(names.indexOf(b.name))) })) });
+  pattern.render({
+    J: s.J,
+    rows: s.rows,
+    n: s.chain.n,
+    blocks: s.rowBlocks.map((b) => ({
+      ...b,
+      color: cssColor(effectorColor(names.indexOf(b.name))),
+    })),
+  });
   shown.pattern = pattern.summary;
   shown.zeros = pattern.zeros;
   const max = k > 0 ? s.sigma[0] : 1;
-  sigmaList.replaceChildren(...Array.from(s.sigma, (x, i) => {
-    const li = document.createElement('li');
-    const name = document.createElement('span'); name.textContent = `σ${i + 1}`;
-    const track = document.createElement('span');
-    const fill = document.createElement('span'); fill.className = 'bar-fill'; fill.style.width = `${max > 0 ? (100 * x) / max : 0}%`; fill.style.display = 'block';
-    track.append(fill);
-    const val = document.createElement('span'); val.textContent = shown.sigma[i];
-    li.append(name, track, val);
-    return li;
-  }));
+  sigmaList.replaceChildren(
+    ...Array.from(s.sigma, (x, i) => {
+      const li = document.createElement('li');
+      const name = document.createElement('span');
+      name.textContent = `σ${i + 1}`;
+      const track = document.createElement('span');
+      const fill = document.createElement('span');
+      fill.className = 'bar-fill';
+      fill.style.width = `${max > 0 ? (100 * x) / max : 0}%`;
+      fill.style.display = 'block';
+      track.append(fill);
+      const val = document.createElement('span');
+      val.textContent = shown.sigma[i];
+      li.append(name, track, val);
+      return li;
+    }),
+  );
   stage.render();
 }
 
 model.subscribe(render);
-presetSelect.addEventListener('change', () => { notice = ''; model.setPreset(presetSelect.value as TreePresetName); });
+presetSelect.addEventListener('change', () => {
+  notice = '';
+  model.setPreset(presetSelect.value as TreePresetName);
+});
 el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset());
 pinsFirst.addEventListener('change', () => model.setPinsFirst(pinsFirst.checked));
 
@@ -302,21 +453,44 @@ function download(name: string, data: BlobPart, type: string): void {
 }
 async function exportGLB(): Promise<ArrayBuffer> {
   const sm = model.sampled();
-  if (sm.times.length === 0) throw new RangeError('Set at least one key first: the .glb holds the keyed animation.');
+  if (sm.times.length === 0)
+    throw new RangeError('Set at least one key first: the .glb holds the keyed animation.');
   const { exportAnimationGLB } = await import('../../scene/gltf/exportGLB.ts');
-  return exportAnimationGLB(model.state().chain, sm.times, sm.thetas, { name: `${model.state().preset} animation` });
+  return exportAnimationGLB(model.state().chain, sm.times, sm.thetas, {
+    name: `${model.state().preset} animation`,
+  });
 }
 const fail = (e: unknown) => say(e instanceof Error ? e.message : String(e));
-el<HTMLButtonElement>('btn-glb').addEventListener('click', () => { exportGLB().then((b) => download(`${model.state().preset}.glb`, b, 'model/gltf-binary'), fail); });
-el<HTMLButtonElement>('btn-csv').addEventListener('click', () => {
-  try { if (!model.state().timeline.keys.length) throw new RangeError('Set at least one key first: the CSV holds θ(t) of the keyed animation.'); download(`${model.state().preset}.csv`, model.animationCSV(), 'text/csv'); } catch (e) { fail(e); }
+el<HTMLButtonElement>('btn-glb').addEventListener('click', () => {
+  exportGLB().then((b) => download(`${model.state().preset}.glb`, b, 'model/gltf-binary'), fail);
 });
-el<HTMLButtonElement>('btn-save').addEventListener('click', () => download(`${model.state().preset}-animation.json`, model.animationJSON(), 'application/json'));
+el<HTMLButtonElement>('btn-csv').addEventListener('click', () => {
+  try {
+    if (!model.state().timeline.keys.length)
+      throw new RangeError(
+        'Set at least one key first: the CSV holds θ(t) of the keyed animation.',
+      );
+    download(`${model.state().preset}.csv`, model.animationCSV(), 'text/csv');
+  } catch (e) {
+    fail(e);
+  }
+});
+el<HTMLButtonElement>('btn-save').addEventListener('click', () =>
+  download(`${model.state().preset}-animation.json`, model.animationJSON(), 'application/json'),
+);
 el<HTMLInputElement>('file-load').addEventListener('change', async (ev) => {
-  const input = ev.target as HTMLInputElement, file = input.files?.[0];
+  const input = ev.target as HTMLInputElement,
+    file = input.files?.[0];
   input.value = '';
   if (!file) return;
-  try { model.loadAnimation(await file.text()); say(`Loaded ${file.name.slice(0, 60)}.`); } catch (e) { say(`${file.name.slice(0, 60)} was not loaded (the keys you had stay): ${e instanceof Error ? e.message : String(e)}`); }
+  try {
+    model.loadAnimation(await file.text());
+    say(`Loaded ${file.name.slice(0, 60)}.`);
+  } catch (e) {
+    say(
+      `${file.name.slice(0, 60)} was not loaded (the keys you had stay): ${e instanceof Error ? e.message : String(e)}`,
+    );
+  }
 });
 function linkURL(): string | null {
   const code = model.animationLink();
@@ -328,20 +502,44 @@ function linkURL(): string | null {
 }
 el<HTMLButtonElement>('btn-link').addEventListener('click', () => {
   const href = linkURL();
-  if (href === null) { say(`These keys do not fit in a link (over ${MAX_ANIMATION_LINK_LENGTH} characters): use Save JSON instead.`); return; }
-  if (!navigator.clipboard) { say(`Copy this link: ${href}`); return; }
-  navigator.clipboard.writeText(href).then(() => say('Link copied.'), () => say(`Copy this link: ${href}`));
+  if (href === null) {
+    say(
+      `These keys do not fit in a link (over ${MAX_ANIMATION_LINK_LENGTH} characters): use Save JSON instead.`,
+    );
+    return;
+  }
+  if (!navigator.clipboard) {
+    say(`Copy this link: ${href}`);
+    return;
+  }
+  navigator.clipboard.writeText(href).then(
+    () => say('Link copied.'),
+    () => say(`Copy this link: ${href}`),
+  );
 });
 
-declare global { interface Window { ik: unknown } }
+declare global {
+  interface Window {
+    ik: unknown;
+  }
+}
 window.ik = {
   /** The effectors: names, positions, goals, errors, statuses, pins. */
   effectors: () => model.state().effectors.map((f) => ({ ...f })),
   setGoal: (name: string, p: [number, number, number]) => model.setGoal(name, p),
   pin: (name: string, on = true) => model.pin(name, on),
-  setPreset: (p: TreePresetName) => { model.setPreset(p); presetSelect.value = p; },
-  setPinsFirst: (on: boolean) => { pinsFirst.checked = !!on; model.setPinsFirst(on); },
-  setErrorScaledDamping: (on: boolean) => { errorScaled.checked = !!on; model.setErrorScaledDamping(on); },
+  setPreset: (p: TreePresetName) => {
+    model.setPreset(p);
+    presetSelect.value = p;
+  },
+  setPinsFirst: (on: boolean) => {
+    pinsFirst.checked = !!on;
+    model.setPinsFirst(on);
+  },
+  setErrorScaledDamping: (on: boolean) => {
+    errorScaled.checked = !!on;
+    model.setErrorScaledDamping(on);
+  },
   /** The keys: time (s), frame, in-between. */
   keys: () => model.state().timeline.keys.map((k) => ({ ...k })),
   /** A key at time t (s; default the playhead's) with the pose shown. */
@@ -351,10 +549,31 @@ window.ik = {
   setInterp: (i: number, interp: 'linear' | 'spline' | 'goals') => model.setInterp(i, interp),
   /** The playhead to time t (s). */
   seek: (t: number) => model.seek(Math.round(t * model.fps)),
-  play: (on = true) => { model.setPlaying(on); clock = null; },
-  timeline: () => { const t = model.state().timeline; return { fps: t.fps, frame: t.frame, length: t.length, playing: t.playing, keyAtPlayhead: t.keyAtPlayhead, onion: { before: !!t.onion.before, after: !!t.onion.after } }; },
+  play: (on = true) => {
+    model.setPlaying(on);
+    clock = null;
+  },
+  timeline: () => {
+    const t = model.state().timeline;
+    return {
+      fps: t.fps,
+      frame: t.frame,
+      length: t.length,
+      playing: t.playing,
+      keyAtPlayhead: t.keyAtPlayhead,
+      onion: { before: !!t.onion.before, after: !!t.onion.after },
+    };
+  },
   /** Every frame: times and θ (frames × n). */
-  sampled: () => { const sm = model.sampled(); return { times: Array.from(sm.times), thetas: Array.from(sm.thetas), n: sm.n, ikError: Array.from(sm.ikError) }; },
+  sampled: () => {
+    const sm = model.sampled();
+    return {
+      times: Array.from(sm.times),
+      thetas: Array.from(sm.thetas),
+      n: sm.n,
+      ikError: Array.from(sm.ikError),
+    };
+  },
   exportGLTF: () => exportGLB(),
   animationJSON: () => model.animationJSON(),
   loadAnimation: (text: string) => model.loadAnimation(text),
@@ -362,13 +581,28 @@ window.ik = {
   link: () => linkURL(),
   /** Iterate until the solver stops (tests). */
   settle: () => model.settle(),
-  state: () => { const s = model.state(); return { preset: s.preset, n: s.chain.n, rows: s.rows, sigma: Array.from(s.sigma), kappa: s.kappa, status: s.status, iteration: s.iteration, theta: Array.from(s.theta), rowBlocks: s.rowBlocks, J: Array.from(s.J) }; },
+  state: () => {
+    const s = model.state();
+    return {
+      preset: s.preset,
+      n: s.chain.n,
+      rows: s.rows,
+      sigma: Array.from(s.sigma),
+      kappa: s.kappa,
+      status: s.status,
+      iteration: s.iteration,
+      theta: Array.from(s.theta),
+      rowBlocks: s.rowBlocks,
+      J: Array.from(s.J),
+    };
+  },
   /** Where effector `name` (or its goal) is drawn, in the page's CSS pixels (tests click there). */
   screenPosition: (name: string, what: 'effector' | 'goal' = 'effector') => {
     if (!stage || !view) return null;
     const e = model.effectorNames().indexOf(name);
     if (e < 0) throw new RangeError(`no effector named ${JSON.stringify(String(name))}`);
-    const s = model.state().effectors[e], p = stage.toScreen(new Vector3(...(what === 'goal' ? s.goal : s.position)));
+    const s = model.state().effectors[e],
+      p = stage.toScreen(new Vector3(...(what === 'goal' ? s.goal : s.position)));
     return [p.x, p.y];
   },
   /** What the panel last rendered. */
@@ -376,7 +610,8 @@ window.ik = {
 };
 
 if (!webglAvailable()) {
-  statusLine.textContent = 'This page needs WebGL, which this browser has turned off or does not have. Turn on hardware acceleration, or try another browser.';
+  statusLine.textContent =
+    'This page needs WebGL, which this browser has turned off or does not have. Turn on hardware acceleration, or try another browser.';
 } else {
   buildScene();
   render(model.state());

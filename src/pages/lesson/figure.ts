@@ -12,10 +12,27 @@ import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';
 import { figurePathSetup } from '../../model/lesson/checks.ts';
-import { Figure, type FigureOptions, figureSettingsText, pathSamples } from '../../model/lesson/figure.ts';
-import { FIGURE_INTERPOLATIONS, type FigureInterpolation, KEY_FPS, keyInbetweens } from '../../model/lesson/keys.ts';
+import {
+  Figure,
+  type FigureOptions,
+  figureSettingsText,
+  pathSamples,
+} from '../../model/lesson/figure.ts';
+import {
+  FIGURE_INTERPOLATIONS,
+  type FigureInterpolation,
+  KEY_FPS,
+  keyInbetweens,
+} from '../../model/lesson/keys.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
-import { FRAME_BUDGET_MS, LAMBDA_SLIDER_STEPS, MAX_STEPS_PER_FRAME, METHOD_NAMES, lambdaFromSlider, sliderFromLambda } from '../../model/options.ts';
+import {
+  FRAME_BUDGET_MS,
+  LAMBDA_SLIDER_STEPS,
+  MAX_STEPS_PER_FRAME,
+  METHOD_NAMES,
+  lambdaFromSlider,
+  sliderFromLambda,
+} from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { downloadURL, el } from '../../widgets/dom.ts';
@@ -40,7 +57,11 @@ const PLAY_RATE = 12;
 const SELF_MOTION_RANGE = 3;
 const SELF_MOTION_STEP = 0.01;
 /** The In-betweens menu (controls=interp). */
-const INTERP_NAMES: Record<FigureInterpolation, string> = { linear: 'linear angles', spline: 'Catmull–Rom angles', goals: 'goals, IK every frame' };
+const INTERP_NAMES: Record<FigureInterpolation, string> = {
+  linear: 'linear angles',
+  spline: 'Catmull–Rom angles',
+  goals: 'goals, IK every frame',
+};
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
@@ -54,7 +75,14 @@ export class LessonFigure implements ExerciseFigure {
   private dirty = true;
   private running = false;
   /** An animation under way: a goal path (one iteration per sample) or keyframes' in-betweens (one pose per frame). */
-  private playing: { samples: number[][]; i: number; last: number; rate: number; apply: (sample: number[]) => void; done: () => void } | null = null;
+  private playing: {
+    samples: number[][];
+    i: number;
+    last: number;
+    rate: number;
+    apply: (sample: number[]) => void;
+    done: () => void;
+  } | null = null;
   private solving: { left: number; done: () => void } | null = null;
   private readonly stageEl: HTMLElement;
   private readonly controlsEl: HTMLElement;
@@ -69,7 +97,12 @@ export class LessonFigure implements ExerciseFigure {
   private interp: FigureInterpolation;
   private interpSelect: HTMLSelectElement | null = null;
   /** The self-motion slider: its last value, its readout, and the null direction walked last. */
-  private selfMotion: { input: HTMLInputElement; out: HTMLOutputElement; last: number; direction: Float64Array | null } | null = null;
+  private selfMotion: {
+    input: HTMLInputElement;
+    out: HTMLOutputElement;
+    last: number;
+    direction: Float64Array | null;
+  } | null = null;
   private statusEl: HTMLElement;
   /** Announces each change of status once (the status line itself changes every frame, so it is not live). */
   private readonly statusLive = new StatusLive();
@@ -80,48 +113,93 @@ export class LessonFigure implements ExerciseFigure {
   /** Frames drawn (for tests and the stats line). */
   framesDrawn = 0;
 
-  constructor(readonly element: HTMLElement, readonly options: FigureOptions, private readonly reducedMotion: boolean) {
+  constructor(
+    readonly element: HTMLElement,
+    readonly options: FigureOptions,
+    private readonly reducedMotion: boolean,
+  ) {
     this.figure = new Figure(options);
     this.interp = options.interp;
     this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
     this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
     this.statusEl = el('p', 'figure-status');
     // which method and which safeguards run, from the options themselves (it cannot drift)
-    this.settingsEl = element.querySelector<HTMLElement>('.figure-settings') ?? el('p', 'figure-settings');
+    this.settingsEl =
+      element.querySelector<HTMLElement>('.figure-settings') ?? el('p', 'figure-settings');
     this.buildControls();
     // the model's changes, and the keys set (Set key, Reset)
-    this.figure.subscribe(() => { this.syncControls(); this.wake(); });
+    this.figure.subscribe(() => {
+      this.syncControls();
+      this.wake();
+    });
   }
 
   // ------------------------------------------------------------ FigureHandle (for widgets)
-  get id() { return this.figure.id; }
-  get chain() { return this.figure.chain; }
-  get config() { return this.figure.config; }
-  get model(): IKModel { return this.figure.model; }
-  state(): IKState { return this.figure.state(); }
-  subscribe(cb: () => void) { return this.figure.subscribe(cb); }
-  setTheta(theta: ArrayLike<number>) { this.figure.setTheta(theta); }
-  setGoal(goal: ArrayLike<number>) { this.figure.setGoal(goal); }
-  lambda() { return this.figure.lambda(); }
-  method() { return this.figure.method(); }
-  status() { return this.figure.status(); }
-  setLambda(l: number): void { this.figure.setLambda(l); }
+  get id() {
+    return this.figure.id;
+  }
+  get chain() {
+    return this.figure.chain;
+  }
+  get config() {
+    return this.figure.config;
+  }
+  get model(): IKModel {
+    return this.figure.model;
+  }
+  state(): IKState {
+    return this.figure.state();
+  }
+  subscribe(cb: () => void) {
+    return this.figure.subscribe(cb);
+  }
+  setTheta(theta: ArrayLike<number>) {
+    this.figure.setTheta(theta);
+  }
+  setGoal(goal: ArrayLike<number>) {
+    this.figure.setGoal(goal);
+  }
+  lambda() {
+    return this.figure.lambda();
+  }
+  method() {
+    return this.figure.method();
+  }
+  status() {
+    return this.figure.status();
+  }
+  setLambda(l: number): void {
+    this.figure.setLambda(l);
+  }
   /** Set key (controls=setkey): the pose shown becomes the next key. */
-  setKey(): void { this.figure.setKey(); }
-  keysSet(): readonly (readonly number[])[] { return this.figure.keysSet(); }
+  setKey(): void {
+    this.figure.setKey();
+  }
+  keysSet(): readonly (readonly number[])[] {
+    return this.figure.keysSet();
+  }
   /** Client coordinates of a world point in the figure's scene, or null while it has none. */
-  toScreen(p: ArrayLike<number>): { x: number; y: number } | null { return this.scene?.toScreen(p) ?? null; }
+  toScreen(p: ArrayLike<number>): { x: number; y: number } | null {
+    return this.scene?.toScreen(p) ?? null;
+  }
 
   /** Predict exercises: do `action` and resolve when it is over. */
   run(action: 'solve' | 'play' | 'step'): Promise<void> {
-    this.playing = null; this.solving = null;
-    if (action === 'step') { this.stepOnce(); return Promise.resolve(); }
+    this.playing = null;
+    this.solving = null;
+    if (action === 'step') {
+      this.stepOnce();
+      return Promise.resolve();
+    }
     if (action === 'solve') {
       return new Promise((done) => {
         if (this.reducedMotion || !this.running) {
           this.figure.step(RUN_MAX_ITERATIONS);
           done();
-        } else { this.solving = { left: RUN_MAX_ITERATIONS, done }; this.wake(); }
+        } else {
+          this.solving = { left: RUN_MAX_ITERATIONS, done };
+          this.wake();
+        }
       });
     }
     return this.play();
@@ -135,12 +213,17 @@ export class LessonFigure implements ExerciseFigure {
     if (this.config.keys || this.config.controls.has('setkey')) return this.playKeys();
     const samples = pathSamples(this.config, this.chain);
     if (!samples.length) return Promise.resolve();
-    this.playing = null; this.solving = null;
+    this.playing = null;
+    this.solving = null;
     this.figure.reset();
     this.model.setTheta(figurePathSetup(this.config).start);
     this.model.setGoal(samples[0]);
     this.scene?.clearTrail();
-    return this.animate(samples, PLAY_RATE, (g) => { this.model.setGoal(g); this.model.step(1); this.scene?.pushTrail(); });
+    return this.animate(samples, PLAY_RATE, (g) => {
+      this.model.setGoal(g);
+      this.model.step(1);
+      this.scene?.pushTrail();
+    });
   }
 
   /**
@@ -150,7 +233,8 @@ export class LessonFigure implements ExerciseFigure {
    */
   private playKeys(): Promise<void> {
     const keys = this.figure.allKeys();
-    this.playing = null; this.solving = null;
+    this.playing = null;
+    this.solving = null;
     if (keys.length < 2) return Promise.resolve();
     const frames = keyInbetweens(this.chain, keys, this.interp, this.config.frames);
     this.figure.reset();
@@ -159,13 +243,21 @@ export class LessonFigure implements ExerciseFigure {
     return this.animate(frames, KEY_FPS, (th) => {
       this.model.setTheta(th);
       // the tip of the pose just set (the state's frames: E is frame n), no FK of our own per frame
-      if (goal) { const f = this.state().frames, o = 16 * this.chain.n + 12; this.model.setGoal([f[o], f[o + 1], f[o + 2]]); }
+      if (goal) {
+        const f = this.state().frames,
+          o = 16 * this.chain.n + 12;
+        this.model.setGoal([f[o], f[o + 1], f[o + 2]]);
+      }
       this.scene?.pushTrail();
     });
   }
 
   /** Apply each sample in turn, `rate` a second (all at once with reduced motion or off screen). */
-  private animate(samples: number[][], rate: number, apply: (sample: number[]) => void): Promise<void> {
+  private animate(
+    samples: number[][],
+    rate: number,
+    apply: (sample: number[]) => void,
+  ): Promise<void> {
     return new Promise((done) => {
       if (this.reducedMotion || !this.running) {
         for (const g of samples) apply(g);
@@ -183,8 +275,13 @@ export class LessonFigure implements ExerciseFigure {
   }
 
   reset(): void {
-    this.playing = null; this.solving = null;
-    if (this.selfMotion) { this.selfMotion.input.value = '0'; this.selfMotion.last = 0; this.selfMotion.direction = null; }
+    this.playing = null;
+    this.solving = null;
+    if (this.selfMotion) {
+      this.selfMotion.input.value = '0';
+      this.selfMotion.last = 0;
+      this.selfMotion.direction = null;
+    }
     this.interp = this.options.interp;
     this.figure.reset();
     this.figure.clearKeys();
@@ -194,18 +291,27 @@ export class LessonFigure implements ExerciseFigure {
 
   // ------------------------------------------------------------ controls
   private buildControls(): void {
-    const c = this.options.controls, chain = this.chain, box = this.controlsEl;
+    const c = this.options.controls,
+      chain = this.chain,
+      box = this.controlsEl;
     if (c.has('sliders') || this.options.solve === 'off') {
       const group = el('div', 'figure-sliders');
       for (let j = 0; j < chain.n; j++) {
         // in degrees, on a 0.1° grid, so that 0, ±90° and ±180° can be set exactly
         const toDeg = 180 / Math.PI;
-        const lo = Number.isFinite(chain.lower[j]) ? Math.ceil(chain.lower[j] * toDeg * 10) / 10 : -180;
-        const hi = Number.isFinite(chain.upper[j]) ? Math.floor(chain.upper[j] * toDeg * 10) / 10 : 180;
+        const lo = Number.isFinite(chain.lower[j])
+          ? Math.ceil(chain.lower[j] * toDeg * 10) / 10
+          : -180;
+        const hi = Number.isFinite(chain.upper[j])
+          ? Math.floor(chain.upper[j] * toDeg * 10) / 10
+          : 180;
         const label = el('label', 'slider');
         const name = el('span', 'slider-name', `θ${subscript(j + 1)}`);
         const input = el('input', '');
-        input.type = 'range'; input.min = String(lo); input.max = String(hi); input.step = String(SLIDER_STEP_DEG);
+        input.type = 'range';
+        input.min = String(lo);
+        input.max = String(hi);
+        input.step = String(SLIDER_STEP_DEG);
         input.value = String(this.state().theta[j] * toDeg);
         input.setAttribute('aria-label', `θ${j + 1}, joint ${chain.jointNames[j]}, in degrees`);
         const out = el('output', 'slider-value');
@@ -225,22 +331,43 @@ export class LessonFigure implements ExerciseFigure {
     if (c.has('lambda')) {
       const label = el('label', 'slider lambda-slider');
       const input = el('input', '');
-      input.type = 'range'; input.min = '0'; input.max = String(LAMBDA_SLIDER_STEPS); input.step = '1';
+      input.type = 'range';
+      input.min = '0';
+      input.max = String(LAMBDA_SLIDER_STEPS);
+      input.step = '1';
       input.value = String(sliderFromLambda(this.lambda(), chain));
       input.setAttribute('aria-label', 'Damping λ (log scale; the far left is λ = 0)');
       const out = el('output', 'slider-value');
-      input.addEventListener('input', () => this.setLambda(lambdaFromSlider(Number(input.value), chain)));
+      input.addEventListener('input', () =>
+        this.setLambda(lambdaFromSlider(Number(input.value), chain)),
+      );
       // with variable damping the slider sets λ_max
-      label.append(el('span', 'slider-name', this.options.safeguards.includes('variable-damping') ? 'λmax' : 'λ'), input, out);
+      label.append(
+        el(
+          'span',
+          'slider-name',
+          this.options.safeguards.includes('variable-damping') ? 'λmax' : 'λ',
+        ),
+        input,
+        out,
+      );
       box.append(label);
-      this.lambdaInput = input; this.lambdaOut = out;
+      this.lambdaInput = input;
+      this.lambdaOut = out;
     }
     if (c.has('method')) {
       const label = el('label', 'method-select', 'Method ');
       const sel = el('select', '');
-      for (const m of IK_METHODS) { const o = el('option', '', METHOD_NAMES[m]); o.value = m; sel.append(o); }
+      for (const m of IK_METHODS) {
+        const o = el('option', '', METHOD_NAMES[m]);
+        o.value = m;
+        sel.append(o);
+      }
       sel.value = this.method();
-      sel.addEventListener('change', () => { this.figure.setMethod(sel.value as IKMethod); this.wake(); });
+      sel.addEventListener('change', () => {
+        this.figure.setMethod(sel.value as IKMethod);
+        this.wake();
+      });
       label.append(sel);
       row.append(label);
       this.methodSelect = sel;
@@ -248,34 +375,56 @@ export class LessonFigure implements ExerciseFigure {
     if (c.has('interp')) {
       const label = el('label', 'method-select interp-select', 'In-betweens ');
       const sel = el('select', '');
-      for (const m of FIGURE_INTERPOLATIONS) { const o = el('option', '', INTERP_NAMES[m]); o.value = m; sel.append(o); }
+      for (const m of FIGURE_INTERPOLATIONS) {
+        const o = el('option', '', INTERP_NAMES[m]);
+        o.value = m;
+        sel.append(o);
+      }
       sel.value = this.interp;
-      sel.addEventListener('change', () => { this.interp = sel.value as FigureInterpolation; this.syncControls(); });
+      sel.addEventListener('change', () => {
+        this.interp = sel.value as FigureInterpolation;
+        this.syncControls();
+      });
       label.append(sel);
       row.append(label);
       this.interpSelect = sel;
     }
     const btn = (text: string, f: () => void, cls: string) => {
-      const b = el('button', cls, text); b.type = 'button'; b.addEventListener('click', f); row.append(b);
+      const b = el('button', cls, text);
+      b.type = 'button';
+      b.addEventListener('click', f);
+      row.append(b);
       // the figure's image leaves the buttons out
       b.dataset.snapshot = 'skip';
       return b;
     };
-    if (c.has('step') || this.options.solve === 'step') btn('Step', () => this.stepOnce(), 'figure-step');
-    if (c.has('play') && this.config.path) btn('Play the path', () => void this.play(), 'figure-play');
+    if (c.has('step') || this.options.solve === 'step')
+      btn('Step', () => this.stepOnce(), 'figure-step');
+    if (c.has('play') && this.config.path)
+      btn('Play the path', () => void this.play(), 'figure-play');
     if (c.has('setkey')) {
-      btn('Set key', () => { this.setKey(); this.wake(); }, 'figure-setkey').title = 'Keep the pose shown as the next keyframe';
+      btn(
+        'Set key',
+        () => {
+          this.setKey();
+          this.wake();
+        },
+        'figure-setkey',
+      ).title = 'Keep the pose shown as the next keyframe';
       this.keysOut = el('output', 'figure-keys');
       this.keysOut.dataset.snapshot = 'skip';
       row.append(this.keysOut);
     }
-    if (c.has('play') && (this.config.keys || c.has('setkey'))) this.playButton = btn('Play the in-betweens', () => void this.play(), 'figure-play');
+    if (c.has('play') && (this.config.keys || c.has('setkey')))
+      this.playButton = btn('Play the in-betweens', () => void this.play(), 'figure-play');
     btn('Reset', () => this.reset(), 'figure-reset');
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
     this.openLink.title = 'The same chain, pose, goal, method and safeguards in the playground';
-    btn('Save image', () => this.saveImage(), 'figure-image').title = 'A PNG of this figure at twice the screen’s resolution, for slides';
-    btn('Copy embed code', () => void this.copyEmbed(), 'figure-embed').title = 'An iframe of this figure alone, for a slide deck or a web page';
+    btn('Save image', () => this.saveImage(), 'figure-image').title =
+      'A PNG of this figure at twice the screen’s resolution, for slides';
+    btn('Copy embed code', () => void this.copyEmbed(), 'figure-embed').title =
+      'An iframe of this figure alone, for a slide deck or a web page';
     this.openLink.dataset.snapshot = 'skip';
     row.append(this.openLink, this.statusEl, this.statusLive.element);
     this.embedBox.hidden = true;
@@ -293,14 +442,25 @@ export class LessonFigure implements ExerciseFigure {
   private buildSelfMotion(): HTMLElement {
     const label = el('label', 'slider selfmotion-slider');
     const input = el('input', '');
-    input.type = 'range'; input.min = String(-SELF_MOTION_RANGE); input.max = String(SELF_MOTION_RANGE); input.step = String(SELF_MOTION_STEP); input.value = '0';
-    input.setAttribute('aria-label', 'Self-motion: move the joints along the null space of J while the hand stays put (joint-space arc length in radians)');
+    input.type = 'range';
+    input.min = String(-SELF_MOTION_RANGE);
+    input.max = String(SELF_MOTION_RANGE);
+    input.step = String(SELF_MOTION_STEP);
+    input.value = '0';
+    input.setAttribute(
+      'aria-label',
+      'Self-motion: move the joints along the null space of J while the hand stays put (joint-space arc length in radians)',
+    );
     const out = el('output', 'slider-value');
     const sm = { input, out, last: 0, direction: null as Float64Array | null };
     input.addEventListener('input', () => {
-      const v = Number(input.value), ds = v - sm.last;
+      const v = Number(input.value),
+        ds = v - sm.last;
       if (!(Math.abs(ds) > 0)) return;
-      const r = selfMotion(this.chain, this.state().theta, ds, { orientation: this.options.orientation !== null, ...(sm.direction ? { previous: sm.direction } : {}) });
+      const r = selfMotion(this.chain, this.state().theta, ds, {
+        orientation: this.options.orientation !== null,
+        ...(sm.direction ? { previous: sm.direction } : {}),
+      });
       sm.last = v;
       sm.direction = r.direction;
       this.setTheta(r.theta);
@@ -313,15 +473,18 @@ export class LessonFigure implements ExerciseFigure {
 
   private syncControls(): void {
     const s = this.state();
-    if (this.selfMotion) this.selfMotion.out.textContent = `${formatLiveName('theta', this.selfMotion.last, 2)} rad along the null space`;
+    if (this.selfMotion)
+      this.selfMotion.out.textContent = `${formatLiveName('theta', this.selfMotion.last, 2)} rad along the null space`;
     this.sliders.forEach(({ input, out }, j) => {
       const deg = (s.theta[j] * 180) / Math.PI;
       if (document.activeElement !== input) input.value = String(deg);
       out.textContent = `${formatLiveName('deg', deg, 1)}° · ${formatLiveName('theta', s.theta[j], 2)} rad`;
     });
     if (this.lambdaOut) this.lambdaOut.textContent = formatLive(s.lambda, 3);
-    if (this.lambdaInput && document.activeElement !== this.lambdaInput) this.lambdaInput.value = String(sliderFromLambda(s.lambda, this.chain));
-    if (this.methodSelect && this.methodSelect.value !== s.method) this.methodSelect.value = s.method;
+    if (this.lambdaInput && document.activeElement !== this.lambdaInput)
+      this.lambdaInput.value = String(sliderFromLambda(s.lambda, this.chain));
+    if (this.methodSelect && this.methodSelect.value !== s.method)
+      this.methodSelect.value = s.method;
     if (this.keysOut) {
       const k = this.figure.keysSet().length;
       this.keysOut.textContent = k === 0 ? 'no keys set' : `${k} key${k === 1 ? '' : 's'} set`;
@@ -331,14 +494,24 @@ export class LessonFigure implements ExerciseFigure {
       this.playButton.disabled = few;
       this.playButton.title = few ? 'Set at least two keys first' : '';
     }
-    this.settingsEl.textContent = figureSettingsText(s, this.interp === this.options.interp ? this.options : { ...this.options, interp: this.interp });
-    if (this.interpSelect && this.interpSelect.value !== this.interp) this.interpSelect.value = this.interp;
+    this.settingsEl.textContent = figureSettingsText(
+      s,
+      this.interp === this.options.interp ? this.options : { ...this.options, interp: this.interp },
+    );
+    if (this.interpSelect && this.interpSelect.value !== this.interp)
+      this.interpSelect.value = this.interp;
     this.openLink.href = `../index.html?${this.playgroundQuery()}`;
     const r = s.record;
     let words = '';
     if (s.goal && this.options.solve !== 'off') {
-      words = s.status !== 'running' ? describeStatus(s, s).short
-        : r.positionError < s.tolerance ? 'at the goal' : this.options.solve === 'step' ? 'press Step' : 'iterating';
+      words =
+        s.status !== 'running'
+          ? describeStatus(s, s).short
+          : r.positionError < s.tolerance
+            ? 'at the goal'
+            : this.options.solve === 'step'
+              ? 'press Step'
+              : 'iterating';
     }
     this.statusEl.textContent = `${words ? `${words} · ` : ''}κ = ${formatLive(r.kappa, 1)}${s.goal ? ` · ‖G − E‖ = ${formatLive(r.positionError, 3)}` : ''}`;
     const st = s.goal && this.options.solve !== 'off' ? describeStatus(s, s) : null;
@@ -354,11 +527,15 @@ export class LessonFigure implements ExerciseFigure {
     const r = this.element.getBoundingClientRect();
     const scale = exportScale(r.width, r.height);
     const scene = this.scene;
-    return toPNG(snapshot([{ element: this.element, x: 0, y: 0 }], {
-      width: r.width, height: r.height, scale,
-      background: getComputedStyle(document.body).backgroundColor,
-      source: (c, k) => (scene && c === scene.canvas ? scene.renderAt(k) : null),
-    }));
+    return toPNG(
+      snapshot([{ element: this.element, x: 0, y: 0 }], {
+        width: r.width,
+        height: r.height,
+        scale,
+        background: getComputedStyle(document.body).backgroundColor,
+        source: (c, k) => (scene && c === scene.canvas ? scene.renderAt(k) : null),
+      }),
+    );
   }
 
   private saveImage(): void {
@@ -380,13 +557,20 @@ export class LessonFigure implements ExerciseFigure {
     input.value = code;
     input.setAttribute('aria-label', 'Embed code of this figure (an iframe)');
     const copied = await copyText(code);
-    const said = el('span', 'figure-embed-said', copied
-      ? 'Copied: paste it into a slide or web page as HTML.'
-      : 'Select and copy this code (the browser did not allow the clipboard):');
+    const said = el(
+      'span',
+      'figure-embed-said',
+      copied
+        ? 'Copied: paste it into a slide or web page as HTML.'
+        : 'Select and copy this code (the browser did not allow the clipboard):',
+    );
     said.setAttribute('role', 'status');
     this.embedBox.replaceChildren(said, input);
     this.embedBox.hidden = false;
-    if (!copied) { input.focus(); input.select(); }
+    if (!copied) {
+      input.focus();
+      input.select();
+    }
   }
 
   /** The figure's situation as playground URL state (see src/model/urlState.ts). */
@@ -423,8 +607,18 @@ export class LessonFigure implements ExerciseFigure {
     cancelAnimationFrame(this.raf);
     this.raf = 0;
     // an animation in progress finishes at once
-    if (this.playing) { const p = this.playing; this.playing = null; for (; p.i < p.samples.length; p.i++) p.apply(p.samples[p.i]); p.done(); }
-    if (this.solving) { const s = this.solving; this.solving = null; this.model.step(s.left); s.done(); }
+    if (this.playing) {
+      const p = this.playing;
+      this.playing = null;
+      for (; p.i < p.samples.length; p.i++) p.apply(p.samples[p.i]);
+      p.done();
+    }
+    if (this.solving) {
+      const s = this.solving;
+      this.solving = null;
+      this.model.step(s.left);
+      s.done();
+    }
   }
 
   wake(): void {
@@ -436,7 +630,13 @@ export class LessonFigure implements ExerciseFigure {
   private async createScene(): Promise<void> {
     if (this.sceneLoading) return;
     if (!webglAvailable()) {
-      this.stageEl.replaceChildren(el('p', 'figure-error', `${NO_WEBGL_MESSAGE} The numbers, sliders and exercises below still work.`));
+      this.stageEl.replaceChildren(
+        el(
+          'p',
+          'figure-error',
+          `${NO_WEBGL_MESSAGE} The numbers, sliders and exercises below still work.`,
+        ),
+      );
       return;
     }
     this.sceneLoading = true;
@@ -446,8 +646,13 @@ export class LessonFigure implements ExerciseFigure {
       try {
         this.scene = new LessonScene(this.stageEl, this);
       } catch (e) {
-        const msg = e instanceof WebGLUnavailableError ? e.message : `The figure could not start: ${(e as Error).message}`;
-        this.stageEl.replaceChildren(el('p', 'figure-error', `${msg} The numbers and sliders below still work.`));
+        const msg =
+          e instanceof WebGLUnavailableError
+            ? e.message
+            : `The figure could not start: ${(e as Error).message}`;
+        this.stageEl.replaceChildren(
+          el('p', 'figure-error', `${msg} The numbers and sliders below still work.`),
+        );
         return;
       }
       this.track();
@@ -464,7 +669,10 @@ export class LessonFigure implements ExerciseFigure {
     liveScenes.push(this);
     for (let i = 0; liveScenes.length > MAX_LIVE_SCENES && i < liveScenes.length;) {
       const f = liveScenes[i];
-      if (f.running) { i++; continue; }
+      if (f.running) {
+        i++;
+        continue;
+      }
       liveScenes.splice(i, 1);
       f.disposeScene();
     }
@@ -475,7 +683,9 @@ export class LessonFigure implements ExerciseFigure {
     if (!sc) return;
     this.scene = null;
     sc.dispose();
-    this.stageEl.replaceChildren(el('p', 'figure-placeholder', 'The interactive figure starts when it scrolls into view.'));
+    this.stageEl.replaceChildren(
+      el('p', 'figure-placeholder', 'The interactive figure starts when it scrolls into view.'),
+    );
   }
 
   private readonly loop = () => {
@@ -490,13 +700,19 @@ export class LessonFigure implements ExerciseFigure {
       if (t0 - p.last >= 1000 / p.rate) {
         p.last = t0;
         p.apply(p.samples[p.i++]);
-        if (p.i >= p.samples.length) { this.playing = null; p.done(); }
+        if (p.i >= p.samples.length) {
+          this.playing = null;
+          p.done();
+        }
       }
       busy = true;
     } else if (this.solving) {
       const s = this.solving;
       this.model.step(1);
-      if (--s.left <= 0 || this.state().status !== 'running') { this.solving = null; s.done(); }
+      if (--s.left <= 0 || this.state().status !== 'running') {
+        this.solving = null;
+        s.done();
+      }
       busy = true;
     } else if (this.model.wantsStep()) {
       this.model.step(MAX_STEPS_PER_FRAME, FRAME_BUDGET_MS);
@@ -505,7 +721,8 @@ export class LessonFigure implements ExerciseFigure {
     if (this.dirty) this.draw();
     this.inLoop = false;
     // keep the loop only while something moves; input wakes it up again
-    if (busy || this.playing || this.solving || this.dirty) this.raf = requestAnimationFrame(this.loop);
+    if (busy || this.playing || this.solving || this.dirty)
+      this.raf = requestAnimationFrame(this.loop);
   };
 
   private draw(): void {
@@ -522,4 +739,3 @@ export class LessonFigure implements ExerciseFigure {
     this.disposeScene();
   }
 }
-

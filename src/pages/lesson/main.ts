@@ -11,11 +11,20 @@ import { FigureOptionError, readFigureOptions } from '../../model/lesson/figure.
 import { type ExerciseController, setupExercise } from '../../widgets/lesson/exercises.ts';
 import { AnswerKeyError } from '../../model/lesson/answerKey.ts';
 import { bindFormula } from '../../widgets/lesson/liveFormula.ts';
-import { PROGRESS_NOT_KEPT, lessonProgress, onProgressNotKept, resetProgress } from '../../widgets/lesson/progress.ts';
+import {
+  PROGRESS_NOT_KEPT,
+  lessonProgress,
+  onProgressNotKept,
+  resetProgress,
+} from '../../widgets/lesson/progress.ts';
 import { Notice } from '../../widgets/notice.ts';
 import type { PlotKind } from '../../model/lesson/schema.ts';
 import { LessonFigure } from './figure.ts';
-import { applyProjectorClass, initialProjector, projectorToggle } from '../../widgets/projectorToggle.ts';
+import {
+  applyProjectorClass,
+  initialProjector,
+  projectorToggle,
+} from '../../widgets/projectorToggle.ts';
 import { registerServiceWorker } from '../serviceWorker.ts';
 
 // the offline copy of the site (build/serviceWorker.ts), from a lesson as from the playground
@@ -34,19 +43,26 @@ if (embedId !== null) embedFigure(embedId);
 // live (the plots redraw with their projector fonts) and remembers it
 const projector = initialProjector(location.search);
 applyProjectorClass(projector);
-document.querySelector('.site-header')?.append(projectorToggle({
-  on: projector,
-  onChange: (on) => { applyProjectorClass(on); redrawPlots(); },
-}));
+document.querySelector('.site-header')?.append(
+  projectorToggle({
+    on: projector,
+    onChange: (on) => {
+      applyProjectorClass(on);
+      redrawPlots();
+    },
+  }),
+);
 const reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
 const root = document.documentElement;
-for (const [k, v] of Object.entries(LESSON_COLORS)) root.style.setProperty(`--ik-${k}`, cssColor(v));
+for (const [k, v] of Object.entries(LESSON_COLORS))
+  root.style.setProperty(`--ik-${k}`, cssColor(v));
 if (teacher) {
   document.body.classList.add('teacher');
   for (const b of document.querySelectorAll<HTMLElement>('.teacher-badge')) b.hidden = false;
   // keep ?teacher on the links between lessons
   for (const a of document.querySelectorAll<HTMLAnchorElement>('a[href$=".html"]')) {
-    if (!a.getAttribute('href')!.startsWith('../')) a.href = `${a.getAttribute('href')}?teacher${projector ? '&projector' : ''}`;
+    if (!a.getAttribute('href')!.startsWith('../'))
+      a.href = `${a.getAttribute('href')}?teacher${projector ? '&projector' : ''}`;
   }
 }
 
@@ -54,7 +70,8 @@ const plotColors = LESSON_PLOT_COLORS;
 
 function optionsOf(e: Element): Map<string, string> {
   const m = new Map<string, string>();
-  for (const a of e.getAttributeNames()) if (a.startsWith('data-opt-')) m.set(a.slice(9), e.getAttribute(a)!);
+  for (const a of e.getAttributeNames())
+    if (a.startsWith('data-opt-')) m.set(a.slice(9), e.getAttribute(a)!);
   return m;
 }
 
@@ -108,16 +125,23 @@ for (const f of document.querySelectorAll<HTMLElement>('figure.ik-figure')) {
     figures.set(fig.id, fig);
   } catch (e) {
     // the build checks the same options, so this is a page edited by hand
-    showError(f.querySelector('.figure-stage') ?? f, `This figure's options are broken: ${(e instanceof FigureOptionError ? e.message : String(e))}`);
+    showError(
+      f.querySelector('.figure-stage') ?? f,
+      `This figure's options are broken: ${e instanceof FigureOptionError ? e.message : String(e)}`,
+    );
   }
 }
-const observer = new IntersectionObserver((entries) => {
-  for (const en of entries) {
-    const fig = figures.get((en.target as HTMLElement).dataset.figure!);
-    if (!fig) continue;
-    if (en.isIntersecting) fig.start(); else fig.stop();
-  }
-}, { rootMargin: '120px 0px' });
+const observer = new IntersectionObserver(
+  (entries) => {
+    for (const en of entries) {
+      const fig = figures.get((en.target as HTMLElement).dataset.figure!);
+      if (!fig) continue;
+      if (en.isIntersecting) fig.start();
+      else fig.stop();
+    }
+  },
+  { rootMargin: '120px 0px' },
+);
 for (const f of document.querySelectorAll<HTMLElement>('figure.ik-figure')) observer.observe(f);
 
 // ---------------------------------------------------------------- live formulas
@@ -136,11 +160,15 @@ const markScrollable = (e: HTMLElement) => {
     e.setAttribute('role', 'region');
     e.setAttribute('aria-label', 'Formula (scrolls sideways)');
   } else if (!scrolls && e.getAttribute('aria-label') === 'Formula (scrolls sideways)') {
-    e.removeAttribute('tabindex'); e.removeAttribute('role'); e.removeAttribute('aria-label');
+    e.removeAttribute('tabindex');
+    e.removeAttribute('role');
+    e.removeAttribute('aria-label');
   }
 };
 if (typeof ResizeObserver === 'function') {
-  const ro = new ResizeObserver((entries) => { for (const en of entries) markScrollable(en.target as HTMLElement); });
+  const ro = new ResizeObserver((entries) => {
+    for (const en of entries) markScrollable(en.target as HTMLElement);
+  });
   for (const e of scrollables) ro.observe(e);
 } else for (const e of scrollables) markScrollable(e);
 
@@ -173,17 +201,31 @@ if (lessonSlug) {
   for (const s of document.querySelectorAll<HTMLElement>('section.ik-exercise')) {
     let c: ExerciseController;
     try {
-      c = setupExercise(s, { lesson: lessonSlug, teacher, figure: (id) => figures.get(id) ?? null, onChange: updateProgress });
+      c = setupExercise(s, {
+        lesson: lessonSlug,
+        teacher,
+        figure: (id) => figures.get(id) ?? null,
+        onChange: updateProgress,
+      });
     } catch (e) {
       // the build writes every key, so this is a page edited by hand: say so, and mark nothing
-      showError(s.querySelector('.ex-feedback') ?? s, `This exercise cannot be marked: ${e instanceof AnswerKeyError ? e.message : String(e)}`);
+      showError(
+        s.querySelector('.ex-feedback') ?? s,
+        `This exercise cannot be marked: ${e instanceof AnswerKeyError ? e.message : String(e)}`,
+      );
       continue;
     }
     exercises.push(c);
     const fig = s.dataset.optFigure ? figures.get(s.dataset.optFigure) : undefined;
     if (c.kind === 'task' && fig) {
       let queued = 0;
-      fig.subscribe(() => { if (!queued) queued = requestAnimationFrame(() => { queued = 0; c.update(); }); });
+      fig.subscribe(() => {
+        if (!queued)
+          queued = requestAnimationFrame(() => {
+            queued = 0;
+            c.update();
+          });
+      });
       c.update();
     }
   }
@@ -195,13 +237,17 @@ for (const b of document.querySelectorAll<HTMLButtonElement>('.progress-reset'))
   b.addEventListener('click', () => {
     if (!armed) {
       b.textContent = 'Press again to reset (your answers will be cleared)';
-      armed = window.setTimeout(() => { armed = 0; b.textContent = label; }, 5000);
+      armed = window.setTimeout(() => {
+        armed = 0;
+        b.textContent = label;
+      }, 5000);
       return;
     }
     clearTimeout(armed);
     armed = 0;
     b.textContent = label;
-    if (b.dataset.all) resetProgress(); else if (lessonSlug) resetProgress(lessonSlug);
+    if (b.dataset.all) resetProgress();
+    else if (lessonSlug) resetProgress(lessonSlug);
     for (const x of exercises) x.reset();
     updateProgress();
   });
@@ -210,23 +256,39 @@ updateProgress();
 
 // ---------------------------------------------------------------- plots (their code is loaded when a page has plots)
 const plotEls = [...document.querySelectorAll<HTMLElement>('figure.ik-plot')];
-const plotsReady = plotEls.length === 0 ? Promise.resolve() : import('../../plots/index').then(({ PLOTS }) => {
-  for (const p of plotEls) {
-    const kind = p.dataset.plot as PlotKindName;
-    const area = p.querySelector<HTMLElement>('.plot-area')!;
-    const options = optionsOf(p);
-    const figId = options.get('figure');
-    const factory = PLOTS[kind];
-    if (!factory) { showError(area, `Unknown plot kind ${kind}.`); continue; }
-    const make = () => factory({ el: area, options, figure: figId ? figures.get(figId) ?? null : null, colors: plotColors, reducedMotion });
-    plots.push({ kind, make, handle: make() });
-  }
-});
+const plotsReady =
+  plotEls.length === 0
+    ? Promise.resolve()
+    : import('../../plots/index').then(({ PLOTS }) => {
+        for (const p of plotEls) {
+          const kind = p.dataset.plot as PlotKindName;
+          const area = p.querySelector<HTMLElement>('.plot-area')!;
+          const options = optionsOf(p);
+          const figId = options.get('figure');
+          const factory = PLOTS[kind];
+          if (!factory) {
+            showError(area, `Unknown plot kind ${kind}.`);
+            continue;
+          }
+          const make = () =>
+            factory({
+              el: area,
+              options,
+              figure: figId ? (figures.get(figId) ?? null) : null,
+              colors: plotColors,
+              reducedMotion,
+            });
+          plots.push({ kind, make, handle: make() });
+        }
+      });
 
 /** Draw the plots again, from scratch (their text is larger in projector mode). */
 function redrawPlots(): void {
   void plotsReady.then(() => {
-    for (const p of plots) { p.handle.dispose(); p.handle = p.make(); }
+    for (const p of plots) {
+      p.handle.dispose();
+      p.handle = p.make();
+    }
   });
 }
 
@@ -236,21 +298,26 @@ const api = {
   reducedMotion,
   /** Resolves when the plots are drawn for the first time. */
   ready: plotsReady.then(() => true),
-  figures: Object.fromEntries([...figures].map(([id, f]) => [id, {
-    state: () => f.state(),
-    setGoal: (g: number[]) => f.setGoal(g),
-    setTheta: (t: number[]) => f.setTheta(t),
-    setLambda: (l: number) => f.setLambda(l),
-    setKey: () => f.setKey(),
-    keysSet: () => f.keysSet().map((k) => [...k]),
-    toScreen: (p: number[]) => f.toScreen(p),
-    step: () => f.stepOnce(),
-    run: (a: 'solve' | 'play' | 'step') => f.run(a),
-    status: () => f.status(),
-    framesDrawn: () => f.framesDrawn,
-    exportPNG: () => f.exportPNG(),
-    embedCode: () => f.embedCode(),
-  }])),
+  figures: Object.fromEntries(
+    [...figures].map(([id, f]) => [
+      id,
+      {
+        state: () => f.state(),
+        setGoal: (g: number[]) => f.setGoal(g),
+        setTheta: (t: number[]) => f.setTheta(t),
+        setLambda: (l: number) => f.setLambda(l),
+        setKey: () => f.setKey(),
+        keysSet: () => f.keysSet().map((k) => [...k]),
+        toScreen: (p: number[]) => f.toScreen(p),
+        step: () => f.stepOnce(),
+        run: (a: 'solve' | 'play' | 'step') => f.run(a),
+        status: () => f.status(),
+        framesDrawn: () => f.framesDrawn,
+        exportPNG: () => f.exportPNG(),
+        embedCode: () => f.embedCode(),
+      },
+    ]),
+  ),
   /** The figure shown alone (?embed=<id>), or null. */
   embed: embedId,
   exercises: () => exercises.map((x) => ({ id: x.id, kind: x.kind, state: x.state() })),

@@ -46,13 +46,27 @@ export class LessonScene {
   private readonly onKey: (e: KeyboardEvent) => void;
 
   /** Throws WebGLUnavailableError when the browser has no WebGL. */
-  constructor(private readonly container: HTMLElement, private readonly host: SceneHost) {
-    const o = host.options, chain = o.chain, s = chain.scale;
+  constructor(
+    private readonly container: HTMLElement,
+    private readonly host: SceneHost,
+  ) {
+    const o = host.options,
+      chain = o.chain,
+      s = chain.scale;
     container.replaceChildren();
     // face on, a planar figure shows the floor across its whole width: a wider grid (same cells)
-    this.stage = new Stage(container, LESSON_THEME, s, { onContextRestored: () => host.wake() }, faceOn(o) ? PLANAR_GRID_EXTENT : 4);
+    this.stage = new Stage(
+      container,
+      LESSON_THEME,
+      s,
+      { onContextRestored: () => host.wake() },
+      faceOn(o) ? PLANAR_GRID_EXTENT : 4,
+    );
     const stage = this.stage;
-    stage.renderer.domElement.setAttribute('aria-label', `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`);
+    stage.renderer.domElement.setAttribute(
+      'aria-label',
+      `${chain.name}: a ${chain.n}-joint chain${o.drag ? '. Arrow keys move the goal.' : '.'}`,
+    );
     this.view = new ArmView(chain, LESSON_THEME);
     (this.view.ellipsoid.material as { opacity: number }).opacity = 0.42;
     stage.scene.add(this.view.group);
@@ -62,11 +76,19 @@ export class LessonScene {
     if (this.frames) stage.scene.add(this.frames.object);
     this.columns = o.overlays.has('columns') ? new ColumnArrows(chain, s) : null;
     if (this.columns) stage.scene.add(this.columns.object);
-    this.drag = o.drag && host.model.state().goal ? new GoalDrag({
-      stage, goal: this.view.goal, planar: chain.planar, scale: s,
-      onMove: (p) => host.setGoal([p.x, p.y, p.z]),
-    }) : null;
-    this.onKey = (e: KeyboardEvent) => { if (this.drag?.key(e)) e.preventDefault(); };
+    this.drag =
+      o.drag && host.model.state().goal
+        ? new GoalDrag({
+            stage,
+            goal: this.view.goal,
+            planar: chain.planar,
+            scale: s,
+            onMove: (p) => host.setGoal([p.x, p.y, p.z]),
+          })
+        : null;
+    this.onKey = (e: KeyboardEvent) => {
+      if (this.drag?.key(e)) e.preventDefault();
+    };
     stage.renderer.domElement.addEventListener('keydown', this.onKey);
     // touch: the canvas takes every gesture (touch-action: none, for dragging the goal), so a
     // finger that does not grab the goal of a planar figure (which has no orbit) scrolls the page
@@ -112,19 +134,31 @@ export class LessonScene {
     this.view.update(this.host.model.state().frames);
     this.view.pushTrail();
   }
-  clearTrail(): void { this.view.clearTrail(); }
+  clearTrail(): void {
+    this.view.clearTrail();
+  }
 
   /** Client (CSS pixel) coordinates of a world point, as the camera shows it (the tests drag the goal there). */
-  toScreen(p: ArrayLike<number>): { x: number; y: number } { return this.stage.toScreen(new Vector3(p[0], p[1], p[2])); }
+  toScreen(p: ArrayLike<number>): { x: number; y: number } {
+    return this.stage.toScreen(new Vector3(p[0], p[1], p[2]));
+  }
 
   /** The scene's canvas (Save image finds it among the figure's elements). */
-  get canvas(): HTMLCanvasElement { return this.stage.renderer.domElement; }
+  get canvas(): HTMLCanvasElement {
+    return this.stage.renderer.domElement;
+  }
 
   /** The scene as shown, drawn again at `scale` pixels per CSS pixel (Save image). */
-  renderAt(scale: number): HTMLCanvasElement | null { return this.stage.renderAt(scale); }
+  renderAt(scale: number): HTMLCanvasElement | null {
+    return this.stage.renderAt(scale);
+  }
 
   draw(): void {
-    const o = this.host.options, model = this.host.model, s = model.state(), rec = s.record, view = this.view;
+    const o = this.host.options,
+      model = this.host.model,
+      s = model.state(),
+      rec = s.record,
+      view = this.view;
     view.update(s.frames);
     if (s.goal) view.setGoal(s.goal);
     view.showOrientation(s.goal ? s.orientation : null, s.frames);

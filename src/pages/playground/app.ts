@@ -14,10 +14,22 @@ import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
 import type { Vec3 } from '../../solver/types.ts';
 import { IKModel } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
-import { DEFAULT_TOLERANCE_EXPONENT, FRAME_BUDGET_MS, MAX_STEPS_PER_FRAME, PLAYGROUND_MAX_STEP, toleranceFor } from '../../model/options.ts';
+import {
+  DEFAULT_TOLERANCE_EXPONENT,
+  FRAME_BUDGET_MS,
+  MAX_STEPS_PER_FRAME,
+  PLAYGROUND_MAX_STEP,
+  toleranceFor,
+} from '../../model/options.ts';
 import { type PlaygroundState, serializeState } from '../../model/urlState.ts';
 import { readLink } from '../../model/link.ts';
-import { DARK_PLOT_COLORS, DARK_THEME, PANEL_CSS_COLORS, PROJECTOR_PLOT_COLORS, PROJECTOR_THEME } from '../../theme/palette.ts';
+import {
+  DARK_PLOT_COLORS,
+  DARK_THEME,
+  PANEL_CSS_COLORS,
+  PROJECTOR_PLOT_COLORS,
+  PROJECTOR_THEME,
+} from '../../theme/palette.ts';
 import { DiagnosticsPanel } from '../../widgets/diagnostics.ts';
 import { Notice } from '../../widgets/notice.ts';
 import { IterationCharts } from '../../widgets/iterationCharts.ts';
@@ -32,7 +44,12 @@ import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
 import { PresentMode } from './present.ts';
-import { applyProjectorClass, projectorFromQuery, projectorToggle, storedProjector } from '../../widgets/projectorToggle.ts';
+import {
+  applyProjectorClass,
+  projectorFromQuery,
+  projectorToggle,
+  storedProjector,
+} from '../../widgets/projectorToggle.ts';
 import { PlaygroundView } from './view.ts';
 
 /** Panel, plot and chart refreshes per second (text and 2D drawing cost as much as the scene). */
@@ -47,19 +64,23 @@ const notices = [...parsed.notices];
 // projector mode: the link's (?projector, ?projector=0, or inside z=) when it says, else this
 // browser's remembered choice. The three.js theme is chosen as the scene is built, so the header's
 // toggle reloads the page to apply a change (keeping the state: see switchProjector)
-const projector = url.projector || (projectorFromQuery(location.search) === null && storedProjector() === true);
+const projector =
+  url.projector || (projectorFromQuery(location.search) === null && storedProjector() === true);
 applyProjectorClass(projector);
 // ?embed: inside a slide's iframe, the scene alone (playground.css hides the header and panels)
 const embedded = new URLSearchParams(location.search).has('embed');
 document.body.classList.toggle('embed', embedded);
-for (const [k, v] of Object.entries(projector ? PANEL_CSS_COLORS.projector : PANEL_CSS_COLORS.dark)) document.documentElement.style.setProperty(`--${k}`, v);
+for (const [k, v] of Object.entries(projector ? PANEL_CSS_COLORS.projector : PANEL_CSS_COLORS.dark))
+  document.documentElement.style.setProperty(`--${k}`, v);
 
 // ------------------------------------------------------------------ the chain, its start and goal
 /** The start pose and a reachable goal a little way from it (the offset shrinks with n, so a long snake bends). */
 function startAndGoal(chain: Chain, home: ArrayLike<number>): { start: Float64Array; goal: Vec3 } {
   const start = chain.clampToLimits(Float64Array.from(home));
   const k = Math.min(1, 3 / chain.n);
-  const t = chain.clampToLimits(Float64Array.from(start, (x, j) => x + k * (j % 2 === 0 ? 0.35 : -0.3)));
+  const t = chain.clampToLimits(
+    Float64Array.from(start, (x, j) => x + k * (j % 2 === 0 ? 0.35 : -0.3)),
+  );
   return { start, goal: inPlane(chain, forwardKinematics(chain, t).position) };
 }
 
@@ -74,21 +95,36 @@ if (url.goal) goal0 = inPlane(chain0, url.goal);
 
 /** The page's own settings as a fresh page has them (Reset all returns to these). */
 const PAGE_DEFAULTS: Readonly<PageSettings> = Object.freeze({
-  ellipsoid: true, singular: false, trail: true, frames: false, planarView: true, stepsPerFrame: MAX_STEPS_PER_FRAME, toleranceExp: DEFAULT_TOLERANCE_EXPONENT,
+  ellipsoid: true,
+  singular: false,
+  trail: true,
+  frames: false,
+  planarView: true,
+  stepsPerFrame: MAX_STEPS_PER_FRAME,
+  toleranceExp: DEFAULT_TOLERANCE_EXPONENT,
   maxStep: PLAYGROUND_MAX_STEP,
 });
 const page: PageSettings = { ...PAGE_DEFAULTS, maxStep: url.maxStep ?? PLAYGROUND_MAX_STEP };
 const model = new IKModel({
-  chain: chain0, chainKey: key, theta: start0, goal: goal0, method: url.method,
+  chain: chain0,
+  chainKey: key,
+  theta: start0,
+  goal: goal0,
+  method: url.method,
   ...(url.lambda !== null ? { lambda: Math.min(url.lambda, 10 * chain0.scale) } : {}),
   maxStep: page.maxStep * chain0.scale,
   orientation: url.orient && !chain0.planar ? url.orient : null,
-  safeguards: url.safeguards, compare: url.compare, mode: url.mode,
+  safeguards: url.safeguards,
+  compare: url.compare,
+  mode: url.mode,
 });
 
 // ------------------------------------------------------------------ the scene, the panel, the plots
 const view = new PlaygroundView($('stage'), projector ? PROJECTOR_THEME : DARK_THEME, model, page, {
-  onContextLost: () => notice.show(['The graphics context was lost (sleep, or a display change). It comes back by itself; nothing of the state is lost.']),
+  onContextLost: () =>
+    notice.show([
+      'The graphics context was lost (sleep, or a display change). It comes back by itself; nothing of the state is lost.',
+    ]),
   onContextRestored: () => notice.show(['The graphics context is back.']),
 });
 const panel = new DiagnosticsPanel($('panel'), (j) => view.highlight(j));
@@ -103,8 +139,15 @@ $('below').append(plots);
 const filterArea = document.createElement('div');
 plots.append(filterArea);
 filterFactorPlot({
-  el: filterArea, options: new Map([['height', '150'], ['hz', String(PANEL_HZ)]]), figure: null, source: model,
-  colors: projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS, reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
+  el: filterArea,
+  options: new Map([
+    ['height', '150'],
+    ['hz', String(PANEL_HZ)],
+  ]),
+  figure: null,
+  source: model,
+  colors: projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS,
+  reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 const chartsBox = document.createElement('section');
 chartsBox.className = 'charts';
@@ -116,15 +159,22 @@ model.subscribeIterations((a, b) => charts.push(a, b));
 // ------------------------------------------------------------------ chains and the panel
 function setChain(k: string): void {
   if (k === 'custom') {
-    if (custom) { loadChain(custom); return; }
+    if (custom) {
+      loadChain(custom);
+      return;
+    }
     customBox.open();
-    notice.show(['A custom chain comes from JSON: paste a ChainSpec under “Custom chain (JSON)” below and press Load.']);
+    notice.show([
+      'A custom chain comes from JSON: paste a ChainSpec under “Custom chain (JSON)” below and press Load.',
+    ]);
     controls.sync(model.state());
     return;
   }
   const pk = parsePresetKey(k);
   if (!pk) throw new RangeError(`setPreset: unknown preset "${k}"`);
-  const p = presetByKey(pk), chain = createChain(p.spec), sg = startAndGoal(chain, p.home);
+  const p = presetByKey(pk),
+    chain = createChain(p.spec),
+    sg = startAndGoal(chain, p.home);
   model.setChain(chain, pk, sg.start, sg.goal);
   afterChainSwitch();
 }
@@ -145,19 +195,35 @@ function afterChainSwitch(): void {
 }
 
 const controls = new Controls($('controls'), model, page, {
-  setChain: (k) => { try { setChain(k); } catch (e) { notice.show([(e as Error).message]); controls.sync(model.state()); } },
+  setChain: (k) => {
+    try {
+      setChain(k);
+    } catch (e) {
+      notice.show([(e as Error).message]);
+      controls.sync(model.state());
+    }
+  },
   setOrientationGoal: (on) => setOrientationGoal(on),
   redraw: () => view.invalidate(),
   clearTrail: () => view.clearTrail(),
 });
 const customBox = new CustomChainBox($('controls'), loadChain, () => model.chain);
-const goalPaths = new GoalPaths(model, (m) => notice.show(m), () => { view.clearTrail(); charts.clear(); });
+const goalPaths = new GoalPaths(
+  model,
+  (m) => notice.show(m),
+  () => {
+    view.clearTrail();
+    charts.clear();
+  },
+);
 goalPaths.addControls(controls.pathFolder);
 
 function setOrientationGoal(on: boolean): void {
   const s = model.state();
   if (on && s.chain.planar) {
-    notice.show(['Orientation goals are for spatial chains: a planar chain’s orientation is its angle in the plane.']);
+    notice.show([
+      'Orientation goals are for spatial chains: a planar chain’s orientation is its angle in the plane.',
+    ]);
     controls.sync(s);
     return;
   }
@@ -190,28 +256,52 @@ function resetAll(): void {
   view.clearTrail();
   view.resetView();
   controls.setPage(page);
-  notice.show(['Reset all: the start pose and goal, DLS, live, no safeguards, and the default view.']);
+  notice.show([
+    'Reset all: the start pose and goal, DLS, live, no safeguards, and the default view.',
+  ]);
 }
 
 // ------------------------------------------------------------------ buttons and keys
-$('btn-step').addEventListener('click', () => { model.setMode('step'); model.step(1); });
-$('btn-play').addEventListener('click', () => model.setMode(model.mode === 'live' ? 'pause' : 'live'));
+$('btn-step').addEventListener('click', () => {
+  model.setMode('step');
+  model.step(1);
+});
+$('btn-play').addEventListener('click', () =>
+  model.setMode(model.mode === 'live' ? 'pause' : 'live'),
+);
 $('btn-reset').addEventListener('click', reset);
 $('btn-reset-view').addEventListener('click', () => view.resetView());
 $('btn-reset-all').addEventListener('click', resetAll);
 // the compact form (z=) of the state stateURL() writes plain
 // Share (a disclosure in the header): it closes after a choice, on Esc, and on a click elsewhere
 const share = $<HTMLDetailsElement>('share-menu');
-share.addEventListener('click', (e) => { if ((e.target as HTMLElement).closest('.share-items button')) share.open = false; });
-share.addEventListener('keydown', (e) => { if (e.key === 'Escape' && share.open) { share.open = false; share.querySelector('summary')!.focus(); e.stopPropagation(); } });
-document.addEventListener('pointerdown', (e) => { if (share.open && !share.contains(e.target as Node)) share.open = false; });
+share.addEventListener('click', (e) => {
+  if ((e.target as HTMLElement).closest('.share-items button')) share.open = false;
+});
+share.addEventListener('keydown', (e) => {
+  if (e.key === 'Escape' && share.open) {
+    share.open = false;
+    share.querySelector('summary')!.focus();
+    e.stopPropagation();
+  }
+});
+document.addEventListener('pointerdown', (e) => {
+  if (share.open && !share.contains(e.target as Node)) share.open = false;
+});
 bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
-bindCopyLink($('btn-embed'), notice, () => ({ state: linkState(), chainName: model.chain.name }), 'embed');
+bindCopyLink(
+  $('btn-embed'),
+  notice,
+  () => ({ state: linkState(), chainName: model.chain.name }),
+  'embed',
+);
 $('btn-image').addEventListener('click', () => {
   try {
     const { canvas, scale } = sceneImage();
     downloadURL(imageFileName(`ik ${model.chain.name}`), toPNG(canvas));
-    notice.show([`Image saved: ${canvas.width} × ${canvas.height} pixels (${Math.round(scale * 100) / 100} per CSS pixel), the scene and its panels as shown.`]);
+    notice.show([
+      `Image saved: ${canvas.width} × ${canvas.height} pixels (${Math.round(scale * 100) / 100} per CSS pixel), the scene and its panels as shown.`,
+    ]);
   } catch (e) {
     notice.show([`The image could not be made: ${(e as Error).message}`]);
   }
@@ -221,7 +311,9 @@ if (embedded) {
   const open = $<HTMLAnchorElement>('embed-open');
   open.hidden = false;
   open.href = pageURL('');
-  const follow = () => { open.href = stateURL(); };
+  const follow = () => {
+    open.href = stateURL();
+  };
   open.addEventListener('pointerdown', follow);
   open.addEventListener('focus', follow);
   open.addEventListener('click', follow);
@@ -230,15 +322,26 @@ const present = new PresentMode($('btn-present'), $('stage'), () => view.invalid
 $('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: switchProjector }));
 bindKeys($('help'), $('btn-help'), $('help-close'), {
   canvas: view.canvas,
-  escape: () => { if (!present.active) return false; present.set(false); return true; },
-  step: () => { if (model.mode !== 'step') model.setMode('step'); model.step(1); },
+  escape: () => {
+    if (!present.active) return false;
+    present.set(false);
+    return true;
+  },
+  step: () => {
+    if (model.mode !== 'step') model.setMode('step');
+    model.step(1);
+  },
   togglePlay: () => model.setMode(model.mode === 'live' ? 'pause' : 'live'),
   stepMode: () => model.setMode('step'),
   reset,
   toggleDamping: () => {
     const next = model.state().method === 'dls' ? 'pinv' : 'dls';
     model.setMethod(next);
-    notice.show([next === 'dls' ? 'Damping on: damped least squares.' : 'Damping off: the pseudoinverse, dΘ = J⁺dX.']);
+    notice.show([
+      next === 'dls'
+        ? 'Damping on: damped least squares.'
+        : 'Damping off: the pseudoinverse, dΘ = J⁺dX.',
+    ]);
   },
   toggleCompare: () => model.setCompare(model.state().compare === 'off' ? 'auto' : 'off'),
   toggleOrientation: () => setOrientationGoal(model.state().orientation === null),
@@ -252,9 +355,18 @@ function linkState(): PlaygroundState {
   const out: PlaygroundState = {
     preset: s.chainKey === 'custom' ? url.preset : s.chainKey,
     chain: s.chainKey === 'custom' ? JSON.stringify(JSON.parse(chainJSON(s.chain))) : null,
-    theta: Array.from(s.theta), goal: s.goal ? [s.goal[0], s.goal[1], s.goal[2]] : null, method: s.method,
-    lambda: s.lambda, mode: s.mode, projector: url.projector, compare: s.compare, orient: s.orientation,
-    maxStep: Math.abs(s.maxStep / s.chain.scale - PLAYGROUND_MAX_STEP) < 1e-12 ? null : s.maxStep / s.chain.scale,
+    theta: Array.from(s.theta),
+    goal: s.goal ? [s.goal[0], s.goal[1], s.goal[2]] : null,
+    method: s.method,
+    lambda: s.lambda,
+    mode: s.mode,
+    projector: url.projector,
+    compare: s.compare,
+    orient: s.orientation,
+    maxStep:
+      Math.abs(s.maxStep / s.chain.scale - PLAYGROUND_MAX_STEP) < 1e-12
+        ? null
+        : s.maxStep / s.chain.scale,
     safeguards: [...s.safeguards],
   };
   return out;
@@ -273,7 +385,11 @@ function switchProjector(on: boolean, kept: boolean): void {
 /** Save image's picture (see saveImage.ts). */
 function sceneImage(): ReturnType<typeof playgroundImage> {
   return playgroundImage({
-    stage: $('stage'), below: $('below'), diagnostics: panel.root, sceneCanvas: view.canvas, renderScene: (k) => view.renderAt(k),
+    stage: $('stage'),
+    below: $('below'),
+    diagnostics: panel.root,
+    sceneCanvas: view.canvas,
+    renderScene: (k) => view.renderAt(k),
   });
 }
 
@@ -283,10 +399,14 @@ function stateURL(): string {
 }
 
 let resolveReady!: () => void;
-const ready = new Promise<void>((r) => { resolveReady = r; });
+const ready = new Promise<void>((r) => {
+  resolveReady = r;
+});
 const frameMs: number[] = [];
 const fpsWindow: number[] = [];
-let frames = 0, panelVersion = -1, lastPanel = -Infinity;
+let frames = 0,
+  panelVersion = -1,
+  lastPanel = -Infinity;
 
 function p95(xs: number[]): number {
   if (xs.length === 0) return 0;
@@ -295,7 +415,8 @@ function p95(xs: number[]): number {
 }
 
 installConsoleApi({
-  model, ready,
+  model,
+  ready,
   setPreset: (k) => setChain(k),
   loadChainJSON: (text) => loadChain(parseCustomChain(text)),
   chainJSON: () => chainJSON(model.chain),
@@ -316,14 +437,20 @@ installConsoleApi({
     ...panel.displayed,
     lambdaMax: controls.displayed.lambdaMax,
     lambdaLabel: controls.lambdaLabel(),
-    filterLambda: Number(filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.lambda ?? NaN),
-    filterVersion: Number(filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.version ?? NaN),
+    filterLambda: Number(
+      filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.lambda ?? NaN,
+    ),
+    filterVersion: Number(
+      filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.version ?? NaN,
+    ),
     chartLabels: [...charts.labels],
   }),
 });
 
 // ------------------------------------------------------------------ the frame loop
-model.subscribe((s) => { goalPaths.recordGoal(s.goal ?? [0, 0, 0]); });
+model.subscribe((s) => {
+  goalPaths.recordGoal(s.goal ?? [0, 0, 0]);
+});
 
 function frame(now: number): void {
   requestAnimationFrame(frame);
@@ -331,9 +458,13 @@ function frame(now: number): void {
   while (fpsWindow.length > 0 && now - fpsWindow[0] > 1000) fpsWindow.shift();
   const t0 = performance.now();
   if (goalPaths.isPlaying && model.mode === 'live') goalPaths.advance();
-  else if (model.wantsStep() && (charts.ready || frames > 60)) model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
+  else if (model.wantsStep() && (charts.ready || frames > 60))
+    model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
   const worked = performance.now() - t0;
-  if (worked > 0.01) { frameMs.push(worked); if (frameMs.length > 240) frameMs.shift(); }
+  if (worked > 0.01) {
+    frameMs.push(worked);
+    if (frameMs.length > 240) frameMs.shift();
+  }
   const s = model.state();
   view.draw(s);
   present.update(s);
@@ -348,7 +479,8 @@ function frame(now: number): void {
   }
   frames++;
   if (frames % 15 === 0) {
-    $('stats').textContent = `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
+    $('stats').textContent =
+      `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
   }
   if (frames === 2) charts.loaded.then(resolveReady, resolveReady);
 }

@@ -24,7 +24,15 @@ import { IKSolver, type IKMethod, type Safeguard } from '../../solver/ik/index.t
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { lambdaShown } from '../../model/describe.ts';
 import {
-  COMPARE_SETTINGS, type CompareSetting, SettingError, checkBoolean, checkMode, checkPresetKey, checkVector, ghostMethod, shown,
+  COMPARE_SETTINGS,
+  type CompareSetting,
+  SettingError,
+  checkBoolean,
+  checkMode,
+  checkPresetKey,
+  checkVector,
+  ghostMethod,
+  shown,
 } from '../../model/options.ts';
 import type { Vec3 } from '../../solver/types.ts';
 import { REPLAY_FORMATS, type ReplayFormat } from './goalPath.ts';
@@ -81,12 +89,19 @@ export function contractState(s: IKState) {
  * A console method that takes the named parameters and no more: extra arguments are refused by
  * name (`ik.step: takes no arguments (got 1)`), then `fn` gets the ones given.
  */
-function method<R>(name: string, params: readonly string[], fn: (...args: unknown[]) => R): (...args: unknown[]) => R {
+function method<R>(
+  name: string,
+  params: readonly string[],
+  fn: (...args: unknown[]) => R,
+): (...args: unknown[]) => R {
   return (...args: unknown[]): R => {
     if (args.length > params.length) {
-      throw new SettingError(`ik.${name}`, params.length === 0
-        ? `takes no arguments (got ${args.length})`
-        : `takes ${params.length === 1 ? 'one argument' : `${params.length} arguments`}, ${params.join(', ')} (got ${args.length})`);
+      throw new SettingError(
+        `ik.${name}`,
+        params.length === 0
+          ? `takes no arguments (got ${args.length})`
+          : `takes ${params.length === 1 ? 'one argument' : `${params.length} arguments`}, ${params.join(', ')} (got ${args.length})`,
+      );
     }
     return fn(...args);
   };
@@ -96,58 +111,114 @@ function method<R>(name: string, params: readonly string[], fn: (...args: unknow
 function compareSetting(on: unknown): CompareSetting {
   if (on === true) return 'auto';
   if (on === false) return 'off';
-  if (!(COMPARE_SETTINGS as readonly unknown[]).includes(on)) throw new SettingError('compare', `expected true, false or one of ${COMPARE_SETTINGS.join(', ')} (got ${shown(on)})`);
+  if (!(COMPARE_SETTINGS as readonly unknown[]).includes(on))
+    throw new SettingError(
+      'compare',
+      `expected true, false or one of ${COMPARE_SETTINGS.join(', ')} (got ${shown(on)})`,
+    );
   return on as CompareSetting;
 }
 
 function replayFormat(format: unknown): ReplayFormat {
-  if (!(REPLAY_FORMATS as readonly unknown[]).includes(format)) throw new SettingError('format', `expected one of ${REPLAY_FORMATS.map((f) => `'${f}'`).join(', ')} (got ${shown(format)})`);
+  if (!(REPLAY_FORMATS as readonly unknown[]).includes(format))
+    throw new SettingError(
+      'format',
+      `expected one of ${REPLAY_FORMATS.map((f) => `'${f}'`).join(', ')} (got ${shown(format)})`,
+    );
   return format as ReplayFormat;
 }
 
 export function installConsoleApi(h: ApiHost): void {
   const m = h.model;
   const diagnostics = () => {
-    const s = m.state(), last = s.lastStep;
+    const s = m.state(),
+      last = s.lastStep;
     return {
-      iteration: s.iterations, status: s.status, positionError: s.record.positionError,
-      trackingError: last ? last.trackingError : 0, dThetaNorm: last ? last.dThetaNorm : 0,
+      iteration: s.iterations,
+      status: s.status,
+      positionError: s.record.positionError,
+      trackingError: last ? last.trackingError : 0,
+      dThetaNorm: last ? last.dThetaNorm : 0,
       dThetaRequestedNorm: last ? last.dThetaRequestedNorm : 0,
-      kappa: s.record.kappa, sigma: Array.from(s.record.sigma), lambda: lambdaShown(s).value, nearSingular: s.record.nearSingular,
-      stallCause: s.stallCause, outOfReach: s.outOfReach,
+      kappa: s.record.kappa,
+      sigma: Array.from(s.record.sigma),
+      lambda: lambdaShown(s).value,
+      nearSingular: s.record.nearSingular,
+      stallCause: s.stallCause,
+      outOfReach: s.outOfReach,
     };
   };
   const api = {
     ready: h.ready,
-    get preset() { return m.state().chainKey; },
-    get chain() { const c = m.chain; return { name: c.name, n: c.n, planar: c.planar !== null }; },
-    get mode() { return m.mode; },
+    get preset() {
+      return m.state().chainKey;
+    },
+    get chain() {
+      const c = m.chain;
+      return { name: c.name, n: c.n, planar: c.planar !== null };
+    },
+    get mode() {
+      return m.mode;
+    },
     /** The IK model itself (subscribe to it, or call its setters). */
-    get model() { return m; },
+    get model() {
+      return m;
+    },
     /** A solver set up as the page's main arm (a copy: experiments with it leave the page alone). */
-    get solver() { const s = m.state(); const c = new IKSolver(s.chain, s.theta); return s.goal ? c.setGoal(s.orientation ? { position: [s.goal[0], s.goal[1], s.goal[2]], orientation: s.orientation } : { position: [s.goal[0], s.goal[1], s.goal[2]] }) : c; },
+    get solver() {
+      const s = m.state();
+      const c = new IKSolver(s.chain, s.theta);
+      return s.goal
+        ? c.setGoal(
+            s.orientation
+              ? { position: [s.goal[0], s.goal[1], s.goal[2]], orientation: s.orientation }
+              : { position: [s.goal[0], s.goal[1], s.goal[2]] },
+          )
+        : c;
+    },
     state: method('state', [], () => contractState(m.state())),
     display: method('display', [], () => h.display()),
     theta: method('theta', [], () => Array.from(m.state().theta)),
-    goal: method('goal', [], () => { const s = m.state(); return s.goal ? { position: [s.goal[0], s.goal[1], s.goal[2]] as Vec3, ...(s.orientation ? { orientation: s.orientation } : {}) } : null; }),
-    endEffector: method('endEffector', [], () => { const s = m.state(), e = 16 * s.chain.n; return [s.frames[e + 12], s.frames[e + 13], s.frames[e + 14]] as Vec3; }),
+    goal: method('goal', [], () => {
+      const s = m.state();
+      return s.goal
+        ? {
+            position: [s.goal[0], s.goal[1], s.goal[2]] as Vec3,
+            ...(s.orientation ? { orientation: s.orientation } : {}),
+          }
+        : null;
+    }),
+    endEffector: method('endEffector', [], () => {
+      const s = m.state(),
+        e = 16 * s.chain.n;
+      return [s.frames[e + 12], s.frames[e + 13], s.frames[e + 14]] as Vec3;
+    }),
     diagnostics: method('diagnostics', [], diagnostics),
     // the model checks these (type, length, finiteness, range, subnormals) and names the field
     setGoal: method('setGoal', ['goal'], (p) => m.setGoal(p as ArrayLike<number>)),
     setTheta: method('setTheta', ['theta'], (t) => m.setTheta(t as ArrayLike<number>)),
     setMethod: method('setMethod', ['method'], (x) => m.setMethod(x as IKMethod)),
     setLambda: method('setLambda', ['lambda'], (l) => m.setLambda(l as number)),
-    setSafeguards: method('setSafeguards', ['safeguards'], (list) => m.setSafeguards(list as Safeguard[])),
+    setSafeguards: method('setSafeguards', ['safeguards'], (list) =>
+      m.setSafeguards(list as Safeguard[]),
+    ),
     setMode: method('setMode', ['mode'], (mode) => m.setMode(checkMode(mode))),
     setCompare: method('setCompare', ['compare'], (on) => m.setCompare(compareSetting(on))),
     // the page's own: the key is checked here, since an unknown one would reach the page's chain menu
     setPreset: method('setPreset', ['preset'], (name) => h.setPreset(checkPresetKey(name))),
     setOrientationGoal: method('setOrientationGoal', ['orientationGoal'], (on) => {
       // the page answers a planar chain with a notice; the console is told, and nothing changes
-      if (checkBoolean(on, 'orientationGoal') && m.chain.planar) throw new SettingError('orientationGoal', `orientation goals are for spatial chains, and ${m.chain.name} is planar (its orientation is its angle in the plane)`);
+      if (checkBoolean(on, 'orientationGoal') && m.chain.planar)
+        throw new SettingError(
+          'orientationGoal',
+          `orientation goals are for spatial chains, and ${m.chain.name} is planar (its orientation is its angle in the plane)`,
+        );
       return h.setOrientationGoal(on as boolean);
     }),
-    step: method('step', [], () => { m.step(1); return diagnostics(); }),
+    step: method('step', [], () => {
+      m.step(1);
+      return diagnostics();
+    }),
     solve: method('solve', [], () => {
       // to the end of the solve: the iteration cap (PAGE_MAX_ITERATIONS) ends it at the latest
       for (let k = 0; k < 20 && m.state().status === 'running'; k++) m.step(1000);
@@ -156,23 +227,32 @@ export function installConsoleApi(h: ApiHost): void {
     }),
     /** Compare mode: whether it is on, and the ghost arm's method, θ and last step. */
     compareState: method('compareState', [], () => {
-      const s = m.state(), g = s.ghost;
+      const s = m.state(),
+        g = s.ghost;
       return {
-        on: g !== null, method: g ? g.method : ghostMethod(s.compare, s.method),
+        on: g !== null,
+        method: g ? g.method : ghostMethod(s.compare, s.method),
         theta: g ? Array.from(g.theta) : null,
         dThetaRequestedNorm: g?.lastStep?.dThetaRequestedNorm ?? null,
         positionError: g ? g.record.positionError : null,
         status: g ? g.status : null,
       };
     }),
-    toScreen: method('toScreen', ['point'], (p) => { const v = checkVector(p, [3], 'point'); return h.toScreen([v[0], v[1], v[2]]); }),
+    toScreen: method('toScreen', ['point'], (p) => {
+      const v = checkVector(p, [3], 'point');
+      return h.toScreen([v[0], v[1], v[2]]);
+    }),
     gizmo: method('gizmo', [], () => h.gizmo()),
     stateURL: method('stateURL', [], () => h.stateURL()),
     frameStats: method('frameStats', [], () => h.frameStats()),
     rendererInfo: method('rendererInfo', [], () => h.rendererInfo()),
     chainJSON: method('chainJSON', [], () => h.chainJSON()),
     loadChainJSON: method('loadChainJSON', ['text'], (text) => {
-      if (typeof text !== 'string') throw new SettingError('text', `expected ChainSpec JSON as a string (got ${shown(text)}; pass JSON.stringify(spec) for an object)`);
+      if (typeof text !== 'string')
+        throw new SettingError(
+          'text',
+          `expected ChainSpec JSON as a string (got ${shown(text)}; pass JSON.stringify(spec) for an object)`,
+        );
       try {
         h.loadChainJSON(text);
       } catch (e) {

@@ -8,8 +8,19 @@ import GUI, { type Controller, type NumberController } from 'lil-gui';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import {
-  IK_METHODS, LAMBDA_SLIDER_STEPS, MAX_STEP_RANGE, MAX_STEPS_PER_FRAME, METHOD_NAMES, MODES, type Mode, SAFEGUARDS, type Safeguard, TOLERANCE_EXPONENTS,
-  lambdaFromSlider, sliderFromLambda, toleranceFor,
+  IK_METHODS,
+  LAMBDA_SLIDER_STEPS,
+  MAX_STEP_RANGE,
+  MAX_STEPS_PER_FRAME,
+  METHOD_NAMES,
+  MODES,
+  type Mode,
+  SAFEGUARDS,
+  type Safeguard,
+  TOLERANCE_EXPONENTS,
+  lambdaFromSlider,
+  sliderFromLambda,
+  toleranceFor,
 } from '../../model/options.ts';
 import { SAFEGUARD_INFO } from '../../solver/ik/index.ts';
 import { FIXED_PRESETS, SNAKE_DEFAULT_LINKS } from '../../solver/presets.ts';
@@ -34,23 +45,40 @@ export interface PageSettings extends DisplayToggles {
   maxStep: number;
 }
 
-
 /** The max-step slider: positions 0 … MAX_STEP_POSITIONS on a log scale over MAX_STEP_RANGE. */
 const MAX_STEP_POSITIONS = 300;
-const L0 = Math.log10(MAX_STEP_RANGE[0]), L1 = Math.log10(MAX_STEP_RANGE[1]);
+const L0 = Math.log10(MAX_STEP_RANGE[0]),
+  L1 = Math.log10(MAX_STEP_RANGE[1]);
 function maxStepFromPosition(t: number): number {
   return Math.min(MAX_STEP_RANGE[1], 10 ** (L0 + ((L1 - L0) * t) / MAX_STEP_POSITIONS));
 }
 function positionFromMaxStep(f: number): number {
-  return Math.max(0, Math.min(MAX_STEP_POSITIONS, Math.round(((Math.log10(f) - L0) / (L1 - L0)) * MAX_STEP_POSITIONS)));
+  return Math.max(
+    0,
+    Math.min(
+      MAX_STEP_POSITIONS,
+      Math.round(((Math.log10(f) - L0) / (L1 - L0)) * MAX_STEP_POSITIONS),
+    ),
+  );
 }
 
 export class Controls {
   readonly gui: GUI;
   private readonly values = {
-    chain: 'planar3', method: 'dls' as string, lambda: 0, mode: 'live' as Mode, compare: false, orientation: false,
-    maxStep: 1, toleranceExp: -7, stepsPerFrame: MAX_STEPS_PER_FRAME,
-    ellipsoid: true, singular: false, trail: true, frames: false, planarView: true,
+    chain: 'planar3',
+    method: 'dls' as string,
+    lambda: 0,
+    mode: 'live' as Mode,
+    compare: false,
+    orientation: false,
+    maxStep: 1,
+    toleranceExp: -7,
+    stepsPerFrame: MAX_STEPS_PER_FRAME,
+    ellipsoid: true,
+    singular: false,
+    trail: true,
+    frames: false,
+    planarView: true,
     safeguards: Object.fromEntries(SAFEGUARDS.map((s) => [s, false])) as Record<Safeguard, boolean>,
   };
   private chainCtl: Controller;
@@ -66,63 +94,158 @@ export class Controls {
   /** What the panel last showed (for display()). */
   readonly displayed = { lambdaMax: NaN, method: '', safeguards: [] as Safeguard[] };
 
-  constructor(container: HTMLElement, private readonly model: IKModel, readonly page: PageSettings, private readonly actions: PanelActions) {
+  constructor(
+    container: HTMLElement,
+    private readonly model: IKModel,
+    readonly page: PageSettings,
+    private readonly actions: PanelActions,
+  ) {
     const v = this.values;
-    Object.assign(v, { stepsPerFrame: page.stepsPerFrame, toleranceExp: page.toleranceExp, ellipsoid: page.ellipsoid, singular: page.singular, trail: page.trail, frames: page.frames, planarView: page.planarView });
+    Object.assign(v, {
+      stepsPerFrame: page.stepsPerFrame,
+      toleranceExp: page.toleranceExp,
+      ellipsoid: page.ellipsoid,
+      singular: page.singular,
+      trail: page.trail,
+      frames: page.frames,
+      planarView: page.planarView,
+    });
     this.gui = new GUI({ container, title: 'Controls' });
     const gui = this.gui;
     this.chainKeys = [...FIXED_PRESETS, `snake-${SNAKE_DEFAULT_LINKS}`, 'custom'];
-    this.chainCtl = gui.add(v, 'chain', this.chainKeys).name('chain').onChange((k: string) => actions.setChain(k));
-    gui.add(v, 'method', Object.fromEntries(IK_METHODS.map((m) => [METHOD_NAMES[m], m]))).name('method (d: DLS ↔ pinv)').onChange((m: string) => this.apply(() => model.setMethod(m as never)));
-    this.lambdaCtl = gui.add(v, 'lambda', 0, LAMBDA_SLIDER_STEPS, 1).name('λ').onChange((t: number) => this.apply(() => model.setLambda(lambdaFromSlider(t, model.chain))));
+    this.chainCtl = gui
+      .add(v, 'chain', this.chainKeys)
+      .name('chain')
+      .onChange((k: string) => actions.setChain(k));
+    gui
+      .add(v, 'method', Object.fromEntries(IK_METHODS.map((m) => [METHOD_NAMES[m], m])))
+      .name('method (d: DLS ↔ pinv)')
+      .onChange((m: string) => this.apply(() => model.setMethod(m as never)));
+    this.lambdaCtl = gui
+      .add(v, 'lambda', 0, LAMBDA_SLIDER_STEPS, 1)
+      .name('λ')
+      .onChange((t: number) => this.apply(() => model.setLambda(lambdaFromSlider(t, model.chain))));
     this.lambdaCtl.domElement.classList.add('log-slider');
     // its text input is hidden (a log scale reads badly as slider positions): the slider itself
     // takes the focus and the arrow keys, and says λ in words
-    this.lambdaSlider = makeSliderAccessible((this.lambdaCtl as NumberController).$slider, 'λ, the damping of damped least squares',
-      { min: 0, max: LAMBDA_SLIDER_STEPS, step: 1, page: 20 }, () => v.lambda, (t) => this.lambdaCtl.setValue(t));
-    gui.add(v, 'mode', MODES).name('mode').onChange((m: Mode) => this.apply(() => model.setMode(m)));
+    this.lambdaSlider = makeSliderAccessible(
+      (this.lambdaCtl as NumberController).$slider,
+      'λ, the damping of damped least squares',
+      { min: 0, max: LAMBDA_SLIDER_STEPS, step: 1, page: 20 },
+      () => v.lambda,
+      (t) => this.lambdaCtl.setValue(t),
+    );
+    gui
+      .add(v, 'mode', MODES)
+      .name('mode')
+      .onChange((m: Mode) => this.apply(() => model.setMode(m)));
     this.safeguardsFolder = gui.addFolder('Safeguards (off: the lecture’s iteration)');
     for (const s of SAFEGUARDS) {
       const info = SAFEGUARD_INFO[s];
-      const c = this.safeguardsFolder.add(v.safeguards, s).name(info.label).onChange((on: boolean) => this.apply(() => model.setSafeguard(s, on)));
+      const c = this.safeguardsFolder
+        .add(v.safeguards, s)
+        .name(info.label)
+        .onChange((on: boolean) => this.apply(() => model.setSafeguard(s, on)));
       c.domElement.title = `${info.doc}${info.methods.length < IK_METHODS.length ? ` (${info.methods.join(', ')} only)` : ''}`;
       c.domElement.dataset.safeguard = s;
       this.safeguardCtls.set(s, c);
     }
-    gui.add(v, 'compare').name('compare a second method (c)').onChange((on: boolean) => this.apply(() => model.setCompare(on ? 'auto' : 'off')));
-    gui.add(v, 'orientation').name('orientation goal (o)').onChange((on: boolean) => actions.setOrientationGoal(on));
+    gui
+      .add(v, 'compare')
+      .name('compare a second method (c)')
+      .onChange((on: boolean) => this.apply(() => model.setCompare(on ? 'auto' : 'off')));
+    gui
+      .add(v, 'orientation')
+      .name('orientation goal (o)')
+      .onChange((on: boolean) => actions.setOrientationGoal(on));
     // on a log scale from MAX_STEP_RANGE[0] to [1] of the reach
     this.maxStepCtl = gui.add(v, 'maxStep', 0, MAX_STEP_POSITIONS, 1).onChange((t: number) => {
       page.maxStep = maxStepFromPosition(t);
       this.apply(() => model.setMaxStep(page.maxStep * model.chain.scale));
     });
     this.maxStepCtl.domElement.classList.add('log-slider');
-    this.maxStepSlider = makeSliderAccessible((this.maxStepCtl as NumberController).$slider, 'largest step max ‖dX‖, as a fraction of the reach',
-      { min: 0, max: MAX_STEP_POSITIONS, step: 1, page: 15 }, () => v.maxStep, (t) => this.maxStepCtl.setValue(t));
-    gui.add(v, 'toleranceExp', TOLERANCE_EXPONENTS[0], TOLERANCE_EXPONENTS[1], 1).name('tolerance 10^').onChange((e: number) => {
-      page.toleranceExp = e;
-      this.apply(() => model.setTolerance(toleranceFor(model.chain, e)));
-    });
-    gui.add(v, 'stepsPerFrame', 1, MAX_STEPS_PER_FRAME, 1).name('iterations per frame').onChange((k: number) => { page.stepsPerFrame = k; });
+    this.maxStepSlider = makeSliderAccessible(
+      (this.maxStepCtl as NumberController).$slider,
+      'largest step max ‖dX‖, as a fraction of the reach',
+      { min: 0, max: MAX_STEP_POSITIONS, step: 1, page: 15 },
+      () => v.maxStep,
+      (t) => this.maxStepCtl.setValue(t),
+    );
+    gui
+      .add(v, 'toleranceExp', TOLERANCE_EXPONENTS[0], TOLERANCE_EXPONENTS[1], 1)
+      .name('tolerance 10^')
+      .onChange((e: number) => {
+        page.toleranceExp = e;
+        this.apply(() => model.setTolerance(toleranceFor(model.chain, e)));
+      });
+    gui
+      .add(v, 'stepsPerFrame', 1, MAX_STEPS_PER_FRAME, 1)
+      .name('iterations per frame')
+      .onChange((k: number) => {
+        page.stepsPerFrame = k;
+      });
     const display = gui.addFolder('Display').close();
-    display.add(v, 'ellipsoid').name('manipulability ellipsoid').onChange((on: boolean) => { page.ellipsoid = on; actions.redraw(); });
-    display.add(v, 'singular').name('singular directions σᵢuᵢ').onChange((on: boolean) => { page.singular = on; actions.redraw(); });
-    display.add(v, 'trail').name('end-effector trail').onChange((on: boolean) => { page.trail = on; if (!on) actions.clearTrail(); actions.redraw(); });
-    display.add(v, 'frames').name('local frames Tⱼ').onChange((on: boolean) => { page.frames = on; actions.redraw(); });
-    display.add(v, 'planarView').name('planar view (square to the plane; off: orbit in 3-D)').onChange((on: boolean) => { page.planarView = on; actions.redraw(); });
+    display
+      .add(v, 'ellipsoid')
+      .name('manipulability ellipsoid')
+      .onChange((on: boolean) => {
+        page.ellipsoid = on;
+        actions.redraw();
+      });
+    display
+      .add(v, 'singular')
+      .name('singular directions σᵢuᵢ')
+      .onChange((on: boolean) => {
+        page.singular = on;
+        actions.redraw();
+      });
+    display
+      .add(v, 'trail')
+      .name('end-effector trail')
+      .onChange((on: boolean) => {
+        page.trail = on;
+        if (!on) actions.clearTrail();
+        actions.redraw();
+      });
+    display
+      .add(v, 'frames')
+      .name('local frames Tⱼ')
+      .onChange((on: boolean) => {
+        page.frames = on;
+        actions.redraw();
+      });
+    display
+      .add(v, 'planarView')
+      .name('planar view (square to the plane; off: orbit in 3-D)')
+      .onChange((on: boolean) => {
+        page.planarView = on;
+        actions.redraw();
+      });
     this.pathFolder = gui.addFolder('Goal path').close();
   }
 
   /** Take the page's settings (display toggles, iterations per frame, tolerance) into the panel, after Reset all. */
   setPage(page: PageSettings): void {
     const v = this.values;
-    Object.assign(v, { stepsPerFrame: page.stepsPerFrame, toleranceExp: page.toleranceExp, ellipsoid: page.ellipsoid, singular: page.singular, trail: page.trail, frames: page.frames, planarView: page.planarView });
+    Object.assign(v, {
+      stepsPerFrame: page.stepsPerFrame,
+      toleranceExp: page.toleranceExp,
+      ellipsoid: page.ellipsoid,
+      singular: page.singular,
+      trail: page.trail,
+      frames: page.frames,
+      planarView: page.planarView,
+    });
     this.sync(this.model.state());
   }
 
   /** Call a model setter; a refused value is put back by sync (the model's state is the truth). */
   private apply(f: () => void): void {
-    try { f(); } finally { this.sync(this.model.state()); }
+    try {
+      f();
+    } finally {
+      this.sync(this.model.state());
+    }
   }
 
   /** Read the state into every control (the one subscriber of the panel). */
@@ -131,7 +254,10 @@ export class Controls {
     if (!this.chainKeys.includes(s.chainKey) && s.chainKey !== 'custom') {
       // another snake length (from a link): offer it in the menu
       this.chainKeys = [...FIXED_PRESETS, s.chainKey, 'custom'];
-      this.chainCtl = this.chainCtl.options(this.chainKeys).name('chain').onChange((k: string) => this.actions.setChain(k));
+      this.chainCtl = this.chainCtl
+        .options(this.chainKeys)
+        .name('chain')
+        .onChange((k: string) => this.actions.setChain(k));
     }
     v.chain = s.chainKey;
     v.method = s.method;
@@ -145,8 +271,15 @@ export class Controls {
     this.maxStepSlider.update(v.maxStep, `${formatNumber(frac, { digits: 2 })} times the reach`);
     for (const g of SAFEGUARDS) v.safeguards[g] = s.safeguards.includes(g);
     const variable = s.method === 'dls' && s.safeguards.includes('variable-damping');
-    this.lambdaCtl.name(s.method === 'dls' ? `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}` : `λ = ${formatNumber(s.lambda, { digits: 3 })} (for DLS)`);
-    this.lambdaSlider.update(v.lambda, `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}${s.method === 'dls' ? '' : ' (used by DLS; the method now is not DLS)'}`);
+    this.lambdaCtl.name(
+      s.method === 'dls'
+        ? `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}`
+        : `λ = ${formatNumber(s.lambda, { digits: 3 })} (for DLS)`,
+    );
+    this.lambdaSlider.update(
+      v.lambda,
+      `${variable ? 'λmax' : 'λ'} = ${formatNumber(s.lambda, { digits: 3 })}${s.method === 'dls' ? '' : ' (used by DLS; the method now is not DLS)'}`,
+    );
     this.displayed.lambdaMax = s.lambda;
     this.displayed.method = v.method;
     this.displayed.safeguards = SAFEGUARDS.filter((g) => v.safeguards[g]);

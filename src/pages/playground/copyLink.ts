@@ -18,38 +18,64 @@ export function pageURL(query: string): string {
 
 /** The file name of a state download: the chain's name, reduced to safe characters. */
 function fileName(state: PlaygroundState, chainName: string): string {
-  const base = (state.chain !== null ? chainName : state.preset).toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '').slice(0, 40) || 'chain';
+  const base =
+    (state.chain !== null ? chainName : state.preset)
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-|-$/g, '')
+      .slice(0, 40) || 'chain';
   return `ik-state-${base}.json`;
 }
 
 /** The iframe HTML for a link's query: the same state with `embed` (the playground without its chrome). */
-const embedFor = (query: string, chainName: string) => embedCode(pageURL(`${query}&embed`), `Inverse kinematics: ${chainName}`);
+const embedFor = (query: string, chainName: string) =>
+  embedCode(pageURL(`${query}&embed`), `Inverse kinematics: ${chainName}`);
 
 /** The iframe HTML of the state, or why it cannot be linked (as Copy link would say). */
-export async function embedCodeOf(s: PlaygroundState, chainName: string): Promise<{ ok: true; code: string } | { ok: false; message: string }> {
+export async function embedCodeOf(
+  s: PlaygroundState,
+  chainName: string,
+): Promise<{ ok: true; code: string } | { ok: false; message: string }> {
   const w = await writeLink(s);
   return w.ok ? { ok: true, code: embedFor(w.query, chainName) } : w;
 }
 
-export function bindCopyLink(button: HTMLElement, notice: Notice, state: () => { state: PlaygroundState; chainName: string }, kind: 'link' | 'embed' = 'link'): void {
+export function bindCopyLink(
+  button: HTMLElement,
+  notice: Notice,
+  state: () => { state: PlaygroundState; chainName: string },
+  kind: 'link' | 'embed' = 'link',
+): void {
   button.addEventListener('click', async () => {
     // the state of the moment of the click (the arm may move on while the link is compressed)
     const { state: s, chainName } = state();
     const w = await writeLink(s);
     if (!w.ok) {
-      notice.show([w.message], [{ label: 'Download the state as JSON', run: () => downloadText(fileName(s, chainName), stateDocument(s), 'application/json') }]);
+      notice.show(
+        [w.message],
+        [
+          {
+            label: 'Download the state as JSON',
+            run: () => downloadText(fileName(s, chainName), stateDocument(s), 'application/json'),
+          },
+        ],
+      );
       return;
     }
     if (kind === 'embed') {
       const code = embedFor(w.query, chainName);
-      notice.show([await copyText(code)
-        ? `Embed code copied: paste it into a slide or web page (as HTML) to show this chain live, without the panels. ${code}`
-        : `Copy this embed code into a slide or web page (as HTML): ${code}`]);
+      notice.show([
+        (await copyText(code))
+          ? `Embed code copied: paste it into a slide or web page (as HTML) to show this chain live, without the panels. ${code}`
+          : `Copy this embed code into a slide or web page (as HTML): ${code}`,
+      ]);
       return;
     }
     const link = pageURL(w.query);
-    notice.show([await copyText(link)
-      ? `Link copied (${link.length} characters): it reproduces this chain, pose, goal, method and safeguards.`
-      : `Copy this link: ${link}`]);
+    notice.show([
+      (await copyText(link))
+        ? `Link copied (${link.length} characters): it reproduces this chain, pose, goal, method and safeguards.`
+        : `Copy this link: ${link}`,
+    ]);
   });
 }

@@ -37,11 +37,18 @@ export class CustomChainBox {
         load(parseCustomChain(this.area.value));
         this.error.textContent = '';
       } catch (e) {
-        this.error.textContent = e instanceof ChainSpecError ? `Not loaded: ${e.message}. The previous chain stays.` : `Not loaded: ${(e as Error).message}`;
+        this.error.textContent =
+          e instanceof ChainSpecError
+            ? `Not loaded: ${e.message}. The previous chain stays.`
+            : `Not loaded: ${(e as Error).message}`;
       }
     });
-    show.addEventListener('click', () => { this.area.value = chainJSON(current()); });
+    show.addEventListener('click', () => {
+      this.area.value = chainJSON(current());
+    });
   }
 
-  open(): void { this.box.open = true; }
+  open(): void {
+    this.box.open = true;
+  }
 }

@@ -24,12 +24,17 @@ export class GoalPaths {
   private playing: { path: Vec3[]; i: number } | null = null;
   private recordCtl: Controller | null = null;
 
-  constructor(private readonly model: IKModel, private readonly notify: (m: string[]) => void, private readonly onPlayStart: () => void) {}
+  constructor(
+    private readonly model: IKModel,
+    private readonly notify: (m: string[]) => void,
+    private readonly onPlayStart: () => void,
+  ) {}
 
   /** The recorded path, or the demo path when none is recorded. */
   current(): Vec3[] {
     if (this.path.length > 1) return this.path;
-    const s = this.model.state(), e = 16 * s.chain.n;
+    const s = this.model.state(),
+      e = 16 * s.chain.n;
     return singularityPath(s.chain, s.frames.subarray(e + 12, e + 15));
   }
 
@@ -41,7 +46,9 @@ export class GoalPaths {
     this.path.push([g[0], g[1], g[2]]);
   }
 
-  get isPlaying(): boolean { return this.playing !== null; }
+  get isPlaying(): boolean {
+    return this.playing !== null;
+  }
 
   /** One frame of a path being played: the next sample and one iteration. */
   advance(): void {
@@ -52,7 +59,9 @@ export class GoalPaths {
     if (p.i >= p.path.length) this.playing = null;
   }
 
-  stop(): void { this.playing = null; }
+  stop(): void {
+    this.playing = null;
+  }
 
   play(): void {
     const path = this.current();
@@ -61,7 +70,9 @@ export class GoalPaths {
     this.playing = { path, i: 0 };
     this.model.setMode('live');
     const s = this.model.state();
-    this.notify([`Playing ${path.length} goal samples, one iteration per sample${s.ghost ? ' for both arms' : ' (turn on compare to see a second method beside this one)'}.`]);
+    this.notify([
+      `Playing ${path.length} goal samples, one iteration per sample${s.ghost ? ' for both arms' : ' (turn on compare to see a second method beside this one)'}.`,
+    ]);
   }
 
   /**
@@ -69,13 +80,26 @@ export class GoalPaths {
    * page's safeguards and largest step (DLS at the λ set), as CSV or JSON text.
    */
   replay(format: ReplayFormat): { text: string; samples: number; labels: string[]; rows: number } {
-    if (!(REPLAY_FORMATS as readonly string[]).includes(format)) throw new RangeError(`replay: format must be one of ${REPLAY_FORMATS.join(', ')} (got ${JSON.stringify(format)})`);
-    const s = this.model.state(), path = this.current();
+    if (!(REPLAY_FORMATS as readonly string[]).includes(format))
+      throw new RangeError(
+        `replay: format must be one of ${REPLAY_FORMATS.join(', ')} (got ${JSON.stringify(format)})`,
+      );
+    const s = this.model.state(),
+      path = this.current();
     const settings = { maxStep: s.maxStep, safeguards: s.safeguards };
-    const methods = IK_METHODS.map((m) => replayMethod(settings, m, m === 'dls' ? s.lambda : undefined));
+    const methods = IK_METHODS.map((m) =>
+      replayMethod(settings, m, m === 'dls' ? s.lambda : undefined),
+    );
     const rows = replayGoalPath(s.chain, s.start, path, methods, 1);
     const text = format === 'csv' ? replayToCSV(rows, s.chain.n) : replayToJSON(rows);
-    return { text, samples: path.length, labels: methods.map((m) => (m.label === 'dls' ? `dls (λ = ${formatNumber(s.lambda, { digits: 3 })})` : m.label)), rows: rows.length };
+    return {
+      text,
+      samples: path.length,
+      labels: methods.map((m) =>
+        m.label === 'dls' ? `dls (λ = ${formatNumber(s.lambda, { digits: 3 })})` : m.label,
+      ),
+      rows: rows.length,
+    };
   }
 
   /** The "Goal path" folder of the panel. */
@@ -85,9 +109,19 @@ export class GoalPaths {
         this.recording = !this.recording;
         if (this.recording) this.path = [];
         this.recordCtl?.name(this.recording ? '■ stop recording' : '● record the goal path');
-        this.notify([this.recording ? 'Recording: drag the goal.' : `Recorded ${this.path.length} goal samples.`]);
+        this.notify([
+          this.recording
+            ? 'Recording: drag the goal.'
+            : `Recorded ${this.path.length} goal samples.`,
+        ]);
       },
-      demo: () => { this.path = []; this.path = this.current().slice(); this.notify(['The demo path is set: out past the reach and back. Play it, or replay it for every method.']); },
+      demo: () => {
+        this.path = [];
+        this.path = this.current().slice();
+        this.notify([
+          'The demo path is set: out past the reach and back. Play it, or replay it for every method.',
+        ]);
+      },
       play: () => this.play(),
       csv: () => this.download('csv'),
       json: () => this.download('json'),
@@ -102,7 +136,13 @@ export class GoalPaths {
   private download(format: ReplayFormat): void {
     const r = this.replay(format);
     const s = this.model.state();
-    downloadText(`ik-${s.chain.name}-${r.samples}-samples.${format}`, r.text, format === 'csv' ? 'text/csv' : 'application/json');
-    this.notify([`Replayed ${r.samples} goal samples with ${r.labels.join(', ')}: ${r.rows} iterations exported as ${format.toUpperCase()}.`]);
+    downloadText(
+      `ik-${s.chain.name}-${r.samples}-samples.${format}`,
+      r.text,
+      format === 'csv' ? 'text/csv' : 'application/json',
+    );
+    this.notify([
+      `Replayed ${r.samples} goal samples with ${r.labels.join(', ')}: ${r.rows} iterations exported as ${format.toUpperCase()}.`,
+    ]);
   }
 }

@@ -20,7 +20,12 @@ export interface KeyActions {
   canvas: HTMLElement;
 }
 
-export function bindKeys(help: HTMLElement, helpOpen: HTMLElement, helpClose: HTMLElement, a: KeyActions): void {
+export function bindKeys(
+  help: HTMLElement,
+  helpOpen: HTMLElement,
+  helpClose: HTMLElement,
+  a: KeyActions,
+): void {
   const showHelp = (open: boolean) => {
     help.hidden = !open;
     if (open) helpClose.focus();
@@ -30,19 +35,39 @@ export function bindKeys(help: HTMLElement, helpOpen: HTMLElement, helpClose: HT
   helpClose.addEventListener('click', () => showHelp(false));
   window.addEventListener('keydown', (e) => {
     if (!help.hidden) {
-      if (e.key === 'Escape') { showHelp(false); e.preventDefault(); }
-      if (e.key === 'Tab') { helpClose.focus(); e.preventDefault(); } // the dialog is modal
+      if (e.key === 'Escape') {
+        showHelp(false);
+        e.preventDefault();
+      }
+      if (e.key === 'Tab') {
+        helpClose.focus();
+        e.preventDefault();
+      } // the dialog is modal
       return;
     }
-    if (e.key === 'Escape' && a.escape?.()) { e.preventDefault(); return; }
+    if (e.key === 'Escape' && a.escape?.()) {
+      e.preventDefault();
+      return;
+    }
     const target = e.target as HTMLElement;
     if (target.closest('input, select, textarea, .lil-gui')) return;
     if (e.key === ' ' && target.closest('button, a, summary')) return; // let Space press the focused control
     const act: Record<string, () => void> = {
-      '?': () => showHelp(true), n: a.step, ' ': a.togglePlay, s: a.stepMode, r: a.reset, c: a.toggleCompare, o: a.toggleOrientation, d: a.toggleDamping,
+      '?': () => showHelp(true),
+      n: a.step,
+      ' ': a.togglePlay,
+      s: a.stepMode,
+      r: a.reset,
+      c: a.toggleCompare,
+      o: a.toggleOrientation,
+      d: a.toggleDamping,
     };
     const f = act[e.key];
-    if (f && !e.ctrlKey && !e.metaKey && !e.altKey) { f(); e.preventDefault(); return; }
+    if (f && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      f();
+      e.preventDefault();
+      return;
+    }
     if (a.moveGoal(e)) e.preventDefault();
   });
 }

@@ -17,8 +17,9 @@ function showNoWebGL(detail?: string): void {
   const h = document.createElement('h2');
   h.textContent = 'This page needs WebGL';
   const p = document.createElement('p');
-  p.textContent = 'The browser could not create a WebGL context, so the 3D scene cannot be drawn. '
-    + 'Try another browser, or turn on hardware acceleration in this browser’s settings, then reload.';
+  p.textContent =
+    'The browser could not create a WebGL context, so the 3D scene cannot be drawn. ' +
+    'Try another browser, or turn on hardware acceleration in this browser’s settings, then reload.';
   box.append(h, p);
   if (detail) {
     const d = document.createElement('p');
@@ -29,4 +30,7 @@ function showNoWebGL(detail?: string): void {
 }
 
 if (!webglAvailable()) showNoWebGL();
-else import('./app.ts').catch((e: unknown) => showNoWebGL(`(${e instanceof Error ? e.message : String(e)})`));
+else
+  import('./app.ts').catch((e: unknown) =>
+    showNoWebGL(`(${e instanceof Error ? e.message : String(e)})`),
+  );

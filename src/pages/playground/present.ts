@@ -13,7 +13,12 @@ import { formatNumber } from '../../model/format.ts';
 const f = (x: number) => formatNumber(x, { digits: 4 });
 
 /** The readouts' keys (data-key), in the order shown. */
-export const PRESENT_READOUTS = [['kappa', 'κ'], ['err', '‖G − E‖'], ['dtheta', '‖dΘ‖ (last step)'], ['status', 'status']] as const;
+export const PRESENT_READOUTS = [
+  ['kappa', 'κ'],
+  ['err', '‖G − E‖'],
+  ['dtheta', '‖dΘ‖ (last step)'],
+  ['status', 'status'],
+] as const;
 
 export class PresentMode {
   /** The readouts over the scene: a labelled region. */
@@ -22,7 +27,11 @@ export class PresentMode {
   private on = false;
   private version = -1;
 
-  constructor(private readonly button: HTMLButtonElement, stage: HTMLElement, private readonly onChange: (on: boolean) => void = () => {}) {
+  constructor(
+    private readonly button: HTMLButtonElement,
+    stage: HTMLElement,
+    private readonly onChange: (on: boolean) => void = () => {},
+  ) {
     this.overlay = document.createElement('section');
     this.overlay.id = 'present-readouts';
     this.overlay.className = 'present-readouts';
@@ -46,7 +55,9 @@ export class PresentMode {
     button.addEventListener('click', () => this.set(!this.on));
   }
 
-  get active(): boolean { return this.on; }
+  get active(): boolean {
+    return this.on;
+  }
 
   set(on: boolean): void {
     if (on === this.on) return;
@@ -55,14 +66,21 @@ export class PresentMode {
     this.overlay.hidden = !on;
     this.button.setAttribute('aria-pressed', String(on));
     this.button.textContent = on ? 'Leave present' : 'Present';
-    this.button.title = on ? 'Back to the panel and the plots (Esc)' : 'Present: the scene fills the window, with large readouts (Esc leaves)';
+    this.button.title = on
+      ? 'Back to the panel and the plots (Esc)'
+      : 'Present: the scene fills the window, with large readouts (Esc leaves)';
     this.version = -1;
     // the URL follows, so that a reload keeps the mode (nothing else of the URL changes)
     const p = new URLSearchParams(location.search);
     if (on !== p.has('present')) {
-      if (on) p.set('present', ''); else p.delete('present');
+      if (on) p.set('present', '');
+      else p.delete('present');
       const q = p.toString().replace(/(^|&)present=(?=&|$)/, '$1present');
-      history.replaceState(history.state, '', `${location.pathname}${q ? `?${q}` : ''}${location.hash}`);
+      history.replaceState(
+        history.state,
+        '',
+        `${location.pathname}${q ? `?${q}` : ''}${location.hash}`,
+      );
     }
     this.onChange(on);
   }
@@ -71,12 +89,15 @@ export class PresentMode {
   update(s: IKState): void {
     if (!this.on || s.version === this.version) return;
     this.version = s.version;
-    const rec = s.record, last = s.lastStep;
+    const rec = s.record,
+      last = s.lastStep;
     this.values.get('kappa')!.textContent = f(rec.kappa);
     this.values.get('err')!.textContent = f(rec.positionError);
     this.values.get('dtheta')!.textContent = last ? f(last.dThetaNorm) : '—';
     const st = this.values.get('status')!;
-    st.textContent = (describeStatus(s, s).short || 'no goal') + (rec.nearSingular && s.status === 'running' ? ' · near-singular' : '');
+    st.textContent =
+      (describeStatus(s, s).short || 'no goal') +
+      (rec.nearSingular && s.status === 'running' ? ' · near-singular' : '');
     st.dataset.status = s.status;
   }
 }

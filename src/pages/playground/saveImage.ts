@@ -23,32 +23,50 @@ export interface PlaygroundImageParts {
   readonly sceneCanvas: HTMLCanvasElement;
 }
 
-const shown = (e: HTMLElement) => { const r = e.getBoundingClientRect(); return r.width > 0 && r.height > 0 ? r : null; };
+const shown = (e: HTMLElement) => {
+  const r = e.getBoundingClientRect();
+  return r.width > 0 && r.height > 0 ? r : null;
+};
 
 /** The image on a canvas, and its scale (image px per CSS px). */
-export function playgroundImage(p: PlaygroundImageParts): { canvas: HTMLCanvasElement; scale: number } {
+export function playgroundImage(p: PlaygroundImageParts): {
+  canvas: HTMLCanvasElement;
+  scale: number;
+} {
   const stage = shown(p.stage);
   if (!stage) throw new Error('Save image: the scene is not on screen.');
   // the scene at the top left, the plots under it, the diagnostics beside them; GAP around all
   const parts: SnapshotPart[] = [{ element: p.stage, x: GAP, y: GAP }];
-  let leftWidth = stage.width, leftHeight = stage.height;
-  const below = shown(p.below), diag = shown(p.diagnostics);
+  let leftWidth = stage.width,
+    leftHeight = stage.height;
+  const below = shown(p.below),
+    diag = shown(p.diagnostics);
   if (below) {
     parts.push({ element: p.below, x: GAP, y: GAP + leftHeight + GAP });
     leftHeight += GAP + below.height;
     leftWidth = Math.max(leftWidth, below.width);
   }
-  let width = GAP + leftWidth + GAP, height = GAP + leftHeight + GAP;
+  let width = GAP + leftWidth + GAP,
+    height = GAP + leftHeight + GAP;
   if (diag) {
     // on the panel's background (the section's own is transparent)
-    const panel = p.diagnostics.parentElement ? getComputedStyle(p.diagnostics.parentElement).backgroundColor : '';
-    parts.push({ element: p.diagnostics, x: width, y: GAP, ...(panel ? { background: panel } : {}) });
+    const panel = p.diagnostics.parentElement
+      ? getComputedStyle(p.diagnostics.parentElement).backgroundColor
+      : '';
+    parts.push({
+      element: p.diagnostics,
+      x: width,
+      y: GAP,
+      ...(panel ? { background: panel } : {}),
+    });
     width += diag.width + GAP;
     height = Math.max(height, GAP + diag.height + GAP);
   }
   const scale = exportScale(width, height);
   const canvas = snapshot(parts, {
-    width, height, scale,
+    width,
+    height,
+    scale,
     background: getComputedStyle(document.body).backgroundColor,
     source: (c, s) => (c === p.sceneCanvas ? p.renderScene(s) : plotAtScale(c, s)),
   });

@@ -13,9 +13,19 @@ import { Stage } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { FrameAxes } from '../../scene/overlays.ts';
-import { type PlanarFrame, PlanarAxes, WorkspaceRegion, planarFrame } from '../../scene/planarView.ts';
+import {
+  type PlanarFrame,
+  PlanarAxes,
+  WorkspaceRegion,
+  planarFrame,
+} from '../../scene/planarView.ts';
 import { type Theme, cssColor } from '../../theme/palette.ts';
-import { Legend, type LegendEntry, type SceneLabel, SceneLabels } from '../../widgets/sceneOverlay.ts';
+import {
+  Legend,
+  type LegendEntry,
+  type SceneLabel,
+  SceneLabels,
+} from '../../widgets/sceneOverlay.ts';
 
 /** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
 const ELLIPSOID_SCALE = 0.15;
@@ -60,18 +70,28 @@ export class PlaygroundView {
   /** The switches the legend was last built for (legendEntries). */
   private legendKey = '';
 
-  constructor(container: HTMLElement, private readonly theme: Theme, private readonly model: IKModel, private readonly toggles: DisplayToggles,
-    events: { onContextLost: () => void; onContextRestored: () => void }) {
+  constructor(
+    container: HTMLElement,
+    private readonly theme: Theme,
+    private readonly model: IKModel,
+    private readonly toggles: DisplayToggles,
+    events: { onContextLost: () => void; onContextRestored: () => void },
+  ) {
     this.stage = new Stage(container, theme, 1, {
       onContextLost: events.onContextLost,
-      onContextRestored: () => { this.dirty = true; events.onContextRestored(); },
+      onContextRestored: () => {
+        this.dirty = true;
+        events.onContextRestored();
+      },
     });
     this.labels = new SceneLabels(container);
     this.legend = new Legend(container);
   }
 
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
-  get viewKind(): 'planar' | '3d' { return this.stage.planar ? 'planar' : '3d'; }
+  get viewKind(): 'planar' | '3d' {
+    return this.stage.planar ? 'planar' : '3d';
+  }
 
   /** Frame the chain again as the view toggle says (the planar view, or the 3-D view): Reset view. */
   resetView(): void {
@@ -85,15 +105,23 @@ export class PlaygroundView {
     this.dirty = true;
   }
 
-  get canvas(): HTMLCanvasElement { return this.stage.renderer.domElement; }
+  get canvas(): HTMLCanvasElement {
+    return this.stage.renderer.domElement;
+  }
 
   /** Something changed that the state does not say (a display toggle): draw again. */
-  invalidate(): void { this.dirty = true; }
+  invalidate(): void {
+    this.dirty = true;
+  }
 
   /** The goal's gizmo: its mode, the handle under the pointer, whether it is attached. */
   gizmoState(): { mode: string | null; axis: string | null; attached: boolean } {
     const g = this.gizmo;
-    return { mode: g?.controls.mode ?? null, axis: g?.controls.axis ?? null, attached: !!g && !!this.arm && g.controls.object === this.arm.goal };
+    return {
+      mode: g?.controls.mode ?? null,
+      axis: g?.controls.axis ?? null,
+      attached: !!g && !!this.arm && g.controls.object === this.arm.goal,
+    };
   }
 
   /** The goal's orientation from the gizmo's frame [x, y, z, w]. */
@@ -112,13 +140,18 @@ export class PlaygroundView {
     return e.target === this.canvas && !!this.drag?.key(e);
   }
 
-  highlight(j: number): void { this.arm?.highlight(j); }
-  clearTrail(): void { this.arm?.clearTrail(); }
+  highlight(j: number): void {
+    this.arm?.highlight(j);
+  }
+  clearTrail(): void {
+    this.arm?.clearTrail();
+  }
 
   /** Draw the state (rebuilding the arm for a new chain); cheap when nothing changed. */
   draw(s: IKState): void {
     if (s.chain !== this.chain) this.build(s);
-    const arm = this.arm!, t = this.toggles;
+    const arm = this.arm!,
+      t = this.toggles;
     if (this.planar && t.planarView !== this.stage.planar) this.resetView();
     this.layoutLabels();
     if (s.version !== this.drawn || this.dirty) {
@@ -141,7 +174,10 @@ export class PlaygroundView {
       // the entries depend on a few switches only: rebuilt when one of them changes, not per frame
       const t2 = this.toggles;
       const key = `${+!!s.goal}${+(s.mode === 'step')}${+t2.ellipsoid}${+t2.singular}${+t2.trail}${s.ghost?.method ?? '-'}${this.planar ? (this.planar.inner > 0 ? 2 : 1) : 0}${+!!s.chain.planar}`;
-      if (key !== this.legendKey) { this.legendKey = key; this.legend.update(this.legendEntries(s)); }
+      if (key !== this.legendKey) {
+        this.legendKey = key;
+        this.legend.update(this.legendEntries(s));
+      }
     }
     this.stage.render();
   }
@@ -152,20 +188,27 @@ export class PlaygroundView {
    * horizontal axis and left of each tick of the vertical one, and the axes' names at the ends.
    */
   private layoutLabels(): void {
-    const f = this.planar, on = !!f && this.stage.planar;
+    const f = this.planar,
+      on = !!f && this.stage.planar;
     // the size the stage's cameras were last set up for (its ResizeObserver): reading the
     // canvas' own size here would force a layout every frame, and could run ahead of the camera
-    const st = this.stage, aspect = st.perspective.aspect;
+    const st = this.stage,
+      aspect = st.perspective.aspect;
     const key = on ? `${st.width}×${st.height}` : 'off';
     if (key === this.laidOut) return;
     this.laidOut = key;
     this.planeAxes?.dispose();
     this.planeAxes = null;
     this.labels.visible = on;
-    if (!on || !f) { this.labels.set([]); return; }
+    if (!on || !f) {
+      this.labels.set([]);
+      return;
+    }
     const halfW = f.halfHeight * aspect;
     // the view's extent along each axis, in the axis' own coordinate from the plane's origin
-    const off = f.center.clone().sub(f.origin), cr = off.dot(f.right), cu = off.dot(f.up);
+    const off = f.center.clone().sub(f.origin),
+      cr = off.dot(f.right),
+      cu = off.dot(f.up);
     const count = Math.max(3, Math.round((PLANAR_TICKS * halfW) / f.halfHeight));
     const inner = 0.92; // keep labels off the very edge
     const tr = linearTicks(cr - inner * halfW, cr + inner * halfW, count);
@@ -174,48 +217,106 @@ export class PlaygroundView {
     this.stage.scene.add(this.planeAxes.object);
     const box = this.stage.container.getBoundingClientRect();
     const at = (r: number, u: number) => {
-      const p = this.stage.toScreen(f.origin.clone().addScaledVector(f.right, r).addScaledVector(f.up, u));
+      const p = this.stage.toScreen(
+        f.origin.clone().addScaledVector(f.right, r).addScaledVector(f.up, u),
+      );
       return { x: p.x - box.left, y: p.y - box.top };
     };
     const labels: SceneLabel[] = [];
     for (const t of tr) labels.push({ text: formatTick(t), ...at(t, 0), anchor: 'below' });
-    for (const t of tu) if (t !== 0) labels.push({ text: formatTick(t), ...at(0, t), anchor: 'left' });
-    labels.push({ text: f.names[0], ...at(cr + 0.97 * halfW, 0), anchor: 'above', cls: 'axis-name' });
-    labels.push({ text: f.names[1], ...at(0, cu + 0.95 * f.halfHeight), anchor: 'right', cls: 'axis-name' });
+    for (const t of tu)
+      if (t !== 0) labels.push({ text: formatTick(t), ...at(0, t), anchor: 'left' });
+    labels.push({
+      text: f.names[0],
+      ...at(cr + 0.97 * halfW, 0),
+      anchor: 'above',
+      cls: 'axis-name',
+    });
+    labels.push({
+      text: f.names[1],
+      ...at(0, cu + 0.95 * f.halfHeight),
+      anchor: 'right',
+      cls: 'axis-name',
+    });
     this.labels.set(labels);
   }
 
   /** What the scene draws now, for the legend. */
   private legendEntries(s: IKState): LegendEntry[] {
-    const th = this.theme, t = this.toggles, css = cssColor;
+    const th = this.theme,
+      t = this.toggles,
+      css = cssColor;
     const e: LegendEntry[] = [];
-    if (s.goal) e.push({ key: 'goal', label: 'goal G (drag it)', color: css(th.goal), glyph: 'ring' });
+    if (s.goal)
+      e.push({ key: 'goal', label: 'goal G (drag it)', color: css(th.goal), glyph: 'ring' });
     e.push({ key: 'effector', label: 'end effector E', color: css(th.effector), glyph: 'dot' });
-    e.push({ key: 'joints', label: 'joints (along their axes uⱼ)', color: css(th.joint), glyph: 'block' });
+    e.push({
+      key: 'joints',
+      label: 'joints (along their axes uⱼ)',
+      color: css(th.joint),
+      glyph: 'block',
+    });
     e.push({ key: 'links', label: 'links', color: css(th.link), glyph: 'line' });
-    if (s.mode === 'step') e.push({ key: 'dx', label: 'the next step dX', color: css(th.step ?? th.highlight), glyph: 'arrow' });
-    if (t.ellipsoid) e.push({ key: 'ellipse', label: s.chain.planar ? 'manipulability ellipse' : 'manipulability ellipsoid', color: css(th.ellipsoid), glyph: 'ellipse' });
-    if (t.singular) e.push({ key: 'singular', label: 'singular directions σᵢuᵢ', color: css(th.highlight), glyph: 'arrow' });
-    if (t.trail) e.push({ key: 'trail', label: 'trail of E', color: css(th.effector), glyph: 'line' });
-    if (s.ghost) e.push({ key: 'compare', label: `compare arm (${s.ghost.method === 'pinv' ? 'pseudoinverse' : s.ghost.method.toUpperCase()})`, color: css(th.ghost ?? th.highlight), glyph: 'dashed' });
+    if (s.mode === 'step')
+      e.push({
+        key: 'dx',
+        label: 'the next step dX',
+        color: css(th.step ?? th.highlight),
+        glyph: 'arrow',
+      });
+    if (t.ellipsoid)
+      e.push({
+        key: 'ellipse',
+        label: s.chain.planar ? 'manipulability ellipse' : 'manipulability ellipsoid',
+        color: css(th.ellipsoid),
+        glyph: 'ellipse',
+      });
+    if (t.singular)
+      e.push({
+        key: 'singular',
+        label: 'singular directions σᵢuᵢ',
+        color: css(th.highlight),
+        glyph: 'arrow',
+      });
+    if (t.trail)
+      e.push({ key: 'trail', label: 'trail of E', color: css(th.effector), glyph: 'line' });
+    if (s.ghost)
+      e.push({
+        key: 'compare',
+        label: `compare arm (${s.ghost.method === 'pinv' ? 'pseudoinverse' : s.ghost.method.toUpperCase()})`,
+        color: css(th.ghost ?? th.highlight),
+        glyph: 'dashed',
+      });
     if (this.planar) {
-      e.push({ key: 'workspace', label: this.planar.inner > 0 ? 'reachable: r ≤ ‖E − P₁‖ ≤ R' : 'reachable: ‖E − P₁‖ ≤ R', color: css(th.workspace ?? th.link), glyph: 'area' });
+      e.push({
+        key: 'workspace',
+        label: this.planar.inner > 0 ? 'reachable: r ≤ ‖E − P₁‖ ≤ R' : 'reachable: ‖E − P₁‖ ≤ R',
+        color: css(th.workspace ?? th.link),
+        glyph: 'area',
+      });
     }
     return e;
   }
 
   private build(s: IKState): void {
     this.disposeArm();
-    const chain = (this.chain = s.chain), sc = chain.scale;
+    const chain = (this.chain = s.chain),
+      sc = chain.scale;
     this.arm = new ArmView(chain, this.theme);
     this.stage.scene.add(this.arm.group);
     this.axes = new FrameAxes(chain, 0.15 * sc);
     this.stage.scene.add(this.axes.object);
     this.drag = new GoalDrag({
-      stage: this.stage, goal: this.arm.goal, planar: chain.planar, scale: sc,
+      stage: this.stage,
+      goal: this.arm.goal,
+      planar: chain.planar,
+      scale: sc,
       onMove: (p) => this.model.setGoal([p.x, p.y, p.z]),
       // a press on a handle of the gizmo is the gizmo's; a press on the sphere elsewhere drags it
-      blocked: () => this.gizmo !== null && this.gizmo.controls.axis !== null && this.gizmo.controls.object === this.arm?.goal,
+      blocked: () =>
+        this.gizmo !== null &&
+        this.gizmo.controls.axis !== null &&
+        this.gizmo.controls.object === this.arm?.goal,
     });
     const pl = chain.planar;
     this.planar = planarFrame(chain);
@@ -226,7 +327,10 @@ export class PlaygroundView {
     this.resetView();
     this.ghost = null;
     if (!pl) void this.attachGizmo(s.orientation ? 'rotate' : 'translate');
-    else if (this.gizmo) { this.gizmo.controls.detach(); this.gizmo.helper.visible = false; }
+    else if (this.gizmo) {
+      this.gizmo.controls.detach();
+      this.gizmo.helper.visible = false;
+    }
     this.drawn = -1;
   }
 
@@ -243,7 +347,8 @@ export class PlaygroundView {
 
   /** Orientation goals: the goal's and the end effector's frames, and the gizmo in rotate mode. */
   private syncOrientation(s: IKState): void {
-    const on = s.orientation !== null && !s.chain.planar, arm = this.arm!;
+    const on = s.orientation !== null && !s.chain.planar,
+      arm = this.arm!;
     if (on !== this.orientationShown) {
       this.orientationShown = on;
       if (!s.chain.planar) void this.attachGizmo(on ? 'rotate' : 'translate');
@@ -253,28 +358,41 @@ export class PlaygroundView {
 
   /** The end effector's orientation as a quaternion (for turning an orientation goal on without a jump). */
   effectorQuaternion(s: IKState): [number, number, number, number] {
-    const q = this.arm!.goal.quaternion.clone().setFromRotationMatrix(new Matrix4().fromArray(s.frames, 16 * s.chain.n));
+    const q = this.arm!.goal.quaternion.clone().setFromRotationMatrix(
+      new Matrix4().fromArray(s.frames, 16 * s.chain.n),
+    );
     return [q.x, q.y, q.z, q.w];
   }
 
   /** The gizmo (loaded when first needed): translate moves the goal, rotate turns its frame. */
   private async attachGizmo(mode: 'translate' | 'rotate'): Promise<void> {
     if (!this.gizmo) {
-      this.gizmoLoading ??= import('three/examples/jsm/controls/TransformControls.js').then(({ TransformControls }) => {
-        const controls = new TransformControls(this.stage.camera, this.canvas);
-        controls.setSpace('world');
-        controls.addEventListener('dragging-changed', (e) => { this.stage.controls.enabled = !(e as unknown as { value: boolean }).value; });
-        controls.addEventListener('objectChange', () => {
-          const g = this.arm?.goal;
-          if (!g) return;
-          // translate: the gizmo moved the goal; rotate: it turned it, and the position stays
-          if (controls.mode === 'translate') this.model.setGoal([g.position.x, g.position.y, g.position.z]);
-          else this.model.setOrientation([g.quaternion.x, g.quaternion.y, g.quaternion.z, g.quaternion.w]);
-        });
-        const helper = controls.getHelper();
-        this.stage.scene.add(helper);
-        this.gizmo = { controls, helper };
-      });
+      this.gizmoLoading ??= import('three/examples/jsm/controls/TransformControls.js').then(
+        ({ TransformControls }) => {
+          const controls = new TransformControls(this.stage.camera, this.canvas);
+          controls.setSpace('world');
+          controls.addEventListener('dragging-changed', (e) => {
+            this.stage.controls.enabled = !(e as unknown as { value: boolean }).value;
+          });
+          controls.addEventListener('objectChange', () => {
+            const g = this.arm?.goal;
+            if (!g) return;
+            // translate: the gizmo moved the goal; rotate: it turned it, and the position stays
+            if (controls.mode === 'translate')
+              this.model.setGoal([g.position.x, g.position.y, g.position.z]);
+            else
+              this.model.setOrientation([
+                g.quaternion.x,
+                g.quaternion.y,
+                g.quaternion.z,
+                g.quaternion.w,
+              ]);
+          });
+          const helper = controls.getHelper();
+          this.stage.scene.add(helper);
+          this.gizmo = { controls, helper };
+        },
+      );
       await this.gizmoLoading;
     }
     const g = this.gizmo!;
@@ -287,7 +405,10 @@ export class PlaygroundView {
   }
 
   private disposeArm(): void {
-    if (this.gizmo) { this.gizmo.controls.detach(); this.gizmo.helper.visible = false; }
+    if (this.gizmo) {
+      this.gizmo.controls.detach();
+      this.gizmo.helper.visible = false;
+    }
     this.orientationShown = false;
     this.drag?.dispose();
     this.workspace?.dispose();
@@ -305,7 +426,9 @@ export class PlaygroundView {
   }
 
   /** Whether edges are multisampled (not on a software renderer: see scene/webgl.ts). */
-  get antialias(): boolean { return this.stage.antialias; }
+  get antialias(): boolean {
+    return this.stage.antialias;
+  }
 
   /** The scene as shown, drawn again at `scale` pixels per CSS pixel (Save image). */
   renderAt(scale: number): HTMLCanvasElement | null {
@@ -315,6 +438,12 @@ export class PlaygroundView {
   /** three.js's counts of live GPU resources (for leak checks), and the last frame's draw calls and triangles. */
   rendererInfo(): Record<string, number> {
     const info = this.stage.renderer.info;
-    return { ...info.memory, programs: info.programs?.length ?? 0, calls: info.render.calls, triangles: info.render.triangles, antialias: Number(this.stage.antialias) };
+    return {
+      ...info.memory,
+      programs: info.programs?.length ?? 0,
+      calls: info.render.calls,
+      triangles: info.render.triangles,
+      antialias: Number(this.stage.antialias),
+    };
   }
 }

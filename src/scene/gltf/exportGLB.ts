@@ -38,8 +38,23 @@
  * here touches the DOM except GLTFExporter's own use of Blob and FileReader.
  */
 import {
-  AnimationClip, Bone, BufferGeometry, Float32BufferAttribute, type KeyframeTrack, Matrix3, Matrix4, MeshStandardMaterial,
-  Object3D, Quaternion, QuaternionKeyframeTrack, Scene, Skeleton, SkinnedMesh, Uint16BufferAttribute, Vector3, VectorKeyframeTrack,
+  AnimationClip,
+  Bone,
+  BufferGeometry,
+  Float32BufferAttribute,
+  type KeyframeTrack,
+  Matrix3,
+  Matrix4,
+  MeshStandardMaterial,
+  Object3D,
+  Quaternion,
+  QuaternionKeyframeTrack,
+  Scene,
+  Skeleton,
+  SkinnedMesh,
+  Uint16BufferAttribute,
+  Vector3,
+  VectorKeyframeTrack,
 } from 'three';
 import { type Chain, JOINT_PRISMATIC } from '../../solver/chain.ts';
 
@@ -87,8 +102,18 @@ function isArrayLike(v: unknown): v is ArrayLike<number> {
 }
 
 /** Validate the inputs; returns F. */
-function validate(chain: Chain, times: ArrayLike<number>, thetas: ArrayLike<number>, options: ExportGLBOptions | undefined): number {
-  if (chain === null || typeof chain !== 'object' || !(chain.parents instanceof Int32Array) || typeof chain.n !== 'number') {
+function validate(
+  chain: Chain,
+  times: ArrayLike<number>,
+  thetas: ArrayLike<number>,
+  options: ExportGLBOptions | undefined,
+): number {
+  if (
+    chain === null ||
+    typeof chain !== 'object' ||
+    !(chain.parents instanceof Int32Array) ||
+    typeof chain.n !== 'number'
+  ) {
     fail('chain must be a Chain (createChain)');
   }
   if (!isArrayLike(times)) fail('times must be an array of frame times in seconds');
@@ -98,25 +123,35 @@ function validate(chain: Chain, times: ArrayLike<number>, thetas: ArrayLike<numb
   for (let f = 0; f < F; f++) {
     const t = times[f];
     if (typeof t !== 'number' || !Number.isFinite(t) || !Number.isFinite(Math.fround(t))) {
-      fail(`times[${f}] is ${String(t)}; times must be finite seconds (within float32's range, as glTF stores them)`);
+      fail(
+        `times[${f}] is ${String(t)}; times must be finite seconds (within float32's range, as glTF stores them)`,
+      );
     }
     if (f === 0 && t < 0) fail(`times[0] is ${t}; glTF needs times ≥ 0`);
     const t32 = Math.fround(t);
     if (!(t32 > prev)) {
-      fail(`times[${f}] (${t}) is not after times[${f - 1}] (${times[f - 1]})${t > times[f - 1] ? ' in float32, as glTF stores times' : ''}; times must be strictly increasing`);
+      fail(
+        `times[${f}] (${t}) is not after times[${f - 1}] (${times[f - 1]})${t > times[f - 1] ? ' in float32, as glTF stores times' : ''}; times must be strictly increasing`,
+      );
     }
     prev = t32;
   }
   const n = chain.n;
-  if (!isArrayLike(thetas)) fail(`thetas must be an array of F × n = ${F} × ${n} joint values (row-major, frame by frame)`);
+  if (!isArrayLike(thetas))
+    fail(`thetas must be an array of F × n = ${F} × ${n} joint values (row-major, frame by frame)`);
   if (thetas.length !== F * n) {
-    fail(`thetas has ${thetas.length} entries; F × n = ${F} × ${n} = ${F * n} are needed (${F} frame${F === 1 ? '' : 's'} of the ${n} joints of "${chain.name}", row-major)`);
+    fail(
+      `thetas has ${thetas.length} entries; F × n = ${F} × ${n} = ${F * n} are needed (${F} frame${F === 1 ? '' : 's'} of the ${n} joints of "${chain.name}", row-major)`,
+    );
   }
   for (let i = 0; i < F * n; i++) {
     const v = thetas[i];
     if (typeof v !== 'number' || !Number.isFinite(v)) {
-      const f = Math.floor(i / n), j = i - f * n;
-      fail(`thetas[${i}] (frame ${f}, joint ${j} "${chain.jointNames[j]}") is ${String(v)}; joint values must be finite numbers`);
+      const f = Math.floor(i / n),
+        j = i - f * n;
+      fail(
+        `thetas[${i}] (frame ${f}, joint ${j} "${chain.jointNames[j]}") is ${String(v)}; joint values must be finite numbers`,
+      );
     }
   }
   // the prismatic values within the supported range: the chain's own check, one frame at a time
@@ -128,24 +163,41 @@ function validate(chain: Chain, times: ArrayLike<number>, thetas: ArrayLike<numb
       fail((e as Error).message);
     }
   }
-  if (options !== undefined && (options === null || typeof options !== 'object')) fail('options must be an object { name?, yUp? }');
-  if (options?.name !== undefined && (typeof options.name !== 'string' || options.name.length === 0 || options.name.length > 200)) {
-    fail(`options.name must be a non-empty string of at most 200 characters (got ${typeof options.name === 'string' ? `${options.name.length} characters` : typeof options.name})`);
+  if (options !== undefined && (options === null || typeof options !== 'object'))
+    fail('options must be an object { name?, yUp? }');
+  if (
+    options?.name !== undefined &&
+    (typeof options.name !== 'string' || options.name.length === 0 || options.name.length > 200)
+  ) {
+    fail(
+      `options.name must be a non-empty string of at most 200 characters (got ${typeof options.name === 'string' ? `${options.name.length} characters` : typeof options.name})`,
+    );
   }
-  if (options?.yUp !== undefined && typeof options.yUp !== 'boolean') fail(`options.yUp must be true or false (got ${typeof options.yUp})`);
+  if (options?.yUp !== undefined && typeof options.yUp !== 'boolean')
+    fail(`options.yUp must be true or false (got ${typeof options.yUp})`);
   return F;
 }
 
 /** The origin's rotation and translation of joint j (chain.fixed). */
 function fixedPose(chain: Chain, j: number): { p: Vector3; q: Quaternion } {
   const m = new Matrix4().fromArray(chain.fixed, 16 * j);
-  const p = new Vector3(), q = new Quaternion(), s = new Vector3();
+  const p = new Vector3(),
+    q = new Quaternion(),
+    s = new Vector3();
   m.decompose(p, q, s);
   return { p, q: q.normalize() };
 }
 
 /** Set a joint's local transform at θ: origin · Motion(θ). */
-function poseJoint(bone: Bone, chain: Chain, j: number, origin: { p: Vector3; q: Quaternion }, theta: number, tmp: Quaternion, axis: Vector3): void {
+function poseJoint(
+  bone: Bone,
+  chain: Chain,
+  j: number,
+  origin: { p: Vector3; q: Quaternion },
+  theta: number,
+  tmp: Quaternion,
+  axis: Vector3,
+): void {
   axis.fromArray(chain.axes, 3 * j);
   if (chain.types[j] === JOINT_PRISMATIC) {
     bone.quaternion.copy(origin.q);
@@ -168,14 +220,16 @@ class RigidSkinBuilder {
 
   /** The unit box [−½, ½]³ through `m` (its local frame in the mesh's space), weighted to bone `b`, in group g. */
   add(m: Matrix4, b: number, g: 0 | 1): void {
-    const start = this.positions.length / 3, { p, n, idx } = this.box;
+    const start = this.positions.length / 3,
+      { p, n, idx } = this.box;
     this.nm.getNormalMatrix(m);
     for (let i = 0; i < p.length; i += 3) {
       this.v.set(p[i], p[i + 1], p[i + 2]).applyMatrix4(m);
       this.positions.push(this.v.x, this.v.y, this.v.z);
       this.v.set(n[i], n[i + 1], n[i + 2]).applyMatrix3(this.nm);
       const l = this.v.length();
-      if (l > 0 && Number.isFinite(l)) this.v.divideScalar(l); else this.v.set(0, 0, 0);
+      if (l > 0 && Number.isFinite(l)) this.v.divideScalar(l);
+      else this.v.set(0, 0, 0);
       this.normals.push(this.v.x, this.v.y, this.v.z);
       this.bones.push(b);
     }
@@ -183,11 +237,16 @@ class RigidSkinBuilder {
   }
 
   geometry(): BufferGeometry {
-    const g = new BufferGeometry(), count = this.positions.length / 3;
+    const g = new BufferGeometry(),
+      count = this.positions.length / 3;
     g.setAttribute('position', new Float32BufferAttribute(this.positions, 3));
     g.setAttribute('normal', new Float32BufferAttribute(this.normals, 3));
-    const skinIndex = new Uint16Array(4 * count), skinWeight = new Float32Array(4 * count);
-    for (let i = 0; i < count; i++) { skinIndex[4 * i] = this.bones[i]; skinWeight[4 * i] = 1; }
+    const skinIndex = new Uint16Array(4 * count),
+      skinWeight = new Float32Array(4 * count);
+    for (let i = 0; i < count; i++) {
+      skinIndex[4 * i] = this.bones[i];
+      skinWeight[4 * i] = 1;
+    }
     g.setAttribute('skinIndex', new Uint16BufferAttribute(skinIndex, 4));
     g.setAttribute('skinWeight', new Float32BufferAttribute(skinWeight, 4));
     g.setIndex([...this.indices[0], ...this.indices[1]]);
@@ -199,16 +258,38 @@ class RigidSkinBuilder {
 
 /** A unit box, 4 vertices per face (flat normals), 2 triangles per face, counter-clockwise outside. */
 function unitBox(): { p: number[]; n: number[]; idx: number[] } {
-  const p: number[] = [], n: number[] = [], idx: number[] = [];
+  const p: number[] = [],
+    n: number[] = [],
+    idx: number[] = [];
   for (let axis = 0; axis < 3; axis++) {
     for (const s of [1, -1]) {
-      const u = (axis + 1) % 3, w = (axis + 2) % 3, base = p.length / 3;
+      const u = (axis + 1) % 3,
+        w = (axis + 2) % 3,
+        base = p.length / 3;
       // corners (u, w) ∈ {±½}², ordered so that (u × w)·(s e_axis) > 0 gives CCW seen from outside
-      const corners = s > 0 ? [[-1, -1], [1, -1], [1, 1], [-1, 1]] : [[-1, -1], [-1, 1], [1, 1], [1, -1]];
+      const corners =
+        s > 0
+          ? [
+              [-1, -1],
+              [1, -1],
+              [1, 1],
+              [-1, 1],
+            ]
+          : [
+              [-1, -1],
+              [-1, 1],
+              [1, 1],
+              [1, -1],
+            ];
       for (const [cu, cw] of corners) {
-        const v = [0, 0, 0], nv = [0, 0, 0];
-        v[axis] = 0.5 * s; v[u] = 0.5 * cu; v[w] = 0.5 * cw; nv[axis] = s;
-        p.push(...v); n.push(...nv);
+        const v = [0, 0, 0],
+          nv = [0, 0, 0];
+        v[axis] = 0.5 * s;
+        v[u] = 0.5 * cu;
+        v[w] = 0.5 * cw;
+        nv[axis] = s;
+        p.push(...v);
+        n.push(...nv);
       }
       idx.push(base, base + 1, base + 2, base, base + 2, base + 3);
     }
@@ -220,9 +301,16 @@ function unitBox(): { p: number[]; n: number[]; idx: number[] } {
  * The three.js scene and clip of an animation (what exportAnimationGLB exports), the bones at
  * frame 0. Validates like exportAnimationGLB. Runs anywhere three.js runs (no DOM).
  */
-export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thetas: ArrayLike<number>, options?: ExportGLBOptions): ChainAnimationScene {
+export function buildChainAnimation(
+  chain: Chain,
+  times: ArrayLike<number>,
+  thetas: ArrayLike<number>,
+  options?: ExportGLBOptions,
+): ChainAnimationScene {
   const F = validate(chain, times, thetas, options);
-  const n = chain.n, eff = chain.effectors, m = eff.count;
+  const n = chain.n,
+    eff = chain.effectors,
+    m = eff.count;
   const scene = new Scene();
   scene.name = chain.name;
   const top = new Object3D();
@@ -237,7 +325,8 @@ export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thet
   base.scale.set(1, 1, 1);
   top.add(base);
   const origins = Array.from({ length: n }, (_, j) => fixedPose(chain, j));
-  const tmpQ = new Quaternion(), axis = new Vector3();
+  const tmpQ = new Quaternion(),
+    axis = new Vector3();
   const joints: Bone[] = [];
   for (let j = 0; j < n; j++) {
     const bone = new Bone();
@@ -250,7 +339,9 @@ export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thet
   for (let e = 0; e < m; e++) {
     const bone = new Bone();
     bone.name = eff.names[e];
-    new Matrix4().fromArray(eff.origins, 16 * e).decompose(bone.position, bone.quaternion, bone.scale);
+    new Matrix4()
+      .fromArray(eff.origins, 16 * e)
+      .decompose(bone.position, bone.quaternion, bone.scale);
     bone.scale.set(1, 1, 1);
     bone.quaternion.normalize();
     joints[eff.parents[e]].add(bone);
@@ -269,15 +360,29 @@ export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thet
   const meshInverse = mesh.matrixWorld.clone().invert();
   // the segments, in their parent's frame: [parent's skeleton index, end point]
   const segments: [number, Vector3][] = [];
-  for (let j = 0; j < n; j++) segments.push([chain.parents[j] < 0 ? 0 : 1 + chain.parents[j], origins[j].p.clone()]);
-  for (let e = 0; e < m; e++) segments.push([1 + eff.parents[e], new Vector3().fromArray(eff.origins, 16 * e + 12)]);
-  let total = 0, count = 0;
-  for (const [, d] of segments) { const l = d.length(); if (l > 0) { total += l; count++; } }
+  for (let j = 0; j < n; j++)
+    segments.push([chain.parents[j] < 0 ? 0 : 1 + chain.parents[j], origins[j].p.clone()]);
+  for (let e = 0; e < m; e++)
+    segments.push([1 + eff.parents[e], new Vector3().fromArray(eff.origins, 16 * e + 12)]);
+  let total = 0,
+    count = 0;
+  for (const [, d] of segments) {
+    const l = d.length();
+    if (l > 0) {
+      total += l;
+      count++;
+    }
+  }
   // a size from the chain's links: 8% of their mean length (the scale when it has none)
   const r = 0.08 * (count > 0 ? total / count : chain.scale);
   const builder = new RigidSkinBuilder();
-  const local = new Matrix4(), inMesh = new Matrix4(), q = new Quaternion(), zAxis = new Vector3(0, 0, 1);
-  const dir = new Vector3(), mid = new Vector3(), size = new Vector3();
+  const local = new Matrix4(),
+    inMesh = new Matrix4(),
+    q = new Quaternion(),
+    zAxis = new Vector3(0, 0, 1);
+  const dir = new Vector3(),
+    mid = new Vector3(),
+    size = new Vector3();
   for (const [b, d] of segments) {
     const l = d.length();
     if (!(l > 1e-9 * r)) continue;
@@ -289,7 +394,9 @@ export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thet
   // a cube at each joint, but not at one with a child joint at its own origin (the floating
   // root's six, a 3-axis shoulder): that child's cube is there
   const coincident = new Uint8Array(n);
-  for (let j = 0; j < n; j++) if (chain.parents[j] >= 0 && !(origins[j].p.length() > 1e-9 * r)) coincident[chain.parents[j]] = 1;
+  for (let j = 0; j < n; j++)
+    if (chain.parents[j] >= 0 && !(origins[j].p.length() > 1e-9 * r))
+      coincident[chain.parents[j]] = 1;
   for (let b = 1; b < all.length; b++) {
     if (b <= n && coincident[b - 1]) continue;
     const s = b <= n ? 2.2 * r : 1.6 * r;
@@ -312,26 +419,40 @@ export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thet
     for (let f = 1; f < F && !varies; f++) if (thetas[f * n + j] !== thetas[j]) varies = true;
     if (!varies) continue;
     animated.push(j);
-    const prismatic = chain.types[j] === JOINT_PRISMATIC, k = prismatic ? 3 : 4;
+    const prismatic = chain.types[j] === JOINT_PRISMATIC,
+      k = prismatic ? 3 : 4;
     const values = new Float32Array(k * F);
-    let px = 0, py = 0, pz = 0, pw = 1;
+    let px = 0,
+      py = 0,
+      pz = 0,
+      pw = 1;
     for (let f = 0; f < F; f++) {
       poseJoint(probe, chain, j, origins[j], thetas[f * n + j], tmpQ, axis);
       if (prismatic) {
-        values[3 * f] = probe.position.x; values[3 * f + 1] = probe.position.y; values[3 * f + 2] = probe.position.z;
+        values[3 * f] = probe.position.x;
+        values[3 * f + 1] = probe.position.y;
+        values[3 * f + 2] = probe.position.z;
       } else {
         // q and −q are the same rotation: keep consecutive keys in one hemisphere, for the slerp between them
         const qq = probe.quaternion;
         const sign = f > 0 && qq.x * px + qq.y * py + qq.z * pz + qq.w * pw < 0 ? -1 : 1;
         [px, py, pz, pw] = [sign * qq.x, sign * qq.y, sign * qq.z, sign * qq.w];
-        values[4 * f] = px; values[4 * f + 1] = py; values[4 * f + 2] = pz; values[4 * f + 3] = pw;
+        values[4 * f] = px;
+        values[4 * f + 1] = py;
+        values[4 * f + 2] = pz;
+        values[4 * f + 3] = pw;
       }
     }
     // by uuid (hex and '-'), not by name: a name may hold PropertyBinding's reserved '.', ':', '/', '[]'
     const target = joints[j].uuid;
-    tracks.push(prismatic ? new VectorKeyframeTrack(`${target}.position`, keyTimes, values) : new QuaternionKeyframeTrack(`${target}.quaternion`, keyTimes, values));
+    tracks.push(
+      prismatic
+        ? new VectorKeyframeTrack(`${target}.position`, keyTimes, values)
+        : new QuaternionKeyframeTrack(`${target}.quaternion`, keyTimes, values),
+    );
   }
-  const clip = tracks.length > 0 ? new AnimationClip(options?.name ?? DEFAULT_CLIP_NAME, -1, tracks) : null;
+  const clip =
+    tracks.length > 0 ? new AnimationClip(options?.name ?? DEFAULT_CLIP_NAME, -1, tracks) : null;
   return { scene, top, base, joints, effectors, mesh, clip, animated };
 }
 
@@ -341,19 +462,26 @@ export function buildChainAnimation(chain: Chain, times: ArrayLike<number>, thet
  * a rigidly skinned mesh of the links. Throws a RangeError naming the field for bad inputs.
  */
 export async function exportAnimationGLB(
-  chain: Chain, times: ArrayLike<number>, thetas: ArrayLike<number>, options?: ExportGLBOptions,
+  chain: Chain,
+  times: ArrayLike<number>,
+  thetas: ArrayLike<number>,
+  options?: ExportGLBOptions,
 ): Promise<ArrayBuffer> {
   const built = buildChainAnimation(chain, times, thetas, options);
   let result: ArrayBuffer | { [key: string]: unknown };
   try {
     const { GLTFExporter } = await import('three/examples/jsm/exporters/GLTFExporter.js');
     result = await new GLTFExporter().parseAsync(built.scene, {
-      binary: true, trs: true, onlyVisible: false, animations: built.clip ? [built.clip] : [],
+      binary: true,
+      trs: true,
+      onlyVisible: false,
+      animations: built.clip ? [built.clip] : [],
     });
   } finally {
     built.mesh.geometry.dispose();
     for (const mat of built.mesh.material as MeshStandardMaterial[]) mat.dispose();
   }
-  if (!(result instanceof ArrayBuffer)) throw new Error('exportAnimationGLB: GLTFExporter did not return binary glTF');
+  if (!(result instanceof ArrayBuffer))
+    throw new Error('exportAnimationGLB: GLTFExporter did not return binary glTF');
   return result;
 }

@@ -92,11 +92,12 @@ let scratch = new Float64Array(0);
 
 function checkGoal(chain: Chain, goal: ArrayLike<number>, what: string): void {
   if (goal == null || typeof goal.length !== 'number' || goal.length !== 3) {
-    throw new RangeError(`${what} must be a 3-vector [x, y, z] (got ${goal == null ? String(goal) : `${goal.length} entries`})`);
+    throw new RangeError(
+      `${what} must be a 3-vector [x, y, z] (got ${goal == null ? String(goal) : `${goal.length} entries`})`,
+    );
   }
   checkGoalPosition(chain, goal, what);
 }
-
 
 /**
  * One sweep over the joints n−1 … 0 from the θ in `out`, whose frames are in `frames`
@@ -104,23 +105,40 @@ function checkGoal(chain: Chain, goal: ArrayLike<number>, what: string): void {
  * Allocation-free. (The goal goes in as its array: three doubles as arguments of a call that is
  * not inlined are boxed, a heap number each, which the allocation probe caught.)
  */
-function sweep(chain: Chain, out: Float64Array, goal: ArrayLike<number>, frames: Float64Array): number {
-  const gx = goal[0], gy = goal[1], gz = goal[2];
-  const n = chain.n, axes = chain.axes, types = chain.types, lower = chain.lower, upper = chain.upper;
+function sweep(
+  chain: Chain,
+  out: Float64Array,
+  goal: ArrayLike<number>,
+  frames: Float64Array,
+): number {
+  const gx = goal[0],
+    gy = goal[1],
+    gz = goal[2];
+  const n = chain.n,
+    axes = chain.axes,
+    types = chain.types,
+    lower = chain.lower,
+    upper = chain.upper;
   const tiny = CCD_DEGENERATE_RELATIVE * chain.scale;
   const eo = 16 * n;
-  let ex = frames[eo + 12], ey = frames[eo + 13], ez = frames[eo + 14];
+  let ex = frames[eo + 12],
+    ey = frames[eo + 13],
+    ez = frames[eo + 14];
   let moved = 0;
   // Visiting j after j+1 … n−1: T_j depends on θ_1 … θ_j only, so the frames of the sweep's start
   // still give P_j and u_j (θ_j's own turn leaves both in place); only E needs updating.
   for (let j = n - 1; j >= 0; j--) {
     const o = 16 * j;
-    const lx = axes[3 * j], ly = axes[3 * j + 1], lz = axes[3 * j + 2];
+    const lx = axes[3 * j],
+      ly = axes[3 * j + 1],
+      lz = axes[3 * j + 2];
     // u_j = R_j ℓ_j (the axis in world)
     const ux = frames[o] * lx + frames[o + 4] * ly + frames[o + 8] * lz;
     const uy = frames[o + 1] * lx + frames[o + 5] * ly + frames[o + 9] * lz;
     const uz = frames[o + 2] * lx + frames[o + 6] * ly + frames[o + 10] * lz;
-    const q = out[j], lo = lower[j], hi = upper[j];
+    const q = out[j],
+      lo = lower[j],
+      hi = upper[j];
     if (types[j] === JOINT_PRISMATIC) {
       // θ_j ← clamp(θ_j + (G − E)·u_j, lo, hi)
       let t = q + ((gx - ex) * ux + (gy - ey) * uy + (gz - ez) * uz);
@@ -128,25 +146,39 @@ function sweep(chain: Chain, out: Float64Array, goal: ArrayLike<number>, frames:
       const d = t - q;
       if (d !== 0) {
         // E ← E + δ u_j
-        ex += d * ux; ey += d * uy; ez += d * uz;
+        ex += d * ux;
+        ey += d * uy;
+        ez += d * uz;
         out[j] = t;
         moved++;
       }
       continue;
     }
-    const px = frames[o + 12], py = frames[o + 13], pz = frames[o + 14];
+    const px = frames[o + 12],
+      py = frames[o + 13],
+      pz = frames[o + 14];
     // a = E − P_j, b = G − P_j, and their parts ⟂ u_j
-    const ax = ex - px, ay = ey - py, az = ez - pz;
-    const bx = gx - px, by = gy - py, bz = gz - pz;
-    const au = ax * ux + ay * uy + az * uz, bu = bx * ux + by * uy + bz * uz;
-    const apx = ax - au * ux, apy = ay - au * uy, apz = az - au * uz;
-    const bpx = bx - bu * ux, bpy = by - bu * uy, bpz = bz - bu * uz;
+    const ax = ex - px,
+      ay = ey - py,
+      az = ez - pz;
+    const bx = gx - px,
+      by = gy - py,
+      bz = gz - pz;
+    const au = ax * ux + ay * uy + az * uz,
+      bu = bx * ux + by * uy + bz * uz;
+    const apx = ax - au * ux,
+      apy = ay - au * uy,
+      apz = az - au * uz;
+    const bpx = bx - bu * ux,
+      bpy = by - bu * uy,
+      bpz = bz - bu * uz;
     const na = Math.sqrt(apx * apx + apy * apy + apz * apz);
     const nb = Math.sqrt(bpx * bpx + bpy * bpy + bpz * bpz);
     let t: number;
     if (na > tiny && nb > tiny) {
       // θ_j ← θ_j + atan2((a⊥ × b⊥)·u_j, a⊥·b⊥)
-      const sinD = (apy * bpz - apz * bpy) * ux + (apz * bpx - apx * bpz) * uy + (apx * bpy - apy * bpx) * uz;
+      const sinD =
+        (apy * bpz - apz * bpy) * ux + (apz * bpx - apx * bpz) * uy + (apx * bpy - apy * bpx) * uz;
       const cosD = apx * bpx + apy * bpy + apz * bpz;
       t = q + Math.atan2(sinD, cosD);
       if (!(t >= lo && t <= hi)) {
@@ -167,7 +199,8 @@ function sweep(chain: Chain, out: Float64Array, goal: ArrayLike<number>, frames:
     const d = t - q;
     if (d === 0) continue;
     // E ← P_j + (a·u_j) u_j + cos δ a⊥ + sin δ (u_j × a⊥)    (Rodrigues)
-    const c = Math.cos(d), s = Math.sin(d);
+    const c = Math.cos(d),
+      s = Math.sin(d);
     ex = px + au * ux + c * apx + s * (uy * apz - uz * apy);
     ey = py + au * uy + c * apy + s * (uz * apx - ux * apz);
     ez = pz + au * uz + c * apz + s * (ux * apy - uy * apx);
@@ -185,17 +218,28 @@ function sweep(chain: Chain, out: Float64Array, goal: ArrayLike<number>, frames:
  * non-finite entry, a goal that is not a finite 3-vector within the supported range, or an `out`
  * or `work` too short.
  */
-export function ccdSweep(chain: Chain, theta: ArrayLike<number>, goal: ArrayLike<number>, out: Float64Array, work?: Float64Array): Float64Array {
+export function ccdSweep(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  goal: ArrayLike<number>,
+  out: Float64Array,
+  work?: Float64Array,
+): Float64Array {
   chain.checkTheta(theta, 'theta');
   checkGoal(chain, goal, 'goal');
-  const n = chain.n, size = ccdWorkspaceSize(n);
+  const n = chain.n,
+    size = ccdWorkspaceSize(n);
   if (!(out instanceof Float64Array) || out.length < n) {
-    throw new RangeError(`out must be a Float64Array of at least ${n} entries (got ${out instanceof Float64Array ? out.length : typeof out})`);
+    throw new RangeError(
+      `out must be a Float64Array of at least ${n} entries (got ${out instanceof Float64Array ? out.length : typeof out})`,
+    );
   }
   let frames: Float64Array;
   if (work !== undefined) {
     if (!(work instanceof Float64Array) || work.length < size) {
-      throw new RangeError(`work must be a Float64Array of at least ccdWorkspaceSize(${n}) = ${size} entries`);
+      throw new RangeError(
+        `work must be a Float64Array of at least ccdWorkspaceSize(${n}) = ${size} entries`,
+      );
     }
     frames = work;
   } else {
@@ -241,25 +285,38 @@ export interface CCDResult {
  * CCD from θ₀ until ‖G − E‖ ≤ tolerance, maxSweeps sweeps, or a sweep that changes nothing.
  * Allocates its result (for tests, lessons and plots; the stepping form is ccdSweep).
  */
-export function ccdSolve(chain: Chain, theta0: ArrayLike<number>, goal: ArrayLike<number>, options: CCDOptions = {}): CCDResult {
+export function ccdSolve(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goal: ArrayLike<number>,
+  options: CCDOptions = {},
+): CCDResult {
   chain.checkTheta(theta0, 'theta0');
   checkGoal(chain, goal, 'goal');
   const tolerance = options.tolerance ?? defaultTolerance(chain);
   const maxSweeps = options.maxSweeps ?? CCD_DEFAULT_MAX_SWEEPS;
   if (!(tolerance >= 0) || !Number.isFinite(tolerance)) {
-    throw new RangeError(`options.tolerance must be a finite number ≥ 0 (got ${String(tolerance)})`);
+    throw new RangeError(
+      `options.tolerance must be a finite number ≥ 0 (got ${String(tolerance)})`,
+    );
   }
   if (!Number.isInteger(maxSweeps) || maxSweeps < 0) {
     throw new RangeError(`options.maxSweeps must be a whole number ≥ 0 (got ${String(maxSweeps)})`);
   }
-  const n = chain.n, eo = 16 * n;
+  const n = chain.n,
+    eo = 16 * n;
   const theta = Float64Array.from(theta0);
   const frames = new Float64Array(ccdWorkspaceSize(n));
-  const gx = goal[0], gy = goal[1], gz = goal[2];
-  const distance = (): number => Math.hypot(gx - frames[eo + 12], gy - frames[eo + 13], gz - frames[eo + 14]);
+  const gx = goal[0],
+    gy = goal[1],
+    gz = goal[2];
+  const distance = (): number =>
+    Math.hypot(gx - frames[eo + 12], gy - frames[eo + 13], gz - frames[eo + 14]);
   computeFrames(chain, theta, frames);
   const initialError = distance();
-  let error = initialError, sweeps = 0, stuck = false;
+  let error = initialError,
+    sweeps = 0,
+    stuck = false;
   const trace: number[] | undefined = options.trace ? [] : undefined;
   while (!(error <= tolerance) && sweeps < maxSweeps) {
     const moved = sweep(chain, theta, goal, frames);
@@ -267,8 +324,19 @@ export function ccdSolve(chain: Chain, theta0: ArrayLike<number>, goal: ArrayLik
     computeFrames(chain, theta, frames);
     error = distance();
     if (trace) trace.push(error);
-    if (moved === 0) { stuck = true; break; }
+    if (moved === 0) {
+      stuck = true;
+      break;
+    }
   }
   const converged = error <= tolerance;
-  return { theta, error, initialError, sweeps, converged, stuck: stuck && !converged, ...(trace ? { trace } : {}) };
+  return {
+    theta,
+    error,
+    initialError,
+    sweeps,
+    converged,
+    stuck: stuck && !converged,
+    ...(trace ? { trace } : {}),
+  };
 }

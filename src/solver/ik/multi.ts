@@ -221,17 +221,24 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
     maxJointStep: o.maxJointStep ?? MULTI_PRIORITY_MAX_JOINT_STEP,
   };
   if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
-    throw new RangeError(`options.restarts must be a whole number from 0 to 1000 (got ${String(r.restarts)})`);
+    throw new RangeError(
+      `options.restarts must be a whole number from 0 to 1000 (got ${String(r.restarts)})`,
+    );
   }
-  if (r.method !== 'dls' && r.method !== 'pinv') throw new RangeError(`options.method must be 'dls' or 'pinv' (got ${String(r.method)})`);
+  if (r.method !== 'dls' && r.method !== 'pinv')
+    throw new RangeError(`options.method must be 'dls' or 'pinv' (got ${String(r.method)})`);
   for (const key of ['lambda', 'rcond'] as const) {
-    if (!(typeof r[key] === 'number' && r[key] >= 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number ≥ 0 (got ${String(r[key])})`);
+    if (!(typeof r[key] === 'number' && r[key] >= 0 && Number.isFinite(r[key])))
+      throw new RangeError(`options.${key} must be a finite number ≥ 0 (got ${String(r[key])})`);
   }
   for (const key of ['maxStep', 'tolerance', 'orientationTolerance', 'maxJointStep'] as const) {
-    if (!(typeof r[key] === 'number' && r[key] > 0 && Number.isFinite(r[key]))) throw new RangeError(`options.${key} must be a finite number > 0 (got ${String(r[key])})`);
+    if (!(typeof r[key] === 'number' && r[key] > 0 && Number.isFinite(r[key])))
+      throw new RangeError(`options.${key} must be a finite number > 0 (got ${String(r[key])})`);
   }
   if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
-    throw new RangeError(`options.maxIterations must be a whole number from 1 to 10⁷ (got ${String(r.maxIterations)})`);
+    throw new RangeError(
+      `options.maxIterations must be a whole number from 1 to 10⁷ (got ${String(r.maxIterations)})`,
+    );
   }
   return r;
 }
@@ -240,10 +247,18 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
  * A goal at an effector's current pose at θ (its position and orientation): a pinned effector.
  * Allocates (set-up, not a hot path).
  */
-export function pinGoal(chain: Chain, theta: ArrayLike<number>, effector: string, weight = 1): MultiGoal {
+export function pinGoal(
+  chain: Chain,
+  theta: ArrayLike<number>,
+  effector: string,
+  weight = 1,
+): MultiGoal {
   chain.checkTheta(theta);
   const e = chain.effectorIndex(effector);
-  if (e < 0) throw new RangeError(`pinGoal: the chain "${chain.name}" has no effector named ${JSON.stringify(String(effector))} (it has: ${chain.effectors.names.join(', ')})`);
+  if (e < 0)
+    throw new RangeError(
+      `pinGoal: the chain "${chain.name}" has no effector named ${JSON.stringify(String(effector))} (it has: ${chain.effectors.names.join(', ')})`,
+    );
   const frames = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
   const f = mat4Copy(new Float64Array(16), 0, frames, 16 * (chain.n + e));
   const q = quatFromMat4([0, 0, 0, 1], f) as Quat;
@@ -268,9 +283,15 @@ class LazyRecord implements MultiRecord {
   theta: Float64Array;
   rows = 0;
   restarts = 0;
-  constructor(private readonly solver: MultiIKSolver) { this.theta = solver.theta; }
-  get sigma(): Float64Array { return this.solver.recordSigma(); }
-  get kappa(): number { return this.solver.recordKappa(); }
+  constructor(private readonly solver: MultiIKSolver) {
+    this.theta = solver.theta;
+  }
+  get sigma(): Float64Array {
+    return this.solver.recordSigma();
+  }
+  get kappa(): number {
+    return this.solver.recordKappa();
+  }
 }
 
 /** Several goals on a tree chain, solved together by DLS (or the pseudoinverse) on the stacked J. */
@@ -345,10 +366,37 @@ export class MultiIKSolver {
     this.chain = chain;
     this.options = resolveMultiOptions(chain, options);
     chain.checkTheta(theta0, 'theta0');
-    const n = chain.n, M = chain.effectors.count, mMax = 6 * M;
-    [this.theta, this.frames, this.J6, this.Jbuf, this.dXbuf, this.dTheta, this.gains, this.goalWeight, this.goalPos, this.goalQuat,
-      this.quatE, this.quatG, this.scalars] = arenaViews([
-      n, 16 * chain.frameCount, mMax * n, mMax * n, mMax, n, Math.min(mMax, n), M, 3 * M, 4 * M, 4, 4, 4,
+    const n = chain.n,
+      M = chain.effectors.count,
+      mMax = 6 * M;
+    [
+      this.theta,
+      this.frames,
+      this.J6,
+      this.Jbuf,
+      this.dXbuf,
+      this.dTheta,
+      this.gains,
+      this.goalWeight,
+      this.goalPos,
+      this.goalQuat,
+      this.quatE,
+      this.quatG,
+      this.scalars,
+    ] = arenaViews([
+      n,
+      16 * chain.frameCount,
+      mMax * n,
+      mMax * n,
+      mMax,
+      n,
+      Math.min(mMax, n),
+      M,
+      3 * M,
+      4 * M,
+      4,
+      4,
+      4,
     ]);
     this.theta.set(theta0);
     this.chain.clampToLimits(this.theta);
@@ -358,15 +406,27 @@ export class MultiIKSolver {
     this.locked = new Uint8Array(n);
     this.lockStep = new Float64Array(n);
     [this.Anorm, this.ynorm] = arenaViews([mMax * mMax, mMax]);
-    [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([mMax * n, mMax, n, n * n, Math.min(mMax, n)]);
+    [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([
+      mMax * n,
+      mMax,
+      n,
+      n * n,
+      Math.min(mMax, n),
+    ]);
     this.selection = new Int32Array(0);
     this.record = new LazyRecord(this);
   }
 
   /** @internal The record's σ of the last step's J (LazyRecord). */
-  recordSigma(): Float64Array { return this.sigmaRows === 0 ? NO_SIGMA : this.freshSigma().S; }
+  recordSigma(): Float64Array {
+    return this.sigmaRows === 0 ? NO_SIGMA : this.freshSigma().S;
+  }
   /** @internal The record's κ (LazyRecord). */
-  recordKappa(): number { if (this.sigmaRows === 0) return Infinity; this.freshSigma(); return this.scalars[3]; }
+  recordKappa(): number {
+    if (this.sigmaRows === 0) return Infinity;
+    this.freshSigma();
+    return this.scalars[3];
+  }
 
   /**
    * dΘ by the SVD of this step's J (m rows), into this.dTheta, λ in scalars[2]:
@@ -375,17 +435,28 @@ export class MultiIKSolver {
    * that is not inlined boxes its double arguments and result (one allocation a step).
    */
   private svdStep(m: number): void {
-    const o = this.options, sc = this.scalars;
-    const ws = svdInto(this.ws, this.Jbuf, m, this.chain.n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
+    const o = this.options,
+      sc = this.scalars;
+    const ws = svdInto(
+      this.ws,
+      this.Jbuf,
+      m,
+      this.chain.n,
+      this.lastStep < WARM_START_MAX_STEP ? WARM : COLD,
+    );
     this.sigmaFresh = true;
-    const k = ws.k, S = ws.S, gains = this.gains;
+    const k = ws.k,
+      S = ws.S,
+      gains = this.gains;
     // κ = σ_max/σ_min (a store in each branch: a ?: of a double and Infinity allocated a number a step)
     if (k > 0 && S[k - 1] > 0) sc[3] = S[0] / S[k - 1];
     else sc[3] = Infinity;
-    const l2 = sc[2] * sc[2], cut = o.rcond * S[0];
+    const l2 = sc[2] * sc[2],
+      cut = o.rcond * S[0];
     for (let i = 0; i < k; i++) {
       const si = S[i];
-      gains[i] = o.method === 'pinv' || l2 === 0 ? (si > cut && si > 0 ? 1 / si : 0) : si / (si * si + l2);
+      gains[i] =
+        o.method === 'pinv' || l2 === 0 ? (si > cut && si > 0 ? 1 / si : 0) : si / (si * si + l2);
     }
     applyGains(this.dTheta, ws, this.dXbuf, gains);
   }
@@ -408,18 +479,28 @@ export class MultiIKSolver {
    * Allocation-free.
    */
   private choleskySolve(m: number): boolean {
-    const n = this.chain.n, J = this.Jbuf, dX = this.dXbuf, A = this.Anorm, y = this.ynorm, dTheta = this.dTheta;
-    const lambda = this.scalars[2], l2 = lambda * lambda;
+    const n = this.chain.n,
+      J = this.Jbuf,
+      dX = this.dXbuf,
+      A = this.Anorm,
+      y = this.ynorm,
+      dTheta = this.dTheta;
+    const lambda = this.scalars[2],
+      l2 = lambda * lambda;
     // the smaller system: wide or square J (m ≤ n), A = J Jᵀ + λ² I (m × m) and dΘ = Jᵀ A⁻¹ dX;
     // tall J (m > n, pose goals on few joints), A = Jᵀ J + λ² I (n × n) and dΘ = A⁻¹ Jᵀ dX (the same
     // dΘ; the m × m form would have m − n eigenvalues λ² and lose digits to cancellation in Jᵀ y)
-    const wide = m <= n, p = wide ? m : n;
+    const wide = m <= n,
+      p = wide ? m : n;
     let trace = 0;
     for (let i = 0; i < p; i++) {
       for (let k = 0; k <= i; k++) {
         let sum = 0;
-        if (wide) { const ri = i * n, rk = k * n; for (let j = 0; j < n; j++) sum += J[ri + j] * J[rk + j]; }
-        else for (let r = 0; r < m; r++) sum += J[r * n + i] * J[r * n + k];
+        if (wide) {
+          const ri = i * n,
+            rk = k * n;
+          for (let j = 0; j < n; j++) sum += J[ri + j] * J[rk + j];
+        } else for (let r = 0; r < m; r++) sum += J[r * n + i] * J[r * n + k];
         A[i * p + k] = sum;
       }
       trace += A[i * p + i];
@@ -441,7 +522,12 @@ export class MultiIKSolver {
     }
     // the right-hand side: dX (wide), or Jᵀ dX (tall), into y
     if (wide) for (let i = 0; i < m; i++) y[i] = dX[i];
-    else for (let j = 0; j < n; j++) { let v = 0; for (let r = 0; r < m; r++) v += J[r * n + j] * dX[r]; y[j] = v; }
+    else
+      for (let j = 0; j < n; j++) {
+        let v = 0;
+        for (let r = 0; r < m; r++) v += J[r * n + j] * dX[r];
+        y[j] = v;
+      }
     // L z = y, then Lᵀ y = z (in place)
     for (let i = 0; i < p; i++) {
       let v = y[i];
@@ -453,27 +539,39 @@ export class MultiIKSolver {
       for (let k = i + 1; k < p; k++) v -= A[k * p + i] * y[k];
       y[i] = v / A[i * p + i];
     }
-    if (!wide) { for (let j = 0; j < n; j++) dTheta[j] = y[j]; return true; }
+    if (!wide) {
+      for (let j = 0; j < n; j++) dTheta[j] = y[j];
+      return true;
+    }
     // dΘ = Jᵀ y
     for (let j = 0; j < n; j++) dTheta[j] = 0;
     for (let i = 0; i < m; i++) {
-      const yi = y[i], ri = i * n;
+      const yi = y[i],
+        ri = i * n;
       if (yi !== 0) for (let j = 0; j < n; j++) dTheta[j] += yi * J[ri + j];
     }
     return true;
   }
 
   /** The number of goals set. */
-  get goalCount(): number { return this.K; }
+  get goalCount(): number {
+    return this.K;
+  }
 
   /** The frames T_1 … T_n, E_1 … E_m of the pose last evaluated (by step() or evaluate()): a view of the workspace. */
-  get poseFrames(): Float64Array { return this.frames; }
+  get poseFrames(): Float64Array {
+    return this.frames;
+  }
 
   /** The stacked, weighted J of the last step (m × n row-major, a view of the workspace). */
-  get stackedJacobian(): Float64Array { return this.Jbuf.subarray(0, this.m * this.chain.n); }
+  get stackedJacobian(): Float64Array {
+    return this.Jbuf.subarray(0, this.m * this.chain.n);
+  }
 
   /** The stacked, weighted dX of the last step or evaluate() (clamped to maxStep when a step was taken; length m, a view of the workspace). */
-  get stackedError(): Float64Array { return this.dXbuf.subarray(0, this.m); }
+  get stackedError(): Float64Array {
+    return this.dXbuf.subarray(0, this.m);
+  }
 
   /** The effector names of the goals, in the order of the rows. */
   goalEffectors(): string[] {
@@ -486,31 +584,71 @@ export class MultiIKSolver {
    */
   setGoals(goals: readonly MultiGoal[]): this {
     this.rng[0] = MULTI_RESTART_SEED;
-    const chain = this.chain, names = chain.effectors.names;
-    if (!Array.isArray(goals) || goals.length === 0) throw new RangeError(`goals must be a non-empty array of { effector, position, orientation?, weight?, priority? } (the chain "${chain.name}" has effectors: ${names.join(', ')})`);
-    if (goals.length > chain.effectors.count) throw new RangeError(`goals has ${goals.length} entries; the chain "${chain.name}" has ${chain.effectors.count} effectors (${names.join(', ')})`);
+    const chain = this.chain,
+      names = chain.effectors.names;
+    if (!Array.isArray(goals) || goals.length === 0)
+      throw new RangeError(
+        `goals must be a non-empty array of { effector, position, orientation?, weight?, priority? } (the chain "${chain.name}" has effectors: ${names.join(', ')})`,
+      );
+    if (goals.length > chain.effectors.count)
+      throw new RangeError(
+        `goals has ${goals.length} entries; the chain "${chain.name}" has ${chain.effectors.count} effectors (${names.join(', ')})`,
+      );
     const seen = new Map<number, number>();
     const K = goals.length;
-    const eff = new Int32Array(K), rows = new Int32Array(K), w = new Float64Array(K), pos = new Float64Array(3 * K), quat = new Float64Array(4 * K), prio = new Int32Array(K);
+    const eff = new Int32Array(K),
+      rows = new Int32Array(K),
+      w = new Float64Array(K),
+      pos = new Float64Array(3 * K),
+      quat = new Float64Array(4 * K),
+      prio = new Int32Array(K);
     goals.forEach((g, i) => {
-      if (typeof g !== 'object' || g === null) throw new RangeError(`goals[${i}] must be an object { effector, position, orientation?, weight?, priority? }`);
+      if (typeof g !== 'object' || g === null)
+        throw new RangeError(
+          `goals[${i}] must be an object { effector, position, orientation?, weight?, priority? }`,
+        );
       const e = typeof g.effector === 'string' ? chain.effectorIndex(g.effector) : -1;
-      if (e < 0) throw new RangeError(`goals[${i}].effector: the chain "${chain.name}" has no effector named ${JSON.stringify(String(g.effector))} (it has: ${names.join(', ')})`);
-      if (seen.has(e)) throw new RangeError(`goals[${i}].effector: "${g.effector}" already has a goal (goals[${seen.get(e)}]); one goal per effector`);
+      if (e < 0)
+        throw new RangeError(
+          `goals[${i}].effector: the chain "${chain.name}" has no effector named ${JSON.stringify(String(g.effector))} (it has: ${names.join(', ')})`,
+        );
+      if (seen.has(e))
+        throw new RangeError(
+          `goals[${i}].effector: "${g.effector}" already has a goal (goals[${seen.get(e)}]); one goal per effector`,
+        );
       seen.set(e, i);
       eff[i] = e;
       const p = g.position;
-      if (p == null || typeof p.length !== 'number' || p.length !== 3 || ![0, 1, 2].every((c) => typeof p[c] === 'number' && Number.isFinite(p[c]))) {
-        throw new RangeError(`goals[${i}].position must be three finite numbers [x, y, z] (got ${p == null ? String(p) : Array.from(p as ArrayLike<unknown>, String).join(', ')})`);
+      if (
+        p == null ||
+        typeof p.length !== 'number' ||
+        p.length !== 3 ||
+        ![0, 1, 2].every((c) => typeof p[c] === 'number' && Number.isFinite(p[c]))
+      ) {
+        throw new RangeError(
+          `goals[${i}].position must be three finite numbers [x, y, z] (got ${p == null ? String(p) : Array.from(p as ArrayLike<unknown>, String).join(', ')})`,
+        );
       }
-      pos[3 * i] = p[0]; pos[3 * i + 1] = p[1]; pos[3 * i + 2] = p[2];
+      pos[3 * i] = p[0];
+      pos[3 * i + 1] = p[1];
+      pos[3 * i + 2] = p[2];
       const q = g.orientation;
       if (q !== undefined) {
-        if (q == null || typeof q.length !== 'number' || q.length !== 4 || ![0, 1, 2, 3].every((c) => typeof q[c] === 'number' && Number.isFinite(q[c]))) {
-          throw new RangeError(`goals[${i}].orientation must be a quaternion [x, y, z, w] of four finite numbers`);
+        if (
+          q == null ||
+          typeof q.length !== 'number' ||
+          q.length !== 4 ||
+          ![0, 1, 2, 3].every((c) => typeof q[c] === 'number' && Number.isFinite(q[c]))
+        ) {
+          throw new RangeError(
+            `goals[${i}].orientation must be a quaternion [x, y, z, w] of four finite numbers`,
+          );
         }
         const len = Math.hypot(q[0], q[1], q[2], q[3]);
-        if (!(len > 1e-12)) throw new RangeError(`goals[${i}].orientation must be a non-zero quaternion [x, y, z, w]`);
+        if (!(len > 1e-12))
+          throw new RangeError(
+            `goals[${i}].orientation must be a non-zero quaternion [x, y, z, w]`,
+          );
         for (let c = 0; c < 4; c++) quat[4 * i + c] = q[c] / len;
         rows[i] = 6;
       } else {
@@ -518,14 +656,22 @@ export class MultiIKSolver {
         rows[i] = 3;
       }
       const wi = g.weight ?? 1;
-      if (!(typeof wi === 'number' && Number.isFinite(wi) && wi > 0)) throw new RangeError(`goals[${i}].weight must be a finite number > 0 (got ${String(wi)})`);
+      if (!(typeof wi === 'number' && Number.isFinite(wi) && wi > 0))
+        throw new RangeError(`goals[${i}].weight must be a finite number > 0 (got ${String(wi)})`);
       w[i] = wi;
       const pr = g.priority ?? 1;
-      if (!(Number.isInteger(pr) && pr >= 1 && pr <= MULTI_MAX_PRIORITY)) throw new RangeError(`goals[${i}].priority must be a whole number from 1 (the highest) to ${MULTI_MAX_PRIORITY} (got ${String(pr)})`);
+      if (!(Number.isInteger(pr) && pr >= 1 && pr <= MULTI_MAX_PRIORITY))
+        throw new RangeError(
+          `goals[${i}].priority must be a whole number from 1 (the highest) to ${MULTI_MAX_PRIORITY} (got ${String(pr)})`,
+        );
       prio[i] = pr;
     });
     this.K = K;
-    this.goalEffector.set(eff); this.goalRows.set(rows); this.goalWeight.set(w); this.goalPos.set(pos); this.goalQuat.set(quat);
+    this.goalEffector.set(eff);
+    this.goalRows.set(rows);
+    this.goalWeight.set(w);
+    this.goalPos.set(pos);
+    this.goalQuat.set(quat);
     this.levels = Int32Array.from(new Set(prio)).sort();
     for (let g = 0; g < K; g++) this.goalLevel[g] = this.levels.indexOf(prio[g]);
     while (this.wsLevels.length < this.levels.length) this.wsLevels.push(new SVDWorkspace());
@@ -550,7 +696,8 @@ export class MultiIKSolver {
     rec.goalStatus = Array.from({ length: K }, (): GoalStatus => 'not reached');
     rec.rows = m;
     rec.status = 'running';
-    this.sigmaRows = 0; this.sigmaFresh = false;
+    this.sigmaRows = 0;
+    this.sigmaFresh = false;
     rec.lambda = this.options.method === 'pinv' ? 0 : this.options.lambda;
     rec.restarts = 0;
     this.restartTermination();
@@ -562,18 +709,27 @@ export class MultiIKSolver {
    * termination tests. Allocation-free. Throws a RangeError naming goals[g].position when not finite.
    */
   setGoalPosition(g: number, x: number, y: number, z: number): this {
-    if (!(Number.isInteger(g) && g >= 0 && g < this.K)) throw new RangeError(`setGoalPosition: goal ${g} does not exist (there are ${this.K} goals)`);
-    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
+    if (!(Number.isInteger(g) && g >= 0 && g < this.K))
+      throw new RangeError(`setGoalPosition: goal ${g} does not exist (there are ${this.K} goals)`);
+    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)))
+      throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
     const p = this.goalPos;
-    p[3 * g] = x; p[3 * g + 1] = y; p[3 * g + 2] = z;
+    p[3 * g] = x;
+    p[3 * g + 1] = y;
+    p[3 * g + 2] = z;
     this.restartTermination();
     return this;
   }
 
   /** The termination tests from the start (after new goals, a goal moved, or a new Θ): status 'running'. */
   private restartTermination(): void {
-    this.iteration = 0; this.best = Infinity; this.bestLevel.fill(Infinity); this.sinceBest = 0; this.done = false;
-    this.stepCap = this.options.maxJointStep; this.lastTotal = Infinity;
+    this.iteration = 0;
+    this.best = Infinity;
+    this.bestLevel.fill(Infinity);
+    this.sinceBest = 0;
+    this.done = false;
+    this.stepCap = this.options.maxJointStep;
+    this.lastTotal = Infinity;
     this.record.status = 'running';
   }
 
@@ -581,7 +737,8 @@ export class MultiIKSolver {
   setTheta(theta: ArrayLike<number>): this {
     this.chain.checkTheta(theta);
     this.theta.set(theta);
-    this.sigmaRows = 0; this.sigmaFresh = false;
+    this.sigmaRows = 0;
+    this.sigmaFresh = false;
     this.chain.clampToLimits(this.theta);
     this.restartTermination();
     return this;
@@ -594,14 +751,23 @@ export class MultiIKSolver {
    * Allocation-free.
    */
   private evaluatePose(): boolean {
-    const rec = this.record, K = this.K;
-    const chain = this.chain, o = this.options, n = chain.n, s = chain.scale;
+    const rec = this.record,
+      K = this.K;
+    const chain = this.chain,
+      o = this.options,
+      n = chain.n,
+      s = chain.scale;
     const frames = computeFrames(chain, this.theta, this.frames);
-    const dX = this.dXbuf, sc = this.scalars, quatE = this.quatE;
+    const dX = this.dXbuf,
+      sc = this.scalars,
+      quatE = this.quatE;
     // dX and the errors, goal by goal
-    let row = 0, total2 = 0, all = true;
+    let row = 0,
+      total2 = 0,
+      all = true;
     for (let g = 0; g < K; g++) {
-      const eo = 16 * (n + this.goalEffector[g]), w = this.goalWeight[g];
+      const eo = 16 * (n + this.goalEffector[g]),
+        w = this.goalWeight[g];
       // dX_g = G_g − E_g
       dX[row] = this.goalPos[3 * g] - frames[eo + 12];
       dX[row + 1] = this.goalPos[3 * g + 1] - frames[eo + 13];
@@ -612,8 +778,12 @@ export class MultiIKSolver {
       if (this.goalRows[g] === 6) {
         // dX_g,4..6 = rotation vector of q_G ⊗ q_E⁻¹ (world frame)
         quatFromMat4(quatE, frames, eo);
-        const qG = this.quatG, gq = this.goalQuat;
-        qG[0] = gq[4 * g]; qG[1] = gq[4 * g + 1]; qG[2] = gq[4 * g + 2]; qG[3] = gq[4 * g + 3];
+        const qG = this.quatG,
+          gq = this.goalQuat;
+        qG[0] = gq[4 * g];
+        qG[1] = gq[4 * g + 1];
+        qG[2] = gq[4 * g + 2];
+        qG[3] = gq[4 * g + 3];
         rotationVectorBetween(dX, row + 3, qG, quatE);
         norm2Into(sc, 0, dX, row + 3, 3);
         oe = sc[0];
@@ -635,11 +805,15 @@ export class MultiIKSolver {
     rec.totalError = total;
     rec.rows = m;
     // J: the pose rows of the goals' effectors, then each goal's 3 or 6 rows × w_g
-    const J6 = this.J6, J = this.Jbuf;
+    const J6 = this.J6,
+      J = this.Jbuf;
     stackedJacobianFromFrames(chain, frames, J6, 'pose', this.selection);
     row = 0;
     for (let g = 0; g < K; g++) {
-      const r = this.goalRows[g], w = this.goalWeight[g], src = 6 * g * n, dst = row * n;
+      const r = this.goalRows[g],
+        w = this.goalWeight[g],
+        src = 6 * g * n,
+        dst = row * n;
       for (let i = 0; i < r * n; i++) J[dst + i] = w * J6[src + i];
       row += r;
     }
@@ -665,21 +839,33 @@ export class MultiIKSolver {
     const K = this.K;
     if (K === 0) throw new RangeError('MultiIKSolver.step: no goals; call setGoals first');
     const rec = this.record;
-    if (this.done) { rec.dThetaNorm = 0; return rec; }
-    const o = this.options, n = this.chain.n, sc = this.scalars, dX = this.dXbuf, chain = this.chain;
+    if (this.done) {
+      rec.dThetaNorm = 0;
+      return rec;
+    }
+    const o = this.options,
+      n = this.chain.n,
+      sc = this.scalars,
+      dX = this.dXbuf,
+      chain = this.chain;
     // the errors, dX and J of the pose before the step
     const all = this.evaluatePose();
-    const m = this.m, total = sc[1];
+    const m = this.m,
+      total = sc[1];
     rec.iteration = this.iteration;
     // stopping rules on the pose before the step
     if (all) return this.finish('converged');
-    if (this.progressed()) this.sinceBest = 0; else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
+    if (this.progressed()) this.sinceBest = 0;
+    else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
     if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
 
     // ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖
     norm2Into(sc, 0, dX, 0, m);
     const dxn = sc[0];
-    if (dxn > o.maxStep) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
+    if (dxn > o.maxStep) {
+      const f = o.maxStep / dxn;
+      for (let r = 0; r < m; r++) dX[r] *= f;
+    }
 
     // λ in scalars[2] (a double local that may also be the constant 0 is boxed by V8, and so is a
     // double argument of a call that is not inlined); error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep)
@@ -695,7 +881,10 @@ export class MultiIKSolver {
       // the lower levels' cap: halved after a step that raised the total error, else grown back
       // by half up to maxJointStep (an unreachable secondary otherwise circles its best pose at
       // the cap: measured on ytree, the primary then drifts by 10⁻³ m a step)
-      this.stepCap = total > this.lastTotal ? Math.max(this.stepCap * 0.5, 1e-6 * o.maxJointStep) : Math.min(o.maxJointStep, this.stepCap * 1.5);
+      this.stepCap =
+        total > this.lastTotal
+          ? Math.max(this.stepCap * 0.5, 1e-6 * o.maxJointStep)
+          : Math.min(o.maxJointStep, this.stepCap * 1.5);
       this.lastTotal = total;
     }
     const dTheta = levels ? this.prioritySolve() : this.dTheta;
@@ -719,7 +908,11 @@ export class MultiIKSolver {
    * stacked J's.
    */
   private prioritySolve(): Float64Array {
-    const n = this.chain.n, theta = this.theta, lower = this.chain.lower, upper = this.chain.upper, locked = this.locked;
+    const n = this.chain.n,
+      theta = this.theta,
+      lower = this.chain.lower,
+      upper = this.chain.upper,
+      locked = this.locked;
     // A joint that the step would carry past a limit goes to the limit and is held there: its step
     // is limit − θ_j, its column is dropped from every level's Ĵ, its motion is taken out of every
     // level's residual, and the levels are solved again (clamping it afterwards would undo the
@@ -731,7 +924,11 @@ export class MultiIKSolver {
       let held = 0;
       for (let j = 0; j < n; j++) {
         const t = theta[j] + dTheta[j];
-        if (!locked[j] && (t > upper[j] || t < lower[j])) { locked[j] = 1; lockStep[j] = (t > upper[j] ? upper[j] : lower[j]) - theta[j]; held++; }
+        if (!locked[j] && (t > upper[j] || t < lower[j])) {
+          locked[j] = 1;
+          lockStep[j] = (t > upper[j] ? upper[j] : lower[j]) - theta[j];
+          held++;
+        }
       }
       if (held === 0) return dTheta;
     }
@@ -740,24 +937,49 @@ export class MultiIKSolver {
 
   /** One pass of the task-priority solve: the `locked` joints step to their limits (lockStep), their columns dropped. */
   private priorityPass(): Float64Array {
-    const n = this.chain.n, K = this.K, J = this.Jbuf, dX = this.dXbuf, Jl = this.Jl, rl = this.rl, Q = this.Q, o = this.options;
-    const dTheta = this.dTheta, dl = this.dl, gains = this.gainsL, levels = this.levels, locked = this.locked;
+    const n = this.chain.n,
+      K = this.K,
+      J = this.Jbuf,
+      dX = this.dXbuf,
+      Jl = this.Jl,
+      rl = this.rl,
+      Q = this.Q,
+      o = this.options;
+    const dTheta = this.dTheta,
+      dl = this.dl,
+      gains = this.gainsL,
+      levels = this.levels,
+      locked = this.locked;
     // λ: the options' (the record's λ is the stacked J's, error-scaled by the whole ‖dX‖)
-    const pinv = o.method === 'pinv', lambda2 = pinv ? 0 : o.lambda * o.lambda, lockStep = this.lockStep;
+    const pinv = o.method === 'pinv',
+      lambda2 = pinv ? 0 : o.lambda * o.lambda,
+      lockStep = this.lockStep;
     // dΘ_0: the held joints' steps to their limits, 0 for the others
     for (let j = 0; j < n; j++) dTheta[j] = locked[j] ? lockStep[j] : 0;
     let q = 0; // columns of Q
     for (let li = 0; li < levels.length && q < n; li++) {
       // gather the level's rows of J into Jl, and rl = dX_l − J_l dΘ
-      let ml = 0, row = 0, fro2 = 0, dx2 = 0;
+      let ml = 0,
+        row = 0,
+        fro2 = 0,
+        dx2 = 0;
       for (let g = 0; g < K; g++) {
         const r = this.goalRows[g];
         if (this.goalLevel[g] === li) {
           for (let c = 0; c < r; c++) {
-            const src = (row + c) * n, dst = (ml + c) * n;
+            const src = (row + c) * n,
+              dst = (ml + c) * n;
             let jd = 0;
             // rl = dX_l − J_l dΘ with every column (a held joint's step too); Ĵ's rows without the held columns
-            for (let j = 0; j < n; j++) { const a = J[src + j]; jd += a * dTheta[j]; if (locked[j]) Jl[dst + j] = 0; else { Jl[dst + j] = a; fro2 += a * a; } }
+            for (let j = 0; j < n; j++) {
+              const a = J[src + j];
+              jd += a * dTheta[j];
+              if (locked[j]) Jl[dst + j] = 0;
+              else {
+                Jl[dst + j] = a;
+                fro2 += a * a;
+              }
+            }
             rl[ml + c] = dX[row + c] - jd;
             dx2 += dX[row + c] * dX[row + c];
           }
@@ -825,22 +1047,30 @@ export class MultiIKSolver {
     // the total error is in scalars[1] (a double argument would be boxed when the call is not inlined)
     const total = this.scalars[1];
     let better = false;
-    if (total < (1 - MULTI_STALL_RELATIVE) * this.best) { this.best = total; better = true; }
+    if (total < (1 - MULTI_STALL_RELATIVE) * this.best) {
+      this.best = total;
+      better = true;
+    }
     const L = this.levels.length;
     if (L < 2) return better;
     const e = this.levelSquares(this.levelError);
     for (let l = 0; l < L; l++) {
-      if (e[l] < (1 - MULTI_STALL_RELATIVE) ** 2 * this.bestLevel[l]) { this.bestLevel[l] = e[l]; better = true; }
+      if (e[l] < (1 - MULTI_STALL_RELATIVE) ** 2 * this.bestLevel[l]) {
+        this.bestLevel[l] = e[l];
+        better = true;
+      }
     }
     return better;
   }
 
   /** out[l] = Σ ‖G_g − E_g‖² + (s·angle_g)² over the record's goals of level l. Allocation-free. */
   private levelSquares(out: Float64Array): Float64Array {
-    const s = this.chain.scale, rec = this.record;
+    const s = this.chain.scale,
+      rec = this.record;
     for (let l = 0; l < this.levels.length; l++) out[l] = 0;
     for (let g = 0; g < this.K; g++) {
-      const pe = rec.positionErrors[g], oe = rec.orientationErrors[g];
+      const pe = rec.positionErrors[g],
+        oe = rec.orientationErrors[g];
       out[this.goalLevel[g]] += pe * pe + s * s * oe * oe;
     }
     return out;
@@ -880,7 +1110,11 @@ export class MultiIKSolver {
    * lowest total error), solved once more from its end pose so that the record is its own.
    */
   solve(): MultiRecord {
-    const attempt = () => { let r = this.step(); while (r.status === 'running') r = this.step(); return r; };
+    const attempt = () => {
+      let r = this.step();
+      while (r.status === 'running') r = this.step();
+      return r;
+    };
     let rec = attempt();
     let made = 0;
     if (rec.status !== 'converged' && this.options.restarts > 0) {
@@ -891,9 +1125,15 @@ export class MultiIKSolver {
         made++;
         this.setTheta(randomPoseFromState(pose, this.rng, this.chain.lower, this.chain.upper));
         rec = attempt();
-        if (this.betterThan(bestErrors)) { this.levelErrors(bestErrors); best.set(this.theta); }
+        if (this.betterThan(bestErrors)) {
+          this.levelErrors(bestErrors);
+          best.set(this.theta);
+        }
       }
-      if (rec.status !== 'converged') { this.setTheta(best); rec = attempt(); }
+      if (rec.status !== 'converged') {
+        this.setTheta(best);
+        rec = attempt();
+      }
     }
     rec.restarts = made;
     return rec;
@@ -921,11 +1161,23 @@ export interface MultiResult {
  * Several goals at once, from θ0 (MultiIKSolver.setGoals, then solve(): with the restarts
  * safeguard unless options.restarts is 0). Throws a RangeError naming the field for bad input.
  */
-export function solveMultiIK(chain: Chain, theta0: ArrayLike<number>, goals: readonly MultiGoal[], options?: MultiIKOptions): MultiResult {
+export function solveMultiIK(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goals: readonly MultiGoal[],
+  options?: MultiIKOptions,
+): MultiResult {
   const r = new MultiIKSolver(chain, theta0, options).setGoals(goals).solve();
   return {
-    status: r.status, theta: Float64Array.from(r.theta), positionErrors: Float64Array.from(r.positionErrors),
-    orientationErrors: Float64Array.from(r.orientationErrors), goalStatus: [...r.goalStatus], totalError: r.totalError,
-    iterations: r.iteration, restarts: r.restarts, sigma: Float64Array.from(r.sigma), kappa: r.kappa,
+    status: r.status,
+    theta: Float64Array.from(r.theta),
+    positionErrors: Float64Array.from(r.positionErrors),
+    orientationErrors: Float64Array.from(r.orientationErrors),
+    goalStatus: [...r.goalStatus],
+    totalError: r.totalError,
+    iterations: r.iteration,
+    restarts: r.restarts,
+    sigma: Float64Array.from(r.sigma),
+    kappa: r.kappa,
   };
 }

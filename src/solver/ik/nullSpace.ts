@@ -43,7 +43,14 @@ export function numericalRank(S: ArrayLike<number>, k: number, rcond = DEFAULT_R
  * Allocation-free, and it takes no double argument (see linalg.norm2Into): IKSolver.step()
  * calls it once a step.
  */
-export function projectNullSpace(out: Float64Array, V: ArrayLike<number>, n: number, k: number, rank: number, z: ArrayLike<number>): Float64Array {
+export function projectNullSpace(
+  out: Float64Array,
+  V: ArrayLike<number>,
+  n: number,
+  k: number,
+  rank: number,
+  z: ArrayLike<number>,
+): Float64Array {
   if (out !== z) for (let j = 0; j < n; j++) out[j] = z[j];
   for (let i = 0; i < rank; i++) {
     // c = v_iᵀ out;  out ← out − c v_i
@@ -59,9 +66,21 @@ export function projectNullSpace(out: Float64Array, V: ArrayLike<number>, n: num
  * The null-space projector P = I − J⁺J = I − Σ_{i<rank} v_i v_iᵀ (n×n row-major) into `out`
  * (n² entries). P is symmetric and idempotent (P² = P), and J·P = 0.
  */
-export function nullSpaceProjector(out: Float64Array, V: ArrayLike<number>, n: number, k: number, rank: number): Float64Array {
-  if (out.length < n * n) throw new RangeError(`nullSpaceProjector: out has ${out.length} entries, an ${n}×${n} projector needs ${n * n}`);
-  if (!(Number.isInteger(rank) && rank >= 0 && rank <= k)) throw new RangeError(`nullSpaceProjector: rank must be an integer from 0 to k = ${k} (got ${rank})`);
+export function nullSpaceProjector(
+  out: Float64Array,
+  V: ArrayLike<number>,
+  n: number,
+  k: number,
+  rank: number,
+): Float64Array {
+  if (out.length < n * n)
+    throw new RangeError(
+      `nullSpaceProjector: out has ${out.length} entries, an ${n}×${n} projector needs ${n * n}`,
+    );
+  if (!(Number.isInteger(rank) && rank >= 0 && rank <= k))
+    throw new RangeError(
+      `nullSpaceProjector: rank must be an integer from 0 to k = ${k} (got ${rank})`,
+    );
   for (let a = 0; a < n; a++) {
     for (let b = 0; b < n; b++) {
       let s = a === b ? 1 : 0;
@@ -80,10 +99,16 @@ export function nullSpaceProjector(out: Float64Array, V: ArrayLike<number>, n: n
  * the middle of their ranges without moving the hand (Liégeois 1977). Allocation-free, and no
  * double argument (IKSolver.step() calls it; k is applied there).
  */
-export function jointLimitGradient(out: Float64Array, chain: Chain, theta: ArrayLike<number>): Float64Array {
-  const lo = chain.lower, hi = chain.upper;
+export function jointLimitGradient(
+  out: Float64Array,
+  chain: Chain,
+  theta: ArrayLike<number>,
+): Float64Array {
+  const lo = chain.lower,
+    hi = chain.upper;
   for (let j = 0; j < chain.n; j++) {
-    const a = lo[j], b = hi[j];
+    const a = lo[j],
+      b = hi[j];
     const range = b - a;
     // a joint with a limit missing has range ∞ (or NaN for −∞…−∞): it contributes 0
     out[j] = range > 0 && range < Infinity ? (theta[j] - 0.5 * (a + b)) / (range * range) : 0;
@@ -193,16 +218,28 @@ export interface SelfMotionResult {
  * null space is empty (a non-redundant task) or orthogonal to d.
  */
 export function selfMotion(
-  chain: Chain, theta: ArrayLike<number>, ds: number, opts: SelfMotionOptions = {}, out?: Float64Array,
+  chain: Chain,
+  theta: ArrayLike<number>,
+  ds: number,
+  opts: SelfMotionOptions = {},
+  out?: Float64Array,
 ): SelfMotionResult {
   chain.checkTheta(theta);
-  if (!Number.isFinite(ds)) throw new RangeError(`selfMotion: ds must be a finite number (got ${String(ds)})`);
-  const n = chain.n, orientation = opts.orientation ?? false, m = taskRows(chain, orientation);
+  if (!Number.isFinite(ds))
+    throw new RangeError(`selfMotion: ds must be a finite number (got ${String(ds)})`);
+  const n = chain.n,
+    orientation = opts.orientation ?? false,
+    m = taskRows(chain, orientation);
   const rcond = opts.rcond ?? DEFAULT_RCOND;
-  if (!(rcond >= 0 && Number.isFinite(rcond))) throw new RangeError(`selfMotion: opts.rcond must be a finite number ≥ 0 (got ${String(rcond)})`);
+  if (!(rcond >= 0 && Number.isFinite(rcond)))
+    throw new RangeError(
+      `selfMotion: opts.rcond must be a finite number ≥ 0 (got ${String(rcond)})`,
+    );
   const substeps = opts.substeps ?? Math.max(1, Math.ceil(Math.abs(ds) / SELF_MOTION_MAX_SUBSTEP));
   if (!(Number.isInteger(substeps) && substeps >= 1 && substeps <= 1e6)) {
-    throw new RangeError(`selfMotion: opts.substeps must be an integer from 1 to 10⁶ (got ${String(substeps)})`);
+    throw new RangeError(
+      `selfMotion: opts.substeps must be an integer from 1 to 10⁶ (got ${String(substeps)})`,
+    );
   }
   let preferred: Float64Array | null = null;
   if (opts.direction !== undefined) {
@@ -211,16 +248,25 @@ export function selfMotion(
     if (!(norm2(preferred, 0, n) > 0)) preferred = null; // zero: no preference (a result's direction after a walk that could not move)
   }
   if (opts.previous !== undefined) chain.checkTheta(opts.previous, 'selfMotion: opts.previous');
-  if (out !== undefined && out.length !== n) throw new RangeError(`selfMotion: out has ${out.length} entries; the chain has ${n} joints`);
+  if (out !== undefined && out.length !== n)
+    throw new RangeError(`selfMotion: out has ${out.length} entries; the chain has ${n} joints`);
   const th = out ?? new Float64Array(n);
   if (th !== theta) for (let j = 0; j < n; j++) th[j] = theta[j];
 
-  const frames = new Float64Array(16 * (n + 1)), J6 = new Float64Array(6 * n), J = new Float64Array(m * n);
+  const frames = new Float64Array(16 * (n + 1)),
+    J6 = new Float64Array(6 * n),
+    J = new Float64Array(m * n);
   const sel = taskSelection(chain, orientation, new Float64Array(36));
   const ws = new SVDWorkspace();
-  const P = new Float64Array(n * n), u = new Float64Array(n), prev = new Float64Array(n), before = new Float64Array(n);
-  const dX6 = new Float64Array(6), dX = new Float64Array(m), step = new Float64Array(n);
-  const gains = new Float64Array(Math.min(m, n)), quat = new Float64Array(4);
+  const P = new Float64Array(n * n),
+    u = new Float64Array(n),
+    prev = new Float64Array(n),
+    before = new Float64Array(n);
+  const dX6 = new Float64Array(6),
+    dX = new Float64Array(m),
+    step = new Float64Array(n);
+  const gains = new Float64Array(Math.min(m, n)),
+    quat = new Float64Array(4);
   const eo = 16 * n;
 
   computeFrames(chain, th, frames);
@@ -246,9 +292,16 @@ export function selfMotion(
     return norm2(dX6, 0, 3);
   };
 
-  const h = ds / substeps, driftTol = SELF_MOTION_DRIFT_TOLERANCE * (1 + chain.scale);
-  let rank = factor(), length = 0, taken = 0, havePrev = false;
-  if (opts.previous !== undefined && !preferred && norm2(opts.previous, 0, n) > 0) { prev.set(opts.previous); havePrev = true; }
+  const h = ds / substeps,
+    driftTol = SELF_MOTION_DRIFT_TOLERANCE * (1 + chain.scale);
+  let rank = factor(),
+    length = 0,
+    taken = 0,
+    havePrev = false;
+  if (opts.previous !== undefined && !preferred && norm2(opts.previous, 0, n) > 0) {
+    prev.set(opts.previous);
+    havePrev = true;
+  }
   for (let s = 0; s < substeps; s++) {
     if (s > 0) rank = factor();
     // 1. the unit null direction u = (I − J⁺J) d / ‖(I − J⁺J) d‖
@@ -269,7 +322,8 @@ export function selfMotion(
       const len = norm2(u, 0, n);
       if (!(len > SELF_MOTION_MIN_PROJECTION)) break;
       let sign = 0;
-      for (let j = 0; j < n && sign === 0; j++) if (Math.abs(u[j]) > 1e-9 * len) sign = u[j] > 0 ? 1 : -1;
+      for (let j = 0; j < n && sign === 0; j++)
+        if (Math.abs(u[j]) > 1e-9 * len) sign = u[j] > 0 ? 1 : -1;
       for (let j = 0; j < n; j++) u[j] *= sign / len;
     }
     prev.set(u);
@@ -281,7 +335,8 @@ export function selfMotion(
     // 3. E back to E_start: Θ ← Θ + J⁺ dX, a couple of times (Newton's method, quadratic)
     for (let c = 0; c < SELF_MOTION_CORRECTIONS; c++) {
       const drift = taskError();
-      if (drift <= driftTol && (!orientation || norm2(dX6, 3, 3) <= SELF_MOTION_DRIFT_TOLERANCE)) break;
+      if (drift <= driftTol && (!orientation || norm2(dX6, 3, 3) <= SELF_MOTION_DRIFT_TOLERANCE))
+        break;
       factor();
       pinvGains(gains, ws.S, ws.k, rcond);
       applyGains(step, ws, dX, gains);
@@ -296,5 +351,13 @@ export function selfMotion(
   const drift = taskError();
   const orientationDrift = orientation ? norm2(dX6, 3, 3) : 0;
   rank = factor();
-  return { theta: th, drift, orientationDrift, length, direction: prev, nullity: n - rank, substeps: taken };
+  return {
+    theta: th,
+    drift,
+    orientationDrift,
+    length,
+    direction: prev,
+    nullity: n - rank,
+    substeps: taken,
+  };
 }

@@ -131,7 +131,13 @@ export const DEFAULT_RESTARTS = 8;
 export const DEFAULT_MAX_JOINT_STEP = 1;
 
 /** The safeguards beyond the lecture's iteration, by name. */
-export const SAFEGUARDS = ['trust-region', 'step-rejection', 'restarts', 'variable-damping', 'error-scaled-damping'] as const;
+export const SAFEGUARDS = [
+  'trust-region',
+  'step-rejection',
+  'restarts',
+  'variable-damping',
+  'error-scaled-damping',
+] as const;
 export type Safeguard = (typeof SAFEGUARDS)[number];
 
 export interface SafeguardInfo {
@@ -188,7 +194,8 @@ export const SAFEGUARD_INFO: Readonly<Record<Safeguard, SafeguardInfo>> = Object
 export function safeguardOptions(on: Iterable<Safeguard>): IKOptions {
   const set = new Set(on);
   const out: IKOptions = {};
-  for (const s of SAFEGUARDS) Object.assign(out, set.has(s) ? SAFEGUARD_INFO[s].on : SAFEGUARD_INFO[s].off);
+  for (const s of SAFEGUARDS)
+    Object.assign(out, set.has(s) ? SAFEGUARD_INFO[s].on : SAFEGUARD_INFO[s].off);
   return out;
 }
 
@@ -233,10 +240,15 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
     nullSpaceTarget: resolveTarget(chain, o.nullSpaceTarget),
     orientationWeight: o.orientationWeight ?? 1,
   };
-  if (!IK_METHODS.includes(r.method)) throw new RangeError(`options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`);
+  if (!IK_METHODS.includes(r.method))
+    throw new RangeError(
+      `options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`,
+    );
   const nonNeg = (name: keyof IKOptions, v: number, allowInf = false) => {
     if (typeof v !== 'number' || Number.isNaN(v) || v < 0 || (!allowInf && !Number.isFinite(v))) {
-      throw new RangeError(`options.${name} must be a ${allowInf ? '' : 'finite '}number ≥ 0 (got ${String(v)})`);
+      throw new RangeError(
+        `options.${name} must be a ${allowInf ? '' : 'finite '}number ≥ 0 (got ${String(v)})`,
+      );
     }
   };
   const pos = (name: keyof IKOptions, v: number, allowInf = false) => {
@@ -252,15 +264,21 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
   nonNeg('rcond', r.rcond);
   pos('nearSingularKappa', r.nearSingularKappa, true);
   if (!NULL_SPACE_OBJECTIVES.includes(r.nullSpace)) {
-    throw new RangeError(`options.nullSpace must be one of ${NULL_SPACE_OBJECTIVES.join(', ')} (got ${JSON.stringify(r.nullSpace)})`);
+    throw new RangeError(
+      `options.nullSpace must be one of ${NULL_SPACE_OBJECTIVES.join(', ')} (got ${JSON.stringify(r.nullSpace)})`,
+    );
   }
   nonNeg('nullSpaceGain', r.nullSpaceGain);
   pos('orientationWeight', r.orientationWeight);
   if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
-    throw new RangeError(`options.restarts must be an integer from 0 to 1000 (got ${String(r.restarts)})`);
+    throw new RangeError(
+      `options.restarts must be an integer from 0 to 1000 (got ${String(r.restarts)})`,
+    );
   }
   if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
-    throw new RangeError(`options.maxIterations must be an integer from 1 to 10⁷ (got ${String(r.maxIterations)})`);
+    throw new RangeError(
+      `options.maxIterations must be an integer from 1 to 10⁷ (got ${String(r.maxIterations)})`,
+    );
   }
   for (const key of ['variableDamping', 'monotone', 'errorScaledDamping'] as const) {
     if (typeof r[key] !== 'boolean') throw new RangeError(`options.${key} must be true or false`);
@@ -273,13 +291,21 @@ function resolveTarget(chain: Chain, t: ArrayLike<number> | undefined): Float64A
   const n = chain.n;
   if (t === undefined) return new Float64Array(n);
   if (t === null || typeof t !== 'object' || typeof t.length !== 'number') {
-    throw new RangeError(`options.nullSpaceTarget must be an array of ${n} joint values (got ${String(t)})`);
+    throw new RangeError(
+      `options.nullSpaceTarget must be an array of ${n} joint values (got ${String(t)})`,
+    );
   }
-  if (t.length !== n) throw new RangeError(`options.nullSpaceTarget has ${t.length} entries; the chain "${chain.name}" has ${n} joints`);
+  if (t.length !== n)
+    throw new RangeError(
+      `options.nullSpaceTarget has ${t.length} entries; the chain "${chain.name}" has ${n} joints`,
+    );
   const out = new Float64Array(n);
   for (let j = 0; j < n; j++) {
     const v = t[j];
-    if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`options.nullSpaceTarget[${j}] is ${String(v)}; it must be a finite number`);
+    if (typeof v !== 'number' || !Number.isFinite(v))
+      throw new RangeError(
+        `options.nullSpaceTarget[${j}] is ${String(v)}; it must be a finite number`,
+      );
     out[j] = v;
   }
   return out;

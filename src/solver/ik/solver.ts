@@ -36,12 +36,38 @@ import type { Chain } from '../chain.ts';
 import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
-  SDLS_GAMMA_MAX, applyGains, conditionNumber, dlsGains, manipulability, pinvGains, sdlsStep, transposeGains, variableDamping,
+  SDLS_GAMMA_MAX,
+  applyGains,
+  conditionNumber,
+  dlsGains,
+  manipulability,
+  pinvGains,
+  sdlsStep,
+  transposeGains,
+  variableDamping,
 } from '../inverse.ts';
-import { EPS, arenaViews, fillWith, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
+import {
+  EPS,
+  arenaViews,
+  fillWith,
+  norm2Into,
+  quatFromMat4,
+  rotationVectorBetween,
+} from '../linalg.ts';
 import { randomPoseFromState } from '../random.ts';
-import { type OutOfReach, checkGoalPosition, outOfReach, taskRows, taskSelection } from '../task.ts';
-import { type IKMethod, type IKOptions, type ResolvedIKOptions, resolveOptions } from './options.ts';
+import {
+  type OutOfReach,
+  checkGoalPosition,
+  outOfReach,
+  taskRows,
+  taskSelection,
+} from '../task.ts';
+import {
+  type IKMethod,
+  type IKOptions,
+  type ResolvedIKOptions,
+  resolveOptions,
+} from './options.ts';
 import { jointLimitGradient, jointLimitStepScale, projectNullSpace } from './nullSpace.ts';
 import { ccdSweep, ccdWorkspaceSize } from './ccd.ts';
 
@@ -95,7 +121,12 @@ const MAX_REJECTED_STEPS = 8;
  * Slots of `scalars`: the ‖dΘ‖ asked for, ‖dΘ‖ before the cap, the error at trial frames, a norm
  * just formed, a pair to take the norm of (two slots), and ‖(I − J⁺J) z‖ of the last solve.
  */
-const SC_REQUESTED = 0, SC_NORM = 1, SC_ERROR = 2, SC_TMP = 3, SC_PAIR = 4, SC_NULL = 6;
+const SC_REQUESTED = 0,
+  SC_NORM = 1,
+  SC_ERROR = 2,
+  SC_TMP = 3,
+  SC_PAIR = 4,
+  SC_NULL = 6;
 /** Seed of the restart poses (fixed, so that a solve is reproducible). */
 const RESTART_SEED = 0x1c5;
 /** Newton iterations for the trust-region λ, and the relative slack on ‖dΘ‖² it stops at. */
@@ -195,11 +226,13 @@ export interface IKResult {
 }
 
 function checkVector(v: unknown, len: number, what: string): ArrayLike<number> {
-  if (v == null || typeof (v as ArrayLike<number>).length !== 'number') throw new RangeError(`${what} must be an array of ${len} numbers`);
+  if (v == null || typeof (v as ArrayLike<number>).length !== 'number')
+    throw new RangeError(`${what} must be an array of ${len} numbers`);
   const a = v as ArrayLike<number>;
   if (a.length !== len) throw new RangeError(`${what} must have ${len} entries (got ${a.length})`);
   for (let i = 0; i < len; i++) {
-    if (typeof a[i] !== 'number' || !Number.isFinite(a[i])) throw new RangeError(`${what}[${i}] is ${String(a[i])}; it must be a finite number`);
+    if (typeof a[i] !== 'number' || !Number.isFinite(a[i]))
+      throw new RangeError(`${what}[${i}] is ${String(a[i])}; it must be a finite number`);
   }
   return a;
 }
@@ -208,8 +241,15 @@ function checkVector(v: unknown, len: number, what: string): ArrayLike<number> {
 export function cloneRecord(r: IterationRecord): IterationRecord {
   return {
     ...r,
-    theta: r.theta.slice(), position: r.position.slice(), dX: r.dX.slice(), dTheta: r.dTheta.slice(),
-    J: r.J.slice(), sigma: r.sigma.slice(), U: r.U.slice(), V: r.V.slice(), filterFactors: r.filterFactors.slice(),
+    theta: r.theta.slice(),
+    position: r.position.slice(),
+    dX: r.dX.slice(),
+    dTheta: r.dTheta.slice(),
+    J: r.J.slice(),
+    sigma: r.sigma.slice(),
+    U: r.U.slice(),
+    V: r.V.slice(),
+    filterFactors: r.filterFactors.slice(),
   };
 }
 
@@ -308,11 +348,71 @@ export class IKSolver {
     const n = chain.n;
     this.options = resolveOptions(chain, options);
     // all Float64 scratch in one arena (see arenaViews)
-    [this.theta, this.frames, this.framesNext, this.trial, this.J6, this.Jl, this.dXl, this.colNorms, this.lockedStep,
-      this.goalPos, this.goalQuat, this.sel, this.dX6, this.gains, this.coeff, this.gainsScratch, this.rotScratch,
-      this.normalM, this.normalY, this.scalars, this.quatE, this.bestTheta, this.resid, this.tScratch, this.vec3,
-      this.nsZ, this.nsStep, this.nsScratch, this.ccdTheta, this.ccdWork, this.ccdTarget] =
-      arenaViews([n, 16 * (n + 1), 16 * (n + 1), n, 6 * n, 6 * n, 6, n, n, 3, 4, 36, 6, 6, 6, 6, 3, 36, 6, 8, 4, n, 6, 6, 3, n, n, n, n, ccdWorkspaceSize(n), 3]);
+    [
+      this.theta,
+      this.frames,
+      this.framesNext,
+      this.trial,
+      this.J6,
+      this.Jl,
+      this.dXl,
+      this.colNorms,
+      this.lockedStep,
+      this.goalPos,
+      this.goalQuat,
+      this.sel,
+      this.dX6,
+      this.gains,
+      this.coeff,
+      this.gainsScratch,
+      this.rotScratch,
+      this.normalM,
+      this.normalY,
+      this.scalars,
+      this.quatE,
+      this.bestTheta,
+      this.resid,
+      this.tScratch,
+      this.vec3,
+      this.nsZ,
+      this.nsStep,
+      this.nsScratch,
+      this.ccdTheta,
+      this.ccdWork,
+      this.ccdTarget,
+    ] = arenaViews([
+      n,
+      16 * (n + 1),
+      16 * (n + 1),
+      n,
+      6 * n,
+      6 * n,
+      6,
+      n,
+      n,
+      3,
+      4,
+      36,
+      6,
+      6,
+      6,
+      6,
+      3,
+      36,
+      6,
+      8,
+      4,
+      n,
+      6,
+      6,
+      3,
+      n,
+      n,
+      n,
+      n,
+      ccdWorkspaceSize(n),
+      3,
+    ]);
     this.limitStepScale = jointLimitStepScale(chain);
     if (theta0 !== undefined) this.setTheta(theta0);
     this.locked = new Uint8Array(n);
@@ -335,7 +435,8 @@ export class IKSolver {
 
   /** Set the goal (checked: finite position, non-zero finite quaternion). Resets the iteration count. */
   setGoal(goal: IKGoal): this {
-    if (goal == null || typeof goal !== 'object') throw new RangeError('goal must be an object { position, orientation? }');
+    if (goal == null || typeof goal !== 'object')
+      throw new RangeError('goal must be an object { position, orientation? }');
     const p = checkVector(goal.position, 3, 'goal.position');
     checkGoalPosition(this.chain, p, 'goal.position');
     let q: ArrayLike<number> | null = null;
@@ -343,9 +444,12 @@ export class IKSolver {
       q = checkVector(goal.orientation, 4, 'goal.orientation');
       // ‖q‖, scaled, into scalars (Math.hypot of four boxed the result: an allocation per setGoal)
       norm2Into(this.scalars, SC_TMP, q, 0, 4);
-      if (!(this.scalars[SC_TMP] > 1e-12)) throw new RangeError('goal.orientation must be a non-zero quaternion [x, y, z, w]');
+      if (!(this.scalars[SC_TMP] > 1e-12))
+        throw new RangeError('goal.orientation must be a non-zero quaternion [x, y, z, w]');
     }
-    this.goalPos[0] = p[0]; this.goalPos[1] = p[1]; this.goalPos[2] = p[2];
+    this.goalPos[0] = p[0];
+    this.goalPos[1] = p[1];
+    this.goalPos[2] = p[2];
     const hadOrientation = this.hasOrientation;
     this.hasOrientation = q !== null;
     if (q) {
@@ -353,7 +457,8 @@ export class IKSolver {
       for (let i = 0; i < 4; i++) this.goalQuat[i] = q[i] / len;
     }
     const m = taskRows(this.chain, this.hasOrientation);
-    if (!this.hasGoal || m !== this.m || hadOrientation !== this.hasOrientation) this.configureTask();
+    if (!this.hasGoal || m !== this.m || hadOrientation !== this.hasOrientation)
+      this.configureTask();
     this.hasGoal = true;
     this.restart();
     return this;
@@ -373,7 +478,8 @@ export class IKSolver {
    * of the same chain. For previews: step a mirror, and the original is left alone.
    */
   mirror(src: IKSolver): this {
-    if (src.chain !== this.chain) throw new RangeError('IKSolver.mirror: the solvers must share one chain');
+    if (src.chain !== this.chain)
+      throw new RangeError('IKSolver.mirror: the solvers must share one chain');
     this.options = src.options;
     this.theta.set(src.theta);
     this.framesValid = false;
@@ -409,8 +515,11 @@ export class IKSolver {
   }
 
   get goal(): { position: Vec3; orientation?: Quat } {
-    const g: { position: Vec3; orientation?: Quat } = { position: [this.goalPos[0], this.goalPos[1], this.goalPos[2]] };
-    if (this.hasOrientation) g.orientation = [this.goalQuat[0], this.goalQuat[1], this.goalQuat[2], this.goalQuat[3]];
+    const g: { position: Vec3; orientation?: Quat } = {
+      position: [this.goalPos[0], this.goalPos[1], this.goalPos[2]],
+    };
+    if (this.hasOrientation)
+      g.orientation = [this.goalQuat[0], this.goalQuat[1], this.goalQuat[2], this.goalQuat[3]];
     return g;
   }
 
@@ -460,25 +569,67 @@ export class IKSolver {
   }
 
   private makeRecord(m: number): IterationRecord {
-    const n = this.chain.n, k = Math.min(m, n);
-    const [position, dX, dTheta, Jt, sigma, U, V, filterFactors] = arenaViews([3, m, n, m * n, k, m * k, n * k, k]);
+    const n = this.chain.n,
+      k = Math.min(m, n);
+    const [position, dX, dTheta, Jt, sigma, U, V, filterFactors] = arenaViews([
+      3,
+      m,
+      n,
+      m * n,
+      k,
+      m * k,
+      n * k,
+      k,
+    ]);
     // a spatial chain's task rows are the first m rows of the geometric Jacobian: a view, no copy
     const J = this.chain.planar ? Jt : this.J6.subarray(0, m * n);
     return {
-      iteration: 0, status: 'running', stallCause: null, limitJoint: -1, stopTest: null, restarts: 0, restarted: false,
-      theta: this.theta, position, positionError: 0, orientationError: 0, m, dX, clamped: false,
-      dTheta, dThetaNorm: 0, dThetaRequestedNorm: 0, trackingError: 0, nullSpaceStep: 0, J,
-      sigma, U, V,
-      kappa: Infinity, manipulability: 0, lambda: 0, filterFactors,
-      nearSingular: false, lockedJoints: 0, svdSweeps: 0, rejectedSteps: 0,
+      iteration: 0,
+      status: 'running',
+      stallCause: null,
+      limitJoint: -1,
+      stopTest: null,
+      restarts: 0,
+      restarted: false,
+      theta: this.theta,
+      position,
+      positionError: 0,
+      orientationError: 0,
+      m,
+      dX,
+      clamped: false,
+      dTheta,
+      dThetaNorm: 0,
+      dThetaRequestedNorm: 0,
+      trackingError: 0,
+      nullSpaceStep: 0,
+      J,
+      sigma,
+      U,
+      V,
+      kappa: Infinity,
+      manipulability: 0,
+      lambda: 0,
+      filterFactors,
+      nearSingular: false,
+      lockedJoints: 0,
+      svdSweeps: 0,
+      rejectedSteps: 0,
     };
   }
 
   /** The record's step fields for an iteration that takes no step. */
   private noStep(rec: IterationRecord): IterationRecord {
     this.lastStep = 0;
-    fillWith(rec.dX, 0); fillWith(rec.dTheta, 0); rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false;
-    rec.nullSpaceStep = 0; rec.lambda = 0; fillWith(rec.filterFactors, 0);
+    fillWith(rec.dX, 0);
+    fillWith(rec.dTheta, 0);
+    rec.dThetaNorm = 0;
+    rec.dThetaRequestedNorm = 0;
+    rec.trackingError = 0;
+    rec.clamped = false;
+    rec.nullSpaceStep = 0;
+    rec.lambda = 0;
+    fillWith(rec.filterFactors, 0);
     return rec;
   }
 
@@ -491,7 +642,10 @@ export class IKSolver {
    */
   step(): IterationRecord {
     if (!this.hasGoal) throw new Error('IKSolver.step: set a goal first (setGoal)');
-    const chain = this.chain, n = chain.n, m = this.m, o = this.options;
+    const chain = this.chain,
+      n = chain.n,
+      m = this.m,
+      o = this.options;
     const rec = this.record;
     // The frames at Θ: computed now, or kept from setTheta or the previous step's acceptance test.
     // (Written so that every property load runs on every step: a load on a branch that runs
@@ -501,25 +655,33 @@ export class IKSolver {
     this.framesValid = true;
     const frames = this.frames;
     const eo = 16 * n;
-    const E0 = frames[eo + 12], E1 = frames[eo + 13], E2 = frames[eo + 14];
-    rec.position[0] = E0; rec.position[1] = E1; rec.position[2] = E2;
+    const E0 = frames[eo + 12],
+      E1 = frames[eo + 13],
+      E2 = frames[eo + 14];
+    rec.position[0] = E0;
+    rec.position[1] = E1;
+    rec.position[2] = E2;
     const dX6 = this.dX6;
     // dX_{1..3} = G − E
-    dX6[0] = this.goalPos[0] - E0; dX6[1] = this.goalPos[1] - E1; dX6[2] = this.goalPos[2] - E2;
+    dX6[0] = this.goalPos[0] - E0;
+    dX6[1] = this.goalPos[1] - E1;
+    dX6[2] = this.goalPos[2] - E2;
     // ‖G − E‖, scaled (linalg.norm2Into: no overflow however far G is)
     const sc = this.scalars;
     norm2Into(sc, SC_TMP, dX6, 0, 3);
     const posErr = sc[SC_TMP];
     // `total`: the error the termination tests and step rejection compare,
     // √(‖G − E‖² + (s·angle)²), which is ‖G − E‖ without an orientation goal
-    let oriErr = 0, total = posErr;
+    let oriErr = 0,
+      total = posErr;
     if (this.hasOrientation) {
       // dX_{4..6} = rotation vector of q_G ⊗ q_E⁻¹ (world frame)
       quatFromMat4(this.quatE, frames, eo);
       rotationVectorBetween(dX6, 3, this.goalQuat, this.quatE);
       norm2Into(sc, SC_TMP, dX6, 3, 3);
       oriErr = sc[SC_TMP];
-      sc[SC_PAIR] = posErr; sc[SC_PAIR + 1] = oriErr * chain.scale;
+      sc[SC_PAIR] = posErr;
+      sc[SC_PAIR + 1] = oriErr * chain.scale;
       norm2Into(sc, SC_TMP, sc, SC_PAIR, 2);
       total = sc[SC_TMP];
     } else {
@@ -537,11 +699,20 @@ export class IKSolver {
     rec.stopTest = this.stopTest;
 
     // Inside solve() without a trace, a converged pose needs no Jacobian: stop here.
-    if (this.lean && this.status === 'running' && posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) {
+    if (
+      this.lean &&
+      this.status === 'running' &&
+      posErr < o.tolerance &&
+      (!this.hasOrientation || oriErr < o.orientationTolerance)
+    ) {
       this.status = rec.status = 'converged';
       this.stopTest = rec.stopTest = 'tolerance';
       this.lastStep = 0;
-      rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false; rec.nullSpaceStep = 0;
+      rec.dThetaNorm = 0;
+      rec.dThetaRequestedNorm = 0;
+      rec.trackingError = 0;
+      rec.clamped = false;
+      rec.nullSpaceStep = 0;
       return rec;
     }
 
@@ -554,7 +725,8 @@ export class IKSolver {
     let w = 1;
     if (this.hasOrientation) w = o.orientationWeight;
     for (let i = 3 * n; i < 6 * n; i++) J6[i] *= w;
-    const J = rec.J, S = this.sel;
+    const J = rec.J,
+      S = this.sel;
     if (this.chain.planar) {
       for (let r = 0; r < m; r++) {
         for (let j = 0; j < n; j++) {
@@ -570,7 +742,11 @@ export class IKSolver {
     const ws = svdInto(this.ws, J, m, n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
     const k = ws.k;
     // The record shows the workspace's factors themselves (no copy; the limit loop has its own).
-    if (rec.sigma !== ws.S) { rec.sigma = ws.S; rec.U = ws.U; rec.V = ws.V; }
+    if (rec.sigma !== ws.S) {
+      rec.sigma = ws.S;
+      rec.U = ws.U;
+      rec.V = ws.V;
+    }
     rec.svdSweeps = ws.sweeps;
     // κ = σ_max/σ_min (∞ when σ_min = 0) and √det(JJᵀ) = Π σ_i
     const Sv = ws.S;
@@ -581,8 +757,13 @@ export class IKSolver {
     if (this.dryRun) {
       // evaluate(): the record of the current pose, no step and no change of state
       rec.status = this.status;
-      fillWith(rec.dX, 0); fillWith(rec.dTheta, 0);
-      rec.dThetaNorm = 0; rec.dThetaRequestedNorm = 0; rec.trackingError = 0; rec.clamped = false; rec.lambda = 0;
+      fillWith(rec.dX, 0);
+      fillWith(rec.dTheta, 0);
+      rec.dThetaNorm = 0;
+      rec.dThetaRequestedNorm = 0;
+      rec.trackingError = 0;
+      rec.clamped = false;
+      rec.lambda = 0;
       rec.nullSpaceStep = 0;
       return rec;
     }
@@ -590,17 +771,39 @@ export class IKSolver {
     // Termination tests, in the lecture's order.
     let status: IKStatus | 'running' = this.status;
     if (status === 'running') {
-      if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) { status = 'converged'; this.stopTest = 'tolerance'; } else {
+      if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) {
+        status = 'converged';
+        this.stopTest = 'tolerance';
+      } else {
         // progress: the error fell by a factor (1 − STALL_RELATIVE), or by STALL_STEP_FRACTION · maxStep
-        const best = this.bestError, fall = STALL_STEP_FRACTION * o.maxStep, rounding = STALL_ROUNDING_ULPS * EPS * best;
-        if (total < best * (1 - STALL_RELATIVE) || total <= best - (fall > rounding ? fall : rounding)) { this.bestError = total; this.bestIteration = this.iteration; this.windowMaxKappa = 0; }
+        const best = this.bestError,
+          fall = STALL_STEP_FRACTION * o.maxStep,
+          rounding = STALL_ROUNDING_ULPS * EPS * best;
+        if (
+          total < best * (1 - STALL_RELATIVE) ||
+          total <= best - (fall > rounding ? fall : rounding)
+        ) {
+          this.bestError = total;
+          this.bestIteration = this.iteration;
+          this.windowMaxKappa = 0;
+        }
         if (rec.kappa > this.windowMaxKappa) this.windowMaxKappa = rec.kappa;
         const noProgress = this.noDescent || this.iteration - this.bestIteration >= STALL_WINDOW;
         const capped = this.iteration >= o.maxIterations;
         // The arm has stopped approaching G: no progress, the cap, or (the lecture's test) it is
         // fully extended toward G. Unreachable if G is provably out of reach, else stalled.
-        const extended = !noProgress && !capped && this.iteration >= UNREACHABLE_MIN_ITERATIONS && this.extendedTowardGoal(J6, frames);
-        const test: StopTest = this.noDescent ? 'no-descent' : noProgress ? 'no-progress' : capped ? 'iteration-cap' : 'extended';
+        const extended =
+          !noProgress &&
+          !capped &&
+          this.iteration >= UNREACHABLE_MIN_ITERATIONS &&
+          this.extendedTowardGoal(J6, frames);
+        const test: StopTest = this.noDescent
+          ? 'no-descent'
+          : noProgress
+            ? 'no-progress'
+            : capped
+              ? 'iteration-cap'
+              : 'extended';
         if ((noProgress || capped || extended) && this.outOfReachNow() !== 'no') {
           status = 'unreachable';
           this.stopTest = test;
@@ -639,7 +842,9 @@ export class IKSolver {
     if (status !== 'running') return this.noStep(rec);
 
     // dX in task space (W dX: the rotation part × w), clamped to maxStep along the same direction.
-    dX6[3] *= w; dX6[4] *= w; dX6[5] *= w;
+    dX6[3] *= w;
+    dX6[4] *= w;
+    dX6[5] *= w;
     const dX = rec.dX;
     for (let r = 0; r < m; r++) {
       let s = 0;
@@ -648,27 +853,40 @@ export class IKSolver {
       dX[r] = s;
     }
     // ‖dX‖ (a spatial chain's position task has dX = G − E: ‖G − E‖ is already formed)
-    if (chain.planar || this.hasOrientation) norm2Into(sc, SC_TMP, dX, 0, m); else sc[SC_TMP] = posErr;
+    if (chain.planar || this.hasOrientation) norm2Into(sc, SC_TMP, dX, 0, m);
+    else sc[SC_TMP] = posErr;
     const dxn = sc[SC_TMP];
     rec.clamped = dxn > o.maxStep;
-    if (rec.clamped) { const f = o.maxStep / dxn; for (let r = 0; r < m; r++) dX[r] *= f; }
+    if (rec.clamped) {
+      const f = o.maxStep / dxn;
+      for (let r = 0; r < m; r++) dX[r] *= f;
+    }
 
     // λ for DLS: fixed, or (variable damping) from σ_min:
     //   λ² = (1 − (σ_min/ε)²) λ_max²  if σ_min < ε, else 0
     let lambda = 0;
-    if (o.method === 'dls') lambda = o.variableDamping ? variableDamping(Sv[k - 1], o.lambda, o.singularRegion) : o.lambda * 1;
+    if (o.method === 'dls')
+      lambda = o.variableDamping
+        ? variableDamping(Sv[k - 1], o.lambda, o.singularRegion)
+        : o.lambda * 1;
     // Error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep).
-    if (o.method === 'dls' && o.errorScaledDamping && dxn < o.maxStep) lambda *= Math.sqrt(dxn / o.maxStep);
+    if (o.method === 'dls' && o.errorScaledDamping && dxn < o.maxStep)
+      lambda *= Math.sqrt(dxn / o.maxStep);
     this.lambdaBase = lambda;
     this.cap = o.maxJointStep;
 
     // Solve; with `monotone` (DLS), retry with a 4× smaller trust region while the error rises.
-    const dTheta = rec.dTheta, trial = this.trial, next = this.framesNext;
+    const dTheta = rec.dTheta,
+      trial = this.trial,
+      next = this.framesNext;
     const monotone = o.monotone && o.method === 'dls';
     sc[SC_NULL] = 0; // (applyNullSpace writes it when nullSpace is on)
     for (let attempt = 0; ; attempt++) {
       this.solveTask(ws, J, dX, dTheta, rec.filterFactors);
-      if (attempt === 0) { rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED]; rec.nullSpaceStep = this.scalars[SC_NULL]; }
+      if (attempt === 0) {
+        rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED];
+        rec.nullSpaceStep = this.scalars[SC_NULL];
+      }
       // (a CCD sweep keeps every joint within its limits itself: no column to lock, no re-solve)
       if (chain.hasLimits && o.method !== 'ccd') this.limitLoop(J, dX, dTheta, rec);
       for (let j = 0; j < n; j++) trial[j] = this.theta[j] + dTheta[j];
@@ -680,7 +898,10 @@ export class IKSolver {
       if (attempt >= MAX_REJECTED_STEPS) {
         // No descent even with a tiny trust region: a stationary point. Stay, and let the
         // next evaluation decide between `unreachable` and `stalled`.
-        for (let j = 0; j < n; j++) { trial[j] = this.theta[j]; dTheta[j] = 0; }
+        for (let j = 0; j < n; j++) {
+          trial[j] = this.theta[j];
+          dTheta[j] = 0;
+        }
         computeFrames(chain, trial, next);
         this.noDescent = true;
         break;
@@ -719,16 +940,28 @@ export class IKSolver {
    * error last improved exceeds nearSingularKappa; else a local minimum.
    */
   private causeOfStall(J6: Float64Array, frames: Float64Array): StallCause {
-    const chain = this.chain, n = chain.n, eo = 16 * n, th = this.theta;
+    const chain = this.chain,
+      n = chain.n,
+      eo = 16 * n,
+      th = this.theta;
     this.causeJoint = -1;
     if (chain.hasLimits) {
-      const ex = this.goalPos[0] - frames[eo + 12], ey = this.goalPos[1] - frames[eo + 13], ez = this.goalPos[2] - frames[eo + 14];
+      const ex = this.goalPos[0] - frames[eo + 12],
+        ey = this.goalPos[1] - frames[eo + 13],
+        ez = this.goalPos[2] - frames[eo + 14];
       for (let j = 0; j < n; j++) {
         const g = J6[j] * ex + J6[n + j] * ey + J6[2 * n + j] * ez;
-        if ((th[j] <= chain.lower[j] && g < 0) || (th[j] >= chain.upper[j] && g > 0)) { this.causeJoint = j; return 'joint-limit'; }
+        if ((th[j] <= chain.lower[j] && g < 0) || (th[j] >= chain.upper[j] && g > 0)) {
+          this.causeJoint = j;
+          return 'joint-limit';
+        }
       }
     }
-    if (this.windowMaxKappa > this.options.nearSingularKappa || this.record.kappa > this.options.nearSingularKappa) return 'singularity';
+    if (
+      this.windowMaxKappa > this.options.nearSingularKappa ||
+      this.record.kappa > this.options.nearSingularKappa
+    )
+      return 'singularity';
     return 'local-minimum';
   }
 
@@ -768,9 +1001,21 @@ export class IKSolver {
    * before the trust region acted into scalars[SC_REQUESTED]. With options.nullSpace, the
    * secondary task's term is added last (applyNullSpace).
    */
-  private solveTask(f: SVDWorkspace, J: Float64Array, dX: Float64Array, dTheta: Float64Array, gainsOut: Float64Array): void {
-    const o = this.options, k = f.k, n = this.chain.n, m = f.m, S = f.S, U = f.U;
-    const gains = this.gains, coeff = this.coeff;
+  private solveTask(
+    f: SVDWorkspace,
+    J: Float64Array,
+    dX: Float64Array,
+    dTheta: Float64Array,
+    gainsOut: Float64Array,
+  ): void {
+    const o = this.options,
+      k = f.k,
+      n = this.chain.n,
+      m = f.m,
+      S = f.S,
+      U = f.U;
+    const gains = this.gains,
+      coeff = this.coeff;
     const cap = this.cap;
     const cut = o.rcond * S[0];
     let requested = 0;
@@ -793,7 +1038,8 @@ export class IKSolver {
         let mu = this.lambdaBase * this.lambdaBase; // λ²
         // ‖dΘ(μ)‖ = ‖t‖ with t_i = σ_i c_i/(σ_i² + μ), the pseudoinverse's cut-off at μ = 0 (scaled norm)
         const t = this.tScratch;
-        for (let i = 0; i < k; i++) t[i] = mu === 0 && !(S[i] > cut) ? 0 : (S[i] * coeff[i]) / (S[i] * S[i] + mu);
+        for (let i = 0; i < k; i++)
+          t[i] = mu === 0 && !(S[i] > cut) ? 0 : (S[i] * coeff[i]) / (S[i] * S[i] + mu);
         norm2Into(this.scalars, SC_TMP, t, 0, k);
         requested = this.scalars[SC_TMP];
         if (requested > cap) {
@@ -803,13 +1049,16 @@ export class IKSolver {
           // overflows however long the step asked for, and (p exact) the iterates are those of
           // the unscaled equation, bit for bit.
           const p = 2 ** Math.round(Math.log2(requested));
-          const capP = cap / p, cap2 = capP * capP;
+          const capP = cap / p,
+            cap2 = capP * capP;
           for (let it = 0; it < TRUST_NEWTON_ITERATIONS; it++) {
-            let g = 0, dg = 0;
+            let g = 0,
+              dg = 0;
             for (let i = 0; i < k; i++) {
               const s2 = S[i] * S[i];
               if (mu === 0 && !(S[i] > cut)) continue;
-              const den = s2 + mu, c = coeff[i] / p;
+              const den = s2 + mu,
+                c = coeff[i] / p;
               const ti = (s2 * c * c) / (den * den);
               g += ti;
               dg -= (2 * ti) / den;
@@ -846,7 +1095,11 @@ export class IKSolver {
         // one sweep of cyclic coordinate descent toward E + dX (ccd.ts): each joint in turn,
         // from the last, turned to point E at the target; dΘ = Θ_sweep − Θ, no inverse of J.
         // The target: E + s (G − E), s = ‖dX‖/‖G − E‖ over the position rows (the maxStep clamp)
-        const rec = this.record, pr = this.chain.planar ? 2 : 3, E = rec.position, G = this.goalPos, tgt = this.ccdTarget;
+        const rec = this.record,
+          pr = this.chain.planar ? 2 : 3,
+          E = rec.position,
+          G = this.goalPos,
+          tgt = this.ccdTarget;
         norm2Into(this.scalars, SC_TMP, dX, 0, pr);
         const s = rec.positionError > 0 ? Math.min(1, this.scalars[SC_TMP] / rec.positionError) : 0;
         for (let c = 0; c < 3; c++) tgt[c] = E[c] + s * (G[c] - E[c]);
@@ -861,7 +1114,10 @@ export class IKSolver {
       case 'sdls': {
         const cn = this.colNorms;
         // ρ_j = ‖column j of J‖ (scaled norm, stride n)
-        for (let j = 0; j < n; j++) { norm2Into(this.scalars, SC_TMP, J, j, m, n); cn[j] = this.scalars[SC_TMP]; }
+        for (let j = 0; j < n; j++) {
+          norm2Into(this.scalars, SC_TMP, J, j, m, n);
+          cn[j] = this.scalars[SC_TMP];
+        }
         sdlsStep(dTheta, gains, f, dX, cn, coeff, SDLS_GAMMA_MAX, o.rcond);
         this.scaleToCap(dTheta, gains, k);
         requested = this.scalars[SC_NORM];
@@ -894,8 +1150,15 @@ export class IKSolver {
    * passed was boxed, an allocation per step: tests/solver/alloc.test.ts.)
    */
   private applyNullSpace(f: SVDWorkspace, dTheta: Float64Array, gains: Float64Array): void {
-    const o = this.options, n = this.chain.n, th = this.theta, z = this.nsZ, q = this.nsStep, sc = this.scalars;
-    const S = f.S, V = f.V, k = f.k;
+    const o = this.options,
+      n = this.chain.n,
+      th = this.theta,
+      z = this.nsZ,
+      q = this.nsStep,
+      sc = this.scalars;
+    const S = f.S,
+      V = f.V,
+      k = f.k;
     // z
     const gain = o.nullSpaceGain;
     if (o.nullSpace === 'home') {
@@ -930,11 +1193,18 @@ export class IKSolver {
     norm2Into(sc, SC_REQUESTED, sum, 0, n);
     // dΘ = p + α q, α the largest in [0, 1] with ‖dΘ‖ ≤ cap
     const cap = this.cap;
-    let pp = 0, pq = 0, qq = 0;
-    for (let j = 0; j < n; j++) { pp += dTheta[j] * dTheta[j]; pq += dTheta[j] * q[j]; qq += q[j] * q[j]; }
+    let pp = 0,
+      pq = 0,
+      qq = 0;
+    for (let j = 0; j < n; j++) {
+      pp += dTheta[j] * dTheta[j];
+      pq += dTheta[j] * q[j];
+      qq += q[j] * q[j];
+    }
     let alpha = 1;
     if (!(pp + 2 * pq + qq <= cap * cap)) {
-      const room = cap * cap - pp, disc = pq * pq + qq * room;
+      const room = cap * cap - pp,
+        disc = pq * pq + qq * room;
       alpha = qq > 0 && room > 0 && disc > 0 ? (Math.sqrt(disc) - pq) / qq : 0;
       if (alpha > 1) alpha = 1;
       if (!(alpha > 0)) alpha = 0;
@@ -956,8 +1226,13 @@ export class IKSolver {
    * returned from a call that is not inlined is boxed, one allocation per call.)
    */
   private errorAt(frames: Float64Array): void {
-    const eo = 16 * this.chain.n, g = this.goalPos, sc = this.scalars, d = this.vec3;
-    d[0] = g[0] - frames[eo + 12]; d[1] = g[1] - frames[eo + 13]; d[2] = g[2] - frames[eo + 14];
+    const eo = 16 * this.chain.n,
+      g = this.goalPos,
+      sc = this.scalars,
+      d = this.vec3;
+    d[0] = g[0] - frames[eo + 12];
+    d[1] = g[1] - frames[eo + 13];
+    d[2] = g[2] - frames[eo + 14];
     norm2Into(sc, SC_ERROR, d, 0, 3);
     if (this.hasOrientation) {
       // formed as step() forms its `total`, so that a zero step compares equal
@@ -965,14 +1240,16 @@ export class IKSolver {
       quatFromMat4(this.quatE, frames, eo);
       rotationVectorBetween(rv, 0, this.goalQuat, this.quatE);
       norm2Into(sc, SC_PAIR + 1, rv, 0, 3);
-      sc[SC_PAIR] = sc[SC_ERROR]; sc[SC_PAIR + 1] *= this.chain.scale;
+      sc[SC_PAIR] = sc[SC_ERROR];
+      sc[SC_PAIR + 1] *= this.chain.scale;
       norm2Into(sc, SC_ERROR, sc, SC_PAIR, 2);
     }
   }
 
   /** Scale dΘ (and the gains) so that ‖dΘ‖ ≤ cap, keeping its direction; ‖dΘ‖ before into scalars[SC_NORM]. */
   private scaleToCap(dTheta: Float64Array, gains: Float64Array, k: number): void {
-    const n = this.chain.n, cap = this.cap;
+    const n = this.chain.n,
+      cap = this.cap;
     norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
     const norm = this.scalars[SC_TMP];
     if (norm > cap) {
@@ -988,12 +1265,24 @@ export class IKSolver {
    * exactly to the limit and locked (its column removed), the motion it still makes is taken
    * out of dX, and the rest is solved again.
    */
-  private limitLoop(J: Float64Array, dX: Float64Array, dTheta: Float64Array, rec: IterationRecord): void {
-    const chain = this.chain, n = chain.n, m = this.m, th = this.theta;
-    const lo = chain.lower, hi = chain.upper, locked = this.locked, lockedStep = this.lockedStep;
+  private limitLoop(
+    J: Float64Array,
+    dX: Float64Array,
+    dTheta: Float64Array,
+    rec: IterationRecord,
+  ): void {
+    const chain = this.chain,
+      n = chain.n,
+      m = this.m,
+      th = this.theta;
+    const lo = chain.lower,
+      hi = chain.upper,
+      locked = this.locked,
+      lockedStep = this.lockedStep;
     fillWith(locked, 0);
     let nLocked = 0;
-    const Jl = this.Jl, dXl = this.dXl;
+    const Jl = this.Jl,
+      dXl = this.dXl;
     for (let pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
       let violated = false;
       for (let j = 0; j < n; j++) {
@@ -1012,7 +1301,10 @@ export class IKSolver {
         let s = dX[r];
         for (let j = 0; j < n; j++) {
           const v = J[r * n + j];
-          if (locked[j]) { s -= v * lockedStep[j]; Jl[r * n + j] = 0; } else Jl[r * n + j] = v;
+          if (locked[j]) {
+            s -= v * lockedStep[j];
+            Jl[r * n + j] = 0;
+          } else Jl[r * n + j] = v;
         }
         dXl[r] = s;
       }
@@ -1020,7 +1312,11 @@ export class IKSolver {
       // (Cholesky of an m×m matrix; no second SVD). Other methods, or a singular J'J'ᵀ with
       // λ = 0, solve again through the SVD of J'.
       // (With a null-space task, through the SVD: the Cholesky solve has no null-space projector.)
-      if (!(this.options.method === 'dls' && this.options.nullSpace === 'off' && this.dampedNormalSolve(Jl, dXl, dTheta))) {
+      if (!(
+        this.options.method === 'dls' &&
+        this.options.nullSpace === 'off' &&
+        this.dampedNormalSolve(Jl, dXl, dTheta)
+      )) {
         // J with a few columns zeroed is close to J: start from J's own left factor
         const f = svdInto(this.wsLock.warmStartFrom(this.ws), Jl, m, n, WARM);
         this.solveTask(f, Jl, dXl, dTheta, this.gainsScratch);
@@ -1036,7 +1332,10 @@ export class IKSolver {
    * definite (a pivot ≤ 1e-12 of the largest diagonal entry).
    */
   private dampedNormalSolve(Jl: Float64Array, dXl: Float64Array, dTheta: Float64Array): boolean {
-    const n = this.chain.n, m = this.m, M = this.normalM, y = this.normalY;
+    const n = this.chain.n,
+      m = this.m,
+      M = this.normalM,
+      y = this.normalY;
     const l2 = this.record.lambda * this.record.lambda;
     let dmax = 0;
     for (let r = 0; r < m; r++) {
@@ -1092,27 +1391,40 @@ export class IKSolver {
    * toward G ((E − P_1)·ê > 0) and G is farther from the first joint than E.
    */
   private extendedTowardGoal(J6: Float64Array, frames: Float64Array): boolean {
-    const n = this.chain.n, eo = 16 * n;
+    const n = this.chain.n,
+      eo = 16 * n;
     const posErr = this.record.positionError;
     const ex = (this.goalPos[0] - frames[eo + 12]) / posErr;
     const ey = (this.goalPos[1] - frames[eo + 13]) / posErr;
     const ez = (this.goalPos[2] - frames[eo + 14]) / posErr;
-    let g2 = 0, f2 = 0;
+    let g2 = 0,
+      f2 = 0;
     for (let j = 0; j < n; j++) {
-      const vx = J6[j], vy = J6[n + j], vz = J6[2 * n + j];
+      const vx = J6[j],
+        vy = J6[n + j],
+        vz = J6[2 * n + j];
       const g = vx * ex + vy * ey + vz * ez;
       g2 += g * g;
       f2 += vx * vx + vy * vy + vz * vz;
     }
     if (!(g2 <= UNREACHABLE_COSINE * UNREACHABLE_COSINE * f2)) return false;
-    const p1x = frames[12], p1y = frames[13], p1z = frames[14];
-    const ax = frames[eo + 12] - p1x, ay = frames[eo + 13] - p1y, az = frames[eo + 14] - p1z;
+    const p1x = frames[12],
+      p1y = frames[13],
+      p1z = frames[14];
+    const ax = frames[eo + 12] - p1x,
+      ay = frames[eo + 13] - p1y,
+      az = frames[eo + 14] - p1z;
     if (!(ax * ex + ay * ey + az * ez > 0)) return false;
     // ‖G − P₁‖ > ‖E − P₁‖, as scaled norms
-    const v = this.vec3, sc = this.scalars;
-    v[0] = ax; v[1] = ay; v[2] = az;
+    const v = this.vec3,
+      sc = this.scalars;
+    v[0] = ax;
+    v[1] = ay;
+    v[2] = az;
     norm2Into(sc, SC_PAIR, v, 0, 3);
-    v[0] = this.goalPos[0] - p1x; v[1] = this.goalPos[1] - p1y; v[2] = this.goalPos[2] - p1z;
+    v[0] = this.goalPos[0] - p1x;
+    v[1] = this.goalPos[1] - p1y;
+    v[2] = this.goalPos[2] - p1z;
     norm2Into(sc, SC_PAIR + 1, v, 0, 3);
     return sc[SC_PAIR + 1] > sc[SC_PAIR];
   }
@@ -1146,10 +1458,17 @@ export class IKSolver {
     }
     // the status of the best attempt (returnToBestAttempt may have moved Θ back to it)
     const status = this.status as IKStatus;
-    const back = rec.positionError !== undefined && this.restartsDone > 0 && this.bestAttemptError < Math.hypot(rec.positionError, rec.orientationError * this.chain.scale);
+    const back =
+      rec.positionError !== undefined &&
+      this.restartsDone > 0 &&
+      this.bestAttemptError <
+        Math.hypot(rec.positionError, rec.orientationError * this.chain.scale);
     const result: IKResult = {
-      theta: this.theta.slice(), status, stallCause: status === 'stalled' ? this.stallCause : null,
-      iterations: this.totalIterations, restarts: this.restartsDone,
+      theta: this.theta.slice(),
+      status,
+      stallCause: status === 'stalled' ? this.stallCause : null,
+      iterations: this.totalIterations,
+      restarts: this.restartsDone,
       positionError: back ? this.bestAttemptPos : rec.positionError,
       orientationError: back ? this.bestAttemptOri : rec.orientationError,
     };
@@ -1167,10 +1486,26 @@ export class IKSolver {
  * whose options are MultiIKOptions, and the result is per goal as well (MultiResult).
  */
 // (the serial form last: ReturnType<typeof solveIK> is IKResult)
-export function solveIK(chain: Chain, theta0: ArrayLike<number>, goals: readonly MultiGoal[], options?: MultiIKOptions): MultiResult;
-export function solveIK(chain: Chain, theta0: ArrayLike<number>, goal: IKGoal, options?: IKOptions): IKResult;
-export function solveIK(chain: Chain, theta0: ArrayLike<number>, goal: IKGoal | readonly MultiGoal[], options?: IKOptions | MultiIKOptions): IKResult | MultiResult {
-  if (Array.isArray(goal)) return solveMultiIK(chain, theta0, goal as readonly MultiGoal[], options as MultiIKOptions);
+export function solveIK(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goals: readonly MultiGoal[],
+  options?: MultiIKOptions,
+): MultiResult;
+export function solveIK(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goal: IKGoal,
+  options?: IKOptions,
+): IKResult;
+export function solveIK(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goal: IKGoal | readonly MultiGoal[],
+  options?: IKOptions | MultiIKOptions,
+): IKResult | MultiResult {
+  if (Array.isArray(goal))
+    return solveMultiIK(chain, theta0, goal as readonly MultiGoal[], options as MultiIKOptions);
   const solver = new IKSolver(chain, theta0, options as IKOptions);
   solver.setGoal(goal as IKGoal);
   return solver.solve();

@@ -54,16 +54,36 @@
  * Storage: all matrices are row-major Float64Array. U is m×k, V is n×k, S has k entries.
  */
 import { KERNEL_BY_K } from './kernels/index.ts';
-import { PRECONDITION_POLICIES, applyQhTranspose, lqPivoted, type PreconditionPolicyName } from './precondition.ts';
+import {
+  PRECONDITION_POLICIES,
+  applyQhTranspose,
+  lqPivoted,
+  type PreconditionPolicyName,
+} from './precondition.ts';
 import { referenceSweeps } from './reference.ts';
 import { DEFAULT_RANK_RCOND, KERNEL_MIN_ROW_MAX_EXPONENT, exponentAt } from './constants.ts';
 import { SVDWorkspace, type KernelName, type SVDOptions, type SVDResult } from './workspace.ts';
 
 export {
-  MAX_SWEEPS, rotationTolerance, NORM_RECOMPUTE_RATIO, DEFAULT_RANK_RCOND, KERNEL_MIN_NORM2, MIN_NORMAL,
+  MAX_SWEEPS,
+  rotationTolerance,
+  NORM_RECOMPUTE_RATIO,
+  DEFAULT_RANK_RCOND,
+  KERNEL_MIN_NORM2,
+  MIN_NORMAL,
 } from './constants.ts';
-export { PRECONDITION_RATIO, PRECONDITION_POLICIES, type PreconditionPolicy, type PreconditionPolicyName } from './precondition.ts';
-export { KERNELS, RING_POSITION_OF_RANK, type Kernel, type RegisteredKernel } from './kernels/index.ts';
+export {
+  PRECONDITION_RATIO,
+  PRECONDITION_POLICIES,
+  type PreconditionPolicy,
+  type PreconditionPolicyName,
+} from './precondition.ts';
+export {
+  KERNELS,
+  RING_POSITION_OF_RANK,
+  type Kernel,
+  type RegisteredKernel,
+} from './kernels/index.ts';
 export { SVDWorkspace, type KernelName, type SVDOptions, type SVDResult } from './workspace.ts';
 
 function checkShape(a: ArrayLike<number>, m: number, n: number): void {
@@ -76,13 +96,17 @@ function checkShape(a: ArrayLike<number>, m: number, n: number): void {
 }
 
 function throwNonFinite(v: unknown, r: number, c: number, n: number): never {
-  throw new RangeError(`svd: a[${r * n + c}] (row ${r}, column ${c}) is ${String(v)}; every entry must be a finite number`);
+  throw new RangeError(
+    `svd: a[${r * n + c}] (row ${r}, column ${c}) is ${String(v)}; every entry must be a finite number`,
+  );
 }
 
 function policyOf(options: SVDOptions | undefined): PreconditionPolicyName {
   const p = options?.precondition ?? 'auto';
   if (p !== 'auto' && p !== 'always' && p !== 'never') {
-    throw new RangeError(`svd: options.precondition must be 'auto', 'always' or 'never' (got ${String(p)})`);
+    throw new RangeError(
+      `svd: options.precondition must be 'auto', 'always' or 'never' (got ${String(p)})`,
+    );
   }
   return p;
 }
@@ -101,7 +125,9 @@ function referenceForced(options: SVDOptions | undefined): boolean {
  * inlined is boxed, and this runs on every IK step.)
  */
 function loadRows(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: number): void {
-  const w = ws.w, rowMax = ws.rowMax, wide = m <= n;
+  const w = ws.w,
+    rowMax = ws.rowMax,
+    wide = m <= n;
   for (let i = 0; i < Math.min(m, n); i++) rowMax[i] = 0;
   if (m === n) {
     loadSquare(ws, a, n);
@@ -146,7 +172,8 @@ export const TRANSPOSE_MARGIN_LOG2 = 64;
 
 /** log₂(max/min) of the nonzero entries of x[0..k); 0 when fewer than two. */
 function spreadLog2(x: Float64Array, k: number): number {
-  let hi = 0, lo = Infinity;
+  let hi = 0,
+    lo = Infinity;
   for (let i = 0; i < k; i++) {
     const v = x[i];
     if (v === 0) continue;
@@ -158,7 +185,9 @@ function spreadLog2(x: Float64Array, k: number): number {
 
 /** loadRows for m = n: W = A, or Aᵀ when A's columns span more scales than its rows. */
 function loadSquare(ws: SVDWorkspace, a: ArrayLike<number>, n: number): void {
-  const w = ws.w, rowMax = ws.rowMax, colMax = ws.colMax;
+  const w = ws.w,
+    rowMax = ws.rowMax,
+    colMax = ws.colMax;
   for (let i = 0; i < n; i++) colMax[i] = 0;
   for (let r = 0; r < n; r++) {
     const ro = r * n;
@@ -177,7 +206,9 @@ function loadSquare(ws: SVDWorkspace, a: ArrayLike<number>, n: number): void {
   if (transpose) {
     for (let r = 0; r < n; r++) {
       for (let c = r + 1; c < n; c++) {
-        const t = w[r * n + c]; w[r * n + c] = w[c * n + r]; w[c * n + r] = t;
+        const t = w[r * n + c];
+        w[r * n + c] = w[c * n + r];
+        w[c * n + r] = t;
       }
       rowMax[r] = colMax[r];
     }
@@ -189,7 +220,9 @@ function scaleBy(w: Float64Array, o: number, len: number, e: number): void {
   if (e === 0) return;
   // |e| ≤ 1074, so both factors are normal powers of two (inline: a double returned by a call
   // that is not inlined is boxed, and this runs on every IK step)
-  const h = -e >> 1, s1 = 2 ** h, s2 = 2 ** (-e - h);
+  const h = -e >> 1,
+    s1 = 2 ** h,
+    s2 = 2 ** (-e - h);
   for (let i = o; i < o + len; i++) w[i] = w[i] * s1 * s2;
 }
 
@@ -199,7 +232,8 @@ function scaleBy(w: Float64Array, o: number, len: number, e: number): void {
  * a common power of two brings the largest entry to [1, 2).
  */
 export const PRESCALE_FREE_EXPONENT = 100;
-const PRESCALE_FREE_MIN = 2 ** -PRESCALE_FREE_EXPONENT, PRESCALE_FREE_MAX = 2 ** PRESCALE_FREE_EXPONENT;
+const PRESCALE_FREE_MIN = 2 ** -PRESCALE_FREE_EXPONENT,
+  PRESCALE_FREE_MAX = 2 ** PRESCALE_FREE_EXPONENT;
 const KERNEL_MIN_ROW_MAX = 2 ** KERNEL_MIN_ROW_MAX_EXPONENT;
 
 /**
@@ -210,13 +244,16 @@ const KERNEL_MIN_ROW_MAX = 2 ** KERNEL_MIN_ROW_MAX_EXPONENT;
  * reference kernel runs. Returns whether the common scaling was used.
  */
 function prescale(ws: SVDWorkspace, k: number, L: number): boolean {
-  const rowMax = ws.rowMax, rowExp = ws.rowExp, w = ws.w;
+  const rowMax = ws.rowMax,
+    rowExp = ws.rowExp,
+    w = ws.w;
   // the largest entry is found here rather than passed: a double argument to a call that is not
   // inlined is boxed
   let iMax = 0;
   for (let i = 1; i < k; i++) if (rowMax[i] > rowMax[iMax]) iMax = i;
   const amax = rowMax[iMax];
-  let e0 = 0, floor = KERNEL_MIN_ROW_MAX;
+  let e0 = 0,
+    floor = KERNEL_MIN_ROW_MAX;
   if (!(amax >= PRESCALE_FREE_MIN && amax < PRESCALE_FREE_MAX)) {
     e0 = exponentAt(rowMax, iMax);
     // 2^(e0 + KERNEL_MIN_ROW_MAX_EXPONENT) in two exact factors (0 for a matrix of subnormal
@@ -245,14 +282,26 @@ function prescale(ws: SVDWorkspace, k: number, L: number): boolean {
  * Thin SVD A = U·diag(S)·Vᵀ of a row-major m×n matrix, into a reusable workspace.
  * Allocation-free once the workspace has seen this shape (and path). Returns the workspace.
  */
-export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: number, options?: SVDOptions): SVDWorkspace {
+export function svdInto(
+  ws: SVDWorkspace,
+  a: ArrayLike<number>,
+  m: number,
+  n: number,
+  options?: SVDOptions,
+): SVDWorkspace {
   checkShape(a, m, n);
   const policy = PRECONDITION_POLICIES[policyOf(options)];
   const forceReference = referenceForced(options);
   ws.reserve(m, n);
-  const k = Math.min(m, n), L = Math.max(m, n);
-  ws.m = m; ws.n = n; ws.k = k;
-  ws.sweeps = 0; ws.rotations = 0; ws.converged = false; ws.handedOver = false;
+  const k = Math.min(m, n),
+    L = Math.max(m, n);
+  ws.m = m;
+  ws.n = n;
+  ws.k = k;
+  ws.sweeps = 0;
+  ws.rotations = 0;
+  ws.converged = false;
+  ws.handedOver = false;
 
   loadRows(ws, a, m, n);
   let amax = 0;
@@ -283,8 +332,14 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
 
   // qt = Qᵀ (row i is the i-th column of Q): I, or the previous short-side factor (warm start;
   // not with rows of their own exponents, which Q_prevᵀ would mix).
-  const w = ws.w, qt = ws.q;
-  const warm = inRange && !precondition && options?.warmStart === true && ws.hasWarm && ws.warmRowsAreRows === ws.rowsAreRows;
+  const w = ws.w,
+    qt = ws.q;
+  const warm =
+    inRange &&
+    !precondition &&
+    options?.warmStart === true &&
+    ws.hasWarm &&
+    ws.warmRowsAreRows === ws.rowsAreRows;
   if (warm) applyWarmStart(ws, k, ell);
   else {
     for (let i = 0; i < k * k; i++) qt[i] = 0;
@@ -294,7 +349,8 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   // The sweeps: the kernel registered for k if any (it hands over to the reference when a row
   // leaves its range), else the reference.
   const registered = forceReference || !inRange ? undefined : KERNEL_BY_K[k];
-  const rowExp = ws.rowExp, scaleExp = ws.scaleExp;
+  const rowExp = ws.rowExp,
+    scaleExp = ws.scaleExp;
   let kernel: KernelName = 'reference';
   if (registered !== undefined) {
     kernel = registered.name;
@@ -307,7 +363,9 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
 
   // Now rows = Q · B with orthogonal rows b_i = 2^(rowExp_i) · ŵ_i (prescaled units):
   //   σ_i = ‖ŵ_i‖ · 2^(rowExp_i + scaleExp), ‖ŵ_i‖ computed exactly from the final rows.
-  const d = ws.d, order = ws.order, S = ws.S;
+  const d = ws.d,
+    order = ws.order,
+    S = ws.S;
   for (let i = 0; i < k; i++) {
     let s = 0;
     const o = i * ell;
@@ -324,12 +382,14 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   if (!common) {
     for (let i = 0; i < k; i++) {
       // ldexp(d_i, E) inline, in two factors (E may be far outside ±1023 for the reference's rows)
-      const E = rowExp[i] + scaleExp, h = E >> 1;
+      const E = rowExp[i] + scaleExp,
+        h = E >> 1;
       key[i] = d[i] * 2 ** h * 2 ** (E - h);
     }
   }
   for (let i = 1; i < k; i++) {
-    const oi = order[i], si = key[oi];
+    const oi = order[i],
+      si = key[oi];
     let j = i - 1;
     while (j >= 0 && key[order[j]] < si) {
       order[j + 1] = order[j];
@@ -339,14 +399,19 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   }
   if (common && scaleExp === 0) for (let i = 0; i < k; i++) S[i] = d[order[i]];
   else if (common) {
-    const h = scaleExp >> 1, f1 = 2 ** h, f2 = 2 ** (scaleExp - h);
+    const h = scaleExp >> 1,
+      f1 = 2 ** h,
+      f2 = 2 ** (scaleExp - h);
     for (let i = 0; i < k; i++) S[i] = d[order[i]] * f1 * f2;
   } else for (let i = 0; i < k; i++) S[i] = key[order[i]];
   if (S[0] === Infinity) {
-    throw new RangeError(`svd: σ_1 exceeds the largest double (${Number.MAX_VALUE}); the largest entry is ${amax}, scale the matrix down first`);
+    throw new RangeError(
+      `svd: σ_1 exceeds the largest double (${Number.MAX_VALUE}); the largest entry is ${amax}, scale the matrix down first`,
+    );
   }
 
-  const U = ws.U, V = ws.V;
+  const U = ws.U,
+    V = ws.V;
   // the working rows are A's rows (short side U) or A's columns (short side V)
   const shortOut = ws.rowsAreRows ? U : V;
   const longOut = ws.rowsAreRows ? V : U;
@@ -359,8 +424,10 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
   const rows = ws.long;
   if (!(full && !precondition && converged)) {
     for (let i = 0; i < k; i++) {
-      const src = order[i], norm = d[src];
-      const o = i * ell, so = src * ell;
+      const src = order[i],
+        norm = d[src];
+      const o = i * ell,
+        so = src * ell;
       const inv = norm > 0 ? 1 / norm : 0;
       for (let c = 0; c < ell; c++) rows[o + c] = w[so + c] * inv;
     }
@@ -375,7 +442,8 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
       for (let r = 0; r < k; r++) shortOut[r * k + i] = qt[so + r];
     }
     if (full && converged) writeNormalizedRows(longOut, w, d, order, k, L);
-    else for (let c = 0; c < L; c++) for (let i = 0; i < k; i++) longOut[c * k + i] = rows[i * L + c];
+    else
+      for (let c = 0; c < L; c++) for (let i = 0; i < k; i++) longOut[c * k + i] = rows[i * L + c];
     // Keep Qᵀ for a warm start: qt becomes qPrev, and the old qPrev the next call's qt.
     ws.q = ws.qPrev;
     ws.qPrev = qt;
@@ -385,10 +453,12 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
     // Loᵀ = Q·B  ⇒  Lo = Bᵀ·Qᵀ = Σ_i σ_i n_i q_iᵀ, and W = Π·Lo·Qh:
     //   short side = Π n_i,   long side = Qhᵀ [q_i; 0].
     const piv = ws.piv;
-    for (let r = 0; r < k; r++) for (let i = 0; i < k; i++) shortOut[piv[r] * k + i] = rows[i * k + r];
+    for (let r = 0; r < k; r++)
+      for (let i = 0; i < k; i++) shortOut[piv[r] * k + i] = rows[i * k + r];
     const lv = ws.house2;
     for (let i = 0; i < k; i++) {
-      const o = i * L, qo = order[i] * k;
+      const o = i * L,
+        qo = order[i] * k;
       for (let c = 0; c < k; c++) lv[o + c] = qt[qo + c];
       for (let c = k; c < L; c++) lv[o + c] = 0;
     }
@@ -407,13 +477,26 @@ export function svdInto(ws: SVDWorkspace, a: ArrayLike<number>, m: number, n: nu
 
 /** W ← Q_prevᵀ W and qt ← Q_prevᵀ (k = 3: in place, column by column; otherwise via ws.long). */
 function applyWarmStart(ws: SVDWorkspace, k: number, ell: number): void {
-  const w = ws.w, qt = ws.q, qp = ws.qPrev;
+  const w = ws.w,
+    qt = ws.q,
+    qp = ws.qPrev;
   for (let i = 0; i < k * k; i++) qt[i] = qp[i];
   if (k === 3) {
-    const a0 = qt[0], a1 = qt[1], a2 = qt[2], b0 = qt[3], b1 = qt[4], b2 = qt[5], c0 = qt[6], c1 = qt[7], c2 = qt[8];
-    const o1 = ell, o2 = 2 * ell;
+    const a0 = qt[0],
+      a1 = qt[1],
+      a2 = qt[2],
+      b0 = qt[3],
+      b1 = qt[4],
+      b2 = qt[5],
+      c0 = qt[6],
+      c1 = qt[7],
+      c2 = qt[8];
+    const o1 = ell,
+      o2 = 2 * ell;
     for (let c = 0; c < ell; c++) {
-      const x0 = w[c], x1 = w[o1 + c], x2 = w[o2 + c];
+      const x0 = w[c],
+        x1 = w[o1 + c],
+        x2 = w[o2 + c];
       w[c] = a0 * x0 + a1 * x1 + a2 * x2;
       w[o1 + c] = b0 * x0 + b1 * x1 + b2 * x2;
       w[o2 + c] = c0 * x0 + c1 * x1 + c2 * x2;
@@ -432,27 +515,52 @@ function applyWarmStart(ws: SVDWorkspace, k: number, ell: number): void {
 }
 
 /** out (L×k, column i = row order[i] of w divided by its norm), unrolled for k = 3 and k = 6. */
-function writeNormalizedRows(out: Float64Array, w: Float64Array, d: Float64Array, order: Int32Array, k: number, L: number): void {
+function writeNormalizedRows(
+  out: Float64Array,
+  w: Float64Array,
+  d: Float64Array,
+  order: Int32Array,
+  k: number,
+  L: number,
+): void {
   if (k === 3) {
-    const s0 = order[0] * L, s1 = order[1] * L, s2 = order[2] * L;
-    const i0 = 1 / d[order[0]], i1 = 1 / d[order[1]], i2 = 1 / d[order[2]];
+    const s0 = order[0] * L,
+      s1 = order[1] * L,
+      s2 = order[2] * L;
+    const i0 = 1 / d[order[0]],
+      i1 = 1 / d[order[1]],
+      i2 = 1 / d[order[2]];
     for (let c = 0; c < L; c++) {
       out[3 * c] = w[s0 + c] * i0;
       out[3 * c + 1] = w[s1 + c] * i1;
       out[3 * c + 2] = w[s2 + c] * i2;
     }
   } else if (k === 6) {
-    const s0 = order[0] * L, s1 = order[1] * L, s2 = order[2] * L, s3 = order[3] * L, s4 = order[4] * L, s5 = order[5] * L;
-    const i0 = 1 / d[order[0]], i1 = 1 / d[order[1]], i2 = 1 / d[order[2]];
-    const i3 = 1 / d[order[3]], i4 = 1 / d[order[4]], i5 = 1 / d[order[5]];
+    const s0 = order[0] * L,
+      s1 = order[1] * L,
+      s2 = order[2] * L,
+      s3 = order[3] * L,
+      s4 = order[4] * L,
+      s5 = order[5] * L;
+    const i0 = 1 / d[order[0]],
+      i1 = 1 / d[order[1]],
+      i2 = 1 / d[order[2]];
+    const i3 = 1 / d[order[3]],
+      i4 = 1 / d[order[4]],
+      i5 = 1 / d[order[5]];
     for (let c = 0; c < L; c++) {
       const o = 6 * c;
-      out[o] = w[s0 + c] * i0; out[o + 1] = w[s1 + c] * i1; out[o + 2] = w[s2 + c] * i2;
-      out[o + 3] = w[s3 + c] * i3; out[o + 4] = w[s4 + c] * i4; out[o + 5] = w[s5 + c] * i5;
+      out[o] = w[s0 + c] * i0;
+      out[o + 1] = w[s1 + c] * i1;
+      out[o + 2] = w[s2 + c] * i2;
+      out[o + 3] = w[s3 + c] * i3;
+      out[o + 4] = w[s4 + c] * i4;
+      out[o + 5] = w[s5 + c] * i5;
     }
   } else {
     for (let i = 0; i < k; i++) {
-      const so = order[i] * L, inv = 1 / d[order[i]];
+      const so = order[i] * L,
+        inv = 1 / d[order[i]];
       for (let c = 0; c < L; c++) out[c * k + i] = w[so + c] * inv;
     }
   }
@@ -463,7 +571,13 @@ function writeNormalizedRows(out: Float64Array, w: Float64Array, d: Float64Array
  * order of decreasing σ. A row that loses more than half its length to the projections is
  * dependent on the rows before it and is marked zero (d = 0) for completeBasis.
  */
-function reorthogonalize(rows: Float64Array, k: number, L: number, d: Float64Array, order: Int32Array): void {
+function reorthogonalize(
+  rows: Float64Array,
+  k: number,
+  L: number,
+  d: Float64Array,
+  order: Int32Array,
+): void {
   for (let i = 0; i < k; i++) {
     if (d[order[i]] === 0) continue;
     const o = i * L;
@@ -491,10 +605,17 @@ function reorthogonalize(rows: Float64Array, k: number, L: number, d: Float64Arr
  * orthogonal to all other rows: for each, the coordinate vector e_c with the largest component
  * outside the span so far, orthogonalized twice (classical Gram–Schmidt, twice is enough).
  */
-function completeBasis(long: Float64Array, k: number, L: number, norm: Float64Array, order: Int32Array): void {
+function completeBasis(
+  long: Float64Array,
+  k: number,
+  L: number,
+  norm: Float64Array,
+  order: Int32Array,
+): void {
   for (let i = 0; i < k; i++) {
     if (norm[order[i]] > 0) continue;
-    let bestC = 0, bestR = -1;
+    let bestC = 0,
+      bestR = -1;
     for (let c = 0; c < L; c++) {
       // residual² of e_c after projecting out the accepted rows = 1 − Σ_r long[r][c]²
       let s = 1;
@@ -502,7 +623,10 @@ function completeBasis(long: Float64Array, k: number, L: number, norm: Float64Ar
         if (r === i || (norm[order[r]] === 0 && r > i)) continue;
         s -= long[r * L + c] * long[r * L + c];
       }
-      if (s > bestR) { bestR = s; bestC = c; }
+      if (s > bestR) {
+        bestR = s;
+        bestC = c;
+      }
     }
     const o = i * L;
     for (let c = 0; c < L; c++) long[o + c] = c === bestC ? 1 : 0;
@@ -555,7 +679,8 @@ function oneShotWorkspace(m: number, n: number): SVDWorkspace {
   const key = m * 65536 + n;
   let ws = _oneShot.get(key);
   if (ws === undefined) {
-    if (_oneShot.size >= ONE_SHOT_CACHE_SHAPES) _oneShot.delete(_oneShot.keys().next().value as number);
+    if (_oneShot.size >= ONE_SHOT_CACHE_SHAPES)
+      _oneShot.delete(_oneShot.keys().next().value as number);
     ws = new SVDWorkspace();
     _oneShot.set(key, ws);
   }
@@ -596,18 +721,31 @@ function takeResultBytes(bytes: number): number {
 export function svd(a: ArrayLike<number>, m: number, n: number, options?: SVDOptions): SVDResult {
   checkShape(a, m, n);
   const ws = svdInto(oneShotWorkspace(m, n), a, m, n, options);
-  const k = ws.k, sweeps = ws.sweeps;
-  const nu = m * k, nv = n * k;
-  const at = takeResultBytes(8 * (nu + k + nv + sweeps)), buffer = _results.buffer;
-  const U = new Float64Array(buffer, at, nu), S = new Float64Array(buffer, at + 8 * nu, k);
-  const V = new Float64Array(buffer, at + 8 * (nu + k), nv), offness = new Float64Array(buffer, at + 8 * (nu + k + nv), sweeps);
-  const wU = ws.U, wS = ws.S, wV = ws.V, wo = ws.offnessBuffer;
+  const k = ws.k,
+    sweeps = ws.sweeps;
+  const nu = m * k,
+    nv = n * k;
+  const at = takeResultBytes(8 * (nu + k + nv + sweeps)),
+    buffer = _results.buffer;
+  const U = new Float64Array(buffer, at, nu),
+    S = new Float64Array(buffer, at + 8 * nu, k);
+  const V = new Float64Array(buffer, at + 8 * (nu + k), nv),
+    offness = new Float64Array(buffer, at + 8 * (nu + k + nv), sweeps);
+  const wU = ws.U,
+    wS = ws.S,
+    wV = ws.V,
+    wo = ws.offnessBuffer;
   for (let i = 0; i < nu; i++) U[i] = wU[i];
   for (let i = 0; i < k; i++) S[i] = wS[i];
   for (let i = 0; i < nv; i++) V[i] = wV[i];
   for (let i = 0; i < sweeps; i++) offness[i] = wo[i];
   return {
-    U, S, V, m, n, k,
+    U,
+    S,
+    V,
+    m,
+    n,
+    k,
     sweeps,
     offness,
     converged: ws.converged,

@@ -50,7 +50,11 @@ const _dot = /*@__PURE__*/ new Float64Array(1);
  * is not inlined.
  */
 function dotInto(a: Float64Array, ao: number, b: Float64Array, bo: number, len: number): void {
-  let s0 = 0, s1 = 0, s2 = 0, s3 = 0, c = 0;
+  let s0 = 0,
+    s1 = 0,
+    s2 = 0,
+    s3 = 0,
+    c = 0;
   for (; c + 3 < len; c += 4) {
     s0 += a[ao + c] * b[bo + c];
     s1 += a[ao + c + 1] * b[bo + c + 1];
@@ -62,7 +66,14 @@ function dotInto(a: Float64Array, ao: number, b: Float64Array, bo: number, len: 
 }
 
 /** Reorder the columns of w (k×L) by decreasing ∞-norm; perm[c] = the original column. */
-function sortColumns(w: Float64Array, k: number, L: number, perm: Int32Array, key: Float64Array, tmp: Float64Array): void {
+function sortColumns(
+  w: Float64Array,
+  k: number,
+  L: number,
+  perm: Int32Array,
+  key: Float64Array,
+  tmp: Float64Array,
+): void {
   for (let i = 0; i < k; i++) {
     const o = i * L;
     for (let c = 0; c < L; c++) {
@@ -73,7 +84,8 @@ function sortColumns(w: Float64Array, k: number, L: number, perm: Int32Array, ke
   for (let g = SHELL_GAPS.length - 1; g >= 0; g--) {
     const gap = SHELL_GAPS[g];
     for (let c = gap; c < L; c++) {
-      const pc = perm[c], kc = key[c];
+      const pc = perm[c],
+        kc = key[c];
       let j = c;
       while (j >= gap && key[j - gap] < kc) {
         perm[j] = perm[j - gap];
@@ -107,32 +119,50 @@ function sortColumns(w: Float64Array, k: number, L: number, perm: Int32Array, ke
  * so far below the largest entry that its squared norm would lose digits to underflow).
  */
 export function lqPivoted(ws: SVDWorkspace, k: number, L: number): boolean {
-  const w = ws.w, h = ws.house, beta = ws.houseBeta, piv = ws.piv, d = ws.d;
+  const w = ws.w,
+    h = ws.house,
+    beta = ws.houseBeta,
+    piv = ws.piv,
+    d = ws.d;
   // P: columns by decreasing ∞-norm. The keys move with the indices, so that the sort compares
   // keys directly (Shell sort with Ciura's gaps; allocation-free).
-  const perm = ws.colPerm, key = ws.colKey, tmp = ws.long;
-  for (let c = 0; c < L; c++) { key[c] = 0; perm[c] = c; }
+  const perm = ws.colPerm,
+    key = ws.colKey,
+    tmp = ws.long;
+  for (let c = 0; c < L; c++) {
+    key[c] = 0;
+    perm[c] = c;
+  }
   sortColumns(w, k, L, perm, key, tmp);
   for (let i = 0; i < k; i++) piv[i] = i;
   for (let j = 0; j < k; j++) {
     // Pivot: the remaining row with the largest norm over columns j..L−1 (recomputed at each
     // step: downdated norms pick different pivots and cost the graded cases a digit).
-    let best = j, bestNorm = -1;
+    let best = j,
+      bestNorm = -1;
     for (let i = j; i < k; i++) {
       dotInto(w, i * L + j, w, i * L + j, L - j);
       const s = _dot[0];
       d[i] = s;
-      if (s > bestNorm) { bestNorm = s; best = i; }
+      if (s > bestNorm) {
+        bestNorm = s;
+        best = i;
+      }
     }
     // Squared norms below SAFE_PRODUCT_MIN may have lost digits to underflow: unless what remains
     // is exactly zero, give up (the caller factors W without the LQ step).
     if (bestNorm < SAFE_PRODUCT_MIN && !remainderIsZero(w, j, k, L)) return false;
     if (best !== j) {
-      const oj = j * L, ob = best * L;
+      const oj = j * L,
+        ob = best * L;
       for (let c = 0; c < L; c++) {
-        const t = w[oj + c]; w[oj + c] = w[ob + c]; w[ob + c] = t;
+        const t = w[oj + c];
+        w[oj + c] = w[ob + c];
+        w[ob + c] = t;
       }
-      const t = piv[j]; piv[j] = piv[best]; piv[best] = t;
+      const t = piv[j];
+      piv[j] = piv[best];
+      piv[best] = t;
     }
     // Reflector for x = W[j, j:L]:  H x = α e_1, α = −sign(x_0)‖x‖, h = x − α e_1, β = 2/(hᵀh).
     // (Entries 0..j−1 of h's row j stay 0 from the allocation: nothing else writes them.)
@@ -163,7 +193,8 @@ export function lqPivoted(ws: SVDWorkspace, k: number, L: number): boolean {
   }
   // Loᵀ (upper triangular, k×k) into the front of w; Lo's entries come from w's first k columns.
   const tmp2 = ws.long;
-  for (let i = 0; i < k; i++) for (let c = 0; c < k; c++) tmp2[c * k + i] = c <= i ? w[i * L + c] : 0;
+  for (let i = 0; i < k; i++)
+    for (let c = 0; c < k; c++) tmp2[c * k + i] = c <= i ? w[i * L + c] : 0;
   for (let i = 0; i < k * k; i++) w[i] = tmp2[i];
   return true;
 }
@@ -176,7 +207,10 @@ function remainderIsZero(w: Float64Array, j: number, k: number, L: number): bool
 
 /** long_i ← P · H_0 H_1 ⋯ H_{k−1} long_i for every row i of `long` (k×L): the map (Qh Pᵀ)ᵀ. */
 export function applyQhTranspose(ws: SVDWorkspace, long: Float64Array, k: number, L: number): void {
-  const h = ws.house, beta = ws.houseBeta, perm = ws.colPerm, key = ws.colKey;
+  const h = ws.house,
+    beta = ws.houseBeta,
+    perm = ws.colPerm,
+    key = ws.colKey;
   for (let j = k - 1; j >= 0; j--) {
     const bj = beta[j];
     if (bj === 0) continue;

@@ -29,7 +29,14 @@
  */
 import { EPS } from '../linalg.ts';
 import {
-  BIG_ZETA, COLLAPSE_NORM2_LOG2, MAX_SWEEPS, MIN_SUBNORMAL_EXPONENT, NORM_RECOMPUTE_RATIO, ROW_NORM2_MAX, ROW_NORM2_MIN, exponentAt,
+  BIG_ZETA,
+  COLLAPSE_NORM2_LOG2,
+  MAX_SWEEPS,
+  MIN_SUBNORMAL_EXPONENT,
+  NORM_RECOMPUTE_RATIO,
+  ROW_NORM2_MAX,
+  ROW_NORM2_MIN,
+  exponentAt,
 } from './constants.ts';
 import type { SVDWorkspace } from './workspace.ts';
 
@@ -41,29 +48,39 @@ import type { SVDWorkspace } from './workspace.ts';
  * units), and ws.sweeps, ws.rotations, ws.converged, ws.offnessBuffer the diagnostics.
  */
 export function referenceSweeps(ws: SVDWorkspace, k: number, ell: number): void {
-  const w = ws.w, qt = ws.q, n = ws.d, e = ws.rowExp, off = ws.offnessBuffer;
+  const w = ws.w,
+    qt = ws.q,
+    n = ws.d,
+    e = ws.rowExp,
+    off = ws.offnessBuffer;
   const tol = Math.sqrt(ell) * EPS; // rotationTolerance(ell)
   // rows arrive with exponents (0 after a common prescale or a kernel); normalize each, and start
   // its high-water mark (a kernel hands its marks over, in the same units)
-  const highLog = ws.highLog, high = ws.high;
+  const highLog = ws.highLog,
+    high = ws.high;
   for (let i = 0; i < k; i++) {
     rescaleRow(ws, i, ell);
     // log₂ ‖w_i‖² (−∞ for a zero row), and a kernel's mark (log₂ 0 = −∞ when it has none). Both
     // are read on every call: a load on a branch that runs only after a hand-over compiles
     // without type feedback, and deoptimizes this function when it comes.
-    const key = 2 * e[i] + Math.log2(n[i]), mark = Math.log2(high[i]);
+    const key = 2 * e[i] + Math.log2(n[i]),
+      mark = Math.log2(high[i]);
     highLog[i] = ws.handedOver && mark > key ? mark : key;
   }
-  let sweep = ws.sweeps, rotations = ws.rotations, converged = false;
+  let sweep = ws.sweeps,
+    rotations = ws.rotations,
+    converged = false;
   for (; sweep < MAX_SWEEPS; sweep++) {
     sortRowsByNorm(ws, k, ell);
-    let maxCos = 0, rotated = 0;
+    let maxCos = 0,
+      rotated = 0;
     for (let p = 0; p < k - 1; p++) {
       for (let q = p + 1; q < k; q++) {
         if (n[p] === 0 || n[q] === 0) continue; // a zero row is orthogonal to every row
         // cos = |γ| / √(αβ), formed on the scaled rows: the exponents cancel
         let g = 0;
-        const op = p * ell, oq = q * ell;
+        const op = p * ell,
+          oq = q * ell;
         for (let c = 0; c < ell; c++) g += w[op + c] * w[oq + c];
         const cos = Math.abs(g) / Math.sqrt(n[p] * n[q]);
         if (cos > maxCos) maxCos = cos;
@@ -102,30 +119,41 @@ export function referenceSweeps(ws: SVDWorkspace, k: number, ell: number): void 
  * would be boxed.)
  */
 function rotatePair(ws: SVDWorkspace, p: number, q: number, ell: number, k: number): void {
-  const w = ws.w, qt = ws.q, n = ws.d, e = ws.rowExp, g = _gamma[0];
+  const w = ws.w,
+    qt = ws.q,
+    n = ws.d,
+    e = ws.rowExp,
+    g = _gamma[0];
   const swap = e[p] > e[q];
-  const x = swap ? q : p, y = swap ? p : q;
+  const x = swap ? q : p,
+    y = swap ? p : q;
   const delta = e[y] - e[x];
   const rho = 2 ** (-2 * delta); // exact; 0 when it underflows
-  const zeta = (n[y] - rho * n[x]) / (2 * g), az = Math.abs(zeta);
+  const zeta = (n[y] - rho * n[x]) / (2 * g),
+    az = Math.abs(zeta);
   // beyond BIG_ZETA, √(ρ + ζ'²) rounds to |ζ'| (ρ ≤ 1), and ζ'² could overflow
   const tau = (zeta >= 0 ? 1 : -1) / (az > BIG_ZETA ? 2 * az : az + Math.sqrt(rho + zeta * zeta));
   const t = tau * 2 ** -delta;
   const c = 1 / Math.sqrt(1 + t * t);
   const tr = tau * rho;
-  const ox = x * ell, oy = y * ell;
+  const ox = x * ell,
+    oy = y * ell;
   for (let j = 0; j < ell; j++) {
-    const xv = w[ox + j], yv = w[oy + j];
+    const xv = w[ox + j],
+      yv = w[oy + j];
     w[ox + j] = c * (xv - tau * yv);
     w[oy + j] = c * (tr * xv + yv);
   }
-  const qx = x * k, qy = y * k;
+  const qx = x * k,
+    qy = y * k;
   for (let j = 0; j < k; j++) {
-    const xv = qt[qx + j], yv = qt[qy + j];
+    const xv = qt[qx + j],
+      yv = qt[qy + j];
     qt[qx + j] = c * (xv - t * yv);
     qt[qy + j] = c * (t * xv + yv);
   }
-  const nx = n[x], ny = n[y];
+  const nx = n[x],
+    ny = n[y];
   n[x] = nx - tau * g;
   n[y] = ny + tr * g;
   // recompute where the update cancels
@@ -159,11 +187,16 @@ function settleRow(ws: SVDWorkspace, i: number, ell: number): void {
  * units (2^(e_i + scaleExp) · max |ŵ_ij|) becomes exactly zero.
  */
 function rescaleRow(ws: SVDWorkspace, i: number, ell: number): void {
-  const w = ws.w, o = i * ell;
-  let big = 0, jb = 0;
+  const w = ws.w,
+    o = i * ell;
+  let big = 0,
+    jb = 0;
   for (let j = 0; j < ell; j++) {
     const a = Math.abs(w[o + j]);
-    if (a > big) { big = a; jb = j; }
+    if (a > big) {
+      big = a;
+      jb = j;
+    }
   }
   if (big === 0) {
     ws.d[i] = 0;
@@ -185,7 +218,8 @@ function rescaleRow(ws: SVDWorkspace, i: number, ell: number): void {
 
 /** ws.d[i] ← ‖ŵ_i‖². */
 function setSquaredNorm(ws: SVDWorkspace, i: number, ell: number): void {
-  const w = ws.w, o = i * ell;
+  const w = ws.w,
+    o = i * ell;
   let s = 0;
   for (let j = 0; j < ell; j++) s += w[o + j] * w[o + j];
   ws.d[i] = s;
@@ -202,20 +236,44 @@ const _gamma = /*@__PURE__*/ new Float64Array(1);
  * sort, swapping the rows of w and Qᵀ.
  */
 function sortRowsByNorm(ws: SVDWorkspace, k: number, ell: number): void {
-  const w = ws.w, qt = ws.q, n = ws.d, e = ws.rowExp, highLog = ws.highLog;
+  const w = ws.w,
+    qt = ws.q,
+    n = ws.d,
+    e = ws.rowExp,
+    highLog = ws.highLog;
   for (let i = 0; i < k - 1; i++) {
-    let b = i, kb = n[i] === 0 ? -Infinity : 2 * e[i] + Math.log2(n[i]);
+    let b = i,
+      kb = n[i] === 0 ? -Infinity : 2 * e[i] + Math.log2(n[i]);
     for (let j = i + 1; j < k; j++) {
       const kj = n[j] === 0 ? -Infinity : 2 * e[j] + Math.log2(n[j]);
-      if (kj > kb) { b = j; kb = kj; }
+      if (kj > kb) {
+        b = j;
+        kb = kj;
+      }
     }
     if (b === i) continue;
-    const tn = n[i]; n[i] = n[b]; n[b] = tn;
-    const te = e[i]; e[i] = e[b]; e[b] = te;
-    const th = highLog[i]; highLog[i] = highLog[b]; highLog[b] = th;
-    const oi = i * ell, ob = b * ell;
-    for (let c = 0; c < ell; c++) { const t = w[oi + c]; w[oi + c] = w[ob + c]; w[ob + c] = t; }
-    const qi = i * k, qb = b * k;
-    for (let c = 0; c < k; c++) { const t = qt[qi + c]; qt[qi + c] = qt[qb + c]; qt[qb + c] = t; }
+    const tn = n[i];
+    n[i] = n[b];
+    n[b] = tn;
+    const te = e[i];
+    e[i] = e[b];
+    e[b] = te;
+    const th = highLog[i];
+    highLog[i] = highLog[b];
+    highLog[b] = th;
+    const oi = i * ell,
+      ob = b * ell;
+    for (let c = 0; c < ell; c++) {
+      const t = w[oi + c];
+      w[oi + c] = w[ob + c];
+      w[ob + c] = t;
+    }
+    const qi = i * k,
+      qb = b * k;
+    for (let c = 0; c < k; c++) {
+      const t = qt[qi + c];
+      qt[qi + c] = qt[qb + c];
+      qt[qb + c] = t;
+    }
   }
 }

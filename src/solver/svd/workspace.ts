@@ -138,10 +138,38 @@ export class SVDWorkspace implements SVDResult {
   /** Size the buffers every path needs for an m×n input. Allocates only when the shape changes. */
   reserve(m: number, n: number): this {
     if (m === this.shapeM && n === this.shapeN) return this;
-    const k = Math.min(m, n), L = Math.max(m, n);
+    const k = Math.min(m, n),
+      L = Math.max(m, n);
     // the Float64 buffers in one arena (see arenaViews)
-    [this.U, this.S, this.V, this.w, this.q, this.qPrev, this.d, this.rowMax, this.colMax, this.high, this.highLog, this.long,
-      this.offnessBuffer] = arenaViews([m * k, k, n * k, k * L, k * k, k * k, k, k, m === n ? k : 0, k, k, k * L, MAX_SWEEPS]);
+    [
+      this.U,
+      this.S,
+      this.V,
+      this.w,
+      this.q,
+      this.qPrev,
+      this.d,
+      this.rowMax,
+      this.colMax,
+      this.high,
+      this.highLog,
+      this.long,
+      this.offnessBuffer,
+    ] = arenaViews([
+      m * k,
+      k,
+      n * k,
+      k * L,
+      k * k,
+      k * k,
+      k,
+      k,
+      m === n ? k : 0,
+      k,
+      k,
+      k * L,
+      MAX_SWEEPS,
+    ]);
     const ints = new Int32Array(2 * k);
     this.rowExp = ints.subarray(0, k);
     this.order = ints.subarray(k, 2 * k);
@@ -161,7 +189,8 @@ export class SVDWorkspace implements SVDResult {
   /** Size the preconditioner's buffers for the reserved shape (once per shape). */
   reservePrecondition(): this {
     if (this.preconditionReady) return this;
-    const k = Math.min(this.shapeM, this.shapeN), L = Math.max(this.shapeM, this.shapeN);
+    const k = Math.min(this.shapeM, this.shapeN),
+      L = Math.max(this.shapeM, this.shapeN);
     [this.house, this.houseBeta, this.colKey, this.house2] = arenaViews([k * L, k, L, k * L]);
     const ints = new Int32Array(k + L);
     this.piv = ints.subarray(0, k);
@@ -177,7 +206,8 @@ export class SVDWorkspace implements SVDResult {
   warmStartFrom(other: SVDWorkspace): this {
     this.reserve(other.m, other.n);
     if (!other.warmValid || other.qPrev.length !== this.qPrev.length) return this;
-    const a = this.qPrev, b = other.qPrev;
+    const a = this.qPrev,
+      b = other.qPrev;
     for (let i = 0; i < a.length; i++) a[i] = b[i];
     this.warmValid = true;
     return this;

@@ -38,11 +38,11 @@ export interface ExerciseController {
   reset(): void;
 }
 
-
 /** The exercise's sealed answer key; an exercise whose key cannot be read says so and marks nothing. */
 function readKey(section: HTMLElement, id: string): AnswerKey {
   const sealed = section.dataset.key;
-  if (sealed === undefined) throw new AnswerKeyError(`exercise ${id} has no answer key (data-key): rebuild the lesson`);
+  if (sealed === undefined)
+    throw new AnswerKeyError(`exercise ${id} has no answer key (data-key): rebuild the lesson`);
   return unsealAnswerKey(sealed, id);
 }
 
@@ -80,8 +80,13 @@ function nameMathOnlyChoice(input: HTMLInputElement): void {
   clone.querySelectorAll('.katex').forEach((k) => k.remove());
   if (clone.textContent!.trim()) return;
   const spoken = [...text.querySelectorAll('.katex-mathml math')]
-    .map((m) => [...m.querySelectorAll('semantics > :not(annotation)')].map((e) => e.textContent ?? '').join(''))
-    .join(' ').trim();
+    .map((m) =>
+      [...m.querySelectorAll('semantics > :not(annotation)')]
+        .map((e) => e.textContent ?? '')
+        .join(''),
+    )
+    .join(' ')
+    .trim();
   if (spoken) input.setAttribute('aria-label', spoken);
 }
 
@@ -89,7 +94,8 @@ function nameMathOnlyChoice(input: HTMLInputElement): void {
 export const SHOW_ANSWER_AFTER = 2;
 
 export function setupExercise(section: HTMLElement, o: ExerciseOptions): ExerciseController {
-  const id = section.dataset.exercise!, kind = section.dataset.kind!;
+  const id = section.dataset.exercise!,
+    kind = section.dataset.kind!;
   const opt = (k: string) => section.getAttribute(`data-opt-${k}`);
   const form = section.querySelector<HTMLFormElement>('.ex-form')!;
   const buttons = section.querySelector<HTMLElement>('.ex-buttons')!;
@@ -106,7 +112,10 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   const isRight = (c: HTMLInputElement) => key.correct?.includes(Number(c.value)) ?? false;
   const figId = opt('figure');
   const fig = figId ? o.figure(figId) : null;
-  const units = (opt('unit') ?? '').split(',').map((u) => u.trim()).filter(Boolean);
+  const units = (opt('unit') ?? '')
+    .split(',')
+    .map((u) => u.trim())
+    .filter(Boolean);
   const answer = key.answer !== undefined ? parseNumberOption(key.answer) : NaN;
   const tol = opt('tol') !== null ? parseNumberOption(opt('tol')!) : defaultTolerance(answer);
   let state: ExerciseState = 'new';
@@ -120,7 +129,11 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     state = s;
     section.dataset.state = s;
     badge.textContent = s === 'correct' ? '✓ done' : s === 'wrong' ? 'not yet' : '';
-    if (save) saveExercise(o.lesson, id, { done: s === 'correct', ...(input ? { answer: input.value.slice(0, 200) } : {}) });
+    if (save)
+      saveExercise(o.lesson, id, {
+        done: s === 'correct',
+        ...(input ? { answer: input.value.slice(0, 200) } : {}),
+      });
     o.onChange();
   };
 
@@ -129,7 +142,11 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     feedback.replaceChildren();
     feedback.dataset.verdict = kindOf;
     feedback.append(el('p', 'ex-verdict', text));
-    for (const x of extra) { const c = x.cloneNode(true) as HTMLElement; c.hidden = false; feedback.append(c); }
+    for (const x of extra) {
+      const c = x.cloneNode(true) as HTMLElement;
+      c.hidden = false;
+      feedback.append(c);
+    }
   };
 
   // hints, one at a time
@@ -148,7 +165,10 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
 
   const markChoices = (): boolean => {
     const picked = choices.filter((c) => c.checked);
-    if (!picked.length) { say('info', 'Pick an option first.'); return false; }
+    if (!picked.length) {
+      say('info', 'Pick an option first.');
+      return false;
+    }
     const right = choices.every((c) => c.checked === isRight(c));
     const multi = choices.filter(isRight).length > 1 || choices.some((c) => c.type === 'checkbox');
     // each option picked, marked right or wrong, with the author's word on it
@@ -164,9 +184,14 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
       if (fb) li.append(' — ', markup('ex-choice-feedback', fb, 'span'));
       list.append(li);
     }
-    if (right) { say('right', 'Right.', [list, ...rights]); setState('correct'); }
-    else {
-      const missed = multi && picked.every(isRight) ? ' Every option you picked is right, but one more is right too.' : '';
+    if (right) {
+      say('right', 'Right.', [list, ...rights]);
+      setState('correct');
+    } else {
+      const missed =
+        multi && picked.every(isRight)
+          ? ' Every option you picked is right, but one more is right too.'
+          : '';
       say('wrong', `${multi ? 'Not quite.' : 'Not this one.'}${missed}`, [list, ...wrongs]);
       setState('wrong');
       wrongTry();
@@ -176,11 +201,21 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
 
   const markNumber = (): boolean => {
     const r = parseAnswer(input!.value, units);
-    if (!r.ok) { say('info', r.message); input!.setAttribute('aria-invalid', 'true'); return false; }
+    if (!r.ok) {
+      say('info', r.message);
+      input!.setAttribute('aria-invalid', 'true');
+      return false;
+    }
     input!.removeAttribute('aria-invalid');
-    if (isCorrect(r.value, answer, tol)) { say('right', `Right: ${formatLive(r.value, 4)}${units[0] ? ` ${units[0]}` : ''}.`, rights); setState('correct'); }
-    else {
-      say('wrong', `${formatLive(r.value, 4)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`, wrongs);
+    if (isCorrect(r.value, answer, tol)) {
+      say('right', `Right: ${formatLive(r.value, 4)}${units[0] ? ` ${units[0]}` : ''}.`, rights);
+      setState('correct');
+    } else {
+      say(
+        'wrong',
+        `${formatLive(r.value, 4)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`,
+        wrongs,
+      );
       setState('wrong');
       wrongTry();
     }
@@ -208,9 +243,14 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const said = el('p', 'ex-shown-answer');
     said.append(el('strong', '', 'The answer: '));
     // the answer as the lesson writes it (2.414, 1/2), with its unit
-    if (input && key.answer !== undefined) said.append(`${key.answer}${units[0] ? ` ${units[0]}` : ''}.`);
+    if (input && key.answer !== undefined)
+      said.append(`${key.answer}${units[0] ? ` ${units[0]}` : ''}.`);
     appendRightChoices(said);
-    say('info', 'Here is the answer, with the working. Try the next one, or change your answer and check it again.', [said, ...solutions, ...rights]);
+    say(
+      'info',
+      'Here is the answer, with the working. Try the next one, or change your answer and check it again.',
+      [said, ...solutions, ...rights],
+    );
   });
 
   const mark = () => (input ? markNumber() : markChoices());
@@ -219,7 +259,10 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const cb = button('Check', 'ex-check');
     cb.addEventListener('click', mark);
     buttons.prepend(cb);
-    form.addEventListener('submit', (e) => { e.preventDefault(); mark(); });
+    form.addEventListener('submit', (e) => {
+      e.preventDefault();
+      mark();
+    });
   }
 
   if (kind === 'predict') {
@@ -228,7 +271,17 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     run.disabled = true;
     lock.addEventListener('click', () => {
       const ok = input ? parseAnswer(input.value, units).ok : choices.some((c) => c.checked);
-      if (!ok) { say('info', input ? parseAnswer(input.value, units).ok ? '' : 'Type your prediction first.' : 'Pick your prediction first.'); return; }
+      if (!ok) {
+        say(
+          'info',
+          input
+            ? parseAnswer(input.value, units).ok
+              ? ''
+              : 'Type your prediction first.'
+            : 'Pick your prediction first.',
+        );
+        return;
+      }
       predicted = true;
       for (const c of choices) c.disabled = true;
       if (input) input.readOnly = true;
@@ -248,14 +301,20 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
       run.disabled = true;
       again.hidden = true;
       fig?.reset();
-      say('info', 'The figure is back at its start. Change your prediction, lock it in, and run it again.');
+      say(
+        'info',
+        'The figure is back at its start. Change your prediction, lock it in, and run it again.',
+      );
       (input ?? choices[0])?.focus();
     });
     run.addEventListener('click', async () => {
       if (!predicted || !fig) return;
       run.disabled = true;
       // keep the figure in view while it runs (without the smooth scroll under reduced motion)
-      fig.element?.scrollIntoView({ block: 'nearest', behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth' });
+      fig.element?.scrollIntoView({
+        block: 'nearest',
+        behavior: matchMedia('(prefers-reduced-motion: reduce)').matches ? 'auto' : 'smooth',
+      });
       say('info', 'Running…');
       await fig.run(opt('run') as 'solve' | 'play' | 'step');
       mark();
@@ -275,10 +334,14 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   const update = () => {
     if (kind !== 'task' || !fig || !check) return;
     const opts = new Map<string, string>();
-    for (const a of section.getAttributeNames()) if (a.startsWith('data-opt-')) opts.set(a.slice(9), section.getAttribute(a)!);
+    for (const a of section.getAttributeNames())
+      if (a.startsWith('data-opt-')) opts.set(a.slice(9), section.getAttribute(a)!);
     const r = runCheck(check, opts, fig, fig.status());
     taskStatus!.textContent = r.detail;
-    if (r.met && state !== 'correct') { say('right', 'Done: the solver confirms it.', rights); setState('correct'); }
+    if (r.met && state !== 'correct') {
+      say('right', 'Done: the solver confirms it.', rights);
+      setState('correct');
+    }
   };
 
   // teacher view: the answers, in words
@@ -286,10 +349,19 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const box = el('div', 'ex-answer');
     const label = el('strong', '', 'Answer: ');
     box.append(label);
-    if (!Number.isNaN(answer)) box.append(`${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`);
+    if (!Number.isNaN(answer))
+      box.append(
+        `${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`,
+      );
     appendRightChoices(box);
-    if (check) box.append(`the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}${opt('apart') ? ` keys, their tips more than ${opt('apart')} apart` : ''}. `);
-    for (const s of solutions) { s.hidden = false; box.append(s); }
+    if (check)
+      box.append(
+        `the solver checks ${check}${opt('value') ? ` with ${opt('value')}` : ''}${opt('maxdtheta') ? ` (‖dΘ‖ < ${opt('maxdtheta')}, ‖J dΘ − dX‖ < ${opt('maxtrack')})` : ''}${opt('apart') ? ` keys, their tips more than ${opt('apart')} apart` : ''}. `,
+      );
+    for (const s of solutions) {
+      s.hidden = false;
+      box.append(s);
+    }
     for (const c of choices) if (isRight(c)) c.closest('label')?.classList.add('is-answer');
     section.append(box);
   }
@@ -301,7 +373,8 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     if (saved.done) setState('correct', false);
   }
   return {
-    id, kind,
+    id,
+    kind,
     state: () => state,
     update,
     reset: () => {
@@ -310,10 +383,18 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
       section.dataset.state = 'new';
       badge.textContent = '';
       feedback.replaceChildren();
-      if (input) { input.value = ''; input.readOnly = false; }
-      for (const c of choices) { c.checked = false; c.disabled = false; }
-      for (const b of buttons.querySelectorAll('button')) b.disabled = b.classList.contains('ex-run');
-      for (const b of buttons.querySelectorAll<HTMLElement>('.ex-again, .ex-show-answer')) b.hidden = true;
+      if (input) {
+        input.value = '';
+        input.readOnly = false;
+      }
+      for (const c of choices) {
+        c.checked = false;
+        c.disabled = false;
+      }
+      for (const b of buttons.querySelectorAll('button'))
+        b.disabled = b.classList.contains('ex-run');
+      for (const b of buttons.querySelectorAll<HTMLElement>('.ex-again, .ex-show-answer'))
+        b.hidden = true;
       tries = 0;
     },
   };

@@ -6,7 +6,13 @@
 import { formatLiveName, liveValue } from '../../model/lesson/liveValues.ts';
 import type { FigureHandle } from '../../model/lesson/figure.ts';
 
-interface Slot { name: string; digits: number; text: Text; mathml: Element | null; last: string }
+interface Slot {
+  name: string;
+  digits: number;
+  text: Text;
+  mathml: Element | null;
+  last: string;
+}
 
 export function bindFormula(container: HTMLElement, fig: FigureHandle): () => void {
   const slots: Slot[] = [];
@@ -14,14 +20,22 @@ export function bindFormula(container: HTMLElement, fig: FigureHandle): () => vo
     const spans = [...math.querySelectorAll<HTMLElement>('.katex-html [data-live]')];
     // KaTeX writes the MathML first, in the same order: each \text{…} becomes an <mtext>
     const initial = spans.map((s) => s.textContent ?? '');
-    const mtexts = [...math.querySelectorAll('.katex-mathml mtext')].filter((m) => initial.includes(m.textContent ?? ''));
+    const mtexts = [...math.querySelectorAll('.katex-mathml mtext')].filter((m) =>
+      initial.includes(m.textContent ?? ''),
+    );
     spans.forEach((s, i) => {
       const leaf = s.querySelector('.mord.text > .mord') ?? s.querySelector('.mord') ?? s;
       let text = [...leaf.childNodes].find((c): c is Text => c.nodeType === Node.TEXT_NODE);
-      if (!text) { text = document.createTextNode(leaf.textContent ?? ''); leaf.replaceChildren(text); }
+      if (!text) {
+        text = document.createTextNode(leaf.textContent ?? '');
+        leaf.replaceChildren(text);
+      }
       slots.push({
-        name: s.dataset.live!, digits: Number(s.dataset.digits ?? 3), text,
-        mathml: mtexts.length === spans.length ? mtexts[i] : null, last: text.data,
+        name: s.dataset.live!,
+        digits: Number(s.dataset.digits ?? 3),
+        text,
+        mathml: mtexts.length === spans.length ? mtexts[i] : null,
+        last: text.data,
       });
     });
   }
@@ -38,7 +52,12 @@ export function bindFormula(container: HTMLElement, fig: FigureHandle): () => vo
       if (s.mathml) s.mathml.textContent = t;
     }
   };
-  const unsubscribe = fig.subscribe(() => { if (!queued) queued = requestAnimationFrame(draw); });
+  const unsubscribe = fig.subscribe(() => {
+    if (!queued) queued = requestAnimationFrame(draw);
+  });
   draw();
-  return () => { unsubscribe(); if (queued) cancelAnimationFrame(queued); };
+  return () => {
+    unsubscribe();
+    if (queued) cancelAnimationFrame(queued);
+  };
 }

@@ -10,7 +10,10 @@
  */
 export const PROGRESS_KEY = 'ik-lessons:progress:v1';
 
-export interface ExerciseProgress { done: boolean; answer?: string }
+export interface ExerciseProgress {
+  done: boolean;
+  answer?: string;
+}
 type Store = Record<string, Record<string, ExerciseProgress>>;
 
 /** Why progress is not kept: storage refused access, or refused to write for lack of room. */
@@ -18,7 +21,8 @@ export type StorageProblem = 'blocked' | 'full';
 
 /** What a page says, once, when progress will not be kept (one line each). */
 export const PROGRESS_NOT_KEPT: Readonly<Record<StorageProblem, string>> = Object.freeze({
-  blocked: 'This browser does not let the page save anything, so your progress in the exercises will not be kept after a reload.',
+  blocked:
+    'This browser does not let the page save anything, so your progress in the exercises will not be kept after a reload.',
   full: 'This browser’s storage for this site is full, so your progress in the exercises will not be kept after a reload.',
 });
 
@@ -31,7 +35,12 @@ const listeners = new Set<(p: StorageProblem) => void>();
 function isQuotaError(e: unknown): boolean {
   if (typeof e !== 'object' || e === null) return false;
   const { name, code } = e as { name?: unknown; code?: unknown };
-  return name === 'QuotaExceededError' || name === 'NS_ERROR_DOM_QUOTA_REACHED' || code === 22 || code === 1014;
+  return (
+    name === 'QuotaExceededError' ||
+    name === 'NS_ERROR_DOM_QUOTA_REACHED' ||
+    code === 22 ||
+    code === 1014
+  );
 }
 
 /** Storage failed: from now on progress lives in `memory`; the listeners hear of it once. */
@@ -51,7 +60,11 @@ function storage(): Storage | null {
 function parse(raw: string | null): Store {
   if (!raw) return {};
   let data: unknown;
-  try { data = JSON.parse(raw); } catch { return {}; }
+  try {
+    data = JSON.parse(raw);
+  } catch {
+    return {};
+  }
   if (!data || typeof data !== 'object' || Array.isArray(data)) return {};
   const out: Store = {};
   for (const [lesson, exs] of Object.entries(data as Record<string, unknown>)) {
@@ -60,7 +73,10 @@ function parse(raw: string | null): Store {
     for (const [id, p] of Object.entries(exs as Record<string, unknown>)) {
       if (!/^[a-z0-9-]{1,40}$/.test(id) || !p || typeof p !== 'object') continue;
       const { done, answer } = p as { done?: unknown; answer?: unknown };
-      out[lesson][id] = { done: done === true, ...(typeof answer === 'string' ? { answer: answer.slice(0, 200) } : {}) };
+      out[lesson][id] = {
+        done: done === true,
+        ...(typeof answer === 'string' ? { answer: answer.slice(0, 200) } : {}),
+      };
     }
   }
   return out;
@@ -80,10 +96,16 @@ function read(): Store {
 }
 
 function write(s: Store): void {
-  if (memory) { memory = s; return; }
+  if (memory) {
+    memory = s;
+    return;
+  }
   try {
     const st = storage();
-    if (st === null) { storageFailed('blocked', s); return; }
+    if (st === null) {
+      storageFailed('blocked', s);
+      return;
+    }
     st.setItem(PROGRESS_KEY, JSON.stringify(s));
   } catch (e) {
     storageFailed(isQuotaError(e) ? 'full' : 'blocked', s);
@@ -95,7 +117,10 @@ function write(s: Store): void {
  * Returns an unsubscribe function.
  */
 export function onProgressNotKept(cb: (p: StorageProblem) => void): () => void {
-  if (problem !== null) { cb(problem); return () => {}; }
+  if (problem !== null) {
+    cb(problem);
+    return () => {};
+  }
   listeners.add(cb);
   return () => listeners.delete(cb);
 }
@@ -123,7 +148,10 @@ export function saveExercise(lesson: string, id: string, p: ExerciseProgress): v
 }
 
 export function resetProgress(lesson?: string): void {
-  if (lesson === undefined) { write({}); return; }
+  if (lesson === undefined) {
+    write({});
+    return;
+  }
   const s = read();
   delete s[lesson];
   write(s);

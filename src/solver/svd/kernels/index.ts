@@ -25,6 +25,9 @@ export const KERNELS: ReadonlyMap<number, RegisteredKernel> = new Map([
 ]);
 
 /** The same registry indexed by k (a faster lookup on every call than the Map). */
-export const KERNEL_BY_K: readonly (RegisteredKernel | undefined)[] = Array.from({ length: 7 }, (_, k) => KERNELS.get(k));
+export const KERNEL_BY_K: readonly (RegisteredKernel | undefined)[] = Array.from(
+  { length: 7 },
+  (_, k) => KERNELS.get(k),
+);
 
 export { RING_POSITION_OF_RANK } from './k6.ts';

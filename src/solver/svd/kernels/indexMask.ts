@@ -3,4 +3,3 @@
  * drops the overflow checks from the inner loops (no workspace comes near 2³⁰ entries).
  */
 export const INDEX_MASK = 0x3fffffff;
-

@@ -10,7 +10,14 @@
  * kernel continues from the current rows and rotations.
  */
 import { EPS } from '../../linalg.ts';
-import { BIG_ZETA, COLLAPSE_NORM2_RATIO, KERNEL_MIN_NORM2, MAX_SWEEPS, NORM_RECOMPUTE_RATIO, SAFE_PRODUCT_MIN } from '../constants.ts';
+import {
+  BIG_ZETA,
+  COLLAPSE_NORM2_RATIO,
+  KERNEL_MIN_NORM2,
+  MAX_SWEEPS,
+  NORM_RECOMPUTE_RATIO,
+  SAFE_PRODUCT_MIN,
+} from '../constants.ts';
 import type { SVDWorkspace } from '../workspace.ts';
 import { INDEX_MASK } from './indexMask.ts';
 import { isZeroRow } from './zeroRow.ts';
@@ -54,10 +61,15 @@ export const RING_POSITION_OF_RANK: readonly number[] = [2, 5, 3, 0, 1, 4];
  * fewer), applied as c·(x − t·y), c·(t·x + y): the pass can start once t is known.
  */
 export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
-  const w = ws.w, qt = ws.q, high = ws.high;
+  const w = ws.w,
+    qt = ws.q,
+    high = ws.high;
   const ell = ellIn & INDEX_MASK;
   const tol2 = ell * EPS * EPS;
-  const off = ws.offnessBuffer, nrm = ws.round6, ring = ws.ring6, rank = ws.rank6;
+  const off = ws.offnessBuffer,
+    nrm = ws.round6,
+    ring = ws.ring6,
+    rank = ws.rank6;
   // nrm[r]: the cached squared norm of row r, between sweeps
   for (let r = 0; r < 6; r++) {
     let a = 0;
@@ -71,104 +83,178 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
   // entry: every row exactly zero or of squared norm ≥ KERNEL_MIN_NORM2, else the reference runs
   for (let r = 0; r < 6; r++) {
     if (nrm[r] < KERNEL_MIN_NORM2 && !isZeroRow(w, r * ell, ell)) {
-      ws.sweeps = 0; ws.rotations = 0; ws.converged = false;
+      ws.sweeps = 0;
+      ws.rotations = 0;
+      ws.converged = false;
       return false;
     }
   }
   // ring position i: row r_i, its offset o_i in w, its cached squared norm n_i
-  let r0 = 0, r1 = 0, r2 = 0, r3 = 0, r4 = 0, r5 = 0;
-  let n0 = 0, n1 = 0, n2 = 0, n3 = 0, n4 = 0, n5 = 0;
+  let r0 = 0,
+    r1 = 0,
+    r2 = 0,
+    r3 = 0,
+    r4 = 0,
+    r5 = 0;
+  let n0 = 0,
+    n1 = 0,
+    n2 = 0,
+    n3 = 0,
+    n4 = 0,
+    n5 = 0;
   // γ of the pairs (0,5), (1,4), (2,3)
-  let g0 = 0, g1 = 0, g2 = 0;
+  let g0 = 0,
+    g1 = 0,
+    g2 = 0;
   // the previous round's rotations (c, t of each pair), still to be applied to Qᵀ (rows at
   // offsets q0..q5 of qt)
-  let qPending = false, pc0 = 1, pt0 = 0, pc1 = 1, pt1 = 0, pc2 = 1, pt2 = 0;
-  let q0 = 0, q1 = 0, q2 = 0, q3 = 0, q4 = 0, q5 = 0;
-  let sweeps = 0, rotations = 0, converged = false, low = false;
+  let qPending = false,
+    pc0 = 1,
+    pt0 = 0,
+    pc1 = 1,
+    pt1 = 0,
+    pc2 = 1,
+    pt2 = 0;
+  let q0 = 0,
+    q1 = 0,
+    q2 = 0,
+    q3 = 0,
+    q4 = 0,
+    q5 = 0;
+  let sweeps = 0,
+    rotations = 0,
+    converged = false,
+    low = false;
   for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
-    if (sweep > 0) { nrm[r0] = n0; nrm[r1] = n1; nrm[r2] = n2; nrm[r3] = n3; nrm[r4] = n4; nrm[r5] = n5; }
+    if (sweep > 0) {
+      nrm[r0] = n0;
+      nrm[r1] = n1;
+      nrm[r2] = n2;
+      nrm[r3] = n3;
+      nrm[r4] = n4;
+      nrm[r5] = n5;
+    }
     // de Rijk's pivoting: rank the rows by decreasing norm, place them. (Insertion sort from the
     // previous sweep's ranking, which is usually still in order.)
     for (let i = 1; i < 6; i++) {
-      const ri = rank[i], ni = nrm[ri];
+      const ri = rank[i],
+        ni = nrm[ri];
       let j = i - 1;
-      while (j >= 0 && nrm[rank[j]] < ni) { rank[j + 1] = rank[j]; j--; }
+      while (j >= 0 && nrm[rank[j]] < ni) {
+        rank[j + 1] = rank[j];
+        j--;
+      }
       rank[j + 1] = ri;
     }
     let moved = false;
     for (let i = 0; i < 6; i++) {
       const pos = RING_POSITION_OF_RANK[i];
-      if (ring[pos] !== rank[i]) { ring[pos] = rank[i]; moved = true; }
+      if (ring[pos] !== rank[i]) {
+        ring[pos] = rank[i];
+        moved = true;
+      }
     }
-    r0 = ring[0]; r1 = ring[1]; r2 = ring[2]; r3 = ring[3]; r4 = ring[4]; r5 = ring[5];
-    n0 = nrm[r0]; n1 = nrm[r1]; n2 = nrm[r2]; n3 = nrm[r3]; n4 = nrm[r4]; n5 = nrm[r5];
+    r0 = ring[0];
+    r1 = ring[1];
+    r2 = ring[2];
+    r3 = ring[3];
+    r4 = ring[4];
+    r5 = ring[5];
+    n0 = nrm[r0];
+    n1 = nrm[r1];
+    n2 = nrm[r2];
+    n3 = nrm[r3];
+    n4 = nrm[r4];
+    n5 = nrm[r5];
     if (moved) {
-      const o0 = (r0 * ell) & INDEX_MASK, o1 = (r1 * ell) & INDEX_MASK, o2 = (r2 * ell) & INDEX_MASK;
-      const o3 = (r3 * ell) & INDEX_MASK, o4 = (r4 * ell) & INDEX_MASK, o5 = (r5 * ell) & INDEX_MASK;
-      g0 = 0; g1 = 0; g2 = 0;
+      const o0 = (r0 * ell) & INDEX_MASK,
+        o1 = (r1 * ell) & INDEX_MASK,
+        o2 = (r2 * ell) & INDEX_MASK;
+      const o3 = (r3 * ell) & INDEX_MASK,
+        o4 = (r4 * ell) & INDEX_MASK,
+        o5 = (r5 * ell) & INDEX_MASK;
+      g0 = 0;
+      g1 = 0;
+      g2 = 0;
       for (let c = 0; c < ell; c++) {
         g0 += w[o0 + c] * w[o5 + c];
         g1 += w[o1 + c] * w[o4 + c];
         g2 += w[o2 + c] * w[o3 + c];
       }
     }
-    let maxCos2 = 0, rotated = 0;
+    let maxCos2 = 0,
+      rotated = 0;
     for (let round = 0; round < 5; round++) {
       // 1. The three rotations of the round, from α, β (cached norms) and γ.
-      let c0 = 1, t0 = 0, f0 = false;
+      let c0 = 1,
+        t0 = 0,
+        f0 = false;
       if (n0 !== 0 && n5 !== 0) {
         const ab = n0 * n5;
-        const cos2 = ab > SAFE_PRODUCT_MIN ? (g0 * g0) / ab : (g0 / Math.sqrt(n0)) * (g0 / Math.sqrt(n5));
+        const cos2 =
+          ab > SAFE_PRODUCT_MIN ? (g0 * g0) / ab : (g0 / Math.sqrt(n0)) * (g0 / Math.sqrt(n5));
         if (cos2 > maxCos2) maxCos2 = cos2;
         if (cos2 > tol2) {
           const D = n5 - n0;
           const r2 = D * D + 4 * g0 * g0;
           if (r2 > SAFE_PRODUCT_MIN) {
-            const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+            const rho = Math.sqrt(r2),
+              u = Math.abs(D) + rho;
             t0 = (D >= 0 ? 2 * g0 : -2 * g0) / u;
             c0 = Math.sqrt(u / (2 * rho));
           } else {
-            const zeta = D / (2 * g0), az = Math.abs(zeta);
+            const zeta = D / (2 * g0),
+              az = Math.abs(zeta);
             t0 = (zeta >= 0 ? 1 : -1) / (az > BIG_ZETA ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
             c0 = 1 / Math.sqrt(1 + t0 * t0);
           }
           f0 = true;
         }
       }
-      let c1 = 1, t1 = 0, f1 = false;
+      let c1 = 1,
+        t1 = 0,
+        f1 = false;
       if (n1 !== 0 && n4 !== 0) {
         const ab = n1 * n4;
-        const cos2 = ab > SAFE_PRODUCT_MIN ? (g1 * g1) / ab : (g1 / Math.sqrt(n1)) * (g1 / Math.sqrt(n4));
+        const cos2 =
+          ab > SAFE_PRODUCT_MIN ? (g1 * g1) / ab : (g1 / Math.sqrt(n1)) * (g1 / Math.sqrt(n4));
         if (cos2 > maxCos2) maxCos2 = cos2;
         if (cos2 > tol2) {
           const D = n4 - n1;
           const r2 = D * D + 4 * g1 * g1;
           if (r2 > SAFE_PRODUCT_MIN) {
-            const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+            const rho = Math.sqrt(r2),
+              u = Math.abs(D) + rho;
             t1 = (D >= 0 ? 2 * g1 : -2 * g1) / u;
             c1 = Math.sqrt(u / (2 * rho));
           } else {
-            const zeta = D / (2 * g1), az = Math.abs(zeta);
+            const zeta = D / (2 * g1),
+              az = Math.abs(zeta);
             t1 = (zeta >= 0 ? 1 : -1) / (az > BIG_ZETA ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
             c1 = 1 / Math.sqrt(1 + t1 * t1);
           }
           f1 = true;
         }
       }
-      let c2 = 1, t2 = 0, f2 = false;
+      let c2 = 1,
+        t2 = 0,
+        f2 = false;
       if (n2 !== 0 && n3 !== 0) {
         const ab = n2 * n3;
-        const cos2 = ab > SAFE_PRODUCT_MIN ? (g2 * g2) / ab : (g2 / Math.sqrt(n2)) * (g2 / Math.sqrt(n3));
+        const cos2 =
+          ab > SAFE_PRODUCT_MIN ? (g2 * g2) / ab : (g2 / Math.sqrt(n2)) * (g2 / Math.sqrt(n3));
         if (cos2 > maxCos2) maxCos2 = cos2;
         if (cos2 > tol2) {
           const D = n3 - n2;
           const r2 = D * D + 4 * g2 * g2;
           if (r2 > SAFE_PRODUCT_MIN) {
-            const rho = Math.sqrt(r2), u = Math.abs(D) + rho;
+            const rho = Math.sqrt(r2),
+              u = Math.abs(D) + rho;
             t2 = (D >= 0 ? 2 * g2 : -2 * g2) / u;
             c2 = Math.sqrt(u / (2 * rho));
           } else {
-            const zeta = D / (2 * g2), az = Math.abs(zeta);
+            const zeta = D / (2 * g2),
+              az = Math.abs(zeta);
             t2 = (zeta >= 0 ? 1 : -1) / (az > BIG_ZETA ? 2 * az : az + Math.sqrt(1 + zeta * zeta));
             c2 = 1 / Math.sqrt(1 + t2 * t2);
           }
@@ -178,17 +264,31 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
       // 2. The previous round's rotations of Qᵀ.
       if (qPending) {
         for (let c = 0; c < 6; c++) {
-          const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
-          qt[q0 + c] = pc0 * (x0 - pt0 * x5); qt[q5 + c] = pc0 * (pt0 * x0 + x5);
-          qt[q1 + c] = pc1 * (x1 - pt1 * x4); qt[q4 + c] = pc1 * (pt1 * x1 + x4);
-          qt[q2 + c] = pc2 * (x2 - pt2 * x3); qt[q3 + c] = pc2 * (pt2 * x2 + x3);
+          const x0 = qt[q0 + c],
+            x1 = qt[q1 + c],
+            x2 = qt[q2 + c],
+            x3 = qt[q3 + c],
+            x4 = qt[q4 + c],
+            x5 = qt[q5 + c];
+          qt[q0 + c] = pc0 * (x0 - pt0 * x5);
+          qt[q5 + c] = pc0 * (pt0 * x0 + x5);
+          qt[q1 + c] = pc1 * (x1 - pt1 * x4);
+          qt[q4 + c] = pc1 * (pt1 * x1 + x4);
+          qt[q2 + c] = pc2 * (x2 - pt2 * x3);
+          qt[q3 + c] = pc2 * (pt2 * x2 + x3);
         }
         qPending = false;
       }
       // 3. One pass over the columns of W: rotate, write back, accumulate the next round's γ.
-      const o0 = (r0 * ell) & INDEX_MASK, o1 = (r1 * ell) & INDEX_MASK, o2 = (r2 * ell) & INDEX_MASK;
-      const o3 = (r3 * ell) & INDEX_MASK, o4 = (r4 * ell) & INDEX_MASK, o5 = (r5 * ell) & INDEX_MASK;
-      let h0 = 0, h1 = 0, h2 = 0;
+      const o0 = (r0 * ell) & INDEX_MASK,
+        o1 = (r1 * ell) & INDEX_MASK,
+        o2 = (r2 * ell) & INDEX_MASK;
+      const o3 = (r3 * ell) & INDEX_MASK,
+        o4 = (r4 * ell) & INDEX_MASK,
+        o5 = (r5 * ell) & INDEX_MASK;
+      let h0 = 0,
+        h1 = 0,
+        h2 = 0;
       if (!(f0 || f1 || f2)) {
         for (let c = 0; c < ell; c++) {
           h0 += w[o0 + c] * w[o4 + c];
@@ -197,98 +297,155 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
         }
       } else {
         for (let c = 0; c < ell; c++) {
-          const x0 = w[o0 + c], x1 = w[o1 + c], x2 = w[o2 + c], x3 = w[o3 + c], x4 = w[o4 + c], x5 = w[o5 + c];
-          const y0 = c0 * (x0 - t0 * x5), y5 = c0 * (t0 * x0 + x5);
-          const y1 = c1 * (x1 - t1 * x4), y4 = c1 * (t1 * x1 + x4);
-          const y2 = c2 * (x2 - t2 * x3), y3 = c2 * (t2 * x2 + x3);
-          w[o0 + c] = y0; w[o1 + c] = y1; w[o2 + c] = y2; w[o3 + c] = y3; w[o4 + c] = y4; w[o5 + c] = y5;
+          const x0 = w[o0 + c],
+            x1 = w[o1 + c],
+            x2 = w[o2 + c],
+            x3 = w[o3 + c],
+            x4 = w[o4 + c],
+            x5 = w[o5 + c];
+          const y0 = c0 * (x0 - t0 * x5),
+            y5 = c0 * (t0 * x0 + x5);
+          const y1 = c1 * (x1 - t1 * x4),
+            y4 = c1 * (t1 * x1 + x4);
+          const y2 = c2 * (x2 - t2 * x3),
+            y3 = c2 * (t2 * x2 + x3);
+          w[o0 + c] = y0;
+          w[o1 + c] = y1;
+          w[o2 + c] = y2;
+          w[o3 + c] = y3;
+          w[o4 + c] = y4;
+          w[o5 + c] = y5;
           h0 += y0 * y4;
           h1 += y5 * y3;
           h2 += y1 * y2;
         }
         // α ← α − tγ, β ← β + tγ, recomputed where the update cancels.
         if (f0) {
-          const alpha = n0, beta = n5;
+          const alpha = n0,
+            beta = n5;
           n0 = alpha - t0 * g0;
           n5 = beta + t0 * g0;
           if (!(n0 > alpha * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o0 + c] * w[o0 + c];
             // collapsed below its high-water mark: rounding error, set to zero (COLLAPSE_NORM2_RATIO)
-            if (x < high[r0] * COLLAPSE_NORM2_RATIO) { for (let c = 0; c < ell; c++) w[o0 + c] = 0; x = 0; }
-            else if (x < KERNEL_MIN_NORM2) low = true;
+            if (x < high[r0] * COLLAPSE_NORM2_RATIO) {
+              for (let c = 0; c < ell; c++) w[o0 + c] = 0;
+              x = 0;
+            } else if (x < KERNEL_MIN_NORM2) low = true;
             n0 = x;
           }
           if (!(n5 > beta * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o5 + c] * w[o5 + c];
             // collapsed below its high-water mark: rounding error, set to zero (COLLAPSE_NORM2_RATIO)
-            if (x < high[r5] * COLLAPSE_NORM2_RATIO) { for (let c = 0; c < ell; c++) w[o5 + c] = 0; x = 0; }
-            else if (x < KERNEL_MIN_NORM2) low = true;
+            if (x < high[r5] * COLLAPSE_NORM2_RATIO) {
+              for (let c = 0; c < ell; c++) w[o5 + c] = 0;
+              x = 0;
+            } else if (x < KERNEL_MIN_NORM2) low = true;
             n5 = x;
           }
           rotated++;
         }
         if (f1) {
-          const alpha = n1, beta = n4;
+          const alpha = n1,
+            beta = n4;
           n1 = alpha - t1 * g1;
           n4 = beta + t1 * g1;
           if (!(n1 > alpha * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o1 + c] * w[o1 + c];
             // collapsed below its high-water mark: rounding error, set to zero (COLLAPSE_NORM2_RATIO)
-            if (x < high[r1] * COLLAPSE_NORM2_RATIO) { for (let c = 0; c < ell; c++) w[o1 + c] = 0; x = 0; }
-            else if (x < KERNEL_MIN_NORM2) low = true;
+            if (x < high[r1] * COLLAPSE_NORM2_RATIO) {
+              for (let c = 0; c < ell; c++) w[o1 + c] = 0;
+              x = 0;
+            } else if (x < KERNEL_MIN_NORM2) low = true;
             n1 = x;
           }
           if (!(n4 > beta * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o4 + c] * w[o4 + c];
             // collapsed below its high-water mark: rounding error, set to zero (COLLAPSE_NORM2_RATIO)
-            if (x < high[r4] * COLLAPSE_NORM2_RATIO) { for (let c = 0; c < ell; c++) w[o4 + c] = 0; x = 0; }
-            else if (x < KERNEL_MIN_NORM2) low = true;
+            if (x < high[r4] * COLLAPSE_NORM2_RATIO) {
+              for (let c = 0; c < ell; c++) w[o4 + c] = 0;
+              x = 0;
+            } else if (x < KERNEL_MIN_NORM2) low = true;
             n4 = x;
           }
           rotated++;
         }
         if (f2) {
-          const alpha = n2, beta = n3;
+          const alpha = n2,
+            beta = n3;
           n2 = alpha - t2 * g2;
           n3 = beta + t2 * g2;
           if (!(n2 > alpha * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o2 + c] * w[o2 + c];
             // collapsed below its high-water mark: rounding error, set to zero (COLLAPSE_NORM2_RATIO)
-            if (x < high[r2] * COLLAPSE_NORM2_RATIO) { for (let c = 0; c < ell; c++) w[o2 + c] = 0; x = 0; }
-            else if (x < KERNEL_MIN_NORM2) low = true;
+            if (x < high[r2] * COLLAPSE_NORM2_RATIO) {
+              for (let c = 0; c < ell; c++) w[o2 + c] = 0;
+              x = 0;
+            } else if (x < KERNEL_MIN_NORM2) low = true;
             n2 = x;
           }
           if (!(n3 > beta * NORM_RECOMPUTE_RATIO)) {
             let x = 0;
             for (let c = 0; c < ell; c++) x += w[o3 + c] * w[o3 + c];
             // collapsed below its high-water mark: rounding error, set to zero (COLLAPSE_NORM2_RATIO)
-            if (x < high[r3] * COLLAPSE_NORM2_RATIO) { for (let c = 0; c < ell; c++) w[o3 + c] = 0; x = 0; }
-            else if (x < KERNEL_MIN_NORM2) low = true;
+            if (x < high[r3] * COLLAPSE_NORM2_RATIO) {
+              for (let c = 0; c < ell; c++) w[o3 + c] = 0;
+              x = 0;
+            } else if (x < KERNEL_MIN_NORM2) low = true;
             n3 = x;
           }
           rotated++;
         }
         qPending = true;
-        pc0 = c0; pt0 = t0; pc1 = c1; pt1 = t1; pc2 = c2; pt2 = t2;
-        q0 = (r0 * 6) & 63; q1 = (r1 * 6) & 63; q2 = (r2 * 6) & 63; q3 = (r3 * 6) & 63; q4 = (r4 * 6) & 63; q5 = (r5 * 6) & 63;
+        pc0 = c0;
+        pt0 = t0;
+        pc1 = c1;
+        pt1 = t1;
+        pc2 = c2;
+        pt2 = t2;
+        q0 = (r0 * 6) & 63;
+        q1 = (r1 * 6) & 63;
+        q2 = (r2 * 6) & 63;
+        q3 = (r3 * 6) & 63;
+        q4 = (r4 * 6) & 63;
+        q5 = (r5 * 6) & 63;
       }
-      g0 = h0; g1 = h1; g2 = h2;
+      g0 = h0;
+      g1 = h1;
+      g2 = h2;
       // 4. Turn the ring: position 1 ← 5, j ← j − 1 (j = 2..5).
-      const rt = r5, nt = n5;
-      r5 = r4; r4 = r3; r3 = r2; r2 = r1; r1 = rt;
-      n5 = n4; n4 = n3; n3 = n2; n2 = n1; n1 = nt;
+      const rt = r5,
+        nt = n5;
+      r5 = r4;
+      r4 = r3;
+      r3 = r2;
+      r2 = r1;
+      r1 = rt;
+      n5 = n4;
+      n4 = n3;
+      n3 = n2;
+      n2 = n1;
+      n1 = nt;
     }
     off[sweep] = Math.sqrt(maxCos2);
     sweeps = sweep + 1;
     rotations += rotated;
     // a row below KERNEL_MIN_NORM2: the reference kernel takes over from here
-    if (low || (n0 < KERNEL_MIN_NORM2 && n0 !== 0) || (n1 < KERNEL_MIN_NORM2 && n1 !== 0) || (n2 < KERNEL_MIN_NORM2 && n2 !== 0) ||
-      (n3 < KERNEL_MIN_NORM2 && n3 !== 0) || (n4 < KERNEL_MIN_NORM2 && n4 !== 0) || (n5 < KERNEL_MIN_NORM2 && n5 !== 0)) break;
+    if (
+      low ||
+      (n0 < KERNEL_MIN_NORM2 && n0 !== 0) ||
+      (n1 < KERNEL_MIN_NORM2 && n1 !== 0) ||
+      (n2 < KERNEL_MIN_NORM2 && n2 !== 0) ||
+      (n3 < KERNEL_MIN_NORM2 && n3 !== 0) ||
+      (n4 < KERNEL_MIN_NORM2 && n4 !== 0) ||
+      (n5 < KERNEL_MIN_NORM2 && n5 !== 0)
+    )
+      break;
     if (rotated === 0) {
       converged = true;
       break;
@@ -296,10 +453,18 @@ export function jacobiSweeps6(ws: SVDWorkspace, ellIn: number): boolean {
   }
   if (qPending) {
     for (let c = 0; c < 6; c++) {
-      const x0 = qt[q0 + c], x1 = qt[q1 + c], x2 = qt[q2 + c], x3 = qt[q3 + c], x4 = qt[q4 + c], x5 = qt[q5 + c];
-      qt[q0 + c] = pc0 * (x0 - pt0 * x5); qt[q5 + c] = pc0 * (pt0 * x0 + x5);
-      qt[q1 + c] = pc1 * (x1 - pt1 * x4); qt[q4 + c] = pc1 * (pt1 * x1 + x4);
-      qt[q2 + c] = pc2 * (x2 - pt2 * x3); qt[q3 + c] = pc2 * (pt2 * x2 + x3);
+      const x0 = qt[q0 + c],
+        x1 = qt[q1 + c],
+        x2 = qt[q2 + c],
+        x3 = qt[q3 + c],
+        x4 = qt[q4 + c],
+        x5 = qt[q5 + c];
+      qt[q0 + c] = pc0 * (x0 - pt0 * x5);
+      qt[q5 + c] = pc0 * (pt0 * x0 + x5);
+      qt[q1 + c] = pc1 * (x1 - pt1 * x4);
+      qt[q4 + c] = pc1 * (pt1 * x1 + x4);
+      qt[q2 + c] = pc2 * (x2 - pt2 * x3);
+      qt[q3 + c] = pc2 * (pt2 * x2 + x3);
     }
   }
   ws.sweeps = sweeps;
