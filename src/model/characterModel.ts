@@ -22,8 +22,11 @@ import {
   forwardKinematics,
   TREE_PRESETS,
   type TreePresetName,
+  type MultiGoal,
+  type MultiRecord,
+  MultiIKSolver,
+  pinGoal,
 } from '../solver/index.ts';
-import { type MultiGoal, type MultiRecord, MultiIKSolver, pinGoal } from '../solver/ik/multi.ts';
 import {
   type Animation,
   type AnimationFps,

@@ -11,7 +11,7 @@ import {
   MAX_JOINTS,
   parseChainJSON,
   toChainSpec,
-} from '../solver/chain.ts';
+} from '../solver/index.ts';
 
 /**
  * The longest chain text taken, in characters, checked before JSON.parse so that a huge paste or

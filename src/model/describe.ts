@@ -11,9 +11,10 @@ import {
   STALL_WINDOW,
   UNREACHABLE_COSINE,
   type Safeguard,
-} from '../solver/ik/index.ts';
+  distanceFromAnchor,
+  reachBounds,
+} from '../solver/index.ts';
 import { METHOD_NAMES } from './options.ts';
-import { distanceFromAnchor, reachBounds } from '../solver/task.ts';
 import { formatNumber, formatTick, subscript } from './format.ts';
 import type { ArmState, IKState } from './ikModel.ts';
 

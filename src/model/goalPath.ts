@@ -5,10 +5,15 @@
  * these, with the page's own solver settings (solverOptions), so that what plays on screen is
  * what the plots replay. Pure TypeScript.
  */
-import type { Chain } from '../solver/chain.ts';
-import { solveIK, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
-import { type ReplayMethod, type ReplayRow, replayGoalPath } from '../solver/replay.ts';
-import type { Vec3 } from '../solver/types.ts';
+import type { Chain, Vec3 } from '../solver/index.ts';
+import {
+  solveIK,
+  type IKMethod,
+  type Safeguard,
+  type ReplayMethod,
+  type ReplayRow,
+  replayGoalPath,
+} from '../solver/index.ts';
 import { type SolverExtras, solverOptions } from './ikModel.ts';
 
 /** Spacing of a path's samples, as a fraction of the chain's reach (one iteration per sample). */

@@ -16,8 +16,9 @@
  * The default iteration is the lecture's (LECTURE_ITERATION): with damping off, dΘ = J⁺dX and
  * nothing else, so the blow-up near a singularity shows. The safeguards are named toggles.
  */
-import { Chain, inPlane } from '../solver/chain.ts';
 import {
+  Chain,
+  inPlane,
   IKSolver,
   type IKMethod,
   type IKOptions,
@@ -29,10 +30,13 @@ import {
   SAFEGUARD_INFO,
   cloneRecord,
   safeguardOptions,
-} from '../solver/ik/index.ts';
-import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
-import { type OutOfReach, goalLimit, outOfReach } from '../solver/task.ts';
-import type { Quat, Vec3 } from '../solver/types.ts';
+  computeFrames,
+  jacobianFromFrames,
+  type OutOfReach,
+  goalLimit,
+  outOfReach,
+} from '../solver/index.ts';
+import type { Quat, Vec3 } from '../solver/index.ts';
 import {
   type CompareSetting,
   LAMBDA_MAX_FACTOR,

@@ -24,8 +24,7 @@
  * Pure: no DOM. CompressionStream and DecompressionStream are globals of browsers and of Node 20,
  * so the unit tests run this code as the page does.
  */
-import { type Chain, createChain, inPlane } from '../solver/chain.ts';
-import { presetByKey } from '../solver/presets.ts';
+import { type Chain, createChain, inPlane, presetByKey } from '../solver/index.ts';
 import { parseCustomChain } from './customChain.ts';
 import { maxGoalCoordinate } from './ikModel.ts';
 import { LAMBDA_MAX_FACTOR } from './options.ts';

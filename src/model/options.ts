@@ -3,7 +3,7 @@
  * what it means, in one place. The model's setters, the URL state, the playground's panel and
  * the lesson figures read it; none has a copy of a rule. Pure TypeScript.
  */
-import type { Chain } from '../solver/chain.ts';
+import type { Chain } from '../solver/index.ts';
 import {
   IK_METHODS,
   type IKMethod,
@@ -11,9 +11,11 @@ import {
   type Safeguard,
   defaultLambda,
   defaultTolerance,
-} from '../solver/ik/index.ts';
-import { PRESET_KEY_HELP, parsePresetKey } from '../solver/presets.ts';
-import { MIN_NORMAL, isSubnormal } from '../solver/linalg.ts';
+  PRESET_KEY_HELP,
+  parsePresetKey,
+  MIN_NORMAL,
+  isSubnormal,
+} from '../solver/index.ts';
 
 export type Mode = 'live' | 'step' | 'pause';
 export const MODES: readonly Mode[] = ['live', 'step', 'pause'];

@@ -6,15 +6,28 @@
  * kinematics.ts, the task rows from task.ts, σ from svd/, κ and the gains from inverse.ts,
  * steps from IKSolver. The only arithmetic here is indexing, norms and maxima.
  */
-import { JOINT_REVOLUTE, type Chain } from '../solver/chain.ts';
-import { IKSolver, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
-import { conditionNumber, dlsGains, pinvGains } from '../solver/inverse.ts';
-import { computeFrames, jacobianFromFrames } from '../solver/kinematics.ts';
-import { norm2 } from '../solver/linalg.ts';
-import { SVDWorkspace, rotationTolerance, svd, svdInto } from '../solver/svd/index.ts';
-import { taskJacobian, taskPoint, taskRows } from '../solver/task.ts';
+import {
+  JOINT_REVOLUTE,
+  type Chain,
+  IKSolver,
+  type IKMethod,
+  type Safeguard,
+  conditionNumber,
+  dlsGains,
+  pinvGains,
+  computeFrames,
+  jacobianFromFrames,
+  norm2,
+  SVDWorkspace,
+  rotationTolerance,
+  svd,
+  svdInto,
+  taskJacobian,
+  taskPoint,
+  taskRows,
+  ccdSolve,
+} from '../solver/index.ts';
 import { solverOptions } from './ikModel.ts';
-import { ccdSolve } from '../solver/ik/ccd.ts';
 import { parseNumberOption } from './lesson/schema.ts';
 
 /** Reusable buffers for taskJacobianAt. */

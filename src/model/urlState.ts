@@ -8,15 +8,21 @@
  * form deflated) is decoded in link.ts and then read here, with the same checks; link.ts also
  * checks what depends on the chain (the chain text itself, θ's length, the goal's and λ's bounds).
  */
-import { IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard } from '../solver/ik/index.ts';
 import {
+  IK_METHODS,
+  SAFEGUARDS,
+  type IKMethod,
+  type Safeguard,
   PRESET_KEY_HELP,
   SNAKE_MAX_LINKS,
   SNAKE_MIN_LINKS,
   parsePresetKey,
-} from '../solver/presets.ts';
-import { MAX_JOINTS, SUPPORTED_EXTENT, shortNumber } from '../solver/chain.ts';
-import { MIN_NORMAL, isSubnormal } from '../solver/linalg.ts';
+  MAX_JOINTS,
+  SUPPORTED_EXTENT,
+  shortNumber,
+  MIN_NORMAL,
+  isSubnormal,
+} from '../solver/index.ts';
 import {
   COMPARE_SETTINGS,
   type CompareSetting,

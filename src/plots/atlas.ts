@@ -9,7 +9,7 @@
  * deficiency and in grey scale): the one colour source besides ctx.colors, because it encodes
  * data, not a part of the scene. κ ≥ 10³, and κ = ∞, take its last colour.
  */
-import type { Chain } from '../solver/chain.ts';
+import type { Chain } from '../solver/index.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {

@@ -5,7 +5,7 @@
  * ‖f(Θ + dΘ) − (E + dX)‖ (true forward kinematics) and the tracking error ‖J dΘ − dX‖ (what
  * the record reports). A marker shows the α the figure itself takes (its maxStep clamp).
  */
-import { resolveOptions } from '../solver/ik/index.ts';
+import { resolveOptions } from '../solver/index.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {

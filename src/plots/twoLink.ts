@@ -5,10 +5,14 @@
  * elbow down) drawn through the solver's forward kinematics, and their θ₁, θ₂; outside the
  * annulus, "no solution" and why. No figure.
  */
-import { twoLinkAnnulus, twoLinkIK, type TwoLinkSolution } from '../solver/analytic.ts';
-import { createChain } from '../solver/chain.ts';
-import { computeFrames } from '../solver/kinematics.ts';
-import { presets } from '../solver/presets.ts';
+import {
+  twoLinkAnnulus,
+  twoLinkIK,
+  type TwoLinkSolution,
+  createChain,
+  computeFrames,
+  presets,
+} from '../solver/index.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
 import {

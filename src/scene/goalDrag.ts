@@ -5,7 +5,7 @@
  */
 import { Plane, Raycaster, Vector3, type Mesh } from 'three';
 import type { Stage } from './stage.ts';
-import type { PlanarInfo } from '../solver/chain.ts';
+import type { PlanarInfo } from '../solver/index.ts';
 
 const _ray = /*@__PURE__*/ new Raycaster();
 const _hit = /*@__PURE__*/ new Vector3();

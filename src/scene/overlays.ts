@@ -15,7 +15,7 @@ import {
   Vector3,
 } from 'three';
 import { FatArrow } from './fatArrow.ts';
-import type { Chain } from '../solver/chain.ts';
+import type { Chain } from '../solver/index.ts';
 import { LESSON_COLORS } from '../theme/palette.ts';
 
 const _o = /*@__PURE__*/ new Vector3();

@@ -19,7 +19,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { Theme } from '../theme/palette.ts';
-import type { Chain } from '../solver/chain.ts';
+import type { Chain } from '../solver/index.ts';
 import { softwareWebGL } from './webgl.ts';
 
 const _ndc = /*@__PURE__*/ new Vector2();

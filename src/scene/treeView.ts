@@ -24,7 +24,7 @@ import {
   type Camera,
   type Material,
 } from 'three';
-import type { Chain } from '../solver/chain.ts';
+import type { Chain } from '../solver/index.ts';
 import { OKABE_ITO, type Theme } from '../theme/palette.ts';
 import { MergedInstances } from './mergedInstances.ts';
 import { jointAxis } from './armView.ts';

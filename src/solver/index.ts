@@ -28,6 +28,10 @@ export {
   MAX_EFFECTORS,
   FLOATING_ROOT,
   FLOATING_ROOT_DOF,
+  JOINT_REVOLUTE,
+  JOINT_PRISMATIC,
+  describeValue,
+  shortNumber,
   type ChainLengths,
   type NormalizedChainSpec,
   type NormalizedJoint,
@@ -100,6 +104,7 @@ export {
 export {
   IKSolver,
   solveIK,
+  ccdSolve,
   resolveOptions,
   cloneRecord,
   IK_METHODS,
@@ -184,12 +189,22 @@ export {
   type OutOfReach,
   type ReachBounds,
 } from './task.ts';
-export { approxEqual, relativeError, EPS, norm2, hypot3 } from './linalg.ts';
+export {
+  approxEqual,
+  relativeError,
+  EPS,
+  norm2,
+  hypot3,
+  MIN_NORMAL,
+  isSubnormal,
+  quatFromMat4,
+} from './linalg.ts';
 export { mulberry32, mulberry32Next, randomPose, randomPoseFromState } from './random.ts';
 export {
   replayGoalPath,
   replayToCSV,
   replayToJSON,
+  csvCell,
   type ReplayMethod,
   type ReplayRow,
 } from './replay.ts';

@@ -4,7 +4,7 @@
  * methods, from the state; when the chain or a method changes the charts start again, so that
  * no sample is shown under another method's name. uPlot is loaded when the charts first draw.
  */
-import type { IterationRecord } from '../solver/ik/index.ts';
+import type { IterationRecord } from '../solver/index.ts';
 import type { IKState } from '../model/ikModel.ts';
 import { METHOD_SHORT } from '../model/options.ts';
 import { SERIES_COLORS } from '../theme/palette.ts';

@@ -62,10 +62,15 @@
  * Exports: animationToCSV (one row per frame), animationToJSON / parseAnimation (a versioned JSON
  * form, validated field by field; the rules are above parseAnimation). The URL form is link.ts.
  */
-import { type Chain, describeValue, shortNumber } from '../../solver/chain.ts';
-import { csvCell } from '../../solver/replay.ts';
-import { computeFrames } from '../../solver/kinematics.ts';
-import { MultiIKSolver, type MultiIKOptions } from '../../solver/ik/multi.ts';
+import {
+  type Chain,
+  describeValue,
+  shortNumber,
+  csvCell,
+  computeFrames,
+  MultiIKSolver,
+  type MultiIKOptions,
+} from '../../solver/index.ts';
 import { catmullRom, lerp } from '../keyframes.ts';
 
 // ------------------------------------------------------------------ the model

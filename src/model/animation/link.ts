@@ -28,7 +28,7 @@
  * limit per parameter, urlState.MAX_VALUE_LENGTH), and encodeAnimation returns null when the
  * animation does not fit (or holds a value too large to quantise, |θ/quantum| > 2⁵⁰).
  */
-import { type Chain, JOINT_PRISMATIC } from '../../solver/chain.ts';
+import { type Chain, JOINT_PRISMATIC } from '../../solver/index.ts';
 import { LinkError, fromBase64url, toBase64url } from '../link.ts';
 import { MAX_VALUE_LENGTH } from '../urlState.ts';
 import {

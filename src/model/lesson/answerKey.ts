@@ -8,7 +8,7 @@
  * own answers. The sealed text is the UTF-8 JSON of the key, XORed with a mulberry32 stream
  * seeded by a hash of the exercise's id, in base64. Pure TypeScript (Node and the browser).
  */
-import { mulberry32Next } from '../../solver/random.ts';
+import { mulberry32Next } from '../../solver/index.ts';
 
 export interface AnswerKey {
   /** The numeric answer, as the lesson writes it ("2.414", "1/2"), or absent. */

@@ -39,7 +39,7 @@
  */
 import { formatNumber } from '../format.ts';
 import { replayMethod, replayPath } from '../goalPath.ts';
-import type { ReplayMethod } from '../../solver/replay.ts';
+import type { ReplayMethod } from '../../solver/index.ts';
 import {
   type IKMethod,
   IK_METHODS,
@@ -47,9 +47,9 @@ import {
   type NullSpaceObjective,
   SAFEGUARDS,
   type Safeguard,
-} from '../../solver/ik/index.ts';
-import { computeFrames } from '../../solver/kinematics.ts';
-import { outOfReach } from '../../solver/task.ts';
+  computeFrames,
+  outOfReach,
+} from '../../solver/index.ts';
 import { stepErrorCurve, sweepData } from '../plotData.ts';
 import { FIGURE_INTERPOLATIONS, type FigureInterpolation, keyStats } from './keys.ts';
 import { figurePathSetup } from './checks.ts';

@@ -4,17 +4,20 @@
  * formula and for the numbers quoted in the prose; the page for everything the widgets read, so
  * that formulas, plots and exercises work before, and without, the WebGL scene. Pure TypeScript.
  */
-import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
 import {
+  type Chain,
+  createChain,
+  inPlane,
   DEFAULT_NULL_SPACE_GAIN,
   type IKMethod,
   type NullSpaceObjective,
   type Safeguard,
-} from '../../solver/ik/index.ts';
-import { computeFrames } from '../../solver/kinematics.ts';
-import { quatFromMat4 } from '../../solver/linalg.ts';
-import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
-import type { Quat, Vec3 } from '../../solver/types.ts';
+  computeFrames,
+  quatFromMat4,
+  parsePresetKey,
+  presetByKey,
+} from '../../solver/index.ts';
+import type { Quat, Vec3 } from '../../solver/index.ts';
 import { describeSettings } from '../describe.ts';
 import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';

@@ -6,10 +6,14 @@
  * local transform ʲ⁻¹M_j = T_{j−1}⁻¹ T_j and a central finite difference for the `fd` check.
  * Pure TypeScript (runs at build time in Node).
  */
-import { type IterationRecord, numericalRank } from '../../solver/ik/index.ts';
-import { computeFrames, jacobianFromFrames } from '../../solver/kinematics.ts';
-import { taskPoint } from '../../solver/task.ts';
-import type { Chain } from '../../solver/chain.ts';
+import {
+  type IterationRecord,
+  numericalRank,
+  computeFrames,
+  jacobianFromFrames,
+  taskPoint,
+} from '../../solver/index.ts';
+import type { Chain } from '../../solver/index.ts';
 import { formatNumber } from '../format.ts';
 
 /** What a live number reads: the IK model's state (IKState has all of it). */

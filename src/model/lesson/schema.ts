@@ -9,8 +9,13 @@
  *   Caption, in Markdown.
  *   :::
  */
-import { IK_METHODS, NULL_SPACE_OBJECTIVES, SAFEGUARDS } from '../../solver/ik/index.ts';
-import { PRESET_KEY_HELP, parsePresetKey } from '../../solver/presets.ts';
+import {
+  IK_METHODS,
+  NULL_SPACE_OBJECTIVES,
+  SAFEGUARDS,
+  PRESET_KEY_HELP,
+  parsePresetKey,
+} from '../../solver/index.ts';
 import { FIGURE_INTERPOLATIONS } from './keys.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;

@@ -7,7 +7,7 @@
  */
 import type { LessonScene } from './scene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../../scene/webgl.ts';
-import { IK_METHODS, type IKMethod, selfMotion } from '../../solver/ik/index.ts';
+import { IK_METHODS, type IKMethod, selfMotion } from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';

@@ -8,10 +8,15 @@
  *
  * Loaded by main.ts once WebGL is known to be there; it starts when imported.
  */
-import { type Chain, createChain, inPlane } from '../../solver/chain.ts';
-import { forwardKinematics } from '../../solver/kinematics.ts';
-import { parsePresetKey, presetByKey } from '../../solver/presets.ts';
-import type { Vec3 } from '../../solver/types.ts';
+import {
+  type Chain,
+  createChain,
+  inPlane,
+  forwardKinematics,
+  parsePresetKey,
+  presetByKey,
+} from '../../solver/index.ts';
+import type { Vec3 } from '../../solver/index.ts';
 import { IKModel } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import {

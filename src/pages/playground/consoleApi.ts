@@ -19,8 +19,7 @@
  * expected, and the state is as it was. A method given more arguments than it takes throws too:
  * ik.step(10) or ik.setGoal(1, 2, 3) would otherwise do something other than what was meant.
  */
-import { ChainSpecError } from '../../solver/chain.ts';
-import { IKSolver, type IKMethod, type Safeguard } from '../../solver/ik/index.ts';
+import { ChainSpecError, IKSolver, type IKMethod, type Safeguard } from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { lambdaShown } from '../../model/describe.ts';
 import {
@@ -34,7 +33,7 @@ import {
   ghostMethod,
   shown,
 } from '../../model/options.ts';
-import type { Vec3 } from '../../solver/types.ts';
+import type { Vec3 } from '../../solver/index.ts';
 import { REPLAY_FORMATS, type ReplayFormat } from './goalPath.ts';
 
 /** What the API needs of the page. */

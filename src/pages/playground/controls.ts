@@ -22,8 +22,7 @@ import {
   sliderFromLambda,
   toleranceFor,
 } from '../../model/options.ts';
-import { SAFEGUARD_INFO } from '../../solver/ik/index.ts';
-import { FIXED_PRESETS, SNAKE_DEFAULT_LINKS } from '../../solver/presets.ts';
+import { SAFEGUARD_INFO, FIXED_PRESETS, SNAKE_DEFAULT_LINKS } from '../../solver/index.ts';
 import type { DisplayToggles } from './view.ts';
 import { type AccessibleSlider, makeSliderAccessible } from '../../widgets/sliderKeys.ts';
 

@@ -4,7 +4,7 @@
  * A bad spec is refused with a message naming the field, and the chain on screen stays.
  * Nothing in the text is ever run: it is parsed as JSON and validated field by field.
  */
-import { type Chain, ChainSpecError } from '../../solver/chain.ts';
+import { type Chain, ChainSpecError } from '../../solver/index.ts';
 import { chainJSON, parseCustomChain } from '../../model/customChain.ts';
 import { el } from '../../widgets/dom.ts';
 

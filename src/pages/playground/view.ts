@@ -7,7 +7,7 @@ import { Matrix4, type Object3D, Vector3 } from 'three';
 import { linearTicks } from '../../plots/scales.ts';
 import { formatTick } from '../../model/format.ts';
 import type { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
-import type { Chain } from '../../solver/chain.ts';
+import type { Chain } from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { Stage } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';

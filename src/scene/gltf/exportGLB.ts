@@ -56,7 +56,7 @@ import {
   Vector3,
   VectorKeyframeTrack,
 } from 'three';
-import { type Chain, JOINT_PRISMATIC } from '../../solver/chain.ts';
+import { type Chain, JOINT_PRISMATIC } from '../../solver/index.ts';
 
 /** The clip's name when options.name is not given. */
 export const DEFAULT_CLIP_NAME = 'ik animation';

@@ -1,4 +1,8 @@
-/** The IK iteration: its options and safeguards (options.ts), the stepping solver (solver.ts), the null space (nullSpace.ts). */
+/**
+ * The IK iteration: its options and safeguards (options.ts), the stepping solver (solver.ts), the
+ * null space (nullSpace.ts), several goals on a tree (multi.ts) and cyclic coordinate descent
+ * (ccd.ts).
+ */
 export {
   IK_METHODS,
   SAFEGUARDS,
@@ -76,3 +80,4 @@ export {
   type GoalStatus,
   type ResolvedMultiIKOptions,
 } from './multi.ts';
+export { ccdSolve } from './ccd.ts';
