@@ -451,7 +451,7 @@ export function solveWithClosedChainIK(
     model.setTheta(start);
     model.setGoal(g);
     const solver = model.solver;
-    let st: number[] = [];
+    let st: number[];
     let calls = 0;
     const t0 = performance.now();
     for (;;) {

@@ -239,7 +239,7 @@ function mathBlock(
   const first = lineText(startLine);
   if (!first.startsWith('$$')) return false;
   if (silent) return true;
-  let content = '',
+  let content: string,
     last = startLine;
   const rest = first.slice(2);
   if (rest.trimEnd().endsWith('$$') && rest.trim().length >= 2)

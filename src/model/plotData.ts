@@ -569,8 +569,7 @@ export function eulerSlerpCurves(count = 101): TurnCurves {
   for (let i = 0; i < count; i++) {
     const u = i / (count - 1),
       a = Math.PI * u,
-      c = Math.cos(a),
-      s = Math.sin(a);
+      c = Math.cos(a);
     t[i] = u;
     // R_y(a) R_x(a) = [[c, s·s, s·c], [0, c, −s], [−s, c·s, c·c]]: trace c + c + c², R₃₃ = c²
     ea[i] = Math.acos(clamp((2 * c + c * c - 1) / 2)) * deg;

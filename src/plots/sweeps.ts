@@ -47,7 +47,6 @@ export function sweepsPlot(ctx: PlotContext): LessonPlot {
   bar.className = 'ik-plot-bar';
   root.append(bar);
   const summary = textLine(bar, 'ik-plot-readout');
-  let replay: HTMLButtonElement | null = null;
 
   // animation: how many sweeps are shown
   let shown = ctx.reducedMotion ? Infinity : 1;
@@ -77,7 +76,7 @@ export function sweepsPlot(ctx: PlotContext): LessonPlot {
     loop.request();
   };
   if (!ctx.reducedMotion) {
-    replay = document.createElement('button');
+    const replay = document.createElement('button');
     replay.type = 'button';
     replay.className = 'ik-plot-button';
     replay.textContent = 'Replay';

@@ -586,7 +586,7 @@ export class ArmView {
     }
     if (count === 2) {
       _axes[2].crossVectors(_axes[0], _axes[1]).normalize();
-      _lens[count++] = this.r * 0.5;
+      _lens[2] = this.r * 0.5;
     }
     // right-handed basis for a rotation matrix
     if (_d.crossVectors(_axes[0], _axes[1]).dot(_axes[2]) < 0) _axes[2].negate();

@@ -234,7 +234,7 @@ describe.skipIf(!baseURL)('playground page', () => {
         { length: n },
         (_, i) => (i % 2 ? -1 : 1) * (0.1 + 0.0123456789012345 * (i + 1)),
       );
-      const goal: Vec3 = [0.31415926535897931, -0.27182818284590452, 0.57721566490153286];
+      const goal: Vec3 = [0.3141592653589793, -0.27182818284590454, 0.5772156649015329];
       await page.evaluate(
         ({ th, g }) => {
           const ik = (window as unknown as IkWindow).ik;

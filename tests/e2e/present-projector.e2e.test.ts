@@ -79,7 +79,7 @@ async function readoutsAndModel(page: Page) {
     const box = document.getElementById('present-readouts')!;
     const v = (k: string) => box.querySelector<HTMLElement>(`dd[data-key="${k}"]`)!;
     const r = box.getBoundingClientRect();
-    const readouts = {
+    const readouts: Readouts = {
       kappa: v('kappa').textContent!,
       err: v('err').textContent!,
       dtheta: v('dtheta').textContent!,

@@ -1,10 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { Matrix } from 'ml-matrix';
 import { type Chain, ChainSpecError, createChain } from '../../src/solver/chain.ts';
 import { forwardKinematics, jacobian } from '../../src/solver/kinematics.ts';
 import { presets } from '../../src/solver/presets.ts';
-import type { ChainSpec, JointSpec, Pose, Vec3 } from '../../src/solver/types.ts';
+import type { ChainSpec, JointSpec, Vec3 } from '../../src/solver/types.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 import { maxAbsDiff } from '../helpers/matrix.ts';
 import {

@@ -64,11 +64,6 @@ function toMat4(R: Matrix, o = 0, size = 16): Float64Array {
   return m;
 }
 
-/** The 3×3 rotation part of a column-major 4×4. */
-function rotationOf(m: Float64Array, o = 0): Matrix {
-  return new Matrix([0, 1, 2].map((r) => [0, 1, 2].map((c) => m[o + 4 * c + r])));
-}
-
 // Hamilton product of [x, y, z, w] quaternions, and rotating a vector by q v q*.
 function qmul(a: ArrayLike<number>, b: ArrayLike<number>): number[] {
   const [ax, ay, az, aw] = [a[0], a[1], a[2], a[3]];

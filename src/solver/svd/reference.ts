@@ -49,7 +49,6 @@ import type { SVDWorkspace } from './workspace.ts';
  */
 export function referenceSweeps(ws: SVDWorkspace, k: number, ell: number): void {
   const w = ws.w,
-    qt = ws.q,
     n = ws.d,
     e = ws.rowExp,
     off = ws.offnessBuffer;

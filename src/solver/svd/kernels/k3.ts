@@ -86,9 +86,8 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
   // γ₀₁ of the current ranking, valid when haveGamma
   let g01 = 0,
     haveGamma = false;
-  let c = 1,
-    t = 0,
-    f = false;
+  // the rotation of the pair at hand: set at the start of each pair, before any use
+  let c: number, t: number, f: boolean;
   let sweeps = 0,
     rotations = 0,
     converged = false,
@@ -97,7 +96,7 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
     // de Rijk's sort of the three rows by decreasing norm (swapping what names them)
     for (let pass = 0; pass < 2; pass++) {
       if (n1 > n0) {
-        let i = p0;
+        const i = p0;
         p0 = p1;
         p1 = i;
         let x = n0;
@@ -115,7 +114,7 @@ export function jacobiSweeps3(ws: SVDWorkspace, ellIn: number): boolean {
         haveGamma = false;
       }
       if (n2 > n1) {
-        let i = p1;
+        const i = p1;
         p1 = p2;
         p2 = i;
         let x = n1;
