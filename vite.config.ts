@@ -50,6 +50,8 @@ export default defineConfig({
           include: ['tests/e2e/**/*.e2e.test.ts'],
           // Builds the site once and serves it; only runs when e2e files are selected.
           globalSetup: ['tests/e2e/global-setup.ts'],
+          // one browser per file, closed after it (tests/e2e/setup.ts)
+          setupFiles: ['tests/e2e/setup.ts'],
           // WebGL in software (SwiftShader) is slow; one browser at a time.
           testTimeout: 60_000,
           hookTimeout: 120_000,

@@ -1,17 +1,22 @@
 /**
- * End-to-end harness: Debian's Chromium driven by playwright-core, one fresh profile per
- * browser, console errors collected per page and asserted empty, screenshots for humans in
+ * End-to-end harness: Debian's Chromium driven by playwright-core, one browser per test file and
+ * a fresh context per test, console errors collected per page and asserted empty, screenshots for humans in
  * screenshots/ (git-ignored), and pixel counts on the WebGL canvas.
  *
  * The canvas is read from an element screenshot (the compositor's output), so the page needs no
  * `preserveDrawingBuffer`.
  */
 import { existsSync, accessSync, constants as fsConstants } from 'node:fs';
-import { mkdir, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
+import { mkdir, readFile, writeFile } from 'node:fs/promises';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium, type BrowserContext, type ConsoleMessage, type Page } from 'playwright-core';
+import {
+  chromium,
+  type Browser,
+  type BrowserContext,
+  type ConsoleMessage,
+  type Page,
+} from 'playwright-core';
 import { expect } from 'vitest';
 import { decodePNG, pixelStats, type PixelStats, type RGBAImage } from './png.ts';
 
@@ -82,42 +87,45 @@ export function noBrowserMessage(ci = isCI()): string {
     : `[e2e] No Chromium at ${where}: the end-to-end tests are SKIPPED. ${fix} (Under CI=true this is a failure.)`;
 }
 
-export interface BrowserSession {
-  context: BrowserContext;
-  userDataDir: string;
-  close(): Promise<void>;
-}
+/** The options every context gets: the same viewport at device scale 1 (screenshot px = CSS px). */
+const CONTEXT_OPTIONS = { viewport: VIEWPORT, deviceScaleFactor: 1 } as const;
 
-/** A browser with a fresh temporary profile, removed again by close(). */
-export async function launchBrowser(): Promise<BrowserSession> {
+let shared: Promise<Browser> | null = null;
+
+/**
+ * The test file's browser: launched by the first withPage() of the file, shared by its tests
+ * (each gets a fresh context: its own cookies, storage, service workers and permissions), and
+ * closed after the file by setup.ts's afterAll. One launch a file instead of one a test: about
+ * a hundred launches fewer in a run. A browser that has died (a crash in an earlier test) is
+ * launched again.
+ */
+export async function sharedBrowser(): Promise<Browser> {
+  const current = shared ? await shared.catch(() => null) : null;
+  if (current?.isConnected()) return current;
   const executablePath = findChromium();
   if (!executablePath)
     throw new Error(
-      `launchBrowser: no Chromium at ${process.env.CHROMIUM_PATH || DEFAULT_CHROMIUM}`,
+      `sharedBrowser: no Chromium at ${process.env.CHROMIUM_PATH || DEFAULT_CHROMIUM}`,
     );
-  const userDataDir = await mkdtemp(join(tmpdir(), 'ik-e2e-profile-'));
-  let context: BrowserContext;
-  try {
-    context = await chromium.launchPersistentContext(userDataDir, {
-      executablePath,
-      headless: true,
-      args: CHROMIUM_ARGS,
-      viewport: VIEWPORT,
-      deviceScaleFactor: 1,
-      timeout: 60_000,
-    });
-  } catch (e) {
-    await rm(userDataDir, { recursive: true, force: true });
-    throw e;
-  }
-  return {
-    context,
-    userDataDir,
-    async close() {
-      await context.close().catch(() => {});
-      await rm(userDataDir, { recursive: true, force: true, maxRetries: 3 });
-    },
-  };
+  shared = chromium.launch({
+    executablePath,
+    headless: true,
+    args: CHROMIUM_ARGS,
+    timeout: 60_000,
+  });
+  return shared;
+}
+
+/** Close the file's browser, if one was launched (setup.ts calls it after each file). */
+export async function closeSharedBrowser(): Promise<void> {
+  const b = shared;
+  shared = null;
+  if (b) await (await b.catch(() => null))?.close().catch(() => {});
+}
+
+/** A fresh context of the file's browser: nothing of an earlier test carries over. */
+export async function newContext(): Promise<BrowserContext> {
+  return (await sharedBrowser()).newContext(CONTEXT_OPTIONS);
 }
 
 /**
@@ -155,7 +163,8 @@ export interface PageContext {
   page: Page;
   /** console errors of every page opened through this context, so far */
   errors: string[];
-  session: BrowserSession;
+  /** the test's own browser context (permissions, offline, more pages) */
+  context: BrowserContext;
   /** open another page (own error collection into the same `errors`) and navigate to url */
   open(url: string): Promise<Page>;
 }
@@ -180,30 +189,29 @@ function slug(s: string): string {
 }
 
 /**
- * Launch a browser with a fresh profile, open `url` with error collection, run fn, then assert no
- * console errors on any page it opened. On failure a screenshot goes to
- * screenshots/failed-<test>.png. The browser is closed in every case.
+ * Open `url` in a fresh context of the file's browser with error collection, run fn, then assert
+ * no console errors on any page it opened. On failure a screenshot goes to
+ * screenshots/failed-<test>.png. The context is closed in every case.
  */
 export async function withPage(
   url: string,
   fn: (ctx: PageContext) => Promise<void>,
   opts: WithPageOptions = {},
 ): Promise<void> {
-  const session = await launchBrowser();
+  const context = await newContext();
   const errors: string[] = [];
   let pages = 1;
   const open = async (target: string): Promise<Page> => {
-    const p = await session.context.newPage();
+    const p = await context.newPage();
     collectErrors(p, errors, `page ${++pages}`);
     await p.goto(target, { waitUntil: 'load', timeout: 60_000 });
     return p;
   };
-  // launchPersistentContext opens one blank page; use it as the first page.
-  const page = session.context.pages()[0] ?? (await session.context.newPage());
+  const page = await context.newPage();
   collectErrors(page, errors, 'page 1');
   try {
     await page.goto(url, { waitUntil: 'load', timeout: 60_000 });
-    await fn({ page, errors, session, open });
+    await fn({ page, errors, context, open });
     // let late errors of the last action (a rejected promise, an error in the next frame) arrive
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 50))));
     if (!opts.allowConsoleErrors) expectNoConsoleErrors(errors);
@@ -217,7 +225,7 @@ export async function withPage(
     }
     throw e;
   } finally {
-    await session.close();
+    await context.close().catch(() => {});
   }
 }
 

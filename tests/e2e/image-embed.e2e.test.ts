@@ -247,8 +247,8 @@ describe.skipIf(!baseURL)('images and embedding', () => {
   });
 
   it('a lesson figure: its own Save image (2×, the scene as on screen, without the buttons), and Copy embed code', async () => {
-    await withPage(`${baseURL}lessons/07-singularities.html`, async ({ page, session }) => {
-      await session.context.grantPermissions(['clipboard-read', 'clipboard-write'], {
+    await withPage(`${baseURL}lessons/07-singularities.html`, async ({ page, context }) => {
+      await context.grantPermissions(['clipboard-read', 'clipboard-write'], {
         origin: new URL(baseURL).origin,
       });
       const fig = page.locator('figure[data-figure="pose"]');
@@ -410,8 +410,8 @@ describe.skipIf(!baseURL)('images and embedding', () => {
   });
 
   it('the playground’s Embed code, in a slide deck on another origin: the scene without the chrome, with its readouts, a link out, and the goal dragged inside the frame', async () => {
-    await withPage(`${baseURL}?preset=planar3`, async ({ page, session }) => {
-      await session.context.grantPermissions(['clipboard-read', 'clipboard-write'], {
+    await withPage(`${baseURL}?preset=planar3`, async ({ page, context }) => {
+      await context.grantPermissions(['clipboard-read', 'clipboard-write'], {
         origin: new URL(baseURL).origin,
       });
       await waitForIk(page);

@@ -75,8 +75,8 @@ async function noticeText(page: Page): Promise<string> {
 
 describe.skipIf(!baseURL)('links', () => {
   it('Copy link of a 60-joint custom chain: the compact link reopens exactly that state and chain', async () => {
-    await withPage(`${baseURL}?mode=step`, async ({ page, session, open }) => {
-      await session.context.grantPermissions(['clipboard-read', 'clipboard-write'], {
+    await withPage(`${baseURL}?mode=step`, async ({ page, context, open }) => {
+      await context.grantPermissions(['clipboard-read', 'clipboard-write'], {
         origin: new URL(baseURL).origin,
       });
       await waitForIk(page);

@@ -31,12 +31,12 @@ describe.skipIf(!baseURL)('offline after one visit', () => {
     ['a sub-path', subpathURL],
   ] as const) {
     it(`${where}: the playground reloads offline, and a lesson never opened online opens from the cache`, async () => {
-      await withPage(`${root}?preset=planar3&mode=pause`, async ({ page, session }) => {
+      await withPage(`${root}?preset=planar3&mode=pause`, async ({ page, context }) => {
         await waitForIk(page);
         const cached = await waitForOfflineCopy(page);
         // the pages, the scripts, the styles and KaTeX's fonts: dozens of files
         expect(cached).toBeGreaterThan(20);
-        await session.context.setOffline(true);
+        await context.setOffline(true);
         try {
           expect(await page.evaluate(() => navigator.onLine)).toBe(false);
           await page.reload({ waitUntil: 'load' });
@@ -60,7 +60,7 @@ describe.skipIf(!baseURL)('offline after one visit', () => {
           );
           expect(await page.locator('h1').first().textContent()).toBeTruthy();
         } finally {
-          await session.context.setOffline(false);
+          await context.setOffline(false);
         }
       });
     });
