@@ -1,22 +1,16 @@
 /**
- * The allocation probe of tests/solver/alloc.test.ts, run as a process of its own:
+ * The allocation probe of tests/solver/alloc.test.ts, run as a process of its own (runProbe of
+ * heapProbe.ts, which states the method):
  *     node --single-threaded --sampling-heap-profiler-suppress-randomness --import tsx \
  *       tests/helpers/allocProbe.ts '<options JSON>' [preset key] [pose]
- * so that nothing but the solver and this driver runs in its heap. The chain is arm7 or the
- * preset named; the goal moves (50 reachable goals in turn, nudged every step as in a drag, and
- * with 'pose' each with its orientation too), and setGoal() and step() run once per step.
- *
- * Three warm-up passes of 2·10⁵ steps (see the third below), then three measured passes. Each measured pass runs under
- * V8's sampling heap profiler at a fixed interval of SAMPLING_INTERVAL bytes (the flag above
- * suppresses its randomness), objects later collected by either GC included, so that every
- * allocation of 8 bytes or more is recorded with its stack. The bytes recorded in frames of
- * src/solver (or called from them) are summed per function. `--single-threaded` compiles on the
- * main thread, so when each function is optimized depends on the steps run, not on the
- * machine's load. Counted, not timed. Prints {"passes":[{ gc, sites }…]} as JSON.
- * The goal sequence is computed before the warm-up, so the driver itself allocates nothing.
+ * with ALLOC_PROBE_STEPS steps a pass (default 2·10⁵). The chain is arm7 or the preset named; the
+ * goal moves (50 reachable goals in turn, nudged every step as in a drag, and with 'pose' each
+ * with its orientation too), and setGoal() and step() run once per step. Three warm-up passes
+ * (see the third below), then three measured passes, all of the same length. Prints
+ * {"passes":[{ gc, sites }…]} as JSON. The goal sequence is computed before the warm-up, so the
+ * driver itself allocates nothing.
  */
 import { Session } from 'node:inspector/promises';
-import { PerformanceObserver } from 'node:perf_hooks';
 import {
   IKSolver,
   type IterationRecord,
@@ -27,9 +21,10 @@ import {
   svdInto,
 } from '../../src/solver/index.ts';
 import { mulberry32, randomTheta } from './random.ts';
+import { measurePass, probeSteps } from './heapProbe.ts';
 
-/** The sampling heap profiler's interval (bytes), at or below the smallest heap object (a HeapNumber, 16 bytes): every allocation is recorded. */
-const SAMPLING_INTERVAL = 8;
+/** Steps a pass: whole cycles of the drag below (2000 steps each), so every goal is visited. */
+const PASS = probeSteps(200_000, 2000);
 const options = JSON.parse(process.argv[2] ?? '{}');
 // the chain: a preset key (arm7 by default; planar3's task Jacobian has two rows, so its SVD runs
 // the reference kernel, k = 2)
@@ -81,49 +76,13 @@ function run(steps: number, after?: (rec: IterationRecord) => void): void {
     if (after) after(rec);
   }
 }
-const settle = () => new Promise((resolve) => setTimeout(resolve, 50));
 const session = new Session();
 session.connect();
-interface ProfileNode {
-  callFrame: { functionName: string; url: string; lineNumber: number };
-  selfSize: number;
-  children: ProfileNode[];
-}
-/** One measured pass: GC events (perf_hooks) and, from V8's sampling heap profiler, the bytes sampled per allocating frame. */
-async function measure(f: () => void): Promise<{ gc: number; sites: Record<string, number> }> {
-  let gc = 0;
-  const obs = new PerformanceObserver((list) => {
-    gc += list.getEntries().length;
-  });
-  await settle();
-  await session.post('HeapProfiler.startSampling', {
-    samplingInterval: SAMPLING_INTERVAL,
-    includeObjectsCollectedByMajorGC: true,
-    includeObjectsCollectedByMinorGC: true,
-  });
-  obs.observe({ entryTypes: ['gc'] });
-  f();
-  obs.disconnect();
-  const { profile } = (await session.post('HeapProfiler.stopSampling')) as unknown as {
-    profile: { head: ProfileNode };
-  };
-  await settle();
-  const sites: Record<string, number> = {};
-  const walk = (node: ProfileNode, inSolver: boolean): void => {
-    const here = inSolver || node.callFrame.url.includes('/src/solver/');
-    if (node.selfSize > 0 && here) {
-      const key = `${node.callFrame.functionName || '(anonymous)'} ${node.callFrame.url.replace(/^.*\/src\//, 'src/')}:${node.callFrame.lineNumber + 1}`;
-      sites[key] = (sites[key] ?? 0) + node.selfSize;
-    }
-    for (const c of node.children) walk(c, here);
-  };
-  walk(profile.head, false);
-  return { gc, sites };
-}
+const measure = (f: () => void) => measurePass(session, f);
 // warm-up: every path of step() reaches the optimizing compiler, the same steps as measured
 for (let i = 0; i < 2; i++) {
   solver.setTheta(home);
-  run(200_000);
+  run(PASS);
 }
 // The SVD's reference kernel runs in step() only when a specialised kernel hands over (a row
 // collapses at a singular pose: a few dozen times a pass), too rarely for the drag alone to get
@@ -133,14 +92,14 @@ for (let i = 0; i < 2; i++) {
   const ws = new SVDWorkspace(),
     reference = { kernel: 'reference' } as const;
   solver.setTheta(home);
-  run(200_000, (rec) => {
+  run(PASS, (rec) => {
     svdInto(ws, rec.J, rec.m, chain.n, reference);
   });
 }
 const passes: { gc: number; sites: Record<string, number> }[] = [];
 for (let i = 0; i < 3; i++) {
   solver.setTheta(home);
-  passes.push(await measure(() => run(200_000)));
+  passes.push(await measure(() => run(PASS)));
 }
 session.disconnect();
 console.log(JSON.stringify({ passes }));

@@ -1,27 +1,24 @@
 /**
  * IKSolver.setGoal() and step() allocate nothing after warm-up: over a pass of 2·10⁵ steps on a
- * moving goal, V8's sampling heap profiler records no byte allocated in src/solver.
+ * moving goal (2·10⁴ in the default run: see STEPS), V8's sampling heap profiler records no byte
+ * allocated in src/solver.
  *
- * Each configuration runs in a process of its own (tests/helpers/allocProbe.ts), so that nothing
- * but the solver and its driver runs in the heap. The profiler samples at a fixed interval of
- * 8 bytes (randomness suppressed), below the smallest heap object, so every allocation is
- * recorded with its stack; the probe runs with `--single-threaded`, so functions are optimized
- * after the same steps however loaded the machine is. The last of three measured passes must
- * record nothing (a rarely taken path, such as the basis completion at a singular pose, may
- * still run unoptimized, and allocate, in the first); the earlier passes are printed. This is a
- * count, not a timing: it does not depend on the machine's speed. (It replaces a count of
- * garbage collections, which missed allocations of under 20 bytes a step and was flaky under
- * load.) The options run as a matrix: the library's robust defaults and the lecture's
- * iteration (every safeguard off) that the pages run, on chains whose Jacobians take each of
- * the SVD's kernels, and with the null-space task and the orientation weight on.
+ * Each configuration runs in a process of its own (tests/helpers/allocProbe.ts, by the method of
+ * tests/helpers/heapProbe.ts: V8's sampling heap profiler at 8 bytes, --single-threaded, so a
+ * count that does not depend on the machine's speed or load). The last of three measured passes
+ * must record nothing (a rarely taken path, such as the basis completion at a singular pose, may
+ * still run unoptimized, and allocate, in the first); the earlier passes are printed. (It
+ * replaces a count of garbage collections, which missed allocations of under 20 bytes a step and
+ * was flaky under load.) The options run as a matrix: the library's robust defaults and the
+ * lecture's iteration (every safeguard off) that the pages run, on chains whose Jacobians take
+ * each of the SVD's kernels, and with the null-space task and the orientation weight on.
  */
-import { spawnSync } from 'node:child_process';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { LECTURE_ITERATION } from '../../src/solver/index.ts';
+import { countLabel } from '../helpers/budget.ts';
+import { ROOT, probeCount, runProbe } from '../helpers/heapProbe.ts';
 
-const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
 // JSON has no Infinity: the lecture's unlimited joint step goes over as 1e300
 const lecture = { ...LECTURE_ITERATION, maxJointStep: 1e300 };
 const MATRIX: [string, string, object][] = [
@@ -57,34 +54,23 @@ const MATRIX: [string, string, object][] = [
   // cyclic coordinate descent, one sweep per step (ccd.ts)
   ['arm7', 'ccd, the lecture’s iteration', { ...lecture, method: 'ccd' }],
 ];
-const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness'];
-
-interface Pass {
-  gc: number;
-  sites: Record<string, number>;
-}
+/**
+ * Steps a pass: 2·10⁴ in the default run, 2·10⁵ under test:full (heapProbe.ts says how the
+ * shorter run reaches the same optimized code). The last pass is clean in every configuration
+ * at 2·10⁴; one (arm7, the defaults) leaves 6352 and 11264 bytes of svdInto's re-optimisation in
+ * the first two measured passes, the same at 2·10⁴ and 3·10⁴ steps and with environments of 1
+ * to 20,000 more bytes: the re-optimisation follows the passes, not the step count.
+ */
+const STEPS = probeCount(200_000);
 
 describe('allocation: IKSolver.setGoal() and step() after warm-up', () => {
   it.each(MATRIX)(
-    '%s, %s: no byte allocated in src/solver over 2·10⁵ steps on a moving goal (seed 7)',
+    `%s, %s: no byte allocated in src/solver over ${countLabel(STEPS)} steps on a moving goal (seed 7)`,
     (preset, name, options) => {
-      const r = spawnSync(
-        process.execPath,
-        [
-          ...FLAGS,
-          '--import',
-          'tsx',
-          join(ROOT, 'tests/helpers/allocProbe.ts'),
-          JSON.stringify(options),
-          ...preset.split(' '),
-        ],
-        { cwd: ROOT, encoding: 'utf8', timeout: 150_000 },
-      );
-      expect(r.status, r.stderr).toBe(0);
-      const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as { passes: Pass[] };
-      const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
-      console.log(
-        `${preset}, ${name}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`,
+      const { passes } = runProbe(
+        `${preset}, ${name}`,
+        [join(ROOT, 'tests/helpers/allocProbe.ts'), JSON.stringify(options), ...preset.split(' ')],
+        STEPS,
       );
       expect(passes).toHaveLength(3);
       // the sites, so that a failure names the function that allocates

@@ -7,9 +7,6 @@
  * Goals are reachable by construction: the forward kinematics of a random pose within the
  * limits (mulberry32, seeds in the test names).
  */
-import { spawnSync } from 'node:child_process';
-import { dirname, join } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import {
   type Chain,
@@ -30,8 +27,9 @@ import {
   ccdWorkspaceSize,
 } from '../../src/solver/ik/ccd.ts';
 import { buildCCD } from '../../bench/peers/ccdThree.ts';
+import { countLabel } from '../helpers/budget.ts';
+import { moduleURL, probeCount, runProbe } from '../helpers/heapProbe.ts';
 
-const ROOT = join(dirname(fileURLToPath(import.meta.url)), '../..');
 const deg = Math.PI / 180;
 const TWO_PI = 2 * Math.PI;
 /** x wrapped into [−π, π]. */
@@ -441,16 +439,14 @@ describe('ccdSweep against three.js CCDIKSolver (bench/peers/ccdThree.ts, one it
 // ---------------------------------------------------------------------------------------------
 
 /**
- * The probe, run as a process of its own as tests/helpers/allocProbe.ts is (see
- * tests/solver/alloc.test.ts for the method): ccdSweep in place on a moving goal, three warm-up
- * passes, then three passes under V8's sampling heap profiler at 8 bytes; the bytes recorded in
- * frames of src/solver (or called from them) are summed per site. argv: preset, 'work' | 'scratch'.
+ * The probe, run as a process of its own by the method of tests/helpers/heapProbe.ts: ccdSweep in
+ * place on a moving goal, three warm-up passes, then three measured passes. argv: preset,
+ * 'work' | 'scratch'.
  */
 const PROBE = `
 import { Session } from 'node:inspector/promises';
-import { PerformanceObserver } from 'node:perf_hooks';
-const { createChain, forwardKinematics, presetByKey, mulberry32, randomPose } = await import(${JSON.stringify(pathToFileURL(join(ROOT, 'src/solver/index.ts')).href)});
-const { ccdSweep, ccdWorkspaceSize } = await import(${JSON.stringify(pathToFileURL(join(ROOT, 'src/solver/ik/ccd.ts')).href)});
+const { createChain, forwardKinematics, presetByKey, mulberry32, randomPose } = await import(${JSON.stringify(moduleURL('src/solver/index.ts'))});
+const { ccdSweep, ccdWorkspaceSize } = await import(${JSON.stringify(moduleURL('src/solver/ik/ccd.ts'))});
 const [key, mode] = process.argv.slice(1);
 const preset = presetByKey(key), chain = createChain(preset.spec);
 const rand = mulberry32(7);
@@ -468,40 +464,22 @@ function run(steps) {
     ccdSweep(chain, theta, goal, theta, work);
   }
 }
-const settle = () => new Promise((r) => setTimeout(r, 50));
+const { measurePass, probeSteps } = await import(${JSON.stringify(moduleURL('tests/helpers/heapProbe.ts'))});
+const STEPS = probeSteps(200000, CYCLE);
 const session = new Session();
 session.connect();
-async function measure(f) {
-  let gc = 0;
-  const obs = new PerformanceObserver((list) => { gc += list.getEntries().length; });
-  await settle();
-  await session.post('HeapProfiler.startSampling', { samplingInterval: 8, includeObjectsCollectedByMajorGC: true, includeObjectsCollectedByMinorGC: true });
-  obs.observe({ entryTypes: ['gc'] });
-  f();
-  obs.disconnect();
-  const { profile } = await session.post('HeapProfiler.stopSampling');
-  await settle();
-  const sites = {};
-  const walk = (node, inSolver) => {
-    const here = inSolver || node.callFrame.url.includes('/src/solver/');
-    if (node.selfSize > 0 && here) {
-      const site = (node.callFrame.functionName || '(anonymous)') + ' ' + node.callFrame.url.replace(/^.*\\/src\\//, 'src/') + ':' + (node.callFrame.lineNumber + 1);
-      sites[site] = (sites[site] ?? 0) + node.selfSize;
-    }
-    for (const c of node.children) walk(c, here);
-  };
-  walk(profile.head, false);
-  return { gc, sites };
-}
-for (let i = 0; i < 3; i++) run(200000);
+const measure = (f) => measurePass(session, f);
+for (let i = 0; i < 3; i++) run(STEPS);
 const passes = [];
-for (let i = 0; i < 3; i++) { theta.set(preset.home); passes.push(await measure(() => run(200000))); }
+for (let i = 0; i < 3; i++) { theta.set(preset.home); passes.push(await measure(() => run(STEPS))); }
 session.disconnect();
 console.log(JSON.stringify({ passes }));
 `;
 
+/** Sweeps a pass: 2·10⁵ under test:full, 2·10⁴ by default (heapProbe.ts). */
+const SWEEPS_A_PASS = probeCount(200_000);
+
 describe('allocation: ccdSweep after warm-up', () => {
-  const FLAGS = ['--single-threaded', '--sampling-heap-profiler-suppress-randomness'];
   it.each([
     ['arm7', 'work'],
     ['arm7', 'scratch'],
@@ -509,20 +487,12 @@ describe('allocation: ccdSweep after warm-up', () => {
     ['lamp', 'work'],
     ['puma6', 'scratch'],
   ])(
-    '%s, %s: no byte allocated in src/solver over 2·10⁵ sweeps on a moving goal (seed 7)',
+    `%s, %s: no byte allocated in src/solver over ${countLabel(SWEEPS_A_PASS)} sweeps on a moving goal (seed 7)`,
     (key, mode) => {
-      const r = spawnSync(
-        process.execPath,
-        [...FLAGS, '--import', 'tsx', '--input-type=module', '-e', PROBE, key, mode],
-        { cwd: ROOT, encoding: 'utf8', timeout: 150_000 },
-      );
-      expect(r.status, r.stderr).toBe(0);
-      const { passes } = JSON.parse(r.stdout.trim().split('\n').pop()!) as {
-        passes: { gc: number; sites: Record<string, number> }[];
-      };
-      const bytes = passes.map((p) => Object.values(p.sites).reduce((a, b) => a + b, 0));
-      console.log(
-        `${key}, ${mode}: bytes allocated in src/solver per measured pass: ${bytes.join(', ')}; GC events: ${passes.map((p) => p.gc).join(', ')}`,
+      const { passes } = runProbe(
+        `${key}, ${mode}`,
+        ['--input-type=module', '-e', PROBE, key, mode],
+        SWEEPS_A_PASS,
       );
       expect(passes).toHaveLength(3);
       expect(passes[2].sites).toEqual({});
