@@ -25,9 +25,9 @@ import {
   PLOTS_NEEDING_PLANAR2,
   type PlotKind,
   parseAttributes,
-  parseNumberOption,
   validateOptions,
 } from '../../src/model/lesson/schema.ts';
+import { parseNumberOption } from '../../src/model/lesson/numberOption.ts';
 import {
   Figure,
   FigureOptionError,

@@ -28,7 +28,7 @@ import {
   ccdSolve,
 } from '../solver/index.ts';
 import { solverOptions } from './ikModel.ts';
-import { parseNumberOption } from './lesson/schema.ts';
+import { parseNumberOption } from './lesson/numberOption.ts';
 
 /** Reusable buffers for taskJacobianAt. */
 export class TaskWorkspace {

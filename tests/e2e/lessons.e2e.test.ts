@@ -11,7 +11,7 @@ import { compileLessons } from '../../build/lessons/site.ts';
 import { REPO_ROOT, canvasImage, nextFrames, pixelStats, screenshot, withPage } from './harness.ts';
 import { waitForIk } from './ik-contract.ts';
 import { type AnswerKey, unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
-import { parseNumberOption } from '../../src/model/lesson/schema.ts';
+import { parseNumberOption } from '../../src/model/lesson/numberOption.ts';
 
 const baseURL = inject('e2eBaseURL');
 const lessons = compileLessons(`${REPO_ROOT}/lessons`, REPO_ROOT);

@@ -12,7 +12,7 @@ import { axeSerious, screenshot, withPage } from './harness.ts';
 import { waitForIk } from './ik-contract.ts';
 import { PROGRESS_NOT_KEPT } from '../../src/widgets/lesson/progress.ts';
 import { unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
-import { parseNumberOption } from '../../src/model/lesson/schema.ts';
+import { parseNumberOption } from '../../src/model/lesson/numberOption.ts';
 
 const baseURL = inject('e2eBaseURL');
 

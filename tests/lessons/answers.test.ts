@@ -14,7 +14,7 @@ import { describe, expect, it } from 'vitest';
 import { Matrix, SVD, pseudoInverse } from 'ml-matrix';
 import { compileLessons } from '../../build/lessons/site.ts';
 import { unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
-import { parseNumberOption } from '../../src/model/lesson/schema.ts';
+import { parseNumberOption } from '../../src/model/lesson/numberOption.ts';
 import { createChain } from '../../src/solver/chain.ts';
 import { presetByKey } from '../../src/solver/presets.ts';
 import {

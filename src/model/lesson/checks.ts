@@ -5,7 +5,8 @@
 import { type PathSetup, pathSetup, tradeoffPoint } from '../goalPath.ts';
 import type { FigureOptions } from './figure.ts';
 import { formatNumber, formatTick } from '../format.ts';
-import { parseNumberOption, type TaskCheck } from './schema.ts';
+import { type TaskCheck } from './schema.ts';
+import { parseNumberOption } from './numberOption.ts';
 import type { IKState } from '../ikModel.ts';
 import { keysApart } from './keys.ts';
 

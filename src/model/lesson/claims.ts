@@ -55,7 +55,8 @@ import { FIGURE_INTERPOLATIONS, type FigureInterpolation, keyStats } from './key
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
-import { parseAttributes, parseNumberOption } from './schema.ts';
+import { parseAttributes } from './schema.ts';
+import { parseNumberOption } from './numberOption.ts';
 
 export class ClaimError extends Error {
   constructor(message: string) {

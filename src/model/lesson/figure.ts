@@ -22,13 +22,8 @@ import { describeSettings } from '../describe.ts';
 import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';
 import type { CompareSetting, Mode } from '../options.ts';
-import {
-  FIGURE_CONTROLS,
-  FIGURE_OVERLAYS,
-  parseNumberOption,
-  parsePath,
-  validateOptions,
-} from './schema.ts';
+import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parsePath, validateOptions } from './schema.ts';
+import { parseNumberOption } from './numberOption.ts';
 import { type FigureInterpolation, keysApart } from './keys.ts';
 
 export type SolveMode = 'live' | 'step' | 'off';

@@ -16,6 +16,7 @@ import {
   PRESET_KEY_HELP,
   parsePresetKey,
 } from '../../solver/index.ts';
+import { parseNumberOption } from './numberOption.ts';
 import { FIGURE_INTERPOLATIONS } from './keys.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
@@ -307,17 +308,6 @@ export function parseAttributes(s: string): Map<string, string> {
     i = re.lastIndex;
   }
   return out;
-}
-
-/** A number or a fraction p/q, as an author writes it in an option. */
-export function parseNumberOption(s: string): number {
-  const f = /^\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*\/\s*([-+]?[\d.]+(?:e[-+]?\d+)?)\s*$/i.exec(s);
-  const v = f
-    ? Number(f[1]) / Number(f[2])
-    : /^\s*[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?\s*$/i.test(s)
-      ? Number(s)
-      : NaN;
-  return v;
 }
 
 export function parsePath(s: string): number[][] {

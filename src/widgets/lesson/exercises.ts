@@ -10,7 +10,8 @@ import { isCorrect, parseAnswer, defaultTolerance } from '../../model/lesson/ans
 import { runCheck } from '../../model/lesson/checks.ts';
 import { formatLive } from '../../model/lesson/liveValues.ts';
 import { lessonProgress, saveExercise } from './progress.ts';
-import { parseNumberOption, type TaskCheck } from '../../model/lesson/schema.ts';
+import { type TaskCheck } from '../../model/lesson/schema.ts';
+import { parseNumberOption } from '../../model/lesson/numberOption.ts';
 import type { FigureHandle } from '../../model/lesson/figure.ts';
 import { el } from '../dom.ts';
 import { type AnswerKey, AnswerKeyError, unsealAnswerKey } from '../../model/lesson/answerKey.ts';
