@@ -2,16 +2,16 @@
  * The playground's strip charts of every iteration: ‖G − E‖ and ‖J dΘ − dX‖, and ‖dΘ‖ as the
  * method asked for it, for the main arm and the compare arm. The series are named by the arms'
  * methods, from the state; when the chain or a method changes the charts start again, so that
- * no sample is shown under another method's name. uPlot is loaded when the charts first draw.
+ * no sample is shown under another method's name.
  */
 import type { IterationRecord } from '../solver/index.ts';
 import type { IKState } from '../model/ikModel.ts';
 import { METHOD_SHORT } from '../model/options.ts';
 import { SERIES_COLORS } from '../theme/palette.ts';
-import type { StripChart } from './stripChart.ts';
+import { StripChart } from './stripChart.ts';
+import type { PlotColors } from '../theme/palette.ts';
 
 export class IterationCharts {
-  private Strip: typeof StripChart | null = null;
   private error: StripChart | null = null;
   private step: StripChart | null = null;
   private key = '';
@@ -20,28 +20,20 @@ export class IterationCharts {
   /** (two reused arrays: push runs up to 60 times a frame) */
   private readonly errorValues: number[] = [];
   private readonly stepValues: number[] = [];
-  /** Resolves when uPlot is loaded. */
-  readonly loaded: Promise<void>;
 
   constructor(
     private readonly box: HTMLElement,
-    initial: () => IKState,
+    initial: IKState,
+    private readonly colors: Readonly<PlotColors>,
   ) {
-    this.loaded = import('./stripChart.ts').then((mod) => {
-      this.Strip = mod.StripChart;
-      this.sync(initial());
-    });
-  }
-
-  get ready(): boolean {
-    return this.Strip !== null;
+    this.sync(initial);
   }
 
   /** (Re)build the charts when the chain or an arm's method changes. */
   sync(s: IKState): void {
     const g = s.ghost?.method ?? null;
     const k = `${s.chain.name}|${s.method}|${g}`;
-    if (!this.Strip || k === this.key) return;
+    if (k === this.key) return;
     this.key = k;
     this.error?.dispose();
     this.step?.dispose();
@@ -49,7 +41,7 @@ export class IterationCharts {
     const a = METHOD_SHORT[s.method],
       b = g ? METHOD_SHORT[g] : '';
     const dash = [6, 4];
-    this.error = new this.Strip(this.box, 'errors per iteration', [
+    this.error = new StripChart(this.box, 'errors per iteration', this.colors, [
       { label: `‖G − E‖ ${a}`, color: SERIES_COLORS.error },
       { label: `‖J dΘ − dX‖ ${a}`, color: SERIES_COLORS.tracking },
       ...(g
@@ -59,7 +51,7 @@ export class IterationCharts {
           ]
         : []),
     ]);
-    this.step = new this.Strip(this.box, 'joint step ‖dΘ‖ asked for', [
+    this.step = new StripChart(this.box, 'joint step ‖dΘ‖ asked for', this.colors, [
       { label: `‖dΘ‖ ${a}`, color: SERIES_COLORS.step },
       ...(g ? [{ label: `‖dΘ‖ ${b}`, color: SERIES_COLORS.ghostStep, dash }] : []),
     ]);

@@ -1,10 +1,18 @@
 /**
- * Strip charts (uPlot) of the iteration's errors over time: ‖G − E‖, the tracking error
- * ‖J dΘ − dX‖ and ‖dΘ‖, on a log scale, for one solver or, in compare mode, for two.
- * The values are the solver's records, as they are.
+ * Strip charts of the iteration's errors over time: ‖G − E‖, the tracking error ‖J dΘ − dX‖ and
+ * ‖dΘ‖, on a log scale, for one solver or, in compare mode, for two. The values are the
+ * solver's records, as they are.
+ *
+ * Drawn on a canvas by the lesson plots' own toolkit (src/plots/common.ts: the canvas that follows
+ * its column's width at the device's resolution, axes, polylines), with the title and the legend
+ * as text beside it, so that they are read out, selectable and as large as the page's type.
+ * (The charts were uPlot's until that library was the largest thing the playground loaded after
+ * three.js: 22 KB of its 250 KB budget, gzipped, for two small charts.)
  */
-import uPlot from 'uplot';
-import 'uplot/dist/uPlot.min.css';
+import { drawAxes, drawSeries, plotCanvas, type Box, type PlotCanvas } from '../plots/common.ts';
+import { linearScale, linearTicks, logDomain, logScale } from '../plots/scales.ts';
+import { formatNumber } from '../model/format.ts';
+import type { PlotColors } from '../theme/palette.ts';
 import './stripChart.css';
 
 /** Iterations kept on screen. */
@@ -12,12 +20,14 @@ export const STRIP_LENGTH = 240;
 /** Values below this are drawn at it (a log axis has no 0). */
 export const STRIP_FLOOR = 1e-16;
 /**
- * Values above this are drawn at it. uPlot rounds a log axis out to whole decades, and
- * 10^⌈log₁₀ v⌉ is ∞ for v beyond 10³⁰⁸: the axis became [10⁻¹⁶, ∞] and the chart went blank
+ * Values above this are drawn at it. A log axis is rounded out to whole decades, and
+ * 10^⌈log₁₀ v⌉ is ∞ for v beyond 10³⁰⁸: the axis once became [10⁻¹⁶, ∞] and the chart went blank
  * (as it did for ‖G − E‖ = ∞). Within the supported range (goals within ±10¹⁵⁰) no error or
  * step the solver reports comes near 10³⁰⁰, so nothing real is drawn at the ceiling.
  */
 export const STRIP_CEILING = 1e300;
+/** The chart's height in CSS pixels (the plot area and its axes). */
+export const STRIP_HEIGHT = 140;
 
 /**
  * The value a sample is drawn at: a gap (null) for NaN and ±∞, which a log axis cannot hold;
@@ -26,6 +36,17 @@ export const STRIP_CEILING = 1e300;
 export function stripValue(v: number): number | null {
   if (!(v > -Infinity && v < Infinity)) return null;
   return v < STRIP_FLOOR ? STRIP_FLOOR : v > STRIP_CEILING ? STRIP_CEILING : v;
+}
+
+/**
+ * The y axis of samples as stripValue gives them: whole decades around the values shown, at least
+ * two apart, finite and positive whatever the samples (nulls are gaps; no sample: 10⁻⁸ … 1).
+ */
+export function stripRange(values: Iterable<number | null>): [number, number] {
+  const finite = function* () {
+    for (const v of values) if (v !== null) yield v;
+  };
+  return logDomain(finite(), [1e-8, 1], 2);
 }
 
 /**
@@ -53,72 +74,47 @@ export interface SeriesSpec {
 }
 
 export class StripChart {
-  private readonly plot: uPlot;
-  private readonly data: (number | null)[][];
+  /** The iteration of each sample kept, and one column of values per series (NaN: a gap). */
+  private readonly iterations: number[] = [];
+  private readonly columns: number[][];
   private count = 0;
-  private readonly ro: ResizeObserver;
+  private readonly box: HTMLDivElement;
+  private readonly canvas: PlotCanvas | null;
 
   constructor(
     parent: HTMLElement,
     title: string,
+    private readonly colors: Readonly<PlotColors>,
     private readonly series: SeriesSpec[],
   ) {
     const box = document.createElement('div');
-    // strip-chart: tick labels in the page's text colour (stripChart.css), not the muted grey
     box.className = 'strip strip-chart';
     parent.append(box);
-    this.data = [[], ...series.map(() => [])];
-    // the axes' text: 12 px; 16 px in projector mode (a lecture hall), with room for it
-    const big = document.body.classList.contains('projector');
-    const font = `${big ? 16 : 12}px system-ui, -apple-system, "Segoe UI", sans-serif`;
-    this.plot = new uPlot(
-      {
-        title,
-        width: Math.max(160, box.clientWidth || 300),
-        height: 140,
-        legend: { show: true, live: false },
-        cursor: { show: false },
-        scales: { x: { time: false }, y: { distr: 3 } },
-        axes: [
-          {
-            stroke: 'currentColor',
-            font,
-            ...(big ? { size: 40 } : {}),
-            grid: { stroke: '#8886', width: 1 },
-            ticks: { stroke: '#8886' },
-            incrs: [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000],
-            values: (_u, vals) => vals.map((v) => (Number.isInteger(v) ? String(v) : '')),
-          },
-          {
-            stroke: 'currentColor',
-            grid: { stroke: '#8886', width: 1 },
-            ticks: { stroke: '#8886' },
-            font,
-            size: big ? 64 : 56,
-            // a few decades as gridlines (a log axis otherwise draws every minor tick), each labelled:
-            // uPlot's own log filter would drop the labels of all but some of them
-            splits: (_u, _i, min, max) => logSplits(min, max),
-            filter: (_u, splits) => splits,
-            values: (_u, vals) => vals.map(logTickLabel),
-          },
-        ],
-        series: [
-          { label: 'iteration' },
-          ...series.map((s) => ({
-            label: s.label,
-            stroke: s.color,
-            width: 2,
-            ...(s.dash ? { dash: s.dash } : {}),
-          })),
-        ],
-      },
-      this.data as uPlot.AlignedData,
-      box,
-    );
-    this.ro = new ResizeObserver(() =>
-      this.plot.setSize({ width: Math.max(160, box.clientWidth), height: 140 }),
-    );
-    this.ro.observe(box);
+    this.box = box;
+    const heading = document.createElement('div');
+    heading.className = 'strip-title';
+    heading.textContent = title;
+    const legend = document.createElement('ul');
+    legend.className = 'strip-legend';
+    for (const s of series) {
+      const item = document.createElement('li');
+      const swatch = document.createElement('span');
+      swatch.className = 'strip-swatch';
+      swatch.style.borderTopColor = s.color;
+      if (s.dash) swatch.style.borderTopStyle = 'dashed';
+      item.append(swatch, s.label);
+      legend.append(item);
+    }
+    box.append(heading);
+    this.columns = series.map(() => []);
+    this.canvas = plotCanvas(box, {
+      height: () => STRIP_HEIGHT,
+      label: `${title}: no iterations yet`,
+      colors,
+      onResize: () => this.redraw(),
+    });
+    box.append(legend);
+    this.redraw();
   }
 
   /** The series' labels, as the legend shows them. */
@@ -128,26 +124,82 @@ export class StripChart {
 
   /** Append one sample: one value per series (NaN and ±∞ leave a gap; see stripValue; extra values are dropped). */
   push(values: readonly number[]): void {
-    this.data[0].push(this.count++);
+    this.iterations.push(this.count++);
     // one value per series: a sample pushed before the charts are rebuilt for a new compare arm
     // (its extra values) is cut to the series there are, a missing value is a gap
     for (let i = 0; i < this.series.length; i++)
-      this.data[i + 1].push(i < values.length ? stripValue(values[i]) : null);
-    if (this.data[0].length > STRIP_LENGTH) for (const col of this.data) col.shift();
+      this.columns[i].push(i < values.length ? (stripValue(values[i]) ?? NaN) : NaN);
+    if (this.iterations.length > STRIP_LENGTH) {
+      this.iterations.shift();
+      for (const col of this.columns) col.shift();
+    }
   }
 
-  /** Draw what was pushed since the last redraw. */
+  /** Draw the samples pushed so far. */
   redraw(): void {
-    this.plot.setData(this.data as uPlot.AlignedData);
+    const c = this.canvas;
+    if (!c) return;
+    const g = c.begin();
+    const it = this.iterations;
+    const [d0, d1] = stripRange(this.values());
+    const big = document.body.classList.contains('projector');
+    const area: Box = {
+      left: big ? 64 : 52,
+      top: 8,
+      right: c.width - 10,
+      bottom: c.height - (big ? 26 : 22),
+    };
+    const first = it.length ? it[0] : 0,
+      last = Math.max(first + 10, it.length ? it[it.length - 1] : 10);
+    const x = linearScale(first, last, area.left, area.right);
+    const y = logScale(d0, d1, area.bottom, area.top);
+    drawAxes(
+      g,
+      area,
+      this.colors,
+      {
+        scale: x,
+        ticks: linearTicks(first, last, 4).filter((t) => Number.isInteger(t)),
+        format: String,
+        label: '',
+      },
+      { scale: y, ticks: logSplits(d0, d1), format: logTickLabel, label: '' },
+    );
+    this.series.forEach((s, i) =>
+      drawSeries(g, it, this.columns[i], x, y, {
+        color: s.color,
+        width: 2,
+        ...(s.dash ? { dash: s.dash } : {}),
+      }),
+    );
+    c.setLabel(this.describe());
   }
 
   clear(): void {
-    for (const col of this.data) col.length = 0;
+    this.iterations.length = 0;
+    for (const col of this.columns) col.length = 0;
     this.redraw();
   }
 
   dispose(): void {
-    this.ro.disconnect();
-    this.plot.destroy();
+    this.canvas?.dispose();
+    this.box.remove();
+  }
+
+  /** Every value shown (NaN for a gap), for the y axis's range. */
+  private *values(): Generator<number | null> {
+    for (const col of this.columns) for (const v of col) yield Number.isNaN(v) ? null : v;
+  }
+
+  /** The chart in words (its aria-label): each series' latest value. */
+  private describe(): string {
+    const n = this.iterations.length;
+    if (!n) return `${this.box.firstChild?.textContent}: no iterations yet`;
+    const latest = this.series.map((s, i) => {
+      const v = this.columns[i][n - 1];
+      return `${s.label} ${Number.isNaN(v) ? 'not finite' : formatNumber(v, { digits: 3 })}`;
+    });
+    const title = this.box.firstChild?.textContent;
+    return `${title}, iterations ${this.iterations[0]} to ${this.iterations[n - 1]}, the latest: ${latest.join(', ')}`;
   }
 }

@@ -570,9 +570,9 @@ describe.skipIf(!baseURL)('projector mode', () => {
       expect(fonts.min, fonts.smallest.join('\n')).toBeGreaterThanOrEqual(16);
       const legend = await page.evaluate(() =>
         Math.min(
-          ...[...document.querySelectorAll('.charts .u-legend, .charts .u-title, #below h3')].map(
-            (e) => parseFloat(getComputedStyle(e).fontSize),
-          ),
+          ...[
+            ...document.querySelectorAll('.charts .strip-legend, .charts .strip-title, #below h3'),
+          ].map((e) => parseFloat(getComputedStyle(e).fontSize)),
         ),
       );
       expect(legend, 'chart titles and legends').toBeGreaterThanOrEqual(16);

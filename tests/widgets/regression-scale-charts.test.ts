@@ -1,26 +1,34 @@
 /**
  * Regression (issue 9, item 6): at 10¹⁵⁵ ‖G − E‖ came out ∞, the strip charts pushed it as it was
- * (Math.max(∞, 10⁻¹⁶) = ∞), and uPlot's log axis became [10⁻¹⁶, ∞]: the charts went blank. The
- * solver's norms are scaled now, and the charts take every value through stripValue: NaN and ±∞
- * are gaps, and finite values are held within [10⁻¹⁶, 10³⁰⁰], so that the axis uPlot rounds out to
- * whole decades has finite, positive ends. (1.7·10³⁰⁸ is finite, but its decade 10³⁰⁹ is not.)
- * The lesson plots' log domains (plots/scales.ts) keep to the decades a double has, 10⁻³²³ … 10³⁰⁸.
+ * (Math.max(∞, 10⁻¹⁶) = ∞), and the charts' log axis became [10⁻¹⁶, ∞]: the charts went blank.
+ * (The charts were uPlot's then, whose log axis rounds out to whole decades: 1.7·10³⁰⁸ is finite,
+ * but its decade 10³⁰⁹ is not.) The solver's norms are scaled now, and the charts take every value
+ * through stripValue: NaN and ±∞ are gaps, and finite values are held within [10⁻¹⁶, 10³⁰⁰], so
+ * that the axis (stripRange, whole decades too) has finite, positive ends. The lesson plots' log
+ * domains (plots/scales.ts) keep to the decades a double has, 10⁻³²³ … 10³⁰⁸.
  */
-import uPlot from 'uplot';
 import { describe, expect, it } from 'vitest';
-import { STRIP_CEILING, STRIP_FLOOR, stripValue } from '../../src/widgets/stripChart.ts';
+import {
+  STRIP_CEILING,
+  STRIP_FLOOR,
+  stripRange,
+  stripValue,
+} from '../../src/widgets/stripChart.ts';
 import { LOG_DECADES, logDomain, logScale } from '../../src/plots/scales.ts';
 
-/** The y range uPlot gives a log axis (distr 3) over these samples: its own getMinMax rule (positive values), then rangeLog. */
-function uplotLogRange(values: (number | null)[]): [number, number] {
-  const pos = values.filter((v): v is number => v != null && v > 0);
-  return uPlot.rangeLog(Math.min(...pos), Math.max(...pos), 10, true) as [number, number];
+/** The decades a log axis rounds the samples out to, without the ceiling: the old chart's rule. */
+function roundedOut(values: number[]): [number, number] {
+  const pos = values.filter((v) => v > 0);
+  return [
+    10 ** Math.floor(Math.log10(Math.min(...pos))),
+    10 ** Math.ceil(Math.log10(Math.max(...pos))),
+  ];
 }
 
 describe('regression: charts of huge values (issue 9, item 6)', () => {
-  it('what the parent commit pushed, [10⁻³, ∞], gives uPlot the axis [10⁻³, ∞]: blank', () => {
-    expect(uplotLogRange([1e-3, Math.max(Infinity, 1e-16)])[1]).toBe(Infinity);
-    expect(uplotLogRange([1e-3, 1.7e308])[1]).toBe(Infinity);
+  it('what the parent commit pushed, [10⁻³, ∞], rounded out to decades, is the axis [10⁻³, ∞]: blank', () => {
+    expect(roundedOut([1e-3, Math.max(Infinity, 1e-16)])[1]).toBe(Infinity);
+    expect(roundedOut([1e-3, 1.7e308])[1]).toBe(Infinity);
   });
 
   it('stripValue: gaps for NaN and ±∞, the floor and the ceiling for the rest', () => {
@@ -36,7 +44,7 @@ describe('regression: charts of huge values (issue 9, item 6)', () => {
     expect([STRIP_FLOOR, STRIP_CEILING]).toEqual([1e-16, 1e300]);
   });
 
-  it('any samples at all give uPlot a finite, positive log axis', () => {
+  it('any samples at all give the charts a finite, positive log axis of whole decades', () => {
     const samples = [
       [1e-3, Infinity],
       [1e-3, 1.7e308],
@@ -46,10 +54,13 @@ describe('regression: charts of huge values (issue 9, item 6)', () => {
       [Number.MAX_VALUE, Number.MIN_VALUE],
     ];
     for (const raw of samples) {
-      const [lo, hi] = uplotLogRange(raw.map(stripValue));
+      const [lo, hi] = stripRange(raw.map(stripValue));
       expect(lo, raw.join(', ')).toBeGreaterThan(0);
       expect(Number.isFinite(hi), raw.join(', ')).toBe(true);
-      expect(hi).toBeGreaterThanOrEqual(lo);
+      expect(hi).toBeGreaterThan(lo);
+      // whole decades, which hold every finite sample
+      for (const e of [lo, hi]) expect(Math.log10(e)).toBeCloseTo(Math.round(Math.log10(e)), 9);
+      for (const v of raw.map(stripValue)) if (v !== null) expect(v >= lo && v <= hi).toBe(true);
     }
   });
 

@@ -143,6 +143,7 @@ plots.append(plotTitle);
 $('below').append(plots);
 const filterArea = document.createElement('div');
 plots.append(filterArea);
+const plotColors = projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS;
 filterFactorPlot({
   el: filterArea,
   options: new Map([
@@ -151,14 +152,14 @@ filterFactorPlot({
   ]),
   figure: null,
   source: model,
-  colors: projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS,
+  colors: plotColors,
   reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
 });
 const chartsBox = document.createElement('section');
 chartsBox.className = 'charts';
 $('below').append(chartsBox);
 
-const charts = new IterationCharts(chartsBox, () => model.state());
+const charts = new IterationCharts(chartsBox, model.state(), plotColors);
 model.subscribeIterations((a, b) => charts.push(a, b));
 
 // ------------------------------------------------------------------ chains and the panel
@@ -463,8 +464,7 @@ function frame(now: number): void {
   while (fpsWindow.length > 0 && now - fpsWindow[0] > 1000) fpsWindow.shift();
   const t0 = performance.now();
   if (goalPaths.isPlaying && model.mode === 'live') goalPaths.advance();
-  else if (model.wantsStep() && (charts.ready || frames > 60))
-    model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
+  else if (model.wantsStep()) model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
   const worked = performance.now() - t0;
   if (worked > 0.01) {
     frameMs.push(worked);
@@ -487,7 +487,7 @@ function frame(now: number): void {
     $('stats').textContent =
       `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
   }
-  if (frames === 2) charts.loaded.then(resolveReady, resolveReady);
+  if (frames === 2) resolveReady();
 }
 
 controls.sync(model.state());
