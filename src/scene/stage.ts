@@ -110,6 +110,7 @@ export class Stage {
     });
     canvas.addEventListener('webglcontextrestored', () => {
       this.contextLost = false;
+      this.drawnCamera = null;
       events.onContextRestored?.();
     });
     this.resizeObserver = new ResizeObserver(() => this.resize());
@@ -196,6 +197,7 @@ export class Stage {
   }
 
   setTheme(theme: Theme): void {
+    this.drawnCamera = null;
     (this.scene.background as Color).set(theme.background);
   }
 
@@ -219,6 +221,49 @@ export class Stage {
   render(): void {
     if (this.contextLost) return;
     this.renderer.render(this.scene, this.camera);
+    this.keepView();
+  }
+
+  /**
+   * Draw the scene when `changed` (the caller's scene changed), or when the view did since the
+   * last draw: another camera, a camera moved or zoomed (orbit, Reset view, the planar view), a
+   * new canvas size or pixel ratio, a restored context. Otherwise the canvas keeps the frame it
+   * shows, and the page costs nothing to draw: a software renderer spent more than a core of
+   * this machine drawing the same picture 60 times a second. Returns whether it drew.
+   */
+  renderIfChanged(changed: boolean): boolean {
+    if (this.contextLost) return false;
+    if (!changed && this.sameView()) return false;
+    this.render();
+    return true;
+  }
+
+  /** The view of the last draw: the camera, its matrixWorld and projection, the drawing buffer's size. */
+  private readonly drawnView = new Float64Array(34);
+  private drawnCamera: PerspectiveCamera | OrthographicCamera | null = null;
+
+  private sameView(): boolean {
+    const cam = this.camera,
+      v = this.drawnView,
+      gl = this.renderer.getContext();
+    if (cam !== this.drawnCamera) return false;
+    if (v[32] !== gl.drawingBufferWidth || v[33] !== gl.drawingBufferHeight) return false;
+    cam.updateMatrixWorld();
+    const m = cam.matrixWorld.elements,
+      p = cam.projectionMatrix.elements;
+    for (let i = 0; i < 16; i++) if (v[i] !== m[i] || v[16 + i] !== p[i]) return false;
+    return true;
+  }
+
+  private keepView(): void {
+    const cam = this.camera,
+      v = this.drawnView,
+      gl = this.renderer.getContext();
+    v.set(cam.matrixWorld.elements, 0);
+    v.set(cam.projectionMatrix.elements, 16);
+    v[32] = gl.drawingBufferWidth;
+    v[33] = gl.drawingBufferHeight;
+    this.drawnCamera = cam;
   }
 
   /**

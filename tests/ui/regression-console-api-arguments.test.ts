@@ -63,7 +63,7 @@ function setup(key: string): void {
       return { x: p[0], y: p[1] };
     },
     gizmo: () => ({ mode: null, axis: null, attached: false }),
-    frameStats: () => ({ frames: 0, solverMsP95: 0, fps: 0 }),
+    frameStats: () => ({ frames: 0, drawn: 0, solverMsP95: 0, fps: 0, drawnPerSecond: 0 }),
     rendererInfo: () => ({}),
     replay: (format) => {
       hostCalls.push(`replay ${format}`);

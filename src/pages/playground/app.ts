@@ -410,6 +410,9 @@ const ready = new Promise<void>((r) => {
 });
 const frameMs: number[] = [];
 const fpsWindow: number[] = [];
+/** The frames of the last second in which the scene was drawn (it is not while nothing changes). */
+const drawWindow: number[] = [];
+let drawn = 0;
 let frames = 0,
   panelVersion = -1,
   lastPanel = -Infinity;
@@ -430,7 +433,13 @@ installConsoleApi({
   stateURL,
   toScreen: (p) => view.toScreen(p),
   gizmo: () => view.gizmoState(),
-  frameStats: () => ({ frames, solverMsP95: p95(frameMs), fps: fpsWindow.length }),
+  frameStats: () => ({
+    frames,
+    drawn,
+    solverMsP95: p95(frameMs),
+    fps: fpsWindow.length,
+    drawnPerSecond: drawWindow.length,
+  }),
   rendererInfo: () => view.rendererInfo(),
   replay: (format) => goalPaths.replay(format).text,
   exportPNG: () => toPNG(sceneImage().canvas),
@@ -462,6 +471,7 @@ function frame(now: number): void {
   requestAnimationFrame(frame);
   fpsWindow.push(now);
   while (fpsWindow.length > 0 && now - fpsWindow[0] > 1000) fpsWindow.shift();
+  while (drawWindow.length > 0 && now - drawWindow[0] > 1000) drawWindow.shift();
   const t0 = performance.now();
   if (goalPaths.isPlaying && model.mode === 'live') goalPaths.advance();
   else if (model.wantsStep()) model.step(page.stepsPerFrame, FRAME_BUDGET_MS);
@@ -471,7 +481,10 @@ function frame(now: number): void {
     if (frameMs.length > 240) frameMs.shift();
   }
   const s = model.state();
-  view.draw(s);
+  if (view.draw(s)) {
+    drawn++;
+    drawWindow.push(now);
+  }
   present.update(s);
   if (s.version !== panelVersion && now - lastPanel >= 1000 / PANEL_HZ) {
     panel.update(s);
@@ -485,7 +498,7 @@ function frame(now: number): void {
   frames++;
   if (frames % 15 === 0) {
     $('stats').textContent =
-      `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
+      `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps (${drawWindow.length} drawn) · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
   }
   if (frames === 2) resolveReady();
 }

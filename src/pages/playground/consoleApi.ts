@@ -47,7 +47,18 @@ export interface ApiHost {
   stateURL(): string;
   toScreen(p: Vec3): { x: number; y: number };
   gizmo(): { mode: string | null; axis: string | null; attached: boolean };
-  frameStats(): { frames: number; solverMsP95: number; fps: number };
+  /**
+   * Frames of the page's loop so far, and those in which the scene was drawn (it is drawn only
+   * when something changed); the solver's time per frame (p95, ms); frames, and frames drawn, in
+   * the last second.
+   */
+  frameStats(): {
+    frames: number;
+    drawn: number;
+    solverMsP95: number;
+    fps: number;
+    drawnPerSecond: number;
+  };
   rendererInfo(): Record<string, number>;
   replay(format: ReplayFormat): string;
   /** Save image's PNG, as a data URL. */

@@ -142,19 +142,26 @@ export class PlaygroundView {
 
   highlight(j: number): void {
     this.arm?.highlight(j);
+    this.dirty = true;
   }
   clearTrail(): void {
     this.arm?.clearTrail();
+    this.dirty = true;
   }
 
-  /** Draw the state (rebuilding the arm for a new chain); cheap when nothing changed. */
-  draw(s: IKState): void {
+  /**
+   * Draw the state (rebuilding the arm for a new chain). Nothing is drawn when neither the state,
+   * nor the view (the stage's camera and size), nor anything invalidate() stands for changed since
+   * the last frame: the canvas keeps showing it (Stage.renderIfChanged). Returns whether it drew.
+   */
+  draw(s: IKState): boolean {
     if (s.chain !== this.chain) this.build(s);
     const arm = this.arm!,
       t = this.toggles;
     if (this.planar && t.planarView !== this.stage.planar) this.resetView();
     this.layoutLabels();
-    if (s.version !== this.drawn || this.dirty) {
+    const changed = s.version !== this.drawn || this.dirty;
+    if (changed) {
       this.drawn = s.version;
       this.dirty = false;
       arm.update(s.frames);
@@ -179,7 +186,7 @@ export class PlaygroundView {
         this.legend.update(this.legendEntries(s));
       }
     }
-    this.stage.render();
+    return this.stage.renderIfChanged(changed);
   }
 
   /**
@@ -371,6 +378,10 @@ export class PlaygroundView {
         ({ TransformControls }) => {
           const controls = new TransformControls(this.stage.camera, this.canvas);
           controls.setSpace('world');
+          // the handle under the pointer is drawn highlighted: a change of the scene
+          controls.addEventListener('change', () => {
+            this.dirty = true;
+          });
           controls.addEventListener('dragging-changed', (e) => {
             this.stage.controls.enabled = !(e as unknown as { value: boolean }).value;
           });
@@ -435,7 +446,7 @@ export class PlaygroundView {
     return this.stage.renderAt(scale);
   }
 
-  /** three.js's counts of live GPU resources (for leak checks), and the last frame's draw calls and triangles. */
+  /** three.js's counts of live GPU resources (for leak checks), and the last drawn frame's draw calls and triangles. */
   rendererInfo(): Record<string, number> {
     const info = this.stage.renderer.info;
     return {
