@@ -1,4 +1,4 @@
-import { defineConfig } from 'vitest/config';
+import { defineConfig } from 'vite';
 import { lessonsPlugin } from './build/lessons/plugin.ts';
 import { bundleReport } from './build/bundleReport.ts';
 import { serviceWorker } from './build/serviceWorker.ts';
@@ -29,35 +29,5 @@ export default defineConfig({
         },
       },
     },
-  },
-  test: {
-    // `npm test` runs both projects; `vitest run --project unit` (or `tests/solver`) runs one.
-    projects: [
-      {
-        extends: true,
-        test: {
-          name: 'unit',
-          include: ['tests/**/*.test.ts'],
-          exclude: ['tests/e2e/**', 'node_modules/**'],
-          // Numerics tests are CPU-bound; two workers match this 2-core machine.
-          maxWorkers: 2,
-        },
-      },
-      {
-        extends: true,
-        test: {
-          name: 'e2e',
-          include: ['tests/e2e/**/*.e2e.test.ts'],
-          // Builds the site once and serves it; only runs when e2e files are selected.
-          globalSetup: ['tests/e2e/global-setup.ts'],
-          // one browser per file, closed after it (tests/e2e/setup.ts)
-          setupFiles: ['tests/e2e/setup.ts'],
-          // WebGL in software (SwiftShader) is slow; one browser at a time.
-          testTimeout: 60_000,
-          hookTimeout: 120_000,
-          fileParallelism: false,
-        },
-      },
-    ],
   },
 });
