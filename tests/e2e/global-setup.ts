@@ -6,7 +6,8 @@
  *
  * No browser: skip (a clear message; tests skip themselves), but under CI=true fail the run.
  * E2E_BASE_URL=http://… skips the build and points the tests at a running server instead
- * (e.g. `npm run dev`), for quick iteration on the page.
+ * (e.g. `npm run dev`), for quick iteration on the page. E2E_SITE_DIR=dist serves a site built
+ * already (CI builds once, with `npm run build`, and tests that build) instead of building again.
  */
 import { createServer, type Server } from 'node:http';
 import { createReadStream } from 'node:fs';
@@ -144,12 +145,23 @@ export default async function setup(project: TestProject): Promise<(() => Promis
   }
 
   const t0 = Date.now();
-  const outDir = await mkdtemp(join(tmpdir(), 'ik-e2e-site-'));
-  try {
-    await buildSite(outDir);
-  } catch (e) {
-    await rm(outDir, { recursive: true, force: true });
-    throw e;
+  const prebuilt = process.env.E2E_SITE_DIR;
+  let outDir: string;
+  if (prebuilt) {
+    outDir = resolve(REPO_ROOT, prebuilt);
+    if (!(await stat(join(outDir, 'index.html')).catch(() => null))?.isFile()) {
+      throw new Error(
+        `E2E_SITE_DIR=${prebuilt}: no built site there (no index.html); run npm run build`,
+      );
+    }
+  } else {
+    outDir = await mkdtemp(join(tmpdir(), 'ik-e2e-site-'));
+    try {
+      await buildSite(outDir);
+    } catch (e) {
+      await rm(outDir, { recursive: true, force: true });
+      throw e;
+    }
   }
   const site = await serveStatic(outDir, ['/', SUBPATH]);
   project.provide('e2eBaseURL', `${site.origin}/`);
