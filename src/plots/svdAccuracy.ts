@@ -1,8 +1,8 @@
 /**
  * svd-accuracy: one graded matrix (GRADED_CASE, copied from the shared test set), its exact
  * singular values beside our one-sided Jacobi svd() and ml-matrix's Golub–Kahan SVD, with the
- * relative error of each. An HTML table (text only, built with textContent). ml-matrix is
- * loaded on demand.
+ * relative error of each. An HTML table (text only, built with textContent). ml-matrix (11 KB
+ * gzipped) is loaded when the table comes near the screen, not with the page.
  */
 import type { LessonPlot, PlotContext } from './types.ts';
 import { plotRoot, textLine } from './common.ts';
@@ -65,35 +65,52 @@ export function svdAccuracyPlot(ctx: PlotContext): LessonPlot {
   const worst = (rows: AccuracyRow[], f: (r: AccuracyRow) => number | null) =>
     Math.max(...rows.map((r) => f(r) ?? 0));
 
-  import('ml-matrix')
-    .then(({ Matrix, SVD }) => {
-      if (disposed) return;
-      const ml = new SVD(new Matrix(c.A.map((row) => [...row])), { autoTranspose: true }).diagonal;
-      const rows = svdAccuracyRows(c.A, exact, ml);
-      render(rows, '—');
-      const bad = rows.reduce(
-        (b, r) => ((r.otherError ?? 0) > (b.otherError ?? 0) ? r : b),
-        rows[0],
-      );
-      note.textContent =
-        `Worst relative error: our Jacobi SVD ${formatSci(
-          worst(rows, (r) => r.oursError),
+  const compare = () =>
+    import('ml-matrix')
+      .then(({ Matrix, SVD }) => {
+        if (disposed) return;
+        const ml = new SVD(new Matrix(c.A.map((row) => [...row])), { autoTranspose: true })
+          .diagonal;
+        const rows = svdAccuracyRows(c.A, exact, ml);
+        render(rows, '—');
+        const bad = rows.reduce(
+          (b, r) => ((r.otherError ?? 0) > (b.otherError ?? 0) ? r : b),
+          rows[0],
+        );
+        note.textContent =
+          `Worst relative error: our Jacobi SVD ${formatSci(
+            worst(rows, (r) => r.oursError),
+            2,
+          )}, ` + `ml-matrix ${formatSci(bad.otherError ?? 0, 2)} (on σ${bad.i}).`;
+      })
+      .catch((err: unknown) => {
+        if (disposed) return;
+        console.error(err);
+        render(ours, 'not loaded');
+        note.textContent = `ml-matrix could not be loaded, so only our SVD is shown (worst relative error ${formatSci(
+          worst(ours, (r) => r.oursError),
           2,
-        )}, ` + `ml-matrix ${formatSci(bad.otherError ?? 0, 2)} (on σ${bad.i}).`;
-    })
-    .catch((err: unknown) => {
-      if (disposed) return;
-      console.error(err);
-      render(ours, 'not loaded');
-      note.textContent = `ml-matrix could not be loaded, so only our SVD is shown (worst relative error ${formatSci(
-        worst(ours, (r) => r.oursError),
-        2,
-      )}).`;
-    });
+        )}).`;
+      });
+  // ml-matrix when the table is within a screen's height of the view (at once without an observer)
+  const near =
+    typeof IntersectionObserver === 'function'
+      ? new IntersectionObserver(
+          (entries) => {
+            if (!entries.some((e) => e.isIntersecting)) return;
+            near?.disconnect();
+            void compare();
+          },
+          { rootMargin: '100% 0px' },
+        )
+      : null;
+  if (near) near.observe(root);
+  else void compare();
 
   return {
     dispose() {
       disposed = true;
+      near?.disconnect();
       root.remove();
     },
   };
