@@ -32,12 +32,12 @@ const baseURL = inject('e2eBaseURL');
 /** The image's pixels per CSS pixel at device scale 1 (src/widgets/imageExport.ts exportScale). */
 const SCALE = 2;
 
-type ImageApi = { exportPNG(): string; embedCode(): Promise<string> };
+type ImageApi = { exportPNG(): Promise<string>; embedCode(): Promise<string> };
 type LessonApi = {
   embed: string | null;
   figures: Record<
     string,
-    { state(): { theta: number[] }; framesDrawn(): number; exportPNG(): string }
+    { state(): { theta: number[] }; framesDrawn(): number; exportPNG(): Promise<string> }
   >;
 };
 

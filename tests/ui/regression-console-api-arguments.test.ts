@@ -69,7 +69,7 @@ function setup(key: string): void {
       hostCalls.push(`replay ${format}`);
       return paths.replay(format).text;
     },
-    exportPNG: () => {
+    exportPNG: async () => {
       hostCalls.push('exportPNG');
       return 'data:image/png;base64,';
     },

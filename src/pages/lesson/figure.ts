@@ -37,7 +37,6 @@ import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { downloadURL, el } from '../../widgets/dom.ts';
 import { copyText, embedCode, embedURL } from '../../widgets/embed.ts';
-import { exportScale, imageFileName, snapshot, toPNG } from '../../widgets/imageExport.ts';
 import { StatusLive } from '../../widgets/statusLive.ts';
 
 /**
@@ -421,7 +420,7 @@ export class LessonFigure implements ExerciseFigure {
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
     this.openLink.title = 'The same chain, pose, goal, method and safeguards in the playground';
-    btn('Save image', () => this.saveImage(), 'figure-image').title =
+    btn('Save image', () => void this.saveImage(), 'figure-image').title =
       'A PNG of this figure at twice the screen’s resolution, for slides';
     btn('Copy embed code', () => void this.copyEmbed(), 'figure-embed').title =
       'An iframe of this figure alone, for a slide deck or a web page';
@@ -521,9 +520,11 @@ export class LessonFigure implements ExerciseFigure {
 
   /**
    * The figure as a PNG data URL: its scene (drawn again at the image's scale), its sliders,
-   * status, settings and caption as shown, at twice the device's pixels (src/widgets/imageExport.ts).
+   * status, settings and caption as shown, at twice the device's pixels (src/widgets/imageExport.ts,
+   * loaded when first asked for: a lesson opening does not need it).
    */
-  exportPNG(): string {
+  async exportPNG(): Promise<string> {
+    const { exportScale, snapshot, toPNG } = await import('../../widgets/imageExport.ts');
     const r = this.element.getBoundingClientRect();
     const scale = exportScale(r.width, r.height);
     const scene = this.scene;
@@ -538,9 +539,13 @@ export class LessonFigure implements ExerciseFigure {
     );
   }
 
-  private saveImage(): void {
+  private async saveImage(): Promise<void> {
     const lesson = document.querySelector('main')?.dataset.lesson ?? 'lesson';
-    downloadURL(imageFileName(`${lesson} ${this.id}`), this.exportPNG());
+    const [png, { imageFileName }] = await Promise.all([
+      this.exportPNG(),
+      import('../../widgets/imageExport.ts'),
+    ]);
+    downloadURL(imageFileName(`${lesson} ${this.id}`), png);
   }
 
   /** The iframe HTML of this figure alone (this page with ?embed=<id>). */

@@ -42,8 +42,6 @@ import { filterFactorPlot } from '../../plots/filterFactor.ts';
 import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
 import { bindCopyLink, embedCodeOf, pageURL } from './copyLink.ts';
-import { playgroundImage } from './saveImage.ts';
-import { imageFileName, toPNG } from '../../widgets/imageExport.ts';
 import { downloadURL } from '../../widgets/dom.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
@@ -301,9 +299,12 @@ bindCopyLink(
   () => ({ state: linkState(), chainName: model.chain.name }),
   'embed',
 );
-$('btn-image').addEventListener('click', () => {
+$('btn-image').addEventListener('click', async () => {
   try {
-    const { canvas, scale } = sceneImage();
+    const [{ canvas, scale }, { imageFileName, toPNG }] = await Promise.all([
+      sceneImage(),
+      import('../../widgets/imageExport.ts'),
+    ]);
     downloadURL(imageFileName(`ik ${model.chain.name}`), toPNG(canvas));
     notice.show([
       `Image saved: ${canvas.width} × ${canvas.height} pixels (${Math.round(scale * 100) / 100} per CSS pixel), the scene and its panels as shown.`,
@@ -388,8 +389,12 @@ function switchProjector(on: boolean, kept: boolean): void {
   location.replace(pageURL(kept || on ? q : `${q}${q ? '&' : ''}projector=0`));
 }
 
-/** Save image's picture (see saveImage.ts). */
-function sceneImage(): ReturnType<typeof playgroundImage> {
+/**
+ * Save image's picture (see saveImage.ts). The painter is loaded when first asked for: a page
+ * opening does not need it (build/bundleReport.ts ON_DEMAND).
+ */
+async function sceneImage(): Promise<{ canvas: HTMLCanvasElement; scale: number }> {
+  const { playgroundImage } = await import('./saveImage.ts');
   return playgroundImage({
     stage: $('stage'),
     below: $('below'),
@@ -442,7 +447,13 @@ installConsoleApi({
   }),
   rendererInfo: () => view.rendererInfo(),
   replay: (format) => goalPaths.replay(format).text,
-  exportPNG: () => toPNG(sceneImage().canvas),
+  exportPNG: async () => {
+    const [{ canvas }, { toPNG }] = await Promise.all([
+      sceneImage(),
+      import('../../widgets/imageExport.ts'),
+    ]);
+    return toPNG(canvas);
+  },
   embedCode: async () => {
     const e = await embedCodeOf(linkState(), model.chain.name);
     if (!e.ok) throw new RangeError(e.message);

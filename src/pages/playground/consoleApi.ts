@@ -61,8 +61,8 @@ export interface ApiHost {
   };
   rendererInfo(): Record<string, number>;
   replay(format: ReplayFormat): string;
-  /** Save image's PNG, as a data URL. */
-  exportPNG(): string;
+  /** Save image's PNG, as a data URL (its painter loads when first asked for). */
+  exportPNG(): Promise<string>;
   /** The embed code Embed copies (the iframe's HTML). */
   embedCode(): Promise<string>;
   /** What the widgets last rendered. */
