@@ -1,8 +1,14 @@
 /**
- * After `vite build`, print what each page's first view costs: the gzipped size of its entry
- * script and everything that script imports statically (what the browser must load before the
- * page runs), and apart from it what is loaded later (dynamic imports: three.js on lesson pages,
- * uPlot and the gizmo on the playground).
+ * After `vite build`: each page's JavaScript at first load, gzipped, against the budget, and what
+ * it loads later; a page over the budget fails the build (and so `npm test`, whose e2e setup
+ * builds, and CI).
+ *
+ * First load is the page's entry script, everything it imports statically, and every dynamic
+ * import the page makes by itself as it opens (the playground's app, once WebGL is found; a
+ * lesson's scene and plots), with what those import in turn. Later is what a page loads only on
+ * a user's action or for one element, named in ON_DEMAND with the reason; each of them is
+ * checked to exist, and tests/e2e/bundle-budget.e2e.test.ts checks in the browser that a page
+ * opening requests none of them and no more JavaScript than the budget.
  */
 import { gzipSync } from 'node:zlib';
 import { relative } from 'node:path';
@@ -20,10 +26,90 @@ type Chunk = {
 
 /**
  * The largest chunk a build may have, minified (Vite's own warning threshold, 500 kB): a larger
- * one fails the build, and so `npm test` (whose e2e setup builds). A projector's laptop parses
- * every byte before the scene shows; split a chunk that grows past it (vite.config.ts).
+ * one fails the build. A projector's laptop parses every byte before the scene shows; split a
+ * chunk that grows past it (vite.config.ts).
  */
 export const MAX_CHUNK_BYTES = 500_000;
+
+/** A page's JavaScript at first load, gzipped (gzip -9), at most: KB of 1024 bytes. */
+export const PAGE_BUDGET_KB = 250;
+
+/**
+ * The dynamic imports loaded later, not at first load: the chunk's name (its file name without
+ * the hash) and why it is later.
+ */
+export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
+  {
+    chunk: 'TransformControls',
+    why: 'the goal gizmo, when a spatial chain is shown (the playground opens on planar3)',
+  },
+  { chunk: 'imageExport', why: 'Save image (and ik.exportPNG()): the image painter' },
+  { chunk: 'saveImage', why: 'Save image on the playground: its layout of the scene and panels' },
+  { chunk: 'exportGLB', why: 'Export .glb on the character page' },
+  { chunk: 'GLTFExporter', why: 'Export .glb on the character page' },
+  {
+    chunk: 'matrix',
+    why: "ml-matrix, the textbook SVD, for lesson 5's svd-accuracy table when it is reached",
+  },
+];
+
+/** A chunk's name: its file name without the folder, the hash and the extension. */
+export const chunkName = (fileName: string): string =>
+  fileName.replace(/^.*\//, '').replace(/-[\w-]{8}\.js$/, '');
+
+export interface PageLoad {
+  /** the pages (HTML files) that load the same scripts */
+  pages: string[];
+  /** KB at first load, gzipped */
+  first: number;
+  /** the chunks loaded later, with their KB (what each adds) */
+  later: { name: string; kb: number }[];
+}
+
+/** Each entry's first load and later chunks, pages that load the same scripts together. */
+export function pageLoads(
+  chunks: ReadonlyMap<string, Chunk>,
+  root: string,
+  gzipKB: (file: string) => number,
+): PageLoad[] {
+  const onDemand = (f: string) => ON_DEMAND.some((d) => d.chunk === chunkName(f));
+  const closure = (roots: string[], seen: Set<string>, follow: (c: Chunk) => string[]) => {
+    const stack = [...roots],
+      added: string[] = [];
+    while (stack.length) {
+      const f = stack.pop()!;
+      if (seen.has(f) || !chunks.has(f)) continue;
+      seen.add(f);
+      added.push(f);
+      stack.push(...follow(chunks.get(f)!));
+    }
+    return added;
+  };
+  const kb = (files: Iterable<string>) => [...files].reduce((t, f) => t + gzipKB(f), 0);
+  const byLine = new Map<string, PageLoad>();
+  for (const c of chunks.values()) {
+    if (!c.isEntry || !c.facadeModuleId) continue;
+    // first load: the static imports, and the dynamic ones made as the page opens
+    const seen = new Set<string>();
+    const first = closure([c.fileName], seen, (x) => [
+      ...x.imports,
+      ...x.dynamicImports.filter((d) => !onDemand(d)),
+    ]);
+    const later: { name: string; kb: number }[] = [];
+    for (const f of first)
+      for (const d of chunks.get(f)!.dynamicImports) {
+        if (seen.has(d)) continue;
+        const added = closure([d], seen, (x) => [...x.imports, ...x.dynamicImports]);
+        later.push({ name: chunkName(d), kb: kb(added) });
+      }
+    const load = { pages: [relative(root, c.facadeModuleId)], first: kb(first), later };
+    const key = `${load.first.toFixed(1)}|${later.map((l) => `${l.name}:${l.kb}`).join(',')}`;
+    const same = byLine.get(key);
+    if (same) same.pages.push(...load.pages);
+    else byLine.set(key, load);
+  }
+  return [...byLine.values()];
+}
 
 export function bundleReport(): Plugin {
   let root = process.cwd();
@@ -44,54 +130,37 @@ export function bundleReport(): Plugin {
             'split them with build.rolldownOptions.output.codeSplitting in vite.config.ts',
         );
       }
+      const names = new Set([...chunks.keys()].map(chunkName));
+      const stale = ON_DEMAND.filter((d) => !names.has(d.chunk));
+      if (stale.length)
+        this.error(
+          `build/bundleReport.ts ON_DEMAND names chunks the build does not have: ${stale.map((d) => d.chunk).join(', ')}`,
+        );
       const gz = new Map<string, number>();
-      const size = (f: string) => {
-        if (!gz.has(f)) gz.set(f, gzipSync(chunks.get(f)!.code, { level: 9 }).length);
+      const gzipKB = (f: string) => {
+        if (!gz.has(f)) gz.set(f, gzipSync(chunks.get(f)!.code, { level: 9 }).length / 1024);
         return gz.get(f)!;
       };
-      const closure = (roots: string[], follow: (c: Chunk) => string[]) => {
-        const seen = new Set<string>(),
-          stack = [...roots];
-        while (stack.length) {
-          const f = stack.pop()!;
-          if (seen.has(f) || !chunks.has(f)) continue;
-          seen.add(f);
-          stack.push(...follow(chunks.get(f)!));
-        }
-        return seen;
-      };
-      // for each page: the static closure of its entry, then each dynamic import with what it
-      // adds (for the playground the app itself is a dynamic import, made at start once WebGL is
-      // found; for a lesson, three.js comes with the first figure in view); lesson pages share
-      // their scripts and are reported once
-      const kb = (files: Iterable<string>) =>
-        ([...files].reduce((t, f) => t + size(f), 0) / 1024).toFixed(1);
-      const groups = new Map<string, string[]>();
-      for (const c of chunks.values()) {
-        if (!c.isEntry || !c.facadeModuleId) continue;
-        const first = closure([c.fileName], (x) => x.imports);
-        const parts = [`entry ${kb(first)} KB`];
-        const seen = new Set(first);
-        const dyn = [...new Set([...first].flatMap((f) => chunks.get(f)!.dynamicImports))];
-        for (let i = 0; i < dyn.length; i++) {
-          const d = dyn[i];
-          if (seen.has(d)) continue;
-          const add = [...closure([d], (x) => x.imports)].filter((f) => !seen.has(f));
-          add.forEach((f) => seen.add(f));
-          parts.push(`+ ${d.replace(/^assets\//, '').replace(/-[\w-]{8}\.js$/, '')} ${kb(add)} KB`);
-          for (const f of add)
-            for (const x of chunks.get(f)!.dynamicImports) if (!dyn.includes(x)) dyn.push(x);
-        }
-        const line = parts.join(', ');
-        const page = relative(root, c.facadeModuleId);
-        groups.set(line, [...(groups.get(line) ?? []), page]);
-      }
-      const lines = [...groups].map(
-        ([line, pages]) =>
-          `  ${(pages.length > 1 ? `${pages.sort()[0]} and ${pages.length - 1} more` : pages[0]).padEnd(34)} ${line}`,
+      const loads = pageLoads(chunks, root, gzipKB);
+      const label = (p: string[]) =>
+        (p.length > 1 ? `${p.sort()[0]} and ${p.length - 1} more` : p[0]).padEnd(38);
+      const lines = loads.map(
+        (l) =>
+          `  ${label(l.pages)} first load ${l.first.toFixed(1).padStart(5)} KB` +
+          (l.later.length
+            ? `   later: ${l.later.map((x) => `${x.name} ${x.kb.toFixed(1)} KB`).join(', ')}`
+            : ''),
       );
-      if (lines.length)
-        console.log(`\nJavaScript per page, gzipped (gzip -9):\n${lines.sort().join('\n')}\n`);
+      console.log(
+        `\nJavaScript per page, gzipped (gzip -9), against the budget of ${PAGE_BUDGET_KB} KB at first load:\n${lines.sort().join('\n')}\n`,
+      );
+      const over = loads.filter((l) => l.first > PAGE_BUDGET_KB);
+      if (over.length)
+        this.error(
+          `over the budget of ${PAGE_BUDGET_KB} KB of JavaScript at first load (gzipped): ` +
+            over.map((l) => `${l.pages.sort()[0]} ${l.first.toFixed(1)} KB`).join(', ') +
+            '. Make it smaller, or load what the page needs only later with import() and name it in ON_DEMAND (build/bundleReport.ts) with the reason.',
+        );
     },
   };
 }
