@@ -168,11 +168,14 @@ export default async function setup(project: TestProject): Promise<(() => Promis
   project.provide('e2eSubpathURL', `${site.origin}${SUBPATH}`);
   project.provide('e2eDistDir', outDir);
   console.log(
-    `[e2e] built the site in ${Date.now() - t0} ms; serving ${outDir} at ${site.origin}/`,
+    prebuilt
+      ? `[e2e] serving the site built in ${outDir} at ${site.origin}/`
+      : `[e2e] built the site in ${Date.now() - t0} ms; serving ${outDir} at ${site.origin}/`,
   );
 
   return async () => {
     await site.close();
-    await rm(outDir, { recursive: true, force: true });
+    // a site built for the run goes; one given by E2E_SITE_DIR stays
+    if (!prebuilt) await rm(outDir, { recursive: true, force: true });
   };
 }
