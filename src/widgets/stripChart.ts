@@ -9,7 +9,14 @@
  * (The charts were uPlot's until that library was the largest thing the playground loaded after
  * three.js: 22 KB of its 250 KB budget, gzipped, for two small charts.)
  */
-import { drawAxes, drawSeries, plotCanvas, type Box, type PlotCanvas } from '../plots/common.ts';
+import {
+  dot,
+  drawAxes,
+  drawSeries,
+  plotCanvas,
+  type Box,
+  type PlotCanvas,
+} from '../plots/common.ts';
 import { linearScale, linearTicks, logDomain, logScale } from '../plots/scales.ts';
 import { formatNumber } from '../model/format.ts';
 import type { PlotColors } from '../theme/palette.ts';
@@ -67,6 +74,18 @@ export function logTickLabel(v: number | null): string {
   return v == null || !(v > 0) ? '' : `1e${Math.round(Math.log10(v))}`;
 }
 
+/**
+ * The samples with no drawn neighbour (a gap or the end on both sides): a line through them has
+ * no length, so they are drawn as dots (the first iteration after a reset, a value between gaps).
+ */
+export function isolatedSamples(values: ArrayLike<number>): number[] {
+  const out: number[] = [];
+  const drawn = (i: number) => i >= 0 && i < values.length && !Number.isNaN(values[i]);
+  for (let i = 0; i < values.length; i++)
+    if (drawn(i) && !drawn(i - 1) && !drawn(i + 1)) out.push(i);
+  return out;
+}
+
 export interface SeriesSpec {
   label: string;
   color: string;
@@ -83,7 +102,7 @@ export class StripChart {
 
   constructor(
     parent: HTMLElement,
-    title: string,
+    private readonly title: string,
     private readonly colors: Readonly<PlotColors>,
     private readonly series: SeriesSpec[],
   ) {
@@ -165,13 +184,15 @@ export class StripChart {
       },
       { scale: y, ticks: logSplits(d0, d1), format: logTickLabel, label: '' },
     );
-    this.series.forEach((s, i) =>
-      drawSeries(g, it, this.columns[i], x, y, {
+    this.series.forEach((s, i) => {
+      const col = this.columns[i];
+      drawSeries(g, it, col, x, y, {
         color: s.color,
         width: 2,
         ...(s.dash ? { dash: s.dash } : {}),
-      }),
-    );
+      });
+      for (const k of isolatedSamples(col)) dot(g, x(it[k]), y(col[k]), 2.5, s.color);
+    });
     c.setLabel(this.describe());
   }
 
@@ -194,12 +215,11 @@ export class StripChart {
   /** The chart in words (its aria-label): each series' latest value. */
   private describe(): string {
     const n = this.iterations.length;
-    if (!n) return `${this.box.firstChild?.textContent}: no iterations yet`;
+    if (!n) return `${this.title}: no iterations yet`;
     const latest = this.series.map((s, i) => {
       const v = this.columns[i][n - 1];
       return `${s.label} ${Number.isNaN(v) ? 'not finite' : formatNumber(v, { digits: 3 })}`;
     });
-    const title = this.box.firstChild?.textContent;
-    return `${title}, iterations ${this.iterations[0]} to ${this.iterations[n - 1]}, the latest: ${latest.join(', ')}`;
+    return `${this.title}, iterations ${this.iterations[0]} to ${this.iterations[n - 1]}, the latest: ${latest.join(', ')}`;
   }
 }
