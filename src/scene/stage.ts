@@ -110,7 +110,7 @@ export class Stage {
     });
     canvas.addEventListener('webglcontextrestored', () => {
       this.contextLost = false;
-      this.drawnCamera = null;
+      this.invalidate();
       events.onContextRestored?.();
     });
     this.resizeObserver = new ResizeObserver(() => this.resize());
@@ -197,7 +197,7 @@ export class Stage {
   }
 
   setTheme(theme: Theme): void {
-    this.drawnCamera = null;
+    this.invalidate();
     (this.scene.background as Color).set(theme.background);
   }
 
@@ -206,6 +206,8 @@ export class Stage {
   height = 1;
 
   resize(): void {
+    // setSize writes the canvas's size, which may clear it even when the size stays the same
+    this.invalidate();
     const w = Math.max(1, this.container.clientWidth),
       h = Math.max(1, this.container.clientHeight);
     this.width = w;
@@ -236,6 +238,11 @@ export class Stage {
     if (!changed && this.sameView()) return false;
     this.render();
     return true;
+  }
+
+  /** The next renderIfChanged draws, whatever changed (a resize, a restored context, a theme). */
+  private invalidate(): void {
+    this.drawnCamera = null;
   }
 
   /** The view of the last draw: the camera, its matrixWorld and projection, the drawing buffer's size. */
