@@ -39,7 +39,12 @@ describe('the docs', () => {
   });
 
   it.each(DOCS)('%s: every relative link is to a file that exists', (doc) => {
-    const links = [...read(doc).matchAll(/\]\(([^)\s#]+)(#[^)]*)?\)/g)].map((m) => m[1]);
+    const text = read(doc);
+    // inline links [text](path "title"), and reference definitions [name]: path
+    const links = [
+      ...[...text.matchAll(/\]\(([^)\s#]+)(#[^)\s]*)?(\s+"[^"]*")?\)/g)].map((m) => m[1]),
+      ...[...text.matchAll(/^\s*\[[^\]]+\]:\s*(\S+)/gm)].map((m) => m[1].replace(/#.*$/, '')),
+    ];
     for (const l of links.filter((x) => !/^[a-z]+:/.test(x)))
       expect(existsSync(join(ROOT, dirname(doc), l)), `${doc} links ${l}`).toBe(true);
   });
@@ -48,7 +53,7 @@ describe('the docs', () => {
     const scripts = Object.keys(
       (JSON.parse(read('package.json')) as { scripts: Record<string, string> }).scripts,
     );
-    for (const m of read(doc).matchAll(/npm run ([a-z:]+)/g))
+    for (const m of read(doc).matchAll(/npm run ([\w:-]+)/g))
       expect(scripts, `${doc}: npm run ${m[1]}`).toContain(m[1]);
   });
 

@@ -19,11 +19,14 @@ const distDir = inject('e2eDistDir');
 
 /** Record the scripts the page requests from now on: their chunk names and gzipped KB. */
 function scriptsOf(page: Page): { name: string; kb: number }[] {
-  const seen: { name: string; kb: number }[] = [];
+  const seen: { name: string; kb: number }[] = [],
+    paths = new Set<string>();
   page.on('request', (r) => {
     if (r.resourceType() !== 'script') return;
     const path = new URL(r.url()).pathname.replace(/^.*?\/assets\//, 'assets/');
-    if (!path.startsWith('assets/') || seen.some((s) => s.name === chunkName(path))) return;
+    // by path: two chunks may share a name (two modules called main.ts)
+    if (!path.startsWith('assets/') || paths.has(path)) return;
+    paths.add(path);
     const kb = gzipSync(readFileSync(join(distDir, path)), { level: 9 }).length / 1024;
     seen.push({ name: chunkName(path), kb });
   });

@@ -2,7 +2,9 @@
  * Draw calls per frame do not grow with the number of joints (issue 10, item 10): joints and
  * links are one merged mesh each (src/scene/mergedInstances.ts), and the trail and the ellipse's
  * outline one fat-line draw each (src/scene/fatSegments.ts), so snake(100) costs the GPU driver
- * as many calls as snake(5). Read from three.js's renderer.info of the last frame (ik.rendererInfo()).
+ * as many calls as snake(5). Read from three.js's renderer.info of the last drawn frame
+ * (ik.rendererInfo()); each chain's frame is drawn (ik.frameStats().drawn grows), and its
+ * triangles grow with the chain, so that the counts are of three frames, not one.
  */
 import { describe, expect, inject, it } from 'vitest';
 import { nextFrames, withPage } from './harness.ts';
@@ -14,20 +16,32 @@ describe.skipIf(!baseURL)('draw calls', () => {
   it('snake(5), snake(20) and snake(100) draw with the same number of calls per frame', async () => {
     await withPage(`${baseURL}?preset=snake-5&mode=pause`, async ({ page }) => {
       await waitForIk(page);
-      const calls: Record<string, number> = {};
+      type Ik = {
+        setPreset(k: string): void;
+        rendererInfo(): { calls: number; triangles: number };
+        frameStats(): { drawn: number };
+      };
+      const calls: Record<string, number> = {},
+        triangles: number[] = [];
       for (const key of ['snake-5', 'snake-20', 'snake-100']) {
-        await page.evaluate(
-          (k) => (window as unknown as { ik: { setPreset(k: string): void } }).ik.setPreset(k),
-          key,
+        const drawn = await page.evaluate(
+          () => (window as unknown as { ik: Ik }).ik.frameStats().drawn,
         );
+        await page.evaluate((k) => (window as unknown as { ik: Ik }).ik.setPreset(k), key);
         await nextFrames(page, 3);
-        calls[key] = await page.evaluate(
-          () =>
-            (window as unknown as { ik: { rendererInfo(): { calls: number } } }).ik.rendererInfo()
-              .calls,
-        );
+        const info = await page.evaluate(() => {
+          const ik = (window as unknown as { ik: Ik }).ik;
+          return { ...ik.rendererInfo(), drawn: ik.frameStats().drawn };
+        });
+        expect(info.drawn, `${key} is drawn`).toBeGreaterThan(drawn);
+        calls[key] = info.calls;
+        triangles.push(info.triangles);
       }
-      console.log(`[e2e] draw calls per frame: ${JSON.stringify(calls)}`);
+      console.log(
+        `[e2e] draw calls per frame: ${JSON.stringify(calls)}; triangles ${triangles.join(', ')}`,
+      );
+      expect(triangles[1]).toBeGreaterThan(triangles[0]);
+      expect(triangles[2]).toBeGreaterThan(triangles[1]);
       expect(calls['snake-5']).toBeGreaterThan(0);
       expect(calls['snake-100']).toBe(calls['snake-5']);
       expect(calls['snake-20']).toBe(calls['snake-5']);

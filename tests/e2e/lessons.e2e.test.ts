@@ -7,7 +7,14 @@
 import { describe, expect, it } from 'vitest';
 import { canvasImage, nextFrames, pixelStats, screenshot, withPage } from './harness.ts';
 import { waitForIk } from './ik-contract.ts';
-import { type LessonWindow, baseURL, lessons, openLesson } from './lessonDriver.ts';
+import {
+  type LessonWindow,
+  answer,
+  baseURL,
+  exState,
+  lessons,
+  openLesson,
+} from './lessonDriver.ts';
 
 describe.skipIf(!baseURL)('lessons', () => {
   it('there are at least ten lessons, in lecture order (the lecture’s eight, then redundancy, orientation, …), each with a figure and two exercises', () => {
@@ -203,6 +210,24 @@ describe.skipIf(!baseURL)('lessons', () => {
       );
       expect(g1[0]).toBeLessThan(g0[0] - 0.01);
       await screenshot(page, 'lesson-keyboard-focus');
+    });
+  });
+
+  it('a wrong prediction run in real time is marked wrong, and can be predicted again', async () => {
+    // the exercise files give their wrong answers with reduced motion (Run ends at once); here
+    // one is given as a student gives it, the figure playing its path in real time
+    await withPage(`${baseURL}lessons/01-keyframes.html`, async ({ page }) => {
+      await openLesson(page, '01-keyframes');
+      expect(
+        await page.evaluate(
+          () => (window as unknown as { lesson: { reducedMotion: boolean } }).lesson.reducedMotion,
+        ),
+      ).toBe(false);
+      await page.locator('#ex-lerp-path').scrollIntoViewIfNeeded();
+      await answer(page, 'lerp-path', false);
+      expect(await exState(page, 'lerp-path')).toBe('wrong');
+      expect(await page.locator('#ex-lerp-path .ex-feedback').textContent()).not.toBe('');
+      expect(await page.locator('#ex-lerp-path .ex-again').isVisible()).toBe(true);
     });
   });
 

@@ -16,21 +16,9 @@ import {
 } from '../../src/widgets/stripChart.ts';
 import { LOG_DECADES, logDomain, logScale } from '../../src/plots/scales.ts';
 
-/** The decades a log axis rounds the samples out to, without the ceiling: the old chart's rule. */
-function roundedOut(values: number[]): [number, number] {
-  const pos = values.filter((v) => v > 0);
-  return [
-    10 ** Math.floor(Math.log10(Math.min(...pos))),
-    10 ** Math.ceil(Math.log10(Math.max(...pos))),
-  ];
-}
-
+// What the parent commit pushed, [10⁻³, ∞], rounded out to whole decades, was the axis
+// [10⁻³, ∞]: blank (and so was [10⁻³, 1.7·10³⁰⁸], whose top decade 10³⁰⁹ is ∞).
 describe('regression: charts of huge values (issue 9, item 6)', () => {
-  it('what the parent commit pushed, [10⁻³, ∞], rounded out to decades, is the axis [10⁻³, ∞]: blank', () => {
-    expect(roundedOut([1e-3, Math.max(Infinity, 1e-16)])[1]).toBe(Infinity);
-    expect(roundedOut([1e-3, 1.7e308])[1]).toBe(Infinity);
-  });
-
   it('stripValue: gaps for NaN and ±∞, the floor and the ceiling for the rest', () => {
     expect(stripValue(NaN)).toBeNull();
     expect(stripValue(Infinity)).toBeNull();
