@@ -1,7 +1,7 @@
 // @ts-check
 /**
  * ESLint: the project's rules as code. `npm run lint` runs it (and `.ci/run`, before the tests).
- * - local/layers: who may import whom (build/lint/layers.js, from ../shared/ARCHITECTURE.md);
+ * - local/layers: who may import whom (build/lint/layers.js, the layers of docs/layout.md);
  * - no unused code, no floating promises (type-aware, through the TypeScript project);
  * - warnings, not errors, for functions over 80 lines and files over 600, so that growth is seen.
  * Formatting is Prettier's (`npm run format`), not ESLint's.

@@ -1,9 +1,10 @@
 // @ts-check
 /**
- * The project's layers as an ESLint rule (`local/layers`), from ../shared/ARCHITECTURE.md: each
- * layer of src/ imports only the layers below it, the solver is reached through its one entry,
- * pages do not import each other, and the build and the server take only the model and the
- * solver. One rule, one table: change LAYERS (and ARCHITECTURE.md) when the house changes.
+ * The project's layers as an ESLint rule (`local/layers`), as docs/layout.md describes them (after
+ * the architecture's plan): each layer of src/ imports only the layers below it and nothing
+ * outside src/, the solver is reached through its one entry, pages do not import each other, and
+ * the build and the server take only the model and the solver. One rule, one table: change
+ * LAYERS (and docs/layout.md) when the house changes.
  *
  * Every import form is checked: `import`, `export … from`, `import()` with a literal, and the
  * type position `import('…')`. A relative specifier is resolved against the importing file; a
@@ -79,6 +80,9 @@ export function verdict(from, spec, target) {
   if (t.layer === 'solver' && target !== SOLVER_ENTRY) {
     return `import the solver through ${SOLVER_ENTRY}, its only entry, not '${spec}'`;
   }
+  if (f.top === 'src' && t.top !== 'src') {
+    return `src/ imports nothing outside src/ but packages ('${spec}'): the site ships src/ alone`;
+  }
   if (t.top !== 'src') return null;
   if (f.top in OUTSIDE) {
     const allowed = OUTSIDE[/** @type {keyof typeof OUTSIDE} */ (f.top)];
@@ -89,9 +93,9 @@ export function verdict(from, spec, target) {
   const fr = LAYERS.indexOf(f.layer ?? ''),
     tr = LAYERS.indexOf(t.layer ?? '');
   if (fr < 0)
-    return `src/${f.layer} is not a layer of ARCHITECTURE.md (add it to LAYERS in build/lint/layers.js)`;
+    return `src/${f.layer} is not a layer of docs/layout.md (add it to LAYERS in build/lint/layers.js, and to docs/layout.md)`;
   if (tr < 0)
-    return `src/${t.layer} is not a layer of ARCHITECTURE.md (add it to LAYERS in build/lint/layers.js)`;
+    return `src/${t.layer} is not a layer of docs/layout.md (add it to LAYERS in build/lint/layers.js, and to docs/layout.md)`;
   if (tr > fr) {
     return `src/${f.layer} may not import src/${t.layer} ('${spec}'): a layer imports only the layers below it (${LAYERS.slice(0, fr + 1).join(' < ')})`;
   }
@@ -107,7 +111,7 @@ export function verdict(from, spec, target) {
 export const layersRule = {
   meta: {
     type: 'problem',
-    docs: { description: 'the layers of ../shared/ARCHITECTURE.md: who may import whom' },
+    docs: { description: 'the layers of docs/layout.md: who may import whom' },
     schema: [],
   },
   create(context) {

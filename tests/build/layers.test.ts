@@ -1,8 +1,8 @@
 /**
  * The layer rule of the linter (build/lint/layers.js, `local/layers` in eslint.config.js) on
- * imports written for the purpose, one file path and one import each: the cases of
- * ../shared/ARCHITECTURE.md that must fail, beside their neighbours that must pass. ESLint's
- * own Linter runs the rule on the text, so every import form is parsed as in `npm run lint`.
+ * imports written for the purpose, one file path and one import each: the cases of the layers of
+ * docs/layout.md that must fail, beside their neighbours that must pass. ESLint's own Linter runs
+ * the rule on the text, so every import form is parsed as in `npm run lint`.
  */
 import { Linter } from 'eslint';
 import tseslint from 'typescript-eslint';
@@ -113,11 +113,22 @@ const CASES: [string, string, RegExp | null][] = [
     /build\/ imports only src\/model and src\/solver/,
   ],
   ['build/lessons/x.ts', "import { parseLesson } from '../../src/model/lesson/schema.ts';", null],
+  // src/ ships alone: nothing of the build, the tests or the bench
+  [
+    'src/model/x.ts',
+    "import { compileLesson } from '../../build/lessons/compile.ts';",
+    /src\/ imports nothing outside src\//,
+  ],
+  [
+    'src/pages/lesson/x.ts',
+    "import { mulberry32 } from '../../../tests/helpers/random.ts';",
+    /src\/ imports nothing outside src\//,
+  ],
   // a folder of src/ that the architecture does not know
   [
     'src/gadgets/x.ts',
     "import { createChain } from '../solver/index.ts';",
-    /src\/gadgets is not a layer/,
+    /src\/gadgets is not a layer of docs\/layout\.md/,
   ],
   // tests and the bench may reach anything
   [
@@ -128,7 +139,7 @@ const CASES: [string, string, RegExp | null][] = [
   ['bench/x.ts', "import { Stage } from '../src/scene/stage.ts';", null],
 ];
 
-describe('local/layers: who may import whom (../shared/ARCHITECTURE.md)', () => {
+describe('local/layers: who may import whom (docs/layout.md)', () => {
   it.each(CASES)('%s: %s', (path, code, expected) => {
     const messages = lint(path, code);
     if (expected === null) expect(messages).toEqual([]);
