@@ -541,11 +541,8 @@ export class LessonFigure implements ExerciseFigure {
 
   private async saveImage(): Promise<void> {
     const lesson = document.querySelector('main')?.dataset.lesson ?? 'lesson';
-    const [png, { imageFileName }] = await Promise.all([
-      this.exportPNG(),
-      import('../../widgets/imageExport.ts'),
-    ]);
-    downloadURL(imageFileName(`${lesson} ${this.id}`), png);
+    const { imageFileName } = await import('../../widgets/imageExport.ts');
+    downloadURL(imageFileName(`${lesson} ${this.id}`), await this.exportPNG());
   }
 
   /** The iframe HTML of this figure alone (this page with ?embed=<id>). */

@@ -301,10 +301,7 @@ bindCopyLink(
 );
 $('btn-image').addEventListener('click', async () => {
   try {
-    const [{ canvas, scale }, { imageFileName, toPNG }] = await Promise.all([
-      sceneImage(),
-      import('../../widgets/imageExport.ts'),
-    ]);
+    const { canvas, scale, imageFileName, toPNG } = await sceneImage();
     downloadURL(imageFileName(`ik ${model.chain.name}`), toPNG(canvas));
     notice.show([
       `Image saved: ${canvas.width} × ${canvas.height} pixels (${Math.round(scale * 100) / 100} per CSS pixel), the scene and its panels as shown.`,
@@ -393,15 +390,16 @@ function switchProjector(on: boolean, kept: boolean): void {
  * Save image's picture (see saveImage.ts). The painter is loaded when first asked for: a page
  * opening does not need it (build/bundleReport.ts ON_DEMAND).
  */
-async function sceneImage(): Promise<{ canvas: HTMLCanvasElement; scale: number }> {
-  const { playgroundImage } = await import('./saveImage.ts');
-  return playgroundImage({
+async function sceneImage() {
+  const { playgroundImage, imageFileName, toPNG } = await import('./saveImage.ts');
+  const image = playgroundImage({
     stage: $('stage'),
     below: $('below'),
     diagnostics: panel.root,
     sceneCanvas: view.canvas,
     renderScene: (k) => view.renderAt(k),
   });
+  return { ...image, imageFileName, toPNG };
 }
 
 /** The plain link (ik.stateURL()); Copy link writes the same state compact. */
@@ -448,10 +446,7 @@ installConsoleApi({
   rendererInfo: () => view.rendererInfo(),
   replay: (format) => goalPaths.replay(format).text,
   exportPNG: async () => {
-    const [{ canvas }, { toPNG }] = await Promise.all([
-      sceneImage(),
-      import('../../widgets/imageExport.ts'),
-    ]);
+    const { canvas, toPNG } = await sceneImage();
     return toPNG(canvas);
   },
   embedCode: async () => {

@@ -7,6 +7,8 @@
  * embedded, the panels are hidden, and the image is the scene with its readouts.
  */
 import { type SnapshotPart, exportScale, snapshot } from '../../widgets/imageExport.ts';
+
+export { imageFileName, toPNG } from '../../widgets/imageExport.ts';
 import { plotAtScale } from '../../plots/common.ts';
 
 /** Space between the scene and its panels, and around the whole, CSS px. */
