@@ -1,5 +1,5 @@
 /**
- * The tests: `npm test` runs both projects (unit, then e2e in Chromium), `npm run test:full`
+ * The tests: `npm test` runs both projects (unit, and e2e in Chromium) side by side, `npm run test:full`
  * the same with the long statistical runs at their full counts (tests/helpers/budget.ts);
  * `vitest run --project unit` (or `vitest run tests/solver`) runs a part. The site's own
  * configuration (vite.config.ts: the plugins, the build) is the base, so tests and pages build

@@ -12,12 +12,14 @@
  * on the machine's load. Counted, not timed.
  *
  * The test side (runProbe) passes the pass length, ALLOC_PROBE_STEPS, from the run's budget
- * (tests/helpers/budget.ts): the full count under `npm run test:full`, a tenth of it by default.
- * The shorter passes revisit the same poses and goals; so that the rarely taken paths still reach
- * V8's optimizing compiler within the shorter warm-up, the default run also tells V8 to tier
- * functions up after less bytecode (--interrupt-budget=2048, against its default 67584). That
- * changes when functions are optimized, not what their optimized code allocates. The full run
- * keeps V8's defaults.
+ * (tests/helpers/budget.ts): the full count under `npm run test:full`, a tenth of it by default
+ * (probeCount; multi-alloc takes 6000 of 2·10⁴). The shorter passes revisit the same poses and
+ * goals; so that the rarely taken paths still reach V8's optimizing compiler within the shorter
+ * warm-up, the default run also tells V8 to tier functions up after less bytecode
+ * (--interrupt-budget=2048, against its default 67584). Code optimized that early has less type
+ * feedback behind it, and what is inlined or kept off the heap can differ: the default run
+ * catches an allocation in the paths a drag takes every step, and the full run, at V8's own
+ * tiering, is the one that speaks for the page. CI runs both (.ci/run).
  */
 import { spawnSync } from 'node:child_process';
 import type { Session } from 'node:inspector/promises';
