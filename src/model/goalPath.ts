@@ -5,8 +5,9 @@
  * these, with the page's own solver settings (solverOptions), so that what plays on screen is
  * what the plots replay. Pure TypeScript.
  */
-import type { Chain, Vec3 } from '../solver/index.ts';
 import {
+  type Chain,
+  type Vec3,
   solveIK,
   type IKMethod,
   type Safeguard,

@@ -35,8 +35,9 @@ import {
   type OutOfReach,
   goalLimit,
   outOfReach,
+  type Quat,
+  type Vec3,
 } from '../solver/index.ts';
-import type { Quat, Vec3 } from '../solver/index.ts';
 import {
   type CompareSetting,
   LAMBDA_MAX_FACTOR,

@@ -3,8 +3,8 @@
  * what it means, in one place. The model's setters, the URL state, the playground's panel and
  * the lesson figures read it; none has a copy of a rule. Pure TypeScript.
  */
-import type { Chain } from '../solver/index.ts';
 import {
+  type Chain,
   IK_METHODS,
   type IKMethod,
   SAFEGUARDS,

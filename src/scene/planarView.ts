@@ -19,8 +19,7 @@ import {
   RingGeometry,
   Vector3,
 } from 'three';
-import type { Chain } from '../solver/index.ts';
-import { reachBounds } from '../solver/index.ts';
+import { type Chain, reachBounds } from '../solver/index.ts';
 import type { Theme } from '../theme/palette.ts';
 
 /** How much beyond the outer reach R the planar view shows (each side). */

@@ -39,8 +39,8 @@
  */
 import { formatNumber } from '../format.ts';
 import { replayMethod, replayPath } from '../goalPath.ts';
-import type { ReplayMethod } from '../../solver/index.ts';
 import {
+  type ReplayMethod,
   type IKMethod,
   IK_METHODS,
   NULL_SPACE_OBJECTIVES,

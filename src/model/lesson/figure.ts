@@ -16,8 +16,9 @@ import {
   quatFromMat4,
   parsePresetKey,
   presetByKey,
+  type Quat,
+  type Vec3,
 } from '../../solver/index.ts';
-import type { Quat, Vec3 } from '../../solver/index.ts';
 import { describeSettings } from '../describe.ts';
 import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';

@@ -11,8 +11,7 @@
  *   so that a lesson plays them exactly as the character page does.
  * At a key's own frame the pose is the key, whichever the kind.
  */
-import type { Chain } from '../../solver/index.ts';
-import { computeFrames } from '../../solver/index.ts';
+import { type Chain, computeFrames } from '../../solver/index.ts';
 import { type KeyInterpolation, createAnimation, sampleAnimation } from '../animation/animation.ts';
 import { inbetweens } from '../keyframes.ts';
 

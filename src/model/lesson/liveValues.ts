@@ -12,8 +12,8 @@ import {
   computeFrames,
   jacobianFromFrames,
   taskPoint,
+  type Chain,
 } from '../../solver/index.ts';
-import type { Chain } from '../../solver/index.ts';
 import { formatNumber } from '../format.ts';
 
 /** What a live number reads: the IK model's state (IKState has all of it). */

@@ -15,8 +15,8 @@ import {
   forwardKinematics,
   parsePresetKey,
   presetByKey,
+  type Vec3,
 } from '../../solver/index.ts';
-import type { Vec3 } from '../../solver/index.ts';
 import { IKModel } from '../../model/ikModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import {

@@ -19,7 +19,13 @@
  * expected, and the state is as it was. A method given more arguments than it takes throws too:
  * ik.step(10) or ik.setGoal(1, 2, 3) would otherwise do something other than what was meant.
  */
-import { ChainSpecError, IKSolver, type IKMethod, type Safeguard } from '../../solver/index.ts';
+import {
+  ChainSpecError,
+  IKSolver,
+  type IKMethod,
+  type Safeguard,
+  type Vec3,
+} from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { lambdaShown } from '../../model/describe.ts';
 import {
@@ -33,7 +39,6 @@ import {
   ghostMethod,
   shown,
 } from '../../model/options.ts';
-import type { Vec3 } from '../../solver/index.ts';
 import { REPLAY_FORMATS, type ReplayFormat } from './goalPath.ts';
 
 /** What the API needs of the page. */

@@ -9,8 +9,13 @@ import type { Controller } from 'lil-gui';
 import type { IKModel } from '../../model/ikModel.ts';
 import { replayMethod, singularityPath } from '../../model/goalPath.ts';
 import { formatNumber } from '../../model/format.ts';
-import { IK_METHODS, replayGoalPath, replayToCSV, replayToJSON } from '../../solver/index.ts';
-import type { Vec3 } from '../../solver/index.ts';
+import {
+  IK_METHODS,
+  replayGoalPath,
+  replayToCSV,
+  replayToJSON,
+  type Vec3,
+} from '../../solver/index.ts';
 import { downloadText } from '../../widgets/dom.ts';
 
 export type ReplayFormat = 'csv' | 'json';
