@@ -208,8 +208,12 @@ function rescaleRow(ws: SVDWorkspace, i: number, ell: number): void {
     return;
   }
   if (s !== 0) {
-    const f = 2 ** -s; // |s| ≤ 1074 + log₂ of the largest row: f is exact (see ROW_NORM2_MAX)
-    for (let j = 0; j < ell; j++) w[o + j] *= f;
+    // w_i · 2^(−s) in two exact factors: a subnormal row has s down to −1074, and 2^1074 alone
+    // is Infinity (0 · Infinity = NaN: a warm start's near-zero row gave σ = NaN, issue 20)
+    const h = -s >> 1,
+      f1 = 2 ** h,
+      f2 = 2 ** (-s - h);
+    for (let j = 0; j < ell; j++) w[o + j] = w[o + j] * f1 * f2;
     ws.rowExp[i] += s;
   }
   setSquaredNorm(ws, i, ell);
