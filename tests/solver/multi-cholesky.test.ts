@@ -2,7 +2,8 @@
  * MultiIKSolver's DLS step by the damped normal equations (Cholesky of J Jᵀ + λ² I) against the
  * lecture's formula computed here with ml-matrix's SVD, dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX (which
  * equals Jᵀ (J Jᵀ + λ² I)⁻¹ dX), within Cholesky's accuracy, a small multiple of ε·κ(J Jᵀ + λ² I),
- * on the stacked J and dX the solver used; and the record's σ and κ, computed when read, against
+ * on the stacked J and dX the solver used (the columns of joints the step held at a limit removed,
+ * their motion taken out of dX); and the record's σ and κ, computed when read, against
  * ml-matrix's SVD of that J. Matrix: presets × position/pose goals × λ (seed 81).
  */
 import { describe, expect, it } from 'vitest';
@@ -65,23 +66,30 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
             Array.from(s.stackedJacobian.subarray(i * n, i * n + n)),
           ),
         );
-        const dX = Array.from(s.stackedError);
-        // the reference: the lecture's formula through ml-matrix's SVD of Jᵀ (n × m, so U ↔ V),
+        const got = Array.from(s.theta, (x, j) => x - before[j]);
+        // the joints held at a limit by the step (lesson 9's rule, limitedSolve): those it left
+        // on a limit; the others solve the reduced system J_F dΘ_F = dX − Σ_held J_j dΘ_j
+        const held = got.map(
+          (_, j) => s.theta[j] === chain.lower[j] || s.theta[j] === chain.upper[j],
+        );
+        const dX = Array.from(s.stackedError, (x, r) =>
+          held.reduce((a, h, j) => (h ? a - J.get(r, j) * got[j] : a), x),
+        );
+        const Jf = J.clone();
+        held.forEach((h, j) => {
+          if (h) for (let r = 0; r < m; r++) Jf.set(r, j, 0);
+        });
+        // the reference: the lecture's formula through ml-matrix's SVD of the free columns,
         // dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX, stable at any λ
-        const ref = svdFormula(J, dX, lambda);
+        const ref = svdFormula(Jf, dX, lambda);
         const svd = new SVD(J, { autoTranspose: true });
         // Cholesky's accuracy: a small multiple of ε·κ of the system solved (the smaller of J Jᵀ + λ² I
         // and Jᵀ J + λ² I), κ = (σ_1² + λ²)/(σ_min(m,n)² + λ²); at least 10⁻¹⁰, the two sides' rounding
-        const sg = svd.diagonal,
+        const sg = new SVD(Jf, { autoTranspose: true }).diagonal, // of the system solved (the free columns)
           l2 = lambda * lambda;
         const kA = (sg[0] ** 2 + l2) / (sg[Math.min(m, n) - 1] ** 2 + l2);
         bound = Math.max(bound, 1e-10, 64 * Number.EPSILON * kA);
-        // the step taken (before the limits' clamp): Θ_after − Θ_before where no joint hit a limit
-        // (a joint the clamp stopped at a limit is left out; the others took dΘ_j unchanged)
-        const got = Array.from(s.theta, (x, j) => x - before[j]);
-        const free = got.map(
-          (_, j) => s.theta[j] !== chain.lower[j] && s.theta[j] !== chain.upper[j],
-        );
+        const free = held.map((h) => !h);
         const scale = Math.max(...ref.map(Math.abs));
         ref.forEach((r, j) => {
           if (free[j]) {
@@ -102,14 +110,15 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
       console.log(
         `cholesky ${name} pose=${pose} λ=${lambda}: worst relative dΘ difference ${worst.toExponential(2)} (bound ${bound.toExponential(2)}), σ ${worstSigma.toExponential(2)}`,
       );
-      // enough joints compared (the humanoid's limits stop some of them)
-      expect(compared).toBeGreaterThan(10 * n);
+      // enough joints compared: 5 steps' worth (the humanoid's limits hold some joints, and with
+      // them held inside the step its solves end in fewer than 30 steps: 214 of 33 × 30 at λ = 10⁻³)
+      expect(compared).toBeGreaterThan(5 * n);
       expect(worst).toBeLessThan(bound);
       expect(worstSigma).toBeLessThan(1e-12);
     },
   );
 
-  it('below the damping bound (λ² < CHOLESKY_MIN_DAMPING · tr(JJᵀ)/m) the step is the SVD’s, and still the formula', () => {
+  it('a λ set below the damping bound (λ² < CHOLESKY_MIN_DAMPING · tr(JJᵀ)/m) is the SVD’s, and still the formula', () => {
     const p = TREE_PRESETS.ytree(),
       chain = createChain(p.spec),
       n = chain.n;
@@ -134,5 +143,49 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
     const got = Array.from(s.theta, (x, j) => x - before[j]);
     const scale = Math.max(...ref.map(Math.abs));
     expect(Math.max(...ref.map((r, j) => Math.abs(r - got[j]))) / scale).toBeLessThan(1e-9);
+  });
+});
+
+describe('MultiIKSolver: error-scaled damping fades λ down to the Cholesky floor, not onto the SVD (seed 83)', () => {
+  it('ytree near its goals: λ used = √(CHOLESKY_MIN_DAMPING · tr(JJᵀ)/m), the step that formula’s', () => {
+    const p = TREE_PRESETS.ytree(),
+      chain = createChain(p.spec),
+      n = chain.n;
+    // goals of a pose near home (reached from home in one attempt)
+    const rand = mulberry32(83);
+    const near = p.home.map((x) => x + 0.6 * (rand() - 0.5));
+    const goals = forwardKinematics(chain, near).effectors.map((e) => ({
+      effector: e.name,
+      position: e.position,
+    }));
+    const s = new MultiIKSolver(chain, p.home, { restarts: 0, tolerance: 1e-12 }).setGoals(goals);
+    // step until ‖dX‖ is small enough that λ² · ‖dX‖/maxStep falls under the floor
+    let rec = s.step(),
+      floored = 0;
+    for (let t = 0; t < 200 && rec.status === 'running'; t++) {
+      const before = Float64Array.from(s.theta);
+      rec = s.step();
+      if (rec.status !== 'running') break;
+      const m = rec.rows;
+      const J = new Matrix(
+        Array.from({ length: m }, (_, i) =>
+          Array.from(s.stackedJacobian.subarray(i * n, i * n + n)),
+        ),
+      );
+      const floor = Math.sqrt((CHOLESKY_MIN_DAMPING * J.norm('frobenius') ** 2) / Math.min(m, n));
+      const dxn = Math.hypot(...s.stackedError);
+      const faded = s.options.lambda * Math.sqrt(Math.min(1, dxn / s.options.maxStep));
+      if (faded >= floor) continue;
+      floored++;
+      expect(rec.lambda / floor - 1).toBeLessThan(1e-12);
+      expect(rec.lambda / floor - 1).toBeGreaterThan(-1e-12);
+      const ref = svdFormula(J, Array.from(s.stackedError), rec.lambda);
+      const got = Array.from(s.theta, (x, j) => x - before[j]);
+      const scale = Math.max(...ref.map(Math.abs));
+      if (scale > 0)
+        expect(Math.max(...ref.map((r, j) => Math.abs(r - got[j]))) / scale).toBeLessThan(1e-6);
+    }
+    console.log(`cholesky floor ytree: ${floored} steps at the floor, final ${rec.status}`);
+    expect(floored).toBeGreaterThan(0);
   });
 });

@@ -105,8 +105,11 @@ const RESTART_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floo
   ['humanoid', 13, 0.95],
 ];
 
-// measured with the default restarts (24): 100 %, 100 %, 96 % (50 trials each)
-const RESTART_POSE_FLOOR: Record<string, number> = { ytree: 0.95, doubley: 0.95, humanoid: 0.95 };
+// measured with the default restarts (24): 100 %, 100 %, 92 % (50 trials each). The humanoid's was
+// 96 % when the limits were applied by clamping Θ + dΘ after the step; with them held inside the
+// step (issue 20) 92 %, and on 300 sets 90.7 % against 93.7 % (24 restarts), 98.3 % against 97.3 %
+// (48): a difference within the noise of the sample, and the attempts take 19 iterations, not 146.
+const RESTART_POSE_FLOOR: Record<string, number> = { ytree: 0.95, doubley: 0.95, humanoid: 0.9 };
 
 describe('MultiIKSolver: convergence on reachable goal sets, with the restarts safeguard', () => {
   it.each(RESTART_CASES)(

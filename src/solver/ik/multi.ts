@@ -8,20 +8,25 @@
  *      stacked goal by goal: dX = [dX_1; …; dX_K], m = Σ_g (3 or 6) ≤ 6K rows;
  *   2. the stacked Jacobian likewise: J = [w_1 J_{e_1}; …; w_K J_{e_K}] (m × n; the v rows, and the ω
  *      rows for an orientation goal; zero where a joint does not move the effector: tree.ts);
- *   3. ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖ (the same direction, a smaller step);
+ *   3. per goal, ‖dX_g‖ > maxStep ⇒ dX_g ← dX_g · maxStep/‖dX_g‖ (each goal keeps its direction and
+ *      takes a smaller step; a far goal does not shrink the others' steps);
  *   4. J = U Σ Vᵀ (svdInto), dΘ = Σ_i φ_i v_i u_iᵀ dX with
  *        dls:  φ_i = σ_i/(σ_i² + λ²)       (λ default 0.05·s, s = chain.scale; with errorScaledDamping,
  *              the default, λ² · min(1, ‖dX‖/maxStep))
  *        pinv: φ_i = 1/σ_i for σ_i > rcond·σ_max, else 0;
- *   5. Θ ← clamp(Θ + dΘ) to the joint limits.
+ *   5. the joint limits as active constraints: a joint that dΘ would carry past a limit steps to
+ *      the limit and is held, its column removed, and the rest solved again (limitedSolve);
+ *      Θ ← Θ + dΘ.
  *
  * DLS's dΘ by the damped normal equations. With λ > 0, step 4's sum is also
  *   dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX  (= (Jᵀ J + λ² I)⁻¹ Jᵀ dX, the n × n form, used when m > n),
  * the lecture's form, and J Jᵀ + λ² I (m × m) is symmetric positive definite with every
  * eigenvalue ≥ λ²: its Cholesky factorisation is stable while κ(J Jᵀ + λ² I) ≤ (σ_max² + λ²)/λ²
  * stays moderate. So the step solves it by Cholesky (m³/6 + m²n/2 multiplications, against the
- * SVD's sweeps) when λ² ≥ CHOLESKY_MIN_DAMPING · tr(J Jᵀ)/m, and by the SVD otherwise (the
- * pseudoinverse always; DLS with λ faded by error-scaled damping near the goals). This is not the
+ * SVD's sweeps), with λ² held at CHOLESKY_MIN_DAMPING · tr(J Jᵀ)/m or more when error-scaled
+ * damping fades it near the goals, and by the SVD otherwise (the pseudoinverse; a λ set below that
+ * floor). The sums skip the stacked J's structural zeros (a goal's rows are zero on the joints
+ * that do not move its effector: 42 % of the humanoid's J Jᵀ flops). This is not the
  * normal equations that lesson 5 warns of (JᵀJ x = Jᵀ dX, κ squared, undamped): the damping bounds
  * the conditioning. The two agree within a small multiple of ε·κ of the system solved, and 10⁻¹⁰
  * relative at least (tests/solver/multi-cholesky.test.ts). σ and κ in the record come from the
@@ -88,6 +93,12 @@ export const MULTI_DEFAULT_MAX_ITERATIONS = 500;
  * PRIORITY_NULL_CUTOFF·‖J_l‖_F count as zero (the higher levels took that direction).
  */
 export const PRIORITY_NULL_CUTOFF = 1e-9;
+/**
+ * Re-solves per step for the joint limits (limitedSolve): each pass holds the joints the last one
+ * carried past a limit. Measured on the humanoid's FK-made goals: 1, 3 and 8 passes converged
+ * alike (93.5, 92.5, 92.5 % of 200 position goal sets); 8 as the serial solver's.
+ */
+export const MULTI_LIMIT_PASSES = 8;
 /** The highest priority level a goal may have (1 is the highest priority). */
 export const MULTI_MAX_PRIORITY = 8;
 /**
@@ -337,12 +348,27 @@ export class MultiIKSolver {
   /** The damped normal equations' matrix (then its Cholesky factor L), min(m, n)² ≤ m_max², and y. */
   private readonly Anorm: Float64Array;
   private readonly ynorm: Float64Array;
+  /**
+   * The block structure of the stacked J (set by setGoals): goal g's rows are zero outside the
+   * columns of the joints that move its effector (its ancestors). For each pair of goals g ≥ h,
+   * the columns both depend on, pairCols[pairStart[p] … pairStart[p + 1]), p = g(g + 1)/2 + h
+   * (p = g(g + 1)/2 + g: goal g's own columns): (J Jᵀ)_{ik} and (Jᵀ y)_j sum over them only.
+   */
+  private pairCols: Int32Array = new Int32Array(0);
+  private pairStart: Int32Array = new Int32Array(1);
+  /** Each row's goal (m_max). */
+  private readonly rowGoal: Int32Array;
+  /** The reduced system of a step with joints held at their limits: J with their columns zeroed, and dX minus their motion. */
+  private readonly Jheld: Float64Array;
+  private readonly dXheld: Float64Array;
   /** Whether ws holds the SVD of the last step's J (else the record's σ are computed when read). */
   private sigmaFresh = false;
   private sigmaRows = 0;
   /** Joints held at a limit in this step's task-priority solve (1: held), and their steps to it. */
   private readonly locked: Uint8Array;
   private readonly lockStep: Float64Array;
+  /** The limit each held joint is held at (exactly: θ + (limit − θ) may round off it). */
+  private readonly lockAt: Float64Array;
   /**
    * The levels' SVD workspaces, one per level (a workspace re-sized for every level would allocate
    * at each call), made by setGoals; the stacked J's stays the record's σ.
@@ -405,7 +431,14 @@ export class MultiIKSolver {
     this.goalLevel = new Int32Array(M);
     this.locked = new Uint8Array(n);
     this.lockStep = new Float64Array(n);
-    [this.Anorm, this.ynorm] = arenaViews([mMax * mMax, mMax]);
+    this.lockAt = new Float64Array(n);
+    [this.Anorm, this.ynorm, this.Jheld, this.dXheld] = arenaViews([
+      mMax * mMax,
+      mMax,
+      mMax * n,
+      mMax,
+    ]);
+    this.rowGoal = new Int32Array(mMax);
     [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([
       mMax * n,
       mMax,
@@ -429,28 +462,32 @@ export class MultiIKSolver {
   }
 
   /**
-   * dΘ by the SVD of this step's J (m rows), into this.dTheta, λ in scalars[2]:
+   * dΘ by the SVD of J (m rows; this step's, or its reduced system with held joints), into
+   * this.dTheta, λ in scalars[2]:
    *   J = U Σ Vᵀ,  dΘ = Σ φ_i v_i u_iᵀ dX,  φ_i = σ_i/(σ_i² + λ²) (dls), 1/σ_i above rcond·σ_max (pinv).
+   * `full`: J is the record's (then ws keeps its σ, and κ goes to scalars[3]).
    * The gains and κ are written out here rather than by dlsGains/pinvGains/conditionNumber: a call
    * that is not inlined boxes its double arguments and result (one allocation a step).
    */
-  private svdStep(m: number): void {
+  private svdStep(J: Float64Array, dX: Float64Array, m: number, full: boolean): void {
     const o = this.options,
       sc = this.scalars;
     const ws = svdInto(
       this.ws,
-      this.Jbuf,
+      J,
       m,
       this.chain.n,
-      this.lastStep < WARM_START_MAX_STEP ? WARM : COLD,
+      full && this.lastStep < WARM_START_MAX_STEP ? WARM : COLD,
     );
-    this.sigmaFresh = true;
+    this.sigmaFresh = full;
     const k = ws.k,
       S = ws.S,
       gains = this.gains;
     // κ = σ_max/σ_min (a store in each branch: a ?: of a double and Infinity allocated a number a step)
-    if (k > 0 && S[k - 1] > 0) sc[3] = S[0] / S[k - 1];
-    else sc[3] = Infinity;
+    if (full) {
+      if (k > 0 && S[k - 1] > 0) sc[3] = S[0] / S[k - 1];
+      else sc[3] = Infinity;
+    }
     const l2 = sc[2] * sc[2],
       cut = o.rcond * S[0];
     for (let i = 0; i < k; i++) {
@@ -458,7 +495,7 @@ export class MultiIKSolver {
       gains[i] =
         o.method === 'pinv' || l2 === 0 ? (si > cut && si > 0 ? 1 / si : 0) : si / (si * si + l2);
     }
-    applyGains(this.dTheta, ws, this.dXbuf, gains);
+    applyGains(this.dTheta, ws, dX, gains);
   }
 
   /** The SVD of the last step's stacked J (computed now if the step did not need it). */
@@ -473,40 +510,60 @@ export class MultiIKSolver {
 
   /**
    * dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX = (Jᵀ J + λ² I)⁻¹ Jᵀ dX by Cholesky of the smaller of the two, into
-   * this.dTheta (J m × n, dX m: this step's; λ in scalars[2]). Returns false, having written
-   * nothing to dΘ, when λ² < CHOLESKY_MIN_DAMPING · tr/size or a pivot falls
-   * under λ²/2 (rounding: every pivot is ≥ λ² in exact arithmetic): the caller takes the SVD.
-   * Allocation-free.
+   * this.dTheta (J m × n, dX m; λ in scalars[2]). Error-scaled damping fades λ² with the error; it
+   * is held at the floor CHOLESKY_MIN_DAMPING · tr(J Jᵀ)/p (p = min(m, n)) so that the system
+   * stays well conditioned, and scalars[2] becomes the λ used (before, the faded λ sent the last
+   * steps to the SVD: 2.5× slower on the humanoid). Returns false, having written nothing to dΘ,
+   * when the λ set is itself below the floor, or a pivot falls under λ²/2 (rounding: every pivot
+   * is ≥ λ² in exact arithmetic): the caller takes the SVD. Allocation-free.
+   *
+   * The wide form sums over the block structure: (J Jᵀ)_{ik} over the columns that rows i and k
+   * both depend on (pairCols), (Jᵀ y)_j over the rows whose effector joint j moves.
    */
-  private choleskySolve(m: number): boolean {
+  private choleskySolve(J: Float64Array, dX: Float64Array, m: number): boolean {
     const n = this.chain.n,
-      J = this.Jbuf,
-      dX = this.dXbuf,
       A = this.Anorm,
       y = this.ynorm,
-      dTheta = this.dTheta;
-    const lambda = this.scalars[2],
-      l2 = lambda * lambda;
+      dTheta = this.dTheta,
+      sc = this.scalars;
     // the smaller system: wide or square J (m ≤ n), A = J Jᵀ + λ² I (m × m) and dΘ = Jᵀ A⁻¹ dX;
     // tall J (m > n, pose goals on few joints), A = Jᵀ J + λ² I (n × n) and dΘ = A⁻¹ Jᵀ dX (the same
     // dΘ; the m × m form would have m − n eigenvalues λ² and lose digits to cancellation in Jᵀ y)
     const wide = m <= n,
-      p = wide ? m : n;
+      p = wide ? m : n,
+      rowGoal = this.rowGoal,
+      cols = this.pairCols,
+      start = this.pairStart;
     let trace = 0;
     for (let i = 0; i < p; i++) {
+      const gi = rowGoal[i],
+        base = (gi * (gi + 1)) >> 1;
       for (let k = 0; k <= i; k++) {
         let sum = 0;
         if (wide) {
+          // rows i ≥ k: goal(i) ≥ goal(k), their shared columns
           const ri = i * n,
-            rk = k * n;
-          for (let j = 0; j < n; j++) sum += J[ri + j] * J[rk + j];
+            rk = k * n,
+            pr = base + rowGoal[k];
+          for (let c = start[pr], end = start[pr + 1]; c < end; c++) {
+            const j = cols[c];
+            sum += J[ri + j] * J[rk + j];
+          }
         } else for (let r = 0; r < m; r++) sum += J[r * n + i] * J[r * n + k];
         A[i * p + k] = sum;
       }
       trace += A[i * p + i];
-      A[i * p + i] += l2;
     }
-    if (!(l2 >= CHOLESKY_MIN_DAMPING * (trace / p))) return false;
+    // λ² ≥ the floor: error-scaled damping fades λ, never below it; a λ set below it is the SVD's
+    const floor = CHOLESKY_MIN_DAMPING * (trace / p),
+      set = this.options.lambda;
+    let l2 = sc[2] * sc[2];
+    if (!(l2 >= floor)) {
+      if (!(set * set >= floor)) return false;
+      l2 = floor;
+      sc[2] = Math.sqrt(floor);
+    }
+    for (let i = 0; i < p; i++) A[i * p + i] += l2;
     // A = L Lᵀ, L in the lower triangle
     for (let j = 0; j < p; j++) {
       let d = A[j * p + j];
@@ -543,14 +600,85 @@ export class MultiIKSolver {
       for (let j = 0; j < n; j++) dTheta[j] = y[j];
       return true;
     }
-    // dΘ = Jᵀ y
+    // dΘ = Jᵀ y, row i over its goal's own columns
     for (let j = 0; j < n; j++) dTheta[j] = 0;
     for (let i = 0; i < m; i++) {
       const yi = y[i],
-        ri = i * n;
-      if (yi !== 0) for (let j = 0; j < n; j++) dTheta[j] += yi * J[ri + j];
+        ri = i * n,
+        gi = rowGoal[i],
+        pr = ((gi * (gi + 1)) >> 1) + gi;
+      if (yi !== 0)
+        for (let c = start[pr], end = start[pr + 1]; c < end; c++) {
+          const j = cols[c];
+          dTheta[j] += yi * J[ri + j];
+        }
     }
     return true;
+  }
+
+  /**
+   * One level's DLS or pseudoinverse step with the joint limits as active constraints, into
+   * this.dTheta: solve; a joint that the step would carry past a limit (or push further into
+   * the limit it sits at) steps to the limit and is held there, its column removed and its motion
+   * taken out of dX, and the rest is solved again (lesson 9's rule; at most MULTI_LIMIT_PASSES more):
+   *   J_F dΘ_F = dX − Σ_{j held} J_j (limit_j − θ_j),  dΘ_j = limit_j − θ_j for j held.
+   * Clamping Θ + dΘ after the step instead keeps pushing the joints into their stops: on the
+   * humanoid's FK-made goals, 2.8 joints a solve ended at a limit and the median solve took 45
+   * iterations. Allocation-free.
+   */
+  private limitedSolve(m: number): Float64Array {
+    const n = this.chain.n,
+      theta = this.theta,
+      lower = this.chain.lower,
+      upper = this.chain.upper,
+      locked = this.locked,
+      lockStep = this.lockStep,
+      lockAt = this.lockAt,
+      dTheta = this.dTheta,
+      sc = this.scalars,
+      lambda = sc[2];
+    locked.fill(0);
+    let J = this.Jbuf,
+      dX = this.dXbuf,
+      held = 0;
+    for (let pass = 0; pass <= MULTI_LIMIT_PASSES; pass++) {
+      sc[2] = lambda;
+      const normal = lambda > 0 && this.choleskySolve(J, dX, m);
+      if (!normal) this.svdStep(J, dX, m, pass === 0);
+      if (!this.chain.hasLimits) break;
+      let more = 0;
+      for (let j = 0; j < n; j++) {
+        if (locked[j]) continue;
+        const t = theta[j] + dTheta[j];
+        if (t > upper[j] || t < lower[j]) {
+          locked[j] = 1;
+          lockAt[j] = t > upper[j] ? upper[j] : lower[j];
+          lockStep[j] = lockAt[j] - theta[j];
+          more++;
+        }
+      }
+      if (more === 0) break;
+      held += more;
+      // the reduced system: J without the held columns, dX without their motion
+      const Jf = this.Jbuf,
+        Jh = this.Jheld,
+        dXh = this.dXheld;
+      for (let i = 0; i < m; i++) {
+        const ri = i * n;
+        let v = this.dXbuf[i];
+        for (let j = 0; j < n; j++) {
+          if (locked[j]) {
+            v -= Jf[ri + j] * lockStep[j];
+            Jh[ri + j] = 0;
+          } else Jh[ri + j] = Jf[ri + j];
+        }
+        dXh[i] = v;
+      }
+      J = Jh;
+      dX = dXh;
+    }
+    if (held > 0) for (let j = 0; j < n; j++) if (locked[j]) dTheta[j] = lockStep[j];
+    return dTheta;
   }
 
   /** The number of goals set. */
@@ -679,6 +807,7 @@ export class MultiIKSolver {
     let m = 0;
     for (let i = 0; i < K; i++) m += rows[i];
     this.m = m;
+    this.setBlockStructure(eff, rows);
     // size the SVD workspaces now (the stacked J's and every level's), the preconditioner's
     // buffers too: they are otherwise made the first time a J is ill-conditioned enough, an
     // allocation in some later step
@@ -702,6 +831,27 @@ export class MultiIKSolver {
     rec.restarts = 0;
     this.restartTermination();
     return this;
+  }
+
+  /**
+   * The stacked J's block structure for these goals (see pairCols): each row's goal, and for each
+   * pair of goals the columns that both goals' effectors depend on. Allocates (set-up).
+   */
+  private setBlockStructure(eff: Int32Array, rows: Int32Array): void {
+    const n = this.chain.n,
+      K = eff.length,
+      anc = this.chain.effectors.ancestors;
+    const starts: number[] = [0],
+      cols: number[] = [];
+    for (let g = 0; g < K; g++)
+      for (let h = 0; h <= g; h++) {
+        for (let j = 0; j < n; j++)
+          if (anc[eff[g] * n + j] === 1 && anc[eff[h] * n + j] === 1) cols.push(j);
+        starts.push(cols.length);
+      }
+    this.pairCols = Int32Array.from(cols);
+    this.pairStart = Int32Array.from(starts);
+    for (let g = 0, row = 0; g < K; g++) for (let c = 0; c < rows[g]; c++) this.rowGoal[row++] = g;
   }
 
   /**
@@ -859,12 +1009,19 @@ export class MultiIKSolver {
     else if (++this.sinceBest >= MULTI_STALL_WINDOW) return this.finish('stalled');
     if (this.iteration >= o.maxIterations) return this.finish('max-iterations');
 
-    // ‖dX‖ > maxStep ⇒ dX ← dX · maxStep/‖dX‖
+    // per goal, ‖dX_g‖ > maxStep ⇒ dX_g ← dX_g · maxStep/‖dX_g‖ (each goal's own direction and a
+    // step no longer than maxStep; clamping the stacked dX as one vector let the farthest goal
+    // shrink every other goal's step: one-attempt success on the double Y was 38 %)
     norm2Into(sc, 0, dX, 0, m);
     const dxn = sc[0];
-    if (dxn > o.maxStep) {
-      const f = o.maxStep / dxn;
-      for (let r = 0; r < m; r++) dX[r] *= f;
+    for (let g = 0, row = 0; g < K; g++) {
+      const r = this.goalRows[g];
+      norm2Into(sc, 0, dX, row, r);
+      if (sc[0] > o.maxStep) {
+        const f = o.maxStep / sc[0];
+        for (let c = row; c < row + r; c++) dX[c] *= f;
+      }
+      row += r;
     }
 
     // λ in scalars[2] (a double local that may also be the constant 0 is boxed by V8, and so is a
@@ -872,11 +1029,7 @@ export class MultiIKSolver {
     if (o.method === 'pinv') sc[2] = 0;
     else if (o.errorScaledDamping && dxn < o.maxStep) sc[2] = o.lambda * Math.sqrt(dxn / o.maxStep);
     else sc[2] = o.lambda;
-    rec.lambda = sc[2];
     const levels = this.levels.length > 1;
-    // one level, DLS: dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX by Cholesky when the damping allows (see the header)
-    const normal = !levels && sc[2] > 0 && this.choleskySolve(m);
-    if (!levels && !normal) this.svdStep(m);
     if (levels) {
       // the lower levels' cap: halved after a step that raised the total error, else grown back
       // by half up to maxJointStep (an unreachable secondary otherwise circles its best pose at
@@ -887,10 +1040,13 @@ export class MultiIKSolver {
           : Math.min(o.maxJointStep, this.stepCap * 1.5);
       this.lastTotal = total;
     }
-    const dTheta = levels ? this.prioritySolve() : this.dTheta;
-    // Θ ← clamp(Θ + dΘ)
-    const theta = this.theta;
-    for (let j = 0; j < n; j++) theta[j] += dTheta[j];
+    // one level: DLS by Cholesky (see the header), the joint limits held as active constraints
+    const dTheta = levels ? this.prioritySolve() : this.limitedSolve(m);
+    rec.lambda = sc[2];
+    // Θ ← clamp(Θ + dΘ) (the held joints land on their limits; the clamp catches rounding)
+    const theta = this.theta,
+      locked = this.locked;
+    for (let j = 0; j < n; j++) theta[j] = locked[j] ? this.lockAt[j] : theta[j] + dTheta[j];
     chain.clampToLimits(theta);
     norm2Into(sc, 0, dTheta, 0, n);
     rec.dThetaNorm = sc[0];
@@ -926,7 +1082,8 @@ export class MultiIKSolver {
         const t = theta[j] + dTheta[j];
         if (!locked[j] && (t > upper[j] || t < lower[j])) {
           locked[j] = 1;
-          lockStep[j] = (t > upper[j] ? upper[j] : lower[j]) - theta[j];
+          this.lockAt[j] = t > upper[j] ? upper[j] : lower[j];
+          lockStep[j] = this.lockAt[j] - theta[j];
           held++;
         }
       }
