@@ -20,7 +20,8 @@
  *      median ≤ 50 µs), against the serial IKSolver's step() on snake(33) and arm7 and the textbook
  *      step with ml-matrix (pseudoInverse(J)·dX on the same stacked J's), with our step in parts.
  *
- * `--only multi` runs section 5 alone (and `--quick` shortens every section).
+ * `--only multi` runs section 5 alone, `--only trees` the tree section (and `--quick` shortens
+ * every section).
  */
 import { timePerCall } from './timing.ts';
 import os from 'node:os';
@@ -435,6 +436,7 @@ if (sectionArg >= 0) {
       `${JSON.stringify({ ours: multiOurs(quick), serial: serialOurs(quick) })}\n`,
     );
   else if (name === 'multi-ml') process.stdout.write(`${JSON.stringify(await multiML(quick))}\n`);
+  else if (name === 'trees') (await import('./trees.ts')).treeBench(quick);
   else {
     const figures =
       name === 'svd-ours'
@@ -521,11 +523,13 @@ if (sectionArg >= 0) {
   };
   const only = process.argv.indexOf('--only');
   if (only >= 0) {
-    if (process.argv[only + 1] !== 'multi') {
-      console.error(`--only: the sections that run alone: multi (got ${process.argv[only + 1]})`);
+    const what = process.argv[only + 1];
+    if (what !== 'multi' && what !== 'trees') {
+      console.error(`--only: the sections that run alone: multi, trees (got ${what})`);
       process.exit(2);
     }
-    multi();
+    if (what === 'multi') multi();
+    else section('trees', false);
     process.exit(0);
   }
   printSVD(svd('svd-ours'), svd('svd-ml'));
@@ -547,4 +551,5 @@ if (sectionArg >= 0) {
   section('alloc', false);
   section('browser', false);
   multi();
+  section('trees', false);
 }
