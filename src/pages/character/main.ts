@@ -440,6 +440,9 @@ function frame(now: number): void {
     // up to 4 iterations a frame, one snapshot (and one SVD for σ) a frame
     if (model.running) model.stepFrame(4);
   }
+  // the model's changes draw in render(); a new view (orbit, zoom, a resize, the canvas's first
+  // size after the layout, a restored context) draws here: before, the scene stayed blank at load
+  stage?.renderIfChanged(false);
 }
 
 // the files: downloads of what the model writes, and a JSON file read back
