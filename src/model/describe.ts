@@ -38,6 +38,12 @@ export function describeStatus(
     err = rec.positionError,
     chain = context.chain;
   const iters = `${arm.iterations} iteration${arm.iterations === 1 ? '' : 's'}${arm.restarts ? `, ${arm.restarts} restart${arm.restarts === 1 ? '' : 's'}` : ''}`;
+  if (arm.error !== null)
+    return {
+      code: arm.status,
+      short: 'stopped by a solver error',
+      sentence: `stopped by a solver error after ${iters} (${arm.error}); the pose shown is the last good one. Move the goal, change a setting or press Reset to start again, and please report it.`,
+    };
   switch (arm.status) {
     case 'running':
       if (!context.goal) return { code: 'running', short: '', sentence: '' };

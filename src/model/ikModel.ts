@@ -99,6 +99,11 @@ export interface ArmState {
   readonly iterations: number;
   readonly restarts: number;
   readonly lastStep: StepTaken | null;
+  /**
+   * The solver's error, when a step threw (a defect: it should never): the arm then stops, the
+   * page keeps its last good pose, and a new goal, pose or setting starts it again. Else null.
+   */
+  readonly error: string | null;
 }
 
 export interface IKState extends ArmState {
@@ -182,6 +187,8 @@ class Arm {
     m: number;
   };
   private hasLast = false;
+  /** The message of the error a step threw (the arm has stopped), or null. */
+  private failure: string | null = null;
 
   constructor(
     readonly chain: Chain,
@@ -211,16 +218,33 @@ class Arm {
     return this.solver.options.method;
   }
   get running(): boolean {
-    return this.solver.currentStatus === 'running';
+    return this.failure === null && this.solver.currentStatus === 'running';
   }
 
+  /** A new pose: the last step is gone, and a stopped arm may run again. */
   forgetStep(): void {
     this.hasLast = false;
+    this.failure = null;
   }
 
-  /** One iteration; keeps the step if one was taken. */
+  /** A new goal or new options: a stopped arm may run again. */
+  clearFailure(): void {
+    this.failure = null;
+  }
+
+  /**
+   * One iteration; keeps the step if one was taken. A solver error stops the arm (running is
+   * false) with its message, instead of throwing at every frame: the page survives it.
+   */
   step(): IterationRecord {
-    const r = this.solver.step();
+    if (this.failure !== null) return this.solver.record;
+    let r: IterationRecord;
+    try {
+      r = this.solver.step();
+    } catch (e) {
+      this.failure = e instanceof Error ? e.message : String(e);
+      return this.solver.record;
+    }
     if (r.status === 'running' && !r.restarted) {
       const l = this.last;
       l.iteration = r.iteration;
@@ -243,7 +267,13 @@ class Arm {
   /** The arm's state now: the mirror takes the next step, so the record is at Θ with that step. */
   state(): ArmState {
     const s = this.solver;
-    const rec = cloneRecord(this.probe.mirror(s).step());
+    let rec: IterationRecord;
+    try {
+      rec = cloneRecord(this.failure === null ? this.probe.mirror(s).step() : s.record);
+    } catch (e) {
+      this.failure = e instanceof Error ? e.message : String(e);
+      rec = cloneRecord(s.record);
+    }
     rec.theta = s.theta.slice();
     computeFrames(this.chain, s.theta, this.frames);
     jacobianFromFrames(this.chain, this.frames, this.J6);
@@ -261,6 +291,7 @@ class Arm {
       stopTest: rec.stopTest,
       iterations: s.totalUpdates,
       restarts: rec.restarts,
+      error: this.failure,
       lastStep: this.hasLast
         ? Object.freeze({
             iteration: l.iteration,
@@ -636,12 +667,16 @@ export class IKModel {
     const g = this.goalObject();
     this.main.solver.setGoal(g);
     this.ghost?.solver.setGoal(g);
+    this.main.clearFailure();
+    this.ghost?.clearFailure();
   }
 
   /** New options for both arms (a new solve), then publish. */
   private reconfigure(): void {
     this.main.solver.setOptions(this.optionsFor(this.methodNow));
+    this.main.clearFailure();
     this.ensureGhost();
+    this.ghost?.clearFailure();
     this.publish();
   }
 
