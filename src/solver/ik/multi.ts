@@ -75,6 +75,7 @@ import { DEFAULT_RCOND, applyGains, conditionNumber } from '../inverse.ts';
 import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
 import { defaultLambda, defaultTolerance } from './options.ts';
 import { randomPoseFromState } from '../random.ts';
+import { checkGoalPosition, goalLimit } from '../task.ts';
 
 /** The tolerance on each goal's orientation error (rad), as the serial solver's. */
 export const MULTI_ORIENTATION_TOLERANCE = 1e-8;
@@ -165,6 +166,12 @@ export interface MultiIKOptions {
    */
   restarts?: number;
   /**
+   * solve()'s budget: the iterations of every attempt together, restarts included (default
+   * MULTI_SOLVE_BUDGET). When it runs out, solve() ends with the best attempt so far, status
+   * 'max-iterations': a caller can rely on it to bound the time of a solve.
+   */
+  maxTotalIterations?: number;
+  /**
    * With priorities only: the largest ‖dΘ_l − dΘ_{l−1}‖ of each level below the first, rad
    * (default MULTI_PRIORITY_MAX_JOINT_STEP). A lower level's step is a null-space motion of the
    * higher levels to first order only; a long one moves their effectors at second order (a pinned
@@ -184,6 +191,16 @@ export const MULTI_PRIORITY_MAX_JOINT_STEP = 0.1;
  * 24 in 99 % (200 sets on 20 trees). Restarts cost time only when an attempt falls short.
  */
 export const MULTI_DEFAULT_RESTARTS = 24;
+/**
+ * The default of options.maxTotalIterations. Measured on 200 FK-made goal sets per tree (the
+ * tree bench's, mulberry32(777)) with the default restarts and no budget: the solves that
+ * converged used at most 237 (humanoid, position goals on hands and feet), 1 732 (humanoid, pose
+ * goals), 1 480 and 1 741 (double Y), 1 045 and 1 987 (Y tree) iterations in all. 2 500 keeps every
+ * one of them, and bounds far pose goals at two priorities on the humanoid (about 1.2 ms an
+ * iteration) to about 3 s, where 25 attempts of up to 500 iterations took 4.7 s here (the issue
+ * measured 21 s).
+ */
+export const MULTI_SOLVE_BUDGET = 2500;
 /** The seed of the restart poses. */
 const MULTI_RESTART_SEED = 0x5eed;
 
@@ -216,6 +233,8 @@ export interface MultiRecord {
   rows: number;
   /** Restarts solve() made for these goals (the restarts safeguard); 0 from step(). */
   restarts: number;
+  /** solve(): the iterations of every attempt together (≤ options.maxTotalIterations); step(): 0. */
+  totalIterations: number;
 }
 
 function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMultiIKOptions {
@@ -229,6 +248,7 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
     rcond: o.rcond ?? DEFAULT_RCOND,
     errorScaledDamping: o.errorScaledDamping ?? true,
     restarts: o.restarts ?? MULTI_DEFAULT_RESTARTS,
+    maxTotalIterations: o.maxTotalIterations ?? MULTI_SOLVE_BUDGET,
     maxJointStep: o.maxJointStep ?? MULTI_PRIORITY_MAX_JOINT_STEP,
   };
   if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
@@ -245,6 +265,15 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
   for (const key of ['maxStep', 'tolerance', 'orientationTolerance', 'maxJointStep'] as const) {
     if (!(typeof r[key] === 'number' && r[key] > 0 && Number.isFinite(r[key])))
       throw new RangeError(`options.${key} must be a finite number > 0 (got ${String(r[key])})`);
+  }
+  if (
+    !Number.isInteger(r.maxTotalIterations) ||
+    r.maxTotalIterations < 1 ||
+    r.maxTotalIterations > 1e8
+  ) {
+    throw new RangeError(
+      `options.maxTotalIterations must be a whole number from 1 to 10⁸ (got ${String(r.maxTotalIterations)})`,
+    );
   }
   if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
     throw new RangeError(
@@ -294,6 +323,7 @@ class LazyRecord implements MultiRecord {
   theta: Float64Array;
   rows = 0;
   restarts = 0;
+  totalIterations = 0;
   constructor(private readonly solver: MultiIKSolver) {
     this.theta = solver.theta;
   }
@@ -757,6 +787,8 @@ export class MultiIKSolver {
           `goals[${i}].position must be three finite numbers [x, y, z] (got ${p == null ? String(p) : Array.from(p as ArrayLike<unknown>, String).join(', ')})`,
         );
       }
+      // within the supported extent, as the serial solver's goals (±10¹⁵⁰ was accepted here)
+      checkGoalPosition(chain, p, `goals[${i}].position`);
       pos[3 * i] = p[0];
       pos[3 * i + 1] = p[1];
       pos[3 * i + 2] = p[2];
@@ -829,6 +861,7 @@ export class MultiIKSolver {
     this.sigmaFresh = false;
     rec.lambda = this.options.method === 'pinv' ? 0 : this.options.lambda;
     rec.restarts = 0;
+    rec.totalIterations = 0;
     this.restartTermination();
     return this;
   }
@@ -863,7 +896,10 @@ export class MultiIKSolver {
       throw new RangeError(`setGoalPosition: goal ${g} does not exist (there are ${this.K} goals)`);
     if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)))
       throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
-    const p = this.goalPos;
+    const p = this.goalPos,
+      lim = goalLimit(this.chain);
+    if (!(Math.abs(x) <= lim && Math.abs(y) <= lim && Math.abs(z) <= lim))
+      checkGoalPosition(this.chain, [x, y, z], `goals[${g}].position`);
     p[3 * g] = x;
     p[3 * g + 1] = y;
     p[3 * g + 2] = z;
@@ -1267,18 +1303,23 @@ export class MultiIKSolver {
    * lowest total error), solved once more from its end pose so that the record is its own.
    */
   solve(): MultiRecord {
+    const budget = this.options.maxTotalIterations;
+    let used = 0;
+    // one attempt, within what is left of the budget
     const attempt = () => {
       let r = this.step();
-      while (r.status === 'running') r = this.step();
+      while (r.status === 'running' && used + this.iteration < budget) r = this.step();
+      if (r.status === 'running') r = this.finish('max-iterations');
+      used += this.iteration;
       return r;
     };
     let rec = attempt();
     let made = 0;
-    if (rec.status !== 'converged' && this.options.restarts > 0) {
+    if (rec.status !== 'converged' && this.options.restarts > 0 && used < budget) {
       const best = Float64Array.from(this.theta);
       const bestErrors = this.levelErrors(new Float64Array(this.levels.length));
       const pose = new Float64Array(this.chain.n);
-      while (made < this.options.restarts && rec.status !== 'converged') {
+      while (made < this.options.restarts && rec.status !== 'converged' && used < budget) {
         made++;
         this.setTheta(randomPoseFromState(pose, this.rng, this.chain.lower, this.chain.upper));
         rec = attempt();
@@ -1289,10 +1330,16 @@ export class MultiIKSolver {
       }
       if (rec.status !== 'converged') {
         this.setTheta(best);
-        rec = attempt();
+        if (used < budget) rec = attempt();
+        else {
+          // the budget is spent: the best pose, evaluated, as the answer
+          this.evaluate();
+          rec = this.finish('max-iterations');
+        }
       }
     }
     rec.restarts = made;
+    rec.totalIterations = used;
     return rec;
   }
 }
@@ -1309,6 +1356,8 @@ export interface MultiResult {
   totalError: number;
   iterations: number;
   restarts: number;
+  /** The iterations of every attempt together (options.maxTotalIterations bounds them). */
+  totalIterations: number;
   /** σ and κ of the last step's stacked J. */
   sigma: Float64Array;
   kappa: number;
@@ -1334,6 +1383,7 @@ export function solveMultiIK(
     totalError: r.totalError,
     iterations: r.iteration,
     restarts: r.restarts,
+    totalIterations: r.totalIterations,
     sigma: Float64Array.from(r.sigma),
     kappa: r.kappa,
   };
