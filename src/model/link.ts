@@ -31,6 +31,7 @@ import { LAMBDA_MAX_FACTOR } from './options.ts';
 import {
   KNOWN_PARAMS,
   LAMBDA_RANGE,
+  MAX_CHAIN_VALUE_LENGTH,
   MAX_VALUE_LENGTH,
   type ParsedState,
   type PlaygroundState,
@@ -47,7 +48,7 @@ export const COMPACT_PARAM = 'z';
  * so every real state fits; deflate can expand about 1,000-fold, so without the cap a 4 KB link
  * could ask for 3 MB. Reading stops as soon as the output passes it.
  */
-export const MAX_INFLATED_BYTES = 256 * 1024;
+export const MAX_INFLATED_BYTES = MAX_CHAIN_VALUE_LENGTH;
 
 const IN_COMPACT = ` in the compact link “${COMPACT_PARAM}”`;
 

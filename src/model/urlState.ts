@@ -81,6 +81,15 @@ export const DEFAULT_STATE: Readonly<PlaygroundState> = Object.freeze({
  * writes stays under about 4 KB: what chat tools, LMS fields and address bars carry intact.
  */
 export const MAX_VALUE_LENGTH = 4000;
+/**
+ * Longest chain= value read, plain or inside a compact link: what a compact link may inflate to
+ * (link.ts, MAX_INFLATED_BYTES), which bounds the work the same way. The page's own plain links
+ * (ik.stateURL(), the projector toggle's reload, an embed's "Open in the playground") carry a
+ * custom chain plain: a 60-joint chain is about 12,500 characters, and with the 4,000 of the other
+ * parameters such a link was refused, and the reload turned the user's chain into planar3.
+ * Copy link still writes the compact form, under MAX_VALUE_LENGTH.
+ */
+export const MAX_CHAIN_VALUE_LENGTH = 256 * 1024;
 const MAX_THETA = MAX_JOINTS;
 
 /** Every parameter the reader knows (link.ts refuses a compact link holding any other). */
@@ -299,12 +308,13 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
   if (chain !== null) {
     // only the length here (the link's limit); the chain itself is checked by link.ts with
     // parseCustomChain, the very function the JSON box uses
-    if (chain.length <= maxLength) state.chain = chain;
+    const chainLimit = Math.max(maxLength, MAX_CHAIN_VALUE_LENGTH);
+    if (chain.length <= chainLimit) state.chain = chain;
     else
       bad(
         'chain',
         chain,
-        `expected chain JSON of at most ${maxLength} characters in a link (a longer chain fits in a compact link, z=)`,
+        `expected chain JSON of at most ${chainLimit} characters in a link (download a larger chain as JSON)`,
       );
   }
   return { state, notices };

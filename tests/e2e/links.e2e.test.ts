@@ -118,7 +118,8 @@ describe.skipIf(!baseURL)('links', () => {
       expect(before.goal).toEqual(goal);
       const chainBefore = await page.evaluate(() => (window as unknown as W).ik.chainJSON());
       const plain = await page.evaluate(() => (window as unknown as W).ik.stateURL());
-      // the plain link is the one that failed: its chain= alone is past the reader's limit
+      // the plain link: its chain= alone is past the other parameters' limit (read up to
+      // MAX_CHAIN_VALUE_LENGTH); Copy link writes the compact form, under MAX_VALUE_LENGTH
       expect(new URL(plain).searchParams.get('chain')!.length).toBeGreaterThan(MAX_VALUE_LENGTH);
 
       await share(page, 'btn-link');
@@ -144,6 +145,20 @@ describe.skipIf(!baseURL)('links', () => {
       expect(await page2.evaluate(() => (window as unknown as W).ik.stateURL())).toBe(plain);
       expect(await axeSerious(page2)).toEqual([]);
       await screenshot(page2, 'links-60-joints');
+
+      // the page's own plain links reopen it too (issue 20: ik.stateURL() gave a link the page
+      // refused, and the projector toggle, which reloads through it, turned the chain into planar3)
+      const page3 = await open(plain);
+      await waitForIk(page3);
+      expect(await page3.locator('#notice').isVisible(), 'the plain link: nothing refused').toBe(
+        false,
+      );
+      expect(await stateOf(page3)).toEqual(before);
+      await Promise.all([page3.waitForEvent('load'), page3.locator('#btn-projector').click()]);
+      await waitForIk(page3);
+      expect(await page3.evaluate(() => document.body.classList.contains('projector'))).toBe(true);
+      expect(await page3.evaluate(() => (window as unknown as W).ik.chainJSON())).toBe(chainBefore);
+      expect(await stateOf(page3)).toEqual(before);
     });
   });
 

@@ -30,6 +30,7 @@ import {
 } from '../../src/model/link.ts';
 import {
   DEFAULT_STATE,
+  MAX_CHAIN_VALUE_LENGTH,
   MAX_VALUE_LENGTH,
   type PlaygroundState,
   parseState,
@@ -92,11 +93,20 @@ function stateFor(spec: ChainSpec): PlaygroundState {
 }
 
 describe('regression: compact links (issue 10, item 9)', () => {
-  it('a 60-joint custom chain round-trips exactly through z=; its plain link is past the reader’s limit', async () => {
+  it('a 60-joint custom chain round-trips exactly through z=, and through its plain link', async () => {
     const s = stateFor(longChain(60));
-    // the plain form is what failed: its chain= alone is past the 4,000 characters read
+    // the plain form failed before: its chain= alone is past the 4,000 characters of the other
+    // parameters, and the page's own plain links (ik.stateURL(), the projector toggle's reload)
+    // were refused (issue 20); chain= is now read up to MAX_CHAIN_VALUE_LENGTH
     expect(s.chain!.length).toBeGreaterThan(MAX_VALUE_LENGTH);
-    expect(parseState(serializeState(s)).notices.join(' ')).toContain('“chain”');
+    const plain = parseState(serializeState(s));
+    expect(plain.notices).toEqual([]);
+    expect(plain.state).toEqual(s);
+    const tooLong = parseState(
+      `chain=${encodeURIComponent(' '.repeat(MAX_CHAIN_VALUE_LENGTH + 1))}`,
+    ).notices.join(' ');
+    expect(tooLong).toContain('“chain”');
+    expect(tooLong).toContain(`at most ${MAX_CHAIN_VALUE_LENGTH} characters`);
 
     const w = await writeLink(s);
     if (!w.ok) throw new Error(w.message);
