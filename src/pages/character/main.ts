@@ -196,7 +196,6 @@ function buildScene(): void {
   nearest = -1;
   dragging = -1;
   pick = null;
-  dragged = false;
   const v = view,
     st = stage;
   // a press goes to the goal nearest the pointer's ray (goals of a character can be close
@@ -213,7 +212,6 @@ function buildScene(): void {
         onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
         onDragStart: () => {
           dragging = e;
-          dragged = true;
         },
         onDragEnd: () => {
           dragging = -1;
@@ -224,6 +222,7 @@ function buildScene(): void {
   );
   st.renderer.domElement.addEventListener('keydown', onKey);
   st.renderer.domElement.addEventListener('pointerdown', onPick);
+  st.renderer.domElement.addEventListener('pointermove', onPickMove);
   st.renderer.domElement.addEventListener('pointerup', onPickUp);
   buildTable();
 }
@@ -286,19 +285,26 @@ function effectorUnder(ev: PointerEvent): number {
   const hits = _ray.intersectObjects(view.effectorMeshes, false);
   return hits.length ? view.effectorMeshes.indexOf(hits[0].object as never) : -1;
 }
-/** Whether the press being made grabbed a goal (its release then pins nothing). */
-let dragged = false;
+/**
+ * A press on an effector is a click (pin or unpin) unless the pointer moves CLICK_SLOP px or more
+ * before the release: then it is a drag (of the goal the press grabbed, or of the camera). The
+ * press grabs the goal too when its marker covers the effector (at load, and whenever a goal is
+ * reached): a grab alone used to cancel the click, so the effector could not be pinned there.
+ */
+const CLICK_SLOP = 5;
 function onPick(ev: PointerEvent): void {
   const e = effectorUnder(ev);
   pick = e >= 0 ? { e, x: ev.clientX, y: ev.clientY } : null;
 }
+function onPickMove(ev: PointerEvent): void {
+  if (pick && Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) >= CLICK_SLOP) pick = null;
+}
 function onPickUp(ev: PointerEvent): void {
-  if (!pick || dragged) {
-    pick = null;
-    dragged = false;
-    return;
-  }
-  if (Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) < 5 && effectorUnder(ev) === pick.e) {
+  if (!pick) return;
+  if (
+    Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) < CLICK_SLOP &&
+    effectorUnder(ev) === pick.e
+  ) {
     const name = model.effectorNames()[pick.e];
     model.pin(name, !model.isPinned(name));
   }
