@@ -63,7 +63,7 @@ function head(title: string, description: string): string {
 function siteHeader(current: string): string {
   return `<a class="skip-link" href="#main">Skip to the content</a>
 <header class="site-header">
-<nav aria-label="Site"><a href="./index.html"${current === 'index' ? ' aria-current="page"' : ''}>Lessons</a><a href="../index.html">Playground</a></nav>
+<nav aria-label="Site"><a href="./index.html"${current === 'index' ? ' aria-current="page"' : ''}>Lessons</a><a href="../index.html">Playground</a><a href="../character.html">Characters</a></nav>
 <span class="teacher-badge" hidden>Teacher view: answers shown</span>
 </header>`;
 }
@@ -124,7 +124,7 @@ ${siteHeader('index')}
 <header class="lesson-head">
 <p class="lesson-kicker">CS 775 Lecture 18: Kinematics</p>
 <h1>Inverse kinematics, step by step</h1>
-<p class="lesson-summary">Each lesson follows a part of the lecture, in its order and notation: read, drag the figures, predict, and check your answers. Or go straight to the <a href="../index.html">playground</a>.</p>
+<p class="lesson-summary">Each lesson follows a part of the lecture, in its order and notation: read, drag the figures, predict, and check your answers. Or go straight to the <a href="../index.html">playground</a>, or to the <a href="../character.html">character page</a>, where a humanoid, two trees and the lamp are posed by several goals at once and keyed into an animation (lesson 12).</p>
 </header>
 <ol class="lesson-list">
 ${items}
