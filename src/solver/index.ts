@@ -121,6 +121,7 @@ export {
   DEFAULT_RESTARTS,
   DEFAULT_MAX_JOINT_STEP,
   DEFAULT_NEAR_SINGULAR_KAPPA,
+  ILL_CONDITIONED_KAPPA,
   safeguardOptions,
   safeguardsOf,
   defaultLambda,

@@ -6,6 +6,7 @@
  * through textContent. `displayed` keeps what was last rendered, for the page's display().
  */
 import type { IKState } from '../model/ikModel.ts';
+import { DEFAULT_NEAR_SINGULAR_KAPPA, ILL_CONDITIONED_KAPPA } from '../solver/index.ts';
 import { describeSafeguards, describeStatus, lambdaShown } from '../model/describe.ts';
 import { formatNumber, subscript } from '../model/format.ts';
 import { METHOD_NAMES } from '../model/options.ts';
@@ -13,12 +14,17 @@ import { el } from './dom.ts';
 import './diagnostics.css';
 import { StatusLive } from './statusLive.ts';
 
-/** κ bands: well conditioned, ill conditioned, (near-)singular. */
-export const KAPPA_WARN = 1e2;
-export const KAPPA_SINGULAR = 1e4;
+/**
+ * κ bands: well conditioned, ill conditioned, near-singular, with the solver's thresholds (the
+ * status says near-singular exactly when the band does: between κ = 10³ and 10⁴ the band said
+ * "warn" while the status said near-singular).
+ */
+export const KAPPA_WARN = ILL_CONDITIONED_KAPPA;
+export const KAPPA_SINGULAR = DEFAULT_NEAR_SINGULAR_KAPPA;
 
 export function kappaBand(kappa: number): 'ok' | 'warn' | 'singular' {
-  if (!(kappa < KAPPA_SINGULAR)) return 'singular';
+  // near-singular as the solver's record.nearSingular: κ > nearSingularKappa (NaN too)
+  if (!(kappa <= KAPPA_SINGULAR)) return 'singular';
   return kappa < KAPPA_WARN ? 'ok' : 'warn';
 }
 

@@ -125,6 +125,11 @@ export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace' | 'nullSpaceTar
 
 /** κ above which an iteration counts as near-singular (and a stall as caused by a singularity). */
 export const DEFAULT_NEAR_SINGULAR_KAPPA = 1e3;
+/**
+ * κ from which J counts as ill-conditioned (the panels' amber band, below the near-singular
+ * red one): a relative error in dX may grow 100-fold in dΘ.
+ */
+export const ILL_CONDITIONED_KAPPA = 1e2;
 /** The restarts the restart safeguard allows per goal. */
 export const DEFAULT_RESTARTS = 8;
 /** The trust region of the trust-region safeguard, ‖dΘ‖ ≤ this (rad). */
