@@ -16,6 +16,7 @@
  * The default iteration is the lecture's (LECTURE_ITERATION): with damping off, dΘ = J⁺dX and
  * nothing else, so the blow-up near a singularity shows. The safeguards are named toggles.
  */
+import { defaultStart } from './startPose.ts';
 import {
   Chain,
   inPlane,
@@ -138,7 +139,7 @@ export interface IKState extends ArmState {
 export interface IKModelInit {
   chain: Chain;
   chainKey: string;
-  /** The start pose (default: 0.3 rad at every joint, clamped into the limits). */
+  /** The start pose (default: defaultStart, DEFAULT_START_ANGLE at every joint, clamped into the limits). */
   theta?: ArrayLike<number>;
   goal?: ArrayLike<number> | null;
   orientation?: ArrayLike<number> | null;
@@ -354,7 +355,7 @@ export class IKModel {
     this.compareNow = checkCompare(init.compare ?? 'off');
     this.modeNow = checkMode(init.mode ?? 'live');
     this.startPose = this.checkTheta(
-      init.theta ?? new Array(init.chain.n).fill(0.3),
+      init.theta ?? defaultStart(init.chain),
       'theta',
       true,
     );
@@ -403,7 +404,7 @@ export class IKModel {
 
   // ------------------------------------------------------------------ setters (each checks, then publishes; on error nothing changes)
 
-  /** A new chain, from `theta` (default 0.3 rad per joint) toward `goal` (default: none). */
+  /** A new chain, from `theta` (default defaultStart) toward `goal` (default: none). */
   setChain(
     chain: Chain,
     chainKey: string,
@@ -415,7 +416,7 @@ export class IKModel {
     const prev = this.chainNow;
     this.chainNow = chain;
     try {
-      const start = this.checkTheta(theta ?? new Array(chain.n).fill(0.3), 'theta', true);
+      const start = this.checkTheta(theta ?? defaultStart(chain), 'theta', true);
       const g = goal == null ? null : this.checkGoal(goal);
       this.key = chainKey;
       this.startPose = start;

@@ -12,12 +12,11 @@ import {
   type Chain,
   createChain,
   inPlane,
-  forwardKinematics,
   parsePresetKey,
   presetByKey,
-  type Vec3,
 } from '../../solver/index.ts';
 import { IKModel } from '../../model/ikModel.ts';
+import { defaultStart, startAndGoal } from '../../model/startPose.ts';
 import { formatNumber } from '../../model/format.ts';
 import {
   DEFAULT_TOLERANCE_EXPONENT,
@@ -77,21 +76,11 @@ for (const [k, v] of Object.entries(projector ? PANEL_CSS_COLORS.projector : PAN
   document.documentElement.style.setProperty(`--${k}`, v);
 
 // ------------------------------------------------------------------ the chain, its start and goal
-/** The start pose and a reachable goal a little way from it (the offset shrinks with n, so a long snake bends). */
-function startAndGoal(chain: Chain, home: ArrayLike<number>): { start: Float64Array; goal: Vec3 } {
-  const start = chain.clampToLimits(Float64Array.from(home));
-  const k = Math.min(1, 3 / chain.n);
-  const t = chain.clampToLimits(
-    Float64Array.from(start, (x, j) => x + k * (j % 2 === 0 ? 0.35 : -0.3)),
-  );
-  return { start, goal: inPlane(chain, forwardKinematics(chain, t).position) };
-}
-
 // chain=, θ and the goal are checked against the chain by readLink (chain= with parseCustomChain, as the JSON box)
 let custom: Chain | null = parsed.custom;
 const key = custom ? 'custom' : url.preset;
 const chain0 = custom ?? createChain(presetByKey(key).spec);
-const home0 = custom ? new Array(chain0.n).fill(0.3) : presetByKey(key).home;
+const home0 = custom ? defaultStart(chain0) : presetByKey(key).home;
 let { start: start0, goal: goal0 } = startAndGoal(chain0, home0);
 if (url.theta) start0 = chain0.clampToLimits(Float64Array.from(url.theta));
 if (url.goal) goal0 = inPlane(chain0, url.goal);
@@ -185,7 +174,7 @@ function setChain(k: string): void {
 
 function loadChain(chain: Chain): void {
   custom = chain;
-  const sg = startAndGoal(chain, new Array(chain.n).fill(0.3));
+  const sg = startAndGoal(chain);
   model.setChain(chain, 'custom', sg.start, sg.goal);
   afterChainSwitch();
 }
