@@ -100,6 +100,9 @@ export {
   SDLS_GAMMA_MAX,
   type DampedSolution,
   type Factors,
+  dampedNormalSolveInto,
+  CHOLESKY_PIVOT_RELATIVE,
+  type JacobianBlocks,
 } from './inverse.ts';
 export {
   IKSolver,

@@ -250,3 +250,141 @@ export function dampedLeastSquares(
     sigma: Float64Array.from(f.S),
   };
 }
+
+/**
+ * dampedNormalSolveInto refuses a pivot under this × the largest diagonal entry of J Jᵀ + λ² I:
+ * the system's κ would be 10¹², and a dΘ from it would keep fewer than 4 digits.
+ */
+export const CHOLESKY_PIVOT_RELATIVE = 1e-12;
+
+/**
+ * The block structure of a stacked J (several effectors' rows): row i belongs to group
+ * rowGroup[i]; for groups g ≥ h, the columns both depend on are cols[start[p] … start[p + 1]),
+ * p = g(g + 1)/2 + h (p = g(g + 1)/2 + g: group g's own columns). Every other entry of those rows
+ * is a structural zero, which dampedNormalSolveInto skips.
+ */
+export interface JacobianBlocks {
+  rowGroup: Int32Array;
+  start: Int32Array;
+  cols: Int32Array;
+}
+
+/**
+ * DLS by the damped normal equations, the lecture's form, by Cholesky of the smaller system
+ * (p = min(m, n)):
+ *   m ≤ n:  dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX      (p × p = m × m)
+ *   m > n:  dΘ = (Jᵀ J + λ² I)⁻¹ Jᵀ dX      (n × n; the m × m form would have m − n eigenvalues
+ *                                            λ² and lose digits to cancellation in Jᵀ y)
+ * Both equal Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX. The doubles come in through `damping` (a double
+ * argument of a call that is not inlined is boxed: an allocation per call): damping[0] = λ², and
+ * damping[1] = floorRelative: λ² is raised to floorRelative · tr(J Jᵀ)/p when below it (0: no
+ * floor), and the λ² used is written back to damping[0]. Every pivot is ≥ λ² in exact
+ * arithmetic; the solve refuses (returns false, dTheta untouched) when λ² = 0 or a pivot falls
+ * under max(λ²/2, CHOLESKY_PIVOT_RELATIVE · the largest diagonal entry): rounding has broken it,
+ * and the caller takes the SVD. With `blocks`, the wide form's sums skip the structural zeros.
+ *
+ * Workspaces: A ≥ p² entries, y ≥ p. J row-major m × n. Allocation-free.
+ */
+export function dampedNormalSolveInto(
+  dTheta: Float64Array,
+  J: ArrayLike<number>,
+  m: number,
+  n: number,
+  dX: ArrayLike<number>,
+  damping: Float64Array,
+  A: Float64Array,
+  y: Float64Array,
+  blocks: JacobianBlocks | null,
+): boolean {
+  const wide = m <= n,
+    p = wide ? m : n,
+    structured = wide && blocks !== null;
+  const rowGroup = structured ? blocks.rowGroup : null,
+    start = structured ? blocks.start : null,
+    cols = structured ? blocks.cols : null;
+  let trace = 0,
+    dmax = 0;
+  for (let i = 0; i < p; i++) {
+    for (let k = 0; k <= i; k++) {
+      let sum = 0;
+      if (rowGroup !== null && start !== null && cols !== null) {
+        // rows i ≥ k: group(i) ≥ group(k), their shared columns
+        const gi = rowGroup[i],
+          pr = ((gi * (gi + 1)) >> 1) + rowGroup[k],
+          ri = i * n,
+          rk = k * n;
+        for (let c = start[pr], end = start[pr + 1]; c < end; c++) {
+          const j = cols[c];
+          sum += J[ri + j] * J[rk + j];
+        }
+      } else if (wide) {
+        const ri = i * n,
+          rk = k * n;
+        for (let j = 0; j < n; j++) sum += J[ri + j] * J[rk + j];
+      } else for (let r = 0; r < m; r++) sum += J[r * n + i] * J[r * n + k];
+      A[i * p + k] = sum;
+    }
+    trace += A[i * p + i];
+  }
+  let l2 = damping[0];
+  const floor = damping[1] * (trace / p);
+  if (!(l2 >= floor)) l2 = floor;
+  if (!(l2 > 0)) return false;
+  for (let i = 0; i < p; i++) {
+    A[i * p + i] += l2;
+    if (A[i * p + i] > dmax) dmax = A[i * p + i];
+  }
+  const pivotMin = Math.max(0.5 * l2, CHOLESKY_PIVOT_RELATIVE * dmax);
+  // A = L Lᵀ, L in the lower triangle
+  for (let j = 0; j < p; j++) {
+    let d = A[j * p + j];
+    for (let k = 0; k < j; k++) d -= A[j * p + k] * A[j * p + k];
+    if (!(d >= pivotMin)) return false;
+    const ljj = Math.sqrt(d);
+    A[j * p + j] = ljj;
+    for (let i = j + 1; i < p; i++) {
+      let v = A[i * p + j];
+      for (let k = 0; k < j; k++) v -= A[i * p + k] * A[j * p + k];
+      A[i * p + j] = v / ljj;
+    }
+  }
+  // the right-hand side: dX (wide), or Jᵀ dX (tall), into y; then L z = y, Lᵀ y = z (in place)
+  if (wide) for (let i = 0; i < m; i++) y[i] = dX[i];
+  else
+    for (let j = 0; j < n; j++) {
+      let v = 0;
+      for (let r = 0; r < m; r++) v += J[r * n + j] * dX[r];
+      y[j] = v;
+    }
+  for (let i = 0; i < p; i++) {
+    let v = y[i];
+    for (let k = 0; k < i; k++) v -= A[i * p + k] * y[k];
+    y[i] = v / A[i * p + i];
+  }
+  for (let i = p - 1; i >= 0; i--) {
+    let v = y[i];
+    for (let k = i + 1; k < p; k++) v -= A[k * p + i] * y[k];
+    y[i] = v / A[i * p + i];
+  }
+  damping[0] = l2;
+  if (!wide) {
+    for (let j = 0; j < n; j++) dTheta[j] = y[j];
+    return true;
+  }
+  // dΘ = Jᵀ y, row by row (with blocks: over its group's own columns)
+  for (let j = 0; j < n; j++) dTheta[j] = 0;
+  for (let i = 0; i < m; i++) {
+    const yi = y[i],
+      ri = i * n;
+    if (yi === 0) continue;
+    if (rowGroup !== null && start !== null && cols !== null) {
+      const gi = rowGroup[i],
+        pr = ((gi * (gi + 1)) >> 1) + gi;
+      for (let c = start[pr], end = start[pr + 1]; c < end; c++) {
+        const j = cols[c];
+        dTheta[j] += yi * J[ri + j];
+      }
+    } else for (let j = 0; j < n; j++) dTheta[j] += yi * J[ri + j];
+  }
+  return true;
+}

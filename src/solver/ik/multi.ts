@@ -71,7 +71,13 @@ import type { Chain } from '../chain.ts';
 import { computeFrames } from '../kinematics.ts';
 import { stackedJacobianFromFrames } from '../tree.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
-import { DEFAULT_RCOND, applyGains, conditionNumber } from '../inverse.ts';
+import {
+  DEFAULT_RCOND,
+  type JacobianBlocks,
+  applyGains,
+  conditionNumber,
+  dampedNormalSolveInto,
+} from '../inverse.ts';
 import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
 import { defaultLambda, defaultTolerance } from './options.ts';
 import { randomPoseFromState } from '../random.ts';
@@ -380,14 +386,16 @@ export class MultiIKSolver {
   private readonly ynorm: Float64Array;
   /**
    * The block structure of the stacked J (set by setGoals): goal g's rows are zero outside the
-   * columns of the joints that move its effector (its ancestors). For each pair of goals g ≥ h,
-   * the columns both depend on, pairCols[pairStart[p] … pairStart[p + 1]), p = g(g + 1)/2 + h
-   * (p = g(g + 1)/2 + g: goal g's own columns): (J Jᵀ)_{ik} and (Jᵀ y)_j sum over them only.
+   * columns of the joints that move its effector (its ancestors); a group per goal (see
+   * JacobianBlocks): (J Jᵀ)_{ik} and (Jᵀ y)_j sum over the shared columns only.
    */
-  private pairCols: Int32Array = new Int32Array(0);
-  private pairStart: Int32Array = new Int32Array(1);
-  /** Each row's goal (m_max). */
-  private readonly rowGoal: Int32Array;
+  private blocks: JacobianBlocks = {
+    rowGroup: new Int32Array(0),
+    start: new Int32Array(1),
+    cols: new Int32Array(0),
+  };
+  /** dampedNormalSolveInto's damping: λ² (then the λ² used) and the floor. */
+  private readonly normalUsed = new Float64Array(2);
   /** The reduced system of a step with joints held at their limits: J with their columns zeroed, and dX minus their motion. */
   private readonly Jheld: Float64Array;
   private readonly dXheld: Float64Array;
@@ -468,7 +476,6 @@ export class MultiIKSolver {
       mMax * n,
       mMax,
     ]);
-    this.rowGoal = new Int32Array(mMax);
     [this.Jl, this.rl, this.dl, this.Q, this.gainsL] = arenaViews([
       mMax * n,
       mMax,
@@ -539,110 +546,36 @@ export class MultiIKSolver {
   }
 
   /**
-   * dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX = (Jᵀ J + λ² I)⁻¹ Jᵀ dX by Cholesky of the smaller of the two, into
+   * dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX (inverse.ts, dampedNormalSolveInto, over the block structure), into
    * this.dTheta (J m × n, dX m; λ in scalars[2]). Error-scaled damping fades λ² with the error; it
    * is held at the floor CHOLESKY_MIN_DAMPING · tr(J Jᵀ)/p (p = min(m, n)) so that the system
    * stays well conditioned, and scalars[2] becomes the λ used (before, the faded λ sent the last
-   * steps to the SVD: 2.5× slower on the humanoid). Returns false, having written nothing to dΘ,
-   * when the λ set is itself below the floor, or a pivot falls under λ²/2 (rounding: every pivot
-   * is ≥ λ² in exact arithmetic): the caller takes the SVD. Allocation-free.
-   *
-   * The wide form sums over the block structure: (J Jᵀ)_{ik} over the columns that rows i and k
-   * both depend on (pairCols), (Jᵀ y)_j over the rows whose effector joint j moves.
+   * steps to the SVD: 2.5× slower on the humanoid). Returns false when the λ set is itself below
+   * the floor, or the factorisation refuses: the caller takes the SVD. Allocation-free.
    */
   private choleskySolve(J: Float64Array, dX: Float64Array, m: number): boolean {
-    const n = this.chain.n,
-      A = this.Anorm,
-      y = this.ynorm,
-      dTheta = this.dTheta,
-      sc = this.scalars;
-    // the smaller system: wide or square J (m ≤ n), A = J Jᵀ + λ² I (m × m) and dΘ = Jᵀ A⁻¹ dX;
-    // tall J (m > n, pose goals on few joints), A = Jᵀ J + λ² I (n × n) and dΘ = A⁻¹ Jᵀ dX (the same
-    // dΘ; the m × m form would have m − n eigenvalues λ² and lose digits to cancellation in Jᵀ y)
-    const wide = m <= n,
-      p = wide ? m : n,
-      rowGoal = this.rowGoal,
-      cols = this.pairCols,
-      start = this.pairStart;
-    let trace = 0;
-    for (let i = 0; i < p; i++) {
-      const gi = rowGoal[i],
-        base = (gi * (gi + 1)) >> 1;
-      for (let k = 0; k <= i; k++) {
-        let sum = 0;
-        if (wide) {
-          // rows i ≥ k: goal(i) ≥ goal(k), their shared columns
-          const ri = i * n,
-            rk = k * n,
-            pr = base + rowGoal[k];
-          for (let c = start[pr], end = start[pr + 1]; c < end; c++) {
-            const j = cols[c];
-            sum += J[ri + j] * J[rk + j];
-          }
-        } else for (let r = 0; r < m; r++) sum += J[r * n + i] * J[r * n + k];
-        A[i * p + k] = sum;
-      }
-      trace += A[i * p + i];
-    }
-    // λ² ≥ the floor: error-scaled damping fades λ, never below it; a λ set below it is the SVD's
-    const floor = CHOLESKY_MIN_DAMPING * (trace / p),
-      set = this.options.lambda;
-    let l2 = sc[2] * sc[2];
-    if (!(l2 >= floor)) {
-      if (!(set * set >= floor)) return false;
-      l2 = floor;
-      sc[2] = Math.sqrt(floor);
-    }
-    for (let i = 0; i < p; i++) A[i * p + i] += l2;
-    // A = L Lᵀ, L in the lower triangle
-    for (let j = 0; j < p; j++) {
-      let d = A[j * p + j];
-      for (let k = 0; k < j; k++) d -= A[j * p + k] * A[j * p + k];
-      if (!(d >= 0.5 * l2)) return false;
-      const ljj = Math.sqrt(d);
-      A[j * p + j] = ljj;
-      for (let i = j + 1; i < p; i++) {
-        let v = A[i * p + j];
-        for (let k = 0; k < j; k++) v -= A[i * p + k] * A[j * p + k];
-        A[i * p + j] = v / ljj;
-      }
-    }
-    // the right-hand side: dX (wide), or Jᵀ dX (tall), into y
-    if (wide) for (let i = 0; i < m; i++) y[i] = dX[i];
-    else
-      for (let j = 0; j < n; j++) {
-        let v = 0;
-        for (let r = 0; r < m; r++) v += J[r * n + j] * dX[r];
-        y[j] = v;
-      }
-    // L z = y, then Lᵀ y = z (in place)
-    for (let i = 0; i < p; i++) {
-      let v = y[i];
-      for (let k = 0; k < i; k++) v -= A[i * p + k] * y[k];
-      y[i] = v / A[i * p + i];
-    }
-    for (let i = p - 1; i >= 0; i--) {
-      let v = y[i];
-      for (let k = i + 1; k < p; k++) v -= A[k * p + i] * y[k];
-      y[i] = v / A[i * p + i];
-    }
-    if (!wide) {
-      for (let j = 0; j < n; j++) dTheta[j] = y[j];
-      return true;
-    }
-    // dΘ = Jᵀ y, row i over its goal's own columns
-    for (let j = 0; j < n; j++) dTheta[j] = 0;
-    for (let i = 0; i < m; i++) {
-      const yi = y[i],
-        ri = i * n,
-        gi = rowGoal[i],
-        pr = ((gi * (gi + 1)) >> 1) + gi;
-      if (yi !== 0)
-        for (let c = start[pr], end = start[pr + 1]; c < end; c++) {
-          const j = cols[c];
-          dTheta[j] += yi * J[ri + j];
-        }
-    }
+    const sc = this.scalars,
+      set = this.options.lambda,
+      used = this.normalUsed;
+    used[0] = sc[2] * sc[2];
+    used[1] = CHOLESKY_MIN_DAMPING;
+    if (
+      !dampedNormalSolveInto(
+        this.dTheta,
+        J,
+        m,
+        this.chain.n,
+        dX,
+        used,
+        this.Anorm,
+        this.ynorm,
+        this.blocks,
+      )
+    )
+      return false;
+    // floored above the λ set: the set λ is the SVD's (a λ set that small asks for it)
+    if (used[0] > set * set) return false;
+    sc[2] = Math.sqrt(used[0]);
     return true;
   }
 
@@ -867,7 +800,7 @@ export class MultiIKSolver {
   }
 
   /**
-   * The stacked J's block structure for these goals (see pairCols): each row's goal, and for each
+   * The stacked J's block structure for these goals (JacobianBlocks): each row's goal, and for each
    * pair of goals the columns that both goals' effectors depend on. Allocates (set-up).
    */
   private setBlockStructure(eff: Int32Array, rows: Int32Array): void {
@@ -882,9 +815,9 @@ export class MultiIKSolver {
           if (anc[eff[g] * n + j] === 1 && anc[eff[h] * n + j] === 1) cols.push(j);
         starts.push(cols.length);
       }
-    this.pairCols = Int32Array.from(cols);
-    this.pairStart = Int32Array.from(starts);
-    for (let g = 0, row = 0; g < K; g++) for (let c = 0; c < rows[g]; c++) this.rowGoal[row++] = g;
+    const rowGroup = new Int32Array(6 * this.chain.effectors.count);
+    for (let g = 0, row = 0; g < K; g++) for (let c = 0; c < rows[g]; c++) rowGroup[row++] = g;
+    this.blocks = { rowGroup, start: Int32Array.from(starts), cols: Int32Array.from(cols) };
   }
 
   /**

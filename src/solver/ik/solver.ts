@@ -39,6 +39,7 @@ import {
   SDLS_GAMMA_MAX,
   applyGains,
   conditionNumber,
+  dampedNormalSolveInto,
   dlsGains,
   manipulability,
   pinvGains,
@@ -302,6 +303,8 @@ export class IKSolver {
   /** Scratch of dampedNormalSolve: J'J'ᵀ + λ²I and its Cholesky factor (m×m), and y. */
   private readonly normalM: Float64Array;
   private readonly normalY: Float64Array;
+  /** dampedNormalSolveInto's damping: λ² (then the λ² used) and its floor (none). */
+  private readonly normalUsed = new Float64Array(2);
   /** Doubles handed back by per-step helpers (see errorAt). */
   private readonly scalars: Float64Array;
   /** Scratch of the norms: the residual J dΘ − dX (m), the DLS components t_i (k), a 3-vector. */
@@ -1327,55 +1330,19 @@ export class IKSolver {
   }
 
   /**
-   * dΘ = J'ᵀ (J'J'ᵀ + λ²I)⁻¹ dX' with λ = record.lambda, by Cholesky (m ≤ 6), within the trust
-   * region. Returns false, leaving dTheta alone, when J'J'ᵀ + λ²I is not safely positive
-   * definite (a pivot ≤ 1e-12 of the largest diagonal entry).
+   * dΘ = J'ᵀ (J'J'ᵀ + λ²I)⁻¹ dX' with λ = record.lambda (inverse.ts, dampedNormalSolveInto; m ≤ 6),
+   * within the trust region. Returns false, leaving dTheta alone, when the factorisation refuses
+   * (J'J'ᵀ + λ²I not safely positive definite).
    */
   private dampedNormalSolve(Jl: Float64Array, dXl: Float64Array, dTheta: Float64Array): boolean {
     const n = this.chain.n,
-      m = this.m,
-      M = this.normalM,
-      y = this.normalY;
-    const l2 = this.record.lambda * this.record.lambda;
-    let dmax = 0;
-    for (let r = 0; r < m; r++) {
-      for (let c = 0; c <= r; c++) {
-        let s = 0;
-        for (let j = 0; j < n; j++) s += Jl[r * n + j] * Jl[c * n + j];
-        M[r * m + c] = s;
-      }
-      M[r * m + r] += l2;
-      if (M[r * m + r] > dmax) dmax = M[r * m + r];
-    }
-    // M = L Lᵀ in place (lower triangle)
-    for (let c = 0; c < m; c++) {
-      let dcc = M[c * m + c];
-      for (let q = 0; q < c; q++) dcc -= M[c * m + q] * M[c * m + q];
-      if (!(dcc > 1e-12 * dmax)) return false;
-      const lcc = Math.sqrt(dcc);
-      M[c * m + c] = lcc;
-      for (let r = c + 1; r < m; r++) {
-        let s = M[r * m + c];
-        for (let q = 0; q < c; q++) s -= M[r * m + q] * M[c * m + q];
-        M[r * m + c] = s / lcc;
-      }
-    }
-    // L z = dX', Lᵀ y = z, dΘ = J'ᵀ y
-    for (let r = 0; r < m; r++) {
-      let s = dXl[r];
-      for (let q = 0; q < r; q++) s -= M[r * m + q] * y[q];
-      y[r] = s / M[r * m + r];
-    }
-    for (let r = m - 1; r >= 0; r--) {
-      let s = y[r];
-      for (let q = r + 1; q < m; q++) s -= M[q * m + r] * y[q];
-      y[r] = s / M[r * m + r];
-    }
-    for (let j = 0; j < n; j++) {
-      let s = 0;
-      for (let r = 0; r < m; r++) s += Jl[r * n + j] * y[r];
-      dTheta[j] = s;
-    }
+      damping = this.normalUsed;
+    damping[0] = this.record.lambda * this.record.lambda;
+    damping[1] = 0;
+    if (
+      !dampedNormalSolveInto(dTheta, Jl, this.m, n, dXl, damping, this.normalM, this.normalY, null)
+    )
+      return false;
     norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
     const norm = this.scalars[SC_TMP];
     if (norm > this.cap) {
