@@ -116,6 +116,8 @@ export class CharacterModel {
   private readonly listeners = new Set<(s: CharacterState) => void>();
   private anim: Animation = createAnimation(24);
   private sampledCache: SampledAnimation | null = null;
+  /** The keys the last preset change set aside: their character, count and JSON. */
+  private dropped: { preset: TreePresetName; keys: number; json: string } | null = null;
   private playhead = 0;
   private playing = false;
   private onionOn = true;
@@ -152,12 +154,48 @@ export class CharacterModel {
     this.setPreset(preset);
   }
 
-  /** Load a tree preset at its home pose, every goal on its effector, nothing pinned. */
+  /**
+   * Load a tree preset at its home pose, every goal on its effector, nothing pinned, and no keys:
+   * keys are poses of one character. The keys it had are set aside, not lost: undoPresetChange()
+   * brings that character back with them (droppedKeys() says what was set aside).
+   */
   setPreset(preset: TreePresetName): void {
     if (!CHARACTER_PRESETS.includes(preset))
       throw new RangeError(
         `preset must be one of ${CHARACTER_PRESETS.join(', ')} (got ${JSON.stringify(String(preset))})`,
       );
+    const had =
+      this.anim.keys.length > 0 && this.chain
+        ? { preset: this.preset, keys: this.anim.keys.length, json: this.animationJSON() }
+        : null;
+    this.loadPreset(preset, false);
+    this.dropped = had;
+  }
+
+  /**
+   * The animation (its keys): a new object after every change of the keys and the same one
+   * otherwise, so that a page can tell by identity when to save them.
+   */
+  get animation(): Animation {
+    return this.anim;
+  }
+
+  /** The keys the last preset change set aside ({preset, keys}), or null. */
+  droppedKeys(): { preset: TreePresetName; keys: number } | null {
+    return this.dropped ? { preset: this.dropped.preset, keys: this.dropped.keys } : null;
+  }
+
+  /** Back to the character and the keys the last preset change set aside. False when there are none. */
+  undoPresetChange(): boolean {
+    const d = this.dropped;
+    if (!d) return false;
+    this.loadPreset(d.preset, false);
+    this.loadAnimation(d.json);
+    this.dropped = null;
+    return true;
+  }
+
+  private loadPreset(preset: TreePresetName, keepKeys: boolean): void {
     const p = TREE_PRESETS[preset]();
     this.preset = preset;
     this.chain = createChain(p.spec);
@@ -165,9 +203,11 @@ export class CharacterModel {
     const fk = forwardKinematics(this.chain, p.home);
     this.goals = fk.effectors.map((e) => ({ effector: e.name, position: [...e.position] }));
     this.pinned = this.goals.map(() => false);
-    this.anim = createAnimation(this.anim.fps);
-    this.sampledCache = null;
-    this.playhead = 0;
+    if (!keepKeys) {
+      this.anim = createAnimation(this.anim.fps);
+      this.sampledCache = null;
+      this.playhead = 0;
+    }
     this.playing = false;
     this.apply();
   }
@@ -435,9 +475,9 @@ export class CharacterModel {
     this.apply();
   }
 
-  /** Back to the preset's home pose, goals on the effectors, nothing pinned. */
+  /** Back to the preset's home pose, goals on the effectors, nothing pinned; the keys stay. */
   reset(): void {
-    this.setPreset(this.preset);
+    this.loadPreset(this.preset, true);
   }
 
   private apply(): void {

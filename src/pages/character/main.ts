@@ -58,6 +58,53 @@ if (animParam !== null) {
     notice += `The link's keys were not loaded (${e instanceof Error ? e.message : String(e)}): starting with none. `;
   }
 }
+
+// ---- the keys kept in this browser, per character (localStorage; a link's keys come first)
+
+/** The localStorage key of a character's keys (the animation JSON). */
+const KEYS_STORAGE = (preset: string) => `ik-character-keys-${preset}`;
+/** The animation last saved (by identity: the model makes a new one at every change of the keys). */
+let savedAnimation: unknown = null;
+/** While a character is switched, the model's passing states are not saved (they would erase the keys kept). */
+let switching = false;
+function storage(): Storage | null {
+  try {
+    return globalThis.localStorage ?? null;
+  } catch {
+    return null;
+  }
+}
+/** Keep the keys of the character shown (none: forget them). Blocked or full storage: nothing kept, nothing thrown. */
+function saveKeys(): void {
+  if (switching || model.animation === savedAnimation) return;
+  savedAnimation = model.animation;
+  const key = KEYS_STORAGE(model.state().preset);
+  try {
+    if (model.animation.keys.length) storage()?.setItem(key, model.animationJSON());
+    else storage()?.removeItem(key);
+  } catch {
+    // the keys stay on the page; Save JSON still works
+  }
+}
+/** The keys this browser kept for the character shown, if any (a bad copy is dropped, with a notice). */
+function restoreKeys(): void {
+  const preset = model.state().preset;
+  let text: string | null;
+  try {
+    text = storage()?.getItem(KEYS_STORAGE(preset)) ?? null;
+  } catch {
+    text = null;
+  }
+  if (text === null) return;
+  try {
+    model.loadAnimation(text);
+    notice += `Restored the ${model.animation.keys.length} keys of ${preset} kept in this browser. `;
+  } catch (e) {
+    notice += `The keys of ${preset} kept in this browser were not loaded (${e instanceof Error ? e.message : String(e)}). `;
+  }
+  savedAnimation = model.animation;
+}
+if (animParam === null) restoreKeys();
 for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initial, p === initial));
 
 let stage: Stage | null = null;
@@ -425,11 +472,52 @@ function render(s: CharacterState): void {
 }
 
 model.subscribe(render);
+model.subscribe(saveKeys);
 presetSelect.addEventListener('change', () => {
   notice = '';
-  model.setPreset(presetSelect.value as TreePresetName);
+  switchPreset(presetSelect.value as TreePresetName);
 });
+/** Another character: its own keys from this browser; the old one's set aside (Undo) and kept. */
+function switchPreset(p: TreePresetName): void {
+  saveKeys();
+  switching = true;
+  try {
+    model.setPreset(p);
+    presetSelect.value = p;
+    restoreKeys();
+  } finally {
+    switching = false;
+  }
+  showDropped();
+  render(model.state());
+}
 el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset());
+// a preset change sets the keys aside: say so, with Undo (they are also kept in this browser)
+const keysNotice = el<HTMLParagraphElement>('keys-notice');
+function showDropped(): void {
+  const d = model.droppedKeys();
+  keysNotice.hidden = d === null;
+  if (d)
+    el('keys-notice-text').textContent =
+      `The ${d.keys} key${d.keys === 1 ? '' : 's'} of ${d.preset} were set aside (a key is a pose of one character).`;
+}
+el<HTMLButtonElement>('btn-undo-preset').addEventListener('click', () => {
+  saveKeys();
+  notice = '';
+  switching = true;
+  let back: boolean;
+  try {
+    back = model.undoPresetChange();
+  } finally {
+    switching = false;
+  }
+  if (back) {
+    presetSelect.value = model.state().preset;
+    saveKeys();
+    say(`Back to ${model.state().preset} and its keys.`);
+  }
+  showDropped();
+});
 pinsFirst.addEventListener('change', () => model.setPinsFirst(pinsFirst.checked));
 
 // the frame loop: a few iterations per frame while the solver runs, then idle
@@ -537,10 +625,7 @@ window.ik = {
   effectors: () => model.state().effectors.map((f) => ({ ...f })),
   setGoal: (name: string, p: [number, number, number]) => model.setGoal(name, p),
   pin: (name: string, on = true) => model.pin(name, on),
-  setPreset: (p: TreePresetName) => {
-    model.setPreset(p);
-    presetSelect.value = p;
-  },
+  setPreset: (p: TreePresetName) => switchPreset(p),
   setPinsFirst: (on: boolean) => {
     pinsFirst.checked = !!on;
     model.setPinsFirst(on);
