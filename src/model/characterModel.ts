@@ -15,6 +15,7 @@
  * The state is one snapshot per change (state()), which the page, its widgets and window.ik
  * read; nothing on screen is computed elsewhere.
  */
+import { checkBoolean, checkNumber } from './options.ts';
 import {
   type Chain,
   createChain,
@@ -36,6 +37,7 @@ import {
   animationToCSV,
   animationToJSON,
   createAnimation,
+  MAX_ANIMATION_TIME,
   deleteKey,
   frameOf,
   keyIndexAt,
@@ -145,7 +147,7 @@ export class CharacterModel {
    * converge fast. The pose and the goals stay.
    */
   setErrorScaledDamping(on: boolean): void {
-    this.errorScaled = !!on;
+    this.errorScaled = checkBoolean(on, 'errorScaledDamping');
     this.solver = new MultiIKSolver(this.chain, this.solver.theta, this.solverOptions());
     this.apply();
   }
@@ -274,9 +276,9 @@ export class CharacterModel {
    * pins re-pinned at the new pose), so that the IK holds the pose until a goal is dragged.
    */
   seek(frame: number): void {
-    if (!Number.isFinite(frame))
-      throw new RangeError(`seek: the frame must be a finite number (got ${String(frame)})`);
-    this.playhead = Math.max(0, Math.round(frame));
+    // within the animation format's length (600 s): seek(1e300) was taken
+    checkNumber(frame, 'frame', 0, MAX_ANIMATION_TIME * this.anim.fps);
+    this.playhead = Math.round(frame);
     if (this.anim.keys.length > 0) {
       const sm = this.sampled(),
         k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
@@ -295,7 +297,7 @@ export class CharacterModel {
 
   /** Play (from the playhead; from the first key when at or past the last) or pause. */
   setPlaying(on: boolean): void {
-    this.playing = !!on && this.anim.keys.length >= 2;
+    this.playing = checkBoolean(on, 'playing') && this.anim.keys.length >= 2;
     if (this.playing) {
       const last = frameOf(this.anim.fps, this.anim.keys[this.anim.keys.length - 1].t);
       if (this.playhead >= last) this.seek(frameOf(this.anim.fps, this.anim.keys[0].t));
@@ -457,8 +459,9 @@ export class CharacterModel {
   /** Pin (the goal at the effector's current pose) or unpin (a free position goal where it is). */
   pin(name: string, on: boolean): void {
     const e = this.index(name);
+    checkBoolean(on, 'on');
     this.fromAnimation = false;
-    this.pinned[e] = !!on;
+    this.pinned[e] = on;
     this.goals[e] = on
       ? pinGoal(this.chain, this.solver.theta, name)
       : { effector: name, position: Array.from(this.goals[e].position) };
@@ -471,7 +474,7 @@ export class CharacterModel {
 
   /** Pins first: the task-priority solve, pinned goals at priority 1 (a named safeguard). */
   setPinsFirst(on: boolean): void {
-    this.pinsFirst = !!on;
+    this.pinsFirst = checkBoolean(on, 'pinsFirst');
     this.apply();
   }
 

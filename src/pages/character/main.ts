@@ -10,6 +10,8 @@
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
+import { checkNumber } from '../../model/options.ts';
+import { MAX_ANIMATION_TIME } from '../../model/animation/animation.ts';
 import './character.css';
 import { Raycaster, Vector3 } from 'three';
 import {
@@ -620,30 +622,35 @@ declare global {
     ik: unknown;
   }
 }
+/** A time in seconds given to ik: a finite number from 0 to the animation format's 600 s, not a string. */
+function seconds(t: unknown, field: string): number {
+  return checkNumber(t, field, 0, MAX_ANIMATION_TIME);
+}
 window.ik = {
   /** The effectors: names, positions, goals, errors, statuses, pins. */
   effectors: () => model.state().effectors.map((f) => ({ ...f })),
   setGoal: (name: string, p: [number, number, number]) => model.setGoal(name, p),
-  pin: (name: string, on = true) => model.pin(name, on),
+  pin: (name: string, on: boolean = true) => model.pin(name, on),
   setPreset: (p: TreePresetName) => switchPreset(p),
   setPinsFirst: (on: boolean) => {
-    pinsFirst.checked = !!on;
     model.setPinsFirst(on);
+    pinsFirst.checked = on;
   },
   setErrorScaledDamping: (on: boolean) => {
-    errorScaled.checked = !!on;
     model.setErrorScaledDamping(on);
+    errorScaled.checked = on;
   },
   /** The keys: time (s), frame, in-between. */
   keys: () => model.state().timeline.keys.map((k) => ({ ...k })),
   /** A key at time t (s; default the playhead's) with the pose shown. */
-  addKey: (t?: number) => model.setKey(t === undefined ? model.frame : Math.round(t * model.fps)),
+  addKey: (t?: number) =>
+    model.setKey(t === undefined ? model.frame : Math.round(seconds(t, 't') * model.fps)),
   deleteKey: (i: number) => model.deleteKey(i),
-  moveKey: (i: number, t: number) => model.moveKey(i, Math.round(t * model.fps)),
+  moveKey: (i: number, t: number) => model.moveKey(i, Math.round(seconds(t, 't') * model.fps)),
   setInterp: (i: number, interp: 'linear' | 'spline' | 'goals') => model.setInterp(i, interp),
   /** The playhead to time t (s). */
-  seek: (t: number) => model.seek(Math.round(t * model.fps)),
-  play: (on = true) => {
+  seek: (t: number) => model.seek(Math.round(seconds(t, 't') * model.fps)),
+  play: (on: boolean = true) => {
     model.setPlaying(on);
     clock = null;
   },
