@@ -220,8 +220,19 @@ export class Stage {
     this.updateOrthographic();
   }
 
+  /**
+   * Called before every draw with the camera and the canvas's CSS height: what must follow the
+   * view (a handle kept a minimum size on screen, TreeView.fitGoals) registers here.
+   */
+  readonly beforeRender: ((
+    camera: PerspectiveCamera | OrthographicCamera,
+    heightPx: number,
+  ) => void)[] = [];
+
   render(): void {
     if (this.contextLost) return;
+    const h = this.renderer.domElement.clientHeight || 1;
+    for (const f of this.beforeRender) f(this.camera, h);
     this.renderer.render(this.scene, this.camera);
     this.keepView();
   }

@@ -10,6 +10,7 @@
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
+import { Legend } from '../../widgets/sceneOverlay.ts';
 import { checkNumber } from '../../model/options.ts';
 import { MAX_ANIMATION_TIME } from '../../model/animation/animation.ts';
 import './character.css';
@@ -110,6 +111,7 @@ if (animParam === null) restoreKeys();
 for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initial, p === initial));
 
 let stage: Stage | null = null;
+let legend: Legend | null = null;
 let view: TreeView | null = null;
 /** The onion skins: the keys before (blue) and after (vermillion) the playhead. */
 let onionBefore: TreeView | null = null;
@@ -239,6 +241,26 @@ function buildScene(): void {
   onionBefore.group.visible = onionAfter.group.visible = false;
   drawnOnion = { before: null, after: null };
   stage.scene.add(onionBefore.group, onionAfter.group, view.group);
+  legend?.dispose();
+  legend = new Legend(sceneBox);
+  legend.update([
+    ...chain.effectors.names.map((name, e) => ({
+      key: `effector-${e}`,
+      label: name,
+      color: cssColor(effectorColor(e)),
+      glyph: 'dot' as const,
+    })),
+    { key: 'goal', label: 'goal (drag it)', color: '#e8e8ea', glyph: 'ring' as const },
+    {
+      key: 'pinned',
+      label: 'pinned goal (click the effector)',
+      color: '#e8e8ea',
+      glyph: 'block' as const,
+    },
+    { key: 'to-goal', label: 'effector to its goal', color: '#e8e8ea', glyph: 'line' as const },
+  ]);
+  const fitted = view;
+  stage.beforeRender.push((camera, h) => fitted.fitGoals(camera, h));
   frameCharacter(stage, s.frames, chain.frameCount);
   // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
   keyGoal = 0;
@@ -305,7 +327,11 @@ function onNearest(ev: PointerEvent): void {
   });
 }
 
-/** Look at the character's box (its frames' origins at the pose loaded) from the front right. */
+/**
+ * Look at the character's box (its frames' origins at the pose loaded) from behind its right
+ * shoulder (the characters face +x, their left is +y): so the camera sees its left on the left of
+ * the screen, as the effectors' names say (from the front right, "left tip" was drawn on the right).
+ */
 function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
   const lo = [Infinity, Infinity, Infinity],
     hi = [-Infinity, -Infinity, -Infinity];
@@ -319,9 +345,9 @@ function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
   // room around it: a character steps and hops out of its home box
   st.frame(
     new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size),
-    new Vector3(1.2, -1.6, 0.5),
+    new Vector3(-1.2, -1.6, 0.5),
     size,
-    2.7,
+    2.2,
   );
 }
 
