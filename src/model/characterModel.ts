@@ -94,13 +94,35 @@ export interface CharacterState {
   rowBlocks: { name: string; rows: number }[];
   sigma: Float64Array;
   kappa: number;
+  /** λ as set (0.05 × treeReach), as the playground names it (its slider's λ). */
   lambda: number;
+  /** λ the last step used (error-scaled damping fades it; the Cholesky floor holds it). */
+  lambdaUsed: number;
   status: MultiRecord['status'];
   iteration: number;
   pinsFirst: boolean;
-  /** λ as set (0.05 × treeReach), and whether error-scaled damping is on. */
-  lambdaSet: number;
+  /** Whether error-scaled damping is on. */
   errorScaledDamping: boolean;
+  /** Increases with every published state. */
+  version: number;
+  /** The method: the lecture's DLS (the tree solver's 'dls'). */
+  method: 'dls';
+  /** The safeguards on, by the playground's names. */
+  safeguards: ('error-scaled-damping' | 'pins-first')[];
+  /**
+   * The record of the pose shown, as the playground's ik.state().record names its fields: status,
+   * κ and σ of the stacked J, λ used, the goals' position error √Σ‖G − E‖², and the last step's
+   * tracking error ‖J dΘ − dX‖ and ‖dΘ‖.
+   */
+  record: {
+    status: MultiRecord['status'];
+    kappa: number;
+    sigma: Float64Array;
+    lambda: number;
+    positionError: number;
+    trackingError: number;
+    dThetaNorm: number;
+  };
   /** A goal is reached when ‖G − E‖ < tolerance (m) and, pinned, its angle < orientationTolerance (rad). */
   tolerance: number;
   orientationTolerance: number;
@@ -118,6 +140,8 @@ export class CharacterModel {
   private readonly listeners = new Set<(s: CharacterState) => void>();
   private anim: Animation = createAnimation(24);
   private sampledCache: SampledAnimation | null = null;
+  /** The states published so far (CharacterState.version). */
+  private version = 0;
   /** The keys the last preset change set aside: their character, count and JSON. */
   private dropped: { preset: TreePresetName; keys: number; json: string } | null = null;
   private playhead = 0;
@@ -561,6 +585,7 @@ export class CharacterModel {
       };
     });
     const goalNames = this.solver.goalEffectors();
+    const sigma = Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n)));
     this.snapshot = {
       preset: this.preset,
       chain,
@@ -570,15 +595,30 @@ export class CharacterModel {
       J: Float64Array.from(this.solver.stackedJacobian),
       rows: rec.rows,
       rowBlocks: goalNames.map((name, g) => ({ name, rows: this.goals[g].orientation ? 6 : 3 })),
-      sigma: Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n))),
+      sigma,
       kappa: rec.kappa,
-      lambda: rec.lambda,
+      lambda: this.solver.options.lambda,
+      lambdaUsed: rec.lambda,
       status: rec.status,
       iteration: rec.iteration,
       pinsFirst: this.pinsFirst,
       timeline: this.timelineState(),
-      lambdaSet: this.solver.options.lambda,
       errorScaledDamping: this.errorScaled,
+      version: ++this.version,
+      method: 'dls',
+      safeguards: [
+        ...(this.errorScaled ? (['error-scaled-damping'] as const) : []),
+        ...(this.pinsFirst ? (['pins-first'] as const) : []),
+      ],
+      record: {
+        status: rec.status,
+        kappa: rec.kappa,
+        sigma,
+        lambda: rec.lambda,
+        positionError: rec.positionError,
+        trackingError: rec.trackingError,
+        dThetaNorm: rec.dThetaNorm,
+      },
       tolerance: this.solver.options.tolerance,
       orientationTolerance: this.solver.options.orientationTolerance,
     };

@@ -23,7 +23,7 @@ describe('CharacterModel', () => {
     // lumbar 0.1, thorax 0.25, shoulder (0, 0.2, 0.22), elbow 0.3, wrist 0.25, hand 0.08 (tree.ts)
     const hand = 0.1 + 0.25 + Math.hypot(0.2, 0.22) + 0.3 + 0.25 + 0.08;
     expect(treeReach(s.chain)).toBeCloseTo(hand, 12);
-    expect(s.lambdaSet).toBeCloseTo(0.05 * hand, 12);
+    expect(s.lambda).toBeCloseTo(0.05 * hand, 12);
     expect(s.errorScaledDamping).toBe(false);
   });
 

@@ -10,6 +10,7 @@
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
+import { describeTreeSettings, describeTreeStatus } from '../../model/describe.ts';
 import { Legend } from '../../widgets/sceneOverlay.ts';
 import { checkNumber } from '../../model/options.ts';
 import { MAX_ANIMATION_TIME } from '../../model/animation/animation.ts';
@@ -183,10 +184,10 @@ filterFactorPlot({
       const s = model.state();
       return {
         method: 'dls',
-        lambda: s.lambdaSet,
+        lambda: s.lambda,
         safeguards: s.errorScaledDamping ? ['error-scaled-damping'] : [],
         lastStep: null,
-        record: { sigma: s.sigma, lambda: s.lambda },
+        record: { sigma: s.sigma, lambda: s.lambdaUsed },
         status: s.status,
       } as unknown as IKState;
     },
@@ -213,8 +214,18 @@ let drags: GoalDrag[] = [];
 let dragging = -1;
 /** What the panel last rendered (ik.display(), so the tests can hold the screen against the state). */
 const shown = {
+  version: 0,
   status: '',
+  /** The status's code and short words (describeTreeStatus). */
+  statusCode: '',
+  statusShort: '',
   kappa: '',
+  /** κ, σ and λ as numbers, as shown (the text above rounds them). */
+  kappaValue: 0,
+  sigmaValues: [] as number[],
+  lambdaShown: 0,
+  lambdaIs: 'set' as 'set' | 'used',
+  method: 'dls',
   sigma: [] as string[],
   effectors: [] as { name: string; error: string; status: string; pinned: boolean }[],
   pattern: '',
@@ -417,21 +428,12 @@ function render(s: CharacterState): void {
     view!.setGoal(e, f.goal);
     view!.setPinned(e, f.pinned);
   });
-  const reached = s.effectors.filter((f) => f.status === 'reached').length;
-  const word =
-    s.status === 'running'
-      ? 'Solving'
-      : s.status === 'converged'
-        ? 'Every goal reached'
-        : s.status === 'stalled'
-          ? 'Stalled: no progress'
-          : 'Stopped at the iteration cap';
-  const on = [
-    s.pinsFirst ? 'pins first (task priority)' : '',
-    s.errorScaledDamping ? 'error-scaled damping' : '',
-  ].filter(Boolean);
-  const pinnedAny = s.effectors.some((f) => f.pinned);
-  shown.status = `${word}: ${reached} of ${s.effectors.length} goals reached (each within ${formatNumber(s.tolerance, { digits: 1 })} m${pinnedAny ? `, a pinned one within ${formatNumber(s.orientationTolerance, { digits: 1 })} rad too` : ''}). ${on.length ? `Safeguards on: ${on.join(', ')}.` : 'The lecture’s DLS, fixed λ, no safeguards.'}`;
+  // the status and settings sentences of describe.ts, as on the playground
+  const st = describeTreeStatus(s);
+  const sentence = st.sentence.charAt(0).toUpperCase() + st.sentence.slice(1);
+  shown.status = `${sentence}. ${describeTreeSettings(s)}`;
+  shown.statusCode = st.code;
+  shown.statusShort = st.short;
   // (the live region is written only when its text changes)
   const line = notice + (message ? `${message} ` : '') + shown.status;
   if (statusLine.textContent !== line) statusLine.textContent = line;
@@ -463,7 +465,13 @@ function render(s: CharacterState): void {
   // λ: the last step's (error-scaled, it is smaller than the λ set), or the λ set when no step ran
   // (with Pins first each level fades its own λ: the λ set is shown)
   const used = s.status === 'running' && s.errorScaledDamping && !s.pinsFirst;
-  const lam = used ? s.lambda : s.lambdaSet;
+  const lam = used ? s.lambdaUsed : s.lambda;
+  shown.kappaValue = s.kappa;
+  shown.sigmaValues = Array.from(s.sigma);
+  shown.lambdaShown = lam;
+  shown.lambdaIs = used ? 'used' : 'set';
+  shown.method = s.method;
+  shown.version = s.version;
   jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ ${used ? 'used' : 'set'} = ${formatNumber(lam, { digits: 3 })}.`;
   shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
   const names = model.effectorNames();
@@ -708,17 +716,45 @@ window.ik = {
   link: () => linkURL(),
   /** Iterate until the solver stops (tests). */
   settle: () => model.settle(),
+  /**
+   * The state, with the playground's contract (version, preset, θ, method, lambdaMax, tolerance,
+   * safeguards, record {status, kappa, sigma, lambda, positionError, trackingError, dThetaNorm})
+   * and the goals: effectors [{name, position, goal, error, status, pinned}]; and the stacked J.
+   */
   state: () => {
     const s = model.state();
     return {
+      version: s.version,
       preset: s.preset,
       n: s.chain.n,
+      theta: Array.from(s.theta),
+      method: s.method,
+      lambdaMax: s.lambda,
+      tolerance: s.tolerance,
+      safeguards: [...s.safeguards],
+      record: {
+        status: s.record.status,
+        kappa: s.record.kappa,
+        sigma: Array.from(s.record.sigma),
+        lambda: s.record.lambda,
+        positionError: s.record.positionError,
+        trackingError: s.record.trackingError,
+        dThetaNorm: s.record.dThetaNorm,
+      },
+      effectors: s.effectors.map((e) => ({
+        name: e.name,
+        position: [...e.position],
+        goal: [...e.goal],
+        error: e.error,
+        status: e.status,
+        pinned: e.pinned,
+      })),
+      pinsFirst: s.pinsFirst,
       rows: s.rows,
       sigma: Array.from(s.sigma),
       kappa: s.kappa,
       status: s.status,
       iteration: s.iteration,
-      theta: Array.from(s.theta),
       rowBlocks: s.rowBlocks,
       J: Array.from(s.J),
     };

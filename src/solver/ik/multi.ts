@@ -233,6 +233,13 @@ export interface MultiRecord {
   lambda: number;
   /** ‖dΘ‖ of the step taken (0 when none was). */
   dThetaNorm: number;
+  /**
+   * The lecture's tracking error of the step taken, ‖J dΘ − dX‖ (the stacked, weighted J of the
+   * pose before the step and the dX it asked for, clamped; 0 when no step was taken).
+   */
+  trackingError: number;
+  /** √(Σ_g ‖G_g − E_g‖²), the goals' position errors together (at the record's pose). */
+  positionError: number;
   /** Θ after the step (the solver's own array). */
   theta: Float64Array;
   /** Rows m of the stacked J. */
@@ -326,6 +333,8 @@ class LazyRecord implements MultiRecord {
   totalError = Infinity;
   lambda = 0;
   dThetaNorm = 0;
+  trackingError = 0;
+  positionError = 0;
   theta: Float64Array;
   rows = 0;
   restarts = 0;
@@ -883,6 +892,7 @@ export class MultiIKSolver {
     // dX and the errors, goal by goal
     let row = 0,
       total2 = 0,
+      pos2 = 0,
       all = true;
     for (let g = 0; g < K; g++) {
       const eo = 16 * (n + this.goalEffector[g]),
@@ -909,6 +919,7 @@ export class MultiIKSolver {
       }
       rec.positionErrors[g] = pe;
       rec.orientationErrors[g] = oe;
+      pos2 += pe * pe;
       const reached = pe < o.tolerance && (this.goalRows[g] === 3 || oe < o.orientationTolerance);
       rec.goalStatus[g] = reached ? 'reached' : 'not reached';
       if (!reached) all = false;
@@ -922,6 +933,7 @@ export class MultiIKSolver {
     const total = Math.sqrt(total2);
     sc[1] = total;
     rec.totalError = total;
+    rec.positionError = Math.sqrt(pos2);
     rec.rows = m;
     // J: the pose rows of the goals' effectors, then each goal's 3 or 6 rows × w_g
     const J6 = this.J6,
@@ -960,6 +972,7 @@ export class MultiIKSolver {
     const rec = this.record;
     if (this.done) {
       rec.dThetaNorm = 0;
+      rec.trackingError = 0;
       return rec;
     }
     const o = this.options,
@@ -1012,6 +1025,18 @@ export class MultiIKSolver {
     // one level: DLS by Cholesky (see the header), the joint limits held as active constraints
     const dTheta = levels ? this.prioritySolve() : this.limitedSolve(m);
     rec.lambda = sc[2];
+    // the tracking error ‖J dΘ − dX‖ of the step, with the stacked J and the dX it asked for
+    {
+      const J = this.Jbuf;
+      let t2 = 0;
+      for (let r = 0; r < m; r++) {
+        let v = -dX[r];
+        const o = r * n;
+        for (let j = 0; j < n; j++) v += J[o + j] * dTheta[j];
+        t2 += v * v;
+      }
+      rec.trackingError = Math.sqrt(t2);
+    }
     // Θ ← clamp(Θ + dΘ) (the held joints land on their limits; the clamp catches rounding)
     const theta = this.theta,
       locked = this.locked;
@@ -1226,6 +1251,7 @@ export class MultiIKSolver {
     const rec = this.record;
     rec.status = status;
     rec.dThetaNorm = 0;
+    rec.trackingError = 0;
     this.done = true;
     return rec;
   }
