@@ -354,11 +354,7 @@ export class IKModel {
     this.safeguardsNow = checkSafeguards([...(init.safeguards ?? [])]);
     this.compareNow = checkCompare(init.compare ?? 'off');
     this.modeNow = checkMode(init.mode ?? 'live');
-    this.startPose = this.checkTheta(
-      init.theta ?? defaultStart(init.chain),
-      'theta',
-      true,
-    );
+    this.startPose = this.checkTheta(init.theta ?? defaultStart(init.chain), 'theta', true);
     this.goalPos = init.goal == null ? null : this.checkGoal(init.goal);
     this.goalQuat = init.orientation == null ? null : this.checkOrientation(init.orientation);
     this.rebuild(this.startPose);
