@@ -127,11 +127,10 @@ export class TreeView {
     this.hidden = chain.root === 'floating' ? 6 : 0;
     // limbs as thick as their lengths suggest, joints just wider than the limb they end
     const offset = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
+    // (the bounds at the theme's unit thickness: a projector's thicker lines, not thicker limbs)
+    const r0 = this.r / theme.thickness;
     const limb = (len: number) =>
-      Math.min(
-        BODY_RADIUS_MAX * this.r,
-        Math.max(BODY_RADIUS_MIN * this.r, BODY_RADIUS_PER_LENGTH * len),
-      );
+      Math.min(BODY_RADIUS_MAX * r0, Math.max(BODY_RADIUS_MIN * r0, BODY_RADIUS_PER_LENGTH * len));
     this.limbRadius = new Float64Array(n + m);
     this.jointR = new Float64Array(n);
     for (let j = 0; j < n; j++) {

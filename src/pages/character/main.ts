@@ -26,7 +26,19 @@ import { Stage } from '../../scene/stage.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { TreeView, effectorColor, typicalLink } from '../../scene/treeView.ts';
 import { webglAvailable } from '../../scene/webgl.ts';
-import { DARK_PLOT_COLORS, DARK_THEME, OKABE_ITO, cssColor } from '../../theme/palette.ts';
+import {
+  DARK_PLOT_COLORS,
+  DARK_THEME,
+  OKABE_ITO,
+  PROJECTOR_PLOT_COLORS,
+  PROJECTOR_THEME,
+  cssColor,
+} from '../../theme/palette.ts';
+import {
+  applyProjectorClass,
+  initialProjector,
+  projectorToggle,
+} from '../../widgets/projectorToggle.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
 import type { IKState } from '../../model/ikModel.ts';
 import { Timeline } from '../../widgets/timeline.ts';
@@ -113,6 +125,8 @@ for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initi
 
 let stage: Stage | null = null;
 let legend: Legend | null = null;
+/** The legend's shapes without an effector's colour: a grey that reads on the dark and the light page. */
+const NEUTRAL = '#8a8f99';
 let view: TreeView | null = null;
 /** The onion skins: the keys before (blue) and after (vermillion) the playhead. */
 let onionBefore: TreeView | null = null;
@@ -171,35 +185,55 @@ el<HTMLDivElement>('timeline').append(timeline.element);
 // the filter-factor plot of both other pages, fed the stacked J's σ and λ: it reads the state's
 // method, λ (set and used), safeguards, σ and status, which this adapter gives it
 const filterListeners = new Set<() => void>();
-filterFactorPlot({
-  el: el<HTMLDivElement>('filter'),
-  options: new Map([
-    ['height', '190'],
-    ['hz', '15'],
-    ['points', 'the stacked J’s σᵢ'],
-  ]),
-  figure: null,
-  source: {
-    state: () => {
-      const s = model.state();
-      return {
-        method: 'dls',
-        lambda: s.lambda,
-        safeguards: s.errorScaledDamping ? ['error-scaled-damping'] : [],
-        lastStep: null,
-        record: { sigma: s.sigma, lambda: s.lambdaUsed },
-        status: s.status,
-      } as unknown as IKState;
+// projector mode (light, high contrast, large type), live: the scene and the plot are made again
+let projector = initialProjector(location.search);
+applyProjectorClass(projector);
+const sceneTheme = () => (projector ? PROJECTOR_THEME : DARK_THEME);
+let filterPlot = makeFilterPlot();
+function makeFilterPlot() {
+  return filterFactorPlot({
+    el: el<HTMLDivElement>('filter'),
+    options: new Map([
+      ['height', '190'],
+      ['hz', '15'],
+      ['points', 'the stacked J’s σᵢ'],
+    ]),
+    figure: null,
+    source: {
+      state: () => {
+        const s = model.state();
+        return {
+          method: 'dls',
+          lambda: s.lambda,
+          safeguards: s.errorScaledDamping ? ['error-scaled-damping'] : [],
+          lastStep: null,
+          record: { sigma: s.sigma, lambda: s.lambdaUsed },
+          status: s.status,
+        } as unknown as IKState;
+      },
+      subscribe: (cb) => {
+        filterListeners.add(cb);
+        return () => filterListeners.delete(cb);
+      },
     },
-    subscribe: (cb) => {
-      filterListeners.add(cb);
-      return () => filterListeners.delete(cb);
-    },
-  },
-  colors: DARK_PLOT_COLORS,
-  reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
-});
+    colors: projector ? PROJECTOR_PLOT_COLORS : DARK_PLOT_COLORS,
+    reducedMotion: matchMedia('(prefers-reduced-motion: reduce)').matches,
+  });
+}
 model.subscribe(() => filterListeners.forEach((f) => f()));
+el('header-actions').append(
+  projectorToggle({
+    on: projector,
+    onChange: (on) => {
+      projector = on;
+      applyProjectorClass(on);
+      filterPlot.dispose();
+      filterPlot = makeFilterPlot();
+      buildScene();
+      render(model.state());
+    },
+  }),
+);
 const errorScaled = el<HTMLInputElement>('error-scaled');
 errorScaled.addEventListener('change', () => model.setErrorScaledDamping(errorScaled.checked));
 const pattern = new JacobianPattern();
@@ -241,14 +275,15 @@ function buildScene(): void {
   stage?.dispose();
   const s = model.state(),
     chain = s.chain;
-  stage = new Stage(sceneBox, DARK_THEME, chain.scale);
+  const theme = sceneTheme();
+  stage = new Stage(sceneBox, theme, chain.scale);
   stage.renderer.domElement.setAttribute(
     'aria-label',
     `${chain.name}: a tree of ${chain.n} joints with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`,
   );
-  view = new TreeView(chain, DARK_THEME);
-  onionBefore = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.skyBlue, opacity: 0.28 });
-  onionAfter = new TreeView(chain, DARK_THEME, { color: OKABE_ITO.vermillion, opacity: 0.28 });
+  view = new TreeView(chain, theme);
+  onionBefore = new TreeView(chain, theme, { color: OKABE_ITO.skyBlue, opacity: 0.28 });
+  onionAfter = new TreeView(chain, theme, { color: OKABE_ITO.vermillion, opacity: 0.28 });
   onionBefore.group.visible = onionAfter.group.visible = false;
   drawnOnion = { before: null, after: null };
   stage.scene.add(onionBefore.group, onionAfter.group, view.group);
@@ -261,14 +296,14 @@ function buildScene(): void {
       color: cssColor(effectorColor(e)),
       glyph: 'dot' as const,
     })),
-    { key: 'goal', label: 'goal (drag it)', color: '#e8e8ea', glyph: 'ring' as const },
+    { key: 'goal', label: 'goal (drag it)', color: NEUTRAL, glyph: 'ring' as const },
     {
       key: 'pinned',
       label: 'pinned goal (click the effector)',
-      color: '#e8e8ea',
+      color: NEUTRAL,
       glyph: 'block' as const,
     },
-    { key: 'to-goal', label: 'effector to its goal', color: '#e8e8ea', glyph: 'line' as const },
+    { key: 'to-goal', label: 'effector to its goal', color: NEUTRAL, glyph: 'line' as const },
   ]);
   const fitted = view;
   stage.beforeRender.push((camera, h) => fitted.fitGoals(camera, h));
@@ -528,6 +563,11 @@ function switchPreset(p: TreePresetName): void {
   render(model.state());
 }
 el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset());
+// Reset view: the camera only, framing the character as it stands now
+el<HTMLButtonElement>('btn-reset-view').addEventListener('click', () => {
+  const s = model.state();
+  if (stage) frameCharacter(stage, s.frames, s.chain.frameCount);
+});
 // a preset change sets the keys aside: say so, with Undo (they are also kept in this browser)
 const keysNotice = el<HTMLParagraphElement>('keys-notice');
 function showDropped(): void {
