@@ -13,6 +13,7 @@ import { METHOD_NAMES } from '../model/options.ts';
 import { el } from './dom.ts';
 import './diagnostics.css';
 import { StatusLive } from './statusLive.ts';
+import { SigmaBars } from './sigmaBars.ts';
 
 /**
  * κ bands: well conditioned, ill conditioned, near-singular, with the solver's thresholds (the
@@ -72,7 +73,7 @@ export class DiagnosticsPanel {
   /** A polite live region (visually hidden) that announces each change of status once. */
   private readonly live = new StatusLive();
   private readonly kappa = el('output', 'kappa');
-  private readonly bars = el('div', 'sigma-bars');
+  private readonly bars = new SigmaBars('sigma', 'Singular values of J');
   private readonly readouts = el('dl', 'readouts');
   private readonly table = el('table', 'jacobian');
   private readonly values = new Map<string, HTMLElement>();
@@ -80,7 +81,6 @@ export class DiagnosticsPanel {
   private readonly nextValues = new Map<string, HTMLElement>();
   private readonly ghostLine = el('p', 'ghost-line');
   private readonly settingsLine = el('p', 'settings-line');
-  private barEls: HTMLElement[] = [];
   private cells: HTMLTableCellElement[] = [];
   private shape = '';
   displayed: PanelDisplay | null = null;
@@ -94,7 +94,6 @@ export class DiagnosticsPanel {
     this.status.id = 'status';
     this.live.element.id = 'status-live';
     this.kappa.id = 'kappa';
-    this.bars.id = 'sigma';
     this.table.id = 'jacobian';
     this.settingsLine.id = 'settings-line';
     const kappaRow = el('p', 'kappa-row');
@@ -105,7 +104,7 @@ export class DiagnosticsPanel {
       this.settingsLine,
       kappaRow,
       el('h3', undefined, 'Singular values σᵢ (log scale)'),
-      this.bars,
+      this.bars.root,
     );
     const list = (
       box: HTMLElement,
@@ -171,7 +170,7 @@ export class DiagnosticsPanel {
     this.kappa.textContent = f(rec.kappa);
     this.kappa.dataset.band = kappaBand(rec.kappa);
     this.root.dataset.nearSingular = String(rec.nearSingular);
-    this.updateBars(rec.sigma);
+    this.bars.update(rec.sigma, f);
     this.values.get('err')!.textContent = f(rec.positionError);
     this.values.get('iter')!.textContent =
       String(s.iterations) +
@@ -220,29 +219,6 @@ export class DiagnosticsPanel {
       ghostMethod: g ? g.method : null,
       safeguards: settings,
     };
-  }
-
-  private updateBars(sigma: Float64Array): void {
-    if (this.barEls.length !== sigma.length) {
-      this.bars.replaceChildren();
-      this.barEls = Array.from(sigma, (_, i) => {
-        const row = el('div', 'bar-row');
-        const bar = el('div', 'bar');
-        const label = el('span', 'bar-label');
-        row.append(el('span', 'bar-name', `σ${subscript(i + 1)}`), bar, label);
-        this.bars.append(row);
-        return row;
-      });
-    }
-    // log scale from 1e-6 to 10 (σ of the presets are O(1) and below)
-    const lo = -6,
-      hi = 1;
-    sigma.forEach((s, i) => {
-      const row = this.barEls[i];
-      const t = s > 0 ? (Math.log10(s) - lo) / (hi - lo) : 0;
-      (row.children[1] as HTMLElement).style.width = `${Math.max(0, Math.min(1, t)) * 100}%`;
-      row.children[2].textContent = f(s);
-    });
   }
 
   private updateTable(s: IKState): void {

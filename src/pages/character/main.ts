@@ -10,6 +10,7 @@
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
+import { SigmaBars } from '../../widgets/sigmaBars.ts';
 import { describeTreeSettings, describeTreeStatus } from '../../model/describe.ts';
 import { Legend } from '../../widgets/sceneOverlay.ts';
 import { checkNumber } from '../../model/options.ts';
@@ -50,7 +51,9 @@ const el = <T extends HTMLElement>(id: string) => document.getElementById(id) as
 const statusLine = el<HTMLParagraphElement>('status');
 const presetSelect = el<HTMLSelectElement>('preset');
 const tbody = el<HTMLTableElement>('effectors').tBodies[0];
-const sigmaList = el<HTMLOListElement>('sigma');
+// the σ bars of the playground's panel (one widget, one log scale)
+const sigmaBars = new SigmaBars('sigma', 'Singular values of the stacked J');
+el<HTMLDivElement>('sigma-box').append(sigmaBars.root);
 const jinfo = el<HTMLParagraphElement>('jinfo');
 const pinsFirst = el<HTMLInputElement>('pins-first');
 const sceneBox = el<HTMLDivElement>('scene');
@@ -495,7 +498,6 @@ function render(s: CharacterState): void {
     row.cells[2].textContent = f.pinned ? `${f.status} (pinned)` : f.status;
     (row.cells[3].firstChild as HTMLInputElement).checked = f.pinned;
   });
-  const k = s.sigma.length;
   shown.kappa = formatNumber(s.kappa, { digits: 3 });
   // λ: the last step's (error-scaled, it is smaller than the λ set), or the λ set when no step ran
   // (with Pins first each level fades its own λ: the λ set is shown)
@@ -508,7 +510,6 @@ function render(s: CharacterState): void {
   shown.method = s.method;
   shown.version = s.version;
   jinfo.textContent = `J is ${s.rows} × ${s.chain.n}: ${s.rowBlocks.map((b) => `${b.rows} rows for ${b.name}`).join(', ')}. κ = σ_max/σ_min = ${shown.kappa}; λ ${used ? 'used' : 'set'} = ${formatNumber(lam, { digits: 3 })}.`;
-  shown.sigma = Array.from(s.sigma, (x) => formatNumber(x, { digits: 3 }));
   const names = model.effectorNames();
   pattern.render({
     J: s.J,
@@ -521,24 +522,7 @@ function render(s: CharacterState): void {
   });
   shown.pattern = pattern.summary;
   shown.zeros = pattern.zeros;
-  const max = k > 0 ? s.sigma[0] : 1;
-  sigmaList.replaceChildren(
-    ...Array.from(s.sigma, (x, i) => {
-      const li = document.createElement('li');
-      const name = document.createElement('span');
-      name.textContent = `σ${i + 1}`;
-      const track = document.createElement('span');
-      const fill = document.createElement('span');
-      fill.className = 'bar-fill';
-      fill.style.width = `${max > 0 ? (100 * x) / max : 0}%`;
-      fill.style.display = 'block';
-      track.append(fill);
-      const val = document.createElement('span');
-      val.textContent = shown.sigma[i];
-      li.append(name, track, val);
-      return li;
-    }),
-  );
+  shown.sigma = sigmaBars.update(s.sigma, (x) => formatNumber(x, { digits: 3 }));
   stage.render();
 }
 
