@@ -12,6 +12,7 @@ import {
   createChain,
   computeFrames,
   presets,
+  PLANAR2_LENGTHS,
 } from '../solver/index.ts';
 import { formatLive } from '../model/lesson/liveValues.ts';
 import type { LessonPlot, PlotContext } from './types.ts';
@@ -26,9 +27,8 @@ import {
   LABEL_FONT,
 } from './common.ts';
 
-/** The lecture's link lengths, as in presets.planar2. */
-export const L1 = 1,
-  L2 = 0.7;
+/** The lecture's link lengths: presets.planar2's (PLANAR2_LENGTHS, one home for them). */
+export const [L1, L2] = PLANAR2_LENGTHS;
 const START_GOAL: [number, number] = [1.2, 0.6];
 /** Half the width of the view (m). */
 const VIEW = 1.95;

@@ -42,6 +42,7 @@ export {
 export { fromPlanarLengths, fromDH, type DHRow } from './dh.ts';
 export {
   presets,
+  PLANAR2_LENGTHS,
   PRESET_NAMES,
   FIXED_PRESETS,
   PUMA560_DH,
