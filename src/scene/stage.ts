@@ -312,6 +312,8 @@ export class Stage {
 
   /** The ray through client (CSS pixel) coordinates, from the camera in use: toScreen's inverse. Writes `ray`, returns it. */
   rayAt(ray: Raycaster, clientX: number, clientY: number): Raycaster {
+    // the camera as it is now (its matrices follow a move only at the next draw otherwise)
+    this.camera.updateMatrixWorld();
     const r = this.renderer.domElement.getBoundingClientRect();
     _ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
     ray.setFromCamera(_ndc, this.camera);
@@ -320,6 +322,9 @@ export class Stage {
 
   /** Client (CSS pixel) coordinates of a world point. */
   toScreen(p: Vector3): { x: number; y: number } {
+    // the camera as it is now: after Reset view and before the next draw, its matrixWorldInverse
+    // was still the orbited one's (reset.e2e read a point 1,600 px off)
+    this.camera.updateMatrixWorld();
     const v = p.clone().project(this.camera);
     const r = this.renderer.domElement.getBoundingClientRect();
     return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
