@@ -10,15 +10,11 @@ import type { Page } from 'playwright-core';
 import { axeSerious, canvasImage, nextFrames, waitForStableCanvas, withPage } from './harness.ts';
 import type { RGBAImage } from './png.ts';
 
+import { characterIk, characterReady } from './characterDriver.ts';
+
 const baseURL = inject('e2eBaseURL');
-/** Run f(window.ik) in the page (f's source is sent; it may use nothing from this scope). */
-const ik = <T>(page: Page, f: string) => page.evaluate(`(${f})(window.ik)`) as Promise<T>;
-async function ready(page: Page) {
-  await page.waitForFunction(
-    () => 'ik' in window && document.querySelector('#scene canvas') !== null,
-  );
-  await nextFrames(page, 3);
-}
+const ik = <T>(page: Page, f: string) => characterIk<T>(page, f);
+const ready = (page: Page) => characterReady(page);
 /** The effectors' colours (EFFECTOR_COLORS: Okabe–Ito orange, sky blue, green, vermillion, purple). */
 const COLORS: [number, number, number][] = [
   [0xe6, 0x9f, 0x00],

@@ -9,14 +9,11 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { axeSerious, canvasPixelStats, nextFrames, screenshot, withPage } from './harness.ts';
 
+import { characterIk, characterReady } from './characterDriver.ts';
+
 const baseURL = inject('e2eBaseURL');
-const ik = <T>(page: Page, f: string) => page.evaluate(`(${f})(window.ik)`) as Promise<T>;
-async function ready(page: Page) {
-  await page.waitForFunction(
-    () => 'ik' in window && document.querySelector('#scene canvas') !== null,
-  );
-  await nextFrames(page, 3);
-}
+const ik = <T>(page: Page, f: string) => characterIk<T>(page, f);
+const ready = (page: Page) => characterReady(page);
 
 describe.skipIf(!baseURL)('character page: projector mode and Reset view', () => {
   it('the toggle switches live, keeps the pose, the goals and the keys, and is remembered', async () => {

@@ -11,15 +11,11 @@ import type { Page } from 'playwright-core';
 import { axeSerious, nextFrames, screenshot, withPage } from './harness.ts';
 import { installGLTFNodeGlobals, parseGLB } from '../helpers/gltfNode.ts';
 
+import { characterIk, characterReady } from './characterDriver.ts';
+
 const baseURL = inject('e2eBaseURL');
-/** Run f(window.ik) in the page (f's source is sent; it may use nothing from this scope). */
-const ik = <T>(page: Page, f: string) => page.evaluate(`(${f})(window.ik)`) as Promise<T>;
-async function ready(page: Page) {
-  await page.waitForFunction(
-    () => 'ik' in window && document.querySelector('#scene canvas') !== null,
-  );
-  await nextFrames(page, 3);
-}
+const ik = <T>(page: Page, f: string) => characterIk<T>(page, f);
+const ready = (page: Page) => characterReady(page);
 
 /** Pose luxo at three keys: home at 0 s, in the air at 0.5 s, landed 0.4 m forward at 1 s. */
 async function hop(page: Page): Promise<void> {

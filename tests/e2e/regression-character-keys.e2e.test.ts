@@ -9,15 +9,11 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { axeSerious, nextFrames, screenshot, withPage } from './harness.ts';
 
+import { characterIk, characterReady } from './characterDriver.ts';
+
 const baseURL = inject('e2eBaseURL');
-/** Run f(window.ik) in the page (f's source is sent; it may use nothing from this scope). */
-const ik = <T>(page: Page, f: string) => page.evaluate(`(${f})(window.ik)`) as Promise<T>;
-async function ready(page: Page) {
-  await page.waitForFunction(
-    () => 'ik' in window && document.querySelector('#scene canvas') !== null,
-  );
-  await nextFrames(page, 3);
-}
+const ik = <T>(page: Page, f: string) => characterIk<T>(page, f);
+const ready = (page: Page) => characterReady(page);
 const keyCount = (page: Page) => ik<number>(page, '(k) => k.keys().length');
 
 describe.skipIf(!baseURL)('regression: the character page keeps its keys', () => {
