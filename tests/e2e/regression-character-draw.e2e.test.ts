@@ -6,7 +6,7 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { canvasImage, nextFrames, waitForStableCanvas, withPage } from './harness.ts';
+import { canvasImage, nextFrames, screenshot, waitForStableCanvas, withPage } from './harness.ts';
 import { pixelStats } from './png.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -37,6 +37,7 @@ describe.skipIf(!baseURL)(
             await nextFrames(page, 4);
             const atLoad = await drawn(page, `character-${preset}-${label}`);
             expect(atLoad, `${preset} at load, ${label}`).toBeGreaterThan(0.01);
+        await screenshot(page, `character-${preset}-${label}-page`);
           }
           // and a resize of the open page draws the scene at its new size
           await page.setViewportSize({ width: 1024, height: 700 });
