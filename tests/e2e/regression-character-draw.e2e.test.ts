@@ -37,7 +37,7 @@ describe.skipIf(!baseURL)(
             await nextFrames(page, 4);
             const atLoad = await drawn(page, `character-${preset}-${label}`);
             expect(atLoad, `${preset} at load, ${label}`).toBeGreaterThan(0.01);
-        await screenshot(page, `character-${preset}-${label}-page`);
+            await screenshot(page, `character-${preset}-${label}-page`);
           }
           // and a resize of the open page draws the scene at its new size
           await page.setViewportSize({ width: 1024, height: 700 });
