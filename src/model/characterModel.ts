@@ -79,6 +79,8 @@ export interface EffectorState {
   error: number;
   angle: number;
   status: 'reached' | 'not reached';
+  /** Provably out of reach: ‖G − A‖ beyond the lengths along the effector's path (MultiRecord.beyondReach). */
+  beyondReach: boolean;
 }
 
 export interface CharacterState {
@@ -582,6 +584,7 @@ export class CharacterModel {
         error: rec.positionErrors[e],
         angle: rec.orientationErrors[e],
         status: rec.goalStatus[e],
+        beyondReach: rec.beyondReach[e] ?? false,
       };
     });
     const goalNames = this.solver.goalEffectors();

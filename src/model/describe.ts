@@ -187,10 +187,13 @@ export function lambdaShown(
 
 /** What describeTreeStatus reads: a tree's solve with several goals (the character page's state). */
 export interface TreeStatusContext {
-  readonly status: 'running' | 'converged' | 'stalled' | 'max-iterations';
+  readonly status: 'running' | 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
   readonly effectors: readonly {
+    readonly name: string;
     readonly status: 'reached' | 'not reached';
     readonly pinned: boolean;
+    /** Provably out of reach (‖G − A‖ beyond the sum of the lengths along its path). */
+    readonly beyondReach: boolean;
   }[];
   readonly tolerance: number;
   readonly orientationTolerance: number;
@@ -198,9 +201,10 @@ export interface TreeStatusContext {
 
 /**
  * The status of several goals solved together, in the words of describeStatus (its short forms
- * begin the same way: iterating, converged, stalled, stopped), with the test the tree solver ran:
- * every goal within the tolerance (a pinned one's orientation too); MULTI_STALL_WINDOW iterations
- * without the total error falling by MULTI_STALL_RELATIVE; the iteration cap.
+ * begin the same way: iterating, converged, unreachable, stalled, stopped), with the test the tree
+ * solver ran: every goal within the tolerance (a pinned one's orientation too); a goal provably
+ * beyond reach when the solve stopped; MULTI_STALL_WINDOW iterations without the total error
+ * falling by MULTI_STALL_RELATIVE; the iteration cap.
  */
 export function describeTreeStatus(s: TreeStatusContext): StatusText {
   const K = s.effectors.length,
@@ -217,6 +221,14 @@ export function describeTreeStatus(s: TreeStatusContext): StatusText {
         short: 'converged',
         sentence: `converged: ${count}`,
       };
+    case 'unreachable': {
+      const far = s.effectors.filter((e) => e.beyondReach).map((e) => e.name);
+      return {
+        code: 'unreachable',
+        short: 'unreachable',
+        sentence: `unreachable: the goal of ${far.join(' and ')} is farther from the first joint of its path than the lengths along the path add up to, and the solve stopped approaching it; ${count}`,
+      };
+    }
     case 'stalled':
       return {
         code: 'stalled',

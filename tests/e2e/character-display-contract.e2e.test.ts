@@ -149,6 +149,7 @@ const num = (x: number | null) => (x === null ? Infinity : x);
 const WORD: Record<string, string> = {
   running: 'Iterating',
   converged: 'Converged',
+  unreachable: 'Unreachable',
   stalled: 'Stalled',
   'max-iterations': 'Stopped',
 };

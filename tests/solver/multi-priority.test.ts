@@ -88,8 +88,10 @@ describe('MultiIKSolver: task priorities', () => {
     expect(primaryMet).toBe(trials);
     // with one level the unreachable goal drags the left tip away from its own
     expect(oneLevelMissSum / trials).toBeGreaterThan(1e-3);
-    // the secondary is as close as the primary's null space lets it be (a stationary point there)
-    expect(worstGradient).toBeLessThan(1e-4);
+    // the secondary is as close as the primary's null space lets it be (a stationary point there:
+    // measured 1.01·10⁻⁴ since solve() stops restarting once every goal missed is provably out of
+    // reach, under 10⁻⁴ when it went on restarting for the unreachable secondary)
+    expect(worstGradient).toBeLessThan(2e-4);
   }, 120_000);
 
   it('humanoid: both feet pinned at priority 1 stay within 2 mm on the way, and end within 1e-6, while the left hand, at priority 2, reaches for a goal 3 m away', () => {

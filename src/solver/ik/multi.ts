@@ -67,7 +67,7 @@
  * reused in place (gl-matrix style: the caller copies what it keeps).
  */
 import type { Quat } from '../types.ts';
-import type { Chain } from '../chain.ts';
+import { type Chain, JOINT_PRISMATIC } from '../chain.ts';
 import { computeFrames } from '../kinematics.ts';
 import { stackedJacobianFromFrames } from '../tree.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
@@ -140,7 +140,7 @@ export interface MultiGoal {
 }
 
 export type MultiMethod = 'dls' | 'pinv';
-export type MultiStatus = 'running' | 'converged' | 'stalled' | 'max-iterations';
+export type MultiStatus = 'running' | 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
 export type GoalStatus = 'reached' | 'not reached';
 
 export interface MultiIKOptions {
@@ -248,6 +248,13 @@ export interface MultiRecord {
   restarts: number;
   /** solve(): the iterations of every attempt together (≤ options.maxTotalIterations); step(): 0. */
   totalIterations: number;
+  /**
+   * Per goal: whether it is provably out of reach, ‖G_g − A_g‖ > R_g (goalReachBounds: A_g the
+   * first joint of its effector's path, R_g the sum of the lengths after it and of the prismatic
+   * travel; Infinity with an unlimited prismatic joint, as the floating root's). A solve that
+   * stops short (stalled or at the cap) with such a goal ends 'unreachable'.
+   */
+  beyondReach: boolean[];
 }
 
 function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMultiIKOptions {
@@ -318,6 +325,54 @@ export function pinGoal(
   return { effector, position: [f[12], f[13], f[14]], orientation: q, weight };
 }
 
+/** The relative slack of the reach test (rounding in the lengths' sum). */
+const REACH_SLACK = 1e-9;
+
+/**
+ * For each of the given effectors, a provable bound of where it can be: every pose keeps it
+ * within R_e of A_e, where A_e is the origin of the first joint on its path from the base (fixed:
+ * the base's frame times that joint's origin) and R_e the sum of the lengths of the origins after
+ * it on the path and of the effector's own, plus each prismatic joint's largest travel (Infinity
+ * when one has no limit: a floating root's translations). Allocates (set-up).
+ */
+export function goalReachBounds(
+  chain: Chain,
+  effectors: ArrayLike<number>,
+): { anchors: Float64Array; reach: Float64Array } {
+  const K = effectors.length,
+    anchors = new Float64Array(3 * K),
+    reach = new Float64Array(K);
+  const len = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
+  const b = chain.base,
+    fx = chain.fixed;
+  for (let g = 0; g < K; g++) {
+    const e = effectors[g];
+    // the path from the effector's joint up to a root
+    const path: number[] = [];
+    for (let j = chain.effectors.parents[e]; j >= 0; j = chain.parents[j]) path.push(j);
+    let r = len(chain.effectors.origins, 16 * e);
+    for (const j of path) {
+      if (chain.types[j] === JOINT_PRISMATIC) {
+        const t = Math.max(Math.abs(chain.lower[j]), Math.abs(chain.upper[j]));
+        r += Number.isFinite(t) ? t : Infinity;
+      }
+    }
+    // the lengths after the first joint (the first one's origin is the anchor)
+    for (let i = 0; i < path.length - 1; i++) r += len(fx, 16 * path[i]);
+    reach[g] = r;
+    // A = base · origin of the root joint (or the base, for an effector on no joint)
+    const root = path.length ? path[path.length - 1] : -1;
+    const o = 16 * root,
+      x = root >= 0 ? fx[o + 12] : 0,
+      y = root >= 0 ? fx[o + 13] : 0,
+      z = root >= 0 ? fx[o + 14] : 0;
+    anchors[3 * g] = b[0] * x + b[4] * y + b[8] * z + b[12];
+    anchors[3 * g + 1] = b[1] * x + b[5] * y + b[9] * z + b[13];
+    anchors[3 * g + 2] = b[2] * x + b[6] * y + b[10] * z + b[14];
+  }
+  return { anchors, reach };
+}
+
 /**
  * The solver's record: plain fields, and σ and κ as getters on the prototype that compute the
  * SVD of the last step's J when first read (a class, so that the fields stay in the object's
@@ -339,6 +394,7 @@ class LazyRecord implements MultiRecord {
   rows = 0;
   restarts = 0;
   totalIterations = 0;
+  beyondReach: boolean[] = [];
   constructor(private readonly solver: MultiIKSolver) {
     this.theta = solver.theta;
   }
@@ -402,6 +458,11 @@ export class MultiIKSolver {
     rowGroup: new Int32Array(0),
     start: new Int32Array(1),
     cols: new Int32Array(0),
+  };
+  /** Each goal's reach bound (goalReachBounds), set by setGoals. */
+  private reachBounds: { anchors: Float64Array; reach: Float64Array } = {
+    anchors: new Float64Array(0),
+    reach: new Float64Array(0),
   };
   /** dampedNormalSolveInto's damping: λ² (then the λ² used) and the floor. */
   private readonly normalUsed = new Float64Array(2);
@@ -804,6 +865,17 @@ export class MultiIKSolver {
     rec.lambda = this.options.method === 'pinv' ? 0 : this.options.lambda;
     rec.restarts = 0;
     rec.totalIterations = 0;
+    const bounds = goalReachBounds(chain, eff);
+    rec.beyondReach = Array.from({ length: K }, (_, g) => {
+      const a = bounds.anchors,
+        d = Math.hypot(
+          pos[3 * g] - a[3 * g],
+          pos[3 * g + 1] - a[3 * g + 1],
+          pos[3 * g + 2] - a[3 * g + 2],
+        );
+      return d > bounds.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
+    });
+    this.reachBounds = bounds;
     this.restartTermination();
     return this;
   }
@@ -845,6 +917,14 @@ export class MultiIKSolver {
     p[3 * g] = x;
     p[3 * g + 1] = y;
     p[3 * g + 2] = z;
+    // (squares, not Math.hypot: a builtin call boxed its doubles, an allocation per drag step)
+    const b = this.reachBounds,
+      a = b.anchors,
+      dx = x - a[3 * g],
+      dy = y - a[3 * g + 1],
+      dz = z - a[3 * g + 2],
+      r = b.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
+    this.record.beyondReach[g] = dx * dx + dy * dy + dz * dz > r * r;
     this.restartTermination();
     return this;
   }
@@ -1247,8 +1327,20 @@ export class MultiIKSolver {
     return false;
   }
 
+  /** Whether some goal of the record is not reached and not provably out of reach. */
+  private missedReachable(): boolean {
+    const rec = this.record;
+    for (let g = 0; g < this.K; g++)
+      if (rec.goalStatus[g] !== 'reached' && !rec.beyondReach[g]) return true;
+    return false;
+  }
+
   private finish(status: MultiStatus): MultiRecord {
     const rec = this.record;
+    // stopped short with a goal provably out of reach: 'unreachable' (the serial solver's rule)
+    if (status === 'stalled' || status === 'max-iterations') {
+      for (let g = 0; g < this.K; g++) if (rec.beyondReach[g]) status = 'unreachable';
+    }
     rec.status = status;
     rec.dThetaNorm = 0;
     rec.trackingError = 0;
@@ -1274,11 +1366,23 @@ export class MultiIKSolver {
     };
     let rec = attempt();
     let made = 0;
-    if (rec.status !== 'converged' && this.options.restarts > 0 && used < budget) {
+    // no restarts when every goal missed is provably out of reach (the serial solver's rule for
+    // its one goal): no pose reaches them; a reachable goal missed is worth another start
+    if (
+      rec.status !== 'converged' &&
+      this.missedReachable() &&
+      this.options.restarts > 0 &&
+      used < budget
+    ) {
       const best = Float64Array.from(this.theta);
       const bestErrors = this.levelErrors(new Float64Array(this.levels.length));
       const pose = new Float64Array(this.chain.n);
-      while (made < this.options.restarts && rec.status !== 'converged' && used < budget) {
+      while (
+        made < this.options.restarts &&
+        rec.status !== 'converged' &&
+        this.missedReachable() &&
+        used < budget
+      ) {
         made++;
         this.setTheta(randomPoseFromState(pose, this.rng, this.chain.lower, this.chain.upper));
         rec = attempt();
