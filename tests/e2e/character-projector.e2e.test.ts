@@ -71,3 +71,45 @@ describe.skipIf(!baseURL)('character page: projector mode and Reset view', () =>
     });
   });
 });
+
+describe.skipIf(!baseURL)('character page: present mode', () => {
+  it('Present fills the window with the scene and large readouts of the state; Esc leaves; ?present starts in it', async () => {
+    await withPage(`${baseURL}character.html?preset=humanoid`, async ({ page }) => {
+      await page.setViewportSize({ width: 1366, height: 768 });
+      await ready(page);
+      await page.click('#btn-present');
+      await nextFrames(page, 4);
+      expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(true);
+      expect(await page.isVisible('.panel')).toBe(false);
+      const box = (await page.locator('#scene canvas').boundingBox())!;
+      expect(box.width).toBeGreaterThanOrEqual(1360);
+      expect(box.height).toBeGreaterThanOrEqual(760);
+      const s = await ik<{ effectors: { status: string }[]; record: { status: string } }>(
+        page,
+        '(k) => k.state()',
+      );
+      const reached = s.effectors.filter((e) => e.status === 'reached').length;
+      const read = (key: string) => page.textContent(`#present-readouts dd[data-key='${key}']`);
+      expect(await read('goals')).toBe(`${reached} of ${s.effectors.length}`);
+      expect(await read('status')).toBe(
+        s.record.status === 'converged' ? 'converged' : 'iterating',
+      );
+      expect((await read('kappa'))!.length).toBeGreaterThan(0);
+      // the readouts are large: 28 px labels at least
+      const size = await page.evaluate(() =>
+        parseFloat(getComputedStyle(document.querySelector('#present-readouts dt')!).fontSize),
+      );
+      expect(size).toBeGreaterThanOrEqual(28);
+      expect(new URL(page.url()).searchParams.has('present')).toBe(true);
+      expect(await axeSerious(page)).toEqual([]);
+      await screenshot(page, 'character-present');
+      await page.keyboard.press('Escape');
+      await nextFrames(page, 2);
+      expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(false);
+      expect(await page.isVisible('.panel')).toBe(true);
+      await page.goto(`${baseURL}character.html?preset=luxo&present`, { waitUntil: 'load' });
+      await ready(page);
+      expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(true);
+    });
+  });
+});

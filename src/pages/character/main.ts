@@ -10,6 +10,7 @@
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
+import { PresentMode } from '../../widgets/present.ts';
 import { SigmaBars } from '../../widgets/sigmaBars.ts';
 import { describeTreeSettings, describeTreeStatus } from '../../model/describe.ts';
 import { Legend } from '../../widgets/sceneOverlay.ts';
@@ -547,6 +548,37 @@ function switchPreset(p: TreePresetName): void {
   render(model.state());
 }
 el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset());
+// Present: the scene fills the window with large readouts (the playground's widget); Esc leaves
+const present = new PresentMode(
+  el<HTMLButtonElement>('btn-present'),
+  sceneBox,
+  [
+    ['goals', 'goals reached'],
+    ['kappa', 'κ'],
+    ['err', '√Σ‖G − E‖²'],
+    ['status', 'status'],
+  ],
+  () => stage?.resize(),
+);
+if (params.has('present')) present.set(true);
+document.addEventListener('keydown', (e) => {
+  if (e.key === 'Escape' && present.active) present.set(false);
+});
+/** The readouts of the state shown (from the frame loop: also right after Present is pressed). */
+function showPresent(s: CharacterState): void {
+  if (!present.wants(s.version)) return;
+  const reached = s.effectors.filter((e) => e.status === 'reached').length;
+  present.show(
+    s.version,
+    {
+      goals: `${reached} of ${s.effectors.length}`,
+      kappa: formatNumber(s.record.kappa, { digits: 4 }),
+      err: formatNumber(s.record.positionError, { digits: 4 }),
+      status: describeTreeStatus(s).short,
+    },
+    s.status,
+  );
+}
 // Reset view: the camera only, framing the character as it stands now
 el<HTMLButtonElement>('btn-reset-view').addEventListener('click', () => {
   const s = model.state();
@@ -597,6 +629,7 @@ function frame(now: number): void {
   // the model's changes draw in render(); a new view (orbit, zoom, a resize, the canvas's first
   // size after the layout, a restored context) draws here: before, the scene stayed blank at load
   stage?.renderIfChanged(false);
+  showPresent(model.state());
 }
 
 // the files: downloads of what the model writes, and a JSON file read back
