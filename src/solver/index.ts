@@ -70,11 +70,9 @@ export {
   stackedJacobianFromFrames,
   effectorIndices,
   rowsPerEffector,
-  TREE_PRESETS,
-  TREE_PRESET_NAMES,
   type JacobianRows,
-  type TreePresetName,
 } from './tree.ts';
+export { TREE_PRESETS, TREE_PRESET_NAMES, type TreePresetName } from './treePresets.ts';
 export {
   svd,
   svdInto,

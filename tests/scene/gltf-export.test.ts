@@ -24,7 +24,7 @@ import type { GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { type Chain, createChain, JOINT_PRISMATIC } from '../../src/solver/chain.ts';
 import { computeFrames } from '../../src/solver/kinematics.ts';
-import { TREE_PRESETS } from '../../src/solver/tree.ts';
+import { TREE_PRESETS } from '../../src/solver/treePresets.ts';
 import type { ChainSpec } from '../../src/solver/types.ts';
 import {
   BASE_BONE_NAME,

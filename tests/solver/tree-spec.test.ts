@@ -14,7 +14,7 @@ import {
 } from '../../src/solver/chain.ts';
 import { computeFrames, forwardKinematics, jacobian } from '../../src/solver/kinematics.ts';
 import { presets } from '../../src/solver/presets.ts';
-import { TREE_PRESETS, TREE_PRESET_NAMES } from '../../src/solver/tree.ts';
+import { TREE_PRESETS, TREE_PRESET_NAMES } from '../../src/solver/treePresets.ts';
 import type { ChainSpec, Vec3 } from '../../src/solver/types.ts';
 import { randomTree } from '../helpers/referenceTreeFK.ts';
 

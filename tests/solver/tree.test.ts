@@ -15,11 +15,11 @@ import {
 } from '../../src/solver/kinematics.ts';
 import { PRESET_NAMES, presets } from '../../src/solver/presets.ts';
 import {
-  TREE_PRESETS,
   computeTreeFrames,
   effectorIndices,
   stackedJacobianFromFrames,
 } from '../../src/solver/tree.ts';
+import { TREE_PRESETS } from '../../src/solver/treePresets.ts';
 import type { ChainSpec } from '../../src/solver/types.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 import { maxAbsDiff } from '../helpers/matrix.ts';

@@ -12,7 +12,7 @@
  */
 import { PresentMode } from '../../widgets/present.ts';
 import { SigmaBars } from '../../widgets/sigmaBars.ts';
-import { describeTreeSettings, describeTreeStatus } from '../../model/describe.ts';
+import { describeTreeSettings, describeTreeStatus } from '../../model/describeTree.ts';
 import { Legend } from '../../widgets/sceneOverlay.ts';
 import { checkNumber } from '../../model/options.ts';
 import { MAX_ANIMATION_TIME } from '../../model/animation/animation.ts';
