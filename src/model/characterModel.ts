@@ -648,10 +648,11 @@ export function treeReach(chain: Chain): number {
 }
 
 /**
- * The most frames that 'goals' segments may hold in all: each is an IK solve, about 0.2 ms on the
- * humanoid and on luxo (measured), sampled at once when the animation is first shown, so 1800
- * (a minute at 30 fps) keep that under half a second; 600 s of them would freeze the page for
- * seconds.
+ * The most frames that 'goals' segments may hold in all: each is an IK solve of at most
+ * GOALS_FRAME_ITERATIONS iterations (a few in practice: 4.5 and 2.9 a frame between two distant
+ * keys of the humanoid and of luxo, tests/model/regression-inbetween-budget), sampled at once when
+ * the animation is first shown; 1800 (a minute at 30 fps) of them took 128 ms on the humanoid here.
+ * 600 s of them would freeze the page for seconds.
  */
 export const MAX_GOAL_FRAMES = 1800;
 

@@ -531,7 +531,18 @@ export interface SampledAnimation {
   readonly keyFrames: Int32Array;
   /** Per frame, max_e ‖G_e − E_e‖ after the IK in a 'goals' segment; 0 elsewhere. */
   readonly ikError: Float64Array;
+  /** The IK iterations of the 'goals' frames together (each at most GOALS_FRAME_ITERATIONS). */
+  readonly ikIterations: number;
 }
+
+/**
+ * A 'goals' in-between's IK iterations at most (its maxIterations, unless options.ik says): each
+ * starts at the linear in-between, near its answer, so that a frame needs few; the cap bounds the
+ * whole sampling (MAX_GOAL_FRAMES × this), which a page does at once. Measured on two distant
+ * humanoid keys and on luxo (three seeds each, 61 frames): 60 and 500 give the same poses and
+ * errors (every frame within the tolerance but one unreachable stretch of luxo's, 3·10⁻² m both).
+ */
+export const GOALS_FRAME_ITERATIONS = 60;
 
 /** The floating root's orientation joints: yaw, pitch, roll. */
 const ROOT_YAW = 3;
@@ -578,7 +589,7 @@ export function sampleAnimation(
     thetas = new Float64Array(F * n),
     ikError = new Float64Array(F),
     keyFrames = new Int32Array(K);
-  if (K === 0) return { n, times, thetas, keyFrames, ikError };
+  if (K === 0) return { n, times, thetas, keyFrames, ikError, ikIterations: 0 };
   const k0 = frameOf(fps, keys[0].t);
   for (let f = 0; f < F; f++) times[f] = (k0 + f) / fps;
   for (let i = 0; i < K; i++) {
@@ -605,7 +616,8 @@ export function sampleAnimation(
   const frames = new Float64Array(16 * chain.frameCount),
     ea = new Float64Array(3 * m),
     eb = new Float64Array(3 * m);
-  let solver: MultiIKSolver | null = null;
+  let solver: MultiIKSolver | null = null,
+    iterations = 0;
   for (let s = 0; s + 1 < K; s++) {
     const a = keys[s],
       b = keys[s + 1],
@@ -629,7 +641,11 @@ export function sampleAnimation(
         for (let k = 0; k < m; k++)
           for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (n + k) + 12 + c];
       }
-      solver ??= new MultiIKSolver(chain, a.theta, { ...options.ik, restarts: 0 });
+      solver ??= new MultiIKSolver(chain, a.theta, {
+        maxIterations: GOALS_FRAME_ITERATIONS,
+        ...options.ik,
+        restarts: 0,
+      });
       solver.setGoals(
         chain.effectors.names.map((effector, k) => ({
           effector,
@@ -674,6 +690,7 @@ export function sampleAnimation(
         for (let j = 0; j < n; j++) start[j] = thetas[o + j];
         ik.setTheta(start);
         const rec = ik.solve();
+        iterations += rec.totalIterations;
         let worst = 0;
         for (let k = 0; k < m; k++)
           if (rec.positionErrors[k] > worst) worst = rec.positionErrors[k];
@@ -689,7 +706,7 @@ export function sampleAnimation(
       }
     }
   }
-  return { n, times, thetas, keyFrames, ikError };
+  return { n, times, thetas, keyFrames, ikError, ikIterations: iterations };
 }
 
 // ------------------------------------------------------------------ CSV
