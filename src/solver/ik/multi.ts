@@ -661,12 +661,8 @@ export class MultiIKSolver {
    */
   private limitedSolve(m: number): Float64Array {
     const n = this.chain.n,
-      theta = this.theta,
-      lower = this.chain.lower,
-      upper = this.chain.upper,
       locked = this.locked,
       lockStep = this.lockStep,
-      lockAt = this.lockAt,
       dTheta = this.dTheta,
       sc = this.scalars,
       lambda = sc[2];
@@ -679,17 +675,7 @@ export class MultiIKSolver {
       const normal = lambda > 0 && this.choleskySolve(J, dX, m);
       if (!normal) this.svdStep(J, dX, m, pass === 0);
       if (!this.chain.hasLimits) break;
-      let more = 0;
-      for (let j = 0; j < n; j++) {
-        if (locked[j]) continue;
-        const t = theta[j] + dTheta[j];
-        if (t > upper[j] || t < lower[j]) {
-          locked[j] = 1;
-          lockAt[j] = t > upper[j] ? upper[j] : lower[j];
-          lockStep[j] = lockAt[j] - theta[j];
-          more++;
-        }
-      }
+      const more = this.holdPastLimits(dTheta);
       if (more === 0) break;
       held += more;
       // the reduced system: J without the held columns, dX without their motion
@@ -865,17 +851,10 @@ export class MultiIKSolver {
     rec.lambda = this.options.method === 'pinv' ? 0 : this.options.lambda;
     rec.restarts = 0;
     rec.totalIterations = 0;
-    const bounds = goalReachBounds(chain, eff);
-    rec.beyondReach = Array.from({ length: K }, (_, g) => {
-      const a = bounds.anchors,
-        d = Math.hypot(
-          pos[3 * g] - a[3 * g],
-          pos[3 * g + 1] - a[3 * g + 1],
-          pos[3 * g + 2] - a[3 * g + 2],
-        );
-      return d > bounds.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
-    });
-    this.reachBounds = bounds;
+    this.reachBounds = goalReachBounds(chain, eff);
+    // each goal's reach test: setGoalPosition's, the one home of it
+    rec.beyondReach = new Array<boolean>(K).fill(false);
+    for (let g = 0; g < K; g++) this.setGoalPosition(g, pos[3 * g], pos[3 * g + 1], pos[3 * g + 2]);
     this.restartTermination();
     return this;
   }
@@ -917,7 +896,9 @@ export class MultiIKSolver {
     p[3 * g] = x;
     p[3 * g + 1] = y;
     p[3 * g + 2] = z;
-    // (squares, not Math.hypot: a builtin call boxed its doubles, an allocation per drag step)
+    // record.beyondReach[g]: ‖G_g − A_g‖ > R_g (goalReachBounds), with REACH_SLACK and the
+    // tolerance; in squares, and inline: Math.hypot, or a helper method, allocated here (24
+    // bytes a drag step, the allocation test)
     const b = this.reachBounds,
       a = b.anchors,
       dx = x - a[3 * g],
@@ -1138,32 +1119,43 @@ export class MultiIKSolver {
    * stacked J's.
    */
   private prioritySolve(): Float64Array {
+    const n = this.chain.n;
+    // A joint that the step would carry past a limit goes to the limit and is held there: its step
+    // is limit − θ_j, its column is dropped from every level's Ĵ, its motion is taken out of every
+    // level's residual, and the levels are solved again (clamping it afterwards would undo the
+    // null-space property and let a lower level move a higher level's effectors). At most n + 1 passes.
+    this.locked.fill(0);
+    for (let pass = 0; pass <= n; pass++) {
+      const dTheta = this.priorityPass();
+      if (this.holdPastLimits(dTheta) === 0) return dTheta;
+    }
+    return this.dTheta;
+  }
+
+  /**
+   * The joints not yet held that Θ + dΘ carries past a limit (or further into the one they sit
+   * at): held now (locked), each at its limit (lockAt) by the step limit − θ_j (lockStep). Returns
+   * how many it held. The one rule of both solves with limits (limitedSolve, prioritySolve).
+   * Allocation-free.
+   */
+  private holdPastLimits(dTheta: Float64Array): number {
     const n = this.chain.n,
       theta = this.theta,
       lower = this.chain.lower,
       upper = this.chain.upper,
       locked = this.locked;
-    // A joint that the step would carry past a limit goes to the limit and is held there: its step
-    // is limit − θ_j, its column is dropped from every level's Ĵ, its motion is taken out of every
-    // level's residual, and the levels are solved again (clamping it afterwards would undo the
-    // null-space property and let a lower level move a higher level's effectors). At most n + 1 passes.
-    const lockStep = this.lockStep;
-    locked.fill(0);
-    for (let pass = 0; pass <= n; pass++) {
-      const dTheta = this.priorityPass();
-      let held = 0;
-      for (let j = 0; j < n; j++) {
-        const t = theta[j] + dTheta[j];
-        if (!locked[j] && (t > upper[j] || t < lower[j])) {
-          locked[j] = 1;
-          this.lockAt[j] = t > upper[j] ? upper[j] : lower[j];
-          lockStep[j] = this.lockAt[j] - theta[j];
-          held++;
-        }
+    let held = 0;
+    for (let j = 0; j < n; j++) {
+      if (locked[j]) continue;
+      const t = theta[j] + dTheta[j];
+      if (t > upper[j] || t < lower[j]) {
+        locked[j] = 1;
+        this.lockAt[j] = t > upper[j] ? upper[j] : lower[j];
+        this.lockStep[j] = this.lockAt[j] - theta[j];
+        held++;
       }
-      if (held === 0) return dTheta;
     }
-    return this.dTheta;
+    return held;
   }
 
   /** One pass of the task-priority solve: the `locked` joints step to their limits (lockStep), their columns dropped. */
