@@ -8,21 +8,15 @@
  * throws). The toggle then still works for the page; nothing is thrown or logged.
  */
 
+import { browserStorage } from './storage.ts';
+
 /** The localStorage key of the choice ('1' on, '0' off). */
 export const PROJECTOR_KEY = 'ik-projector';
-
-function storage(): Storage | null {
-  try {
-    return globalThis.localStorage ?? null;
-  } catch {
-    return null;
-  }
-}
 
 /** What this browser remembers: true, false, or null (nothing kept, or storage unusable). */
 export function storedProjector(): boolean | null {
   try {
-    const v = storage()?.getItem(PROJECTOR_KEY) ?? null;
+    const v = browserStorage()?.getItem(PROJECTOR_KEY) ?? null;
     return v === '1' ? true : v === '0' ? false : null;
   } catch {
     return null;
@@ -32,7 +26,7 @@ export function storedProjector(): boolean | null {
 /** Remember the choice; false when the browser would not keep it (blocked or full storage). */
 export function storeProjector(on: boolean): boolean {
   try {
-    const s = storage();
+    const s = browserStorage();
     if (!s) return false;
     s.setItem(PROJECTOR_KEY, on ? '1' : '0');
     return true;

@@ -10,6 +10,7 @@
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
  */
+import { browserStorage } from '../../widgets/storage.ts';
 import { PresentMode } from '../../widgets/present.ts';
 import { SigmaBars } from '../../widgets/sigmaBars.ts';
 import { describeTreeSettings, describeTreeStatus } from '../../model/describeTree.ts';
@@ -87,21 +88,14 @@ const KEYS_STORAGE = (preset: string) => `ik-character-keys-${preset}`;
 let savedAnimation: unknown = null;
 /** While a character is switched, the model's passing states are not saved (they would erase the keys kept). */
 let switching = false;
-function storage(): Storage | null {
-  try {
-    return globalThis.localStorage ?? null;
-  } catch {
-    return null;
-  }
-}
 /** Keep the keys of the character shown (none: forget them). Blocked or full storage: nothing kept, nothing thrown. */
 function saveKeys(): void {
   if (switching || model.animation === savedAnimation) return;
   savedAnimation = model.animation;
   const key = KEYS_STORAGE(model.state().preset);
   try {
-    if (model.animation.keys.length) storage()?.setItem(key, model.animationJSON());
-    else storage()?.removeItem(key);
+    if (model.animation.keys.length) browserStorage()?.setItem(key, model.animationJSON());
+    else browserStorage()?.removeItem(key);
   } catch {
     // the keys stay on the page; Save JSON still works
   }
@@ -111,7 +105,7 @@ function restoreKeys(): void {
   const preset = model.state().preset;
   let text: string | null;
   try {
-    text = storage()?.getItem(KEYS_STORAGE(preset)) ?? null;
+    text = browserStorage()?.getItem(KEYS_STORAGE(preset)) ?? null;
   } catch {
     text = null;
   }
@@ -310,7 +304,7 @@ function buildScene(): void {
     { key: 'to-goal', label: 'effector to its goal', color: NEUTRAL, glyph: 'line' as const },
   ]);
   const fitted = view;
-  stage.beforeRender.push((camera, h) => fitted.fitGoals(camera, h));
+  stage.beforeRender.push((camera, h) => fitted.beforeDraw(camera, h));
   frameCharacter(stage, s.frames, chain.frameCount);
   // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
   keyGoal = 0;
