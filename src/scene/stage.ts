@@ -222,7 +222,7 @@ export class Stage {
 
   /**
    * Called before every draw with the camera and the canvas's CSS height: what must follow the
-   * view (a handle kept a minimum size on screen, TreeView.fitGoals) registers here.
+   * view (a handle kept a minimum size on screen, TreeView.beforeDraw) registers here.
    */
   readonly beforeRender: ((
     camera: PerspectiveCamera | OrthographicCamera,

@@ -223,7 +223,7 @@ export class TreeView {
       const core = new Mesh(sphere, handle(theme.goalCore));
       const ringMesh = new Mesh(ring, handle(c));
       ringMesh.scale.setScalar(2.1);
-      // the ring faces the camera (the goal's size on screen: fitGoals, before each draw)
+      // the ring faces the camera (the goal's size on screen: beforeDraw)
       ringMesh.onBeforeRender = (_r, _s2, camera: Camera) => {
         goal.getWorldQuaternion(_q2).invert();
         camera.getWorldQuaternion(_q3);
@@ -291,17 +291,18 @@ export class TreeView {
       this.setLink(n + e, _b, _a);
     }
     for (const part of this.parts) this.placePart(part, frames);
-    for (let e = 0; e < this.goalLines.length; e++) this.placeGoalLine(e);
     this.joints.changed();
     this.links.changed();
   }
 
   /**
-   * Before a draw (Stage.beforeRender): each goal at least GOAL_MIN_PX across on screen, so that
-   * a far or small character's goals stay targets (the drag's grab radius, 4× the goal's scale,
-   * follows). Allocation-free.
+   * Before a draw (Stage.beforeRender), once for what update() and setGoal() changed: each goal at
+   * least GOAL_MIN_PX across on screen, so that a far or small character's goals stay targets (the
+   * drag's grab radius, 4× the goal's scale, follows), and the lines from the effectors to their
+   * goals. Allocation-free.
    */
-  fitGoals(camera: Camera, heightPx: number): void {
+  beforeDraw(camera: Camera, heightPx: number): void {
+    for (let e = 0; e < this.goalLines.length; e++) this.placeGoalLine(e);
     for (const goal of this.goals) {
       const px = worldPerPixel(camera, goal.position, heightPx);
       goal.scale.setScalar(Math.max(this.goalScale, (GOAL_MIN_PX * px) / RING_DIAMETER));
@@ -376,7 +377,6 @@ export class TreeView {
 
   setGoal(e: number, p: ArrayLike<number>): void {
     this.goals[e].position.set(p[0], p[1], p[2]);
-    if (this.goalLines[e]) this.placeGoalLine(e);
   }
 
   /** A pinned goal is drawn as a cube; a free one as a core in a ring. */

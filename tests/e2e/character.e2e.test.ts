@@ -8,6 +8,8 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { axeSerious, nextFrames, screenshot, withPage } from './harness.ts';
 
+import { characterIk, characterReady } from './characterDriver.ts';
+
 const baseURL = inject('e2eBaseURL');
 
 interface Eff {
@@ -43,15 +45,8 @@ type IkC = {
     effectors: { name: string; error: string; status: string; pinned: boolean }[];
   };
 };
-/** Run f(window.ik) in the page (f's source is sent; it may use nothing from this scope). */
-const ik = <T>(page: Page, f: (ik: IkC) => T) =>
-  page.evaluate(`(${f.toString()})(window.ik)`) as Promise<T>;
-async function ready(page: Page) {
-  await page.waitForFunction(
-    () => 'ik' in window && document.querySelector('#scene canvas') !== null,
-  );
-  await nextFrames(page, 3);
-}
+const ik = <T>(page: Page, f: (ik: IkC) => T) => characterIk<T>(page, f);
+const ready = (page: Page) => characterReady(page);
 
 describe.skipIf(!baseURL)('character page', () => {
   it('humanoid: goals for both hands and both feet are met to 1e-6 together, the panel shows each error, σ and κ of the 15 × 33 stacked J (the head’s goal too)', async () => {

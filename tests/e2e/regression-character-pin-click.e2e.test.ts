@@ -8,6 +8,8 @@ import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { nextFrames, withPage } from './harness.ts';
 
+import { characterIk, characterReady } from './characterDriver.ts';
+
 const baseURL = inject('e2eBaseURL');
 
 interface Effector {
@@ -20,16 +22,8 @@ interface Ik {
   effectors(): Effector[];
   screenPosition(name: string, what: 'effector' | 'goal'): [number, number];
 }
-/** Run f(window.ik) in the page (f's source is sent; it may use nothing from this scope). */
-const ik = <R>(page: Page, f: (k: Ik) => R) =>
-  page.evaluate(`(${f.toString()})(window.ik)`) as Promise<R>;
-
-async function ready(page: Page): Promise<void> {
-  await page.waitForFunction(
-    () => 'ik' in window && document.querySelector('#scene canvas') !== null,
-  );
-  await nextFrames(page, 4);
-}
+const ik = <R>(page: Page, f: (k: Ik) => R) => characterIk<R>(page, f);
+const ready = (page: Page) => characterReady(page, 4);
 
 describe.skipIf(!baseURL)('regression: a click pins an effector whose goal covers it', () => {
   it('humanoid at load: a click on the left hand (its goal on it) pins it, a second unpins it, a drag pins nothing', async () => {
