@@ -61,17 +61,14 @@ export {
   jacobian,
   computeFrames,
   jacobianFromFrames,
-  type ForwardKinematicsResult,
-  type EffectorPose,
-  type JacobianOptions,
-} from './kinematics.ts';
-export {
-  computeTreeFrames,
   stackedJacobianFromFrames,
   effectorIndices,
   rowsPerEffector,
   type JacobianRows,
-} from './tree.ts';
+  type ForwardKinematicsResult,
+  type EffectorPose,
+  type JacobianOptions,
+} from './kinematics.ts';
 export { TREE_PRESETS, TREE_PRESET_NAMES, type TreePresetName } from './treePresets.ts';
 export {
   svd,

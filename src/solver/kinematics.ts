@@ -1,58 +1,71 @@
 /**
- * Forward kinematics and the geometric Jacobian, as in the lecture.
+ * Forward kinematics and the geometric Jacobian, as in the lecture, for serial chains and trees
+ * alike: a serial chain is the tree with parent(j) = j − 1 and one effector (the tool) on the
+ * last joint, and runs the same code.
  *
  * The chain of local frames: a point p_j of frame {j} is, in world coordinates,
  *   p_0 = M_0 · ⁰M_1 ⋯ ʲ⁻²M_{j−1} · ʲ⁻¹M_j p_j,
  * and T_j is that product, the transform from {j} to the world. Here ʲ⁻¹M_j =
- * Trans(origin_j.xyz) · RPY(origin_j.rpy) · Motion_j(θ_j), M_0 is the base pose, and the end
- * effector frame is T_n · tool.
+ * Trans(origin_j.xyz) · RPY(origin_j.rpy) · Motion_j(θ_j) and M_0 is the base pose. In a tree
+ * (several end effectors: a character's hands, feet and head) the product runs up the parents
+ * instead of along the list:
+ *   T_j = T_parent(j) · Trans(origin_j.xyz) · RPY(origin_j.rpy) · Motion_j(θ_j),  T_parent = M_0 for a root,
+ *   E_e = T_parent(e) · Trans(origin_e.xyz) · RPY(origin_e.rpy)   for every effector e
+ * (a serial chain's one effector: E = T_n · tool). Joints come after their parents
+ * (parent(j) < j), so one pass in index order has every parent's frame ready. The format is
+ * documented in types.ts; chain.ts validates it and builds `chain.parents`, `chain.effectors`.
  *
- * Storage: frames are column-major 4×4 (three.js `Matrix4.fromArray` order), 16 numbers each;
- * the Jacobian is 6×n row-major with rows v_x v_y v_z ω_x ω_y ω_z, in world coordinates, at
- * the end effector.
- *
- * Trees (several end effectors; tree.ts): T_j = T_parent(j) · ʲM, the product up the parents, and
- * after T_1 … T_n the frames hold every effector's E_e = T_parent(e) · origin_e (n + m frames;
- * a serial chain's n + 1). The Jacobian stacks the effectors' rows, effector by effector, with
- * zero columns for the joints that do not move an effector. computeFrames and jacobianFromFrames
- * send a tree (chain.isTree) to tree.ts and keep their serial code as it was.
+ * Storage: frames are column-major 4×4 (three.js `Matrix4.fromArray` order), 16 numbers each:
+ * T_1 … T_n, then E_1 … E_m. The Jacobian is row-major with rows v_x v_y v_z ω_x ω_y ω_z, in world
+ * coordinates, at the effector; stacked effector by effector (3 rows, v, per effector for
+ * `rows: 'position'`, 6 for `rows: 'pose'`), with zero columns for the joints that do not move
+ * an effector. A serial chain's is the lecture's 6×n.
  */
 import type { Quat, Vec3 } from './types.ts';
 import { type Chain, JOINT_PRISMATIC } from './chain.ts';
 import { mat4Copy, mat4MultiplyAffine, quatFromMat4 } from './linalg.ts';
-import {
-  type JacobianRows,
-  computeTreeFrames,
-  effectorIndices,
-  rowsPerEffector,
-  stackedJacobianFromFrames,
-} from './tree.ts';
+
+/** The rows of a stacked Jacobian: 'position' v (3 per effector), or 'pose' v then ω (6 per effector). */
+export type JacobianRows = 'position' | 'pose';
 
 /**
- * Fill `frames` (16·(n+1) numbers) with T_1 … T_n (the world frame of each joint, after its
- * motion) and, last, the end-effector frame T_n · tool. Allocation-free. Returns `frames`.
- * A tree (chain.isTree) needs 16·chain.frameCount = 16·(n + m) numbers: T_1 … T_n following the
- * parents, then the m effector frames (computeTreeFrames).
+ * Fill `frames` (16·(n + m) numbers, m = chain.effectors.count: chain.frameCount) with T_1 … T_n
+ * (the world frame of each joint, after its motion) and then the effector frames E_1 … E_m,
+ * following the parents (a serial chain: n + 1 frames, the last the end effector T_n · tool).
+ * Allocation-free. Returns `frames`.
+ *   T_j = T_parent(j) · Trans(origin_j)·RPY(origin_j) · Motion_j(θ_j),  E_e = T_parent(e) · origin_e
  */
 export function computeFrames(
   chain: Chain,
   theta: ArrayLike<number>,
   frames: Float64Array,
 ): Float64Array {
-  if (chain.isTree) return computeTreeFrames(chain, theta, frames);
   const n = chain.n,
-    fixed = chain.fixed,
+    parents = chain.parents,
+    eff = chain.effectors,
+    m = eff.count;
+  if (frames.length < 16 * (n + m)) {
+    throw new RangeError(
+      `computeFrames: frames has ${frames.length} entries; the chain "${chain.name}" needs 16·(n + m) = 16·(${n} + ${m}) = ${16 * (n + m)} (its ${n} joints and ${m} effectors)`,
+    );
+  }
+  const fixed = chain.fixed,
     axes = chain.axes,
     types = chain.types,
-    axisKind = chain.axisKind;
-  const pureTranslation = chain.pureTranslation;
-  let prev = chain.base,
-    po = 0;
+    axisKind = chain.axisKind,
+    pureTranslation = chain.pureTranslation;
+  const base = chain.base;
+  // one function, no calls: a joint value passed to a call that is not inlined would be boxed,
+  // an allocation per joint
   for (let j = 0; j < n; j++) {
-    const o = 16 * j;
-    // A = T_{j−1} · Trans(origin)·RPY(origin)
+    const p = parents[j];
+    const prev = p < 0 ? base : frames,
+      po = p < 0 ? 0 : 16 * p;
+    const o = 16 * j,
+      q = theta[j];
+    // A = T_parent(j) · Trans(origin)·RPY(origin)
     if (pureTranslation[j] === 1) {
-      // RPY = I: A keeps T_{j−1}'s rotation R, and its origin moves to t + R·xyz
+      // RPY = I: A keeps T_parent's rotation R, and its origin moves to t + R·xyz
       const x = fixed[o + 12],
         y = fixed[o + 13],
         z = fixed[o + 14];
@@ -65,7 +78,6 @@ export function computeFrames(
     const ax = axes[3 * j],
       ay = axes[3 * j + 1],
       az = axes[3 * j + 2];
-    const q = theta[j];
     if (types[j] === JOINT_PRISMATIC) {
       // T_j = A · Trans(θ_j a): the translation moves by A_R (θ_j a)
       const tx = q * ax,
@@ -128,60 +140,162 @@ export function computeFrames(
       frames[o + 9] = a10 * r02 + a11 * r12 + a12 * r22;
       frames[o + 10] = a20 * r02 + a21 * r12 + a22 * r22;
     }
-    prev = frames;
-    po = o;
   }
-  mat4MultiplyAffine(frames, 16 * n, prev, po, chain.tool, 0);
+  const eParents = eff.parents,
+    origins = eff.origins;
+  // E_e = T_parent(e) · origin_e (the base for an effector on no joint)
+  for (let e = 0; e < m; e++) {
+    const p = eParents[e];
+    mat4MultiplyAffine(
+      frames,
+      16 * (n + e),
+      p < 0 ? base : frames,
+      p < 0 ? 0 : 16 * p,
+      origins,
+      16 * e,
+    );
+  }
   return frames;
 }
 
 /**
- * The geometric Jacobian from frames computed by computeFrames, into `out` (6×n row-major).
+ * The geometric Jacobian from frames computed by computeFrames, into `out`: every effector's
+ * 6 rows (6×n for a serial chain), as stackedJacobianFromFrames with rows 'pose'.
  *   revolute j:  u_j = T_j z_j (the joint axis in world),  v_j = u_j × (P_n − P_j)
  *   prismatic j: v_j = u_j,  ω part 0
  * with P_j = T_j O_j the joint's origin and P_n the end effector's position.
- * For a tree (chain.isTree): the 6m×n stacked Jacobian of every effector (stackedJacobianFromFrames, rows 'pose').
  */
 export function jacobianFromFrames(
   chain: Chain,
   frames: Float64Array,
   out: Float64Array,
 ): Float64Array {
-  if (chain.isTree) return stackedJacobianFromFrames(chain, frames, out, 'pose', null);
+  return stackedJacobianFromFrames(chain, frames, out, 'pose', null);
+}
+
+/** Rows of the stacked Jacobian: rowsPerEffector(rows) · (number of effectors). */
+export function rowsPerEffector(rows: JacobianRows): 3 | 6 {
+  return rows === 'position' ? 3 : 6;
+}
+
+/**
+ * The effectors of a Jacobian: 'all' (every effector, in order), or a list of names, as indices
+ * into chain.effectors. Throws a RangeError naming an unknown or repeated name. Allocates (set-up,
+ * not a hot path): keep the result and pass it to stackedJacobianFromFrames.
+ */
+export function effectorIndices(
+  chain: Chain,
+  effectors: 'all' | readonly string[] = 'all',
+): Int32Array {
+  const eff = chain.effectors;
+  if (effectors === 'all') return Int32Array.from({ length: eff.count }, (_, e) => e);
+  if (!Array.isArray(effectors))
+    throw new RangeError(
+      `effectors must be 'all' or an array of effector names (the chain "${chain.name}" has: ${eff.names.join(', ')})`,
+    );
+  if (effectors.length === 0)
+    throw new RangeError(
+      `effectors must name at least one effector (the chain "${chain.name}" has: ${eff.names.join(', ')})`,
+    );
+  const out = new Int32Array(effectors.length);
+  effectors.forEach((name, s) => {
+    const e = typeof name === 'string' ? chain.effectorIndex(name) : -1;
+    if (e < 0)
+      throw new RangeError(
+        `effectors[${s}]: the chain "${chain.name}" has no effector named ${JSON.stringify(String(name))} (it has: ${eff.names.join(', ')})`,
+      );
+    if (effectors.indexOf(name) !== s)
+      throw new RangeError(`effectors[${s}]: "${name}" is listed twice`);
+    out[s] = e;
+  });
+  return out;
+}
+
+/**
+ * The stacked geometric Jacobian from frames computed by computeFrames, into `out` (row-major,
+ * k·r × n for k effectors, r = 3 or 6 rows each), effector by effector in the order of `selection`
+ * (indices from effectorIndices; null: every effector in order). Allocation-free.
+ *   u_j = R_j z_j (the joint axis in world), P_j = T_j O_j, P_e the effector's position;
+ *   revolute j:  v_j = u_j × (P_e − P_j),  ω_j = u_j,   for j an ancestor of e (j moves e)
+ *   prismatic j: v_j = u_j,                ω_j = 0
+ *   v_j = ω_j = 0 for every other joint (a joint on another branch does not move e).
+ */
+export function stackedJacobianFromFrames(
+  chain: Chain,
+  frames: Float64Array,
+  out: Float64Array,
+  rows: JacobianRows = 'pose',
+  selection: Int32Array | null = null,
+): Float64Array {
   const n = chain.n,
     axes = chain.axes,
-    types = chain.types;
-  const eo = 16 * n;
-  const px = frames[eo + 12],
-    py = frames[eo + 13],
-    pz = frames[eo + 14];
-  for (let j = 0; j < n; j++) {
-    const o = 16 * j;
-    const ax = axes[3 * j],
-      ay = axes[3 * j + 1],
-      az = axes[3 * j + 2];
-    // u_j = T_j z_j  (rotation part of T_j times the local axis)
-    const ux = frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az;
-    const uy = frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az;
-    const uz = frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az;
-    if (types[j] === JOINT_PRISMATIC) {
-      out[j] = ux;
-      out[n + j] = uy;
-      out[2 * n + j] = uz;
-      out[3 * n + j] = 0;
-      out[4 * n + j] = 0;
-      out[5 * n + j] = 0;
-    } else {
-      // v_j = u_j × (P_n − P_j)
-      const dx = px - frames[o + 12],
-        dy = py - frames[o + 13],
-        dz = pz - frames[o + 14];
-      out[j] = uy * dz - uz * dy;
-      out[n + j] = uz * dx - ux * dz;
-      out[2 * n + j] = ux * dy - uy * dx;
-      out[3 * n + j] = ux;
-      out[4 * n + j] = uy;
-      out[5 * n + j] = uz;
+    types = chain.types,
+    eff = chain.effectors,
+    moves = eff.ancestors;
+  const r = rows === 'position' ? 3 : 6;
+  const k = selection === null ? eff.count : selection.length;
+  if (out.length < r * k * n) {
+    throw new RangeError(
+      `jacobian: out has ${out.length} entries, ${r * k}×${n} = ${r * k * n} are needed (${k} effector${k === 1 ? '' : 's'}, ${r} rows each)`,
+    );
+  }
+  for (let s = 0; s < k; s++) {
+    const e = selection === null ? s : selection[s];
+    const eo = 16 * (n + e),
+      mo = n * e;
+    const px = frames[eo + 12],
+      py = frames[eo + 13],
+      pz = frames[eo + 14];
+    // rows of effector s: v_x v_y v_z (ω_x ω_y ω_z)
+    const vx = r * s * n,
+      vy = vx + n,
+      vz = vy + n,
+      wx = vz + n,
+      wy = wx + n,
+      wz = wy + n;
+    for (let j = 0; j < n; j++) {
+      if (moves[mo + j] === 0) {
+        out[vx + j] = 0;
+        out[vy + j] = 0;
+        out[vz + j] = 0;
+        if (r === 6) {
+          out[wx + j] = 0;
+          out[wy + j] = 0;
+          out[wz + j] = 0;
+        }
+        continue;
+      }
+      const o = 16 * j;
+      const ax = axes[3 * j],
+        ay = axes[3 * j + 1],
+        az = axes[3 * j + 2];
+      // u_j = R_j z_j  (rotation part of T_j times the local axis)
+      const ux = frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az;
+      const uy = frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az;
+      const uz = frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az;
+      if (types[j] === JOINT_PRISMATIC) {
+        out[vx + j] = ux;
+        out[vy + j] = uy;
+        out[vz + j] = uz;
+        if (r === 6) {
+          out[wx + j] = 0;
+          out[wy + j] = 0;
+          out[wz + j] = 0;
+        }
+      } else {
+        // v_j = u_j × (P_e − P_j)
+        const dx = px - frames[o + 12],
+          dy = py - frames[o + 13],
+          dz = pz - frames[o + 14];
+        out[vx + j] = uy * dz - uz * dy;
+        out[vy + j] = uz * dx - ux * dz;
+        out[vz + j] = ux * dy - uy * dx;
+        if (r === 6) {
+          out[wx + j] = ux;
+          out[wy + j] = uy;
+          out[wz + j] = uz;
+        }
+      }
     }
   }
   return out;

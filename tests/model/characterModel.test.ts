@@ -20,7 +20,7 @@ describe('CharacterModel', () => {
   it('λ is 0.05 × the reach, the longest base-to-effector path: on the humanoid the hand’s, from the preset’s offsets', () => {
     const m = new CharacterModel('humanoid'),
       s = m.state();
-    // lumbar 0.1, thorax 0.25, shoulder (0, 0.2, 0.22), elbow 0.3, wrist 0.25, hand 0.08 (tree.ts)
+    // lumbar 0.1, thorax 0.25, shoulder (0, 0.2, 0.22), elbow 0.3, wrist 0.25, hand 0.08 (treePresets.ts)
     const hand = 0.1 + 0.25 + Math.hypot(0.2, 0.22) + 0.3 + 0.25 + 0.08;
     expect(treeReach(s.chain)).toBeCloseTo(hand, 12);
     expect(s.lambda).toBeCloseTo(0.05 * hand, 12);

@@ -1,5 +1,5 @@
 /**
- * The tree paths allocate nothing after warm-up: computeFrames (computeTreeFrames) and
+ * The tree paths allocate nothing after warm-up: computeFrames and
  * stackedJacobianFromFrames, over passes of 10⁵ evaluations (10⁴ by default) at moving poses,
  * record no byte allocated in src/solver, by the method of tests/helpers/heapProbe.ts, as
  * tests/solver/alloc.test.ts does for IKSolver.step().

@@ -2,23 +2,21 @@
  * Trees: computeFrames, forwardKinematics and the stacked Jacobian against an independent tree FK
  * (tests/helpers/referenceTreeFK.ts: ml-matrix products that follow the parents, from the raw
  * spec), on Buss & Kim's Y and double Y, a small humanoid (fixed and on a floating root), the
- * lamp on a floating base (luxo) and random trees; and, for every serial preset, the tree code paths against the serial ones.
+ * lamp on a floating base (luxo) and random trees; and, for every serial preset, the forms of the Jacobian against each other
+ * (the serial chains' FK and Jacobian against the independent product: kinematics.test.ts).
  */
 import { describe, expect, it } from 'vitest';
 import { Matrix } from 'ml-matrix';
 import { type Chain, createChain } from '../../src/solver/chain.ts';
 import {
   computeFrames,
+  effectorIndices,
   forwardKinematics,
   jacobian,
   jacobianFromFrames,
+  stackedJacobianFromFrames,
 } from '../../src/solver/kinematics.ts';
 import { PRESET_NAMES, presets } from '../../src/solver/presets.ts';
-import {
-  computeTreeFrames,
-  effectorIndices,
-  stackedJacobianFromFrames,
-} from '../../src/solver/tree.ts';
 import { TREE_PRESETS } from '../../src/solver/treePresets.ts';
 import type { ChainSpec } from '../../src/solver/types.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
@@ -233,7 +231,7 @@ describe('the stacked Jacobian vs central finite differences of the independent 
   });
 });
 
-describe('every serial preset: the tree code paths give the serial ones’ numbers, bit for bit', () => {
+describe('every serial preset is a tree with one effector, tool: every Jacobian form gives its numbers, bit for bit', () => {
   const SERIAL: [string, ChainSpec, number[]][] = [
     ...PRESET_NAMES.map((k): [string, ChainSpec, number[]] => [
       k,
@@ -243,7 +241,7 @@ describe('every serial preset: the tree code paths give the serial ones’ numbe
     ['snake(100)', presets.snake(100).spec, presets.snake(100).home],
   ];
   it.each(SERIAL)(
-    '%s: computeTreeFrames = computeFrames, stackedJacobianFromFrames = jacobianFromFrames, one effector "tool" = the end effector (seed 71)',
+    '%s: parents j − 1, one effector "tool" = the end effector, stackedJacobianFromFrames = jacobianFromFrames = jacobian() in each form (seed 71)',
     (_name, spec, home) => {
       const chain = createChain(spec);
       const n = chain.n;
@@ -257,11 +255,17 @@ describe('every serial preset: the tree code paths give the serial ones’ numbe
       for (let t = 0; t < 10; t++) {
         const theta = t === 0 ? home : randomTheta(rand, chain.lower, chain.upper);
         const serial = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
-        const tree = computeTreeFrames(chain, theta, new Float64Array(16 * (n + 1)));
-        expect(Array.from(tree)).toEqual(Array.from(serial));
         const J = jacobianFromFrames(chain, serial, new Float64Array(6 * n));
         expect(
-          Array.from(stackedJacobianFromFrames(chain, tree, new Float64Array(6 * n), 'pose', null)),
+          Array.from(
+            stackedJacobianFromFrames(
+              chain,
+              serial,
+              new Float64Array(6 * n),
+              'pose',
+              Int32Array.of(0),
+            ),
+          ),
         ).toEqual(Array.from(J));
         expect(Array.from(jacobian(chain, theta, { effectors: ['tool'], rows: 'pose' }))).toEqual(
           Array.from(J),

@@ -7,7 +7,7 @@
  *      and, with an orientation goal, w_g · rotvec(q_G ⊗ q_E⁻¹)  (3 more rows; linalg.rotationVectorBetween),
  *      stacked goal by goal: dX = [dX_1; …; dX_K], m = Σ_g (3 or 6) ≤ 6K rows;
  *   2. the stacked Jacobian likewise: J = [w_1 J_{e_1}; …; w_K J_{e_K}] (m × n; the v rows, and the ω
- *      rows for an orientation goal; zero where a joint does not move the effector: tree.ts);
+ *      rows for an orientation goal; zero where a joint does not move the effector: kinematics.ts);
  *   3. per goal, ‖dX_g‖ > maxStep ⇒ dX_g ← dX_g · maxStep/‖dX_g‖ (each goal keeps its direction and
  *      takes a smaller step; a far goal does not shrink the others' steps);
  *   4. J = U Σ Vᵀ (svdInto), dΘ = Σ_i φ_i v_i u_iᵀ dX with
@@ -69,7 +69,7 @@
 import type { Quat } from '../types.ts';
 import { type Chain, JOINT_PRISMATIC } from '../chain.ts';
 import { computeFrames } from '../kinematics.ts';
-import { stackedJacobianFromFrames } from '../tree.ts';
+import { stackedJacobianFromFrames } from '../kinematics.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
   DEFAULT_RCOND,
