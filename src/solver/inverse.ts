@@ -77,6 +77,19 @@ export function dlsGains(
 }
 
 /**
+ * Error-scaled damping (the safeguard of both solvers, after Fan and Yuan): the damping fades as
+ * the goals are approached, so that the last steps are Gauss–Newton's (plain DLS converges only
+ * linearly there, by λ²/(σ_i² + λ²) a step):
+ *     λ² ← λ² · min(1, ‖dX‖/maxStep).
+ * The doubles go through `d` (a double argument or result of a call that is not inlined is boxed,
+ * an allocation per step): d[0] = λ, replaced by the λ to use; d[1] = ‖dX‖; d[2] = maxStep.
+ */
+export function errorScaledDampingInto(d: Float64Array): Float64Array {
+  if (d[1] < d[2]) d[0] *= Math.sqrt(d[1] / d[2]);
+  return d;
+}
+
+/**
  * Variable damping after Chiaverini (1997) and Maciejewski & Klein (1988): no damping away
  * from a singularity, and a damping that rises smoothly to λ_max as σ_min falls through the
  * singular region of width ε:
@@ -180,18 +193,37 @@ export function sdlsStep(
  */
 const POS_INF = /*@__PURE__*/ Float64Array.of(Infinity);
 
+/**
+ * The conditioning of J from its σ (descending, k of them), into out[at] and out[at + 1]:
+ *   κ = σ_max/σ_min   (Infinity when σ_min = 0, also for J = 0; never NaN),
+ *   √det(JJᵀ) = Π σ_i (Yoshikawa's manipulability, for a wide or square J).
+ * The per-step form: a double returned from a call that is not inlined is boxed (an allocation
+ * a step), so the solvers read these through `out`. Returns `out`.
+ */
+export function conditioningInto(
+  out: Float64Array,
+  at: number,
+  S: ArrayLike<number>,
+  k: number,
+): Float64Array {
+  const smin = S[k - 1];
+  out[at] = smin > 0 ? S[0] / smin : POS_INF[0];
+  let p = 1;
+  for (let i = 0; i < k; i++) p *= S[i];
+  out[at + 1] = p;
+  return out;
+}
+
+const _conditioning = /*@__PURE__*/ new Float64Array(2);
+
 /** Condition number κ = σ_max/σ_min: Infinity when σ_min = 0 (also for J = 0), never NaN. */
 export function conditionNumber(S: ArrayLike<number>, k = S.length): number {
-  const smax = S[0],
-    smin = S[k - 1];
-  return smin > 0 ? smax / smin : POS_INF[0];
+  return conditioningInto(_conditioning, 0, S, k)[0];
 }
 
 /** Manipulability √det(JJᵀ) = Π σ_i (Yoshikawa 1985), for a wide or square J. */
 export function manipulability(S: ArrayLike<number>, k = S.length): number {
-  let p = 1;
-  for (let i = 0; i < k; i++) p *= S[i];
-  return p;
+  return conditioningInto(_conditioning, 0, S, k)[1];
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -70,7 +70,6 @@ export {
   MULTI_DEFAULT_RESTARTS,
   MULTI_SOLVE_BUDGET,
   goalReachBounds,
-  MULTI_LIMIT_PASSES,
   MULTI_MAX_PRIORITY,
   MULTI_PRIORITY_MAX_JOINT_STEP,
   PRIORITY_NULL_CUTOFF,
@@ -85,3 +84,4 @@ export {
   type ResolvedMultiIKOptions,
 } from './multi.ts';
 export { ccdSolve } from './ccd.ts';
+export { LIMIT_PASSES } from './limits.ts';

@@ -68,20 +68,29 @@
  */
 import type { Quat } from '../types.ts';
 import { type Chain, JOINT_PRISMATIC } from '../chain.ts';
-import { computeFrames } from '../kinematics.ts';
-import { stackedJacobianFromFrames } from '../kinematics.ts';
+import { computeFrames, stackedJacobianFromFrames } from '../kinematics.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
   DEFAULT_RCOND,
   type JacobianBlocks,
   applyGains,
-  conditionNumber,
+  conditioningInto,
   dampedNormalSolveInto,
+  dlsGains,
+  errorScaledDampingInto,
 } from '../inverse.ts';
 import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
-import { defaultLambda, defaultTolerance } from './options.ts';
+import {
+  booleanOption,
+  defaultLambda,
+  defaultTolerance,
+  nonNegativeOption,
+  positiveOption,
+  wholeOption,
+} from './options.ts';
 import { randomPoseFromState } from '../random.ts';
 import { checkGoalPosition, goalLimit } from '../task.ts';
+import { LIMIT_PASSES, holdPastLimits, reduceToFreeJoints } from './limits.ts';
 
 /** The tolerance on each goal's orientation error (rad), as the serial solver's. */
 export const MULTI_ORIENTATION_TOLERANCE = 1e-8;
@@ -100,12 +109,6 @@ export const MULTI_DEFAULT_MAX_ITERATIONS = 500;
  * PRIORITY_NULL_CUTOFF·‖J_l‖_F count as zero (the higher levels took that direction).
  */
 export const PRIORITY_NULL_CUTOFF = 1e-9;
-/**
- * Re-solves per step for the joint limits (limitedSolve): each pass holds the joints the last one
- * carried past a limit. Measured on the humanoid's FK-made goals: 1, 3 and 8 passes converged
- * alike (93.5, 92.5, 92.5 % of 200 position goal sets); 8 as the serial solver's.
- */
-export const MULTI_LIMIT_PASSES = 8;
 /** The highest priority level a goal may have (1 is the highest priority). */
 export const MULTI_MAX_PRIORITY = 8;
 /**
@@ -271,35 +274,16 @@ function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMult
     maxTotalIterations: o.maxTotalIterations ?? MULTI_SOLVE_BUDGET,
     maxJointStep: o.maxJointStep ?? MULTI_PRIORITY_MAX_JOINT_STEP,
   };
-  if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
-    throw new RangeError(
-      `options.restarts must be a whole number from 0 to 1000 (got ${String(r.restarts)})`,
-    );
-  }
+  wholeOption('restarts', r.restarts, 0, 1000);
   if (r.method !== 'dls' && r.method !== 'pinv')
     throw new RangeError(`options.method must be 'dls' or 'pinv' (got ${String(r.method)})`);
-  for (const key of ['lambda', 'rcond'] as const) {
-    if (!(typeof r[key] === 'number' && r[key] >= 0 && Number.isFinite(r[key])))
-      throw new RangeError(`options.${key} must be a finite number ≥ 0 (got ${String(r[key])})`);
-  }
-  for (const key of ['maxStep', 'tolerance', 'orientationTolerance', 'maxJointStep'] as const) {
-    if (!(typeof r[key] === 'number' && r[key] > 0 && Number.isFinite(r[key])))
-      throw new RangeError(`options.${key} must be a finite number > 0 (got ${String(r[key])})`);
-  }
-  if (
-    !Number.isInteger(r.maxTotalIterations) ||
-    r.maxTotalIterations < 1 ||
-    r.maxTotalIterations > 1e8
-  ) {
-    throw new RangeError(
-      `options.maxTotalIterations must be a whole number from 1 to 10⁸ (got ${String(r.maxTotalIterations)})`,
-    );
-  }
-  if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
-    throw new RangeError(
-      `options.maxIterations must be a whole number from 1 to 10⁷ (got ${String(r.maxIterations)})`,
-    );
-  }
+  nonNegativeOption('lambda', r.lambda);
+  nonNegativeOption('rcond', r.rcond);
+  for (const key of ['maxStep', 'tolerance', 'orientationTolerance', 'maxJointStep'] as const)
+    positiveOption(key, r[key]);
+  wholeOption('maxTotalIterations', r.maxTotalIterations, 1, 1e8, '10⁸');
+  wholeOption('maxIterations', r.maxIterations, 1, 1e7, '10⁷');
+  booleanOption('errorScaledDamping', r.errorScaledDamping);
   return r;
 }
 
@@ -466,6 +450,8 @@ export class MultiIKSolver {
   };
   /** dampedNormalSolveInto's damping: λ² (then the λ² used) and the floor. */
   private readonly normalUsed = new Float64Array(2);
+  /** errorScaledDampingInto's λ, ‖dX‖ and maxStep. */
+  private readonly damping = new Float64Array(3);
   /** The reduced system of a step with joints held at their limits: J with their columns zeroed, and dX minus their motion. */
   private readonly Jheld: Float64Array;
   private readonly dXheld: Float64Array;
@@ -530,7 +516,7 @@ export class MultiIKSolver {
       4 * M,
       4,
       4,
-      4,
+      5,
     ]);
     this.theta.set(theta0);
     this.chain.clampToLimits(this.theta);
@@ -573,8 +559,6 @@ export class MultiIKSolver {
    * this.dTheta, λ in scalars[2]:
    *   J = U Σ Vᵀ,  dΘ = Σ φ_i v_i u_iᵀ dX,  φ_i = σ_i/(σ_i² + λ²) (dls), 1/σ_i above rcond·σ_max (pinv).
    * `full`: J is the record's (then ws keeps its σ, and κ goes to scalars[3]).
-   * The gains and κ are written out here rather than by dlsGains/pinvGains/conditionNumber: a call
-   * that is not inlined boxes its double arguments and result (one allocation a step).
    */
   private svdStep(J: Float64Array, dX: Float64Array, m: number, full: boolean): void {
     const o = this.options,
@@ -590,18 +574,10 @@ export class MultiIKSolver {
     const k = ws.k,
       S = ws.S,
       gains = this.gains;
-    // κ = σ_max/σ_min (a store in each branch: a ?: of a double and Infinity allocated a number a step)
-    if (full) {
-      if (k > 0 && S[k - 1] > 0) sc[3] = S[0] / S[k - 1];
-      else sc[3] = Infinity;
-    }
-    const l2 = sc[2] * sc[2],
-      cut = o.rcond * S[0];
-    for (let i = 0; i < k; i++) {
-      const si = S[i];
-      gains[i] =
-        o.method === 'pinv' || l2 === 0 ? (si > cut && si > 0 ? 1 / si : 0) : si / (si * si + l2);
-    }
+    // κ = σ_max/σ_min into scalars[3] (and Π σ_i into scalars[4])
+    if (full) conditioningInto(sc, 3, S, k);
+    // φ_i = σ_i/(σ_i² + λ²), or at λ = 0 (pinv) 1/σ_i above rcond·σ_max
+    dlsGains(gains, S, k, sc[2], o.rcond);
     applyGains(this.dTheta, ws, dX, gains);
   }
 
@@ -610,7 +586,7 @@ export class MultiIKSolver {
     if (!this.sigmaFresh) {
       svdInto(this.ws, this.Jbuf, this.sigmaRows, this.chain.n, COLD);
       this.sigmaFresh = true;
-      this.scalars[3] = this.ws.k > 0 ? conditionNumber(this.ws.S, this.ws.k) : Infinity;
+      conditioningInto(this.scalars, 3, this.ws.S, this.ws.k);
     }
     return this.ws;
   }
@@ -650,14 +626,9 @@ export class MultiIKSolver {
   }
 
   /**
-   * One level's DLS or pseudoinverse step with the joint limits as active constraints, into
-   * this.dTheta: solve; a joint that the step would carry past a limit (or push further into
-   * the limit it sits at) steps to the limit and is held there, its column removed and its motion
-   * taken out of dX, and the rest is solved again (lesson 9's rule; at most MULTI_LIMIT_PASSES more):
-   *   J_F dΘ_F = dX − Σ_{j held} J_j (limit_j − θ_j),  dΘ_j = limit_j − θ_j for j held.
-   * Clamping Θ + dΘ after the step instead keeps pushing the joints into their stops: on the
-   * humanoid's FK-made goals, 2.8 joints a solve ended at a limit and the median solve took 45
-   * iterations. Allocation-free.
+   * One level's DLS or pseudoinverse step with the joint limits as active constraints (limits.ts:
+   * a joint the step would carry past a limit is held there and the rest solved again, at most
+   * LIMIT_PASSES more times), into this.dTheta. Allocation-free.
    */
   private limitedSolve(m: number): Float64Array {
     const n = this.chain.n,
@@ -670,31 +641,18 @@ export class MultiIKSolver {
     let J = this.Jbuf,
       dX = this.dXbuf,
       held = 0;
-    for (let pass = 0; pass <= MULTI_LIMIT_PASSES; pass++) {
+    for (let pass = 0; pass <= LIMIT_PASSES; pass++) {
       sc[2] = lambda;
       const normal = lambda > 0 && this.choleskySolve(J, dX, m);
       if (!normal) this.svdStep(J, dX, m, pass === 0);
       if (!this.chain.hasLimits) break;
-      const more = this.holdPastLimits(dTheta);
+      const more = holdPastLimits(this.chain, this.theta, dTheta, locked, this.lockAt, lockStep);
       if (more === 0) break;
       held += more;
       // the reduced system: J without the held columns, dX without their motion
-      const Jf = this.Jbuf,
-        Jh = this.Jheld,
-        dXh = this.dXheld;
-      for (let i = 0; i < m; i++) {
-        const ri = i * n;
-        let v = this.dXbuf[i];
-        for (let j = 0; j < n; j++) {
-          if (locked[j]) {
-            v -= Jf[ri + j] * lockStep[j];
-            Jh[ri + j] = 0;
-          } else Jh[ri + j] = Jf[ri + j];
-        }
-        dXh[i] = v;
-      }
-      J = Jh;
-      dX = dXh;
+      reduceToFreeJoints(this.Jbuf, this.dXbuf, m, n, locked, lockStep, this.Jheld, this.dXheld);
+      J = this.Jheld;
+      dX = this.dXheld;
     }
     if (held > 0) for (let j = 0; j < n; j++) if (locked[j]) dTheta[j] = lockStep[j];
     return dTheta;
@@ -1070,8 +1028,13 @@ export class MultiIKSolver {
     // λ in scalars[2] (a double local that may also be the constant 0 is boxed by V8, and so is a
     // double argument of a call that is not inlined); error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep)
     if (o.method === 'pinv') sc[2] = 0;
-    else if (o.errorScaledDamping && dxn < o.maxStep) sc[2] = o.lambda * Math.sqrt(dxn / o.maxStep);
-    else sc[2] = o.lambda;
+    else if (o.errorScaledDamping) {
+      const d = this.damping;
+      d[0] = o.lambda;
+      d[1] = dxn;
+      d[2] = o.maxStep;
+      sc[2] = errorScaledDampingInto(d)[0];
+    } else sc[2] = o.lambda;
     const levels = this.levels.length > 1;
     if (levels) {
       // the lower levels' cap: halved after a step that raised the total error, else grown back
@@ -1127,35 +1090,13 @@ export class MultiIKSolver {
     this.locked.fill(0);
     for (let pass = 0; pass <= n; pass++) {
       const dTheta = this.priorityPass();
-      if (this.holdPastLimits(dTheta) === 0) return dTheta;
+      if (
+        holdPastLimits(this.chain, this.theta, dTheta, this.locked, this.lockAt, this.lockStep) ===
+        0
+      )
+        return dTheta;
     }
     return this.dTheta;
-  }
-
-  /**
-   * The joints not yet held that Θ + dΘ carries past a limit (or further into the one they sit
-   * at): held now (locked), each at its limit (lockAt) by the step limit − θ_j (lockStep). Returns
-   * how many it held. The one rule of both solves with limits (limitedSolve, prioritySolve).
-   * Allocation-free.
-   */
-  private holdPastLimits(dTheta: Float64Array): number {
-    const n = this.chain.n,
-      theta = this.theta,
-      lower = this.chain.lower,
-      upper = this.chain.upper,
-      locked = this.locked;
-    let held = 0;
-    for (let j = 0; j < n; j++) {
-      if (locked[j]) continue;
-      const t = theta[j] + dTheta[j];
-      if (t > upper[j] || t < lower[j]) {
-        locked[j] = 1;
-        this.lockAt[j] = t > upper[j] ? upper[j] : lower[j];
-        this.lockStep[j] = this.lockAt[j] - theta[j];
-        held++;
-      }
-    }
-    return held;
   }
 
   /** One pass of the task-priority solve: the `locked` joints step to their limits (lockStep), their columns dropped. */
@@ -1175,7 +1116,7 @@ export class MultiIKSolver {
       locked = this.locked;
     // λ: the options' (the record's λ is the stacked J's, error-scaled by the whole ‖dX‖)
     const pinv = o.method === 'pinv',
-      lambda2 = pinv ? 0 : o.lambda * o.lambda,
+      lambda = pinv ? 0 : o.lambda,
       lockStep = this.lockStep;
     // dΘ_0: the held joints' steps to their limits, 0 for the others
     for (let j = 0; j < n; j++) dTheta[j] = locked[j] ? lockStep[j] : 0;
@@ -1226,7 +1167,12 @@ export class MultiIKSolver {
       // φ_i = σ_i/(σ_i² + λ_l²) (dls) or 1/σ_i (pinv), 0 at or below the cut-off; with error-scaled
       // damping λ_l² = λ² · min(1, ‖dX_l‖/maxStep), the level's own error (so that a primary met
       // is solved by Gauss–Newton's steps again, whatever the secondary's error)
-      const l2 = o.errorScaledDamping ? lambda2 * Math.min(1, Math.sqrt(dx2) / o.maxStep) : lambda2;
+      const d = this.damping;
+      d[0] = lambda;
+      d[1] = Math.sqrt(dx2);
+      d[2] = o.maxStep;
+      if (o.errorScaledDamping) errorScaledDampingInto(d);
+      const l2 = d[0] * d[0];
       for (let i = 0; i < k; i++) {
         const si = ws.S[i];
         gains[i] = si > cut ? (pinv || l2 === 0 ? 1 / si : si / (si * si + l2)) : 0;

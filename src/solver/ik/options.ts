@@ -249,46 +249,64 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
     throw new RangeError(
       `options.method must be one of ${IK_METHODS.join(', ')} (got ${JSON.stringify(r.method)})`,
     );
-  const nonNeg = (name: keyof IKOptions, v: number, allowInf = false) => {
-    if (typeof v !== 'number' || Number.isNaN(v) || v < 0 || (!allowInf && !Number.isFinite(v))) {
-      throw new RangeError(
-        `options.${name} must be a ${allowInf ? '' : 'finite '}number ≥ 0 (got ${String(v)})`,
-      );
-    }
-  };
-  const pos = (name: keyof IKOptions, v: number, allowInf = false) => {
-    nonNeg(name, v, allowInf);
-    if (v === 0) throw new RangeError(`options.${name} must be > 0 (got 0)`);
-  };
-  nonNeg('lambda', r.lambda);
-  pos('singularRegion', r.singularRegion);
-  pos('tolerance', r.tolerance);
-  pos('orientationTolerance', r.orientationTolerance);
-  pos('maxStep', r.maxStep, true);
-  pos('maxJointStep', r.maxJointStep, true);
-  nonNeg('rcond', r.rcond);
-  pos('nearSingularKappa', r.nearSingularKappa, true);
+  nonNegativeOption('lambda', r.lambda);
+  positiveOption('singularRegion', r.singularRegion);
+  positiveOption('tolerance', r.tolerance);
+  positiveOption('orientationTolerance', r.orientationTolerance);
+  positiveOption('maxStep', r.maxStep, true);
+  positiveOption('maxJointStep', r.maxJointStep, true);
+  nonNegativeOption('rcond', r.rcond);
+  positiveOption('nearSingularKappa', r.nearSingularKappa, true);
   if (!NULL_SPACE_OBJECTIVES.includes(r.nullSpace)) {
     throw new RangeError(
       `options.nullSpace must be one of ${NULL_SPACE_OBJECTIVES.join(', ')} (got ${JSON.stringify(r.nullSpace)})`,
     );
   }
-  nonNeg('nullSpaceGain', r.nullSpaceGain);
-  pos('orientationWeight', r.orientationWeight);
-  if (!Number.isInteger(r.restarts) || r.restarts < 0 || r.restarts > 1000) {
-    throw new RangeError(
-      `options.restarts must be an integer from 0 to 1000 (got ${String(r.restarts)})`,
-    );
-  }
-  if (!Number.isInteger(r.maxIterations) || r.maxIterations < 1 || r.maxIterations > 1e7) {
-    throw new RangeError(
-      `options.maxIterations must be an integer from 1 to 10⁷ (got ${String(r.maxIterations)})`,
-    );
-  }
-  for (const key of ['variableDamping', 'monotone', 'errorScaledDamping'] as const) {
-    if (typeof r[key] !== 'boolean') throw new RangeError(`options.${key} must be true or false`);
-  }
+  nonNegativeOption('nullSpaceGain', r.nullSpaceGain);
+  positiveOption('orientationWeight', r.orientationWeight);
+  wholeOption('restarts', r.restarts, 0, 1000);
+  wholeOption('maxIterations', r.maxIterations, 1, 1e7, '10⁷');
+  for (const key of ['variableDamping', 'monotone', 'errorScaledDamping'] as const)
+    booleanOption(key, r[key]);
   return r;
+}
+
+/**
+ * The option checks of every solver (the serial and the tree solver's options alike): each throws
+ * a RangeError naming options.<name>.
+ */
+export function nonNegativeOption(name: string, v: unknown, allowInf = false): void {
+  if (typeof v !== 'number' || Number.isNaN(v) || v < 0 || (!allowInf && !Number.isFinite(v))) {
+    throw new RangeError(
+      `options.${name} must be a ${allowInf ? '' : 'finite '}number ≥ 0 (got ${String(v)})`,
+    );
+  }
+}
+
+/** options.<name> > 0 (finite unless allowInf). */
+export function positiveOption(name: string, v: unknown, allowInf = false): void {
+  nonNegativeOption(name, v, allowInf);
+  if (v === 0) throw new RangeError(`options.${name} must be > 0 (got 0)`);
+}
+
+/** options.<name> a whole number from lo to hi (hiText: how hi is written in the message). */
+export function wholeOption(
+  name: string,
+  v: unknown,
+  lo: number,
+  hi: number,
+  hiText = String(hi),
+): void {
+  if (typeof v !== 'number' || !Number.isInteger(v) || v < lo || v > hi) {
+    throw new RangeError(
+      `options.${name} must be a whole number from ${lo} to ${hiText} (got ${String(v)})`,
+    );
+  }
+}
+
+/** options.<name> true or false. */
+export function booleanOption(name: string, v: unknown): void {
+  if (typeof v !== 'boolean') throw new RangeError(`options.${name} must be true or false`);
 }
 
 /** options.nullSpaceTarget checked (length n, finite) and copied; zeros when not given. */

@@ -38,10 +38,10 @@ import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
   SDLS_GAMMA_MAX,
   applyGains,
-  conditionNumber,
+  conditioningInto,
   dampedNormalSolveInto,
   dlsGains,
-  manipulability,
+  errorScaledDampingInto,
   pinvGains,
   sdlsStep,
   transposeGains,
@@ -71,6 +71,7 @@ import {
 } from './options.ts';
 import { jointLimitGradient, jointLimitStepScale, projectNullSpace } from './nullSpace.ts';
 import { ccdSweep, ccdWorkspaceSize } from './ccd.ts';
+import { LIMIT_PASSES, holdPastLimits, reduceToFreeJoints } from './limits.ts';
 
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
 /** Why a solve stalled: a joint held at its limit, a singularity, or a local minimum of ‖G − E‖. */
@@ -120,21 +121,21 @@ const WARM_START_MAX_STEP = 0.05;
 const MAX_REJECTED_STEPS = 8;
 /**
  * Slots of `scalars`: the ‖dΘ‖ asked for, ‖dΘ‖ before the cap, the error at trial frames, a norm
- * just formed, a pair to take the norm of (two slots), and ‖(I − J⁺J) z‖ of the last solve.
+ * just formed, a pair to take the norm of (two slots), ‖(I − J⁺J) z‖ of the last solve, and κ
+ * and the manipulability (conditioningInto, two slots).
  */
 const SC_REQUESTED = 0,
   SC_NORM = 1,
   SC_ERROR = 2,
   SC_TMP = 3,
   SC_PAIR = 4,
-  SC_NULL = 6;
+  SC_NULL = 6,
+  SC_KAPPA = 7;
 /** Seed of the restart poses (fixed, so that a solve is reproducible). */
 const RESTART_SEED = 0x1c5;
 /** Newton iterations for the trust-region λ, and the relative slack on ‖dΘ‖² it stops at. */
 const TRUST_NEWTON_ITERATIONS = 30;
 const TRUST_TOLERANCE = 1e-6;
-/** Joint-limit clamping loop: at most this many re-solves per iteration. */
-const MAX_LIMIT_PASSES = 8;
 
 /** One iteration, as the scene and the widgets read it. See IKSolver.step for the timing. */
 export interface IterationRecord {
@@ -284,6 +285,8 @@ export class IKSolver {
   private readonly colNorms: Float64Array;
   private readonly locked: Uint8Array;
   private readonly lockedStep: Float64Array;
+  /** The limit each held joint is held at (limits.ts). */
+  private readonly lockAt: Float64Array;
   private readonly gainsScratch: Float64Array;
   /** λ before the trust region: fixed, or Chiaverini's variable damping. */
   private lambdaBase = 0;
@@ -305,6 +308,8 @@ export class IKSolver {
   private readonly normalY: Float64Array;
   /** dampedNormalSolveInto's damping: λ² (then the λ² used) and its floor (none). */
   private readonly normalUsed = new Float64Array(2);
+  /** errorScaledDampingInto's λ, ‖dX‖ and maxStep. */
+  private readonly damping = new Float64Array(3);
   /** Doubles handed back by per-step helpers (see errorAt). */
   private readonly scalars: Float64Array;
   /** Scratch of the norms: the residual J dΘ − dX (m), the DLS components t_i (k), a 3-vector. */
@@ -361,6 +366,7 @@ export class IKSolver {
       this.dXl,
       this.colNorms,
       this.lockedStep,
+      this.lockAt,
       this.goalPos,
       this.goalQuat,
       this.sel,
@@ -393,6 +399,7 @@ export class IKSolver {
       6,
       n,
       n,
+      n,
       3,
       4,
       36,
@@ -403,7 +410,7 @@ export class IKSolver {
       3,
       36,
       6,
-      8,
+      9,
       4,
       n,
       6,
@@ -753,8 +760,9 @@ export class IKSolver {
     rec.svdSweeps = ws.sweeps;
     // κ = σ_max/σ_min (∞ when σ_min = 0) and √det(JJᵀ) = Π σ_i
     const Sv = ws.S;
-    rec.kappa = conditionNumber(Sv, k);
-    rec.manipulability = manipulability(Sv, k);
+    conditioningInto(sc, SC_KAPPA, Sv, k);
+    rec.kappa = sc[SC_KAPPA];
+    rec.manipulability = sc[SC_KAPPA + 1];
     rec.nearSingular = rec.kappa > o.nearSingularKappa;
 
     if (this.dryRun) {
@@ -873,8 +881,13 @@ export class IKSolver {
         ? variableDamping(Sv[k - 1], o.lambda, o.singularRegion)
         : o.lambda * 1;
     // Error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep).
-    if (o.method === 'dls' && o.errorScaledDamping && dxn < o.maxStep)
-      lambda *= Math.sqrt(dxn / o.maxStep);
+    if (o.method === 'dls' && o.errorScaledDamping) {
+      const d = this.damping;
+      d[0] = lambda;
+      d[1] = dxn;
+      d[2] = o.maxStep;
+      lambda = errorScaledDampingInto(d)[0];
+    }
     this.lambdaBase = lambda;
     this.cap = o.maxJointStep;
 
@@ -1264,9 +1277,9 @@ export class IKSolver {
   }
 
   /**
-   * The clamping loop for joint limits: a joint whose step would cross its limit is moved
-   * exactly to the limit and locked (its column removed), the motion it still makes is taken
-   * out of dX, and the rest is solved again.
+   * The joint limits as active constraints (limits.ts): a joint whose step would cross its limit
+   * is moved exactly to the limit and held (its column removed), the motion it still makes is
+   * taken out of dX, and the rest is solved again.
    */
   private limitLoop(
     J: Float64Array,
@@ -1277,49 +1290,50 @@ export class IKSolver {
     const chain = this.chain,
       n = chain.n,
       m = this.m,
-      th = this.theta;
-    const lo = chain.lower,
-      hi = chain.upper,
       locked = this.locked,
       lockedStep = this.lockedStep;
     fillWith(locked, 0);
     let nLocked = 0;
     const Jl = this.Jl,
       dXl = this.dXl;
-    for (let pass = 0; pass < MAX_LIMIT_PASSES; pass++) {
-      let violated = false;
-      for (let j = 0; j < n; j++) {
-        if (locked[j]) continue;
-        const t = th[j] + dTheta[j];
-        if (t < lo[j] || t > hi[j]) {
-          locked[j] = 1;
-          nLocked++;
-          violated = true;
-          lockedStep[j] = (t < lo[j] ? lo[j] : hi[j]) - th[j];
-        }
-      }
-      if (!violated) break;
+    for (let pass = 0; pass < LIMIT_PASSES; pass++) {
+      const more = holdPastLimits(chain, this.theta, dTheta, locked, this.lockAt, lockedStep);
+      if (more === 0) break;
+      nLocked += more;
       // dX' = dX − Σ_locked J_j·(limit_j − θ_j), and J' = J with the locked columns zeroed
-      for (let r = 0; r < m; r++) {
-        let s = dX[r];
-        for (let j = 0; j < n; j++) {
-          const v = J[r * n + j];
-          if (locked[j]) {
-            s -= v * lockedStep[j];
-            Jl[r * n + j] = 0;
-          } else Jl[r * n + j] = v;
-        }
-        dXl[r] = s;
-      }
+      reduceToFreeJoints(J, dX, m, n, locked, lockedStep, Jl, dXl);
       // DLS with the λ of this iteration, on the free joints: dΘ' = J'ᵀ (J'J'ᵀ + λ²I)⁻¹ dX'
       // (Cholesky of an m×m matrix; no second SVD). Other methods, or a singular J'J'ᵀ with
       // λ = 0, solve again through the SVD of J'.
       // (With a null-space task, through the SVD: the Cholesky solve has no null-space projector.)
-      if (!(
-        this.options.method === 'dls' &&
-        this.options.nullSpace === 'off' &&
-        this.dampedNormalSolve(Jl, dXl, dTheta)
-      )) {
+      // (dampedNormalSolveInto, m ≤ 6, with λ = record.lambda, then the trust region; it refuses,
+      // leaving dΘ alone, when J'J'ᵀ + λ²I is not safely positive definite.)
+      let normal = false;
+      if (this.options.method === 'dls' && this.options.nullSpace === 'off') {
+        const damping = this.normalUsed;
+        damping[0] = rec.lambda * rec.lambda;
+        damping[1] = 0;
+        normal = dampedNormalSolveInto(
+          dTheta,
+          Jl,
+          m,
+          n,
+          dXl,
+          damping,
+          this.normalM,
+          this.normalY,
+          null,
+        );
+        if (normal) {
+          norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
+          const norm = this.scalars[SC_TMP];
+          if (norm > this.cap) {
+            const f = this.cap / norm;
+            for (let j = 0; j < n; j++) dTheta[j] *= f;
+          }
+        }
+      }
+      if (!normal) {
         // J with a few columns zeroed is close to J: start from J's own left factor
         const f = svdInto(this.wsLock.warmStartFrom(this.ws), Jl, m, n, WARM);
         this.solveTask(f, Jl, dXl, dTheta, this.gainsScratch);
@@ -1327,29 +1341,6 @@ export class IKSolver {
       for (let j = 0; j < n; j++) if (locked[j]) dTheta[j] = lockedStep[j];
     }
     rec.lockedJoints = nLocked;
-  }
-
-  /**
-   * dΘ = J'ᵀ (J'J'ᵀ + λ²I)⁻¹ dX' with λ = record.lambda (inverse.ts, dampedNormalSolveInto; m ≤ 6),
-   * within the trust region. Returns false, leaving dTheta alone, when the factorisation refuses
-   * (J'J'ᵀ + λ²I not safely positive definite).
-   */
-  private dampedNormalSolve(Jl: Float64Array, dXl: Float64Array, dTheta: Float64Array): boolean {
-    const n = this.chain.n,
-      damping = this.normalUsed;
-    damping[0] = this.record.lambda * this.record.lambda;
-    damping[1] = 0;
-    if (
-      !dampedNormalSolveInto(dTheta, Jl, this.m, n, dXl, damping, this.normalM, this.normalY, null)
-    )
-      return false;
-    norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
-    const norm = this.scalars[SC_TMP];
-    if (norm > this.cap) {
-      const f = this.cap / norm;
-      for (let j = 0; j < n; j++) dTheta[j] *= f;
-    }
-    return true;
   }
 
   /**
