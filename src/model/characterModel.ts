@@ -21,8 +21,11 @@ import {
   createChain,
   computeFrames,
   forwardKinematics,
-  TREE_PRESETS,
-  type TreePresetName,
+  ALL_PRESET_KEYS,
+  ANY_PRESET_KEY_HELP,
+  type AnyPresetKey,
+  anyPresetByKey,
+  parseAnyPresetKey,
   type MultiGoal,
   type MultiRecord,
   MultiIKSolver,
@@ -66,7 +69,8 @@ export interface TimelineState {
   onionOn: boolean;
 }
 
-export const CHARACTER_PRESETS = Object.keys(TREE_PRESETS) as TreePresetName[];
+/** The character page's presets: every preset of the one registry (a serial chain is a tree with one effector). */
+export const CHARACTER_PRESETS = ALL_PRESET_KEYS;
 
 export interface EffectorState {
   name: string;
@@ -84,7 +88,7 @@ export interface EffectorState {
 }
 
 export interface CharacterState {
-  preset: TreePresetName;
+  preset: AnyPresetKey;
   chain: Chain;
   theta: Float64Array;
   frames: Float64Array;
@@ -133,7 +137,7 @@ export interface CharacterState {
 
 export class CharacterModel {
   private chain!: Chain;
-  private preset!: TreePresetName;
+  private preset!: AnyPresetKey;
   private solver!: MultiIKSolver;
   private goals: MultiGoal[] = [];
   private pinned: boolean[] = [];
@@ -145,7 +149,7 @@ export class CharacterModel {
   /** The states published so far (CharacterState.version). */
   private version = 0;
   /** The keys the last preset change set aside: their character, count and JSON. */
-  private dropped: { preset: TreePresetName; keys: number; json: string } | null = null;
+  private dropped: { preset: AnyPresetKey; keys: number; json: string } | null = null;
   private playhead = 0;
   private playing = false;
   private onionOn = true;
@@ -178,7 +182,7 @@ export class CharacterModel {
     this.apply();
   }
 
-  constructor(preset: TreePresetName = 'humanoid') {
+  constructor(preset: AnyPresetKey = 'humanoid') {
     this.setPreset(preset);
   }
 
@@ -187,10 +191,10 @@ export class CharacterModel {
    * keys are poses of one character. The keys it had are set aside, not lost: undoPresetChange()
    * brings that character back with them (droppedKeys() says what was set aside).
    */
-  setPreset(preset: TreePresetName): void {
-    if (!CHARACTER_PRESETS.includes(preset))
+  setPreset(preset: AnyPresetKey): void {
+    if (typeof preset !== 'string' || parseAnyPresetKey(preset) !== preset)
       throw new RangeError(
-        `preset must be one of ${CHARACTER_PRESETS.join(', ')} (got ${JSON.stringify(String(preset))})`,
+        `preset must be ${ANY_PRESET_KEY_HELP} (got ${JSON.stringify(String(preset))})`,
       );
     const had =
       this.anim.keys.length > 0 && this.chain
@@ -209,7 +213,7 @@ export class CharacterModel {
   }
 
   /** The keys the last preset change set aside ({preset, keys}), or null. */
-  droppedKeys(): { preset: TreePresetName; keys: number } | null {
+  droppedKeys(): { preset: AnyPresetKey; keys: number } | null {
     return this.dropped ? { preset: this.dropped.preset, keys: this.dropped.keys } : null;
   }
 
@@ -223,8 +227,8 @@ export class CharacterModel {
     return true;
   }
 
-  private loadPreset(preset: TreePresetName, keepKeys: boolean): void {
-    const p = TREE_PRESETS[preset]();
+  private loadPreset(preset: AnyPresetKey, keepKeys: boolean): void {
+    const p = anyPresetByKey(preset);
     this.preset = preset;
     this.chain = createChain(p.spec);
     this.solver = new MultiIKSolver(this.chain, p.home, this.solverOptions());

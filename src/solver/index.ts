@@ -71,6 +71,14 @@ export {
 } from './kinematics.ts';
 export { TREE_PRESETS, TREE_PRESET_NAMES, type TreePresetName } from './treePresets.ts';
 export {
+  ALL_PRESET_KEYS,
+  ANY_PRESET_KEY_HELP,
+  anyPresetByKey,
+  isTreePresetKey,
+  parseAnyPresetKey,
+  type AnyPresetKey,
+} from './registry.ts';
+export {
   svd,
   svdInto,
   SVDWorkspace,

@@ -10,7 +10,7 @@ import {
   MAX_GOAL_FRAMES,
   treeReach,
 } from '../../src/model/characterModel.ts';
-import { forwardKinematics } from '../../src/solver/index.ts';
+import { forwardKinematics, taskRows } from '../../src/solver/index.ts';
 import { sampleAnimation } from '../../src/model/animation/animation.ts';
 
 const dist = (a: ArrayLike<number>, b: ArrayLike<number>) =>
@@ -38,7 +38,8 @@ describe('CharacterModel', () => {
         expect(dist(e.position, fk[i].position)).toBeLessThan(1e-14);
         expect(dist(e.goal, e.position)).toBeLessThan(1e-14);
       });
-      expect(s.rows).toBe(3 * s.effectors.length);
+      // the task rows of a position goal each (task.ts: 3, a planar chain's 2)
+      expect(s.rows).toBe(taskRows(s.chain) * s.effectors.length);
     },
   );
 

@@ -47,7 +47,12 @@ import type { IKState } from '../../model/ikModel.ts';
 import { Timeline } from '../../widgets/timeline.ts';
 import { JacobianPattern } from '../../widgets/jacobianPattern.ts';
 import { ANIMATION_PARAM, MAX_ANIMATION_LINK_LENGTH } from '../../model/animation/link.ts';
-import type { TreePresetName } from '../../solver/index.ts';
+import {
+  ANY_PRESET_KEY_HELP,
+  type AnyPresetKey,
+  isTreePresetKey,
+  parseAnyPresetKey,
+} from '../../solver/index.ts';
 
 const el = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const statusLine = el<HTMLParagraphElement>('status');
@@ -63,11 +68,12 @@ const sceneBox = el<HTMLDivElement>('scene');
 const params = new URLSearchParams(location.search);
 const asked = params.get('preset');
 let notice = '';
-let initial: TreePresetName = 'humanoid';
+let initial: AnyPresetKey = 'humanoid';
 if (asked !== null) {
-  if ((CHARACTER_PRESETS as string[]).includes(asked)) initial = asked as TreePresetName;
+  const key = parseAnyPresetKey(asked);
+  if (key !== null) initial = key;
   else
-    notice = `There is no character "${asked.slice(0, 40)}" (preset must be one of ${CHARACTER_PRESETS.join(', ')}): showing the humanoid. `;
+    notice = `There is no character "${asked.slice(0, 40)}" (preset must be ${ANY_PRESET_KEY_HELP}): showing the humanoid. `;
 }
 
 const model = new CharacterModel(initial);
@@ -119,7 +125,25 @@ function restoreKeys(): void {
   savedAnimation = model.animation;
 }
 if (animParam === null) restoreKeys();
-for (const p of CHARACTER_PRESETS) presetSelect.add(new Option(p, p, p === initial, p === initial));
+// the characters (trees) first, then the serial chains (a tree with one effector, the tool)
+{
+  const groups = [
+    { label: 'characters (several effectors)', keys: CHARACTER_PRESETS.filter(isTreePresetKey) },
+    {
+      label: 'chains (one effector)',
+      keys: [
+        ...CHARACTER_PRESETS.filter((k) => !isTreePresetKey(k)),
+        ...(CHARACTER_PRESETS.includes(initial) ? [] : [initial]),
+      ],
+    },
+  ];
+  for (const g of groups) {
+    const group = document.createElement('optgroup');
+    group.label = g.label;
+    for (const p of g.keys) group.append(new Option(p, p, p === initial, p === initial));
+    presetSelect.append(group);
+  }
+}
 
 let stage: Stage | null = null;
 let legend: Legend | null = null;
@@ -525,10 +549,10 @@ model.subscribe(render);
 model.subscribe(saveKeys);
 presetSelect.addEventListener('change', () => {
   notice = '';
-  switchPreset(presetSelect.value as TreePresetName);
+  switchPreset(presetSelect.value as AnyPresetKey);
 });
 /** Another character: its own keys from this browser; the old one's set aside (Undo) and kept. */
-function switchPreset(p: TreePresetName): void {
+function switchPreset(p: AnyPresetKey): void {
   saveKeys();
   switching = true;
   try {
@@ -716,7 +740,7 @@ window.ik = {
   effectors: () => model.state().effectors.map((f) => ({ ...f })),
   setGoal: (name: string, p: [number, number, number]) => model.setGoal(name, p),
   pin: (name: string, on: boolean = true) => model.pin(name, on),
-  setPreset: (p: TreePresetName) => switchPreset(p),
+  setPreset: (p: AnyPresetKey) => switchPreset(p),
   setPinsFirst: (on: boolean) => {
     model.setPinsFirst(on);
     pinsFirst.checked = on;

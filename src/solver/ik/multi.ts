@@ -5,7 +5,8 @@
  * The iteration, for goals g = 1..K on effectors e_g with weights w_g (default 1):
  *   1. per goal, dX_g = w_g (G_g − E_g)                     (3 rows)
  *      and, with an orientation goal, w_g · rotvec(q_G ⊗ q_E⁻¹)  (3 more rows; linalg.rotationVectorBetween),
- *      stacked goal by goal: dX = [dX_1; …; dX_K], m = Σ_g (3 or 6) ≤ 6K rows;
+ *      stacked goal by goal: dX = [dX_1; …; dX_K], m = Σ_g (3 or 6) ≤ 6K rows (a planar
+ *      chain's task rows instead, task.ts: S·dX₆, 2 or 3 rows, as the serial solver's);
  *   2. the stacked Jacobian likewise: J = [w_1 J_{e_1}; …; w_K J_{e_K}] (m × n; the v rows, and the ω
  *      rows for an orientation goal; zero where a joint does not move the effector: kinematics.ts);
  *   3. per goal, ‖dX_g‖ > maxStep ⇒ dX_g ← dX_g · maxStep/‖dX_g‖ (each goal keeps its direction and
@@ -89,7 +90,7 @@ import {
   wholeOption,
 } from './options.ts';
 import { randomPoseFromState } from '../random.ts';
-import { checkGoalPosition, goalLimit } from '../task.ts';
+import { checkGoalPosition, goalLimit, outOfReach, taskRows, taskSelection } from '../task.ts';
 import { LIMIT_PASSES, holdPastLimits, reduceToFreeJoints } from './limits.ts';
 
 /** The tolerance on each goal's orientation error (rad), as the serial solver's. */
@@ -254,8 +255,9 @@ export interface MultiRecord {
   /**
    * Per goal: whether it is provably out of reach, ‖G_g − A_g‖ > R_g (goalReachBounds: A_g the
    * first joint of its effector's path, R_g the sum of the lengths after it and of the prismatic
-   * travel; Infinity with an unlimited prismatic joint, as the floating root's). A solve that
-   * stops short (stalled or at the cap) with such a goal ends 'unreachable'.
+   * travel; Infinity with an unlimited prismatic joint, as the floating root's); on a serial
+   * chain, task.ts's outOfReach, the serial solver's test. A solve that stops short (stalled or
+   * at the cap) with such a goal ends 'unreachable'.
    */
   beyondReach: boolean[];
 }
@@ -402,7 +404,17 @@ export class MultiIKSolver {
   // goals (K ≤ m_max/6)
   private K = 0;
   private readonly goalEffector: Int32Array;
-  private readonly goalRows: Int32Array; // 3 or 6
+  /** Each goal's task rows (task.ts taskRows: 3 or 6, a planar chain's 2 or 3). */
+  private readonly goalRows: Int32Array;
+  /** 1 for a goal with an orientation. */
+  private readonly goalOriented: Uint8Array;
+  /** A planar chain's row selections S (task.ts taskSelection), without and with the orientation row. */
+  private readonly selPosition: Float64Array;
+  private readonly selPose: Float64Array;
+  /** One goal's 6-row error [G − E; rotation vector], before its task rows are taken. */
+  private readonly dX6: Float64Array;
+  /** A goal position, for outOfReach. */
+  private readonly point = new Float64Array(3);
   private readonly goalWeight: Float64Array;
   private readonly goalPos: Float64Array; // 3 per goal
   private readonly goalQuat: Float64Array; // 4 per goal
@@ -522,6 +534,10 @@ export class MultiIKSolver {
     this.chain.clampToLimits(this.theta);
     this.goalEffector = new Int32Array(M);
     this.goalRows = new Int32Array(M);
+    this.goalOriented = new Uint8Array(M);
+    [this.selPosition, this.selPose, this.dX6] = arenaViews([36, 36, 6]);
+    taskSelection(chain, false, this.selPosition);
+    taskSelection(chain, true, this.selPose);
     this.goalLevel = new Int32Array(M);
     this.locked = new Uint8Array(n);
     this.lockStep = new Float64Array(n);
@@ -757,10 +773,10 @@ export class MultiIKSolver {
             `goals[${i}].orientation must be a non-zero quaternion [x, y, z, w]`,
           );
         for (let c = 0; c < 4; c++) quat[4 * i + c] = q[c] / len;
-        rows[i] = 6;
+        rows[i] = taskRows(chain, true);
       } else {
         quat[4 * i + 3] = 1;
-        rows[i] = 3;
+        rows[i] = taskRows(chain, false);
       }
       const wi = g.weight ?? 1;
       if (!(typeof wi === 'number' && Number.isFinite(wi) && wi > 0))
@@ -776,6 +792,7 @@ export class MultiIKSolver {
     this.K = K;
     this.goalEffector.set(eff);
     this.goalRows.set(rows);
+    for (let g = 0; g < K; g++) this.goalOriented[g] = goals[g].orientation !== undefined ? 1 : 0;
     this.goalWeight.set(w);
     this.goalPos.set(pos);
     this.goalQuat.set(quat);
@@ -863,7 +880,16 @@ export class MultiIKSolver {
       dy = y - a[3 * g + 1],
       dz = z - a[3 * g + 2],
       r = b.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
-    this.record.beyondReach[g] = dx * dx + dy * dy + dz * dz > r * r;
+    if (this.chain.isTree) this.record.beyondReach[g] = dx * dx + dy * dy + dz * dz > r * r;
+    else {
+      // a serial chain's one goal: the serial solver's test (task.ts: beyond its greatest
+      // reach, inside its least, or off a planar chain's plane)
+      const pt = this.point;
+      pt[0] = x;
+      pt[1] = y;
+      pt[2] = z;
+      this.record.beyondReach[g] = outOfReach(this.chain, pt, this.options.tolerance) !== 'no';
+    }
     this.restartTermination();
     return this;
   }
@@ -913,17 +939,20 @@ export class MultiIKSolver {
       total2 = 0,
       pos2 = 0,
       all = true;
+    const d6 = this.dX6,
+      planar = chain.planar !== null;
     for (let g = 0; g < K; g++) {
       const eo = 16 * (n + this.goalEffector[g]),
-        w = this.goalWeight[g];
+        w = this.goalWeight[g],
+        oriented = this.goalOriented[g] === 1;
       // dX_g = G_g − E_g
-      dX[row] = this.goalPos[3 * g] - frames[eo + 12];
-      dX[row + 1] = this.goalPos[3 * g + 1] - frames[eo + 13];
-      dX[row + 2] = this.goalPos[3 * g + 2] - frames[eo + 14];
-      norm2Into(sc, 0, dX, row, 3);
+      d6[0] = this.goalPos[3 * g] - frames[eo + 12];
+      d6[1] = this.goalPos[3 * g + 1] - frames[eo + 13];
+      d6[2] = this.goalPos[3 * g + 2] - frames[eo + 14];
+      norm2Into(sc, 0, d6, 0, 3);
       const pe = sc[0];
       let oe = 0;
-      if (this.goalRows[g] === 6) {
+      if (oriented) {
         // dX_g,4..6 = rotation vector of q_G ⊗ q_E⁻¹ (world frame)
         quatFromMat4(quatE, frames, eo);
         const qG = this.quatG,
@@ -932,20 +961,28 @@ export class MultiIKSolver {
         qG[1] = gq[4 * g + 1];
         qG[2] = gq[4 * g + 2];
         qG[3] = gq[4 * g + 3];
-        rotationVectorBetween(dX, row + 3, qG, quatE);
-        norm2Into(sc, 0, dX, row + 3, 3);
+        rotationVectorBetween(d6, 3, qG, quatE);
+        norm2Into(sc, 0, d6, 3, 3);
         oe = sc[0];
-      }
+      } else d6[3] = d6[4] = d6[5] = 0;
       rec.positionErrors[g] = pe;
       rec.orientationErrors[g] = oe;
       pos2 += pe * pe;
-      const reached = pe < o.tolerance && (this.goalRows[g] === 3 || oe < o.orientationTolerance);
+      const reached = pe < o.tolerance && (!oriented || oe < o.orientationTolerance);
       rec.goalStatus[g] = reached ? 'reached' : 'not reached';
       if (!reached) all = false;
       total2 += pe * pe + s * s * oe * oe;
-      // W dX: the goal's rows × w_g
-      const r = this.goalRows[g];
-      for (let c = 0; c < r; c++) dX[row + c] *= w;
+      // the goal's task rows (task.ts: a planar chain's plane, S·dX₆), × w_g
+      const r = this.goalRows[g],
+        S = oriented ? this.selPose : this.selPosition;
+      for (let c = 0; c < r; c++) {
+        let v = d6[c];
+        if (planar) {
+          v = 0;
+          for (let q = 0; q < 6; q++) v += S[c * 6 + q] * d6[q];
+        }
+        dX[row + c] = w * v;
+      }
       row += r;
     }
     const m = row;
@@ -964,7 +1001,16 @@ export class MultiIKSolver {
         w = this.goalWeight[g],
         src = 6 * g * n,
         dst = row * n;
-      for (let i = 0; i < r * n; i++) J[dst + i] = w * J6[src + i];
+      if (planar) {
+        // S·J₆ of the goal's effector (task.ts)
+        const S = this.goalOriented[g] === 1 ? this.selPose : this.selPosition;
+        for (let c = 0; c < r; c++)
+          for (let j = 0; j < n; j++) {
+            let v = 0;
+            for (let q = 0; q < 6; q++) v += S[c * 6 + q] * J6[src + q * n + j];
+            J[dst + c * n + j] = w * v;
+          }
+      } else for (let i = 0; i < r * n; i++) J[dst + i] = w * J6[src + i];
       row += r;
     }
     // the record's σ and κ are of this J (computed when read, unless the SVD below runs)
