@@ -66,11 +66,30 @@ export function dlsGains(
   lambda: number,
   rcond = DEFAULT_RCOND,
 ): Float64Array {
-  // φ_i = σ_i/(σ_i² + λ²); at λ = 0 the pseudoinverse's 1/σ_i with its cut-off (written out here,
-  // not by calling pinvGains: IKSolver.step() inlines this function, and a call that is not
-  // inlined would box the double rcond, one allocation per undamped step)
-  const l2 = lambda * lambda,
-    cut = rcond * S[0];
+  const d = _gainParams;
+  d[0] = lambda;
+  d[1] = rcond;
+  return dlsGainsInto(out, S, k, d);
+}
+
+const _gainParams = /*@__PURE__*/ new Float64Array(2);
+
+/**
+ * dlsGains with its doubles through `d` (d[0] = λ, d[1] = rcond): the per-step form, for a
+ * caller whose call may not be inlined (a double argument of such a call is boxed, an
+ * allocation per step).
+ *   φ_i = σ_i/(σ_i² + λ²);  at λ = 0, 1/σ_i for σ_i > rcond·σ_max, else 0.
+ */
+export function dlsGainsInto(
+  out: Float64Array,
+  S: ArrayLike<number>,
+  k: number,
+  d: Float64Array,
+): Float64Array {
+  // (the pseudoinverse's cut-off written out here, not by calling pinvGains: a call that is not
+  // inlined would box the double rcond)
+  const l2 = d[0] * d[0],
+    cut = d[1] * S[0];
   for (let i = 0; i < k; i++)
     out[i] = l2 === 0 ? (S[i] > cut && S[i] > 0 ? 1 / S[i] : 0) : S[i] / (S[i] * S[i] + l2);
   return out;

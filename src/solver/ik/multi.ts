@@ -77,7 +77,7 @@ import {
   applyGains,
   conditioningInto,
   dampedNormalSolveInto,
-  dlsGains,
+  dlsGainsInto,
   errorScaledDampingInto,
 } from '../inverse.ts';
 import { arenaViews, mat4Copy, norm2Into, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
@@ -464,6 +464,8 @@ export class MultiIKSolver {
   private readonly normalUsed = new Float64Array(2);
   /** errorScaledDampingInto's λ, ‖dX‖ and maxStep. */
   private readonly damping = new Float64Array(3);
+  /** dlsGainsInto's λ and rcond. */
+  private readonly gainParams = new Float64Array(2);
   /** The reduced system of a step with joints held at their limits: J with their columns zeroed, and dX minus their motion. */
   private readonly Jheld: Float64Array;
   private readonly dXheld: Float64Array;
@@ -593,7 +595,10 @@ export class MultiIKSolver {
     // κ = σ_max/σ_min into scalars[3] (and Π σ_i into scalars[4])
     if (full) conditioningInto(sc, 3, S, k);
     // φ_i = σ_i/(σ_i² + λ²), or at λ = 0 (pinv) 1/σ_i above rcond·σ_max
-    dlsGains(gains, S, k, sc[2], o.rcond);
+    const d = this.gainParams;
+    d[0] = sc[2];
+    d[1] = o.rcond;
+    dlsGainsInto(gains, S, k, d);
     applyGains(this.dTheta, ws, dX, gains);
   }
 

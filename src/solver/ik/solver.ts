@@ -40,7 +40,7 @@ import {
   applyGains,
   conditioningInto,
   dampedNormalSolveInto,
-  dlsGains,
+  dlsGainsInto,
   errorScaledDampingInto,
   pinvGains,
   sdlsStep,
@@ -310,6 +310,8 @@ export class IKSolver {
   private readonly normalUsed = new Float64Array(2);
   /** errorScaledDampingInto's λ, ‖dX‖ and maxStep. */
   private readonly damping = new Float64Array(3);
+  /** dlsGainsInto's λ and rcond. */
+  private readonly gainParams = new Float64Array(2);
   /** Doubles handed back by per-step helpers (see errorAt). */
   private readonly scalars: Float64Array;
   /** Scratch of the norms: the residual J dΘ − dX (m), the DLS components t_i (k), a 3-vector. */
@@ -1085,7 +1087,10 @@ export class IKSolver {
         }
         const l2 = mu;
         // φ_i = σ_i/(σ_i² + λ²), the pseudoinverse's gains at λ = 0
-        dlsGains(gains, S, k, Math.sqrt(l2), o.rcond);
+        const gp = this.gainParams;
+        gp[0] = Math.sqrt(l2);
+        gp[1] = o.rcond;
+        dlsGainsInto(gains, S, k, gp);
         for (let i = 0; i < k; i++) coeff[i] *= gains[i]; // now φ_i c_i
         // dΘ = Σ_i φ_i c_i v_i, row by row of V
         const V = f.V;
