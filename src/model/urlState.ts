@@ -14,6 +14,7 @@ import {
   type IKMethod,
   type Safeguard,
   PRESET_KEY_HELP,
+  isTreePresetKey,
   SNAKE_MAX_LINKS,
   SNAKE_MIN_LINKS,
   parsePresetKey,
@@ -202,6 +203,12 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
   if (preset !== null) {
     const key = parsePresetKey(preset);
     if (key) state.preset = key;
+    else if (isTreePresetKey(preset))
+      bad(
+        'preset',
+        preset,
+        `“${preset}” is a tree with several effectors, which opens on the character page (character.html?preset=${preset}); the playground runs ${PRESET_KEY_HELP}`,
+      );
     else bad('preset', preset, `expected ${PRESET_KEY_HELP}`);
   }
   // links=N (older links: preset=snake&links=N) picks the snake's length

@@ -96,6 +96,17 @@ describe('URL state', () => {
     }
   });
 
+  it.each(['humanoid', 'luxo', 'ytree', 'doubley'])(
+    'a tree preset (%s) keeps the default chain and says where it opens: the character page',
+    (tree) => {
+      const r = parseState(`?preset=${tree}`);
+      expect(r.state.preset).toBe(DEFAULT_STATE.preset);
+      expect(r.notices).toHaveLength(1);
+      expect(r.notices[0]).toContain(`character.html?preset=${tree}`);
+      expect(r.notices[0]).toContain('several effectors');
+    },
+  );
+
   it('compare: 1 is auto, 0 is off, or a method; safeguards: a list of names', () => {
     expect(parseState('?compare=1').state.compare).toBe('auto');
     expect(parseState('?compare').state.compare).toBe('auto');
