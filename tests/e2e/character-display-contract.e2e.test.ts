@@ -4,25 +4,29 @@
  * switches, goal moves, pins, Pins first and error-scaled damping. After every action, what the
  * panel shows (ik.display(), read back from what it last rendered) agrees with the model's state
  * (ik.state(), the playground's contract plus the effectors), and κ agrees with κ recomputed here,
- * in Node, from Θ: the stacked J of the goals (3 rows for a free goal, 6 for a pinned one) with
- * the solver's Jacobian and SVD.
+ * in Node, from Θ: the stacked J of the goals (3 rows for a free goal, 6 for a pinned one; a
+ * planar chain's task rows) with the solver's Jacobian and SVD. The presets: the trees, and the
+ * serial arm7 and planar3 (a tree with one effector).
  */
 import fc from 'fast-check';
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import { nextFrames, withPage } from './harness.ts';
 import {
-  TREE_PRESETS,
+  anyPresetByKey,
   computeFrames,
   conditionNumber,
   createChain,
   stackedJacobianFromFrames,
   svd,
+  taskRows,
+  taskSelection,
 } from '../../src/solver/index.ts';
 
 const baseURL = inject('e2eBaseURL');
 const SEED = 2012;
-const PRESETS = ['ytree', 'doubley', 'humanoid', 'luxo'] as const;
+// the trees, and serial chains (a tree with one effector; planar3's goals have the plane's rows)
+const PRESETS = ['ytree', 'doubley', 'humanoid', 'luxo', 'arm7', 'planar3'] as const;
 
 interface State {
   version: number;
@@ -128,17 +132,26 @@ async function settled(page: Page): Promise<{ s: State; d: Display }> {
   return JSON.parse((await h.jsonValue()) as string);
 }
 
-/** κ of the goals' stacked J at Θ, from scratch: 3 rows per free goal, 6 per pinned one. */
+/**
+ * κ of the goals' stacked J at Θ, from scratch: 3 rows per free goal, 6 per pinned one (a planar
+ * chain's task rows instead, S·J₆: 2 and 3).
+ */
 function kappaOf(s: State): number {
-  const chain = createChain(TREE_PRESETS[s.preset]().spec),
+  const chain = createChain(anyPresetByKey(s.preset).spec),
     n = chain.n,
     m = chain.effectors.count;
   const frames = computeFrames(chain, s.theta, new Float64Array(16 * chain.frameCount));
   const J6 = stackedJacobianFromFrames(chain, frames, new Float64Array(6 * m * n), 'pose');
   const rows: number[] = [];
   s.effectors.forEach((f, e) => {
-    const take = f.pinned ? 6 : 3;
-    for (let r = 0; r < take; r++) for (let j = 0; j < n; j++) rows.push(J6[(6 * e + r) * n + j]);
+    const take = taskRows(chain, f.pinned),
+      S = taskSelection(chain, f.pinned, new Float64Array(36));
+    for (let r = 0; r < take; r++)
+      for (let j = 0; j < n; j++) {
+        let v = 0;
+        for (let c = 0; c < 6; c++) v += S[r * 6 + c] * J6[(6 * e + c) * n + j];
+        rows.push(v);
+      }
   });
   const k = rows.length / n;
   const f = svd(Float64Array.from(rows), k, n);
@@ -182,6 +195,7 @@ describe.skipIf(!baseURL)('the display contract on the character page', () => {
       );
       await nextFrames(page, 3);
       let run = 0;
+      const visited = new Set<string>();
       await fc.assert(
         fc.asyncProperty(fc.array(action, { minLength: 3, maxLength: 8 }), async (actions) => {
           run++;
@@ -195,10 +209,14 @@ describe.skipIf(!baseURL)('the display contract on the character page', () => {
             await act(page, a);
             const { s, d } = await settled(page);
             check(s, d, `run ${run}, action ${i + 1} of ${JSON.stringify(actions)}`);
+            visited.add(s.preset);
           }
         }),
         { seed: SEED, numRuns: 10, endOnFailure: true },
       );
+      console.log(`presets checked: ${[...visited].join(', ')}`);
+      // the runs reach a serial chain too (planar3's task rows are the ones worth checking)
+      expect(visited.has('planar3') || visited.has('arm7')).toBe(true);
     });
   }, 240_000);
 });
