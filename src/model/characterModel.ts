@@ -46,7 +46,7 @@ import {
   keyIndexAt,
   moveKey,
   parseAnimation,
-  sampleAnimation,
+  AnimationSampler,
   setFps,
   setInterp,
 } from './animation/animation.ts';
@@ -67,6 +67,12 @@ export interface TimelineState {
   /** Frames (16·frameCount numbers) of the keys before and after the playhead (onion skins), or null. */
   onion: { before: Float64Array | null; after: Float64Array | null };
   onionOn: boolean;
+  /**
+   * While the in-betweens up to a frame asked for are still being computed (a budget a display
+   * frame: SAMPLING_FRAME_ITERATIONS): the frames ready so far, of how many, and the frame the
+   * playhead goes to when it is ready; else null.
+   */
+  sampling: { ready: number; of: number; frame: number } | null;
 }
 
 /** The character page's presets: every preset of the one registry (a serial chain is a tree with one effector). */
@@ -145,7 +151,10 @@ export class CharacterModel {
   private snapshot: CharacterState | null = null;
   private readonly listeners = new Set<(s: CharacterState) => void>();
   private anim: Animation = createAnimation(24);
-  private sampledCache: SampledAnimation | null = null;
+  /** The in-betweens of the keys, computed a budget at a time (null: not begun for these keys). */
+  private sampler: AnimationSampler | null = null;
+  /** A seek waiting for its frame's in-between (sampling). */
+  private pendingSeek: number | null = null;
   /** The states published so far (CharacterState.version). */
   private version = 0;
   /** The keys the last preset change set aside: their character, count and JSON. */
@@ -237,7 +246,7 @@ export class CharacterModel {
     this.pinned = this.goals.map(() => false);
     if (!keepKeys) {
       this.anim = createAnimation(this.anim.fps);
-      this.sampledCache = null;
+      this.dropSampler();
       this.playhead = 0;
     }
     this.playing = false;
@@ -251,7 +260,7 @@ export class CharacterModel {
     const anim = addKey(this.anim, frame / this.anim.fps, this.solver.theta, interp);
     checkGoalFrames(anim);
     this.anim = anim;
-    this.sampledCache = null;
+    this.dropSampler();
     this.publish();
   }
 
@@ -283,7 +292,7 @@ export class CharacterModel {
   private edited(anim: Animation): void {
     checkGoalFrames(anim);
     this.anim = anim;
-    this.sampledCache = null;
+    this.dropSampler();
     if (anim.keys.length < 2) this.playing = false;
     if (this.fromAnimation && anim.keys.length > 0) this.seek(this.playhead);
     else this.publish();
@@ -294,10 +303,46 @@ export class CharacterModel {
     this.publish();
   }
 
-  /** Every frame of the animation (cached until the keys change). */
+  /** Every frame of the animation (kept until the keys change; computed to the end now if it is not). */
   sampled(): SampledAnimation {
-    this.sampledCache ??= sampleAnimation(this.chain, this.anim);
-    return this.sampledCache;
+    return this.samplerNow().result();
+  }
+
+  private samplerNow(): AnimationSampler {
+    return (this.sampler ??= new AnimationSampler(this.chain, this.anim));
+  }
+
+  private dropSampler(): void {
+    this.sampler = null;
+    this.pendingSeek = null;
+  }
+
+  /**
+   * Whether the frame at `frame` is ready, computing its in-betweens for at most
+   * SAMPLING_FRAME_ITERATIONS IK iterations now (the frames before it first, in order).
+   */
+  private frameReady(frame: number): boolean {
+    const sm = this.samplerNow(),
+      k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
+    const f = Math.min(sm.frameTotal - 1, Math.max(0, frame - k0));
+    if (sm.ready > f) return true;
+    sm.advance(SAMPLING_FRAME_ITERATIONS);
+    return sm.ready > f;
+  }
+
+  /**
+   * A display frame's share of the in-betweens (the page calls it once a frame): while a seek
+   * waits for its frame, compute up to SAMPLING_FRAME_ITERATIONS more IK iterations, and seek
+   * once the frame is ready. Returns whether in-betweens are still being computed for a seek.
+   */
+  pump(): boolean {
+    const frame = this.pendingSeek;
+    if (frame === null) return false;
+    if (this.frameReady(frame)) {
+      this.pendingSeek = null;
+      this.seek(frame);
+    } else this.publish();
+    return this.pendingSeek !== null;
   }
 
   /**
@@ -310,7 +355,14 @@ export class CharacterModel {
     checkNumber(frame, 'frame', 0, MAX_ANIMATION_TIME * this.anim.fps);
     this.playhead = Math.round(frame);
     if (this.anim.keys.length > 0) {
-      const sm = this.sampled(),
+      if (!this.frameReady(this.playhead)) {
+        // its in-betweens are not computed yet: pump() seeks there once they are, a budget a frame
+        this.pendingSeek = this.playhead;
+        this.publish();
+        return;
+      }
+      this.pendingSeek = null;
+      const sm = this.samplerNow().view(),
         k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
       const f = Math.min(sm.times.length - 1, Math.max(0, this.playhead - k0));
       this.solver.setTheta(sm.thetas.subarray(f * sm.n, f * sm.n + sm.n));
@@ -389,7 +441,7 @@ export class CharacterModel {
   private useAnimation(anim: Animation): void {
     checkGoalFrames(anim);
     this.anim = anim;
-    this.sampledCache = null;
+    this.dropSampler();
     this.playing = false;
     if (anim.keys.length) this.seek(frameOf(anim.fps, anim.keys[0].t));
     else this.publish();
@@ -410,6 +462,10 @@ export class CharacterModel {
       keyAtPlayhead: at,
       onion: this.onionSkins(),
       onionOn: this.onionOn,
+      sampling:
+        this.pendingSeek !== null && this.sampler
+          ? { ready: this.sampler.ready, of: this.sampler.frameTotal, frame: this.pendingSeek }
+          : null,
     };
   }
 
@@ -467,6 +523,8 @@ export class CharacterModel {
   setGoal(name: string, p: ArrayLike<number>): void {
     const e = this.index(name);
     this.fromAnimation = false;
+    // a pose of the user's own: a seek still waiting for its in-betweens is dropped
+    this.pendingSeek = null;
     if (!(
       p &&
       p.length === 3 &&
@@ -491,6 +549,7 @@ export class CharacterModel {
     const e = this.index(name);
     checkBoolean(on, 'on');
     this.fromAnimation = false;
+    this.pendingSeek = null;
     this.pinned[e] = on;
     this.goals[e] = on
       ? pinGoal(this.chain, this.solver.theta, name)
@@ -659,6 +718,14 @@ export function treeReach(chain: Chain): number {
  * 600 s of them would freeze the page for seconds.
  */
 export const MAX_GOAL_FRAMES = 1800;
+
+/**
+ * The IK iterations of the in-betweens a display frame may take (seek(), pump()). Measured in
+ * Node on two distant humanoid keys a minute apart (the regression test's, 8,180 iterations in
+ * all): 18 µs an iteration warm, 33 µs on the first pass (luxo: 5 and 9 µs); so 250 are about
+ * 4.5 ms of a 16.7 ms frame warm and 8 ms cold, where the whole sampling at once took 150–270 ms.
+ */
+export const SAMPLING_FRAME_ITERATIONS = 250;
 
 /** Throws a RangeError naming keys[i].interp when the 'goals' segments hold more than MAX_GOAL_FRAMES frames. */
 function checkGoalFrames(anim: Animation): void {

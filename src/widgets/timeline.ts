@@ -147,7 +147,7 @@ export class Timeline {
     const sel = this.selectedKey();
     this.interp.disabled = sel < 0 || sel === s.keys.length - 1;
     if (sel >= 0) this.interp.value = s.keys[sel].interp;
-    this.readout.textContent = `Frame ${s.frame} (${(s.frame / s.fps).toFixed(2)} s) · ${s.keys.length} key${s.keys.length === 1 ? '' : 's'}${s.keyAtPlayhead >= 0 ? ` · on key ${s.keyAtPlayhead + 1}` : ''}`;
+    this.readout.textContent = `Frame ${s.frame} (${(s.frame / s.fps).toFixed(2)} s) · ${s.keys.length} key${s.keys.length === 1 ? '' : 's'}${s.keyAtPlayhead >= 0 ? ` · on key ${s.keyAtPlayhead + 1}` : ''}${s.sampling ? ` · computing the in-betweens: ${s.sampling.ready} of ${s.sampling.of} frames` : ''}`;
     // the markers: one button per key, at its frame along the track (rebuilt only when they change)
     const sig =
       s.keys.map((k) => `${k.frame}:${k.interp}`).join(',') + `/${s.length}/${s.keyAtPlayhead}`;

@@ -572,141 +572,269 @@ export interface SampleOptions {
 /**
  * Every frame of the animation (the rules of the header). Throws a RangeError (checkAnimation)
  * when a key does not fit the chain. Allocates the result and, per segment, small workspaces;
- * the loop over frames allocates nothing but the IK's own per-solve bookkeeping.
+ * the loop over frames allocates nothing but the IK's own per-solve bookkeeping. All at once:
+ * AnimationSampler computes the same frames a budget at a time.
  */
 export function sampleAnimation(
   chain: Chain,
   anim: Animation,
   options: SampleOptions = {},
 ): SampledAnimation {
-  checkAnimation(chain, anim);
-  const n = chain.n,
-    keys = anim.keys,
-    K = keys.length,
-    fps = anim.fps;
-  const F = frameCount(anim);
-  const times = new Float64Array(F),
-    thetas = new Float64Array(F * n),
-    ikError = new Float64Array(F),
-    keyFrames = new Int32Array(K);
-  if (K === 0) return { n, times, thetas, keyFrames, ikError, ikIterations: 0 };
-  const k0 = frameOf(fps, keys[0].t);
-  for (let f = 0; f < F; f++) times[f] = (k0 + f) / fps;
-  for (let i = 0; i < K; i++) {
-    keyFrames[i] = frameOf(fps, keys[i].t) - k0;
-    const th = keys[i].theta,
-      o = keyFrames[i] * n;
-    for (let j = 0; j < n; j++) thetas[o + j] = th[j];
-  }
-  const goalsStart = options.goalsStart ?? DEFAULT_GOALS_START;
-  if (goalsStart !== 'inbetween' && goalsStart !== 'previous')
-    throw new RangeError(
-      `options.goalsStart must be 'inbetween' or 'previous' (got ${describeValue(goalsStart)})`,
-    );
-  const floating = chain.root === 'floating';
-  const lower = chain.lower,
-    upper = chain.upper;
-  // workspaces, reused by every frame
-  const qa = new Float64Array(4),
-    qb = new Float64Array(4),
-    q = new Float64Array(4),
-    rootRef = new Float64Array(3);
-  const start = new Float64Array(n);
-  const m = chain.effectors.count;
-  const frames = new Float64Array(16 * chain.frameCount),
-    ea = new Float64Array(3 * m),
-    eb = new Float64Array(3 * m);
-  let solver: MultiIKSolver | null = null,
-    iterations = 0;
-  for (let s = 0; s + 1 < K; s++) {
-    const a = keys[s],
-      b = keys[s + 1],
-      p0 = keys[Math.max(0, s - 1)].theta,
-      p3 = keys[Math.min(K - 1, s + 2)].theta;
-    const fa = keyFrames[s],
-      fb = keyFrames[s + 1],
-      span = fb - fa,
-      mode = a.interp;
-    if (floating) {
-      quatFromYawPitchRoll(qa, a.theta[ROOT_YAW], a.theta[ROOT_YAW + 1], a.theta[ROOT_YAW + 2]);
-      quatFromYawPitchRoll(qb, b.theta[ROOT_YAW], b.theta[ROOT_YAW + 1], b.theta[ROOT_YAW + 2]);
+  const sampler = new AnimationSampler(chain, anim, options);
+  sampler.advance(Infinity);
+  return sampler.result();
+}
+
+/**
+ * sampleAnimation a budget at a time, so that a page keeps to its frame budget however heavy
+ * the in-betweens: advance(budget) computes the frames in order, each 'goals' in-between with
+ * its IK, until the IK iterations of this call reach `budget` (at least one frame a call), and
+ * says whether every frame is done. The frames are sampleAnimation's, bit for bit (it is this,
+ * run with no budget). `ready` frames (from the first) are final.
+ */
+export class AnimationSampler {
+  readonly n: number;
+  /** The frames in all (frameCount). */
+  readonly frameTotal: number;
+  private readonly times: Float64Array;
+  private readonly thetas: Float64Array;
+  private readonly ikError: Float64Array;
+  private readonly keyFrames: Int32Array;
+  private iterations = 0;
+  /** The segment being sampled and the next frame in it (the keys' own frames are set at once). */
+  private segment = 0;
+  private nextFrame = 0;
+  private segmentReady = false;
+  private readonly goalsStart: GoalsStart;
+  private readonly floating: boolean;
+  private readonly qa = new Float64Array(4);
+  private readonly qb = new Float64Array(4);
+  private readonly q = new Float64Array(4);
+  private readonly rootRef = new Float64Array(3);
+  private readonly start: Float64Array;
+  private readonly frames: Float64Array;
+  private readonly ea: Float64Array;
+  private readonly eb: Float64Array;
+  private solver: MultiIKSolver | null = null;
+
+  constructor(
+    private readonly chain: Chain,
+    private readonly anim: Animation,
+    private readonly options: SampleOptions = {},
+  ) {
+    checkAnimation(chain, anim);
+    const n = (this.n = chain.n),
+      keys = anim.keys,
+      K = keys.length,
+      fps = anim.fps;
+    const F = (this.frameTotal = frameCount(anim));
+    this.times = new Float64Array(F);
+    this.thetas = new Float64Array(F * n);
+    this.ikError = new Float64Array(F);
+    this.keyFrames = new Int32Array(K);
+    const goalsStart = options.goalsStart ?? DEFAULT_GOALS_START;
+    if (goalsStart !== 'inbetween' && goalsStart !== 'previous')
+      throw new RangeError(
+        `options.goalsStart must be 'inbetween' or 'previous' (got ${describeValue(goalsStart)})`,
+      );
+    this.goalsStart = goalsStart;
+    this.floating = chain.root === 'floating';
+    this.start = new Float64Array(n);
+    const m = chain.effectors.count;
+    this.frames = new Float64Array(16 * chain.frameCount);
+    this.ea = new Float64Array(3 * m);
+    this.eb = new Float64Array(3 * m);
+    if (K === 0) return;
+    const k0 = frameOf(fps, keys[0].t);
+    for (let f = 0; f < F; f++) this.times[f] = (k0 + f) / fps;
+    for (let i = 0; i < K; i++) {
+      this.keyFrames[i] = frameOf(fps, keys[i].t) - k0;
+      const th = keys[i].theta,
+        o = this.keyFrames[i] * n;
+      for (let j = 0; j < n; j++) this.thetas[o + j] = th[j];
     }
-    if (mode === 'goals' && span > 1) {
+  }
+
+  /** The frames final so far, from the first (the keys' frames are set from the start). */
+  get ready(): number {
+    const K = this.anim.keys.length;
+    if (K === 0) return 0;
+    if (this.segment + 1 >= K) return this.frameTotal;
+    return this.segmentReady ? this.nextFrame : this.keyFrames[this.segment] + 1;
+  }
+
+  /** Whether every frame is done. */
+  get done(): boolean {
+    return this.ready === this.frameTotal;
+  }
+
+  /** The IK iterations so far. */
+  get ikIterations(): number {
+    return this.iterations;
+  }
+
+  /** Compute frames in order until this call's IK iterations reach `budget`; returns done. */
+  advance(budget: number): boolean {
+    const keys = this.anim.keys,
+      K = keys.length;
+    const before = this.iterations;
+    let sampled = 0;
+    while (this.segment + 1 < K) {
+      if (sampled > 0 && this.iterations - before >= budget) return false;
+      if (!this.segmentReady) this.beginSegment();
+      const fb = this.keyFrames[this.segment + 1];
+      if (this.nextFrame < fb) {
+        this.sampleFrame(this.nextFrame++);
+        sampled++;
+      } else {
+        this.segment++;
+        this.segmentReady = false;
+      }
+    }
+    return true;
+  }
+
+  /** Every frame (advancing to the end first). */
+  result(): SampledAnimation {
+    if (!this.done) this.advance(Infinity);
+    return this.view();
+  }
+
+  /** The frames as they are now, without advancing: only the first `ready` are final. */
+  view(): SampledAnimation {
+    return {
+      n: this.n,
+      times: this.times,
+      thetas: this.thetas,
+      keyFrames: this.keyFrames,
+      ikError: this.ikError,
+      ikIterations: this.iterations,
+    };
+  }
+
+  /** The set-up of segment `segment`: the keys' slerp ends and, for 'goals', the goals' ends. */
+  private beginSegment(): void {
+    const chain = this.chain,
+      n = this.n,
+      keys = this.anim.keys,
+      s = this.segment;
+    const a = keys[s],
+      b = keys[s + 1];
+    if (this.floating) {
+      quatFromYawPitchRoll(
+        this.qa,
+        a.theta[ROOT_YAW],
+        a.theta[ROOT_YAW + 1],
+        a.theta[ROOT_YAW + 2],
+      );
+      quatFromYawPitchRoll(
+        this.qb,
+        b.theta[ROOT_YAW],
+        b.theta[ROOT_YAW + 1],
+        b.theta[ROOT_YAW + 2],
+      );
+    }
+    const fa = this.keyFrames[s],
+      span = this.keyFrames[s + 1] - fa;
+    if (a.interp === 'goals' && span > 1) {
+      const m = chain.effectors.count,
+        frames = this.frames;
       // G_e(u) = (1 − u) E_e(θ_a) + u E_e(θ_b): the effectors' positions at the two keys
       for (const [theta, e] of [
-        [a.theta, ea],
-        [b.theta, eb],
+        [a.theta, this.ea],
+        [b.theta, this.eb],
       ] as const) {
         computeFrames(chain, theta, frames);
         for (let k = 0; k < m; k++)
           for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (n + k) + 12 + c];
       }
-      solver ??= new MultiIKSolver(chain, a.theta, {
+      this.solver ??= new MultiIKSolver(chain, a.theta, {
         maxIterations: GOALS_FRAME_ITERATIONS,
-        ...options.ik,
+        ...this.options.ik,
         restarts: 0,
       });
-      solver.setGoals(
+      const ea = this.ea;
+      this.solver.setGoals(
         chain.effectors.names.map((effector, k) => ({
           effector,
           position: [ea[3 * k], ea[3 * k + 1], ea[3 * k + 2]],
         })),
       );
     }
-    for (let f = fa + 1; f < fb; f++) {
-      const u = (f - fa) / span,
-        o = f * n,
-        prev = o - n;
-      if (mode === 'linear') {
-        for (let j = 0; j < n; j++) thetas[o + j] = lerp(a.theta[j], b.theta[j], u);
-      } else if (mode === 'spline') {
-        for (let j = 0; j < n; j++) {
-          const v = catmullRom(p0[j], a.theta[j], b.theta[j], p3[j], u);
-          thetas[o + j] = v < lower[j] ? lower[j] : v > upper[j] ? upper[j] : v;
-        }
-      } else if (goalsStart === 'inbetween') {
-        // the IK's start: the linear in-between (the root's orientation set below)
-        for (let j = 0; j < n; j++) thetas[o + j] = lerp(a.theta[j], b.theta[j], u);
-      } else {
-        // the IK's start: the previous frame (the root's orientation set below)
-        for (let j = 0; j < n; j++) thetas[o + j] = thetas[prev + j];
+    this.nextFrame = fa + 1;
+    this.segmentReady = true;
+  }
+
+  /** Frame f of the current segment (fa < f < fb). */
+  private sampleFrame(f: number): void {
+    const chain = this.chain,
+      n = this.n,
+      keys = this.anim.keys,
+      s = this.segment,
+      thetas = this.thetas;
+    const a = keys[s],
+      b = keys[s + 1],
+      p0 = keys[Math.max(0, s - 1)].theta,
+      p3 = keys[Math.min(keys.length - 1, s + 2)].theta;
+    const fa = this.keyFrames[s],
+      span = this.keyFrames[s + 1] - fa,
+      mode = a.interp,
+      lower = chain.lower,
+      upper = chain.upper;
+    const u = (f - fa) / span,
+      o = f * n,
+      prev = o - n;
+    if (mode === 'linear') {
+      for (let j = 0; j < n; j++) thetas[o + j] = lerp(a.theta[j], b.theta[j], u);
+    } else if (mode === 'spline') {
+      for (let j = 0; j < n; j++) {
+        const v = catmullRom(p0[j], a.theta[j], b.theta[j], p3[j], u);
+        thetas[o + j] = v < lower[j] ? lower[j] : v > upper[j] ? upper[j] : v;
       }
-      if (floating) {
-        // the root's orientation: slerp of the keys', back to angles nearest the previous frame's
-        slerpQuat(q, qa, qb, u);
-        for (let c = 0; c < 3; c++) rootRef[c] = thetas[prev + ROOT_YAW + c];
-        yawPitchRollNearest(thetas, q, rootRef, o + ROOT_YAW, 0);
+    } else if (this.goalsStart === 'inbetween') {
+      // the IK's start: the linear in-between (the root's orientation set below)
+      for (let j = 0; j < n; j++) thetas[o + j] = lerp(a.theta[j], b.theta[j], u);
+    } else {
+      // the IK's start: the previous frame (the root's orientation set below)
+      for (let j = 0; j < n; j++) thetas[o + j] = thetas[prev + j];
+    }
+    if (this.floating) {
+      // the root's orientation: slerp of the keys', back to angles nearest the previous frame's
+      slerpQuat(this.q, this.qa, this.qb, u);
+      for (let c = 0; c < 3; c++) this.rootRef[c] = thetas[prev + ROOT_YAW + c];
+      yawPitchRollNearest(thetas, this.q, this.rootRef, o + ROOT_YAW, 0);
+    }
+    if (mode === 'goals') {
+      const ik = this.solver!,
+        m = chain.effectors.count,
+        ea = this.ea,
+        eb = this.eb,
+        start = this.start;
+      for (let k = 0; k < m; k++) {
+        ik.setGoalPosition(
+          k,
+          lerp(ea[3 * k], eb[3 * k], u),
+          lerp(ea[3 * k + 1], eb[3 * k + 1], u),
+          lerp(ea[3 * k + 2], eb[3 * k + 2], u),
+        );
       }
-      if (mode === 'goals') {
-        const ik = solver!;
-        for (let k = 0; k < m; k++) {
-          ik.setGoalPosition(
-            k,
-            lerp(ea[3 * k], eb[3 * k], u),
-            lerp(ea[3 * k + 1], eb[3 * k + 1], u),
-            lerp(ea[3 * k + 2], eb[3 * k + 2], u),
-          );
-        }
-        for (let j = 0; j < n; j++) start[j] = thetas[o + j];
-        ik.setTheta(start);
-        const rec = ik.solve();
-        iterations += rec.totalIterations;
-        let worst = 0;
-        for (let k = 0; k < m; k++)
-          if (rec.positionErrors[k] > worst) worst = rec.positionErrors[k];
-        // the record's errors are those of the pose before its last step: after 'converged' that is
-        // the pose kept; else the errors of the pose kept (evaluate())
-        if (rec.status !== 'converged') {
-          const r = ik.evaluate();
-          worst = 0;
-          for (let k = 0; k < m; k++) if (r.positionErrors[k] > worst) worst = r.positionErrors[k];
-        }
-        ikError[f] = worst;
-        for (let j = 0; j < n; j++) thetas[o + j] = ik.theta[j];
+      for (let j = 0; j < n; j++) start[j] = thetas[o + j];
+      ik.setTheta(start);
+      const rec = ik.solve();
+      this.iterations += rec.totalIterations;
+      let worst = 0;
+      for (let k = 0; k < m; k++) if (rec.positionErrors[k] > worst) worst = rec.positionErrors[k];
+      // the record's errors are those of the pose before its last step: after 'converged' that is
+      // the pose kept; else the errors of the pose kept (evaluate())
+      if (rec.status !== 'converged') {
+        const r = ik.evaluate();
+        worst = 0;
+        for (let k = 0; k < m; k++) if (r.positionErrors[k] > worst) worst = r.positionErrors[k];
       }
+      this.ikError[f] = worst;
+      for (let j = 0; j < n; j++) thetas[o + j] = ik.theta[j];
     }
   }
-  return { n, times, thetas, keyFrames, ikError, ikIterations: iterations };
 }
 
 // ------------------------------------------------------------------ CSV

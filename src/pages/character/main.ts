@@ -635,6 +635,8 @@ let clock: { t0: number; f0: number } | null = null;
 function frame(now: number): void {
   // the next frame first: an error below must not stop the loop
   requestAnimationFrame(frame);
+  // in-betweens a seek waits for: a budget a frame (the page stays live however heavy they are)
+  model.pump();
   if (model.isPlaying) {
     // playback at the animation's frame rate, whatever the display's
     clock ??= { t0: now, f0: model.frame };
@@ -772,6 +774,7 @@ window.ik = {
       playing: t.playing,
       keyAtPlayhead: t.keyAtPlayhead,
       onion: { before: !!t.onion.before, after: !!t.onion.after },
+      sampling: t.sampling ? { ...t.sampling } : null,
     };
   },
   /** Every frame: times and θ (frames × n). */

@@ -1,0 +1,116 @@
+/**
+ * Regression (issue 20): 'goals' in-betweens were sampled all at once on the first seek or
+ * playback, so a shared link with two distant humanoid keys a minute apart froze the character
+ * page (about 5 s, then about 1 s with the iteration cap). Now the model computes them a budget
+ * at a time: a seek whose frame is not ready takes at most SAMPLING_FRAME_ITERATIONS IK
+ * iterations (plus the last frame's, at most GOALS_FRAME_ITERATIONS), says so in the timeline
+ * state, and pump() (the page calls it once a display frame) goes on until the frame is ready;
+ * the pose is then sampleAnimation's, bit for bit. Counted, not timed.
+ */
+import { describe, expect, it, vi } from 'vitest';
+import {
+  AnimationSampler,
+  GOALS_FRAME_ITERATIONS,
+  addKey,
+  animationToJSON,
+  createAnimation,
+  sampleAnimation,
+} from '../../src/model/animation/animation.ts';
+import {
+  CharacterModel,
+  MAX_GOAL_FRAMES,
+  SAMPLING_FRAME_ITERATIONS,
+} from '../../src/model/characterModel.ts';
+import { TREE_PRESETS, createChain, mulberry32, randomPose } from '../../src/solver/index.ts';
+
+describe('regression: goal in-betweens keep to a frame budget (issue 20)', () => {
+  it('humanoid, two distant keys 60 s apart (mulberry32(9)): each seek or pump ≤ the budget, progress shown, the last in-between equal to sampleAnimation’s', () => {
+    const p = TREE_PRESETS.humanoid();
+    const chain = createChain(p.spec);
+    const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
+    [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
+    let anim = createAnimation(30);
+    anim = addKey(anim, 0, p.home, 'goals');
+    anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
+    const whole = sampleAnimation(chain, anim);
+
+    const m = new CharacterModel('humanoid');
+    m.loadAnimation(animationToJSON(chain, anim));
+    // the IK iterations of each advance() call
+    const calls: number[] = [];
+    const advance = AnimationSampler.prototype.advance;
+    const spy = vi.spyOn(AnimationSampler.prototype, 'advance').mockImplementation(function (
+      this: AnimationSampler,
+      budget: number,
+    ) {
+      const before = this.ikIterations,
+        done = advance.call(this, budget);
+      calls.push(this.ikIterations - before);
+      return done;
+    });
+    try {
+      const target = MAX_GOAL_FRAMES - 1;
+      m.seek(target);
+      const s = m.state().timeline.sampling;
+      expect(s).not.toBeNull();
+      expect(s!.frame).toBe(target);
+      expect(s!.of).toBe(MAX_GOAL_FRAMES + 1);
+      expect(s!.ready).toBeLessThan(target);
+      let pumps = 0,
+        last = s!.ready;
+      while (m.pump()) {
+        pumps++;
+        const now = m.state().timeline.sampling!.ready;
+        expect(now).toBeGreaterThan(last); // progress every display frame
+        last = now;
+        expect(pumps).toBeLessThan(10_000);
+      }
+      expect(m.state().timeline.sampling).toBeNull();
+      console.log(
+        `in-betweens by frames: ${calls.length} calls of at most ${Math.max(...calls)} iterations (budget ${SAMPLING_FRAME_ITERATIONS}), ${whole.ikIterations} in all`,
+      );
+      expect(calls.length).toBeGreaterThan(3);
+      for (const c of calls)
+        expect(c).toBeLessThanOrEqual(SAMPLING_FRAME_ITERATIONS + GOALS_FRAME_ITERATIONS);
+      // the pose at the playhead: sampleAnimation's frame, exactly
+      const n = chain.n,
+        want = Array.from(whole.thetas.subarray(target * n, target * n + n));
+      expect(Array.from(m.state().theta)).toEqual(want);
+      expect(m.state().timeline.frame).toBe(target);
+    } finally {
+      spy.mockRestore();
+    }
+  });
+
+  it('a goal dragged while a seek waits for its in-betweens wins: the seek is dropped', () => {
+    const p = TREE_PRESETS.humanoid();
+    const chain = createChain(p.spec);
+    const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
+    [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
+    let anim = createAnimation(30);
+    anim = addKey(anim, 0, p.home, 'goals');
+    anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
+    const m = new CharacterModel('humanoid');
+    m.loadAnimation(animationToJSON(chain, anim));
+    m.seek(MAX_GOAL_FRAMES - 1);
+    expect(m.state().timeline.sampling).not.toBeNull();
+    const hand = m.state().effectors.find((e) => e.name === 'left hand')!;
+    const goal = [hand.position[0] + 0.1, hand.position[1], hand.position[2]];
+    m.setGoal('left hand', goal);
+    expect(m.state().timeline.sampling).toBeNull();
+    expect(m.pump()).toBe(false);
+    expect(m.state().effectors.find((e) => e.name === 'left hand')!.goal).toEqual(goal);
+  });
+
+  it('light keys (linear, and a short goals segment) seek at once, as before: no sampling state', () => {
+    const m = new CharacterModel('luxo');
+    m.setKey(0);
+    m.seek(12);
+    m.setKey(12, 'goals');
+    m.setKey(0, 'goals');
+    m.seek(6);
+    expect(m.state().timeline.sampling).toBeNull();
+    expect(m.pump()).toBe(false);
+    expect(m.state().timeline.frame).toBe(6);
+  });
+});
