@@ -48,6 +48,10 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
   { chunk: 'exportGLB', why: 'Export .glb on the character page' },
   { chunk: 'GLTFExporter', why: 'Export .glb on the character page' },
   {
+    chunk: 'inbetweens',
+    why: "a lesson figure's key in-betweens (and the animation model), when it first plays its keys",
+  },
+  {
     chunk: 'matrix',
     why: "ml-matrix, the textbook SVD, for lesson 5's svd-accuracy table when it is reached",
   },

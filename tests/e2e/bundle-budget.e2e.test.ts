@@ -98,6 +98,33 @@ describe.skipIf(!baseURL || !distDir)('the JavaScript budget, in the browser', (
     );
   });
 
+  it('lesson 1 opens within the budget; a figure playing its keys loads the in-betweens', async () => {
+    type L = {
+      lesson: {
+        ready: Promise<unknown>;
+        figures: Record<string, { framesDrawn(): number; run(a: string): Promise<void> }>;
+      };
+    };
+    await openRecorded(
+      'lessons/01-keyframes.html',
+      async (page) => {
+        await page.waitForFunction(() => 'lesson' in window);
+        await page.evaluate(() => (window as unknown as L).lesson.ready);
+      },
+      async (page, scripts) => {
+        await page.locator('#figure-lerp').scrollIntoViewIfNeeded();
+        await page.waitForFunction(
+          () => (window as unknown as L).lesson.figures.lerp.framesDrawn() > 0,
+          undefined,
+          { timeout: 30_000 },
+        );
+        expect(scripts.map((s) => s.name)).not.toContain('inbetweens');
+        await page.evaluate(() => (window as unknown as L).lesson.figures.lerp.run('play'));
+        await loaded(scripts, 'inbetweens');
+      },
+    );
+  });
+
   it('lesson 5 opens within the budget, its first figure drawn; its svd-accuracy table, reached, loads ml-matrix', async () => {
     await openRecorded(
       'lessons/05-inverting.html',

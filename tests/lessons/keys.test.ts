@@ -15,13 +15,8 @@ import {
   figureSettingsText,
   readFigureOptions,
 } from '../../src/model/lesson/figure.ts';
-import {
-  distanceToSegment,
-  keyInbetweens,
-  keyStats,
-  keysApart,
-  tipOf,
-} from '../../src/model/lesson/keys.ts';
+import { distanceToSegment, keysApart, tipOf } from '../../src/model/lesson/keys.ts';
+import { keyInbetweens, keyStats } from '../../src/model/lesson/inbetweens.ts';
 import { inbetweens } from '../../src/model/keyframes.ts';
 
 const options = (s: string) =>

@@ -75,8 +75,8 @@ import { catmullRom, lerp } from '../keyframes.ts';
 
 // ------------------------------------------------------------------ the model
 
-export const KEY_INTERPOLATIONS = ['linear', 'spline', 'goals'] as const;
-export type KeyInterpolation = (typeof KEY_INTERPOLATIONS)[number];
+import { KEY_INTERPOLATIONS, type KeyInterpolation } from './interpolations.ts';
+export { KEY_INTERPOLATIONS, type KeyInterpolation };
 export const ANIMATION_FPS = [24, 30] as const;
 export type AnimationFps = (typeof ANIMATION_FPS)[number];
 

@@ -51,7 +51,8 @@ import {
   outOfReach,
 } from '../../solver/index.ts';
 import { stepErrorCurve, sweepData } from '../plotData.ts';
-import { FIGURE_INTERPOLATIONS, type FigureInterpolation, keyStats } from './keys.ts';
+import { FIGURE_INTERPOLATIONS, type FigureInterpolation } from './keys.ts';
+import { keyStats } from './inbetweens.ts';
 import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';

@@ -22,7 +22,6 @@ import {
   FIGURE_INTERPOLATIONS,
   type FigureInterpolation,
   KEY_FPS,
-  keyInbetweens,
 } from '../../model/lesson/keys.ts';
 import { formatLive, formatLiveName } from '../../model/lesson/liveValues.ts';
 import {
@@ -226,15 +225,17 @@ export class LessonFigure implements ExerciseFigure {
   }
 
   /**
-   * The keys' in-betweens (keys.ts: by the figure's interp; keys= and the keys set with Set key),
+   * The keys' in-betweens (inbetweens.ts: by the figure's interp; keys= and the keys set with Set key),
    * one pose per frame at KEY_FPS frames a second, from the first key. A figure that shows its
    * goal keeps it on the tip, so that the IK has nothing to undo when the in-betweens end.
    */
-  private playKeys(): Promise<void> {
+  private async playKeys(): Promise<void> {
     const keys = this.figure.allKeys();
     this.playing = null;
     this.solving = null;
-    if (keys.length < 2) return Promise.resolve();
+    if (keys.length < 2) return;
+    // the in-betweens (and the animation model they use) load when a figure first plays its keys
+    const { keyInbetweens } = await import('../../model/lesson/inbetweens.ts');
     const frames = keyInbetweens(this.chain, keys, this.interp, this.config.frames);
     this.figure.reset();
     this.scene?.clearTrail();
