@@ -16,6 +16,7 @@ import {
   quatFromMat4,
   parsePresetKey,
   presetByKey,
+  selfMotion,
   type Quat,
   type Vec3,
 } from '../../solver/index.ts';
@@ -342,8 +343,33 @@ export class Figure implements FigureHandle {
     return this.model.step(count, budgetMs);
   }
 
-  /** Back to the start: Θ₀, G₀, the figure's method and λ. */
+  /** The self-motion walked so far: joint-space arc length from the start (rad), and its direction. */
+  private walk: { at: number; direction: Float64Array | null } = { at: 0, direction: null };
+
+  /** The self-motion slider's value: the joint-space arc length walked from the start, in rad. */
+  get selfMotionWalked(): number {
+    return this.walk.at;
+  }
+
+  /**
+   * The self-motion slider (controls=selfmotion): walk Θ along the null space of J to arc length
+   * `to` from the start (the solver's selfMotion: the joints move and the hand stays where it is,
+   * its orientation too when the goal has one), keeping the walk's direction from one move to the next.
+   */
+  walkSelfMotion(to: number): void {
+    const ds = to - this.walk.at;
+    if (!(Math.abs(ds) > 0)) return;
+    const r = selfMotion(this.chain, this.model.state().theta, ds, {
+      orientation: this.config.orientation !== null,
+      ...(this.walk.direction ? { previous: this.walk.direction } : {}),
+    });
+    this.walk = { at: to, direction: r.direction };
+    this.model.setTheta(r.theta);
+  }
+
+  /** Back to the start: Θ₀, G₀, the figure's method and λ (and no self-motion walked). */
   reset(): void {
+    this.walk = { at: 0, direction: null };
     const c = this.config,
       m = this.model;
     m.setMethod(c.method);

@@ -7,7 +7,7 @@
  */
 import type { LessonScene } from './scene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../../scene/webgl.ts';
-import { IK_METHODS, type IKMethod, selfMotion } from '../../solver/index.ts';
+import { IK_METHODS, type IKMethod } from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';
@@ -95,12 +95,7 @@ export class LessonFigure implements ExerciseFigure {
   private interp: FigureInterpolation;
   private interpSelect: HTMLSelectElement | null = null;
   /** The self-motion slider: its last value, its readout, and the null direction walked last. */
-  private selfMotion: {
-    input: HTMLInputElement;
-    out: HTMLOutputElement;
-    last: number;
-    direction: Float64Array | null;
-  } | null = null;
+  private selfMotion: { input: HTMLInputElement; out: HTMLOutputElement } | null = null;
   private statusEl: HTMLElement;
   /** Announces each change of status once (the status line itself changes every frame, so it is not live). */
   private readonly statusLive = new StatusLive();
@@ -277,11 +272,7 @@ export class LessonFigure implements ExerciseFigure {
   reset(): void {
     this.playing = null;
     this.solving = null;
-    if (this.selfMotion) {
-      this.selfMotion.input.value = '0';
-      this.selfMotion.last = 0;
-      this.selfMotion.direction = null;
-    }
+    if (this.selfMotion) this.selfMotion.input.value = '0';
     this.interp = this.options.interp;
     this.figure.reset();
     this.figure.clearKeys();
@@ -452,18 +443,10 @@ export class LessonFigure implements ExerciseFigure {
       'Self-motion: move the joints along the null space of J while the hand stays put (joint-space arc length in radians)',
     );
     const out = el('output', 'slider-value');
-    const sm = { input, out, last: 0, direction: null as Float64Array | null };
+    const sm = { input, out };
     input.addEventListener('input', () => {
-      const v = Number(input.value),
-        ds = v - sm.last;
-      if (!(Math.abs(ds) > 0)) return;
-      const r = selfMotion(this.chain, this.state().theta, ds, {
-        orientation: this.options.orientation !== null,
-        ...(sm.direction ? { previous: sm.direction } : {}),
-      });
-      sm.last = v;
-      sm.direction = r.direction;
-      this.setTheta(r.theta);
+      // the walk is the model's (Figure.walkSelfMotion); the slider only says where to
+      this.figure.walkSelfMotion(Number(input.value));
       this.wake();
     });
     label.append(el('span', 'slider-name', 'self-motion'), input, out);
@@ -474,7 +457,7 @@ export class LessonFigure implements ExerciseFigure {
   private syncControls(): void {
     const s = this.state();
     if (this.selfMotion)
-      this.selfMotion.out.textContent = `${formatLiveName('theta', this.selfMotion.last, 2)} rad along the null space`;
+      this.selfMotion.out.textContent = `${formatLiveName('theta', this.figure.selfMotionWalked, 2)} rad along the null space`;
     this.sliders.forEach(({ input, out }, j) => {
       const deg = (s.theta[j] * 180) / Math.PI;
       if (document.activeElement !== input) input.value = String(deg);
