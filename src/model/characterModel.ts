@@ -27,6 +27,7 @@ import {
   anyPresetByKey,
   parseAnyPresetKey,
   type MultiGoal,
+  type OutOfReach,
   type MultiRecord,
   MultiIKSolver,
   pinGoal,
@@ -91,6 +92,8 @@ export interface EffectorState {
   status: 'reached' | 'not reached';
   /** Provably out of reach: ‖G − A‖ beyond the lengths along the effector's path (MultiRecord.beyondReach). */
   beyondReach: boolean;
+  /** Which test proves it ('no' when none does; MultiRecord.reach). */
+  reach: OutOfReach;
 }
 
 export interface CharacterState {
@@ -648,6 +651,7 @@ export class CharacterModel {
         angle: rec.orientationErrors[e],
         status: rec.goalStatus[e],
         beyondReach: rec.beyondReach[e] ?? false,
+        reach: rec.reach[e] ?? 'no',
       };
     });
     const goalNames = this.solver.goalEffectors();

@@ -3,7 +3,7 @@
  * settings, in describe.ts's words. A module of its own so that the pages without trees do not
  * load it. Pure TypeScript.
  */
-import { MULTI_STALL_RELATIVE, MULTI_STALL_WINDOW } from '../solver/index.ts';
+import { MULTI_STALL_RELATIVE, MULTI_STALL_WINDOW, type OutOfReach } from '../solver/index.ts';
 import { formatNumber, formatTick } from './format.ts';
 import type { StatusText } from './describe.ts';
 
@@ -18,6 +18,8 @@ export interface TreeStatusContext {
     readonly pinned: boolean;
     /** Provably out of reach (‖G − A‖ beyond the sum of the lengths along its path). */
     readonly beyondReach: boolean;
+    /** Which test proves it (MultiRecord.reach): beyond the reach, inside a serial chain's least, off its plane. */
+    readonly reach?: OutOfReach;
   }[];
   readonly tolerance: number;
   readonly orientationTolerance: number;
@@ -46,11 +48,29 @@ export function describeTreeStatus(s: TreeStatusContext): StatusText {
         sentence: `converged: ${count}`,
       };
     case 'unreachable': {
-      const far = s.effectors.filter((e) => e.beyondReach).map((e) => e.name);
+      // each test in its own words (a serial chain's one goal may be inside its least reach, or off its plane)
+      const named = (kind: OutOfReach) =>
+        s.effectors
+          .filter((e) => e.beyondReach && (e.reach ?? 'beyond-reach') === kind)
+          .map((e) => e.name);
+      const why = [
+        [
+          named('beyond-reach'),
+          'farther from the first joint of its path than the lengths along the path add up to',
+        ],
+        [
+          named('inside-reach'),
+          'nearer the first joint than the chain can fold to (its least reach)',
+        ],
+        [named('off-plane'), 'off the plane the chain moves in'],
+      ] as const;
+      const reasons = why
+        .filter(([names]) => names.length > 0)
+        .map(([names, words]) => `the goal of ${names.join(' and ')} is ${words}`);
       return {
         code: 'unreachable',
         short: 'unreachable',
-        sentence: `unreachable: the goal of ${far.join(' and ')} is farther from the first joint of its path than the lengths along the path add up to, and the solve stopped approaching it; ${count}`,
+        sentence: `unreachable: ${reasons.join('; ')}, and the solve stopped approaching it; ${count}`,
       };
     }
     case 'stalled':

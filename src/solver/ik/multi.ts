@@ -90,7 +90,14 @@ import {
   wholeOption,
 } from './options.ts';
 import { randomPoseFromState } from '../random.ts';
-import { checkGoalPosition, goalLimit, outOfReach, taskRows, taskSelection } from '../task.ts';
+import {
+  type OutOfReach,
+  checkGoalPosition,
+  goalLimit,
+  outOfReach,
+  taskRows,
+  taskSelection,
+} from '../task.ts';
 import { LIMIT_PASSES, holdPastLimits, reduceToFreeJoints } from './limits.ts';
 
 /** The tolerance on each goal's orientation error (rad), as the serial solver's. */
@@ -260,6 +267,12 @@ export interface MultiRecord {
    * at the cap) with such a goal ends 'unreachable'.
    */
   beyondReach: boolean[];
+  /**
+   * Per goal, which test proves it out of reach ('no' when none does): 'beyond-reach' (a tree's
+   * goalReachBounds, or a serial chain's greatest reach), 'inside-reach' (nearer the first joint
+   * than a serial chain's least reach) or 'off-plane' (off a planar chain's plane; task.ts outOfReach).
+   */
+  reach: OutOfReach[];
 }
 
 function resolveMultiOptions(chain: Chain, o: MultiIKOptions = {}): ResolvedMultiIKOptions {
@@ -381,6 +394,7 @@ class LazyRecord implements MultiRecord {
   restarts = 0;
   totalIterations = 0;
   beyondReach: boolean[] = [];
+  reach: OutOfReach[] = [];
   constructor(private readonly solver: MultiIKSolver) {
     this.theta = solver.theta;
   }
@@ -834,6 +848,7 @@ export class MultiIKSolver {
     this.reachBounds = goalReachBounds(chain, eff);
     // each goal's reach test: setGoalPosition's, the one home of it
     rec.beyondReach = new Array<boolean>(K).fill(false);
+    rec.reach = new Array<OutOfReach>(K).fill('no');
     for (let g = 0; g < K; g++) this.setGoalPosition(g, pos[3 * g], pos[3 * g + 1], pos[3 * g + 2]);
     this.restartTermination();
     return this;
@@ -885,15 +900,19 @@ export class MultiIKSolver {
       dy = y - a[3 * g + 1],
       dz = z - a[3 * g + 2],
       r = b.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
-    if (this.chain.isTree) this.record.beyondReach[g] = dx * dx + dy * dy + dz * dz > r * r;
-    else {
+    if (this.chain.isTree) {
+      this.record.beyondReach[g] = dx * dx + dy * dy + dz * dz > r * r;
+      this.record.reach[g] = this.record.beyondReach[g] ? 'beyond-reach' : 'no';
+    } else {
       // a serial chain's one goal: the serial solver's test (task.ts: beyond its greatest
       // reach, inside its least, or off a planar chain's plane)
       const pt = this.point;
       pt[0] = x;
       pt[1] = y;
       pt[2] = z;
-      this.record.beyondReach[g] = outOfReach(this.chain, pt, this.options.tolerance) !== 'no';
+      const kind = outOfReach(this.chain, pt, this.options.tolerance);
+      this.record.reach[g] = kind;
+      this.record.beyondReach[g] = kind !== 'no';
     }
     this.restartTermination();
     return this;
