@@ -260,6 +260,7 @@ export class CharacterModel {
 
   /** Set a key at the playhead (or at frame `frame`) with the pose shown. */
   setKey(frame = this.playhead, interp?: KeyInterpolation): void {
+    this.finishPendingSeek();
     const anim = addKey(this.anim, frame / this.anim.fps, this.solver.theta, interp);
     checkGoalFrames(anim);
     this.anim = anim;
@@ -294,6 +295,7 @@ export class CharacterModel {
    */
   private edited(anim: Animation): void {
     checkGoalFrames(anim);
+    this.finishPendingSeek();
     this.anim = anim;
     this.dropSampler();
     if (anim.keys.length < 2) this.playing = false;
@@ -324,13 +326,26 @@ export class CharacterModel {
    * Whether the frame at `frame` is ready, computing its in-betweens for at most
    * SAMPLING_FRAME_ITERATIONS IK iterations now (the frames before it first, in order).
    */
-  private frameReady(frame: number): boolean {
+  private frameReady(frame: number, budget = SAMPLING_FRAME_ITERATIONS): boolean {
     const sm = this.samplerNow(),
       k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
+    // (a key's own frame is ready at once: its pose is the key)
     const f = Math.min(sm.frameTotal - 1, Math.max(0, frame - k0));
-    if (sm.ready > f) return true;
-    sm.advance(SAMPLING_FRAME_ITERATIONS);
-    return sm.ready > f;
+    if (sm.isReady(f)) return true;
+    sm.advance(budget);
+    return sm.isReady(f);
+  }
+
+  /**
+   * A seek still waiting for its in-betweens, finished now (before the keys change, so that a key
+   * set or an edit acts on the pose of the frame asked for, as when seeks were immediate).
+   */
+  private finishPendingSeek(): void {
+    const frame = this.pendingSeek;
+    if (frame === null) return;
+    this.frameReady(frame, Infinity);
+    this.pendingSeek = null;
+    this.seek(frame);
   }
 
   /**
@@ -572,6 +587,8 @@ export class CharacterModel {
 
   /** Back to the preset's home pose, goals on the effectors, nothing pinned; the keys stay. */
   reset(): void {
+    // the home pose wins over a seek still waiting for its in-betweens
+    this.pendingSeek = null;
     this.loadPreset(this.preset, true);
   }
 
@@ -724,7 +741,8 @@ export function treeReach(chain: Chain): number {
 export const MAX_GOAL_FRAMES = 1800;
 
 /**
- * The IK iterations of the in-betweens a display frame may take (seek(), pump()). Measured in
+ * The IK iterations of the in-betweens a display frame may take (seek(), pump(); the last frame
+ * computed may add its own, at most GOALS_FRAME_ITERATIONS, since a frame is never split). Measured in
  * Node on two distant humanoid keys a minute apart (the regression test's, 8,180 iterations in
  * all): 18 µs an iteration warm, 33 µs on the first pass (luxo: 5 and 9 µs); so 250 are about
  * 4.5 ms of a 16.7 ms frame warm and 8 ms cold, where the whole sampling at once took 150–270 ms.

@@ -19,8 +19,6 @@ import {
   createChain,
   stackedJacobianFromFrames,
   svd,
-  taskRows,
-  taskSelection,
 } from '../../src/solver/index.ts';
 
 const baseURL = inject('e2eBaseURL');
@@ -133,8 +131,8 @@ async function settled(page: Page): Promise<{ s: State; d: Display }> {
 }
 
 /**
- * κ of the goals' stacked J at Θ, from scratch: 3 rows per free goal, 6 per pinned one (a planar
- * chain's task rows instead, S·J₆: 2 and 3).
+ * κ of the goals' stacked J at Θ, from scratch: 3 rows per free goal, 6 per pinned one (planar3's
+ * plane rows instead: 2 and 3).
  */
 function kappaOf(s: State): number {
   const chain = createChain(anyPresetByKey(s.preset).spec),
@@ -144,14 +142,17 @@ function kappaOf(s: State): number {
   const J6 = stackedJacobianFromFrames(chain, frames, new Float64Array(6 * m * n), 'pose');
   const rows: number[] = [];
   s.effectors.forEach((f, e) => {
-    const take = taskRows(chain, f.pinned),
-      S = taskSelection(chain, f.pinned, new Float64Array(36));
-    for (let r = 0; r < take; r++)
-      for (let j = 0; j < n; j++) {
-        let v = 0;
-        for (let c = 0; c < 6; c++) v += S[r * 6 + c] * J6[(6 * e + c) * n + j];
-        rows.push(v);
-      }
+    // planar3 moves in the plane z = 0 (every axis is z): its rows are v_x, v_y (and ω_z when
+    // pinned); σ does not depend on which orthonormal basis of the plane the solver takes
+    const take =
+      s.preset === 'planar3'
+        ? f.pinned
+          ? [0, 1, 5]
+          : [0, 1]
+        : f.pinned
+          ? [0, 1, 2, 3, 4, 5]
+          : [0, 1, 2];
+    for (const r of take) for (let j = 0; j < n; j++) rows.push(J6[(6 * e + r) * n + j]);
   });
   const k = rows.length / n;
   const f = svd(Float64Array.from(rows), k, n);

@@ -102,6 +102,72 @@ describe('regression: goal in-betweens keep to a frame budget (issue 20)', () =>
     expect(m.state().effectors.find((e) => e.name === 'left hand')!.goal).toEqual(goal);
   });
 
+  // the review of the change: a pending seek must not leave the model inconsistent
+  function heavy() {
+    const p = TREE_PRESETS.humanoid();
+    const chain = createChain(p.spec);
+    const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
+    [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
+    let anim = createAnimation(30);
+    anim = addKey(anim, 0, p.home, 'goals');
+    anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
+    const m = new CharacterModel('humanoid');
+    m.loadAnimation(animationToJSON(chain, anim));
+    return { m, chain, anim, home: p.home, far: Array.from(far) };
+  }
+
+  it('a key’s own frame is ready at once: seeking to the last key shows it, and Set key there keeps it', () => {
+    const { m, far } = heavy();
+    m.seek(MAX_GOAL_FRAMES);
+    expect(m.state().timeline.sampling).toBeNull();
+    expect(m.state().timeline.keyAtPlayhead).toBe(1);
+    expect(Array.from(m.state().theta)).toEqual(far);
+    m.setKey();
+    expect(m.state().timeline.keys).toHaveLength(2);
+    expect(JSON.parse(m.animationJSON()).keys[1].theta).toEqual(far);
+  });
+
+  it('Set key while a seek waits keys the pose of the frame asked for (the seek is finished first)', () => {
+    const { m, chain, anim } = heavy();
+    const target = 900;
+    m.seek(target);
+    expect(m.state().timeline.sampling).not.toBeNull();
+    m.setKey();
+    const n = chain.n,
+      want = Array.from(sampleAnimation(chain, anim).thetas.subarray(target * n, target * n + n));
+    const keyed = JSON.parse(m.animationJSON()).keys.find(
+      (k: { t: number }) => Math.round(k.t * 30) === target,
+    );
+    expect(keyed.theta).toEqual(want);
+    expect(m.state().timeline.sampling).toBeNull();
+  });
+
+  it('Reset while a seek waits: the home pose stays, and later pumps do not seek', () => {
+    const { m, home } = heavy();
+    m.seek(MAX_GOAL_FRAMES - 1);
+    expect(m.state().timeline.sampling).not.toBeNull();
+    m.reset();
+    expect(m.state().timeline.sampling).toBeNull();
+    for (let i = 0; i < 5; i++) expect(m.pump()).toBe(false);
+    expect(Array.from(m.state().theta)).toEqual(home);
+  });
+
+  it('an edit while a seek waits (the segment made linear): the seek goes on, on the new keys', () => {
+    const { m, chain, home, far } = heavy();
+    const target = 600;
+    m.seek(target);
+    expect(m.state().timeline.sampling).not.toBeNull();
+    m.setInterp(0, 'linear');
+    expect(m.state().timeline.sampling).toBeNull();
+    expect(m.state().timeline.frame).toBe(target);
+    const u = target / MAX_GOAL_FRAMES;
+    Array.from(m.state().theta).forEach((t, j) => {
+      if (j >= 3 && j < 6) return; // the floating root's orientation is slerped
+      expect(t).toBeCloseTo(home[j] + u * (far[j] - home[j]), 12);
+    });
+    expect(chain.n).toBe(home.length);
+  });
+
   it('light keys (linear, and a short goals segment) seek at once, as before: no sampling state', () => {
     const m = new CharacterModel('luxo');
     m.setKey(0);

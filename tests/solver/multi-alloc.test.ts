@@ -1,6 +1,6 @@
 /**
- * MultiIKSolver.step() allocates nothing after warm-up: over passes of 2·10⁴ steps (6000 by
- * default) with goals that move (setGoalPosition, allocation-free too), V8's sampling heap
+ * MultiIKSolver.step() allocates nothing after warm-up, on trees and on serial chains (a tree
+ * with one effector): over passes of 2·10⁴ steps (6000 by default) with goals that move (setGoalPosition, allocation-free too), V8's sampling heap
  * profiler records no byte allocated in src/solver beyond V8's occasional re-optimisation (at
  * most 2 KB a pass: see the test), by the method of tests/helpers/heapProbe.ts, as
  * tests/solver/tree-alloc.test.ts does for the tree kinematics.
@@ -21,7 +21,7 @@ const PROBE = `
 import { Session } from 'node:inspector/promises';
 const S = await import(${JSON.stringify(SOLVER)});
 const [key, method, orientation, priorities] = process.argv.slice(1);
-const preset = S.TREE_PRESETS[key]();
+const preset = key in S.TREE_PRESETS ? S.TREE_PRESETS[key]() : S.presetByKey(key);
 const chain = S.createChain(preset.spec);
 const fk = S.forwardKinematics(chain, preset.home);
 const goals = fk.effectors.map((e, g) => ({ effector: e.name, position: e.position, ...(orientation === 'pose' && g === 0 ? { orientation: e.orientation } : {}), ...(priorities === 'levels' ? { priority: 1 + (g % 3) } : {}) }));
@@ -59,6 +59,10 @@ const MATRIX: [string, string, string, string][] = [
   // the task-priority solve: goal g at priority 1 + (g mod 3)
   ['doubley', 'pinv', 'position', 'levels'],
   ['humanoid', 'dls', 'pose', 'levels'],
+  // serial chains, a tree with one effector: a planar chain's task rows (S·J₆) and the serial
+  // reach test (task.ts outOfReach) in setGoalPosition
+  ['planar3', 'dls', 'position', 'one level'],
+  ['arm7', 'dls', 'pose', 'one level'],
 ];
 
 describe('allocation: MultiIKSolver.step() after warm-up', () => {

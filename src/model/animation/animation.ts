@@ -663,6 +663,14 @@ export class AnimationSampler {
     return this.segmentReady ? this.nextFrame : this.keyFrames[this.segment] + 1;
   }
 
+  /** Whether frame f (0-based from the first key's) is final: one of the first `ready`, or a key's own. */
+  isReady(f: number): boolean {
+    if (f < this.ready) return true;
+    const kf = this.keyFrames;
+    for (let i = 0; i < kf.length; i++) if (kf[i] === f) return true;
+    return false;
+  }
+
   /** Whether every frame is done. */
   get done(): boolean {
     return this.ready === this.frameTotal;

@@ -346,7 +346,8 @@ function buildScene(): void {
       new GoalDrag({
         stage: st,
         goal: v.goals[e],
-        planar: null,
+        // a planar chain's goal stays in its plane (a drag off it would make the goal unreachable)
+        planar: chain.planar,
         scale: grab,
         onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
         onDragStart: () => {
@@ -635,8 +636,9 @@ let clock: { t0: number; f0: number } | null = null;
 function frame(now: number): void {
   // the next frame first: an error below must not stop the loop
   requestAnimationFrame(frame);
-  // in-betweens a seek waits for: a budget a frame (the page stays live however heavy they are)
-  model.pump();
+  // in-betweens a seek waits for: a budget a frame (the page stays live however heavy they are;
+  // during playback, playTo's seek takes that frame's budget itself)
+  if (!model.isPlaying) model.pump();
   if (model.isPlaying) {
     // playback at the animation's frame rate, whatever the display's
     clock ??= { t0: now, f0: model.frame };

@@ -96,6 +96,8 @@ export class LessonFigure implements ExerciseFigure {
   private interpSelect: HTMLSelectElement | null = null;
   /** The self-motion slider: its last value, its readout, and the null direction walked last. */
   private selfMotion: { input: HTMLInputElement; out: HTMLOutputElement } | null = null;
+  /** Plays of the keys begun (and Resets): a play whose module loaded after a newer one is dropped. */
+  private keysRun = 0;
   private statusEl: HTMLElement;
   /** Announces each change of status once (the status line itself changes every frame, so it is not live). */
   private readonly statusLive = new StatusLive();
@@ -229,8 +231,23 @@ export class LessonFigure implements ExerciseFigure {
     this.playing = null;
     this.solving = null;
     if (keys.length < 2) return;
+    const run = ++this.keysRun;
     // the in-betweens (and the animation model they use) load when a figure first plays its keys
-    const { keyInbetweens } = await import('../../model/lesson/inbetweens.ts');
+    let keyInbetweens: typeof import('../../model/lesson/inbetweens.ts').keyInbetweens;
+    try {
+      ({ keyInbetweens } = await import('../../model/lesson/inbetweens.ts'));
+    } catch {
+      this.controlsEl.append(
+        el(
+          'p',
+          'figure-error',
+          'The in-betweens could not be loaded (is this page offline?): reload it to play the keys.',
+        ),
+      );
+      return;
+    }
+    // a Reset (or another Play) while the module loaded: this play is no longer wanted
+    if (run !== this.keysRun) return;
     const frames = keyInbetweens(this.chain, keys, this.interp, this.config.frames);
     this.figure.reset();
     this.scene?.clearTrail();
@@ -270,6 +287,7 @@ export class LessonFigure implements ExerciseFigure {
   }
 
   reset(): void {
+    this.keysRun++;
     this.playing = null;
     this.solving = null;
     if (this.selfMotion) this.selfMotion.input.value = '0';
