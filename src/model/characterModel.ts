@@ -26,6 +26,7 @@ import {
   type AnyPresetKey,
   anyPresetByKey,
   parseAnyPresetKey,
+  taskRows,
   type MultiGoal,
   type OutOfReach,
   type MultiRecord,
@@ -681,7 +682,11 @@ export class CharacterModel {
       effectors,
       J: Float64Array.from(this.solver.stackedJacobian),
       rows: rec.rows,
-      rowBlocks: goalNames.map((name, g) => ({ name, rows: this.goals[g].orientation ? 6 : 3 })),
+      // each goal's task rows (task.ts: 3 or 6, a planar chain's 2 or 3), as the solver stacks them
+      rowBlocks: goalNames.map((name, g) => ({
+        name,
+        rows: taskRows(this.chain, this.goals[g].orientation !== undefined),
+      })),
       sigma,
       kappa: rec.kappa,
       lambda: this.solver.options.lambda,

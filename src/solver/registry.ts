@@ -6,9 +6,12 @@
  * (parsePresetKey) and says where a tree opens.
  */
 import {
-  type Preset,
   FIXED_PRESETS,
+  type Preset,
   type PresetKey,
+  SNAKE_DEFAULT_LINKS,
+  SNAKE_MAX_LINKS,
+  SNAKE_MIN_LINKS,
   parsePresetKey,
   presetByKey,
 } from './presets.ts';
@@ -17,10 +20,11 @@ import { TREE_PRESETS, TREE_PRESET_NAMES, type TreePresetName } from './treePres
 /** A key of any preset: a serial chain's (PresetKey) or a tree's (TreePresetName). */
 export type AnyPresetKey = PresetKey | TreePresetName;
 
-/** Every fixed key, the trees first (then the serial chains; snake-N besides). */
+/** The keys a page lists: the trees first, then the serial chains and the default snake (snake-N besides). */
 export const ALL_PRESET_KEYS: readonly AnyPresetKey[] = Object.freeze([
   ...TREE_PRESET_NAMES,
   ...FIXED_PRESETS,
+  `snake-${SNAKE_DEFAULT_LINKS}` as const,
 ]);
 
 /** Whether a key names a tree (several effectors). */
@@ -34,7 +38,7 @@ export function parseAnyPresetKey(text: string): AnyPresetKey | null {
 }
 
 /** What a key may be, for messages. */
-export const ANY_PRESET_KEY_HELP = `one of ${ALL_PRESET_KEYS.join(', ')}, or snake-N`;
+export const ANY_PRESET_KEY_HELP = `one of ${[...TREE_PRESET_NAMES, ...FIXED_PRESETS].join(', ')}, or snake-N with N from ${SNAKE_MIN_LINKS} to ${SNAKE_MAX_LINKS}`;
 
 /** The preset of any key; throws a RangeError saying what keys there are. */
 export function anyPresetByKey(key: string): Preset {

@@ -16,8 +16,8 @@ import {
 } from '../../src/solver/index.ts';
 
 describe('regression: the character model opens the serial presets too (issue 20)', () => {
-  it('its presets are the one registry’s: the trees, then every fixed serial preset', () => {
-    expect([...CHARACTER_PRESETS]).toEqual([...TREE_PRESET_NAMES, ...FIXED_PRESETS]);
+  it('its presets are the one registry’s: the trees, then every fixed serial preset and the default snake', () => {
+    expect([...CHARACTER_PRESETS]).toEqual([...TREE_PRESET_NAMES, ...FIXED_PRESETS, 'snake-20']);
   });
 
   it.each([...FIXED_PRESETS, 'snake-12'] as const)(
@@ -29,6 +29,9 @@ describe('regression: the character model opens the serial presets too (issue 20
       expect(s.preset).toBe(key);
       expect(s.effectors.map((e) => e.name)).toEqual(['tool']);
       expect(Number.isFinite(s.record.kappa)).toBe(true);
+      // the panel's "J is m × n: k rows for tool" agrees with itself (planar chains: 2 rows)
+      expect(s.rowBlocks.reduce((a, b) => a + b.rows, 0)).toBe(s.rows);
+      expect(s.rowBlocks[0].rows).toBe(s.chain.planar ? 2 : 3);
       const p = presetByKey(key);
       const goal = forwardKinematics(
         createChain(p.spec),

@@ -329,7 +329,7 @@ function buildScene(): void {
   ]);
   const fitted = view;
   stage.beforeRender.push((camera, h) => fitted.beforeDraw(camera, h));
-  frameCharacter(stage, s.frames, chain.frameCount);
+  frameCharacter(stage, s.frames, chain.frameCount, chain.planar);
   // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
   keyGoal = 0;
   nearest = -1;
@@ -401,7 +401,12 @@ function onNearest(ev: PointerEvent): void {
  * shoulder (the characters face +x, their left is +y): so the camera sees its left on the left of
  * the screen, as the effectors' names say (from the front right, "left tip" was drawn on the right).
  */
-function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
+function frameCharacter(
+  st: Stage,
+  frames: Float64Array,
+  count: number,
+  planar: { normal: readonly number[] } | null = null,
+): void {
   const lo = [Infinity, Infinity, Infinity],
     hi = [-Infinity, -Infinity, -Infinity];
   for (let f = 0; f < count; f++)
@@ -412,9 +417,15 @@ function frameCharacter(st: Stage, frames: Float64Array, count: number): void {
     }
   const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
   // room around it: a character steps and hops out of its home box
+  // a character from behind its right shoulder; a planar chain nearly face-on, from its
+  // plane's normal side tilted 20° (seen edge-on, a small drag moved its goal metres in the plane)
+  const n = planar?.normal;
+  const dir = n
+    ? new Vector3(n[0], n[1], n[2]).normalize().add(new Vector3(0, -0.36, 0))
+    : new Vector3(-1.2, -1.6, 0.5);
   st.frame(
     new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size),
-    new Vector3(-1.2, -1.6, 0.5),
+    dir,
     size,
     2.2,
   );
@@ -601,7 +612,7 @@ function showPresent(s: CharacterState): void {
 // Reset view: the camera only, framing the character as it stands now
 el<HTMLButtonElement>('btn-reset-view').addEventListener('click', () => {
   const s = model.state();
-  if (stage) frameCharacter(stage, s.frames, s.chain.frameCount);
+  if (stage) frameCharacter(stage, s.frames, s.chain.frameCount, s.chain.planar);
 });
 // a preset change sets the keys aside: say so, with Undo (they are also kept in this browser)
 const keysNotice = el<HTMLParagraphElement>('keys-notice');
