@@ -6,27 +6,15 @@
  * with the joint limits held inside the step an in-between takes a few: counted here, not timed.
  */
 import { describe, expect, it } from 'vitest';
-import {
-  GOALS_FRAME_ITERATIONS,
-  addKey,
-  createAnimation,
-  sampleAnimation,
-} from '../../src/model/animation/animation.ts';
+import { GOALS_FRAME_ITERATIONS, sampleAnimation } from '../../src/model/animation/animation.ts';
 import { MAX_GOAL_FRAMES } from '../../src/model/characterModel.ts';
-import { TREE_PRESETS, createChain, mulberry32, randomPose } from '../../src/solver/index.ts';
+import { distantKeys } from '../helpers/distantKeys.ts';
 
 describe('regression: goal in-betweens keep to an iteration budget (issue 20)', () => {
   it.each(['humanoid', 'luxo'] as const)(
     '%s, two distant keys 60 s apart (1,799 in-betweens, mulberry32(9)): ≤ 60 iterations each, a few on average, every frame on its goals',
     (preset) => {
-      const p = TREE_PRESETS[preset]();
-      const chain = createChain(p.spec);
-      const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
-      // the far key also moves and turns the floating root
-      [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
-      let anim = createAnimation(30);
-      anim = addKey(anim, 0, p.home, 'goals');
-      anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
+      const { chain, anim } = distantKeys(preset);
       const s = sampleAnimation(chain, anim);
       const inbetweens = s.times.length - 2;
       expect(inbetweens).toBe(MAX_GOAL_FRAMES - 1);

@@ -11,9 +11,7 @@ import { describe, expect, it, vi } from 'vitest';
 import {
   AnimationSampler,
   GOALS_FRAME_ITERATIONS,
-  addKey,
   animationToJSON,
-  createAnimation,
   sampleAnimation,
 } from '../../src/model/animation/animation.ts';
 import {
@@ -21,21 +19,20 @@ import {
   MAX_GOAL_FRAMES,
   SAMPLING_FRAME_ITERATIONS,
 } from '../../src/model/characterModel.ts';
-import { TREE_PRESETS, createChain, mulberry32, randomPose } from '../../src/solver/index.ts';
+import { distantKeys } from '../helpers/distantKeys.ts';
+
+/** The character model with issue 20's heavy animation loaded (tests/helpers/distantKeys.ts). */
+function heavy() {
+  const k = distantKeys('humanoid');
+  const m = new CharacterModel('humanoid');
+  m.loadAnimation(animationToJSON(k.chain, k.anim));
+  return { m, ...k };
+}
 
 describe('regression: goal in-betweens keep to a frame budget (issue 20)', () => {
   it('humanoid, two distant keys 60 s apart (mulberry32(9)): each seek or pump ≤ the budget, progress shown, the last in-between equal to sampleAnimation’s', () => {
-    const p = TREE_PRESETS.humanoid();
-    const chain = createChain(p.spec);
-    const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
-    [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
-    let anim = createAnimation(30);
-    anim = addKey(anim, 0, p.home, 'goals');
-    anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
+    const { m, chain, anim } = heavy();
     const whole = sampleAnimation(chain, anim);
-
-    const m = new CharacterModel('humanoid');
-    m.loadAnimation(animationToJSON(chain, anim));
     // the IK iterations of each advance() call
     const calls: number[] = [];
     const advance = AnimationSampler.prototype.advance;
@@ -83,15 +80,7 @@ describe('regression: goal in-betweens keep to a frame budget (issue 20)', () =>
   });
 
   it('a goal dragged while a seek waits for its in-betweens wins: the seek is dropped', () => {
-    const p = TREE_PRESETS.humanoid();
-    const chain = createChain(p.spec);
-    const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
-    [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
-    let anim = createAnimation(30);
-    anim = addKey(anim, 0, p.home, 'goals');
-    anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
-    const m = new CharacterModel('humanoid');
-    m.loadAnimation(animationToJSON(chain, anim));
+    const { m } = heavy();
     m.seek(MAX_GOAL_FRAMES - 1);
     expect(m.state().timeline.sampling).not.toBeNull();
     const hand = m.state().effectors.find((e) => e.name === 'left hand')!;
@@ -103,19 +92,6 @@ describe('regression: goal in-betweens keep to a frame budget (issue 20)', () =>
   });
 
   // the review of the change: a pending seek must not leave the model inconsistent
-  function heavy() {
-    const p = TREE_PRESETS.humanoid();
-    const chain = createChain(p.spec);
-    const far = randomPose(new Float64Array(chain.n), mulberry32(9), chain.lower, chain.upper);
-    [1.5, 1, 0.3, 2, 0.5, 0.4].forEach((d, j) => (far[j] = p.home[j] + d));
-    let anim = createAnimation(30);
-    anim = addKey(anim, 0, p.home, 'goals');
-    anim = addKey(anim, MAX_GOAL_FRAMES / 30, far, 'goals');
-    const m = new CharacterModel('humanoid');
-    m.loadAnimation(animationToJSON(chain, anim));
-    return { m, chain, anim, home: p.home, far: Array.from(far) };
-  }
-
   it('a key’s own frame is ready at once: seeking to the last key shows it, and Set key there keeps it', () => {
     const { m, far } = heavy();
     m.seek(MAX_GOAL_FRAMES);
