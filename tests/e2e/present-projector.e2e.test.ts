@@ -435,8 +435,12 @@ describe.skipIf(!baseURL)('projector mode', () => {
       expect(await toggle.getAttribute('aria-pressed')).toBe('false');
       expect(await page.evaluate(() => document.body.classList.contains('projector'))).toBe(false);
       await page.evaluate(() => {
-        (window as unknown as { __sameDocument: boolean }).__sameDocument = true;
-        (window as unknown as { __fonts: unknown[] }).__fonts = [];
+        const w = window as unknown as { __sameDocument: boolean; __fonts: unknown[] };
+        w.__sameDocument = true;
+        // forget the texts drawn so far at the click itself (a capture listener on the document
+        // runs before the toggle's own): a plot drawn between a reset here and the click, as a
+        // figure still iterating draws under load, was counted at the small size (CI, once)
+        document.addEventListener('click', () => (w.__fonts = []), { capture: true, once: true });
       });
       await toggle.click();
       expect(await page.evaluate(() => document.body.classList.contains('projector'))).toBe(true);
