@@ -329,12 +329,17 @@ export class CharacterModel {
    */
   private frameReady(frame: number, budget = SAMPLING_FRAME_ITERATIONS): boolean {
     const sm = this.samplerNow(),
-      k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
+      f = this.sampleIndex(frame);
     // (a key's own frame is ready at once: its pose is the key)
-    const f = Math.min(sm.frameTotal - 1, Math.max(0, frame - k0));
     if (sm.isReady(f)) return true;
     sm.advance(budget);
     return sm.isReady(f);
+  }
+
+  /** The sampled frame shown at timeline frame `frame`: before the first key the first, after the last the last. */
+  private sampleIndex(frame: number): number {
+    const k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
+    return Math.min(this.samplerNow().frameTotal - 1, Math.max(0, frame - k0));
   }
 
   /**
@@ -382,8 +387,7 @@ export class CharacterModel {
       }
       this.pendingSeek = null;
       const sm = this.samplerNow().view(),
-        k0 = frameOf(this.anim.fps, this.anim.keys[0].t);
-      const f = Math.min(sm.times.length - 1, Math.max(0, this.playhead - k0));
+        f = this.sampleIndex(this.playhead);
       this.solver.setTheta(sm.thetas.subarray(f * sm.n, f * sm.n + sm.n));
       const fk = forwardKinematics(this.chain, this.solver.theta);
       this.goals = fk.effectors.map((e, i) =>
@@ -739,9 +743,9 @@ export function treeReach(chain: Chain): number {
 /**
  * The most frames that 'goals' segments may hold in all: each is an IK solve of at most
  * GOALS_FRAME_ITERATIONS iterations (a few in practice: 4.5 and 2.9 a frame between two distant
- * keys of the humanoid and of luxo, tests/model/regression-inbetween-budget), sampled at once when
- * the animation is first shown; 1800 (a minute at 30 fps) of them took 128 ms on the humanoid here.
- * 600 s of them would freeze the page for seconds.
+ * keys of the humanoid and of luxo, tests/model/regression-inbetween-budget); 1800 (a minute at
+ * 30 fps) of them took 128 ms on the humanoid here, which the page now spreads over display frames
+ * (SAMPLING_FRAME_ITERATIONS); 600 s of them would still take seconds before the last frame shows.
  */
 export const MAX_GOAL_FRAMES = 1800;
 

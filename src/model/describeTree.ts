@@ -19,7 +19,7 @@ export interface TreeStatusContext {
     /** Provably out of reach (‖G − A‖ beyond the sum of the lengths along its path). */
     readonly beyondReach: boolean;
     /** Which test proves it (MultiRecord.reach): beyond the reach, inside a serial chain's least, off its plane. */
-    readonly reach?: OutOfReach;
+    readonly reach: OutOfReach;
   }[];
   readonly tolerance: number;
   readonly orientationTolerance: number;
@@ -50,9 +50,7 @@ export function describeTreeStatus(s: TreeStatusContext): StatusText {
     case 'unreachable': {
       // each test in its own words (a serial chain's one goal may be inside its least reach, or off its plane)
       const named = (kind: OutOfReach) =>
-        s.effectors
-          .filter((e) => e.beyondReach && (e.reach ?? 'beyond-reach') === kind)
-          .map((e) => e.name);
+        s.effectors.filter((e) => e.beyondReach && e.reach === kind).map((e) => e.name);
       const why = [
         [
           named('beyond-reach'),

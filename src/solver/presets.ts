@@ -14,10 +14,10 @@ export interface Preset {
 
 const deg = Math.PI / 180;
 
-/** The lecture's two-link arm: l₁ = 1, l₂ = 0.7. */
 /** The lecture's two-link arm's lengths l₁, l₂ (planar2; the two-link plot draws the same arm). */
 export const PLANAR2_LENGTHS: readonly [number, number] = [1, 0.7];
 
+/** The lecture's two-link arm: l₁ = 1, l₂ = 0.7. */
 function planar2(): Preset {
   return {
     spec: fromPlanarLengths([...PLANAR2_LENGTHS], { name: 'planar2' }),

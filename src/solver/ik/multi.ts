@@ -891,29 +891,29 @@ export class MultiIKSolver {
     p[3 * g] = x;
     p[3 * g + 1] = y;
     p[3 * g + 2] = z;
-    // record.beyondReach[g]: ‖G_g − A_g‖ > R_g (goalReachBounds), with REACH_SLACK and the
-    // tolerance; in squares, and inline: Math.hypot, or a helper method, allocated here (24
-    // bytes a drag step, the allocation test)
-    const b = this.reachBounds,
-      a = b.anchors,
-      dx = x - a[3 * g],
-      dy = y - a[3 * g + 1],
-      dz = z - a[3 * g + 2],
-      r = b.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
+    // record.reach[g], and beyondReach[g] from it: a tree's goal by ‖G_g − A_g‖ > R_g
+    // (goalReachBounds, with REACH_SLACK and the tolerance; in squares, and inline: Math.hypot, or
+    // a helper method, allocated here, 24 bytes a drag step, the allocation test); a serial
+    // chain's one goal by the serial solver's test (task.ts: beyond its greatest reach, inside
+    // its least, or off a planar chain's plane)
+    let kind: OutOfReach;
     if (this.chain.isTree) {
-      this.record.beyondReach[g] = dx * dx + dy * dy + dz * dz > r * r;
-      this.record.reach[g] = this.record.beyondReach[g] ? 'beyond-reach' : 'no';
+      const b = this.reachBounds,
+        a = b.anchors,
+        dx = x - a[3 * g],
+        dy = y - a[3 * g + 1],
+        dz = z - a[3 * g + 2],
+        r = b.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
+      kind = dx * dx + dy * dy + dz * dz > r * r ? 'beyond-reach' : 'no';
     } else {
-      // a serial chain's one goal: the serial solver's test (task.ts: beyond its greatest
-      // reach, inside its least, or off a planar chain's plane)
       const pt = this.point;
       pt[0] = x;
       pt[1] = y;
       pt[2] = z;
-      const kind = outOfReach(this.chain, pt, this.options.tolerance);
-      this.record.reach[g] = kind;
-      this.record.beyondReach[g] = kind !== 'no';
+      kind = outOfReach(this.chain, pt, this.options.tolerance);
     }
+    this.record.reach[g] = kind;
+    this.record.beyondReach[g] = kind !== 'no';
     this.restartTermination();
     return this;
   }
