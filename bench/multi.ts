@@ -1,5 +1,5 @@
 /**
- * npm run bench, section 5: MultiIKSolver.step() on the humanoid (issue 12, item 3's goal:
+ * npm run bench, section 5: IKSolver.step() on the humanoid (issue 12, item 3's goal:
  * "a humanoid with 5 goals, median step() ≤ 50 µs").
  *
  * The drag: the 5 goals start at the effectors' poses at home and, every DRAG_EVERY steps, the
@@ -25,7 +25,6 @@
 import { timePerCall } from './timing.ts';
 import {
   IKSolver,
-  MultiIKSolver,
   SVDWorkspace,
   TREE_PRESETS,
   applyGains,
@@ -40,7 +39,7 @@ import {
   svdInto,
   type Chain,
   type MultiGoal,
-  type MultiIKOptions,
+  type IKOptions,
 } from '../src/solver/index.ts';
 
 /** The goal of issue 12, item 3 (µs, median step()). */
@@ -54,7 +53,7 @@ const TIMED_PASSES = 3;
 export interface MultiCase {
   key: string;
   name: string;
-  options: MultiIKOptions;
+  options: IKOptions;
   goals: (chain: Chain, home: number[]) => { goals: MultiGoal[]; moving: number[] };
 }
 
@@ -124,7 +123,9 @@ function multiRig(c: MultiCase) {
   const { spec, home } = TREE_PRESETS.humanoid();
   const chain = createChain(spec);
   const { goals, moving } = c.goals(chain, home);
-  const solver = new MultiIKSolver(chain, home, c.options);
+  const solver = new IKSolver(chain, home, c.options);
+  // stepped as the character page steps it (lean: DLS by the normal equations, no SVD a step)
+  solver.leanSteps = true;
   const bases = goals.map((g) => Array.from(g.position));
   const reset = () => {
     solver.setTheta(home);
@@ -197,7 +198,7 @@ export function multiOurs(quick: boolean): MultiFigures[] {
     out.push({
       key: c.key,
       name: c.name,
-      rows: solver.record.rows,
+      rows: solver.record.m,
       micros,
       idle: idle / (WARM_PASSES + TIMED_PASSES),
       maxError,
@@ -221,7 +222,7 @@ export function dragStates(steps: number, caseIndex = 0) {
     Js.push(Float64Array.from(solver.stackedJacobian));
     dXs.push(Float64Array.from(solver.stackedError));
   }
-  return { chain, m: solver.record.rows, thetas, Js, dXs };
+  return { chain, m: solver.record.m, thetas, Js, dXs };
 }
 
 /** Our step's parts, each timed alone over the drag's poses (the fastest of 5 rounds). */
@@ -346,7 +347,7 @@ export function printMulti(
   processes: number,
 ): void {
   console.log(
-    `\n## MultiIKSolver.step() on the humanoid (33 joints with the floating root), 5 goals dragged (issue 12, item 3: median ≤ ${MULTI_STEP_TARGET_US} µs)`,
+    `\n## IKSolver.step() on the humanoid (33 joints with the floating root), 5 goals dragged (issue 12, item 3: median ≤ ${MULTI_STEP_TARGET_US} µs)`,
   );
   console.log(
     `   (goals on ${DRAG_RADIUS} m circles, moved every step; ${ours[0].micros.length} steps from home, each timed alone; per step the fastest`,

@@ -16,7 +16,7 @@
  *      (svd() ≥ 2×, svdInto ≥ 3×, solveIK() ≥ 10×, IKSolver ≥ 20× faster).
  *   4. Allocation: bytes allocated in src/solver by setGoal() + step() after warm-up, counted by
  *      V8's sampling heap profiler (the probe of tests/solver/alloc.test.ts).
- *   5. MultiIKSolver.step() on the humanoid with 5 dragged goals (bench/multi.ts; issue 12, item 3:
+ *   5. IKSolver.step() on the humanoid with 5 dragged goals (bench/multi.ts; issue 12, item 3:
  *      median ≤ 50 µs), against the serial IKSolver's step() on snake(33) and arm7 and the textbook
  *      step with ml-matrix (pseudoInverse(J)·dX on the same stacked J's), with our step in parts.
  *

@@ -1,6 +1,6 @@
 /**
  * npm run bench, the tree section (issue 20): several goals at once on a tree, this project's
- * MultiIKSolver against closed-chain-ik (bench/peers/closedChainTree.ts), in one process, on the
+ * IKSolver against closed-chain-ik (bench/peers/closedChainTree.ts), in one process, on the
  * same goal sets from the same start.
  *
  * Goal sets: for each tree, SETS poses drawn uniformly within the joint limits ([−π, π) for a
@@ -19,7 +19,7 @@
  */
 import {
   MULTI_DEFAULT_RESTARTS,
-  MultiIKSolver,
+  IKSolver,
   TREE_PRESETS,
   createChain,
   forwardKinematics,
@@ -116,13 +116,13 @@ export function treeBench(quick: boolean): void {
       return names.map((name) => [...fk.find((e) => e.name === name)!.position]);
     });
     const ours = (restarts: number) => {
-      const s = new MultiIKSolver(chain, p.home, { restarts, tolerance: TOLERANCE });
+      const s = new IKSolver(chain, p.home, { restarts, tolerance: TOLERANCE });
       return (goals: number[][]) => {
         s.setTheta(p.home).setGoals(names.map((effector, g) => ({ effector, position: goals[g] })));
         const t0 = performance.now();
         const r = s.solve();
         const micros = (performance.now() - t0) * 1000;
-        return { theta: s.theta, micros, iterations: r.iteration, restarts: r.restarts };
+        return { theta: s.theta, micros, iterations: r.iterations, restarts: r.restarts };
       };
     };
     const solvers: [

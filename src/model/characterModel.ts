@@ -1,6 +1,6 @@
 /**
  * The character page's model (issue 12, item 5): a tree chain with one goal per effector, solved
- * together by the solver's MultiIKSolver (the stacked Jacobian, DLS). Pure TypeScript, no DOM.
+ * together by the solver's IKSolver (the stacked Jacobian, DLS). Pure TypeScript, no DOM.
  *
  * Every effector has a goal, at first where the effector is. Dragging moves a goal's position;
  * pinning an effector puts its goal at the effector's current pose (position and orientation:
@@ -30,7 +30,7 @@ import {
   type MultiGoal,
   type OutOfReach,
   type MultiRecord,
-  MultiIKSolver,
+  IKSolver,
   pinGoal,
 } from '../solver/index.ts';
 import {
@@ -148,7 +148,7 @@ export interface CharacterState {
 export class CharacterModel {
   private chain!: Chain;
   private preset!: AnyPresetKey;
-  private solver!: MultiIKSolver;
+  private solver!: IKSolver;
   private goals: MultiGoal[] = [];
   private pinned: boolean[] = [];
   private pinsFirst = false;
@@ -191,8 +191,34 @@ export class CharacterModel {
    */
   setErrorScaledDamping(on: boolean): void {
     this.errorScaled = checkBoolean(on, 'errorScaledDamping');
-    this.solver = new MultiIKSolver(this.chain, this.solver.theta, this.solverOptions());
+    this.solver = this.makeSolver(this.solver.theta);
     this.apply();
+  }
+
+  /**
+   * The solver, stepping as solve() does (leanSteps: DLS by the normal equations, no SVD a
+   * step); publish() evaluates the pose it shows, J and σ included.
+   */
+  private makeSolver(theta: ArrayLike<number>): IKSolver {
+    const s = new IKSolver(this.chain, theta, this.solverOptions());
+    s.leanSteps = true;
+    this.lambdaUsed = s.options.method === 'pinv' ? 0 : s.options.lambda;
+    return s;
+  }
+
+  /**
+   * Of the last step taken: λ (before any: λ set), ‖dΘ‖ and the tracking error ‖J dΘ − dX‖
+   * (the record shown is evaluate()'s, which takes no step).
+   */
+  private lambdaUsed = 0;
+  private lastDTheta = 0;
+  private lastTracking = 0;
+
+  /** Keep a step's λ, ‖dΘ‖ and tracking error for the record shown. */
+  private keepStep(rec: { lambda: number; dThetaNorm: number; trackingError: number }): void {
+    this.lambdaUsed = rec.lambda;
+    this.lastDTheta = rec.dThetaNorm;
+    this.lastTracking = rec.trackingError;
   }
 
   constructor(preset: AnyPresetKey = 'humanoid') {
@@ -244,7 +270,7 @@ export class CharacterModel {
     const p = anyPresetByKey(preset);
     this.preset = preset;
     this.chain = createChain(p.spec);
-    this.solver = new MultiIKSolver(this.chain, p.home, this.solverOptions());
+    this.solver = this.makeSolver(p.home);
     const fk = forwardKinematics(this.chain, p.home);
     this.goals = fk.effectors.map((e) => ({ effector: e.name, position: [...e.position] }));
     this.pinned = this.goals.map(() => false);
@@ -604,6 +630,8 @@ export class CharacterModel {
     }));
     this.solver.setGoals(goals);
     this.solver.setTheta(this.solver.theta);
+    this.lambdaUsed = this.solver.options.method === 'pinv' ? 0 : this.solver.options.lambda;
+    this.lastDTheta = this.lastTracking = 0;
     this.publish();
   }
 
@@ -621,7 +649,10 @@ export class CharacterModel {
       status = this.solver.record.status;
     for (let i = 0; i < count && this.solver.record.status === 'running'; i++) {
       const rec = this.solver.step();
-      if (rec.dThetaNorm > 0) moved = true;
+      if (rec.dThetaNorm > 0) {
+        moved = true;
+        this.keepStep(rec);
+      } else this.lastDTheta = this.lastTracking = 0;
       status = rec.status;
     }
     if (moved || this.snapshot?.status !== status) {
@@ -635,6 +666,8 @@ export class CharacterModel {
   settle(max = 2000): void {
     for (let i = 0; i < max; i++) {
       const r = this.solver.step();
+      if (r.dThetaNorm > 0) this.keepStep(r);
+      else this.lastDTheta = this.lastTracking = 0;
       if (r.status !== 'running') break;
     }
     this.publish();
@@ -677,7 +710,7 @@ export class CharacterModel {
       };
     });
     const goalNames = this.solver.goalEffectors();
-    const sigma = Float64Array.from(rec.sigma.subarray(0, Math.min(rec.rows, n)));
+    const sigma = Float64Array.from(rec.sigma.subarray(0, Math.min(rec.m, n)));
     this.snapshot = {
       preset: this.preset,
       chain,
@@ -685,7 +718,7 @@ export class CharacterModel {
       frames: Float64Array.from(frames),
       effectors,
       J: Float64Array.from(this.solver.stackedJacobian),
-      rows: rec.rows,
+      rows: rec.m,
       // each goal's task rows (task.ts: 3 or 6, a planar chain's 2 or 3), as the solver stacks them
       rowBlocks: goalNames.map((name, g) => ({
         name,
@@ -694,7 +727,7 @@ export class CharacterModel {
       sigma,
       kappa: rec.kappa,
       lambda: this.solver.options.lambda,
-      lambdaUsed: rec.lambda,
+      lambdaUsed: this.lambdaUsed,
       status: rec.status,
       iteration: rec.iteration,
       pinsFirst: this.pinsFirst,
@@ -710,10 +743,10 @@ export class CharacterModel {
         status: rec.status,
         kappa: rec.kappa,
         sigma,
-        lambda: rec.lambda,
+        lambda: this.lambdaUsed,
         positionError: rec.positionError,
-        trackingError: rec.trackingError,
-        dThetaNorm: rec.dThetaNorm,
+        trackingError: this.lastTracking,
+        dThetaNorm: this.lastDTheta,
       },
       tolerance: this.solver.options.tolerance,
       orientationTolerance: this.solver.options.orientationTolerance,

@@ -162,7 +162,6 @@ export {
   type StopTest,
 } from './ik/index.ts';
 export {
-  MultiIKSolver,
   solveMultiIK,
   pinGoal,
   MULTI_ORIENTATION_TOLERANCE,
@@ -178,13 +177,11 @@ export {
   CHOLESKY_MIN_DAMPING,
   LIMIT_PASSES,
   type MultiGoal,
-  type MultiIKOptions,
-  type MultiMethod,
   type MultiRecord,
   type MultiResult,
   type MultiStatus,
   type GoalStatus,
-  type ResolvedMultiIKOptions,
+  type GoalForm,
 } from './ik/index.ts';
 export {
   taskRows,

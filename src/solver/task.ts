@@ -23,7 +23,7 @@ import {
   extentLimit,
   shortNumber,
 } from './chain.ts';
-import { hypot3 } from './linalg.ts';
+import { hypot3, norm2Into } from './linalg.ts';
 
 /** Task rows m: 2 or 3 for a planar chain, 3 or 6 for a spatial one. */
 export function taskRows(chain: Chain, orientation = false): number {
@@ -151,19 +151,47 @@ export function reachBounds(chain: Chain): ReachBounds {
  * `slack` is a length below which a difference does not count (the solve's tolerance).
  */
 export function outOfReach(chain: Chain, goal: ArrayLike<number>, slack: number): OutOfReach {
-  const pl = chain.planar;
+  _goal[0] = goal[0];
+  _goal[1] = goal[1];
+  _goal[2] = goal[2];
+  _reach[REACH_SLACK_SLOT] = slack;
+  return goalOutOfReach(chain, _goal, 0, _reach);
+}
+
+const _goal = /*@__PURE__*/ new Float64Array(3);
+/** goalOutOfReach's scratch: the offset G − P₁ (three), ‖G − P₁‖, and the slack. */
+const _reach = /*@__PURE__*/ new Float64Array(5);
+const REACH_SLACK_SLOT = 4;
+
+/**
+ * outOfReach for a step's hot path: G at goal[at..at+2] and the slack in slack[4] (slack is a
+ * scratch of at least 5 numbers, written at 0..3), so that no double is passed or returned: a
+ * call that is not inlined boxes them, an allocation each (tests/solver/alloc.test.ts).
+ */
+export function goalOutOfReach(
+  chain: Chain,
+  goal: ArrayLike<number>,
+  at: number,
+  slack: Float64Array,
+): OutOfReach {
+  const pl = chain.planar,
+    tol = slack[REACH_SLACK_SLOT];
   if (pl) {
     const off =
-      (goal[0] - pl.origin[0]) * pl.normal[0] +
-      (goal[1] - pl.origin[1]) * pl.normal[1] +
-      (goal[2] - pl.origin[2]) * pl.normal[2];
-    if (Math.abs(off) > slack) return 'off-plane';
+      (goal[at] - pl.origin[0]) * pl.normal[0] +
+      (goal[at + 1] - pl.origin[1]) * pl.normal[1] +
+      (goal[at + 2] - pl.origin[2]) * pl.normal[2];
+    if (Math.abs(off) > tol) return 'off-plane';
   }
   const b = reachBounds(chain),
     a = b.anchor;
-  const d = hypot3(goal[0] - a[0], goal[1] - a[1], goal[2] - a[2]);
-  if (d > b.outer + slack) return 'beyond-reach';
-  if (d < b.inner - slack) return 'inside-reach';
+  slack[0] = goal[at] - a[0];
+  slack[1] = goal[at + 1] - a[1];
+  slack[2] = goal[at + 2] - a[2];
+  norm2Into(slack, 3, slack, 0, 3);
+  const d = slack[3];
+  if (d > b.outer + tol) return 'beyond-reach';
+  if (d < b.inner - tol) return 'inside-reach';
   return 'no';
 }
 

@@ -9,7 +9,7 @@ import type { ChainSpec, JointSpec, Vec3 } from './types.ts';
 // Tree presets. They are not in presets.ts's `presets` table on purpose: the playground's chain
 // menu, the URL's preset keys and the end-to-end tests enumerate that table (PRESET_NAMES,
 // FIXED_PRESETS), and the playground's serial IKSolver drives one effector: the character page
-// (src/pages/character, with ik/multi.ts's MultiIKSolver) is where the tree presets are posed.
+// (src/pages/character, with IKSolver.setGoals) is where the tree presets are posed.
 // ---------------------------------------------------------------------------------------------
 
 const deg = Math.PI / 180;

@@ -1,5 +1,5 @@
 /**
- * MultiIKSolver.step() allocates nothing after warm-up, on trees and on serial chains (a tree
+ * IKSolver.step() allocates nothing after warm-up, on trees and on serial chains (a tree
  * with one effector): over passes of 2·10⁴ steps (6000 by default) with goals that move (setGoalPosition, allocation-free too), V8's sampling heap
  * profiler records no byte allocated in src/solver beyond V8's occasional re-optimisation (at
  * most 2 KB a pass: see the test), by the method of tests/helpers/heapProbe.ts, as
@@ -26,7 +26,7 @@ const chain = S.createChain(preset.spec);
 const fk = S.forwardKinematics(chain, preset.home);
 const goals = fk.effectors.map((e, g) => ({ effector: e.name, position: e.position, ...(orientation === 'pose' && g === 0 ? { orientation: e.orientation } : {}), ...(priorities === 'levels' ? { priority: 1 + (g % 3) } : {}) }));
 const base = goals.map((g) => [...g.position]);
-const solver = new S.MultiIKSolver(chain, preset.home, { method });
+const solver = new S.IKSolver(chain, preset.home, { method });
 solver.setGoals(goals);
 let sink = 0, t = 0;
 function run(count) {
@@ -65,7 +65,7 @@ const MATRIX: [string, string, string, string][] = [
   ['arm7', 'dls', 'pose', 'one level'],
 ];
 
-describe('allocation: MultiIKSolver.step() after warm-up', () => {
+describe('allocation: IKSolver.step() after warm-up', () => {
   it.each(MATRIX)(
     `%s, %s, %s goals, %s: step() allocates no byte in src/solver over ${countLabel(STEPS_A_PASS)} steps`,
     (key, method, orientation, priorities) => {

@@ -1,5 +1,5 @@
 /**
- * MultiIKSolver's DLS step by the damped normal equations (Cholesky of J Jᵀ + λ² I) against the
+ * IKSolver's DLS step by the damped normal equations (Cholesky of J Jᵀ + λ² I) against the
  * lecture's formula computed here with ml-matrix's SVD, dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX (which
  * equals Jᵀ (J Jᵀ + λ² I)⁻¹ dX), within Cholesky's accuracy, a small multiple of ε·κ(J Jᵀ + λ² I),
  * on the stacked J and dX the solver used (the columns of joints the step held at a limit removed,
@@ -9,7 +9,7 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix, SVD } from 'ml-matrix';
 import { createChain, forwardKinematics, TREE_PRESETS } from '../../src/solver/index.ts';
-import { MultiIKSolver, CHOLESKY_MIN_DAMPING } from '../../src/solver/ik/multi.ts';
+import { IKSolver, CHOLESKY_MIN_DAMPING } from '../../src/solver/ik/index.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 /** dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX from ml-matrix's SVD J = U Σ Vᵀ (m × n, either shape). */
@@ -30,7 +30,7 @@ for (const p of ['ytree', 'doubley', 'humanoid'] as const)
   for (const pose of [false, true])
     for (const lambda of [0.3, 0.05, 1e-3]) CASES.push([p, pose, lambda]);
 
-describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () => {
+describe('IKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () => {
   it.each(CASES)(
     '%s, pose goals %s, λ = %f: 30 steps, dΘ within 64·ε·κ of the system solved (at least 1e-10) relative, σ to 1e-12',
     (name, pose, lambda) => {
@@ -47,20 +47,26 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
         ...(pose ? { orientation: e.orientation } : {}),
       }));
       // the lecture's fixed λ, no limits' clamping in the way: check the step before Θ moves
-      const s = new MultiIKSolver(chain, p.home, {
+      const s = new IKSolver(chain, p.home, {
         lambda,
         errorScaledDamping: false,
         restarts: 0,
       }).setGoals(goals);
+      // steps as solve() takes them (options.normalEquations: DLS by Cholesky)
+      s.leanSteps = true;
       let worst = 0,
         worstSigma = 0,
         bound = 0,
         compared = 0;
       for (let t = 0; t < 30; t++) {
         const before = Float64Array.from(s.theta);
+        // σ and κ of the pose the step starts from (a lean step does not take the SVD)
+        const pre = s.evaluate();
+        const sigma = Array.from(pre.sigma),
+          kappa = pre.kappa;
         const rec = s.step();
         if (rec.status !== 'running') break;
-        const m = rec.rows;
+        const m = rec.m;
         const J = new Matrix(
           Array.from({ length: m }, (_, i) =>
             Array.from(s.stackedJacobian.subarray(i * n, i * n + n)),
@@ -97,15 +103,14 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
             compared++;
           }
         });
-        // σ and κ, read now (the SVD of this J, computed on reading)
+        // σ and κ of this J, by evaluate() at the pose before the step
         const sv = svd.diagonal;
-        const sigma = Array.from(rec.sigma);
         sv.forEach((x, i) => {
           worstSigma = Math.max(worstSigma, Math.abs(x - sigma[i]) / sv[0]);
         });
         // κ where J has full rank numerically (at a rank deficiency σ_min is rounding noise on both sides)
         if (sv[sv.length - 1] > 1e-8 * sv[0])
-          expect(Math.abs(rec.kappa / (sv[0] / sv[sv.length - 1]) - 1)).toBeLessThan(1e-9);
+          expect(Math.abs(kappa / (sv[0] / sv[sv.length - 1]) - 1)).toBeLessThan(1e-9);
       }
       console.log(
         `cholesky ${name} pose=${pose} λ=${lambda}: worst relative dΘ difference ${worst.toExponential(2)} (bound ${bound.toExponential(2)}), σ ${worstSigma.toExponential(2)}`,
@@ -128,14 +133,15 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
     ).effectors.map((e) => ({ effector: e.name, position: e.position }));
     const lambda = 1e-7; // λ² = 1e-14, far under 1e-8 × tr/m (of the order of 0.1 here)
     expect(lambda * lambda).toBeLessThan(CHOLESKY_MIN_DAMPING * 1e-2);
-    const s = new MultiIKSolver(chain, p.home, {
+    const s = new IKSolver(chain, p.home, {
       lambda,
       errorScaledDamping: false,
       restarts: 0,
     }).setGoals(goals);
+    s.leanSteps = true;
     const before = Float64Array.from(s.theta);
     const rec = s.step();
-    const m = rec.rows;
+    const m = rec.m;
     const J = new Matrix(
       Array.from({ length: m }, (_, i) => Array.from(s.stackedJacobian.subarray(i * n, i * n + n))),
     );
@@ -146,7 +152,7 @@ describe('MultiIKSolver: DLS by Cholesky equals the SVD formula (seed 81)', () =
   });
 });
 
-describe('MultiIKSolver: error-scaled damping fades λ down to the Cholesky floor, not onto the SVD (seed 83)', () => {
+describe('IKSolver: error-scaled damping fades λ down to the Cholesky floor, not onto the SVD (seed 83)', () => {
   it('ytree near its goals: λ used = √(CHOLESKY_MIN_DAMPING · tr(JJᵀ)/m), the step that formula’s', () => {
     const p = TREE_PRESETS.ytree(),
       chain = createChain(p.spec),
@@ -158,7 +164,8 @@ describe('MultiIKSolver: error-scaled damping fades λ down to the Cholesky floo
       effector: e.name,
       position: e.position,
     }));
-    const s = new MultiIKSolver(chain, p.home, { restarts: 0, tolerance: 1e-12 }).setGoals(goals);
+    const s = new IKSolver(chain, p.home, { restarts: 0, tolerance: 1e-12 }).setGoals(goals);
+    s.leanSteps = true;
     // step until ‖dX‖ is small enough that λ² · ‖dX‖/maxStep falls under the floor
     let rec = s.step(),
       floored = 0;
@@ -166,7 +173,7 @@ describe('MultiIKSolver: error-scaled damping fades λ down to the Cholesky floo
       const before = Float64Array.from(s.theta);
       rec = s.step();
       if (rec.status !== 'running') break;
-      const m = rec.rows;
+      const m = rec.m;
       const J = new Matrix(
         Array.from({ length: m }, (_, i) =>
           Array.from(s.stackedJacobian.subarray(i * n, i * n + n)),

@@ -1,5 +1,5 @@
 /**
- * MultiIKSolver's task priorities (Nakamura; Siciliano & Slotine): a goal of priority 2 is solved
+ * IKSolver's task priorities (Nakamura; Siciliano & Slotine): a goal of priority 2 is solved
  * in the null space of the priority-1 goals. Checked against quantities computed here from
  * jacobian() and ml-matrix (not from the solver's own projector):
  * - the primary goals are met to 1e-6 even when a secondary goal cannot be (with one level both
@@ -14,9 +14,9 @@ import { createChain, forwardKinematics, jacobian, TREE_PRESETS } from '../../sr
 import {
   MULTI_MAX_PRIORITY,
   type MultiGoal,
-  MultiIKSolver,
+  IKSolver,
   pinGoal,
-} from '../../src/solver/ik/multi.ts';
+} from '../../src/solver/ik/index.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 type Chain = ReturnType<typeof createChain>;
@@ -49,7 +49,7 @@ function nullSpaceGradient(
   return g.norm() / (J2.norm() * r.norm());
 }
 
-describe('MultiIKSolver: task priorities', () => {
+describe('IKSolver: task priorities', () => {
   it('ytree: the left tip (priority 1) reaches its goal to 1e-6 while the right tip’s goal is out of reach (priority 2); with one level, both miss', () => {
     const p = TREE_PRESETS.ytree(),
       chain = createChain(p.spec);
@@ -69,8 +69,8 @@ describe('MultiIKSolver: task priorities', () => {
         { effector: 'left tip', position: left, priority: 1 },
         { effector: 'right tip', position: far, priority: levels ? 2 : 1 },
       ];
-      const prior = new MultiIKSolver(chain, p.home).setGoals(goals(true)).solve();
-      const flat = new MultiIKSolver(chain, p.home).setGoals(goals(false)).solve();
+      const prior = new IKSolver(chain, p.home).setGoals(goals(true)).solve();
+      const flat = new IKSolver(chain, p.home).setGoals(goals(false)).solve();
       trials++;
       const miss = dist(effectorAt(chain, prior.theta, 'left tip').position, left);
       if (miss < 1e-6) primaryMet++;
@@ -100,7 +100,8 @@ describe('MultiIKSolver: task priorities', () => {
     const pins = ['left foot', 'right foot'].map((f) => pinGoal(chain, p.home, f));
     const hand = effectorAt(chain, p.home, 'left hand').position;
     const goal = [hand[0] + 3, hand[1] + 0.5, hand[2]];
-    const solver = new MultiIKSolver(chain, p.home).setGoals([
+    // step by step, as a page steps (no restart: a restart pose would move the feet on purpose)
+    const solver = new IKSolver(chain, p.home, { restarts: 0 }).setGoals([
       ...pins.map((g) => ({ ...g, priority: 1 })),
       { effector: 'left hand', position: goal, priority: 2 },
     ]);
@@ -134,8 +135,8 @@ describe('MultiIKSolver: task priorities', () => {
       chain,
       randomTheta(mulberry32(72), chain.lower, chain.upper),
     ).effectors.map((e) => ({ effector: e.name, position: e.position }));
-    const a = new MultiIKSolver(chain, p.home, { restarts: 0 }).setGoals(goals);
-    const b = new MultiIKSolver(chain, p.home, { restarts: 0 }).setGoals(
+    const a = new IKSolver(chain, p.home, { restarts: 0 }).setGoals(goals);
+    const b = new IKSolver(chain, p.home, { restarts: 0 }).setGoals(
       goals.map((g) => ({ ...g, priority: 3 })),
     );
     for (let i = 0; i < 50; i++) {
@@ -151,7 +152,7 @@ describe('MultiIKSolver: task priorities', () => {
       const p = TREE_PRESETS.ytree(),
         chain = createChain(p.spec);
       const fk = forwardKinematics(chain, p.home).effectors;
-      const solver = new MultiIKSolver(chain, p.home).setGoals([
+      const solver = new IKSolver(chain, p.home).setGoals([
         { effector: fk[0].name, position: fk[0].position },
       ]);
       expect(() =>

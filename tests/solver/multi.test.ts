@@ -1,5 +1,5 @@
 /**
- * MultiIKSolver (src/solver/ik/multi.ts): several goals on a tree chain.
+ * IKSolver (src/solver/ik/index.ts): several goals on a tree chain.
  *
  * Convergence is measured on goal sets made by forward kinematics of random poses (so every goal
  * set is reachable), each solved from one start pose (the preset's home, or zeros for a random
@@ -24,9 +24,9 @@ import {
 import {
   MULTI_DEFAULT_RESTARTS,
   type MultiGoal,
-  MultiIKSolver,
+  IKSolver,
   pinGoal,
-} from '../../src/solver/ik/multi.ts';
+} from '../../src/solver/ik/index.ts';
 import { mulberry32, randomTheta } from '../helpers/random.ts';
 
 type Chain = ReturnType<typeof createChain>;
@@ -54,7 +54,7 @@ function convergenceRate(
   const statuses: Record<string, number> = {};
   for (let t = 0; t < trials; t++) {
     const goals = reachableGoals(chain, rand, orientation);
-    const r = new MultiIKSolver(chain, start, { restarts }).setGoals(goals).solve();
+    const r = new IKSolver(chain, start, { restarts }).setGoals(goals).solve();
     statuses[r.status] = (statuses[r.status] ?? 0) + 1;
     let worst = 0;
     // a goal with an orientation counts when its angle is under 1e-6 rad too
@@ -111,7 +111,7 @@ const RESTART_CASES: [name: 'ytree' | 'doubley' | 'humanoid', seed: number, floo
 // (48): a difference within the noise of the sample, and the attempts take 19 iterations, not 146.
 const RESTART_POSE_FLOOR: Record<string, number> = { ytree: 0.95, doubley: 0.95, humanoid: 0.9 };
 
-describe('MultiIKSolver: convergence on reachable goal sets, with the restarts safeguard', () => {
+describe('IKSolver: convergence on reachable goal sets, with the restarts safeguard', () => {
   it.each(RESTART_CASES)(
     '%s, position goals on every effector, from home, the default restarts, mulberry32(%i): converged fraction ≥ %f',
     (name, seed, floor) => {
@@ -134,7 +134,7 @@ describe('MultiIKSolver: convergence on reachable goal sets, with the restarts s
   );
 });
 
-describe('MultiIKSolver: pose goals, with the restarts safeguard', () => {
+describe('IKSolver: pose goals, with the restarts safeguard', () => {
   it.each(RESTART_CASES)(
     '%s, pose goals (position and orientation) on every effector, from home, the default restarts, mulberry32(%i + 100): converged fraction ≥ 0.95',
     (name, seed) => {
@@ -157,7 +157,7 @@ describe('MultiIKSolver: pose goals, with the restarts safeguard', () => {
   );
 });
 
-describe('MultiIKSolver: random trees, with the restarts safeguard', () => {
+describe('IKSolver: random trees, with the restarts safeguard', () => {
   it('random trees, mulberry32(21): position goals from zeros, the default restarts: converged fraction ≥ 0.95', () => {
     const rand = mulberry32(21);
     let ok = 0,
@@ -182,7 +182,7 @@ describe('MultiIKSolver: random trees, with the restarts safeguard', () => {
   }, 240_000);
 });
 
-describe('MultiIKSolver: convergence on reachable goal sets, one attempt (restarts: 0)', () => {
+describe('IKSolver: convergence on reachable goal sets, one attempt (restarts: 0)', () => {
   it.each(PRESET_CASES)(
     '%s, position goals on every effector, from home, mulberry32(%i): converged fraction ≥ %f',
     (name, seed, floor) => {
@@ -232,7 +232,7 @@ describe('MultiIKSolver: convergence on reachable goal sets, one attempt (restar
 const RANDOM_POSE_FLOOR: Record<string, number> = { ytree: 0.24, doubley: 0.3, humanoid: 0.28 };
 const RANDOM_TREE_FLOOR = 0.53; // measured 56 %
 
-describe('MultiIKSolver: pinned effectors', () => {
+describe('IKSolver: pinned effectors', () => {
   it('humanoid: both feet pinned (pinGoal) stay within 1e-6 while the left hand’s goal moves along a path', () => {
     const p = TREE_PRESETS.humanoid();
     const chain = createChain(p.spec);
@@ -240,7 +240,7 @@ describe('MultiIKSolver: pinned effectors', () => {
     const fk = forwardKinematics(chain, home);
     const hand0 = fk.effectors.find((e) => e.name === 'left hand')!.position;
     const feet = ['left foot', 'right foot'].map((f) => pinGoal(chain, home, f));
-    const solver = new MultiIKSolver(chain, home);
+    const solver = new IKSolver(chain, home);
     let reached = 0;
     for (let i = 1; i <= 20; i++) {
       const t = i / 20;
@@ -278,10 +278,10 @@ describe('MultiIKSolver: pinned effectors', () => {
   });
 });
 
-describe('MultiIKSolver: goals are validated', () => {
+describe('IKSolver: goals are validated', () => {
   const p = TREE_PRESETS.ytree();
   const chain = createChain(p.spec);
-  const solver = new MultiIKSolver(chain, p.home);
+  const solver = new IKSolver(chain, p.home);
   const names = chain.effectors.names;
   it('an unknown effector: a RangeError naming goals[i].effector and listing the names', () => {
     expect(() =>
@@ -327,7 +327,7 @@ describe('MultiIKSolver: goals are validated', () => {
   });
 });
 
-describe('MultiIKSolver: the stacked J it solves', () => {
+describe('IKSolver: the stacked J it solves', () => {
   for (const name of ['ytree', 'doubley', 'humanoid'] as const) {
     it(`${name}: equals jacobian(chain, θ, { effectors, rows }) with each goal's rows × its weight`, () => {
       const p = TREE_PRESETS[name]();
@@ -343,7 +343,7 @@ describe('MultiIKSolver: the stacked J it solves', () => {
           weight: weights[g],
           ...(rows === 'pose' ? { orientation: [0, 0, 0, 1] } : {}),
         }));
-        const solver = new MultiIKSolver(chain, p.home).setGoals(goals);
+        const solver = new IKSolver(chain, p.home).setGoals(goals);
         const before = Float64Array.from(solver.theta);
         solver.step();
         const J = solver.stackedJacobian;
@@ -360,13 +360,13 @@ describe('MultiIKSolver: the stacked J it solves', () => {
     const p = TREE_PRESETS.humanoid();
     const chain = createChain(p.spec);
     const n = chain.n;
-    const solver = new MultiIKSolver(chain, p.home).setGoals([
+    const solver = new IKSolver(chain, p.home).setGoals([
       { effector: 'left hand', position: [0.3, 0.3, 1], orientation: [0, 0, 0, 1], weight: 2 },
       { effector: 'head', position: [0, 0, 1.8] },
     ]);
     const before = Float64Array.from(solver.theta);
     const rec = solver.step();
-    expect(rec.rows).toBe(9);
+    expect(rec.m).toBe(9);
     const J = solver.stackedJacobian;
     const hand = jacobian(chain, before, { effectors: ['left hand'], rows: 'pose' });
     const head = jacobian(chain, before, { effectors: ['head'], rows: 'position' });
@@ -376,7 +376,7 @@ describe('MultiIKSolver: the stacked J it solves', () => {
 });
 
 describe('solveIK with an array of goals', () => {
-  it('humanoid: solveIK(chain, θ0, goals) solves the goals together (MultiIKSolver), per goal errors and statuses, Θ a copy; one goal object is still the serial solve', () => {
+  it('humanoid: solveIK(chain, θ0, goals) solves the goals together (IKSolver), per goal errors and statuses, Θ a copy; one goal object is still the serial solve', () => {
     const p = TREE_PRESETS.humanoid(),
       chain = createChain(p.spec);
     const target = randomTheta(mulberry32(91), chain.lower, chain.upper);

@@ -8,7 +8,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   MULTI_SOLVE_BUDGET,
-  MultiIKSolver,
+  IKSolver,
   TREE_PRESETS,
   createChain,
   forwardKinematics,
@@ -30,7 +30,7 @@ describe('regression: solve() keeps to its iteration budget (issue 20)', () => {
   it.each(['dls', 'pinv'] as const)(
     'humanoid, feet pinned, hands 5 m away at priority 2, %s: at most MULTI_SOLVE_BUDGET iterations in all, the best attempt kept',
     (method) => {
-      const s = new MultiIKSolver(chain, p.home, { method }).setGoals(FAR);
+      const s = new IKSolver(chain, p.home, { method }).setGoals(FAR);
       const r = s.solve();
       console.log(
         `budget ${method}: ${r.status}, ${r.restarts} restarts, ${r.totalIterations} iterations in all`,
@@ -55,13 +55,13 @@ describe('regression: solve() keeps to its iteration budget (issue 20)', () => {
     expect(r.totalIterations).toBe(50);
     expect(r.restarts).toBe(0);
     expect(r.status).toBe('max-iterations');
-    expect(() => new MultiIKSolver(chain, p.home, { maxTotalIterations: 0 })).toThrow(
+    expect(() => new IKSolver(chain, p.home, { maxTotalIterations: 0 })).toThrow(
       /options\.maxTotalIterations must be a whole number from 1/,
     );
   });
 
   it('goals beyond the supported extent are refused with the field named, as serial goals are', () => {
-    const s = new MultiIKSolver(chain, p.home);
+    const s = new IKSolver(chain, p.home);
     expect(() => s.setGoals([{ effector: 'left hand', position: [1e150, 0, 0] }])).toThrow(
       /goals\[0\]\.position\[0\] is 1e\+150; goals are supported within/,
     );

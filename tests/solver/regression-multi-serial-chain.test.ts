@@ -11,7 +11,6 @@
 import { describe, expect, it } from 'vitest';
 import {
   IKSolver,
-  MultiIKSolver,
   createChain,
   forwardKinematics,
   presets,
@@ -29,13 +28,13 @@ describe('regression: the tree solver on a serial chain uses the serial task row
         chain,
         p.home.map((t) => t + 0.2),
       ).position;
-      const multi = new MultiIKSolver(chain, p.home, { restarts: 0 }).setGoals([
+      const multi = new IKSolver(chain, p.home, { restarts: 0 }).setGoals([
         { effector: 'tool', position: goal },
       ]);
       const rec = multi.evaluate();
       const serial = new IKSolver(chain, p.home).setGoal({ position: goal }).evaluate();
-      expect(rec.rows).toBe(taskRows(chain));
-      expect(rec.rows).toBe(serial.m);
+      expect(rec.m).toBe(taskRows(chain));
+      expect(rec.m).toBe(serial.m);
       expect(Array.from(rec.sigma)).toHaveLength(serial.sigma.length);
       rec.sigma.forEach((s, i) => expect(s).toBeCloseTo(serial.sigma[i], 12));
       expect(Number.isFinite(rec.kappa)).toBe(true);
@@ -55,9 +54,7 @@ describe('regression: the tree solver on a serial chain uses the serial task row
       [0.5, 0.5, z + 0.2],
       [40, 0, z],
     ]) {
-      const multi = new MultiIKSolver(chain, p.home).setGoals([
-        { effector: 'tool', position: goal },
-      ]);
+      const multi = new IKSolver(chain, p.home).setGoals([{ effector: 'tool', position: goal }]);
       expect(multi.record.beyondReach).toEqual([true]);
       const end = multi.solve();
       expect(end.status, JSON.stringify(goal)).toBe('unreachable');

@@ -7,12 +7,7 @@
  * is of that kind. Golden values: the Y tree's lengths, summed here from its spec.
  */
 import { describe, expect, it } from 'vitest';
-import {
-  MultiIKSolver,
-  TREE_PRESETS,
-  createChain,
-  goalReachBounds,
-} from '../../src/solver/index.ts';
+import { IKSolver, TREE_PRESETS, createChain, goalReachBounds } from '../../src/solver/index.ts';
 
 const ytree = TREE_PRESETS.ytree();
 const chain = createChain(ytree.spec);
@@ -31,7 +26,7 @@ describe('regression: a tree goal beyond reach is said to be unreachable (issue 
   });
 
   it('a goal 5 m up: unreachable, no restarts, the tip as near as it gets; 1 m up: not unreachable', () => {
-    const s = new MultiIKSolver(chain, ytree.home).setGoals([
+    const s = new IKSolver(chain, ytree.home).setGoals([
       { effector: 'left tip', position: [0, 0, 5] },
     ]);
     expect(s.record.beyondReach).toEqual([true]);
@@ -39,7 +34,7 @@ describe('regression: a tree goal beyond reach is said to be unreachable (issue 
     expect(r.status).toBe('unreachable');
     expect(r.restarts).toBe(0);
     // a reachable goal: no such status, whatever the attempt ends as
-    const near = new MultiIKSolver(chain, ytree.home).setGoals([
+    const near = new IKSolver(chain, ytree.home).setGoals([
       { effector: 'left tip', position: [0.2, 0.3, 1.0] },
     ]);
     expect(near.record.beyondReach).toEqual([false]);

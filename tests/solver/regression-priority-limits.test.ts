@@ -6,7 +6,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { createChain, forwardKinematics, TREE_PRESETS } from '../../src/solver/index.ts';
-import { MultiIKSolver, pinGoal } from '../../src/solver/ik/multi.ts';
+import { IKSolver, pinGoal } from '../../src/solver/ik/index.ts';
 
 describe('regression: the task-priority solve takes a joint to its limit', () => {
   it('humanoid: feet pinned at priority 1, the left hand at priority 2 reaching 3 m: the elbow ends straight, at its limit 0 exactly; the feet within 1e-6', () => {
@@ -16,7 +16,8 @@ describe('regression: the task-priority solve takes a joint to its limit', () =>
     const hand = forwardKinematics(chain, p.home).effectors.find(
       (e) => e.name === 'left hand',
     )!.position;
-    const s = new MultiIKSolver(chain, p.home).setGoals([
+    // step by step, as a page steps (restarts 0: a restart pose is a jump on purpose)
+    const s = new IKSolver(chain, p.home, { restarts: 0 }).setGoals([
       ...pins.map((g) => ({ ...g, priority: 1 })),
       { effector: 'left hand', position: [hand[0] + 3, hand[1] + 0.5, hand[2]], priority: 2 },
     ]);

@@ -29,7 +29,7 @@
  *              angles. With E_e(θ) every effector's position (forward kinematics),
  *                G_e(u) = (1 − u) E_e(θ_a) + u E_e(θ_b)   (a straight line per effector),
  *              and θ(u) solves the IK for all the effectors at once, each G_e(u) a position goal
- *              (MultiIKSolver: DLS on the stacked Jacobian, default options; restarts 0, so the
+ *              (IKSolver: DLS on the stacked Jacobian, default options; restarts 0, so the
  *              answer is the one nearest its start and moves continuously with it; deterministic).
  *              The IK's start: the linear in-between θ_a + u (θ_b − θ_a) (options.goalsStart
  *              'inbetween', the default: at u = 1 it is θ_b, so θ does not pop into the next key;
@@ -68,8 +68,8 @@ import {
   shortNumber,
   csvCell,
   computeFrames,
-  MultiIKSolver,
-  type MultiIKOptions,
+  IKSolver,
+  type IKOptions,
 } from '../../solver/index.ts';
 import { catmullRom, lerp } from '../keyframes.ts';
 
@@ -563,8 +563,8 @@ export type GoalsStart = 'inbetween' | 'previous';
 export const DEFAULT_GOALS_START: GoalsStart = 'inbetween';
 
 export interface SampleOptions {
-  /** Options of the 'goals' segments' MultiIKSolver (restarts is always 0). */
-  ik?: Omit<MultiIKOptions, 'restarts'>;
+  /** Options of the 'goals' segments' IKSolver (restarts is always 0). */
+  ik?: Omit<IKOptions, 'restarts'>;
   /** Where a 'goals' frame's IK starts (default DEFAULT_GOALS_START). */
   goalsStart?: GoalsStart;
 }
@@ -615,7 +615,7 @@ export class AnimationSampler {
   private readonly frames: Float64Array;
   private readonly ea: Float64Array;
   private readonly eb: Float64Array;
-  private solver: MultiIKSolver | null = null;
+  private solver: IKSolver | null = null;
 
   constructor(
     private readonly chain: Chain,
@@ -756,7 +756,7 @@ export class AnimationSampler {
         for (let k = 0; k < m; k++)
           for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (n + k) + 12 + c];
       }
-      this.solver ??= new MultiIKSolver(chain, a.theta, {
+      this.solver ??= new IKSolver(chain, a.theta, {
         maxIterations: GOALS_FRAME_ITERATIONS,
         ...this.options.ik,
         restarts: 0,

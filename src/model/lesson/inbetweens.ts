@@ -5,7 +5,7 @@
  * - 'spline': uniform Catmull–Rom through the keys, in the joint angles (keyframes.ts);
  * - 'goals':  the tip's position linearly, G(u) = (1 − u) E(Θ_a) + u E(Θ_b), and IK for the pose
  *   at every frame: the keyframe animation's 'goals' in-betweens (animation/animation.ts
- *   sampleAnimation: MultiIKSolver, DLS, from the linear in-between of the angles, restarts 0),
+ *   sampleAnimation: IKSolver, DLS, from the linear in-between of the angles, restarts 0),
  *   so that a lesson plays them exactly as the character page does.
  * At a key's own frame the pose is the key, whichever the kind. A module of its own: it brings
  * in the animation model, which a lesson page loads only when a figure first plays its keys.

@@ -1,6 +1,6 @@
 /**
  * The IK iteration: its options and safeguards (options.ts), the stepping solver (solver.ts), the
- * null space (nullSpace.ts), several goals on a tree (multi.ts) and cyclic coordinate descent
+ * null space (nullSpace.ts), the goal set of several goals (goals.ts) and cyclic coordinate descent
  * (ccd.ts).
  */
 export {
@@ -60,28 +60,24 @@ export {
   type SelfMotionResult,
 } from './nullSpace.ts';
 export {
-  MultiIKSolver,
   solveMultiIK,
-  pinGoal,
   MULTI_ORIENTATION_TOLERANCE,
+  PRIORITY_NULL_CUTOFF,
+  CHOLESKY_MIN_DAMPING,
+  type MultiRecord,
+  type MultiResult,
+  type MultiStatus,
+  type GoalStatus,
+} from './solver.ts';
+export {
   MULTI_STALL_WINDOW,
   MULTI_STALL_RELATIVE,
   MULTI_DEFAULT_MAX_ITERATIONS,
   MULTI_DEFAULT_RESTARTS,
   MULTI_SOLVE_BUDGET,
-  goalReachBounds,
-  MULTI_MAX_PRIORITY,
   MULTI_PRIORITY_MAX_JOINT_STEP,
-  PRIORITY_NULL_CUTOFF,
-  CHOLESKY_MIN_DAMPING,
-  type MultiGoal,
-  type MultiIKOptions,
-  type MultiMethod,
-  type MultiRecord,
-  type MultiResult,
-  type MultiStatus,
-  type GoalStatus,
-  type ResolvedMultiIKOptions,
-} from './multi.ts';
+  type GoalForm,
+} from './options.ts';
+export { pinGoal, goalReachBounds, MULTI_MAX_PRIORITY, type MultiGoal } from './goals.ts';
 export { ccdSolve } from './ccd.ts';
 export { LIMIT_PASSES } from './limits.ts';

@@ -115,6 +115,38 @@ export interface IKOptions {
    * stopping tests stay unweighted: ‖G − E‖ < tolerance and the angle < orientationTolerance.
    */
   orientationWeight?: number;
+  /**
+   * solve()'s budget: the iterations of every attempt together, restarts included (default:
+   * several goals MULTI_SOLVE_BUDGET; one goal (restarts + 1) · maxIterations, the bound its
+   * attempts already keep). When it runs out, the solve ends with the best attempt so far, status
+   * 'max-iterations': a caller can rely on it to bound the time of a solve.
+   */
+  maxTotalIterations?: number;
+  /**
+   * No progress: for stallWindow iterations the total error has fallen neither by a factor
+   * (1 − stallRelative) nor by STALL_STEP_FRACTION · maxStep (solver.ts). Defaults: one goal
+   * (setGoal) STALL_WINDOW, STALL_RELATIVE; several (setGoals) MULTI_STALL_WINDOW, MULTI_STALL_RELATIVE.
+   */
+  stallWindow?: number;
+  stallRelative?: number;
+  /**
+   * With priorities (setGoals, goals at more than one level) only: the largest
+   * ‖dΘ_l − dΘ_{l−1}‖ of each level below the first, rad (default MULTI_PRIORITY_MAX_JOINT_STEP).
+   * A lower level's step is a null-space motion of the higher levels to first order only; a long
+   * one moves their effectors at second order (a pinned foot slid 0.96 m in the first step of a
+   * hand reaching 3 m with the step unheld). The part is scaled, keeping its direction; the first
+   * level's step is not held, so it corrects that drift.
+   */
+  priorityJointStep?: number;
+  /**
+   * DLS by the damped normal equations, dΘ = Jᵀ(J Jᵀ + λ²I)⁻¹ dX, solved by Cholesky over the
+   * stacked J's block structure, inside solve() when nothing needs the SVD (one priority level,
+   * no null-space task, no variable damping, no step rejection, and the step within the trust
+   * region); else the SVD. The record's σ, U, V and κ are then those of the last SVD taken
+   * (evaluate() gives the pose's). Default: true with setGoals, false with setGoal (the lessons
+   * read every step's SVD).
+   */
+  normalEquations?: boolean;
 }
 
 export type ResolvedIKOptions = Required<Omit<IKOptions, 'trace' | 'nullSpaceTarget'>> & {
@@ -134,6 +166,49 @@ export const ILL_CONDITIONED_KAPPA = 1e2;
 export const DEFAULT_RESTARTS = 8;
 /** The trust region of the trust-region safeguard, ‖dΘ‖ ≤ this (rad). */
 export const DEFAULT_MAX_JOINT_STEP = 1;
+
+/** One goal (setGoal): iterations without progress after which a solve is 'stalled'. */
+export const STALL_WINDOW = 25;
+/** One goal: progress is a fall of the error by this fraction (or by STALL_STEP_FRACTION · maxStep). */
+export const STALL_RELATIVE = 1e-4;
+/**
+ * Several goals (setGoals): the stall window. 60, not fewer: with 20 the humanoid's position
+ * goals converged 2 % less often (slow progress along a joint limit was called a stall); more
+ * changed nothing measured on the presets.
+ */
+export const MULTI_STALL_WINDOW = 60;
+/** Several goals: progress is a fall of the total error by this fraction. */
+export const MULTI_STALL_RELATIVE = 1e-3;
+/** Several goals: the default iteration cap of an attempt. */
+export const MULTI_DEFAULT_MAX_ITERATIONS = 500;
+/**
+ * Several goals: the restarts when the options do not say. 24, three times DEFAULT_RESTARTS: a
+ * tree with more goal rows than joints (3 goals on 8 joints) has many local minima of
+ * Σ‖G − E‖², and on random trees 8 restarts converged in 92 % of reachable goal sets, 24 in 99 %
+ * (200 sets on 20 trees). Restarts cost time only when an attempt falls short.
+ */
+export const MULTI_DEFAULT_RESTARTS = 24;
+/**
+ * The default of options.maxTotalIterations. Measured on 200 FK-made goal sets per tree (the
+ * tree bench's, mulberry32(777)) with the default restarts and no budget: the solves that
+ * converged used at most 237 (humanoid, position goals on hands and feet), 1 732 (humanoid, pose
+ * goals), 1 480 and 1 741 (double Y), 1 045 and 1 987 (Y tree) iterations in all. 2 500 keeps every
+ * one of them, and bounds far pose goals at two priorities on the humanoid (about 1.2 ms an
+ * iteration) to about 3 s, where 25 attempts of up to 500 iterations took 4.7 s here (the issue
+ * measured 21 s). One goal's default attempts (9 × 100) stay within it.
+ */
+export const MULTI_SOLVE_BUDGET = 2500;
+/** The default of options.priorityJointStep, rad: the task-priority solve's lower levels are held to it. */
+export const MULTI_PRIORITY_MAX_JOINT_STEP = 0.1;
+
+/**
+ * Which form set the goal: one goal (setGoal, the lecture's iteration with the library's
+ * safeguards) or several (setGoals: a tree's effectors, the character page). They share every
+ * rule; the defaults differ where measured (see MULTI_*): several goals stall later, restart more,
+ * and solve DLS by the normal equations, without variable damping, step rejection or a trust
+ * region (a step within the per-goal maxStep clamp needs none, measured on the tree bench).
+ */
+export type GoalForm = 'one' | 'several';
 
 /** The safeguards beyond the lecture's iteration, by name. */
 export const SAFEGUARDS = [
@@ -222,21 +297,31 @@ export function safeguardsOf(o: ResolvedIKOptions): Safeguard[] {
 }
 
 /** Fill in and check the options against the chain's scale. Throws a RangeError naming the option. */
-export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptions {
-  const s = chain.scale;
+export function resolveOptions(
+  chain: Chain,
+  o: IKOptions = {},
+  form: GoalForm = 'one',
+): ResolvedIKOptions {
+  const s = chain.scale,
+    one = form === 'one';
   const r: ResolvedIKOptions = {
     method: o.method ?? 'dls',
     lambda: o.lambda ?? defaultLambda(chain),
-    variableDamping: o.variableDamping ?? true,
+    variableDamping: o.variableDamping ?? one,
     singularRegion: o.singularRegion ?? 0.1 * s,
     tolerance: o.tolerance ?? defaultTolerance(chain),
     orientationTolerance: o.orientationTolerance ?? 1e-8,
-    maxIterations: o.maxIterations ?? 100,
+    maxIterations: o.maxIterations ?? (one ? 100 : MULTI_DEFAULT_MAX_ITERATIONS),
     maxStep: o.maxStep ?? 1 * s,
-    maxJointStep: o.maxJointStep ?? DEFAULT_MAX_JOINT_STEP,
-    monotone: o.monotone ?? true,
-    restarts: o.restarts ?? DEFAULT_RESTARTS,
+    maxJointStep: o.maxJointStep ?? (one ? DEFAULT_MAX_JOINT_STEP : Infinity),
+    monotone: o.monotone ?? one,
+    restarts: o.restarts ?? (one ? DEFAULT_RESTARTS : MULTI_DEFAULT_RESTARTS),
     errorScaledDamping: o.errorScaledDamping ?? true,
+    maxTotalIterations: o.maxTotalIterations ?? MULTI_SOLVE_BUDGET,
+    stallWindow: o.stallWindow ?? (one ? STALL_WINDOW : MULTI_STALL_WINDOW),
+    stallRelative: o.stallRelative ?? (one ? STALL_RELATIVE : MULTI_STALL_RELATIVE),
+    priorityJointStep: o.priorityJointStep ?? MULTI_PRIORITY_MAX_JOINT_STEP,
+    normalEquations: o.normalEquations ?? !one,
     trace: o.trace ?? false,
     rcond: o.rcond ?? DEFAULT_RCOND,
     nearSingularKappa: o.nearSingularKappa ?? DEFAULT_NEAR_SINGULAR_KAPPA,
@@ -266,7 +351,21 @@ export function resolveOptions(chain: Chain, o: IKOptions = {}): ResolvedIKOptio
   positiveOption('orientationWeight', r.orientationWeight);
   wholeOption('restarts', r.restarts, 0, 1000);
   wholeOption('maxIterations', r.maxIterations, 1, 1e7, '10⁷');
-  for (const key of ['variableDamping', 'monotone', 'errorScaledDamping'] as const)
+  // one goal: every attempt's iterations, the bound the restarts already set
+  if (one && o.maxTotalIterations === undefined)
+    r.maxTotalIterations = (r.restarts + 1) * r.maxIterations;
+  wholeOption('maxTotalIterations', r.maxTotalIterations, 1, 1e12, '10¹²');
+  wholeOption('stallWindow', r.stallWindow, 1, 1e7, '10⁷');
+  positiveOption('stallRelative', r.stallRelative);
+  if (!(r.stallRelative < 1))
+    throw new RangeError(`options.stallRelative must be below 1 (got ${r.stallRelative})`);
+  positiveOption('priorityJointStep', r.priorityJointStep);
+  for (const key of [
+    'variableDamping',
+    'monotone',
+    'errorScaledDamping',
+    'normalEquations',
+  ] as const)
     booleanOption(key, r[key]);
   return r;
 }

@@ -1,42 +1,71 @@
 /**
- * The IK iteration of the lecture:
- *   1. dX_{1..3} = G − E (and, with an orientation goal, dX_{4..6} = the rotation vector from
- *      the end effector's orientation to the goal's: the lecture's closing question);
- *   2. if ‖dX‖ is large, take a smaller step in the same direction (maxStep), since the
+ * The IK iteration of the lecture, for one goal and for several (a tree's effectors): one solver.
+ *   1. per goal g (one, on the chain's end, with setGoal; K with setGoals, each on a named
+ *      effector e_g with a weight w_g, default 1):
+ *        dX_g = w_g (G_g − E_g)  (and, with an orientation goal, w_g·w_o · the rotation vector from
+ *        E_g's orientation to the goal's, w_o = options.orientationWeight: the lecture's closing
+ *        question), its task rows (task.ts: a planar chain's 2 or 3), stacked goal by goal:
+ *        dX = [dX_1; …; dX_K], and J = [w_1 J_{e_1}; …; w_K J_{e_K}] likewise (the geometric
+ *        Jacobian of each effector, zero where a joint does not move it: kinematics.ts);
+ *   2. per goal, if ‖dX_g‖ is large, a smaller step in the same direction (maxStep), since the
  *      linearization dX = J(Θ) dΘ only holds locally and the tracking error ‖J(Θ)dΘ − dX‖ grows
- *      with the step;
- *   3. compute J(Θ) and its SVD, invert (pinv, DLS, SDLS or the transpose), Θ ← Θ + dΘ;
- *      with options.nullSpace, plus a secondary task in the null space of J (nullSpace.ts),
- *      dΘ = J⁺dX + (I − J⁺J) z, before the trust region and the joint limits act; with
- *      options.orientationWeight, the angular rows of J and dX weighted by w;
- *   4. stop when ‖G − E‖ < tolerance, or at the iteration cap; flag near-singular iterations by
- *      κ = σ_max/σ_min.
+ *      with the step (per goal: a far goal does not shrink the others' steps; one-attempt
+ *      success on the double Y was 38 % with the stacked dX clamped as one vector);
+ *   3. invert J (pinv, DLS, SDLS or the transpose; CCD for one goal), Θ ← Θ + dΘ; with
+ *      options.nullSpace, plus a secondary task in the null space of J (nullSpace.ts),
+ *      dΘ = J⁺dX + (I − J⁺J) z, before the trust region and the joint limits act; the joint
+ *      limits as active constraints (limits.ts: a joint the step would carry past a limit is held
+ *      there, its column removed, and the rest solved again);
+ *   4. stop when every ‖G_g − E_g‖ < tolerance, or at the iteration cap; flag near-singular
+ *      iterations by κ = σ_max/σ_min.
+ *
+ * DLS by the SVD, J = U Σ Vᵀ, dΘ = Σ σ_i/(σ_i² + λ²) v_i u_iᵀ dX, or (options.normalEquations,
+ * inside solve() when nothing needs the SVD) by the damped normal equations
+ *   dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX  (= (Jᵀ J + λ² I)⁻¹ Jᵀ dX, used when m > n),
+ * whose matrix is symmetric positive definite with every eigenvalue ≥ λ²: Cholesky is stable
+ * while κ(J Jᵀ + λ² I) ≤ (σ_max² + λ²)/λ² stays moderate, so λ² is held at CHOLESKY_MIN_DAMPING ·
+ * tr(J Jᵀ)/p or more there, and the sums skip the stacked J's structural zeros (42 % of the
+ * humanoid's J Jᵀ flops). This is not the normal equations lesson 5 warns of (JᵀJ x = Jᵀ dX,
+ * κ squared, undamped): the damping bounds the conditioning (tests/solver/multi-cholesky.test.ts).
+ *
+ * Priorities (setGoals, optional; Nakamura 1987, Siciliano & Slotine 1991). A goal's `priority`
+ * (1, the default, is the highest) puts its rows into level l. With more than one level, step 3
+ * is the recursive task-priority solve (prioritySolve), level by level:
+ *   dΘ_0 = 0,  P_0 = I,
+ *   Ĵ_l = J_l P_{l−1},  dΘ_l = dΘ_{l−1} + Ĵ_l^† (dX_l − J_l dΘ_{l−1}),  P_l = P_{l−1} − Ĵ_l⁺ Ĵ_l,
+ * with P_l kept as an orthonormal basis Q of the row spaces used so far (P = I − Q Qᵀ). A lower
+ * level moves the joints only in directions that leave every higher level's effectors still (to
+ * first order). The cut-off of a level is max(rcond·σ_max(Ĵ_l), PRIORITY_NULL_CUTOFF·‖J_l‖_F);
+ * each lower level's part of dΘ is held to options.priorityJointStep.
  *
  * The statuses say what was tested, and never more:
- *   converged    ‖G − E‖ < tolerance (and the rotation error below its tolerance);
- *   unreachable  the goal is provably out of reach (task.ts: ‖G − P₁‖ beyond the chain's greatest
- *                reach, inside its least, or off a planar chain's plane) and the arm has stopped
- *                approaching it: it is fully extended toward G (the lecture's test), or
- *                STALL_WINDOW iterations have not lowered the error, or the cap is reached;
- *   stalled      STALL_WINDOW iterations have not lowered the error (or no step could) short of
- *                a goal that is not provably out of reach; `stallCause` names why: a joint held
- *                at its limit, a singularity (κ above nearSingularKappa), or a local minimum;
- *   max-iterations  the cap was reached first.
+ *   converged    every ‖G_g − E_g‖ < tolerance (and rotation error below its tolerance);
+ *   unreachable  a goal is provably out of reach (one goal, task.ts: ‖G − P₁‖ beyond the chain's
+ *                greatest reach, inside its least, or off a planar chain's plane; a tree's goal:
+ *                beyond the sum of the lengths along its effector's path, goalReachBounds) and the
+ *                arm has stopped approaching: fully extended toward G (the lecture's test, one
+ *                goal), or stallWindow iterations have not lowered the error, or the cap is reached;
+ *   stalled      stallWindow iterations have not lowered the total error (or no step could) short
+ *                of goals not provably out of reach; `stallCause` names why: a joint held at its
+ *                limit, a singularity (κ above nearSingularKappa), or a local minimum;
+ *   max-iterations  the cap (or solve()'s budget, maxTotalIterations) was reached first.
+ * The total error is e = √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²) (unweighted).
  *
  * Which rows of J the solve uses is task.ts's rule. The safeguards beyond the lecture's iteration
  * (options.ts: trust region, step rejection, restarts, variable and error-scaled damping) are
- * options; LECTURE_ITERATION turns them all off.
+ * options; LECTURE_ITERATION turns them all off. setGoals' defaults differ where measured
+ * (options.ts GoalForm).
  *
  * IKSolver.step() is the stepping form the scene calls once per animation frame; after the
  * first step for a goal it allocates nothing. solveIK() runs it to the end.
  */
-import { type MultiGoal, type MultiIKOptions, type MultiResult, solveMultiIK } from './multi.ts';
 import type { Quat, Vec3 } from '../types.ts';
 import type { Chain } from '../chain.ts';
-import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
+import { computeFrames, stackedJacobianFromFrames } from '../kinematics.ts';
 import { SVDWorkspace, svdInto } from '../svd/index.ts';
 import {
   SDLS_GAMMA_MAX,
+  type JacobianBlocks,
   applyGains,
   conditioningInto,
   dampedNormalSolveInto,
@@ -59,26 +88,44 @@ import { randomPoseFromState } from '../random.ts';
 import {
   type OutOfReach,
   checkGoalPosition,
-  outOfReach,
+  goalLimit,
+  goalOutOfReach,
   taskRows,
   taskSelection,
 } from '../task.ts';
 import {
+  type GoalForm,
   type IKMethod,
   type IKOptions,
   type ResolvedIKOptions,
+  STALL_RELATIVE,
+  STALL_WINDOW,
   resolveOptions,
 } from './options.ts';
 import { jointLimitGradient, jointLimitStepScale, projectNullSpace } from './nullSpace.ts';
 import { ccdSweep, ccdWorkspaceSize } from './ccd.ts';
 import { LIMIT_PASSES, holdPastLimits, reduceToFreeJoints } from './limits.ts';
+import {
+  type GoalSet,
+  type MultiGoal,
+  REACH_SLACK,
+  goalBlocks,
+  goalReachBounds,
+  parseGoals,
+} from './goals.ts';
+
+export { STALL_RELATIVE, STALL_WINDOW };
 
 export type IKStatus = 'converged' | 'unreachable' | 'stalled' | 'max-iterations';
+/** A record's status: 'running' until the iteration ends the solve. */
+export type MultiStatus = IKStatus | 'running';
+/** Per goal: 'reached' when under both tolerances. */
+export type GoalStatus = 'reached' | 'not reached';
 /** Why a solve stalled: a joint held at its limit, a singularity, or a local minimum of ‖G − E‖. */
 export type StallCause = 'joint-limit' | 'singularity' | 'local-minimum';
 /**
  * The test that ended a solve: ‖G − E‖ below the tolerance; the arm fully extended toward G;
- * STALL_WINDOW iterations without progress; no step accepted (step rejection gave up); the cap.
+ * stallWindow iterations without progress; no step accepted (step rejection gave up); the cap.
  */
 export type StopTest = 'tolerance' | 'extended' | 'no-progress' | 'no-descent' | 'iteration-cap';
 
@@ -96,14 +143,8 @@ export const UNREACHABLE_MIN_ITERATIONS = 3;
  */
 export const UNREACHABLE_COSINE = 1e-3;
 /**
- * No progress: for STALL_WINDOW iterations the error has fallen neither by a factor
- * (1 − STALL_RELATIVE) nor by STALL_STEP_FRACTION · maxStep.
- */
-export const STALL_WINDOW = 25;
-export const STALL_RELATIVE = 1e-4;
-/**
  * Far from G a step moves E by at most maxStep, so ‖G − E‖ falls by at most
- * STALL_WINDOW · maxStep in a window: beyond STALL_WINDOW · maxStep / STALL_RELATIVE (2.5·10⁵
+ * stallWindow · maxStep in a window: beyond STALL_WINDOW · maxStep / STALL_RELATIVE (2.5·10⁵
  * maxSteps) the relative test alone called a steady approach a stall (a goal 10⁶ along a
  * prismatic joint's travel ended 'stalled', cause 'local-minimum'). So a fall of
  * STALL_STEP_FRACTION · maxStep counts as progress too, as long as it is STALL_ROUNDING_ULPS
@@ -113,6 +154,20 @@ export const STALL_RELATIVE = 1e-4;
  */
 export const STALL_STEP_FRACTION = 1e-2;
 export const STALL_ROUNDING_ULPS = 1024;
+/** The tolerance on each goal's orientation error (rad): options.orientationTolerance's default. */
+export const MULTI_ORIENTATION_TOLERANCE = 1e-8;
+/**
+ * The task-priority solve's absolute cut-off, relative to the level's ‖J_l‖_F: σ_i of Ĵ_l below
+ * PRIORITY_NULL_CUTOFF·‖J_l‖_F count as zero (the higher levels took that direction).
+ */
+export const PRIORITY_NULL_CUTOFF = 1e-9;
+/**
+ * DLS by Cholesky of the smaller system A (J Jᵀ + λ² I, or Jᵀ J + λ² I; p = min(m, n) rows) only
+ * when λ² ≥ this × tr(A − λ² I)/p: then κ(A) ≤ about p/this = 10⁸·p, and the solve keeps at least
+ * 6 of the 16 digits of dΘ even at the bound (most steps are far from it: λ = 0.05·s gives κ of
+ * the order of 10³). Below it, the SVD.
+ */
+export const CHOLESKY_MIN_DAMPING = 1e-8;
 const WARM = Object.freeze({ warmStart: true });
 const COLD = Object.freeze({ warmStart: false });
 /** Warm-start the SVD when the previous ‖dΘ‖ was below this (rad or length). */
@@ -121,8 +176,8 @@ const WARM_START_MAX_STEP = 0.05;
 const MAX_REJECTED_STEPS = 8;
 /**
  * Slots of `scalars`: the ‖dΘ‖ asked for, ‖dΘ‖ before the cap, the error at trial frames, a norm
- * just formed, a pair to take the norm of (two slots), ‖(I − J⁺J) z‖ of the last solve, and κ
- * and the manipulability (conditioningInto, two slots).
+ * just formed, a pair to take the norm of (two slots), ‖(I − J⁺J) z‖ of the last solve, κ
+ * and the manipulability (conditioningInto, two slots), and λ of the step.
  */
 const SC_REQUESTED = 0,
   SC_NORM = 1,
@@ -130,9 +185,11 @@ const SC_REQUESTED = 0,
   SC_TMP = 3,
   SC_PAIR = 4,
   SC_NULL = 6,
-  SC_KAPPA = 7;
-/** Seed of the restart poses (fixed, so that a solve is reproducible). */
+  SC_KAPPA = 7,
+  SC_LAMBDA = 9;
+/** Seed of the restart poses (fixed, so that a solve is reproducible): one goal, several goals. */
 const RESTART_SEED = 0x1c5;
+const MULTI_RESTART_SEED = 0x5eed;
 /** Newton iterations for the trust-region λ, and the relative slack on ‖dΘ‖² it stops at. */
 const TRUST_NEWTON_ITERATIONS = 30;
 const TRUST_TOLERANCE = 1e-6;
@@ -142,7 +199,7 @@ export interface IterationRecord {
   /** Index of this iteration within the current attempt, 0 for the first evaluation of a goal. */
   iteration: number;
   /** 'running' until the iteration ends the solve. */
-  status: IKStatus | 'running';
+  status: MultiStatus;
   /** With status 'stalled': why (see StallCause); else null. */
   stallCause: StallCause | null;
   /** With stallCause 'joint-limit': the joint held (0-based); else −1. */
@@ -153,19 +210,37 @@ export interface IterationRecord {
   restarts: number;
   /** Whether this iteration began a new attempt from a restart pose instead of taking a step. */
   restarted: boolean;
+  /** Updates of Θ for these goals so far, over every attempt (≤ options.maxTotalIterations). */
+  totalIterations: number;
   /** Θ after this iteration's update (equal to the pose evaluated when no step was taken). */
   theta: Float64Array;
-  /** End-effector position E at the start of the iteration. */
+  /** End-effector position E at the start of the iteration (several goals: the first goal's). */
   position: Float64Array;
-  /** ‖G − E‖ at the start of the iteration. */
+  /** ‖G − E‖ at the start of the iteration (several goals: √(Σ_g ‖G_g − E_g‖²)). */
   positionError: number;
-  /** Rotation angle (rad) from E's orientation to the goal's; 0 without an orientation goal. */
+  /** Rotation angle (rad) from E's orientation to the goal's; 0 without an orientation goal (several: √Σ). */
   orientationError: number;
-  /** Task rows m (2 or 3 for planar chains, 3 or 6 for spatial ones). */
+  /** ‖G_g − E_g‖ per goal, at the start of the iteration. */
+  positionErrors: Float64Array;
+  /** The rotation angle per goal (0 for a goal without an orientation). */
+  orientationErrors: Float64Array;
+  /** Per goal: 'reached' when under both tolerances. */
+  goalStatus: GoalStatus[];
+  /** The total error √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²) the stopping tests compare. */
+  totalError: number;
+  /**
+   * Per goal, which test proves it out of reach ('no' when none does): 'beyond-reach' (a tree's
+   * goalReachBounds, or a serial chain's greatest reach), 'inside-reach' (nearer the first joint
+   * than a serial chain's least reach) or 'off-plane' (off a planar chain's plane; task.ts).
+   */
+  reach: OutOfReach[];
+  /** Per goal: reach[g] !== 'no'. A solve that stops short with such a goal ends 'unreachable'. */
+  beyondReach: boolean[];
+  /** Task rows m (per goal 2 or 3 for planar chains, 3 or 6 for spatial ones). */
   m: number;
   /** The dX used (after the maxStep clamp), length m. */
   dX: Float64Array;
-  /** Whether dX was scaled down to maxStep. */
+  /** Whether dX was scaled down to maxStep (for some goal). */
   clamped: boolean;
   /** dΘ applied, length n. */
   dTheta: Float64Array;
@@ -186,11 +261,14 @@ export interface IterationRecord {
   nullSpaceStep: number;
   /**
    * The task Jacobian J(Θ) at the start of the iteration, m×n row-major. With an orientation
-   * goal and options.orientationWeight w ≠ 1, the weighted W J (angular rows × w), as are dX,
+   * goal and options.orientationWeight w ≠ 1 (or goal weights), the weighted W J, as are dX,
    * σ, U, V, κ, the filter factors and the tracking error: the system the step solved.
    */
   J: Float64Array;
-  /** Singular values of J, descending, length k = min(m, n). */
+  /**
+   * Singular values of J, descending, length k = min(m, n). (With options.normalEquations in
+   * solve(), or leanSteps, those of the last SVD taken: evaluate() gives the pose's.)
+   */
   sigma: Float64Array;
   /** Left singular vectors u_i (m×k row-major) and right ones v_i (n×k). */
   U: Float64Array;
@@ -201,7 +279,7 @@ export interface IterationRecord {
   manipulability: number;
   /** λ used (0 for pinv and transpose). */
   lambda: number;
-  /** Gains φ_i with dΘ = Σ φ_i v_i u_iᵀ dX: 1/σ_i (pinv), σ_i/(σ_i²+λ²) (DLS), … */
+  /** Gains φ_i with dΘ = Σ φ_i v_i u_iᵀ dX: 1/σ_i (pinv), σ_i/(σ_i²+λ²) (DLS), … (0 after a Cholesky step). */
   filterFactors: Float64Array;
   /** κ above nearSingularKappa. */
   nearSingular: boolean;
@@ -212,6 +290,8 @@ export interface IterationRecord {
   /** Steps rejected (error would have risen) before the one taken, with `monotone`. */
   rejectedSteps: number;
 }
+/** The record of several goals is the same record. */
+export type MultiRecord = IterationRecord;
 
 export interface IKResult {
   theta: Float64Array;
@@ -224,7 +304,35 @@ export interface IKResult {
   restarts: number;
   positionError: number;
   orientationError: number;
+  /** Per goal (one with setGoal): ‖G_g − E_g‖, the angle, 'reached' or not, at the end. */
+  positionErrors: Float64Array;
+  orientationErrors: Float64Array;
+  goalStatus: GoalStatus[];
+  /** √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²) at the end. */
+  totalError: number;
+  /** The iterations of every attempt together (= iterations; options.maxTotalIterations bounds them). */
+  totalIterations: number;
   trace?: IterationRecord[];
+}
+
+/** solveIK's answer for several goals: the final record's numbers, copied. */
+export interface MultiResult {
+  status: IKStatus;
+  /** Θ at the end. */
+  theta: Float64Array;
+  /** Per goal, in the order given: ‖G − E‖, the orientation angle, and 'reached' or not. */
+  positionErrors: Float64Array;
+  orientationErrors: Float64Array;
+  goalStatus: GoalStatus[];
+  totalError: number;
+  /** The iterations of the last attempt. */
+  iterations: number;
+  restarts: number;
+  /** The iterations of every attempt together (options.maxTotalIterations bounds them). */
+  totalIterations: number;
+  /** σ and κ of the stacked J at the final pose. */
+  sigma: Float64Array;
+  kappa: number;
 }
 
 function checkVector(v: unknown, len: number, what: string): ArrayLike<number> {
@@ -245,6 +353,11 @@ export function cloneRecord(r: IterationRecord): IterationRecord {
     ...r,
     theta: r.theta.slice(),
     position: r.position.slice(),
+    positionErrors: r.positionErrors.slice(),
+    orientationErrors: r.orientationErrors.slice(),
+    goalStatus: [...r.goalStatus],
+    reach: [...r.reach],
+    beyondReach: [...r.beyondReach],
     dX: r.dX.slice(),
     dTheta: r.dTheta.slice(),
     J: r.J.slice(),
@@ -256,7 +369,8 @@ export function cloneRecord(r: IterationRecord): IterationRecord {
 }
 
 /**
- * The stepping IK solver. Create it once per chain; set a goal; call step() once per frame.
+ * The stepping IK solver. Create it once per chain; set a goal (setGoal) or several (setGoals);
+ * call step() once per frame, or solve().
  */
 export class IKSolver {
   readonly chain: Chain;
@@ -265,19 +379,52 @@ export class IKSolver {
   readonly theta: Float64Array;
   /** The record of the last step (the same object every time; clone it to keep it). */
   record: IterationRecord;
+  /**
+   * step() as solve() runs it without a trace: a converged pose is not given J and the SVD, and
+   * (options.normalEquations) DLS steps by the normal equations, so that the record's σ, U, V, κ
+   * are those of the last SVD taken. evaluate() always gives the pose's. For a page that steps
+   * many times a frame and then evaluates the pose it draws.
+   */
+  leanSteps = false;
 
+  /** The options as given (the defaults are resolved for the goal form: options.ts GoalForm). */
+  private given: IKOptions;
+  private form: GoalForm = 'one';
+  // the goals: K of them (one with setGoal), each on an effector, 3 position and 4 quaternion
+  // numbers, a weight, its task rows and its priority level (its index in `levels`)
+  private K = 0;
+  private readonly goalEffector: Int32Array;
+  private readonly goalRows: Int32Array;
+  private readonly goalOriented: Uint8Array;
+  private readonly goalWeight: Float64Array;
   private readonly goalPos: Float64Array;
   private readonly goalQuat: Float64Array;
+  private readonly goalLevel: Int32Array;
+  /** The distinct priority levels in use (length 1: no task-priority solve). */
+  private levels: Int32Array = Int32Array.of(1);
+  /** The effectors of the goals, for stackedJacobianFromFrames. */
+  private selection: Int32Array;
+  /** The stacked J's block structure (setGoals on a tree), for the normal equations; else null. */
+  private blocks: JacobianBlocks | null = null;
+  /** A tree's goals' reach bounds (goalReachBounds), set by setGoals. */
+  private reachBounds: { anchors: Float64Array; reach: Float64Array } | null = null;
   private hasOrientation = false;
   private hasGoal = false;
   private m = 0;
-  /** Task-row selection, m×6 row-major (task.ts): J_task = S·J6, dX_task = S·dX6. */
-  private readonly sel: Float64Array;
+  /** A planar chain's task-row selections S (task.ts), without and with the orientation row. */
+  private readonly selPosition: Float64Array;
+  private readonly selPose: Float64Array;
   private frames: Float64Array;
+  /** The geometric Jacobian's 6 rows per goal (the goals' effectors), then weighted in place. */
   private readonly J6: Float64Array;
+  /** The stacked task J when it is not a view of J6 (a planar chain's S·J₆, or several goals). */
+  private readonly Jt: Float64Array;
   private readonly Jl: Float64Array;
+  /** Per goal the 6-row error [G − E; rotation vector] (weighted once the step forms dX). */
   private readonly dX6: Float64Array;
   private readonly dXl: Float64Array;
+  /** Per goal ‖G_g − E_g‖ and s·angle_g, for the total error. */
+  private readonly errPairs: Float64Array;
   private readonly ws = new SVDWorkspace();
   private readonly wsLock = new SVDWorkspace();
   private readonly gains: Float64Array;
@@ -296,17 +443,19 @@ export class IKSolver {
   private framesNext: Float64Array;
   private framesValid = false;
   private noDescent = false;
-  /** Set by solve() without a trace: the final, converged evaluation skips J and the SVD. */
+  /** Set by solve() without a trace (and by leanSteps). */
   private lean = false;
+  /** Whether the record's σ, U, V and κ are of the record's J (else a later SVD is due). */
+  private sigmaFresh = false;
   /** Set by evaluate(): step() stops before the termination tests. */
   private dryRun = false;
   /** ‖dΘ‖ of the previous step (0 when none was taken), for the warm-start choice. */
   private lastStep = Infinity;
   private readonly rotScratch: Float64Array;
-  /** Scratch of dampedNormalSolve: J'J'ᵀ + λ²I and its Cholesky factor (m×m), and y. */
+  /** Scratch of dampedNormalSolve: J'J'ᵀ + λ²I and its Cholesky factor (p×p), and y. */
   private readonly normalM: Float64Array;
   private readonly normalY: Float64Array;
-  /** dampedNormalSolveInto's damping: λ² (then the λ² used) and its floor (none). */
+  /** dampedNormalSolveInto's damping: λ² (then the λ² used) and its floor. */
   private readonly normalUsed = new Float64Array(2);
   /** errorScaledDampingInto's λ, ‖dX‖ and maxStep. */
   private readonly damping = new Float64Array(3);
@@ -319,6 +468,7 @@ export class IKSolver {
   private readonly tScratch: Float64Array;
   private readonly vec3: Float64Array;
   private readonly quatE: Float64Array;
+  private readonly quatG: Float64Array;
   /** The null-space task: z, its projection (I − J⁺J) z, and the step asked for with it. */
   private readonly nsZ: Float64Array;
   private readonly nsStep: Float64Array;
@@ -327,15 +477,31 @@ export class IKSolver {
   private readonly ccdTheta: Float64Array;
   private readonly ccdWork: Float64Array;
   private readonly ccdTarget: Float64Array;
+  /** The task-priority solve: a level's residual, its dΘ, the basis Q (n × n), its gains. */
+  private readonly rl: Float64Array;
+  private readonly dl: Float64Array;
+  private readonly Q: Float64Array;
+  private readonly gainsL: Float64Array;
+  /** One SVD workspace per level (made by setGoals), so the record's σ stay the stacked J's. */
+  private wsLevels: SVDWorkspace[] = [];
+  /** With priorities: each level's best error in this attempt (progress on any level counts). */
+  private readonly bestLevel: Float64Array;
+  private readonly levelError: Float64Array;
+  private readonly bestAttemptLevels: Float64Array;
+  /** With priorities: the lower levels' step cap now (halved after a step that made things worse). */
+  private stepCap = Infinity;
+  private lastTotal = Infinity;
+  /** goalOutOfReach's scratch (task.ts), the slack in [4]. */
+  private readonly reachScratch = new Float64Array(5);
+  /** Whether a serial chain's goals' reach test is due (refreshReach, dueReach). */
+  private reachDue = true;
   /** ρ of nullSpace 'limits' (nullSpace.ts jointLimitStepScale): z = −k ρ ∇H. */
   private readonly limitStepScale: number;
   private iteration = 0;
-  private status: IKStatus | 'running' = 'running';
+  private status: MultiStatus = 'running';
   private stallCause: StallCause | null = null;
   private limitJoint = -1;
   private stopTest: StopTest | null = null;
-  /** Whether the goal is provably out of reach (task.ts), found when a termination test first asks. */
-  private goalReach: OutOfReach | null = null;
   private bestError = Infinity;
   private bestIteration = 0;
   /** The largest κ met since the error last improved (a stall near a singularity shows it). */
@@ -355,7 +521,11 @@ export class IKSolver {
 
   constructor(chain: Chain, theta0?: ArrayLike<number>, options?: IKOptions) {
     this.chain = chain;
-    const n = chain.n;
+    const n = chain.n,
+      M = chain.effectors.count,
+      mMax = 6 * M,
+      kMax = Math.min(mMax, n);
+    this.given = { ...options };
     this.options = resolveOptions(chain, options);
     // all Float64 scratch in one arena (see arenaViews)
     [
@@ -364,6 +534,7 @@ export class IKSolver {
       this.framesNext,
       this.trial,
       this.J6,
+      this.Jt,
       this.Jl,
       this.dXl,
       this.colNorms,
@@ -371,8 +542,11 @@ export class IKSolver {
       this.lockAt,
       this.goalPos,
       this.goalQuat,
-      this.sel,
+      this.goalWeight,
+      this.selPosition,
+      this.selPose,
       this.dX6,
+      this.errPairs,
       this.gains,
       this.coeff,
       this.gainsScratch,
@@ -381,6 +555,7 @@ export class IKSolver {
       this.normalY,
       this.scalars,
       this.quatE,
+      this.quatG,
       this.bestTheta,
       this.resid,
       this.tScratch,
@@ -393,30 +568,35 @@ export class IKSolver {
       this.ccdTarget,
     ] = arenaViews([
       n,
-      16 * (n + 1),
-      16 * (n + 1),
+      16 * chain.frameCount,
+      16 * chain.frameCount,
       n,
-      6 * n,
-      6 * n,
-      6,
+      mMax * n,
+      mMax * n,
+      mMax * n,
+      mMax,
       n,
       n,
       n,
-      3,
-      4,
+      3 * M,
+      4 * M,
+      M,
       36,
-      6,
-      6,
-      6,
-      6,
-      3,
       36,
-      6,
-      9,
+      mMax,
+      2 * M,
+      kMax,
+      kMax,
+      kMax,
+      3,
+      kMax * kMax,
+      kMax,
+      10,
+      4,
       4,
       n,
-      6,
-      6,
+      mMax,
+      kMax,
       3,
       n,
       n,
@@ -425,10 +605,23 @@ export class IKSolver {
       ccdWorkspaceSize(n),
       3,
     ]);
+    [this.rl, this.dl, this.Q, this.gainsL] = arenaViews([mMax, n, n * n, kMax]);
+    this.bestLevel = new Float64Array(8);
+    this.levelError = new Float64Array(8);
+    this.bestAttemptLevels = new Float64Array(8);
+    taskSelection(chain, false, this.selPosition);
+    taskSelection(chain, true, this.selPose);
+    this.goalEffector = new Int32Array(M);
+    this.goalRows = new Int32Array(M);
+    this.goalOriented = new Uint8Array(M);
+    this.goalLevel = new Int32Array(M);
+    this.selection = new Int32Array(1);
+    this.goalQuat[3] = 1;
+    this.goalWeight[0] = 1;
     this.limitStepScale = jointLimitStepScale(chain);
-    if (theta0 !== undefined) this.setTheta(theta0);
     this.locked = new Uint8Array(n);
-    this.record = this.makeRecord(taskRows(chain));
+    this.record = this.makeRecord(taskRows(chain), 1);
+    if (theta0 !== undefined) this.setTheta(theta0);
   }
 
   /** Set Θ (checked: length n, finite). Resets the iteration count. */
@@ -445,7 +638,10 @@ export class IKSolver {
     return this;
   }
 
-  /** Set the goal (checked: finite position, non-zero finite quaternion). Resets the iteration count. */
+  /**
+   * Set the goal of the chain's end effector (checked: finite position, non-zero finite
+   * quaternion). Resets the iteration count. (A tree's: effector 0's; setGoals names them.)
+   */
   setGoal(goal: IKGoal): this {
     if (goal == null || typeof goal !== 'object')
       throw new RangeError('goal must be an object { position, orientation? }');
@@ -459,6 +655,7 @@ export class IKSolver {
       if (!(this.scalars[SC_TMP] > 1e-12))
         throw new RangeError('goal.orientation must be a non-zero quaternion [x, y, z, w]');
     }
+    if (this.form !== 'one') this.setForm('one');
     this.goalPos[0] = p[0];
     this.goalPos[1] = p[1];
     this.goalPos[2] = p[2];
@@ -469,16 +666,168 @@ export class IKSolver {
       for (let i = 0; i < 4; i++) this.goalQuat[i] = q[i] / len;
     }
     const m = taskRows(this.chain, this.hasOrientation);
-    if (!this.hasGoal || m !== this.m || hadOrientation !== this.hasOrientation)
+    if (!this.hasGoal || this.K !== 1 || m !== this.m || hadOrientation !== this.hasOrientation) {
+      this.K = 1;
+      this.goalEffector[0] = 0;
+      this.selection[0] = 0;
+      this.goalRows[0] = m;
+      this.goalOriented[0] = this.hasOrientation ? 1 : 0;
+      this.goalWeight[0] = 1;
+      this.goalLevel[0] = 0;
       this.configureTask();
+    }
     this.hasGoal = true;
+    this.refreshReach(0);
     this.restart();
     return this;
   }
 
+  /**
+   * Set several goals, one per named effector (goals.ts: checked, a RangeError naming the field),
+   * and restart the solve. Allocates the record's per-goal arrays (set-up, not the hot path).
+   */
+  setGoals(goals: readonly MultiGoal[]): this {
+    const set = parseGoals(this.chain, goals);
+    if (this.form !== 'several') this.setForm('several');
+    this.applyGoalSet(set);
+    return this;
+  }
+
+  private applyGoalSet(set: GoalSet): void {
+    const chain = this.chain,
+      n = chain.n,
+      K = set.K;
+    const levels = Int32Array.from(new Set(set.priority)).sort();
+    this.checkMethod(this.options, levels.length, K);
+    this.K = K;
+    this.goalEffector.set(set.effector);
+    this.goalRows.set(set.rows);
+    this.goalOriented.set(set.oriented);
+    this.goalWeight.set(set.weight);
+    this.goalPos.set(set.position);
+    this.goalQuat.set(set.quat);
+    this.levels = levels;
+    for (let g = 0; g < K; g++) this.goalLevel[g] = levels.indexOf(set.priority[g]);
+    while (this.wsLevels.length < levels.length) this.wsLevels.push(new SVDWorkspace());
+    this.selection = set.effector.slice();
+    this.hasOrientation = set.oriented.some((o) => o === 1);
+    this.blocks = chain.isTree ? goalBlocks(chain, set) : null;
+    this.reachBounds = chain.isTree ? goalReachBounds(chain, set.effector) : null;
+    this.configureTask();
+    // size the SVD workspaces now (the stacked J's and every level's), the preconditioner's
+    // buffers too: they are otherwise made the first time a J is ill-conditioned enough, an
+    // allocation in some later step
+    this.ws.reserve(this.m, n).reservePrecondition();
+    this.wsLock.reserve(this.m, n).reservePrecondition();
+    if (levels.length > 1) {
+      levels.forEach((level, li) => {
+        let ml = 0;
+        for (let g = 0; g < K; g++) if (set.priority[g] === level) ml += set.rows[g];
+        this.wsLevels[li].reserve(ml, n).reservePrecondition();
+      });
+    }
+    this.hasGoal = true;
+    for (let g = 0; g < K; g++) this.refreshReach(g);
+    // (set-up: a serial chain's reach test now, so that the record tells it before a step)
+    if (this.reachDue) this.dueReach();
+    this.restart();
+  }
+
+  /** The goal form's defaults over the options given (options.ts GoalForm). */
+  private setForm(form: GoalForm): void {
+    this.form = form;
+    this.options = resolveOptions(this.chain, this.given, form);
+    if (form === 'one') {
+      this.levels = Int32Array.of(1);
+      this.blocks = null;
+      this.reachBounds = null;
+      this.hasGoal = false;
+    }
+    this.rng[0] = form === 'one' ? RESTART_SEED : MULTI_RESTART_SEED;
+  }
+
+  /** CCD turns one effector toward one goal; priorities solve by DLS or the pseudoinverse. */
+  private checkMethod(o: ResolvedIKOptions, levels: number, K: number): void {
+    if (o.method === 'ccd' && K > 1)
+      throw new RangeError(
+        `options.method 'ccd' turns one effector toward one goal; with ${K} goals use 'dls', 'pinv', 'sdls' or 'transpose'`,
+      );
+    if (levels > 1 && o.method !== 'dls' && o.method !== 'pinv')
+      throw new RangeError(
+        `goals at ${levels} priority levels are solved level by level by 'dls' or 'pinv' (options.method is '${o.method}')`,
+      );
+  }
+
+  /**
+   * Move goal g's target position to (x, y, z) (a drag), keeping the goal set; restarts the
+   * solve. Allocation-free. Throws a RangeError naming goals[g].position when not finite.
+   */
+  setGoalPosition(g: number, x: number, y: number, z: number): this {
+    if (!(Number.isInteger(g) && g >= 0 && g < this.K))
+      throw new RangeError(`setGoalPosition: goal ${g} does not exist (there are ${this.K} goals)`);
+    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)))
+      throw new RangeError(`goals[${g}].position must be three finite numbers [x, y, z]`);
+    const p = this.goalPos,
+      lim = goalLimit(this.chain);
+    if (!(Math.abs(x) <= lim && Math.abs(y) <= lim && Math.abs(z) <= lim))
+      checkGoalPosition(this.chain, [x, y, z], `goals[${g}].position`);
+    p[3 * g] = x;
+    p[3 * g + 1] = y;
+    p[3 * g + 2] = z;
+    this.refreshReach(g);
+    this.restart();
+    return this;
+  }
+
+  /**
+   * record.reach[g], and beyondReach[g] from it: a tree's goal by ‖G_g − A_g‖ > R_g
+   * (goalReachBounds, with REACH_SLACK and the tolerance; in squares, and inline: Math.hypot, or
+   * a helper method, allocated here, 24 bytes a drag step, the allocation test); a serial
+   * chain's goal by task.ts's test (beyond its greatest reach, inside its least, or off a planar
+   * chain's plane). Allocation-free.
+   */
+  private refreshReach(g: number): void {
+    const b = this.reachBounds;
+    if (b === null) {
+      // a serial chain's test, when step() next evaluates (called from here, outOfReach and its
+      // doubles were boxed: 18 bytes a setGoal, the allocation test)
+      this.reachDue = true;
+      return;
+    }
+    const x = this.goalPos[3 * g],
+      y = this.goalPos[3 * g + 1],
+      z = this.goalPos[3 * g + 2],
+      a = b.anchors,
+      dx = x - a[3 * g],
+      dy = y - a[3 * g + 1],
+      dz = z - a[3 * g + 2],
+      r = b.reach[g] * (1 + REACH_SLACK) + this.options.tolerance;
+    const kind: OutOfReach = dx * dx + dy * dy + dz * dz > r * r ? 'beyond-reach' : 'no';
+    this.record.reach[g] = kind;
+    this.record.beyondReach[g] = kind !== 'no';
+  }
+
+  /** The serial chain's reach test of every goal (task.ts outOfReach), once it is due. */
+  private dueReach(): void {
+    const rec = this.record,
+      sl = this.reachScratch;
+    sl[4] = this.options.tolerance;
+    for (let g = 0; g < this.K; g++) {
+      const kind = goalOutOfReach(this.chain, this.goalPos, 3 * g, sl);
+      rec.reach[g] = kind;
+      rec.beyondReach[g] = kind !== 'no';
+    }
+    this.reachDue = false;
+  }
+
   /** Change options (checked). Resets the iteration count. */
   setOptions(options: IKOptions): this {
-    this.options = resolveOptions(this.chain, { ...this.options, ...options });
+    const given = { ...this.given, ...options },
+      resolved = resolveOptions(this.chain, given, this.form);
+    if (this.hasGoal) this.checkMethod(resolved, this.levels.length, this.K);
+    this.given = given;
+    this.options = resolved;
+    for (let g = 0; g < this.K; g++) this.refreshReach(g);
     this.restart();
     return this;
   }
@@ -487,11 +836,16 @@ export class IKSolver {
    * Take over another solver's Θ, goal, options and the history its termination tests read
    * (iteration count, best error, restarts), so that this solver's next step() is the step the
    * other's next step() would take (to roundoff: this one starts its SVD cold). Both must be
-   * of the same chain. For previews: step a mirror, and the original is left alone.
+   * of the same chain. For previews: step a mirror, and the original is left alone. (One goal;
+   * several are taken over through setGoals.)
    */
   mirror(src: IKSolver): this {
     if (src.chain !== this.chain)
       throw new RangeError('IKSolver.mirror: the solvers must share one chain');
+    if (src.form !== 'one')
+      throw new RangeError('IKSolver.mirror: the source has several goals; use setGoals');
+    if (this.form !== 'one') this.setForm('one');
+    this.given = src.given;
     this.options = src.options;
     this.theta.set(src.theta);
     this.framesValid = false;
@@ -501,8 +855,14 @@ export class IKSolver {
       this.goalQuat.set(src.goalQuat);
       const had = this.hasOrientation;
       this.hasOrientation = src.hasOrientation;
-      if (!this.hasGoal || this.m !== src.m || had !== src.hasOrientation) this.configureTask();
+      if (!this.hasGoal || this.K !== 1 || this.m !== src.m || had !== src.hasOrientation) {
+        this.K = 1;
+        this.goalRows[0] = src.m;
+        this.goalOriented[0] = src.hasOrientation ? 1 : 0;
+        this.configureTask();
+      }
       this.hasGoal = true;
+      this.reachDue = true;
     }
     this.noDescent = src.noDescent;
     this.iteration = src.iteration;
@@ -511,7 +871,6 @@ export class IKSolver {
     this.limitJoint = src.limitJoint;
     this.stopTest = src.stopTest;
     this.bestAttemptJoint = src.bestAttemptJoint;
-    this.goalReach = src.goalReach;
     this.bestError = src.bestError;
     this.bestIteration = src.bestIteration;
     this.windowMaxKappa = src.windowMaxKappa;
@@ -530,12 +889,12 @@ export class IKSolver {
     const g: { position: Vec3; orientation?: Quat } = {
       position: [this.goalPos[0], this.goalPos[1], this.goalPos[2]],
     };
-    if (this.hasOrientation)
+    if (this.goalOriented[0] === 1)
       g.orientation = [this.goalQuat[0], this.goalQuat[1], this.goalQuat[2], this.goalQuat[3]];
     return g;
   }
 
-  get currentStatus(): IKStatus | 'running' {
+  get currentStatus(): MultiStatus {
     return this.status;
   }
 
@@ -549,6 +908,34 @@ export class IKSolver {
     return this.totalIterations;
   }
 
+  /** The number of goals set. */
+  get goalCount(): number {
+    return this.K;
+  }
+
+  /** The effector names of the goals, in the order of the rows. */
+  goalEffectors(): string[] {
+    return Array.from(this.goalEffector.subarray(0, this.K), (e) => this.chain.effectors.names[e]);
+  }
+
+  /** The frames T_1 … T_n, E_1 … E_m of the pose last evaluated (by step() or evaluate()): a view of the workspace. */
+  get poseFrames(): Float64Array {
+    return this.frames;
+  }
+
+  /** The stacked, weighted J of the last step or evaluate() (m × n row-major): the record's J. */
+  get stackedJacobian(): Float64Array {
+    return this.record.J;
+  }
+
+  /**
+   * The stacked, weighted dX of the last step (clamped to maxStep; length m); after evaluate(),
+   * the pose's, unclamped. A view of the workspace.
+   */
+  get stackedError(): Float64Array {
+    return this.record.dX;
+  }
+
   /** A new goal, Θ or options: a new solve, with its restarts and their generator reset. */
   private restart(): void {
     this.beginAttempt();
@@ -558,10 +945,11 @@ export class IKSolver {
     this.stopTest = null;
     this.restartsDone = 0;
     this.totalIterations = 0;
-    this.rng[0] = RESTART_SEED;
+    this.rng[0] = this.form === 'one' ? RESTART_SEED : MULTI_RESTART_SEED;
     this.bestAttemptError = Infinity;
     this.bestAttemptCause = null;
-    this.goalReach = null;
+    this.bestAttemptLevels.fill(Infinity);
+    this.record.status = 'running';
   }
 
   /** The bookkeeping of one attempt (a solve from one start pose). */
@@ -571,30 +959,33 @@ export class IKSolver {
     this.bestError = Infinity;
     this.bestIteration = 0;
     this.windowMaxKappa = 0;
+    this.bestLevel.fill(Infinity);
+    this.stepCap = this.options.priorityJointStep;
+    this.lastTotal = Infinity;
   }
 
   private configureTask(): void {
-    const m = (this.m = taskRows(this.chain, this.hasOrientation));
-    taskSelection(this.chain, this.hasOrientation, this.sel);
-    // a new record only for a new m (the constructor's is for the position rows, the usual goal)
-    if (this.record.m !== m) this.record = this.makeRecord(m);
+    let m = 0;
+    for (let g = 0; g < this.K; g++) m += this.goalRows[g];
+    this.m = m;
+    // a new record only for a new m or goal count (the constructor's is for one position goal)
+    if (this.record.m !== m || this.record.positionErrors.length !== this.K)
+      this.record = this.makeRecord(m, this.K);
+    const single = this.K === 1 && !this.chain.planar;
+    this.record.J = single
+      ? this.J6.subarray(0, m * this.chain.n)
+      : this.Jt.subarray(0, m * this.chain.n);
+    this.sigmaFresh = false;
   }
 
-  private makeRecord(m: number): IterationRecord {
+  private makeRecord(m: number, K: number): IterationRecord {
     const n = this.chain.n,
       k = Math.min(m, n);
-    const [position, dX, dTheta, Jt, sigma, U, V, filterFactors] = arenaViews([
-      3,
-      m,
-      n,
-      m * n,
-      k,
-      m * k,
-      n * k,
-      k,
-    ]);
-    // a spatial chain's task rows are the first m rows of the geometric Jacobian: a view, no copy
-    const J = this.chain.planar ? Jt : this.J6.subarray(0, m * n);
+    const [position, dX, dTheta, sigma, U, V, filterFactors, positionErrors, orientationErrors] =
+      arenaViews([3, m, n, k, m * k, n * k, k, K, K]);
+    // one spatial goal's task rows are the first m rows of the geometric Jacobian: a view, no copy
+    const J =
+      K === 1 && !this.chain.planar ? this.J6.subarray(0, m * n) : this.Jt.subarray(0, m * n);
     return {
       iteration: 0,
       status: 'running',
@@ -603,10 +994,17 @@ export class IKSolver {
       stopTest: null,
       restarts: 0,
       restarted: false,
+      totalIterations: 0,
       theta: this.theta,
       position,
       positionError: 0,
       orientationError: 0,
+      positionErrors,
+      orientationErrors,
+      goalStatus: new Array<GoalStatus>(K).fill('not reached'),
+      totalError: Infinity,
+      reach: new Array<OutOfReach>(K).fill('no'),
+      beyondReach: new Array<boolean>(K).fill(false),
       m,
       dX,
       clamped: false,
@@ -646,17 +1044,18 @@ export class IKSolver {
   }
 
   /**
-   * One iteration: evaluate E, the errors and J(Θ) at the current Θ; stop if converged (or
-   * unreachable, stalled, out of iterations); otherwise apply one step Θ ← Θ + dΘ.
+   * One iteration: evaluate every E_g, the errors and J(Θ) at the current Θ; stop if converged
+   * (or unreachable, stalled, out of iterations); otherwise apply one step Θ ← Θ + dΘ.
    * Errors, J and σ in the record are at the pose the iteration started from; `theta` is the
    * pose after it. Once the solve has ended, step() re-evaluates and returns the same status
-   * until the goal, Θ or the options change.
+   * until the goals, Θ or the options change.
    */
   step(): IterationRecord {
-    if (!this.hasGoal) throw new Error('IKSolver.step: set a goal first (setGoal)');
+    if (!this.hasGoal) throw new Error('IKSolver.step: set a goal first (setGoal or setGoals)');
     const chain = this.chain,
       n = chain.n,
       m = this.m,
+      K = this.K,
       o = this.options;
     const rec = this.record;
     // The frames at Θ: computed now, or kept from setTheta or the previous step's acceptance test.
@@ -666,57 +1065,29 @@ export class IKSolver {
     if (!this.framesValid) computeFrames(chain, this.theta, this.frames);
     this.framesValid = true;
     const frames = this.frames;
-    const eo = 16 * n;
-    const E0 = frames[eo + 12],
-      E1 = frames[eo + 13],
-      E2 = frames[eo + 14];
-    rec.position[0] = E0;
-    rec.position[1] = E1;
-    rec.position[2] = E2;
-    const dX6 = this.dX6;
-    // dX_{1..3} = G − E
-    dX6[0] = this.goalPos[0] - E0;
-    dX6[1] = this.goalPos[1] - E1;
-    dX6[2] = this.goalPos[2] - E2;
-    // ‖G − E‖, scaled (linalg.norm2Into: no overflow however far G is)
     const sc = this.scalars;
-    norm2Into(sc, SC_TMP, dX6, 0, 3);
-    const posErr = sc[SC_TMP];
+    // Per goal: dX_{1..3} = G − E, ‖G − E‖ (scaled: linalg.norm2Into, no overflow however far G
+    // is), and with an orientation, dX_{4..6} = rotation vector of q_G ⊗ q_E⁻¹ (world frame).
+    const allReached = this.evaluateGoals(frames);
+    if (this.reachDue) this.dueReach();
+    const posErr = rec.positionError,
+      oriErr = rec.orientationError;
     // `total`: the error the termination tests and step rejection compare,
-    // √(‖G − E‖² + (s·angle)²), which is ‖G − E‖ without an orientation goal
-    let oriErr = 0,
-      total = posErr;
-    if (this.hasOrientation) {
-      // dX_{4..6} = rotation vector of q_G ⊗ q_E⁻¹ (world frame)
-      quatFromMat4(this.quatE, frames, eo);
-      rotationVectorBetween(dX6, 3, this.goalQuat, this.quatE);
-      norm2Into(sc, SC_TMP, dX6, 3, 3);
-      oriErr = sc[SC_TMP];
-      sc[SC_PAIR] = posErr;
-      sc[SC_PAIR + 1] = oriErr * chain.scale;
-      norm2Into(sc, SC_TMP, sc, SC_PAIR, 2);
-      total = sc[SC_TMP];
-    } else {
-      dX6[3] = dX6[4] = dX6[5] = 0;
-    }
+    // √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²), which is ‖G − E‖ for one goal without an orientation
+    const total = rec.totalError;
     rec.iteration = this.iteration;
-    rec.positionError = posErr;
-    rec.orientationError = oriErr;
     rec.lockedJoints = 0;
     rec.rejectedSteps = 0;
     rec.restarts = this.restartsDone;
+    rec.totalIterations = this.totalIterations;
     rec.restarted = false;
     rec.stallCause = this.stallCause;
     rec.limitJoint = this.limitJoint;
     rec.stopTest = this.stopTest;
 
     // Inside solve() without a trace, a converged pose needs no Jacobian: stop here.
-    if (
-      this.lean &&
-      this.status === 'running' &&
-      posErr < o.tolerance &&
-      (!this.hasOrientation || oriErr < o.orientationTolerance)
-    ) {
+    const lean = (this.lean || this.leanSteps) && !this.dryRun;
+    if (lean && this.status === 'running' && allReached) {
       this.status = rec.status = 'converged';
       this.stopTest = rec.stopTest = 'tolerance';
       this.lastStep = 0;
@@ -728,49 +1099,30 @@ export class IKSolver {
       return rec;
     }
 
-    // J(Θ): the 6×n geometric Jacobian, then the task rows S·J (task.ts).
-    const J6 = jacobianFromFrames(chain, frames, this.J6);
-    // Row weighting (orientationWeight): W J dΘ = W dX with W = diag(1, 1, 1, w, w, w), so the
-    // angular rows ω of J6 (and below, the rotation part of dX) are multiplied by w; w = 1
-    // without an orientation goal (then the task has no angular rows), and × 1 is exact. The
-    // linear rows, which the termination tests read, are left alone.
-    let w = 1;
-    if (this.hasOrientation) w = o.orientationWeight;
-    for (let i = 3 * n; i < 6 * n; i++) J6[i] *= w;
-    const J = rec.J,
-      S = this.sel;
-    if (this.chain.planar) {
-      for (let r = 0; r < m; r++) {
-        for (let j = 0; j < n; j++) {
-          let s = 0;
-          for (let c = 0; c < 6; c++) s += S[r * 6 + c] * J6[c * n + j];
-          J[r * n + j] = s;
-        }
-      }
-    }
-    // (spatial: J is a view of rows 0..m−1 of J6, see makeRecord)
-    // Warm start (Maciejewski–Klein) only after a small step: after a large one the previous
-    // factor is no better a start than I, and applying it costs about one sweep.
-    const ws = svdInto(this.ws, J, m, n, this.lastStep < WARM_START_MAX_STEP ? WARM : COLD);
+    // J(Θ): the 6×n geometric Jacobian of each goal's effector, weighted, then the task rows
+    // S·J (task.ts), stacked goal by goal into the record's J.
+    const J6 = this.stackedTaskJacobian(frames);
+    const J = rec.J;
+    // The normal equations (options.normalEquations) when lean and nothing needs the SVD; the
+    // task-priority solve takes SVDs of its own levels.
+    const monotone = o.monotone && o.method === 'dls';
+    const levels = this.levels.length > 1;
+    const normal =
+      lean &&
+      !levels &&
+      o.normalEquations &&
+      o.method === 'dls' &&
+      o.nullSpace === 'off' &&
+      !o.variableDamping &&
+      !monotone;
+    let ws = this.ws;
+    if (!(lean && (normal || levels))) ws = this.svdOfRecord(J, m);
+    else this.sigmaFresh = false;
     const k = ws.k;
-    // The record shows the workspace's factors themselves (no copy; the limit loop has its own).
-    if (rec.sigma !== ws.S) {
-      rec.sigma = ws.S;
-      rec.U = ws.U;
-      rec.V = ws.V;
-    }
-    rec.svdSweeps = ws.sweeps;
-    // κ = σ_max/σ_min (∞ when σ_min = 0) and √det(JJᵀ) = Π σ_i
-    const Sv = ws.S;
-    conditioningInto(sc, SC_KAPPA, Sv, k);
-    rec.kappa = sc[SC_KAPPA];
-    rec.manipulability = sc[SC_KAPPA + 1];
-    rec.nearSingular = rec.kappa > o.nearSingularKappa;
 
     if (this.dryRun) {
       // evaluate(): the record of the current pose, no step and no change of state
       rec.status = this.status;
-      fillWith(rec.dX, 0);
       fillWith(rec.dTheta, 0);
       rec.dThetaNorm = 0;
       rec.dThetaRequestedNorm = 0;
@@ -778,34 +1130,46 @@ export class IKSolver {
       rec.clamped = false;
       rec.lambda = 0;
       rec.nullSpaceStep = 0;
+      // dX: the pose's, unclamped (weighted task rows)
+      this.formTaskError(rec.dX);
       return rec;
     }
 
     // Termination tests, in the lecture's order.
-    let status: IKStatus | 'running' = this.status;
+    let status: MultiStatus = this.status;
     if (status === 'running') {
-      if (posErr < o.tolerance && (!this.hasOrientation || oriErr < o.orientationTolerance)) {
+      if (allReached) {
         status = 'converged';
         this.stopTest = 'tolerance';
       } else {
-        // progress: the error fell by a factor (1 − STALL_RELATIVE), or by STALL_STEP_FRACTION · maxStep
+        // progress: the error fell by a factor (1 − stallRelative), or by STALL_STEP_FRACTION ·
+        // maxStep; with priorities, any level's error did (so a primary still converging is not
+        // called stalled while an unreachable secondary stays where it is)
         const best = this.bestError,
           fall = STALL_STEP_FRACTION * o.maxStep,
           rounding = STALL_ROUNDING_ULPS * EPS * best;
+        let better = false;
         if (
-          total < best * (1 - STALL_RELATIVE) ||
+          total < best * (1 - o.stallRelative) ||
           total <= best - (fall > rounding ? fall : rounding)
         ) {
           this.bestError = total;
+          better = true;
+        }
+        if (levels && this.levelsProgressed()) better = true;
+        if (better) {
           this.bestIteration = this.iteration;
           this.windowMaxKappa = 0;
         }
-        if (rec.kappa > this.windowMaxKappa) this.windowMaxKappa = rec.kappa;
-        const noProgress = this.noDescent || this.iteration - this.bestIteration >= STALL_WINDOW;
-        const capped = this.iteration >= o.maxIterations;
-        // The arm has stopped approaching G: no progress, the cap, or (the lecture's test) it is
-        // fully extended toward G. Unreachable if G is provably out of reach, else stalled.
+        if (this.sigmaFresh && rec.kappa > this.windowMaxKappa) this.windowMaxKappa = rec.kappa;
+        const noProgress = this.noDescent || this.iteration - this.bestIteration >= o.stallWindow;
+        const capped =
+          this.iteration >= o.maxIterations || this.totalIterations >= o.maxTotalIterations;
+        // The arm has stopped approaching G: no progress, the cap, or (the lecture's test, one
+        // goal) it is fully extended toward G. Unreachable if a goal is provably out of reach
+        // and none that is not is missed (that one is worth another start), else stalled.
         const extended =
+          K === 1 &&
           !noProgress &&
           !capped &&
           this.iteration >= UNREACHABLE_MIN_ITERATIONS &&
@@ -817,13 +1181,18 @@ export class IKSolver {
             : capped
               ? 'iteration-cap'
               : 'extended';
-        if ((noProgress || capped || extended) && this.outOfReachNow() !== 'no') {
-          status = 'unreachable';
-          this.stopTest = test;
-        } else if (noProgress) {
-          const cause = this.causeOfStall(J6, frames);
-          if (this.restartsDone < o.restarts) {
-            // the restarts safeguard: a new attempt from a pseudo-random pose within the limits
+        if (noProgress || capped || extended) {
+          const missed = this.missedReachable();
+          if (
+            (noProgress || (capped && this.form === 'several')) &&
+            missed &&
+            this.restartsDone < o.restarts &&
+            this.totalIterations < o.maxTotalIterations
+          ) {
+            // the restarts safeguard: a new attempt from a pseudo-random pose within the limits,
+            // after one that stalled short of a goal not out of reach (several goals: or that
+            // reached the cap; one goal's cap, 100 by default, ends the solve as the lecture's)
+            const cause = this.causeOfStall(J6, frames);
             this.keepBestAttempt(total, posErr, oriErr, cause);
             this.restartsDone++;
             randomPoseFromState(this.theta, this.rng, chain.lower, chain.upper);
@@ -835,15 +1204,35 @@ export class IKSolver {
             rec.status = 'running';
             return this.noStep(rec);
           }
-          status = 'stalled';
-          this.stallCause = cause;
-          this.limitJoint = this.causeJoint;
-          this.stopTest = test;
-          if (this.returnToBestAttempt(total)) status = 'stalled';
-        } else if (capped) {
-          status = 'max-iterations';
-          this.stopTest = test;
-          if (this.returnToBestAttempt(total)) status = 'stalled';
+          if (this.anyBeyondReach() && (!missed || noProgress || capped)) {
+            // a goal out of reach, and the chain has stopped approaching (one goal), or the
+            // restarts for the goals not out of reach are spent (several)
+            status = 'unreachable';
+            this.stopTest = test;
+            if (this.restartsDone > 0) this.returnToBestAttempt(total);
+          } else if (noProgress) {
+            const cause = this.causeOfStall(J6, frames);
+            status = 'stalled';
+            this.stallCause = cause;
+            this.limitJoint = this.causeJoint;
+            this.stopTest = test;
+            if (this.returnToBestAttempt(total)) status = 'stalled';
+            // a restart was due, but solve()'s budget is spent: the budget ended the solve
+            if (missed && this.restartsDone < o.restarts) {
+              status = 'max-iterations';
+              this.stopTest = 'iteration-cap';
+            }
+          } else if (capped) {
+            status = 'max-iterations';
+            this.stopTest = test;
+            // back to the best attempt: 'stalled' as it was, unless solve()'s budget ran out
+            // within this attempt (then the solve was cut short: 'max-iterations')
+            if (
+              this.returnToBestAttempt(total) &&
+              !(this.form === 'several' && missed && this.restartsDone < o.restarts)
+            )
+              status = 'stalled';
+          }
         }
       }
     }
@@ -854,25 +1243,32 @@ export class IKSolver {
     this.status = status;
     if (status !== 'running') return this.noStep(rec);
 
-    // dX in task space (W dX: the rotation part × w), clamped to maxStep along the same direction.
-    dX6[3] *= w;
-    dX6[4] *= w;
-    dX6[5] *= w;
+    // dX in task space (W dX: per goal × w_g, the rotation part × w_g·w_o), each goal's part
+    // clamped to maxStep along its own direction.
     const dX = rec.dX;
-    for (let r = 0; r < m; r++) {
-      let s = 0;
-      if (chain.planar) for (let c = 0; c < 6; c++) s += S[r * 6 + c] * dX6[c];
-      else s = dX6[r]; // spatial: the task rows are the first m of v_x v_y v_z ω_x ω_y ω_z
-      dX[r] = s;
-    }
-    // ‖dX‖ (a spatial chain's position task has dX = G − E: ‖G − E‖ is already formed)
-    if (chain.planar || this.hasOrientation) norm2Into(sc, SC_TMP, dX, 0, m);
+    this.formTaskError(dX);
+    // ‖dX‖ (one spatial goal's position task has dX = G − E: ‖G − E‖ is already formed)
+    if (K > 1 || chain.planar || this.hasOrientation) norm2Into(sc, SC_TMP, dX, 0, m);
     else sc[SC_TMP] = posErr;
     const dxn = sc[SC_TMP];
-    rec.clamped = dxn > o.maxStep;
-    if (rec.clamped) {
-      const f = o.maxStep / dxn;
-      for (let r = 0; r < m; r++) dX[r] *= f;
+    if (K === 1) {
+      rec.clamped = dxn > o.maxStep;
+      if (rec.clamped) {
+        const f = o.maxStep / dxn;
+        for (let r = 0; r < m; r++) dX[r] *= f;
+      }
+    } else {
+      rec.clamped = false;
+      for (let g = 0, row = 0; g < K; g++) {
+        const r = this.goalRows[g];
+        norm2Into(sc, SC_TMP, dX, row, r);
+        if (sc[SC_TMP] > o.maxStep) {
+          const f = o.maxStep / sc[SC_TMP];
+          for (let c = row; c < row + r; c++) dX[c] *= f;
+          rec.clamped = true;
+        }
+        row += r;
+      }
     }
 
     // λ for DLS: fixed, or (variable damping) from σ_min:
@@ -880,7 +1276,7 @@ export class IKSolver {
     let lambda = 0;
     if (o.method === 'dls')
       lambda = o.variableDamping
-        ? variableDamping(Sv[k - 1], o.lambda, o.singularRegion)
+        ? variableDamping(ws.S[k - 1], o.lambda, o.singularRegion)
         : o.lambda * 1;
     // Error-scaled damping: λ² ← λ² · min(1, ‖dX‖/maxStep).
     if (o.method === 'dls' && o.errorScaledDamping) {
@@ -890,6 +1286,7 @@ export class IKSolver {
       d[2] = o.maxStep;
       lambda = errorScaledDampingInto(d)[0];
     }
+    if (levels && o.method === 'pinv') lambda = 0;
     this.lambdaBase = lambda;
     this.cap = o.maxJointStep;
 
@@ -897,41 +1294,65 @@ export class IKSolver {
     const dTheta = rec.dTheta,
       trial = this.trial,
       next = this.framesNext;
-    const monotone = o.monotone && o.method === 'dls';
     sc[SC_NULL] = 0; // (applyNullSpace writes it when nullSpace is on)
-    for (let attempt = 0; ; attempt++) {
-      this.solveTask(ws, J, dX, dTheta, rec.filterFactors);
-      if (attempt === 0) {
-        rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED];
-        rec.nullSpaceStep = this.scalars[SC_NULL];
-      }
-      // (a CCD sweep keeps every joint within its limits itself: no column to lock, no re-solve)
-      if (chain.hasLimits && o.method !== 'ccd') this.limitLoop(J, dX, dTheta, rec);
-      for (let j = 0; j < n; j++) trial[j] = this.theta[j] + dTheta[j];
-      chain.clampToLimits(trial);
-      if (!monotone) break;
-      computeFrames(chain, trial, next);
-      this.errorAt(next);
-      if (this.scalars[SC_ERROR] < total) break;
-      if (attempt >= MAX_REJECTED_STEPS) {
-        // No descent even with a tiny trust region: a stationary point. Stay, and let the
-        // next evaluation decide between `unreachable` and `stalled`.
-        for (let j = 0; j < n; j++) {
-          trial[j] = this.theta[j];
-          dTheta[j] = 0;
-        }
-        computeFrames(chain, trial, next);
-        this.noDescent = true;
-        break;
-      }
-      rec.rejectedSteps++;
+    let checked = false; // whether `next` holds the frames at the trial Θ
+    if (levels) {
+      // the lower levels' cap: halved after a step that raised the total error, else grown back
+      // by half up to priorityJointStep (an unreachable secondary otherwise circles its best
+      // pose at the cap: measured on ytree, the primary then drifts by 10⁻³ m a step)
+      this.stepCap =
+        total > this.lastTotal
+          ? Math.max(this.stepCap * 0.5, 1e-6 * o.priorityJointStep)
+          : Math.min(o.priorityJointStep, this.stepCap * 1.5);
+      this.lastTotal = total;
+      sc[SC_LAMBDA] = lambda;
+      rec.lockedJoints = this.prioritySolve(J, dX, dTheta);
+      rec.lambda = lambda;
+      fillWith(rec.filterFactors, 0);
       norm2Into(sc, SC_TMP, dTheta, 0, n);
-      this.cap = sc[SC_TMP] / 4;
+      rec.dThetaRequestedNorm = sc[SC_TMP];
+      rec.nullSpaceStep = 0;
+      this.trialPose(dTheta, rec.lockedJoints);
+    } else if (normal && this.normalSolve(J, dX, dTheta, rec)) {
+      fillWith(rec.filterFactors, 0);
+      rec.nullSpaceStep = 0;
+      this.trialPose(dTheta, rec.lockedJoints);
+    } else {
+      if (normal) ws = this.svdOfRecord(J, m);
+      for (let attempt = 0; ; attempt++) {
+        this.solveTask(ws, J, dX, dTheta, rec.filterFactors);
+        if (attempt === 0) {
+          rec.dThetaRequestedNorm = this.scalars[SC_REQUESTED];
+          rec.nullSpaceStep = this.scalars[SC_NULL];
+        }
+        // (a CCD sweep keeps every joint within its limits itself: no column to lock, no re-solve)
+        if (chain.hasLimits && o.method !== 'ccd') this.limitLoop(J, dX, dTheta, rec);
+        this.trialPose(dTheta, rec.lockedJoints);
+        if (!monotone) break;
+        computeFrames(chain, trial, next);
+        checked = true;
+        this.errorAt(next);
+        if (this.scalars[SC_ERROR] < total) break;
+        if (attempt >= MAX_REJECTED_STEPS) {
+          // No descent even with a tiny trust region: a stationary point. Stay, and let the
+          // next evaluation decide between `unreachable` and `stalled`.
+          for (let j = 0; j < n; j++) {
+            trial[j] = this.theta[j];
+            dTheta[j] = 0;
+          }
+          computeFrames(chain, trial, next);
+          this.noDescent = true;
+          break;
+        }
+        rec.rejectedSteps++;
+        norm2Into(sc, SC_TMP, dTheta, 0, n);
+        this.cap = sc[SC_TMP] / 4;
+      }
     }
 
     // Θ ← Θ + dΘ (clamped into the limits); tracking error ‖J dΘ − dX‖ with the full J.
     for (let j = 0; j < n; j++) this.theta[j] = trial[j];
-    if (monotone) {
+    if (checked) {
       // keep the frames at the new Θ for the next step
       this.framesNext = this.frames;
       this.frames = next;
@@ -953,22 +1374,219 @@ export class IKSolver {
   }
 
   /**
+   * trial = Θ + dΘ, clamped into the limits, the joints held at a limit by this step (`held` of
+   * them, limits.ts) exactly on it (θ + (limit − θ) may round off it).
+   */
+  private trialPose(dTheta: Float64Array, held: number): void {
+    const n = this.chain.n,
+      trial = this.trial,
+      th = this.theta;
+    for (let j = 0; j < n; j++) trial[j] = th[j] + dTheta[j];
+    if (held > 0) {
+      const locked = this.locked,
+        at = this.lockAt;
+      for (let j = 0; j < n; j++) if (locked[j]) trial[j] = at[j];
+    }
+    this.chain.clampToLimits(trial);
+  }
+
+  /**
+   * The errors of every goal at `frames` into the record (E of the first goal, ‖G_g − E_g‖, the
+   * angles, 'reached', the total error), and each goal's 6-row error into dX6. Returns whether
+   * every goal is reached. Allocation-free.
+   */
+  private evaluateGoals(frames: Float64Array): boolean {
+    const chain = this.chain,
+      n = chain.n,
+      K = this.K,
+      o = this.options,
+      rec = this.record,
+      sc = this.scalars,
+      d6 = this.dX6,
+      G = this.goalPos,
+      pairs = this.errPairs,
+      s = chain.scale;
+    let all = true;
+    for (let g = 0; g < K; g++) {
+      const eo = 16 * (n + this.goalEffector[g]),
+        d = 6 * g;
+      d6[d] = G[3 * g] - frames[eo + 12];
+      d6[d + 1] = G[3 * g + 1] - frames[eo + 13];
+      d6[d + 2] = G[3 * g + 2] - frames[eo + 14];
+      if (g === 0) {
+        rec.position[0] = frames[eo + 12];
+        rec.position[1] = frames[eo + 13];
+        rec.position[2] = frames[eo + 14];
+      }
+      norm2Into(sc, SC_TMP, d6, d, 3);
+      const pe = sc[SC_TMP];
+      let oe = 0;
+      const oriented = this.goalOriented[g] === 1;
+      if (oriented) {
+        quatFromMat4(this.quatE, frames, eo);
+        const qG = this.quatG,
+          q = this.goalQuat;
+        qG[0] = q[4 * g];
+        qG[1] = q[4 * g + 1];
+        qG[2] = q[4 * g + 2];
+        qG[3] = q[4 * g + 3];
+        rotationVectorBetween(d6, d + 3, qG, this.quatE);
+        norm2Into(sc, SC_TMP, d6, d + 3, 3);
+        oe = sc[SC_TMP];
+      } else d6[d + 3] = d6[d + 4] = d6[d + 5] = 0;
+      rec.positionErrors[g] = pe;
+      rec.orientationErrors[g] = oe;
+      pairs[2 * g] = pe;
+      pairs[2 * g + 1] = oe * s;
+      const reached = pe < o.tolerance && (!oriented || oe < o.orientationTolerance);
+      rec.goalStatus[g] = reached ? 'reached' : 'not reached';
+      if (!reached) all = false;
+    }
+    if (K === 1) {
+      rec.positionError = pairs[0];
+      rec.orientationError = rec.orientationErrors[0];
+      if (this.goalOriented[0] === 1) {
+        norm2Into(sc, SC_TMP, pairs, 0, 2);
+        rec.totalError = sc[SC_TMP];
+      } else rec.totalError = pairs[0];
+    } else {
+      norm2Into(sc, SC_TMP, rec.positionErrors, 0, K);
+      rec.positionError = sc[SC_TMP];
+      norm2Into(sc, SC_TMP, rec.orientationErrors, 0, K);
+      rec.orientationError = sc[SC_TMP];
+      norm2Into(sc, SC_TMP, pairs, 0, 2 * K);
+      rec.totalError = sc[SC_TMP];
+    }
+    return all;
+  }
+
+  /**
+   * The goals' geometric Jacobians (6 rows each, kinematics.ts) into J6, weighted in place (the
+   * position rows × w_g, the angular × w_g·w_o; w_o = options.orientationWeight with an
+   * orientation goal, else 1, and × 1 is exact), and their task rows stacked into the record's J
+   * (one spatial goal: J is a view of J6's first m rows). Returns J6. Allocation-free.
+   */
+  private stackedTaskJacobian(frames: Float64Array): Float64Array {
+    const chain = this.chain,
+      n = chain.n,
+      K = this.K,
+      ow = this.options.orientationWeight,
+      J6 = stackedJacobianFromFrames(chain, frames, this.J6, 'pose', this.selection),
+      J = this.record.J,
+      planar = chain.planar !== null;
+    for (let g = 0, row = 0; g < K; g++) {
+      const w = this.goalWeight[g],
+        oriented = this.goalOriented[g] === 1,
+        wo = oriented ? w * ow : w,
+        src = 6 * g * n;
+      if (w !== 1) for (let i = src; i < src + 3 * n; i++) J6[i] *= w;
+      for (let i = src + 3 * n; i < src + 6 * n; i++) J6[i] *= wo;
+      const r = this.goalRows[g],
+        dst = row * n;
+      if (planar) {
+        // S·J₆ of the goal's effector (task.ts)
+        const S = oriented ? this.selPose : this.selPosition;
+        for (let c = 0; c < r; c++) {
+          for (let j = 0; j < n; j++) {
+            let s = 0;
+            for (let q = 0; q < 6; q++) s += S[c * 6 + q] * J6[src + q * n + j];
+            J[dst + c * n + j] = s;
+          }
+        }
+      } else if (K > 1) for (let i = 0; i < r * n; i++) J[dst + i] = J6[src + i];
+      row += r;
+    }
+    return J6;
+  }
+
+  /**
+   * dX of the task: each goal's 6-row error × its weights (as J6's rows), its task rows (a
+   * planar chain's S·dX₆), stacked, into `dX` (length m). Unclamped. Allocation-free.
+   */
+  private formTaskError(dX: Float64Array): void {
+    const K = this.K,
+      d6 = this.dX6,
+      ow = this.options.orientationWeight,
+      planar = this.chain.planar !== null;
+    for (let g = 0, row = 0; g < K; g++) {
+      const w = this.goalWeight[g],
+        oriented = this.goalOriented[g] === 1,
+        wo = oriented ? w * ow : w,
+        d = 6 * g,
+        r = this.goalRows[g];
+      if (w !== 1) {
+        d6[d] *= w;
+        d6[d + 1] *= w;
+        d6[d + 2] *= w;
+      }
+      d6[d + 3] *= wo;
+      d6[d + 4] *= wo;
+      d6[d + 5] *= wo;
+      const S = oriented ? this.selPose : this.selPosition;
+      for (let c = 0; c < r; c++) {
+        let s = 0;
+        if (planar) for (let q = 0; q < 6; q++) s += S[c * 6 + q] * d6[d + q];
+        else s = d6[d + c]; // spatial: the task rows are the first r of v_x v_y v_z ω_x ω_y ω_z
+        dX[row + c] = s;
+      }
+      row += r;
+    }
+  }
+
+  /**
+   * The SVD of the record's J (m × n) into the record (σ, U, V, sweeps, κ, the manipulability,
+   * the near-singular flag). Warm start (Maciejewski–Klein) only after a small step: after a
+   * large one the previous factor is no better a start than I, and applying it costs about one
+   * sweep. The record shows the workspace's factors themselves (no copy; the limit loop has its own).
+   */
+  private svdOfRecord(J: Float64Array, m: number): SVDWorkspace {
+    const rec = this.record,
+      sc = this.scalars;
+    const ws = svdInto(
+      this.ws,
+      J,
+      m,
+      this.chain.n,
+      this.lastStep < WARM_START_MAX_STEP ? WARM : COLD,
+    );
+    if (rec.sigma !== ws.S) {
+      rec.sigma = ws.S;
+      rec.U = ws.U;
+      rec.V = ws.V;
+    }
+    rec.svdSweeps = ws.sweeps;
+    // κ = σ_max/σ_min (∞ when σ_min = 0) and √det(JJᵀ) = Π σ_i
+    conditioningInto(sc, SC_KAPPA, ws.S, ws.k);
+    rec.kappa = sc[SC_KAPPA];
+    rec.manipulability = sc[SC_KAPPA + 1];
+    rec.nearSingular = rec.kappa > this.options.nearSingularKappa;
+    this.sigmaFresh = true;
+    return ws;
+  }
+
+  /**
    * Why the iteration makes no progress at this pose: a joint at its limit that the descent
-   * direction J_vᵀ(G − E) would push further out; else a singularity, when κ here or since the
-   * error last improved exceeds nearSingularKappa; else a local minimum.
+   * direction Σ_g J_v,gᵀ(G_g − E_g) would push further out; else a singularity, when κ here or
+   * since the error last improved exceeds nearSingularKappa; else a local minimum.
    */
   private causeOfStall(J6: Float64Array, frames: Float64Array): StallCause {
     const chain = this.chain,
       n = chain.n,
-      eo = 16 * n,
-      th = this.theta;
+      th = this.theta,
+      K = this.K;
     this.causeJoint = -1;
+    if (!this.sigmaFresh) this.svdOfRecord(this.record.J, this.m);
     if (chain.hasLimits) {
-      const ex = this.goalPos[0] - frames[eo + 12],
-        ey = this.goalPos[1] - frames[eo + 13],
-        ez = this.goalPos[2] - frames[eo + 14];
       for (let j = 0; j < n; j++) {
-        const g = J6[j] * ex + J6[n + j] * ey + J6[2 * n + j] * ez;
+        let g = 0;
+        for (let q = 0; q < K; q++) {
+          const eo = 16 * (n + this.goalEffector[q]),
+            r = 6 * q * n;
+          const ex = this.goalPos[3 * q] - frames[eo + 12],
+            ey = this.goalPos[3 * q + 1] - frames[eo + 13],
+            ez = this.goalPos[3 * q + 2] - frames[eo + 14];
+          g += J6[r + j] * ex + J6[r + n + j] * ey + J6[r + 2 * n + j] * ez;
+        }
         if ((th[j] <= chain.lower[j] && g < 0) || (th[j] >= chain.upper[j] && g > 0)) {
           this.causeJoint = j;
           return 'joint-limit';
@@ -983,14 +1601,73 @@ export class IKSolver {
     return 'local-minimum';
   }
 
-  /** Whether the goal is provably out of reach (computed once per goal, when first asked). */
-  private outOfReachNow(): OutOfReach {
-    return (this.goalReach ??= outOfReach(this.chain, this.goalPos, this.options.tolerance));
+  /** Whether some goal of the record is not reached and not provably out of reach. */
+  private missedReachable(): boolean {
+    const rec = this.record;
+    for (let g = 0; g < this.K; g++)
+      if (rec.goalStatus[g] !== 'reached' && !rec.beyondReach[g]) return true;
+    return false;
   }
 
-  /** Restarts: remember this attempt's end if it is the best so far. */
+  /** Whether some goal is provably out of reach (refreshReach). */
+  private anyBeyondReach(): boolean {
+    const rec = this.record;
+    for (let g = 0; g < this.K; g++) if (rec.beyondReach[g]) return true;
+    return false;
+  }
+
+  /**
+   * With priorities: did any level's error fall below (1 − stallRelative) × its best in this
+   * attempt? Allocation-free.
+   */
+  private levelsProgressed(): boolean {
+    const e = this.levelSquares(this.levelError),
+      f = (1 - this.options.stallRelative) ** 2;
+    let better = false;
+    for (let l = 0; l < this.levels.length; l++) {
+      if (e[l] < f * this.bestLevel[l]) {
+        this.bestLevel[l] = e[l];
+        better = true;
+      }
+    }
+    return better;
+  }
+
+  /** out[l] = Σ ‖G_g − E_g‖² + (s·angle_g)² over the record's goals of level l. Allocation-free. */
+  private levelSquares(out: Float64Array): Float64Array {
+    const s = this.chain.scale,
+      rec = this.record;
+    for (let l = 0; l < this.levels.length; l++) out[l] = 0;
+    for (let g = 0; g < this.K; g++) {
+      const pe = rec.positionErrors[g],
+        oe = rec.orientationErrors[g];
+      out[this.goalLevel[g]] += pe * pe + s * s * oe * oe;
+    }
+    return out;
+  }
+
+  /**
+   * Restarts: remember this attempt's end if it is the best so far: the lowest total error; with
+   * priorities, level by level (the first level whose errors differ by more than the tolerance
+   * decides: a higher level's goals come first).
+   */
   private keepBestAttempt(total: number, posErr: number, oriErr: number, cause: StallCause): void {
-    if (!(total < this.bestAttemptError)) return;
+    if (this.levels.length > 1) {
+      const e = this.levelSquares(this.levelError),
+        best = this.bestAttemptLevels,
+        tol = this.options.tolerance;
+      let better = false;
+      for (let l = 0; l < this.levels.length; l++) {
+        const el = Math.sqrt(e[l]);
+        if (el < best[l] - tol) {
+          better = true;
+          break;
+        }
+        if (el > best[l] + tol) break;
+      }
+      if (!better && this.bestAttemptError < Infinity) return;
+      for (let l = 0; l < this.levels.length; l++) best[l] = Math.sqrt(e[l]);
+    } else if (!(total < this.bestAttemptError)) return;
     this.bestAttemptError = total;
     this.bestAttemptPos = posErr;
     this.bestAttemptOri = oriErr;
@@ -1005,6 +1682,17 @@ export class IKSolver {
    */
   private returnToBestAttempt(total: number): boolean {
     if (!(this.bestAttemptError < total)) return false;
+    if (this.levels.length > 1) {
+      // level by level, as keepBestAttempt ranks
+      const e = this.levelSquares(this.levelError),
+        best = this.bestAttemptLevels,
+        tol = this.options.tolerance;
+      for (let l = 0; l < this.levels.length; l++) {
+        const el = Math.sqrt(e[l]);
+        if (el < best[l] - tol) return false;
+        if (el > best[l] + tol) break;
+      }
+    }
     this.theta.set(this.bestTheta);
     this.framesValid = false;
     this.stallCause = this.bestAttemptCause;
@@ -1012,7 +1700,6 @@ export class IKSolver {
     this.stopTest = 'no-progress';
     return true;
   }
-
   /**
    * dΘ from the SVD in `f`, by the chosen method, within the trust region ‖dΘ‖ ≤ cap; the
    * gains go into `gainsOut`, the λ used into the record, and the ‖dΘ‖ the method asked for
@@ -1241,32 +1928,6 @@ export class IKSolver {
     }
   }
 
-  /**
-   * sqrt(‖G − E‖² + (scale · orientation angle)²) for the end frame in `frames`, into
-   * scalars[SC_ERROR]. (Per-step helpers hand doubles back through `scalars`: a double
-   * returned from a call that is not inlined is boxed, one allocation per call.)
-   */
-  private errorAt(frames: Float64Array): void {
-    const eo = 16 * this.chain.n,
-      g = this.goalPos,
-      sc = this.scalars,
-      d = this.vec3;
-    d[0] = g[0] - frames[eo + 12];
-    d[1] = g[1] - frames[eo + 13];
-    d[2] = g[2] - frames[eo + 14];
-    norm2Into(sc, SC_ERROR, d, 0, 3);
-    if (this.hasOrientation) {
-      // formed as step() forms its `total`, so that a zero step compares equal
-      const rv = this.rotScratch;
-      quatFromMat4(this.quatE, frames, eo);
-      rotationVectorBetween(rv, 0, this.goalQuat, this.quatE);
-      norm2Into(sc, SC_PAIR + 1, rv, 0, 3);
-      sc[SC_PAIR] = sc[SC_ERROR];
-      sc[SC_PAIR + 1] *= this.chain.scale;
-      norm2Into(sc, SC_ERROR, sc, SC_PAIR, 2);
-    }
-  }
-
   /** Scale dΘ (and the gains) so that ‖dΘ‖ ≤ cap, keeping its direction; ‖dΘ‖ before into scalars[SC_NORM]. */
   private scaleToCap(dTheta: Float64Array, gains: Float64Array, k: number): void {
     const n = this.chain.n,
@@ -1327,7 +1988,7 @@ export class IKSolver {
           damping,
           this.normalM,
           this.normalY,
-          null,
+          this.blocks,
         );
         if (normal) {
           norm2Into(this.scalars, SC_TMP, dTheta, 0, n);
@@ -1393,9 +2054,229 @@ export class IKSolver {
   }
 
   /**
-   * The record of the current pose (E, the errors, J, its SVD, κ) without taking a step: Θ,
-   * the iteration count and the status stay as they are. For displays after setTheta or a
-   * reset, in pause mode.
+   * The total error √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²) at `frames`, into scalars[SC_ERROR],
+   * formed as step() forms its `total`, so that a zero step compares equal. (Per-step helpers
+   * hand doubles back through `scalars`: a double returned from a call that is not inlined is
+   * boxed, one allocation per call.)
+   */
+  private errorAt(frames: Float64Array): void {
+    const n = this.chain.n,
+      K = this.K,
+      G = this.goalPos,
+      sc = this.scalars,
+      d = this.vec3,
+      pairs = this.errPairs;
+    for (let g = 0; g < K; g++) {
+      const eo = 16 * (n + this.goalEffector[g]);
+      d[0] = G[3 * g] - frames[eo + 12];
+      d[1] = G[3 * g + 1] - frames[eo + 13];
+      d[2] = G[3 * g + 2] - frames[eo + 14];
+      norm2Into(pairs, 2 * g, d, 0, 3);
+      pairs[2 * g + 1] = 0;
+      if (this.goalOriented[g] === 1) {
+        const rv = this.rotScratch,
+          qG = this.quatG,
+          q = this.goalQuat;
+        quatFromMat4(this.quatE, frames, eo);
+        qG[0] = q[4 * g];
+        qG[1] = q[4 * g + 1];
+        qG[2] = q[4 * g + 2];
+        qG[3] = q[4 * g + 3];
+        rotationVectorBetween(rv, 0, qG, this.quatE);
+        norm2Into(pairs, 2 * g + 1, rv, 0, 3);
+        pairs[2 * g + 1] *= this.chain.scale;
+      }
+    }
+    if (K === 1 && this.goalOriented[0] !== 1) sc[SC_ERROR] = pairs[0];
+    else norm2Into(sc, SC_ERROR, pairs, 0, 2 * K);
+  }
+
+  /**
+   * DLS by the damped normal equations (options.normalEquations; inverse.ts
+   * dampedNormalSolveInto, over the block structure), the joint limits held as active
+   * constraints (limits.ts), into dTheta, λ_base = this step's λ:
+   *   dΘ = Jᵀ (J Jᵀ + λ² I)⁻¹ dX.
+   * Error-scaled damping fades λ² with the error; it is held at the floor CHOLESKY_MIN_DAMPING ·
+   * tr(J Jᵀ)/p (p = min(m, n)) so that the system stays well conditioned, and the record's λ is
+   * the λ used (before, the faded λ sent the last steps to the SVD: 2.5× slower on the
+   * humanoid). Returns false, for the SVD to solve instead, when λ is 0, the λ set is itself
+   * below the floor, the factorisation refuses, or ‖dΘ‖ exceeds the trust region. Allocation-free.
+   */
+  private normalSolve(
+    J: Float64Array,
+    dX: Float64Array,
+    dTheta: Float64Array,
+    rec: IterationRecord,
+  ): boolean {
+    const sc = this.scalars,
+      set = this.options.lambda,
+      used = this.normalUsed;
+    if (!(this.lambdaBase > 0)) return false;
+    used[0] = this.lambdaBase * this.lambdaBase;
+    used[1] = CHOLESKY_MIN_DAMPING;
+    if (
+      !dampedNormalSolveInto(
+        dTheta,
+        J,
+        this.m,
+        this.chain.n,
+        dX,
+        used,
+        this.normalM,
+        this.normalY,
+        this.blocks,
+      )
+    )
+      return false;
+    // floored above the λ set: the set λ is the SVD's (a λ set that small asks for it)
+    if (used[0] > set * set) return false;
+    norm2Into(sc, SC_TMP, dTheta, 0, this.chain.n);
+    if (sc[SC_TMP] > this.cap) return false;
+    rec.dThetaRequestedNorm = sc[SC_TMP];
+    rec.lambda = Math.sqrt(used[0]);
+    // the joint limits held (limitLoop re-solves the free joints by Cholesky at this λ)
+    if (this.chain.hasLimits) this.limitLoop(J, dX, dTheta, rec);
+    return true;
+  }
+
+  /**
+   * The task-priority solve (see the header), level by level, into dTheta:
+   *   Ĵ_l = J_l − (J_l Q) Qᵀ,  dΘ ← dΘ + Ĵ_l^† (dX_l − J_l dΘ),  Q ← [Q, v_i of Ĵ_l above the cut-off].
+   * J and dX are this step's weighted, clamped stacked ones. A joint that the step would carry
+   * past a limit goes to the limit and is held there: its step is limit − θ_j, its column is
+   * dropped from every level's Ĵ, its motion is taken out of every level's residual, and the
+   * levels are solved again (clamping it afterwards would undo the null-space property and let a
+   * lower level move a higher level's effectors). At most n + 1 passes. Allocation-free. One SVD
+   * workspace per level, so the record's σ stay the stacked J's.
+   */
+  private prioritySolve(J: Float64Array, dX: Float64Array, dTheta: Float64Array): number {
+    const n = this.chain.n;
+    fillWith(this.locked, 0);
+    let held = 0;
+    for (let pass = 0; pass <= n; pass++) {
+      this.priorityPass(J, dX, dTheta);
+      const more = holdPastLimits(
+        this.chain,
+        this.theta,
+        dTheta,
+        this.locked,
+        this.lockAt,
+        this.lockedStep,
+      );
+      if (more === 0) break;
+      held += more;
+    }
+    return held;
+  }
+
+  /** One pass of the task-priority solve: the `locked` joints step to their limits (lockedStep), their columns dropped. */
+  private priorityPass(J: Float64Array, dX: Float64Array, dTheta: Float64Array): void {
+    const n = this.chain.n,
+      K = this.K,
+      Jl = this.Jl,
+      rl = this.rl,
+      Q = this.Q,
+      o = this.options;
+    const dl = this.dl,
+      gains = this.gainsL,
+      levels = this.levels,
+      locked = this.locked;
+    // λ: the options' (the record's λ is the stacked J's, error-scaled by the whole ‖dX‖)
+    const pinv = o.method === 'pinv',
+      lambda = pinv ? 0 : o.lambda,
+      lockStep = this.lockedStep;
+    // dΘ_0: the held joints' steps to their limits, 0 for the others
+    for (let j = 0; j < n; j++) dTheta[j] = locked[j] ? lockStep[j] : 0;
+    let q = 0; // columns of Q
+    for (let li = 0; li < levels.length && q < n; li++) {
+      // gather the level's rows of J into Jl, and rl = dX_l − J_l dΘ
+      let ml = 0,
+        row = 0,
+        fro2 = 0,
+        dx2 = 0;
+      for (let g = 0; g < K; g++) {
+        const r = this.goalRows[g];
+        if (this.goalLevel[g] === li) {
+          for (let c = 0; c < r; c++) {
+            const src = (row + c) * n,
+              dst = (ml + c) * n;
+            let jd = 0;
+            // rl = dX_l − J_l dΘ with every column (a held joint's step too); Ĵ's rows without the held columns
+            for (let j = 0; j < n; j++) {
+              const a = J[src + j];
+              jd += a * dTheta[j];
+              if (locked[j]) Jl[dst + j] = 0;
+              else {
+                Jl[dst + j] = a;
+                fro2 += a * a;
+              }
+            }
+            rl[ml + c] = dX[row + c] - jd;
+            dx2 += dX[row + c] * dX[row + c];
+          }
+          ml += r;
+        }
+        row += r;
+      }
+      // Ĵ_l = J_l − (J_l Q) Qᵀ, row by row (modified Gram–Schmidt against Q's columns)
+      for (let i = 0; i < ml; i++) {
+        const a = i * n;
+        for (let c = 0; c < q; c++) {
+          let coef = 0;
+          for (let j = 0; j < n; j++) coef += Jl[a + j] * Q[j * n + c];
+          if (coef !== 0) for (let j = 0; j < n; j++) Jl[a + j] -= coef * Q[j * n + c];
+        }
+      }
+      const ws = svdInto(this.wsLevels[li], Jl, ml, n, COLD);
+      const k = ws.k;
+      // the level's cut-off: max(rcond·σ_max(Ĵ_l), PRIORITY_NULL_CUTOFF·‖J_l‖_F)
+      const cut = Math.max(o.rcond * ws.S[0], PRIORITY_NULL_CUTOFF * Math.sqrt(fro2));
+      // φ_i = σ_i/(σ_i² + λ_l²) (dls) or 1/σ_i (pinv), 0 at or below the cut-off; with error-scaled
+      // damping λ_l² = λ² · min(1, ‖dX_l‖/maxStep), the level's own error (so that a primary met
+      // is solved by Gauss–Newton's steps again, whatever the secondary's error)
+      const d = this.damping;
+      d[0] = lambda;
+      d[1] = Math.sqrt(dx2);
+      d[2] = o.maxStep;
+      if (o.errorScaledDamping) errorScaledDampingInto(d);
+      const l2 = d[0] * d[0];
+      for (let i = 0; i < k; i++) {
+        const si = ws.S[i];
+        gains[i] = si > cut ? (pinv || l2 === 0 ? 1 / si : si / (si * si + l2)) : 0;
+      }
+      applyGains(dl, ws, rl, gains);
+      // below the first level: ‖dΘ_l − dΘ_{l−1}‖ > priorityJointStep ⇒ that part × cap/‖·‖
+      let f = 1;
+      if (li > 0) {
+        norm2Into(this.scalars, SC_TMP, dl, 0, n);
+        const dn = this.scalars[SC_TMP];
+        if (dn > this.stepCap) f = this.stepCap / dn;
+      }
+      for (let j = 0; j < n; j++) dTheta[j] += f * dl[j];
+      // Q ← [Q, v_i (σ_i > cut)], each re-orthogonalised against Q once more
+      const V = ws.V;
+      for (let i = 0; i < k && q < n; i++) {
+        if (!(ws.S[i] > cut)) break;
+        for (let j = 0; j < n; j++) Q[j * n + q] = V[j * k + i];
+        for (let c = 0; c < q; c++) {
+          let coef = 0;
+          for (let j = 0; j < n; j++) coef += Q[j * n + q] * Q[j * n + c];
+          for (let j = 0; j < n; j++) Q[j * n + q] -= coef * Q[j * n + c];
+        }
+        let len2 = 0;
+        for (let j = 0; j < n; j++) len2 += Q[j * n + q] * Q[j * n + q];
+        if (!(len2 > 0.5)) continue; // (not expected: v_i ⟂ Q already, as Ĵ_l's rows are)
+        const inv = 1 / Math.sqrt(len2);
+        for (let j = 0; j < n; j++) Q[j * n + q] *= inv;
+        q++;
+      }
+    }
+  }
+
+  /**
+   * The record of the current pose (every E_g, the errors, J, its SVD, κ) without taking a step:
+   * Θ, the iteration count and the status stay as they are. For displays after setTheta or a
+   * reset, in pause mode, and for a page that drew the pose after lean steps.
    */
   evaluate(): IterationRecord {
     this.dryRun = true;
@@ -1424,8 +2305,9 @@ export class IKSolver {
     const back =
       rec.positionError !== undefined &&
       this.restartsDone > 0 &&
-      this.bestAttemptError <
-        Math.hypot(rec.positionError, rec.orientationError * this.chain.scale);
+      this.bestAttemptError < rec.totalError;
+    // several goals: the record's per-goal errors are the pose's that solve() ends at
+    if (back && this.form === 'several') this.evaluate();
     const result: IKResult = {
       theta: this.theta.slice(),
       status,
@@ -1434,6 +2316,11 @@ export class IKSolver {
       restarts: this.restartsDone,
       positionError: back ? this.bestAttemptPos : rec.positionError,
       orientationError: back ? this.bestAttemptOri : rec.orientationError,
+      positionErrors: rec.positionErrors.slice(),
+      orientationErrors: rec.orientationErrors.slice(),
+      goalStatus: [...rec.goalStatus],
+      totalError: back ? this.bestAttemptError : rec.totalError,
+      totalIterations: this.totalIterations,
     };
     if (records) result.trace = records;
     return result;
@@ -1445,15 +2332,15 @@ export class IKSolver {
  * the first iteration (θ0 of length n and finite, a finite goal, valid options).
  *
  * With an array of goals { effector, position, orientation?, weight?, priority? } instead (a
- * tree's effectors, by name), the several goals are solved together: multi.ts's MultiIKSolver,
- * whose options are MultiIKOptions, and the result is per goal as well (MultiResult).
+ * tree's effectors, by name), the several goals are solved together (IKSolver.setGoals, with
+ * its defaults: options.ts GoalForm), and the result is per goal as well (MultiResult).
  */
 // (the serial form last: ReturnType<typeof solveIK> is IKResult)
 export function solveIK(
   chain: Chain,
   theta0: ArrayLike<number>,
   goals: readonly MultiGoal[],
-  options?: MultiIKOptions,
+  options?: IKOptions,
 ): MultiResult;
 export function solveIK(
   chain: Chain,
@@ -1465,13 +2352,43 @@ export function solveIK(
   chain: Chain,
   theta0: ArrayLike<number>,
   goal: IKGoal | readonly MultiGoal[],
-  options?: IKOptions | MultiIKOptions,
+  options?: IKOptions,
 ): IKResult | MultiResult {
   if (Array.isArray(goal))
-    return solveMultiIK(chain, theta0, goal as readonly MultiGoal[], options as MultiIKOptions);
-  const solver = new IKSolver(chain, theta0, options as IKOptions);
+    return solveMultiIK(chain, theta0, goal as readonly MultiGoal[], options);
+  const solver = new IKSolver(chain, theta0, options);
   solver.setGoal(goal as IKGoal);
   return solver.solve();
 }
 
-export type { IKMethod, IKOptions, ResolvedIKOptions };
+/**
+ * Several goals at once, from θ0 (IKSolver.setGoals, then solve(): with the restarts safeguard
+ * unless options.restarts is 0). Throws a RangeError naming the field for bad input.
+ */
+export function solveMultiIK(
+  chain: Chain,
+  theta0: ArrayLike<number>,
+  goals: readonly MultiGoal[],
+  options?: IKOptions,
+): MultiResult {
+  chain.checkTheta(theta0, 'theta0');
+  const solver = new IKSolver(chain, theta0, options).setGoals(goals);
+  const r = solver.solve();
+  // σ and κ of the final pose (a lean solve does not keep them)
+  const rec = solver.evaluate();
+  return {
+    status: r.status,
+    theta: r.theta,
+    positionErrors: Float64Array.from(rec.positionErrors),
+    orientationErrors: Float64Array.from(rec.orientationErrors),
+    goalStatus: [...rec.goalStatus],
+    totalError: rec.totalError,
+    iterations: solver.iterations,
+    restarts: r.restarts,
+    totalIterations: r.iterations,
+    sigma: Float64Array.from(rec.sigma),
+    kappa: rec.kappa,
+  };
+}
+
+export type { GoalForm, IKMethod, IKOptions, MultiGoal, ResolvedIKOptions };
