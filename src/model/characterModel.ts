@@ -32,6 +32,7 @@ import {
   type MultiRecord,
   IKSolver,
   pinGoal,
+  checkGoalPosition,
 } from '../solver/index.ts';
 import {
   type Animation,
@@ -79,6 +80,11 @@ export interface TimelineState {
 
 /** The character page's presets: every preset of the one registry (a serial chain is a tree with one effector). */
 export const CHARACTER_PRESETS = ALL_PRESET_KEYS;
+
+/** The character page's pose link: its parameter, its format's version, its longest value. */
+export const POSE_PARAM = 'pose';
+export const POSE_LINK_VERSION = '1';
+export const MAX_POSE_LINK_LENGTH = 8000;
 
 export interface EffectorState {
   name: string;
@@ -479,6 +485,102 @@ export class CharacterModel {
   /** The animation's link form, or null when it does not fit a link. */
   animationLink(): string | null {
     return this.anim.keys.length ? encodeAnimation(this.chain, this.anim) : null;
+  }
+
+  /**
+   * The pose as a link value (POSE_PARAM), so that a shared link reopens what it was made from:
+   * `1~θ~goals~pins~flags~frame`, θ and the goals in the shortest decimals that read back to the
+   * same doubles (String(x)), the goals in effector order separated by `_` (x,y,z; a pinned
+   * goal's quaternion after them), the pinned effectors' indices, the flags pins-first and
+   * error-scaled damping (0 or 1 each), the playhead's frame.
+   */
+  poseLink(): string {
+    const num = (x: number) => String(x);
+    const theta = Array.from(this.solver.theta, num).join(',');
+    const goals = this.goals
+      .map((g) =>
+        [...Array.from(g.position), ...(g.orientation ? Array.from(g.orientation) : [])]
+          .map(num)
+          .join(','),
+      )
+      .join('_');
+    const pins = this.pinned.flatMap((on, e) => (on ? [String(e)] : [])).join(',');
+    const flags = `${this.pinsFirst ? 1 : 0}${this.errorScaled ? 1 : 0}`;
+    return [POSE_LINK_VERSION, theta, goals, pins, flags, String(this.playhead)].join('~');
+  }
+
+  /**
+   * The pose from a link value (poseLink's form). Untrusted input: checked as a whole before
+   * anything changes (a RangeError naming the part: pose θ[j], pose goal of "name", …; the pose
+   * shown stays); nothing in it is run or shown as HTML. The keys stay; the playhead moves to
+   * the link's frame without taking the animation's pose there (the link's pose is exact).
+   */
+  loadPoseLink(value: string): void {
+    const chain = this.chain,
+      n = chain.n,
+      names = chain.effectors.names,
+      bad = (what: string) => new RangeError(`${POSE_PARAM}: ${what}`);
+    if (typeof value !== 'string' || value.length > MAX_POSE_LINK_LENGTH)
+      throw bad(`must be text of at most ${MAX_POSE_LINK_LENGTH} characters`);
+    const parts = value.split('~');
+    if (parts.length !== 6 || parts[0] !== POSE_LINK_VERSION)
+      throw bad(
+        `not a pose of this page (${POSE_LINK_VERSION}~θ~goals~pins~flags~frame, 6 parts; got ${parts.length})`,
+      );
+    const numbers = (text: string, what: string): number[] =>
+      text.split(',').map((t, i) => {
+        const x = /^[-+0-9.eE]+$/.test(t) ? Number(t) : NaN;
+        if (!Number.isFinite(x)) throw bad(`${what}[${i}] is not a finite number`);
+        return x;
+      });
+    const theta = numbers(parts[1], 'θ');
+    if (theta.length !== n)
+      throw bad(`θ has ${theta.length} values; ${this.preset} has ${n} joints`);
+    theta.forEach((x, j) => {
+      if (x < chain.lower[j] || x > chain.upper[j])
+        throw bad(`θ[${j}] = ${x} is outside the limits of joint ${chain.jointNames[j]}`);
+    });
+    const goalText = parts[2].split('_');
+    if (goalText.length !== names.length)
+      throw bad(`${goalText.length} goals; ${this.preset} has ${names.length} effectors`);
+    const pinned = names.map(() => false);
+    if (parts[3] !== '')
+      for (const t of parts[3].split(',')) {
+        const e = /^[0-9]{1,3}$/.test(t) ? Number(t) : -1;
+        if (!(e >= 0 && e < names.length) || pinned[e])
+          throw bad(
+            `pins: "${t.slice(0, 8)}" is not an effector's index, once, from 0 to ${names.length - 1}`,
+          );
+        pinned[e] = true;
+      }
+    const goals: MultiGoal[] = goalText.map((t, e) => {
+      const v = numbers(t, `goal of "${names[e]}"`);
+      if (v.length !== (pinned[e] ? 7 : 3))
+        throw bad(
+          `the goal of "${names[e]}" has ${v.length} numbers (${pinned[e] ? 'pinned: x, y, z and a quaternion' : 'x, y, z'})`,
+        );
+      checkGoalPosition(chain, v.slice(0, 3), `${POSE_PARAM}: the goal of "${names[e]}"`);
+      if (pinned[e] && !(Math.hypot(v[3], v[4], v[5], v[6]) > 1e-12))
+        throw bad(`the pinned goal of "${names[e]}" has no orientation (a zero quaternion)`);
+      return pinned[e]
+        ? { effector: names[e], position: v.slice(0, 3), orientation: v.slice(3), weight: 1 }
+        : { effector: names[e], position: v.slice(0, 3) };
+    });
+    if (!/^[01][01]$/.test(parts[4])) throw bad('flags must be two digits, 0 or 1 each');
+    const frame = /^[0-9]{1,6}$/.test(parts[5]) ? Number(parts[5]) : -1;
+    if (!(frame >= 0 && frame <= MAX_ANIMATION_TIME * this.anim.fps))
+      throw bad(`frame must be a whole number from 0 to ${MAX_ANIMATION_TIME * this.anim.fps}`);
+    // every part checked: now the pose
+    this.pendingSeek = null;
+    this.fromAnimation = false;
+    this.playing = false;
+    this.playhead = frame;
+    this.pinsFirst = parts[4][0] === '1';
+    this.errorScaled = parts[4][1] === '1';
+    this.solver = this.makeSolver(theta);
+    this.goals = goals;
+    this.pinned = pinned;
+    this.apply();
   }
 
   /** The animation from its link form. Throws a LinkError naming `anim`; the old one stays. */

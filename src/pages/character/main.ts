@@ -23,6 +23,7 @@ import {
   CHARACTER_PRESETS,
   CharacterModel,
   type CharacterState,
+  POSE_PARAM,
 } from '../../model/characterModel.ts';
 import { formatNumber } from '../../model/format.ts';
 import { Stage } from '../../scene/stage.ts';
@@ -125,6 +126,15 @@ function restoreKeys(): void {
   savedAnimation = model.animation;
 }
 if (animParam === null) restoreKeys();
+// the pose of a shared link (Copy link writes it): after the keys, so that it is the pose shown
+const poseParam = params.get(POSE_PARAM);
+if (poseParam !== null) {
+  try {
+    model.loadPoseLink(poseParam);
+  } catch (e) {
+    notice += `The link's pose was not loaded (${e instanceof Error ? e.message : String(e)}): showing the home pose. `;
+  }
+}
 // the characters (trees) first, then the serial chains (a tree with one effector, the tool)
 {
   const groups = [
@@ -491,6 +501,13 @@ function render(s: CharacterState): void {
   if (!view || !stage) return;
   // a new character: a scene of its own first (the old one has the old chain's joints)
   if (view.chain !== s.chain) buildScene();
+  // the heading's words for it (a serial chain has one goal)
+  const sub = document.querySelector('h1 .sub');
+  if (sub)
+    sub.textContent =
+      s.effectors.length > 1
+        ? '— several goals, one stacked Jacobian'
+        : '— one goal on a chain, the same solver';
   if (!view || !stage) return;
   view.update(s.frames);
   s.effectors.forEach((f, e) => {
@@ -721,6 +738,7 @@ function linkURL(): string | null {
   u.search = '';
   u.searchParams.set('preset', model.state().preset);
   if (code) u.searchParams.set(ANIMATION_PARAM, code);
+  u.searchParams.set(POSE_PARAM, model.poseLink());
   return code === null && model.state().timeline.keys.length ? null : u.href;
 }
 el<HTMLButtonElement>('btn-link').addEventListener('click', () => {
