@@ -627,13 +627,15 @@ function renderExercise(ctx: Ctx, d: Directive): string {
       'check=keys-set counts the keys set with Set key, so it needs a figure with controls=setkey',
     );
   const question: string[] = [],
-    parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] };
+    parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] },
+    wrongLines: number[] = [];
   const choices: { correct: boolean; text: string; feedback: string; line: number }[] = [];
   d.body.forEach((line, k) => {
     const ln = d.line + 1 + k;
     const p = EX_LINE.exec(line.trim());
     if (p) {
       parts[p[1]].push(p[2]);
+      if (p[1] === 'wrong') wrongLines.push(ln);
       return;
     }
     const c = /^\s*[-*]\s+\[( |x|X)\]\s+(.*)$/.exec(line);
@@ -678,7 +680,13 @@ function renderExercise(ctx: Ctx, d: Directive): string {
     return ctx.md.renderInline(s, ctx.env);
   };
   const answer = d.opts.get('answer');
-  if (answer !== undefined) parseNumberOption(answer);
+  if (answer !== undefined) {
+    parseNumberOption(answer);
+    // a wrong answer's feedback leads to the step, and never holds the answer
+    parts.wrong.forEach((t, i) =>
+      checkHidesAnswer(ctx, inline(t, wrongLines[i]), answer, wrongLines[i]),
+    );
+  }
   // the answer, the right options, their feedback and the right:/solution: lines are sealed
   // into data-key (src/model/lesson/answerKey.ts), not written as plain markup
   const attrs = new Map(d.opts);
@@ -711,6 +719,30 @@ function renderExercise(ctx: Ctx, d: Directive): string {
 <div class="ex-feedback" role="status" aria-live="polite"></div>
 ${list('ex-hint', parts.hint)}${list('ex-wrong', parts.wrong)}
 </section>\n`;
+}
+
+/**
+ * A wrong: line must not give the exercise's answer, as written or as the page formats it (the
+ * number the answer option reads as): a student who typed a wrong number would be told the
+ * right one. `html` is the line as rendered (quoted numbers computed, mathematics typeset, whose
+ * MathML keeps the TeX source); the check is the lessons e2e check's, at build time.
+ */
+function checkHidesAnswer(ctx: Ctx, html: string, answer: string, line: number): void {
+  const text = html
+    .replace(/<[^>]*>/g, ' ')
+    .replace(/&minus;|&#x2212;/g, '−')
+    .replace(/&amp;/g, '&');
+  for (const form of new Set([answer, String(parseNumberOption(answer))])) {
+    const token = new RegExp(
+      `(^|[^0-9.])${form.replace('.', '\\.').replace('-', '[-−]')}(?![0-9]|\\.[0-9])`,
+    );
+    if (token.test(text))
+      throw new LessonError(
+        ctx.file,
+        line,
+        `this wrong: line gives the answer ${form}: a student who answered wrong would read the right number. Point to the step that went wrong instead (a question, or where to look)`,
+      );
+  }
 }
 
 /** Compile one lesson. `file` is used in messages (e.g. lessons/03-two-link-arm.md). */

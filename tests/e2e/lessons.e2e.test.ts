@@ -252,15 +252,20 @@ describe.skipIf(!baseURL)('lessons', () => {
     });
   });
 
-  it('the teacher view shows an answer for every exercise', async () => {
+  it('the teacher view shows an answer for every exercise; ?teacher=0 shows none (issue 24)', async () => {
     const l = lessons[2] ?? lessons[0];
-    await withPage(`${baseURL}lessons/${l.slug}.html?teacher`, async ({ page }) => {
+    await withPage(`${baseURL}lessons/${l.slug}.html?teacher`, async ({ page, open }) => {
       await openLesson(page, l.slug);
       expect(await page.locator('.teacher-badge').isVisible()).toBe(true);
       expect(await page.locator('.ex-answer').count()).toBe(l.exercises.length);
       for (const t of await page.locator('.ex-answer').allTextContents())
         expect(t.length).toBeGreaterThan(10);
       await screenshot(page, `lesson-${l.slug}-teacher`);
+      // ?teacher=0 is off, as ?projector=0 is (only the parameter's presence was checked)
+      const off = await open(`${baseURL}lessons/${l.slug}.html?teacher=0`);
+      await openLesson(off, l.slug);
+      expect(await off.locator('.teacher-badge').isVisible()).toBe(false);
+      expect(await off.locator('.ex-answer').count()).toBe(0);
     });
   });
 

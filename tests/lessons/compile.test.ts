@@ -126,6 +126,18 @@ describe('compileLesson: every broken lesson names file:line and the problem', (
     ['missing order', '---\ntitle: T\nslides: 1\n---\n', 1, /needs order/],
     ['bad slides', '---\ntitle: T\norder: 1\nslides: intro\n---\n', 1, /slides/],
     ['unknown directive', `${FRONT}\n::: video src=x\n:::\n`, 7, /unknown directive ::: video/],
+    [
+      'a wrong: line that gives the answer (issue 24)',
+      `${FRONT}::: exercise id=e kind=numeric answer=4 tol=0\nHow many?\nhint: Count.\nwrong: It is $7 - 3 = 4$.\n:::\n`,
+      9,
+      /wrong: line gives the answer 4/,
+    ],
+    [
+      'a wrong: line that gives the answer as the page formats it',
+      `${FRONT}::: exercise id=e kind=numeric answer=1/2\nWhat?\nwrong: Half of it, 0.5.\n:::\n`,
+      8,
+      /gives the answer 0\.5/,
+    ],
     ['unclosed directive', `${FRONT}${FIG.replace(/:::\n$/, '')}`, 6, /not closed/],
     [
       'nested directive',

@@ -33,7 +33,8 @@ registerServiceWorker('../sw.js');
 type PlotKindName = PlotKind;
 
 const params = new URLSearchParams(location.search);
-const teacher = params.has('teacher');
+// ?teacher (or ?teacher=1) shows the answers; ?teacher=0 does not, as ?projector=0 is off
+const teacher = params.has('teacher') && params.get('teacher') !== '0';
 // ?embed=<figure-id>: that figure alone, filling the window (a slide's iframe); before anything
 // else reads the page, so that the rest of the lesson is never started
 const embedId = params.get('embed');
