@@ -52,6 +52,23 @@ describe('compileLesson: good input', () => {
     expect(l.body).toContain(`>${y.toFixed(2)}<`);
   });
 
+  it('a figure takes its angles in degrees too (theta=30deg,…, keys; issue 24): the same pose as in radians', () => {
+    const at = (theta: string) =>
+      compileLesson(
+        'lessons/x.md',
+        `${FRONT}::: figure id=arm preset=planar3 theta=${theta} goal=1.2,0.6\nCaption.\n:::\n::: formula figure=arm\n$$x = \\live[6]{x}, y = \\live[6]{y}$$\n:::\n`,
+      ).body;
+    const rad = [30, 45, -10].map((d) => (d * Math.PI) / 180).join(',');
+    // the live values the build wrote (x and y of E at that pose)
+    const live = (body: string) =>
+      [...body.matchAll(/data-live="[xy]"[^>]*>(?:<span[^>]*>)*([^<]+)</g)].map((m) => m[1]);
+    expect(live(at(rad))).toHaveLength(2);
+    expect(live(at('30deg,45°,-10deg'))).toEqual(live(at(rad)));
+    expect(
+      errorOf(`${FRONT}::: figure id=arm preset=planar3 theta=30grad,0,0\nC.\n:::\n`).message,
+    ).toMatch(/theta=.*in rad or with deg/);
+  });
+
   it('escapes option values into data attributes and renders raw HTML in Markdown as text', () => {
     const l = compileLesson(
       'lessons/x.md',

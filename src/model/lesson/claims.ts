@@ -57,7 +57,7 @@ import { figurePathSetup } from './checks.ts';
 import { Figure, type FigureOptions } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
 import { parseAttributes } from './schema.ts';
-import { parseNumberOption } from './numberOption.ts';
+import { parseAngleOption, parseNumberOption } from './numberOption.ts';
 
 export class ClaimError extends Error {
   constructor(message: string) {
@@ -169,10 +169,9 @@ function writtenSlack(written: string): number {
 
 function numbers(s: string, what: string): number[] {
   return s.split(',').map((t) => {
-    const deg = /deg$/.test(t.trim());
-    const v = parseNumberOption(t.trim().replace(/deg$/, ''));
+    const v = parseAngleOption(t);
     if (!Number.isFinite(v)) throw new ClaimError(`${what}: "${t}" is not a number`);
-    return deg ? (v * Math.PI) / 180 : v;
+    return v;
   });
 }
 

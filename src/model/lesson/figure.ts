@@ -25,7 +25,7 @@ import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';
 import type { CompareSetting, Mode } from '../options.ts';
 import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parsePath, validateOptions } from './schema.ts';
-import { parseNumberOption } from './numberOption.ts';
+import { parseAngleOption, parseNumberOption } from './numberOption.ts';
 import { type FigureInterpolation, keysApart } from './keys.ts';
 
 export type SolveMode = 'live' | 'step' | 'off';
@@ -98,7 +98,9 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
   const p = presetByKey(preset);
   const chain = createChain(p.spec);
   const nums = (k: string) => opts.get(k)!.split(',').map(parseNumberOption);
-  const theta0 = Float64Array.from(opts.has('theta') ? nums('theta') : p.home);
+  const theta0 = Float64Array.from(
+    opts.has('theta') ? opts.get('theta')!.split(',').map(parseAngleOption) : p.home,
+  );
   if (theta0.length !== chain.n)
     throw new FigureOptionError(
       `figure option theta: ${preset} has ${chain.n} joints, so theta needs ${chain.n} numbers (got ${theta0.length})`,
@@ -182,7 +184,7 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
     const poses = opts
       .get('keys')!
       .split(';')
-      .map((q) => q.split(',').map(parseNumberOption));
+      .map((q) => q.split(',').map(parseAngleOption));
     if (poses[0].length !== chain.n)
       throw new FigureOptionError(
         `figure option keys: ${preset} has ${chain.n} joints, so each key needs ${chain.n} numbers (got ${poses[0].length})`,

@@ -15,3 +15,14 @@ export function parseNumberOption(s: string): number {
       : NaN;
   return v;
 }
+
+/**
+ * A joint value as an author writes it: radians (a number or fraction, as parseNumberOption), or
+ * degrees with "deg" or "°" after the number ("30deg", "-45°"), turned into radians.
+ */
+export function parseAngleOption(s: string): number {
+  const t = s.trim(),
+    deg = /(deg|°)$/.exec(t);
+  if (!deg) return parseNumberOption(t);
+  return (parseNumberOption(t.slice(0, t.length - deg[1].length)) * Math.PI) / 180;
+}

@@ -16,7 +16,7 @@ import {
   PRESET_KEY_HELP,
   parsePresetKey,
 } from '../../solver/index.ts';
-import { parseNumberOption } from './numberOption.ts';
+import { parseAngleOption, parseNumberOption } from './numberOption.ts';
 import { FIGURE_INTERPOLATIONS } from './keys.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
@@ -122,7 +122,7 @@ export type OptionType =
   | { type: 'enum'; values: readonly string[] }
   | { type: 'list'; values: readonly string[] }
   | { type: 'number'; min?: number; max?: number; integer?: boolean }
-  | { type: 'numbers'; min?: number; max?: number }
+  | { type: 'numbers'; min?: number; max?: number; angles?: boolean }
   | { type: 'path' }
   | { type: 'orientation' }
   | { type: 'poses' }
@@ -139,8 +139,8 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     id: { type: { type: 'id' }, required: true, doc: 'name other directives use in figure=' },
     preset: { type: { type: 'preset' }, required: true, doc: PRESET_KEY_HELP },
     theta: {
-      type: { type: 'numbers', min: -100, max: 100 },
-      doc: 'start pose Θ (rad), one number per joint; default the preset home',
+      type: { type: 'numbers', min: -100, max: 100, angles: true },
+      doc: 'start pose Θ, one number per joint, in rad or with deg (30deg); default the preset home',
     },
     goal: {
       type: { type: 'numbers', min: -100, max: 100 },
@@ -203,7 +203,7 @@ export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
     },
     keys: {
       type: { type: 'poses' },
-      doc: 'the keyframe poses after the start pose (the first key), θ;θ;… in rad, one number per joint each: play shows the in-betweens',
+      doc: 'the keyframe poses after the start pose (the first key), θ;θ;… in rad or with deg, one number per joint each: play shows the in-betweens',
     },
     interp: {
       type: { type: 'enum', values: FIGURE_INTERPOLATIONS },
@@ -371,9 +371,13 @@ export function validateOptions(name: DirectiveName, opts: Map<string, string>):
         break;
       }
       case 'numbers': {
-        const vs = raw.split(',').map(parseNumberOption);
+        const vs = raw.split(',').map(t.angles ? parseAngleOption : parseNumberOption);
         if (vs.some((v) => !Number.isFinite(v))) {
-          bad('must be finite numbers separated by commas');
+          bad(
+            t.angles
+              ? 'must be finite numbers separated by commas, in rad or with deg (30deg)'
+              : 'must be finite numbers separated by commas',
+          );
           break;
         }
         if (
@@ -391,9 +395,9 @@ export function validateOptions(name: DirectiveName, opts: Map<string, string>):
         break;
       }
       case 'poses': {
-        const poses = raw.split(';').map((p) => p.split(',').map(parseNumberOption));
+        const poses = raw.split(';').map((p) => p.split(',').map(parseAngleOption));
         if (poses.some((p) => p.some((v) => !Number.isFinite(v) || Math.abs(v) > 100)))
-          bad('each pose is finite joint values (rad) separated by commas');
+          bad('each pose is finite joint values (rad, or with deg) separated by commas');
         else if (poses.some((p) => p.length !== poses[0].length))
           bad('every pose needs the same number of joint values');
         break;
