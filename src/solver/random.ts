@@ -3,13 +3,25 @@
  * reproducible tests and benchmarks. Not for anything that needs unpredictability.
  */
 
-/** One mulberry32 draw in [0, 1) from `state[0]`, which it advances. Allocation-free. */
-export function mulberry32Next(state: Uint32Array): number {
+/**
+ * One mulberry32 draw in [0, 1) from `state[0]`, which it advances, into out[at]. Allocation-free
+ * even where it is not inlined (a double returned from such a call is boxed: the restarts inside
+ * IKSolver.step() drew 9 boxed numbers a restart, tests/solver/multi-alloc.test.ts).
+ */
+export function mulberry32Into(state: Uint32Array, out: Float64Array, at: number): void {
   const a = (state[0] = (state[0] + 0x6d2b79f5) >>> 0);
   let t = a;
   t = Math.imul(t ^ (t >>> 15), t | 1);
   t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-  return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  out[at] = ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+}
+
+const _draw = /*@__PURE__*/ new Float64Array(1);
+
+/** One mulberry32 draw in [0, 1) from `state[0]`, which it advances. */
+export function mulberry32Next(state: Uint32Array): number {
+  mulberry32Into(state, _draw, 0);
+  return _draw[0];
 }
 
 export function mulberry32(seed: number): () => number {
@@ -42,7 +54,8 @@ export function randomPoseFromState(
   for (let j = 0; j < lower.length; j++) {
     const lo = Number.isFinite(lower[j]) ? lower[j] : -Math.PI;
     const hi = Number.isFinite(upper[j]) ? upper[j] : Math.PI;
-    out[j] = lo + mulberry32Next(state) * (hi - lo);
+    mulberry32Into(state, out, j);
+    out[j] = lo + out[j] * (hi - lo);
   }
   return out;
 }

@@ -24,18 +24,22 @@ const [key, method, orientation, priorities] = process.argv.slice(1);
 const preset = key in S.TREE_PRESETS ? S.TREE_PRESETS[key]() : S.presetByKey(key);
 const chain = S.createChain(preset.spec);
 const fk = S.forwardKinematics(chain, preset.home);
+const restarting = priorities === 'restarts';
+// 'restarts': attempts of 3 iterations, too short for a moved goal: a restart every few steps
 const goals = fk.effectors.map((e, g) => ({ effector: e.name, position: e.position, ...(orientation === 'pose' && g === 0 ? { orientation: e.orientation } : {}), ...(priorities === 'levels' ? { priority: 1 + (g % 3) } : {}) }));
 const base = goals.map((g) => [...g.position]);
-const solver = new S.IKSolver(chain, preset.home, { method });
+const solver = new S.IKSolver(chain, preset.home, restarting ? { method, restarts: 1000, maxIterations: 3 } : { method });
 solver.setGoals(goals);
-let sink = 0, t = 0;
+let sink = 0, t = 0, restarts = 0;
 function run(count) {
   for (let i = 0; i < count; i++) {
-    if (i % 10 === 0) {
+    // (restarting: goals moved every 600 steps, a move starts afresh)
+    if (i % (restarting ? 600 : 10) === 0) {
       t++;
       for (let g = 0; g < base.length; g++) solver.setGoalPosition(g, base[g][0] + 0.05 * Math.sin(0.01 * t + g), base[g][1] + 0.05 * Math.cos(0.013 * t), base[g][2]);
     }
     const rec = solver.step();
+    if (rec.restarted) restarts++;
     sink += rec.dThetaNorm + rec.positionErrors[0] + rec.kappa;
   }
 }
@@ -48,7 +52,7 @@ for (let i = 0; i < 2; i++) run(STEPS);
 const passes = [];
 for (let i = 0; i < 3; i++) passes.push(await measure(() => run(STEPS)));
 session.disconnect();
-console.log(JSON.stringify({ passes, sink: Number.isFinite(sink) }));
+console.log(JSON.stringify({ passes, sink: Number.isFinite(sink), restarts }));
 `;
 
 const MATRIX: [string, string, string, string][] = [
@@ -63,6 +67,8 @@ const MATRIX: [string, string, string, string][] = [
   // reach test (task.ts outOfReach) in setGoalPosition
   ['planar3', 'dls', 'position', 'one level'],
   ['arm7', 'dls', 'pose', 'one level'],
+  // the restarts safeguard inside step() (a review of issue 20's one solver: 37 B a restart)
+  ['ytree', 'dls', 'position', 'restarts'],
 ];
 
 describe('allocation: IKSolver.step() after warm-up', () => {
@@ -75,6 +81,9 @@ describe('allocation: IKSolver.step() after warm-up', () => {
         STEPS_A_PASS,
       );
       const sink = extra.sink;
+      // the restarts case restarts (its attempts are 3 iterations long)
+      if (priorities === 'restarts') expect(extra.restarts).toBeGreaterThan(1000);
+      else expect(extra.restarts).toBe(0);
       expect(sink).toBe(true);
       expect(passes).toHaveLength(3);
       // no allocation per step (one would be a pass's worth of allocations, ≥ 16 bytes each), but V8

@@ -512,10 +512,13 @@ export class IKSolver {
   private readonly rng = new Uint32Array(1);
   private readonly bestTheta: Float64Array;
   private bestAttemptError = Infinity;
-  private bestAttemptPos = 0;
-  private bestAttemptOri = 0;
   private bestAttemptCause: StallCause | null = null;
   private bestAttemptJoint = -1;
+  /** How the best attempt ended: stalled (its stop test) or at its cap (several goals restart after either). */
+  private bestAttemptStatus: IKStatus = 'stalled';
+  private bestAttemptTest: StopTest = 'no-progress';
+  /** Whether the solve ended at the best attempt's pose instead of its last attempt's. */
+  private returnedToBest = false;
   /** The joint causeOfStall found at its limit, or −1. */
   private causeJoint = -1;
 
@@ -656,6 +659,7 @@ export class IKSolver {
         throw new RangeError('goal.orientation must be a non-zero quaternion [x, y, z, w]');
     }
     if (this.form !== 'one') this.setForm('one');
+    if (this.options.method === 'ccd') this.checkMethod(this.options, 1, 1);
     this.goalPos[0] = p[0];
     this.goalPos[1] = p[1];
     this.goalPos[2] = p[2];
@@ -666,39 +670,45 @@ export class IKSolver {
       for (let i = 0; i < 4; i++) this.goalQuat[i] = q[i] / len;
     }
     const m = taskRows(this.chain, this.hasOrientation);
-    if (!this.hasGoal || this.K !== 1 || m !== this.m || hadOrientation !== this.hasOrientation) {
-      this.K = 1;
-      this.goalEffector[0] = 0;
-      this.selection[0] = 0;
-      this.goalRows[0] = m;
-      this.goalOriented[0] = this.hasOrientation ? 1 : 0;
-      this.goalWeight[0] = 1;
-      this.goalLevel[0] = 0;
-      this.configureTask();
-    }
+    if (!this.hasGoal || this.K !== 1 || m !== this.m || hadOrientation !== this.hasOrientation)
+      this.configureOneGoal(m);
     this.hasGoal = true;
     this.refreshReach(0);
     this.restart();
     return this;
   }
 
+  /** One goal, on the chain's end (effector 0), with `m` task rows: setGoal's and mirror's task. */
+  private configureOneGoal(m: number): void {
+    this.K = 1;
+    this.goalEffector[0] = 0;
+    if (this.selection.length !== 1) this.selection = new Int32Array(1);
+    this.selection[0] = 0;
+    this.goalRows[0] = m;
+    this.goalOriented[0] = this.hasOrientation ? 1 : 0;
+    this.goalWeight[0] = 1;
+    this.goalLevel[0] = 0;
+    this.configureTask();
+  }
+
   /**
    * Set several goals, one per named effector (goals.ts: checked, a RangeError naming the field),
    * and restart the solve. Allocates the record's per-goal arrays (set-up, not the hot path).
+   * Refused goals (or a method they cannot take) change nothing.
    */
   setGoals(goals: readonly MultiGoal[]): this {
     const set = parseGoals(this.chain, goals);
+    const levels = Int32Array.from(new Set(set.priority)).sort();
+    this.checkMethod(resolveOptions(this.chain, this.given, 'several'), levels.length, set.K);
     if (this.form !== 'several') this.setForm('several');
-    this.applyGoalSet(set);
+    this.applyGoalSet(set, levels);
     return this;
   }
 
-  private applyGoalSet(set: GoalSet): void {
+  private applyGoalSet(set: GoalSet, levels: Int32Array): void {
     const chain = this.chain,
       n = chain.n,
       K = set.K;
-    const levels = Int32Array.from(new Set(set.priority)).sort();
-    this.checkMethod(this.options, levels.length, K);
     this.K = K;
     this.goalEffector.set(set.effector);
     this.goalRows.set(set.rows);
@@ -727,8 +737,10 @@ export class IKSolver {
       });
     }
     this.hasGoal = true;
+    // each goal's reach test: a tree's bounds here, a serial chain's (task.ts) now too, so that
+    // the record tells it before a step (set-up)
+    this.reachDue = false;
     for (let g = 0; g < K; g++) this.refreshReach(g);
-    // (set-up: a serial chain's reach test now, so that the record tells it before a step)
     if (this.reachDue) this.dueReach();
     this.restart();
   }
@@ -746,11 +758,14 @@ export class IKSolver {
     this.rng[0] = form === 'one' ? RESTART_SEED : MULTI_RESTART_SEED;
   }
 
-  /** CCD turns one effector toward one goal; priorities solve by DLS or the pseudoinverse. */
+  /**
+   * CCD turns a serial chain's end toward one goal; priorities solve by DLS or the pseudoinverse.
+   * Throws a RangeError naming options.method.
+   */
   private checkMethod(o: ResolvedIKOptions, levels: number, K: number): void {
-    if (o.method === 'ccd' && K > 1)
+    if (o.method === 'ccd' && (K > 1 || this.chain.isTree))
       throw new RangeError(
-        `options.method 'ccd' turns one effector toward one goal; with ${K} goals use 'dls', 'pinv', 'sdls' or 'transpose'`,
+        `options.method 'ccd' turns a serial chain's end toward one goal; ${K > 1 ? `with ${K} goals` : 'on a tree'} use 'dls', 'pinv', 'sdls' or 'transpose'`,
       );
     if (levels > 1 && o.method !== 'dls' && o.method !== 'pinv')
       throw new RangeError(
@@ -824,7 +839,8 @@ export class IKSolver {
   setOptions(options: IKOptions): this {
     const given = { ...this.given, ...options },
       resolved = resolveOptions(this.chain, given, this.form);
-    if (this.hasGoal) this.checkMethod(resolved, this.levels.length, this.K);
+    if (this.hasGoal || resolved.method === 'ccd')
+      this.checkMethod(resolved, this.levels.length, Math.max(1, this.K));
     this.given = given;
     this.options = resolved;
     for (let g = 0; g < this.K; g++) this.refreshReach(g);
@@ -855,12 +871,15 @@ export class IKSolver {
       this.goalQuat.set(src.goalQuat);
       const had = this.hasOrientation;
       this.hasOrientation = src.hasOrientation;
-      if (!this.hasGoal || this.K !== 1 || this.m !== src.m || had !== src.hasOrientation) {
-        this.K = 1;
-        this.goalRows[0] = src.m;
-        this.goalOriented[0] = src.hasOrientation ? 1 : 0;
-        this.configureTask();
-      }
+      if (
+        !this.hasGoal ||
+        this.K !== 1 ||
+        this.m !== src.m ||
+        had !== src.hasOrientation ||
+        this.goalEffector[0] !== 0 ||
+        this.goalWeight[0] !== 1
+      )
+        this.configureOneGoal(src.m);
       this.hasGoal = true;
       this.reachDue = true;
     }
@@ -879,8 +898,9 @@ export class IKSolver {
     this.rng[0] = src.rng[0];
     this.bestTheta.set(src.bestTheta);
     this.bestAttemptError = src.bestAttemptError;
-    this.bestAttemptPos = src.bestAttemptPos;
-    this.bestAttemptOri = src.bestAttemptOri;
+    this.bestAttemptStatus = src.bestAttemptStatus;
+    this.bestAttemptTest = src.bestAttemptTest;
+    this.returnedToBest = src.returnedToBest;
     this.bestAttemptCause = src.bestAttemptCause;
     return this;
   }
@@ -949,6 +969,7 @@ export class IKSolver {
     this.bestAttemptError = Infinity;
     this.bestAttemptCause = null;
     this.bestAttemptLevels.fill(Infinity);
+    this.returnedToBest = false;
     this.record.status = 'running';
   }
 
@@ -1070,8 +1091,7 @@ export class IKSolver {
     // is), and with an orientation, dX_{4..6} = rotation vector of q_G ⊗ q_E⁻¹ (world frame).
     const allReached = this.evaluateGoals(frames);
     if (this.reachDue) this.dueReach();
-    const posErr = rec.positionError,
-      oriErr = rec.orientationError;
+    const posErr = rec.positionError;
     // `total`: the error the termination tests and step rejection compare,
     // √(Σ_g ‖G_g − E_g‖² + (s·angle_g)²), which is ‖G − E‖ for one goal without an orientation
     const total = rec.totalError;
@@ -1116,13 +1136,16 @@ export class IKSolver {
       !o.variableDamping &&
       !monotone;
     let ws = this.ws;
-    if (!(lean && (normal || levels))) ws = this.svdOfRecord(J, m);
+    if (!(lean && (normal || (levels && !o.variableDamping)))) ws = this.svdOfRecord(J, m);
     else this.sigmaFresh = false;
     const k = ws.k;
 
     if (this.dryRun) {
       // evaluate(): the record of the current pose, no step and no change of state
       rec.status = this.status;
+      rec.stallCause = this.status === 'stalled' ? this.stallCause : null;
+      rec.limitJoint = this.status === 'stalled' ? this.limitJoint : -1;
+      rec.stopTest = this.status === 'running' ? null : this.stopTest;
       fillWith(rec.dTheta, 0);
       rec.dThetaNorm = 0;
       rec.dThetaRequestedNorm = 0;
@@ -1170,6 +1193,7 @@ export class IKSolver {
         // and none that is not is missed (that one is worth another start), else stalled.
         const extended =
           K === 1 &&
+          !chain.isTree &&
           !noProgress &&
           !capped &&
           this.iteration >= UNREACHABLE_MIN_ITERATIONS &&
@@ -1182,18 +1206,22 @@ export class IKSolver {
               ? 'iteration-cap'
               : 'extended';
         if (noProgress || capped || extended) {
-          const missed = this.missedReachable();
+          const missed = this.missedReachable(),
+            // the restarts safeguard starts again after an attempt that stalled short of a goal
+            // not out of reach (several goals: or that reached its cap; one goal's cap, 100 by
+            // default, ends the solve as the lecture's)
+            restartable =
+              noProgress ||
+              (capped && this.form === 'several' && this.iteration >= o.maxIterations);
+          const cause: StallCause | null = noProgress ? this.causeOfStall(J6, frames) : null;
           if (
-            (noProgress || (capped && this.form === 'several')) &&
+            restartable &&
             missed &&
             this.restartsDone < o.restarts &&
             this.totalIterations < o.maxTotalIterations
           ) {
-            // the restarts safeguard: a new attempt from a pseudo-random pose within the limits,
-            // after one that stalled short of a goal not out of reach (several goals: or that
-            // reached the cap; one goal's cap, 100 by default, ends the solve as the lecture's)
-            const cause = this.causeOfStall(J6, frames);
-            this.keepBestAttempt(total, posErr, oriErr, cause);
+            // a new attempt from a pseudo-random pose within the limits
+            this.keepBestAttempt(cause, test);
             this.restartsDone++;
             randomPoseFromState(this.theta, this.rng, chain.lower, chain.upper);
             this.framesValid = false;
@@ -1206,32 +1234,32 @@ export class IKSolver {
           }
           if (this.anyBeyondReach() && (!missed || noProgress || capped)) {
             // a goal out of reach, and the chain has stopped approaching (one goal), or the
-            // restarts for the goals not out of reach are spent (several)
+            // restarts for the goals not out of reach are spent (several); the best attempt's pose
             status = 'unreachable';
             this.stopTest = test;
-            if (this.restartsDone > 0) this.returnToBestAttempt(total);
-          } else if (noProgress) {
-            const cause = this.causeOfStall(J6, frames);
-            status = 'stalled';
+            if (this.restartsDone > 0) this.returnToBestAttempt();
+          } else if (noProgress || capped) {
+            status = noProgress ? 'stalled' : 'max-iterations';
             this.stallCause = cause;
-            this.limitJoint = this.causeJoint;
+            this.limitJoint = noProgress ? this.causeJoint : -1;
             this.stopTest = test;
-            if (this.returnToBestAttempt(total)) status = 'stalled';
-            // a restart was due, but solve()'s budget is spent: the budget ended the solve
-            if (missed && this.restartsDone < o.restarts) {
+            // back to the best attempt if it beat this one, with the end it had
+            if (this.restartsDone > 0 && this.returnToBestAttempt()) {
+              status = this.bestAttemptStatus;
+              this.stallCause = this.bestAttemptCause;
+              this.limitJoint = this.bestAttemptJoint;
+              this.stopTest = this.bestAttemptTest;
+            }
+            // solve()'s budget is spent (within this attempt, or before a restart that was due):
+            // the budget ended the solve
+            if (
+              missed &&
+              (this.totalIterations >= o.maxTotalIterations ||
+                (restartable && this.restartsDone < o.restarts))
+            ) {
               status = 'max-iterations';
               this.stopTest = 'iteration-cap';
             }
-          } else if (capped) {
-            status = 'max-iterations';
-            this.stopTest = test;
-            // back to the best attempt: 'stalled' as it was, unless solve()'s budget ran out
-            // within this attempt (then the solve was cut short: 'max-iterations')
-            if (
-              this.returnToBestAttempt(total) &&
-              !(this.form === 'several' && missed && this.restartsDone < o.restarts)
-            )
-              status = 'stalled';
           }
         }
       }
@@ -1647,59 +1675,71 @@ export class IKSolver {
   }
 
   /**
-   * Restarts: remember this attempt's end if it is the best so far: the lowest total error; with
-   * priorities, level by level (the first level whose errors differ by more than the tolerance
-   * decides: a higher level's goals come first).
+   * Whether the record's attempt beats the best one kept: a lower total error; with priorities,
+   * level by level (the first level whose errors differ by more than the tolerance decides: a
+   * higher level's goals come first; equal levels, the total error). Allocation-free (the errors
+   * come from the record: a double argument is boxed when the call is not inlined).
    */
-  private keepBestAttempt(total: number, posErr: number, oriErr: number, cause: StallCause): void {
+  private beatsBestAttempt(): boolean {
+    const total = this.record.totalError;
+    if (this.levels.length > 1 && this.bestAttemptError < Infinity) {
+      const e = this.levelSquares(this.levelError),
+        best = this.bestAttemptLevels,
+        tol = this.options.tolerance;
+      for (let l = 0; l < this.levels.length; l++) {
+        const el = Math.sqrt(e[l]);
+        if (el < best[l] - tol) return true;
+        if (el > best[l] + tol) return false;
+      }
+    }
+    return total < this.bestAttemptError;
+  }
+
+  /** Whether the best attempt kept beats the record's (strictly: a tie stays where it is). */
+  private bestBeatsRecord(): boolean {
+    if (this.bestAttemptError === Infinity) return false;
     if (this.levels.length > 1) {
       const e = this.levelSquares(this.levelError),
         best = this.bestAttemptLevels,
         tol = this.options.tolerance;
-      let better = false;
       for (let l = 0; l < this.levels.length; l++) {
         const el = Math.sqrt(e[l]);
-        if (el < best[l] - tol) {
-          better = true;
-          break;
-        }
-        if (el > best[l] + tol) break;
+        if (best[l] < el - tol) return true;
+        if (best[l] > el + tol) return false;
       }
-      if (!better && this.bestAttemptError < Infinity) return;
-      for (let l = 0; l < this.levels.length; l++) best[l] = Math.sqrt(e[l]);
-    } else if (!(total < this.bestAttemptError)) return;
-    this.bestAttemptError = total;
-    this.bestAttemptPos = posErr;
-    this.bestAttemptOri = oriErr;
+    }
+    return this.bestAttemptError < this.record.totalError;
+  }
+
+  /** Restarts: remember this attempt's end (its pose, errors, and how it ended) if it is the best so far. */
+  private keepBestAttempt(cause: StallCause | null, test: StopTest): void {
+    if (!this.beatsBestAttempt()) return;
+    const rec = this.record;
+    this.bestAttemptError = rec.totalError;
     this.bestAttemptCause = cause;
-    this.bestAttemptJoint = this.causeJoint;
+    this.bestAttemptJoint = cause === 'joint-limit' ? this.causeJoint : -1;
+    this.bestAttemptStatus = cause === null ? 'max-iterations' : 'stalled';
+    this.bestAttemptTest = test;
+    if (this.levels.length > 1) {
+      const e = this.levelSquares(this.levelError);
+      for (let l = 0; l < this.levels.length; l++) this.bestAttemptLevels[l] = Math.sqrt(e[l]);
+    }
     this.bestTheta.set(this.theta);
   }
 
   /**
-   * At the end of the restarts: go back to the best attempt's pose if it beat this one (the solve
-   * then ends 'stalled', as that attempt did). Returns whether it did.
+   * At the end of the restarts: go back to the best attempt's pose if it beat this one (ranked as
+   * keepBestAttempt ranks). Returns whether it did; the record's errors are still this attempt's
+   * until the next evaluation (solve() evaluates the pose it ends at).
    */
-  private returnToBestAttempt(total: number): boolean {
-    if (!(this.bestAttemptError < total)) return false;
-    if (this.levels.length > 1) {
-      // level by level, as keepBestAttempt ranks
-      const e = this.levelSquares(this.levelError),
-        best = this.bestAttemptLevels,
-        tol = this.options.tolerance;
-      for (let l = 0; l < this.levels.length; l++) {
-        const el = Math.sqrt(e[l]);
-        if (el < best[l] - tol) return false;
-        if (el > best[l] + tol) break;
-      }
-    }
+  private returnToBestAttempt(): boolean {
+    if (!this.bestBeatsRecord()) return false;
     this.theta.set(this.bestTheta);
     this.framesValid = false;
-    this.stallCause = this.bestAttemptCause;
-    this.limitJoint = this.bestAttemptJoint;
-    this.stopTest = 'no-progress';
+    this.returnedToBest = true;
     return true;
   }
+
   /**
    * dΘ from the SVD in `f`, by the chosen method, within the trust region ‖dΘ‖ ≤ cap; the
    * gains go into `gainsOut`, the λ used into the record, and the ‖dΘ‖ the method asked for
@@ -2302,24 +2342,21 @@ export class IKSolver {
     }
     // the status of the best attempt (returnToBestAttempt may have moved Θ back to it)
     const status = this.status as IKStatus;
-    const back =
-      rec.positionError !== undefined &&
-      this.restartsDone > 0 &&
-      this.bestAttemptError < rec.totalError;
-    // several goals: the record's per-goal errors are the pose's that solve() ends at
-    if (back && this.form === 'several') this.evaluate();
+    // back at the best attempt: the record's errors are the pose's that solve() ends at
+    const back = this.returnedToBest;
+    if (back) rec = this.evaluate();
     const result: IKResult = {
       theta: this.theta.slice(),
       status,
       stallCause: status === 'stalled' ? this.stallCause : null,
       iterations: this.totalIterations,
       restarts: this.restartsDone,
-      positionError: back ? this.bestAttemptPos : rec.positionError,
-      orientationError: back ? this.bestAttemptOri : rec.orientationError,
+      positionError: rec.positionError,
+      orientationError: rec.orientationError,
       positionErrors: rec.positionErrors.slice(),
       orientationErrors: rec.orientationErrors.slice(),
       goalStatus: [...rec.goalStatus],
-      totalError: back ? this.bestAttemptError : rec.totalError,
+      totalError: rec.totalError,
       totalIterations: this.totalIterations,
     };
     if (records) result.trace = records;
