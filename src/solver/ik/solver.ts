@@ -1508,7 +1508,7 @@ export class IKSolver {
         wo = oriented ? w * ow : w,
         src = 6 * g * n;
       if (w !== 1) for (let i = src; i < src + 3 * n; i++) J6[i] *= w;
-      for (let i = src + 3 * n; i < src + 6 * n; i++) J6[i] *= wo;
+      if (wo !== 1) for (let i = src + 3 * n; i < src + 6 * n; i++) J6[i] *= wo;
       const r = this.goalRows[g],
         dst = row * n;
       if (planar) {
