@@ -19,8 +19,12 @@ import {
 describe.skipIf(!baseURL)('lessons', () => {
   it('there are at least ten lessons, in lecture order (the lecture’s eight, then redundancy, orientation, …), each with a figure and two exercises', () => {
     expect(lessons.length).toBeGreaterThanOrEqual(10);
-    expect(lessons.map((l) => l.meta.order)).toEqual(lessons.map((_, i) => i + 1));
-    expect(lessons.slice(8, 10).map((l) => l.slug)).toEqual(['09-redundancy', '10-orientation']);
+    // listed by order, strictly increasing (any numbers: order 4.5 slots a lesson between 4 and 5)
+    const orders = lessons.map((l) => l.meta.order);
+    orders.slice(1).forEach((o, i) => expect(o, lessons[i + 1].slug).toBeGreaterThan(orders[i]));
+    const at = (slug: string) => lessons.findIndex((l) => l.slug === slug);
+    expect(at('09-redundancy')).toBe(at('08-damped-least-squares') + 1);
+    expect(at('10-orientation')).toBe(at('09-redundancy') + 1);
     for (const l of lessons) {
       expect(l.figures.length, l.slug).toBeGreaterThanOrEqual(1);
       expect(l.exercises.length, l.slug).toBeGreaterThanOrEqual(2);

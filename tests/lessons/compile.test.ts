@@ -381,6 +381,53 @@ describe('the site', () => {
     expect(orders.length).toBe(lessonFiles('lessons').length + 1);
   });
 
+  it('a teacher’s lesson at order 4.5 (planar3 in degrees, a live formula, a numeric and a predict exercise) is listed between lessons 4 and 5 (issue 24)', () => {
+    const source = `---
+title: Three links
+order: 4.5
+slides: 26-31
+---
+
+## Three links
+
+::: figure id=three preset=planar3 theta=30deg,45deg,-20deg goal=1.6,1.4
+planar3 with its angles in degrees.
+:::
+
+::: formula figure=three
+$$x = \\live{x}$$
+:::
+
+::: exercise id=three-cols kind=numeric answer=3 tol=0
+How many columns has this arm's Jacobian?
+hint: One column per joint.
+wrong: How many joints does the arm have?
+:::
+
+::: exercise id=three-run kind=predict figure=three run=solve
+Does the solver reach the goal?
+- [x] Yes -- It is inside the arm's reach.
+- [ ] No -- Compare the goal's distance from the base with the arm's length.
+:::
+`;
+    const dir = mkdtempSync(join(tmpdir(), 'lessons-'));
+    mkdirSync(join(dir, 'lessons'));
+    for (const f of lessonFiles('lessons'))
+      copyFileSync(join('lessons', f), join(dir, 'lessons', f));
+    writeFileSync(join(dir, 'lessons', '04b-three-links.md'), source);
+    const pages = buildLessonPages(dir);
+    const index = pages.get('lessons/index.html')!;
+    const pos = (slug: string) => index.indexOf(`href="./${slug}.html"`);
+    expect(pos('04b-three-links')).toBeGreaterThan(pos('04-jacobian'));
+    expect(pos('04b-three-links')).toBeLessThan(pos('05-inverting'));
+    expect(index).toContain('<span class="lesson-number">4.5</span>');
+    // prev/next follow the order
+    const page = pages.get('lessons/04b-three-links.html')!;
+    expect(page).toContain('04-jacobian.html');
+    expect(page).toContain('05-inverting.html');
+    expect(page).not.toContain('katex-error');
+  });
+
   it('two lessons with the same order stop the build', () => {
     const dir = mkdtempSync(join(tmpdir(), 'lessons-'));
     mkdirSync(join(dir, 'lessons'));
