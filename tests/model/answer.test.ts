@@ -35,6 +35,15 @@ describe('parseAnswer', () => {
     expect(value(s)).toBeCloseTo(v, 14);
   });
 
+  it.each([
+    ['10^8', 1e8],
+    ['10 ^ 8', 1e8],
+    ['10^(-3)', 1e-3],
+    ['-10^2', -100],
+  ])('a power of ten alone (issue 24: "10^8" was refused): %s = %d', (s, v) => {
+    expect(value(s) / v).toBeCloseTo(1, 14);
+  });
+
   it("accepts the exercise's units after the number, and only those", () => {
     expect(value('1.7 m', ['m'])).toBe(1.7);
     expect(value('1.7m', ['m'])).toBe(1.7);

@@ -1,6 +1,6 @@
 /**
  * Reading a student's numeric answer. Equivalent forms are accepted: 0.5, .5, 1/2, 5e-1,
- * 5×10^-1, 50%, −0.5 (a Unicode minus), 0,5 (a decimal comma), π/2, 2pi/3, and any of the
+ * 5×10^-1, 10^8 (a power of ten alone), 50%, −0.5 (a Unicode minus), 0,5 (a decimal comma), π/2, 2pi/3, and any of the
  * exercise's units after the number ("1.7 m"). Nothing is evaluated: the forms are matched.
  */
 export type ParsedAnswer = { ok: true; value: number } | { ok: false; message: string };
@@ -24,6 +24,11 @@ const FORMS: readonly [RegExp, (m: RegExpExecArray) => number][] = [
       'i',
     ),
     (m) => Number(m[1]) * 10 ** Number(m[2]),
+  ],
+  // 10^8, 10^(-3): a power of ten alone
+  [
+    new RegExp(String.raw`^([-+]?)10\s*\^\s*\(?\s*([-+]?\d+)\s*\)?$`),
+    (m) => (m[1] === '-' ? -1 : 1) * 10 ** Number(m[2]),
   ],
   // 50 %
   [new RegExp(String.raw`^([-+]?${NUM})\s*%$`, 'i'), (m) => Number(m[1]) / 100],
