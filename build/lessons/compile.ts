@@ -628,14 +628,15 @@ function renderExercise(ctx: Ctx, d: Directive): string {
     );
   const question: string[] = [],
     parts: Record<string, string[]> = { hint: [], wrong: [], right: [], solution: [] },
-    wrongLines: number[] = [];
+    // each hint:, wrong:, right: and solution: line's own line number, for the errors in it
+    lines: Record<string, number[]> = { hint: [], wrong: [], right: [], solution: [] };
   const choices: { correct: boolean; text: string; feedback: string; line: number }[] = [];
   d.body.forEach((line, k) => {
     const ln = d.line + 1 + k;
     const p = EX_LINE.exec(line.trim());
     if (p) {
       parts[p[1]].push(p[2]);
-      if (p[1] === 'wrong') wrongLines.push(ln);
+      lines[p[1]].push(ln);
       return;
     }
     const c = /^\s*[-*]\s+\[( |x|X)\]\s+(.*)$/.exec(line);
@@ -684,7 +685,7 @@ function renderExercise(ctx: Ctx, d: Directive): string {
     parseNumberOption(answer);
     // a wrong answer's feedback leads to the step, and never holds the answer
     parts.wrong.forEach((t, i) =>
-      checkHidesAnswer(ctx, inline(t, wrongLines[i]), answer, wrongLines[i]),
+      checkHidesAnswer(ctx, inline(t, lines.wrong[i]), answer, lines.wrong[i]),
     );
   }
   // the answer, the right options, their feedback and the right:/solution: lines are sealed
@@ -699,11 +700,13 @@ function renderExercise(ctx: Ctx, d: Directive): string {
           feedback: choices.map((c) => (c.feedback ? inline(c.feedback, c.line) : '')),
         }
       : {}),
-    right: parts.right.map((t) => inline(t, d.line)),
-    solution: parts.solution.map((t) => inline(t, d.line)),
+    right: parts.right.map((t, i) => inline(t, lines.right[i])),
+    solution: parts.solution.map((t, i) => inline(t, lines.solution[i])),
   };
-  const list = (cls: string, items: string[]) =>
-    items.map((t) => `<div class="${cls}" hidden>${inline(t, d.line)}</div>`).join('');
+  const list = (cls: string, kind: 'hint' | 'wrong') =>
+    parts[kind]
+      .map((t, i) => `<div class="${cls}" hidden>${inline(t, lines[kind][i])}</div>`)
+      .join('');
   const choiceHtml = hasChoices
     ? `<fieldset class="ex-choices"><legend class="visually-hidden">Options</legend>${choices.map((c, i) => `<label class="ex-choice"><input type="${choices.filter((x) => x.correct).length > 1 ? 'checkbox' : 'radio'}" name="ex-${escapeHtml(id)}" value="${i}"> <span>${inline(c.text, c.line)}</span></label>`).join('')}</fieldset>`
     : '';
@@ -717,7 +720,7 @@ function renderExercise(ctx: Ctx, d: Directive): string {
 <div class="ex-question">${renderMarkdown(ctx, question.join('\n'), d.line + 1)}</div>
 <form class="ex-form" novalidate>${choiceHtml}${numericHtml}<div class="ex-buttons"></div></form>
 <div class="ex-feedback" role="status" aria-live="polite"></div>
-${list('ex-hint', parts.hint)}${list('ex-wrong', parts.wrong)}
+${list('ex-hint', 'hint')}${list('ex-wrong', 'wrong')}
 </section>\n`;
 }
 

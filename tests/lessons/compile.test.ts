@@ -144,6 +144,12 @@ describe('compileLesson: every broken lesson names file:line and the problem', (
     ['bad slides', '---\ntitle: T\norder: 1\nslides: intro\n---\n', 1, /slides/],
     ['unknown directive', `${FRONT}\n::: video src=x\n:::\n`, 7, /unknown directive ::: video/],
     [
+      'a wrong quoted number in a solution: line, at that line (issue 24: it named the ::: exercise line)',
+      `${FRONT}${FIG}::: exercise id=e kind=numeric answer=1 tol=2\nHow far?\nhint: Look.\nsolution: It is {{0.5 x figure=arm}}.\n:::\n`,
+      12,
+      /the lesson says 0\.5, but the solver gives/,
+    ],
+    [
       'a wrong: line that gives the answer (issue 24)',
       `${FRONT}::: exercise id=e kind=numeric answer=4 tol=0\nHow many?\nhint: Count.\nwrong: It is $7 - 3 = 4$.\n:::\n`,
       9,
