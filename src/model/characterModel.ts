@@ -902,7 +902,7 @@ function checkGoalFrames(anim: Animation): void {
     frames += frameOf(anim.fps, anim.keys[i + 1].t) - frameOf(anim.fps, k.t);
     if (frames > MAX_GOAL_FRAMES) {
       throw new RangeError(
-        `keys[${i}].interp: in-betweens by goals solve the IK every frame, and these would be ${frames} frames, more than ${MAX_GOAL_FRAMES} (${MAX_GOAL_FRAMES / anim.fps} s at ${anim.fps} fps): use linear or spline angles for the long segments`,
+        `keys[${i}].interp: the in-betweens after key ${i + 1} are by goals, which solve the IK every frame, and these would be ${frames} frames, more than ${MAX_GOAL_FRAMES} (${MAX_GOAL_FRAMES / anim.fps} s at ${anim.fps} fps): choose linear or spline angles for the long segments`,
       );
     }
   }

@@ -132,7 +132,7 @@ describe('CharacterModel', () => {
     m.seek(MAX_GOAL_FRAMES + 24); // 76 s at 24 fps
     m.setKey();
     expect(() => m.setInterp(0, 'goals')).toThrow(
-      /keys\[0\]\.interp: in-betweens by goals .* 1824 frames, more than 1800/,
+      /keys\[0\]\.interp: the in-betweens after key 1 are by goals, .* 1824 frames, more than 1800/,
     );
     expect(m.state().timeline.keys.map((k) => k.interp)).toEqual(['linear', 'linear']);
     // a segment within the budget is fine
