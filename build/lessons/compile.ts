@@ -27,7 +27,7 @@ import {
   parseAttributes,
   validateOptions,
 } from '../../src/model/lesson/schema.ts';
-import { parseNumberOption } from '../../src/model/lesson/numberOption.ts';
+import { answerForms, parseNumberOption } from '../../src/model/lesson/numberOption.ts';
 import {
   Figure,
   FigureOptionError,
@@ -735,10 +735,7 @@ function checkHidesAnswer(ctx: Ctx, html: string, answer: string, line: number):
     .replace(/<[^>]*>/g, ' ')
     .replace(/&minus;|&#x2212;/g, '−')
     .replace(/&amp;/g, '&');
-  for (const form of new Set([answer, String(parseNumberOption(answer))])) {
-    const token = new RegExp(
-      `(^|[^0-9.])${form.replace('.', '\\.').replace('-', '[-−]')}(?![0-9]|\\.[0-9])`,
-    );
+  for (const { form, token } of answerForms(answer)) {
     if (token.test(text))
       throw new LessonError(
         ctx.file,

@@ -208,7 +208,6 @@ export class CharacterModel {
   private makeSolver(theta: ArrayLike<number>): IKSolver {
     const s = new IKSolver(this.chain, theta, this.solverOptions());
     s.leanSteps = true;
-    this.lambdaUsed = s.options.method === 'pinv' ? 0 : s.options.lambda;
     return s;
   }
 
@@ -220,11 +219,17 @@ export class CharacterModel {
   private lastDTheta = 0;
   private lastTracking = 0;
 
-  /** Keep a step's λ, ‖dΘ‖ and tracking error for the record shown. */
-  private keepStep(rec: { lambda: number; dThetaNorm: number; trackingError: number }): void {
-    this.lambdaUsed = rec.lambda;
-    this.lastDTheta = rec.dThetaNorm;
-    this.lastTracking = rec.trackingError;
+  /**
+   * Keep a step's λ, ‖dΘ‖ and tracking error for the record shown (a step that took none, at
+   * the end of a solve: ‖dΘ‖ and the tracking error 0, the λ of the last step taken). Returns
+   * whether the step moved the pose.
+   */
+  private keepStep(rec: { lambda: number; dThetaNorm: number; trackingError: number }): boolean {
+    const moved = rec.dThetaNorm > 0;
+    if (moved) this.lambdaUsed = rec.lambda;
+    this.lastDTheta = moved ? rec.dThetaNorm : 0;
+    this.lastTracking = moved ? rec.trackingError : 0;
+    return moved;
   }
 
   constructor(preset: AnyPresetKey = 'humanoid') {
@@ -751,10 +756,7 @@ export class CharacterModel {
       status = this.solver.record.status;
     for (let i = 0; i < count && this.solver.record.status === 'running'; i++) {
       const rec = this.solver.step();
-      if (rec.dThetaNorm > 0) {
-        moved = true;
-        this.keepStep(rec);
-      } else this.lastDTheta = this.lastTracking = 0;
+      if (this.keepStep(rec)) moved = true;
       status = rec.status;
     }
     if (moved || this.snapshot?.status !== status) {
@@ -768,8 +770,7 @@ export class CharacterModel {
   settle(max = 2000): void {
     for (let i = 0; i < max; i++) {
       const r = this.solver.step();
-      if (r.dThetaNorm > 0) this.keepStep(r);
-      else this.lastDTheta = this.lastTracking = 0;
+      this.keepStep(r);
       if (r.status !== 'running') break;
     }
     this.publish();

@@ -11,7 +11,7 @@ import { compileLessons } from '../../build/lessons/site.ts';
 import { REPO_ROOT, canvasImage, nextFrames, pixelStats, withPage } from './harness.ts';
 import { FULL } from '../helpers/budget.ts';
 import { type AnswerKey, unsealAnswerKey } from '../../src/model/lesson/answerKey.ts';
-import { parseNumberOption } from '../../src/model/lesson/numberOption.ts';
+import { answerForms, parseNumberOption } from '../../src/model/lesson/numberOption.ts';
 
 export const baseURL = inject('e2eBaseURL');
 export const lessons = compileLessons(`${REPO_ROOT}/lessons`, REPO_ROOT);
@@ -328,10 +328,7 @@ export function exerciseTests(which: (l: CompiledLesson) => boolean): void {
             // a wrong answer's feedback leads, and never holds the answer (as written, or as the page formats it)
             const a = key.answer;
             if (a !== undefined) {
-              for (const form of new Set([a, String(parseNumberOption(a))])) {
-                const token = new RegExp(
-                  `(^|[^0-9.])${form.replace('.', '\\.').replace('-', '[-−]')}(?![0-9]|\\.[0-9])`,
-                );
+              for (const { form, token } of answerForms(a)) {
                 expect(
                   said,
                   `${ex.id}: the feedback on a wrong answer gives the answer ${form}`,

@@ -26,3 +26,18 @@ export function parseAngleOption(s: string): number {
   if (!deg) return parseNumberOption(t);
   return (parseNumberOption(t.slice(0, t.length - deg[1].length)) * Math.PI) / 180;
 }
+
+/**
+ * The forms in which an answer option can show up in text: as written, and as the page reads it
+ * (answer=1/2 also as 0.5), each with a pattern that finds it as a number of its own (not inside
+ * 40 or 0.45; a Unicode minus for "-"). For the check that no feedback gives its answer away:
+ * the lesson build's and the lessons e2e test's.
+ */
+export function answerForms(answer: string): { form: string; token: RegExp }[] {
+  return [...new Set([answer, String(parseNumberOption(answer))])].map((form) => ({
+    form,
+    token: new RegExp(
+      `(^|[^0-9.])${form.replace('.', '\\.').replace('-', '[-−]')}(?![0-9]|\\.[0-9])`,
+    ),
+  }));
+}

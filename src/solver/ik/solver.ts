@@ -451,7 +451,8 @@ export class IKSolver {
   private dryRun = false;
   /** ‖dΘ‖ of the previous step (0 when none was taken), for the warm-start choice. */
   private lastStep = Infinity;
-  private readonly rotScratch: Float64Array;
+  /** errorAt's goal error, 6 rows (goalErrorInto), at the trial frames of step rejection. */
+  private readonly trialError: Float64Array;
   /** Scratch of dampedNormalSolve: J'J'ᵀ + λ²I and its Cholesky factor (p×p), and y. */
   private readonly normalM: Float64Array;
   private readonly normalY: Float64Array;
@@ -553,7 +554,7 @@ export class IKSolver {
       this.gains,
       this.coeff,
       this.gainsScratch,
-      this.rotScratch,
+      this.trialError,
       this.normalM,
       this.normalY,
       this.scalars,
@@ -591,7 +592,7 @@ export class IKSolver {
       kMax,
       kMax,
       kMax,
-      3,
+      6,
       kMax * kMax,
       kMax,
       10,
@@ -1431,40 +1432,20 @@ export class IKSolver {
       rec = this.record,
       sc = this.scalars,
       d6 = this.dX6,
-      G = this.goalPos,
       pairs = this.errPairs,
       s = chain.scale;
     let all = true;
+    const eo0 = 16 * (n + this.goalEffector[0]);
+    rec.position[0] = frames[eo0 + 12];
+    rec.position[1] = frames[eo0 + 13];
+    rec.position[2] = frames[eo0 + 14];
     for (let g = 0; g < K; g++) {
-      const eo = 16 * (n + this.goalEffector[g]),
-        d = 6 * g;
-      d6[d] = G[3 * g] - frames[eo + 12];
-      d6[d + 1] = G[3 * g + 1] - frames[eo + 13];
-      d6[d + 2] = G[3 * g + 2] - frames[eo + 14];
-      if (g === 0) {
-        rec.position[0] = frames[eo + 12];
-        rec.position[1] = frames[eo + 13];
-        rec.position[2] = frames[eo + 14];
-      }
-      norm2Into(sc, SC_TMP, d6, d, 3);
-      const pe = sc[SC_TMP];
-      let oe = 0;
-      const oriented = this.goalOriented[g] === 1;
-      if (oriented) {
-        quatFromMat4(this.quatE, frames, eo);
-        const qG = this.quatG,
-          q = this.goalQuat;
-        qG[0] = q[4 * g];
-        qG[1] = q[4 * g + 1];
-        qG[2] = q[4 * g + 2];
-        qG[3] = q[4 * g + 3];
-        rotationVectorBetween(d6, d + 3, qG, this.quatE);
-        norm2Into(sc, SC_TMP, d6, d + 3, 3);
-        oe = sc[SC_TMP];
-      } else d6[d + 3] = d6[d + 4] = d6[d + 5] = 0;
+      this.goalErrorInto(frames, g, d6, 6 * g);
+      const pe = pairs[2 * g],
+        oe = pairs[2 * g + 1],
+        oriented = this.goalOriented[g] === 1;
       rec.positionErrors[g] = pe;
       rec.orientationErrors[g] = oe;
-      pairs[2 * g] = pe;
       pairs[2 * g + 1] = oe * s;
       const reached = pe < o.tolerance && (!oriented || oe < o.orientationTolerance);
       rec.goalStatus[g] = reached ? 'reached' : 'not reached';
@@ -1675,45 +1656,31 @@ export class IKSolver {
   }
 
   /**
-   * Whether the record's attempt beats the best one kept: a lower total error; with priorities,
-   * level by level (the first level whose errors differ by more than the tolerance decides: a
-   * higher level's goals come first; equal levels, the total error). Allocation-free (the errors
-   * come from the record: a double argument is boxed when the call is not inlined).
+   * The record's attempt against the best one kept: −1 when the record's is better, 1 when the
+   * best one is, 0 for a tie. The total error decides; with priorities, level by level first (the
+   * first level whose errors differ by more than the tolerance: a higher level's goals come
+   * first). Allocation-free (the errors come from the record: a double argument is boxed when the
+   * call is not inlined).
    */
-  private beatsBestAttempt(): boolean {
-    const total = this.record.totalError;
-    if (this.levels.length > 1 && this.bestAttemptError < Infinity) {
-      const e = this.levelSquares(this.levelError),
-        best = this.bestAttemptLevels,
-        tol = this.options.tolerance;
-      for (let l = 0; l < this.levels.length; l++) {
-        const el = Math.sqrt(e[l]);
-        if (el < best[l] - tol) return true;
-        if (el > best[l] + tol) return false;
-      }
-    }
-    return total < this.bestAttemptError;
-  }
-
-  /** Whether the best attempt kept beats the record's (strictly: a tie stays where it is). */
-  private bestBeatsRecord(): boolean {
-    if (this.bestAttemptError === Infinity) return false;
+  private rankAgainstBestAttempt(): number {
+    if (this.bestAttemptError === Infinity) return -1;
     if (this.levels.length > 1) {
       const e = this.levelSquares(this.levelError),
         best = this.bestAttemptLevels,
         tol = this.options.tolerance;
       for (let l = 0; l < this.levels.length; l++) {
         const el = Math.sqrt(e[l]);
-        if (best[l] < el - tol) return true;
-        if (best[l] > el + tol) return false;
+        if (el < best[l] - tol) return -1;
+        if (el > best[l] + tol) return 1;
       }
     }
-    return this.bestAttemptError < this.record.totalError;
+    const total = this.record.totalError;
+    return total < this.bestAttemptError ? -1 : total > this.bestAttemptError ? 1 : 0;
   }
 
   /** Restarts: remember this attempt's end (its pose, errors, and how it ended) if it is the best so far. */
   private keepBestAttempt(cause: StallCause | null, test: StopTest): void {
-    if (!this.beatsBestAttempt()) return;
+    if (this.rankAgainstBestAttempt() >= 0) return;
     const rec = this.record;
     this.bestAttemptError = rec.totalError;
     this.bestAttemptCause = cause;
@@ -1733,7 +1700,8 @@ export class IKSolver {
    * until the next evaluation (solve() evaluates the pose it ends at).
    */
   private returnToBestAttempt(): boolean {
-    if (!this.bestBeatsRecord()) return false;
+    // (strictly: a tie stays where it is)
+    if (this.rankAgainstBestAttempt() <= 0) return false;
     this.theta.set(this.bestTheta);
     this.framesValid = false;
     this.returnedToBest = true;
@@ -2100,35 +2068,45 @@ export class IKSolver {
    * boxed, one allocation per call.)
    */
   private errorAt(frames: Float64Array): void {
-    const n = this.chain.n,
-      K = this.K,
-      G = this.goalPos,
+    const K = this.K,
       sc = this.scalars,
-      d = this.vec3,
       pairs = this.errPairs;
     for (let g = 0; g < K; g++) {
-      const eo = 16 * (n + this.goalEffector[g]);
-      d[0] = G[3 * g] - frames[eo + 12];
-      d[1] = G[3 * g + 1] - frames[eo + 13];
-      d[2] = G[3 * g + 2] - frames[eo + 14];
-      norm2Into(pairs, 2 * g, d, 0, 3);
-      pairs[2 * g + 1] = 0;
-      if (this.goalOriented[g] === 1) {
-        const rv = this.rotScratch,
-          qG = this.quatG,
-          q = this.goalQuat;
-        quatFromMat4(this.quatE, frames, eo);
-        qG[0] = q[4 * g];
-        qG[1] = q[4 * g + 1];
-        qG[2] = q[4 * g + 2];
-        qG[3] = q[4 * g + 3];
-        rotationVectorBetween(rv, 0, qG, this.quatE);
-        norm2Into(pairs, 2 * g + 1, rv, 0, 3);
-        pairs[2 * g + 1] *= this.chain.scale;
-      }
+      this.goalErrorInto(frames, g, this.trialError, 0);
+      pairs[2 * g + 1] *= this.chain.scale;
     }
     if (K === 1 && this.goalOriented[0] !== 1) sc[SC_ERROR] = pairs[0];
     else norm2Into(sc, SC_ERROR, pairs, 0, 2 * K);
+  }
+
+  /**
+   * Goal g's error at `frames`: G − E into d6[at..at+2], and the rotation vector of q_G ⊗ q_E⁻¹
+   * (world frame) into d6[at+3..at+5] (zeros without an orientation goal); ‖G − E‖ (scaled:
+   * linalg.norm2Into, no overflow however far G is) into errPairs[2g] and the angle into
+   * errPairs[2g + 1]. Allocation-free.
+   */
+  private goalErrorInto(frames: Float64Array, g: number, d6: Float64Array, at: number): void {
+    const eo = 16 * (this.chain.n + this.goalEffector[g]),
+      G = this.goalPos,
+      pairs = this.errPairs;
+    d6[at] = G[3 * g] - frames[eo + 12];
+    d6[at + 1] = G[3 * g + 1] - frames[eo + 13];
+    d6[at + 2] = G[3 * g + 2] - frames[eo + 14];
+    norm2Into(pairs, 2 * g, d6, at, 3);
+    if (this.goalOriented[g] === 1) {
+      const qG = this.quatG,
+        q = this.goalQuat;
+      quatFromMat4(this.quatE, frames, eo);
+      qG[0] = q[4 * g];
+      qG[1] = q[4 * g + 1];
+      qG[2] = q[4 * g + 2];
+      qG[3] = q[4 * g + 3];
+      rotationVectorBetween(d6, at + 3, qG, this.quatE);
+      norm2Into(pairs, 2 * g + 1, d6, at + 3, 3);
+    } else {
+      d6[at + 3] = d6[at + 4] = d6[at + 5] = 0;
+      pairs[2 * g + 1] = 0;
+    }
   }
 
   /**
