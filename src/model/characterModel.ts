@@ -1,37 +1,30 @@
 /**
- * The character page's model (issue 12, item 5): a tree chain with one goal per effector, solved
- * together by the solver's IKSolver (the stacked Jacobian, DLS). Pure TypeScript, no DOM.
+ * The character page's model: the timeline (keys, playback, in-betweens, files, links) over the
+ * one IK model of every page (IKModel, in its 'several' goal form). Pure TypeScript, no DOM.
  *
- * Every effector has a goal, at first where the effector is. Dragging moves a goal's position;
- * pinning an effector puts its goal at the effector's current pose (position and orientation:
- * pinGoal) and keeps it there while the other goals move. With "pins first" (a named safeguard,
- * off by default) the pinned goals are priority 1 and the others priority 2, so the free goals
- * are met in the null space of the pins (the task-priority solve); off, every goal's rows are in
- * one stacked J, the lecture's method extended.
- *
- * The iteration is the lecture's DLS with a fixed λ (0.05 × the reach: treeReach) unless the
+ * The IK is IKModel's: every effector has a goal, at first where the effector is; dragging moves
+ * a goal's position; pinning an effector puts its goal at the effector's current pose (position
+ * and orientation) and keeps it there while the other goals move; with "pins first" (a named
+ * safeguard, off by default) the pinned goals are priority 1 and the others priority 2, so the
+ * free goals are met in the null space of the pins. The iteration is the lecture's DLS with a
+ * fixed λ (the default of every page: 0.05 × the chain's scale s) unless the
  * safeguard error-scaled damping is turned on (setErrorScaledDamping).
  *
- * The state is one snapshot per change (state()), which the page, its widgets and window.ik
- * read; nothing on screen is computed elsewhere.
+ * The state is one snapshot per change (state()): the IK model's state (ikState()) in the
+ * character page's names, and the timeline. Nothing on screen is computed elsewhere.
  */
 import { checkBoolean, checkNumber } from './options.ts';
+import { type EffectorState, IKModel, type IKState } from './ikModel.ts';
 import {
   type Chain,
   createChain,
   computeFrames,
-  forwardKinematics,
   ALL_PRESET_KEYS,
   ANY_PRESET_KEY_HELP,
   type AnyPresetKey,
   anyPresetByKey,
   parseAnyPresetKey,
-  taskRows,
-  type MultiGoal,
-  type OutOfReach,
   type MultiRecord,
-  IKSolver,
-  pinGoal,
   checkGoalPosition,
 } from '../solver/index.ts';
 import {
@@ -86,34 +79,20 @@ export const POSE_PARAM = 'pose';
 export const POSE_LINK_VERSION = '1';
 export const MAX_POSE_LINK_LENGTH = 8000;
 
-export interface EffectorState {
-  name: string;
-  /** E_e, where the effector is now. */
-  position: [number, number, number];
-  /** G_e, its goal. */
-  goal: [number, number, number];
-  pinned: boolean;
-  /** ‖G_e − E_e‖ (position), and the orientation angle for a pinned goal (rad, else 0). */
-  error: number;
-  angle: number;
-  status: 'reached' | 'not reached';
-  /** Provably out of reach: ‖G − A‖ beyond the lengths along the effector's path (MultiRecord.beyondReach). */
-  beyondReach: boolean;
-  /** Which test proves it ('no' when none does; MultiRecord.reach). */
-  reach: OutOfReach;
-}
+/** An effector's goal and how it stands: the IK model's (ikModel.ts EffectorState). */
+export type { EffectorState };
 
 export interface CharacterState {
   preset: AnyPresetKey;
   chain: Chain;
   theta: Float64Array;
   frames: Float64Array;
-  effectors: EffectorState[];
+  effectors: readonly EffectorState[];
   /** The stacked J of the last step (m × n, row-major, weighted) and its rows m. */
   J: Float64Array;
   rows: number;
   /** The names of the goals, in the order of J's row blocks. */
-  rowBlocks: { name: string; rows: number }[];
+  rowBlocks: readonly { readonly name: string; readonly rows: number }[];
   sigma: Float64Array;
   kappa: number;
   /** λ as set (0.05 × treeReach), as the playground names it (its slider's λ). */
@@ -154,10 +133,8 @@ export interface CharacterState {
 export class CharacterModel {
   private chain!: Chain;
   private preset!: AnyPresetKey;
-  private solver!: IKSolver;
-  private goals: MultiGoal[] = [];
-  private pinned: boolean[] = [];
-  private pinsFirst = false;
+  /** The IK: the one model of every page, a goal per effector. */
+  private ik!: IKModel;
   private snapshot: CharacterState | null = null;
   private readonly listeners = new Set<(s: CharacterState) => void>();
   private anim: Animation = createAnimation(24);
@@ -174,21 +151,8 @@ export class CharacterModel {
   private onionOn = true;
   /** Whether the pose shown is the animation's at the playhead (a seek), not one posed since. */
   private fromAnimation = false;
-  /** The safeguard error-scaled damping (off: the lecture's DLS with a fixed λ). */
-  private errorScaled = false;
-
-  /**
-   * λ = 0.05 × the character's reach, as the playground's 0.05 × a chain's reach: for a tree the
-   * longest path from the base to an effector (the solver's default uses chain.scale, which for a
-   * tree sums every branch: 4.75 m on the humanoid, whose longest path is about 1.3 m).
-   */
-  private solverOptions() {
-    return {
-      restarts: 0,
-      errorScaledDamping: this.errorScaled,
-      lambda: 0.05 * treeReach(this.chain),
-    };
-  }
+  /** Whether a timeline change is publishing (the IK model's publish is then not the page's). */
+  private quiet = false;
 
   /**
    * Error-scaled damping, a safeguard beyond the lecture's iteration (off by default):
@@ -196,40 +160,12 @@ export class CharacterModel {
    * converge fast. The pose and the goals stay.
    */
   setErrorScaledDamping(on: boolean): void {
-    this.errorScaled = checkBoolean(on, 'errorScaledDamping');
-    this.solver = this.makeSolver(this.solver.theta);
-    this.apply();
+    this.ik.setSafeguard('error-scaled-damping', checkBoolean(on, 'errorScaledDamping'));
   }
 
-  /**
-   * The solver, stepping as solve() does (leanSteps: DLS by the normal equations, no SVD a
-   * step); publish() evaluates the pose it shows, J and σ included.
-   */
-  private makeSolver(theta: ArrayLike<number>): IKSolver {
-    const s = new IKSolver(this.chain, theta, this.solverOptions());
-    s.leanSteps = true;
-    return s;
-  }
-
-  /**
-   * Of the last step taken: λ (before any: λ set), ‖dΘ‖ and the tracking error ‖J dΘ − dX‖
-   * (the record shown is evaluate()'s, which takes no step).
-   */
-  private lambdaUsed = 0;
-  private lastDTheta = 0;
-  private lastTracking = 0;
-
-  /**
-   * Keep a step's λ, ‖dΘ‖ and tracking error for the record shown (a step that took none, at
-   * the end of a solve: ‖dΘ‖ and the tracking error 0, the λ of the last step taken). Returns
-   * whether the step moved the pose.
-   */
-  private keepStep(rec: { lambda: number; dThetaNorm: number; trackingError: number }): boolean {
-    const moved = rec.dThetaNorm > 0;
-    if (moved) this.lambdaUsed = rec.lambda;
-    this.lastDTheta = moved ? rec.dThetaNorm : 0;
-    this.lastTracking = moved ? rec.trackingError : 0;
-    return moved;
+  /** The IK model's state (the playground's contract: method, λ, record, effectors, …). */
+  ikState(): IKState {
+    return this.ik.state();
   }
 
   constructor(preset: AnyPresetKey = 'humanoid') {
@@ -280,18 +216,35 @@ export class CharacterModel {
   private loadPreset(preset: AnyPresetKey, keepKeys: boolean): void {
     const p = anyPresetByKey(preset);
     this.preset = preset;
-    this.chain = createChain(p.spec);
-    this.solver = this.makeSolver(p.home);
-    const fk = forwardKinematics(this.chain, p.home);
-    this.goals = fk.effectors.map((e) => ({ effector: e.name, position: [...e.position] }));
-    this.pinned = this.goals.map(() => false);
     if (!keepKeys) {
       this.anim = createAnimation(this.anim.fps);
       this.dropSampler();
       this.playhead = 0;
     }
     this.playing = false;
-    this.apply();
+    // the home pose, every goal on its effector, nothing pinned (the safeguards stay)
+    this.quiet = true;
+    try {
+      if (!this.ik) {
+        this.chain = createChain(p.spec);
+        this.ik = new IKModel({
+          chain: this.chain,
+          chainKey: preset,
+          theta: p.home,
+          form: 'several',
+        });
+        this.ik.subscribe(() => {
+          if (!this.quiet) this.publish();
+        });
+      } else {
+        const chain = preset === this.ik.state().chainKey ? this.chain : createChain(p.spec);
+        this.ik.setChain(chain, preset, p.home);
+        this.chain = chain;
+      }
+    } finally {
+      this.quiet = false;
+    }
+    this.publish();
   }
 
   // ---- the timeline (issue 12, item 6) --------------------------------------------------------
@@ -299,7 +252,7 @@ export class CharacterModel {
   /** Set a key at the playhead (or at frame `frame`) with the pose shown. */
   setKey(frame = this.playhead, interp?: KeyInterpolation): void {
     this.finishPendingSeek();
-    const anim = addKey(this.anim, frame / this.anim.fps, this.solver.theta, interp);
+    const anim = addKey(this.anim, frame / this.anim.fps, this.ik.state().theta, interp);
     checkGoalFrames(anim);
     this.anim = anim;
     this.dropSampler();
@@ -425,15 +378,8 @@ export class CharacterModel {
       this.pendingSeek = null;
       const sm = this.samplerNow().view(),
         f = this.sampleIndex(this.playhead);
-      this.solver.setTheta(sm.thetas.subarray(f * sm.n, f * sm.n + sm.n));
-      const fk = forwardKinematics(this.chain, this.solver.theta);
-      this.goals = fk.effectors.map((e, i) =>
-        this.pinned[i]
-          ? pinGoal(this.chain, this.solver.theta, e.name)
-          : { effector: e.name, position: [...e.position] },
-      );
-      this.apply();
       this.fromAnimation = true;
+      this.ik.goalsToEffectors(true, sm.thetas.subarray(f * sm.n, f * sm.n + sm.n));
     } else this.publish();
   }
 
@@ -501,16 +447,15 @@ export class CharacterModel {
    */
   poseLink(): string {
     const num = (x: number) => String(x);
-    const theta = Array.from(this.solver.theta, num).join(',');
-    const goals = this.goals
+    const st = this.ik.state();
+    const theta = Array.from(st.theta, num).join(',');
+    const goals = st.effectors
       .map((g) =>
-        [...Array.from(g.position), ...(g.orientation ? Array.from(g.orientation) : [])]
-          .map(num)
-          .join(','),
+        [...g.goal, ...(g.pinned && g.orientation ? g.orientation : [])].map(num).join(','),
       )
       .join('_');
-    const pins = this.pinned.flatMap((on, e) => (on ? [String(e)] : [])).join(',');
-    const flags = `${this.pinsFirst ? 1 : 0}${this.errorScaled ? 1 : 0}`;
+    const pins = st.effectors.flatMap((g, e) => (g.pinned ? [String(e)] : [])).join(',');
+    const flags = `${st.pinsFirst ? 1 : 0}${st.safeguards.includes('error-scaled-damping') ? 1 : 0}`;
     return [POSE_LINK_VERSION, theta, goals, pins, flags, String(this.playhead)].join('~');
   }
 
@@ -558,7 +503,7 @@ export class CharacterModel {
           );
         pinned[e] = true;
       }
-    const goals: MultiGoal[] = goalText.map((t, e) => {
+    const goals = goalText.map((t, e) => {
       const v = numbers(t, `goal of "${names[e]}"`);
       if (v.length !== (pinned[e] ? 7 : 3))
         throw bad(
@@ -568,8 +513,8 @@ export class CharacterModel {
       if (pinned[e] && !(Math.hypot(v[3], v[4], v[5], v[6]) > 1e-12))
         throw bad(`the pinned goal of "${names[e]}" has no orientation (a zero quaternion)`);
       return pinned[e]
-        ? { effector: names[e], position: v.slice(0, 3), orientation: v.slice(3), weight: 1 }
-        : { effector: names[e], position: v.slice(0, 3) };
+        ? { position: v.slice(0, 3), orientation: v.slice(3), pinned: true }
+        : { position: v.slice(0, 3) };
     });
     if (!/^[01][01]$/.test(parts[4])) throw bad('flags must be two digits, 0 or 1 each');
     const frame = /^[0-9]{1,6}$/.test(parts[5]) ? Number(parts[5]) : -1;
@@ -580,12 +525,16 @@ export class CharacterModel {
     this.fromAnimation = false;
     this.playing = false;
     this.playhead = frame;
-    this.pinsFirst = parts[4][0] === '1';
-    this.errorScaled = parts[4][1] === '1';
-    this.solver = this.makeSolver(theta);
-    this.goals = goals;
-    this.pinned = pinned;
-    this.apply();
+    this.quiet = true;
+    try {
+      this.ik.setSafeguard('error-scaled-damping', parts[4][1] === '1');
+      this.ik.setPinsFirst(parts[4][0] === '1');
+      this.ik.setTheta(theta);
+      this.ik.setEffectorGoals(goals);
+    } finally {
+      this.quiet = false;
+    }
+    this.publish();
   }
 
   /** The animation from its link form. Throws a LinkError naming `anim`; the old one stays. */
@@ -677,10 +626,7 @@ export class CharacterModel {
 
   /** Move effector `name`'s goal to p (a drag). A pinned goal is unpinned first. */
   setGoal(name: string, p: ArrayLike<number>): void {
-    const e = this.index(name);
-    this.fromAnimation = false;
-    // a pose of the user's own: a seek still waiting for its in-betweens is dropped
-    this.pendingSeek = null;
+    this.index(name);
     if (!(
       p &&
       p.length === 3 &&
@@ -688,39 +634,26 @@ export class CharacterModel {
     )) {
       throw new RangeError(`setGoal: the goal of "${name}" must be three finite numbers [x, y, z]`);
     }
-    if (this.pinned[e]) {
-      this.pinned[e] = false;
-      this.goals[e] = { effector: name, position: [p[0], p[1], p[2]] };
-      this.apply();
-      return;
-    }
-    this.goals[e].position = [p[0], p[1], p[2]];
-    // (the goals are set in effector order: goal e is effector e's)
-    this.solver.setGoalPosition(e, p[0], p[1], p[2]);
-    this.publish();
+    // a pose of the user's own: a seek still waiting for its in-betweens is dropped
+    this.posed();
+    this.ik.setEffectorGoal(name, p);
   }
 
   /** Pin (the goal at the effector's current pose) or unpin (a free position goal where it is). */
   pin(name: string, on: boolean): void {
-    const e = this.index(name);
+    this.index(name);
     checkBoolean(on, 'on');
-    this.fromAnimation = false;
-    this.pendingSeek = null;
-    this.pinned[e] = on;
-    this.goals[e] = on
-      ? pinGoal(this.chain, this.solver.theta, name)
-      : { effector: name, position: Array.from(this.goals[e].position) };
-    this.apply();
+    this.posed();
+    this.ik.pin(name, on);
   }
 
   isPinned(name: string): boolean {
-    return this.pinned[this.index(name)];
+    return this.ik.state().effectors[this.index(name)].pinned;
   }
 
   /** Pins first: the task-priority solve, pinned goals at priority 1 (a named safeguard). */
   setPinsFirst(on: boolean): void {
-    this.pinsFirst = checkBoolean(on, 'pinsFirst');
-    this.apply();
+    this.ik.setPinsFirst(checkBoolean(on, 'pinsFirst'));
   }
 
   /** Back to the preset's home pose, goals on the effectors, nothing pinned; the keys stay. */
@@ -730,16 +663,10 @@ export class CharacterModel {
     this.loadPreset(this.preset, true);
   }
 
-  private apply(): void {
-    const goals = this.goals.map((g, e) => ({
-      ...g,
-      ...(this.pinsFirst ? { priority: this.pinned[e] ? 1 : 2 } : {}),
-    }));
-    this.solver.setGoals(goals);
-    this.solver.setTheta(this.solver.theta);
-    this.lambdaUsed = this.solver.options.method === 'pinv' ? 0 : this.solver.options.lambda;
-    this.lastDTheta = this.lastTracking = 0;
-    this.publish();
+  /** The user posed (a drag, a pin): the pose is not the animation's, and a waiting seek is dropped. */
+  private posed(): void {
+    this.fromAnimation = false;
+    this.pendingSeek = null;
   }
 
   /** One iteration; returns whether the pose moved. */
@@ -752,32 +679,19 @@ export class CharacterModel {
    * times a frame and draws once. Returns whether the pose moved.
    */
   stepFrame(count: number): boolean {
-    let moved = false,
-      status = this.solver.record.status;
-    for (let i = 0; i < count && this.solver.record.status === 'running'; i++) {
-      const rec = this.solver.step();
-      if (this.keepStep(rec)) moved = true;
-      status = rec.status;
-    }
-    if (moved || this.snapshot?.status !== status) {
-      this.fromAnimation = false;
-      this.publish();
-    }
+    if (!this.ik.running) return false;
+    const moved = this.ik.step(count) > 0;
+    if (moved) this.fromAnimation = false;
     return moved;
   }
 
   /** Iterate until the solver stops (at most `max` steps). */
   settle(max = 2000): void {
-    for (let i = 0; i < max; i++) {
-      const r = this.solver.step();
-      this.keepStep(r);
-      if (r.status !== 'running') break;
-    }
-    this.publish();
+    this.stepFrame(max);
   }
 
   get running(): boolean {
-    return this.solver.record.status === 'running';
+    return this.ik.running;
   }
 
   subscribe(f: (s: CharacterState) => void): () => void {
@@ -790,90 +704,52 @@ export class CharacterModel {
   }
 
   private publish(): void {
-    const chain = this.chain,
-      n = chain.n;
-    // the errors, statuses, J and σ of the pose shown (a step's record holds the pose before it)
-    const rec = this.solver.evaluate(),
-      frames = this.solver.poseFrames;
-    // goals are set in effector order: goal g is effector g
-    const effectors: EffectorState[] = chain.effectors.names.map((name, e) => {
-      const o = 16 * (n + e);
-      const position: [number, number, number] = [frames[o + 12], frames[o + 13], frames[o + 14]];
-      const goal = this.goals[e].position as number[];
-      return {
-        name,
-        position,
-        goal: [goal[0], goal[1], goal[2]],
-        pinned: this.pinned[e],
-        error: rec.positionErrors[e],
-        angle: rec.orientationErrors[e],
-        status: rec.goalStatus[e],
-        beyondReach: rec.beyondReach[e] ?? false,
-        reach: rec.reach[e] ?? 'no',
-      };
-    });
-    const goalNames = this.solver.goalEffectors();
-    const sigma = Float64Array.from(rec.sigma.subarray(0, Math.min(rec.m, n)));
+    const st = this.ik.state(),
+      rec = st.record,
+      last = st.lastStep,
+      running = st.status === 'running';
+    // λ the last step used (before any: λ set; the pseudoinverse none), and the last step's
+    // ‖dΘ‖ and tracking error while the solve runs (0 once it has ended: no step is taken)
+    const lambdaUsed = last ? last.lambda : st.method === 'pinv' ? 0 : st.lambda;
+    const errorScaled = st.safeguards.includes('error-scaled-damping');
     this.snapshot = {
       preset: this.preset,
-      chain,
-      theta: Float64Array.from(this.solver.theta),
-      frames: Float64Array.from(frames),
-      effectors,
-      J: Float64Array.from(this.solver.stackedJacobian),
+      chain: st.chain,
+      theta: st.theta,
+      frames: st.frames,
+      effectors: st.effectors,
+      J: rec.J,
       rows: rec.m,
-      // each goal's task rows (task.ts: 3 or 6, a planar chain's 2 or 3), as the solver stacks them
-      rowBlocks: goalNames.map((name, g) => ({
-        name,
-        rows: taskRows(this.chain, this.goals[g].orientation !== undefined),
-      })),
-      sigma,
+      rowBlocks: st.rowBlocks,
+      sigma: rec.sigma,
       kappa: rec.kappa,
-      lambda: this.solver.options.lambda,
-      lambdaUsed: this.lambdaUsed,
-      status: rec.status,
+      lambda: st.lambda,
+      lambdaUsed,
+      status: st.status,
       iteration: rec.iteration,
-      pinsFirst: this.pinsFirst,
+      pinsFirst: st.pinsFirst,
       timeline: this.timelineState(),
-      errorScaledDamping: this.errorScaled,
+      errorScaledDamping: errorScaled,
       version: ++this.version,
       method: 'dls',
       safeguards: [
-        ...(this.errorScaled ? (['error-scaled-damping'] as const) : []),
-        ...(this.pinsFirst ? (['pins-first'] as const) : []),
+        ...(errorScaled ? (['error-scaled-damping'] as const) : []),
+        ...(st.pinsFirst ? (['pins-first'] as const) : []),
       ],
       record: {
-        status: rec.status,
+        status: st.status,
         kappa: rec.kappa,
-        sigma,
-        lambda: this.lambdaUsed,
+        sigma: rec.sigma,
+        lambda: lambdaUsed,
         positionError: rec.positionError,
-        trackingError: this.lastTracking,
-        dThetaNorm: this.lastDTheta,
+        trackingError: running && last ? last.trackingError : 0,
+        dThetaNorm: running && last ? last.dThetaNorm : 0,
       },
-      tolerance: this.solver.options.tolerance,
-      orientationTolerance: this.solver.options.orientationTolerance,
+      tolerance: st.tolerance,
+      orientationTolerance: st.orientationTolerance,
     };
     for (const f of this.listeners) f(this.snapshot);
   }
-}
-
-/**
- * The longest path from the base to an effector: Σ ‖offset‖ of the joints on it and of the
- * effector's own offset (prismatic travel not counted), or chain.scale if that is 0.
- */
-export function treeReach(chain: Chain): number {
-  const n = chain.n,
-    along = new Float64Array(n);
-  const len = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
-  for (let j = 0; j < n; j++)
-    along[j] = (chain.parents[j] >= 0 ? along[chain.parents[j]] : 0) + len(chain.fixed, 16 * j);
-  let best = 0;
-  for (let e = 0; e < chain.effectors.count; e++) {
-    const p = chain.effectors.parents[e];
-    best = Math.max(best, (p >= 0 ? along[p] : 0) + len(chain.effectors.origins, 16 * e));
-  }
-  return best > 0 ? best : chain.scale;
 }
 
 /**

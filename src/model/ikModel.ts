@@ -15,6 +15,12 @@
  *
  * The default iteration is the lecture's (LECTURE_ITERATION): with damping off, dΘ = J⁺dX and
  * nothing else, so the blow-up near a singularity shows. The safeguards are named toggles.
+ *
+ * Two goal forms, the solver's (GoalForm): 'one', the lecture's goal G of a serial chain's end
+ * (setGoal, setOrientation: the playground's chains and the lessons); and 'several', one goal per
+ * effector (setEffectorGoal, pin, pins first: every tree, and any chain on the character page).
+ * A serial chain is a tree with one effector, so both run the same solver, state and widgets;
+ * state().effectors lists every effector's goal and how it stands in either form.
  */
 import { defaultStart } from './startPose.ts';
 import {
@@ -38,6 +44,11 @@ import {
   outOfReach,
   type Quat,
   type Vec3,
+  type GoalForm,
+  type GoalStatus,
+  type MultiGoal,
+  pinGoal,
+  taskRows,
 } from '../solver/index.ts';
 import {
   type CompareSetting,
@@ -81,9 +92,9 @@ export interface ArmState {
   /** λ set for this arm (λ_max with variable damping); 0 for methods without λ. */
   readonly lambda: number;
   readonly theta: Float64Array;
-  /** T_1 … T_n and the end frame, column-major 4×4 each (computeFrames). */
+  /** T_1 … T_n and the effectors' frames (a serial chain's end), column-major 4×4 each (computeFrames). */
   readonly frames: Float64Array;
-  /** The 6×n geometric Jacobian at Θ. */
+  /** The geometric Jacobian at Θ: 6 rows per effector (6×n for a serial chain), stacked. */
   readonly J6: Float64Array;
   /**
    * The solver's record at Θ: E, ‖G − E‖, J, σ, U, V, κ at this pose, the status its next
@@ -105,6 +116,45 @@ export interface ArmState {
    * page keeps its last good pose, and a new goal, pose or setting starts it again. Else null.
    */
   readonly error: string | null;
+}
+
+/** One effector's goal and how it stands (a serial chain has one effector, 'end'). */
+export interface EffectorState {
+  readonly name: string;
+  /** E_e, where the effector is now. */
+  readonly position: [number, number, number];
+  /** G_e, its goal (a figure without a goal: where the effector is). */
+  readonly goal: [number, number, number];
+  /** The goal's orientation [x, y, z, w] (a pinned goal's, an orientation goal's), or null. */
+  readonly orientation: Quat | null;
+  /** Whether the goal is pinned: held at the effector's pose where it was pinned ('several' form). */
+  readonly pinned: boolean;
+  /** ‖G_e − E_e‖, and the orientation angle (rad; 0 without an orientation goal). */
+  readonly error: number;
+  readonly angle: number;
+  readonly status: GoalStatus;
+  /** Provably out of reach (the record's beyondReach), and which test proves it ('no' when none). */
+  readonly beyondReach: boolean;
+  readonly reach: OutOfReach;
+}
+
+/** An effector as the pages' console contracts give it (ik.state().effectors): plain arrays. */
+export function effectorContract(e: EffectorState): {
+  name: string;
+  position: number[];
+  goal: number[];
+  error: number;
+  status: GoalStatus;
+  pinned: boolean;
+} {
+  return {
+    name: e.name,
+    position: [...e.position],
+    goal: [...e.goal],
+    error: e.error,
+    status: e.status,
+    pinned: e.pinned,
+  };
 }
 
 export interface IKState extends ArmState {
@@ -134,6 +184,16 @@ export interface IKState extends ArmState {
   readonly compare: CompareSetting;
   /** The compare arm (toward the same goal, from the same start), or null. */
   readonly ghost: ArmState | null;
+  /** 'one' (the goal G: setGoal) or 'several' (a goal per effector: setEffectorGoal, pin). */
+  readonly form: GoalForm;
+  /** Every effector's goal and how it stands, in the chain's effector order. */
+  readonly effectors: readonly EffectorState[];
+  /** The goals in the order of J's row blocks, with their rows (task.ts: 2, 3 or 6). */
+  readonly rowBlocks: readonly { readonly name: string; readonly rows: number }[];
+  /** Pins first ('several' form): pinned goals at priority 1, the others at 2 (the task-priority solve). */
+  readonly pinsFirst: boolean;
+  /** A goal with an orientation is reached when its angle is below this too (rad). */
+  readonly orientationTolerance: number;
 }
 
 export interface IKModelInit {
@@ -153,6 +213,12 @@ export interface IKModelInit {
   maxIterations?: number;
   /** Solver options beyond the pages' settings, fixed for the model's life (a lesson figure's null-space objective, its row weight). */
   extras?: SolverExtras;
+  /**
+   * The goal form (default: 'several' for a tree, 'one' otherwise; a tree is always 'several').
+   * In 'several' form every effector's goal starts where the effector is, and `goal` and
+   * `orientation` are not taken.
+   */
+  form?: GoalForm;
 }
 
 /**
@@ -198,11 +264,11 @@ class Arm {
   ) {
     this.solver = new IKSolver(chain, theta, options);
     this.probe = new IKSolver(chain, theta, options);
-    this.frames = new Float64Array(16 * (chain.n + 1));
-    this.J6 = new Float64Array(6 * chain.n);
+    this.frames = new Float64Array(16 * chain.frameCount);
+    this.J6 = new Float64Array(6 * chain.effectors.count * chain.n);
     this.last = {
       iteration: 0,
-      dX: new Float64Array(6),
+      dX: new Float64Array(6 * chain.effectors.count),
       dTheta: new Float64Array(chain.n),
       dThetaNorm: 0,
       dThetaRequestedNorm: 0,
@@ -333,8 +399,15 @@ export class IKModel {
   private safeguardsNow: Safeguard[];
   private compareNow: CompareSetting;
   private modeNow: Mode;
-  private readonly maxIterations: number;
+  private readonly maxIterations: number | undefined;
   private readonly extras: SolverExtras;
+  /** The goal form asked for (a tree is 'several' whatever it says), and the form now. */
+  private readonly formAsked: GoalForm | undefined;
+  private formNow: GoalForm = 'one';
+  /** 'several' form: each effector's goal and whether it is pinned; pins first. */
+  private effectorGoals: { position: Vec3; orientation: Quat | null }[] = [];
+  private pinned: boolean[] = [];
+  private pinsFirstNow = false;
   private main!: Arm;
   private ghost: Arm | null = null;
   private current!: IKState;
@@ -343,9 +416,11 @@ export class IKModel {
   private readonly iterationListeners = new Set<IterationListener>();
 
   constructor(init: IKModelInit) {
-    this.maxIterations = init.maxIterations ?? PAGE_MAX_ITERATIONS;
+    this.maxIterations = init.maxIterations;
     this.extras = Object.freeze({ ...(init.extras ?? {}) });
+    this.formAsked = init.form === undefined ? undefined : checkForm(init.form);
     this.chainNow = checkChain(init.chain);
+    this.formNow = this.formFor(this.chainNow);
     this.key = checkChainKey(init.chainKey);
     this.methodNow = checkMethod(init.method ?? 'dls');
     this.lambdaNow = this.checkLambda(init.lambda ?? defaultLambda(init.chain));
@@ -355,8 +430,14 @@ export class IKModel {
     this.compareNow = checkCompare(init.compare ?? 'off');
     this.modeNow = checkMode(init.mode ?? 'live');
     this.startPose = this.checkTheta(init.theta ?? defaultStart(init.chain), 'theta', true);
-    this.goalPos = init.goal == null ? null : this.checkGoal(init.goal);
-    this.goalQuat = init.orientation == null ? null : this.checkOrientation(init.orientation);
+    const several = this.formNow === 'several';
+    this.checkMethodForm(this.methodNow, 'method');
+    const gm = ghostMethod(this.compareNow, this.methodNow);
+    if (gm !== null) this.checkMethodForm(gm, 'compare');
+    this.goalPos = init.goal == null || several ? null : this.checkGoal(init.goal);
+    this.goalQuat =
+      init.orientation == null || several ? null : this.checkOrientation(init.orientation);
+    this.goalsAtEffectors(this.startPose);
     this.rebuild(this.startPose);
   }
 
@@ -388,14 +469,27 @@ export class IKModel {
   get mode(): Mode {
     return this.modeNow;
   }
+  get form(): GoalForm {
+    return this.formNow;
+  }
+
+  /** Whether there is a goal to step toward: G ('one' form), or the effectors' goals ('several'). */
+  private get hasGoals(): boolean {
+    return this.formNow === 'several' || this.goalPos !== null;
+  }
 
   /** Whether the frame loop should call step(): live mode, a goal, and an arm still iterating. */
   wantsStep(): boolean {
     return (
       this.modeNow === 'live' &&
-      this.goalPos !== null &&
+      this.hasGoals &&
       (this.main.running || (this.ghost?.running ?? false))
     );
+  }
+
+  /** Whether the main arm still iterates (the goals not met, no stop test passed). */
+  get running(): boolean {
+    return this.hasGoals && this.main.running;
   }
 
   // ------------------------------------------------------------------ setters (each checks, then publishes; on error nothing changes)
@@ -412,12 +506,31 @@ export class IKModel {
     const prev = this.chainNow;
     this.chainNow = chain;
     try {
+      const form = this.formFor(chain);
+      if (form === 'several' && this.methodNow === 'ccd')
+        throw new SettingError(
+          'chain',
+          `${chain.name} has a goal per effector, which CCD (one end toward one goal) does not solve: choose DLS, the pseudoinverse, SDLS or the transpose first`,
+        );
+      if (form === 'several' && ghostMethod(this.compareNow, this.methodNow) === 'ccd')
+        throw new SettingError(
+          'chain',
+          `${chain.name} has a goal per effector, which the CCD compare arm does not solve: choose another compare method first`,
+        );
       const start = this.checkTheta(theta ?? defaultStart(chain), 'theta', true);
+      if (form === 'several' && goal != null)
+        throw new SettingError(
+          'goal',
+          'in the several-goal form every effector has a goal, at first where it is: move one with setEffectorGoal(name, [x, y, z])',
+        );
       const g = goal == null ? null : this.checkGoal(goal);
       this.key = chainKey;
       this.startPose = start;
       this.goalPos = g;
-      if (chain.planar) this.goalQuat = null;
+      this.formNow = form;
+      if (chain.planar || form === 'several') this.goalQuat = null;
+      if (form === 'one') this.pinsFirstNow = false;
+      this.goalsAtEffectors(start);
       this.lambdaNow = defaultLambda(chain);
       this.maxStepNow = chain.scale;
       this.toleranceNow = defaultTolerance(chain);
@@ -443,8 +556,9 @@ export class IKModel {
     this.publish();
   }
 
-  /** G (world); a planar chain's goal is kept in its plane. */
+  /** G (world); a planar chain's goal is kept in its plane. ('one' form: a tree's goals are set by setEffectorGoal.) */
   setGoal(goal: ArrayLike<number>): void {
+    this.checkOneForm('goal');
     this.goalPos = this.checkGoal(goal);
     this.applyGoal();
     this.publish();
@@ -452,6 +566,7 @@ export class IKModel {
 
   /** The goal's orientation [x, y, z, w] (spatial chains), or null for a position goal. */
   setOrientation(q: ArrayLike<number> | null): void {
+    this.checkOneForm('orientation');
     if (q !== null && this.chainNow.planar)
       throw new SettingError(
         'orientation',
@@ -462,9 +577,177 @@ export class IKModel {
     this.publish();
   }
 
+  /**
+   * Effector `name`'s goal G_e (world; a drag). A pinned goal is unpinned first (a position goal
+   * then). In the 'one' form the end effector's name sets G (setGoal).
+   */
+  setEffectorGoal(name: string, p: ArrayLike<number>): void {
+    const e = this.effectorIndex(name);
+    if (this.formNow === 'one') {
+      this.setGoal(p);
+      return;
+    }
+    const g = this.checkGoal(p, `goals.${name}`);
+    if (this.pinned[e]) {
+      this.pinned[e] = false;
+      this.effectorGoals[e] = { position: g, orientation: null };
+      this.applyGoal();
+    } else {
+      this.effectorGoals[e].position = g;
+      // the goals are set in effector order: goal e is effector e's (allocation-free, a drag)
+      this.main.solver.setGoalPosition(e, g[0], g[1], g[2]);
+      this.ghost?.solver.setGoalPosition(e, g[0], g[1], g[2]);
+      this.main.clearFailure();
+      this.ghost?.clearFailure();
+    }
+    this.publish();
+  }
+
+  /**
+   * Pin effector `name` (its goal becomes its pose now, position and orientation: pinGoal, held
+   * while the other goals move) or unpin it (a position goal where its goal was). 'several' form.
+   */
+  pin(name: string, on: boolean): void {
+    const e = this.effectorIndex(name);
+    checkBoolean(on, 'on');
+    this.checkSeveralForm('pinned');
+    const goals = this.effectorGoals.map((g) => ({ ...g })),
+      pinned = this.pinned.slice();
+    this.tryChange(
+      'pinned',
+      () => {
+        if (on) this.pinAt(this.pinned.map((p, i) => i === e));
+        else {
+          this.pinned[e] = false;
+          this.effectorGoals[e].orientation = null;
+        }
+        this.applyGoal();
+      },
+      () => {
+        this.effectorGoals = goals;
+        this.pinned = pinned;
+      },
+    );
+    this.publish();
+  }
+
+  /** Pin the effectors flagged: each goal at its effector's pose now (pinGoal). */
+  private pinAt(flags: readonly boolean[]): void {
+    const names = this.chainNow.effectors.names;
+    flags.forEach((on, e) => {
+      if (!on) return;
+      const g = pinGoal(this.chainNow, this.main.solver.theta, names[e]);
+      this.pinned[e] = true;
+      this.effectorGoals[e] = {
+        position: [g.position[0], g.position[1], g.position[2]],
+        orientation: g.orientation as Quat,
+      };
+    });
+  }
+
+  /** Pins first, a named safeguard ('several' form): pinned goals at priority 1, the others at 2. */
+  setPinsFirst(on: boolean): void {
+    checkBoolean(on, 'pinsFirst');
+    this.checkSeveralForm('pinsFirst');
+    const prev = this.pinsFirstNow;
+    this.tryChange(
+      'pinsFirst',
+      () => {
+        this.pinsFirstNow = on;
+        this.applyGoal();
+      },
+      () => {
+        this.pinsFirstNow = prev;
+      },
+    );
+    this.publish();
+  }
+
+  /**
+   * 'several' form: Θ (when given), then every goal onto its effector, so that the IK holds the
+   * pose until a goal moves; the pinned ones re-pinned at their new pose (keepPins), or unpinned.
+   */
+  goalsToEffectors(keepPins: boolean, theta?: ArrayLike<number>): void {
+    this.checkSeveralForm('goals');
+    checkBoolean(keepPins, 'keepPins');
+    const t = theta === undefined ? null : this.checkTheta(theta, 'theta', false);
+    const pins = keepPins ? this.pinned.slice() : null;
+    if (t) {
+      this.main.solver.setTheta(t);
+      this.ghost?.solver.setTheta(t);
+      this.main.forgetStep();
+      this.ghost?.forgetStep();
+    }
+    this.goalsAtEffectors(this.main.solver.theta);
+    if (pins) this.pinAt(pins);
+    this.applyGoal();
+    this.publish();
+  }
+
+  /**
+   * 'several' form: every effector's goal at once (a loaded pose): a pinned one with its
+   * orientation. Checked as a whole first (a SettingError naming goals.<name>); then applied.
+   */
+  setEffectorGoals(
+    goals: readonly {
+      position: ArrayLike<number>;
+      orientation?: ArrayLike<number> | null;
+      pinned?: boolean;
+    }[],
+  ): void {
+    this.checkSeveralForm('goals');
+    const names = this.chainNow.effectors.names;
+    if (!Array.isArray(goals) || goals.length !== names.length)
+      throw new SettingError(
+        'goals',
+        `expected ${names.length} goals, one per effector in order (${names.join(', ')})`,
+      );
+    const next = goals.map((g, e) => {
+      const field = `goals.${names[e]}`;
+      const pinned = g.pinned === undefined ? false : checkBoolean(g.pinned, `${field}.pinned`);
+      const orientation =
+        g.orientation == null ? null : this.checkOrientation(g.orientation, `${field}.orientation`);
+      if (pinned && !orientation)
+        throw new SettingError(
+          `${field}.orientation`,
+          'a pinned goal holds its orientation: give its quaternion x, y, z, w',
+        );
+      return { position: this.checkGoal(g.position, `${field}.position`), orientation, pinned };
+    });
+    const goalsBefore = this.effectorGoals,
+      pinnedBefore = this.pinned;
+    this.tryChange(
+      'goals',
+      () => {
+        this.effectorGoals = next.map((g) => ({
+          position: g.position,
+          orientation: g.orientation,
+        }));
+        this.pinned = next.map((g) => g.pinned);
+        this.applyGoal();
+      },
+      () => {
+        this.effectorGoals = goalsBefore;
+        this.pinned = pinnedBefore;
+      },
+    );
+    this.publish();
+  }
+
   setMethod(method: IKMethod): void {
-    this.methodNow = checkMethod(method);
-    this.reconfigure();
+    const m = checkMethod(method),
+      prev = this.methodNow;
+    this.checkMethodForm(m, 'method');
+    this.tryChange(
+      'method',
+      () => {
+        this.methodNow = m;
+        this.reconfigure();
+      },
+      () => {
+        this.methodNow = prev;
+      },
+    );
   }
 
   /** λ (λ_max with variable damping), absolute. */
@@ -501,11 +784,23 @@ export class IKModel {
   }
 
   setCompare(compare: CompareSetting): void {
-    const c = checkCompare(compare);
-    if (c === this.compareNow) return;
-    this.compareNow = c;
-    this.ensureGhost();
-    this.publish();
+    const c = checkCompare(compare),
+      prev = this.compareNow;
+    if (c === prev) return;
+    const gm = ghostMethod(c, this.methodNow);
+    if (gm !== null) this.checkMethodForm(gm, 'compare');
+    this.tryChange(
+      'compare',
+      () => {
+        this.compareNow = c;
+        this.ensureGhost();
+        this.publish();
+      },
+      () => {
+        this.compareNow = prev;
+        this.ghost = null;
+      },
+    );
   }
 
   setMode(mode: Mode): void {
@@ -539,7 +834,7 @@ export class IKModel {
         `expected a number of milliseconds, 0 or more, or Infinity (got ${shown(budgetMs)})`,
       );
     checkFunction(now, 'now');
-    if (!this.goalPos) return 0;
+    if (!this.hasGoals) return 0;
     const t0 = budgetMs < Infinity ? now() : 0;
     let taken = 0,
       any = false;
@@ -574,24 +869,23 @@ export class IKModel {
     return clamp ? this.chainNow.clampToLimits(t) : t;
   }
 
-  private checkGoal(goal: ArrayLike<number>): Vec3 {
+  private checkGoal(goal: ArrayLike<number>, field = 'goal'): Vec3 {
     // x, y suffice for a planar chain (its plane is z = 0 in world, then projected); 3 otherwise
-    const v = checkVector(goal, this.chainNow.planar ? [2, 3] : [3], 'goal');
+    const v = checkVector(goal, this.chainNow.planar ? [2, 3] : [3], field);
     const len = v.length;
     const lim = maxGoalCoordinate(this.chainNow);
     v.forEach((x, i) => {
       if (Math.abs(x) > lim)
-        throw new SettingError(`goal[${i}]`, `expected a coordinate within ±${lim} (got ${x})`);
+        throw new SettingError(`${field}[${i}]`, `expected a coordinate within ±${lim} (got ${x})`);
     });
     // a planar chain's goal in its plane (x, y given: in world z = 0, then projected)
     return inPlane(this.chainNow, len === 2 ? [v[0], v[1], 0] : v);
   }
 
-  private checkOrientation(q: ArrayLike<number>): Quat {
-    const v = checkVector(q, [4], 'orientation');
+  private checkOrientation(q: ArrayLike<number>, field = 'orientation'): Quat {
+    const v = checkVector(q, [4], field);
     const len = Math.hypot(v[0], v[1], v[2], v[3]);
-    if (!(len > 1e-9))
-      throw new SettingError('orientation', 'expected a non-zero quaternion x, y, z, w');
+    if (!(len > 1e-9)) throw new SettingError(field, 'expected a non-zero quaternion x, y, z, w');
     return [v[0] / len, v[1] / len, v[2] / len, v[3] / len];
   }
 
@@ -617,9 +911,96 @@ export class IKModel {
     );
   }
 
+  /**
+   * A change the solver may refuse (a method a goal set cannot take: CCD on several goals, the
+   * transpose or SDLS with pins first): on a refusal the change is undone and the solver put
+   * back as it was, and a SettingError naming `field` is thrown. Nothing is lost.
+   */
+  private tryChange(field: string, change: () => void, undo: () => void): void {
+    try {
+      change();
+    } catch (e) {
+      undo();
+      this.main.solver.setOptions(this.optionsFor(this.methodNow));
+      this.ensureGhost();
+      this.applyGoal();
+      throw e instanceof SettingError
+        ? e
+        : new SettingError(field, e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  /** CCD turns one serial end toward one goal: refused for the several-goal form, naming `field`. */
+  private checkMethodForm(method: IKMethod, field: string): void {
+    if (method === 'ccd' && this.formNow === 'several')
+      throw new SettingError(
+        field,
+        'CCD turns one end toward one goal; a goal per effector is solved by DLS, the pseudoinverse, SDLS or the transpose',
+      );
+  }
+
+  /** The form a chain takes: a tree's is 'several'; else the one asked for ('one' by default). */
+  private formFor(chain: Chain): GoalForm {
+    return chain.isTree ? 'several' : (this.formAsked ?? 'one');
+  }
+
+  private effectorIndex(name: string): number {
+    const e = typeof name === 'string' ? this.chainNow.effectorIndex(name) : -1;
+    if (e < 0)
+      throw new SettingError(
+        'effector',
+        `expected an effector of ${this.chainNow.name}: ${this.chainNow.effectors.names.join(', ')} (got ${shown(name)})`,
+      );
+    return e;
+  }
+
+  private checkOneForm(field: string): void {
+    if (this.formNow === 'several')
+      throw new SettingError(
+        field,
+        `this model has a goal per effector (${this.chainNow.effectors.names.join(', ')}): move one with setEffectorGoal(name, [x, y, z]), pin one with pin(name, true)`,
+      );
+  }
+
+  private checkSeveralForm(field: string): void {
+    if (this.formNow === 'one')
+      throw new SettingError(
+        field,
+        'pins are for the several-goal form (a goal per effector: a tree, or the character page); this model has the one goal G',
+      );
+  }
+
+  /** 'several' form: every goal where its effector is at Θ, nothing pinned. */
+  private goalsAtEffectors(theta: ArrayLike<number>): void {
+    const chain = this.chainNow,
+      M = chain.effectors.count;
+    if (this.formNow === 'one') {
+      this.effectorGoals = [];
+      this.pinned = [];
+      return;
+    }
+    const f = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
+    this.effectorGoals = Array.from({ length: M }, (_, e) => {
+      const o = 16 * (chain.n + e);
+      return { position: [f[o + 12], f[o + 13], f[o + 14]] as Vec3, orientation: null };
+    });
+    this.pinned = new Array<boolean>(M).fill(false);
+  }
+
+  /** 'several' form: the goal set, in effector order, with the pins-first priorities. */
+  private goalSet(): MultiGoal[] {
+    const names = this.chainNow.effectors.names;
+    return this.effectorGoals.map((g, e) => ({
+      effector: names[e],
+      position: g.position,
+      ...(g.orientation ? { orientation: g.orientation } : {}),
+      ...(this.pinsFirstNow ? { priority: this.pinned[e] ? 1 : 2 } : {}),
+    }));
+  }
+
   /** The solver options of an arm running `method`. */
   private optionsFor(method: IKMethod): IKOptions {
-    return solverOptions({
+    const o = solverOptions({
       method,
       lambda: this.lambdaNow,
       maxStep: this.maxStepNow,
@@ -628,10 +1009,16 @@ export class IKModel {
       maxIterations: this.maxIterations,
       extras: this.extras,
     });
+    // several goals: the solver's own cap for the form, unless one was asked for
+    if (this.formNow === 'several' && this.maxIterations === undefined) delete o.maxIterations;
+    return o;
   }
 
   private rebuild(theta: Float64Array): void {
     this.main = new Arm(this.chainNow, theta, this.optionsFor(this.methodNow));
+    // several goals step as solve() does (DLS by the normal equations, no SVD a step); the
+    // state's record is the probe's, which takes the SVD of the pose shown
+    this.main.solver.leanSteps = this.formNow === 'several';
     this.ghost = null;
     this.ensureGhost(theta);
     this.applyGoal();
@@ -650,7 +1037,9 @@ export class IKModel {
       return;
     }
     this.ghost = new Arm(this.chainNow, theta, this.optionsFor(gm));
-    if (this.goalPos) this.ghost.solver.setGoal(this.goalObject());
+    this.ghost.solver.leanSteps = this.formNow === 'several';
+    if (this.formNow === 'several') this.ghost.solver.setGoals(this.goalSet());
+    else if (this.goalPos) this.ghost.solver.setGoal(this.goalObject());
   }
 
   private goalObject(): { position: Vec3; orientation?: Quat } {
@@ -660,6 +1049,14 @@ export class IKModel {
   }
 
   private applyGoal(): void {
+    if (this.formNow === 'several') {
+      const set = this.goalSet();
+      this.main.solver.setGoals(set);
+      this.ghost?.solver.setGoals(set);
+      this.main.clearFailure();
+      this.ghost?.clearFailure();
+      return;
+    }
     if (!this.goalPos) return;
     const g = this.goalObject();
     this.main.solver.setGoal(g);
@@ -677,9 +1074,51 @@ export class IKModel {
     this.publish();
   }
 
+  /** The effectors' goals and how they stand, from the main arm's record (its per-goal fields). */
+  private effectorStates(arm: ArmState): EffectorState[] {
+    const chain = this.chainNow,
+      n = chain.n,
+      rec = arm.record,
+      f = arm.frames;
+    return chain.effectors.names.map((name, e) => {
+      const o = 16 * (n + e);
+      const position: [number, number, number] = [f[o + 12], f[o + 13], f[o + 14]];
+      const several = this.formNow === 'several';
+      // 'one' form: the end's goal is G (a figure without one: E, as the record is evaluated)
+      const g = several ? this.effectorGoals[e].position : (this.goalPos ?? position);
+      return Object.freeze({
+        name,
+        position,
+        goal: [g[0], g[1], g[2]] as [number, number, number],
+        orientation: several
+          ? ((this.effectorGoals[e].orientation?.slice() as Quat | undefined) ?? null)
+          : this.goalQuat
+            ? ([...this.goalQuat] as Quat)
+            : null,
+        pinned: several && this.pinned[e],
+        error: rec.positionErrors[e],
+        angle: rec.orientationErrors[e],
+        status: rec.goalStatus[e],
+        beyondReach: rec.beyondReach[e] ?? false,
+        reach: rec.reach[e] ?? 'no',
+      });
+    });
+  }
+
+  /** The goals in the order of J's row blocks (goal e is effector e's), with their task rows. */
+  private rowBlocks(): { name: string; rows: number }[] {
+    const names = this.chainNow.effectors.names;
+    if (this.formNow === 'one')
+      return [{ name: names[0], rows: taskRows(this.chainNow, this.goalQuat !== null) }];
+    return this.effectorGoals.map((g, e) => ({
+      name: names[e],
+      rows: taskRows(this.chainNow, g.orientation !== null),
+    }));
+  }
+
   private publish(): void {
     // a figure without a goal is evaluated with G = E: no step, zero error
-    if (!this.goalPos) {
+    if (!this.hasGoals) {
       const f = computeFrames(
         this.chainNow,
         this.main.solver.theta,
@@ -709,6 +1148,11 @@ export class IKModel {
       mode: this.modeNow,
       compare: this.compareNow,
       ghost,
+      form: this.formNow,
+      effectors: this.effectorStates(arm),
+      rowBlocks: this.rowBlocks(),
+      pinsFirst: this.pinsFirstNow,
+      orientationTolerance: this.main.solver.options.orientationTolerance,
     });
     for (const cb of this.listeners) cb(this.current);
   }
@@ -751,6 +1195,12 @@ function checkChain(chain: unknown): Chain {
   if (!(chain instanceof Chain))
     throw new SettingError('chain', `expected a Chain from createChain (got ${shown(chain)})`);
   return chain;
+}
+
+function checkForm(form: unknown): GoalForm {
+  if (form !== 'one' && form !== 'several')
+    throw new SettingError('form', `expected 'one' or 'several' (got ${shown(form)})`);
+  return form;
 }
 
 function checkChainKey(key: unknown): string {

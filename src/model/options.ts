@@ -9,10 +9,11 @@ import {
   type IKMethod,
   SAFEGUARDS,
   type Safeguard,
-  defaultLambda,
+  defaultLambda as solverDefaultLambda,
   defaultTolerance,
-  PRESET_KEY_HELP,
-  parsePresetKey,
+  treeReach,
+  ANY_PRESET_KEY_HELP,
+  parseAnyPresetKey,
   MIN_NORMAL,
   isSubnormal,
 } from '../solver/index.ts';
@@ -95,7 +96,22 @@ export function toleranceFor(chain: Chain, exponent: number): number {
   return 10 ** exponent * Math.min(1, chain.scale);
 }
 
-export { defaultLambda, defaultTolerance, IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard };
+export { defaultTolerance, IK_METHODS, SAFEGUARDS, type IKMethod, type Safeguard };
+
+/**
+ * A page's default λ (λ_max with variable damping): the solver's, 0.05 × the chain's scale s, and
+ * on a tree 0.05 × its longest path from the base to an effector (treeReach: s sums every branch,
+ * 4.75 m on the humanoid against its 1.28 m path). The pages step the lecture's DLS with a fixed
+ * λ (no error-scaled damping); with 0.05·s the humanoid's four-limb goal set of the character
+ * page's test stops at the iteration cap with every error still above 10⁻⁷ (measured: errors
+ * below 10⁻⁶, status max-iterations). solve()'s default keeps 0.05·s, since error-scaled damping
+ * fades it there: with 0.05 × the path it lost reach on the humanoid's all-effector and pose goal
+ * sets (0.85 → 0.82, 0.28 → 0.22 of the test's sets) and let pinned feet slip under a priority-2
+ * hand reaching out of reach.
+ */
+export function defaultLambda(chain: Chain): number {
+  return chain.isTree ? 0.05 * treeReach(chain) : solverDefaultLambda(chain);
+}
 
 /** An error in a setting; `field` names it (as the URL and the console API spell it). */
 export class SettingError extends RangeError {
@@ -155,9 +171,9 @@ export function checkSafeguards(list: unknown, field = 'safeguards'): Safeguard[
 
 /** A chain to switch to: a preset key as parsePresetKey reads it (planar2, snake-20, …), or 'custom'. */
 export function checkPresetKey(v: unknown, field = 'preset'): string {
-  const key = typeof v === 'string' ? (v === 'custom' ? v : parsePresetKey(v)) : null;
+  const key = typeof v === 'string' ? (v === 'custom' ? v : parseAnyPresetKey(v)) : null;
   if (key === null)
-    throw new SettingError(field, `expected ${PRESET_KEY_HELP}, or 'custom' (got ${shown(v)})`);
+    throw new SettingError(field, `expected ${ANY_PRESET_KEY_HELP}, or 'custom' (got ${shown(v)})`);
   return key;
 }
 

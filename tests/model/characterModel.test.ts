@@ -8,9 +8,8 @@ import {
   CharacterModel,
   CHARACTER_PRESETS,
   MAX_GOAL_FRAMES,
-  treeReach,
 } from '../../src/model/characterModel.ts';
-import { forwardKinematics, taskRows } from '../../src/solver/index.ts';
+import { forwardKinematics, taskRows, treeReach } from '../../src/solver/index.ts';
 import { sampleAnimation } from '../../src/model/animation/animation.ts';
 
 const dist = (a: ArrayLike<number>, b: ArrayLike<number>) =>

@@ -5,6 +5,8 @@
  * lengths along the path add up to" for every unreachable goal; now each test has its own words
  * (MultiRecord.reach, task.ts outOfReach). Golden values: planar2's reach bounds from its
  * lengths 1.0 and 0.7 (least reach 0.3 at the anchor (0, 0, 0)); planar3's outer reach 2.3.
+ * Since the character page runs the one IK model (IKModel), a goal given off a planar chain's
+ * plane is put in the plane, as on the playground, so no goal there is off the plane.
  */
 import { describe, expect, it } from 'vitest';
 import { CharacterModel } from '../../src/model/characterModel.ts';
@@ -20,7 +22,6 @@ function unreachable(preset: 'planar2' | 'planar3', goal: number[]) {
 
 describe('regression: the character page says why a serial chain’s goal is out of reach (issue 20)', () => {
   it.each([
-    ['planar3', [0.5, 0.5, 0.3], 'off-plane', 'off the plane the chain moves in'],
     ['planar2', [0.1, 0.1, 0], 'inside-reach', 'nearer the first joint than the chain can fold to'],
     ['planar3', [3, 0, 0], 'beyond-reach', 'farther from the first joint of its path'],
   ] as const)('%s, goal %j: %s', (preset, goal, kind, words) => {
@@ -36,6 +37,14 @@ describe('regression: the character page says why a serial chain’s goal is out
       'farther from the first joint',
     ].filter((w) => !words.startsWith(w)))
       expect(text.sentence).not.toContain(other);
+  });
+
+  it('planar3, a goal given off the plane is put in the plane (z = 0), as on the playground, and reached', () => {
+    const { s, text } = unreachable('planar3', [0.5, 0.5, 0.3]);
+    expect(s.effectors[0].goal).toEqual([0.5, 0.5, 0]);
+    expect(s.effectors[0].reach).toBe('no');
+    expect(s.record.status).toBe('converged');
+    expect(text.sentence).not.toContain('off the plane');
   });
 
   it('a tree’s goal beyond its path’s lengths keeps its sentence', () => {

@@ -122,7 +122,7 @@ describe('regression: settings given to the model (issue 10, item 11)', () => {
     expect(checkPresetKey('snake-20')).toBe('snake-20');
     expect(checkPresetKey('custom')).toBe('custom');
     expect(() => checkPresetKey('snake-500')).toThrow(
-      /^preset: expected one of planar2, .*snake-N with N from 2 to 100, or 'custom' \(got "snake-500"\)$/,
+      /^preset: expected one of ytree, doubley, humanoid, luxo, planar2, .*snake-N with N from 2 to 100, or 'custom' \(got "snake-500"\)$/,
     );
     expect(() => checkPresetKey(null)).toThrow(/^preset: .*\(got null\)$/);
     expect(() => checkBoolean(1, 'on')).toThrow(/^on: expected true or false \(got 1\)$/);

@@ -12,7 +12,7 @@
  */
 import { beforeEach, describe, expect, it } from 'vitest';
 import { IKModel } from '../../src/model/ikModel.ts';
-import { PRESET_KEY_HELP, createChain, presetByKey } from '../../src/solver/index.ts';
+import { ANY_PRESET_KEY_HELP, createChain, presetByKey } from '../../src/solver/index.ts';
 import { type ApiHost, installConsoleApi } from '../../src/pages/playground/consoleApi.ts';
 import { GoalPaths } from '../../src/pages/playground/goalPath.ts';
 import { parseCustomChain } from '../../src/pages/playground/customChain.ts';
@@ -178,7 +178,7 @@ describe('regression: the console API checks every argument (issue 10, item 11)'
   });
 
   it("the page's own: setPreset, setOrientationGoal, loadChainJSON, replay", () => {
-    const keys = PRESET_KEY_HELP.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+    const keys = ANY_PRESET_KEY_HELP.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
     refused(
       'setPreset',
       [null],

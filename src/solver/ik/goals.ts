@@ -156,6 +156,26 @@ export function pinGoal(
   return { effector, position: [f[12], f[13], f[14]], orientation: q, weight };
 }
 
+/**
+ * A tree's longest path from the base to an effector: Σ ‖origin.xyz‖ of the joints on it and of
+ * the effector's own origin (prismatic travel not counted), or chain.scale if that is 0. The
+ * length a page's λ is a fraction of on a tree (model/options.ts pageLambda): chain.scale sums
+ * every branch (4.75 m on the humanoid, whose longest path is about 1.28 m).
+ */
+export function treeReach(chain: Chain): number {
+  const n = chain.n,
+    along = new Float64Array(n);
+  const len = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
+  for (let j = 0; j < n; j++)
+    along[j] = (chain.parents[j] >= 0 ? along[chain.parents[j]] : 0) + len(chain.fixed, 16 * j);
+  let best = 0;
+  for (let e = 0; e < chain.effectors.count; e++) {
+    const p = chain.effectors.parents[e];
+    best = Math.max(best, (p >= 0 ? along[p] : 0) + len(chain.effectors.origins, 16 * e));
+  }
+  return best > 0 ? best : chain.scale;
+}
+
 /** The relative slack of the reach test (rounding in the lengths' sum). */
 export const REACH_SLACK = 1e-9;
 

@@ -78,6 +78,12 @@ export {
   MULTI_PRIORITY_MAX_JOINT_STEP,
   type GoalForm,
 } from './options.ts';
-export { pinGoal, goalReachBounds, MULTI_MAX_PRIORITY, type MultiGoal } from './goals.ts';
+export {
+  pinGoal,
+  goalReachBounds,
+  treeReach,
+  MULTI_MAX_PRIORITY,
+  type MultiGoal,
+} from './goals.ts';
 export { ccdSolve } from './ccd.ts';
 export { LIMIT_PASSES } from './limits.ts';

@@ -853,21 +853,21 @@ export class IKSolver {
    * Take over another solver's Θ, goal, options and the history its termination tests read
    * (iteration count, best error, restarts), so that this solver's next step() is the step the
    * other's next step() would take (to roundoff: this one starts its SVD cold). Both must be
-   * of the same chain. For previews: step a mirror, and the original is left alone. (One goal;
-   * several are taken over through setGoals.)
+   * of the same chain. For previews: step a mirror, and the original is left alone. One goal
+   * or several (the goal set is copied; set-up allocates only when its structure changes).
    */
   mirror(src: IKSolver): this {
     if (src.chain !== this.chain)
       throw new RangeError('IKSolver.mirror: the solvers must share one chain');
-    if (src.form !== 'one')
-      throw new RangeError('IKSolver.mirror: the source has several goals; use setGoals');
-    if (this.form !== 'one') this.setForm('one');
+    if (this.form !== src.form) this.setForm(src.form);
     this.given = src.given;
     this.options = src.options;
     this.theta.set(src.theta);
     this.framesValid = false;
     this.lastStep = Infinity;
-    if (src.hasGoal) {
+    if (src.form === 'several') {
+      if (src.hasGoal) this.mirrorGoalSet(src);
+    } else if (src.hasGoal) {
       this.goalPos.set(src.goalPos);
       this.goalQuat.set(src.goalQuat);
       const had = this.hasOrientation;
@@ -903,7 +903,48 @@ export class IKSolver {
     this.bestAttemptTest = src.bestAttemptTest;
     this.returnedToBest = src.returnedToBest;
     this.bestAttemptCause = src.bestAttemptCause;
+    this.bestLevel.set(src.bestLevel);
+    this.bestAttemptLevels.set(src.bestAttemptLevels);
+    this.stepCap = src.stepCap;
+    this.lastTotal = src.lastTotal;
     return this;
+  }
+
+  /** mirror()'s copy of several goals: the set's structure when it differs, then the targets and their reach. */
+  private mirrorGoalSet(src: IKSolver): void {
+    const K = src.K;
+    let same = this.hasGoal && this.K === K && this.levels === src.levels;
+    for (let g = 0; same && g < K; g++)
+      same =
+        this.goalEffector[g] === src.goalEffector[g] &&
+        this.goalRows[g] === src.goalRows[g] &&
+        this.goalOriented[g] === src.goalOriented[g] &&
+        this.goalWeight[g] === src.goalWeight[g] &&
+        this.goalLevel[g] === src.goalLevel[g];
+    if (!same) {
+      this.K = K;
+      this.goalEffector.set(src.goalEffector);
+      this.goalRows.set(src.goalRows);
+      this.goalOriented.set(src.goalOriented);
+      this.goalWeight.set(src.goalWeight);
+      this.goalLevel.set(src.goalLevel);
+      // the level list, block structure and reach bounds are never written after setGoals: shared
+      this.levels = src.levels;
+      while (this.wsLevels.length < this.levels.length) this.wsLevels.push(new SVDWorkspace());
+      this.selection = src.selection.slice();
+      this.blocks = src.blocks;
+      this.reachBounds = src.reachBounds;
+      this.hasOrientation = src.hasOrientation;
+      this.configureTask();
+    }
+    this.goalPos.set(src.goalPos);
+    this.goalQuat.set(src.goalQuat);
+    for (let g = 0; g < K; g++) {
+      this.record.reach[g] = src.record.reach[g];
+      this.record.beyondReach[g] = src.record.beyondReach[g];
+    }
+    this.reachDue = src.reachDue;
+    this.hasGoal = true;
   }
 
   get goal(): { position: Vec3; orientation?: Quat } {
