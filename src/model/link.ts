@@ -24,7 +24,7 @@
  * Pure: no DOM. CompressionStream and DecompressionStream are globals of browsers and of Node 20,
  * so the unit tests run this code as the page does.
  */
-import { type Chain, createChain, inPlane, presetByKey } from '../solver/index.ts';
+import { type Chain, anyPresetByKey, createChain, inPlane } from '../solver/index.ts';
 import { parseCustomChain } from './customChain.ts';
 import { maxGoalCoordinate } from './ikModel.ts';
 import { LAMBDA_MAX_FACTOR } from './options.ts';
@@ -234,7 +234,55 @@ export function resolveForChain(
       state.chain = null;
     }
   }
-  const chain = custom ?? createChain(presetByKey(state.preset).spec);
+  const chain = custom ?? createChain(anyPresetByKey(state.preset).spec);
+  // a tree has a goal per effector (goals=); a serial chain the one goal G (goal=, orient=)
+  if (chain.isTree) {
+    for (const [name, had] of [
+      ['goal', state.goal !== null],
+      ['orient', state.orient !== null],
+    ] as const)
+      if (had)
+        notices.push(
+          `Ignored the URL parameter “${name}”${where(name)}: ${chain.name} is a tree with a goal per effector (goals=x,y,z_…, in the order ${chain.effectors.names.join(', ')}). Using its goals.`,
+        );
+    state.goal = null;
+    state.orient = null;
+    // CCD turns one end toward one goal (the model refuses it for a goal per effector)
+    if (state.method === 'ccd') {
+      notices.push(
+        `Ignored the URL parameter “method”${where('method')} (ccd): CCD turns one end toward one goal, and ${chain.name} has a goal per effector. Using DLS.`,
+      );
+      state.method = 'dls';
+    }
+    if (state.compare === 'ccd') {
+      notices.push(
+        `Ignored the URL parameter “compare”${where('compare')} (ccd): the CCD compare arm turns one end toward one goal, and ${chain.name} has a goal per effector. Using no compare arm.`,
+      );
+      state.compare = 'off';
+    }
+  } else if (state.goals !== null || state.pinsFirst) {
+    notices.push(
+      `Ignored the URL parameter${state.goals !== null ? ' “goals”' + where('goals') : ' “pinsfirst”' + where('pinsfirst')}: it is for a tree's goals, and ${chain.name} has the one goal G (goal=x,y,z). Using the default goal.`,
+    );
+    state.goals = null;
+    state.pinsFirst = false;
+  }
+  if (state.goals !== null) {
+    const lim = maxGoalCoordinate(chain),
+      M = chain.effectors.count;
+    const why =
+      state.goals.length !== M
+        ? `it has ${state.goals.length} goals and ${chain.name} has ${M} effectors (${chain.effectors.names.join(', ')})`
+        : !state.goals.every((g) => g.position.every((x) => Math.abs(x) <= lim))
+          ? `expected coordinates within ±${bound(lim)} for ${chain.name}`
+          : null;
+    if (why !== null) {
+      notices.push(
+        `Ignored the URL parameter “goals”${where('goals')}: ${why}. Using goals on the effectors.`,
+      );
+      state.goals = null;
+    }
+  }
   if (state.theta) {
     if (state.theta.length !== chain.n) {
       notices.push(

@@ -13,11 +13,10 @@ import {
   SAFEGUARDS,
   type IKMethod,
   type Safeguard,
-  PRESET_KEY_HELP,
-  isTreePresetKey,
+  ANY_PRESET_KEY_HELP,
   SNAKE_MAX_LINKS,
   SNAKE_MIN_LINKS,
-  parsePresetKey,
+  parseAnyPresetKey,
   MAX_JOINTS,
   SUPPORTED_EXTENT,
   shortNumber,
@@ -37,8 +36,14 @@ import { MAX_COORDINATE_FACTOR } from './ikModel.ts';
 export type { Mode };
 export { MODES };
 
+/** A tree's goal in a link: its position, and a pinned goal's orientation [x, y, z, w] (else null). */
+export interface EffectorGoalLink {
+  position: [number, number, number];
+  orientation: [number, number, number, number] | null;
+}
+
 export interface PlaygroundState {
-  /** A preset key: planar2 … puma6, or snake-N. */
+  /** A preset key: planar2 … puma6, snake-N, or a tree (humanoid, ytree, doubley, luxo). */
   preset: string;
   /** Joint values; null = the preset's home pose. */
   theta: number[] | null;
@@ -59,6 +64,10 @@ export interface PlaygroundState {
   maxStep: number | null;
   /** The safeguards on; none is the lecture's iteration. */
   safeguards: Safeguard[];
+  /** A tree's goals, one per effector in order (a pinned one with its orientation); null = on the effectors. */
+  goals: EffectorGoalLink[] | null;
+  /** A tree's pins first (pinned goals at priority 1). */
+  pinsFirst: boolean;
 }
 
 export const DEFAULT_STATE: Readonly<PlaygroundState> = Object.freeze({
@@ -74,6 +83,8 @@ export const DEFAULT_STATE: Readonly<PlaygroundState> = Object.freeze({
   orient: null,
   maxStep: null,
   safeguards: [],
+  goals: null,
+  pinsFirst: false,
 });
 
 /**
@@ -108,7 +119,12 @@ export const KNOWN_PARAMS: readonly string[] = [
   'orient',
   'maxstep',
   'chain',
+  'goals',
+  'pinsfirst',
 ];
+
+/** The most goals a goals= value holds (a tree's effectors). */
+export const MAX_LINK_GOALS = 64;
 
 /**
  * The smallest positive normal double. A non-zero number below it is subnormal: it has lost
@@ -201,15 +217,9 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
 
   const preset = params.get('preset');
   if (preset !== null) {
-    const key = parsePresetKey(preset);
+    const key = parseAnyPresetKey(preset);
     if (key) state.preset = key;
-    else if (isTreePresetKey(preset))
-      bad(
-        'preset',
-        preset,
-        `“${preset}” is a tree with several effectors, which opens on the character page (character.html?preset=${preset}); the playground runs ${PRESET_KEY_HELP}`,
-      );
-    else bad('preset', preset, `expected ${PRESET_KEY_HELP}`);
+    else bad('preset', preset, `expected ${ANY_PRESET_KEY_HELP}`);
   }
   // links=N (older links: preset=snake&links=N) picks the snake's length
   const links = params.get('links');
@@ -311,6 +321,40 @@ export function parseState(search: string, opts: ParseOptions = {}): ParsedState
         `expected a fraction of the reach from ${MAX_STEP_RANGE[0]} to ${MAX_STEP_RANGE[1]}`,
       );
   }
+  const goals = params.get('goals');
+  if (goals !== null) {
+    // goals=x,y,z_x,y,z,qx,qy,qz,qw_…: a tree's goals in effector order, 7 numbers for a pinned one
+    const items = goals.length <= maxLength ? goals.split('_') : [];
+    const read = items.map((t) => numbers_(t, 7));
+    if (
+      items.length >= 1 &&
+      items.length <= MAX_LINK_GOALS &&
+      read.every(
+        (v) =>
+          v !== null &&
+          (v.length === 3 || v.length === 7) &&
+          v.slice(0, 3).every((x) => Math.abs(x) <= MAX_GOAL_COORDINATE) &&
+          (v.length === 3 ||
+            (v.slice(3).every((x) => Math.abs(x) <= MAX_QUATERNION_COMPONENT) &&
+              Math.hypot(v[3], v[4], v[5], v[6]) > 1e-6)),
+      )
+    )
+      state.goals = (read as number[][]).map((v) => ({
+        position: [v[0], v[1], v[2]],
+        orientation: v.length === 7 ? [v[3], v[4], v[5], v[6]] : null,
+      }));
+    else
+      bad(
+        'goals',
+        goals,
+        `expected up to ${MAX_LINK_GOALS} goals separated by _, each x,y,z (${magnitudes(MAX_GOAL_COORDINATE)}), a pinned one followed by its quaternion x,y,z,w`,
+      );
+  }
+  const pinsFirst = params.get('pinsfirst');
+  if (pinsFirst !== null) {
+    if (pinsFirst === '0' || pinsFirst === '1') state.pinsFirst = pinsFirst === '1';
+    else bad('pinsfirst', pinsFirst, 'expected 1 or 0');
+  }
   const chain = params.get('chain');
   if (chain !== null) {
     // only the length here (the link's limit); the chain itself is checked by link.ts with
@@ -346,5 +390,11 @@ export function serializeState(s: PlaygroundState): string {
   if (s.chain !== null) p.set('chain', s.chain);
   if (s.orient) p.set('orient', s.orient.map(num).join(','));
   if (s.maxStep !== null) p.set('maxstep', num(s.maxStep));
+  if (s.goals)
+    p.set(
+      'goals',
+      s.goals.map((g) => [...g.position, ...(g.orientation ?? [])].map(num).join(',')).join('_'),
+    );
+  if (s.pinsFirst) p.set('pinsfirst', '1');
   return p.toString().replace(/%2C/g, ',');
 }

@@ -386,6 +386,7 @@ export class TreeView {
   }
 
   dispose(): void {
+    this.group.removeFromParent();
     for (const g of this.goalLineGeometries) g.dispose();
     for (const g of this.geometries) g.dispose();
     for (const m of this.materials) m.dispose();

@@ -8,6 +8,7 @@
 import type { IKState } from '../model/ikModel.ts';
 import { DEFAULT_NEAR_SINGULAR_KAPPA, ILL_CONDITIONED_KAPPA } from '../solver/index.ts';
 import { describeSafeguards, describeStatus, lambdaShown } from '../model/describe.ts';
+import { describeTreeStatus } from '../model/describeTree.ts';
 import { formatNumber, subscript } from '../model/format.ts';
 import { METHOD_NAMES } from '../model/options.ts';
 import { el } from './dom.ts';
@@ -50,6 +51,17 @@ export interface PanelDisplay {
  * for a planar chain. The table sets the subscript as a <sub>.
  */
 export function rowNames(s: IKState): (readonly [string, string])[] {
+  // several goals: each goal's rows, named by its effector (V_x, left hand … Ω_z, left foot)
+  if (s.form === 'several') {
+    const axes = s.chain.planar ? ['e₁', 'e₂'] : ['x', 'y', 'z'];
+    return s.rowBlocks.flatMap((b) =>
+      Array.from({ length: b.rows }, (_, r) => {
+        const angular = r >= axes.length;
+        const axis = angular ? (s.chain.planar ? '' : axes[r - axes.length]) : axes[r];
+        return [angular ? 'Ω' : 'V', `${axis}${axis ? ', ' : ''}${b.name}`] as const;
+      }),
+    );
+  }
   const rows: (readonly [string, string])[] = s.chain.planar
     ? [
         ['V', 'n,e₁'],
@@ -81,6 +93,9 @@ export class DiagnosticsPanel {
   private readonly nextValues = new Map<string, HTMLElement>();
   private readonly ghostLine = el('p', 'ghost-line');
   private readonly settingsLine = el('p', 'settings-line');
+  /** Several goals: each effector's error and status (hidden for one goal). */
+  private readonly effectorsBox = el('dl', 'readouts effectors');
+  private effectorsKey = '';
   private cells: HTMLTableCellElement[] = [];
   private shape = '';
   displayed: PanelDisplay | null = null;
@@ -141,9 +156,12 @@ export class DiagnosticsPanel {
     scroller.setAttribute('aria-label', 'The Jacobian J(Θ), one column per joint');
     scroller.append(this.table);
     this.ghostLine.hidden = true;
+    this.effectorsBox.id = 'effector-errors';
+    this.effectorsBox.hidden = true;
     this.root.append(
       el('h3', undefined, 'The iteration'),
       this.readouts,
+      this.effectorsBox,
       this.nextBox,
       this.ghostLine,
       el('h3', undefined, 'The Jacobian J(Θ)'),
@@ -159,7 +177,7 @@ export class DiagnosticsPanel {
 
   update(s: IKState): void {
     const rec = s.record;
-    const st = describeStatus(s, s);
+    const st = s.form === 'several' ? describeTreeStatus(s) : describeStatus(s, s);
     this.status.textContent =
       (st.sentence || 'no goal') +
       (rec.nearSingular && s.status === 'running' ? ' · near-singular (κ large)' : '');
@@ -207,6 +225,11 @@ export class DiagnosticsPanel {
       this.ghostLine.textContent = `dashed compare arm, ${METHOD_NAMES[g.method]}${g.method === 'dls' ? ` (λ = ${f(g.lambda, 3)})` : ''}: ${gs.short || 'no goal'} · ‖G − E‖ ${f(g.record.positionError)} · last ‖dΘ‖ ${gl ? f(gl.dThetaRequestedNorm) : '—'}`;
       this.ghostLine.dataset.method = g.method;
     }
+    // several goals: the error is every goal's together
+    const errLabel = this.values.get('err')!.previousElementSibling!;
+    const errText = s.form === 'several' ? '√Σ‖Gₑ − Eₑ‖², every goal' : '‖G − E‖';
+    if (errLabel.textContent !== errText) errLabel.textContent = errText;
+    this.updateEffectors(s);
     this.updateTable(s);
     this.displayed = {
       version: s.version,
@@ -219,6 +242,24 @@ export class DiagnosticsPanel {
       ghostMethod: g ? g.method : null,
       safeguards: settings,
     };
+  }
+
+  /** Several goals: a line per effector, its ‖Gₑ − Eₑ‖ and whether it is reached (pinned: held). */
+  private updateEffectors(s: IKState): void {
+    const several = s.form === 'several';
+    this.effectorsBox.hidden = !several;
+    if (!several) return;
+    const key = s.effectors.map((e) => e.name).join('|');
+    if (key !== this.effectorsKey) {
+      this.effectorsKey = key;
+      this.effectorsBox.replaceChildren();
+      for (const e of s.effectors)
+        this.effectorsBox.append(el('dt', undefined, `‖G − E‖, ${e.name}`), el('dd'));
+    }
+    s.effectors.forEach((e, i) => {
+      const dd = this.effectorsBox.children[2 * i + 1] as HTMLElement;
+      dd.textContent = `${f(e.error)} · ${e.status}${e.pinned ? ' (pinned)' : ''}`;
+    });
   }
 
   private updateTable(s: IKState): void {

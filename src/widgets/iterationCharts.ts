@@ -32,7 +32,7 @@ export class IterationCharts {
   /** (Re)build the charts when the chain or an arm's method changes. */
   sync(s: IKState): void {
     const g = s.ghost?.method ?? null;
-    const k = `${s.chain.name}|${s.method}|${g}`;
+    const k = `${s.chain.name}|${s.method}|${g}|${s.form}`;
     if (k === this.key) return;
     this.key = k;
     this.error?.dispose();
@@ -41,12 +41,14 @@ export class IterationCharts {
     const a = METHOD_SHORT[s.method],
       b = g ? METHOD_SHORT[g] : '';
     const dash = [6, 4];
+    // several goals: the error is every goal's together
+    const err = s.form === 'several' ? '√Σ‖Gₑ − Eₑ‖²' : '‖G − E‖';
     this.error = new StripChart(this.box, 'errors per iteration', this.colors, [
-      { label: `‖G − E‖ ${a}`, color: SERIES_COLORS.error },
+      { label: `${err} ${a}`, color: SERIES_COLORS.error },
       { label: `‖J dΘ − dX‖ ${a}`, color: SERIES_COLORS.tracking },
       ...(g
         ? [
-            { label: `‖G − E‖ ${b}`, color: SERIES_COLORS.ghostError, dash },
+            { label: `${err} ${b}`, color: SERIES_COLORS.ghostError, dash },
             { label: `‖J dΘ − dX‖ ${b}`, color: SERIES_COLORS.ghostTracking, dash },
           ]
         : []),

@@ -4,6 +4,9 @@
  * textContent only; neither reads the mouse (pointer-events: none, except the legend's toggle).
  */
 import { el } from './dom.ts';
+import type { Chain } from '../solver/index.ts';
+import { effectorColor } from '../scene/treeView.ts';
+import { cssColor } from '../theme/palette.ts';
 import './sceneOverlay.css';
 
 /** A label at (x, y) CSS pixels in the scene's box; `anchor` says which side of the text sits at the point. */
@@ -105,4 +108,27 @@ export class Legend {
   dispose(): void {
     this.root.remove();
   }
+}
+
+/** The legend's shapes without an effector's colour: a grey that reads on the dark and the light page. */
+const NEUTRAL = '#8a8f99';
+
+/** A tree's legend: each effector in its colour, the goal ring, a pinned goal, the line to a goal. */
+export function treeLegendEntries(chain: Chain): LegendEntry[] {
+  return [
+    ...chain.effectors.names.map((name, e) => ({
+      key: `effector-${e}`,
+      label: name,
+      color: cssColor(effectorColor(e)),
+      glyph: 'dot' as const,
+    })),
+    { key: 'goal', label: 'goal (drag it)', color: NEUTRAL, glyph: 'ring' as const },
+    {
+      key: 'pinned',
+      label: 'pinned goal (click the effector)',
+      color: NEUTRAL,
+      glyph: 'block' as const,
+    },
+    { key: 'to-goal', label: 'effector to its goal', color: NEUTRAL, glyph: 'line' as const },
+  ];
 }

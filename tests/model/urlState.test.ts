@@ -9,6 +9,39 @@ import {
 } from '../../src/model/urlState.ts';
 
 describe('URL state', () => {
+  it('a tree’s state round-trips: its preset, every effector’s goal (a pinned one with its quaternion) and pins first', () => {
+    const s: PlaygroundState = {
+      ...DEFAULT_STATE,
+      preset: 'humanoid',
+      theta: [0.1, -0.2, 1 / 3],
+      goals: [
+        { position: [0.3, 0.2, 1.1], orientation: null },
+        { position: [-0.1, 0.15, 0.02], orientation: [0, 0, 0.6, 0.8] },
+        { position: [1e-17, -0, 2], orientation: null },
+      ],
+      pinsFirst: true,
+      safeguards: [],
+    };
+    const back = parseState(`?${serializeState(s)}`);
+    expect(back.notices).toEqual([]);
+    expect(back.state).toEqual(s);
+  });
+
+  it.each([
+    ['1,2', 'a goal of two numbers'],
+    ['1,2,3_4,5,6,7', 'four numbers after a goal'],
+    ['1,2,3,0,0,0,0', 'a zero quaternion'],
+    ['1,2,3_', 'an empty goal'],
+    ['1e12,0,0', 'a coordinate beyond the bound'],
+    [Array.from({ length: 65 }, () => '0,0,0').join('_'), '65 goals'],
+  ])('goals=%s (%s) is refused, naming goals, and the goals stay on the effectors', (v) => {
+    const back = parseState(`?preset=ytree&goals=${v}`);
+    expect(back.state.goals).toBeNull();
+    expect(back.state.preset).toBe('ytree');
+    expect(back.notices).toHaveLength(1);
+    expect(back.notices[0]).toContain('“goals”');
+  });
+
   it('round-trips a full state exactly (θ and goal as shortest round-trip decimals)', () => {
     const s: PlaygroundState = {
       preset: 'arm7',
@@ -23,6 +56,8 @@ describe('URL state', () => {
       orient: [0, 0, 0.6, 0.8],
       maxStep: 0.25,
       safeguards: ['trust-region', 'variable-damping'],
+      goals: null,
+      pinsFirst: false,
     };
     const back = parseState(`?${serializeState(s)}`);
     expect(back.notices).toEqual([]);
@@ -97,13 +132,11 @@ describe('URL state', () => {
   });
 
   it.each(['humanoid', 'luxo', 'ytree', 'doubley'])(
-    'a tree preset (%s) keeps the default chain and says where it opens: the character page',
+    'a tree preset (%s) opens on the playground too (issue 20: one model for every page)',
     (tree) => {
       const r = parseState(`?preset=${tree}`);
-      expect(r.state.preset).toBe(DEFAULT_STATE.preset);
-      expect(r.notices).toHaveLength(1);
-      expect(r.notices[0]).toContain(`character.html?preset=${tree}`);
-      expect(r.notices[0]).toContain('several effectors');
+      expect(r.state.preset).toBe(tree);
+      expect(r.notices).toEqual([]);
     },
   );
 
@@ -124,7 +157,12 @@ describe('URL state', () => {
       `?theta=${'1,'.repeat(5000)}1&preset=${encodeURIComponent('\u0000<b>' + 'x'.repeat(100))}`,
     );
     expect(notices).toHaveLength(2);
-    for (const n of notices) expect(n.length).toBeLessThan(200);
+    for (const n of notices) {
+      // the value quoted is cut to 40 characters and an ellipsis; the rest is the fixed words
+      const quoted = /\("(.*?)"\)/.exec(n)![1];
+      expect(quoted.length).toBeLessThanOrEqual(41);
+      expect(n.length).toBeLessThan(240);
+    }
     expect(notices.join('')).not.toContain('\u0000');
   });
 });

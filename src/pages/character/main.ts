@@ -14,21 +14,21 @@ import { browserStorage } from '../../widgets/storage.ts';
 import { PresentMode } from '../../widgets/present.ts';
 import { SigmaBars } from '../../widgets/sigmaBars.ts';
 import { describeTreeSettings, describeTreeStatus } from '../../model/describeTree.ts';
-import { Legend } from '../../widgets/sceneOverlay.ts';
+import { Legend, treeLegendEntries } from '../../widgets/sceneOverlay.ts';
 import { checkNumber } from '../../model/options.ts';
 import { MAX_ANIMATION_TIME } from '../../model/animation/animation.ts';
 import './character.css';
-import { Raycaster, Vector3 } from 'three';
 import {
   CHARACTER_PRESETS,
   CharacterModel,
   type CharacterState,
   POSE_PARAM,
 } from '../../model/characterModel.ts';
+import { Vector3 } from 'three';
 import { formatNumber } from '../../model/format.ts';
 import { Stage } from '../../scene/stage.ts';
-import { GoalDrag } from '../../scene/goalDrag.ts';
-import { TreeView, effectorColor, typicalLink } from '../../scene/treeView.ts';
+import { TreeGoals, frameTree } from '../../scene/treeGoals.ts';
+import { TreeView, effectorColor } from '../../scene/treeView.ts';
 import { webglAvailable } from '../../scene/webgl.ts';
 import {
   DARK_PLOT_COLORS,
@@ -44,7 +44,7 @@ import {
   projectorToggle,
 } from '../../widgets/projectorToggle.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
-import type { IKState } from '../../model/ikModel.ts';
+import { type IKState, effectorContract } from '../../model/ikModel.ts';
 import { Timeline } from '../../widgets/timeline.ts';
 import { JacobianPattern } from '../../widgets/jacobianPattern.ts';
 import { ANIMATION_PARAM, MAX_ANIMATION_LINK_LENGTH } from '../../model/animation/link.ts';
@@ -157,8 +157,6 @@ if (poseParam !== null) {
 
 let stage: Stage | null = null;
 let legend: Legend | null = null;
-/** The legend's shapes without an effector's colour: a grey that reads on the dark and the light page. */
-const NEUTRAL = '#8a8f99';
 let view: TreeView | null = null;
 /** The onion skins: the keys before (blue) and after (vermillion) the playhead. */
 let onionBefore: TreeView | null = null;
@@ -276,8 +274,8 @@ function say(m: string): void {
   message = m;
   statusLine.textContent = `${notice}${m}`;
 }
-let drags: GoalDrag[] = [];
-let dragging = -1;
+/** The goals' input: drags, the nearest goal, click to pin, the keyboard (scene/treeGoals.ts). */
+let goals: TreeGoals | null = null;
 /** What the panel last rendered (ik.display(), so the tests can hold the screen against the state). */
 const shown = {
   version: 0,
@@ -299,8 +297,8 @@ const shown = {
 };
 
 function buildScene(): void {
-  drags.forEach((d) => d.dispose());
-  drags = [];
+  goals?.dispose();
+  goals = null;
   view?.dispose();
   onionBefore?.dispose();
   onionAfter?.dispose();
@@ -321,159 +319,23 @@ function buildScene(): void {
   stage.scene.add(onionBefore.group, onionAfter.group, view.group);
   legend?.dispose();
   legend = new Legend(sceneBox);
-  legend.update([
-    ...chain.effectors.names.map((name, e) => ({
-      key: `effector-${e}`,
-      label: name,
-      color: cssColor(effectorColor(e)),
-      glyph: 'dot' as const,
-    })),
-    { key: 'goal', label: 'goal (drag it)', color: NEUTRAL, glyph: 'ring' as const },
-    {
-      key: 'pinned',
-      label: 'pinned goal (click the effector)',
-      color: NEUTRAL,
-      glyph: 'block' as const,
-    },
-    { key: 'to-goal', label: 'effector to its goal', color: NEUTRAL, glyph: 'line' as const },
-  ]);
+  legend.update(treeLegendEntries(chain));
   const fitted = view;
   stage.beforeRender.push((camera, h) => fitted.beforeDraw(camera, h));
-  frameCharacter(stage, s.frames, chain.frameCount, chain.planar);
-  // the new character's input state: the keyboard's goal, the nearest goal, no drag or pick
-  keyGoal = 0;
-  nearest = -1;
-  dragging = -1;
-  pick = null;
-  const v = view,
-    st = stage;
-  // a press goes to the goal nearest the pointer's ray (goals of a character can be close
-  // together): this listener runs before the goals' own, which it was registered before
-  st.renderer.domElement.addEventListener('pointerdown', onNearest);
-  const grab = 2 * typicalLink(chain);
-  drags = chain.effectors.names.map(
-    (name, e) =>
-      new GoalDrag({
-        stage: st,
-        goal: v.goals[e],
-        // a planar chain's goal stays in its plane (a drag off it would make the goal unreachable)
-        planar: chain.planar,
-        scale: grab,
-        onMove: (p) => model.setGoal(name, [p.x, p.y, p.z]),
-        onDragStart: () => {
-          dragging = e;
-        },
-        onDragEnd: () => {
-          dragging = -1;
-        },
-        // one goal at a time, the nearest
-        blocked: () => (dragging !== -1 && dragging !== e) || nearest !== e,
-      }),
-  );
-  st.renderer.domElement.addEventListener('keydown', onKey);
-  st.renderer.domElement.addEventListener('pointerdown', onPick);
-  st.renderer.domElement.addEventListener('pointermove', onPickMove);
-  st.renderer.domElement.addEventListener('pointerup', onPickUp);
-  buildTable();
-}
-
-/** The goal the keyboard moves (keys 1–9 choose it). */
-let keyGoal = 0;
-function onKey(ev: KeyboardEvent): void {
-  const names = model.effectorNames();
-  if (/^[1-9]$/.test(ev.key) && Number(ev.key) <= names.length) {
-    keyGoal = Number(ev.key) - 1;
-    statusLine.textContent = `${notice}Keys move the goal of ${names[keyGoal]}. ${shown.status}`;
-    ev.preventDefault();
-  } else if (ev.key === 'p' || ev.key === 'P') {
-    model.pin(names[keyGoal], !model.isPinned(names[keyGoal]));
-    ev.preventDefault();
-  } else if (drags[keyGoal]?.key(ev)) ev.preventDefault();
-}
-
-let nearest = -1;
-function onNearest(ev: PointerEvent): void {
-  nearest = -1;
-  if (!stage || !view) return;
-  stage.rayAt(_ray, ev.clientX, ev.clientY);
-  let best = Infinity;
-  view.goals.forEach((g, e) => {
-    const d = _ray.ray.distanceSqToPoint(g.position);
-    if (d < best) {
-      best = d;
-      nearest = e;
-    }
+  frameTree(stage, s.frames, chain.frameCount, chain.planar);
+  // the new character's input: the keyboard's goal the first, no drag or pick
+  goals = new TreeGoals(stage, view, chain, {
+    setGoal: (name, p) => model.setGoal(name, p),
+    pin: (name, on) => model.pin(name, on),
+    isPinned: (name) => model.isPinned(name),
+    onKeyGoal: (name) => {
+      statusLine.textContent = `${notice}Keys move the goal of ${name}. ${shown.status}`;
+    },
   });
-}
-
-/**
- * Look at the character's box (its frames' origins at the pose loaded) from behind its right
- * shoulder (the characters face +x, their left is +y): so the camera sees its left on the left of
- * the screen, as the effectors' names say (from the front right, "left tip" was drawn on the right).
- */
-function frameCharacter(
-  st: Stage,
-  frames: Float64Array,
-  count: number,
-  planar: { normal: readonly number[] } | null = null,
-): void {
-  const lo = [Infinity, Infinity, Infinity],
-    hi = [-Infinity, -Infinity, -Infinity];
-  for (let f = 0; f < count; f++)
-    for (let c = 0; c < 3; c++) {
-      const v = frames[16 * f + 12 + c];
-      lo[c] = Math.min(lo[c], v);
-      hi[c] = Math.max(hi[c], v);
-    }
-  const size = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.1);
-  // room around it: a character steps and hops out of its home box
-  // a character from behind its right shoulder; a planar chain nearly face-on, from its
-  // plane's normal side tilted 20° (seen edge-on, a small drag moved its goal metres in the plane)
-  const n = planar?.normal;
-  const dir = n
-    ? new Vector3(n[0], n[1], n[2]).normalize().add(new Vector3(0, -0.36, 0))
-    : new Vector3(-1.2, -1.6, 0.5);
-  st.frame(
-    new Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 + 0.1 * size),
-    dir,
-    size,
-    2.2,
-  );
-}
-
-// clicking an effector (a press and release without a drag) pins or unpins it
-const _ray = new Raycaster();
-let pick: { e: number; x: number; y: number } | null = null;
-function effectorUnder(ev: PointerEvent): number {
-  if (!stage || !view) return -1;
-  stage.rayAt(_ray, ev.clientX, ev.clientY);
-  const hits = _ray.intersectObjects(view.effectorMeshes, false);
-  return hits.length ? view.effectorMeshes.indexOf(hits[0].object as never) : -1;
-}
-/**
- * A press on an effector is a click (pin or unpin) unless the pointer moves CLICK_SLOP px or more
- * before the release: then it is a drag (of the goal the press grabbed, or of the camera). The
- * press grabs the goal too when its marker covers the effector (at load, and whenever a goal is
- * reached): a grab alone used to cancel the click, so the effector could not be pinned there.
- */
-const CLICK_SLOP = 5;
-function onPick(ev: PointerEvent): void {
-  const e = effectorUnder(ev);
-  pick = e >= 0 ? { e, x: ev.clientX, y: ev.clientY } : null;
-}
-function onPickMove(ev: PointerEvent): void {
-  if (pick && Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) >= CLICK_SLOP) pick = null;
-}
-function onPickUp(ev: PointerEvent): void {
-  if (!pick) return;
-  if (
-    Math.hypot(ev.clientX - pick.x, ev.clientY - pick.y) < CLICK_SLOP &&
-    effectorUnder(ev) === pick.e
-  ) {
-    const name = model.effectorNames()[pick.e];
-    model.pin(name, !model.isPinned(name));
-  }
-  pick = null;
+  stage.renderer.domElement.addEventListener('keydown', (ev) => {
+    if (goals?.key(ev)) ev.preventDefault();
+  });
+  buildTable();
 }
 
 function buildTable(): void {
@@ -629,7 +491,7 @@ function showPresent(s: CharacterState): void {
 // Reset view: the camera only, framing the character as it stands now
 el<HTMLButtonElement>('btn-reset-view').addEventListener('click', () => {
   const s = model.state();
-  if (stage) frameCharacter(stage, s.frames, s.chain.frameCount, s.chain.planar);
+  if (stage) frameTree(stage, s.frames, s.chain.frameCount, s.chain.planar);
 });
 // a preset change sets the keys aside: say so, with Undo (they are also kept in this browser)
 const keysNotice = el<HTMLParagraphElement>('keys-notice');
@@ -850,14 +712,7 @@ window.ik = {
         trackingError: s.record.trackingError,
         dThetaNorm: s.record.dThetaNorm,
       },
-      effectors: s.effectors.map((e) => ({
-        name: e.name,
-        position: [...e.position],
-        goal: [...e.goal],
-        error: e.error,
-        status: e.status,
-        pinned: e.pinned,
-      })),
+      effectors: s.effectors.map(effectorContract),
       pinsFirst: s.pinsFirst,
       rows: s.rows,
       sigma: Array.from(s.sigma),

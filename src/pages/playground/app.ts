@@ -10,10 +10,11 @@
  */
 import {
   type Chain,
+  type Quat,
+  anyPresetByKey,
   createChain,
   inPlane,
-  parsePresetKey,
-  presetByKey,
+  parseAnyPresetKey,
 } from '../../solver/index.ts';
 import { IKModel } from '../../model/ikModel.ts';
 import { defaultStart, startAndGoal } from '../../model/startPose.ts';
@@ -79,8 +80,8 @@ for (const [k, v] of Object.entries(projector ? PANEL_CSS_COLORS.projector : PAN
 // chain=, θ and the goal are checked against the chain by readLink (chain= with parseCustomChain, as the JSON box)
 let custom: Chain | null = parsed.custom;
 const key = custom ? 'custom' : url.preset;
-const chain0 = custom ?? createChain(presetByKey(key).spec);
-const home0 = custom ? defaultStart(chain0) : presetByKey(key).home;
+const chain0 = custom ?? createChain(anyPresetByKey(key).spec);
+const home0 = custom ? defaultStart(chain0) : anyPresetByKey(key).home;
 let { start: start0, goal: goal0 } = startAndGoal(chain0, home0);
 if (url.theta) start0 = chain0.clampToLimits(Float64Array.from(url.theta));
 if (url.goal) goal0 = inPlane(chain0, url.goal);
@@ -110,6 +111,24 @@ const model = new IKModel({
   compare: url.compare,
   mode: url.mode,
 });
+// a tree's goals from the link (readLink checked their count and bounds against the chain)
+if (chain0.isTree) {
+  if (url.pinsFirst) model.setPinsFirst(true);
+  if (url.goals)
+    try {
+      model.setEffectorGoals(
+        url.goals.map((g) => ({
+          position: g.position,
+          orientation: g.orientation,
+          pinned: g.orientation !== null,
+        })),
+      );
+    } catch (e) {
+      notices.push(
+        `Ignored the URL parameter “goals”: ${(e as Error).message}. Using goals on the effectors.`,
+      );
+    }
+}
 
 // ------------------------------------------------------------------ the scene, the panel, the plots
 const view = new PlaygroundView($('stage'), projector ? PROJECTOR_THEME : DARK_THEME, model, page, {
@@ -163,19 +182,20 @@ function setChain(k: string): void {
     controls.sync(model.state());
     return;
   }
-  const pk = parsePresetKey(k);
+  const pk = parseAnyPresetKey(k);
   if (!pk) throw new RangeError(`setPreset: unknown preset "${k}"`);
-  const p = presetByKey(pk),
+  const p = anyPresetByKey(pk),
     chain = createChain(p.spec),
     sg = startAndGoal(chain, p.home);
-  model.setChain(chain, pk, sg.start, sg.goal);
+  // a tree's goals start on its effectors (the model's several-goal form)
+  model.setChain(chain, pk, sg.start, chain.isTree ? null : sg.goal);
   afterChainSwitch();
 }
 
 function loadChain(chain: Chain): void {
   custom = chain;
   const sg = startAndGoal(chain);
-  model.setChain(chain, 'custom', sg.start, sg.goal);
+  model.setChain(chain, 'custom', sg.start, chain.isTree ? null : sg.goal);
   afterChainSwitch();
 }
 
@@ -213,6 +233,13 @@ goalPaths.addControls(controls.pathFolder);
 
 function setOrientationGoal(on: boolean): void {
   const s = model.state();
+  if (on && s.form === 'several') {
+    notice.show([
+      'A tree has a goal per effector: click an effector (or tick it, or press P) to pin its goal, which then holds its orientation too.',
+    ]);
+    controls.sync(s);
+    return;
+  }
   if (on && s.chain.planar) {
     notice.show([
       'Orientation goals are for spatial chains: a planar chain’s orientation is its angle in the plane.',
@@ -361,6 +388,15 @@ function linkState(): PlaygroundState {
         ? null
         : s.maxStep / s.chain.scale,
     safeguards: [...s.safeguards],
+    // a tree's goals, one per effector (a pinned one with its orientation), and pins first
+    goals:
+      s.form === 'several'
+        ? s.effectors.map((e) => ({
+            position: [...e.goal] as [number, number, number],
+            orientation: e.pinned && e.orientation ? ([...e.orientation] as Quat) : null,
+          }))
+        : null,
+    pinsFirst: s.pinsFirst,
   };
   return out;
 }

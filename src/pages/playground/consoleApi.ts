@@ -5,9 +5,11 @@
  *
  *   ik.state()    the model's state: { version, preset, theta, goal, method, lambdaMax,
  *                 tolerance, safeguards, mode, compare, ghostMethod, record: { status, kappa,
- *                 sigma, lambda, positionError, trackingError, dThetaNorm } }, where record.lambda,
- *                 .trackingError and .dThetaNorm are of the last step taken (lambda: see
- *                 lambdaShown) and the rest is at the pose shown;
+ *                 sigma, lambda, positionError, trackingError, dThetaNorm }, form, effectors:
+ *                 [{ name, position, goal, error, status, pinned }], pinsFirst }, where
+ *                 record.lambda, .trackingError and .dThetaNorm are of the last step taken
+ *                 (lambda: see lambdaShown) and the rest is at the pose shown; a tree (form
+ *                 'several') has goal null and a goal per effector;
  *   ik.display()  what the widgets show now, read back from what each last rendered:
  *                 { version, status, statusText, kappa, sigma, lambdaMax, lambdaUsed, method,
  *                 ghostMethod, safeguards, filterLambda, chartLabels }.
@@ -26,7 +28,7 @@ import {
   type Safeguard,
   type Vec3,
 } from '../../solver/index.ts';
-import type { IKModel, IKState } from '../../model/ikModel.ts';
+import { type IKModel, type IKState, effectorContract } from '../../model/ikModel.ts';
 import { lambdaShown } from '../../model/describe.ts';
 import {
   COMPARE_SETTINGS,
@@ -97,6 +99,9 @@ export function contractState(s: IKState) {
       trackingError: last ? last.trackingError : 0,
       dThetaNorm: last ? last.dThetaNorm : 0,
     },
+    form: s.form,
+    effectors: s.effectors.map(effectorContract),
+    pinsFirst: s.pinsFirst,
   };
 }
 
@@ -183,6 +188,15 @@ export function installConsoleApi(h: ApiHost): void {
     get solver() {
       const s = m.state();
       const c = new IKSolver(s.chain, s.theta);
+      if (s.form === 'several')
+        return c.setGoals(
+          s.effectors.map((e) => ({
+            effector: e.name,
+            position: e.goal,
+            ...(e.orientation ? { orientation: e.orientation } : {}),
+            ...(s.pinsFirst ? { priority: e.pinned ? 1 : 2 } : {}),
+          })),
+        );
       return s.goal
         ? c.setGoal(
             s.orientation
@@ -211,6 +225,13 @@ export function installConsoleApi(h: ApiHost): void {
     diagnostics: method('diagnostics', [], diagnostics),
     // the model checks these (type, length, finiteness, range, subnormals) and names the field
     setGoal: method('setGoal', ['goal'], (p) => m.setGoal(p as ArrayLike<number>)),
+    // a tree's goals (and a chain's one goal, by its effector's name)
+    setEffectorGoal: method('setEffectorGoal', ['name', 'goal'], (name, p) =>
+      m.setEffectorGoal(name as string, p as ArrayLike<number>),
+    ),
+    pin: method('pin', ['name', 'on'], (name, on) => m.pin(name as string, on as boolean)),
+    setPinsFirst: method('setPinsFirst', ['on'], (on) => m.setPinsFirst(on as boolean)),
+    effectors: method('effectors', [], () => contractState(m.state()).effectors),
     setTheta: method('setTheta', ['theta'], (t) => m.setTheta(t as ArrayLike<number>)),
     setMethod: method('setMethod', ['method'], (x) => m.setMethod(x as IKMethod)),
     setLambda: method('setLambda', ['lambda'], (l) => m.setLambda(l as number)),
@@ -223,7 +244,12 @@ export function installConsoleApi(h: ApiHost): void {
     setPreset: method('setPreset', ['preset'], (name) => h.setPreset(checkPresetKey(name))),
     setOrientationGoal: method('setOrientationGoal', ['orientationGoal'], (on) => {
       // the page answers a planar chain with a notice; the console is told, and nothing changes
-      if (checkBoolean(on, 'orientationGoal') && m.chain.planar)
+      if (checkBoolean(on, 'orientationGoal') && m.form === 'several')
+        throw new SettingError(
+          'orientationGoal',
+          `${m.chain.name} has a goal per effector: pin one (ik.pin(name, true)) to hold its orientation`,
+        );
+      if (on && m.chain.planar)
         throw new SettingError(
           'orientationGoal',
           `orientation goals are for spatial chains, and ${m.chain.name} is planar (its orientation is its angle in the plane)`,

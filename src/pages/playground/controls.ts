@@ -22,7 +22,12 @@ import {
   sliderFromLambda,
   toleranceFor,
 } from '../../model/options.ts';
-import { SAFEGUARD_INFO, FIXED_PRESETS, SNAKE_DEFAULT_LINKS } from '../../solver/index.ts';
+import {
+  SAFEGUARD_INFO,
+  FIXED_PRESETS,
+  SNAKE_DEFAULT_LINKS,
+  TREE_PRESET_NAMES,
+} from '../../solver/index.ts';
 import type { DisplayToggles } from './view.ts';
 import { type AccessibleSlider, makeSliderAccessible } from '../../widgets/sliderKeys.ts';
 
@@ -83,6 +88,8 @@ export class Controls {
   private chainCtl: Controller;
   private readonly lambdaCtl: Controller;
   private readonly maxStepCtl: Controller;
+  /** The orientation goal's toggle (off for a tree: its goals are pinned, one by one). */
+  private readonly orientationCtl: Controller;
   /** The log sliders as keyboard sliders (lil-gui's own input is hidden for them). */
   private readonly lambdaSlider: AccessibleSlider;
   private readonly maxStepSlider: AccessibleSlider;
@@ -111,7 +118,12 @@ export class Controls {
     });
     this.gui = new GUI({ container, title: 'Controls' });
     const gui = this.gui;
-    this.chainKeys = [...FIXED_PRESETS, `snake-${SNAKE_DEFAULT_LINKS}`, 'custom'];
+    this.chainKeys = [
+      ...FIXED_PRESETS,
+      `snake-${SNAKE_DEFAULT_LINKS}`,
+      ...TREE_PRESET_NAMES,
+      'custom',
+    ];
     this.chainCtl = gui
       .add(v, 'chain', this.chainKeys)
       .name('chain')
@@ -153,7 +165,7 @@ export class Controls {
       .add(v, 'compare')
       .name('compare a second method (c)')
       .onChange((on: boolean) => this.apply(() => model.setCompare(on ? 'auto' : 'off')));
-    gui
+    this.orientationCtl = gui
       .add(v, 'orientation')
       .name('orientation goal (o)')
       .onChange((on: boolean) => actions.setOrientationGoal(on));
@@ -252,7 +264,7 @@ export class Controls {
     const v = this.values;
     if (!this.chainKeys.includes(s.chainKey) && s.chainKey !== 'custom') {
       // another snake length (from a link): offer it in the menu
-      this.chainKeys = [...FIXED_PRESETS, s.chainKey, 'custom'];
+      this.chainKeys = [...FIXED_PRESETS, s.chainKey, ...TREE_PRESET_NAMES, 'custom'];
       this.chainCtl = this.chainCtl
         .options(this.chainKeys)
         .name('chain')
@@ -264,6 +276,7 @@ export class Controls {
     v.mode = s.mode;
     v.compare = s.compare !== 'off';
     v.orientation = s.orientation !== null;
+    this.orientationCtl.enable(s.form === 'one');
     const frac = s.maxStep / s.chain.scale;
     v.maxStep = positionFromMaxStep(frac);
     this.maxStepCtl.name(`max ‖dX‖ = ${formatNumber(frac, { digits: 2 })} × reach`);

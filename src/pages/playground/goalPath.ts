@@ -67,7 +67,17 @@ export class GoalPaths {
     this.playing = null;
   }
 
+  /** Whether the chain has the one goal G a path moves; else says so (a tree has a goal per effector). */
+  private oneGoal(): boolean {
+    if (this.model.form === 'one') return true;
+    this.notify([
+      'A goal path moves the one goal G of a chain; this tree has a goal per effector: drag them, or choose a chain.',
+    ]);
+    return false;
+  }
+
   play(): void {
+    if (!this.oneGoal()) return;
     const path = this.current();
     this.model.reset();
     this.onPlayStart();
@@ -110,6 +120,7 @@ export class GoalPaths {
   addControls(folder: GUI): void {
     const actions = {
       record: () => {
+        if (!this.recording && !this.oneGoal()) return;
         this.recording = !this.recording;
         if (this.recording) this.path = [];
         this.recordCtl?.name(this.recording ? '■ stop recording' : '● record the goal path');
@@ -120,6 +131,7 @@ export class GoalPaths {
         ]);
       },
       demo: () => {
+        if (!this.oneGoal()) return;
         this.path = [];
         this.path = this.current().slice();
         this.notify([
@@ -127,8 +139,8 @@ export class GoalPaths {
         ]);
       },
       play: () => this.play(),
-      csv: () => this.download('csv'),
-      json: () => this.download('json'),
+      csv: () => this.oneGoal() && this.download('csv'),
+      json: () => this.oneGoal() && this.download('json'),
     };
     this.recordCtl = folder.add(actions, 'record').name('● record the goal path');
     folder.add(actions, 'demo').name('use the singularity demo path');

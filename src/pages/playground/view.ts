@@ -1,7 +1,9 @@
 /**
  * The playground's scene: the stage, the arm and its ghost, goal dragging, the goal gizmo
- * (TransformControls, spatial chains), the local frames and the orientation axes. It draws the
- * model's state and turns pointer input into model setters; it keeps no state of the solve.
+ * (TransformControls, spatial chains), the local frames and the orientation axes; a tree (the
+ * model's several-goal form) as the character page draws it, with a goal per effector
+ * (scene/treeGoals.ts). It draws the model's state and turns pointer input into model setters;
+ * it keeps no state of the solve.
  */
 import { Matrix4, type Object3D, Vector3 } from 'three';
 import { linearTicks } from '../../plots/scales.ts';
@@ -11,6 +13,8 @@ import type { Chain } from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { Stage } from '../../scene/stage.ts';
 import { ArmView } from '../../scene/armView.ts';
+import { TreeView } from '../../scene/treeView.ts';
+import { TreeGoals, frameTree } from '../../scene/treeGoals.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
 import { FrameAxes } from '../../scene/overlays.ts';
 import {
@@ -25,6 +29,7 @@ import {
   type LegendEntry,
   type SceneLabel,
   SceneLabels,
+  treeLegendEntries,
 } from '../../widgets/sceneOverlay.ts';
 
 /** The ellipsoid's semi-axes are σ_i · this (σ has units of length per radian). */
@@ -51,6 +56,10 @@ export class PlaygroundView {
   private chain: Chain | null = null;
   private arm: ArmView | null = null;
   private ghost: ArmView | null = null;
+  /** A tree: its view, the compare arm's, and its goals' input (else null). */
+  private tree: TreeView | null = null;
+  private treeGhost: TreeView | null = null;
+  private treeGoals: TreeGoals | null = null;
   private drag: GoalDrag | null = null;
   private axes: FrameAxes | null = null;
   private gizmo: { controls: TransformControls; helper: Object3D } | null = null;
@@ -86,6 +95,8 @@ export class PlaygroundView {
     });
     this.labels = new SceneLabels(container);
     this.legend = new Legend(container);
+    // a tree's goal rings keep their smallest size on screen (TreeView.beforeDraw)
+    this.stage.beforeRender.push((camera, h) => this.tree?.beforeDraw(camera, h));
   }
 
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
@@ -96,6 +107,12 @@ export class PlaygroundView {
   /** Frame the chain again as the view toggle says (the planar view, or the 3-D view): Reset view. */
   resetView(): void {
     if (!this.chain) return;
+    if (this.tree) {
+      frameTree(this.stage, this.model.state().frames, this.chain.frameCount, null);
+      this.stage.container.dataset.view = this.viewKind;
+      this.dirty = true;
+      return;
+    }
     const f = this.planar;
     if (f && this.toggles.planarView) {
       this.stage.planarView(f.center, f.normal, f.up, f.halfHeight);
@@ -137,7 +154,8 @@ export class PlaygroundView {
 
   /** Arrow keys and Page Up/Down on the focused canvas move the goal. */
   key(e: KeyboardEvent): boolean {
-    return e.target === this.canvas && !!this.drag?.key(e);
+    if (e.target !== this.canvas) return false;
+    return this.treeGoals ? this.treeGoals.key(e) : !!this.drag?.key(e);
   }
 
   highlight(j: number): void {
@@ -156,6 +174,7 @@ export class PlaygroundView {
    */
   draw(s: IKState): boolean {
     if (s.chain !== this.chain) this.build(s);
+    if (this.tree) return this.drawTree(s, this.tree);
     const arm = this.arm!,
       t = this.toggles;
     if (this.planar && t.planarView !== this.stage.planar) this.resetView();
@@ -305,10 +324,69 @@ export class PlaygroundView {
     return e;
   }
 
+  /** A tree: its pose, every goal and pin, the compare arm; the legend once per tree. */
+  private drawTree(s: IKState, tree: TreeView): boolean {
+    const changed = s.version !== this.drawn || this.dirty;
+    if (changed) {
+      this.drawn = s.version;
+      this.dirty = false;
+      tree.update(s.frames);
+      s.effectors.forEach((f, e) => {
+        tree.setGoal(e, f.goal);
+        tree.setPinned(e, f.pinned);
+      });
+      if (s.ghost && !this.treeGhost) {
+        this.treeGhost = new TreeView(s.chain, this.theme, {
+          color: this.theme.ghost ?? this.theme.highlight,
+          opacity: 0.35,
+        });
+        this.stage.scene.add(this.treeGhost.group);
+      } else if (!s.ghost && this.treeGhost) {
+        this.treeGhost.dispose();
+        this.treeGhost = null;
+      }
+      if (this.treeGhost && s.ghost) this.treeGhost.update(s.ghost.frames);
+      const key = `tree${s.ghost?.method ?? '-'}`;
+      if (key !== this.legendKey) {
+        this.legendKey = key;
+        this.legend.update([
+          ...treeLegendEntries(s.chain),
+          ...(s.ghost
+            ? [
+                {
+                  key: 'compare',
+                  label: `compare arm (${s.ghost.method === 'pinv' ? 'pseudoinverse' : s.ghost.method.toUpperCase()})`,
+                  color: cssColor(this.theme.ghost ?? this.theme.highlight),
+                  glyph: 'dashed' as const,
+                },
+              ]
+            : []),
+        ]);
+      }
+    }
+    return this.stage.renderIfChanged(changed);
+  }
+
   private build(s: IKState): void {
     this.disposeArm();
     const chain = (this.chain = s.chain),
       sc = chain.scale;
+    if (chain.isTree) {
+      // a tree: drawn and dragged as on the character page
+      const tree = (this.tree = new TreeView(chain, this.theme));
+      this.stage.scene.add(tree.group);
+      const m = this.model;
+      this.treeGoals = new TreeGoals(this.stage, tree, chain, {
+        setGoal: (name, p) => m.setEffectorGoal(name, p),
+        pin: (name, on) => m.pin(name, on),
+        isPinned: (name) => m.state().effectors.some((e) => e.name === name && e.pinned),
+      });
+      this.labels.visible = false;
+      this.labels.set([]);
+      this.resetView();
+      this.drawn = -1;
+      return;
+    }
     this.arm = new ArmView(chain, this.theme);
     this.stage.scene.add(this.arm.group);
     this.axes = new FrameAxes(chain, 0.15 * sc);
@@ -416,6 +494,12 @@ export class PlaygroundView {
   }
 
   private disposeArm(): void {
+    this.treeGoals?.dispose();
+    this.tree?.dispose();
+    this.treeGhost?.dispose();
+    this.tree = this.treeGhost = null;
+    this.treeGoals = null;
+    this.legendKey = '';
     if (this.gizmo) {
       this.gizmo.controls.detach();
       this.gizmo.helper.visible = false;
