@@ -218,7 +218,7 @@ export function atlasPlot(ctx: PlotContext): LessonPlot {
   const setPose = (t1: number, t2: number) => {
     const c = (v: number) => Math.min(Math.max(v, -Math.PI), Math.PI);
     try {
-      figure.setTheta([c(t1), c(t2)]);
+      figure.model.setTheta([c(t1), c(t2)]);
     } catch (err) {
       console.error(err);
     }
@@ -236,7 +236,7 @@ export function atlasPlot(ctx: PlotContext): LessonPlot {
     // wrap so that the cursor moves across the edge instead of stopping there
     const w = (v: number) => (v > Math.PI ? v - 2 * Math.PI : v < -Math.PI ? v + 2 * Math.PI : v);
     try {
-      figure.setTheta([w(wrapAngle(th[0]) + d[0]), w(wrapAngle(th[1]) + d[1])]);
+      figure.model.setTheta([w(wrapAngle(th[0]) + d[0]), w(wrapAngle(th[1]) + d[1])]);
     } catch (err) {
       console.error(err);
     }

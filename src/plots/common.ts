@@ -328,7 +328,7 @@ export function onLambdaChange(
 ): () => void {
   let current = initial;
   return () => {
-    const l = figure.lambda();
+    const l = figure.state().lambda;
     if (l !== current && Number.isFinite(l) && l >= 0) {
       current = l;
       f(l);

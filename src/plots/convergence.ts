@@ -96,7 +96,7 @@ export function convergencePlot(ctx: PlotContext): LessonPlot {
     const W = canvas.width,
       H = canvas.height;
     const s = figure.state(),
-      lambda = figure.lambda();
+      lambda = figure.state().lambda;
     const goal = s.goal;
     const key = goal ? `${goal[0]},${goal[1]},${goal[2]},${lambda}` : '';
     if (goal && key !== cacheKey) {

@@ -74,7 +74,7 @@ export function lambdaTradeoffPlot(ctx: PlotContext): LessonPlot {
       }
     });
   };
-  let current = figure.lambda();
+  let current = figure.state().lambda;
   ensure(current);
   for (const l of lambdas) ensure(l);
 

@@ -81,7 +81,7 @@ export function pathComparePlot(ctx: PlotContext): LessonPlot {
       while (dls.size > CACHE) dls.delete(dls.keys().next().value as number);
     });
   };
-  let current = figure.lambda();
+  let current = figure.state().lambda;
   ensure(current);
 
   function draw(): void {

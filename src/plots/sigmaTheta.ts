@@ -154,7 +154,7 @@ export function sigmaThetaPlot(ctx: PlotContext): LessonPlot {
     const th = figure.state().theta;
     const v = Math.min(Math.max(t2, -Math.PI), Math.PI);
     try {
-      figure.setTheta([th[0], v]);
+      figure.model.setTheta([th[0], v]);
     } catch (err) {
       console.error(err);
     }

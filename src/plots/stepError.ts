@@ -52,8 +52,8 @@ export function stepErrorPlot(ctx: PlotContext): LessonPlot {
       H = canvas.height;
     const box: Box = { left: 64, top: 10, right: W - 14, bottom: H - 44 };
     const s = figure.state();
-    const method = figure.method(),
-      lambda = figure.lambda();
+    const method = figure.state().method,
+      lambda = figure.state().lambda;
     // within the solver's tolerance E is at G: the solver would take no step
     const curve: StepErrorCurve | null = s.goal
       ? stepErrorCurve(

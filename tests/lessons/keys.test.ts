@@ -101,7 +101,7 @@ describe('Set key and check=keys-set', () => {
         ['apart', '0.2'],
       ]),
       fig,
-      fig.status(),
+      fig.state().status,
     );
 
   it('a setkey figure needs no keys=, takes interp= and frames=, and starts with no keys', () => {
@@ -115,7 +115,7 @@ describe('Set key and check=keys-set', () => {
     expect(() => readFigureOptions(options('id=p preset=lamp interp=goals'))).toThrow(
       FigureOptionError,
     );
-    expect(figureSettingsText(new Figure(o).state(), o)).toMatch(
+    expect(figureSettingsText(new Figure(o).model.state(), o)).toMatch(
       /Set key keeps the pose shown as a key; Play shows the in-betweens of the keys set: 12 frames .* with IK \(damped least squares\) solving every frame/,
     );
   });
@@ -127,7 +127,7 @@ describe('Set key and check=keys-set', () => {
     fig.setKey();
     expect(told).toBe(1);
     expect(fig.keysSet()).toEqual([Array.from(POSE.theta0)]);
-    fig.setTheta([0, -0.3, 0.6, -0.6]);
+    fig.model.setTheta([0, -0.3, 0.6, -0.6]);
     fig.setKey();
     expect(fig.allKeys()).toEqual([Array.from(POSE.theta0), [0, -0.3, 0.6, -0.6]]);
     fig.clearKeys();
@@ -153,8 +153,8 @@ describe('Set key and check=keys-set', () => {
     const e0 = tipOf(chain, POSE.theta0);
     // a nudge of 0.1 m, solved by the figure's IK
     const solveTo = (g: number[]) => {
-      fig.setGoal(g);
-      for (let i = 0; i < 50 && fig.status() === 'running'; i++) fig.step(20);
+      fig.model.setGoal(g);
+      for (let i = 0; i < 50 && fig.state().status === 'running'; i++) fig.model.step(20);
     };
     solveTo([e0[0] - 0.1, e0[1], e0[2]]);
     fig.setKey();

@@ -113,8 +113,8 @@ describe('Figure', () => {
         ]),
       ),
     );
-    for (let i = 0; i < 500 && m.status() === 'running'; i++) m.step(1);
-    expect(m.status()).toBe('unreachable');
+    for (let i = 0; i < 500 && m.state().status === 'running'; i++) m.model.step(1);
+    expect(m.state().status).toBe('unreachable');
     expect(Number.isFinite(m.state().record.positionError)).toBe(true);
     expect(m.state().record.positionError).toBeGreaterThanOrEqual(2.5 - 1.7 - 1e-12);
     // with step rejection the error only falls, and the arm settles straight, pointing at G
@@ -128,8 +128,8 @@ describe('Figure', () => {
         ]),
       ),
     );
-    for (let i = 0; i < 500 && r.status() === 'running'; i++) r.step(1);
-    expect(r.status()).toBe('unreachable');
+    for (let i = 0; i < 500 && r.state().status === 'running'; i++) r.model.step(1);
+    expect(r.state().status).toBe('unreachable');
     expect(r.state().record.positionError).toBeCloseTo(2.5 - 1.7, 4);
   });
 
@@ -143,7 +143,7 @@ describe('Figure', () => {
         ]),
       ),
     );
-    expect(() => m.setGoal([NaN, 0])).toThrow(/goal\[0\]: expected a finite number/);
+    expect(() => m.model.setGoal([NaN, 0])).toThrow(/goal\[0\]: expected a finite number/);
     expect(Array.from(m.state().goal!)).toEqual([1.2, 0.6, 0]);
   });
 });

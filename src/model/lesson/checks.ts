@@ -14,7 +14,6 @@ import { keysApart } from './keys.ts';
 export interface CheckedFigure {
   readonly config: FigureOptions;
   state(): IKState;
-  lambda(): number;
   /** The keys set with Set key (controls=setkey), oldest first. */
   keysSet?(): readonly (readonly number[])[];
 }
@@ -114,7 +113,7 @@ export function runCheck(
       };
     }
     case 'lambda-path': {
-      const lambda = fig.lambda();
+      const lambda = fig.state().lambda;
       let cache = peakCache.get(fig.config);
       if (!cache) peakCache.set(fig.config, (cache = new Map()));
       let p = cache.get(lambda);

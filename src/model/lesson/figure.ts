@@ -246,22 +246,21 @@ export function figureModel(o: FigureOptions): IKModel {
   });
 }
 
-/** A figure as the widgets see it: the Figure below, or the page's LessonFigure around one. */
+/**
+ * A figure as the widgets see it: the Figure below, or the page's LessonFigure around one. The
+ * IK is the model's (its state and setters, as on every page: no pass-throughs); the figure adds
+ * its options and the keys set.
+ */
 export interface FigureHandle {
   readonly id: string;
   readonly chain: Chain;
   readonly config: FigureOptions;
+  /** The figure's IK model, with its setters. */
   readonly model: IKModel;
-  /** The current state (always valid; computed without WebGL). */
+  /** The model's state (always valid; computed without WebGL): a plot's StateSource with subscribe. */
   state(): IKState;
-  /** Called after every change; returns an unsubscribe function. */
+  /** Called after every change of the model and of the keys set; returns an unsubscribe function. */
   subscribe(cb: () => void): () => void;
-  setTheta(theta: ArrayLike<number>): void;
-  setGoal(goal: ArrayLike<number>): void;
-  /** λ now (the figure's λ slider may change it). */
-  lambda(): number;
-  /** The method now (the figure's method menu may change it). */
-  method(): IKMethod;
   /** The keys set with Set key so far (controls=setkey), oldest first. */
   keysSet?(): readonly (readonly number[])[];
 }
@@ -285,6 +284,7 @@ export class Figure implements FigureHandle {
   private readonly setKeys: number[][] = [];
   private readonly keyListeners = new Set<() => void>();
 
+  /** The model's state (the figure is a plot's StateSource: state() and subscribe()). */
   state(): IKState {
     return this.model.state();
   }
@@ -319,32 +319,6 @@ export class Figure implements FigureHandle {
   keysApart(apart: number): number[] {
     return keysApart(this.chain, this.setKeys, apart);
   }
-  setTheta(theta: ArrayLike<number>): void {
-    this.model.setTheta(theta);
-  }
-  setGoal(goal: ArrayLike<number>): void {
-    this.model.setGoal(goal);
-  }
-  setLambda(lambda: number): void {
-    this.model.setLambda(lambda);
-  }
-  setMethod(method: IKMethod): void {
-    this.model.setMethod(method);
-  }
-  lambda(): number {
-    return this.model.state().lambda;
-  }
-  method(): IKMethod {
-    return this.model.state().method;
-  }
-  status(): string {
-    return this.model.state().status;
-  }
-  /** Up to `count` iterations (within budgetMs); the number taken. */
-  step(count = 1, budgetMs = Infinity): number {
-    return this.model.step(count, budgetMs);
-  }
-
   /** The self-motion walked so far: joint-space arc length from the start (rad), and its direction. */
   private walk: { at: number; direction: Float64Array | null } = { at: 0, direction: null };
 

@@ -8,7 +8,6 @@
 import type { LessonScene } from './scene.ts';
 import { NO_WEBGL_MESSAGE, webglAvailable } from '../../scene/webgl.ts';
 import { IK_METHODS, type IKMethod } from '../../solver/index.ts';
-import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { describeStatus } from '../../model/describe.ts';
 import { subscript } from '../../model/format.ts';
 import { figurePathSetup } from '../../model/lesson/checks.ts';
@@ -63,9 +62,11 @@ const INTERP_NAMES: Record<FigureInterpolation, string> = {
 /** A solve animated by Run stops after this many iterations. */
 const RUN_MAX_ITERATIONS = 200;
 
-export class LessonFigure implements ExerciseFigure {
-  /** The figure's state: its options and its IK model (the compare arm, if any, is in the model). */
-  readonly figure: Figure;
+/**
+ * A lesson figure on the page: the Figure (its options, its IK model, the keys set) with its
+ * controls, its scene and its animations. It is the Figure the widgets get (no layer between).
+ */
+export class LessonFigure extends Figure implements ExerciseFigure {
   private scene: LessonScene | null = null;
   private sceneLoading = false;
   private raf = 0;
@@ -113,7 +114,7 @@ export class LessonFigure implements ExerciseFigure {
     readonly options: FigureOptions,
     private readonly reducedMotion: boolean,
   ) {
-    this.figure = new Figure(options);
+    super(options);
     this.interp = options.interp;
     this.stageEl = element.querySelector<HTMLElement>('.figure-stage')!;
     this.controlsEl = element.querySelector<HTMLElement>('.figure-controls')!;
@@ -123,56 +124,12 @@ export class LessonFigure implements ExerciseFigure {
       element.querySelector<HTMLElement>('.figure-settings') ?? el('p', 'figure-settings');
     this.buildControls();
     // the model's changes, and the keys set (Set key, Reset)
-    this.figure.subscribe(() => {
+    this.subscribe(() => {
       this.syncControls();
       this.wake();
     });
   }
 
-  // ------------------------------------------------------------ FigureHandle (for widgets)
-  get id() {
-    return this.figure.id;
-  }
-  get chain() {
-    return this.figure.chain;
-  }
-  get config() {
-    return this.figure.config;
-  }
-  get model(): IKModel {
-    return this.figure.model;
-  }
-  state(): IKState {
-    return this.figure.state();
-  }
-  subscribe(cb: () => void) {
-    return this.figure.subscribe(cb);
-  }
-  setTheta(theta: ArrayLike<number>) {
-    this.figure.setTheta(theta);
-  }
-  setGoal(goal: ArrayLike<number>) {
-    this.figure.setGoal(goal);
-  }
-  lambda() {
-    return this.figure.lambda();
-  }
-  method() {
-    return this.figure.method();
-  }
-  status() {
-    return this.figure.status();
-  }
-  setLambda(l: number): void {
-    this.figure.setLambda(l);
-  }
-  /** Set key (controls=setkey): the pose shown becomes the next key. */
-  setKey(): void {
-    this.figure.setKey();
-  }
-  keysSet(): readonly (readonly number[])[] {
-    return this.figure.keysSet();
-  }
   /** Client coordinates of a world point in the figure's scene, or null while it has none. */
   toScreen(p: ArrayLike<number>): { x: number; y: number } | null {
     return this.scene?.toScreen(p) ?? null;
@@ -189,7 +146,7 @@ export class LessonFigure implements ExerciseFigure {
     if (action === 'solve') {
       return new Promise((done) => {
         if (this.reducedMotion || !this.running) {
-          this.figure.step(RUN_MAX_ITERATIONS);
+          this.model.step(RUN_MAX_ITERATIONS);
           done();
         } else {
           this.solving = { left: RUN_MAX_ITERATIONS, done };
@@ -210,7 +167,7 @@ export class LessonFigure implements ExerciseFigure {
     if (!samples.length) return Promise.resolve();
     this.playing = null;
     this.solving = null;
-    this.figure.reset();
+    super.reset();
     this.model.setTheta(figurePathSetup(this.config).start);
     this.model.setGoal(samples[0]);
     this.scene?.clearTrail();
@@ -227,7 +184,7 @@ export class LessonFigure implements ExerciseFigure {
    * goal keeps it on the tip, so that the IK has nothing to undo when the in-betweens end.
    */
   private async playKeys(): Promise<void> {
-    const keys = this.figure.allKeys();
+    const keys = this.allKeys();
     this.playing = null;
     this.solving = null;
     if (keys.length < 2) return;
@@ -249,14 +206,14 @@ export class LessonFigure implements ExerciseFigure {
     // a Reset (or another Play) while the module loaded: this play is no longer wanted
     if (run !== this.keysRun) return;
     const frames = keyInbetweens(this.chain, keys, this.interp, this.config.frames);
-    this.figure.reset();
+    super.reset();
     this.scene?.clearTrail();
-    const goal = this.state().goal !== null;
+    const goal = this.model.state().goal !== null;
     return this.animate(frames, KEY_FPS, (th) => {
       this.model.setTheta(th);
       // the tip of the pose just set (the state's frames: E is frame n), no FK of our own per frame
       if (goal) {
-        const f = this.state().frames,
+        const f = this.model.state().frames,
           o = 16 * this.chain.n + 12;
         this.model.setGoal([f[o], f[o + 1], f[o + 2]]);
       }
@@ -286,14 +243,14 @@ export class LessonFigure implements ExerciseFigure {
     this.wake();
   }
 
-  reset(): void {
+  override reset(): void {
     this.keysRun++;
     this.playing = null;
     this.solving = null;
     if (this.selfMotion) this.selfMotion.input.value = '0';
     this.interp = this.options.interp;
-    this.figure.reset();
-    this.figure.clearKeys();
+    super.reset();
+    this.clearKeys();
     this.scene?.clearTrail();
     this.wake();
   }
@@ -321,13 +278,13 @@ export class LessonFigure implements ExerciseFigure {
         input.min = String(lo);
         input.max = String(hi);
         input.step = String(SLIDER_STEP_DEG);
-        input.value = String(this.state().theta[j] * toDeg);
+        input.value = String(this.model.state().theta[j] * toDeg);
         input.setAttribute('aria-label', `θ${j + 1}, joint ${chain.jointNames[j]}, in degrees`);
         const out = el('output', 'slider-value');
         input.addEventListener('input', () => {
-          const th = Float64Array.from(this.state().theta);
+          const th = Float64Array.from(this.model.state().theta);
           th[j] = Number(input.value) / toDeg;
-          this.setTheta(th);
+          this.model.setTheta(th);
         });
         label.append(name, input, out);
         group.append(label);
@@ -344,11 +301,11 @@ export class LessonFigure implements ExerciseFigure {
       input.min = '0';
       input.max = String(LAMBDA_SLIDER_STEPS);
       input.step = '1';
-      input.value = String(sliderFromLambda(this.lambda(), chain));
+      input.value = String(sliderFromLambda(this.model.state().lambda, chain));
       input.setAttribute('aria-label', 'Damping λ (log scale; the far left is λ = 0)');
       const out = el('output', 'slider-value');
       input.addEventListener('input', () =>
-        this.setLambda(lambdaFromSlider(Number(input.value), chain)),
+        this.model.setLambda(lambdaFromSlider(Number(input.value), chain)),
       );
       // with variable damping the slider sets λ_max
       label.append(
@@ -372,9 +329,9 @@ export class LessonFigure implements ExerciseFigure {
         o.value = m;
         sel.append(o);
       }
-      sel.value = this.method();
+      sel.value = this.model.state().method;
       sel.addEventListener('change', () => {
-        this.figure.setMethod(sel.value as IKMethod);
+        this.model.setMethod(sel.value as IKMethod);
         this.wake();
       });
       label.append(sel);
@@ -464,7 +421,7 @@ export class LessonFigure implements ExerciseFigure {
     const sm = { input, out };
     input.addEventListener('input', () => {
       // the walk is the model's (Figure.walkSelfMotion); the slider only says where to
-      this.figure.walkSelfMotion(Number(input.value));
+      this.walkSelfMotion(Number(input.value));
       this.wake();
     });
     label.append(el('span', 'slider-name', 'self-motion'), input, out);
@@ -473,9 +430,9 @@ export class LessonFigure implements ExerciseFigure {
   }
 
   private syncControls(): void {
-    const s = this.state();
+    const s = this.model.state();
     if (this.selfMotion)
-      this.selfMotion.out.textContent = `${formatLiveName('theta', this.figure.selfMotionWalked, 2)} rad along the null space`;
+      this.selfMotion.out.textContent = `${formatLiveName('theta', this.selfMotionWalked, 2)} rad along the null space`;
     this.sliders.forEach(({ input, out }, j) => {
       const deg = (s.theta[j] * 180) / Math.PI;
       if (document.activeElement !== input) input.value = String(deg);
@@ -487,11 +444,11 @@ export class LessonFigure implements ExerciseFigure {
     if (this.methodSelect && this.methodSelect.value !== s.method)
       this.methodSelect.value = s.method;
     if (this.keysOut) {
-      const k = this.figure.keysSet().length;
+      const k = this.keysSet().length;
       this.keysOut.textContent = k === 0 ? 'no keys set' : `${k} key${k === 1 ? '' : 's'} set`;
     }
     if (this.playButton && this.options.controls.has('setkey')) {
-      const few = this.figure.allKeys().length < 2;
+      const few = this.allKeys().length < 2;
       this.playButton.disabled = few;
       this.playButton.title = few ? 'Set at least two keys first' : '';
     }
@@ -579,7 +536,7 @@ export class LessonFigure implements ExerciseFigure {
 
   /** The figure's situation as playground URL state (see src/model/urlState.ts). */
   private playgroundQuery(): string {
-    const s = this.state();
+    const s = this.model.state();
     return serializeState({
       ...DEFAULT_STATE,
       preset: this.options.preset,
@@ -713,7 +670,7 @@ export class LessonFigure implements ExerciseFigure {
     } else if (this.solving) {
       const s = this.solving;
       this.model.step(1);
-      if (--s.left <= 0 || this.state().status !== 'running') {
+      if (--s.left <= 0 || this.model.state().status !== 'running') {
         this.solving = null;
         s.done();
       }

@@ -31,7 +31,6 @@ const FRAME_AXIS_LENGTH = 0.2;
 export interface SceneHost {
   readonly options: FigureOptions;
   readonly model: IKModel;
-  setGoal(goal: number[]): void;
   /** Something changed on screen (camera, context): draw again. */
   wake(): void;
 }
@@ -83,7 +82,7 @@ export class LessonScene {
             goal: this.view.goal,
             planar: chain.planar,
             scale: s,
-            onMove: (p) => host.setGoal([p.x, p.y, p.z]),
+            onMove: (p) => host.model.setGoal([p.x, p.y, p.z]),
           })
         : null;
     this.onKey = (e: KeyboardEvent) => {

@@ -20,8 +20,6 @@ export type ExerciseState = 'new' | 'wrong' | 'correct';
 
 /** What an exercise needs from its figure (predict and task). */
 export interface ExerciseFigure extends FigureHandle {
-  /** Solver status of the figure's current goal ('running' while it iterates). */
-  status(): string;
   /** Do what a predict exercise's Run does; resolves when it has finished. */
   run(action: 'solve' | 'play' | 'step'): Promise<void>;
   /** Back to the figure's start (a prediction tried again runs from there). */
@@ -337,7 +335,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     const opts = new Map<string, string>();
     for (const a of section.getAttributeNames())
       if (a.startsWith('data-opt-')) opts.set(a.slice(9), section.getAttribute(a)!);
-    const r = runCheck(check, opts, fig, fig.status());
+    const r = runCheck(check, opts, fig, fig.state().status);
     taskStatus!.textContent = r.detail;
     if (r.met && state !== 'correct') {
       say('right', 'Done: the solver confirms it.', rights);
