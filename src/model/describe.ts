@@ -81,10 +81,32 @@ export function describeStatus(
             : arm.stopTest === 'no-descent'
               ? 'no step could lower ‖G − E‖'
               : `${STALL_WINDOW} iterations did not lower ‖G − E‖`;
+      // how near any pose can come (‖G − E‖ ≥ ‖G − P₁‖ − ‖E − P₁‖ ≥ the gap to the reach: a bound,
+      // attained by a stretched arm without limits in the way), and how far this arm stopped
+      // beyond it: a pseudoinverse arm can stop folded (it said "the closest ‖G − E‖ here is
+      // 1.89" where a stretched arm comes within 0.069)
+      const gap =
+        context.outOfReach === 'inside-reach'
+          ? b.inner - d
+          : context.outOfReach === 'off-plane'
+            ? NaN
+            : d - b.outer;
+      const near = Number.isFinite(gap) ? `, so no pose brings E nearer to G than ${f(gap)}` : '';
+      const here = !Number.isFinite(gap)
+        ? `; ‖G − E‖ = ${f(err)} here`
+        : err <= gap * (1 + 1e-3) + context.tolerance
+          ? `; this arm is as near as a pose gets (‖G − E‖ = ${f(err)})`
+          : `; this arm stopped ${f(err - gap)} farther than that bound (‖G − E‖ = ${f(err)})${
+              !rec.nearSingular
+                ? ''
+                : arm.method === 'pinv'
+                  ? `: near a singularity (κ = ${f(rec.kappa)}) the pseudoinverse’s gains 1/σ blow up, and its steps jump about instead of closing in (damping holds them)`
+                  : `, near a singularity (κ = ${f(rec.kappa)})`
+            }`;
       return {
         code: 'unreachable',
         short: 'unreachable',
-        sentence: `unreachable: ${why}, and ${stopped}; the closest ‖G − E‖ here is ${f(err)}`,
+        sentence: `unreachable: ${why}${near}, and ${stopped}${here}`,
       };
     }
     case 'stalled': {

@@ -597,8 +597,8 @@ export class IKModel {
       // the goals are set in effector order: goal e is effector e's (allocation-free, a drag)
       this.main.solver.setGoalPosition(e, g[0], g[1], g[2]);
       this.ghost?.solver.setGoalPosition(e, g[0], g[1], g[2]);
-      this.main.clearFailure();
-      this.ghost?.clearFailure();
+      this.main.forgetStep();
+      this.ghost?.forgetStep();
     }
     this.publish();
   }
@@ -1048,21 +1048,25 @@ export class IKModel {
       : { position: this.goalPos! };
   }
 
+  /**
+   * The goals to the solvers: a new solve. The last step was toward the old goals, so it is
+   * forgotten (the panel showed "iterations 0" beside the old goal's last ‖dΘ‖).
+   */
   private applyGoal(): void {
     if (this.formNow === 'several') {
       const set = this.goalSet();
       this.main.solver.setGoals(set);
       this.ghost?.solver.setGoals(set);
-      this.main.clearFailure();
-      this.ghost?.clearFailure();
+      this.main.forgetStep();
+      this.ghost?.forgetStep();
       return;
     }
     if (!this.goalPos) return;
     const g = this.goalObject();
     this.main.solver.setGoal(g);
     this.ghost?.solver.setGoal(g);
-    this.main.clearFailure();
-    this.ghost?.clearFailure();
+    this.main.forgetStep();
+    this.ghost?.forgetStep();
   }
 
   /** New options for both arms (a new solve), then publish. */

@@ -75,10 +75,18 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     const sigma = Array.from(s.record.sigma);
     const lam = formatTick(lambda),
       set = formatTick(s.lambda);
+    // a method without DLS's one λ says what it does instead (SDLS is damped, by its own clamps)
+    const OTHER: Record<string, [string, string]> = {
+      pinv: ['damping off', 'damping off: the pseudoinverse'],
+      sdls: [
+        'SDLS: own clamps',
+        'SDLS damps each direction by its own clamp (no one λ; not drawn)',
+      ],
+      transpose: ['Jᵀ: no inverse', 'the transpose: no inverse, dΘ = α Jᵀ dX (not drawn)'],
+      ccd: ['CCD: no J', 'CCD turns one joint at a time: no Jacobian (not drawn)'],
+    };
     const dlsLabel = !damped
-      ? compact
-        ? 'damping off'
-        : 'damping off: the method is not DLS'
+      ? (OTHER[s.method] ?? OTHER.pinv)[compact ? 0 : 1]
       : lambda > 0
         ? compact
           ? `DLS, λ${shown.of === 'set' ? '' : ' used'} = ${lam}`
@@ -157,6 +165,8 @@ export function filterFactorPlot(ctx: PlotContext): LessonPlot {
     drawLegendRows(g, legend, box.left, 6, box.right - box.left, C);
     // what it drew, for the playground's display()
     root.dataset.lambda = String(lambda);
+    // the DLS curve's legend as drawn (for tests: what the plot says of the method)
+    root.dataset.dlsLabel = dlsLabel;
     root.dataset.version = String(s.version);
     const parts = sigma.map((sv, i) => {
       const p = sv > 0 ? 1 / sv : Infinity;

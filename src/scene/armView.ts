@@ -31,6 +31,7 @@ import { MergedInstances } from './mergedInstances.ts';
 import { type Chain, type IterationRecord, DEFAULT_RANK_RCOND } from '../solver/index.ts';
 import type { Theme } from '../theme/palette.ts';
 import { FatArrow } from './fatArrow.ts';
+import { worldPerPixel } from './pixels.ts';
 import { LESSON_COLORS } from '../theme/palette.ts';
 
 const _a = /*@__PURE__*/ new Vector3();
@@ -100,6 +101,8 @@ const _q2 = /*@__PURE__*/ new Quaternion();
 const _q3 = /*@__PURE__*/ new Quaternion();
 /** The axes of an orientation goal's frame and of E's: length × the chain's scale, radius × that length. */
 const ORIENTATION_AXES = 0.2;
+/** The next step's arrow is drawn at least this long on screen, CSS px (a true length shorter than it is lengthened). */
+export const DX_MIN_PX = 24;
 const ORIENTATION_AXIS_RADIUS_GOAL = 0.05;
 const ORIENTATION_AXIS_RADIUS_EFFECTOR = 0.025;
 const _up = /*@__PURE__*/ new Vector3(0, 1, 0);
@@ -282,7 +285,8 @@ export class ArmView {
     this.ellipsoidOutline.frustumCulled = false;
     this.ellipsoid.add(this.ellipsoidOutline);
     this.group.add(this.effector, this.goal, this.ellipsoid, this.orientationAxes);
-    this.dxArrow = new FatArrow(theme.step ?? theme.highlight, 0.45 * this.r);
+    // over the effector's sphere, never under it (issue 21: the step's arrow hid there)
+    this.dxArrow = new FatArrow(theme.step ?? theme.highlight, 0.45 * this.r).drawOnTop();
     this.dxArrow.visible = false;
     this.dxArrow.name = 'dX';
     this.trailPositions = new Float32Array(3 * TRAIL_LENGTH);
@@ -385,9 +389,29 @@ export class ArmView {
     // drawn at E as it is now (after the step), so that it stays on the arm
     this.dxArrow.position.copy(this.effector.position);
     this.dxArrow.setDirection(_d.multiplyScalar(1 / len));
+    this.stepLength = len;
+    this.placeStepArrow(len);
+    this.dxArrow.visible = true;
+  }
+
+  /** ‖dX‖ of the step shown (world units), and whether beforeDraw drew its arrow longer than it. */
+  private stepLength = 0;
+  stepArrowLengthened = false;
+
+  private placeStepArrow(len: number): void {
     const head = Math.min(0.3 * len, 0.05 * this.chain.scale);
     this.dxArrow.setLength(len, head, head * 0.6);
-    this.dxArrow.visible = true;
+  }
+
+  /**
+   * Before a frame is drawn: the step's arrow at least DX_MIN_PX CSS pixels long on screen (a
+   * step of 0.03 drew it 4 px long, under the effector; the legend says it may be lengthened).
+   */
+  beforeDraw(camera: Camera, heightPx: number): void {
+    if (!this.dxArrow.visible) return;
+    const min = DX_MIN_PX * worldPerPixel(camera, this.effector.position, heightPx);
+    this.stepArrowLengthened = this.stepLength < min;
+    this.placeStepArrow(Math.max(this.stepLength, min));
   }
 
   /**

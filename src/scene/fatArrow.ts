@@ -56,6 +56,19 @@ export class FatArrow extends Group {
     return this;
   }
 
+  /** Drawn over everything else (no depth test, drawn last): an arrow that must not hide under a sphere. */
+  drawOnTop(): this {
+    this.material.depthTest = false;
+    this.shaft.renderOrder = this.head.renderOrder = 10;
+    return this;
+  }
+
+  /** The arrow's tip in world coordinates (into `out`): its tail, the position, plus its length along its direction. */
+  tipWorld(out: Vector3): Vector3 {
+    this.updateWorldMatrix(true, false);
+    return out.set(0, this.head.position.y + this.head.scale.y, 0).applyMatrix4(this.matrixWorld);
+  }
+
   setColor(color: number): this {
     this.material.color.set(color);
     return this;

@@ -13,6 +13,7 @@
  * Joints and limbs are one merged mesh each (two draw calls for any tree). update() allocates
  * nothing: module-level scratch objects.
  */
+import { worldPerPixel } from './pixels.ts';
 import {
   BackSide,
   Color,
@@ -393,23 +394,6 @@ export class TreeView {
     this.joints.dispose();
     this.links.dispose();
   }
-}
-
-/** World units per CSS pixel at `at`, seen by `camera` in a canvas `heightPx` CSS pixels tall. */
-export function worldPerPixel(camera: Camera, at: Vector3, heightPx: number): number {
-  const c = camera as Camera & {
-    isPerspectiveCamera?: boolean;
-    isOrthographicCamera?: boolean;
-    fov?: number;
-    zoom?: number;
-    top?: number;
-    bottom?: number;
-  };
-  if (c.isOrthographicCamera && c.top !== undefined && c.bottom !== undefined)
-    return (c.top - c.bottom) / (c.zoom ?? 1) / heightPx;
-  camera.getWorldPosition(_d);
-  const dist = _d.distanceTo(at);
-  return (2 * dist * Math.tan(((c.fov ?? 50) * Math.PI) / 360)) / (c.zoom ?? 1) / heightPx;
 }
 
 /** The median length of the joints' and effectors' fixed offsets (non-zero ones), or chain.scale/10. */

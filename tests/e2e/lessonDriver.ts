@@ -325,6 +325,8 @@ export function exerciseTests(which: (l: CompiledLesson) => boolean): void {
             );
             const said = (await page.locator(`#ex-${ex.id} .ex-feedback`).textContent()) ?? '';
             expect(said).not.toBe('');
+            // numbers as the page formats them: an integer as an integer ("7.0000 is not it", issue 21)
+            expect(said, `${ex.id}: "${said}"`).not.toMatch(/(^|[^0-9.])\d+\.0{2,}(?![0-9])/);
             // a wrong answer's feedback leads, and never holds the answer (as written, or as the page formats it)
             const a = key.answer;
             if (a !== undefined) {

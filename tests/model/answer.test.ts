@@ -62,6 +62,24 @@ describe('parseAnswer', () => {
   );
 });
 
+describe('parseAnswer: an angle in degrees where radians are asked (issue 21)', () => {
+  it.each(['90°', '90 °', '45deg', '-30 degrees', '1.5 degree'])(
+    '%j is told to be given in radians, not “write a number”',
+    (s) => {
+      const r = parseAnswer(s);
+      expect(r.ok).toBe(false);
+      if (!r.ok) {
+        expect(r.message).toMatch(/^Give the angle in radians: /);
+        expect(r.message).not.toMatch(/Write a number/);
+      }
+    },
+  );
+
+  it('an exercise whose unit is the degree takes it', () => {
+    expect(value('90°', ['°'])).toBe(90);
+  });
+});
+
 describe('isCorrect', () => {
   it('uses the stated tolerance, or 0.5% of the answer', () => {
     expect(isCorrect(1.7009, 1.7, 0.001)).toBe(true);

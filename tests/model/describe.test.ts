@@ -38,7 +38,7 @@ describe('status sentences', () => {
     m.setGoal([2, 1, 0]);
     let s = finish(m);
     expect(describeStatus(s, s).sentence).toMatch(
-      /^unreachable: ‖G − P₁‖ = 2\.24 is more than the chain’s greatest reach 1\.70, and /,
+      /^unreachable: ‖G − P₁‖ = 2\.24 is more than the chain’s greatest reach 1\.70, so no pose brings E nearer to G than 0\.536, and /,
     );
     m.setSafeguards(['step-rejection']);
     m.setGoal([0.1, 0.1, 0]);

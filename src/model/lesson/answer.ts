@@ -57,6 +57,13 @@ export function parseAnswer(input: string, units: readonly string[] = []): Parse
       return { ok: false, message: 'That number is not finite.' };
     }
   }
+  // an angle in degrees where a number (radians) is asked: say so, with its value in radians
+  const deg = new RegExp(String.raw`^([-+]?${NUM})\s*(?:°|deg|degrees?)$`, 'i').exec(s);
+  if (deg && !units.some((u) => /^(°|deg)/i.test(u)))
+    return {
+      ok: false,
+      message: `Give the angle in radians: ${deg[1]}° is ${deg[1]}·π/180 rad (for example 90° is π/2).`,
+    };
   const unitHint = units.length
     ? `, with or without ${units.map((u) => `“${u}”`).join(' or ')}`
     : '';

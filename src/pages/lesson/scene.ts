@@ -69,6 +69,9 @@ export class LessonScene {
     this.view = new ArmView(chain, LESSON_THEME);
     (this.view.ellipsoid.material as { opacity: number }).opacity = 0.42;
     stage.scene.add(this.view.group);
+    // the next step's arrow at least DX_MIN_PX long on screen (ArmView.beforeDraw)
+    const view = this.view;
+    stage.beforeRender.push((camera, h) => view.beforeDraw(camera, h));
     this.ghostView = o.compare ? new ArmView(chain, LESSON_THEME, true) : null;
     if (this.ghostView) stage.scene.add(this.ghostView.group);
     this.frames = o.overlays.has('frames') ? new FrameAxes(chain, FRAME_AXIS_LENGTH * s) : null;

@@ -490,6 +490,9 @@ installConsoleApi({
       filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.version ?? NaN,
     ),
     chartLabels: [...charts.labels],
+    filterLabel: filterArea.querySelector<HTMLElement>('.plot-widget')?.dataset.dlsLabel ?? null,
+    stepArrow: view.stepArrowOnScreen(),
+    trailPoints: view.trailPoints(),
   }),
 });
 

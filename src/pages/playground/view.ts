@@ -12,7 +12,7 @@ import type { TransformControls } from 'three/examples/jsm/controls/TransformCon
 import type { Chain } from '../../solver/index.ts';
 import type { IKModel, IKState } from '../../model/ikModel.ts';
 import { Stage } from '../../scene/stage.ts';
-import { ArmView } from '../../scene/armView.ts';
+import { ArmView, DX_MIN_PX } from '../../scene/armView.ts';
 import { TreeView } from '../../scene/treeView.ts';
 import { TreeGoals, frameTree } from '../../scene/treeGoals.ts';
 import { GoalDrag } from '../../scene/goalDrag.ts';
@@ -64,6 +64,8 @@ export class PlaygroundView {
   private axes: FrameAxes | null = null;
   private gizmo: { controls: TransformControls; helper: Object3D } | null = null;
   private gizmoLoading: Promise<void> | null = null;
+  /** The method the trail was drawn with. */
+  private trailMethod = '';
   /** Whether the arm shows an orientation goal (the gizmo rotates it then). */
   private orientationShown = false;
   private drawn = -1;
@@ -95,8 +97,11 @@ export class PlaygroundView {
     });
     this.labels = new SceneLabels(container);
     this.legend = new Legend(container);
-    // a tree's goal rings keep their smallest size on screen (TreeView.beforeDraw)
-    this.stage.beforeRender.push((camera, h) => this.tree?.beforeDraw(camera, h));
+    // sizes kept on screen: a tree's goal rings, the next step's arrow (beforeDraw)
+    this.stage.beforeRender.push((camera, h) => {
+      this.tree?.beforeDraw(camera, h);
+      this.arm?.beforeDraw(camera, h);
+    });
   }
 
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
@@ -158,6 +163,28 @@ export class PlaygroundView {
     return this.treeGoals ? this.treeGoals.key(e) : !!this.drag?.key(e);
   }
 
+  /**
+   * What the scene shows of the next step and the trail (ik.display()): the dX arrow's ends on
+   * screen (CSS px, null when hidden), whether it was drawn longer than ‖dX‖, and the trail's points.
+   */
+  stepArrowOnScreen(): {
+    from: { x: number; y: number };
+    to: { x: number; y: number };
+    lengthened: boolean;
+  } | null {
+    const arm = this.arm;
+    if (!arm || !arm.dxArrow.visible) return null;
+    const tip = arm.dxArrow.tipWorld(new Vector3());
+    return {
+      from: this.stage.toScreen(arm.dxArrow.getWorldPosition(new Vector3())),
+      to: this.stage.toScreen(tip),
+      lengthened: arm.stepArrowLengthened,
+    };
+  }
+  trailPoints(): number {
+    return this.arm?.trailLength() ?? 0;
+  }
+
   highlight(j: number): void {
     this.arm?.highlight(j);
     this.dirty = true;
@@ -187,6 +214,12 @@ export class PlaygroundView {
       if (s.goal) arm.setGoal(s.goal);
       this.axes!.object.visible = t.frames;
       if (t.frames) this.axes!.update(s.frames);
+      // a trail is one method's: it starts afresh when the method changes (a pseudoinverse
+      // drag's jerks stayed on screen under the calm DLS path drawn after it)
+      if (s.method !== this.trailMethod) {
+        this.trailMethod = s.method;
+        arm.clearTrail();
+      }
       arm.trail.visible = t.trail;
       if (t.trail) arm.pushTrail();
       arm.ellipsoid.visible = t.ellipsoid;
@@ -286,7 +319,7 @@ export class PlaygroundView {
     if (s.mode === 'step')
       e.push({
         key: 'dx',
-        label: 'the next step dX',
+        label: `next step dX (≥ ${DX_MIN_PX} px long)`,
         color: css(th.step ?? th.highlight),
         glyph: 'arrow',
       });

@@ -8,7 +8,7 @@
  */
 import { isCorrect, parseAnswer, defaultTolerance } from '../../model/lesson/answer.ts';
 import { runCheck } from '../../model/lesson/checks.ts';
-import { formatLive } from '../../model/lesson/liveValues.ts';
+import { formatTick } from '../../model/format.ts';
 import { lessonProgress, saveExercise } from './progress.ts';
 import { type TaskCheck } from '../../model/lesson/schema.ts';
 import { parseNumberOption } from '../../model/lesson/numberOption.ts';
@@ -207,12 +207,12 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     }
     input!.removeAttribute('aria-invalid');
     if (isCorrect(r.value, answer, tol)) {
-      say('right', `Right: ${formatLive(r.value, 4)}${units[0] ? ` ${units[0]}` : ''}.`, rights);
+      say('right', `Right: ${formatTick(r.value)}${units[0] ? ` ${units[0]}` : ''}.`, rights);
       setState('correct');
     } else {
       say(
         'wrong',
-        `${formatLive(r.value, 4)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`,
+        `${formatTick(r.value)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`,
         wrongs,
       );
       setState('wrong');
@@ -350,7 +350,7 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
     box.append(label);
     if (!Number.isNaN(answer))
       box.append(
-        `${formatLive(answer, 4)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatLive(tol, 4)})`,
+        `${formatTick(answer)}${units[0] ? ` ${units[0]}` : ''} (accepted within ±${formatTick(tol)})`,
       );
     appendRightChoices(box);
     if (check)
