@@ -11,10 +11,24 @@ import './present.css';
 /** One readout: its key (data-key, for tests and CSS) and its label. */
 export type PresentReadout = readonly [key: string, label: string];
 
+/**
+ * One of present mode's controls (a lecture console: what the lecturer changes without leaving
+ * it): its key (data-key), its label, its title (the tooltip, with the shortcut), and its action.
+ */
+export interface PresentControl {
+  readonly key: string;
+  readonly label: string;
+  readonly title: string;
+  readonly action: () => void;
+}
+
 export class PresentMode {
   /** The readouts over the scene: a labelled region. */
   readonly overlay: HTMLElement;
   private readonly values = new Map<string, HTMLElement>();
+  /** The controls' bar (large buttons at the bottom of the scene), and its buttons by key. */
+  readonly controlBar: HTMLElement | null = null;
+  private readonly buttons = new Map<string, HTMLButtonElement>();
   private on = false;
   private version = -1;
 
@@ -23,6 +37,7 @@ export class PresentMode {
     stage: HTMLElement,
     readouts: readonly PresentReadout[],
     private readonly onChange: (on: boolean) => void = () => {},
+    controls: readonly PresentControl[] = [],
   ) {
     this.overlay = document.createElement('section');
     this.overlay.id = 'present-readouts';
@@ -43,6 +58,25 @@ export class PresentMode {
     }
     this.overlay.append(dl);
     stage.append(this.overlay);
+    if (controls.length) {
+      const bar = document.createElement('div');
+      bar.className = 'present-controls';
+      bar.setAttribute('role', 'toolbar');
+      bar.setAttribute('aria-label', 'Present mode: the lecture’s controls');
+      bar.hidden = true;
+      for (const c of controls) {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.dataset.key = c.key;
+        b.textContent = c.label;
+        b.title = c.title;
+        b.addEventListener('click', () => c.action());
+        this.buttons.set(c.key, b);
+        bar.append(b);
+      }
+      stage.append(bar);
+      this.controlBar = bar;
+    }
     button.hidden = false;
     button.addEventListener('click', () => this.set(!this.on));
   }
@@ -56,6 +90,7 @@ export class PresentMode {
     this.on = on;
     document.body.classList.toggle('present', on);
     this.overlay.hidden = !on;
+    if (this.controlBar) this.controlBar.hidden = !on;
     this.button.setAttribute('aria-pressed', String(on));
     this.button.textContent = on ? 'Leave present' : 'Present';
     this.button.title = on
@@ -83,6 +118,14 @@ export class PresentMode {
    */
   wants(version: number): boolean {
     return this.on && version !== this.version;
+  }
+
+  /** A control's label now (Play ↔ Pause, Damping on ↔ off), and whether it is pressed (aria-pressed). */
+  label(key: string, text: string, pressed?: boolean): void {
+    const b = this.buttons.get(key);
+    if (!b) return;
+    if (b.textContent !== text) b.textContent = text;
+    if (pressed !== undefined) b.setAttribute('aria-pressed', String(pressed));
   }
 
   /** The readouts' texts for state `version`, by key; `status` colours the status readout. */

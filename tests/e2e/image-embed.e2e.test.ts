@@ -224,13 +224,14 @@ describe.skipIf(!baseURL)('images and embedding', () => {
         ).fraction,
       ).toBeGreaterThan(0.04);
 
-      // the API's image, of the page as it is now (the notice above has made the scene shorter)
+      // the API's image, of the page as it is now (the notice above lies over the layout since
+      // issue 21: the scene keeps its size, where it used to be pushed down and made shorter)
       const now = await measure();
       const viaApi = pngFromDataURL(
         await page.evaluate(() => (window as unknown as { ik: ImageApi }).ik.exportPNG()),
       );
       near(viaApi, now);
-      expect(now.stage.h).toBeLessThan(rects.stage.h);
+      expect(Math.abs(now.stage.h - rects.stage.h)).toBeLessThanOrEqual(2);
 
       // present mode: the panels are hidden, so the image is the scene (the window) with its readouts
       await page.locator('#btn-present').click();

@@ -21,6 +21,8 @@ import { defaultStart, startAndGoal } from '../../model/startPose.ts';
 import { formatNumber } from '../../model/format.ts';
 import {
   DEFAULT_TOLERANCE_EXPONENT,
+  LAMBDA_SLIDER_STEPS,
+  lambdaFromSlider,
   FRAME_BUDGET_MS,
   MAX_STEPS_PER_FRAME,
   PLAYGROUND_MAX_STEP,
@@ -338,21 +340,13 @@ if (embedded) {
   open.addEventListener('focus', follow);
   open.addEventListener('click', follow);
 }
-const present = new PresentMode($('btn-present'), $('stage'), () => view.invalidate());
-$('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: switchProjector }));
-bindKeys($('help'), $('btn-help'), $('help-close'), {
-  canvas: view.canvas,
-  escape: () => {
-    if (!present.active) return false;
-    present.set(false);
-    return true;
-  },
+/** What the keys and present mode's console do (one set of actions for both). */
+const lecture = {
   step: () => {
     if (model.mode !== 'step') model.setMode('step');
     model.step(1);
   },
   togglePlay: () => model.setMode(model.mode === 'live' ? 'pause' : 'live'),
-  stepMode: () => model.setMode('step'),
   reset,
   toggleDamping: () => {
     const next = model.state().method === 'dls' ? 'pinv' : 'dls';
@@ -364,6 +358,37 @@ bindKeys($('help'), $('btn-help'), $('help-close'), {
     ]);
   },
   toggleCompare: () => model.setCompare(model.state().compare === 'off' ? 'auto' : 'off'),
+  /** λ × factor, within the λ slider's range (a λ of 0 starts from the slider's smallest). */
+  lambdaTimes: (factor: number) => {
+    const s = model.state(),
+      lo = lambdaFromSlider(1, s.chain),
+      hi = lambdaFromSlider(LAMBDA_SLIDER_STEPS, s.chain);
+    model.setLambda(Math.min(hi, Math.max(lo, (s.lambda || lo) * factor)));
+  },
+  singularityPath: () => {
+    if (model.form !== 'one') {
+      notice.show(['The singularity path moves the one goal G of a chain; choose a chain.']);
+      return;
+    }
+    goalPaths.playDemo();
+  },
+  help: () => $('btn-help').click(),
+};
+const present = new PresentMode($('btn-present'), $('stage'), () => view.invalidate(), lecture);
+$('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: switchProjector }));
+bindKeys($('help'), $('btn-help'), $('help-close'), {
+  canvas: view.canvas,
+  escape: () => {
+    if (!present.active) return false;
+    present.set(false);
+    return true;
+  },
+  step: lecture.step,
+  togglePlay: lecture.togglePlay,
+  stepMode: () => model.setMode('step'),
+  reset,
+  toggleDamping: lecture.toggleDamping,
+  toggleCompare: lecture.toggleCompare,
   toggleOrientation: () => setOrientationGoal(model.state().orientation === null),
   moveGoal: (e) => view.key(e),
 });

@@ -76,6 +76,13 @@ export class GoalPaths {
     return false;
   }
 
+  /** The singularity demo path (out past the reach and back), played: present mode's button. */
+  playDemo(): void {
+    if (!this.oneGoal()) return;
+    this.path = [];
+    this.play();
+  }
+
   play(): void {
     if (!this.oneGoal()) return;
     const path = this.current();
