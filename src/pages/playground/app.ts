@@ -221,6 +221,7 @@ const controls = new Controls($('controls'), model, page, {
   setOrientationGoal: (on) => setOrientationGoal(on),
   redraw: () => view.invalidate(),
   clearTrail: () => view.clearTrail(),
+  notify: (m) => notice.show([m]),
 });
 const customBox = new CustomChainBox($('controls'), loadChain, () => model.chain);
 const goalPaths = new GoalPaths(

@@ -25,6 +25,7 @@ import {
 import {
   SAFEGUARD_INFO,
   FIXED_PRESETS,
+  JOINT_PRISMATIC,
   SNAKE_DEFAULT_LINKS,
   TREE_PRESET_NAMES,
 } from '../../solver/index.ts';
@@ -39,6 +40,8 @@ export interface PanelActions {
   /** Something the scene shows changed (a display toggle). */
   redraw(): void;
   clearTrail(): void;
+  /** A message for the notice line. */
+  notify?(message: string): void;
 }
 
 /** Page settings the panel owns (not the solver's): display toggles and iterations per frame. */
@@ -48,6 +51,9 @@ export interface PageSettings extends DisplayToggles {
   /** The largest ‖dX‖ as a fraction of the reach (kept across chain switches). */
   maxStep: number;
 }
+
+/** Joint sliders are made for chains of at most this many joints (a 100-link snake would fill the panel). */
+export const MAX_JOINT_SLIDERS = 12;
 
 /** The max-step slider: positions 0 … MAX_STEP_POSITIONS on a log scale over MAX_STEP_RANGE. */
 const MAX_STEP_POSITIONS = 300;
@@ -233,6 +239,56 @@ export class Controls {
         actions.redraw();
       });
     this.pathFolder = gui.addFolder('Goal path').close();
+    this.jointsFolder = gui.addFolder('Joint angles Θ (forward kinematics by hand)').close();
+  }
+
+  /** The joint sliders' folder, its sliders and the chain they were made for. */
+  private readonly jointsFolder: GUI;
+  private jointCtls: Controller[] = [];
+  private readonly jointValues: Record<string, number> = {};
+  private jointsFor: IKState['chain'] | null = null;
+
+  /**
+   * One slider per joint (a chain of at most MAX_JOINT_SLIDERS joints), within its limits (±π for
+   * an unlimited revolute joint, ± the reach for an unlimited prismatic one). Moving one sets Θ:
+   * the model runs FK, and J, σ and κ follow at once; the solver pauses first (live mode would
+   * pull the arm back to the goal), which the notice says.
+   */
+  private buildJointSliders(s: IKState): void {
+    this.jointsFor = s.chain;
+    for (const c of this.jointCtls) c.destroy();
+    this.jointCtls = [];
+    for (const k of Object.keys(this.jointValues)) delete this.jointValues[k];
+    const chain = s.chain;
+    this.jointsFolder.domElement.hidden = chain.n > MAX_JOINT_SLIDERS;
+    if (chain.n > MAX_JOINT_SLIDERS) return;
+    for (let j = 0; j < chain.n; j++) {
+      const prismatic = chain.types[j] === JOINT_PRISMATIC;
+      const wide = prismatic ? chain.scale : Math.PI;
+      const lo = Number.isFinite(chain.lower[j]) ? chain.lower[j] : -wide,
+        hi = Number.isFinite(chain.upper[j]) ? chain.upper[j] : wide;
+      const key = `θ${j + 1}`;
+      this.jointValues[key] = s.theta[j];
+      const c = this.jointsFolder
+        .add(this.jointValues, key, lo, hi, prismatic ? chain.scale / 1000 : 0.001)
+        .name(
+          `${key}${chain.jointNames[j] !== `θ${j + 1}` ? ` ${chain.jointNames[j]}` : ''}${prismatic ? ' (length)' : ' (rad)'}`,
+        )
+        .onChange((x: number) => {
+          const st = this.model.state();
+          if (st.mode === 'live') {
+            this.model.setMode('pause');
+            this.actions.notify?.(
+              'Moving a joint by hand paused the solver (press space or Play to let it iterate again).',
+            );
+          }
+          const th = Float64Array.from(this.model.state().theta);
+          th[j] = x;
+          this.apply(() => this.model.setTheta(th));
+        });
+      c.domElement.dataset.joint = String(j);
+      this.jointCtls.push(c);
+    }
   }
 
   /** Take the page's settings (display toggles, iterations per frame, tolerance) into the panel, after Reset all. */
@@ -262,6 +318,10 @@ export class Controls {
   /** Read the state into every control (the one subscriber of the panel). */
   sync(s: IKState): void {
     const v = this.values;
+    if (s.chain !== this.jointsFor) this.buildJointSliders(s);
+    this.jointCtls.forEach((c, j) => {
+      this.jointValues[`θ${j + 1}`] = s.theta[j];
+    });
     if (!this.chainKeys.includes(s.chainKey) && s.chainKey !== 'custom') {
       // another snake length (from a link): offer it in the menu
       this.chainKeys = [...FIXED_PRESETS, s.chainKey, ...TREE_PRESET_NAMES, 'custom'];

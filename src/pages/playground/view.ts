@@ -64,6 +64,31 @@ export class PlaygroundView {
   private axes: FrameAxes | null = null;
   private gizmo: { controls: TransformControls; helper: Object3D } | null = null;
   private gizmoLoading: Promise<void> | null = null;
+  /**
+   * The first minute: "drag me" beside the goal until it is first dragged (or moved by the keys),
+   * then it fades (issue 21: at load the goal sat under the effector and nothing said drag me).
+   */
+  private readonly cue: HTMLElement;
+  private cueGone = false;
+
+  /** The goal was dragged or moved by a key: the cue has done its work. */
+  goalMoved(): void {
+    if (this.cueGone) return;
+    this.cueGone = true;
+    this.cue.classList.add('gone');
+  }
+
+  private placeCue(): void {
+    const goal = this.arm?.goal;
+    const on = !this.cueGone && !!goal && goal.visible && this.model.state().goal !== null;
+    this.cue.hidden = !on;
+    if (!on || !goal) return;
+    const box = this.stage.container.getBoundingClientRect(),
+      p = this.stage.toScreen(goal.getWorldPosition(new Vector3()));
+    this.cue.style.left = `${p.x - box.left}px`;
+    this.cue.style.top = `${p.y - box.top}px`;
+  }
+
   /** The method the trail was drawn with. */
   private trailMethod = '';
   /** Whether the arm shows an orientation goal (the gizmo rotates it then). */
@@ -97,11 +122,18 @@ export class PlaygroundView {
     });
     this.labels = new SceneLabels(container);
     this.legend = new Legend(container);
-    // sizes kept on screen: a tree's goal rings, the next step's arrow (beforeDraw)
+    // sizes kept on screen: a tree's goal rings, the next step's arrow (beforeDraw); the cue
+    // beside the goal follows it
     this.stage.beforeRender.push((camera, h) => {
       this.tree?.beforeDraw(camera, h);
       this.arm?.beforeDraw(camera, h);
+      this.placeCue();
     });
+    this.cue = document.createElement('div');
+    this.cue.className = 'drag-cue';
+    this.cue.textContent = 'drag me: the goal G';
+    this.cue.setAttribute('aria-hidden', 'true');
+    container.append(this.cue);
   }
 
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */
@@ -160,7 +192,10 @@ export class PlaygroundView {
   /** Arrow keys and Page Up/Down on the focused canvas move the goal. */
   key(e: KeyboardEvent): boolean {
     if (e.target !== this.canvas) return false;
-    return this.treeGoals ? this.treeGoals.key(e) : !!this.drag?.key(e);
+    if (this.treeGoals) return this.treeGoals.key(e);
+    const moved = !!this.drag?.key(e);
+    if (moved) this.goalMoved();
+    return moved;
   }
 
   /**
@@ -430,6 +465,7 @@ export class PlaygroundView {
       planar: chain.planar,
       scale: sc,
       onMove: (p) => this.model.setGoal([p.x, p.y, p.z]),
+      onDragStart: () => this.goalMoved(),
       // a press on a handle of the gizmo is the gizmo's; a press on the sphere elsewhere drags it
       blocked: () =>
         this.gizmo !== null &&
