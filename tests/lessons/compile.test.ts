@@ -156,6 +156,24 @@ describe('compileLesson: every broken lesson names file:line and the problem', (
       /wrong: line gives the answer 4/,
     ],
     [
+      'a "wrong 7:" line that gives the answer (issue 21)',
+      `${FRONT}::: exercise id=e kind=numeric answer=4 tol=0\nHow many?\nwrong 7: No, 7 − 3 = 4.\n:::\n`,
+      8,
+      /wrong: line gives the answer 4/,
+    ],
+    [
+      'a "wrong N:" line for a number the answer accepts (issue 21)',
+      `${FRONT}::: exercise id=e kind=numeric answer=4 tol=0.5\nHow many?\nwrong 4.2: Close.\n:::\n`,
+      8,
+      /names a number the answer accepts/,
+    ],
+    [
+      'a "wrong N:" line on a choice exercise (issue 21)',
+      `${FRONT}::: exercise id=e kind=choice\nWhich?\n- [x] A\n- [ ] B\nwrong 3: No.\n:::\n`,
+      10,
+      /needs a numeric answer/,
+    ],
+    [
       'a wrong: line that gives the answer as the page formats it',
       `${FRONT}::: exercise id=e kind=numeric answer=1/2\nWhat?\nwrong: Half of it, 0.5.\n:::\n`,
       8,

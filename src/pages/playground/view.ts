@@ -133,7 +133,12 @@ export class PlaygroundView {
     this.cue.className = 'drag-cue';
     this.cue.textContent = 'drag me: the goal G';
     this.cue.setAttribute('aria-hidden', 'true');
-    container.append(this.cue);
+    // in a layer of its own that clips it to the scene (beside a goal near the right edge it
+    // made the phone's page wider than the screen)
+    const layer = document.createElement('div');
+    layer.className = 'scene-labels';
+    layer.append(this.cue);
+    container.append(layer);
   }
 
   /** Which view the scene shows: 'planar' (orthographic, square to the plane) or '3d'. */

@@ -105,6 +105,11 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
   for (const c of choices) nameMathOnlyChoice(c);
   const hints = [...section.querySelectorAll<HTMLElement>('.ex-hint')];
   const wrongs = [...section.querySelectorAll<HTMLElement>('.ex-wrong')];
+  // `wrong 7: …` lines: the feedback of one common wrong number (within its own 0.5 %)
+  const wrongValues = [...section.querySelectorAll<HTMLElement>('.ex-wrong-value')].map((e) => ({
+    value: parseNumberOption(e.dataset.when ?? 'NaN'),
+    element: e,
+  }));
   const key = readKey(section, id);
   const rights = key.right.map((h) => markup('ex-right', h));
   const solutions = key.solution.map((h) => markup('ex-solution', h));
@@ -210,10 +215,12 @@ export function setupExercise(section: HTMLElement, o: ExerciseOptions): Exercis
       say('right', `Right: ${formatTick(r.value)}${units[0] ? ` ${units[0]}` : ''}.`, rights);
       setState('correct');
     } else {
+      // a number the author foresaw gets its own feedback; any other, the general lines
+      const foreseen = wrongValues.find((w) => isCorrect(r.value, w.value));
       say(
         'wrong',
         `${formatTick(r.value)} is not it${Math.abs(r.value - answer) > 10 * tol ? '' : ' (close, but outside the tolerance)'}.`,
-        wrongs,
+        foreseen ? [foreseen.element] : wrongs,
       );
       setState('wrong');
       wrongTry();
