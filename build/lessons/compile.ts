@@ -604,6 +604,8 @@ function renderPlot(ctx: Ctx, d: Directive): string {
 }
 
 const EX_LINE = /^(hint|wrong|right|solution):\s*(.*)$/;
+/** `wrong 7: …`: the feedback for one common wrong number (a numeric exercise's misconception). */
+const EX_WRONG_VALUE = /^wrong\s+([-+]?[\d.]+(?:e[-+]?\d+)?(?:\s*\/\s*[-+]?[\d.]+)?)\s*:\s*(.*)$/i;
 
 function renderExercise(ctx: Ctx, d: Directive): string {
   const id = d.opts.get('id')!,
@@ -631,8 +633,14 @@ function renderExercise(ctx: Ctx, d: Directive): string {
     // each hint:, wrong:, right: and solution: line's own line number, for the errors in it
     lines: Record<string, number[]> = { hint: [], wrong: [], right: [], solution: [] };
   const choices: { correct: boolean; text: string; feedback: string; line: number }[] = [];
+  const wrongValues: { value: string; text: string; line: number }[] = [];
   d.body.forEach((line, k) => {
     const ln = d.line + 1 + k;
+    const w = EX_WRONG_VALUE.exec(line.trim());
+    if (w) {
+      wrongValues.push({ value: w[1].replace(/\s+/g, ''), text: w[2], line: ln });
+      return;
+    }
     const p = EX_LINE.exec(line.trim());
     if (p) {
       parts[p[1]].push(p[2]);
@@ -681,12 +689,34 @@ function renderExercise(ctx: Ctx, d: Directive): string {
     return ctx.md.renderInline(s, ctx.env);
   };
   const answer = d.opts.get('answer');
+  if (wrongValues.length && (answer === undefined || hasChoices))
+    throw new LessonError(
+      ctx.file,
+      wrongValues[0].line,
+      '"wrong N: …" is the feedback for one wrong number: it needs a numeric answer (answer=…, no "- [ ]" options)',
+    );
   if (answer !== undefined) {
     parseNumberOption(answer);
     // a wrong answer's feedback leads to the step, and never holds the answer
     parts.wrong.forEach((t, i) =>
       checkHidesAnswer(ctx, inline(t, lines.wrong[i]), answer, lines.wrong[i]),
     );
+    const a = parseNumberOption(answer),
+      tol = d.opts.has('tol')
+        ? parseNumberOption(d.opts.get('tol')!)
+        : Math.max(1e-9, 0.005 * Math.abs(a));
+    for (const w of wrongValues) {
+      const v = parseNumberOption(w.value);
+      if (!Number.isFinite(v))
+        throw new LessonError(ctx.file, w.line, `"wrong ${w.value}:" needs a number or a fraction`);
+      if (Math.abs(v - a) <= tol)
+        throw new LessonError(
+          ctx.file,
+          w.line,
+          `"wrong ${w.value}:" names a number the answer accepts (within ±${tol}): it would never be shown`,
+        );
+      checkHidesAnswer(ctx, inline(w.text, w.line), answer, w.line);
+    }
   }
   // the answer, the right options, their feedback and the right:/solution: lines are sealed
   // into data-key (src/model/lesson/answerKey.ts), not written as plain markup
@@ -720,7 +750,12 @@ function renderExercise(ctx: Ctx, d: Directive): string {
 <div class="ex-question">${renderMarkdown(ctx, question.join('\n'), d.line + 1)}</div>
 <form class="ex-form" novalidate>${choiceHtml}${numericHtml}<div class="ex-buttons"></div></form>
 <div class="ex-feedback" role="status" aria-live="polite"></div>
-${list('ex-hint', 'hint')}${list('ex-wrong', 'wrong')}
+${list('ex-hint', 'hint')}${list('ex-wrong', 'wrong')}${wrongValues
+    .map(
+      (w) =>
+        `<div class="ex-wrong-value" data-when="${escapeHtml(w.value)}" hidden>${inline(w.text, w.line)}</div>`,
+    )
+    .join('')}
 </section>\n`;
 }
 
