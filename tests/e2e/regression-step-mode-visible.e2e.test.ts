@@ -7,7 +7,8 @@
  * - the trail of a pseudoinverse drag stayed under the DLS path drawn after it;
  * - the filter-factor plot said "damping off" for SDLS, a damped method;
  * - a notice pushed the scene down until it was closed; on a phone the Lessons menu opened off
- *   the screen (its items spanned x = −336 to 98 at 390 px).
+ *   the screen (its items spanned x = −336 to 98 at 390 px), and κ and the status sat about
+ *   1,300 px below the scene: now they lie over it.
  * Screenshot: screenshots/step-mode-two-presses.png.
  */
 import { describe, expect, inject, it } from 'vitest';
@@ -95,6 +96,18 @@ describe.skipIf(!baseURL)('regression: step mode you can see (issue 21)', () => 
       await waitForIk(page);
       await expect.poll(() => page.locator('#notice').isVisible()).toBe(true);
       expect(await top()).toBe(before);
+      // κ, ‖G − E‖ and the status over the scene, as the panel (1,300 px below) says them
+      const phone = page.locator('.phone-readouts');
+      expect(await phone.isVisible()).toBe(true);
+      const pb = (await phone.boundingBox())!,
+        sb = (await page.locator('#stage').boundingBox())!;
+      expect(pb.y).toBeGreaterThanOrEqual(sb.y);
+      expect(pb.y + pb.height).toBeLessThanOrEqual(sb.y + sb.height);
+      await expect
+        .poll(async () => page.locator('.phone-readouts dd[data-key="kappa"]').textContent())
+        .toBe(await page.locator('#kappa').textContent());
+      // the scene: at least 40 % of the phone's height
+      expect(sb.height).toBeGreaterThanOrEqual(0.4 * 844);
       await page.locator('.lessons-menu summary').click();
       const boxes = await page
         .locator('.lessons-menu li a')

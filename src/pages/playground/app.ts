@@ -49,6 +49,7 @@ import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
 import { PresentMode } from './present.ts';
+import { PhoneReadouts } from './phoneReadouts.ts';
 import {
   applyProjectorClass,
   projectorFromQuery,
@@ -376,6 +377,7 @@ const lecture = {
   help: () => $('btn-help').click(),
 };
 const present = new PresentMode($('btn-present'), $('stage'), () => view.invalidate(), lecture);
+const phone = new PhoneReadouts($('stage'));
 $('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: switchProjector }));
 bindKeys($('help'), $('btn-help'), $('help-close'), {
   canvas: view.canvas,
@@ -548,6 +550,7 @@ function frame(now: number): void {
   present.update(s);
   if (s.version !== panelVersion && now - lastPanel >= 1000 / PANEL_HZ) {
     panel.update(s);
+    phone.update(s);
     controls.sync(s);
     $('btn-play').textContent = s.mode === 'live' ? 'Pause' : 'Play';
     charts.sync(s);

@@ -85,8 +85,11 @@ export class PlaygroundView {
     if (!on || !goal) return;
     const box = this.stage.container.getBoundingClientRect(),
       p = this.stage.toScreen(goal.getWorldPosition(new Vector3()));
-    this.cue.style.left = `${p.x - box.left}px`;
+    const x = p.x - box.left;
+    this.cue.style.left = `${x}px`;
     this.cue.style.top = `${p.y - box.top}px`;
+    // under the goal when there is no room on its right (a phone's narrow scene)
+    this.cue.classList.toggle('under', x + 18 + this.cue.offsetWidth > box.width);
   }
 
   /** The method the trail was drawn with. */
