@@ -13,17 +13,10 @@ import {
   type ContractDisplay,
   type ContractState,
   type IkWindow,
+  taskKappa,
   waitForIk,
 } from './ik-contract.ts';
-import {
-  conditionNumber,
-  createChain,
-  jacobian,
-  presetByKey,
-  svd,
-  taskJacobian,
-  taskRows,
-} from '../../src/solver/index.ts';
+import { createChain, presetByKey } from '../../src/solver/index.ts';
 
 const baseURL = inject('e2eBaseURL');
 const SEED = 8088;
@@ -128,15 +121,6 @@ async function settled(page: Page): Promise<{ s: ContractState; d: ContractDispl
   return JSON.parse((await h.jsonValue()) as string);
 }
 
-/** κ of the task Jacobian at Θ, from scratch (position goals only in this test). */
-function kappaOf(preset: string, theta: number[]): number {
-  const chain = createChain(presetByKey(preset).spec),
-    m = taskRows(chain);
-  const J = taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n));
-  const f = svd(J, m, chain.n);
-  return conditionNumber(f.S, f.k);
-}
-
 /** JSON writes ∞ as null. */
 const num = (x: number | null) => (x === null ? Infinity : x);
 
@@ -164,7 +148,7 @@ function check(s: ContractState, d: ContractDisplay, where: string): void {
   expect(d.chartLabels, where).toContain(`‖dΘ‖ ${SHORT[s.method]}`);
   if (s.ghostMethod) expect(d.chartLabels, where).toContain(`‖dΘ‖ ${SHORT[s.ghostMethod]}`);
   // κ from Θ, recomputed here
-  const k = kappaOf(s.preset, s.theta),
+  const k = taskKappa(s.preset, s.theta),
     kd = num(d.kappa);
   if (k > 1e12 || kd > 1e12) expect(Math.min(k, kd), where).toBeGreaterThan(1e10);
   else expect(Math.abs(kd - k) / k, `${where}: κ shown ${kd}, κ(Θ) ${k}`).toBeLessThan(1e-9);

@@ -7,16 +7,7 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import { nextFrames, screenshot, waitForStableCanvas, withPage } from './harness.ts';
-import { type IkWindow, waitForIk } from './ik-contract.ts';
-import {
-  conditionNumber,
-  createChain,
-  jacobian,
-  presetByKey,
-  svd,
-  taskJacobian,
-  taskRows,
-} from '../../src/solver/index.ts';
+import { type IkWindow, taskKappa, waitForIk } from './ik-contract.ts';
 
 const baseURL = inject('e2eBaseURL');
 
@@ -58,11 +49,7 @@ describe.skipIf(!baseURL)('the first minute', () => {
       // to the slider's step, 0.001 rad from its low end −π
       expect(Math.abs(s.theta[1] - 0.4)).toBeLessThanOrEqual(5e-4);
       // κ shown is κ(Θ) recomputed here
-      const chain = createChain(presetByKey('planar3').spec),
-        m = taskRows(chain);
-      const J = taskJacobian(chain, jacobian(chain, s.theta), m, new Float64Array(m * chain.n));
-      const f = svd(J, m, chain.n);
-      const k = conditionNumber(f.S, f.k);
+      const k = taskKappa('planar3', s.theta);
       await expect
         .poll(
           async () =>

@@ -5,6 +5,27 @@
  */
 import type { Page } from 'playwright-core';
 import { expect } from 'vitest';
+import {
+  conditionNumber,
+  createChain,
+  jacobian,
+  presetByKey,
+  svd,
+  taskJacobian,
+  taskRows,
+} from '../../src/solver/index.ts';
+
+/**
+ * κ of a preset's position task Jacobian at Θ, recomputed in Node from scratch (the solver's
+ * Jacobian and SVD): what the pages' κ is checked against.
+ */
+export function taskKappa(preset: string, theta: ArrayLike<number>): number {
+  const chain = createChain(presetByKey(preset).spec),
+    m = taskRows(chain);
+  const J = taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n));
+  const f = svd(J, m, chain.n);
+  return conditionNumber(f.S, f.k);
+}
 
 export type Vec3 = [number, number, number];
 export type Status = 'running' | 'converged' | 'unreachable' | 'stalled' | 'max-iterations';

@@ -11,18 +11,10 @@ import {
   type ContractDisplay,
   type ContractState,
   type IkWindow,
+  taskKappa,
   waitForIk,
 } from './ik-contract.ts';
-import {
-  conditionNumber,
-  createChain,
-  defaultLambda,
-  jacobian,
-  presetByKey,
-  svd,
-  taskJacobian,
-  taskRows,
-} from '../../src/solver/index.ts';
+import { createChain, defaultLambda, presetByKey } from '../../src/solver/index.ts';
 
 const baseURL = inject('e2eBaseURL');
 type W = IkWindow;
@@ -57,17 +49,6 @@ const key = async (page: Page, k: string) => {
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.keyboard.press(k);
 };
-
-function kappaAt(preset: string, theta: number[]): number {
-  const chain = createChain(presetByKey(preset).spec),
-    m = taskRows(chain);
-  const f = svd(
-    taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n)),
-    m,
-    chain.n,
-  );
-  return conditionNumber(f.S, f.k);
-}
 
 describe.skipIf(!baseURL)('the playground shows what is true', () => {
   it('damping off (d) is the lecture’s step: no safeguard is on, and the panel says so', async () => {
@@ -132,7 +113,7 @@ describe.skipIf(!baseURL)('the playground shows what is true', () => {
       for (let i = 0; i < 4; i++) {
         await key(page, 'n');
         const { s, d } = await settled(page);
-        expect(Math.abs(d.kappa - kappaAt('planar3', s.theta)) / d.kappa).toBeLessThan(1e-9);
+        expect(Math.abs(d.kappa - taskKappa('planar3', s.theta)) / d.kappa).toBeLessThan(1e-9);
         // the pending step's dX (drawn as the arrow) is along G − E at the pose shown
         const r = await page.evaluate(() => {
           const st = (
