@@ -521,19 +521,21 @@ export class CharacterModel {
     if (!(frame >= 0 && frame <= MAX_ANIMATION_TIME * this.anim.fps))
       throw bad(`frame must be a whole number from 0 to ${MAX_ANIMATION_TIME * this.anim.fps}`);
     // every part checked: now the pose
+    // the goals first: the model checks them against its own bound, and a refusal there
+    // changes nothing (θ and the flags were checked above, with nothing to refuse)
+    this.quiet = true;
+    try {
+      this.ik.setEffectorGoals(goals);
+      this.ik.setTheta(theta);
+      this.ik.setSafeguard('error-scaled-damping', parts[4][1] === '1');
+      this.ik.setPinsFirst(parts[4][0] === '1');
+    } finally {
+      this.quiet = false;
+    }
     this.pendingSeek = null;
     this.fromAnimation = false;
     this.playing = false;
     this.playhead = frame;
-    this.quiet = true;
-    try {
-      this.ik.setSafeguard('error-scaled-damping', parts[4][1] === '1');
-      this.ik.setPinsFirst(parts[4][0] === '1');
-      this.ik.setTheta(theta);
-      this.ik.setEffectorGoals(goals);
-    } finally {
-      this.quiet = false;
-    }
     this.publish();
   }
 

@@ -120,6 +120,20 @@ describe('regression: the character page’s link reopens its pose (issue 20)', 
           .join('~'),
       /pose: frame must be a whole number/,
     ],
+    [
+      // within the solver's range, which the link's reader checks, but beyond the model's own
+      // bound (10³ × the reach): the model refuses it, and it is checked before anything changes
+      'a goal beyond the model’s bound, and a new playhead',
+      (l: string) => {
+        const p = l.split('~');
+        const goals = p[2].split('_');
+        goals[1] = ['1e5', ...goals[1].split(',').slice(1)].join(',');
+        p[2] = goals.join('_');
+        p[5] = '3';
+        return p.join('~');
+      },
+      /goals\.[a-z ]+\.position\[0\]: expected a coordinate within/,
+    ],
   ])('%s: refused naming the part, the pose shown kept', (_, make, message) => {
     const m = posed('humanoid');
     const before = snapshot(m);
