@@ -5,7 +5,8 @@
  */
 import { MULTI_STALL_RELATIVE, MULTI_STALL_WINDOW, type OutOfReach } from '../solver/index.ts';
 import { formatNumber, formatTick } from './format.ts';
-import type { StatusText } from './describe.ts';
+import { type StatusText, describeStatus } from './describe.ts';
+import type { IKState } from './ikModel.ts';
 
 const f = (x: number) => formatNumber(x, { digits: 3 });
 
@@ -98,4 +99,9 @@ export function describeTreeSettings(s: {
   return on.length
     ? `Safeguards on: ${on.join(', ')}.`
     : 'The lecture’s DLS, fixed λ, no safeguards.';
+}
+
+/** A model state's status in words, either goal form: the one goal's (describeStatus) or several's. */
+export function describeModelStatus(s: IKState): StatusText {
+  return s.form === 'several' ? describeTreeStatus(s) : describeStatus(s, s);
 }

@@ -987,8 +987,8 @@ export class IKModel {
     this.pinned = new Array<boolean>(M).fill(false);
   }
 
-  /** 'several' form: the goal set, in effector order, with the pins-first priorities. */
-  private goalSet(): MultiGoal[] {
+  /** 'several' form: the solver's goal set, in effector order, with the pins-first priorities. */
+  goalSet(): MultiGoal[] {
     const names = this.chainNow.effectors.names;
     return this.effectorGoals.map((g, e) => ({
       effector: names[e],

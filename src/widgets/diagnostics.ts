@@ -8,7 +8,7 @@
 import type { IKState } from '../model/ikModel.ts';
 import { DEFAULT_NEAR_SINGULAR_KAPPA, ILL_CONDITIONED_KAPPA } from '../solver/index.ts';
 import { describeSafeguards, describeStatus, lambdaShown } from '../model/describe.ts';
-import { describeTreeStatus } from '../model/describeTree.ts';
+import { describeModelStatus } from '../model/describeTree.ts';
 import { formatNumber, subscript } from '../model/format.ts';
 import { METHOD_NAMES } from '../model/options.ts';
 import { el } from './dom.ts';
@@ -177,7 +177,7 @@ export class DiagnosticsPanel {
 
   update(s: IKState): void {
     const rec = s.record;
-    const st = s.form === 'several' ? describeTreeStatus(s) : describeStatus(s, s);
+    const st = describeModelStatus(s);
     this.status.textContent =
       (st.sentence || 'no goal') +
       (rec.nearSingular && s.status === 'running' ? ' · near-singular (κ large)' : '');

@@ -188,15 +188,7 @@ export function installConsoleApi(h: ApiHost): void {
     get solver() {
       const s = m.state();
       const c = new IKSolver(s.chain, s.theta);
-      if (s.form === 'several')
-        return c.setGoals(
-          s.effectors.map((e) => ({
-            effector: e.name,
-            position: e.goal,
-            ...(e.orientation ? { orientation: e.orientation } : {}),
-            ...(s.pinsFirst ? { priority: e.pinned ? 1 : 2 } : {}),
-          })),
-        );
+      if (s.form === 'several') return c.setGoals(m.goalSet());
       return s.goal
         ? c.setGoal(
             s.orientation

@@ -5,8 +5,7 @@
  * in the panel's formatting. Hidden in present mode and embeds, which have their own.
  */
 import type { IKState } from '../../model/ikModel.ts';
-import { describeStatus } from '../../model/describe.ts';
-import { describeTreeStatus } from '../../model/describeTree.ts';
+import { describeModelStatus } from '../../model/describeTree.ts';
 import { formatNumber } from '../../model/format.ts';
 
 const f = (x: number) => formatNumber(x, { digits: 4 });
@@ -44,7 +43,7 @@ export class PhoneReadouts {
   update(s: IKState): void {
     if (s.version === this.version) return;
     this.version = s.version;
-    const st = s.form === 'several' ? describeTreeStatus(s) : describeStatus(s, s);
+    const st = describeModelStatus(s);
     this.values.get('kappa')!.textContent = f(s.record.kappa);
     this.values.get('err')!.textContent = f(s.record.positionError);
     const status = this.values.get('status')!;

@@ -6,8 +6,7 @@
  * Play/Pause, compare, Reset, the singularity path, and the keys.
  */
 import type { IKState } from '../../model/ikModel.ts';
-import { describeStatus } from '../../model/describe.ts';
-import { describeTreeStatus } from '../../model/describeTree.ts';
+import { describeModelStatus } from '../../model/describeTree.ts';
 import { formatNumber } from '../../model/format.ts';
 import { PresentMode as PresentWidget } from '../../widgets/present.ts';
 
@@ -93,7 +92,7 @@ export class PresentMode extends PresentWidget {
     if (!this.wants(s.version)) return;
     const rec = s.record,
       last = s.lastStep;
-    const st = s.form === 'several' ? describeTreeStatus(s) : describeStatus(s, s);
+    const st = describeModelStatus(s);
     this.show(
       s.version,
       {
