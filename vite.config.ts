@@ -42,10 +42,12 @@ export default defineConfig({
             // load before lesson 10.5, with the polyfill off). Not the solver's index, nor
             // model/describe.ts (which imports it): a group takes in its members' dependencies, and
             // the index re-exports the Puma's closed form, which only a lesson's solutions table
-            // loads (ON_DEMAND: solutionsTable)
+            // loads (ON_DEMAND: solutionsTable). The filter-factor plot too: the playground and the
+            // character page import it, a lesson loads it with its plots (src/plots/index.ts);
+            // in a chunk of its own it cost the playground 0.3 KB
             {
               name: 'core',
-              test: /(preload-helper|src[\\/](solver[\\/](?!analytic\.ts|wristPartitioned\.ts|index\.ts)|scene[\\/]webgl\.ts|pages[\\/]serviceWorker\.ts|widgets[\\/]storage\.ts|model[\\/]format\.ts|theme[\\/]palette\.ts|widgets[\\/](statusLive|dom)\.ts|model[\\/]animation[\\/]interpolations\.ts))/,
+              test: /(preload-helper|src[\\/](solver[\\/](?!analytic\.ts|wristPartitioned\.ts|index\.ts)|scene[\\/]webgl\.ts|pages[\\/]serviceWorker\.ts|widgets[\\/]storage\.ts|model[\\/]format\.ts|theme[\\/]palette\.ts|widgets[\\/](statusLive|dom)\.ts|model[\\/]animation[\\/]interpolations\.ts|plots[\\/]filterFactor\.ts))/,
             },
           ],
         },

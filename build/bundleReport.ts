@@ -8,11 +8,14 @@
  * lesson's scene and plots), with what those import in turn. Later is what a page loads only on
  * a user's action or for one element, named in ON_DEMAND with the reason; each of them is
  * checked to exist, and tests/e2e/bundle-budget.e2e.test.ts checks in the browser that a page
- * opening requests none of them and no more JavaScript than the budget.
+ * opening requests none of them and no more JavaScript than the budget. A lesson's plots are
+ * counted by page: a lesson loads the code of the plot kinds it has (its HTML's data-plot), not
+ * every kind, so each lesson is measured with its own.
  */
 import { gzipSync } from 'node:zlib';
 import { relative } from 'node:path';
 import type { Plugin } from 'vite';
+import { PLOT_KINDS } from '../src/model/lesson/schema.ts';
 
 type Chunk = {
   type: 'chunk';
@@ -81,6 +84,21 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
   },
 ];
 
+/**
+ * The chunk of a plot kind's code: src/plots/<kind in camelCase>.ts, loaded by a lesson page
+ * that has a plot of that kind (src/plots/index.ts; tests/build/plotModules.test.ts checks it).
+ */
+export const plotChunk = (kind: string): string =>
+  kind.replace(/-([a-z])/g, (_m, c: string) => c.toUpperCase());
+
+/** The chunks a page loads as it opens only when its content asks: the plot kinds' code. */
+const BY_PAGE: ReadonlySet<string> = new Set(PLOT_KINDS.map(plotChunk));
+
+/** The plot kinds' chunks a built page loads as it opens: one per data-plot kind in its HTML. */
+export const plotChunksOf = (html: string): string[] => [
+  ...new Set([...html.matchAll(/\bdata-plot="([a-z-]+)"/g)].map((m) => plotChunk(m[1]!))),
+];
+
 /** A chunk's name: its file name without the folder, the hash and the extension. */
 export const chunkName = (fileName: string): string =>
   fileName.replace(/^.*\//, '').replace(/-[\w-]{8}\.js$/, '');
@@ -99,8 +117,11 @@ export function pageLoads(
   chunks: ReadonlyMap<string, Chunk>,
   root: string,
   gzipKB: (file: string) => number,
+  pageChunks: (page: string) => string[] = () => [],
 ): PageLoad[] {
   const onDemand = (f: string) => ON_DEMAND.some((d) => d.chunk === chunkName(f));
+  const byPage = (f: string) => BY_PAGE.has(chunkName(f));
+  const fileOf = new Map([...chunks.keys()].map((f) => [chunkName(f), f]));
   const closure = (roots: string[], seen: Set<string>, follow: (c: Chunk) => string[]) => {
     const stack = [...roots],
       added: string[] = [];
@@ -117,20 +138,26 @@ export function pageLoads(
   const byLine = new Map<string, PageLoad>();
   for (const c of chunks.values()) {
     if (!c.isEntry || !c.facadeModuleId) continue;
-    // first load: the static imports, and the dynamic ones made as the page opens
+    const page = relative(root, c.facadeModuleId);
+    // first load: the static imports, the dynamic ones made as every such page opens, and
+    // those this page's content asks for (its plot kinds)
     const seen = new Set<string>();
-    const first = closure([c.fileName], seen, (x) => [
+    const follow = (x: Chunk) => [
       ...x.imports,
-      ...x.dynamicImports.filter((d) => !onDemand(d)),
-    ]);
+      ...x.dynamicImports.filter((d) => !onDemand(d) && !byPage(d)),
+    ];
+    const first = closure([c.fileName], seen, follow);
+    const own = pageChunks(page).map((n) => fileOf.get(n) ?? n);
+    first.push(...closure(own, seen, follow));
     const later: { name: string; kb: number }[] = [];
     for (const f of first)
       for (const d of chunks.get(f)!.dynamicImports) {
-        if (seen.has(d)) continue;
+        // another page's plot kinds are not this page's later
+        if (seen.has(d) || byPage(d)) continue;
         const added = closure([d], seen, (x) => [...x.imports, ...x.dynamicImports]);
         later.push({ name: chunkName(d), kb: kb(added) });
       }
-    const load = { pages: [relative(root, c.facadeModuleId)], first: kb(first), later };
+    const load = { pages: [page], first: kb(first), later };
     const key = `${load.first.toFixed(1)}|${later.map((l) => `${l.name}:${l.kb}`).join(',')}`;
     const same = byLine.get(key);
     if (same) same.pages.push(...load.pages);
@@ -141,11 +168,20 @@ export function pageLoads(
 
 export function bundleReport(): Plugin {
   let root = process.cwd();
+  const pageHtml = new Map<string, string>();
   return {
     name: 'ik-bundle-report',
     apply: 'build',
     configResolved(config) {
       root = config.root;
+    },
+    // each page's HTML source, to see which plot kinds it has (Vite drops a lesson's own entry
+    // chunk, and writes its HTML only after this plugin's generateBundle)
+    transform: {
+      order: 'pre',
+      handler(code, id) {
+        if (id.endsWith('.html')) pageHtml.set(relative(root, id), code);
+      },
     },
     generateBundle(_options, bundle) {
       const chunks = new Map<string, Chunk>();
@@ -169,7 +205,11 @@ export function bundleReport(): Plugin {
         if (!gz.has(f)) gz.set(f, gzipSync(chunks.get(f)!.code, { level: 9 }).length / 1024);
         return gz.get(f)!;
       };
-      const loads = pageLoads(chunks, root, gzipKB);
+      const loads = pageLoads(chunks, root, gzipKB, (page) => {
+        const html = pageHtml.get(page);
+        if (html === undefined) this.error(`bundleReport: no HTML seen for the page ${page}`);
+        return plotChunksOf(html);
+      });
       const label = (p: string[]) =>
         (p.length > 1 ? `${p.sort()[0]} and ${p.length - 1} more` : p[0]).padEnd(38);
       const lines = loads.map(

@@ -7,20 +7,7 @@
  */
 import type { PlotKind } from '../model/lesson/schema.ts';
 import type { LessonPlot, PlotContext, PlotFactory } from './types.ts';
-import { atlasPlot } from './atlas.ts';
-import { convergencePlot } from './convergence.ts';
-import { normalEquationsPlot } from './normalEquations.ts';
-import { eulerSlerpPlot } from './eulerSlerp.ts';
 import { messagePlot } from './common.ts';
-import { filterFactorPlot } from './filterFactor.ts';
-import { lambdaTradeoffPlot } from './lambdaTradeoff.ts';
-import { pathComparePlot } from './pathCompare.ts';
-import { sigmaThetaPlot } from './sigmaTheta.ts';
-import { solutionsPlot } from './solutions.ts';
-import { stepErrorPlot } from './stepError.ts';
-import { svdAccuracyPlot } from './svdAccuracy.ts';
-import { sweepsPlot } from './sweeps.ts';
-import { twoLinkPlot } from './twoLink.ts';
 
 /** Wrap a factory: an exception while it builds removes what it added and shows a message instead. */
 function guarded(kind: PlotKind, factory: PlotFactory): PlotFactory {
@@ -40,18 +27,55 @@ function guarded(kind: PlotKind, factory: PlotFactory): PlotFactory {
   };
 }
 
-export const PLOTS: Record<PlotKind, PlotFactory> = {
-  'filter-factor': guarded('filter-factor', filterFactorPlot),
-  'step-error': guarded('step-error', stepErrorPlot),
-  atlas: guarded('atlas', atlasPlot),
-  sweeps: guarded('sweeps', sweepsPlot),
-  'svd-accuracy': guarded('svd-accuracy', svdAccuracyPlot),
-  'lambda-tradeoff': guarded('lambda-tradeoff', lambdaTradeoffPlot),
-  'path-compare': guarded('path-compare', pathComparePlot),
-  'two-link': guarded('two-link', twoLinkPlot),
-  'sigma-theta': guarded('sigma-theta', sigmaThetaPlot),
-  convergence: guarded('convergence', convergencePlot),
-  'normal-equations': guarded('normal-equations', normalEquationsPlot),
-  'euler-slerp': guarded('euler-slerp', eulerSlerpPlot),
-  solutions: guarded('solutions', solutionsPlot),
+/**
+ * Each kind's factory, loaded when a page has a plot of that kind: a kind is used by one or two
+ * lessons, so a lesson loads only its own kinds' code. The module of kind `a-b` is `./aB.ts`
+ * (camelCase); the build's report (build/bundleReport.ts plotChunk) counts a lesson's kinds in
+ * its first load by that name, and tests/build/plotModules.test.ts checks the rule.
+ */
+const LOADERS: Record<PlotKind, () => Promise<PlotFactory>> = {
+  'filter-factor': async () => (await import('./filterFactor.ts')).filterFactorPlot,
+  'step-error': async () => (await import('./stepError.ts')).stepErrorPlot,
+  atlas: async () => (await import('./atlas.ts')).atlasPlot,
+  sweeps: async () => (await import('./sweeps.ts')).sweepsPlot,
+  'svd-accuracy': async () => (await import('./svdAccuracy.ts')).svdAccuracyPlot,
+  'lambda-tradeoff': async () => (await import('./lambdaTradeoff.ts')).lambdaTradeoffPlot,
+  'path-compare': async () => (await import('./pathCompare.ts')).pathComparePlot,
+  'two-link': async () => (await import('./twoLink.ts')).twoLinkPlot,
+  'sigma-theta': async () => (await import('./sigmaTheta.ts')).sigmaThetaPlot,
+  convergence: async () => (await import('./convergence.ts')).convergencePlot,
+  'normal-equations': async () => (await import('./normalEquations.ts')).normalEquationsPlot,
+  'euler-slerp': async () => (await import('./eulerSlerp.ts')).eulerSlerpPlot,
+  solutions: async () => (await import('./solutions.ts')).solutionsPlot,
 };
+
+/** Whether `kind` is a plot kind (a page's data-plot attribute is checked before it is loaded). */
+export const isPlotKind = (kind: string): kind is PlotKind => Object.hasOwn(LOADERS, kind);
+
+/**
+ * The factories of `kinds` (each loaded once), guarded: a kind whose code fails to load draws a
+ * message saying so instead.
+ */
+export async function loadPlots(kinds: Iterable<PlotKind>): Promise<Map<PlotKind, PlotFactory>> {
+  const wanted = [...new Set(kinds)];
+  const loaded = await Promise.all(
+    wanted.map(async (kind): Promise<[PlotKind, PlotFactory]> => {
+      try {
+        return [kind, guarded(kind, await LOADERS[kind]())];
+      } catch (err) {
+        console.error(err);
+        const why = err instanceof Error ? err.message : String(err);
+        return [
+          kind,
+          (ctx) =>
+            messagePlot(
+              ctx,
+              kind,
+              `This ${kind} plot's code could not be loaded (${why}); reload the page to try again.`,
+            ),
+        ];
+      }
+    }),
+  );
+  return new Map(loaded);
+}

@@ -10,7 +10,14 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
-import { ON_DEMAND, PAGE_BUDGET_KB, chunkName } from '../../build/bundleReport.ts';
+import {
+  ON_DEMAND,
+  PAGE_BUDGET_KB,
+  chunkName,
+  plotChunk,
+  plotChunksOf,
+} from '../../build/bundleReport.ts';
+import { PLOT_KINDS } from '../../src/model/lesson/schema.ts';
 import { nextFrames, withPage } from './harness.ts';
 import { waitForIk } from './ik-contract.ts';
 
@@ -35,6 +42,7 @@ function scriptsOf(page: Page): { name: string; kb: number }[] {
 
 const total = (s: { kb: number }[]) => s.reduce((t, x) => t + x.kb, 0);
 const later = new Set(ON_DEMAND.map((d) => d.chunk));
+const plotChunks = new Set(PLOT_KINDS.map(plotChunk));
 
 /** Open `path` in a page that records its scripts from the first request, wait for `ready`. */
 async function openRecorded(
@@ -56,6 +64,15 @@ async function openRecorded(
       scripts.filter((s) => later.has(s.name)).map((s) => s.name),
       `${path}: chunks the build counts as later`,
     ).toEqual([]);
+    // the plot kinds' code: this page's kinds, as the build counted them, and no other's
+    const html = readFileSync(join(distDir, path), 'utf8');
+    expect(
+      scripts
+        .filter((s) => plotChunks.has(s.name))
+        .map((s) => s.name)
+        .sort(),
+      `${path}: the plot kinds' chunks`,
+    ).toEqual(plotChunksOf(html).sort());
     await then(page, scripts);
   });
 }

@@ -275,13 +275,17 @@ const plotEls = [...document.querySelectorAll<HTMLElement>('figure.ik-plot')];
 const plotsReady =
   plotEls.length === 0
     ? Promise.resolve()
-    : import('../../plots/index').then(({ PLOTS }) => {
+    : import('../../plots/index').then(async ({ isPlotKind, loadPlots }) => {
+        // only this page's kinds are loaded (each lesson uses one or two)
+        const factories = await loadPlots(
+          plotEls.map((p) => p.dataset.plot ?? '').filter(isPlotKind),
+        );
         for (const p of plotEls) {
           const kind = p.dataset.plot as PlotKindName;
           const area = p.querySelector<HTMLElement>('.plot-area')!;
           const options = optionsOf(p);
           const figId = options.get('figure');
-          const factory = PLOTS[kind];
+          const factory = factories.get(kind);
           if (!factory) {
             showError(area, `Unknown plot kind ${kind}.`);
             continue;
