@@ -140,6 +140,8 @@ export {
   numericalRank,
   projectNullSpace,
   nullSpaceProjector,
+  jacobianDerivative,
+  jointAncestry,
   jointLimitGradient,
   jointLimitObjective,
   jointLimitStepScale,

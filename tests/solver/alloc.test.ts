@@ -51,6 +51,7 @@ const MATRIX: [string, string, object][] = [
     'dls (defaults), nullSpace limits, orientationWeight 0.3',
     { nullSpace: 'limits', orientationWeight: 0.3 },
   ],
+  ['arm7 pose', 'dls (defaults), nullSpace manipulability', { nullSpace: 'manipulability' }],
   // cyclic coordinate descent, one sweep per step (ccd.ts)
   ['arm7', 'ccd, the lecture’s iteration', { ...lecture, method: 'ccd' }],
 ];

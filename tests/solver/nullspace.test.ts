@@ -306,7 +306,7 @@ describe("(c) nullSpace 'limits': ends farther from the joint limits", () => {
         const goal = {
           position: forwardKinematics(chain, randomTheta(rand, chain.lower, chain.upper)).position,
         };
-        for (const nullSpace of ['home', 'limits'] as const) {
+        for (const nullSpace of ['home', 'limits', 'manipulability'] as const) {
           const res = solveIK(chain, p.home, goal, {
             method,
             nullSpace,

@@ -48,6 +48,8 @@ export {
   numericalRank,
   projectNullSpace,
   nullSpaceProjector,
+  jacobianDerivative,
+  jointAncestry,
   jointLimitGradient,
   jointLimitObjective,
   jointLimitStepScale,

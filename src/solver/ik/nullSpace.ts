@@ -19,7 +19,7 @@
  * selfMotion() walks along that null space: the "self-motion" of a redundant arm, which moves
  * the joints while the hand stays put. It is not per-frame code; it allocates its workspaces.
  */
-import type { Chain } from '../chain.ts';
+import { JOINT_PRISMATIC, type Chain } from '../chain.ts';
 import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
 import { DEFAULT_RCOND, applyGains, pinvGains } from '../inverse.ts';
 import { norm2, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
@@ -144,6 +144,125 @@ export function jointLimitObjective(chain: Chain, theta: ArrayLike<number>): num
     h += 0.5 * d * d;
   }
   return h;
+}
+
+/**
+ * Which joints move which: out[k·n + j] = 1 when joint k is a strict ancestor of joint j (moving
+ * θ_k moves joint j's frame T_j), else 0. A serial chain's is 1 for k < j. Allocates (set-up).
+ */
+export function jointAncestry(chain: Chain): Uint8Array {
+  const n = chain.n,
+    out = new Uint8Array(n * n);
+  for (let j = 0; j < n; j++)
+    for (let k = chain.parents[j]; k >= 0; k = chain.parents[k]) out[k * n + j] = 1;
+  return out;
+}
+
+/**
+ * ∂(v_j, ω_j)/∂θ_k, the derivative of effector e's Jacobian column j by joint k, from the frames
+ * of computeFrames, into out[o … o+5] (v then ω, world). With u the joint axes R z, P the joint
+ * origins and P_e the effector (the columns' notation, kinematics.ts), joint k moves what comes
+ * after it: a revolute k turns it, a prismatic k slides it,
+ *     revolute k:   ∂u_j = u_k × u_j,  ∂P_j = u_k × (P_j − P_k),  ∂P_e = u_k × (P_e − P_k)
+ *     prismatic k:  ∂u_j = 0,          ∂P_j = u_k,                ∂P_e = u_k
+ * (∂u_j, ∂P_j only when k is a strict ancestor of j, `ancestry` from jointAncestry; ∂P_e only when
+ * k moves e), so that
+ *     revolute j:   ∂v_j = ∂u_j × (P_e − P_j) + u_j × (∂P_e − ∂P_j),  ∂ω_j = ∂u_j
+ *     prismatic j:  ∂v_j = ∂u_j,                                     ∂ω_j = 0,
+ * and 0 when j does not move e. The second derivatives of the forward kinematics, exact (tests:
+ * central differences of the Jacobian). Allocation-free.
+ */
+export function jacobianDerivative(
+  out: Float64Array,
+  o: number,
+  chain: Chain,
+  frames: Float64Array,
+  ancestry: Uint8Array,
+  e: number,
+  j: number,
+  k: number,
+): Float64Array {
+  const n = chain.n,
+    moves = chain.effectors.ancestors;
+  for (let c = 0; c < 6; c++) out[o + c] = 0;
+  if (moves[n * e + j] === 0 || moves[n * e + k] === 0) return out;
+  const axes = chain.axes,
+    fj = 16 * j,
+    fk = 16 * k,
+    fe = 16 * (n + e);
+  // u_k, u_j = R z (world)
+  const kx = axes[3 * k],
+    ky = axes[3 * k + 1],
+    kz = axes[3 * k + 2];
+  const ukx = frames[fk] * kx + frames[fk + 4] * ky + frames[fk + 8] * kz,
+    uky = frames[fk + 1] * kx + frames[fk + 5] * ky + frames[fk + 9] * kz,
+    ukz = frames[fk + 2] * kx + frames[fk + 6] * ky + frames[fk + 10] * kz;
+  const jx = axes[3 * j],
+    jy = axes[3 * j + 1],
+    jz = axes[3 * j + 2];
+  const ujx = frames[fj] * jx + frames[fj + 4] * jy + frames[fj + 8] * jz,
+    ujy = frames[fj + 1] * jx + frames[fj + 5] * jy + frames[fj + 9] * jz,
+    ujz = frames[fj + 2] * jx + frames[fj + 6] * jy + frames[fj + 10] * jz;
+  const after = ancestry[k * n + j] === 1,
+    kRevolute = chain.types[k] !== JOINT_PRISMATIC;
+  // ∂u_j, ∂P_j, ∂P_e
+  let dux = 0,
+    duy = 0,
+    duz = 0,
+    dpx = 0,
+    dpy = 0,
+    dpz = 0,
+    dex: number,
+    dey: number,
+    dez: number;
+  if (kRevolute) {
+    const ex = frames[fe + 12] - frames[fk + 12],
+      ey = frames[fe + 13] - frames[fk + 13],
+      ez = frames[fe + 14] - frames[fk + 14];
+    dex = uky * ez - ukz * ey;
+    dey = ukz * ex - ukx * ez;
+    dez = ukx * ey - uky * ex;
+    if (after) {
+      dux = uky * ujz - ukz * ujy;
+      duy = ukz * ujx - ukx * ujz;
+      duz = ukx * ujy - uky * ujx;
+      const px = frames[fj + 12] - frames[fk + 12],
+        py = frames[fj + 13] - frames[fk + 13],
+        pz = frames[fj + 14] - frames[fk + 14];
+      dpx = uky * pz - ukz * py;
+      dpy = ukz * px - ukx * pz;
+      dpz = ukx * py - uky * px;
+    }
+  } else {
+    dex = ukx;
+    dey = uky;
+    dez = ukz;
+    if (after) {
+      dpx = ukx;
+      dpy = uky;
+      dpz = ukz;
+    }
+  }
+  if (chain.types[j] === JOINT_PRISMATIC) {
+    out[o] = dux;
+    out[o + 1] = duy;
+    out[o + 2] = duz;
+    return out;
+  }
+  // ∂v_j = ∂u_j × (P_e − P_j) + u_j × (∂P_e − ∂P_j),  ∂ω_j = ∂u_j
+  const rx = frames[fe + 12] - frames[fj + 12],
+    ry = frames[fe + 13] - frames[fj + 13],
+    rz = frames[fe + 14] - frames[fj + 14];
+  const sx = dex - dpx,
+    sy = dey - dpy,
+    sz = dez - dpz;
+  out[o] = duy * rz - duz * ry + (ujy * sz - ujz * sy);
+  out[o + 1] = duz * rx - dux * rz + (ujz * sx - ujx * sz);
+  out[o + 2] = dux * ry - duy * rx + (ujx * sy - ujy * sx);
+  out[o + 3] = dux;
+  out[o + 4] = duy;
+  out[o + 5] = duz;
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -25,9 +25,14 @@ export const IK_METHODS: readonly IKMethod[] = ['dls', 'pinv', 'sdls', 'transpos
  * The secondary task in the null space of J (nullSpace.ts): none; toward a home posture; away
  * from the joint limits.
  */
-export type NullSpaceObjective = 'off' | 'home' | 'limits';
-export const NULL_SPACE_OBJECTIVES: readonly NullSpaceObjective[] = ['off', 'home', 'limits'];
-/** The gain k of the null-space objective (per iteration): z = k (θ_home − θ), or z = −k ρ ∇H. */
+export type NullSpaceObjective = 'off' | 'home' | 'limits' | 'manipulability';
+export const NULL_SPACE_OBJECTIVES: readonly NullSpaceObjective[] = [
+  'off',
+  'home',
+  'limits',
+  'manipulability',
+];
+/** The gain k of the null-space objective (per iteration): z = k (θ_home − θ), −k ρ ∇H, or k ∇ ln w. */
 export const DEFAULT_NULL_SPACE_GAIN = 0.5;
 
 export interface IKOptions {
@@ -90,6 +95,13 @@ export interface IKOptions {
    *                    with both limits finite: away from the limits. ρ = min_j (max_j − min_j)²,
    *                    1/(H's largest curvature), so that k is the same step for both objectives
    *                    (nullSpace.ts jointLimitStepScale; ρ = 17.5 rad² for arm7).
+   *   'manipulability' z = k ∇ ln w, w = Π_{i<r} σ_i (Yoshikawa's √det(J Jᵀ) at full row rank):
+   *                    toward poses where J is better conditioned, away from the singularities
+   *                    (the gradient exact, from J's derivatives: nullSpace.ts jacobianDerivative).
+   *                    The hand settles only once w is largest along the self-motion (until then
+   *                    the posture moves, and the hand drifts with it to second order): arm7 from
+   *                    home to 40 random goals took 1173 iterations at k = 1 against 240 without,
+   *                    and k = 0.25 left 4 of them at maxIterations (tests/solver/manipulability).
    * With a trust region (maxJointStep), the primary step keeps its priority: the null-space term
    * is scaled down, alone, to the room ‖dΘ‖ ≤ maxJointStep leaves; without one it is added whole.
    * A chain without redundancy at the pose (rank J = n) has no null space, and nothing changes.

@@ -102,7 +102,13 @@ import {
   STALL_WINDOW,
   resolveOptions,
 } from './options.ts';
-import { jointLimitGradient, jointLimitStepScale, projectNullSpace } from './nullSpace.ts';
+import {
+  jacobianDerivative,
+  jointAncestry,
+  jointLimitGradient,
+  jointLimitStepScale,
+  projectNullSpace,
+} from './nullSpace.ts';
 import { ccdSweep, ccdWorkspaceSize } from './ccd.ts';
 import { LIMIT_PASSES, holdPastLimits, reduceToFreeJoints } from './limits.ts';
 import {
@@ -498,6 +504,10 @@ export class IKSolver {
   private reachDue = true;
   /** ρ of nullSpace 'limits' (nullSpace.ts jointLimitStepScale): z = −k ρ ∇H. */
   private readonly limitStepScale: number;
+  /** nullSpace 'manipulability': which joints move which (jointAncestry), (J⁺)ᵀ, and ∂J₆ column scratch. */
+  private readonly ancestry: Uint8Array;
+  private readonly nsY: Float64Array;
+  private readonly nsD6 = new Float64Array(6);
   private iteration = 0;
   private status: MultiStatus = 'running';
   private stallCause: StallCause | null = null;
@@ -623,6 +633,8 @@ export class IKSolver {
     this.goalQuat[3] = 1;
     this.goalWeight[0] = 1;
     this.limitStepScale = jointLimitStepScale(chain);
+    this.ancestry = jointAncestry(chain);
+    this.nsY = new Float64Array(mMax * n);
     this.locked = new Uint8Array(n);
     this.record = this.makeRecord(taskRows(chain), 1);
     if (theta0 !== undefined) this.setTheta(theta0);
@@ -1916,20 +1928,24 @@ export class IKSolver {
     const S = f.S,
       V = f.V,
       k = f.k;
+    // the rank r: the σ_i > rcond·σ_max (and > 0), those J⁺ inverts
+    const cut = o.rcond * S[0];
+    let rank = 0;
+    while (rank < k && S[rank] > cut && S[rank] > 0) rank++;
     // z
     const gain = o.nullSpaceGain;
     if (o.nullSpace === 'home') {
       const home = o.nullSpaceTarget;
       for (let j = 0; j < n; j++) z[j] = gain * (home[j] - th[j]);
-    } else {
+    } else if (o.nullSpace === 'limits') {
       jointLimitGradient(z, this.chain, th);
       const g = -gain * this.limitStepScale;
       for (let j = 0; j < n; j++) z[j] *= g;
+    } else {
+      this.logManipulabilityGradient(z, f, rank);
+      for (let j = 0; j < n; j++) z[j] *= gain;
     }
-    // q = (I − J⁺J) z, over the rank r: the σ_i > rcond·σ_max (and > 0), those J⁺ inverts
-    const cut = o.rcond * S[0];
-    let rank = 0;
-    while (rank < k && S[rank] > cut && S[rank] > 0) rank++;
+    // q = (I − J⁺J) z, over the rank r
     projectNullSpace(q, V, n, k, rank, z);
     norm2Into(sc, SC_NULL, q, 0, n);
     // the step asked for, before the trust region: DLS's Σ t_i v_i at λ_base (tScratch), or the
@@ -1974,6 +1990,63 @@ export class IKSolver {
       const s = cap / norm;
       for (let j = 0; j < n; j++) dTheta[j] *= s;
       for (let i = 0; i < k; i++) gains[i] *= s;
+    }
+  }
+
+  /**
+   * ∇ ln w into `z` (length n), w = Π_{i<r} σ_i the manipulability of the iteration's task J
+   * (Yoshikawa's √det(J Jᵀ) when J has full row rank; r from the pseudoinverse's cut-off), from
+   * the SVD in `f` and the frames of this Θ:
+   *     ∂ ln w/∂θ_k = Σ_{i<r} u_iᵀ (∂J/∂θ_k) v_i / σ_i = Σ_{a,j} Y_aj ∂J_aj/∂θ_k,
+   *     Y = Σ_{i<r} u_i v_iᵀ / σ_i = (J⁺)ᵀ,
+   * ∂J/∂θ_k the derivative of each goal's effector columns (nullSpace.ts jacobianDerivative),
+   * weighted and taken to the task rows as stackedTaskJacobian does. ln w rather than w: its
+   * gradient does not change when the arm is scaled (w scales by lengthᵐ), so one gain k fits
+   * every chain. Allocation-free.
+   */
+  private logManipulabilityGradient(z: Float64Array, f: SVDWorkspace, rank: number): void {
+    const chain = this.chain,
+      n = chain.n,
+      m = f.m,
+      k = f.k,
+      U = f.U,
+      V = f.V,
+      S = f.S,
+      Y = this.nsY,
+      d6 = this.nsD6,
+      frames = this.frames,
+      ow = this.options.orientationWeight,
+      planar = chain.planar !== null;
+    // Y = Σ_{i<r} u_i v_iᵀ / σ_i
+    for (let a = 0; a < m; a++)
+      for (let j = 0; j < n; j++) {
+        let s = 0;
+        for (let i = 0; i < rank; i++) s += (U[a * k + i] * V[j * k + i]) / S[i];
+        Y[a * n + j] = s;
+      }
+    for (let q = 0; q < n; q++) {
+      let g = 0;
+      for (let goal = 0, row = 0; goal < this.K; goal++) {
+        const e = this.selection[goal],
+          w = this.goalWeight[goal],
+          oriented = this.goalOriented[goal] === 1,
+          wo = oriented ? w * ow : w,
+          r = this.goalRows[goal],
+          Sel = oriented ? this.selPose : this.selPosition;
+        for (let j = 0; j < n; j++) {
+          jacobianDerivative(d6, 0, chain, frames, this.ancestry, e, j, q);
+          for (let c = 0; c < 3; c++) d6[c] *= w;
+          for (let c = 3; c < 6; c++) d6[c] *= wo;
+          for (let c = 0; c < r; c++) {
+            let t = 0;
+            if (planar) for (let p = 0; p < 6; p++) t += Sel[c * 6 + p] * d6[p];
+            else t = d6[c];
+            g += Y[(row + c) * n + j] * t;
+          }
+        }
+        row += r;
+      }
+      z[q] = g;
     }
   }
 
