@@ -5,7 +5,9 @@
  * one lies along the solver's u₂ and the green one along u₁, as far as the pixels' second moments
  * can tell; the blue one stretches as the arm straightens. Screenshots at 1366×768, 390×844 and
  * in projector mode go to screenshots/lesson-forces-*.png, and axe finds nothing serious in
- * either mode. (lessons-exercises-2 marks the lesson's exercises, as for every lesson.)
+ * either mode. The climbing figure (nullspace=manipulability) solves in the page to the numbers the
+ * text quotes (w from the page's own σ, recomputed in tests/lessons/climb.test.ts), and its line
+ * under the figure names the secondary task. (lessons-exercises-2 marks the lesson's exercises, as for every lesson.)
  */
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -19,6 +21,8 @@ const SLUG = '07-5-forces';
 const TOLERANCE = 40;
 
 type State = {
+  iterations: number;
+  status: string;
   theta: Float64Array;
   frames: Float64Array;
   record: { sigma: Float64Array; U: Float64Array };
@@ -29,6 +33,7 @@ type LessonApi = {
       string,
       {
         state(): State;
+        run(a: 'solve' | 'play' | 'step'): Promise<void>;
         setTheta(t: number[]): void;
         toScreen(p: number[]): { x: number; y: number } | null;
         framesDrawn(): number;
@@ -159,6 +164,40 @@ describe.skipIf(!baseURL)('lesson 7.5: forces and manipulability', () => {
       expect(pixelsOf(img, LESSON_COLORS.force).length).toBeGreaterThan(300);
       await screenshot(page, 'lesson-forces-projector');
       expect(await axeSerious(page)).toEqual([]);
+    });
+  });
+
+  it('the climbing figure: w from 1.04 to 1.441 in 36 iterations, and the line under it names the task', async () => {
+    await withPage(`${baseURL}lessons/${SLUG}.html`, async ({ page }) => {
+      await page.setViewportSize({ width: 1366, height: 768 });
+      await openLesson(page, SLUG);
+      const fig = page.locator('#figure-climb');
+      await fig.scrollIntoViewIfNeeded();
+      await page.waitForFunction(
+        () => (window as unknown as LessonApi).lesson.figures.climb.framesDrawn() > 0,
+        undefined,
+        { timeout: 30_000 },
+      );
+      await expect
+        .poll(() => fig.textContent())
+        .toContain('toward a larger manipulability w = σ₁⋯σₘ, with k = 1');
+      const w = () =>
+        page.evaluate(() => {
+          const s = (window as unknown as LessonApi).lesson.figures.climb.state();
+          return {
+            w: Array.from(s.record.sigma).reduce((a, b) => a * b, 1),
+            iterations: s.iterations,
+            status: s.status,
+          };
+        });
+      expect((await w()).w.toFixed(2)).toBe('1.04');
+      await page.evaluate(() => (window as unknown as LessonApi).lesson.figures.climb.run('solve'));
+      await expect.poll(async () => (await w()).status, { timeout: 30_000 }).toBe('converged');
+      const end = await w();
+      expect(end.iterations).toBe(36);
+      expect(end.w.toFixed(3)).toBe('1.441');
+      await nextFrames(page, 5);
+      await fig.screenshot({ path: 'screenshots/lesson-forces-climb.png' });
     });
   });
 });

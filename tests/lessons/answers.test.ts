@@ -123,6 +123,19 @@ const FORCES: Record<string, () => number> = {
     const s = sigmas2([0.5, Math.PI / 6]);
     return 1 / (s[0] * s[1]);
   },
+  // ∂ ln w/∂θ₂ at θ₂ = 60°, by central differences of ln σ₁σ₂ (the SVD, not the closed form
+  // l₁l₂|sin θ₂|), checked against cot θ₂, and the same for doubled links
+  '07-5-forces/dlogw': () => {
+    const h = 1e-6,
+      lnW = (t2: number, l = 1) => {
+        const s = sigmas2([0.5, t2], l * L1, l * L2);
+        return Math.log(s[0] * s[1]);
+      };
+    const d = (lnW(Math.PI / 3 + h) - lnW(Math.PI / 3 - h)) / (2 * h);
+    expect(d).toBeCloseTo(1 / Math.tan(Math.PI / 3), 8);
+    expect((lnW(Math.PI / 3 + h, 2) - lnW(Math.PI / 3 - h, 2)) / (2 * h)).toBeCloseTo(d, 8);
+    return d;
+  },
 };
 
 /** The leading flop terms of DLS's two forms for J of m rows and k = n − 1 columns (lesson 8). */

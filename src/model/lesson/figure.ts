@@ -400,7 +400,7 @@ export function figureSettingsText(s: IKState, o: FigureOptions): string {
       : x.nullSpace === 'limits'
         ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·(−kρ∇H) away from the joint limits, with k = ${gain}.`
         : x.nullSpace === 'manipulability'
-          ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·k∇ln w toward a larger manipulability w = σ₁⋯σ_m, with k = ${gain}.`
+          ? ` Plus a secondary task in the null space, dΘ += (I − J⁺J)·k∇ln w toward a larger manipulability w = σ₁⋯σₘ, with k = ${gain}.`
           : '';
   const orient = o.orientation
     ? ` The goal has an orientation (${x.orientationWeight !== undefined ? `angular rows weighted by w = ${formatNumber(x.orientationWeight, { digits: 3 })}` : 'rows unweighted'}).`
