@@ -830,10 +830,15 @@ function renderExercise(ctx: Ctx, d: Directive): string {
   if (answer !== undefined) {
     const a = parseNumberOption(answer),
       tol = d.opts.has('tol') ? parseNumberOption(d.opts.get('tol')!) : defaultTolerance(a);
-    // a wrong answer's feedback leads to the step, and never holds the answer
+    // a wrong answer's feedback leads to the step, and never holds the answer; nor does a hint,
+    // which a student reads before answering
     parts.wrong.forEach((t, i) => {
       inline(t, lines.wrong[i]);
       checkHidesAnswer(ctx, t, 'wrong:', answer, a, tol, lines.wrong[i]);
+    });
+    parts.hint.forEach((t, i) => {
+      inline(t, lines.hint[i]);
+      checkHidesAnswer(ctx, t, 'hint:', answer, a, tol, lines.hint[i]);
     });
     for (const w of wrongValues) {
       const v = parseNumberOption(w.value);
@@ -862,6 +867,7 @@ function renderExercise(ctx: Ctx, d: Directive): string {
           what: `the feedback of the option "${c.text.trim()}"`,
         })),
       ...parts.wrong.map((t, i) => ({ text: t, line: lines.wrong[i], what: 'this wrong: line' })),
+      ...parts.hint.map((t, i) => ({ text: t, line: lines.hint[i], what: 'this hint: line' })),
     ];
     for (const t of told) {
       inline(t.text, t.line);
@@ -870,7 +876,9 @@ function renderExercise(ctx: Ctx, d: Directive): string {
         throw new LessonError(
           ctx.file,
           t.line,
-          `${t.what} gives away ${given}: a student who picked a wrong option would read which one is right. Say why the option picked fails instead (a question, or the step to look at)`,
+          t.what === 'this hint: line'
+            ? `${t.what} gives away ${given}: a student who asks for a hint would read which option is right. Point to the step to take instead (a question, or where to look)`
+            : `${t.what} gives away ${given}: a student who picked a wrong option would read which one is right. Say why the option picked fails instead (a question, or the step to look at)`,
         );
     }
   }
@@ -934,7 +942,7 @@ function checkHidesAnswer(
     throw new LessonError(
       ctx.file,
       line,
-      `this ${what} line gives the answer away: it says ${hit.text.trim()}, which the exercise accepts (answer=${answer}${tol > 0 ? `, within ±${Number(tol.toPrecision(3))}` : ''}): a student who answered wrong would read the right number. Point to the step that went wrong instead (a question, or where to look)`,
+      `this ${what} line gives the answer away: it says ${hit.text.trim()}, which the exercise accepts (answer=${answer}${tol > 0 ? `, within ±${Number(tol.toPrecision(3))}` : ''}): a student who ${what === 'hint:' ? 'asks for a hint' : 'answered wrong'} would read the right number. Point to the step that went wrong instead (a question, or where to look)`,
     );
 }
 

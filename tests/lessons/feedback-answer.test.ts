@@ -151,3 +151,39 @@ describe('option feedback and wrong: lines of a choice never restate the right o
     ).not.toThrow();
   });
 });
+
+describe('hint: lines, which a student reads before answering, never hold the answer either', () => {
+  it('refuses a numeric exercise’s hint that holds its answer, at the hint’s line', () => {
+    const e = errorOf(
+      `${FRONT}::: exercise id=e kind=numeric answer=-0.7\nHow much?\nhint: Link 2 is 0.7 long, pointing up.\nwrong: Mind the order of the cross product.\n:::\n`,
+    );
+    expect(e.line).toBe(8);
+    expect(e.message).toMatch(/this hint: line gives the answer away: it says 0\.7,/);
+    expect(e.message).toContain('a student who asks for a hint would read the right number');
+  });
+
+  it('refuses a choice exercise’s hint that names the right option, at the hint’s line', () => {
+    const e = errorOf(
+      `${FRONT}::: exercise id=c kind=choice\nWhich?\nhint: The pseudoinverse uses the whole linear model.\n- [x] The pseudoinverse\n- [ ] The transpose\n:::\n`,
+    );
+    expect(e.line).toBe(8);
+    expect(e.message).toMatch(
+      /this hint: line gives away the right option's text \("The pseudoinverse"\): a student who asks for a hint/,
+    );
+  });
+
+  it('accepts hints that point to the step', () => {
+    expect(() =>
+      compileLesson(
+        'lessons/x.md',
+        `${FRONT}::: exercise id=c kind=choice\nWhich?\nhint: One of them solves the whole linear model. Which?\n- [x] The pseudoinverse\n- [ ] The transpose\n:::\n`,
+      ),
+    ).not.toThrow();
+    expect(() =>
+      compileLesson(
+        'lessons/x.md',
+        `${FRONT}::: exercise id=e kind=numeric answer=-0.7\nHow much?\nhint: Where is $P_n$ at that pose?\n:::\n`,
+      ),
+    ).not.toThrow();
+  });
+});
