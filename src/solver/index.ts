@@ -211,6 +211,10 @@ export {
   MIN_NORMAL,
   isSubnormal,
   quatFromMat4,
+  mat4FromPose,
+  mat4Identity,
+  mat4MultiplyAffine,
+  rpyFromMat4,
 } from './linalg.ts';
 export { mulberry32, mulberry32Next, randomPose, randomPoseFromState } from './random.ts';
 export {

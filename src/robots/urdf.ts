@@ -1,0 +1,566 @@
+/**
+ * URDF (the ROS Unified Robot Description Format) to the project's ChainSpec.
+ *
+ * A URDF robot is a tree of links joined by joints. Joint k's frame, in its parent link's frame,
+ * is origin_k = Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll) (URDF's fixed-axis roll-pitch-yaw,
+ * the same as ChainSpec's origins), and its child link's frame is
+ *   T_child = T_parent · origin_k · Motion_k(θ_k),
+ * Motion_k a rotation by θ_k about the unit axis (revolute, continuous) or a translation θ_k·axis
+ * (prismatic), the identity for a fixed joint. That is ChainSpec's product term for term, so:
+ * - the movable joints on the path from the root link to the tip, in order from the root, are the
+ *   chain's joints, named as in the URDF; `continuous` is revolute without limits;
+ * - a fixed joint F between two movable joints folds into the next one's origin: that origin is
+ *   F_1 · … · F_m · origin_k (composed, then written back as xyz/rpy); fixed joints after the last
+ *   movable joint make the tool (or, with several tips, each tip's effector origin);
+ * - an axis is normalised, and a missing one is (1, 0, 0), as the URDF specification says.
+ * Refused, with a URDFError naming the element and its line: text that is not XML, a document
+ * without <robot>, a tip or root that is not a link, two joints with the same child (a link with
+ * two parents) and loops, a `floating` or `planar` joint on the path (six or three coordinates in
+ * one joint: ChainSpec has one per joint), a `mimic` joint on the path (see below), and any
+ * number that is not finite.
+ *
+ * Mimic joints: a mimic joint follows its leader, θ = multiplier·θ_leader + offset, so the two are
+ * one coordinate and the leader's Jacobian column is the sum of both joints' columns. ChainSpec
+ * has no coupled joints (one coordinate per joint throughout the solver, its limits and its
+ * panels), so a mimic joint on the path is refused; mimic joints elsewhere (a gripper's second
+ * finger, off the arm's path) are read and left out.
+ */
+import {
+  ChainSpecError,
+  mat4FromPose,
+  mat4Identity,
+  mat4MultiplyAffine,
+  normalizeChainSpec,
+  rpyFromMat4,
+  type ChainSpec,
+  type EffectorSpec,
+  type JointSpec,
+  type Pose,
+  type Vec3,
+} from '../solver/index.ts';
+import { parseXml, XmlError, type XmlElement } from './xml.ts';
+
+/** Bad URDF: the message names the element and its line (`line 12: <joint name="elbow"> …`). */
+export class URDFError extends Error {
+  /** The line (from 1) of the element at fault. */
+  readonly line: number;
+  /** The element, as it reads in the message: `<joint name="elbow">`. */
+  readonly element: string;
+  constructor(line: number, element: string, message: string) {
+    super(`line ${line}: ${element ? `${element} ` : ''}${message}`);
+    this.name = 'URDFError';
+    this.line = line;
+    this.element = element;
+  }
+}
+
+export type URDFJointType =
+  'revolute' | 'continuous' | 'prismatic' | 'fixed' | 'floating' | 'planar';
+const JOINT_TYPES: readonly URDFJointType[] = [
+  'revolute',
+  'continuous',
+  'prismatic',
+  'fixed',
+  'floating',
+  'planar',
+];
+
+export interface URDFMimic {
+  readonly joint: string;
+  readonly multiplier: number;
+  readonly offset: number;
+  readonly line: number;
+}
+
+export interface URDFJoint {
+  readonly name: string;
+  readonly type: URDFJointType;
+  readonly parent: string;
+  readonly child: string;
+  readonly origin: Required<Pose>;
+  /** Unit axis ((1, 0, 0) when absent); for a fixed joint as given, unused. */
+  readonly axis: Vec3;
+  /** [lower, upper] of a revolute or prismatic joint; null for the others. */
+  readonly limits: [number, number] | null;
+  readonly mimic: URDFMimic | null;
+  readonly line: number;
+}
+
+export interface URDFLink {
+  readonly name: string;
+  readonly line: number;
+}
+
+/** A parsed robot: its links and joints in document order, and the tree they form. */
+export interface URDFRobot {
+  readonly name: string;
+  readonly line: number;
+  readonly links: readonly URDFLink[];
+  readonly joints: readonly URDFJoint[];
+  /** The root link: the one link that is no joint's child. */
+  readonly root: string;
+  /** The joint whose child each link is (absent for the root). */
+  readonly parentJoint: ReadonlyMap<string, URDFJoint>;
+  /** The joints whose parent each link is, in document order. */
+  readonly childJoints: ReadonlyMap<string, readonly URDFJoint[]>;
+}
+
+/** How an element reads in messages: `<joint name="elbow">`, or `<origin>`. */
+function describe(el: XmlElement): string {
+  const n = el.attributes.name;
+  return n === undefined ? `<${el.name}>` : `<${el.name} name=${JSON.stringify(n)}>`;
+}
+
+/** A decimal number as XML Schema's double writes it (no hex, no "Infinity", no empty string). */
+const NUMBER = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
+
+/** The attribute `attr` of `el` as `count` finite numbers, or `fallback` when absent. */
+function numbers(
+  el: XmlElement,
+  owner: XmlElement,
+  attr: string,
+  count: number,
+  fallback: number[] | null,
+): number[] {
+  const raw = el.attributes[attr];
+  const where = el === owner ? describe(el) : `${describe(owner)}: <${el.name}>`;
+  if (raw === undefined) {
+    if (fallback) return fallback;
+    throw new URDFError(el.line, where, `has no ${attr} attribute`);
+  }
+  const parts = raw
+    .trim()
+    .split(/\s+/)
+    .filter((s) => s !== '');
+  const want = count === 1 ? 'a finite number' : `${count} finite numbers`;
+  if (parts.length !== count)
+    throw new URDFError(el.line, where, `${attr}=${JSON.stringify(raw)} must be ${want}`);
+  return parts.map((p) => {
+    const v = Number(p);
+    if (!NUMBER.test(p) || !Number.isFinite(v))
+      throw new URDFError(
+        el.line,
+        where,
+        `${attr}=${JSON.stringify(raw)} must be ${want} (${JSON.stringify(p)} is not)`,
+      );
+    return v;
+  });
+}
+
+function childrenNamed(el: XmlElement, name: string): XmlElement[] {
+  return el.children.filter((c) => c.name === name);
+}
+
+/** At most one child element `name` of `el`. */
+function single(el: XmlElement, name: string): XmlElement | null {
+  const list = childrenNamed(el, name);
+  if (list.length > 1)
+    throw new URDFError(
+      list[1].line,
+      describe(el),
+      `has a second <${name}> (the first is on line ${list[0].line})`,
+    );
+  return list[0] ?? null;
+}
+
+function requiredName(el: XmlElement): string {
+  const n = el.attributes.name;
+  if (n === undefined || n.trim() === '')
+    throw new URDFError(el.line, `<${el.name}>`, 'has no name attribute');
+  return n;
+}
+
+function linkRef(joint: XmlElement, tag: 'parent' | 'child'): { name: string; line: number } {
+  const el = single(joint, tag);
+  if (!el) throw new URDFError(joint.line, describe(joint), `has no <${tag} link="…"/>`);
+  const link = el.attributes.link;
+  if (link === undefined || link === '')
+    throw new URDFError(el.line, `${describe(joint)}: <${tag}>`, 'has no link attribute');
+  return { name: link, line: el.line };
+}
+
+function readJoint(el: XmlElement): URDFJoint {
+  const name = requiredName(el);
+  const where = describe(el);
+  const type = el.attributes.type as URDFJointType | undefined;
+  if (type === undefined) throw new URDFError(el.line, where, 'has no type attribute');
+  if (!JOINT_TYPES.includes(type))
+    throw new URDFError(
+      el.line,
+      where,
+      `has type ${JSON.stringify(type)}; URDF joints are ${JOINT_TYPES.join(', ')}`,
+    );
+  const parent = linkRef(el, 'parent'),
+    child = linkRef(el, 'child');
+  const o = single(el, 'origin');
+  const origin: Required<Pose> = {
+    xyz: (o ? numbers(o, el, 'xyz', 3, [0, 0, 0]) : [0, 0, 0]) as Vec3,
+    rpy: (o ? numbers(o, el, 'rpy', 3, [0, 0, 0]) : [0, 0, 0]) as Vec3,
+  };
+  const a = single(el, 'axis');
+  let axis: Vec3 = [1, 0, 0];
+  if (a) {
+    const v = numbers(a, el, 'xyz', 3, [1, 0, 0]);
+    const len = Math.hypot(v[0], v[1], v[2]);
+    if (type === 'fixed') axis = v as Vec3;
+    else if (!(len > 0))
+      throw new URDFError(
+        a.line,
+        `${where}: <axis>`,
+        `xyz=${JSON.stringify(a.attributes.xyz)} is the zero vector; a ${type} joint needs a direction`,
+      );
+    else axis = [v[0] / len, v[1] / len, v[2] / len];
+  }
+  let limits: [number, number] | null = null;
+  const l = single(el, 'limit');
+  if (type === 'revolute' || type === 'prismatic') {
+    // the URDF specification: <limit> is required for these two; lower and upper default to 0
+    if (!l)
+      throw new URDFError(el.line, where, `is ${type} and has no <limit lower="…" upper="…"/>`);
+    const [lo] = numbers(l, el, 'lower', 1, [0]),
+      [hi] = numbers(l, el, 'upper', 1, [0]);
+    if (lo > hi) throw new URDFError(l.line, `${where}: <limit>`, `has lower ${lo} > upper ${hi}`);
+    limits = [lo, hi];
+  }
+  const m = single(el, 'mimic');
+  let mimic: URDFMimic | null = null;
+  if (m) {
+    const leader = m.attributes.joint;
+    if (leader === undefined || leader === '')
+      throw new URDFError(m.line, `${where}: <mimic>`, 'has no joint attribute');
+    mimic = {
+      joint: leader,
+      multiplier: numbers(m, el, 'multiplier', 1, [1])[0],
+      offset: numbers(m, el, 'offset', 1, [0])[0],
+      line: m.line,
+    };
+  }
+  return Object.freeze({
+    name,
+    type,
+    parent: parent.name,
+    child: child.name,
+    origin,
+    axis,
+    limits,
+    mimic,
+    line: el.line,
+  });
+}
+
+/** Parse URDF text into its links, joints and tree. Throws URDFError naming the element and line. */
+export function parseURDF(text: string): URDFRobot {
+  let doc: XmlElement;
+  try {
+    doc = parseXml(text);
+  } catch (e) {
+    if (e instanceof XmlError)
+      throw new URDFError(
+        e.line,
+        '',
+        `the file is not well-formed XML: ${e.message.replace(/^line \d+: /, '')}`,
+      );
+    throw e;
+  }
+  if (doc.name !== 'robot')
+    throw new URDFError(doc.line, `<${doc.name}>`, 'is the root element; a URDF file’s is <robot>');
+  const robotName = doc.attributes.name ?? 'robot';
+  const links: URDFLink[] = [];
+  const linkLines = new Map<string, number>();
+  for (const el of childrenNamed(doc, 'link')) {
+    const name = requiredName(el);
+    if (linkLines.has(name))
+      throw new URDFError(
+        el.line,
+        describe(el),
+        `repeats a link name (first on line ${linkLines.get(name)})`,
+      );
+    linkLines.set(name, el.line);
+    links.push(Object.freeze({ name, line: el.line }));
+  }
+  if (links.length === 0) throw new URDFError(doc.line, describe(doc), 'has no <link>');
+  const joints: URDFJoint[] = [];
+  const jointLines = new Map<string, number>();
+  const parentJoint = new Map<string, URDFJoint>();
+  const childJoints = new Map<string, URDFJoint[]>();
+  for (const el of childrenNamed(doc, 'joint')) {
+    const j = readJoint(el);
+    const where = describe(el);
+    if (jointLines.has(j.name))
+      throw new URDFError(
+        el.line,
+        where,
+        `repeats a joint name (first on line ${jointLines.get(j.name)})`,
+      );
+    jointLines.set(j.name, el.line);
+    for (const [tag, link] of [
+      ['parent', j.parent],
+      ['child', j.child],
+    ] as const)
+      if (!linkLines.has(link))
+        throw new URDFError(
+          el.line,
+          where,
+          `has <${tag} link=${JSON.stringify(link)}/>, which is no <link> of the robot`,
+        );
+    if (j.parent === j.child)
+      throw new URDFError(
+        el.line,
+        where,
+        `joins link ${JSON.stringify(j.child)} to itself: a loop`,
+      );
+    const before = parentJoint.get(j.child);
+    if (before)
+      throw new URDFError(
+        el.line,
+        where,
+        `makes link ${JSON.stringify(j.child)} the child of a second joint (it is already the child of <joint name=${JSON.stringify(before.name)}> on line ${before.line}): a link has one parent, and two make a loop`,
+      );
+    parentJoint.set(j.child, j);
+    if (!childJoints.has(j.parent)) childJoints.set(j.parent, []);
+    childJoints.get(j.parent)!.push(j);
+    joints.push(j);
+  }
+  for (const j of joints)
+    if (j.mimic && !jointLines.has(j.mimic.joint))
+      throw new URDFError(
+        j.mimic.line,
+        `<joint name=${JSON.stringify(j.name)}>: <mimic>`,
+        `follows joint ${JSON.stringify(j.mimic.joint)}, which is no <joint> of the robot`,
+      );
+  // every link must reach the root by its parents: a walk that comes back is a loop
+  for (const link of links) {
+    const seen = new Set<string>([link.name]);
+    for (let at = parentJoint.get(link.name); at; at = parentJoint.get(at.parent)) {
+      if (seen.has(at.parent))
+        throw new URDFError(
+          at.line,
+          `<joint name=${JSON.stringify(at.name)}>`,
+          `closes a loop of links (${[...seen].join(' → ')} → ${at.parent}); URDF describes a tree`,
+        );
+      seen.add(at.parent);
+    }
+  }
+  const roots = links.filter((l) => !parentJoint.has(l.name));
+  if (roots.length !== 1)
+    throw new URDFError(
+      doc.line,
+      describe(doc),
+      `has ${roots.length} root links (${roots.map((r) => `${r.name} on line ${r.line}`).join(', ')}); the links of a URDF robot form one tree`,
+    );
+  return Object.freeze({
+    name: robotName,
+    line: doc.line,
+    links: Object.freeze(links),
+    joints: Object.freeze(joints),
+    root: roots[0].name,
+    parentJoint,
+    childJoints,
+  });
+}
+
+/** Options of chainFromURDF. */
+export interface URDFChainOptions {
+  /** The tip link: the chain runs from the root to it. Default: the leaf with the most movable joints on its path (the first in the file among equals). */
+  tip?: string;
+  /** Several tip links: a tree with one effector per tip, named as the link. */
+  tips?: readonly string[];
+  /** The root link, default the URDF's root; every tip must lie below it. */
+  root?: string;
+}
+
+const isMovable = (j: URDFJoint): boolean => j.type !== 'fixed';
+
+/** The joints from link `root` down to link `tip`, in order from the root (empty when tip is root). */
+export function pathToTip(robot: URDFRobot, root: string, tip: string): URDFJoint[] {
+  const path: URDFJoint[] = [];
+  let at = tip;
+  while (at !== root) {
+    const j = robot.parentJoint.get(at);
+    if (!j) return [];
+    path.push(j);
+    at = j.parent;
+  }
+  return path.reverse();
+}
+
+function linkOf(robot: URDFRobot, name: string): URDFLink | undefined {
+  return robot.links.find((l) => l.name === name);
+}
+
+/** The default tip: the leaf below `root` with the most movable joints on its path; the first among equals. */
+export function defaultTip(robot: URDFRobot, root: string): string {
+  let best = root,
+    bestCount = -1;
+  for (const l of robot.links) {
+    if (robot.childJoints.has(l.name)) continue;
+    const path = pathToTip(robot, root, l.name);
+    if (path.length === 0 && l.name !== root) continue;
+    const count = path.filter(isMovable).length;
+    if (count > bestCount) [best, bestCount] = [l.name, count];
+  }
+  return best;
+}
+
+/** A 4×4 (column-major) of a URDF origin. */
+function originMatrix(o: Required<Pose>): Float64Array {
+  return mat4FromPose(
+    new Float64Array(16),
+    0,
+    o.xyz[0],
+    o.xyz[1],
+    o.xyz[2],
+    o.rpy[0],
+    o.rpy[1],
+    o.rpy[2],
+  );
+}
+
+/**
+ * The pose of F_1 · … · F_m · last (the fixed joints folded in front of `last`): the given numbers
+ * themselves when there is nothing to fold, so that a chain without fixed joints keeps its file's
+ * values exactly.
+ */
+function folded(fixed: readonly URDFJoint[], last: Required<Pose> | null): Pose {
+  const parts = [...fixed.map((f) => f.origin), ...(last ? [last] : [])];
+  if (parts.length === 0) return { xyz: [0, 0, 0], rpy: [0, 0, 0] };
+  if (parts.length === 1) return { xyz: [...parts[0].xyz], rpy: [...parts[0].rpy] };
+  let acc = mat4Identity(new Float64Array(16));
+  const tmp = new Float64Array(16);
+  for (const p of parts) {
+    mat4MultiplyAffine(tmp, 0, acc, 0, originMatrix(p), 0);
+    acc = Float64Array.from(tmp);
+  }
+  const rpy = rpyFromMat4([0, 0, 0], acc) as number[];
+  return { xyz: [acc[12], acc[13], acc[14]], rpy: [rpy[0], rpy[1], rpy[2]] };
+}
+
+/**
+ * The ChainSpec of a URDF robot from its root link to `tip` (serial: joints and tool) or to each
+ * of `tips` (a tree: joints with parents, one effector per tip named as its link). Throws
+ * URDFError naming the element and line for bad input (see the module's comment).
+ */
+export function chainFromURDF(text: string, options: URDFChainOptions = {}): ChainSpec {
+  const robot = parseURDF(text);
+  const robotEl = `<robot name=${JSON.stringify(robot.name)}>`;
+  const root = options.root ?? robot.root;
+  if (!linkOf(robot, root))
+    throw new URDFError(
+      robot.line,
+      robotEl,
+      `has no <link name=${JSON.stringify(root)}> to be the root`,
+    );
+  if (options.tip !== undefined && options.tips !== undefined)
+    throw new URDFError(robot.line, robotEl, 'was asked for both tip and tips; give one of them');
+  const tips = options.tips ? [...options.tips] : [options.tip ?? defaultTip(robot, root)];
+  if (tips.length === 0)
+    throw new URDFError(robot.line, robotEl, 'was asked for an empty list of tips');
+  const joints: JointSpec[] = [];
+  const urdfJoints: URDFJoint[] = [];
+  const index = new Map<string, number>();
+  const effectors: EffectorSpec[] = [];
+  let tool: Pose | undefined;
+  const seenTips = new Set<string>();
+  for (const tip of tips) {
+    const tipLink = linkOf(robot, tip);
+    if (!tipLink)
+      throw new URDFError(
+        robot.line,
+        robotEl,
+        `has no <link name=${JSON.stringify(tip)}> to be the tip (its links: ${robot.links
+          .map((l) => l.name)
+          .slice(0, 12)
+          .join(', ')}${robot.links.length > 12 ? ', …' : ''})`,
+      );
+    if (seenTips.has(tip))
+      throw new URDFError(
+        tipLink.line,
+        `<link name=${JSON.stringify(tip)}>`,
+        'is listed twice in tips',
+      );
+    seenTips.add(tip);
+    const path = pathToTip(robot, root, tip);
+    if (path.length === 0)
+      throw new URDFError(
+        tipLink.line,
+        `<link name=${JSON.stringify(tip)}>`,
+        tip === root
+          ? 'is the root link itself, so the chain would have no joints'
+          : `is not below the root link ${JSON.stringify(root)}`,
+      );
+    let pending: URDFJoint[] = [];
+    let parent: number | null = null;
+    for (const j of path) {
+      const el = `<joint name=${JSON.stringify(j.name)}>`;
+      if (j.type === 'floating' || j.type === 'planar')
+        throw new URDFError(
+          j.line,
+          el,
+          `is ${j.type} (${j.type === 'floating' ? 'six' : 'three'} coordinates in one joint) and lies on the path to ${JSON.stringify(tip)}; only revolute, continuous, prismatic and fixed joints can`,
+        );
+      if (!isMovable(j)) {
+        pending.push(j);
+        continue;
+      }
+      if (j.mimic)
+        throw new URDFError(
+          j.mimic.line,
+          `${el}: <mimic>`,
+          `makes it follow ${JSON.stringify(j.mimic.joint)}, and it lies on the path to ${JSON.stringify(tip)}; coupled joints are not supported (the chain has one coordinate per joint), so choose a tip whose path has no mimic joint`,
+        );
+      const known = index.get(j.name);
+      if (known === undefined) {
+        const k = joints.length;
+        joints.push({
+          name: j.name,
+          type: j.type === 'prismatic' ? 'prismatic' : 'revolute',
+          axis: [...j.axis],
+          origin: folded(pending, j.origin),
+          ...(j.limits ? { limits: [j.limits[0], j.limits[1]] as [number, number] } : {}),
+          parent,
+        });
+        urdfJoints.push(j);
+        index.set(j.name, k);
+        parent = k;
+      } else parent = known;
+      pending = [];
+    }
+    if (parent === null)
+      throw new URDFError(
+        tipLink.line,
+        `<link name=${JSON.stringify(tip)}>`,
+        `has no movable joint between it and the root link ${JSON.stringify(root)}`,
+      );
+    const origin = folded(pending, null);
+    if (options.tips) effectors.push({ name: tip, parent, origin });
+    else tool = origin;
+  }
+  // a serial chain: every joint's parent is the one before it (the default), and the tool
+  const serial = !options.tips;
+  const spec: ChainSpec = {
+    name: robot.name,
+    joints: joints.map((j) => {
+      if (!serial) return j;
+      const { parent: _parent, ...rest } = j;
+      void _parent;
+      return rest;
+    }),
+    ...(serial ? { tool } : { effectors }),
+  };
+  try {
+    normalizeChainSpec(spec);
+  } catch (e) {
+    if (!(e instanceof ChainSpecError)) throw e;
+    // name the URDF joint a joints[k] field comes from
+    const m = /^joints\[(\d+)\]/.exec(e.path);
+    const j = m ? urdfJoints[Number(m[1])] : undefined;
+    throw j
+      ? new URDFError(
+          j.line,
+          `<joint name=${JSON.stringify(j.name)}>`,
+          `gives a chain the solver refuses: ${e.message}`,
+        )
+      : new URDFError(robot.line, robotEl, `gives a chain the solver refuses: ${e.message}`);
+  }
+  return spec;
+}

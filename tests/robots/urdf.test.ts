@@ -1,0 +1,427 @@
+/**
+ * chainFromURDF: the URDF semantics (joint order and names, continuous, fixed folding, the
+ * roll-pitch-yaw convention, axes) checked against textbook transforms built here with ml-matrix,
+ * and every refused input in a test of its own, its error naming the element and its line.
+ * (The comparison with Orocos KDL on whole robots is tests/robots/kdl.test.ts.)
+ */
+import { describe, expect, it } from 'vitest';
+import { Matrix } from 'ml-matrix';
+import { chainFromURDF, parseURDF, URDFError } from '../../src/robots/index.ts';
+import { createChain } from '../../src/solver/chain.ts';
+import { forwardKinematics } from '../../src/solver/kinematics.ts';
+import { mulberry32 } from '../helpers/random.ts';
+
+// ---------------------------------------------------------------------------------------------
+// Textbook homogeneous transforms, 4×4 row-major (ml-matrix)
+// ---------------------------------------------------------------------------------------------
+const c = Math.cos,
+  s = Math.sin;
+const Rx = (t: number) =>
+  new Matrix([
+    [1, 0, 0, 0],
+    [0, c(t), -s(t), 0],
+    [0, s(t), c(t), 0],
+    [0, 0, 0, 1],
+  ]);
+const Ry = (t: number) =>
+  new Matrix([
+    [c(t), 0, s(t), 0],
+    [0, 1, 0, 0],
+    [-s(t), 0, c(t), 0],
+    [0, 0, 0, 1],
+  ]);
+const Rz = (t: number) =>
+  new Matrix([
+    [c(t), -s(t), 0, 0],
+    [s(t), c(t), 0, 0],
+    [0, 0, 1, 0],
+    [0, 0, 0, 1],
+  ]);
+const T = (x: number, y: number, z: number) =>
+  new Matrix([
+    [1, 0, 0, x],
+    [0, 1, 0, y],
+    [0, 0, 1, z],
+    [0, 0, 0, 1],
+  ]);
+/** URDF's origin: Trans(xyz) · Rz(yaw) · Ry(pitch) · Rx(roll) (the fixed axes x, then y, then z). */
+const origin = (xyz: number[], rpy: number[]) =>
+  T(xyz[0], xyz[1], xyz[2]).mmul(Rz(rpy[2])).mmul(Ry(rpy[1])).mmul(Rx(rpy[0]));
+/** Rotation by t about unit axis a (Rodrigues), 4×4. */
+const rot = (a: number[], t: number) => {
+  const K = new Matrix([
+    [0, -a[2], a[1], 0],
+    [a[2], 0, -a[0], 0],
+    [-a[1], a[0], 0, 0],
+    [0, 0, 0, 0],
+  ]);
+  return Matrix.eye(4)
+    .add(K.clone().mul(s(t)))
+    .add(K.mmul(K).mul(1 - c(t)));
+};
+/** The project's column-major frame as a row-major ml-matrix. */
+const asMatrix = (f: Float64Array) =>
+  new Matrix(
+    Array.from({ length: 4 }, (_, r) => Array.from({ length: 4 }, (_, k) => f[4 * k + r])),
+  );
+const maxDiff = (a: Matrix, b: Matrix) => Math.max(...a.sub(b).abs().to1DArray());
+
+/** A robot from links and joints written briefly: joint = [name, type, parent, child, inner XML]. */
+function robot(
+  joints: [string, string, string, string, string][],
+  extraLinks: string[] = [],
+): string {
+  const links = new Set<string>(extraLinks);
+  for (const j of joints) links.add(j[2]).add(j[3]);
+  return [
+    '<?xml version="1.0"?>',
+    '<robot name="test">',
+    ...[...links].map((l) => `  <link name="${l}"/>`),
+    ...joints.map(
+      ([n, t, p, ch, inner]) =>
+        `  <joint name="${n}" type="${t}">\n    <parent link="${p}"/>\n    <child link="${ch}"/>\n    ${inner}\n  </joint>`,
+    ),
+    '</robot>',
+  ].join('\n');
+}
+const LIM = '<limit lower="-2" upper="2.5" effort="1" velocity="1"/>';
+
+/** The error thrown by f, which must be a URDFError. */
+function urdfError(f: () => unknown): URDFError {
+  try {
+    f();
+  } catch (e) {
+    expect(e).toBeInstanceOf(URDFError);
+    return e as URDFError;
+  }
+  throw new Error('expected a URDFError, nothing was thrown');
+}
+/** The line (from 1) of the first line of `text` that contains `needle`. */
+const lineOf = (text: string, needle: string) =>
+  text.split('\n').findIndex((l) => l.includes(needle)) + 1;
+
+describe('chainFromURDF: semantics', () => {
+  const text = robot([
+    ['mount', 'fixed', 'world', 'base', '<origin xyz="0.1 0 0.2" rpy="0 0 0.5"/>'],
+    [
+      'shoulder',
+      'revolute',
+      'base',
+      'upper',
+      `<origin xyz="0 0 0.3" rpy="0.2 -0.4 1.1"/><axis xyz="0 0 2"/>${LIM}`,
+    ],
+    [
+      'bracket',
+      'fixed',
+      'upper',
+      'bracket_link',
+      '<origin xyz="0.05 0.02 0" rpy="1.5707963267948966 0 0"/>',
+    ],
+    ['elbow', 'continuous', 'bracket_link', 'fore', '<origin xyz="0.4 0 0"/><axis xyz="1 1 0"/>'],
+    [
+      'slide',
+      'prismatic',
+      'fore',
+      'carriage',
+      `<origin rpy="0 0.3 0"/><axis xyz="0 0 1"/><limit lower="0" upper="0.2"/>`,
+    ],
+    ['wrist', 'revolute', 'carriage', 'hand', `<origin xyz="0 0 0.1"/>${LIM}`],
+    ['flange', 'fixed', 'hand', 'tcp', '<origin xyz="0 0 0.07" rpy="3.141592653589793 0 0"/>'],
+  ]);
+
+  it('the movable joints from the root to the tip, in order, named as in the URDF, with their types and limits', () => {
+    const spec = chainFromURDF(text, { tip: 'tcp' });
+    expect(spec.name).toBe('test');
+    expect(spec.joints.map((j) => j.name)).toEqual(['shoulder', 'elbow', 'slide', 'wrist']);
+    expect(spec.joints.map((j) => j.type)).toEqual([
+      'revolute',
+      'revolute',
+      'prismatic',
+      'revolute',
+    ]);
+    // continuous: a revolute joint without limits
+    expect(spec.joints.map((j) => j.limits)).toEqual([[-2, 2.5], undefined, [0, 0.2], [-2, 2.5]]);
+    // a serial chain: no parents given (each joint's is the one before it)
+    expect(spec.joints.every((j) => j.parent === undefined)).toBe(true);
+  });
+
+  it('axes normalised; a missing axis is (1, 0, 0)', () => {
+    const spec = chainFromURDF(text, { tip: 'tcp' });
+    expect(spec.joints[0].axis).toEqual([0, 0, 1]);
+    expect(spec.joints[1].axis[0]).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(spec.joints[1].axis[1]).toBeCloseTo(Math.SQRT1_2, 15);
+    expect(spec.joints[3].axis).toEqual([1, 0, 0]);
+  });
+
+  it('FK equals the URDF product of textbook transforms (fixed joints folded, rpy = Rz·Ry·Rx) to 1e-14 at random poses', () => {
+    const chain = createChain(chainFromURDF(text, { tip: 'tcp' }));
+    const rand = mulberry32(2301);
+    const u = [Math.SQRT1_2, Math.SQRT1_2, 0];
+    for (let k = 0; k < 20; k++) {
+      const q = [4 * rand() - 2, 6 * rand() - 3, 0.2 * rand(), 4 * rand() - 2];
+      // T_tcp = mount · shoulder(q0) · bracket · elbow(q1) · slide(q2) · wrist(q3) · flange
+      const expected = origin([0.1, 0, 0.2], [0, 0, 0.5])
+        .mmul(origin([0, 0, 0.3], [0.2, -0.4, 1.1]))
+        .mmul(Rz(q[0]))
+        .mmul(origin([0.05, 0.02, 0], [Math.PI / 2, 0, 0]))
+        .mmul(origin([0.4, 0, 0], [0, 0, 0]))
+        .mmul(rot(u, q[1]))
+        .mmul(origin([0, 0, 0], [0, 0.3, 0]))
+        .mmul(T(0, 0, q[2]))
+        .mmul(origin([0, 0, 0.1], [0, 0, 0]))
+        .mmul(Rx(q[3]))
+        .mmul(origin([0, 0, 0.07], [Math.PI, 0, 0]));
+      expect(maxDiff(asMatrix(forwardKinematics(chain, q).endFrame), expected)).toBeLessThan(1e-14);
+    }
+  });
+
+  it('a joint whose origin has no fixed joint before it keeps the file’s numbers exactly', () => {
+    const spec = chainFromURDF(text, { tip: 'tcp' });
+    expect(spec.joints[2].origin).toEqual({ xyz: [0, 0, 0], rpy: [0, 0.3, 0] });
+    expect(spec.joints[3].origin).toEqual({ xyz: [0, 0, 0.1], rpy: [0, 0, 0] });
+  });
+
+  it('the default tip is the leaf with the most movable joints; tip chooses another; root starts lower', () => {
+    const branched = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['b', 'revolute', 'l1', 'l2', LIM],
+      ['c', 'revolute', 'l2', 'l3', LIM],
+      ['d', 'fixed', 'l1', 'camera', ''],
+    ]);
+    expect(chainFromURDF(branched).joints.map((j) => j.name)).toEqual(['a', 'b', 'c']);
+    const cam = chainFromURDF(branched, { tip: 'camera' });
+    expect(cam.joints.map((j) => j.name)).toEqual(['a']);
+    expect(chainFromURDF(branched, { root: 'l1', tip: 'l3' }).joints.map((j) => j.name)).toEqual([
+      'b',
+      'c',
+    ]);
+  });
+
+  it('tips: a tree with one effector per tip (named as the link), shared joints once, parents before children', () => {
+    const tree = robot([
+      ['hip', 'revolute', 'pelvis', 'thigh', `<origin xyz="0 0 1"/>${LIM}`],
+      ['split', 'fixed', 'thigh', 'fork', '<origin xyz="0 0 0.5"/>'],
+      ['left', 'revolute', 'fork', 'left_shin', `<origin xyz="0 0.2 0"/><axis xyz="0 1 0"/>${LIM}`],
+      ['left_foot_joint', 'fixed', 'left_shin', 'left_foot', '<origin xyz="0 0 -0.4"/>'],
+      ['right', 'continuous', 'fork', 'right_shin', '<origin xyz="0 -0.2 0"/><axis xyz="0 1 0"/>'],
+    ]);
+    const spec = chainFromURDF(tree, { tips: ['left_foot', 'right_shin'] });
+    expect(spec.joints.map((j) => [j.name, j.parent])).toEqual([
+      ['hip', null],
+      ['left', 0],
+      ['right', 0],
+    ]);
+    expect(spec.tool).toBeUndefined();
+    expect(spec.effectors).toEqual([
+      { name: 'left_foot', parent: 1, origin: { xyz: [0, 0, -0.4], rpy: [0, 0, 0] } },
+      { name: 'right_shin', parent: 2, origin: { xyz: [0, 0, 0], rpy: [0, 0, 0] } },
+    ]);
+    // the fixed split folded into both branches' origins
+    expect(spec.joints[1].origin!.xyz).toEqual([0, 0.2, 0.5]);
+    const chain = createChain(spec);
+    expect(chain.effectors.names).toEqual(['left_foot', 'right_shin']);
+  });
+
+  it('a mimic joint off the path (a second finger) is read and left out', () => {
+    const gripper = robot([
+      ['arm', 'revolute', 'base', 'hand', LIM],
+      ['finger1', 'prismatic', 'hand', 'f1', '<axis xyz="0 1 0"/><limit lower="0" upper="0.04"/>'],
+      [
+        'finger2',
+        'prismatic',
+        'hand',
+        'f2',
+        '<axis xyz="0 -1 0"/><limit lower="0" upper="0.04"/><mimic joint="finger1" multiplier="1" offset="0"/>',
+      ],
+    ]);
+    expect(chainFromURDF(gripper, { tip: 'f1' }).joints.map((j) => j.name)).toEqual([
+      'arm',
+      'finger1',
+    ]);
+    expect(parseURDF(gripper).joints[2].mimic).toMatchObject({
+      joint: 'finger1',
+      multiplier: 1,
+      offset: 0,
+    });
+  });
+
+  it('XML details: comments, entities, single quotes, CDATA, a DOCTYPE and elements URDF does not use pass', () => {
+    const t = `<?xml version="1.0"?>
+<!DOCTYPE robot [ <!ELEMENT robot ANY> ]>
+<!-- a <comment> with > in it -->
+<robot name='a &amp; b'>
+  <link name="l0"><visual><geometry><mesh filename="x.dae"/></geometry></visual></link>
+  <link name="l1"><![CDATA[ <not a tag> ]]></link>
+  <transmission name="t"><joint name="j"/></transmission>
+  <joint name="j" type="continuous"><parent link="l0"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+</robot>`;
+    const spec = chainFromURDF(t);
+    expect(spec.name).toBe('a & b');
+    expect(spec.joints.map((j) => j.name)).toEqual(['j']);
+  });
+});
+
+describe('chainFromURDF: bad input is refused, naming the element and its line', () => {
+  it('not XML', () => {
+    const t = '<robot name="r">\n  <link name="a">\n</robot>';
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.message).toMatch(/not well-formed XML/);
+    expect(e.message).toMatch(/<\/robot> does not match <link> \(opened on line 2\)/);
+    expect(e.line).toBe(3);
+  });
+
+  it('plain text, not XML at all', () => {
+    const e = urdfError(() => chainFromURDF('hello robot'));
+    expect(e.message).toMatch(
+      /^line 1: the file is not well-formed XML: text "hello robot" outside the root element/,
+    );
+  });
+
+  it('no <robot>', () => {
+    const e = urdfError(() =>
+      chainFromURDF('<?xml version="1.0"?>\n<sdf version="1.6"><model name="m"/></sdf>'),
+    );
+    expect(e.element).toBe('<sdf>');
+    expect(e.line).toBe(2);
+    expect(e.message).toMatch(/a URDF file’s is <robot>/);
+  });
+
+  it('a tip that is not a link', () => {
+    const t = robot([['a', 'revolute', 'base', 'l1', LIM]]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'hand' }));
+    expect(e.element).toBe('<robot name="test">');
+    expect(e.line).toBe(2);
+    expect(e.message).toMatch(/has no <link name="hand"> to be the tip/);
+  });
+
+  it('a root that is not a link, and a tip not below the root', () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['b', 'revolute', 'base', 'l2', LIM],
+    ]);
+    expect(urdfError(() => chainFromURDF(t, { root: 'nowhere' })).message).toMatch(
+      /has no <link name="nowhere"> to be the root/,
+    );
+    const e = urdfError(() => chainFromURDF(t, { root: 'l1', tip: 'l2' }));
+    expect(e.element).toBe('<link name="l2">');
+    expect(e.line).toBe(lineOf(t, '<link name="l2"/>'));
+    expect(e.message).toMatch(/is not below the root link "l1"/);
+  });
+
+  it('a link with two parents', () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['b', 'revolute', 'l1', 'l2', LIM],
+      ['c', 'revolute', 'base', 'l2', LIM],
+    ]);
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.element).toBe('<joint name="c">');
+    expect(e.line).toBe(lineOf(t, '<joint name="c"'));
+    expect(e.message).toMatch(/already the child of <joint name="b"> on line \d+/);
+  });
+
+  it('a loop (every link with one parent, so no root reaches it)', () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['b', 'revolute', 'l2', 'l3', LIM],
+      ['c', 'revolute', 'l3', 'l2', LIM],
+    ]);
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.element).toMatch(/^<joint name="[bc]">$/);
+    expect(e.line).toBe(lineOf(t, e.element.slice(0, -1)));
+    expect(e.message).toMatch(/closes a loop of links/);
+  });
+
+  it('a floating joint on the path', () => {
+    const t = robot([
+      ['free', 'floating', 'world', 'body', ''],
+      ['a', 'revolute', 'body', 'l1', LIM],
+    ]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'l1' }));
+    expect(e.element).toBe('<joint name="free">');
+    expect(e.line).toBe(lineOf(t, '<joint name="free"'));
+    expect(e.message).toMatch(/is floating .* lies on the path to "l1"/);
+  });
+
+  it('a planar joint on the path', () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['slider', 'planar', 'l1', 'puck', '<axis xyz="0 0 1"/>'],
+    ]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'puck' }));
+    expect(e.element).toBe('<joint name="slider">');
+    expect(e.line).toBe(lineOf(t, '<joint name="slider"'));
+    expect(e.message).toMatch(/is planar/);
+    // off the path it is no obstacle
+    expect(chainFromURDF(t, { tip: 'l1' }).joints.map((j) => j.name)).toEqual(['a']);
+  });
+
+  it('a mimic joint on the path', () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['b', 'revolute', 'l1', 'l2', `${LIM}<mimic joint="a" multiplier="-2" offset="0.1"/>`],
+    ]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'l2' }));
+    expect(e.element).toBe('<joint name="b">: <mimic>');
+    expect(e.line).toBe(lineOf(t, '<mimic'));
+    expect(e.message).toMatch(/coupled joints are not supported/);
+  });
+
+  it('a non-finite number (nan in an origin)', () => {
+    const t = robot([['a', 'revolute', 'base', 'l1', `<origin xyz="0 nan 1"/>${LIM}`]]);
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.element).toBe('<joint name="a">: <origin>');
+    expect(e.line).toBe(lineOf(t, '<origin'));
+    expect(e.message).toMatch(/xyz="0 nan 1" must be 3 finite numbers \("nan" is not\)/);
+  });
+
+  it('a number that overflows to infinity (a limit of 1e999)', () => {
+    const t = robot([['a', 'prismatic', 'base', 'l1', '<limit lower="0" upper="1e999"/>']]);
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.element).toBe('<joint name="a">: <limit>');
+    expect(e.message).toMatch(/upper="1e999" must be a finite number/);
+  });
+
+  it('an axis of the wrong length, and a zero axis', () => {
+    const t = robot([['a', 'revolute', 'base', 'l1', `<axis xyz="0 1"/>${LIM}`]]);
+    expect(urdfError(() => chainFromURDF(t)).message).toMatch(
+      /<joint name="a">: <axis> xyz="0 1" must be 3 finite numbers/,
+    );
+    const z = robot([['a', 'revolute', 'base', 'l1', `<axis xyz="0 0 0"/>${LIM}`]]);
+    const e = urdfError(() => chainFromURDF(z));
+    expect(e.line).toBe(lineOf(z, '<axis'));
+    expect(e.message).toMatch(/is the zero vector/);
+  });
+
+  it('an unknown joint type, and a revolute joint without <limit>', () => {
+    const t = robot([['a', 'hinge', 'base', 'l1', '']]);
+    expect(urdfError(() => chainFromURDF(t)).message).toMatch(/<joint name="a"> has type "hinge"/);
+    const u = robot([['a', 'revolute', 'base', 'l1', '']]);
+    expect(urdfError(() => chainFromURDF(u)).message).toMatch(/is revolute and has no <limit/);
+  });
+
+  it('a joint naming a link that does not exist', () => {
+    const t =
+      '<robot name="r">\n<link name="a"/>\n<joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint>\n</robot>';
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.line).toBe(3);
+    expect(e.message).toMatch(/<joint name="j"> has <child link="b"\/>, which is no <link>/);
+  });
+
+  it('a path with no movable joint', () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', LIM],
+      ['cam', 'fixed', 'base', 'camera', ''],
+    ]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'camera' }));
+    expect(e.element).toBe('<link name="camera">');
+    expect(e.message).toMatch(/has no movable joint between it and the root link "base"/);
+  });
+
+  it('a chain the solver refuses names the URDF joint', () => {
+    const t = robot([['a', 'prismatic', 'base', 'l1', '<limit lower="0" upper="1e9"/>']]);
+    const e = urdfError(() => chainFromURDF(t));
+    expect(e.element).toBe('<joint name="a">');
+    expect(e.message).toMatch(/gives a chain the solver refuses: joints\[0\]\.limits\[1\]/);
+  });
+});
