@@ -79,6 +79,10 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
     why: "the Puma's closed-form solutions (a solutions table in a lesson), when the table is reached",
   },
   {
+    chunk: 'realRobot',
+    why: 'a real robot from URDF in the playground (?urdf=, or its Real robot box opened): the URDF reader',
+  },
+  {
     chunk: 'updateNotice',
     why: '"Reload for the new version", when a new deployment\'s service worker waits',
   },

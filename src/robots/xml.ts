@@ -117,7 +117,10 @@ export function parseXml(text: string): XmlElement {
     const chunk = text.slice(i, lt < 0 ? text.length : lt);
     if (stack.length === 0 && chunk.trim() !== '') {
       const first = i + chunk.search(/\S/);
-      fail(first, `text ${JSON.stringify(chunk.trim().slice(0, 20))} outside the root element`);
+      fail(
+        first,
+        `text ${JSON.stringify(chunk.trim().split(/\s*\n/)[0].slice(0, 40))} outside the root element`,
+      );
     }
     if (lt < 0) break;
     i = lt;

@@ -415,6 +415,16 @@ challengesBox.addEventListener('toggle', () => {
     },
   );
 });
+// a real robot from URDF (?urdf=<address on this site>&tip=<link>, or the Real robot box): on demand
+const urdfBox = $('urdf-box') as HTMLDetailsElement;
+let realRobot: Promise<unknown> | null = null;
+const openRealRobot = () =>
+  (realRobot ??= import('./realRobot.ts').then(
+    (m) => m.initRealRobot(urdfBox, loadChain, location.search),
+    (e: unknown) => notice.show([`The URDF reader could not be loaded (${String(e)}).`]),
+  ));
+if (new URLSearchParams(location.search).has('urdf')) void openRealRobot();
+urdfBox.addEventListener('toggle', () => void openRealRobot());
 // the Basic and Full views (widgets/viewToggle.ts): the link's, else this browser's, else Full
 const views = viewToggle({
   view: url.view ?? storedView() ?? 'full',
