@@ -81,7 +81,7 @@ const loaded = (scripts: { name: string }[], name: string) =>
   expect.poll(() => scripts.some((s) => s.name === name), { timeout: 20_000 }).toBe(true);
 
 describe.skipIf(!baseURL || !distDir)('the JavaScript budget, in the browser', () => {
-  it('the playground opens within the budget; the gizmo loads with a spatial chain, the tree parts with a tree, the challenges when opened', async () => {
+  it('the playground opens within the budget; the gizmo loads with a spatial chain, the tree parts with a tree, the challenges and the Real robot box when opened', async () => {
     await openRecorded('index.html', waitForIk, async (page, scripts) => {
       type P = { ik: { setPreset(k: string): void } };
       await page.evaluate(() => (window as unknown as P).ik.setPreset('arm7'));
@@ -92,6 +92,9 @@ describe.skipIf(!baseURL || !distDir)('the JavaScript budget, in the browser', (
       expect(scripts.map((s) => s.name)).not.toContain('challenges');
       await page.locator('#challenges > summary').click();
       await loaded(scripts, 'challenges');
+      expect(scripts.map((s) => s.name)).not.toContain('realRobot');
+      await page.locator('#urdf-box > summary').click();
+      await loaded(scripts, 'realRobot');
     });
   });
 
