@@ -248,8 +248,8 @@ function readJoint(el: XmlElement): URDFJoint {
   });
 }
 
-/** Parse URDF text into its links, joints and tree. Throws URDFError naming the element and line. */
-export function parseURDF(text: string): URDFRobot {
+/** The document's <robot> element; a URDFError for text that is not XML or has another root. */
+function robotElement(text: string): XmlElement {
   let doc: XmlElement;
   try {
     doc = parseXml(text);
@@ -264,40 +264,53 @@ export function parseURDF(text: string): URDFRobot {
   }
   if (doc.name !== 'robot')
     throw new URDFError(doc.line, `<${doc.name}>`, 'is the root element; a URDF file’s is <robot>');
-  const robotName = doc.attributes.name ?? 'robot';
+  return doc;
+}
+
+/** The robot's links, each name once. */
+function readLinks(doc: XmlElement): URDFLink[] {
   const links: URDFLink[] = [];
-  const linkLines = new Map<string, number>();
+  const lines = new Map<string, number>();
   for (const el of childrenNamed(doc, 'link')) {
     const name = requiredName(el);
-    if (linkLines.has(name))
+    if (lines.has(name))
       throw new URDFError(
         el.line,
         describe(el),
-        `repeats a link name (first on line ${linkLines.get(name)})`,
+        `repeats a link name (first on line ${lines.get(name)})`,
       );
-    linkLines.set(name, el.line);
+    lines.set(name, el.line);
     links.push(Object.freeze({ name, line: el.line }));
   }
   if (links.length === 0) throw new URDFError(doc.line, describe(doc), 'has no <link>');
+  return links;
+}
+
+/**
+ * The robot's joints (direct children of <robot>: a <transmission>'s <joint> is not one), each
+ * name once, each joining two links of the robot, and no link the child of two joints.
+ */
+function readJoints(doc: XmlElement, links: readonly URDFLink[]) {
+  const linkNames = new Set(links.map((l) => l.name));
   const joints: URDFJoint[] = [];
-  const jointLines = new Map<string, number>();
+  const lines = new Map<string, number>();
   const parentJoint = new Map<string, URDFJoint>();
   const childJoints = new Map<string, URDFJoint[]>();
   for (const el of childrenNamed(doc, 'joint')) {
     const j = readJoint(el);
     const where = describe(el);
-    if (jointLines.has(j.name))
+    if (lines.has(j.name))
       throw new URDFError(
         el.line,
         where,
-        `repeats a joint name (first on line ${jointLines.get(j.name)})`,
+        `repeats a joint name (first on line ${lines.get(j.name)})`,
       );
-    jointLines.set(j.name, el.line);
+    lines.set(j.name, el.line);
     for (const [tag, link] of [
       ['parent', j.parent],
       ['child', j.child],
     ] as const)
-      if (!linkLines.has(link))
+      if (!linkNames.has(link))
         throw new URDFError(
           el.line,
           where,
@@ -322,13 +335,21 @@ export function parseURDF(text: string): URDFRobot {
     joints.push(j);
   }
   for (const j of joints)
-    if (j.mimic && !jointLines.has(j.mimic.joint))
+    if (j.mimic && !lines.has(j.mimic.joint))
       throw new URDFError(
         j.mimic.line,
         `<joint name=${JSON.stringify(j.name)}>: <mimic>`,
         `follows joint ${JSON.stringify(j.mimic.joint)}, which is no <joint> of the robot`,
       );
-  // every link must reach the root by its parents: a walk that comes back is a loop
+  return { joints, parentJoint, childJoints };
+}
+
+/** The one root link; a URDFError for a loop (a walk up the parents that comes back) or several roots. */
+function rootOf(
+  doc: XmlElement,
+  links: readonly URDFLink[],
+  parentJoint: ReadonlyMap<string, URDFJoint>,
+): string {
   for (const link of links) {
     const seen = new Set<string>([link.name]);
     for (let at = parentJoint.get(link.name); at; at = parentJoint.get(at.parent)) {
@@ -348,12 +369,20 @@ export function parseURDF(text: string): URDFRobot {
       describe(doc),
       `has ${roots.length} root links (${roots.map((r) => `${r.name} on line ${r.line}`).join(', ')}); the links of a URDF robot form one tree`,
     );
+  return roots[0].name;
+}
+
+/** Parse URDF text into its links, joints and tree. Throws URDFError naming the element and line. */
+export function parseURDF(text: string): URDFRobot {
+  const doc = robotElement(text);
+  const links = readLinks(doc);
+  const { joints, parentJoint, childJoints } = readJoints(doc, links);
   return Object.freeze({
-    name: robotName,
+    name: doc.attributes.name ?? 'robot',
     line: doc.line,
     links: Object.freeze(links),
     joints: Object.freeze(joints),
-    root: roots[0].name,
+    root: rootOf(doc, links, parentJoint),
     parentJoint,
     childJoints,
   });
@@ -435,6 +464,92 @@ function folded(fixed: readonly URDFJoint[], last: Required<Pose> | null): Pose 
   return { xyz: [acc[12], acc[13], acc[14]], rpy: [rpy[0], rpy[1], rpy[2]] };
 }
 
+/** The joints of the chain being built, shared by the tips' paths (a tree's common trunk once). */
+interface ChainBuild {
+  readonly joints: JointSpec[];
+  /** The URDF joint each of `joints` came from (for messages). */
+  readonly from: URDFJoint[];
+  readonly index: Map<string, number>;
+}
+
+/** The tip's link, checked: a link of the robot, listed once, below the root. */
+function tipPath(robot: URDFRobot, root: string, tip: string, seen: Set<string>): URDFJoint[] {
+  const tipLink = linkOf(robot, tip);
+  const names = robot.links.map((l) => l.name);
+  if (!tipLink)
+    throw new URDFError(
+      robot.line,
+      `<robot name=${JSON.stringify(robot.name)}>`,
+      `has no <link name=${JSON.stringify(tip)}> to be the tip (its links: ${names.slice(0, 12).join(', ')}${names.length > 12 ? ', …' : ''})`,
+    );
+  const el = `<link name=${JSON.stringify(tip)}>`;
+  if (seen.has(tip)) throw new URDFError(tipLink.line, el, 'is listed twice in tips');
+  seen.add(tip);
+  const path = pathToTip(robot, root, tip);
+  if (path.length === 0)
+    throw new URDFError(
+      tipLink.line,
+      el,
+      tip === root
+        ? 'is the root link itself, so the chain would have no joints'
+        : `is not below the root link ${JSON.stringify(root)}`,
+    );
+  if (!path.some(isMovable))
+    throw new URDFError(
+      tipLink.line,
+      el,
+      `has no movable joint between it and the root link ${JSON.stringify(root)}`,
+    );
+  return path;
+}
+
+/**
+ * Add the movable joints of one tip's path to the build (a joint already there, from another
+ * tip's path, is the same joint), fixed joints folded into the next one's origin; returns the
+ * tip's joint (its last movable one) and the fixed transform from it to the tip.
+ */
+function addPath(build: ChainBuild, path: readonly URDFJoint[], tip: string) {
+  let pending: URDFJoint[] = [];
+  let parent: number | null = null;
+  for (const j of path) {
+    const el = `<joint name=${JSON.stringify(j.name)}>`;
+    if (j.type === 'floating' || j.type === 'planar')
+      throw new URDFError(
+        j.line,
+        el,
+        `is ${j.type} (${j.type === 'floating' ? 'six' : 'three'} coordinates in one joint) and lies on the path to ${JSON.stringify(tip)}; only revolute, continuous, prismatic and fixed joints can`,
+      );
+    if (!isMovable(j)) {
+      pending.push(j);
+      continue;
+    }
+    if (j.mimic)
+      throw new URDFError(
+        j.mimic.line,
+        `${el}: <mimic>`,
+        `makes it follow ${JSON.stringify(j.mimic.joint)}, and it lies on the path to ${JSON.stringify(tip)}; coupled joints are not supported (the chain has one coordinate per joint), so choose a tip whose path has no mimic joint`,
+      );
+    let k = build.index.get(j.name);
+    if (k === undefined) {
+      k = build.joints.length;
+      build.joints.push({
+        name: j.name,
+        type: j.type === 'prismatic' ? 'prismatic' : 'revolute',
+        axis: [...j.axis],
+        origin: folded(pending, j.origin),
+        ...(j.limits ? { limits: [j.limits[0], j.limits[1]] as [number, number] } : {}),
+        parent,
+      });
+      build.from.push(j);
+      build.index.set(j.name, k);
+    }
+    parent = k;
+    pending = [];
+  }
+  // tipPath made sure the path has a movable joint
+  return { parent: parent!, origin: folded(pending, null) };
+}
+
 /**
  * The ChainSpec of a URDF robot from its root link to `tip` (serial: joints and tool) or to each
  * of `tips` (a tree: joints with parents, one effector per tip named as its link). Throws
@@ -455,105 +570,35 @@ export function chainFromURDF(text: string, options: URDFChainOptions = {}): Cha
   const tips = options.tips ? [...options.tips] : [options.tip ?? defaultTip(robot, root)];
   if (tips.length === 0)
     throw new URDFError(robot.line, robotEl, 'was asked for an empty list of tips');
-  const joints: JointSpec[] = [];
-  const urdfJoints: URDFJoint[] = [];
-  const index = new Map<string, number>();
-  const effectors: EffectorSpec[] = [];
-  let tool: Pose | undefined;
-  const seenTips = new Set<string>();
-  for (const tip of tips) {
-    const tipLink = linkOf(robot, tip);
-    if (!tipLink)
-      throw new URDFError(
-        robot.line,
-        robotEl,
-        `has no <link name=${JSON.stringify(tip)}> to be the tip (its links: ${robot.links
-          .map((l) => l.name)
-          .slice(0, 12)
-          .join(', ')}${robot.links.length > 12 ? ', …' : ''})`,
-      );
-    if (seenTips.has(tip))
-      throw new URDFError(
-        tipLink.line,
-        `<link name=${JSON.stringify(tip)}>`,
-        'is listed twice in tips',
-      );
-    seenTips.add(tip);
-    const path = pathToTip(robot, root, tip);
-    if (path.length === 0)
-      throw new URDFError(
-        tipLink.line,
-        `<link name=${JSON.stringify(tip)}>`,
-        tip === root
-          ? 'is the root link itself, so the chain would have no joints'
-          : `is not below the root link ${JSON.stringify(root)}`,
-      );
-    let pending: URDFJoint[] = [];
-    let parent: number | null = null;
-    for (const j of path) {
-      const el = `<joint name=${JSON.stringify(j.name)}>`;
-      if (j.type === 'floating' || j.type === 'planar')
-        throw new URDFError(
-          j.line,
-          el,
-          `is ${j.type} (${j.type === 'floating' ? 'six' : 'three'} coordinates in one joint) and lies on the path to ${JSON.stringify(tip)}; only revolute, continuous, prismatic and fixed joints can`,
-        );
-      if (!isMovable(j)) {
-        pending.push(j);
-        continue;
-      }
-      if (j.mimic)
-        throw new URDFError(
-          j.mimic.line,
-          `${el}: <mimic>`,
-          `makes it follow ${JSON.stringify(j.mimic.joint)}, and it lies on the path to ${JSON.stringify(tip)}; coupled joints are not supported (the chain has one coordinate per joint), so choose a tip whose path has no mimic joint`,
-        );
-      const known = index.get(j.name);
-      if (known === undefined) {
-        const k = joints.length;
-        joints.push({
-          name: j.name,
-          type: j.type === 'prismatic' ? 'prismatic' : 'revolute',
-          axis: [...j.axis],
-          origin: folded(pending, j.origin),
-          ...(j.limits ? { limits: [j.limits[0], j.limits[1]] as [number, number] } : {}),
-          parent,
-        });
-        urdfJoints.push(j);
-        index.set(j.name, k);
-        parent = k;
-      } else parent = known;
-      pending = [];
-    }
-    if (parent === null)
-      throw new URDFError(
-        tipLink.line,
-        `<link name=${JSON.stringify(tip)}>`,
-        `has no movable joint between it and the root link ${JSON.stringify(root)}`,
-      );
-    const origin = folded(pending, null);
-    if (options.tips) effectors.push({ name: tip, parent, origin });
-    else tool = origin;
-  }
+  const build: ChainBuild = { joints: [], from: [], index: new Map() };
+  const seen = new Set<string>();
+  const ends = tips.map((tip) => ({
+    tip,
+    ...addPath(build, tipPath(robot, root, tip, seen), tip),
+  }));
   // a serial chain: every joint's parent is the one before it (the default), and the tool
-  const serial = !options.tips;
-  const spec: ChainSpec = {
-    name: robot.name,
-    joints: joints.map((j) => {
-      if (!serial) return j;
-      const { parent: _parent, ...rest } = j;
-      void _parent;
-      return rest;
-    }),
-    ...(serial ? { tool } : { effectors }),
-  };
+  const spec: ChainSpec = options.tips
+    ? {
+        name: robot.name,
+        joints: build.joints,
+        effectors: ends.map((e): EffectorSpec => ({
+          name: e.tip,
+          parent: e.parent,
+          origin: e.origin,
+        })),
+      }
+    : {
+        name: robot.name,
+        joints: build.joints.map(({ parent: _parent, ...rest }) => rest),
+        tool: ends[0].origin,
+      };
   try {
     normalizeChainSpec(spec);
   } catch (e) {
     if (!(e instanceof ChainSpecError)) throw e;
     // name the URDF joint a joints[k] field comes from
     const m = /^joints\[(\d+)\]/.exec(e.path);
-    const j = m ? urdfJoints[Number(m[1])] : undefined;
+    const j = m ? build.from[Number(m[1])] : undefined;
     throw j
       ? new URDFError(
           j.line,
