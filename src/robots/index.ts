@@ -9,6 +9,7 @@ export {
   parseURDF,
   pathToTip,
   URDFError,
+  usableTips,
   type URDFChainOptions,
   type URDFJoint,
   type URDFJointType,

@@ -390,7 +390,7 @@ export function parseURDF(text: string): URDFRobot {
 
 /** Options of chainFromURDF. */
 export interface URDFChainOptions {
-  /** The tip link: the chain runs from the root to it. Default: the leaf with the most movable joints on its path (the first in the file among equals). */
+  /** The tip link: the chain runs from the root to it. Default: defaultTip (the leaf with the most movable joints on a path chainFromURDF takes). */
   tip?: string;
   /** Several tip links: a tree with one effector per tip, named as the link. */
   tips?: readonly string[];
@@ -417,18 +417,45 @@ function linkOf(robot: URDFRobot, name: string): URDFLink | undefined {
   return robot.links.find((l) => l.name === name);
 }
 
-/** The default tip: the leaf below `root` with the most movable joints on its path; the first among equals. */
+/** Whether chainFromURDF takes this path's joints: no floating or planar joint, no movable mimic joint. */
+function usablePath(path: readonly URDFJoint[]): boolean {
+  return !path.some(
+    (j) => j.type === 'floating' || j.type === 'planar' || (j.mimic !== null && isMovable(j)),
+  );
+}
+
+/**
+ * The links below `root` that a chain can end on, in document order: a movable joint on the path
+ * from the root, and none that chainFromURDF refuses (floating, planar, a movable mimic joint).
+ */
+export function usableTips(robot: URDFRobot, root: string = robot.root): string[] {
+  return robot.links
+    .map((l) => l.name)
+    .filter((n) => {
+      const path = pathToTip(robot, root, n);
+      return path.some(isMovable) && usablePath(path);
+    });
+}
+
+/**
+ * The default tip: of the leaves below `root` whose path chainFromURDF takes, the one with the
+ * most movable joints on its path (the first in the file among equals); when there is none, the
+ * leaf with the most movable joints all the same (chainFromURDF then says what is wrong with it).
+ */
 export function defaultTip(robot: URDFRobot, root: string): string {
-  let best = root,
-    bestCount = -1;
+  // the best usable leaf, and the best of all (when none is usable, its error says why)
+  let best = '',
+    bestCount = 0,
+    any = root,
+    anyCount = 0;
   for (const l of robot.links) {
     if (robot.childJoints.has(l.name)) continue;
     const path = pathToTip(robot, root, l.name);
-    if (path.length === 0 && l.name !== root) continue;
     const count = path.filter(isMovable).length;
-    if (count > bestCount) [best, bestCount] = [l.name, count];
+    if (count > anyCount) [any, anyCount] = [l.name, count];
+    if (usablePath(path) && count > bestCount) [best, bestCount] = [l.name, count];
   }
-  return best;
+  return best || any;
 }
 
 /** A 4×4 (column-major) of a URDF origin. */

@@ -68,6 +68,11 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
       expect(await text(page, 'urdf-status')).toMatch(
         /^panda: 7 joints \(panda_joint1 … panda_joint7\) from the root link panda_link0 to the tip panda_hand/,
       );
+      // the tip list offers the links a chain can end on (not the root, panda_link0)
+      const tips = await page.locator('#urdf-tip option').allInnerTexts();
+      expect(tips).toContain('panda_rightfinger');
+      expect(tips).not.toContain('panda_link0');
+      expect(await page.locator('#urdf-tip').inputValue()).toBe('panda_hand');
       // pose it by dragging the goal G toward the hand of a nearby pose (the drag moves G in the
       // view's plane through it, so G lands near that point, not on it)
       const s0 = await waitForSettled(page);

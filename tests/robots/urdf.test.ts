@@ -6,7 +6,13 @@
  */
 import { describe, expect, it } from 'vitest';
 import { Matrix } from 'ml-matrix';
-import { chainFromURDF, parseURDF, URDFError } from '../../src/robots/index.ts';
+import {
+  chainFromURDF,
+  defaultTip,
+  parseURDF,
+  URDFError,
+  usableTips,
+} from '../../src/robots/index.ts';
 import { createChain } from '../../src/solver/chain.ts';
 import { forwardKinematics } from '../../src/solver/kinematics.ts';
 import { mulberry32 } from '../helpers/random.ts';
@@ -243,6 +249,31 @@ describe('chainFromURDF: semantics', () => {
       multiplier: 1,
       offset: 0,
     });
+  });
+
+  it('the default tip skips a leaf behind a mimic joint; usableTips lists the links a chain can end on', () => {
+    const t = robot([
+      ['arm', 'revolute', 'base', 'hand', LIM],
+      ['cam', 'fixed', 'base', 'camera', ''],
+      // first in the file and as deep as f2, but its path has a movable mimic joint
+      [
+        'finger2',
+        'prismatic',
+        'hand',
+        'f2',
+        '<limit lower="0" upper="0.04"/><mimic joint="finger1"/>',
+      ],
+      ['finger1', 'prismatic', 'hand', 'f1', '<limit lower="0" upper="0.04"/>'],
+    ]);
+    const r = parseURDF(t);
+    expect(defaultTip(r, r.root)).toBe('f1');
+    expect(usableTips(r)).toEqual(['hand', 'f1']);
+    // with no usable leaf the default is the deepest leaf all the same, and its error says why
+    const only = robot([
+      ['free', 'floating', 'base', 'body', ''],
+      ['a', 'revolute', 'body', 'l1', LIM],
+    ]);
+    expect(urdfError(() => chainFromURDF(only)).message).toMatch(/<joint name="free"> is floating/);
   });
 
   it('XML details: comments, entities, single quotes, CDATA, a DOCTYPE and elements URDF does not use pass', () => {

@@ -11,13 +11,7 @@
  * A bad address or file shows its error in the box (URDFError: the element and the line), and
  * the chain on screen stays.
  */
-import {
-  chainFromURDF,
-  defaultTip,
-  parseURDF,
-  pathToTip,
-  type URDFRobot,
-} from '../../robots/index.ts';
+import { chainFromURDF, defaultTip, parseURDF, usableTips } from '../../robots/index.ts';
 import { type Chain, createChain } from '../../solver/index.ts';
 
 /** The largest URDF read, in characters (the bundled Panda is 23 k): a bound on a link's work. */
@@ -57,19 +51,14 @@ async function fetchText(url: URL): Promise<string> {
   return text;
 }
 
-/** The links a chain can end on: every link with a movable joint on its path from the root. */
-function tipChoices(robot: URDFRobot): string[] {
-  return robot.links
-    .map((l) => l.name)
-    .filter((n) => pathToTip(robot, robot.root, n).some((j) => j.type !== 'fixed'));
-}
-
 const byId = <T extends HTMLElement>(root: HTMLElement, id: string) =>
   root.querySelector<T>(`#${id}`)!;
 
 /** The box's controls, wired: Open (bundled), Open (address), the tip list, and what it shows. */
 export class RealRobotBox {
   private text = '';
+  /** The tip of the chain on screen (of the last robot opened here). */
+  private shownTip = '';
   private address = '';
   private readonly status: HTMLElement;
   private readonly error: HTMLElement;
@@ -105,9 +94,11 @@ export class RealRobotBox {
     }
   }
 
-  /** The file already read, with another tip. */
+  /** The file already read, with another tip; on a failure the list shows the tip on screen again. */
   private show(tip: string): boolean {
-    return this.showText(this.text, this.address, tip);
+    const ok = this.showText(this.text, this.address, tip);
+    if (!ok) this.tip.value = this.shownTip;
+    return ok;
   }
 
   private showText(text: string, address: string, tip: string | undefined): boolean {
@@ -116,9 +107,9 @@ export class RealRobotBox {
       const end = tip ?? defaultTip(robot, robot.root);
       const chain = createChain(chainFromURDF(text, { tip: end }));
       this.load(chain);
-      [this.text, this.address] = [text, address];
+      [this.text, this.address, this.shownTip] = [text, address, end];
       this.tip.replaceChildren(
-        ...tipChoices(robot).map((n) => {
+        ...usableTips(robot).map((n) => {
           const o = document.createElement('option');
           o.value = o.textContent = n;
           o.selected = n === end;
