@@ -44,164 +44,198 @@ const PREDEFINED: Readonly<Record<string, string>> = {
   apos: "'",
 };
 
-/** The offsets at which each line starts, for line numbers by binary search. */
-function lineStarts(text: string): number[] {
-  const starts = [0];
-  for (let i = 0; i < text.length; i++) if (text.charCodeAt(i) === 10) starts.push(i + 1);
-  return starts;
+interface Open {
+  name: string;
+  attributes: Record<string, string>;
+  children: XmlElement[];
+  line: number;
 }
 
-export function parseXml(text: string): XmlElement {
-  if (typeof text !== 'string') throw new XmlError(1, 'the document must be text');
-  const starts = lineStarts(text);
-  const lineAt = (offset: number): number => {
+/** One pass over the text: `i` the offset read to, `stack` the elements open, `root` once closed. */
+class Reader {
+  private readonly starts = [0];
+  private readonly stack: Open[] = [];
+  private root: XmlElement | null = null;
+  private i: number;
+
+  constructor(private readonly text: string) {
+    for (let k = 0; k < text.length; k++) if (text.charCodeAt(k) === 10) this.starts.push(k + 1);
+    this.i = text.charCodeAt(0) === 0xfeff ? 1 : 0;
+  }
+
+  /** The line (from 1) of an offset, by binary search over the line starts. */
+  lineAt(offset: number): number {
     let lo = 0,
-      hi = starts.length - 1;
+      hi = this.starts.length - 1;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
-      if (starts[mid] <= offset) lo = mid;
+      if (this.starts[mid] <= offset) lo = mid;
       else hi = mid - 1;
     }
     return lo + 1;
-  };
-  const fail = (offset: number, message: string): never => {
-    throw new XmlError(lineAt(offset), message);
-  };
-
-  interface Open {
-    name: string;
-    attributes: Record<string, string>;
-    children: XmlElement[];
-    line: number;
   }
-  const stack: Open[] = [];
-  let root: XmlElement | null = null;
-  let i = text.charCodeAt(0) === 0xfeff ? 1 : 0;
 
-  const skipTo = (from: number, end: string, what: string): number => {
-    const k = text.indexOf(end, from);
-    if (k < 0) fail(from, `${what} is never closed (no "${end}")`);
+  fail(offset: number, message: string): never {
+    throw new XmlError(this.lineAt(offset), message);
+  }
+
+  /** The offset just past `end`, searched from `from`. */
+  private skipTo(from: number, end: string, what: string): number {
+    const k = this.text.indexOf(end, from);
+    if (k < 0) this.fail(from, `${what} is never closed (no "${end}")`);
     return k + end.length;
-  };
-  const decode = (raw: string, at: number): string =>
-    raw.replace(/&([^;&<\s]*);?/g, (whole, ref: string) => {
+  }
+
+  private decode(raw: string, at: number): string {
+    return raw.replace(/&([^;&<\s]*);?/g, (whole, ref: string) => {
       if (!whole.endsWith(';'))
-        fail(at, `"&${ref}" is not an entity reference (escape & as &amp;)`);
+        this.fail(at, `"&${ref}" is not an entity reference (escape & as &amp;)`);
       if (ref in PREDEFINED) return PREDEFINED[ref];
       const m = /^#(?:x([0-9A-Fa-f]+)|([0-9]+))$/.exec(ref);
       if (m) {
         const code = m[1] !== undefined ? parseInt(m[1], 16) : parseInt(m[2], 10);
         if (code > 0 && code <= 0x10ffff) return String.fromCodePoint(code);
       }
-      return fail(at, `"&${ref};" is not a known entity`);
+      return this.fail(at, `"&${ref};" is not a known entity`);
     });
-  const name = (at: number, what: string): string => {
-    NAME.lastIndex = at;
-    const m = NAME.exec(text);
-    if (!m) fail(at, `expected ${what}, found ${JSON.stringify(text.slice(at, at + 12))}`);
-    return m![0];
-  };
-  const space = (at: number): number => {
-    SPACE.lastIndex = at;
-    SPACE.exec(text);
-    return SPACE.lastIndex;
-  };
-  const attach = (el: XmlElement, at: number): void => {
-    if (stack.length > 0) stack[stack.length - 1].children.push(el);
-    else if (root) fail(at, `<${el.name}> is a second root element (the first is <${root.name}>)`);
-    else root = el;
-  };
+  }
 
-  while (i < text.length) {
-    const lt = text.indexOf('<', i);
-    const chunk = text.slice(i, lt < 0 ? text.length : lt);
-    if (stack.length === 0 && chunk.trim() !== '') {
-      const first = i + chunk.search(/\S/);
-      fail(
-        first,
-        `text ${JSON.stringify(chunk.trim().split(/\s*\n/)[0].slice(0, 40))} outside the root element`,
-      );
+  private name(at: number, what: string): string {
+    NAME.lastIndex = at;
+    const m = NAME.exec(this.text);
+    if (!m)
+      this.fail(at, `expected ${what}, found ${JSON.stringify(this.text.slice(at, at + 12))}`);
+    return m![0];
+  }
+
+  private space(at: number): number {
+    SPACE.lastIndex = at;
+    SPACE.exec(this.text);
+    return SPACE.lastIndex;
+  }
+
+  private attach(el: XmlElement, at: number): void {
+    if (this.stack.length > 0) this.stack[this.stack.length - 1].children.push(el);
+    else if (this.root)
+      this.fail(at, `<${el.name}> is a second root element (the first is <${this.root.name}>)`);
+    else this.root = el;
+  }
+
+  /** The whole document: its root element. */
+  read(): XmlElement {
+    const text = this.text;
+    while (this.i < text.length) {
+      const lt = text.indexOf('<', this.i);
+      const chunk = text.slice(this.i, lt < 0 ? text.length : lt);
+      if (this.stack.length === 0 && chunk.trim() !== '') {
+        const first = this.i + chunk.search(/\S/);
+        this.fail(
+          first,
+          `text ${JSON.stringify(chunk.trim().split(/\s*\n/)[0].slice(0, 40))} outside the root element`,
+        );
+      }
+      if (lt < 0) break;
+      this.i = this.markup(lt);
     }
-    if (lt < 0) break;
-    i = lt;
-    if (text.startsWith('<!--', i)) {
-      i = skipTo(i + 4, '-->', 'a comment');
-    } else if (text.startsWith('<![CDATA[', i)) {
-      if (stack.length === 0) fail(i, 'a CDATA section outside the root element');
-      i = skipTo(i + 9, ']]>', 'a CDATA section');
-    } else if (text.startsWith('<?', i)) {
-      i = skipTo(i + 2, '?>', 'a processing instruction');
-    } else if (text.startsWith('<!DOCTYPE', i)) {
+    if (this.stack.length > 0) {
+      const top = this.stack[this.stack.length - 1];
+      throw new XmlError(top.line, `<${top.name}> is never closed (the document ends first)`);
+    }
+    if (!this.root) throw new XmlError(this.lineAt(text.length), 'the document has no element');
+    return this.root;
+  }
+
+  /** The markup at `i` (a '<'): returns the offset after it. */
+  private markup(i: number): number {
+    const text = this.text;
+    if (text.startsWith('<!--', i)) return this.skipTo(i + 4, '-->', 'a comment');
+    if (text.startsWith('<![CDATA[', i)) {
+      if (this.stack.length === 0) this.fail(i, 'a CDATA section outside the root element');
+      return this.skipTo(i + 9, ']]>', 'a CDATA section');
+    }
+    if (text.startsWith('<?', i)) return this.skipTo(i + 2, '?>', 'a processing instruction');
+    if (text.startsWith('<!DOCTYPE', i)) {
       // skip to the '>' that ends it, past an internal subset [ … ]
       const open = text.indexOf('[', i),
         gt = text.indexOf('>', i);
-      i = open >= 0 && (gt < 0 || open < gt) ? skipTo(open, ']', 'a DOCTYPE') : i;
-      i = skipTo(i, '>', 'a DOCTYPE');
-    } else if (text.startsWith('</', i)) {
-      const tagName = name(i + 2, 'a tag name after "</"');
-      let k = space(i + 2 + tagName.length);
-      if (text[k] !== '>') fail(k, `</${tagName} is not closed with ">"`);
-      k++;
-      const top = stack.pop();
-      if (!top) fail(i, `</${tagName}> closes no open element`);
-      if (top!.name !== tagName)
-        fail(i, `</${tagName}> does not match <${top!.name}> (opened on line ${top!.line})`);
-      const el: XmlElement = Object.freeze({
+      const from = open >= 0 && (gt < 0 || open < gt) ? this.skipTo(open, ']', 'a DOCTYPE') : i;
+      return this.skipTo(from, '>', 'a DOCTYPE');
+    }
+    if (text.startsWith('</', i)) return this.endTag(i);
+    if (text.startsWith('<!', i))
+      this.fail(i, `unsupported markup ${JSON.stringify(text.slice(i, i + 10))}`);
+    return this.startTag(i);
+  }
+
+  private endTag(i: number): number {
+    const tagName = this.name(i + 2, 'a tag name after "</"');
+    const k = this.space(i + 2 + tagName.length);
+    if (this.text[k] !== '>') this.fail(k, `</${tagName} is not closed with ">"`);
+    const top = this.stack.pop();
+    if (!top) this.fail(i, `</${tagName}> closes no open element`);
+    if (top!.name !== tagName)
+      this.fail(i, `</${tagName}> does not match <${top!.name}> (opened on line ${top!.line})`);
+    this.attach(
+      Object.freeze({
         name: top!.name,
         attributes: Object.freeze(top!.attributes),
         children: Object.freeze(top!.children),
         line: top!.line,
-      });
-      attach(el, i);
-      i = k;
-    } else if (text.startsWith('<!', i)) {
-      fail(i, `unsupported markup ${JSON.stringify(text.slice(i, i + 10))}`);
-    } else {
-      const start = i;
-      const tagName = name(i + 1, 'a tag name after "<"');
-      const attributes: Record<string, string> = Object.create(null) as Record<string, string>;
-      let k = i + 1 + tagName.length;
-      for (;;) {
-        const afterSpace = space(k);
-        const c = text[afterSpace];
-        if (c === '>' || (c === '/' && text[afterSpace + 1] === '>')) {
-          k = afterSpace;
-          break;
-        }
-        if (c === undefined) fail(start, `<${tagName}> is never closed with ">"`);
-        if (afterSpace === k)
-          fail(k, `<${tagName}>: expected a space, ">" or "/>" before ${JSON.stringify(c)}`);
-        const attr = name(afterSpace, `an attribute name in <${tagName}>`);
-        k = space(afterSpace + attr.length);
-        if (text[k] !== '=') fail(k, `<${tagName}>: attribute ${attr} has no "=" and value`);
-        k = space(k + 1);
-        const q = text[k];
-        if (q !== '"' && q !== "'") fail(k, `<${tagName}>: the value of ${attr} must be quoted`);
-        const end = text.indexOf(q, k + 1);
-        if (end < 0) fail(k, `<${tagName}>: the value of ${attr} is never closed`);
-        const raw = text.slice(k + 1, end);
-        if (raw.includes('<')) fail(k, `<${tagName}>: the value of ${attr} contains "<"`);
-        if (attr in attributes) fail(afterSpace, `<${tagName}> has attribute ${attr} twice`);
-        attributes[attr] = decode(raw, k);
-        k = end + 1;
+      }),
+      i,
+    );
+    return k + 1;
+  }
+
+  private startTag(start: number): number {
+    const text = this.text;
+    const tagName = this.name(start + 1, 'a tag name after "<"');
+    const attributes: Record<string, string> = Object.create(null) as Record<string, string>;
+    let k = start + 1 + tagName.length;
+    for (;;) {
+      const at = this.space(k);
+      const c = text[at];
+      if (c === '>' || (c === '/' && text[at + 1] === '>')) {
+        k = at;
+        break;
       }
-      const line = lineAt(start);
-      if (text[k] === '/') {
-        attach(
-          Object.freeze({ name: tagName, attributes, children: Object.freeze([]), line }),
-          start,
-        );
-        i = k + 2;
-      } else {
-        stack.push({ name: tagName, attributes, children: [], line });
-        i = k + 1;
-      }
+      if (c === undefined) this.fail(start, `<${tagName}> is never closed with ">"`);
+      if (at === k)
+        this.fail(k, `<${tagName}>: expected a space, ">" or "/>" before ${JSON.stringify(c)}`);
+      const attr = this.name(at, `an attribute name in <${tagName}>`);
+      k = this.space(at + attr.length);
+      if (text[k] !== '=') this.fail(k, `<${tagName}>: attribute ${attr} has no "=" and value`);
+      k = this.space(k + 1);
+      const q = text[k];
+      if (q !== '"' && q !== "'") this.fail(k, `<${tagName}>: the value of ${attr} must be quoted`);
+      const end = text.indexOf(q, k + 1);
+      if (end < 0) this.fail(k, `<${tagName}>: the value of ${attr} is never closed`);
+      const raw = text.slice(k + 1, end);
+      if (raw.includes('<')) this.fail(k, `<${tagName}>: the value of ${attr} contains "<"`);
+      if (attr in attributes) this.fail(at, `<${tagName}> has attribute ${attr} twice`);
+      attributes[attr] = this.decode(raw, k);
+      k = end + 1;
     }
+    const line = this.lineAt(start);
+    if (text[k] === '/') {
+      this.attach(
+        Object.freeze({
+          name: tagName,
+          attributes: Object.freeze(attributes),
+          children: Object.freeze([]),
+          line,
+        }),
+        start,
+      );
+      return k + 2;
+    }
+    this.stack.push({ name: tagName, attributes, children: [], line });
+    return k + 1;
   }
-  if (stack.length > 0) {
-    const top = stack[stack.length - 1];
-    throw new XmlError(top.line, `<${top.name}> is never closed (the document ends first)`);
-  }
-  if (!root) throw new XmlError(lineAt(text.length), 'the document has no element');
-  return root;
+}
+
+/** Parse XML text into its root element (see the module's comment); throws XmlError naming the line. */
+export function parseXml(text: string): XmlElement {
+  if (typeof text !== 'string') throw new XmlError(1, 'the document must be text');
+  return new Reader(text).read();
 }
