@@ -1,6 +1,6 @@
 /**
  * nullSpace 'manipulability' (src/solver/ik): z = k ∇ ln w, w = Π σ_i of the task J.
- * (a) jacobianDerivative, ∂(v_j, ω_j)/∂θ_k, equals central differences of the Jacobian, for
+ * (a) jacobianDerivative, ∂(v_j, ω_j)/∂θ_k from J itself, equals central differences of the Jacobian, for
  *     revolute and prismatic joints, a serial chain and a tree;
  * (b) the solver's step is the step without it plus exactly (I − J⁺J) k ∇ ln w, with ∇ ln w from
  *     central differences of ln Π σ_i (ml-matrix's SVD) and the projector from ml-matrix;
@@ -13,7 +13,6 @@ import {
   type Chain,
   IKSolver,
   LECTURE_ITERATION,
-  computeFrames,
   createChain,
   forwardKinematics,
   jacobian,
@@ -31,10 +30,6 @@ import { toMatrix } from '../helpers/matrix.ts';
 /** Central-difference step (rad or length): truncation O(h²) ≈ 1e-10 against roundoff 1e-16/h. */
 const H = 1e-5;
 
-function framesOf(chain: Chain, theta: ArrayLike<number>): Float64Array {
-  return computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
-}
-
 describe('jacobianDerivative: ∂J/∂θ_k against central differences', () => {
   const cases: [string, () => Chain][] = [
     ['arm7 (revolute)', () => createChain(presets.arm7().spec)],
@@ -50,11 +45,13 @@ describe('jacobianDerivative: ∂J/∂θ_k against central differences', () => {
         E = chain.effectors.count;
       const rand = mulberry32(71);
       const anc = jointAncestry(chain);
-      const d6 = new Float64Array(6);
+      const d6 = new Float64Array(6),
+        E6 = 6 * E;
       let checked = 0;
       for (let t = 0; t < 5; t++) {
         const theta = randomTheta(rand, chain.lower, chain.upper);
-        const frames = framesOf(chain, theta);
+        const J0 = jacobian(chain, theta);
+        expect(J0.length).toBe(E6 * n);
         for (let q = 0; q < n; q++) {
           const plus = Float64Array.from(theta),
             minus = Float64Array.from(theta);
@@ -65,7 +62,7 @@ describe('jacobianDerivative: ∂J/∂θ_k against central differences', () => {
             Jm = jacobian(chain, minus);
           for (let e = 0; e < E; e++)
             for (let j = 0; j < n; j++) {
-              jacobianDerivative(d6, 0, chain, frames, anc, e, j, q);
+              jacobianDerivative(d6, J0, 6 * e * n, n, anc, j, q);
               for (let c = 0; c < 6; c++) {
                 const idx = (6 * e + c) * n + j;
                 const fd = (Jp[idx] - Jm[idx]) / (2 * H);
@@ -83,13 +80,15 @@ describe('jacobianDerivative: ∂J/∂θ_k against central differences', () => {
 });
 
 /** ln Π σ_i of the task J at θ (ml-matrix's SVD), the σ_i > 1e-12 σ_max. */
-function logW(chain: Chain, theta: ArrayLike<number>, orientation: boolean): number {
+function logW(chain: Chain, theta: ArrayLike<number>, orientation: boolean, weight = 1): number {
   const m = taskRows(chain, orientation);
   const J = toMatrix(
     taskJacobian(chain, jacobian(chain, theta), m, new Float64Array(m * chain.n)),
     m,
     chain.n,
   );
+  // the angular rows weighted as the solver's orientationWeight does (spatial: rows 3 to 5)
+  for (let r = 3; r < m; r++) for (let c = 0; c < chain.n; c++) J.set(r, c, weight * J.get(r, c));
   const s = new SingularValueDecomposition(J, { autoTranspose: true }).diagonal;
   return s.filter((x) => x > 1e-12 * s[0]!).reduce((t, x) => t + Math.log(x), 0);
 }
@@ -104,15 +103,16 @@ function inner(rand: () => number, chain: Chain): Float64Array {
 }
 
 describe("nullSpace 'manipulability': the step", () => {
-  const cases: [string, () => Chain, boolean][] = [
-    ['planar3, position', () => createChain(presets.planar3().spec), false],
-    ['arm7, position', () => createChain(presets.arm7().spec), false],
-    ['arm7, position and orientation', () => createChain(presets.arm7().spec), true],
-    ['snake-8, position', () => createChain(presets.snake(8).spec), false],
+  const cases: [string, () => Chain, boolean, number][] = [
+    ['planar3, position', () => createChain(presets.planar3().spec), false, 1],
+    ['arm7, position', () => createChain(presets.arm7().spec), false, 1],
+    ['arm7, position and orientation', () => createChain(presets.arm7().spec), true, 1],
+    ['arm7, orientation weighted 0.3', () => createChain(presets.arm7().spec), true, 0.3],
+    ['snake-8, position', () => createChain(presets.snake(8).spec), false, 1],
   ];
   it.each(cases)(
     '%s: the step without it plus exactly (I − J⁺J) k ∇ln w, ∇ln w by central differences (10 poses, seed 73)',
-    (_name, make, orientation) => {
+    (_name, make, orientation, weight) => {
       const chain = make(),
         n = chain.n;
       const rand = mulberry32(73);
@@ -127,7 +127,7 @@ describe("nullSpace 'manipulability': the step", () => {
         const goal = orientation
           ? { position: fk.position, orientation: fk.orientation }
           : { position: fk.position };
-        const base = { ...LECTURE_ITERATION, method: 'pinv' as const };
+        const base = { ...LECTURE_ITERATION, method: 'pinv' as const, orientationWeight: weight };
         const off = new IKSolver(chain, theta, base).setGoal(goal).step();
         const dOff = off.dTheta.slice();
         const on = new IKSolver(chain, theta, {
@@ -143,7 +143,9 @@ describe("nullSpace 'manipulability': the step", () => {
             mnus = Float64Array.from(theta);
           p[q] += H;
           mnus[q] -= H;
-          return (logW(chain, p, orientation) - logW(chain, mnus, orientation)) / (2 * H);
+          return (
+            (logW(chain, p, orientation, weight) - logW(chain, mnus, orientation, weight)) / (2 * H)
+          );
         });
         const Jm = toMatrix(on.J, on.m, n);
         const P = Matrix.eye(n, n).sub(pseudoInverse(Jm).mmul(Jm));

@@ -19,7 +19,7 @@
  * selfMotion() walks along that null space: the "self-motion" of a redundant arm, which moves
  * the joints while the hand stays put. It is not per-frame code; it allocates its workspaces.
  */
-import { JOINT_PRISMATIC, type Chain } from '../chain.ts';
+import type { Chain } from '../chain.ts';
 import { computeFrames, jacobianFromFrames } from '../kinematics.ts';
 import { DEFAULT_RCOND, applyGains, pinvGains } from '../inverse.ts';
 import { norm2, quatFromMat4, rotationVectorBetween } from '../linalg.ts';
@@ -159,110 +159,59 @@ export function jointAncestry(chain: Chain): Uint8Array {
 }
 
 /**
- * ∂(v_j, ω_j)/∂θ_k, the derivative of effector e's Jacobian column j by joint k, from the frames
- * of computeFrames, into out[o … o+5] (v then ω, world). With u the joint axes R z, P the joint
- * origins and P_e the effector (the columns' notation, kinematics.ts), joint k moves what comes
- * after it: a revolute k turns it, a prismatic k slides it,
- *     revolute k:   ∂u_j = u_k × u_j,  ∂P_j = u_k × (P_j − P_k),  ∂P_e = u_k × (P_e − P_k)
- *     prismatic k:  ∂u_j = 0,          ∂P_j = u_k,                ∂P_e = u_k
- * (∂u_j, ∂P_j only when k is a strict ancestor of j, `ancestry` from jointAncestry; ∂P_e only when
- * k moves e), so that
- *     revolute j:   ∂v_j = ∂u_j × (P_e − P_j) + u_j × (∂P_e − ∂P_j),  ∂ω_j = ∂u_j
- *     prismatic j:  ∂v_j = ∂u_j,                                     ∂ω_j = 0,
- * and 0 when j does not move e. The second derivatives of the forward kinematics, exact (tests:
- * central differences of the Jacobian). Allocation-free.
+ * ∂(v_j, ω_j)/∂θ_k, the derivative of column j of one effector's 6-row Jacobian by joint k, into
+ * out[0 … 5] (v then ω), from that Jacobian itself: J row-major, rows v_x v_y v_z ω_x ω_y ω_z of n
+ * columns each, starting at J[o]. Joint k turns (or, prismatic, slides) everything after it, so
+ * with u the axes, P the origins and E the effector (the columns of kinematics.ts):
+ *     k = j, or k before j:  ∂v_j = ω_k × v_j,   ∂ω_j = ω_k × ω_j
+ *     k after j:             ∂v_j = ω_j × v_k,   ∂ω_j = 0
+ * (revolute k before j: ∂u_j = u_k × u_j, ∂(E − P_j) = u_k × (E − P_j), and the Jacobi identity;
+ * after j: ∂E = u_k × (E − P_k) = v_k; a prismatic joint has ω = 0 and v = u). "Before" is
+ * `ancestry` (jointAncestry); a joint that does not move the effector has a zero column, and the
+ * products are then 0. Scaling the v rows by a and the ω rows by b scales the result by b: a
+ * weighted J gives the weighted derivative × b. Exact (tests: central differences of the
+ * Jacobian). Allocation-free.
  */
 export function jacobianDerivative(
   out: Float64Array,
+  J: ArrayLike<number>,
   o: number,
-  chain: Chain,
-  frames: Float64Array,
+  n: number,
   ancestry: Uint8Array,
-  e: number,
   j: number,
   k: number,
 ): Float64Array {
-  const n = chain.n,
-    moves = chain.effectors.ancestors;
-  for (let c = 0; c < 6; c++) out[o + c] = 0;
-  if (moves[n * e + j] === 0 || moves[n * e + k] === 0) return out;
-  const axes = chain.axes,
-    fj = 16 * j,
-    fk = 16 * k,
-    fe = 16 * (n + e);
-  // u_k, u_j = R z (world)
-  const kx = axes[3 * k],
-    ky = axes[3 * k + 1],
-    kz = axes[3 * k + 2];
-  const ukx = frames[fk] * kx + frames[fk + 4] * ky + frames[fk + 8] * kz,
-    uky = frames[fk + 1] * kx + frames[fk + 5] * ky + frames[fk + 9] * kz,
-    ukz = frames[fk + 2] * kx + frames[fk + 6] * ky + frames[fk + 10] * kz;
-  const jx = axes[3 * j],
-    jy = axes[3 * j + 1],
-    jz = axes[3 * j + 2];
-  const ujx = frames[fj] * jx + frames[fj + 4] * jy + frames[fj + 8] * jz,
-    ujy = frames[fj + 1] * jx + frames[fj + 5] * jy + frames[fj + 9] * jz,
-    ujz = frames[fj + 2] * jx + frames[fj + 6] * jy + frames[fj + 10] * jz;
-  const after = ancestry[k * n + j] === 1,
-    kRevolute = chain.types[k] !== JOINT_PRISMATIC;
-  // ∂u_j, ∂P_j, ∂P_e
-  let dux = 0,
-    duy = 0,
-    duz = 0,
-    dpx = 0,
-    dpy = 0,
-    dpz = 0,
-    dex: number,
-    dey: number,
-    dez: number;
-  if (kRevolute) {
-    const ex = frames[fe + 12] - frames[fk + 12],
-      ey = frames[fe + 13] - frames[fk + 13],
-      ez = frames[fe + 14] - frames[fk + 14];
-    dex = uky * ez - ukz * ey;
-    dey = ukz * ex - ukx * ez;
-    dez = ukx * ey - uky * ex;
-    if (after) {
-      dux = uky * ujz - ukz * ujy;
-      duy = ukz * ujx - ukx * ujz;
-      duz = ukx * ujy - uky * ujx;
-      const px = frames[fj + 12] - frames[fk + 12],
-        py = frames[fj + 13] - frames[fk + 13],
-        pz = frames[fj + 14] - frames[fk + 14];
-      dpx = uky * pz - ukz * py;
-      dpy = ukz * px - ukx * pz;
-      dpz = ukx * py - uky * px;
-    }
-  } else {
-    dex = ukx;
-    dey = uky;
-    dez = ukz;
-    if (after) {
-      dpx = ukx;
-      dpy = uky;
-      dpz = ukz;
-    }
-  }
-  if (chain.types[j] === JOINT_PRISMATIC) {
-    out[o] = dux;
-    out[o + 1] = duy;
-    out[o + 2] = duz;
-    return out;
-  }
-  // ∂v_j = ∂u_j × (P_e − P_j) + u_j × (∂P_e − ∂P_j),  ∂ω_j = ∂u_j
-  const rx = frames[fe + 12] - frames[fj + 12],
-    ry = frames[fe + 13] - frames[fj + 13],
-    rz = frames[fe + 14] - frames[fj + 14];
-  const sx = dex - dpx,
-    sy = dey - dpy,
-    sz = dez - dpz;
-  out[o] = duy * rz - duz * ry + (ujy * sz - ujz * sy);
-  out[o + 1] = duz * rx - dux * rz + (ujz * sx - ujx * sz);
-  out[o + 2] = dux * ry - duy * rx + (ujx * sy - ujy * sx);
-  out[o + 3] = dux;
-  out[o + 4] = duy;
-  out[o + 5] = duz;
+  const before = k === j || ancestry[k * n + j] === 1;
+  // ∂v_j = ω_a × v_b
+  const a = before ? k : j,
+    b = before ? j : k;
+  crossColumns(out, 0, J, o, n, a, 3, b, 0);
+  if (before) crossColumns(out, 3, J, o, n, k, 3, j, 3);
+  else out[3] = out[4] = out[5] = 0;
   return out;
+}
+
+/** out[at … at+2] = (rows r…r+2 of column a) × (rows q…q+2 of column b) of J (n columns, from o). */
+function crossColumns(
+  out: Float64Array,
+  at: number,
+  J: ArrayLike<number>,
+  o: number,
+  n: number,
+  a: number,
+  r: number,
+  b: number,
+  q: number,
+): void {
+  const a0 = J[o + r * n + a],
+    a1 = J[o + (r + 1) * n + a],
+    a2 = J[o + (r + 2) * n + a];
+  const b0 = J[o + q * n + b],
+    b1 = J[o + (q + 1) * n + b],
+    b2 = J[o + (q + 2) * n + b];
+  out[at] = a1 * b2 - a2 * b1;
+  out[at + 1] = a2 * b0 - a0 * b2;
+  out[at + 2] = a0 * b1 - a1 * b0;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1999,14 +1999,13 @@ export class IKSolver {
    * the SVD in `f` and the frames of this Θ:
    *     ∂ ln w/∂θ_k = Σ_{i<r} u_iᵀ (∂J/∂θ_k) v_i / σ_i = Σ_{a,j} Y_aj ∂J_aj/∂θ_k,
    *     Y = Σ_{i<r} u_i v_iᵀ / σ_i = (J⁺)ᵀ,
-   * ∂J/∂θ_k the derivative of each goal's effector columns (nullSpace.ts jacobianDerivative),
-   * weighted and taken to the task rows as stackedTaskJacobian does. ln w rather than w: its
-   * gradient does not change when the arm is scaled (w scales by lengthᵐ), so one gain k fits
-   * every chain. Allocation-free.
+   * ∂J/∂θ_k from the goals' weighted 6-row Jacobians in J6 (nullSpace.ts jacobianDerivative: the
+   * products carry the angular rows' weight once too often, divided out here), taken to the task
+   * rows as stackedTaskJacobian does. ln w rather than w: its gradient does not change when the
+   * arm is scaled (w scales by lengthᵐ), so one gain k fits every chain. Allocation-free.
    */
   private logManipulabilityGradient(z: Float64Array, f: SVDWorkspace, rank: number): void {
-    const chain = this.chain,
-      n = chain.n,
+    const n = this.chain.n,
       m = f.m,
       k = f.k,
       U = f.U,
@@ -2014,9 +2013,9 @@ export class IKSolver {
       S = f.S,
       Y = this.nsY,
       d6 = this.nsD6,
-      frames = this.frames,
+      J6 = this.J6,
       ow = this.options.orientationWeight,
-      planar = chain.planar !== null;
+      planar = this.chain.planar !== null;
     // Y = Σ_{i<r} u_i v_iᵀ / σ_i
     for (let a = 0; a < m; a++)
       for (let j = 0; j < n; j++) {
@@ -2027,21 +2026,17 @@ export class IKSolver {
     for (let q = 0; q < n; q++) {
       let g = 0;
       for (let goal = 0, row = 0; goal < this.K; goal++) {
-        const e = this.selection[goal],
-          w = this.goalWeight[goal],
-          oriented = this.goalOriented[goal] === 1,
-          wo = oriented ? w * ow : w,
+        const oriented = this.goalOriented[goal] === 1,
+          wo = oriented ? this.goalWeight[goal] * ow : this.goalWeight[goal],
           r = this.goalRows[goal],
           Sel = oriented ? this.selPose : this.selPosition;
         for (let j = 0; j < n; j++) {
-          jacobianDerivative(d6, 0, chain, frames, this.ancestry, e, j, q);
-          for (let c = 0; c < 3; c++) d6[c] *= w;
-          for (let c = 3; c < 6; c++) d6[c] *= wo;
+          jacobianDerivative(d6, J6, 6 * goal * n, n, this.ancestry, j, q);
           for (let c = 0; c < r; c++) {
             let t = 0;
             if (planar) for (let p = 0; p < 6; p++) t += Sel[c * 6 + p] * d6[p];
             else t = d6[c];
-            g += Y[(row + c) * n + j] * t;
+            g += (Y[(row + c) * n + j] * t) / wo;
           }
         }
         row += r;
