@@ -143,11 +143,11 @@ export class Store {
     mkdirSync(dataDir, { recursive: true });
     this.file = join(dataDir, DB_FILE);
     this.db = new Database(this.file);
+    // another process holding the write lock (REDIS_URL, one file): wait for it, do not fail
+    this.db.pragma('busy_timeout = 5000');
     this.db.pragma('journal_mode = WAL');
     this.db.pragma('synchronous = NORMAL');
     this.db.pragma('foreign_keys = ON');
-    // another process holding the write lock (REDIS_URL, one file): wait for it, do not fail
-    this.db.pragma('busy_timeout = 5000');
     this.migrate();
   }
 

@@ -1,0 +1,127 @@
+/**
+ * Two class server processes sharing sessions through Redis (REDIS_URL) and one SQLite file: a
+ * teacher's push on one reaches a student on the other, the student's answer reaches the
+ * teacher, and either process's summary has it. Debian's redis-server is started on a free
+ * loopback port for the test (`apt-get install redis-server`; .ci/run installs it); without it
+ * the test is skipped with a message, and under CI=true it fails.
+ */
+import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
+import { createServer } from 'node:net';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import {
+  api,
+  newSession,
+  startServer,
+  student,
+  teacher,
+  tempDir,
+  type Running,
+} from './harness.ts';
+
+const REDIS = process.env.REDIS_SERVER ?? 'redis-server';
+const haveRedis = spawnSync(REDIS, ['--version'], { encoding: 'utf8' }).status === 0;
+const ci = !!process.env.CI && !['0', 'false'].includes(process.env.CI.toLowerCase());
+const MISSING = `[server] No ${REDIS}: the Redis test is SKIPPED (apt-get install -y redis-server; under CI=true this fails).`;
+const MISSING_CI = `[server] No ${REDIS}, and CI is set: a missing redis-server fails the run (apt-get install -y redis-server).`;
+if (!haveRedis && !ci) console.warn(MISSING);
+
+function freePort(): Promise<number> {
+  return new Promise((ok, fail) => {
+    const s = createServer();
+    s.once('error', fail);
+    s.listen(0, '127.0.0.1', () => {
+      const port = (s.address() as { port: number }).port;
+      s.close(() => ok(port));
+    });
+  });
+}
+
+function startRedis(port: number): Promise<ChildProcess> {
+  const proc = spawn(
+    REDIS,
+    ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'],
+    {
+      stdio: ['ignore', 'pipe', 'pipe'],
+    },
+  );
+  return new Promise((ok, fail) => {
+    let out = '';
+    const timer = setTimeout(() => fail(new Error(`redis-server not ready:\n${out}`)), 15_000);
+    proc.on('exit', (c) => fail(new Error(`redis-server exited (${c}):\n${out}`)));
+    proc.stdout!.on('data', (d: Buffer) => {
+      out += d.toString();
+      if (out.includes('Ready to accept connections')) {
+        clearTimeout(timer);
+        ok(proc);
+      }
+    });
+  });
+}
+
+describe.runIf(haveRedis || ci)('two processes through Redis', () => {
+  let redis: ChildProcess | null = null;
+  let a: Running, b: Running;
+
+  beforeAll(async () => {
+    if (!haveRedis) throw new Error(MISSING_CI);
+    const port = await freePort();
+    redis = await startRedis(port);
+    const data = tempDir();
+    const env = { REDIS_URL: `redis://127.0.0.1:${port}` };
+    [a, b] = await Promise.all([startServer({ data, env }), startServer({ data, env })]);
+  });
+  afterAll(async () => {
+    await Promise.all([a?.stop(), b?.stop()]);
+    redis?.kill('SIGTERM');
+  });
+
+  it('a push on one reaches a student on the other; the answer reaches the teacher back', async () => {
+    expect(a.port).not.toBe(b.port);
+    const s = await newSession(a.url);
+    const { c: t } = await teacher(a.url, s.code, s.teacherKey);
+    const { c } = await student(b.url, s.code, 'Ada'); // the session is found in the shared file
+    expect((await t.next('joined')).student.name).toBe('Ada');
+
+    const got = c.next('push', 1000);
+    const r = await api(a.url, 'POST', `/api/sessions/${s.code}/push`, {
+      key: s.teacherKey,
+      body: { page: 'lessons/03-jacobian.html', state: '?preset=arm3' },
+    });
+    expect(r.json.delivered).toBe(0); // no student on process a: the push went through Redis
+    expect(await got).toMatchObject({
+      type: 'push',
+      seq: 1,
+      page: 'lessons/03-jacobian.html',
+      state: '?preset=arm3',
+    });
+
+    c.send({ type: 'answer', id: 'r1', exercise: 'e1', kind: 'choice', value: 'b', correct: true });
+    await c.next('ack');
+    expect(await t.next('answer')).toMatchObject({
+      student: { name: 'Ada' },
+      exercise: 'e1',
+      value: 'b',
+    });
+    for (const srv of [a, b]) {
+      const sum = await api(srv.url, 'GET', `/api/sessions/${s.code}/summary`, {
+        key: s.teacherKey,
+      });
+      expect(sum.json.exercises.e1).toEqual({ answered: 1, correct: 1, choices: { b: 1 } });
+    }
+    // and the other way: a pace set on b reaches a student on a
+    const { c: c2 } = await student(a.url, s.code, 'Bo');
+    const paced = c2.next('pace', 1000);
+    expect(
+      (
+        await api(b.url, 'POST', `/api/sessions/${s.code}/pace`, {
+          key: s.teacherKey,
+          body: { mode: 'pause' },
+        })
+      ).status,
+    ).toBe(200);
+    expect(await paced).toEqual({ type: 'pace', mode: 'pause' });
+    c2.close();
+    c.close();
+    t.close();
+  });
+});
