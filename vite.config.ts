@@ -47,7 +47,7 @@ export default defineConfig({
             // in a chunk of its own it cost the playground 0.3 KB
             {
               name: 'core',
-              test: /(preload-helper|src[\\/](solver[\\/](?!analytic\.ts|wristPartitioned\.ts|index\.ts)|scene[\\/]webgl\.ts|pages[\\/]serviceWorker\.ts|widgets[\\/]storage\.ts|model[\\/]format\.ts|theme[\\/]palette\.ts|widgets[\\/](statusLive|dom)\.ts|model[\\/]animation[\\/]interpolations\.ts|plots[\\/]filterFactor\.ts))/,
+              test: /(preload-helper|src[\\/](solver[\\/](?!analytic\.ts|wristPartitioned\.ts|index\.ts)|scene[\\/]webgl\.ts|pages[\\/](serviceWorker|classroom)\.ts|widgets[\\/]storage\.ts|model[\\/]format\.ts|theme[\\/]palette\.ts|widgets[\\/](statusLive|dom)\.ts|model[\\/]animation[\\/]interpolations\.ts|plots[\\/]filterFactor\.ts))/,
             },
           ],
         },

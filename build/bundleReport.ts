@@ -83,6 +83,10 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
     why: 'a real robot from URDF in the playground (?urdf=, or its Real robot box opened): the URDF reader',
   },
   {
+    chunk: 'joinClass',
+    why: 'the live class client (src/class/classClient.ts), when a page is opened with ?class=',
+  },
+  {
     chunk: 'updateNotice',
     why: '"Reload for the new version", when a new deployment\'s service worker waits',
   },

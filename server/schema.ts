@@ -6,6 +6,8 @@
  * the rules are few and the README lists each one (README "Live class sessions").
  */
 
+import { parseAnswer } from '../src/model/lesson/answer.ts';
+
 export class SchemaError extends Error {
   constructor(
     readonly field: string,
@@ -27,10 +29,12 @@ export const NAME_MAX = 40;
 export const STATE_MAX = 4000;
 /** An exercise id (the lesson's exercise anchor). */
 export const EXERCISE_MAX = 80;
-/** A choice answer's value, and a scene task's value (the state's link query). */
+/** A choice answer's value (the options picked, comma-separated). */
 export const CHOICE_MAX = 64;
 /** A client's id for one answer (to make a re-sent answer count once). */
 export const ANSWER_ID_MAX = 64;
+/** A typed number (`text`), and the units it may end with (`units`). */
+export const TEXT_MAX = 64;
 
 /** Join codes: no 0/O, no 1/I (README: 32 symbols). */
 export const CODE_ALPHABET = '23456789ABCDEFGHJKLMNPQRSTUVWXYZ';
@@ -208,22 +212,63 @@ export interface AnswerMsg {
   correct: boolean;
 }
 
-const answerFields = obj({
-  type: oneOf('answer'),
-  id: token(ANSWER_ID_MAX),
-  exercise: exerciseId,
-  kind: oneOf(...ANSWER_KINDS),
-  value: (v: unknown) => v,
-  correct: bool,
-});
+const answerFields = obj(
+  {
+    type: oneOf('answer'),
+    id: token(ANSWER_ID_MAX),
+    exercise: exerciseId,
+    kind: oneOf(...ANSWER_KINDS),
+    value: (v: unknown) => v,
+    text: str({ min: 1, max: TEXT_MAX }),
+    units: str({ max: TEXT_MAX }),
+    correct: bool,
+  },
+  ['value', 'text', 'units'],
+);
 
-/** An answer; its value is a finite number for numeric and predict, a short string for choice and scene. */
+/**
+ * An answer, with exactly one of `value` and `text`. `value` is a finite number for numeric, a
+ * short string for choice (the options picked, comma-separated), either for predict (a number,
+ * or the options picked), and a string up to STATE_MAX for a scene task. `text` is a number as
+ * the student typed it (numeric and predict): the server reads it as the lesson pages do
+ * (src/model/lesson/answer.ts: 1/2, π/2, 5e-1, 50 %, a decimal comma, and the exercise's
+ * `units`, comma-separated, after the number) and stores the number.
+ */
 export const answerMsg: Schema<AnswerMsg> = (v, field) => {
-  const a = answerFields(v, field);
-  const value =
-    a.kind === 'numeric' || a.kind === 'predict'
-      ? finite(a.value, 'value')
-      : str({ min: 1, max: a.kind === 'choice' ? CHOICE_MAX : STATE_MAX })(a.value, 'value');
+  const { text, units, ...a } = answerFields(v, field);
+  if ((a.value === undefined) === (text === undefined))
+    throw new SchemaError(
+      a.value === undefined ? 'value' : 'text',
+      'give exactly one of value and text',
+    );
+  if (units !== undefined && text === undefined)
+    throw new SchemaError('units', 'goes with text only');
+  let value: number | string;
+  if (text !== undefined) {
+    if (a.kind !== 'numeric' && a.kind !== 'predict')
+      throw new SchemaError('text', 'is for numeric and predict answers');
+    const r = parseAnswer(
+      text,
+      (units ?? '')
+        .split(',')
+        .map((u) => u.trim())
+        .filter(Boolean),
+    );
+    if (!r.ok) throw new SchemaError('text', r.message);
+    value = r.value;
+  } else {
+    const choice = str({ min: 1, max: CHOICE_MAX });
+    value =
+      a.kind === 'numeric'
+        ? finite(a.value, 'value')
+        : a.kind === 'choice'
+          ? choice(a.value, 'value')
+          : a.kind === 'predict'
+            ? typeof a.value === 'number'
+              ? finite(a.value, 'value')
+              : choice(a.value, 'value')
+            : str({ min: 1, max: STATE_MAX })(a.value, 'value');
+  }
   return { ...a, value } as AnswerMsg;
 };
 

@@ -329,7 +329,8 @@ export class Store {
 
   /**
    * Per exercise, each student's latest answer counts once: `answered` students, `correct` of
-   * them, and the distribution of their answers (choices counted, numbers listed in order of answer).
+   * them, and the distribution of their answers: options picked (choice, and predict with options)
+   * counted by value, numbers (numeric, and predict with a number) listed in order of answer.
    */
   summary(code: string): Summary {
     const latest = new Map<string, Answer>();
@@ -339,7 +340,7 @@ export class Store {
       const e = (exercises[a.exercise] ??= { answered: 0, correct: 0 });
       e.answered++;
       if (a.correct) e.correct++;
-      if (a.kind === 'choice') {
+      if (typeof a.value === 'string' && a.kind !== 'scene') {
         e.choices ??= {};
         e.choices[String(a.value)] = (e.choices[String(a.value)] ?? 0) + 1;
       } else if (typeof a.value === 'number') {

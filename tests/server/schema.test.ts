@@ -111,6 +111,40 @@ describe('messages', () => {
     expect(e.message).toContain(words);
   });
 
+  it('a prediction is a number or the options picked', () => {
+    const base = { type: 'answer', id: 'a', exercise: 'l3:p1', kind: 'predict', correct: true };
+    expect(clientMsg({ ...base, value: 0.5 }, '')).toMatchObject({ value: 0.5 });
+    expect(clientMsg({ ...base, value: '0,2' }, '')).toMatchObject({ value: '0,2' });
+    expect(refusal(() => clientMsg({ ...base, value: [0, 2] }, '')).field).toBe('value');
+  });
+
+  it('a typed number is read as the lesson pages read it, units and all', () => {
+    const base = {
+      type: 'answer',
+      id: 'a',
+      exercise: 'l2:ninety',
+      kind: 'numeric',
+      correct: false,
+    };
+    // the forms of src/model/lesson/answer.ts: π/2 → 1.5707…, a decimal comma, a unit after the number
+    expect(clientMsg({ ...base, text: 'π/2' }, '')).toMatchObject({ value: Math.PI / 2 });
+    expect(clientMsg({ ...base, text: '0,5' }, '')).toMatchObject({ value: 0.5 });
+    expect(clientMsg({ ...base, text: '1.7 m', units: 'm,cm' }, '')).toMatchObject({ value: 1.7 });
+    expect(clientMsg({ ...base, text: '1.7 m', units: 'm' }, '')).not.toHaveProperty('text');
+    expect(refusal(() => clientMsg({ ...base, text: '1.7 m' }, '')).field).toBe('text');
+    expect(refusal(() => clientMsg({ ...base, text: 'two' }, '')).message).toContain(
+      'Write a number',
+    );
+    expect(refusal(() => clientMsg({ ...base, text: '2', value: 2 }, '')).message).toContain(
+      'exactly one of value and text',
+    );
+    expect(refusal(() => clientMsg({ ...base }, '')).message).toContain(
+      'exactly one of value and text',
+    );
+    expect(refusal(() => clientMsg({ ...base, kind: 'choice', text: '2' }, '')).field).toBe('text');
+    expect(refusal(() => clientMsg({ ...base, value: 2, units: 'm' }, '')).field).toBe('units');
+  });
+
   it('NaN and Infinity cannot be sent (JSON has neither; a value must be a finite number)', () => {
     expect(
       refusal(() =>

@@ -56,9 +56,11 @@ import {
   parseAnyPresetKey,
 } from '../../solver/index.ts';
 import { registerServiceWorker } from '../serviceWorker.ts';
+import { joinClassIfAsked } from '../classroom.ts';
 
 // the offline copy of the site (build/serviceWorker.ts), from this page as from the others
 registerServiceWorker();
+joinClassIfAsked();
 
 const el = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const statusLine = el<HTMLParagraphElement>('status');

@@ -26,9 +26,11 @@ import {
   projectorToggle,
 } from '../../widgets/projectorToggle.ts';
 import { registerServiceWorker } from '../serviceWorker.ts';
+import { joinClassIfAsked } from '../classroom.ts';
 
 // the offline copy of the site (build/serviceWorker.ts), from a lesson as from the playground
 registerServiceWorker('../sw.js');
+joinClassIfAsked();
 
 type PlotKindName = PlotKind;
 

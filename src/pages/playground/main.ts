@@ -5,8 +5,10 @@
 import './playground.css';
 import { webglAvailable } from '../../scene/webgl.ts';
 import { registerServiceWorker } from '../serviceWorker.ts';
+import { joinClassIfAsked } from '../classroom.ts';
 
 registerServiceWorker();
+joinClassIfAsked();
 
 function showNoWebGL(detail?: string): void {
   const stage = document.getElementById('stage');
