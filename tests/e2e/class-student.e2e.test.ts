@@ -161,6 +161,30 @@ describe.skipIf(!baseURL)('a live class: the student side', () => {
     );
   });
 
+  it('pace: pause covers the screen, release uncovers it, lock opens the locked page', async () => {
+    const s = await newSession(srv.url);
+    const errors: string[] = [];
+    const page = await studentPage(`${srv.url}/${LESSON}?class=${s.code}&name=Di`, errors);
+    await connected(page);
+    const pace = (body: object) =>
+      api(srv.url, 'POST', `/api/sessions/${s.code}/pace`, { key: s.teacherKey, body });
+    await pace({ mode: 'pause' });
+    await expect
+      .poll(() => page.locator('.ik-class-pause').textContent())
+      .toContain('paused the class');
+    await screenshot(page, 'class-student-paused');
+    await pace({ mode: 'release' });
+    await expect.poll(() => page.locator('.ik-class-pause').count()).toBe(0);
+    await pace({ mode: 'lock', page: 'lessons/04-jacobian.html' });
+    await page.waitForURL(
+      (u) => u.pathname === '/lessons/04-jacobian.html' && u.searchParams.get('class') === s.code,
+      { timeout: CONNECT_MS },
+    );
+    await connected(page);
+    expect(await classroom(page)).toMatchObject({ name: 'Di', connected: true });
+    expectNoConsoleErrors(errors, 'student page');
+  });
+
   it('after a server restart the student reconnects by itself, and the answer given meanwhile arrives', async () => {
     const s = await newSession(srv.url);
     const errors: string[] = [];
