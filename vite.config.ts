@@ -19,7 +19,7 @@ export default defineConfig({
     modulePreload: { polyfill: false },
     rolldownOptions: {
       // The closed forms (the two-link arm's, the Puma's) have no side effects: a page that uses
-      // neither does not load them, although the solver's entry re-exports them. The Puma's is
+      // neither does not load them, although the solver's entry re-exports the first. The Puma's is
       // used only by a lesson's solutions table, loaded on demand (build/bundleReport.ts
       // ON_DEMAND: solutionsTable); without this, sharing twoLinkIK with that table put both into
       // the solver's chunk of every page (+0.4 KB gzipped on the playground).
@@ -39,12 +39,13 @@ export default defineConfig({
             { name: 'three-webgl', test: /node_modules[\\/]three[\\/]build[\\/]three\.module/ },
             // the solver and eight small modules every page loads, in one chunk: chunks of 0.1 to
             // 1 KB each carry their own wrapper and gzip stream (lessons 250.3 → 249.0 KB at first
-            // load before lesson 10.5, with the polyfill off). Not the solver's index, nor
-            // model/describe.ts (which imports it): a group takes in its members' dependencies, and
-            // the index re-exports the Puma's closed form, which only a lesson's solutions table
-            // loads (ON_DEMAND: solutionsTable). The filter-factor plot too: the playground and the
-            // character page import it, a lesson loads it with its plots (src/plots/index.ts);
-            // in a chunk of its own it cost the playground 0.3 KB
+            // load before lesson 10.5, with the polyfill off). The filter-factor plot too: the
+            // playground and the character page import it, a lesson loads it with its plots
+            // (src/plots/index.ts); in a chunk of its own it cost the playground 0.3 KB. A group
+            // takes in its members' dependencies, the solver's index among them, and with it every
+            // module the index re-exports: so the index does not re-export the Puma's closed form
+            // (wristPartitioned.ts), which only a lesson's solutions table loads (ON_DEMAND:
+            // solutionsTable); re-exported, it was 2.2 KB of every page's first load
             {
               name: 'core',
               test: /(preload-helper|src[\\/](solver[\\/](?!analytic\.ts|wristPartitioned\.ts|index\.ts)|scene[\\/]webgl\.ts|pages[\\/](serviceWorker|classroom)\.ts|widgets[\\/]storage\.ts|model[\\/]format\.ts|theme[\\/]palette\.ts|widgets[\\/](statusLive|dom)\.ts|model[\\/]animation[\\/]interpolations\.ts|plots[\\/]filterFactor\.ts))/,

@@ -177,6 +177,8 @@ export function pageLoads(
 export function bundleReport(): Plugin {
   let root = process.cwd();
   const pageHtml = new Map<string, string>();
+  /** The bundle's chunks as generateBundle saw them: the same objects, whose code Vite finishes later. */
+  let chunks = new Map<string, Chunk>();
   return {
     name: 'ik-bundle-report',
     apply: 'build',
@@ -192,7 +194,7 @@ export function bundleReport(): Plugin {
       },
     },
     generateBundle(_options, bundle) {
-      const chunks = new Map<string, Chunk>();
+      chunks = new Map<string, Chunk>();
       for (const [name, c] of Object.entries(bundle))
         if (c.type === 'chunk') chunks.set(name, c as unknown as Chunk);
       const big = [...chunks.values()].filter((c) => c.code.length > MAX_CHUNK_BYTES);
@@ -208,9 +210,16 @@ export function bundleReport(): Plugin {
         this.error(
           `build/bundleReport.ts ON_DEMAND names chunks the build does not have: ${stale.map((d) => d.chunk).join(', ')}`,
         );
+    },
+    // The sizes once the files are written: Vite writes each chunk's preload lists into its code
+    // after this plugin's generateBundle (+0.3 KB on the playground, which the browser counted
+    // and the report did not). A chunk Vite dropped since (a lesson's empty entry) counts 0.
+    writeBundle(_options, bundle) {
       const gz = new Map<string, number>();
       const gzipKB = (f: string) => {
-        if (!gz.has(f)) gz.set(f, gzipSync(chunks.get(f)!.code, { level: 9 }).length / 1024);
+        const c = bundle[f];
+        if (!gz.has(f))
+          gz.set(f, c?.type === 'chunk' ? gzipSync(c.code, { level: 9 }).length / 1024 : 0);
         return gz.get(f)!;
       };
       const loads = pageLoads(chunks, root, gzipKB, (page) => {

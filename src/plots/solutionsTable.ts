@@ -13,7 +13,7 @@ import type { IKState } from '../model/ikModel.ts';
 import { checkFigure, frameLoop, textLine } from './common.ts';
 import { formatNumber } from '../model/format.ts';
 import { type SolutionsView, solutionsView } from '../model/lesson/solutions.ts';
-import type { WristSolution } from '../solver/index.ts';
+import type { WristSolution } from '../solver/wristPartitioned.ts';
 
 /** At most 2 × 2 × 2 solutions. */
 const MAX_ROWS = 8;

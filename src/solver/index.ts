@@ -231,21 +231,6 @@ export {
   type TwoLinkIKResult,
   type TwoLinkSolution,
 } from './analytic.ts';
-export {
-  wristPartitionedIK,
-  pumaTable,
-  poseFromQuaternion,
-  sameModTurn,
-  angleDifference,
-  solutionName,
-  SHOULDER_SINGULAR_TOL,
-  WRIST_SINGULAR_TOL,
-  SAME_SOLUTION_TOL,
-  type WristSolution,
-  type WristPartitionedResult,
-  type WristPartitionedOptions,
-  type NoSolutionReason,
-  type ShoulderBranch,
-  type ElbowBranch,
-  type WristBranch,
-} from './wristPartitioned.ts';
+// The Puma's closed form (wristPartitioned.ts: wristPartitionedIK, pumaTable, …) is not re-exported
+// here: import it from its module. Only a lesson's solutions table uses it, and a module this index
+// re-exports goes into the chunk the index is in, every page's first load (vite.config.ts core).

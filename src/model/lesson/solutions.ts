@@ -5,13 +5,15 @@
  * within the joint limits, and which of them the pose shown is. Pure TypeScript (the build runs it
  * in Node; the page loads it with the table, on demand).
  */
+import type { Chain } from '../../solver/index.ts';
+// from the module itself, not the solver's index: a module reached through the index goes into
+// the chunk the index is in, every page's core (vite.config.ts), instead of this table's own
 import {
-  type Chain,
   type WristPartitionedResult,
   poseFromQuaternion,
   sameModTurn,
   wristPartitionedIK,
-} from '../../solver/index.ts';
+} from '../../solver/wristPartitioned.ts';
 
 /** The preset the closed form is written for (its DH table is presets.ts PUMA560_DH). */
 export const SOLUTIONS_PRESET = 'puma6';
