@@ -47,6 +47,7 @@ const LOADERS: Record<PlotKind, () => Promise<PlotFactory>> = {
   'normal-equations': async () => (await import('./normalEquations.ts')).normalEquationsPlot,
   'euler-slerp': async () => (await import('./eulerSlerp.ts')).eulerSlerpPlot,
   solutions: async () => (await import('./solutions.ts')).solutionsPlot,
+  priority: async () => (await import('./priority.ts')).priorityPlot,
 };
 
 /** Whether `kind` is a plot kind (a page's data-plot attribute is checked before it is loaded). */

@@ -58,6 +58,7 @@ export const PLOT_KINDS = [
   'normal-equations',
   'euler-slerp',
   'solutions',
+  'priority',
 ] as const;
 export type PlotKind = (typeof PLOT_KINDS)[number];
 /** Plots that read a figure's state (they need `figure=`). */
