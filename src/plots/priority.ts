@@ -44,9 +44,10 @@ export const PRIORITY_G2_START: readonly [number, number] = [0.4, 0.8];
 /**
  * The solver's options for both solves: no restarts (so that each result is the one iteration
  * from the home pose, a function of G₂ alone) and λ = 1 (the defaults otherwise: DLS with
- * error-scaled damping, maxStep = the reach 2.3 m). With the default λ = 0.05·2.3 = 0.115, a far
- * G₂ makes the wrist's level overshoot its best point and circle it (its Gauss–Newton step
- * ignores the curvature of the wrist's large residual), and those circling steps of up to 0.1 rad
+ * error-scaled damping, maxStep = the chain's scale s = 3.1 m, its link lengths with the wrist's
+ * 0.8 m branch counted). With the default λ = 0.05·s = 0.155, a far G₂ makes the wrist's level
+ * overshoot its best point and circle it (its Gauss–Newton step ignores the curvature of the
+ * wrist's large residual), and those circling steps of up to 0.1 rad
  * move the hand at second order: on a 0.3 m grid of G₂ over [−1.8, 2.3]², 112 of 196 positions
  * left the hand 10⁻⁶ to 2.7·10⁻³ m off G₁. With λ = 1, none of 1 764 (a 0.1 m grid) leaves it more
  * than 2·10⁻⁹ m off, and the wrist ends within 10⁻⁸ m of the best it can do

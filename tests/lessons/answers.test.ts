@@ -346,6 +346,36 @@ const recompute: Record<string, () => number> = {
     const J = new Matrix([[1, 1, 1]]);
     return Matrix.eye(3).sub(pseudoInverse(J).mmul(J)).get(0, 0);
   },
+  // lesson 9, two goals (planar3, l₃ = 0.5, the hand's G₁ = (1.2, 1.1), the wrist's G₂ = (2, −0.4);
+  // tests/lessons/priority.test.ts checks that the arm can take both poses): hand first, the
+  // hand on G₁ puts the wrist on the circle ‖E₂ − G₁‖ = l₃, whose nearest point to G₂ is sought
+  '09-redundancy/priority-wrist': () => {
+    let best = Infinity;
+    for (let i = 0; i < 100_000; i++) {
+      const a = (2 * Math.PI * i) / 100_000;
+      best = Math.min(
+        best,
+        norm(sub([2, -0.4], [1.2 + 0.5 * Math.cos(a), 1.1 + 0.5 * Math.sin(a)])),
+      );
+    }
+    return best;
+  },
+  // one level: least ‖G₁ − E₁‖² + ‖G₂ − E₂‖² with ‖E₁ − E₂‖ = l₃; for link 3's direction d the
+  // best wrist is the midpoint E₂ = (G₁ − l₃d + G₂)/2, and the hand's error at the best d
+  '09-redundancy/priority-split': () => {
+    const G1 = [1.2, 1.1],
+      G2 = [2, -0.4];
+    let best = { cost: Infinity, hand: NaN };
+    for (let i = 0; i < 100_000; i++) {
+      const a = (2 * Math.PI * i) / 100_000,
+        d = [0.5 * Math.cos(a), 0.5 * Math.sin(a)];
+      const E2 = G1.map((g, k) => (g - d[k] + G2[k]) / 2),
+        E1 = E2.map((e, k) => e + d[k]);
+      const cost = norm(sub(G1, E1)) ** 2 + norm(sub(G2, E2)) ** 2;
+      if (cost < best.cost) best = { cost, hand: norm(sub(G1, E1)) };
+    }
+    return best.hand;
+  },
   // lesson 10: the rotation vector of a quarter turn about z (from its matrix); puma6's six rows
   '10-orientation/rotvec': () => norm(rotationVector(Rz(Math.PI / 2).subMatrix(0, 2, 0, 2))),
   // lesson 10.5: θ₁ of the right arm for the wrist centre C = (0.3, 0.4, 0.2): the roots of

@@ -17,7 +17,8 @@ import {
   solvePriorityArm,
 } from '../../src/plots/priority.ts';
 import { presetByKey } from '../../src/solver/presets.ts';
-import { IKSolver } from '../../src/solver/ik/index.ts';
+import { IKSolver, PRIORITY_NULL_CUTOFF } from '../../src/solver/ik/index.ts';
+import { resolveOptions } from '../../src/solver/ik/options.ts';
 
 const [L1, L2, L3] = [1, 0.8, 0.5];
 const G1 = [1.2, 1.1];
@@ -133,6 +134,7 @@ describe('lesson 9, two goals: the numbers from first principles', () => {
     expect(e1).toBeCloseTo(0.6, 6);
     expect(e2).toBeCloseTo(0.6, 6);
     // the wrist midpoint is within reach, so the unconstrained least squares is the arm's
+    expect(norm(E2)).toBeCloseTo(1.72, 2); // the solution's 1.72 m
     expect(norm(E2)).toBeLessThan(L1 + L2);
     expect(norm(E2)).toBeGreaterThan(L1 - L2);
     const t = poseFor(E2, phiBest);
@@ -214,6 +216,23 @@ describe('the priority plot’s solves (the solver) against those numbers', () =
     expect(worstWrist).toBeLessThan(1e-6);
     expect(worstGradient).toBeLessThan(1e-6);
   }, 60_000);
+
+  it('the defaults the text quotes: maxstep = the chain’s scale 3.1 m (1 + 0.8 + 0.5, and 0.8 to the wrist), λ = 0.05 × 3.1', () => {
+    const spec = priorityArmSpec();
+    const offsets = [
+      ...spec.joints.map((j) => j.origin?.xyz ?? [0, 0, 0]),
+      ...spec.effectors!.map((e) => e.origin!.xyz!),
+    ];
+    const sum = offsets.reduce((t, o) => t + norm([...o]), 0);
+    expect(sum).toBeCloseTo(3.1, 12);
+    expect(chain.scale).toBeCloseTo(sum, 12);
+    const o = resolveOptions(chain, {}, 'several');
+    expect(o.maxStep).toBeCloseTo(3.1, 12);
+    expect(o.lambda).toBeCloseTo(0.155, 12);
+    expect(o.priorityJointStep).toBe(0.1);
+    expect(o.rcond).toBe(1e-10);
+    expect(PRIORITY_NULL_CUTOFF).toBe(1e-9);
+  });
 
   it('the text’s reason for λ = 1: with the default λ, a far G₂ leaves the hand off G₁ by more than 10⁻⁶ m', () => {
     const { lambda: _lambda, ...defaults } = PRIORITY_SOLVE_OPTIONS;
