@@ -7,8 +7,8 @@
  *   one level:  both goals at priority 1, equal weights: J = [J₁; J₂], dX = [dX₁; dX₂] stacked;
  *   hand first: G₁ at priority 1, G₂ at priority 2: dΘ = J₁⁺dX₁ + (J₂P₁)⁺(dX₂ − J₂J₁⁺dX₁),
  *               P₁ = I − J₁⁺J₁ (the solver's prioritySolve, with its damping and cut-off).
- * It draws both arms, both goals and the circle ‖E₂ − G₁‖ = l₃ (where the wrist is whenever the
- * hand is on G₁), and reads ‖G₁ − E₁‖ and ‖G₂ − E₂‖ of each solve under the canvas. No figure.
+ * It draws both arms, both goals, the wrist's reach l₁ + l₂ and the circle ‖E₂ − G₁‖ = l₃ (where
+ * the wrist is whenever the hand is on G₁), and reads ‖G₁ − E₁‖ and ‖G₂ − E₂‖ of each solve under the canvas. No figure.
  */
 import {
   IKSolver,
@@ -168,6 +168,7 @@ export function priorityPlot(ctx: PlotContext): LessonPlot {
     { label: 'hand first: G₁ at priority 1, G₂ at 2', color: C.u },
     { label: 'one level: both goals stacked', color: C.v, dash: [8, 5] },
     { label: 'the wrist’s circle when the hand is on G₁', color: C.ellipsoid, dash: [4, 4] },
+    { label: 'the wrist’s reach, ‖E₂‖ ≤ l₁ + l₂', color: C.axis, dash: [2, 4] },
   ];
 
   function haloText(
@@ -254,7 +255,7 @@ export function priorityPlot(ctx: PlotContext): LessonPlot {
     g.restore();
 
     const [l1, l2, l3] = PRIORITY_LENGTHS;
-    // the circle ‖E₂ − G₁‖ = l₃, and the wrist's reach ‖E₂‖ ≤ l₁ + l₂ (faint)
+    // the circle ‖E₂ − G₁‖ = l₃, and the wrist's reach ‖E₂‖ ≤ l₁ + l₂ (dotted)
     g.save();
     g.strokeStyle = C.ellipsoid;
     g.lineWidth = 1.5;
@@ -262,8 +263,9 @@ export function priorityPlot(ctx: PlotContext): LessonPlot {
     g.beginPath();
     g.arc(px(PRIORITY_G1[0]), py(PRIORITY_G1[1]), k * l3, 0, 2 * Math.PI);
     g.stroke();
-    g.globalAlpha = 0.35;
+    g.strokeStyle = C.axis;
     g.lineWidth = 1;
+    g.setLineDash([2, 4]);
     g.beginPath();
     g.arc(px(0), py(0), k * (l1 + l2), 0, 2 * Math.PI);
     g.stroke();
