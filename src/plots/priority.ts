@@ -1,14 +1,16 @@
 /**
- * priority: the task-priority solve (IKSolver.setGoals with `priority`, the character page's
- * solve) on planar3 (l₁, l₂, l₃ = 1, 0.8, 0.5) built as a tree with two effectors: the hand E₁ at
- * the tip and the wrist E₂ at the end of link 2. The hand's goal G₁ is fixed; the reader moves
- * the wrist's goal G₂ (drag in the canvas; arrow keys when it is focused: 0.02 m, Shift 0.1 m).
+ * priority: the task-priority solve (IKSolver.setGoals with `priority`, as the character page's
+ * Pins first runs it) on planar3 (l₁, l₂, l₃ = 1, 0.8, 0.5) built as a tree with two effectors:
+ * the hand E₁ at the tip and the wrist E₂ at the end of link 2. The hand's goal G₁ is fixed; the
+ * reader moves the wrist's goal G₂ (drag in the canvas; arrow keys when it is focused: 0.02 m,
+ * Shift 0.1 m).
  * Each change solves twice from planar3's home pose:
  *   one level:  both goals at priority 1, equal weights: J = [J₁; J₂], dX = [dX₁; dX₂] stacked;
  *   hand first: G₁ at priority 1, G₂ at priority 2: dΘ = J₁⁺dX₁ + (J₂P₁)⁺(dX₂ − J₂J₁⁺dX₁),
  *               P₁ = I − J₁⁺J₁ (the solver's prioritySolve, with its damping and cut-off).
  * It draws both arms, both goals, the wrist's reach l₁ + l₂ and the circle ‖E₂ − G₁‖ = l₃ (where
- * the wrist is whenever the hand is on G₁), and reads ‖G₁ − E₁‖ and ‖G₂ − E₂‖ of each solve under the canvas. No figure.
+ * the wrist is whenever the hand is on G₁), and reads ‖G₁ − E₁‖ and ‖G₂ − E₂‖ of each solve
+ * under the canvas. No figure.
  */
 import {
   IKSolver,
