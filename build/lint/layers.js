@@ -36,6 +36,12 @@ const OUTSIDE = {
 };
 
 const SOLVER_ENTRY = 'src/solver/index.ts';
+/**
+ * The solver's second entry: the Puma's closed form, which the index does not re-export (only a
+ * lesson's solutions table loads it; re-exported, the bundler put it into every page's first
+ * load: vite.config.ts).
+ */
+const SOLVER_CLOSED_FORM = 'src/solver/wristPartitioned.ts';
 
 /**
  * Where a repository-relative path sits: its top folder, its src/ layer, and for src/pages the
@@ -77,8 +83,8 @@ export function verdict(from, spec, target) {
       ? null
       : `src/solver imports nothing outside src/solver ('${spec}')`;
   }
-  if (t.layer === 'solver' && target !== SOLVER_ENTRY) {
-    return `import the solver through ${SOLVER_ENTRY}, its only entry, not '${spec}'`;
+  if (t.layer === 'solver' && target !== SOLVER_ENTRY && target !== SOLVER_CLOSED_FORM) {
+    return `import the solver through ${SOLVER_ENTRY} (or its closed form, ${SOLVER_CLOSED_FORM}), not '${spec}'`;
   }
   if (f.top === 'src' && t.top !== 'src') {
     return `src/ imports nothing outside src/ but packages ('${spec}'): the site ships src/ alone`;

@@ -48,7 +48,7 @@ const CASES: [string, string, RegExp | null][] = [
     /src\/solver imports nothing outside/,
   ],
   ['src/solver/ik/x.ts', "import { svd } from '../svd/index.ts';", null],
-  // the solver's one entry
+  // the solver's entry
   [
     'src/model/x.ts',
     "import { createChain } from '../solver/chain.ts';",
@@ -65,6 +65,8 @@ const CASES: [string, string, RegExp | null][] = [
     /through src\/solver\/index\.ts/,
   ],
   ['src/model/x.ts', "import { createChain } from '../solver/index.ts';", null],
+  // and its closed form, which the index does not re-export
+  ['src/plots/x.ts', "import type { WristSolution } from '../solver/wristPartitioned.ts';", null],
   // each layer imports only those below it
   [
     'src/model/x.ts',
