@@ -28,6 +28,8 @@
  * build served over http(s); the dev server has no sw.js.
  */
 import { createHash } from 'node:crypto';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { join, relative, sep } from 'node:path';
 import type { Plugin } from 'vite';
 
 /** The worker's file name, at the root of the build (its scope is the whole site). */
@@ -144,18 +146,37 @@ const FILES = ${JSON.stringify(['./', ...list.map((f) => `./${f}`)])};
 ${WORKER}`;
 }
 
-/** The Vite plugin: emits sw.js listing every other file of the bundle, versioned by their contents. */
+/** Every file under `dir` (public/: copied into the build as it is), by path relative to it. */
+function publicFiles(dir: string): Record<string, BuildFile> {
+  const files: Record<string, BuildFile> = {};
+  if (!dir || !existsSync(dir)) return files;
+  for (const e of readdirSync(dir, { recursive: true, withFileTypes: true })) {
+    if (!e.isFile()) continue;
+    const path = join(e.parentPath, e.name);
+    files[relative(dir, path).split(sep).join('/')] = new Uint8Array(readFileSync(path));
+  }
+  return files;
+}
+
+/**
+ * The Vite plugin: emits sw.js listing every other file of the build (the bundle, and public/'s
+ * files, which Vite copies: the bundled robots), versioned by their contents.
+ */
 export function serviceWorker(): Plugin {
+  let publicDir = '';
   return {
     name: 'ik-service-worker',
     apply: 'build',
+    configResolved(config) {
+      publicDir = config.publicDir;
+    },
     // after Vite's own plugins, so that the HTML pages are in the bundle
     enforce: 'post',
     generateBundle: {
       // after every other plugin's generateBundle: the contents hashed are those written
       order: 'post',
       handler(_options, bundle) {
-        const files: Record<string, BuildFile> = {};
+        const files: Record<string, BuildFile> = publicFiles(publicDir);
         for (const [name, out] of Object.entries(bundle)) {
           if (name === SERVICE_WORKER_FILE || name.endsWith('.map')) continue;
           files[name] = out.type === 'chunk' ? out.code : out.source;

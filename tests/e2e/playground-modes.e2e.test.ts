@@ -141,11 +141,13 @@ describe.skipIf(!baseURL)('playground modes', () => {
       expect(err).toContain('joints[1].axis');
       expect(await page.evaluate(() => (window as unknown as W).ik.preset)).toBe('planar2');
       // the same through the page's own form: the error is shown as text
-      await page.locator('.custom-chain summary').click();
-      await page.locator('.custom-chain textarea').fill('{"joints": "not an array"}');
-      await page.locator('.custom-chain button', { hasText: 'Load' }).click();
+      await page.locator('.custom-chain:not(.urdf-box) summary').click();
+      await page
+        .locator('.custom-chain:not(.urdf-box) textarea')
+        .fill('{"joints": "not an array"}');
+      await page.locator('.custom-chain:not(.urdf-box) button', { hasText: 'Load' }).click();
       await expect
-        .poll(() => page.locator('.chain-error').textContent())
+        .poll(() => page.locator('.custom-chain:not(.urdf-box) .chain-error').textContent())
         .toContain('joints must be an array');
       // a valid custom chain loads, and its link reproduces it
       const good = JSON.stringify({
