@@ -15,6 +15,7 @@ export const SITE_SOURCES = [
   'public',
   'index.html',
   'character.html',
+  'class',
   'vite.config.ts',
   'package.json',
 ];

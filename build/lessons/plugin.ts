@@ -30,10 +30,13 @@ export function lessonsPlugin(): Plugin {
         } catch {
           pages = new Map();
         }
-      // the playground and the character page, then the lessons
+      // the playground and the character page, the live class's teacher dashboard and join
+      // page (class/: served by the class server, README "Live class sessions"), then the lessons
       const input: Record<string, string> = {
         main: abs('index.html'),
         character: abs('character.html'),
+        'class-teacher': abs('class/teacher.html'),
+        'class-join': abs('class/join.html'),
       };
       for (const p of pages.keys()) input[p.replace(/\.html$/, '').replace(/[/]/g, '-')] = abs(p);
       return { build: { rollupOptions: { input } } };

@@ -1,0 +1,161 @@
+/**
+ * The teacher's dashboard (class/teacher.html, issue 22), its parts without a DOM: reading a
+ * pasted link of the site as the push the server takes ({page, state}), the recovery link's
+ * fragment, the students' anonymised labels, and an exercise's histogram from the server's
+ * summary (README "Live class sessions": `{answered, correct, choices?, values?}`, each
+ * student's latest answer counted once).
+ */
+
+/** The page names the server takes (server/schema.ts `page`). */
+const LESSON_PATH_RE = /\/lessons\/([a-z0-9][a-z0-9._-]*\.html)$/;
+/** A lesson section's id, as the pace route takes it (server/schema.ts `section`). */
+const SECTION_RE = /^[A-Za-z0-9][A-Za-z0-9._:-]{0,79}$/;
+/** The parameters a student's own address carries: never part of a pushed state. */
+const CLASS_PARAMS = ['class', 'name'];
+
+export interface PushTarget {
+  page: string;
+  /** the link's query without class= and name=, with its '?' ('' for none) */
+  state: string;
+  /** the link's #fragment when it names a section (for Lock), else undefined */
+  section?: string;
+}
+
+/**
+ * A link of the site (absolute, or relative to `base`) as the page and state to push, or an
+ * error that says what is wrong with it. The playground is `/` or `/index.html` (under any
+ * sub-path the site is served from), the character page `character.html`, a lesson
+ * `lessons/<file>.html`.
+ */
+export function parseSiteLink(
+  text: string,
+  base: string,
+): { ok: true; target: PushTarget } | { ok: false; message: string } {
+  const t = text.trim();
+  if (!t)
+    return {
+      ok: false,
+      message: 'paste a link of the site (copy it from a page’s address bar or its Copy link)',
+    };
+  let url: URL;
+  try {
+    url = new URL(t, base);
+  } catch {
+    return { ok: false, message: `“${t.slice(0, 60)}” is not a link` };
+  }
+  const path = url.pathname;
+  const lesson = LESSON_PATH_RE.exec(path);
+  const page = lesson
+    ? `lessons/${lesson[1]}`
+    : /\/character\.html$/.test(path)
+      ? 'character'
+      : /\/(index\.html)?$/.test(path) && !/\/lessons\/$/.test(path) && !/\/class\//.test(path)
+        ? 'playground'
+        : null;
+  if (!page)
+    return {
+      ok: false,
+      message: `${path} is not a page a class can be sent to: use the playground, the character page or a lesson`,
+    };
+  if (page === 'lessons/index.html')
+    return {
+      ok: false,
+      message: 'the lessons index is not a lesson: open a lesson and copy its link',
+    };
+  const q = new URLSearchParams(url.search);
+  for (const p of CLASS_PARAMS) q.delete(p);
+  const query = q.toString();
+  const hash = decodeURIComponent(url.hash.replace(/^#/, ''));
+  return {
+    ok: true,
+    target: {
+      page,
+      state: query ? `?${query}` : '',
+      ...(SECTION_RE.test(hash) ? { section: hash } : {}),
+    },
+  };
+}
+
+/** The address a student opens to join: the join page with the code filled in. */
+export function joinURL(teacherPage: string, code: string): string {
+  return new URL(`./join.html?class=${encodeURIComponent(code)}`, teacherPage).href;
+}
+
+export interface Credentials {
+  code: string;
+  key: string;
+}
+const CODE_RE = /^[23456789ABCDEFGHJKLMNPQRSTUVWXYZ]{6}$/;
+const KEY_RE = /^[A-Za-z0-9_-]{1,128}$/;
+
+/** The recovery link's fragment, `#code=…&key=…` (a fragment never reaches a server). */
+export function recoveryFragment(c: Credentials): string {
+  return `#code=${c.code}&key=${c.key}`;
+}
+
+/** Credentials from a `#code=…&key=…` fragment, or null when it has none or a malformed one. */
+export function readRecovery(hash: string): Credentials | null {
+  const p = new URLSearchParams(hash.replace(/^#/, ''));
+  const code = (p.get('code') ?? '').toUpperCase();
+  const key = p.get('key') ?? '';
+  return CODE_RE.test(code) && KEY_RE.test(key) ? { code, key } : null;
+}
+
+/** A student as the projector shows them by default: their place in the order of joining. */
+export const anonymousLabel = (index: number): string => `Student ${index + 1}`;
+
+export interface ExerciseSummary {
+  answered: number;
+  correct: number;
+  choices?: Record<string, number>;
+  values?: number[];
+}
+
+export interface Bar {
+  /** what the bar counts: an option picked, one number, or a range [lo, hi) of numbers */
+  label: string;
+  count: number;
+}
+
+/** At most this many bars for an exercise's numbers; fewer distinct values get a bar each. */
+export const MAX_BARS = 8;
+
+/** A number as a bar's label: four significant digits, without trailing zeros. */
+export const fmt = (x: number): string => String(Number(x.toPrecision(4)));
+
+/**
+ * The bars of one exercise. Options picked: one bar per distinct answer (as the page sent it,
+ * `0,2` for two options), in the order of their text. Numbers: one bar per distinct value when
+ * there are at most MAX_BARS of them (a class answering 1.5, 1.571, 2 sees those three); else
+ * MAX_BARS equal ranges from the least to the greatest, [lo + k·w, lo + (k+1)·w) with
+ * w = (max − min)/MAX_BARS, the last one closed.
+ */
+export function histogram(e: ExerciseSummary): Bar[] {
+  const bars: Bar[] = [];
+  if (e.choices) {
+    for (const label of Object.keys(e.choices).sort())
+      bars.push({ label, count: e.choices[label]! });
+  }
+  const values = e.values ?? [];
+  if (values.length) {
+    const distinct = new Map<string, number>();
+    for (const v of [...values].sort((a, b) => a - b))
+      distinct.set(fmt(v), (distinct.get(fmt(v)) ?? 0) + 1);
+    if (distinct.size <= MAX_BARS) {
+      for (const [label, count] of distinct) bars.push({ label, count });
+    } else {
+      const lo = Math.min(...values),
+        hi = Math.max(...values);
+      const w = (hi - lo) / MAX_BARS;
+      const counts = new Array<number>(MAX_BARS).fill(0);
+      for (const v of values) counts[Math.min(MAX_BARS - 1, Math.floor((v - lo) / w))]!++;
+      counts.forEach((count, k) =>
+        bars.push({
+          label: `${fmt(lo + k * w)} to ${fmt(lo + (k + 1) * w)}`,
+          count,
+        }),
+      );
+    }
+  }
+  return bars;
+}

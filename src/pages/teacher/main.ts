@@ -1,0 +1,477 @@
+/**
+ * The teacher's dashboard of a live class (class/teacher.html, issue 22; the server's routes and
+ * messages are in the README "Live class sessions"). It
+ *  - starts a session (POST /api/sessions) and keeps its code and teacher key in this browser's
+ *    localStorage and in a recovery link (#code=…&key=…: a fragment, never sent to a server);
+ *  - shows the join code large, with a QR code of the join address (qr.ts; its encoder is a
+ *    worker fetched only then);
+ *  - watches the session over /ws (the key in the watch message, never in a URL): who joined,
+ *    anonymised as "Student n" in the order of joining unless Show names is on; each answer
+ *    refetches the summary, and each exercise gets a histogram of its answers;
+ *  - pushes a pasted link of the site, locks the class to a page (and its #section), pauses and
+ *    releases (the teacher routes, with the key as a bearer token);
+ *  - downloads answers.csv.
+ * Names are set with textContent only: a name is text, whatever it contains.
+ */
+import './teacher.css';
+import {
+  anonymousLabel,
+  histogram,
+  joinURL,
+  parseSiteLink,
+  readRecovery,
+  recoveryFragment,
+  type Credentials,
+  type ExerciseSummary,
+} from '../../class/teacherModel.ts';
+import { qrModules, qrSVG } from './qr.ts';
+
+/** Where this browser keeps the session it started (one at a time). */
+const STORE_KEY = 'ik-class-teacher';
+const THEME_KEY = 'ik-class-teacher-theme';
+/** Reconnecting the dashboard's socket: the first wait, doubling to the longest. */
+const RETRY_MIN_MS = 250;
+const RETRY_MAX_MS = 4000;
+/** Answers arriving together refetch the summary once. */
+const SUMMARY_DELAY_MS = 150;
+
+const $ = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
+const errorBox = $('error');
+const showNames = $<HTMLInputElement>('show-names');
+
+interface Student {
+  id: number;
+  name: string;
+  /** false after the server said it left (until it joins again) */
+  here: boolean | null;
+}
+interface Pace {
+  mode: 'lock' | 'pause' | 'release';
+  page?: string;
+  section?: string;
+}
+interface Summary {
+  students: number;
+  exercises: Record<string, ExerciseSummary>;
+}
+
+let creds: Credentials | null = null;
+let ws: WebSocket | null = null;
+let retry = RETRY_MIN_MS;
+let summaryTimer: ReturnType<typeof setTimeout> | null = null;
+const students = new Map<number, Student>();
+
+/** Says what went wrong and what to do; '' clears it. */
+function showError(text: string): void {
+  errorBox.textContent = text;
+  errorBox.hidden = !text;
+}
+
+const serverHelp = () =>
+  `The class server cannot be reached at ${location.origin}. Start it with “npm run class” and open this page from the address it prints.`;
+
+class ApiError extends Error {
+  constructor(
+    readonly status: number,
+    message: string,
+  ) {
+    super(message);
+  }
+}
+
+/** A teacher route (or POST /api/sessions): JSON in and out, errors as sentences saying what to do. */
+async function api<T>(method: string, path: string, body?: unknown): Promise<T> {
+  let res: Response;
+  try {
+    res = await fetch(path, {
+      method,
+      headers: {
+        ...(body === undefined ? {} : { 'content-type': 'application/json' }),
+        ...(creds ? { authorization: `Bearer ${creds.key}` } : {}),
+      },
+      body: body === undefined ? undefined : JSON.stringify(body),
+    });
+  } catch {
+    throw new ApiError(0, serverHelp());
+  }
+  const text = await res.text();
+  let json: { error?: string } | undefined;
+  try {
+    json = JSON.parse(text) as { error?: string };
+  } catch {
+    json = undefined;
+  }
+  // the class server answers every /api/ route in JSON: anything else is another server (a
+  // static host of the site, a proxy's error page)
+  if (json === undefined) throw new ApiError(res.status, serverHelp());
+  if (res.ok) return json as T;
+  const said = json?.error ? ` (the server says: ${json.error})` : '';
+  if (res.status === 401 || res.status === 403)
+    throw new ApiError(
+      res.status,
+      `The server rejected this browser’s teacher key for session ${creds?.code ?? ''}${said}. Open the session’s recovery link, or forget it and start a new session.`,
+    );
+  if (res.status === 410)
+    throw new ApiError(410, `Session ${creds?.code ?? ''} has expired: start a new session.`);
+  throw new ApiError(res.status, `The server answered ${res.status}${said}.`);
+}
+
+async function run(action: () => Promise<void>): Promise<void> {
+  try {
+    await action();
+  } catch (e) {
+    showError(e instanceof Error ? e.message : String(e));
+  }
+}
+
+// ---- the session ---------------------------------------------------------------------------
+
+function save(c: Credentials | null): void {
+  try {
+    if (c) localStorage.setItem(STORE_KEY, JSON.stringify(c));
+    else localStorage.removeItem(STORE_KEY);
+  } catch {
+    /* storage refused (private mode): the recovery link still opens the session */
+  }
+}
+
+function saved(): Credentials | null {
+  try {
+    const c = JSON.parse(localStorage.getItem(STORE_KEY) ?? 'null') as Credentials | null;
+    return c && readRecovery(recoveryFragment(c));
+  } catch {
+    return null;
+  }
+}
+
+function recoveryLink(c: Credentials): string {
+  return `${location.origin}${location.pathname}${recoveryFragment(c)}`;
+}
+
+function open(c: Credentials): void {
+  creds = c;
+  save(c);
+  $('start').hidden = true;
+  $('session').hidden = false;
+  $('code').textContent = c.code;
+  const join = joinURL(location.href, c.code);
+  $('join-url').textContent = join.replace(/\?.*$/, '');
+  const rec = $<HTMLAnchorElement>('recovery');
+  rec.href = recoveryLink(c);
+  rec.textContent = rec.href;
+  document.title = `Class ${c.code} — the teacher’s dashboard`;
+  qrModules(join).then(
+    (m) => $('qr').replaceChildren(qrSVG(m)),
+    (e: Error) => ($('qr').textContent = e.message),
+  );
+  connect();
+}
+
+function forget(): void {
+  creds = null;
+  save(null);
+  ws?.close();
+  ws = null;
+  students.clear();
+  $('session').hidden = true;
+  $('start').hidden = false;
+  history.replaceState(null, '', location.pathname);
+}
+
+// ---- the socket ----------------------------------------------------------------------------
+
+function setConn(text: string, ok: boolean): void {
+  const conn = $('conn');
+  conn.textContent = text;
+  conn.dataset.ok = String(ok);
+}
+
+function connect(): void {
+  const c = creds;
+  if (!c) return;
+  const sock = new WebSocket(
+    `${location.protocol === 'https:' ? 'wss:' : 'ws:'}//${location.host}/ws`,
+  );
+  ws = sock;
+  let refused = false;
+  sock.onopen = () => sock.send(JSON.stringify({ type: 'watch', code: c.code, key: c.key }));
+  sock.onmessage = (ev: MessageEvent<string>) => {
+    let m: Record<string, unknown>;
+    try {
+      m = JSON.parse(ev.data) as Record<string, unknown>;
+    } catch {
+      return;
+    }
+    if (m.type === 'watching') {
+      retry = RETRY_MIN_MS;
+      showError('');
+      setConn('Live: connected to the class server', true);
+      students.clear();
+      for (const s of m.students as { id: number; name: string }[])
+        students.set(s.id, { ...s, here: null });
+      renderStudents();
+      renderSummary(m.summary as Summary);
+      renderPace(m.pace as Pace | null);
+      renderPushed(m.push as { seq: number; page: string; state: string } | null);
+    } else if (m.type === 'joined') {
+      const s = m.student as { id: number; name: string };
+      students.set(s.id, { ...s, here: true });
+      renderStudents();
+    } else if (m.type === 'left') {
+      const s = students.get((m.student as { id: number }).id);
+      if (s) s.here = false;
+      renderStudents();
+    } else if (m.type === 'answer') {
+      scheduleSummary();
+    } else if (m.type === 'pushed') {
+      renderPushed(m as unknown as { seq: number; page: string; state: string });
+    } else if (m.type === 'error' && m.error === 'unauthorized') {
+      refused = true;
+      showError(
+        `The server rejected this browser’s teacher key for session ${c.code}: the session may have expired. Open its recovery link, or forget it and start a new session.`,
+      );
+      setConn('Not watching: the key was rejected', false);
+    }
+  };
+  sock.onclose = () => {
+    if (ws !== sock || refused) return;
+    setConn(`Connection lost: trying again in ${(retry / 1000).toFixed(1)} s…`, false);
+    setTimeout(() => {
+      if (ws === sock) connect();
+    }, retry);
+    retry = Math.min(RETRY_MAX_MS, retry * 2);
+  };
+}
+
+function scheduleSummary(): void {
+  if (summaryTimer) return;
+  summaryTimer = setTimeout(() => {
+    summaryTimer = null;
+    if (creds)
+      void run(async () =>
+        renderSummary(await api<Summary>('GET', `/api/sessions/${creds!.code}/summary`)),
+      );
+  }, SUMMARY_DELAY_MS);
+}
+
+// ---- rendering -----------------------------------------------------------------------------
+
+function renderStudents(): void {
+  const list = $('students');
+  const all = [...students.values()].sort((a, b) => a.id - b.id);
+  const items = all.map((s, i) => {
+    const li = document.createElement('li');
+    li.dataset.student = String(s.id);
+    if (s.here === false) li.dataset.left = 'true';
+    const label = document.createElement('span');
+    label.className = 'who';
+    // a name is text: textContent, never markup
+    label.textContent = showNames.checked ? s.name : anonymousLabel(i);
+    li.append(label);
+    if (s.here === false) {
+      const left = document.createElement('span');
+      left.className = 'left';
+      left.textContent = ' (left)';
+      li.append(left);
+    }
+    return li;
+  });
+  list.replaceChildren(...items);
+  const here = all.filter((s) => s.here !== false).length;
+  $('count').textContent = all.length
+    ? here === all.length
+      ? `(${all.length})`
+      : `(${all.length}, ${all.length - here} left)`
+    : '';
+  $('no-students').hidden = all.length > 0;
+}
+
+function renderSummary(s: Summary): void {
+  const box = $('exercises');
+  const ids = Object.keys(s.exercises).sort();
+  box.replaceChildren(
+    ...ids.map((id) => {
+      const e = s.exercises[id]!;
+      const fig = document.createElement('figure');
+      fig.className = 'exercise';
+      fig.dataset.exercise = id;
+      const cap = document.createElement('figcaption');
+      const title = document.createElement('strong');
+      title.textContent = id.replace(/^([^:]+):/, '$1 · ');
+      const counts = document.createElement('span');
+      counts.className = 'counts';
+      counts.textContent = ` ${e.answered} answered, ${e.correct} correct`;
+      cap.append(title, counts);
+      const bars = histogram(e);
+      const max = Math.max(1, ...bars.map((b) => b.count));
+      const ol = document.createElement('ol');
+      ol.className = 'bars';
+      for (const b of bars) {
+        const li = document.createElement('li');
+        const label = document.createElement('span');
+        label.className = 'label';
+        label.textContent = b.label;
+        const track = document.createElement('span');
+        track.className = 'track';
+        const bar = document.createElement('span');
+        bar.className = 'bar';
+        bar.style.width = `${(100 * b.count) / max}%`;
+        track.append(bar);
+        const n = document.createElement('span');
+        n.className = 'n';
+        n.textContent = String(b.count);
+        li.append(label, track, n);
+        li.setAttribute('aria-label', `${b.label}: ${b.count}`);
+        ol.append(li);
+      }
+      fig.append(cap, ol);
+      return fig;
+    }),
+  );
+  $('no-answers').hidden = ids.length > 0;
+}
+
+function pageName(page: string): string {
+  return page === 'playground'
+    ? 'the playground'
+    : page === 'character'
+      ? 'the character page'
+      : page;
+}
+
+function renderPace(p: Pace | null): void {
+  const el = $('pace');
+  el.dataset.mode = p?.mode ?? 'release';
+  el.textContent =
+    p?.mode === 'pause'
+      ? 'The class is paused: every student’s screen is covered.'
+      : p?.mode === 'lock'
+        ? `The class is locked to ${pageName(p.page ?? '')}${p.section ? ` #${p.section}` : ''}.`
+        : 'The class is free: each student goes where they like.';
+}
+
+function renderPushed(p: { seq: number; page: string; state: string } | null): void {
+  $('pushed').textContent = p
+    ? `Last push (${p.seq}): ${pageName(p.page)}${p.state ? ` with ${p.state}` : ''}`
+    : '';
+}
+
+// ---- the controls --------------------------------------------------------------------------
+
+function target() {
+  const r = parseSiteLink($<HTMLInputElement>('link').value, location.href);
+  if (!r.ok) throw new Error(`Link: ${r.message}.`);
+  return r.target;
+}
+
+$('btn-start').addEventListener('click', () =>
+  run(async () => {
+    creds = null;
+    const s = await api<{ code: string; teacherKey: string }>('POST', '/api/sessions');
+    showError('');
+    open({ code: s.code, key: s.teacherKey });
+    history.replaceState(null, '', location.pathname);
+  }),
+);
+$('btn-push').addEventListener('click', () =>
+  run(async () => {
+    const t = target();
+    const r = await api<{ seq: number; page: string; state: string; delivered: number }>(
+      'POST',
+      `/api/sessions/${creds!.code}/push`,
+      { page: t.page, state: t.state },
+    );
+    showError('');
+    renderPushed(r);
+  }),
+);
+const pace = (body: Pace) =>
+  run(async () => {
+    renderPace(await api<Pace>('POST', `/api/sessions/${creds!.code}/pace`, body));
+    showError('');
+  });
+$('btn-lock').addEventListener('click', () =>
+  run(async () => {
+    const t = target();
+    await pace({ mode: 'lock', page: t.page, ...(t.section ? { section: t.section } : {}) });
+  }),
+);
+$('btn-pause').addEventListener('click', () => pace({ mode: 'pause' }));
+$('btn-release').addEventListener('click', () => pace({ mode: 'release' }));
+showNames.addEventListener('change', renderStudents);
+$('btn-csv').addEventListener('click', () =>
+  run(async () => {
+    let res: Response;
+    try {
+      res = await fetch(`/api/sessions/${creds!.code}/answers.csv`, {
+        headers: { authorization: `Bearer ${creds!.key}` },
+      });
+    } catch {
+      throw new Error(serverHelp());
+    }
+    if (!res.ok)
+      throw new Error(
+        `answers.csv: the server answered ${res.status}. ${res.status === 401 || res.status === 403 ? 'The key was rejected: open the recovery link.' : ''}`,
+      );
+    const url = URL.createObjectURL(await res.blob());
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = `answers-${creds!.code}.csv`;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10_000);
+  }),
+);
+$('btn-copy-recovery').addEventListener('click', () =>
+  run(async () => {
+    if (!creds) return;
+    await navigator.clipboard.writeText(recoveryLink(creds));
+  }),
+);
+$('btn-forget').addEventListener('click', forget);
+
+// the theme: dark by default, light for a projector (as the other pages' projector mode)
+const themeBtn = $('btn-theme');
+const setTheme = (light: boolean) => {
+  document.documentElement.classList.toggle('projector', light);
+  themeBtn.setAttribute('aria-pressed', String(light));
+  try {
+    localStorage.setItem(THEME_KEY, light ? 'light' : 'dark');
+  } catch {
+    /* not kept */
+  }
+};
+themeBtn.addEventListener('click', () =>
+  setTheme(!document.documentElement.classList.contains('projector')),
+);
+try {
+  if (localStorage.getItem(THEME_KEY) === 'light') setTheme(true);
+} catch {
+  /* dark */
+}
+
+// a recovery link opens its session (and is then kept here); else the one this browser kept
+const fromLink = readRecovery(location.hash);
+if (fromLink) {
+  history.replaceState(null, '', location.pathname);
+  open(fromLink);
+} else {
+  const c = saved();
+  if (c) open(c);
+}
+
+/** For tests and the console: the session shown, how many students joined, and the socket's state. */
+window.ik = {
+  teacher: {
+    get code() {
+      return creds?.code ?? null;
+    },
+    get students() {
+      return students.size;
+    },
+    get connected() {
+      return $('conn').dataset.ok === 'true';
+    },
+  },
+};
