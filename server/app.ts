@@ -18,6 +18,7 @@ import {
   paceBody,
   parseMessage,
   pushBody,
+  revealBody,
   SchemaError,
   type AnswerMsg,
   type ClientMsg,
@@ -202,6 +203,7 @@ export class ClassServer {
       '': 'GET',
       push: 'POST',
       pace: 'POST',
+      reveal: 'POST',
       summary: 'GET',
       'answers.csv': 'GET',
     };
@@ -225,6 +227,13 @@ export class ClassServer {
       this.hub.publish(code, 'students', { type: 'pace', ...pace });
       return send(res, 200, pace);
     }
+    if (action === 'reveal') {
+      const { exercise } = check(revealBody, await readJson(req));
+      const msg =
+        exercise === undefined ? { type: 'reveal', exercise: null } : this.reveal(code, exercise);
+      this.hub.publish(code, 'students', msg);
+      return send(res, 200, msg);
+    }
     if (action === 'summary') return send(res, 200, this.store.summary(code));
     const csv = answersCsv(this.store.answers(code));
     res.writeHead(200, {
@@ -233,6 +242,22 @@ export class ClassServer {
       'cache-control': 'no-store',
     });
     res.end(csv);
+  }
+
+  /**
+   * What the class is shown of one exercise's answers: each student's latest counted once (the
+   * summary's), with no names and no marks (`correct` is left out: the class sees how it split
+   * before it is told which answer is right).
+   */
+  private reveal(code: string, exercise: string): object {
+    const e = this.store.summary(code).exercises[exercise];
+    return {
+      type: 'reveal',
+      exercise,
+      answered: e?.answered ?? 0,
+      ...(e?.choices ? { choices: e.choices } : {}),
+      ...(e?.values ? { values: e.values } : {}),
+    };
   }
 
   /** GET /api/sessions/:code — is there an open session of this code? (counts as a join for the limit) */

@@ -198,6 +198,14 @@ export const paceBody: Schema<Pace> = tagged<Pace>('mode', {
   release: obj({ mode: oneOf('release') }) as Schema<Pace>,
 });
 
+/**
+ * POST /api/sessions/:code/reveal: `{exercise}` shows the class the answers to that exercise
+ * (anonymised: how many answered, the options picked or the numbers, no names and no marks);
+ * `{}` takes it away.
+ */
+export const revealBody = obj({ exercise: exerciseId }, ['exercise']);
+export type RevealBody = ReturnType<typeof revealBody>;
+
 /** POST /api/sessions takes an empty body or `{}`. */
 export const createBody = obj({});
 

@@ -12,10 +12,13 @@
  *    sent on reconnect, and counted once;
  *  - reconnects by itself after a dropped connection, with back-off (RETRY_MIN_MS doubling to
  *    RETRY_MAX_MS), as the same student (the server's resume token, kept per code);
+ *  - shows the class's answers to an exercise when the teacher reveals them (reveal.ts);
  *  - exposes `window.ik.classroom`: { code, name, connected, following, pushes } (pushes: the
  *    number of the last push this page knows of, 0 before any).
  * Names and server text are set with textContent only.
  */
+
+import { showReveal, type RevealMsg } from './reveal.ts';
 
 /** The first reconnect waits this long; each failure doubles it, up to RETRY_MAX_MS. */
 export const RETRY_MIN_MS = 250;
@@ -217,6 +220,7 @@ export function startClass(params = new URLSearchParams(location.search)): Class
         if (m.push) openPush(m.push as Push);
       } else if (m.type === 'push') openPush(m as unknown as Push);
       else if (m.type === 'pace') applyPace(m as unknown as Pace);
+      else if (m.type === 'reveal') showReveal(m as unknown as RevealMsg);
       else if (m.type === 'ack') {
         saved.queue = saved.queue.filter((a) => a.id !== m.id);
         save();

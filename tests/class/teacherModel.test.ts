@@ -5,11 +5,10 @@
  */
 import { describe, expect, it } from 'vitest';
 import { followURL, pagePath } from '../../src/class/classClient.ts';
+import { histogram, MAX_BARS } from '../../src/class/histogram.ts';
 import {
   anonymousLabel,
-  histogram,
   joinURL,
-  MAX_BARS,
   parseSiteLink,
   readRecovery,
   recoveryFragment,

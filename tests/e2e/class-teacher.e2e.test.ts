@@ -5,7 +5,7 @@
  * the QR code is the join address; students join (one through the join page the QR code opens)
  * and appear anonymised, then named with the toggle, a name of markup shown as text; a push and
  * a lock reach them, pause and release cover and uncover their screens; their answers make the
- * histogram; answers.csv downloads. And the errors: a rejected key, no class server.
+ * histogram, which Reveal to class shows on their pages; answers.csv downloads. And the errors: a rejected key, no class server.
  */
 import { readFile } from 'node:fs/promises';
 import type { BrowserContext, Page } from 'playwright-core';
@@ -205,6 +205,34 @@ describe.skipIf(!baseURL)('a live class: the teacher’s dashboard', () => {
       ]);
       await t.getByLabel('Show names').uncheck();
       await screenshot(t, 'class-teacher-histogram-projector');
+
+      // Reveal to class: every student sees the same bars, with no names and no marks
+      await fig.getByRole('button', { name: 'Reveal to class' }).click();
+      for (const p of [phone, bo, x]) {
+        const panel = p.locator('.ik-class-reveal');
+        await expect.poll(() => panel.count()).toBe(1);
+        expect(await panel.locator('.count').textContent()).toContain('3 answers');
+        // the lesson's own title of the exercise
+        const own = await p.evaluate(() =>
+          document.querySelector('#ex-ninety .ex-title')!.firstChild!.textContent!.trim(),
+        );
+        expect(await panel.locator('h2').textContent()).toBe(`How the class answered: ${own}`);
+        const shown = await panel
+          .locator('li')
+          .evaluateAll((lis) =>
+            lis.map((li) => [
+              li.querySelector('.label')!.textContent,
+              Number(li.querySelector('.n')!.textContent),
+            ]),
+          );
+        expect(shown).toEqual(bars);
+        const text = (await panel.textContent())!;
+        for (const n of ['Ada', 'Bo', '<img', 'correct']) expect(text).not.toContain(n);
+      }
+      await screenshot(phone, 'class-student-reveal-phone');
+      await fig.getByRole('button', { name: 'Hide from class' }).click();
+      for (const p of [phone, bo, x])
+        await expect.poll(() => p.locator('.ik-class-reveal').count()).toBe(0);
 
       // pace from the dashboard: pause covers each screen, release uncovers it
       await t.getByRole('button', { name: 'Pause all' }).click();

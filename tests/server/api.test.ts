@@ -72,6 +72,7 @@ describe('the teacher routes', () => {
   const routes: [string, string, unknown][] = [
     ['POST', 'push', { page: 'playground', state: '?preset=arm3' }],
     ['POST', 'pace', { mode: 'pause' }],
+    ['POST', 'reveal', {}],
     ['GET', 'summary', undefined],
     ['GET', 'answers.csv', undefined],
   ];
@@ -171,6 +172,51 @@ describe('the WebSocket protocol', () => {
     expect(late.welcome.pace).toEqual(body);
     c.close();
     late.c.close();
+  });
+
+  it('reveal shows the students an exercise’s answers as the summary counts them, without names or marks', async () => {
+    const s = await newSession(srv.url);
+    const xss = '<img src=x onerror=alert(1)>';
+    const ada = await student(srv.url, s.code, 'Ada');
+    const bo = await student(srv.url, s.code, xss);
+    const answer = (c: Client, id: string, value: string, correct: boolean) => {
+      c.send({ type: 'answer', id, exercise: 'l4:pick', kind: 'choice', value, correct });
+      return c.next('ack');
+    };
+    await answer(ada.c, 'a1', '0', false);
+    await answer(ada.c, 'a2', '1', true); // Ada changed her mind: her latest counts
+    await answer(bo.c, 'b1', '1', true);
+    const reveal = (body: object) =>
+      api(srv.url, 'POST', `/api/sessions/${s.code}/reveal`, { key: s.teacherKey, body });
+    const got = [ada.c.next('reveal'), bo.c.next('reveal')];
+    const r = await reveal({ exercise: 'l4:pick' });
+    expect(r.status).toBe(200);
+    const sum = await api(srv.url, 'GET', `/api/sessions/${s.code}/summary`, { key: s.teacherKey });
+    const { answered, choices } = sum.json.exercises['l4:pick'];
+    const shown = { type: 'reveal', exercise: 'l4:pick', answered, choices };
+    expect(shown).toEqual({
+      type: 'reveal',
+      exercise: 'l4:pick',
+      answered: 2,
+      choices: { '1': 2 },
+    });
+    expect(r.json).toEqual(shown);
+    for (const m of await Promise.all(got)) expect(m).toEqual(shown);
+    expect(JSON.stringify(r.json)).not.toMatch(/Ada|img|correct/);
+    // an exercise no one answered yet: zero answered; {} takes the reveal away
+    expect((await reveal({ exercise: 'l4:other' })).json).toEqual({
+      type: 'reveal',
+      exercise: 'l4:other',
+      answered: 0,
+    });
+    const hidden = ada.c.next('reveal', 5000, (m) => m.exercise === null);
+    expect((await reveal({})).json).toEqual({ type: 'reveal', exercise: null });
+    await hidden;
+    const bad = await reveal({ exercise: 'no spaces' });
+    expect(bad.status).toBe(400);
+    expect(bad.json.error).toContain('exercise:');
+    ada.c.close();
+    bo.c.close();
   });
 
   it('a teacher sees joins and answers live; answers are acknowledged, and a re-sent one counts once', async () => {

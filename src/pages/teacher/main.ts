@@ -10,19 +10,19 @@
  *    refetches the summary, and each exercise gets a histogram of its answers;
  *  - pushes a pasted link of the site, locks the class to a page (and its #section), pauses and
  *    releases (the teacher routes, with the key as a bearer token);
+ *  - reveals one exercise's answers to the class (anonymised counts, as of the click), and hides them;
  *  - downloads answers.csv.
  * Names are set with textContent only: a name is text, whatever it contains.
  */
 import './teacher.css';
+import { histogram, type ExerciseSummary } from '../../class/histogram.ts';
 import {
   anonymousLabel,
-  histogram,
   joinURL,
   parseSiteLink,
   readRecovery,
   recoveryFragment,
   type Credentials,
-  type ExerciseSummary,
 } from '../../class/teacherModel.ts';
 import { qrModules, qrSVG } from './qr.ts';
 
@@ -287,6 +287,7 @@ function renderStudents(): void {
 }
 
 function renderSummary(s: Summary): void {
+  lastSummary = s;
   const box = $('exercises');
   const ids = Object.keys(s.exercises).sort();
   box.replaceChildren(
@@ -324,11 +325,33 @@ function renderSummary(s: Summary): void {
         li.setAttribute('aria-label', `${b.label}: ${b.count}`);
         ol.append(li);
       }
-      fig.append(cap, ol);
+      const reveal = document.createElement('button');
+      reveal.type = 'button';
+      reveal.className = 'reveal';
+      reveal.textContent = revealed === id ? 'Hide from class' : 'Reveal to class';
+      reveal.setAttribute('aria-pressed', String(revealed === id));
+      reveal.title =
+        'Show every student how the class answered (the counts, no names, no marks), as of now';
+      reveal.addEventListener('click', () => void toggleReveal(id));
+      fig.append(cap, ol, reveal);
       return fig;
     }),
   );
   $('no-answers').hidden = ids.length > 0;
+}
+
+/** The exercise whose answers the class was shown, if any (a reveal shows the counts of its moment). */
+let revealed: string | null = null;
+let lastSummary: Summary = { students: 0, exercises: {} };
+
+function toggleReveal(id: string): Promise<void> {
+  return run(async () => {
+    const body = revealed === id ? {} : { exercise: id };
+    await api('POST', `/api/sessions/${creds!.code}/reveal`, body);
+    revealed = revealed === id ? null : id;
+    showError('');
+    renderSummary(lastSummary);
+  });
 }
 
 function pageName(page: string): string {
