@@ -117,7 +117,10 @@ describe.skipIf(!baseURL)('a live class: the teacher’s dashboard', () => {
       const t = await openPage(`${srv.url}/class/teacher.html`, errors, 'teacher');
       await screenshot(t, 'class-teacher-start');
       expect(await axeSerious(t)).toEqual([]);
-      await t.getByRole('button', { name: 'Start a session' }).click();
+      // by keyboard: Tab reaches Start (after the header's two links and theme button), Enter presses it
+      for (let i = 0; i < 4; i++) await t.keyboard.press('Tab');
+      expect(await t.evaluate(() => document.activeElement?.id)).toBe('btn-start');
+      await t.keyboard.press('Enter');
       await teacherConnected(t);
       const code = (await t.locator('#code').textContent())!;
       expect(code).toMatch(/^[23456789ABCDEFGHJKLMNPQRSTUVWXYZ]{6}$/);
@@ -158,7 +161,8 @@ describe.skipIf(!baseURL)('a live class: the teacher’s dashboard', () => {
       const roster = (await t.locator('.roster').textContent())!;
       for (const n of ['Ada', 'Bo', '<img']) expect(roster).not.toContain(n);
       // names on the toggle, the XSS name as text: no element made of it
-      await t.getByLabel('Show names').check();
+      await t.getByLabel('Show names').focus();
+      await t.keyboard.press('Space'); // a keyboard's toggle
       expect(await studentLabels(t)).toEqual(['Ada', 'Bo', XSS]);
       expect(await t.locator('#students img, #students [onerror]').count()).toBe(0);
 
