@@ -101,6 +101,7 @@ const STYLE = `
 .ik-class-badge .who{overflow:hidden;text-overflow:ellipsis;white-space:nowrap}
 .ik-class-badge button{font:inherit;border:1px solid #8aa;border-radius:.8rem;background:transparent;color:inherit;padding:.1rem .6rem;cursor:pointer}
 .ik-class-badge button[aria-pressed=true]{background:#2f5d8a;border-color:#2f5d8a}
+body.ik-class-on{padding-bottom:4rem}
 .ik-class-pause{position:fixed;inset:0;z-index:49;display:grid;place-items:center;background:#0b1118e6;color:#fff;font:1.4rem system-ui,sans-serif;text-align:center;padding:2rem}`;
 
 export function startClass(params = new URLSearchParams(location.search)): Classroom {
@@ -140,6 +141,8 @@ export function startClass(params = new URLSearchParams(location.search)): Class
   badge.append(dot, who, status, follow);
   document.head.append(style);
   document.body.append(badge);
+  // room below the page's last line, so that the fixed badge covers nothing once scrolled to
+  document.body.classList.add('ik-class-on');
   const render = (note?: string) => {
     badge.dataset.connected = String(connected);
     who.textContent = `Class ${code}${name ? ` · ${name}` : ''}`;

@@ -106,6 +106,16 @@ describe.skipIf(!baseURL)('a live class: the student side', () => {
     await expect
       .poll(() => pages[0].locator('.ik-class-badge').textContent())
       .toContain(`Class ${s.code} · Ada`);
+    // the page has room below its last line for the fixed badge: scrolled to the end, it covers nothing
+    const room = await pages[0].evaluate(() => {
+      const b = document.querySelector('.ik-class-badge')!.getBoundingClientRect();
+      return {
+        padding: parseFloat(getComputedStyle(document.body).paddingBottom),
+        needed: innerHeight - b.top,
+      };
+    });
+    expect(room.padding).toBeGreaterThanOrEqual(room.needed);
+    await pages[0].evaluate(() => scrollTo(0, document.documentElement.scrollHeight));
     await screenshot(pages[0], 'class-student-badge-phone');
     expect(await pages[2].locator('.ik-class-badge .who').textContent()).toBe(
       `Class ${s.code} · ${xss}`,
