@@ -72,6 +72,12 @@ async function answerNumber(page: Page, id: string, text: string): Promise<strin
   return (await section.getAttribute('data-state'))!;
 }
 
+/**
+ * Three student pages and a teacher's socket in one test: 35 s on an idle machine, past the
+ * e2e default of 60 s in a full run on the shared 2 cores. A limit for a hang, not for speed.
+ */
+const FLOW_MS = 240_000;
+
 describe.skipIf(!baseURL)('a live class: the student side', () => {
   beforeAll(async () => {
     data = tempDir();
@@ -82,94 +88,100 @@ describe.skipIf(!baseURL)('a live class: the student side', () => {
     await srv?.stop();
   });
 
-  it('three students follow a push, their answers reach the teacher and the summary, and none can push', async () => {
-    const s = await newSession(srv.url);
-    const { c: t } = await teacher(srv.url, s.code, s.teacherKey);
-    const errors: string[] = [];
-    const xss = '<img src=x onerror=alert(1)>';
-    const join = (page: string, name: string) =>
-      `${srv.url}/${page}?class=${s.code}&name=${encodeURIComponent(name)}`;
-    const pages = [
-      await studentPage(join('', 'Ada'), errors, true),
-      await studentPage(join(LESSON, 'Bo'), errors),
-      await studentPage(join('lessons/04-jacobian.html', xss), errors),
-    ];
-    for (const p of pages) await connected(p);
-    expect(await classroom(pages[0])).toEqual({
-      code: s.code,
-      name: 'Ada',
-      connected: true,
-      following: true,
-      pushes: 0,
-    });
-    // the badge, as a phone shows it; the XSS name is text on the third page
-    await expect
-      .poll(() => pages[0].locator('.ik-class-badge').textContent())
-      .toContain(`Class ${s.code} · Ada`);
-    // the page has room below its last line for the fixed badge: scrolled to the end, it covers nothing
-    const room = await pages[0].evaluate(() => {
-      const b = document.querySelector('.ik-class-badge')!.getBoundingClientRect();
-      return {
-        padding: parseFloat(getComputedStyle(document.body).paddingBottom),
-        needed: innerHeight - b.top,
-      };
-    });
-    expect(room.padding).toBeGreaterThanOrEqual(room.needed);
-    await pages[0].evaluate(() => scrollTo(0, document.documentElement.scrollHeight));
-    await screenshot(pages[0], 'class-student-badge-phone');
-    expect(await pages[2].locator('.ik-class-badge .who').textContent()).toBe(
-      `Class ${s.code} · ${xss}`,
-    );
-    expect(await pages[2].locator('.ik-class-badge img').count()).toBe(0);
-
-    const r = await api(srv.url, 'POST', `/api/sessions/${s.code}/push`, {
-      key: s.teacherKey,
-      body: { page: LESSON, state: '?teacher=0' },
-    });
-    expect(r.json.delivered).toBe(3);
-    for (const p of pages) {
-      await p.waitForURL(
-        (u) => u.pathname === `/${LESSON}` && u.searchParams.get('teacher') === '0',
-        { timeout: CONNECT_MS },
+  it(
+    'three students follow a push, their answers reach the teacher and the summary, and none can push',
+    async () => {
+      const s = await newSession(srv.url);
+      const { c: t } = await teacher(srv.url, s.code, s.teacherKey);
+      const errors: string[] = [];
+      const xss = '<img src=x onerror=alert(1)>';
+      const join = (page: string, name: string) =>
+        `${srv.url}/${page}?class=${s.code}&name=${encodeURIComponent(name)}`;
+      const pages = [
+        await studentPage(join('', 'Ada'), errors, true),
+        await studentPage(join(LESSON, 'Bo'), errors),
+        await studentPage(join('lessons/04-jacobian.html', xss), errors),
+      ];
+      for (const p of pages) await connected(p);
+      expect(await classroom(pages[0])).toEqual({
+        code: s.code,
+        name: 'Ada',
+        connected: true,
+        following: true,
+        pushes: 0,
+      });
+      // the badge, as a phone shows it; the XSS name is text on the third page
+      await expect
+        .poll(() => pages[0].locator('.ik-class-badge').textContent())
+        .toContain(`Class ${s.code} · Ada`);
+      // the page has room below its last line for the fixed badge: scrolled to the end, it covers nothing
+      const room = await pages[0].evaluate(() => {
+        const b = document.querySelector('.ik-class-badge')!.getBoundingClientRect();
+        return {
+          padding: parseFloat(getComputedStyle(document.body).paddingBottom),
+          needed: innerHeight - b.top,
+        };
+      });
+      expect(room.padding).toBeGreaterThanOrEqual(room.needed);
+      await pages[0].evaluate(() => scrollTo(0, document.documentElement.scrollHeight));
+      await screenshot(pages[0], 'class-student-badge-phone');
+      expect(await pages[2].locator('.ik-class-badge .who').textContent()).toBe(
+        `Class ${s.code} · ${xss}`,
       );
-      await connected(p);
-      expect((await classroom(p)).pushes).toBe(1);
-    }
+      expect(await pages[2].locator('.ik-class-badge img').count()).toBe(0);
 
-    const marked = [];
-    for (const [i, p] of pages.entries())
-      marked.push(await answerNumber(p, 'ninety', ['1.5', '2', 'π/2'][i]));
-    const seen = [await t.next('answer'), await t.next('answer'), await t.next('answer')];
-    expect(seen.map((a) => a.student.name).sort()).toEqual(['Ada', 'Bo', xss].sort());
-    const sum = await api(srv.url, 'GET', `/api/sessions/${s.code}/summary`, { key: s.teacherKey });
-    const ex = sum.json.exercises[`${SLUG}:ninety`];
-    expect(ex.answered).toBe(3);
-    expect(ex.correct).toBe(marked.filter((m) => m === 'correct').length);
-    // the numbers as the widget read them: π/2 is 1.5707…
-    expect([...ex.values].sort()).toEqual([1.5, Math.PI / 2, 2].sort());
+      const r = await api(srv.url, 'POST', `/api/sessions/${s.code}/push`, {
+        key: s.teacherKey,
+        body: { page: LESSON, state: '?teacher=0' },
+      });
+      expect(r.json.delivered).toBe(3);
+      for (const p of pages) {
+        await p.waitForURL(
+          (u) => u.pathname === `/${LESSON}` && u.searchParams.get('teacher') === '0',
+          { timeout: CONNECT_MS },
+        );
+        await connected(p);
+        expect((await classroom(p)).pushes).toBe(1);
+      }
 
-    // a student's page has the code and its own token, and neither opens a teacher route
-    const statuses = await pages[1].evaluate(async (code) => {
-      const post = (headers: Record<string, string>) =>
-        fetch(`/api/sessions/${code}/push`, {
-          method: 'POST',
-          headers: { 'content-type': 'application/json', ...headers },
-          body: '{"page":"playground","state":""}',
-        }).then((x) => x.status);
-      const token = JSON.parse(localStorage.getItem(`ik-class:${code}`)!).resume as string;
-      return [await post({}), await post({ authorization: `Bearer ${token}` })];
-    }, s.code);
-    expect(statuses).toEqual([401, 401]);
-    t.close();
-    // Chromium reports each of those two 401s as a console error: the ones asked for, and only they
-    const refused = (e: string) =>
-      e.includes(`status of 401 (Unauthorized) (${srv.url}/api/sessions/${s.code}/push)`);
-    expect(errors.filter(refused)).toHaveLength(2);
-    expectNoConsoleErrors(
-      errors.filter((e) => !refused(e)),
-      'student pages',
-    );
-  });
+      const marked = [];
+      for (const [i, p] of pages.entries())
+        marked.push(await answerNumber(p, 'ninety', ['1.5', '2', 'π/2'][i]));
+      const seen = [await t.next('answer'), await t.next('answer'), await t.next('answer')];
+      expect(seen.map((a) => a.student.name).sort()).toEqual(['Ada', 'Bo', xss].sort());
+      const sum = await api(srv.url, 'GET', `/api/sessions/${s.code}/summary`, {
+        key: s.teacherKey,
+      });
+      const ex = sum.json.exercises[`${SLUG}:ninety`];
+      expect(ex.answered).toBe(3);
+      expect(ex.correct).toBe(marked.filter((m) => m === 'correct').length);
+      // the numbers as the widget read them: π/2 is 1.5707…
+      expect([...ex.values].sort()).toEqual([1.5, Math.PI / 2, 2].sort());
+
+      // a student's page has the code and its own token, and neither opens a teacher route
+      const statuses = await pages[1].evaluate(async (code) => {
+        const post = (headers: Record<string, string>) =>
+          fetch(`/api/sessions/${code}/push`, {
+            method: 'POST',
+            headers: { 'content-type': 'application/json', ...headers },
+            body: '{"page":"playground","state":""}',
+          }).then((x) => x.status);
+        const token = JSON.parse(localStorage.getItem(`ik-class:${code}`)!).resume as string;
+        return [await post({}), await post({ authorization: `Bearer ${token}` })];
+      }, s.code);
+      expect(statuses).toEqual([401, 401]);
+      t.close();
+      // Chromium reports each of those two 401s as a console error: the ones asked for, and only they
+      const refused = (e: string) =>
+        e.includes(`status of 401 (Unauthorized) (${srv.url}/api/sessions/${s.code}/push)`);
+      expect(errors.filter(refused)).toHaveLength(2);
+      expectNoConsoleErrors(
+        errors.filter((e) => !refused(e)),
+        'student pages',
+      );
+    },
+    FLOW_MS,
+  );
 
   it('pace: pause covers the screen, release uncovers it, lock opens the locked page', async () => {
     const s = await newSession(srv.url);
