@@ -1996,7 +1996,7 @@ export class IKSolver {
   /**
    * ∇ ln w into `z` (length n), w = Π_{i<r} σ_i the manipulability of the iteration's task J
    * (Yoshikawa's √det(J Jᵀ) when J has full row rank; r from the pseudoinverse's cut-off), from
-   * the SVD in `f` and the frames of this Θ:
+   * the SVD in `f` and the goals' Jacobians in J6 (no frames needed):
    *     ∂ ln w/∂θ_k = Σ_{i<r} u_iᵀ (∂J/∂θ_k) v_i / σ_i = Σ_{a,j} Y_aj ∂J_aj/∂θ_k,
    *     Y = Σ_{i<r} u_i v_iᵀ / σ_i = (J⁺)ᵀ,
    * ∂J/∂θ_k from the goals' weighted 6-row Jacobians in J6 (nullSpace.ts jacobianDerivative: the
