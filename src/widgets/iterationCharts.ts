@@ -14,7 +14,10 @@ import type { PlotColors } from '../theme/palette.ts';
 export class IterationCharts {
   private error: StripChart | null = null;
   private step: StripChart | null = null;
-  private key = '';
+  private chain: IKState['chain'] | null = null;
+  private method: IKState['method'] | null = null;
+  private ghost: IKState['method'] | null = null;
+  private form: IKState['form'] | null = null;
   /** The legends shown (for display()). */
   labels: string[] = [];
   /** (two reused arrays: push runs up to 60 times a frame) */
@@ -29,12 +32,26 @@ export class IterationCharts {
     this.sync(initial);
   }
 
-  /** (Re)build the charts when the chain or an arm's method changes. */
+  /**
+   * (Re)build the charts when the chain or an arm's method changes. Called before every push (a
+   * chain opened from a URDF converges in fewer iterations than one panel refresh takes, and
+   * they went into the old charts, which the next refresh threw away), so the test is four
+   * comparisons and builds no string.
+   */
   sync(s: IKState): void {
     const g = s.ghost?.method ?? null;
-    const k = `${s.chain.name}|${s.method}|${g}|${s.form}`;
-    if (k === this.key) return;
-    this.key = k;
+    if (
+      this.error &&
+      s.chain === this.chain &&
+      s.method === this.method &&
+      g === this.ghost &&
+      s.form === this.form
+    )
+      return;
+    this.chain = s.chain;
+    this.method = s.method;
+    this.ghost = g;
+    this.form = s.form;
     this.error?.dispose();
     this.step?.dispose();
     this.box.replaceChildren();

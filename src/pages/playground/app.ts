@@ -173,7 +173,12 @@ chartsBox.className = 'charts';
 $('below').append(chartsBox);
 
 const charts = new IterationCharts(chartsBox, model.state(), plotColors);
-model.subscribeIterations((a, b) => charts.push(a, b));
+model.subscribeIterations((a, b) => {
+  // the charts of this chain and these methods (a new chain's first iterations come before the
+  // panel's next refresh)
+  charts.sync(model.state());
+  charts.push(a, b);
+});
 
 // ------------------------------------------------------------------ chains and the panel
 function setChain(k: string): void {
