@@ -4,6 +4,7 @@
  * site for every other GET. The routes and messages are listed, with their schemas, in the
  * README ("Live class sessions"); the schemas themselves are in schema.ts.
  */
+import { randomBytes } from 'node:crypto';
 import { createServer, type IncomingMessage, type Server, type ServerResponse } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { WebSocketServer, type WebSocket } from 'ws';
@@ -20,8 +21,10 @@ import {
   pushBody,
   revealBody,
   SchemaError,
+  snapshotBody,
   type AnswerMsg,
   type ClientMsg,
+  type SnapshotMsg,
 } from './schema.ts';
 import { serveStatic } from './site.ts';
 import { hashKey, Store } from './store.ts';
@@ -104,9 +107,14 @@ function remote(req: IncomingMessage): string {
   return req.socket.remoteAddress ?? 'unknown';
 }
 
+/** A student page keeps at most this many Snapshot requests open (the oldest is forgotten). */
+export const SNAPSHOTS_OPEN_MAX = 4;
+
 interface Conn {
   ws: WebSocket;
   addr: string;
+  /** the Snapshot requests sent to this socket and not yet answered (in memory only) */
+  snapshots: string[];
   role:
     | { kind: 'student'; code: string; id: number; name: string }
     | { kind: 'teacher'; code: string }
@@ -125,9 +133,19 @@ export class ClassServer {
   private readonly wss: WebSocketServer;
   private purgeTimer: NodeJS.Timeout | null = null;
   private closing = false;
+  private readonly conns = new WeakMap<WebSocket, Conn>();
 
   constructor(readonly config: ClassConfig) {
     this.store = new Store(config.dataDir);
+    // a Snapshot's request reaching one student's socket (from this process or through Redis) is
+    // noted on it: the page may answer that request, and only once
+    this.hub.onTargeted = (ws, text) => {
+      const conn = this.conns.get(ws);
+      const m = JSON.parse(text) as { type: string; request?: string };
+      if (!conn || m.type !== 'snapshot' || !m.request) return;
+      conn.snapshots.push(m.request);
+      if (conn.snapshots.length > SNAPSHOTS_OPEN_MAX) conn.snapshots.shift();
+    };
     this.http = createServer((req, res) => {
       this.route(req, res).catch((e: unknown) => {
         if (e instanceof HttpError) return send(res, e.status, { error: e.message }, e.headers);
@@ -204,6 +222,7 @@ export class ClassServer {
       push: 'POST',
       pace: 'POST',
       reveal: 'POST',
+      snapshot: 'POST',
       summary: 'GET',
       'answers.csv': 'GET',
     };
@@ -233,6 +252,15 @@ export class ClassServer {
         exercise === undefined ? { type: 'reveal', exercise: null } : this.reveal(code, exercise);
       this.hub.publish(code, 'students', msg);
       return send(res, 200, msg);
+    }
+    if (action === 'snapshot') {
+      const { student } = check(snapshotBody, await readJson(req));
+      if (!this.store.students(code).some((s) => s.id === student))
+        throw new HttpError(404, `student: no student ${student} has joined this session`);
+      // 16 random bytes: the dashboard matches the answer to its request by this id
+      const request = randomBytes(16).toString('base64url');
+      const delivered = this.hub.publish(code, 'students', { type: 'snapshot', request }, student);
+      return send(res, 202, { request, student, delivered });
     }
     if (action === 'summary') return send(res, 200, this.store.summary(code));
     const csv = answersCsv(this.store.answers(code));
@@ -304,7 +332,8 @@ export class ClassServer {
   // ---- WebSocket -----------------------------------------------------------------------------
 
   private connection(ws: WebSocket, req: IncomingMessage): void {
-    const conn: Conn = { ws, addr: remote(req), role: null };
+    const conn: Conn = { ws, addr: remote(req), role: null, snapshots: [] };
+    this.conns.set(ws, conn);
     ws.on('message', (data: Buffer, isBinary) => {
       try {
         this.message(conn, data, isBinary);
@@ -317,7 +346,7 @@ export class ClassServer {
       const role = conn.role;
       if (!role) return;
       if (role.kind === 'teacher') return this.hub.remove(role.code, 'teachers', ws);
-      this.hub.remove(role.code, 'students', ws);
+      this.hub.remove(role.code, 'students', ws, role.id);
       if (!this.closing) {
         this.hub.publish(role.code, 'teachers', {
           type: 'left',
@@ -338,6 +367,7 @@ export class ClassServer {
       throw e;
     }
     if (msg.type === 'answer') return this.answer(conn, msg);
+    if (msg.type === 'snapshot') return this.snapshot(conn, msg);
     if (conn.role) return wsError(conn.ws, 'invalid', 'type: this socket has joined already');
     if (msg.type === 'join') this.join(conn, msg);
     else this.watch(conn, msg);
@@ -361,7 +391,7 @@ export class ClassServer {
     }
     const { student, resumed } = this.store.join(s.code, msg.name, msg.resume);
     conn.role = { kind: 'student', code: s.code, id: student.id, name: student.name };
-    this.hub.add(s.code, 'students', ws);
+    this.hub.add(s.code, 'students', ws, student.id);
     const { name, resume } = student;
     ws.send(
       JSON.stringify({
@@ -402,6 +432,27 @@ export class ClassServer {
         pace: s.pace,
       }),
     );
+  }
+
+  /**
+   * A student page answers a Snapshot request made of it: relayed to the teachers, not stored.
+   * A request this socket was not sent (or has answered) is refused.
+   */
+  private snapshot(conn: Conn, msg: SnapshotMsg): void {
+    const { ws, role } = conn;
+    if (role?.kind !== 'student')
+      return wsError(ws, 'invalid', 'type: join as a student before sending a snapshot');
+    const i = conn.snapshots.indexOf(msg.request);
+    if (i < 0) return wsError(ws, 'invalid', 'request: no snapshot was asked of this page with it');
+    conn.snapshots.splice(i, 1);
+    this.hub.publish(role.code, 'teachers', {
+      type: 'snapshot',
+      request: msg.request,
+      student: { id: role.id, name: role.name },
+      page: msg.page,
+      ...(msg.state === undefined ? {} : { state: msg.state }),
+      at: Date.now(),
+    });
   }
 
   /** An answer is stored, acknowledged, and (the first time its id is seen) shown to the teachers. */

@@ -35,6 +35,10 @@ export const CHOICE_MAX = 64;
 export const ANSWER_ID_MAX = 64;
 /** A typed number (`text`), and the units it may end with (`units`). */
 export const TEXT_MAX = 64;
+/** A Snapshot's request id (the server makes it: 16 random bytes, base64url). */
+export const REQUEST_MAX = 32;
+/** The largest student id (SQLite's rowid of a join; ids start at 1). */
+export const STUDENT_ID_MAX = 2 ** 31 - 1;
 
 /** Join codes: no 0/O, no 1/I (README: 32 symbols). */
 export const CODE_ALPHABET = '23456789ABCDEFGHJKLMNPQRSTUVWXYZ';
@@ -76,6 +80,15 @@ export const bool: Schema<boolean> = (v, field) => {
   if (typeof v !== 'boolean') throw new SchemaError(field, 'must be true or false');
   return v;
 };
+
+/** A whole number from `min` to `max`. */
+export function int(min: number, max: number): Schema<number> {
+  return (v, field) => {
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < min || v > max)
+      throw new SchemaError(field, `must be a whole number from ${min} to ${max}`);
+    return v;
+  };
+}
 
 export const finite: Schema<number> = (v, field) => {
   if (typeof v !== 'number' || !Number.isFinite(v))
@@ -206,6 +219,14 @@ export const paceBody: Schema<Pace> = tagged<Pace>('mode', {
 export const revealBody = obj({ exercise: exerciseId }, ['exercise']);
 export type RevealBody = ReturnType<typeof revealBody>;
 
+/**
+ * POST /api/sessions/:code/snapshot: `{student}`, a student's id (as `joined` and `watching` give
+ * it): that student's page is asked for its page and link state, which reach the teachers as a
+ * `snapshot` message.
+ */
+export const snapshotBody = obj({ student: int(1, STUDENT_ID_MAX) });
+export type SnapshotBody = ReturnType<typeof snapshotBody>;
+
 /** POST /api/sessions takes an empty body or `{}`. */
 export const createBody = obj({});
 
@@ -280,10 +301,22 @@ export const answerMsg: Schema<AnswerMsg> = (v, field) => {
   return { ...a, value } as AnswerMsg;
 };
 
+/**
+ * A student page's answer to a Snapshot request: the request's id, the page it shows and its link
+ * query as Copy link writes it; no `state` when the page's state cannot be linked (too large).
+ */
+export interface SnapshotMsg {
+  type: 'snapshot';
+  request: string;
+  page: string;
+  state?: string;
+}
+
 export type ClientMsg =
   | { type: 'join'; code: string; name: string; resume?: string }
   | { type: 'watch'; code: string; key: string }
-  | AnswerMsg;
+  | AnswerMsg
+  | SnapshotMsg;
 
 export const clientMsg: Schema<ClientMsg> = tagged<ClientMsg>('type', {
   join: obj({ type: oneOf('join'), code, name, resume: token(64) }, [
@@ -291,6 +324,9 @@ export const clientMsg: Schema<ClientMsg> = tagged<ClientMsg>('type', {
   ]) as Schema<ClientMsg>,
   watch: obj({ type: oneOf('watch'), code, key: token(128) }) as Schema<ClientMsg>,
   answer: answerMsg,
+  snapshot: obj({ type: oneOf('snapshot'), request: token(REQUEST_MAX), page, state }, [
+    'state',
+  ]) as Schema<ClientMsg>,
 });
 
 /** Parse and check one message; a SchemaError names the field, a bad JSON text is field 'message'. */

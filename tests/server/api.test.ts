@@ -314,6 +314,98 @@ describe('the WebSocket protocol', () => {
   });
 });
 
+describe('Snapshot', () => {
+  it("asks one student's page for its state and relays its answer to the teacher, not stored", async () => {
+    const s = await newSession(srv.url);
+    const other = await newSession(srv.url);
+    const { c: t } = await teacher(srv.url, s.code, s.teacherKey);
+    const { c: ada } = await student(srv.url, s.code, 'Ada');
+    const { c: bo } = await student(srv.url, s.code, 'Bo');
+    const adaId = (await t.next('joined', 5000, (m) => m.student.name === 'Ada')).student.id;
+    const path = `/api/sessions/${s.code}/snapshot`;
+    const body = { student: adaId };
+    expect((await api(srv.url, 'POST', path, { body })).status).toBe(401);
+    expect((await api(srv.url, 'POST', path, { body, key: other.teacherKey })).status).toBe(403);
+    const bad = await api(srv.url, 'POST', path, { body: { student: 'Ada' }, key: s.teacherKey });
+    expect([bad.status, bad.json.error]).toEqual([
+      400,
+      'student: must be a whole number from 1 to 2147483647',
+    ]);
+    // a student of another session is no student of this one
+    const { c: eve } = await student(srv.url, other.code, 'Eve');
+    const { c: t2, watching } = await teacher(srv.url, other.code, other.teacherKey);
+    const eveId = (watching.students as { id: number }[])[0]!.id;
+    const notHere = await api(srv.url, 'POST', path, {
+      body: { student: eveId },
+      key: s.teacherKey,
+    });
+    expect(notHere.status).toBe(404);
+
+    const r = await api(srv.url, 'POST', path, { body, key: s.teacherKey });
+    expect(r.status).toBe(202);
+    expect(r.json).toMatchObject({ student: adaId, delivered: 1 });
+    const asked = await ada.next('snapshot');
+    expect(asked).toEqual({ type: 'snapshot', request: r.json.request });
+    // only the student asked gets the request
+    await expect(bo.next('snapshot', 300)).rejects.toThrow(/no 'snapshot'/);
+
+    // another student cannot answer Ada's request, nor can Ada answer one she was not sent
+    const reply = { type: 'snapshot', request: r.json.request, page: 'playground', state: '?z=Q1' };
+    bo.send(reply);
+    expect((await bo.next('error')).message).toBe(
+      'request: no snapshot was asked of this page with it',
+    );
+    ada.send({ ...reply, request: 'made-up' });
+    expect((await ada.next('error')).error).toBe('invalid');
+
+    ada.send(reply);
+    const got = await t.next('snapshot');
+    expect(got).toMatchObject({
+      type: 'snapshot',
+      request: r.json.request,
+      student: { id: adaId, name: 'Ada' },
+      page: 'playground',
+      state: '?z=Q1',
+    });
+    // once: the same request answered again is refused
+    ada.send(reply);
+    expect((await ada.next('error')).message).toMatch(/^request: /);
+    // an unlinkable state is answered without `state`
+    const r2 = await api(srv.url, 'POST', path, { body, key: s.teacherKey });
+    await ada.next('snapshot');
+    ada.send({ type: 'snapshot', request: r2.json.request, page: 'lessons/03-jacobian.html' });
+    const got2 = await t.next('snapshot');
+    expect(got2.page).toBe('lessons/03-jacobian.html');
+    expect('state' in got2).toBe(false);
+    // nothing of it is in the database
+    const db = new Database(join(data, DB_FILE), { readonly: true });
+    const tables = db.prepare("SELECT name FROM sqlite_master WHERE type = 'table'").all() as {
+      name: string;
+    }[];
+    for (const { name } of tables) {
+      const rows = JSON.stringify(db.prepare(`SELECT * FROM "${name}"`).all());
+      expect(rows).not.toContain('?z=Q1');
+    }
+    db.close();
+    for (const c of [t, t2, ada, bo, eve]) c.close();
+  });
+
+  it('a student who has left is asked nowhere: 202 with delivered 0', async () => {
+    const s = await newSession(srv.url);
+    const { c: t } = await teacher(srv.url, s.code, s.teacherKey);
+    const { c: ada } = await student(srv.url, s.code, 'Ada');
+    const id = (await t.next('joined')).student.id;
+    ada.close();
+    await t.next('left');
+    const r = await api(srv.url, 'POST', `/api/sessions/${s.code}/snapshot`, {
+      body: { student: id },
+      key: s.teacherKey,
+    });
+    expect([r.status, r.json.delivered]).toEqual([202, 0]);
+    t.close();
+  });
+});
+
 describe('answers in the summary and the CSV', () => {
   it('counts each student’s latest answer per exercise, with its choices or values', async () => {
     const s = await newSession(srv.url);

@@ -1,7 +1,8 @@
 /**
  * Two class server processes sharing sessions through Redis (REDIS_URL) and one SQLite file: a
  * teacher's push on one reaches a student on the other, the student's answer reaches the
- * teacher, and either process's summary has it. Debian's redis-server is started on a free
+ * teacher, and either process's summary has it; a Snapshot asked on one reaches the student on
+ * the other, and its answer the teacher back. Debian's redis-server is started on a free
  * loopback port for the test (`apt-get install redis-server`; .ci/run installs it); without it
  * the test is skipped with a message, and under CI=true it fails.
  */
@@ -80,7 +81,8 @@ describe.runIf(haveRedis || ci)('two processes through Redis', () => {
     const s = await newSession(a.url);
     const { c: t } = await teacher(a.url, s.code, s.teacherKey);
     const { c } = await student(b.url, s.code, 'Ada'); // the session is found in the shared file
-    expect((await t.next('joined')).student.name).toBe('Ada');
+    const joined = await t.next('joined');
+    expect(joined.student.name).toBe('Ada');
 
     const got = c.next('push', 1000);
     const r = await api(a.url, 'POST', `/api/sessions/${s.code}/push`, {
@@ -108,6 +110,21 @@ describe.runIf(haveRedis || ci)('two processes through Redis', () => {
       });
       expect(sum.json.exercises.e1).toEqual({ answered: 1, correct: 1, choices: { b: 1 } });
     }
+    // a Snapshot asked on a reaches the one student on b, and its answer reaches the teacher on a
+    const ask = await api(a.url, 'POST', `/api/sessions/${s.code}/snapshot`, {
+      key: s.teacherKey,
+      body: { student: joined.student.id },
+    });
+    expect([ask.status, ask.json.delivered]).toEqual([202, 0]);
+    expect(await c.next('snapshot', 1000)).toEqual({ type: 'snapshot', request: ask.json.request });
+    c.send({ type: 'snapshot', request: ask.json.request, page: 'playground', state: '?z=AB' });
+    expect(await t.next('snapshot')).toMatchObject({
+      request: ask.json.request,
+      student: { name: 'Ada' },
+      page: 'playground',
+      state: '?z=AB',
+    });
+
     // and the other way: a pace set on b reaches a student on a
     const { c: c2 } = await student(a.url, s.code, 'Bo');
     const paced = c2.next('pace', 1000);

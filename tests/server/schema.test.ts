@@ -14,7 +14,10 @@ import {
   paceBody,
   parseMessage,
   pushBody,
+  REQUEST_MAX,
   SchemaError,
+  snapshotBody,
+  STATE_MAX,
 } from '../../server/schema.ts';
 import { hashKey, newCode, sameHash } from '../../server/store.ts';
 
@@ -186,6 +189,34 @@ describe('messages', () => {
     expect(refusal(() => pushBody({ page: 'playground', state: 'a'.repeat(4001) }, '')).field).toBe(
       'state',
     );
+  });
+
+  it('a snapshot request names one student by a whole id', () => {
+    expect(snapshotBody({ student: 3 }, '')).toEqual({ student: 3 });
+    for (const student of [0, -1, 1.5, '3', 2 ** 31, null])
+      expect(refusal(() => snapshotBody({ student }, '')).field).toBe('student');
+    expect(refusal(() => snapshotBody({}, '')).field).toBe('student');
+    expect(refusal(() => snapshotBody({ student: 1, name: 'x' }, '')).field).toBe('name');
+  });
+
+  it("a snapshot's answer is a request id, a known page and a URL query (or no state)", () => {
+    const ok = { type: 'snapshot', request: 'abc_-1', page: 'playground', state: '?z=AbC' };
+    expect(clientMsg(ok, '')).toEqual(ok);
+    const { state: _none, ...unlinkable } = ok;
+    expect(clientMsg(unlinkable, '')).toEqual(unlinkable);
+    const bad: [Record<string, unknown>, string][] = [
+      [{ ...ok, request: '' }, 'request'],
+      [{ ...ok, request: 'a'.repeat(REQUEST_MAX + 1) }, 'request'],
+      [{ ...ok, request: 'a b' }, 'request'],
+      [{ ...ok, page: 'class/teacher.html' }, 'page'],
+      [{ ...ok, state: '"><img src=x>' }, 'state'],
+      [{ ...ok, state: 'a'.repeat(STATE_MAX + 1) }, 'state'],
+      [{ ...ok, name: 'Ada' }, 'name'],
+    ];
+    for (const [m, field] of bad) expect(refusal(() => clientMsg(m, '')).field).toBe(field);
+    // the whole message is size-limited before it is read
+    const big = JSON.stringify({ ...ok, state: 'a'.repeat(MAX_MESSAGE_BYTES) });
+    expect(refusal(() => parseMessage(big, clientMsg)).field).toBe('message');
   });
 
   it('pace is lock (a page, maybe a section), pause or release, nothing else', () => {
