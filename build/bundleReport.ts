@@ -87,6 +87,10 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
     why: 'the live class client (src/class/classClient.ts), when a page is opened with ?class=',
   },
   {
+    chunk: 'lead',
+    why: "Follow me: the teacher's own page opened from the class dashboard with ?class=…&lead",
+  },
+  {
     chunk: 'updateNotice',
     why: '"Reload for the new version", when a new deployment\'s service worker waits',
   },

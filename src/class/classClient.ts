@@ -13,11 +13,13 @@
  *  - reconnects by itself after a dropped connection, with back-off (RETRY_MIN_MS doubling to
  *    RETRY_MAX_MS), as the same student (the server's resume token, kept per code);
  *  - shows the class's answers to an exercise when the teacher reveals them (reveal.ts);
+ *  - answers a teacher's Snapshot request with its page and link state (pageLinkQuery);
  *  - exposes `window.ik.classroom`: { code, name, connected, following, pushes } (pushes: the
  *    number of the last push this page knows of, 0 before any).
  * Names and server text are set with textContent only.
  */
 
+import { pageLinkSource } from './linkSource.ts';
 import { showReveal, type RevealMsg } from './reveal.ts';
 
 /** The first reconnect waits this long; each failure doubles it, up to RETRY_MAX_MS. */
@@ -71,6 +73,34 @@ export function currentPage(pathname = location.pathname): string {
   if (/\/lessons\/[^/]+\.html$/.test(pathname)) return `lessons/${pathname.split('/').pop()}`;
   if (/\/character\.html$/.test(pathname)) return 'character';
   return 'playground';
+}
+
+/**
+ * The parameters of a class page's own address, never part of the state it sends (and
+ * `teacher`, a lesson's answers shown: a teacher's own view, never the class's).
+ */
+const OWN_PARAMS = ['class', 'name', 'lead', 'teacher'];
+/** A pushed or snapshot state's largest length (server/schema.ts STATE_MAX). */
+export const STATE_MAX = 4000;
+
+/**
+ * This page's link query, as its Copy link writes it (the page registered how: setClassLink in
+ * linkSource.ts); on a page without one (a lesson, the character page), its address's
+ * query without the class's own parameters. Null when the state cannot be linked (Copy link
+ * would refuse it, or it is longer than a push may be), or not yet (the playground's app is
+ * still loading: it registers as it starts).
+ */
+export async function pageLinkQuery(): Promise<string | null> {
+  const source = pageLinkSource();
+  let q: string | null;
+  if (source) q = await source();
+  else if (currentPage() === 'playground') q = null;
+  else {
+    const p = new URLSearchParams(location.search);
+    for (const k of OWN_PARAMS) p.delete(k);
+    q = p.toString();
+  }
+  return q !== null && q.length <= STATE_MAX ? q : null;
 }
 
 /** The address of a pushed state, keeping this page's class and name. */
@@ -224,7 +254,17 @@ export function startClass(params = new URLSearchParams(location.search)): Class
       } else if (m.type === 'push') openPush(m as unknown as Push);
       else if (m.type === 'pace') applyPace(m as unknown as Pace);
       else if (m.type === 'reveal') showReveal(m as unknown as RevealMsg);
-      else if (m.type === 'ack') {
+      else if (m.type === 'snapshot' && typeof m.request === 'string') {
+        const request = m.request;
+        void pageLinkQuery().then((state) =>
+          send({
+            type: 'snapshot',
+            request,
+            page: currentPage(),
+            ...(state === null ? {} : { state }),
+          }),
+        );
+      } else if (m.type === 'ack') {
         saved.queue = saved.queue.filter((a) => a.id !== m.id);
         save();
         render();

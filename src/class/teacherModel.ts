@@ -9,8 +9,11 @@
 const LESSON_PATH_RE = /\/lessons\/([a-z0-9][a-z0-9._-]*\.html)$/;
 /** A lesson section's id, as the pace route takes it (server/schema.ts `section`). */
 const SECTION_RE = /^[A-Za-z0-9][A-Za-z0-9._:-]{0,79}$/;
-/** The parameters a student's own address carries: never part of a pushed state. */
-const CLASS_PARAMS = ['class', 'name'];
+/**
+ * The parameters a class page's own address carries: never part of a pushed state (and
+ * `teacher`, a lesson with its answers shown: the teacher's view, never the class's).
+ */
+const CLASS_PARAMS = ['class', 'name', 'lead', 'teacher'];
 
 export interface PushTarget {
   page: string;
@@ -73,6 +76,44 @@ export function parseSiteLink(
       ...(SECTION_RE.test(hash) ? { section: hash } : {}),
     },
   };
+}
+
+/** Where the dashboard keeps the session it started in this browser (the lead page reads it). */
+export const TEACHER_STORE_KEY = 'ik-class-teacher';
+/** The BroadcastChannel between the dashboard and its Follow me page (same origin, same browser). */
+export const LEAD_CHANNEL = 'ik-class-lead';
+
+/** What the Follow me page tells the dashboard, after each push and when asked. */
+export interface LeadNews {
+  type: 'lead';
+  code: string;
+  /** still leading (false once stopped or closed) */
+  on: boolean;
+  page: string;
+  /** the last state it pushed */
+  state?: string;
+  /** the number of its last push, 0 before any */
+  seq: number;
+  /** a problem to report ('' when none) */
+  note: string;
+}
+
+/**
+ * Follow me's page: the target (a pasted link, or the playground) opened in the teacher's own
+ * tab with `class=` and `lead=1`, its state kept.
+ */
+export function leadURL(target: PushTarget, code: string, base: string): string {
+  const q = new URLSearchParams(target.state.replace(/^\?/, ''));
+  q.set('class', code);
+  q.set('lead', '1');
+  const path =
+    target.page === 'playground'
+      ? 'index.html'
+      : target.page === 'character'
+        ? 'character.html'
+        : target.page;
+  return new URL(`../${path}?${q.toString()}${target.section ? `#${target.section}` : ''}`, base)
+    .href;
 }
 
 /** The address a student opens to join: the join page with the code filled in. */

@@ -9,6 +9,7 @@ import { histogram, MAX_BARS } from '../../src/class/histogram.ts';
 import {
   anonymousLabel,
   joinURL,
+  leadURL,
   parseSiteLink,
   readRecovery,
   recoveryFragment,
@@ -43,6 +44,45 @@ describe('a pasted link as a push', () => {
       const url = new URL(followURL(r.target, 'ABC234', 'Bo'), 'http://h');
       expect(url.pathname).toBe(pagePath(page));
     }
+  });
+
+  it("drops a lesson's ?teacher and a lead page's ?lead: the teacher's own view is never pushed", () => {
+    const r = parseSiteLink(
+      'http://127.0.0.1:8775/lessons/03-two-link-arm.html?teacher&lead=1&class=ABCDEF&preset=arm3',
+      BASE,
+    );
+    expect(r).toEqual({
+      ok: true,
+      target: { page: 'lessons/03-two-link-arm.html', state: '?preset=arm3' },
+    });
+  });
+
+  it("Follow me opens the target in the teacher's tab with class= and lead=1, state and section kept", () => {
+    const code = 'ABC234';
+    const play = new URL(leadURL({ page: 'playground', state: '' }, code, BASE));
+    expect(play.pathname).toBe('/index.html');
+    expect([...play.searchParams]).toEqual([
+      ['class', code],
+      ['lead', '1'],
+    ]);
+    const lesson = new URL(
+      leadURL(
+        { page: 'lessons/03-two-link-arm.html', state: '?preset=arm3', section: 'try-it' },
+        code,
+        BASE,
+      ),
+    );
+    expect(lesson.pathname).toBe('/lessons/03-two-link-arm.html');
+    expect(lesson.searchParams.get('preset')).toBe('arm3');
+    expect(lesson.searchParams.get('lead')).toBe('1');
+    expect(lesson.hash).toBe('#try-it');
+    // and what the lead page pushes back is its own page, without class= and lead=
+    const back = parseSiteLink(lesson.href, BASE);
+    expect(back.ok && back.target).toEqual({
+      page: 'lessons/03-two-link-arm.html',
+      state: '?preset=arm3',
+      section: 'try-it',
+    });
   });
 
   it('takes a #section for Lock, as the pace route does', () => {

@@ -43,7 +43,8 @@ import { IterationCharts } from '../../widgets/iterationCharts.ts';
 import { filterFactorPlot } from '../../plots/filterFactor.ts';
 import { Controls, type PageSettings } from './controls.ts';
 import { CustomChainBox, chainJSON, parseCustomChain } from './customChain.ts';
-import { bindCopyLink, embedCodeOf, pageURL } from './copyLink.ts';
+import { bindCopyLink, embedCodeOf, linkQueryOf, pageURL } from './copyLink.ts';
+import { setClassLink } from '../../class/linkSource.ts';
 import { downloadURL } from '../../widgets/dom.ts';
 import { bindMoreMenu } from '../../widgets/moreMenu.ts';
 import { storedView, viewToggle } from '../../widgets/viewToggle.ts';
@@ -327,6 +328,8 @@ document.addEventListener('pointerdown', (e) => {
 // on a phone the header folds its other actions into "More" (widgets/moreMenu.ts)
 bindMoreMenu($('btn-more'), $('actions-more'));
 bindCopyLink($('btn-link'), notice, () => ({ state: linkState(), chainName: model.chain.name }));
+// a live class's Snapshot and Follow me send the state as Copy link writes it
+setClassLink(() => linkQueryOf(linkState()));
 bindCopyLink(
   $('btn-embed'),
   notice,

@@ -40,6 +40,12 @@ export async function embedCodeOf(
   return w.ok ? { ok: true, code: embedFor(w.query, chainName) } : w;
 }
 
+/** The query Copy link would write for the state, or null when it would refuse it (the class's Snapshot and Follow me). */
+export async function linkQueryOf(s: PlaygroundState): Promise<string | null> {
+  const w = await writeLink(s);
+  return w.ok ? w.query : null;
+}
+
 export function bindCopyLink(
   button: HTMLElement,
   notice: Notice,

@@ -11,7 +11,14 @@
  *  - pushes a pasted link of the site, locks the class to a page (and its #section), pauses and
  *    releases (the teacher routes, with the key as a bearer token);
  *  - reveals one exercise's answers to the class (anonymised counts, as of the click), and hides them;
- *  - downloads answers.csv.
+ *  - downloads answers.csv;
+ *  - Follow me: opens the pasted link (or the playground) in a new tab of the teacher's with
+ *    `?class=<code>&lead=1`, which pushes its own state as it changes (src/class/lead.ts); the two
+ *    tabs talk over a BroadcastChannel (LEAD_CHANNEL): this page shows that Follow me is on and
+ *    the last state pushed, and its Stop ends it;
+ *  - Snapshot, per student: asks that student's page for its state (POST …/snapshot, answered
+ *    over /ws) and shows that page at that state, large (the playground in its embed view), with
+ *    the student's label; a page that does not answer within SNAPSHOT_WAIT_MS is said so.
  * Names are set with textContent only: a name is text, whatever it contains.
  */
 import './teacher.css';
@@ -19,21 +26,27 @@ import { histogram, type ExerciseSummary } from '../../class/histogram.ts';
 import {
   anonymousLabel,
   joinURL,
+  LEAD_CHANNEL,
+  leadURL,
   parseSiteLink,
+  TEACHER_STORE_KEY,
+  type LeadNews,
   readRecovery,
   recoveryFragment,
   type Credentials,
 } from '../../class/teacherModel.ts';
 import { qrModules, qrSVG } from './qr.ts';
 
-/** Where this browser keeps the session it started (one at a time). */
-const STORE_KEY = 'ik-class-teacher';
+/** Where this browser keeps the session it started (one at a time; Follow me's tab reads it). */
+const STORE_KEY = TEACHER_STORE_KEY;
 const THEME_KEY = 'ik-class-teacher-theme';
 /** Reconnecting the dashboard's socket: the first wait, doubling to the longest. */
 const RETRY_MIN_MS = 250;
 const RETRY_MAX_MS = 4000;
 /** Answers arriving together refetch the summary once. */
 const SUMMARY_DELAY_MS = 150;
+/** How long a student's page has to answer a Snapshot request (a page answers in milliseconds). */
+export const SNAPSHOT_WAIT_MS = 5000;
 
 const $ = <T extends HTMLElement = HTMLElement>(id: string) => document.getElementById(id) as T;
 const errorBox = $('error');
@@ -160,6 +173,7 @@ function open(c: Credentials): void {
   rec.href = recoveryLink(c);
   rec.textContent = rec.href;
   document.title = `Class ${c.code} — the teacher’s dashboard`;
+  lead?.postMessage({ type: 'lead-ask', code: c.code });
   qrModules(join).then(
     (m) => $('qr').replaceChildren(qrSVG(m)),
     (e: Error) => ($('qr').textContent = e.message),
@@ -225,6 +239,8 @@ function connect(): void {
       scheduleSummary();
     } else if (m.type === 'pushed') {
       renderPushed(m as unknown as { seq: number; page: string; state: string });
+    } else if (m.type === 'snapshot') {
+      gotSnapshot(m as unknown as SnapshotMsg);
     } else if (m.type === 'error' && m.error === 'unauthorized') {
       refused = true;
       showError(
@@ -268,6 +284,14 @@ function renderStudents(): void {
     // a name is text: textContent, never markup
     label.textContent = showNames.checked ? s.name : anonymousLabel(i);
     li.append(label);
+    const snap = document.createElement('button');
+    snap.type = 'button';
+    snap.className = 'snap';
+    snap.textContent = 'Snapshot';
+    snap.setAttribute('aria-label', `Snapshot of ${label.textContent}`);
+    snap.title = "Show this student's arm and goal, large";
+    snap.addEventListener('click', () => void askSnapshot(s.id));
+    li.append(snap);
     if (s.here === false) {
       const left = document.createElement('span');
       left.className = 'left';
@@ -285,6 +309,147 @@ function renderStudents(): void {
     : '';
   $('no-students').hidden = all.length > 0;
 }
+
+/** A student's label as the roster shows it: their name with Show names, else "Student n". */
+function labelOf(id: number): string {
+  const all = [...students.values()].sort((a, b) => a.id - b.id);
+  const i = all.findIndex((s) => s.id === id);
+  if (i < 0) return `student ${id}`;
+  return showNames.checked ? all[i]!.name : anonymousLabel(i);
+}
+
+// ---- Snapshot --------------------------------------------------------------------------------
+
+interface SnapshotMsg {
+  type: 'snapshot';
+  request: string;
+  student: { id: number; name: string };
+  page: string;
+  state?: string;
+}
+/** The request shown (waiting or answered), and answers that came before their request's reply. */
+let snap: { request: string | null; student: number; got: SnapshotMsg | null } | null = null;
+let snapTimer: ReturnType<typeof setTimeout> | null = null;
+const early = new Map<string, SnapshotMsg>();
+
+/** The address that shows a snapshot: the page at the state; the playground in its embed view. */
+function snapshotURL(m: SnapshotMsg, view: boolean): string {
+  const q = new URLSearchParams((m.state ?? '').replace(/^\?/, ''));
+  if (view && m.page === 'playground') q.set('embed', '');
+  const path =
+    m.page === 'playground' ? 'index.html' : m.page === 'character' ? 'character.html' : m.page;
+  const query = q.toString().replace(/(^|&)embed=(&|$)/, '$1embed$2');
+  return new URL(`../${path}${query ? `?${query}` : ''}`, location.href).href;
+}
+
+function renderSnapshot(status: string, bad = false): void {
+  if (!snap) return;
+  $('snapshot').hidden = false;
+  $('snapshot-h').textContent = `Snapshot: ${labelOf(snap.student)}`;
+  const st = $('snapshot-status');
+  st.textContent = status;
+  st.dataset.bad = String(bad);
+  const frame = $<HTMLIFrameElement>('snapshot-frame');
+  const link = $<HTMLAnchorElement>('snapshot-open');
+  const m = snap.got;
+  const showable = m !== null && m.state !== undefined;
+  frame.hidden = !showable;
+  link.hidden = !showable;
+  if (showable) {
+    const src = snapshotURL(m, true);
+    if (frame.src !== src) frame.src = src;
+    frame.title = `${labelOf(snap.student)}’s page: ${pageName(m.page)} at their state`;
+    link.href = snapshotURL(m, false);
+  } else frame.removeAttribute('src');
+}
+
+function askSnapshot(id: number): Promise<void> {
+  return run(async () => {
+    if (snapTimer) clearTimeout(snapTimer);
+    snap = { request: null, student: id, got: null };
+    renderSnapshot(`Asking ${labelOf(id)}’s page for its state…`);
+    const r = await api<{ request: string; delivered: number }>(
+      'POST',
+      `/api/sessions/${creds!.code}/snapshot`,
+      { student: id },
+    );
+    if (snap?.student !== id || snap.request !== null) return; // another was asked since
+    snap.request = r.request;
+    const m = early.get(r.request);
+    early.clear();
+    if (m) return gotSnapshot(m);
+    snapTimer = setTimeout(() => {
+      if (snap?.request !== r.request || snap.got) return;
+      renderSnapshot(
+        `${labelOf(id)}’s page did not answer within ${SNAPSHOT_WAIT_MS / 1000} s: it may be closed, asleep (a locked phone) or offline. Ask again once it is back.`,
+        true,
+      );
+    }, SNAPSHOT_WAIT_MS);
+  });
+}
+
+function gotSnapshot(m: SnapshotMsg): void {
+  if (!snap) return;
+  if (snap.request === null) {
+    early.set(m.request, m);
+    return;
+  }
+  if (m.request !== snap.request) return; // not the one asked for (an old request's late answer)
+  if (snapTimer) clearTimeout(snapTimer);
+  snap.got = m;
+  const when = new Date().toLocaleTimeString();
+  renderSnapshot(
+    m.state === undefined
+      ? `${labelOf(snap.student)}’s page (${pageName(m.page)}) has a state too large for a link: nothing can be shown.`
+      : `${pageName(m.page)} as ${labelOf(snap.student)}’s page showed it at ${when}.`,
+  );
+}
+
+function closeSnapshot(): void {
+  if (snapTimer) clearTimeout(snapTimer);
+  snap = null;
+  $('snapshot').hidden = true;
+  $<HTMLIFrameElement>('snapshot-frame').removeAttribute('src');
+}
+
+// ---- Follow me -------------------------------------------------------------------------------
+
+const lead = 'BroadcastChannel' in window ? new BroadcastChannel(LEAD_CHANNEL) : null;
+let leadNews: LeadNews | null = null;
+
+function renderLead(): void {
+  const n = leadNews && creds && leadNews.code === creds.code ? leadNews : null;
+  const el = $('lead');
+  el.dataset.on = String(!!n?.on);
+  $('btn-follow-stop').hidden = !n?.on;
+  const pill = $('lead-pill');
+  pill.hidden = !n?.on;
+  pill.textContent = n?.on
+    ? `Follow me is on${n.seq ? `: push ${n.seq} from your tab on ${pageName(n.page)}` : ''}`
+    : '';
+  const state = document.createElement('span');
+  state.className = 'state';
+  if (n?.on && n.seq) {
+    state.textContent = n.state || '(the page’s defaults)';
+    state.title = state.textContent;
+  }
+  el.replaceChildren(
+    n?.on
+      ? `Follow me is on: your tab on ${pageName(n.page)} leads the class. ${
+          n.seq ? `Last push (${n.seq}): ` : 'No change pushed yet.'
+        }${n.note ? ` (${n.note}) ` : ''}`
+      : n
+        ? `Follow me is off${n.note ? `: ${n.note}` : ' (its tab was closed or stopped)'}.`
+        : '',
+    ...(state.textContent ? [state] : []),
+  );
+}
+
+lead?.addEventListener('message', (e: MessageEvent<LeadNews>) => {
+  if (e.data?.type !== 'lead') return;
+  leadNews = e.data;
+  renderLead();
+});
 
 function renderSummary(s: Summary): void {
   lastSummary = s;
@@ -374,9 +539,12 @@ function renderPace(p: Pace | null): void {
 }
 
 function renderPushed(p: { seq: number; page: string; state: string } | null): void {
-  $('pushed').textContent = p
+  const el = $('pushed');
+  el.textContent = p
     ? `Last push (${p.seq}): ${pageName(p.page)}${p.state ? ` with ${p.state}` : ''}`
     : '';
+  // one line on the projector (a compact state is long): the whole of it on hover
+  el.title = el.textContent;
 }
 
 // ---- the controls --------------------------------------------------------------------------
@@ -421,7 +589,24 @@ $('btn-lock').addEventListener('click', () =>
 );
 $('btn-pause').addEventListener('click', () => pace({ mode: 'pause' }));
 $('btn-release').addEventListener('click', () => pace({ mode: 'release' }));
-showNames.addEventListener('change', renderStudents);
+showNames.addEventListener('change', () => {
+  renderStudents();
+  if (snap) renderSnapshot($('snapshot-status').textContent ?? '');
+});
+$('btn-snapshot-close').addEventListener('click', closeSnapshot);
+$('btn-follow').addEventListener('click', () =>
+  run(async () => {
+    const link = $<HTMLInputElement>('link').value.trim();
+    const t = link ? target() : { page: 'playground', state: '' };
+    const url = leadURL(t, creds!.code, location.href);
+    if (!window.open(url, '_blank'))
+      throw new Error(`The browser blocked the new tab: open ${url}`);
+    showError('');
+  }),
+);
+$('btn-follow-stop').addEventListener('click', () => {
+  lead?.postMessage({ type: 'lead-stop', code: creds?.code });
+});
 $('btn-csv').addEventListener('click', () =>
   run(async () => {
     let res: Response;
