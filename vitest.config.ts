@@ -28,6 +28,7 @@ const LONGEST_FIRST = [
   'tests/e2e/playground-modes.e2e.test.ts', // 57
   'tests/solver/alloc.test.ts', // 54
   'tests/e2e/class-student.e2e.test.ts', // 50 (measured beside one other file)
+  'tests/e2e/class-follow.e2e.test.ts', // 50 (alone)
   'tests/e2e/class-teacher.e2e.test.ts', // 44 (alone)
   'tests/e2e/lessons.e2e.test.ts', // 42
   'tests/solver/multi-alloc.test.ts', // 37

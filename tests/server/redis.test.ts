@@ -6,8 +6,7 @@
  * loopback port for the test (`apt-get install redis-server`; .ci/run installs it); without it
  * the test is skipped with a message, and under CI=true it fails.
  */
-import { spawn, spawnSync, type ChildProcess } from 'node:child_process';
-import { createServer } from 'node:net';
+import type { ChildProcess } from 'node:child_process';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import {
   api,
@@ -18,46 +17,9 @@ import {
   tempDir,
   type Running,
 } from './harness.ts';
+import { ci, freePort, haveRedis, MISSING, MISSING_CI, startRedis } from './redisServer.ts';
 
-const REDIS = process.env.REDIS_SERVER ?? 'redis-server';
-const haveRedis = spawnSync(REDIS, ['--version'], { encoding: 'utf8' }).status === 0;
-const ci = !!process.env.CI && !['0', 'false'].includes(process.env.CI.toLowerCase());
-const MISSING = `[server] No ${REDIS}: the Redis test is SKIPPED (apt-get install -y redis-server; under CI=true this fails).`;
-const MISSING_CI = `[server] No ${REDIS}, and CI is set: a missing redis-server fails the run (apt-get install -y redis-server).`;
 if (!haveRedis && !ci) console.warn(MISSING);
-
-function freePort(): Promise<number> {
-  return new Promise((ok, fail) => {
-    const s = createServer();
-    s.once('error', fail);
-    s.listen(0, '127.0.0.1', () => {
-      const port = (s.address() as { port: number }).port;
-      s.close(() => ok(port));
-    });
-  });
-}
-
-function startRedis(port: number): Promise<ChildProcess> {
-  const proc = spawn(
-    REDIS,
-    ['--port', String(port), '--bind', '127.0.0.1', '--save', '', '--appendonly', 'no'],
-    {
-      stdio: ['ignore', 'pipe', 'pipe'],
-    },
-  );
-  return new Promise((ok, fail) => {
-    let out = '';
-    const timer = setTimeout(() => fail(new Error(`redis-server not ready:\n${out}`)), 15_000);
-    proc.on('exit', (c) => fail(new Error(`redis-server exited (${c}):\n${out}`)));
-    proc.stdout!.on('data', (d: Buffer) => {
-      out += d.toString();
-      if (out.includes('Ready to accept connections')) {
-        clearTimeout(timer);
-        ok(proc);
-      }
-    });
-  });
-}
 
 describe.runIf(haveRedis || ci)('two processes through Redis', () => {
   let redis: ChildProcess | null = null;
