@@ -22,13 +22,13 @@ const TEST_WORKERS = Number(process.env.TEST_WORKERS ?? 3);
 const LONGEST_FIRST = [
   'tests/e2e/lessons-exercises-2.e2e.test.ts', // 127
   'tests/e2e/lessons-exercises-1.e2e.test.ts', // 112
+  'tests/e2e/class-follow.e2e.test.ts', // 90 (alone)
   'tests/e2e/accessibility.e2e.test.ts', // 62
   'tests/e2e/present-projector.e2e.test.ts', // 61
   'tests/e2e/playground.e2e.test.ts', // 57
   'tests/e2e/playground-modes.e2e.test.ts', // 57
   'tests/solver/alloc.test.ts', // 54
   'tests/e2e/class-student.e2e.test.ts', // 50 (measured beside one other file)
-  'tests/e2e/class-follow.e2e.test.ts', // 50 (alone)
   'tests/e2e/class-teacher.e2e.test.ts', // 44 (alone)
   'tests/e2e/lessons.e2e.test.ts', // 42
   'tests/solver/multi-alloc.test.ts', // 37

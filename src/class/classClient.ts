@@ -20,6 +20,7 @@
  */
 
 import { pageLinkSource } from './linkSource.ts';
+import { dropOwnParams } from './teacherModel.ts';
 import { showReveal, type RevealMsg } from './reveal.ts';
 
 /** The first reconnect waits this long; each failure doubles it, up to RETRY_MAX_MS. */
@@ -75,18 +76,13 @@ export function currentPage(pathname = location.pathname): string {
   return 'playground';
 }
 
-/**
- * The parameters of a class page's own address, never part of the state it sends (and
- * `teacher`, a lesson's answers shown: a teacher's own view, never the class's).
- */
-const OWN_PARAMS = ['class', 'name', 'lead', 'teacher'];
 /** A pushed or snapshot state's largest length (server/schema.ts STATE_MAX). */
 export const STATE_MAX = 4000;
 
 /**
  * This page's link query, as its Copy link writes it (the page registered how: setClassLink in
  * linkSource.ts); on a page without one (a lesson, the character page), its address's
- * query without the class's own parameters. Null when the state cannot be linked (Copy link
+ * query without the class's own parameters (teacherModel.ts dropOwnParams). Null when the state cannot be linked (Copy link
  * would refuse it, or it is longer than a push may be), or not yet (the playground's app is
  * still loading: it registers as it starts).
  */
@@ -96,9 +92,7 @@ export async function pageLinkQuery(): Promise<string | null> {
   if (source) q = await source();
   else if (currentPage() === 'playground') q = null;
   else {
-    const p = new URLSearchParams(location.search);
-    for (const k of OWN_PARAMS) p.delete(k);
-    q = p.toString();
+    q = dropOwnParams(new URLSearchParams(location.search)).toString();
   }
   return q !== null && q.length <= STATE_MAX ? q : null;
 }

@@ -9,11 +9,18 @@
 const LESSON_PATH_RE = /\/lessons\/([a-z0-9][a-z0-9._-]*\.html)$/;
 /** A lesson section's id, as the pace route takes it (server/schema.ts `section`). */
 const SECTION_RE = /^[A-Za-z0-9][A-Za-z0-9._:-]{0,79}$/;
+/** The parameters a class page's own address carries: never part of a pushed state. */
+const CLASS_PARAMS = ['class', 'name', 'lead'];
+
 /**
- * The parameters a class page's own address carries: never part of a pushed state (and
- * `teacher`, a lesson with its answers shown: the teacher's view, never the class's).
+ * A page's query less what is never pushed: the class's own parameters, and `teacher` when it
+ * shows a lesson's answers (the teacher's own view; `teacher=0`, answers hidden, may be pushed).
  */
-const CLASS_PARAMS = ['class', 'name', 'lead', 'teacher'];
+export function dropOwnParams(q: URLSearchParams): URLSearchParams {
+  for (const p of CLASS_PARAMS) q.delete(p);
+  if (q.has('teacher') && q.get('teacher') !== '0') q.delete('teacher');
+  return q;
+}
 
 export interface PushTarget {
   page: string;
@@ -64,9 +71,7 @@ export function parseSiteLink(
       ok: false,
       message: 'the lessons index is not a lesson: open a lesson and copy its link',
     };
-  const q = new URLSearchParams(url.search);
-  for (const p of CLASS_PARAMS) q.delete(p);
-  const query = q.toString();
+  const query = dropOwnParams(new URLSearchParams(url.search)).toString();
   const hash = decodeURIComponent(url.hash.replace(/^#/, ''));
   return {
     ok: true,

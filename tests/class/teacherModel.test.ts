@@ -47,13 +47,16 @@ describe('a pasted link as a push', () => {
   });
 
   it("drops a lesson's ?teacher and a lead page's ?lead: the teacher's own view is never pushed", () => {
-    const r = parseSiteLink(
-      'http://127.0.0.1:8775/lessons/03-two-link-arm.html?teacher&lead=1&class=ABCDEF&preset=arm3',
-      BASE,
-    );
-    expect(r).toEqual({
+    const lesson = 'http://127.0.0.1:8775/lessons/03-two-link-arm.html';
+    for (const on of ['teacher', 'teacher=1'])
+      expect(parseSiteLink(`${lesson}?${on}&lead=1&class=ABCDEF&preset=arm3`, BASE)).toEqual({
+        ok: true,
+        target: { page: 'lessons/03-two-link-arm.html', state: '?preset=arm3' },
+      });
+    // answers hidden is no teacher's view: it may be pushed
+    expect(parseSiteLink(`${lesson}?teacher=0`, BASE)).toEqual({
       ok: true,
-      target: { page: 'lessons/03-two-link-arm.html', state: '?preset=arm3' },
+      target: { page: 'lessons/03-two-link-arm.html', state: '?teacher=0' },
     });
   });
 

@@ -6,7 +6,8 @@
  * page follows to the teacher's goal, and the dashboard says Follow me is on with the state last
  * pushed. Snapshot asks the student's page for its state and shows that page, at the student's
  * own goal, in the dashboard; a student whose page is gone gets a message saying it did not
- * answer. Stop on the dashboard ends Follow me.
+ * answer. Stop on the dashboard ends Follow me. On a lesson, Follow me pushes the lesson once, and
+ * never the teacher's view of it (?teacher).
  */
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -23,9 +24,12 @@ const baseURL = inject('e2eBaseURL');
 const distDir = inject('e2eDistDir');
 /** How long a page may take to open and connect (SwiftShader, a shared machine): a hang, not speed. */
 const CONNECT_MS = 30_000;
+/** expect.poll's limit for what the pages show next (its default, 1 s, is short on 2 shared cores). */
+const WAIT = { timeout: CONNECT_MS };
 /** The whole flow: four pages (one in an iframe) in one shared browser. A limit for a hang. */
 const FLOW_MS = 240_000;
 const PROJECTOR = { width: 1366, height: 768 };
+const LESSON = 'lessons/02-forward-kinematics.html';
 
 type Vec3 = [number, number, number];
 interface IkWindow {
@@ -123,11 +127,11 @@ describe.skipIf(!baseURL)('a live class: Follow me and Snapshot', () => {
 
       // the dashboard: Follow me is on, and the state it names is the server's last push
       const leadText = t.locator('#lead');
-      await expect.poll(() => leadText.getAttribute('data-on')).toBe('true');
+      await expect.poll(() => leadText.getAttribute('data-on'), WAIT).toBe('true');
       const pushed = (await t.locator('#pushed').textContent())!;
       const state = / with (\?\S+)$/.exec(pushed)?.[1];
       expect(state).toBeTruthy();
-      await expect.poll(() => t.locator('#lead .state').textContent()).toBe(state);
+      await expect.poll(() => t.locator('#lead .state').textContent(), WAIT).toBe(state);
       expect(await t.locator('#lead-pill').textContent()).toMatch(
         /^Follow me is on: push \d+ from your tab on the playground$/,
       );
@@ -177,9 +181,9 @@ describe.skipIf(!baseURL)('a live class: Follow me and Snapshot', () => {
         null,
         { timeout: CONNECT_MS },
       );
-      await expect.poll(() => t.locator('#students li[data-student]').count()).toBe(2);
+      await expect.poll(() => t.locator('#students li[data-student]').count(), WAIT).toBe(2);
       await bo.close();
-      await expect.poll(() => t.locator('#students li[data-left="true"]').count()).toBe(1);
+      await expect.poll(() => t.locator('#students li[data-left="true"]').count(), WAIT).toBe(1);
       await t.locator('#students li[data-left="true"] button.snap').click();
       await expect
         .poll(() => t.locator('#snapshot-status').textContent(), { timeout: CONNECT_MS })
@@ -191,10 +195,12 @@ describe.skipIf(!baseURL)('a live class: Follow me and Snapshot', () => {
 
       // Stop on the dashboard ends Follow me: the lead tab says so, and pushes no more
       await t.locator('#btn-follow-stop').click();
-      await expect.poll(() => badge.textContent()).toBe('Follow me stopped from the dashboard');
+      await expect
+        .poll(() => badge.textContent(), WAIT)
+        .toBe('Follow me stopped from the dashboard');
       expect(await lead.locator('.ik-lead-badge button').isHidden()).toBe(true);
-      await expect.poll(() => t.locator('#lead-pill').isHidden()).toBe(true);
-      await expect.poll(() => leadText.getAttribute('data-on')).toBe('false');
+      await expect.poll(() => t.locator('#lead-pill').isHidden(), WAIT).toBe(true);
+      await expect.poll(() => leadText.getAttribute('data-on'), WAIT).toBe('false');
       expect(await leadText.textContent()).toBe(
         'Follow me is off: Follow me stopped from the dashboard.',
       );
@@ -206,6 +212,46 @@ describe.skipIf(!baseURL)('a live class: Follow me and Snapshot', () => {
       expect(await t.locator('#pushed').textContent()).toBe(seqBefore);
 
       expectNoConsoleErrors(errors, 'the dashboard, the lead tab and the student pages');
+    },
+    FLOW_MS,
+  );
+
+  it(
+    'Follow me on a lesson pushes that lesson once, without the teacher’s answers',
+    async () => {
+      const errors: string[] = [];
+      const t = await openPage(`${srv.url}/class/teacher.html`, errors, 'teacher');
+      await t.locator('#btn-start').click();
+      await t.waitForFunction(() => (window as unknown as IkWindow).ik.teacher?.connected, null, {
+        timeout: CONNECT_MS,
+      });
+      const code = (await t.locator('#code').textContent())!;
+      const bo = await openPage(`${srv.url}/?class=${code}&name=Bo`, errors, 'Bo');
+      await bo.waitForFunction(
+        () => (window as unknown as IkWindow).ik?.classroom?.connected === true,
+        null,
+        { timeout: CONNECT_MS },
+      );
+      // the teacher's own lesson view (?teacher: its answers shown) is the one opened to lead
+      await t.locator('#link').fill(`${srv.url}/${LESSON}?teacher`);
+      const popup = t.waitForEvent('popup');
+      await t.locator('#btn-follow').click();
+      const lead = await popup;
+      collectErrors(lead, errors, 'lead');
+      expect(new URL(lead.url()).pathname).toBe(`/${LESSON}`);
+      await expect
+        .poll(() => lead.locator('.ik-lead-badge .what').textContent(), { timeout: CONNECT_MS })
+        .toBe(`Leading class ${code}: push 1 sent`);
+      // Bo's page opens the lesson, and not its teacher's view
+      await bo.waitForURL((u) => u.pathname === `/${LESSON}`, { timeout: CONNECT_MS });
+      expect(new URL(bo.url()).searchParams.has('teacher')).toBe(false);
+      expect(await t.locator('#pushed').textContent()).toBe(`Last push (1): ${LESSON}`);
+      // nothing changes in the lead tab's address: no second push
+      await lead.waitForTimeout(1200);
+      expect(await lead.locator('.ik-lead-badge .what').textContent()).toBe(
+        `Leading class ${code}: push 1 sent`,
+      );
+      expectNoConsoleErrors(errors, 'the dashboard, the lead lesson and the student page');
     },
     FLOW_MS,
   );
