@@ -18,3 +18,15 @@ export {
   type URDFRobot,
 } from './urdf.ts';
 export { parseXml, XmlError, type XmlElement } from './xml.ts';
+export {
+  linkAttachments,
+  MESH_FORMATS,
+  meshFormat,
+  readVisuals,
+  resolveMesh,
+  type LinkAttachment,
+  type MeshFormat,
+  type MeshSource,
+  type URDFGeometry,
+  type URDFVisual,
+} from './visuals.ts';
