@@ -21,18 +21,24 @@ const BUILD = {
 };
 
 /** Run the worker's text with a stub `self`; its CACHE, FILES and the events it listens to. */
-function load(source: string): { CACHE: string; FILES: string[]; events: string[] } {
+function load(source: string): {
+  CACHE: string;
+  FILES: string[];
+  ON_USE: string[];
+  events: string[];
+} {
   const events: string[] = [];
   const self = {
     registration: { scope: 'https://example.org/site/' },
     addEventListener: (type: string) => events.push(type),
   };
   const ctx = createContext({ self, URL });
-  const { CACHE, FILES } = runInContext(`${source}\n;({ CACHE, FILES })`, ctx) as {
+  const { CACHE, FILES, ON_USE } = runInContext(`${source}\n;({ CACHE, FILES, ON_USE })`, ctx) as {
+    ON_USE: string[];
     CACHE: string;
     FILES: string[];
   };
-  return { CACHE, FILES: [...FILES], events };
+  return { CACHE, FILES: [...FILES], ON_USE: [...ON_USE], events };
 }
 
 describe('the cache version', () => {
@@ -96,6 +102,24 @@ describe('the worker text', () => {
       './lessons/04-jacobian.html',
     ]);
     expect(sw.events.sort()).toEqual(['activate', 'fetch', 'install', 'message']);
+  });
+
+  it('leaves the robots’ meshes out of the precache, to be cached on use, their URDFs in', () => {
+    const mesh = 'robots/panda/franka_description/meshes/visual/link1.gltf';
+    const sw = load(
+      serviceWorkerSource({
+        ...BUILD,
+        'robots/panda/panda_arm_hand.urdf': '<robot/>',
+        [mesh]: '{}',
+        'robots/panda/franka_description/meshes/visual/link1.bin': new Uint8Array(4),
+      }),
+    );
+    expect(sw.FILES).toContain('./robots/panda/panda_arm_hand.urdf');
+    expect(sw.FILES.filter((f) => f.includes('meshes'))).toEqual([]);
+    expect(sw.ON_USE).toEqual([
+      './robots/panda/franka_description/meshes/visual/link1.bin',
+      `./${mesh}`,
+    ]);
   });
 
   it('fetches past the HTTP cache, waits instead of taking over at install, and takes over on a message', () => {
