@@ -14,7 +14,8 @@
  * Mesh files: a filename is resolved against the URDF's address (a relative path, or an absolute
  * URL as given); `package://pkg/path` names a ROS package that a page cannot look up, so its path
  * is matched by its tail: against the files at hand (a dropped folder: the file whose path ends
- * with the most of the path's last segments), or, for a URDF read from an address, as the
+ * with the most of the path's last segments; so is a relative path not found where it points,
+ * for files chosen without their folders), or, for a URDF read from an address, as the
  * candidates <dir>/tail and <dir>/../tail for each tail of the path, longest first (the URDF in
  * the package's root or in its urdf/ folder).
  */
@@ -282,32 +283,31 @@ export function resolveMesh(
   }
   const files = urdf.files.map((f) => segments(f).join('/'));
   const dir = segments(urdf.path).slice(0, -1);
-  if (pkg || /^(?:file:\/\/)?\//i.test(filename)) {
-    // a package path, or an absolute one: the file at hand whose path ends with most of its segments
-    const want = segments(pkg ? `${pkg[1]}/${pkg[2]}` : filename.replace(/^file:\/\//i, ''));
-    let best = '',
-      bestCount = 0;
-    for (const f of files) {
-      const have = f.split('/');
-      let c = 0;
-      while (
-        c < want.length &&
-        c < have.length &&
-        want[want.length - 1 - c] === have[have.length - 1 - c]
-      )
-        c++;
-      if (c > bestCount) [best, bestCount] = [f, c];
-    }
-    return bestCount > 0
-      ? { kind: 'file', path: best }
-      : {
-          kind: 'missing',
-          reason: `no file ${want[want.length - 1]} among the files opened with the URDF`,
-        };
+  const absolute = !!pkg || /^(?:file:\/\/)?\//i.test(filename);
+  if (!absolute && /^[a-z][a-z0-9+.-]*:/i.test(filename)) return { kind: 'url', urls: [filename] };
+  const path = absolute ? '' : segments([...dir, filename].join('/')).join('/');
+  if (files.includes(path)) return { kind: 'file', path };
+  // a package path, an absolute one, or a relative one not there (files chosen without their
+  // folders): the file at hand whose path ends with most of its segments
+  const want = absolute
+    ? segments(pkg ? `${pkg[1]}/${pkg[2]}` : filename.replace(/^file:\/\//i, ''))
+    : segments(filename);
+  let best = '',
+    bestCount = 0;
+  for (const f of files) {
+    const have = f.split('/');
+    let c = 0;
+    while (
+      c < want.length &&
+      c < have.length &&
+      want[want.length - 1 - c] === have[have.length - 1 - c]
+    )
+      c++;
+    if (c > bestCount) [best, bestCount] = [f, c];
   }
-  if (/^[a-z][a-z0-9+.-]*:/i.test(filename)) return { kind: 'url', urls: [filename] };
-  const path = segments([...dir, filename].join('/')).join('/');
-  return files.includes(path)
-    ? { kind: 'file', path }
-    : { kind: 'missing', reason: `no file ${path} among the files opened with the URDF` };
+  if (bestCount > 0) return { kind: 'file', path: best };
+  return {
+    kind: 'missing',
+    reason: `no file ${absolute ? want[want.length - 1] : path} among the files opened with the URDF`,
+  };
 }

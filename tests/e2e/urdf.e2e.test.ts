@@ -4,11 +4,14 @@
  * error in the box while the chain on screen stays. The page's chain is checked against the same
  * file read here in Node (its end effector at the page's θ), and its panels against its state.
  */
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
+import { createServer } from 'node:http';
+import type { AddressInfo } from 'node:net';
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
 import {
   axeSerious,
+  canvasImage,
   nextFrames,
   REPO_ROOT,
   screenshot,
@@ -58,11 +61,43 @@ async function endEffectorMatches(page: Page, file: string, tip: string): Promis
 
 const text = (page: Page, id: string) => page.locator(`#${id}`).innerText();
 
+/** The bundled Panda's mesh files (the simplified glTF and their buffers). */
+const PANDA_MESH_DIR = `${REPO_ROOT}/public/robots/panda/franka_description/meshes/visual`;
+const PANDA_MESHES = readdirSync(PANDA_MESH_DIR).sort();
+
+/** Wait until the box says how the visuals came out ('drawn' or 'capsules'). */
+async function meshesAre(page: Page, how: 'drawn' | 'capsules'): Promise<void> {
+  await page.waitForSelector(`#urdf-box[data-meshes="${how}"]`, { timeout: 30_000 });
+}
+
+/** Pixels of two images of one size that differ by more than `tol` in a channel. */
+function differingPixels(
+  a: { data: Uint8Array | Uint8ClampedArray },
+  b: { data: Uint8Array | Uint8ClampedArray },
+  tol = 24,
+): number {
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4)
+    if ([0, 1, 2].some((c) => Math.abs(a.data[i + c] - b.data[i + c]) > tol)) n++;
+  return n;
+}
+
 describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
   it('?urdf= opens the Panda: its joints from the file, the goal reached by dragging, the panels live', async () => {
     await withPage(`${baseURL}?urdf=${PANDA}&tip=panda_hand`, async ({ page }) => {
+      const requested: string[] = [];
+      page.on('requestfinished', (r) => {
+        const m = /\/franka_description\/meshes\/visual\/([^/?]+)$/.exec(r.url());
+        if (m) requested.push(m[1]);
+      });
       await waitForIk(page);
       await chainIs(page, 'panda', 7);
+      // its eleven visuals' meshes fetched (the finger's once for both fingers) and drawn
+      await meshesAre(page, 'drawn');
+      expect(await text(page, 'urdf-meshes')).toBe(
+        "Drawn with its 11 meshes from the URDF's <visual> elements.",
+      );
+      expect([...new Set(requested)].sort()).toEqual(PANDA_MESHES);
       expect(await page.evaluate(() => (window as unknown as W).ik.preset)).toBe('custom');
       await endEffectorMatches(page, PANDA, 'panda_hand');
       expect(await text(page, 'urdf-status')).toMatch(
@@ -111,7 +146,7 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
       expect(d.kappa).toBe(s.record.kappa);
       expect(s.record.sigma.length).toBe(3);
       await waitForStableCanvas(page);
-      await screenshot(page, 'urdf-panda');
+      await screenshot(page, 'urdf-panda-meshes');
     });
   });
 
@@ -145,22 +180,13 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
     await withPage(`${baseURL}?preset=arm7`, async ({ page }) => {
       await waitForIk(page);
       await page.locator('#urdf-box > summary').click();
-      // another site: refused before any request
-      await page.fill('#urdf-url', 'https://example.com/robot.urdf');
-      await page.click('#urdf-open');
-      await expect
-        .poll(() => text(page, 'urdf-error'))
-        .toMatch(
-          /^Not opened: only files on this site are opened .* is on https:\/\/example\.com\. The chain on screen stays\.$/,
-        );
-      expect((await ikState(page)).chain.name).toBe('arm7');
       // a file of this site that is not URDF (the Panda's licence): the line and what is wrong
       await page.fill('#urdf-url', 'robots/panda/LICENSE');
       await page.click('#urdf-open');
       await expect
         .poll(() => text(page, 'urdf-error'))
         .toMatch(
-          /^Not opened: line 1: the file is not well-formed XML: text "Apache License" outside the root element\. The chain on screen stays\.$/,
+          /^Not opened: robots\/panda\/LICENSE, line 1: the file is not well-formed XML: text "Apache License" outside the root element\. The chain on screen stays\.$/,
         );
       expect((await ikState(page)).chain.name).toBe('arm7');
       await screenshot(page, 'urdf-bad-input');
@@ -173,10 +199,130 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
       await expect
         .poll(() => text(page, 'urdf-error'))
         .toMatch(
-          /^Not opened: line 7: <robot name="panda"> has no <link name="nowhere"> to be the tip/,
+          /^Not opened: robots\/panda\/panda_arm_hand\.urdf, line 7: <robot name="panda"> has no <link name="nowhere"> to be the tip/,
         );
       expect(await page.locator('#urdf-box').getAttribute('open')).not.toBeNull();
       expect((await ikState(page)).chain.name).toBe('puma6');
     });
+  });
+
+  it('Open URDF…: the URDF alone is drawn as capsules and says why; with its meshes, drawn with them', async () => {
+    await withPage(`${baseURL}?preset=arm7`, async ({ page }) => {
+      await waitForIk(page);
+      await page.locator('#urdf-box > summary').click();
+      await page.setInputFiles('#urdf-file', `${REPO_ROOT}/public/${PANDA}`);
+      // no tip named: chainFromURDF's default, the leaf with the most joints (a finger)
+      await chainIs(page, 'panda', 8);
+      await endEffectorMatches(page, PANDA, 'panda_leftfinger');
+      await meshesAre(page, 'capsules');
+      expect(await text(page, 'urdf-meshes')).toBe(
+        'Meshes not found (11 of 11; package://drake_models/franka_description/meshes/visual/link0.gltf: ' +
+          'no file link0.gltf among the files opened with the URDF; …): links drawn as capsules between the joint origins.',
+      );
+      expect(await text(page, 'urdf-status')).toMatch(/read from panda_arm_hand\.urdf\.$/);
+      await waitForStableCanvas(page);
+      const capsules = await canvasImage(page, 'canvas', 'urdf-capsules-canvas');
+      await screenshot(page, 'urdf-capsules');
+      // the same file with its mesh files (chosen without their folder: matched by name)
+      await page.setInputFiles('#urdf-file', [
+        `${REPO_ROOT}/public/${PANDA}`,
+        ...PANDA_MESHES.map((f) => `${PANDA_MESH_DIR}/${f}`),
+      ]);
+      await meshesAre(page, 'drawn');
+      await chainIs(page, 'panda', 8);
+      await waitForStableCanvas(page);
+      const meshes = await canvasImage(page, 'canvas', 'urdf-meshes-canvas');
+      // the same pose (a new chain starts from the same θ), drawn otherwise: many pixels differ
+      const changed = differingPixels(capsules, meshes);
+      expect(changed, 'pixels that differ').toBeGreaterThan(
+        0.01 * capsules.width * capsules.height,
+      );
+      expect(await axeSerious(page)).toEqual([]);
+    });
+  });
+
+  it('a .urdf file dropped on the scene opens; a bad one names the file, the element and the line', async () => {
+    await withPage(`${baseURL}?preset=arm7`, async ({ page }) => {
+      await waitForIk(page);
+      const drop = async (name: string, body: string) => {
+        const dt = await page.evaluateHandle(
+          ([name, body]) => {
+            const d = new DataTransfer();
+            d.items.add(new File([body], name, { type: 'application/xml' }));
+            return d;
+          },
+          [name, body] as const,
+        );
+        await page.dispatchEvent('#stage', 'drop', { dataTransfer: dt });
+      };
+      const iiwa = readFileSync(`${REPO_ROOT}/public/${IIWA}`, 'utf8');
+      await drop('iiwa.urdf', iiwa);
+      await chainIs(page, 'iiwa14', 7);
+      await endEffectorMatches(page, IIWA, 'iiwa_link_ee');
+      await meshesAre(page, 'capsules');
+      expect(await text(page, 'urdf-meshes')).toMatch(/^Meshes not found \(15 of 15; /);
+      // a visual with a box of negative size: refused before the chain changes
+      const bad = iiwa.replace(
+        /<geometry>\s*<mesh filename="[^"]*link_3\.gltf"\/>/,
+        '<geometry><box size="0.1 -0.1 0.1"/>',
+      );
+      await drop('bad.urdf', bad);
+      await expect
+        .poll(() => text(page, 'urdf-error'))
+        .toMatch(
+          /^Not opened: bad\.urdf, line \d+: <link name="iiwa_link_3">: <box> size="0\.1 -0\.1 0\.1" must be 3 positive numbers\. The chain on screen stays\.$/,
+        );
+      expect((await ikState(page)).chain.name).toBe('iiwa14');
+      // no .urdf among the files
+      await drop('notes.txt', 'hello');
+      await expect
+        .poll(() => text(page, 'urdf-error'))
+        .toMatch(/^Not opened: no \.urdf file among the 1 opened \(notes\.txt\)/);
+    });
+  });
+
+  it('?urdf= on another site opens when its server sends CORS, and says to check CORS when not', async () => {
+    const panda = readFileSync(`${REPO_ROOT}/public/${PANDA}`, 'utf8');
+    // another origin: a server of its own, which sends Access-Control-Allow-Origin under /open/ only
+    const server = createServer((req, res) => {
+      if (req.url?.startsWith('/open/')) res.setHeader('Access-Control-Allow-Origin', '*');
+      res.setHeader('Content-Type', 'application/xml');
+      res.end(req.url?.endsWith('.urdf') ? panda : '');
+    });
+    await new Promise<void>((ok) => server.listen(0, '127.0.0.1', ok));
+    const other = `http://127.0.0.1:${(server.address() as AddressInfo).port}`;
+    try {
+      await withPage(
+        `${baseURL}?preset=arm7`,
+        async ({ page, errors }) => {
+          await waitForIk(page);
+          await page.locator('#urdf-box > summary').click();
+          await page.fill('#urdf-url', `${other}/closed/panda.urdf`);
+          await page.click('#urdf-open');
+          await expect
+            .poll(() => text(page, 'urdf-error'))
+            .toMatch(
+              /could not be fetched \(.*\): a file on another site opens only when its server allows it \(CORS: Access-Control-Allow-Origin\); check that http:\/\/127\.0\.0\.1:\d+ sends it/,
+            );
+          expect(await text(page, 'urdf-error')).toMatch(
+            new RegExp(
+              `^Not opened: ${other.replace(/\./g, '\\.')}/closed/panda\\.urdf could not be fetched`,
+            ),
+          );
+          expect((await ikState(page)).chain.name).toBe('arm7');
+          // the browser's own report of the refused request: the only console errors
+          expect(errors.length).toBeGreaterThan(0);
+          expect(errors.filter((e) => !/CORS|Failed to (load|fetch)/.test(e))).toEqual([]);
+          await page.fill('#urdf-url', `${other}/open/panda.urdf`);
+          await page.click('#urdf-open');
+          await chainIs(page, 'panda', 8);
+          expect(await page.locator('#urdf-error').innerText()).toBe('');
+          expect(await text(page, 'urdf-status')).toContain(`read from ${other}/open/panda.urdf.`);
+        },
+        { allowConsoleErrors: true },
+      );
+    } finally {
+      server.close();
+    }
   });
 });

@@ -345,6 +345,13 @@ describe('resolveMesh', () => {
       kind: 'file',
       path: 'arm/meshes/b.dae',
     });
+    // files chosen without their folders: a relative path matched by its tail
+    expect(
+      resolveMesh('../meshes/b.dae', { path: 'arm.urdf', files: ['arm.urdf', 'b.dae'] }),
+    ).toEqual({
+      kind: 'file',
+      path: 'b.dae',
+    });
     expect(resolveMesh('../meshes/c.stl', dropped)).toEqual({
       kind: 'missing',
       reason: 'no file arm/meshes/c.stl among the files opened with the URDF',

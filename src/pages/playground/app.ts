@@ -423,16 +423,36 @@ challengesBox.addEventListener('toggle', () => {
     },
   );
 });
-// a real robot from URDF (?urdf=<address on this site>&tip=<link>, or the Real robot box): on demand
+// a real robot from URDF (?urdf=<address>&tip=<link>, the Real robot box, a drop on the scene): on demand
 const urdfBox = $('urdf-box') as HTMLDetailsElement;
-let realRobot: Promise<unknown> | null = null;
-const openRealRobot = () =>
+type RealRobot = readonly [typeof import('./realRobot.ts'), import('./realRobot.ts').RealRobotBox];
+let realRobot: Promise<RealRobot | void> | null = null;
+const openRealRobot = (): Promise<RealRobot | void> =>
   (realRobot ??= import('./realRobot.ts').then(
-    (m) => m.initRealRobot(urdfBox, loadChain, location.search),
+    (m) => [m, m.initRealRobot(urdfBox, loadChain, location.search, view)] as const,
     (e: unknown) => notice.show([`The URDF reader could not be loaded (${String(e)}).`]),
   ));
 if (new URLSearchParams(location.search).has('urdf')) void openRealRobot();
 urdfBox.addEventListener('toggle', () => void openRealRobot());
+// a .urdf file or a folder dropped on the scene (its entries read now: a drop's items last only the event)
+$('stage').addEventListener('dragover', (e) => {
+  if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
+});
+$('stage').addEventListener('drop', (e) => {
+  const items = [...(e.dataTransfer?.items ?? [])].filter((i) => i.kind === 'file');
+  if (items.length === 0) return;
+  e.preventDefault();
+  // a folder only as an entry; a file as an entry, or as a file where there is none
+  const got = items.map((i) => ({ entry: i.webkitGetAsEntry(), file: i.getAsFile() }));
+  void openRealRobot().then(async (r) => {
+    if (!r) return;
+    const entries = got.flatMap((g) => (g.entry ? [g.entry] : []));
+    const loose = got.flatMap((g) =>
+      !g.entry && g.file ? [{ path: g.file.name, file: g.file }] : [],
+    );
+    await r[1].openFiles([...(await r[0].droppedFiles(entries)), ...loose]);
+  });
+});
 // the Basic and Full views (widgets/viewToggle.ts): the link's, else this browser's, else Full
 const views = viewToggle({
   view: url.view ?? storedView() ?? 'full',

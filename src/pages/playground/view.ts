@@ -56,8 +56,21 @@ export interface DisplayToggles {
 /** About this many ticks across the planar view's height. */
 const PLANAR_TICKS = 6;
 
+/**
+ * A drawing of one chain besides its arm (a URDF's meshes or capsules, scene/robotVisuals.ts,
+ * loaded with the URDF reader): shown, and updated from the frames, while that chain is on screen.
+ */
+export interface SceneExtra {
+  readonly chain: Chain;
+  readonly object: Object3D;
+  /** Whether the arm's link tubes are hidden while it is shown (the meshes or capsules draw the links). */
+  readonly hidesLinks: boolean;
+  update(frames: Float64Array): void;
+}
+
 export class PlaygroundView {
   readonly stage: Stage;
+  private extra: SceneExtra | null = null;
   private chain: Chain | null = null;
   private arm: ArmView | null = null;
   private ghost: ArmView | null = null;
@@ -183,6 +196,19 @@ export class PlaygroundView {
     return this.stage.renderer.domElement;
   }
 
+  /** Whether the links are drawn by the extra (meshes or capsules), not as the arm's tubes. */
+  private meshLinks(s: IKState): boolean {
+    return this.extra?.chain === s.chain && this.extra.hidesLinks;
+  }
+
+  /** Show `e` with its chain (replacing the one before), or nothing. */
+  setExtra(e: SceneExtra | null): void {
+    if (this.extra) this.stage.scene.remove(this.extra.object);
+    if (e) this.stage.scene.add(e.object);
+    this.extra = e;
+    this.dirty = true;
+  }
+
   /** Something changed that the state does not say (a display toggle): draw again. */
   invalidate(): void {
     this.dirty = true;
@@ -268,6 +294,11 @@ export class PlaygroundView {
       this.drawn = s.version;
       this.dirty = false;
       arm.update(s.frames);
+      const x = this.extra,
+        on = x?.chain === s.chain;
+      if (x) x.object.visible = on;
+      if (on) x!.update(s.frames);
+      arm.links.visible = !(on && x!.hidesLinks);
       if (s.goal) arm.setGoal(s.goal);
       this.axes!.object.visible = t.frames;
       if (t.frames) this.axes!.update(s.frames);
@@ -289,7 +320,7 @@ export class PlaygroundView {
       this.syncOrientation(s);
       // the entries depend on a few switches only: rebuilt when one of them changes, not per frame
       const t2 = this.toggles;
-      const key = `${+!!s.goal}${+(s.mode === 'step')}${+t2.ellipsoid}${+t2.singular}${+t2.trail}${s.ghost?.method ?? '-'}${this.planar ? (this.planar.inner > 0 ? 2 : 1) : 0}${+!!s.chain.planar}`;
+      const key = `${+!!s.goal}${+(s.mode === 'step')}${+t2.ellipsoid}${+t2.singular}${+t2.trail}${s.ghost?.method ?? '-'}${this.planar ? (this.planar.inner > 0 ? 2 : 1) : 0}${+!!s.chain.planar}${+this.meshLinks(s)}`;
       if (key !== this.legendKey) {
         this.legendKey = key;
         this.legend.update(this.legendEntries(s));
@@ -380,7 +411,8 @@ export class PlaygroundView {
         color: css(th.joint),
         glyph: 'sleeve',
       });
-    e.push({ key: 'links', label: 'links', color: css(th.link), glyph: 'line' });
+    if (!this.meshLinks(s))
+      e.push({ key: 'links', label: 'links', color: css(th.link), glyph: 'line' });
     if (s.mode === 'step')
       e.push({
         key: 'dx',
