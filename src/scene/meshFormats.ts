@@ -1,6 +1,6 @@
 /**
- * Small readers of the mesh files URDFs point at: STL (binary and ASCII), Wavefront OBJ, and
- * glTF 2.0 (.gltf with its buffers, or .glb). Why not three's loaders: they pull dozens of
+ * Small readers of the mesh files URDFs point at: STL (binary and ASCII), Wavefront OBJ, glTF 2.0
+ * (.gltf with its buffers, or .glb) and COLLADA (.dae, its triangles and polygons). Why not three's loaders: they pull dozens of
  * three.js classes (the animation system, textures, lights, cameras) into the shared three chunk
  * that every page loads first, 7.6 KB gzipped past the playground's budget; these readers use
  * only the geometry and material classes the scene already has, and load with the URDF reader.
@@ -8,8 +8,8 @@
  * What they read: triangles (a polygon fanned), positions, normals (else the faces are shaded
  * flat), glTF's vertex colours and base colour factor, its node hierarchy (TRS or matrix). Not
  * read: textures, skins, morph targets, animations, lines and points (glTF modes other than 4,
- * which are refused by name), Draco or meshopt compression (refused by name). A COLLADA (.dae)
- * file is refused with a message saying so.
+ * which are refused by name), Draco or meshopt compression (refused by name). COLLADA (.dae):
+ * see readDAE.
  */
 import {
   BufferAttribute,
@@ -304,6 +304,154 @@ export async function loadMesh(
     case 'glb':
       return readGLTF(data, url, fetchBytes);
     default:
-      throw new Error('COLLADA (.dae) files are not read here yet; STL, OBJ and glTF are');
+      return readDAE(new TextDecoder().decode(data));
   }
+}
+
+/** The numbers of an element's text. */
+const numbersOf = (el: Element | null | undefined): number[] =>
+  (el?.textContent ?? '').trim().split(/\s+/).filter(Boolean).map(Number);
+
+/**
+ * COLLADA 1.4/1.5 (read with the browser's DOMParser): the <visual_scene>'s nodes (matrix,
+ * translate, rotate, scale, in order), their <instance_geometry> and <instance_node>, each mesh's
+ * <triangles>, <polylist> and <polygons> (VERTEX positions, NORMAL when given), the diffuse
+ * colour of the bound material's effect, and <unit meter>. The file's <up_axis> is applied: a
+ * Y_UP file is turned to Z-up (+90° about x), a Z_UP one is drawn as it is (URDF is Z-up).
+ */
+export function readDAE(text: string): Group {
+  const doc = new DOMParser().parseFromString(text, 'application/xml');
+  const error = doc.getElementsByTagName('parsererror')[0];
+  if (error)
+    throw new Error(`not well-formed XML (${(error.textContent ?? '').trim().slice(0, 80)})`);
+  const root = doc.documentElement;
+  if (root.localName !== 'COLLADA')
+    throw new Error(`the root element is <${root.localName}>, not <COLLADA>`);
+  const ids = new Map<string, Element>();
+  for (const el of Array.from(doc.getElementsByTagName('*'))) {
+    const id = el.getAttribute('id');
+    if (id) ids.set(id, el);
+  }
+  const ref = (url: string | null) => (url ? ids.get(url.replace(/^#/, '')) : undefined);
+  const kids = (el: Element, name: string) =>
+    Array.from(el.children).filter((c) => c.localName === name);
+  const first = (el: Element | undefined, name: string) => (el ? kids(el, name)[0] : undefined);
+  /** A <source>'s floats and stride. */
+  const source = (id: string | null) => {
+    const el = ref(id);
+    if (!el) throw new Error(`no element ${id}`);
+    // a <vertices> refers on to its POSITION source
+    if (el.localName === 'vertices')
+      return source(
+        kids(el, 'input')
+          .find((i) => i.getAttribute('semantic') === 'POSITION')
+          ?.getAttribute('source') ?? null,
+      );
+    const acc = el.getElementsByTagName('accessor')[0];
+    return {
+      data: numbersOf(first(el, 'float_array')),
+      stride: Number(acc?.getAttribute('stride') ?? 3),
+    };
+  };
+  const colorOf = (symbol: string | null, bind: Map<string, string>): Color | undefined => {
+    const mat = ref(bind.get(symbol ?? '') ?? null);
+    const effect = ref(first(mat, 'instance_effect')?.getAttribute('url') ?? null);
+    const c = numbersOf(effect?.querySelector('diffuse > color'));
+    return c.length >= 3 ? new Color().setRGB(c[0], c[1], c[2]) : undefined;
+  };
+  const geometry = (el: Element, bind: Map<string, string>): Group => {
+    const g = new Group();
+    const mesh = first(el, 'mesh');
+    if (!mesh) return g;
+    for (const prim of Array.from(mesh.children)) {
+      const kind = prim.localName;
+      if (kind !== 'triangles' && kind !== 'polylist' && kind !== 'polygons') continue;
+      const inputs = kids(prim, 'input');
+      const stride = Math.max(...inputs.map((i) => Number(i.getAttribute('offset') ?? 0))) + 1;
+      const vIn = inputs.find((i) => i.getAttribute('semantic') === 'VERTEX');
+      const nIn = inputs.find((i) => i.getAttribute('semantic') === 'NORMAL');
+      if (!vIn) throw new Error(`a <${kind}> without a VERTEX input`);
+      const V = source(vIn.getAttribute('source')),
+        N = nIn ? source(nIn.getAttribute('source')) : null;
+      const vo = Number(vIn.getAttribute('offset') ?? 0),
+        no = Number(nIn?.getAttribute('offset') ?? 0);
+      // the polygons: each a list of index tuples
+      const polys: number[][] = [];
+      const ps = kids(prim, 'p').map(numbersOf);
+      if (kind === 'polygons') for (const p of ps) polys.push(p);
+      else {
+        const p = ps[0] ?? [];
+        const counts = kind === 'polylist' ? numbersOf(first(prim, 'vcount')) : [];
+        const n = kind === 'polylist' ? counts.length : p.length / (3 * stride);
+        for (let k = 0, at = 0; k < n; k++) {
+          const c = kind === 'polylist' ? counts[k] : 3;
+          polys.push(p.slice(at * stride, (at + c) * stride));
+          at += c;
+        }
+      }
+      const pos: number[] = [],
+        nor: number[] = [];
+      for (const poly of polys) {
+        const count = poly.length / stride;
+        for (let k = 1; k + 1 < count; k++)
+          for (const v of [0, k, k + 1]) {
+            const vi = poly[v * stride + vo];
+            if (!(vi >= 0 && vi * V.stride + 2 < V.data.length))
+              throw new Error(`a <${kind}> index ${vi} past its positions`);
+            pos.push(V.data[vi * V.stride], V.data[vi * V.stride + 1], V.data[vi * V.stride + 2]);
+            if (N) {
+              const ni = poly[v * stride + no];
+              nor.push(N.data[ni * N.stride], N.data[ni * N.stride + 1], N.data[ni * N.stride + 2]);
+            }
+          }
+      }
+      g.add(
+        meshOf(
+          Float32Array.from(pos),
+          N ? Float32Array.from(nor) : null,
+          colorOf(prim.getAttribute('material'), bind),
+        ),
+      );
+    }
+    return g;
+  };
+  const node = (el: Element, depth: number): Group => {
+    if (depth > 64) throw new Error('the nodes nest more than 64 deep (a loop?)');
+    const g = new Group();
+    const m = new Matrix4(),
+      t = new Matrix4();
+    for (const c of Array.from(el.children)) {
+      const v = numbersOf(c);
+      if (c.localName === 'matrix') m.multiply(t.fromArray(v).transpose());
+      else if (c.localName === 'translate') m.multiply(t.makeTranslation(v[0], v[1], v[2]));
+      else if (c.localName === 'rotate')
+        m.multiply(
+          t.makeRotationAxis(new Vector3(v[0], v[1], v[2]).normalize(), (v[3] * Math.PI) / 180),
+        );
+      else if (c.localName === 'scale') m.multiply(t.makeScale(v[0], v[1], v[2]));
+      else if (c.localName === 'instance_geometry') {
+        const bind = new Map<string, string>();
+        for (const im of Array.from(c.getElementsByTagName('instance_material')))
+          bind.set(im.getAttribute('symbol') ?? '', im.getAttribute('target') ?? '');
+        const geo = ref(c.getAttribute('url'));
+        if (geo) g.add(geometry(geo, bind));
+      } else if (c.localName === 'instance_node') {
+        const n = ref(c.getAttribute('url'));
+        if (n) g.add(node(n, depth + 1));
+      } else if (c.localName === 'node') g.add(node(c, depth + 1));
+    }
+    g.applyMatrix4(m);
+    return g;
+  };
+  const scene = ref(
+    root.querySelector('scene > instance_visual_scene')?.getAttribute('url') ?? null,
+  );
+  if (!scene) throw new Error('a COLLADA file without a <scene> to draw');
+  const out = new Group();
+  for (const n of kids(scene, 'node')) out.add(node(n, 0));
+  const meter = Number(root.querySelector('asset > unit')?.getAttribute('meter') ?? 1);
+  if (meter > 0 && meter !== 1) out.scale.setScalar(meter);
+  if (/^\s*Y_UP\s*$/.test(root.querySelector('asset > up_axis')?.textContent ?? ''))
+    out.applyMatrix4(new Matrix4().makeRotationX(Math.PI / 2));
+  return out;
 }

@@ -8,7 +8,8 @@
  * URDF is Z-up, as the scene is (the camera's up is +z): a URDF's coordinates are drawn as they
  * are. Mesh files: STL and OBJ coordinates are the link's;
  * glTF is Y-up by its specification, turned to Z-up by +90° about x (as Drake does). The files
- * are read by meshFormats.ts (STL, OBJ, glTF; why not three's loaders is said there).
+ * are read by meshFormats.ts (STL, OBJ, glTF, COLLADA, whose up axis is applied; why not three's
+ * loaders is said there).
  */
 import {
   Color,

@@ -4,7 +4,8 @@
  * error in the box while the chain on screen stays. The page's chain is checked against the same
  * file read here in Node (its end effector at the page's θ), and its panels against its state.
  */
-import { readdirSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { createServer } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import type { Page } from 'playwright-core';
@@ -324,5 +325,53 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
     } finally {
       server.close();
     }
+  });
+
+  it('a URDF with a COLLADA mesh: drawn from its .dae; a broken .dae gives capsules and says why', async () => {
+    const dir = mkdtempSync(`${tmpdir()}/urdf-dae-`);
+    // one link on a hinge, its visual a COLLADA triangle fan (a square) in centimetres, Y_UP
+    const urdf = `<robot name="dae_arm">
+  <link name="base"/>
+  <link name="arm"><visual><geometry><mesh filename="package://dae_arm/meshes/plate.dae"/></geometry></visual></link>
+  <link name="hand"/>
+  <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/></joint>
+  <joint name="wrist" type="revolute"><parent link="arm"/><child link="hand"/><origin xyz="0.5 0 0"/><axis xyz="0 1 0"/><limit lower="-1" upper="1"/></joint>
+</robot>`;
+    const dae = `<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit meter="0.01"/><up_axis>Y_UP</up_axis></asset>
+  <library_effects><effect id="fx"><profile_COMMON><technique sid="t"><lambert><diffuse><color>0.9 0.4 0.1 1</color></diffuse></lambert></technique></profile_COMMON></effect></library_effects>
+  <library_materials><material id="orange"><instance_effect url="#fx"/></material></library_materials>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="12">0 -5 -5 50 -5 -5 50 5 5 0 5 5</float_array>
+      <technique_common><accessor source="#pa" count="4" stride="3"/></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <polylist material="m" count="1"><input semantic="VERTEX" source="#v" offset="0"/><vcount>4</vcount><p>0 1 2 3</p></polylist>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node><instance_geometry url="#g"><bind_material><technique_common>
+    <instance_material symbol="m" target="#orange"/></technique_common></bind_material></instance_geometry></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>`;
+    writeFileSync(`${dir}/dae_arm.urdf`, urdf);
+    writeFileSync(`${dir}/plate.dae`, dae);
+    writeFileSync(`${dir}/broken.dae`, '<COLLADA><asset>');
+    await withPage(`${baseURL}?preset=arm7`, async ({ page }) => {
+      await waitForIk(page);
+      await page.locator('#urdf-box > summary').click();
+      await page.setInputFiles('#urdf-file', [`${dir}/dae_arm.urdf`, `${dir}/plate.dae`]);
+      await chainIs(page, 'dae_arm', 2);
+      await meshesAre(page, 'drawn');
+      expect(await text(page, 'urdf-meshes')).toBe(
+        "Drawn with its 1 mesh from the URDF's <visual> elements.",
+      );
+      await waitForStableCanvas(page);
+      await screenshot(page, 'urdf-dae');
+      writeFileSync(`${dir}/dae_arm.urdf`, urdf.replace('plate.dae', 'broken.dae'));
+      await page.setInputFiles('#urdf-file', [`${dir}/dae_arm.urdf`, `${dir}/broken.dae`]);
+      await meshesAre(page, 'capsules');
+      expect(await text(page, 'urdf-meshes')).toMatch(
+        /^Meshes not found \(1 of 1; package:\/\/dae_arm\/meshes\/broken\.dae: not well-formed XML .*\): links drawn as capsules between the joint origins\.$/,
+      );
+    });
   });
 });
