@@ -46,6 +46,7 @@ describe('URDF robots: FK and J equal Orocos KDL’s to 1e-9', () => {
         'panda',
         'panda-fingers',
         'prismatic-arm',
+        'solo12',
       ].sort(),
     );
   });

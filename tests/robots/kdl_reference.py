@@ -42,6 +42,7 @@ CASES = {
     "prismatic-arm": ("tests/data/urdf/prismatic-arm.urdf", ["tool"]),
     "continuous-scara": ("tests/data/urdf/continuous-scara.urdf", ["tcp"]),
     "biped-tree": ("tests/data/urdf/biped-tree.urdf", ["left_foot", "right_foot"]),
+    "solo12": ("public/robots/solo12/solo12.urdf", ["FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"]),
 }
 
 
