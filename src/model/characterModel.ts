@@ -82,8 +82,25 @@ export const MAX_POSE_LINK_LENGTH = 8000;
 /** An effector's goal and how it stands: the IK model's (ikModel.ts EffectorState). */
 export type { EffectorState };
 
+/**
+ * A character that is not a preset (a real robot read from URDF): its chain, the key it goes by
+ * (the state's `preset`, the keys' and files' name; 1 to 80 characters, not a preset key) and its
+ * home pose (default: the IK model's start, every joint at 0.3 rad clamped into its limits).
+ */
+export interface CustomCharacter {
+  readonly key: string;
+  readonly chain: Chain;
+  readonly home?: ArrayLike<number>;
+}
+
+/** The character shown: a preset (by key) or a custom one. */
+type Character = { readonly preset: AnyPresetKey } | { readonly custom: CustomCharacter };
+
 export interface CharacterState {
-  preset: AnyPresetKey;
+  /** The character's key: a preset key, or a custom character's (CustomCharacter.key). */
+  preset: string;
+  /** Whether the character is a custom one (setCustomCharacter), not a preset. */
+  custom: boolean;
   chain: Chain;
   theta: Float64Array;
   frames: Float64Array;
@@ -132,7 +149,9 @@ export interface CharacterState {
 
 export class CharacterModel {
   private chain!: Chain;
-  private preset!: AnyPresetKey;
+  /** The character's key (a preset's, or the custom character's). */
+  private preset!: string;
+  private character!: Character;
   /** The IK: the one model of every page, a goal per effector. */
   private ik!: IKModel;
   private snapshot: CharacterState | null = null;
@@ -145,7 +164,8 @@ export class CharacterModel {
   /** The states published so far (CharacterState.version). */
   private version = 0;
   /** The keys the last preset change set aside: their character, count and JSON. */
-  private dropped: { preset: AnyPresetKey; keys: number; json: string } | null = null;
+  private dropped: { character: Character; preset: string; keys: number; json: string } | null =
+    null;
   private playhead = 0;
   private playing = false;
   private onionOn = true;
@@ -182,12 +202,49 @@ export class CharacterModel {
       throw new RangeError(
         `preset must be ${ANY_PRESET_KEY_HELP} (got ${JSON.stringify(String(preset))})`,
       );
-    const had =
-      this.anim.keys.length > 0 && this.chain
-        ? { preset: this.preset, keys: this.anim.keys.length, json: this.animationJSON() }
-        : null;
-    this.loadPreset(preset, false);
+    const had = this.keysHad();
+    this.loadCharacter({ preset }, false);
     this.dropped = had;
+  }
+
+  /**
+   * Load a custom character (a URDF robot) at its home pose, as setPreset loads a preset: every
+   * goal on its effector, nothing pinned, no keys (the keys it had set aside, for Undo). Throws a
+   * RangeError, and nothing changes, for a bad key or home pose.
+   */
+  setCustomCharacter(custom: CustomCharacter): void {
+    const key: unknown = custom?.key;
+    if (typeof key !== 'string' || key.length === 0 || key.length > 80)
+      throw new RangeError(
+        `a custom character's key must be 1 to 80 characters (got ${JSON.stringify(String(key))})`,
+      );
+    if (parseAnyPresetKey(key) !== null)
+      throw new RangeError(`a custom character's key must not be a preset's (got "${key}")`);
+    if (custom.home !== undefined) {
+      const n = custom.chain.n;
+      if (custom.home.length !== n)
+        throw new RangeError(
+          `the home pose has ${custom.home.length} values; ${key} has ${n} joints`,
+        );
+      for (let j = 0; j < n; j++)
+        if (!Number.isFinite(custom.home[j]))
+          throw new RangeError(`home[${j}] (${custom.chain.jointNames[j]}) is not a finite number`);
+    }
+    const had = this.keysHad();
+    this.loadCharacter({ custom }, false);
+    this.dropped = had;
+  }
+
+  /** The keys shown, to set aside before another character (null when there are none). */
+  private keysHad() {
+    return this.anim.keys.length > 0 && this.chain
+      ? {
+          character: this.character,
+          preset: this.preset,
+          keys: this.anim.keys.length,
+          json: this.animationJSON(),
+        }
+      : null;
   }
 
   /**
@@ -199,7 +256,7 @@ export class CharacterModel {
   }
 
   /** The keys the last preset change set aside ({preset, keys}), or null. */
-  droppedKeys(): { preset: AnyPresetKey; keys: number } | null {
+  droppedKeys(): { preset: string; keys: number } | null {
     return this.dropped ? { preset: this.dropped.preset, keys: this.dropped.keys } : null;
   }
 
@@ -207,26 +264,29 @@ export class CharacterModel {
   undoPresetChange(): boolean {
     const d = this.dropped;
     if (!d) return false;
-    this.loadPreset(d.preset, false);
+    this.loadCharacter(d.character, false);
     this.loadAnimation(d.json);
     this.dropped = null;
     return true;
   }
 
-  private loadPreset(preset: AnyPresetKey, keepKeys: boolean): void {
-    const p = anyPresetByKey(preset);
-    this.preset = preset;
-    if (!keepKeys) {
-      this.anim = createAnimation(this.anim.fps);
-      this.dropSampler();
-      this.playhead = 0;
-    }
-    this.playing = false;
-    // the home pose, every goal on its effector, nothing pinned (the safeguards stay)
+  private loadCharacter(character: Character, keepKeys: boolean): void {
+    const p =
+      'preset' in character
+        ? { key: character.preset, ...anyPresetByKey(character.preset), chain: null }
+        : {
+            key: character.custom.key,
+            chain: character.custom.chain,
+            home: character.custom.home,
+            spec: null,
+          };
+    const preset = p.key;
+    // the home pose, every goal on its effector, nothing pinned (the safeguards stay); the IK
+    // model first, so that a chain or home pose it refuses changes nothing
     this.quiet = true;
     try {
       if (!this.ik) {
-        this.chain = createChain(p.spec);
+        this.chain = p.chain ?? createChain(p.spec!);
         this.ik = new IKModel({
           chain: this.chain,
           chainKey: preset,
@@ -237,13 +297,22 @@ export class CharacterModel {
           if (!this.quiet) this.publish();
         });
       } else {
-        const chain = preset === this.ik.state().chainKey ? this.chain : createChain(p.spec);
+        const chain =
+          p.chain ?? (preset === this.ik.state().chainKey ? this.chain : createChain(p.spec!));
         this.ik.setChain(chain, preset, p.home);
         this.chain = chain;
       }
     } finally {
       this.quiet = false;
     }
+    this.preset = preset;
+    this.character = character;
+    if (!keepKeys) {
+      this.anim = createAnimation(this.anim.fps);
+      this.dropSampler();
+      this.playhead = 0;
+    }
+    this.playing = false;
     this.publish();
   }
 
@@ -662,7 +731,7 @@ export class CharacterModel {
   reset(): void {
     // the home pose wins over a seek still waiting for its in-betweens
     this.pendingSeek = null;
-    this.loadPreset(this.preset, true);
+    this.loadCharacter(this.character, true);
   }
 
   /** The user posed (a drag, a pin): the pose is not the animation's, and a waiting seek is dropped. */
@@ -716,6 +785,7 @@ export class CharacterModel {
     const errorScaled = st.safeguards.includes('error-scaled-damping');
     this.snapshot = {
       preset: this.preset,
+      custom: 'custom' in this.character,
       chain: st.chain,
       theta: st.theta,
       frames: st.frames,

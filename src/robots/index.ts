@@ -6,6 +6,7 @@
 export {
   chainFromURDF,
   defaultTip,
+  defaultTips,
   parseURDF,
   pathToTip,
   URDFError,

@@ -458,6 +458,20 @@ export function defaultTip(robot: URDFRobot, root: string): string {
   return best || any;
 }
 
+/**
+ * The default tips of a tree (chainFromURDF's `tips`): the leaf links below `root` whose path
+ * chainFromURDF takes (a movable joint on it, none it refuses), in document order: a quadruped's
+ * four feet, a humanoid's hands, feet and head. When no leaf is usable, [defaultTip(…)], so that
+ * chainFromURDF's error says what is wrong with the best leaf.
+ */
+export function defaultTips(robot: URDFRobot, root: string = robot.root): string[] {
+  const usable = new Set(usableTips(robot, root));
+  const leaves = robot.links
+    .map((l) => l.name)
+    .filter((n) => !robot.childJoints.has(n) && usable.has(n));
+  return leaves.length ? leaves : [defaultTip(robot, root)];
+}
+
 /** A 4×4 (column-major) of a URDF origin. */
 function originMatrix(o: Required<Pose>): Float64Array {
   return mat4FromPose(

@@ -9,6 +9,7 @@ import { Matrix } from 'ml-matrix';
 import {
   chainFromURDF,
   defaultTip,
+  defaultTips,
   parseURDF,
   URDFError,
   usableTips,
@@ -274,6 +275,37 @@ describe('chainFromURDF: semantics', () => {
       ['a', 'revolute', 'body', 'l1', LIM],
     ]);
     expect(urdfError(() => chainFromURDF(only)).message).toMatch(/<joint name="free"> is floating/);
+  });
+
+  it('defaultTips: the usable leaves in document order (not a fixed-only leaf, not one behind a mimic joint)', () => {
+    const t = robot([
+      ['hipL', 'revolute', 'pelvis', 'thighL', LIM],
+      ['kneeL', 'revolute', 'thighL', 'footL', LIM],
+      // a leaf on fixed joints only: no movable joint between it and the root
+      ['imu', 'fixed', 'pelvis', 'imu_link', ''],
+      ['hipR', 'revolute', 'pelvis', 'thighR', LIM],
+      ['kneeR', 'revolute', 'thighR', 'footR', LIM],
+      ['toe', 'fixed', 'footR', 'toeR', ''],
+      ['mim', 'revolute', 'thighR', 'tail', `${LIM}<mimic joint="hipR"/>`],
+    ]);
+    const r = parseURDF(t);
+    expect(defaultTips(r)).toEqual(['footL', 'toeR']);
+    // below another root, its leaves only
+    expect(defaultTips(r, 'thighL')).toEqual(['footL']);
+    // the tree they give: one effector per tip, named as the link, 4 joints
+    const spec = chainFromURDF(t, { tips: defaultTips(r) });
+    expect(spec.effectors?.map((e) => e.name)).toEqual(['footL', 'toeR']);
+    expect(spec.joints.map((j) => j.name)).toEqual(['hipL', 'kneeL', 'hipR', 'kneeR']);
+    // no usable leaf: defaultTip's choice, whose error names what is wrong
+    const only = robot([
+      ['free', 'floating', 'base', 'body', ''],
+      ['a', 'revolute', 'body', 'l1', LIM],
+    ]);
+    const ro = parseURDF(only);
+    expect(defaultTips(ro)).toEqual(['l1']);
+    expect(urdfError(() => chainFromURDF(only, { tips: defaultTips(ro) })).message).toMatch(
+      /<joint name="free"> is floating/,
+    );
   });
 
   it('XML details: comments, entities, single quotes, CDATA, a DOCTYPE and elements URDF does not use pass', () => {
