@@ -96,6 +96,7 @@ export interface URDFCharacterOptions {
   /** The tip links (default: defaultTips, the leaves a chain can end on). */
   readonly tips?: readonly string[];
   readonly base: URDFBase;
+  /** Joint values by name; the names the chain has not (another tip's, the root's) are left out. */
   readonly home?: Readonly<Record<string, number>>;
 }
 
@@ -121,7 +122,15 @@ export function urdfCharacter(
     custom: {
       key: urdfCharacterKey(robot.name),
       chain,
-      home: defaultHome(chain, floating, options.home),
+      home: defaultHome(
+        chain,
+        floating,
+        // a bundled pose names every joint of every tip and the root: the chain's own are kept
+        options.home &&
+          Object.fromEntries(
+            Object.entries(options.home).filter(([k]) => chain.jointNames.includes(k)),
+          ),
+      ),
     },
     tips,
     robotName: robot.name,

@@ -55,7 +55,7 @@ describe('urdfCharacter', () => {
     const fixed = urdfCharacter(TEXT, {
       tips: SOLO12.tips,
       base: 'fixed',
-      home: Object.fromEntries(Object.entries(SOLO12.home).filter(([k]) => !k.startsWith('root'))),
+      home: SOLO12.home,
     });
     const a = forwardKinematics(chain, home).effectors,
       b = forwardKinematics(fixed.custom.chain, fixed.custom.home!).effectors;
@@ -76,6 +76,23 @@ describe('urdfCharacter', () => {
     expect(() => defaultHome(chain, true, { FL_HFE: 11 })).toThrow(
       /FL_HFE = 11 is outside its limits \[-10, 10\]/,
     );
+  });
+
+  it('a bundled pose gives the chain its own joints’ values: two feet on a fixed base take theirs', () => {
+    const c = urdfCharacter(TEXT, {
+      tips: ['FL_FOOT', 'HR_FOOT'],
+      base: 'fixed',
+      home: SOLO12.home,
+    });
+    expect(c.custom.chain.jointNames).toEqual([
+      'FL_HAA',
+      'FL_HFE',
+      'FL_KFE',
+      'HR_HAA',
+      'HR_HFE',
+      'HR_KFE',
+    ]);
+    expect(Array.from(c.custom.home!)).toEqual([0.1, 0.8, -1.6, -0.1, -0.8, 1.6]);
   });
 
   it('an unknown tip is refused naming it (a URDFError with the robot’s line)', () => {

@@ -26,7 +26,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { CharacterModel } from '../../src/model/characterModel.ts';
-import { SOLO12, urdfCharacter, type URDFBase } from '../../src/robots/character.ts';
+import { SOLO12, urdfCharacter } from '../../src/robots/character.ts';
 import { FLOATING_ROOT_DOF, forwardKinematics, mulberry32 } from '../../src/solver/index.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
@@ -50,18 +50,12 @@ const BARS: Record<string, number> = {
   'floating anywhere esd': 1,
 };
 
-/** The standing pose without the root's entries (a fixed base has no root joints). */
-const legHome = (base: URDFBase) =>
-  base === 'floating'
-    ? SOLO12.home
-    : Object.fromEntries(Object.entries(SOLO12.home).filter(([k]) => !k.startsWith('root ')));
-
 describe('IK on the Solo 12’s four feet, as the character page solves them', () => {
   for (const base of ['fixed', 'floating'] as const)
     for (const set of ['near', 'anywhere'] as const)
       for (const safeguard of [false, true])
         it(`${base} base, ${set}${safeguard ? ', error-scaled damping' : ''}: ${POSES} FK-made goals for the four feet`, () => {
-          const c = urdfCharacter(TEXT, { tips: SOLO12.tips, base, home: legHome(base) });
+          const c = urdfCharacter(TEXT, { tips: SOLO12.tips, base, home: SOLO12.home });
           const chain = c.custom.chain;
           const home = Float64Array.from(c.custom.home!);
           const legsFrom = base === 'floating' ? FLOATING_ROOT_DOF : 0;
