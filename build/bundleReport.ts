@@ -83,6 +83,14 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
     why: 'a real robot from URDF in the playground (?urdf=, or its Real robot box opened): the URDF reader',
   },
   {
+    chunk: 'urdfBox',
+    why: "a real robot from URDF on the character page (?urdf=, or its Real robot box opened): the URDF reader and the robot's tips",
+  },
+  {
+    chunk: 'urdfFetch',
+    why: "the URDF reader (src/robots) and the fetch of a file of this site, the code the playground's realRobot and the character page's urdfBox share (the bundler names it after urdfFetch.ts)",
+  },
+  {
     chunk: 'joinClass',
     why: 'the live class client (src/class/classClient.ts), when a page is opened with ?class=',
   },

@@ -9,6 +9,8 @@
  * tampered one: a notice naming it, and no keys). The timeline under the scene sets, moves and
  * deletes keys and plays the in-betweens at 24 or 30 fps with onion skins of the neighbouring keys;
  * the panel exports .glb (GLTFExporter, loaded when first used), CSV and JSON.
+ * ?urdf=<address>&tips=<link>,…&base=fixed|floating opens a real robot from a URDF file of this
+ * site instead (urdfBox.ts, loaded on demand, as is the panel's Real robot box): one goal per tip.
  */
 import { browserStorage } from '../../widgets/storage.ts';
 import { PresentMode } from '../../widgets/present.ts';
@@ -22,8 +24,10 @@ import {
   CHARACTER_PRESETS,
   CharacterModel,
   type CharacterState,
+  type CustomCharacter,
   POSE_PARAM,
 } from '../../model/characterModel.ts';
+import type { URDFBox, URDFLinkParams } from './urdfBox.ts';
 import { Vector3 } from 'three';
 import { formatNumber } from '../../model/format.ts';
 import { Stage } from '../../scene/stage.ts';
@@ -86,13 +90,18 @@ if (asked !== null) {
 
 const model = new CharacterModel(initial);
 const animParam = params.get(ANIMATION_PARAM);
-if (animParam !== null) {
+/** A real robot from the link (urdf=…): the link's keys and pose wait until it is read. */
+const urdfParam = params.get('urdf');
+/** The link's keys, onto the character shown. */
+function loadLinkKeys(): void {
+  if (animParam === null) return;
   try {
     model.loadAnimationLink(animParam);
   } catch (e) {
     notice += `The link's keys were not loaded (${e instanceof Error ? e.message : String(e)}): starting with none. `;
   }
 }
+if (urdfParam === null) loadLinkKeys();
 
 // ---- the keys kept in this browser, per character (localStorage; a link's keys come first)
 
@@ -132,16 +141,18 @@ function restoreKeys(): void {
   }
   savedAnimation = model.animation;
 }
-if (animParam === null) restoreKeys();
+if (animParam === null && urdfParam === null) restoreKeys();
 // the pose of a shared link (Copy link writes it): after the keys, so that it is the pose shown
 const poseParam = params.get(POSE_PARAM);
-if (poseParam !== null) {
+function loadLinkPose(): void {
+  if (poseParam === null) return;
   try {
     model.loadPoseLink(poseParam);
   } catch (e) {
     notice += `The link's pose was not loaded (${e instanceof Error ? e.message : String(e)}): showing the home pose. `;
   }
 }
+if (urdfParam === null) loadLinkPose();
 // the characters (trees) first, then the serial chains (a tree with one effector, the tool)
 {
   const groups = [
@@ -448,8 +459,62 @@ model.subscribe(render);
 model.subscribe(saveKeys);
 presetSelect.addEventListener('change', () => {
   notice = '';
-  switchPreset(presetSelect.value as AnyPresetKey);
+  const robot = robots.get(presetSelect.value);
+  if (robot) showRobot(robot.custom, robot.link);
+  else switchPreset(presetSelect.value as AnyPresetKey);
 });
+
+// ---- real robots (URDF): the box and the link's urdf= load urdfBox.ts on demand
+
+/** The URDF robots opened on this page, by character key: the character and its link's fields. */
+const robots = new Map<string, { custom: CustomCharacter; link: URDFLinkParams }>();
+/** The select's group of the robots opened. */
+let robotGroup: HTMLOptGroupElement | null = null;
+/** Show a URDF robot (the box's load): its keys from this browser, its entry in the select. */
+function showRobot(custom: CustomCharacter, link: URDFLinkParams, restore = true): void {
+  saveKeys();
+  switching = true;
+  try {
+    model.setCustomCharacter(custom);
+    notice = '';
+    if (restore) restoreKeys();
+  } finally {
+    switching = false;
+  }
+  robots.set(custom.key, { custom, link });
+  if (!robotGroup) {
+    robotGroup = document.createElement('optgroup');
+    robotGroup.label = 'real robots (URDF)';
+    presetSelect.prepend(robotGroup);
+  }
+  robotGroup.replaceChildren(
+    ...[...robots.values()].map((r) => new Option(`${r.custom.chain.name} (URDF)`, r.custom.key)),
+  );
+  presetSelect.value = custom.key;
+  showDropped();
+  render(model.state());
+}
+const urdfBox = el<HTMLDetailsElement>('urdf-box');
+let urdfLoader: Promise<URDFBox> | null = null;
+const openURDFBox = () =>
+  (urdfLoader ??= import('./urdfBox.ts').then((m) => new m.URDFBox(urdfBox, showRobot)));
+urdfBox.addEventListener('toggle', () => {
+  if (urdfBox.open) void openURDFBox();
+});
+// the Open buttons wait for the box's code (a click as the box opens is not lost)
+el('urdf-open-bundled').addEventListener(
+  'click',
+  () => void openURDFBox().then((b) => b.openBundled()),
+);
+el('urdf-open').addEventListener('click', () => void openURDFBox().then((b) => b.openFields()));
+if (urdfParam !== null)
+  void openURDFBox().then(async (box) => {
+    // the link's keys and pose are the robot's: loaded once it is shown (its stored keys not)
+    if (!(await box.openLink(params, animParam === null))) return;
+    loadLinkKeys();
+    loadLinkPose();
+    render(model.state());
+  });
 /** Another character: its own keys from this browser; the old one's set aside (Undo) and kept. */
 function switchPreset(p: AnyPresetKey): void {
   saveKeys();
@@ -606,7 +671,13 @@ function linkURL(): string | null {
   const code = model.animationLink();
   const u = new URL(location.href);
   u.search = '';
-  u.searchParams.set('preset', model.state().preset);
+  const s = model.state();
+  const robot = s.custom ? robots.get(s.preset) : undefined;
+  if (robot) {
+    u.searchParams.set('urdf', robot.link.address);
+    u.searchParams.set('tips', robot.link.tips.join(','));
+    u.searchParams.set('base', robot.link.base);
+  } else u.searchParams.set('preset', s.preset);
   if (code) u.searchParams.set(ANIMATION_PARAM, code);
   u.searchParams.set(POSE_PARAM, model.poseLink());
   return code === null && model.state().timeline.keys.length ? null : u.href;
@@ -644,6 +715,9 @@ window.ik = {
   setGoal: (name: string, p: [number, number, number]) => model.setGoal(name, p),
   pin: (name: string, on: boolean = true) => model.pin(name, on),
   setPreset: (p: AnyPresetKey) => switchPreset(p),
+  /** Open a URDF file of this site with its tips and base (the box's Open); whether it opened. */
+  openURDF: async (address: string, tips?: string[], base?: 'fixed' | 'floating') =>
+    (await openURDFBox()).open(address, tips, base),
   setPinsFirst: (on: boolean) => {
     model.setPinsFirst(on);
     pinsFirst.checked = on;
@@ -705,6 +779,7 @@ window.ik = {
     return {
       version: s.version,
       preset: s.preset,
+      custom: s.custom,
       n: s.chain.n,
       theta: Array.from(s.theta),
       method: s.method,
