@@ -4,7 +4,8 @@
  * reads from the same file (the feet at the page's θ), a drag of one foot's goal moves that foot
  * onto it while the other goals stay, and the panels show J, σ, κ of the right size. The Real
  * robot box opens it from the keyboard, on a fixed base with two tips; bad input shows its error
- * in the box and the character on screen stays. Screenshots: screenshots/character-urdf-solo12.png
+ * in the box and the character on screen stays; Copy link's address opens the robot in its pose
+ * again. Screenshots: screenshots/character-urdf-solo12.png
  * and character-urdf-solo12-dragged.png (1366×768).
  */
 import { readFileSync } from 'node:fs';
@@ -50,6 +51,7 @@ type Ik = {
   display(): Display;
   settle(): void;
   screenPosition(n: string, w: string): number[];
+  link(): string | null;
 };
 const ik = <T>(page: Page, f: (k: Ik) => T) => characterIk<T>(page, f as (k: never) => T);
 const text = (page: Page, id: string) => page.locator(`#${id}`).innerText();
@@ -97,7 +99,7 @@ async function panelsMatch(page: Page, s: State, tips: readonly string[]): Promi
 
 describe.skipIf(!baseURL)('a real robot from URDF on the character page', () => {
   it('?urdf= opens the Solo 12: four feet as goals, a drag moves one foot onto its goal, the panels live', async () => {
-    await withPage(`${baseURL}character.html?urdf=${SOLO12.address}`, async ({ page }) => {
+    await withPage(`${baseURL}character.html?urdf=${SOLO12.address}`, async ({ page, open }) => {
       await page.setViewportSize({ width: 1366, height: 768 });
       await characterReady(page);
       await characterIs(page, 'urdf-solo', 18);
@@ -137,6 +139,28 @@ describe.skipIf(!baseURL)('a real robot from URDF on the character page', () => 
       await nextFrames(page, 4);
       await panelsMatch(page, await ik(page, (k) => k.state()), SOLO12.tips);
       await screenshot(page, 'character-urdf-solo12-dragged');
+      // Copy link's address: the file, its tips and base, and the pose, which a new page opens
+      const href = (await ik(page, (k) => k.link()))!;
+      const q = new URL(href).searchParams;
+      expect([q.get('urdf'), q.get('tips'), q.get('base'), q.has('preset')]).toEqual([
+        SOLO12.address,
+        SOLO12.tips.join(','),
+        'floating',
+        false,
+      ]);
+      const again = await open(href);
+      await characterReady(again);
+      await characterIs(again, 'urdf-solo', 18);
+      await again.waitForFunction(
+        (theta) =>
+          (window as unknown as { ik: Ik }).ik
+            .state()
+            .theta.every((x, j) => Math.abs(x - theta[j]) < 1e-12),
+        s1.theta,
+        { timeout: 20_000, polling: 'raf' },
+      );
+      const s2 = await ik(again, (k) => k.state());
+      s2.effectors.forEach((e, i) => expect(e.goal).toEqual(s1.effectors[i].goal));
     });
   }, 120_000);
 
