@@ -197,7 +197,7 @@ describe.skipIf(!baseURL)('a real robot from URDF on the character page', () => 
     });
   }, 120_000);
 
-  it('bad input: another site, a file that is not URDF, an unknown tip; each error in the box, the character stays', async () => {
+  it('bad input: an address that is not http(s), a file that is not URDF, an unknown tip; each error in the box, the character stays', async () => {
     await withPage(
       `${baseURL}character.html?preset=ytree&urdf=${SOLO12.address}&tips=FL_FOOT,TAIL`,
       async ({ page }) => {
@@ -209,13 +209,14 @@ describe.skipIf(!baseURL)('a real robot from URDF on the character page', () => 
           );
         expect(await page.locator('#urdf-box').getAttribute('open')).not.toBeNull();
         expect((await ik(page, (k) => k.state())).preset).toBe('ytree');
-        await page.fill('#urdf-url', 'https://example.com/robot.urdf');
+        // (another site opens when its server sends CORS: the fetch is the playground's, tested in urdf.e2e)
+        await page.fill('#urdf-url', 'ftp://example.com/robot.urdf');
         await page.fill('#urdf-tips', '');
         await page.click('#urdf-open');
         await expect
           .poll(() => text(page, 'urdf-error'))
           .toMatch(
-            /^Not opened: only files on this site are opened .* is on https:\/\/example\.com\. The character on screen stays\.$/,
+            /^Not opened: “ftp:\/\/example\.com\/robot\.urdf” is not an http\(s\) address\. The character on screen stays\.$/,
           );
         await page.fill('#urdf-url', 'robots/solo12/NOTICE.txt');
         await page.click('#urdf-open');

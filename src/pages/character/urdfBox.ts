@@ -1,5 +1,5 @@
 /**
- * A real robot on the character page, from a URDF file on this site:
+ * A real robot on the character page, from a URDF file (this site's, or another's that sends CORS):
  * `?urdf=<address>&tips=<link>,<link>,…&base=fixed|floating`, or the panel's "Real robot (URDF)"
  * box (the bundled Solo 12 quadruped, or an address, its tips and its base). Loaded on demand
  * (the page opens on a preset): main.ts imports this when the link has urdf= or the box is
@@ -15,7 +15,7 @@
  */
 import type { CustomCharacter } from '../../model/characterModel.ts';
 import { bundledAt, urdfCharacter, URDF_BASES, type URDFBase } from '../../robots/character.ts';
-import { fetchText, sameOriginURL } from '../urdfFetch.ts';
+import { fetchText, urlOf } from '../urdfFetch.ts';
 
 /** What a link to the character shown says: the file, its tips and its base. */
 export interface URDFLinkParams {
@@ -103,7 +103,7 @@ export class URDFBox {
     try {
       if (base !== undefined && !URDF_BASES.includes(base))
         throw new Error(`base must be fixed or floating (got “${String(base).slice(0, 40)}”)`);
-      const text = await fetchText(sameOriginURL(address, location.href));
+      const text = await fetchText(urlOf(address, location.href));
       const bundled = bundledAt(address);
       const b = base ?? bundled?.base ?? 'fixed';
       const t = tips ?? bundled?.tips;
