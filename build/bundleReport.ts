@@ -10,7 +10,8 @@
  * checked to exist, and tests/e2e/bundle-budget.e2e.test.ts checks in the browser that a page
  * opening requests none of them and no more JavaScript than the budget. A lesson's plots are
  * counted by page: a lesson loads the code of the plot kinds it has (its HTML's data-plot), not
- * every kind, so each lesson is measured with its own.
+ * every kind, so each lesson is measured with its own; a lesson with a `robot=` figure counts the
+ * URDF reader that reads its robot (ROBOT_FIGURES_CHUNK) in its first load too.
  */
 import { gzipSync } from 'node:zlib';
 import { relative } from 'node:path';
@@ -111,12 +112,24 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
 export const plotChunk = (kind: string): string =>
   kind.replace(/-([a-z])/g, (_m, c: string) => c.toUpperCase());
 
-/** The chunks a page loads as it opens only when its content asks: the plot kinds' code. */
-const BY_PAGE: ReadonlySet<string> = new Set(PLOT_KINDS.map(plotChunk));
+/**
+ * The chunk a lesson loads as it opens when it has a `robot=` figure (src/pages/lesson/
+ * robotFigures.ts: the bundled robot's URDF fetched and read, with the URDF reader).
+ */
+export const ROBOT_FIGURES_CHUNK = 'robotFigures';
+
+/** The chunks a page loads as it opens only when its content asks: the plot kinds' code, the robots' reader. */
+const BY_PAGE: ReadonlySet<string> = new Set([...PLOT_KINDS.map(plotChunk), ROBOT_FIGURES_CHUNK]);
 
 /** The plot kinds' chunks a built page loads as it opens: one per data-plot kind in its HTML. */
 export const plotChunksOf = (html: string): string[] => [
   ...new Set([...html.matchAll(/\bdata-plot="([a-z-]+)"/g)].map((m) => plotChunk(m[1]!))),
+];
+
+/** Every chunk a built page's content makes it load as it opens: its plot kinds', and the robots' reader with a robot= figure. */
+export const contentChunksOf = (html: string): string[] => [
+  ...plotChunksOf(html),
+  ...(/\bdata-opt-robot="/.test(html) ? [ROBOT_FIGURES_CHUNK] : []),
 ];
 
 /** A chunk's name: its file name without the folder, the hash and the extension. */
@@ -160,7 +173,7 @@ export function pageLoads(
     if (!c.isEntry || !c.facadeModuleId) continue;
     const page = relative(root, c.facadeModuleId);
     // first load: the static imports, the dynamic ones made as every such page opens, and
-    // those this page's content asks for (its plot kinds)
+    // those this page's content asks for (its plot kinds, its robots' reader)
     const seen = new Set<string>();
     const follow = (x: Chunk) => [
       ...x.imports,
@@ -237,7 +250,7 @@ export function bundleReport(): Plugin {
       const loads = pageLoads(chunks, root, gzipKB, (page) => {
         const html = pageHtml.get(page);
         if (html === undefined) this.error(`bundleReport: no HTML seen for the page ${page}`);
-        return plotChunksOf(html);
+        return contentChunksOf(html);
       });
       const label = (p: string[]) =>
         (p.length > 1 ? `${p.sort()[0]} and ${p.length - 1} more` : p[0]).padEnd(38);

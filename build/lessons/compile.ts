@@ -10,6 +10,7 @@
  * file: a broken lesson never becomes a page. Nothing a lesson says is run; option values are
  * checked against src/model/lesson/schema.ts and written into data attributes, escaped.
  */
+import { bundledRobotChains } from './robots.ts';
 import katex from 'katex';
 import markdownit, {
   type MarkdownIt,
@@ -570,7 +571,9 @@ function figureRef(ctx: Ctx, d: Directive): Figure | null {
 function renderFigure(ctx: Ctx, d: Directive): string {
   let model: Figure;
   try {
-    model = new Figure(readFigureOptions(d.opts));
+    model = new Figure(
+      readFigureOptions(d.opts, d.opts.has('robot') ? bundledRobotChains() : undefined),
+    );
   } catch (e) {
     if (e instanceof FigureOptionError || e instanceof RangeError)
       throw new LessonError(ctx.file, d.line, (e as Error).message);

@@ -3,7 +3,8 @@
  * The project's layers as an ESLint rule (`local/layers`), as docs/layout.md describes them (after
  * the architecture's plan): each layer of src/ imports only the layers below it and nothing
  * outside src/, the solver is reached through its one entry, pages do not import each other, and
- * the build and the server take only the model and the solver. One rule, one table: change
+ * the build takes only the model, the solver and the URDF reader (src/robots), the server only the
+ * model and the solver. One rule, one table: change
  * LAYERS (and docs/layout.md) when the house changes.
  *
  * Every import form is checked: `import`, `export … from`, `import()` with a literal, and the
@@ -31,7 +32,8 @@ export const LAYERS = [
 
 /** The folders outside src/ that ship or run code, and the src/ layers each may import. */
 const OUTSIDE = {
-  build: ['model', 'solver'],
+  // the build also reads the bundled robots' URDF files (a lesson figure's robot=) with src/robots
+  build: ['model', 'solver', 'robots'],
   server: ['model', 'solver'],
 };
 

@@ -48,6 +48,8 @@ const LOADERS: Record<PlotKind, () => Promise<PlotFactory>> = {
   'euler-slerp': async () => (await import('./eulerSlerp.ts')).eulerSlerpPlot,
   solutions: async () => (await import('./solutions.ts')).solutionsPlot,
   priority: async () => (await import('./priority.ts')).priorityPlot,
+  'path-kappa': async () => (await import('./pathKappa.ts')).pathKappaPlot,
+  'joint-limits': async () => (await import('./jointLimits.ts')).jointLimitsPlot,
 };
 
 /** Whether `kind` is a plot kind (a page's data-plot attribute is checked before it is loaded). */

@@ -115,6 +115,13 @@ const CASES: [string, string, RegExp | null][] = [
     /build\/ imports only src\/model and src\/solver/,
   ],
   ['build/lessons/x.ts', "import { parseLesson } from '../../src/model/lesson/schema.ts';", null],
+  // … and the URDF reader, for a lesson figure's robot= (build/lessons/robots.ts)
+  ['build/lessons/x.ts', "import { chainFromURDF } from '../../src/robots/index.ts';", null],
+  [
+    'server/x.ts',
+    "import { chainFromURDF } from '../src/robots/index.ts';",
+    /server\/ imports only src\/model and src\/solver/,
+  ],
   // src/ ships alone: nothing of the build, the tests or the bench
   [
     'src/model/x.ts',

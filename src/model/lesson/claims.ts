@@ -26,6 +26,9 @@
  *   path-peak-dtheta, path-peak-index, path-median-dtheta, path-max-track, path-samples,
  *   path-max-miss (where=all|reachable|unreachable)   one replay of the figure's path (method=,
  *                                                   lambda=), as its path plots replay it;
+ *   play-kappa-end, play-kappa-peak, play-max-lag   the figure's path as its Play plays it
+ *                                                   (figurePathPlay: orientation goal kept): κ at
+ *                                                   the end, its largest, the largest ‖G − E‖;
  *   sweeps, sweep-offness (sweep=K)                 the one-sided Jacobi SVD of the task J;
  *   keys-max-offline, keys-path-length,
  *   keys-velocity-jump (interp=)                    the figure's keys, in-betweened by its interp (or
@@ -59,7 +62,8 @@ import { stepErrorCurve, sweepData } from '../plotData.ts';
 import { FIGURE_INTERPOLATIONS, type FigureInterpolation } from './keys.ts';
 import { keyStats } from './inbetweens.ts';
 import { figurePathSetup } from './checks.ts';
-import { Figure, type FigureOptions, parseJointValues } from './figure.ts';
+import { figurePathPlay } from './pathPlay.ts';
+import { Figure, type FigureOptions, figureModel, parseJointValues } from './figure.ts';
 import { LIVE_PATTERNS, liveValue } from './liveValues.ts';
 import { parseAttributes } from './schema.ts';
 import { parseAngleOption, parseNumberOption } from './numberOption.ts';
@@ -82,6 +86,9 @@ export const CLAIM_METRICS = [
   'path-samples',
   'path-max-miss',
   'path-drift',
+  'play-kappa-end',
+  'play-kappa-peak',
+  'play-max-lag',
   'keys-max-offline',
   'keys-path-length',
   'keys-velocity-jump',
@@ -505,6 +512,18 @@ export function evaluateClaim(
     what.push(
       `along the path, ${method ?? config.method}${(method ?? config.method) === 'dls' ? ` at λ = ${lambda ?? config.lambda}` : ''}`,
     );
+  } else if (c.metric.startsWith('play-')) {
+    // the figure's path as its Play plays it (figurePathPlay: its model, orientation goal kept)
+    if (!config.path)
+      throw new ClaimError(`${c.metric} needs a figure with a path=… (${config.id} has none)`);
+    const p = figurePathPlay(config, figureModel);
+    value =
+      c.metric === 'play-kappa-end'
+        ? p.kappa[p.kappa.length - 1]
+        : c.metric === 'play-kappa-peak'
+          ? Math.max(...p.kappa)
+          : Math.max(...p.positionError);
+    what.push('along the path, as Play plays it');
   } else if (c.metric.startsWith('keys-')) {
     // the tip over the in-betweens of the figure's keys (by its interp, or interp=): how far it
     // strays from the straight line between the tips of the two keys it lies between, and how far it travels

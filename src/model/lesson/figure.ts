@@ -26,6 +26,7 @@ import { formatNumber } from '../format.ts';
 import { IKModel, type IKState, type SolverExtras } from '../ikModel.ts';
 import type { CompareSetting, Mode } from '../options.ts';
 import { FIGURE_CONTROLS, FIGURE_OVERLAYS, parsePath, validateOptions } from './schema.ts';
+import { BUNDLED_ROBOTS, type BundledRobotName } from '../bundledRobots.ts';
 import { parseAngleOption, parseNumberOption } from './numberOption.ts';
 import { type FigureInterpolation, keysApart } from './keys.ts';
 
@@ -37,8 +38,10 @@ export type FigureOverlay = (typeof FIGURE_OVERLAYS)[number];
 
 export interface FigureOptions {
   readonly id: string;
-  /** The preset key (planar2, snake-20, …). */
+  /** The preset key (planar2, snake-20, …), or the bundled robot's name (panda) for a `robot=` figure. */
   readonly preset: string;
+  /** The bundled robot (`robot=`), or null for a preset. */
+  readonly robot: BundledRobotName | null;
   readonly chain: Chain;
   /** The start pose Θ₀ (paths are replayed from the pose that reaches their first waypoint, solved from it). */
   readonly theta0: Float64Array;
@@ -105,16 +108,47 @@ export function parseJointValues(chain: Chain, text: string, what: string): numb
   });
 }
 
+/**
+ * The chains of the bundled robots a page or the build has read (src/robots/bundled.ts), by name:
+ * a `robot=` figure takes its chain from here, since reading the URDF file is the caller's (the
+ * page fetches it, the build reads public/).
+ */
+export type RobotChains = ReadonlyMap<string, Chain>;
+
+/**
+ * A robot's home pose when the figure gives no `theta=`: every joint at 0, or at the limit nearer
+ * 0 when 0 is outside its range (the Panda's joint 4 runs from −176° to −4°).
+ */
+function robotHome(chain: Chain): number[] {
+  return Array.from({ length: chain.n }, (_, j) =>
+    Math.min(chain.upper[j], Math.max(chain.lower[j], 0)),
+  );
+}
+
 /** Read and check a figure's options (the same checks the build makes). */
-export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOptions {
+export function readFigureOptions(
+  opts: ReadonlyMap<string, string>,
+  robots: RobotChains = new Map(),
+): FigureOptions {
   const errs = validateOptions('figure', new Map(opts));
   if (errs.length) throw new FigureOptionError(errs.join('; '));
-  const preset = parsePresetKey(opts.get('preset')!)!;
-  const p = presetByKey(preset);
-  const chain = createChain(p.spec);
+  const robot = (opts.get('robot') ?? null) as BundledRobotName | null;
+  let preset: string, chain: Chain, home0: readonly number[];
+  if (robot !== null) {
+    const c = robots.get(robot);
+    if (!c)
+      throw new FigureOptionError(
+        `figure option robot=${robot}: its URDF file (${BUNDLED_ROBOTS[robot].file}) has not been read`,
+      );
+    [preset, chain, home0] = [robot, c, robotHome(c)];
+  } else {
+    preset = parsePresetKey(opts.get('preset')!)!;
+    const p = presetByKey(preset);
+    [chain, home0] = [createChain(p.spec), p.home];
+  }
   const nums = (k: string) => opts.get(k)!.split(',').map(parseNumberOption);
   const theta0 = Float64Array.from(
-    opts.has('theta') ? parseJointValues(chain, opts.get('theta')!, 'figure option theta') : p.home,
+    opts.has('theta') ? parseJointValues(chain, opts.get('theta')!, 'figure option theta') : home0,
   );
   if (theta0.length !== chain.n)
     throw new FigureOptionError(
@@ -216,6 +250,7 @@ export function readFigureOptions(opts: ReadonlyMap<string, string>): FigureOpti
   return {
     id: opts.get('id')!,
     preset,
+    robot,
     chain,
     theta0,
     goal0,
@@ -247,7 +282,7 @@ const MODE_OF: Record<SolveMode, Mode> = { live: 'live', step: 'step', off: 'pau
 export function figureModel(o: FigureOptions): IKModel {
   return new IKModel({
     chain: o.chain,
-    chainKey: o.preset,
+    chainKey: o.robot ? 'custom' : o.preset,
     theta: o.theta0,
     goal: o.goal0,
     method: o.method,
@@ -278,6 +313,8 @@ export interface FigureHandle {
   subscribe(cb: () => void): () => void;
   /** The keys set with Set key so far (controls=setkey), oldest first. */
   keysSet?(): readonly (readonly number[])[];
+  /** A new IK model at the figure's start (figureModel), for a plot that replays the figure. */
+  freshModel?(): IKModel;
 }
 
 /**
@@ -329,6 +366,10 @@ export class Figure implements FigureHandle {
   /** Every key the figure plays: its keys= (the start pose first), then the keys set, oldest first. */
   allKeys(): readonly (readonly number[])[] {
     return [...(this.config.keys?.poses ?? []), ...this.setKeys];
+  }
+  /** A new IK model at the figure's start, its options as the figure's own (figureModel). */
+  freshModel(): IKModel {
+    return figureModel(this.config);
   }
   /** check=keys-set: which of the keys set count, for tips more than `apart` apart (keys.ts keysApart). */
   keysApart(apart: number): number[] {

@@ -18,6 +18,7 @@ import {
 } from '../../solver/index.ts';
 import { parseAngleOption, parseNumberOption } from './numberOption.ts';
 import { FIGURE_INTERPOLATIONS } from './keys.ts';
+import { BUNDLED_ROBOT_NAMES } from '../bundledRobots.ts';
 
 export const DIRECTIVE_NAMES = ['figure', 'plot', 'formula', 'exercise'] as const;
 export type DirectiveName = (typeof DIRECTIVE_NAMES)[number];
@@ -59,6 +60,8 @@ export const PLOT_KINDS = [
   'euler-slerp',
   'solutions',
   'priority',
+  'path-kappa',
+  'joint-limits',
 ] as const;
 export type PlotKind = (typeof PLOT_KINDS)[number];
 /** Plots that read a figure's state (they need `figure=`). */
@@ -72,13 +75,19 @@ export const PLOTS_NEEDING_FIGURE: readonly PlotKind[] = [
   'sigma-theta',
   'convergence',
   'solutions',
+  'path-kappa',
+  'joint-limits',
 ];
 /** Plots that need a puma6 figure with an orientation goal (the closed form is the Puma's). */
 export const PLOTS_NEEDING_PUMA_POSE: readonly PlotKind[] = ['solutions'];
 /** Plots that need a planar two-joint figure. */
 export const PLOTS_NEEDING_PLANAR2: readonly PlotKind[] = ['atlas', 'sigma-theta'];
 /** Plots that need a figure with a `path`. */
-export const PLOTS_NEEDING_PATH: readonly PlotKind[] = ['lambda-tradeoff', 'path-compare'];
+export const PLOTS_NEEDING_PATH: readonly PlotKind[] = [
+  'lambda-tradeoff',
+  'path-compare',
+  'path-kappa',
+];
 export const EXERCISE_KINDS = ['numeric', 'choice', 'predict', 'task'] as const;
 export type ExerciseKind = (typeof EXERCISE_KINDS)[number];
 /**
@@ -144,7 +153,14 @@ export interface OptionSpec {
 export const OPTIONS: Record<DirectiveName, Record<string, OptionSpec>> = {
   figure: {
     id: { type: { type: 'id' }, required: true, doc: 'name other directives use in figure=' },
-    preset: { type: { type: 'preset' }, required: true, doc: PRESET_KEY_HELP },
+    preset: {
+      type: { type: 'preset' },
+      doc: `${PRESET_KEY_HELP}; a figure has a preset or a robot`,
+    },
+    robot: {
+      type: { type: 'enum', values: BUNDLED_ROBOT_NAMES },
+      doc: 'a bundled robot, read from its URDF file in public/robots (the page fetches it): panda or iiwa14; a figure has a preset or a robot',
+    },
     theta: {
       type: { type: 'numbers', min: -100, max: 100, angles: true },
       doc: 'start pose Θ, one number per joint, in rad or with deg (30deg); default the preset home',
@@ -438,6 +454,12 @@ export function validateOptions(name: DirectiveName, opts: Map<string, string>):
       }
     }
   }
+  if (name === 'figure' && opts.has('preset') === opts.has('robot'))
+    errs.push(
+      opts.has('preset')
+        ? 'a figure has either preset=… or robot=…, not both'
+        : 'figure needs preset=… (or robot=… for a bundled robot)',
+    );
   if (name === 'plot') {
     const kind = opts.get('kind') as PlotKind | undefined;
     if (kind && PLOTS_NEEDING_FIGURE.includes(kind) && !opts.has('figure'))

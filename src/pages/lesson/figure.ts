@@ -32,6 +32,7 @@ import {
   sliderFromLambda,
 } from '../../model/options.ts';
 import { DEFAULT_STATE, serializeState } from '../../model/urlState.ts';
+import { BUNDLED_ROBOTS } from '../../model/bundledRobots.ts';
 import type { ExerciseFigure } from '../../widgets/lesson/exercises.ts';
 import { downloadURL, el } from '../../widgets/dom.ts';
 import { copyText, embedCode, embedURL } from '../../widgets/embed.ts';
@@ -406,7 +407,9 @@ export class LessonFigure extends Figure implements ExerciseFigure {
     btn('Reset', () => this.reset(), 'figure-reset');
     this.openLink.className = 'figure-open';
     this.openLink.textContent = 'Open in the playground';
-    this.openLink.title = 'The same chain, pose, goal, method and safeguards in the playground';
+    this.openLink.title = this.options.robot
+      ? 'The same robot, from its URDF file, in the playground'
+      : 'The same chain, pose, goal, method and safeguards in the playground';
     btn('Save image', () => void this.saveImage(), 'figure-image').title =
       'A PNG of this figure at twice the screen’s resolution, for slides';
     btn('Copy embed code', () => void this.copyEmbed(), 'figure-embed').title =
@@ -567,6 +570,13 @@ export class LessonFigure extends Figure implements ExerciseFigure {
   /** The figure's situation as playground URL state (see src/model/urlState.ts). */
   private playgroundQuery(): string {
     const s = this.model.state();
+    // a bundled robot opens in the playground from its URDF file (its Real robot box), at its own pose
+    const robot = this.options.robot;
+    if (robot)
+      return new URLSearchParams({
+        urdf: BUNDLED_ROBOTS[robot].file,
+        tip: BUNDLED_ROBOTS[robot].tip,
+      }).toString();
     return serializeState({
       ...DEFAULT_STATE,
       preset: this.options.preset,

@@ -8,6 +8,7 @@ import 'katex/dist/katex.min.css';
 import './lesson.css';
 import { LESSON_COLORS, LESSON_PLOT_COLORS, cssColor } from '../../theme/palette.ts';
 import { FigureOptionError, readFigureOptions } from '../../model/lesson/figure.ts';
+import type { Chain } from '../../solver/index.ts';
 import { type ExerciseController, setupExercise } from '../../widgets/lesson/exercises.ts';
 import { AnswerKeyError } from '../../model/lesson/answerKey.ts';
 import { bindFormula } from '../../widgets/lesson/liveFormula.ts';
@@ -122,9 +123,24 @@ const exercises: ExerciseController[] = [];
 const plots: { kind: string; handle: { dispose(): void }; make(): { dispose(): void } }[] = [];
 
 // ---------------------------------------------------------------- figures
+// the bundled robots that `robot=` figures name, fetched before the figures are made (only on a
+// page that has one: the URDF reader is a chunk of its own)
+const robotNames = [
+  ...document.querySelectorAll<HTMLElement>('figure.ik-figure[data-opt-robot]'),
+].map((f) => f.dataset.optRobot!);
+const robotsRead = robotNames.length
+  ? await import('./robotFigures.ts').then((m) =>
+      m.loadRobotChains(robotNames, new URL('../', location.href)),
+    )
+  : new Map<string, Chain | Error>();
+const robotChains = new Map<string, Chain>();
+for (const [name, c] of robotsRead) if (!(c instanceof Error)) robotChains.set(name, c);
 for (const f of document.querySelectorAll<HTMLElement>('figure.ik-figure')) {
   try {
-    const fig = new LessonFigure(f, readFigureOptions(optionsOf(f)), reducedMotion);
+    const failed = f.dataset.optRobot ? robotsRead.get(f.dataset.optRobot) : undefined;
+    if (failed instanceof Error)
+      throw new Error(`the robot ${f.dataset.optRobot} could not be read: ${failed.message}`);
+    const fig = new LessonFigure(f, readFigureOptions(optionsOf(f), robotChains), reducedMotion);
     figures.set(fig.id, fig);
   } catch (e) {
     // the build checks the same options, so this is a page edited by hand
