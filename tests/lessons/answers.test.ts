@@ -9,6 +9,7 @@
  * here fails the first test. The answers are read from the built pages' sealed keys, as a
  * student's page reads them.
  */
+import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { Matrix, SVD, pseudoInverse } from 'ml-matrix';
@@ -328,6 +329,35 @@ const recompute: Record<string, () => number> = {
     const d = nullity('arm7', 3, 9001);
     expect(new Set(d).size).toBe(1);
     return d[0];
+  },
+  // lesson 10.7: the Panda's stretched elbow, from its URDF's origins read here: joint 4 sits
+  // (x₄, |y₃|) = (0.0825, 0.316) from joint 2 across and along the upper arm, the wrist (joint 5's
+  // origin) (|x₅|, y₅) = (0.0825, 0.384) from joint 4; the two offset links line up, and
+  // |P₂ − P₅| is largest, at |θ₄| = atan(x₄/|y₃|) + atan(|x₅|/y₅). The bend that maximises the
+  // distance is found on a 0.001° grid of the planar triangle too, as a check of the closed form.
+  '10-7-real-arm/panda-stretch': () => {
+    const urdf = readFileSync(`${ROOT}/public/robots/panda/panda_arm_hand.urdf`, 'utf8');
+    const xyz = (joint: string) =>
+      new RegExp(`<joint name="${joint}"[\\s\\S]*?<origin[^>]*xyz="([^"]+)"`)
+        .exec(urdf)![1]!
+        .split(/\s+/)
+        .map(Number);
+    const [, y3] = xyz('panda_joint3'),
+      [x4] = xyz('panda_joint4'),
+      [x5, y5] = xyz('panda_joint5');
+    const closed =
+      (Math.atan(x4! / Math.abs(y3!)) + Math.atan(Math.abs(x5!) / y5!)) * (180 / Math.PI);
+    // in the arm's plane: P₄ = (x₄, |y₃|), P₅ = P₄ + R(−θ₄)·(x₅, y₅)
+    let best = 0,
+      at = 0;
+    for (let d = 0; d <= 90; d += 0.001) {
+      const t = (d * Math.PI) / 180;
+      const px = x4! + Math.cos(t) * x5! + Math.sin(t) * y5!,
+        py = Math.abs(y3!) - Math.sin(t) * x5! + Math.cos(t) * y5!;
+      if (Math.hypot(px, py) > best) [best, at] = [Math.hypot(px, py), d];
+    }
+    expect(Math.abs(at - closed)).toBeLessThan(0.002);
+    return closed;
   },
   // planar3 with joint 2 held: the two columns left, rank 2 at random poses, null space 2 − 2
   '09-redundancy/held': () => {
