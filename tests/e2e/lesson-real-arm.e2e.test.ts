@@ -123,14 +123,26 @@ describe.skipIf(!baseURL)('lesson 10.7: the Panda from its URDF', () => {
       await kplot.scrollIntoViewIfNeeded();
       await expect
         .poll(() => kplot.locator('.ik-plot-readout').textContent(), { timeout: 30_000 })
-        .toMatch(/κ 8\.76 at the start, 115 at the end/);
+        .toMatch(/κ 8\.76 at the start, 37\.9 at the end/);
       await page.locator('#ex-panda-line').scrollIntoViewIfNeeded();
       await answer(page, 'panda-line', true);
       expect(await exState(page, 'panda-line')).toBe('correct');
       const after = await page.evaluate(
         () => (window as unknown as LessonWindow).lesson.figures.line.state().record.kappa,
       );
-      expect(after, 'Run played the line to its end, where κ is large').toBeGreaterThan(100);
+      expect(after, 'Run played the line to its end, where κ is large').toBeGreaterThan(37);
+      // and the hand settles on the end of the line (it is within reach)
+      await expect
+        .poll(
+          () =>
+            page.evaluate(
+              () =>
+                (window as unknown as LessonWindow).lesson.figures.line.state().record
+                  .positionError,
+            ),
+          { timeout: 30_000 },
+        )
+        .toBeLessThan(1e-6);
       await page.locator('#figure-line').scrollIntoViewIfNeeded();
       await nextFrames(page, 3);
       await screenshot(page, 'lesson-real-arm-line');

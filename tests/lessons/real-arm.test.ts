@@ -146,7 +146,7 @@ const kappaAt = (theta: number[]) => {
 const SWIVEL = [1.5, -0.3, 0, -2.2, 0, 2.0, 0.785];
 const LINE = [0, -0.3, 0, -2.2, 0, 2.0, 0.785];
 const LINE_START = [0.4737, 0, 0.5155],
-  LINE_END = [0.78, 0, 0.5155];
+  LINE_END = [0.76, 0, 0.5155];
 
 /** The lesson's directive lines, for the figures' options. */
 const figureLine = (id: string) =>
@@ -178,10 +178,10 @@ describe('the Panda of lesson 10.7, from its URDF read by hand', () => {
     expect(Array.from(chain.upper)).toEqual(UPPER);
   });
 
-  it('starts the line at the hand of its start pose, and the line is 0.31 m long', () => {
+  it('starts the line at the hand of its start pose, and the line is 0.29 m long', () => {
     const E = pos(fk(LINE).hand);
     E.forEach((x, i) => expect(Math.abs(x - LINE_START[i]!)).toBeLessThan(5e-5));
-    expect((LINE_END[0]! - LINE_START[0]!).toFixed(2)).toBe('0.31');
+    expect((LINE_END[0]! - LINE_START[0]!).toFixed(2)).toBe('0.29');
     expect(figureLine('line')).toContain(`path=${LINE_START.join(',')};${LINE_END.join(',')}`);
     expect(figureLine('line')).toContain('theta=0,-0.3,0,-2.2,0,2.0,0.785 ');
     expect(figureLine('swivel')).toContain('theta=1.5,-0.3,0,-2.2,0,2.0,0.785 ');
@@ -311,25 +311,44 @@ describe('κ along the line of lesson 10.7', () => {
     });
   });
 
-  it('grows κ more than tenfold, most of it near the end, to 115; the hand lags by up to 18.7 mm', () => {
+  it('grows κ more than fourfold, most of it near the end, to 37.9; the hand lags by up to 10.1 mm', () => {
     const K = play.theta.map((t) => kappaAt(Array.from(t)));
     const last = K[K.length - 1]!;
-    // {{115 play-kappa-end figure=line}}
-    expect(Math.round(last)).toBe(115);
-    expect(last / K[0]!).toBeGreaterThan(10);
+    // {{37.9 play-kappa-end figure=line}}
+    expect(last.toFixed(1)).toBe('37.9');
+    expect(last / K[0]!).toBeGreaterThan(4);
     // "slowly at first, then steeply": the last fifth of the line holds more than half of log κ's rise
     const at = Math.floor(0.8 * (K.length - 1));
     expect(Math.log(last / K[at]!)).toBeGreaterThan(0.5 * Math.log(last / K[0]!));
-    // {{18.7 play-max-lag figure=line scale=1000}} mm, from the poses and the samples
+    // {{10.1 play-max-lag figure=line scale=1000}} mm, from the poses and the samples
     const lags = play.theta.map((t, k) =>
       Math.hypot(...pos(fk(Array.from(t)).hand).map((x, i) => x - samples[k]![i]!)),
     );
-    expect((Math.max(...lags) * 1000).toFixed(1)).toBe('18.7');
+    expect((Math.max(...lags) * 1000).toFixed(1)).toBe('10.1');
     // the hand keeps its orientation to within a hundredth of a radian
     const R0 = R(fk(LINE).hand);
     for (const t of play.theta) {
       const a = Math.hypot(...rotVec(mat3(R0, matT(R(fk(Array.from(t)).hand)))));
       expect(a).toBeLessThan(1e-2);
     }
+  });
+
+  it('ends just inside the reach: Newton steps from the last pose put the hand on the end, where κ is larger still', () => {
+    let t = Array.from(play.theta[play.theta.length - 1]!);
+    const R0 = R(fk(LINE).hand);
+    const miss = () => {
+      const T = fk(t).hand;
+      return [...LINE_END.map((x, i) => x - pos(T)[i]!), ...rotVec(mat3(R0, matT(R(T))))];
+    };
+    for (let k = 0; k < 30; k++) {
+      const d = pseudoInverse(jacobian(t)).mmul(Matrix.columnVector(miss()));
+      t = t.map((x, i) => x + d.get(i, 0));
+    }
+    expect(Math.hypot(...miss())).toBeLessThan(1e-9);
+    t.forEach((x, j) => {
+      expect(x).toBeGreaterThanOrEqual(LOWER[j]!);
+      expect(x).toBeLessThanOrEqual(UPPER[j]!);
+    });
+    expect(kappaAt(t)).toBeGreaterThan(kappaAt(Array.from(play.theta[play.theta.length - 1]!)));
   });
 });
