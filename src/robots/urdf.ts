@@ -249,7 +249,7 @@ function readJoint(el: XmlElement): URDFJoint {
 }
 
 /** The document's <robot> element; a URDFError for text that is not XML or has another root. */
-function robotElement(text: string): XmlElement {
+export function robotElement(text: string): XmlElement {
   let doc: XmlElement;
   try {
     doc = parseXml(text);

@@ -20,8 +20,8 @@
  * the package's root or in its urdf/ folder).
  */
 import { mat4FromPose, mat4Identity, mat4MultiplyAffine, type Vec3 } from '../solver/index.ts';
-import { parseXml, XmlError, type XmlElement } from './xml.ts';
-import { pathToTip, URDFError, type URDFRobot } from './urdf.ts';
+import type { XmlElement } from './xml.ts';
+import { pathToTip, robotElement, URDFError, type URDFRobot } from './urdf.ts';
 
 /** A <geometry>: a mesh file (with its scale), or one of URDF's three primitives (metres). */
 export type URDFGeometry =
@@ -135,20 +135,7 @@ function colorOf(material: XmlElement, link: string): RGBA | null {
 
 /** Every link's visuals, in document order. Throws URDFError naming the element and its line. */
 export function readVisuals(text: string): URDFVisual[] {
-  let doc: XmlElement;
-  try {
-    doc = parseXml(text);
-  } catch (e) {
-    if (e instanceof XmlError)
-      throw new URDFError(
-        e.line,
-        '',
-        `the file is not well-formed XML: ${e.message.replace(/^line \d+: /, '')}`,
-      );
-    throw e;
-  }
-  if (doc.name !== 'robot')
-    throw new URDFError(doc.line, `<${doc.name}>`, 'is the root element; a URDF file’s is <robot>');
+  const doc = robotElement(text);
   // the robot's named materials, which a visual's <material name="…"/> may refer to
   const named = new Map<string, RGBA | null>();
   for (const m of doc.children)
