@@ -123,15 +123,24 @@ export function pathKappaPlot(ctx: PlotContext): LessonPlot {
       const k = samples.findIndex(
         (q) => Math.hypot(q[0] - gl[0], q[1] - gl[1], q[2] - gl[2]) < ON_SAMPLE,
       );
-      if (k >= 0 && Number.isFinite(s.record.kappa))
-        dot(
-          g,
-          x(along[k]),
-          y(Math.min(y1, Math.max(y0, s.record.kappa))),
-          4.5,
-          C.effector,
-          C.background,
-        );
+      if (k >= 0 && Number.isFinite(s.record.kappa)) {
+        const kap = s.record.kappa;
+        dot(g, x(along[k]), y(Math.min(y1, Math.max(y0, kap))), 4.5, C.effector, C.background);
+        // past the axis (the solve's κ at the line's end can be): the dot sits on the edge, so
+        // its value is written beside it
+        if (kap > y1 || kap < y0) {
+          g.save();
+          g.fillStyle = C.text;
+          g.textAlign = 'right';
+          g.textBaseline = kap > y1 ? 'top' : 'bottom';
+          g.fillText(
+            `κ now ${say(kap)} ${kap > y1 ? '↑' : '↓'}`,
+            x(along[k]) - 8,
+            y(kap > y1 ? y1 : y0),
+          );
+          g.restore();
+        }
+      }
     }
     drawLegend(
       g,
