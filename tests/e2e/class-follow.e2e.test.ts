@@ -67,7 +67,7 @@ const close = (a: Vec3, b: Vec3) => a.every((x, i) => Math.abs(x - b[i]!) < 1e-3
 
 describe.skipIf(!baseURL)('a live class: Follow me and Snapshot', () => {
   beforeAll(async () => {
-    srv = await startServer({ data: tempDir(), args: ['--site', distDir] });
+    srv = await startServer({ data: tempDir(), args: ['--site', distDir, '--no-build'] });
   });
   afterAll(async () => {
     await Promise.all(contexts.map((c) => c.close().catch(() => {})));

@@ -40,7 +40,7 @@ describe.skipIf(!baseURL || (!haveRedis && !ci))(
       const data = tempDir();
       const opts = {
         data,
-        args: ['--site', distDir],
+        args: ['--site', distDir, '--no-build'],
         env: { REDIS_URL: `redis://127.0.0.1:${port}` },
       };
       [one, two] = await Promise.all([startServer(opts), startServer(opts)]);

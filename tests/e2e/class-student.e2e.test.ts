@@ -81,7 +81,7 @@ const FLOW_MS = 240_000;
 describe.skipIf(!baseURL)('a live class: the student side', () => {
   beforeAll(async () => {
     data = tempDir();
-    srv = await startServer({ data, args: ['--site', distDir] });
+    srv = await startServer({ data, args: ['--site', distDir, '--no-build'] });
   });
   afterAll(async () => {
     await Promise.all(contexts.map((c) => c.close().catch(() => {})));
@@ -228,7 +228,10 @@ describe.skipIf(!baseURL)('a live class: the student side', () => {
       .toContain('1 answer to send');
     await screenshot(page, 'class-student-offline');
 
-    srv = await startServer({ data, args: ['--site', distDir, '--port', String(port)] });
+    srv = await startServer({
+      data,
+      args: ['--site', distDir, '--no-build', '--port', String(port)],
+    });
     await connected(page);
     await expect
       .poll(() => page.locator('.ik-class-badge .state').textContent(), { timeout: CONNECT_MS })

@@ -103,7 +103,7 @@ async function answerNumber(page: Page, id: string, text: string): Promise<strin
 
 describe.skipIf(!baseURL)('a live class: the teacher’s dashboard', () => {
   beforeAll(async () => {
-    srv = await startServer({ data: tempDir(), args: ['--site', distDir] });
+    srv = await startServer({ data: tempDir(), args: ['--site', distDir, '--no-build'] });
   });
   afterAll(async () => {
     await Promise.all(contexts.map((c) => c.close().catch(() => {})));
