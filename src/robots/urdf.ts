@@ -438,9 +438,48 @@ export function usableTips(robot: URDFRobot, root: string = robot.root): string[
 }
 
 /**
+ * The most movable joints between a gripper's palm and a fingertip for the palm to count as a
+ * hand (the Panda's fingers have one prismatic joint each; a humanoid's arm, six).
+ */
+const FINGER_JOINTS = 2;
+
+/** Whether every leaf below `link` is at most `budget` movable joints below it. */
+function shortBranches(robot: URDFRobot, link: string, budget: number): boolean {
+  for (const j of robot.childJoints.get(link) ?? []) {
+    const left = budget - (isMovable(j) ? 1 : 0);
+    if (left < 0 || !shortBranches(robot, j.child, left)) return false;
+  }
+  return true;
+}
+
+/**
+ * The hand on the path to `leaf`: the first link above the leaf where branches part, when every
+ * branch below it is short (at most FINGER_JOINTS movable joints) and two or more of them move
+ * (fingers)
+ * and the path to it has a movable joint chainFromURDF takes; else null (a quadruped's feet part
+ * at the body, a humanoid's arms at the torso: those are limbs, not fingers).
+ */
+function handAbove(robot: URDFRobot, root: string, leaf: string): string | null {
+  const path = pathToTip(robot, root, leaf);
+  for (let k = path.length - 1; k >= 0; k--) {
+    const link = path[k].parent,
+      below = robot.childJoints.get(link) ?? [];
+    if (below.length < 2) continue;
+    // two movable branches at least (one is an arm carrying on past a camera mount)
+    const moving = below.filter((j) => isMovable(j) || !shortBranches(robot, j.child, 0));
+    const fingers = moving.length >= 2 && shortBranches(robot, link, FINGER_JOINTS);
+    const above = path.slice(0, k);
+    return fingers && above.some(isMovable) && usablePath(above) ? link : null;
+  }
+  return null;
+}
+
+/**
  * The default tip: of the leaves below `root` whose path chainFromURDF takes, the one with the
- * most movable joints on its path (the first in the file among equals); when there is none, the
- * leaf with the most movable joints all the same (chainFromURDF then says what is wrong with it).
+ * most movable joints on its path (the first in the file among equals), or the hand above it
+ * where its fingers part (handAbove: an arm's gripper, the Panda's panda_hand, not a finger);
+ * when no leaf is usable, the leaf with the most movable joints all the same (chainFromURDF then
+ * says what is wrong with it).
  */
 export function defaultTip(robot: URDFRobot, root: string): string {
   // the best usable leaf, and the best of all (when none is usable, its error says why)
@@ -455,7 +494,7 @@ export function defaultTip(robot: URDFRobot, root: string): string {
     if (count > anyCount) [any, anyCount] = [l.name, count];
     if (usablePath(path) && count > bestCount) [best, bestCount] = [l.name, count];
   }
-  return best || any;
+  return best ? (handAbove(robot, root, best) ?? best) : any;
 }
 
 /**

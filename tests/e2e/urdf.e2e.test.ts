@@ -212,9 +212,9 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
       await waitForIk(page);
       await page.locator('#urdf-box > summary').click();
       await page.setInputFiles('#urdf-file', `${REPO_ROOT}/public/${PANDA}`);
-      // no tip named: chainFromURDF's default, the leaf with the most joints (a finger)
-      await chainIs(page, 'panda', 8);
-      await endEffectorMatches(page, PANDA, 'panda_leftfinger');
+      // no tip named: chainFromURDF's default, the hand where the fingers part (defaultTip)
+      await chainIs(page, 'panda', 7);
+      await endEffectorMatches(page, PANDA, 'panda_hand');
       await meshesAre(page, 'capsules');
       expect(await text(page, 'urdf-meshes')).toBe(
         'Meshes not found (11 of 11; package://drake_models/franka_description/meshes/visual/link0.gltf: ' +
@@ -230,7 +230,7 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
         ...PANDA_MESHES.map((f) => `${PANDA_MESH_DIR}/${f}`),
       ]);
       await meshesAre(page, 'drawn');
-      await chainIs(page, 'panda', 8);
+      await chainIs(page, 'panda', 7);
       await waitForStableCanvas(page);
       const meshes = await canvasImage(page, 'canvas', 'urdf-meshes-canvas');
       // the same pose (a new chain starts from the same θ), drawn otherwise: many pixels differ
@@ -316,7 +316,8 @@ describe.skipIf(!baseURL)('a real robot from URDF in the playground', () => {
           expect(errors.filter((e) => !/CORS|Failed to (load|fetch)/.test(e))).toEqual([]);
           await page.fill('#urdf-url', `${other}/open/panda.urdf`);
           await page.click('#urdf-open');
-          await chainIs(page, 'panda', 8);
+          // no tip named: the hand (defaultTip)
+          await chainIs(page, 'panda', 7);
           expect(await page.locator('#urdf-error').innerText()).toBe('');
           expect(await text(page, 'urdf-status')).toContain(`read from ${other}/open/panda.urdf.`);
         },

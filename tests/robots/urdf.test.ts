@@ -4,6 +4,7 @@
  * and every refused input in a test of its own, its error naming the element and its line.
  * (The comparison with Orocos KDL on whole robots is tests/robots/kdl.test.ts.)
  */
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { Matrix } from 'ml-matrix';
 import {
@@ -17,6 +18,9 @@ import {
 import { createChain } from '../../src/solver/chain.ts';
 import { forwardKinematics } from '../../src/solver/kinematics.ts';
 import { mulberry32 } from '../helpers/random.ts';
+
+/** The bundled robots (public/robots), as the pages fetch them. */
+const ROBOTS = new URL('../../public/robots', import.meta.url).pathname;
 
 // ---------------------------------------------------------------------------------------------
 // Textbook homogeneous transforms, 4×4 row-major (ml-matrix)
@@ -252,7 +256,7 @@ describe('chainFromURDF: semantics', () => {
     });
   });
 
-  it('the default tip skips a leaf behind a mimic joint; usableTips lists the links a chain can end on', () => {
+  it('the default tip is the hand where short fingers part, not a finger; usableTips lists the links a chain can end on', () => {
     const t = robot([
       ['arm', 'revolute', 'base', 'hand', LIM],
       ['cam', 'fixed', 'base', 'camera', ''],
@@ -267,14 +271,40 @@ describe('chainFromURDF: semantics', () => {
       ['finger1', 'prismatic', 'hand', 'f1', '<limit lower="0" upper="0.04"/>'],
     ]);
     const r = parseURDF(t);
-    expect(defaultTip(r, r.root)).toBe('f1');
+    expect(defaultTip(r, r.root)).toBe('hand');
     expect(usableTips(r)).toEqual(['hand', 'f1']);
+    // the bundled Panda: its hand (7 joints), not its left finger (8, the deepest usable leaf)
+    const panda = parseURDF(readFileSync(`${ROBOTS}/panda/panda_arm_hand.urdf`, 'utf8'));
+    expect(defaultTip(panda, panda.root)).toBe('panda_hand');
+    expect(
+      chainFromURDF(readFileSync(`${ROBOTS}/panda/panda_arm_hand.urdf`, 'utf8')).joints,
+    ).toHaveLength(7);
     // with no usable leaf the default is the deepest leaf all the same, and its error says why
     const only = robot([
       ['free', 'floating', 'base', 'body', ''],
       ['a', 'revolute', 'body', 'l1', LIM],
     ]);
     expect(urdfError(() => chainFromURDF(only)).message).toMatch(/<joint name="free"> is floating/);
+  });
+
+  it('the default tip skips a leaf behind a mimic joint, and limbs that part at the body are not fingers', () => {
+    const t = robot([
+      ['waist', 'revolute', 'base', 'body', LIM],
+      // first in the file and the deepest, but its path has a movable mimic joint
+      ['m1', 'revolute', 'body', 'a1', `${LIM}<mimic joint="n1"/>`],
+      ['m2', 'revolute', 'a1', 'a2', LIM],
+      ['m3', 'revolute', 'a2', 'a3', LIM],
+      ['n1', 'revolute', 'body', 'b1', LIM],
+      ['n2', 'revolute', 'b1', 'b2', LIM],
+      ['n3', 'revolute', 'b2', 'b3', LIM],
+    ]);
+    const r = parseURDF(t);
+    // body has two branches of three joints: limbs, so the leaf b3 (waist, n1, n2, n3)
+    expect(defaultTip(r, r.root)).toBe('b3');
+    expect(chainFromURDF(t).joints.map((j) => j.name)).toEqual(['waist', 'n1', 'n2', 'n3']);
+    // a flange with fixed frames only (the iiwa's link 7: two tool frames) is not a hand either
+    const iiwa = parseURDF(readFileSync(`${ROBOTS}/iiwa14/iiwa14_no_collision.urdf`, 'utf8'));
+    expect(defaultTip(iiwa, iiwa.root)).toBe('iiwa_link_ee_kuka');
   });
 
   it('defaultTips: the usable leaves in document order (not a fixed-only leaf, not one behind a mimic joint)', () => {
