@@ -71,7 +71,11 @@ export interface LegendEntry {
  */
 export const LEGEND_OPEN_MIN_WIDTH = 720;
 
-/** The legend: a <details> in a corner of the scene, listing what is drawn now; open at first on a wide scene. */
+/**
+ * The legend: a <details> in a corner of the scene, listing what is drawn now; open at first on a
+ * wide scene, closed in an embedded one (?embed: a slide, the class dashboard's snapshot), where
+ * it covered the plane's axis labels beside the readouts.
+ */
 export class Legend {
   readonly root: HTMLDetailsElement;
   private readonly list: HTMLUListElement;
@@ -79,7 +83,8 @@ export class Legend {
 
   constructor(parent: HTMLElement) {
     this.root = el('details', 'scene-legend');
-    this.root.open = parent.clientWidth >= LEGEND_OPEN_MIN_WIDTH;
+    this.root.open =
+      parent.clientWidth >= LEGEND_OPEN_MIN_WIDTH && !document.body.classList.contains('embed');
     this.root.appendChild(el('summary', undefined, 'Legend'));
     this.list = this.root.appendChild(el('ul'));
     this.list.setAttribute('aria-label', 'What the scene draws');

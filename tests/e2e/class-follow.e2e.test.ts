@@ -22,8 +22,11 @@ import {
 
 const baseURL = inject('e2eBaseURL');
 const distDir = inject('e2eDistDir');
-/** How long a page may take to open and connect (SwiftShader, a shared machine): a hang, not speed. */
-const CONNECT_MS = 30_000;
+/**
+ * How long a page may take to open, connect or show what it was sent (SwiftShader, a shared
+ * machine): a bound for a hang, not a speed. 30 s was passed once with two suites running.
+ */
+const CONNECT_MS = 60_000;
 /** expect.poll's limit for what the pages show next (its default, 1 s, is short on 2 shared cores). */
 const WAIT = { timeout: CONNECT_MS };
 /** The whole flow: four pages (one in an iframe) in one shared browser. A limit for a hang. */

@@ -452,6 +452,8 @@ describe.skipIf(!baseURL)('images and embedding', () => {
           below: shown('#below'),
           readouts: shown('#present-readouts'),
           link: shown('#embed-open'),
+          // closed at first (it covered the axis labels), though the frame is wide
+          legendOpen: document.querySelector<HTMLDetailsElement>('details.scene-legend')?.open,
           canvas: { w: Math.round(c.width), h: Math.round(c.height) },
         };
       });
@@ -462,6 +464,7 @@ describe.skipIf(!baseURL)('images and embedding', () => {
         below: false,
         readouts: true,
         link: true,
+        legendOpen: false,
         canvas: { w: 960, h: 540 },
       });
       expect(await frame.locator('#present-readouts [data-key=status]').textContent()).toBe(
