@@ -511,18 +511,20 @@ export function defaultTips(robot: URDFRobot, root: string = robot.root): string
   return leaves.length ? leaves : [defaultTip(robot, root)];
 }
 
-/** A 4×4 (column-major) of a URDF origin. */
-function originMatrix(o: Required<Pose>): Float64Array {
-  return mat4FromPose(
-    new Float64Array(16),
-    0,
-    o.xyz[0],
-    o.xyz[1],
-    o.xyz[2],
-    o.rpy[0],
-    o.rpy[1],
-    o.rpy[2],
-  );
+/**
+ * The 4×4 (column-major) of origins composed in order, O_1 · O_2 · … (the identity for none):
+ * fixed joints folded into the next origin here, a link's offset from its frame in visuals.ts.
+ */
+export function composeOrigins(origins: readonly Required<Pose>[]): Float64Array {
+  const o = new Float64Array(16);
+  let acc: Float64Array = mat4Identity(new Float64Array(16)),
+    tmp: Float64Array = new Float64Array(16);
+  for (const p of origins) {
+    mat4FromPose(o, 0, p.xyz[0], p.xyz[1], p.xyz[2], p.rpy[0], p.rpy[1], p.rpy[2]);
+    mat4MultiplyAffine(tmp, 0, acc, 0, o, 0);
+    [acc, tmp] = [tmp, acc];
+  }
+  return acc;
 }
 
 /**
@@ -534,12 +536,7 @@ function folded(fixed: readonly URDFJoint[], last: Required<Pose> | null): Pose 
   const parts = [...fixed.map((f) => f.origin), ...(last ? [last] : [])];
   if (parts.length === 0) return { xyz: [0, 0, 0], rpy: [0, 0, 0] };
   if (parts.length === 1) return { xyz: [...parts[0].xyz], rpy: [...parts[0].rpy] };
-  let acc = mat4Identity(new Float64Array(16));
-  const tmp = new Float64Array(16);
-  for (const p of parts) {
-    mat4MultiplyAffine(tmp, 0, acc, 0, originMatrix(p), 0);
-    acc = Float64Array.from(tmp);
-  }
+  const acc = composeOrigins(parts);
   const rpy = rpyFromMat4([0, 0, 0], acc) as number[];
   return { xyz: [acc[12], acc[13], acc[14]], rpy: [rpy[0], rpy[1], rpy[2]] };
 }

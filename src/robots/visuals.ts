@@ -19,9 +19,9 @@
  * candidates <dir>/tail and <dir>/../tail for each tail of the path, longest first (the URDF in
  * the package's root or in its urdf/ folder).
  */
-import { mat4FromPose, mat4Identity, mat4MultiplyAffine, type Vec3 } from '../solver/index.ts';
+import type { Vec3 } from '../solver/index.ts';
 import type { XmlElement } from './xml.ts';
-import { pathToTip, robotElement, URDFError, type URDFRobot } from './urdf.ts';
+import { composeOrigins, pathToTip, robotElement, URDFError, type URDFRobot } from './urdf.ts';
 
 /** A <geometry>: a mesh file (with its scale), or one of URDF's three primitives (metres). */
 export type URDFGeometry =
@@ -175,10 +175,6 @@ export interface LinkAttachment {
   readonly offset: Float64Array;
 }
 
-function originMatrix(o: { xyz: Vec3; rpy: Vec3 }): Float64Array {
-  return mat4FromPose(new Float64Array(16), 0, ...o.xyz, ...o.rpy);
-}
-
 /**
  * The frame each link below `root` rides on, for a chain whose joints are `jointNames` (the URDF
  * joints the chain was built from, in its order: chain.jointNames), and A_link (see the module's
@@ -197,13 +193,8 @@ export function linkAttachments(
     // the last chain joint on the path is the frame; the joints after it make A_link
     let k = path.length - 1;
     while (k >= 0 && !index.has(path[k].name)) k--;
-    let acc = mat4Identity(new Float64Array(16));
-    const tmp = new Float64Array(16);
-    for (const j of path.slice(k + 1)) {
-      mat4MultiplyAffine(tmp, 0, acc, 0, originMatrix(j.origin), 0);
-      acc = Float64Array.from(tmp);
-    }
-    out.push({ link: l.name, frame: k >= 0 ? index.get(path[k].name)! : -1, offset: acc });
+    const offset = composeOrigins(path.slice(k + 1).map((j) => j.origin));
+    out.push({ link: l.name, frame: k >= 0 ? index.get(path[k].name)! : -1, offset });
   }
   return out;
 }
