@@ -15,6 +15,7 @@ import type {
   EffectorSpec,
   JointSpec,
   JointType,
+  MimicSpec,
   Pose,
   RootType,
   Vec3,
@@ -120,7 +121,7 @@ function checkKeys(
 const TREE_LIKE = /ef+ec|parent|root|float|tree/i;
 const SPEC_KEYS = ['name', 'base', 'joints', 'tool'] as const,
   SPEC_TREE_KEYS = ['root', 'effectors'] as const;
-const JOINT_KEYS = ['name', 'type', 'axis', 'origin', 'limits'] as const,
+const JOINT_KEYS = ['name', 'type', 'axis', 'origin', 'limits', 'mimic'] as const,
   JOINT_TREE_KEYS = ['parent'] as const;
 const EFFECTOR_KEYS = ['name', 'parent', 'origin'] as const;
 
@@ -189,6 +190,8 @@ export interface NormalizedJoint {
   limits: [number, number] | null;
   /** The parent joint's index in `joints` (the floating root's joints counted), or null: the base. */
   parent: number | null;
+  /** A coupled joint: q = multiplier·θ_leader + offset, `joint` the leader's index in `joints` (the floating root's counted); else null. */
+  mimic: Required<MimicSpec> | null;
 }
 /** An effector on joint `parent` (an index into `joints`, the floating root's joints counted). */
 export interface NormalizedEffector {
@@ -321,6 +324,7 @@ function joint(
   }
   const origin = pose(v.origin, `${path}.origin`);
   const parent = parentOf(all, j, path);
+  const mimic = v.mimic === undefined ? null : mimicOf(v.mimic, j, all.length, `${path}.mimic`);
   // a root hangs from the base, or from the floating root's last joint
   return {
     name,
@@ -329,7 +333,102 @@ function joint(
     origin,
     limits,
     parent: parent === null ? (offset > 0 ? offset - 1 : null) : parent + offset,
+    mimic: mimic && { ...mimic, joint: mimic.joint + offset },
   };
+}
+
+const MIMIC_KEYS = ['joint', 'multiplier', 'offset'] as const;
+
+/** joints[j].mimic: { joint, multiplier?, offset? }, the leader another listed joint (its own mimic is checked once all are read). */
+function mimicOf(v: unknown, j: number, count: number, path: string): Required<MimicSpec> {
+  if (!isObject(v))
+    throw new ChainSpecError(path, 'must be an object { joint, multiplier?, offset? }');
+  checkKeys(v, MIMIC_KEYS, path);
+  const k = v.joint;
+  if (typeof k !== 'number' || !Number.isInteger(k) || k < 0 || k >= count || k === j) {
+    throw new ChainSpecError(
+      `${path}.joint`,
+      `must be the index of the joint this one follows, a whole number from 0 to ${count - 1} other than ${j} (got ${describeValue(k)})`,
+    );
+  }
+  const a = v.multiplier === undefined ? 1 : v.multiplier,
+    b = v.offset === undefined ? 0 : v.offset;
+  if (typeof a !== 'number' || !Number.isFinite(a) || a === 0)
+    throw new ChainSpecError(
+      `${path}.multiplier`,
+      `must be a finite, non-zero number (a joint that does not follow at all is a fixed origin) (got ${describeValue(a)})`,
+    );
+  if (typeof b !== 'number' || !Number.isFinite(b))
+    throw new ChainSpecError(`${path}.offset`, `must be a finite number (got ${describeValue(b)})`);
+  return { joint: k, multiplier: a, offset: b };
+}
+
+/**
+ * The coupled joints' leaders must be joints of their own (no mimic of a mimic: resolve it to the
+ * first leader, q = a₂(a₁θ + b₁) + b₂), and a leader's range is cut by its followers' limits: the
+ * coordinate θ of leader k keeps q_k and every q_i = a_i θ + b_i within their limits,
+ *   θ ∈ [lo_k, hi_k] ∩ ⋂_i [(lo_i − b_i)/a_i, (hi_i − b_i)/a_i]   (the bounds swapped when a_i < 0).
+ * Refuses an empty range, naming the follower.
+ */
+function checkMimics(joints: NormalizedJoint[], offset: number): void {
+  for (let i = 0; i < joints.length; i++) {
+    const mi = joints[i].mimic;
+    if (!mi) continue;
+    const leader = joints[mi.joint];
+    if (leader.mimic)
+      throw new ChainSpecError(
+        `joints[${i - offset}].mimic.joint`,
+        `names joints[${mi.joint - offset}] ("${leader.name}"), which follows joints[${leader.mimic.joint - offset}] itself; follow that joint instead (multiplier a₁·a₂, offset a₂·b₁ + b₂)`,
+      );
+    if (mi.joint < offset)
+      throw new ChainSpecError(
+        `joints[${i - offset}].mimic.joint`,
+        'must name a listed joint, not one of the floating root',
+      );
+  }
+  for (let k = 0; k < joints.length; k++) {
+    if (joints[k].mimic) continue;
+    const [lo, hi] = coordinateRange(joints, k);
+    if (lo > hi) {
+      // the first follower that empties the range
+      const l = joints[k].limits;
+      let range: [number, number] = l ? [l[0], l[1]] : [-Infinity, Infinity];
+      for (let i = 0; i < joints.length; i++) {
+        const mi = joints[i].mimic;
+        if (!mi || mi.joint !== k || !joints[i].limits) continue;
+        const r = followerRange(joints[i]);
+        range = [Math.max(range[0], r[0]), Math.min(range[1], r[1])];
+        if (range[0] > range[1])
+          throw new ChainSpecError(
+            `joints[${i - offset}].limits`,
+            `cannot be met while joints[${k - offset}] ("${joints[k].name}") stays within its own limits and those of its other followers: q = ${shortNumber(mi.multiplier)}·θ + ${shortNumber(mi.offset)} needs θ in [${shortNumber(r[0])}, ${shortNumber(r[1])}]`,
+          );
+      }
+    }
+  }
+}
+
+/** A follower's limits as a range of its leader's value: (lim − b)/a, the bounds swapped when a < 0. */
+function followerRange(j: NormalizedJoint): [number, number] {
+  const { multiplier: a, offset: b } = j.mimic!,
+    [lo, hi] = j.limits!;
+  const x = (lo - b) / a,
+    y = (hi - b) / a;
+  return a > 0 ? [x, y] : [y, x];
+}
+
+/** The range of leader k's coordinate: its limits cut by those of its followers (±∞ where none). */
+function coordinateRange(joints: readonly NormalizedJoint[], k: number): [number, number] {
+  const l = joints[k].limits;
+  let lo = l ? l[0] : -Infinity,
+    hi = l ? l[1] : Infinity;
+  for (const j of joints) {
+    if (!j.mimic || j.mimic.joint !== k || !j.limits) continue;
+    const r = followerRange(j);
+    lo = Math.max(lo, r[0]);
+    hi = Math.min(hi, r[1]);
+  }
+  return [lo, hi];
 }
 
 function effector(
@@ -410,10 +509,12 @@ export function normalizeChainSpec(spec: unknown): NormalizedChainSpec {
     origin: pose(undefined, ''),
     limits: null,
     parent: i === 0 ? null : i - 1,
+    mimic: null,
   }));
   // an index loop, not map(): map skips the holes of a sparse array
   for (let i = 0; i < spec.joints.length; i++)
     joints.push(joint(spec.joints[i], i, names, spec.joints, offset, showTree));
+  checkMimics(joints, offset);
   const base = pose(spec.base, 'base');
   const nListed = spec.joints.length;
   const toolGiven = spec.tool !== undefined;
@@ -579,6 +680,15 @@ export function toChainSpec(n: NormalizedChainSpec): ChainSpec {
       origin: p(j.origin),
       ...(j.limits ? { limits: [j.limits[0], j.limits[1]] as [number, number] } : {}),
       ...(parent !== (i === 0 ? null : i - 1) ? { parent } : {}),
+      ...(j.mimic
+        ? {
+            mimic: {
+              joint: j.mimic.joint - offset,
+              multiplier: j.mimic.multiplier,
+              offset: j.mimic.offset,
+            },
+          }
+        : {}),
     };
   });
   const e0 = n.effectors[0];
@@ -619,21 +729,51 @@ export interface ChainEffectors {
   readonly parents: Int32Array;
   /** Fixed transforms Trans(origin.xyz)·RPY(origin.rpy), 16 per effector, column-major. */
   readonly origins: Float64Array;
-  /** m×n, row e: 1 where joint j moves effector e (j is the effector's joint or one of its ancestors), else 0. */
+  /**
+   * m×n, row e: 1 where coordinate θ_c moves effector e (the effector's joint, or one of its
+   * ancestors, is coordinate c's leader or one of its followers), else 0.
+   */
   readonly ancestors: Uint8Array;
+  /** m×jointCount, row e: 1 where joint j moves effector e (j is the effector's joint or one of its ancestors). Without coupled joints, `ancestors` itself. */
+  readonly jointAncestors: Uint8Array;
 }
 
 /**
  * A validated chain, in the flat form the kinematics use. Immutable after construction.
+ *
+ * Joints and coordinates: θ has n entries, one per coordinate; the chain has jointCount ≥ n joints,
+ * each with its frame. Without coupled (mimic) joints the two are the same, joint j the coordinate
+ * θ_j. A coupled joint j follows the coordinate c(j) = jointCoordinate[j] of its leader:
+ *   q_j = a_j·θ_{c(j)} + b_j   (a_j = jointMultiplier[j], b_j = jointOffset[j]; 1 and 0 for a leader),
+ * and coordinates are numbered in the order of their leaders. Per joint (jointCount entries):
+ * types, axes, axisKind, pureTranslation, fixed, parents, frameNames and the frames; per coordinate
+ * (n entries): jointNames, coordinateTypes, lower, upper, and θ itself.
  */
 export class Chain {
   readonly name: string;
-  /** Number of joints, n. */
+  /** Number of coordinates, n: θ's length, the Jacobian's columns (the joints without mimic). */
   readonly n: number;
+  /** Number of joints, each with its frame: n plus the coupled (mimic) joints. */
+  readonly jointCount: number;
+  /** Whether some joint is coupled (jointCount > n). */
+  readonly coupled: boolean;
   readonly spec: NormalizedChainSpec;
+  /** The name of each coordinate: its leader joint's. */
   readonly jointNames: readonly string[];
+  /** The name of each joint (jointCount; jointNames when no joint is coupled). */
+  readonly frameNames: readonly string[];
   /** JOINT_REVOLUTE or JOINT_PRISMATIC per joint. */
   readonly types: Uint8Array;
+  /** JOINT_REVOLUTE or JOINT_PRISMATIC per coordinate: its leader's (types when no joint is coupled). */
+  readonly coordinateTypes: Uint8Array;
+  /** Each joint's coordinate c(j). */
+  readonly jointCoordinate: Int32Array;
+  /** Each joint's a_j in q_j = a_j·θ_{c(j)} + b_j (1 for a leader). */
+  readonly jointMultiplier: Float64Array;
+  /** Each joint's b_j in q_j = a_j·θ_{c(j)} + b_j (0 for a leader). */
+  readonly jointOffset: Float64Array;
+  /** Each coordinate's leader joint. */
+  readonly leaderJoint: Int32Array;
   /** Unit axes in each joint's own frame, 3 per joint. */
   readonly axes: Float64Array;
   /** ±1, ±2, ±3 when a joint's axis is exactly ±e_x, ±e_y, ±e_z (a faster rotation), else 0. */
@@ -645,7 +785,7 @@ export class Chain {
   readonly base: Float64Array;
   /** The origin of effector 0, the tool's (a view of effectors.origins; for a serial chain all of it). */
   readonly tool: Float64Array;
-  /** Lower and upper limits (−∞/+∞ where none). */
+  /** Lower and upper limits of each coordinate (−∞/+∞ where none); a leader's are cut by its followers' (checkMimics). */
   readonly lower: Float64Array;
   readonly upper: Float64Array;
   readonly hasLimits: boolean;
@@ -683,20 +823,38 @@ export class Chain {
   readonly isTree: boolean;
   /** 'floating' when the first six joints are the floating root (FLOATING_ROOT). */
   readonly root: RootType;
-  /** Frames that computeFrames fills, n + m (joints, then effectors): n + 1 for a serial chain. */
+  /** Frames that computeFrames fills, jointCount + m (joints, then effectors): jointCount + 1 for a serial chain. */
   readonly frameCount: number;
 
   constructor(spec: NormalizedChainSpec) {
     this.spec = spec;
     this.name = spec.name;
-    const n = (this.n = spec.joints.length);
-    this.jointNames = spec.joints.map((j) => j.name);
-    this.types = new Uint8Array(n);
+    const J = (this.jointCount = spec.joints.length);
+    // coordinates: the joints without mimic, in order; a follower takes its leader's
+    const jointCoordinate = new Int32Array(J),
+      leaders: number[] = [];
+    spec.joints.forEach((j, i) => {
+      if (!j.mimic) jointCoordinate[i] = leaders.push(i) - 1;
+    });
+    spec.joints.forEach((j, i) => {
+      if (j.mimic) jointCoordinate[i] = jointCoordinate[j.mimic.joint];
+    });
+    const n = (this.n = leaders.length);
+    this.coupled = J > n;
+    this.jointCoordinate = jointCoordinate;
+    this.leaderJoint = Int32Array.from(leaders);
+    this.jointMultiplier = Float64Array.from(spec.joints, (j) =>
+      j.mimic ? j.mimic.multiplier : 1,
+    );
+    this.jointOffset = Float64Array.from(spec.joints, (j) => (j.mimic ? j.mimic.offset : 0));
+    this.frameNames = spec.joints.map((j) => j.name);
+    this.jointNames = this.coupled ? leaders.map((i) => spec.joints[i].name) : this.frameNames;
+    this.types = new Uint8Array(J);
     const m = spec.effectors.length;
     // the Float64 data in one arena (see arenaViews); the effectors' origins last (a serial chain's is the tool's)
     const [axes, fixed, lower, upper, base, origins] = arenaViews([
-      3 * n,
-      16 * n,
+      3 * J,
+      16 * J,
       n,
       n,
       16,
@@ -704,9 +862,8 @@ export class Chain {
     ]);
     [this.axes, this.fixed, this.lower, this.upper, this.base] = [axes, fixed, lower, upper, base];
     this.tool = m === 1 ? origins : origins.subarray(0, 16);
-    this.axisKind = new Int8Array(n);
-    this.pureTranslation = new Uint8Array(n);
-    let hasLimits = false;
+    this.axisKind = new Int8Array(J);
+    this.pureTranslation = new Uint8Array(J);
     spec.joints.forEach((j, i) => {
       this.types[i] = j.type === 'prismatic' ? JOINT_PRISMATIC : JOINT_REVOLUTE;
       this.axes.set(j.axis, 3 * i);
@@ -716,20 +873,29 @@ export class Chain {
       const { xyz, rpy } = j.origin;
       this.pureTranslation[i] = rpy[0] === 0 && rpy[1] === 0 && rpy[2] === 0 ? 1 : 0;
       mat4FromPose(this.fixed, 16 * i, xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
-      this.lower[i] = j.limits ? j.limits[0] : -Infinity;
-      this.upper[i] = j.limits ? j.limits[1] : Infinity;
-      if (j.limits) hasLimits = true;
+    });
+    this.coordinateTypes = this.coupled
+      ? Uint8Array.from(leaders, (i) => this.types[i])
+      : this.types;
+    let hasLimits = false;
+    leaders.forEach((i, c) => {
+      [this.lower[c], this.upper[c]] = coordinateRange(spec.joints, i);
+      if (this.lower[c] > -Infinity || this.upper[c] < Infinity) hasLimits = true;
     });
     // parents and effectors: a tree's structure (a serial chain's parents are j − 1, its effector the tool)
     this.parents = Int32Array.from(spec.joints, (j) => (j.parent === null ? -1 : j.parent));
-    let serial = m === 1 && spec.effectors[0].parent === n - 1;
-    for (let j = 0; j < n; j++) if (this.parents[j] !== j - 1) serial = false;
+    let serial = m === 1 && spec.effectors[0].parent === J - 1;
+    for (let j = 0; j < J; j++) if (this.parents[j] !== j - 1) serial = false;
     this.isTree = !serial;
     this.root = spec.root;
-    this.frameCount = n + m;
-    const ancestors = new Uint8Array(m * n);
+    this.frameCount = J + m;
+    const jointAncestors = new Uint8Array(m * J),
+      ancestors = this.coupled ? new Uint8Array(m * n) : jointAncestors;
     spec.effectors.forEach((e, k) => {
-      for (let j = e.parent; j >= 0; j = this.parents[j]) ancestors[k * n + j] = 1;
+      for (let j = e.parent; j >= 0; j = this.parents[j]) {
+        jointAncestors[k * J + j] = 1;
+        ancestors[k * n + jointCoordinate[j]] = 1;
+      }
       const { xyz, rpy } = e.origin;
       mat4FromPose(origins, 16 * k, xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]);
     });
@@ -739,12 +905,13 @@ export class Chain {
       parents: Int32Array.from(spec.effectors, (e) => e.parent),
       origins,
       ancestors,
+      jointAncestors,
     });
     const L = chainLengths(spec);
     // With several roots on the base (a forest), an effector under another root is up to
     // ‖joints[0].origin.xyz‖ farther from P_1 than its path from that root (whose offset the links count).
     let forest = false;
-    for (let j = 1; j < n; j++) if (this.parents[j] < 0) forest = true;
+    for (let j = 1; j < J; j++) if (this.parents[j] < 0) forest = true;
     const o0 = spec.joints[0].origin.xyz,
       spread = forest ? Math.hypot(o0[0], o0[1], o0[2]) : 0;
     this.hasLimits = hasLimits;
@@ -759,17 +926,17 @@ export class Chain {
     Object.freeze(this);
   }
 
-  /** Whether joint j is a proper ancestor of joint k (on k's path to the base; not k itself). Allocation-free. */
+  /** Whether joint j is a proper ancestor of joint k (on k's path to the base; not k itself). Joints, not coordinates. Allocation-free. */
   isAncestor(j: number, k: number): boolean {
     const parents = this.parents;
-    if (!(k >= 0 && k < this.n)) return false;
+    if (!(k >= 0 && k < this.jointCount)) return false;
     // parents come first: walk up from k while the parent is after j
     let p = parents[k];
     while (p > j) p = parents[p];
     return p === j && j >= 0;
   }
 
-  /** Whether joint j moves effector e: e's joint is j or a descendant of j. Allocation-free. */
+  /** Whether coordinate θ_j moves effector e: e's joint is (a follower of) j or a descendant of one. Allocation-free. */
   movesEffector(j: number, e: number): boolean {
     return (
       j >= 0 &&
@@ -808,7 +975,7 @@ export class Chain {
    */
   checkTheta(theta: ArrayLike<number>, what = 'θ'): void {
     if (theta != null && theta.length === this.n) {
-      const types = this.types,
+      const types = this.coordinateTypes,
         lim = extentLimit(this.scale);
       let ok = true;
       for (let j = 0; j < this.n; j++) {
@@ -833,7 +1000,9 @@ export class Chain {
     }
     if (theta.length !== this.n) {
       throw new RangeError(
-        `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} joints`,
+        this.coupled
+          ? `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} coordinates (its ${this.jointCount} joints less ${this.jointCount - this.n} that follow another, mimic)`
+          : `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} joints`,
       );
     }
     for (let j = 0; j < this.n; j++) {
@@ -842,7 +1011,10 @@ export class Chain {
           `${what}[${j}] (joint "${this.jointNames[j]}") is ${String(theta[j])}; joint values must be finite numbers`,
         );
       }
-      if (this.types[j] === JOINT_PRISMATIC && !(Math.abs(theta[j]) <= extentLimit(this.scale))) {
+      if (
+        this.coordinateTypes[j] === JOINT_PRISMATIC &&
+        !(Math.abs(theta[j]) <= extentLimit(this.scale))
+      ) {
         throw new RangeError(
           `${what}[${j}] (joint "${this.jointNames[j]}") is ${theta[j]}; a prismatic joint's value must lie within ` +
             `±${shortNumber(extentLimit(this.scale))} (${shortNumber(SUPPORTED_EXTENT)}·min(1, s), the supported range)`,
@@ -882,12 +1054,12 @@ function worldPoints(
   chain: Chain,
   theta: ArrayLike<number>,
 ): { p: number[][]; u: number[][]; e: number[][] } {
-  const T = new Float64Array(16 * chain.n),
+  const T = new Float64Array(16 * chain.jointCount),
     tmp = new Float64Array(16),
     m = new Float64Array(16);
   const p: number[][] = [],
     u: number[][] = [];
-  for (let j = 0; j < chain.n; j++) {
+  for (let j = 0; j < chain.jointCount; j++) {
     const parent = chain.parents[j];
     if (parent < 0) mat4MultiplyAffine(tmp, 0, chain.base, 0, chain.fixed, 16 * j);
     else mat4MultiplyAffine(tmp, 0, T, 16 * parent, chain.fixed, 16 * j);
@@ -900,7 +1072,9 @@ function worldPoints(
       tmp[1] * ax + tmp[5] * ay + tmp[9] * az,
       tmp[2] * ax + tmp[6] * ay + tmp[10] * az,
     ]);
-    motionMatrix(m, chain.types[j], ax, ay, az, theta[j]);
+    // q_j = a_j·θ_{c(j)} + b_j
+    const q = chain.jointMultiplier[j] * theta[chain.jointCoordinate[j]] + chain.jointOffset[j];
+    motionMatrix(m, chain.types[j], ax, ay, az, q);
     mat4MultiplyAffine(T, 16 * j, tmp, 0, m, 0);
   }
   const e: number[][] = [];
@@ -954,7 +1128,7 @@ function detectPlanar(chain: Chain): PlanarInfo | null {
   let normal: number[] | null = null;
   for (const theta of poses) {
     const { u } = worldPoints(chain, theta);
-    for (let j = 0; j < n; j++) {
+    for (let j = 0; j < chain.jointCount; j++) {
       if (chain.types[j] === JOINT_REVOLUTE) {
         if (!normal) normal = u[j];
         const c = cross3(normal, u[j]);
@@ -972,7 +1146,7 @@ function detectPlanar(chain: Chain): PlanarInfo | null {
       const d = (q[0] - o[0]) * nrm[0] + (q[1] - o[1]) * nrm[1] + (q[2] - o[2]) * nrm[2];
       if (Math.abs(d) > PLANAR_TOL * scale) return null;
     }
-    for (let j = 0; j < n; j++) {
+    for (let j = 0; j < chain.jointCount; j++) {
       if (chain.types[j] === JOINT_PRISMATIC) {
         const d = u[j][0] * nrm[0] + u[j][1] * nrm[1] + u[j][2] * nrm[2];
         if (Math.abs(d) > PLANAR_TOL) return null;

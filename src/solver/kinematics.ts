@@ -29,7 +29,8 @@ import { mat4Copy, mat4MultiplyAffine, quatFromMat4 } from './linalg.ts';
 export type JacobianRows = 'position' | 'pose';
 
 /**
- * Fill `frames` (16·(n + m) numbers, m = chain.effectors.count: chain.frameCount) with T_1 … T_n
+ * Fill `frames` (16·(n + m) numbers, n = chain.jointCount, m = chain.effectors.count:
+ * chain.frameCount) with T_1 … T_n
  * (the world frame of each joint, after its motion) and then the effector frames E_1 … E_m,
  * following the parents (a serial chain: n + 1 frames, the last the end effector T_n · tool).
  * Allocation-free. Returns `frames`.
@@ -40,7 +41,7 @@ export function computeFrames(
   theta: ArrayLike<number>,
   frames: Float64Array,
 ): Float64Array {
-  const n = chain.n,
+  const n = chain.jointCount,
     parents = chain.parents,
     eff = chain.effectors,
     m = eff.count;
@@ -49,6 +50,10 @@ export function computeFrames(
       `computeFrames: frames has ${frames.length} entries; the chain "${chain.name}" needs 16·(n + m) = 16·(${n} + ${m}) = ${16 * (n + m)} (its ${n} joints and ${m} effectors)`,
     );
   }
+  const coupled = chain.coupled,
+    coordinate = chain.jointCoordinate,
+    multiplier = chain.jointMultiplier,
+    shift = chain.jointOffset;
   const fixed = chain.fixed,
     axes = chain.axes,
     types = chain.types,
@@ -61,8 +66,9 @@ export function computeFrames(
     const p = parents[j];
     const prev = p < 0 ? base : frames,
       po = p < 0 ? 0 : 16 * p;
+    // q_j = θ_j, or a_j·θ_{c(j)} + b_j for a coupled chain (mimic)
     const o = 16 * j,
-      q = theta[j];
+      q = coupled ? multiplier[j] * theta[coordinate[j]] + shift[j] : theta[j];
     // A = T_parent(j) · Trans(origin)·RPY(origin)
     if (pureTranslation[j] === 1) {
       // RPY = I: A keeps T_parent's rotation R, and its origin moves to t + R·xyz
@@ -219,6 +225,8 @@ export function effectorIndices(
  *   revolute j:  v_j = u_j × (P_e − P_j),  ω_j = u_j,   for j an ancestor of e (j moves e)
  *   prismatic j: v_j = u_j,                ω_j = 0
  *   v_j = ω_j = 0 for every other joint (a joint on another branch does not move e).
+ * With coupled (mimic) joints the column of coordinate c is the chain rule's sum over the joints
+ * it moves, J_c = Σ_{j: c(j) = c} a_j·J_j (q_j = a_j θ_c + b_j), n = chain.n columns in all.
  */
 export function stackedJacobianFromFrames(
   chain: Chain,
@@ -228,10 +236,14 @@ export function stackedJacobianFromFrames(
   selection: Int32Array | null = null,
 ): Float64Array {
   const n = chain.n,
+    J = chain.jointCount,
     axes = chain.axes,
     types = chain.types,
     eff = chain.effectors,
-    moves = eff.ancestors;
+    moves = eff.jointAncestors,
+    coupled = chain.coupled,
+    coordinate = chain.jointCoordinate,
+    multiplier = chain.jointMultiplier;
   const r = rows === 'position' ? 3 : 6;
   const k = selection === null ? eff.count : selection.length;
   if (out.length < r * k * n) {
@@ -241,8 +253,8 @@ export function stackedJacobianFromFrames(
   }
   for (let s = 0; s < k; s++) {
     const e = selection === null ? s : selection[s];
-    const eo = 16 * (n + e),
-      mo = n * e;
+    const eo = 16 * (J + e),
+      mo = J * e;
     const px = frames[eo + 12],
       py = frames[eo + 13],
       pz = frames[eo + 14];
@@ -253,15 +265,21 @@ export function stackedJacobianFromFrames(
       wx = vz + n,
       wy = wx + n,
       wz = wy + n;
-    for (let j = 0; j < n; j++) {
+    // coupled: the columns are sums (J_c = Σ_{j: c(j) = c} a_j J_j), so they start at 0
+    if (coupled) out.fill(0, vx, vx + r * n);
+    for (let j = 0; j < J; j++) {
+      // column c of joint j, and its factor a_j: ∂q_j/∂θ_c
+      const c = coupled ? coordinate[j] : j,
+        a = coupled ? multiplier[j] : 1;
       if (moves[mo + j] === 0) {
-        out[vx + j] = 0;
-        out[vy + j] = 0;
-        out[vz + j] = 0;
+        if (coupled) continue;
+        out[vx + c] = 0;
+        out[vy + c] = 0;
+        out[vz + c] = 0;
         if (r === 6) {
-          out[wx + j] = 0;
-          out[wy + j] = 0;
-          out[wz + j] = 0;
+          out[wx + c] = 0;
+          out[wy + c] = 0;
+          out[wz + c] = 0;
         }
         continue;
       }
@@ -273,27 +291,42 @@ export function stackedJacobianFromFrames(
       const ux = frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az;
       const uy = frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az;
       const uz = frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az;
+      let v0: number, v1: number, v2: number, w0: number, w1: number, w2: number;
       if (types[j] === JOINT_PRISMATIC) {
-        out[vx + j] = ux;
-        out[vy + j] = uy;
-        out[vz + j] = uz;
-        if (r === 6) {
-          out[wx + j] = 0;
-          out[wy + j] = 0;
-          out[wz + j] = 0;
-        }
+        v0 = ux;
+        v1 = uy;
+        v2 = uz;
+        w0 = w1 = w2 = 0;
       } else {
         // v_j = u_j × (P_e − P_j)
         const dx = px - frames[o + 12],
           dy = py - frames[o + 13],
           dz = pz - frames[o + 14];
-        out[vx + j] = uy * dz - uz * dy;
-        out[vy + j] = uz * dx - ux * dz;
-        out[vz + j] = ux * dy - uy * dx;
+        v0 = uy * dz - uz * dy;
+        v1 = uz * dx - ux * dz;
+        v2 = ux * dy - uy * dx;
+        w0 = ux;
+        w1 = uy;
+        w2 = uz;
+      }
+      if (coupled) {
+        // J_c += a_j J_j
+        out[vx + c] += a * v0;
+        out[vy + c] += a * v1;
+        out[vz + c] += a * v2;
         if (r === 6) {
-          out[wx + j] = ux;
-          out[wy + j] = uy;
-          out[wz + j] = uz;
+          out[wx + c] += a * w0;
+          out[wy + c] += a * w1;
+          out[wz + c] += a * w2;
+        }
+      } else {
+        out[vx + c] = v0;
+        out[vy + c] = v1;
+        out[vz + c] = v2;
+        if (r === 6) {
+          out[wx + c] = w0;
+          out[wy + c] = w1;
+          out[wz + c] = w2;
         }
       }
     }
@@ -317,7 +350,7 @@ export interface ForwardKinematicsResult {
   position: Vec3;
   /** End-effector orientation, unit quaternion [x, y, z, w] with w ≥ 0; for a tree, effector 0's. */
   orientation: Quat;
-  /** T_j for every joint j = 1..n: world transforms, 16 numbers each, column-major. */
+  /** T_j for every joint j = 1..jointCount (coupled ones too): world transforms, 16 numbers each, column-major. */
   frames: Float64Array[];
   /** The end-effector frame T_n · tool, column-major (for a tree, effector 0's: effectors[0].frame, the same array). */
   endFrame: Float64Array;
@@ -328,7 +361,7 @@ export interface ForwardKinematicsResult {
 /** Forward kinematics X = f(Θ): end-effector pose and every joint frame. Allocates the result. */
 export function forwardKinematics(chain: Chain, theta: ArrayLike<number>): ForwardKinematicsResult {
   chain.checkTheta(theta);
-  const n = chain.n;
+  const n = chain.jointCount;
   const all = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
   const frames: Float64Array[] = [];
   for (let j = 0; j < n; j++) frames.push(mat4Copy(new Float64Array(16), 0, all, 16 * j));
@@ -396,7 +429,7 @@ export function jacobian(
     // the serial chain's 6×n Jacobian, as it always was
     if (out && out.length < 6 * n)
       throw new RangeError(`jacobian: out has ${out.length} entries, 6×${n} = ${6 * n} are needed`);
-    const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
+    const frames = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
     return jacobianFromFrames(chain, frames, out ?? new Float64Array(6 * n));
   }
   const selection = all ? null : effectorIndices(chain, o.effectors as readonly string[]);

@@ -131,7 +131,8 @@ export function reachBounds(chain: Chain): ReachBounds {
   ];
   let inner = 0;
   let revoluteOnly = true;
-  for (let j = 0; j < chain.n; j++) if (chain.types[j] === JOINT_PRISMATIC) revoluteOnly = false;
+  for (let j = 0; j < chain.jointCount; j++)
+    if (chain.types[j] === JOINT_PRISMATIC) revoluteOnly = false;
   if (revoluteOnly) {
     // the distances d_i between consecutive joint origins and the tool are fixed; by the reverse
     // triangle inequality ‖E − P₁‖ ≥ d_max − Σ_{i≠max} d_i

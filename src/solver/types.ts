@@ -25,6 +25,12 @@
  *   n + 6 ordinary joints and θ starts with the six root values. In the spec, `parent` indices
  *   (of joints and of effectors) still count the listed joints from 0, and a listed root
  *   (parent null, or joint 0) hangs from the floating root.
+ *
+ * Coupled joints (URDF's mimic): `joints[i].mimic = { joint: k, multiplier: a, offset: b }` makes
+ * joint i follow joint k, q_i = a·θ_k + b. Then θ holds one coordinate per joint without `mimic`
+ * (in their order), every joint still has its frame, and the Jacobian's column of a coordinate is
+ * the chain rule's sum over the joints it moves, J_c = Σ_{j: c(j) = c} a_j · J_j (a_j = 1 for the
+ * leader itself).
  */
 export type Vec3 = [number, number, number];
 /** Unit quaternion [x, y, z, w]. */
@@ -48,6 +54,19 @@ export interface JointSpec {
   limits?: [number, number];
   /** Index of the parent joint (< this joint's index), or null for a root (on the base). Absent: the joint before (i − 1). */
   parent?: number | null;
+  /**
+   * A coupled joint (URDF's `<mimic>`): its value follows joint `joint`'s (an index into `joints`,
+   * a joint without `mimic`), θ_this = multiplier·θ_joint + offset, so it has no coordinate of
+   * its own. θ then has one entry per joint without `mimic` (see Chain.n and Chain.jointCount).
+   */
+  mimic?: MimicSpec;
+}
+
+/** θ_follower = multiplier·θ_leader + offset (multiplier default 1, non-zero; offset default 0). */
+export interface MimicSpec {
+  joint: number;
+  multiplier?: number;
+  offset?: number;
 }
 
 /** An end-effector frame on a joint: E = T_parent · Trans(origin.xyz) · RPY(origin.rpy). */

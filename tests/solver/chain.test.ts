@@ -163,7 +163,7 @@ describe('createChain: every bad field throws a ChainSpecError whose message sta
       'unknown joint field (typo "axes")',
       withJoint(3, { axes: z }),
       'joints[3].axes',
-      /^is not a known field \(known: name, type, axis, origin, limits\)$/,
+      /^is not a known field \(known: name, type, axis, origin, limits, mimic\)$/,
     ],
     [
       'unknown joint field (typo "limit")',

@@ -258,13 +258,13 @@ describe('bad trees: a ChainSpecError whose message starts with the field path',
       'unknown joint field in a tree spec',
       { joints: [ok, { ...ok, parent: 0, limit: [0, 1] }] },
       'joints[1].limit',
-      /^is not a known field \(known: name, type, axis, origin, limits, parent\)$/,
+      /^is not a known field \(known: name, type, axis, origin, limits, mimic, parent\)$/,
     ],
     [
       'a misspelt parent in a serial spec',
       { joints: [ok, { ...ok, parents: 0 }] },
       'joints[1].parents',
-      /^is not a known field \(known: name, type, axis, origin, limits, parent\)$/,
+      /^is not a known field \(known: name, type, axis, origin, limits, mimic, parent\)$/,
     ],
   ];
 
@@ -281,7 +281,7 @@ describe('bad trees: a ChainSpecError whose message starts with the field path',
       'joint is not a known field (known: name, base, joints, tool)',
     );
     expect(specError({ joints: [ok, { axes: z }] }).message).toBe(
-      'joints[1].axes is not a known field (known: name, type, axis, origin, limits)',
+      'joints[1].axes is not a known field (known: name, type, axis, origin, limits, mimic)',
     );
   });
 

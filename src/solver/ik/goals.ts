@@ -151,7 +151,7 @@ export function pinGoal(
       `pinGoal: the chain "${chain.name}" has no effector named ${JSON.stringify(String(effector))} (it has: ${chain.effectors.names.join(', ')})`,
     );
   const frames = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
-  const f = mat4Copy(new Float64Array(16), 0, frames, 16 * (chain.n + e));
+  const f = mat4Copy(new Float64Array(16), 0, frames, 16 * (chain.jointCount + e));
   const q = quatFromMat4([0, 0, 0, 1], f) as Quat;
   return { effector, position: [f[12], f[13], f[14]], orientation: q, weight };
 }
@@ -163,7 +163,7 @@ export function pinGoal(
  * every branch (4.75 m on the humanoid, whose longest path is about 1.28 m).
  */
 export function treeReach(chain: Chain): number {
-  const n = chain.n,
+  const n = chain.jointCount,
     along = new Float64Array(n);
   const len = (f: Float64Array, o: number) => Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
   for (let j = 0; j < n; j++)
@@ -204,7 +204,11 @@ export function goalReachBounds(
     let r = len(chain.effectors.origins, 16 * e);
     for (const j of path) {
       if (chain.types[j] === JOINT_PRISMATIC) {
-        const t = Math.max(Math.abs(chain.lower[j]), Math.abs(chain.upper[j]));
+        // |q_j| ≤ max over the coordinate's range of |a_j θ + b_j| (q_j = θ_j without mimic)
+        const c = chain.jointCoordinate[j],
+          a = chain.jointMultiplier[j],
+          b = chain.jointOffset[j];
+        const t = Math.max(Math.abs(a * chain.lower[c] + b), Math.abs(a * chain.upper[c] + b));
         r += Number.isFinite(t) ? t : Infinity;
       }
     }

@@ -321,7 +321,7 @@ export function selfMotion(
   const th = out ?? new Float64Array(n);
   if (th !== theta) for (let j = 0; j < n; j++) th[j] = theta[j];
 
-  const frames = new Float64Array(16 * (n + 1)),
+  const frames = new Float64Array(16 * chain.frameCount),
     J6 = new Float64Array(6 * n),
     J = new Float64Array(m * n);
   const sel = taskSelection(chain, orientation, new Float64Array(36));
@@ -335,7 +335,7 @@ export function selfMotion(
     step = new Float64Array(n);
   const gains = new Float64Array(Math.min(m, n)),
     quat = new Float64Array(4);
-  const eo = 16 * n;
+  const eo = 16 * chain.jointCount;
 
   computeFrames(chain, th, frames);
   const E0 = frames.slice(eo + 12, eo + 15);

@@ -359,6 +359,10 @@ export function resolveOptions(
       `options.nullSpace must be one of ${NULL_SPACE_OBJECTIVES.join(', ')} (got ${JSON.stringify(r.nullSpace)})`,
     );
   }
+  if (r.nullSpace === 'manipulability' && chain.coupled)
+    throw new RangeError(
+      `options.nullSpace 'manipulability' differentiates J column by column, one joint per column; the chain "${chain.name}" has coupled (mimic) joints, whose columns are sums: use 'home' or 'limits'`,
+    );
   nonNegativeOption('nullSpaceGain', r.nullSpaceGain);
   positiveOption('orientationWeight', r.orientationWeight);
   wholeOption('restarts', r.restarts, 0, 1000);

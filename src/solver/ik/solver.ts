@@ -776,9 +776,9 @@ export class IKSolver {
    * Throws a RangeError naming options.method.
    */
   private checkMethod(o: ResolvedIKOptions, levels: number, K: number): void {
-    if (o.method === 'ccd' && (K > 1 || this.chain.isTree))
+    if (o.method === 'ccd' && (K > 1 || this.chain.isTree || this.chain.coupled))
       throw new RangeError(
-        `options.method 'ccd' turns a serial chain's end toward one goal; ${K > 1 ? `with ${K} goals` : 'on a tree'} use 'dls', 'pinv', 'sdls' or 'transpose'`,
+        `options.method 'ccd' turns a serial chain's end toward one goal, one joint at a time; ${K > 1 ? `with ${K} goals` : this.chain.isTree ? 'on a tree' : 'with coupled (mimic) joints'} use 'dls', 'pinv', 'sdls' or 'transpose'`,
       );
     if (levels > 1 && o.method !== 'dls' && o.method !== 'pinv')
       throw new RangeError(
@@ -1488,7 +1488,7 @@ export class IKSolver {
       pairs = this.errPairs,
       s = chain.scale;
     let all = true;
-    const eo0 = 16 * (n + this.goalEffector[0]);
+    const eo0 = 16 * (chain.jointCount + this.goalEffector[0]);
     rec.position[0] = frames[eo0 + 12];
     rec.position[1] = frames[eo0 + 13];
     rec.position[2] = frames[eo0 + 14];
@@ -1642,7 +1642,7 @@ export class IKSolver {
       for (let j = 0; j < n; j++) {
         let g = 0;
         for (let q = 0; q < K; q++) {
-          const eo = 16 * (n + this.goalEffector[q]),
+          const eo = 16 * (chain.jointCount + this.goalEffector[q]),
             r = 6 * q * n;
           const ex = this.goalPos[3 * q] - frames[eo + 12],
             ey = this.goalPos[3 * q + 1] - frames[eo + 13],
@@ -2133,7 +2133,7 @@ export class IKSolver {
    */
   private extendedTowardGoal(J6: Float64Array, frames: Float64Array): boolean {
     const n = this.chain.n,
-      eo = 16 * n;
+      eo = 16 * this.chain.jointCount;
     const posErr = this.record.positionError;
     const ex = (this.goalPos[0] - frames[eo + 12]) / posErr;
     const ey = (this.goalPos[1] - frames[eo + 13]) / posErr;
@@ -2195,7 +2195,7 @@ export class IKSolver {
    * errPairs[2g + 1]. Allocation-free.
    */
   private goalErrorInto(frames: Float64Array, g: number, d6: Float64Array, at: number): void {
-    const eo = 16 * (this.chain.n + this.goalEffector[g]),
+    const eo = 16 * (this.chain.jointCount + this.goalEffector[g]),
       G = this.goalPos,
       pairs = this.errPairs;
     d6[at] = G[3 * g] - frames[eo + 12];
