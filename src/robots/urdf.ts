@@ -16,14 +16,16 @@
  * Refused, with a URDFError naming the element and its line: text that is not XML, a document
  * without <robot>, a tip or root that is not a link, two joints with the same child (a link with
  * two parents) and loops, a `floating` or `planar` joint on the path (six or three coordinates in
- * one joint: ChainSpec has one per joint), a `mimic` joint on the path (see below), and any
+ * one joint: ChainSpec has one per joint), a mimic loop or a mimic of a fixed joint, and any
  * number that is not finite.
  *
- * Mimic joints: a mimic joint follows its leader, θ = multiplier·θ_leader + offset, so the two are
- * one coordinate and the leader's Jacobian column is the sum of both joints' columns. ChainSpec
- * has no coupled joints (one coordinate per joint throughout the solver, its limits and its
- * panels), so a mimic joint on the path is refused; mimic joints elsewhere (a gripper's second
- * finger, off the arm's path) are read and left out.
+ * Mimic joints: a mimic joint M follows its leader L, q_M = a·q_L + b (a = multiplier, default 1;
+ * b = offset, default 0), so the two are one coordinate, and by the chain rule the coordinate's
+ * Jacobian column is J_L + a·J_M (ChainSpec's `mimic`, chain.ts). A mimic of a mimic is followed to
+ * the first leader, q = a₂(a₁q_L + b₁) + b₂. When the leader is on none of the tips' paths (a
+ * gripper's right finger chosen alone, its leader on the left finger), the first of its followers
+ * on the paths stands for it, a coordinate of its own whose range is its limits ∩ a·[lo_L, hi_L] + b,
+ * and the leader's other followers follow that one: q_k = (a_k/a_f)(q_f − b_f) + b_k.
  */
 import {
   ChainSpecError,
@@ -417,16 +419,14 @@ function linkOf(robot: URDFRobot, name: string): URDFLink | undefined {
   return robot.links.find((l) => l.name === name);
 }
 
-/** Whether chainFromURDF takes this path's joints: no floating or planar joint, no movable mimic joint. */
+/** Whether chainFromURDF takes this path's joints: no floating or planar joint. */
 function usablePath(path: readonly URDFJoint[]): boolean {
-  return !path.some(
-    (j) => j.type === 'floating' || j.type === 'planar' || (j.mimic !== null && isMovable(j)),
-  );
+  return !path.some((j) => j.type === 'floating' || j.type === 'planar');
 }
 
 /**
  * The links below `root` that a chain can end on, in document order: a movable joint on the path
- * from the root, and none that chainFromURDF refuses (floating, planar, a movable mimic joint).
+ * from the root, and none that chainFromURDF refuses (floating, planar).
  */
 export function usableTips(robot: URDFRobot, root: string = robot.root): string[] {
   return robot.links
@@ -474,9 +474,26 @@ function handAbove(robot: URDFRobot, root: string, leaf: string): string | null 
   return null;
 }
 
+/** The coordinates of a path's movable joints: one per first leader (a mimic of a joint on the path adds none). */
+function coordinateCount(robot: URDFRobot, path: readonly URDFJoint[]): number {
+  const leaders = new Set<string>();
+  for (const j of path) {
+    if (!isMovable(j)) continue;
+    let at = j;
+    // follow the mimics up to the first leader (a loop stops the walk; chainFromURDF refuses it)
+    for (let hops = 0; at.mimic && hops < robot.joints.length; hops++) {
+      const next = robot.joints.find((x) => x.name === at.mimic!.joint);
+      if (!next || !isMovable(next)) break;
+      at = next;
+    }
+    leaders.add(at.name);
+  }
+  return leaders.size;
+}
+
 /**
  * The default tip: of the leaves below `root` whose path chainFromURDF takes, the one with the
- * most movable joints on its path (the first in the file among equals), or the hand above it
+ * most coordinates on its path (movable joints, a mimic of one on the path not counted) (the first in the file among equals), or the hand above it
  * where its fingers part (handAbove: an arm's gripper, the Panda's panda_hand, not a finger);
  * when no leaf is usable, the leaf with the most movable joints all the same (chainFromURDF then
  * says what is wrong with it).
@@ -490,7 +507,7 @@ export function defaultTip(robot: URDFRobot, root: string): string {
   for (const l of robot.links) {
     if (robot.childJoints.has(l.name)) continue;
     const path = pathToTip(robot, root, l.name);
-    const count = path.filter(isMovable).length;
+    const count = coordinateCount(robot, path);
     if (count > anyCount) [any, anyCount] = [l.name, count];
     if (usablePath(path) && count > bestCount) [best, bestCount] = [l.name, count];
   }
@@ -600,12 +617,6 @@ function addPath(build: ChainBuild, path: readonly URDFJoint[], tip: string) {
       pending.push(j);
       continue;
     }
-    if (j.mimic)
-      throw new URDFError(
-        j.mimic.line,
-        `${el}: <mimic>`,
-        `makes it follow ${JSON.stringify(j.mimic.joint)}, and it lies on the path to ${JSON.stringify(tip)}; coupled joints are not supported (the chain has one coordinate per joint), so choose a tip whose path has no mimic joint`,
-      );
     let k = build.index.get(j.name);
     if (k === undefined) {
       k = build.joints.length;
@@ -625,6 +636,87 @@ function addPath(build: ChainBuild, path: readonly URDFJoint[], tip: string) {
   }
   // tipPath made sure the path has a movable joint
   return { parent: parent!, origin: folded(pending, null) };
+}
+
+/** A mimic joint's first leader and its q = a·q_leader + b, following mimics of mimics; refuses loops and fixed leaders. */
+function firstLeader(
+  robot: URDFRobot,
+  j: URDFJoint,
+): { leader: URDFJoint; multiplier: number; offset: number } {
+  let a = 1,
+    b = 0,
+    at = j;
+  const seen = [j.name];
+  while (at.mimic) {
+    const m = at.mimic,
+      el = `<joint name=${JSON.stringify(at.name)}>: <mimic>`;
+    // q_at = a_m·q_next + b_m, so q_j = a·q_at + b = (a·a_m)·q_next + (a·b_m + b)
+    b = a * m.offset + b;
+    a = a * m.multiplier;
+    const next = robot.joints.find((x) => x.name === m.joint)!;
+    if (seen.includes(next.name))
+      throw new URDFError(
+        m.line,
+        el,
+        `closes a loop of mimic joints (${[...seen, next.name].join(' → ')}); some joint must lead`,
+      );
+    if (!isMovable(next))
+      throw new URDFError(
+        m.line,
+        el,
+        `follows ${JSON.stringify(next.name)}, a ${next.type} joint, which has no value to follow`,
+      );
+    seen.push(next.name);
+    at = next;
+  }
+  return { leader: at, multiplier: a, offset: b };
+}
+
+/**
+ * Turn the build's URDF mimic joints into ChainSpec's: each follows its first leader when the
+ * leader is in the chain; else the first of the leader's followers in the chain stands for it (see
+ * the module's comment), with the leader's limits mapped onto it, and the others follow that one.
+ */
+function couple(robot: URDFRobot, build: ChainBuild): void {
+  const stand = new Map<string, { index: number; multiplier: number; offset: number }>();
+  build.from.forEach((j, k) => {
+    if (!j.mimic) return;
+    const { leader, multiplier: a, offset: b } = firstLeader(robot, j);
+    const l = build.index.get(leader.name);
+    const spec = build.joints[k];
+    if (l !== undefined) {
+      spec.mimic = { joint: l, multiplier: a, offset: b };
+      return;
+    }
+    const s = stand.get(leader.name);
+    if (s) {
+      // q_k = a·q_L + b with q_L = (q_s − b_s)/a_s: q_k = (a/a_s)·q_s + (b − (a/a_s)·b_s)
+      const r = a / s.multiplier;
+      spec.mimic = { joint: s.index, multiplier: r, offset: b - r * s.offset };
+      return;
+    }
+    if (a === 0)
+      throw new URDFError(
+        j.mimic.line,
+        `<joint name=${JSON.stringify(j.name)}>: <mimic>`,
+        'has multiplier 0: the joint does not move, so make it a fixed joint',
+      );
+    stand.set(leader.name, { index: k, multiplier: a, offset: b });
+    // its range: its own limits ∩ a·[lo_L, hi_L] + b (the bounds swapped when a < 0)
+    if (leader.limits) {
+      const x = a * leader.limits[0] + b,
+        y = a * leader.limits[1] + b;
+      const [lo, hi] = a > 0 ? [x, y] : [y, x];
+      const own = spec.limits;
+      spec.limits = own ? [Math.max(own[0], lo), Math.min(own[1], hi)] : [lo, hi];
+      if (spec.limits[0] > spec.limits[1])
+        throw new URDFError(
+          j.line,
+          `<joint name=${JSON.stringify(j.name)}>`,
+          `has limits [${own![0]}, ${own![1]}] that it cannot meet while it follows ${JSON.stringify(leader.name)} within that joint's limits [${leader.limits[0]}, ${leader.limits[1]}]`,
+        );
+    }
+  });
 }
 
 /**
@@ -653,6 +745,7 @@ export function chainFromURDF(text: string, options: URDFChainOptions = {}): Cha
     tip,
     ...addPath(build, tipPath(robot, root, tip, seen), tip),
   }));
+  couple(robot, build);
   // a serial chain: every joint's parent is the one before it (the default), and the tool
   const spec: ChainSpec = options.tips
     ? {

@@ -177,7 +177,7 @@ export interface LinkAttachment {
 
 /**
  * The frame each link below `root` rides on, for a chain whose joints are `jointNames` (the URDF
- * joints the chain was built from, in its order: chain.jointNames), and A_link (see the module's
+ * joints the chain was built from, in its order, mimic joints included: chain.frameNames), and A_link (see the module's
  * comment). Links not below the root are left out.
  */
 export function linkAttachments(

@@ -260,7 +260,7 @@ describe('chainFromURDF: semantics', () => {
     const t = robot([
       ['arm', 'revolute', 'base', 'hand', LIM],
       ['cam', 'fixed', 'base', 'camera', ''],
-      // first in the file and as deep as f2, but its path has a movable mimic joint
+      // first in the file and as deep as f1 (a mimic joint is a coordinate too: its leader is off the path)
       [
         'finger2',
         'prismatic',
@@ -272,7 +272,7 @@ describe('chainFromURDF: semantics', () => {
     ]);
     const r = parseURDF(t);
     expect(defaultTip(r, r.root)).toBe('hand');
-    expect(usableTips(r)).toEqual(['hand', 'f1']);
+    expect(usableTips(r)).toEqual(['hand', 'f2', 'f1']);
     // the bundled Panda: its hand (7 joints), not its left finger (8, the deepest usable leaf)
     const panda = parseURDF(readFileSync(`${ROBOTS}/panda/panda_arm_hand.urdf`, 'utf8'));
     expect(defaultTip(panda, panda.root)).toBe('panda_hand');
@@ -287,27 +287,30 @@ describe('chainFromURDF: semantics', () => {
     expect(urdfError(() => chainFromURDF(only)).message).toMatch(/<joint name="free"> is floating/);
   });
 
-  it('the default tip skips a leaf behind a mimic joint, and limbs that part at the body are not fingers', () => {
+  it('the default tip counts coordinates (a mimic of a joint on the path adds none), and limbs that part at the body are not fingers', () => {
     const t = robot([
       ['waist', 'revolute', 'base', 'body', LIM],
-      // first in the file and the deepest, but its path has a movable mimic joint
-      ['m1', 'revolute', 'body', 'a1', `${LIM}<mimic joint="n1"/>`],
+      // first in the file and the deepest, four joints but three coordinates: m3 follows m2
+      ['m1', 'revolute', 'body', 'a1', LIM],
       ['m2', 'revolute', 'a1', 'a2', LIM],
-      ['m3', 'revolute', 'a2', 'a3', LIM],
+      ['m3', 'revolute', 'a2', 'a3', `${LIM}<mimic joint="m2"/>`],
       ['n1', 'revolute', 'body', 'b1', LIM],
       ['n2', 'revolute', 'b1', 'b2', LIM],
       ['n3', 'revolute', 'b2', 'b3', LIM],
     ]);
     const r = parseURDF(t);
-    // body has two branches of three joints: limbs, so the leaf b3 (waist, n1, n2, n3)
+    // body has two branches of three joints: limbs, so the leaf b3 (waist, n1, n2, n3: four coordinates)
     expect(defaultTip(r, r.root)).toBe('b3');
     expect(chainFromURDF(t).joints.map((j) => j.name)).toEqual(['waist', 'n1', 'n2', 'n3']);
+    // the a3 branch is a chain like any other: four joints, three coordinates
+    const a3 = createChain(chainFromURDF(t, { tip: 'a3' }));
+    expect([a3.jointCount, a3.n]).toEqual([4, 3]);
     // a flange with fixed frames only (the iiwa's link 7: two tool frames) is not a hand either
     const iiwa = parseURDF(readFileSync(`${ROBOTS}/iiwa14/iiwa14_no_collision.urdf`, 'utf8'));
     expect(defaultTip(iiwa, iiwa.root)).toBe('iiwa_link_ee_kuka');
   });
 
-  it('defaultTips: the usable leaves in document order (not a fixed-only leaf, not one behind a mimic joint)', () => {
+  it('defaultTips: the usable leaves in document order (not a fixed-only leaf; one behind a mimic joint is one)', () => {
     const t = robot([
       ['hipL', 'revolute', 'pelvis', 'thighL', LIM],
       ['kneeL', 'revolute', 'thighL', 'footL', LIM],
@@ -319,13 +322,14 @@ describe('chainFromURDF: semantics', () => {
       ['mim', 'revolute', 'thighR', 'tail', `${LIM}<mimic joint="hipR"/>`],
     ]);
     const r = parseURDF(t);
-    expect(defaultTips(r)).toEqual(['footL', 'toeR']);
+    expect(defaultTips(r)).toEqual(['footL', 'toeR', 'tail']);
     // below another root, its leaves only
     expect(defaultTips(r, 'thighL')).toEqual(['footL']);
-    // the tree they give: one effector per tip, named as the link, 4 joints
+    // the tree they give: one effector per tip, named as the link, 5 joints, 4 coordinates (mim follows hipR)
     const spec = chainFromURDF(t, { tips: defaultTips(r) });
-    expect(spec.effectors?.map((e) => e.name)).toEqual(['footL', 'toeR']);
-    expect(spec.joints.map((j) => j.name)).toEqual(['hipL', 'kneeL', 'hipR', 'kneeR']);
+    expect(spec.effectors?.map((e) => e.name)).toEqual(['footL', 'toeR', 'tail']);
+    expect(spec.joints.map((j) => j.name)).toEqual(['hipL', 'kneeL', 'hipR', 'kneeR', 'mim']);
+    expect(spec.joints[4].mimic).toEqual({ joint: 2, multiplier: 1, offset: 0 });
     // no usable leaf: defaultTip's choice, whose error names what is wrong
     const only = robot([
       ['free', 'floating', 'base', 'body', ''],
@@ -449,15 +453,63 @@ describe('chainFromURDF: bad input is refused, naming the element and its line',
     expect(chainFromURDF(t, { tip: 'l1' }).joints.map((j) => j.name)).toEqual(['a']);
   });
 
-  it('a mimic joint on the path', () => {
+  it('a loop of mimic joints', () => {
     const t = robot([
-      ['a', 'revolute', 'base', 'l1', LIM],
+      ['a', 'revolute', 'base', 'l1', `${LIM}<mimic joint="c"/>`],
       ['b', 'revolute', 'l1', 'l2', `${LIM}<mimic joint="a" multiplier="-2" offset="0.1"/>`],
+      ['c', 'revolute', 'l2', 'l3', `${LIM}<mimic joint="b"/>`],
+    ]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'l3' }));
+    // followed from a, the first on the path: a → c → b, whose mimic leads back to a
+    expect(e.element).toBe('<joint name="b">: <mimic>');
+    expect(e.line).toBe(lineOf(t, '<mimic joint="a"'));
+    expect(e.message).toMatch(/closes a loop of mimic joints \(a → c → b → a\)/);
+  });
+
+  it('a mimic of a fixed joint', () => {
+    const t = robot([
+      ['bolt', 'fixed', 'base', 'l0', ''],
+      ['a', 'revolute', 'l0', 'l1', `${LIM}<mimic joint="bolt"/>`],
+    ]);
+    const e = urdfError(() => chainFromURDF(t, { tip: 'l1' }));
+    expect(e.element).toBe('<joint name="a">: <mimic>');
+    expect(e.line).toBe(lineOf(t, '<mimic'));
+    expect(e.message).toMatch(/follows "bolt", a fixed joint, which has no value to follow/);
+  });
+
+  it("a mimic joint whose limits its leader's cannot meet", () => {
+    const t = robot([
+      ['a', 'revolute', 'base', 'l1', '<limit lower="0" upper="1"/>'],
+      [
+        'b',
+        'revolute',
+        'l1',
+        'l2',
+        '<limit lower="2" upper="3"/><mimic joint="a" multiplier="1" offset="0"/>',
+      ],
     ]);
     const e = urdfError(() => chainFromURDF(t, { tip: 'l2' }));
-    expect(e.element).toBe('<joint name="b">: <mimic>');
-    expect(e.line).toBe(lineOf(t, '<mimic'));
-    expect(e.message).toMatch(/coupled joints are not supported/);
+    expect(e.element).toBe('<joint name="b">');
+    expect(e.line).toBe(lineOf(t, '<joint name="b"'));
+    expect(e.message).toMatch(
+      /joints\[1\]\.limits cannot be met while joints\[0\] \("a"\) stays within its own limits/,
+    );
+    // the leader off the path: its follower stands for it, and the same limits are refused there
+    const off = robot([
+      ['a', 'revolute', 'base', 'l1', '<limit lower="0" upper="1"/>'],
+      [
+        'b',
+        'revolute',
+        'base',
+        'l2',
+        '<limit lower="2" upper="3"/><mimic joint="a" multiplier="1" offset="0"/>',
+      ],
+    ]);
+    const f = urdfError(() => chainFromURDF(off, { tip: 'l2' }));
+    expect(f.element).toBe('<joint name="b">');
+    expect(f.message).toMatch(
+      /cannot meet while it follows "a" within that joint's limits \[0, 1\]/,
+    );
   });
 
   it('a non-finite number (nan in an origin)', () => {
