@@ -109,12 +109,15 @@ export class RealRobotBox {
       if (o) void this.open(o.value, o.dataset.tip);
     });
     byId(box, 'urdf-open').addEventListener('click', () => void this.open(input.value.trim()));
-    file.addEventListener('change', () => {
+    const chosen = () => {
       const list = [...(file.files ?? [])];
       if (list.length > 0)
         void this.openFiles(list.map((f) => ({ path: f.webkitRelativePath || f.name, file: f })));
       file.value = '';
-    });
+    };
+    file.addEventListener('change', chosen);
+    // files chosen while this code was still loading (the box opened, Open URDF… used at once)
+    chosen();
     this.tip.addEventListener('change', () => this.show(this.tip.value));
   }
 
@@ -197,12 +200,16 @@ export class RealRobotBox {
         }),
       );
       this.tip.disabled = false;
-      const names = chain.jointNames;
+      const names = chain.frameNames;
+      // with mimic joints: how many follow a leader, so that the count of sliders adds up
+      const coupled = chain.coupled
+        ? `, ${chain.jointCount - chain.n} of them following another (mimic): ${chain.n} coordinates`
+        : '';
       this.status.textContent =
-        `${robot.name}: ${chain.n} joints (${names[0]} … ${names[names.length - 1]}) from the root link ` +
+        `${robot.name}: ${chain.jointCount} joints (${names[0]} … ${names[names.length - 1]}${coupled}) from the root link ` +
         `${robot.root} to the tip ${end}, read from ${address}.`;
       this.error.textContent = '';
-      this.showVisuals(chain, visuals, linkAttachments(robot, chain.jointNames), source);
+      this.showVisuals(chain, visuals, linkAttachments(robot, chain.frameNames), source);
       // the robot's name, its tip and the tip list in view (a link opens the box closed)
       this.box.open = true;
       return true;
