@@ -11,7 +11,7 @@
  * opening requests none of them and no more JavaScript than the budget. A lesson's plots are
  * counted by page: a lesson loads the code of the plot kinds it has (its HTML's data-plot), not
  * every kind, so each lesson is measured with its own; a lesson with a `robot=` figure counts the
- * URDF reader that reads its robot (ROBOT_FIGURES_CHUNK) in its first load too.
+ * reader of its robots' chains (ROBOT_FIGURES_CHUNK) in its first load too.
  */
 import { gzipSync } from 'node:zlib';
 import { relative } from 'node:path';
@@ -114,7 +114,7 @@ export const plotChunk = (kind: string): string =>
 
 /**
  * The chunk a lesson loads as it opens when it has a `robot=` figure (src/pages/lesson/
- * robotFigures.ts: the bundled robot's URDF fetched and read, with the URDF reader).
+ * robotFigures.ts: the bundled robots' chains read from the JSON the build wrote into the page).
  */
 export const ROBOT_FIGURES_CHUNK = 'robotFigures';
 

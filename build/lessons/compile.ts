@@ -11,6 +11,8 @@
  * checked against src/model/lesson/schema.ts and written into data attributes, escaped.
  */
 import { bundledRobotChains } from './robots.ts';
+import { ROBOT_CHAINS_ID } from '../../src/model/bundledRobots.ts';
+import { toChainSpec } from '../../src/solver/index.ts';
 import katex from 'katex';
 import markdownit, {
   type MarkdownIt,
@@ -970,6 +972,18 @@ export function compileLesson(file: string, source: string): CompiledLesson {
       { figure: renderFigure, plot: renderPlot, formula: renderFormula, exercise: renderExercise }[
         d.name
       ](ctx, d),
+    );
+  }
+  // the bundled robots' chains, for the page's robot= figures (src/pages/lesson/robotFigures.ts):
+  // JSON data, `<` escaped so that nothing in it closes the element
+  const robots = [...ctx.figures.values()].flatMap((f) => (f.config.robot ? [f.config.robot] : []));
+  if (robots.length) {
+    const all = bundledRobotChains();
+    const specs = Object.fromEntries(
+      [...new Set(robots)].map((name) => [name, toChainSpec(all.get(name)!.spec)]),
+    );
+    html.push(
+      `<script type="application/json" id="${ROBOT_CHAINS_ID}">${JSON.stringify(specs).replace(/</g, '\\u003c')}</script>\n`,
     );
   }
   const slug = (file.split('/').pop() ?? file).replace(/\.md$/, '');

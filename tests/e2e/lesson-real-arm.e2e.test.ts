@@ -1,6 +1,7 @@
 /**
- * Lesson 10.7, the Panda, in Chromium: the page fetches the arm's URDF from the site's robots/
- * folder and both figures draw it; the self-motion slider, moved with the keyboard, swings the
+ * Lesson 10.7, the Panda, in Chromium: the page reads the arm's chain from the JSON the build
+ * wrote into it (from the site's robots/ URDF, which the page then need not fetch nor parse: its
+ * hand is where Node's chainFromURDF of the same file puts it) and both figures draw it; the self-motion slider, moved with the keyboard, swings the
  * elbow (the joints move by more than 1 rad) while the hand holds its pose: the position error
  * from the start, measured from the figure's own frames, stays below 10⁻⁶ m and the orientation
  * error below 10⁻⁶ rad; walked to the right end, the joint-limits plot marks joint 1 past its
@@ -8,9 +9,12 @@
  * and wrong, the κ plot says κ grows along the line, no console errors, axe finds nothing serious.
  * Screenshots at 1366×768 and 390×844 go to screenshots/lesson-real-arm-*.png.
  */
+import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { axeSerious, nextFrames, screenshot, withPage } from './harness.ts';
+import { REPO_ROOT, axeSerious, nextFrames, screenshot, withPage } from './harness.ts';
+import { chainFromURDF } from '../../src/robots/index.ts';
+import { createChain, forwardKinematics } from '../../src/solver/index.ts';
 import { type LessonWindow, answer, baseURL, exState, openLesson } from './lessonDriver.ts';
 
 const SLUG = '10-7-real-arm';
@@ -61,14 +65,19 @@ describe.skipIf(!baseURL)('lesson 10.7: the Panda from its URDF', () => {
       });
       await page.reload({ waitUntil: 'load' });
       await openLesson(page, SLUG);
-      expect(
-        fetched.some((p) => p.endsWith(URDF_PATH)),
-        `fetched ${fetched.join(', ')}`,
-      ).toBe(true);
+      expect(fetched, 'URDF files fetched').toEqual([]);
       expect(await page.locator('.figure-error').count()).toBe(0);
       await showFigure(page, 'swivel');
       const start = await pose(page);
       expect(start.theta.length).toBe(7);
+      // the chain the build wrote is the URDF's: the hand where Node's reading of the file puts it
+      const node = createChain(
+        chainFromURDF(readFileSync(`${REPO_ROOT}/public${URDF_PATH}`, 'utf8'), {
+          tip: 'panda_hand',
+        }),
+      );
+      const E = forwardKinematics(node, start.theta).position;
+      for (let c = 0; c < 3; c++) expect(start.E[c]).toBeCloseTo(E[c], 12);
       await screenshot(page, 'lesson-real-arm-1366');
 
       // the self-motion slider, by the keyboard: 150 steps of 0.01 rad to the right

@@ -123,15 +123,13 @@ const exercises: ExerciseController[] = [];
 const plots: { kind: string; handle: { dispose(): void }; make(): { dispose(): void } }[] = [];
 
 // ---------------------------------------------------------------- figures
-// the bundled robots that `robot=` figures name, fetched before the figures are made (only on a
-// page that has one: the URDF reader is a chunk of its own)
+// the bundled robots that `robot=` figures name, read before the figures are made from the chains
+// the build wrote into the page (only on a page that has one: a chunk of its own)
 const robotNames = [
   ...document.querySelectorAll<HTMLElement>('figure.ik-figure[data-opt-robot]'),
 ].map((f) => f.dataset.optRobot!);
 const robotsRead = robotNames.length
-  ? await import('./robotFigures.ts').then((m) =>
-      m.loadRobotChains(robotNames, new URL('../', location.href)),
-    )
+  ? await import('./robotFigures.ts').then((m) => m.loadRobotChains(robotNames, document))
   : new Map<string, Chain | Error>();
 const robotChains = new Map<string, Chain>();
 for (const [name, c] of robotsRead) if (!(c instanceof Error)) robotChains.set(name, c);

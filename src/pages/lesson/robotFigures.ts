@@ -1,36 +1,41 @@
 /**
- * The bundled robots a lesson's `robot=` figures name (src/robots/bundled.ts), fetched from the
- * site's robots/ folder (public/robots in the repository) and read by chainFromURDF. Loaded only
- * by a page with such a figure, so that the URDF reader is not in every lesson's first load.
+ * The bundled robots a lesson's `robot=` figures name (src/model/bundledRobots.ts): the chain spec
+ * of each, which the build read from the robot's URDF file (build/lessons/robots.ts, chainFromURDF)
+ * and wrote into the page as JSON (ROBOT_CHAINS_ID), so that the page needs no URDF reader. The
+ * JSON is data: parsed, and every spec checked by createChain as any chain from a file is.
+ * Loaded only by a page with such a figure.
  */
-import { chainFromURDF } from '../../robots/index.ts';
-import { BUNDLED_ROBOTS, type BundledRobotName } from '../../model/bundledRobots.ts';
+import { BUNDLED_ROBOTS, ROBOT_CHAINS_ID } from '../../model/bundledRobots.ts';
 import { type Chain, createChain } from '../../solver/index.ts';
 
 /** Each robot's chain by name, or the Error that says why it could not be read. */
-export async function loadRobotChains(
+export function loadRobotChains(
   names: readonly string[],
-  /** The site's root (lesson pages are at lessons/<name>.html: their root is ../). */
-  root: URL,
-): Promise<Map<string, Chain | Error>> {
+  doc: Document,
+): Map<string, Chain | Error> {
   const out = new Map<string, Chain | Error>();
-  await Promise.all(
-    [...new Set(names)].map(async (name) => {
-      if (!Object.hasOwn(BUNDLED_ROBOTS, name)) {
-        out.set(name, new Error(`there is no bundled robot “${name}”`));
-        return;
-      }
-      const robot = BUNDLED_ROBOTS[name as BundledRobotName];
-      const url = new URL(robot.file, root);
-      try {
-        const r = await fetch(url);
-        if (!r.ok)
-          throw new Error(`${url.pathname} could not be fetched: ${r.status} ${r.statusText}`);
-        out.set(name, createChain(chainFromURDF(await r.text(), { tip: robot.tip })));
-      } catch (e) {
-        out.set(name, e instanceof Error ? e : new Error(String(e)));
-      }
-    }),
-  );
+  let specs: unknown = null,
+    why = `the page has no <script id="${ROBOT_CHAINS_ID}"> with the robots' chains (the lesson build writes it)`;
+  const el = doc.getElementById(ROBOT_CHAINS_ID);
+  try {
+    if (el) specs = JSON.parse(el.textContent ?? '');
+  } catch (e) {
+    why = `the page's robot chains are not valid JSON (${(e as Error).message})`;
+  }
+  for (const name of new Set(names)) {
+    try {
+      if (!Object.hasOwn(BUNDLED_ROBOTS, name))
+        throw new Error(`there is no bundled robot “${name}”`);
+      const spec =
+        specs !== null && typeof specs === 'object' && Object.hasOwn(specs, name)
+          ? (specs as Record<string, unknown>)[name]
+          : undefined;
+      if (spec === undefined)
+        throw new Error(el && specs !== null ? `the page has no chain for it` : why);
+      out.set(name, createChain(spec));
+    } catch (e) {
+      out.set(name, e instanceof Error ? e : new Error(String(e)));
+    }
+  }
   return out;
 }
