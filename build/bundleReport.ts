@@ -100,6 +100,10 @@ export const ON_DEMAND: readonly { chunk: string; why: string }[] = [
     why: "Follow me: the teacher's own page opened from the class dashboard with ?class=…&lead",
   },
   {
+    chunk: 'present',
+    why: 'present mode (the playground’s lecture console, the character page’s readouts), when its button is pressed or the page opens with ?present (the playground embedded too)',
+  },
+  {
     chunk: 'updateNotice',
     why: '"Reload for the new version", when a new deployment\'s service worker waits',
   },

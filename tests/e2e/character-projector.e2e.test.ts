@@ -78,6 +78,8 @@ describe.skipIf(!baseURL)('character page: present mode', () => {
       await page.setViewportSize({ width: 1366, height: 768 });
       await ready(page);
       await page.click('#btn-present');
+      // (present mode's code loads on the first press, then it turns on)
+      await page.waitForSelector('#btn-present[aria-pressed="true"]', { timeout: 20_000 });
       await nextFrames(page, 4);
       expect(await page.evaluate(() => document.body.classList.contains('present'))).toBe(true);
       expect(await page.isVisible('.panel')).toBe(false);

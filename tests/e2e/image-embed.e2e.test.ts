@@ -235,6 +235,8 @@ describe.skipIf(!baseURL)('images and embedding', () => {
 
       // present mode: the panels are hidden, so the image is the scene (the window) with its readouts
       await page.locator('#btn-present').click();
+      // (present mode's code loads on the first press, then it turns on)
+      await page.waitForSelector('#btn-present[aria-pressed="true"]', { timeout: 20_000 });
       await waitForStableCanvas(page);
       const present = pngFromDataURL(
         await page.evaluate(() => (window as unknown as { ik: ImageApi }).ik.exportPNG()),

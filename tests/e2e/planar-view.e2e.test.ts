@@ -151,6 +151,8 @@ describe.skipIf(!baseURL)('the planar view', () => {
       for (const g of await glyphSizes())
         expect(g.w > 0 && g.h > 0 && g.before, JSON.stringify(g)).toBe(true);
       await page.locator('#btn-present').click();
+      // (present mode's code loads on the first press, then it turns on)
+      await page.waitForSelector('#btn-present[aria-pressed="true"]', { timeout: 20_000 });
       await nextFrames(page, 2);
       for (const g of await glyphSizes())
         expect(g.w > 0 && g.h > 0 && g.before, `present mode: ${JSON.stringify(g)}`).toBe(true);

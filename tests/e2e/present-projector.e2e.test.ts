@@ -267,6 +267,8 @@ describe.skipIf(!baseURL)('present mode', () => {
         ik.step();
       });
       await btn.click();
+      // present mode's code loads on this first press (ON_DEMAND 'present'), then it turns on
+      await page.waitForSelector('#btn-present[aria-pressed="true"]', { timeout: 20_000 });
       await waitForStableCanvas(page);
       const during = await layout(page);
       expect(during.present).toBe(true);

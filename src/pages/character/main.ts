@@ -13,7 +13,7 @@
  * site instead (urdfBox.ts, loaded on demand, as is the panel's Real robot box): one goal per tip.
  */
 import { browserStorage } from '../../widgets/storage.ts';
-import { PresentMode } from '../../widgets/present.ts';
+import type { PresentMode } from '../../widgets/present.ts';
 import { SigmaBars } from '../../widgets/sigmaBars.ts';
 import { describeTreeSettings, describeTreeStatus } from '../../model/describeTree.ts';
 import { Legend, treeLegendEntries } from '../../widgets/sceneOverlay.ts';
@@ -328,7 +328,7 @@ function buildScene(): void {
   stage = new Stage(sceneBox, theme, chain.scale);
   stage.renderer.domElement.setAttribute(
     'aria-label',
-    `${chain.name}: a tree of ${chain.n} joints with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`,
+    `${chain.name}: a tree of ${chain.jointCount} joints${chain.coupled ? ` (${chain.n} coordinates: the others follow, mimic)` : ''} with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`,
   );
   view = new TreeView(chain, theme);
   onionBefore = new TreeView(chain, theme, { color: OKABE_ITO.skyBlue, opacity: 0.28 });
@@ -530,25 +530,37 @@ function switchPreset(p: AnyPresetKey): void {
   render(model.state());
 }
 el<HTMLButtonElement>('btn-reset').addEventListener('click', () => model.reset());
-// Present: the scene fills the window with large readouts (the playground's widget); Esc leaves
-const present = new PresentMode(
-  el<HTMLButtonElement>('btn-present'),
-  sceneBox,
-  [
-    ['goals', 'goals reached'],
-    ['kappa', 'κ'],
-    ['err', '√Σ‖G − E‖²'],
-    ['status', 'status'],
-  ],
-  () => stage?.resize(),
-);
-if (params.has('present')) present.set(true);
+// Present: the scene fills the window with large readouts (the playground's widget); Esc leaves.
+// Its code loads when first asked for (its button, ?present); the widget then takes the clicks
+let present: PresentMode | null = null;
+async function startPresent(): Promise<void> {
+  if (present) return;
+  const { PresentMode } = await import('../../widgets/present.ts');
+  present ??= new PresentMode(
+    el<HTMLButtonElement>('btn-present'),
+    sceneBox,
+    [
+      ['goals', 'goals reached'],
+      ['kappa', 'κ'],
+      ['err', '√Σ‖G − E‖²'],
+      ['status', 'status'],
+    ],
+    () => stage?.resize(),
+  );
+  present.set(true);
+  showPresent(model.state());
+}
+el<HTMLButtonElement>('btn-present').hidden = false;
+el<HTMLButtonElement>('btn-present').addEventListener('click', () => void startPresent(), {
+  once: true,
+});
+if (params.has('present')) void startPresent();
 document.addEventListener('keydown', (e) => {
-  if (e.key === 'Escape' && present.active) present.set(false);
+  if (e.key === 'Escape' && present?.active) present.set(false);
 });
 /** The readouts of the state shown (from the frame loop: also right after Present is pressed). */
 function showPresent(s: CharacterState): void {
-  if (!present.wants(s.version)) return;
+  if (!present?.wants(s.version)) return;
   const reached = s.effectors.filter((e) => e.status === 'reached').length;
   present.show(
     s.version,

@@ -51,7 +51,7 @@ import { storedView, viewToggle } from '../../widgets/viewToggle.ts';
 import { installConsoleApi } from './consoleApi.ts';
 import { GoalPaths } from './goalPath.ts';
 import { bindKeys } from './keys.ts';
-import { PresentMode } from './present.ts';
+import type { PresentMode } from './present.ts';
 import { PhoneReadouts } from './phoneReadouts.ts';
 import {
   applyProjectorClass,
@@ -393,7 +393,18 @@ const lecture = {
   },
   help: () => $('btn-help').click(),
 };
-const present = new PresentMode($('btn-present'), $('stage'), () => view.invalidate(), lecture);
+// present mode (the lecture console): its code loads when first asked for (its button, ?present,
+// an embedded view); the widget then takes the button's clicks itself
+let present: PresentMode | null = null;
+async function startPresent(): Promise<void> {
+  if (present) return;
+  const { PresentMode } = await import('./present.ts');
+  present ??= new PresentMode($('btn-present'), $('stage'), () => view.invalidate(), lecture);
+  present.set(true);
+  present.update(model.state());
+}
+$('btn-present').hidden = false;
+$('btn-present').addEventListener('click', () => void startPresent(), { once: true });
 const phone = new PhoneReadouts($('stage'));
 // the challenges (challenges.ts, checked by the model): their code loads when first opened
 const challengesBox = document.createElement('details');
@@ -466,7 +477,7 @@ $('btn-help').before(projectorToggle({ on: projector, reloads: true, onChange: s
 bindKeys($('help'), $('btn-help'), $('help-close'), {
   canvas: view.canvas,
   escape: () => {
-    if (!present.active) return false;
+    if (!present?.active) return false;
     present.set(false);
     return true;
   },
@@ -635,7 +646,7 @@ function frame(now: number): void {
     drawn++;
     drawWindow.push(now);
   }
-  present.update(s);
+  present?.update(s);
   if (s.version !== panelVersion && now - lastPanel >= 1000 / PANEL_HZ) {
     panel.update(s);
     views.update(s);
@@ -651,7 +662,7 @@ function frame(now: number): void {
   frames++;
   if (frames % 15 === 0) {
     $('stats').textContent =
-      `${s.chain.name}: ${s.chain.n} joints · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps (${drawWindow.length} drawn) · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
+      `${s.chain.name}: ${s.chain.jointCount} joints${s.chain.coupled ? ` (${s.chain.n} coordinates)` : ''} · solver per frame p95 ${formatNumber(p95(frameMs), { digits: 3 })} ms · ${fpsWindow.length} fps (${drawWindow.length} drawn) · ${s.iterations} iterations${view.antialias ? '' : ' · software WebGL: antialiasing off'}`;
   }
   // ready once two frames have drawn the model's chain (a tree's parts load first)
   if (!readyDone && frames >= 2 && view.built) {
@@ -663,5 +674,5 @@ function frame(now: number): void {
 controls.sync(model.state());
 notice.show(notices);
 // embedded, the readouts of present mode (smaller) say what the scene does
-if (embedded || new URLSearchParams(location.search).has('present')) present.set(true);
+if (embedded || new URLSearchParams(location.search).has('present')) void startPresent();
 requestAnimationFrame(frame);
