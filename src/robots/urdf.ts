@@ -479,14 +479,12 @@ function coordinateCount(robot: URDFRobot, path: readonly URDFJoint[]): number {
   const leaders = new Set<string>();
   for (const j of path) {
     if (!isMovable(j)) continue;
-    let at = j;
-    // follow the mimics up to the first leader (a loop stops the walk; chainFromURDF refuses it)
-    for (let hops = 0; at.mimic && hops < robot.joints.length; hops++) {
-      const next = robot.joints.find((x) => x.name === at.mimic!.joint);
-      if (!next || !isMovable(next)) break;
-      at = next;
+    // its first leader (a bad mimic counts as a coordinate of its own; chainFromURDF refuses it)
+    try {
+      leaders.add(firstLeader(robot, j).leader.name);
+    } catch {
+      leaders.add(j.name);
     }
-    leaders.add(at.name);
   }
   return leaders.size;
 }

@@ -348,7 +348,7 @@ function mimicOf(v: unknown, j: number, count: number, path: string): Required<M
   if (typeof k !== 'number' || !Number.isInteger(k) || k < 0 || k >= count || k === j) {
     throw new ChainSpecError(
       `${path}.joint`,
-      `must be the index of the joint this one follows, a whole number from 0 to ${count - 1} other than ${j} (got ${describeValue(k)})`,
+      `must be the index of the joint followed, 0 to ${count - 1} but not ${j} (got ${describeValue(k)})`,
     );
   }
   const a = v.multiplier === undefined ? 1 : v.multiplier,
@@ -356,7 +356,7 @@ function mimicOf(v: unknown, j: number, count: number, path: string): Required<M
   if (typeof a !== 'number' || !Number.isFinite(a) || a === 0)
     throw new ChainSpecError(
       `${path}.multiplier`,
-      `must be a finite, non-zero number (a joint that does not follow at all is a fixed origin) (got ${describeValue(a)})`,
+      `must be a finite, non-zero number (got ${describeValue(a)})`,
     );
   if (typeof b !== 'number' || !Number.isFinite(b))
     throw new ChainSpecError(`${path}.offset`, `must be a finite number (got ${describeValue(b)})`);
@@ -371,41 +371,16 @@ function mimicOf(v: unknown, j: number, count: number, path: string): Required<M
  * Refuses an empty range, naming the follower.
  */
 function checkMimics(joints: NormalizedJoint[], offset: number): void {
-  for (let i = 0; i < joints.length; i++) {
-    const mi = joints[i].mimic;
-    if (!mi) continue;
-    const leader = joints[mi.joint];
-    if (leader.mimic)
+  joints.forEach((j, i) => {
+    const k = j.mimic?.joint,
+      lead = k === undefined ? null : joints[k];
+    if (lead?.mimic)
       throw new ChainSpecError(
         `joints[${i - offset}].mimic.joint`,
-        `names joints[${mi.joint - offset}] ("${leader.name}"), which follows joints[${leader.mimic.joint - offset}] itself; follow that joint instead (multiplier a₁·a₂, offset a₂·b₁ + b₂)`,
+        `names joints[${k! - offset}], which follows joints[${lead.mimic.joint - offset}]: follow that one`,
       );
-    if (mi.joint < offset)
-      throw new ChainSpecError(
-        `joints[${i - offset}].mimic.joint`,
-        'must name a listed joint, not one of the floating root',
-      );
-  }
-  for (let k = 0; k < joints.length; k++) {
-    if (joints[k].mimic) continue;
-    const [lo, hi] = coordinateRange(joints, k);
-    if (lo > hi) {
-      // the first follower that empties the range
-      const l = joints[k].limits;
-      let range: [number, number] = l ? [l[0], l[1]] : [-Infinity, Infinity];
-      for (let i = 0; i < joints.length; i++) {
-        const mi = joints[i].mimic;
-        if (!mi || mi.joint !== k || !joints[i].limits) continue;
-        const r = followerRange(joints[i]);
-        range = [Math.max(range[0], r[0]), Math.min(range[1], r[1])];
-        if (range[0] > range[1])
-          throw new ChainSpecError(
-            `joints[${i - offset}].limits`,
-            `cannot be met while joints[${k - offset}] ("${joints[k].name}") stays within its own limits and those of its other followers: q = ${shortNumber(mi.multiplier)}·θ + ${shortNumber(mi.offset)} needs θ in [${shortNumber(r[0])}, ${shortNumber(r[1])}]`,
-          );
-      }
-    }
-  }
+  });
+  joints.forEach((j, k) => j.mimic || coordinateRange(joints, k, offset));
 }
 
 /** A follower's limits as a range of its leader's value: (lim − b)/a, the bounds swapped when a < 0. */
@@ -417,17 +392,29 @@ function followerRange(j: NormalizedJoint): [number, number] {
   return a > 0 ? [x, y] : [y, x];
 }
 
-/** The range of leader k's coordinate: its limits cut by those of its followers (±∞ where none). */
-function coordinateRange(joints: readonly NormalizedJoint[], k: number): [number, number] {
+/**
+ * The range of leader k's coordinate: its limits cut by those of its followers (±∞ where none).
+ * Refuses an empty one, naming the follower that empties it.
+ */
+function coordinateRange(
+  joints: readonly NormalizedJoint[],
+  k: number,
+  offset: number,
+): [number, number] {
   const l = joints[k].limits;
   let lo = l ? l[0] : -Infinity,
     hi = l ? l[1] : Infinity;
-  for (const j of joints) {
-    if (!j.mimic || j.mimic.joint !== k || !j.limits) continue;
+  joints.forEach((j, i) => {
+    if (j.mimic?.joint !== k || !j.limits) return;
     const r = followerRange(j);
     lo = Math.max(lo, r[0]);
     hi = Math.min(hi, r[1]);
-  }
+    if (lo > hi)
+      throw new ChainSpecError(
+        `joints[${i - offset}].limits`,
+        `cannot be met within the range of joints[${k - offset}] and its other followers: q = ${shortNumber(j.mimic.multiplier)}·θ + ${shortNumber(j.mimic.offset)} needs θ in [${shortNumber(r[0])}, ${shortNumber(r[1])}]`,
+      );
+  });
   return [lo, hi];
 }
 
@@ -879,7 +866,7 @@ export class Chain {
       : this.types;
     let hasLimits = false;
     leaders.forEach((i, c) => {
-      [this.lower[c], this.upper[c]] = coordinateRange(spec.joints, i);
+      [this.lower[c], this.upper[c]] = coordinateRange(spec.joints, i, 0);
       if (this.lower[c] > -Infinity || this.upper[c] < Infinity) hasLimits = true;
     });
     // parents and effectors: a tree's structure (a serial chain's parents are j − 1, its effector the tool)
@@ -1000,9 +987,7 @@ export class Chain {
     }
     if (theta.length !== this.n) {
       throw new RangeError(
-        this.coupled
-          ? `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} coordinates (its ${this.jointCount} joints less ${this.jointCount - this.n} that follow another, mimic)`
-          : `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} joints`,
+        `${what} has ${theta.length} entries; the chain "${this.name}" has ${this.n} ${this.coupled ? 'coordinates (some joints mimic)' : 'joints'}`,
       );
     }
     for (let j = 0; j < this.n; j++) {

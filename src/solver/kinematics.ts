@@ -265,24 +265,13 @@ export function stackedJacobianFromFrames(
       wx = vz + n,
       wy = wx + n,
       wz = wy + n;
-    // coupled: the columns are sums (J_c = Σ_{j: c(j) = c} a_j J_j), so they start at 0
-    if (coupled) out.fill(0, vx, vx + r * n);
+    // J_c = Σ_{j: c(j) = c} a_j J_j: every column starts at 0 (a joint that does not move e adds
+    // nothing) and takes its joints' terms (without mimic joints: its one joint's, a_j = 1)
+    out.fill(0, vx, vx + r * n);
     for (let j = 0; j < J; j++) {
-      // column c of joint j, and its factor a_j: ∂q_j/∂θ_c
+      if (moves[mo + j] === 0) continue;
       const c = coupled ? coordinate[j] : j,
         a = coupled ? multiplier[j] : 1;
-      if (moves[mo + j] === 0) {
-        if (coupled) continue;
-        out[vx + c] = 0;
-        out[vy + c] = 0;
-        out[vz + c] = 0;
-        if (r === 6) {
-          out[wx + c] = 0;
-          out[wy + c] = 0;
-          out[wz + c] = 0;
-        }
-        continue;
-      }
       const o = 16 * j;
       const ax = axes[3 * j],
         ay = axes[3 * j + 1],
@@ -291,43 +280,24 @@ export function stackedJacobianFromFrames(
       const ux = frames[o] * ax + frames[o + 4] * ay + frames[o + 8] * az;
       const uy = frames[o + 1] * ax + frames[o + 5] * ay + frames[o + 9] * az;
       const uz = frames[o + 2] * ax + frames[o + 6] * ay + frames[o + 10] * az;
-      let v0: number, v1: number, v2: number, w0: number, w1: number, w2: number;
       if (types[j] === JOINT_PRISMATIC) {
-        v0 = ux;
-        v1 = uy;
-        v2 = uz;
-        w0 = w1 = w2 = 0;
-      } else {
-        // v_j = u_j × (P_e − P_j)
-        const dx = px - frames[o + 12],
-          dy = py - frames[o + 13],
-          dz = pz - frames[o + 14];
-        v0 = uy * dz - uz * dy;
-        v1 = uz * dx - ux * dz;
-        v2 = ux * dy - uy * dx;
-        w0 = ux;
-        w1 = uy;
-        w2 = uz;
+        // v_j = u_j, ω_j = 0
+        out[vx + c] += a * ux;
+        out[vy + c] += a * uy;
+        out[vz + c] += a * uz;
+        continue;
       }
-      if (coupled) {
-        // J_c += a_j J_j
-        out[vx + c] += a * v0;
-        out[vy + c] += a * v1;
-        out[vz + c] += a * v2;
-        if (r === 6) {
-          out[wx + c] += a * w0;
-          out[wy + c] += a * w1;
-          out[wz + c] += a * w2;
-        }
-      } else {
-        out[vx + c] = v0;
-        out[vy + c] = v1;
-        out[vz + c] = v2;
-        if (r === 6) {
-          out[wx + c] = w0;
-          out[wy + c] = w1;
-          out[wz + c] = w2;
-        }
+      // v_j = u_j × (P_e − P_j), ω_j = u_j
+      const dx = px - frames[o + 12],
+        dy = py - frames[o + 13],
+        dz = pz - frames[o + 14];
+      out[vx + c] += a * (uy * dz - uz * dy);
+      out[vy + c] += a * (uz * dx - ux * dz);
+      out[vz + c] += a * (ux * dy - uy * dx);
+      if (r === 6) {
+        out[wx + c] += a * ux;
+        out[wy + c] += a * uy;
+        out[wz + c] += a * uz;
       }
     }
   }

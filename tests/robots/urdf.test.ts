@@ -492,7 +492,7 @@ describe('chainFromURDF: bad input is refused, naming the element and its line',
     expect(e.element).toBe('<joint name="b">');
     expect(e.line).toBe(lineOf(t, '<joint name="b"'));
     expect(e.message).toMatch(
-      /joints\[1\]\.limits cannot be met while joints\[0\] \("a"\) stays within its own limits/,
+      /joints\[1\]\.limits cannot be met within the range of joints\[0\] and its other followers/,
     );
     // the leader off the path: its follower stands for it, and the same limits are refused there
     const off = robot([

@@ -187,7 +187,7 @@ describe('coupled (mimic) joints: θ per coordinate, a frame per joint', () => {
 
   it('θ has n entries: a θ per joint is refused, naming the counts', () => {
     expect(() => forwardKinematics(chain, new Array(7).fill(0))).toThrow(
-      /has 7 entries; the chain "coupled" has 4 coordinates \(its 7 joints less 3 that follow another, mimic\)/,
+      /has 7 entries; the chain "coupled" has 4 coordinates \(some joints mimic\)/,
     );
   });
 
@@ -235,13 +235,13 @@ describe('coupled (mimic) joints: θ per coordinate, a frame per joint', () => {
       tool: { xyz: [1, 0, 0] },
     });
     expect(() => ccdSolve(serial, [0.1], [1, 1, 0])).toThrow(
-      /CCD turns one joint at a time, and the chain "chain" has coupled \(mimic\) joints/,
+      /CCD turns one joint at a time; "chain" has mimic joints/,
     );
     expect(() => solveIK(serial, [0.1], { position: [1, 1, 0] }, { method: 'ccd' })).toThrow(
-      /with coupled \(mimic\) joints use 'dls'/,
+      /with mimic joints use 'dls'/,
     );
     expect(() => new IKSolver(serial, [0.1], { nullSpace: 'manipulability' })).toThrow(
-      /'manipulability' differentiates J column by column/,
+      /'manipulability' needs a joint per column of J; "chain" has mimic joints/,
     );
     // and DLS solves it: one coordinate turns both joints, E = (cos θ + cos 3θ, sin θ + sin 3θ)
     const res = solveIK(serial, [0.1], {
@@ -277,9 +277,9 @@ describe('bad mimic fields: a ChainSpecError naming the field', () => {
       'no joint',
       {},
       'joints[1].mimic.joint',
-      /must be the index of the joint this one follows, a whole number from 0 to 2 other than 1 \(got undefined\)/,
+      /must be the index of the joint followed, 0 to 2 but not 1 \(got undefined\)/,
     ],
-    ['itself', { joint: 1 }, 'joints[1].mimic.joint', /other than 1 \(got 1\)/],
+    ['itself', { joint: 1 }, 'joints[1].mimic.joint', /but not 1 \(got 1\)/],
     ['out of range', { joint: 3 }, 'joints[1].mimic.joint', /\(got 3\)/],
     [
       'multiplier 0',
@@ -313,18 +313,18 @@ describe('bad mimic fields: a ChainSpecError naming the field', () => {
     const spec = base({ joint: 0 });
     (spec.joints[2] as JointSpec).mimic = { joint: 1, multiplier: 2 };
     expect(() => createChain(spec)).toThrow(
-      /^joints\[2\]\.mimic\.joint names joints\[1\] \("j2"\), which follows joints\[0\] itself; follow that joint instead/,
+      /^joints\[2\]\.mimic\.joint names joints\[1\], which follows joints\[0\]: follow that one$/,
     );
   });
 
   it("limits the leader's range cannot meet name the follower", () => {
     // leader [0, 1]; follower q = θ + 5 within [0, 1] needs θ ∈ [−5, −4]
     expect(() => createChain(base({ joint: 0, offset: 5 }, { limits: [0, 1] }))).toThrow(
-      /^joints\[1\]\.limits cannot be met while joints\[0\] \("j1"\) stays within its own limits and those of its other followers: q = 1·θ \+ 5 needs θ in \[-5, -4\]/,
+      /^joints\[1\]\.limits cannot be met within the range of joints\[0\] and its other followers: q = 1·θ \+ 5 needs θ in \[-5, -4\]$/,
     );
   });
 
-  it('a floating root: mimic indices count the listed joints, and cannot name the root’s', () => {
+  it('a floating root: mimic indices count the listed joints (so they cannot name the root’s)', () => {
     const c = createChain({ root: 'floating', ...base({ joint: 0, multiplier: -1 }) });
     expect([c.jointCount, c.n]).toEqual([9, 8]);
     expect(c.jointCoordinate[7]).toBe(6);

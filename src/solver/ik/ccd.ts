@@ -93,9 +93,7 @@ let scratch = new Float64Array(0);
 function checkGoal(chain: Chain, goal: ArrayLike<number>, what: string): void {
   // CCD turns one joint at a time; a coordinate of a coupled chain turns several
   if (chain.coupled)
-    throw new RangeError(
-      `CCD turns one joint at a time, and the chain "${chain.name}" has coupled (mimic) joints, whose coordinate turns several: use the Jacobian methods (dls, pinv, sdls, transpose)`,
-    );
+    throw new RangeError(`CCD turns one joint at a time; "${chain.name}" has mimic joints`);
   if (goal == null || typeof goal.length !== 'number' || goal.length !== 3) {
     throw new RangeError(
       `${what} must be a 3-vector [x, y, z] (got ${goal == null ? String(goal) : `${goal.length} entries`})`,

@@ -361,7 +361,7 @@ export function resolveOptions(
   }
   if (r.nullSpace === 'manipulability' && chain.coupled)
     throw new RangeError(
-      `options.nullSpace 'manipulability' differentiates J column by column, one joint per column; the chain "${chain.name}" has coupled (mimic) joints, whose columns are sums: use 'home' or 'limits'`,
+      `options.nullSpace 'manipulability' needs a joint per column of J; "${chain.name}" has mimic joints`,
     );
   nonNegativeOption('nullSpaceGain', r.nullSpaceGain);
   positiveOption('orientationWeight', r.orientationWeight);

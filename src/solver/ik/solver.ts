@@ -778,7 +778,7 @@ export class IKSolver {
   private checkMethod(o: ResolvedIKOptions, levels: number, K: number): void {
     if (o.method === 'ccd' && (K > 1 || this.chain.isTree || this.chain.coupled))
       throw new RangeError(
-        `options.method 'ccd' turns a serial chain's end toward one goal, one joint at a time; ${K > 1 ? `with ${K} goals` : this.chain.isTree ? 'on a tree' : 'with coupled (mimic) joints'} use 'dls', 'pinv', 'sdls' or 'transpose'`,
+        `options.method 'ccd' turns a serial chain's end toward one goal, one joint at a time; ${K > 1 ? `with ${K} goals` : this.chain.isTree ? 'on a tree' : 'with mimic joints'} use 'dls', 'pinv', 'sdls' or 'transpose'`,
       );
     if (levels > 1 && o.method !== 'dls' && o.method !== 'pinv')
       throw new RangeError(
@@ -1479,7 +1479,6 @@ export class IKSolver {
    */
   private evaluateGoals(frames: Float64Array): boolean {
     const chain = this.chain,
-      n = chain.n,
       K = this.K,
       o = this.options,
       rec = this.record,
