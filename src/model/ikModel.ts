@@ -386,6 +386,10 @@ export function maxGoalCoordinate(chain: Chain): number {
   return Math.min(MAX_COORDINATE_FACTOR * Math.max(1, chain.finiteReach), goalLimit(chain));
 }
 
+/** Why CCD (and a CCD compare arm) refuses a chain with mimic joints. */
+const CCD_MIMIC =
+  'CCD turns one joint at a time, and a mimic joint follows another: choose DLS, the pseudoinverse, SDLS or the transpose first';
+
 export class IKModel {
   private chainNow: Chain;
   private key: string;
@@ -516,6 +520,8 @@ export class IKModel {
           'chain',
           `${chain.name} has a goal per effector, which CCD (one end toward one goal) does not solve: choose DLS, the pseudoinverse, SDLS or the transpose first`,
         );
+      if (chain.coupled && (this.methodNow === 'ccd' || this.compareNow === 'ccd'))
+        throw new SettingError('chain', `${chain.name}: ${CCD_MIMIC}`);
       if (form === 'several' && ghostMethod(this.compareNow, this.methodNow) === 'ccd')
         throw new SettingError(
           'chain',
@@ -941,6 +947,8 @@ export class IKModel {
         field,
         'CCD turns one end toward one goal; a goal per effector is solved by DLS, the pseudoinverse, SDLS or the transpose',
       );
+    if (method === 'ccd' && this.chainNow.coupled)
+      throw new SettingError(field, `${this.chainNow.name}: ${CCD_MIMIC}`);
   }
 
   /** The form a chain takes: a tree's is 'several'; else the one asked for ('one' by default). */
@@ -985,7 +993,7 @@ export class IKModel {
     }
     const f = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
     this.effectorGoals = Array.from({ length: M }, (_, e) => {
-      const o = 16 * (chain.n + e);
+      const o = 16 * (chain.jointCount + e);
       return { position: [f[o + 12], f[o + 13], f[o + 14]] as Vec3, orientation: null };
     });
     this.pinned = new Array<boolean>(M).fill(false);
@@ -1085,11 +1093,11 @@ export class IKModel {
   /** The effectors' goals and how they stand, from the main arm's record (its per-goal fields). */
   private effectorStates(arm: ArmState): EffectorState[] {
     const chain = this.chainNow,
-      n = chain.n,
+      J = chain.jointCount,
       rec = arm.record,
       f = arm.frames;
     return chain.effectors.names.map((name, e) => {
-      const o = 16 * (n + e);
+      const o = 16 * (J + e);
       const position: [number, number, number] = [f[o + 12], f[o + 13], f[o + 14]];
       const several = this.formNow === 'several';
       // 'one' form: the end's goal is G (a figure without one: E, as the record is evaluated)
@@ -1130,9 +1138,9 @@ export class IKModel {
       const f = computeFrames(
         this.chainNow,
         this.main.solver.theta,
-        new Float64Array(16 * (this.chainNow.n + 1)),
+        new Float64Array(16 * this.chainNow.frameCount),
       );
-      const e = 16 * this.chainNow.n;
+      const e = 16 * this.chainNow.jointCount;
       this.main.solver.setGoal({ position: [f[e + 12], f[e + 13], f[e + 14]] });
       this.ghost?.solver.setGoal({ position: [f[e + 12], f[e + 13], f[e + 14]] });
     }

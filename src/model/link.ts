@@ -247,19 +247,6 @@ export function resolveForChain(
         );
     state.goal = null;
     state.orient = null;
-    // CCD turns one end toward one goal (the model refuses it for a goal per effector)
-    if (state.method === 'ccd') {
-      notices.push(
-        `Ignored the URL parameter “method”${where('method')} (ccd): CCD turns one end toward one goal, and ${chain.name} has a goal per effector. Using DLS.`,
-      );
-      state.method = 'dls';
-    }
-    if (state.compare === 'ccd') {
-      notices.push(
-        `Ignored the URL parameter “compare”${where('compare')} (ccd): the CCD compare arm turns one end toward one goal, and ${chain.name} has a goal per effector. Using no compare arm.`,
-      );
-      state.compare = 'off';
-    }
   } else if (state.goals !== null || state.pinsFirst) {
     notices.push(
       `Ignored the URL parameter${state.goals !== null ? ' “goals”' + where('goals') : ' “pinsfirst”' + where('pinsfirst')}: it is for a tree's goals, and ${chain.name} has the one goal G (goal=x,y,z). Using the default goal.`,
@@ -267,6 +254,17 @@ export function resolveForChain(
     state.goals = null;
     state.pinsFirst = false;
   }
+  // CCD turns one end toward one goal, one joint at a time: the model refuses it for a goal per
+  // effector, and for mimic joints (a coordinate that turns several)
+  const noCCD = chain.isTree ? 'has a goal per effector' : chain.coupled ? 'has mimic joints' : '';
+  for (const key of ['method', 'compare'] as const)
+    if (noCCD && state[key] === 'ccd') {
+      notices.push(
+        `Ignored the URL parameter “${key}”${where(key)} (ccd): CCD turns one end toward one goal, one joint at a time, and ${chain.name} ${noCCD}. Using ${key === 'method' ? 'DLS' : 'no compare arm'}.`,
+      );
+      if (key === 'method') state.method = 'dls';
+      else state.compare = 'off';
+    }
   if (state.goals !== null) {
     const lim = maxGoalCoordinate(chain),
       M = chain.effectors.count;

@@ -37,7 +37,7 @@ import { parseNumberOption } from './lesson/numberOption.ts';
  */
 export function sigmaUnit(chain: Chain): 'm/rad' | 'm/m' | null {
   let hinges = 0;
-  for (let j = 0; j < chain.n; j++) if (chain.types[j] === JOINT_REVOLUTE) hinges++;
+  for (let j = 0; j < chain.n; j++) if (chain.coordinateTypes[j] === JOINT_REVOLUTE) hinges++;
   return hinges === chain.n ? 'm/rad' : hinges === 0 ? 'm/m' : null;
 }
 /** What a chain with hinges and slides says of σ's units. */
@@ -57,7 +57,7 @@ export class TaskWorkspace {
   readonly svd = new SVDWorkspace();
   constructor(readonly chain: Chain) {
     this.m = taskRows(chain);
-    this.frames = new Float64Array(16 * (chain.n + 1));
+    this.frames = new Float64Array(16 * chain.frameCount);
     this.J6 = new Float64Array(6 * chain.n);
     this.J = new Float64Array(this.m * chain.n);
   }
@@ -78,6 +78,7 @@ export function taskJacobianAt(ws: TaskWorkspace, theta: ArrayLike<number>): SVD
 export function isPlanarTwoLink(chain: Chain): boolean {
   return (
     chain.n === 2 &&
+    !chain.coupled &&
     !!chain.planar &&
     chain.types[0] === JOINT_REVOLUTE &&
     chain.types[1] === JOINT_REVOLUTE
@@ -240,10 +241,9 @@ export function stepErrorCurve(
   alphas: ArrayLike<number> = stepAlphas(),
   minDistance = 1e-12 * chain.scale,
 ): StepErrorCurve | null {
-  const n = chain.n,
-    m = taskRows(chain);
-  const frames = computeFrames(chain, theta, new Float64Array(16 * (n + 1)));
-  const E = taskPoint(chain, frames, new Float64Array(m), 16 * n + 12);
+  const m = taskRows(chain);
+  const frames = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount));
+  const E = taskPoint(chain, frames, new Float64Array(m), 16 * chain.jointCount + 12);
   const G = taskPoint(chain, goal, new Float64Array(m));
   const diff = new Float64Array(m);
   for (let r = 0; r < m; r++) diff[r] = G[r] - E[r];
@@ -269,7 +269,7 @@ export function stepErrorCurve(
     solver.setTheta(theta);
     const rec = solver.step();
     computeFrames(chain, rec.theta, frames);
-    taskPoint(chain, frames, P, 16 * n + 12);
+    taskPoint(chain, frames, P, 16 * chain.jointCount + 12);
     for (let r = 0; r < m; r++) diff[r] = P[r] - (E[r] + rec.dX[r]);
     linearization[a] = norm2(diff, 0, m);
     tracking[a] = rec.trackingError;

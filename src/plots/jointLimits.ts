@@ -28,7 +28,7 @@ export function jointLimitsPlot(ctx: PlotContext): LessonPlot {
   const chain = figure.chain;
   const n = chain.n;
   const C = ctx.colors;
-  const sliding = (j: number) => chain.types[j] === JOINT_PRISMATIC;
+  const sliding = (j: number) => chain.coordinateTypes[j] === JOINT_PRISMATIC;
   // display units: degrees for a hinge, metres for a slide
   const unit = (j: number, v: number) => (sliding(j) ? v : (v * 180) / Math.PI);
   const lo = (j: number) =>

@@ -108,7 +108,7 @@ export function solvePriorityArm(
   const r = solver.solve();
   const frames = computeFrames(chain, r.theta, new Float64Array(16 * chain.frameCount));
   const at = (f: number): [number, number] => [frames[16 * f + 12], frames[16 * f + 13]];
-  const n = chain.n;
+  const n = chain.jointCount;
   const hand = at(n),
     wrist = at(n + 1);
   return {

@@ -63,7 +63,7 @@ export function twoLinkPlot(ctx: PlotContext): LessonPlot {
   lines[0].setAttribute('aria-live', 'polite');
 
   const chain = createChain(presets.planar2().spec);
-  const frames = new Float64Array(16 * (chain.n + 1));
+  const frames = new Float64Array(16 * chain.frameCount);
   const { inner, outer } = twoLinkAnnulus(L1, L2);
   const goal: [number, number] = [...START_GOAL];
   // world (m) ↔ canvas (CSS px): uniform scale, y up, the base in the middle

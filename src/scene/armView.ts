@@ -256,15 +256,15 @@ export class ArmView {
   ) {
     const s = drawnScale(chain);
     this.size = s;
-    this.unitCylinder = new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n));
+    this.unitCylinder = new CylinderGeometry(1, 1, 1, cylinderSegments(chain.jointCount));
     // the compare arm's dashes are short tubes seen end on: they keep their caps
     this.linkCylinder = ghost
       ? this.unitCylinder
-      : new CylinderGeometry(1, 1, 1, cylinderSegments(chain.n), 1, true);
+      : new CylinderGeometry(1, 1, 1, cylinderSegments(chain.jointCount), 1, true);
     // r: the size of markers (goal, end effector, arcs); links get thinner for long chains
     this.r = 0.014 * s * theme.thickness * (ghost ? 0.9 : 1);
-    this.linkR = Math.max(0.3 * this.r, Math.min(this.r, (0.25 * s) / chain.n));
-    this.jointLength = Math.max(2 * this.linkR, Math.min(7 * this.r, (0.7 * s) / chain.n));
+    this.linkR = Math.max(0.3 * this.r, Math.min(this.r, (0.25 * s) / chain.jointCount));
+    this.jointLength = Math.max(2 * this.linkR, Math.min(7 * this.r, (0.7 * s) / chain.jointCount));
     this.jointRadius = Math.max(1.4 * this.linkR, Math.min(2 * this.r, this.jointLength / 2));
     const mat = (color: number, opts: Partial<{ transparent: boolean; opacity: number }> = {}) => {
       const m = new MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05, ...opts });
@@ -278,19 +278,24 @@ export class ArmView {
     jointMat.vertexColors = true;
     this.jointColor = new Color(ghost ? ghostColor : theme.joint);
     this.highlightColor = new Color(theme.highlight);
-    this.joints = new MergedInstances(this.unitCylinder, jointMat, chain.n, true);
+    this.joints = new MergedInstances(this.unitCylinder, jointMat, chain.jointCount, true);
     this.joints.name = 'joints';
-    for (let j = 0; j < chain.n; j++) this.joints.setColorAt(j, this.jointColor);
+    for (let j = 0; j < chain.jointCount; j++) this.joints.setColorAt(j, this.jointColor);
     // the ghost's links: GHOST_DASHES short tubes each, a little fatter than the main arm's
     this.dashes = ghost ? GHOST_DASHES : 1;
     if (ghost)
       this.linkR =
-        1.35 * Math.max((0.3 * this.r) / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.n));
+        1.35 *
+        Math.max((0.3 * this.r) / 0.9, Math.min(this.r / 0.9, (0.25 * s) / chain.jointCount));
     // a sliding joint: no hinge cylinder, but a sleeve in the joints' colour and a rod (one more
     // link copy, after the links) that slides out of it (sleeves.ts)
     let sliding = 0;
-    for (let j = 0; j < chain.n; j++) if (chain.types[j] === JOINT_PRISMATIC) sliding++;
-    this.links = new MergedInstances(this.linkCylinder, linkMat, chain.n * this.dashes + sliding);
+    for (let j = 0; j < chain.jointCount; j++) if (chain.types[j] === JOINT_PRISMATIC) sliding++;
+    this.links = new MergedInstances(
+      this.linkCylinder,
+      linkMat,
+      chain.jointCount * this.dashes + sliding,
+    );
     this.links.name = ghost ? 'compare links (dashed)' : 'links';
     this.joints.frustumCulled = this.links.frustumCulled = false;
     this.group.add(this.joints, this.links);
@@ -383,7 +388,7 @@ export class ArmView {
     this.trail.name = 'trail';
     this.trail.frustumCulled = false;
     this.group.add(this.dxArrow, this.trail);
-    for (let j = 0; j < chain.n; j++) {
+    for (let j = 0; j < chain.jointCount; j++) {
       const g = new BufferGeometry();
       g.setAttribute('position', new BufferAttribute(new Float32Array(3 * (ARC_SEGMENTS + 1)), 3));
       const arc = new Line(g, new LineBasicMaterial({ color: theme.step ?? theme.highlight }));
@@ -401,15 +406,16 @@ export class ArmView {
     if (ghost) this.goal.visible = this.ellipsoid.visible = this.trail.visible = false;
   }
 
-  /** Pose the meshes from frames (16·(n+1) numbers: T_1 … T_n and the end frame). */
+  /** Pose the meshes from frames (16·(n+1) numbers: T_1 … T_n and the end frame; n = chain.jointCount). */
   update(frames: Float64Array): void {
-    const n = this.chain.n,
-      axes = this.chain.axes;
+    const n = this.chain.jointCount,
+      axes = this.chain.axes,
+      coordinate = this.chain.jointCoordinate;
     for (let j = 0; j < n; j++) {
       const o = 16 * j;
       _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       jointAxis(_d, frames, axes, j);
-      const big = j === this.highlighted ? 1.35 : 1;
+      const big = coordinate[j] === this.highlighted ? 1.35 : 1;
       _q.setFromUnitVectors(UP, _d);
       this.joints.setMatrixAt(
         j,
@@ -501,10 +507,13 @@ export class ArmView {
    * link, so that large joint steps are seen at a glance (hidden when dΘ = 0 or `rec` is null).
    */
   showJointSteps(rec: IterationRecord | null, frames: Float64Array): void {
-    const n = this.chain.n;
+    const n = this.chain.jointCount,
+      coordinate = this.chain.jointCoordinate,
+      multiplier = this.chain.jointMultiplier;
     for (let j = 0; j < n; j++) {
       const arc = this.arcs[j];
-      const dq = rec ? rec.dTheta[j] : 0;
+      // the joint's own step: dq_j = a_j dθ_c(j) (dθ_j without mimic joints)
+      const dq = rec ? multiplier[j] * rec.dTheta[coordinate[j]] : 0;
       if (!rec || this.chain.types[j] !== 0 || Math.abs(dq) < 1e-6) {
         arc.visible = false;
         continue;
@@ -632,7 +641,7 @@ export class ArmView {
     }
     this.goal.quaternion.set(q[0], q[1], q[2], q[3]);
     const L = ORIENTATION_AXES * this.size,
-      o = 16 * this.chain.n;
+      o = 16 * this.chain.jointCount;
     // the goal's frame: the columns of R(q); E's frame: the columns of its 4×4
     _m.makeRotationFromQuaternion(this.goal.quaternion);
     for (let f = 0; f < 2; f++) {
@@ -675,16 +684,25 @@ export class ArmView {
     this.ellipsoid.visible = true;
   }
 
-  /** Emphasize joint j (−1: none), e.g. while its Jacobian column is hovered. */
+  /**
+   * Emphasize coordinate j's joints (−1: none), e.g. while its Jacobian column is hovered: joint j,
+   * or with mimic joints the leader and its followers.
+   */
   highlight(j: number): void {
-    if (this.highlighted >= 0) {
-      this.joints.setColorAt(this.highlighted, this.jointColor);
-      this.sleeves?.colorJoint(this.highlighted, this.jointColor);
+    const chain = this.chain,
+      coordinate = chain.jointCoordinate;
+    for (let k = 0; k < chain.jointCount; k++) {
+      if (this.highlighted >= 0 && coordinate[k] === this.highlighted) {
+        this.joints.setColorAt(k, this.jointColor);
+        this.sleeves?.colorJoint(k, this.jointColor);
+      }
     }
     this.highlighted = j;
-    if (j >= 0 && j < this.chain.n) {
-      this.joints.setColorAt(j, _c.copy(this.highlightColor));
-      this.sleeves?.colorJoint(j, _c);
+    for (let k = 0; k < chain.jointCount; k++) {
+      if (j >= 0 && j < chain.n && coordinate[k] === j) {
+        this.joints.setColorAt(k, _c.copy(this.highlightColor));
+        this.sleeves?.colorJoint(k, _c);
+      }
     }
     this.joints.colorsChanged();
   }

@@ -38,7 +38,7 @@ export class FrameAxes {
     private readonly length: number,
     private readonly radius = 0.05 * length,
   ) {
-    const n = chain.n;
+    const n = chain.jointCount;
     this.object = new InstancedMesh(
       this.geometry,
       new MeshBasicMaterial({ depthTest: false, transparent: true }),
@@ -57,7 +57,7 @@ export class FrameAxes {
   update(frames: Float64Array): void {
     const L = this.length,
       r = this.radius;
-    for (let j = 0; j < this.chain.n; j++) {
+    for (let j = 0; j < this.chain.jointCount; j++) {
       const o = 16 * j;
       _o.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       for (let a = 0; a < 3; a++) {
@@ -103,9 +103,11 @@ export class ColumnArrows {
   update(frames: Float64Array, J6: Float64Array): void {
     const n = this.chain.n,
       s = this.scale,
-      e = 16 * n;
+      e = 16 * this.chain.jointCount,
+      leader = this.chain.leaderJoint;
     for (let j = 0; j < n; j++) {
-      const o = 16 * j;
+      // column j's joint: joint j, or with mimic joints coordinate j's leader (whose column is Σ a_k u_k)
+      const o = 16 * leader[j];
       // u_j = T_j z_j, drawn at P_j with a fixed length (it is a unit vector)
       _d.set(J6[3 * n + j], J6[4 * n + j], J6[5 * n + j]);
       this.place(this.u[j], _o.set(frames[o + 12], frames[o + 13], frames[o + 14]), _d, 0.18 * s);

@@ -249,8 +249,9 @@ export class RobotVisuals {
     const ball = new SphereGeometry(r, 16, 12);
     this.disposables.push(tube, ball);
     const pairs: [number, number][] = [];
-    for (let j = 0; j < c.n; j++) pairs.push([c.parents[j], j]);
-    for (let e = 0; e < c.effectors.count; e++) pairs.push([c.effectors.parents[e], c.n + e]);
+    for (let j = 0; j < c.jointCount; j++) pairs.push([c.parents[j], j]);
+    for (let e = 0; e < c.effectors.count; e++)
+      pairs.push([c.effectors.parents[e], c.jointCount + e]);
     for (const [from, to] of pairs) {
       const mesh = new Mesh(tube, mat);
       mesh.matrixAutoUpdate = false;

@@ -41,7 +41,7 @@ export function sleeveSpan(lo: number, min: number): [number, number] {
 /** The indices of a chain's sliding joints. */
 export function slidingJoints(chain: Chain): number[] {
   const out: number[] = [];
-  for (let j = 0; j < chain.n; j++) if (chain.types[j] === JOINT_PRISMATIC) out.push(j);
+  for (let j = 0; j < chain.jointCount; j++) if (chain.types[j] === JOINT_PRISMATIC) out.push(j);
   return out;
 }
 
@@ -86,10 +86,13 @@ export class Sleeves {
     this.joints = slidingJoints(chain);
     this.width = 1.6 * arm.jointRadius;
     this.min = 2 * arm.jointLength;
-    this.rodFrom = chain.n * arm.dashes;
+    this.rodFrom = chain.jointCount * arm.dashes;
     this.mesh = merged(this.geometry, this.joints.length);
     this.joints.forEach((j, k) =>
-      this.mesh.setColorAt(k, j === arm.highlighted ? arm.highlightColor : arm.jointColor),
+      this.mesh.setColorAt(
+        k,
+        arm.chain.jointCoordinate[j] === arm.highlighted ? arm.highlightColor : arm.jointColor,
+      ),
     );
     this.mesh.frustumCulled = false;
     this.mesh.name = arm.ghost ? 'compare sliding joints' : 'sliding joints';
@@ -104,7 +107,7 @@ export class Sleeves {
   /**
    * Joint j's slide's zero O⁰ = T_parent · origin_j, its axis u_j (T_j turns as T_parent · RPY
    * does: a slide does not rotate), θ_j = (P_j − O⁰) · u_j; the sleeve spans sleeveSpan(lo_j)
-   * along u_j from O⁰, and the rod runs from the sleeve's back to P_j. `highlighted`: a joint
+   * along u_j from O⁰, and the rod runs from the sleeve's back to P_j. `highlighted`: a coordinate, whose joints are
    * drawn wider, or −1. The caller marks the links and the joints changed.
    */
   update(frames: Float64Array, highlighted: number): void {
@@ -136,9 +139,13 @@ export class Sleeves {
       );
       _p.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       const theta = _c.subVectors(_p, _o).dot(_u);
-      const [back, front] = sleeveSpan(chain.lower[j], this.min);
+      // the joint's own lowest value: a_j·lo + b_j over its coordinate's range (lo itself without mimic)
+      const c = chain.jointCoordinate[j],
+        m = chain.jointMultiplier[j];
+      const low = m * (m > 0 ? chain.lower[c] : chain.upper[c]) + chain.jointOffset[j];
+      const [back, front] = sleeveSpan(low, this.min);
       _q.setFromUnitVectors(UP, _u);
-      const w = this.width * (j === highlighted ? HIGHLIGHT : 1);
+      const w = this.width * (chain.jointCoordinate[j] === highlighted ? HIGHLIGHT : 1);
       _c.copy(_o).addScaledVector(_u, 0.5 * (back + front));
       this.mesh.setMatrixAt(k, _m.compose(_c, _q, _s.set(w, front - back, w)));
       // no hinge at a slide: its cylinder collapsed to a point

@@ -104,7 +104,7 @@ export class TreeView {
     theme: Theme,
     ghost: { color: number; opacity: number } | null = null,
   ) {
-    const n = chain.n,
+    const n = chain.jointCount,
       m = chain.effectors.count;
     // marker sizes from the typical link (a character's scale, the sum of its links, is several
     // times its height): the median length of the joints' and effectors' offsets
@@ -248,7 +248,7 @@ export class TreeView {
   /** Pose the meshes from frames (16·(n + m) numbers: T_1 … T_n, then E_1 … E_m). */
   update(frames: Float64Array): void {
     const chain = this.chain,
-      n = chain.n,
+      n = chain.jointCount,
       axes = chain.axes,
       parents = chain.parents;
     for (let j = 0; j < n; j++) {
@@ -305,7 +305,7 @@ export class TreeView {
   ): void {
     const chain = this.chain,
       e = part.effector,
-      o = 16 * (chain.n + e),
+      o = 16 * (chain.jointCount + e),
       p = chain.effectors.parents[e];
     _a.set(frames[o + 12], frames[o + 13], frames[o + 14]);
     if (p >= 0) _b.set(frames[16 * p + 12], frames[16 * p + 13], frames[16 * p + 14]);
@@ -391,7 +391,7 @@ export function typicalLink(chain: Chain): number {
     const l = Math.hypot(f[o + 12], f[o + 13], f[o + 14]);
     if (l > 1e-9) lengths.push(l);
   };
-  for (let j = 0; j < chain.n; j++) add(chain.fixed, 16 * j);
+  for (let j = 0; j < chain.jointCount; j++) add(chain.fixed, 16 * j);
   for (let e = 0; e < chain.effectors.count; e++) add(chain.effectors.origins, 16 * e);
   if (lengths.length === 0) return chain.scale / 10;
   lengths.sort((a, b) => a - b);

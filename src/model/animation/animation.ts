@@ -723,7 +723,6 @@ export class AnimationSampler {
   /** The set-up of segment `segment`: the keys' slerp ends and, for 'goals', the goals' ends. */
   private beginSegment(): void {
     const chain = this.chain,
-      n = this.n,
       keys = this.anim.keys,
       s = this.segment;
     const a = keys[s],
@@ -754,7 +753,7 @@ export class AnimationSampler {
       ] as const) {
         computeFrames(chain, theta, frames);
         for (let k = 0; k < m; k++)
-          for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (n + k) + 12 + c];
+          for (let c = 0; c < 3; c++) e[3 * k + c] = frames[16 * (chain.jointCount + k) + 12 + c];
       }
       this.solver ??= new IKSolver(chain, a.theta, {
         maxIterations: GOALS_FRAME_ITERATIONS,

@@ -74,7 +74,7 @@ export function lengthQuantum(chain: Chain): number {
 function quanta(chain: Chain): Float64Array {
   const le = lengthExponent(chain);
   return Float64Array.from({ length: chain.n }, (_, j) => {
-    const e = chain.types[j] === JOINT_PRISMATIC ? le : ANGLE_EXPONENT;
+    const e = chain.coordinateTypes[j] === JOINT_PRISMATIC ? le : ANGLE_EXPONENT;
     return e < 0 ? -(10 ** -e) : 10 ** e;
   });
 }

@@ -87,7 +87,7 @@ export function runCheck(
     case 'self-motion': {
       // the pose moved by more than value from the start, with the hand still on the start goal
       const st = fig.state(),
-        n = st.chain.n,
+        n = st.chain.jointCount,
         c = fig.config;
       const moved = Math.hypot(...Array.from(st.theta, (x, j) => x - c.theta0[j]));
       const g = c.goal0;

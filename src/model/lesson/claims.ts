@@ -490,8 +490,8 @@ export function evaluateClaim(
       const where = o.get('where') ?? 'all';
       if (!['all', 'reachable', 'unreachable'].includes(where))
         throw new ClaimError(`where=${where}: all, reachable or unreachable`);
-      const n = config.chain.n,
-        f = new Float64Array(16 * (n + 1));
+      const n = config.chain.jointCount,
+        f = new Float64Array(16 * config.chain.frameCount);
       let worst = 0;
       for (const r of rows) {
         const far = outOfReach(config.chain, r.goal, 1e-9) !== 'no';

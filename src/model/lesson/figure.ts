@@ -100,7 +100,7 @@ function point(chain: Chain, v: number[], what: string): Vec3 {
  */
 export function parseJointValues(chain: Chain, text: string, what: string): number[] {
   return text.split(',').map((t, j) => {
-    if (j < chain.n && chain.types[j] === JOINT_PRISMATIC && /(deg|°)\s*$/.test(t))
+    if (j < chain.n && chain.coordinateTypes[j] === JOINT_PRISMATIC && /(deg|°)\s*$/.test(t))
       throw new FigureOptionError(
         `${what}: joint ${j + 1} of ${chain.name} ("${chain.jointNames[j]}") slides, so its value is a length, not an angle (got "${t.trim()}")`,
       );
@@ -165,8 +165,9 @@ export function readFigureOptions(
     : null;
   if (!goal0 && path) goal0 = path[0];
   if (!goal0 && solve !== 'off') {
-    const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
-    goal0 = [f[16 * chain.n + 12], f[16 * chain.n + 13], f[16 * chain.n + 14]];
+    const f = computeFrames(chain, theta0, new Float64Array(16 * chain.frameCount)),
+      o = 16 * chain.jointCount;
+    goal0 = [f[o + 12], f[o + 13], f[o + 14]];
   }
   let orientation: Quat | null = null;
   const orient = opts.get('orient');
@@ -176,8 +177,8 @@ export function readFigureOptions(
         `figure option orient: ${preset} is planar, and a planar chain's orientation is its angle in the plane; orientation goals are for spatial chains`,
       );
     if (orient === 'start') {
-      const f = computeFrames(chain, theta0, new Float64Array(16 * (chain.n + 1)));
-      orientation = quatFromMat4([0, 0, 0, 1], f, 16 * chain.n) as Quat;
+      const f = computeFrames(chain, theta0, new Float64Array(16 * chain.frameCount));
+      orientation = quatFromMat4([0, 0, 0, 1], f, 16 * chain.jointCount) as Quat;
     } else {
       const q = nums('orient'),
         len = Math.hypot(...q);

@@ -17,7 +17,7 @@ export const KEY_FPS = 24;
 /** The tip E (the chain's first effector) at pose θ. */
 export function tipOf(chain: Chain, theta: ArrayLike<number>): [number, number, number] {
   const f = computeFrames(chain, theta, new Float64Array(16 * chain.frameCount)),
-    o = 16 * chain.n + 12;
+    o = 16 * chain.jointCount + 12;
   return [f[o], f[o + 1], f[o + 2]];
 }
 

@@ -128,10 +128,10 @@ export function finiteDifferenceJacobian(
     m = chain.planar ? 2 : 3;
   const J = new Float64Array(m * n),
     th = Float64Array.from(theta),
-    f = new Float64Array(16 * (n + 1));
+    f = new Float64Array(16 * chain.frameCount);
   const a = new Float64Array(3),
     b = new Float64Array(3),
-    e = 16 * n + 12;
+    e = 16 * chain.jointCount + 12;
   for (let j = 0; j < n; j++) {
     const t = th[j];
     th[j] = t + FD_H;
@@ -183,7 +183,7 @@ export function liveValue(name: string, s: FigureState): number | undefined {
     const j = joint(g[1]);
     return j ? (s.theta[j - 1] * 180) / Math.PI : undefined;
   }
-  if ((g = /^(x|y|z)$/.exec(name))) return frames[16 * n + 12 + XYZ[g[1] as 'x']];
+  if ((g = /^(x|y|z)$/.exec(name))) return frames[16 * s.chain.jointCount + 12 + XYZ[g[1] as 'x']];
   if ((g = /^g(x|y|z)$/.exec(name))) return s.goal ? s.goal[XYZ[g[1] as 'x']] : undefined;
   if (name === 'err') return rec.positionError;
   if ((g = /^dx(\d)$/.exec(name))) {

@@ -114,7 +114,7 @@ export class URDFBox {
       this.base.value = b;
       const chain = c.custom.chain;
       this.status.textContent =
-        `${c.robotName}: ${chain.n} joints${b === 'floating' ? ' (6 of them the floating base)' : ''}, ` +
+        `${c.robotName}: ${chain.jointCount} joints${b === 'floating' ? ' (6 of them the floating base)' : ''}${chain.coupled ? `, ${chain.jointCount - chain.n} of them following another (mimic): ${chain.n} coordinates` : ''}, ` +
         `${c.tips.length} goals (${c.tips.join(', ')}), read from ${address}. ` +
         `Links drawn as tubes between the joint origins (no meshes).`;
       this.error.textContent = '';

@@ -58,7 +58,7 @@ function sliderRange(
   chain: FigureOptions['chain'],
   j: number,
 ): { lo: number; hi: number; step: number; perUnit: number; unit: string } {
-  const sliding = chain.types[j] === JOINT_PRISMATIC;
+  const sliding = chain.coordinateTypes[j] === JOINT_PRISMATIC;
   const perUnit = sliding ? 1 : 180 / Math.PI,
     step = sliding ? SLIDER_STEP_M : SLIDER_STEP_DEG,
     wide = sliding ? chain.scale : 180;
@@ -241,7 +241,7 @@ export class LessonFigure extends Figure implements ExerciseFigure {
       // the tip of the pose just set (the state's frames: E is frame n), no FK of our own per frame
       if (goal) {
         const f = this.model.state().frames,
-          o = 16 * this.chain.n + 12;
+          o = 16 * this.chain.jointCount + 12;
         this.model.setGoal([f[o], f[o + 1], f[o + 2]]);
       }
       this.scene?.pushTrail();
@@ -461,7 +461,7 @@ export class LessonFigure extends Figure implements ExerciseFigure {
       // aria-label say what it walks along)
       this.selfMotion.out.textContent = `${formatLiveName('theta', this.selfMotionWalked, 2)} rad`;
     this.sliders.forEach(({ input, out }, j) => {
-      if (this.chain.types[j] === JOINT_PRISMATIC) {
+      if (this.chain.coordinateTypes[j] === JOINT_PRISMATIC) {
         // a sliding joint: θ_j is a length
         if (document.activeElement !== input) input.value = String(s.theta[j]);
         out.textContent = `${formatLiveName('theta', s.theta[j], 3)} m`;

@@ -211,7 +211,7 @@ export function installConsoleApi(h: ApiHost): void {
     }),
     endEffector: method('endEffector', [], () => {
       const s = m.state(),
-        e = 16 * s.chain.n;
+        e = 16 * s.chain.jointCount;
       return [s.frames[e + 12], s.frames[e + 13], s.frames[e + 14]] as Vec3;
     }),
     diagnostics: method('diagnostics', [], diagnostics),

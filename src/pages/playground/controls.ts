@@ -265,7 +265,7 @@ export class Controls {
     const chain = s.chain;
     this.jointsFolder.domElement.hidden = chain.n > MAX_JOINT_SLIDERS;
     // a sliding joint's value is a length: metres for a preset (presets.ts), the chain's own unit for a custom one
-    const sliding = chain.types.includes(JOINT_PRISMATIC),
+    const sliding = chain.coordinateTypes.includes(JOINT_PRISMATIC),
       lengthUnit = s.chainKey === 'custom' ? 'length' : 'm';
     this.jointsFolder.title(
       sliding
@@ -274,8 +274,12 @@ export class Controls {
     );
     if (chain.n > MAX_JOINT_SLIDERS) return;
     for (let j = 0; j < chain.n; j++) {
-      const prismatic = chain.types[j] === JOINT_PRISMATIC;
+      const prismatic = chain.coordinateTypes[j] === JOINT_PRISMATIC;
       const wide = prismatic ? chain.scale : Math.PI;
+      // with mimic joints: the joints that follow this one move with its slider
+      const followers = chain.frameNames.filter(
+        (_, k) => chain.jointCoordinate[k] === j && chain.leaderJoint[j] !== k,
+      );
       const lo = Number.isFinite(chain.lower[j]) ? chain.lower[j] : -wide,
         hi = Number.isFinite(chain.upper[j]) ? chain.upper[j] : wide;
       const key = `θ${j + 1}`;
@@ -283,7 +287,7 @@ export class Controls {
       const c = this.jointsFolder
         .add(this.jointValues, key, lo, hi, prismatic ? chain.scale / 1000 : 0.001)
         .name(
-          `${key}${chain.jointNames[j] !== `θ${j + 1}` ? ` ${chain.jointNames[j]}` : ''}${prismatic ? ` (${lengthUnit})` : ' (rad)'}`,
+          `${key}${chain.jointNames[j] !== `θ${j + 1}` ? ` ${chain.jointNames[j]}` : ''}${followers.map((f) => ` + ${f}`).join('')}${prismatic ? ` (${lengthUnit})` : ' (rad)'}`,
         )
         .onChange((x: number) => {
           const st = this.model.state();

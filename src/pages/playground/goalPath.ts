@@ -38,7 +38,7 @@ export class GoalPaths {
   current(): Vec3[] {
     if (this.path.length > 1) return this.path;
     const s = this.model.state(),
-      e = 16 * s.chain.n;
+      e = 16 * s.chain.jointCount;
     return singularityPath(s.chain, s.frames.subarray(e + 12, e + 15));
   }
 

@@ -602,7 +602,7 @@ export class PlaygroundView {
   /** The end effector's orientation as a quaternion (for turning an orientation goal on without a jump). */
   effectorQuaternion(s: IKState): [number, number, number, number] {
     const q = this.arm!.goal.quaternion.clone().setFromRotationMatrix(
-      new Matrix4().fromArray(s.frames, 16 * s.chain.n),
+      new Matrix4().fromArray(s.frames, 16 * s.chain.jointCount),
     );
     return [q.x, q.y, q.z, q.w];
   }

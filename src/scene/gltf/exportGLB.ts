@@ -324,14 +324,19 @@ export function buildChainAnimation(
   new Matrix4().fromArray(chain.base).decompose(base.position, base.quaternion, base.scale);
   base.scale.set(1, 1, 1);
   top.add(base);
-  const origins = Array.from({ length: n }, (_, j) => fixedPose(chain, j));
+  // joints, not coordinates: with mimic joints θ (n per frame) drives jointCount bones,
+  // q_j = a_j·θ_c(j) + b_j
+  const nJ = chain.jointCount;
+  const qOf = (f: number, j: number): number =>
+    chain.jointMultiplier[j] * thetas[f * n + chain.jointCoordinate[j]] + chain.jointOffset[j];
+  const origins = Array.from({ length: nJ }, (_, j) => fixedPose(chain, j));
   const tmpQ = new Quaternion(),
     axis = new Vector3();
   const joints: Bone[] = [];
-  for (let j = 0; j < n; j++) {
+  for (let j = 0; j < nJ; j++) {
     const bone = new Bone();
-    bone.name = chain.jointNames[j];
-    poseJoint(bone, chain, j, origins[j], thetas[j], tmpQ, axis);
+    bone.name = chain.frameNames[j];
+    poseJoint(bone, chain, j, origins[j], qOf(0, j), tmpQ, axis);
     (chain.parents[j] < 0 ? base : joints[chain.parents[j]]).add(bone);
     joints.push(bone);
   }
@@ -360,7 +365,7 @@ export function buildChainAnimation(
   const meshInverse = mesh.matrixWorld.clone().invert();
   // the segments, in their parent's frame: [parent's skeleton index, end point]
   const segments: [number, Vector3][] = [];
-  for (let j = 0; j < n; j++)
+  for (let j = 0; j < nJ; j++)
     segments.push([chain.parents[j] < 0 ? 0 : 1 + chain.parents[j], origins[j].p.clone()]);
   for (let e = 0; e < m; e++)
     segments.push([1 + eff.parents[e], new Vector3().fromArray(eff.origins, 16 * e + 12)]);
@@ -393,13 +398,13 @@ export function buildChainAnimation(
   }
   // a cube at each joint, but not at one with a child joint at its own origin (the floating
   // root's six, a 3-axis shoulder): that child's cube is there
-  const coincident = new Uint8Array(n);
-  for (let j = 0; j < n; j++)
+  const coincident = new Uint8Array(nJ);
+  for (let j = 0; j < nJ; j++)
     if (chain.parents[j] >= 0 && !(origins[j].p.length() > 1e-9 * r))
       coincident[chain.parents[j]] = 1;
   for (let b = 1; b < all.length; b++) {
-    if (b <= n && coincident[b - 1]) continue;
-    const s = b <= n ? 2.2 * r : 1.6 * r;
+    if (b <= nJ && coincident[b - 1]) continue;
+    const s = b <= nJ ? 2.2 * r : 1.6 * r;
     local.makeScale(s, s, s);
     builder.add(inMesh.multiplyMatrices(meshInverse, all[b].matrixWorld).multiply(local), b, 1);
   }
@@ -414,9 +419,9 @@ export function buildChainAnimation(
   const tracks: KeyframeTrack[] = [];
   const keyTimes = Float32Array.from({ length: F }, (_, f) => times[f]);
   const probe = new Bone();
-  for (let j = 0; j < n; j++) {
+  for (let j = 0; j < nJ; j++) {
     let varies = false;
-    for (let f = 1; f < F && !varies; f++) if (thetas[f * n + j] !== thetas[j]) varies = true;
+    for (let f = 1; f < F && !varies; f++) if (qOf(f, j) !== qOf(0, j)) varies = true;
     if (!varies) continue;
     animated.push(j);
     const prismatic = chain.types[j] === JOINT_PRISMATIC,
@@ -427,7 +432,7 @@ export function buildChainAnimation(
       pz = 0,
       pw = 1;
     for (let f = 0; f < F; f++) {
-      poseJoint(probe, chain, j, origins[j], thetas[f * n + j], tmpQ, axis);
+      poseJoint(probe, chain, j, origins[j], qOf(f, j), tmpQ, axis);
       if (prismatic) {
         values[3 * f] = probe.position.x;
         values[3 * f + 1] = probe.position.y;
