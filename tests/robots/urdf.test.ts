@@ -478,16 +478,13 @@ describe('chainFromURDF: bad input is refused, naming the element and its line',
   });
 
   it("a mimic joint whose limits its leader's cannot meet", () => {
-    const t = robot([
-      ['a', 'revolute', 'base', 'l1', '<limit lower="0" upper="1"/>'],
-      [
-        'b',
-        'revolute',
-        'l1',
-        'l2',
-        '<limit lower="2" upper="3"/><mimic joint="a" multiplier="1" offset="0"/>',
-      ],
-    ]);
+    // b's limits [2, 3] against q_b = θ_a with θ_a in [0, 1]; b below a, or beside it on the base
+    const pair = (bParent: string) =>
+      robot([
+        ['a', 'revolute', 'base', 'l1', '<limit lower="0" upper="1"/>'],
+        ['b', 'revolute', bParent, 'l2', '<limit lower="2" upper="3"/><mimic joint="a"/>'],
+      ]);
+    const t = pair('l1');
     const e = urdfError(() => chainFromURDF(t, { tip: 'l2' }));
     expect(e.element).toBe('<joint name="b">');
     expect(e.line).toBe(lineOf(t, '<joint name="b"'));
@@ -495,17 +492,7 @@ describe('chainFromURDF: bad input is refused, naming the element and its line',
       /joints\[1\]\.limits cannot be met within the range of joints\[0\] and its other followers/,
     );
     // the leader off the path: its follower stands for it, and the same limits are refused there
-    const off = robot([
-      ['a', 'revolute', 'base', 'l1', '<limit lower="0" upper="1"/>'],
-      [
-        'b',
-        'revolute',
-        'base',
-        'l2',
-        '<limit lower="2" upper="3"/><mimic joint="a" multiplier="1" offset="0"/>',
-      ],
-    ]);
-    const f = urdfError(() => chainFromURDF(off, { tip: 'l2' }));
+    const f = urdfError(() => chainFromURDF(pair('base'), { tip: 'l2' }));
     expect(f.element).toBe('<joint name="b">');
     expect(f.message).toMatch(
       /cannot meet while it follows "a" within that joint's limits \[0, 1\]/,
