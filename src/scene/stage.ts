@@ -120,6 +120,19 @@ export class Stage {
   }
 
   /**
+   * Put the floor grid at height z (world; 0, the world's xy-plane, until set): a character's
+   * floor under its feet rather than through its root.
+   */
+  setFloor(z: number): void {
+    if (Number.isFinite(z)) this.grid.position.z = z;
+  }
+
+  /** The floor grid's height z (world). */
+  get floor(): number {
+    return this.grid.position.z;
+  }
+
+  /**
    * Look at `target` from `direction` at a distance that shows a chain of reach `scale`
    * (`distance` × scale away: 2.8 leaves room around the whole reach).
    */

@@ -47,6 +47,7 @@ interface Display {
   effectors: { name: string; error: string }[];
 }
 type Ik = {
+  floor(): number | null;
   state(): State;
   display(): Display;
   settle(): void;
@@ -113,6 +114,10 @@ describe.skipIf(!baseURL)('a real robot from URDF on the character page', () => 
       expect(await page.locator('#preset').inputValue()).toBe('urdf-solo');
       expect(await page.locator('#urdf-base').inputValue()).toBe('floating');
       expect(await axeSerious(page)).toEqual([]);
+      // the floor grid under the feet (their soles are the lowest points), not through the body
+      const floor = await ik(page, (k) => k.floor());
+      const soles = Math.min(...s0.effectors.map((e) => e.position[2]));
+      expect(floor).toBeCloseTo(soles, 9);
       await nextFrames(page, 4);
       await screenshot(page, 'character-urdf-solo12');
       // drag the front-left foot's goal up and to the right on screen

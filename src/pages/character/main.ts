@@ -56,8 +56,10 @@ import { ANIMATION_PARAM, MAX_ANIMATION_LINK_LENGTH } from '../../model/animatio
 import {
   ANY_PRESET_KEY_HELP,
   type AnyPresetKey,
+  FLOATING_ROOT_DOF,
   isTreePresetKey,
   parseAnyPresetKey,
+  treeReach,
 } from '../../solver/index.ts';
 import { registerServiceWorker } from '../serviceWorker.ts';
 import { joinClassIfAsked } from '../classroom.ts';
@@ -325,7 +327,10 @@ function buildScene(): void {
   const s = model.state(),
     chain = s.chain;
   const theme = sceneTheme();
-  stage = new Stage(sceneBox, theme, chain.scale);
+  // the floor grid's cells from the character's longest limb (treeReach), not chain.scale, the sum
+  // of every branch (4.75 m on the humanoid, whose longest path is 1.28 m: its cells were 0.95 m,
+  // and a quadruped's so coarse that no line passed near its feet)
+  stage = new Stage(sceneBox, theme, treeReach(chain));
   stage.renderer.domElement.setAttribute(
     'aria-label',
     `${chain.name}: a tree of ${chain.jointCount} joints${chain.coupled ? ` (${chain.n} coordinates: the others follow, mimic)` : ''} with ${chain.effectors.count} effectors and their goals. Keys 1 to ${Math.min(9, chain.effectors.count)} choose a goal, arrows and Page Up/Down move it, P pins or unpins its effector.`,
@@ -342,6 +347,13 @@ function buildScene(): void {
   const fitted = view;
   stage.beforeRender.push((camera, h) => fitted.beforeDraw(camera, h));
   frameTree(stage, s.frames, chain.frameCount, chain.planar);
+  // the floor under the character as it starts (its lowest joint or effector drawn: a foot's
+  // sole; the floating root's six frames, at the world's origin, are not drawn), not through its
+  // root at z = 0 (a humanoid's pelvis)
+  let floor = Infinity;
+  for (let f = chain.root === 'floating' ? FLOATING_ROOT_DOF : 0; f < chain.frameCount; f++)
+    floor = Math.min(floor, s.frames[16 * f + 14]);
+  stage.setFloor(floor);
   // the new character's input: the keyboard's goal the first, no drag or pick
   goals = new TreeGoals(stage, view, chain, {
     setGoal: (name, p) => model.setGoal(name, p),
@@ -829,6 +841,8 @@ window.ik = {
   },
   /** What the panel last rendered. */
   display: () => JSON.parse(JSON.stringify(shown)),
+  /** The floor grid's height (world z): the character's lowest point as it started. */
+  floor: () => stage?.floor ?? null,
 };
 
 if (!webglAvailable()) {
