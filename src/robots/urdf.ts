@@ -491,10 +491,10 @@ function coordinateCount(robot: URDFRobot, path: readonly URDFJoint[]): number {
 
 /**
  * The default tip: of the leaves below `root` whose path chainFromURDF takes, the one with the
- * most coordinates on its path (movable joints, a mimic of one on the path not counted) (the first in the file among equals), or the hand above it
- * where its fingers part (handAbove: an arm's gripper, the Panda's panda_hand, not a finger);
- * when no leaf is usable, the leaf with the most movable joints all the same (chainFromURDF then
- * says what is wrong with it).
+ * most coordinates on its path (movable joints, a mimic of one on the path not counted; the first
+ * in the file among equals), or the hand above it where its fingers part (handAbove: an arm's
+ * gripper, the Panda's panda_hand, not a finger); when no leaf is usable, the leaf with the most
+ * coordinates all the same (chainFromURDF then says what is wrong with it).
  */
 export function defaultTip(robot: URDFRobot, root: string): string {
   // the best usable leaf, and the best of all (when none is usable, its error says why)

@@ -689,20 +689,12 @@ export class ArmView {
    * or with mimic joints the leader and its followers.
    */
   highlight(j: number): void {
-    const chain = this.chain,
-      coordinate = chain.jointCoordinate;
-    for (let k = 0; k < chain.jointCount; k++) {
-      if (this.highlighted >= 0 && coordinate[k] === this.highlighted) {
-        this.joints.setColorAt(k, this.jointColor);
-        this.sleeves?.colorJoint(k, this.jointColor);
-      }
-    }
+    const coordinate = this.chain.jointCoordinate;
     this.highlighted = j;
-    for (let k = 0; k < chain.jointCount; k++) {
-      if (j >= 0 && j < chain.n && coordinate[k] === j) {
-        this.joints.setColorAt(k, _c.copy(this.highlightColor));
-        this.sleeves?.colorJoint(k, _c);
-      }
+    for (let k = 0; k < this.chain.jointCount; k++) {
+      const c = coordinate[k] === j ? this.highlightColor : this.jointColor;
+      this.joints.setColorAt(k, c);
+      this.sleeves?.colorJoint(k, c);
     }
     this.joints.colorsChanged();
   }

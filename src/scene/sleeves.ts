@@ -73,6 +73,8 @@ export class Sleeves {
   private readonly width: number;
   private readonly min: number;
   private readonly rodFrom: number;
+  /** Each sleeve's [back, front] along its axis (sleeveSpan of its joint's lowest value): fixed. */
+  private readonly spans: [number, number][];
 
   /**
    * The sleeves of `arm`'s sliding joints, added to its group and drawn at its last frames;
@@ -87,6 +89,8 @@ export class Sleeves {
     this.width = 1.6 * arm.jointRadius;
     this.min = 2 * arm.jointLength;
     this.rodFrom = chain.jointCount * arm.dashes;
+    // a joint's own lowest value (with mimic joints a_j·θ + b_j over its coordinate's range)
+    this.spans = this.joints.map((j) => sleeveSpan(chain.jointRange(j)[0], this.min));
     this.mesh = merged(this.geometry, this.joints.length);
     this.joints.forEach((j, k) =>
       this.mesh.setColorAt(
@@ -139,11 +143,7 @@ export class Sleeves {
       );
       _p.set(frames[o + 12], frames[o + 13], frames[o + 14]);
       const theta = _c.subVectors(_p, _o).dot(_u);
-      // the joint's own lowest value: a_j·lo + b_j over its coordinate's range (lo itself without mimic)
-      const c = chain.jointCoordinate[j],
-        m = chain.jointMultiplier[j];
-      const low = m * (m > 0 ? chain.lower[c] : chain.upper[c]) + chain.jointOffset[j];
-      const [back, front] = sleeveSpan(low, this.min);
+      const [back, front] = this.spans[k];
       _q.setFromUnitVectors(UP, _u);
       const w = this.width * (chain.jointCoordinate[j] === highlighted ? HIGHLIGHT : 1);
       _c.copy(_o).addScaledVector(_u, 0.5 * (back + front));

@@ -667,15 +667,7 @@ export function toChainSpec(n: NormalizedChainSpec): ChainSpec {
       origin: p(j.origin),
       ...(j.limits ? { limits: [j.limits[0], j.limits[1]] as [number, number] } : {}),
       ...(parent !== (i === 0 ? null : i - 1) ? { parent } : {}),
-      ...(j.mimic
-        ? {
-            mimic: {
-              joint: j.mimic.joint - offset,
-              multiplier: j.mimic.multiplier,
-              offset: j.mimic.offset,
-            },
-          }
-        : {}),
+      ...(j.mimic ? { mimic: { ...j.mimic, joint: j.mimic.joint - offset } } : {}),
     };
   });
   const e0 = n.effectors[0];
@@ -939,6 +931,24 @@ export class Chain {
     return this.effectors.names.indexOf(name);
   }
 
+  /** Joint j's own value at θ: q_j = a_j·θ_{c(j)} + b_j (θ_j without mimic joints). Allocation-free. */
+  jointValue(theta: ArrayLike<number>, j: number): number {
+    return this.jointMultiplier[j] * theta[this.jointCoordinate[j]] + this.jointOffset[j];
+  }
+
+  /**
+   * The range of joint j's own value over its coordinate's [lower, upper]: a_j·[lo, hi] + b_j, the
+   * bounds swapped when a_j < 0 (the coordinate's range itself without mimic joints).
+   */
+  jointRange(j: number): [number, number] {
+    const c = this.jointCoordinate[j],
+      a = this.jointMultiplier[j],
+      b = this.jointOffset[j];
+    const x = a * this.lower[c] + b,
+      y = a * this.upper[c] + b;
+    return a > 0 ? [x, y] : [y, x];
+  }
+
   /** Clamp θ into the joint limits, in place. */
   clampToLimits(theta: Float64Array): Float64Array {
     if (!this.hasLimits) return theta;
@@ -1057,9 +1067,7 @@ function worldPoints(
       tmp[1] * ax + tmp[5] * ay + tmp[9] * az,
       tmp[2] * ax + tmp[6] * ay + tmp[10] * az,
     ]);
-    // q_j = a_j·θ_{c(j)} + b_j
-    const q = chain.jointMultiplier[j] * theta[chain.jointCoordinate[j]] + chain.jointOffset[j];
-    motionMatrix(m, chain.types[j], ax, ay, az, q);
+    motionMatrix(m, chain.types[j], ax, ay, az, chain.jointValue(theta, j));
     mat4MultiplyAffine(T, 16 * j, tmp, 0, m, 0);
   }
   const e: number[][] = [];

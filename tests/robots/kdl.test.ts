@@ -120,9 +120,7 @@ describe('URDF robots: FK and J equal Orocos KDL’s to 1e-9', () => {
             expect(chain.frameNames.filter((n) => r.kdl_joints!.includes(n))).toEqual(r.kdl_joints);
             chain.frameNames.forEach((jn, j) => {
               if (!(jn in r.kdl_q!)) return;
-              const q =
-                chain.jointMultiplier[j] * theta[chain.jointCoordinate[j]] + chain.jointOffset[j];
-              worstQ = Math.max(worstQ, Math.abs(q - r.kdl_q![jn]));
+              worstQ = Math.max(worstQ, Math.abs(chain.jointValue(theta, j) - r.kdl_q![jn]));
             });
           } else {
             // along the path the chain's order is KDL's

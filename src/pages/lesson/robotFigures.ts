@@ -14,11 +14,15 @@ export function loadRobotChains(
   doc: Document,
 ): Map<string, Chain | Error> {
   const out = new Map<string, Chain | Error>();
-  let specs: unknown = null,
-    why = `the page has no <script id="${ROBOT_CHAINS_ID}"> with the robots' chains (the lesson build writes it)`;
+  // the specs by name, and why a robot that has none is missing
   const el = doc.getElementById(ROBOT_CHAINS_ID);
+  let specs: object = {},
+    why = el
+      ? 'the page has no chain for it'
+      : `the page has no <script id="${ROBOT_CHAINS_ID}"> with the robots' chains (the lesson build writes it)`;
   try {
-    if (el) specs = JSON.parse(el.textContent ?? '');
+    const v: unknown = el ? JSON.parse(el.textContent ?? '') : null;
+    if (v !== null && typeof v === 'object') specs = v;
   } catch (e) {
     why = `the page's robot chains are not valid JSON (${(e as Error).message})`;
   }
@@ -26,13 +30,8 @@ export function loadRobotChains(
     try {
       if (!Object.hasOwn(BUNDLED_ROBOTS, name))
         throw new Error(`there is no bundled robot “${name}”`);
-      const spec =
-        specs !== null && typeof specs === 'object' && Object.hasOwn(specs, name)
-          ? (specs as Record<string, unknown>)[name]
-          : undefined;
-      if (spec === undefined)
-        throw new Error(el && specs !== null ? `the page has no chain for it` : why);
-      out.set(name, createChain(spec));
+      if (!Object.hasOwn(specs, name)) throw new Error(why);
+      out.set(name, createChain((specs as Record<string, unknown>)[name]));
     } catch (e) {
       out.set(name, e instanceof Error ? e : new Error(String(e)));
     }

@@ -327,8 +327,11 @@ export function buildChainAnimation(
   // joints, not coordinates: with mimic joints θ (n per frame) drives jointCount bones,
   // q_j = a_j·θ_c(j) + b_j
   const nJ = chain.jointCount;
-  const qOf = (f: number, j: number): number =>
-    chain.jointMultiplier[j] * thetas[f * n + chain.jointCoordinate[j]] + chain.jointOffset[j];
+  const rows = Array.from(
+    { length: F },
+    (_, f) => Array.prototype.slice.call(thetas, f * n, (f + 1) * n) as number[],
+  );
+  const qOf = (f: number, j: number): number => chain.jointValue(rows[f], j);
   const origins = Array.from({ length: nJ }, (_, j) => fixedPose(chain, j));
   const tmpQ = new Quaternion(),
     axis = new Vector3();

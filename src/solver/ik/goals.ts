@@ -204,11 +204,8 @@ export function goalReachBounds(
     let r = len(chain.effectors.origins, 16 * e);
     for (const j of path) {
       if (chain.types[j] === JOINT_PRISMATIC) {
-        // |q_j| ≤ max over the coordinate's range of |a_j θ + b_j| (q_j = θ_j without mimic)
-        const c = chain.jointCoordinate[j],
-          a = chain.jointMultiplier[j],
-          b = chain.jointOffset[j];
-        const t = Math.max(Math.abs(a * chain.lower[c] + b), Math.abs(a * chain.upper[c] + b));
+        const [lo, hi] = chain.jointRange(j);
+        const t = Math.max(Math.abs(lo), Math.abs(hi));
         r += Number.isFinite(t) ? t : Infinity;
       }
     }
